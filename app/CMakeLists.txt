@@ -1,0 +1,5 @@
+add_subdirectory(piezosim)
+add_subdirectory(piezoctl)
+if(PIEZODESK_BUILD_UI)
+    add_subdirectory(piezodesk)
+endif()

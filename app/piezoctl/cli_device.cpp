@@ -1,0 +1,56 @@
+#include "cli_device.h"
+
+#include <QEventLoop>
+#include <QTimer>
+
+namespace piezoctl {
+
+using piezo::device::DeviceClient;
+using piezo::device::Reply;
+
+std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& io, int timeoutMs) {
+    QString error;
+    const auto parsed = piezo::link::DeviceAddress::parse(address, &error);
+    if (!parsed) {
+        io.err << "piezoctl: " << error << "\n";
+        return nullptr;
+    }
+    auto client = std::make_unique<DeviceClient>();
+    QString lastMessage;
+    QObject::connect(client.get(), &DeviceClient::message, [&](const QString& m) { lastMessage = m; });
+    QEventLoop loop;
+    QObject::connect(client.get(), &DeviceClient::stateChanged, &loop, [&](DeviceClient::State s) {
+        if (s != DeviceClient::State::Connecting) loop.quit();
+    });
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    client->connectTo(*parsed);
+    if (client->state() == DeviceClient::State::Connecting) loop.exec();
+    if (client->state() != DeviceClient::State::Connected) {
+        io.err << "piezoctl: "
+               << (lastMessage.isEmpty() ? QStringLiteral("cannot connect to %1 within %2 ms").arg(address).arg(timeoutMs)
+                                         : lastMessage)
+               << "\n";
+        return nullptr;
+    }
+    QObject::disconnect(client.get(), &DeviceClient::message, nullptr, nullptr);
+    return client;
+}
+
+Reply runCommand(DeviceClient& client, const QString& command, int timeoutMs) {
+    Reply result;
+    bool done = false;
+    QEventLoop loop;
+    auto finish = [&](const Reply& r) {
+        result = r;
+        done = true;
+        loop.quit();
+    };
+    if (command.trimmed().endsWith(QLatin1Char('?')))
+        client.query(command, finish, timeoutMs);
+    else
+        client.write(command, finish, timeoutMs);
+    if (!done) loop.exec();
+    return result;
+}
+
+}  // namespace piezoctl

@@ -1,0 +1,117 @@
+// piezosim: the virtual PC/104 controller as a daemon. Serves the SCPI protocol of
+// docs/protocol.md over TCP (default 127.0.0.1:5025) for PiezoDesk, piezoctl, the
+// integration tests, or a terminal program.
+#include "firmware/firmware.h"
+#include "firmware/servo_loop.h"
+#include "server/scpi_tcp_server.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QSocketNotifier>
+
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <sys/socket.h>
+#include <unistd.h>
+
+namespace {
+
+int signalPipe[2] = {-1, -1};
+
+void onSignal(int) {
+    const char c = 1;
+    [[maybe_unused]] auto n = ::write(signalPipe[1], &c, 1);
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("piezosim"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(PIEZODESK_VERSION));
+
+    QCommandLineParser cli;
+    cli.setApplicationDescription(QStringLiteral(
+        "Virtual PC/104 piezo controller: plant physics, servo firmware and the SCPI protocol."));
+    cli.addHelpOption();
+    cli.addVersionOption();
+    const QCommandLineOption portOpt(QStringLiteral("port"), QStringLiteral("TCP port (0 = any free port)."),
+                                     QStringLiteral("PORT"), QStringLiteral("5025"));
+    const QCommandLineOption bindOpt(QStringLiteral("bind"),
+                                     QStringLiteral("Address to listen on; anything but loopback must be asked for."),
+                                     QStringLiteral("ADDRESS"), QStringLiteral("127.0.0.1"));
+    const QCommandLineOption profileOpt(QStringLiteral("profile"),
+                                        QStringLiteral("Plant: paper, or linear:NUM/DEN[:DELAY]."),
+                                        QStringLiteral("PROFILE"), QStringLiteral("paper"));
+    const QCommandLineOption speedOpt(QStringLiteral("speed"),
+                                      QStringLiteral("Device seconds per wall second; 0 = free-running."),
+                                      QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption rateOpt(QStringLiteral("rate"), QStringLiteral("Servo rate in Hz (100..10000)."),
+                                     QStringLiteral("HZ"), QStringLiteral("1000"));
+    const QCommandLineOption seedOpt(QStringLiteral("seed"), QStringLiteral("Noise seed."),
+                                     QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption noiseOpt(QStringLiteral("noise"), QStringLiteral("Sensor noise, counts RMS."),
+                                      QStringLiteral("COUNTS"), QStringLiteral("12"));
+    const QCommandLineOption quietOpt(QStringLiteral("quiet"), QStringLiteral("Do not log connections."));
+    cli.addOptions({portOpt, bindOpt, profileOpt, speedOpt, rateOpt, seedOpt, noiseOpt, quietOpt});
+    cli.process(app);
+
+    auto die = [](const QString& msg) {
+        std::fprintf(stderr, "piezosim: %s\n", qPrintable(msg));
+        return 2;
+    };
+    bool ok = false;
+    const uint port = cli.value(portOpt).toUInt(&ok);
+    if (!ok || port > 65535) return die(QStringLiteral("--port must be 0..65535"));
+    const double speed = cli.value(speedOpt).toDouble(&ok);
+    if (!ok || speed < 0 || speed > 10000) return die(QStringLiteral("--speed must be 0..10000"));
+    piezo::firmware::FirmwareConfig config;
+    config.profile = cli.value(profileOpt).toStdString();
+    config.servoRateHz = cli.value(rateOpt).toDouble(&ok);
+    if (!ok) return die(QStringLiteral("--rate must be a number"));
+    config.seed = cli.value(seedOpt).toULongLong(&ok);
+    if (!ok) return die(QStringLiteral("--seed must be a non-negative integer"));
+    config.noiseRmsCounts = cli.value(noiseOpt).toDouble(&ok);
+    if (!ok || config.noiseRmsCounts < 0) return die(QStringLiteral("--noise must be >= 0"));
+    const QHostAddress bind(cli.value(bindOpt));
+    if (bind.isNull()) return die(QStringLiteral("--bind: '%1' is not an IP address").arg(cli.value(bindOpt)));
+
+    std::unique_ptr<piezo::firmware::Firmware> firmware;
+    try {
+        firmware = std::make_unique<piezo::firmware::Firmware>(config);
+    } catch (const std::exception& e) {
+        return die(QString::fromStdString(e.what()));
+    }
+    piezo::server::ScpiTcpServer server(*firmware);
+    if (!server.listen(bind, static_cast<quint16>(port)))
+        return die(QStringLiteral("cannot listen on %1:%2: %3").arg(bind.toString()).arg(port).arg(server.errorString()));
+    piezo::firmware::ServoLoop loop(*firmware, speed);
+    loop.start();
+
+    // SIGINT/SIGTERM: stop the servo loop and exit cleanly, through the event loop.
+    if (::socketpair(AF_UNIX, SOCK_STREAM, 0, signalPipe) == 0) {
+        auto* notifier = new QSocketNotifier(signalPipe[0], QSocketNotifier::Read, &app);
+        QObject::connect(notifier, &QSocketNotifier::activated, &app, [] { QCoreApplication::quit(); });
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+    }
+    const bool quiet = cli.isSet(quietOpt);
+    if (!quiet) {
+        QObject::connect(&server, &piezo::server::ScpiTcpServer::clientConnected, [](const QString& peer) {
+            std::fprintf(stderr, "piezosim: client %s connected\n", qPrintable(peer));
+        });
+        QObject::connect(&server, &piezo::server::ScpiTcpServer::clientDisconnected, [](const QString& peer) {
+            std::fprintf(stderr, "piezosim: client %s disconnected\n", qPrintable(peer));
+        });
+    }
+    // The first line on stdout says where to connect (tests read it with --port 0).
+    std::printf("piezosim listening on tcp://%s:%u profile=%s speed=%g rate=%g\n",
+                qPrintable(bind.toString()), server.port(), config.profile.c_str(), speed,
+                config.servoRateHz);
+    std::fflush(stdout);
+    const int rc = app.exec();
+    loop.stop();
+    return rc;
+}

@@ -1,0 +1,9 @@
+# core/control: the one PID, closed-loop simulation, tuning, inverses, hysteresis.
+# A sub-library of piezocore over piezo_ident.
+add_library(piezo_control STATIC)
+target_include_directories(piezo_control PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(piezo_control PUBLIC piezo_ident PRIVATE piezo_warnings)
+target_sources(piezo_control PRIVATE
+    # sources go here
+)
+target_link_libraries(piezocore PUBLIC piezo_control)

@@ -1,0 +1,253 @@
+#include "control/loop_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace piezo::control {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::complex<double> loopResponse(const ident::TransferFunction& g, const PidGains& c,
+                                  double omega) {
+    return pidFrequencyResponse(c, omega) * g.frequencyResponse(omega);
+}
+
+double logSpaced(const FrequencyRange& r, int i, int n) {
+    return r.min * std::pow(r.max / r.min, static_cast<double>(i) / (n - 1));
+}
+
+// Bisection in log omega on a sign change of f between a and b.
+template <class F>
+double bisectLog(F f, double a, double b) {
+    double fa = f(a);
+    for (int it = 0; it < 60; ++it) {
+        const double m = std::sqrt(a * b);
+        const double fm = f(m);
+        if ((fm < 0) == (fa < 0)) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    return std::sqrt(a * b);
+}
+
+double wrapDeg(double deg) {
+    double w = std::fmod(deg + 180.0, 360.0);
+    if (w <= 0)
+        w += 360.0;
+    return w - 180.0;
+}
+
+}  // namespace
+
+std::complex<double> pidFrequencyResponse(const PidGains& g, double omega) {
+    const std::complex<double> s(0.0, omega);
+    std::complex<double> c = g.kp;
+    if (g.ki != 0)
+        c += g.ki / s;
+    if (g.kd != 0)
+        c += g.kd * s / (1.0 + s / g.n);
+    return c;
+}
+
+PidPolynomials pidPolynomials(const PidGains& g) {
+    // Over the common denominator s^i (1 + s/n)^d, scaled by n: d = kd != 0, i = ki != 0.
+    const bool hasI = g.ki != 0;
+    const bool hasD = g.kd != 0;
+    const poly::Poly filter = hasD ? poly::Poly{1.0, g.n} : poly::Poly{1.0};  // s + n
+    const poly::Poly integ = hasI ? poly::Poly{1.0, 0.0} : poly::Poly{1.0};   // s
+    PidPolynomials p;
+    p.den = poly::multiply(integ, filter);
+    auto build = [&](double pWeight, double dWeight) {
+        poly::Poly num = poly::scale(p.den, g.kp * pWeight);
+        if (hasI)
+            num = poly::add(num, poly::scale(filter, g.ki));
+        if (hasD)
+            num = poly::add(num, poly::scale(poly::multiply(integ, {1.0, 0.0}),
+                                             g.kd * g.n * dWeight));
+        return num;
+    };
+    p.numY = build(1.0, 1.0);
+    p.numR = build(g.b, g.c);
+    return p;
+}
+
+FrequencyRange automaticFrequencyRange(const ident::TransferFunction& g, const PidGains& c) {
+    std::vector<double> corners;
+    for (const auto& p : g.poleValues())
+        corners.push_back(std::abs(p));
+    for (const auto& z : g.zeroValues())
+        corners.push_back(std::abs(z));
+    if (c.kp > 0 && c.ki > 0)
+        corners.push_back(c.ki / c.kp);
+    if (c.kp > 0 && c.kd > 0)
+        corners.push_back(c.kp / c.kd);
+    if (c.kd > 0)
+        corners.push_back(c.n);
+    if (g.delay > 0)
+        corners.push_back(1.0 / g.delay);
+    double lo = std::numeric_limits<double>::infinity(), hi = 0;
+    for (double w : corners)
+        if (w > 0 && std::isfinite(w)) {
+            lo = std::min(lo, w);
+            hi = std::max(hi, w);
+        }
+    if (!(hi > 0))
+        return {1e-3, 1e3};
+    return {lo / 100.0, hi * 100.0};
+}
+
+LoopMargins loopMargins(const ident::TransferFunction& g, const PidGains& c) {
+    LoopMargins m;
+    m.stable = closedLoopStable(g, c);
+    const FrequencyRange range = automaticFrequencyRange(g, c);
+    const int n = 4000;
+    std::vector<double> w(n);
+    std::vector<std::complex<double>> l(n);
+    for (int i = 0; i < n; ++i) {
+        w[static_cast<std::size_t>(i)] = logSpaced(range, i, n);
+        l[static_cast<std::size_t>(i)] = loopResponse(g, c, w[static_cast<std::size_t>(i)]);
+    }
+    auto logMag = [&](double om) { return std::log(std::abs(loopResponse(g, c, om))); };
+    auto imag = [&](double om) { return loopResponse(g, c, om).imag(); };
+    auto sens = [&](double om) { return 1.0 / std::abs(1.0 + loopResponse(g, c, om)); };
+
+    std::size_t peak = 0;
+    double msGrid = 0;
+    for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(n); ++i) {
+        const double s = 1.0 / std::abs(1.0 + l[i]);
+        if (s > msGrid) {
+            msGrid = s;
+            peak = i;
+        }
+        const double a0 = std::abs(l[i]) - 1.0, a1 = std::abs(l[i + 1]) - 1.0;
+        if ((a0 < 0) != (a1 < 0)) {
+            const double wc = bisectLog(logMag, w[i], w[i + 1]);
+            const double pm = wrapDeg(std::arg(loopResponse(g, c, wc)) * 180.0 / kPi + 180.0);
+            if (pm < m.phaseMarginDeg) {
+                m.phaseMarginDeg = pm;
+                m.crossoverRadS = wc;
+            }
+        }
+        const double i0 = l[i].imag(), i1 = l[i + 1].imag();
+        if ((i0 < 0) != (i1 < 0) && (l[i].real() < 0 || l[i + 1].real() < 0)) {
+            const double w180 = bisectLog(imag, w[i], w[i + 1]);
+            const std::complex<double> l180 = loopResponse(g, c, w180);
+            if (l180.real() < 0 && std::abs(l180) < 1.0) {
+                const double gm = -20.0 * std::log10(std::abs(l180));
+                if (gm < m.gainMarginDb) {
+                    m.gainMarginDb = gm;
+                    m.phaseCrossoverRadS = w180;
+                }
+            }
+        }
+    }
+    // Golden-section refinement of the sensitivity peak between the grid neighbours.
+    double a = w[peak == 0 ? 0 : peak - 1], b = w[std::min<std::size_t>(peak + 1, n - 1)];
+    const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
+    double f1 = sens(x1), f2 = sens(x2);
+    for (int it = 0; it < 80; ++it) {
+        if (f1 > f2) {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - phi * (b - a);
+            f1 = sens(x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + phi * (b - a);
+            f2 = sens(x2);
+        }
+    }
+    const double wPeak = 0.5 * (a + b);
+    const double msRefined = sens(wPeak);
+    m.ms = std::max(msGrid, msRefined);
+    m.msRadS = msRefined >= msGrid ? wPeak : w[peak];
+    return m;
+}
+
+std::vector<BodePoint> loopBode(const ident::TransferFunction& g, const PidGains& c, int points,
+                                FrequencyRange range) {
+    if (!(range.min > 0) || !(range.max > range.min))
+        range = automaticFrequencyRange(g, c);
+    points = std::max(points, 2);
+    std::vector<BodePoint> out(static_cast<std::size_t>(points));
+    double unwrapped = 0, previous = 0;
+    for (int i = 0; i < points; ++i) {
+        const double om = logSpaced(range, i, points);
+        const std::complex<double> l = loopResponse(g, c, om);
+        const double ph = std::arg(l) * 180.0 / kPi;
+        if (i == 0) {
+            unwrapped = ph;
+        } else {
+            double d = ph - previous;
+            d -= 360.0 * std::round(d / 360.0);
+            unwrapped += d;
+        }
+        previous = ph;
+        const std::complex<double> s = 1.0 / (1.0 + l);
+        out[static_cast<std::size_t>(i)] = {om, 20.0 * std::log10(std::abs(l)), unwrapped,
+                                            20.0 * std::log10(std::abs(s)),
+                                            20.0 * std::log10(std::abs(l * s))};
+    }
+    return out;
+}
+
+ident::TransferFunction closedLoopTransferFunction(const ident::TransferFunction& g,
+                                                   const PidGains& c, int padeOrder) {
+    const PidPolynomials k = pidPolynomials(c);
+    poly::Poly b = g.num, a = g.den;
+    if (g.delay > 0) {
+        poly::Poly pn, pd;
+        poly::padeDelay(g.delay, padeOrder, &pn, &pd);
+        b = poly::multiply(b, pn);
+        a = poly::multiply(a, pd);
+    }
+    ident::TransferFunction t;
+    t.num = poly::trimLeadingZeros(poly::multiply(b, k.numR));
+    t.den = poly::trimLeadingZeros(
+        poly::add(poly::multiply(a, k.den), poly::multiply(b, k.numY)));
+    const double lead = t.den.front();
+    if (lead != 0) {
+        for (double& x : t.den)
+            x /= lead;
+        for (double& x : t.num)
+            x /= lead;
+    }
+    t.num = poly::trimLeadingZeros(t.num);
+    return t;
+}
+
+std::vector<std::complex<double>> closedLoopPoles(const ident::TransferFunction& g,
+                                                  const PidGains& c) {
+    return ident::polynomialRoots(closedLoopTransferFunction(g, c).den);
+}
+
+bool closedLoopStable(const ident::TransferFunction& g, const PidGains& c) {
+    const auto poles = closedLoopPoles(g, c);
+    if (poles.empty())
+        return false;
+    return std::all_of(poles.begin(), poles.end(), [](const auto& p) { return p.real() < 0; });
+}
+
+double suggestedStepDuration(const ident::TransferFunction& g, const PidGains& c) {
+    double slowest = std::numeric_limits<double>::infinity();
+    if (closedLoopStable(g, c)) {
+        for (const auto& p : closedLoopPoles(g, c))
+            slowest = std::min(slowest, -p.real());
+        return 10.0 / slowest + g.delay;
+    }
+    for (const auto& p : g.poleValues())
+        if (std::abs(p) > 0)
+            slowest = std::min(slowest, std::abs(p));
+    return std::isfinite(slowest) ? 20.0 / slowest + g.delay : 10.0 + g.delay;
+}
+
+}  // namespace piezo::control

@@ -1,0 +1,67 @@
+#include "control/polynomial.h"
+
+#include <algorithm>
+
+namespace piezo::control::poly {
+
+Poly multiply(const Poly& a, const Poly& b) {
+    if (a.empty() || b.empty())
+        return {};
+    Poly c(a.size() + b.size() - 1, 0.0);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (std::size_t j = 0; j < b.size(); ++j)
+            c[i + j] += a[i] * b[j];
+    return c;
+}
+
+Poly add(const Poly& a, const Poly& b) {
+    Poly c(std::max(a.size(), b.size()), 0.0);
+    const std::size_t n = c.size();
+    for (std::size_t i = 0; i < a.size(); ++i)
+        c[n - a.size() + i] += a[i];
+    for (std::size_t i = 0; i < b.size(); ++i)
+        c[n - b.size() + i] += b[i];
+    return c;
+}
+
+Poly scale(const Poly& a, double k) {
+    Poly c(a);
+    for (double& x : c)
+        x *= k;
+    return c;
+}
+
+Poly trimLeadingZeros(const Poly& a) {
+    std::size_t i = 0;
+    while (i + 1 < a.size() && a[i] == 0.0)
+        ++i;
+    return a.empty() ? Poly{0.0} : Poly(a.begin() + static_cast<std::ptrdiff_t>(i), a.end());
+}
+
+std::complex<double> evaluate(const Poly& p, std::complex<double> s) {
+    std::complex<double> acc = 0.0;
+    for (double c : p)
+        acc = acc * s + c;
+    return acc;
+}
+
+void padeDelay(double delay, int order, Poly* num, Poly* den) {
+    // c_k = (2m-k)! m! / ((2m)! k! (m-k)!), by the ratio c_k / c_{k-1}.
+    const int m = std::max(order, 1);
+    std::vector<double> c(static_cast<std::size_t>(m) + 1);
+    c[0] = 1.0;
+    for (int k = 1; k <= m; ++k)
+        c[static_cast<std::size_t>(k)] = c[static_cast<std::size_t>(k - 1)] * (m - k + 1) /
+                                         (static_cast<double>(k) * (2 * m - k + 1));
+    num->assign(static_cast<std::size_t>(m) + 1, 0.0);
+    den->assign(static_cast<std::size_t>(m) + 1, 0.0);
+    double tauPower = 1.0;
+    for (int k = 0; k <= m; ++k) {
+        const double ck = c[static_cast<std::size_t>(k)] * tauPower;
+        (*den)[static_cast<std::size_t>(m - k)] = ck;
+        (*num)[static_cast<std::size_t>(m - k)] = (k % 2 == 0) ? ck : -ck;
+        tauPower *= delay;
+    }
+}
+
+}  // namespace piezo::control::poly

@@ -1,0 +1,101 @@
+#pragma once
+// Rate-independent hysteresis as a Prandtl-Ishlinskii model: a weighted sum of play
+// (backlash) operators,
+//   y = offset + sum_i w_i z_i,   z_i[k] = max(x[k] - r_i, min(x[k] + r_i, z_i[k-1])),
+// with r_0 = 0 < r_1 < ... (the r_0 operator is the linear part) and w_0 > 0, w_i >= 0,
+// which makes the model invertible; its inverse is again a PI model (Kuhnen 2003) and
+// is computed exactly, not by iteration. The plant of the virtual controller calls
+// update() on every servo tick: it allocates nothing.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace piezo::control {
+
+class PrandtlIshlinskiiInverse;
+
+// The forward hysteresis model: input (volts or DAC codes) -> output (displacement).
+class PrandtlIshlinskii {
+public:
+    // thresholds ascending from 0, weights of the same size; returns an empty model
+    // (operators() == 0, update() returns offset) when they do not fit together.
+    PrandtlIshlinskii(std::vector<double> thresholds, std::vector<double> weights,
+                      double offset = 0.0);
+    PrandtlIshlinskii() = default;
+
+    // Thresholds r_i = i range / (2 operators): a play of width 2 r is only ever
+    // reversed inside a sweep of the full range when r < range / 2.
+    static std::vector<double> uniformThresholds(int operators, double inputRange);
+
+    // A model whose first 0 -> inputRange -> 0 sweep from reset(0) rises from 0 to
+    // inputRange (unit average slope) and shows a loop whose widest vertical opening
+    // is loopWidthFraction of that output range. Weights: w_0 for the linear part and
+    // an equal weight for every other operator, their ratio found by bisection.
+    // Returns an empty model when the fraction cannot be reached with that many
+    // operators (at most about 0.5 - 1/(2 operators)).
+    static PrandtlIshlinskii withLoopWidth(int operators, double inputRange,
+                                           double loopWidthFraction);
+
+    double update(double input);
+    void reset(double input);  // every play at rest at input: no memory of earlier motion
+    double output() const { return output_; }
+
+    int operators() const { return static_cast<int>(thresholds_.size()); }
+    const std::vector<double>& thresholds() const { return thresholds_; }
+    const std::vector<double>& weights() const { return weights_; }
+    const std::vector<double>& states() const { return states_; }
+    double offset() const { return offset_; }
+    bool invertible() const;  // w_0 > 0 and every other weight >= 0
+    PrandtlIshlinskiiInverse inverse() const;
+
+    // Widest vertical opening between the descending and the ascending branch of a
+    // 0 -> inputRange -> 0 sweep from reset(0), as a fraction of the sweep's output
+    // range. Runs on a copy; the model's state is untouched.
+    double sweepLoopWidth(double inputRange, int pointsPerBranch = 2000) const;
+
+private:
+    std::vector<double> thresholds_, weights_, states_;
+    double offset_ = 0;
+    double output_ = 0;
+};
+
+// The exact inverse: desired output -> the input that makes the forward model produce
+// it. Same update()/reset() contract as the forward model, allocation-free too.
+class PrandtlIshlinskiiInverse {
+public:
+    PrandtlIshlinskiiInverse() = default;
+    double update(double desiredOutput);
+    // Consistent with PrandtlIshlinskii::reset(x): reset(forward output at rest at x)
+    // makes the next update() start from input x.
+    void reset(double desiredOutput);
+    int operators() const { return static_cast<int>(thresholds_.size()); }
+    const std::vector<double>& thresholds() const { return thresholds_; }
+    const std::vector<double>& weights() const { return weights_; }
+
+private:
+    friend class PrandtlIshlinskii;
+    std::vector<double> thresholds_, weights_, states_;
+    double offset_ = 0;  // of the forward model, removed before the inverse plays
+    double output_ = 0;
+};
+
+// Result of fitting a PI model to a measured input/output record.
+struct PrandtlIshlinskiiFit {
+    PrandtlIshlinskii model;
+    double rmsError = 0;  // same units as y
+    double rmsErrorPercentOfRange = 0;
+    std::string error;  // non-empty when the fit was impossible
+};
+
+// Identification from an up-down sweep (x, y sampled along it, the actuator at rest at
+// x[0] before the first sample): thresholds uniform over the sweep's range, weights by
+// non-negative least squares (Lawson-Hanson), a free offset. w_0 is kept >= 1e-3 of
+// the total weight so that the inverse exists.
+PrandtlIshlinskiiFit fitPrandtlIshlinskii(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                                          int operators = 10);
+
+// Lawson-Hanson non-negative least squares: min |A w - b| subject to w >= 0.
+Eigen::VectorXd nonNegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b);
+
+}  // namespace piezo::control

@@ -1,0 +1,1 @@
+target_sources(piezocore PRIVATE sample_buffer.h sample_buffer.cpp)

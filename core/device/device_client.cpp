@@ -1,0 +1,152 @@
+#include "device/device_client.h"
+
+namespace piezo::device {
+
+DeviceClient::DeviceClient(QObject* parent) : QObject(parent) {
+    clock_.start();
+    timeoutTimer_.setInterval(50);
+    connect(&timeoutTimer_, &QTimer::timeout, this, &DeviceClient::checkTimeouts);
+}
+
+DeviceClient::~DeviceClient() {
+    if (link_) link_->disconnect(this);
+}
+
+void DeviceClient::setState(State s) {
+    if (s == state_) return;
+    state_ = s;
+    Q_EMIT stateChanged(s);
+}
+
+void DeviceClient::connectTo(const link::DeviceAddress& address) {
+    disconnectFromDevice();
+    address_ = address;
+    link_ = link::createLink(address);
+    connect(link_.get(), &link::Link::dataReceived, this, &DeviceClient::onData);
+    connect(link_.get(), &link::Link::closed, this, &DeviceClient::onLinkClosed);
+    connect(link_.get(), &link::Link::failed, this, [this](const QString& reason) {
+        Q_EMIT message(tr("cannot connect to %1: %2").arg(address_.text, reason));
+        setState(State::Disconnected);
+    });
+    connect(link_.get(), &link::Link::opened, this, [this] {
+        query(QStringLiteral("*IDN?"), [this](const Reply& r) {
+            if (!r.ok) {
+                Q_EMIT message(tr("%1 did not identify itself: %2").arg(address_.text, r.error));
+                disconnectFromDevice();
+                return;
+            }
+            identity_ = r.text;
+            setState(State::Connected);
+        });
+    });
+    assembler_.clear();
+    setState(State::Connecting);
+    timeoutTimer_.start();
+    link_->open();
+}
+
+void DeviceClient::disconnectFromDevice() {
+    if (link_) {
+        link_->disconnect(this);
+        link_->close();
+        // deleteLater: this may run inside one of the link's own signals.
+        link_.release()->deleteLater();
+    }
+    timeoutTimer_.stop();
+    failAll(tr("disconnected"));
+    identity_.clear();
+    setState(State::Disconnected);
+}
+
+void DeviceClient::query(const QString& command, Callback done, int timeoutMs) {
+    send(command, false, std::move(done), timeoutMs);
+}
+
+void DeviceClient::write(const QString& command, Callback done, int timeoutMs) {
+    send(command, true, std::move(done), timeoutMs);
+}
+
+void DeviceClient::send(const QString& command, bool isWrite, Callback done, int timeoutMs) {
+    if (!link_ || link_->state() != link::Link::State::Open) {
+        if (done) {
+            Reply r;
+            r.error = tr("not connected");
+            // Deliver later, as every other outcome is, so callers need no re-entrancy care.
+            QMetaObject::invokeMethod(this, [done, r] { done(r); }, Qt::QueuedConnection);
+        }
+        return;
+    }
+    const QString line = isWrite ? command + QStringLiteral(";:SYST:ERR?") : command;
+    const qint64 now = clock_.elapsed();
+    pending_.push_back({command, isWrite, std::move(done), now + timeoutMs, now});
+    link_->write(line.toLatin1() + '\n');
+}
+
+void DeviceClient::onData(const QByteArray& bytes) {
+    std::vector<protocol::ResponseAssembler::Response> responses;
+    assembler_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                    responses);
+    for (auto& resp : responses) {
+        if (pending_.empty()) {
+            Q_EMIT message(tr("unexpected data from the controller ignored"));
+            continue;
+        }
+        Pending p = std::move(pending_.front());
+        pending_.pop_front();
+        lastRoundTripMs_ = static_cast<double>(clock_.elapsed() - p.sentMs);
+        Reply r;
+        if (resp.block) {
+            r.block = QByteArray(resp.data.data(), static_cast<qsizetype>(resp.data.size()));
+            r.ok = !resp.malformed;
+            if (resp.malformed) r.error = tr("malformed binary block");
+        } else {
+            r.text = QString::fromLatin1(resp.data.data(), static_cast<qsizetype>(resp.data.size()));
+            r.ok = true;
+            if (p.isWrite) {
+                r.deviceError = r.text.section(QLatin1Char(','), 0, 0).toInt();
+                if (r.deviceError != 0) {
+                    r.ok = false;
+                    r.error = tr("%1 refused: %2").arg(p.command, r.text);
+                    Q_EMIT message(r.error);
+                }
+            }
+        }
+        if (p.done) p.done(r);
+    }
+}
+
+void DeviceClient::checkTimeouts() {
+    if (pending_.empty() || clock_.elapsed() < pending_.front().deadlineMs) return;
+    // Responses are matched by order: after a lost answer the stream cannot be trusted,
+    // so the link is dropped and every pending command fails.
+    const QString reason = tr("no answer to '%1' within %2 ms")
+                               .arg(pending_.front().command)
+                               .arg(pending_.front().deadlineMs - pending_.front().sentMs);
+    Q_EMIT message(reason);
+    onLinkClosed(reason);
+}
+
+void DeviceClient::onLinkClosed(const QString& reason) {
+    if (link_) {
+        link_->disconnect(this);
+        link_->close();
+    }
+    failAll(reason);
+    identity_.clear();
+    if (state_ != State::Disconnected) Q_EMIT message(tr("link to %1 lost: %2").arg(address_.text, reason));
+    setState(State::Disconnected);
+}
+
+void DeviceClient::failAll(const QString& reason) {
+    std::deque<Pending> failed;
+    failed.swap(pending_);
+    assembler_.clear();
+    for (Pending& p : failed) {
+        if (!p.done) continue;
+        Reply r;
+        r.error = reason;
+        p.done(r);
+    }
+}
+
+}  // namespace piezo::device

@@ -1,0 +1,90 @@
+#pragma once
+// The host side of the PC/104 protocol: owns a Link, queues commands, matches each
+// response to its command in order, times out commands that get no answer, and turns
+// every configuration write into "write;:SYST:ERR?" so the device's verdict on it comes
+// back as that write's reply. Never blocks and never raises a dialog: outcomes arrive
+// as callbacks and signals on the client's thread.
+#include "link/device_address.h"
+#include "link/link.h"
+#include "protocol/response_assembler.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+#include <deque>
+#include <functional>
+#include <memory>
+
+namespace piezo::device {
+
+struct Reply {
+    bool ok = false;
+    QString text;       ///< ASCII response (for writes: the SYST:ERR? answer)
+    QByteArray block;   ///< binary block payload, when the response was one
+    QString error;      ///< why it failed: device error, timeout, lost link
+    int deviceError = 0;
+};
+
+class DeviceClient : public QObject {
+    Q_OBJECT
+public:
+    enum class State { Disconnected, Connecting, Connected };
+    Q_ENUM(State)
+    using Callback = std::function<void(const Reply&)>;
+
+    explicit DeviceClient(QObject* parent = nullptr);
+    ~DeviceClient() override;
+
+    /// Opens the link; identity() is read before stateChanged(Connected).
+    void connectTo(const link::DeviceAddress& address);
+    void disconnectFromDevice();
+
+    /// Sends a query; `done` gets exactly one Reply (answer, timeout or lost link).
+    void query(const QString& command, Callback done = {}, int timeoutMs = kDefaultTimeoutMs);
+    /// Sends a configuration write followed by SYST:ERR?; the Reply is ok only when the
+    /// device reported no error.
+    void write(const QString& command, Callback done = {}, int timeoutMs = kDefaultTimeoutMs);
+
+    State state() const { return state_; }
+    QString identity() const { return identity_; }
+    QString addressText() const { return address_.text; }
+    link::Link* link() const { return link_.get(); }
+    int pendingCount() const { return static_cast<int>(pending_.size()); }
+    /// Round-trip time of the last answered command, in milliseconds.
+    double lastRoundTripMs() const { return lastRoundTripMs_; }
+
+    static constexpr int kDefaultTimeoutMs = 1000;
+
+Q_SIGNALS:
+    void stateChanged(piezo::device::DeviceClient::State state);
+    /// A problem worth showing the operator (non-modal): refused command, lost link...
+    void message(const QString& text);
+
+private:
+    struct Pending {
+        QString command;
+        bool isWrite = false;
+        Callback done;
+        qint64 deadlineMs = 0;
+        qint64 sentMs = 0;
+    };
+    void send(const QString& command, bool isWrite, Callback done, int timeoutMs);
+    void onData(const QByteArray& bytes);
+    void onLinkClosed(const QString& reason);
+    void checkTimeouts();
+    void failAll(const QString& reason);
+    void setState(State s);
+
+    link::DeviceAddress address_;
+    std::unique_ptr<link::Link> link_;
+    protocol::ResponseAssembler assembler_;
+    std::deque<Pending> pending_;
+    QTimer timeoutTimer_;
+    QElapsedTimer clock_;
+    State state_ = State::Disconnected;
+    QString identity_;
+    double lastRoundTripMs_ = 0;
+};
+
+}  // namespace piezo::device

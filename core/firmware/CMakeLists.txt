@@ -1,0 +1,4 @@
+target_sources(piezocore PRIVATE
+    dac.h
+    firmware.h firmware.cpp
+    servo_loop.h servo_loop.cpp)

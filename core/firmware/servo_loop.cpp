@@ -1,0 +1,81 @@
+#include "firmware/servo_loop.h"
+
+#include "firmware/firmware.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace piezo::firmware {
+
+namespace {
+constexpr std::size_t kJitterWindow = 4096;
+// Below this wall-clock period the loop batches ticks per wake-up instead of sleeping
+// per tick: sleeps shorter than ~0.2 ms are dominated by scheduler latency.
+constexpr double kMinSleepPeriodS = 250e-6;
+}  // namespace
+
+ServoLoop::ServoLoop(Firmware& firmware, double speed) : firmware_(firmware), speed_(speed) {
+    lateUs_.reserve(kJitterWindow);
+}
+
+ServoLoop::~ServoLoop() { stop(); }
+
+void ServoLoop::start() {
+    if (running_.exchange(true)) return;
+    thread_ = std::thread([this] { run(); });
+}
+
+void ServoLoop::stop() {
+    if (!running_.exchange(false)) return;
+    if (thread_.joinable()) thread_.join();
+}
+
+JitterStats ServoLoop::jitter() const {
+    std::lock_guard lock(statsMutex_);
+    JitterStats s;
+    s.wakeups = wakeups_;
+    if (lateUs_.empty()) return s;
+    std::vector<float> sorted(lateUs_);
+    std::sort(sorted.begin(), sorted.end());
+    s.meanUs = lateSum_ / static_cast<double>(wakeups_);
+    s.p99Us = sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(0.99 * sorted.size()))];
+    s.maxUs = lateMax_;
+    return s;
+}
+
+void ServoLoop::run() {
+    using clock = std::chrono::steady_clock;
+    if (speed_ <= 0.0) {  // free-running: batches of ticks, yielding between them
+        while (running_) {
+            firmware_.tick(100);
+            std::this_thread::yield();
+        }
+        return;
+    }
+    const double tickWallS = 1.0 / (firmware_.servoRateHz() * speed_);
+    const int ticksPerWake = std::max(1, static_cast<int>(std::ceil(kMinSleepPeriodS / tickWallS)));
+    const auto period = std::chrono::duration_cast<clock::duration>(
+        std::chrono::duration<double>(tickWallS * ticksPerWake));
+    auto deadline = clock::now() + period;
+    while (running_) {
+        std::this_thread::sleep_until(deadline);
+        const auto woke = clock::now();
+        firmware_.tick(ticksPerWake);
+        const double lateUs = std::chrono::duration<double, std::micro>(woke - deadline).count();
+        {
+            std::lock_guard lock(statsMutex_);
+            if (lateUs_.size() < kJitterWindow) lateUs_.push_back(static_cast<float>(lateUs));
+            else lateUs_[lateNext_] = static_cast<float>(lateUs);
+            lateNext_ = (lateNext_ + 1) % kJitterWindow;
+            lateSum_ += lateUs;
+            lateMax_ = std::max(lateMax_, lateUs);
+            ++wakeups_;
+        }
+        deadline += period;
+        // After a long stall (debugger, suspended VM) resynchronize instead of bursting.
+        if (clock::now() - deadline > std::chrono::milliseconds(500)) deadline = clock::now() + period;
+    }
+}
+
+}  // namespace piezo::firmware

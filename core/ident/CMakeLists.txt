@@ -1,0 +1,10 @@
+# core/ident: continuous-time transfer functions and their identification.
+# A sub-library of piezocore (Eigen + Qt Core only) so its tests build alone.
+add_library(piezo_ident STATIC)
+target_include_directories(piezo_ident PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(piezo_ident PUBLIC Qt6::Core Eigen3::Eigen PRIVATE piezo_warnings)
+target_sources(piezo_ident PRIVATE
+    transfer_function.h
+    transfer_function.cpp
+)
+target_link_libraries(piezocore PUBLIC piezo_ident)

@@ -1,0 +1,6 @@
+target_sources(piezocore PRIVATE
+    link.h
+    device_address.h device_address.cpp
+    tcp_link.h tcp_link.cpp
+    serial_link.h serial_link.cpp
+    sim_link.h sim_link.cpp)

@@ -1,0 +1,41 @@
+#pragma once
+// Parses the address strings an operator types: `sim[?profile=paper&speed=50&seed=1]`,
+// `tcp://HOST[:PORT]` (default port 5025) and `serial:/dev/ttyUSB0[?baud=115200]`.
+#include "firmware/firmware.h"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+namespace piezo::link {
+
+class Link;
+
+struct DeviceAddress {
+    enum class Kind { Sim, Tcp, Serial };
+    Kind kind = Kind::Sim;
+    QString text;  ///< as typed, for display
+
+    // sim
+    firmware::FirmwareConfig sim;
+    double simSpeed = 1.0;  ///< 0 = free-running
+    bool simSensorFault = false;
+    // tcp
+    QString host;
+    quint16 port = 5025;
+    // serial
+    QString serialPort;
+    qint32 baud = 115200;
+    bool dtr = false;  ///< levels set at open; never toggled afterwards
+    bool rts = false;
+
+    /// Returns nullopt and sets *error to one sentence naming the bad part.
+    static std::optional<DeviceAddress> parse(const QString& text, QString* error);
+};
+
+/// The link an address names, not yet opened.
+std::unique_ptr<Link> createLink(const DeviceAddress& address, QObject* parent = nullptr);
+
+}  // namespace piezo::link

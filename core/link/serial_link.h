@@ -1,0 +1,27 @@
+#pragma once
+// Link over a serial port (QSerialPort), 8N1. DTR and RTS are set once at open to the
+// configured levels and never toggled (some controllers reset on DTR). On a resource
+// error (unplugged adapter) the port is closed once and closed() reports it.
+#include "link/link.h"
+
+#include <QSerialPort>
+
+namespace piezo::link {
+
+class SerialLink : public Link {
+    Q_OBJECT
+public:
+    SerialLink(const QString& portName, qint32 baud, bool dtr, bool rts, QObject* parent = nullptr);
+    void open() override;
+    void close() override;
+    void write(const QByteArray& bytes) override;
+    QString description() const override;
+
+private:
+    QString portName_;
+    qint32 baud_;
+    bool dtr_, rts_;
+    QSerialPort port_;
+};
+
+}  // namespace piezo::link

@@ -1,0 +1,62 @@
+#pragma once
+// The physics of one piezo channel of the virtual PC/104: amplifier (slew and
+// bandwidth), the stack's linear dynamics, and the strain-gauge/TDC sensor (offset,
+// noise, integer counts). Stepped once per servo period; deterministic for a seed.
+#include "ident/transfer_function.h"
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace piezo::plant {
+
+struct PlantParams {
+    /// Linear part: amplifier output in DAC-code units -> displacement in sensor counts.
+    ident::TransferFunction dynamics;
+    double offsetCounts = 0.0;      ///< sensor reading at 0 V in steady state
+    double nmPerCount = 0.25;       ///< calibration of the strain gauge
+    double noiseRmsCounts = 0.0;    ///< white Gaussian sensor noise
+    double ampBandwidthHz = 0.0;    ///< first-order amplifier bandwidth, 0 = ideal
+    double ampSlewVoltsPerS = 0.0;  ///< amplifier slew limit, 0 = none
+};
+
+class PiezoPlant {
+public:
+    PiezoPlant(const PlantParams& params, double ts, std::uint64_t seed);
+
+    /// At rest in steady state with the DAC at `code`.
+    void reset(std::int32_t code);
+    /// Holds `code` for one servo period; returns the sensor reading at its end.
+    std::int32_t step(std::int32_t code);
+
+    std::int32_t counts() const { return counts_; }
+    double amplifierVolts() const { return ampVolts_; }
+    const PlantParams& params() const { return params_; }
+
+private:
+    PlantParams params_;
+    double ts_;
+    ident::ZohSimulator dynamics_;
+    std::mt19937_64 rng_;
+    std::normal_distribution<double> noise_{0.0, 1.0};
+    double ampVolts_ = 0.0;
+    double ampAlpha_ = 1.0;  // exact first-order discretization of the amplifier
+    std::int32_t counts_ = 0;
+
+    std::int32_t sense(double displacementCounts);
+};
+
+/// A named set of per-channel parameters: `paper`, `linear:NUM/DEN[:DELAY]`.
+struct Profile {
+    std::string name;
+    std::vector<PlantParams> channels;
+};
+
+/// Builds a profile for `channelCount` channels; sets *error and returns an empty
+/// profile (no channels) for an unknown or malformed specification.
+Profile makeProfile(const std::string& spec, int channelCount, double noiseRmsCounts,
+                    std::string* error);
+
+}  // namespace piezo::plant

@@ -1,0 +1,1 @@
+# tests for core/control: piezo_add_test(<name> <sources...>)

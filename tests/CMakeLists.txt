@@ -13,11 +13,12 @@ set(PIEZO_TEST_ENV
     XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/home/run)
 
-# piezo_add_test(name [GUI] SOURCES a.cpp b.cpp [LIBS x y])
-# Links LIBS (default: piezocore). Core suites use gtest_main; GUI suites use
-# tests/gui/gui_test_main.cpp (QApplication on the offscreen platform).
+# piezo_add_test(name [GUI|EVENTLOOP] SOURCES a.cpp b.cpp [LIBS x y])
+# Links LIBS (default: piezocore). Plain suites use gtest_main; EVENTLOOP suites get a
+# QCoreApplication (tests/support/core_test_main.cpp); GUI suites a QApplication on
+# the offscreen platform (tests/gui/gui_test_main.cpp).
 function(piezo_add_test name)
-    cmake_parse_arguments(T "GUI" "" "SOURCES;LIBS" ${ARGN})
+    cmake_parse_arguments(T "GUI;EVENTLOOP" "" "SOURCES;LIBS" ${ARGN})
     if(NOT T_LIBS)
         set(T_LIBS piezocore)
     endif()
@@ -26,9 +27,12 @@ function(piezo_add_test name)
     if(T_GUI)
         target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui/gui_test_main.cpp)
         target_link_libraries(${name} PRIVATE piezoui)
+    elseif(T_EVENTLOOP)
+        target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/core_test_main.cpp)
     else()
         target_link_libraries(${name} PRIVATE GTest::gtest_main)
     endif()
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE
         PIEZO_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
         PIEZO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -50,6 +50,15 @@ Reply runCommand(DeviceClient& client, const QString& command, int timeoutMs) {
     else
         client.write(command, finish, timeoutMs);
     if (!done) loop.exec();
+    // A failed query answers with an empty field; the reason is in the error queue.
+    if (result.ok && result.text.isEmpty() && command.trimmed().endsWith(QLatin1Char('?'))) {
+        const Reply why = runCommand(client, QStringLiteral("SYST:ERR?"), timeoutMs);
+        if (why.ok && !why.text.startsWith(QLatin1String("0,"))) {
+            result.ok = false;
+            result.deviceError = why.text.section(QLatin1Char(','), 0, 0).toInt();
+            result.error = QStringLiteral("%1 failed: %2").arg(command, why.text);
+        }
+    }
     return result;
 }
 

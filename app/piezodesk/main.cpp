@@ -84,11 +84,20 @@ int runSelfTest(piezo::ui::MainWindow& w, QApplication& app) {
     return app.exec();
 }
 
+
+// The offscreen platform warns about window hints it cannot honour; in headless runs
+// that is expected and would bury real messages.
+void headlessMessageFilter(QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
+    if (msg.contains(QLatin1String("does not support propagateSizeHints"))) return;
+    std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, ctx, msg)));
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
     bool headless = false;
     std::vector<char*> args = injectHeadless(argc, argv, headless);
+    if (headless) qInstallMessageHandler(headlessMessageFilter);
     int qtArgc = static_cast<int>(args.size()) - 1;
     QApplication app(qtArgc, args.data());
     QApplication::setApplicationName(QStringLiteral("PiezoDesk"));

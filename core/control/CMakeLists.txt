@@ -4,6 +4,15 @@ add_library(piezo_control STATIC)
 target_include_directories(piezo_control PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(piezo_control PUBLIC piezo_ident PRIVATE piezo_warnings)
 target_sources(piezo_control PRIVATE
-    # sources go here
+    pid.h
+    pid.cpp
+    prandtl_ishlinskii.h
+    prandtl_ishlinskii.cpp
+    polynomial.h
+    polynomial.cpp
+    loop_analysis.h
+    loop_analysis.cpp
+    closed_loop.h
+    closed_loop.cpp
 )
 target_link_libraries(piezocore PUBLIC piezo_control)

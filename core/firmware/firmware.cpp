@@ -101,12 +101,11 @@ std::string Firmware::execute(int session, std::string_view line) {
     std::string out;
     bool anyQuery = false;
     for (const protocol::ScpiUnit& unit : protocol::parseScpiLine(line)) {
-        if (unit.error) {
-            pushError(s, unit.error->code, unit.error->detail);
-            continue;
-        }
         std::string response;
-        dispatch(s, unit.command, response);
+        if (unit.error) pushError(s, unit.error->code, unit.error->detail);
+        else dispatch(s, unit.command, response);
+        // A query always yields a response field, empty when it failed, so the host
+        // can match answers to queries by position even after an error.
         if (unit.command.query) {
             if (anyQuery) out.push_back(';');
             out += response;

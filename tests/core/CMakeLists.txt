@@ -1,1 +1,2 @@
-# core tests
+piezo_add_test(test_core
+    SOURCES test_scpi_parser.cpp test_firmware.cpp test_device_address.cpp test_sample_buffer.cpp)

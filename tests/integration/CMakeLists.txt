@@ -1,1 +1,2 @@
-# integration tests
+piezo_add_test(test_integration EVENTLOOP SOURCES test_piezosim_tcp.cpp)
+add_dependencies(test_integration piezosim piezoctl)

@@ -1,0 +1,174 @@
+#include "control/closed_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace piezo::control {
+
+namespace {
+constexpr double kTwoPi = 6.28318530717958647692;
+}  // namespace
+
+double Reference::value(double t) const {
+    if (t < start)
+        return offset;
+    const double tau = t - start;
+    switch (shape) {
+        case ReferenceShape::Step:
+            return offset + amplitude;
+        case ReferenceShape::Ramp:
+            return offset + amplitude * tau;
+        case ReferenceShape::Triangle: {
+            const double p = std::fmod(tau, period) / period;
+            return offset + amplitude * (p < 0.5 ? 2.0 * p : 2.0 - 2.0 * p);
+        }
+        case ReferenceShape::Sine:
+            return offset + amplitude * std::sin(kTwoPi * tau / period);
+    }
+    return offset;
+}
+
+LoopResponse simulateClosedLoop(const ident::TransferFunction& g, const PidGains& gains,
+                                const LoopOptions& options, const Feedforward& ff) {
+    LinearPlant plant(g, options.ts);
+    return simulateClosedLoop(plant, gains, options, ff);
+}
+
+LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains,
+                                const LoopOptions& options, const Feedforward& ff) {
+    const double ts = options.ts;
+    const auto n = static_cast<Eigen::Index>(std::floor(options.duration / ts + 1e-9)) + 1;
+    LoopResponse out;
+    out.ts = ts;
+    out.t.resize(n);
+    out.r.resize(n);
+    out.y.resize(n);
+    out.u.resize(n);
+    out.ym.resize(n);
+
+    plant.reset(options.initialInput);
+    Pid pid(gains, options.limits, ts, options.antiWindup);
+    if (options.initialInput != 0.0)
+        pid.reset(options.initialInput, plant.output());
+
+    std::mt19937_64 rng(options.seed);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    const bool noisy = options.noiseStd > 0;
+
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const double t = static_cast<double>(k) * ts;
+        double y = plant.output();
+        if (options.outputDisturbance != 0.0 && t >= options.outputDisturbanceTime)
+            y += options.outputDisturbance;
+        const double ym = noisy ? y + options.noiseStd * noise(rng) : y;
+        const double r = options.reference.value(t);
+        const double f = ff ? ff(t, r) : 0.0;
+        const double u = pid.update(r, ym, f);
+        if (pid.saturated())
+            ++out.saturatedSamples;
+        out.t(k) = t;
+        out.r(k) = r;
+        out.y(k) = y;
+        out.ym(k) = ym;
+        out.u(k) = u;
+        double uPlant = u;
+        if (options.inputDisturbance != 0.0 && t >= options.inputDisturbanceTime)
+            uPlant += options.inputDisturbance;
+        plant.step(uPlant);
+    }
+    return out;
+}
+
+StepMetrics stepMetrics(const LoopResponse& resp, double stepTime, double finalValue,
+                        double band) {
+    StepMetrics m;
+    const Eigen::Index n = resp.t.size();
+    if (n < 2)
+        return m;
+    Eigen::Index k0 = 0;
+    while (k0 < n && resp.t(k0) < stepTime - 1e-12)
+        ++k0;
+    if (k0 >= n - 1)
+        return m;
+    const double y0 = resp.y(k0);
+    const double yF = std::isnan(finalValue) ? resp.r(n - 1) : finalValue;
+    const double delta = yF - y0;
+
+    m.peakU = resp.u.cwiseAbs().maxCoeff();
+    m.timeInSaturation = resp.saturatedSamples * resp.ts;
+    const Eigen::Index tail = std::max<Eigen::Index>(1, n / 100);
+    m.steadyStateError = (resp.r.tail(tail) - resp.y.tail(tail)).mean();
+
+    for (Eigen::Index k = k0; k + 1 < n; ++k) {
+        const double e0 = resp.r(k) - resp.y(k), e1 = resp.r(k + 1) - resp.y(k + 1);
+        const double h = resp.t(k + 1) - resp.t(k);
+        const double t0 = resp.t(k) - resp.t(k0), t1 = resp.t(k + 1) - resp.t(k0);
+        m.iae += 0.5 * h * (std::abs(e0) + std::abs(e1));
+        m.ise += 0.5 * h * (e0 * e0 + e1 * e1);
+        m.itae += 0.5 * h * (t0 * std::abs(e0) + t1 * std::abs(e1));
+    }
+    if (delta == 0.0)
+        return m;
+
+    auto x = [&](Eigen::Index k) { return (resp.y(k) - y0) / delta; };
+    auto crossing = [&](Eigen::Index k, double level) {
+        // Linear interpolation between samples k-1 and k for x crossing level upwards.
+        const double a = x(k - 1), b = x(k);
+        const double th = b != a ? (level - a) / (b - a) : 1.0;
+        return resp.t(k - 1) + th * (resp.t(k) - resp.t(k - 1));
+    };
+    double t10 = StepMetrics::nan;
+    for (Eigen::Index k = k0 + 1; k < n; ++k) {
+        if (std::isnan(t10) && x(k) >= 0.1)
+            t10 = crossing(k, 0.1);
+        if (!std::isnan(t10) && x(k) >= 0.9) {
+            m.riseTime = crossing(k, 0.9) - t10;
+            break;
+        }
+    }
+    double peak = 0, dip = 0;
+    for (Eigen::Index k = k0; k < n; ++k) {
+        peak = std::max(peak, x(k) - 1.0);
+        dip = std::max(dip, -x(k));
+    }
+    m.overshootPercent = 100.0 * peak;
+    m.undershootPercent = 100.0 * dip;
+
+    Eigen::Index last = -1;
+    for (Eigen::Index k = n - 1; k >= k0; --k)
+        if (std::abs(x(k) - 1.0) > band) {
+            last = k;
+            break;
+        }
+    if (last < 0) {
+        m.settlingTime = 0.0;
+    } else if (last < n - 1) {
+        const double a = x(last), b = x(last + 1);
+        const double edge = a > 1.0 ? 1.0 + band : 1.0 - band;
+        const double th = b != a ? (edge - a) / (b - a) : 0.0;
+        m.settlingTime = resp.t(last) + th * (resp.t(last + 1) - resp.t(last)) - resp.t(k0);
+    }
+    return m;
+}
+
+TrackingError trackingError(const LoopResponse& resp, double from, double to, double range) {
+    TrackingError e;
+    double sum = 0;
+    int count = 0;
+    for (Eigen::Index k = 0; k < resp.t.size(); ++k) {
+        if (resp.t(k) < from || resp.t(k) > to)
+            continue;
+        const double d = resp.r(k) - resp.y(k);
+        sum += d * d;
+        e.maxPercent = std::max(e.maxPercent, std::abs(d));
+        ++count;
+    }
+    if (count == 0 || !(range > 0))
+        return {};
+    e.rmsPercent = 100.0 * std::sqrt(sum / count) / range;
+    e.maxPercent = 100.0 * e.maxPercent / range;
+    return e;
+}
+
+}  // namespace piezo::control

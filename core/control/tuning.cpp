@@ -1,0 +1,356 @@
+#include "control/tuning.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace piezo::control {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Nelder-Mead on R^d; returns the best point found within maxEvals evaluations.
+template <std::size_t D>
+std::array<double, D> nelderMead(const std::function<double(const std::array<double, D>&)>& f,
+                                 std::array<double, D> start, double step, int maxEvals) {
+    using P = std::array<double, D>;
+    std::array<P, D + 1> x;
+    std::array<double, D + 1> fx;
+    for (std::size_t i = 0; i <= D; ++i) {
+        x[i] = start;
+        if (i > 0)
+            x[i][i - 1] += step;
+        fx[i] = f(x[i]);
+    }
+    int evals = static_cast<int>(D) + 1;
+    auto lerp = [](const P& a, const P& b, double t) {
+        P r;
+        for (std::size_t k = 0; k < D; ++k)
+            r[k] = a[k] + t * (b[k] - a[k]);
+        return r;
+    };
+    while (evals < maxEvals) {
+        std::array<std::size_t, D + 1> idx;
+        for (std::size_t i = 0; i <= D; ++i)
+            idx[i] = i;
+        std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return fx[a] < fx[b]; });
+        const std::size_t best = idx[0], worst = idx[D], second = idx[D - 1];
+        if (std::abs(fx[worst] - fx[best]) <= 1e-10 * (std::abs(fx[best]) + 1e-30)) {
+            double spread = 0;
+            for (std::size_t k = 0; k < D; ++k)
+                spread = std::max(spread, std::abs(x[worst][k] - x[best][k]));
+            if (spread < 1e-8)
+                break;
+        }
+        P centroid{};
+        for (std::size_t i = 0; i <= D; ++i)
+            if (i != worst)
+                for (std::size_t k = 0; k < D; ++k)
+                    centroid[k] += x[i][k] / D;
+        const P xr = lerp(centroid, x[worst], -1.0);
+        const double fr = f(xr);
+        ++evals;
+        if (fr < fx[best]) {
+            const P xe = lerp(centroid, x[worst], -2.0);
+            const double fe = f(xe);
+            ++evals;
+            if (fe < fr) {
+                x[worst] = xe;
+                fx[worst] = fe;
+            } else {
+                x[worst] = xr;
+                fx[worst] = fr;
+            }
+        } else if (fr < fx[second]) {
+            x[worst] = xr;
+            fx[worst] = fr;
+        } else {
+            const bool outside = fr < fx[worst];
+            const P xc = lerp(centroid, outside ? xr : x[worst], 0.5);
+            const double fc = f(xc);
+            ++evals;
+            if (fc < std::min(fr, fx[worst])) {
+                x[worst] = xc;
+                fx[worst] = fc;
+            } else {
+                for (std::size_t i = 0; i <= D; ++i)
+                    if (i != best) {
+                        x[i] = lerp(x[best], x[i], 0.5);
+                        fx[i] = f(x[i]);
+                        ++evals;
+                    }
+            }
+        }
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i <= D; ++i)
+        if (fx[i] < fx[best])
+            best = i;
+    return x[best];
+}
+
+// Slowest natural frequency of the plant (rad/s), its time scale for horizons.
+double plantRate(const ident::TransferFunction& g) {
+    double slowest = kInf;
+    for (const auto& p : g.poleValues())
+        if (std::abs(p) > 0)
+            slowest = std::min(slowest, std::abs(p));
+    if (!std::isfinite(slowest))
+        slowest = g.delay > 0 ? 1.0 / g.delay : 1.0;
+    return slowest;
+}
+
+// The derivative filter of a design: a tenth of the derivative time (Nstd = 10), within
+// what the sample rate can represent.
+double designFilter(double kp, double kd, double ts) {
+    const double nyquist = kPi / ts;
+    if (kd <= 0 || kp <= 0)
+        return std::min(100.0, nyquist);
+    return std::min(10.0 * kp / kd, nyquist);
+}
+
+PidGains errorFeedback(double kp, double ki, double kd, double n) {
+    PidGains g;
+    g.kp = kp;
+    g.ki = ki;
+    g.kd = kd;
+    g.n = n;
+    g.b = 1;
+    g.c = 1;
+    return g;
+}
+
+}  // namespace
+
+bool parseTuningMethod(const std::string& text, TuningMethod* method) {
+    static const struct {
+        const char* name;
+        TuningMethod m;
+    } names[] = {{"paper", TuningMethod::Paper},
+                 {"pm", TuningMethod::PhaseMargin},
+                 {"itae", TuningMethod::Itae},
+                 {"simc", TuningMethod::Simc}};
+    for (const auto& n : names)
+        if (text == n.name) {
+            *method = n.m;
+            return true;
+        }
+    return false;
+}
+
+const char* tuningMethodName(TuningMethod m) {
+    switch (m) {
+        case TuningMethod::Paper:
+            return "paper";
+        case TuningMethod::PhaseMargin:
+            return "pm";
+        case TuningMethod::Itae:
+            return "itae";
+        case TuningMethod::Simc:
+            return "simc";
+    }
+    return "?";
+}
+
+PidGains paperGains() { return errorFeedback(0.25, 0.005, 1.0, 100.0); }
+
+Fopdt fitFopdt(const ident::TransferFunction& g) {
+    Fopdt f;
+    f.gain = g.dcGain();
+    const double horizon = 20.0 / plantRate(g) + 2.0 * g.delay;
+    const int n = 2000;
+    const double ts = horizon / n;
+    const Eigen::VectorXd y = ident::simulate(g, Eigen::VectorXd::Ones(n + 1), ts);
+    auto sse = [&](const std::array<double, 2>& p) {
+        const double tau = std::exp(p[0]), theta = std::exp(p[1]);
+        double s = 0;
+        for (int k = 0; k <= n; ++k) {
+            const double t = k * ts;
+            const double m = t > theta ? f.gain * (1.0 - std::exp(-(t - theta) / tau)) : 0.0;
+            s += (y(k) - m) * (y(k) - m);
+        }
+        return s;
+    };
+    const double t0 = 1.0 / plantRate(g);
+    const auto best = nelderMead<2>(sse, {std::log(t0), std::log(0.1 * t0 + g.delay)}, 0.5, 600);
+    f.timeConstant = std::exp(best[0]);
+    f.delay = std::exp(best[1]);
+    return f;
+}
+
+void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
+             TuningResult* r) {
+    r->gains = gains;
+    r->margins = loopMargins(g, gains);
+    LoopOptions o;
+    o.ts = ts;
+    o.duration = std::min(suggestedStepDuration(g, gains), 2e6 * ts);
+    r->duration = o.duration;
+    r->step = stepMetrics(simulateClosedLoop(g, gains, o));
+}
+
+TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
+                     const TuningOptions& opt) {
+    TuningResult result;
+    result.method = method;
+    if (g.den.empty() || g.poles() < 1 || g.zeros() >= g.poles()) {
+        result.error = "the model must be strictly proper (fewer zeros than poles)";
+        return result;
+    }
+    if (!(g.dcGain() > 0) || !std::isfinite(g.dcGain())) {
+        result.error = "tuning needs a finite, positive DC gain (a stable, direct-acting plant)";
+        return result;
+    }
+    if (!(opt.ts > 0)) {
+        result.error = "the sample time must be > 0";
+        return result;
+    }
+    const double rate = plantRate(g);
+
+    switch (method) {
+        case TuningMethod::Paper:
+            result.note = "the paper's gains, section IV-C";
+            predict(g, paperGains(), opt.ts, &result);
+            result.ok = true;
+            return result;
+
+        case TuningMethod::Simc: {
+            const Fopdt f = fitFopdt(g);
+            // tau_c = theta is SIMC's "tight but robust" choice; a delay-free reduction
+            // would give infinite gain, so tau_c stays above a tenth of tau.
+            const double tauC = std::max(f.delay, 0.1 * f.timeConstant);
+            const double kc = f.timeConstant / (f.gain * (tauC + f.delay));
+            const double ti = std::min(f.timeConstant, 4.0 * (tauC + f.delay));
+            predict(g, errorFeedback(kc, kc / ti, 0.0, 100.0), opt.ts, &result);
+            result.note = "SIMC PI on K = " + ident::formatNumber(f.gain) +
+                          ", tau = " + ident::formatNumber(f.timeConstant) +
+                          " s, theta = " + ident::formatNumber(f.delay) + " s, tau_c = theta";
+            result.ok = true;
+            return result;
+        }
+
+        case TuningMethod::PhaseMargin: {
+            const double pmTarget = opt.phaseMarginDeg * kPi / 180.0;
+            const double ratios[] = {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0};
+            double bestWc = 0, bestMs = kInf;
+            PidGains best;
+            const FrequencyRange fr = automaticFrequencyRange(g, PidGains{});
+            const int steps = 300;
+            for (int i = 0; i < steps; ++i) {
+                const double wc = fr.min * std::pow(fr.max / fr.min, i / (steps - 1.0));
+                const std::complex<double> gw = g.frequencyResponse(wc);
+                // Phase the controller must add at wc so that arg L = -180 + PM.
+                double theta = -kPi + pmTarget - std::arg(gw);
+                theta = std::remainder(theta, 2.0 * kPi);
+                if (!(theta > -kPi / 2 + 1e-3 && theta < kPi / 2 - 1e-3))
+                    continue;
+                std::vector<std::pair<double, double>> shapes;  // (rho_i, rho_d)
+                if (theta < 0)
+                    shapes.emplace_back(-std::tan(theta), 0.0);
+                for (double ri : ratios)
+                    if (std::tan(theta) + ri >= 0)
+                        shapes.emplace_back(ri, std::tan(theta) + ri);
+                for (const auto& [ri, rd] : shapes) {
+                    PidGains unit = errorFeedback(1.0, ri * wc, rd / wc, 0);
+                    unit.n = designFilter(1.0, unit.kd, opt.ts);
+                    const double kp = 1.0 / std::abs(pidFrequencyResponse(unit, wc) * gw);
+                    PidGains c = errorFeedback(kp, kp * unit.ki, kp * unit.kd, unit.n);
+                    const LoopMargins m = loopMargins(g, c);
+                    if (!m.stable || m.phaseMarginDeg < opt.phaseMarginDeg - 0.5 ||
+                        m.ms > opt.maxMs)
+                        continue;
+                    if (m.crossoverRadS > bestWc * (1 + 1e-9) ||
+                        (m.crossoverRadS > bestWc * (1 - 1e-9) && m.ms < bestMs)) {
+                        bestWc = m.crossoverRadS;
+                        bestMs = m.ms;
+                        best = c;
+                    }
+                }
+            }
+            if (!(bestWc > 0)) {
+                result.error = "no PID reaches a phase margin of " +
+                               ident::formatNumber(opt.phaseMarginDeg) + " deg with Ms <= " +
+                               ident::formatNumber(opt.maxMs);
+                return result;
+            }
+            predict(g, best, opt.ts, &result);
+            result.note = "widest crossover with PM >= " + ident::formatNumber(opt.phaseMarginDeg) +
+                          " deg and Ms <= " + ident::formatNumber(opt.maxMs);
+            result.ok = true;
+            return result;
+        }
+
+        case TuningMethod::Itae: {
+            // The step is simulated on a coarse grid inside the search (2000 samples of a
+            // horizon of 20 plant time constants); the winner is re-predicted at opt.ts.
+            const double horizon = 20.0 / rate + 10.0 * g.delay;
+            LoopOptions o;
+            o.duration = horizon;
+            o.ts = std::min(opt.ts * 50.0, horizon / 2000.0);
+            o.ts = std::max(o.ts, opt.ts);
+            const double osLimit = opt.maxOvershootPercent;
+            double bestJ = kInf;
+            PidGains best;
+            bool found = false;
+            auto gainsOf = [&](const std::array<double, 3>& p) {
+                const double kp = std::exp(p[0]), ki = std::exp(p[1]), kd = std::exp(p[2]);
+                return errorFeedback(kp, ki, kd, designFilter(kp, kd, opt.ts));
+            };
+            auto cost = [&](const std::array<double, 3>& p) {
+                const PidGains c = gainsOf(p);
+                const LoopMargins m = loopMargins(g, c);
+                if (!m.stable)
+                    return 1e30;
+                const StepMetrics s = stepMetrics(simulateClosedLoop(g, c, o));
+                if (std::isnan(s.settlingTime))
+                    return 1e20 + s.itae;
+                // A small safety band so that the finer final simulation stays inside.
+                const double vOs = std::max(0.0, s.overshootPercent - 0.97 * osLimit) / osLimit;
+                const double vMs = std::max(0.0, m.ms - 0.998 * opt.maxMs) / opt.maxMs;
+                const double j = s.itae * (1.0 + 200.0 * (vOs + vMs) + 1e4 * (vOs + vMs) * (vOs + vMs));
+                if (vOs == 0 && vMs == 0 && j < bestJ) {
+                    bestJ = j;
+                    best = c;
+                    found = true;
+                }
+                return j;
+            };
+            std::vector<std::array<double, 3>> starts;
+            auto addStart = [&](const PidGains& c) {
+                if (c.kp > 0 && c.ki > 0)
+                    starts.push_back({std::log(c.kp), std::log(c.ki),
+                                      std::log(c.kd > 0 ? c.kd : 0.1 * c.kp / rate)});
+            };
+            addStart(paperGains());
+            TuningOptions sub = opt;
+            const TuningResult simc = tunePid(g, TuningMethod::Simc, sub);
+            if (simc.ok)
+                addStart(simc.gains);
+            const TuningResult pm = tunePid(g, TuningMethod::PhaseMargin, sub);
+            if (pm.ok)
+                addStart(pm.gains);
+            for (auto s : starts) {
+                for (int round = 0; round < 3; ++round)
+                    s = nelderMead<3>(cost, s, round == 0 ? 0.7 : 0.2, 400);
+            }
+            if (!found) {
+                result.error = "no stable PID found with overshoot <= " +
+                               ident::formatNumber(osLimit) + " % and Ms <= " +
+                               ident::formatNumber(opt.maxMs);
+                return result;
+            }
+            predict(g, best, opt.ts, &result);
+            result.note = "min ITAE with overshoot <= " + ident::formatNumber(osLimit) +
+                          " % and Ms <= " + ident::formatNumber(opt.maxMs);
+            result.ok = true;
+            return result;
+        }
+    }
+    return result;
+}
+
+}  // namespace piezo::control

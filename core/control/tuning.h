@@ -1,0 +1,62 @@
+#pragma once
+// PID tuning from an identified core/ident model. Every method returns gains in the
+// parallel form of pid.h with the setpoint weights b = c = 1 (the error-feedback form
+// C(s) the paper's gains belong to, see docs/control.md) and the metrics it predicts:
+// a simulated unit step of the discrete loop and the continuous loop's margins.
+#include "control/closed_loop.h"
+#include "control/loop_analysis.h"
+#include "control/pid.h"
+#include "ident/transfer_function.h"
+
+#include <string>
+
+namespace piezo::control {
+
+enum class TuningMethod {
+    Paper,        // kp = 0.25, ki = 0.005, kd = 1 (section IV-C), n = 100 rad/s
+    PhaseMargin,  // pidtune-like: the widest crossover meeting the phase margin and Ms
+    Itae,         // min ITAE of the step under overshoot and Ms constraints
+    Simc,         // Skogestad's SIMC PI rules on a first-order-plus-delay reduction
+};
+
+// "paper", "pm", "itae", "simc"; false for anything else.
+bool parseTuningMethod(const std::string& text, TuningMethod* method);
+const char* tuningMethodName(TuningMethod m);
+
+struct TuningOptions {
+    double phaseMarginDeg = 60;      // pm
+    double maxOvershootPercent = 5;  // itae
+    double maxMs = 1.8;              // pm and itae
+    double ts = 0.01;                // s, of the discrete loop whose step is predicted
+};
+
+// A first-order-plus-delay model K e^{-theta s} / (tau s + 1).
+struct Fopdt {
+    double gain = 0, timeConstant = 0, delay = 0;
+};
+// Least-squares fit of the FOPDT step response to the model's step response (DC gain
+// kept exact). For an inverse response (RHP zero) the dip becomes part of the delay,
+// as Skogestad's half rule would put it.
+Fopdt fitFopdt(const ident::TransferFunction& g);
+
+struct TuningResult {
+    bool ok = false;
+    std::string error;  // when !ok: why no design was found
+    std::string note;   // how the design was reached (constraint active, model reduction)
+    TuningMethod method = TuningMethod::Paper;
+    PidGains gains;
+    StepMetrics step;  // unit step, unlimited output, at options.ts
+    LoopMargins margins;
+    double duration = 0;  // s, of the predicted step
+};
+
+PidGains paperGains();
+
+// The predicted metrics of any gains, as the tuning methods report them.
+void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
+             TuningResult* result);
+
+TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
+                     const TuningOptions& options = {});
+
+}  // namespace piezo::control

@@ -1,0 +1,47 @@
+// Cost of the virtual PC/104's servo tick and jitter of its real-time loop.
+#include "firmware/firmware.h"
+#include "firmware/servo_loop.h"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <thread>
+
+using piezo::firmware::Firmware;
+using piezo::firmware::FirmwareConfig;
+
+// One servo tick of all 12 channels of the paper profile (plant + sensor noise).
+// Real time at 1 kHz allows 1 ms per tick; the counter shows how many times faster.
+static void BM_ServoTick12Channels(benchmark::State& state) {
+    FirmwareConfig c;
+    Firmware fw(c);
+    const int session = fw.openSession();
+    for (int ch = 1; ch <= 12; ++ch) fw.execute(session, "SOUR" + std::to_string(ch) + ":VOLT 75");
+    for (auto _ : state) fw.tick();
+    state.counters["x_realtime_1kHz"] = benchmark::Counter(
+        1e-3 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ServoTick12Channels);
+
+// The real-time loop at speed 1 for one second: wake-up lateness against the
+// absolute deadlines, reported as counters (microseconds).
+static void BM_ServoLoopJitter(benchmark::State& state) {
+    const double rate = static_cast<double>(state.range(0));
+    for (auto _ : state) {
+        FirmwareConfig c;
+        c.servoRateHz = rate;
+        Firmware fw(c);
+        piezo::firmware::ServoLoop loop(fw, 1.0);
+        loop.start();
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+        loop.stop();
+        const auto j = loop.jitter();
+        state.counters["late_mean_us"] = j.meanUs;
+        state.counters["late_p99_us"] = j.p99Us;
+        state.counters["late_max_us"] = j.maxUs;
+        state.counters["ticks_per_s"] = static_cast<double>(fw.ticks());
+    }
+}
+BENCHMARK(BM_ServoLoopJitter)->Arg(1000)->Arg(10000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,114 @@
+// The real piezosim binary on a loopback port, driven by core's DeviceClient over TCP.
+#include "device/device_client.h"
+#include "support/piezosim_process.h"
+#include "support/wait.h"
+
+#include <gtest/gtest.h>
+
+using piezo::device::DeviceClient;
+using piezo::device::Reply;
+using piezo::test::PiezosimProcess;
+using piezo::test::waitUntil;
+
+namespace {
+
+std::unique_ptr<DeviceClient> connectTo(const QString& address) {
+    QString error;
+    auto a = piezo::link::DeviceAddress::parse(address, &error);
+    EXPECT_TRUE(a) << error.toStdString();
+    auto c = std::make_unique<DeviceClient>();
+    c->connectTo(*a);
+    EXPECT_TRUE(waitUntil([&] { return c->state() == DeviceClient::State::Connected; }, 5000))
+        << "could not connect to " << address.toStdString();
+    return c;
+}
+
+Reply ask(DeviceClient& c, const QString& cmd, bool write = false) {
+    Reply out;
+    bool done = false;
+    auto cb = [&](const Reply& r) {
+        out = r;
+        done = true;
+    };
+    if (write) c.write(cmd, cb);
+    else c.query(cmd, cb);
+    EXPECT_TRUE(waitUntil([&] { return done; }, 3000)) << cmd.toStdString();
+    return out;
+}
+
+}  // namespace
+
+TEST(PiezosimTcp, IdentifiesAndMovesWhenTheVoltageChanges) {
+    PiezosimProcess sim({QStringLiteral("--speed"), QStringLiteral("20")});
+    ASSERT_TRUE(sim.ok()) << sim.errorOutput().toStdString();
+    auto client = connectTo(sim.address());
+    EXPECT_TRUE(client->identity().startsWith(QStringLiteral("PiezoDesk,piezosim")));
+
+    const double before = ask(*client, QStringLiteral("MEAS1:POS?")).text.toDouble();
+    const Reply set = ask(*client, QStringLiteral("SOUR1:VOLT 40"), true);
+    EXPECT_TRUE(set.ok) << set.error.toStdString();
+    EXPECT_NEAR(ask(*client, QStringLiteral("SOUR1:VOLT?")).text.toDouble(), 40.0, 0.0012);
+    // Over 1 s of wall time (20 s of device time) the stack must have moved far beyond
+    // the sensor noise (3 nm RMS).
+    QThread::msleep(1000);
+    const double after = ask(*client, QStringLiteral("MEAS1:POS?")).text.toDouble();
+    EXPECT_GT(std::abs(after - before), 200.0) << "before " << before << " nm, after " << after << " nm";
+}
+
+TEST(PiezosimTcp, RefusedWriteComesBackAsThatWritesError) {
+    PiezosimProcess sim;
+    ASSERT_TRUE(sim.ok()) << sim.errorOutput().toStdString();
+    auto client = connectTo(sim.address());
+    const Reply r = ask(*client, QStringLiteral("SOUR1:VOLT 151"), true);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.deviceError, -222);
+    EXPECT_TRUE(r.error.contains(QStringLiteral("151"))) << r.error.toStdString();
+    EXPECT_NEAR(ask(*client, QStringLiteral("SOUR1:VOLT?")).text.toDouble(), 0.0, 1e-9);
+}
+
+TEST(PiezosimTcp, ManyClientsAtOnceEachGetTheirOwnAnswers) {
+    PiezosimProcess sim;
+    ASSERT_TRUE(sim.ok());
+    std::vector<std::unique_ptr<DeviceClient>> clients;
+    for (int i = 0; i < 4; ++i) clients.push_back(connectTo(sim.address()));
+    for (int i = 0; i < 4; ++i)
+        EXPECT_TRUE(ask(*clients[i], QStringLiteral("SOUR%1:VOLT %2").arg(i + 1).arg(10 * (i + 1)), true).ok);
+    for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(ask(*clients[(i + 1) % 4], QStringLiteral("SOUR%1:VOLT?").arg(i + 1)).text.toDouble(),
+                    10.0 * (i + 1), 0.0012);
+}
+
+TEST(PiezosimTcp, KilledControllerIsReportedAsALostLink) {
+    auto sim = std::make_unique<PiezosimProcess>();
+    ASSERT_TRUE(sim->ok());
+    auto client = connectTo(sim->address());
+    QString lastMessage;
+    QObject::connect(client.get(), &DeviceClient::message, [&](const QString& m) { lastMessage = m; });
+    sim->kill();
+    EXPECT_TRUE(waitUntil([&] { return client->state() == DeviceClient::State::Disconnected; }, 2000));
+    EXPECT_TRUE(lastMessage.contains(QStringLiteral("lost"))) << lastMessage.toStdString();
+    const Reply r = ask(*client, QStringLiteral("*IDN?"));
+    EXPECT_FALSE(r.ok);
+}
+
+TEST(PiezosimTcp, PiezoctlScpiPrintsTheAnswer) {
+    PiezosimProcess sim;
+    ASSERT_TRUE(sim.ok());
+    QProcess ctl;
+    ctl.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
+              {QStringLiteral("scpi"), QStringLiteral("--device"), sim.address(), QStringLiteral("*IDN?"),
+               QStringLiteral("SOUR1:VOLT 12.5"), QStringLiteral("SOUR1:VOLT?")});
+    ASSERT_TRUE(ctl.waitForFinished(10000));
+    EXPECT_EQ(ctl.exitCode(), 0) << ctl.readAllStandardError().toStdString();
+    const QStringList lines = QString::fromLatin1(ctl.readAllStandardOutput()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    ASSERT_EQ(lines.size(), 2);
+    EXPECT_TRUE(lines[0].startsWith(QStringLiteral("PiezoDesk,piezosim")));
+    EXPECT_NEAR(lines[1].toDouble(), 12.5, 0.0012);
+
+    QProcess bad;
+    bad.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
+              {QStringLiteral("scpi"), QStringLiteral("--device"), sim.address(), QStringLiteral("SOUR1:VOLT 500")});
+    ASSERT_TRUE(bad.waitForFinished(10000));
+    EXPECT_EQ(bad.exitCode(), 1);
+    EXPECT_TRUE(bad.readAllStandardError().contains("-222"));
+}

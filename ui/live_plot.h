@@ -39,7 +39,7 @@ private:
     std::vector<data::Sample> samples_;
     std::uint64_t next_ = 0;
     std::uint64_t lost_ = 0;
-    double windowSeconds_ = 60.0;
+    double windowSeconds_ = 120.0;
     QTimer refreshTimer_;
     QwtPlotCurve* positionCurve_ = nullptr;
     QwtPlotCurve* voltageCurve_ = nullptr;

@@ -14,5 +14,7 @@ target_sources(piezo_control PRIVATE
     loop_analysis.cpp
     closed_loop.h
     closed_loop.cpp
+    tuning.h
+    tuning.cpp
 )
 target_link_libraries(piezocore PUBLIC piezo_control)

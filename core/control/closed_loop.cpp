@@ -49,8 +49,8 @@ LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains,
 
     plant.reset(options.initialInput);
     Pid pid(gains, options.limits, ts, options.antiWindup);
-    if (options.initialInput != 0.0)
-        pid.reset(options.initialInput, plant.output());
+    pid.initialize(options.reference.value(-LoopOptions::inf), plant.output(),
+                   options.initialInput);
 
     std::mt19937_64 rng(options.seed);
     std::normal_distribution<double> noise(0.0, 1.0);

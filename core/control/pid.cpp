@@ -151,4 +151,18 @@ void Pid::reset(double currentOutput, double measurement) {
     pendingTransfer_ = true;
 }
 
+void Pid::initialize(double setpoint, double measurement, double output) {
+    u_ = output;
+    integral_ = output - gains_.kp * (gains_.b * setpoint - measurement);
+    derivative_ = 0;
+    lastDerivativeInput_ = gains_.c * setpoint - measurement;
+    lastSetpoint_ = setpoint;
+    lastMeasurement_ = measurement;
+    saturated_ = false;
+    pendingTransfer_ = false;
+    haveHistory_ = finite(setpoint) && finite(measurement) && finite(output);
+    if (!haveHistory_)
+        reset(output, measurement);
+}
+
 }  // namespace piezo::control

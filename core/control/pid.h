@@ -49,6 +49,10 @@ public:
     // Bumpless open->closed transfer: the next update() returns currentOutput (within the
     // limits) and the loop takes over from there.
     void reset(double currentOutput, double measurement);
+    // Start as if the loop had rested at (setpoint, measurement) with this output: the
+    // next update() reacts to any change from there, a setpoint step's kicks included.
+    // Simulations call it so that a step at t = 0 is seen as a step.
+    void initialize(double setpoint, double measurement, double output);
 
     const PidGains& gains() const { return gains_; }
     const PidLimits& limits() const { return limits_; }

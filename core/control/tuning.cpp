@@ -311,8 +311,14 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                 // A small safety band so that the finer final simulation stays inside.
                 const double vOs = std::max(0.0, s.overshootPercent - 0.97 * osLimit) / osLimit;
                 const double vMs = std::max(0.0, m.ms - 0.998 * opt.maxMs) / opt.maxMs;
-                const double j = s.itae * (1.0 + 200.0 * (vOs + vMs) + 1e4 * (vOs + vMs) * (vOs + vMs));
-                if (vOs == 0 && vMs == 0 && j < bestJ) {
+                const double vUs =
+                    std::isfinite(opt.maxUndershootPercent)
+                        ? std::max(0.0, s.undershootPercent - 0.97 * opt.maxUndershootPercent) /
+                              std::max(opt.maxUndershootPercent, 1.0)
+                        : 0.0;
+                const double v = vOs + vMs + vUs;
+                const double j = s.itae * (1.0 + 200.0 * v + 1e4 * v * v);
+                if (v == 0 && j < bestJ) {
                     bestJ = j;
                     best = c;
                     found = true;

@@ -8,6 +8,7 @@
 #include "control/pid.h"
 #include "ident/transfer_function.h"
 
+#include <limits>
 #include <string>
 
 namespace piezo::control {
@@ -26,6 +27,9 @@ const char* tuningMethodName(TuningMethod m);
 struct TuningOptions {
     double phaseMarginDeg = 60;      // pm
     double maxOvershootPercent = 5;  // itae
+    // itae: the inverse response the RHP zero forces; the derivative kick of the
+    // error-feedback form deepens it, and ITAE alone weighs early errors lightly.
+    double maxUndershootPercent = std::numeric_limits<double>::infinity();
     double maxMs = 1.8;              // pm and itae
     double ts = 0.01;                // s, of the discrete loop whose step is predicted
 };

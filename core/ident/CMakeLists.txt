@@ -6,5 +6,7 @@ target_link_libraries(piezo_ident PUBLIC Qt6::Core Eigen3::Eigen PRIVATE piezo_w
 target_sources(piezo_ident PRIVATE
     transfer_function.h
     transfer_function.cpp
+    estimator.h
+    estimator.cpp
 )
 target_link_libraries(piezocore PUBLIC piezo_ident)

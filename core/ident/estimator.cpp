@@ -1,0 +1,763 @@
+#include "ident/estimator.h"
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace piezo::ident {
+
+std::string Structure::label() const {
+    return std::to_string(poles) + "p" + std::to_string(zeros) + "z" + (delay ? "+d" : "");
+}
+
+std::string Structure::spec() const {
+    return std::to_string(poles) + ":" + std::to_string(zeros) + (delay ? ":d" : "");
+}
+
+namespace {
+
+using Vec = Eigen::VectorXd;
+using Mat = Eigen::MatrixXd;
+using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Poly = std::vector<double>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void checkCancel(const EstimationOptions& o) {
+    if (o.cancel && o.cancel->load(std::memory_order_relaxed))
+        throw Cancelled();
+}
+
+std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+
+Poly polyMul(const Poly& a, const Poly& b) {
+    Poly c(a.size() + b.size() - 1, 0.0);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (std::size_t j = 0; j < b.size(); ++j)
+            c[i + j] += a[i] * b[j];
+    return c;
+}
+
+// The time unit in which A's roots have unit geometric-mean magnitude: there the
+// coefficients of A, A^2 and the companion states are all of order one.
+double timeUnitOf(const Poly& a) {
+    const int n = static_cast<int>(a.size()) - 1;
+    for (int i = n; i >= 1; --i) {
+        const double c = std::fabs(a[sz(i)]);
+        if (c > 0.0 && std::isfinite(c)) {
+            const double t = std::pow(c, -1.0 / i);
+            if (std::isfinite(t) && t > 0.0)
+                return t;
+        }
+    }
+    return 1.0;
+}
+
+// Coefficients for time measured in units of T seconds (s = s'/T); T -> 1/T undoes it.
+// b holds the coefficient of s^(m - idx) at idx, A has degree n.
+void scaleTime(const Poly& a, const Poly& b, double t, Poly* as, Poly* bs) {
+    const int n = static_cast<int>(a.size()) - 1;
+    const int m = static_cast<int>(b.size()) - 1;
+    as->resize(a.size());
+    bs->resize(b.size());
+    for (int i = 0; i <= n; ++i)
+        (*as)[sz(i)] = a[sz(i)] * std::pow(t, i);
+    for (int idx = 0; idx <= m; ++idx)
+        (*bs)[sz(idx)] = b[sz(idx)] * std::pow(t, n - (m - idx));
+}
+
+// Mirrors right-half-plane roots into the left half plane, so that a linear estimate can
+// serve as a prefilter and as a starting point of the output-error search.
+Poly stabilized(const Poly& a) {
+    auto roots = polynomialRoots(a);
+    double scale = 0.0;
+    int count = 0;
+    for (const auto& r : roots)
+        if (std::abs(r) > 0.0) {
+            scale += std::log(std::abs(r));
+            ++count;
+        }
+    scale = count ? std::exp(scale / count) : 1.0;
+    bool changed = false;
+    for (auto& r : roots) {
+        if (r.real() < 0.0)
+            continue;
+        const double re = std::max(std::fabs(r.real()), 1e-3 * std::max(std::abs(r), scale));
+        r = {-re, r.imag()};
+        changed = true;
+    }
+    return changed ? polynomialFromRoots(roots) : a;
+}
+
+bool allRootsStable(const Poly& a) {
+    for (const auto& r : polynomialRoots(a))
+        if (!(r.real() < 0.0))
+            return false;
+    return true;
+}
+
+// Solves R x = r after scaling columns and rows to unit diagonal (regressors of very
+// different magnitude); rank-revealing so a redundant regressor cannot blow up.
+Vec solveScaled(const Mat& r, const Vec& rhs) {
+    const Eigen::Index p = r.rows();
+    Vec d(p);
+    for (Eigen::Index i = 0; i < p; ++i) {
+        const double v = std::fabs(r(i, i));
+        d(i) = v > 0.0 && std::isfinite(v) ? 1.0 / std::sqrt(v) : 1.0;
+    }
+    const Mat rs = d.asDiagonal() * r * d.asDiagonal();
+    const Vec x = rs.colPivHouseholderQr().solve(d.asDiagonal() * rhs);
+    return d.asDiagonal() * x;
+}
+
+// States of the ZOH companion of 1/D driven by v (zero before k = 0), row k = the state at
+// sample k, column j = s^j w. udAtSample receives u(k ts - delay).
+RowMat zohStates(const CompanionZoh& z, const Vec& v, Vec* udAtSample) {
+    const int q = static_cast<int>(z.phi.rows());
+    const Eigen::Index n = v.size();
+    RowMat states(n, q);
+    if (udAtSample)
+        udAtSample->resize(n);
+    const RowMat phi = z.phi;  // row-major for the inner loop
+    std::vector<double> x(sz(q), 0.0), xn(sz(q), 0.0);
+    const Eigen::Index d = z.wholeSamples;
+    const bool split = z.fraction > 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const double uNew = k - d >= 0 ? v(k - d) : 0.0;
+        const double uOld = k - d - 1 >= 0 ? v(k - d - 1) : 0.0;
+        double* row = states.row(k).data();
+        for (int j = 0; j < q; ++j)
+            row[j] = x[sz(q - 1 - j)];
+        if (udAtSample)
+            // At a whole-sample delay the delayed input jumps exactly at the sample; its
+            // two one-sided values are averaged.
+            (*udAtSample)(k) = split ? uOld : 0.5 * (uOld + uNew);
+        for (int r = 0; r < q; ++r) {
+            const double* pr = phi.row(r).data();
+            double acc = z.gNew(r) * uNew;
+            if (split)
+                acc += z.gOld(r) * uOld;
+            for (int c = 0; c < q; ++c)
+                acc += pr[c] * x[sz(c)];
+            xn[sz(r)] = acc;
+        }
+        x.swap(xn);
+    }
+    return states;
+}
+
+// Filters a sampled continuous signal (y, not held) through s^i / D(s), i = 0..q, assuming
+// it is linear between samples (first-order hold); column i = s^i/D v.
+Mat fohFilter(const Poly& den, double ts, const Vec& v) {
+    const int q = static_cast<int>(den.size()) - 1;
+    Mat m = Mat::Zero(q + 2, q + 2);
+    for (int i = 0; i < q; ++i)
+        m(0, i) = -den[sz(i + 1)];
+    for (int i = 1; i < q; ++i)
+        m(i, i - 1) = 1.0;
+    m(0, q) = 1.0;
+    m(q, q + 1) = 1.0;
+    const Mat e = (m * ts).exp();
+    const RowMat phi = e.topLeftCorner(q, q);
+    const Vec g0 = e.block(0, q, q, 1);
+    const Vec g1 = e.block(0, q + 1, q, 1) / ts;
+    const Eigen::Index n = v.size();
+    Mat out(n, q + 1);
+    std::vector<double> x(sz(q), 0.0), xn(sz(q), 0.0);
+    for (Eigen::Index k = 0; k < n; ++k) {
+        double top = v(k);
+        for (int j = 0; j < q; ++j) {
+            out(k, j) = x[sz(q - 1 - j)];
+            top -= den[sz(q - j)] * x[sz(q - 1 - j)];
+        }
+        out(k, q) = top;
+        if (k + 1 == n)
+            break;
+        const double slope = v(k + 1) - v(k);
+        for (int r = 0; r < q; ++r) {
+            const double* pr = phi.row(r).data();
+            double acc = g0(r) * v(k) + g1(r) * slope;
+            for (int c = 0; c < q; ++c)
+                acc += pr[c] * x[sz(c)];
+            xn[sz(r)] = acc;
+        }
+        x.swap(xn);
+    }
+    return out;
+}
+
+// Amplitude-normalized record shared by every stage: u and y relative to their rest levels
+// and divided by their largest excursion, so counts in the tens of thousands and unit
+// inputs condition the same.
+struct Prepared {
+    Vec u, y;
+    double ts = 0.0;
+    double uRest = 0.0, yRest = 0.0, su = 1.0, sy = 1.0;
+    double yCentered2 = 0.0;  // |y - mean(y)|^2 in normalized units
+    bool estimateOffset = true;
+    double maxDelay = 0.0;  // seconds
+};
+
+// A model in normalized amplitude, time in seconds: y = c + B/A e^{-s tau} u.
+struct Model {
+    Poly a;  // monic, degree n
+    Poly b;  // degree m
+    double tau = 0.0;
+    double c = 0.0;
+    double cost = kInf;  // |y - yhat|^2
+};
+
+// Given A and the delay, B and the offset enter linearly: their least-squares values are the
+// exact output-error optimum for that denominator (variable projection).
+Model projectNumerator(const Prepared& p, const Structure& s, const Poly& aSec, double tau) {
+    const int n = s.poles, m = s.zeros;
+    Model out;
+    out.a = aSec;
+    out.tau = tau;
+    const double t = timeUnitOf(aSec);
+    Poly an, bn, dummy(sz(m + 1), 1.0);
+    scaleTime(aSec, dummy, t, &an, &bn);
+    const RowMat xs = zohStates(discretizeCompanion(an, p.ts / t, tau / t), p.u, nullptr);
+    const int k = m + 1 + (p.estimateOffset ? 1 : 0);
+    Mat phi(xs.rows(), k);
+    for (int idx = 0; idx <= m; ++idx)
+        phi.col(idx) = xs.col(m - idx);
+    if (p.estimateOffset)
+        phi.col(m + 1).setOnes();
+    const Mat r = phi.transpose() * phi;
+    const Vec theta = solveScaled(r, phi.transpose() * p.y);
+    if (!theta.allFinite())
+        return out;
+    Poly bUnit(sz(m + 1));
+    for (int idx = 0; idx <= m; ++idx)
+        bUnit[sz(idx)] = theta(idx);
+    Poly aBack;
+    scaleTime(an, bUnit, 1.0 / t, &aBack, &out.b);
+    out.c = p.estimateOffset ? theta(m + 1) : 0.0;
+    out.cost = (p.y - phi * theta).squaredNorm();
+    (void)n;
+    return out;
+}
+
+// State-variable-filter least squares with the filter 1/(s + lambda)^n: the linear
+// equation-error estimate that starts the search.
+std::optional<Poly> svfDenominator(const Prepared& p, const Structure& s, double lambda) {
+    const int n = s.poles, m = s.zeros;
+    const double t = 1.0 / lambda;
+    Poly e{1.0};
+    for (int i = 0; i < n; ++i)
+        e = polyMul(e, Poly{1.0, 1.0});
+    const Mat yf = fohFilter(e, p.ts / t, p.y);
+    const RowMat us = zohStates(discretizeCompanion(e, p.ts / t, 0.0), p.u, nullptr);
+    const int k = n + m + 1;
+    Mat phi(p.y.size(), k);
+    for (int i = 1; i <= n; ++i)
+        phi.col(i - 1) = -yf.col(n - i);
+    for (int idx = 0; idx <= m; ++idx)
+        phi.col(n + idx) = us.col(m - idx);
+    const Vec theta = solveScaled(phi.transpose() * phi, phi.transpose() * yf.col(n));
+    if (!theta.allFinite())
+        return std::nullopt;
+    Poly aUnit(sz(n + 1), 1.0), bUnit(sz(m + 1)), a, b;
+    for (int i = 1; i <= n; ++i)
+        aUnit[sz(i)] = theta(i - 1);
+    for (int idx = 0; idx <= m; ++idx)
+        bUnit[sz(idx)] = theta(n + idx);
+    scaleTime(aUnit, bUnit, 1.0 / t, &a, &b);
+    return stabilized(a);
+}
+
+// Maps the 2n states Z_j = s^j/A^2 u_d to x_j = s^j/A u_d (j = 0..n-1) and x_n, whose
+// u_d coefficient is 1 and not in the matrix.
+Mat statesOfA(const Poly& a) {
+    const int n = static_cast<int>(a.size()) - 1;
+    Mat xmap = Mat::Zero(n + 1, 2 * n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i <= n; ++i)
+            xmap(j, n - i + j) += a[sz(i)];
+    for (int i = 1; i <= n; ++i)
+        xmap.row(n) -= a[sz(i)] * xmap.row(n - i);
+    return xmap;
+}
+
+// Simplified refined instrumental variables for continuous time (Young): prefilter 1/A,
+// instruments from the noise-free model output. Returns the iterate of lowest
+// output-error cost, re-projected for its numerator.
+Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
+            const EstimationOptions& opt, int* iterations) {
+    const int n = s.poles, m = s.zeros;
+    Model best = start;
+    Model cur = start;
+    for (int it = 0; it < maxIter; ++it) {
+        checkCancel(opt);
+        const double t = timeUnitOf(cur.a);
+        Poly an, bn;
+        scaleTime(cur.a, cur.b, t, &an, &bn);
+        const double tsn = p.ts / t;
+        const RowMat zs = zohStates(discretizeCompanion(polyMul(an, an), tsn, cur.tau / t),
+                                    p.u, nullptr);
+        const Mat xmap = statesOfA(an);
+        const Mat yf = fohFilter(an, tsn, (p.y.array() - cur.c).matrix());
+        // Model output xhat = B/A u_d and its filtered derivatives s^i B/A^2 u_d.
+        Mat xhatMap = Mat::Zero(n, 2 * n);
+        Vec yhatRow = Vec::Zero(2 * n);
+        for (int idx = 0; idx <= m; ++idx) {
+            const int j = m - idx;
+            yhatRow += bn[sz(idx)] * xmap.row(j).transpose();
+            for (int i = 0; i < n; ++i)
+                xhatMap(i, i + j) += bn[sz(idx)];
+        }
+        const Vec yhat = zs * yhatRow;
+        const double cost = (p.y.array() - cur.c - yhat.array()).matrix().squaredNorm();
+        cur.cost = cost;
+        if (cost < best.cost)
+            best = cur;
+        const int k = n + m + 1;
+        Mat map(k, 2 * n);
+        for (int i = 1; i <= n; ++i)
+            map.row(i - 1) = -xhatMap.row(n - i);
+        for (int idx = 0; idx <= m; ++idx)
+            map.row(n + idx) = xmap.row(m - idx);
+        const Mat zeta = zs * map.transpose();
+        Mat phi = zeta;
+        for (int i = 1; i <= n; ++i)
+            phi.col(i - 1) = -yf.col(n - i);
+        const Vec theta = solveScaled(zeta.transpose() * phi, zeta.transpose() * yf.col(n));
+        if (iterations)
+            ++*iterations;
+        if (!theta.allFinite())
+            break;
+        Poly aUnit(sz(n + 1), 1.0), bUnit(sz(m + 1));
+        for (int i = 1; i <= n; ++i)
+            aUnit[sz(i)] = theta(i - 1);
+        for (int idx = 0; idx <= m; ++idx)
+            bUnit[sz(idx)] = theta(n + idx);
+        double change = 0.0;
+        for (int i = 1; i <= n; ++i)
+            change = std::max(change, std::fabs(aUnit[sz(i)] - an[sz(i)]) /
+                                          (std::fabs(an[sz(i)]) + 1e-12));
+        Model next = cur;
+        scaleTime(aUnit, bUnit, 1.0 / t, &next.a, &next.b);
+        next.a = stabilized(next.a);
+        cur = next;
+        if (change < 1e-9)
+            break;
+    }
+    // The last iterate was never simulated; its projected numerator is the best it can do.
+    Model last = projectNumerator(p, s, cur.a, cur.tau);
+    if (last.cost < best.cost)
+        best = last;
+    return best;
+}
+
+// Output-error Levenberg-Marquardt over B, A, the delay and the offset, in the time unit of
+// the starting denominator; the Jacobian comes from the exact ZOH sensitivity system 1/A^2.
+struct LmOutcome {
+    Model model;
+    int iterations = 0;
+    std::vector<double> stdev;  // physical, seconds: num, den[1..], delay
+    double offsetStd = 0.0;     // normalized amplitude
+};
+
+class OutputErrorProblem {
+public:
+    OutputErrorProblem(const Prepared& p, const Structure& s, double timeUnit)
+        : p_(p), s_(s), t_(timeUnit), tsn_(p.ts / timeUnit) {
+        count_ = s.zeros + 1 + s.poles + (s.delay ? 1 : 0) + (p.estimateOffset ? 1 : 0);
+    }
+    int count() const { return count_; }
+
+    Vec pack(const Model& m) const {
+        Poly an, bn;
+        scaleTime(m.a, m.b, t_, &an, &bn);
+        Vec th(count_);
+        int k = 0;
+        for (double v : bn)
+            th(k++) = v;
+        for (int i = 1; i <= s_.poles; ++i)
+            th(k++) = an[sz(i)];
+        if (s_.delay)
+            th(k++) = m.tau / t_;
+        if (p_.estimateOffset)
+            th(k++) = m.c;
+        return th;
+    }
+
+    Model unpack(const Vec& th) const {
+        Poly an(sz(s_.poles + 1), 1.0), bn(sz(s_.zeros + 1));
+        int k = 0;
+        for (auto& v : bn)
+            v = th(k++);
+        for (int i = 1; i <= s_.poles; ++i)
+            an[sz(i)] = th(k++);
+        Model m;
+        m.tau = s_.delay ? th(k++) * t_ : 0.0;
+        m.c = p_.estimateOffset ? th(k++) : 0.0;
+        scaleTime(an, bn, 1.0 / t_, &m.a, &m.b);
+        return m;
+    }
+
+    // Keeps the delay within [0, maxDelay].
+    void project(Vec* th) const {
+        if (!s_.delay)
+            return;
+        const int k = s_.zeros + 1 + s_.poles;
+        (*th)(k) = std::clamp((*th)(k), 0.0, p_.maxDelay / t_);
+    }
+
+    bool stable(const Vec& th) const {
+        Poly an(sz(s_.poles + 1), 1.0);
+        for (int i = 1; i <= s_.poles; ++i)
+            an[sz(i)] = th(s_.zeros + i);
+        return allRootsStable(an);
+    }
+
+    double cost(const Vec& th) const {
+        Poly an(sz(s_.poles + 1), 1.0);
+        const int m = s_.zeros, n = s_.poles;
+        for (int i = 1; i <= n; ++i)
+            an[sz(i)] = th(m + i);
+        const double tau = s_.delay ? th(m + 1 + n) : 0.0;
+        const double c = p_.estimateOffset ? th(count_ - 1) : 0.0;
+        if (!th.allFinite())
+            return kInf;
+        const RowMat xs = zohStates(discretizeCompanion(an, tsn_, tau), p_.u, nullptr);
+        Vec w(n);
+        w.setZero();
+        for (int idx = 0; idx <= m; ++idx)
+            w(m - idx) = th(idx);
+        const double sse = (p_.y - (xs * w).array().matrix() - Vec::Constant(p_.y.size(), c))
+                               .squaredNorm();
+        return std::isfinite(sse) ? sse : kInf;
+    }
+
+    // Gauss-Newton normal equations at th: h = J'J, g = J'r, returns |r|^2.
+    double linearize(const Vec& th, Mat* h, Vec* g) const {
+        const int m = s_.zeros, n = s_.poles;
+        Poly an(sz(n + 1), 1.0);
+        for (int i = 1; i <= n; ++i)
+            an[sz(i)] = th(m + i);
+        const double tau = s_.delay ? th(m + 1 + n) : 0.0;
+        const double c = p_.estimateOffset ? th(count_ - 1) : 0.0;
+        Vec ud;
+        const RowMat zs =
+            zohStates(discretizeCompanion(polyMul(an, an), tsn_, tau), p_.u, &ud);
+        const Mat xmap = statesOfA(an);
+        Mat map = Mat::Zero(count_, 2 * n);
+        Vec yRow = Vec::Zero(2 * n);
+        double udInDelayColumn = 0.0;
+        for (int idx = 0; idx <= m; ++idx) {
+            const int j = m - idx;
+            const double bj = th(idx);
+            map.row(idx) = xmap.row(j);
+            yRow += bj * xmap.row(j).transpose();
+            for (int i = 1; i <= n; ++i)
+                map(m + i, n - i + j) -= bj;
+            if (s_.delay) {
+                map.row(m + 1 + n) -= bj * xmap.row(j + 1);
+                if (j + 1 == n)
+                    udInDelayColumn = -bj;
+            }
+        }
+        Mat jac = zs * map.transpose();
+        if (s_.delay && udInDelayColumn != 0.0)
+            jac.col(m + 1 + n) += udInDelayColumn * ud;
+        if (p_.estimateOffset)
+            jac.col(count_ - 1).setOnes();
+        const Vec r = p_.y - zs * yRow - Vec::Constant(p_.y.size(), c);
+        h->noalias() = jac.transpose() * jac;
+        g->noalias() = jac.transpose() * r;
+        return r.squaredNorm();
+    }
+
+    // Standard deviations in physical units (amplitude still normalized) from J'J.
+    void deviations(const Mat& h, double sse, std::vector<double>* stdev,
+                    double* offsetStd) const {
+        const Eigen::Index nSamples = p_.y.size();
+        const double sigma2 = sse / std::max<double>(1.0, double(nSamples - count_));
+        Vec d(count_);
+        for (int i = 0; i < count_; ++i)
+            d(i) = h(i, i) > 0.0 ? 1.0 / std::sqrt(h(i, i)) : 0.0;
+        const Mat hs = d.asDiagonal() * h * d.asDiagonal();
+        Eigen::JacobiSVD<Mat> svd(hs, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Vec sv = svd.singularValues();
+        const double tol = sv(0) * 1e-15 * count_;
+        Vec inv(sv.size());
+        bool singular = false;
+        for (Eigen::Index i = 0; i < sv.size(); ++i) {
+            inv(i) = sv(i) > tol ? 1.0 / sv(i) : 0.0;
+            singular = singular || sv(i) <= tol;
+        }
+        const Mat cov = d.asDiagonal() * (svd.matrixV() * inv.asDiagonal() *
+                                          svd.matrixU().transpose()) *
+                        d.asDiagonal() * sigma2;
+        const int m = s_.zeros, n = s_.poles;
+        stdev->clear();
+        auto sd = [&](int i) {
+            return singular && d(i) == 0.0 ? std::numeric_limits<double>::infinity()
+                                           : std::sqrt(std::max(0.0, cov(i, i)));
+        };
+        for (int idx = 0; idx <= m; ++idx)
+            stdev->push_back(sd(idx) * std::pow(t_, (m - idx) - n));
+        for (int i = 1; i <= n; ++i)
+            stdev->push_back(sd(m + i) * std::pow(t_, -i));
+        if (s_.delay)
+            stdev->push_back(sd(m + 1 + n) * t_);
+        *offsetStd = p_.estimateOffset ? sd(count_ - 1) : 0.0;
+    }
+
+private:
+    const Prepared& p_;
+    Structure s_;
+    double t_;
+    double tsn_;
+    int count_ = 0;
+};
+
+LmOutcome levenbergMarquardt(const Prepared& p, const Structure& s, const Model& start,
+                             const EstimationOptions& opt) {
+    OutputErrorProblem prob(p, s, timeUnitOf(start.a));
+    Vec th = prob.pack(start);
+    prob.project(&th);
+    const int k = prob.count();
+    Mat h(k, k);
+    Vec g(k);
+    double f = prob.linearize(th, &h, &g);
+    LmOutcome out;
+    if (!std::isfinite(f)) {
+        out.model = start;
+        return out;
+    }
+    // A fit this close to exact is at the rounding floor of the simulation.
+    const double floor = 1e-26 * std::max(p.yCentered2, 1e-300);
+    double mu = 1e-4;
+    int it = 0;
+    for (; it < opt.maxIterations && f > floor; ++it) {
+        checkCancel(opt);
+        bool accepted = false;
+        Vec next;
+        double fNext = f;
+        for (int tries = 0; tries < 12 && !accepted; ++tries) {
+            Mat a = h;
+            for (int i = 0; i < k; ++i)
+                a(i, i) += mu * std::max(h(i, i), 1e-30);
+            const Vec delta = solveScaled(a, g);
+            next = th + delta;
+            prob.project(&next);
+            if (!next.allFinite() || (opt.enforceStability && !prob.stable(next))) {
+                mu *= 4.0;
+                continue;
+            }
+            fNext = prob.cost(next);
+            if (fNext < f) {
+                accepted = true;
+                mu = std::max(mu / 5.0, 1e-12);
+            } else {
+                mu *= 4.0;
+            }
+        }
+        if (!accepted)
+            break;
+        double step = 0.0;
+        for (int i = 0; i < k; ++i)
+            step = std::max(step, std::fabs(next(i) - th(i)) / (std::fabs(th(i)) + 1e-9));
+        const double drop = (f - fNext) / f;
+        th = next;
+        f = prob.linearize(th, &h, &g);
+        if (drop < 1e-12 || step < 1e-11) {
+            ++it;
+            break;
+        }
+    }
+    out.model = prob.unpack(th);
+    out.model.cost = f;
+    out.iterations = it;
+    prob.deviations(h, f, &out.stdev, &out.offsetStd);
+    return out;
+}
+
+Prepared prepare(const IdentData& data, const Structure& s, const EstimationOptions& opt) {
+    const Eigen::Index n = data.u.size();
+    if (data.y.size() != n)
+        throw std::invalid_argument("u and y have different lengths (" + std::to_string(n) +
+                                    " and " + std::to_string(data.y.size()) + " samples)");
+    if (!(data.ts > 0.0) || !std::isfinite(data.ts))
+        throw std::invalid_argument("the sample time must be a positive number of seconds");
+    if (s.poles < 1 || s.poles > 6 || s.zeros < 0 || s.zeros >= s.poles)
+        throw std::invalid_argument("structure " + s.spec() +
+                                    " is not supported: 1 to 6 poles and fewer zeros than poles");
+    const int params = s.parameterCount() + (opt.offset == OffsetMode::Estimate ? 1 : 0);
+    if (n < params + 2)
+        throw std::invalid_argument(std::to_string(n) + " samples are too few for the " +
+                                    std::to_string(params) + " parameters of structure " +
+                                    s.spec());
+    if (!data.u.allFinite() || !data.y.allFinite())
+        throw std::invalid_argument("u or y contains NaN or Inf");
+    Prepared p;
+    p.ts = data.ts;
+    p.uRest = data.u(0);
+    const int window = preStepSamples(data.u);
+    p.yRest = data.y.head(window).mean();
+    p.su = (data.u.array() - p.uRest).abs().maxCoeff();
+    if (!(p.su > 0.0))
+        throw std::invalid_argument("the input never changes: there is nothing to identify");
+    p.sy = (data.y.array() - p.yRest).abs().maxCoeff();
+    if (!(p.sy > 0.0))
+        p.sy = 1.0;
+    p.u = (data.u.array() - p.uRest) / p.su;
+    p.y = (data.y.array() - p.yRest) / p.sy;
+    p.yCentered2 = (p.y.array() - p.y.mean()).matrix().squaredNorm();
+    p.estimateOffset = opt.offset == OffsetMode::Estimate;
+    p.maxDelay = opt.maxDelaySeconds >= 0.0 ? opt.maxDelaySeconds : 0.1 * double(n) * data.ts;
+    return p;
+}
+
+}  // namespace
+
+int preStepSamples(const Eigen::VectorXd& u) {
+    if (u.size() == 0)
+        return 1;
+    const double range = u.maxCoeff() - u.minCoeff();
+    const double tol = 1e-9 * (range > 0.0 ? range : 1.0);
+    Eigen::Index k = 1;
+    while (k < u.size() && std::fabs(u(k) - u(0)) <= tol)
+        ++k;
+    return static_cast<int>(k);
+}
+
+FitFigures computeFigures(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat, int parameters) {
+    FitFigures f;
+    const Eigen::Index n = y.size();
+    f.samples = static_cast<int>(n);
+    f.parameters = parameters;
+    if (n == 0 || yhat.size() != n)
+        return f;
+    const double sse = (y - yhat).squaredNorm();
+    const double sst = (y.array() - y.mean()).matrix().squaredNorm();
+    f.fitPercent = sst > 0.0 ? 100.0 * (1.0 - std::sqrt(sse / sst)) : (sse == 0.0 ? 100.0 : 0.0);
+    const double nn = double(n), d = double(parameters);
+    f.mse = sse / nn;
+    f.fpe = d < nn ? f.mse * (1.0 + d / nn) / (1.0 - d / nn) : kInf;
+    const double logMse = std::log(std::max(f.mse, std::numeric_limits<double>::min()));
+    const double gauss = nn * (std::log(2.0 * M_PI) + 1.0);
+    f.aic = nn * logMse + 2.0 * d + gauss;
+    f.aicc = nn - d - 1.0 > 0.0 ? f.aic + 2.0 * d * (d + 1.0) / (nn - d - 1.0) : kInf;
+    f.bic = nn * logMse + d * std::log(nn) + gauss;
+    return f;
+}
+
+double IdentifiedModel::staticIntercept() const {
+    const double k = model.dcGain();
+    if (!std::isfinite(k))
+        return std::numeric_limits<double>::quiet_NaN();
+    return offset - k * inputRest;
+}
+
+Eigen::VectorXd IdentifiedModel::simulate(const Eigen::VectorXd& u, double ts) const {
+    if (u.size() == 0)
+        return {};
+    const Eigen::VectorXd du = u.array() - u(0);
+    return ident::simulate(model, du, ts, 0.0).array() + offset;
+}
+
+IdentifiedModel estimate(const IdentData& data, const Structure& structure,
+                         const EstimationOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Prepared p = prepare(data, structure, options);
+    const Eigen::Index nSamples = p.y.size();
+    IdentifiedModel result;
+    result.structure = structure;
+
+    // 1. Equation-error starts over a grid of filter bandwidths, judged by the output error.
+    Model best;
+    const double span = double(nSamples) * p.ts;
+    for (double lambda = 0.2 / p.ts; lambda > 1.0 / span; lambda /= 2.5) {
+        checkCancel(options);
+        const auto a = svfDenominator(p, structure, lambda);
+        if (!a)
+            continue;
+        const Model m = projectNumerator(p, structure, *a, 0.0);
+        if (m.cost < best.cost)
+            best = m;
+    }
+    if (!std::isfinite(best.cost)) {
+        Poly a{1.0};
+        for (int i = 0; i < structure.poles; ++i)
+            a = polyMul(a, Poly{1.0, 10.0 / span});
+        best = projectNumerator(p, structure, a, 0.0);
+    }
+    // 2. SRIVC from the best start.
+    int srivcIt = 0;
+    best = srivc(p, structure, best, options.srivcIterations, options, &srivcIt);
+    // 3. The delay: a 1-D search over a grid with the denominator held, then SRIVC there.
+    if (structure.delay) {
+        Model atDelay = best;
+        const double maxSamples = p.maxDelay / p.ts;
+        for (double samples = 0.25; samples <= maxSamples; samples *= std::sqrt(2.0)) {
+            checkCancel(options);
+            const Model m = projectNumerator(p, structure, best.a, samples * p.ts);
+            if (m.cost < atDelay.cost)
+                atDelay = m;
+        }
+        if (atDelay.tau > 0.0)
+            best = srivc(p, structure, atDelay, options.srivcIterations, options, &srivcIt);
+    }
+    // 4. Output-error refinement of everything at once.
+    const LmOutcome lm = levenbergMarquardt(p, structure, best, options);
+
+    Model m = lm.model;
+    if (!std::isfinite(m.cost) || (std::isfinite(best.cost) && best.cost < m.cost))
+        m = best;
+    TransferFunction g;
+    g.den = m.a;
+    g.num = m.b;
+    for (double& b : g.num)
+        b *= p.sy / p.su;
+    g.delay = m.tau;
+    result.model = g;
+    result.offset = p.yRest + p.sy * m.c;
+    result.inputRest = p.uRest;
+    result.paramStd = lm.stdev;
+    for (int idx = 0; idx <= structure.zeros && idx < int(result.paramStd.size()); ++idx)
+        result.paramStd[sz(idx)] *= p.sy / p.su;
+    result.offsetStd = lm.offsetStd * p.sy;
+    result.iterations = lm.iterations;
+    result.srivcIterations = srivcIt;
+    result.stable = g.isStable();
+    result.minimumPhase = g.isMinimumPhase();
+    const int d = structure.parameterCount() + (p.estimateOffset ? 1 : 0);
+    const Vec yhat = result.simulate(data.u, data.ts);
+    result.figures = computeFigures(data.y, yhat, d);
+    result.wallMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+}
+
+FitFigures validate(const IdentifiedModel& model, const IdentData& data, ValidationOffset mode,
+                    Eigen::VectorXd* yhatOut) {
+    if (data.u.size() != data.y.size() || data.u.size() == 0)
+        throw std::invalid_argument("validation data: u and y must have the same, non-zero length");
+    if (!(data.ts > 0.0))
+        throw std::invalid_argument("validation data: the sample time must be positive");
+    const Vec du = data.u.array() - data.u(0);
+    Vec yhat = ident::simulate(model.model, du, data.ts, 0.0);
+    double level = 0.0;
+    if (mode == ValidationOffset::Refit) {
+        level = (data.y - yhat).mean();
+    } else {
+        level = model.model.dcGain() * data.u(0) + model.staticIntercept();
+        if (!std::isfinite(level))
+            level = model.offset;
+    }
+    yhat.array() += level;
+    const int d = model.figures.parameters > 0 ? model.figures.parameters
+                                               : model.structure.parameterCount();
+    if (yhatOut)
+        *yhatOut = yhat;
+    return computeFigures(data.y, yhat, d);
+}
+
+}  // namespace piezo::ident

@@ -3,6 +3,10 @@ qt_add_executable(piezoctl
     command.h
     cli_device.h cli_device.cpp
     # sub-commands: one file each
+    cmd_identify.cpp
+    cmd_fit_static.cpp
+    cmd_simulate_pid.cpp
+    cmd_tune.cpp
     cmd_scpi.cpp
 )
 target_link_libraries(piezoctl PRIVATE piezocore piezo_warnings)

@@ -16,5 +16,11 @@ target_sources(piezo_control PRIVATE
     closed_loop.cpp
     tuning.h
     tuning.cpp
+    open_loop_inverse.h
+    open_loop_inverse.cpp
+    hysteresis_compensation.h
+    hysteresis_compensation.cpp
+    cli_support.h
+    cli_support.cpp
 )
 target_link_libraries(piezocore PUBLIC piezo_control)

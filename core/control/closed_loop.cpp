@@ -49,8 +49,10 @@ LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains,
 
     plant.reset(options.initialInput);
     Pid pid(gains, options.limits, ts, options.antiWindup);
-    pid.initialize(options.reference.value(-LoopOptions::inf), plant.output(),
-                   options.initialInput);
+    // At rest the PID's share of the input is what the feedforward does not supply.
+    const double rRest = options.reference.value(-LoopOptions::inf);
+    const double ffRest = ff ? ff(-ts, rRest) : 0.0;
+    pid.initialize(rRest, plant.output(), options.initialInput - ffRest);
 
     std::mt19937_64 rng(options.seed);
     std::normal_distribution<double> noise(0.0, 1.0);

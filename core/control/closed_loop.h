@@ -74,7 +74,9 @@ private:
     ident::ZohSimulator sim_;
 };
 
-// f(t, r) -> feedforward added to the PID output before the limits.
+// f(t, r) -> feedforward added to the PID output before the limits. Called once with
+// (-ts, r at rest) before the first sample, then once per sample in order, so a stateful
+// feedforward (a hysteresis inverse) may keep its state.
 using Feedforward = std::function<double(double t, double r)>;
 
 // Runs the loop with a Pid built from gains and the options' limits; the plant is reset

@@ -227,7 +227,7 @@ ident::TransferFunction closedLoopTransferFunction(const ident::TransferFunction
 
 std::vector<std::complex<double>> closedLoopPoles(const ident::TransferFunction& g,
                                                   const PidGains& c) {
-    return ident::polynomialRoots(closedLoopTransferFunction(g, c).den);
+    return poly::roots(closedLoopTransferFunction(g, c).den);
 }
 
 bool closedLoopStable(const ident::TransferFunction& g, const PidGains& c) {

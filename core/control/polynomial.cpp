@@ -1,6 +1,9 @@
 #include "control/polynomial.h"
 
+#include "ident/transfer_function.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace piezo::control::poly {
 
@@ -43,6 +46,28 @@ std::complex<double> evaluate(const Poly& p, std::complex<double> s) {
     for (double c : p)
         acc = acc * s + c;
     return acc;
+}
+
+std::vector<std::complex<double>> roots(const Poly& p) {
+    Poly q = trimLeadingZeros(p);
+    // Roots at the origin first: they would make the geometric mean zero.
+    std::size_t zeros = 0;
+    while (q.size() > 1 && q.back() == 0.0) {
+        q.pop_back();
+        ++zeros;
+    }
+    std::vector<std::complex<double>> out(zeros, 0.0);
+    const std::size_t n = q.size() - 1;
+    if (n == 0)
+        return out;
+    const double w0 = std::pow(std::abs(q.back() / q.front()), 1.0 / static_cast<double>(n));
+    // Coefficient of s^k scales by w0^k; divide by w0^n overall to keep it monic-sized.
+    Poly scaled(q.size());
+    for (std::size_t i = 0; i <= n; ++i)
+        scaled[i] = q[i] / q.front() * std::pow(w0, -static_cast<double>(i));
+    for (const auto& r : ident::polynomialRoots(scaled))
+        out.push_back(r * w0);
+    return out;
 }
 
 void padeDelay(double delay, int order, Poly* num, Poly* den) {

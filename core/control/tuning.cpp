@@ -93,12 +93,15 @@ std::array<double, D> nelderMead(const std::function<double(const std::array<dou
     return x[best];
 }
 
-// Slowest natural frequency of the plant (rad/s), its time scale for horizons.
+// Slowest decay rate of the plant (rad/s), its time scale for horizons: |Re p|, so that a
+// lightly damped resonance counts by its decay, not by its frequency.
 double plantRate(const ident::TransferFunction& g) {
     double slowest = kInf;
-    for (const auto& p : g.poleValues())
-        if (std::abs(p) > 0)
-            slowest = std::min(slowest, std::abs(p));
+    for (const auto& p : g.poleValues()) {
+        const double rate = std::abs(p.real()) > 0 ? std::abs(p.real()) : std::abs(p);
+        if (rate > 0)
+            slowest = std::min(slowest, rate);
+    }
     if (!std::isfinite(slowest))
         slowest = g.delay > 0 ? 1.0 / g.delay : 1.0;
     return slowest;
@@ -182,10 +185,16 @@ Fopdt fitFopdt(const ident::TransferFunction& g) {
     return f;
 }
 
+ident::TransferFunction sampledLoopModel(const ident::TransferFunction& g, double ts) {
+    ident::TransferFunction d = g;
+    d.delay += 0.5 * ts;
+    return d;
+}
+
 void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
              TuningResult* r) {
     r->gains = gains;
-    r->margins = loopMargins(g, gains);
+    r->margins = loopMargins(sampledLoopModel(g, ts), gains);
     LoopOptions o;
     o.ts = ts;
     o.duration = std::min(suggestedStepDuration(g, gains), 2e6 * ts);
@@ -210,6 +219,9 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
         return result;
     }
     const double rate = plantRate(g);
+    // Every design is checked on the plant seen through the hold: the ZOH's half sample
+    // of delay is what makes a design for a 1 kHz resonance at 10 kHz sampling honest.
+    const ident::TransferFunction gd = sampledLoopModel(g, opt.ts);
 
     switch (method) {
         case TuningMethod::Paper:
@@ -226,6 +238,11 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             const double kc = f.timeConstant / (f.gain * (tauC + f.delay));
             const double ti = std::min(f.timeConstant, 4.0 * (tauC + f.delay));
             predict(g, errorFeedback(kc, kc / ti, 0.0, 100.0), opt.ts, &result);
+            if (!result.margins.stable) {
+                result.error = "SIMC's PI destabilizes this model: a first-order-plus-delay "
+                               "reduction does not describe it (lightly damped poles?)";
+                return result;
+            }
             result.note = "SIMC PI on K = " + ident::formatNumber(f.gain) +
                           ", tau = " + ident::formatNumber(f.timeConstant) +
                           " s, theta = " + ident::formatNumber(f.delay) + " s, tau_c = theta";
@@ -238,28 +255,38 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             const double ratios[] = {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0};
             double bestWc = 0, bestMs = kInf;
             PidGains best;
-            const FrequencyRange fr = automaticFrequencyRange(g, PidGains{});
+            const FrequencyRange fr = automaticFrequencyRange(gd, PidGains{});
             const int steps = 300;
             for (int i = 0; i < steps; ++i) {
                 const double wc = fr.min * std::pow(fr.max / fr.min, i / (steps - 1.0));
-                const std::complex<double> gw = g.frequencyResponse(wc);
+                const std::complex<double> gw = gd.frequencyResponse(wc);
                 // Phase the controller must add at wc so that arg L = -180 + PM.
                 double theta = -kPi + pmTarget - std::arg(gw);
                 theta = std::remainder(theta, 2.0 * kPi);
-                if (!(theta > -kPi / 2 + 1e-3 && theta < kPi / 2 - 1e-3))
+                if (!(theta < kPi / 2 - 1e-3))
                     continue;
-                std::vector<std::pair<double, double>> shapes;  // (rho_i, rho_d)
-                if (theta < 0)
-                    shapes.emplace_back(-std::tan(theta), 0.0);
-                for (double ri : ratios)
-                    if (std::tan(theta) + ri >= 0)
-                        shapes.emplace_back(ri, std::tan(theta) + ri);
-                for (const auto& [ri, rd] : shapes) {
-                    PidGains unit = errorFeedback(1.0, ri * wc, rd / wc, 0);
-                    unit.n = designFilter(1.0, unit.kd, opt.ts);
-                    const double kp = 1.0 / std::abs(pidFrequencyResponse(unit, wc) * gw);
-                    PidGains c = errorFeedback(kp, kp * unit.ki, kp * unit.kd, unit.n);
-                    const LoopMargins m = loopMargins(g, c);
+                std::vector<PidGains> candidates;
+                // More lag than a PI can give: the pure integrator has the most, and its
+                // phase margin is then above the target.
+                if (theta <= -kPi / 2 + 1e-3) {
+                    candidates.push_back(errorFeedback(0.0, wc / std::abs(gw), 0.0, 100.0));
+                } else {
+                    std::vector<std::pair<double, double>> shapes;  // (rho_i, rho_d)
+                    if (theta < 0)
+                        shapes.emplace_back(-std::tan(theta), 0.0);
+                    for (double ri : ratios)
+                        if (std::tan(theta) + ri >= 0)
+                            shapes.emplace_back(ri, std::tan(theta) + ri);
+                    for (const auto& [ri, rd] : shapes) {
+                        PidGains unit = errorFeedback(1.0, ri * wc, rd / wc, 0);
+                        unit.n = designFilter(1.0, unit.kd, opt.ts);
+                        const double kp = 1.0 / std::abs(pidFrequencyResponse(unit, wc) * gw);
+                        candidates.push_back(
+                            errorFeedback(kp, kp * unit.ki, kp * unit.kd, unit.n));
+                    }
+                }
+                for (const PidGains& c : candidates) {
+                    const LoopMargins m = loopMargins(gd, c);
                     if (!m.stable || m.phaseMarginDeg < opt.phaseMarginDeg - 0.5 ||
                         m.ms > opt.maxMs)
                         continue;
@@ -285,13 +312,25 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
         }
 
         case TuningMethod::Itae: {
-            // The step is simulated on a coarse grid inside the search (2000 samples of a
-            // horizon of 20 plant time constants); the winner is re-predicted at opt.ts.
-            const double horizon = 20.0 / rate + 10.0 * g.delay;
+            // Starting designs first: their settling sets the horizon of the search.
+            std::vector<PidGains> seeds{paperGains()};
+            // A slow, integral-dominated loop that any stable plant tolerates.
+            const double k = g.dcGain();
+            seeds.push_back(errorFeedback(0.01 / k, 0.2 * rate / k, 0.001 / (k * rate), 0));
+            double horizon = 20.0 / rate + 10.0 * g.delay;
+            for (TuningMethod m : {TuningMethod::Simc, TuningMethod::PhaseMargin}) {
+                const TuningResult r = tunePid(g, m, opt);
+                if (!r.ok)
+                    continue;
+                seeds.push_back(r.gains);
+                if (std::isfinite(r.step.settlingTime))
+                    horizon = std::max(horizon, 3.0 * r.step.settlingTime);
+            }
+            // The step is simulated on a coarse grid inside the search (about 2000
+            // samples); the winner is re-predicted at opt.ts.
             LoopOptions o;
             o.duration = horizon;
-            o.ts = std::min(opt.ts * 50.0, horizon / 2000.0);
-            o.ts = std::max(o.ts, opt.ts);
+            o.ts = std::max(std::min(opt.ts * 50.0, horizon / 2000.0), opt.ts);
             const double osLimit = opt.maxOvershootPercent;
             double bestJ = kInf;
             PidGains best;
@@ -302,12 +341,12 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             };
             auto cost = [&](const std::array<double, 3>& p) {
                 const PidGains c = gainsOf(p);
-                const LoopMargins m = loopMargins(g, c);
+                const LoopMargins m = loopMargins(gd, c);
                 if (!m.stable)
                     return 1e30;
                 const StepMetrics s = stepMetrics(simulateClosedLoop(g, c, o));
                 if (std::isnan(s.settlingTime))
-                    return 1e20 + s.itae;
+                    return 1e3 * (s.itae + 1.0);
                 // A small safety band so that the finer final simulation stays inside.
                 const double vOs = std::max(0.0, s.overshootPercent - 0.97 * osLimit) / osLimit;
                 const double vMs = std::max(0.0, m.ms - 0.998 * opt.maxMs) / opt.maxMs;
@@ -326,19 +365,14 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                 return j;
             };
             std::vector<std::array<double, 3>> starts;
-            auto addStart = [&](const PidGains& c) {
-                if (c.kp > 0 && c.ki > 0)
-                    starts.push_back({std::log(c.kp), std::log(c.ki),
-                                      std::log(c.kd > 0 ? c.kd : 0.1 * c.kp / rate)});
-            };
-            addStart(paperGains());
-            TuningOptions sub = opt;
-            const TuningResult simc = tunePid(g, TuningMethod::Simc, sub);
-            if (simc.ok)
-                addStart(simc.gains);
-            const TuningResult pm = tunePid(g, TuningMethod::PhaseMargin, sub);
-            if (pm.ok)
-                addStart(pm.gains);
+            for (const PidGains& c : seeds) {
+                if (!(c.ki > 0))
+                    continue;
+                // log-space search: a zero gain starts small instead.
+                const double kp = c.kp > 0 ? c.kp : 1e-3 * c.ki / rate;
+                const double kd = c.kd > 0 ? c.kd : 0.01 * kp / rate;
+                starts.push_back({std::log(kp), std::log(c.ki), std::log(kd)});
+            }
             for (auto s : starts) {
                 for (int round = 0; round < 3; ++round)
                     s = nelderMead<3>(cost, s, round == 0 ? 0.7 : 0.2, 400);

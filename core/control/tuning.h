@@ -49,14 +49,19 @@ struct TuningResult {
     std::string note;   // how the design was reached (constraint active, model reduction)
     TuningMethod method = TuningMethod::Paper;
     PidGains gains;
-    StepMetrics step;  // unit step, unlimited output, at options.ts
-    LoopMargins margins;
+    StepMetrics step;     // unit step, unlimited output, at options.ts
+    LoopMargins margins;  // of sampledLoopModel(g, options.ts)
     double duration = 0;  // s, of the predicted step
 };
 
 PidGains paperGains();
 
-// The predicted metrics of any gains, as the tuning methods report them.
+// The model the margins of a loop sampled every ts are computed on: g with the ZOH's
+// half sample of extra delay.
+ident::TransferFunction sampledLoopModel(const ident::TransferFunction& g, double ts);
+
+// The predicted metrics of any gains, as the tuning methods report them: the step of the
+// discrete loop at ts, the margins of sampledLoopModel(g, ts).
 void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
              TuningResult* result);
 

@@ -23,7 +23,7 @@ void LiveMonitor::poll() {
     if (inFlight_) return;
     inFlight_ = true;
     const int ch = channel_;
-    client_.query(QStringLiteral("SYST:TIME?;:SOUR%1:VOLT?;:MEAS%1:POS?").arg(ch), [this, ch](const Reply& r) {
+    client_.query(QStringLiteral("SYST:TIME?;:MEAS%1:VOLT?;:MEAS%1:POS?").arg(ch), [this, ch](const Reply& r) {
         inFlight_ = false;
         if (!r.ok || ch != channel_) return;
         const QStringList parts = r.text.split(QLatin1Char(';'));

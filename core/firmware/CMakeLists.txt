@@ -1,4 +1,5 @@
 target_sources(piezocore PRIVATE
     dac.h
+    recorder.h recorder.cpp
     firmware.h firmware.cpp
     servo_loop.h servo_loop.cpp)

@@ -1,7 +1,10 @@
 #include "firmware/firmware.h"
 
 #include "firmware/dac.h"
+#include "protocol/response_assembler.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -39,26 +42,64 @@ Firmware::Firmware(const FirmwareConfig& config) : config_(config) {
     const plant::Profile profile =
         plant::makeProfile(config_.profile, config_.channels, config_.noiseRmsCounts, &error);
     if (profile.channels.empty()) throw std::invalid_argument(error);
+    if (!(config_.watchdogS >= 0.0)) throw std::invalid_argument("watchdog must be >= 0 s");
+    if (!(config_.slewVoltsPerS > 0.0)) throw std::invalid_argument("slew limit must be > 0 V/s");
     const double ts = 1.0 / config_.servoRateHz;
+    // The servo PID works in DAC codes per sensor count, the units of the paper's gains.
+    const control::PidLimits pidLimits{0.0, static_cast<double>(kDacMax),
+                                       config_.slewVoltsPerS / kVoltsPerCode};
     channels_.reserve(profile.channels.size());
     for (std::size_t c = 0; c < profile.channels.size(); ++c) {
-        Channel ch{plant::PiezoPlant(profile.channels[c], ts, config_.seed * 1000003ULL + c)};
+        channels_.push_back(Channel{plant::PiezoPlant(profile.channels[c], ts, config_.seed * 1000003ULL + c),
+                                    control::Pid(control::PidGains{}, pidLimits, ts),
+                                    Recorder(config_.recorderCapacity)});
+        Channel& ch = channels_.back();
         ch.counts = ch.plant.counts();
-        channels_.push_back(std::move(ch));
+        ch.slewCodesPerTick = config_.slewVoltsPerS / kVoltsPerCode * ts;
     }
+    lastCommand_ = std::chrono::steady_clock::now();
     buildCommandTable();
 }
 
 int Firmware::openSession() {
     std::lock_guard lock(mutex_);
     const int id = nextSession_++;
-    sessions_[id];
+    Session& s = sessions_[id];
+    s.authenticated = config_.token.empty();
+    for (const Channel& ch : channels_) s.recorderRead.push_back(ch.recorder.end());
     return id;
 }
 
 void Firmware::closeSession(int session) {
     std::lock_guard lock(mutex_);
     sessions_.erase(session);
+    if (lockHolder_ == session) lockHolder_ = 0;
+}
+
+Firmware::ChannelStatus Firmware::channelStatus(int channel) const {
+    std::lock_guard lock(mutex_);
+    const Channel& ch = channels_.at(static_cast<std::size_t>(channel));
+    return {ch.targetCode, outputCode(ch), ch.counts, ch.closedLoop};
+}
+
+bool Firmware::watchdogTripped() const {
+    std::lock_guard lock(mutex_);
+    return watchdogTripped_;
+}
+
+std::int32_t Firmware::outputCode(const Channel& ch) const {
+    return static_cast<std::int32_t>(std::lround(ch.dacCode));
+}
+
+void Firmware::rampAllToZero() {
+    for (Channel& ch : channels_) {
+        ch.closedLoop = false;
+        ch.targetCode = 0;
+    }
+}
+
+void Firmware::queueEventToAll(int code, const std::string& text) {
+    for (auto& [id, session] : sessions_) pushError(session, static_cast<ScpiError>(code), text);
 }
 
 std::string Firmware::identity() const {
@@ -80,8 +121,38 @@ void Firmware::tick() { tick(1); }
 
 void Firmware::tick(int count) {
     std::lock_guard lock(mutex_);
+    if (config_.watchdogS > 0.0 && !watchdogTripped_ &&
+        std::chrono::steady_clock::now() - lastCommand_ >
+            std::chrono::duration<double>(config_.watchdogS)) {
+        watchdogTripped_ = true;
+        bool anyOutput = false;
+        for (const Channel& ch : channels_) anyOutput = anyOutput || ch.dacCode > 0.0 || ch.targetCode > 0;
+        if (anyOutput) {
+            rampAllToZero();
+            queueEventToAll(kEventWatchdogExpired, "no command for " + formatNumber(config_.watchdogS, 3) +
+                                                       " s: every output ramped to 0 V");
+        }
+    }
     for (int i = 0; i < count; ++i) {
-        for (Channel& ch : channels_) ch.counts = sensorFault_ ? 0 : ch.plant.step(ch.dacCode);
+        for (Channel& ch : channels_) {
+            double target = ch.targetCode;
+            if (ch.closedLoop) target = ch.pid.update(ch.setpointCounts, ch.counts);
+            // The output slews toward its target; it can never leave the DAC's range.
+            const double step = std::clamp(target - ch.dacCode, -ch.slewCodesPerTick, ch.slewCodesPerTick);
+            ch.dacCode = std::clamp(ch.dacCode + step, 0.0, static_cast<double>(kDacMax));
+            const std::int32_t code = outputCode(ch);
+            ch.counts = sensorFault_ ? 0 : ch.plant.step(code);
+            if (recording_ && ticks_ % recordDecimation_ == 0) {
+                Record r;
+                r.tick = ticks_;
+                r.volts = static_cast<float>(codeToVolts(code));
+                r.dacCode = static_cast<std::uint16_t>(code);
+                r.counts = ch.counts;
+                r.setpointCounts = ch.closedLoop ? static_cast<float>(ch.setpointCounts) : 0.0f;
+                r.mode = ch.closedLoop ? 1 : 0;
+                ch.recorder.append(r);
+            }
+        }
         ++ticks_;
     }
 }
@@ -98,6 +169,8 @@ std::string Firmware::execute(int session, std::string_view line) {
     auto it = sessions_.find(session);
     if (it == sessions_.end()) return {};
     Session& s = it->second;
+    lastCommand_ = std::chrono::steady_clock::now();
+    watchdogTripped_ = false;  // any command re-arms the watchdog
     std::string out;
     bool anyQuery = false;
     for (const protocol::ScpiUnit& unit : protocol::parseScpiLine(line)) {
@@ -141,6 +214,10 @@ void Firmware::dispatch(Session& s, const protocol::ScpiCommand& cmd, std::strin
             if (match && carriesChannel) channel = cmd.path[i].suffix ? cmd.path[i].suffix : 1;
         }
         if (!match) continue;
+        if (!s.authenticated && header != "*IDN" && header != "SYST:AUTH" && header != "SYSTEM:AUTH") {
+            pushError(s, ScpiError::CommandProtected, "authenticate first with SYST:AUTH <token>");
+            return;
+        }
         const Handler& h = cmd.query ? e.query : e.set;
         if (!h) {
             pushError(s, ScpiError::UndefinedHeader,
@@ -155,6 +232,10 @@ void Firmware::dispatch(Session& s, const protocol::ScpiCommand& cmd, std::strin
         }
         if (cmd.query && !cmd.params.empty()) {
             pushError(s, ScpiError::ParameterNotAllowed, header + "?");
+            return;
+        }
+        if (!cmd.query && e.protectedSet && !mayControl(sessionId(s))) {
+            pushError(s, ScpiError::CommandProtected, "another connection holds control (SYST:LOCK)");
             return;
         }
         Context c{s, cmd, channel > 0 ? channel - 1 : 0, response};
@@ -187,7 +268,13 @@ bool Firmware::numberParam(Context& c, std::size_t index, double& value) {
     return true;
 }
 
-void Firmware::setDacCode(int channel, std::int32_t code) { channels_[channel].dacCode = code; }
+void Firmware::setTargetCode(int channel, std::int32_t code) { channels_[channel].targetCode = code; }
+
+int Firmware::sessionId(const Session& s) const {
+    for (const auto& [id, session] : sessions_)
+        if (&session == &s) return id;
+    return 0;
+}
 
 double Firmware::positionNm(int channel) const {
     const Channel& ch = channels_[channel];
@@ -208,11 +295,14 @@ void Firmware::buildCommandTable() {
         {{"*IDN"}, q([](Firmware& fw, Context& c) { c.response = fw.identity(); }), {}},
         {{"*RST"}, {}, q([](Firmware& fw, Context& c) {
              if (!fw.requireParams(c, 0)) return;
-             for (int ch = 0; ch < fw.config_.channels; ++ch) fw.setDacCode(ch, 0);
+             for (int ch = 0; ch < fw.config_.channels; ++ch) {
+                 fw.channels_[ch].closedLoop = false;
+                 fw.setTargetCode(ch, 0);
+             }
          })},
         {{"*CLS"}, {}, q([](Firmware& fw, Context& c) {
              if (fw.requireParams(c, 0)) c.session.errors.clear();
-         })},
+         }), false},
         {{"*OPC"}, q([](Firmware&, Context& c) { c.response = "1"; }), {}},
         {{"SYSTem", "ERRor"}, popError, {}},
         {{"SYSTem", "ERRor", "NEXT"}, popError, {}},
@@ -233,7 +323,10 @@ void Firmware::buildCommandTable() {
          }), {}},
         {{"SOURce#", "VOLTage"},
          q([](Firmware& fw, Context& c) {
-             c.response = formatNumber(codeToVolts(fw.channels_[c.channel].dacCode), 6);
+             // The request in open loop (the output may still be slewing toward it);
+             // in closed loop the servo's present output. MEAS:VOLT? is always the output.
+             const Channel& ch = fw.channels_[c.channel];
+             c.response = formatNumber(codeToVolts(ch.closedLoop ? fw.outputCode(ch) : ch.targetCode), 6);
          }),
          q([](Firmware& fw, Context& c) {
              double v = 0;
@@ -243,11 +336,13 @@ void Firmware::buildCommandTable() {
                               formatNumber(v, 4) + " V outside 0..150 V");
                  return;
              }
-             fw.setDacCode(c.channel, voltsToCode(v));
+             if (!fw.requireOpenLoop(c)) return;
+             fw.setTargetCode(c.channel, voltsToCode(v));
          })},
         {{"SOURce#", "DAC"},
          q([](Firmware& fw, Context& c) {
-             c.response = std::to_string(fw.channels_[c.channel].dacCode);
+             const Channel& ch = fw.channels_[c.channel];
+             c.response = std::to_string(ch.closedLoop ? fw.outputCode(ch) : ch.targetCode);
          }),
          q([](Firmware& fw, Context& c) {
              double v = 0;
@@ -257,15 +352,252 @@ void Firmware::buildCommandTable() {
                               "DAC code " + c.cmd.params[0] + " outside 0..65535");
                  return;
              }
-             fw.setDacCode(c.channel, static_cast<std::int32_t>(v));
+             if (!fw.requireOpenLoop(c)) return;
+             fw.setTargetCode(c.channel, static_cast<std::int32_t>(v));
          })},
         {{"MEASure#", "COUNts"}, q([](Firmware& fw, Context& c) {
              c.response = std::to_string(fw.channels_[c.channel].counts);
+         }), {}},
+        {{"MEASure#", "VOLTage"}, q([](Firmware& fw, Context& c) {
+             c.response = formatNumber(codeToVolts(fw.outputCode(fw.channels_[c.channel])), 6);
+         }), {}},
+        {{"MEASure#", "DAC"}, q([](Firmware& fw, Context& c) {
+             c.response = std::to_string(fw.outputCode(fw.channels_[c.channel]));
          }), {}},
         {{"MEASure#", "POSition"}, q([](Firmware& fw, Context& c) {
              c.response = formatNumber(fw.positionNm(c.channel), 3);
          }), {}},
     };
+    addSafetyCommands();
+    addServoCommands();
+    addRecorderCommands();
 }
+
+bool Firmware::requireOpenLoop(Context& c) {
+    if (!channels_[c.channel].closedLoop) return true;
+    pushError(c.session, ScpiError::SettingsConflict,
+              "channel " + std::to_string(c.channel + 1) + " is in closed loop (SERV:STAT OFF first)");
+    return false;
+}
+
+void Firmware::addSafetyCommands() {
+    auto h = [](auto f) -> Handler { return f; };
+    const std::vector<Entry> entries = {
+        {{"SYSTem", "LOCK"},
+         h([](Firmware& fw, Context& c) {
+             c.response = fw.lockHolder_ == fw.sessionId(c.session) ? "1" : "0";
+         }),
+         h([](Firmware& fw, Context& c) {
+             if (!fw.requireParams(c, 1)) return;
+             const auto on = protocol::parseScpiBool(c.cmd.params[0]);
+             if (!on) {
+                 fw.pushError(c.session, ScpiError::IllegalParameterValue, "expected ON or OFF");
+                 return;
+             }
+             const int me = fw.sessionId(c.session);
+             if (*on) {
+                 if (!fw.mayControl(me)) {
+                     fw.pushError(c.session, ScpiError::CommandProtected, "another connection holds control");
+                     return;
+                 }
+                 fw.lockHolder_ = me;
+             } else if (fw.lockHolder_ == me) {
+                 fw.lockHolder_ = 0;
+             }
+         }),
+         false},
+        {{"SYSTem", "LOCK", "OWNer"},
+         h([](Firmware& fw, Context& c) {
+             const int me = fw.sessionId(c.session);
+             c.response = fw.lockHolder_ == 0 ? "NONE" : fw.lockHolder_ == me ? "SELF" : "OTHER";
+         }),
+         {}},
+        {{"SYSTem", "WDOG"},
+         h([](Firmware& fw, Context& c) { c.response = formatNumber(fw.config_.watchdogS, 3); }),
+         h([](Firmware& fw, Context& c) {
+             double v = 0;
+             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v)) return;
+             if (v < 0 || v > 3600) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "watchdog must be 0 (off) to 3600 s");
+                 return;
+             }
+             fw.config_.watchdogS = v;
+         })},
+        {{"SYSTem", "WDOG", "STATe"},
+         h([](Firmware& fw, Context& c) {
+             c.response = fw.config_.watchdogS <= 0 ? "OFF" : fw.watchdogTripped_ ? "TRIPPED" : "ARMED";
+         }),
+         {}},
+        {{"SYSTem", "ESTop"}, {},
+         h([](Firmware& fw, Context& c) {
+             if (!fw.requireParams(c, 0)) return;
+             fw.rampAllToZero();
+             fw.queueEventToAll(kEventEmergencyStop, "emergency stop: every output ramped to 0 V");
+         }),
+         false},
+        {{"SYSTem", "AUTH"}, {},
+         h([](Firmware& fw, Context& c) {
+             if (!fw.requireParams(c, 1)) return;
+             const auto token = protocol::parseScpiString(c.cmd.params[0]);
+             const std::string given = token ? *token : c.cmd.params[0];
+             if (fw.config_.token.empty() || given == fw.config_.token) {
+                 c.session.authenticated = true;
+             } else {
+                 c.session.authenticated = false;
+                 fw.pushError(c.session, ScpiError::CommandProtected, "wrong token");
+             }
+         }),
+         false},
+        {{"SOURce#", "SLEW"},
+         h([](Firmware& fw, Context& c) {
+             const double codesPerTick = fw.channels_[c.channel].slewCodesPerTick;
+             c.response = formatNumber(codesPerTick * kVoltsPerCode * fw.config_.servoRateHz, 3);
+         }),
+         h([](Firmware& fw, Context& c) {
+             double v = 0;
+             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v)) return;
+             if (v <= 0 || v > 1e6) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "slew must be > 0 and <= 1e6 V/s");
+                 return;
+             }
+             Channel& ch = fw.channels_[c.channel];
+             ch.slewCodesPerTick = v / kVoltsPerCode / fw.config_.servoRateHz;
+             control::PidLimits limits = ch.pid.limits();
+             limits.slewPerSecond = v / kVoltsPerCode;
+             ch.pid.setLimits(limits);
+         })},
+    };
+    table_.insert(table_.end(), entries.begin(), entries.end());
+}
+
+void Firmware::addServoCommands() {
+    auto h = [](auto f) -> Handler { return f; };
+    auto countsFromNm = [](const Channel& ch, double nm) {
+        return nm / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
+    };
+    const std::vector<Entry> entries = {
+        {{"SERVo#", "STATe"},
+         h([](Firmware& fw, Context& c) { c.response = fw.channels_[c.channel].closedLoop ? "1" : "0"; }),
+         h([](Firmware& fw, Context& c) {
+             if (!fw.requireParams(c, 1)) return;
+             const auto on = protocol::parseScpiBool(c.cmd.params[0]);
+             if (!on) {
+                 fw.pushError(c.session, ScpiError::IllegalParameterValue, "expected ON or OFF");
+                 return;
+             }
+             Channel& ch = fw.channels_[c.channel];
+             if (*on == ch.closedLoop) return;
+             if (*on) {
+                 // Bumpless: the loop starts from the present output and holds the
+                 // present position until the host moves the setpoint.
+                 ch.setpointCounts = ch.counts;
+                 ch.pid.reset(ch.dacCode, ch.counts);
+             } else {
+                 ch.targetCode = fw.outputCode(ch);  // open loop holds the last output
+             }
+             ch.closedLoop = *on;
+         })},
+        {{"SERVo#", "COUNts"},
+         h([](Firmware& fw, Context& c) { c.response = formatNumber(fw.channels_[c.channel].setpointCounts, 3); }),
+         h([](Firmware& fw, Context& c) {
+             double v = 0;
+             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v)) return;
+             if (std::abs(v) > 1e7) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "setpoint beyond +-1e7 counts");
+                 return;
+             }
+             fw.channels_[c.channel].setpointCounts = v;
+         })},
+        {{"SERVo#", "POSition"},
+         h([](Firmware& fw, Context& c) {
+             const Channel& ch = fw.channels_[c.channel];
+             c.response = formatNumber((ch.setpointCounts - ch.plant.params().offsetCounts) *
+                                           ch.plant.params().nmPerCount, 3);
+         }),
+         h([countsFromNm](Firmware& fw, Context& c) {
+             double v = 0;
+             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v)) return;
+             if (std::abs(v) > 1e6) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "setpoint beyond +-1 mm");
+                 return;
+             }
+             Channel& ch = fw.channels_[c.channel];
+             ch.setpointCounts = countsFromNm(ch, v);
+         })},
+        {{"SERVo#", "PID"},
+         h([](Firmware& fw, Context& c) {
+             const control::PidGains& g = fw.channels_[c.channel].pid.gains();
+             c.response = formatNumber(g.kp, 6) + "," + formatNumber(g.ki, 6) + "," + formatNumber(g.kd, 6) +
+                          "," + formatNumber(g.n, 6);
+         }),
+         h([](Firmware& fw, Context& c) {
+             if (c.cmd.params.size() < 3 || c.cmd.params.size() > 4) {
+                 fw.pushError(c.session, c.cmd.params.size() < 3 ? ScpiError::MissingParameter
+                                                                 : ScpiError::ParameterNotAllowed,
+                              "expected KP,KI,KD[,N]");
+                 return;
+             }
+             double v[4] = {0, 0, 0, fw.channels_[c.channel].pid.gains().n};
+             for (std::size_t i = 0; i < c.cmd.params.size(); ++i)
+                 if (!fw.numberParam(c, i, v[i])) return;
+             control::PidGains g = fw.channels_[c.channel].pid.gains();
+             g.kp = v[0];
+             g.ki = v[1];
+             g.kd = v[2];
+             g.n = v[3];
+             const std::string why = control::validatePidGains(g);
+             if (!why.empty()) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, why);
+                 return;
+             }
+             fw.channels_[c.channel].pid.setGains(g);  // bumpless
+         })},
+    };
+    table_.insert(table_.end(), entries.begin(), entries.end());
+}
+
+void Firmware::addRecorderCommands() {
+    auto h = [](auto f) -> Handler { return f; };
+    const std::vector<Entry> entries = {
+        {{"RECord", "STATe"},
+         h([](Firmware& fw, Context& c) { c.response = fw.recording_ ? "1" : "0"; }),
+         h([](Firmware& fw, Context& c) {
+             if (!fw.requireParams(c, 1)) return;
+             const auto on = protocol::parseScpiBool(c.cmd.params[0]);
+             if (!on) {
+                 fw.pushError(c.session, ScpiError::IllegalParameterValue, "expected ON or OFF");
+                 return;
+             }
+             fw.recording_ = *on;
+         }),
+         false},
+        {{"RECord", "DECimation"},
+         h([](Firmware& fw, Context& c) { c.response = std::to_string(fw.recordDecimation_); }),
+         h([](Firmware& fw, Context& c) {
+             double v = 0;
+             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v)) return;
+             if (v < 1 || v > 100000 || v != std::floor(v)) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "decimation must be an integer 1..100000");
+                 return;
+             }
+             fw.recordDecimation_ = static_cast<std::uint64_t>(v);
+         })},
+        {{"RECord#", "COUNt"},
+         h([](Firmware& fw, Context& c) {
+             const Channel& ch = fw.channels_[c.channel];
+             const std::uint64_t from = c.session.recorderRead[static_cast<std::size_t>(c.channel)];
+             c.response = std::to_string(ch.recorder.end() - std::min(from, ch.recorder.end()));
+         }),
+         {}},
+        {{"RECord#", "DATA"},
+         h([](Firmware& fw, Context& c) {
+             std::uint64_t& from = c.session.recorderRead[static_cast<std::size_t>(c.channel)];
+             c.response = protocol::makeDefiniteBlock(fw.channels_[c.channel].recorder.read(from, kMaxRecordsPerRead));
+         }),
+         {}},
+    };
+    table_.insert(table_.end(), entries.begin(), entries.end());
+}
+
 
 }  // namespace piezo::firmware

@@ -2,10 +2,13 @@
 // The virtual PC/104 controller's firmware: per-channel output state and plant, the
 // servo tick, and the SCPI command engine. It knows nothing of sockets or threads:
 // transports call execute(), a ServoLoop calls tick(); both are thread-safe.
+#include "control/pid.h"
+#include "firmware/recorder.h"
 #include "plant/piezo_plant.h"
 #include "protocol/scpi_error.h"
 #include "protocol/scpi_parser.h"
 
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -24,7 +27,15 @@ struct FirmwareConfig {
     double noiseRmsCounts = 12.0;  ///< 3 nm RMS at 0.25 nm per count
     std::uint64_t seed = 1;
     std::string serialNumber = "SIM0001";
+    double watchdogS = 2.0;          ///< host watchdog, wall-clock seconds; 0 = off
+    double slewVoltsPerS = 1000.0;   ///< output slew limit of every channel
+    std::string token;               ///< access token; empty = none required
+    std::size_t recorderCapacity = 1u << 17;  ///< records per channel (131 s at 1 kHz)
 };
+
+/// Device-specific (positive) event numbers queued to every connection.
+inline constexpr int kEventWatchdogExpired = 201;
+inline constexpr int kEventEmergencyStop = 202;
 
 class Firmware {
 public:
@@ -54,14 +65,32 @@ public:
     /// Fault injection for self-tests: a failed sensor reads a constant 0.
     void setSensorFault(bool failed);
 
+    /// Snapshot of one channel for tests and tools that run the firmware in-process.
+    struct ChannelStatus {
+        std::int32_t targetCode = 0;  ///< what the host asked for (open loop)
+        std::int32_t dacCode = 0;     ///< what the DAC outputs now (after the slew limit)
+        std::int32_t counts = 0;
+        bool closedLoop = false;
+    };
+    ChannelStatus channelStatus(int channel) const;  ///< 0-based
+    bool watchdogTripped() const;
+
 private:
     struct Channel {
         plant::PiezoPlant plant;
-        std::int32_t dacCode = 0;  ///< the commanded code the DAC outputs
-        std::int32_t counts = 0;   ///< latest sensor reading
+        control::Pid pid;
+        Recorder recorder;
+        std::int32_t targetCode = 0;  ///< open-loop request
+        double dacCode = 0;           ///< DAC output, slew-limited (fractional between codes)
+        std::int32_t counts = 0;      ///< latest sensor reading
+        bool closedLoop = false;
+        double setpointCounts = 0;
+        double slewCodesPerTick = 0;
     };
     struct Session {
         std::deque<protocol::ScpiErrorEntry> errors;
+        bool authenticated = false;
+        std::vector<std::uint64_t> recorderRead;  ///< per channel: next record to send
     };
     struct Context {
         Session& session;
@@ -74,15 +103,25 @@ private:
         std::vector<std::string> pattern;  ///< e.g. {"SOURce#", "VOLTage"}; '#' takes the channel
         Handler query;
         Handler set;
+        bool protectedSet = true;  ///< the set form moves or reconfigures: needs control
     };
 
     void buildCommandTable();
     void dispatch(Session& s, const protocol::ScpiCommand& cmd, std::string& response);
     void pushError(Session& s, protocol::ScpiError code, std::string detail = {});
     bool requireParams(Context& c, std::size_t n);
+    bool requireOpenLoop(Context& c);
+    int sessionId(const Session& s) const;
+    void addSafetyCommands();
+    void addServoCommands();
+    void addRecorderCommands();
     bool numberParam(Context& c, std::size_t index, double& value);
-    void setDacCode(int channel, std::int32_t code);
+    void setTargetCode(int channel, std::int32_t code);
     double positionNm(int channel) const;
+    void rampAllToZero();
+    void queueEventToAll(int code, const std::string& text);
+    bool mayControl(int session) const { return lockHolder_ == 0 || lockHolder_ == session; }
+    std::int32_t outputCode(const Channel& ch) const;
 
     FirmwareConfig config_;
     mutable std::mutex mutex_;
@@ -92,7 +131,13 @@ private:
     std::uint64_t ticks_ = 0;
     bool sensorFault_ = false;
     std::vector<Entry> table_;
+    int lockHolder_ = 0;  ///< session holding control, 0 = nobody
+    std::chrono::steady_clock::time_point lastCommand_;
+    bool watchdogTripped_ = false;
+    bool recording_ = false;
+    std::uint64_t recordDecimation_ = 1;
     static constexpr std::size_t kErrorQueueSize = 32;
+    static constexpr std::size_t kMaxRecordsPerRead = 20000;
 };
 
 }  // namespace piezo::firmware

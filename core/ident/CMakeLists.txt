@@ -8,5 +8,17 @@ target_sources(piezo_ident PRIVATE
     transfer_function.cpp
     estimator.h
     estimator.cpp
+    model_table.h
+    model_table.cpp
+    static_fit.h
+    static_fit.cpp
+    table_io.h
+    table_io.cpp
+    record_csv.h
+    record_csv.cpp
+    # The CSV reader lives in core/data (identification is its first user); it is built
+    # here so that piezo_ident's tests and piezoctl need nothing else.
+    ${PROJECT_SOURCE_DIR}/core/data/csv.h
+    ${PROJECT_SOURCE_DIR}/core/data/csv.cpp
 )
 target_link_libraries(piezocore PUBLIC piezo_ident)

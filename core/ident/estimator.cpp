@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 namespace piezo::ident {
 
@@ -113,81 +115,145 @@ Vec solveScaled(const Mat& r, const Vec& rhs) {
     return d.asDiagonal() * x;
 }
 
-// States of the ZOH companion of 1/D driven by v (zero before k = 0), row k = the state at
-// sample k, column j = s^j w. udAtSample receives u(k ts - delay).
-RowMat zohStates(const CompanionZoh& z, const Vec& v, Vec* udAtSample) {
-    const int q = static_cast<int>(z.phi.rows());
-    const Eigen::Index n = v.size();
-    RowMat states(n, q);
-    if (udAtSample)
-        udAtSample->resize(n);
-    const RowMat phi = z.phi;  // row-major for the inner loop
-    std::vector<double> x(sz(q), 0.0), xn(sz(q), 0.0);
-    const Eigen::Index d = z.wholeSamples;
-    const bool split = z.fraction > 0.0;
-    for (Eigen::Index k = 0; k < n; ++k) {
-        const double uNew = k - d >= 0 ? v(k - d) : 0.0;
-        const double uOld = k - d - 1 >= 0 ? v(k - d - 1) : 0.0;
-        double* row = states.row(k).data();
-        for (int j = 0; j < q; ++j)
-            row[j] = x[sz(q - 1 - j)];
-        if (udAtSample)
-            // At a whole-sample delay the delayed input jumps exactly at the sample; its
-            // two one-sided values are averaged.
-            (*udAtSample)(k) = split ? uOld : 0.5 * (uOld + uNew);
-        for (int r = 0; r < q; ++r) {
-            const double* pr = phi.row(r).data();
-            double acc = z.gNew(r) * uNew;
-            if (split)
-                acc += z.gOld(r) * uOld;
-            for (int c = 0; c < q; ++c)
-                acc += pr[c] * x[sz(c)];
-            xn[sz(r)] = acc;
-        }
-        x.swap(xn);
+// Samples per block of the streaming passes: the block buffers stay in cache and are
+// allocated once per pass, where whole-record matrices cost a page fault per 4 KiB.
+constexpr Eigen::Index kBlock = 1024;
+
+// xn = phi x + g1 v1 + g2 v2 for a q x q row-major phi. A compile-time q lets the compiler
+// unroll the recursion, which is the one sequential loop of every pass.
+template <int Q>
+void recurse(int q, const double* phi, const double* x, const double* g1, double v1,
+             const double* g2, double v2, double* xn) {
+    const int n = Q > 0 ? Q : q;
+    for (int r = 0; r < n; ++r) {
+        const double* pr = phi + r * n;
+        double acc = g1[r] * v1 + g2[r] * v2;
+        for (int c = 0; c < n; ++c)
+            acc += pr[c] * x[c];
+        xn[r] = acc;
     }
-    return states;
 }
 
-// Filters a sampled continuous signal (y, not held) through s^i / D(s), i = 0..q, assuming
-// it is linear between samples (first-order hold); column i = s^i/D v.
-Mat fohFilter(const Poly& den, double ts, const Vec& v) {
-    const int q = static_cast<int>(den.size()) - 1;
-    Mat m = Mat::Zero(q + 2, q + 2);
-    for (int i = 0; i < q; ++i)
-        m(0, i) = -den[sz(i + 1)];
-    for (int i = 1; i < q; ++i)
-        m(i, i - 1) = 1.0;
-    m(0, q) = 1.0;
-    m(q, q + 1) = 1.0;
-    const Mat e = (m * ts).exp();
-    const RowMat phi = e.topLeftCorner(q, q);
-    const Vec g0 = e.block(0, q, q, 1);
-    const Vec g1 = e.block(0, q + 1, q, 1) / ts;
-    const Eigen::Index n = v.size();
-    Mat out(n, q + 1);
-    std::vector<double> x(sz(q), 0.0), xn(sz(q), 0.0);
-    for (Eigen::Index k = 0; k < n; ++k) {
-        double top = v(k);
-        for (int j = 0; j < q; ++j) {
-            out(k, j) = x[sz(q - 1 - j)];
-            top -= den[sz(q - j)] * x[sz(q - 1 - j)];
-        }
-        out(k, q) = top;
-        if (k + 1 == n)
-            break;
-        const double slope = v(k + 1) - v(k);
-        for (int r = 0; r < q; ++r) {
-            const double* pr = phi.row(r).data();
-            double acc = g0(r) * v(k) + g1(r) * slope;
-            for (int c = 0; c < q; ++c)
-                acc += pr[c] * x[sz(c)];
-            xn[sz(r)] = acc;
-        }
-        x.swap(xn);
+using RecurseFn = void (*)(int, const double*, const double*, const double*, double,
+                           const double*, double, double*);
+
+RecurseFn recurseFor(int q) {
+    switch (q) {
+        case 1: return recurse<1>;
+        case 2: return recurse<2>;
+        case 3: return recurse<3>;
+        case 4: return recurse<4>;
+        case 5: return recurse<5>;
+        case 6: return recurse<6>;
+        case 7: return recurse<7>;
+        case 8: return recurse<8>;
+        case 9: return recurse<9>;
+        case 10: return recurse<10>;
+        case 11: return recurse<11>;
+        case 12: return recurse<12>;
+        default: return recurse<0>;
     }
-    return out;
 }
+
+// Runs the ZOH companion of 1/D driven by v (zero before k = 0) one sample at a time.
+class ZohRunner {
+public:
+    ZohRunner(const CompanionZoh& z, const Vec& v)
+        : q_(static_cast<int>(z.phi.rows())),
+          v_(v),
+          phi_(z.phi),
+          gNew_(z.gNew),
+          gOld_(z.gOld),
+          x_(sz(q_), 0.0),
+          xn_(sz(q_), 0.0),
+          d_(z.wholeSamples),
+          split_(z.fraction > 0.0),
+          fn_(recurseFor(q_)) {
+        load();
+    }
+    int order() const { return q_; }
+    // The state at the current sample in power order: out[j] = s^j w.
+    void state(double* out) const {
+        for (int j = 0; j < q_; ++j)
+            out[j] = x_[sz(q_ - 1 - j)];
+    }
+    // u(k ts - delay); at a whole-sample delay the delayed input jumps exactly at the sample
+    // and its two one-sided values are averaged.
+    double delayedInput() const { return split_ ? uOld_ : 0.5 * (uOld_ + uNew_); }
+    void advance() {
+        fn_(q_, phi_.data(), x_.data(), gNew_.data(), uNew_, gOld_.data(), split_ ? uOld_ : 0.0,
+            xn_.data());
+        x_.swap(xn_);
+        ++k_;
+        load();
+    }
+
+private:
+    void load() {
+        uNew_ = k_ - d_ >= 0 && k_ - d_ < v_.size() ? v_(k_ - d_) : 0.0;
+        uOld_ = k_ - d_ - 1 >= 0 && k_ - d_ - 1 < v_.size() ? v_(k_ - d_ - 1) : 0.0;
+    }
+    int q_;
+    const Vec& v_;
+    RowMat phi_;
+    Vec gNew_, gOld_;
+    std::vector<double> x_, xn_;
+    Eigen::Index k_ = 0;
+    Eigen::Index d_;
+    bool split_;
+    RecurseFn fn_;
+    double uNew_ = 0.0, uOld_ = 0.0;
+};
+
+// Filters a sampled continuous signal (y, not held) through s^i / D(s), i = 0..q, assuming
+// it is linear between samples (first-order hold).
+class FohRunner {
+public:
+    FohRunner(const Poly& den, double ts, const Vec& v)
+        : q_(static_cast<int>(den.size()) - 1), den_(den), v_(v), x_(sz(q_), 0.0),
+          xn_(sz(q_), 0.0), fn_(recurseFor(q_)) {
+        Mat m = Mat::Zero(q_ + 2, q_ + 2);
+        for (int i = 0; i < q_; ++i)
+            m(0, i) = -den[sz(i + 1)];
+        for (int i = 1; i < q_; ++i)
+            m(i, i - 1) = 1.0;
+        m(0, q_) = 1.0;
+        m(q_, q_ + 1) = 1.0;
+        const Mat e = (m * ts).exp();
+        phi_ = e.topLeftCorner(q_, q_);
+        g0_ = e.block(0, q_, q_, 1);
+        g1_ = e.block(0, q_ + 1, q_, 1) / ts;
+    }
+    // out[i] = s^i/D v at the current sample, i = 0..q.
+    void state(double* out) const {
+        double top = v_(k_);
+        for (int j = 0; j < q_; ++j) {
+            out[j] = x_[sz(q_ - 1 - j)];
+            top -= den_[sz(q_ - j)] * out[j];
+        }
+        out[q_] = top;
+    }
+    void advance() {
+        if (k_ + 1 >= v_.size()) {
+            ++k_;
+            return;
+        }
+        fn_(q_, phi_.data(), x_.data(), g0_.data(), v_(k_), g1_.data(), v_(k_ + 1) - v_(k_),
+            xn_.data());
+        x_.swap(xn_);
+        ++k_;
+    }
+
+private:
+    int q_;
+    Poly den_;
+    const Vec& v_;
+    RowMat phi_;
+    Vec g0_, g1_;
+    std::vector<double> x_, xn_;
+    RecurseFn fn_;
+    Eigen::Index k_ = 0;
+};
 
 // Amplitude-normalized record shared by every stage: u and y relative to their rest levels
 // and divided by their largest excursion, so counts in the tens of thousands and unit
@@ -197,6 +263,7 @@ struct Prepared {
     double ts = 0.0;
     double uRest = 0.0, yRest = 0.0, su = 1.0, sy = 1.0;
     double yCentered2 = 0.0;  // |y - mean(y)|^2 in normalized units
+    double y2 = 0.0;          // |y|^2 in normalized units
     bool estimateOffset = true;
     double maxDelay = 0.0;  // seconds
 };
@@ -220,15 +287,27 @@ Model projectNumerator(const Prepared& p, const Structure& s, const Poly& aSec, 
     const double t = timeUnitOf(aSec);
     Poly an, bn, dummy(sz(m + 1), 1.0);
     scaleTime(aSec, dummy, t, &an, &bn);
-    const RowMat xs = zohStates(discretizeCompanion(an, p.ts / t, tau / t), p.u, nullptr);
+    ZohRunner run(discretizeCompanion(an, p.ts / t, tau / t), p.u);
     const int k = m + 1 + (p.estimateOffset ? 1 : 0);
-    Mat phi(xs.rows(), k);
-    for (int idx = 0; idx <= m; ++idx)
-        phi.col(idx) = xs.col(m - idx);
-    if (p.estimateOffset)
-        phi.col(m + 1).setOnes();
-    const Mat r = phi.transpose() * phi;
-    const Vec theta = solveScaled(r, phi.transpose() * p.y);
+    Mat r = Mat::Zero(k, k);
+    Vec rhs = Vec::Zero(k);
+    Mat phi(kBlock, k);
+    std::vector<double> st(sz(n));
+    const Eigen::Index total = p.y.size();
+    for (Eigen::Index k0 = 0; k0 < total; k0 += kBlock) {
+        const Eigen::Index rows = std::min(kBlock, total - k0);
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            run.state(st.data());
+            run.advance();
+            for (int idx = 0; idx <= m; ++idx)
+                phi(i, idx) = st[sz(m - idx)];
+            if (p.estimateOffset)
+                phi(i, m + 1) = 1.0;
+        }
+        r.noalias() += phi.topRows(rows).transpose() * phi.topRows(rows);
+        rhs.noalias() += phi.topRows(rows).transpose() * p.y.segment(k0, rows);
+    }
+    const Vec theta = solveScaled(r, rhs);
     if (!theta.allFinite())
         return out;
     Poly bUnit(sz(m + 1));
@@ -237,8 +316,9 @@ Model projectNumerator(const Prepared& p, const Structure& s, const Poly& aSec, 
     Poly aBack;
     scaleTime(an, bUnit, 1.0 / t, &aBack, &out.b);
     out.c = p.estimateOffset ? theta(m + 1) : 0.0;
-    out.cost = (p.y - phi * theta).squaredNorm();
-    (void)n;
+    // |y - phi theta|^2 from the normal equations: good to rounding of |y|^2, enough to rank
+    // candidates; the final figures come from a fresh simulation.
+    out.cost = std::max(0.0, p.y2 - 2.0 * theta.dot(rhs) + theta.dot(r * theta));
     return out;
 }
 
@@ -250,15 +330,32 @@ std::optional<Poly> svfDenominator(const Prepared& p, const Structure& s, double
     Poly e{1.0};
     for (int i = 0; i < n; ++i)
         e = polyMul(e, Poly{1.0, 1.0});
-    const Mat yf = fohFilter(e, p.ts / t, p.y);
-    const RowMat us = zohStates(discretizeCompanion(e, p.ts / t, 0.0), p.u, nullptr);
+    FohRunner yRun(e, p.ts / t, p.y);
+    ZohRunner uRun(discretizeCompanion(e, p.ts / t, 0.0), p.u);
     const int k = n + m + 1;
-    Mat phi(p.y.size(), k);
-    for (int i = 1; i <= n; ++i)
-        phi.col(i - 1) = -yf.col(n - i);
-    for (int idx = 0; idx <= m; ++idx)
-        phi.col(n + idx) = us.col(m - idx);
-    const Vec theta = solveScaled(phi.transpose() * phi, phi.transpose() * yf.col(n));
+    Mat r = Mat::Zero(k, k);
+    Vec rhs = Vec::Zero(k);
+    Mat phi(kBlock, k);
+    Vec target(kBlock);
+    std::vector<double> ys(sz(n + 1)), us(sz(n));
+    const Eigen::Index total = p.y.size();
+    for (Eigen::Index k0 = 0; k0 < total; k0 += kBlock) {
+        const Eigen::Index rows = std::min(kBlock, total - k0);
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            yRun.state(ys.data());
+            uRun.state(us.data());
+            yRun.advance();
+            uRun.advance();
+            for (int a = 1; a <= n; ++a)
+                phi(i, a - 1) = -ys[sz(n - a)];
+            for (int idx = 0; idx <= m; ++idx)
+                phi(i, n + idx) = us[sz(m - idx)];
+            target(i) = ys[sz(n)];
+        }
+        r.noalias() += phi.topRows(rows).transpose() * phi.topRows(rows);
+        rhs.noalias() += phi.topRows(rows).transpose() * target.head(rows);
+    }
+    const Vec theta = solveScaled(r, rhs);
     if (!theta.allFinite())
         return std::nullopt;
     Poly aUnit(sz(n + 1), 1.0), bUnit(sz(m + 1)), a, b;
@@ -297,10 +394,10 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
         Poly an, bn;
         scaleTime(cur.a, cur.b, t, &an, &bn);
         const double tsn = p.ts / t;
-        const RowMat zs = zohStates(discretizeCompanion(polyMul(an, an), tsn, cur.tau / t),
-                                    p.u, nullptr);
+        ZohRunner zRun(discretizeCompanion(polyMul(an, an), tsn, cur.tau / t), p.u);
+        const Vec yShift = (p.y.array() - cur.c).matrix();
+        FohRunner yRun(an, tsn, yShift);
         const Mat xmap = statesOfA(an);
-        const Mat yf = fohFilter(an, tsn, (p.y.array() - cur.c).matrix());
         // Model output xhat = B/A u_d and its filtered derivatives s^i B/A^2 u_d.
         Mat xhatMap = Mat::Zero(n, 2 * n);
         Vec yhatRow = Vec::Zero(2 * n);
@@ -310,22 +407,42 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
             for (int i = 0; i < n; ++i)
                 xhatMap(i, i + j) += bn[sz(idx)];
         }
-        const Vec yhat = zs * yhatRow;
-        const double cost = (p.y.array() - cur.c - yhat.array()).matrix().squaredNorm();
-        cur.cost = cost;
-        if (cost < best.cost)
-            best = cur;
         const int k = n + m + 1;
         Mat map(k, 2 * n);
         for (int i = 1; i <= n; ++i)
             map.row(i - 1) = -xhatMap.row(n - i);
         for (int idx = 0; idx <= m; ++idx)
             map.row(n + idx) = xmap.row(m - idx);
-        const Mat zeta = zs * map.transpose();
-        Mat phi = zeta;
-        for (int i = 1; i <= n; ++i)
-            phi.col(i - 1) = -yf.col(n - i);
-        const Vec theta = solveScaled(zeta.transpose() * phi, zeta.transpose() * yf.col(n));
+        Mat r = Mat::Zero(k, k);
+        Vec rhs = Vec::Zero(k);
+        RowMat zBlk(kBlock, 2 * n);
+        Mat yBlk(kBlock, n + 1);
+        std::vector<double> ys(sz(n + 1));
+        double cost = 0.0;
+        const Eigen::Index total = p.y.size();
+        for (Eigen::Index k0 = 0; k0 < total; k0 += kBlock) {
+            const Eigen::Index rows = std::min(kBlock, total - k0);
+            for (Eigen::Index i = 0; i < rows; ++i) {
+                zRun.state(zBlk.row(i).data());
+                yRun.state(ys.data());
+                zRun.advance();
+                yRun.advance();
+                for (int c = 0; c <= n; ++c)
+                    yBlk(i, c) = ys[sz(c)];
+            }
+            const auto z = zBlk.topRows(rows);
+            const Mat zeta = z * map.transpose();
+            Mat phi = zeta;
+            for (int i = 1; i <= n; ++i)
+                phi.col(i - 1) = -yBlk.col(n - i).head(rows);
+            r.noalias() += zeta.transpose() * phi;
+            rhs.noalias() += zeta.transpose() * yBlk.col(n).head(rows);
+            cost += (yShift.segment(k0, rows) - z * yhatRow).squaredNorm();
+        }
+        cur.cost = cost;
+        if (cost < best.cost)
+            best = cur;
+        const Vec theta = solveScaled(r, rhs);
         if (iterations)
             ++*iterations;
         if (!theta.allFinite())
@@ -424,13 +541,22 @@ public:
         const double c = p_.estimateOffset ? th(count_ - 1) : 0.0;
         if (!th.allFinite())
             return kInf;
-        const RowMat xs = zohStates(discretizeCompanion(an, tsn_, tau), p_.u, nullptr);
-        Vec w(n);
-        w.setZero();
+        ZohRunner run(discretizeCompanion(an, tsn_, tau), p_.u);
+        Vec w = Vec::Zero(n);
         for (int idx = 0; idx <= m; ++idx)
             w(m - idx) = th(idx);
-        const double sse = (p_.y - (xs * w).array().matrix() - Vec::Constant(p_.y.size(), c))
-                               .squaredNorm();
+        std::vector<double> st(sz(n));
+        double sse = 0.0;
+        const Eigen::Index total = p_.y.size();
+        for (Eigen::Index k = 0; k < total; ++k) {
+            run.state(st.data());
+            run.advance();
+            double yhat = c;
+            for (int j = 0; j < n; ++j)
+                yhat += w(j) * st[sz(j)];
+            const double e = p_.y(k) - yhat;
+            sse += e * e;
+        }
         return std::isfinite(sse) ? sse : kInf;
     }
 
@@ -442,9 +568,7 @@ public:
             an[sz(i)] = th(m + i);
         const double tau = s_.delay ? th(m + 1 + n) : 0.0;
         const double c = p_.estimateOffset ? th(count_ - 1) : 0.0;
-        Vec ud;
-        const RowMat zs =
-            zohStates(discretizeCompanion(polyMul(an, an), tsn_, tau), p_.u, &ud);
+        ZohRunner run(discretizeCompanion(polyMul(an, an), tsn_, tau), p_.u);
         const Mat xmap = statesOfA(an);
         Mat map = Mat::Zero(count_, 2 * n);
         Vec yRow = Vec::Zero(2 * n);
@@ -462,15 +586,31 @@ public:
                     udInDelayColumn = -bj;
             }
         }
-        Mat jac = zs * map.transpose();
-        if (s_.delay && udInDelayColumn != 0.0)
-            jac.col(m + 1 + n) += udInDelayColumn * ud;
-        if (p_.estimateOffset)
-            jac.col(count_ - 1).setOnes();
-        const Vec r = p_.y - zs * yRow - Vec::Constant(p_.y.size(), c);
-        h->noalias() = jac.transpose() * jac;
-        g->noalias() = jac.transpose() * r;
-        return r.squaredNorm();
+        h->setZero(count_, count_);
+        g->setZero(count_);
+        RowMat zBlk(kBlock, 2 * n);
+        Vec udBlk(kBlock);
+        double sse = 0.0;
+        const Eigen::Index total = p_.y.size();
+        for (Eigen::Index k0 = 0; k0 < total; k0 += kBlock) {
+            const Eigen::Index rows = std::min(kBlock, total - k0);
+            for (Eigen::Index i = 0; i < rows; ++i) {
+                run.state(zBlk.row(i).data());
+                udBlk(i) = run.delayedInput();
+                run.advance();
+            }
+            const auto z = zBlk.topRows(rows);
+            Mat jac = z * map.transpose();
+            if (s_.delay && udInDelayColumn != 0.0)
+                jac.col(m + 1 + n) += udInDelayColumn * udBlk.head(rows);
+            if (p_.estimateOffset)
+                jac.col(count_ - 1).setOnes();
+            const Vec r = p_.y.segment(k0, rows) - z * yRow - Vec::Constant(rows, c);
+            h->noalias() += jac.transpose() * jac;
+            g->noalias() += jac.transpose() * r;
+            sse += r.squaredNorm();
+        }
+        return sse;
     }
 
     // Standard deviations in physical units (amplitude still normalized) from J'J.
@@ -525,14 +665,18 @@ LmOutcome levenbergMarquardt(const Prepared& p, const Structure& s, const Model&
     const int k = prob.count();
     Mat h(k, k);
     Vec g(k);
-    double f = prob.linearize(th, &h, &g);
+    prob.linearize(th, &h, &g);
+    // Costs are compared only with costs from the same simulation: the sensitivity pass
+    // rounds differently and would let noise-level "improvements" through.
+    double f = prob.cost(th);
     LmOutcome out;
     if (!std::isfinite(f)) {
         out.model = start;
         return out;
     }
-    // A fit this close to exact is at the rounding floor of the simulation.
-    const double floor = 1e-26 * std::max(p.yCentered2, 1e-300);
+    // A fit this close to exact (fit % = 100 - 1e-9) is at the rounding floor of the
+    // simulation.
+    const double floor = 1e-22 * std::max(p.yCentered2, 1e-300);
     double mu = 1e-4;
     int it = 0;
     for (; it < opt.maxIterations && f > floor; ++it) {
@@ -565,8 +709,11 @@ LmOutcome levenbergMarquardt(const Prepared& p, const Structure& s, const Model&
         for (int i = 0; i < k; ++i)
             step = std::max(step, std::fabs(next(i) - th(i)) / (std::fabs(th(i)) + 1e-9));
         const double drop = (f - fNext) / f;
+        if (std::getenv("PIEZO_LM_TRACE"))
+            std::fprintf(stderr, "LM %d f=%.3e fn=%.3e mu=%.1e step=%.1e\n", it, f, fNext, mu, step);
         th = next;
-        f = prob.linearize(th, &h, &g);
+        f = fNext;
+        prob.linearize(th, &h, &g);
         if (drop < 1e-12 || step < 1e-11) {
             ++it;
             break;
@@ -610,6 +757,7 @@ Prepared prepare(const IdentData& data, const Structure& s, const EstimationOpti
     p.u = (data.u.array() - p.uRest) / p.su;
     p.y = (data.y.array() - p.yRest) / p.sy;
     p.yCentered2 = (p.y.array() - p.y.mean()).matrix().squaredNorm();
+    p.y2 = p.y.squaredNorm();
     p.estimateOffset = opt.offset == OffsetMode::Estimate;
     p.maxDelay = opt.maxDelaySeconds >= 0.0 ? opt.maxDelaySeconds : 0.1 * double(n) * data.ts;
     return p;
@@ -674,7 +822,10 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
     // 1. Equation-error starts over a grid of filter bandwidths, judged by the output error.
     Model best;
     const double span = double(nSamples) * p.ts;
-    for (double lambda = 0.2 / p.ts; lambda > 1.0 / span; lambda /= 2.5) {
+    // From the slowest filter up; once two filters in a row are far worse than the best,
+    // faster ones only weight the noise more.
+    int worse = 0;
+    for (double lambda = 1.0 / span; lambda < 0.5 / p.ts && worse < 2; lambda *= 2.5) {
         checkCancel(options);
         const auto a = svfDenominator(p, structure, lambda);
         if (!a)
@@ -682,6 +833,7 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
         const Model m = projectNumerator(p, structure, *a, 0.0);
         if (m.cost < best.cost)
             best = m;
+        worse = m.cost > 3.0 * best.cost ? worse + 1 : 0;
     }
     if (!std::isfinite(best.cost)) {
         Poly a{1.0};
@@ -696,7 +848,7 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
     if (structure.delay) {
         Model atDelay = best;
         const double maxSamples = p.maxDelay / p.ts;
-        for (double samples = 0.25; samples <= maxSamples; samples *= std::sqrt(2.0)) {
+        for (double samples = 0.25; samples <= maxSamples; samples *= 2.0) {
             checkCancel(options);
             const Model m = projectNumerator(p, structure, best.a, samples * p.ts);
             if (m.cost < atDelay.cost)
@@ -708,9 +860,8 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
     // 4. Output-error refinement of everything at once.
     const LmOutcome lm = levenbergMarquardt(p, structure, best, options);
 
-    Model m = lm.model;
-    if (!std::isfinite(m.cost) || (std::isfinite(best.cost) && best.cost < m.cost))
-        m = best;
+    // LM only accepts steps that lower the exactly simulated cost of its start.
+    const Model m = std::isfinite(lm.model.cost) ? lm.model : best;
     TransferFunction g;
     g.den = m.a;
     g.num = m.b;

@@ -282,6 +282,17 @@ std::string formatNumber(double value, int digits) {
     return std::string(buf, res.ptr);
 }
 
+std::string formatFixed(double value, int decimals) {
+    if (!std::isfinite(value))
+        return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+    char buf[400];
+    const auto res =
+        std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
+    if (res.ec != std::errc())
+        return formatNumber(value);
+    return std::string(buf, res.ptr);
+}
+
 CompanionZoh discretizeCompanion(const std::vector<double>& den, double ts, double delay) {
     const int n = static_cast<int>(den.size()) - 1;
     if (n < 1)

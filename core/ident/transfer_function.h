@@ -46,6 +46,8 @@ std::vector<double> polynomialFromRoots(const std::vector<std::complex<double>>&
 // Locale-independent shortest-round-trip-ish text of a double with `digits` significant
 // digits (printf's %g is locale dependent once Qt has called setlocale).
 std::string formatNumber(double value, int digits = 6);
+// Locale-independent fixed-point text with `decimals` digits after the point.
+std::string formatFixed(double value, int decimals);
 
 // Exact ZOH discretization of the companion realization of 1/A(s) (A monic) with an input
 // delay: x[k+1] = phi x[k] + gOld u[k-d-1] + gNew u[k-d], where delay = (d + f) ts and the

@@ -8,16 +8,31 @@
 namespace piezo::plant {
 
 PiezoPlant::PiezoPlant(const PlantParams& params, double ts, std::uint64_t seed)
-    : params_(params), ts_(ts), dynamics_(params.dynamics, ts), rng_(seed) {
+    : params_(params), ts_(ts), dynamics_(params.dynamics, ts), rng_(seed),
+      hysteresis_(params.hysteresis) {
     if (params_.ampBandwidthHz > 0.0)
         ampAlpha_ = 1.0 - std::exp(-2.0 * M_PI * params_.ampBandwidthHz * ts_);
+    for (const auto& term : params_.creep) creepAlpha_.push_back(1.0 - std::exp(-ts_ / term.tau));
+    creepState_.assign(params_.creep.size(), 0.0);
     reset(0);
+}
+
+double PiezoPlant::shaped(double volts) {
+    const double h = hysteresis_.operators() > 0 ? hysteresis_.update(volts) : volts;
+    return h / firmware::kVoltsPerCode;
 }
 
 void PiezoPlant::reset(std::int32_t code) {
     ampVolts_ = firmware::codeToVolts(code);
-    dynamics_.reset(ampVolts_ / firmware::kVoltsPerCode);
-    counts_ = sense(dynamics_.output());
+    if (hysteresis_.operators() > 0) hysteresis_.reset(ampVolts_);
+    const double h = shaped(ampVolts_);
+    dynamics_.reset(h);
+    double y = dynamics_.output();
+    for (std::size_t i = 0; i < creepState_.size(); ++i) {
+        creepState_[i] = h;
+        y += params_.creep[i].gain * h;
+    }
+    counts_ = sense(y);
 }
 
 std::int32_t PiezoPlant::step(std::int32_t code) {
@@ -29,7 +44,12 @@ std::int32_t PiezoPlant::step(std::int32_t code) {
         next = std::clamp(next, ampVolts_ - maxStep, ampVolts_ + maxStep);
     }
     // The stack sees the amplifier output held over the period.
-    const double y = dynamics_.step(ampVolts_ / firmware::kVoltsPerCode);
+    const double h = shaped(ampVolts_);
+    double y = dynamics_.step(h);
+    for (std::size_t i = 0; i < creepState_.size(); ++i) {
+        creepState_[i] += creepAlpha_[i] * (h - creepState_[i]);
+        y += params_.creep[i].gain * creepState_[i];
+    }
     ampVolts_ = next;
     counts_ = sense(y);
     return counts_;
@@ -43,14 +63,63 @@ std::int32_t PiezoPlant::sense(double displacementCounts) {
 
 namespace {
 
+// Nonlinearities shared by the physical profiles: a hysteresis loop 12% of the stroke
+// wide over a full 0->150->0 V sweep (piezo makers' large-signal figure, 10-15%), and
+// creep of about 1.5% of a step per time decade between 0.1 s and 100 s, as three
+// first-order terms with time constants a decade apart.
+constexpr double kLoopWidth = 0.12;
+constexpr double kCreepPerDecade = 0.015;
+const std::vector<double> kCreepTaus = {0.3, 3.0, 30.0};
+
+// Least-squares slope of output on input over a full 0 -> 150 -> 0 V sweep: the loop
+// bends its branches, so this differs from the chord's unit slope by a few per cent.
+double sweepSlope(control::PrandtlIshlinskii model) {
+    model.reset(0.0);
+    double su = 0, sy = 0, suu = 0, suy = 0;
+    const int steps = 500;
+    for (int k = 0; k <= 2 * steps; ++k) {
+        const double u = firmware::kVoltMax * (k <= steps ? k : 2 * steps - k) / steps;
+        const double y = model.update(u);
+        su += u;
+        sy += y;
+        suu += u * u;
+        suy += u * y;
+    }
+    const double n = 2.0 * steps + 1.0;
+    return (n * suy - su * sy) / (n * suu - su * su);
+}
+
+const control::PrandtlIshlinskii& hysteresisLoop() {
+    static const control::PrandtlIshlinskii loop =
+        control::PrandtlIshlinskii::withLoopWidth(10, firmware::kVoltMax, kLoopWidth);
+    return loop;
+}
+
+void addNonlinearities(PlantParams& p) {
+    p.hysteresis = hysteresisLoop();
+    for (double tau : kCreepTaus) p.creep.push_back({tau, kCreepPerDecade});
+}
+
+// Divides a profile's steady-state gain between the linear part and the creep terms,
+// and corrects for the loop's bend, so that the steady state over a sweep has the
+// profile's slope: linear DC gain x (1 + creep share) x sweep slope = gain.
+double creepShare() { return kCreepPerDecade * static_cast<double>(kCreepTaus.size()); }
+double linearShare() {
+    static const double share = 1.0 / ((1.0 + creepShare()) * sweepSlope(hysteresisLoop()));
+    return share;
+}
+
 // The paper's eq. (1), rescaled so that its steady state is eq. (2): y = 1.3 u - 2634.6.
 PlantParams paperChannel(int channel, double noiseRmsCounts) {
     PlantParams p;
+    addNonlinearities(p);
     const double dcGainEq1 = 5.7117e-4 / 4.3183e-4;  // 1.32267
     // Channels differ slightly, as real stacks do: +-2% gain, +-3% time scale.
     const double gainSpread = 1.0 + 0.02 * std::sin(1.7 * channel);
     const double timeScale = 1.0 + 0.03 * std::cos(2.3 * channel);
-    const double k = (channel == 0 ? 1.0 : gainSpread) * 1.3 / dcGainEq1;
+    const double dcGain = (channel == 0 ? 1.0 : gainSpread) * 1.3;
+    const double k = dcGain * linearShare() / dcGainEq1;
+    for (auto& term : p.creep) term.gain *= dcGain * linearShare();
     const double a = (channel == 0 ? 1.0 : timeScale);
     // G(s/a) keeps the DC gain and scales every time constant by a.
     p.dynamics.num = {-0.024 * k / a, 5.7117e-4 * k / (a * a)};
@@ -63,15 +132,38 @@ PlantParams paperChannel(int channel, double noiseRmsCounts) {
     return p;
 }
 
+// A physically detailed stack: first mechanical resonance near 1 kHz with light
+// damping (zeta 0.05), millisecond response, the same gain, offset and nonlinearities.
+// Run it with a servo rate of 10 kHz to resolve the resonance.
+PlantParams stackChannel(int channel, double noiseRmsCounts) {
+    PlantParams p;
+    addNonlinearities(p);
+    const double fn = 1000.0 * (channel == 0 ? 1.0 : 1.0 + 0.04 * std::sin(1.3 * channel));
+    const double wn = 2.0 * M_PI * fn;
+    const double zeta = 0.05;
+    const double dcGain = 1.3;
+    const double k = dcGain * linearShare();
+    for (auto& term : p.creep) term.gain *= k;
+    p.dynamics.num = {k * wn * wn};
+    p.dynamics.den = {1.0, 2.0 * zeta * wn, wn * wn};
+    p.offsetCounts = -2634.6;
+    p.nmPerCount = 0.25;
+    p.noiseRmsCounts = noiseRmsCounts;
+    p.ampBandwidthHz = 20000.0;
+    p.ampSlewVoltsPerS = 1.0e5;
+    return p;
+}
+
 }  // namespace
 
 Profile makeProfile(const std::string& spec, int channelCount, double noiseRmsCounts,
                     std::string* error) {
     Profile profile;
-    if (spec == "paper") {
+    if (spec == "paper" || spec == "stack") {
         profile.name = spec;
         for (int c = 0; c < channelCount; ++c)
-            profile.channels.push_back(paperChannel(c, noiseRmsCounts));
+            profile.channels.push_back(spec == "paper" ? paperChannel(c, noiseRmsCounts)
+                                                       : stackChannel(c, noiseRmsCounts));
         return profile;
     }
     const std::string linearPrefix = "linear:";
@@ -93,7 +185,7 @@ Profile makeProfile(const std::string& spec, int channelCount, double noiseRmsCo
         for (int c = 0; c < channelCount; ++c) profile.channels.push_back(p);
         return profile;
     }
-    if (error) *error = "unknown profile '" + spec + "' (expected paper or linear:NUM/DEN[:DELAY])";
+    if (error) *error = "unknown profile '" + spec + "' (expected paper, stack or linear:NUM/DEN[:DELAY])";
     return profile;
 }
 

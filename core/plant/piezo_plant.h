@@ -1,7 +1,12 @@
 #pragma once
 // The physics of one piezo channel of the virtual PC/104: amplifier (slew and
-// bandwidth), the stack's linear dynamics, and the strain-gauge/TDC sensor (offset,
+// bandwidth), rate-independent hysteresis (Prandtl-Ishlinskii), the stack's linear
+// dynamics, creep (slow first-order terms), and the strain-gauge/TDC sensor (offset,
 // noise, integer counts). Stepped once per servo period; deterministic for a seed.
+//
+//   DAC -> amplifier -> hysteresis H -> linear G(s) ---+--> sensor -> counts
+//                                 \--> creep terms ----/
+#include "control/prandtl_ishlinskii.h"
 #include "ident/transfer_function.h"
 
 #include <cstdint>
@@ -20,6 +25,15 @@ struct PlantParams {
     double noiseRmsCounts = 0.0;    ///< white Gaussian sensor noise
     double ampBandwidthHz = 0.0;    ///< first-order amplifier bandwidth, 0 = ideal
     double ampSlewVoltsPerS = 0.0;  ///< amplifier slew limit, 0 = none
+    /// Hysteresis on the amplifier voltage (volts in, volts-equivalent out); an empty
+    /// model (no operators) means none.
+    control::PrandtlIshlinskii hysteresis;
+    /// Creep: first-order terms on the hysteresis output, gain in counts per code.
+    struct CreepTerm {
+        double tau = 1.0;
+        double gain = 0.0;
+    };
+    std::vector<CreepTerm> creep;
 };
 
 class PiezoPlant {
@@ -43,12 +57,17 @@ private:
     std::normal_distribution<double> noise_{0.0, 1.0};
     double ampVolts_ = 0.0;
     double ampAlpha_ = 1.0;  // exact first-order discretization of the amplifier
+    control::PrandtlIshlinskii hysteresis_;
+    std::vector<double> creepState_;
+    std::vector<double> creepAlpha_;
     std::int32_t counts_ = 0;
+
+    double shaped(double volts);  // hysteresis output in DAC-code units
 
     std::int32_t sense(double displacementCounts);
 };
 
-/// A named set of per-channel parameters: `paper`, `linear:NUM/DEN[:DELAY]`.
+/// A named set of per-channel parameters: `paper`, `stack`, `linear:NUM/DEN[:DELAY]`.
 struct Profile {
     std::string name;
     std::vector<PlantParams> channels;

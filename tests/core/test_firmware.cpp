@@ -24,6 +24,7 @@ struct Device {
 FirmwareConfig noiseless() {
     FirmwareConfig c;
     c.noiseRmsCounts = 0.0;
+    c.watchdogS = 0.0;  // these tests tick faster than wall time; the watchdog has its own
     return c;
 }
 
@@ -89,14 +90,64 @@ TEST(Firmware, SessionsHaveTheirOwnErrorQueues) {
     EXPECT_EQ(d.ask("SYST:ERR?").substr(0, 5), "-113,");
 }
 
-TEST(Firmware, PaperProfileSteadyStateFollowsEquationTwo) {
-    // y = 1.3 u - 2634.6 counts for DAC code u (paper eq. 2), channel 1 exactly.
-    Device d(noiseless());
-    d.ask("SOUR1:DAC 30000");
-    d.fw.tick(3000 * 1000);  // 3000 s of device time: > 9 settling times of eq. (1)
-    const double counts = std::stod(d.ask("MEAS1:COUN?"));
-    EXPECT_NEAR(counts, 1.3 * 30000 - 2634.6, 0.01 * 1.3 * 30000);
-    EXPECT_NEAR(std::stod(d.ask("SYST:TIME?")), 3000.0, 1e-6);
+TEST(Firmware, PaperProfileSweepFollowsEquationTwoWithATwelvePercentLoop) {
+    // Paper eq. (2): steady state y = 1.3 u - 2634.6 counts for DAC code u. A stepped
+    // 0 -> 65535 -> 0 sweep, 600 s per point (eq. (1) settles in ~322 s), on channel 1.
+    FirmwareConfig c = noiseless();
+    c.channels = 1;
+    Device d(c);
+    d.ask("SOUR1:SLEW 1e6");
+    std::vector<double> u, y;
+    const int points = 11;
+    for (int k = 0; k < 2 * points - 1; ++k) {
+        const int i = k < points ? k : 2 * points - 2 - k;
+        const int code = i * 65535 / (points - 1);
+        d.ask("SOUR1:DAC " + std::to_string(code));
+        d.fw.tick(600 * 1000);
+        u.push_back(code);
+        y.push_back(std::stod(d.ask("MEAS1:COUN?")));
+    }
+    // Least-squares line through both branches.
+    double su = 0, sy = 0, suu = 0, suy = 0;
+    const double n = static_cast<double>(u.size());
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        su += u[i];
+        sy += y[i];
+        suu += u[i] * u[i];
+        suy += u[i] * y[i];
+    }
+    const double slope = (n * suy - su * sy) / (n * suu - su * su);
+    EXPECT_NEAR(slope, 1.3, 0.013) << "eq. (2) slope within 1%";
+    // Hysteresis: at each code the descending branch lies above the ascending one.
+    double widest = 0;
+    for (int i = 1; i < points - 1; ++i) widest = std::max(widest, y[2 * points - 2 - i] - y[i]);
+    const double range = y[points - 1] - y[0];
+    EXPECT_GT(widest / range, 0.10);
+    EXPECT_LT(widest / range, 0.15);
+    EXPECT_NEAR(y[0], -2634.6, 0.01 * range) << "the sweep starts at eq. (2)'s offset";
+}
+
+TEST(Firmware, PaperProfileCreepsAfterAStep) {
+    // After a step the displacement keeps rising slowly: ~1.5% of the step per decade.
+    FirmwareConfig c = noiseless();
+    c.channels = 1;
+    c.profile = "stack";  // millisecond dynamics: what is left after 0.1 s is creep
+    Device d(c);
+    d.ask("SOUR1:SLEW 1e6");
+    d.ask("SOUR1:VOLT 100");
+    d.fw.tick(100);  // 0.1 s
+    const double y01 = std::stod(d.ask("MEAS1:COUN?"));
+    d.fw.tick(900);  // 1 s
+    const double y1 = std::stod(d.ask("MEAS1:COUN?"));
+    d.fw.tick(9000);  // 10 s
+    const double y10 = std::stod(d.ask("MEAS1:COUN?"));
+    d.fw.tick(290000);  // 300 s: settled
+    const double yEnd = std::stod(d.ask("MEAS1:COUN?"));
+    const double step = yEnd - (-2634.6);
+    EXPECT_GT(y1 - y01, 0.008 * step);
+    EXPECT_LT(y1 - y01, 0.025 * step);
+    EXPECT_GT(y10 - y1, 0.008 * step);
+    EXPECT_LT(y10 - y1, 0.025 * step);
 }
 
 TEST(Firmware, PaperProfileStepFirstDipsThroughTheRightHalfPlaneZero) {
@@ -125,6 +176,7 @@ TEST(Firmware, LinearProfileIsExactlyTheGivenTransferFunction) {
     FirmwareConfig c = noiseless();
     c.profile = "linear:2/1,1";  // 2/(s+1), time constant 1 s, gain 2 counts per code
     Device d(c);
+    d.ask("SOUR1:SLEW 1e6");
     d.ask("SOUR1:DAC 1000");
     d.fw.tick(1000);  // 1 s = one time constant
     const double expected = 2000.0 * (1.0 - std::exp(-1.0));

@@ -45,3 +45,58 @@ TEST(IdentEstimator, NoiseFreePaperStructuresAreRecovered) {
                     m.wallMs);
     }
 }
+
+// 30 dB white output noise, 20 seeds: the estimate fits the noisy data at least as well as
+// the true model (minus 0.1 point), and its reported standard deviations cover the truth.
+TEST(IdentEstimator, ThirtyDbNoiseFitAndCoverage) {
+    for (const auto& row : paperRows()) {
+        const IdentData clean = paperStep(row.model);
+        int covered = 0, total = 0;
+        double worstFitGap = 1e9;
+        for (unsigned seed = 1; seed <= 20; ++seed) {
+            IdentData noisy = clean;
+            noisy.y = addNoise(clean.y, 30.0, seed);
+            const IdentifiedModel m = estimate(noisy, row.structure);
+            const double truthFit = computeFigures(noisy.y, clean.y, 0).fitPercent;
+            worstFitGap = std::min(worstFitGap, m.figures.fitPercent - truthFit);
+            EXPECT_GE(m.figures.fitPercent, truthFit - 0.1)
+                << row.structure.label() << " seed " << seed;
+            std::vector<double> truth(row.model.num);
+            truth.insert(truth.end(), row.model.den.begin() + 1, row.model.den.end());
+            std::vector<double> est(m.model.num);
+            est.insert(est.end(), m.model.den.begin() + 1, m.model.den.end());
+            if (row.structure.delay) {
+                truth.push_back(row.model.delay);
+                est.push_back(m.model.delay);
+            }
+            ASSERT_EQ(est.size(), m.paramStd.size());
+            for (std::size_t i = 0; i < truth.size(); ++i) {
+                ++total;
+                if (std::fabs(est[i] - truth[i]) <= 3.0 * m.paramStd[i])
+                    ++covered;
+            }
+        }
+        std::printf("%-7s 30 dB: fit - truth fit >= %+.4f points, 3-sigma coverage %d/%d\n",
+                    row.structure.label().c_str(), worstFitGap, covered, total);
+        EXPECT_GE(covered, 0.95 * total) << row.structure.label();
+    }
+}
+
+// The delay is continuous: 1.37 samples is found as such, not rounded to 1.
+TEST(IdentEstimator, FractionalDelayIsRecovered) {
+    const double ts = 0.01;
+    const TransferFunction models[] = {
+        {{0.0499}, {1, 0.0373}, 1.37 * ts},
+        {{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 1.37 * ts},
+        {{8.3876e-4}, {1, 0.1161, 0.0149, 6.2622e-4}, 1.37 * ts},
+        {{20.0}, {1, 6.0, 10.0}, 1.37 * ts},
+    };
+    for (const auto& g : models) {
+        const IdentData data = paperStep(g, 30000, ts);
+        const Structure s{g.poles(), g.zeros(), true};
+        const IdentifiedModel m = estimate(data, s);
+        EXPECT_NEAR(m.model.delay / ts, 1.37, 0.05) << g.toString();
+        std::printf("%-7s delay %.5f samples (truth 1.37)\n", s.label().c_str(),
+                    m.model.delay / ts);
+    }
+}

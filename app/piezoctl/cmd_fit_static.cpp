@@ -1,0 +1,159 @@
+// piezoctl fit-static: the steady-state characteristic y = f(u) of section IV-A (eq. 2).
+#include "command.h"
+
+#include "data/csv.h"
+#include "ident/static_fit.h"
+#include "ident/transfer_function.h"
+
+#include <QCommandLineParser>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+using namespace piezo::ident;
+
+const char* const kUsage =
+    "usage: piezoctl fit-static --input sweep.csv [options]\n"
+    "\n"
+    "Least-squares polynomial y = f(u) through steady-state points; for an up-down sweep\n"
+    "also the ascending and descending branches and the hysteresis width.\n"
+    "\n"
+    "  --input FILE.csv   header row with columns u and y (other columns are ignored)\n"
+    "  --degree N         polynomial degree 1..5 (default 1, as eq. (2))\n"
+    "  --format F         table (default) or json\n"
+    "  --u-col/--y-col NAME   other column names\n";
+
+std::string equation(const std::vector<double>& c) {
+    std::string s = "y =";
+    const int deg = static_cast<int>(c.size()) - 1;
+    bool first = true;
+    for (int i = 0; i <= deg; ++i) {
+        const int power = deg - i;
+        const double v = c[static_cast<std::size_t>(i)];
+        s += first ? (v < 0 ? " -" : " ") : (v < 0 ? " - " : " + ");
+        s += formatNumber(std::fabs(v), 8);
+        if (power >= 1)
+            s += " u";
+        if (power >= 2)
+            s += "^" + std::to_string(power);
+        first = false;
+    }
+    return s;
+}
+
+QJsonObject fitJson(const PolynomialFit& f) {
+    QJsonArray c;
+    for (double v : f.coefficients)
+        c.append(v);
+    QJsonObject o;
+    o.insert(QStringLiteral("coefficients"), c);
+    o.insert(QStringLiteral("r_squared"), f.rSquared);
+    o.insert(QStringLiteral("rmse"), f.rmse);
+    o.insert(QStringLiteral("samples"), f.samples);
+    o.insert(QStringLiteral("u_min"), f.uMin);
+    o.insert(QStringLiteral("u_max"), f.uMax);
+    return o;
+}
+
+int runFitStatic(const QStringList& args, piezoctl::CommandIo& io) {
+    QCommandLineParser parser;
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    const QCommandLineOption input(QStringLiteral("input"), {}, QStringLiteral("file"));
+    const QCommandLineOption degree(QStringLiteral("degree"), {}, QStringLiteral("n"),
+                                    QStringLiteral("1"));
+    const QCommandLineOption format(QStringLiteral("format"), {}, QStringLiteral("f"),
+                                    QStringLiteral("table"));
+    const QCommandLineOption uCol(QStringLiteral("u-col"), {}, QStringLiteral("name"),
+                                  QStringLiteral("u"));
+    const QCommandLineOption yCol(QStringLiteral("y-col"), {}, QStringLiteral("name"),
+                                  QStringLiteral("y"));
+    const QCommandLineOption help(QStringList{QStringLiteral("help"), QStringLiteral("h")}, {});
+    parser.addOptions({input, degree, format, uCol, yCol, help});
+    if (!parser.parse(QStringList{QStringLiteral("piezoctl fit-static")} + args)) {
+        io.err << "piezoctl fit-static: " << parser.errorText() << "\n";
+        return 2;
+    }
+    if (parser.isSet(help)) {
+        io.out << kUsage;
+        return 0;
+    }
+    if (!parser.isSet(input)) {
+        io.err << "piezoctl fit-static: --input sweep.csv is required (see --help)\n";
+        return 2;
+    }
+    bool ok = false;
+    const int deg = parser.value(degree).toInt(&ok);
+    if (!ok || deg < 1 || deg > 5) {
+        io.err << "piezoctl fit-static: --degree must be 1 to 5, not '" << parser.value(degree)
+               << "'\n";
+        return 2;
+    }
+    const QString fmt = parser.value(format);
+    if (fmt != QLatin1String("table") && fmt != QLatin1String("json")) {
+        io.err << "piezoctl fit-static: --format must be table or json, not '" << fmt << "'\n";
+        return 2;
+    }
+    std::string err;
+    const std::string path = parser.value(input).toStdString();
+    const auto csv = piezo::data::readCsvColumns(
+        path, {{parser.value(uCol).toStdString(), true}, {parser.value(yCol).toStdString(), true}},
+        &err);
+    if (!csv) {
+        io.err << QString::fromStdString(err) << "\n";
+        return 2;
+    }
+    const auto& uv = csv->values[0];
+    const auto& yv = csv->values[1];
+    const Eigen::VectorXd u =
+        Eigen::Map<const Eigen::VectorXd>(uv.data(), static_cast<Eigen::Index>(uv.size()));
+    const Eigen::VectorXd y =
+        Eigen::Map<const Eigen::VectorXd>(yv.data(), static_cast<Eigen::Index>(yv.size()));
+    StaticFit fit;
+    try {
+        fit = fitSteadyState(u, y, deg);
+    } catch (const std::invalid_argument& e) {
+        io.err << QString::fromStdString(path) << ": " << e.what() << "\n";
+        return 2;
+    }
+    if (fmt == QLatin1String("json")) {
+        QJsonObject o = fitJson(fit.all);
+        o.insert(QStringLiteral("degree"), deg);
+        o.insert(QStringLiteral("has_branches"), fit.hasBranches);
+        if (fit.hasBranches) {
+            o.insert(QStringLiteral("ascending"), fitJson(fit.ascending));
+            o.insert(QStringLiteral("descending"), fitJson(fit.descending));
+            o.insert(QStringLiteral("hysteresis_percent"), fit.hysteresisPercent);
+            o.insert(QStringLiteral("hysteresis_at_u"), fit.hysteresisAtU);
+        }
+        io.out << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented));
+        return 0;
+    }
+    auto line = [&](const char* name, const PolynomialFit& f) {
+        io.out << QString::fromLatin1(name).leftJustified(12)
+               << QString::fromStdString(equation(f.coefficients)) << "   R^2 "
+               << QString::fromStdString(formatFixed(f.rSquared, 6)) << "   RMSE "
+               << QString::fromStdString(formatNumber(f.rmse, 5)) << "   (" << f.samples
+               << " points)\n";
+    };
+    line("all", fit.all);
+    if (fit.hasBranches) {
+        line("ascending", fit.ascending);
+        line("descending", fit.descending);
+        io.out << "hysteresis  " << QString::fromStdString(formatFixed(fit.hysteresisPercent, 2))
+               << "% of the output range (widest at u = "
+               << QString::fromStdString(formatNumber(fit.hysteresisAtU, 6)) << ")\n";
+    } else {
+        io.out << "hysteresis  not measured: the sweep does not go both up and down\n";
+    }
+    return 0;
+}
+
+const piezoctl::CommandRegistrar reg{"fit-static", "steady-state polynomial y = f(u), hysteresis",
+                                     runFitStatic};
+
+}  // namespace

@@ -1,0 +1,144 @@
+// piezoctl simulate-pid: the closed-loop step (or ramp, triangle, sine) response of a
+// model under the PID, with its metrics and margins, as JSON or CSV.
+#include "command.h"
+#include "control/cli_support.h"
+#include "control/closed_loop.h"
+#include "control/loop_analysis.h"
+#include "control/tuning.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace piezo;
+
+const char* const kUsage =
+    "usage: piezoctl simulate-pid --model MODEL [--delay S] --kp KP --ki KI --kd KD [--n N]\n"
+    "         [--b B] [--c C] [--ts S] [--setpoint R] [--duration S]\n"
+    "         [--reference step|ramp|triangle|sine] [--period S]\n"
+    "         [--u-min U] [--u-max U] [--slew U_PER_S] [--format json|csv]\n"
+    "MODEL: NUM/DEN[:DELAY] (comma-separated, highest power of s first, time in s), or a\n"
+    "JSON file from `piezoctl identify --format json` (its recommended model).\n"
+    "Defaults: n 100 rad/s, b = c = 1 (C(s) = kp + ki/s + kd s/(1+s/n) on the error, the\n"
+    "form of the paper's gains), ts 0.01 s, setpoint 1, duration long enough to settle,\n"
+    "output unlimited.\n";
+
+QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+
+int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
+    if (qargs.contains(QLatin1String("--help"))) {
+        io.out << kUsage;
+        return 0;
+    }
+    std::vector<std::string> args;
+    for (const QString& a : qargs)
+        args.push_back(a.toStdString());
+    std::map<std::string, std::string> opt;
+    std::string err;
+    auto fail = [&](const std::string& why) {
+        io.err << "piezoctl simulate-pid: " << QString::fromStdString(why) << "\n";
+        return 2;
+    };
+    if (!control::parseLongOptions(args,
+                                   {"model", "delay", "kp", "ki", "kd", "n", "b", "c", "ts",
+                                    "setpoint", "duration", "reference", "period", "u-min",
+                                    "u-max", "slew", "format"},
+                                   &opt, &err))
+        return fail(err);
+    for (const char* required : {"model", "kp", "ki", "kd"})
+        if (!opt.count(required))
+            return fail(std::string("--") + required + " is required");
+
+    auto g = control::modelFromArgument(opt["model"], &err);
+    if (!g)
+        return fail("bad model: " + err);
+    double delay = 0, ts = 0, setpoint = 0, duration = 0, period = 0, uMin = 0, uMax = 0,
+           slew = 0;
+    control::PidGains gains;
+    const double inf = control::LoopOptions::inf;
+    if (!control::numberOption(opt, "delay", g->delay, &delay, &err) ||
+        !control::numberOption(opt, "kp", 0, &gains.kp, &err) ||
+        !control::numberOption(opt, "ki", 0, &gains.ki, &err) ||
+        !control::numberOption(opt, "kd", 0, &gains.kd, &err) ||
+        !control::numberOption(opt, "n", 100, &gains.n, &err) ||
+        !control::numberOption(opt, "b", 1, &gains.b, &err) ||
+        !control::numberOption(opt, "c", 1, &gains.c, &err) ||
+        !control::numberOption(opt, "ts", 0.01, &ts, &err) ||
+        !control::numberOption(opt, "setpoint", 1, &setpoint, &err) ||
+        !control::numberOption(opt, "duration", 0, &duration, &err) ||
+        !control::numberOption(opt, "period", 0, &period, &err) ||
+        !control::numberOption(opt, "u-min", -inf, &uMin, &err) ||
+        !control::numberOption(opt, "u-max", inf, &uMax, &err) ||
+        !control::numberOption(opt, "slew", 0, &slew, &err))
+        return fail(err);
+    if (opt.count("u-min") && !std::isfinite(uMin))
+        return fail("--u-min must be finite");
+    if (!(delay >= 0))
+        return fail("--delay must be >= 0 s");
+    g->delay = delay;
+    if (const std::string why = control::validatePidGains(gains); !why.empty())
+        return fail("bad gains: " + why);
+    if (!(ts > 0))
+        return fail("--ts must be > 0 s");
+    const control::PidLimits limits{uMin, uMax, slew};
+    if (const std::string why = control::validatePidLimits(limits); !why.empty())
+        return fail(why);
+    const std::string format = opt.count("format") ? opt["format"] : "json";
+    if (format != "json" && format != "csv")
+        return fail("--format must be json or csv");
+
+    control::LoopOptions lo;
+    lo.ts = ts;
+    lo.limits = limits;
+    lo.reference.amplitude = setpoint;
+    const std::string shape = opt.count("reference") ? opt["reference"] : "step";
+    if (shape == "step") {
+        lo.reference.shape = control::ReferenceShape::Step;
+    } else if (shape == "ramp") {
+        lo.reference.shape = control::ReferenceShape::Ramp;
+    } else if (shape == "triangle" || shape == "sine") {
+        lo.reference.shape = shape == "sine" ? control::ReferenceShape::Sine
+                                             : control::ReferenceShape::Triangle;
+        if (!(period > 0))
+            return fail("--reference " + shape + " needs --period > 0 s");
+        lo.reference.period = period;
+    } else {
+        return fail("--reference must be step, ramp, triangle or sine");
+    }
+    if (opt.count("duration") && !(duration > 0))
+        return fail("--duration must be > 0 s");
+    lo.duration = duration > 0 ? duration : control::suggestedStepDuration(*g, gains);
+    const double maxSamples = 5e6;
+    if (lo.duration / ts > maxSamples)
+        return fail("--duration / --ts gives more than 5e6 samples; choose a larger --ts");
+
+    const control::LoopResponse r = control::simulateClosedLoop(*g, gains, lo);
+    if (format == "csv") {
+        io.out << "t,r,y,u\n";
+        for (Eigen::Index k = 0; k < r.t.size(); ++k)
+            io.out << QString::fromStdString(ident::formatNumber(r.t(k), 12)) << ','
+                   << QString::fromStdString(ident::formatNumber(r.r(k), 12)) << ','
+                   << QString::fromStdString(ident::formatNumber(r.y(k), 12)) << ','
+                   << QString::fromStdString(ident::formatNumber(r.u(k), 12)) << '\n';
+        return 0;
+    }
+    const control::StepMetrics m = control::stepMetrics(r);
+    const control::LoopMargins margins =
+        control::loopMargins(control::sampledLoopModel(*g, ts), gains);
+    QJsonObject o;
+    for (const auto& [key, value] : control::loopFigures(m, margins))
+        o.insert(QString::fromStdString(key), number(value));
+    o.insert(QStringLiteral("stable"), margins.stable);
+    io.out << QJsonDocument(o).toJson(QJsonDocument::Indented);
+    return 0;
+}
+
+const piezoctl::CommandRegistrar reg{"simulate-pid", "closed-loop response of a model under a PID",
+                                     runSimulatePid};
+
+}  // namespace

@@ -1,0 +1,77 @@
+#include "ident/record_csv.h"
+
+#include "data/csv.h"
+
+#include <cmath>
+
+namespace piezo::ident {
+
+namespace {
+
+std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
+                                  const std::string& source, const RecordColumns& columns,
+                                  std::string* error) {
+    if (!csv)
+        return std::nullopt;
+    std::string dummy;
+    std::string& err = error ? *error : dummy;
+    const auto& uv = csv->values[1];
+    const auto& yv = csv->values[2];
+    const std::size_t n = uv.size();
+    if (n < 2) {
+        err = source + ": " + std::to_string(n) + " data rows; at least 2 are needed";
+        return std::nullopt;
+    }
+    IdentData d;
+    d.u = Eigen::Map<const Eigen::VectorXd>(uv.data(), static_cast<Eigen::Index>(n));
+    d.y = Eigen::Map<const Eigen::VectorXd>(yv.data(), static_cast<Eigen::Index>(n));
+    if (columns.ts) {
+        if (!(*columns.ts > 0.0) || !std::isfinite(*columns.ts)) {
+            err = source + ": the sample time " + formatNumber(*columns.ts) +
+                  " s is not a positive number of seconds";
+            return std::nullopt;
+        }
+        d.ts = *columns.ts;
+        return d;
+    }
+    const auto& tv = csv->values[0];
+    const std::string col = "column '" + columns.t + "'";
+    for (std::size_t k = 1; k < n; ++k)
+        if (!(tv[k] > tv[k - 1])) {
+            err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": time " +
+                  formatNumber(tv[k], 10) + " is not after the previous row's " +
+                  formatNumber(tv[k - 1], 10) + " (time must increase)";
+            return std::nullopt;
+        }
+    const double ts = (tv[n - 1] - tv[0]) / double(n - 1);
+    for (std::size_t k = 1; k < n; ++k) {
+        const double step = tv[k] - tv[k - 1];
+        if (std::fabs(step - ts) > kMaxSampleJitter * ts) {
+            err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": step " +
+                  formatNumber(step, 6) + " s differs from the mean sample time " +
+                  formatNumber(ts, 6) + " s by more than 1% (uneven sampling)";
+            return std::nullopt;
+        }
+    }
+    d.ts = ts;
+    return d;
+}
+
+std::vector<data::ColumnRequest> requests(const RecordColumns& c) {
+    return {{c.t, !c.ts.has_value()}, {c.u, true}, {c.y, true}};
+}
+
+}  // namespace
+
+std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColumns& columns,
+                                       std::string* error) {
+    return toRecord(data::readCsvColumns(path, requests(columns), error), path, columns, error);
+}
+
+std::optional<IdentData> parseRecordCsv(const std::string& text, const std::string& source,
+                                        const RecordColumns& columns, std::string* error) {
+    return toRecord(data::parseCsvColumns(text, source, requests(columns), error), source,
+                    columns, error);
+}
+
+}  // namespace piezo::ident

@@ -1,0 +1,243 @@
+#include "ident/table_io.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonValue>
+
+#include <algorithm>
+#include <cmath>
+
+namespace piezo::ident {
+
+namespace {
+
+QJsonArray numbers(const std::vector<double>& v) {
+    QJsonArray a;
+    for (double x : v)
+        a.append(x);
+    return a;
+}
+
+QJsonArray complexes(const std::vector<std::complex<double>>& v) {
+    QJsonArray a;
+    for (const auto& z : v)
+        a.append(QJsonArray{z.real(), z.imag()});
+    return a;
+}
+
+// JSON has no infinity: an infinite DC gain (an integrator) is written as null.
+QJsonValue finiteOrNull(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+
+std::string padRight(std::string s, std::size_t w) {
+    if (s.size() < w)
+        s.append(w - s.size(), ' ');
+    return s;
+}
+
+std::string sci(double v) { return formatNumber(v, 5); }
+
+std::string joinSpace(const std::vector<double>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i)
+        s += (i ? " " : "") + formatNumber(v[i], 12);
+    return s;
+}
+
+}  // namespace
+
+QJsonObject tableToJson(const ModelTable& t) {
+    QJsonObject root;
+    root.insert(QStringLiteral("samples"), t.samples);
+    root.insert(QStringLiteral("ts"), t.ts);
+    root.insert(QStringLiteral("recommended"), t.recommended);
+    QJsonArray models;
+    for (std::size_t i = 0; i < t.models.size(); ++i) {
+        const IdentifiedModel& m = t.models[i];
+        QJsonObject o;
+        o.insert(QStringLiteral("poles"), m.structure.poles);
+        o.insert(QStringLiteral("zeros"), m.structure.zeros);
+        o.insert(QStringLiteral("delay"), m.structure.delay);
+        o.insert(QStringLiteral("num"), numbers(m.model.num));
+        o.insert(QStringLiteral("den"), numbers(m.model.den));
+        o.insert(QStringLiteral("delay_s"), m.model.delay);
+        o.insert(QStringLiteral("fit_percent"), m.figures.fitPercent);
+        o.insert(QStringLiteral("mse"), m.figures.mse);
+        o.insert(QStringLiteral("fpe"), finiteOrNull(m.figures.fpe));
+        o.insert(QStringLiteral("aic"), m.figures.aic);
+        o.insert(QStringLiteral("bic"), m.figures.bic);
+        o.insert(QStringLiteral("stable"), m.stable);
+        o.insert(QStringLiteral("dc_gain"), finiteOrNull(m.model.dcGain()));
+        o.insert(QStringLiteral("pole_values"), complexes(m.model.poleValues()));
+        o.insert(QStringLiteral("zero_values"), complexes(m.model.zeroValues()));
+        QJsonArray sd;
+        for (double v : m.paramStd)
+            sd.append(finiteOrNull(v));
+        o.insert(QStringLiteral("param_std"), sd);
+        o.insert(QStringLiteral("ms"), m.wallMs);
+        if (t.validation.size() == t.models.size())
+            o.insert(QStringLiteral("validation_fit_percent"), t.validation[i].fitPercent);
+        models.append(o);
+    }
+    root.insert(QStringLiteral("models"), models);
+    return root;
+}
+
+QByteArray tableToJsonText(const ModelTable& t) {
+    return QJsonDocument(tableToJson(t)).toJson(QJsonDocument::Indented);
+}
+
+std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* error) {
+    std::string dummy;
+    std::string& err = error ? *error : dummy;
+    auto fail = [&](const std::string& what) {
+        err = what;
+        return std::nullopt;
+    };
+    ModelTable t;
+    if (!root.value(QStringLiteral("samples")).isDouble() ||
+        !root.value(QStringLiteral("ts")).isDouble() ||
+        !root.value(QStringLiteral("models")).isArray())
+        return fail("The table needs numeric \"samples\" and \"ts\" and a \"models\" array.");
+    t.samples = root.value(QStringLiteral("samples")).toInt();
+    t.ts = root.value(QStringLiteral("ts")).toDouble();
+    t.recommended = root.value(QStringLiteral("recommended")).toInt(-1);
+    const QJsonArray models = root.value(QStringLiteral("models")).toArray();
+    bool validated = !models.isEmpty();
+    for (int i = 0; i < models.size(); ++i) {
+        const QJsonObject o = models[i].toObject();
+        const std::string at = "Model " + std::to_string(i) + ": ";
+        for (const char* key : {"poles", "zeros", "delay_s", "fit_percent", "mse", "aic", "bic"})
+            if (!o.value(QLatin1String(key)).isDouble())
+                return fail(at + "\"" + key + "\" is missing or not a number.");
+        for (const char* key : {"num", "den"})
+            if (!o.value(QLatin1String(key)).isArray())
+                return fail(at + "\"" + key + "\" is missing or not an array.");
+        IdentifiedModel m;
+        m.structure.poles = o.value(QStringLiteral("poles")).toInt();
+        m.structure.zeros = o.value(QStringLiteral("zeros")).toInt();
+        m.structure.delay = o.value(QStringLiteral("delay")).toBool();
+        for (const auto& v : o.value(QStringLiteral("num")).toArray())
+            m.model.num.push_back(v.toDouble());
+        for (const auto& v : o.value(QStringLiteral("den")).toArray())
+            m.model.den.push_back(v.toDouble());
+        m.model.delay = o.value(QStringLiteral("delay_s")).toDouble();
+        if (static_cast<int>(m.model.den.size()) != m.structure.poles + 1 ||
+            static_cast<int>(m.model.num.size()) != m.structure.zeros + 1)
+            return fail(at + "\"num\" and \"den\" do not match \"poles\" and \"zeros\".");
+        for (const auto& v : o.value(QStringLiteral("param_std")).toArray())
+            m.paramStd.push_back(v.isDouble() ? v.toDouble()
+                                              : std::numeric_limits<double>::infinity());
+        m.figures.samples = t.samples;
+        m.figures.fitPercent = o.value(QStringLiteral("fit_percent")).toDouble();
+        m.figures.mse = o.value(QStringLiteral("mse")).toDouble();
+        m.figures.aic = o.value(QStringLiteral("aic")).toDouble();
+        m.figures.bic = o.value(QStringLiteral("bic")).toDouble();
+        // d and AICc are not in the schema; the offset is estimated by default, so d follows
+        // from AIC = N ln(mse) + 2 d + N (ln 2 pi + 1).
+        const double n = t.samples;
+        const double gauss = n * (std::log(2.0 * M_PI) + 1.0);
+        const double d = std::round((m.figures.aic - n * std::log(m.figures.mse) - gauss) / 2.0);
+        m.figures.parameters = std::isfinite(d) ? static_cast<int>(d) : m.structure.parameterCount();
+        m.figures.fpe = o.value(QStringLiteral("fpe")).toDouble(
+            std::numeric_limits<double>::infinity());
+        m.figures.aicc = n - m.figures.parameters - 1 > 0
+                             ? m.figures.aic + 2.0 * m.figures.parameters *
+                                                   (m.figures.parameters + 1) /
+                                                   (n - m.figures.parameters - 1)
+                             : std::numeric_limits<double>::infinity();
+        m.stable = o.value(QStringLiteral("stable")).toBool(m.model.isStable());
+        m.minimumPhase = m.model.isMinimumPhase();
+        m.wallMs = o.value(QStringLiteral("ms")).toDouble();
+        validated = validated && o.value(QStringLiteral("validation_fit_percent")).isDouble();
+        t.models.push_back(m);
+    }
+    if (validated)
+        for (const auto& v : models) {
+            FitFigures f;
+            f.fitPercent = v.toObject().value(QStringLiteral("validation_fit_percent")).toDouble();
+            t.validation.push_back(f);
+        }
+    if (t.recommended < -1 || t.recommended >= static_cast<int>(t.models.size()))
+        return fail("\"recommended\" is not the index of a model.");
+    return t;
+}
+
+std::string tableToText(const ModelTable& t) {
+    const bool validated = t.validation.size() == t.models.size() && !t.models.empty();
+    std::size_t gWidth = 4;
+    for (const auto& m : t.models)
+        gWidth = std::max(gWidth, m.model.toString().size());
+    std::string out;
+    out += padRight("#", 4) + padRight("Poles", 7) + padRight("Zeros", 7) +
+           padRight("Delay", 11) + padRight("G(s)", gWidth + 2) + padRight("Fit %", 9) +
+           (validated ? padRight("Val. fit %", 12) : "") + padRight("MSE", 13) +
+           padRight(criterionName(t.criterion), 14) + "Flags\n";
+    for (std::size_t i = 0; i < t.models.size(); ++i) {
+        const IdentifiedModel& m = t.models[i];
+        std::string flags;
+        if (static_cast<int>(i) == t.recommended)
+            flags += "recommended ";
+        if (!m.stable)
+            flags += "unstable ";
+        if (!m.minimumPhase)
+            flags += "non-minimum-phase ";
+        if (!flags.empty())
+            flags.pop_back();
+        const std::string delay =
+            m.structure.delay ? formatNumber(m.model.delay, 4) + " s" : std::string("no");
+        out += padRight(std::to_string(i + 1), 4) +
+               padRight(std::to_string(m.structure.poles), 7) +
+               padRight(std::to_string(m.structure.zeros), 7) + padRight(delay, 11) +
+               padRight(m.model.toString(), gWidth + 2) +
+               padRight(formatFixed(m.figures.fitPercent, 2), 9) +
+               (validated ? padRight(formatFixed(t.validation[i].fitPercent, 2), 12) : "") +
+               padRight(sci(m.figures.mse), 13) +
+               padRight(formatFixed(criterionValue(m.figures, t.criterion), 1), 14) + flags +
+               "\n";
+    }
+    auto ranking = [&](const std::vector<int>& order) {
+        std::string s;
+        for (std::size_t k = 0; k < order.size(); ++k)
+            s += (k ? " > " : "") + t.models[static_cast<std::size_t>(order[k])].structure.label();
+        return s;
+    };
+    out += "\nRanked by fit" + std::string(validated ? " (validation)" : "") + ": " +
+           ranking(t.byFit) + "\n";
+    out += "Ranked by " + std::string(criterionName(t.criterion)) + ": " + ranking(t.byCriterion) +
+           "\n";
+    if (t.recommended >= 0)
+        out += "Recommended: #" + std::to_string(t.recommended + 1) + " " +
+               t.models[static_cast<std::size_t>(t.recommended)].structure.label() + ". " +
+               t.reason + "\n";
+    else
+        out += "Recommended: none. " + t.reason + "\n";
+    out += std::to_string(t.samples) + " samples at " + formatNumber(t.ts) + " s, " +
+           formatFixed(t.wallMs, 0) + " ms" + (t.cancelled ? " (cancelled)" : "") + "\n";
+    return out;
+}
+
+std::string tableToCsv(const ModelTable& t) {
+    const bool validated = t.validation.size() == t.models.size() && !t.models.empty();
+    std::string out =
+        "index,poles,zeros,delay,num,den,delay_s,fit_percent,mse,fpe,aic,aicc,bic,stable,"
+        "minimum_phase,dc_gain,param_std,ms,recommended";
+    out += validated ? ",validation_fit_percent\n" : "\n";
+    for (std::size_t i = 0; i < t.models.size(); ++i) {
+        const IdentifiedModel& m = t.models[i];
+        const FitFigures& f = m.figures;
+        out += std::to_string(i) + "," + std::to_string(m.structure.poles) + "," +
+               std::to_string(m.structure.zeros) + "," + (m.structure.delay ? "true" : "false") +
+               "," + joinSpace(m.model.num) + "," + joinSpace(m.model.den) + "," +
+               formatNumber(m.model.delay, 12) + "," + formatNumber(f.fitPercent, 10) + "," +
+               formatNumber(f.mse, 10) + "," + formatNumber(f.fpe, 10) + "," +
+               formatNumber(f.aic, 10) + "," + formatNumber(f.aicc, 10) + "," +
+               formatNumber(f.bic, 10) + "," + (m.stable ? "true" : "false") + "," +
+               (m.minimumPhase ? "true" : "false") + "," + formatNumber(m.model.dcGain(), 10) +
+               "," + joinSpace(m.paramStd) + "," + formatFixed(m.wallMs, 1) + "," +
+               (static_cast<int>(i) == t.recommended ? "true" : "false");
+        out += validated ? "," + formatNumber(t.validation[i].fitPercent, 10) + "\n" : "\n";
+    }
+    return out;
+}
+
+}  // namespace piezo::ident

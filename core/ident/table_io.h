@@ -1,0 +1,31 @@
+#pragma once
+// Model tables as JSON (the schema of issue 4, shared by piezoctl, the GUI and
+// `piezoctl run identify`), as a TABLE I-like text table, and as CSV.
+#include "ident/model_table.h"
+
+#include <QByteArray>
+#include <QJsonObject>
+
+#include <optional>
+#include <string>
+
+namespace piezo::ident {
+
+// {"samples": N, "ts": ..., "recommended": INDEX (-1 for none), "models": [{"poles",
+// "zeros", "delay", "num", "den", "delay_s", "fit_percent", "mse", "fpe", "aic", "bic",
+// "stable", "dc_gain", "pole_values", "zero_values", "param_std", "ms"}, ...]}. num and den
+// highest power of s first, den monic, time in seconds. A validated table adds
+// "validation_fit_percent" to each model; nothing else is added.
+QJsonObject tableToJson(const ModelTable& table);
+QByteArray tableToJsonText(const ModelTable& table);
+// Reads what tableToJson wrote (figures not in the schema, such as AICc, are recomputed
+// from mse, samples and the parameter count). Returns std::nullopt and one sentence naming
+// the model index and key for a bad document.
+std::optional<ModelTable> tableFromJson(const QJsonObject& json, std::string* error);
+
+// The paper's TABLE I layout with G(s) written out, the rankings and the recommendation.
+std::string tableToText(const ModelTable& table);
+// One header line and one line per model; coefficient lists are space-separated in a cell.
+std::string tableToCsv(const ModelTable& table);
+
+}  // namespace piezo::ident

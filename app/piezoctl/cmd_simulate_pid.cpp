@@ -28,7 +28,9 @@ const char* const kUsage =
     "form of the paper's gains), ts 0.01 s, setpoint 1, duration long enough to settle,\n"
     "output unlimited.\n";
 
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+QJsonValue number(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
 
 int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (qargs.contains(QLatin1String("--help"))) {
@@ -44,11 +46,11 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
         io.err << "piezoctl simulate-pid: " << QString::fromStdString(why) << "\n";
         return 2;
     };
-    if (!control::parseLongOptions(args,
-                                   {"model", "delay", "kp", "ki", "kd", "n", "b", "c", "ts",
-                                    "setpoint", "duration", "reference", "period", "u-min",
-                                    "u-max", "slew", "format"},
-                                   &opt, &err))
+    if (!control::parseLongOptions(
+            args,
+            {"model", "delay", "kp", "ki", "kd", "n", "b", "c", "ts", "setpoint", "duration",
+             "reference", "period", "u-min", "u-max", "slew", "format"},
+            &opt, &err))
         return fail(err);
     for (const char* required : {"model", "kp", "ki", "kd"})
         if (!opt.count(required))
@@ -57,8 +59,7 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     auto g = control::modelFromArgument(opt["model"], &err);
     if (!g)
         return fail("bad model: " + err);
-    double delay = 0, ts = 0, setpoint = 0, duration = 0, period = 0, uMin = 0, uMax = 0,
-           slew = 0;
+    double delay = 0, ts = 0, setpoint = 0, duration = 0, period = 0, uMin = 0, uMax = 0, slew = 0;
     control::PidGains gains;
     const double inf = control::LoopOptions::inf;
     if (!control::numberOption(opt, "delay", g->delay, &delay, &err) ||
@@ -102,8 +103,8 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     } else if (shape == "ramp") {
         lo.reference.shape = control::ReferenceShape::Ramp;
     } else if (shape == "triangle" || shape == "sine") {
-        lo.reference.shape = shape == "sine" ? control::ReferenceShape::Sine
-                                             : control::ReferenceShape::Triangle;
+        lo.reference.shape =
+            shape == "sine" ? control::ReferenceShape::Sine : control::ReferenceShape::Triangle;
         if (!(period > 0))
             return fail("--reference " + shape + " needs --period > 0 s");
         lo.reference.period = period;

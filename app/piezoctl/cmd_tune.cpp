@@ -23,7 +23,9 @@ const char* const kUsage =
     "undershoot unconstrained, ts 0.01 s. Gains are for C(s) = kp + ki/s + kd s/(1+s/n) on\n"
     "the error (simulate-pid's default form), so its metrics reproduce these.\n";
 
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+QJsonValue number(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
 
 int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (qargs.contains(QLatin1String("--help"))) {

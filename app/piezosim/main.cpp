@@ -3,6 +3,7 @@
 // integration tests, or a terminal program.
 #include "firmware/firmware.h"
 #include "firmware/servo_loop.h"
+#include "server/scpi_pty_server.h"
 #include "server/scpi_tcp_server.h"
 
 #include <QCommandLineParser>
@@ -43,7 +44,7 @@ int main(int argc, char* argv[]) {
                                      QStringLiteral("Address to listen on; anything but loopback must be asked for."),
                                      QStringLiteral("ADDRESS"), QStringLiteral("127.0.0.1"));
     const QCommandLineOption profileOpt(QStringLiteral("profile"),
-                                        QStringLiteral("Plant: paper, or linear:NUM/DEN[:DELAY]."),
+                                        QStringLiteral("Plant: paper, stack, or linear:NUM/DEN[:DELAY]."),
                                         QStringLiteral("PROFILE"), QStringLiteral("paper"));
     const QCommandLineOption speedOpt(QStringLiteral("speed"),
                                       QStringLiteral("Device seconds per wall second; 0 = free-running."),
@@ -55,7 +56,20 @@ int main(int argc, char* argv[]) {
     const QCommandLineOption noiseOpt(QStringLiteral("noise"), QStringLiteral("Sensor noise, counts RMS."),
                                       QStringLiteral("COUNTS"), QStringLiteral("12"));
     const QCommandLineOption quietOpt(QStringLiteral("quiet"), QStringLiteral("Do not log connections."));
-    cli.addOptions({portOpt, bindOpt, profileOpt, speedOpt, rateOpt, seedOpt, noiseOpt, quietOpt});
+    const QCommandLineOption ptyOpt(QStringLiteral("pty"),
+                                    QStringLiteral("Also serve on a pseudo-terminal, linked at PATH (115200 8N1)."),
+                                    QStringLiteral("PATH"));
+    const QCommandLineOption noTcpOpt(QStringLiteral("no-tcp"), QStringLiteral("Serve only on the pty."));
+    const QCommandLineOption tokenOpt(QStringLiteral("token"),
+                                      QStringLiteral("Require SYST:AUTH <token> before anything but *IDN?."),
+                                      QStringLiteral("TOKEN"));
+    const QCommandLineOption wdogOpt(QStringLiteral("watchdog"),
+                                     QStringLiteral("Host watchdog in seconds; 0 = off."),
+                                     QStringLiteral("S"), QStringLiteral("2"));
+    const QCommandLineOption slewOpt(QStringLiteral("slew"), QStringLiteral("Output slew limit, V/s."),
+                                     QStringLiteral("V_PER_S"), QStringLiteral("1000"));
+    cli.addOptions({portOpt, bindOpt, profileOpt, speedOpt, rateOpt, seedOpt, noiseOpt, quietOpt, ptyOpt,
+                    noTcpOpt, tokenOpt, wdogOpt, slewOpt});
     cli.process(app);
 
     auto die = [](const QString& msg) {
@@ -75,6 +89,12 @@ int main(int argc, char* argv[]) {
     if (!ok) return die(QStringLiteral("--seed must be a non-negative integer"));
     config.noiseRmsCounts = cli.value(noiseOpt).toDouble(&ok);
     if (!ok || config.noiseRmsCounts < 0) return die(QStringLiteral("--noise must be >= 0"));
+    config.watchdogS = cli.value(wdogOpt).toDouble(&ok);
+    if (!ok || config.watchdogS < 0) return die(QStringLiteral("--watchdog must be >= 0 s"));
+    config.slewVoltsPerS = cli.value(slewOpt).toDouble(&ok);
+    if (!ok || config.slewVoltsPerS <= 0) return die(QStringLiteral("--slew must be > 0 V/s"));
+    config.token = cli.value(tokenOpt).toStdString();
+    if (cli.isSet(noTcpOpt) && !cli.isSet(ptyOpt)) return die(QStringLiteral("--no-tcp needs --pty"));
     const QHostAddress bind(cli.value(bindOpt));
     if (bind.isNull()) return die(QStringLiteral("--bind: '%1' is not an IP address").arg(cli.value(bindOpt)));
 
@@ -85,8 +105,10 @@ int main(int argc, char* argv[]) {
         return die(QString::fromStdString(e.what()));
     }
     piezo::server::ScpiTcpServer server(*firmware);
-    if (!server.listen(bind, static_cast<quint16>(port)))
+    if (!cli.isSet(noTcpOpt) && !server.listen(bind, static_cast<quint16>(port)))
         return die(QStringLiteral("cannot listen on %1:%2: %3").arg(bind.toString()).arg(port).arg(server.errorString()));
+    piezo::server::ScpiPtyServer pty(*firmware);
+    if (cli.isSet(ptyOpt) && !pty.open(cli.value(ptyOpt))) return die(pty.errorString());
     piezo::firmware::ServoLoop loop(*firmware, speed);
     loop.start();
 
@@ -107,9 +129,12 @@ int main(int argc, char* argv[]) {
         });
     }
     // The first line on stdout says where to connect (tests read it with --port 0).
-    std::printf("piezosim listening on tcp://%s:%u profile=%s speed=%g rate=%g\n",
-                qPrintable(bind.toString()), server.port(), config.profile.c_str(), speed,
-                config.servoRateHz);
+    std::printf("piezosim listening on");
+    if (!cli.isSet(noTcpOpt)) std::printf(" tcp://%s:%u", qPrintable(bind.toString()), server.port());
+    if (cli.isSet(ptyOpt))
+        std::printf(" serial:%s (%s)", qPrintable(pty.linkPath()), qPrintable(pty.slaveName()));
+    std::printf(" profile=%s speed=%g rate=%g watchdog=%gs\n", config.profile.c_str(), speed,
+                config.servoRateHz, config.watchdogS);
     std::fflush(stdout);
     const int rc = app.exec();
     loop.stop();

@@ -27,8 +27,7 @@ bool numbers(const QJsonValue& v, std::vector<double>* out) {
 }
 
 std::optional<ident::TransferFunction> modelFromJson(const QJsonObject& root,
-                                                     const std::string& where,
-                                                     std::string* error) {
+                                                     const std::string& where, std::string* error) {
     QJsonObject m = root;
     if (root.contains(QLatin1String("models"))) {
         const QJsonArray models = root.value(QLatin1String("models")).toArray();

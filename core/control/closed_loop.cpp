@@ -35,12 +35,26 @@ LoopResponse simulateClosedLoop(const ident::TransferFunction& g, const PidGains
     return simulateClosedLoop(plant, gains, options, ff);
 }
 
-LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains,
-                                const LoopOptions& options, const Feedforward& ff) {
+LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptions& options,
+                                const Feedforward& ff) {
+    LoopResponse out;
+    simulateClosedLoop(plant, gains, options, &out, ff);
+    return out;
+}
+
+void simulateClosedLoop(const ident::TransferFunction& g, const PidGains& gains,
+                        const LoopOptions& options, LoopResponse* out, const Feedforward& ff) {
+    LinearPlant plant(g, options.ts);
+    simulateClosedLoop(plant, gains, options, out, ff);
+}
+
+void simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptions& options,
+                        LoopResponse* response, const Feedforward& ff) {
     const double ts = options.ts;
     const auto n = static_cast<Eigen::Index>(std::floor(options.duration / ts + 1e-9)) + 1;
-    LoopResponse out;
+    LoopResponse& out = *response;
     out.ts = ts;
+    out.saturatedSamples = 0;
     out.t.resize(n);
     out.r.resize(n);
     out.y.resize(n);
@@ -79,11 +93,9 @@ LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains,
             uPlant += options.inputDisturbance;
         plant.step(uPlant);
     }
-    return out;
 }
 
-StepMetrics stepMetrics(const LoopResponse& resp, double stepTime, double finalValue,
-                        double band) {
+StepMetrics stepMetrics(const LoopResponse& resp, double stepTime, double finalValue, double band) {
     StepMetrics m;
     const Eigen::Index n = resp.t.size();
     if (n < 2)

@@ -34,12 +34,12 @@ struct Reference {
 
 struct LoopOptions {
     static constexpr double inf = std::numeric_limits<double>::infinity();
-    double ts = 0.01;  // s
+    double ts = 0.01;       // s
     double duration = 1.0;  // s; the record has floor(duration / ts) + 1 samples
     Reference reference;
     PidLimits limits{-inf, inf, 0.0};  // unlimited unless saturation is under study
     AntiWindup antiWindup = AntiWindup::BackCalculation;
-    double inputDisturbance = 0, inputDisturbanceTime = 0;  // step added to u
+    double inputDisturbance = 0, inputDisturbanceTime = 0;    // step added to u
     double outputDisturbance = 0, outputDisturbanceTime = 0;  // step added to y
     double noiseStd = 0;  // Gaussian measurement noise, units of y
     std::uint64_t seed = 1;
@@ -84,17 +84,24 @@ using Feedforward = std::function<double(double t, double r)>;
 // ident::ZohSimulator for a model it cannot simulate.
 LoopResponse simulateClosedLoop(const ident::TransferFunction& g, const PidGains& gains,
                                 const LoopOptions& options, const Feedforward& ff = {});
-LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains,
-                                const LoopOptions& options, const Feedforward& ff = {});
+LoopResponse simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptions& options,
+                                const Feedforward& ff = {});
+// The same into a response kept by the caller: its vectors are reused when the length
+// does not change, which is what makes a re-simulation per GUI slider move cheap (fresh
+// buffers of 10,000 samples cost more in page faults than the simulation itself).
+void simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptions& options,
+                        LoopResponse* out, const Feedforward& ff = {});
+void simulateClosedLoop(const ident::TransferFunction& g, const PidGains& gains,
+                        const LoopOptions& options, LoopResponse* out, const Feedforward& ff = {});
 
 struct StepMetrics {
     static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    double riseTime = nan;  // 10 % -> 90 % of the step, s (NaN: never reached)
-    double overshootPercent = 0;   // above the final value, % of the step
-    double undershootPercent = 0;  // below the initial value (against the step), %
-    double settlingTime = nan;     // last exit from the 2 % band, s after the step (NaN:
-                                   // still outside at the end of the record)
-    double steadyStateError = 0;   // r - y at the end of the record (mean of the last 1 %)
+    double riseTime = nan;              // 10 % -> 90 % of the step, s (NaN: never reached)
+    double overshootPercent = 0;        // above the final value, % of the step
+    double undershootPercent = 0;       // below the initial value (against the step), %
+    double settlingTime = nan;          // last exit from the 2 % band, s after the step (NaN:
+                                        // still outside at the end of the record)
+    double steadyStateError = 0;        // r - y at the end of the record (mean of the last 1 %)
     double iae = 0, ise = 0, itae = 0;  // of e = r - y, from the step on, t from the step
     double peakU = 0;                   // max |u|
     double timeInSaturation = 0;        // s

@@ -46,9 +46,9 @@ enum class CompensationScheme {
 const char* compensationSchemeName(CompensationScheme s);
 
 struct Compensator {
-    OpenLoopInverse linear;         // from the steady-state line
-    PrandtlIshlinskii hysteresis;   // identified u -> y at steady state
-    PidGains gains;                 // for the two closed-loop schemes
+    OpenLoopInverse linear;        // from the steady-state line
+    PrandtlIshlinskii hysteresis;  // identified u -> y at steady state
+    PidGains gains;                // for the two closed-loop schemes
     PidLimits limits{0.0, 150.0, 0.0};
 };
 
@@ -62,7 +62,7 @@ struct CompensationRun {
 // at rest under the input that the scheme's inverse (linear for the PID alone) gives for
 // the reference's start value.
 CompensationRun runCompensation(LoopPlant& plant, const Compensator& compensator,
-                                CompensationScheme scheme, const Reference& triangle,
-                                int periods, double ts, double outputRange);
+                                CompensationScheme scheme, const Reference& triangle, int periods,
+                                double ts, double outputRange);
 
 }  // namespace piezo::control

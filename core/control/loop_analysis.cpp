@@ -67,8 +67,8 @@ PidPolynomials pidPolynomials(const PidGains& g) {
         if (hasI)
             num = poly::add(num, poly::scale(filter, g.ki));
         if (hasD)
-            num = poly::add(num, poly::scale(poly::multiply(integ, {1.0, 0.0}),
-                                             g.kd * g.n * dWeight));
+            num = poly::add(num,
+                            poly::scale(poly::multiply(integ, {1.0, 0.0}), g.kd * g.n * dWeight));
         return num;
     };
     p.numY = build(1.0, 1.0);
@@ -212,8 +212,7 @@ ident::TransferFunction closedLoopTransferFunction(const ident::TransferFunction
     }
     ident::TransferFunction t;
     t.num = poly::trimLeadingZeros(poly::multiply(b, k.numR));
-    t.den = poly::trimLeadingZeros(
-        poly::add(poly::multiply(a, k.den), poly::multiply(b, k.numY)));
+    t.den = poly::trimLeadingZeros(poly::add(poly::multiply(a, k.den), poly::multiply(b, k.numY)));
     const double lead = t.den.front();
     if (lead != 0) {
         for (double& x : t.den)

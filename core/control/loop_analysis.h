@@ -47,8 +47,8 @@ FrequencyRange automaticFrequencyRange(const ident::TransferFunction& g, const P
 LoopMargins loopMargins(const ident::TransferFunction& g, const PidGains& c);
 
 struct BodePoint {
-    double omega;  // rad/s
-    double magnitudeDb, phaseDeg;  // of L, phase unwrapped from the lowest frequency
+    double omega;                           // rad/s
+    double magnitudeDb, phaseDeg;           // of L, phase unwrapped from the lowest frequency
     double sensitivityDb, complementaryDb;  // |S| = |1/(1+L)|, |T| = |L/(1+L)|
 };
 // points log-spaced over range (automatic when range.min >= range.max).

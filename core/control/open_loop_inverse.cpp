@@ -41,7 +41,8 @@ OpenLoopInverse OpenLoopInverse::fromPolynomial(std::vector<double> coefficients
     inv.uMin_ = uMin;
     inv.uMax_ = uMax;
     const auto& c = inv.coefficients_;
-    if (c.size() < 2 || !std::all_of(c.begin(), c.end(), [](double x) { return std::isfinite(x); })) {
+    if (c.size() < 2 ||
+        !std::all_of(c.begin(), c.end(), [](double x) { return std::isfinite(x); })) {
         inv.error_ = "the steady-state fit needs finite coefficients of degree >= 1";
         return inv;
     }
@@ -88,7 +89,9 @@ OpenLoopInverse OpenLoopInverse::fromDcGain(const ident::TransferFunction& g, do
     return fromLine(k, outputOffset, uMin, uMax);
 }
 
-double OpenLoopInverse::outputFor(double input) const { return evalPoly(coefficients_, input); }
+double OpenLoopInverse::outputFor(double input) const {
+    return evalPoly(coefficients_, input);
+}
 
 std::optional<double> OpenLoopInverse::inputFor(double target) const {
     if (!valid() || !std::isfinite(target))

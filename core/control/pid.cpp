@@ -6,7 +6,9 @@
 namespace piezo::control {
 
 namespace {
-bool finite(double x) { return std::isfinite(x); }
+bool finite(double x) {
+    return std::isfinite(x);
+}
 }  // namespace
 
 std::string validatePidGains(const PidGains& g) {
@@ -67,7 +69,9 @@ void Pid::updateCoefficients() {
     trackingGain_ = tt > 0 ? std::min(1.0, ts_ / tt) : 0.0;
 }
 
-double Pid::clampOutput(double v) const { return std::clamp(v, limits_.uMin, limits_.uMax); }
+double Pid::clampOutput(double v) const {
+    return std::clamp(v, limits_.uMin, limits_.uMax);
+}
 
 double Pid::update(double setpoint, double measurement, double feedforward) {
     if (!finite(setpoint) || !finite(measurement) || !finite(feedforward) || !(ts_ > 0))
@@ -84,8 +88,8 @@ double Pid::update(double setpoint, double measurement, double feedforward) {
     } else if (pendingTransfer_) {
         lastDerivativeInput_ = gains_.c * setpoint - lastMeasurement_;
     }
-    derivative_ = filterPole_ * derivative_ +
-                  (1.0 - filterPole_) * (eD - lastDerivativeInput_) / ts_;
+    derivative_ =
+        filterPole_ * derivative_ + (1.0 - filterPole_) * (eD - lastDerivativeInput_) / ts_;
     lastDerivativeInput_ = eD;
 
     const double pd = gains_.kp * eP + gains_.kd * derivative_;
@@ -139,7 +143,9 @@ void Pid::setGains(const PidGains& g) {
     updateCoefficients();
 }
 
-void Pid::setLimits(const PidLimits& l) { limits_ = l; }
+void Pid::setLimits(const PidLimits& l) {
+    limits_ = l;
+}
 
 void Pid::reset(double currentOutput, double measurement) {
     u_ = finite(currentOutput) ? currentOutput : clampOutput(0.0);

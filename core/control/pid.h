@@ -16,9 +16,9 @@ namespace piezo::control {
 
 struct PidGains {
     double kp = 0, ki = 0, kd = 0;
-    double n = 100;  // derivative filter, rad/s, D(s) = kd s / (1 + s/n)
+    double n = 100;       // derivative filter, rad/s, D(s) = kd s / (1 + s/n)
     double b = 1, c = 0;  // setpoint weights of P and D (c = 0: derivative on measurement)
-    double tt = 0;  // back-calculation tracking time, s; 0 = sqrt(Ti Td), or Ti for a PI
+    double tt = 0;        // back-calculation tracking time, s; 0 = sqrt(Ti Td), or Ti for a PI
 };
 
 struct PidLimits {
@@ -71,10 +71,10 @@ private:
     double ts_;
     AntiWindup antiWindup_;
 
-    double filterPole_ = 0;  // exp(-n ts)
+    double filterPole_ = 0;    // exp(-n ts)
     double trackingGain_ = 0;  // ts / tt, capped at 1 so back-calculation cannot overshoot
 
-    double integral_ = 0;  // ki-scaled, so a change of ki alone does not move the output
+    double integral_ = 0;    // ki-scaled, so a change of ki alone does not move the output
     double derivative_ = 0;  // filtered d/dt (c r - y), without kd
     double lastDerivativeInput_ = 0;
     double lastSetpoint_ = 0, lastMeasurement_ = 0;

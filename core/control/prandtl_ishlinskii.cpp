@@ -10,7 +10,9 @@ namespace piezo::control {
 
 namespace {
 
-inline double play(double x, double r, double z) { return std::max(x - r, std::min(x + r, z)); }
+inline double play(double x, double r, double z) {
+    return std::max(x - r, std::min(x + r, z));
+}
 
 }  // namespace
 

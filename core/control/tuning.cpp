@@ -159,7 +159,9 @@ const char* tuningMethodName(TuningMethod m) {
     return "?";
 }
 
-PidGains paperGains() { return errorFeedback(0.25, 0.005, 1.0, 100.0); }
+PidGains paperGains() {
+    return errorFeedback(0.25, 0.005, 1.0, 100.0);
+}
 
 Fopdt fitFopdt(const ident::TransferFunction& g) {
     Fopdt f;
@@ -191,8 +193,7 @@ ident::TransferFunction sampledLoopModel(const ident::TransferFunction& g, doubl
     return d;
 }
 
-void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
-             TuningResult* r) {
+void predict(const ident::TransferFunction& g, const PidGains& gains, double ts, TuningResult* r) {
     r->gains = gains;
     r->margins = loopMargins(sampledLoopModel(g, ts), gains);
     LoopOptions o;
@@ -239,8 +240,9 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             const double ti = std::min(f.timeConstant, 4.0 * (tauC + f.delay));
             predict(g, errorFeedback(kc, kc / ti, 0.0, 100.0), opt.ts, &result);
             if (!result.margins.stable) {
-                result.error = "SIMC's PI destabilizes this model: a first-order-plus-delay "
-                               "reduction does not describe it (lightly damped poles?)";
+                result.error =
+                    "SIMC's PI destabilizes this model: a first-order-plus-delay "
+                    "reduction does not describe it (lightly damped poles?)";
                 return result;
             }
             result.note = "SIMC PI on K = " + ident::formatNumber(f.gain) +
@@ -281,8 +283,7 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                         PidGains unit = errorFeedback(1.0, ri * wc, rd / wc, 0);
                         unit.n = designFilter(1.0, unit.kd, opt.ts);
                         const double kp = 1.0 / std::abs(pidFrequencyResponse(unit, wc) * gw);
-                        candidates.push_back(
-                            errorFeedback(kp, kp * unit.ki, kp * unit.kd, unit.n));
+                        candidates.push_back(errorFeedback(kp, kp * unit.ki, kp * unit.kd, unit.n));
                     }
                 }
                 for (const PidGains& c : candidates) {
@@ -300,8 +301,8 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             }
             if (!(bestWc > 0)) {
                 result.error = "no PID reaches a phase margin of " +
-                               ident::formatNumber(opt.phaseMarginDeg) + " deg with Ms <= " +
-                               ident::formatNumber(opt.maxMs);
+                               ident::formatNumber(opt.phaseMarginDeg) +
+                               " deg with Ms <= " + ident::formatNumber(opt.maxMs);
                 return result;
             }
             predict(g, best, opt.ts, &result);
@@ -339,12 +340,14 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                 const double kp = std::exp(p[0]), ki = std::exp(p[1]), kd = std::exp(p[2]);
                 return errorFeedback(kp, ki, kd, designFilter(kp, kd, opt.ts));
             };
+            LoopResponse buffer;
             auto cost = [&](const std::array<double, 3>& p) {
                 const PidGains c = gainsOf(p);
                 const LoopMargins m = loopMargins(gd, c);
                 if (!m.stable)
                     return 1e30;
-                const StepMetrics s = stepMetrics(simulateClosedLoop(g, c, o));
+                simulateClosedLoop(g, c, o, &buffer);
+                const StepMetrics s = stepMetrics(buffer);
                 if (std::isnan(s.settlingTime))
                     return 1e3 * (s.itae + 1.0);
                 // A small safety band so that the finer final simulation stays inside.
@@ -378,9 +381,9 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                     s = nelderMead<3>(cost, s, round == 0 ? 0.7 : 0.2, 400);
             }
             if (!found) {
-                result.error = "no stable PID found with overshoot <= " +
-                               ident::formatNumber(osLimit) + " % and Ms <= " +
-                               ident::formatNumber(opt.maxMs);
+                result.error =
+                    "no stable PID found with overshoot <= " + ident::formatNumber(osLimit) +
+                    " % and Ms <= " + ident::formatNumber(opt.maxMs);
                 return result;
             }
             predict(g, best, opt.ts, &result);

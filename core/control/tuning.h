@@ -30,8 +30,8 @@ struct TuningOptions {
     // itae: the inverse response the RHP zero forces; the derivative kick of the
     // error-feedback form deepens it, and ITAE alone weighs early errors lightly.
     double maxUndershootPercent = std::numeric_limits<double>::infinity();
-    double maxMs = 1.8;              // pm and itae
-    double ts = 0.01;                // s, of the discrete loop whose step is predicted
+    double maxMs = 1.8;  // pm and itae
+    double ts = 0.01;    // s, of the discrete loop whose step is predicted
 };
 
 // A first-order-plus-delay model K e^{-theta s} / (tau s + 1).

@@ -50,9 +50,9 @@ Firmware::Firmware(const FirmwareConfig& config) : config_(config) {
                                        config_.slewVoltsPerS / kVoltsPerCode};
     channels_.reserve(profile.channels.size());
     for (std::size_t c = 0; c < profile.channels.size(); ++c) {
-        channels_.push_back(Channel{plant::PiezoPlant(profile.channels[c], ts, config_.seed * 1000003ULL + c),
-                                    control::Pid(control::PidGains{}, pidLimits, ts),
-                                    Recorder(config_.recorderCapacity)});
+        channels_.emplace_back(plant::PiezoPlant(profile.channels[c], ts, config_.seed * 1000003ULL + c),
+                               control::Pid(control::PidGains{}, pidLimits, ts),
+                               Recorder(config_.recorderCapacity));
         Channel& ch = channels_.back();
         ch.counts = ch.plant.counts();
         ch.slewCodesPerTick = config_.slewVoltsPerS / kVoltsPerCode * ts;
@@ -73,13 +73,25 @@ int Firmware::openSession() {
 void Firmware::closeSession(int session) {
     std::lock_guard lock(mutex_);
     sessions_.erase(session);
-    if (lockHolder_ == session) lockHolder_ = 0;
+    if (lockHolder_ == session) {
+        // The connection in control went away without handing control back (a crash, a
+        // pulled cable): nobody is watching the stack any more, so it goes to 0 V now
+        // rather than after the watchdog time.
+        lockHolder_ = 0;
+        rampAllToZero();
+        queueEventToAll(ScpiError::WatchdogExpired, "controlling connection lost: every output ramped to 0 V");
+    }
 }
 
 Firmware::ChannelStatus Firmware::channelStatus(int channel) const {
     std::lock_guard lock(mutex_);
     const Channel& ch = channels_.at(static_cast<std::size_t>(channel));
     return {ch.targetCode, outputCode(ch), ch.counts, ch.closedLoop};
+}
+
+void Firmware::setLoopStatsSource(std::function<JitterStats()> source) {
+    std::lock_guard lock(mutex_);
+    loopStats_ = std::move(source);
 }
 
 bool Firmware::watchdogTripped() const {
@@ -95,11 +107,32 @@ void Firmware::rampAllToZero() {
     for (Channel& ch : channels_) {
         ch.closedLoop = false;
         ch.targetCode = 0;
+        if (ch.sequenceState == Channel::SeqState::Running) ch.sequenceState = Channel::SeqState::Aborted;
     }
 }
 
-void Firmware::queueEventToAll(int code, const std::string& text) {
-    for (auto& [id, session] : sessions_) pushError(session, static_cast<ScpiError>(code), text);
+void Firmware::finishSequenceIfOver(Channel& ch) {
+    if (ch.sequenceState == Channel::SeqState::Running && ticks_ - ch.sequenceStart >= ch.sequence->durationTicks())
+        ch.sequenceState = Channel::SeqState::Done;
+}
+
+void Firmware::applySequence(Channel& ch) {
+    const std::uint64_t t = ticks_ - ch.sequenceStart;
+    if (t >= ch.sequence->durationTicks()) {
+        ch.sequenceState = Channel::SeqState::Done;
+        return;  // the output holds the last value
+    }
+    const double v = ch.sequence->valueAt(t);
+    if (ch.sequenceInNm) {
+        if (ch.closedLoop)
+            ch.setpointCounts = v / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
+    } else {
+        ch.targetCode = voltsToCode(v);
+    }
+}
+
+void Firmware::queueEventToAll(ScpiError code, const std::string& text) {
+    for (auto& [id, session] : sessions_) pushError(session, code, text);
 }
 
 std::string Firmware::identity() const {
@@ -129,12 +162,13 @@ void Firmware::tick(int count) {
         for (const Channel& ch : channels_) anyOutput = anyOutput || ch.dacCode > 0.0 || ch.targetCode > 0;
         if (anyOutput) {
             rampAllToZero();
-            queueEventToAll(kEventWatchdogExpired, "no command for " + formatNumber(config_.watchdogS, 3) +
+            queueEventToAll(ScpiError::WatchdogExpired, "no command for " + formatNumber(config_.watchdogS, 3) +
                                                        " s: every output ramped to 0 V");
         }
     }
     for (int i = 0; i < count; ++i) {
         for (Channel& ch : channels_) {
+            if (ch.sequenceState == Channel::SeqState::Running) applySequence(ch);
             double target = ch.targetCode;
             if (ch.closedLoop) target = ch.pid.update(ch.setpointCounts, ch.counts);
             // The output slews toward its target; it can never leave the DAC's range.
@@ -169,8 +203,12 @@ std::string Firmware::execute(int session, std::string_view line) {
     auto it = sessions_.find(session);
     if (it == sessions_.end()) return {};
     Session& s = it->second;
-    lastCommand_ = std::chrono::steady_clock::now();
-    watchdogTripped_ = false;  // any command re-arms the watchdog
+    // Only a connection that may move the outputs feeds (and re-arms) the watchdog:
+    // an observer's polling must not keep a dead controller's outputs alive.
+    if (mayControl(session) && s.authenticated) {
+        lastCommand_ = std::chrono::steady_clock::now();
+        watchdogTripped_ = false;
+    }
     std::string out;
     bool anyQuery = false;
     for (const protocol::ScpiUnit& unit : protocol::parseScpiLine(line)) {
@@ -295,10 +333,7 @@ void Firmware::buildCommandTable() {
         {{"*IDN"}, q([](Firmware& fw, Context& c) { c.response = fw.identity(); }), {}},
         {{"*RST"}, {}, q([](Firmware& fw, Context& c) {
              if (!fw.requireParams(c, 0)) return;
-             for (int ch = 0; ch < fw.config_.channels; ++ch) {
-                 fw.channels_[ch].closedLoop = false;
-                 fw.setTargetCode(ch, 0);
-             }
+             fw.rampAllToZero();
          })},
         {{"*CLS"}, {}, q([](Firmware& fw, Context& c) {
              if (fw.requireParams(c, 0)) c.session.errors.clear();
@@ -314,6 +349,11 @@ void Firmware::buildCommandTable() {
          }), {}},
         {{"SYSTem", "TICK"}, q([](Firmware& fw, Context& c) {
              c.response = std::to_string(fw.ticks_);
+         }), {}},
+        {{"SYSTem", "JITTer"}, q([](Firmware& fw, Context& c) {
+             const JitterStats j = fw.loopStats_ ? fw.loopStats_() : JitterStats{};
+             c.response = formatNumber(j.meanUs, 2) + "," + formatNumber(j.p99Us, 2) + "," +
+                          formatNumber(j.maxUs, 2) + "," + std::to_string(j.wakeups);
          }), {}},
         {{"SYSTem", "RATE"}, q([](Firmware& fw, Context& c) {
              c.response = formatNumber(fw.config_.servoRateHz, 3);
@@ -371,9 +411,148 @@ void Firmware::buildCommandTable() {
     addSafetyCommands();
     addServoCommands();
     addRecorderCommands();
+    addSequenceCommands();
+}
+
+void Firmware::startSequence(Context& c, Sequence seq) {
+    Channel& ch = channels_[c.channel];
+    const bool nm = ch.closedLoop;
+    if (!nm && (seq.minimum() < kVoltMin || seq.maximum() > kVoltMax)) {
+        pushError(c.session, ScpiError::DataOutOfRange,
+                  "sequence spans " + formatNumber(seq.minimum(), 4) + ".." + formatNumber(seq.maximum(), 4) +
+                      " V, outside 0..150 V");
+        return;
+    }
+    if (nm && (std::abs(seq.minimum()) > 1e6 || std::abs(seq.maximum()) > 1e6)) {
+        pushError(c.session, ScpiError::DataOutOfRange, "setpoint sequence beyond +-1 mm");
+        return;
+    }
+    if (seq.durationTicks() == 0) {
+        pushError(c.session, ScpiError::DataOutOfRange, "sequence has no duration");
+        return;
+    }
+    ch.sequence = std::move(seq);
+    ch.sequenceInNm = nm;
+    ch.sequenceStart = ticks_;
+    ch.sequenceState = Channel::SeqState::Running;
+    applySequence(ch);
+}
+
+void Firmware::addSequenceCommands() {
+    auto h = [](auto f) -> Handler { return f; };
+    // Reads n numbers; durations (in seconds) are converted to whole servo ticks.
+    auto numbers = [](Firmware& fw, Context& c, std::size_t n, double* out) {
+        if (c.cmd.params.size() < n) {
+            fw.pushError(c.session, ScpiError::MissingParameter, "expected " + std::to_string(n) + " parameters");
+            return false;
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            if (!fw.numberParam(c, i, out[i])) return false;
+        return true;
+    };
+    auto ticksOf = [](Firmware& fw, double seconds) {
+        return static_cast<std::uint64_t>(std::llround(std::max(0.0, seconds) * fw.config_.servoRateHz));
+    };
+    auto wave = [numbers, ticksOf](Sequence::Kind kind) {
+        return [numbers, ticksOf, kind](Firmware& fw, Context& c) {
+            double v[4];
+            if (c.cmd.params.size() > 4) {
+                fw.pushError(c.session, ScpiError::ParameterNotAllowed, "expected OFFSET,AMPLITUDE,PERIOD,CYCLES");
+                return;
+            }
+            if (!numbers(fw, c, 4, v)) return;
+            if (v[2] <= 0 || v[3] < 1 || v[3] != std::floor(v[3]) || v[3] > 1e6) {
+                fw.pushError(c.session, ScpiError::DataOutOfRange, "period must be > 0 s and cycles a whole number >= 1");
+                return;
+            }
+            fw.startSequence(c, Sequence::wave(kind, v[0], v[1], ticksOf(fw, v[2]), static_cast<std::uint64_t>(v[3])));
+        };
+    };
+    const std::vector<Entry> entries = {
+        {{"SEQuence#", "STEP"}, {},
+         h([numbers, ticksOf](Firmware& fw, Context& c) {
+             double v[4];
+             if (c.cmd.params.size() > 4) {
+                 fw.pushError(c.session, ScpiError::ParameterNotAllowed, "expected U0,U1,DELAY,HOLD");
+                 return;
+             }
+             if (!numbers(fw, c, 4, v)) return;
+             if (v[2] < 0 || v[3] <= 0) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "delay must be >= 0 s and hold > 0 s");
+                 return;
+             }
+             fw.startSequence(c, Sequence::step(v[0], v[1], ticksOf(fw, v[2]), ticksOf(fw, v[3])));
+         })},
+        {{"SEQuence#", "STAIRcase"}, {},
+         h([numbers, ticksOf](Firmware& fw, Context& c) {
+             double v[4];
+             if (c.cmd.params.size() != 5) {
+                 fw.pushError(c.session, c.cmd.params.size() < 5 ? ScpiError::MissingParameter
+                                                                 : ScpiError::ParameterNotAllowed,
+                              "expected START,STOP,INCREMENT,DWELL,UP|DOWN|UPDOWN");
+                 return;
+             }
+             if (!numbers(fw, c, 4, v)) return;
+             std::string dir;
+             for (char ch : c.cmd.params[4]) dir.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(ch))));
+             Sequence::Direction d = Sequence::Direction::Up;
+             if (dir == "DOWN") d = Sequence::Direction::Down;
+             else if (dir == "UPDOWN" || dir == "UPDN") d = Sequence::Direction::UpDown;
+             else if (dir != "UP") {
+                 fw.pushError(c.session, ScpiError::IllegalParameterValue, "direction must be UP, DOWN or UPDOWN");
+                 return;
+             }
+             if (v[3] < 0) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "dwell must be >= 0 s");
+                 return;
+             }
+             std::string why;
+             auto seq = Sequence::staircase(v[0], v[1], v[2], std::max<std::uint64_t>(1, ticksOf(fw, v[3])), d, &why);
+             if (!seq) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, why);
+                 return;
+             }
+             fw.startSequence(c, *seq);
+         })},
+        {{"SEQuence#", "SINE"}, {}, h(wave(Sequence::Kind::Sine))},
+        {{"SEQuence#", "TRIangle"}, {}, h(wave(Sequence::Kind::Triangle))},
+        {{"SEQuence#", "ABORt"}, {},
+         h([](Firmware& fw, Context& c) {
+             if (!fw.requireParams(c, 0)) return;
+             Channel& ch = fw.channels_[c.channel];
+             if (ch.sequenceState == Channel::SeqState::Running) ch.sequenceState = Channel::SeqState::Aborted;
+         })},
+        {{"SEQuence#", "STATe"},
+         h([](Firmware& fw, Context& c) {
+             static const char* names[] = {"IDLE", "RUNNING", "DONE", "ABORTED"};
+             fw.finishSequenceIfOver(fw.channels_[c.channel]);
+             c.response = names[static_cast<int>(fw.channels_[c.channel].sequenceState)];
+         }),
+         {}},
+        {{"SEQuence#", "PROGress"},
+         h([](Firmware& fw, Context& c) {
+             Channel& ch = fw.channels_[c.channel];
+             fw.finishSequenceIfOver(ch);
+             double p = 0;
+             if (ch.sequence) {
+                 if (ch.sequenceState == Channel::SeqState::Done) p = 1;
+                 else p = std::min(1.0, static_cast<double>(fw.ticks_ - ch.sequenceStart) /
+                                            static_cast<double>(ch.sequence->durationTicks()));
+             }
+             c.response = formatNumber(p, 6);
+         }),
+         {}},
+    };
+    table_.insert(table_.end(), entries.begin(), entries.end());
 }
 
 bool Firmware::requireOpenLoop(Context& c) {
+    finishSequenceIfOver(channels_[c.channel]);
+    if (channels_[c.channel].sequenceState == Channel::SeqState::Running) {
+        pushError(c.session, ScpiError::SettingsConflict,
+                  "channel " + std::to_string(c.channel + 1) + " is running a sequence (SEQ:ABOR first)");
+        return false;
+    }
     if (!channels_[c.channel].closedLoop) return true;
     pushError(c.session, ScpiError::SettingsConflict,
               "channel " + std::to_string(c.channel + 1) + " is in closed loop (SERV:STAT OFF first)");
@@ -401,6 +580,7 @@ void Firmware::addSafetyCommands() {
                      return;
                  }
                  fw.lockHolder_ = me;
+                 fw.lastCommand_ = std::chrono::steady_clock::now();
              } else if (fw.lockHolder_ == me) {
                  fw.lockHolder_ = 0;
              }
@@ -432,7 +612,7 @@ void Firmware::addSafetyCommands() {
          h([](Firmware& fw, Context& c) {
              if (!fw.requireParams(c, 0)) return;
              fw.rampAllToZero();
-             fw.queueEventToAll(kEventEmergencyStop, "emergency stop: every output ramped to 0 V");
+             fw.queueEventToAll(ScpiError::EmergencyStop, "emergency stop: every output ramped to 0 V");
          }),
          false},
         {{"SYSTem", "AUTH"}, {},

@@ -4,6 +4,7 @@
 // transports call execute(), a ServoLoop calls tick(); both are thread-safe.
 #include "control/pid.h"
 #include "firmware/recorder.h"
+#include "firmware/sequence.h"
 #include "plant/piezo_plant.h"
 #include "protocol/scpi_error.h"
 #include "protocol/scpi_parser.h"
@@ -13,12 +14,19 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace piezo::firmware {
+
+/// Wake-up lateness of the real-time loop against its deadlines (microseconds).
+struct JitterStats {
+    double meanUs = 0, p99Us = 0, maxUs = 0;
+    std::uint64_t wakeups = 0;
+};
 
 struct FirmwareConfig {
     int channels = 12;
@@ -33,9 +41,7 @@ struct FirmwareConfig {
     std::size_t recorderCapacity = 1u << 17;  ///< records per channel (131 s at 1 kHz)
 };
 
-/// Device-specific (positive) event numbers queued to every connection.
-inline constexpr int kEventWatchdogExpired = 201;
-inline constexpr int kEventEmergencyStop = 202;
+
 
 class Firmware {
 public:
@@ -75,8 +81,13 @@ public:
     ChannelStatus channelStatus(int channel) const;  ///< 0-based
     bool watchdogTripped() const;
 
+    /// The loop that drives tick() reports its jitter through this (SYST:JITT?).
+    void setLoopStatsSource(std::function<JitterStats()> source);
+
 private:
     struct Channel {
+        Channel(plant::PiezoPlant p, control::Pid servo, Recorder r)
+            : plant(std::move(p)), pid(servo), recorder(std::move(r)) {}
         plant::PiezoPlant plant;
         control::Pid pid;
         Recorder recorder;
@@ -86,6 +97,11 @@ private:
         bool closedLoop = false;
         double setpointCounts = 0;
         double slewCodesPerTick = 0;
+        enum class SeqState { Idle, Running, Done, Aborted };
+        std::optional<Sequence> sequence;
+        std::uint64_t sequenceStart = 0;
+        SeqState sequenceState = SeqState::Idle;
+        bool sequenceInNm = false;  ///< values are setpoints (closed loop), else volts
     };
     struct Session {
         std::deque<protocol::ScpiErrorEntry> errors;
@@ -115,11 +131,15 @@ private:
     void addSafetyCommands();
     void addServoCommands();
     void addRecorderCommands();
+    void addSequenceCommands();
+    void startSequence(Context& c, Sequence seq);
+    void applySequence(Channel& ch);
+    void finishSequenceIfOver(Channel& ch);
     bool numberParam(Context& c, std::size_t index, double& value);
     void setTargetCode(int channel, std::int32_t code);
     double positionNm(int channel) const;
     void rampAllToZero();
-    void queueEventToAll(int code, const std::string& text);
+    void queueEventToAll(protocol::ScpiError code, const std::string& text);
     bool mayControl(int session) const { return lockHolder_ == 0 || lockHolder_ == session; }
     std::int32_t outputCode(const Channel& ch) const;
 
@@ -134,6 +154,7 @@ private:
     int lockHolder_ = 0;  ///< session holding control, 0 = nobody
     std::chrono::steady_clock::time_point lastCommand_;
     bool watchdogTripped_ = false;
+    std::function<JitterStats()> loopStats_;
     bool recording_ = false;
     std::uint64_t recordDecimation_ = 1;
     static constexpr std::size_t kErrorQueueSize = 32;

@@ -17,9 +17,13 @@ constexpr double kMinSleepPeriodS = 250e-6;
 
 ServoLoop::ServoLoop(Firmware& firmware, double speed) : firmware_(firmware), speed_(speed) {
     lateUs_.reserve(kJitterWindow);
+    firmware_.setLoopStatsSource([this] { return jitter(); });
 }
 
-ServoLoop::~ServoLoop() { stop(); }
+ServoLoop::~ServoLoop() {
+    stop();
+    firmware_.setLoopStatsSource({});
+}
 
 void ServoLoop::start() {
     if (running_.exchange(true)) return;

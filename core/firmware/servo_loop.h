@@ -2,6 +2,8 @@
 // Runs a Firmware's servo tick on its own thread at the servo rate, with sleeps to
 // absolute deadlines (no drift), `speed` times faster than real time, or free-running.
 // Measures the wake-up jitter against those deadlines.
+#include "firmware/firmware.h"
+
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -9,13 +11,6 @@
 #include <vector>
 
 namespace piezo::firmware {
-
-class Firmware;
-
-struct JitterStats {
-    double meanUs = 0, p99Us = 0, maxUs = 0;
-    std::uint64_t wakeups = 0;
-};
 
 class ServoLoop {
 public:

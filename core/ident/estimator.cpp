@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <cstdio>
 #include <cstdlib>
 
@@ -209,9 +210,10 @@ private:
 // it is linear between samples (first-order hold).
 class FohRunner {
 public:
-    FohRunner(const Poly& den, double ts, const Vec& v)
-        : q_(static_cast<int>(den.size()) - 1), den_(den), v_(v), x_(sz(q_), 0.0),
-          xn_(sz(q_), 0.0), fn_(recurseFor(q_)) {
+    // Filters v - offset (a shifted copy of a whole record would cost a page fault per 4 KiB).
+    FohRunner(const Poly& den, double ts, const Vec& v, double offset = 0.0)
+        : q_(static_cast<int>(den.size()) - 1), den_(den), v_(v), offset_(offset),
+          x_(sz(q_), 0.0), xn_(sz(q_), 0.0), fn_(recurseFor(q_)) {
         Mat m = Mat::Zero(q_ + 2, q_ + 2);
         for (int i = 0; i < q_; ++i)
             m(0, i) = -den[sz(i + 1)];
@@ -226,7 +228,7 @@ public:
     }
     // out[i] = s^i/D v at the current sample, i = 0..q.
     void state(double* out) const {
-        double top = v_(k_);
+        double top = v_(k_) - offset_;
         for (int j = 0; j < q_; ++j) {
             out[j] = x_[sz(q_ - 1 - j)];
             top -= den_[sz(q_ - j)] * out[j];
@@ -238,8 +240,8 @@ public:
             ++k_;
             return;
         }
-        fn_(q_, phi_.data(), x_.data(), g0_.data(), v_(k_), g1_.data(), v_(k_ + 1) - v_(k_),
-            xn_.data());
+        fn_(q_, phi_.data(), x_.data(), g0_.data(), v_(k_) - offset_, g1_.data(),
+            v_(k_ + 1) - v_(k_), xn_.data());
         x_.swap(xn_);
         ++k_;
     }
@@ -248,6 +250,7 @@ private:
     int q_;
     Poly den_;
     const Vec& v_;
+    double offset_;
     RowMat phi_;
     Vec g0_, g1_;
     std::vector<double> x_, xn_;
@@ -388,6 +391,7 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
     const int n = s.poles, m = s.zeros;
     Model best = start;
     Model cur = start;
+    double prevCost = kInf;
     for (int it = 0; it < maxIter; ++it) {
         checkCancel(opt);
         const double t = timeUnitOf(cur.a);
@@ -395,8 +399,7 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
         scaleTime(cur.a, cur.b, t, &an, &bn);
         const double tsn = p.ts / t;
         ZohRunner zRun(discretizeCompanion(polyMul(an, an), tsn, cur.tau / t), p.u);
-        const Vec yShift = (p.y.array() - cur.c).matrix();
-        FohRunner yRun(an, tsn, yShift);
+        FohRunner yRun(an, tsn, p.y, cur.c);
         const Mat xmap = statesOfA(an);
         // Model output xhat = B/A u_d and its filtered derivatives s^i B/A^2 u_d.
         Mat xhatMap = Mat::Zero(n, 2 * n);
@@ -437,11 +440,16 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
                 phi.col(i - 1) = -yBlk.col(n - i).head(rows);
             r.noalias() += zeta.transpose() * phi;
             rhs.noalias() += zeta.transpose() * yBlk.col(n).head(rows);
-            cost += (yShift.segment(k0, rows) - z * yhatRow).squaredNorm();
+            cost += (p.y.segment(k0, rows) - z * yhatRow - Vec::Constant(rows, cur.c))
+                        .squaredNorm();
         }
         cur.cost = cost;
         if (cost < best.cost)
             best = cur;
+        // SRIVC only has to bring the search into the optimum's basin; LM finishes it.
+        if (it > 0 && cost > prevCost * (1.0 - 1e-5))
+            break;
+        prevCost = cost;
         const Vec theta = solveScaled(r, rhs);
         if (iterations)
             ++*iterations;
@@ -460,7 +468,7 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
         scaleTime(aUnit, bUnit, 1.0 / t, &next.a, &next.b);
         next.a = stabilized(next.a);
         cur = next;
-        if (change < 1e-9)
+        if (change < 1e-7)
             break;
     }
     // The last iterate was never simulated; its projected numerator is the best it can do.
@@ -586,31 +594,40 @@ public:
                     udInDelayColumn = -bj;
             }
         }
-        h->setZero(count_, count_);
-        g->setZero(count_);
-        RowMat zBlk(kBlock, 2 * n);
-        Vec udBlk(kBlock);
-        double sse = 0.0;
+        // Every Jacobian column and the residual are linear in a_k = (Z_k, u_d, 1, y_k), so
+        // one Gram matrix of a_k carries J'J, J'r and |r|^2: the pass costs (2n+3)^2/2 per
+        // sample whatever the number of parameters.
+        const int q = 2 * n + 3;
+        Mat jmap = Mat::Zero(q, count_);
+        jmap.topRows(2 * n) = map.transpose();
+        if (s_.delay)
+            jmap(2 * n, m + 1 + n) = udInDelayColumn;
+        if (p_.estimateOffset)
+            jmap(2 * n + 1, count_ - 1) = 1.0;
+        Vec wr = Vec::Zero(q);
+        wr.head(2 * n) = -yRow;
+        wr(2 * n + 1) = -c;
+        wr(2 * n + 2) = 1.0;
+        Mat gram = Mat::Zero(q, q);
+        RowMat aBlk(kBlock, q);
         const Eigen::Index total = p_.y.size();
         for (Eigen::Index k0 = 0; k0 < total; k0 += kBlock) {
             const Eigen::Index rows = std::min(kBlock, total - k0);
             for (Eigen::Index i = 0; i < rows; ++i) {
-                run.state(zBlk.row(i).data());
-                udBlk(i) = run.delayedInput();
+                double* row = aBlk.row(i).data();
+                run.state(row);
+                row[2 * n] = run.delayedInput();
+                row[2 * n + 1] = 1.0;
+                row[2 * n + 2] = p_.y(k0 + i);
                 run.advance();
             }
-            const auto z = zBlk.topRows(rows);
-            Mat jac = z * map.transpose();
-            if (s_.delay && udInDelayColumn != 0.0)
-                jac.col(m + 1 + n) += udInDelayColumn * udBlk.head(rows);
-            if (p_.estimateOffset)
-                jac.col(count_ - 1).setOnes();
-            const Vec r = p_.y.segment(k0, rows) - z * yRow - Vec::Constant(rows, c);
-            h->noalias() += jac.transpose() * jac;
-            g->noalias() += jac.transpose() * r;
-            sse += r.squaredNorm();
+            gram.selfadjointView<Eigen::Lower>().rankUpdate(aBlk.topRows(rows).transpose());
         }
-        return sse;
+        gram = gram.selfadjointView<Eigen::Lower>();
+        const Vec gw = gram * wr;
+        h->noalias() = jmap.transpose() * gram * jmap;
+        g->noalias() = jmap.transpose() * gw;
+        return std::max(0.0, wr.dot(gw));
     }
 
     // Standard deviations in physical units (amplitude still normalized) from J'J.
@@ -679,6 +696,8 @@ LmOutcome levenbergMarquardt(const Prepared& p, const Structure& s, const Model&
     const double floor = 1e-22 * std::max(p.yCentered2, 1e-300);
     double mu = 1e-4;
     int it = 0;
+    double recent[3] = {kInf, kInf, kInf};  // the last three relative drops
+    const double oneSigma = 1.0 / double(p.y.size());
     for (; it < opt.maxIterations && f > floor; ++it) {
         checkCancel(opt);
         bool accepted = false;
@@ -714,7 +733,13 @@ LmOutcome levenbergMarquardt(const Prepared& p, const Structure& s, const Model&
         th = next;
         f = fNext;
         prob.linearize(th, &h, &g);
-        if (drop < 1e-12 || step < 1e-11) {
+        // Moving one parameter by one standard deviation changes the cost by about f / N.
+        // A step worth less than 1% of that, or three worth less than 10% together, is
+        // noise-level progress: over-parameterized structures (near pole-zero
+        // cancellations) would otherwise creep along their flat valleys for ever.
+        recent[it % 3] = drop;
+        if (drop < 0.01 * oneSigma || recent[0] + recent[1] + recent[2] < 0.1 * oneSigma ||
+            step < 1e-10) {
             ++it;
             break;
         }
@@ -724,6 +749,30 @@ LmOutcome levenbergMarquardt(const Prepared& p, const Structure& s, const Model&
     out.iterations = it;
     prob.deviations(h, f, &out.stdev, &out.offsetStd);
     return out;
+}
+
+// A coarser copy of the record for the starting-value searches: u averaged over each block
+// of `stride` samples (what a held input delivers to a slow filter), y sampled at the
+// block's start, so the copy keeps the ZOH convention.
+Prepared decimated(const Prepared& p, int stride) {
+    Prepared d;
+    d.uRest = p.uRest;
+    d.yRest = p.yRest;
+    d.su = p.su;
+    d.sy = p.sy;
+    d.estimateOffset = p.estimateOffset;
+    d.maxDelay = p.maxDelay;
+    const Eigen::Index n = p.y.size() / stride;
+    d.u.resize(n);
+    d.y.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        d.u(j) = p.u.segment(j * stride, stride).mean();
+        d.y(j) = p.y(j * stride);
+    }
+    d.ts = p.ts * stride;
+    d.yCentered2 = (d.y.array() - d.y.mean()).matrix().squaredNorm();
+    d.y2 = d.y.squaredNorm();
+    return d;
 }
 
 Prepared prepare(const IdentData& data, const Structure& s, const EstimationOptions& opt) {
@@ -819,46 +868,105 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
     IdentifiedModel result;
     result.structure = structure;
 
+    // The starting-value searches run on coarser copies of long records: a filter of
+    // bandwidth lambda needs only ~20 samples per 1/lambda. Scores on different copies are
+    // compared as fractions of their own output variation, which all estimate the same
+    // continuous-time misfit.
+    const int maxStride = std::max<int>(1, static_cast<int>(nSamples / 2000));
+    std::map<int, Prepared> coarse;
+    auto record = [&](int stride) -> const Prepared& {
+        stride = std::clamp(stride, 1, maxStride);
+        if (stride == 1)
+            return p;
+        auto it = coarse.find(stride);
+        if (it == coarse.end())
+            it = coarse.emplace(stride, decimated(p, stride)).first;
+        return it->second;
+    };
+    auto strideFor = [&](double seconds) {
+        return static_cast<int>(std::min<double>(maxStride, std::floor(seconds / p.ts)));
+    };
+
     // 1. Equation-error starts over a grid of filter bandwidths, judged by the output error.
     Model best;
+    double bestScore = kInf;
     const double span = double(nSamples) * p.ts;
     // From the slowest filter up; once two filters in a row are far worse than the best,
     // faster ones only weight the noise more.
     int worse = 0;
     for (double lambda = 1.0 / span; lambda < 0.5 / p.ts && worse < 2; lambda *= 2.5) {
         checkCancel(options);
-        const auto a = svfDenominator(p, structure, lambda);
+        const Prepared& rec = record(strideFor(0.05 / lambda));
+        const auto a = svfDenominator(rec, structure, lambda);
         if (!a)
             continue;
-        const Model m = projectNumerator(p, structure, *a, 0.0);
-        if (m.cost < best.cost)
+        const Model m = projectNumerator(rec, structure, *a, 0.0);
+        const double score = m.cost / std::max(rec.yCentered2, 1e-300);
+        if (score < bestScore) {
             best = m;
-        worse = m.cost > 3.0 * best.cost ? worse + 1 : 0;
+            bestScore = score;
+        }
+        worse = score > 3.0 * bestScore ? worse + 1 : 0;
     }
-    if (!std::isfinite(best.cost)) {
+    if (!std::isfinite(bestScore)) {
         Poly a{1.0};
         for (int i = 0; i < structure.poles; ++i)
             a = polyMul(a, Poly{1.0, 10.0 / span});
-        best = projectNumerator(p, structure, a, 0.0);
+        best.a = a;
     }
-    // 2. SRIVC from the best start.
+    const auto tA = std::chrono::steady_clock::now();
+    // 2. SRIVC from the best start, on the full record.
+    best = projectNumerator(p, structure, best.a, 0.0);
     int srivcIt = 0;
     best = srivc(p, structure, best, options.srivcIterations, options, &srivcIt);
-    // 3. The delay: a 1-D search over a grid with the denominator held, then SRIVC there.
+    const auto tB = std::chrono::steady_clock::now();
+    // 3. The delay: a 1-D search over a doubling grid with the denominator held, each delay
+    // scored against no delay on a copy fine enough to resolve it; then SRIVC there.
+    const Model noDelay = best;
     if (structure.delay) {
-        Model atDelay = best;
+        double bestRatio = 1.0, bestDelay = 0.0;
+        std::map<int, double> noDelayCost;
         const double maxSamples = p.maxDelay / p.ts;
         for (double samples = 0.25; samples <= maxSamples; samples *= 2.0) {
             checkCancel(options);
-            const Model m = projectNumerator(p, structure, best.a, samples * p.ts);
-            if (m.cost < atDelay.cost)
-                atDelay = m;
+            const int stride = std::clamp(strideFor(0.5 * samples * p.ts), 1, maxStride);
+            const Prepared& rec = record(stride);
+            auto base = noDelayCost.find(stride);
+            if (base == noDelayCost.end())
+                base = noDelayCost
+                           .emplace(stride, projectNumerator(rec, structure, best.a, 0.0).cost)
+                           .first;
+            const Model m = projectNumerator(rec, structure, best.a, samples * p.ts);
+            const double ratio = m.cost / std::max(base->second, 1e-300);
+            if (ratio < bestRatio) {
+                bestRatio = ratio;
+                bestDelay = samples * p.ts;
+            }
         }
-        if (atDelay.tau > 0.0)
-            best = srivc(p, structure, atDelay, options.srivcIterations, options, &srivcIt);
+        if (bestDelay > 0.0) {
+            const Model atDelay = projectNumerator(p, structure, best.a, bestDelay);
+            if (atDelay.cost < best.cost)
+                best = srivc(p, structure, atDelay, options.srivcIterations, options, &srivcIt);
+        }
     }
+    const auto tC = std::chrono::steady_clock::now();
     // 4. Output-error refinement of everything at once.
-    const LmOutcome lm = levenbergMarquardt(p, structure, best, options);
+    LmOutcome lm = levenbergMarquardt(p, structure, best, options);
+    if (structure.delay && best.tau > 0.0 && lm.model.cost > noDelay.cost) {
+        // The delay grid led into a basin worse than the undelayed start; the structure
+        // contains that model (tau = 0), so its optimum must be at least as good.
+        LmOutcome fromZero = levenbergMarquardt(p, structure, noDelay, options);
+        fromZero.iterations += lm.iterations;
+        if (fromZero.model.cost < lm.model.cost)
+            lm = std::move(fromZero);
+        else
+            lm.iterations = fromZero.iterations;
+    }
+    const auto tD = std::chrono::steady_clock::now();
+    if (std::getenv("PIEZO_STAGE_TRACE")) {
+        auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+        std::fprintf(stderr, "%s svf %.1f srivc %.1f delay %.1f lm %.1f\n", structure.label().c_str(), ms(t0, tA), ms(tA, tB), ms(tB, tC), ms(tC, tD));
+    }
 
     // LM only accepts steps that lower the exactly simulated cost of its start.
     const Model m = std::isfinite(lm.model.cost) ? lm.model : best;

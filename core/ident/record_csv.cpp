@@ -2,7 +2,9 @@
 
 #include "data/csv.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace piezo::ident {
 
@@ -43,17 +45,25 @@ std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
                   formatNumber(tv[k - 1], 10) + " (time must increase)";
             return std::nullopt;
         }
-    const double ts = (tv[n - 1] - tv[0]) / double(n - 1);
+    // The median step is the reference: one gap must be reported where it is, not shift
+    // the reference and blame the regular rows.
+    std::vector<double> steps(n - 1);
+    for (std::size_t k = 1; k < n; ++k)
+        steps[k - 1] = tv[k] - tv[k - 1];
+    std::vector<double> sorted(steps);
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                     sorted.end());
+    const double median = sorted[sorted.size() / 2];
     for (std::size_t k = 1; k < n; ++k) {
-        const double step = tv[k] - tv[k - 1];
-        if (std::fabs(step - ts) > kMaxSampleJitter * ts) {
+        if (std::fabs(steps[k - 1] - median) > kMaxSampleJitter * median) {
             err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": step " +
-                  formatNumber(step, 6) + " s differs from the mean sample time " +
-                  formatNumber(ts, 6) + " s by more than 1% (uneven sampling)";
+                  formatNumber(steps[k - 1], 6) + " s differs from the sample time " +
+                  formatNumber(median, 6) + " s by more than 1% (uneven sampling)";
             return std::nullopt;
         }
     }
-    d.ts = ts;
+    // Every step is within 1% of the median; the mean is the more precise sample time.
+    d.ts = (tv[n - 1] - tv[0]) / double(n - 1);
     return d;
 }
 

@@ -17,7 +17,7 @@ struct RecordColumns {
     std::optional<double> ts;  // seconds; when set, no time column is needed or read
 };
 
-// Uneven sampling beyond this relative deviation of one step from the mean step is an error.
+// Uneven sampling beyond this relative deviation of one step from the median step is an error.
 constexpr double kMaxSampleJitter = 0.01;
 
 std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColumns& columns,

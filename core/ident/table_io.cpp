@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace piezo::ident {
 
@@ -164,12 +165,17 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
 
 std::string tableToText(const ModelTable& t) {
     const bool validated = t.validation.size() == t.models.size() && !t.models.empty();
-    std::size_t gWidth = 4;
-    for (const auto& m : t.models)
+    std::size_t gWidth = 4, dWidth = 5;
+    auto delayText = [](const IdentifiedModel& m) {
+        return m.structure.delay ? formatNumber(m.model.delay, 4) + " s" : std::string("no");
+    };
+    for (const auto& m : t.models) {
         gWidth = std::max(gWidth, m.model.toString().size());
+        dWidth = std::max(dWidth, delayText(m).size());
+    }
     std::string out;
     out += padRight("#", 4) + padRight("Poles", 7) + padRight("Zeros", 7) +
-           padRight("Delay", 11) + padRight("G(s)", gWidth + 2) + padRight("Fit %", 9) +
+           padRight("Delay", dWidth + 2) + padRight("G(s)", gWidth + 2) + padRight("Fit %", 9) +
            (validated ? padRight("Val. fit %", 12) : "") + padRight("MSE", 13) +
            padRight(criterionName(t.criterion), 14) + "Flags\n";
     for (std::size_t i = 0; i < t.models.size(); ++i) {
@@ -183,11 +189,9 @@ std::string tableToText(const ModelTable& t) {
             flags += "non-minimum-phase ";
         if (!flags.empty())
             flags.pop_back();
-        const std::string delay =
-            m.structure.delay ? formatNumber(m.model.delay, 4) + " s" : std::string("no");
         out += padRight(std::to_string(i + 1), 4) +
                padRight(std::to_string(m.structure.poles), 7) +
-               padRight(std::to_string(m.structure.zeros), 7) + padRight(delay, 11) +
+               padRight(std::to_string(m.structure.zeros), 7) + padRight(delayText(m), dWidth + 2) +
                padRight(m.model.toString(), gWidth + 2) +
                padRight(formatFixed(m.figures.fitPercent, 2), 9) +
                (validated ? padRight(formatFixed(t.validation[i].fitPercent, 2), 12) : "") +

@@ -19,6 +19,8 @@ const char* scpiErrorMessage(ScpiError e) {
         case ScpiError::IllegalParameterValue: return "Illegal parameter value";
         case ScpiError::QueueOverflow: return "Queue overflow";
         case ScpiError::InputBufferOverrun: return "Input buffer overrun";
+        case ScpiError::WatchdogExpired: return "Watchdog expired";
+        case ScpiError::EmergencyStop: return "Emergency stop";
     }
     return "Unknown error";
 }

@@ -20,6 +20,9 @@ enum class ScpiError : int {
     IllegalParameterValue = -224,
     QueueOverflow = -350,
     InputBufferOverrun = -363,
+    // Device-specific events (positive, as SCPI reserves them for the device).
+    WatchdogExpired = 201,
+    EmergencyStop = 202,
 };
 
 /// The standard message for an error number, e.g. "Data out of range".

@@ -1,3 +1,4 @@
 # Google Benchmark programs: built with the project, never run as tests.
 piezo_add_benchmark(bench_firmware SOURCES bench_firmware.cpp)
 piezo_add_benchmark(bench_ident SOURCES bench_ident.cpp LIBS piezo_ident)
+piezo_add_benchmark(bench_control SOURCES bench_control.cpp LIBS piezo_control)

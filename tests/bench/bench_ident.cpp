@@ -1,11 +1,38 @@
-// Speed of the identification engine: the ZOH simulator's step() and, below, the model table.
+// Speed of the identification engine: the ZOH simulator's step() and the model table.
+//   build-ident/tests/bench/bench_ident --benchmark_counters_tabular=true
+#include "ident/model_table.h"
 #include "ident/transfer_function.h"
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <random>
+
 using namespace piezo::ident;
 
-// 10,000 steps of the paper's 2p1z model with a fractional delay: the virtual controller's
+namespace {
+
+// The paper's dynamic test (DAC step 15322 -> 44927 after 1 s, eq. (1) plant, 30 dB white
+// noise) lasting 300 s with N samples: N = 30,000 is the paper's 10 ms sampling.
+IdentData paperRecord(int samples) {
+    const TransferFunction g{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+    IdentData d;
+    d.ts = 300.0 / samples;
+    d.u = Eigen::VectorXd::Constant(samples, 44927.0);
+    const int pre = std::max(1, static_cast<int>(std::lround(1.0 / d.ts)));
+    d.u.head(pre).setConstant(15322.0);
+    d.y = simulate(g, d.u, d.ts, 15322.0).array() - 2634.6;
+    const double sigma = std::sqrt((d.y.array() - d.y.mean()).square().mean() / 1000.0);
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> n(0.0, sigma);
+    for (Eigen::Index k = 0; k < d.y.size(); ++k)
+        d.y(k) += n(rng);
+    return d;
+}
+
+}  // namespace
+
+// 10,000 steps of a third-order model with a fractional delay: the virtual controller's
 // plant and the closed-loop simulations run exactly this loop.
 static void BM_ZohStep10k(benchmark::State& state) {
     const TransferFunction g{{-0.0175, 0.0021}, {1, 0.1602, 0.0286, 0.0016}, 0.0137};
@@ -20,5 +47,34 @@ static void BM_ZohStep10k(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * 10000);
 }
 BENCHMARK(BM_ZohStep10k)->Unit(benchmark::kMicrosecond);
+
+// One structure (the paper's choice, 2p1z) on the 30,000-sample record, one thread.
+static void BM_Estimate2p1z(benchmark::State& state) {
+    const IdentData d = paperRecord(30000);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(estimate(d, Structure{2, 1, false}));
+}
+BENCHMARK(BM_Estimate2p1z)->Unit(benchmark::kMillisecond);
+
+// The nine-structure `paper` table, parallel across structures, wall time.
+static void BM_PaperTable(benchmark::State& state) {
+    const IdentData d = paperRecord(static_cast<int>(state.range(0)));
+    const auto structures = paperStructures();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(identifyTable(d, structures));
+    state.SetComplexityN(state.range(0));
+    // Inverted rate: seconds per (N / 1e6) = milliseconds per 1000 samples.
+    state.counters["ms_per_1k_samples"] = benchmark::Counter(
+        double(state.range(0)) / 1e6,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PaperTable)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(30000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Complexity(benchmark::oN);
 
 BENCHMARK_MAIN();

@@ -1,1 +1,12 @@
 # tests for core/control: piezo_add_test(<name> <sources...>)
+piezo_add_test(test_control_pid SOURCES test_pid.cpp LIBS piezo_control)
+piezo_add_test(test_control_loop SOURCES test_closed_loop.cpp test_loop_analysis.cpp
+    LIBS piezo_control)
+piezo_add_test(test_control_tuning SOURCES test_tuning.cpp test_open_loop_inverse.cpp
+    LIBS piezo_control)
+piezo_add_test(test_control_hysteresis SOURCES test_prandtl_ishlinskii.cpp
+    test_hysteresis_compensation.cpp LIBS piezo_control)
+
+# piezoctl simulate-pid and tune, run as a user runs them.
+piezo_add_test(test_control_cli SOURCES test_cli.cpp LIBS Qt6::Core)
+add_dependencies(test_control_cli piezoctl)

@@ -1,3 +1,8 @@
 # tests for core/ident: piezo_add_test(<name> <sources...>)
 piezo_add_test(test_ident_transfer_function SOURCES test_transfer_function.cpp LIBS piezo_ident)
 piezo_add_test(test_ident_estimator SOURCES test_estimator.cpp ident_test_data.h LIBS piezo_ident)
+piezo_add_test(test_ident_model_table SOURCES test_model_table.cpp ident_test_data.h LIBS piezo_ident)
+piezo_add_test(test_ident_static_fit SOURCES test_static_fit.cpp LIBS piezo_ident)
+piezo_add_test(test_ident_record_csv SOURCES test_record_csv.cpp LIBS piezo_ident)
+piezo_add_test(test_ident_cli SOURCES test_cli_identify.cpp LIBS piezo_ident Qt6::Core)
+add_dependencies(test_ident_cli piezoctl)

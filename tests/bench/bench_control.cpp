@@ -1,0 +1,89 @@
+// Cost of the control engine's hot paths: a closed-loop simulation (the GUI re-simulates
+// on every slider move: 10,000 steps must take under 5 ms), one PID update and one
+// Prandtl-Ishlinskii update (both run per servo tick in the virtual controller).
+#include "control/closed_loop.h"
+#include "control/loop_analysis.h"
+#include "control/pid.h"
+#include "control/prandtl_ishlinskii.h"
+#include "control/tuning.h"
+
+#include <benchmark/benchmark.h>
+
+using namespace piezo;
+using namespace piezo::control;
+
+namespace {
+
+const ident::TransferFunction kEq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+
+// A fresh response per run (its buffers allocated each time) and a response reused across
+// runs, as the GUI keeps it.
+void BM_ClosedLoopSimulation(benchmark::State& state) {
+    LoopOptions o;
+    o.ts = 0.1;
+    o.duration = o.ts * static_cast<double>(state.range(0) - 1);
+    const PidGains k = paperGains();
+    for (auto _ : state) {
+        LoopResponse r = simulateClosedLoop(kEq1, k, o);
+        benchmark::DoNotOptimize(r.y.data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ClosedLoopSimulation)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_ClosedLoopSimulationReused(benchmark::State& state) {
+    LoopOptions o;
+    o.ts = 0.1;
+    o.duration = o.ts * static_cast<double>(state.range(0) - 1);
+    const PidGains k = paperGains();
+    LoopResponse r;
+    for (auto _ : state) {
+        simulateClosedLoop(kEq1, k, o, &r);
+        benchmark::DoNotOptimize(r.y.data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ClosedLoopSimulationReused)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// What a slider move costs in the GUI: the simulation, its metrics and the margins.
+void BM_SimulationMetricsAndMargins(benchmark::State& state) {
+    LoopOptions o;
+    o.ts = 0.1;
+    o.duration = 999.9;  // 10,000 samples
+    const PidGains k = paperGains();
+    LoopResponse r;
+    for (auto _ : state) {
+        simulateClosedLoop(kEq1, k, o, &r);
+        const StepMetrics m = stepMetrics(r);
+        const LoopMargins g = loopMargins(kEq1, k);
+        benchmark::DoNotOptimize(m.settlingTime + g.ms);
+    }
+}
+BENCHMARK(BM_SimulationMetricsAndMargins)->Unit(benchmark::kMillisecond);
+
+void BM_PidUpdate(benchmark::State& state) {
+    Pid pid(paperGains(), PidLimits{0, 150, 1000}, 0.001);
+    double y = 0;
+    for (auto _ : state) {
+        const double u = pid.update(1.0, y);
+        y += 1e-3 * (u - y);
+        benchmark::DoNotOptimize(y);
+    }
+}
+BENCHMARK(BM_PidUpdate);
+
+void BM_PrandtlIshlinskiiUpdate(benchmark::State& state) {
+    PrandtlIshlinskii pi = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12);
+    double x = 0, dx = 0.37;
+    for (auto _ : state) {
+        x += dx;
+        if (x > 150 || x < 0)
+            dx = -dx;
+        benchmark::DoNotOptimize(pi.update(x));
+    }
+}
+BENCHMARK(BM_PrandtlIshlinskiiUpdate);
+
+}  // namespace
+
+BENCHMARK_MAIN();

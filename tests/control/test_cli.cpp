@@ -1,0 +1,155 @@
+// piezoctl simulate-pid and tune, run as a process the way scripts use them.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+const QString kEq1 = QStringLiteral("-0.024,5.7117e-4/1,0.0277,4.3183e-4");
+
+struct Result {
+    int code = -1;
+    QByteArray out, err;
+};
+
+Result piezoctl(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"), args);
+    Result r;
+    if (!p.waitForFinished(120000))
+        return r;
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QJsonObject json(const Result& r) {
+    return QJsonDocument::fromJson(r.out).object();
+}
+
+const char* const kMetricKeys[] = {"rise_time_s",
+                                   "overshoot_percent",
+                                   "undershoot_percent",
+                                   "settling_time_s",
+                                   "steady_state_error",
+                                   "iae",
+                                   "ise",
+                                   "itae",
+                                   "peak_u",
+                                   "gain_margin_db",
+                                   "phase_margin_deg",
+                                   "crossover_rad_s",
+                                   "ms",
+                                   "stable"};
+
+}  // namespace
+
+TEST(PiezoctlSimulatePid, PaperGainsOnEq1AsJson) {
+    const Result r =
+        piezoctl({"simulate-pid", "--model", kEq1, "--kp", "0.25", "--ki", "0.005", "--kd", "1"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = json(r);
+    for (const char* key : kMetricKeys)
+        EXPECT_TRUE(o.contains(QLatin1String(key))) << key;
+    EXPECT_EQ(o.size(), 14);
+    EXPECT_TRUE(o.value("stable").toBool());
+    EXPECT_NEAR(o.value("overshoot_percent").toDouble(), 2.2, 0.3);
+    EXPECT_NEAR(o.value("settling_time_s").toDouble(), 517, 10);
+    EXPECT_NEAR(o.value("ms").toDouble(), 1.83, 0.01);
+}
+
+TEST(PiezoctlSimulatePid, CsvHasTheFourColumns) {
+    const Result r = piezoctl({"simulate-pid", "--model", kEq1, "--kp", "0.25", "--ki", "0.005",
+                               "--kd", "1", "--ts", "1", "--duration", "100", "--format", "csv"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QList<QByteArray> lines = r.out.trimmed().split('\n');
+    ASSERT_EQ(lines.size(), 102);
+    EXPECT_EQ(lines[0], "t,r,y,u");
+    EXPECT_EQ(lines[1].split(',').size(), 4);
+    EXPECT_EQ(lines[101].split(',')[0], "100");
+}
+
+TEST(PiezoctlSimulatePid, ReadsTheRecommendedModelOfIdentifysJson) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("identify.json");
+    QJsonObject wrong{{"poles", 1},
+                      {"zeros", 0},
+                      {"num", QJsonArray{0.0499}},
+                      {"den", QJsonArray{1, 0.0373}},
+                      {"delay_s", 0.0}};
+    QJsonObject chosen{{"poles", 2},
+                       {"zeros", 1},
+                       {"num", QJsonArray{-0.024, 5.7117e-4}},
+                       {"den", QJsonArray{1, 0.0277, 4.3183e-4}},
+                       {"delay_s", 0.0}};
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(QJsonDocument(QJsonObject{{"samples", 1000},
+                                      {"ts", 0.01},
+                                      {"recommended", 1},
+                                      {"models", QJsonArray{wrong, chosen}}})
+                .toJson());
+    f.close();
+    const QStringList gains{"--kp", "0.25", "--ki", "0.005", "--kd", "1"};
+    const Result fromFile = piezoctl(QStringList{"simulate-pid", "--model", path} + gains);
+    const Result fromText = piezoctl(QStringList{"simulate-pid", "--model", kEq1} + gains);
+    ASSERT_EQ(fromFile.code, 0) << fromFile.err.toStdString();
+    EXPECT_EQ(fromFile.out, fromText.out);
+}
+
+TEST(PiezoctlSimulatePid, BadModelsAndGainsExitWithTwoAndSayWhy) {
+    const QStringList gains{"--kp", "1", "--ki", "0.1", "--kd", "0"};
+    for (const QString& model :
+         {QStringLiteral("a,b/1,2"), QStringLiteral("1,2,3/1,2"), QStringLiteral("1/"),
+          QStringLiteral("1,1/1,1"), QStringLiteral("missing.json")}) {
+        const Result r = piezoctl(QStringList{"simulate-pid", "--model", model} + gains);
+        EXPECT_EQ(r.code, 2) << model.toStdString();
+        EXPECT_TRUE(r.err.contains("bad model")) << r.err.toStdString();
+        EXPECT_TRUE(r.out.isEmpty());
+    }
+    const QList<QStringList> badGains{{"--kp", "abc", "--ki", "0", "--kd", "0"},
+                                      {"--kp", "-1", "--ki", "0", "--kd", "0"},
+                                      {"--kp", "1", "--ki", "nan", "--kd", "0"},
+                                      {"--kp", "1", "--ki", "0", "--kd", "0", "--n", "0"},
+                                      {"--kp", "1", "--ki", "0"}};
+    for (const QStringList& g : badGains) {
+        const Result r = piezoctl(QStringList{"simulate-pid", "--model", kEq1} + g);
+        EXPECT_EQ(r.code, 2) << g.join(' ').toStdString();
+        EXPECT_FALSE(r.err.isEmpty());
+    }
+}
+
+TEST(PiezoctlTune, ItaeMeetsTheTargetAndSimulatePidReproducesIt) {
+    const Result r = piezoctl({"tune", "--model", kEq1, "--method", "itae", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = json(r);
+    for (const char* key : {"kp", "ki", "kd", "n"})
+        EXPECT_TRUE(o.value(QLatin1String(key)).isDouble()) << key;
+    for (const char* key : kMetricKeys)
+        EXPECT_TRUE(o.contains(QLatin1String(key))) << key;
+    EXPECT_LE(o.value("settling_time_s").toDouble(), 345);
+    EXPECT_LE(o.value("overshoot_percent").toDouble(), 5);
+    EXPECT_LE(o.value("ms").toDouble(), 1.83);
+    auto arg = [&](const char* k) {
+        return QString::number(o.value(QLatin1String(k)).toDouble(), 'g', 17);
+    };
+    const Result sim = piezoctl({"simulate-pid", "--model", kEq1, "--kp", arg("kp"), "--ki",
+                                 arg("ki"), "--kd", arg("kd"), "--n", arg("n")});
+    ASSERT_EQ(sim.code, 0) << sim.err.toStdString();
+    EXPECT_NEAR(json(sim).value("settling_time_s").toDouble(),
+                o.value("settling_time_s").toDouble(), 1e-6);
+}
+
+TEST(PiezoctlTune, BadInputExitsWithTwo) {
+    EXPECT_EQ(piezoctl({"tune", "--model", kEq1, "--method", "magic"}).code, 2);
+    EXPECT_EQ(piezoctl({"tune", "--model", "1/0,1", "--method", "pm"}).code, 2);
+    EXPECT_EQ(piezoctl({"tune", "--model", kEq1, "--method", "pm", "--max-ms", "x"}).code, 2);
+    const Result paper = piezoctl({"tune", "--model", kEq1, "--method", "paper"});
+    EXPECT_EQ(paper.code, 0);
+    EXPECT_TRUE(paper.out.contains("kp                  0.25")) << paper.out.toStdString();
+}

@@ -1,0 +1,120 @@
+// The Prandtl-Ishlinskii model: the exact inverse, the loop width the plant asks for,
+// identification by non-negative least squares.
+#include "control/prandtl_ishlinskii.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace piezo::control;
+
+namespace {
+
+Eigen::VectorXd upDown(int pointsPerBranch, double range, int cycles = 1) {
+    Eigen::VectorXd x(2 * pointsPerBranch * cycles + 1);
+    for (Eigen::Index k = 0; k < x.size(); ++k) {
+        const int p = static_cast<int>(k % (2 * pointsPerBranch));
+        x(k) = range * (p <= pointsPerBranch ? p : 2 * pointsPerBranch - p) / pointsPerBranch;
+    }
+    return x;
+}
+
+}  // namespace
+
+TEST(PrandtlIshlinskii, WithLoopWidthGivesTheRequestedLoop) {
+    for (double f : {0.10, 0.12, 0.15}) {
+        PrandtlIshlinskii m = PrandtlIshlinskii::withLoopWidth(10, 150, f);
+        ASSERT_EQ(m.operators(), 10);
+        EXPECT_NEAR(m.sweepLoopWidth(150), f, 1e-6);
+        EXPECT_TRUE(m.invertible());
+        m.reset(0);
+        double top = 0;
+        for (int i = 0; i <= 1000; ++i)
+            top = m.update(0.15 * i);
+        EXPECT_NEAR(top, 150, 1e-9);  // the virgin branch spans the input range
+    }
+    EXPECT_EQ(PrandtlIshlinskii::withLoopWidth(10, 150, 0.6).operators(), 0);  // unreachable
+}
+
+TEST(PrandtlIshlinskii, InverseIsExactOnAnyPath) {
+    PrandtlIshlinskii m({0, 5, 12, 20, 31}, {0.8, 0.1, 0.05, 0.2, 0.07}, -3.0);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> target(-3.0, 150.0);
+    m.reset(0);
+    PrandtlIshlinskiiInverse inv = m.inverse();
+    inv.reset(m.output());
+    double worst = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const double yd = target(rng);
+        worst = std::max(worst, std::abs(m.update(inv.update(yd)) - yd));
+    }
+    EXPECT_LT(worst, 1e-9);
+    // And the other way round: the inverse undoes the forward model.
+    PrandtlIshlinskii f = m;
+    f.reset(10);
+    PrandtlIshlinskiiInverse g = f.inverse();
+    g.reset(f.output());
+    std::uniform_real_distribution<double> input(0.0, 100.0);
+    worst = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const double x = input(rng);
+        worst = std::max(worst, std::abs(g.update(f.update(x)) - x));
+    }
+    EXPECT_LT(worst, 1e-9);
+}
+
+TEST(PrandtlIshlinskii, IsRateIndependent) {
+    PrandtlIshlinskii a = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12), b = a;
+    a.reset(0);
+    b.reset(0);
+    const Eigen::VectorXd coarse = upDown(50, 150), fine = upDown(500, 150);
+    for (Eigen::Index k = 0; k < coarse.size(); ++k) {
+        const double ya = a.update(coarse(k));
+        double yb = 0;
+        for (Eigen::Index j = (k == 0 ? 0 : 10 * k - 9); j <= 10 * k; ++j)
+            yb = b.update(fine(j));
+        EXPECT_NEAR(ya, yb, 1e-9);
+    }
+}
+
+TEST(PrandtlIshlinskii, IdentificationRecoversTheWeights) {
+    const PrandtlIshlinskii base = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12);
+    PrandtlIshlinskii truth(base.thresholds(), base.weights(), -12.5);
+    truth.reset(0);
+    const Eigen::VectorXd x = upDown(1000, 150, 2);
+    Eigen::VectorXd y(x.size());
+    for (Eigen::Index k = 0; k < x.size(); ++k)
+        y(k) = truth.update(x(k));
+    const PrandtlIshlinskiiFit fit = fitPrandtlIshlinskii(x, y, 10);
+    ASSERT_TRUE(fit.error.empty()) << fit.error;
+    EXPECT_LT(fit.rmsError, 1e-9);
+    EXPECT_NEAR(fit.model.offset(), -12.5, 1e-9);
+    for (int i = 0; i < 10; ++i)
+        EXPECT_NEAR(fit.model.weights()[i], truth.weights()[i], 1e-9);
+    EXPECT_FALSE(fitPrandtlIshlinskii(Eigen::VectorXd::Zero(50), y.head(50), 10).error.empty());
+}
+
+TEST(NonNegativeLeastSquares, SatisfiesTheKktConditions) {
+    std::mt19937 rng(11);
+    std::normal_distribution<double> n(0, 1);
+    Eigen::MatrixXd a(40, 8);
+    Eigen::VectorXd b(40);
+    for (int i = 0; i < 40; ++i) {
+        b(i) = n(rng);
+        for (int j = 0; j < 8; ++j)
+            a(i, j) = n(rng);
+    }
+    const Eigen::VectorXd w = nonNegativeLeastSquares(a, b);
+    const Eigen::VectorXd grad = a.transpose() * (a * w - b);
+    int active = 0;
+    for (int j = 0; j < 8; ++j) {
+        EXPECT_GE(w(j), 0.0);
+        if (w(j) > 0) {
+            EXPECT_NEAR(grad(j), 0.0, 1e-9);
+        } else {
+            EXPECT_GE(grad(j), -1e-9);
+            ++active;
+        }
+    }
+    EXPECT_GT(active, 0);  // random data: some constraint binds, so the test means something
+}

@@ -1,0 +1,165 @@
+// piezoctl identify and fit-static as a user runs them: CSV in, table or JSON out, and one
+// clear line with exit code 2 for bad files.
+#include "ident/transfer_function.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using piezo::ident::simulate;
+using piezo::ident::TransferFunction;
+
+namespace {
+
+const QString kPiezoctl = QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
+
+struct CliRun {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+CliRun piezoctl(const QStringList& args) {
+    QProcess p;
+    p.start(kPiezoctl, args);
+    EXPECT_TRUE(p.waitForFinished(120000)) << args.join(' ').toStdString();
+    CliRun r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+void writeFile(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(text);
+}
+
+// A 10 ms step test of eq. (1), written with a time column and an unused column.
+QByteArray stepCsv(bool withTime, int samples = 20000) {
+    const TransferFunction g{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+    Eigen::VectorXd u = Eigen::VectorXd::Constant(samples, 44927.0);
+    u.head(100).setConstant(15322.0);
+    const Eigen::VectorXd y = simulate(g, u, 0.01, 15322.0).array() - 2634.6;
+    QByteArray csv = withTime ? "t,u,y,comment\n" : "dac,counts\n";
+    for (int k = 0; k < samples; ++k) {
+        if (withTime)
+            csv += QByteArray::number(k * 0.01, 'f', 2) + ',';
+        csv += QByteArray::number(u(k), 'g', 10) + ',' + QByteArray::number(y(k), 'g', 12);
+        csv += withTime ? ",ok\n" : "\n";
+    }
+    return csv;
+}
+
+class IdentCli : public ::testing::Test {
+protected:
+    void SetUp() override { ASSERT_TRUE(dir.isValid()); }
+    QString path(const char* name) const { return dir.filePath(QString::fromLatin1(name)); }
+    QTemporaryDir dir;
+};
+
+}  // namespace
+
+TEST_F(IdentCli, PaperTableAsJsonRecommendsTheChosenModel) {
+    writeFile(path("step.csv"), stepCsv(true));
+    const CliRun r = piezoctl({"identify", "--input", path("step.csv"), "--format", "json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+    EXPECT_EQ(root.value("samples").toInt(), 20000);
+    EXPECT_NEAR(root.value("ts").toDouble(), 0.01, 1e-12);
+    const QJsonArray models = root.value("models").toArray();
+    ASSERT_EQ(models.size(), 9);
+    const QJsonObject rec = models[root.value("recommended").toInt()].toObject();
+    EXPECT_EQ(rec.value("poles").toInt(), 2);
+    EXPECT_EQ(rec.value("zeros").toInt(), 1);
+    EXPECT_NEAR(rec.value("num").toArray()[0].toDouble(), -0.024, 1e-5);
+    EXPECT_NEAR(rec.value("den").toArray()[2].toDouble(), 4.3183e-4, 1e-8);
+    EXPECT_NEAR(rec.value("dc_gain").toDouble(), 1.32267, 1e-4);
+    EXPECT_GT(rec.value("fit_percent").toDouble(), 99.9);
+}
+
+TEST_F(IdentCli, TableListAndSampleTimeOption) {
+    writeFile(path("notime.csv"), stepCsv(false, 8000));
+    const CliRun r = piezoctl({"identify", "--input", path("notime.csv"), "--ts", "0.01", "--u-col",
+                            "dac", "--y-col", "counts", "--structures", "2:1,3:2:d"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QString text = QString::fromUtf8(r.out);
+    EXPECT_TRUE(text.contains("G(s)")) << text.toStdString();
+    EXPECT_TRUE(text.contains("(-0.024 s + 0.00057117) / (s^2 + 0.0277 s + 0.00043183)"))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains("Recommended: #1 2p1z")) << text.toStdString();
+    EXPECT_TRUE(text.contains("3p2z+d")) << text.toStdString();
+}
+
+TEST_F(IdentCli, BadFilesGiveOneLineAndExitCodeTwo) {
+    struct Case {
+        const char* file;
+        QByteArray text;
+        const char* expected;
+    };
+    const Case cases[] = {
+        {"missing.csv", "t,u\n0,1\n0.01,2\n", "missing.csv:1: no column 'y'"},
+        {"text.csv", "t,u,y\n0,1,2\n0.01,x1,2\n0.02,1,2\n", "text.csv:3: column 'u' (2nd)"},
+        {"nan.csv", "t,u,y\n0,1,2\n0.01,1,NaN\n", "nan.csv:3: column 'y' (3rd)"},
+        {"back.csv", "t,u,y\n0,1,2\n0.02,2,2\n0.01,2,2\n", "back.csv:4: column 't'"},
+        {"uneven.csv", "t,u,y\n0,1,2\n0.01,2,2\n0.03,2,2\n0.04,2,2\n", "uneven.csv:4: column 't'"},
+        {"short.csv", "t,u,y\n0,1,2\n0.01,2,3\n0.02,2,3\n", "fewer"},
+    };
+    for (const auto& c : cases) {
+        writeFile(path(c.file), c.text);
+        const CliRun r = piezoctl({"identify", "--input", path(c.file)});
+        EXPECT_EQ(r.exitCode, 2) << c.file;
+        const QString err = QString::fromUtf8(r.err).trimmed();
+        EXPECT_FALSE(err.contains('\n')) << err.toStdString();
+        if (QByteArray(c.expected) == "fewer")
+            EXPECT_TRUE(err.contains("too few")) << err.toStdString();
+        else
+            EXPECT_TRUE(err.contains(QString::fromLatin1(c.expected))) << err.toStdString();
+        EXPECT_TRUE(r.out.isEmpty()) << c.file;
+    }
+    const CliRun noFile = piezoctl({"identify", "--input", path("absent.csv")});
+    EXPECT_EQ(noFile.exitCode, 2);
+    const CliRun badList = piezoctl({"identify", "--input", path("text.csv"), "--structures", "2:2"});
+    EXPECT_EQ(badList.exitCode, 2);
+    EXPECT_TRUE(badList.err.contains("--structures")) << badList.err.toStdString();
+}
+
+TEST_F(IdentCli, FitStaticReportsEquationTwoAndHysteresis) {
+    QByteArray csv = "u,y\n";
+    const int half = 200;
+    for (int pass = 0; pass < 2; ++pass)
+        for (int k = 0; k < half; ++k) {
+            const double u = 65535.0 * (pass == 0 ? k : half - 1 - k) / (half - 1);
+            const double bow = 0.01 * 1.3 * 65535.0 * std::sin(M_PI * u / 65535.0);
+            csv += QByteArray::number(u, 'g', 10) + ',' +
+                   QByteArray::number(1.3 * u - 2634.6 + (pass == 0 ? -bow : bow), 'g', 12) +
+                   '\n';
+        }
+    writeFile(path("sweep.csv"), csv);
+    const CliRun r = piezoctl({"fit-static", "--input", path("sweep.csv"), "--format", "json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    const QJsonArray c = o.value("coefficients").toArray();
+    ASSERT_EQ(c.size(), 2);
+    EXPECT_NEAR(c[0].toDouble(), 1.3, 1e-3);
+    EXPECT_NEAR(c[1].toDouble(), -2634.6 + 0.02 * 1.3 * 65535.0 * 0.0, 60.0);
+    EXPECT_GT(o.value("r_squared").toDouble(), 0.999);
+    EXPECT_TRUE(o.value("has_branches").toBool());
+    // Linear branches through a sine-shaped gap see its best straight-line fit's spread.
+    EXPECT_GT(o.value("hysteresis_percent").toDouble(), 0.5);
+    EXPECT_LT(o.value("hysteresis_percent").toDouble(), 2.5);
+    const CliRun table = piezoctl({"fit-static", "--input", path("sweep.csv")});
+    ASSERT_EQ(table.exitCode, 0);
+    EXPECT_TRUE(table.out.contains("y = 1.3")) << table.out.toStdString();
+    EXPECT_TRUE(table.out.contains("hysteresis")) << table.out.toStdString();
+    const CliRun bad = piezoctl({"fit-static", "--input", path("sweep.csv"), "--degree", "9"});
+    EXPECT_EQ(bad.exitCode, 2);
+}

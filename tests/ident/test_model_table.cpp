@@ -1,0 +1,215 @@
+// The model table: structure lists, the paper's recommendation rule, parallel runs with
+// progress and cancellation, validation, and the JSON schema of issue 4.
+#include "ident/model_table.h"
+#include "ident/table_io.h"
+#include "ident_test_data.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSet>
+
+#include <gtest/gtest.h>
+
+#include <mutex>
+
+using namespace piezo::ident;
+using piezo::ident::testing::addNoise;
+using piezo::ident::testing::paperRows;
+using piezo::ident::testing::paperStep;
+
+namespace {
+
+// A table whose figures are TABLE I's own fit rates.
+ModelTable paperFigureTable() {
+    ModelTable t;
+    t.samples = 30000;
+    t.ts = 0.01;
+    for (const auto& row : paperRows()) {
+        IdentifiedModel m;
+        m.structure = row.structure;
+        m.model = row.model;
+        m.figures.fitPercent = row.fitPercent;
+        m.figures.aicc = -row.fitPercent;
+        m.stable = row.model.isStable();
+        m.minimumPhase = row.model.isMinimumPhase();
+        t.models.push_back(m);
+    }
+    return t;
+}
+
+TransferFunction chosenModel() { return paperRows().at(2).model; }
+
+}  // namespace
+
+TEST(IdentStructures, PresetsAndLists) {
+    const auto paper = paperStructures();
+    ASSERT_EQ(paper.size(), 9u);
+    const auto rows = paperRows();
+    for (std::size_t i = 0; i < paper.size(); ++i)
+        EXPECT_EQ(paper[i], rows[i].structure) << i;
+    EXPECT_EQ(allStructures(4).size(), 20u);
+    std::string err;
+    const auto list = parseStructures("2:1,3:2:d", &err);
+    ASSERT_TRUE(list) << err;
+    ASSERT_EQ(list->size(), 2u);
+    EXPECT_EQ((*list)[0], (Structure{2, 1, false}));
+    EXPECT_EQ((*list)[1], (Structure{3, 2, true}));
+    EXPECT_EQ((*list)[1].label(), "3p2z+d");
+    EXPECT_EQ((*list)[1].spec(), "3:2:d");
+    for (const char* bad : {"", "2:2", "x", "2:1:q", "7:0", "2:1,2:1", "2", "2:1,"}) {
+        EXPECT_FALSE(parseStructures(bad, &err)) << bad;
+        EXPECT_FALSE(err.empty()) << bad;
+    }
+}
+
+// The paper chose 2p1z (90.35%) over 3p2z (93.4%) as simpler and good enough.
+TEST(IdentRanking, PaperFiguresRecommendSecondOrderOneZero) {
+    ModelTable t = paperFigureTable();
+    rankTable(&t, 4.0);
+    ASSERT_EQ(t.recommended, 2);
+    EXPECT_EQ(t.models[2].structure.label(), "2p1z");
+    EXPECT_NE(t.reason.find("3p2z"), std::string::npos) << t.reason;
+    EXPECT_NE(t.reason.find("non-minimum-phase"), std::string::npos) << t.reason;
+    EXPECT_EQ(t.byFit.front(), 7);  // 3p2z, 93.4%
+    EXPECT_EQ(t.byFit.back(), 0);   // 1p0z, 84.39%
+    // A tighter margin leaves only third-order models; the simplest of them wins.
+    rankTable(&t, 2.0);
+    EXPECT_EQ(t.models[static_cast<std::size_t>(t.recommended)].structure.label(), "3p1z");
+    // An unstable best model is flagged and never recommended.
+    t.models[7].stable = false;
+    rankTable(&t, 0.05);
+    EXPECT_EQ(t.models[static_cast<std::size_t>(t.recommended)].structure.label(), "3p1z+d");
+    EXPECT_NE(t.reason.find("unstable"), std::string::npos) << t.reason;
+}
+
+TEST(IdentTable, PaperPresetOnChosenModelRecommendsIt) {
+    IdentData data = paperStep(chosenModel());
+    data.y = addNoise(data.y, 30.0, 7);
+    std::mutex m;
+    std::vector<int> seen;
+    TableOptions opt;
+    opt.progress = [&](int done, int total, const Structure&) {
+        std::lock_guard<std::mutex> lock(m);
+        EXPECT_EQ(total, 9);
+        seen.push_back(done);
+    };
+    const ModelTable t = identifyTable(data, paperStructures(), opt);
+    ASSERT_EQ(t.models.size(), 9u);
+    EXPECT_FALSE(t.cancelled);
+    EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9}));
+    ASSERT_GE(t.recommended, 0);
+    EXPECT_EQ(t.models[static_cast<std::size_t>(t.recommended)].structure.label(), "2p1z")
+        << t.reason;
+    for (std::size_t k = 1; k < t.byFit.size(); ++k)
+        EXPECT_GE(t.models[static_cast<std::size_t>(t.byFit[k - 1])].figures.fitPercent,
+                  t.models[static_cast<std::size_t>(t.byFit[k])].figures.fitPercent);
+    // The simpler structures cannot describe the dip of the right-half-plane zero.
+    EXPECT_LT(t.models[0].figures.fitPercent, t.models[2].figures.fitPercent - 5.0);
+    EXPECT_FALSE(t.models[2].minimumPhase);
+    EXPECT_TRUE(t.models[2].stable);
+    const std::string text = tableToText(t);
+    EXPECT_NE(text.find("G(s)"), std::string::npos);
+    EXPECT_NE(text.find("recommended"), std::string::npos);
+    EXPECT_NE(text.find(t.models[2].model.toString()), std::string::npos);
+}
+
+TEST(IdentTable, CancelStopsAfterTheRunningStructure) {
+    const IdentData data = paperStep(chosenModel(), 5000);
+    std::atomic<bool> cancel{false};
+    TableOptions opt;
+    opt.threads = 1;
+    opt.estimation.cancel = &cancel;
+    opt.progress = [&](int, int, const Structure&) { cancel = true; };
+    const ModelTable t = identifyTable(data, paperStructures(), opt);
+    EXPECT_TRUE(t.cancelled);
+    EXPECT_EQ(t.models.size(), 1u);
+    cancel = true;
+    const ModelTable none = identifyTable(data, paperStructures(), opt);
+    EXPECT_TRUE(none.cancelled);
+    EXPECT_TRUE(none.models.empty());
+}
+
+TEST(IdentTable, RejectsTooFewSamplesBeforeStarting) {
+    IdentData d;
+    d.ts = 0.01;
+    d.u = Eigen::VectorXd::LinSpaced(6, 0.0, 1.0);
+    d.y = d.u;
+    EXPECT_THROW(identifyTable(d, paperStructures()), std::invalid_argument);
+}
+
+// Fit on one step amplitude, score on another (the issue's validation example).
+TEST(IdentTable, ValidationOnASecondStepTest) {
+    const TransferFunction g = chosenModel();
+    IdentData fitData = paperStep(g, 30000);
+    fitData.y = addNoise(fitData.y, 30.0, 3);
+    IdentData other = paperStep(g, 20000, 0.01, 20000.0, 30000.0);
+    other.y = addNoise(other.y, 30.0, 4);
+    ModelTable t = identifyTable(fitData, *parseStructures("1:0,2:1,3:2", nullptr));
+    validateTable(&t, other);
+    ASSERT_EQ(t.validation.size(), 3u);
+    const double truthFit =
+        computeFigures(other.y, paperStep(g, 20000, 0.01, 20000.0, 30000.0).y, 0).fitPercent;
+    EXPECT_GT(t.validation[1].fitPercent, truthFit - 0.2);
+    EXPECT_LT(t.validation[0].fitPercent, t.validation[1].fitPercent - 5.0);
+    EXPECT_EQ(t.models[static_cast<std::size_t>(t.recommended)].structure.label(), "2p1z");
+    EXPECT_NE(t.reason.find("validation"), std::string::npos);
+}
+
+TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
+    const IdentData data = paperStep(chosenModel(), 8000);
+    const ModelTable t = identifyTable(data, *parseStructures("2:1,3:0:d", nullptr));
+    const QJsonObject root = tableToJson(t);
+    const QStringList rootKeys = root.keys();
+    EXPECT_EQ(QSet<QString>(rootKeys.begin(), rootKeys.end()),
+              (QSet<QString>{"samples", "ts", "recommended", "models"}));
+    EXPECT_EQ(root.value("samples").toInt(), 8000);
+    EXPECT_DOUBLE_EQ(root.value("ts").toDouble(), 0.01);
+    const QJsonArray models = root.value("models").toArray();
+    ASSERT_EQ(models.size(), 2);
+    const QSet<QString> keys{"poles",  "zeros",       "delay",       "num",       "den",
+                             "delay_s", "fit_percent", "mse",         "fpe",       "aic",
+                             "bic",    "stable",      "dc_gain",     "pole_values",
+                             "zero_values", "param_std", "ms"};
+    for (const auto& v : models) {
+        const QStringList k = v.toObject().keys();
+        EXPECT_EQ(QSet<QString>(k.begin(), k.end()), keys);
+    }
+    const QJsonObject m0 = models[0].toObject();
+    EXPECT_EQ(m0.value("poles").toInt(), 2);
+    EXPECT_EQ(m0.value("den").toArray().size(), 3);
+    EXPECT_DOUBLE_EQ(m0.value("den").toArray()[0].toDouble(), 1.0);
+    EXPECT_NEAR(m0.value("num").toArray()[0].toDouble(), -0.024, 1e-6);
+    EXPECT_EQ(m0.value("pole_values").toArray().size(), 2);
+    EXPECT_EQ(m0.value("pole_values").toArray()[0].toArray().size(), 2);
+    EXPECT_EQ(m0.value("param_std").toArray().size(), 4);
+    EXPECT_TRUE(models[1].toObject().value("delay").toBool());
+
+    std::string err;
+    const auto back =
+        tableFromJson(QJsonDocument::fromJson(tableToJsonText(t)).object(), &err);
+    ASSERT_TRUE(back) << err;
+    ASSERT_EQ(back->models.size(), t.models.size());
+    EXPECT_EQ(back->recommended, t.recommended);
+    for (std::size_t i = 0; i < t.models.size(); ++i) {
+        EXPECT_EQ(back->models[i].model.num, t.models[i].model.num);
+        EXPECT_EQ(back->models[i].model.den, t.models[i].model.den);
+        EXPECT_EQ(back->models[i].figures.parameters, t.models[i].figures.parameters);
+        EXPECT_NEAR(back->models[i].figures.aicc, t.models[i].figures.aicc, 1e-6);
+    }
+    QJsonObject broken = root;
+    QJsonArray ms = broken.value("models").toArray();
+    QJsonObject bad = ms[1].toObject();
+    bad.insert("den", QJsonArray{1.0});
+    ms[1] = bad;
+    broken.insert("models", ms);
+    EXPECT_FALSE(tableFromJson(broken, &err));
+    EXPECT_NE(err.find("Model 1"), std::string::npos) << err;
+}
+
+TEST(IdentTableCsv, OneLinePerModel) {
+    const IdentData data = paperStep(chosenModel(), 6000);
+    const ModelTable t = identifyTable(data, *parseStructures("1:0,2:1", nullptr));
+    const std::string csv = tableToCsv(t);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+    EXPECT_EQ(csv.rfind("index,poles,zeros,delay,num,den,delay_s,fit_percent", 0), 0u);
+}

@@ -103,8 +103,15 @@ void DeviceClient::onData(const QByteArray& bytes) {
             r.text = QString::fromLatin1(resp.data.data(), static_cast<qsizetype>(resp.data.size()));
             r.ok = true;
             if (p.isWrite) {
-                r.deviceError = r.text.section(QLatin1Char(','), 0, 0).toInt();
-                if (r.deviceError != 0) {
+                bool numeric = false;
+                r.deviceError = r.text.section(QLatin1Char(','), 0, 0).toInt(&numeric);
+                if (!numeric) {
+                    // An empty field: the controller refused even to report (no access yet).
+                    r.ok = false;
+                    r.error = tr("%1: the controller gave no verdict (%2)")
+                                  .arg(p.command, r.text.isEmpty() ? tr("not authenticated?") : r.text);
+                    Q_EMIT message(r.error);
+                } else if (r.deviceError != 0) {
                     r.ok = false;
                     r.error = tr("%1 refused: %2").arg(p.command, r.text);
                     Q_EMIT message(r.error);

@@ -8,8 +8,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <cstdio>
-#include <cstdlib>
 
 namespace piezo::ident {
 
@@ -728,17 +726,15 @@ LmOutcome levenbergMarquardt(const Prepared& p, const Structure& s, const Model&
         for (int i = 0; i < k; ++i)
             step = std::max(step, std::fabs(next(i) - th(i)) / (std::fabs(th(i)) + 1e-9));
         const double drop = (f - fNext) / f;
-        if (std::getenv("PIEZO_LM_TRACE"))
-            std::fprintf(stderr, "LM %d f=%.3e fn=%.3e mu=%.1e step=%.1e\n", it, f, fNext, mu, step);
         th = next;
         f = fNext;
         prob.linearize(th, &h, &g);
         // Moving one parameter by one standard deviation changes the cost by about f / N.
-        // A step worth less than 1% of that, or three worth less than 10% together, is
+        // A step worth less than 1% of that, or three worth less than that together, is
         // noise-level progress: over-parameterized structures (near pole-zero
         // cancellations) would otherwise creep along their flat valleys for ever.
         recent[it % 3] = drop;
-        if (drop < 0.01 * oneSigma || recent[0] + recent[1] + recent[2] < 0.1 * oneSigma ||
+        if (drop < 0.01 * oneSigma || recent[0] + recent[1] + recent[2] < oneSigma ||
             step < 1e-10) {
             ++it;
             break;
@@ -914,12 +910,10 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
             a = polyMul(a, Poly{1.0, 10.0 / span});
         best.a = a;
     }
-    const auto tA = std::chrono::steady_clock::now();
     // 2. SRIVC from the best start, on the full record.
     best = projectNumerator(p, structure, best.a, 0.0);
     int srivcIt = 0;
     best = srivc(p, structure, best, options.srivcIterations, options, &srivcIt);
-    const auto tB = std::chrono::steady_clock::now();
     // 3. The delay: a 1-D search over a doubling grid with the denominator held, each delay
     // scored against no delay on a copy fine enough to resolve it; then SRIVC there.
     const Model noDelay = best;
@@ -949,7 +943,6 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
                 best = srivc(p, structure, atDelay, options.srivcIterations, options, &srivcIt);
         }
     }
-    const auto tC = std::chrono::steady_clock::now();
     // 4. Output-error refinement of everything at once.
     LmOutcome lm = levenbergMarquardt(p, structure, best, options);
     if (structure.delay && best.tau > 0.0 && lm.model.cost > noDelay.cost) {
@@ -961,11 +954,6 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
             lm = std::move(fromZero);
         else
             lm.iterations = fromZero.iterations;
-    }
-    const auto tD = std::chrono::steady_clock::now();
-    if (std::getenv("PIEZO_STAGE_TRACE")) {
-        auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-        std::fprintf(stderr, "%s svf %.1f srivc %.1f delay %.1f lm %.1f\n", structure.label().c_str(), ms(t0, tA), ms(tA, tB), ms(tB, tC), ms(tC, tD));
     }
 
     // LM only accepts steps that lower the exactly simulated cost of its start.

@@ -1,2 +1,2 @@
-piezo_add_test(test_integration EVENTLOOP SOURCES test_piezosim_tcp.cpp)
+piezo_add_test(test_integration EVENTLOOP SOURCES test_piezosim_tcp.cpp test_piezosim_safety.cpp)
 add_dependencies(test_integration piezosim piezoctl)

@@ -132,8 +132,7 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
     else if (off == QLatin1String("pre-step"))
         options.estimation.offset = OffsetMode::PreStepWindow;
     else {
-        io.err << "piezoctl identify: --offset must be estimate or pre-step, not '" << off
-               << "'\n";
+        io.err << "piezoctl identify: --offset must be estimate or pre-step, not '" << off << "'\n";
         return 2;
     }
     options.estimation.enforceStability = parser.isSet(stable);
@@ -207,7 +206,7 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
     return 0;
 }
 
-const piezoctl::CommandRegistrar reg{"identify",
-                                     "fit transfer functions to a test (TABLE I)", runIdentify};
+const piezoctl::CommandRegistrar reg{"identify", "fit transfer functions to a test (TABLE I)",
+                                     runIdentify};
 
 }  // namespace

@@ -50,10 +50,10 @@ std::vector<std::string> split(const std::string& line, char delim) {
 std::string ordinal(std::size_t i) {
     const std::size_t n = i + 1;
     const char* suffix = (n % 100 >= 11 && n % 100 <= 13) ? "th"
-                         : n % 10 == 1                     ? "st"
-                         : n % 10 == 2                     ? "nd"
-                         : n % 10 == 3                     ? "rd"
-                                                           : "th";
+                         : n % 10 == 1                    ? "st"
+                         : n % 10 == 2                    ? "nd"
+                         : n % 10 == 3                    ? "rd"
+                                                          : "th";
     return std::to_string(n) + suffix;
 }
 

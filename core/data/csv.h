@@ -15,10 +15,10 @@ struct ColumnRequest {
 
 // The requested columns of a CSV file, in the order asked.
 struct CsvColumns {
-    std::vector<std::string> header;           // every header cell, trimmed and unquoted
-    std::vector<bool> found;                   // per request
-    std::vector<std::vector<double>> values;   // per request; empty when not found
-    std::vector<int> lines;                    // 1-based file line of each data row
+    std::vector<std::string> header;          // every header cell, trimmed and unquoted
+    std::vector<bool> found;                  // per request
+    std::vector<std::vector<double>> values;  // per request; empty when not found
+    std::vector<int> lines;                   // 1-based file line of each data row
 };
 
 // Parses CSV text. The delimiter (',', ';' or tab) is the first of them in the header line;

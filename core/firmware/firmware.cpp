@@ -387,7 +387,7 @@ void Firmware::buildCommandTable() {
          q([](Firmware& fw, Context& c) {
              double v = 0;
              if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v)) return;
-             if (v != static_cast<double>(static_cast<std::int64_t>(v)) || v < 0 || v > kDacMax) {
+             if (v < 0 || v > kDacMax || v != std::floor(v)) {  // range first: casting 1e300 is UB
                  fw.pushError(c.session, ScpiError::DataOutOfRange,
                               "DAC code " + c.cmd.params[0] + " outside 0..65535");
                  return;
@@ -450,27 +450,39 @@ void Firmware::addSequenceCommands() {
             if (!fw.numberParam(c, i, out[i])) return false;
         return true;
     };
+    // Durations are validated to 0..kMaxDurationS by the handlers; the clamp keeps the
+    // conversion defined whatever reaches it.
     auto ticksOf = [](Firmware& fw, double seconds) {
-        return static_cast<std::uint64_t>(std::llround(std::max(0.0, seconds) * fw.config_.servoRateHz));
+        return static_cast<std::uint64_t>(
+            std::llround(std::clamp(seconds, 0.0, kMaxDurationS) * fw.config_.servoRateHz));
     };
-    auto wave = [numbers, ticksOf](Sequence::Kind kind) {
-        return [numbers, ticksOf, kind](Firmware& fw, Context& c) {
+    auto durationsOk = [](Firmware& fw, Context& c, std::initializer_list<double> seconds) {
+        for (double s : seconds)
+            if (s > kMaxDurationS) {
+                fw.pushError(c.session, ScpiError::DataOutOfRange, "durations are limited to 1e6 s");
+                return false;
+            }
+        return true;
+    };
+    auto wave = [numbers, ticksOf, durationsOk](Sequence::Kind kind) {
+        return [numbers, ticksOf, durationsOk, kind](Firmware& fw, Context& c) {
             double v[4];
             if (c.cmd.params.size() > 4) {
                 fw.pushError(c.session, ScpiError::ParameterNotAllowed, "expected OFFSET,AMPLITUDE,PERIOD,CYCLES");
                 return;
             }
             if (!numbers(fw, c, 4, v)) return;
-            if (v[2] <= 0 || v[3] < 1 || v[3] != std::floor(v[3]) || v[3] > 1e6) {
+            if (v[2] <= 0 || v[3] < 1 || v[3] > 1e6 || v[3] != std::floor(v[3])) {
                 fw.pushError(c.session, ScpiError::DataOutOfRange, "period must be > 0 s and cycles a whole number >= 1");
                 return;
             }
+            if (!durationsOk(fw, c, {v[2], v[2] * v[3]})) return;
             fw.startSequence(c, Sequence::wave(kind, v[0], v[1], ticksOf(fw, v[2]), static_cast<std::uint64_t>(v[3])));
         };
     };
     const std::vector<Entry> entries = {
         {{"SEQuence#", "STEP"}, {},
-         h([numbers, ticksOf](Firmware& fw, Context& c) {
+         h([numbers, ticksOf, durationsOk](Firmware& fw, Context& c) {
              double v[4];
              if (c.cmd.params.size() > 4) {
                  fw.pushError(c.session, ScpiError::ParameterNotAllowed, "expected U0,U1,DELAY,HOLD");
@@ -481,10 +493,11 @@ void Firmware::addSequenceCommands() {
                  fw.pushError(c.session, ScpiError::DataOutOfRange, "delay must be >= 0 s and hold > 0 s");
                  return;
              }
+             if (!durationsOk(fw, c, {v[2], v[3]})) return;
              fw.startSequence(c, Sequence::step(v[0], v[1], ticksOf(fw, v[2]), ticksOf(fw, v[3])));
          })},
         {{"SEQuence#", "STAIRcase"}, {},
-         h([numbers, ticksOf](Firmware& fw, Context& c) {
+         h([numbers, ticksOf, durationsOk](Firmware& fw, Context& c) {
              double v[4];
              if (c.cmd.params.size() != 5) {
                  fw.pushError(c.session, c.cmd.params.size() < 5 ? ScpiError::MissingParameter
@@ -506,6 +519,7 @@ void Firmware::addSequenceCommands() {
                  fw.pushError(c.session, ScpiError::DataOutOfRange, "dwell must be >= 0 s");
                  return;
              }
+             if (!durationsOk(fw, c, {v[3]})) return;
              std::string why;
              auto seq = Sequence::staircase(v[0], v[1], v[2], std::max<std::uint64_t>(1, ticksOf(fw, v[3])), d, &why);
              if (!seq) {

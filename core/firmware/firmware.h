@@ -159,6 +159,7 @@ private:
     std::uint64_t recordDecimation_ = 1;
     static constexpr std::size_t kErrorQueueSize = 32;
     static constexpr std::size_t kMaxRecordsPerRead = 20000;
+    static constexpr double kMaxDurationS = 1e6;  ///< longest sequence segment (11.6 days)
 };
 
 }  // namespace piezo::firmware

@@ -16,6 +16,8 @@ target_sources(piezo_ident PRIVATE
     table_io.cpp
     record_csv.h
     record_csv.cpp
+    lti.h
+    lti.cpp
     # The CSV reader lives in core/data (identification is its first user); it is built
     # here so that piezo_ident's tests and piezoctl need nothing else.
     ${PROJECT_SOURCE_DIR}/core/data/csv.h

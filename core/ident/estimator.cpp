@@ -32,7 +32,9 @@ void checkCancel(const EstimationOptions& o) {
         throw Cancelled();
 }
 
-std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+std::size_t sz(int i) {
+    return static_cast<std::size_t>(i);
+}
 
 Poly polyMul(const Poly& a, const Poly& b) {
     Poly c(a.size() + b.size() - 1, 0.0);
@@ -133,24 +135,37 @@ void recurse(int q, const double* phi, const double* x, const double* g1, double
     }
 }
 
-using RecurseFn = void (*)(int, const double*, const double*, const double*, double,
-                           const double*, double, double*);
+using RecurseFn = void (*)(int, const double*, const double*, const double*, double, const double*,
+                           double, double*);
 
 RecurseFn recurseFor(int q) {
     switch (q) {
-        case 1: return recurse<1>;
-        case 2: return recurse<2>;
-        case 3: return recurse<3>;
-        case 4: return recurse<4>;
-        case 5: return recurse<5>;
-        case 6: return recurse<6>;
-        case 7: return recurse<7>;
-        case 8: return recurse<8>;
-        case 9: return recurse<9>;
-        case 10: return recurse<10>;
-        case 11: return recurse<11>;
-        case 12: return recurse<12>;
-        default: return recurse<0>;
+        case 1:
+            return recurse<1>;
+        case 2:
+            return recurse<2>;
+        case 3:
+            return recurse<3>;
+        case 4:
+            return recurse<4>;
+        case 5:
+            return recurse<5>;
+        case 6:
+            return recurse<6>;
+        case 7:
+            return recurse<7>;
+        case 8:
+            return recurse<8>;
+        case 9:
+            return recurse<9>;
+        case 10:
+            return recurse<10>;
+        case 11:
+            return recurse<11>;
+        case 12:
+            return recurse<12>;
+        default:
+            return recurse<0>;
     }
 }
 
@@ -210,8 +225,13 @@ class FohRunner {
 public:
     // Filters v - offset (a shifted copy of a whole record would cost a page fault per 4 KiB).
     FohRunner(const Poly& den, double ts, const Vec& v, double offset = 0.0)
-        : q_(static_cast<int>(den.size()) - 1), den_(den), v_(v), offset_(offset),
-          x_(sz(q_), 0.0), xn_(sz(q_), 0.0), fn_(recurseFor(q_)) {
+        : q_(static_cast<int>(den.size()) - 1),
+          den_(den),
+          v_(v),
+          offset_(offset),
+          x_(sz(q_), 0.0),
+          xn_(sz(q_), 0.0),
+          fn_(recurseFor(q_)) {
         Mat m = Mat::Zero(q_ + 2, q_ + 2);
         for (int i = 0; i < q_; ++i)
             m(0, i) = -den[sz(i + 1)];
@@ -438,8 +458,8 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
                 phi.col(i - 1) = -yBlk.col(n - i).head(rows);
             r.noalias() += zeta.transpose() * phi;
             rhs.noalias() += zeta.transpose() * yBlk.col(n).head(rows);
-            cost += (p.y.segment(k0, rows) - z * yhatRow - Vec::Constant(rows, cur.c))
-                        .squaredNorm();
+            cost +=
+                (p.y.segment(k0, rows) - z * yhatRow - Vec::Constant(rows, cur.c)).squaredNorm();
         }
         cur.cost = cost;
         if (cost < best.cost)
@@ -460,8 +480,8 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
             bUnit[sz(idx)] = theta(n + idx);
         double change = 0.0;
         for (int i = 1; i <= n; ++i)
-            change = std::max(change, std::fabs(aUnit[sz(i)] - an[sz(i)]) /
-                                          (std::fabs(an[sz(i)]) + 1e-12));
+            change = std::max(change,
+                              std::fabs(aUnit[sz(i)] - an[sz(i)]) / (std::fabs(an[sz(i)]) + 1e-12));
         Model next = cur;
         scaleTime(aUnit, bUnit, 1.0 / t, &next.a, &next.b);
         next.a = stabilized(next.a);
@@ -476,8 +496,7 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
     return best;
 }
 
-// Output-error Levenberg-Marquardt over B, A, the delay and the offset, in the time unit of
-// the starting denominator; the Jacobian comes from the exact ZOH sensitivity system 1/A^2.
+// What the output-error refinement returns: the model, its iterations and deviations.
 struct LmOutcome {
     Model model;
     int iterations = 0;
@@ -485,6 +504,8 @@ struct LmOutcome {
     double offsetStd = 0.0;     // normalized amplitude
 };
 
+// The output-error problem over B, A, the delay and the offset, in a fixed time unit (the
+// starting denominator's); the Jacobian comes from the exact ZOH sensitivity system 1/A^2.
 class OutputErrorProblem {
 public:
     OutputErrorProblem(const Prepared& p, const Structure& s, double timeUnit)
@@ -629,8 +650,7 @@ public:
     }
 
     // Standard deviations in physical units (amplitude still normalized) from J'J.
-    void deviations(const Mat& h, double sse, std::vector<double>* stdev,
-                    double* offsetStd) const {
+    void deviations(const Mat& h, double sse, std::vector<double>* stdev, double* offsetStd) const {
         const Eigen::Index nSamples = p_.y.size();
         const double sigma2 = sse / std::max<double>(1.0, double(nSamples - count_));
         Vec d(count_);
@@ -646,8 +666,8 @@ public:
             inv(i) = sv(i) > tol ? 1.0 / sv(i) : 0.0;
             singular = singular || sv(i) <= tol;
         }
-        const Mat cov = d.asDiagonal() * (svd.matrixV() * inv.asDiagonal() *
-                                          svd.matrixU().transpose()) *
+        const Mat cov = d.asDiagonal() *
+                        (svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose()) *
                         d.asDiagonal() * sigma2;
         const int m = s_.zeros, n = s_.poles;
         stdev->clear();
@@ -927,9 +947,9 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
             const Prepared& rec = record(stride);
             auto base = noDelayCost.find(stride);
             if (base == noDelayCost.end())
-                base = noDelayCost
-                           .emplace(stride, projectNumerator(rec, structure, best.a, 0.0).cost)
-                           .first;
+                base =
+                    noDelayCost.emplace(stride, projectNumerator(rec, structure, best.a, 0.0).cost)
+                        .first;
             const Model m = projectNumerator(rec, structure, best.a, samples * p.ts);
             const double ratio = m.cost / std::max(base->second, 1e-300);
             if (ratio < bestRatio) {
@@ -1000,8 +1020,8 @@ FitFigures validate(const IdentifiedModel& model, const IdentData& data, Validat
             level = model.offset;
     }
     yhat.array() += level;
-    const int d = model.figures.parameters > 0 ? model.figures.parameters
-                                               : model.structure.parameterCount();
+    const int d =
+        model.figures.parameters > 0 ? model.figures.parameters : model.structure.parameterCount();
     if (yhatOut)
         *yhatOut = yhat;
     return computeFigures(data.y, yhat, d);

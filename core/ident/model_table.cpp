@@ -45,8 +45,7 @@ bool parseSmallInt(const std::string& s, int* v) {
 
 }  // namespace
 
-std::optional<std::vector<Structure>> parseStructures(const std::string& text,
-                                                      std::string* error) {
+std::optional<std::vector<Structure>> parseStructures(const std::string& text, std::string* error) {
     std::string dummy;
     std::string& err = error ? *error : dummy;
     const std::string t = trimmed(text);
@@ -62,22 +61,21 @@ std::optional<std::vector<Structure>> parseStructures(const std::string& text,
     std::size_t start = 0;
     while (start <= t.size()) {
         const auto comma = t.find(',', start);
-        const std::string item =
-            trimmed(t.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        const std::string item = trimmed(
+            t.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
         std::vector<std::string> parts;
         std::size_t p = 0;
         while (true) {
             const auto colon = item.find(':', p);
-            parts.push_back(item.substr(p, colon == std::string::npos ? std::string::npos
-                                                                       : colon - p));
+            parts.push_back(
+                item.substr(p, colon == std::string::npos ? std::string::npos : colon - p));
             if (colon == std::string::npos)
                 break;
             p = colon + 1;
         }
         Structure s;
         const bool shapeOk = (parts.size() == 2 || (parts.size() == 3 && parts[2] == "d")) &&
-                             parseSmallInt(parts[0], &s.poles) &&
-                             parseSmallInt(parts[1], &s.zeros);
+                             parseSmallInt(parts[0], &s.poles) && parseSmallInt(parts[1], &s.zeros);
         if (!shapeOk) {
             err = "The structure '" + item +
                   "' is not poles:zeros or poles:zeros:d (for example 2:1 or 3:2:d).";
@@ -103,20 +101,28 @@ std::optional<std::vector<Structure>> parseStructures(const std::string& text,
 
 const char* criterionName(Criterion c) {
     switch (c) {
-        case Criterion::Aic: return "AIC";
-        case Criterion::Aicc: return "AICc";
-        case Criterion::Bic: return "BIC";
-        case Criterion::Fpe: return "FPE";
+        case Criterion::Aic:
+            return "AIC";
+        case Criterion::Aicc:
+            return "AICc";
+        case Criterion::Bic:
+            return "BIC";
+        case Criterion::Fpe:
+            return "FPE";
     }
     return "?";
 }
 
 double criterionValue(const FitFigures& f, Criterion c) {
     switch (c) {
-        case Criterion::Aic: return f.aic;
-        case Criterion::Aicc: return f.aicc;
-        case Criterion::Bic: return f.bic;
-        case Criterion::Fpe: return f.fpe;
+        case Criterion::Aic:
+            return f.aic;
+        case Criterion::Aicc:
+            return f.aicc;
+        case Criterion::Bic:
+            return f.bic;
+        case Criterion::Fpe:
+            return f.fpe;
     }
     return f.aicc;
 }
@@ -162,7 +168,8 @@ void rankTable(ModelTable* t, double marginPercent) {
         const auto key = [&](const IdentifiedModel& x) {
             return std::make_pair(x.structure.parameterCount(), x.structure.poles);
         };
-        if (key(m) < key(p) || (key(m) == key(p) && figures(i).fitPercent > figures(pick).fitPercent))
+        if (key(m) < key(p) ||
+            (key(m) == key(p) && figures(i).fitPercent > figures(pick).fitPercent))
             pick = i;
     }
     t->recommended = pick;
@@ -174,16 +181,16 @@ void rankTable(ModelTable* t, double marginPercent) {
                     formatFixed(bestFit, 2) + "%) and no simpler stable model comes within " +
                     margin + " points of it.";
     } else {
-        t->reason = pm.structure.label() + " fits" + on + " " +
-                    formatFixed(figures(pick).fitPercent, 2) + "%, within " + margin +
-                    " points of the best, " + bm.structure.label() + " (" +
-                    formatFixed(bestFit, 2) + "%), with " +
-                    std::to_string(pm.structure.parameterCount()) + " parameters instead of " +
-                    std::to_string(bm.structure.parameterCount()) + ".";
+        t->reason =
+            pm.structure.label() + " fits" + on + " " + formatFixed(figures(pick).fitPercent, 2) +
+            "%, within " + margin + " points of the best, " + bm.structure.label() + " (" +
+            formatFixed(bestFit, 2) + "%), with " + std::to_string(pm.structure.parameterCount()) +
+            " parameters instead of " + std::to_string(bm.structure.parameterCount()) + ".";
     }
     if (!pm.minimumPhase)
-        t->reason += " It is non-minimum-phase (a right-half-plane zero): expect an initial "
-                     "undershoot and keep the loop gain moderate.";
+        t->reason +=
+            " It is non-minimum-phase (a right-half-plane zero): expect an initial "
+            "undershoot and keep the loop gain moderate.";
     int unstable = 0;
     for (const auto& m : t->models)
         unstable += m.stable ? 0 : 1;
@@ -202,14 +209,23 @@ ModelTable identifyTable(const IdentData& data, const std::vector<Structure>& st
     const int total = static_cast<int>(structures.size());
     // Reject unusable data once, up front, with the largest structure's parameter count.
     for (const auto& s : structures) {
-        const int d = s.parameterCount() +
-                      (options.estimation.offset == OffsetMode::Estimate ? 1 : 0);
+        const int d =
+            s.parameterCount() + (options.estimation.offset == OffsetMode::Estimate ? 1 : 0);
         if (table.samples < d + 2)
             throw std::invalid_argument(std::to_string(table.samples) +
                                         " samples are too few for the " + std::to_string(d) +
                                         " parameters of structure " + s.spec());
     }
     std::vector<std::optional<IdentifiedModel>> results(static_cast<std::size_t>(total));
+    // Costly structures (delays, more parameters) start first, so that no worker is left
+    // with a long one at the end while the others idle.
+    std::vector<int> order(static_cast<std::size_t>(total));
+    std::iota(order.begin(), order.end(), 0);
+    auto cost = [&](int i) {
+        const Structure& s = structures[static_cast<std::size_t>(i)];
+        return s.parameterCount() + (s.delay ? 4 : 0);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
     std::atomic<int> next{0};
     std::atomic<bool> cancelled{false};
     std::mutex progressMutex;
@@ -217,9 +233,10 @@ ModelTable identifyTable(const IdentData& data, const std::vector<Structure>& st
     int done = 0;
     auto worker = [&]() {
         while (true) {
-            const int i = next.fetch_add(1);
-            if (i >= total || cancelled.load())
+            const int slot = next.fetch_add(1);
+            if (slot >= total || cancelled.load())
                 return;
+            const int i = order[static_cast<std::size_t>(slot)];
             try {
                 results[static_cast<std::size_t>(i)] =
                     estimate(data, structures[static_cast<std::size_t>(i)], options.estimation);
@@ -250,8 +267,8 @@ ModelTable identifyTable(const IdentData& data, const std::vector<Structure>& st
         th.join();
     if (failure)
         std::rethrow_exception(failure);
-    table.cancelled = cancelled.load() ||
-                      (options.estimation.cancel && options.estimation.cancel->load());
+    table.cancelled =
+        cancelled.load() || (options.estimation.cancel && options.estimation.cancel->load());
     for (auto& r : results)
         if (r)
             table.models.push_back(std::move(*r));

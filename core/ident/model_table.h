@@ -17,8 +17,7 @@ std::vector<Structure> paperStructures();
 std::vector<Structure> allStructures(int maxPoles = 4);
 // "paper", "all" or a LIST like "2:1,3:2:d" (poles:zeros, ":d" for a delay). Returns
 // std::nullopt and one sentence in *error for bad text.
-std::optional<std::vector<Structure>> parseStructures(const std::string& text,
-                                                      std::string* error);
+std::optional<std::vector<Structure>> parseStructures(const std::string& text, std::string* error);
 
 // The information criterion a table is ranked by besides the fit.
 enum class Criterion { Aic, Aicc, Bic, Fpe };

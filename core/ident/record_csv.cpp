@@ -80,8 +80,8 @@ std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColu
 
 std::optional<IdentData> parseRecordCsv(const std::string& text, const std::string& source,
                                         const RecordColumns& columns, std::string* error) {
-    return toRecord(data::parseCsvColumns(text, source, requests(columns), error), source,
-                    columns, error);
+    return toRecord(data::parseCsvColumns(text, source, requests(columns), error), source, columns,
+                    error);
 }
 
 }  // namespace piezo::ident

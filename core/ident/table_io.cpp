@@ -27,7 +27,9 @@ QJsonArray complexes(const std::vector<std::complex<double>>& v) {
 }
 
 // JSON has no infinity: an infinite DC gain (an integrator) is written as null.
-QJsonValue finiteOrNull(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+QJsonValue finiteOrNull(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
 
 std::string padRight(std::string s, std::size_t w) {
     if (s.size() < w)
@@ -35,7 +37,9 @@ std::string padRight(std::string s, std::size_t w) {
     return s;
 }
 
-std::string sci(double v) { return formatNumber(v, 5); }
+std::string sci(double v) {
+    return formatNumber(v, 5);
+}
 
 std::string joinSpace(const std::vector<double>& v) {
     std::string s;
@@ -138,9 +142,10 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
         const double n = t.samples;
         const double gauss = n * (std::log(2.0 * M_PI) + 1.0);
         const double d = std::round((m.figures.aic - n * std::log(m.figures.mse) - gauss) / 2.0);
-        m.figures.parameters = std::isfinite(d) ? static_cast<int>(d) : m.structure.parameterCount();
-        m.figures.fpe = o.value(QStringLiteral("fpe")).toDouble(
-            std::numeric_limits<double>::infinity());
+        m.figures.parameters =
+            std::isfinite(d) ? static_cast<int>(d) : m.structure.parameterCount();
+        m.figures.fpe =
+            o.value(QStringLiteral("fpe")).toDouble(std::numeric_limits<double>::infinity());
         m.figures.aicc = n - m.figures.parameters - 1 > 0
                              ? m.figures.aic + 2.0 * m.figures.parameters *
                                                    (m.figures.parameters + 1) /
@@ -189,15 +194,13 @@ std::string tableToText(const ModelTable& t) {
             flags += "non-minimum-phase ";
         if (!flags.empty())
             flags.pop_back();
-        out += padRight(std::to_string(i + 1), 4) +
-               padRight(std::to_string(m.structure.poles), 7) +
+        out += padRight(std::to_string(i + 1), 4) + padRight(std::to_string(m.structure.poles), 7) +
                padRight(std::to_string(m.structure.zeros), 7) + padRight(delayText(m), dWidth + 2) +
                padRight(m.model.toString(), gWidth + 2) +
                padRight(formatFixed(m.figures.fitPercent, 2), 9) +
                (validated ? padRight(formatFixed(t.validation[i].fitPercent, 2), 12) : "") +
                padRight(sci(m.figures.mse), 13) +
-               padRight(formatFixed(criterionValue(m.figures, t.criterion), 1), 14) + flags +
-               "\n";
+               padRight(formatFixed(criterionValue(m.figures, t.criterion), 1), 14) + flags + "\n";
     }
     auto ranking = [&](const std::vector<int>& order) {
         std::string s;

@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -60,13 +61,16 @@ BENCHMARK(BM_Estimate2p1z)->Unit(benchmark::kMillisecond);
 static void BM_PaperTable(benchmark::State& state) {
     const IdentData d = paperRecord(static_cast<int>(state.range(0)));
     const auto structures = paperStructures();
-    for (auto _ : state)
-        benchmark::DoNotOptimize(identifyTable(d, structures));
+    double wallMs = 0.0;
+    for (auto _ : state) {
+        const ModelTable t = identifyTable(d, structures);
+        wallMs += t.wallMs;
+        benchmark::DoNotOptimize(t.recommended);
+    }
     state.SetComplexityN(state.range(0));
-    // Inverted rate: seconds per (N / 1e6) = milliseconds per 1000 samples.
-    state.counters["ms_per_1k_samples"] = benchmark::Counter(
-        double(state.range(0)) / 1e6,
-        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    // Linear cost shows as a constant here across N.
+    state.counters["ms_per_1k_samples"] =
+        wallMs / double(state.iterations()) / (double(state.range(0)) / 1000.0);
 }
 BENCHMARK(BM_PaperTable)
     ->Arg(1000)

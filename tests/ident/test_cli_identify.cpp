@@ -21,6 +21,7 @@ namespace {
 
 const QString kPiezoctl = QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
 
+// Exit code and both streams of one piezoctl run.
 struct CliRun {
     int exitCode = -1;
     QByteArray out, err;
@@ -59,6 +60,7 @@ QByteArray stepCsv(bool withTime, int samples = 20000) {
     return csv;
 }
 
+// Each test writes its CSV files into its own temporary directory.
 class IdentCli : public ::testing::Test {
 protected:
     void SetUp() override { ASSERT_TRUE(dir.isValid()); }
@@ -89,7 +91,7 @@ TEST_F(IdentCli, PaperTableAsJsonRecommendsTheChosenModel) {
 TEST_F(IdentCli, TableListAndSampleTimeOption) {
     writeFile(path("notime.csv"), stepCsv(false, 8000));
     const CliRun r = piezoctl({"identify", "--input", path("notime.csv"), "--ts", "0.01", "--u-col",
-                            "dac", "--y-col", "counts", "--structures", "2:1,3:2:d"});
+                               "dac", "--y-col", "counts", "--structures", "2:1,3:2:d"});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     const QString text = QString::fromUtf8(r.out);
     EXPECT_TRUE(text.contains("G(s)")) << text.toStdString();
@@ -127,7 +129,8 @@ TEST_F(IdentCli, BadFilesGiveOneLineAndExitCodeTwo) {
     }
     const CliRun noFile = piezoctl({"identify", "--input", path("absent.csv")});
     EXPECT_EQ(noFile.exitCode, 2);
-    const CliRun badList = piezoctl({"identify", "--input", path("text.csv"), "--structures", "2:2"});
+    const CliRun badList =
+        piezoctl({"identify", "--input", path("text.csv"), "--structures", "2:2"});
     EXPECT_EQ(badList.exitCode, 2);
     EXPECT_TRUE(badList.err.contains("--structures")) << badList.err.toStdString();
 }
@@ -140,8 +143,7 @@ TEST_F(IdentCli, FitStaticReportsEquationTwoAndHysteresis) {
             const double u = 65535.0 * (pass == 0 ? k : half - 1 - k) / (half - 1);
             const double bow = 0.01 * 1.3 * 65535.0 * std::sin(M_PI * u / 65535.0);
             csv += QByteArray::number(u, 'g', 10) + ',' +
-                   QByteArray::number(1.3 * u - 2634.6 + (pass == 0 ? -bow : bow), 'g', 12) +
-                   '\n';
+                   QByteArray::number(1.3 * u - 2634.6 + (pass == 0 ? -bow : bow), 'g', 12) + '\n';
         }
     writeFile(path("sweep.csv"), csv);
     const CliRun r = piezoctl({"fit-static", "--input", path("sweep.csv"), "--format", "json"});
@@ -150,7 +152,7 @@ TEST_F(IdentCli, FitStaticReportsEquationTwoAndHysteresis) {
     const QJsonArray c = o.value("coefficients").toArray();
     ASSERT_EQ(c.size(), 2);
     EXPECT_NEAR(c[0].toDouble(), 1.3, 1e-3);
-    EXPECT_NEAR(c[1].toDouble(), -2634.6 + 0.02 * 1.3 * 65535.0 * 0.0, 60.0);
+    EXPECT_NEAR(c[1].toDouble(), -2634.6, 60.0);  // the two bows cancel in the overall fit
     EXPECT_GT(o.value("r_squared").toDouble(), 0.999);
     EXPECT_TRUE(o.value("has_branches").toBool());
     // Linear branches through a sine-shaped gap see its best straight-line fit's spread.

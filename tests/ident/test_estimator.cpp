@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace piezo::ident;
 using piezo::ident::testing::addNoise;
@@ -14,7 +16,9 @@ using piezo::ident::testing::paperStep;
 
 namespace {
 
-double relErr(double est, double truth) { return std::fabs(est - truth) / std::fabs(truth); }
+double relErr(double est, double truth) {
+    return std::fabs(est - truth) / std::fabs(truth);
+}
 
 // Every coefficient (num, den[1..], delay) of est against truth, relative.
 double worstCoefficientError(const TransferFunction& est, const TransferFunction& truth) {
@@ -48,39 +52,48 @@ TEST(IdentEstimator, NoiseFreePaperStructuresAreRecovered) {
 
 // 30 dB white output noise, 20 seeds: the estimate fits the noisy data at least as well as
 // the true model (minus 0.1 point), and its reported standard deviations cover the truth.
-TEST(IdentEstimator, ThirtyDbNoiseFitAndCoverage) {
-    for (const auto& row : paperRows()) {
-        const IdentData clean = paperStep(row.model);
-        int covered = 0, total = 0;
-        double worstFitGap = 1e9;
-        for (unsigned seed = 1; seed <= 20; ++seed) {
-            IdentData noisy = clean;
-            noisy.y = addNoise(clean.y, 30.0, seed);
-            const IdentifiedModel m = estimate(noisy, row.structure);
-            const double truthFit = computeFigures(noisy.y, clean.y, 0).fitPercent;
-            worstFitGap = std::min(worstFitGap, m.figures.fitPercent - truthFit);
-            EXPECT_GE(m.figures.fitPercent, truthFit - 0.1)
-                << row.structure.label() << " seed " << seed;
-            std::vector<double> truth(row.model.num);
-            truth.insert(truth.end(), row.model.den.begin() + 1, row.model.den.end());
-            std::vector<double> est(m.model.num);
-            est.insert(est.end(), m.model.den.begin() + 1, m.model.den.end());
-            if (row.structure.delay) {
-                truth.push_back(row.model.delay);
-                est.push_back(m.model.delay);
-            }
-            ASSERT_EQ(est.size(), m.paramStd.size());
-            for (std::size_t i = 0; i < truth.size(); ++i) {
-                ++total;
-                if (std::fabs(est[i] - truth[i]) <= 3.0 * m.paramStd[i])
-                    ++covered;
-            }
+// One test per TABLE I row, so that ctest runs them in parallel and names the structure.
+class IdentNoise : public ::testing::TestWithParam<int> {};
+
+TEST_P(IdentNoise, ThirtyDbFitAndCoverage) {
+    const auto row = paperRows().at(static_cast<std::size_t>(GetParam()));
+    const IdentData clean = paperStep(row.model);
+    int covered = 0, total = 0;
+    double worstFitGap = 1e9;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        IdentData noisy = clean;
+        noisy.y = addNoise(clean.y, 30.0, seed);
+        const IdentifiedModel m = estimate(noisy, row.structure);
+        const double truthFit = computeFigures(noisy.y, clean.y, 0).fitPercent;
+        worstFitGap = std::min(worstFitGap, m.figures.fitPercent - truthFit);
+        EXPECT_GE(m.figures.fitPercent, truthFit - 0.1) << "seed " << seed;
+        std::vector<double> truth(row.model.num);
+        truth.insert(truth.end(), row.model.den.begin() + 1, row.model.den.end());
+        std::vector<double> est(m.model.num);
+        est.insert(est.end(), m.model.den.begin() + 1, m.model.den.end());
+        if (row.structure.delay) {
+            truth.push_back(row.model.delay);
+            est.push_back(m.model.delay);
         }
-        std::printf("%-7s 30 dB: fit - truth fit >= %+.4f points, 3-sigma coverage %d/%d\n",
-                    row.structure.label().c_str(), worstFitGap, covered, total);
-        EXPECT_GE(covered, 0.95 * total) << row.structure.label();
+        ASSERT_EQ(est.size(), m.paramStd.size());
+        for (std::size_t i = 0; i < truth.size(); ++i) {
+            ++total;
+            if (std::fabs(est[i] - truth[i]) <= 3.0 * m.paramStd[i])
+                ++covered;
+        }
     }
+    std::printf("%-7s 30 dB: fit - truth fit >= %+.4f points, 3-sigma coverage %d/%d\n",
+                row.structure.label().c_str(), worstFitGap, covered, total);
+    EXPECT_GE(covered, 0.95 * total);
 }
+
+INSTANTIATE_TEST_SUITE_P(PaperRows, IdentNoise, ::testing::Range(0, 9),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                             std::string name =
+                                 paperRows().at(std::size_t(info.param)).structure.label();
+                             std::replace(name.begin(), name.end(), '+', '_');
+                             return name;
+                         });
 
 // The delay is continuous: 1.37 samples is found as such, not rounded to 1.
 TEST(IdentEstimator, FractionalDelayIsRecovered) {
@@ -98,5 +111,50 @@ TEST(IdentEstimator, FractionalDelayIsRecovered) {
         EXPECT_NEAR(m.model.delay / ts, 1.37, 0.05) << g.toString();
         std::printf("%-7s delay %.5f samples (truth 1.37)\n", s.label().c_str(),
                     m.model.delay / ts);
+    }
+}
+
+// Not only steps: staircase, PRBS, chirp and random excitation identify the same way.
+TEST(IdentEstimator, ArbitraryExcitationsIdentifyTheSameWay) {
+    const double ts = 0.01;
+    const int n = 40000;
+    std::mt19937 rng(11);
+    std::vector<std::pair<std::string, Eigen::VectorXd>> inputs;
+    Eigen::VectorXd stairs(n), prbs(n), chirp(n), random(n);
+    double level = 0.0;
+    for (int k = 0; k < n; ++k) {
+        stairs(k) = 15000.0 + 6000.0 * std::floor(k / 8000.0);
+        if (k % 1500 == 0)
+            level = (rng() & 1) ? 44927.0 : 15322.0;
+        prbs(k) = k < 100 ? 15322.0 : level;
+        const double t = k * ts;
+        chirp(k) = 30000.0 + 10000.0 * std::sin(2 * M_PI * (0.002 * t + 0.5 * 0.0002 * t * t));
+        if (k % 700 == 0)
+            random(k) = 15000.0 + 30000.0 * std::uniform_real_distribution<double>()(rng);
+        else
+            random(k) = random(k - 1);
+    }
+    inputs = {{"staircase", stairs}, {"prbs", prbs}, {"chirp", chirp}, {"random", random}};
+    const TransferFunction truths[] = {
+        {{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0},
+        {{-0.0175, 0.0021}, {1, 0.1602, 0.0286, 0.0016}, 0.01},
+    };
+    for (const auto& g : truths) {
+        const Structure s{g.poles(), g.zeros(), g.delay > 0.0};
+        for (const auto& [name, u] : inputs) {
+            IdentData d;
+            d.ts = ts;
+            d.u = u;
+            d.y = simulate(g, u, ts, u(0)).array() + 1234.5;
+            const IdentifiedModel m = estimate(d, s);
+            EXPECT_GE(m.figures.fitPercent, 99.9) << name << " " << s.label();
+            EXPECT_LT(worstCoefficientError(m.model, g), 1e-3)
+                << name << " " << s.label() << ": " << m.model.toString();
+            IdentData noisy = d;
+            noisy.y = addNoise(d.y, 30.0, 99);
+            const IdentifiedModel mn = estimate(noisy, s);
+            EXPECT_GE(mn.figures.fitPercent, computeFigures(noisy.y, d.y, 0).fitPercent - 0.1)
+                << name << " " << s.label();
+        }
     }
 }

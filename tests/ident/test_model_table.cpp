@@ -37,7 +37,9 @@ ModelTable paperFigureTable() {
     return t;
 }
 
-TransferFunction chosenModel() { return paperRows().at(2).model; }
+TransferFunction chosenModel() {
+    return paperRows().at(2).model;
+}
 
 }  // namespace
 
@@ -166,10 +168,10 @@ TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
     EXPECT_DOUBLE_EQ(root.value("ts").toDouble(), 0.01);
     const QJsonArray models = root.value("models").toArray();
     ASSERT_EQ(models.size(), 2);
-    const QSet<QString> keys{"poles",  "zeros",       "delay",       "num",       "den",
-                             "delay_s", "fit_percent", "mse",         "fpe",       "aic",
-                             "bic",    "stable",      "dc_gain",     "pole_values",
-                             "zero_values", "param_std", "ms"};
+    const QSet<QString> keys{"poles",     "zeros",       "delay",   "num",         "den",
+                             "delay_s",   "fit_percent", "mse",     "fpe",         "aic",
+                             "bic",       "stable",      "dc_gain", "pole_values", "zero_values",
+                             "param_std", "ms"};
     for (const auto& v : models) {
         const QStringList k = v.toObject().keys();
         EXPECT_EQ(QSet<QString>(k.begin(), k.end()), keys);
@@ -185,8 +187,7 @@ TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
     EXPECT_TRUE(models[1].toObject().value("delay").toBool());
 
     std::string err;
-    const auto back =
-        tableFromJson(QJsonDocument::fromJson(tableToJsonText(t)).object(), &err);
+    const auto back = tableFromJson(QJsonDocument::fromJson(tableToJsonText(t)).object(), &err);
     ASSERT_TRUE(back) << err;
     ASSERT_EQ(back->models.size(), t.models.size());
     EXPECT_EQ(back->recommended, t.recommended);
@@ -212,4 +213,23 @@ TEST(IdentTableCsv, OneLinePerModel) {
     const std::string csv = tableToCsv(t);
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
     EXPECT_EQ(csv.rfind("index,poles,zeros,delay,num,den,delay_s,fit_percent", 0), 0u);
+}
+
+// Parallel runs give the same table as a single thread: results never depend on scheduling.
+TEST(IdentTable, DeterministicAcrossThreadCounts) {
+    IdentData data = paperStep(chosenModel(), 6000);
+    data.y = addNoise(data.y, 30.0, 5);
+    TableOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const ModelTable a = identifyTable(data, paperStructures(), one);
+    const ModelTable b = identifyTable(data, paperStructures(), two);
+    ASSERT_EQ(a.models.size(), b.models.size());
+    for (std::size_t i = 0; i < a.models.size(); ++i) {
+        EXPECT_EQ(a.models[i].model.num, b.models[i].model.num) << i;
+        EXPECT_EQ(a.models[i].model.den, b.models[i].model.den) << i;
+        EXPECT_EQ(a.models[i].model.delay, b.models[i].model.delay) << i;
+    }
+    EXPECT_EQ(a.recommended, b.recommended);
+    EXPECT_EQ(a.byFit, b.byFit);
 }

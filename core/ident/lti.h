@@ -1,0 +1,43 @@
+#pragma once
+// Analysis of a TransferFunction: step and impulse responses, Bode data, and the exact ZOH
+// conversions to and from discrete time (c2d, d2c).
+#include "ident/transfer_function.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace piezo::ident {
+
+// y(k ts), k = 0..n-1, for a unit step applied at t = 0 from rest.
+Eigen::VectorXd stepResponse(const TransferFunction& g, double ts, int n);
+// The impulse response g(t) sampled at t = k ts (zero before the delay).
+Eigen::VectorXd impulseResponse(const TransferFunction& g, double ts, int n);
+
+// One frequency of a Bode plot.
+struct BodePoint {
+    double omega = 0.0;        // rad/s
+    double magnitudeDb = 0.0;  // 20 log10 |G(j omega)|
+    double phaseDeg = 0.0;     // unwrapped along the list, delay included
+};
+// Bode data at the given frequencies (ascending), phase unwrapped from the first point.
+std::vector<BodePoint> bode(const TransferFunction& g, const std::vector<double>& omegas);
+// n frequencies spaced logarithmically from lo to hi rad/s.
+std::vector<double> logFrequencies(double lo, double hi, int n);
+
+// H(z) = num(z^-1) / den(z^-1), both in ascending powers of z^-1, den[0] = 1; a delay of d
+// whole samples appears as d leading zeros of num.
+struct DiscreteTransferFunction {
+    std::vector<double> num;
+    std::vector<double> den;
+    double ts = 0.0;
+};
+// The exact ZOH equivalent, fractional delays included (they add one numerator term).
+// Throws std::invalid_argument like ZohSimulator.
+DiscreteTransferFunction c2d(const TransferFunction& g, double ts);
+// The continuous model whose ZOH equivalent is h: the inverse of c2d for delays that are
+// whole samples. Throws std::invalid_argument when a pole of h is on the negative real axis
+// or at zero (no real continuous equivalent) or h is not strictly proper.
+TransferFunction d2c(const DiscreteTransferFunction& h);
+
+}  // namespace piezo::ident

@@ -1,0 +1,769 @@
+#include "store/session_store.h"
+
+#include "store/schema.h"
+#include "store/store_sql.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QStandardPaths>
+
+#include <atomic>
+
+namespace piezo::store {
+
+namespace {
+
+QString nextConnectionName() {
+    static std::atomic<int> counter{0};
+    return QStringLiteral("piezo-store-%1").arg(++counter);
+}
+
+const char* const kSelectRuns =
+    "SELECT id, type, parameters_json, status, started_at, ended_at, software_version, "
+    "device_idn, result_json, message, resume_count, last_write_at FROM runs";
+
+RunInfo runFrom(const QSqlQuery& q) {
+    RunInfo r;
+    r.id = q.value(0).toLongLong();
+    r.type = q.value(1).toString();
+    r.parameters = sql::jsonFrom(q.value(2));
+    // The CHECK constraint keeps the column to the five names.
+    r.status = runStatusFromName(q.value(3).toString()).value_or(RunStatus::Failed);
+    r.startedAt = sql::timeFrom(q.value(4));
+    r.endedAt = sql::timeFrom(q.value(5));
+    r.softwareVersion = q.value(6).toString();
+    r.deviceIdn = q.value(7).toString();
+    r.result = sql::jsonFrom(q.value(8));
+    r.message = q.value(9).toString();
+    r.resumeCount = q.value(10).toInt();
+    r.lastWriteAt = sql::timeFrom(q.value(11));
+    return r;
+}
+
+QString nowText() { return sql::timeText(QDateTime::currentDateTimeUtc()); }
+
+QString appendLine(const QString& text, const QString& line) {
+    return text.isEmpty() ? line : text + QLatin1Char('\n') + line;
+}
+
+}  // namespace
+
+QString runStatusName(RunStatus status) {
+    switch (status) {
+        case RunStatus::Running:
+            return QStringLiteral("running");
+        case RunStatus::Completed:
+            return QStringLiteral("completed");
+        case RunStatus::Cancelled:
+            return QStringLiteral("cancelled");
+        case RunStatus::Failed:
+            return QStringLiteral("failed");
+        case RunStatus::Interrupted:
+            return QStringLiteral("interrupted");
+    }
+    return {};
+}
+
+std::optional<RunStatus> runStatusFromName(const QString& name) {
+    for (RunStatus s : {RunStatus::Running, RunStatus::Completed, RunStatus::Cancelled,
+                        RunStatus::Failed, RunStatus::Interrupted})
+        if (runStatusName(s) == name)
+            return s;
+    return std::nullopt;
+}
+
+SampleRecord SampleRecord::fromLive(int channel, const data::Sample& s) {
+    SampleRecord r;
+    r.channel = channel;
+    r.t = s.t;
+    r.volts = s.volts;
+    r.positionNm = s.positionNm;
+    return r;
+}
+
+SessionStore::SessionStore() : connectionName_(nextConnectionName()) {}
+
+SessionStore::~SessionStore() { close(); }
+
+QString SessionStore::defaultPath() {
+    const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    return base + QStringLiteral("/sessions/session-") +
+           QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) +
+           QStringLiteral(".sqlite");
+}
+
+bool SessionStore::fail(const QString& what, const QString& why) {
+    lastError_ = path_ + QStringLiteral(": ") + what;
+    if (!why.isEmpty())
+        lastError_ += QStringLiteral(": ") + why;
+    return false;
+}
+
+bool SessionStore::requireWritable(const char* what) {
+    if (!open_)
+        return fail(QString::fromUtf8(what), QStringLiteral("the session is not open"));
+    if (!owner_)
+        return fail(QString::fromUtf8(what),
+                    QStringLiteral("opened as a reader while another process owns the session"));
+    return true;
+}
+
+bool SessionStore::open(const QString& path, const StoreOpenOptions& options) {
+    close();
+    lastError_.clear();
+    recovered_.clear();
+    path_ = path;
+    if (path.isEmpty())
+        return fail(QStringLiteral("no session database given"), {});
+    const QFileInfo info(path);
+    if (info.isDir())
+        return fail(QStringLiteral("is a folder, not a session database"), {});
+    if (!info.exists()) {
+        if (!options.create)
+            return fail(QStringLiteral("no such session database"), {});
+        if (!QDir().mkpath(info.absolutePath()))
+            return fail(QStringLiteral("cannot create the folder %1").arg(info.absolutePath()),
+                        {});
+    }
+
+    // One owner process per file: recovery must not mark a live process's run interrupted.
+    // Staleness is judged only by whether the holder is still running, never by age.
+    lock_ = std::make_unique<QLockFile>(info.absoluteFilePath() + QStringLiteral(".lock"));
+    lock_->setStaleLockTime(0);
+    owner_ = lock_->tryLock(0);
+    if (!owner_) {
+        qint64 pid = 0;
+        QString host, app;
+        const QLockFile::LockError why = lock_->error();
+        const bool held = why == QLockFile::LockFailedError && lock_->getLockInfo(&pid, &host, &app);
+        lock_.reset();
+        if (!options.allowShared) {
+            if (held)
+                return fail(QStringLiteral("in use by process %1 (%2 on %3)")
+                                .arg(pid)
+                                .arg(app.isEmpty() ? QStringLiteral("?") : app, host),
+                            {});
+            return fail(QStringLiteral("cannot create the lock file %1.lock").arg(path),
+                        why == QLockFile::PermissionError ? QStringLiteral("permission denied")
+                                                          : QString());
+        }
+    }
+
+    QString err;
+    if (!openConnection(path, connectionName_, !owner_, &err)) {
+        lock_.reset();
+        owner_ = false;
+        return fail(err, {});
+    }
+    open_ = true;
+    QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
+    int version = schemaVersionOf(db, &err);
+    if (version < 0) {
+        close();
+        return fail(err, {});
+    }
+    if (version > currentSchemaVersion()) {
+        close();
+        return fail(QStringLiteral("written by a newer PiezoDesk (schema version %1; this "
+                                   "build knows up to %2)")
+                        .arg(version)
+                        .arg(currentSchemaVersion()),
+                    {});
+    }
+    if (!owner_) {
+        if (version != currentSchemaVersion()) {
+            close();
+            return fail(QStringLiteral("schema version %1 needs migrating, but another process "
+                                       "owns the session")
+                            .arg(version),
+                        {});
+        }
+        schemaVersion_ = version;
+        return true;
+    }
+    if (version < currentSchemaVersion()) {
+        if (!migrate(db, currentSchemaVersion(), &err)) {
+            close();
+            return fail(err, {});
+        }
+        version = currentSchemaVersion();
+    }
+    schemaVersion_ = version;
+    if (!execSql(db, QStringLiteral("PRAGMA foreign_keys = ON"), "cannot enable foreign keys",
+                 &err)) {
+        close();
+        return fail(err, {});
+    }
+    if (!recoverInterruptedRuns()) {
+        const QString why = lastError_;
+        close();
+        lastError_ = why;
+        return false;
+    }
+    return true;
+}
+
+void SessionStore::close() {
+    if (open_) {
+        {
+            QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(connectionName_);
+    }
+    open_ = false;
+    owner_ = false;
+    schemaVersion_ = 0;
+    lock_.reset();
+}
+
+bool SessionStore::recoverInterruptedRuns() {
+    QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
+    QSqlQuery q(db);
+    if (!q.exec(QStringLiteral("SELECT id FROM runs WHERE status = 'running' ORDER BY id")))
+        return fail(QStringLiteral("cannot read the runs"), q.lastError().text());
+    std::vector<qint64> ids;
+    while (q.next())
+        ids.push_back(q.value(0).toLongLong());
+    q.finish();
+    const QString note =
+        QStringLiteral("interrupted: still running when the session was reopened at %1; the "
+                       "process writing it had stopped, data up to its last commit are kept")
+            .arg(nowText());
+    for (qint64 id : ids) {
+        QSqlQuery u(db);
+        // ended_at is the last moment the run's data are known to have been saved.
+        u.prepare(QStringLiteral(
+            "UPDATE runs SET status = 'interrupted', ended_at = COALESCE(last_write_at, "
+            "started_at), message = CASE WHEN message = '' THEN ? ELSE message || char(10) || ? "
+            "END WHERE id = ? AND status = 'running'"));
+        u.addBindValue(note);
+        u.addBindValue(note);
+        u.addBindValue(id);
+        if (!u.exec())
+            return fail(QStringLiteral("cannot mark run %1 interrupted").arg(id),
+                        u.lastError().text());
+        recovered_.push_back(id);
+    }
+    return true;
+}
+
+std::unique_ptr<SessionWriter> SessionStore::createWriter(const SessionWriterOptions& options) {
+    if (!requireWritable("cannot start a writer"))
+        return nullptr;
+    auto writer = std::make_unique<SessionWriter>(path_, options);
+    QString err;
+    if (!writer->start(&err)) {
+        lastError_ = err;
+        return nullptr;
+    }
+    return writer;
+}
+
+// --- channels and calibration
+
+bool SessionStore::setChannel(const ChannelInfo& channel) {
+    if (!requireWritable("cannot store the channel"))
+        return false;
+    if (channel.channel < 1)
+        return fail(QStringLiteral("cannot store channel %1").arg(channel.channel),
+                    QStringLiteral("channels are numbered from 1"));
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("INSERT OR REPLACE INTO channels (channel, label, nm_per_count, "
+                             "volts_per_code, updated_at) VALUES (?, ?, ?, ?, ?)"));
+    q.addBindValue(channel.channel);
+    q.addBindValue(channel.label);
+    q.addBindValue(sql::optional(channel.nmPerCount));
+    q.addBindValue(sql::optional(channel.voltsPerCode));
+    q.addBindValue(nowText());
+    if (!q.exec())
+        return fail(QStringLiteral("cannot store channel %1").arg(channel.channel),
+                    q.lastError().text());
+    return true;
+}
+
+std::vector<ChannelInfo> SessionStore::channels() {
+    std::vector<ChannelInfo> out;
+    lastError_.clear();
+    if (!open_) {
+        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
+        return out;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    if (!q.exec(QStringLiteral("SELECT channel, label, nm_per_count, volts_per_code, updated_at "
+                               "FROM channels ORDER BY channel"))) {
+        fail(QStringLiteral("cannot read the channels"), q.lastError().text());
+        return out;
+    }
+    while (q.next()) {
+        ChannelInfo c;
+        c.channel = q.value(0).toInt();
+        c.label = q.value(1).toString();
+        c.nmPerCount = sql::optionalFrom<double>(q.value(2));
+        c.voltsPerCode = sql::optionalFrom<double>(q.value(3));
+        c.updatedAt = sql::timeFrom(q.value(4));
+        out.push_back(c);
+    }
+    return out;
+}
+
+std::optional<ChannelInfo> SessionStore::channel(int channel) {
+    for (const ChannelInfo& c : channels())
+        if (c.channel == channel)
+            return c;
+    return std::nullopt;
+}
+
+std::optional<qint64> SessionStore::addCalibration(const CalibrationRecord& c) {
+    if (!requireWritable("cannot store the calibration"))
+        return std::nullopt;
+    if (c.channel < 1 || c.kind.isEmpty()) {
+        fail(QStringLiteral("cannot store the calibration"),
+             QStringLiteral("it needs a channel (from 1) and a kind"));
+        return std::nullopt;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("INSERT INTO calibrations (channel, run_id, kind, values_json, "
+                             "created_at) VALUES (?, ?, ?, ?, ?)"));
+    q.addBindValue(c.channel);
+    q.addBindValue(sql::optional(c.runId));
+    q.addBindValue(c.kind);
+    q.addBindValue(sql::jsonText(c.values));
+    q.addBindValue(c.createdAt.isValid() ? sql::timeText(c.createdAt) : nowText());
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot store the %1 calibration of channel %2")
+                 .arg(c.kind)
+                 .arg(c.channel),
+             q.lastError().text());
+        return std::nullopt;
+    }
+    return q.lastInsertId().toLongLong();
+}
+
+std::vector<CalibrationRecord> SessionStore::calibrations(int channel) {
+    std::vector<CalibrationRecord> out;
+    lastError_.clear();
+    if (!open_) {
+        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
+        return out;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral(
+        "SELECT id, channel, run_id, kind, values_json, created_at FROM calibrations WHERE "
+        "(? = 0 OR channel = ?) ORDER BY created_at, id"));
+    q.addBindValue(channel);
+    q.addBindValue(channel);
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot read the calibrations"), q.lastError().text());
+        return out;
+    }
+    while (q.next()) {
+        CalibrationRecord c;
+        c.id = q.value(0).toLongLong();
+        c.channel = q.value(1).toInt();
+        c.runId = sql::optionalFrom<qint64>(q.value(2));
+        c.kind = q.value(3).toString();
+        c.values = sql::jsonFrom(q.value(4));
+        c.createdAt = sql::timeFrom(q.value(5));
+        out.push_back(c);
+    }
+    return out;
+}
+
+std::optional<CalibrationRecord> SessionStore::latestCalibration(int channel, const QString& kind) {
+    std::optional<CalibrationRecord> latest;
+    for (CalibrationRecord& c : calibrations(channel))
+        if (c.kind == kind)
+            latest = std::move(c);
+    return latest;
+}
+
+// --- runs
+
+std::optional<qint64> SessionStore::beginRun(const NewRun& run) {
+    if (!requireWritable("cannot start a run"))
+        return std::nullopt;
+    if (run.type.isEmpty()) {
+        fail(QStringLiteral("cannot start a run"), QStringLiteral("the run has no type"));
+        return std::nullopt;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("INSERT INTO runs (type, parameters_json, status, started_at, "
+                             "software_version, device_idn) VALUES (?, ?, 'running', ?, ?, ?)"));
+    q.addBindValue(run.type);
+    q.addBindValue(sql::jsonText(run.parameters));
+    q.addBindValue(run.startedAt.isValid() ? sql::timeText(run.startedAt) : nowText());
+    q.addBindValue(run.softwareVersion);
+    q.addBindValue(run.deviceIdn);
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot start a %1 run").arg(run.type), q.lastError().text());
+        return std::nullopt;
+    }
+    return q.lastInsertId().toLongLong();
+}
+
+bool SessionStore::finishRun(qint64 id, RunStatus status, const QString& message) {
+    const QString what = QStringLiteral("cannot end run %1 as %2").arg(id).arg(runStatusName(status));
+    if (!requireWritable("cannot end the run"))
+        return false;
+    if (status == RunStatus::Running || status == RunStatus::Interrupted)
+        return fail(what, QStringLiteral("a run ends completed, cancelled or failed"));
+    const auto current = run(id);
+    if (!current)
+        return false;
+    if (current->status != RunStatus::Running)
+        return fail(what, QStringLiteral("it is %1, not running").arg(runStatusName(current->status)));
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE id = ? "
+                             "AND status = 'running'"));
+    q.addBindValue(runStatusName(status));
+    q.addBindValue(nowText());
+    q.addBindValue(message.isEmpty() ? current->message : appendLine(current->message, message));
+    q.addBindValue(id);
+    if (!q.exec())
+        return fail(what, q.lastError().text());
+    return true;
+}
+
+bool SessionStore::setRunResult(qint64 id, const QJsonObject& result) {
+    if (!requireWritable("cannot store the run's result"))
+        return false;
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("UPDATE runs SET result_json = ? WHERE id = ?"));
+    q.addBindValue(sql::jsonText(result));
+    q.addBindValue(id);
+    if (!q.exec())
+        return fail(QStringLiteral("cannot store the result of run %1").arg(id),
+                    q.lastError().text());
+    if (q.numRowsAffected() != 1)
+        return fail(QStringLiteral("no run %1 in the session").arg(id), {});
+    return true;
+}
+
+bool SessionStore::resumeRun(qint64 id) {
+    if (!requireWritable("cannot resume the run"))
+        return false;
+    const auto current = run(id);
+    if (!current)
+        return false;
+    if (current->status != RunStatus::Interrupted)
+        return fail(QStringLiteral("cannot resume run %1").arg(id),
+                    QStringLiteral("it is %1; only an interrupted run can be resumed")
+                        .arg(runStatusName(current->status)));
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("UPDATE runs SET status = 'running', ended_at = NULL, resume_count "
+                             "= resume_count + 1, message = ? WHERE id = ? AND status = "
+                             "'interrupted'"));
+    q.addBindValue(appendLine(current->message, QStringLiteral("resumed at %1").arg(nowText())));
+    q.addBindValue(id);
+    if (!q.exec())
+        return fail(QStringLiteral("cannot resume run %1").arg(id), q.lastError().text());
+    return true;
+}
+
+std::optional<RunInfo> SessionStore::run(qint64 id) {
+    if (!open_) {
+        fail(QStringLiteral("cannot read run %1").arg(id), QStringLiteral("the session is not open"));
+        return std::nullopt;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QLatin1String(kSelectRuns) + QStringLiteral(" WHERE id = ?"));
+    q.addBindValue(id);
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot read run %1").arg(id), q.lastError().text());
+        return std::nullopt;
+    }
+    if (!q.next()) {
+        fail(QStringLiteral("no run %1 in the session").arg(id), {});
+        return std::nullopt;
+    }
+    return runFrom(q);
+}
+
+std::vector<RunInfo> SessionStore::runs() {
+    std::vector<RunInfo> out;
+    lastError_.clear();
+    if (!open_) {
+        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
+        return out;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    if (!q.exec(QLatin1String(kSelectRuns) + QStringLiteral(" ORDER BY id"))) {
+        fail(QStringLiteral("cannot read the runs"), q.lastError().text());
+        return out;
+    }
+    while (q.next())
+        out.push_back(runFrom(q));
+    return out;
+}
+
+// --- samples
+
+bool SessionStore::appendSamples(qint64 runId, const std::vector<SampleRecord>& samples) {
+    if (!requireWritable("cannot store samples"))
+        return false;
+    if (!run(runId))
+        return false;
+    QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
+    QString err;
+    if (!execSql(db, QStringLiteral("BEGIN IMMEDIATE"), "cannot start a transaction", &err))
+        return fail(QStringLiteral("cannot store samples of run %1").arg(runId), err);
+    bool ok = true;
+    {
+        QSqlQuery q(db);
+        ok = q.prepare(QLatin1String(sql::kInsertSample));
+        for (std::size_t i = 0; ok && i < samples.size(); ++i) {
+            sql::bindSample(q, runId, samples[i]);
+            ok = q.exec();
+        }
+        if (ok) {
+            QSqlQuery touch(db);
+            touch.prepare(QStringLiteral("UPDATE runs SET last_write_at = ? WHERE id = ?"));
+            touch.addBindValue(nowText());
+            touch.addBindValue(runId);
+            ok = touch.exec();
+            if (!ok)
+                err = touch.lastError().text();
+        } else {
+            err = q.lastError().text();
+        }
+    }
+    if (ok)
+        ok = execSql(db, QStringLiteral("COMMIT"), "cannot commit", &err);
+    if (!ok) {
+        QString ignored;
+        execSql(db, QStringLiteral("ROLLBACK"), "rollback", &ignored);
+        return fail(QStringLiteral("cannot store samples of run %1").arg(runId), err);
+    }
+    return true;
+}
+
+qint64 SessionStore::sampleCount(qint64 runId, int channel) {
+    if (!open_) {
+        fail(QStringLiteral("cannot count samples"), QStringLiteral("the session is not open"));
+        return -1;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral(
+        "SELECT COUNT(*) FROM samples WHERE run_id = ? AND (? = 0 OR channel = ?)"));
+    q.addBindValue(runId);
+    q.addBindValue(channel);
+    q.addBindValue(channel);
+    if (!q.exec() || !q.next()) {
+        fail(QStringLiteral("cannot count the samples of run %1").arg(runId),
+             q.lastError().text());
+        return -1;
+    }
+    return q.value(0).toLongLong();
+}
+
+std::vector<ChannelSampleCount> SessionStore::sampleCounts(qint64 runId) {
+    std::vector<ChannelSampleCount> out;
+    lastError_.clear();
+    if (!open_) {
+        fail(QStringLiteral("cannot count samples"), QStringLiteral("the session is not open"));
+        return out;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("SELECT channel, COUNT(*) FROM samples WHERE run_id = ? GROUP BY "
+                             "channel ORDER BY channel"));
+    q.addBindValue(runId);
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot count the samples of run %1").arg(runId),
+             q.lastError().text());
+        return out;
+    }
+    while (q.next())
+        out.push_back({q.value(0).toInt(), q.value(1).toLongLong()});
+    return out;
+}
+
+bool SessionStore::forEachSample(qint64 runId, int channel,
+                                 const std::function<bool(const SampleRecord&)>& visit) {
+    if (!open_)
+        return fail(QStringLiteral("cannot read samples"), QStringLiteral("the session is not open"));
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.setForwardOnly(true);  // streams rows instead of caching the whole result
+    q.prepare(QLatin1String(sql::kSelectSamples) +
+              QStringLiteral(" WHERE run_id = ? AND (? = 0 OR channel = ?) ORDER BY rowid"));
+    q.addBindValue(runId);
+    q.addBindValue(channel);
+    q.addBindValue(channel);
+    if (!q.exec())
+        return fail(QStringLiteral("cannot read the samples of run %1").arg(runId),
+                    q.lastError().text());
+    while (q.next())
+        if (!visit(sql::sampleFrom(q)))
+            break;
+    if (q.lastError().isValid())
+        return fail(QStringLiteral("cannot read the samples of run %1").arg(runId),
+                    q.lastError().text());
+    return true;
+}
+
+std::vector<SampleRecord> SessionStore::samples(qint64 runId, int channel) {
+    std::vector<SampleRecord> out;
+    forEachSample(runId, channel, [&](const SampleRecord& s) {
+        out.push_back(s);
+        return true;
+    });
+    return out;
+}
+
+// --- models, PID trials, events
+
+std::optional<qint64> SessionStore::addModel(const ModelRecord& m) {
+    if (!requireWritable("cannot store the model"))
+        return std::nullopt;
+    if (m.runId && !run(*m.runId))
+        return std::nullopt;
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("INSERT INTO models (run_id, channel, label, recommended, "
+                             "model_json, created_at) VALUES (?, ?, ?, ?, ?, ?)"));
+    q.addBindValue(sql::optional(m.runId));
+    q.addBindValue(sql::optional(m.channel));
+    q.addBindValue(m.label);
+    q.addBindValue(m.recommended ? 1 : 0);
+    q.addBindValue(sql::jsonText(m.model));
+    q.addBindValue(m.createdAt.isValid() ? sql::timeText(m.createdAt) : nowText());
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot store the model"), q.lastError().text());
+        return std::nullopt;
+    }
+    return q.lastInsertId().toLongLong();
+}
+
+std::vector<ModelRecord> SessionStore::models(std::optional<qint64> runId) {
+    std::vector<ModelRecord> out;
+    lastError_.clear();
+    if (!open_) {
+        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
+        return out;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("SELECT id, run_id, channel, label, recommended, model_json, "
+                             "created_at FROM models WHERE (? OR run_id = ?) ORDER BY id"));
+    q.addBindValue(runId ? 0 : 1);
+    q.addBindValue(runId.value_or(0));
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot read the models"), q.lastError().text());
+        return out;
+    }
+    while (q.next()) {
+        ModelRecord m;
+        m.id = q.value(0).toLongLong();
+        m.runId = sql::optionalFrom<qint64>(q.value(1));
+        m.channel = sql::optionalFrom<int>(q.value(2));
+        m.label = q.value(3).toString();
+        m.recommended = q.value(4).toInt() != 0;
+        m.model = sql::jsonFrom(q.value(5));
+        m.createdAt = sql::timeFrom(q.value(6));
+        out.push_back(m);
+    }
+    return out;
+}
+
+std::optional<qint64> SessionStore::addPidTrial(const PidTrialRecord& t) {
+    if (!requireWritable("cannot store the PID trial"))
+        return std::nullopt;
+    if (t.runId && !run(*t.runId))
+        return std::nullopt;
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("INSERT INTO pid_trials (run_id, channel, kp, ki, kd, "
+                             "reference_json, predicted_json, measured_json, created_at) VALUES "
+                             "(?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+    q.addBindValue(sql::optional(t.runId));
+    q.addBindValue(sql::optional(t.channel));
+    q.addBindValue(t.kp);
+    q.addBindValue(t.ki);
+    q.addBindValue(t.kd);
+    q.addBindValue(sql::jsonText(t.reference));
+    q.addBindValue(sql::jsonText(t.predicted));
+    q.addBindValue(sql::jsonText(t.measured));
+    q.addBindValue(t.createdAt.isValid() ? sql::timeText(t.createdAt) : nowText());
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot store the PID trial"), q.lastError().text());
+        return std::nullopt;
+    }
+    return q.lastInsertId().toLongLong();
+}
+
+std::vector<PidTrialRecord> SessionStore::pidTrials(std::optional<qint64> runId) {
+    std::vector<PidTrialRecord> out;
+    lastError_.clear();
+    if (!open_) {
+        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
+        return out;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QStringLiteral("SELECT id, run_id, channel, kp, ki, kd, reference_json, "
+                             "predicted_json, measured_json, created_at FROM pid_trials WHERE "
+                             "(? OR run_id = ?) ORDER BY id"));
+    q.addBindValue(runId ? 0 : 1);
+    q.addBindValue(runId.value_or(0));
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot read the PID trials"), q.lastError().text());
+        return out;
+    }
+    while (q.next()) {
+        PidTrialRecord t;
+        t.id = q.value(0).toLongLong();
+        t.runId = sql::optionalFrom<qint64>(q.value(1));
+        t.channel = sql::optionalFrom<int>(q.value(2));
+        t.kp = q.value(3).toDouble();
+        t.ki = q.value(4).toDouble();
+        t.kd = q.value(5).toDouble();
+        t.reference = sql::jsonFrom(q.value(6));
+        t.predicted = sql::jsonFrom(q.value(7));
+        t.measured = sql::jsonFrom(q.value(8));
+        t.createdAt = sql::timeFrom(q.value(9));
+        out.push_back(t);
+    }
+    return out;
+}
+
+std::optional<qint64> SessionStore::logEvent(const EventRecord& e) {
+    if (!requireWritable("cannot log the event"))
+        return std::nullopt;
+    if (e.who.isEmpty() || e.what.isEmpty()) {
+        fail(QStringLiteral("cannot log the event"),
+             QStringLiteral("an event needs who and what"));
+        return std::nullopt;
+    }
+    if (e.runId && !run(*e.runId))
+        return std::nullopt;
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QLatin1String(sql::kInsertEvent));
+    sql::bindEvent(q, e);
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot log the event"), q.lastError().text());
+        return std::nullopt;
+    }
+    return q.lastInsertId().toLongLong();
+}
+
+std::vector<EventRecord> SessionStore::events(std::optional<qint64> runId) {
+    std::vector<EventRecord> out;
+    lastError_.clear();
+    if (!open_) {
+        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
+        return out;
+    }
+    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    q.prepare(QLatin1String(sql::kSelectEvents) +
+              QStringLiteral(" WHERE (? OR run_id = ?) ORDER BY at, id"));
+    q.addBindValue(runId ? 0 : 1);
+    q.addBindValue(runId.value_or(0));
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot read the events"), q.lastError().text());
+        return out;
+    }
+    while (q.next())
+        out.push_back(sql::eventFrom(q));
+    return out;
+}
+
+}  // namespace piezo::store

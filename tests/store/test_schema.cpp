@@ -4,6 +4,7 @@
 #include "store/session_store.h"
 #include "store_test_util.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QSqlDatabase>
@@ -139,7 +140,7 @@ TEST(StoreSchema, Version1FileIsMigratedWithItsDataIntact) {
 
     const auto samples = store.samples(7);
     ASSERT_EQ(samples.size(), 10u);
-    EXPECT_EQ(samples[9].t, 9 * 0.01);
+    EXPECT_DOUBLE_EQ(samples[9].t, 0.09);
     EXPECT_EQ(samples[9].counts, 2009);
     EXPECT_FALSE(samples[9].setpointNm);
     ASSERT_EQ(store.models(7).size(), 1u);

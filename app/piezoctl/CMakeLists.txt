@@ -8,6 +8,8 @@ qt_add_executable(piezoctl
     cmd_simulate_pid.cpp
     cmd_tune.cpp
     cmd_scpi.cpp
+    cmd_runs.cpp
+    cmd_export.cpp
 )
 target_link_libraries(piezoctl PRIVATE piezocore piezo_warnings)
 set_target_properties(piezoctl PROPERTIES MACOSX_BUNDLE OFF)

@@ -8,6 +8,7 @@
 #include <QJsonObject>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,11 +18,12 @@ using namespace piezo;
 
 const char* const kUsage =
     "usage: piezoctl tune --model MODEL --method paper|pm|itae|simc [--phase-margin DEG]\n"
-    "         [--max-overshoot PCT] [--max-ms X] [--max-undershoot PCT] [--ts S]\n"
+    "         [--max-overshoot PCT] [--max-ms X] [--max-undershoot PCT|none] [--ts S]\n"
     "         [--format text|json]\n"
-    "MODEL as for simulate-pid. Defaults: phase margin 60 deg, overshoot <= 5 %, Ms <= 1.8,\n"
-    "undershoot unconstrained, ts 0.01 s. Gains are for C(s) = kp + ki/s + kd s/(1+s/n) on\n"
-    "the error (simulate-pid's default form), so its metrics reproduce these.\n";
+    "MODEL as for simulate-pid. Defaults: phase margin 60 deg (pm), overshoot <= 5 % and\n"
+    "undershoot <= 10.2 % (itae; the paper's dip on eq. (1), 'none' lifts it), Ms <= 1.8 (pm)\n"
+    "or 1.6 (itae), ts 0.01 s. Gains are for C(s) = kp + ki/s + kd s/(1+s/n) on the error\n"
+    "(simulate-pid's default form), so its metrics reproduce these.\n";
 
 QJsonValue number(double v) {
     return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
@@ -56,6 +58,11 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (!control::parseTuningMethod(opt["method"], &method))
         return fail("--method must be paper, pm, itae or simc");
     control::TuningOptions to;
+    // "none" lifts the undershoot bound: ITAE's fastest designs dip by half the step first.
+    if (opt.count("max-undershoot") && opt["max-undershoot"] == "none") {
+        to.maxUndershootPercent = std::numeric_limits<double>::infinity();
+        opt.erase("max-undershoot");
+    }
     if (!control::numberOption(opt, "phase-margin", to.phaseMarginDeg, &to.phaseMarginDeg, &err) ||
         !control::numberOption(opt, "max-overshoot", to.maxOvershootPercent,
                                &to.maxOvershootPercent, &err) ||
@@ -68,7 +75,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         return fail("--phase-margin must lie between 0 and 90 deg");
     if (!(to.maxOvershootPercent >= 0) || !(to.maxUndershootPercent >= 0))
         return fail("--max-overshoot and --max-undershoot must be >= 0 %");
-    if (!(to.maxMs > 1))
+    if (opt.count("max-ms") && !(to.maxMs > 1))
         return fail("--max-ms must be > 1");
     if (!(to.ts > 0))
         return fail("--ts must be > 0 s");

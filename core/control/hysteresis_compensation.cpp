@@ -1,7 +1,10 @@
 #include "control/hysteresis_compensation.h"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace piezo::control {
 
@@ -76,6 +79,104 @@ CompensationRun runCompensation(LoopPlant& plant, const Compensator& c, Compensa
     run.response = simulateClosedLoop(plant, closed ? c.gains : PidGains{}, o, ff);
     run.error = trackingError(run.response, o.duration - triangle.period, o.duration, outputRange);
     return run;
+}
+
+SweepRecord triangleSweep(LoopPlant& plant, double uMin, double uMax, double period, int cycles,
+                          int samplesPerBranch, double ts) {
+    // Steps per branch rounded to a multiple of the recording stride, so that both
+    // turning points are recorded: a play's state depends on the extremes it has seen.
+    const long half = std::max(1L, std::lround(0.5 * period / ts));
+    const long stride = std::max(1L, half / std::max(samplesPerBranch, 1));
+    const long steps = stride * std::max(1L, (half + stride / 2) / stride);
+    const long total = 2L * std::max(cycles, 1) * steps;
+    SweepRecord rec;
+    rec.u.resize(total / stride + 1);
+    rec.y.resize(total / stride + 1);
+    plant.reset(uMin);
+    rec.u(0) = uMin;
+    rec.y(0) = plant.output();
+    Eigen::Index r = 1;
+    for (long k = 1; k <= total; ++k) {
+        const long pos = k % (2 * steps);
+        const long level = pos <= steps ? pos : 2 * steps - pos;
+        const double u = uMin + (uMax - uMin) * static_cast<double>(level) / steps;
+        const double y = plant.step(u);
+        if (k % stride == 0) {
+            rec.u(r) = u;
+            rec.y(r) = y;
+            ++r;
+        }
+    }
+    return rec;
+}
+
+CompensationStudy runCompensationStudy(LoopPlant& plant, const CompensationStudyOptions& o) {
+    CompensationStudy st;
+    st.sweep = triangleSweep(plant, o.uMin, o.uMax, o.period, o.sweepCycles, o.samplesPerBranch,
+                             o.ts);
+    const Eigen::Index n = st.sweep.u.size();
+    Eigen::MatrixXd a(n, 2);
+    a.col(0) = st.sweep.u;
+    a.col(1).setOnes();
+    const Eigen::Vector2d line = a.colPivHouseholderQr().solve(st.sweep.y);
+    st.slope = line(0);
+    st.intercept = line(1);
+    st.fit = fitPrandtlIshlinskii(st.sweep.u, st.sweep.y, o.operators);
+    if (!st.fit.error.empty()) {
+        st.error = "PI fit: " + st.fit.error;
+        return st;
+    }
+
+    // Step test, recorded with u held over each record interval as ident expects.
+    const double span = o.uMax - o.uMin;
+    const double u0 = o.uMin + o.stepFrom * span, u1 = o.uMin + o.stepTo * span;
+    const long steps = std::max(1L, std::lround(o.stepDuration / o.ts));
+    const long stride = std::max(1L, steps / std::max(o.stepSamples, 1));
+    const long records = std::max(2L, steps / stride);
+    ident::IdentData data;
+    data.ts = static_cast<double>(stride) * o.ts;
+    data.u.resize(records);
+    data.y.resize(records);
+    plant.reset(u0);
+    for (long r = 0; r < records; ++r) {
+        const double u = r < records / 10 ? u0 : u1;
+        data.u(r) = u;
+        data.y(r) = plant.output();
+        for (long k = 0; k < stride; ++k)
+            plant.step(u);
+    }
+    try {
+        st.model = ident::estimate(data, o.structure);
+    } catch (const std::exception& e) {
+        st.error = std::string("step-test identification: ") + e.what();
+        return st;
+    }
+    TuningOptions to = o.tuning;
+    to.ts = o.ts;
+    st.tuning = tunePid(st.model.model, o.method, to);
+    if (!st.tuning.ok) {
+        st.error = "tuning: " + st.tuning.error;
+        return st;
+    }
+
+    Compensator c;
+    c.linear = OpenLoopInverse::fromLine(st.slope, st.intercept, o.uMin, o.uMax);
+    c.hysteresis = st.fit.model;
+    c.gains = st.tuning.gains;
+    c.limits = {o.uMin, o.uMax, 0.0};
+    const double lo = st.sweep.y.minCoeff();
+    st.outputRange = st.sweep.y.maxCoeff() - lo;
+    Reference tri;
+    tri.shape = ReferenceShape::Triangle;
+    tri.offset = lo + 0.1 * st.outputRange;
+    tri.amplitude = 0.8 * st.outputRange;
+    tri.period = o.period;
+    for (int i = 0; i < 4; ++i)
+        st.errors[static_cast<std::size_t>(i)] =
+            runCompensation(plant, c, static_cast<CompensationScheme>(i), tri, o.periods, o.ts,
+                            st.outputRange)
+                .error;
+    return st;
 }
 
 }  // namespace piezo::control

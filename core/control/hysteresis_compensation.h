@@ -5,8 +5,13 @@
 #include "control/closed_loop.h"
 #include "control/open_loop_inverse.h"
 #include "control/prandtl_ishlinskii.h"
+#include "control/tuning.h"
+#include "ident/estimator.h"
 
 #include <Eigen/Core>
+
+#include <array>
+#include <string>
 
 namespace piezo::control {
 
@@ -64,5 +69,50 @@ struct CompensationRun {
 CompensationRun runCompensation(LoopPlant& plant, const Compensator& compensator,
                                 CompensationScheme scheme, const Reference& triangle, int periods,
                                 double ts, double outputRange);
+
+// An up-down sweep at the rate of use: `cycles` triangles uMin -> uMax -> uMin of the given
+// period from rest at uMin, u changed every sample, (u, y at the end of its sample)
+// recorded every few samples with the turning points kept. At a rate of use the record
+// holds the loop as the triangle will meet it, creep's part included, which a staircase
+// held to steady state does not.
+SweepRecord triangleSweep(LoopPlant& plant, double uMin, double uMax, double period, int cycles,
+                          int samplesPerBranch, double ts);
+
+// The four figures on a plant the study knows only by stepping it, as an operator meets
+// the device: the line (least squares on the sweep) and a PI model (fitPrandtlIshlinskii)
+// from one triangleSweep, a linear model from a step test (ident::estimate), the PID
+// tuned on that model, then each scheme tracking a triangle of the same period over 80 %
+// of the sweep's output range.
+struct CompensationStudyOptions {
+    double ts = 1e-4;               // servo period, s
+    double uMin = 0, uMax = 65535;  // the input range, swept fully (DAC codes)
+    double period = 1.0;            // s, of the identification sweep and of the reference
+    int sweepCycles = 2;
+    int samplesPerBranch = 1000;  // recorded per sweep branch
+    int operators = 10;           // of the identified PI model
+    int periods = 3;              // tracked; the error is over the last
+    // Step test: at rest at stepFrom, a step to stepTo (fractions of the input range) after
+    // a tenth of stepDuration, recorded at about stepSamples samples. A small step: a
+    // large one is slew-limited by the amplifier and hides a stack's resonance (a step of
+    // 60 % of the range identifies the 1 kHz, zeta 0.05 `stack` as 440 Hz, zeta 0.65).
+    ident::Structure structure{2, 0, false};
+    double stepDuration = 0.05;  // s
+    double stepFrom = 0.45, stepTo = 0.55;
+    int stepSamples = 2000;
+    TuningMethod method = TuningMethod::Itae;
+    TuningOptions tuning;  // its ts is replaced by ts
+};
+
+struct CompensationStudy {
+    std::string error;  // non-empty when a step failed; the figures are then not valid
+    SweepRecord sweep;
+    double slope = 0, intercept = 0;  // the line y = slope u + intercept
+    PrandtlIshlinskiiFit fit;
+    ident::IdentifiedModel model;  // from the step test
+    TuningResult tuning;           // on model.model
+    double outputRange = 0;        // of the sweep's output
+    std::array<TrackingError, 4> errors{};  // indexed by CompensationScheme
+};
+CompensationStudy runCompensationStudy(LoopPlant& plant, const CompensationStudyOptions& options);
 
 }  // namespace piezo::control

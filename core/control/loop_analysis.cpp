@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace piezo::control {
 
@@ -45,13 +46,19 @@ double wrapDeg(double deg) {
 }  // namespace
 
 std::complex<double> pidFrequencyResponse(const PidGains& g, double omega) {
-    const std::complex<double> s(0.0, omega);
-    std::complex<double> c = g.kp;
+    // In real arithmetic: a complex division goes through libgcc's __divdc3, which a
+    // search over gains would otherwise spend most of its time in.
+    double re = g.kp, im = 0;
     if (g.ki != 0)
-        c += g.ki / s;
-    if (g.kd != 0)
-        c += g.kd * s / (1.0 + s / g.n);
-    return c;
+        im -= g.ki / omega;  // ki / (j w)
+    if (g.kd != 0) {
+        // kd j w / (1 + j a), a = w / n: kd w (a + j) / (1 + a^2)
+        const double a = omega / g.n;
+        const double k = g.kd * omega / (1.0 + a * a);
+        re += k * a;
+        im += k;
+    }
+    return {re, im};
 }
 
 PidPolynomials pidPolynomials(const PidGains& g) {
@@ -102,52 +109,37 @@ FrequencyRange automaticFrequencyRange(const ident::TransferFunction& g, const P
 }
 
 LoopMargins loopMargins(const ident::TransferFunction& g, const PidGains& c) {
-    LoopMargins m;
-    m.stable = closedLoopStable(g, c);
-    const FrequencyRange range = automaticFrequencyRange(g, c);
-    const int n = 4000;
-    std::vector<double> w(n);
-    std::vector<std::complex<double>> l(n);
-    for (int i = 0; i < n; ++i) {
-        w[static_cast<std::size_t>(i)] = logSpaced(range, i, n);
-        l[static_cast<std::size_t>(i)] = loopResponse(g, c, w[static_cast<std::size_t>(i)]);
-    }
-    auto logMag = [&](double om) { return std::log(std::abs(loopResponse(g, c, om))); };
-    auto imag = [&](double om) { return loopResponse(g, c, om).imag(); };
-    auto sens = [&](double om) { return 1.0 / std::abs(1.0 + loopResponse(g, c, om)); };
+    return LoopMarginsEvaluator(g, automaticFrequencyRange(g, c)).margins(c);
+}
 
+LoopMarginsEvaluator::LoopMarginsEvaluator(const ident::TransferFunction& g, FrequencyRange range,
+                                           int points)
+    : g_(g) {
+    const int n = std::max(points, 2);
+    w_.resize(static_cast<std::size_t>(n));
+    gw_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        w_[static_cast<std::size_t>(i)] = logSpaced(range, i, n);
+        gw_[static_cast<std::size_t>(i)] = g.frequencyResponse(w_[static_cast<std::size_t>(i)]);
+    }
+}
+
+double LoopMarginsEvaluator::sensitivityPeak(const PidGains& c, double* omega) const {
+    // Grid peak of |S| (|1 + L| is compared squared: no square root per point), then a
+    // golden-section refinement between the grid neighbours on the exact L.
+    const std::size_t n = w_.size();
     std::size_t peak = 0;
-    double msGrid = 0;
-    for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(n); ++i) {
-        const double s = 1.0 / std::abs(1.0 + l[i]);
-        if (s > msGrid) {
-            msGrid = s;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = std::norm(1.0 + pidFrequencyResponse(c, w_[i]) * gw_[i]);
+        if (d < smallest) {
+            smallest = d;
             peak = i;
         }
-        const double a0 = std::abs(l[i]) - 1.0, a1 = std::abs(l[i + 1]) - 1.0;
-        if ((a0 < 0) != (a1 < 0)) {
-            const double wc = bisectLog(logMag, w[i], w[i + 1]);
-            const double pm = wrapDeg(std::arg(loopResponse(g, c, wc)) * 180.0 / kPi + 180.0);
-            if (pm < m.phaseMarginDeg) {
-                m.phaseMarginDeg = pm;
-                m.crossoverRadS = wc;
-            }
-        }
-        const double i0 = l[i].imag(), i1 = l[i + 1].imag();
-        if ((i0 < 0) != (i1 < 0) && (l[i].real() < 0 || l[i + 1].real() < 0)) {
-            const double w180 = bisectLog(imag, w[i], w[i + 1]);
-            const std::complex<double> l180 = loopResponse(g, c, w180);
-            if (l180.real() < 0 && std::abs(l180) < 1.0) {
-                const double gm = -20.0 * std::log10(std::abs(l180));
-                if (gm < m.gainMarginDb) {
-                    m.gainMarginDb = gm;
-                    m.phaseCrossoverRadS = w180;
-                }
-            }
-        }
     }
-    // Golden-section refinement of the sensitivity peak between the grid neighbours.
-    double a = w[peak == 0 ? 0 : peak - 1], b = w[std::min<std::size_t>(peak + 1, n - 1)];
+    const double msGrid = 1.0 / std::sqrt(smallest);
+    auto sens = [&](double om) { return 1.0 / std::abs(1.0 + loopResponse(g_, c, om)); };
+    double a = w_[peak == 0 ? 0 : peak - 1], b = w_[std::min(peak + 1, n - 1)];
     const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
     double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
     double f1 = sens(x1), f2 = sens(x2);
@@ -168,8 +160,45 @@ LoopMargins loopMargins(const ident::TransferFunction& g, const PidGains& c) {
     }
     const double wPeak = 0.5 * (a + b);
     const double msRefined = sens(wPeak);
-    m.ms = std::max(msGrid, msRefined);
-    m.msRadS = msRefined >= msGrid ? wPeak : w[peak];
+    if (omega)
+        *omega = msRefined >= msGrid ? wPeak : w_[peak];
+    return std::max(msGrid, msRefined);
+}
+
+LoopMargins LoopMarginsEvaluator::margins(const PidGains& c) const {
+    LoopMargins m;
+    m.stable = closedLoopStable(g_, c);
+    const std::size_t n = w_.size();
+    auto logMag = [&](double om) { return std::log(std::abs(loopResponse(g_, c, om))); };
+    auto imag = [&](double om) { return loopResponse(g_, c, om).imag(); };
+
+    std::complex<double> l1 = pidFrequencyResponse(c, w_[0]) * gw_[0];
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const std::complex<double> l0 = l1;
+        l1 = pidFrequencyResponse(c, w_[i + 1]) * gw_[i + 1];
+        const double a0 = std::abs(l0) - 1.0, a1 = std::abs(l1) - 1.0;
+        if ((a0 < 0) != (a1 < 0)) {
+            const double wc = bisectLog(logMag, w_[i], w_[i + 1]);
+            const double pm = wrapDeg(std::arg(loopResponse(g_, c, wc)) * 180.0 / kPi + 180.0);
+            if (pm < m.phaseMarginDeg) {
+                m.phaseMarginDeg = pm;
+                m.crossoverRadS = wc;
+            }
+        }
+        const double i0 = l0.imag(), i1 = l1.imag();
+        if ((i0 < 0) != (i1 < 0) && (l0.real() < 0 || l1.real() < 0)) {
+            const double w180 = bisectLog(imag, w_[i], w_[i + 1]);
+            const std::complex<double> l180 = loopResponse(g_, c, w180);
+            if (l180.real() < 0 && std::abs(l180) < 1.0) {
+                const double gm = -20.0 * std::log10(std::abs(l180));
+                if (gm < m.gainMarginDb) {
+                    m.gainMarginDb = gm;
+                    m.phaseCrossoverRadS = w180;
+                }
+            }
+        }
+    }
+    m.ms = sensitivityPeak(c, &m.msRadS);
     return m;
 }
 

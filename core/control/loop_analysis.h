@@ -46,6 +46,27 @@ FrequencyRange automaticFrequencyRange(const ident::TransferFunction& g, const P
 
 LoopMargins loopMargins(const ident::TransferFunction& g, const PidGains& c);
 
+// loopMargins for many controllers on one plant: G(j omega) is computed once on a fixed
+// log grid, so each controller costs only C(j omega) on it, plus the exact refinements.
+// A tuning search calls it thousands of times; recomputing G (a complex division and a
+// delay's sincos per point) was four fifths of `tune --method itae`. loopMargins(g, c) is
+// this with the grid automaticFrequencyRange(g, c), so both give the same figures when
+// the features of L lie inside both grids.
+class LoopMarginsEvaluator {
+public:
+    LoopMarginsEvaluator(const ident::TransferFunction& g, FrequencyRange range,
+                         int points = 4000);
+    LoopMargins margins(const PidGains& c) const;
+    // Ms alone (stability not checked), for a search that needs no crossings.
+    double sensitivityPeak(const PidGains& c, double* omega = nullptr) const;
+    const ident::TransferFunction& plant() const { return g_; }
+
+private:
+    ident::TransferFunction g_;
+    std::vector<double> w_;
+    std::vector<std::complex<double>> gw_;
+};
+
 struct BodePoint {
     double omega;                           // rad/s
     double magnitudeDb, phaseDeg;           // of L, phase unwrapped from the lowest frequency

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 
 namespace piezo::control {
 
@@ -159,6 +160,10 @@ const char* tuningMethodName(TuningMethod m) {
     return "?";
 }
 
+double defaultMaxMs(TuningMethod method) {
+    return method == TuningMethod::Itae ? 1.6 : 1.8;
+}
+
 PidGains paperGains() {
     return errorFeedback(0.25, 0.005, 1.0, 100.0);
 }
@@ -219,10 +224,23 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
         result.error = "the sample time must be > 0";
         return result;
     }
+    const double maxMs = std::isnan(opt.maxMs) ? defaultMaxMs(method) : opt.maxMs;
+    if (!(maxMs > 1)) {
+        result.error = "the sensitivity peak bound Ms must be > 1";
+        return result;
+    }
     const double rate = plantRate(g);
     // Every design is checked on the plant seen through the hold: the ZOH's half sample
     // of delay is what makes a design for a 1 kHz resonance at 10 kHz sampling honest.
     const ident::TransferFunction gd = sampledLoopModel(g, opt.ts);
+    // The searches evaluate thousands of controllers on this one plant: its frequency
+    // response once, on the plant's range widened by a decade each side so that the
+    // controllers' own corners fall inside too. The winner's reported margins come from
+    // loopMargins (predict), not from this grid.
+    auto searchEvaluator = [&gd] {
+        const FrequencyRange fr = automaticFrequencyRange(gd, PidGains{});
+        return LoopMarginsEvaluator(gd, {fr.min / 10.0, fr.max * 10.0}, 5000);
+    };
 
     switch (method) {
         case TuningMethod::Paper:
@@ -258,6 +276,7 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             double bestWc = 0, bestMs = kInf;
             PidGains best;
             const FrequencyRange fr = automaticFrequencyRange(gd, PidGains{});
+            const LoopMarginsEvaluator evaluator = searchEvaluator();
             const int steps = 300;
             for (int i = 0; i < steps; ++i) {
                 const double wc = fr.min * std::pow(fr.max / fr.min, i / (steps - 1.0));
@@ -287,9 +306,8 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                     }
                 }
                 for (const PidGains& c : candidates) {
-                    const LoopMargins m = loopMargins(gd, c);
-                    if (!m.stable || m.phaseMarginDeg < opt.phaseMarginDeg - 0.5 ||
-                        m.ms > opt.maxMs)
+                    const LoopMargins m = evaluator.margins(c);
+                    if (!m.stable || m.phaseMarginDeg < opt.phaseMarginDeg - 0.5 || m.ms > maxMs)
                         continue;
                     if (m.crossoverRadS > bestWc * (1 + 1e-9) ||
                         (m.crossoverRadS > bestWc * (1 - 1e-9) && m.ms < bestMs)) {
@@ -302,12 +320,12 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             if (!(bestWc > 0)) {
                 result.error = "no PID reaches a phase margin of " +
                                ident::formatNumber(opt.phaseMarginDeg) +
-                               " deg with Ms <= " + ident::formatNumber(opt.maxMs);
+                               " deg with Ms <= " + ident::formatNumber(maxMs);
                 return result;
             }
             predict(g, best, opt.ts, &result);
             result.note = "widest crossover with PM >= " + ident::formatNumber(opt.phaseMarginDeg) +
-                          " deg and Ms <= " + ident::formatNumber(opt.maxMs);
+                          " deg and Ms <= " + ident::formatNumber(maxMs);
             result.ok = true;
             return result;
         }
@@ -319,8 +337,12 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             const double k = g.dcGain();
             seeds.push_back(errorFeedback(0.01 / k, 0.2 * rate / k, 0.001 / (k * rate), 0));
             double horizon = 20.0 / rate + 10.0 * g.delay;
+            // The pm seed under the same Ms bound as the search: its design is then a
+            // feasible start, and the defaults give what the explicit options give.
+            TuningOptions seedOptions = opt;
+            seedOptions.maxMs = maxMs;
             for (TuningMethod m : {TuningMethod::Simc, TuningMethod::PhaseMargin}) {
-                const TuningResult r = tunePid(g, m, opt);
+                const TuningResult r = tunePid(g, m, seedOptions);
                 if (!r.ok)
                     continue;
                 seeds.push_back(r.gains);
@@ -341,18 +363,19 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                 return errorFeedback(kp, ki, kd, designFilter(kp, kd, opt.ts));
             };
             LoopResponse buffer;
+            const LoopMarginsEvaluator evaluator = searchEvaluator();
             auto cost = [&](const std::array<double, 3>& p) {
                 const PidGains c = gainsOf(p);
-                const LoopMargins m = loopMargins(gd, c);
-                if (!m.stable)
+                if (!closedLoopStable(gd, c))
                     return 1e30;
+                const double ms = evaluator.sensitivityPeak(c);
                 simulateClosedLoop(g, c, o, &buffer);
                 const StepMetrics s = stepMetrics(buffer);
                 if (std::isnan(s.settlingTime))
                     return 1e3 * (s.itae + 1.0);
                 // A small safety band so that the finer final simulation stays inside.
                 const double vOs = std::max(0.0, s.overshootPercent - 0.97 * osLimit) / osLimit;
-                const double vMs = std::max(0.0, m.ms - 0.998 * opt.maxMs) / opt.maxMs;
+                const double vMs = std::max(0.0, ms - 0.998 * maxMs) / maxMs;
                 const double vUs =
                     std::isfinite(opt.maxUndershootPercent)
                         ? std::max(0.0, s.undershootPercent - 0.97 * opt.maxUndershootPercent) /
@@ -367,6 +390,12 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                 }
                 return j;
             };
+            const std::string constraints =
+                "overshoot <= " + ident::formatNumber(osLimit) + " %" +
+                (std::isfinite(opt.maxUndershootPercent)
+                     ? ", undershoot <= " + ident::formatNumber(opt.maxUndershootPercent) + " %"
+                     : std::string()) +
+                " and Ms <= " + ident::formatNumber(maxMs);
             std::vector<std::array<double, 3>> starts;
             for (const PidGains& c : seeds) {
                 if (!(c.ki > 0))
@@ -381,14 +410,11 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                     s = nelderMead<3>(cost, s, round == 0 ? 0.7 : 0.2, 400);
             }
             if (!found) {
-                result.error =
-                    "no stable PID found with overshoot <= " + ident::formatNumber(osLimit) +
-                    " % and Ms <= " + ident::formatNumber(opt.maxMs);
+                result.error = "no stable PID found with " + constraints;
                 return result;
             }
             predict(g, best, opt.ts, &result);
-            result.note = "min ITAE with overshoot <= " + ident::formatNumber(osLimit) +
-                          " % and Ms <= " + ident::formatNumber(opt.maxMs);
+            result.note = "min ITAE with " + constraints;
             result.ok = true;
             return result;
         }

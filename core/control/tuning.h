@@ -27,12 +27,22 @@ const char* tuningMethodName(TuningMethod m);
 struct TuningOptions {
     double phaseMarginDeg = 60;      // pm
     double maxOvershootPercent = 5;  // itae
-    // itae: the inverse response the RHP zero forces; the derivative kick of the
-    // error-feedback form deepens it, and ITAE alone weighs early errors lightly.
-    double maxUndershootPercent = std::numeric_limits<double>::infinity();
-    double maxMs = 1.8;  // pm and itae
-    double ts = 0.01;    // s, of the discrete loop whose step is predicted
+    // itae: the inverse response a right-half-plane zero forces. ITAE alone weighs early
+    // errors lightly and buys speed with the derivative kick of the error-feedback form:
+    // on eq. (1) a 50 % dip and a peak input 5.5x the final one. The default is the
+    // paper's own dip with its gains on eq. (1) (10.2 %), so the default design is no
+    // worse there; infinity lifts the bound.
+    double maxUndershootPercent = 10.2;
+    // pm and itae; NaN = the method's default, defaultMaxMs().
+    double maxMs = std::numeric_limits<double>::quiet_NaN();
+    double ts = 0.01;  // s, of the discrete loop whose step is predicted
 };
+
+// The sensitivity-peak bound a method uses when TuningOptions::maxMs is NaN: 1.8 for pm
+// (pidtune's robustness), 1.6 for itae. ITAE under the undershoot bound and Ms <= 1.65 or
+// more leaves a slow sag a little below the 2 % band on eq. (1) (settling ~500 s); at
+// Ms <= 1.6 it stays inside and the design settles in 276 s (docs/control.md).
+double defaultMaxMs(TuningMethod method);
 
 // A first-order-plus-delay model K e^{-theta s} / (tau s + 1).
 struct Fopdt {

@@ -1,1 +1,1 @@
-target_sources(piezocore PRIVATE piezo_plant.h piezo_plant.cpp)
+target_sources(piezocore PRIVATE gaussian_noise.h piezo_plant.h piezo_plant.cpp plant_loop_adapter.h plant_loop_adapter.cpp)

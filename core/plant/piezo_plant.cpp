@@ -8,7 +8,7 @@
 namespace piezo::plant {
 
 PiezoPlant::PiezoPlant(const PlantParams& params, double ts, std::uint64_t seed)
-    : params_(params), ts_(ts), dynamics_(params.dynamics, ts), rng_(seed),
+    : params_(params), ts_(ts), dynamics_(params.dynamics, ts), noise_(seed),
       hysteresis_(params.hysteresis) {
     if (params_.ampBandwidthHz > 0.0)
         ampAlpha_ = 1.0 - std::exp(-2.0 * M_PI * params_.ampBandwidthHz * ts_);
@@ -57,7 +57,7 @@ std::int32_t PiezoPlant::step(std::int32_t code) {
 
 std::int32_t PiezoPlant::sense(double displacementCounts) {
     double reading = displacementCounts + params_.offsetCounts;
-    if (params_.noiseRmsCounts > 0.0) reading += params_.noiseRmsCounts * noise_(rng_);
+    if (params_.noiseRmsCounts > 0.0) reading += params_.noiseRmsCounts * noise_.next();
     return static_cast<std::int32_t>(std::lround(reading));
 }
 

@@ -7,11 +7,11 @@
 //   DAC -> amplifier -> hysteresis H -> linear G(s) ---+--> sensor -> counts
 //                                 \--> creep terms ----/
 #include "control/prandtl_ishlinskii.h"
+#include "plant/gaussian_noise.h"
 #include "ident/transfer_function.h"
 
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -53,8 +53,7 @@ private:
     PlantParams params_;
     double ts_;
     ident::ZohSimulator dynamics_;
-    std::mt19937_64 rng_;
-    std::normal_distribution<double> noise_{0.0, 1.0};
+    GaussianNoise noise_;
     double ampVolts_ = 0.0;
     double ampAlpha_ = 1.0;  // exact first-order discretization of the amplifier
     control::PrandtlIshlinskii hysteresis_;

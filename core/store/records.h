@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 namespace piezo::store {
 
@@ -40,8 +41,12 @@ struct SampleRecord {
     static SampleRecord fromLive(int channel, const data::Sample& s);
 };
 
-// What an experiment says when it starts a run.
+// What an experiment says when it starts a run: beginRun({"sweep", params, idn}).
 struct NewRun {
+    NewRun(QString runType = {}, QJsonObject runParameters = {}, QString idn = {})
+        : type(std::move(runType)),
+          parameters(std::move(runParameters)),
+          deviceIdn(std::move(idn)) {}
     QString type;               ///< "init", "sweep", "step", "verify", "closed-loop", ...
     QJsonObject parameters;     ///< the validated experiment parameters
     QString deviceIdn;          ///< the device's *IDN? answer

@@ -275,7 +275,7 @@ bool SessionStore::setChannel(const ChannelInfo& channel) {
     q.prepare(QStringLiteral("INSERT OR REPLACE INTO channels (channel, label, nm_per_count, "
                              "volts_per_code, updated_at) VALUES (?, ?, ?, ?, ?)"));
     q.addBindValue(channel.channel);
-    q.addBindValue(channel.label);
+    q.addBindValue(sql::text(channel.label));
     q.addBindValue(sql::optional(channel.nmPerCount));
     q.addBindValue(sql::optional(channel.voltsPerCode));
     q.addBindValue(nowText());
@@ -330,7 +330,7 @@ std::optional<qint64> SessionStore::addCalibration(const CalibrationRecord& c) {
                              "created_at) VALUES (?, ?, ?, ?, ?)"));
     q.addBindValue(c.channel);
     q.addBindValue(sql::optional(c.runId));
-    q.addBindValue(c.kind);
+    q.addBindValue(sql::text(c.kind));
     q.addBindValue(sql::jsonText(c.values));
     q.addBindValue(c.createdAt.isValid() ? sql::timeText(c.createdAt) : nowText());
     if (!q.exec()) {
@@ -393,11 +393,11 @@ std::optional<qint64> SessionStore::beginRun(const NewRun& run) {
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
     q.prepare(QStringLiteral("INSERT INTO runs (type, parameters_json, status, started_at, "
                              "software_version, device_idn) VALUES (?, ?, 'running', ?, ?, ?)"));
-    q.addBindValue(run.type);
+    q.addBindValue(sql::text(run.type));
     q.addBindValue(sql::jsonText(run.parameters));
     q.addBindValue(run.startedAt.isValid() ? sql::timeText(run.startedAt) : nowText());
-    q.addBindValue(run.softwareVersion);
-    q.addBindValue(run.deviceIdn);
+    q.addBindValue(sql::text(run.softwareVersion));
+    q.addBindValue(sql::text(run.deviceIdn));
     if (!q.exec()) {
         fail(QStringLiteral("cannot start a %1 run").arg(run.type), q.lastError().text());
         return std::nullopt;
@@ -421,7 +421,7 @@ bool SessionStore::finishRun(qint64 id, RunStatus status, const QString& message
                              "AND status = 'running'"));
     q.addBindValue(runStatusName(status));
     q.addBindValue(nowText());
-    q.addBindValue(message.isEmpty() ? current->message : appendLine(current->message, message));
+    q.addBindValue(sql::text(message.isEmpty() ? current->message : appendLine(current->message, message)));
     q.addBindValue(id);
     if (!q.exec())
         return fail(what, q.lastError().text());
@@ -625,7 +625,7 @@ std::optional<qint64> SessionStore::addModel(const ModelRecord& m) {
                              "model_json, created_at) VALUES (?, ?, ?, ?, ?, ?)"));
     q.addBindValue(sql::optional(m.runId));
     q.addBindValue(sql::optional(m.channel));
-    q.addBindValue(m.label);
+    q.addBindValue(sql::text(m.label));
     q.addBindValue(m.recommended ? 1 : 0);
     q.addBindValue(sql::jsonText(m.model));
     q.addBindValue(m.createdAt.isValid() ? sql::timeText(m.createdAt) : nowText());

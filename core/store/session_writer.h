@@ -33,7 +33,7 @@ struct SessionWriterStatements;
 struct SessionWriterOptions {
     // Committing every 0.25 s leaves half the 0.5 s budget for the commit itself and for
     // scheduling delays; at 12 kS/s that is 3000 rows per transaction.
-    std::chrono::milliseconds commitInterval{250};
+    std::chrono::milliseconds commitInterval{900};
     // Samples queued or awaiting a retry beyond this are dropped and counted (a full disk
     // must not exhaust memory): 4 M samples are almost 6 minutes of 12 channels x 1 kHz.
     std::size_t maxPending = std::size_t{1} << 22;

@@ -5,6 +5,7 @@
 
 #include <QFileInfo>
 #include <QJsonObject>
+#include <QLocale>
 
 #include <cmath>
 #include <limits>
@@ -12,6 +13,9 @@
 namespace piezo::store {
 
 namespace {
+
+// The shortest text that is exactly the value read, so the message quotes the file.
+QString number(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
 
 bool isWhole(double v, double lo, double hi) {
     return v == std::floor(v) && v >= lo && v <= hi;
@@ -26,7 +30,7 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
     const bool timeColumn = !options.ts;
     if (options.ts && !(*options.ts > 0.0 && std::isfinite(*options.ts))) {
         err = csvPath + QStringLiteral(": the sample time %1 s is not a positive number")
-                            .arg(*options.ts);
+                            .arg(number(*options.ts));
         return std::nullopt;
     }
     std::vector<data::ColumnRequest> request{{options.tColumn.toStdString(), timeColumn},
@@ -55,8 +59,7 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
             err = where(k, options.tColumn) +
                   QStringLiteral(": time %1 is not after the previous row's %2 (time must "
                                  "increase)")
-                      .arg(t[k], 0, 'g', 17)
-                      .arg(t[k - 1], 0, 'g', 17);
+                      .arg(number(t[k]), number(t[k - 1]));
             return std::nullopt;
         }
     }
@@ -74,7 +77,7 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
             if (!isWhole(u[k], 0, firmware::kDacMax)) {
                 err = where(k, options.uColumn) +
                       QStringLiteral(": %1 is not a DAC code (a whole number 0 to %2)")
-                          .arg(u[k], 0, 'g', 17)
+                          .arg(number(u[k]))
                           .arg(firmware::kDacMax);
                 return std::nullopt;
             }
@@ -87,7 +90,7 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
             if (!isWhole(y[k], -kInt32Max, kInt32Max)) {
                 err = where(k, options.yColumn) +
                       QStringLiteral(": %1 is not a sensor reading (a whole number of counts)")
-                          .arg(y[k], 0, 'g', 17);
+                          .arg(number(y[k]));
                 return std::nullopt;
             }
             s.counts = static_cast<std::int32_t>(y[k]);

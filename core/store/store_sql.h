@@ -38,6 +38,8 @@ inline QString jsonText(const QJsonObject& o) {
 inline QJsonObject jsonFrom(const QVariant& v) {
     return QJsonDocument::fromJson(v.toString().toUtf8()).object();
 }
+// Text for a NOT NULL column: QtSql binds a null QString as NULL, '' is what is meant.
+inline QString text(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
 // A typed NULL when absent, so the driver binds NULL rather than a default value.
 template <typename T>
 QVariant optional(const std::optional<T>& v) {
@@ -79,8 +81,8 @@ inline void bindEvent(QSqlQuery& q, const EventRecord& e) {
     q.bindValue(0, timeText(e.at.isValid() ? e.at : QDateTime::currentDateTimeUtc()));
     q.bindValue(1, optional(e.runId));
     q.bindValue(2, optional(e.channel));
-    q.bindValue(3, e.who);
-    q.bindValue(4, e.what);
+    q.bindValue(3, text(e.who));
+    q.bindValue(4, text(e.what));
     q.bindValue(5, optional(e.value));
     q.bindValue(6, jsonText(e.detail));
 }

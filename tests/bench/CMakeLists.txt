@@ -2,3 +2,4 @@
 piezo_add_benchmark(bench_firmware SOURCES bench_firmware.cpp)
 piezo_add_benchmark(bench_ident SOURCES bench_ident.cpp LIBS piezo_ident)
 piezo_add_benchmark(bench_control SOURCES bench_control.cpp LIBS piezo_control)
+piezo_add_benchmark(bench_store SOURCES bench_store.cpp)

@@ -14,6 +14,8 @@ using piezo::firmware::FirmwareConfig;
 // Real time at 1 kHz allows 1 ms per tick; the counter shows how many times faster.
 static void BM_ServoTick12Channels(benchmark::State& state) {
     FirmwareConfig c;
+    c.profile = state.range(0) ? "paper" : "linear:-0.024,5.7117e-4/1,0.0277,4.3183e-4";
+    c.noiseRmsCounts = state.range(1) ? 12.0 : 0.0;
     Firmware fw(c);
     const int session = fw.openSession();
     for (int ch = 1; ch <= 12; ++ch) fw.execute(session, "SOUR" + std::to_string(ch) + ":VOLT 75");
@@ -21,7 +23,8 @@ static void BM_ServoTick12Channels(benchmark::State& state) {
     state.counters["x_realtime_1kHz"] = benchmark::Counter(
         1e-3 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ServoTick12Channels);
+// Args: nonlinear paper profile (1) or its linear part alone (0); sensor noise on/off.
+BENCHMARK(BM_ServoTick12Channels)->ArgNames({"paper", "noise"})->Args({1, 1})->Args({1, 0})->Args({0, 1})->Args({0, 0});
 
 // The real-time loop at speed 1 for one second: wake-up lateness against the
 // absolute deadlines, reported as counters (microseconds).

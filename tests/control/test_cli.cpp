@@ -135,6 +135,7 @@ TEST(PiezoctlTune, ItaeMeetsTheTargetAndSimulatePidReproducesIt) {
     EXPECT_LE(o.value("settling_time_s").toDouble(), 345);
     EXPECT_LE(o.value("overshoot_percent").toDouble(), 5);
     EXPECT_LE(o.value("ms").toDouble(), 1.83);
+    EXPECT_LE(o.value("undershoot_percent").toDouble(), 10.2);  // the default bound
     auto arg = [&](const char* k) {
         return QString::number(o.value(QLatin1String(k)).toDouble(), 'g', 17);
     };
@@ -145,10 +146,21 @@ TEST(PiezoctlTune, ItaeMeetsTheTargetAndSimulatePidReproducesIt) {
                 o.value("settling_time_s").toDouble(), 1e-6);
 }
 
+TEST(PiezoctlTune, NoneLiftsTheUndershootBound) {
+    const Result r = piezoctl({"tune", "--model", kEq1, "--method", "itae", "--max-undershoot",
+                               "none", "--max-ms", "1.8", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_GT(json(r).value("undershoot_percent").toDouble(), 30);
+    EXPECT_LT(json(r).value("settling_time_s").toDouble(), 200);
+}
+
 TEST(PiezoctlTune, BadInputExitsWithTwo) {
     EXPECT_EQ(piezoctl({"tune", "--model", kEq1, "--method", "magic"}).code, 2);
     EXPECT_EQ(piezoctl({"tune", "--model", "1/0,1", "--method", "pm"}).code, 2);
     EXPECT_EQ(piezoctl({"tune", "--model", kEq1, "--method", "pm", "--max-ms", "x"}).code, 2);
+    EXPECT_EQ(piezoctl({"tune", "--model", kEq1, "--method", "pm", "--max-ms", "1"}).code, 2);
+    EXPECT_EQ(
+        piezoctl({"tune", "--model", kEq1, "--method", "itae", "--max-undershoot", "-1"}).code, 2);
     const Result paper = piezoctl({"tune", "--model", kEq1, "--method", "paper"});
     EXPECT_EQ(paper.code, 0);
     EXPECT_TRUE(paper.out.contains("kp                  0.25")) << paper.out.toStdString();

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 using namespace piezo;
 using namespace piezo::control;
@@ -58,27 +59,38 @@ TEST(Tuning, OnlyTheParallelFormInSecondsReproducesThePaper) {
     EXPECT_NEAR(m.step.overshootPercent, 3.2, 0.3);
 }
 
-TEST(Tuning, ItaeDesignMeetsTheTargetOnEq1) {
+TEST(Tuning, DefaultItaeDesignMeetsTheTargetAndBeatsThePaper) {
     const TuningResult r = tunePid(kEq1, TuningMethod::Itae);
+    const TuningResult paper = tunePid(kEq1, TuningMethod::Paper);
     print("itae", r);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_TRUE(r.margins.stable);
+    // The target: 1.5x faster than the paper's 517 s, overshoot <= 5 %, Ms <= 1.83.
     EXPECT_LE(r.step.settlingTime, 345.0);
     EXPECT_LE(r.step.overshootPercent, 5.0);
     EXPECT_LE(r.margins.ms, 1.83);
+    // The default bounds the RHP zero's dip to the paper's own: no deeper inverse
+    // response, a gentler input and more robustness than the paper's gains.
+    EXPECT_LE(r.step.undershootPercent, paper.step.undershootPercent);
+    EXPECT_LT(r.step.overshootPercent, paper.step.overshootPercent);
+    EXPECT_LT(r.margins.ms, paper.margins.ms);
+    EXPECT_GT(r.margins.gainMarginDb, paper.margins.gainMarginDb);
+    EXPECT_LT(r.step.itae, paper.step.itae);
+    EXPECT_LT(r.step.peakU, paper.step.peakU);
 }
 
-TEST(Tuning, ItaeDesignWithThePapersUndershootStillMeetsTheTarget) {
+TEST(Tuning, ItaeWithoutTheUndershootBoundTradesADeepDipForSpeed) {
     TuningOptions o;
-    o.maxUndershootPercent = 10.5;
-    o.maxMs = 1.6;
+    o.maxUndershootPercent = std::numeric_limits<double>::infinity();
+    o.maxMs = 1.8;
     const TuningResult r = tunePid(kEq1, TuningMethod::Itae, o);
-    print("itae, undershoot <= 10.5 %, Ms <= 1.6", r);
+    const TuningResult bounded = tunePid(kEq1, TuningMethod::Itae);
+    print("itae, undershoot unbounded, Ms <= 1.8", r);
     ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_LE(r.step.settlingTime, 345.0);
-    EXPECT_LE(r.step.overshootPercent, 5.0);
-    EXPECT_LE(r.step.undershootPercent, 10.5);
-    EXPECT_LE(r.margins.ms, 1.6);
+    ASSERT_TRUE(bounded.ok) << bounded.error;
+    EXPECT_LE(r.margins.ms, 1.8);
+    EXPECT_LT(r.step.settlingTime, 0.7 * bounded.step.settlingTime);
+    EXPECT_GT(r.step.undershootPercent, 3.0 * bounded.step.undershootPercent);
 }
 
 TEST(Tuning, PhaseMarginDesignHoldsItsMargins) {

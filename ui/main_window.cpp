@@ -182,6 +182,11 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
             text = tr("Connecting…");
             connectButton_->setText(tr("Cancel"));
             break;
+        case device::DeviceClient::State::Reconnecting:
+            color = QStringLiteral("#d04040");
+            text = tr("Link lost: reconnecting…");
+            connectButton_->setText(tr("Cancel"));
+            break;
         case device::DeviceClient::State::Connected:
             color = QStringLiteral("#2ca02c");
             text = tr("Connected: %1").arg(client_.identity());

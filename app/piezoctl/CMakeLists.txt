@@ -7,9 +7,11 @@ qt_add_executable(piezoctl
     cmd_fit_static.cpp
     cmd_simulate_pid.cpp
     cmd_tune.cpp
+    cmd_compensate.cpp
     cmd_scpi.cpp
     cmd_runs.cpp
     cmd_export.cpp
+    cmd_run.cpp
 )
 target_link_libraries(piezoctl PRIVATE piezocore piezo_warnings)
 set_target_properties(piezoctl PROPERTIES MACOSX_BUNDLE OFF)

@@ -73,7 +73,8 @@ int runExport(const QStringList& args, piezoctl::CommandIo& io) {
                        .arg(parser.positionalArguments().first()));
     for (const QCommandLineOption* required : {&db, &runOpt, &out})
         if (!parser.isSet(*required))
-            return bad(QStringLiteral("--%1 is required (see --help)").arg(required->names().first()));
+            return bad(
+                QStringLiteral("--%1 is required (see --help)").arg(required->names().first()));
     const QString fmt = parser.value(format);
     if (fmt != QLatin1String("csv") && fmt != QLatin1String("json"))
         return bad(QStringLiteral("--format must be csv or json, not '%1'").arg(fmt));

@@ -112,16 +112,20 @@ SweepRecord triangleSweep(LoopPlant& plant, double uMin, double uMax, double per
 
 CompensationStudy runCompensationStudy(LoopPlant& plant, const CompensationStudyOptions& o) {
     CompensationStudy st;
-    st.sweep = triangleSweep(plant, o.uMin, o.uMax, o.period, o.sweepCycles, o.samplesPerBranch,
-                             o.ts);
-    const Eigen::Index n = st.sweep.u.size();
+    st.sweep =
+        triangleSweep(plant, o.uMin, o.uMax, o.period, o.sweepCycles, o.samplesPerBranch, o.ts);
+    const int cycles = std::max(o.sweepCycles, 1);
+    const int fitted = std::clamp(o.fitCycles, 1, cycles);
+    const Eigen::Index perCycle = (st.sweep.u.size() - 1) / cycles;
+    const Eigen::Index first = fitted < cycles ? 1 + (cycles - fitted) * perCycle : 0;
+    const Eigen::Index n = st.sweep.u.size() - first;
     Eigen::MatrixXd a(n, 2);
-    a.col(0) = st.sweep.u;
+    a.col(0) = st.sweep.u.tail(n);
     a.col(1).setOnes();
-    const Eigen::Vector2d line = a.colPivHouseholderQr().solve(st.sweep.y);
+    const Eigen::Vector2d line = a.colPivHouseholderQr().solve(st.sweep.y.tail(n));
     st.slope = line(0);
     st.intercept = line(1);
-    st.fit = fitPrandtlIshlinskii(st.sweep.u, st.sweep.y, o.operators);
+    st.fit = fitPrandtlIshlinskii(st.sweep.u, st.sweep.y, o.operators, first);
     if (!st.fit.error.empty()) {
         st.error = "PI fit: " + st.fit.error;
         return st;
@@ -164,18 +168,25 @@ CompensationStudy runCompensationStudy(LoopPlant& plant, const CompensationStudy
     c.hysteresis = st.fit.model;
     c.gains = st.tuning.gains;
     c.limits = {o.uMin, o.uMax, 0.0};
-    const double lo = st.sweep.y.minCoeff();
-    st.outputRange = st.sweep.y.maxCoeff() - lo;
+    const double lo = st.sweep.y.tail(n).minCoeff();
+    st.outputRange = st.sweep.y.tail(n).maxCoeff() - lo;
     Reference tri;
     tri.shape = ReferenceShape::Triangle;
     tri.offset = lo + 0.1 * st.outputRange;
     tri.amplitude = 0.8 * st.outputRange;
     tri.period = o.period;
-    for (int i = 0; i < 4; ++i)
-        st.errors[static_cast<std::size_t>(i)] =
-            runCompensation(plant, c, static_cast<CompensationScheme>(i), tri, o.periods, o.ts,
-                            st.outputRange)
-                .error;
+    const auto perPeriod = static_cast<Eigen::Index>(std::lround(o.period / o.ts));
+    for (std::size_t i = 0; i < st.errors.size(); ++i) {
+        const CompensationRun run = runCompensation(plant, c, static_cast<CompensationScheme>(i),
+                                                    tri, o.periods, o.ts, st.outputRange);
+        st.errors[i] = run.error;
+        const Eigen::VectorXd& y = run.response.y;
+        if (o.periods >= 2 && y.size() > 2 * perPeriod) {
+            const double d =
+                y.tail(perPeriod).mean() - y.segment(y.size() - 2 * perPeriod, perPeriod).mean();
+            st.driftPercent[i] = 100.0 * std::abs(d) / st.outputRange;
+        }
+    }
     return st;
 }
 

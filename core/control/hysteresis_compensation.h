@@ -79,15 +79,19 @@ SweepRecord triangleSweep(LoopPlant& plant, double uMin, double uMax, double per
                           int samplesPerBranch, double ts);
 
 // The four figures on a plant the study knows only by stepping it, as an operator meets
-// the device: the line (least squares on the sweep) and a PI model (fitPrandtlIshlinskii)
-// from one triangleSweep, a linear model from a step test (ident::estimate), the PID
-// tuned on that model, then each scheme tracking a triangle of the same period over 80 %
-// of the sweep's output range.
+// the device: the line (least squares) and a PI model (fitPrandtlIshlinskii) from the
+// last cycles of one triangleSweep, a linear model from a step test (ident::estimate),
+// the PID tuned on that model, then each scheme tracking a triangle of the same period
+// over 80 % of the swept output range, the error taken over its last period. Cycle the
+// sweep and the tracking until creep repeats itself from period to period (five time
+// constants of its slowest term): a PI model fitted in one creep state and used in
+// another is off by the difference, as an offset no rate-independent model removes.
 struct CompensationStudyOptions {
     double ts = 1e-4;               // servo period, s
     double uMin = 0, uMax = 65535;  // the input range, swept fully (DAC codes)
     double period = 1.0;            // s, of the identification sweep and of the reference
     int sweepCycles = 2;
+    int fitCycles = 1;            // the last ones, fitted
     int samplesPerBranch = 1000;  // recorded per sweep branch
     int operators = 10;           // of the identified PI model
     int periods = 3;              // tracked; the error is over the last
@@ -99,7 +103,10 @@ struct CompensationStudyOptions {
     double stepDuration = 0.05;  // s
     double stepFrom = 0.45, stepTo = 0.55;
     int stepSamples = 2000;
-    TuningMethod method = TuningMethod::Itae;
+    // pm: on a lightly damped stack the itae design phase-stabilizes the resonance with its
+    // derivative, and on the plant, whose resonance the identified model puts 5 % low, it
+    // oscillates; pm's integrator is gain-stabilized (docs/control.md).
+    TuningMethod method = TuningMethod::PhaseMargin;
     TuningOptions tuning;  // its ts is replaced by ts
 };
 
@@ -108,10 +115,14 @@ struct CompensationStudy {
     SweepRecord sweep;
     double slope = 0, intercept = 0;  // the line y = slope u + intercept
     PrandtlIshlinskiiFit fit;
-    ident::IdentifiedModel model;  // from the step test
-    TuningResult tuning;           // on model.model
-    double outputRange = 0;        // of the sweep's output
+    ident::IdentifiedModel model;           // from the step test
+    TuningResult tuning;                    // on model.model
+    double outputRange = 0;                 // of the sweep's output
     std::array<TrackingError, 4> errors{};  // indexed by CompensationScheme
+    // |mean of y(t) - y(t - period)| over the last period, % of outputRange: how far the
+    // tracking still was from repeating itself (creep still settling). A mean, so that
+    // sensor noise averages out of it.
+    std::array<double, 4> driftPercent{};
 };
 CompensationStudy runCompensationStudy(LoopPlant& plant, const CompensationStudyOptions& options);
 

@@ -54,8 +54,7 @@ LoopMargins loopMargins(const ident::TransferFunction& g, const PidGains& c);
 // the features of L lie inside both grids.
 class LoopMarginsEvaluator {
 public:
-    LoopMarginsEvaluator(const ident::TransferFunction& g, FrequencyRange range,
-                         int points = 4000);
+    LoopMarginsEvaluator(const ident::TransferFunction& g, FrequencyRange range, int points = 4000);
     LoopMargins margins(const PidGains& c) const;
     // Ms alone (stability not checked), for a search that needs no crossings.
     double sensitivityPeak(const PidGains& c, double* omega = nullptr) const;

@@ -229,10 +229,15 @@ Eigen::VectorXd nonNegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::V
 }
 
 PrandtlIshlinskiiFit fitPrandtlIshlinskii(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
-                                          int operators) {
+                                          int operators, Eigen::Index firstFitted) {
     PrandtlIshlinskiiFit fit;
-    const Eigen::Index m = x.size();
-    if (m != y.size() || m < 2 * operators + 2 || operators < 1) {
+    const Eigen::Index total = x.size();
+    const Eigen::Index m = total - firstFitted;
+    if (firstFitted < 0 || firstFitted >= total) {
+        fit.error = "the first fitted sample lies outside the record";
+        return fit;
+    }
+    if (total != y.size() || m < 2 * operators + 2 || operators < 1) {
         fit.error = "need as many outputs as inputs and more samples than operators";
         return fit;
     }
@@ -250,17 +255,19 @@ PrandtlIshlinskiiFit fitPrandtlIshlinskii(const Eigen::VectorXd& x, const Eigen:
 
     Eigen::MatrixXd z(m, n);
     std::vector<double> state(r.size(), x(0));
-    for (Eigen::Index k = 0; k < m; ++k)
+    for (Eigen::Index k = 0; k < total; ++k)
         for (Eigen::Index i = 0; i < n; ++i) {
             auto& s = state[static_cast<std::size_t>(i)];
             s = play(x(k), r[static_cast<std::size_t>(i)], s);
-            z(k, i) = s;
+            if (k >= firstFitted)
+                z(k - firstFitted, i) = s;
         }
+    const Eigen::VectorXd yf = y.tail(m);
     // The offset is free: centring both sides removes it exactly from the problem.
     const Eigen::RowVectorXd zMean = z.colwise().mean();
-    const double yMean = y.mean();
+    const double yMean = yf.mean();
     const Eigen::MatrixXd zc = z.rowwise() - zMean;
-    const Eigen::VectorXd yc = y.array() - yMean;
+    const Eigen::VectorXd yc = yf.array() - yMean;
     Eigen::VectorXd w = nonNegativeLeastSquares(zc, yc);
     if (!(w.sum() > 0)) {
         fit.error = "the output does not increase with the input";
@@ -275,9 +282,9 @@ PrandtlIshlinskiiFit fitPrandtlIshlinskii(const Eigen::VectorXd& x, const Eigen:
     }
     const double offset = yMean - zMean.dot(w);
     fit.model = PrandtlIshlinskii(r, std::vector<double>(w.data(), w.data() + n), offset);
-    const Eigen::VectorXd residual = (z * w).array() + offset - y.array();
+    const Eigen::VectorXd residual = (z * w).array() + offset - yf.array();
     fit.rmsError = std::sqrt(residual.squaredNorm() / static_cast<double>(m));
-    const double yRange = y.maxCoeff() - y.minCoeff();
+    const double yRange = yf.maxCoeff() - yf.minCoeff();
     fit.rmsErrorPercentOfRange = yRange > 0 ? 100.0 * fit.rmsError / yRange : 0.0;
     return fit;
 }

@@ -91,9 +91,12 @@ struct PrandtlIshlinskiiFit {
 // Identification from an up-down sweep (x, y sampled along it, the actuator at rest at
 // x[0] before the first sample): thresholds uniform over the sweep's range, weights by
 // non-negative least squares (Lawson-Hanson), a free offset. w_0 is kept >= 1e-3 of
-// the total weight so that the inverse exists.
+// the total weight so that the inverse exists. The plays run over the whole record but
+// only samples from firstFitted on enter the least squares (and rmsError): a sweep cycled
+// until creep repeats itself is fitted on its last cycles, with the play states its
+// first cycles left, which a record cut to those cycles would lose.
 PrandtlIshlinskiiFit fitPrandtlIshlinskii(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
-                                          int operators = 10);
+                                          int operators = 10, Eigen::Index firstFitted = 0);
 
 // Lawson-Hanson non-negative least squares: min |A w - b| subject to w >= 0.
 Eigen::VectorXd nonNegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b);

@@ -1,11 +1,26 @@
 #include "device/device_client.h"
 
+#include <algorithm>
+
 namespace piezo::device {
 
 DeviceClient::DeviceClient(QObject* parent) : QObject(parent) {
     clock_.start();
     timeoutTimer_.setInterval(50);
     connect(&timeoutTimer_, &QTimer::timeout, this, &DeviceClient::checkTimeouts);
+    reconnectTimer_.setSingleShot(true);
+    connect(&reconnectTimer_, &QTimer::timeout, this, &DeviceClient::openLink);
+}
+
+void DeviceClient::setHeartbeat(int intervalMs, int timeoutMs) {
+    heartbeatIntervalMs_ = intervalMs;
+    heartbeatTimeoutMs_ = timeoutMs;
+}
+
+void DeviceClient::heartbeat() {
+    if (state_ != State::Connected || heartbeatIntervalMs_ <= 0) return;
+    if (clock_.elapsed() - lastSendMs_ < heartbeatIntervalMs_) return;
+    query(QStringLiteral("*OPC?"), {}, heartbeatTimeoutMs_);
 }
 
 DeviceClient::~DeviceClient() {
@@ -21,28 +36,51 @@ void DeviceClient::setState(State s) {
 void DeviceClient::connectTo(const link::DeviceAddress& address) {
     disconnectFromDevice();
     address_ = address;
-    link_ = link::createLink(address);
+    reconnectAttempts_ = 0;
+    setState(State::Connecting);
+    openLink();
+}
+
+void DeviceClient::openLink() {
+    if (link_) {
+        link_->disconnect(this);
+        link_->close();
+        link_.release()->deleteLater();
+    }
+    link_ = link::createLink(address_);
     connect(link_.get(), &link::Link::dataReceived, this, &DeviceClient::onData);
     connect(link_.get(), &link::Link::closed, this, &DeviceClient::onLinkClosed);
     connect(link_.get(), &link::Link::failed, this, [this](const QString& reason) {
+        if (state_ == State::Reconnecting) {
+            scheduleReconnect();
+            return;
+        }
         Q_EMIT message(tr("cannot connect to %1: %2").arg(address_.text, reason));
         setState(State::Disconnected);
     });
     connect(link_.get(), &link::Link::opened, this, [this] {
         query(QStringLiteral("*IDN?"), [this](const Reply& r) {
             if (!r.ok) {
+                if (state_ == State::Reconnecting) return;  // onLinkClosed reschedules
                 Q_EMIT message(tr("%1 did not identify itself: %2").arg(address_.text, r.error));
                 disconnectFromDevice();
                 return;
             }
             identity_ = r.text;
+            if (reconnectAttempts_ > 0) Q_EMIT message(tr("reconnected to %1").arg(address_.text));
+            reconnectAttempts_ = 0;
             setState(State::Connected);
         });
     });
     assembler_.clear();
-    setState(State::Connecting);
     timeoutTimer_.start();
     link_->open();
+}
+
+void DeviceClient::scheduleReconnect() {
+    const int delayMs = std::min(4000, 250 << std::min(reconnectAttempts_, 4));
+    ++reconnectAttempts_;
+    reconnectTimer_.start(delayMs);
 }
 
 void DeviceClient::disconnectFromDevice() {
@@ -53,6 +91,7 @@ void DeviceClient::disconnectFromDevice() {
         link_.release()->deleteLater();
     }
     timeoutTimer_.stop();
+    reconnectTimer_.stop();
     failAll(tr("disconnected"));
     identity_.clear();
     setState(State::Disconnected);
@@ -78,6 +117,7 @@ void DeviceClient::send(const QString& command, bool isWrite, Callback done, int
     }
     const QString line = isWrite ? command + QStringLiteral(";:SYST:ERR?") : command;
     const qint64 now = clock_.elapsed();
+    lastSendMs_ = now;
     pending_.push_back({command, isWrite, std::move(done), now + timeoutMs, now});
     link_->write(line.toLatin1() + '\n');
 }
@@ -123,6 +163,7 @@ void DeviceClient::onData(const QByteArray& bytes) {
 }
 
 void DeviceClient::checkTimeouts() {
+    heartbeat();
     if (pending_.empty() || clock_.elapsed() < pending_.front().deadlineMs) return;
     // Responses are matched by order: after a lost answer the stream cannot be trusted,
     // so the link is dropped and every pending command fails.
@@ -140,7 +181,13 @@ void DeviceClient::onLinkClosed(const QString& reason) {
     }
     failAll(reason);
     identity_.clear();
-    if (state_ != State::Disconnected) Q_EMIT message(tr("link to %1 lost: %2").arg(address_.text, reason));
+    const bool wasUp = state_ == State::Connected || state_ == State::Connecting;
+    if (wasUp) Q_EMIT message(tr("link to %1 lost: %2").arg(address_.text, reason));
+    if (autoReconnect_ && (state_ == State::Connected || state_ == State::Reconnecting)) {
+        setState(State::Reconnecting);
+        scheduleReconnect();
+        return;
+    }
     setState(State::Disconnected);
 }
 

@@ -29,7 +29,8 @@ struct Reply {
 class DeviceClient : public QObject {
     Q_OBJECT
 public:
-    enum class State { Disconnected, Connecting, Connected };
+    /// Reconnecting: the link was lost and the client is trying again with backoff.
+    enum class State { Disconnected, Connecting, Connected, Reconnecting };
     Q_ENUM(State)
     using Callback = std::function<void(const Reply&)>;
 
@@ -54,6 +55,17 @@ public:
     /// Round-trip time of the last answered command, in milliseconds.
     double lastRoundTripMs() const { return lastRoundTripMs_; }
 
+    /// After a lost link, reconnect with backoff (0.25 s doubling to 4 s). On by default.
+    void setAutoReconnect(bool on) { autoReconnect_ = on; }
+    bool autoReconnect() const { return autoReconnect_; }
+    /// Link supervision: when nothing has been sent for `intervalMs`, a *OPC? heartbeat
+    /// goes out (keeping the device watchdog fed); a heartbeat unanswered within
+    /// `timeoutMs` declares the link dead. Defaults 200 / 600 ms (checked every 50 ms): a
+    /// dead link is noticed within 1 s even when no FIN ever arrives (cable pulled,
+    /// network dropped). intervalMs 0 turns the heartbeat off.
+    void setHeartbeat(int intervalMs, int timeoutMs);
+    int reconnectAttempts() const { return reconnectAttempts_; }
+
     static constexpr int kDefaultTimeoutMs = 1000;
 
 Q_SIGNALS:
@@ -75,6 +87,9 @@ private:
     void checkTimeouts();
     void failAll(const QString& reason);
     void setState(State s);
+    void openLink();
+    void scheduleReconnect();
+    void heartbeat();
 
     link::DeviceAddress address_;
     std::unique_ptr<link::Link> link_;
@@ -85,6 +100,12 @@ private:
     State state_ = State::Disconnected;
     QString identity_;
     double lastRoundTripMs_ = 0;
+    bool autoReconnect_ = true;
+    int reconnectAttempts_ = 0;
+    QTimer reconnectTimer_;
+    int heartbeatIntervalMs_ = 200;
+    int heartbeatTimeoutMs_ = 600;
+    qint64 lastSendMs_ = 0;
 };
 
 }  // namespace piezo::device

@@ -404,6 +404,12 @@ void Firmware::buildCommandTable() {
         {{"MEASure#", "DAC"}, q([](Firmware& fw, Context& c) {
              c.response = std::to_string(fw.outputCode(fw.channels_[c.channel]));
          }), {}},
+        {{"CALibration#", "OFFSet"}, q([](Firmware& fw, Context& c) {
+             c.response = formatNumber(fw.channels_[c.channel].plant.params().offsetCounts, 6);
+         }), {}},
+        {{"CALibration#", "SCALe"}, q([](Firmware& fw, Context& c) {
+             c.response = formatNumber(fw.channels_[c.channel].plant.params().nmPerCount, 9);
+         }), {}},
         {{"MEASure#", "POSition"}, q([](Firmware& fw, Context& c) {
              c.response = formatNumber(fw.positionNm(c.channel), 3);
          }), {}},

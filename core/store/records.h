@@ -29,12 +29,12 @@ enum class SampleMode : std::uint8_t { OpenLoop = 0, ClosedLoop = 1 };
 // cells in CSV: imported data, for instance, may have volts but no DAC code.
 struct SampleRecord {
     int channel = 1;
-    double t = 0;                               ///< device time, seconds
-    std::optional<double> volts;                ///< commanded output voltage
-    std::optional<std::int32_t> dacCode;        ///< DAC code actually output
-    std::optional<std::int32_t> counts;         ///< raw sensor reading
-    std::optional<double> positionNm;           ///< calibrated displacement
-    std::optional<double> setpointNm;           ///< closed-loop setpoint; none in open loop
+    double t = 0;                         ///< device time, seconds
+    std::optional<double> volts;          ///< commanded output voltage
+    std::optional<std::int32_t> dacCode;  ///< DAC code actually output
+    std::optional<std::int32_t> counts;   ///< raw sensor reading
+    std::optional<double> positionNm;     ///< calibrated displacement
+    std::optional<double> setpointNm;     ///< closed-loop setpoint; none in open loop
     SampleMode mode = SampleMode::OpenLoop;
 
     // A live-buffer sample (t, volts, position) of `channel`, taken in open loop.
@@ -47,11 +47,11 @@ struct NewRun {
         : type(std::move(runType)),
           parameters(std::move(runParameters)),
           deviceIdn(std::move(idn)) {}
-    QString type;               ///< "init", "sweep", "step", "verify", "closed-loop", ...
-    QJsonObject parameters;     ///< the validated experiment parameters
-    QString deviceIdn;          ///< the device's *IDN? answer
+    QString type;            ///< "init", "sweep", "step", "verify", "closed-loop", ...
+    QJsonObject parameters;  ///< the validated experiment parameters
+    QString deviceIdn;       ///< the device's *IDN? answer
     QString softwareVersion = QStringLiteral(PIEZODESK_VERSION);
-    QDateTime startedAt;        ///< invalid = now
+    QDateTime startedAt;  ///< invalid = now
 };
 
 // A run as stored.
@@ -61,11 +61,11 @@ struct RunInfo {
     QJsonObject parameters;
     RunStatus status = RunStatus::Running;
     QDateTime startedAt;
-    QDateTime endedAt;      ///< invalid while running; for an interrupted run the last commit
+    QDateTime endedAt;  ///< invalid while running; for an interrupted run the last commit
     QString softwareVersion;
     QString deviceIdn;
-    QJsonObject result;     ///< the experiment's result (zero position, fit, table...)
-    QString message;        ///< why it failed, was cancelled, interrupted, resumed
+    QJsonObject result;  ///< the experiment's result (zero position, fit, table...)
+    QString message;     ///< why it failed, was cancelled, interrupted, resumed
     int resumeCount = 0;
     QDateTime lastWriteAt;  ///< last commit of samples for this run
 };
@@ -74,9 +74,9 @@ struct RunInfo {
 struct ChannelInfo {
     int channel = 1;
     QString label;
-    std::optional<double> nmPerCount;   ///< sensor calibration
-    std::optional<double> voltsPerCode; ///< drive chain (150 V / 65536 on the PC/104)
-    QDateTime updatedAt;                ///< set by SessionStore::setChannel
+    std::optional<double> nmPerCount;    ///< sensor calibration
+    std::optional<double> voltsPerCode;  ///< drive chain (150 V / 65536 on the PC/104)
+    QDateTime updatedAt;                 ///< set by SessionStore::setChannel
 };
 
 // One calibration result of a channel; the history is kept, the newest of a kind counts.
@@ -95,10 +95,10 @@ struct ModelRecord {
     qint64 id = 0;
     std::optional<qint64> runId;
     std::optional<int> channel;
-    QString label;          ///< e.g. "2p1z"
+    QString label;  ///< e.g. "2p1z"
     bool recommended = false;
     QJsonObject model;
-    QDateTime createdAt;    ///< invalid = now
+    QDateTime createdAt;  ///< invalid = now
 };
 
 // One PID trial: the gains tried, the reference, what the model predicted and what the
@@ -111,19 +111,19 @@ struct PidTrialRecord {
     QJsonObject reference;  ///< {"shape": "step", "amplitude_nm": ...}
     QJsonObject predicted;
     QJsonObject measured;
-    QDateTime createdAt;    ///< invalid = now
+    QDateTime createdAt;  ///< invalid = now
 };
 
 // One change to an output: who changed what, when, to which value.
 struct EventRecord {
     qint64 id = 0;
-    QDateTime at;                   ///< invalid = now (when it is committed)
-    std::optional<qint64> runId;    ///< the run it belongs to, if any
-    std::optional<int> channel;     ///< none for device-wide changes (emergency stop)
-    QString who;                    ///< "operator", "piezoctl", "experiment:sweep", "watchdog"
-    QString what;                   ///< "voltage", "servo-mode", "pid-gains", "emergency-stop"
-    std::optional<double> value;    ///< the new value, when it is a number
-    QJsonObject detail;             ///< anything else (old value, SCPI command, reason)
+    QDateTime at;                 ///< invalid = now (when it is committed)
+    std::optional<qint64> runId;  ///< the run it belongs to, if any
+    std::optional<int> channel;   ///< none for device-wide changes (emergency stop)
+    QString who;                  ///< "operator", "piezoctl", "experiment:sweep", "watchdog"
+    QString what;                 ///< "voltage", "servo-mode", "pid-gains", "emergency-stop"
+    std::optional<double> value;  ///< the new value, when it is a number
+    QJsonObject detail;           ///< anything else (old value, SCPI command, reason)
 };
 
 }  // namespace piezo::store

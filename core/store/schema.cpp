@@ -55,7 +55,9 @@ const std::vector<Migration>& migrations() {
     return list;
 }
 
-int currentSchemaVersion() { return migrations().back().version; }
+int currentSchemaVersion() {
+    return migrations().back().version;
+}
 
 bool execSql(QSqlDatabase& db, const QString& sql, const char* what, QString* error) {
     QSqlQuery q(db);
@@ -94,7 +96,8 @@ int schemaVersionOf(QSqlDatabase& db, QString* error) {
     QSqlQuery v(db);
     if (!v.exec(QStringLiteral("SELECT MAX(version) FROM schema_version")) || !v.next()) {
         if (error)
-            *error = QStringLiteral("cannot read the schema version (%1)").arg(v.lastError().text());
+            *error =
+                QStringLiteral("cannot read the schema version (%1)").arg(v.lastError().text());
         return -1;
     }
     return v.value(0).toInt();
@@ -170,13 +173,14 @@ bool openConnection(const QString& path, const QString& connectionName, bool rea
                     ok = true;
                 } else if (!q.exec(QStringLiteral("PRAGMA journal_mode = WAL")) || !q.next()) {
                     if (error)
-                        *error = QStringLiteral("not a session database (%1)")
-                                     .arg(q.lastError().text());
+                        *error =
+                            QStringLiteral("not a session database (%1)").arg(q.lastError().text());
                 } else if (q.value(0).toString().compare(QLatin1String("wal"),
                                                          Qt::CaseInsensitive) != 0) {
                     if (error)
-                        *error = QStringLiteral("the WAL journal is not available here (journal "
-                                                "mode stays '%1')")
+                        *error = QStringLiteral(
+                                     "the WAL journal is not available here (journal "
+                                     "mode stays '%1')")
                                      .arg(q.value(0).toString());
                 } else {
                     ok = execSql(db, QStringLiteral("PRAGMA synchronous = NORMAL"),

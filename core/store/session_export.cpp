@@ -100,8 +100,8 @@ QJsonValue channelCalibration(SessionStore& store, int channel) {
     return o;
 }
 
-bool writeChannelCsv(SessionStore& store, const RunInfo& run, int channel,
-                     const QString& csvPath, QStringList* written, QString* error) {
+bool writeChannelCsv(SessionStore& store, const RunInfo& run, int channel, const QString& csvPath,
+                     QStringList* written, QString* error) {
     QSaveFile f(csvPath);
     if (!f.open(QIODevice::WriteOnly)) {
         if (error)
@@ -302,9 +302,9 @@ bool exportRunCsv(SessionStore& store, qint64 runId, const QString& csvPath, int
             *error = QStringLiteral("run %1 has no samples of channel %2 (%3)")
                          .arg(runId)
                          .arg(channel)
-                         .arg(have.isEmpty() ? QStringLiteral("it has no samples at all")
-                                             : QStringLiteral("channels: ") +
-                                                   have.join(QStringLiteral(", ")));
+                         .arg(have.isEmpty()
+                                  ? QStringLiteral("it has no samples at all")
+                                  : QStringLiteral("channels: ") + have.join(QStringLiteral(", ")));
         return false;
     }
     if (chosen.empty())  // a run without samples still exports its header and metadata
@@ -390,7 +390,8 @@ bool exportSession(SessionStore& store, const QString& folder, QStringList* writ
         if (!readOk(store, error))
             return false;
         for (const ChannelSampleCount& c : counts) {
-            const QString csv = dir.filePath(QStringLiteral("run-%1-ch%2.csv").arg(run.id).arg(c.channel));
+            const QString csv =
+                dir.filePath(QStringLiteral("run-%1-ch%2.csv").arg(run.id).arg(c.channel));
             if (!writeChannelCsv(store, run, c.channel, csv, &runFiles, error))
                 return false;
         }

@@ -43,7 +43,9 @@ RunInfo runFrom(const QSqlQuery& q) {
     return r;
 }
 
-QString nowText() { return sql::timeText(QDateTime::currentDateTimeUtc()); }
+QString nowText() {
+    return sql::timeText(QDateTime::currentDateTimeUtc());
+}
 
 QString appendLine(const QString& text, const QString& line) {
     return text.isEmpty() ? line : text + QLatin1Char('\n') + line;
@@ -86,7 +88,9 @@ SampleRecord SampleRecord::fromLive(int channel, const data::Sample& s) {
 
 SessionStore::SessionStore() : connectionName_(nextConnectionName()) {}
 
-SessionStore::~SessionStore() { close(); }
+SessionStore::~SessionStore() {
+    close();
+}
 
 QString SessionStore::defaultPath() {
     const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
@@ -125,8 +129,7 @@ bool SessionStore::open(const QString& path, const StoreOpenOptions& options) {
         if (!options.create)
             return fail(QStringLiteral("no such session database"), {});
         if (!QDir().mkpath(info.absolutePath()))
-            return fail(QStringLiteral("cannot create the folder %1").arg(info.absolutePath()),
-                        {});
+            return fail(QStringLiteral("cannot create the folder %1").arg(info.absolutePath()), {});
     }
 
     // One owner process per file: recovery must not mark a live process's run interrupted.
@@ -138,7 +141,8 @@ bool SessionStore::open(const QString& path, const StoreOpenOptions& options) {
         qint64 pid = 0;
         QString host, app;
         const QLockFile::LockError why = lock_->error();
-        const bool held = why == QLockFile::LockFailedError && lock_->getLockInfo(&pid, &host, &app);
+        const bool held =
+            why == QLockFile::LockFailedError && lock_->getLockInfo(&pid, &host, &app);
         lock_.reset();
         if (!options.allowShared) {
             if (held)
@@ -159,51 +163,47 @@ bool SessionStore::open(const QString& path, const StoreOpenOptions& options) {
         return fail(err, {});
     }
     open_ = true;
-    QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
-    int version = schemaVersionOf(db, &err);
-    if (version < 0) {
-        close();
-        return fail(err, {});
-    }
-    if (version > currentSchemaVersion()) {
-        close();
-        return fail(QStringLiteral("written by a newer PiezoDesk (schema version %1; this "
-                                   "build knows up to %2)")
-                        .arg(version)
-                        .arg(currentSchemaVersion()),
-                    {});
-    }
-    if (!owner_) {
-        if (version != currentSchemaVersion()) {
-            close();
-            return fail(QStringLiteral("schema version %1 needs migrating, but another process "
-                                       "owns the session")
-                            .arg(version),
-                        {});
-        }
-        schemaVersion_ = version;
-        return true;
-    }
-    if (version < currentSchemaVersion()) {
-        if (!migrate(db, currentSchemaVersion(), &err)) {
-            close();
-            return fail(err, {});
-        }
-        version = currentSchemaVersion();
-    }
-    schemaVersion_ = version;
-    if (!execSql(db, QStringLiteral("PRAGMA foreign_keys = ON"), "cannot enable foreign keys",
-                 &err)) {
-        close();
-        return fail(err, {});
-    }
-    if (!recoverInterruptedRuns()) {
+    if (!prepareSchema()) {
+        // close() removes the connection; prepareSchema's handles are gone by now.
         const QString why = lastError_;
         close();
         lastError_ = why;
         return false;
     }
     return true;
+}
+
+bool SessionStore::prepareSchema() {
+    QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
+    QString err;
+    int version = schemaVersionOf(db, &err);
+    if (version < 0)
+        return fail(err, {});
+    if (version > currentSchemaVersion())
+        return fail(QStringLiteral("written by a newer PiezoDesk (schema version %1; this "
+                                   "build knows up to %2)")
+                        .arg(version)
+                        .arg(currentSchemaVersion()),
+                    {});
+    if (!owner_) {
+        if (version != currentSchemaVersion())
+            return fail(QStringLiteral("schema version %1 needs migrating, but another process "
+                                       "owns the session")
+                            .arg(version),
+                        {});
+        schemaVersion_ = version;
+        return true;
+    }
+    if (version < currentSchemaVersion()) {
+        if (!migrate(db, currentSchemaVersion(), &err))
+            return fail(err, {});
+        version = currentSchemaVersion();
+    }
+    schemaVersion_ = version;
+    if (!execSql(db, QStringLiteral("PRAGMA foreign_keys = ON"), "cannot enable foreign keys",
+                 &err))
+        return fail(err, {});
+    return recoverInterruptedRuns();
 }
 
 void SessionStore::close() {
@@ -229,10 +229,10 @@ bool SessionStore::recoverInterruptedRuns() {
     while (q.next())
         ids.push_back(q.value(0).toLongLong());
     q.finish();
-    const QString note =
-        QStringLiteral("interrupted: still running when the session was reopened at %1; the "
-                       "process writing it had stopped, data up to its last commit are kept")
-            .arg(nowText());
+    const QString note = QStringLiteral(
+                             "interrupted: still running when the session was reopened at %1; the "
+                             "process writing it had stopped, data up to its last commit are kept")
+                             .arg(nowText());
     for (qint64 id : ids) {
         QSqlQuery u(db);
         // ended_at is the last moment the run's data are known to have been saved.
@@ -272,8 +272,9 @@ bool SessionStore::setChannel(const ChannelInfo& channel) {
         return fail(QStringLiteral("cannot store channel %1").arg(channel.channel),
                     QStringLiteral("channels are numbered from 1"));
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("INSERT OR REPLACE INTO channels (channel, label, nm_per_count, "
-                             "volts_per_code, updated_at) VALUES (?, ?, ?, ?, ?)"));
+    q.prepare(
+        QStringLiteral("INSERT OR REPLACE INTO channels (channel, label, nm_per_count, "
+                       "volts_per_code, updated_at) VALUES (?, ?, ?, ?, ?)"));
     q.addBindValue(channel.channel);
     q.addBindValue(sql::text(channel.label));
     q.addBindValue(sql::optional(channel.nmPerCount));
@@ -326,8 +327,9 @@ std::optional<qint64> SessionStore::addCalibration(const CalibrationRecord& c) {
         return std::nullopt;
     }
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("INSERT INTO calibrations (channel, run_id, kind, values_json, "
-                             "created_at) VALUES (?, ?, ?, ?, ?)"));
+    q.prepare(
+        QStringLiteral("INSERT INTO calibrations (channel, run_id, kind, values_json, "
+                       "created_at) VALUES (?, ?, ?, ?, ?)"));
     q.addBindValue(c.channel);
     q.addBindValue(sql::optional(c.runId));
     q.addBindValue(sql::text(c.kind));
@@ -391,8 +393,9 @@ std::optional<qint64> SessionStore::beginRun(const NewRun& run) {
         return std::nullopt;
     }
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("INSERT INTO runs (type, parameters_json, status, started_at, "
-                             "software_version, device_idn) VALUES (?, ?, 'running', ?, ?, ?)"));
+    q.prepare(
+        QStringLiteral("INSERT INTO runs (type, parameters_json, status, started_at, "
+                       "software_version, device_idn) VALUES (?, ?, 'running', ?, ?, ?)"));
     q.addBindValue(sql::text(run.type));
     q.addBindValue(sql::jsonText(run.parameters));
     q.addBindValue(run.startedAt.isValid() ? sql::timeText(run.startedAt) : nowText());
@@ -406,7 +409,8 @@ std::optional<qint64> SessionStore::beginRun(const NewRun& run) {
 }
 
 bool SessionStore::finishRun(qint64 id, RunStatus status, const QString& message) {
-    const QString what = QStringLiteral("cannot end run %1 as %2").arg(id).arg(runStatusName(status));
+    const QString what =
+        QStringLiteral("cannot end run %1 as %2").arg(id).arg(runStatusName(status));
     if (!requireWritable("cannot end the run"))
         return false;
     if (status == RunStatus::Running || status == RunStatus::Interrupted)
@@ -415,13 +419,16 @@ bool SessionStore::finishRun(qint64 id, RunStatus status, const QString& message
     if (!current)
         return false;
     if (current->status != RunStatus::Running)
-        return fail(what, QStringLiteral("it is %1, not running").arg(runStatusName(current->status)));
+        return fail(what,
+                    QStringLiteral("it is %1, not running").arg(runStatusName(current->status)));
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE id = ? "
-                             "AND status = 'running'"));
+    q.prepare(
+        QStringLiteral("UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE id = ? "
+                       "AND status = 'running'"));
     q.addBindValue(runStatusName(status));
     q.addBindValue(nowText());
-    q.addBindValue(sql::text(message.isEmpty() ? current->message : appendLine(current->message, message)));
+    q.addBindValue(
+        sql::text(message.isEmpty() ? current->message : appendLine(current->message, message)));
     q.addBindValue(id);
     if (!q.exec())
         return fail(what, q.lastError().text());
@@ -454,9 +461,10 @@ bool SessionStore::resumeRun(qint64 id) {
                     QStringLiteral("it is %1; only an interrupted run can be resumed")
                         .arg(runStatusName(current->status)));
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("UPDATE runs SET status = 'running', ended_at = NULL, resume_count "
-                             "= resume_count + 1, message = ? WHERE id = ? AND status = "
-                             "'interrupted'"));
+    q.prepare(
+        QStringLiteral("UPDATE runs SET status = 'running', ended_at = NULL, resume_count "
+                       "= resume_count + 1, message = ? WHERE id = ? AND status = "
+                       "'interrupted'"));
     q.addBindValue(appendLine(current->message, QStringLiteral("resumed at %1").arg(nowText())));
     q.addBindValue(id);
     if (!q.exec())
@@ -466,7 +474,8 @@ bool SessionStore::resumeRun(qint64 id) {
 
 std::optional<RunInfo> SessionStore::run(qint64 id) {
     if (!open_) {
-        fail(QStringLiteral("cannot read run %1").arg(id), QStringLiteral("the session is not open"));
+        fail(QStringLiteral("cannot read run %1").arg(id),
+             QStringLiteral("the session is not open"));
         return std::nullopt;
     }
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
@@ -547,14 +556,13 @@ qint64 SessionStore::sampleCount(qint64 runId, int channel) {
         return -1;
     }
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral(
-        "SELECT COUNT(*) FROM samples WHERE run_id = ? AND (? = 0 OR channel = ?)"));
+    q.prepare(
+        QStringLiteral("SELECT COUNT(*) FROM samples WHERE run_id = ? AND (? = 0 OR channel = ?)"));
     q.addBindValue(runId);
     q.addBindValue(channel);
     q.addBindValue(channel);
     if (!q.exec() || !q.next()) {
-        fail(QStringLiteral("cannot count the samples of run %1").arg(runId),
-             q.lastError().text());
+        fail(QStringLiteral("cannot count the samples of run %1").arg(runId), q.lastError().text());
         return -1;
     }
     return q.value(0).toLongLong();
@@ -568,12 +576,12 @@ std::vector<ChannelSampleCount> SessionStore::sampleCounts(qint64 runId) {
         return out;
     }
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("SELECT channel, COUNT(*) FROM samples WHERE run_id = ? GROUP BY "
-                             "channel ORDER BY channel"));
+    q.prepare(
+        QStringLiteral("SELECT channel, COUNT(*) FROM samples WHERE run_id = ? GROUP BY "
+                       "channel ORDER BY channel"));
     q.addBindValue(runId);
     if (!q.exec()) {
-        fail(QStringLiteral("cannot count the samples of run %1").arg(runId),
-             q.lastError().text());
+        fail(QStringLiteral("cannot count the samples of run %1").arg(runId), q.lastError().text());
         return out;
     }
     while (q.next())
@@ -584,7 +592,8 @@ std::vector<ChannelSampleCount> SessionStore::sampleCounts(qint64 runId) {
 bool SessionStore::forEachSample(qint64 runId, int channel,
                                  const std::function<bool(const SampleRecord&)>& visit) {
     if (!open_)
-        return fail(QStringLiteral("cannot read samples"), QStringLiteral("the session is not open"));
+        return fail(QStringLiteral("cannot read samples"),
+                    QStringLiteral("the session is not open"));
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
     q.setForwardOnly(true);  // streams rows instead of caching the whole result
     q.prepare(QLatin1String(sql::kSelectSamples) +
@@ -621,8 +630,9 @@ std::optional<qint64> SessionStore::addModel(const ModelRecord& m) {
     if (m.runId && !run(*m.runId))
         return std::nullopt;
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("INSERT INTO models (run_id, channel, label, recommended, "
-                             "model_json, created_at) VALUES (?, ?, ?, ?, ?, ?)"));
+    q.prepare(
+        QStringLiteral("INSERT INTO models (run_id, channel, label, recommended, "
+                       "model_json, created_at) VALUES (?, ?, ?, ?, ?, ?)"));
     q.addBindValue(sql::optional(m.runId));
     q.addBindValue(sql::optional(m.channel));
     q.addBindValue(sql::text(m.label));
@@ -644,8 +654,9 @@ std::vector<ModelRecord> SessionStore::models(std::optional<qint64> runId) {
         return out;
     }
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("SELECT id, run_id, channel, label, recommended, model_json, "
-                             "created_at FROM models WHERE (? OR run_id = ?) ORDER BY id"));
+    q.prepare(
+        QStringLiteral("SELECT id, run_id, channel, label, recommended, model_json, "
+                       "created_at FROM models WHERE (? OR run_id = ?) ORDER BY id"));
     q.addBindValue(runId ? 0 : 1);
     q.addBindValue(runId.value_or(0));
     if (!q.exec()) {
@@ -672,9 +683,10 @@ std::optional<qint64> SessionStore::addPidTrial(const PidTrialRecord& t) {
     if (t.runId && !run(*t.runId))
         return std::nullopt;
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("INSERT INTO pid_trials (run_id, channel, kp, ki, kd, "
-                             "reference_json, predicted_json, measured_json, created_at) VALUES "
-                             "(?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+    q.prepare(
+        QStringLiteral("INSERT INTO pid_trials (run_id, channel, kp, ki, kd, "
+                       "reference_json, predicted_json, measured_json, created_at) VALUES "
+                       "(?, ?, ?, ?, ?, ?, ?, ?, ?)"));
     q.addBindValue(sql::optional(t.runId));
     q.addBindValue(sql::optional(t.channel));
     q.addBindValue(t.kp);
@@ -699,9 +711,10 @@ std::vector<PidTrialRecord> SessionStore::pidTrials(std::optional<qint64> runId)
         return out;
     }
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("SELECT id, run_id, channel, kp, ki, kd, reference_json, "
-                             "predicted_json, measured_json, created_at FROM pid_trials WHERE "
-                             "(? OR run_id = ?) ORDER BY id"));
+    q.prepare(
+        QStringLiteral("SELECT id, run_id, channel, kp, ki, kd, reference_json, "
+                       "predicted_json, measured_json, created_at FROM pid_trials WHERE "
+                       "(? OR run_id = ?) ORDER BY id"));
     q.addBindValue(runId ? 0 : 1);
     q.addBindValue(runId.value_or(0));
     if (!q.exec()) {
@@ -729,8 +742,7 @@ std::optional<qint64> SessionStore::logEvent(const EventRecord& e) {
     if (!requireWritable("cannot log the event"))
         return std::nullopt;
     if (e.who.isEmpty() || e.what.isEmpty()) {
-        fail(QStringLiteral("cannot log the event"),
-             QStringLiteral("an event needs who and what"));
+        fail(QStringLiteral("cannot log the event"), QStringLiteral("an event needs who and what"));
         return std::nullopt;
     }
     if (e.runId && !run(*e.runId))

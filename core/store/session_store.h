@@ -74,6 +74,7 @@ public:
     const QString& lastError() const { return lastError_; }
 
     // A writer on this file, started (nullptr and lastError() when it cannot start).
+    // Stop or destroy it before close(): the lock must not be given up while it writes.
     std::unique_ptr<SessionWriter> createWriter(const SessionWriterOptions& options = {});
 
     // --- channels and calibration
@@ -116,6 +117,7 @@ public:
 private:
     bool fail(const QString& what, const QString& why);
     bool requireWritable(const char* what);
+    bool prepareSchema();  // version check, migration, recovery on the new connection
     bool recoverInterruptedRuns();
     QString connectionName_;
     QString path_;

@@ -38,7 +38,9 @@ struct SessionWriterStatements {
 SessionWriter::SessionWriter(QString path, SessionWriterOptions options)
     : path_(std::move(path)), options_(options), connectionName_(nextConnectionName()) {}
 
-SessionWriter::~SessionWriter() { stop(); }
+SessionWriter::~SessionWriter() {
+    stop();
+}
 
 bool SessionWriter::start(QString* error) {
     if (thread_.joinable()) {
@@ -59,12 +61,17 @@ bool SessionWriter::start(QString* error) {
             QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
             const int version = schemaVersionOf(db, &err);
             if (version >= 0 && version != currentSchemaVersion()) {
-                err = QStringLiteral("schema version %1, the writer needs %2 (open the file "
-                                     "with SessionStore first)")
+                err = QStringLiteral(
+                          "schema version %1, the writer needs %2 (open the file "
+                          "with SessionStore first)")
                           .arg(version)
                           .arg(currentSchemaVersion());
             }
             ok = version == currentSchemaVersion();
+            // Checkpoints are the checkpoint thread's job, never a commit's.
+            if (ok)
+                ok = execSql(db, QStringLiteral("PRAGMA wal_autocheckpoint = 0"),
+                             "cannot turn off automatic checkpoints", &err);
             if (!ok) {
                 db.close();
                 db = QSqlDatabase();
@@ -82,9 +89,33 @@ bool SessionWriter::start(QString* error) {
         opened.set_value({});
         threadMain();
     });
-    const QString err = outcome.get();
+    QString err = outcome.get();
     if (!err.isEmpty()) {
         thread_.join();
+        if (error)
+            *error = err;
+        setError(err);
+        return false;
+    }
+    std::promise<QString> checkpointerOpened;
+    std::future<QString> checkpointerOutcome = checkpointerOpened.get_future();
+    checkpointThread_ = std::thread([this, &checkpointerOpened] {
+        const QString name = connectionName_ + QStringLiteral("-checkpoint");
+        QString why;
+        if (!openConnection(path_, name, false, &why)) {
+            checkpointerOpened.set_value(path_ + QStringLiteral(": ") + why);
+            return;
+        }
+        checkpointerOpened.set_value({});
+        checkpointMain();
+        QSqlDatabase::database(name, false).close();
+        QSqlDatabase::removeDatabase(name);
+    });
+    err = checkpointerOutcome.get();
+    if (!err.isEmpty()) {
+        // Without it the WAL would grow for as long as the writer runs.
+        checkpointThread_.join();
+        stop();
         if (error)
             *error = err;
         setError(err);
@@ -161,8 +192,11 @@ void SessionWriter::stop() {
         stopRequested_ = true;
     }
     wake_.notify_all();
+    checkpointWake_.notify_all();
     if (thread_.joinable())
         thread_.join();
+    if (checkpointThread_.joinable())
+        checkpointThread_.join();
 }
 
 SessionWriterStats SessionWriter::stats() const {
@@ -238,6 +272,32 @@ void SessionWriter::threadMain() {
         retained_ = 0;
     }
     committed_.notify_all();
+}
+
+void SessionWriter::checkpointMain() {
+    QSqlDatabase db =
+        QSqlDatabase::database(connectionName_ + QStringLiteral("-checkpoint"), false);
+    for (;;) {
+        {
+            std::unique_lock lock(mutex_);
+            checkpointWake_.wait_for(lock, options_.checkpointInterval,
+                                     [&] { return stopRequested_; });
+            if (stopRequested_)
+                break;
+        }
+        // PASSIVE copies what it can without taking the write lock: commits go on meanwhile.
+        const auto began = std::chrono::steady_clock::now();
+        QSqlQuery q(db);
+        const bool ok = q.exec(QStringLiteral("PRAGMA wal_checkpoint(PASSIVE)"));
+        const double ms = msBetween(began, std::chrono::steady_clock::now());
+        std::lock_guard lock(mutex_);
+        if (ok) {
+            ++stats_.checkpoints;
+            stats_.maxCheckpointMs = std::max(stats_.maxCheckpointMs, ms);
+        } else {
+            lastError_ = path_ + QStringLiteral(": checkpoint failed: ") + q.lastError().text();
+        }
+    }
 }
 
 bool SessionWriter::commitBatch(std::vector<QueuedSample>& samples,

@@ -15,7 +15,9 @@ namespace piezo::store {
 namespace {
 
 // The shortest text that is exactly the value read, so the message quotes the file.
-QString number(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
+QString number(double v) {
+    return QString::number(v, 'g', QLocale::FloatingPointShortest);
+}
 
 bool isWhole(double v, double lo, double hi) {
     return v == std::floor(v) && v >= lo && v <= hi;
@@ -57,8 +59,9 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
         t[k] = timeColumn ? csv->values[0][k] : static_cast<double>(k) * *options.ts;
         if (timeColumn && k > 0 && !(t[k] > t[k - 1])) {
             err = where(k, options.tColumn) +
-                  QStringLiteral(": time %1 is not after the previous row's %2 (time must "
-                                 "increase)")
+                  QStringLiteral(
+                      ": time %1 is not after the previous row's %2 (time must "
+                      "increase)")
                       .arg(number(t[k]), number(t[k - 1]));
             return std::nullopt;
         }

@@ -39,7 +39,9 @@ inline QJsonObject jsonFrom(const QVariant& v) {
     return QJsonDocument::fromJson(v.toString().toUtf8()).object();
 }
 // Text for a NOT NULL column: QtSql binds a null QString as NULL, '' is what is meant.
-inline QString text(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
+inline QString text(const QString& s) {
+    return s.isNull() ? QStringLiteral("") : s;
+}
 // A typed NULL when absent, so the driver binds NULL rather than a default value.
 template <typename T>
 QVariant optional(const std::optional<T>& v) {

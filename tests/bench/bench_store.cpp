@@ -46,16 +46,18 @@ struct Session {
     }
 };
 
-void counters(benchmark::State& state, double samples) {
+// The margin is a plain ratio (not a benchmark "rate", which would print as "/s"): the
+// samples stored per second of wall-clock time over the 12,000 required.
+void counters(benchmark::State& state, double samples, std::chrono::steady_clock::duration wall) {
+    const double seconds = std::chrono::duration<double>(wall).count();
     state.SetItemsProcessed(static_cast<std::int64_t>(samples));
-    state.counters["samples_per_s"] = benchmark::Counter(samples, benchmark::Counter::kIsRate);
-    state.counters["margin_x_12kSps"] =
-        benchmark::Counter(samples / kRequiredSamplesPerS, benchmark::Counter::kIsRate);
+    state.counters["samples_per_s"] = samples / seconds;
+    state.counters["margin_x_12kSps"] = samples / seconds / kRequiredSamplesPerS;
 }
 
 // The writer as an experiment uses it: 12-sample groups appended, committed by its thread
-// every 0.25 s; each iteration streams 6 s of recorder data (72,000 samples) as fast as
-// possible and waits until it is all committed.
+// (and checkpointed by its second thread); each iteration streams 6 s of recorder data (72,000
+// samples) as fast as possible and waits until it is all committed.
 void BM_WriterStream12Channels(benchmark::State& state) {
     Session s;
     if (s.run == 0) {
@@ -71,6 +73,7 @@ void BM_WriterStream12Channels(benchmark::State& state) {
     for (long k = 0; k < 6000; ++k)
         groups.push_back(group(k));
     double samples = 0;
+    const auto began = std::chrono::steady_clock::now();
     for (auto _ : state) {
         for (const auto& g : groups)
             writer->append(s.run, g);
@@ -80,27 +83,26 @@ void BM_WriterStream12Channels(benchmark::State& state) {
         }
         samples += 72000;
     }
-    counters(state, samples);
-    const SessionWriterStats st = writer->stats();
-    state.counters["max_commit_ms"] = st.maxCommitMs;
-    state.counters["dropped"] = static_cast<double>(st.dropped);
+    counters(state, samples, std::chrono::steady_clock::now() - began);
+    state.counters["dropped"] = static_cast<double>(writer->stats().dropped);
 }
 BENCHMARK(BM_WriterStream12Channels)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
 
-// One commit's worth at the real rate: 0.25 s of 12 x 1 kHz (3,000 samples) in one
-// synchronous transaction, the writer thread's unit of work. Its time is the commit
-// duration that adds to the 0.25 s interval in the crash-loss bound.
-void BM_CommitQuarterSecond(benchmark::State& state) {
+// One commit's worth at the real rate: 0.1 s of 12 x 1 kHz (1,200 samples, the writer's
+// default interval) in one synchronous transaction, the writer thread's unit of work. Its
+// time is the commit duration that adds to the interval in the crash-loss bound.
+void BM_CommitOneInterval(benchmark::State& state) {
     Session s;
     if (s.run == 0) {
         state.SkipWithError("cannot open the session");
         return;
     }
     std::vector<SampleRecord> batch;
-    for (long k = 0; k < 250; ++k)
+    for (long k = 0; k < 100; ++k)
         for (const SampleRecord& r : group(k))
             batch.push_back(r);
     double samples = 0;
+    const auto began = std::chrono::steady_clock::now();
     for (auto _ : state) {
         if (!s.store.appendSamples(s.run, batch)) {
             state.SkipWithError("append failed");
@@ -108,9 +110,9 @@ void BM_CommitQuarterSecond(benchmark::State& state) {
         }
         samples += static_cast<double>(batch.size());
     }
-    counters(state, samples);
+    counters(state, samples, std::chrono::steady_clock::now() - began);
 }
-BENCHMARK(BM_CommitQuarterSecond)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CommitOneInterval)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -10,3 +10,6 @@ piezo_add_test(test_control_hysteresis SOURCES test_prandtl_ishlinskii.cpp
 # piezoctl simulate-pid and tune, run as a user runs them.
 piezo_add_test(test_control_cli SOURCES test_cli.cpp LIBS Qt6::Core)
 add_dependencies(test_control_cli piezoctl)
+
+# The four hysteresis-compensation figures on core/plant's virtual plant.
+piezo_add_test(test_control_plant SOURCES test_plant_compensation.cpp LIBS piezocore)

@@ -1,6 +1,6 @@
 // Hysteresis compensation on plants built from a PI model and a transfer function: the PI
 // inverse against the linear inverse of eq. (7), alone and with the PID. (The figures on
-// piezosim's `stack` and `paper` profiles come from the virtual controller's tests.)
+// the virtual controller's own `stack` and `paper` plants: test_plant_compensation.cpp.)
 #include "control/hysteresis_compensation.h"
 #include "control/tuning.h"
 

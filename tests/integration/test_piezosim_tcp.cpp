@@ -3,7 +3,11 @@
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
+#include <QElapsedTimer>
+
 #include <gtest/gtest.h>
+
+#include <csignal>
 
 using piezo::device::DeviceClient;
 using piezo::device::Reply;
@@ -78,17 +82,44 @@ TEST(PiezosimTcp, ManyClientsAtOnceEachGetTheirOwnAnswers) {
                     10.0 * (i + 1), 0.0012);
 }
 
-TEST(PiezosimTcp, KilledControllerIsReportedAsALostLink) {
+TEST(PiezosimTcp, KilledControllerIsReportedWithinOneSecondAndReconnectedWhenItReturns) {
     auto sim = std::make_unique<PiezosimProcess>();
     ASSERT_TRUE(sim->ok());
+    const quint16 port = sim->port();
     auto client = connectTo(sim->address());
     QString lastMessage;
     QObject::connect(client.get(), &DeviceClient::message, [&](const QString& m) { lastMessage = m; });
+    QElapsedTimer t;
     sim->kill();
-    EXPECT_TRUE(waitUntil([&] { return client->state() == DeviceClient::State::Disconnected; }, 2000));
+    t.start();
+    EXPECT_TRUE(waitUntil([&] { return client->state() != DeviceClient::State::Connected; }, 1000));
+    std::printf("[ figure ] killed piezosim noticed after %lld ms\n", static_cast<long long>(t.elapsed()));
+    EXPECT_EQ(client->state(), DeviceClient::State::Reconnecting);
     EXPECT_TRUE(lastMessage.contains(QStringLiteral("lost"))) << lastMessage.toStdString();
-    const Reply r = ask(*client, QStringLiteral("*IDN?"));
-    EXPECT_FALSE(r.ok);
+    EXPECT_FALSE(ask(*client, QStringLiteral("*IDN?")).ok);
+    // The controller comes back on the same port: the client finds it by itself.
+    sim = std::make_unique<PiezosimProcess>(QStringList{}, port);
+    ASSERT_TRUE(sim->ok()) << "port " << port << " not free again";
+    EXPECT_TRUE(waitUntil([&] { return client->state() == DeviceClient::State::Connected; }, 6000));
+    EXPECT_TRUE(ask(*client, QStringLiteral("*IDN?")).ok);
+}
+
+TEST(PiezosimTcp, FrozenControllerWithTheSocketStillOpenIsNoticedByTheHeartbeat) {
+    // SIGSTOP: the process neither answers nor closes its socket, as with a pulled
+    // network cable: only the heartbeat can tell.
+    PiezosimProcess sim;
+    ASSERT_TRUE(sim.ok());
+    auto client = connectTo(sim.address());
+    client->setAutoReconnect(false);
+    QElapsedTimer t;
+    ::kill(static_cast<pid_t>(sim.pid()), SIGSTOP);
+    t.start();
+    const bool noticed = waitUntil([&] { return client->state() == DeviceClient::State::Disconnected; }, 1500);
+    const qint64 ms = t.elapsed();
+    ::kill(static_cast<pid_t>(sim.pid()), SIGCONT);
+    EXPECT_TRUE(noticed);
+    EXPECT_LE(ms, 1000) << "dead link noticed after " << ms << " ms";
+    std::printf("[ figure ] frozen piezosim noticed after %lld ms\n", static_cast<long long>(ms));
 }
 
 TEST(PiezosimTcp, PiezoctlScpiPrintsTheAnswer) {

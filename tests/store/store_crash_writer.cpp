@@ -25,9 +25,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s\n", qPrintable(store.lastError()));
         return 1;
     }
-    const auto run = store.beginRun(
-        {QStringLiteral("sweep"), QJsonObject{{QStringLiteral("rate_hz"), rate}},
-         QStringLiteral("PIEZODESK,CRASH-TEST,0,0")});
+    const auto run =
+        store.beginRun({QStringLiteral("sweep"), QJsonObject{{QStringLiteral("rate_hz"), rate}},
+                        QStringLiteral("PIEZODESK,CRASH-TEST,0,0")});
     auto writer = store.createWriter();
     if (!run || !writer) {
         std::fprintf(stderr, "%s\n", qPrintable(store.lastError()));

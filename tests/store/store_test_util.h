@@ -40,6 +40,8 @@ inline QByteArray readFile(const QString& path) {
 }
 
 // gtest prints QStrings as bytes otherwise.
-inline std::string str(const QString& s) { return s.toStdString(); }
+inline std::string str(const QString& s) {
+    return s.toStdString();
+}
 
 }  // namespace piezo::store::test

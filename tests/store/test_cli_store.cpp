@@ -22,6 +22,7 @@ namespace {
 
 const QString kPiezoctl = QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
 
+// What one piezoctl invocation returned.
 struct CliRun {
     int exitCode = -1;
     QByteArray out, err;
@@ -45,15 +46,20 @@ protected:
         db_ = dir_.filePath(QStringLiteral("session.sqlite"));
         SessionStore store;
         ASSERT_TRUE(store.open(db_)) << str(store.lastError());
-        sweep_ = *store.beginRun({QStringLiteral("sweep"),
-                                  QJsonObject{{QStringLiteral("to_V"), 150.0}},
-                                  QStringLiteral("PIEZODESK,PC104-SIM,SIM0001,0.1.0")});
+        sweep_ =
+            *store.beginRun({QStringLiteral("sweep"), QJsonObject{{QStringLiteral("to_V"), 150.0}},
+                             QStringLiteral("PIEZODESK,PC104-SIM,SIM0001,0.1.0")});
         std::vector<SampleRecord> samples;
         for (int k = 0; k < 40; ++k)
             samples.push_back(fullSample(1 + k % 2, k));
         ASSERT_TRUE(store.appendSamples(sweep_, samples));
-        ASSERT_TRUE(store.addModel({0, sweep_, 1, QStringLiteral("2p1z"), true,
-                                    QJsonObject{{QStringLiteral("poles"), 2}}, {}}));
+        ASSERT_TRUE(store.addModel({0,
+                                    sweep_,
+                                    1,
+                                    QStringLiteral("2p1z"),
+                                    true,
+                                    QJsonObject{{QStringLiteral("poles"), 2}},
+                                    {}}));
         ASSERT_TRUE(store.finishRun(sweep_, RunStatus::Completed));
         init_ = *store.beginRun({QStringLiteral("init"), {}, QStringLiteral("IDN")});
         ASSERT_TRUE(store.finishRun(init_, RunStatus::Failed, QStringLiteral("sensor fault")));
@@ -82,8 +88,8 @@ TEST_F(CliStoreTest, RunsListsEveryRunAsTableAndJson) {
     EXPECT_NE(lines[1].indexOf("PIEZODESK,PC104-SIM,SIM0001,0.1.0"), -1);
     EXPECT_NE(lines[2].indexOf("failed"), -1);
 
-    const CliRun json = piezoctl(
-        {QStringLiteral("runs"), QStringLiteral("--db"), db_, QStringLiteral("--format"), QStringLiteral("json")});
+    const CliRun json = piezoctl({QStringLiteral("runs"), QStringLiteral("--db"), db_,
+                                  QStringLiteral("--format"), QStringLiteral("json")});
     ASSERT_EQ(json.exitCode, 0) << json.err.constData();
     const QJsonObject doc = QJsonDocument::fromJson(json.out).object();
     const QJsonArray runs = doc.value(QStringLiteral("runs")).toArray();
@@ -92,8 +98,13 @@ TEST_F(CliStoreTest, RunsListsEveryRunAsTableAndJson) {
     EXPECT_EQ(sweep.value(QStringLiteral("id")).toInt(), sweep_);
     EXPECT_EQ(sweep.value(QStringLiteral("samples")).toInt(), 40);
     EXPECT_EQ(sweep.value(QStringLiteral("channels")).toArray().size(), 2);
-    EXPECT_EQ(sweep.value(QStringLiteral("parameters")).toObject().value(QStringLiteral("to_V")).toDouble(), 150.0);
-    EXPECT_EQ(runs[1].toObject().value(QStringLiteral("message")).toString(), QStringLiteral("sensor fault"));
+    EXPECT_EQ(sweep.value(QStringLiteral("parameters"))
+                  .toObject()
+                  .value(QStringLiteral("to_V"))
+                  .toDouble(),
+              150.0);
+    EXPECT_EQ(runs[1].toObject().value(QStringLiteral("message")).toString(),
+              QStringLiteral("sensor fault"));
 }
 
 TEST_F(CliStoreTest, RunsWorksWhileAnotherProcessRecords) {
@@ -104,19 +115,21 @@ TEST_F(CliStoreTest, RunsWorksWhileAnotherProcessRecords) {
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
     const QList<QByteArray> lines = r.out.trimmed().split('\n');
     ASSERT_EQ(lines.size(), 4);
-    EXPECT_TRUE(lines[3].trimmed().startsWith(QByteArray::number(live) + "  step")) << lines[3].constData();
+    EXPECT_TRUE(lines[3].trimmed().startsWith(QByteArray::number(live) + "  step"))
+        << lines[3].constData();
     EXPECT_NE(lines[3].indexOf("running"), -1) << lines[3].constData();  // not "interrupted"
     EXPECT_EQ(owner.run(live)->status, RunStatus::Running);
 }
 
 TEST_F(CliStoreTest, ExportWritesCsvJsonAndSessionFolders) {
     const QString csv = dir_.filePath(QStringLiteral("sweep.csv"));
-    CliRun r = piezoctl({QStringLiteral("export"), QStringLiteral("--db"), db_, QStringLiteral("--run"),
-                         QString::number(sweep_), QStringLiteral("--format"), QStringLiteral("csv"),
-                         QStringLiteral("--out"), csv, QStringLiteral("--channel"), QStringLiteral("2")});
+    CliRun r =
+        piezoctl({QStringLiteral("export"), QStringLiteral("--db"), db_, QStringLiteral("--run"),
+                  QString::number(sweep_), QStringLiteral("--format"), QStringLiteral("csv"),
+                  QStringLiteral("--out"), csv, QStringLiteral("--channel"), QStringLiteral("2")});
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
-    EXPECT_EQ(r.out, (csv + QStringLiteral("\n") + dir_.filePath(QStringLiteral("sweep.meta.json")) +
-                      QStringLiteral("\n"))
+    EXPECT_EQ(r.out, (csv + QStringLiteral("\n") +
+                      dir_.filePath(QStringLiteral("sweep.meta.json")) + QStringLiteral("\n"))
                          .toUtf8());
     const QByteArray text = readFile(csv);
     EXPECT_TRUE(text.startsWith("t_s,volts_V,dac_code,counts,position_nm,setpoint_nm,mode\r\n"));
@@ -135,8 +148,10 @@ TEST_F(CliStoreTest, ExportWritesCsvJsonAndSessionFolders) {
                   QStringLiteral("all"), QStringLiteral("--out"), folder});
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
     EXPECT_TRUE(QFileInfo::exists(QDir(folder).filePath(QStringLiteral("session.json"))));
-    EXPECT_TRUE(QFileInfo::exists(QDir(folder).filePath(QStringLiteral("run-%1-ch2.csv").arg(sweep_))));
-    EXPECT_EQ(r.out.count('\n'), 7) << r.out.constData();  // 2 run JSON, 2 CSV + 2 sidecars, session
+    EXPECT_TRUE(
+        QFileInfo::exists(QDir(folder).filePath(QStringLiteral("run-%1-ch2.csv").arg(sweep_))));
+    EXPECT_EQ(r.out.count('\n'), 7)
+        << r.out.constData();  // 2 run JSON, 2 CSV + 2 sidecars, session
 }
 
 TEST_F(CliStoreTest, BadInputGivesOneLineAndExitCode2) {
@@ -145,12 +160,13 @@ TEST_F(CliStoreTest, BadInputGivesOneLineAndExitCode2) {
                   missing + QStringLiteral(": no such session database"));
     EXPECT_FALSE(QFileInfo::exists(missing));  // listing never creates a database
     expectOneLine(piezoctl({QStringLiteral("runs")}), QStringLiteral("--db FILE is required"));
-    expectOneLine(piezoctl({QStringLiteral("runs"), QStringLiteral("--db"), db_, QStringLiteral("--format"),
-                            QStringLiteral("xml")}),
+    expectOneLine(piezoctl({QStringLiteral("runs"), QStringLiteral("--db"), db_,
+                            QStringLiteral("--format"), QStringLiteral("xml")}),
                   QStringLiteral("--format must be table or json"));
 
     const QString out = dir_.filePath(QStringLiteral("x.csv"));
-    const QStringList base{QStringLiteral("export"), QStringLiteral("--db"), db_, QStringLiteral("--out"), out};
+    const QStringList base{QStringLiteral("export"), QStringLiteral("--db"), db_,
+                           QStringLiteral("--out"), out};
     expectOneLine(piezoctl(base + QStringList{QStringLiteral("--run"), QStringLiteral("99")}),
                   QStringLiteral(": no run 99 (runs: %1, %2)").arg(sweep_).arg(init_));
     expectOneLine(piezoctl(base + QStringList{QStringLiteral("--run"), QStringLiteral("first")}),
@@ -162,17 +178,20 @@ TEST_F(CliStoreTest, BadInputGivesOneLineAndExitCode2) {
     expectOneLine(piezoctl(base + QStringList{QStringLiteral("--run"), QString::number(sweep_),
                                               QStringLiteral("--channel"), QStringLiteral("7")}),
                   QStringLiteral("has no samples of channel 7 (channels: 1, 2)"));
-    expectOneLine(piezoctl({QStringLiteral("export"), QStringLiteral("--db"), missing, QStringLiteral("--run"),
-                            QStringLiteral("1"), QStringLiteral("--out"), out}),
-                  QStringLiteral("no such session database"));
+    expectOneLine(
+        piezoctl({QStringLiteral("export"), QStringLiteral("--db"), missing,
+                  QStringLiteral("--run"), QStringLiteral("1"), QStringLiteral("--out"), out}),
+        QStringLiteral("no such session database"));
 
     const QString unwritable = dir_.filePath(QStringLiteral("no/such/folder/x.csv"));
-    expectOneLine(piezoctl({QStringLiteral("export"), QStringLiteral("--db"), db_, QStringLiteral("--run"),
-                            QString::number(sweep_), QStringLiteral("--out"), unwritable}),
-                  QStringLiteral("no/such/folder: no such folder"));
+    expectOneLine(
+        piezoctl({QStringLiteral("export"), QStringLiteral("--db"), db_, QStringLiteral("--run"),
+                  QString::number(sweep_), QStringLiteral("--out"), unwritable}),
+        QStringLiteral("no/such/folder: no such folder"));
     piezo::store::test::writeFile(dir_.filePath(QStringLiteral("afile")), "x");
-    expectOneLine(piezoctl({QStringLiteral("export"), QStringLiteral("--db"), db_, QStringLiteral("--run"),
-                            QStringLiteral("all"), QStringLiteral("--out"), dir_.filePath(QStringLiteral("afile/sub"))}),
+    expectOneLine(piezoctl({QStringLiteral("export"), QStringLiteral("--db"), db_,
+                            QStringLiteral("--run"), QStringLiteral("all"), QStringLiteral("--out"),
+                            dir_.filePath(QStringLiteral("afile/sub"))}),
                   QStringLiteral("afile: not a folder"));
     EXPECT_FALSE(QFileInfo::exists(out));
 }

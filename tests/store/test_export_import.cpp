@@ -17,8 +17,8 @@
 
 #include <gtest/gtest.h>
 
-#include <charconv>
 #include <cfloat>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -35,12 +35,24 @@ QJsonObject readJson(const QString& path) {
     return QJsonDocument::fromJson(readFile(path)).object();
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 TEST(FormatDouble, EveryDoubleReadsBackExactly) {
-    std::vector<double> values{0.0,       0.1,      1.0 / 3.0, 2.0 / 3.0 * 1e-9, 5e-324,
-                               DBL_MIN,   DBL_MAX,  -DBL_MAX,  0.0023,           149.99771118164062,
-                               1e21,      1e-7,     123456789012345678.0};
+    std::vector<double> values{0.0,
+                               0.1,
+                               1.0 / 3.0,
+                               2.0 / 3.0 * 1e-9,
+                               5e-324,
+                               DBL_MIN,
+                               DBL_MAX,
+                               -DBL_MAX,
+                               0.0023,
+                               149.99771118164062,
+                               1e21,
+                               1e-7,
+                               123456789012345678.0};
     std::mt19937_64 rng(42);
     for (int i = 0; i < 20000; ++i) {
         const std::uint64_t bits = rng();
@@ -69,12 +81,16 @@ protected:
         ASSERT_TRUE(store_.open(dir_.filePath(QStringLiteral("s.sqlite"))))
             << str(store_.lastError());
         ASSERT_TRUE(store_.setChannel({1, QStringLiteral("X"), 0.25, 150.0 / 65536, {}}));
-        run_ = *store_.beginRun({QStringLiteral("step"),
-                                 QJsonObject{{QStringLiteral("from_V"), 10.0},
-                                             {QStringLiteral("to_V"), 20.0}},
-                                 QStringLiteral("PIEZODESK,PC104-SIM,SIM0001,0.1.0")});
-        ASSERT_TRUE(store_.addCalibration({0, 1, run_, QStringLiteral("zero"),
-                                           QJsonObject{{QStringLiteral("zero_nm"), 658.65}}, {}}));
+        run_ = *store_.beginRun(
+            {QStringLiteral("step"),
+             QJsonObject{{QStringLiteral("from_V"), 10.0}, {QStringLiteral("to_V"), 20.0}},
+             QStringLiteral("PIEZODESK,PC104-SIM,SIM0001,0.1.0")});
+        ASSERT_TRUE(store_.addCalibration({0,
+                                           1,
+                                           run_,
+                                           QStringLiteral("zero"),
+                                           QJsonObject{{QStringLiteral("zero_nm"), 658.65}},
+                                           {}}));
         for (int k = 0; k < 300; ++k) {
             SampleRecord s = fullSample(1, k, 100.0);
             s.t = k * 0.01 + 1.0 / 3.0;  // not short in decimal: needs all 17 digits
@@ -90,14 +106,32 @@ protected:
         for (int k = 0; k < 50; ++k)
             all.push_back(fullSample(3, k));
         ASSERT_TRUE(store_.appendSamples(run_, all));
-        ASSERT_TRUE(store_.addModel({0, run_, 1, QStringLiteral("2p1z"), true,
-                                     QJsonObject{{QStringLiteral("poles"), 2}}, {}}));
-        ASSERT_TRUE(store_.addPidTrial({0, run_, 1, 0.4, 90.0, 0.0,
-                                        QJsonObject{{QStringLiteral("shape"), QStringLiteral("sine")}},
-                                        QJsonObject{{QStringLiteral("iae"), 0.5}},
-                                        QJsonObject{{QStringLiteral("iae"), 0.6}}, {}}));
-        ASSERT_TRUE(store_.logEvent({0, {}, run_, 1, QStringLiteral("experiment:step"),
-                                     QStringLiteral("voltage"), 20.0, {}}));
+        ASSERT_TRUE(store_.addModel({0,
+                                     run_,
+                                     1,
+                                     QStringLiteral("2p1z"),
+                                     true,
+                                     QJsonObject{{QStringLiteral("poles"), 2}},
+                                     {}}));
+        ASSERT_TRUE(
+            store_.addPidTrial({0,
+                                run_,
+                                1,
+                                0.4,
+                                90.0,
+                                0.0,
+                                QJsonObject{{QStringLiteral("shape"), QStringLiteral("sine")}},
+                                QJsonObject{{QStringLiteral("iae"), 0.5}},
+                                QJsonObject{{QStringLiteral("iae"), 0.6}},
+                                {}}));
+        ASSERT_TRUE(store_.logEvent({0,
+                                     {},
+                                     run_,
+                                     1,
+                                     QStringLiteral("experiment:step"),
+                                     QStringLiteral("voltage"),
+                                     20.0,
+                                     {}}));
         ASSERT_TRUE(store_.finishRun(run_, RunStatus::Completed));
         empty_ = *store_.beginRun({QStringLiteral("init"), {}, {}});
     }
@@ -125,8 +159,8 @@ TEST_F(ExportTest, CsvIsRfc4180WithUnitsAndExactNumbers) {
 
     std::string perr;
     const auto back = piezo::data::parseCsvColumns(
-        csv.toStdString(), "step.csv",
-        {{"t_s", true}, {"volts_V", true}, {"position_nm", true}}, &perr);
+        csv.toStdString(), "step.csv", {{"t_s", true}, {"volts_V", true}, {"position_nm", true}},
+        &perr);
     // The last row has empty cells, which the numeric reader refuses: check it separately.
     ASSERT_FALSE(back);
     EXPECT_NE(perr.find("step.csv:302: column 'position_nm'"), std::string::npos) << perr;
@@ -152,8 +186,9 @@ TEST_F(ExportTest, CsvIsRfc4180WithUnitsAndExactNumbers) {
     EXPECT_EQ(run.value(QStringLiteral("software_version")).toString(),
               QStringLiteral(PIEZODESK_VERSION));
     EXPECT_EQ(run.value(QStringLiteral("status")).toString(), QStringLiteral("completed"));
-    EXPECT_EQ(run.value(QStringLiteral("parameters")).toObject().value(QStringLiteral("to_V")).toDouble(),
-              20.0);
+    EXPECT_EQ(
+        run.value(QStringLiteral("parameters")).toObject().value(QStringLiteral("to_V")).toDouble(),
+        20.0);
     const QJsonObject cal = meta.value(QStringLiteral("channel_calibration")).toObject();
     EXPECT_EQ(cal.value(QStringLiteral("nm_per_count")).toDouble(), 0.25);
     EXPECT_EQ(cal.value(QStringLiteral("calibrations"))
@@ -173,8 +208,8 @@ TEST_F(ExportTest, CsvIsRfc4180WithUnitsAndExactNumbers) {
 TEST_F(ExportTest, SeveralChannelsGiveOneFilePerChannel) {
     QStringList written;
     QString err;
-    ASSERT_TRUE(exportRunCsv(store_, run_, dir_.filePath(QStringLiteral("r.csv")), 0, &written,
-                             &err))
+    ASSERT_TRUE(
+        exportRunCsv(store_, run_, dir_.filePath(QStringLiteral("r.csv")), 0, &written, &err))
         << str(err);
     QStringList names;
     for (const QString& f : written)
@@ -183,15 +218,17 @@ TEST_F(ExportTest, SeveralChannelsGiveOneFilePerChannel) {
                                   QStringLiteral("r-ch3.csv"), QStringLiteral("r-ch3.meta.json")}));
     EXPECT_EQ(readFile(written[2]).count("\r\n"), 51);
 
-    EXPECT_FALSE(exportRunCsv(store_, run_, dir_.filePath(QStringLiteral("r5.csv")), 5, nullptr, &err));
+    EXPECT_FALSE(
+        exportRunCsv(store_, run_, dir_.filePath(QStringLiteral("r5.csv")), 5, nullptr, &err));
     EXPECT_EQ(err, QStringLiteral("run %1 has no samples of channel 5 (channels: 1, 3)").arg(run_));
-    EXPECT_FALSE(exportRunCsv(store_, 999, dir_.filePath(QStringLiteral("r.csv")), 0, nullptr, &err));
+    EXPECT_FALSE(
+        exportRunCsv(store_, 999, dir_.filePath(QStringLiteral("r.csv")), 0, nullptr, &err));
     EXPECT_NE(err.indexOf(QStringLiteral("no run 999")), -1);
 
     // A run without samples still gives its header and its metadata.
     written.clear();
-    ASSERT_TRUE(exportRunCsv(store_, empty_, dir_.filePath(QStringLiteral("e.csv")), 0, &written,
-                             &err));
+    ASSERT_TRUE(
+        exportRunCsv(store_, empty_, dir_.filePath(QStringLiteral("e.csv")), 0, &written, &err));
     EXPECT_EQ(readFile(written[0]), QByteArray(kSampleCsvHeader) + "\r\n");
 }
 
@@ -201,16 +238,27 @@ TEST_F(ExportTest, RunJsonHasModelsTrialsAndEvents) {
     ASSERT_TRUE(exportRunJson(store_, run_, out, &err)) << str(err);
     const QJsonObject doc = readJson(out);
     EXPECT_EQ(doc.value(QStringLiteral("format")).toString(), QStringLiteral("piezodesk-run"));
-    EXPECT_EQ(doc.value(QStringLiteral("run")).toObject().value(QStringLiteral("id")).toInt(), run_);
+    EXPECT_EQ(doc.value(QStringLiteral("run")).toObject().value(QStringLiteral("id")).toInt(),
+              run_);
     const QJsonArray models = doc.value(QStringLiteral("models")).toArray();
     ASSERT_EQ(models.size(), 1);
     EXPECT_EQ(models[0].toObject().value(QStringLiteral("model")).toObject(),
               (QJsonObject{{QStringLiteral("poles"), 2}}));
     const QJsonArray trials = doc.value(QStringLiteral("pid_trials")).toArray();
     ASSERT_EQ(trials.size(), 1);
-    EXPECT_EQ(trials[0].toObject().value(QStringLiteral("gains")).toObject().value(QStringLiteral("ki")).toDouble(),
+    EXPECT_EQ(trials[0]
+                  .toObject()
+                  .value(QStringLiteral("gains"))
+                  .toObject()
+                  .value(QStringLiteral("ki"))
+                  .toDouble(),
               90.0);
-    EXPECT_EQ(trials[0].toObject().value(QStringLiteral("measured")).toObject().value(QStringLiteral("iae")).toDouble(),
+    EXPECT_EQ(trials[0]
+                  .toObject()
+                  .value(QStringLiteral("measured"))
+                  .toObject()
+                  .value(QStringLiteral("iae"))
+                  .toDouble(),
               0.6);
     EXPECT_EQ(doc.value(QStringLiteral("events")).toArray().size(), 1);
     EXPECT_EQ(doc.value(QStringLiteral("calibrations")).toArray().size(), 1);
@@ -238,11 +286,13 @@ TEST_F(ExportTest, WholeSessionIsAFolderOfThoseFiles) {
     }
     EXPECT_EQ(names, expected);
     const QJsonObject session = readJson(QDir(folder).filePath(QStringLiteral("session.json")));
-    EXPECT_EQ(session.value(QStringLiteral("format")).toString(), QStringLiteral("piezodesk-session"));
+    EXPECT_EQ(session.value(QStringLiteral("format")).toString(),
+              QStringLiteral("piezodesk-session"));
     const QJsonArray runs = session.value(QStringLiteral("runs")).toArray();
     ASSERT_EQ(runs.size(), 2);
     EXPECT_EQ(runs[0].toObject().value(QStringLiteral("files")).toArray().size(), 5);
-    EXPECT_EQ(runs[1].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("running"));
+    EXPECT_EQ(runs[1].toObject().value(QStringLiteral("status")).toString(),
+              QStringLiteral("running"));
     EXPECT_EQ(session.value(QStringLiteral("channels")).toArray().size(), 1);
     EXPECT_EQ(session.value(QStringLiteral("events")).toArray().size(), 1);
 }
@@ -264,9 +314,7 @@ TEST_F(ExportTest, UnwritablePathsFailWithTheirName) {
 // Import of CSV step data.
 class ImportTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        ASSERT_TRUE(store_.open(dir_.filePath(QStringLiteral("s.sqlite"))));
-    }
+    void SetUp() override { ASSERT_TRUE(store_.open(dir_.filePath(QStringLiteral("s.sqlite")))); }
     QString csv(const QByteArray& text) {
         const QString path = dir_.filePath(QStringLiteral("in%1.csv").arg(++files_));
         writeFile(path, text);
@@ -290,7 +338,8 @@ TEST_F(ImportTest, StepDataBecomesACompletedRunThatIdentifyCanReadBack) {
     EXPECT_EQ(run->status, RunStatus::Completed);
     EXPECT_EQ(run->type, QStringLiteral("step"));
     EXPECT_EQ(run->parameters.value(QStringLiteral("rows")).toInt(), 500);
-    EXPECT_EQ(run->parameters.value(QStringLiteral("source")).toString(), QFileInfo(in).absoluteFilePath());
+    EXPECT_EQ(run->parameters.value(QStringLiteral("source")).toString(),
+              QFileInfo(in).absoluteFilePath());
     const auto samples = store_.samples(*id);
     ASSERT_EQ(samples.size(), 500u);
     EXPECT_EQ(samples[150].volts, 20.0);
@@ -301,7 +350,8 @@ TEST_F(ImportTest, StepDataBecomesACompletedRunThatIdentifyCanReadBack) {
     const QString out = dir_.filePath(QStringLiteral("step.csv"));
     ASSERT_TRUE(exportRunCsv(store_, *id, out, 0, nullptr, &err)) << str(err);
     std::string ierr;
-    const auto record = piezo::ident::loadRecordCsv(out.toStdString(), {"t_s", "volts_V", "position_nm", {}}, &ierr);
+    const auto record = piezo::ident::loadRecordCsv(out.toStdString(),
+                                                    {"t_s", "volts_V", "position_nm", {}}, &ierr);
     ASSERT_TRUE(record) << ierr;
     ASSERT_EQ(record->u.size(), 500);
     EXPECT_NEAR(record->ts, 0.01, 1e-12);
@@ -319,7 +369,8 @@ TEST_F(ImportTest, DacCodesAndCountsAreConvertedWithTheChannelCalibration) {
     options.uColumn = QStringLiteral("dac");
     options.yColumn = QStringLiteral("counts");
     QString err;
-    const auto id = importStepCsv(store_, csv("dac,counts\n15322,2634\n44927,57220\n"), options, &err);
+    const auto id =
+        importStepCsv(store_, csv("dac,counts\n15322,2634\n44927,57220\n"), options, &err);
     ASSERT_TRUE(id) << str(err);
     const auto s = store_.samples(*id);
     ASSERT_EQ(s.size(), 2u);
@@ -334,8 +385,9 @@ TEST_F(ImportTest, DacCodesAndCountsAreConvertedWithTheChannelCalibration) {
 TEST_F(ImportTest, BadFilesAreRefusedWithFileLineAndColumnAndStoreNothing) {
     QString err;
     EXPECT_FALSE(importStepCsv(store_, csv("t,u,y\n0,1,2\n0.02,1,2\n0.01,1,2\n"), {}, &err));
-    EXPECT_TRUE(err.endsWith(QStringLiteral("in1.csv:4: column 't': time 0.01 is not after the "
-                                            "previous row's 0.02 (time must increase)")))
+    EXPECT_TRUE(
+        err.endsWith(QStringLiteral("in1.csv:4: column 't': time 0.01 is not after the "
+                                    "previous row's 0.02 (time must increase)")))
         << str(err);
     EXPECT_FALSE(importStepCsv(store_, csv("t,u\n0,1\n"), {}, &err));
     EXPECT_NE(err.indexOf(QStringLiteral("no column 'y'")), -1) << str(err);

@@ -112,12 +112,14 @@ TEST(StoreSchema, Version1FileIsMigratedWithItsDataIntact) {
                          .arg(k * 1092)
                          .arg(2000 + k)
                          .arg((2000 + k) * 0.25));
-        raw.exec(QStringLiteral("INSERT INTO models (run_id, channel, label, recommended, "
-                                "model_json, created_at) VALUES (7, 1, '2p1z', 1, "
-                                "'{\"poles\":2,\"zeros\":1}', '2024-05-01T10:01:00.000Z')"));
-        raw.exec(QStringLiteral("INSERT INTO events (at, run_id, channel, who, what, value) "
-                                "VALUES ('2024-05-01T10:00:00.500Z', 7, 1, 'operator', "
-                                "'voltage', 2.5)"));
+        raw.exec(
+            QStringLiteral("INSERT INTO models (run_id, channel, label, recommended, "
+                           "model_json, created_at) VALUES (7, 1, '2p1z', 1, "
+                           "'{\"poles\":2,\"zeros\":1}', '2024-05-01T10:01:00.000Z')"));
+        raw.exec(
+            QStringLiteral("INSERT INTO events (at, run_id, channel, who, what, value) "
+                           "VALUES ('2024-05-01T10:00:00.500Z', 7, 1, 'operator', "
+                           "'voltage', 2.5)"));
     }
 
     SessionStore store;

@@ -93,17 +93,28 @@ TEST_F(SessionStoreTest, ChannelsAndCalibrationHistory) {
     EXPECT_FALSE(channels[1].nmPerCount);
 
     const qint64 run = newRun(QStringLiteral("init"));
-    CalibrationRecord zero{0, 1, run, QStringLiteral("zero"),
+    CalibrationRecord zero{0,
+                           1,
+                           run,
+                           QStringLiteral("zero"),
                            QJsonObject{{QStringLiteral("zero_nm"), 10.0}},
                            QDateTime::currentDateTimeUtc().addSecs(-60)};
     ASSERT_TRUE(store_.addCalibration(zero));
     zero.values = QJsonObject{{QStringLiteral("zero_nm"), 11.0}};
     zero.createdAt = {};
     ASSERT_TRUE(store_.addCalibration(zero));
-    ASSERT_TRUE(store_.addCalibration(
-        {0, 1, std::nullopt, QStringLiteral("static"), QJsonObject{{QStringLiteral("slope"), 0.9}}, {}}));
-    ASSERT_TRUE(store_.addCalibration(
-        {0, 2, std::nullopt, QStringLiteral("zero"), QJsonObject{{QStringLiteral("zero_nm"), 3.0}}, {}}));
+    ASSERT_TRUE(store_.addCalibration({0,
+                                       1,
+                                       std::nullopt,
+                                       QStringLiteral("static"),
+                                       QJsonObject{{QStringLiteral("slope"), 0.9}},
+                                       {}}));
+    ASSERT_TRUE(store_.addCalibration({0,
+                                       2,
+                                       std::nullopt,
+                                       QStringLiteral("zero"),
+                                       QJsonObject{{QStringLiteral("zero_nm"), 3.0}},
+                                       {}}));
     EXPECT_FALSE(store_.addCalibration({0, 1, std::nullopt, QString(), {}, {}}));
 
     EXPECT_EQ(store_.calibrations().size(), 4u);
@@ -167,8 +178,13 @@ TEST_F(SessionStoreTest, ModelsTrialsAndEventsKeepTheirJson) {
                             {QStringLiteral("den"), QJsonArray{1, 0.0277, 4.3183e-4}},
                             {QStringLiteral("fit_percent"), 97.25}};
     ASSERT_TRUE(store_.addModel({0, run, 1, QStringLiteral("2p1z"), true, model, {}}));
-    ASSERT_TRUE(store_.addModel({0, std::nullopt, std::nullopt, QStringLiteral("manual"), false,
-                                 QJsonObject{{QStringLiteral("poles"), 1}}, {}}));
+    ASSERT_TRUE(store_.addModel({0,
+                                 std::nullopt,
+                                 std::nullopt,
+                                 QStringLiteral("manual"),
+                                 false,
+                                 QJsonObject{{QStringLiteral("poles"), 1}},
+                                 {}}));
     EXPECT_FALSE(store_.addModel({0, 99, 1, QStringLiteral("x"), false, {}, {}}));
     ASSERT_EQ(store_.models(run).size(), 1u);
     EXPECT_EQ(store_.models(run)[0].model, model);
@@ -192,10 +208,17 @@ TEST_F(SessionStoreTest, ModelsTrialsAndEventsKeepTheirJson) {
     EXPECT_EQ(trials[0].reference, trial.reference);
 
     const QDateTime at = QDateTime::currentDateTimeUtc().addSecs(-5);
-    ASSERT_TRUE(store_.logEvent({0, at, run, 1, QStringLiteral("operator"), QStringLiteral("voltage"),
-                                 30.0, QJsonObject{{QStringLiteral("from"), 0.0}}}));
-    ASSERT_TRUE(store_.logEvent({0, {}, std::nullopt, std::nullopt, QStringLiteral("watchdog"),
-                                 QStringLiteral("emergency-stop"), std::nullopt, {}}));
+    ASSERT_TRUE(
+        store_.logEvent({0, at, run, 1, QStringLiteral("operator"), QStringLiteral("voltage"), 30.0,
+                         QJsonObject{{QStringLiteral("from"), 0.0}}}));
+    ASSERT_TRUE(store_.logEvent({0,
+                                 {},
+                                 std::nullopt,
+                                 std::nullopt,
+                                 QStringLiteral("watchdog"),
+                                 QStringLiteral("emergency-stop"),
+                                 std::nullopt,
+                                 {}}));
     EXPECT_FALSE(store_.logEvent({0, {}, std::nullopt, 1, QString(), QStringLiteral("x"), {}, {}}));
     const auto events = store_.events();
     ASSERT_EQ(events.size(), 2u);

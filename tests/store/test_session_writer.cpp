@@ -6,6 +6,7 @@
 #include "store_test_util.h"
 
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -110,6 +111,31 @@ TEST_F(WriterTest, CommitsOnItsOwnWithinTheInterval) {
     EXPECT_GT(writer->stats().maxLatencyMs, 0.0);
 }
 
+TEST_F(WriterTest, CheckpointsKeepTheWalSmallWhileStreaming) {
+    SessionWriterOptions options;
+    options.checkpointInterval = 50ms;
+    auto writer = store_.createWriter(options);
+    ASSERT_TRUE(writer);
+    // 10 s of 12 channels x 1 kHz in 1 s chunks: without checkpoints (commits never
+    // checkpoint) the WAL would hold all of it.
+    for (int second = 0; second < 10; ++second) {
+        std::vector<SampleRecord> chunk;
+        for (int k = 0; k < 1000; ++k)
+            for (int c = 1; c <= 12; ++c)
+                chunk.push_back(fullSample(c, second * 1000 + k));
+        ASSERT_EQ(writer->append(run_, chunk), chunk.size());
+        ASSERT_TRUE(writer->flush());
+        std::this_thread::sleep_for(150ms);
+    }
+    const SessionWriterStats st = writer->stats();
+    EXPECT_GE(st.checkpoints, 10u);
+    EXPECT_TRUE(writer->lastError().isEmpty()) << str(writer->lastError());
+    const qint64 wal = QFileInfo(path_ + QStringLiteral("-wal")).size();
+    const qint64 db = QFileInfo(path_).size();
+    EXPECT_GT(db, 4 * wal) << "database " << db << " bytes, WAL " << wal << " bytes";
+    EXPECT_EQ(store_.sampleCount(run_), 120000);
+}
+
 TEST_F(WriterTest, FullQueueDropsAndCountsInsteadOfGrowing) {
     SessionWriterOptions options;
     options.commitInterval = 10s;  // nothing commits unless asked
@@ -145,7 +171,7 @@ TEST_F(WriterTest, SamplesOfAnUnknownRunAreRejectedOthersKept) {
     EXPECT_NE(writer->lastError().indexOf(QStringLiteral("no run 4711")), -1)
         << str(writer->lastError());
     // Output events are never thrown away; the bad run id is kept as a note.
-    EventRecord e{0, {}, 4711, 1, QStringLiteral("experiment:sweep"), QStringLiteral("voltage"),
+    EventRecord e{0,   {}, 4711, 1, QStringLiteral("experiment:sweep"), QStringLiteral("voltage"),
                   1.5, {}};
     ASSERT_TRUE(writer->logEvent(e));
     ASSERT_TRUE(writer->flush());
@@ -160,8 +186,14 @@ TEST_F(WriterTest, EventsFromAnotherThreadAreLogged) {
     ASSERT_TRUE(writer);
     std::thread device([&] {
         for (int i = 0; i < 5; ++i)
-            writer->logEvent({0, {}, run_, 2, QStringLiteral("operator"),
-                              QStringLiteral("voltage"), 10.0 * i, {}});
+            writer->logEvent({0,
+                              {},
+                              run_,
+                              2,
+                              QStringLiteral("operator"),
+                              QStringLiteral("voltage"),
+                              10.0 * i,
+                              {}});
     });
     device.join();
     ASSERT_TRUE(writer->flush());
@@ -183,7 +215,8 @@ TEST_F(WriterTest, StopCommitsWhatIsQueuedAndRefusesMore) {
     EXPECT_FALSE(writer->isRunning());
     EXPECT_EQ(store_.sampleCount(run_), 1000);
     EXPECT_FALSE(writer->append(run_, fullSample(3, 1000)));
-    EXPECT_FALSE(writer->logEvent({0, {}, run_, 3, QStringLiteral("a"), QStringLiteral("b"), {}, {}}));
+    EXPECT_FALSE(
+        writer->logEvent({0, {}, run_, 3, QStringLiteral("a"), QStringLiteral("b"), {}, {}}));
     EXPECT_EQ(writer->stats().dropped, 1u);
 }
 

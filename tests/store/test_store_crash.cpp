@@ -83,8 +83,8 @@ TEST(StoreCrash, KillNineLosesAtMostHalfASecondAndTheRunIsInterrupted) {
         const double elapsedS = static_cast<double>(killMs - startMs) / 1000.0;
         const double lossS = elapsedS - lastT;
         std::cout << "kill " << trial + 1 << " after " << elapsedS << " s: " << n
-                  << " samples per channel kept, newest " << lastT << " s, lost "
-                  << lossS * 1000.0 << " ms\n";
+                  << " samples per channel kept, newest " << lastT << " s, lost " << lossS * 1000.0
+                  << " ms\n";
         EXPECT_GE(lossS, -0.002);  // nothing from the future
         EXPECT_LE(lossS, 0.5);
         worstLossS = std::max(worstLossS, lossS);
@@ -92,8 +92,8 @@ TEST(StoreCrash, KillNineLosesAtMostHalfASecondAndTheRunIsInterrupted) {
         // The interrupted run can be exported and resumed.
         QString err;
         QStringList files;
-        ASSERT_TRUE(exportRunCsv(store, run, dir.filePath(QStringLiteral("r.csv")), 5, &files,
-                                 &err))
+        ASSERT_TRUE(
+            exportRunCsv(store, run, dir.filePath(QStringLiteral("r.csv")), 5, &files, &err))
             << str(err);
         EXPECT_EQ(piezo::store::test::readFile(files[0]).count("\r\n"), n + 1);
         ASSERT_TRUE(store.resumeRun(run)) << str(store.lastError());

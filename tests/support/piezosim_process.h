@@ -8,9 +8,10 @@ namespace piezo::test {
 
 class PiezosimProcess {
 public:
-    explicit PiezosimProcess(const QStringList& extraArgs = {}) {
+    /// port 0: any free port (read back from piezosim's first line).
+    explicit PiezosimProcess(const QStringList& extraArgs = {}, quint16 port = 0) {
         process_.setProgram(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezosim/piezosim"));
-        process_.setArguments(QStringList{QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--quiet")} +
+        process_.setArguments(QStringList{QStringLiteral("--port"), QString::number(port), QStringLiteral("--quiet")} +
                               extraArgs);
         process_.setProcessChannelMode(QProcess::SeparateChannels);
         process_.start();
@@ -31,6 +32,7 @@ public:
     quint16 port() const { return port_; }
     QString address() const { return QStringLiteral("tcp://127.0.0.1:%1").arg(port_); }
     QString errorOutput() { return QString::fromLocal8Bit(process_.readAllStandardError()); }
+    qint64 pid() const { return process_.processId(); }
     /// SIGKILL, as a crash or a pulled plug would end it.
     void kill() {
         if (process_.state() != QProcess::NotRunning) {

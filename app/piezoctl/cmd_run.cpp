@@ -1,0 +1,322 @@
+// piezoctl run: the paper's experiments on a device, stored as runs of a session file.
+#include "cli_device.h"
+#include "command.h"
+
+#include "experiment/procedures.h"
+#include "ident/table_io.h"
+#include "store/session_store.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSocketNotifier>
+
+#include <unistd.h>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+using namespace piezo::experiment;
+
+const char* const kUsage =
+    "usage: piezoctl run init|sweep|step|verify|identify --device ADDR --channel N [options]\n"
+    "                    [--db FILE] [--format text|json]\n"
+    "\n"
+    "  init      --samples 100 --period 0.05 [--drift-warn NM]\n"
+    "  sweep     --from 0 --to 150 --increment 0.0023 --dwell 0.01 --direction updown\n"
+    "  step      --from 0 --to 75 --max-duration 1000 [--sample 0.01]\n"
+    "  verify    --targets 17779,57220 (counts) --slope 1.3 --intercept -2634.6\n"
+    "            --settle 400 --average 5\n"
+    "  identify  init, then step (its options), then TABLE I; --margin 4\n"
+    "\n"
+    "Defaults are the paper's values (docs/experiments.md). --db defaults to a new session\n"
+    "file under the user's data folder. Ctrl-C cancels: the channel is left at 0 V in open\n"
+    "loop and the run is marked cancelled. Exit 0 done, 1 failed or cancelled, 2 bad input.\n";
+
+int sigPipe[2] = {-1, -1};
+void onSigint(int) {
+    const char c = 1;
+    [[maybe_unused]] const auto n = ::write(sigPipe[1], &c, 1);  // async-signal-safe
+}
+
+// One option value as a finite number, or an error naming it.
+bool number(const QCommandLineParser& p, const QString& name, double* out, QString* error) {
+    if (!p.isSet(name))
+        return true;
+    bool ok = false;
+    const double v = p.value(name).toDouble(&ok);
+    if (!ok || !std::isfinite(v)) {
+        *error = QStringLiteral("--%1 must be a number, not '%2'").arg(name, p.value(name));
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+QString progressLine(double fraction, double eta, const QString& message, bool tty) {
+    const int width = 30;
+    const int filled = static_cast<int>(fraction * width + 0.5);
+    const QString etaText = eta >= 0 ? QStringLiteral(" ETA %1 s").arg(eta, 0, 'f', 0) : QString();
+    if (!tty)
+        return QStringLiteral("%1% %2%3\n").arg(fraction * 100, 0, 'f', 0).arg(message, etaText);
+    return QStringLiteral("\r[%1%2] %3% %4%5\x1b[K")
+        .arg(QString(filled, QLatin1Char('#')), QString(width - filled, QLatin1Char('-')))
+        .arg(fraction * 100, 3, 'f', 0)
+        .arg(message, etaText);
+}
+
+QString resultText(const QString& kind, const QJsonObject& r, IdentifyExperiment* identify) {
+    if (kind == QLatin1String("identify") && identify && identify->table())
+        return QString::fromStdString(piezo::ident::tableToText(*identify->table()));
+    if (kind == QLatin1String("init"))
+        return QStringLiteral(
+                   "zero position %1 nm (%2 counts), std %3 nm, drift %4 nm/s (%5 nm)%6\n")
+            .arg(r["zero_nm"].toDouble(), 0, 'f', 3)
+            .arg(r["zero_counts"].toDouble(), 0, 'f', 2)
+            .arg(r["std_nm"].toDouble(), 0, 'f', 3)
+            .arg(r["drift_nm_per_s"].toDouble(), 0, 'f', 4)
+            .arg(r["drift_nm"].toDouble(), 0, 'f', 2)
+            .arg(r["drift_warning"].toBool() ? QStringLiteral("  WARNING: drift") : QString());
+    if (kind == QLatin1String("sweep"))
+        return QStringLiteral(
+                   "%1 levels; y = %2 u %3 %4 (counts vs DAC code), R^2 %5; hysteresis %6% of "
+                   "range\n")
+            .arg(r["levels"].toInt())
+            .arg(r["slope"].toDouble(), 0, 'g', 6)
+            .arg(r["intercept"].toDouble() < 0 ? "-" : "+")
+            .arg(std::abs(r["intercept"].toDouble()), 0, 'f', 1)
+            .arg(r["fit"].toObject()["r_squared"].toDouble(), 0, 'f', 6)
+            .arg(r["hysteresis_percent"].toDouble(), 0, 'f', 2);
+    if (kind == QLatin1String("step"))
+        return QStringLiteral(
+                   "%1 samples at %2 s, %3; %4 -> %5 counts, static gain %6 counts/code\n")
+            .arg(r["samples"].toInt())
+            .arg(r["ts"].toDouble())
+            .arg(r["settled"].toBool() ? QStringLiteral("settled") : QStringLiteral("NOT settled"))
+            .arg(r["y0_counts"].toDouble(), 0, 'f', 1)
+            .arg(r["y1_counts"].toDouble(), 0, 'f', 1)
+            .arg(r["static_gain"].toDouble(), 0, 'f', 4);
+    QString out;
+    for (const auto& v : r["points"].toArray()) {
+        const auto o = v.toObject();
+        out += QStringLiteral("target %1 counts  input %2  measured %3  error %4 (%5% of range)\n")
+                   .arg(o["target_counts"].toDouble(), 0, 'f', 1)
+                   .arg(o["input_code"].toDouble(), 0, 'f', 1)
+                   .arg(o["measured_counts"].toDouble(), 0, 'f', 1)
+                   .arg(o["error_counts"].toDouble(), 0, 'f', 1)
+                   .arg(o["error_percent_of_range"].toDouble(), 0, 'f', 3);
+    }
+    return out;
+}
+
+int runRun(const QStringList& args, piezoctl::CommandIo& io) {
+    QCommandLineParser parser;
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    const QStringList valued{"device", "channel",    "db",           "format",  "samples",
+                             "period", "drift-warn", "from",         "to",      "increment",
+                             "dwell",  "direction",  "max-duration", "sample",  "targets",
+                             "slope",  "intercept",  "settle",       "average", "margin"};
+    for (const auto& name : valued)
+        parser.addOption(QCommandLineOption(name, {}, QStringLiteral("value")));
+    parser.addOption(QCommandLineOption(QStringList{"help", "h"}));
+    if (!parser.parse(QStringList{QStringLiteral("piezoctl run")} + args)) {
+        io.err << "piezoctl run: " << parser.errorText() << "\n";
+        return 2;
+    }
+    if (parser.isSet("help")) {
+        io.out << kUsage;
+        return 0;
+    }
+    const QStringList pos = parser.positionalArguments();
+    const QStringList kinds{"init", "sweep", "step", "verify", "identify"};
+    if (pos.size() != 1 || !kinds.contains(pos.first())) {
+        io.err << "piezoctl run: name one experiment: init, sweep, step, verify or identify (see "
+                  "--help)\n";
+        return 2;
+    }
+    const QString kind = pos.first();
+    auto bad = [&io](const QString& why) {
+        io.err << "piezoctl run: " << why << "\n";
+        return 2;
+    };
+    if (!parser.isSet("device"))
+        return bad(QStringLiteral("--device ADDR is required"));
+    QString error;
+    if (!piezo::link::DeviceAddress::parse(parser.value("device"), &error))
+        return bad(QStringLiteral("--device: %1").arg(error));
+    bool ok = false;
+    const int channel = parser.isSet("channel") ? parser.value("channel").toInt(&ok) : 1;
+    if (parser.isSet("channel") && !ok)
+        return bad(QStringLiteral("--channel must be a whole number 1..12"));
+    const QString format = parser.isSet("format") ? parser.value("format") : QStringLiteral("text");
+    if (format != QLatin1String("text") && format != QLatin1String("json"))
+        return bad(QStringLiteral("--format must be text or json, not '%1'").arg(format));
+
+    InitParams ip;
+    StepParams sp;
+    SweepParams wp;
+    VerifyParams vp;
+    IdentifyParams idp;
+    double samples = ip.samples;
+    bool numbersOk = number(parser, "samples", &samples, &error) &&
+                     number(parser, "period", &ip.periodS, &error) &&
+                     number(parser, "drift-warn", &ip.driftWarnNm, &error);
+    ip.samples = static_cast<int>(samples);
+    if (kind == QLatin1String("sweep")) {
+        numbersOk = numbersOk && number(parser, "from", &wp.fromV, &error) &&
+                    number(parser, "to", &wp.toV, &error) &&
+                    number(parser, "increment", &wp.incrementV, &error) &&
+                    number(parser, "dwell", &wp.dwellS, &error);
+        if (parser.isSet("direction"))
+            wp.direction = parser.value("direction");
+    } else {
+        numbersOk = numbersOk && number(parser, "from", &sp.u0, &error) &&
+                    number(parser, "to", &sp.u1, &error) &&
+                    number(parser, "max-duration", &sp.maxDurationS, &error) &&
+                    number(parser, "sample", &sp.sampleS, &error);
+    }
+    numbersOk = numbersOk && number(parser, "slope", &vp.slope, &error) &&
+                number(parser, "intercept", &vp.intercept, &error) &&
+                number(parser, "settle", &vp.settleS, &error) &&
+                number(parser, "average", &vp.averageS, &error) &&
+                number(parser, "margin", &idp.table.marginPercent, &error);
+    if (!numbersOk)
+        return bad(error);
+    if (parser.isSet("targets")) {
+        vp.targetsCounts.clear();
+        for (const auto& t : parser.value("targets").split(QLatin1Char(','))) {
+            const double v = t.toDouble(&ok);
+            if (!ok || !std::isfinite(v))
+                return bad(QStringLiteral("--targets: '%1' is not a number").arg(t));
+            vp.targetsCounts.push_back(v);
+        }
+    }
+    idp.init = ip;
+    idp.step = sp;
+
+    // Validation before the device is even opened: nothing can move on bad input.
+    std::unique_ptr<piezo::device::DeviceClient> client;
+    auto build = [&](piezo::device::DeviceClient& c) -> std::unique_ptr<Experiment> {
+        if (kind == QLatin1String("init"))
+            return std::make_unique<InitExperiment>(c, channel, ip);
+        if (kind == QLatin1String("step"))
+            return std::make_unique<StepExperiment>(c, channel, sp);
+        if (kind == QLatin1String("sweep"))
+            return std::make_unique<SweepExperiment>(c, channel, wp);
+        if (kind == QLatin1String("verify"))
+            return std::make_unique<VerifyExperiment>(c, channel, vp);
+        return std::make_unique<IdentifyExperiment>(c, channel, idp);
+    };
+    {
+        piezo::device::DeviceClient unconnected;
+        const QString invalid = build(unconnected)->validate();
+        if (!invalid.isEmpty())
+            return bad(invalid);
+    }
+
+    piezo::store::SessionStore store;
+    const QString dbPath =
+        parser.isSet("db") ? parser.value("db") : piezo::store::SessionStore::defaultPath();
+    if (!store.open(dbPath)) {
+        io.err << "piezoctl run: " << store.lastError() << "\n";
+        return 2;
+    }
+    auto writer = store.createWriter();
+    if (!writer) {
+        io.err << "piezoctl run: " << store.lastError() << "\n";
+        return 1;
+    }
+
+    client = piezoctl::connectDevice(parser.value("device"), io);
+    if (!client)
+        return 1;
+    auto experiment = build(*client);
+    experiment->attachStore(&store, writer.get());
+
+    const bool tty = ::isatty(STDERR_FILENO) != 0;
+    QEventLoop loop;
+    int rc = 0;
+    // A bar redrawn at most 10 times a second; plain lines only when the whole percent
+    // changes, so a log file gets at most 101 of them.
+    QElapsedTimer sinceDraw;
+    sinceDraw.start();
+    int lastPercent = -1;
+    QObject::connect(
+        experiment.get(), &Experiment::progress, &loop,
+        [&io, tty, &sinceDraw, &lastPercent](double f, double eta, const QString& m) {
+            const int percent = static_cast<int>(f * 100);
+            if (tty ? sinceDraw.elapsed() < 100 && percent < 100 : percent == lastPercent)
+                return;
+            sinceDraw.restart();
+            lastPercent = percent;
+            io.err << progressLine(f, eta, m, tty);
+            io.err.flush();
+        });
+    QObject::connect(experiment.get(), &Experiment::finished, &loop,
+                     [&](const QJsonObject&) { loop.quit(); });
+    QObject::connect(experiment.get(), &Experiment::failed, &loop, [&](const QString&) {
+        rc = 1;
+        loop.quit();
+    });
+    QObject::connect(client.get(), &piezo::device::DeviceClient::stateChanged, &loop,
+                     [&](piezo::device::DeviceClient::State s) {
+                         if (s == piezo::device::DeviceClient::State::Disconnected)
+                             experiment->cancel();
+                     });
+
+    // Ctrl-C through a self-pipe: the handler only writes a byte; the event loop cancels.
+    std::unique_ptr<QSocketNotifier> sigNotifier;
+    if (::pipe(sigPipe) == 0) {
+        sigNotifier = std::make_unique<QSocketNotifier>(sigPipe[0], QSocketNotifier::Read);
+        QObject::connect(sigNotifier.get(), &QSocketNotifier::activated, &loop, [&] {
+            char c;
+            [[maybe_unused]] const auto n = ::read(sigPipe[0], &c, 1);
+            io.err << (tty ? "\n" : "") << "piezoctl run: cancelling (the channel goes to 0 V)\n";
+            io.err.flush();
+            experiment->cancel();
+        });
+        std::signal(SIGINT, onSigint);
+        std::signal(SIGTERM, onSigint);
+    }
+    if (!experiment->start()) {
+        io.err << "piezoctl run: " << experiment->failureReason() << "\n";
+        return 2;
+    }
+    if (experiment->status() == Status::Running)
+        loop.exec();
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (tty)
+        io.err << "\n";
+    for (const auto& w : experiment->warnings())
+        io.err << "warning: " << w << "\n";
+    if (experiment->status() != Status::Completed) {
+        io.err << "piezoctl run: " << kind << " " << statusName(experiment->status()) << ": "
+               << experiment->failureReason() << " (run " << experiment->runId() << " in " << dbPath
+               << ")\n";
+        return 1;
+    }
+    const QJsonObject& result = experiment->result();
+    if (format == QLatin1String("json")) {
+        auto* identify = dynamic_cast<IdentifyExperiment*>(experiment.get());
+        if (identify && identify->table())  // byte for byte what `piezoctl identify` writes
+            io.out << QString::fromUtf8(piezo::ident::tableToJsonText(*identify->table()));
+        else
+            io.out << QString::fromUtf8(QJsonDocument(result).toJson());
+    } else {
+        io.out << resultText(kind, result, dynamic_cast<IdentifyExperiment*>(experiment.get()));
+        io.out << "run " << experiment->runId() << " stored in " << dbPath << "\n";
+    }
+    return rc;
+}
+
+const piezoctl::CommandRegistrar reg{
+    "run", "run an experiment (init, sweep, step, verify, identify)", runRun};
+
+}  // namespace

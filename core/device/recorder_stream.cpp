@@ -1,0 +1,139 @@
+#include "device/recorder_stream.h"
+
+#include <cstring>
+
+namespace piezo::device {
+
+namespace {
+constexpr int kHeaderBytes = 16;
+constexpr int kRecordBytes = 24;
+
+template <typename T>
+T read(const char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));  // little-endian on the wire and on the hosts we build for
+    return v;
+}
+}  // namespace
+
+bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts, double nmPerCount,
+                         std::vector<Record>& out, std::uint64_t* firstSequence, std::uint32_t* lost) {
+    if (block.size() < kHeaderBytes) return false;
+    const char* p = block.constData();
+    const auto first = read<std::uint64_t>(p);
+    const auto count = read<std::uint32_t>(p + 8);
+    const auto lostNow = read<std::uint32_t>(p + 12);
+    if (block.size() != kHeaderBytes + static_cast<qsizetype>(count) * kRecordBytes) return false;
+    if (firstSequence) *firstSequence = first;
+    if (lost) *lost = lostNow;
+    out.reserve(out.size() + count);
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const char* r = p + kHeaderBytes + static_cast<qsizetype>(i) * kRecordBytes;
+        Record rec;
+        rec.tick = read<std::uint64_t>(r);
+        rec.t = static_cast<double>(rec.tick) / servoRateHz;
+        rec.volts = read<float>(r + 8);
+        rec.dacCode = read<std::uint16_t>(r + 12);
+        rec.counts = read<std::int32_t>(r + 14);
+        rec.setpointCounts = read<float>(r + 18);
+        rec.mode = read<std::uint8_t>(r + 22);
+        rec.positionNm = (rec.counts - offsetCounts) * nmPerCount;
+        out.push_back(rec);
+    }
+    return true;
+}
+
+RecorderStream::RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent)
+    : QObject(parent), client_(client), channels_(std::move(channels)), decimation_(decimation) {
+    timer_.setInterval(20);
+    connect(&timer_, &QTimer::timeout, this, &RecorderStream::pull);
+}
+
+RecorderStream::~RecorderStream() { stop(); }
+
+quint64 RecorderStream::lost(int channel) const {
+    const auto it = state_.find(channel);
+    return it == state_.end() ? 0 : it->second.lost;
+}
+
+quint64 RecorderStream::received(int channel) const {
+    const auto it = state_.find(channel);
+    return it == state_.end() ? 0 : it->second.received;
+}
+
+void RecorderStream::fail(const QString& reason) {
+    stop();
+    Q_EMIT failed(reason);
+}
+
+void RecorderStream::start() {
+    stop();
+    state_.clear();
+    for (int ch : channels_) state_[ch];
+    const int gen = ++generation_;
+    running_ = true;
+    client_.write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation_), [this, gen](const Reply& r) {
+        if (gen != generation_) return;
+        if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
+    });
+    client_.query(QStringLiteral("SYST:RATE?"), [this, gen](const Reply& r) {
+        if (gen != generation_ || !running_) return;
+        bool ok = false;
+        const double rate = r.text.toDouble(&ok);
+        if (!r.ok || !ok || rate <= 0) return fail(tr("cannot read the servo rate: %1").arg(r.error));
+        rateHz_ = rate;
+    });
+    // Calibrations, then the first pull: replies arrive in order, so the last callback
+    // runs after every earlier one.
+    for (int i = 0; i < channels_.size(); ++i) {
+        const int ch = channels_[i];
+        const bool last = i + 1 == channels_.size();
+        client_.query(QStringLiteral("CAL%1:OFFS?;SCAL?").arg(ch), [this, gen, ch, last](const Reply& r) {
+            if (gen != generation_ || !running_) return;
+            const QStringList parts = r.text.split(QLatin1Char(';'));
+            bool ok1 = false, ok2 = false;
+            if (parts.size() == 2) {
+                state_[ch].offsetCounts = parts[0].toDouble(&ok1);
+                state_[ch].nmPerCount = parts[1].toDouble(&ok2);
+            }
+            if (!r.ok || !ok1 || !ok2) return fail(tr("cannot read channel %1's calibration").arg(ch));
+            if (last) {
+                timer_.start();
+                Q_EMIT started();
+            }
+        });
+    }
+}
+
+void RecorderStream::stop() {
+    running_ = false;
+    timer_.stop();
+    ++generation_;
+}
+
+void RecorderStream::pull() {
+    const int gen = generation_;
+    for (int ch : channels_) {
+        ChannelState& st = state_[ch];
+        if (st.inFlight) continue;
+        st.inFlight = true;
+        client_.query(QStringLiteral("REC%1:DATA?").arg(ch), [this, gen, ch](const Reply& r) {
+            if (gen != generation_) return;
+            ChannelState& st = state_[ch];
+            st.inFlight = false;
+            if (!r.ok) return fail(tr("recorder read of channel %1 failed: %2").arg(ch).arg(r.error));
+            std::vector<Record> batch;
+            std::uint32_t lostNow = 0;
+            if (!decodeRecorderBlock(r.block, rateHz_, st.offsetCounts, st.nmPerCount, batch, nullptr, &lostNow))
+                return fail(tr("malformed recorder block from channel %1").arg(ch));
+            if (lostNow) {
+                st.lost += lostNow;
+                Q_EMIT gap(ch, lostNow);
+            }
+            st.received += batch.size();
+            if (!batch.empty()) Q_EMIT records(ch, batch);
+        });
+    }
+}
+
+}  // namespace piezo::device

@@ -1,0 +1,76 @@
+#pragma once
+// Streams the device recorder to the host: pulls REC<n>:DATA? blocks for a set of
+// channels every ~20 ms (one pull in flight per channel, so a slow link lowers the pull
+// rate instead of queueing), decodes the 24-byte records of docs/protocol.md, converts
+// counts to nm with the channel's calibration read from the device, and reports any
+// records the device lost as a gap - never silently.
+#include "device/device_client.h"
+
+#include <QList>
+#include <QObject>
+#include <QTimer>
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace piezo::device {
+
+struct Record {
+    std::uint64_t tick = 0;
+    double t = 0;            ///< device time, s
+    double volts = 0;
+    int dacCode = 0;
+    int counts = 0;
+    double positionNm = 0;
+    double setpointCounts = 0;
+    int mode = 0;            ///< 0 open loop, 1 closed loop
+};
+
+/// Decodes one REC<n>:DATA? block payload; false when it is malformed.
+bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts, double nmPerCount,
+                         std::vector<Record>& out, std::uint64_t* firstSequence, std::uint32_t* lost);
+
+class RecorderStream : public QObject {
+    Q_OBJECT
+public:
+    RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent = nullptr);
+    ~RecorderStream() override;
+
+    /// Configures REC:DEC and REC:STAT ON, reads the servo rate and calibrations, then pulls.
+    void start();
+    /// Stops pulling (the device keeps recording for other readers).
+    void stop();
+    bool running() const { return running_; }
+    quint64 lost(int channel) const;
+    quint64 received(int channel) const;
+    void setPullIntervalMs(int ms) { timer_.setInterval(ms); }
+
+Q_SIGNALS:
+    void started();
+    void records(int channel, const std::vector<piezo::device::Record>& batch);
+    void gap(int channel, quint64 lostRecords);
+    void failed(const QString& reason);
+
+private:
+    struct ChannelState {
+        double offsetCounts = 0;
+        double nmPerCount = 1;
+        bool inFlight = false;
+        quint64 lost = 0;
+        quint64 received = 0;
+    };
+    void pull();
+    void fail(const QString& reason);
+
+    DeviceClient& client_;
+    QList<int> channels_;
+    int decimation_;
+    double rateHz_ = 1000;
+    std::map<int, ChannelState> state_;
+    QTimer timer_;
+    bool running_ = false;
+    int generation_ = 0;  // invalidates callbacks of an earlier start()
+};
+
+}  // namespace piezo::device

@@ -1,0 +1,6 @@
+target_sources(piezocore PRIVATE
+    experiment.h experiment.cpp
+    procedures.h
+    init_step.cpp
+    sweep_verify.cpp
+    identify.cpp)

@@ -1,0 +1,120 @@
+// Identification run: initialization -> step test -> the paper's TABLE I -> the
+// recommended model. The table is computed on a worker thread so the event loop (the
+// GUI, the recorder, Ctrl-C) keeps running during the fit.
+#include "experiment/procedures.h"
+#include "ident/table_io.h"
+
+#include <QCoreApplication>
+#include <QPointer>
+
+#include <thread>
+
+namespace piezo::experiment {
+
+IdentifyExperiment::IdentifyExperiment(device::DeviceClient& client, int channel, IdentifyParams p,
+                                       QObject* parent)
+    : Experiment(client, channel, parent), p_(std::move(p)) {}
+
+IdentifyExperiment::~IdentifyExperiment() {
+    *cancelTable_ = true;
+}
+
+QJsonObject IdentifyExperiment::parameters() const {
+    InitExperiment i(client_, channel_, p_.init);
+    StepExperiment s(client_, channel_, p_.step);
+    return {{"channel", channel_},
+            {"init", i.parameters()},
+            {"step", s.parameters()},
+            {"margin_percent", p_.table.marginPercent}};
+}
+
+QString IdentifyExperiment::validateParameters() const {
+    InitExperiment i(client_, channel_, p_.init);
+    if (QString e = i.validate(); !e.isEmpty())
+        return e;
+    StepExperiment s(client_, channel_, p_.step);
+    return s.validate();
+}
+
+// A child's progress maps into [from, to] of the whole; its samples become this run's.
+template <typename E>
+void IdentifyExperiment::adopt(E* child, double from, double to) {
+    connect(child, &Experiment::progress, this,
+            [this, from, to](double f, double, const QString& m) {
+                reportProgress(from + f * (to - from), m);
+            });
+    connect(child, &Experiment::recorded, this, &Experiment::recorded);
+    connect(child, &Experiment::failed, this, [this](const QString& reason) { fail(reason); });
+}
+
+void IdentifyExperiment::begin() {
+    init_ = std::make_unique<InitExperiment>(client_, channel_, p_.init);
+    adopt(init_.get(), 0.0, 0.05);
+    connect(init_.get(), &Experiment::finished, this, [this](const QJsonObject& r) {
+        initResult_ = r;
+        for (const auto& w : init_->warnings())
+            addWarning(w);
+        runStep();
+    });
+    init_->start();
+}
+
+void IdentifyExperiment::runStep() {
+    step_ = std::make_unique<StepExperiment>(client_, channel_, p_.step);
+    adopt(step_.get(), 0.05, 0.9);
+    connect(step_.get(), &Experiment::finished, this, [this](const QJsonObject& r) {
+        stepResult_ = r;
+        for (const auto& w : step_->warnings())
+            addWarning(w);
+        runTable();
+    });
+    step_->start();
+}
+
+void IdentifyExperiment::runTable() {
+    reportProgress(
+        0.9, tr("identification: fitting %1 structures").arg(ident::paperStructures().size()));
+    ident::TableOptions options = p_.table;
+    // A fresh flag per table: a worker still finishing a cancelled table keeps its own.
+    cancelTable_ = std::make_shared<std::atomic<bool>>(false);
+    options.estimation.cancel = cancelTable_.get();
+    const ident::IdentData data = step_->data();
+    QPointer<IdentifyExperiment> self(this);
+    // Detached: the worker only touches copies and the cancel flag, which the destructor
+    // raises; the result comes back through the event loop if this still exists.
+    std::thread([self, data, options, flag = cancelTable_] {
+        std::optional<ident::ModelTable> table;
+        QString error;
+        try {
+            table = ident::identifyTable(data, ident::paperStructures(), options);
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        (void)flag;
+        QMetaObject::invokeMethod(
+            QCoreApplication::instance(),
+            [self, table = std::move(table), error] {
+                if (!self || !self->active())
+                    return;
+                if (!table)
+                    return self->fail(tr("identification: %1").arg(error));
+                if (table->cancelled)
+                    return;
+                self->table_ = table;
+                self->complete({{"init", self->initResult_},
+                                {"step", self->stepResult_},
+                                {"table", ident::tableToJson(*table)}});
+            },
+            Qt::QueuedConnection);
+    }).detach();
+}
+
+void IdentifyExperiment::onStopped() {
+    *cancelTable_ = true;
+    if (init_)
+        init_->cancel();
+    if (step_)
+        step_->cancel();
+}
+
+}  // namespace piezo::experiment

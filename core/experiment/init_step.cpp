@@ -1,0 +1,228 @@
+// Initialization and step test (paper section II): both read the device recorder.
+#include "experiment/procedures.h"
+
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace piezo::experiment {
+
+namespace {
+bool finite(double v) {
+    return std::isfinite(v);
+}
+QString volts(double v) {
+    return QString::number(v, 'g', 10);
+}
+}  // namespace
+
+// --- Initialization ---------------------------------------------------------------------
+
+QJsonObject InitExperiment::parameters() const {
+    return {{"channel", channel_},
+            {"samples", p_.samples},
+            {"period_s", p_.periodS},
+            {"drift_warn_nm", p_.driftWarnNm}};
+}
+
+QString InitExperiment::validateParameters() const {
+    if (p_.samples < 2 || p_.samples > 100000)
+        return tr("samples must be 2..100000, not %1").arg(p_.samples);
+    if (!finite(p_.periodS) || p_.periodS < 0.001 || p_.periodS > 60)
+        return tr("period must be 0.001..60 s, not %1").arg(p_.periodS);
+    if (!finite(p_.driftWarnNm) || p_.driftWarnNm < 0)
+        return tr("drift warning threshold must be >= 0 nm, not %1").arg(p_.driftWarnNm);
+    return {};
+}
+
+void InitExperiment::begin() {
+    data_.clear();
+    // The recorder samples on device ticks, so "every 50 ms" holds at any simulation
+    // speed and over any link latency, which host-side polling could not promise.
+    const int decimation = std::max(1, static_cast<int>(std::lround(p_.periodS * servoRateHz_)));
+    query(QStringLiteral("SYST:TICK?"), tr("reading the device time"),
+          [this, decimation](const QString& text) {
+              const quint64 from = text.toULongLong();
+              startRecorder(decimation, from, [this](const std::vector<device::Record>& batch) {
+                  for (const auto& r : batch)
+                      if (static_cast<int>(data_.size()) < p_.samples)
+                          data_.push_back(r);
+                  reportProgress(
+                      static_cast<double>(data_.size()) / p_.samples,
+                      tr("initialization: %1/%2 samples").arg(data_.size()).arg(p_.samples));
+                  if (static_cast<int>(data_.size()) >= p_.samples)
+                      finish();
+              });
+          });
+}
+
+void InitExperiment::finish() {
+    const double n = static_cast<double>(data_.size());
+    double mean = 0, meanCounts = 0, meanT = 0;
+    for (const auto& r : data_) {
+        mean += r.positionNm;
+        meanCounts += r.counts;
+        meanT += r.t;
+    }
+    mean /= n;
+    meanCounts /= n;
+    meanT /= n;
+    double var = 0, sxy = 0, sxx = 0;
+    for (const auto& r : data_) {
+        var += (r.positionNm - mean) * (r.positionNm - mean);
+        sxy += (r.t - meanT) * (r.positionNm - mean);
+        sxx += (r.t - meanT) * (r.t - meanT);
+    }
+    const double stdNm = std::sqrt(var / (n - 1));
+    const double drift = sxx > 0 ? sxy / sxx : 0.0;  // least-squares slope, nm/s
+    const double duration = data_.back().t - data_.front().t;
+    const bool warn = std::abs(drift * duration) > p_.driftWarnNm;
+    if (warn)
+        addWarning(tr("drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest")
+                       .arg(drift * duration, 0, 'f', 2)
+                       .arg(duration, 0, 'f', 2)
+                       .arg(p_.driftWarnNm));
+    complete({{"zero_nm", mean},
+              {"zero_counts", meanCounts},
+              {"std_nm", stdNm},
+              {"drift_nm_per_s", drift},
+              {"drift_nm", drift * duration},
+              {"drift_warning", warn},
+              {"samples", static_cast<int>(data_.size())},
+              {"duration_s", duration}});
+}
+
+// --- Step test --------------------------------------------------------------------------
+
+QJsonObject StepExperiment::parameters() const {
+    return {
+        {"channel", channel_},    {"from_v", p_.u0},           {"to_v", p_.u1},
+        {"sample_s", p_.sampleS}, {"pre_step_s", p_.preStepS}, {"max_duration_s", p_.maxDurationS},
+        {"window_s", p_.windowS}, {"hold_s", p_.holdS},        {"band", p_.band}};
+}
+
+QString StepExperiment::validateParameters() const {
+    for (auto [name, v] : {std::pair{"from", p_.u0}, std::pair{"to", p_.u1}})
+        if (!finite(v) || v < 0 || v > kFullScaleVolts)
+            return tr("--%1 must be 0..150 V, not %2").arg(QLatin1String(name), volts(v));
+    if (std::abs(p_.u1 - p_.u0) < kVoltsPerCode)
+        return tr("the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)")
+            .arg(volts(p_.u0), volts(p_.u1));
+    if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
+        return tr("sample period must be 0.001..10 s, not %1").arg(p_.sampleS);
+    if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1000)
+        return tr("pre-step time must be 0..1000 s, not %1").arg(p_.preStepS);
+    if (!finite(p_.maxDurationS) || p_.maxDurationS <= p_.preStepS || p_.maxDurationS > 1e5)
+        return tr("--max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, "
+                  "not %2")
+            .arg(p_.preStepS)
+            .arg(p_.maxDurationS);
+    if (!finite(p_.windowS) || p_.windowS < p_.sampleS)
+        return tr("settling window must be at least one sample");
+    if (!finite(p_.holdS) || p_.holdS < 0)
+        return tr("settling hold must be >= 0 s");
+    if (!finite(p_.band) || p_.band <= 0 || p_.band >= 1)
+        return tr("settling band must be in (0, 1)");
+    return {};
+}
+
+void StepExperiment::begin() {
+    u_.clear();
+    y_.clear();
+    t0_ = -1;
+    settled_ = finishing_ = false;
+    const int decimation = std::max(1, static_cast<int>(std::lround(p_.sampleS * servoRateHz_)));
+    const QString seq = QStringLiteral("SEQ%1:STEP %2,%3,%4,%5;:SYST:TICK?;:SYST:ERR?")
+                            .arg(channel_)
+                            .arg(volts(p_.u0), volts(p_.u1), volts(p_.preStepS),
+                                 volts(p_.maxDurationS - p_.preStepS));
+    // The recorder's decimation is set before the sequence starts, and the sequence's first
+    // tick is read in the same line that starts it: the record begins exactly at u0.
+    write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation), tr("configuring the recorder"),
+          [this, seq, decimation] {
+              query(seq, tr("starting the step sequence"), [this, decimation](const QString& text) {
+                  const qsizetype sep = text.indexOf(QLatin1Char(';'));
+                  const QString error = sep < 0 ? text : text.mid(sep + 1);
+                  if (!error.startsWith(QLatin1String("0,")))
+                      return fail(tr("the device refused the step: %1").arg(error));
+                  const quint64 tick = text.left(sep).toULongLong();
+                  t0_ = static_cast<double>(tick) / servoRateHz_;
+                  stepTime_ = t0_ + p_.preStepS;
+                  startRecorder(decimation, tick,
+                                [this](const std::vector<device::Record>& b) { onRecords(b); });
+              });
+          });
+}
+
+void StepExperiment::onRecords(const std::vector<device::Record>& batch) {
+    if (finishing_)
+        return;
+    for (const auto& r : batch) {
+        u_.push_back(r.dacCode);
+        y_.push_back(r.counts);
+    }
+    const double t = batch.back().t - t0_;
+    reportProgress(t / p_.maxDurationS,
+                   tr("step test: %1 s of at most %2 s").arg(t, 0, 'f', 1).arg(p_.maxDurationS));
+    if (steady()) {
+        settled_ = true;
+        finish();
+    } else if (t >= p_.maxDurationS - p_.sampleS) {
+        addWarning(tr("no steady state within %1 s; the record ends there").arg(p_.maxDurationS));
+        finish();
+    }
+}
+
+// Moving averages over `window` ending at every sample of the last `hold` seconds must
+// all lie within band x step of each other. A single-window test would declare the
+// overshoot peak of eq. (1) (zero slope) steady; the hold requires the band to last.
+bool StepExperiment::steady() const {
+    const int n = static_cast<int>(y_.size());
+    const int w = std::max(1, static_cast<int>(std::lround(p_.windowS / p_.sampleS)));
+    const int h = static_cast<int>(std::lround(p_.holdS / p_.sampleS));
+    const int pre = static_cast<int>(std::lround(p_.preStepS / p_.sampleS));
+    if (n < pre + w + h + 1 || pre < 1)
+        return false;
+    std::vector<double> prefix(n + 1, 0.0);
+    for (int i = 0; i < n; ++i)
+        prefix[i + 1] = prefix[i] + y_[i];
+    const double before = prefix[pre] / pre;
+    const double now = (prefix[n] - prefix[n - w]) / w;
+    const double step = std::abs(now - before);
+    if (step <= 0)
+        return false;
+    double lo = now, hi = now;
+    for (int end = n - h; end <= n; ++end) {
+        const double m = (prefix[end] - prefix[end - w]) / w;
+        lo = std::min(lo, m);
+        hi = std::max(hi, m);
+    }
+    return hi - lo <= p_.band * step;
+}
+
+void StepExperiment::finish() {
+    finishing_ = true;
+    const auto n = static_cast<Eigen::Index>(y_.size());
+    data_.u = Eigen::Map<const Eigen::VectorXd>(u_.data(), n);
+    data_.y = Eigen::Map<const Eigen::VectorXd>(y_.data(), n);
+    data_.ts = p_.sampleS;
+    const int pre = std::max(1, static_cast<int>(std::lround(p_.preStepS / p_.sampleS)));
+    const int w = std::min<int>(
+        static_cast<int>(n), std::max(1, static_cast<int>(std::lround(p_.windowS / p_.sampleS))));
+    const double before = data_.y.head(std::min<Eigen::Index>(pre, n)).mean();
+    const double after = data_.y.tail(w).mean();
+    const double du = data_.u(n - 1) - data_.u(0);
+    complete({{"samples", static_cast<int>(n)},
+              {"ts", p_.sampleS},
+              {"duration_s", static_cast<double>(n) * p_.sampleS},
+              {"settled", settled_},
+              {"u0_code", data_.u(0)},
+              {"u1_code", data_.u(n - 1)},
+              {"y0_counts", before},
+              {"y1_counts", after},
+              {"static_gain", du != 0 ? (after - before) / du : 0.0}});
+}
+
+}  // namespace piezo::experiment

@@ -1,0 +1,214 @@
+#pragma once
+// The experiments of the paper (section II) and its verification and control tests
+// (section IV), each an Experiment (experiment.h). Every default is the paper's value or,
+// where the paper gives none, says so in docs/experiments.md.
+#include "control/open_loop_inverse.h"
+#include "experiment/experiment.h"
+#include "ident/estimator.h"
+#include "ident/model_table.h"
+#include "ident/static_fit.h"
+
+#include <QTimer>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+
+namespace piezo::experiment {
+
+// Initialization: 0 V, read every 50 ms, 100 times; the mean is the zero position.
+struct InitParams {
+    int samples = 100;
+    double periodS = 0.05;
+    double driftWarnNm = 5.0;  // |drift x duration| above this warns (the paper gives none)
+};
+
+// Initialization of one channel (paper: "0 V, sample every 50 ms, 100 times, average").
+class InitExperiment final : public Experiment {
+    Q_OBJECT
+public:
+    InitExperiment(device::DeviceClient& client, int channel, InitParams p = {},
+                   QObject* parent = nullptr)
+        : Experiment(client, channel, parent), p_(p) {}
+    QString kind() const override { return QStringLiteral("init"); }
+    QJsonObject parameters() const override;
+
+protected:
+    QString validateParameters() const override;
+    void begin() override;
+
+private:
+    void finish();
+    InitParams p_;
+    std::vector<device::Record> data_;
+};
+
+// Step test: u0 -> u1 by SEQ:STEP, one record every 10 ms, until steady or maxDuration.
+struct StepParams {
+    double u0 = 0.0;        // V
+    double u1 = 75.0;       // V (the paper gives no level: half the range)
+    double sampleS = 0.01;  // the paper's 10 ms
+    double preStepS = 1.0;  // u0 before the step, for the offset
+    double maxDurationS = 1000.0;
+    // Settling detector: the moving average over `windowS` stays within `band` of the
+    // step (fraction) for `holdS`.
+    double windowS = 10.0;
+    double holdS = 100.0;
+    double band = 0.02;
+};
+
+// Step response of one channel; its result carries the IdentData of the record.
+class StepExperiment final : public Experiment {
+    Q_OBJECT
+public:
+    StepExperiment(device::DeviceClient& client, int channel, StepParams p = {},
+                   QObject* parent = nullptr)
+        : Experiment(client, channel, parent), p_(p) {}
+    QString kind() const override { return QStringLiteral("step"); }
+    QJsonObject parameters() const override;
+    // u in DAC codes, y in sensor counts, ts = sampleS: the paper's units.
+    const ident::IdentData& data() const { return data_; }
+    bool settled() const { return settled_; }
+
+protected:
+    QString validateParameters() const override;
+    void begin() override;
+
+private:
+    void onRecords(const std::vector<device::Record>& batch);
+    bool steady() const;
+    void finish();
+    StepParams p_;
+    ident::IdentData data_;
+    std::vector<double> u_, y_;
+    double stepTime_ = 0, t0_ = -1;
+    bool settled_ = false;
+    bool finishing_ = false;
+};
+
+// Steady-state sweep: a staircase run by the device (SEQ:STAIR), read back per level.
+struct SweepParams {
+    double fromV = 0.0, toV = 150.0;
+    double incrementV = kVoltsPerCode;  // the paper's 2.3 mV (one DAC code)
+    double dwellS = 0.01;               // per level (the paper gives none: one 10 ms sample)
+    double averageFraction = 0.5;       // the last half of each dwell is averaged
+    QString direction = QStringLiteral("updown");
+    int degree = 1;  // eq. (2) is a line
+};
+
+// One averaged level of a sweep.
+struct SweepPoint {
+    int code = 0;
+    double volts = 0, counts = 0, positionNm = 0;
+    bool ascending = true;
+};
+
+// The static characteristic: both branches, the eq. (2) fit and the hysteresis width.
+class SweepExperiment final : public Experiment {
+    Q_OBJECT
+public:
+    SweepExperiment(device::DeviceClient& client, int channel, SweepParams p = {},
+                    QObject* parent = nullptr)
+        : Experiment(client, channel, parent), p_(p) {}
+    QString kind() const override { return QStringLiteral("sweep"); }
+    QJsonObject parameters() const override;
+    const std::vector<SweepPoint>& points() const { return points_; }
+    const std::optional<ident::StaticFit>& fit() const { return fit_; }
+    int levelCount() const;
+
+protected:
+    QString validateParameters() const override;
+    void begin() override;
+    void onStopped() override { poll_.stop(); }
+
+private:
+    void onRecords(const std::vector<device::Record>& batch);
+    void closeRun();
+    void pollSequence();
+    void finish();
+    SweepParams p_;
+    QTimer poll_;
+    std::vector<SweepPoint> points_;
+    std::vector<device::Record> run_;  // records of the level being held
+    std::optional<ident::StaticFit> fit_;
+    quint64 endTick_ = 0;
+    bool sequenceDone_ = false;
+    quint64 lastTick_ = 0;
+};
+
+// Open-loop verification (eqs. 7-9): targets -> inputs by the inverse -> measured.
+struct VerifyParams {
+    std::vector<double> targetsCounts{17779.0, 57220.0};  // the paper's outputs
+    double slope = 1.3, intercept = -2634.6;              // eq. (2), counts vs DAC code
+    // When not empty: a monotonic polynomial (highest power first) instead of the line,
+    // e.g. a sweep's ascending branch, which hysteresis bends away from eq. (2)'s line.
+    std::vector<double> coefficients;
+    double settleS = 400.0;              // eq. (1) settles (2 %) in 322 s
+    double averageS = 5.0;               // averaged after settling (100 x 50 ms, as initialization)
+    double rangeCounts = 1.3 * 65535.0;  // errors in % of this
+};
+
+// Applies each target's input in ascending order and compares the averaged outputs.
+class VerifyExperiment final : public Experiment {
+    Q_OBJECT
+public:
+    VerifyExperiment(device::DeviceClient& client, int channel, VerifyParams p = {},
+                     QObject* parent = nullptr)
+        : Experiment(client, channel, parent), p_(std::move(p)) {}
+    QString kind() const override { return QStringLiteral("verify"); }
+    QJsonObject parameters() const override;
+
+protected:
+    QString validateParameters() const override;
+    void begin() override;
+
+private:
+    void applyNext();
+    void onRecords(const std::vector<device::Record>& batch);
+    control::OpenLoopInverse inverse() const;
+    VerifyParams p_;
+    std::vector<double> targets_, inputs_, measured_;
+    std::size_t index_ = 0;
+    double levelStart_ = -1;
+    double sum_ = 0;
+    int n_ = 0;
+    bool waiting_ = false;
+};
+
+// Identification run: initialization -> step test -> TABLE I -> recommended model.
+struct IdentifyParams {
+    InitParams init;
+    StepParams step;
+    ident::TableOptions table;  // the paper's nine structures, margin 4 points
+};
+
+// Runs InitExperiment and StepExperiment in turn, then ident::identifyTable.
+class IdentifyExperiment final : public Experiment {
+    Q_OBJECT
+public:
+    IdentifyExperiment(device::DeviceClient& client, int channel, IdentifyParams p = {},
+                       QObject* parent = nullptr);
+    ~IdentifyExperiment() override;
+    QString kind() const override { return QStringLiteral("identify"); }
+    QJsonObject parameters() const override;
+    const std::optional<ident::ModelTable>& table() const { return table_; }
+
+protected:
+    QString validateParameters() const override;
+    void begin() override;
+    void onStopped() override;
+
+private:
+    void runStep();
+    void runTable();
+    template <typename E>
+    void adopt(E* child, double from, double to);
+    IdentifyParams p_;
+    std::unique_ptr<InitExperiment> init_;
+    std::unique_ptr<StepExperiment> step_;
+    std::optional<ident::ModelTable> table_;
+    QJsonObject initResult_, stepResult_;
+    std::shared_ptr<std::atomic<bool>> cancelTable_ = std::make_shared<std::atomic<bool>>(false);
+};
+
+}  // namespace piezo::experiment

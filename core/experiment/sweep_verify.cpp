@@ -1,0 +1,342 @@
+// Steady-state sweep (section IV-A) and open-loop verification (section IV-B, eqs. 7-9).
+#include "control/open_loop_inverse.h"
+#include "experiment/procedures.h"
+
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+
+namespace piezo::experiment {
+
+namespace {
+bool finite(double v) {
+    return std::isfinite(v);
+}
+QString num(double v) {
+    return QString::number(v, 'g', 10);
+}
+QJsonArray toArray(const std::vector<double>& v) {
+    QJsonArray a;
+    for (double x : v)
+        a.append(x);
+    return a;
+}
+QJsonObject polyJson(const ident::PolynomialFit& f) {
+    return {{"coefficients", toArray(f.coefficients)},
+            {"r_squared", f.rSquared},
+            {"rmse", f.rmse},
+            {"samples", f.samples},
+            {"u_min", f.uMin},
+            {"u_max", f.uMax}};
+}
+// Split "tick;error" of a line that started a sequence and read the tick in one go.
+std::optional<quint64> sequenceTick(const QString& text, QString* error) {
+    const qsizetype sep = text.indexOf(QLatin1Char(';'));
+    *error = sep < 0 ? text : text.mid(sep + 1);
+    if (!error->startsWith(QLatin1String("0,")))
+        return std::nullopt;
+    return text.left(sep).toULongLong();
+}
+}  // namespace
+
+// --- Steady-state sweep -----------------------------------------------------------------
+
+QJsonObject SweepExperiment::parameters() const {
+    return {{"channel", channel_},
+            {"from_v", p_.fromV},
+            {"to_v", p_.toV},
+            {"increment_v", p_.incrementV},
+            {"dwell_s", p_.dwellS},
+            {"average_fraction", p_.averageFraction},
+            {"direction", p_.direction},
+            {"degree", p_.degree}};
+}
+
+int SweepExperiment::levelCount() const {
+    const int up = static_cast<int>(std::floor((p_.toV - p_.fromV) / p_.incrementV + 1e-9)) + 1;
+    return p_.direction == QLatin1String("updown") ? 2 * up - 1 : up;
+}
+
+QString SweepExperiment::validateParameters() const {
+    if (!finite(p_.fromV) || p_.fromV < 0 || p_.fromV > kFullScaleVolts)
+        return tr("--from must be 0..150 V, not %1").arg(num(p_.fromV));
+    if (!finite(p_.toV) || p_.toV < 0 || p_.toV > kFullScaleVolts)
+        return tr("--to must be 0..150 V, not %1").arg(num(p_.toV));
+    if (p_.toV <= p_.fromV)
+        return tr("--to (%1 V) must be above --from (%2 V)").arg(num(p_.toV), num(p_.fromV));
+    // Half a code of tolerance: 0.0023 V (the paper's rounded figure) is one code.
+    if (!finite(p_.incrementV) || p_.incrementV < 0.5 * kVoltsPerCode)
+        return tr("--increment must be at least one DAC code (0.0023 V), not %1")
+            .arg(num(p_.incrementV));
+    if (p_.incrementV > p_.toV - p_.fromV)
+        return tr("--increment (%1 V) must not exceed the range (%2 V)")
+            .arg(num(p_.incrementV), num(p_.toV - p_.fromV));
+    if (!finite(p_.dwellS) || p_.dwellS <= 0 || p_.dwellS > 1e4)
+        return tr("--dwell must be more than 0 and at most 1e4 s, not %1").arg(num(p_.dwellS));
+    if (!finite(p_.averageFraction) || p_.averageFraction <= 0 || p_.averageFraction > 1)
+        return tr("averaging fraction must be in (0, 1], not %1").arg(num(p_.averageFraction));
+    if (p_.direction != QLatin1String("up") && p_.direction != QLatin1String("down") &&
+        p_.direction != QLatin1String("updown"))
+        return tr("--direction must be up, down or updown, not '%1'").arg(p_.direction);
+    if (p_.degree < 1 || p_.degree > 5)
+        return tr("fit degree must be 1..5, not %1").arg(p_.degree);
+    return {};
+}
+
+void SweepExperiment::begin() {
+    points_.clear();
+    run_.clear();
+    fit_.reset();
+    sequenceDone_ = false;
+    endTick_ = 0;
+    const double dwellTicks = std::max(1.0, std::round(p_.dwellS * servoRateHz_));
+    // About 20 records per level bound the data rate of a coarse sweep; a one-tick dwell
+    // records every tick.
+    const int decimation = std::max(1, static_cast<int>(dwellTicks / 20));
+    const QString seq = QStringLiteral("SEQ%1:STAIR %2,%3,%4,%5,%6;:SYST:TICK?;:SYST:ERR?")
+                            .arg(channel_)
+                            .arg(num(p_.fromV), num(p_.toV), num(p_.incrementV), num(p_.dwellS),
+                                 p_.direction.toUpper());
+    write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation), tr("configuring the recorder"),
+          [this, seq, decimation] {
+              query(seq, tr("starting the staircase"), [this, decimation](const QString& text) {
+                  QString error;
+                  const auto tick = sequenceTick(text, &error);
+                  if (!tick)
+                      return fail(tr("the device refused the staircase: %1").arg(error));
+                  startRecorder(decimation, *tick,
+                                [this](const std::vector<device::Record>& b) { onRecords(b); });
+                  poll_.setInterval(100);
+                  connect(&poll_, &QTimer::timeout, this, &SweepExperiment::pollSequence,
+                          Qt::UniqueConnection);
+                  poll_.start();
+              });
+          });
+}
+
+void SweepExperiment::pollSequence() {
+    if (sequenceDone_)
+        return;
+    query(QStringLiteral("SEQ%1:STAT?;PROG?;:SYST:TICK?").arg(channel_),
+          tr("reading the staircase's state"), [this](const QString& text) {
+              const QStringList f = text.split(QLatin1Char(';'));
+              if (f.size() != 3)
+                  return fail(tr("unexpected sequence state '%1'").arg(text));
+              reportProgress(f[1].toDouble(),
+                             tr("sweep: %1 levels of %2").arg(points_.size()).arg(levelCount()));
+              if (f[0] == QLatin1String("ABORTED"))
+                  return fail(tr("the staircase was aborted on the device"));
+              if (f[0] == QLatin1String("DONE")) {
+                  sequenceDone_ = true;
+                  poll_.stop();
+                  endTick_ = f[2].toULongLong();
+                  if (lastTick_ >= endTick_)
+                      finish();
+              }
+          });
+}
+
+void SweepExperiment::onRecords(const std::vector<device::Record>& batch) {
+    for (const auto& r : batch) {
+        if (!run_.empty() && r.dacCode != run_.back().dacCode)
+            closeRun();
+        run_.push_back(r);
+        lastTick_ = r.tick;
+    }
+    if (sequenceDone_ && lastTick_ >= endTick_)
+        finish();
+}
+
+// A level is a run of records at one DAC code held for at least half the dwell; the
+// slewed transitions between levels are shorter and are skipped.
+void SweepExperiment::closeRun() {
+    if (run_.empty())
+        return;
+    const double held = (run_.back().tick - run_.front().tick + 1) / servoRateHz_;
+    if (held + 1.0 / servoRateHz_ >= 0.5 * p_.dwellS) {
+        const auto n = run_.size();
+        const auto k =
+            std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(p_.averageFraction * n)));
+        SweepPoint pt;
+        pt.code = run_.front().dacCode;
+        for (std::size_t i = n - k; i < n; ++i) {
+            pt.volts += run_[i].volts;
+            pt.counts += run_[i].counts;
+            pt.positionNm += run_[i].positionNm;
+        }
+        pt.volts /= k;
+        pt.counts /= k;
+        pt.positionNm /= k;
+        if (p_.direction == QLatin1String("up"))
+            pt.ascending = true;
+        else if (p_.direction == QLatin1String("down"))
+            pt.ascending = false;
+        else
+            pt.ascending =
+                points_.empty() || (points_.back().ascending && pt.code > points_.back().code);
+        points_.push_back(pt);
+    }
+    run_.clear();
+}
+
+void SweepExperiment::finish() {
+    closeRun();
+    const auto n = static_cast<Eigen::Index>(points_.size());
+    if (n < p_.degree + 1)
+        return fail(tr("only %1 levels were recorded, too few for the fit").arg(n));
+    Eigen::VectorXd u(n), y(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        u(i) = points_[static_cast<std::size_t>(i)].code;
+        y(i) = points_[static_cast<std::size_t>(i)].counts;
+    }
+    try {
+        fit_ = ident::fitSteadyState(u, y, p_.degree);
+    } catch (const std::exception& e) {
+        return fail(tr("steady-state fit: %1").arg(QString::fromUtf8(e.what())));
+    }
+    QJsonObject result{{"levels", static_cast<int>(n)},
+                       {"expected_levels", levelCount()},
+                       {"fit", polyJson(fit_->all)},
+                       {"has_branches", fit_->hasBranches},
+                       {"hysteresis_percent", fit_->hysteresisPercent},
+                       {"hysteresis_at_code", fit_->hysteresisAtU}};
+    if (p_.degree == 1) {
+        result.insert(QStringLiteral("slope"), fit_->all.coefficients[0]);
+        result.insert(QStringLiteral("intercept"), fit_->all.coefficients[1]);
+    }
+    if (fit_->hasBranches) {
+        result.insert(QStringLiteral("ascending"), polyJson(fit_->ascending));
+        result.insert(QStringLiteral("descending"), polyJson(fit_->descending));
+    }
+    // Small sweeps carry their points; a full 65,536-level sweep is in the samples.
+    if (n <= 2000) {
+        QJsonArray pts;
+        for (const auto& p : points_)
+            pts.append(QJsonArray{p.code, p.volts, p.counts, p.positionNm, p.ascending ? 1 : -1});
+        result.insert(QStringLiteral("points"), pts);
+        result.insert(QStringLiteral("points_columns"),
+                      QJsonArray{"code", "volts", "counts", "position_nm", "dir"});
+    }
+    if (n != levelCount())
+        addWarning(tr("%1 levels recorded of %2 expected").arg(n).arg(levelCount()));
+    complete(result);
+}
+
+// --- Open-loop verification -------------------------------------------------------------
+
+QJsonObject VerifyExperiment::parameters() const {
+    return {{"channel", channel_},
+            {"targets_counts", toArray(p_.targetsCounts)},
+            {"slope", p_.slope},
+            {"intercept", p_.intercept},
+            {"coefficients", toArray(p_.coefficients)},
+            {"settle_s", p_.settleS},
+            {"average_s", p_.averageS},
+            {"range_counts", p_.rangeCounts}};
+}
+
+QString VerifyExperiment::validateParameters() const {
+    if (p_.targetsCounts.empty())
+        return tr("at least one target is needed");
+    if (!finite(p_.slope) || p_.slope <= 0)
+        return tr("the static slope must be > 0 counts per code");
+    if (!finite(p_.intercept))
+        return tr("the static intercept must be finite");
+    if (!finite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)
+        return tr("--settle must be 0..1e4 s");
+    if (!finite(p_.averageS) || p_.averageS <= 0 || p_.averageS > 1e4)
+        return tr("--average must be in (0, 1e4] s");
+    if (!finite(p_.rangeCounts) || p_.rangeCounts <= 0)
+        return tr("the output range must be > 0 counts");
+    const auto inv = inverse();
+    if (!inv.valid())
+        return tr("the static map cannot be inverted: %1").arg(QString::fromStdString(inv.error()));
+    for (double t : p_.targetsCounts)
+        if (!finite(t) || !inv.inputFor(t))
+            return tr("target %1 counts is outside the reachable range %2..%3 counts")
+                .arg(num(t), num(inv.outputFor(0)), num(inv.outputFor(65535)));
+    return {};
+}
+
+control::OpenLoopInverse VerifyExperiment::inverse() const {
+    if (!p_.coefficients.empty())
+        return control::OpenLoopInverse::fromPolynomial(p_.coefficients, 0, 65535);
+    return control::OpenLoopInverse::fromLine(p_.slope, p_.intercept, 0, 65535);
+}
+
+void VerifyExperiment::begin() {
+    targets_ = p_.targetsCounts;
+    // Ascending order keeps every approach on the ascending branch of the hysteresis.
+    std::sort(targets_.begin(), targets_.end());
+    const auto inv = inverse();
+    inputs_.clear();
+    for (double t : targets_)
+        inputs_.push_back(std::round(*inv.inputFor(t)));
+    measured_.clear();
+    index_ = 0;
+    const int decimation = std::max(1, static_cast<int>(std::lround(0.05 * servoRateHz_)));
+    query(QStringLiteral("SYST:TICK?"), tr("reading the device time"),
+          [this, decimation](const QString& text) {
+              startRecorder(decimation, text.toULongLong(),
+                            [this](const std::vector<device::Record>& b) { onRecords(b); });
+              applyNext();
+          });
+}
+
+void VerifyExperiment::applyNext() {
+    levelStart_ = -1;
+    sum_ = 0;
+    n_ = 0;
+    waiting_ = true;
+    const int code = static_cast<int>(inputs_[index_]);
+    write(QStringLiteral("SOUR%1:DAC %2").arg(channel_).arg(code),
+          tr("applying DAC code %1").arg(code), [this] { waiting_ = false; });
+}
+
+void VerifyExperiment::onRecords(const std::vector<device::Record>& batch) {
+    for (const auto& r : batch) {
+        if (waiting_ || index_ >= inputs_.size())
+            return;
+        // The level starts when the slewed output reaches its code.
+        if (levelStart_ < 0) {
+            if (r.dacCode != static_cast<int>(inputs_[index_]))
+                continue;
+            levelStart_ = r.t;
+        }
+        const double since = r.t - levelStart_;
+        reportProgress(
+            (index_ + std::min(1.0, since / (p_.settleS + p_.averageS))) / inputs_.size(),
+            tr("verification: target %1 of %2").arg(index_ + 1).arg(inputs_.size()));
+        if (since < p_.settleS)
+            continue;
+        sum_ += r.counts;
+        ++n_;
+        if (since >= p_.settleS + p_.averageS) {
+            measured_.push_back(sum_ / n_);
+            if (++index_ < inputs_.size()) {
+                applyNext();
+                return;
+            }
+            const auto inv = inverse();
+            std::size_t k = 0;
+            // The device measured already; verifyOpenLoop computes the eqs. (8)-(9) errors.
+            const auto rows = control::verifyOpenLoop(
+                inv, targets_, [this, &k](double) { return measured_[k++]; }, p_.rangeCounts);
+            QJsonArray out;
+            double worst = 0;
+            for (const auto& row : rows) {
+                out.append(QJsonObject{{"target_counts", row.target},
+                                       {"input_code", row.input},
+                                       {"measured_counts", row.measured},
+                                       {"error_counts", row.error},
+                                       {"error_percent_of_range", row.errorPercentOfRange}});
+                worst = std::max(worst, row.errorPercentOfRange);
+            }
+            complete({{"points", out}, {"max_error_percent_of_range", worst}});
+            return;
+        }
+    }
+}
+
+}  // namespace piezo::experiment

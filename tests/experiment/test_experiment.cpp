@@ -1,0 +1,305 @@
+// The experiments of core/experiment against the real piezosim, over TCP and over its
+// pty, and `piezoctl run` as a user runs it. Speeds are high so every test is bounded.
+#include "experiment/procedures.h"
+#include "support/piezosim_process.h"
+#include "support/wait.h"
+
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cmath>
+#include <csignal>
+
+using namespace piezo;
+using namespace piezo::experiment;
+
+namespace {
+
+// A DeviceClient connected to `address`, or null.
+std::unique_ptr<device::DeviceClient> connect(const QString& address) {
+    QString error;
+    const auto parsed = link::DeviceAddress::parse(address, &error);
+    if (!parsed)
+        return nullptr;
+    auto client = std::make_unique<device::DeviceClient>();
+    client->connectTo(*parsed);
+    test::waitUntil([&] { return client->state() != device::DeviceClient::State::Connecting; },
+                    5000);
+    if (client->state() != device::DeviceClient::State::Connected)
+        return nullptr;
+    return client;
+}
+
+// Runs an experiment to its end; true when it completed.
+bool runToEnd(Experiment& e, int timeoutMs) {
+    bool done = false;
+    QObject::connect(&e, &Experiment::finished, [&] { done = true; });
+    QObject::connect(&e, &Experiment::failed, [&] { done = true; });
+    if (!e.start())
+        return false;
+    EXPECT_TRUE(test::waitUntil([&] { return done; }, timeoutMs)) << "timed out";
+    return e.status() == Status::Completed;
+}
+
+QString reply(device::DeviceClient& c, const QString& q) {
+    QString text;
+    bool done = false;
+    c.query(q, [&](const device::Reply& r) {
+        text = r.text;
+        done = true;
+    });
+    test::waitUntil([&] { return done; }, 3000);
+    return text;
+}
+
+}  // namespace
+
+TEST(Experiment, InitializationOffsetWithinSensorNoiseOverTcp) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "50"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    InitExperiment init(*client, 1);
+    ASSERT_TRUE(runToEnd(init, 20000)) << init.failureReason().toStdString();
+    const auto& r = init.result();
+    EXPECT_EQ(r["samples"].toInt(), 100);
+    // 100 samples 50 ms apart span 4.95 s of device time.
+    EXPECT_NEAR(r["duration_s"].toDouble(), 4.95, 0.01);
+    // The profile's offset is 0 nm at 0 V with 3 nm RMS sensor noise.
+    EXPECT_LT(std::abs(r["zero_nm"].toDouble()), 3.0);
+    EXPECT_NEAR(r["std_nm"].toDouble(), 3.0, 0.8);
+    EXPECT_FALSE(r["drift_warning"].toBool());
+    EXPECT_EQ(reply(*client, "SOUR1:VOLT?").toDouble(), 0.0);
+}
+
+TEST(Experiment, InitializationOverThePty) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("ttyPIEZO");
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "50", "--pty", path});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect("serial:" + path);
+    ASSERT_TRUE(client) << "cannot open serial:" << path.toStdString();
+    InitExperiment init(*client, 2, InitParams{50, 0.05, 5.0});
+    ASSERT_TRUE(runToEnd(init, 20000)) << init.failureReason().toStdString();
+    EXPECT_EQ(init.result()["samples"].toInt(), 50);
+    EXPECT_LT(std::abs(init.result()["zero_nm"].toDouble()), 3.0);
+}
+
+TEST(Experiment, IdentificationRecommends2p1zOverTcp) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "100"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    IdentifyExperiment run(*client, 1);
+    double lastProgress = -1;
+    bool monotonic = true;
+    QObject::connect(&run, &Experiment::progress, [&](double f, double, const QString&) {
+        monotonic = monotonic && f >= lastProgress - 1e-9;
+        lastProgress = f;
+    });
+    ASSERT_TRUE(runToEnd(run, 60000)) << run.failureReason().toStdString();
+    EXPECT_TRUE(monotonic);
+    EXPECT_TRUE(run.result()["step"].toObject()["settled"].toBool());
+    ASSERT_TRUE(run.table());
+    const auto& t = *run.table();
+    ASSERT_GE(t.recommended, 0);
+    const auto label = t.models[static_cast<std::size_t>(t.recommended)].structure.label();
+    double fit2p1z = -1;
+    for (const auto& m : t.models)
+        if (m.structure.label() == "2p1z")
+            fit2p1z = m.figures.fitPercent;
+    const double recommendedFit =
+        t.models[static_cast<std::size_t>(t.recommended)].figures.fitPercent;
+    EXPECT_TRUE(label == "2p1z" || std::abs(recommendedFit - fit2p1z) <= 4.0) << label;
+    // A first step from rest climbs the virgin branch, below eq. (2)'s mean line by at
+    // most half the 12 % loop.
+    EXPECT_NEAR(run.result()["step"].toObject()["static_gain"].toDouble(), 1.3, 0.1);
+}
+
+TEST(Experiment, SweepSlopeWithinOnePercentAndVerificationOverTcp) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "1000", "--rate", "100"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    // Eq. (2) is the line through both branches of an up-down sweep.
+    SweepParams sp;
+    sp.incrementV = 15.0;
+    sp.dwellS = 400.0;  // eq. (1) settles in 322 s
+    SweepExperiment sweep(*client, 1, sp);
+    ASSERT_TRUE(runToEnd(sweep, 30000)) << sweep.failureReason().toStdString();
+    EXPECT_EQ(sweep.points().size(), 21u);
+    EXPECT_NEAR(sweep.result()["slope"].toDouble(), 1.3, 0.013) << "eq. (2)";
+
+    // Eqs. (7)-(9): targets approached from 0 V after a full excursion lie on the major
+    // loop's ascending branch, so that branch (an up sweep now) is the map to invert.
+    SweepParams up = sp;
+    up.direction = QStringLiteral("up");
+    up.degree = 3;
+    SweepExperiment branch(*client, 1, up);
+    ASSERT_TRUE(runToEnd(branch, 30000)) << branch.failureReason().toStdString();
+    ASSERT_TRUE(branch.fit());
+    VerifyParams vp;
+    vp.coefficients = branch.fit()->all.coefficients;
+    vp.settleS = 400.0;
+    VerifyExperiment verify(*client, 1, vp);
+    ASSERT_TRUE(runToEnd(verify, 30000)) << verify.failureReason().toStdString();
+    const auto pts = verify.result()["points"].toArray();
+    ASSERT_EQ(pts.size(), 2);
+    for (const auto& p : pts)
+        EXPECT_LT(p.toObject()["error_percent_of_range"].toDouble(), 1.0)
+            << p.toObject()["target_counts"].toDouble();
+}
+
+TEST(Experiment, UpDownSweepHasBothBranchesAndHysteresis) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "1000", "--rate", "100"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    SweepParams sp;
+    sp.incrementV = 30.0;
+    sp.dwellS = 300.0;
+    SweepExperiment sweep(*client, 1, sp);
+    ASSERT_TRUE(runToEnd(sweep, 30000)) << sweep.failureReason().toStdString();
+    EXPECT_EQ(sweep.points().size(), 11u);  // 6 up, the top once, 5 down
+    ASSERT_TRUE(sweep.fit());
+    EXPECT_TRUE(sweep.fit()->hasBranches);
+    // The profile's loop is 12 % wide.
+    EXPECT_NEAR(sweep.fit()->hysteresisPercent, 12.0, 3.0);
+}
+
+TEST(Experiment, BadParametersAreRefusedBeforeAnythingMoves) {
+    test::PiezosimProcess sim({"--speed", "10"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    bool written = false;
+    client->write("SOUR1:VOLT 10", [&](const device::Reply& r) { written = r.ok; });
+    ASSERT_TRUE(test::waitUntil([&] { return written; }, 3000));
+
+    auto refused = [&](Experiment& e, const char* needle) {
+        QString reason;
+        QObject::connect(&e, &Experiment::failed, [&](const QString& r) { reason = r; });
+        EXPECT_FALSE(e.start());
+        EXPECT_TRUE(reason.contains(QLatin1String(needle))) << reason.toStdString();
+    };
+    SweepParams zeroInc;
+    zeroInc.incrementV = 0;
+    SweepExperiment s1(*client, 1, zeroInc);
+    refused(s1, "--increment");
+    SweepParams beyond;
+    beyond.toV = 151;
+    SweepExperiment s2(*client, 1, beyond);
+    refused(s2, "0..150 V");
+    SweepParams negDwell;
+    negDwell.dwellS = -1;
+    SweepExperiment s3(*client, 1, negDwell);
+    refused(s3, "--dwell");
+    InitExperiment s4(*client, 13);
+    refused(s4, "channel must be 1..12");
+    // Nothing moved: channel 1 still holds the 10 V set before.
+    test::waitUntil([] { return false; }, 200);
+    EXPECT_NEAR(reply(*client, "SOUR1:VOLT?").toDouble(), 10.0, 1e-3);
+}
+
+TEST(Experiment, CancelLeavesTheChannelSafe) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "20"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    StepExperiment step(*client, 1);
+    bool ended = false;
+    QObject::connect(&step, &Experiment::failed, [&] { ended = true; });
+    ASSERT_TRUE(step.start());
+    ASSERT_TRUE(
+        test::waitUntil([&] { return reply(*client, "MEAS1:VOLT?").toDouble() > 70.0; }, 10000));
+    step.cancel();
+    ASSERT_TRUE(test::waitUntil([&] { return ended; }, 3000));
+    EXPECT_EQ(step.status(), Status::Cancelled);
+    EXPECT_EQ(reply(*client, "SEQ1:STAT?"), QStringLiteral("ABORTED"));
+    EXPECT_EQ(reply(*client, "SOUR1:VOLT?").toDouble(), 0.0);
+    EXPECT_EQ(reply(*client, "SERV1:STAT?").toInt(), 0);
+}
+
+namespace {
+QString piezoctl() {
+    return QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
+}
+}  // namespace
+
+TEST(PiezoctlRun, IdentifyOnTheEmbeddedSimulatorUnderAMinute) {
+    QTemporaryDir dir;
+    QProcess p;
+    QElapsedTimer t;
+    t.start();
+    p.start(piezoctl(),
+            {"run", "identify", "--device", "sim?speed=50", "--db", dir.filePath("x.db")});
+    ASSERT_TRUE(p.waitForFinished(60000));
+    EXPECT_LT(t.elapsed(), 60000);
+    const QString out = QString::fromUtf8(p.readAllStandardOutput());
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    EXPECT_TRUE(out.contains("Recommended: #3 2p1z")) << out.toStdString();
+    EXPECT_TRUE(out.contains("3p2z+d"));
+}
+
+TEST(PiezoctlRun, InitJsonIsStoredAsARun) {
+    QTemporaryDir dir;
+    QProcess p;
+    p.start(piezoctl(), {"run", "init", "--device", "sim?speed=50", "--db", dir.filePath("x.db"),
+                         "--format", "json"});
+    ASSERT_TRUE(p.waitForFinished(30000));
+    ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    const auto doc = QJsonDocument::fromJson(p.readAllStandardOutput());
+    EXPECT_EQ(doc.object()["samples"].toInt(), 100);
+    QProcess runs;
+    runs.start(piezoctl(), {"runs", "--db", dir.filePath("x.db")});
+    ASSERT_TRUE(runs.waitForFinished(10000));
+    const QString list = QString::fromUtf8(runs.readAllStandardOutput());
+    EXPECT_TRUE(list.contains("init") && list.contains("completed")) << list.toStdString();
+}
+
+TEST(PiezoctlRun, BadParametersExitTwoWithAClearMessage) {
+    QTemporaryDir dir;
+    const QString db = dir.filePath("x.db");
+    const std::vector<std::pair<QStringList, QString>> cases{
+        {{"sweep", "--device", "sim", "--increment", "0"}, "--increment"},
+        {{"sweep", "--device", "sim", "--to", "200"}, "--to must be 0..150 V"},
+        {{"sweep", "--device", "sim", "--dwell", "-1"}, "--dwell"},
+        {{"init", "--device", "sim", "--channel", "13"}, "channel must be 1..12"},
+        {{"init", "--device", "tcp:/nowhere"}, "--device"},
+    };
+    for (const auto& [args, needle] : cases) {
+        QProcess p;
+        p.start(piezoctl(), QStringList{"run"} + args + QStringList{"--db", db});
+        ASSERT_TRUE(p.waitForFinished(10000));
+        EXPECT_EQ(p.exitCode(), 2) << args.join(' ').toStdString();
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        EXPECT_TRUE(err.contains(needle)) << err.toStdString();
+    }
+    // Refused before the session file was even created.
+    EXPECT_FALSE(QFile::exists(db));
+}
+
+TEST(PiezoctlRun, SigintCancelsAndMarksTheRunCancelled) {
+    QTemporaryDir dir;
+    QProcess p;
+    p.start(piezoctl(), {"run", "step", "--device", "sim?speed=5", "--db", dir.filePath("x.db")});
+    ASSERT_TRUE(p.waitForStarted());
+    // Wait for the first progress line: the step is running.
+    ASSERT_TRUE(test::waitUntil(
+        [&] { return p.bytesAvailable() > 0 || p.readAllStandardError().contains("%"); }, 10000));
+    ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+    ASSERT_TRUE(p.waitForFinished(10000));
+    EXPECT_EQ(p.exitCode(), 1);
+    QProcess runs;
+    runs.start(piezoctl(), {"runs", "--db", dir.filePath("x.db")});
+    ASSERT_TRUE(runs.waitForFinished(10000));
+    const QString list = QString::fromUtf8(runs.readAllStandardOutput());
+    EXPECT_TRUE(list.contains("cancelled")) << list.toStdString();
+}

@@ -25,8 +25,7 @@ QString channelName(int channel) {
     return QStringLiteral("M%1 %2").arg((channel - 1) / 3 + 1).arg(QLatin1String(axes[(channel - 1) % 3]));
 }
 
-MainWindow::MainWindow(const QString& initialAddress, QWidget* parent)
-    : QMainWindow(parent), monitor_(client_, buffer_) {
+MainWindow::MainWindow(const QString& initialAddress, QWidget* parent) : QMainWindow(parent) {
     buildUi();
     addressEdit_->setText(initialAddress);
     connect(&client_, &device::DeviceClient::stateChanged, this, &MainWindow::onStateChanged);
@@ -34,7 +33,6 @@ MainWindow::MainWindow(const QString& initialAddress, QWidget* parent)
         statusBar()->showMessage(m, 8000);
         logEvent(m);
     });
-    connect(&monitor_, &device::LiveMonitor::sampleAdded, this, &MainWindow::onSample);
     onStateChanged(client_.state());
 }
 
@@ -60,6 +58,26 @@ void MainWindow::buildUi() {
     linkText_ = new QLabel;
     linkText_->setContentsMargins(6, 0, 6, 0);
     bar->addWidget(linkText_);
+    bar->addSeparator();
+    controlText_ = new QLabel;
+    controlText_->setContentsMargins(6, 0, 6, 0);
+    bar->addWidget(controlText_);
+    auto* spacer = new QWidget;
+    spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    bar->addWidget(spacer);
+    stopButton_ = new QPushButton(tr("STOP  (all to 0 V)"));
+    stopButton_->setToolTip(tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
+    stopButton_->setShortcut(QKeySequence(Qt::Key_Escape));
+    stopButton_->setStyleSheet(QStringLiteral(
+        "QPushButton { background:#c62828; color:white; font-weight:bold; padding:4px 14px; border-radius:3px; }"
+        "QPushButton:disabled { background:#e0b4b4; }"));
+    bar->addWidget(stopButton_);
+    connect(stopButton_, &QPushButton::clicked, this, [this] {
+        client_.write(QStringLiteral("SYST:EST"), [this](const device::Reply& r) {
+            logEvent(r.ok ? tr("EMERGENCY STOP: every output ramped to 0 V") : tr("emergency stop failed: %1").arg(r.error));
+        });
+        voltageSpin_->setValue(0.0);
+    });
     connect(addressEdit_, &QLineEdit::returnPressed, this, &MainWindow::connectToDevice);
     connect(connectButton_, &QPushButton::clicked, this, [this] {
         if (client_.state() == device::DeviceClient::State::Disconnected) connectToDevice();
@@ -134,8 +152,9 @@ void MainWindow::buildUi() {
         applyVoltage();
     });
     connect(channelCombo_, &QComboBox::currentIndexChanged, this, [this] {
-        monitor_.setChannel(channel());
+        buffer_.clear();
         plot_->resetHistory();
+        startStream();
         plot_->setTitle(tr("Channel %1 (%2)").arg(channel()).arg(channelName(channel())));
         client_.query(QStringLiteral("SOUR%1:VOLT?").arg(channel()), [this](const device::Reply& r) {
             if (r.ok) voltageSpin_->setValue(r.text.toDouble());
@@ -200,14 +219,51 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
     applyButton_->setEnabled(live);
     zeroButton_->setEnabled(live);
     voltageSpin_->setEnabled(live);
+    stopButton_->setEnabled(live);
+    if (!live) {
+        if (stream_) stream_->stop();
+        controlText_->clear();
+    }
     if (live) {
+        takeControl();
+        startStream();
         client_.query(QStringLiteral("SOUR%1:VOLT?").arg(channel()), [this](const device::Reply& r) {
             if (r.ok) voltageSpin_->setValue(r.text.toDouble());
         });
     }
 }
 
-void MainWindow::onSample(const data::Sample& s) {
+void MainWindow::takeControl() {
+    // One connection at a time may move the stack; the operator's window asks for it and
+    // says plainly when another host has it (then it can still watch and record).
+    client_.write(QStringLiteral("SYST:LOCK ON"), [this](const device::Reply& r) {
+        controlText_->setText(r.ok ? tr("Control: this window") : tr("Read-only: another host holds control"));
+        controlText_->setStyleSheet(r.ok ? QString() : QStringLiteral("color:#b06000; font-weight:bold;"));
+    });
+}
+
+void MainWindow::startStream() {
+    stream_.reset();
+    if (client_.state() != device::DeviceClient::State::Connected) return;
+    const int ch = channel();
+    // Decimate the servo rate down to about kLiveRecordRateHz records per device second.
+    client_.query(QStringLiteral("SYST:RATE?"), [this, ch](const device::Reply& r) {
+        if (!r.ok || ch != channel() || client_.state() != device::DeviceClient::State::Connected) return;
+        const int decimation = std::max(1, static_cast<int>(r.text.toDouble() / kLiveRecordRateHz));
+        stream_ = std::make_unique<device::RecorderStream>(client_, QList<int>{ch}, decimation);
+        connect(stream_.get(), &device::RecorderStream::records, this, &MainWindow::onRecords);
+        connect(stream_.get(), &device::RecorderStream::gap, this, [this](int c, quint64 lost) {
+            logEvent(tr("channel %1: %2 records lost by the recorder (gap in the plot)").arg(c).arg(lost));
+        });
+        connect(stream_.get(), &device::RecorderStream::failed, this, [this](const QString& why) { logEvent(why); });
+        stream_->start();
+    });
+}
+
+void MainWindow::onRecords(int ch, const std::vector<device::Record>& batch) {
+    if (ch != channel() || batch.empty()) return;
+    for (const device::Record& r : batch) buffer_.append({r.t, r.volts, r.positionNm});
+    const device::Record& s = batch.back();
     positionReadout_->setText(QStringLiteral("%1 nm").arg(s.positionNm, 0, 'f', 1));
     voltageReadout_->setText(QStringLiteral("%1 V").arg(s.volts, 0, 'f', 3));
     timeReadout_->setText(QStringLiteral("%1 s").arg(s.t, 0, 'f', 2));

@@ -4,9 +4,11 @@
 // the event log: nothing here ever opens a modal dialog.
 #include "data/sample_buffer.h"
 #include "device/device_client.h"
-#include "device/live_monitor.h"
+#include "device/recorder_stream.h"
 
 #include <QMainWindow>
+
+#include <memory>
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -29,6 +31,9 @@ public:
     LivePlot* plot() const { return plot_; }
     QDoubleSpinBox* voltageSpin() const { return voltageSpin_; }
     QPushButton* applyButton() const { return applyButton_; }
+    QPushButton* emergencyStopButton() const { return stopButton_; }
+    /// Records per second of device time the live view asks the recorder for.
+    static constexpr double kLiveRecordRateHz = 100.0;
     QLineEdit* addressEdit() const { return addressEdit_; }
 
     /// Connects to the address in the connection bar.
@@ -39,13 +44,15 @@ public:
 private:
     void buildUi();
     void onStateChanged(device::DeviceClient::State s);
-    void onSample(const data::Sample& s);
+    void onRecords(int channel, const std::vector<device::Record>& batch);
+    void startStream();
+    void takeControl();
     void logEvent(const QString& text);
     int channel() const;
 
     data::SampleBuffer buffer_;
     device::DeviceClient client_;
-    device::LiveMonitor monitor_;
+    std::unique_ptr<device::RecorderStream> stream_;
 
     QLineEdit* addressEdit_ = nullptr;
     QPushButton* connectButton_ = nullptr;
@@ -55,6 +62,8 @@ private:
     QDoubleSpinBox* voltageSpin_ = nullptr;
     QPushButton* applyButton_ = nullptr;
     QPushButton* zeroButton_ = nullptr;
+    QPushButton* stopButton_ = nullptr;
+    QLabel* controlText_ = nullptr;
     QLabel* positionReadout_ = nullptr;
     QLabel* voltageReadout_ = nullptr;
     QLabel* timeReadout_ = nullptr;

@@ -8,7 +8,7 @@
 // fsync on a busy disk can take longer than the whole budget, so it must never hold up a
 // commit.
 //
-// Usage (the lead's experiments, the recorder pull):
+// Usage (experiments, the recorder pull):
 //   SessionStore store;  store.open(path);           // creates/migrates, takes the lock
 //   auto run = store.beginRun({"sweep", params, client.identity()});
 //   auto writer = store.createWriter();              // started, or nullptr + lastError()

@@ -26,4 +26,4 @@ add_custom_command(
     COMMAND_EXPAND_LISTS
     COMMENT "Building the libFuzzer target fuzz_scpi with clang"
     VERBATIM)
-add_custom_target(fuzz_scpi ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_scpi)
+add_custom_target(fuzzers ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_scpi)

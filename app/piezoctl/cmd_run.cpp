@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSocketNotifier>
@@ -25,14 +26,21 @@ namespace {
 using namespace piezo::experiment;
 
 const char* const kUsage =
-    "usage: piezoctl run init|sweep|step|verify|identify --device ADDR --channel N [options]\n"
-    "                    [--db FILE] [--format text|json]\n"
+    "usage: piezoctl run init|sweep|step|verify|closed-loop|identify --device ADDR --channel N\n"
+    "                    [options] [--db FILE] [--format text|json]\n"
     "\n"
     "  init      --samples 100 --period 0.05 [--drift-warn NM]\n"
     "  sweep     --from 0 --to 150 --increment 0.0023 --dwell 0.01 --direction updown\n"
     "  step      --from 0 --to 75 --max-duration 1000 [--sample 0.01]\n"
-    "  verify    --targets 17779,57220 (counts) --slope 1.3 --intercept -2634.6\n"
-    "            --settle 400 --average 5\n"
+    "  verify    --targets 17779,57220 (counts) --settle 400 --average 5; the inverse is\n"
+    "            the fit of the session's last completed sweep of the channel, else\n"
+    "            --slope 1.3 --intercept -2634.6 (eq. 2); given, --slope/--intercept win\n"
+    "  closed-loop  --kp 0.25 --ki 0.005 --kd 1 [--n 100] (codes per count, seconds)\n"
+    "            --reference step|triangle|sine; step: [--setpoint NM] (default: 10 um\n"
+    "            above the present position) --duration 1000 [--pre-step 1]; triangle,\n"
+    "            sine: --amplitude NM [--offset NM] --period S --cycles N;\n"
+    "            [--model FILE.json] (piezoctl identify --format json; default eq. 1 at\n"
+    "            eq. 2's gain) [--sample 0.01]\n"
     "  identify  init, then step (its options), then TABLE I; --margin 4\n"
     "\n"
     "Defaults are the paper's values (docs/experiments.md). --db defaults to a new session\n"
@@ -102,6 +110,39 @@ QString resultText(const QString& kind, const QJsonObject& r, IdentifyExperiment
             .arg(r["y0_counts"].toDouble(), 0, 'f', 1)
             .arg(r["y1_counts"].toDouble(), 0, 'f', 1)
             .arg(r["static_gain"].toDouble(), 0, 'f', 4);
+    if (kind == QLatin1String("closed-loop")) {
+        const auto m = r["measured"].toObject(), p = r["predicted"].toObject();
+        auto cell = [](const QJsonValue& v, int prec) {
+            return v.isDouble() ? QString::number(v.toDouble(), 'f', prec) : QStringLiteral("-");
+        };
+        QString out = QStringLiteral("%1 from %2 nm to %3 nm; gains kp %4 ki %5 kd %6 n %7\n")
+                          .arg(r["reference"].toObject()["shape"].toString())
+                          .arg(r["reference"].toObject()["start_nm"].toDouble(), 0, 'f', 1)
+                          .arg(r["reference"].toObject()["hi_nm"].toDouble(), 0, 'f', 1)
+                          .arg(r["gains"].toObject()["kp"].toDouble())
+                          .arg(r["gains"].toObject()["ki"].toDouble())
+                          .arg(r["gains"].toObject()["kd"].toDouble())
+                          .arg(r["gains"].toObject()["n"].toDouble());
+        out += QStringLiteral("%1 %2 %3\n").arg("", -24).arg("measured", 12).arg("predicted", 12);
+        const std::pair<const char*, int> rows[] = {
+            {"rise_time_s", 2},      {"overshoot_percent", 2}, {"undershoot_percent", 2},
+            {"settling_time_s", 1},  {"steady_state_error_nm", 2}, {"tracking_rms_percent", 3},
+            {"tracking_max_percent", 3}, {"peak_code", 0}};
+        for (const auto& [key, prec] : rows)
+            if (m.contains(QLatin1String(key)))
+                out += QStringLiteral("%1 %2 %3\n")
+                           .arg(QLatin1String(key), -24)
+                           .arg(cell(m[QLatin1String(key)], prec), 12)
+                           .arg(cell(p[QLatin1String(key)], prec), 12);
+        out += QStringLiteral("final %1 nm, output %2..%3 V; prediction off by %4 nm RMS (model: "
+                              "%5)\n")
+                   .arg(m["final_nm"].toDouble(), 0, 'f', 1)
+                   .arg(m["min_volts"].toDouble(), 0, 'f', 2)
+                   .arg(m["max_volts"].toDouble(), 0, 'f', 2)
+                   .arg(r["prediction_rms_nm"].toDouble(), 0, 'f', 2)
+                   .arg(r["model"].toObject()["source"].toString());
+        return out;
+    }
     QString out;
     for (const auto& v : r["points"].toArray()) {
         const auto o = v.toObject();
@@ -121,7 +162,10 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     const QStringList valued{"device", "channel",    "db",           "format",  "samples",
                              "period", "drift-warn", "from",         "to",      "increment",
                              "dwell",  "direction",  "max-duration", "sample",  "targets",
-                             "slope",  "intercept",  "settle",       "average", "margin"};
+                             "slope",  "intercept",  "settle",       "average", "margin",
+                             "kp",     "ki",         "kd",           "n",       "setpoint",
+                             "model",  "duration",   "reference",    "amplitude", "offset",
+                             "cycles", "pre-step"};  // closed-loop's --period is init's too
     for (const auto& name : valued)
         parser.addOption(QCommandLineOption(name, {}, QStringLiteral("value")));
     parser.addOption(QCommandLineOption(QStringList{"help", "h"}));
@@ -134,10 +178,10 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         return 0;
     }
     const QStringList pos = parser.positionalArguments();
-    const QStringList kinds{"init", "sweep", "step", "verify", "identify"};
+    const QStringList kinds{"init", "sweep", "step", "verify", "closed-loop", "identify"};
     if (pos.size() != 1 || !kinds.contains(pos.first())) {
-        io.err << "piezoctl run: name one experiment: init, sweep, step, verify or identify (see "
-                  "--help)\n";
+        io.err << "piezoctl run: name one experiment: init, sweep, step, verify, closed-loop or "
+                  "identify (see --help)\n";
         return 2;
     }
     const QString kind = pos.first();
@@ -200,6 +244,90 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     idp.init = ip;
     idp.step = sp;
 
+    ClosedLoopParams cp;
+    if (kind == QLatin1String("closed-loop")) {
+        error.clear();
+        double cycles = cp.cycles;
+        std::optional<double> setpoint, offset;
+        double v = 0;
+        numbersOk = number(parser, "kp", &cp.kp, &error) && number(parser, "ki", &cp.ki, &error) &&
+                    number(parser, "kd", &cp.kd, &error) && number(parser, "n", &cp.n, &error) &&
+                    number(parser, "duration", &cp.durationS, &error) &&
+                    number(parser, "pre-step", &cp.preStepS, &error) &&
+                    number(parser, "amplitude", &cp.amplitudeNm, &error) &&
+                    number(parser, "period", &cp.periodS, &error) &&
+                    number(parser, "cycles", &cycles, &error) &&
+                    number(parser, "sample", &cp.sampleS, &error);
+        if (numbersOk && parser.isSet("setpoint") && number(parser, "setpoint", &v, &error))
+            cp.setpointNm = v;
+        if (numbersOk && parser.isSet("offset") && number(parser, "offset", &v, &error))
+            cp.offsetNm = v;
+        if (!numbersOk || !error.isEmpty())
+            return bad(error);
+        if (cycles != std::floor(cycles))
+            return bad(QStringLiteral("--cycles must be a whole number"));
+        cp.cycles = static_cast<int>(cycles);
+        if (parser.isSet("reference"))
+            cp.shape = parser.value("reference");
+        if (parser.isSet("model")) {
+            QFile f(parser.value("model"));
+            if (!f.open(QIODevice::ReadOnly))
+                return bad(QStringLiteral("--model: cannot read %1: %2")
+                               .arg(f.fileName(), f.errorString()));
+            QJsonParseError pe{};
+            const auto doc = QJsonDocument::fromJson(f.readAll(), &pe);
+            if (!doc.isObject())
+                return bad(
+                    QStringLiteral("--model: %1 is not JSON: %2").arg(f.fileName(), pe.errorString()));
+            std::string why;
+            const auto table = piezo::ident::tableFromJson(doc.object(), &why);
+            if (!table)
+                return bad(QStringLiteral("--model: %1: %2")
+                               .arg(f.fileName(), QString::fromStdString(why)));
+            if (table->recommended < 0)
+                return bad(QStringLiteral("--model: %1 recommends no model (none is stable)")
+                               .arg(f.fileName()));
+            const auto& m = table->models[static_cast<std::size_t>(table->recommended)];
+            cp.model = m.model;
+            cp.modelSource = QStringLiteral("%1 (%2)").arg(
+                f.fileName(), QString::fromStdString(m.structure.label()));
+        }
+    }
+
+    const QString dbPath =
+        parser.isSet("db") ? parser.value("db") : piezo::store::SessionStore::defaultPath();
+    piezo::store::SessionStore store;
+    // Verify inverts the static curve this session measured last, as an operator who has
+    // just swept the channel expects; --slope/--intercept given on the line still win,
+    // and eq. (2) (their defaults) is the fall-back for a session without a sweep.
+    if (kind == QLatin1String("verify") && !parser.isSet("slope") && !parser.isSet("intercept") &&
+        QFile::exists(dbPath)) {
+        if (!store.open(dbPath)) {
+            io.err << "piezoctl run: " << store.lastError() << "\n";
+            return 2;
+        }
+        const auto runs = store.runs();
+        for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
+            if (it->type != QLatin1String("sweep") ||
+                it->status != piezo::store::RunStatus::Completed ||
+                it->parameters["channel"].toInt() != channel)
+                continue;
+            const QJsonArray c = it->result["fit"].toObject()["coefficients"].toArray();
+            if (c.isEmpty())
+                continue;
+            vp.coefficients.clear();
+            for (const auto& x : c)
+                vp.coefficients.push_back(x.toDouble());
+            vp.inverseSource = QStringLiteral("sweep run %1").arg(it->id);
+            break;
+        }
+    } else if (kind == QLatin1String("verify") &&
+               (parser.isSet("slope") || parser.isSet("intercept"))) {
+        vp.inverseSource = QStringLiteral("--slope/--intercept");
+    }
+    if (kind == QLatin1String("verify"))
+        io.err << "piezoctl run: verify inverts " << vp.inverseSource << "\n";
+
     // Validation before the device is even opened: nothing can move on bad input.
     std::unique_ptr<piezo::device::DeviceClient> client;
     auto build = [&](piezo::device::DeviceClient& c) -> std::unique_ptr<Experiment> {
@@ -211,6 +339,8 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
             return std::make_unique<SweepExperiment>(c, channel, wp);
         if (kind == QLatin1String("verify"))
             return std::make_unique<VerifyExperiment>(c, channel, vp);
+        if (kind == QLatin1String("closed-loop"))
+            return std::make_unique<ClosedLoopExperiment>(c, channel, cp);
         return std::make_unique<IdentifyExperiment>(c, channel, idp);
     };
     {
@@ -220,10 +350,7 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
             return bad(invalid);
     }
 
-    piezo::store::SessionStore store;
-    const QString dbPath =
-        parser.isSet("db") ? parser.value("db") : piezo::store::SessionStore::defaultPath();
-    if (!store.open(dbPath)) {
+    if (!store.isOpen() && !store.open(dbPath)) {
         io.err << "piezoctl run: " << store.lastError() << "\n";
         return 2;
     }
@@ -317,6 +444,6 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar reg{
-    "run", "run an experiment (init, sweep, step, verify, identify)", runRun};
+    "run", "run an experiment (init, sweep, step, verify, closed-loop, identify)", runRun};
 
 }  // namespace

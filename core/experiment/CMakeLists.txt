@@ -3,4 +3,5 @@ target_sources(piezocore PRIVATE
     procedures.h
     init_step.cpp
     sweep_verify.cpp
-    identify.cpp)
+    identify.cpp
+    closed_loop.cpp)

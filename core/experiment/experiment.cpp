@@ -27,7 +27,27 @@ const char* statusName(Status s) {
 }
 
 Experiment::Experiment(device::DeviceClient& client, int channel, QObject* parent)
-    : QObject(parent), client_(client), channel_(channel) {}
+    : QObject(parent), client_(client), channel_(channel) {
+    connect(&client_, &device::DeviceClient::stateChanged, this, &Experiment::onLinkState);
+}
+
+void Experiment::onLinkState(device::DeviceClient::State state) {
+    if (!active() || state == device::DeviceClient::State::Connected)
+        return;
+    // The client reconnects by itself, but the run cannot continue: the device's watchdog
+    // (or the lost lock holder) has already ramped the outputs to 0 V, so the data after
+    // the gap would not belong to this run.
+    fail(tr("lost the link to %1 during the run (the device ramps its outputs to 0 V)")
+             .arg(client_.addressText()));
+}
+
+void Experiment::failFromDevice(const QString& reason) {
+    const int gen = generation_;
+    QTimer::singleShot(0, this, [this, gen, reason] {
+        if (gen == generation_)
+            fail(reason);
+    });
+}
 
 Experiment::~Experiment() {
     // Destroyed while running (the owner quits): the device must not keep moving.
@@ -129,7 +149,8 @@ void Experiment::write(const QString& command, const QString& what, std::functio
         if (gen != generation_ || !active())
             return;
         if (!r.ok)
-            return fail(tr("%1 failed: %2").arg(what, r.error.isEmpty() ? r.text : r.error));
+            return failFromDevice(
+                tr("%1 failed: %2").arg(what, r.error.isEmpty() ? r.text : r.error));
         if (next)
             next();
     });
@@ -142,7 +163,7 @@ void Experiment::query(const QString& command, const QString& what,
         if (gen != generation_ || !active())
             return;
         if (!r.ok || r.text.isEmpty())
-            return fail(
+            return failFromDevice(
                 tr("%1 failed: %2").arg(what, r.error.isEmpty() ? tr("no answer") : r.error));
         if (next)
             next(r.text);
@@ -154,7 +175,7 @@ void Experiment::startRecorder(int decimation, quint64 fromTick,
     stopRecorder();
     recorder_ = std::make_unique<device::RecorderStream>(client_, QList<int>{channel_}, decimation);
     connect(recorder_.get(), &device::RecorderStream::failed, this,
-            [this](const QString& reason) { fail(tr("recorder: %1").arg(reason)); });
+            [this](const QString& reason) { failFromDevice(tr("recorder: %1").arg(reason)); });
     connect(recorder_.get(), &device::RecorderStream::gap, this, [this](int, quint64 lost) {
         addWarning(tr("the device lost %1 records (the host read too slowly)").arg(lost));
     });
@@ -240,8 +261,15 @@ void Experiment::finishRunInStore() {
         return;
     if (writer_)
         writer_->flush();
-    if (status_ == Status::Completed)
+    if (status_ == Status::Completed) {
         store_->setRunResult(runId_, result_);
+    } else {
+        QJsonObject partial = partialResult();
+        if (!partial.isEmpty()) {
+            partial.insert(QStringLiteral("partial"), true);
+            store_->setRunResult(runId_, partial);
+        }
+    }
     const auto st = status_ == Status::Completed   ? store::RunStatus::Completed
                     : status_ == Status::Cancelled ? store::RunStatus::Cancelled
                                                    : store::RunStatus::Failed;

@@ -73,6 +73,10 @@ protected:
     virtual QString validateParameters() const = 0;
     virtual void begin() = 0;    // first step after validation and the safe start
     virtual void onStopped() {}  // release sub-objects (recorder, timers) on any end
+    // What a run that did not complete had measured (stored with its failed status, so
+    // an interrupted run still says how far it got); empty: nothing.
+    virtual QJsonObject partialResult() const { return {}; }
+    store::SessionStore* sessionStore() const { return store_; }
 
     // A configuration write; on a device error the experiment fails with `what`.
     void write(const QString& command, const QString& what, std::function<void()> next);
@@ -99,6 +103,10 @@ protected:
 
 private:
     void end(Status status, const QString& reason);
+    void onLinkState(device::DeviceClient::State state);
+    // A refused or unanswered command: reported one event-loop turn later, so that a
+    // lost link (whose replies fail before the client changes state) is named as such.
+    void failFromDevice(const QString& reason);
     void finishRunInStore();
 
     Status status_ = Status::Idle;

@@ -202,6 +202,14 @@ bool StepExperiment::steady() const {
     return hi - lo <= p_.band * step;
 }
 
+QJsonObject StepExperiment::partialResult() const {
+    if (y_.empty())
+        return {};
+    return {{"samples", static_cast<int>(y_.size())},
+            {"ts", p_.sampleS},
+            {"duration_s", static_cast<double>(y_.size()) * p_.sampleS}};
+}
+
 void StepExperiment::finish() {
     finishing_ = true;
     const auto n = static_cast<Eigen::Index>(y_.size());

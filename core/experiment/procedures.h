@@ -2,6 +2,7 @@
 // The experiments of the paper (section II) and its verification and control tests
 // (section IV), each an Experiment (experiment.h). Every default is the paper's value or,
 // where the paper gives none, says so in docs/experiments.md.
+#include "control/closed_loop.h"
 #include "control/open_loop_inverse.h"
 #include "experiment/experiment.h"
 #include "ident/estimator.h"
@@ -73,6 +74,7 @@ public:
 protected:
     QString validateParameters() const override;
     void begin() override;
+    QJsonObject partialResult() const override;
 
 private:
     void onRecords(const std::vector<device::Record>& batch);
@@ -146,6 +148,8 @@ struct VerifyParams {
     double settleS = 400.0;              // eq. (1) settles (2 %) in 322 s
     double averageS = 5.0;               // averaged after settling (100 x 50 ms, as initialization)
     double rangeCounts = 1.3 * 65535.0;  // errors in % of this
+    // Where the inverse came from ("eq. (2)", "options", "sweep run 3"), for the record.
+    QString inverseSource = QStringLiteral("eq. (2)");
 };
 
 // Applies each target's input in ascending order and compares the averaged outputs.
@@ -173,6 +177,77 @@ private:
     double sum_ = 0;
     int n_ = 0;
     bool waiting_ = false;
+};
+
+// Closed-loop test (paper section IV-C, Fig. 6): gains and a reference run by the
+// device's servo loop, compared with core/control's simulation on an identified model.
+struct ClosedLoopParams {
+    // The paper's gains, in the device's units: DAC codes per sensor count, seconds.
+    double kp = 0.25, ki = 0.005, kd = 1.0;
+    double n = 100.0;  // derivative filter, rad/s (the paper: "any small filter")
+    // "step", "triangle" or "sine"; positions in nm as the device's SEQ takes them.
+    QString shape = QStringLiteral("step");
+    std::optional<double> setpointNm;  // step target; none: present position + stepNm
+    double stepNm = 10000.0;           // the default step (10 um, half the stroke)
+    double amplitudeNm = 5000.0;       // triangle: peak to peak; sine: peak
+    std::optional<double> offsetNm;    // triangle: its minimum; sine: its centre
+    double periodS = 200.0;            // triangle and sine
+    int cycles = 2;
+    double preStepS = 1.0;      // the loop holds the present position before the step
+    double durationS = 1000.0;  // after the step; the paper's loop settles in ~517 s
+    double sampleS = 0.01;      // one record every 10 ms, as the step test
+    // The plant the prediction simulates, DAC code -> counts about the rest point. None:
+    // eq. (1) scaled to eq. (2)'s steady-state gain of 1.3.
+    std::optional<ident::TransferFunction> model;
+    QString modelSource = QStringLiteral("eq. (1) at eq. (2)'s gain");
+    // Nominal calibration for validating positions before the device is asked (the
+    // PC/104's 0.25 nm/count); the device's own calibration is checked again at begin().
+    double nominalNmPerCount = 0.25;
+};
+
+// Eq. (1) with its DC gain 1.32267 rescaled to eq. (2)'s 1.3 counts per code.
+ident::TransferFunction paperClosedLoopModel();
+
+class ClosedLoopExperiment final : public Experiment {
+    Q_OBJECT
+public:
+    ClosedLoopExperiment(device::DeviceClient& client, int channel, ClosedLoopParams p = {},
+                         QObject* parent = nullptr);
+    QString kind() const override { return QStringLiteral("closed-loop"); }
+    QJsonObject parameters() const override;
+    // Both in counts about the rest point, t from the start of the reference sequence.
+    const control::LoopResponse& measured() const { return measured_; }
+    const control::LoopResponse& predicted() const { return predicted_; }
+    qint64 trialId() const { return trialId_; }
+
+protected:
+    QString validateParameters() const override;
+    void begin() override;
+    QJsonObject partialResult() const override;
+
+private:
+    struct Range {
+        double lo = 0, hi = 0;
+    };
+    // The positions the reference visits, given the present position.
+    Range referenceRange(double presentNm) const;
+    QString checkStroke(double presentNm, double nmPerCount) const;
+    void engage();
+    void onRecords(const std::vector<device::Record>& batch);
+    void finish();
+    double totalS() const;
+    ClosedLoopParams p_;
+    ident::TransferFunction model_;
+    // Read from the device at begin().
+    double y0Counts_ = 0, offsetCounts_ = 0, nmPerCount_ = 0.25, slewCodesPerS_ = 0;
+    double u0Code_ = 0, presentNm_ = 0;
+    double seqStart_ = 0;  // device time of the sequence's first tick, s
+    quint64 endTick_ = 0;     // the last record's tick
+    quint64 seqEndTick_ = 0;  // the first tick after the reference
+    std::vector<device::Record> data_;
+    control::LoopResponse measured_, predicted_;
+    qint64 trialId_ = -1;
+    bool finishing_ = false;
 };
 
 // Identification run: initialization -> step test -> TABLE I -> recommended model.

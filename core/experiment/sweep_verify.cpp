@@ -233,7 +233,8 @@ QJsonObject VerifyExperiment::parameters() const {
             {"coefficients", toArray(p_.coefficients)},
             {"settle_s", p_.settleS},
             {"average_s", p_.averageS},
-            {"range_counts", p_.rangeCounts}};
+            {"range_counts", p_.rangeCounts},
+            {"inverse_source", p_.inverseSource}};
 }
 
 QString VerifyExperiment::validateParameters() const {

@@ -296,6 +296,16 @@ bool Firmware::requireParams(Context& c, std::size_t n) {
     return true;
 }
 
+bool Firmware::boolParam(Context& c, std::size_t index, bool& value) {
+    const auto v = protocol::parseScpiBool(c.cmd.params.at(index));
+    if (!v) {
+        pushError(c.session, ScpiError::IllegalParameterValue, "'" + c.cmd.params[index] + "': expected ON or OFF");
+        return false;
+    }
+    value = *v;
+    return true;
+}
+
 bool Firmware::numberParam(Context& c, std::size_t index, double& value) {
     auto v = protocol::parseScpiNumber(c.cmd.params.at(index));
     if (!v) {
@@ -587,14 +597,10 @@ void Firmware::addSafetyCommands() {
              c.response = fw.lockHolder_ == fw.sessionId(c.session) ? "1" : "0";
          }),
          h([](Firmware& fw, Context& c) {
-             if (!fw.requireParams(c, 1)) return;
-             const auto on = protocol::parseScpiBool(c.cmd.params[0]);
-             if (!on) {
-                 fw.pushError(c.session, ScpiError::IllegalParameterValue, "expected ON or OFF");
-                 return;
-             }
+             bool on = false;
+             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on)) return;
              const int me = fw.sessionId(c.session);
-             if (*on) {
+             if (on) {
                  if (!fw.mayControl(me)) {
                      fw.pushError(c.session, ScpiError::CommandProtected, "another connection holds control");
                      return;
@@ -679,15 +685,11 @@ void Firmware::addServoCommands() {
         {{"SERVo#", "STATe"},
          h([](Firmware& fw, Context& c) { c.response = fw.channels_[c.channel].closedLoop ? "1" : "0"; }),
          h([](Firmware& fw, Context& c) {
-             if (!fw.requireParams(c, 1)) return;
-             const auto on = protocol::parseScpiBool(c.cmd.params[0]);
-             if (!on) {
-                 fw.pushError(c.session, ScpiError::IllegalParameterValue, "expected ON or OFF");
-                 return;
-             }
+             bool on = false;
+             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on)) return;
              Channel& ch = fw.channels_[c.channel];
-             if (*on == ch.closedLoop) return;
-             if (*on) {
+             if (on == ch.closedLoop) return;
+             if (on) {
                  // Bumpless: the loop starts from the present output and holds the
                  // present position until the host moves the setpoint.
                  ch.setpointCounts = ch.counts;
@@ -695,7 +697,7 @@ void Firmware::addServoCommands() {
              } else {
                  ch.targetCode = fw.outputCode(ch);  // open loop holds the last output
              }
-             ch.closedLoop = *on;
+             ch.closedLoop = on;
          })},
         {{"SERVo#", "COUNts"},
          h([](Firmware& fw, Context& c) { c.response = formatNumber(fw.channels_[c.channel].setpointCounts, 3); }),
@@ -762,13 +764,9 @@ void Firmware::addRecorderCommands() {
         {{"RECord", "STATe"},
          h([](Firmware& fw, Context& c) { c.response = fw.recording_ ? "1" : "0"; }),
          h([](Firmware& fw, Context& c) {
-             if (!fw.requireParams(c, 1)) return;
-             const auto on = protocol::parseScpiBool(c.cmd.params[0]);
-             if (!on) {
-                 fw.pushError(c.session, ScpiError::IllegalParameterValue, "expected ON or OFF");
-                 return;
-             }
-             fw.recording_ = *on;
+             bool on = false;
+             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on)) return;
+             fw.recording_ = on;
          }),
          false},
         {{"RECord", "DECimation"},

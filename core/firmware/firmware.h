@@ -136,6 +136,7 @@ private:
     void applySequence(Channel& ch);
     void finishSequenceIfOver(Channel& ch);
     bool numberParam(Context& c, std::size_t index, double& value);
+    bool boolParam(Context& c, std::size_t index, bool& value);
     void setTargetCode(int channel, std::int32_t code);
     double positionNm(int channel) const;
     void rampAllToZero();

@@ -3,6 +3,7 @@
 #include "experiment/procedures.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
+#include "experiment_support.h"
 
 #include <gtest/gtest.h>
 
@@ -20,46 +21,9 @@
 using namespace piezo;
 using namespace piezo::experiment;
 
-namespace {
-
-// A DeviceClient connected to `address`, or null.
-std::unique_ptr<device::DeviceClient> connect(const QString& address) {
-    QString error;
-    const auto parsed = link::DeviceAddress::parse(address, &error);
-    if (!parsed)
-        return nullptr;
-    auto client = std::make_unique<device::DeviceClient>();
-    client->connectTo(*parsed);
-    test::waitUntil([&] { return client->state() != device::DeviceClient::State::Connecting; },
-                    5000);
-    if (client->state() != device::DeviceClient::State::Connected)
-        return nullptr;
-    return client;
-}
-
-// Runs an experiment to its end; true when it completed.
-bool runToEnd(Experiment& e, int timeoutMs) {
-    bool done = false;
-    QObject::connect(&e, &Experiment::finished, [&] { done = true; });
-    QObject::connect(&e, &Experiment::failed, [&] { done = true; });
-    if (!e.start())
-        return false;
-    EXPECT_TRUE(test::waitUntil([&] { return done; }, timeoutMs)) << "timed out";
-    return e.status() == Status::Completed;
-}
-
-QString reply(device::DeviceClient& c, const QString& q) {
-    QString text;
-    bool done = false;
-    c.query(q, [&](const device::Reply& r) {
-        text = r.text;
-        done = true;
-    });
-    test::waitUntil([&] { return done; }, 3000);
-    return text;
-}
-
-}  // namespace
+using test::connect;
+using test::reply;
+using test::runToEnd;
 
 TEST(Experiment, InitializationOffsetWithinSensorNoiseOverTcp) {
     test::PiezosimProcess sim({"--profile", "paper", "--speed", "50"});

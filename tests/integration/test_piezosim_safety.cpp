@@ -2,6 +2,7 @@
 // piezosim binary, each against a real client over a real link.
 #include "device/device_client.h"
 #include "firmware/recorder.h"
+#include "support/device_helpers.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
@@ -21,30 +22,9 @@ using piezo::test::waitUntil;
 
 namespace {
 
-std::unique_ptr<DeviceClient> connectTo(const QString& address) {
-    QString error;
-    auto a = piezo::link::DeviceAddress::parse(address, &error);
-    EXPECT_TRUE(a) << error.toStdString();
-    auto c = std::make_unique<DeviceClient>();
-    if (!a) return c;
-    c->connectTo(*a);
-    EXPECT_TRUE(waitUntil([&] { return c->state() == DeviceClient::State::Connected; }, 5000))
-        << "could not connect to " << address.toStdString();
-    return c;
-}
+std::unique_ptr<DeviceClient> connectTo(const QString& address) { return piezo::test::connectClient(address); }
 
-Reply ask(DeviceClient& c, const QString& cmd, bool write = false) {
-    Reply out;
-    bool done = false;
-    auto cb = [&](const Reply& r) {
-        out = r;
-        done = true;
-    };
-    if (write) c.write(cmd, cb);
-    else c.query(cmd, cb);
-    EXPECT_TRUE(waitUntil([&] { return done; }, 3000)) << cmd.toStdString();
-    return out;
-}
+Reply ask(DeviceClient& c, const QString& cmd, bool write = false) { return piezo::test::askDevice(c, cmd, write); }
 
 // A controlling host in another process: socat relays our writes to piezosim, and is
 // killed with SIGKILL as a crashed host would die.

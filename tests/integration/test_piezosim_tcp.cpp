@@ -1,5 +1,6 @@
 // The real piezosim binary on a loopback port, driven by core's DeviceClient over TCP.
 #include "device/device_client.h"
+#include "support/device_helpers.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
@@ -16,29 +17,9 @@ using piezo::test::waitUntil;
 
 namespace {
 
-std::unique_ptr<DeviceClient> connectTo(const QString& address) {
-    QString error;
-    auto a = piezo::link::DeviceAddress::parse(address, &error);
-    EXPECT_TRUE(a) << error.toStdString();
-    auto c = std::make_unique<DeviceClient>();
-    c->connectTo(*a);
-    EXPECT_TRUE(waitUntil([&] { return c->state() == DeviceClient::State::Connected; }, 5000))
-        << "could not connect to " << address.toStdString();
-    return c;
-}
+std::unique_ptr<DeviceClient> connectTo(const QString& address) { return piezo::test::connectClient(address); }
 
-Reply ask(DeviceClient& c, const QString& cmd, bool write = false) {
-    Reply out;
-    bool done = false;
-    auto cb = [&](const Reply& r) {
-        out = r;
-        done = true;
-    };
-    if (write) c.write(cmd, cb);
-    else c.query(cmd, cb);
-    EXPECT_TRUE(waitUntil([&] { return done; }, 3000)) << cmd.toStdString();
-    return out;
-}
+Reply ask(DeviceClient& c, const QString& cmd, bool write = false) { return piezo::test::askDevice(c, cmd, write); }
 
 }  // namespace
 

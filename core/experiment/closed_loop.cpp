@@ -1,0 +1,427 @@
+// Closed-loop test (paper section IV-C): the device's servo loop runs the gains and the
+// reference; core/control simulates the same loop on a model; both are measured alike.
+#include "experiment/procedures.h"
+#include "store/session_store.h"
+
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+
+namespace piezo::experiment {
+
+namespace {
+bool finite(double v) {
+    return std::isfinite(v);
+}
+QString num(double v) {
+    return QString::number(v, 'g', 10);
+}
+QJsonValue orNull(double v) {
+    return finite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
+}
+QJsonArray toArray(const std::vector<double>& v) {
+    QJsonArray a;
+    for (double x : v)
+        a.append(x);
+    return a;
+}
+// The step figures in the operator's units: nm for positions, counts x s for the
+// integrals (the PID's own units), DAC codes for the input.
+QJsonObject metricsJson(const control::StepMetrics& m, double nmPerCount) {
+    return {{"rise_time_s", orNull(m.riseTime)},
+            {"overshoot_percent", orNull(m.overshootPercent)},
+            {"undershoot_percent", orNull(m.undershootPercent)},
+            {"settling_time_s", orNull(m.settlingTime)},
+            {"steady_state_error_nm", orNull(m.steadyStateError * nmPerCount)},
+            {"iae", orNull(m.iae)},
+            {"ise", orNull(m.ise)},
+            {"itae", orNull(m.itae)},
+            {"time_in_saturation_s", orNull(m.timeInSaturation)}};
+}
+}  // namespace
+
+ident::TransferFunction paperClosedLoopModel() {
+    const double dcGainEq1 = 5.7117e-4 / 4.3183e-4;  // 1.32267
+    const double k = 1.3 / dcGainEq1;
+    ident::TransferFunction g;
+    g.num = {-0.024 * k, 5.7117e-4 * k};
+    g.den = {1.0, 0.0277, 4.3183e-4};
+    return g;
+}
+
+ClosedLoopExperiment::ClosedLoopExperiment(device::DeviceClient& client, int channel,
+                                           ClosedLoopParams p, QObject* parent)
+    : Experiment(client, channel, parent),
+      p_(std::move(p)),
+      model_(p_.model ? *p_.model : paperClosedLoopModel()) {}
+
+double ClosedLoopExperiment::totalS() const {
+    return p_.shape == QLatin1String("step") ? p_.preStepS + p_.durationS
+                                             : p_.periodS * p_.cycles;
+}
+
+QJsonObject ClosedLoopExperiment::parameters() const {
+    QJsonObject o{{"channel", channel_},
+                  {"kp", p_.kp},
+                  {"ki", p_.ki},
+                  {"kd", p_.kd},
+                  {"n", p_.n},
+                  {"reference", p_.shape},
+                  {"step_nm", p_.stepNm},
+                  {"amplitude_nm", p_.amplitudeNm},
+                  {"period_s", p_.periodS},
+                  {"cycles", p_.cycles},
+                  {"pre_step_s", p_.preStepS},
+                  {"duration_s", p_.durationS},
+                  {"sample_s", p_.sampleS},
+                  {"model_num", toArray(model_.num)},
+                  {"model_den", toArray(model_.den)},
+                  {"model_delay_s", model_.delay},
+                  {"model_source", p_.modelSource}};
+    if (p_.setpointNm)
+        o.insert(QStringLiteral("setpoint_nm"), *p_.setpointNm);
+    if (p_.offsetNm)
+        o.insert(QStringLiteral("offset_nm"), *p_.offsetNm);
+    return o;
+}
+
+ClosedLoopExperiment::Range ClosedLoopExperiment::referenceRange(double presentNm) const {
+    if (p_.shape == QLatin1String("step")) {
+        const double target = p_.setpointNm ? *p_.setpointNm : presentNm + p_.stepNm;
+        return {target, target};
+    }
+    if (p_.shape == QLatin1String("triangle")) {
+        const double lo = p_.offsetNm ? *p_.offsetNm : presentNm;
+        return {lo, lo + p_.amplitudeNm};
+    }
+    // A sine about present + amplitude swings down to the present position, not below it.
+    const double centre = p_.offsetNm ? *p_.offsetNm : presentNm + p_.amplitudeNm;
+    return {centre - p_.amplitudeNm, centre + p_.amplitudeNm};
+}
+
+// The stroke is what the model's steady state reaches between 0 and 150 V. Positions a
+// little below 0 nm are allowed: the rest position at 0 V is 0 nm only within the noise.
+QString ClosedLoopExperiment::checkStroke(double presentNm, double nmPerCount) const {
+    const double stroke = model_.dcGain() * 65535.0 * nmPerCount;
+    const double slack = 0.005 * stroke;
+    const Range r = referenceRange(presentNm);
+    if (!finite(r.lo) || !finite(r.hi) || r.lo < -slack || r.hi > stroke)
+        return tr("the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 "
+                  "counts per code, %5 nm per count)")
+            .arg(r.lo, 0, 'f', 1)
+            .arg(r.hi, 0, 'f', 1)
+            .arg(stroke, 0, 'f', 1)
+            .arg(model_.dcGain(), 0, 'g', 5)
+            .arg(nmPerCount, 0, 'g', 5);
+    return {};
+}
+
+QString ClosedLoopExperiment::validateParameters() const {
+    control::PidGains g;
+    g.kp = p_.kp;
+    g.ki = p_.ki;
+    g.kd = p_.kd;
+    g.n = p_.n;
+    const std::string why = control::validatePidGains(g);
+    if (!why.empty())
+        return tr("PID gains refused: %1").arg(QString::fromStdString(why));
+    const QString s = p_.shape;
+    if (s != QLatin1String("step") && s != QLatin1String("triangle") &&
+        s != QLatin1String("sine"))
+        return tr("--reference must be step, triangle or sine, not '%1'").arg(s);
+    if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
+        return tr("sample period must be 0.001..10 s, not %1").arg(num(p_.sampleS));
+    if (s == QLatin1String("step")) {
+        if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1e4)
+            return tr("pre-step time must be 0..1e4 s, not %1").arg(num(p_.preStepS));
+        if (!finite(p_.durationS) || p_.durationS < 10 * p_.sampleS || p_.durationS > 1e5)
+            return tr("--duration must be 10 samples to 1e5 s, not %1").arg(num(p_.durationS));
+        if (p_.setpointNm && !finite(*p_.setpointNm))
+            return tr("--setpoint must be a number of nm");
+        if (!p_.setpointNm && (!finite(p_.stepNm) || p_.stepNm == 0))
+            return tr("the step must be a non-zero number of nm, not %1").arg(num(p_.stepNm));
+    } else {
+        if (!finite(p_.amplitudeNm) || p_.amplitudeNm <= 0)
+            return tr("--amplitude must be > 0 nm, not %1").arg(num(p_.amplitudeNm));
+        if (!finite(p_.periodS) || p_.periodS < 10 * p_.sampleS || p_.periodS > 1e5)
+            return tr("--period must be 10 samples to 1e5 s, not %1").arg(num(p_.periodS));
+        if (p_.cycles < 1 || p_.cycles > 1000)
+            return tr("--cycles must be 1..1000, not %1").arg(p_.cycles);
+        if (p_.offsetNm && !finite(*p_.offsetNm))
+            return tr("--offset must be a number of nm");
+    }
+    if (model_.den.empty() || model_.num.empty() || !model_.isStable())
+        return tr("the prediction model (%1) is not a stable transfer function")
+            .arg(p_.modelSource);
+    if (!(model_.dcGain() > 0) || !finite(model_.dcGain()))
+        return tr("the prediction model's DC gain must be > 0 counts per code, not %1")
+            .arg(model_.dcGain());
+    if (!finite(p_.nominalNmPerCount) || p_.nominalNmPerCount <= 0)
+        return tr("the nominal calibration must be > 0 nm per count");
+    // The safe start puts the channel at 0 V first, where it rests at 0 nm: a relative
+    // reference is checked from there, and again from the measured position at begin().
+    return checkStroke(0.0, p_.nominalNmPerCount);
+}
+
+void ClosedLoopExperiment::begin() {
+    data_.clear();
+    finishing_ = false;
+    trialId_ = -1;
+    measured_ = {};
+    predicted_ = {};
+    query(QStringLiteral("MEAS%1:COUN?;:CAL%1:OFFS?;SCAL?;:SOUR%1:SLEW?;:MEAS%1:DAC?").arg(channel_),
+          tr("reading the channel's position and calibration"), [this](const QString& text) {
+              const QStringList f = text.split(QLatin1Char(';'));
+              bool ok = f.size() == 5;
+              double v[5] = {};
+              for (int i = 0; ok && i < 5; ++i)
+                  v[i] = f[i].toDouble(&ok);
+              if (!ok || !(v[2] > 0) || !(v[3] > 0))
+                  return fail(tr("unexpected position and calibration '%1'").arg(text));
+              y0Counts_ = v[0];
+              offsetCounts_ = v[1];
+              nmPerCount_ = v[2];
+              slewCodesPerS_ = v[3] / kVoltsPerCode;
+              u0Code_ = v[4];
+              presentNm_ = (y0Counts_ - offsetCounts_) * nmPerCount_;
+              // Still before the loop closes: a reference the device's calibration puts
+              // beyond the stroke is refused here, with the channel at rest at 0 V.
+              const QString beyond = checkStroke(presentNm_, nmPerCount_);
+              if (!beyond.isEmpty())
+                  return fail(beyond);
+              engage();
+          });
+}
+
+void ClosedLoopExperiment::engage() {
+    const int decimation = std::max(1, static_cast<int>(std::lround(p_.sampleS * servoRateHz_)));
+    const Range r = referenceRange(presentNm_);
+    QString seq;
+    if (p_.shape == QLatin1String("step"))
+        seq = QStringLiteral("SEQ%1:STEP %2,%3,%4,%5")
+                  .arg(channel_)
+                  .arg(num(presentNm_), num(r.hi), num(p_.preStepS), num(p_.durationS));
+    else
+        seq = QStringLiteral("SEQ%1:%2 %3,%4,%5,%6")
+                  .arg(channel_)
+                  .arg(p_.shape == QLatin1String("sine") ? "SINE" : "TRI")
+                  .arg(num(0.5 * (r.lo + r.hi)), num(0.5 * (r.hi - r.lo)), num(p_.periodS))
+                  .arg(p_.cycles);
+    seq += QStringLiteral(";:SYST:TICK?;:SYST:ERR?");
+    const QString pid = QStringLiteral("SERV%1:PID %2,%3,%4,%5")
+                            .arg(channel_)
+                            .arg(num(p_.kp), num(p_.ki), num(p_.kd), num(p_.n));
+    write(pid, tr("setting the PID gains"), [this, seq, decimation] {
+        write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation),
+              tr("configuring the recorder"), [this, seq, decimation] {
+                  // Bumpless: the loop takes over from the present output and position, so
+                  // the only move is the one the reference asks for.
+                  write(QStringLiteral("SERV%1:STAT ON").arg(channel_), tr("closing the loop"),
+                        [this, seq, decimation] {
+                            query(seq, tr("starting the reference"),
+                                  [this, decimation](const QString& text) {
+                                      const qsizetype sep = text.indexOf(QLatin1Char(';'));
+                                      const QString error = sep < 0 ? text : text.mid(sep + 1);
+                                      if (!error.startsWith(QLatin1String("0,")))
+                                          return fail(tr("the device refused the reference: %1")
+                                                          .arg(error));
+                                      const quint64 tick = text.left(sep).toULongLong();
+                                      seqStart_ = static_cast<double>(tick) / servoRateHz_;
+                                      seqEndTick_ = tick + static_cast<quint64>(std::llround(
+                                                               totalS() * servoRateHz_));
+                                      endTick_ = seqEndTick_ - static_cast<quint64>(decimation);
+                                      startRecorder(decimation, tick,
+                                                    [this](const std::vector<device::Record>& b) {
+                                                        onRecords(b);
+                                                    });
+                                  });
+                        });
+              });
+    });
+}
+
+void ClosedLoopExperiment::onRecords(const std::vector<device::Record>& batch) {
+    if (finishing_)
+        return;
+    for (const auto& r : batch) {
+        // The loop was closed before the sequence began; an open-loop record means the
+        // device dropped it (emergency stop, watchdog, another host).
+        if (r.mode != 1)
+            return fail(tr("the device opened the loop at t = %1 s (emergency stop or watchdog)")
+                            .arg(r.t - seqStart_, 0, 'f', 3));
+        // The setpoint holds after the sequence; those records are not the reference's.
+        if (r.tick < seqEndTick_)
+            data_.push_back(r);
+    }
+    const double t = batch.back().t - seqStart_;
+    reportProgress(t / totalS(),
+                   tr("closed loop: %1 s of %2 s").arg(t, 0, 'f', 1).arg(totalS(), 0, 'f', 1));
+    if (batch.back().tick >= endTick_)
+        finish();
+}
+
+QJsonObject ClosedLoopExperiment::partialResult() const {
+    if (data_.empty())
+        return {};
+    return {{"samples", static_cast<int>(data_.size())},
+            {"duration_s", data_.back().t - seqStart_}};
+}
+
+void ClosedLoopExperiment::finish() {
+    finishing_ = true;
+    const auto n = static_cast<Eigen::Index>(data_.size());
+    if (n < 10)
+        return fail(tr("only %1 records arrived").arg(n));
+    // Both responses about the rest point (counts - y0, code - u0): the model is a
+    // deviation model, y = offset + G(s) (u - u_rest).
+    auto& m = measured_;
+    m.t.resize(n);
+    m.r.resize(n);
+    m.y.resize(n);
+    m.u.resize(n);
+    m.ts = p_.sampleS;
+    m.saturatedSamples = 0;
+    double minV = kFullScaleVolts, maxV = 0;
+    int peakCode = 0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const auto& r = data_[static_cast<std::size_t>(k)];
+        // A record holds the counts after its tick's plant step, i.e. what the servo
+        // measures on the next tick: that is the time of y in the simulation's timing.
+        m.t(k) = r.t + 1.0 / servoRateHz_ - seqStart_;
+        m.r(k) = r.setpointCounts - y0Counts_;
+        m.y(k) = r.counts - y0Counts_;
+        m.u(k) = r.dacCode - u0Code_;
+        if (r.dacCode >= 65535)
+            ++m.saturatedSamples;
+        minV = std::min(minV, r.volts);
+        maxV = std::max(maxV, r.volts);
+        peakCode = std::max(peakCode, r.dacCode);
+    }
+    m.ym = m.y;
+
+    const Range range = referenceRange(presentNm_);
+    control::LoopOptions o;
+    o.ts = 1.0 / servoRateHz_;
+    o.duration = totalS();
+    o.limits = {-u0Code_, 65535.0 - u0Code_, slewCodesPerS_};
+    o.antiWindup = control::AntiWindup::BackCalculation;  // the device's
+    o.initialInput = 0.0;
+    const double toCounts = 1.0 / nmPerCount_;
+    if (p_.shape == QLatin1String("step")) {
+        o.reference = {control::ReferenceShape::Step, (range.hi - presentNm_) * toCounts, 0.0,
+                       1.0, p_.preStepS};
+    }
+    // A triangle or sine starts at its offset, but the device's loop rested at the present
+    // position before it (bumpless SERV:STAT ON), while the simulation would rest at the
+    // offset. Simulated about the offset instead, with the plant output shifted by it from
+    // t = 0 on, the loop rests at zero error and then sees the same jump as the device.
+    double shift = 0;
+    if (p_.shape == QLatin1String("triangle")) {
+        shift = (range.lo - presentNm_) * toCounts;
+        o.reference = {control::ReferenceShape::Triangle, (range.hi - range.lo) * toCounts, 0.0,
+                       p_.periodS, 0.0};
+    } else if (p_.shape == QLatin1String("sine")) {
+        shift = (0.5 * (range.lo + range.hi) - presentNm_) * toCounts;
+        o.reference = {control::ReferenceShape::Sine, 0.5 * (range.hi - range.lo) * toCounts, 0.0,
+                       p_.periodS, 0.0};
+    }
+    o.outputDisturbance = -shift;
+    o.outputDisturbanceTime = 0.0;
+    control::PidGains g;
+    g.kp = p_.kp;
+    g.ki = p_.ki;
+    g.kd = p_.kd;
+    g.n = p_.n;
+    try {
+        predicted_ = control::simulateClosedLoop(model_, g, o);
+    } catch (const std::exception& e) {
+        return fail(tr("the prediction failed: %1").arg(QString::fromUtf8(e.what())));
+    }
+    predicted_.y.array() += shift;
+    predicted_.ym.array() += shift;
+    predicted_.r.array() += shift;
+
+    // The prediction at the measured instants: how far the device is from the model.
+    double sq = 0, worst = 0;
+    int compared = 0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const auto j = static_cast<Eigen::Index>(std::lround(m.t(k) / o.ts));
+        if (j < 0 || j >= predicted_.y.size())
+            continue;
+        const double d = (m.y(k) - predicted_.y(j)) * nmPerCount_;
+        sq += d * d;
+        worst = std::max(worst, std::abs(d));
+        ++compared;
+    }
+    const Eigen::Index tail = std::max<Eigen::Index>(1, n / 100);
+    const double finalNm = (m.y.tail(tail).mean() + y0Counts_ - offsetCounts_) * nmPerCount_;
+
+    QJsonObject measuredJson, predictedJson;
+    if (p_.shape == QLatin1String("step")) {
+        measuredJson = metricsJson(control::stepMetrics(m, p_.preStepS), nmPerCount_);
+        predictedJson = metricsJson(control::stepMetrics(predicted_, p_.preStepS), nmPerCount_);
+    } else {
+        const double span = (range.hi - range.lo) * toCounts;
+        for (auto [resp, out] : {std::pair{&m, &measuredJson}, std::pair{&predicted_, &predictedJson}}) {
+            const auto e = control::trackingError(*resp, 0.0, totalS(), span);
+            out->insert(QStringLiteral("tracking_rms_percent"), orNull(e.rmsPercent));
+            out->insert(QStringLiteral("tracking_max_percent"), orNull(e.maxPercent));
+        }
+    }
+    measuredJson.insert(QStringLiteral("peak_code"), peakCode);
+    measuredJson.insert(QStringLiteral("min_volts"), minV);
+    measuredJson.insert(QStringLiteral("max_volts"), maxV);
+    measuredJson.insert(QStringLiteral("final_nm"), finalNm);
+    predictedJson.insert(QStringLiteral("peak_code"), predicted_.u.maxCoeff() + u0Code_);
+
+    QJsonObject reference{{"shape", p_.shape},
+                          {"start_nm", presentNm_},
+                          {"lo_nm", range.lo},
+                          {"hi_nm", range.hi},
+                          {"n", p_.n}};
+    if (p_.shape == QLatin1String("step")) {
+        reference.insert(QStringLiteral("setpoint_nm"), range.hi);
+        reference.insert(QStringLiteral("amplitude_nm"), range.hi - presentNm_);
+        reference.insert(QStringLiteral("pre_step_s"), p_.preStepS);
+        reference.insert(QStringLiteral("duration_s"), p_.durationS);
+    } else {
+        reference.insert(QStringLiteral("period_s"), p_.periodS);
+        reference.insert(QStringLiteral("cycles"), p_.cycles);
+    }
+    QJsonObject result{
+        {"gains", QJsonObject{{"kp", p_.kp}, {"ki", p_.ki}, {"kd", p_.kd}, {"n", p_.n}}},
+        {"reference", reference},
+        {"model", QJsonObject{{"num", toArray(model_.num)},
+                              {"den", toArray(model_.den)},
+                              {"delay_s", model_.delay},
+                              {"source", p_.modelSource}}},
+        {"servo_rate_hz", servoRateHz_},
+        {"samples", static_cast<int>(n)},
+        {"sample_s", p_.sampleS},
+        {"measured", measuredJson},
+        {"predicted", predictedJson},
+        {"prediction_rms_nm", compared ? std::sqrt(sq / compared) : 0.0},
+        {"prediction_max_nm", worst}};
+    if (auto* store = sessionStore(); store && runId() >= 0) {
+        store::PidTrialRecord trial;
+        trial.runId = runId();
+        trial.channel = channel_;
+        trial.kp = p_.kp;
+        trial.ki = p_.ki;
+        trial.kd = p_.kd;
+        trial.reference = reference;
+        trial.predicted = predictedJson;
+        trial.measured = measuredJson;
+        const auto id = store->addPidTrial(trial);
+        if (id) {
+            trialId_ = *id;
+            result.insert(QStringLiteral("trial_id"), static_cast<double>(*id));
+        } else {
+            addWarning(tr("the PID trial is not stored: %1").arg(store->lastError()));
+        }
+    }
+    complete(result);
+}
+
+}  // namespace piezo::experiment

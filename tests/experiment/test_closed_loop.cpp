@@ -1,0 +1,327 @@
+// The closed-loop test on the device against its prediction, verify's inverse taken from
+// the session's sweep, and a link lost in the middle of a step test - against the real
+// piezosim over TCP and the piezoctl binary. High speeds keep every test bounded.
+#include "experiment/procedures.h"
+#include "store/session_store.h"
+#include "support/piezosim_process.h"
+#include "support/wait.h"
+#include "experiment_support.h"
+
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cmath>
+
+using namespace piezo;
+using namespace piezo::experiment;
+using test::connect;
+using test::reply;
+using test::runToEnd;
+
+namespace {
+
+// A first-order plant with a 1 s time constant and eq. (2)'s gain: fast, and exactly the
+// model the prediction is given, so measured and predicted must agree.
+const char* const kFastPlant = "linear:1.3/1,1";
+ident::TransferFunction fastModel() {
+    ident::TransferFunction g;
+    g.num = {1.3};
+    g.den = {1.0, 1.0};
+    return g;
+}
+// Gains for it: closed-loop poles at zeta 0.5, wn 1.6 rad/s (17 % overshoot, 5 s).
+ClosedLoopParams fastParams() {
+    ClosedLoopParams p;
+    p.kp = 0.5;
+    p.ki = 2.0;
+    p.kd = 0.02;
+    p.durationS = 10.0;
+    p.model = fastModel();
+    p.modelSource = QStringLiteral("linear:1.3/1,1");
+    return p;
+}
+double num(const QJsonObject& o, const char* key) {
+    return o[QLatin1String(key)].toDouble(std::nan(""));
+}
+QString piezoctl() {
+    return QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
+}
+
+}  // namespace
+
+TEST(ClosedLoop, MeasuredStepAgreesWithThePredictionOnALinearPlant) {
+    test::PiezosimProcess sim({"--profile", kFastPlant, "--speed", "20", "--noise", "0"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    QTemporaryDir dir;
+    store::SessionStore store;
+    ASSERT_TRUE(store.open(dir.filePath("s.db"))) << store.lastError().toStdString();
+    auto writer = store.createWriter();
+    ASSERT_TRUE(writer);
+    ClosedLoopExperiment run(*client, 1, fastParams());
+    run.attachStore(&store, writer.get());
+    ASSERT_TRUE(runToEnd(run, 20000)) << run.failureReason().toStdString();
+
+    const auto& r = run.result();
+    const auto m = r["measured"].toObject(), p = r["predicted"].toObject();
+    // The default reference: 10 um above the rest position at 0 V (0 nm on this plant).
+    EXPECT_NEAR(num(r["reference"].toObject(), "setpoint_nm"), 10000.0, 1.0);
+    EXPECT_NEAR(num(p, "overshoot_percent"), 17.2, 1.0) << "the simulation itself";
+    EXPECT_NEAR(num(m, "overshoot_percent"), num(p, "overshoot_percent"), 0.3);
+    EXPECT_NEAR(num(m, "rise_time_s"), num(p, "rise_time_s"), 0.02);
+    EXPECT_NEAR(num(m, "settling_time_s"), num(p, "settling_time_s"), 0.1);
+    EXPECT_NEAR(num(m, "final_nm"), 10000.0, 5.0);
+    // One DAC code is 0.33 nm here: the device and the model differ by quantization only.
+    EXPECT_LT(num(r, "prediction_rms_nm"), 10.0);
+    EXPECT_EQ(r["samples"].toInt(), 1100);
+
+    // Stored: the run and the trial with its gains and both sets of metrics.
+    const auto trials = store.pidTrials(run.runId());
+    ASSERT_EQ(trials.size(), 1u);
+    EXPECT_EQ(trials[0].kp, 0.5);
+    EXPECT_EQ(trials[0].ki, 2.0);
+    EXPECT_EQ(trials[0].kd, 0.02);
+    EXPECT_NEAR(num(trials[0].measured, "overshoot_percent"), num(m, "overshoot_percent"), 1e-9);
+    EXPECT_NEAR(num(trials[0].predicted, "rise_time_s"), num(p, "rise_time_s"), 1e-9);
+    EXPECT_EQ(store.run(run.runId())->status, store::RunStatus::Completed);
+    EXPECT_GE(store.sampleCount(run.runId()), 1100);
+
+    // Left safe: open loop, 0 V, the gains the test set still on the device.
+    EXPECT_EQ(reply(*client, "SERV1:STAT?").toInt(), 0);
+    EXPECT_EQ(reply(*client, "SOUR1:VOLT?").toDouble(), 0.0);
+    const QStringList gains = reply(*client, "SERV1:PID?").split(',');
+    ASSERT_EQ(gains.size(), 4);
+    EXPECT_EQ(gains[0].toDouble(), 0.5);
+    EXPECT_EQ(gains[1].toDouble(), 2.0);
+    EXPECT_EQ(gains[2].toDouble(), 0.02);
+    EXPECT_EQ(gains[3].toDouble(), 100.0);
+}
+
+TEST(ClosedLoop, TriangleAndSineFollowThePredictionOnALinearPlant) {
+    test::PiezosimProcess sim({"--profile", kFastPlant, "--speed", "20", "--noise", "0"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    for (const char* shape : {"triangle", "sine"}) {
+        ClosedLoopParams p = fastParams();
+        p.shape = QLatin1String(shape);
+        p.amplitudeNm = 4000;
+        p.periodS = 4;
+        p.cycles = 2;
+        // The prediction starts at rest: let the plant (1 s) come back to it at 0 V after
+        // the previous run (10 device seconds at speed 20).
+        test::waitUntil([] { return false; }, 500);
+        ClosedLoopExperiment run(*client, 1, p);
+        ASSERT_TRUE(runToEnd(run, 20000)) << shape << ": " << run.failureReason().toStdString();
+        const auto& r = run.result();
+        // Same waveform on the device (SEQ:TRI / SEQ:SINE) and in the simulation.
+        EXPECT_LT(num(r, "prediction_rms_nm"), 10.0) << shape;
+        const auto m = r["measured"].toObject();
+        EXPECT_NEAR(num(m, "tracking_rms_percent"),
+                    num(r["predicted"].toObject(), "tracking_rms_percent"), 0.2)
+            << shape;
+        EXPECT_GT(num(m, "tracking_rms_percent"), 0.5) << shape << ": a 1 s plant lags a 4 s wave";
+        const double hi = num(r["reference"].toObject(), "hi_nm");
+        EXPECT_NEAR(hi, std::string(shape) == "sine" ? 8000.0 : 4000.0, 5.0) << shape;
+    }
+}
+
+TEST(ClosedLoop, PaperProfileSettlesAtTheSetpointWithin0To150V) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "1000", "--rate", "100"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    ClosedLoopExperiment run(*client, 1);  // the paper's gains and eq. (1)
+    ASSERT_TRUE(runToEnd(run, 30000)) << run.failureReason().toStdString();
+    const auto& r = run.result();
+    const auto m = r["measured"].toObject(), p = r["predicted"].toObject();
+    const double setpoint = num(r["reference"].toObject(), "setpoint_nm");
+    EXPECT_NEAR(setpoint - num(r["reference"].toObject(), "start_nm"), 10000.0, 1e-6);
+    // Settled: within 2 % before the end of the 1000 s record, and at the setpoint
+    // within the sensor noise (3 nm RMS) once the integral has worked off the creep.
+    ASSERT_TRUE(m["settling_time_s"].isDouble());
+    EXPECT_LT(num(m, "settling_time_s"), 800.0);
+    EXPECT_NEAR(num(m, "final_nm"), setpoint, 10.0);
+    // The paper's Fig. 6 figures on eq. (1): ~517 s and ~2.2 % (docs/control.md); the
+    // profile's hysteresis and creep move the device's a little.
+    EXPECT_NEAR(num(p, "settling_time_s"), 517.0, 30.0);
+    EXPECT_NEAR(num(m, "settling_time_s"), num(p, "settling_time_s"), 0.2 * 517.0);
+    EXPECT_GE(num(m, "min_volts"), 0.0);
+    EXPECT_LT(num(m, "max_volts"), 150.0);
+    EXPECT_LT(num(m, "peak_code"), 65535.0) << "the loop saturated";
+    EXPECT_EQ(reply(*client, "SERV1:STAT?").toInt(), 0);
+    EXPECT_EQ(reply(*client, "SOUR1:VOLT?").toDouble(), 0.0);
+}
+
+TEST(ClosedLoop, BadParametersAreRefusedBeforeAnythingMoves) {
+    test::PiezosimProcess sim({"--speed", "10"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    bool written = false;
+    client->write("SOUR1:VOLT 10", [&](const device::Reply& r) { written = r.ok; });
+    ASSERT_TRUE(test::waitUntil([&] { return written; }, 3000));
+    auto refused = [&](ClosedLoopParams p, const char* needle) {
+        ClosedLoopExperiment e(*client, 1, std::move(p));
+        QString reason;
+        QObject::connect(&e, &Experiment::failed, [&](const QString& r) { reason = r; });
+        EXPECT_FALSE(e.start());
+        EXPECT_TRUE(reason.contains(QLatin1String(needle))) << reason.toStdString();
+    };
+    ClosedLoopParams negative;
+    negative.ki = -0.005;
+    refused(negative, "ki");
+    ClosedLoopParams beyond;
+    beyond.setpointNm = 30000;  // the stroke is 1.3 x 65535 x 0.25 = 21.3 um
+    refused(beyond, "beyond the stroke");
+    ClosedLoopParams shape;
+    shape.shape = QStringLiteral("square");
+    refused(shape, "--reference");
+    ClosedLoopParams wide;
+    wide.shape = QStringLiteral("sine");
+    wide.amplitudeNm = 12000;  // about present + 12 um: up to 24 um
+    refused(wide, "beyond the stroke");
+    ClosedLoopParams unstable;
+    unstable.model = ident::TransferFunction{{1.0}, {1.0, -1.0}, 0.0};
+    refused(unstable, "not a stable");
+    test::waitUntil([] { return false; }, 200);
+    EXPECT_NEAR(reply(*client, "SOUR1:VOLT?").toDouble(), 10.0, 1e-3);
+    EXPECT_EQ(reply(*client, "SERV1:STAT?").toInt(), 0);
+}
+
+TEST(PiezoctlRun, ClosedLoopWithAModelFileStoresATrial) {
+    QTemporaryDir dir;
+    // The model as `piezoctl identify --format json` writes it (ident/table_io.h).
+    QFile model(dir.filePath("model.json"));
+    ASSERT_TRUE(model.open(QIODevice::WriteOnly));
+    model.write(R"({"samples": 1000, "ts": 0.01, "recommended": 0, "models": [{"poles": 1,
+        "zeros": 0, "delay": false, "num": [1.3], "den": [1, 1], "delay_s": 0,
+        "fit_percent": 99.9, "mse": 1, "fpe": 1, "aic": 1, "bic": 1, "stable": true,
+        "dc_gain": 1.3, "pole_values": [[-1, 0]], "zero_values": [], "param_std": [0, 0],
+        "ms": 1}]})");
+    model.close();
+    const QString db = dir.filePath("x.db");
+    QProcess p;
+    p.start(piezoctl(), {"run", "closed-loop", "--device",
+                         QStringLiteral("sim?profile=%1&speed=20&noise=0").arg(kFastPlant),
+                         "--kp", "0.5", "--ki", "2", "--kd", "0.02", "--duration", "10",
+                         "--model", model.fileName(), "--db", db, "--format", "json"});
+    ASSERT_TRUE(p.waitForFinished(30000));
+    ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    const auto r = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    EXPECT_TRUE(r["model"].toObject()["source"].toString().contains("1p0z"));
+    EXPECT_LT(num(r, "prediction_rms_nm"), 10.0);
+    store::SessionStore store;
+    ASSERT_TRUE(store.open(db));
+    const auto trials = store.pidTrials();
+    ASSERT_EQ(trials.size(), 1u);
+    EXPECT_EQ(trials[0].kp, 0.5);
+    EXPECT_NEAR(num(trials[0].measured, "overshoot_percent"),
+                num(r["measured"].toObject(), "overshoot_percent"), 1e-9);
+
+    // Refused before the device or the session file is opened.
+    const QString none = dir.filePath("none.db");
+    const std::vector<std::pair<QStringList, QString>> cases{
+        {{"--kp", "-1"}, "kp"},
+        {{"--setpoint", "30000"}, "beyond the stroke"},
+        {{"--reference", "square"}, "--reference"},
+        {{"--model", dir.filePath("missing.json")}, "--model"},
+    };
+    for (const auto& [args, needle] : cases) {
+        QProcess bad;
+        bad.start(piezoctl(), QStringList{"run", "closed-loop", "--device", "sim", "--db", none} +
+                                  args);
+        ASSERT_TRUE(bad.waitForFinished(10000));
+        EXPECT_EQ(bad.exitCode(), 2) << args.join(' ').toStdString();
+        const QString err = QString::fromUtf8(bad.readAllStandardError());
+        EXPECT_TRUE(err.contains(needle)) << err.toStdString();
+    }
+    EXPECT_FALSE(QFile::exists(none));
+}
+
+TEST(PiezoctlRun, VerifyInvertsTheSessionsLastSweep) {
+    // A plant of gain 2: eq. (2)'s 1.3 would miss the targets by 16 % and 41 % of range,
+    // so small errors show the sweep's fit was the inverse.
+    const QString device = "sim?profile=linear:2/1,1&speed=1000&rate=100&noise=0";
+    QTemporaryDir dir;
+    const QString db = dir.filePath("v.db");
+    auto run = [&](const QStringList& args, QString* err) {
+        QProcess p;
+        p.start(piezoctl(), QStringList{"run"} + args + QStringList{"--device", device, "--db", db});
+        EXPECT_TRUE(p.waitForFinished(30000));
+        *err = QString::fromUtf8(p.readAllStandardError());
+        EXPECT_EQ(p.exitCode(), 0) << err->toStdString();
+        return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    };
+    QString err;
+    const QStringList verify{"verify", "--settle", "10", "--average", "1", "--format", "json"};
+    // No sweep yet: eq. (2), and its errors.
+    auto r = run(verify, &err);
+    EXPECT_TRUE(err.contains("verify inverts eq. (2)")) << err.toStdString();
+    EXPECT_GT(num(r, "max_error_percent_of_range"), 10.0);
+    run({"sweep", "--increment", "15", "--dwell", "10", "--direction", "up"}, &err);
+    r = run(verify, &err);
+    EXPECT_TRUE(err.contains("verify inverts sweep run 2")) << err.toStdString();
+    EXPECT_LT(num(r, "max_error_percent_of_range"), 0.1);
+    // Given on the line, the operator's line wins over the session's sweep.
+    r = run(verify + QStringList{"--slope", "1.3", "--intercept", "-2634.6"}, &err);
+    EXPECT_TRUE(err.contains("--slope/--intercept")) << err.toStdString();
+    EXPECT_GT(num(r, "max_error_percent_of_range"), 10.0);
+    store::SessionStore store;
+    ASSERT_TRUE(store.open(db));
+    EXPECT_EQ(store.run(3)->parameters["inverse_source"].toString(), "sweep run 2");
+}
+
+TEST(Experiment, LinkLostDuringAStepTestIsReportedWithinOneSecondAndStored) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "20"});
+    ASSERT_TRUE(sim.ok());
+    const quint16 port = sim.port();
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    QTemporaryDir dir;
+    store::SessionStore store;
+    ASSERT_TRUE(store.open(dir.filePath("s.db")));
+    auto writer = store.createWriter();
+    ASSERT_TRUE(writer);
+    StepExperiment step(*client, 1);
+    step.attachStore(&store, writer.get());
+    std::size_t recorded = 0;
+    QObject::connect(&step, &Experiment::recorded,
+                     [&](int, const std::vector<device::Record>& b) { recorded += b.size(); });
+    QString reason;
+    bool ended = false;
+    QObject::connect(&step, &Experiment::failed, [&](const QString& r) {
+        reason = r;
+        ended = true;
+    });
+    ASSERT_TRUE(step.start());
+    ASSERT_TRUE(test::waitUntil([&] { return recorded >= 200; }, 10000));
+    QElapsedTimer sinceKill;
+    sim.kill();
+    sinceKill.start();
+    ASSERT_TRUE(test::waitUntil([&] { return ended; }, 3000));
+    EXPECT_LT(sinceKill.elapsed(), 1000);
+    EXPECT_EQ(step.status(), Status::Failed);
+    EXPECT_TRUE(reason.contains("lost the link")) << reason.toStdString();
+
+    const auto info = store.run(step.runId());
+    ASSERT_TRUE(info);
+    EXPECT_EQ(info->status, store::RunStatus::Failed);
+    EXPECT_TRUE(info->message.contains("lost the link")) << info->message.toStdString();
+    EXPECT_TRUE(info->result["partial"].toBool());
+    EXPECT_GE(info->result["samples"].toInt(), 200);
+    EXPECT_GE(store.sampleCount(step.runId()), 200);
+
+    // piezosim back on its port: the client reconnects by itself.
+    test::PiezosimProcess again({"--profile", "paper", "--speed", "20"}, port);
+    ASSERT_TRUE(again.ok());
+    EXPECT_TRUE(test::waitUntil(
+        [&] { return client->state() == device::DeviceClient::State::Connected; }, 8000));
+}

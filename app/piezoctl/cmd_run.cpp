@@ -125,17 +125,19 @@ QString resultText(const QString& kind, const QJsonObject& r, IdentifyExperiment
                           .arg(r["gains"].toObject()["n"].toDouble());
         out += QStringLiteral("%1 %2 %3\n").arg("", -24).arg("measured", 12).arg("predicted", 12);
         const std::pair<const char*, int> rows[] = {
-            {"rise_time_s", 2},      {"overshoot_percent", 2}, {"undershoot_percent", 2},
-            {"settling_time_s", 1},  {"steady_state_error_nm", 2}, {"tracking_rms_percent", 3},
-            {"tracking_max_percent", 3}, {"peak_code", 0}};
+            {"rise_time_s", 2},           {"overshoot_percent", 2},
+            {"undershoot_percent", 2},    {"settling_time_s", 1},
+            {"steady_state_error_nm", 2}, {"tracking_rms_percent", 3},
+            {"tracking_max_percent", 3},  {"peak_code", 0}};
         for (const auto& [key, prec] : rows)
             if (m.contains(QLatin1String(key)))
                 out += QStringLiteral("%1 %2 %3\n")
                            .arg(QLatin1String(key), -24)
                            .arg(cell(m[QLatin1String(key)], prec), 12)
                            .arg(cell(p[QLatin1String(key)], prec), 12);
-        out += QStringLiteral("final %1 nm, output %2..%3 V; prediction off by %4 nm RMS (model: "
-                              "%5)\n")
+        out += QStringLiteral(
+                   "final %1 nm, output %2..%3 V; prediction off by %4 nm RMS (model: "
+                   "%5)\n")
                    .arg(m["final_nm"].toDouble(), 0, 'f', 1)
                    .arg(m["min_volts"].toDouble(), 0, 'f', 2)
                    .arg(m["max_volts"].toDouble(), 0, 'f', 2)
@@ -159,13 +161,12 @@ QString resultText(const QString& kind, const QJsonObject& r, IdentifyExperiment
 int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     QCommandLineParser parser;
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QStringList valued{"device", "channel",    "db",           "format",  "samples",
-                             "period", "drift-warn", "from",         "to",      "increment",
-                             "dwell",  "direction",  "max-duration", "sample",  "targets",
-                             "slope",  "intercept",  "settle",       "average", "margin",
-                             "kp",     "ki",         "kd",           "n",       "setpoint",
-                             "model",  "duration",   "reference",    "amplitude", "offset",
-                             "cycles", "pre-step"};  // closed-loop's --period is init's too
+    const QStringList valued{
+        "device",    "channel", "db",        "format",   "samples",   "period",       "drift-warn",
+        "from",      "to",      "increment", "dwell",    "direction", "max-duration", "sample",
+        "targets",   "slope",   "intercept", "settle",   "average",   "margin",       "kp",
+        "ki",        "kd",      "n",         "setpoint", "model",     "duration",     "reference",
+        "amplitude", "offset",  "cycles",    "pre-step"};  // closed-loop's --period is init's too
     for (const auto& name : valued)
         parser.addOption(QCommandLineOption(name, {}, QStringLiteral("value")));
     parser.addOption(QCommandLineOption(QStringList{"help", "h"}));
@@ -277,8 +278,8 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
             QJsonParseError pe{};
             const auto doc = QJsonDocument::fromJson(f.readAll(), &pe);
             if (!doc.isObject())
-                return bad(
-                    QStringLiteral("--model: %1 is not JSON: %2").arg(f.fileName(), pe.errorString()));
+                return bad(QStringLiteral("--model: %1 is not JSON: %2")
+                               .arg(f.fileName(), pe.errorString()));
             std::string why;
             const auto table = piezo::ident::tableFromJson(doc.object(), &why);
             if (!table)

@@ -1,11 +1,13 @@
 // piezodesk: the operator GUI. With no arguments it connects to the embedded virtual
 // PC/104, so it works out of the box without hardware.
+#include "i18n.h"
 #include "live_plot.h"
 #include "main_window.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDoubleSpinBox>
+#include <QIcon>
 #include <QPushButton>
 #include <QTimer>
 
@@ -118,10 +120,15 @@ int main(int argc, char* argv[]) {
                                      QStringLiteral("V"));
     const QCommandLineOption shotOpt(QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the window and exit."),
                                      QStringLiteral("FILE"));
+    const QCommandLineOption langOpt(QStringLiteral("lang"),
+                                     QStringLiteral("Interface language, e.g. de or en (default: the system's)."),
+                                     QStringLiteral("LANG"));
     const QCommandLineOption afterOpt(QStringLiteral("after"), QStringLiteral("Seconds before --screenshot (default 8)."),
                                       QStringLiteral("S"), QStringLiteral("8"));
-    cli.addOptions({deviceOpt, headlessOpt, selftestOpt, voltOpt, shotOpt, afterOpt});
+    cli.addOptions({deviceOpt, headlessOpt, selftestOpt, voltOpt, shotOpt, afterOpt, langOpt});
     cli.process(app);
+    piezo::ui::installTranslation(app, cli.isSet(langOpt) ? QLocale(cli.value(langOpt)) : QLocale::system());
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/piezodesk.svg")));
 
     piezo::ui::MainWindow window(cli.value(deviceOpt));
     window.show();

@@ -57,8 +57,7 @@ ClosedLoopExperiment::ClosedLoopExperiment(device::DeviceClient& client, int cha
       model_(p_.model ? *p_.model : paperClosedLoopModel()) {}
 
 double ClosedLoopExperiment::totalS() const {
-    return p_.shape == QLatin1String("step") ? p_.preStepS + p_.durationS
-                                             : p_.periodS * p_.cycles;
+    return p_.shape == QLatin1String("step") ? p_.preStepS + p_.durationS : p_.periodS * p_.cycles;
 }
 
 QJsonObject ClosedLoopExperiment::parameters() const {
@@ -127,8 +126,7 @@ QString ClosedLoopExperiment::validateParameters() const {
     if (!why.empty())
         return tr("PID gains refused: %1").arg(QString::fromStdString(why));
     const QString s = p_.shape;
-    if (s != QLatin1String("step") && s != QLatin1String("triangle") &&
-        s != QLatin1String("sine"))
+    if (s != QLatin1String("step") && s != QLatin1String("triangle") && s != QLatin1String("sine"))
         return tr("--reference must be step, triangle or sine, not '%1'").arg(s);
     if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
         return tr("sample period must be 0.001..10 s, not %1").arg(num(p_.sampleS));
@@ -170,28 +168,29 @@ void ClosedLoopExperiment::begin() {
     trialId_ = -1;
     measured_ = {};
     predicted_ = {};
-    query(QStringLiteral("MEAS%1:COUN?;:CAL%1:OFFS?;SCAL?;:SOUR%1:SLEW?;:MEAS%1:DAC?").arg(channel_),
-          tr("reading the channel's position and calibration"), [this](const QString& text) {
-              const QStringList f = text.split(QLatin1Char(';'));
-              bool ok = f.size() == 5;
-              double v[5] = {};
-              for (int i = 0; ok && i < 5; ++i)
-                  v[i] = f[i].toDouble(&ok);
-              if (!ok || !(v[2] > 0) || !(v[3] > 0))
-                  return fail(tr("unexpected position and calibration '%1'").arg(text));
-              y0Counts_ = v[0];
-              offsetCounts_ = v[1];
-              nmPerCount_ = v[2];
-              slewCodesPerS_ = v[3] / kVoltsPerCode;
-              u0Code_ = v[4];
-              presentNm_ = (y0Counts_ - offsetCounts_) * nmPerCount_;
-              // Still before the loop closes: a reference the device's calibration puts
-              // beyond the stroke is refused here, with the channel at rest at 0 V.
-              const QString beyond = checkStroke(presentNm_, nmPerCount_);
-              if (!beyond.isEmpty())
-                  return fail(beyond);
-              engage();
-          });
+    query(
+        QStringLiteral("MEAS%1:COUN?;:CAL%1:OFFS?;SCAL?;:SOUR%1:SLEW?;:MEAS%1:DAC?").arg(channel_),
+        tr("reading the channel's position and calibration"), [this](const QString& text) {
+            const QStringList f = text.split(QLatin1Char(';'));
+            bool ok = f.size() == 5;
+            double v[5] = {};
+            for (int i = 0; ok && i < 5; ++i)
+                v[i] = f[i].toDouble(&ok);
+            if (!ok || !(v[2] > 0) || !(v[3] > 0))
+                return fail(tr("unexpected position and calibration '%1'").arg(text));
+            y0Counts_ = v[0];
+            offsetCounts_ = v[1];
+            nmPerCount_ = v[2];
+            slewCodesPerS_ = v[3] / kVoltsPerCode;
+            u0Code_ = v[4];
+            presentNm_ = (y0Counts_ - offsetCounts_) * nmPerCount_;
+            // Still before the loop closes: a reference the device's calibration puts
+            // beyond the stroke is refused here, with the channel at rest at 0 V.
+            const QString beyond = checkStroke(presentNm_, nmPerCount_);
+            if (!beyond.isEmpty())
+                return fail(beyond);
+            engage();
+        });
 }
 
 void ClosedLoopExperiment::engage() {
@@ -219,23 +218,24 @@ void ClosedLoopExperiment::engage() {
                   // the only move is the one the reference asks for.
                   write(QStringLiteral("SERV%1:STAT ON").arg(channel_), tr("closing the loop"),
                         [this, seq, decimation] {
-                            query(seq, tr("starting the reference"),
-                                  [this, decimation](const QString& text) {
-                                      const qsizetype sep = text.indexOf(QLatin1Char(';'));
-                                      const QString error = sep < 0 ? text : text.mid(sep + 1);
-                                      if (!error.startsWith(QLatin1String("0,")))
-                                          return fail(tr("the device refused the reference: %1")
-                                                          .arg(error));
-                                      const quint64 tick = text.left(sep).toULongLong();
-                                      seqStart_ = static_cast<double>(tick) / servoRateHz_;
-                                      seqEndTick_ = tick + static_cast<quint64>(std::llround(
-                                                               totalS() * servoRateHz_));
-                                      endTick_ = seqEndTick_ - static_cast<quint64>(decimation);
-                                      startRecorder(decimation, tick,
-                                                    [this](const std::vector<device::Record>& b) {
-                                                        onRecords(b);
-                                                    });
-                                  });
+                            query(
+                                seq, tr("starting the reference"),
+                                [this, decimation](const QString& text) {
+                                    const qsizetype sep = text.indexOf(QLatin1Char(';'));
+                                    const QString error = sep < 0 ? text : text.mid(sep + 1);
+                                    if (!error.startsWith(QLatin1String("0,")))
+                                        return fail(
+                                            tr("the device refused the reference: %1").arg(error));
+                                    const quint64 tick = text.left(sep).toULongLong();
+                                    seqStart_ = static_cast<double>(tick) / servoRateHz_;
+                                    seqEndTick_ = tick + static_cast<quint64>(
+                                                             std::llround(totalS() * servoRateHz_));
+                                    endTick_ = seqEndTick_ - static_cast<quint64>(decimation);
+                                    startRecorder(decimation, tick,
+                                                  [this](const std::vector<device::Record>& b) {
+                                                      onRecords(b);
+                                                  });
+                                });
                         });
               });
     });
@@ -309,38 +309,34 @@ void ClosedLoopExperiment::finish() {
     o.initialInput = 0.0;
     const double toCounts = 1.0 / nmPerCount_;
     if (p_.shape == QLatin1String("step")) {
-        o.reference = {control::ReferenceShape::Step, (range.hi - presentNm_) * toCounts, 0.0,
-                       1.0, p_.preStepS};
+        o.reference = {control::ReferenceShape::Step, (range.hi - presentNm_) * toCounts, 0.0, 1.0,
+                       p_.preStepS};
+    } else if (p_.shape == QLatin1String("triangle")) {
+        o.reference = {control::ReferenceShape::Triangle, (range.hi - range.lo) * toCounts,
+                       (range.lo - presentNm_) * toCounts, p_.periodS, 0.0};
+    } else {
+        o.reference = {control::ReferenceShape::Sine, 0.5 * (range.hi - range.lo) * toCounts,
+                       (0.5 * (range.lo + range.hi) - presentNm_) * toCounts, p_.periodS, 0.0};
     }
-    // A triangle or sine starts at its offset, but the device's loop rested at the present
-    // position before it (bumpless SERV:STAT ON), while the simulation would rest at the
-    // offset. Simulated about the offset instead, with the plant output shifted by it from
-    // t = 0 on, the loop rests at zero error and then sees the same jump as the device.
-    double shift = 0;
-    if (p_.shape == QLatin1String("triangle")) {
-        shift = (range.lo - presentNm_) * toCounts;
-        o.reference = {control::ReferenceShape::Triangle, (range.hi - range.lo) * toCounts, 0.0,
-                       p_.periodS, 0.0};
-    } else if (p_.shape == QLatin1String("sine")) {
-        shift = (0.5 * (range.lo + range.hi) - presentNm_) * toCounts;
-        o.reference = {control::ReferenceShape::Sine, 0.5 * (range.hi - range.lo) * toCounts, 0.0,
-                       p_.periodS, 0.0};
-    }
-    o.outputDisturbance = -shift;
-    o.outputDisturbanceTime = 0.0;
+    // A triangle or sine starts at its offset, while the device's loop rested at the
+    // present position before it (bumpless SERV:STAT ON: integral 0 in these coordinates).
+    // The simulation initializes its PID as resting at the offset; a feedforward of
+    // -kp x offset at rest only (t < 0) makes that initial integral 0, as on the device.
+    const double rest = o.reference.value(-1.0);
+    const double kp = p_.kp;
+    const control::Feedforward ff = [rest, kp](double t, double) {
+        return t < 0 ? -kp * rest : 0.0;
+    };
     control::PidGains g;
     g.kp = p_.kp;
     g.ki = p_.ki;
     g.kd = p_.kd;
     g.n = p_.n;
     try {
-        predicted_ = control::simulateClosedLoop(model_, g, o);
+        predicted_ = control::simulateClosedLoop(model_, g, o, ff);
     } catch (const std::exception& e) {
         return fail(tr("the prediction failed: %1").arg(QString::fromUtf8(e.what())));
     }
-    predicted_.y.array() += shift;
-    predicted_.ym.array() += shift;
-    predicted_.r.array() += shift;
 
     // The prediction at the measured instants: how far the device is from the model.
     double sq = 0, worst = 0;
@@ -363,7 +359,8 @@ void ClosedLoopExperiment::finish() {
         predictedJson = metricsJson(control::stepMetrics(predicted_, p_.preStepS), nmPerCount_);
     } else {
         const double span = (range.hi - range.lo) * toCounts;
-        for (auto [resp, out] : {std::pair{&m, &measuredJson}, std::pair{&predicted_, &predictedJson}}) {
+        for (auto [resp, out] :
+             {std::pair{&m, &measuredJson}, std::pair{&predicted_, &predictedJson}}) {
             const auto e = control::trackingError(*resp, 0.0, totalS(), span);
             out->insert(QStringLiteral("tracking_rms_percent"), orNull(e.rmsPercent));
             out->insert(QStringLiteral("tracking_max_percent"), orNull(e.maxPercent));

@@ -241,7 +241,7 @@ private:
     // Read from the device at begin().
     double y0Counts_ = 0, offsetCounts_ = 0, nmPerCount_ = 0.25, slewCodesPerS_ = 0;
     double u0Code_ = 0, presentNm_ = 0;
-    double seqStart_ = 0;  // device time of the sequence's first tick, s
+    double seqStart_ = 0;     // device time of the sequence's first tick, s
     quint64 endTick_ = 0;     // the last record's tick
     quint64 seqEndTick_ = 0;  // the first tick after the reference
     std::vector<device::Record> data_;

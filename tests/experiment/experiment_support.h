@@ -19,7 +19,7 @@ inline std::unique_ptr<piezo::device::DeviceClient> connect(const QString& addre
     auto client = std::make_unique<piezo::device::DeviceClient>();
     client->connectTo(*parsed);
     waitUntil([&] { return client->state() != piezo::device::DeviceClient::State::Connecting; },
-                    5000);
+              5000);
     if (client->state() != piezo::device::DeviceClient::State::Connected)
         return nullptr;
     return client;

@@ -1,9 +1,9 @@
 // The experiments of core/experiment against the real piezosim, over TCP and over its
 // pty, and `piezoctl run` as a user runs it. Speeds are high so every test is bounded.
 #include "experiment/procedures.h"
+#include "experiment_support.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
-#include "experiment_support.h"
 
 #include <gtest/gtest.h>
 

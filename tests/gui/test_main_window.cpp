@@ -1,9 +1,12 @@
 // The main window on the offscreen platform, against the embedded controller.
+#include "i18n.h"
 #include "live_plot.h"
 #include "main_window.h"
 #include "support/wait.h"
 
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QTranslator>
 #include <QLineEdit>
 #include <QPushButton>
 
@@ -48,4 +51,18 @@ TEST(MainWindow, RefusedConnectionLeavesTheWindowUsable) {
     w.addressEdit()->setText(QStringLiteral("sim?speed=50"));
     w.connectToDevice();
     EXPECT_TRUE(waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
+}
+
+TEST(MainWindow, GermanTranslationIsShippedAndUsed) {
+    ASSERT_TRUE(piezo::ui::installTranslation(*QCoreApplication::instance(), QLocale(QLocale::German)));
+    piezo::ui::MainWindow w(QStringLiteral("sim"));
+    EXPECT_EQ(w.applyButton()->text(), QStringLiteral("Anwenden"));
+    EXPECT_EQ(w.emergencyStopButton()->text(), QStringLiteral("STOPP  (alle auf 0 V)"));
+    // Back to the source language for the other tests.
+    for (QTranslator* t : QCoreApplication::instance()->findChildren<QTranslator*>()) {
+        QCoreApplication::removeTranslator(t);
+        delete t;
+    }
+    piezo::ui::MainWindow english(QStringLiteral("sim"));
+    EXPECT_EQ(english.applyButton()->text(), QStringLiteral("Apply"));
 }

@@ -47,7 +47,7 @@ void MainWindow::buildUi() {
     bar->addWidget(new QLabel(tr(" Controller ")));
     addressEdit_ = new QLineEdit;
     addressEdit_->setToolTip(tr("sim[?profile=paper&speed=10&seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]"));
-    addressEdit_->setMinimumWidth(320);
+    addressEdit_->setMinimumWidth(240);
     bar->addWidget(addressEdit_);
     connectButton_ = new QPushButton(tr("Connect"));
     bar->addWidget(connectButton_);
@@ -62,16 +62,6 @@ void MainWindow::buildUi() {
     controlText_ = new QLabel;
     controlText_->setContentsMargins(6, 0, 6, 0);
     bar->addWidget(controlText_);
-    auto* spacer = new QWidget;
-    spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-    bar->addWidget(spacer);
-    stopButton_ = new QPushButton(tr("STOP  (all to 0 V)"));
-    stopButton_->setToolTip(tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
-    stopButton_->setShortcut(QKeySequence(Qt::Key_Escape));
-    stopButton_->setStyleSheet(QStringLiteral(
-        "QPushButton { background:#c62828; color:white; font-weight:bold; padding:4px 14px; border-radius:3px; }"
-        "QPushButton:disabled { background:#e0b4b4; }"));
-    bar->addWidget(stopButton_);
     connect(stopButton_, &QPushButton::clicked, this, [this] {
         client_.write(QStringLiteral("SYST:EST"), [this](const device::Reply& r) {
             logEvent(r.ok ? tr("EMERGENCY STOP: every output ramped to 0 V") : tr("emergency stop failed: %1").arg(r.error));
@@ -87,6 +77,16 @@ void MainWindow::buildUi() {
     // Output panel: the channel, its voltage, and what it reads.
     auto* panel = new QWidget;
     auto* panelLayout = new QVBoxLayout(panel);
+    // The emergency stop sits where the eye and the hand already are, never in a
+    // toolbar overflow menu.
+    stopButton_ = new QPushButton(tr("STOP  (all to 0 V)"));
+    stopButton_->setToolTip(tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
+    stopButton_->setShortcut(QKeySequence(Qt::Key_Escape));
+    stopButton_->setMinimumHeight(40);
+    stopButton_->setStyleSheet(QStringLiteral(
+        "QPushButton { background:#c62828; color:white; font-weight:bold; font-size:14px; border-radius:4px; }"
+        "QPushButton:disabled { background:#e0b4b4; }"));
+    panelLayout->addWidget(stopButton_);
     auto* outputBox = new QGroupBox(tr("Output"));
     auto* form = new QFormLayout(outputBox);
     channelCombo_ = new QComboBox;
@@ -208,7 +208,9 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
             break;
         case device::DeviceClient::State::Connected:
             color = QStringLiteral("#2ca02c");
-            text = tr("Connected: %1").arg(client_.identity());
+            // The model field of *IDN? in the bar; all four fields in the tooltip.
+            text = tr("Connected: %1").arg(client_.identity().section(QLatin1Char(','), 1, 1));
+            linkText_->setToolTip(client_.identity());
             connectButton_->setText(tr("Disconnect"));
             logEvent(text);
             break;

@@ -6,7 +6,7 @@ namespace piezo::device {
 
 DeviceClient::DeviceClient(QObject* parent) : QObject(parent) {
     clock_.start();
-    timeoutTimer_.setInterval(50);
+    timeoutTimer_.setInterval(25);
     connect(&timeoutTimer_, &QTimer::timeout, this, &DeviceClient::checkTimeouts);
     reconnectTimer_.setSingleShot(true);
     connect(&reconnectTimer_, &QTimer::timeout, this, &DeviceClient::openLink);

@@ -60,7 +60,7 @@ public:
     bool autoReconnect() const { return autoReconnect_; }
     /// Link supervision: when nothing has been sent for `intervalMs`, a *OPC? heartbeat
     /// goes out (keeping the device watchdog fed); a heartbeat unanswered within
-    /// `timeoutMs` declares the link dead. Defaults 200 / 600 ms (checked every 50 ms): a
+    /// `timeoutMs` declares the link dead. Defaults 150 / 550 ms (checked every 25 ms): a
     /// dead link is noticed within 1 s even when no FIN ever arrives (cable pulled,
     /// network dropped). intervalMs 0 turns the heartbeat off.
     void setHeartbeat(int intervalMs, int timeoutMs);
@@ -103,8 +103,8 @@ private:
     bool autoReconnect_ = true;
     int reconnectAttempts_ = 0;
     QTimer reconnectTimer_;
-    int heartbeatIntervalMs_ = 200;
-    int heartbeatTimeoutMs_ = 600;
+    int heartbeatIntervalMs_ = 150;
+    int heartbeatTimeoutMs_ = 550;
     qint64 lastSendMs_ = 0;
 };
 

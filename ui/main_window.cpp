@@ -62,12 +62,6 @@ void MainWindow::buildUi() {
     controlText_ = new QLabel;
     controlText_->setContentsMargins(6, 0, 6, 0);
     bar->addWidget(controlText_);
-    connect(stopButton_, &QPushButton::clicked, this, [this] {
-        client_.write(QStringLiteral("SYST:EST"), [this](const device::Reply& r) {
-            logEvent(r.ok ? tr("EMERGENCY STOP: every output ramped to 0 V") : tr("emergency stop failed: %1").arg(r.error));
-        });
-        voltageSpin_->setValue(0.0);
-    });
     connect(addressEdit_, &QLineEdit::returnPressed, this, &MainWindow::connectToDevice);
     connect(connectButton_, &QPushButton::clicked, this, [this] {
         if (client_.state() == device::DeviceClient::State::Disconnected) connectToDevice();
@@ -87,6 +81,12 @@ void MainWindow::buildUi() {
         "QPushButton { background:#c62828; color:white; font-weight:bold; font-size:14px; border-radius:4px; }"
         "QPushButton:disabled { background:#e0b4b4; }"));
     panelLayout->addWidget(stopButton_);
+    connect(stopButton_, &QPushButton::clicked, this, [this] {
+        client_.write(QStringLiteral("SYST:EST"), [this](const device::Reply& r) {
+            logEvent(r.ok ? tr("EMERGENCY STOP: every output ramped to 0 V") : tr("emergency stop failed: %1").arg(r.error));
+        });
+        voltageSpin_->setValue(0.0);
+    });
     auto* outputBox = new QGroupBox(tr("Output"));
     auto* form = new QFormLayout(outputBox);
     channelCombo_ = new QComboBox;

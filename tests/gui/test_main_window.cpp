@@ -34,6 +34,21 @@ TEST(MainWindow, VoltageSetThroughTheWidgetMovesThePlottedDisplacement) {
     EXPECT_EQ(w.plot()->lostSamples(), 0u);
 }
 
+TEST(MainWindow, StopButtonRampsTheOutputToZero) {
+    piezo::ui::MainWindow w(QStringLiteral("sim?speed=20"));
+    w.show();
+    w.connectToDevice();
+    ASSERT_TRUE(waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
+    w.voltageSpin()->setValue(80.0);
+    w.applyButton()->click();
+    ASSERT_TRUE(waitUntil([&] { return !w.plot()->samples().empty() && w.plot()->samples().back().volts > 79.9; }, 5000));
+    ASSERT_TRUE(w.emergencyStopButton()->isEnabled());
+    w.emergencyStopButton()->click();
+    EXPECT_TRUE(waitUntil([&] { return w.plot()->samples().back().volts == 0.0; }, 3000))
+        << "output still at " << w.plot()->samples().back().volts << " V after STOP";
+    EXPECT_EQ(w.voltageSpin()->value(), 0.0);
+}
+
 TEST(MainWindow, MalformedAddressIsReportedWithoutConnecting) {
     piezo::ui::MainWindow w(QStringLiteral("tcp://"));
     w.show();

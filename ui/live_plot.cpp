@@ -81,12 +81,31 @@ LivePlot::LivePlot(const data::SampleBuffer& buffer, QWidget* parent)
     setAutoReplot(false);
 
     connect(&refreshTimer_, &QTimer::timeout, this, &LivePlot::refresh);
-    setRefreshHz(25.0);
-    refreshTimer_.start();
+    refreshTimer_.start(250);
+    pendingRefresh_.setSingleShot(true);
+    connect(&pendingRefresh_, &QTimer::timeout, this, &LivePlot::refresh);
+    sinceRefresh_.start();
 }
 
-void LivePlot::setRefreshHz(double hz) {
-    refreshTimer_.setInterval(static_cast<int>(1000.0 / std::max(1.0, hz)));
+void LivePlot::requestRefresh() {
+    constexpr qint64 kMinSpacingMs = 20;
+    const qint64 since = sinceRefresh_.elapsed();
+    if (since >= kMinSpacingMs) refresh();
+    else if (!pendingRefresh_.isActive()) pendingRefresh_.start(static_cast<int>(kMinSpacingMs - since));
+}
+
+LivePlot::Latency LivePlot::latency() const {
+    Latency l;
+    l.repaints = latencyMs_.size();
+    if (latencyMs_.empty()) return l;
+    std::vector<float> sorted(latencyMs_);
+    std::sort(sorted.begin(), sorted.end());
+    double sum = 0;
+    for (float v : sorted) sum += v;
+    l.meanMs = sum / static_cast<double>(sorted.size());
+    l.p95Ms = sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(sorted.size())))];
+    l.maxMs = sorted.back();
+    return l;
 }
 
 void LivePlot::resetHistory() {
@@ -110,6 +129,9 @@ void LivePlot::refresh() {
     setAxisScale(QwtAxis::XBottom, std::max(0.0, tEnd - windowSeconds_),
                  std::max(windowSeconds_, tEnd));
     replot();
+    sinceRefresh_.restart();
+    if (deviceClock_ && latencyMs_.size() < 100000)
+        latencyMs_.push_back(static_cast<float>(1000.0 * (deviceClock_() - tEnd)));
 }
 
 }  // namespace piezo::ui

@@ -265,6 +265,7 @@ void MainWindow::startStream() {
 void MainWindow::onRecords(int ch, const std::vector<device::Record>& batch) {
     if (ch != channel() || batch.empty()) return;
     for (const device::Record& r : batch) buffer_.append({r.t, r.volts, r.positionNm});
+    plot_->requestRefresh();
     const device::Record& s = batch.back();
     positionReadout_->setText(QStringLiteral("%1 nm").arg(s.positionNm, 0, 'f', 1));
     voltageReadout_->setText(QStringLiteral("%1 V").arg(s.volts, 0, 'f', 3));

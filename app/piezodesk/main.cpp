@@ -1,6 +1,7 @@
 // piezodesk: the operator GUI. With no arguments it connects to the embedded virtual
 // PC/104, so it works out of the box without hardware.
 #include "i18n.h"
+#include "link/sim_link.h"
 #include "live_plot.h"
 #include "main_window.h"
 
@@ -59,6 +60,12 @@ int runSelfTest(piezo::ui::MainWindow& w, QApplication& app) {
         const auto& samples = w.plot()->samples();
         if (st->phase == 0) {
             if (w.client().state() == piezo::device::DeviceClient::State::Connected && samples.size() >= 5) {
+                // With the embedded controller "now" on the device clock is known, so the
+                // plot can measure how old the newest sample is when it is drawn.
+                if (auto* sim = dynamic_cast<piezo::link::SimLink*>(w.client().link()); sim && sim->firmware()) {
+                    auto* fw = sim->firmware();
+                    w.plot()->setDeviceClock([fw] { return static_cast<double>(fw->ticks()) / fw->servoRateHz(); });
+                }
                 st->before = samples.back().positionNm;
                 w.voltageSpin()->setValue(30.0);
                 w.applyButton()->click();
@@ -80,6 +87,12 @@ int runSelfTest(piezo::ui::MainWindow& w, QApplication& app) {
         }
         std::printf("piezodesk selftest: OK: %zu samples plotted, displacement moved %.1f nm after 0 -> 30 V\n",
                     samples.size(), moved);
+        const auto lat = w.plot()->latency();
+        const double speed = w.client().address().simSpeed;
+        if (lat.repaints > 0 && speed > 0)
+            std::printf("piezodesk selftest: display latency (sample taken -> drawn, wall clock) over %zu repaints: "
+                        "mean %.1f ms, p95 %.1f ms, max %.1f ms\n",
+                        lat.repaints, lat.meanMs / speed, lat.p95Ms / speed, lat.maxMs / speed);
         app.exit(0);
     });
     timer->start(100);

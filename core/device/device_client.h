@@ -50,6 +50,7 @@ public:
     State state() const { return state_; }
     QString identity() const { return identity_; }
     QString addressText() const { return address_.text; }
+    const link::DeviceAddress& address() const { return address_; }
     link::Link* link() const { return link_.get(); }
     int pendingCount() const { return static_cast<int>(pending_.size()); }
     /// Round-trip time of the last answered command, in milliseconds.

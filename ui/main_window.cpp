@@ -82,7 +82,7 @@ void MainWindow::buildUi() {
         "QPushButton:disabled { background:#e0b4b4; }"));
     panelLayout->addWidget(stopButton_);
     connect(stopButton_, &QPushButton::clicked, this, [this] {
-        client_.write(QStringLiteral("SYST:EST"), [this](const device::Reply& r) {
+        device_.emergencyStop([this](const device::Reply& r) {
             logEvent(r.ok ? tr("EMERGENCY STOP: every output ramped to 0 V") : tr("emergency stop failed: %1").arg(r.error));
         });
         voltageSpin_->setValue(0.0);
@@ -156,8 +156,8 @@ void MainWindow::buildUi() {
         plot_->resetHistory();
         startStream();
         plot_->setTitle(tr("Channel %1 (%2)").arg(channel()).arg(channelName(channel())));
-        client_.query(QStringLiteral("SOUR%1:VOLT?").arg(channel()), [this](const device::Reply& r) {
-            if (r.ok) voltageSpin_->setValue(r.text.toDouble());
+        device_.requestedVoltage(channel(), [this](std::optional<double> v, const QString&) {
+            if (v) voltageSpin_->setValue(*v);
         });
     });
     statusBar()->showMessage(tr("Ready"));
@@ -183,7 +183,7 @@ void MainWindow::applyVoltage() {
     if (client_.state() != device::DeviceClient::State::Connected) return;
     const double v = voltageSpin_->value();
     const int ch = channel();
-    client_.write(QStringLiteral("SOUR%1:VOLT %2").arg(ch).arg(v, 0, 'f', 4), [this, ch, v](const device::Reply& r) {
+    device_.setVoltage(ch, v, [this, ch, v](const device::Reply& r) {
         if (r.ok) logEvent(tr("channel %1 set to %2 V").arg(ch).arg(v, 0, 'f', 3));
     });
 }
@@ -229,8 +229,8 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
     if (live) {
         takeControl();
         startStream();
-        client_.query(QStringLiteral("SOUR%1:VOLT?").arg(channel()), [this](const device::Reply& r) {
-            if (r.ok) voltageSpin_->setValue(r.text.toDouble());
+        device_.requestedVoltage(channel(), [this](std::optional<double> v, const QString&) {
+            if (v) voltageSpin_->setValue(*v);
         });
     }
 }
@@ -238,7 +238,7 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
 void MainWindow::takeControl() {
     // One connection at a time may move the stack; the operator's window asks for it and
     // says plainly when another host has it (then it can still watch and record).
-    client_.write(QStringLiteral("SYST:LOCK ON"), [this](const device::Reply& r) {
+    device_.setLock(true, [this](const device::Reply& r) {
         controlText_->setText(r.ok ? tr("Control: this window") : tr("Read-only: another host holds control"));
         controlText_->setStyleSheet(r.ok ? QString() : QStringLiteral("color:#b06000; font-weight:bold;"));
     });
@@ -249,9 +249,9 @@ void MainWindow::startStream() {
     if (client_.state() != device::DeviceClient::State::Connected) return;
     const int ch = channel();
     // Decimate the servo rate down to about kLiveRecordRateHz records per device second.
-    client_.query(QStringLiteral("SYST:RATE?"), [this, ch](const device::Reply& r) {
-        if (!r.ok || ch != channel() || client_.state() != device::DeviceClient::State::Connected) return;
-        const int decimation = std::max(1, static_cast<int>(r.text.toDouble() / kLiveRecordRateHz));
+    device_.servoRate([this, ch](std::optional<double> rate, const QString&) {
+        if (!rate || ch != channel() || client_.state() != device::DeviceClient::State::Connected) return;
+        const int decimation = std::max(1, static_cast<int>(*rate / kLiveRecordRateHz));
         stream_ = std::make_unique<device::RecorderStream>(client_, QList<int>{ch}, decimation);
         connect(stream_.get(), &device::RecorderStream::records, this, &MainWindow::onRecords);
         connect(stream_.get(), &device::RecorderStream::gap, this, [this](int c, quint64 lost) {

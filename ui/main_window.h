@@ -4,6 +4,7 @@
 // the event log: nothing here ever opens a modal dialog.
 #include "data/sample_buffer.h"
 #include "device/device_client.h"
+#include "device/controller.h"
 #include "device/recorder_stream.h"
 
 #include <QMainWindow>
@@ -52,6 +53,7 @@ private:
 
     data::SampleBuffer buffer_;
     device::DeviceClient client_;
+    device::Controller device_{client_};
     std::unique_ptr<device::RecorderStream> stream_;
 
     QLineEdit* addressEdit_ = nullptr;

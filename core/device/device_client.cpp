@@ -1,5 +1,7 @@
 #include "device/device_client.h"
 
+#include <QRegularExpression>
+
 #include <algorithm>
 
 namespace piezo::device {
@@ -115,7 +117,9 @@ void DeviceClient::send(const QString& command, bool isWrite, Callback done, int
         }
         return;
     }
-    const QString line = isWrite ? command + QStringLiteral(";:SYST:ERR?") : command;
+    // SYST:ERR:ALL? drains the queue: the write's own errors are the negative entries;
+    // positive ones are device events (watchdog, emergency stop) that happened meanwhile.
+    const QString line = isWrite ? command + QStringLiteral(";:SYST:ERR:ALL?") : command;
     const qint64 now = clock_.elapsed();
     lastSendMs_ = now;
     pending_.push_back({command, isWrite, std::move(done), now + timeoutMs, now});
@@ -142,23 +146,40 @@ void DeviceClient::onData(const QByteArray& bytes) {
         } else {
             r.text = QString::fromLatin1(resp.data.data(), static_cast<qsizetype>(resp.data.size()));
             r.ok = true;
-            if (p.isWrite) {
-                bool numeric = false;
-                r.deviceError = r.text.section(QLatin1Char(','), 0, 0).toInt(&numeric);
-                if (!numeric) {
-                    // An empty field: the controller refused even to report (no access yet).
-                    r.ok = false;
-                    r.error = tr("%1: the controller gave no verdict (%2)")
-                                  .arg(p.command, r.text.isEmpty() ? tr("not authenticated?") : r.text);
-                    Q_EMIT message(r.error);
-                } else if (r.deviceError != 0) {
-                    r.ok = false;
-                    r.error = tr("%1 refused: %2").arg(p.command, r.text);
-                    Q_EMIT message(r.error);
-                }
-            }
+            if (p.isWrite) applyWriteVerdict(p.command, r);
         }
         if (p.done) p.done(r);
+    }
+}
+
+void DeviceClient::applyWriteVerdict(const QString& command, Reply& r) {
+    static const QRegularExpression entry(QStringLiteral("(-?\\d+),\"([^\"]*)\""));
+    if (r.text.isEmpty()) {
+        // An empty field: the controller refused even to report (no access yet).
+        r.ok = false;
+        r.error = tr("%1: the controller gave no verdict (not authenticated?)").arg(command);
+        Q_EMIT message(r.error);
+        return;
+    }
+    bool parsed = false;
+    for (auto it = entry.globalMatch(r.text); it.hasNext();) {
+        const auto m = it.next();
+        parsed = true;
+        const int code = m.captured(1).toInt();
+        const QString text = QStringLiteral("%1,\"%2\"").arg(code).arg(m.captured(2));
+        if (code > 0) {
+            Q_EMIT message(tr("controller event: %1").arg(text));
+        } else if (code < 0 && r.deviceError == 0) {
+            r.deviceError = code;
+            r.ok = false;
+            r.error = tr("%1 refused: %2").arg(command, text);
+            Q_EMIT message(r.error);
+        }
+    }
+    if (!parsed) {
+        r.ok = false;
+        r.error = tr("%1: unexpected verdict '%2'").arg(command, r.text);
+        Q_EMIT message(r.error);
     }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The host side of the PC/104 protocol: owns a Link, queues commands, matches each
 // response to its command in order, times out commands that get no answer, and turns
-// every configuration write into "write;:SYST:ERR?" so the device's verdict on it comes
-// back as that write's reply. Never blocks and never raises a dialog: outcomes arrive
+// every configuration write into "write;:SYST:ERR:ALL?" so the device's verdict on it
+// comes back as that write's reply (device events queued meanwhile become messages). Never blocks and never raises a dialog: outcomes arrive
 // as callbacks and signals on the client's thread.
 #include "link/device_address.h"
 #include "link/link.h"
@@ -84,6 +84,7 @@ private:
     };
     void send(const QString& command, bool isWrite, Callback done, int timeoutMs);
     void onData(const QByteArray& bytes);
+    void applyWriteVerdict(const QString& command, Reply& r);
     void onLinkClosed(const QString& reason);
     void checkTimeouts();
     void failAll(const QString& reason);

@@ -44,7 +44,7 @@ bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double off
 }
 
 RecorderStream::RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent)
-    : QObject(parent), client_(client), channels_(std::move(channels)), decimation_(decimation) {
+    : QObject(parent), device_(client), channels_(std::move(channels)), decimation_(decimation) {
     timer_.setInterval(20);
     connect(&timer_, &QTimer::timeout, this, &RecorderStream::pull);
 }
@@ -72,31 +72,25 @@ void RecorderStream::start() {
     for (int ch : channels_) state_[ch];
     const int gen = ++generation_;
     running_ = true;
-    client_.write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation_), [this, gen](const Reply& r) {
+    device_.startRecorder(decimation_, [this, gen](const Reply& r) {
         if (gen != generation_) return;
         if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
     });
-    client_.query(QStringLiteral("SYST:RATE?"), [this, gen](const Reply& r) {
+    device_.servoRate([this, gen](std::optional<double> rate, const QString& error) {
         if (gen != generation_ || !running_) return;
-        bool ok = false;
-        const double rate = r.text.toDouble(&ok);
-        if (!r.ok || !ok || rate <= 0) return fail(tr("cannot read the servo rate: %1").arg(r.error));
-        rateHz_ = rate;
+        if (!rate) return fail(tr("cannot read the servo rate: %1").arg(error));
+        rateHz_ = *rate;
     });
     // Calibrations, then the first pull: replies arrive in order, so the last callback
     // runs after every earlier one.
     for (int i = 0; i < channels_.size(); ++i) {
         const int ch = channels_[i];
         const bool last = i + 1 == channels_.size();
-        client_.query(QStringLiteral("CAL%1:OFFS?;SCAL?").arg(ch), [this, gen, ch, last](const Reply& r) {
+        device_.calibration(ch, [this, gen, ch, last](std::optional<Calibration> cal, const QString& error) {
             if (gen != generation_ || !running_) return;
-            const QStringList parts = r.text.split(QLatin1Char(';'));
-            bool ok1 = false, ok2 = false;
-            if (parts.size() == 2) {
-                state_[ch].offsetCounts = parts[0].toDouble(&ok1);
-                state_[ch].nmPerCount = parts[1].toDouble(&ok2);
-            }
-            if (!r.ok || !ok1 || !ok2) return fail(tr("cannot read channel %1's calibration").arg(ch));
+            if (!cal) return fail(tr("cannot read channel %1's calibration: %2").arg(ch).arg(error));
+            state_[ch].offsetCounts = cal->offsetCounts;
+            state_[ch].nmPerCount = cal->nmPerCount;
             if (last) {
                 timer_.start();
                 Q_EMIT started();
@@ -117,7 +111,7 @@ void RecorderStream::pull() {
         ChannelState& st = state_[ch];
         if (st.inFlight) continue;
         st.inFlight = true;
-        client_.query(QStringLiteral("REC%1:DATA?").arg(ch), [this, gen, ch](const Reply& r) {
+        device_.recorderData(ch, [this, gen, ch](const Reply& r) {
             if (gen != generation_) return;
             ChannelState& st = state_[ch];
             st.inFlight = false;

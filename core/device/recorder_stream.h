@@ -4,6 +4,7 @@
 // rate instead of queueing), decodes the 24-byte records of docs/protocol.md, converts
 // counts to nm with the channel's calibration read from the device, and reports any
 // records the device lost as a gap - never silently.
+#include "device/controller.h"
 #include "device/device_client.h"
 
 #include <QList>
@@ -63,7 +64,7 @@ private:
     void pull();
     void fail(const QString& reason);
 
-    DeviceClient& client_;
+    Controller device_;
     QList<int> channels_;
     int decimation_;
     double rateHz_ = 1000;

@@ -351,6 +351,17 @@ void Firmware::buildCommandTable() {
         {{"*OPC"}, q([](Firmware&, Context& c) { c.response = "1"; }), {}},
         {{"SYSTem", "ERRor"}, popError, {}},
         {{"SYSTem", "ERRor", "NEXT"}, popError, {}},
+        {{"SYSTem", "ERRor", "ALL"}, q([](Firmware&, Context& c) {
+             // Every queued entry, oldest first, comma-separated; 0,"No error" when empty.
+             if (c.session.errors.empty()) {
+                 c.response = protocol::ScpiErrorEntry{}.render();
+                 return;
+             }
+             std::string all;
+             for (const auto& e : c.session.errors) all += (all.empty() ? "" : ",") + e.render();
+             c.session.errors.clear();
+             c.response = all;
+         }), {}},
         {{"SYSTem", "ERRor", "COUNt"}, q([](Firmware&, Context& c) {
              c.response = std::to_string(c.session.errors.size());
          }), {}},

@@ -247,3 +247,13 @@ TEST(FirmwareRecorder, OverflowIsCountedNotSilent) {
     EXPECT_EQ(count, 100u);
     EXPECT_EQ(lost, 150u);
 }
+
+TEST(FirmwareErrors, ErrAllDrainsTheQueueSoAWritesVerdictIsItsOwn) {
+    Firmware fw(quiet());
+    const int s = fw.openSession();
+    ask(fw, s, "SYST:EST");  // queues the event 202 to every connection, this one too
+    const std::string verdict = ask(fw, s, "SOUR1:VOLT 200;:SYST:ERR:ALL?");
+    EXPECT_EQ(verdict.substr(0, 4), "202,") << verdict;
+    EXPECT_NE(verdict.find("-222,"), std::string::npos) << verdict;
+    EXPECT_EQ(ask(fw, s, "SOUR1:VOLT 10;:SYST:ERR:ALL?"), "0,\"No error\"");
+}

@@ -1,0 +1,172 @@
+#include "device/controller.h"
+
+#include "firmware/dac.h"
+
+#include <QTimer>
+
+#include <cmath>
+
+namespace piezo::device {
+
+namespace {
+
+QString num(double v) { return QString::number(v, 'g', 10); }
+
+std::optional<double> toDouble(const QString& s) {
+    bool ok = false;
+    const double v = s.toDouble(&ok);
+    return ok && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+std::optional<int> toInt(const QString& s) {
+    bool ok = false;
+    const int v = s.toInt(&ok);
+    return ok ? std::optional<int>(v) : std::nullopt;
+}
+
+}  // namespace
+
+void Controller::refuse(const Done& done, const QString& why) {
+    Q_EMIT client_.message(why);
+    if (!done) return;
+    Reply r;
+    r.error = why;
+    QTimer::singleShot(0, &client_, [done, r] { done(r); });
+}
+
+template <typename T>
+void Controller::queryValue(const QString& command, Value<T> done, std::function<std::optional<T>(const QString&)> parse) {
+    client_.query(command, [command, done = std::move(done), parse = std::move(parse)](const Reply& r) {
+        if (!done) return;
+        if (!r.ok) return done(std::nullopt, r.error);
+        const auto v = parse(r.text);
+        done(v, v ? QString() : QStringLiteral("%1: unexpected answer '%2'").arg(command, r.text));
+    });
+}
+
+void Controller::setVoltage(int ch, double volts, Done done) {
+    if (!(volts >= firmware::kVoltMin && volts <= firmware::kVoltMax))
+        return refuse(done, QObject::tr("channel %1: %2 V is outside 0..150 V").arg(ch).arg(volts));
+    client_.write(QStringLiteral("SOUR%1:VOLT %2").arg(ch).arg(volts, 0, 'f', 6), std::move(done));
+}
+
+void Controller::setDacCode(int ch, int code, Done done) {
+    if (code < 0 || code > firmware::kDacMax)
+        return refuse(done, QObject::tr("channel %1: DAC code %2 is outside 0..65535").arg(ch).arg(code));
+    client_.write(QStringLiteral("SOUR%1:DAC %2").arg(ch).arg(code), std::move(done));
+}
+
+void Controller::setSlew(int ch, double vps, Done done) {
+    if (!(vps > 0 && vps <= 1e6))
+        return refuse(done, QObject::tr("channel %1: slew %2 V/s is outside (0, 1e6]").arg(ch).arg(vps));
+    client_.write(QStringLiteral("SOUR%1:SLEW %2").arg(ch).arg(num(vps)), std::move(done));
+}
+
+void Controller::requestedVoltage(int ch, Value<double> done) {
+    queryValue<double>(QStringLiteral("SOUR%1:VOLT?").arg(ch), std::move(done), toDouble);
+}
+
+void Controller::outputVoltage(int ch, Value<double> done) {
+    queryValue<double>(QStringLiteral("MEAS%1:VOLT?").arg(ch), std::move(done), toDouble);
+}
+
+void Controller::position(int ch, Value<double> done) {
+    queryValue<double>(QStringLiteral("MEAS%1:POS?").arg(ch), std::move(done), toDouble);
+}
+
+void Controller::counts(int ch, Value<int> done) {
+    queryValue<int>(QStringLiteral("MEAS%1:COUN?").arg(ch), std::move(done), toInt);
+}
+
+void Controller::calibration(int ch, Value<Calibration> done) {
+    queryValue<Calibration>(QStringLiteral("CAL%1:OFFS?;SCAL?").arg(ch), std::move(done),
+                            [](const QString& text) -> std::optional<Calibration> {
+                                const QStringList parts = text.split(QLatin1Char(';'));
+                                if (parts.size() != 2) return std::nullopt;
+                                const auto offset = toDouble(parts[0]);
+                                const auto scale = toDouble(parts[1]);
+                                if (!offset || !scale || *scale <= 0) return std::nullopt;
+                                return Calibration{*offset, *scale};
+                            });
+}
+
+void Controller::servoRate(Value<double> done) {
+    queryValue<double>(QStringLiteral("SYST:RATE?"), std::move(done), [](const QString& text) -> std::optional<double> {
+        const auto v = toDouble(text);
+        return v && *v > 0 ? v : std::nullopt;
+    });
+}
+
+void Controller::setPidGains(int ch, const control::PidGains& g, Done done) {
+    const std::string why = control::validatePidGains(g);
+    if (!why.empty()) return refuse(done, QObject::tr("channel %1: %2").arg(ch).arg(QString::fromStdString(why)));
+    client_.write(QStringLiteral("SERV%1:PID %2,%3,%4,%5").arg(ch).arg(num(g.kp), num(g.ki), num(g.kd), num(g.n)),
+                  std::move(done));
+}
+
+void Controller::setServo(int ch, bool closed, Done done) {
+    client_.write(QStringLiteral("SERV%1:STAT %2").arg(ch).arg(closed ? QStringLiteral("ON") : QStringLiteral("OFF")),
+                  std::move(done));
+}
+
+void Controller::setSetpointNm(int ch, double nm, Done done) {
+    if (!std::isfinite(nm)) return refuse(done, QObject::tr("channel %1: setpoint is not a number").arg(ch));
+    client_.write(QStringLiteral("SERV%1:POS %2").arg(ch).arg(num(nm)), std::move(done));
+}
+
+void Controller::startStep(int ch, double u0, double u1, double delayS, double holdS, Done done) {
+    client_.write(QStringLiteral("SEQ%1:STEP %2,%3,%4,%5").arg(ch).arg(num(u0), num(u1), num(delayS), num(holdS)),
+                  std::move(done));
+}
+
+void Controller::startStaircase(int ch, double start, double stop, double inc, double dwellS, Direction d, Done done) {
+    if (!(inc > 0)) return refuse(done, QObject::tr("channel %1: the increment must be > 0").arg(ch));
+    const char* dir = d == Direction::Up ? "UP" : d == Direction::Down ? "DOWN" : "UPDOWN";
+    client_.write(QStringLiteral("SEQ%1:STAIR %2,%3,%4,%5,%6")
+                      .arg(ch)
+                      .arg(num(start), num(stop), num(inc), num(dwellS), QLatin1String(dir)),
+                  std::move(done));
+}
+
+void Controller::startWave(int ch, Wave shape, double offset, double amplitude, double periodS, int cycles, Done done) {
+    if (cycles < 1) return refuse(done, QObject::tr("channel %1: at least one cycle").arg(ch));
+    client_.write(QStringLiteral("SEQ%1:%2 %3,%4,%5,%6")
+                      .arg(ch)
+                      .arg(shape == Wave::Sine ? QStringLiteral("SINE") : QStringLiteral("TRI"))
+                      .arg(num(offset), num(amplitude), num(periodS))
+                      .arg(cycles),
+                  std::move(done));
+}
+
+void Controller::abortSequence(int ch, Done done) {
+    client_.write(QStringLiteral("SEQ%1:ABOR").arg(ch), std::move(done));
+}
+
+void Controller::sequenceProgress(int ch, Value<double> done) {
+    queryValue<double>(QStringLiteral("SEQ%1:PROG?").arg(ch), std::move(done), toDouble);
+}
+
+void Controller::startRecorder(int decimation, Done done) {
+    if (decimation < 1) return refuse(done, QObject::tr("recorder decimation must be >= 1"));
+    client_.write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation), std::move(done));
+}
+
+void Controller::stopRecorder(Done done) { client_.write(QStringLiteral("REC:STAT OFF"), std::move(done)); }
+
+void Controller::recorderData(int ch, Done done) {
+    client_.query(QStringLiteral("REC%1:DATA?").arg(ch), std::move(done));
+}
+
+void Controller::setLock(bool take, Done done) {
+    client_.write(QStringLiteral("SYST:LOCK %1").arg(take ? QStringLiteral("ON") : QStringLiteral("OFF")),
+                  std::move(done));
+}
+
+void Controller::setWatchdog(double seconds, Done done) {
+    if (!(seconds >= 0 && seconds <= 3600)) return refuse(done, QObject::tr("watchdog must be 0 (off) to 3600 s"));
+    client_.write(QStringLiteral("SYST:WDOG %1").arg(num(seconds)), std::move(done));
+}
+
+void Controller::emergencyStop(Done done) { client_.write(QStringLiteral("SYST:EST"), std::move(done)); }
+
+}  // namespace piezo::device

@@ -1,0 +1,77 @@
+#pragma once
+// The PC/104 protocol as typed calls: voltage, DAC code, position, servo and PID gains,
+// sequences, recorder, lock, watchdog, emergency stop. Every call is asynchronous over a
+// DeviceClient (writes are checked with SYST:ERR?, so the callback learns the device's
+// verdict); values the host can check against the device's fixed limits (0-150 V, the
+// 16-bit DAC, non-negative gains) are refused before anything is sent, with the same
+// kind of Reply, delivered through the event loop like every other outcome.
+#include "control/pid.h"
+#include "device/device_client.h"
+
+#include <functional>
+#include <optional>
+
+namespace piezo::device {
+
+/// A channel's sensor calibration: position_nm = (counts - offsetCounts) * nmPerCount.
+struct Calibration {
+    double offsetCounts = 0;
+    double nmPerCount = 1;
+};
+
+class Controller {
+public:
+    using Done = DeviceClient::Callback;
+    template <typename T>
+    using Value = std::function<void(std::optional<T> value, const QString& error)>;
+    enum class Direction { Up, Down, UpDown };
+    enum class Wave { Sine, Triangle };
+
+    explicit Controller(DeviceClient& client) : client_(client) {}
+    DeviceClient& client() const { return client_; }
+
+    // Outputs and measurements (channels are 1-based).
+    void setVoltage(int channel, double volts, Done done = {});
+    void setDacCode(int channel, int code, Done done = {});
+    void setSlew(int channel, double voltsPerSecond, Done done = {});
+    void requestedVoltage(int channel, Value<double> done);  ///< SOUR:VOLT?
+    void outputVoltage(int channel, Value<double> done);     ///< MEAS:VOLT?, after the slew limit
+    void position(int channel, Value<double> done);          ///< nm
+    void counts(int channel, Value<int> done);
+    void calibration(int channel, Value<Calibration> done);
+    void servoRate(Value<double> done);
+
+    // Closed loop on the device, with the shared control::Pid.
+    void setPidGains(int channel, const control::PidGains& gains, Done done = {});
+    void setServo(int channel, bool closed, Done done = {});
+    void setSetpointNm(int channel, double nm, Done done = {});
+
+    // Sequences run by the device (volts in open loop, nm in closed loop; times in s).
+    void startStep(int channel, double u0, double u1, double delayS, double holdS, Done done = {});
+    void startStaircase(int channel, double start, double stop, double increment, double dwellS, Direction direction,
+                        Done done = {});
+    void startWave(int channel, Wave shape, double offset, double amplitude, double periodS, int cycles,
+                   Done done = {});
+    void abortSequence(int channel, Done done = {});
+    void sequenceProgress(int channel, Value<double> done);
+
+    // Recorder.
+    void startRecorder(int decimation, Done done = {});
+    void stopRecorder(Done done = {});
+    /// One REC<n>:DATA? block (decode with decodeRecorderBlock in recorder_stream.h).
+    void recorderData(int channel, Done done);
+
+    // Safety and access.
+    void setLock(bool take, Done done = {});
+    void setWatchdog(double seconds, Done done = {});
+    void emergencyStop(Done done = {});
+
+private:
+    void refuse(const Done& done, const QString& why);
+    template <typename T>
+    void queryValue(const QString& command, Value<T> done, std::function<std::optional<T>(const QString&)> parse);
+
+    DeviceClient& client_;
+};
+
+}  // namespace piezo::device

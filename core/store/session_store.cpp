@@ -646,35 +646,44 @@ std::optional<qint64> SessionStore::addModel(const ModelRecord& m) {
     return q.lastInsertId().toLongLong();
 }
 
-std::vector<ModelRecord> SessionStore::models(std::optional<qint64> runId) {
-    std::vector<ModelRecord> out;
+template <typename Row>
+std::vector<Row> SessionStore::selectByRun(const char* what, const QString& select, std::optional<qint64> runId,
+                                           const std::function<Row(const QSqlQuery&)>& row) {
+    std::vector<Row> out;
     lastError_.clear();
     if (!open_) {
         fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
         return out;
     }
+    // `select` ends in "WHERE (? OR run_id = ?)": every row, or only those of runId.
     QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
-        QStringLiteral("SELECT id, run_id, channel, label, recommended, model_json, "
-                       "created_at FROM models WHERE (? OR run_id = ?) ORDER BY id"));
+    q.prepare(select);
     q.addBindValue(runId ? 0 : 1);
     q.addBindValue(runId.value_or(0));
     if (!q.exec()) {
-        fail(QStringLiteral("cannot read the models"), q.lastError().text());
+        fail(QStringLiteral("cannot read the %1").arg(QLatin1String(what)), q.lastError().text());
         return out;
     }
-    while (q.next()) {
-        ModelRecord m;
-        m.id = q.value(0).toLongLong();
-        m.runId = sql::optionalFrom<qint64>(q.value(1));
-        m.channel = sql::optionalFrom<int>(q.value(2));
-        m.label = q.value(3).toString();
-        m.recommended = q.value(4).toInt() != 0;
-        m.model = sql::jsonFrom(q.value(5));
-        m.createdAt = sql::timeFrom(q.value(6));
-        out.push_back(m);
-    }
+    while (q.next()) out.push_back(row(q));
     return out;
+}
+
+std::vector<ModelRecord> SessionStore::models(std::optional<qint64> runId) {
+    return selectByRun<ModelRecord>(
+        "models",
+        QStringLiteral("SELECT id, run_id, channel, label, recommended, model_json, "
+                       "created_at FROM models WHERE (? OR run_id = ?) ORDER BY id"),
+        runId, [](const QSqlQuery& q) {
+            ModelRecord m;
+            m.id = q.value(0).toLongLong();
+            m.runId = sql::optionalFrom<qint64>(q.value(1));
+            m.channel = sql::optionalFrom<int>(q.value(2));
+            m.label = q.value(3).toString();
+            m.recommended = q.value(4).toInt() != 0;
+            m.model = sql::jsonFrom(q.value(5));
+            m.createdAt = sql::timeFrom(q.value(6));
+            return m;
+        });
 }
 
 std::optional<qint64> SessionStore::addPidTrial(const PidTrialRecord& t) {
@@ -704,38 +713,25 @@ std::optional<qint64> SessionStore::addPidTrial(const PidTrialRecord& t) {
 }
 
 std::vector<PidTrialRecord> SessionStore::pidTrials(std::optional<qint64> runId) {
-    std::vector<PidTrialRecord> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
-        return out;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
+    return selectByRun<PidTrialRecord>(
+        "PID trials",
         QStringLiteral("SELECT id, run_id, channel, kp, ki, kd, reference_json, "
                        "predicted_json, measured_json, created_at FROM pid_trials WHERE "
-                       "(? OR run_id = ?) ORDER BY id"));
-    q.addBindValue(runId ? 0 : 1);
-    q.addBindValue(runId.value_or(0));
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot read the PID trials"), q.lastError().text());
-        return out;
-    }
-    while (q.next()) {
-        PidTrialRecord t;
-        t.id = q.value(0).toLongLong();
-        t.runId = sql::optionalFrom<qint64>(q.value(1));
-        t.channel = sql::optionalFrom<int>(q.value(2));
-        t.kp = q.value(3).toDouble();
-        t.ki = q.value(4).toDouble();
-        t.kd = q.value(5).toDouble();
-        t.reference = sql::jsonFrom(q.value(6));
-        t.predicted = sql::jsonFrom(q.value(7));
-        t.measured = sql::jsonFrom(q.value(8));
-        t.createdAt = sql::timeFrom(q.value(9));
-        out.push_back(t);
-    }
-    return out;
+                       "(? OR run_id = ?) ORDER BY id"),
+        runId, [](const QSqlQuery& q) {
+            PidTrialRecord t;
+            t.id = q.value(0).toLongLong();
+            t.runId = sql::optionalFrom<qint64>(q.value(1));
+            t.channel = sql::optionalFrom<int>(q.value(2));
+            t.kp = q.value(3).toDouble();
+            t.ki = q.value(4).toDouble();
+            t.kd = q.value(5).toDouble();
+            t.reference = sql::jsonFrom(q.value(6));
+            t.predicted = sql::jsonFrom(q.value(7));
+            t.measured = sql::jsonFrom(q.value(8));
+            t.createdAt = sql::timeFrom(q.value(9));
+            return t;
+        });
 }
 
 std::optional<qint64> SessionStore::logEvent(const EventRecord& e) {
@@ -758,24 +754,9 @@ std::optional<qint64> SessionStore::logEvent(const EventRecord& e) {
 }
 
 std::vector<EventRecord> SessionStore::events(std::optional<qint64> runId) {
-    std::vector<EventRecord> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
-        return out;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QLatin1String(sql::kSelectEvents) +
-              QStringLiteral(" WHERE (? OR run_id = ?) ORDER BY at, id"));
-    q.addBindValue(runId ? 0 : 1);
-    q.addBindValue(runId.value_or(0));
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot read the events"), q.lastError().text());
-        return out;
-    }
-    while (q.next())
-        out.push_back(sql::eventFrom(q));
-    return out;
+    return selectByRun<EventRecord>(
+        "events", QLatin1String(sql::kSelectEvents) + QStringLiteral(" WHERE (? OR run_id = ?) ORDER BY at, id"), runId,
+        [](const QSqlQuery& q) { return sql::eventFrom(q); });
 }
 
 }  // namespace piezo::store

@@ -25,6 +25,7 @@
 
 #include <QJsonObject>
 #include <QLockFile>
+#include <QSqlQuery>
 #include <QString>
 
 #include <functional>
@@ -116,6 +117,10 @@ public:
 
 private:
     bool fail(const QString& what, const QString& why);
+    // Rows of one table, all of them or those of one run, read by `row`.
+    template <typename Row>
+    std::vector<Row> selectByRun(const char* what, const QString& select, std::optional<qint64> runId,
+                                 const std::function<Row(const QSqlQuery&)>& row);
     bool requireWritable(const char* what);
     bool prepareSchema();  // version check, migration, recovery on the new connection
     bool recoverInterruptedRuns();

@@ -1,18 +1,36 @@
-# piezoui: the Qt Widgets + Qwt layer over piezocore.
-add_library(piezoui STATIC
-    live_plot.h live_plot.cpp
+# piezoui: the Qt Widgets + Qwt layer over piezocore: widgets, item models and wiring only
+# (no SCPI, no SQL, no procedure logic - those are core's, reached through
+# session::AppSession and the experiment catalog).
+set(piezoui_sources
     main_window.h main_window.cpp
-    i18n.h i18n.cpp)
+    settings.h settings.cpp
+    report.h report.cpp
+    i18n.h i18n.cpp
+    pages/experiment_page.h pages/experiment_page.cpp
+    pages/result_view.h pages/result_view.cpp
+    pages/session_page.h pages/session_page.cpp
+    models/runs_model.h models/runs_model.cpp
+    plots/live_view.h plots/live_view.cpp
+    plots/plot_tools.h plots/plot_tools.cpp
+    plots/trace_item.h plots/trace_item.cpp
+    widgets/channel_overview.h widgets/channel_overview.cpp
+    widgets/parameter_form.h widgets/parameter_form.cpp)
+add_library(piezoui STATIC ${piezoui_sources})
 target_include_directories(piezoui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(piezoui PUBLIC piezocore Qt6::Widgets Qwt::Qwt PRIVATE piezo_warnings)
+target_link_libraries(piezoui PUBLIC piezocore Qt6::Widgets Qt6::PrintSupport Qwt::Qwt
+                      PRIVATE piezo_warnings)
 
-# The application icon, and the German translation of the window (lupdate scans ui/ and
-# app/piezodesk; `cmake --build build --target update_translations` refreshes the .ts).
+# The application icon, and the German translation (lupdate scans ui/, app/piezodesk and
+# the user-visible messages of core/; `cmake --build build --target update_translations`
+# refreshes the .ts).
 qt_add_resources(piezoui "piezodesk_resources"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}/resources
     FILES ${PROJECT_SOURCE_DIR}/resources/piezodesk.svg)
+file(GLOB_RECURSE piezo_core_message_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/core/experiment/*.cpp ${PROJECT_SOURCE_DIR}/core/session/*.cpp
+    ${PROJECT_SOURCE_DIR}/core/device/*.cpp)
 qt_add_translations(piezoui
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/piezodesk_de.ts
-    SOURCES live_plot.cpp main_window.cpp ${PROJECT_SOURCE_DIR}/app/piezodesk/main.cpp
+    SOURCES ${piezoui_sources} ${PROJECT_SOURCE_DIR}/app/piezodesk/main.cpp ${piezo_core_message_sources}
     RESOURCE_PREFIX "/i18n")

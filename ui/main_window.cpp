@@ -1,53 +1,119 @@
 #include "main_window.h"
 
-#include "firmware/dac.h"
-#include "live_plot.h"
+#include "pages/experiment_page.h"
+#include "pages/result_view.h"
+#include "pages/session_page.h"
+#include "plots/live_view.h"
+#include "plots/plot_tools.h"
+#include "protocol/contract.h"
+#include "report.h"
+#include "settings.h"
+#include "store/session_export.h"
+#include "store/session_store.h"
+#include "widgets/channel_overview.h"
+#include "widgets/parameter_form.h"
 
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
 #include <QComboBox>
-#include <QDateTime>
+#include <QDesktopServices>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
-#include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include <qwt_plot.h>
+
 namespace piezo::ui {
 
-QString channelName(int channel) {
-    static const char* axes[] = {"X", "Y", "Z"};
-    return QStringLiteral("M%1 %2").arg((channel - 1) / 3 + 1).arg(QLatin1String(axes[(channel - 1) % 3]));
-}
+using session::AppSession;
 
-MainWindow::MainWindow(const QString& initialAddress, QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(const QString& initialAddress, const QString& sessionPath, QWidget* parent)
+    : QMainWindow(parent) {
     buildUi();
+    buildMenus();
     addressEdit_->setText(initialAddress);
-    connect(&client_, &device::DeviceClient::stateChanged, this, &MainWindow::onStateChanged);
-    connect(&client_, &device::DeviceClient::message, this, [this](const QString& m) {
-        statusBar()->showMessage(m, 8000);
-        logEvent(m);
+    connect(&session_, &AppSession::stateChanged, this, &MainWindow::onStateChanged);
+    connect(&session_, &AppSession::eventLogged, this, &MainWindow::onEvent);
+    connect(&session_, &AppSession::sessionChanged, this, [this](const QString& path) {
+        Settings::instance().addRecentSession(path);
+        updateTitle();
+        updateRecentMenu();
     });
-    onStateChanged(client_.state());
+    connect(&session_, &AppSession::controlChanged, this, [this](bool has) {
+        controlText_->setText(has ? tr("Control: this window") : tr("Read-only: another host holds control"));
+        controlText_->setStyleSheet(has ? QString() : QStringLiteral("color:#b06000; font-weight:bold;"));
+    });
+    connect(&session_, &AppSession::samplesArrived, this, [this](int ch) {
+        if (ch == session_.channel())
+            updateReadout();
+    });
+    connect(&session_, &AppSession::channelChanged, this, [this](int ch) {
+        const QSignalBlocker block(channelCombo_);
+        channelCombo_->setCurrentIndex(ch - 1);
+        session_.controller().requestedVoltage(ch, [this](std::optional<double> v, const QString&) {
+            if (v)
+                voltageSpin_->setValue(*v);
+        });
+        updateReadout();
+    });
+    connect(&session_, &AppSession::experimentStarted, this, [this](experiment::Experiment* e) {
+        connect(e, &experiment::Experiment::progress, this, [this, e](double f, double eta, const QString& m) {
+            statusBar()->showMessage(tr("run %1 %2 %3% %4")
+                                         .arg(e->runId())
+                                         .arg(e->kind())
+                                         .arg(f * 100, 0, 'f', 0)
+                                         .arg(eta >= 0 ? tr("ETA %1 s").arg(eta, 0, 'f', 0) : m));
+        });
+    });
+    connect(&session_, &AppSession::experimentEnded, this, [this] {
+        if (closing_ && !session_.anyExperimentRunning()) {
+            closeConfirmed_ = true;
+            QTimer::singleShot(0, this, &QWidget::close);
+        }
+    });
+
+    QString error;
+    const QString path = !sessionPath.isEmpty() ? sessionPath : Settings::instance().lastSession();
+    if (path.isEmpty() || !session_.openSession(path, &error))
+        session_.newSession(&error);
+    onStateChanged(session_.state());
+    restoreGeometry(Settings::instance().value(Settings::kWindowGeometry).toByteArray());
+    restoreState(Settings::instance().value(Settings::kWindowState).toByteArray());
 }
 
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildUi() {
-    setWindowTitle(tr("PiezoDesk"));
-    resize(1180, 720);
+    setWindowIcon(QIcon(QStringLiteral(":/piezodesk.svg")));
+    resize(1280, 800);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
+    // Connection bar.
     auto* bar = addToolBar(tr("Connection"));
+    bar->setObjectName(QStringLiteral("connectionBar"));
     bar->setMovable(false);
     bar->addWidget(new QLabel(tr(" Controller ")));
     addressEdit_ = new QLineEdit;
-    addressEdit_->setToolTip(tr("sim[?profile=paper&speed=10&seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]"));
-    addressEdit_->setMinimumWidth(240);
+    addressEdit_->setToolTip(
+        tr("sim[?profile=paper&speed=10&seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]"));
+    addressEdit_->setMinimumWidth(220);
     bar->addWidget(addressEdit_);
     connectButton_ = new QPushButton(tr("Connect"));
     bar->addWidget(connectButton_);
@@ -64,36 +130,120 @@ void MainWindow::buildUi() {
     bar->addWidget(controlText_);
     connect(addressEdit_, &QLineEdit::returnPressed, this, &MainWindow::connectToDevice);
     connect(connectButton_, &QPushButton::clicked, this, [this] {
-        if (client_.state() == device::DeviceClient::State::Disconnected) connectToDevice();
-        else client_.disconnectFromDevice();
+        if (session_.state() == device::DeviceClient::State::Disconnected)
+            connectToDevice();
+        else
+            session_.disconnectDevice();
     });
 
-    // Output panel: the channel, its voltage, and what it reads.
+    // Central area: the step list and the pages.
+    auto* central = new QWidget;
+    auto* cl = new QHBoxLayout(central);
+    cl->setContentsMargins(4, 4, 4, 4);
+    steps_ = new QListWidget;
+    steps_->setObjectName(QStringLiteral("stepList"));
+    steps_->setMaximumWidth(150);
+    steps_->setToolTip(tr("The operator's day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+8)"));
+    pages_ = new QStackedWidget;
+    cl->addWidget(steps_);
+    cl->addWidget(pages_, 1);
+    setCentralWidget(central);
+    auto addPage = [this](const QString& name, const QString& label, QWidget* page) {
+        page->setObjectName(QStringLiteral("page_") + name);
+        pageByName_[name] = page;
+        pageOrder_ << name;
+        pages_->addWidget(page);
+        auto* item = new QListWidgetItem(label, steps_);
+        item->setData(Qt::UserRole, name);
+        auto* shortcut = new QAction(this);
+        shortcut->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + pageOrder_.size() - 1)));
+        connect(shortcut, &QAction::triggered, this, [this, name] { showPage(name); });
+        addAction(shortcut);
+    };
+    liveView_ = new LiveView(session_);
+    addPage(QStringLiteral("live"), tr("Live"), liveView_);
+    const std::pair<const char*, const char*> experimentPages[] = {
+        {"init", "Initialize"}, {"sweep", "Sweep"},   {"step", "Step test"},
+        {"identify", "Identify"}, {"verify", "Verify"}, {"closed-loop", "Closed loop"}};
+    for (auto [kind, label] : experimentPages) {
+        auto* page = new ExperimentPage(QString::fromLatin1(kind), session_);
+        addPage(QString::fromLatin1(kind), tr(label), page);
+        page->setObjectName(QStringLiteral("page_") + QString::fromLatin1(kind));
+    }
+    sessionPage_ = new SessionPage(session_);
+    addPage(QStringLiteral("session"), tr("Session"), sessionPage_);
+    connect(steps_, &QListWidget::currentRowChanged, pages_, &QStackedWidget::setCurrentIndex);
+    steps_->setCurrentRow(0);
+    connect(sessionPage_, &SessionPage::useSweepForVerify, this, [this](qint64 id) {
+        auto* verify = experimentPage(QStringLiteral("verify"));
+        verify->form()->setValues({{QStringLiteral("sweep-run"), QString::number(id)},
+                                   {QStringLiteral("slope"), QString()},
+                                   {QStringLiteral("intercept"), QString()}});
+        showPage(QStringLiteral("verify"));
+    });
+    connect(sessionPage_, &SessionPage::message, this, [this](const QString& m) {
+        session_.log(m);
+        statusBar()->showMessage(m, 8000);
+    });
+
+    // Docks: channel overview and output panel on the right, events and a small live
+    // view at the bottom.
+    auto dock = [this](const QString& name, const QString& title, QWidget* w, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    dock(QStringLiteral("channelsDock"), tr("Channels"), new ChannelOverview(session_), Qt::RightDockWidgetArea);
+    auto* output = dock(QStringLiteral("outputDock"), tr("Output"), buildOutputPanel(), Qt::RightDockWidgetArea);
+    // STOP never moves out of reach: the output dock cannot be closed.
+    output->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    eventLog_ = new QPlainTextEdit;
+    eventLog_->setObjectName(QStringLiteral("eventLog"));
+    eventLog_->setReadOnly(true);
+    eventLog_->setMaximumBlockCount(5000);
+    auto* events = dock(QStringLiteral("eventsDock"), tr("Events"), eventLog_, Qt::BottomDockWidgetArea);
+    dockLive_ = new LiveView(session_, true);
+    dockLive_->setMinimumHeight(120);
+    auto* live = dock(QStringLiteral("liveDock"), tr("Live view"), dockLive_, Qt::BottomDockWidgetArea);
+    splitDockWidget(events, live, Qt::Horizontal);
+    resizeDocks({events, live}, {500, 700}, Qt::Horizontal);
+    resizeDocks({events}, {170}, Qt::Vertical);
+
+    sessionLabel_ = new QLabel;
+    statusBar()->addPermanentWidget(sessionLabel_);
+    statusBar()->showMessage(tr("Ready"));
+}
+
+QWidget* MainWindow::buildOutputPanel() {
     auto* panel = new QWidget;
-    auto* panelLayout = new QVBoxLayout(panel);
+    auto* layout = new QVBoxLayout(panel);
     // The emergency stop sits where the eye and the hand already are, never in a
     // toolbar overflow menu.
     stopButton_ = new QPushButton(tr("STOP  (all to 0 V)"));
+    stopButton_->setObjectName(QStringLiteral("stopButton"));
     stopButton_->setToolTip(tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
     stopButton_->setShortcut(QKeySequence(Qt::Key_Escape));
-    stopButton_->setMinimumHeight(40);
+    stopButton_->setMinimumHeight(44);
     stopButton_->setStyleSheet(QStringLiteral(
         "QPushButton { background:#c62828; color:white; font-weight:bold; font-size:14px; border-radius:4px; }"
         "QPushButton:disabled { background:#e0b4b4; }"));
-    panelLayout->addWidget(stopButton_);
+    layout->addWidget(stopButton_);
     connect(stopButton_, &QPushButton::clicked, this, [this] {
-        device_.emergencyStop([this](const device::Reply& r) {
-            logEvent(r.ok ? tr("EMERGENCY STOP: every output ramped to 0 V") : tr("emergency stop failed: %1").arg(r.error));
-        });
+        session_.emergencyStop();
         voltageSpin_->setValue(0.0);
     });
     auto* outputBox = new QGroupBox(tr("Output"));
     auto* form = new QFormLayout(outputBox);
     channelCombo_ = new QComboBox;
-    for (int c = 1; c <= 12; ++c) channelCombo_->addItem(QStringLiteral("%1  (%2)").arg(c).arg(channelName(c)), c);
+    channelCombo_->setObjectName(QStringLiteral("channelCombo"));
+    for (int c = 1; c <= AppSession::kChannels; ++c)
+        channelCombo_->addItem(QStringLiteral("%1  (%2)").arg(c).arg(session::channelName(c)), c);
     form->addRow(tr("Channel"), channelCombo_);
     voltageSpin_ = new QDoubleSpinBox;
-    voltageSpin_->setRange(firmware::kVoltMin, firmware::kVoltMax);
+    voltageSpin_->setObjectName(QStringLiteral("voltageSpin"));
+    voltageSpin_->setRange(protocol::kVoltMin, protocol::kVoltMax);
     voltageSpin_->setDecimals(3);
     voltageSpin_->setSingleStep(1.0);
     voltageSpin_->setSuffix(tr(" V"));
@@ -107,85 +257,176 @@ void MainWindow::buildUi() {
     buttons->addWidget(applyButton_);
     buttons->addWidget(zeroButton_);
     form->addRow(buttons);
-    panelLayout->addWidget(outputBox);
-
+    layout->addWidget(outputBox);
     auto* readBox = new QGroupBox(tr("Live"));
     auto* readForm = new QFormLayout(readBox);
     positionReadout_ = new QLabel(QStringLiteral("—"));
     QFont big = positionReadout_->font();
-    big.setPointSizeF(big.pointSizeF() * 1.8);
+    big.setPointSizeF(big.pointSizeF() * 1.6);
     big.setBold(true);
     positionReadout_->setFont(big);
     positionReadout_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     positionReadout_->setMinimumWidth(positionReadout_->fontMetrics().horizontalAdvance(QStringLiteral("-00000.0 nm")));
     voltageReadout_ = new QLabel(QStringLiteral("—"));
     timeReadout_ = new QLabel(QStringLiteral("—"));
-    for (QLabel* l : {voltageReadout_, timeReadout_}) l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    for (QLabel* l : {voltageReadout_, timeReadout_})
+        l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     readForm->addRow(tr("Displacement"), positionReadout_);
     readForm->addRow(tr("Output"), voltageReadout_);
     readForm->addRow(tr("Device time"), timeReadout_);
-    panelLayout->addWidget(readBox);
-
-    auto* logBox = new QGroupBox(tr("Events"));
-    auto* logLayout = new QVBoxLayout(logBox);
-    eventLog_ = new QPlainTextEdit;
-    eventLog_->setReadOnly(true);
-    eventLog_->setMaximumBlockCount(2000);
-    logLayout->addWidget(eventLog_);
-    panelLayout->addWidget(logBox, 1);
-    panel->setMinimumWidth(300);
-    panel->setMaximumWidth(380);
-
-    plot_ = new LivePlot(buffer_);
-    plot_->setTitle(tr("Channel 1 (%1)").arg(channelName(1)));
-
-    auto* splitter = new QSplitter;
-    splitter->addWidget(panel);
-    splitter->addWidget(plot_);
-    splitter->setStretchFactor(1, 1);
-    setCentralWidget(splitter);
-
+    layout->addWidget(readBox);
+    layout->addStretch(1);
     connect(applyButton_, &QPushButton::clicked, this, &MainWindow::applyVoltage);
     connect(voltageSpin_, &QDoubleSpinBox::editingFinished, this, &MainWindow::applyVoltage);
     connect(zeroButton_, &QPushButton::clicked, this, [this] {
         voltageSpin_->setValue(0.0);
         applyVoltage();
     });
-    connect(channelCombo_, &QComboBox::currentIndexChanged, this, [this] {
-        buffer_.clear();
-        plot_->resetHistory();
-        startStream();
-        plot_->setTitle(tr("Channel %1 (%2)").arg(channel()).arg(channelName(channel())));
-        device_.requestedVoltage(channel(), [this](std::optional<double> v, const QString&) {
-            if (v) voltageSpin_->setValue(*v);
-        });
-    });
-    statusBar()->showMessage(tr("Ready"));
+    connect(channelCombo_, &QComboBox::currentIndexChanged, this,
+            [this] { session_.setChannel(channelCombo_->currentData().toInt()); });
+    return panel;
 }
 
-int MainWindow::channel() const { return channelCombo_->currentData().toInt(); }
+void MainWindow::buildMenus() {
+    auto* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New session"), QKeySequence::New, this, [this] {
+        QString error;
+        if (!session_.newSession(&error))
+            statusBar()->showMessage(error, 10000);
+    });
+    file->addAction(tr("&Open session…"), QKeySequence::Open, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open session"),
+                                                          QFileInfo(session_.sessionPath()).absolutePath(),
+                                                          tr("Sessions (*.sqlite *.db);;All files (*)"));
+        if (!path.isEmpty())
+            openSessionFile(path);
+    });
+    recentMenu_ = file->addMenu(tr("&Recent sessions"));
+    file->addSeparator();
+    file->addAction(tr("Export selected &run…"), this, [this] {
+        showPage(QStringLiteral("session"));
+        if (sessionPage_->selectedRun() < 0)
+            statusBar()->showMessage(tr("Select a run on the Session page first"), 8000);
+    });
+    file->addAction(tr("Export &session…"), this, &MainWindow::exportSessionFolder);
+    file->addAction(tr("Export &plot…"), QKeySequence(Qt::CTRL | Qt::Key_P), this, &MainWindow::exportCurrentPlot);
+    file->addAction(tr("Session &report (PDF)…"), this, &MainWindow::writeReport);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    auto* device = menuBar()->addMenu(tr("&Device"));
+    device->addAction(tr("&Connect"), this, &MainWindow::connectToDevice);
+    device->addAction(tr("&Disconnect"), this, [this] { session_.disconnectDevice(); });
+    device->addSeparator();
+    device->addAction(tr("Emergency &stop"), this, [this] { stopButton_->click(); });
+
+    auto* run = menuBar()->addMenu(tr("&Run"));
+    for (const QString& name : pageOrder_)
+        if (auto* page = experimentPage(name))
+            run->addAction(tr("Start %1").arg(steps_->item(static_cast<int>(pageOrder_.indexOf(name)))->text()), this,
+                           [this, name, page] {
+                               showPage(name);
+                               page->start();
+                           });
+    run->addSeparator();
+    run->addAction(tr("Cancel every run"), this, [this] { session_.cancelAll(); });
+
+    auto* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        view->addAction(d->toggleViewAction());
+    view->addSeparator();
+    for (const QString& name : pageOrder_)
+        view->addAction(steps_->item(static_cast<int>(pageOrder_.indexOf(name)))->text(), this,
+                        [this, name] { showPage(name); });
+
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About PiezoDesk"), this, [this] {
+        session_.log(tr("PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: "
+                        "docs/user-guide.md")
+                         .arg(QStringLiteral(PIEZODESK_VERSION)));
+    });
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    for (const QString& p : Settings::instance().recentSessions())
+        recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openSessionFile(p); })->setToolTip(p);
+    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::openSessionFile(const QString& path) {
+    QString error;
+    if (!session_.openSession(path, &error))
+        statusBar()->showMessage(error, 10000);
+}
+
+void MainWindow::updateTitle() {
+    const QString path = session_.sessionPath();
+    setWindowTitle(path.isEmpty() ? tr("PiezoDesk") : tr("%1 — PiezoDesk").arg(QFileInfo(path).fileName()));
+    sessionLabel_->setText(tr("session: %1").arg(QFileInfo(path).fileName()));
+    sessionLabel_->setToolTip(path);
+}
+
+ExperimentPage* MainWindow::experimentPage(const QString& kind) const {
+    return qobject_cast<ExperimentPage*>(page(kind));
+}
+
+QStringList MainWindow::pageNames() const {
+    return pageOrder_;
+}
+
+QWidget* MainWindow::page(const QString& name) const {
+    const auto it = pageByName_.find(name);
+    return it == pageByName_.end() ? nullptr : it->second;
+}
+
+bool MainWindow::showPage(const QString& name) {
+    const int i = static_cast<int>(pageOrder_.indexOf(name));
+    if (i < 0)
+        return false;
+    steps_->setCurrentRow(i);
+    return true;
+}
 
 void MainWindow::connectToDevice() {
-    QString error;
-    const auto address = link::DeviceAddress::parse(addressEdit_->text(), &error);
-    if (!address) {
-        statusBar()->showMessage(error, 10000);
-        logEvent(error);
-        return;
-    }
-    buffer_.clear();
-    plot_->resetHistory();
-    logEvent(tr("connecting to %1").arg(address->text));
-    client_.connectTo(*address);
+    Settings::instance().setLastAddress(addressEdit_->text().trimmed());
+    if (!session_.connectTo(addressEdit_->text()))
+        statusBar()->showMessage(session_.events().back().text, 10000);
 }
 
 void MainWindow::applyVoltage() {
-    if (client_.state() != device::DeviceClient::State::Connected) return;
-    const double v = voltageSpin_->value();
-    const int ch = channel();
-    device_.setVoltage(ch, v, [this, ch, v](const device::Reply& r) {
-        if (r.ok) logEvent(tr("channel %1 set to %2 V").arg(ch).arg(v, 0, 'f', 3));
-    });
+    if (!session_.connected())
+        return;
+    session_.setVoltage(voltageSpin_->value());
+}
+
+void MainWindow::updateReadout() {
+    const auto& buffer = session_.buffer(session_.channel());
+    const std::uint64_t end = buffer.end();
+    if (end == 0) {
+        positionReadout_->setText(QStringLiteral("—"));
+        voltageReadout_->setText(QStringLiteral("—"));
+        timeReadout_->setText(QStringLiteral("—"));
+        return;
+    }
+    std::vector<data::Sample> last;
+    buffer.copySince(end - 1, last);
+    if (last.empty())
+        return;
+    positionReadout_->setText(QStringLiteral("%1 nm").arg(last.back().positionNm, 0, 'f', 1));
+    voltageReadout_->setText(QStringLiteral("%1 V").arg(last.back().volts, 0, 'f', 3));
+    timeReadout_->setText(QStringLiteral("%1 s").arg(last.back().t, 0, 'f', 2));
+}
+
+void MainWindow::onEvent(const session::Event& e) {
+    const QString color = e.level == session::Event::Level::Error     ? QStringLiteral("#b71c1c")
+                          : e.level == session::Event::Level::Warning ? QStringLiteral("#9a6700")
+                                                                      : QStringLiteral("#222");
+    eventLog_->appendHtml(QStringLiteral("<span style='color:#777'>%1</span> <span style='color:%2'>%3</span>")
+                              .arg(e.when.toString(QStringLiteral("HH:mm:ss")), color, e.text.toHtmlEscaped()));
+    if (e.level != session::Event::Level::Info)
+        statusBar()->showMessage(e.text, 8000);
 }
 
 void MainWindow::onStateChanged(device::DeviceClient::State s) {
@@ -209,10 +450,9 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
         case device::DeviceClient::State::Connected:
             color = QStringLiteral("#2ca02c");
             // The model field of *IDN? in the bar; all four fields in the tooltip.
-            text = tr("Connected: %1").arg(client_.identity().section(QLatin1Char(','), 1, 1));
-            linkText_->setToolTip(client_.identity());
+            text = tr("Connected: %1").arg(session_.identity().section(QLatin1Char(','), 1, 1));
+            linkText_->setToolTip(session_.identity());
             connectButton_->setText(tr("Disconnect"));
-            logEvent(text);
             break;
     }
     linkLamp_->setStyleSheet(QStringLiteral("background:%1; border-radius:7px;").arg(color));
@@ -222,58 +462,96 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
     zeroButton_->setEnabled(live);
     voltageSpin_->setEnabled(live);
     stopButton_->setEnabled(live);
-    if (!live) {
-        if (stream_) stream_->stop();
+    if (!live)
         controlText_->clear();
-    }
-    if (live) {
-        takeControl();
-        startStream();
-        device_.requestedVoltage(channel(), [this](std::optional<double> v, const QString&) {
-            if (v) voltageSpin_->setValue(*v);
+    if (live)
+        session_.controller().requestedVoltage(session_.channel(), [this](std::optional<double> v, const QString&) {
+            if (v)
+                voltageSpin_->setValue(*v);
         });
+}
+
+void MainWindow::exportCurrentPlot() {
+    QwtPlot* plot = pages_->currentWidget()->findChild<QwtPlot*>(QStringLiteral("resultPlot"));
+    if (auto* live = qobject_cast<LiveView*>(pages_->currentWidget()))
+        plot = live->plot();
+    if (!plot) {
+        statusBar()->showMessage(tr("This page has no plot to export"), 8000);
+        return;
     }
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.png"),
+                                                      tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (exportPlot(plot, path, 200, 120, &error))
+        session_.log(tr("plot written to %1").arg(path));
+    else
+        session_.log(error, session::Event::Level::Error);
 }
 
-void MainWindow::takeControl() {
-    // One connection at a time may move the stack; the operator's window asks for it and
-    // says plainly when another host has it (then it can still watch and record).
-    device_.setLock(true, [this](const device::Reply& r) {
-        controlText_->setText(r.ok ? tr("Control: this window") : tr("Read-only: another host holds control"));
-        controlText_->setStyleSheet(r.ok ? QString() : QStringLiteral("color:#b06000; font-weight:bold;"));
-    });
+void MainWindow::writeReport() {
+    if (!session_.store())
+        return;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Session report"),
+        QFileInfo(session_.sessionPath()).absolutePath() + QLatin1Char('/') +
+            QFileInfo(session_.sessionPath()).completeBaseName() + QStringLiteral("-report.pdf"),
+        tr("PDF (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    int pages = 0;
+    if (writeSessionReport(*session_.store(), path, &error, &pages))
+        session_.log(tr("report written to %1 (%2 pages)").arg(path).arg(pages));
+    else
+        session_.log(error, session::Event::Level::Error);
 }
 
-void MainWindow::startStream() {
-    stream_.reset();
-    if (client_.state() != device::DeviceClient::State::Connected) return;
-    const int ch = channel();
-    // Decimate the servo rate down to about kLiveRecordRateHz records per device second.
-    device_.servoRate([this, ch](std::optional<double> rate, const QString&) {
-        if (!rate || ch != channel() || client_.state() != device::DeviceClient::State::Connected) return;
-        const int decimation = std::max(1, static_cast<int>(*rate / kLiveRecordRateHz));
-        stream_ = std::make_unique<device::RecorderStream>(client_, QList<int>{ch}, decimation);
-        connect(stream_.get(), &device::RecorderStream::records, this, &MainWindow::onRecords);
-        connect(stream_.get(), &device::RecorderStream::gap, this, [this](int c, quint64 lost) {
-            logEvent(tr("channel %1: %2 records lost by the recorder (gap in the plot)").arg(c).arg(lost));
+void MainWindow::exportSessionFolder() {
+    if (!session_.store())
+        return;
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Export the session into a folder"));
+    if (folder.isEmpty())
+        return;
+    QStringList written;
+    QString error;
+    if (store::exportSession(*session_.store(), folder, &written, &error))
+        session_.log(tr("session exported: %1 files in %2").arg(written.size()).arg(folder));
+    else
+        session_.log(error, session::Event::Level::Error);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (session_.anyExperimentRunning() && !closing_) {
+        // The only dialog of the window: closing would cancel a run.
+        const auto answer = QMessageBox::question(
+            this, tr("An experiment is running"),
+            tr("Closing the window cancels the running experiment; its channel goes to 0 V in open loop and "
+               "the data measured so far is kept. Close anyway?"));
+        if (answer != QMessageBox::Yes) {
+            event->ignore();
+            return;
+        }
+        closing_ = true;
+        session_.cancelAll();
+        // The window closes when the cancelled runs have ended (their channels made safe,
+        // experimentEnded), or after 3 s whatever the link does.
+        QTimer::singleShot(3000, this, [this] {
+            closeConfirmed_ = true;
+            close();
         });
-        connect(stream_.get(), &device::RecorderStream::failed, this, [this](const QString& why) { logEvent(why); });
-        stream_->start();
-    });
-}
-
-void MainWindow::onRecords(int ch, const std::vector<device::Record>& batch) {
-    if (ch != channel() || batch.empty()) return;
-    for (const device::Record& r : batch) buffer_.append({r.t, r.volts, r.positionNm});
-    plot_->requestRefresh();
-    const device::Record& s = batch.back();
-    positionReadout_->setText(QStringLiteral("%1 nm").arg(s.positionNm, 0, 'f', 1));
-    voltageReadout_->setText(QStringLiteral("%1 V").arg(s.volts, 0, 'f', 3));
-    timeReadout_->setText(QStringLiteral("%1 s").arg(s.t, 0, 'f', 2));
-}
-
-void MainWindow::logEvent(const QString& text) {
-    eventLog_->appendPlainText(QStringLiteral("%1  %2").arg(QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss")), text));
+        event->ignore();
+        return;
+    }
+    if (closing_ && !closeConfirmed_ && session_.anyExperimentRunning()) {
+        event->ignore();
+        return;
+    }
+    Settings::instance().setValue(Settings::kWindowGeometry, saveGeometry());
+    Settings::instance().setValue(Settings::kWindowState, saveState());
+    Settings::instance().sync();
+    event->accept();
 }
 
 }  // namespace piezo::ui

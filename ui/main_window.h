@@ -1,79 +1,107 @@
 #pragma once
-// PiezoDesk's main window: the connection bar, the output panel of the selected
-// channel, and the live plot. Device errors and link changes go to the status bar and
-// the event log: nothing here ever opens a modal dialog.
-#include "data/sample_buffer.h"
-#include "device/device_client.h"
-#include "device/controller.h"
-#include "device/recorder_stream.h"
+// PiezoDesk's main window: a shell over the application session (session/app_session.h).
+// The connection bar; a step list and one page per step of the operator's day (Live,
+// Initialize, Sweep, Step test, Identify, Verify, Closed loop, Session); docks for the
+// channel overview, the output panel with STOP, the event log and a small live view,
+// whose layout is saved and restored. Device errors and link changes go to the status
+// bar and the event log: nothing here opens a modal dialog, except the question before
+// closing the window while an experiment runs.
+#include "session/app_session.h"
 
 #include <QMainWindow>
 
-#include <memory>
+#include <map>
 
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QListWidget;
+class QMenu;
 class QPlainTextEdit;
 class QPushButton;
+class QStackedWidget;
 
 namespace piezo::ui {
 
-class LivePlot;
+class ExperimentPage;
+class LiveView;
+class SessionPage;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(const QString& initialAddress, QWidget* parent = nullptr);
+    /// `sessionPath` empty: the last session of the settings, else a new one.
+    explicit MainWindow(const QString& initialAddress, const QString& sessionPath = {},
+                        QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    device::DeviceClient& client() { return client_; }
-    LivePlot* plot() const { return plot_; }
+    session::AppSession& session() { return session_; }
+    device::DeviceClient& client() { return session_.client(); }
+    LiveView* liveView() const { return liveView_; }
+    SessionPage* sessionPage() const { return sessionPage_; }
+    ExperimentPage* experimentPage(const QString& kind) const;
     QDoubleSpinBox* voltageSpin() const { return voltageSpin_; }
     QPushButton* applyButton() const { return applyButton_; }
     QPushButton* emergencyStopButton() const { return stopButton_; }
-    /// Records per second of device time the live view asks the recorder for.
-    static constexpr double kLiveRecordRateHz = 100.0;
     QLineEdit* addressEdit() const { return addressEdit_; }
+    QListWidget* stepList() const { return steps_; }
+    QPlainTextEdit* eventLog() const { return eventLog_; }
+
+    /// The pages in the order of the step list, by object name ("live", "init", ...).
+    QStringList pageNames() const;
+    /// Shows a page by name; false for an unknown one.
+    bool showPage(const QString& name);
+    QWidget* page(const QString& name) const;
 
     /// Connects to the address in the connection bar.
     void connectToDevice();
     /// Sends the spin box's voltage to the selected channel.
     void applyVoltage();
 
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
 private:
     void buildUi();
+    void buildMenus();
+    QWidget* buildOutputPanel();
     void onStateChanged(device::DeviceClient::State s);
-    void onRecords(int channel, const std::vector<device::Record>& batch);
-    void startStream();
-    void takeControl();
-    void logEvent(const QString& text);
-    int channel() const;
+    void onEvent(const session::Event& e);
+    void updateTitle();
+    void updateRecentMenu();
+    void updateReadout();
+    void openSessionFile(const QString& path);
+    void exportCurrentPlot();
+    void writeReport();
+    void exportSessionFolder();
 
-    data::SampleBuffer buffer_;
-    device::DeviceClient client_;
-    device::Controller device_{client_};
-    std::unique_ptr<device::RecorderStream> stream_;
-
+    session::AppSession session_;
     QLineEdit* addressEdit_ = nullptr;
     QPushButton* connectButton_ = nullptr;
     QLabel* linkLamp_ = nullptr;
     QLabel* linkText_ = nullptr;
+    QLabel* controlText_ = nullptr;
+    QLabel* sessionLabel_ = nullptr;
+    QListWidget* steps_ = nullptr;
+    QStackedWidget* pages_ = nullptr;
+    std::map<QString, QWidget*> pageByName_;
+    QStringList pageOrder_;
+    LiveView* liveView_ = nullptr;
+    LiveView* dockLive_ = nullptr;
+    SessionPage* sessionPage_ = nullptr;
     QComboBox* channelCombo_ = nullptr;
     QDoubleSpinBox* voltageSpin_ = nullptr;
     QPushButton* applyButton_ = nullptr;
     QPushButton* zeroButton_ = nullptr;
     QPushButton* stopButton_ = nullptr;
-    QLabel* controlText_ = nullptr;
     QLabel* positionReadout_ = nullptr;
     QLabel* voltageReadout_ = nullptr;
     QLabel* timeReadout_ = nullptr;
     QPlainTextEdit* eventLog_ = nullptr;
-    LivePlot* plot_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    bool closing_ = false;
+    bool closeConfirmed_ = false;
 };
-
-/// "M1 X" ... "M4 Z": the paper's four manipulators times three axes.
-QString channelName(int channel);
 
 }  // namespace piezo::ui

@@ -2,7 +2,7 @@
 #include "cli_device.h"
 #include "command.h"
 
-#include "experiment/procedures.h"
+#include "experiment/catalog.h"
 #include "ident/table_io.h"
 #include "store/session_store.h"
 
@@ -25,46 +25,37 @@ namespace {
 
 using namespace piezo::experiment;
 
-const char* const kUsage =
-    "usage: piezoctl run init|sweep|step|verify|closed-loop|identify --device ADDR --channel N\n"
-    "                    [options] [--db FILE] [--format text|json]\n"
-    "\n"
-    "  init      --samples 100 --period 0.05 [--drift-warn NM]\n"
-    "  sweep     --from 0 --to 150 --increment 0.0023 --dwell 0.01 --direction updown\n"
-    "  step      --from 0 --to 75 --max-duration 1000 [--sample 0.01]\n"
-    "  verify    --targets 17779,57220 (counts) --settle 400 --average 5; the inverse is\n"
-    "            the fit of the session's last completed sweep of the channel, else\n"
-    "            --slope 1.3 --intercept -2634.6 (eq. 2); given, --slope/--intercept win\n"
-    "  closed-loop  --kp 0.25 --ki 0.005 --kd 1 [--n 100] (codes per count, seconds)\n"
-    "            --reference step|triangle|sine; step: [--setpoint NM] (default: 10 um\n"
-    "            above the present position) --duration 1000 [--pre-step 1]; triangle,\n"
-    "            sine: --amplitude NM [--offset NM] --period S --cycles N;\n"
-    "            [--model FILE.json] (piezoctl identify --format json; default eq. 1 at\n"
-    "            eq. 2's gain) [--sample 0.01]\n"
-    "  identify  init, then step (its options), then TABLE I; --margin 4\n"
-    "\n"
-    "Defaults are the paper's values (docs/experiments.md). --db defaults to a new session\n"
-    "file under the user's data folder. Ctrl-C cancels: the channel is left at 0 V in open\n"
-    "loop and the run is marked cancelled. Exit 0 done, 1 failed or cancelled, 2 bad input.\n";
+// Generated from the experiment catalog, so the help lists exactly what the GUI's forms do.
+QString usage() {
+    QString u = QStringLiteral(
+        "usage: piezoctl run KIND --device ADDR --channel N [--KEY VALUE ...] [--db FILE]\n"
+        "                    [--format text|json]\n\n");
+    for (const auto& e : catalog()) {
+        u += QStringLiteral("  %1: %2\n").arg(e.kind, e.title);
+        for (const auto& p : e.parameters) {
+            QString def = p.optional() ? QStringLiteral("none") : p.defaultValue.toString();
+            if (p.type == ParameterSpec::Type::Choice)
+                def = p.choices.join(QLatin1Char('|'));
+            u += QStringLiteral("      --%1 %2%3  %4\n")
+                     .arg(p.key, -14)
+                     .arg(def)
+                     .arg(p.unit.isEmpty() ? QString() : QStringLiteral(" ") + p.unit)
+                     .arg(p.help);
+        }
+    }
+    u += QStringLiteral(
+        "\nDefaults are the paper's values (docs/experiments.md). verify inverts the fit of the\n"
+        "session's last completed sweep of the channel (or --sweep-run N), else eq. (2); a\n"
+        "given --slope/--intercept wins. --db defaults to a new session file under the user's\n"
+        "data folder. Ctrl-C cancels: the channel is left at 0 V in open loop and the run is\n"
+        "marked cancelled. Exit 0 done, 1 failed or cancelled, 2 bad input.\n");
+    return u;
+}
 
 int sigPipe[2] = {-1, -1};
 void onSigint(int) {
     const char c = 1;
     [[maybe_unused]] const auto n = ::write(sigPipe[1], &c, 1);  // async-signal-safe
-}
-
-// One option value as a finite number, or an error naming it.
-bool number(const QCommandLineParser& p, const QString& name, double* out, QString* error) {
-    if (!p.isSet(name))
-        return true;
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !std::isfinite(v)) {
-        *error = QStringLiteral("--%1 must be a number, not '%2'").arg(name, p.value(name));
-        return false;
-    }
-    *out = v;
-    return true;
 }
 
 QString progressLine(double fraction, double eta, const QString& message, bool tty) {
@@ -161,12 +152,8 @@ QString resultText(const QString& kind, const QJsonObject& r, IdentifyExperiment
 int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     QCommandLineParser parser;
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QStringList valued{
-        "device",    "channel", "db",        "format",   "samples",   "period",       "drift-warn",
-        "from",      "to",      "increment", "dwell",    "direction", "max-duration", "sample",
-        "targets",   "slope",   "intercept", "settle",   "average",   "margin",       "kp",
-        "ki",        "kd",      "n",         "setpoint", "model",     "duration",     "reference",
-        "amplitude", "offset",  "cycles",    "pre-step"};  // closed-loop's --period is init's too
+    QStringList valued{"device", "channel", "db", "format"};
+    valued += allParameterKeys();
     for (const auto& name : valued)
         parser.addOption(QCommandLineOption(name, {}, QStringLiteral("value")));
     parser.addOption(QCommandLineOption(QStringList{"help", "h"}));
@@ -175,12 +162,11 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         return 2;
     }
     if (parser.isSet("help")) {
-        io.out << kUsage;
+        io.out << usage();
         return 0;
     }
     const QStringList pos = parser.positionalArguments();
-    const QStringList kinds{"init", "sweep", "step", "verify", "closed-loop", "identify"};
-    if (pos.size() != 1 || !kinds.contains(pos.first())) {
+    if (pos.size() != 1 || !findExperiment(pos.first())) {
         io.err << "piezoctl run: name one experiment: init, sweep, step, verify, closed-loop or "
                   "identify (see --help)\n";
         return 2;
@@ -203,152 +189,36 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     if (format != QLatin1String("text") && format != QLatin1String("json"))
         return bad(QStringLiteral("--format must be text or json, not '%1'").arg(format));
 
-    InitParams ip;
-    StepParams sp;
-    SweepParams wp;
-    VerifyParams vp;
-    IdentifyParams idp;
-    double samples = ip.samples;
-    bool numbersOk = number(parser, "samples", &samples, &error) &&
-                     number(parser, "period", &ip.periodS, &error) &&
-                     number(parser, "drift-warn", &ip.driftWarnNm, &error);
-    ip.samples = static_cast<int>(samples);
-    if (kind == QLatin1String("sweep")) {
-        numbersOk = numbersOk && number(parser, "from", &wp.fromV, &error) &&
-                    number(parser, "to", &wp.toV, &error) &&
-                    number(parser, "increment", &wp.incrementV, &error) &&
-                    number(parser, "dwell", &wp.dwellS, &error);
-        if (parser.isSet("direction"))
-            wp.direction = parser.value("direction");
-    } else {
-        numbersOk = numbersOk && number(parser, "from", &sp.u0, &error) &&
-                    number(parser, "to", &sp.u1, &error) &&
-                    number(parser, "max-duration", &sp.maxDurationS, &error) &&
-                    number(parser, "sample", &sp.sampleS, &error);
-    }
-    numbersOk = numbersOk && number(parser, "slope", &vp.slope, &error) &&
-                number(parser, "intercept", &vp.intercept, &error) &&
-                number(parser, "settle", &vp.settleS, &error) &&
-                number(parser, "average", &vp.averageS, &error) &&
-                number(parser, "margin", &idp.table.marginPercent, &error);
-    if (!numbersOk)
-        return bad(error);
-    if (parser.isSet("targets")) {
-        vp.targetsCounts.clear();
-        for (const auto& t : parser.value("targets").split(QLatin1Char(','))) {
-            const double v = t.toDouble(&ok);
-            if (!ok || !std::isfinite(v))
-                return bad(QStringLiteral("--targets: '%1' is not a number").arg(t));
-            vp.targetsCounts.push_back(v);
-        }
-    }
-    idp.init = ip;
-    idp.step = sp;
-
-    ClosedLoopParams cp;
-    if (kind == QLatin1String("closed-loop")) {
-        error.clear();
-        double cycles = cp.cycles;
-        std::optional<double> setpoint, offset;
-        double v = 0;
-        numbersOk = number(parser, "kp", &cp.kp, &error) && number(parser, "ki", &cp.ki, &error) &&
-                    number(parser, "kd", &cp.kd, &error) && number(parser, "n", &cp.n, &error) &&
-                    number(parser, "duration", &cp.durationS, &error) &&
-                    number(parser, "pre-step", &cp.preStepS, &error) &&
-                    number(parser, "amplitude", &cp.amplitudeNm, &error) &&
-                    number(parser, "period", &cp.periodS, &error) &&
-                    number(parser, "cycles", &cycles, &error) &&
-                    number(parser, "sample", &cp.sampleS, &error);
-        if (numbersOk && parser.isSet("setpoint") && number(parser, "setpoint", &v, &error))
-            cp.setpointNm = v;
-        if (numbersOk && parser.isSet("offset") && number(parser, "offset", &v, &error))
-            cp.offsetNm = v;
-        if (!numbersOk || !error.isEmpty())
-            return bad(error);
-        if (cycles != std::floor(cycles))
-            return bad(QStringLiteral("--cycles must be a whole number"));
-        cp.cycles = static_cast<int>(cycles);
-        if (parser.isSet("reference"))
-            cp.shape = parser.value("reference");
-        if (parser.isSet("model")) {
-            QFile f(parser.value("model"));
-            if (!f.open(QIODevice::ReadOnly))
-                return bad(QStringLiteral("--model: cannot read %1: %2")
-                               .arg(f.fileName(), f.errorString()));
-            QJsonParseError pe{};
-            const auto doc = QJsonDocument::fromJson(f.readAll(), &pe);
-            if (!doc.isObject())
-                return bad(QStringLiteral("--model: %1 is not JSON: %2")
-                               .arg(f.fileName(), pe.errorString()));
-            std::string why;
-            const auto table = piezo::ident::tableFromJson(doc.object(), &why);
-            if (!table)
-                return bad(QStringLiteral("--model: %1: %2")
-                               .arg(f.fileName(), QString::fromStdString(why)));
-            if (table->recommended < 0)
-                return bad(QStringLiteral("--model: %1 recommends no model (none is stable)")
-                               .arg(f.fileName()));
-            const auto& m = table->models[static_cast<std::size_t>(table->recommended)];
-            cp.model = m.model;
-            cp.modelSource = QStringLiteral("%1 (%2)").arg(
-                f.fileName(), QString::fromStdString(m.structure.label()));
-        }
-    }
+    ParameterValues values;
+    for (const auto& key : allParameterKeys())
+        if (parser.isSet(key))
+            values.insert(key, parser.value(key));
 
     const QString dbPath =
         parser.isSet("db") ? parser.value("db") : piezo::store::SessionStore::defaultPath();
     piezo::store::SessionStore store;
-    // Verify inverts the static curve this session measured last, as an operator who has
-    // just swept the channel expects; --slope/--intercept given on the line still win,
-    // and eq. (2) (their defaults) is the fall-back for a session without a sweep.
-    if (kind == QLatin1String("verify") && !parser.isSet("slope") && !parser.isSet("intercept") &&
-        QFile::exists(dbPath)) {
-        if (!store.open(dbPath)) {
-            io.err << "piezoctl run: " << store.lastError() << "\n";
-            return 2;
-        }
-        const auto runs = store.runs();
-        for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
-            if (it->type != QLatin1String("sweep") ||
-                it->status != piezo::store::RunStatus::Completed ||
-                it->parameters["channel"].toInt() != channel)
-                continue;
-            const QJsonArray c = it->result["fit"].toObject()["coefficients"].toArray();
-            if (c.isEmpty())
-                continue;
-            vp.coefficients.clear();
-            for (const auto& x : c)
-                vp.coefficients.push_back(x.toDouble());
-            vp.inverseSource = QStringLiteral("sweep run %1").arg(it->id);
-            break;
-        }
-    } else if (kind == QLatin1String("verify") &&
-               (parser.isSet("slope") || parser.isSet("intercept"))) {
-        vp.inverseSource = QStringLiteral("--slope/--intercept");
+    // Verify reads the session's last sweep: open an existing session first.
+    if (kind == QLatin1String("verify") && QFile::exists(dbPath) && !store.open(dbPath)) {
+        io.err << "piezoctl run: " << store.lastError() << "\n";
+        return 2;
     }
-    if (kind == QLatin1String("verify"))
-        io.err << "piezoctl run: verify inverts " << vp.inverseSource << "\n";
+    piezo::store::SessionStore* session = store.isOpen() ? &store : nullptr;
 
     // Validation before the device is even opened: nothing can move on bad input.
     std::unique_ptr<piezo::device::DeviceClient> client;
-    auto build = [&](piezo::device::DeviceClient& c) -> std::unique_ptr<Experiment> {
-        if (kind == QLatin1String("init"))
-            return std::make_unique<InitExperiment>(c, channel, ip);
-        if (kind == QLatin1String("step"))
-            return std::make_unique<StepExperiment>(c, channel, sp);
-        if (kind == QLatin1String("sweep"))
-            return std::make_unique<SweepExperiment>(c, channel, wp);
-        if (kind == QLatin1String("verify"))
-            return std::make_unique<VerifyExperiment>(c, channel, vp);
-        if (kind == QLatin1String("closed-loop"))
-            return std::make_unique<ClosedLoopExperiment>(c, channel, cp);
-        return std::make_unique<IdentifyExperiment>(c, channel, idp);
+    auto build = [&](piezo::device::DeviceClient& c) {
+        return createExperiment(kind, c, channel, values, session, &error);
     };
     {
         piezo::device::DeviceClient unconnected;
-        const QString invalid = build(unconnected)->validate();
+        const auto probe = build(unconnected);
+        if (!probe)
+            return bad(error);
+        const QString invalid = probe->validate();
         if (!invalid.isEmpty())
             return bad(invalid);
+        if (auto* verify = dynamic_cast<VerifyExperiment*>(probe.get()))
+            io.err << "piezoctl run: verify inverts " << verify->inverseSource() << "\n";
     }
 
     if (!store.isOpen() && !store.open(dbPath)) {

@@ -1,1 +1,3 @@
-target_sources(piezocore PRIVATE sample_buffer.h sample_buffer.cpp)
+target_sources(piezocore PRIVATE
+    sample_buffer.h sample_buffer.cpp
+    minmax_trace.h minmax_trace.cpp)

@@ -1,6 +1,6 @@
 #include "device/controller.h"
 
-#include "firmware/dac.h"
+#include "protocol/contract.h"
 
 #include <QTimer>
 
@@ -35,6 +35,14 @@ void Controller::refuse(const Done& done, const QString& why) {
 }
 
 template <typename T>
+void Controller::refuseValue(const Value<T>& done, const QString& why) {
+    Q_EMIT client_.message(why);
+    if (!done)
+        return;
+    QTimer::singleShot(0, &client_, [done, why] { done(std::nullopt, why); });
+}
+
+template <typename T>
 void Controller::queryValue(const QString& command, Value<T> done, std::function<std::optional<T>(const QString&)> parse) {
     client_.query(command, [command, done = std::move(done), parse = std::move(parse)](const Reply& r) {
         if (!done) return;
@@ -45,13 +53,13 @@ void Controller::queryValue(const QString& command, Value<T> done, std::function
 }
 
 void Controller::setVoltage(int ch, double volts, Done done) {
-    if (!(volts >= firmware::kVoltMin && volts <= firmware::kVoltMax))
+    if (!(volts >= protocol::kVoltMin && volts <= protocol::kVoltMax))
         return refuse(done, QObject::tr("channel %1: %2 V is outside 0..150 V").arg(ch).arg(volts));
     client_.write(QStringLiteral("SOUR%1:VOLT %2").arg(ch).arg(volts, 0, 'f', 6), std::move(done));
 }
 
 void Controller::setDacCode(int ch, int code, Done done) {
-    if (code < 0 || code > firmware::kDacMax)
+    if (code < 0 || code > protocol::kDacMax)
         return refuse(done, QObject::tr("channel %1: DAC code %2 is outside 0..65535").arg(ch).arg(code));
     client_.write(QStringLiteral("SOUR%1:DAC %2").arg(ch).arg(code), std::move(done));
 }
@@ -97,6 +105,68 @@ void Controller::servoRate(Value<double> done) {
     });
 }
 
+void Controller::deviceTick(Value<quint64> done) {
+    queryValue<quint64>(QStringLiteral("SYST:TICK?"), std::move(done),
+                        [](const QString& text) -> std::optional<quint64> {
+                            bool ok = false;
+                            const quint64 v = text.toULongLong(&ok);
+                            return ok ? std::optional<quint64>(v) : std::nullopt;
+                        });
+}
+
+void Controller::channelSnapshot(int ch, Value<ChannelSnapshot> done) {
+    queryValue<ChannelSnapshot>(
+        QStringLiteral("MEAS%1:COUN?;:CAL%1:OFFS?;SCAL?;:SOUR%1:SLEW?;:MEAS%1:DAC?").arg(ch),
+        std::move(done), [](const QString& text) -> std::optional<ChannelSnapshot> {
+            const QStringList f = text.split(QLatin1Char(';'));
+            if (f.size() != 5)
+                return std::nullopt;
+            double v[5] = {};
+            for (int i = 0; i < 5; ++i) {
+                const auto x = toDouble(f[i]);
+                if (!x)
+                    return std::nullopt;
+                v[i] = *x;
+            }
+            if (!(v[2] > 0) || !(v[3] > 0))
+                return std::nullopt;
+            return ChannelSnapshot{v[0], {v[1], v[2]}, v[3], v[4]};
+        });
+}
+
+void Controller::overview(int count, Value<std::vector<ChannelStatus>> done) {
+    if (count < 1 || count > protocol::kChannelCount)
+        return refuseValue(done, QObject::tr("overview of %1 channels: 1..%2").arg(count).arg(protocol::kChannelCount));
+    QStringList parts;
+    for (int ch = 1; ch <= count; ++ch)
+        parts << QStringLiteral("MEAS%1:POS?;VOLT?;:SERV%1:STAT?;:SEQ%1:STAT?").arg(ch);
+    queryValue<std::vector<ChannelStatus>>(
+        parts.join(QStringLiteral(";:")), std::move(done),
+        [count](const QString& text) -> std::optional<std::vector<ChannelStatus>> {
+            const QStringList f = text.split(QLatin1Char(';'));
+            if (f.size() != 4 * count)
+                return std::nullopt;
+            std::vector<ChannelStatus> out(static_cast<std::size_t>(count));
+            for (int i = 0; i < count; ++i) {
+                const auto pos = toDouble(f[4 * i]);
+                const auto volts = toDouble(f[4 * i + 1]);
+                if (!pos || !volts)
+                    return std::nullopt;
+                auto& c = out[static_cast<std::size_t>(i)];
+                c.positionNm = *pos;
+                c.volts = *volts;
+                c.closedLoop = f[4 * i + 2] == QLatin1String("1") || f[4 * i + 2] == QLatin1String("ON");
+                c.sequenceRunning = f[4 * i + 3] == QLatin1String("RUNNING");
+            }
+            return out;
+        });
+}
+
+void Controller::makeSafe(int ch, Done done) {
+    client_.write(QStringLiteral("SEQ%1:ABOR;:SERV%1:STAT OFF;:SOUR%1:VOLT 0").arg(ch),
+                  std::move(done));
+}
+
 void Controller::setPidGains(int ch, const control::PidGains& g, Done done) {
     const std::string why = control::validatePidGains(g);
     if (!why.empty()) return refuse(done, QObject::tr("channel %1: %2").arg(ch).arg(QString::fromStdString(why)));
@@ -114,28 +184,94 @@ void Controller::setSetpointNm(int ch, double nm, Done done) {
     client_.write(QStringLiteral("SERV%1:POS %2").arg(ch).arg(num(nm)), std::move(done));
 }
 
+QString Controller::stepCommand(int ch, double u0, double u1, double delayS, double holdS) {
+    return QStringLiteral("SEQ%1:STEP %2,%3,%4,%5")
+        .arg(ch)
+        .arg(num(u0), num(u1), num(delayS), num(holdS));
+}
+
+QString Controller::staircaseCommand(int ch, double start, double stop, double inc, double dwellS,
+                                     Direction d) {
+    const char* dir = d == Direction::Up ? "UP" : d == Direction::Down ? "DOWN" : "UPDOWN";
+    return QStringLiteral("SEQ%1:STAIR %2,%3,%4,%5,%6")
+        .arg(ch)
+        .arg(num(start), num(stop), num(inc), num(dwellS), QLatin1String(dir));
+}
+
+QString Controller::waveCommand(int ch, Wave shape, double offset, double amplitude,
+                                double periodS, int cycles) {
+    return QStringLiteral("SEQ%1:%2 %3,%4,%5,%6")
+        .arg(ch)
+        .arg(shape == Wave::Sine ? QStringLiteral("SINE") : QStringLiteral("TRI"))
+        .arg(num(offset), num(amplitude), num(periodS))
+        .arg(cycles);
+}
+
 void Controller::startStep(int ch, double u0, double u1, double delayS, double holdS, Done done) {
-    client_.write(QStringLiteral("SEQ%1:STEP %2,%3,%4,%5").arg(ch).arg(num(u0), num(u1), num(delayS), num(holdS)),
-                  std::move(done));
+    client_.write(stepCommand(ch, u0, u1, delayS, holdS), std::move(done));
 }
 
 void Controller::startStaircase(int ch, double start, double stop, double inc, double dwellS, Direction d, Done done) {
     if (!(inc > 0)) return refuse(done, QObject::tr("channel %1: the increment must be > 0").arg(ch));
-    const char* dir = d == Direction::Up ? "UP" : d == Direction::Down ? "DOWN" : "UPDOWN";
-    client_.write(QStringLiteral("SEQ%1:STAIR %2,%3,%4,%5,%6")
-                      .arg(ch)
-                      .arg(num(start), num(stop), num(inc), num(dwellS), QLatin1String(dir)),
-                  std::move(done));
+    client_.write(staircaseCommand(ch, start, stop, inc, dwellS, d), std::move(done));
 }
 
 void Controller::startWave(int ch, Wave shape, double offset, double amplitude, double periodS, int cycles, Done done) {
     if (cycles < 1) return refuse(done, QObject::tr("channel %1: at least one cycle").arg(ch));
-    client_.write(QStringLiteral("SEQ%1:%2 %3,%4,%5,%6")
-                      .arg(ch)
-                      .arg(shape == Wave::Sine ? QStringLiteral("SINE") : QStringLiteral("TRI"))
-                      .arg(num(offset), num(amplitude), num(periodS))
-                      .arg(cycles),
-                  std::move(done));
+    client_.write(waveCommand(ch, shape, offset, amplitude, periodS, cycles), std::move(done));
+}
+
+void Controller::startAt(const QString& sequence, Started started) {
+    // "SEQ...;:SYST:TICK?;:SYST:ERR?": the tick is read in the line that starts the
+    // sequence, and the error queue says whether the device took it.
+    const QString line = sequence + QStringLiteral(";:SYST:TICK?;:SYST:ERR?");
+    client_.query(line, [started = std::move(started)](const Reply& r) {
+        if (!started)
+            return;
+        if (!r.ok)
+            return started(std::nullopt, r.error.isEmpty() ? r.text : r.error);
+        const qsizetype sep = r.text.indexOf(QLatin1Char(';'));
+        const QString error = sep < 0 ? r.text : r.text.mid(sep + 1);
+        if (sep < 0 || !error.startsWith(QLatin1String("0,")))
+            return started(std::nullopt, error);
+        bool ok = false;
+        const quint64 tick = r.text.left(sep).toULongLong(&ok);
+        if (!ok)
+            return started(std::nullopt, QStringLiteral("unexpected tick '%1'").arg(r.text));
+        started(tick, {});
+    });
+}
+
+void Controller::startStepAt(int ch, double u0, double u1, double delayS, double holdS,
+                             Started started) {
+    startAt(stepCommand(ch, u0, u1, delayS, holdS), std::move(started));
+}
+
+void Controller::startStaircaseAt(int ch, double start, double stop, double inc, double dwellS,
+                                  Direction d, Started started) {
+    if (!(inc > 0))
+        return refuseValue(started, QObject::tr("channel %1: the increment must be > 0").arg(ch));
+    startAt(staircaseCommand(ch, start, stop, inc, dwellS, d), std::move(started));
+}
+
+void Controller::startWaveAt(int ch, Wave shape, double offset, double amplitude, double periodS,
+                             int cycles, Started started) {
+    if (cycles < 1)
+        return refuseValue(started, QObject::tr("channel %1: at least one cycle").arg(ch));
+    startAt(waveCommand(ch, shape, offset, amplitude, periodS, cycles), std::move(started));
+}
+
+void Controller::sequenceState(int ch, Value<SequenceState> done) {
+    queryValue<SequenceState>(
+        QStringLiteral("SEQ%1:STAT?;PROG?;:SYST:TICK?").arg(ch), std::move(done),
+        [](const QString& text) -> std::optional<SequenceState> {
+            const QStringList f = text.split(QLatin1Char(';'));
+            if (f.size() != 3)
+                return std::nullopt;
+            bool okP = false, okT = false;
+            SequenceState st{f[0], f[1].toDouble(&okP), f[2].toULongLong(&okT)};
+            return okP && okT ? std::optional<SequenceState>(st) : std::nullopt;
+        });
 }
 
 void Controller::abortSequence(int ch, Done done) {

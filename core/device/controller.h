@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace piezo::device {
 
@@ -17,6 +18,29 @@ namespace piezo::device {
 struct Calibration {
     double offsetCounts = 0;
     double nmPerCount = 1;
+};
+
+/// One channel's state read in a single line: where it is and how it is driven.
+struct ChannelSnapshot {
+    double counts = 0;
+    Calibration calibration;
+    double slewVoltsPerS = 0;
+    double dacCode = 0;
+};
+
+/// What the channel overview shows of one channel.
+struct ChannelStatus {
+    double positionNm = 0;
+    double volts = 0;  ///< output after the slew limit
+    bool closedLoop = false;
+    bool sequenceRunning = false;
+};
+
+/// A sequence's state with the device tick it was read at.
+struct SequenceState {
+    QString status;  ///< IDLE, RUNNING, DONE or ABORTED
+    double progress = 0;
+    quint64 tick = 0;
 };
 
 class Controller {
@@ -40,6 +64,12 @@ public:
     void counts(int channel, Value<int> done);
     void calibration(int channel, Value<Calibration> done);
     void servoRate(Value<double> done);
+    void deviceTick(Value<quint64> done);  ///< SYST:TICK?, servo ticks since power-on
+    void channelSnapshot(int channel, Value<ChannelSnapshot> done);
+    /// Channels 1..count in one line: position, output, loop state, sequence state.
+    void overview(int count, Value<std::vector<ChannelStatus>> done);
+    /// Abort the channel's sequence, open the loop, 0 V (in this order, in one line).
+    void makeSafe(int channel, Done done = {});
 
     // Closed loop on the device, with the shared control::Pid.
     void setPidGains(int channel, const control::PidGains& gains, Done done = {});
@@ -54,6 +84,17 @@ public:
                    Done done = {});
     void abortSequence(int channel, Done done = {});
     void sequenceProgress(int channel, Value<double> done);
+    void sequenceState(int channel, Value<SequenceState> done);
+    /// The same sequences, started in the line that reads the device tick, so the caller
+    /// knows the tick of the sequence's first sample; the value is that tick, or nullopt
+    /// with the device's refusal.
+    using Started = Value<quint64>;
+    void startStepAt(int channel, double u0, double u1, double delayS, double holdS,
+                     Started started);
+    void startStaircaseAt(int channel, double start, double stop, double increment,
+                          double dwellS, Direction direction, Started started);
+    void startWaveAt(int channel, Wave shape, double offset, double amplitude, double periodS,
+                     int cycles, Started started);
 
     // Recorder.
     void startRecorder(int decimation, Done done = {});
@@ -68,6 +109,14 @@ public:
 
 private:
     void refuse(const Done& done, const QString& why);
+    template <typename T>
+    void refuseValue(const Value<T>& done, const QString& why);
+    void startAt(const QString& sequence, Started started);
+    static QString stepCommand(int ch, double u0, double u1, double delayS, double holdS);
+    static QString staircaseCommand(int ch, double start, double stop, double inc, double dwellS,
+                                    Direction d);
+    static QString waveCommand(int ch, Wave shape, double offset, double amplitude,
+                               double periodS, int cycles);
     template <typename T>
     void queryValue(const QString& command, Value<T> done, std::function<std::optional<T>(const QString&)> parse);
 

@@ -1,42 +1,30 @@
 #include "device/recorder_stream.h"
 
-#include <cstring>
+#include "protocol/contract.h"
 
 namespace piezo::device {
 
-namespace {
-constexpr int kHeaderBytes = 16;
-constexpr int kRecordBytes = 24;
-
-template <typename T>
-T read(const char* p) {
-    T v;
-    std::memcpy(&v, p, sizeof(T));  // little-endian on the wire and on the hosts we build for
-    return v;
-}
-}  // namespace
-
 bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts, double nmPerCount,
                          std::vector<Record>& out, std::uint64_t* firstSequence, std::uint32_t* lost) {
-    if (block.size() < kHeaderBytes) return false;
-    const char* p = block.constData();
-    const auto first = read<std::uint64_t>(p);
-    const auto count = read<std::uint32_t>(p + 8);
-    const auto lostNow = read<std::uint32_t>(p + 12);
-    if (block.size() != kHeaderBytes + static_cast<qsizetype>(count) * kRecordBytes) return false;
-    if (firstSequence) *firstSequence = first;
-    if (lost) *lost = lostNow;
-    out.reserve(out.size() + count);
-    for (std::uint32_t i = 0; i < count; ++i) {
-        const char* r = p + kHeaderBytes + static_cast<qsizetype>(i) * kRecordBytes;
+    protocol::BlockHeader h;
+    if (!protocol::decodeBlockHeader(block.constData(), static_cast<std::size_t>(block.size()), &h))
+        return false;
+    if (firstSequence)
+        *firstSequence = h.firstSequence;
+    if (lost)
+        *lost = h.lost;
+    out.reserve(out.size() + h.count);
+    const char* p = block.constData() + protocol::kBlockHeaderBytes;
+    for (std::uint32_t i = 0; i < h.count; ++i, p += protocol::kRecordBytes) {
+        const protocol::WireRecord w = protocol::decodeRecord(p);
         Record rec;
-        rec.tick = read<std::uint64_t>(r);
-        rec.t = static_cast<double>(rec.tick) / servoRateHz;
-        rec.volts = read<float>(r + 8);
-        rec.dacCode = read<std::uint16_t>(r + 12);
-        rec.counts = read<std::int32_t>(r + 14);
-        rec.setpointCounts = read<float>(r + 18);
-        rec.mode = read<std::uint8_t>(r + 22);
+        rec.tick = w.tick;
+        rec.t = static_cast<double>(w.tick) / servoRateHz;
+        rec.volts = w.volts;
+        rec.dacCode = w.dacCode;
+        rec.counts = w.counts;
+        rec.setpointCounts = w.setpointCounts;
+        rec.mode = w.mode;
         rec.positionNm = (rec.counts - offsetCounts) * nmPerCount;
         out.push_back(rec);
     }
@@ -72,10 +60,13 @@ void RecorderStream::start() {
     for (int ch : channels_) state_[ch];
     const int gen = ++generation_;
     running_ = true;
-    device_.startRecorder(decimation_, [this, gen](const Reply& r) {
-        if (gen != generation_) return;
-        if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
-    });
+    // Decimation 0: the recorder already runs at a rate someone else chose (an
+    // experiment on another channel); only read.
+    if (decimation_ > 0)
+        device_.startRecorder(decimation_, [this, gen](const Reply& r) {
+            if (gen != generation_) return;
+            if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
+        });
     device_.servoRate([this, gen](std::optional<double> rate, const QString& error) {
         if (gen != generation_ || !running_) return;
         if (!rate) return fail(tr("cannot read the servo rate: %1").arg(error));

@@ -38,7 +38,8 @@ public:
     RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent = nullptr);
     ~RecorderStream() override;
 
-    /// Configures REC:DEC and REC:STAT ON, reads the servo rate and calibrations, then pulls.
+    /// Configures REC:DEC and REC:STAT ON (not when the decimation is 0: the recorder is
+    /// left as it is), reads the servo rate and calibrations, then pulls.
     void start();
     /// Stops pulling (the device keeps recording for other readers).
     void stop();

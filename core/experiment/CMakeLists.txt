@@ -4,4 +4,5 @@ target_sources(piezocore PRIVATE
     init_step.cpp
     sweep_verify.cpp
     identify.cpp
-    closed_loop.cpp)
+    closed_loop.cpp
+    catalog.h catalog.cpp)

@@ -102,7 +102,7 @@ ClosedLoopExperiment::Range ClosedLoopExperiment::referenceRange(double presentN
 // The stroke is what the model's steady state reaches between 0 and 150 V. Positions a
 // little below 0 nm are allowed: the rest position at 0 V is 0 nm only within the noise.
 QString ClosedLoopExperiment::checkStroke(double presentNm, double nmPerCount) const {
-    const double stroke = model_.dcGain() * 65535.0 * nmPerCount;
+    const double stroke = model_.dcGain() * double(kDacMax) * nmPerCount;
     const double slack = 0.005 * stroke;
     const Range r = referenceRange(presentNm);
     if (!finite(r.lo) || !finite(r.hi) || r.lo < -slack || r.hi > stroke)
@@ -127,27 +127,27 @@ QString ClosedLoopExperiment::validateParameters() const {
         return tr("PID gains refused: %1").arg(QString::fromStdString(why));
     const QString s = p_.shape;
     if (s != QLatin1String("step") && s != QLatin1String("triangle") && s != QLatin1String("sine"))
-        return tr("--reference must be step, triangle or sine, not '%1'").arg(s);
+        return tr("reference must be step, triangle or sine, not '%1'").arg(s);
     if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
         return tr("sample period must be 0.001..10 s, not %1").arg(num(p_.sampleS));
     if (s == QLatin1String("step")) {
         if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1e4)
             return tr("pre-step time must be 0..1e4 s, not %1").arg(num(p_.preStepS));
         if (!finite(p_.durationS) || p_.durationS < 10 * p_.sampleS || p_.durationS > 1e5)
-            return tr("--duration must be 10 samples to 1e5 s, not %1").arg(num(p_.durationS));
+            return tr("duration must be 10 samples to 1e5 s, not %1").arg(num(p_.durationS));
         if (p_.setpointNm && !finite(*p_.setpointNm))
-            return tr("--setpoint must be a number of nm");
+            return tr("setpoint must be a number of nm");
         if (!p_.setpointNm && (!finite(p_.stepNm) || p_.stepNm == 0))
             return tr("the step must be a non-zero number of nm, not %1").arg(num(p_.stepNm));
     } else {
         if (!finite(p_.amplitudeNm) || p_.amplitudeNm <= 0)
-            return tr("--amplitude must be > 0 nm, not %1").arg(num(p_.amplitudeNm));
+            return tr("amplitude must be > 0 nm, not %1").arg(num(p_.amplitudeNm));
         if (!finite(p_.periodS) || p_.periodS < 10 * p_.sampleS || p_.periodS > 1e5)
-            return tr("--period must be 10 samples to 1e5 s, not %1").arg(num(p_.periodS));
+            return tr("period must be 10 samples to 1e5 s, not %1").arg(num(p_.periodS));
         if (p_.cycles < 1 || p_.cycles > 1000)
-            return tr("--cycles must be 1..1000, not %1").arg(p_.cycles);
+            return tr("cycles must be 1..1000, not %1").arg(p_.cycles);
         if (p_.offsetNm && !finite(*p_.offsetNm))
-            return tr("--offset must be a number of nm");
+            return tr("offset must be a number of nm");
     }
     if (model_.den.empty() || model_.num.empty() || !model_.isStable())
         return tr("the prediction model (%1) is not a stable transfer function")
@@ -168,77 +168,58 @@ void ClosedLoopExperiment::begin() {
     trialId_ = -1;
     measured_ = {};
     predicted_ = {};
-    query(
-        QStringLiteral("MEAS%1:COUN?;:CAL%1:OFFS?;SCAL?;:SOUR%1:SLEW?;:MEAS%1:DAC?").arg(channel_),
-        tr("reading the channel's position and calibration"), [this](const QString& text) {
-            const QStringList f = text.split(QLatin1Char(';'));
-            bool ok = f.size() == 5;
-            double v[5] = {};
-            for (int i = 0; ok && i < 5; ++i)
-                v[i] = f[i].toDouble(&ok);
-            if (!ok || !(v[2] > 0) || !(v[3] > 0))
-                return fail(tr("unexpected position and calibration '%1'").arg(text));
-            y0Counts_ = v[0];
-            offsetCounts_ = v[1];
-            nmPerCount_ = v[2];
-            slewCodesPerS_ = v[3] / kVoltsPerCode;
-            u0Code_ = v[4];
-            presentNm_ = (y0Counts_ - offsetCounts_) * nmPerCount_;
-            // Still before the loop closes: a reference the device's calibration puts
-            // beyond the stroke is refused here, with the channel at rest at 0 V.
-            const QString beyond = checkStroke(presentNm_, nmPerCount_);
-            if (!beyond.isEmpty())
-                return fail(beyond);
-            engage();
-        });
+    device_.channelSnapshot(
+        channel_,
+        value<device::ChannelSnapshot>(
+            tr("reading the channel's position and calibration"),
+            [this](const device::ChannelSnapshot& snap) {
+                y0Counts_ = snap.counts;
+                offsetCounts_ = snap.calibration.offsetCounts;
+                nmPerCount_ = snap.calibration.nmPerCount;
+                slewCodesPerS_ = snap.slewVoltsPerS / kVoltsPerCode;
+                u0Code_ = snap.dacCode;
+                presentNm_ = (y0Counts_ - offsetCounts_) * nmPerCount_;
+                // Still before the loop closes: a reference the device's calibration puts
+                // beyond the stroke is refused here, with the channel at rest at 0 V.
+                const QString beyond = checkStroke(presentNm_, nmPerCount_);
+                if (!beyond.isEmpty())
+                    return fail(beyond);
+                engage();
+            }));
 }
 
 void ClosedLoopExperiment::engage() {
     const int decimation = std::max(1, static_cast<int>(std::lround(p_.sampleS * servoRateHz_)));
     const Range r = referenceRange(presentNm_);
-    QString seq;
-    if (p_.shape == QLatin1String("step"))
-        seq = QStringLiteral("SEQ%1:STEP %2,%3,%4,%5")
-                  .arg(channel_)
-                  .arg(num(presentNm_), num(r.hi), num(p_.preStepS), num(p_.durationS));
-    else
-        seq = QStringLiteral("SEQ%1:%2 %3,%4,%5,%6")
-                  .arg(channel_)
-                  .arg(p_.shape == QLatin1String("sine") ? "SINE" : "TRI")
-                  .arg(num(0.5 * (r.lo + r.hi)), num(0.5 * (r.hi - r.lo)), num(p_.periodS))
-                  .arg(p_.cycles);
-    seq += QStringLiteral(";:SYST:TICK?;:SYST:ERR?");
-    const QString pid = QStringLiteral("SERV%1:PID %2,%3,%4,%5")
-                            .arg(channel_)
-                            .arg(num(p_.kp), num(p_.ki), num(p_.kd), num(p_.n));
-    write(pid, tr("setting the PID gains"), [this, seq, decimation] {
-        write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation),
-              tr("configuring the recorder"), [this, seq, decimation] {
-                  // Bumpless: the loop takes over from the present output and position, so
-                  // the only move is the one the reference asks for.
-                  write(QStringLiteral("SERV%1:STAT ON").arg(channel_), tr("closing the loop"),
-                        [this, seq, decimation] {
-                            query(
-                                seq, tr("starting the reference"),
-                                [this, decimation](const QString& text) {
-                                    const qsizetype sep = text.indexOf(QLatin1Char(';'));
-                                    const QString error = sep < 0 ? text : text.mid(sep + 1);
-                                    if (!error.startsWith(QLatin1String("0,")))
-                                        return fail(
-                                            tr("the device refused the reference: %1").arg(error));
-                                    const quint64 tick = text.left(sep).toULongLong();
-                                    seqStart_ = static_cast<double>(tick) / servoRateHz_;
-                                    seqEndTick_ = tick + static_cast<quint64>(
-                                                             std::llround(totalS() * servoRateHz_));
-                                    endTick_ = seqEndTick_ - static_cast<quint64>(decimation);
-                                    startRecorder(decimation, tick,
-                                                  [this](const std::vector<device::Record>& b) {
-                                                      onRecords(b);
-                                                  });
-                                });
-                        });
-              });
-    });
+    auto onStarted = [this, decimation](quint64 tick) {
+        seqStart_ = static_cast<double>(tick) / servoRateHz_;
+        seqEndTick_ = tick + static_cast<quint64>(std::llround(totalS() * servoRateHz_));
+        endTick_ = seqEndTick_ - static_cast<quint64>(decimation);
+        startRecorder(decimation, tick,
+                      [this](const std::vector<device::Record>& b) { onRecords(b); });
+    };
+    auto startReference = [this, r, onStarted] {
+        const auto started = value<quint64>(tr("starting the reference"), onStarted);
+        if (p_.shape == QLatin1String("step"))
+            return device_.startStepAt(channel_, presentNm_, r.hi, p_.preStepS, p_.durationS,
+                                       started);
+        const auto wave = p_.shape == QLatin1String("sine") ? device::Controller::Wave::Sine
+                                                            : device::Controller::Wave::Triangle;
+        device_.startWaveAt(channel_, wave, 0.5 * (r.lo + r.hi), 0.5 * (r.hi - r.lo),
+                            p_.periodS, p_.cycles, started);
+    };
+    control::PidGains gains;
+    gains.kp = p_.kp;
+    gains.ki = p_.ki;
+    gains.kd = p_.kd;
+    gains.n = p_.n;
+    device_.setPidGains(channel_, gains, step(tr("setting the PID gains"), [this, decimation, startReference] {
+        device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, startReference] {
+            // Bumpless: the loop takes over from the present output and position, so the
+            // only move is the one the reference asks for.
+            device_.setServo(channel_, true, step(tr("closing the loop"), startReference));
+        }));
+    }));
 }
 
 void ClosedLoopExperiment::onRecords(const std::vector<device::Record>& batch) {
@@ -292,7 +273,7 @@ void ClosedLoopExperiment::finish() {
         m.r(k) = r.setpointCounts - y0Counts_;
         m.y(k) = r.counts - y0Counts_;
         m.u(k) = r.dacCode - u0Code_;
-        if (r.dacCode >= 65535)
+        if (r.dacCode >= kDacMax)
             ++m.saturatedSamples;
         minV = std::min(minV, r.volts);
         maxV = std::max(maxV, r.volts);
@@ -304,7 +285,7 @@ void ClosedLoopExperiment::finish() {
     control::LoopOptions o;
     o.ts = 1.0 / servoRateHz_;
     o.duration = totalS();
-    o.limits = {-u0Code_, 65535.0 - u0Code_, slewCodesPerS_};
+    o.limits = {-u0Code_, double(kDacMax) - u0Code_, slewCodesPerS_};
     o.antiWindup = control::AntiWindup::BackCalculation;  // the device's
     o.initialInput = 0.0;
     const double toCounts = 1.0 / nmPerCount_;

@@ -52,17 +52,13 @@ void Experiment::failFromDevice(const QString& reason) {
 Experiment::~Experiment() {
     // Destroyed while running (the owner quits): the device must not keep moving.
     if (status_ == Status::Running && client_.state() == device::DeviceClient::State::Connected)
-        client_.write(safeCommand());
+        device_.makeSafe(channel_);
 }
 
 QString Experiment::validate() const {
     if (channel_ < 1 || channel_ > kChannelCount)
         return tr("channel must be 1..%1, not %2").arg(kChannelCount).arg(channel_);
     return validateParameters();
-}
-
-QString Experiment::safeCommand() const {
-    return QStringLiteral("SEQ%1:ABOR;:SERV%1:STAT OFF;:SOUR%1:VOLT 0").arg(channel_);
 }
 
 void Experiment::attachStore(store::SessionStore* store, store::SessionWriter* writer) {
@@ -121,19 +117,14 @@ bool Experiment::start() {
     }
     // Control of the outputs for the whole run (another host's writes would corrupt the
     // data), then a safe start: whatever ran before is stopped.
-    write(QStringLiteral("SYST:LOCK ON"), tr("taking control of the device"), [this] {
-        write(safeCommand(), tr("bringing channel %1 to 0 V").arg(channel_), [this] {
-            query(QStringLiteral("SYST:RATE?"), tr("reading the servo rate"),
-                  [this](const QString& text) {
-                      bool ok = false;
-                      const double rate = text.toDouble(&ok);
-                      if (!ok || !(rate > 0))
-                          return fail(tr("the device reported a servo rate of '%1'").arg(text));
-                      servoRateHz_ = rate;
-                      begin();
-                  });
-        });
-    });
+    device_.setLock(true, step(tr("taking control of the device"), [this] {
+        device_.makeSafe(channel_, step(tr("bringing channel %1 to 0 V").arg(channel_), [this] {
+            device_.servoRate(value<double>(tr("reading the servo rate"), [this](double rate) {
+                servoRateHz_ = rate;
+                begin();
+            }));
+        }));
+    }));
     return true;
 }
 
@@ -143,9 +134,9 @@ void Experiment::cancel() {
     end(Status::Cancelled, tr("cancelled"));
 }
 
-void Experiment::write(const QString& command, const QString& what, std::function<void()> next) {
+device::Controller::Done Experiment::step(const QString& what, std::function<void()> next) {
     const int gen = generation_;
-    client_.write(command, [this, gen, what, next = std::move(next)](const device::Reply& r) {
+    return [this, gen, what, next = std::move(next)](const device::Reply& r) {
         if (gen != generation_ || !active())
             return;
         if (!r.ok)
@@ -153,21 +144,7 @@ void Experiment::write(const QString& command, const QString& what, std::functio
                 tr("%1 failed: %2").arg(what, r.error.isEmpty() ? r.text : r.error));
         if (next)
             next();
-    });
-}
-
-void Experiment::query(const QString& command, const QString& what,
-                       std::function<void(const QString&)> next) {
-    const int gen = generation_;
-    client_.query(command, [this, gen, what, next = std::move(next)](const device::Reply& r) {
-        if (gen != generation_ || !active())
-            return;
-        if (!r.ok || r.text.isEmpty())
-            return failFromDevice(
-                tr("%1 failed: %2").arg(what, r.error.isEmpty() ? tr("no answer") : r.error));
-        if (next)
-            next(r.text);
-    });
+    };
 }
 
 void Experiment::startRecorder(int decimation, quint64 fromTick,
@@ -248,12 +225,11 @@ void Experiment::end(Status status, const QString& reason) {
         announce();
         return;
     }
-    client_.write(safeCommand(), [this](const device::Reply& r) {
+    device_.makeSafe(channel_, [this](const device::Reply& r) {
         if (!r.ok)
             addWarning(tr("making channel %1 safe failed: %2").arg(channel_).arg(r.error));
     });
-    client_.write(QStringLiteral("SYST:LOCK OFF"),
-                  [announce](const device::Reply&) { announce(); });
+    device_.setLock(false, [announce](const device::Reply&) { announce(); });
 }
 
 void Experiment::finishRunInStore() {

@@ -5,8 +5,10 @@
 // through the device recorder, and leaves the channel safe - sequence aborted, open loop,
 // 0 V - however it ends. Results are JSON objects, stored as a run when a session store
 // is attached. See docs/experiments.md.
+#include "device/controller.h"
 #include "device/device_client.h"
 #include "device/recorder_stream.h"
+#include "protocol/contract.h"
 
 #include <QElapsedTimer>
 #include <QJsonObject>
@@ -24,10 +26,10 @@ class SessionWriter;
 
 namespace piezo::experiment {
 
-inline constexpr double kFullScaleVolts = 150.0;
-inline constexpr double kCodesFullScale = 65536.0;
-inline constexpr double kVoltsPerCode = kFullScaleVolts / kCodesFullScale;  // 2.29 mV
-inline constexpr int kChannelCount = 12;
+using protocol::kChannelCount;
+using protocol::kDacMax;
+using protocol::kVoltsPerCode;
+inline constexpr double kFullScaleVolts = protocol::kVoltMax;
 
 // Where an experiment stands; Cancelled and Failed both leave the device safe.
 enum class Status { Idle, Running, Completed, Cancelled, Failed };
@@ -78,11 +80,22 @@ protected:
     virtual QJsonObject partialResult() const { return {}; }
     store::SessionStore* sessionStore() const { return store_; }
 
-    // A configuration write; on a device error the experiment fails with `what`.
-    void write(const QString& command, const QString& what, std::function<void()> next);
-    // A query; an empty answer or an error fails the experiment.
-    void query(const QString& command, const QString& what,
-               std::function<void(const QString&)> next);
+    // A callback for a device write: on the device's refusal the experiment fails with
+    // "<what> failed: <reason>", else `next` runs (both only while this run is alive).
+    device::Controller::Done step(const QString& what, std::function<void()> next);
+    // The same for a typed query through device::Controller.
+    template <typename T>
+    device::Controller::Value<T> value(const QString& what, std::function<void(const T&)> next) {
+        const int gen = generation_;
+        return [this, gen, what, next = std::move(next)](std::optional<T> v, const QString& error) {
+            if (gen != generation_ || !active())
+                return;
+            if (!v)
+                return failFromDevice(
+                    tr("%1 failed: %2").arg(what, error.isEmpty() ? tr("no answer") : error));
+            next(*v);
+        };
+    }
     // Starts the recorder for this channel with one record every `decimation` ticks;
     // records older than `fromTick` are dropped (another run's leftovers).
     void startRecorder(int decimation, quint64 fromTick,
@@ -94,10 +107,8 @@ protected:
     void complete(QJsonObject result);  // makes the channel safe, then finished()
     void fail(const QString& reason);   // makes the channel safe, then failed()
     bool active() const { return status_ == Status::Running; }
-    // Commands that bring the channel to a safe state: abort, open loop, 0 V.
-    QString safeCommand() const;
-
     device::DeviceClient& client_;
+    device::Controller device_{client_};  // every command goes through the typed API
     const int channel_;
     double servoRateHz_ = 1000.0;  // read from the device before begin()
 

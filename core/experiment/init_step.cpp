@@ -42,9 +42,8 @@ void InitExperiment::begin() {
     // The recorder samples on device ticks, so "every 50 ms" holds at any simulation
     // speed and over any link latency, which host-side polling could not promise.
     const int decimation = std::max(1, static_cast<int>(std::lround(p_.periodS * servoRateHz_)));
-    query(QStringLiteral("SYST:TICK?"), tr("reading the device time"),
-          [this, decimation](const QString& text) {
-              const quint64 from = text.toULongLong();
+    device_.deviceTick(value<quint64>(tr("reading the device time"),
+          [this, decimation](quint64 from) {
               startRecorder(decimation, from, [this](const std::vector<device::Record>& batch) {
                   for (const auto& r : batch)
                       if (static_cast<int>(data_.size()) < p_.samples)
@@ -55,7 +54,7 @@ void InitExperiment::begin() {
                   if (static_cast<int>(data_.size()) >= p_.samples)
                       finish();
               });
-          });
+          }));
 }
 
 void InitExperiment::finish() {
@@ -106,7 +105,7 @@ QJsonObject StepExperiment::parameters() const {
 QString StepExperiment::validateParameters() const {
     for (auto [name, v] : {std::pair{"from", p_.u0}, std::pair{"to", p_.u1}})
         if (!finite(v) || v < 0 || v > kFullScaleVolts)
-            return tr("--%1 must be 0..150 V, not %2").arg(QLatin1String(name), volts(v));
+            return tr("%1 must be 0..150 V, not %2").arg(QLatin1String(name), volts(v));
     if (std::abs(p_.u1 - p_.u0) < kVoltsPerCode)
         return tr("the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)")
             .arg(volts(p_.u0), volts(p_.u1));
@@ -115,7 +114,7 @@ QString StepExperiment::validateParameters() const {
     if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1000)
         return tr("pre-step time must be 0..1000 s, not %1").arg(p_.preStepS);
     if (!finite(p_.maxDurationS) || p_.maxDurationS <= p_.preStepS || p_.maxDurationS > 1e5)
-        return tr("--max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, "
+        return tr("max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, "
                   "not %2")
             .arg(p_.preStepS)
             .arg(p_.maxDurationS);
@@ -134,26 +133,18 @@ void StepExperiment::begin() {
     t0_ = -1;
     settled_ = finishing_ = false;
     const int decimation = std::max(1, static_cast<int>(std::lround(p_.sampleS * servoRateHz_)));
-    const QString seq = QStringLiteral("SEQ%1:STEP %2,%3,%4,%5;:SYST:TICK?;:SYST:ERR?")
-                            .arg(channel_)
-                            .arg(volts(p_.u0), volts(p_.u1), volts(p_.preStepS),
-                                 volts(p_.maxDurationS - p_.preStepS));
     // The recorder's decimation is set before the sequence starts, and the sequence's first
     // tick is read in the same line that starts it: the record begins exactly at u0.
-    write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation), tr("configuring the recorder"),
-          [this, seq, decimation] {
-              query(seq, tr("starting the step sequence"), [this, decimation](const QString& text) {
-                  const qsizetype sep = text.indexOf(QLatin1Char(';'));
-                  const QString error = sep < 0 ? text : text.mid(sep + 1);
-                  if (!error.startsWith(QLatin1String("0,")))
-                      return fail(tr("the device refused the step: %1").arg(error));
-                  const quint64 tick = text.left(sep).toULongLong();
-                  t0_ = static_cast<double>(tick) / servoRateHz_;
-                  stepTime_ = t0_ + p_.preStepS;
-                  startRecorder(decimation, tick,
-                                [this](const std::vector<device::Record>& b) { onRecords(b); });
-              });
-          });
+    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation] {
+        device_.startStepAt(
+            channel_, p_.u0, p_.u1, p_.preStepS, p_.maxDurationS - p_.preStepS,
+            value<quint64>(tr("starting the step sequence"), [this, decimation](quint64 tick) {
+                t0_ = static_cast<double>(tick) / servoRateHz_;
+                stepTime_ = t0_ + p_.preStepS;
+                startRecorder(decimation, tick,
+                              [this](const std::vector<device::Record>& b) { onRecords(b); });
+            }));
+    }));
 }
 
 void StepExperiment::onRecords(const std::vector<device::Record>& batch) {
@@ -222,7 +213,21 @@ void StepExperiment::finish() {
     const double before = data_.y.head(std::min<Eigen::Index>(pre, n)).mean();
     const double after = data_.y.tail(w).mean();
     const double du = data_.u(n - 1) - data_.u(0);
+    // Settling time (band of the step around the final value), from the step instant:
+    // the last sample outside the band, for the plot and the record.
+    const double bandCounts = p_.band * std::abs(after - before);
+    Eigen::Index lastOutside = -1;
+    for (Eigen::Index i = n - 1; i >= pre; --i)
+        if (std::abs(data_.y(i) - after) > bandCounts) {
+            lastOutside = i;
+            break;
+        }
+    const double settling =
+        lastOutside < 0 ? 0.0 : static_cast<double>(lastOutside + 1 - pre) * p_.sampleS;
     complete({{"samples", static_cast<int>(n)},
+              {"step_time_s", static_cast<double>(pre) * p_.sampleS},
+              {"settling_time_s", settling},
+              {"band", p_.band},
               {"ts", p_.sampleS},
               {"duration_s", static_cast<double>(n) * p_.sampleS},
               {"settled", settled_},

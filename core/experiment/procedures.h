@@ -147,7 +147,7 @@ struct VerifyParams {
     std::vector<double> coefficients;
     double settleS = 400.0;              // eq. (1) settles (2 %) in 322 s
     double averageS = 5.0;               // averaged after settling (100 x 50 ms, as initialization)
-    double rangeCounts = 1.3 * 65535.0;  // errors in % of this
+    double rangeCounts = 1.3 * double(kDacMax);  // errors in % of this
     // Where the inverse came from ("eq. (2)", "options", "sweep run 3"), for the record.
     QString inverseSource = QStringLiteral("eq. (2)");
 };
@@ -160,6 +160,8 @@ public:
                      QObject* parent = nullptr)
         : Experiment(client, channel, parent), p_(std::move(p)) {}
     QString kind() const override { return QStringLiteral("verify"); }
+    /// Where the inverse came from: "eq. (2)", "slope/intercept", "sweep run 3".
+    const QString& inverseSource() const { return p_.inverseSource; }
     QJsonObject parameters() const override;
 
 protected:

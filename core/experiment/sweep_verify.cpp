@@ -31,13 +31,6 @@ QJsonObject polyJson(const ident::PolynomialFit& f) {
             {"u_max", f.uMax}};
 }
 // Split "tick;error" of a line that started a sequence and read the tick in one go.
-std::optional<quint64> sequenceTick(const QString& text, QString* error) {
-    const qsizetype sep = text.indexOf(QLatin1Char(';'));
-    *error = sep < 0 ? text : text.mid(sep + 1);
-    if (!error->startsWith(QLatin1String("0,")))
-        return std::nullopt;
-    return text.left(sep).toULongLong();
-}
 }  // namespace
 
 // --- Steady-state sweep -----------------------------------------------------------------
@@ -60,25 +53,25 @@ int SweepExperiment::levelCount() const {
 
 QString SweepExperiment::validateParameters() const {
     if (!finite(p_.fromV) || p_.fromV < 0 || p_.fromV > kFullScaleVolts)
-        return tr("--from must be 0..150 V, not %1").arg(num(p_.fromV));
+        return tr("from must be 0..150 V, not %1").arg(num(p_.fromV));
     if (!finite(p_.toV) || p_.toV < 0 || p_.toV > kFullScaleVolts)
-        return tr("--to must be 0..150 V, not %1").arg(num(p_.toV));
+        return tr("to must be 0..150 V, not %1").arg(num(p_.toV));
     if (p_.toV <= p_.fromV)
-        return tr("--to (%1 V) must be above --from (%2 V)").arg(num(p_.toV), num(p_.fromV));
+        return tr("to (%1 V) must be above from (%2 V)").arg(num(p_.toV), num(p_.fromV));
     // Half a code of tolerance: 0.0023 V (the paper's rounded figure) is one code.
     if (!finite(p_.incrementV) || p_.incrementV < 0.5 * kVoltsPerCode)
-        return tr("--increment must be at least one DAC code (0.0023 V), not %1")
+        return tr("increment must be at least one DAC code (0.0023 V), not %1")
             .arg(num(p_.incrementV));
     if (p_.incrementV > p_.toV - p_.fromV)
-        return tr("--increment (%1 V) must not exceed the range (%2 V)")
+        return tr("increment (%1 V) must not exceed the range (%2 V)")
             .arg(num(p_.incrementV), num(p_.toV - p_.fromV));
     if (!finite(p_.dwellS) || p_.dwellS <= 0 || p_.dwellS > 1e4)
-        return tr("--dwell must be more than 0 and at most 1e4 s, not %1").arg(num(p_.dwellS));
+        return tr("dwell must be more than 0 and at most 1e4 s, not %1").arg(num(p_.dwellS));
     if (!finite(p_.averageFraction) || p_.averageFraction <= 0 || p_.averageFraction > 1)
         return tr("averaging fraction must be in (0, 1], not %1").arg(num(p_.averageFraction));
     if (p_.direction != QLatin1String("up") && p_.direction != QLatin1String("down") &&
         p_.direction != QLatin1String("updown"))
-        return tr("--direction must be up, down or updown, not '%1'").arg(p_.direction);
+        return tr("direction must be up, down or updown, not '%1'").arg(p_.direction);
     if (p_.degree < 1 || p_.degree > 5)
         return tr("fit degree must be 1..5, not %1").arg(p_.degree);
     return {};
@@ -94,47 +87,43 @@ void SweepExperiment::begin() {
     // About 20 records per level bound the data rate of a coarse sweep; a one-tick dwell
     // records every tick.
     const int decimation = std::max(1, static_cast<int>(dwellTicks / 20));
-    const QString seq = QStringLiteral("SEQ%1:STAIR %2,%3,%4,%5,%6;:SYST:TICK?;:SYST:ERR?")
-                            .arg(channel_)
-                            .arg(num(p_.fromV), num(p_.toV), num(p_.incrementV), num(p_.dwellS),
-                                 p_.direction.toUpper());
-    write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation), tr("configuring the recorder"),
-          [this, seq, decimation] {
-              query(seq, tr("starting the staircase"), [this, decimation](const QString& text) {
-                  QString error;
-                  const auto tick = sequenceTick(text, &error);
-                  if (!tick)
-                      return fail(tr("the device refused the staircase: %1").arg(error));
-                  startRecorder(decimation, *tick,
-                                [this](const std::vector<device::Record>& b) { onRecords(b); });
-                  poll_.setInterval(100);
-                  connect(&poll_, &QTimer::timeout, this, &SweepExperiment::pollSequence,
-                          Qt::UniqueConnection);
-                  poll_.start();
-              });
-          });
+    const auto direction = p_.direction == QLatin1String("up")     ? device::Controller::Direction::Up
+                           : p_.direction == QLatin1String("down") ? device::Controller::Direction::Down
+                                                                   : device::Controller::Direction::UpDown;
+    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation,
+                                                                            direction] {
+        device_.startStaircaseAt(
+            channel_, p_.fromV, p_.toV, p_.incrementV, p_.dwellS, direction,
+            value<quint64>(tr("starting the staircase"), [this, decimation](quint64 tick) {
+                startRecorder(decimation, tick,
+                              [this](const std::vector<device::Record>& b) { onRecords(b); });
+                poll_.setInterval(100);
+                connect(&poll_, &QTimer::timeout, this, &SweepExperiment::pollSequence,
+                        Qt::UniqueConnection);
+                poll_.start();
+            }));
+    }));
 }
 
 void SweepExperiment::pollSequence() {
     if (sequenceDone_)
         return;
-    query(QStringLiteral("SEQ%1:STAT?;PROG?;:SYST:TICK?").arg(channel_),
-          tr("reading the staircase's state"), [this](const QString& text) {
-              const QStringList f = text.split(QLatin1Char(';'));
-              if (f.size() != 3)
-                  return fail(tr("unexpected sequence state '%1'").arg(text));
-              reportProgress(f[1].toDouble(),
-                             tr("sweep: %1 levels of %2").arg(points_.size()).arg(levelCount()));
-              if (f[0] == QLatin1String("ABORTED"))
-                  return fail(tr("the staircase was aborted on the device"));
-              if (f[0] == QLatin1String("DONE")) {
-                  sequenceDone_ = true;
-                  poll_.stop();
-                  endTick_ = f[2].toULongLong();
-                  if (lastTick_ >= endTick_)
-                      finish();
-              }
-          });
+    device_.sequenceState(
+        channel_, value<device::SequenceState>(
+                      tr("reading the staircase's state"), [this](const device::SequenceState& st) {
+                          reportProgress(st.progress, tr("sweep: %1 levels of %2")
+                                                          .arg(points_.size())
+                                                          .arg(levelCount()));
+                          if (st.status == QLatin1String("ABORTED"))
+                              return fail(tr("the staircase was aborted on the device"));
+                          if (st.status == QLatin1String("DONE")) {
+                              sequenceDone_ = true;
+                              poll_.stop();
+                              endTick_ = st.tick;
+                              if (lastTick_ >= endTick_)
+                                  finish();
+                          }
+                      }));
 }
 
 void SweepExperiment::onRecords(const std::vector<device::Record>& batch) {
@@ -245,9 +234,9 @@ QString VerifyExperiment::validateParameters() const {
     if (!finite(p_.intercept))
         return tr("the static intercept must be finite");
     if (!finite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)
-        return tr("--settle must be 0..1e4 s");
+        return tr("settle must be 0..1e4 s");
     if (!finite(p_.averageS) || p_.averageS <= 0 || p_.averageS > 1e4)
-        return tr("--average must be in (0, 1e4] s");
+        return tr("average must be in (0, 1e4] s");
     if (!finite(p_.rangeCounts) || p_.rangeCounts <= 0)
         return tr("the output range must be > 0 counts");
     const auto inv = inverse();
@@ -256,14 +245,14 @@ QString VerifyExperiment::validateParameters() const {
     for (double t : p_.targetsCounts)
         if (!finite(t) || !inv.inputFor(t))
             return tr("target %1 counts is outside the reachable range %2..%3 counts")
-                .arg(num(t), num(inv.outputFor(0)), num(inv.outputFor(65535)));
+                .arg(num(t), num(inv.outputFor(0)), num(inv.outputFor(kDacMax)));
     return {};
 }
 
 control::OpenLoopInverse VerifyExperiment::inverse() const {
     if (!p_.coefficients.empty())
-        return control::OpenLoopInverse::fromPolynomial(p_.coefficients, 0, 65535);
-    return control::OpenLoopInverse::fromLine(p_.slope, p_.intercept, 0, 65535);
+        return control::OpenLoopInverse::fromPolynomial(p_.coefficients, 0, kDacMax);
+    return control::OpenLoopInverse::fromLine(p_.slope, p_.intercept, 0, kDacMax);
 }
 
 void VerifyExperiment::begin() {
@@ -277,12 +266,11 @@ void VerifyExperiment::begin() {
     measured_.clear();
     index_ = 0;
     const int decimation = std::max(1, static_cast<int>(std::lround(0.05 * servoRateHz_)));
-    query(QStringLiteral("SYST:TICK?"), tr("reading the device time"),
-          [this, decimation](const QString& text) {
-              startRecorder(decimation, text.toULongLong(),
-                            [this](const std::vector<device::Record>& b) { onRecords(b); });
-              applyNext();
-          });
+    device_.deviceTick(value<quint64>(tr("reading the device time"), [this, decimation](quint64 from) {
+        startRecorder(decimation, from,
+                      [this](const std::vector<device::Record>& b) { onRecords(b); });
+        applyNext();
+    }));
 }
 
 void VerifyExperiment::applyNext() {
@@ -291,8 +279,8 @@ void VerifyExperiment::applyNext() {
     n_ = 0;
     waiting_ = true;
     const int code = static_cast<int>(inputs_[index_]);
-    write(QStringLiteral("SOUR%1:DAC %2").arg(channel_).arg(code),
-          tr("applying DAC code %1").arg(code), [this] { waiting_ = false; });
+    device_.setDacCode(channel_, code,
+                       step(tr("applying DAC code %1").arg(code), [this] { waiting_ = false; }));
 }
 
 void VerifyExperiment::onRecords(const std::vector<device::Record>& batch) {

@@ -3,23 +3,18 @@
 // `decimation` servo ticks, read by each connection from where it last stopped.
 // Records that the ring overwrote before a connection read them are counted and
 // reported in the block header, never silently dropped.
+#include "protocol/contract.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace piezo::firmware {
 
-/// One record, 24 bytes little-endian on the wire (see docs/protocol.md).
-struct Record {
-    std::uint64_t tick = 0;       ///< device servo tick
-    float volts = 0;              ///< DAC output voltage
-    std::uint16_t dacCode = 0;
-    std::int32_t counts = 0;      ///< sensor reading
-    float setpointCounts = 0;     ///< closed-loop setpoint (0 in open loop)
-    std::uint8_t mode = 0;        ///< 0 open loop, 1 closed loop
-};
-inline constexpr std::size_t kRecordBytes = 24;
-inline constexpr std::size_t kBlockHeaderBytes = 16;
+/// One record as the wire carries it (protocol/contract.h, docs/protocol.md).
+using Record = protocol::WireRecord;
+using protocol::kBlockHeaderBytes;
+using protocol::kRecordBytes;
 
 class Recorder {
 public:

@@ -1,17 +1,26 @@
 #pragma once
 // Parses the address strings an operator types: `sim[?profile=paper&speed=50&seed=1]`,
 // `tcp://HOST[:PORT]` (default port 5025) and `serial:/dev/ttyUSB0[?baud=115200]`.
-#include "firmware/firmware.h"
-
 #include <QObject>
 #include <QString>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace piezo::link {
 
 class Link;
+
+/// The embedded virtual PC/104's options as an address carries them; sim_link.cpp turns
+/// them into the firmware's configuration, so the host side needs no firmware header.
+struct SimOptions {
+    std::string profile = "paper";
+    std::uint64_t seed = 1;
+    double servoRateHz = 1000.0;
+    double noiseRmsCounts = 12.0;  ///< 3 nm RMS at 0.25 nm per count
+};
 
 struct DeviceAddress {
     enum class Kind { Sim, Tcp, Serial };
@@ -19,7 +28,7 @@ struct DeviceAddress {
     QString text;  ///< as typed, for display
 
     // sim
-    firmware::FirmwareConfig sim;
+    SimOptions sim;
     double simSpeed = 1.0;  ///< 0 = free-running
     bool simSensorFault = false;
     // tcp

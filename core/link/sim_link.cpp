@@ -1,5 +1,6 @@
 #include "link/sim_link.h"
 
+#include "firmware/firmware.h"
 #include "firmware/servo_loop.h"
 
 #include <QTimer>
@@ -8,9 +9,8 @@
 
 namespace piezo::link {
 
-SimLink::SimLink(const firmware::FirmwareConfig& config, double speed, bool sensorFault,
-                 QObject* parent)
-    : Link(parent), config_(config), speed_(speed), sensorFault_(sensorFault) {}
+SimLink::SimLink(const SimOptions& options, double speed, bool sensorFault, QObject* parent)
+    : Link(parent), options_(options), speed_(speed), sensorFault_(sensorFault) {}
 
 SimLink::~SimLink() {
     if (loop_) loop_->stop();
@@ -22,7 +22,14 @@ void SimLink::open() {
     QTimer::singleShot(0, this, [this] {
         if (state() != State::Opening) return;
         try {
-            if (!firmware_) firmware_ = std::make_unique<firmware::Firmware>(config_);
+            if (!firmware_) {
+                firmware::FirmwareConfig config;
+                config.profile = options_.profile;
+                config.seed = options_.seed;
+                config.servoRateHz = options_.servoRateHz;
+                config.noiseRmsCounts = options_.noiseRmsCounts;
+                firmware_ = std::make_unique<firmware::Firmware>(config);
+            }
         } catch (const std::exception& e) {
             setState(State::Closed);
             Q_EMIT failed(tr("embedded controller: %1").arg(QString::fromStdString(e.what())));
@@ -67,11 +74,17 @@ void SimLink::write(const QByteArray& bytes) {
         Qt::QueuedConnection);
 }
 
+double SimLink::deviceSeconds() const {
+    if (!firmware_)
+        return -1.0;
+    return static_cast<double>(firmware_->ticks()) / firmware_->servoRateHz();
+}
+
 QString SimLink::description() const {
     return QStringLiteral("sim?profile=%1&speed=%2&seed=%3")
-        .arg(QString::fromStdString(config_.profile))
+        .arg(QString::fromStdString(options_.profile))
         .arg(speed_)
-        .arg(config_.seed);
+        .arg(options_.seed);
 }
 
 }  // namespace piezo::link

@@ -2,22 +2,23 @@
 // Link to the embedded virtual PC/104: the same Firmware and ServoLoop that piezosim
 // serves over TCP, run in-process. Responses are delivered through the event loop,
 // never from inside write(), so the client sees the same ordering as on a real link.
-#include "firmware/firmware.h"
+#include "link/device_address.h"
 #include "link/link.h"
 #include "protocol/line_assembler.h"
 
 #include <memory>
 
 namespace piezo::firmware {
+class Firmware;
 class ServoLoop;
-}
+}  // namespace piezo::firmware
 
 namespace piezo::link {
 
 class SimLink : public Link {
     Q_OBJECT
 public:
-    SimLink(const firmware::FirmwareConfig& config, double speed, bool sensorFault,
+    SimLink(const SimOptions& options, double speed, bool sensorFault,
             QObject* parent = nullptr);
     ~SimLink() override;
     void open() override;
@@ -27,9 +28,12 @@ public:
 
     /// The firmware behind the link (null until opened), for tests and fault injection.
     firmware::Firmware* firmware() const { return firmware_.get(); }
+    /// The embedded controller's clock (ticks / servo rate), s; -1 before it is opened.
+    /// Lets the GUI measure how old a sample is when it is drawn.
+    double deviceSeconds() const;
 
 private:
-    firmware::FirmwareConfig config_;
+    SimOptions options_;
     double speed_;
     bool sensorFault_;
     std::unique_ptr<firmware::Firmware> firmware_;

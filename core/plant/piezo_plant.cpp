@@ -1,6 +1,6 @@
 #include "plant/piezo_plant.h"
 
-#include "firmware/dac.h"
+#include "protocol/contract.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,11 +19,11 @@ PiezoPlant::PiezoPlant(const PlantParams& params, double ts, std::uint64_t seed)
 
 double PiezoPlant::shaped(double volts) {
     const double h = hysteresis_.operators() > 0 ? hysteresis_.update(volts) : volts;
-    return h / firmware::kVoltsPerCode;
+    return h / protocol::kVoltsPerCode;
 }
 
 void PiezoPlant::reset(std::int32_t code) {
-    ampVolts_ = firmware::codeToVolts(code);
+    ampVolts_ = protocol::codeToVolts(code);
     if (hysteresis_.operators() > 0) hysteresis_.reset(ampVolts_);
     const double h = shaped(ampVolts_);
     dynamics_.reset(h);
@@ -37,7 +37,7 @@ void PiezoPlant::reset(std::int32_t code) {
 
 std::int32_t PiezoPlant::step(std::int32_t code) {
     // Amplifier: first-order lag toward the DAC voltage, then the slew limit.
-    const double target = firmware::codeToVolts(code);
+    const double target = protocol::codeToVolts(code);
     double next = ampVolts_ + ampAlpha_ * (target - ampVolts_);
     if (params_.ampSlewVoltsPerS > 0.0) {
         const double maxStep = params_.ampSlewVoltsPerS * ts_;
@@ -78,7 +78,7 @@ double sweepSlope(control::PrandtlIshlinskii model) {
     double su = 0, sy = 0, suu = 0, suy = 0;
     const int steps = 500;
     for (int k = 0; k <= 2 * steps; ++k) {
-        const double u = firmware::kVoltMax * (k <= steps ? k : 2 * steps - k) / steps;
+        const double u = protocol::kVoltMax * (k <= steps ? k : 2 * steps - k) / steps;
         const double y = model.update(u);
         su += u;
         sy += y;
@@ -91,7 +91,7 @@ double sweepSlope(control::PrandtlIshlinskii model) {
 
 const control::PrandtlIshlinskii& hysteresisLoop() {
     static const control::PrandtlIshlinskii loop =
-        control::PrandtlIshlinskii::withLoopWidth(10, firmware::kVoltMax, kLoopWidth);
+        control::PrandtlIshlinskii::withLoopWidth(10, protocol::kVoltMax, kLoopWidth);
     return loop;
 }
 

@@ -1,6 +1,6 @@
 #include "plant/plant_loop_adapter.h"
 
-#include "firmware/dac.h"
+#include "protocol/contract.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@ namespace piezo::plant {
 std::int32_t PlantLoopAdapter::toCode(double u) const {
     if (!std::isfinite(u))
         return code_;
-    const double code = std::clamp(std::round(u), 0.0, static_cast<double>(firmware::kDacMax));
+    const double code = std::clamp(std::round(u), 0.0, static_cast<double>(protocol::kDacMax));
     return static_cast<std::int32_t>(code);
 }
 
@@ -27,7 +27,7 @@ void PlantLoopAdapter::reset(double u0) {
 bool compensationStudyPreset(const std::string& profile, control::CompensationStudyOptions* o) {
     control::CompensationStudyOptions p;
     p.uMin = 0;
-    p.uMax = firmware::kDacMax;
+    p.uMax = protocol::kDacMax;
     if (profile == "stack") {
         p.ts = 1e-4;
         p.period = 1.0;

@@ -1,7 +1,7 @@
 #include "store/step_import.h"
 
 #include "data/csv.h"
-#include "firmware/dac.h"
+#include "protocol/contract.h"
 
 #include <QFileInfo>
 #include <QJsonObject>
@@ -77,15 +77,15 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
         s.channel = options.channel;
         s.t = t[k];
         if (options.input == StepImportOptions::Input::DacCode) {
-            if (!isWhole(u[k], 0, firmware::kDacMax)) {
+            if (!isWhole(u[k], 0, protocol::kDacMax)) {
                 err = where(k, options.uColumn) +
                       QStringLiteral(": %1 is not a DAC code (a whole number 0 to %2)")
                           .arg(number(u[k]))
-                          .arg(firmware::kDacMax);
+                          .arg(protocol::kDacMax);
                 return std::nullopt;
             }
             s.dacCode = static_cast<std::int32_t>(u[k]);
-            s.volts = firmware::codeToVolts(*s.dacCode);
+            s.volts = protocol::codeToVolts(*s.dacCode);
         } else {
             s.volts = u[k];
         }

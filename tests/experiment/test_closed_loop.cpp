@@ -193,7 +193,7 @@ TEST(ClosedLoop, BadParametersAreRefusedBeforeAnythingMoves) {
     refused(beyond, "beyond the stroke");
     ClosedLoopParams shape;
     shape.shape = QStringLiteral("square");
-    refused(shape, "--reference");
+    refused(shape, "reference must be step, triangle or sine");
     ClosedLoopParams wide;
     wide.shape = QStringLiteral("sine");
     wide.amplitudeNm = 12000;  // about present + 12 um: up to 24 um

@@ -156,7 +156,7 @@ TEST(Experiment, BadParametersAreRefusedBeforeAnythingMoves) {
     SweepParams zeroInc;
     zeroInc.incrementV = 0;
     SweepExperiment s1(*client, 1, zeroInc);
-    refused(s1, "--increment");
+    refused(s1, "increment must be at least one DAC code");
     SweepParams beyond;
     beyond.toV = 151;
     SweepExperiment s2(*client, 1, beyond);
@@ -164,7 +164,7 @@ TEST(Experiment, BadParametersAreRefusedBeforeAnythingMoves) {
     SweepParams negDwell;
     negDwell.dwellS = -1;
     SweepExperiment s3(*client, 1, negDwell);
-    refused(s3, "--dwell");
+    refused(s3, "dwell must be more than 0");
     InitExperiment s4(*client, 13);
     refused(s4, "channel must be 1..12");
     // Nothing moved: channel 1 still holds the 10 V set before.
@@ -232,9 +232,9 @@ TEST(PiezoctlRun, BadParametersExitTwoWithAClearMessage) {
     QTemporaryDir dir;
     const QString db = dir.filePath("x.db");
     const std::vector<std::pair<QStringList, QString>> cases{
-        {{"sweep", "--device", "sim", "--increment", "0"}, "--increment"},
-        {{"sweep", "--device", "sim", "--to", "200"}, "--to must be 0..150 V"},
-        {{"sweep", "--device", "sim", "--dwell", "-1"}, "--dwell"},
+        {{"sweep", "--device", "sim", "--increment", "0"}, "increment must be at least one DAC code"},
+        {{"sweep", "--device", "sim", "--to", "200"}, "to must be 0..150 V"},
+        {{"sweep", "--device", "sim", "--dwell", "-1"}, "dwell must be more than 0"},
         {{"init", "--device", "sim", "--channel", "13"}, "channel must be 1..12"},
         {{"init", "--device", "tcp:/nowhere"}, "--device"},
     };

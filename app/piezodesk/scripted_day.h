@@ -1,0 +1,46 @@
+#pragma once
+// A scripted operator's day through the real widgets of the window: each stage opens its
+// page, types into the form's fields, clicks Start and waits for the run to end. Used by
+// `piezodesk --screenshot DIR` (one PNG per page, showing real data) and the GUI tests.
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+#include <vector>
+
+namespace piezo::ui {
+class MainWindow;
+}
+
+namespace piezodesk {
+
+struct Stage {
+    QString page;                                  ///< "init", "sweep", ...
+    std::vector<std::pair<QString, QString>> fields;  ///< typed into the form
+};
+
+/// The paper's procedures with settings that finish in seconds on the embedded controller
+/// at high speed: a coarse sweep, a step to 60 V, verify, a closed-loop step.
+std::vector<Stage> quickDay();
+
+class ScriptedDay : public QObject {
+    Q_OBJECT
+public:
+    ScriptedDay(piezo::ui::MainWindow& window, std::vector<Stage> stages, QObject* parent = nullptr);
+    /// Waits for the connection, then runs every stage; `afterStage` sees each page when
+    /// its run has ended.
+    void start(std::function<void(const Stage&, bool ok, const QString& why)> afterStage);
+
+Q_SIGNALS:
+    void done(bool ok, const QString& why);
+
+private:
+    void next();
+    piezo::ui::MainWindow& window_;
+    std::vector<Stage> stages_;
+    std::size_t index_ = 0;
+    std::function<void(const Stage&, bool, const QString&)> afterStage_;
+};
+
+}  // namespace piezodesk

@@ -1,0 +1,504 @@
+#include "experiment/catalog.h"
+
+#include "ident/table_io.h"
+#include "store/session_store.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <cmath>
+
+namespace piezo::experiment {
+
+namespace {
+
+using Type = ParameterSpec::Type;
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("piezo::experiment::Catalog", text);
+}
+
+ParameterSpec number(const char* key, const char* label, const char* unit, double def, double lo,
+                     double hi, int decimals, const char* help) {
+    return {QString::fromLatin1(key),
+            tr(label),
+            QString::fromUtf8(unit),
+            Type::Number,
+            def,
+            lo,
+            hi,
+            decimals,
+            {},
+            tr(help)};
+}
+
+ParameterSpec optionalNumber(const char* key, const char* label, const char* unit, double lo,
+                             double hi, int decimals, const char* help) {
+    ParameterSpec p = number(key, label, unit, 0, lo, hi, decimals, help);
+    p.defaultValue = QVariant();
+    return p;
+}
+
+ParameterSpec integer(const char* key, const char* label, int def, int lo, int hi,
+                      const char* help) {
+    ParameterSpec p = number(key, label, "", def, lo, hi, 0, help);
+    p.type = Type::Integer;
+    return p;
+}
+
+ParameterSpec choice(const char* key, const char* label, QStringList choices, const char* help) {
+    ParameterSpec p = number(key, label, "", 0, 0, 0, 0, help);
+    p.type = Type::Choice;
+    p.defaultValue = choices.value(0);
+    p.choices = std::move(choices);
+    return p;
+}
+
+// Initialization and step parameters are shared by init, step and identify.
+std::vector<ParameterSpec> initParameters() {
+    const InitParams d;
+    return {integer("samples", "Samples", d.samples, 2, 100000,
+                    "Readings averaged into the zero position (paper, section II: 100)."),
+            number("period", "Period", "s", d.periodS, 0.001, 60, 3,
+                   "Time between readings (paper, section II: every 50 ms)."),
+            number("drift-warn", "Drift warning", "nm", d.driftWarnNm, 0, 1e6, 1,
+                   "Warn when the position drifts by more than this during initialization "
+                   "(the paper gives no figure)."),};
+}
+
+std::vector<ParameterSpec> stepParameters() {
+    const StepParams d;
+    return {number("from", "From", "V", d.u0, 0, 150, 3,
+                   "Output before the step (0-150 V)."),
+            number("to", "To", "V", d.u1, 0, 150, 3,
+                   "Output after the step; the paper gives no level: half the range."),
+            number("max-duration", "Max duration", "s", d.maxDurationS, 1, 1e5, 0,
+                   "The record ends when the response settles or after this time (eq. (1) "
+                   "settles in about 322 s)."),
+            number("sample", "Sample time", "s", d.sampleS, 0.001, 10, 3,
+                   "One record every sample time (paper, section II: 10 ms)."),
+            number("pre-step", "Before the step", "s", d.preStepS, 0, 1000, 1,
+                   "Time at the first level before the step, for the offset."),
+            number("window", "Settling window", "s", d.windowS, 0.001, 1e4, 1,
+                   "Moving-average window of the settling detector."),
+            number("hold", "Settling hold", "s", d.holdS, 0, 1e4, 1,
+                   "The average must stay in the band this long to count as settled."),
+            number("band", "Settling band", "", d.band, 0.001, 0.5, 3,
+                   "Settling band as a fraction of the step (0.02 = 2%).")};
+}
+
+std::vector<ExperimentSpec> buildCatalog() {
+    std::vector<ExperimentSpec> c;
+    c.push_back({QStringLiteral("init"), tr("Initialization"),
+                 tr("0 V, read the displacement every 50 ms 100 times and average: the zero "
+                    "position (paper, section II)."),
+                 initParameters()});
+    {
+        const SweepParams d;
+        c.push_back(
+            {QStringLiteral("sweep"), tr("Steady-state sweep"),
+             tr("A staircase over the voltage range run by the device, each level averaged: "
+                "the static curve of eq. (2) and the hysteresis loop of Fig. 5."),
+             {number("from", "From", "V", d.fromV, 0, 150, 3, "First level (0-150 V)."),
+              number("to", "To", "V", d.toV, 0, 150, 3, "Last level (0-150 V)."),
+              number("increment", "Increment", "V", d.incrementV, 0.0023, 150, 4,
+                     "Step between levels; the paper's 2.3 mV is one DAC code (a full sweep "
+                     "then has 65,536 levels per branch). Use a few volts for a quick look."),
+              number("dwell", "Dwell", "s", d.dwellS, 0.001, 1e4, 3,
+                     "Time per level; its last half is averaged (the paper gives none)."),
+              choice("direction", "Direction",
+                     {QStringLiteral("updown"), QStringLiteral("up"), QStringLiteral("down")},
+                     "updown sweeps up then down, which shows the hysteresis loop.")}});
+    }
+    c.push_back({QStringLiteral("step"), tr("Step test"),
+                 tr("A voltage step run by the device, recorded every 10 ms until the response "
+                    "settles: the data TABLE I is identified from (paper, section III)."),
+                 stepParameters()});
+    {
+        const VerifyParams d;
+        c.push_back(
+            {QStringLiteral("verify"), tr("Open-loop verification"),
+             tr("Each target displacement is turned into a voltage by the inverse of the static "
+                "curve (eq. (7)), applied, and compared with what the stack reaches (eqs. "
+                "(8)-(9))."),
+             {{QStringLiteral("targets"), tr("Targets"), QStringLiteral("counts"),
+               Type::NumberList, QStringLiteral("17779,57220"), 0, 0, 0, {},
+               tr("Target outputs in sensor counts, comma separated (the paper's 17779 and "
+                  "57220).")},
+              integer("sweep-run", "Sweep run", 0, 0, 1 << 30,
+                      "The stored sweep whose fit is inverted; 0: the session's last "
+                      "completed sweep of the channel, else eq. (2)."),
+              optionalNumber("slope", "Slope", "counts/code", 1e-6, 1e6, 5,
+                             "Eq. (2)'s slope (1.3); given, it replaces the sweep's fit."),
+              optionalNumber("intercept", "Intercept", "counts", -1e9, 1e9, 1,
+                             "Eq. (2)'s intercept (-2634.6); given, it replaces the sweep's "
+                             "fit."),
+              number("settle", "Settle", "s", d.settleS, 0, 1e4, 0,
+                     "Wait after applying each input (eq. (1) settles in about 322 s)."),
+              number("average", "Average", "s", d.averageS, 0.05, 1e4, 1,
+                     "Then average the output this long.")}});
+    }
+    {
+        const ClosedLoopParams d;
+        c.push_back(
+            {QStringLiteral("closed-loop"), tr("Closed-loop test"),
+             tr("The PID runs on the device against a reference; the measured response is "
+                "compared with the simulation of the identified model (section IV-C, Fig. 6)."),
+             {number("kp", "Kp", "codes/count", d.kp, 0, 1e6, 5,
+                     "Proportional gain (the paper's 0.25)."),
+              number("ki", "Ki", "codes/(count s)", d.ki, 0, 1e6, 6,
+                     "Integral gain (the paper's 0.005)."),
+              number("kd", "Kd", "codes s/count", d.kd, 0, 1e6, 5,
+                     "Derivative gain (the paper's 1)."),
+              number("n", "N", "rad/s", d.n, 0.001, 1e6, 3,
+                     "Derivative filter (the paper: any small filter)."),
+              choice("reference", "Reference",
+                     {QStringLiteral("step"), QStringLiteral("triangle"), QStringLiteral("sine")},
+                     "The reference the device's sequence generator runs."),
+              optionalNumber("setpoint", "Setpoint", "nm", -1e6, 1e6, 1,
+                             "Step target; empty: the present position plus the step size."),
+              number("step-size", "Step size", "nm", d.stepNm, -1e6, 1e6, 1,
+                     "The step above the present position when no setpoint is given."),
+              number("amplitude", "Amplitude", "nm", d.amplitudeNm, 0, 1e6, 1,
+                     "Triangle: peak to peak; sine: peak."),
+              optionalNumber("offset", "Offset", "nm", -1e6, 1e6, 1,
+                             "Triangle: its minimum; sine: its centre; empty: the present "
+                             "position."),
+              number("period", "Period", "s", d.periodS, 0.01, 1e5, 1,
+                     "Triangle and sine period."),
+              integer("cycles", "Cycles", d.cycles, 1, 1000, "Triangle and sine cycles."),
+              number("pre-step", "Before the step", "s", d.preStepS, 0, 1e4, 1,
+                     "The loop holds the present position this long first."),
+              number("duration", "Duration", "s", d.durationS, 0.1, 1e5, 0,
+                     "Record after the step (the paper's loop settles in about 517 s)."),
+              number("sample", "Sample time", "s", d.sampleS, 0.001, 10, 3,
+                     "One record every sample time."),
+              {QStringLiteral("model"), tr("Model"), QString(), Type::File, QVariant(), 0, 0, 0,
+               {},
+               tr("A model file from piezoctl identify --format json (its recommended model); "
+                  "empty: eq. (1) at eq. (2)'s gain.")}}});
+    }
+    {
+        std::vector<ParameterSpec> p = initParameters();
+        p.resize(2);  // samples, period
+        for (auto& s : stepParameters())
+            if (s.key == QLatin1String("from") || s.key == QLatin1String("to") ||
+                s.key == QLatin1String("max-duration") || s.key == QLatin1String("sample"))
+                p.push_back(s);
+        p.push_back(number("margin", "Margin", "points", 4, 0, 100, 1,
+                           "A structure with more parameters is recommended only if its fit "
+                           "is this many points better."));
+        c.push_back({QStringLiteral("identify"), tr("Identification run"),
+                     tr("Initialization, then a step test, then TABLE I and the recommended "
+                        "model (paper, section III)."),
+                     std::move(p)});
+    }
+    return c;
+}
+
+// Reads values into typed fields, naming the first one that is not usable.
+class Reader {
+public:
+    Reader(const ExperimentSpec& spec, const ParameterValues& values, QString* error)
+        : spec_(spec), values_(values), error_(error) {}
+
+    bool checkKeys() {
+        for (auto it = values_.begin(); it != values_.end(); ++it) {
+            if (spec_.find(it.key()))
+                continue;
+            QStringList keys;
+            for (const auto& p : spec_.parameters)
+                keys << p.key;
+            return fail(tr("'%1' is not a parameter of %2 (%3)")
+                            .arg(it.key(), spec_.kind, keys.join(QStringLiteral(", "))));
+        }
+        return true;
+    }
+    bool has(const QString& key) const {
+        return values_.contains(key) && !values_.value(key).toString().trimmed().isEmpty();
+    }
+    QString text(const QString& key) const {
+        if (has(key))
+            return values_.value(key).toString().trimmed();
+        return spec_.find(key) ? spec_.find(key)->defaultValue.toString() : QString();
+    }
+    bool number(const QString& key, double* out) {
+        if (!has(key))
+            return true;
+        bool ok = false;
+        const double v = values_.value(key).toDouble(&ok);
+        if (!ok || !std::isfinite(v))
+            return fail(tr("%1 must be a number, not '%2'").arg(key, values_.value(key).toString()));
+        *out = v;
+        return true;
+    }
+    bool optionalNumber(const QString& key, std::optional<double>* out) {
+        if (!has(key))
+            return true;
+        double v = 0;
+        if (!number(key, &v))
+            return false;
+        *out = v;
+        return true;
+    }
+    bool integer(const QString& key, int* out) {
+        double v = *out;
+        if (!number(key, &v))
+            return false;
+        if (v != std::floor(v) || std::abs(v) > 2e9)
+            return fail(tr("%1 must be a whole number, not '%2'").arg(key, values_.value(key).toString()));
+        *out = static_cast<int>(v);
+        return true;
+    }
+    bool list(const QString& key, std::vector<double>* out) {
+        if (!has(key))
+            return true;
+        out->clear();
+        for (const auto& part : text(key).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            bool ok = false;
+            const double v = part.trimmed().toDouble(&ok);
+            if (!ok || !std::isfinite(v))
+                return fail(tr("%1: '%2' is not a number").arg(key, part.trimmed()));
+            out->push_back(v);
+        }
+        return true;
+    }
+    bool fail(const QString& why) {
+        if (error_)
+            *error_ = why;
+        return false;
+    }
+
+private:
+    const ExperimentSpec& spec_;
+    const ParameterValues& values_;
+    QString* error_;
+};
+
+bool readInit(Reader& r, InitParams* p) {
+    return r.integer(QStringLiteral("samples"), &p->samples) &&
+           r.number(QStringLiteral("period"), &p->periodS) &&
+           r.number(QStringLiteral("drift-warn"), &p->driftWarnNm);
+}
+
+bool readStep(Reader& r, StepParams* p) {
+    return r.number(QStringLiteral("from"), &p->u0) && r.number(QStringLiteral("to"), &p->u1) &&
+           r.number(QStringLiteral("max-duration"), &p->maxDurationS) &&
+           r.number(QStringLiteral("sample"), &p->sampleS) &&
+           r.number(QStringLiteral("pre-step"), &p->preStepS) &&
+           r.number(QStringLiteral("window"), &p->windowS) &&
+           r.number(QStringLiteral("hold"), &p->holdS) && r.number(QStringLiteral("band"), &p->band);
+}
+
+// The recommended model of a `piezoctl identify --format json` file.
+bool readModel(const QString& path, ClosedLoopParams* p, QString* error) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        *error = tr("model: cannot read %1: %2").arg(path, f.errorString());
+        return false;
+    }
+    QJsonParseError pe{};
+    const auto doc = QJsonDocument::fromJson(f.readAll(), &pe);
+    if (!doc.isObject()) {
+        *error = tr("model: %1 is not JSON: %2").arg(path, pe.errorString());
+        return false;
+    }
+    std::string why;
+    const auto table = ident::tableFromJson(doc.object(), &why);
+    if (!table) {
+        *error = tr("model: %1: %2").arg(path, QString::fromStdString(why));
+        return false;
+    }
+    if (table->recommended < 0) {
+        *error = tr("model: %1 recommends no model (none is stable)").arg(path);
+        return false;
+    }
+    const auto& m = table->models[static_cast<std::size_t>(table->recommended)];
+    p->model = m.model;
+    p->modelSource = QStringLiteral("%1 (%2)").arg(path, QString::fromStdString(m.structure.label()));
+    return true;
+}
+
+std::optional<InverseSource> inverseOf(const store::RunInfo& run) {
+    if (run.type != QLatin1String("sweep") || run.status != store::RunStatus::Completed)
+        return std::nullopt;
+    const QJsonArray c = run.result[QLatin1String("fit")].toObject()[QLatin1String("coefficients")].toArray();
+    if (c.isEmpty())
+        return std::nullopt;
+    InverseSource s;
+    for (const auto& x : c)
+        s.coefficients.push_back(x.toDouble());
+    s.source = QStringLiteral("sweep run %1").arg(run.id);
+    s.runId = run.id;
+    return s;
+}
+
+}  // namespace
+
+const ParameterSpec* ExperimentSpec::find(const QString& key) const {
+    for (const auto& p : parameters)
+        if (p.key == key)
+            return &p;
+    return nullptr;
+}
+
+const std::vector<ExperimentSpec>& catalog() {
+    static const std::vector<ExperimentSpec> c = buildCatalog();
+    return c;
+}
+
+const ExperimentSpec* findExperiment(const QString& kind) {
+    for (const auto& e : catalog())
+        if (e.kind == kind)
+            return &e;
+    return nullptr;
+}
+
+QStringList allParameterKeys() {
+    QStringList keys;
+    for (const auto& e : catalog())
+        for (const auto& p : e.parameters)
+            if (!keys.contains(p.key))
+                keys << p.key;
+    return keys;
+}
+
+ParameterValues defaultValues(const QString& kind) {
+    ParameterValues v;
+    if (const auto* spec = findExperiment(kind))
+        for (const auto& p : spec->parameters)
+            if (!p.optional())
+                v.insert(p.key, p.defaultValue);
+    return v;
+}
+
+std::optional<InverseSource> lastSweepInverse(store::SessionStore& store, int channel) {
+    const auto runs = store.runs();
+    for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
+        if (it->parameters[QLatin1String("channel")].toInt() != channel)
+            continue;
+        if (auto s = inverseOf(*it))
+            return s;
+    }
+    return std::nullopt;
+}
+
+std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 runId,
+                                          QString* error) {
+    const auto run = store.run(runId);
+    if (!run) {
+        *error = tr("sweep-run: there is no run %1 in the session").arg(runId);
+        return std::nullopt;
+    }
+    auto s = inverseOf(*run);
+    if (!s)
+        *error = tr("sweep-run: run %1 is not a completed sweep with a fit").arg(runId);
+    return s;
+}
+
+std::unique_ptr<Experiment> createExperiment(const QString& kind, device::DeviceClient& client,
+                                             int channel, const ParameterValues& values,
+                                             store::SessionStore* store, QString* error) {
+    const ExperimentSpec* spec = findExperiment(kind);
+    if (!spec) {
+        QStringList kinds;
+        for (const auto& e : catalog())
+            kinds << e.kind;
+        if (error)
+            *error = tr("unknown experiment '%1' (%2)").arg(kind, kinds.join(QStringLiteral(", ")));
+        return nullptr;
+    }
+    Reader r(*spec, values, error);
+    if (!r.checkKeys())
+        return nullptr;
+    if (kind == QLatin1String("init")) {
+        InitParams p;
+        if (!readInit(r, &p))
+            return nullptr;
+        return std::make_unique<InitExperiment>(client, channel, p);
+    }
+    if (kind == QLatin1String("step")) {
+        StepParams p;
+        if (!readStep(r, &p))
+            return nullptr;
+        return std::make_unique<StepExperiment>(client, channel, p);
+    }
+    if (kind == QLatin1String("sweep")) {
+        SweepParams p;
+        if (!(r.number(QStringLiteral("from"), &p.fromV) && r.number(QStringLiteral("to"), &p.toV) &&
+              r.number(QStringLiteral("increment"), &p.incrementV) &&
+              r.number(QStringLiteral("dwell"), &p.dwellS)))
+            return nullptr;
+        p.direction = r.text(QStringLiteral("direction"));
+        return std::make_unique<SweepExperiment>(client, channel, p);
+    }
+    if (kind == QLatin1String("verify")) {
+        VerifyParams p;
+        int sweepRun = 0;
+        if (!(r.list(QStringLiteral("targets"), &p.targetsCounts) &&
+              r.integer(QStringLiteral("sweep-run"), &sweepRun) &&
+              r.number(QStringLiteral("slope"), &p.slope) &&
+              r.number(QStringLiteral("intercept"), &p.intercept) &&
+              r.number(QStringLiteral("settle"), &p.settleS) &&
+              r.number(QStringLiteral("average"), &p.averageS)))
+            return nullptr;
+        const bool lineGiven = r.has(QStringLiteral("slope")) || r.has(QStringLiteral("intercept"));
+        // Verify inverts the static curve this session measured last, as an operator who
+        // has just swept the channel expects; a slope or intercept given explicitly wins,
+        // and eq. (2) (their defaults) is the fall-back for a session without a sweep.
+        if (lineGiven) {
+            p.inverseSource = QStringLiteral("slope/intercept");
+        } else if (store && sweepRun > 0) {
+            QString why;
+            const auto s = sweepInverse(*store, sweepRun, &why);
+            if (!s) {
+                r.fail(why);
+                return nullptr;
+            }
+            p.coefficients = s->coefficients;
+            p.inverseSource = s->source;
+        } else if (store) {
+            if (const auto s = lastSweepInverse(*store, channel)) {
+                p.coefficients = s->coefficients;
+                p.inverseSource = s->source;
+            }
+        }
+        return std::make_unique<VerifyExperiment>(client, channel, p);
+    }
+    if (kind == QLatin1String("closed-loop")) {
+        ClosedLoopParams p;
+        if (!(r.number(QStringLiteral("kp"), &p.kp) && r.number(QStringLiteral("ki"), &p.ki) &&
+              r.number(QStringLiteral("kd"), &p.kd) && r.number(QStringLiteral("n"), &p.n) &&
+              r.optionalNumber(QStringLiteral("setpoint"), &p.setpointNm) &&
+              r.number(QStringLiteral("step-size"), &p.stepNm) &&
+              r.number(QStringLiteral("amplitude"), &p.amplitudeNm) &&
+              r.optionalNumber(QStringLiteral("offset"), &p.offsetNm) &&
+              r.number(QStringLiteral("period"), &p.periodS) &&
+              r.integer(QStringLiteral("cycles"), &p.cycles) &&
+              r.number(QStringLiteral("pre-step"), &p.preStepS) &&
+              r.number(QStringLiteral("duration"), &p.durationS) &&
+              r.number(QStringLiteral("sample"), &p.sampleS)))
+            return nullptr;
+        p.shape = r.text(QStringLiteral("reference"));
+        if (r.has(QStringLiteral("model")) && !readModel(r.text(QStringLiteral("model")), &p, error))
+            return nullptr;
+        return std::make_unique<ClosedLoopExperiment>(client, channel, p);
+    }
+    IdentifyParams p;
+    if (!(readInit(r, &p.init) && readStep(r, &p.step) &&
+          r.number(QStringLiteral("margin"), &p.table.marginPercent)))
+        return nullptr;
+    return std::make_unique<IdentifyExperiment>(client, channel, p);
+}
+
+QString checkParameters(const QString& kind, int channel, const ParameterValues& values,
+                        store::SessionStore* store) {
+    device::DeviceClient unconnected;
+    QString error;
+    const auto e = createExperiment(kind, unconnected, channel, values, store, &error);
+    return e ? e->validate() : error;
+}
+
+}  // namespace piezo::experiment

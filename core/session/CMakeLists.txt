@@ -1,0 +1,2 @@
+target_sources(piezocore PRIVATE
+    app_session.h app_session.cpp)

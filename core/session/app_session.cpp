@@ -1,0 +1,429 @@
+#include "session/app_session.h"
+
+#include "link/device_address.h"
+#include "link/sim_link.h"
+#include "store/session_store.h"
+#include "store/session_writer.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cmath>
+
+namespace piezo::session {
+
+namespace {
+// How often the channel overview is read (wall clock): fast enough to follow a stack by
+// eye, slow enough to cost the link nothing (one line of 48 queries).
+constexpr int kStatusPeriodMs = 250;
+}  // namespace
+
+QString channelName(int channel) {
+    static const char* axes[] = {"X", "Y", "Z"};
+    if (channel < 1 || channel > protocol::kChannelCount)
+        return QStringLiteral("?");
+    return QStringLiteral("M%1 %2").arg((channel - 1) / 3 + 1).arg(QLatin1String(axes[(channel - 1) % 3]));
+}
+
+AppSession::AppSession(QObject* parent) : QObject(parent) {
+    for (auto& b : buffers_)
+        b = std::make_unique<data::SampleBuffer>(1u << 20);  // 17 min at 1 kHz, grown lazily
+    connect(&client_, &device::DeviceClient::stateChanged, this, &AppSession::onStateChanged);
+    connect(&client_, &device::DeviceClient::message, this,
+            [this](const QString& m) { log(m, Event::Level::Warning); });
+    statusTimer_.setInterval(kStatusPeriodMs);
+    connect(&statusTimer_, &QTimer::timeout, this, &AppSession::pollStatus);
+}
+
+AppSession::~AppSession() {
+    // Experiments first (each makes its channel safe on the way out), then the writer
+    // (it flushes), then the store.
+    experiments_.clear();
+    stream_.reset();
+    writer_.reset();
+    store_.reset();
+}
+
+// --- device ---------------------------------------------------------------------------
+
+bool AppSession::connectTo(const QString& text) {
+    QString error;
+    const auto address = link::DeviceAddress::parse(text, &error);
+    if (!address) {
+        log(error, Event::Level::Error);
+        return false;
+    }
+    log(tr("connecting to %1").arg(address->text));
+    client_.connectTo(*address);
+    return true;
+}
+
+void AppSession::disconnectDevice() {
+    client_.disconnectFromDevice();
+}
+
+void AppSession::onStateChanged(State s) {
+    const bool live = s == State::Connected;
+    if (!live) {
+        stream_.reset();
+        statusTimer_.stop();
+        statusKnown_ = false;
+        if (hasControl_) {
+            hasControl_ = false;
+            Q_EMIT controlChanged(false);
+        }
+        // Whatever comes after this is not joined to what came before.
+        for (int ch = 1; ch <= kChannels; ++ch)
+            markGap(ch);
+        if (s == State::Reconnecting)
+            log(tr("link to %1 lost: reconnecting (the device's watchdog ramps its outputs to 0 V)")
+                    .arg(client_.addressText()),
+                Event::Level::Error);
+        else if (s == State::Disconnected)
+            log(tr("disconnected"));
+    } else {
+        log(tr("connected: %1").arg(client_.identity()));
+        device_.servoRate([this](std::optional<double> rate, const QString&) {
+            if (rate)
+                servoRateHz_ = *rate;
+            takeControl();
+            restartStream();
+        });
+        statusTimer_.start();
+        pollStatus();
+    }
+    Q_EMIT stateChanged(s);
+}
+
+void AppSession::takeControl() {
+    // One connection at a time may move the stack; the window asks for it and says plainly
+    // when another host has it (then it can still watch and record).
+    device_.setLock(true, [this](const device::Reply& r) {
+        if (r.ok == hasControl_)
+            return;
+        hasControl_ = r.ok;
+        if (!r.ok)
+            log(tr("read-only: another host holds control of the controller"),
+                Event::Level::Warning);
+        Q_EMIT controlChanged(hasControl_);
+    });
+}
+
+void AppSession::setVoltage(double volts) {
+    if (!connected())
+        return log(tr("not connected: %1 V not sent").arg(volts), Event::Level::Warning);
+    if (runningExperiment(channel_))
+        return log(tr("channel %1 is running an experiment: cancel it first").arg(channel_),
+                   Event::Level::Warning);
+    const int ch = channel_;
+    device_.setVoltage(ch, volts, [this, ch, volts](const device::Reply& r) {
+        if (r.ok)
+            log(tr("channel %1 set to %2 V").arg(ch).arg(volts, 0, 'f', 3));
+        else
+            log(tr("channel %1: %2 V refused: %3").arg(ch).arg(volts, 0, 'f', 3).arg(r.error),
+                Event::Level::Error);
+    });
+}
+
+void AppSession::emergencyStop() {
+    cancelAll();
+    device_.emergencyStop([this](const device::Reply& r) {
+        log(r.ok ? tr("EMERGENCY STOP: every output ramped to 0 V")
+                 : tr("emergency stop failed: %1").arg(r.error),
+            r.ok ? Event::Level::Warning : Event::Level::Error);
+    });
+}
+
+double AppSession::deviceSeconds() const {
+    if (auto* sim = dynamic_cast<link::SimLink*>(client_.link()))
+        return sim->deviceSeconds();
+    return -1.0;
+}
+
+// --- channels and live data --------------------------------------------------------------
+
+void AppSession::setChannel(int channel) {
+    if (channel < 1 || channel > kChannels || channel == channel_)
+        return;
+    channel_ = channel;
+    if (!liveChannels_.contains(channel)) {
+        // The live stream follows the selection; extra channels the operator added stay.
+        liveChannels_.removeAll(0);
+        if (liveChannels_.size() <= 1)
+            liveChannels_ = {channel};
+        else
+            liveChannels_.append(channel);
+        restartStream();
+    }
+    Q_EMIT channelChanged(channel);
+}
+
+const device::ChannelStatus& AppSession::status(int channel) const {
+    return status_[static_cast<std::size_t>(std::clamp(channel, 1, kChannels) - 1)];
+}
+
+const data::SampleBuffer& AppSession::buffer(int channel) const {
+    return *buffers_[static_cast<std::size_t>(std::clamp(channel, 1, kChannels) - 1)];
+}
+
+void AppSession::setLiveChannels(QList<int> channels) {
+    channels.erase(std::remove_if(channels.begin(), channels.end(),
+                                  [](int c) { return c < 1 || c > kChannels; }),
+                   channels.end());
+    if (!channels.contains(channel_))
+        channels.prepend(channel_);
+    std::sort(channels.begin(), channels.end());
+    channels.erase(std::unique(channels.begin(), channels.end()), channels.end());
+    liveChannels_ = channels;
+    restartStream();
+}
+
+QList<int> AppSession::liveChannels() const {
+    return liveChannels_;
+}
+
+void AppSession::setLiveRateHz(double hz) {
+    hz = std::clamp(hz, 1.0, 1000.0);
+    if (hz == liveRateHz_)
+        return;
+    liveRateHz_ = hz;
+    restartStream();
+}
+
+void AppSession::restartStream() {
+    stream_.reset();
+    if (!connected())
+        return;
+    QList<int> channels;
+    for (int ch : liveChannels_)
+        if (!runningExperiment(ch))
+            channels << ch;
+    if (channels.isEmpty())
+        return;
+    // While an experiment runs, the recorder's decimation is the experiment's.
+    const int decimation =
+        anyExperimentRunning()
+            ? 0
+            : std::max(1, static_cast<int>(std::lround(servoRateHz_ / liveRateHz_)));
+    stream_ = std::make_unique<device::RecorderStream>(client_, channels, decimation);
+    connect(stream_.get(), &device::RecorderStream::records, this, &AppSession::append);
+    connect(stream_.get(), &device::RecorderStream::gap, this, [this](int ch, quint64 lost) {
+        markGap(ch);
+        log(tr("channel %1: the recorder lost %2 records (a gap in the trace)").arg(ch).arg(lost),
+            Event::Level::Warning);
+    });
+    connect(stream_.get(), &device::RecorderStream::failed, this,
+            [this](const QString& why) { log(why, Event::Level::Error); });
+    stream_->start();
+}
+
+void AppSession::markGap(int channel) {
+    gapPending_[static_cast<std::size_t>(channel - 1)] = true;
+}
+
+void AppSession::append(int channel, const std::vector<device::Record>& batch) {
+    if (channel < 1 || channel > kChannels || batch.empty())
+        return;
+    const auto i = static_cast<std::size_t>(channel - 1);
+    data::SampleBuffer& buf = *buffers_[i];
+    for (const device::Record& r : batch) {
+        if (buf.end() > 0 && r.t < lastT_[i] - 1e-9) {
+            // The device clock went back: the controller restarted. Its old trace would
+            // be drawn over the new one; it goes, and the log says why.
+            log(tr("channel %1: the controller restarted (its clock went back from %2 s to "
+                   "%3 s); the trace starts again")
+                    .arg(channel)
+                    .arg(lastT_[i], 0, 'f', 2)
+                    .arg(r.t, 0, 'f', 2),
+                Event::Level::Warning);
+            buf.clear();
+            segment_[i] = 0;
+            gapPending_[i] = false;
+            Q_EMIT bufferReset(channel);
+        }
+        if (gapPending_[i]) {
+            gapPending_[i] = false;
+            if (buf.end() > 0)
+                ++segment_[i];
+        }
+        buf.append({r.t, r.volts, r.positionNm, segment_[i]});
+        lastT_[i] = r.t;
+    }
+    Q_EMIT samplesArrived(channel);
+}
+
+void AppSession::pollStatus() {
+    if (!connected() || statusInFlight_)
+        return;
+    statusInFlight_ = true;
+    device_.overview(kChannels, [this](std::optional<std::vector<device::ChannelStatus>> v,
+                                       const QString&) {
+        statusInFlight_ = false;
+        if (!v)
+            return;
+        std::copy(v->begin(), v->end(), status_.begin());
+        statusKnown_ = true;
+        Q_EMIT statusUpdated();
+    });
+}
+
+// --- session database -------------------------------------------------------------------
+
+bool AppSession::attachStore(std::unique_ptr<store::SessionStore> s, QString* error) {
+    auto writer = s->createWriter();
+    if (!writer) {
+        if (error)
+            *error = s->lastError();
+        log(s->lastError(), Event::Level::Error);
+        return false;
+    }
+    writer_.reset();
+    store_ = std::move(s);
+    writer_ = std::move(writer);
+    for (qint64 id : store_->recoveredRuns())
+        log(tr("run %1 was interrupted (the program or the machine stopped during it); its data "
+               "up to then is kept")
+                .arg(id),
+            Event::Level::Warning);
+    log(tr("session %1").arg(QDir::toNativeSeparators(store_->path())));
+    Q_EMIT sessionChanged(store_->path());
+    Q_EMIT runsChanged();
+    return true;
+}
+
+bool AppSession::openSession(const QString& path, QString* error) {
+    if (anyExperimentRunning()) {
+        const QString why = tr("an experiment is running: the session cannot change now");
+        if (error)
+            *error = why;
+        log(why, Event::Level::Warning);
+        return false;
+    }
+    if (store_ && QFileInfo(store_->path()) == QFileInfo(path))
+        return true;
+    QDir().mkpath(QFileInfo(path).absolutePath());
+    auto s = std::make_unique<store::SessionStore>();
+    if (!s->open(path)) {
+        if (error)
+            *error = s->lastError();
+        log(s->lastError(), Event::Level::Error);
+        return false;
+    }
+    // The old writer must stop before its store closes (it holds the file's lock).
+    experiments_.clear();
+    writer_.reset();
+    store_.reset();
+    return attachStore(std::move(s), error);
+}
+
+bool AppSession::newSession(QString* error) {
+    return openSession(store::SessionStore::defaultPath(), error);
+}
+
+QString AppSession::sessionPath() const {
+    return store_ ? store_->path() : QString();
+}
+
+// --- experiments ------------------------------------------------------------------------
+
+experiment::Experiment* AppSession::startExperiment(const QString& kind, int channel,
+                                                    const experiment::ParameterValues& values,
+                                                    QString* error) {
+    auto refuse = [&](const QString& why) -> experiment::Experiment* {
+        if (error)
+            *error = why;
+        log(why, Event::Level::Warning);
+        return nullptr;
+    };
+    if (!connected())
+        return refuse(tr("not connected: the %1 was not started").arg(kind));
+    if (runningExperiment(channel))
+        return refuse(tr("channel %1 is already running a %2").arg(channel).arg(runningExperiment(channel)->kind()));
+    if (!store_ && !newSession(error))
+        return nullptr;
+    QString why;
+    auto e = experiment::createExperiment(kind, client_, channel, values, store_.get(), &why);
+    if (!e)
+        return refuse(why);
+    why = e->validate();
+    if (!why.isEmpty())
+        return refuse(why);
+    e->attachStore(store_.get(), writer_.get());
+    experiment::Experiment* raw = e.get();
+    connect(raw, &experiment::Experiment::recorded, this, &AppSession::append);
+    connect(raw, &experiment::Experiment::finished, this, [this, raw] { onExperimentEnded(raw); });
+    connect(raw, &experiment::Experiment::failed, this, [this, raw] { onExperimentEnded(raw); });
+    // The previous experiment of this channel (ended) goes later: a page may still be
+    // inside one of its signals.
+    if (auto it = experiments_.find(channel); it != experiments_.end())
+        it->second.release()->deleteLater();
+    experiments_[channel] = std::move(e);
+    log(tr("%1 on channel %2 started").arg(kind).arg(channel));
+    if (!raw->start()) {
+        const QString reason = raw->failureReason();
+        experiments_.erase(channel);
+        return refuse(reason);
+    }
+    // This channel's records now come from the experiment alone: the device's recorder has
+    // one cursor per connection, so a second reader would take half of them. The live
+    // stream stops reading it before the experiment's first recorder command is sent
+    // (start() has only queued the lock and the safe start).
+    restartStream();
+    Q_EMIT experimentStarted(raw);
+    Q_EMIT runsChanged();
+    return raw;
+}
+
+void AppSession::onExperimentEnded(experiment::Experiment* e) {
+    using experiment::Status;
+    const QString what = tr("%1 on channel %2 (run %3)").arg(e->kind()).arg(e->channel()).arg(e->runId());
+    if (e->status() == Status::Completed)
+        log(tr("%1 completed").arg(what));
+    else if (e->status() == Status::Cancelled)
+        log(tr("%1 cancelled: the channel is at 0 V in open loop").arg(what), Event::Level::Warning);
+    else
+        log(tr("%1 failed: %2").arg(what, e->failureReason()), Event::Level::Error);
+    for (const auto& w : e->warnings())
+        log(tr("%1: %2").arg(what, w), Event::Level::Warning);
+    // The experiment released the control lock and the recorder's rate: take both back.
+    if (connected()) {
+        hasControl_ = false;
+        takeControl();
+    }
+    QTimer::singleShot(0, this, [this] { restartStream(); });
+    Q_EMIT experimentEnded(e);
+    Q_EMIT runsChanged();
+}
+
+experiment::Experiment* AppSession::runningExperiment(int channel) const {
+    const auto it = experiments_.find(channel);
+    if (it == experiments_.end() || !it->second)
+        return nullptr;
+    return it->second->status() == experiment::Status::Running ? it->second.get() : nullptr;
+}
+
+bool AppSession::anyExperimentRunning() const {
+    for (const auto& [ch, e] : experiments_)
+        if (e && e->status() == experiment::Status::Running)
+            return true;
+    return false;
+}
+
+void AppSession::cancelAll() {
+    for (auto& [ch, e] : experiments_)
+        if (e)
+            e->cancel();
+}
+
+// --- event log --------------------------------------------------------------------------
+
+void AppSession::log(const QString& text, Event::Level level) {
+    Event e{QDateTime::currentDateTime(), text, level};
+    events_.push_back(e);
+    if (events_.size() > 5000)
+        events_.erase(events_.begin(), events_.begin() + 1000);
+    Q_EMIT eventLogged(e);
+}
+
+}  // namespace piezo::session

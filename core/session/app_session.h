@@ -1,0 +1,163 @@
+#pragma once
+// The application session: everything the operator's window works with that is not a
+// widget. It owns the device client and its typed controller, the live recorder stream
+// and one sample buffer per channel, the session database and its writer, the current
+// channel, and the experiments that run. Pages observe it through signals and call it;
+// none of them knows SCPI, links or SQL (after PulseView's pv::Session). Everything runs
+// on the thread that created it (the GUI thread): every call returns at once, outcomes
+// arrive as signals.
+//
+// Live data: the recorder stream pulls the live channels at the live rate. While an
+// experiment runs on a channel, that channel's buffer is fed by the experiment's own
+// records instead (the device's recorder has one cursor per connection and one
+// decimation for all channels), and the other live channels keep streaming at whatever
+// rate the experiment set. A controller that restarts (its clock goes back) clears the
+// channel's buffer; a gap (lost records, a reconnect) starts a new trace segment. Both
+// are said in the event log.
+#include "data/sample_buffer.h"
+#include "device/controller.h"
+#include "device/device_client.h"
+#include "device/recorder_stream.h"
+#include "experiment/catalog.h"
+
+#include <QDateTime>
+#include <QObject>
+#include <QTimer>
+
+#include <array>
+#include <map>
+#include <memory>
+
+namespace piezo::store {
+class SessionStore;
+class SessionWriter;
+}  // namespace piezo::store
+
+namespace piezo::session {
+
+/// One line of the event log.
+struct Event {
+    QDateTime when;
+    QString text;
+    enum class Level { Info, Warning, Error } level = Level::Info;
+};
+
+class AppSession : public QObject {
+    Q_OBJECT
+public:
+    using State = device::DeviceClient::State;
+    static constexpr int kChannels = protocol::kChannelCount;
+
+    explicit AppSession(QObject* parent = nullptr);
+    ~AppSession() override;
+
+    // --- device
+    /// Parses and connects; a bad address is an error event and returns false.
+    bool connectTo(const QString& address);
+    void disconnectDevice();
+    State state() const { return client_.state(); }
+    bool connected() const { return client_.state() == State::Connected; }
+    QString identity() const { return client_.identity(); }
+    QString addressText() const { return client_.addressText(); }
+    /// True while this window holds the controller's control lock.
+    bool hasControl() const { return hasControl_; }
+    device::DeviceClient& client() { return client_; }
+    device::Controller& controller() { return device_; }
+
+    // --- outputs of the current channel (host-side range checks in device::Controller)
+    void setVoltage(double volts);
+    void emergencyStop();  ///< every channel to open loop and 0 V; cancels experiments
+
+    // --- channels
+    int channel() const { return channel_; }
+    void setChannel(int channel);
+    const device::ChannelStatus& status(int channel) const;
+    bool statusKnown() const { return statusKnown_; }
+
+    // --- live data
+    const data::SampleBuffer& buffer(int channel) const;
+    /// Channels the live stream records (the current one is always among them).
+    void setLiveChannels(QList<int> channels);
+    QList<int> liveChannels() const;
+    /// Records per second of device time asked from the recorder (1..1000 Hz).
+    void setLiveRateHz(double hz);
+    double liveRateHz() const { return liveRateHz_; }
+    /// The embedded controller's clock, s (-1 for other links): for latency figures.
+    double deviceSeconds() const;
+
+    // --- session database
+    /// Opens (or creates) a session file; on failure the previous one stays open.
+    bool openSession(const QString& path, QString* error = nullptr);
+    /// A new session file in the data folder.
+    bool newSession(QString* error = nullptr);
+    store::SessionStore* store() const { return store_.get(); }
+    QString sessionPath() const;
+
+    // --- experiments
+    /// Builds an experiment from the catalog, stores its run and starts it. Null (and
+    /// *error) when the values are refused, the channel is busy or nothing is connected.
+    experiment::Experiment* startExperiment(const QString& kind, int channel,
+                                            const experiment::ParameterValues& values,
+                                            QString* error = nullptr);
+    experiment::Experiment* runningExperiment(int channel) const;
+    bool anyExperimentRunning() const;
+    void cancelAll();
+
+    // --- event log
+    void log(const QString& text, Event::Level level = Event::Level::Info);
+    const std::vector<Event>& events() const { return events_; }
+
+Q_SIGNALS:
+    void stateChanged(piezo::device::DeviceClient::State state);
+    void controlChanged(bool hasControl);
+    void channelChanged(int channel);
+    /// New samples in buffer(channel).
+    void samplesArrived(int channel);
+    /// buffer(channel) was cleared (restart, new connection).
+    void bufferReset(int channel);
+    void statusUpdated();
+    void eventLogged(const piezo::session::Event& event);
+    void sessionChanged(const QString& path);
+    /// A run was added or finished in the store.
+    void runsChanged();
+    void experimentStarted(piezo::experiment::Experiment* experiment);
+    /// After finished() or failed(); the experiment stays valid until the next one on
+    /// its channel starts.
+    void experimentEnded(piezo::experiment::Experiment* experiment);
+
+private:
+    void onStateChanged(State s);
+    void takeControl();
+    void restartStream();
+    void append(int channel, const std::vector<device::Record>& batch);
+    void markGap(int channel);
+    void pollStatus();
+    void onExperimentEnded(experiment::Experiment* e);
+    bool attachStore(std::unique_ptr<store::SessionStore> s, QString* error);
+
+    device::DeviceClient client_;
+    device::Controller device_{client_};
+    std::unique_ptr<device::RecorderStream> stream_;
+    std::array<std::unique_ptr<data::SampleBuffer>, kChannels> buffers_;
+    std::array<double, kChannels> lastT_{};
+    std::array<std::uint32_t, kChannels> segment_{};
+    std::array<bool, kChannels> gapPending_{};
+    std::array<device::ChannelStatus, kChannels> status_{};
+    bool statusKnown_ = false;
+    bool statusInFlight_ = false;
+    QTimer statusTimer_;
+    QList<int> liveChannels_{1};
+    double liveRateHz_ = 100.0;
+    double servoRateHz_ = 1000.0;
+    int channel_ = 1;
+    bool hasControl_ = false;
+    std::unique_ptr<store::SessionStore> store_;
+    std::unique_ptr<store::SessionWriter> writer_;
+    std::map<int, std::unique_ptr<experiment::Experiment>> experiments_;  // by channel
+    std::vector<Event> events_;
+};
+
+/// "M1 X" ... "M4 Z": the paper's four manipulators times three axes.
+QString channelName(int channel);
+
+}  // namespace piezo::session

@@ -1,0 +1,273 @@
+#include "pages/experiment_page.h"
+
+#include "pages/result_view.h"
+#include "plots/plot_tools.h"
+#include "plots/trace_item.h"
+#include "session/app_session.h"
+#include "store/session_store.h"
+#include "widgets/parameter_form.h"
+
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <qwt_legend.h>
+#include <qwt_plot.h>
+
+namespace piezo::ui {
+
+namespace {
+QString etaText(double seconds) {
+    if (seconds < 0)
+        return {};
+    const int s = static_cast<int>(seconds + 0.5);
+    return s >= 3600 ? QStringLiteral("%1:%2:%3").arg(s / 3600).arg(s / 60 % 60, 2, 10, QLatin1Char('0')).arg(s % 60, 2, 10, QLatin1Char('0'))
+                     : QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+}  // namespace
+
+ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session, QWidget* parent)
+    : QWidget(parent), kind_(kind), session_(session), spec_(experiment::findExperiment(kind)) {
+    setObjectName(QStringLiteral("page_") + kind);
+    auto* outer = new QHBoxLayout(this);
+
+    // Left: what to run.
+    auto* left = new QWidget;
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    auto* title = new QLabel(QStringLiteral("<b>%1</b>").arg(spec_->title));
+    auto* help = new QLabel(spec_->help);
+    help->setWordWrap(true);
+    help->setStyleSheet(QStringLiteral("color:#555;"));
+    leftLayout->addWidget(title);
+    leftLayout->addWidget(help);
+    channelLabel_ = new QLabel;
+    leftLayout->addWidget(channelLabel_);
+    auto* params = new QGroupBox(tr("Parameters"));
+    auto* pl = new QVBoxLayout(params);
+    form_ = new ParameterForm(*spec_);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(form_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumHeight(120);
+    pl->addWidget(scroll, 1);
+    note_ = new QLabel;
+    note_->setWordWrap(true);
+    note_->setStyleSheet(QStringLiteral("color:#335;"));
+    pl->addWidget(note_);
+    message_ = new QLabel;
+    message_->setObjectName(QStringLiteral("validationMessage"));
+    message_->setWordWrap(true);
+    message_->setStyleSheet(QStringLiteral("color:#b71c1c; font-weight:bold;"));
+    pl->addWidget(message_);
+    leftLayout->addWidget(params, 1);
+    auto* buttons = new QHBoxLayout;
+    start_ = new QPushButton(tr("Start"));
+    start_->setObjectName(QStringLiteral("startButton"));
+    start_->setToolTip(tr("Run the experiment on the selected channel (Ctrl+R)"));
+    start_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    cancel_ = new QPushButton(tr("Cancel"));
+    cancel_->setObjectName(QStringLiteral("cancelButton"));
+    cancel_->setToolTip(tr("Stop the run; the channel goes to 0 V in open loop and the data so far is kept"));
+    again_ = new QPushButton(tr("Run again"));
+    again_->setObjectName(QStringLiteral("againButton"));
+    again_->setToolTip(tr("Run once more with the parameters of the last run"));
+    auto* defaults = new QPushButton(tr("Defaults"));
+    defaults->setToolTip(tr("The paper's values"));
+    buttons->addWidget(start_);
+    buttons->addWidget(cancel_);
+    buttons->addWidget(again_);
+    buttons->addStretch(1);
+    buttons->addWidget(defaults);
+    leftLayout->addLayout(buttons);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1000);
+    progress_->setValue(0);
+    progress_->setFormat(QStringLiteral("%p%"));
+    leftLayout->addWidget(progress_);
+    status_ = new QLabel(tr("Idle"));
+    status_->setObjectName(QStringLiteral("runStatus"));
+    status_->setWordWrap(true);
+    leftLayout->addWidget(status_);
+    left->setMinimumWidth(330);
+    left->setMaximumWidth(420);
+
+    // Right: the run as it goes, then its result.
+    auto* right = new QSplitter(Qt::Vertical);
+    auto* runBox = new QGroupBox(tr("Live data of this run"));
+    auto* rl = new QVBoxLayout(runBox);
+    runPlot_ = new QwtPlot;
+    runPlot_->setObjectName(QStringLiteral("runPlot"));
+    setupPlot(runPlot_, tr("device time [s]"), tr("displacement [nm]"), tr("s"), tr("nm"));
+    runPlot_->enableAxis(QwtAxis::YRight, true);
+    setAxisTitle(runPlot_, QwtAxis::YRight, tr("output [V]"));
+    auto* pos = new TraceItem(tr("displacement"), runPosition_, QPen(colors::measured, 1.5));
+    pos->attach(runPlot_);
+    auto* volts = new TraceItem(tr("output"), runVolts_, QPen(colors::voltage, 1.2));
+    volts->setYAxis(QwtAxis::YRight);
+    volts->attach(runPlot_);
+    runPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
+    runPlot_->setMinimumHeight(150);
+    rl->addWidget(runPlot_);
+    auto* resultBox = new QGroupBox(tr("Result"));
+    auto* resl = new QVBoxLayout(resultBox);
+    result_ = new ResultView;
+    resl->addWidget(result_);
+    right->addWidget(runBox);
+    right->addWidget(resultBox);
+    right->setStretchFactor(0, 1);
+    right->setStretchFactor(1, 2);
+
+    outer->addWidget(left);
+    outer->addWidget(right, 1);
+
+    connect(form_, &ParameterForm::edited, this, &ExperimentPage::validate);
+    connect(start_, &QPushButton::clicked, this, &ExperimentPage::start);
+    connect(cancel_, &QPushButton::clicked, this, [this] {
+        if (experiment_)
+            experiment_->cancel();
+    });
+    connect(again_, &QPushButton::clicked, this, [this] {
+        form_->setValues(lastValues_);
+        start();
+    });
+    connect(defaults, &QPushButton::clicked, form_, &ParameterForm::resetToDefaults);
+    connect(&session_, &session::AppSession::channelChanged, this, [this] { validate(); });
+    connect(&session_, &session::AppSession::stateChanged, this, [this] { updateButtons(); });
+    connect(&session_, &session::AppSession::controlChanged, this, [this] { updateButtons(); });
+    connect(&session_, &session::AppSession::runsChanged, this, [this] { updateInverseNote(); });
+    connect(&session_, &session::AppSession::experimentEnded, this, [this] { updateButtons(); });
+    connect(&session_, &session::AppSession::experimentStarted, this, [this] { updateButtons(); });
+    // The run plot repaints at most 10 times a second, never per batch.
+    auto* frame = new QTimer(this);
+    frame->setInterval(100);
+    connect(frame, &QTimer::timeout, this, [this] {
+        if (!runDirty_)
+            return;
+        runDirty_ = false;
+        rescaleToData(runPlot_);
+    });
+    frame->start();
+    result_->clear(tr("Start a run to see its result here; stored runs are on the Session page."));
+    validate();
+}
+
+ExperimentPage::~ExperimentPage() = default;
+
+void ExperimentPage::validate() {
+    const int ch = session_.channel();
+    channelLabel_->setText(tr("Channel <b>%1 (%2)</b> — choose another in the channel overview")
+                               .arg(ch)
+                               .arg(session::channelName(ch)));
+    invalid_ = experiment::checkParameters(kind_, ch, form_->values(), session_.store());
+    message_->setText(invalid_);
+    message_->setVisible(!invalid_.isEmpty());
+    form_->markInvalid(invalid_);
+    updateInverseNote();
+    updateButtons();
+}
+
+void ExperimentPage::updateInverseNote() {
+    if (kind_ != QLatin1String("verify"))
+        return;
+    const auto values = form_->values();
+    QString note;
+    if (values.contains(QStringLiteral("slope")) || values.contains(QStringLiteral("intercept")))
+        note = tr("Inverse: the line of slope and intercept given here.");
+    else if (values.value(QStringLiteral("sweep-run")).toInt() > 0)
+        note = tr("Inverse: the fit of sweep run %1.").arg(values.value(QStringLiteral("sweep-run")).toInt());
+    else if (auto* store = session_.store(); store) {
+        const auto s = experiment::lastSweepInverse(*store, session_.channel());
+        note = s ? tr("Inverse: the fit of %1, the session's last sweep of this channel.").arg(s->source)
+                 : tr("Inverse: eq. (2) (no completed sweep of this channel in the session).");
+    }
+    note_->setText(note);
+}
+
+void ExperimentPage::updateButtons() {
+    const bool running = experiment_ && experiment_->status() == experiment::Status::Running;
+    const bool channelBusy = session_.runningExperiment(session_.channel()) != nullptr;
+    start_->setEnabled(invalid_.isEmpty() && session_.connected() && !running && !channelBusy);
+    start_->setToolTip(!session_.connected() ? tr("Not connected")
+                       : channelBusy         ? tr("This channel is running an experiment")
+                       : !invalid_.isEmpty() ? invalid_
+                                             : tr("Run on channel %1 (Ctrl+R)").arg(session_.channel()));
+    cancel_->setEnabled(running);
+    again_->setEnabled(!running && !lastValues_.isEmpty() && experiment_ &&
+                       experiment_->status() != experiment::Status::Completed && session_.connected());
+    form_->setFieldsEnabled(!running);
+}
+
+void ExperimentPage::start() {
+    validate();
+    if (!invalid_.isEmpty() || !start_->isEnabled())
+        return;
+    QString error;
+    lastValues_ = form_->values();
+    runPosition_.clear();
+    runVolts_.clear();
+    runPlot_->replot();
+    result_->clear(tr("Running…"));
+    auto* e = session_.startExperiment(kind_, session_.channel(), lastValues_, &error);
+    if (!e) {
+        status_->setText(tr("Not started: %1").arg(error));
+        updateButtons();
+        return;
+    }
+    experiment_ = e;
+    progress_->setValue(0);
+    status_->setText(tr("Running on channel %1 (run %2)…").arg(e->channel()).arg(e->runId()));
+    connect(e, &experiment::Experiment::progress, this,
+            [this](double f, double eta, const QString& message) {
+                progress_->setValue(static_cast<int>(f * 1000));
+                const QString etaS = etaText(eta);
+                status_->setText(etaS.isEmpty() ? message : tr("%1 — ETA %2").arg(message, etaS));
+            });
+    connect(e, &experiment::Experiment::recorded, this, &ExperimentPage::onRecorded);
+    connect(e, &experiment::Experiment::finished, this, &ExperimentPage::onEnded);
+    connect(e, &experiment::Experiment::failed, this, &ExperimentPage::onEnded);
+    updateButtons();
+}
+
+void ExperimentPage::onRecorded(int, const std::vector<device::Record>& batch) {
+    for (const auto& r : batch) {
+        runPosition_.append(r.t, r.positionNm, 0);
+        runVolts_.append(r.t, r.volts, 0);
+    }
+    runDirty_ = true;
+}
+
+void ExperimentPage::onEnded() {
+    experiment::Experiment* e = experiment_;
+    if (!e)
+        return;
+    rescaleToData(runPlot_);
+    std::vector<store::SampleRecord> samples;
+    if (auto* store = session_.store(); store && e->runId() >= 0)
+        samples = store->samples(e->runId());
+    using experiment::Status;
+    if (e->status() == Status::Completed) {
+        progress_->setValue(1000);
+        status_->setText(tr("Completed: run %1 on channel %2, stored in the session").arg(e->runId()).arg(e->channel()));
+        result_->show(kind_, e->result(), samples, e);
+    } else {
+        const bool cancelled = e->status() == Status::Cancelled;
+        status_->setText((cancelled ? tr("Cancelled: %1") : tr("<b>Failed:</b> %1")).arg(e->failureReason().toHtmlEscaped()) +
+                         tr(" — the channel is left at 0 V in open loop; what was measured is kept in run %1 "
+                            "(%2 samples). \"Run again\" repeats it with the same parameters.")
+                             .arg(e->runId())
+                             .arg(samples.size()));
+        result_->clear(cancelled ? tr("Cancelled.") : tr("The run failed: %1").arg(e->failureReason().toHtmlEscaped()));
+    }
+    updateButtons();
+    Q_EMIT runEnded(e->runId());
+}
+
+}  // namespace piezo::ui

@@ -1,0 +1,151 @@
+#include "plots/plot_tools.h"
+
+#include <QFileInfo>
+#include <QPen>
+
+#include <qwt_legend.h>
+#include <qwt_picker_machine.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_magnifier.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_picker.h>
+#include <qwt_plot_renderer.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_scale_draw.h>
+#include <qwt_text.h>
+
+namespace piezo::ui {
+
+namespace {
+
+// The picker's read-out: "t = 12.34 s, 1234.5 nm".
+class ReadoutPicker : public QwtPlotPicker {
+public:
+    ReadoutPicker(QWidget* canvas, QString xUnit, QString yUnit)
+        : QwtPlotPicker(QwtAxis::XBottom, QwtAxis::YLeft, QwtPicker::CrossRubberBand,
+                        QwtPicker::AlwaysOn, canvas),
+          xUnit_(std::move(xUnit)), yUnit_(std::move(yUnit)) {
+        setStateMachine(new QwtPickerTrackerMachine);
+        setTrackerPen(QPen(QColor(0x33, 0x33, 0x33)));
+    }
+
+protected:
+    QwtText trackerTextF(const QPointF& p) const override {
+        QwtText t(QStringLiteral("%1 %2, %3 %4")
+                      .arg(p.x(), 0, 'g', 6)
+                      .arg(xUnit_)
+                      .arg(p.y(), 0, 'g', 6)
+                      .arg(yUnit_));
+        t.setBackgroundBrush(QColor(255, 255, 255, 220));
+        return t;
+    }
+
+private:
+    QString xUnit_, yUnit_;
+};
+
+}  // namespace
+
+QColor colors::series(int i) {
+    static const QColor c[] = {{0x1f, 0x5f, 0xbf}, {0xd0, 0x6a, 0x10}, {0x2c, 0xa0, 0x2c},
+                               {0x94, 0x67, 0xbd}, {0x8c, 0x56, 0x4b}, {0xe3, 0x77, 0xc2},
+                               {0x7f, 0x7f, 0x7f}, {0xbc, 0xbd, 0x22}, {0x17, 0xbe, 0xcf}};
+    return c[static_cast<unsigned>(i) % (sizeof c / sizeof c[0])];
+}
+
+void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, const QString& xUnit,
+               const QString& yUnit) {
+    plot->setCanvasBackground(QColor(0xfb, 0xfb, 0xfd));
+    auto* canvas = new QwtPlotCanvas(plot);
+    canvas->setFrameStyle(QFrame::NoFrame);
+    canvas->setPaintAttribute(QwtPlotCanvas::BackingStore, true);
+    plot->setCanvas(canvas);
+    QFont small = plot->font();
+    small.setPointSizeF(small.pointSizeF() * 0.9);
+    for (QwtAxisId axis : {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)}) {
+        plot->setAxisFont(axis, small);
+        plot->axisScaleDraw(axis)->setMinimumExtent(
+            plot->fontMetrics().horizontalAdvance(QStringLiteral("-000000")));
+    }
+    setAxisTitle(plot, QwtAxis::XBottom, xTitle);
+    setAxisTitle(plot, QwtAxis::YLeft, yTitle);
+    auto* grid = new QwtPlotGrid;
+    grid->setMajorPen(QColor(0xdd, 0xdd, 0xe3), 0.0, Qt::DotLine);
+    grid->attach(plot);
+    auto* zoomer = new QwtPlotZoomer(canvas);
+    zoomer->setObjectName(QStringLiteral("zoomer"));
+    zoomer->setRubberBandPen(QPen(QColor(0x1f, 0x5f, 0xbf), 1, Qt::DashLine));
+    zoomer->setTrackerMode(QwtPicker::AlwaysOff);
+    auto* panner = new QwtPlotPanner(canvas);
+    panner->setMouseButton(Qt::MiddleButton);
+    new QwtPlotMagnifier(canvas);
+    new ReadoutPicker(canvas, xUnit, yUnit);
+    plot->setAutoReplot(false);
+}
+
+void setAxisTitle(QwtPlot* plot, QwtAxisId axis, const QString& title) {
+    QwtText t(title);
+    QFont f = plot->font();
+    f.setPointSizeF(f.pointSizeF() * 0.9);
+    f.setBold(false);
+    t.setFont(f);
+    plot->setAxisTitle(axis, t);
+}
+
+QwtPlotZoomer* plotZoomer(QwtPlot* plot) {
+    return plot->canvas()->findChild<QwtPlotZoomer*>(QStringLiteral("zoomer"));
+}
+
+void rescaleToData(QwtPlot* plot) {
+    for (QwtAxisId axis : {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)})
+        plot->setAxisAutoScale(axis, true);
+    plot->replot();
+    if (auto* z = plotZoomer(plot))
+        z->setZoomBase(true);
+}
+
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const QColor& color, double width,
+                       QwtPlotCurve::CurveStyle style) {
+    auto* c = new QwtPlotCurve(title);
+    c->setPen(color, width);
+    c->setStyle(style);
+    c->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    c->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
+    c->setPaintAttribute(QwtPlotCurve::FilterPoints, true);
+    c->attach(plot);
+    return c;
+}
+
+void setCurvePoints(QwtPlotCurve* curve, const QVector<QPointF>& points) {
+    curve->setSamples(points);
+}
+
+bool exportPlot(QwtPlot* plot, const QString& path, double widthMm, double heightMm,
+                QString* error) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") &&
+        suffix != QLatin1String("pdf")) {
+        if (error)
+            *error = QObject::tr("%1: the file name must end in .png, .svg or .pdf").arg(path);
+        return false;
+    }
+    if (!(widthMm > 10 && heightMm > 10 && widthMm < 2000 && heightMm < 2000)) {
+        if (error)
+            *error = QObject::tr("plot size %1 x %2 mm: each side must be 10..2000 mm")
+                         .arg(widthMm)
+                         .arg(heightMm);
+        return false;
+    }
+    QwtPlotRenderer renderer;
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+    renderer.renderDocument(plot, path, suffix, QSizeF(widthMm, heightMm), 96);
+    if (!QFileInfo::exists(path)) {
+        if (error)
+            *error = QObject::tr("%1 could not be written").arg(path);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace piezo::ui

@@ -1,0 +1,33 @@
+#pragma once
+// A Qwt plot item that draws a data::MinMaxTrace: one min/max column per pixel at most,
+// so its cost follows the canvas width, not the number of points; segments (restarts,
+// gaps) are never joined.
+#include "data/minmax_trace.h"
+
+#include <QPen>
+
+#include <qwt_plot_item.h>
+
+#include <vector>
+
+namespace piezo::ui {
+
+class TraceItem : public QwtPlotItem {
+public:
+    TraceItem(const QString& title, const data::MinMaxTrace& trace, const QPen& pen);
+    int rtti() const override { return QwtPlotItem::Rtti_PlotUserItem + 1; }
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override;
+    QRectF boundingRect() const override;
+    QwtGraphic legendIcon(int index, const QSizeF& size) const override;
+    /// Columns drawn by the last draw() (for the self-test's figures).
+    std::size_t lastColumns() const { return lastColumns_; }
+
+private:
+    const data::MinMaxTrace& trace_;
+    QPen pen_;
+    mutable std::vector<data::MinMaxTrace::Column> columns_;
+    mutable std::size_t lastColumns_ = 0;
+};
+
+}  // namespace piezo::ui

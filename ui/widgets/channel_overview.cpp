@@ -1,0 +1,83 @@
+#include "widgets/channel_overview.h"
+
+#include "session/app_session.h"
+
+#include <QHeaderView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace piezo::ui {
+
+namespace {
+enum Col { Name, Position, Output, Mode, Sequence, Cols };
+}
+
+ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
+    : QWidget(parent), session_(session) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    table_ = new QTableWidget(session::AppSession::kChannels, Cols);
+    table_->setObjectName(QStringLiteral("channelTable"));
+    table_->setHorizontalHeaderLabels({tr("Channel"), tr("nm"), tr("V"), tr("Mode"), tr("Seq")});
+    table_->verticalHeader()->setVisible(false);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    const QFontMetrics fm(table_->font());
+    table_->verticalHeader()->setDefaultSectionSize(fm.height() + 6);
+    for (int r = 0; r < session::AppSession::kChannels; ++r) {
+        const int ch = r + 1;
+        auto* name = new QTableWidgetItem(QStringLiteral("%1  %2").arg(ch, 2).arg(session::channelName(ch)));
+        name->setToolTip(tr("Channel %1: manipulator %2, axis %3")
+                             .arg(ch)
+                             .arg((ch - 1) / 3 + 1)
+                             .arg(session::channelName(ch).right(1)));
+        table_->setItem(r, Name, name);
+        for (int c = Position; c < Cols; ++c) {
+            auto* item = new QTableWidgetItem(QStringLiteral("—"));
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(r, c, item);
+        }
+    }
+    layout->addWidget(table_);
+    // Wide enough for every column without a scroll bar; tall enough for all 12 rows.
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    table_->setMinimumWidth(fm.horizontalAdvance(QStringLiteral(" 12  M4 Z   -00000.0  150.00  closed  ○ ")) + 30);
+    table_->setMinimumHeight(6 * (fm.height() + 6));
+    connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row >= 0)
+            session_.setChannel(row + 1);
+    });
+    connect(&session_, &session::AppSession::statusUpdated, this, &ChannelOverview::refresh);
+    connect(&session_, &session::AppSession::channelChanged, this, &ChannelOverview::selectCurrent);
+    connect(&session_, &session::AppSession::stateChanged, this, &ChannelOverview::refresh);
+    selectCurrent();
+}
+
+void ChannelOverview::selectCurrent() {
+    const int row = session_.channel() - 1;
+    if (table_->currentRow() != row) {
+        const QSignalBlocker block(table_);
+        table_->setCurrentCell(row, Name);
+    }
+}
+
+void ChannelOverview::refresh() {
+    const bool known = session_.connected() && session_.statusKnown();
+    for (int r = 0; r < session::AppSession::kChannels; ++r) {
+        const auto& s = session_.status(r + 1);
+        table_->item(r, Position)->setText(known ? QString::number(s.positionNm, 'f', 1) : QStringLiteral("—"));
+        table_->item(r, Output)->setText(known ? QString::number(s.volts, 'f', 2) : QStringLiteral("—"));
+        table_->item(r, Mode)->setText(known ? (s.closedLoop ? tr("closed") : tr("open")) : QStringLiteral("—"));
+        table_->item(r, Mode)->setForeground(s.closedLoop && known ? QColor(0x1f, 0x5f, 0xbf) : palette().text().color());
+        auto* lamp = table_->item(r, Sequence);
+        const bool running = known && (s.sequenceRunning || session_.runningExperiment(r + 1));
+        lamp->setText(running ? QStringLiteral("●") : QStringLiteral("○"));
+        lamp->setForeground(running ? QColor(0x2c, 0xa0, 0x2c) : QColor(0xaa, 0xaa, 0xaa));
+        lamp->setToolTip(running ? tr("a sequence or an experiment is running") : tr("idle"));
+    }
+}
+
+}  // namespace piezo::ui

@@ -1,0 +1,129 @@
+#include "widgets/parameter_form.h"
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QToolButton>
+
+namespace piezo::ui {
+
+using experiment::ParameterSpec;
+
+namespace {
+QString defaultText(const ParameterSpec& p) {
+    if (p.optional())
+        return {};
+    if (p.type == ParameterSpec::Type::Number)
+        return QString::number(p.defaultValue.toDouble(), 'g', 10);
+    return p.defaultValue.toString();
+}
+}  // namespace
+
+ParameterForm::ParameterForm(const experiment::ExperimentSpec& spec, QWidget* parent)
+    : QWidget(parent), spec_(spec) {
+    auto* form = new QFormLayout(this);
+    form->setContentsMargins(0, 0, 0, 0);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    for (const ParameterSpec& p : spec.parameters) {
+        QString tip = p.help;
+        if (p.type == ParameterSpec::Type::Number || p.type == ParameterSpec::Type::Integer)
+            tip += tr("\nRange %1 .. %2 %3").arg(p.minimum, 0, 'g', 6).arg(p.maximum, 0, 'g', 6).arg(p.unit);
+        if (!p.optional())
+            tip += tr("\nDefault %1 %2").arg(defaultText(p), p.unit);
+        QWidget* field = nullptr;
+        if (p.type == ParameterSpec::Type::Choice) {
+            auto* combo = new QComboBox;
+            combo->addItems(p.choices);
+            connect(combo, &QComboBox::currentIndexChanged, this, &ParameterForm::edited);
+            field = combo;
+        } else {
+            auto* edit = new QLineEdit(defaultText(p));
+            edit->setPlaceholderText(p.optional() ? tr("(none)") : QString());
+            edit->setAlignment(Qt::AlignRight);
+            connect(edit, &QLineEdit::textChanged, this, &ParameterForm::edited);
+            field = edit;
+        }
+        field->setObjectName(QStringLiteral("param_") + p.key);
+        field->setToolTip(tip);
+        fields_[p.key] = field;
+        auto* row = new QHBoxLayout;
+        row->addWidget(field, 1);
+        if (p.type == ParameterSpec::Type::File) {
+            auto* browse = new QToolButton;
+            browse->setText(QStringLiteral("…"));
+            browse->setToolTip(tr("Choose a file"));
+            auto* edit = static_cast<QLineEdit*>(field);
+            connect(browse, &QToolButton::clicked, this, [this, edit] {
+                const QString f = QFileDialog::getOpenFileName(this, tr("Model file"), {},
+                                                               tr("JSON (*.json)"));
+                if (!f.isEmpty())
+                    edit->setText(f);
+            });
+            row->addWidget(browse);
+        }
+        auto* unit = new QLabel(p.unit);
+        unit->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("codes s/count")));
+        row->addWidget(unit);
+        auto* label = new QLabel(p.label);
+        label->setToolTip(tip);
+        label->setBuddy(field);
+        form->addRow(label, row);
+    }
+}
+
+experiment::ParameterValues ParameterForm::values() const {
+    experiment::ParameterValues v;
+    for (const auto& [key, w] : fields_) {
+        if (auto* combo = qobject_cast<QComboBox*>(w))
+            v.insert(key, combo->currentText());
+        else if (auto* edit = qobject_cast<QLineEdit*>(w); edit && !edit->text().trimmed().isEmpty())
+            v.insert(key, edit->text().trimmed());
+    }
+    return v;
+}
+
+void ParameterForm::setValues(const experiment::ParameterValues& values) {
+    for (auto it = values.begin(); it != values.end(); ++it) {
+        QWidget* w = field(it.key());
+        if (auto* combo = qobject_cast<QComboBox*>(w))
+            combo->setCurrentText(it.value().toString());
+        else if (auto* edit = qobject_cast<QLineEdit*>(w))
+            edit->setText(it.value().toString());
+    }
+}
+
+void ParameterForm::resetToDefaults() {
+    for (const ParameterSpec& p : spec_.parameters) {
+        QWidget* w = field(p.key);
+        if (auto* combo = qobject_cast<QComboBox*>(w))
+            combo->setCurrentText(p.defaultValue.toString());
+        else if (auto* edit = qobject_cast<QLineEdit*>(w))
+            edit->setText(defaultText(p));
+    }
+}
+
+QWidget* ParameterForm::field(const QString& key) const {
+    const auto it = fields_.find(key);
+    return it == fields_.end() ? nullptr : it->second;
+}
+
+void ParameterForm::markInvalid(const QString& message) {
+    // The experiments' sentences start with the parameter's key ("increment must be ...").
+    for (const auto& [key, w] : fields_) {
+        const bool bad = !message.isEmpty() &&
+                         (message.startsWith(key + QLatin1Char(' ')) ||
+                          message.startsWith(key + QLatin1Char(':')) ||
+                          message.startsWith(QLatin1Char('\'') + key + QLatin1Char('\'')));
+        w->setStyleSheet(bad ? QStringLiteral("background:#fde7e7;") : QString());
+    }
+}
+
+void ParameterForm::setFieldsEnabled(bool enabled) {
+    for (const auto& [key, w] : fields_)
+        w->setEnabled(enabled);
+}
+
+}  // namespace piezo::ui

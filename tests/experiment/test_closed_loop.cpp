@@ -241,8 +241,8 @@ TEST(PiezoctlRun, ClosedLoopWithAModelFileStoresATrial) {
     const std::vector<std::pair<QStringList, QString>> cases{
         {{"--kp", "-1"}, "kp"},
         {{"--setpoint", "30000"}, "beyond the stroke"},
-        {{"--reference", "square"}, "--reference"},
-        {{"--model", dir.filePath("missing.json")}, "--model"},
+        {{"--reference", "square"}, "reference must be step, triangle or sine"},
+        {{"--model", dir.filePath("missing.json")}, "model: cannot read"},
     };
     for (const auto& [args, needle] : cases) {
         QProcess bad;
@@ -283,7 +283,7 @@ TEST(PiezoctlRun, VerifyInvertsTheSessionsLastSweep) {
     EXPECT_LT(num(r, "max_error_percent_of_range"), 0.1);
     // Given on the line, the operator's line wins over the session's sweep.
     r = run(verify + QStringList{"--slope", "1.3", "--intercept", "-2634.6"}, &err);
-    EXPECT_TRUE(err.contains("--slope/--intercept")) << err.toStdString();
+    EXPECT_TRUE(err.contains("verify inverts slope/intercept")) << err.toStdString();
     EXPECT_GT(num(r, "max_error_percent_of_range"), 10.0);
     store::SessionStore store;
     ASSERT_TRUE(store.open(db));

@@ -142,7 +142,7 @@ void MainWindow::buildUi() {
     cl->setContentsMargins(4, 4, 4, 4);
     steps_ = new QListWidget;
     steps_->setObjectName(QStringLiteral("stepList"));
-    steps_->setMaximumWidth(150);
+    steps_->setMaximumWidth(115);
     steps_->setToolTip(tr("The operator's day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+8)"));
     pages_ = new QStackedWidget;
     cl->addWidget(steps_);

@@ -120,6 +120,7 @@ void DeviceClient::send(const QString& command, bool isWrite, Callback done, int
     // SYST:ERR:ALL? drains the queue: the write's own errors are the negative entries;
     // positive ones are device events (watchdog, emergency stop) that happened meanwhile.
     const QString line = isWrite ? command + QStringLiteral(";:SYST:ERR:ALL?") : command;
+    Q_EMIT sent(command, isWrite);
     const qint64 now = clock_.elapsed();
     lastSendMs_ = now;
     pending_.push_back({command, isWrite, std::move(done), now + timeoutMs, now});

@@ -73,6 +73,8 @@ Q_SIGNALS:
     void stateChanged(piezo::device::DeviceClient::State state);
     /// A problem worth showing the operator (non-modal): refused command, lost link...
     void message(const QString& text);
+    /// Every command as it goes out on the link (for tests and a traffic view).
+    void sent(const QString& command, bool isWrite);
 
 private:
     struct Pending {

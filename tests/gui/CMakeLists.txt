@@ -1,1 +1,2 @@
-piezo_add_test(test_gui GUI SOURCES test_main_window.cpp)
+piezo_add_test(test_gui GUI SOURCES test_main_window.cpp LIBS piezocore Qt6::Test)
+piezo_add_test(test_workspace GUI SOURCES test_workspace.cpp LIBS piezocore Qt6::Test)

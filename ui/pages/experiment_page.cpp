@@ -96,8 +96,8 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     status_->setObjectName(QStringLiteral("runStatus"));
     status_->setWordWrap(true);
     leftLayout->addWidget(status_);
-    left->setMinimumWidth(330);
-    left->setMaximumWidth(420);
+    left->setMinimumWidth(300);
+    left->setMaximumWidth(380);
 
     // Right: the run as it goes, then its result.
     auto* right = new QSplitter(Qt::Vertical);

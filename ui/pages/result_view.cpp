@@ -136,6 +136,7 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     split->addWidget(side);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
+    side->setMinimumWidth(260);
     for (QwtPlot* p : {main_, second_})
         p->setMinimumSize(220, 160);
     layout->addWidget(split, 1);
@@ -207,11 +208,12 @@ void ResultView::showInit(const QJsonObject& r, const std::vector<store::SampleR
                                    : QString())
                           .arg(r[QLatin1String("samples")].toInt())
                           .arg(fmt(r[QLatin1String("duration_s")], 2, tr("s"))));
-    resetPlot(main_, tr("device time [s]"), tr("displacement [nm]"), tr("s"), tr("nm"));
+    resetPlot(main_, tr("time from the start [s]"), tr("displacement [nm]"), tr("s"), tr("nm"));
     QVector<QPointF> pts;
+    const double t0 = samples.empty() ? 0 : samples.front().t;
     for (const auto& s : samples)
         if (s.positionNm)
-            pts << QPointF(s.t, *s.positionNm);
+            pts << QPointF(s.t - t0, *s.positionNm);
     setCurvePoints(dots(main_, tr("readings"), colors::measured), pts);
     if (r[QLatin1String("zero_nm")].isDouble())
         hline(main_, r[QLatin1String("zero_nm")].toDouble(), colors::predicted);
@@ -385,22 +387,24 @@ void ResultView::showClosedLoop(const QJsonObject& r, const std::vector<store::S
         pred->setPen(colors::predicted, 1.4, Qt::DashLine);
         setCurvePoints(pred, series(cl->predicted(), cl->predicted().y));
     } else {
-        resetPlot(main_, tr("device time [s]"), tr("displacement [nm]"), tr("s"), tr("nm"));
+        resetPlot(main_, tr("time from the start [s]"), tr("displacement [nm]"), tr("s"), tr("nm"));
         QVector<QPointF> y, sp;
+        const double t0 = samples.empty() ? 0 : samples.front().t;
         for (const auto& s : samples) {
             if (s.positionNm)
-                y << QPointF(s.t, *s.positionNm);
+                y << QPointF(s.t - t0, *s.positionNm);
             if (s.setpointNm)
-                sp << QPointF(s.t, *s.setpointNm);
+                sp << QPointF(s.t - t0, *s.setpointNm);
         }
         setCurvePoints(addCurve(main_, tr("setpoint"), colors::reference, 1.0), sp);
         setCurvePoints(addCurve(main_, tr("measured"), colors::measured, 1.6), y);
     }
-    resetPlot(second_, tr("device time [s]"), tr("output [V]"), tr("s"), tr("V"));
+    resetPlot(second_, tr("time from the start [s]"), tr("output [V]"), tr("s"), tr("V"));
     QVector<QPointF> u;
+    const double tu = samples.empty() ? 0 : samples.front().t;
     for (const auto& s : samples)
         if (s.volts)
-            u << QPointF(s.t, *s.volts);
+            u << QPointF(s.t - tu, *s.volts);
     setCurvePoints(addCurve(second_, tr("output"), colors::voltage, 1.2), u);
 }
 
@@ -413,11 +417,12 @@ void ResultView::showIdentify(const QJsonObject& r, const std::vector<store::Sam
     } else {
         summary_->setText(tr("The stored table cannot be read: %1").arg(QString::fromStdString(why)));
     }
-    resetPlot(main_, tr("device time [s]"), tr("sensor [counts]"), tr("s"), tr("counts"));
+    resetPlot(main_, tr("time from the start [s]"), tr("sensor [counts]"), tr("s"), tr("counts"));
     QVector<QPointF> y;
+    const double t0 = samples.empty() ? 0 : samples.front().t;
     for (const auto& s : samples)
         if (s.counts)
-            y << QPointF(s.t, *s.counts);
+            y << QPointF(s.t - t0, *s.counts);
     setCurvePoints(addCurve(main_, tr("recorded"), colors::measured), y);
     second_->setVisible(false);
 }

@@ -80,8 +80,9 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     details->addWidget(result_);
     details->setStretchFactor(1, 3);
     split->addWidget(details);
-    split->setStretchFactor(0, 1);
+    split->setStretchFactor(0, 2);
     split->setStretchFactor(1, 3);
+    table_->setMinimumHeight(140);
     layout->addWidget(split, 1);
 
     connect(kindFilter_, &QComboBox::currentIndexChanged, this,

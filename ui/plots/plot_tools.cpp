@@ -68,6 +68,11 @@ void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, cons
         plot->axisScaleDraw(axis)->setMinimumExtent(
             plot->fontMetrics().horizontalAdvance(QStringLiteral("-000000")));
     }
+    // Few, readable ticks: the plots are often narrow.
+    plot->setAxisMaxMajor(QwtAxis::XBottom, 5);
+    plot->setAxisMaxMinor(QwtAxis::XBottom, 4);
+    plot->setAxisMaxMajor(QwtAxis::YLeft, 6);
+    plot->setAxisMaxMajor(QwtAxis::YRight, 6);
     setAxisTitle(plot, QwtAxis::XBottom, xTitle);
     setAxisTitle(plot, QwtAxis::YLeft, yTitle);
     auto* grid = new QwtPlotGrid;

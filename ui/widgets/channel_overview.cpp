@@ -18,7 +18,7 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     layout->setContentsMargins(2, 2, 2, 2);
     table_ = new QTableWidget(session::AppSession::kChannels, Cols);
     table_->setObjectName(QStringLiteral("channelTable"));
-    table_->setHorizontalHeaderLabels({tr("Channel"), tr("nm"), tr("V"), tr("Mode"), tr("Seq")});
+    table_->setHorizontalHeaderLabels({tr("Ch"), tr("nm"), tr("V"), tr("Loop"), tr("Seq")});
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -44,7 +44,7 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     layout->addWidget(table_);
     // Wide enough for every column without a scroll bar; tall enough for all 12 rows.
     table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    table_->setMinimumWidth(fm.horizontalAdvance(QStringLiteral(" 12  M4 Z   -00000.0  150.00  closed  ○ ")) + 30);
+    table_->setMinimumWidth(fm.horizontalAdvance(QStringLiteral(" 12  M4 Z  -00000.0  150.00  closed ○ ")) + 30);
     table_->setMinimumHeight(6 * (fm.height() + 6));
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) {
         if (row >= 0)

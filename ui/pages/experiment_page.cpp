@@ -108,9 +108,9 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     setupPlot(runPlot_, tr("device time [s]"), tr("displacement [nm]"), tr("s"), tr("nm"));
     runPlot_->enableAxis(QwtAxis::YRight, true);
     setAxisTitle(runPlot_, QwtAxis::YRight, tr("output [V]"));
-    auto* pos = new TraceItem(tr("displacement"), runPosition_, QPen(colors::measured, 1.5));
+    auto* pos = new TraceItem(tr("displacement"), runPosition_, QPen(colors::measured, 1.0));
     pos->attach(runPlot_);
-    auto* volts = new TraceItem(tr("output"), runVolts_, QPen(colors::voltage, 1.2));
+    auto* volts = new TraceItem(tr("output"), runVolts_, QPen(colors::voltage, 1.0));
     volts->setYAxis(QwtAxis::YRight);
     volts->attach(runPlot_);
     runPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);

@@ -129,10 +129,10 @@ LiveView::Traces& LiveView::traces(int channel) {
         slot = std::make_unique<Traces>();
         const QColor c = channel == session_.channel() ? colors::measured : colors::series(channel + 1);
         slot->positionItem = new TraceItem(tr("%1 displacement").arg(session::channelName(channel)),
-                                           slot->position, QPen(c, 1.6));
+                                           slot->position, QPen(c, 1.0));
         slot->positionItem->attach(plot_);
         slot->voltsItem = new TraceItem(tr("%1 output").arg(session::channelName(channel)), slot->volts,
-                                        QPen(colors::voltage, 1.2));
+                                        QPen(colors::voltage, 1.0));
         slot->voltsItem->setYAxis(QwtAxis::YRight);
         slot->voltsItem->attach(plot_);
     }

@@ -1,7 +1,8 @@
 #pragma once
 // A Qwt plot item that draws a data::MinMaxTrace: one min/max column per pixel at most,
 // so its cost follows the canvas width, not the number of points; segments (restarts,
-// gaps) are never joined.
+// gaps) are never joined. Use a 1-pixel pen: wider pens go through Qt's stroker, which
+// costs ten times as much per frame (bench_live_view: 1.4 ms against 16 ms for six traces).
 #include "data/minmax_trace.h"
 
 #include <QPen>

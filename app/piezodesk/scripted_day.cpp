@@ -6,6 +6,7 @@
 
 #include <QLineEdit>
 #include <QPushButton>
+#include <QElapsedTimer>
 #include <QTimer>
 
 namespace piezodesk {
@@ -16,6 +17,7 @@ std::vector<Stage> quickDay() {
         {QStringLiteral("sweep"),
          {{QStringLiteral("increment"), QStringLiteral("15")}, {QStringLiteral("dwell"), QStringLiteral("400")}}},
         {QStringLiteral("step"), {{QStringLiteral("to"), QStringLiteral("60")}, {QStringLiteral("max-duration"), QStringLiteral("600")}}},
+        {QStringLiteral("identify"), {{QStringLiteral("to"), QStringLiteral("60")}}},
         {QStringLiteral("verify"), {{QStringLiteral("settle"), QStringLiteral("400")}}},
         {QStringLiteral("closed-loop"), {{QStringLiteral("duration"), QStringLiteral("700")}}},
     };
@@ -47,8 +49,28 @@ void ScriptedDay::next() {
     for (const auto& [key, value] : stage.fields)
         if (auto* edit = qobject_cast<QLineEdit*>(page->form()->field(key)))
             edit->setText(value);
-    if (!page->startButton()->isEnabled())
-        return Q_EMIT done(false, QStringLiteral("%1: Start is disabled: %2").arg(stage.page, page->validationMessage()));
+    // Start may be disabled for a moment after the previous run (the window takes the
+    // control lock back); wait for it, up to 5 s.
+    auto* wait = new QTimer(this);
+    auto* waited = new QElapsedTimer;
+    waited->start();
+    wait->start(50);
+    connect(wait, &QTimer::timeout, this, [this, page, wait, waited, stage] {
+        if (!page->startButton()->isEnabled() && waited->elapsed() < 5000)
+            return;
+        wait->deleteLater();
+        delete waited;
+        if (!page->startButton()->isEnabled())
+            return Q_EMIT done(false, QStringLiteral("%1: Start is disabled: %2")
+                                          .arg(stage.page, page->validationMessage().isEmpty()
+                                                               ? page->startButton()->toolTip()
+                                                               : page->validationMessage()));
+        click(page);
+    });
+}
+
+void ScriptedDay::click(piezo::ui::ExperimentPage* page) {
+    const Stage& stage = stages_[index_];
     page->startButton()->click();
     auto* e = page->experiment();
     if (!e || e->status() != piezo::experiment::Status::Running)

@@ -10,8 +10,9 @@
 #include <vector>
 
 namespace piezo::ui {
+class ExperimentPage;
 class MainWindow;
-}
+}  // namespace piezo::ui
 
 namespace piezodesk {
 
@@ -21,7 +22,8 @@ struct Stage {
 };
 
 /// The paper's procedures with settings that finish in seconds on the embedded controller
-/// at high speed: a coarse sweep, a step to 60 V, verify, a closed-loop step.
+/// at high speed: a coarse sweep, a step to 60 V, an identification run, verify, a
+/// closed-loop step.
 std::vector<Stage> quickDay();
 
 class ScriptedDay : public QObject {
@@ -37,6 +39,7 @@ Q_SIGNALS:
 
 private:
     void next();
+    void click(piezo::ui::ExperimentPage* page);
     piezo::ui::MainWindow& window_;
     std::vector<Stage> stages_;
     std::size_t index_ = 0;

@@ -42,19 +42,21 @@ void InitExperiment::begin() {
     // The recorder samples on device ticks, so "every 50 ms" holds at any simulation
     // speed and over any link latency, which host-side polling could not promise.
     const int decimation = std::max(1, static_cast<int>(std::lround(p_.periodS * servoRateHz_)));
-    device_.deviceTick(value<quint64>(tr("reading the device time"),
-          [this, decimation](quint64 from) {
-              startRecorder(decimation, from, [this](const std::vector<device::Record>& batch) {
-                  for (const auto& r : batch)
-                      if (static_cast<int>(data_.size()) < p_.samples)
-                          data_.push_back(r);
-                  reportProgress(
-                      static_cast<double>(data_.size()) / p_.samples,
-                      tr("initialization: %1/%2 samples").arg(data_.size()).arg(p_.samples));
-                  if (static_cast<int>(data_.size()) >= p_.samples)
-                      finish();
-              });
-          }));
+    // The decimation first, then the tick: every record from that tick on is at this
+    // period (the recorder's decimation is shared; a live view may have set another).
+    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation] {
+        device_.deviceTick(value<quint64>(tr("reading the device time"), [this, decimation](quint64 from) {
+            startRecorder(decimation, from, [this](const std::vector<device::Record>& batch) {
+                for (const auto& r : batch)
+                    if (static_cast<int>(data_.size()) < p_.samples)
+                        data_.push_back(r);
+                reportProgress(static_cast<double>(data_.size()) / p_.samples,
+                               tr("initialization: %1/%2 samples").arg(data_.size()).arg(p_.samples));
+                if (static_cast<int>(data_.size()) >= p_.samples)
+                    finish();
+            });
+        }));
+    }));
 }
 
 void InitExperiment::finish() {

@@ -266,10 +266,13 @@ void VerifyExperiment::begin() {
     measured_.clear();
     index_ = 0;
     const int decimation = std::max(1, static_cast<int>(std::lround(0.05 * servoRateHz_)));
-    device_.deviceTick(value<quint64>(tr("reading the device time"), [this, decimation](quint64 from) {
-        startRecorder(decimation, from,
-                      [this](const std::vector<device::Record>& b) { onRecords(b); });
-        applyNext();
+    // The decimation first, then the tick (see InitExperiment::begin).
+    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation] {
+        device_.deviceTick(value<quint64>(tr("reading the device time"), [this, decimation](quint64 from) {
+            startRecorder(decimation, from,
+                          [this](const std::vector<device::Record>& b) { onRecords(b); });
+            applyNext();
+        }));
     }));
 }
 

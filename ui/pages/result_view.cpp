@@ -8,6 +8,7 @@
 #include <QHeaderView>
 #include <QJsonArray>
 #include <QLabel>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -114,7 +115,14 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     summary_->setWordWrap(true);
     summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     summary_->setTextFormat(Qt::RichText);
-    layout->addWidget(summary_);
+    summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    // A long summary (TABLE I) scrolls instead of pushing the figures away.
+    summaryScroll_ = new QScrollArea;
+    summaryScroll_->setWidget(summary_);
+    summaryScroll_->setWidgetResizable(true);
+    summaryScroll_->setFrameShape(QFrame::NoFrame);
+    summaryScroll_->setMaximumHeight(240);
+    layout->addWidget(summaryScroll_);
     // The main figure on the left; the secondary figure and the table of figures on the
     // right, so the panel fits a 1280 x 800 window beside the run plot.
     auto* split = new QSplitter(Qt::Horizontal);
@@ -156,6 +164,7 @@ void ResultView::resetPlot(QwtPlot* plot, const QString& x, const QString& y, co
 }
 
 void ResultView::clear(const QString& message) {
+    summaryScroll_->setMinimumHeight(summary_->fontMetrics().height() * 3);
     summary_->setText(message.isEmpty() ? tr("No result yet.") : message);
     resetPlot(main_, {}, {}, {}, {});
     resetPlot(second_, {}, {}, {}, {});
@@ -414,6 +423,7 @@ void ResultView::showIdentify(const QJsonObject& r, const std::vector<store::Sam
     if (table) {
         QString text = QString::fromStdString(ident::tableToText(*table)).toHtmlEscaped();
         summary_->setText(QStringLiteral("<pre style='font-size:small'>%1</pre>").arg(text));
+        summaryScroll_->setMinimumHeight(220);  // the table is the result here
     } else {
         summary_->setText(tr("The stored table cannot be read: %1").arg(QString::fromStdString(why)));
     }

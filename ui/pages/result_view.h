@@ -18,6 +18,7 @@
 #include <vector>
 
 class QLabel;
+class QScrollArea;
 class QTableWidget;
 class QwtPlot;
 
@@ -55,6 +56,7 @@ private:
                    const QString& yu);
 
     QLabel* summary_ = nullptr;
+    QScrollArea* summaryScroll_ = nullptr;
     QwtPlot* main_ = nullptr;
     QwtPlot* second_ = nullptr;
     QTableWidget* table_ = nullptr;

@@ -23,8 +23,8 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setStretchLastSection(true);
     const QFontMetrics fm(table_->font());
     table_->verticalHeader()->setDefaultSectionSize(fm.height() + 6);
     for (int r = 0; r < session::AppSession::kChannels; ++r) {

@@ -17,6 +17,7 @@ struct Sample {
     /// Trace segment: a restart of the controller or a gap in the record starts a new
     /// one, and plots never draw a line across segments.
     std::uint32_t segment = 0;
+    double counts = 0;  ///< the raw sensor reading the displacement was computed from
 };
 
 class SampleBuffer {

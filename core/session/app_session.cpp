@@ -247,7 +247,7 @@ void AppSession::append(int channel, const std::vector<device::Record>& batch) {
             if (buf.end() > 0)
                 ++segment_[i];
         }
-        buf.append({r.t, r.volts, r.positionNm, segment_[i]});
+        buf.append({r.t, r.volts, r.positionNm, segment_[i], static_cast<double>(r.counts)});
         lastT_[i] = r.t;
     }
     Q_EMIT samplesArrived(channel);

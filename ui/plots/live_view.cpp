@@ -47,6 +47,14 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
             historyCombo_->addItem(tr(label), s);
         historyCombo_->setCurrentIndex(3);
         tools->addWidget(historyCombo_);
+        tools->addWidget(new QLabel(tr("Left axis")));
+        unitCombo_ = new QComboBox;
+        unitCombo_->setObjectName(QStringLiteral("liveUnit"));
+        unitCombo_->addItem(tr("displacement [nm]"));
+        unitCombo_->addItem(tr("sensor [counts]"));
+        tools->addWidget(unitCombo_);
+        connect(unitCombo_, &QComboBox::currentIndexChanged, this,
+                [this](int i) { setShowCounts(i == 1); });
         readout_ = new QLabel;
         readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
         tools->addStretch(1);
@@ -123,6 +131,23 @@ void LiveView::setPaused(bool paused) {
     }
 }
 
+void LiveView::setShowCounts(bool counts) {
+    if (counts == showCounts_)
+        return;
+    showCounts_ = counts;
+    if (unitCombo_ && unitCombo_->currentIndex() != (counts ? 1 : 0))
+        unitCombo_->setCurrentIndex(counts ? 1 : 0);
+    setAxisTitle(plot_, QwtAxis::YLeft, counts ? tr("sensor [counts]") : tr("displacement [nm]"));
+    // Read the history again in the other unit.
+    for (auto& [ch, t] : traces_) {
+        t->position.clear();
+        t->volts.clear();
+        t->next = 0;
+    }
+    yLo_ = yHi_ = 0;
+    dirty_ = true;
+}
+
 LiveView::Traces& LiveView::traces(int channel) {
     auto& slot = traces_[channel];
     if (!slot) {
@@ -179,7 +204,7 @@ void LiveView::pull(int channel) {
     }
     tr.next = buffer.copySince(tr.next, fresh);
     for (const auto& s : fresh) {
-        tr.position.append(s.t, s.positionNm, s.segment);
+        tr.position.append(s.t, showCounts_ ? s.counts : s.positionNm, s.segment);
         tr.volts.append(s.t, s.volts, s.segment);
     }
     // Keep what the longest history shows, plus a margin.
@@ -208,7 +233,7 @@ void LiveView::repaint() {
     if (now >= 0 && it != traces_.end() && !it->second->position.empty() && latencyMs_.size() < 100000)
         latencyMs_.push_back(static_cast<float>(1000.0 * (now - it->second->position.lastTime())));
     if (readout_ && it != traces_.end() && !it->second->position.empty())
-        readout_->setText(tr("%1 nm   %2 V   t = %3 s")
+        readout_->setText((showCounts_ ? tr("%1 counts   %2 V   t = %3 s") : tr("%1 nm   %2 V   t = %3 s"))
                               .arg(it->second->position.point(it->second->position.size() - 1).y, 0, 'f', 1)
                               .arg(it->second->volts.point(it->second->volts.size() - 1).y, 0, 'f', 3)
                               .arg(it->second->position.lastTime(), 0, 'f', 2));

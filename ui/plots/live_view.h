@@ -39,6 +39,9 @@ public:
     void setHistorySeconds(double s);
     double historySeconds() const { return historyS_; }
     void setPaused(bool paused);
+    /// The left axis in sensor counts instead of nm.
+    void setShowCounts(bool counts);
+    bool showCounts() const { return showCounts_; }
     bool paused() const { return paused_; }
     QwtPlot* plot() const { return plot_; }
 
@@ -51,7 +54,8 @@ public:
     };
     Figures figures() const;
     void resetFigures();
-    /// Newest displacement of a channel in the view (NaN when none).
+    /// Newest value of a channel on the left axis (nm, or counts with setShowCounts), NaN
+    /// when none.
     double latestPositionNm(int channel) const;
     double latestVolts(int channel) const;
     std::size_t pointCount(int channel) const;
@@ -78,6 +82,8 @@ private:
     double historyS_ = 120.0;
     bool paused_ = false;
     bool compact_ = false;
+    bool showCounts_ = false;
+    QComboBox* unitCombo_ = nullptr;
     bool dirty_ = false;
     double yLo_ = 0, yHi_ = 0;
     QTimer frameTimer_;

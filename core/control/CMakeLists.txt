@@ -8,8 +8,7 @@ target_sources(piezo_control PRIVATE
     pid.cpp
     prandtl_ishlinskii.h
     prandtl_ishlinskii.cpp
-    polynomial.h
-    polynomial.cpp
+    # polynomial.{h,cpp} are built in piezo_ident (core/ident/CMakeLists.txt), which uses them
     loop_analysis.h
     loop_analysis.cpp
     closed_loop.h

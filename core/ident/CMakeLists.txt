@@ -8,6 +8,13 @@ target_sources(piezo_ident PRIVATE
     transfer_function.cpp
     estimator.h
     estimator.cpp
+    estimation_detail.h
+    ct_filters.cpp
+    srivc.cpp
+    output_error.cpp
+    starts.cpp
+    residuals.h
+    residuals.cpp
     model_table.h
     model_table.cpp
     static_fit.h
@@ -18,6 +25,10 @@ target_sources(piezo_ident PRIVATE
     record_csv.cpp
     lti.h
     lti.cpp
+    # One polynomial helper for ident and control: core/control/polynomial.cpp only needs
+    # ident's roots, so it is built here, below both.
+    ${PROJECT_SOURCE_DIR}/core/control/polynomial.h
+    ${PROJECT_SOURCE_DIR}/core/control/polynomial.cpp
     # The CSV reader lives in core/data (identification is its first user); it is built
     # here so that piezo_ident's tests and piezoctl need nothing else.
     ${PROJECT_SOURCE_DIR}/core/data/csv.h

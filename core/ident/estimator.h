@@ -2,6 +2,7 @@
 // Output-error identification of continuous-time transfer functions with delay from
 // sampled data: SVF least squares -> SRIVC -> Levenberg-Marquardt on the exact ZOH
 // simulation error. See docs/identification.md for the method and its figures.
+#include "ident/residuals.h"
 #include "ident/transfer_function.h"
 
 #include <Eigen/Core>
@@ -42,6 +43,20 @@ enum class OffsetMode {
     PreStepWindow,  // the mean of y before the input first moves, held fixed
 };
 
+// What the model assumes about the system before the first sample.
+enum class InitialCondition {
+    Zero,      // at rest with u = 0: the input is switched on at sample 0
+    Steady,    // at rest in steady state for u[0] (the input held at u[0] before)
+    Estimate,  // the input held at u[0] before, the initial state free (extra parameters)
+    Auto,      // whichever of the three gives the better information criterion
+};
+const char* initialConditionName(InitialCondition c);  // "zero", "steady", "estimate", "auto"
+std::optional<InitialCondition> parseInitialCondition(const std::string& text);
+
+// The information criterion a table is ranked by besides the fit (and by which `Auto`
+// chooses the initial condition).
+enum class Criterion { Aic, Aicc, Bic, Fpe };
+
 // Thrown by the estimators when EstimationOptions::cancel becomes true.
 class Cancelled : public std::runtime_error {
 public:
@@ -56,6 +71,15 @@ struct EstimationOptions {
     int srivcIterations = 15;
     double maxDelaySeconds = -1.0;  // < 0: a tenth of the record
     const std::atomic<bool>* cancel = nullptr;
+    InitialCondition initial = InitialCondition::Auto;
+    // Starting points of the output-error search (>= 1): the SVF -> SRIVC start plus SRIVC
+    // at other filter bandwidths, reduced-order and spectral pole placements.
+    int starts = 8;
+    int threads = 1;  // threads refining the starts of one structure
+    Criterion criterion = Criterion::Aicc;
+    // Keep an unstable fit when it is the best one. Otherwise an unstable optimum is
+    // replaced by the best stable fit (the search then rejects unstable steps).
+    bool allowUnstable = false;
 };
 
 // Figures of merit of a model on one data set, all on the simulated output.
@@ -70,7 +94,12 @@ struct FitFigures {
     double bic = 0.0;         // N ln(mse) + d ln(N) + N (ln(2 pi) + 1)
 };
 
-// An identified model: y = offset + G(s) (u - inputRest), at rest at the start.
+// AIC, AICc, BIC and FPE of f from its samples, parameters and mse (the one place of
+// these formulas).
+void setInformationCriteria(FitFigures* f);
+
+// An identified model: y = offset + G(s) (u - inputRest) (+ the free response of
+// initialState when it was estimated).
 struct IdentifiedModel {
     Structure structure;
     TransferFunction model;  // physical units of u and y, time in seconds
@@ -86,10 +115,20 @@ struct IdentifiedModel {
     double wallMs = 0.0;
     bool stable = false;
     bool minimumPhase = false;
+    InitialCondition initial = InitialCondition::Steady;  // the one used (never Auto)
+    // With initial == Estimate: (w, w', ..., w^(n-1)) of w = (u - inputRest)/A(s) at
+    // t = delay, time in seconds (see initialResponse in lti.h).
+    std::vector<double> initialState;
+    int starts = 1;            // starting points tried
+    int startsConverged = 0;   // of which the refinement converged
+    int startsAtBest = 0;      // of which ended within 0.1% of the best cost
+    ResidualAnalysis residuals;  // on the estimation record
 
     // Steady state y = dcGain u + intercept (eq. 2's form); NaN without a finite DC gain.
     double staticIntercept() const;
-    // Simulated output for u, at rest at u[0] with the output offset it had at inputRest.
+    // Simulated output for u under the model's initial condition: Zero from rest at u = 0,
+    // Steady at rest at u[0], Estimate as Steady plus the free response of initialState
+    // (which belongs to the estimation record).
     Eigen::VectorXd simulate(const Eigen::VectorXd& u, double ts) const;
 };
 
@@ -101,13 +140,20 @@ FitFigures computeFigures(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat,
 IdentifiedModel estimate(const IdentData& data, const Structure& structure,
                          const EstimationOptions& options = {});
 
+// The output-error refinement alone from a given model (its den and delay; the numerator,
+// offset and initial state are re-projected), under options.initial (Auto as in
+// estimate). One start: what estimate's multi-start search is measured against.
+IdentifiedModel refine(const IdentData& data, const Structure& structure,
+                       const TransferFunction& start, const EstimationOptions& options = {});
+
 // Where the output level of a validation record comes from.
 enum class ValidationOffset {
     Refit,  // one least-squares offset on the validation data (drift between tests)
     Model,  // the model's own static map y = dcGain u + intercept
 };
-// Scores a model on another record (at rest at that record's u[0]); the record may have
-// another sample time. yhat, when given, receives the simulated output.
+// Scores a model on another record under the model's initial condition (at rest at that
+// record's u[0] for Steady, at rest at 0 for Zero, a least-squares initial state for
+// Estimate); the record may have another sample time. yhat, when given, receives the simulated output.
 FitFigures validate(const IdentifiedModel& model, const IdentData& data,
                     ValidationOffset mode = ValidationOffset::Refit,
                     Eigen::VectorXd* yhat = nullptr);

@@ -1,5 +1,7 @@
 #include "ident/lti.h"
 
+#include "ident/estimation_detail.h"
+
 #include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -189,6 +191,44 @@ TransferFunction d2c(const DiscreteTransferFunction& h) {
     g.num.assign(full.begin() + static_cast<long>(first), full.end());
     g.delay = delay * h.ts;
     return g;
+}
+
+Eigen::VectorXd initialResponse(const TransferFunction& g, const std::vector<double>& state,
+                                double ts, int n) {
+    const int np = g.poles();
+    if (np < 1 || g.den.empty() || !(ts > 0.0) || n < 0)
+        throw std::invalid_argument("initialResponse: needs a model with poles and ts > 0");
+    if (static_cast<int>(state.size()) != np)
+        throw std::invalid_argument("initialResponse: the state has " +
+                                    std::to_string(state.size()) + " entries, the model " +
+                                    std::to_string(np) + " poles");
+    // In the time unit where A's roots have unit geometric-mean magnitude (conditioning).
+    std::vector<double> den = g.den;
+    for (double& c : den)
+        c /= g.den[0];
+    std::vector<double> num = g.num;
+    for (double& c : num)
+        c /= g.den[0];
+    const double t = detail::timeUnitOf(den);
+    std::vector<double> an, bn;
+    detail::scaleTime(den, num, t, &an, &bn);
+    const Eigen::MatrixXd ac = detail::companionMatrix(an);
+    Eigen::VectorXd x(np);
+    for (int j = 0; j < np; ++j)  // companion order holds s^j w at index np-1-j
+        x(np - 1 - j) = state[sz(j)] * std::pow(t, j - np);
+    x = Eigen::MatrixXd(-ac * (g.delay / t)).exp() * x;
+    const Eigen::MatrixXd phi = Eigen::MatrixXd(ac * (ts / t)).exp();
+    Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(np);
+    const int m = static_cast<int>(bn.size()) - 1;
+    for (int idx = 0; idx <= m; ++idx)
+        if (np - 1 - (m - idx) >= 0)
+            c(np - 1 - (m - idx)) = bn[sz(idx)];
+    Eigen::VectorXd y(n);
+    for (int k = 0; k < n; ++k) {
+        y(k) = c * x;
+        x = phi * x;
+    }
+    return y;
 }
 
 }  // namespace piezo::ident

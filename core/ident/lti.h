@@ -14,6 +14,13 @@ Eigen::VectorXd stepResponse(const TransferFunction& g, double ts, int n);
 // The impulse response g(t) sampled at t = k ts (zero before the delay).
 Eigen::VectorXd impulseResponse(const TransferFunction& g, double ts, int n);
 
+// The free response y(k ts), k = 0..n-1, of g from an initial state: state = (w, w', ...,
+// w^(np-1)) of w = u/A(s) at t = g.delay (the instant the input reaches the dynamics),
+// time in seconds, so y = B(s) w with the input held at zero. Before t = delay the
+// response is the same solution of A(s) w = 0 continued backwards.
+Eigen::VectorXd initialResponse(const TransferFunction& g, const std::vector<double>& state,
+                                double ts, int n);
+
 // One frequency of a Bode plot.
 struct BodePoint {
     double omega = 0.0;        // rad/s

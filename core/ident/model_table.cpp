@@ -226,6 +226,15 @@ ModelTable identifyTable(const IdentData& data, const std::vector<Structure>& st
         return s.parameterCount() + (s.delay ? 4 : 0);
     };
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
+    // The table's criterion also chooses the initial condition under Auto; threads left
+    // over when there are fewer structures than threads refine the starts of each one.
+    int threads = options.threads > 0 ? options.threads
+                                      : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::max(threads, 1);
+    EstimationOptions estimation = options.estimation;
+    estimation.criterion = options.criterion;
+    if (estimation.threads <= 1)
+        estimation.threads = std::max(1, threads / std::max(1, total));
     std::atomic<int> next{0};
     std::atomic<bool> cancelled{false};
     std::mutex progressMutex;
@@ -239,7 +248,7 @@ ModelTable identifyTable(const IdentData& data, const std::vector<Structure>& st
             const int i = order[static_cast<std::size_t>(slot)];
             try {
                 results[static_cast<std::size_t>(i)] =
-                    estimate(data, structures[static_cast<std::size_t>(i)], options.estimation);
+                    estimate(data, structures[static_cast<std::size_t>(i)], estimation);
             } catch (const Cancelled&) {
                 cancelled = true;
                 return;
@@ -256,8 +265,6 @@ ModelTable identifyTable(const IdentData& data, const std::vector<Structure>& st
                 options.progress(done, total, structures[static_cast<std::size_t>(i)]);
         }
     };
-    int threads = options.threads > 0 ? options.threads
-                                      : static_cast<int>(std::thread::hardware_concurrency());
     threads = std::clamp(threads, 1, std::max(1, total));
     std::vector<std::thread> pool;
     for (int i = 1; i < threads; ++i)

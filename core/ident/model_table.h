@@ -19,8 +19,6 @@ std::vector<Structure> allStructures(int maxPoles = 4);
 // std::nullopt and one sentence in *error for bad text.
 std::optional<std::vector<Structure>> parseStructures(const std::string& text, std::string* error);
 
-// The information criterion a table is ranked by besides the fit.
-enum class Criterion { Aic, Aicc, Bic, Fpe };
 const char* criterionName(Criterion c);
 double criterionValue(const FitFigures& f, Criterion c);
 

@@ -50,6 +50,51 @@ std::string joinSpace(const std::vector<double>& v) {
 
 }  // namespace
 
+QJsonObject residualsToJson(const ResidualAnalysis& r) {
+    QJsonObject o;
+    QJsonArray lags;
+    for (int k = 0; k <= r.maxLag; ++k)
+        lags.append(k);
+    o.insert(QStringLiteral("lags"), lags);
+    o.insert(QStringLiteral("autocorrelation"), numbers(r.autocorrelation));
+    o.insert(QStringLiteral("cross_correlation"), numbers(r.crossCorrelation));
+    o.insert(QStringLiteral("auto_bound"), r.autoBound);
+    o.insert(QStringLiteral("cross_bound"), r.crossBound);
+    o.insert(QStringLiteral("auto_outside"), r.autoOutside);
+    o.insert(QStringLiteral("cross_outside"), r.crossOutside);
+    o.insert(QStringLiteral("white"), r.white);
+    o.insert(QStringLiteral("white_statistic"), r.whiteStatistic);
+    o.insert(QStringLiteral("white_limit"), r.whiteLimit);
+    o.insert(QStringLiteral("independent"), r.independent);
+    o.insert(QStringLiteral("independence_statistic"), r.independenceStatistic);
+    o.insert(QStringLiteral("independence_limit"), r.independenceLimit);
+    o.insert(QStringLiteral("independence_dof"), r.independenceDof);
+    return o;
+}
+
+ResidualAnalysis residualsFromJson(const QJsonObject& o) {
+    ResidualAnalysis r;
+    for (const auto& v : o.value(QStringLiteral("autocorrelation")).toArray())
+        r.autocorrelation.push_back(v.toDouble());
+    for (const auto& v : o.value(QStringLiteral("cross_correlation")).toArray())
+        r.crossCorrelation.push_back(v.toDouble());
+    if (r.autocorrelation.empty() || r.crossCorrelation.size() != r.autocorrelation.size())
+        return {};
+    r.maxLag = static_cast<int>(r.autocorrelation.size()) - 1;
+    r.autoBound = o.value(QStringLiteral("auto_bound")).toDouble();
+    r.crossBound = o.value(QStringLiteral("cross_bound")).toDouble();
+    r.autoOutside = o.value(QStringLiteral("auto_outside")).toInt();
+    r.crossOutside = o.value(QStringLiteral("cross_outside")).toInt();
+    r.white = o.value(QStringLiteral("white")).toBool();
+    r.whiteStatistic = o.value(QStringLiteral("white_statistic")).toDouble();
+    r.whiteLimit = o.value(QStringLiteral("white_limit")).toDouble();
+    r.independent = o.value(QStringLiteral("independent")).toBool();
+    r.independenceStatistic = o.value(QStringLiteral("independence_statistic")).toDouble();
+    r.independenceLimit = o.value(QStringLiteral("independence_limit")).toDouble();
+    r.independenceDof = o.value(QStringLiteral("independence_dof")).toInt();
+    return r;
+}
+
 QJsonObject tableToJson(const ModelTable& t) {
     QJsonObject root;
     root.insert(QStringLiteral("samples"), t.samples);
@@ -79,6 +124,15 @@ QJsonObject tableToJson(const ModelTable& t) {
             sd.append(finiteOrNull(v));
         o.insert(QStringLiteral("param_std"), sd);
         o.insert(QStringLiteral("ms"), m.wallMs);
+        o.insert(QStringLiteral("parameters"), m.figures.parameters);
+        o.insert(QStringLiteral("initial"), QLatin1String(initialConditionName(m.initial)));
+        if (m.initial == InitialCondition::Estimate)
+            o.insert(QStringLiteral("initial_state"), numbers(m.initialState));
+        o.insert(QStringLiteral("starts"), m.starts);
+        o.insert(QStringLiteral("starts_converged"), m.startsConverged);
+        o.insert(QStringLiteral("starts_at_best"), m.startsAtBest);
+        if (m.residuals.computed())
+            o.insert(QStringLiteral("residuals"), residualsToJson(m.residuals));
         if (t.validation.size() == t.models.size())
             o.insert(QStringLiteral("validation_fit_percent"), t.validation[i].fitPercent);
         models.append(o);
@@ -137,20 +191,40 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
         m.figures.mse = o.value(QStringLiteral("mse")).toDouble();
         m.figures.aic = o.value(QStringLiteral("aic")).toDouble();
         m.figures.bic = o.value(QStringLiteral("bic")).toDouble();
-        // d and AICc are not in the schema; the offset is estimated by default, so d follows
-        // from AIC = N ln(mse) + 2 d + N (ln 2 pi + 1).
-        const double n = t.samples;
-        const double gauss = n * (std::log(2.0 * M_PI) + 1.0);
-        const double d = std::round((m.figures.aic - n * std::log(m.figures.mse) - gauss) / 2.0);
-        m.figures.parameters =
-            std::isfinite(d) ? static_cast<int>(d) : m.structure.parameterCount();
-        m.figures.fpe =
-            o.value(QStringLiteral("fpe")).toDouble(std::numeric_limits<double>::infinity());
-        m.figures.aicc = n - m.figures.parameters - 1 > 0
-                             ? m.figures.aic + 2.0 * m.figures.parameters *
-                                                   (m.figures.parameters + 1) /
-                                                   (n - m.figures.parameters - 1)
-                             : std::numeric_limits<double>::infinity();
+        // "parameters" (d) is written since issue 13; older files give it through AIC =
+        // N ln(mse) + 2 d + N (ln 2 pi + 1), inverted with the one formula.
+        const QJsonValue dv = o.value(QStringLiteral("parameters"));
+        if (dv.isDouble()) {
+            m.figures.parameters = dv.toInt();
+        } else {
+            FitFigures none;
+            none.samples = t.samples;
+            none.mse = m.figures.mse;
+            setInformationCriteria(&none);
+            const double d = std::round((m.figures.aic - none.aic) / 2.0);
+            m.figures.parameters =
+                std::isfinite(d) ? static_cast<int>(d) : m.structure.parameterCount();
+        }
+        setInformationCriteria(&m.figures);
+        m.figures.aic = o.value(QStringLiteral("aic")).toDouble();
+        m.figures.bic = o.value(QStringLiteral("bic")).toDouble();
+        if (o.value(QStringLiteral("fpe")).isDouble())
+            m.figures.fpe = o.value(QStringLiteral("fpe")).toDouble();
+        // Older files were all fitted at rest in steady state.
+        const auto ic = parseInitialCondition(
+            o.value(QStringLiteral("initial")).toString(QStringLiteral("steady")).toStdString());
+        if (!ic || *ic == InitialCondition::Auto)
+            return fail(at + "\"initial\" is not zero, steady or estimate.");
+        m.initial = *ic;
+        for (const auto& v : o.value(QStringLiteral("initial_state")).toArray())
+            m.initialState.push_back(v.toDouble());
+        if (m.initial == InitialCondition::Estimate &&
+            static_cast<int>(m.initialState.size()) != m.structure.poles)
+            return fail(at + "\"initial_state\" needs one value per pole.");
+        m.starts = o.value(QStringLiteral("starts")).toInt(1);
+        m.startsConverged = o.value(QStringLiteral("starts_converged")).toInt(0);
+        m.startsAtBest = o.value(QStringLiteral("starts_at_best")).toInt(0);
+        m.residuals = residualsFromJson(o.value(QStringLiteral("residuals")).toObject());
         m.stable = o.value(QStringLiteral("stable")).toBool(m.model.isStable());
         m.minimumPhase = m.model.isMinimumPhase();
         m.wallMs = o.value(QStringLiteral("ms")).toDouble();
@@ -182,7 +256,8 @@ std::string tableToText(const ModelTable& t) {
     out += padRight("#", 4) + padRight("Poles", 7) + padRight("Zeros", 7) +
            padRight("Delay", dWidth + 2) + padRight("G(s)", gWidth + 2) + padRight("Fit %", 9) +
            (validated ? padRight("Val. fit %", 12) : "") + padRight("MSE", 13) +
-           padRight(criterionName(t.criterion), 14) + "Flags\n";
+           padRight(criterionName(t.criterion), 14) + padRight("Init", 10) +
+           padRight("Starts", 8) + "Flags\n";
     for (std::size_t i = 0; i < t.models.size(); ++i) {
         const IdentifiedModel& m = t.models[i];
         std::string flags;
@@ -200,7 +275,10 @@ std::string tableToText(const ModelTable& t) {
                padRight(formatFixed(m.figures.fitPercent, 2), 9) +
                (validated ? padRight(formatFixed(t.validation[i].fitPercent, 2), 12) : "") +
                padRight(sci(m.figures.mse), 13) +
-               padRight(formatFixed(criterionValue(m.figures, t.criterion), 1), 14) + flags + "\n";
+               padRight(formatFixed(criterionValue(m.figures, t.criterion), 1), 14) +
+               padRight(initialConditionName(m.initial), 10) +
+               padRight(std::to_string(m.startsConverged) + "/" + std::to_string(m.starts), 8) +
+               flags + "\n";
     }
     auto ranking = [&](const std::vector<int>& order) {
         std::string s;
@@ -243,6 +321,45 @@ std::string tableToCsv(const ModelTable& t) {
                "," + joinSpace(m.paramStd) + "," + formatFixed(m.wallMs, 1) + "," +
                (static_cast<int>(i) == t.recommended ? "true" : "false");
         out += validated ? "," + formatNumber(t.validation[i].fitPercent, 10) + "\n" : "\n";
+    }
+    return out;
+}
+
+std::string residualsToText(const ModelTable& t) {
+    std::string out;
+    int lags = 0;
+    double autoBound = 0.0;
+    for (const auto& m : t.models)
+        if (m.residuals.computed()) {
+            lags = m.residuals.maxLag;
+            autoBound = m.residuals.autoBound;
+            break;
+        }
+    if (lags == 0)
+        return "Residuals: not computed.\n";
+    out += "Residuals on the estimation data, lags 0.." + std::to_string(lags) +
+           ", 99% bounds (autocorrelation +/-" + formatNumber(autoBound, 3) +
+           "); verdicts by joint chi-square tests at 1%:\n";
+    out += padRight("#", 4) + padRight("Model", 9) + padRight("White", 7) +
+           padRight("Q / limit", 18) + padRight("Lags out", 10) + padRight("Independent", 13) +
+           padRight("S / limit (dof)", 22) + padRight("Bound", 9) + "Lags out\n";
+    for (std::size_t i = 0; i < t.models.size(); ++i) {
+        const IdentifiedModel& m = t.models[i];
+        const ResidualAnalysis& r = m.residuals;
+        if (!r.computed())
+            continue;
+        out += padRight(std::to_string(i + 1), 4) + padRight(m.structure.label(), 9) +
+               padRight(r.white ? "yes" : "no", 7) +
+               padRight(formatNumber(r.whiteStatistic, 4) + " / " + formatNumber(r.whiteLimit, 3),
+                        18) +
+               padRight(std::to_string(r.autoOutside) + "/" + std::to_string(r.maxLag), 10) +
+               padRight(r.independent ? "yes" : "no", 13) +
+               padRight(formatNumber(r.independenceStatistic, 4) + " / " +
+                            formatNumber(r.independenceLimit, 3) + " (" +
+                            std::to_string(r.independenceDof) + ")",
+                        22) +
+               padRight(formatNumber(r.crossBound, 3), 9) + std::to_string(r.crossOutside) + "/" +
+               std::to_string(r.maxLag + 1) + "\n";
     }
     return out;
 }

@@ -13,9 +13,11 @@ namespace piezo::ident {
 
 // {"samples": N, "ts": ..., "recommended": INDEX (-1 for none), "models": [{"poles",
 // "zeros", "delay", "num", "den", "delay_s", "fit_percent", "mse", "fpe", "aic", "bic",
-// "stable", "dc_gain", "pole_values", "zero_values", "param_std", "ms"}, ...]}. num and den
-// highest power of s first, den monic, time in seconds. A validated table adds
-// "validation_fit_percent" to each model; nothing else is added.
+// "stable", "dc_gain", "pole_values", "zero_values", "param_std", "ms", "parameters",
+// "initial", ["initial_state",] "starts", "starts_converged", "starts_at_best",
+// "residuals"}, ...]}. num and den highest power of s first, den monic, time in seconds.
+// "initial" is zero, steady or estimate (the one used); "initial_state" only with
+// estimate. A validated table adds "validation_fit_percent" to each model.
 QJsonObject tableToJson(const ModelTable& table);
 QByteArray tableToJsonText(const ModelTable& table);
 // Reads what tableToJson wrote (figures not in the schema, such as AICc, are recomputed
@@ -23,9 +25,16 @@ QByteArray tableToJsonText(const ModelTable& table);
 // the model index and key for a bad document.
 std::optional<ModelTable> tableFromJson(const QJsonObject& json, std::string* error);
 
+// {"lags": [0..25], "autocorrelation", "cross_correlation", "auto_bound", "cross_bound",
+// "auto_outside", "cross_outside", "white", "white_statistic", "white_limit",
+// "independent", "independence_statistic", "independence_limit", "independence_dof"}.
+QJsonObject residualsToJson(const ResidualAnalysis& r);
+
 // The paper's TABLE I layout with G(s) written out, the rankings and the recommendation.
 std::string tableToText(const ModelTable& table);
 // One header line and one line per model; coefficient lists are space-separated in a cell.
 std::string tableToCsv(const ModelTable& table);
+// The residual analysis of every model: verdicts, statistics and the lags outside bounds.
+std::string residualsToText(const ModelTable& table);
 
 }  // namespace piezo::ident

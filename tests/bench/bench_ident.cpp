@@ -49,13 +49,35 @@ static void BM_ZohStep10k(benchmark::State& state) {
 }
 BENCHMARK(BM_ZohStep10k)->Unit(benchmark::kMicrosecond);
 
-// One structure (the paper's choice, 2p1z) on the 30,000-sample record, one thread.
+// One structure (the paper's choice, 2p1z) on the 30,000-sample record, one thread, with
+// the default options (initial condition auto, 8 starts).
 static void BM_Estimate2p1z(benchmark::State& state) {
     const IdentData d = paperRecord(30000);
     for (auto _ : state)
         benchmark::DoNotOptimize(estimate(d, Structure{2, 1, false}));
 }
 BENCHMARK(BM_Estimate2p1z)->Unit(benchmark::kMillisecond);
+
+// What the options cost: starts (1 or 8) x initial condition (0 steady, 1 auto, 2 estimate).
+static void BM_Estimate2p1zOptions(benchmark::State& state) {
+    const IdentData d = paperRecord(30000);
+    EstimationOptions o;
+    o.starts = static_cast<int>(state.range(0));
+    const InitialCondition ic[] = {InitialCondition::Steady, InitialCondition::Auto,
+                                   InitialCondition::Estimate};
+    o.initial = ic[state.range(1)];
+    for (auto _ : state)
+        benchmark::DoNotOptimize(estimate(d, Structure{2, 1, false}, o));
+    state.SetLabel(std::string(initialConditionName(o.initial)) + ", " +
+                   std::to_string(o.starts) + " starts");
+}
+BENCHMARK(BM_Estimate2p1zOptions)
+    ->Args({1, 0})
+    ->Args({8, 0})
+    ->Args({1, 1})
+    ->Args({8, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond);
 
 // The nine-structure `paper` table, parallel across structures, wall time.
 static void BM_PaperTable(benchmark::State& state) {

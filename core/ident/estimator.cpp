@@ -296,21 +296,26 @@ Searched search(Copies& copies, const Structure& s, const std::vector<SvfCandida
         out.atBest = 1;
         return out;
     }
-    // The copy for the starts: about three samples per radian of the fastest pole.
+    // The copy for the starts only has to rank their basins: about three samples per
+    // radian of the fastest pole found so far, and at least 400 samples.
     double fastest = 0.0;
     for (const auto& r : polynomialRoots(primary.model.a))
         fastest = std::max(fastest, std::abs(r));
+    const int maxStride = std::max<int>(1, static_cast<int>(p.y.size() / 400));
     const int stride =
-        fastest > 0.0 ? std::clamp(static_cast<int>(std::floor(0.3 / (fastest * p.ts))), 1,
-                                   copies.maxStride())
-                      : copies.maxStride();
-    const Prepared& coarse = copies.get(stride);
+        fastest > 0.0
+            ? std::clamp(static_cast<int>(std::floor(0.3 / (fastest * p.ts))), 1, maxStride)
+            : maxStride;
+    std::optional<Prepared> own;
+    if (stride > copies.maxStride())
+        own.emplace(decimated(p, stride));
+    const Prepared& coarse = own ? *own : copies.get(stride);
     std::vector<Start> starts{{primary.model, "srivc"}};
     for (auto& st : extraStarts(coarse, s, primary.model, scan, opt.starts - 1, opt))
         starts.push_back(std::move(st));
     const int count = static_cast<int>(starts.size());
     std::vector<LmOutcome> refined(static_cast<std::size_t>(count));
-    const int coarseIterations = stride == 1 ? opt.maxIterations : 30;
+    const int coarseIterations = stride == 1 ? opt.maxIterations : 20;
     parallelFor(count, opt.threads, [&](int i) {
         refined[sz(i)] = refineOnce(coarse, s, starts[sz(i)].model, opt, coarseIterations);
     });

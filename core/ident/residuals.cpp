@@ -43,7 +43,7 @@ ResidualAnalysis analyzeResiduals(const Eigen::VectorXd& residuals, const Eigen:
     const Eigen::VectorXd e = residuals.array() - residuals.mean();
     const Eigen::VectorXd uc = u.array() - u.mean();
     const double nn = double(n);
-    const std::vector<double> ree = correlation(e, e, 2 * maxLag);
+    const std::vector<double> ree = correlation(e, e, maxLag);
     const std::vector<double> ruu = correlation(uc, uc, 2 * maxLag);
     const std::vector<double> reu = correlation(e, uc, maxLag);
     const double e0 = ree[0], u0 = ruu[0];

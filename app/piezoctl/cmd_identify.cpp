@@ -32,7 +32,17 @@ const char* const kUsage =
     "  --margin POINTS         recommendation margin in fit points (default 4)\n"
     "  --criterion C           aicc (default), aic, bic or fpe\n"
     "  --offset M              estimate (default) or pre-step (mean of y before the step)\n"
-    "  --stable                reject unstable models during the search\n"
+    "  --initial C             initial condition: zero (at rest, input switched on at sample\n"
+    "                          0), steady (at rest in steady state for the first input),\n"
+    "                          estimate (initial state fitted) or auto (default: the best\n"
+    "                          criterion); the table and JSON say which was used\n"
+    "  --starts N              starting points of the output-error search per structure\n"
+    "                          (default 8, 1 = SVF -> SRIVC only)\n"
+    "  --stable                reject unstable steps during the whole search\n"
+    "  --allow-unstable        keep an unstable fit when it is the best (it is flagged and\n"
+    "                          never recommended); by default the best stable fit is kept\n"
+    "  --residuals             add the residual analysis (whiteness, independence of the\n"
+    "                          input, lags 0..25, 99% bounds) to the table output\n"
     "  --threads N             worker threads (default: one per core)\n"
     "  --progress              one line on stderr per finished structure\n"
     "  --output FILE           write the result there instead of stdout\n";
@@ -68,13 +78,20 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
     const QCommandLineOption offset(QStringLiteral("offset"), {}, QStringLiteral("m"),
                                     QStringLiteral("estimate"));
     const QCommandLineOption stable(QStringLiteral("stable"), {});
+    const QCommandLineOption initial(QStringLiteral("initial"), {}, QStringLiteral("c"),
+                                     QStringLiteral("auto"));
+    const QCommandLineOption starts(QStringLiteral("starts"), {}, QStringLiteral("n"),
+                                    QStringLiteral("8"));
+    const QCommandLineOption allowUnstable(QStringLiteral("allow-unstable"), {});
+    const QCommandLineOption residuals(QStringLiteral("residuals"), {});
     const QCommandLineOption threads(QStringLiteral("threads"), {}, QStringLiteral("n"),
                                      QStringLiteral("0"));
     const QCommandLineOption progress(QStringLiteral("progress"), {});
     const QCommandLineOption output(QStringLiteral("output"), {}, QStringLiteral("file"));
     const QCommandLineOption help(QStringList{QStringLiteral("help"), QStringLiteral("h")}, {});
-    parser.addOptions({input, structures, format, tCol, uCol, yCol, ts, validateOpt, margin,
-                       criterion, offset, stable, threads, progress, output, help});
+    parser.addOptions({input,         structures, format,    tCol,     uCol,   yCol,    ts,
+                       validateOpt,   margin,     criterion, offset,   stable, initial, starts,
+                       allowUnstable, residuals,  threads,   progress, output, help});
     if (!parser.parse(QStringList{QStringLiteral("piezoctl identify")} + args)) {
         io.err << "piezoctl identify: " << parser.errorText() << "\n";
         return 2;
@@ -136,6 +153,26 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
         return 2;
     }
     options.estimation.enforceStability = parser.isSet(stable);
+    options.estimation.allowUnstable = parser.isSet(allowUnstable);
+    if (parser.isSet(stable) && parser.isSet(allowUnstable)) {
+        io.err << "piezoctl identify: --stable and --allow-unstable contradict each other\n";
+        return 2;
+    }
+    const auto ic = parseInitialCondition(parser.value(initial).toStdString());
+    if (!ic) {
+        io.err << "piezoctl identify: --initial must be zero, steady, estimate or auto, not '"
+               << parser.value(initial) << "'\n";
+        return 2;
+    }
+    options.estimation.initial = *ic;
+    bool startsOk = false;
+    options.estimation.starts = parser.value(starts).toInt(&startsOk);
+    constexpr int kMaxStarts = 100;
+    if (!startsOk || options.estimation.starts < 1 || options.estimation.starts > kMaxStarts) {
+        io.err << "piezoctl identify: --starts must be a whole number from 1 to " << kMaxStarts
+               << ", not '" << parser.value(starts) << "'\n";
+        return 2;
+    }
     bool threadsOk = false;
     options.threads = parser.value(threads).toInt(&threadsOk);
     if (!threadsOk || options.threads < 0) {
@@ -193,7 +230,8 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
     else if (fmt == QLatin1String("csv"))
         text = QByteArray::fromStdString(tableToCsv(table));
     else
-        text = QByteArray::fromStdString(tableToText(table));
+        text = QByteArray::fromStdString(
+            tableToText(table) + (parser.isSet(residuals) ? "\n" + residualsToText(table) : ""));
     if (parser.isSet(output)) {
         QFile f(parser.value(output));
         if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(text) != text.size()) {

@@ -171,13 +171,13 @@ Primary primaryStart(Copies& copies, const Structure& s, const std::vector<SvfCa
         const double maxSamples = p.maxDelay / p.ts;
         for (double samples = 0.25; samples <= maxSamples; samples *= 2.0) {
             checkCancel(opt);
-            const int stride = std::clamp(copies.strideFor(0.5 * samples * p.ts), 1,
-                                          copies.maxStride());
+            const int stride =
+                std::clamp(copies.strideFor(0.5 * samples * p.ts), 1, copies.maxStride());
             const Prepared& rec = copies.get(stride);
             auto base = noDelayCost.find(stride);
             if (base == noDelayCost.end())
-                base = noDelayCost.emplace(stride, projectNumerator(rec, s, best.a, 0.0).cost)
-                           .first;
+                base =
+                    noDelayCost.emplace(stride, projectNumerator(rec, s, best.a, 0.0).cost).first;
             const Model m = projectNumerator(rec, s, best.a, samples * p.ts);
             const double ratio = m.cost / std::max(base->second, 1e-300);
             if (ratio < bestRatio) {

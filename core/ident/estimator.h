@@ -119,9 +119,9 @@ struct IdentifiedModel {
     // With initial == Estimate: (w, w', ..., w^(n-1)) of w = (u - inputRest)/A(s) at
     // t = delay, time in seconds (see initialResponse in lti.h).
     std::vector<double> initialState;
-    int starts = 1;            // starting points tried
-    int startsConverged = 0;   // of which the refinement converged
-    int startsAtBest = 0;      // of which ended within 0.1% of the best cost
+    int starts = 1;              // starting points tried
+    int startsConverged = 0;     // of which the refinement converged
+    int startsAtBest = 0;        // of which ended within 0.1% of the best cost
     ResidualAnalysis residuals;  // on the estimation record
 
     // Steady state y = dcGain u + intercept (eq. 2's form); NaN without a finite DC gain.
@@ -153,7 +153,8 @@ enum class ValidationOffset {
 };
 // Scores a model on another record under the model's initial condition (at rest at that
 // record's u[0] for Steady, at rest at 0 for Zero, a least-squares initial state for
-// Estimate); the record may have another sample time. yhat, when given, receives the simulated output.
+// Estimate); the record may have another sample time. yhat, when given, receives the simulated
+// output.
 FitFigures validate(const IdentifiedModel& model, const IdentData& data,
                     ValidationOffset mode = ValidationOffset::Refit,
                     Eigen::VectorXd* yhat = nullptr);

@@ -49,8 +49,12 @@ ResidualAnalysis analyzeResiduals(const Eigen::VectorXd& residuals, const Eigen:
     const double e0 = ree[0], u0 = ruu[0];
     r.autocorrelation.assign(static_cast<std::size_t>(maxLag + 1), 0.0);
     r.crossCorrelation.assign(static_cast<std::size_t>(maxLag + 1), 0.0);
-    auto rhoE = [&](int k) { return e0 > 0.0 ? ree[static_cast<std::size_t>(std::abs(k))] / e0 : 0.0; };
-    auto rhoU = [&](int k) { return u0 > 0.0 ? ruu[static_cast<std::size_t>(std::abs(k))] / u0 : 0.0; };
+    auto rhoE = [&](int k) {
+        return e0 > 0.0 ? ree[static_cast<std::size_t>(std::abs(k))] / e0 : 0.0;
+    };
+    auto rhoU = [&](int k) {
+        return u0 > 0.0 ? ruu[static_cast<std::size_t>(std::abs(k))] / u0 : 0.0;
+    };
     for (int k = 0; k <= maxLag; ++k) {
         r.autocorrelation[static_cast<std::size_t>(k)] = rhoE(k);
         r.crossCorrelation[static_cast<std::size_t>(k)] =

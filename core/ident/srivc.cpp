@@ -100,7 +100,8 @@ Model projectNumerator(const Prepared& p, const Structure& s, const Poly& aSec, 
     return out;
 }
 
-std::optional<Poly> svfDenominator(const Prepared& p, const Structure& s, double lambda, Poly* raw) {
+std::optional<Poly> svfDenominator(const Prepared& p, const Structure& s, double lambda,
+                                   Poly* raw) {
     const int n = s.poles, m = s.zeros;
     const double t = 1.0 / lambda;
     Poly e{1.0};

@@ -18,9 +18,22 @@ using Cplx = std::complex<double>;
 // Peaks of the empirical frequency response |DFT(dy)| / |DFT(du)| on a logarithmic grid:
 // differences make a step an impulse, so a record that ends at rest gives G(j omega).
 struct Spectrum {
-    double lo = 0.0, hi = 0.0;   // rad/s, the band of the grid
+    double lo = 0.0, hi = 0.0;  // rad/s, the band of the grid
     std::vector<double> peaks;  // rad/s, strongest first
 };
+
+// |DFT(dy)(w)| / |DFT(du)(w)| of the record.
+double responseAt(const Prepared& p, double w) {
+    Cplx yu(0.0, 0.0), uu(0.0, 0.0);
+    const Cplx step = std::polar(1.0, -w * p.ts);
+    Cplx rot(1.0, 0.0);
+    for (Eigen::Index k = 1; k < p.y.size(); ++k) {
+        rot *= step;
+        yu += (p.y(k) - p.y(k - 1)) * rot;
+        uu += (p.u(k) - p.u(k - 1)) * rot;
+    }
+    return std::abs(uu) > 0.0 ? std::abs(yu) / std::abs(uu) : 0.0;
+}
 
 Spectrum spectrumOf(const Prepared& p) {
     Spectrum sp;
@@ -34,21 +47,28 @@ Spectrum spectrumOf(const Prepared& p) {
     std::vector<double> w(grid), mag(grid);
     for (int i = 0; i < grid; ++i) {
         w[sz(i)] = sp.lo * std::pow(sp.hi / sp.lo, double(i) / (grid - 1));
-        // DFT at w of the first differences (u is held: du[k] = u[k] - u[k-1]).
-        Cplx yu(0.0, 0.0), uu(0.0, 0.0);
-        const Cplx step = std::polar(1.0, -w[sz(i)] * p.ts);
-        Cplx rot(1.0, 0.0);
-        for (Eigen::Index k = 1; k < n; ++k) {
-            rot *= step;
-            yu += (p.y(k) - p.y(k - 1)) * rot;
-            uu += (p.u(k) - p.u(k - 1)) * rot;
-        }
-        mag[sz(i)] = std::abs(uu) > 0.0 ? std::abs(yu) / std::abs(uu) : 0.0;
+        mag[sz(i)] = responseAt(p, w[sz(i)]);
     }
     std::vector<std::pair<double, double>> peaks;
     for (int i = 1; i + 1 < grid; ++i)
-        if (mag[sz(i)] > mag[sz(i - 1)] && mag[sz(i)] >= mag[sz(i + 1)])
-            peaks.push_back({mag[sz(i)], w[sz(i)]});
+        if (mag[sz(i)] > mag[sz(i - 1)] && mag[sz(i)] >= mag[sz(i + 1)]) {
+            // A resonance is narrower than the grid: two finer scans locate its peak.
+            double lo = w[sz(i - 1)], hi = w[sz(i + 1)], best = w[sz(i)], top = mag[sz(i)];
+            for (int pass = 0; pass < 2; ++pass) {
+                for (int j = 0; j <= 16; ++j) {
+                    const double x = lo * std::pow(hi / lo, j / 16.0);
+                    const double v = responseAt(p, x);
+                    if (v > top) {
+                        top = v;
+                        best = x;
+                    }
+                }
+                const double r = std::pow(hi / lo, 1.0 / 16.0);
+                lo = best / r;
+                hi = best * r;
+            }
+            peaks.push_back({top, best});
+        }
     std::sort(peaks.begin(), peaks.end(), [](auto a, auto b) { return a.first > b.first; });
     for (std::size_t i = 0; i < peaks.size() && i < 3; ++i)
         sp.peaks.push_back(peaks[i].second);
@@ -159,14 +179,23 @@ std::vector<Start> extraStarts(const Prepared& coarse, const Structure& s, const
     const Spectrum sp = spectrumOf(coarse);
     if (!(sp.hi > sp.lo))
         return out;
+    // First a lightly damped pair at each peak (the other poles real, spread over the
+    // band), then random placements.
+    for (double zeta : {0.01, 0.1})
+        for (double wp : sp.peaks) {
+            if (n < 2)
+                break;
+            std::vector<Cplx> roots{Cplx(-zeta * wp, wp * std::sqrt(1.0 - zeta * zeta))};
+            roots.push_back(std::conj(roots[0]));
+            for (int i = 2; i < n; ++i)
+                roots.push_back(Cplx(-sp.lo * std::pow(sp.hi / sp.lo, (i - 1.0) / (n - 1.0)), 0.0));
+            add(polynomialFromRoots(roots), "peak");
+        }
     std::mt19937_64 rng(0x5eed0000u + static_cast<unsigned>(100 * n + 10 * m + (s.delay ? 1 : 0)));
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::normal_distribution<double> jitter(0.0, 0.15);
-    auto logUniform = [&](double lo, double hi) {
-        return lo * std::pow(hi / lo, uni(rng));
-    };
-    for (int attempt = 0; attempt < 4 * count && static_cast<int>(out.size()) < count;
-         ++attempt) {
+    auto logUniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, uni(rng)); };
+    for (int attempt = 0; attempt < 4 * count && static_cast<int>(out.size()) < count; ++attempt) {
         checkCancel(opt);
         std::vector<Cplx> roots;
         while (static_cast<int>(roots.size()) < n) {

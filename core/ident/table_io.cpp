@@ -256,8 +256,8 @@ std::string tableToText(const ModelTable& t) {
     out += padRight("#", 4) + padRight("Poles", 7) + padRight("Zeros", 7) +
            padRight("Delay", dWidth + 2) + padRight("G(s)", gWidth + 2) + padRight("Fit %", 9) +
            (validated ? padRight("Val. fit %", 12) : "") + padRight("MSE", 13) +
-           padRight(criterionName(t.criterion), 14) + padRight("Init", 10) +
-           padRight("Starts", 8) + "Flags\n";
+           padRight(criterionName(t.criterion), 14) + padRight("Init", 10) + padRight("Starts", 8) +
+           "Flags\n";
     for (std::size_t i = 0; i < t.models.size(); ++i) {
         const IdentifiedModel& m = t.models[i];
         std::string flags;

@@ -68,8 +68,8 @@ static void BM_Estimate2p1zOptions(benchmark::State& state) {
     o.initial = ic[state.range(1)];
     for (auto _ : state)
         benchmark::DoNotOptimize(estimate(d, Structure{2, 1, false}, o));
-    state.SetLabel(std::string(initialConditionName(o.initial)) + ", " +
-                   std::to_string(o.starts) + " starts");
+    state.SetLabel(std::string(initialConditionName(o.initial)) + ", " + std::to_string(o.starts) +
+                   " starts");
 }
 BENCHMARK(BM_Estimate2p1zOptions)
     ->Args({1, 0})

@@ -7,3 +7,6 @@ piezo_add_test(test_ident_record_csv SOURCES test_record_csv.cpp LIBS piezo_iden
 piezo_add_test(test_ident_cli SOURCES test_cli_identify.cpp LIBS piezo_ident Qt6::Core)
 add_dependencies(test_ident_cli piezoctl)
 piezo_add_test(test_ident_lti SOURCES test_lti.cpp LIBS piezo_ident)
+piezo_add_test(test_ident_initial SOURCES test_initial_conditions.cpp ident_test_data.h LIBS piezo_ident)
+piezo_add_test(test_ident_search SOURCES test_search.cpp ident_test_data.h LIBS piezo_ident)
+piezo_add_test(test_ident_residuals SOURCES test_residuals.cpp ident_test_data.h LIBS piezo_ident)

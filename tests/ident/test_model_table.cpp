@@ -168,13 +168,41 @@ TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
     EXPECT_DOUBLE_EQ(root.value("ts").toDouble(), 0.01);
     const QJsonArray models = root.value("models").toArray();
     ASSERT_EQ(models.size(), 2);
-    const QSet<QString> keys{"poles",     "zeros",       "delay",   "num",         "den",
-                             "delay_s",   "fit_percent", "mse",     "fpe",         "aic",
-                             "bic",       "stable",      "dc_gain", "pole_values", "zero_values",
-                             "param_std", "ms"};
+    // Issue 4's keys, and issue 13's: the initial condition used (with its state when it
+    // was estimated), the starts, d, and the residual analysis.
+    const QSet<QString> keys{"poles",
+                             "zeros",
+                             "delay",
+                             "num",
+                             "den",
+                             "delay_s",
+                             "fit_percent",
+                             "mse",
+                             "fpe",
+                             "aic",
+                             "bic",
+                             "stable",
+                             "dc_gain",
+                             "pole_values",
+                             "zero_values",
+                             "param_std",
+                             "ms",
+                             "parameters",
+                             "initial",
+                             "starts",
+                             "starts_converged",
+                             "starts_at_best",
+                             "residuals"};
     for (const auto& v : models) {
-        const QStringList k = v.toObject().keys();
-        EXPECT_EQ(QSet<QString>(k.begin(), k.end()), keys);
+        const QJsonObject o = v.toObject();
+        QSet<QString> expected = keys;
+        if (o.value("initial").toString() == "estimate")
+            expected.insert("initial_state");
+        const QStringList k = o.keys();
+        EXPECT_EQ(QSet<QString>(k.begin(), k.end()), expected);
+        EXPECT_TRUE(
+            QSet<QString>({"zero", "steady", "estimate"}).contains(o.value("initial").toString()));
+        EXPECT_EQ(o.value("residuals").toObject().value("lags").toArray().size(), 26);
     }
     const QJsonObject m0 = models[0].toObject();
     EXPECT_EQ(m0.value("poles").toInt(), 2);
@@ -196,6 +224,29 @@ TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
         EXPECT_EQ(back->models[i].model.den, t.models[i].model.den);
         EXPECT_EQ(back->models[i].figures.parameters, t.models[i].figures.parameters);
         EXPECT_NEAR(back->models[i].figures.aicc, t.models[i].figures.aicc, 1e-6);
+        EXPECT_EQ(back->models[i].initial, t.models[i].initial);
+        EXPECT_EQ(back->models[i].initialState, t.models[i].initialState);
+        EXPECT_EQ(back->models[i].starts, t.models[i].starts);
+        EXPECT_EQ(back->models[i].residuals.white, t.models[i].residuals.white);
+        EXPECT_EQ(back->models[i].residuals.autocorrelation, t.models[i].residuals.autocorrelation);
+    }
+    // A file from before issue 13 (no "parameters", no "initial") still reads: d from AIC,
+    // fitted at rest in steady state.
+    QJsonObject old = root;
+    QJsonArray oldModels = old.value("models").toArray();
+    for (auto&& v : oldModels) {
+        QJsonObject o = v.toObject();
+        for (const char* key : {"parameters", "initial", "initial_state", "starts",
+                                "starts_converged", "starts_at_best", "residuals"})
+            o.remove(QLatin1String(key));
+        v = o;
+    }
+    old.insert("models", oldModels);
+    const auto oldBack = tableFromJson(old, &err);
+    ASSERT_TRUE(oldBack) << err;
+    for (std::size_t i = 0; i < t.models.size(); ++i) {
+        EXPECT_EQ(oldBack->models[i].figures.parameters, t.models[i].figures.parameters);
+        EXPECT_EQ(oldBack->models[i].initial, InitialCondition::Steady);
     }
     QJsonObject broken = root;
     QJsonArray ms = broken.value("models").toArray();

@@ -135,6 +135,73 @@ TEST_F(IdentCli, BadFilesGiveOneLineAndExitCodeTwo) {
     EXPECT_TRUE(badList.err.contains("--structures")) << badList.err.toStdString();
 }
 
+// A PRBS record from rest whose first input is not zero (issue 13): auto reports `zero`
+// and fits exactly; --initial steady does not; --residuals adds the analysis.
+TEST_F(IdentCli, InitialConditionsStartsAndResiduals) {
+    const TransferFunction g{{400.0}, {1.0, 20.0, 400.0}, 0.0};
+    const int n = 2000;
+    Eigen::VectorXd u(n);
+    unsigned state = 12345u;
+    double level = 3.0;
+    for (int k = 0; k < n; ++k) {
+        if (k > 0 && k % 8 == 0) {
+            state = state * 1103515245u + 12345u;
+            level = (state >> 16) & 1 ? 3.0 : -1.0;
+        }
+        u(k) = level;
+    }
+    const Eigen::VectorXd y = simulate(g, u, 0.01, 0.0);
+    QByteArray csv = "t,u,y\n";
+    for (int k = 0; k < n; ++k)
+        csv += QByteArray::number(k * 0.01, 'f', 2) + ',' + QByteArray::number(u(k), 'g', 10) +
+               ',' + QByteArray::number(y(k), 'g', 15) + '\n';
+    writeFile(path("rest.csv"), csv);
+    const CliRun a = piezoctl(
+        {"identify", "--input", path("rest.csv"), "--structures", "2:0", "--format", "json"});
+    ASSERT_EQ(a.exitCode, 0) << a.err.toStdString();
+    const QJsonObject m = QJsonDocument::fromJson(a.out).object().value("models")[0].toObject();
+    EXPECT_EQ(m.value("initial").toString(), "zero");
+    EXPECT_GE(m.value("fit_percent").toDouble(), 99.99);
+    EXPECT_NEAR(m.value("den").toArray()[2].toDouble(), 400.0, 0.4);
+    EXPECT_EQ(m.value("starts").toInt(), 8);
+    EXPECT_GE(m.value("starts_converged").toInt(), 1);
+    const QJsonObject res = m.value("residuals").toObject();
+    EXPECT_EQ(res.value("autocorrelation").toArray().size(), 26);
+    EXPECT_EQ(res.value("cross_correlation").toArray().size(), 26);
+    EXPECT_GT(res.value("auto_bound").toDouble(), 0.0);
+
+    const CliRun s = piezoctl({"identify", "--input", path("rest.csv"), "--structures", "2:0",
+                               "--format", "json", "--initial", "steady", "--starts", "1"});
+    ASSERT_EQ(s.exitCode, 0) << s.err.toStdString();
+    const QJsonObject ms = QJsonDocument::fromJson(s.out).object().value("models")[0].toObject();
+    EXPECT_EQ(ms.value("initial").toString(), "steady");
+    EXPECT_EQ(ms.value("starts").toInt(), 1);
+    EXPECT_LT(ms.value("fit_percent").toDouble(), 99.0);
+
+    const CliRun t = piezoctl(
+        {"identify", "--input", path("rest.csv"), "--structures", "1:0,2:0", "--residuals"});
+    ASSERT_EQ(t.exitCode, 0) << t.err.toStdString();
+    const QString text = QString::fromUtf8(t.out);
+    EXPECT_TRUE(text.contains("Residuals on the estimation data, lags 0..25"))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains("Init")) << text.toStdString();
+
+    const struct {
+        QStringList args;
+        const char* expected;
+    } bad[] = {
+        {{"--initial", "rest"}, "--initial must be zero, steady, estimate or auto, not 'rest'"},
+        {{"--starts", "0"}, "--starts must be a whole number from 1 to 100, not '0'"},
+        {{"--starts", "1000"}, "not '1000'"},
+        {{"--stable", "--allow-unstable"}, "contradict"},
+    };
+    for (const auto& b : bad) {
+        const CliRun r = piezoctl(QStringList{"identify", "--input", path("rest.csv")} + b.args);
+        EXPECT_EQ(r.exitCode, 2) << b.expected;
+        EXPECT_TRUE(r.err.contains(b.expected)) << r.err.toStdString();
+    }
+}
+
 TEST_F(IdentCli, FitStaticReportsEquationTwoAndHysteresis) {
     QByteArray csv = "u,y\n";
     const int half = 200;

@@ -341,7 +341,13 @@ Searched search(Copies& copies, const Structure& s, const std::vector<SvfCandida
         return out;
     }
     out.lm = refinePrimary(p, s, primary, opt);
-    if (best != 0) {
+    // Another basin that wins on the coarse copy by more than noise-level progress there
+    // (a relative 1/N of the copy) is refined on the full record too.
+    const double margin = 1.0 - 1.0 / double(coarse.y.size());
+    const bool primaryEligible = opt.allowUnstable || allRootsStable(refined[0].model.a) ||
+                                 !allRootsStable(refined[sz(best)].model.a);
+    if (best != 0 &&
+        (!primaryEligible || refined[sz(best)].model.cost < refined[0].model.cost * margin)) {
         // Another basin won on the coarse copy: refine it on the full record too.
         const Model& m = refined[sz(best)].model;
         const Model st = projectNumerator(p, s, m.a, m.tau);
@@ -420,7 +426,10 @@ Choice withEstimatedState(const IdentData& data, const Structure& s, const Estim
     const Prepared& pe = **storage;
     const Model proj = projectNumerator(pe, s, lm.model.a, lm.model.tau);
     const double kw = criterionOf(w, s, lm.model.cost, opt.criterion);
-    if (want == InitialCondition::Auto && !(criterionOf(pe, s, proj.cost, opt.criterion) < kw))
+    // An exact fit (at the simulation's rounding floor) is never improved on.
+    const bool exact = lm.model.cost <= 1e-20 * w.yCentered2;
+    if (want == InitialCondition::Auto &&
+        (exact || !(criterionOf(pe, s, proj.cost, opt.criterion) < kw)))
         return c;
     LmOutcome le = refineOnce(pe, s, proj, opt, opt.maxIterations);
     le.iterations += lm.iterations;

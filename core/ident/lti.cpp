@@ -223,10 +223,11 @@ Eigen::VectorXd initialResponse(const TransferFunction& g, const std::vector<dou
     for (int idx = 0; idx <= m; ++idx)
         if (np - 1 - (m - idx) >= 0)
             c(np - 1 - (m - idx)) = bn[sz(idx)];
-    Eigen::VectorXd y(n);
+    Eigen::VectorXd y(n), next(np);
     for (int k = 0; k < n; ++k) {
-        y(k) = c * x;
-        x = phi * x;
+        y(k) = c.dot(x);
+        next.noalias() = phi * x;
+        x.swap(next);
     }
     return y;
 }

@@ -404,6 +404,32 @@ bool inputConstant(const IdentData& data) {
     return data.u.size() > 0 && preStepSamples(data.u) >= data.u.size();
 }
 
+// A record that opens with the input held for at least 10 samples while the output shows
+// no trend there (slope t-statistic below 3) shows the system at rest in steady state:
+// `auto` then reads it as `steady` and does not spend parameters on an initial state
+// (which would otherwise absorb creep or drift into meaningless slow modes).
+bool opensAtRest(const IdentData& data) {
+    const int w = preStepSamples(data.u);
+    if (w < 10 || w >= data.u.size())
+        return false;
+    const Eigen::VectorXd y = data.y.head(w);
+    const double tm = 0.5 * (w - 1);
+    double sxx = 0.0, sxy = 0.0;
+    const double ym = y.mean();
+    for (int k = 0; k < w; ++k) {
+        sxx += (k - tm) * (k - tm);
+        sxy += (k - tm) * (y(k) - ym);
+    }
+    const double b = sxy / sxx;
+    double sse = 0.0;
+    for (int k = 0; k < w; ++k) {
+        const double r = y(k) - ym - b * (k - tm);
+        sse += r * r;
+    }
+    const double se = std::sqrt(sse / std::max(1, w - 2) / sxx);
+    return se > 0.0 ? std::fabs(b) < 3.0 * se : b == 0.0;
+}
+
 // The choice among conventions after the search in `w`: the estimated initial state is
 // tried when asked for, or under Auto when its projection already beats w's criterion.
 struct Choice {
@@ -417,7 +443,7 @@ Choice withEstimatedState(const IdentData& data, const Structure& s, const Estim
     Choice c{&w, lm};
     if (want != InitialCondition::Estimate && want != InitialCondition::Auto)
         return c;
-    if (inputConstant(data))
+    if (inputConstant(data) || (want == InitialCondition::Auto && opensAtRest(data)))
         return c;
     if (want == InitialCondition::Auto &&
         data.y.size() < parameterCount(w, s) + (w.freeState() ? 0 : s.poles) + 2)
@@ -451,6 +477,8 @@ std::vector<InitialCondition> searchConventions(const IdentData& data, InitialCo
     }
     if (inputConstant(data))  // a step at sample 0 from rest is the only reading
         return {InitialCondition::Zero};
+    if (opensAtRest(data))
+        return {InitialCondition::Steady};
     return {InitialCondition::Steady, InitialCondition::Zero};
 }
 

@@ -254,7 +254,12 @@ int main(int argc, char* argv[]) {
     cli.process(app);
     if (cli.isSet(settingsOpt))
         piezo::ui::Settings::useFile(cli.value(settingsOpt));
-    piezo::ui::installTranslation(app, cli.isSet(langOpt) ? QLocale(cli.value(langOpt)) : QLocale::system());
+    // The language: --lang (remembered), else the one remembered, else the system's.
+    auto& settings = piezo::ui::Settings::instance();
+    if (cli.isSet(langOpt))
+        settings.setValue(piezo::ui::Settings::kLanguage, cli.value(langOpt));
+    const QString lang = settings.value(piezo::ui::Settings::kLanguage).toString();
+    piezo::ui::installTranslation(app, lang.isEmpty() ? QLocale::system() : QLocale(lang));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/piezodesk.svg")));
 
     if (cli.isSet(reportOpt)) {

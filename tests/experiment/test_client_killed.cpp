@@ -3,6 +3,7 @@
 // most, with the run reopening as interrupted.
 #include "store/session_store.h"
 #include "support/device_helpers.h"
+#include "support/piezoctl_process.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
@@ -23,7 +24,7 @@ TEST(ClientKilled, SweepLosesAtMostHalfASecondAndTheDeviceRampsToZero) {
 
     // 300 levels of 50 ms: a 15 s sweep, killed after about 3 s.
     QProcess ctl;
-    ctl.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
+    ctl.start(piezo::test::piezoctlPath(),
               {QStringLiteral("run"), QStringLiteral("sweep"), QStringLiteral("--device"), sim.address(),
                QStringLiteral("--channel"), QStringLiteral("1"), QStringLiteral("--from"), QStringLiteral("0"),
                QStringLiteral("--to"), QStringLiteral("150"), QStringLiteral("--increment"), QStringLiteral("0.5"),

@@ -8,6 +8,8 @@
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
+#include "support/piezoctl_process.h"
+
 #include <gtest/gtest.h>
 
 #include <QElapsedTimer>
@@ -51,7 +53,7 @@ double num(const QJsonObject& o, const char* key) {
     return o[QLatin1String(key)].toDouble(std::nan(""));
 }
 QString piezoctl() {
-    return QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
+    return test::piezoctlPath();
 }
 
 }  // namespace

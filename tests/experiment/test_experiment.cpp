@@ -5,6 +5,8 @@
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
+#include "support/piezoctl_process.h"
+
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -191,9 +193,10 @@ TEST(Experiment, CancelLeavesTheChannelSafe) {
     EXPECT_EQ(reply(*client, "SERV1:STAT?").toInt(), 0);
 }
 
+using piezo::test::piezoctlPath;
 namespace {
 QString piezoctl() {
-    return QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
+    return piezoctlPath();
 }
 }  // namespace
 

@@ -10,6 +10,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "support/piezoctl_process.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,23 +21,10 @@ using piezo::ident::TransferFunction;
 
 namespace {
 
-const QString kPiezoctl = QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
-
-// Exit code and both streams of one piezoctl run.
-struct CliRun {
-    int exitCode = -1;
-    QByteArray out, err;
-};
+using piezo::test::CliRun;
 
 CliRun piezoctl(const QStringList& args) {
-    QProcess p;
-    p.start(kPiezoctl, args);
-    EXPECT_TRUE(p.waitForFinished(120000)) << args.join(' ').toStdString();
-    CliRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return piezo::test::runPiezoctl(args);
 }
 
 void writeFile(const QString& path, const QByteArray& text) {

@@ -11,6 +11,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "support/piezoctl_process.h"
+
 #include <gtest/gtest.h>
 
 using namespace piezo::store;
@@ -20,23 +22,10 @@ using piezo::store::test::str;
 
 namespace {
 
-const QString kPiezoctl = QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl");
-
-// What one piezoctl invocation returned.
-struct CliRun {
-    int exitCode = -1;
-    QByteArray out, err;
-};
+using piezo::test::CliRun;
 
 CliRun piezoctl(const QStringList& args) {
-    QProcess p;
-    p.start(kPiezoctl, args);
-    EXPECT_TRUE(p.waitForFinished(60000)) << str(args.join(' '));
-    CliRun r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return piezo::test::runPiezoctl(args, 60000);
 }
 
 // A session with a completed 2-channel sweep and a failed init, then closed.

@@ -25,6 +25,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -173,6 +174,37 @@ void MainWindow::buildUi() {
     sessionPage_ = new SessionPage(session_);
     addPage(QStringLiteral("session"), tr("Session"), sessionPage_);
     connect(steps_, &QListWidget::currentRowChanged, pages_, &QStackedWidget::setCurrentIndex);
+    // Each experiment page's context menu (outside its plots, whose right button zooms out):
+    // export of its result plot and of its last run.
+    for (const QString& name : pageOrder_) {
+        auto* page = experimentPage(name);
+        if (!page)
+            continue;
+        page->setContextMenuPolicy(Qt::ActionsContextMenu);
+        auto* plotAction = new QAction(tr("Export the result plot…"), page);
+        connect(plotAction, &QAction::triggered, this, [this, page] {
+            exportPlotAs(page->resultView()->mainPlot());
+        });
+        auto* runAction = new QAction(tr("Export this run (CSV + JSON)…"), page);
+        connect(runAction, &QAction::triggered, this, [this, page] {
+            if (!page->experiment() || page->experiment()->runId() < 0)
+                return statusBar()->showMessage(tr("No run on this page yet"), 8000);
+            const qint64 id = page->experiment()->runId();
+            const QString path = QFileDialog::getSaveFileName(
+                this, tr("Export run %1").arg(id),
+                QFileInfo(session_.sessionPath()).absolutePath() + QStringLiteral("/run-%1.csv").arg(id),
+                tr("CSV (*.csv)"));
+            if (path.isEmpty())
+                return;
+            QStringList written;
+            QString error;
+            session_.log(sessionPage_->exportRun(id, path, &written, &error)
+                             ? tr("exported %1").arg(written.join(QStringLiteral(", ")))
+                             : error);
+        });
+        page->addAction(plotAction);
+        page->addAction(runAction);
+    }
     steps_->setCurrentRow(0);
     connect(sessionPage_, &SessionPage::useSweepForVerify, this, [this](qint64 id) {
         auto* verify = experimentPage(QStringLiteral("verify"));
@@ -479,13 +511,25 @@ void MainWindow::exportCurrentPlot() {
         statusBar()->showMessage(tr("This page has no plot to export"), 8000);
         return;
     }
+    exportPlotAs(plot);
+}
+
+void MainWindow::exportPlotAs(QwtPlot* plot) {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.png"),
                                                       tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
     if (path.isEmpty())
         return;
+    bool ok = false;
+    const QString size = QInputDialog::getText(this, tr("Plot size"), tr("Width x height in mm (96 dpi):"),
+                                               QLineEdit::Normal, QStringLiteral("200 x 120"), &ok);
+    if (!ok)
+        return;
+    const QStringList parts = size.split(QLatin1Char('x'));
+    const double w = parts.value(0).trimmed().toDouble();
+    const double h = parts.value(1).trimmed().toDouble();
     QString error;
-    if (exportPlot(plot, path, 200, 120, &error))
-        session_.log(tr("plot written to %1").arg(path));
+    if (exportPlot(plot, path, w, h, &error))
+        session_.log(tr("plot written to %1 (%2 x %3 mm)").arg(path).arg(w).arg(h));
     else
         session_.log(error, session::Event::Level::Error);
 }

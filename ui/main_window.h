@@ -21,6 +21,7 @@ class QMenu;
 class QPlainTextEdit;
 class QPushButton;
 class QStackedWidget;
+class QwtPlot;
 
 namespace piezo::ui {
 
@@ -73,6 +74,7 @@ private:
     void updateReadout();
     void openSessionFile(const QString& path);
     void exportCurrentPlot();
+    void exportPlotAs(QwtPlot* plot);
     void writeReport();
     void exportSessionFolder();
 

@@ -189,18 +189,7 @@ void MainWindow::buildUi() {
         connect(runAction, &QAction::triggered, this, [this, page] {
             if (!page->experiment() || page->experiment()->runId() < 0)
                 return statusBar()->showMessage(tr("No run on this page yet"), 8000);
-            const qint64 id = page->experiment()->runId();
-            const QString path = QFileDialog::getSaveFileName(
-                this, tr("Export run %1").arg(id),
-                QFileInfo(session_.sessionPath()).absolutePath() + QStringLiteral("/run-%1.csv").arg(id),
-                tr("CSV (*.csv)"));
-            if (path.isEmpty())
-                return;
-            QStringList written;
-            QString error;
-            session_.log(sessionPage_->exportRun(id, path, &written, &error)
-                             ? tr("exported %1").arg(written.join(QStringLiteral(", ")))
-                             : error);
+            sessionPage_->exportRunWithDialog(page->experiment()->runId());
         });
         page->addAction(plotAction);
         page->addAction(runAction);

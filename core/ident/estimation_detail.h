@@ -44,6 +44,9 @@ bool allRootsStable(const Poly& a);
 Vec solveScaled(const Mat& r, const Vec& rhs);
 // The companion matrix of monic a in the state order x = (s^{n-1} w, ..., s w, w).
 Mat companionMatrix(const Poly& a);
+// Maps the 2n states Z_j = s^j/A^2 u_d to x_j = s^j/A u_d (j = 0..n-1) and x_n (SRIVC's
+// instruments and the output-error gradient share it).
+Mat statesOfA(const Poly& a);
 // Sum_j b_j M^j for b highest power first (b_j the coefficient of s^j).
 Mat polyOfMatrix(const Poly& b, const Mat& m);
 // Roots of a as a sorted list (by magnitude, then imaginary part), for comparisons.

@@ -14,19 +14,6 @@ namespace piezo::ident::detail {
 
 namespace {
 
-// Maps the 2n states Z_j = s^j/A^2 u_d to x_j = s^j/A u_d (j = 0..n-1) and x_n, whose
-// u_d coefficient is 1 and not in the matrix.
-Mat statesOfA(const Poly& a) {
-    const int n = static_cast<int>(a.size()) - 1;
-    Mat xmap = Mat::Zero(n + 1, 2 * n);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i <= n; ++i)
-            xmap(j, n - i + j) += a[sz(i)];
-    for (int i = 1; i <= n; ++i)
-        xmap.row(n) -= a[sz(i)] * xmap.row(n - i);
-    return xmap;
-}
-
 }  // namespace
 
 Model projectNumerator(const Prepared& p, const Structure& s, const Poly& aSec, double tau) {

@@ -97,19 +97,8 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
             Q_EMIT useSweepForVerify(selectedRun());
     });
     connect(exportRun_, &QPushButton::clicked, this, [this] {
-        const qint64 id = selectedRun();
-        if (id < 0)
-            return;
-        const QString path = QFileDialog::getSaveFileName(
-            this, tr("Export run %1").arg(id),
-            QFileInfo(session_.sessionPath()).absolutePath() + QStringLiteral("/run-%1.csv").arg(id),
-            tr("CSV (*.csv)"));
-        if (path.isEmpty())
-            return;
-        QStringList written;
-        QString error;
-        Q_EMIT message(exportRun(id, path, &written, &error) ? tr("exported %1").arg(written.join(QStringLiteral(", ")))
-                                                             : error);
+        if (selectedRun() >= 0)
+            exportRunWithDialog(selectedRun());
     });
     reload();
 }
@@ -170,6 +159,19 @@ void SessionPage::showSelected() {
         result_->clear(tr("No result stored (%1); %2 samples.").arg(store::runStatusName(run->status)).arg(samples.size()));
     else
         result_->show(run->type, run->result, samples, nullptr);
+}
+
+void SessionPage::exportRunWithDialog(qint64 id) {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export run %1").arg(id),
+        QFileInfo(session_.sessionPath()).absolutePath() + QStringLiteral("/run-%1.csv").arg(id),
+        tr("CSV (*.csv)"));
+    if (path.isEmpty())
+        return;
+    QStringList written;
+    QString error;
+    Q_EMIT message(exportRun(id, path, &written, &error) ? tr("exported %1").arg(written.join(QStringLiteral(", ")))
+                                                         : error);
 }
 
 bool SessionPage::exportRun(qint64 runId, const QString& csvPath, QStringList* written, QString* error) {

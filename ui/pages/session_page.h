@@ -38,6 +38,9 @@ public:
     /// Writes the selected run's CSV (+ .meta.json sidecar) and JSON; false and *error
     /// when it cannot. `written` receives the files.
     bool exportRun(qint64 runId, const QString& csvPath, QStringList* written, QString* error);
+    /// Asks where (a file dialog, started by the operator), exports, and says what it wrote
+    /// through message().
+    void exportRunWithDialog(qint64 runId);
 
 Q_SIGNALS:
     /// "Use for Verify" on a sweep run.

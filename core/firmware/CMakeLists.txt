@@ -2,5 +2,6 @@ target_sources(piezocore PRIVATE
     dac.h
     recorder.h recorder.cpp
     sequence.h sequence.cpp
-    firmware.h firmware.cpp
+    firmware.h firmware_format.h
+    firmware.cpp servo_state.cpp command_engine.cpp command_table.cpp
     servo_loop.h servo_loop.cpp)

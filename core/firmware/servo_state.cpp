@@ -1,0 +1,131 @@
+// The servo state: the per-tick update of every channel (sequence, PID, slew limit,
+// plant, recorder), the watchdog, and the helpers that change a channel's output.
+
+#include "firmware/dac.h"
+#include "firmware/firmware.h"
+#include "firmware/firmware_format.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace piezo::firmware {
+
+using protocol::ScpiError;
+
+std::int32_t Firmware::outputCode(const Channel& ch) const {
+    return static_cast<std::int32_t>(std::lround(ch.dacCode));
+}
+
+void Firmware::rampAllToZero() {
+    for (Channel& ch : channels_) {
+        ch.closedLoop = false;
+        ch.targetCode = 0;
+        if (ch.sequenceState == Channel::SeqState::Running)
+            ch.sequenceState = Channel::SeqState::Aborted;
+    }
+}
+
+void Firmware::finishSequenceIfOver(Channel& ch) {
+    if (ch.sequenceState == Channel::SeqState::Running &&
+        ticks_ - ch.sequenceStart >= ch.sequence->durationTicks())
+        ch.sequenceState = Channel::SeqState::Done;
+}
+
+void Firmware::applySequence(Channel& ch) {
+    const std::uint64_t t = ticks_ - ch.sequenceStart;
+    if (t >= ch.sequence->durationTicks()) {
+        ch.sequenceState = Channel::SeqState::Done;
+        return;  // the output holds the last value
+    }
+    const double v = ch.sequence->valueAt(t);
+    if (ch.sequenceInNm) {
+        if (ch.closedLoop)
+            ch.setpointCounts = v / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
+    } else {
+        ch.targetCode = voltsToCode(v);
+    }
+}
+
+void Firmware::tick() {
+    tick(1);
+}
+
+void Firmware::tick(int count) {
+    std::lock_guard lock(mutex_);
+    if (config_.watchdogS > 0.0 && !watchdogTripped_ &&
+        std::chrono::steady_clock::now() - lastCommand_ >
+            std::chrono::duration<double>(config_.watchdogS)) {
+        watchdogTripped_ = true;
+        bool anyOutput = false;
+        for (const Channel& ch : channels_)
+            anyOutput = anyOutput || ch.dacCode > 0.0 || ch.targetCode > 0;
+        if (anyOutput) {
+            rampAllToZero();
+            queueEventToAll(ScpiError::WatchdogExpired, "no command for " +
+                                                            formatNumber(config_.watchdogS, 3) +
+                                                            " s: every output ramped to 0 V");
+        }
+    }
+    for (int i = 0; i < count; ++i) {
+        for (Channel& ch : channels_) {
+            if (ch.sequenceState == Channel::SeqState::Running)
+                applySequence(ch);
+            double target = ch.targetCode;
+            if (ch.closedLoop)
+                target = ch.pid.update(ch.setpointCounts, ch.counts);
+            // The output slews toward its target; it can never leave the DAC's range.
+            const double step =
+                std::clamp(target - ch.dacCode, -ch.slewCodesPerTick, ch.slewCodesPerTick);
+            ch.dacCode = std::clamp(ch.dacCode + step, 0.0, static_cast<double>(kDacMax));
+            const std::int32_t code = outputCode(ch);
+            ch.counts = sensorFault_ ? 0 : ch.plant.step(code);
+            if (recording_ && ticks_ % recordDecimation_ == 0) {
+                Record r;
+                r.tick = ticks_;
+                r.volts = static_cast<float>(codeToVolts(code));
+                r.dacCode = static_cast<std::uint16_t>(code);
+                r.counts = ch.counts;
+                r.setpointCounts = ch.closedLoop ? static_cast<float>(ch.setpointCounts) : 0.0f;
+                r.mode = ch.closedLoop ? 1 : 0;
+                ch.recorder.append(r);
+            }
+        }
+        ++ticks_;
+    }
+}
+
+void Firmware::setTargetCode(int channel, std::int32_t code) {
+    channels_[channel].targetCode = code;
+}
+
+double Firmware::positionNm(int channel) const {
+    const Channel& ch = channels_[channel];
+    return (ch.counts - ch.plant.params().offsetCounts) * ch.plant.params().nmPerCount;
+}
+
+void Firmware::startSequence(Context& c, Sequence seq) {
+    Channel& ch = channels_[c.channel];
+    const bool nm = ch.closedLoop;
+    if (!nm && (seq.minimum() < kVoltMin || seq.maximum() > kVoltMax)) {
+        pushError(c.session, ScpiError::DataOutOfRange,
+                  "sequence spans " + formatNumber(seq.minimum(), 4) + ".." +
+                      formatNumber(seq.maximum(), 4) + " V, outside 0..150 V");
+        return;
+    }
+    if (nm && (std::abs(seq.minimum()) > 1e6 || std::abs(seq.maximum()) > 1e6)) {
+        pushError(c.session, ScpiError::DataOutOfRange, "setpoint sequence beyond +-1 mm");
+        return;
+    }
+    if (seq.durationTicks() == 0) {
+        pushError(c.session, ScpiError::DataOutOfRange, "sequence has no duration");
+        return;
+    }
+    ch.sequence = std::move(seq);
+    ch.sequenceInNm = nm;
+    ch.sequenceStart = ticks_;
+    ch.sequenceState = Channel::SeqState::Running;
+    applySequence(ch);
+}
+
+}  // namespace piezo::firmware

@@ -10,12 +10,12 @@
 #include <QCoreApplication>
 #include <QSocketNotifier>
 
+#include <sys/socket.h>
+#include <unistd.h>
 #include <csignal>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
-#include <sys/socket.h>
-#include <unistd.h>
 
 namespace {
 
@@ -38,38 +38,60 @@ int main(int argc, char* argv[]) {
         "Virtual PC/104 piezo controller: plant physics, servo firmware and the SCPI protocol."));
     cli.addHelpOption();
     cli.addVersionOption();
-    const QCommandLineOption portOpt(QStringLiteral("port"), QStringLiteral("TCP port (0 = any free port)."),
+    const QCommandLineOption portOpt(QStringLiteral("port"),
+                                     QStringLiteral("TCP port (0 = any free port)."),
                                      QStringLiteral("PORT"), QStringLiteral("5025"));
-    const QCommandLineOption bindOpt(QStringLiteral("bind"),
-                                     QStringLiteral("Address to listen on; anything but loopback must be asked for."),
-                                     QStringLiteral("ADDRESS"), QStringLiteral("127.0.0.1"));
-    const QCommandLineOption profileOpt(QStringLiteral("profile"),
-                                        QStringLiteral("Plant: paper, stack, or linear:NUM/DEN[:DELAY]."),
-                                        QStringLiteral("PROFILE"), QStringLiteral("paper"));
-    const QCommandLineOption speedOpt(QStringLiteral("speed"),
-                                      QStringLiteral("Device seconds per wall second; 0 = free-running."),
-                                      QStringLiteral("N"), QStringLiteral("1"));
-    const QCommandLineOption rateOpt(QStringLiteral("rate"), QStringLiteral("Servo rate in Hz (100..10000)."),
+    const QCommandLineOption bindOpt(
+        QStringLiteral("bind"),
+        QStringLiteral("Address to listen on; anything but loopback must be asked for."),
+        QStringLiteral("ADDRESS"), QStringLiteral("127.0.0.1"));
+    const QCommandLineOption profileOpt(
+        QStringLiteral("profile"),
+        QStringLiteral("Plant: paper, stack, or linear:NUM/DEN[:DELAY]."),
+        QStringLiteral("PROFILE"), QStringLiteral("paper"));
+    const QCommandLineOption speedOpt(
+        QStringLiteral("speed"),
+        QStringLiteral("Device seconds per wall second; 0 = free-running."), QStringLiteral("N"),
+        QStringLiteral("1"));
+    const QCommandLineOption rateOpt(QStringLiteral("rate"),
+                                     QStringLiteral("Servo rate in Hz (100..10000)."),
                                      QStringLiteral("HZ"), QStringLiteral("1000"));
     const QCommandLineOption seedOpt(QStringLiteral("seed"), QStringLiteral("Noise seed."),
                                      QStringLiteral("N"), QStringLiteral("1"));
-    const QCommandLineOption noiseOpt(QStringLiteral("noise"), QStringLiteral("Sensor noise, counts RMS."),
+    const QCommandLineOption noiseOpt(QStringLiteral("noise"),
+                                      QStringLiteral("Sensor noise, counts RMS."),
                                       QStringLiteral("COUNTS"), QStringLiteral("12"));
-    const QCommandLineOption quietOpt(QStringLiteral("quiet"), QStringLiteral("Do not log connections."));
-    const QCommandLineOption ptyOpt(QStringLiteral("pty"),
-                                    QStringLiteral("Also serve on a pseudo-terminal, linked at PATH (115200 8N1)."),
-                                    QStringLiteral("PATH"));
-    const QCommandLineOption noTcpOpt(QStringLiteral("no-tcp"), QStringLiteral("Serve only on the pty."));
-    const QCommandLineOption tokenOpt(QStringLiteral("token"),
-                                      QStringLiteral("Require SYST:AUTH <token> before anything but *IDN?."),
-                                      QStringLiteral("TOKEN"));
+    const QCommandLineOption quietOpt(QStringLiteral("quiet"),
+                                      QStringLiteral("Do not log connections."));
+    const QCommandLineOption ptyOpt(
+        QStringLiteral("pty"),
+        QStringLiteral("Also serve on a pseudo-terminal, linked at PATH (8N1; see --baud)."),
+        QStringLiteral("PATH"));
+    const QCommandLineOption noTcpOpt(QStringLiteral("no-tcp"),
+                                      QStringLiteral("Serve only on the pty."));
+    const QCommandLineOption tokenOpt(
+        QStringLiteral("token"),
+        QStringLiteral("Require SYST:AUTH <token> before anything but *IDN?."),
+        QStringLiteral("TOKEN"));
     const QCommandLineOption wdogOpt(QStringLiteral("watchdog"),
                                      QStringLiteral("Host watchdog in seconds; 0 = off."),
                                      QStringLiteral("S"), QStringLiteral("2"));
-    const QCommandLineOption slewOpt(QStringLiteral("slew"), QStringLiteral("Output slew limit, V/s."),
+    const QCommandLineOption slewOpt(QStringLiteral("slew"),
+                                     QStringLiteral("Output slew limit, V/s."),
                                      QStringLiteral("V_PER_S"), QStringLiteral("1000"));
-    cli.addOptions({portOpt, bindOpt, profileOpt, speedOpt, rateOpt, seedOpt, noiseOpt, quietOpt, ptyOpt,
-                    noTcpOpt, tokenOpt, wdogOpt, slewOpt});
+    const QCommandLineOption baudOpt(
+        QStringLiteral("baud"),
+        QStringLiteral(
+            "With --pty: throttle its output to an 8N1 line at N baud (10 bits per byte); "
+            "0 = unthrottled."),
+        QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption realtimeOpt(
+        QStringLiteral("realtime"),
+        QStringLiteral(
+            "Run the servo thread SCHED_FIFO and lock memory (mlockall) where permitted; "
+            "says what was refused."));
+    cli.addOptions({portOpt, bindOpt, profileOpt, speedOpt, rateOpt, seedOpt, noiseOpt, quietOpt,
+                    ptyOpt, noTcpOpt, tokenOpt, wdogOpt, slewOpt, baudOpt, realtimeOpt});
     cli.process(app);
 
     auto die = [](const QString& msg) {
@@ -78,25 +100,40 @@ int main(int argc, char* argv[]) {
     };
     bool ok = false;
     const uint port = cli.value(portOpt).toUInt(&ok);
-    if (!ok || port > 65535) return die(QStringLiteral("--port must be 0..65535"));
+    if (!ok || port > 65535)
+        return die(QStringLiteral("--port must be 0..65535"));
     const double speed = cli.value(speedOpt).toDouble(&ok);
-    if (!ok || speed < 0 || speed > 10000) return die(QStringLiteral("--speed must be 0..10000"));
+    if (!ok || speed < 0 || speed > 10000)
+        return die(QStringLiteral("--speed must be 0..10000"));
     piezo::firmware::FirmwareConfig config;
     config.profile = cli.value(profileOpt).toStdString();
     config.servoRateHz = cli.value(rateOpt).toDouble(&ok);
-    if (!ok) return die(QStringLiteral("--rate must be a number"));
+    if (!ok)
+        return die(QStringLiteral("--rate must be a number"));
     config.seed = cli.value(seedOpt).toULongLong(&ok);
-    if (!ok) return die(QStringLiteral("--seed must be a non-negative integer"));
+    if (!ok)
+        return die(QStringLiteral("--seed must be a non-negative integer"));
     config.noiseRmsCounts = cli.value(noiseOpt).toDouble(&ok);
-    if (!ok || config.noiseRmsCounts < 0) return die(QStringLiteral("--noise must be >= 0"));
+    if (!ok || config.noiseRmsCounts < 0)
+        return die(QStringLiteral("--noise must be >= 0"));
     config.watchdogS = cli.value(wdogOpt).toDouble(&ok);
-    if (!ok || config.watchdogS < 0) return die(QStringLiteral("--watchdog must be >= 0 s"));
+    if (!ok || config.watchdogS < 0)
+        return die(QStringLiteral("--watchdog must be >= 0 s"));
     config.slewVoltsPerS = cli.value(slewOpt).toDouble(&ok);
-    if (!ok || config.slewVoltsPerS <= 0) return die(QStringLiteral("--slew must be > 0 V/s"));
+    if (!ok || config.slewVoltsPerS <= 0)
+        return die(QStringLiteral("--slew must be > 0 V/s"));
     config.token = cli.value(tokenOpt).toStdString();
-    if (cli.isSet(noTcpOpt) && !cli.isSet(ptyOpt)) return die(QStringLiteral("--no-tcp needs --pty"));
+    if (cli.isSet(noTcpOpt) && !cli.isSet(ptyOpt))
+        return die(QStringLiteral("--no-tcp needs --pty"));
+    const int baud = cli.value(baudOpt).toInt(&ok);
+    if (!ok || (baud != 0 && (baud < 50 || baud > 4000000)))
+        return die(QStringLiteral("--baud %1 outside 50..4000000 (or 0 = unthrottled)")
+                       .arg(cli.value(baudOpt)));
+    if (baud != 0 && !cli.isSet(ptyOpt))
+        return die(QStringLiteral("--baud needs --pty"));
     const QHostAddress bind(cli.value(bindOpt));
-    if (bind.isNull()) return die(QStringLiteral("--bind: '%1' is not an IP address").arg(cli.value(bindOpt)));
+    if (bind.isNull())
+        return die(QStringLiteral("--bind: '%1' is not an IP address").arg(cli.value(bindOpt)));
 
     std::unique_ptr<piezo::firmware::Firmware> firmware;
     try {
@@ -106,35 +143,60 @@ int main(int argc, char* argv[]) {
     }
     piezo::server::ScpiTcpServer server(*firmware);
     if (!cli.isSet(noTcpOpt) && !server.listen(bind, static_cast<quint16>(port)))
-        return die(QStringLiteral("cannot listen on %1:%2: %3").arg(bind.toString()).arg(port).arg(server.errorString()));
+        return die(QStringLiteral("cannot listen on %1:%2: %3")
+                       .arg(bind.toString())
+                       .arg(port)
+                       .arg(server.errorString()));
     piezo::server::ScpiPtyServer pty(*firmware);
-    if (cli.isSet(ptyOpt) && !pty.open(cli.value(ptyOpt))) return die(pty.errorString());
+    pty.setBaud(baud);
+    if (cli.isSet(ptyOpt) && !pty.open(cli.value(ptyOpt)))
+        return die(pty.errorString());
     piezo::firmware::ServoLoop loop(*firmware, speed);
+    loop.setRealtime(cli.isSet(realtimeOpt));
     loop.start();
+    if (cli.isSet(realtimeOpt))
+        std::fprintf(stderr, "piezosim: %s\n", loop.realtimeStatus().c_str());
+    // Flow control is always logged: a client that stops reading is worth knowing about.
+    QObject::connect(&server, &piezo::server::ScpiTcpServer::clientThrottled,
+                     [](const QString& peer, const QString& reason) {
+                         std::fprintf(stderr, "piezosim: client %s paused: %s\n", qPrintable(peer),
+                                      qPrintable(reason));
+                     });
+    QObject::connect(&pty, &piezo::server::ScpiPtyServer::throttled, [](const QString& reason) {
+        std::fprintf(stderr, "piezosim: pty host paused: %s\n", qPrintable(reason));
+    });
 
     // SIGINT/SIGTERM: stop the servo loop and exit cleanly, through the event loop.
     if (::socketpair(AF_UNIX, SOCK_STREAM, 0, signalPipe) == 0) {
         auto* notifier = new QSocketNotifier(signalPipe[0], QSocketNotifier::Read, &app);
-        QObject::connect(notifier, &QSocketNotifier::activated, &app, [] { QCoreApplication::quit(); });
+        QObject::connect(notifier, &QSocketNotifier::activated, &app,
+                         [] { QCoreApplication::quit(); });
         std::signal(SIGINT, onSignal);
         std::signal(SIGTERM, onSignal);
     }
     const bool quiet = cli.isSet(quietOpt);
     if (!quiet) {
-        QObject::connect(&server, &piezo::server::ScpiTcpServer::clientConnected, [](const QString& peer) {
-            std::fprintf(stderr, "piezosim: client %s connected\n", qPrintable(peer));
-        });
-        QObject::connect(&server, &piezo::server::ScpiTcpServer::clientDisconnected, [](const QString& peer) {
-            std::fprintf(stderr, "piezosim: client %s disconnected\n", qPrintable(peer));
-        });
+        QObject::connect(
+            &server, &piezo::server::ScpiTcpServer::clientConnected, [](const QString& peer) {
+                std::fprintf(stderr, "piezosim: client %s connected\n", qPrintable(peer));
+            });
+        QObject::connect(
+            &server, &piezo::server::ScpiTcpServer::clientDisconnected, [](const QString& peer) {
+                std::fprintf(stderr, "piezosim: client %s disconnected\n", qPrintable(peer));
+            });
     }
     // The first line on stdout says where to connect (tests read it with --port 0).
     std::printf("piezosim listening on");
-    if (!cli.isSet(noTcpOpt)) std::printf(" tcp://%s:%u", qPrintable(bind.toString()), server.port());
+    if (!cli.isSet(noTcpOpt))
+        std::printf(" tcp://%s:%u", qPrintable(bind.toString()), server.port());
     if (cli.isSet(ptyOpt))
-        std::printf(" serial:%s (%s)", qPrintable(pty.linkPath()), qPrintable(pty.slaveName()));
-    std::printf(" profile=%s speed=%g rate=%g watchdog=%gs\n", config.profile.c_str(), speed,
-                config.servoRateHz, config.watchdogS);
+        std::printf(" serial:%s (%s)%s", qPrintable(pty.linkPath()), qPrintable(pty.slaveName()),
+                    baud ? qPrintable(QStringLiteral(" baud=%1").arg(baud)) : "");
+    std::printf(" profile=%s speed=%g rate=%g watchdog=%gs%s\n", config.profile.c_str(), speed,
+                config.servoRateHz, config.watchdogS,
+                cli.isSet(realtimeOpt)
+                    ? (loop.realtimeGranted() ? " realtime=on" : " realtime=refused")
+                    : "");
     std::fflush(stdout);
     const int rc = app.exec();
     loop.stop();

@@ -80,6 +80,11 @@ void Firmware::setLoopStatsSource(std::function<JitterStats()> source) {
     loopStats_ = std::move(source);
 }
 
+int Firmware::lockHolder() const {
+    std::lock_guard lock(mutex_);
+    return lockHolder_;
+}
+
 bool Firmware::watchdogTripped() const {
     std::lock_guard lock(mutex_);
     return watchdogTripped_;

@@ -118,7 +118,7 @@ void Firmware::dispatch(Session& s, const protocol::ScpiCommand& cmd, std::strin
                           std::to_string(config_.channels) + ")");
             return;
         }
-        if (cmd.query && !cmd.params.empty()) {
+        if (cmd.query && !cmd.params.empty() && !e.queryTakesParams) {
             pushError(s, ScpiError::ParameterNotAllowed, header + "?");
             return;
         }

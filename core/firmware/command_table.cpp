@@ -527,11 +527,33 @@ void Firmware::addRecorderCommands() {
          {}},
         {{"RECord#", "DATA"},
          h([](Firmware& fw, Context& c) {
+             // REC<n>:DATA? [MAX]: a host on a slow line caps each reply so that it
+             // arrives well inside its timeout.
+             std::size_t limit = kMaxRecordsPerRead;
+             if (c.cmd.params.size() > 1) {
+                 fw.pushError(c.session, ScpiError::ParameterNotAllowed,
+                              "expected at most one parameter, the record limit");
+                 return;
+             }
+             if (c.cmd.params.size() == 1) {
+                 double v = 0;
+                 if (!fw.numberParam(c, 0, v))
+                     return;
+                 if (v < 1 || v > kMaxRecordsPerRead || v != std::floor(v)) {
+                     fw.pushError(c.session, ScpiError::DataOutOfRange,
+                                  "record limit " + c.cmd.params[0] + " outside 1.." +
+                                      std::to_string(kMaxRecordsPerRead));
+                     return;
+                 }
+                 limit = static_cast<std::size_t>(v);
+             }
              std::uint64_t& from = c.session.recorderRead[static_cast<std::size_t>(c.channel)];
-             c.response = protocol::makeDefiniteBlock(
-                 fw.channels_[c.channel].recorder.read(from, kMaxRecordsPerRead));
+             c.response =
+                 protocol::makeDefiniteBlock(fw.channels_[c.channel].recorder.read(from, limit));
          }),
-         {}},
+         {},
+         true,
+         true},
     };
     table_.insert(table_.end(), entries.begin(), entries.end());
 }

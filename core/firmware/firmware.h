@@ -120,7 +120,8 @@ private:
         std::vector<std::string> pattern;  ///< e.g. {"SOURce#", "VOLTage"}; '#' takes the channel
         Handler query;
         Handler set;
-        bool protectedSet = true;  ///< the set form moves or reconfigures: needs control
+        bool protectedSet = true;       ///< the set form moves or reconfigures: needs control
+        bool queryTakesParams = false;  ///< the query form checks its own parameters
     };
 
     void buildCommandTable();

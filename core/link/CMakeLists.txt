@@ -3,4 +3,5 @@ target_sources(piezocore PRIVATE
     device_address.h device_address.cpp
     tcp_link.h tcp_link.cpp
     serial_link.h serial_link.cpp
-    sim_link.h sim_link.cpp)
+    sim_link.h sim_link.cpp
+    link_budget.h link_budget.cpp)

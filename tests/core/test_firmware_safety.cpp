@@ -27,7 +27,8 @@ FirmwareConfig quiet(const std::string& profile = "linear:2/1,1") {
 
 std::string ask(Firmware& fw, int s, const std::string& line) {
     std::string r = fw.execute(s, line);
-    if (!r.empty() && r.back() == '\n') r.pop_back();
+    if (!r.empty() && r.back() == '\n')
+        r.pop_back();
     return r;
 }
 
@@ -83,7 +84,8 @@ TEST(FirmwareToken, WithoutTheTokenOnlyIdnAnswers) {
     ask(fw, s, "SYST:AUTH \"wrong\"");
     EXPECT_EQ(ask(fw, s, "SOUR1:VOLT?"), "");
     ask(fw, s, "SYST:AUTH \"s3cret\"");
-    EXPECT_EQ(ask(fw, s, "SOUR1:VOLT?"), "0.000000") << "the unauthenticated write must not have happened";
+    EXPECT_EQ(ask(fw, s, "SOUR1:VOLT?"), "0.000000")
+        << "the unauthenticated write must not have happened";
     // The queue holds what was refused before authentication.
     EXPECT_EQ(errorCode(fw, s), "-203");
 }
@@ -139,9 +141,9 @@ TEST(FirmwareSequence, UpDownStaircaseVisitsEveryLevelOnTheDevicesClock) {
 TEST(FirmwareSequence, BadSequencesAreRefusedBeforeAnythingMoves) {
     Firmware fw(quiet());
     const int s = fw.openSession();
-    for (const char* bad : {"SEQ1:STAIR 0,150,0,0.01,UP", "SEQ1:STAIR 0,151,1,0.01,UP", "SEQ1:STAIR 0,10,1,-1,UP",
-                            "SEQ1:STAIR 0,10,1,0.1,SIDEWAYS", "SEQ1:SINE 100,60,1,1", "SEQ1:STEP 0,200,1,1",
-                            "SEQ1:TRI 50,10,0,1"}) {
+    for (const char* bad : {"SEQ1:STAIR 0,150,0,0.01,UP", "SEQ1:STAIR 0,151,1,0.01,UP",
+                            "SEQ1:STAIR 0,10,1,-1,UP", "SEQ1:STAIR 0,10,1,0.1,SIDEWAYS",
+                            "SEQ1:SINE 100,60,1,1", "SEQ1:STEP 0,200,1,1", "SEQ1:TRI 50,10,0,1"}) {
         ask(fw, s, bad);
         EXPECT_NE(errorCode(fw, s), "0") << bad;
         EXPECT_EQ(ask(fw, s, "SEQ1:STAT?"), "IDLE") << bad;
@@ -176,7 +178,8 @@ TEST(FirmwareServo, ClosedLoopReachesTheSetpointAndEngagesBumplessly) {
     ask(fw, s, "SERV1:STAT ON");
     EXPECT_EQ(errorCode(fw, s), "0");
     fw.tick(1);
-    EXPECT_NEAR(fw.channelStatus(0).dacCode, before, 2) << "engaging the loop must not kick the output";
+    EXPECT_NEAR(fw.channelStatus(0).dacCode, before, 2)
+        << "engaging the loop must not kick the output";
     ask(fw, s, "SERV1:COUN 4000");
     fw.tick(20000);  // 20 s
     EXPECT_NEAR(fw.channelStatus(0).counts, 4000, 2);
@@ -228,6 +231,34 @@ TEST(FirmwareRecorder, BlockHoldsEveryRecordInOrderWithNoLoss) {
         ASSERT_EQ(tick, 2u * i);
     }
     EXPECT_EQ(ask(fw, s, "REC1:COUN?"), "0") << "a second read starts where the first stopped";
+}
+
+TEST(FirmwareRecorder, AHostCapsEachBlockAndTheRestWaitsForTheNextRead) {
+    Firmware fw(quiet());
+    const int s = fw.openSession();
+    ask(fw, s, "REC:STAT ON");
+    fw.tick(100);
+    auto countOf = [&](const std::string& line) {
+        std::vector<piezo::protocol::ResponseAssembler::Response> out;
+        piezo::protocol::ResponseAssembler().feed(fw.execute(s, line), out);
+        std::uint32_t count = 0;
+        if (out.size() == 1 && out[0].block && out[0].data.size() >= 16)
+            std::memcpy(&count, out[0].data.data() + 8, 4);
+        return count;
+    };
+    EXPECT_EQ(countOf("REC1:DATA? 30"), 30u);
+    EXPECT_EQ(ask(fw, s, "REC1:COUN?"), "70");
+    EXPECT_EQ(countOf("REC1:DATA?"), 70u);
+    // Out-of-range limits are refused with the value and the range; nothing is read.
+    fw.tick(10);
+    EXPECT_EQ(ask(fw, s, "REC1:DATA? 0;:SYST:ERR?"),
+              ";-222,\"Data out of range; record limit 0 outside 1..20000\"");
+    EXPECT_EQ(ask(fw, s, "REC1:DATA? 20001;:SYST:ERR?").substr(0, 6), ";-222,");
+    EXPECT_EQ(ask(fw, s, "REC1:DATA? 2.5;:SYST:ERR?").substr(0, 6), ";-222,");
+    EXPECT_EQ(ask(fw, s, "REC1:DATA? 1,2;:SYST:ERR?").substr(0, 6), ";-108,");
+    EXPECT_EQ(ask(fw, s, "REC1:COUN?"), "10");
+    // Other queries still refuse parameters.
+    EXPECT_EQ(ask(fw, s, "REC1:COUN? 5;:SYST:ERR?").substr(0, 6), ";-108,");
 }
 
 TEST(FirmwareRecorder, OverflowIsCountedNotSilent) {

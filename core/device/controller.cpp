@@ -157,6 +157,13 @@ void Controller::recorderData(int ch, Done done) {
     client_.query(QStringLiteral("REC%1:DATA?").arg(ch), std::move(done));
 }
 
+void Controller::recorderData(int ch, int maxRecords, Done done) {
+    if (maxRecords < 1 || maxRecords > 20000)
+        return refuse(done, QObject::tr("record limit %1 outside 1..20000").arg(maxRecords));
+    if (maxRecords == 20000) return recorderData(ch, std::move(done));
+    client_.query(QStringLiteral("REC%1:DATA? %2").arg(ch).arg(maxRecords), std::move(done));
+}
+
 void Controller::setLock(bool take, Done done) {
     client_.write(QStringLiteral("SYST:LOCK %1").arg(take ? QStringLiteral("ON") : QStringLiteral("OFF")),
                   std::move(done));

@@ -60,6 +60,8 @@ public:
     void stopRecorder(Done done = {});
     /// One REC<n>:DATA? block (decode with decodeRecorderBlock in recorder_stream.h).
     void recorderData(int channel, Done done);
+    /// The same, at most `maxRecords` (1..20000) records: a slow line's pull cap.
+    void recorderData(int channel, int maxRecords, Done done);
 
     // Safety and access.
     void setLock(bool take, Done done = {});

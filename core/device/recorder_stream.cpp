@@ -5,6 +5,17 @@
 namespace piezo::device {
 
 namespace {
+// The running streams of one client share its link's budget and the device's one
+// recorder decimation (the last plan chosen, which fits every stream's channels).
+struct LinkShare {
+    int channels = 0;
+    int decimation = 0;
+};
+std::map<const DeviceClient*, LinkShare>& linkShares() {
+    static std::map<const DeviceClient*, LinkShare> m;
+    return m;
+}
+
 constexpr int kHeaderBytes = 16;
 constexpr int kRecordBytes = 24;
 
@@ -44,7 +55,8 @@ bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double off
 }
 
 RecorderStream::RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent)
-    : QObject(parent), device_(client), channels_(std::move(channels)), decimation_(decimation) {
+    : QObject(parent), device_(client), channels_(std::move(channels)), decimation_(decimation),
+      client_(client), requestedDecimation_(decimation) {
     timer_.setInterval(20);
     connect(&timer_, &QTimer::timeout, this, &RecorderStream::pull);
 }
@@ -72,14 +84,18 @@ void RecorderStream::start() {
     for (int ch : channels_) state_[ch];
     const int gen = ++generation_;
     running_ = true;
-    device_.startRecorder(decimation_, [this, gen](const Reply& r) {
-        if (gen != generation_) return;
-        if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
-    });
+    linkShares()[&client_].channels += static_cast<int>(channels_.size());
+    registered_ = true;
+    // The servo rate first: the link budget needs it to choose the decimation.
     device_.servoRate([this, gen](std::optional<double> rate, const QString& error) {
         if (gen != generation_ || !running_) return;
         if (!rate) return fail(tr("cannot read the servo rate: %1").arg(error));
         rateHz_ = *rate;
+        choosePlan();
+        device_.startRecorder(decimation_, [this, gen](const Reply& r) {
+            if (gen != generation_) return;
+            if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
+        });
     });
     // Calibrations, then the first pull: replies arrive in order, so the last callback
     // runs after every earlier one.
@@ -99,7 +115,35 @@ void RecorderStream::start() {
     }
 }
 
+void RecorderStream::choosePlan() {
+    link::RecorderRequest rq;
+    rq.channelReads = plannedReads_ = std::max(1, linkShares()[&client_].channels);
+    rq.decimation = requestedDecimation_;
+    rq.servoRateHz = rateHz_;
+    rq.deviceSpeed = deviceSpeed_;
+    rq.timeoutMs = DeviceClient::kDefaultTimeoutMs;
+    plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
+    decimation_ = plan_.decimation;
+    if (plan_.limited) {
+        timer_.setInterval(plan_.pullIntervalMs);
+        // Channels beyond what the line carries are not pulled (the plan says so).
+        const int others = rq.channelReads - static_cast<int>(channels_.size());
+        const int mine = std::max(1, plan_.channelReads - std::max(0, others));
+        if (mine < channels_.size()) {
+            linkShares()[&client_].channels -= static_cast<int>(channels_.size()) - mine;
+            channels_ = channels_.mid(0, mine);
+        }
+    }
+    linkShares()[&client_].decimation = decimation_;
+    Q_EMIT planChosen(plan_.reason);
+}
+
 void RecorderStream::stop() {
+    if (registered_) {
+        registered_ = false;
+        if ((linkShares()[&client_].channels -= static_cast<int>(channels_.size())) <= 0)
+            linkShares().erase(&client_);
+    }
     running_ = false;
     timer_.stop();
     ++generation_;
@@ -107,11 +151,26 @@ void RecorderStream::stop() {
 
 void RecorderStream::pull() {
     const int gen = generation_;
+    // Another stream on the same link started or stopped, or set the device's decimation:
+    // this stream's plan (pull cap, record rate) follows the share.
+    const LinkShare share = linkShares()[&client_];
+    if (plan_.limited && share.decimation > 0 &&
+        (share.channels != plannedReads_ || share.decimation != decimation_)) {
+        link::RecorderRequest rq;
+        rq.channelReads = plannedReads_ = std::max(1, share.channels);
+        rq.decimation = share.decimation;
+        rq.servoRateHz = rateHz_;
+        rq.deviceSpeed = deviceSpeed_;
+        rq.timeoutMs = DeviceClient::kDefaultTimeoutMs;
+        plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
+        decimation_ = plan_.decimation;
+        Q_EMIT planChosen(plan_.reason);
+    }
     for (int ch : channels_) {
         ChannelState& st = state_[ch];
         if (st.inFlight) continue;
         st.inFlight = true;
-        device_.recorderData(ch, [this, gen, ch](const Reply& r) {
+        device_.recorderData(ch, plan_.maxRecordsPerPull, [this, gen, ch](const Reply& r) {
             if (gen != generation_) return;
             ChannelState& st = state_[ch];
             st.inFlight = false;

@@ -6,6 +6,7 @@
 // records the device lost as a gap - never silently.
 #include "device/controller.h"
 #include "device/device_client.h"
+#include "link/link_budget.h"
 
 #include <QList>
 #include <QObject>
@@ -46,9 +47,17 @@ public:
     quint64 lost(int channel) const;
     quint64 received(int channel) const;
     void setPullIntervalMs(int ms) { timer_.setInterval(ms); }
+    /// Device seconds per wall second, for the link budget (1 for a real controller; a
+    /// simulator run faster over a serial line must say so). Before start().
+    void setDeviceSpeed(double speed) { deviceSpeed_ = speed; }
+    /// What start() chose for this link (link::planRecorder): over a serial line the
+    /// record rate, channels and pull cap fit the line; elsewhere the request unchanged.
+    const link::RecorderPlan& plan() const { return plan_; }
 
 Q_SIGNALS:
     void started();
+    /// The budget chosen for the link, as one sentence (what rate and why); see plan().
+    void planChosen(const QString& reason);
     void records(int channel, const std::vector<piezo::device::Record>& batch);
     void gap(int channel, quint64 lostRecords);
     void failed(const QString& reason);
@@ -63,6 +72,7 @@ private:
     };
     void pull();
     void fail(const QString& reason);
+    void choosePlan();
 
     Controller device_;
     QList<int> channels_;
@@ -72,6 +82,12 @@ private:
     QTimer timer_;
     bool running_ = false;
     int generation_ = 0;  // invalidates callbacks of an earlier start()
+    DeviceClient& client_;
+    double deviceSpeed_ = 1.0;
+    link::RecorderPlan plan_;
+    int requestedDecimation_ = 1;
+    int plannedReads_ = 0;
+    bool registered_ = false;  // counted in the link's share
 };
 
 }  // namespace piezo::device

@@ -4,6 +4,7 @@
 
 #include "experiment/procedures.h"
 #include "ident/table_io.h"
+#include "link/link_budget.h"
 #include "store/session_store.h"
 
 #include <QCommandLineParser>
@@ -364,6 +365,8 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     client = piezoctl::connectDevice(parser.value("device"), io);
     if (!client)
         return 1;
+    if (const auto line = piezo::link::linkCapacity(client->address()); line.bytesPerS > 0)
+        io.err << "piezoctl run: recorder budget: " << piezo::link::planRecorder(line, {}).reason << "\n";
     auto experiment = build(*client);
     experiment->attachStore(&store, writer.get());
 

@@ -54,11 +54,14 @@ std::optional<DeviceAddress> DeviceAddress::parse(const QString& rawText, QStrin
             } else if (key == QLatin1String("noise")) {
                 a.sim.noiseRmsCounts = value.toDouble(&ok);
                 if (ok && a.sim.noiseRmsCounts < 0) return fail(QStringLiteral("noise must be >= 0"));
+            } else if (key == QLatin1String("realtime")) {
+                a.simRealtime = value == QLatin1String("1") || value == QLatin1String("on");
+                ok = a.simRealtime || value == QLatin1String("0") || value == QLatin1String("off");
             } else if (key == QLatin1String("fault")) {
                 if (value != QLatin1String("sensor")) return fail(QStringLiteral("fault must be 'sensor'"));
                 a.simSensorFault = true;
             } else {
-                return fail(QStringLiteral("unknown option '%1' (profile, speed, seed, rate, noise, fault)").arg(key));
+                return fail(QStringLiteral("unknown option '%1' (profile, speed, seed, rate, noise, realtime, fault)").arg(key));
             }
             if (!ok) return fail(QStringLiteral("'%1' is not a valid %2").arg(value, key));
         }
@@ -106,7 +109,11 @@ std::optional<DeviceAddress> DeviceAddress::parse(const QString& rawText, QStrin
 std::unique_ptr<Link> createLink(const DeviceAddress& a, QObject* parent) {
     switch (a.kind) {
         case DeviceAddress::Kind::Sim:
-            return std::make_unique<SimLink>(a.sim, a.simSpeed, a.simSensorFault, parent);
+        {
+            auto link = std::make_unique<SimLink>(a.sim, a.simSpeed, a.simSensorFault, parent);
+            link->setRealtime(a.simRealtime);
+            return link;
+        }
         case DeviceAddress::Kind::Tcp:
             return std::make_unique<TcpLink>(a.host, a.port, parent);
         case DeviceAddress::Kind::Serial:

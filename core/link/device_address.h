@@ -22,6 +22,7 @@ struct DeviceAddress {
     firmware::FirmwareConfig sim;
     double simSpeed = 1.0;  ///< 0 = free-running
     bool simSensorFault = false;
+    bool simRealtime = false;  ///< servo thread SCHED_FIFO + mlockall where permitted
     // tcp
     QString host;
     quint16 port = 5025;

@@ -2,6 +2,7 @@
 
 #include "firmware/servo_loop.h"
 
+#include <QDebug>
 #include <QTimer>
 
 #include <stdexcept>
@@ -13,16 +14,20 @@ SimLink::SimLink(const firmware::FirmwareConfig& config, double speed, bool sens
     : Link(parent), config_(config), speed_(speed), sensorFault_(sensorFault) {}
 
 SimLink::~SimLink() {
-    if (loop_) loop_->stop();
+    if (loop_)
+        loop_->stop();
 }
 
 void SimLink::open() {
-    if (state() != State::Closed) return;
+    if (state() != State::Closed)
+        return;
     setState(State::Opening);
     QTimer::singleShot(0, this, [this] {
-        if (state() != State::Opening) return;
+        if (state() != State::Opening)
+            return;
         try {
-            if (!firmware_) firmware_ = std::make_unique<firmware::Firmware>(config_);
+            if (!firmware_)
+                firmware_ = std::make_unique<firmware::Firmware>(config_);
         } catch (const std::exception& e) {
             setState(State::Closed);
             Q_EMIT failed(tr("embedded controller: %1").arg(QString::fromStdString(e.what())));
@@ -30,8 +35,18 @@ void SimLink::open() {
         }
         firmware_->setSensorFault(sensorFault_);
         session_ = firmware_->openSession();
-        if (!loop_) loop_ = std::make_unique<firmware::ServoLoop>(*firmware_, speed_);
-        loop_->start();
+        if (!loop_) {
+            loop_ = std::make_unique<firmware::ServoLoop>(*firmware_, speed_);
+            loop_->setRealtime(realtime_);
+            loop_->start();
+            realtimeStatus_ = QString::fromStdString(loop_->realtimeStatus());
+            if (realtime_ && !loop_->realtimeGranted())
+                qWarning("embedded controller: %s", qPrintable(realtimeStatus_));
+            else if (realtime_)
+                qInfo("embedded controller: %s", qPrintable(realtimeStatus_));
+        } else {
+            loop_->start();
+        }
         setState(State::Open);
         Q_EMIT opened();
     });
@@ -40,16 +55,20 @@ void SimLink::open() {
 void SimLink::close() {
     const bool wasOpen = state() == State::Open;
     setState(State::Closed);
-    if (firmware_ && session_) firmware_->closeSession(session_);
+    if (firmware_ && session_)
+        firmware_->closeSession(session_);
     session_ = 0;
     assembler_.clear();
-    if (wasOpen) Q_EMIT closed(tr("closed"));
+    if (wasOpen)
+        Q_EMIT closed(tr("closed"));
 }
 
 void SimLink::write(const QByteArray& bytes) {
-    if (state() != State::Open) return;
+    if (state() != State::Open)
+        return;
     std::vector<protocol::LineAssembler::Line> lines;
-    assembler_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), lines);
+    assembler_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                    lines);
     QByteArray out;
     for (const auto& line : lines) {
         if (line.overrun) {
@@ -59,10 +78,13 @@ void SimLink::write(const QByteArray& bytes) {
         const std::string r = firmware_->execute(session_, line.text);
         out.append(r.data(), static_cast<qsizetype>(r.size()));
     }
-    if (out.isEmpty()) return;
+    if (out.isEmpty())
+        return;
     QMetaObject::invokeMethod(
-        this, [this, out] {
-            if (state() == State::Open) Q_EMIT dataReceived(out);
+        this,
+        [this, out] {
+            if (state() == State::Open)
+                Q_EMIT dataReceived(out);
         },
         Qt::QueuedConnection);
 }

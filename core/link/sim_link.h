@@ -25,6 +25,11 @@ public:
     void write(const QByteArray& bytes) override;
     QString description() const override;
 
+    /// Before open(): run the servo thread real-time (firmware::ServoLoop::setRealtime);
+    /// what the system granted is logged, and realtimeStatus() says it.
+    void setRealtime(bool on) { realtime_ = on; }
+    QString realtimeStatus() const { return realtimeStatus_; }
+
     /// The firmware behind the link (null until opened), for tests and fault injection.
     firmware::Firmware* firmware() const { return firmware_.get(); }
 
@@ -36,6 +41,8 @@ private:
     std::unique_ptr<firmware::ServoLoop> loop_;
     protocol::LineAssembler assembler_;
     int session_ = 0;
+    bool realtime_ = false;
+    QString realtimeStatus_;
 };
 
 }  // namespace piezo::link

@@ -366,7 +366,8 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     if (!client)
         return 1;
     if (const auto line = piezo::link::linkCapacity(client->address()); line.bytesPerS > 0)
-        io.err << "piezoctl run: recorder budget: " << piezo::link::planRecorder(line, {}).reason << "\n";
+        io.err << "piezoctl run: serial line budget for one channel: "
+               << piezo::link::planRecorder(line, {}).reason << "\n";
     auto experiment = build(*client);
     experiment->attachStore(&store, writer.get());
 

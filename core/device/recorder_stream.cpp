@@ -1,6 +1,8 @@
 #include "device/recorder_stream.h"
 
-#include <cstring>
+#include "protocol/contract.h"
+
+#include <map>
 
 namespace piezo::device {
 
@@ -15,39 +17,29 @@ std::map<const DeviceClient*, LinkShare>& linkShares() {
     static std::map<const DeviceClient*, LinkShare> m;
     return m;
 }
-
-constexpr int kHeaderBytes = 16;
-constexpr int kRecordBytes = 24;
-
-template <typename T>
-T read(const char* p) {
-    T v;
-    std::memcpy(&v, p, sizeof(T));  // little-endian on the wire and on the hosts we build for
-    return v;
-}
 }  // namespace
 
 bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts, double nmPerCount,
                          std::vector<Record>& out, std::uint64_t* firstSequence, std::uint32_t* lost) {
-    if (block.size() < kHeaderBytes) return false;
-    const char* p = block.constData();
-    const auto first = read<std::uint64_t>(p);
-    const auto count = read<std::uint32_t>(p + 8);
-    const auto lostNow = read<std::uint32_t>(p + 12);
-    if (block.size() != kHeaderBytes + static_cast<qsizetype>(count) * kRecordBytes) return false;
-    if (firstSequence) *firstSequence = first;
-    if (lost) *lost = lostNow;
-    out.reserve(out.size() + count);
-    for (std::uint32_t i = 0; i < count; ++i) {
-        const char* r = p + kHeaderBytes + static_cast<qsizetype>(i) * kRecordBytes;
+    protocol::BlockHeader h;
+    if (!protocol::decodeBlockHeader(block.constData(), static_cast<std::size_t>(block.size()), &h))
+        return false;
+    if (firstSequence)
+        *firstSequence = h.firstSequence;
+    if (lost)
+        *lost = h.lost;
+    out.reserve(out.size() + h.count);
+    const char* p = block.constData() + protocol::kBlockHeaderBytes;
+    for (std::uint32_t i = 0; i < h.count; ++i, p += protocol::kRecordBytes) {
+        const protocol::WireRecord w = protocol::decodeRecord(p);
         Record rec;
-        rec.tick = read<std::uint64_t>(r);
-        rec.t = static_cast<double>(rec.tick) / servoRateHz;
-        rec.volts = read<float>(r + 8);
-        rec.dacCode = read<std::uint16_t>(r + 12);
-        rec.counts = read<std::int32_t>(r + 14);
-        rec.setpointCounts = read<float>(r + 18);
-        rec.mode = read<std::uint8_t>(r + 22);
+        rec.tick = w.tick;
+        rec.t = static_cast<double>(w.tick) / servoRateHz;
+        rec.volts = w.volts;
+        rec.dacCode = w.dacCode;
+        rec.counts = w.counts;
+        rec.setpointCounts = w.setpointCounts;
+        rec.mode = w.mode;
         rec.positionNm = (rec.counts - offsetCounts) * nmPerCount;
         out.push_back(rec);
     }
@@ -92,10 +84,13 @@ void RecorderStream::start() {
         if (!rate) return fail(tr("cannot read the servo rate: %1").arg(error));
         rateHz_ = *rate;
         choosePlan();
-        device_.startRecorder(decimation_, [this, gen](const Reply& r) {
-            if (gen != generation_) return;
-            if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
-        });
+        // Decimation 0: the recorder already runs at a rate someone else chose (an
+        // experiment on another channel); only read.
+        if (decimation_ > 0)
+            device_.startRecorder(decimation_, [this, gen](const Reply& r) {
+                if (gen != generation_) return;
+                if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
+            });
     });
     // Calibrations, then the first pull: replies arrive in order, so the last callback
     // runs after every earlier one.
@@ -115,26 +110,37 @@ void RecorderStream::start() {
     }
 }
 
-void RecorderStream::choosePlan() {
+link::RecorderRequest RecorderStream::budgetRequest(int decimation) const {
     link::RecorderRequest rq;
-    rq.channelReads = plannedReads_ = std::max(1, linkShares()[&client_].channels);
-    rq.decimation = requestedDecimation_;
+    rq.channelReads = std::max(1, linkShares()[&client_].channels);
+    rq.decimation = std::max(1, decimation);
     rq.servoRateHz = rateHz_;
     rq.deviceSpeed = deviceSpeed_;
     rq.timeoutMs = DeviceClient::kDefaultTimeoutMs;
+    return rq;
+}
+
+void RecorderStream::choosePlan() {
+    LinkShare& share = linkShares()[&client_];
+    // A reading-only stream (decimation 0) plans for the rate another stream set.
+    const bool readOnly = requestedDecimation_ <= 0;
+    const link::RecorderRequest rq = budgetRequest(readOnly ? share.decimation : requestedDecimation_);
+    plannedReads_ = rq.channelReads;
     plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
-    decimation_ = plan_.decimation;
+    if (!readOnly) {
+        decimation_ = plan_.decimation;
+        share.decimation = decimation_;
+    }
     if (plan_.limited) {
         timer_.setInterval(plan_.pullIntervalMs);
         // Channels beyond what the line carries are not pulled (the plan says so).
         const int others = rq.channelReads - static_cast<int>(channels_.size());
         const int mine = std::max(1, plan_.channelReads - std::max(0, others));
         if (mine < channels_.size()) {
-            linkShares()[&client_].channels -= static_cast<int>(channels_.size()) - mine;
+            share.channels -= static_cast<int>(channels_.size()) - mine;
             channels_ = channels_.mid(0, mine);
         }
     }
-    linkShares()[&client_].decimation = decimation_;
     Q_EMIT planChosen(plan_.reason);
 }
 
@@ -155,15 +161,11 @@ void RecorderStream::pull() {
     // this stream's plan (pull cap, record rate) follows the share.
     const LinkShare share = linkShares()[&client_];
     if (plan_.limited && share.decimation > 0 &&
-        (share.channels != plannedReads_ || share.decimation != decimation_)) {
-        link::RecorderRequest rq;
-        rq.channelReads = plannedReads_ = std::max(1, share.channels);
-        rq.decimation = share.decimation;
-        rq.servoRateHz = rateHz_;
-        rq.deviceSpeed = deviceSpeed_;
-        rq.timeoutMs = DeviceClient::kDefaultTimeoutMs;
+        (share.channels != plannedReads_ || share.decimation != plan_.decimation)) {
+        const link::RecorderRequest rq = budgetRequest(share.decimation);
+        plannedReads_ = rq.channelReads;
         plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
-        decimation_ = plan_.decimation;
+        if (decimation_ > 0) decimation_ = plan_.decimation;
         Q_EMIT planChosen(plan_.reason);
     }
     for (int ch : channels_) {

@@ -39,7 +39,8 @@ public:
     RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent = nullptr);
     ~RecorderStream() override;
 
-    /// Configures REC:DEC and REC:STAT ON, reads the servo rate and calibrations, then pulls.
+    /// Configures REC:DEC and REC:STAT ON (not when the decimation is 0: the recorder is
+    /// left as it is), reads the servo rate and calibrations, then pulls.
     void start();
     /// Stops pulling (the device keeps recording for other readers).
     void stop();
@@ -73,6 +74,7 @@ private:
     void pull();
     void fail(const QString& reason);
     void choosePlan();
+    link::RecorderRequest budgetRequest(int decimation) const;
 
     Controller device_;
     QList<int> channels_;

@@ -1,5 +1,6 @@
 #include "link/sim_link.h"
 
+#include "firmware/firmware.h"
 #include "firmware/servo_loop.h"
 
 #include <QDebug>
@@ -9,25 +10,27 @@
 
 namespace piezo::link {
 
-SimLink::SimLink(const firmware::FirmwareConfig& config, double speed, bool sensorFault,
-                 QObject* parent)
-    : Link(parent), config_(config), speed_(speed), sensorFault_(sensorFault) {}
+SimLink::SimLink(const SimOptions& options, double speed, bool sensorFault, QObject* parent)
+    : Link(parent), options_(options), speed_(speed), sensorFault_(sensorFault) {}
 
 SimLink::~SimLink() {
-    if (loop_)
-        loop_->stop();
+    if (loop_) loop_->stop();
 }
 
 void SimLink::open() {
-    if (state() != State::Closed)
-        return;
+    if (state() != State::Closed) return;
     setState(State::Opening);
     QTimer::singleShot(0, this, [this] {
-        if (state() != State::Opening)
-            return;
+        if (state() != State::Opening) return;
         try {
-            if (!firmware_)
-                firmware_ = std::make_unique<firmware::Firmware>(config_);
+            if (!firmware_) {
+                firmware::FirmwareConfig config;
+                config.profile = options_.profile;
+                config.seed = options_.seed;
+                config.servoRateHz = options_.servoRateHz;
+                config.noiseRmsCounts = options_.noiseRmsCounts;
+                firmware_ = std::make_unique<firmware::Firmware>(config);
+            }
         } catch (const std::exception& e) {
             setState(State::Closed);
             Q_EMIT failed(tr("embedded controller: %1").arg(QString::fromStdString(e.what())));
@@ -55,20 +58,16 @@ void SimLink::open() {
 void SimLink::close() {
     const bool wasOpen = state() == State::Open;
     setState(State::Closed);
-    if (firmware_ && session_)
-        firmware_->closeSession(session_);
+    if (firmware_ && session_) firmware_->closeSession(session_);
     session_ = 0;
     assembler_.clear();
-    if (wasOpen)
-        Q_EMIT closed(tr("closed"));
+    if (wasOpen) Q_EMIT closed(tr("closed"));
 }
 
 void SimLink::write(const QByteArray& bytes) {
-    if (state() != State::Open)
-        return;
+    if (state() != State::Open) return;
     std::vector<protocol::LineAssembler::Line> lines;
-    assembler_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-                    lines);
+    assembler_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), lines);
     QByteArray out;
     for (const auto& line : lines) {
         if (line.overrun) {
@@ -78,22 +77,25 @@ void SimLink::write(const QByteArray& bytes) {
         const std::string r = firmware_->execute(session_, line.text);
         out.append(r.data(), static_cast<qsizetype>(r.size()));
     }
-    if (out.isEmpty())
-        return;
+    if (out.isEmpty()) return;
     QMetaObject::invokeMethod(
-        this,
-        [this, out] {
-            if (state() == State::Open)
-                Q_EMIT dataReceived(out);
+        this, [this, out] {
+            if (state() == State::Open) Q_EMIT dataReceived(out);
         },
         Qt::QueuedConnection);
 }
 
+double SimLink::deviceSeconds() const {
+    if (!firmware_)
+        return -1.0;
+    return static_cast<double>(firmware_->ticks()) / firmware_->servoRateHz();
+}
+
 QString SimLink::description() const {
     return QStringLiteral("sim?profile=%1&speed=%2&seed=%3")
-        .arg(QString::fromStdString(config_.profile))
+        .arg(QString::fromStdString(options_.profile))
         .arg(speed_)
-        .arg(config_.seed);
+        .arg(options_.seed);
 }
 
 }  // namespace piezo::link

@@ -12,7 +12,8 @@ set(fuzz_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scpi.cpp
     ${core}/protocol/scpi_error.cpp ${core}/protocol/scpi_parser.cpp
     ${core}/protocol/line_assembler.cpp ${core}/protocol/response_assembler.cpp
-    ${core}/firmware/firmware.cpp ${core}/firmware/recorder.cpp ${core}/firmware/sequence.cpp
+    ${core}/firmware/firmware.cpp ${core}/firmware/servo_state.cpp
+    ${core}/firmware/command_engine.cpp ${core}/firmware/command_table.cpp ${core}/firmware/recorder.cpp ${core}/firmware/sequence.cpp
     ${core}/plant/piezo_plant.cpp
     ${core}/ident/transfer_function.cpp
     ${core}/control/pid.cpp ${core}/control/prandtl_ishlinskii.cpp)

@@ -2,7 +2,22 @@
 
 #include "protocol/contract.h"
 
+#include <map>
+
 namespace piezo::device {
+
+namespace {
+// The running streams of one client share its link's budget and the device's one
+// recorder decimation (the last plan chosen, which fits every stream's channels).
+struct LinkShare {
+    int channels = 0;
+    int decimation = 0;
+};
+std::map<const DeviceClient*, LinkShare>& linkShares() {
+    static std::map<const DeviceClient*, LinkShare> m;
+    return m;
+}
+}  // namespace
 
 bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts, double nmPerCount,
                          std::vector<Record>& out, std::uint64_t* firstSequence, std::uint32_t* lost) {
@@ -32,7 +47,8 @@ bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double off
 }
 
 RecorderStream::RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent)
-    : QObject(parent), device_(client), channels_(std::move(channels)), decimation_(decimation) {
+    : QObject(parent), device_(client), channels_(std::move(channels)), decimation_(decimation),
+      client_(client), requestedDecimation_(decimation) {
     timer_.setInterval(20);
     connect(&timer_, &QTimer::timeout, this, &RecorderStream::pull);
 }
@@ -60,17 +76,21 @@ void RecorderStream::start() {
     for (int ch : channels_) state_[ch];
     const int gen = ++generation_;
     running_ = true;
-    // Decimation 0: the recorder already runs at a rate someone else chose (an
-    // experiment on another channel); only read.
-    if (decimation_ > 0)
-        device_.startRecorder(decimation_, [this, gen](const Reply& r) {
-            if (gen != generation_) return;
-            if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
-        });
+    linkShares()[&client_].channels += static_cast<int>(channels_.size());
+    registered_ = true;
+    // The servo rate first: the link budget needs it to choose the decimation.
     device_.servoRate([this, gen](std::optional<double> rate, const QString& error) {
         if (gen != generation_ || !running_) return;
         if (!rate) return fail(tr("cannot read the servo rate: %1").arg(error));
         rateHz_ = *rate;
+        choosePlan();
+        // Decimation 0: the recorder already runs at a rate someone else chose (an
+        // experiment on another channel); only read.
+        if (decimation_ > 0)
+            device_.startRecorder(decimation_, [this, gen](const Reply& r) {
+                if (gen != generation_) return;
+                if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
+            });
     });
     // Calibrations, then the first pull: replies arrive in order, so the last callback
     // runs after every earlier one.
@@ -90,7 +110,46 @@ void RecorderStream::start() {
     }
 }
 
+link::RecorderRequest RecorderStream::budgetRequest(int decimation) const {
+    link::RecorderRequest rq;
+    rq.channelReads = std::max(1, linkShares()[&client_].channels);
+    rq.decimation = std::max(1, decimation);
+    rq.servoRateHz = rateHz_;
+    rq.deviceSpeed = deviceSpeed_;
+    rq.timeoutMs = DeviceClient::kDefaultTimeoutMs;
+    return rq;
+}
+
+void RecorderStream::choosePlan() {
+    LinkShare& share = linkShares()[&client_];
+    // A reading-only stream (decimation 0) plans for the rate another stream set.
+    const bool readOnly = requestedDecimation_ <= 0;
+    const link::RecorderRequest rq = budgetRequest(readOnly ? share.decimation : requestedDecimation_);
+    plannedReads_ = rq.channelReads;
+    plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
+    if (!readOnly) {
+        decimation_ = plan_.decimation;
+        share.decimation = decimation_;
+    }
+    if (plan_.limited) {
+        timer_.setInterval(plan_.pullIntervalMs);
+        // Channels beyond what the line carries are not pulled (the plan says so).
+        const int others = rq.channelReads - static_cast<int>(channels_.size());
+        const int mine = std::max(1, plan_.channelReads - std::max(0, others));
+        if (mine < channels_.size()) {
+            share.channels -= static_cast<int>(channels_.size()) - mine;
+            channels_ = channels_.mid(0, mine);
+        }
+    }
+    Q_EMIT planChosen(plan_.reason);
+}
+
 void RecorderStream::stop() {
+    if (registered_) {
+        registered_ = false;
+        if ((linkShares()[&client_].channels -= static_cast<int>(channels_.size())) <= 0)
+            linkShares().erase(&client_);
+    }
     running_ = false;
     timer_.stop();
     ++generation_;
@@ -98,11 +157,22 @@ void RecorderStream::stop() {
 
 void RecorderStream::pull() {
     const int gen = generation_;
+    // Another stream on the same link started or stopped, or set the device's decimation:
+    // this stream's plan (pull cap, record rate) follows the share.
+    const LinkShare share = linkShares()[&client_];
+    if (plan_.limited && share.decimation > 0 &&
+        (share.channels != plannedReads_ || share.decimation != plan_.decimation)) {
+        const link::RecorderRequest rq = budgetRequest(share.decimation);
+        plannedReads_ = rq.channelReads;
+        plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
+        if (decimation_ > 0) decimation_ = plan_.decimation;
+        Q_EMIT planChosen(plan_.reason);
+    }
     for (int ch : channels_) {
         ChannelState& st = state_[ch];
         if (st.inFlight) continue;
         st.inFlight = true;
-        device_.recorderData(ch, [this, gen, ch](const Reply& r) {
+        device_.recorderData(ch, plan_.maxRecordsPerPull, [this, gen, ch](const Reply& r) {
             if (gen != generation_) return;
             ChannelState& st = state_[ch];
             st.inFlight = false;

@@ -3,6 +3,7 @@
 #include "firmware/firmware.h"
 #include "firmware/servo_loop.h"
 
+#include <QDebug>
 #include <QTimer>
 
 #include <stdexcept>
@@ -37,8 +38,18 @@ void SimLink::open() {
         }
         firmware_->setSensorFault(sensorFault_);
         session_ = firmware_->openSession();
-        if (!loop_) loop_ = std::make_unique<firmware::ServoLoop>(*firmware_, speed_);
-        loop_->start();
+        if (!loop_) {
+            loop_ = std::make_unique<firmware::ServoLoop>(*firmware_, speed_);
+            loop_->setRealtime(realtime_);
+            loop_->start();
+            realtimeStatus_ = QString::fromStdString(loop_->realtimeStatus());
+            if (realtime_ && !loop_->realtimeGranted())
+                qWarning("embedded controller: %s", qPrintable(realtimeStatus_));
+            else if (realtime_)
+                qInfo("embedded controller: %s", qPrintable(realtimeStatus_));
+        } else {
+            loop_->start();
+        }
         setState(State::Open);
         Q_EMIT opened();
     });

@@ -2,6 +2,7 @@ qt_add_executable(piezoctl
     main.cpp
     command.h
     cli_device.h cli_device.cpp
+    cli_options.h cli_options.cpp
     # sub-commands: one file each
     cmd_identify.cpp
     cmd_fit_static.cpp

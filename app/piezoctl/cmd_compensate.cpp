@@ -2,6 +2,7 @@
 // own plant (core/plant): open loop with the linear inverse, open loop with the PI
 // inverse, PID, PID + PI inverse, each tracking a triangle over 80 % of the range. Every
 // model is identified from the plant by stepping it, nothing is read from its parameters.
+#include "cli_options.h"
 #include "command.h"
 #include "control/cli_support.h"
 #include "control/hysteresis_compensation.h"
@@ -64,7 +65,7 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
         io.err << "piezoctl compensate: " << QString::fromStdString(why) << "\n";
         return 2;
     };
-    if (!control::parseLongOptions(args, {"profile", "method", "noise", "seed", "format"}, &opt,
+    if (!piezoctl::parseLongOptions(args, {"profile", "method", "noise", "seed", "format"}, &opt,
                                    &err))
         return fail(err);
     if (!opt.count("profile"))
@@ -75,8 +76,8 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (opt.count("method") && !control::parseTuningMethod(opt["method"], &o.method))
         return fail("--method must be paper, pm, itae or simc");
     double noise = 0, seed = 0;
-    if (!control::numberOption(opt, "noise", 12.0, &noise, &err) ||
-        !control::numberOption(opt, "seed", 1.0, &seed, &err))
+    if (!piezoctl::numberOption(opt, "noise", 12.0, &noise, &err) ||
+        !piezoctl::numberOption(opt, "seed", 1.0, &seed, &err))
         return fail(err);
     if (!(noise >= 0))
         return fail("--noise must be >= 0 counts");

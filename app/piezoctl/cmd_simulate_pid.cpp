@@ -1,5 +1,6 @@
 // piezoctl simulate-pid: the closed-loop step (or ramp, triangle, sine) response of a
 // model under the PID, with its metrics and margins, as JSON or CSV.
+#include "cli_options.h"
 #include "command.h"
 #include "control/cli_support.h"
 #include "control/closed_loop.h"
@@ -46,7 +47,7 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
         io.err << "piezoctl simulate-pid: " << QString::fromStdString(why) << "\n";
         return 2;
     };
-    if (!control::parseLongOptions(
+    if (!piezoctl::parseLongOptions(
             args,
             {"model", "delay", "kp", "ki", "kd", "n", "b", "c", "ts", "setpoint", "duration",
              "reference", "period", "u-min", "u-max", "slew", "format"},
@@ -62,20 +63,20 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     double delay = 0, ts = 0, setpoint = 0, duration = 0, period = 0, uMin = 0, uMax = 0, slew = 0;
     control::PidGains gains;
     const double inf = control::LoopOptions::inf;
-    if (!control::numberOption(opt, "delay", g->delay, &delay, &err) ||
-        !control::numberOption(opt, "kp", 0, &gains.kp, &err) ||
-        !control::numberOption(opt, "ki", 0, &gains.ki, &err) ||
-        !control::numberOption(opt, "kd", 0, &gains.kd, &err) ||
-        !control::numberOption(opt, "n", 100, &gains.n, &err) ||
-        !control::numberOption(opt, "b", 1, &gains.b, &err) ||
-        !control::numberOption(opt, "c", 1, &gains.c, &err) ||
-        !control::numberOption(opt, "ts", 0.01, &ts, &err) ||
-        !control::numberOption(opt, "setpoint", 1, &setpoint, &err) ||
-        !control::numberOption(opt, "duration", 0, &duration, &err) ||
-        !control::numberOption(opt, "period", 0, &period, &err) ||
-        !control::numberOption(opt, "u-min", -inf, &uMin, &err) ||
-        !control::numberOption(opt, "u-max", inf, &uMax, &err) ||
-        !control::numberOption(opt, "slew", 0, &slew, &err))
+    if (!piezoctl::numberOption(opt, "delay", g->delay, &delay, &err) ||
+        !piezoctl::numberOption(opt, "kp", 0, &gains.kp, &err) ||
+        !piezoctl::numberOption(opt, "ki", 0, &gains.ki, &err) ||
+        !piezoctl::numberOption(opt, "kd", 0, &gains.kd, &err) ||
+        !piezoctl::numberOption(opt, "n", 100, &gains.n, &err) ||
+        !piezoctl::numberOption(opt, "b", 1, &gains.b, &err) ||
+        !piezoctl::numberOption(opt, "c", 1, &gains.c, &err) ||
+        !piezoctl::numberOption(opt, "ts", 0.01, &ts, &err) ||
+        !piezoctl::numberOption(opt, "setpoint", 1, &setpoint, &err) ||
+        !piezoctl::numberOption(opt, "duration", 0, &duration, &err) ||
+        !piezoctl::numberOption(opt, "period", 0, &period, &err) ||
+        !piezoctl::numberOption(opt, "u-min", -inf, &uMin, &err) ||
+        !piezoctl::numberOption(opt, "u-max", inf, &uMax, &err) ||
+        !piezoctl::numberOption(opt, "slew", 0, &slew, &err))
         return fail(err);
     if (opt.count("u-min") && !std::isfinite(uMin))
         return fail("--u-min must be finite");

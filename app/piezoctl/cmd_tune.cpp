@@ -1,5 +1,6 @@
 // piezoctl tune: PID gains for a model by the paper's preset, a phase-margin design, an
 // ITAE optimization or SIMC, with the metrics they predict.
+#include "cli_options.h"
 #include "command.h"
 #include "control/cli_support.h"
 #include "control/tuning.h"
@@ -43,7 +44,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         io.err << "piezoctl tune: " << QString::fromStdString(why) << "\n";
         return 2;
     };
-    if (!control::parseLongOptions(args,
+    if (!piezoctl::parseLongOptions(args,
                                    {"model", "method", "phase-margin", "max-overshoot", "max-ms",
                                     "max-undershoot", "ts", "format"},
                                    &opt, &err))
@@ -63,13 +64,13 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         to.maxUndershootPercent = std::numeric_limits<double>::infinity();
         opt.erase("max-undershoot");
     }
-    if (!control::numberOption(opt, "phase-margin", to.phaseMarginDeg, &to.phaseMarginDeg, &err) ||
-        !control::numberOption(opt, "max-overshoot", to.maxOvershootPercent,
+    if (!piezoctl::numberOption(opt, "phase-margin", to.phaseMarginDeg, &to.phaseMarginDeg, &err) ||
+        !piezoctl::numberOption(opt, "max-overshoot", to.maxOvershootPercent,
                                &to.maxOvershootPercent, &err) ||
-        !control::numberOption(opt, "max-ms", to.maxMs, &to.maxMs, &err) ||
-        !control::numberOption(opt, "max-undershoot", to.maxUndershootPercent,
+        !piezoctl::numberOption(opt, "max-ms", to.maxMs, &to.maxMs, &err) ||
+        !piezoctl::numberOption(opt, "max-undershoot", to.maxUndershootPercent,
                                &to.maxUndershootPercent, &err) ||
-        !control::numberOption(opt, "ts", to.ts, &to.ts, &err))
+        !piezoctl::numberOption(opt, "ts", to.ts, &to.ts, &err))
         return fail(err);
     if (!(to.phaseMarginDeg > 0 && to.phaseMarginDeg < 90))
         return fail("--phase-margin must lie between 0 and 90 deg");

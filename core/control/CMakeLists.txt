@@ -20,6 +20,10 @@ target_sources(piezo_control PRIVATE
     open_loop_inverse.cpp
     hysteresis_compensation.h
     hysteresis_compensation.cpp
+    performance_limits.h
+    performance_limits.cpp
+    reference_shaper.h
+    reference_shaper.cpp
     cli_support.h
     cli_support.cpp
 )

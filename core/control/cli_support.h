@@ -1,12 +1,12 @@
 #pragma once
 // What the command line (piezoctl simulate-pid, tune) and the GUI share: reading a model
 // given as text or as a file written by `piezoctl identify --format json`, and the named
-// figures of a loop in the order and with the keys that piezoctl prints.
+// figures of a loop in the order and with the keys that piezoctl prints. (Option parsing
+// is piezoctl's own: app/piezoctl/cli_options.h.)
 #include "control/closed_loop.h"
 #include "control/loop_analysis.h"
 #include "ident/transfer_function.h"
 
-#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,15 +20,6 @@ namespace piezo::control {
 // nullopt and one sentence in *error otherwise.
 std::optional<ident::TransferFunction> modelFromArgument(const std::string& argument,
                                                          std::string* error);
-
-// `--name value` pairs. Every name must be in known; a name twice, a missing value or
-// an unknown name is an error (one sentence in *error).
-bool parseLongOptions(const std::vector<std::string>& args, const std::vector<std::string>& known,
-                      std::map<std::string, std::string>* values, std::string* error);
-// values[name] as a finite number, or fallback when absent; false and *error when the
-// text is not a number.
-bool numberOption(const std::map<std::string, std::string>& values, const std::string& name,
-                  double fallback, double* out, std::string* error);
 
 // rise_time_s, overshoot_percent, undershoot_percent, settling_time_s,
 // steady_state_error, iae, ise, itae, peak_u, gain_margin_db, phase_margin_deg,

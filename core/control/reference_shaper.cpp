@@ -1,0 +1,159 @@
+#include "control/reference_shaper.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace piezo::control {
+
+namespace {
+
+bool finiteCoefficients(const std::vector<double>& c) {
+    for (double v : c)
+        if (!std::isfinite(v))
+            return false;
+    return true;
+}
+
+int degree(const std::vector<double>& c) {
+    for (std::size_t i = 0; i < c.size(); ++i)
+        if (c[i] != 0.0)
+            return static_cast<int>(c.size() - 1 - i);
+    return -1;  // the zero polynomial
+}
+
+std::string checkPart(const ident::TransferFunction& g, const char* name) {
+    const std::string n(name);
+    if (g.den.empty() || g.num.empty())
+        return n + " filter needs a numerator and a denominator";
+    if (!finiteCoefficients(g.num) || !finiteCoefficients(g.den))
+        return n + " filter has a coefficient that is not a finite number";
+    if (degree(g.den) < 0 || g.den[0] == 0.0)
+        return n + " filter's denominator has a zero leading coefficient";
+    if (degree(g.num) > degree(g.den))
+        return n + " filter is improper (more zeros than poles)";
+    if (degree(g.den) > 12)
+        return n + " filter has more than 12 poles";
+    if (!std::isfinite(g.delay) || g.delay < 0 || g.delay > 1e4)
+        return n + " filter's delay must be 0..1e4 s";
+    if (degree(g.den) > 0 && !g.isStable())
+        return n + " filter is not stable (a pole with Re >= 0)";
+    if (!std::isfinite(g.dcGain()))
+        return n + " filter has no finite DC gain";
+    return {};
+}
+
+}  // namespace
+
+std::string validateReferenceFilter(const ReferenceFilter& f) {
+    if (f.empty())
+        return {};
+    if (std::string why = checkPart(f.setpoint, "the setpoint"); !why.empty())
+        return why;
+    if (std::string why = checkPart(f.feedforward, "the feedforward"); !why.empty())
+        return why;
+    if (std::abs(f.setpoint.dcGain() - 1.0) > 1e-6)
+        return "the setpoint filter's DC gain must be 1 (it is " +
+               ident::formatNumber(f.setpoint.dcGain(), 8) + "), or the loop would settle elsewhere";
+    if (f.feedforward.delay != 0.0)
+        return "the feedforward filter takes no delay (put it in both filters' dynamics)";
+    return {};
+}
+
+std::string referenceFilterText(const ident::TransferFunction& g) {
+    std::string t;
+    for (std::size_t i = 0; i < g.num.size(); ++i)
+        t += (i ? "," : "") + ident::formatNumber(g.num[i], 17);
+    t += "/";
+    for (std::size_t i = 0; i < g.den.size(); ++i)
+        t += (i ? "," : "") + ident::formatNumber(g.den[i], 17);
+    if (g.delay != 0.0)
+        t += ":" + ident::formatNumber(g.delay, 17);
+    return t;
+}
+
+ReferenceShaper::Part ReferenceShaper::makePart(const ident::TransferFunction& g, double ts) {
+    Part p;
+    std::vector<double> den = g.den, num = g.num;
+    while (!den.empty() && den.front() == 0.0)
+        den.erase(den.begin());
+    while (!num.empty() && num.front() == 0.0)
+        num.erase(num.begin());
+    if (num.empty())
+        return p;  // Fu = 0
+    const std::size_t n = den.size() - 1;
+    if (num.size() == den.size()) {
+        // Biproper: the direct term, and the strictly proper rest num - d den.
+        p.direct = num[0] / den[0];
+        std::vector<double> rest(n);
+        for (std::size_t i = 0; i < n; ++i)
+            rest[i] = num[i + 1] - p.direct * den[i + 1];
+        num = rest;
+        while (!num.empty() && num.front() == 0.0)
+            num.erase(num.begin());
+    }
+    if (n == 0 || num.empty()) {
+        if (g.delay > 0)
+            throw std::invalid_argument("a delay needs dynamics in the setpoint filter");
+        return p;
+    }
+    ident::TransferFunction rest;
+    rest.num = num;
+    rest.den = den;
+    rest.delay = g.delay;
+    if (p.direct != 0.0 && g.delay > 0)
+        throw std::invalid_argument("a biproper filter with a delay is not supported");
+    p.dynamic.emplace(rest, ts);
+    return p;
+}
+
+double ReferenceShaper::Part::step(double x) {
+    if (!dynamic)
+        return direct * x;
+    const double y = dynamic->output() + direct * x;
+    dynamic->step(x);
+    return y;
+}
+
+void ReferenceShaper::Part::reset() {
+    if (dynamic)
+        dynamic->reset(0.0);
+}
+
+ReferenceShaper::ReferenceShaper(const ReferenceFilter& f, double ts) : filter_(f) {
+    if (const std::string why = validateReferenceFilter(f); !why.empty())
+        throw std::invalid_argument(why);
+    if (!(ts > 0) || !std::isfinite(ts))
+        throw std::invalid_argument("the sample time must be > 0 s");
+    if (f.empty())
+        return;
+    setpoint_ = makePart(f.setpoint, ts);
+    feedforward_ = makePart(f.feedforward, ts);
+    active_ = true;
+}
+
+void ReferenceShaper::reset(double r) {
+    r0_ = std::isfinite(r) ? r : 0.0;
+    setpoint_.reset();
+    feedforward_.reset();
+    last_ = {r0_, 0.0};
+}
+
+ReferenceShaper::Output ReferenceShaper::update(double r) {
+    if (!active_)
+        return {r, 0.0};
+    if (!std::isfinite(r))
+        return last_;
+    const double x = r - r0_;
+    last_.setpoint = r0_ + setpoint_.step(x);
+    last_.feedforward = feedforward_.step(x);
+    return last_;
+}
+
+void switchReferencePath(Pid& pid, ReferenceShaper& shaper, ReferenceShaper next, double r,
+                         double y) {
+    shaper = std::move(next);
+    shaper.reset(r);
+    pid.reset(pid.output(), y);
+}
+
+}  // namespace piezo::control

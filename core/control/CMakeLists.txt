@@ -24,6 +24,10 @@ target_sources(piezo_control PRIVATE
     performance_limits.cpp
     reference_shaper.h
     reference_shaper.cpp
+    linear_program.h
+    linear_program.cpp
+    reference_design.h
+    reference_design.cpp
     cli_support.h
     cli_support.cpp
 )

@@ -63,10 +63,12 @@ void simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptio
 
     plant.reset(options.initialInput);
     Pid pid(gains, options.limits, ts, options.antiWindup);
+    ReferenceShaper shaper(options.referenceFilter, ts);
     // At rest the PID's share of the input is what the feedforward does not supply.
     const double rRest = options.reference.value(-LoopOptions::inf);
     const double ffRest = ff ? ff(-ts, rRest) : 0.0;
     pid.initialize(rRest, plant.output(), options.initialInput - ffRest);
+    shaper.reset(rRest);
 
     std::mt19937_64 rng(options.seed);
     std::normal_distribution<double> noise(0.0, 1.0);
@@ -80,7 +82,7 @@ void simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptio
         const double ym = noisy ? y + options.noiseStd * noise(rng) : y;
         const double r = options.reference.value(t);
         const double f = ff ? ff(t, r) : 0.0;
-        const double u = pid.update(r, ym, f);
+        const double u = servoUpdate(pid, shaper, r, ym, f);
         if (pid.saturated())
             ++out.saturatedSamples;
         out.t(k) = t;

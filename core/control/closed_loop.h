@@ -5,9 +5,12 @@
 //
 // Timing per sample k (t = k ts), the same as the servo loop on the device:
 //   y = plant output at t (+ output disturbance), measured with noise;
-//   u = pid.update(r(t), y_measured, feedforward(t, r)); u is held over [t, t + ts);
+//   u = servoUpdate(pid, shaper, r(t), y_measured, feedforward(t, r)) (the reference path,
+//       a pass-through unless options.referenceFilter is set, then the Pid); u is held
+//       over [t, t + ts);
 //   the plant advances one sample with u + input disturbance.
 #include "control/pid.h"
+#include "control/reference_shaper.h"
 #include "ident/transfer_function.h"
 
 #include <Eigen/Core>
@@ -44,6 +47,10 @@ struct LoopOptions {
     double noiseStd = 0;  // Gaussian measurement noise, units of y
     std::uint64_t seed = 1;
     double initialInput = 0;  // the plant starts at rest under this input
+    // The reference path of a two-degree-of-freedom design (reference_shaper.h); empty:
+    // the Pid sees r itself. simulateClosedLoop throws std::invalid_argument for a
+    // filter validateReferenceFilter refuses.
+    ReferenceFilter referenceFilter;
 };
 
 struct LoopResponse {

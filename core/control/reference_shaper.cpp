@@ -1,5 +1,6 @@
 #include "control/reference_shaper.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,6 +48,21 @@ std::string checkPart(const ident::TransferFunction& g, const char* name) {
 std::string validateReferenceFilter(const ReferenceFilter& f) {
     if (f.empty())
         return {};
+    if (f.impulses.size() > kMaxShaperImpulses)
+        return "the shaper has more than " + std::to_string(kMaxShaperImpulses) + " impulses";
+    double sum = 0, scale = 0;
+    for (const ShaperImpulse& i : f.impulses) {
+        if (!std::isfinite(i.time) || i.time < 0 || i.time > kMaxShaperTimeS)
+            return "a shaper impulse time must be 0.." + ident::formatNumber(kMaxShaperTimeS) +
+                   " s";
+        if (!std::isfinite(i.amplitude))
+            return "a shaper impulse amplitude is not a finite number";
+        sum += i.amplitude;
+        scale += std::abs(i.amplitude);
+    }
+    if (!f.impulses.empty() && std::abs(sum - 1.0) > 1e-9 * std::max(1.0, scale))
+        return "the shaper's amplitudes must sum to 1 (they sum to " + ident::formatNumber(sum, 10) +
+               ")";
     if (std::string why = checkPart(f.setpoint, "the setpoint"); !why.empty())
         return why;
     if (std::string why = checkPart(f.feedforward, "the feedforward"); !why.empty())
@@ -128,13 +144,36 @@ ReferenceShaper::ReferenceShaper(const ReferenceFilter& f, double ts) : filter_(
         return;
     setpoint_ = makePart(f.setpoint, ts);
     feedforward_ = makePart(f.feedforward, ts);
+    std::size_t longest = 0;
+    for (const ShaperImpulse& i : f.impulses) {
+        const double lag = std::round(i.time / ts);
+        if (lag > 2e6)
+            throw std::invalid_argument("the shaper would keep more than 2e6 samples");
+        lags_.push_back(static_cast<std::size_t>(lag));
+        longest = std::max(longest, lags_.back());
+    }
+    if (!f.impulses.empty())
+        history_.assign(longest + 1, 0.0);
     active_ = true;
+}
+
+double ReferenceShaper::shaped(double x) {
+    if (history_.empty())
+        return x;
+    head_ = head_ + 1 == history_.size() ? 0 : head_ + 1;
+    history_[head_] = x;
+    double s = 0;
+    const std::size_t n = history_.size();
+    for (std::size_t j = 0; j < lags_.size(); ++j)
+        s += filter_.impulses[j].amplitude * history_[(head_ + n - lags_[j]) % n];
+    return s;
 }
 
 void ReferenceShaper::reset(double r) {
     r0_ = std::isfinite(r) ? r : 0.0;
     setpoint_.reset();
     feedforward_.reset();
+    std::fill(history_.begin(), history_.end(), 0.0);
     last_ = {r0_, 0.0};
 }
 
@@ -143,7 +182,7 @@ ReferenceShaper::Output ReferenceShaper::update(double r) {
         return {r, 0.0};
     if (!std::isfinite(r))
         return last_;
-    const double x = r - r0_;
+    const double x = shaped(r - r0_);
     last_.setpoint = r0_ + setpoint_.step(x);
     last_.feedforward = feedforward_.step(x);
     return last_;

@@ -1,11 +1,14 @@
 #pragma once
 // The reference path of a two-degree-of-freedom servo, beside the one Pid: the operator's
-// setpoint r passes through two filters with one input,
-//   setpoint filter     Fr(s): r -> the Pid's setpoint  (DC gain 1)
-//   feedforward filter  Fu(s): r -> added to the Pid's output
-// so that u = Pid(Fr r, y) + Fu r. With Fr = G Fu for the plant's model G, the model's
-// output follows Fr r exactly and the Pid only corrects what the model misses; the
-// feedback (margins, Ms, disturbance rejection) is the Pid's alone.
+// setpoint r passes through an impulse shaper S (a sum of delayed copies of r) and then
+// two filters,
+//   S:                  rs(t) = sum_j a_j r(t - t_j), sum_j a_j = 1
+//   setpoint filter     Fr(s): rs -> the Pid's setpoint  (DC gain 1)
+//   feedforward filter  Fu(s): rs -> added to the Pid's output
+// so that u = Pid(Fr S r, y) + Fu S r. With Fr = G Fu for the plant's model G, the model's
+// output follows Fr S r exactly and the Pid only corrects what the model misses; the
+// feedback (margins, Ms, disturbance rejection) is the Pid's alone. The shaper's delays
+// are rounded to whole samples; it keeps the last max(t_j) / ts samples of r.
 //
 // Both filters are exact ZOH discretizations (ident::ZohSimulator) of the setpoint held
 // between samples, as the device changes it; a biproper filter is split into its direct
@@ -19,18 +22,31 @@
 #include "control/pid.h"
 #include "ident/transfer_function.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace piezo::control {
+
+struct ShaperImpulse {
+    double time = 0;       // s, >= 0
+    double amplitude = 1;  // any sign; the amplitudes of a shaper sum to 1
+};
 
 struct ReferenceFilter {
     ident::TransferFunction setpoint;     // Fr; empty den: the filter is off (pass-through)
     ident::TransferFunction feedforward;  // Fu, in the units of u per unit of r; may be biproper
+    std::vector<ShaperImpulse> impulses;  // S; empty: one impulse of 1 at t = 0 (no shaping)
     bool empty() const { return setpoint.den.empty(); }
 };
 
-// Empty when the filter can run: both proper with finite coefficients, stable, any delay
+// The most impulses and the longest shaper a filter may have.
+constexpr std::size_t kMaxShaperImpulses = 256;
+constexpr double kMaxShaperTimeS = 1e4;
+
+// Empty when the filter can run: impulses at 0..kMaxShaperTimeS s with finite amplitudes
+// summing to 1 (to 1e-9), at most kMaxShaperImpulses; both filters proper with finite coefficients, stable, any delay
 // on Fr only and >= 0, Fr's DC gain 1 (to 1e-6) so the setpoint is reached, Fu's finite.
 // Otherwise one sentence naming what is wrong. An empty filter (off) is valid.
 std::string validateReferenceFilter(const ReferenceFilter& f);
@@ -42,7 +58,8 @@ std::string referenceFilterText(const ident::TransferFunction& part);
 class ReferenceShaper {
 public:
     ReferenceShaper() = default;  // off: update(r) returns {r, 0}
-    // Throws std::invalid_argument with validateReferenceFilter's sentence.
+    // Throws std::invalid_argument with validateReferenceFilter's sentence, or when the
+    // shaper would keep more than 2e6 samples.
     ReferenceShaper(const ReferenceFilter& f, double ts);
 
     bool active() const { return active_; }
@@ -67,8 +84,13 @@ private:
     };
     static Part makePart(const ident::TransferFunction& g, double ts);
 
+    double shaped(double x);
+
     ReferenceFilter filter_;
     Part setpoint_, feedforward_;
+    std::vector<double> history_;  // ring of r - r0, newest at head_
+    std::vector<std::size_t> lags_;
+    std::size_t head_ = 0;
     bool active_ = false;
     double r0_ = 0;
     Output last_;

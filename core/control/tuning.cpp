@@ -1,5 +1,7 @@
 #include "control/tuning.h"
 
+#include "control/reference_design.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -137,7 +139,8 @@ bool parseTuningMethod(const std::string& text, TuningMethod* method) {
     } names[] = {{"paper", TuningMethod::Paper},
                  {"pm", TuningMethod::PhaseMargin},
                  {"itae", TuningMethod::Itae},
-                 {"simc", TuningMethod::Simc}};
+                 {"simc", TuningMethod::Simc},
+                 {"2dof", TuningMethod::TwoDof}};
     for (const auto& n : names)
         if (text == n.name) {
             *method = n.m;
@@ -156,12 +159,14 @@ const char* tuningMethodName(TuningMethod m) {
             return "itae";
         case TuningMethod::Simc:
             return "simc";
+        case TuningMethod::TwoDof:
+            return "2dof";
     }
     return "?";
 }
 
 double defaultMaxMs(TuningMethod method) {
-    return method == TuningMethod::Itae ? 1.6 : 1.8;
+    return method == TuningMethod::Itae || method == TuningMethod::TwoDof ? 1.6 : 1.8;
 }
 
 PidGains paperGains() {
@@ -198,14 +203,60 @@ ident::TransferFunction sampledLoopModel(const ident::TransferFunction& g, doubl
     return d;
 }
 
-void predict(const ident::TransferFunction& g, const PidGains& gains, double ts, TuningResult* r) {
-    r->gains = gains;
-    r->margins = loopMargins(sampledLoopModel(g, ts), gains);
+DisturbanceMetrics disturbanceMetrics(const ident::TransferFunction& g, const PidGains& gains,
+                                      double ts) {
+    DisturbanceMetrics d;
     LoopOptions o;
     o.ts = ts;
     o.duration = std::min(suggestedStepDuration(g, gains), 2e6 * ts);
+    o.reference.amplitude = 0.0;
+    o.inputDisturbance = 1.0;
+    o.inputDisturbanceTime = 0.0;
+    const LoopResponse r = simulateClosedLoop(g, gains, o);
+    const double effect = std::abs(g.dcGain());
+    if (!(effect > 0) || !std::isfinite(effect))
+        return d;
+    double peak = 0, iae = 0;
+    Eigen::Index last = -1;
+    for (Eigen::Index k = 0; k < r.y.size(); ++k) {
+        const double dev = std::abs(r.y(k));
+        peak = std::max(peak, dev);
+        if (k > 0)
+            iae += 0.5 * ts * (std::abs(r.y(k - 1)) + dev);
+        if (dev > 0.02 * effect)
+            last = k;
+    }
+    d.peakPercent = 100.0 * peak / effect;
+    d.iae = iae;
+    if (last < 0)
+        d.recoveryTime = 0.0;
+    else if (last < r.y.size() - 1)
+        d.recoveryTime = r.t(last + 1);
+    return d;
+}
+
+void predict(const ident::TransferFunction& g, const PidGains& gains, double ts, TuningResult* r) {
+    predict(g, gains, ReferenceFilter{}, ts, r);
+}
+
+void predict(const ident::TransferFunction& g, const PidGains& gains,
+             const ReferenceFilter& reference, double ts, TuningResult* r) {
+    r->gains = gains;
+    r->reference = reference;
+    r->margins = loopMargins(sampledLoopModel(g, ts), gains);
+    LoopOptions o;
+    o.ts = ts;
+    double duration = suggestedStepDuration(g, gains);
+    for (const ShaperImpulse& i : reference.impulses)
+        duration = std::max(duration, i.time + suggestedStepDuration(g, gains));
+    o.duration = std::min(duration, 2e6 * ts);
+    o.referenceFilter = reference;
     r->duration = o.duration;
     r->step = stepMetrics(simulateClosedLoop(g, gains, o));
+    r->disturbance = disturbanceMetrics(g, gains, ts);
+    r->limit = settlingLimit(g, r->step.undershootPercent);
+    r->undershootBoundPercent =
+        100.0 * undershootBound(r->limit.zeroRadS, r->step.settlingTime);
 }
 
 TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
@@ -415,6 +466,91 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             }
             predict(g, best, opt.ts, &result);
             result.note = "min ITAE with " + constraints;
+            result.ok = true;
+            return result;
+        }
+
+        case TuningMethod::TwoDof: {
+            if (!g.isStable()) {
+                result.error = "the 2dof design needs a stable model (its feedforward inverts it)";
+                return result;
+            }
+            // Feedback: least IAE after a step load disturbance at the plant input, Ms
+            // bounded; started from the itae and pm designs under the same bound.
+            TuningOptions seedOptions = opt;
+            seedOptions.maxMs = maxMs;
+            std::vector<PidGains> seeds;
+            for (TuningMethod m : {TuningMethod::Itae, TuningMethod::PhaseMargin}) {
+                const TuningResult r = tunePid(g, m, seedOptions);
+                if (r.ok)
+                    seeds.push_back(r.gains);
+            }
+            if (seeds.empty()) {
+                result.error = "no stable PID found with Ms <= " + ident::formatNumber(maxMs);
+                return result;
+            }
+            double horizon = 0;
+            for (const PidGains& c : seeds)
+                horizon = std::max(horizon, suggestedStepDuration(g, c));
+            LoopOptions o;
+            o.duration = horizon;
+            o.ts = std::max(std::min(opt.ts * 50.0, horizon / 2000.0), opt.ts);
+            o.reference.amplitude = 0.0;
+            o.inputDisturbance = 1.0;
+            const LoopMarginsEvaluator evaluator = searchEvaluator();
+            auto gainsOf = [&](const std::array<double, 3>& p) {
+                const double kp = std::exp(p[0]), ki = std::exp(p[1]), kd = std::exp(p[2]);
+                return errorFeedback(kp, ki, kd, designFilter(kp, kd, opt.ts));
+            };
+            LoopResponse buffer;
+            double bestJ = kInf;
+            PidGains best = seeds.front();
+            auto cost = [&](const std::array<double, 3>& p) {
+                const PidGains c = gainsOf(p);
+                if (!closedLoopStable(gd, c))
+                    return 1e30;
+                const double ms = evaluator.sensitivityPeak(c);
+                simulateClosedLoop(g, c, o, &buffer);
+                double iae = 0;
+                for (Eigen::Index k = 1; k < buffer.y.size(); ++k)
+                    iae += 0.5 * o.ts * (std::abs(buffer.y(k - 1)) + std::abs(buffer.y(k)));
+                // Still away at the end of the record: as bad as never recovering.
+                iae += std::abs(buffer.y(buffer.y.size() - 1)) * horizon;
+                const double v = std::max(0.0, ms - 0.998 * maxMs) / maxMs;
+                const double j = iae * (1.0 + 200.0 * v + 1e4 * v * v);
+                if (v == 0 && j < bestJ) {
+                    bestJ = j;
+                    best = c;
+                }
+                return j;
+            };
+            for (const PidGains& c : seeds) {
+                if (!(c.ki > 0))
+                    continue;
+                const double kp = c.kp > 0 ? c.kp : 1e-3 * c.ki / rate;
+                const double kd = c.kd > 0 ? c.kd : 0.01 * kp / rate;
+                std::array<double, 3> s{std::log(kp), std::log(c.ki), std::log(kd)};
+                for (int round = 0; round < 3; ++round)
+                    s = nelderMead<3>(cost, s, round == 0 ? 0.5 : 0.15, 300);
+            }
+            ReferenceDesignOptions ro;
+            ro.maxUndershootPercent = opt.maxUndershootPercent;
+            ro.maxOvershootPercent = opt.maxOvershootPercent;
+            ro.maxInputRatio = opt.maxInputRatio;
+            const ReferenceDesign rd = designReferencePath(g, ro);
+            if (!rd.ok) {
+                result.error = rd.error;
+                return result;
+            }
+            predict(g, best, rd.filter, opt.ts, &result);
+            result.note = "feedback: min IAE of a load step with Ms <= " +
+                          ident::formatNumber(maxMs) + "; reference: " +
+                          std::to_string(rd.filter.impulses.size()) +
+                          " impulses on a " + ident::formatNumber(rd.gridS, 4) +
+                          " s grid, undershoot <= " +
+                          ident::formatNumber(opt.maxUndershootPercent) + " %, overshoot <= " +
+                          ident::formatNumber(opt.maxOvershootPercent) + " %, input <= " +
+                          ident::formatNumber(opt.maxInputRatio) + " x its final value";
             result.ok = true;
             return result;
         }

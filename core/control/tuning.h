@@ -2,10 +2,13 @@
 // PID tuning from an identified core/ident model. Every method returns gains in the
 // parallel form of pid.h with the setpoint weights b = c = 1 (the error-feedback form
 // C(s) the paper's gains belong to, see docs/control.md) and the metrics it predicts:
-// a simulated unit step of the discrete loop and the continuous loop's margins.
+// a simulated unit step of the discrete loop and the continuous loop's margins. The
+// two-degree-of-freedom method adds a reference path (reference_shaper.h).
 #include "control/closed_loop.h"
 #include "control/loop_analysis.h"
+#include "control/performance_limits.h"
 #include "control/pid.h"
+#include "control/reference_shaper.h"
 #include "ident/transfer_function.h"
 
 #include <limits>
@@ -18,9 +21,15 @@ enum class TuningMethod {
     PhaseMargin,  // pidtune-like: the widest crossover meeting the phase margin and Ms
     Itae,         // min ITAE of the step under overshoot and Ms constraints
     Simc,         // Skogestad's SIMC PI rules on a first-order-plus-delay reduction
+    // Two degrees of freedom: the feedback (kp, ki, kd, n on the error) for the least IAE
+    // after a step load disturbance at the plant input under Ms; the reference path
+    // (ReferenceFilter: impulse shaper, Fr = G/K, Fu = 1/K) from a linear program over
+    // the feedforward input, for the earliest settling under the undershoot, overshoot
+    // and input-range limits. Needs a stable model.
+    TwoDof,
 };
 
-// "paper", "pm", "itae", "simc"; false for anything else.
+// "paper", "pm", "itae", "simc", "2dof"; false for anything else.
 bool parseTuningMethod(const std::string& text, TuningMethod* method);
 const char* tuningMethodName(TuningMethod m);
 
@@ -36,10 +45,15 @@ struct TuningOptions {
     // pm and itae; NaN = the method's default, defaultMaxMs().
     double maxMs = std::numeric_limits<double>::quiet_NaN();
     double ts = 0.01;  // s, of the discrete loop whose step is predicted
+    // 2dof: the feedforward input of a step stays within [u0, u0 + maxInputRatio x (its
+    // final change)]: it never moves against the step and never beyond maxInputRatio
+    // times where it ends, which is how the output limits of the device enter the
+    // design (a step of 1/maxInputRatio of the free range cannot saturate).
+    double maxInputRatio = 3.0;
 };
 
 // The sensitivity-peak bound a method uses when TuningOptions::maxMs is NaN: 1.8 for pm
-// (pidtune's robustness), 1.6 for itae. ITAE under the undershoot bound and Ms <= 1.65 or
+// (pidtune's robustness), 1.6 for itae and 2dof. ITAE under the undershoot bound and Ms <= 1.65 or
 // more leaves a slow sag a little below the 2 % band on eq. (1) (settling ~500 s); at
 // Ms <= 1.6 it stays inside and the design settles in 276 s (docs/control.md).
 double defaultMaxMs(TuningMethod method);
@@ -53,6 +67,17 @@ struct Fopdt {
 // as Skogestad's half rule would put it.
 Fopdt fitFopdt(const ident::TransferFunction& g);
 
+// The loop's answer to a unit step load disturbance at the plant input (u + 1 from t = 0,
+// reference at rest), in % of the disturbance's open-loop static effect K x 1.
+struct DisturbanceMetrics {
+    static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    double peakPercent = nan;   // largest |y| deviation
+    double recoveryTime = nan;  // s: last time |y| is above 2 % (NaN: not back in the record)
+    double iae = nan;           // integral of |y| (units of y times s per unit of u)
+};
+DisturbanceMetrics disturbanceMetrics(const ident::TransferFunction& g, const PidGains& gains,
+                                      double ts);
+
 struct TuningResult {
     bool ok = false;
     std::string error;  // when !ok: why no design was found
@@ -62,6 +87,12 @@ struct TuningResult {
     StepMetrics step;     // unit step, unlimited output, at options.ts
     LoopMargins margins;  // of sampledLoopModel(g, options.ts)
     double duration = 0;  // s, of the predicted step
+    ReferenceFilter reference;        // 2dof: the reference path; empty for 1-DOF designs
+    DisturbanceMetrics disturbance;   // of the feedback part
+    // The RHP-zero limit (performance_limits.h) at the predicted step's undershoot: no
+    // controller settles before limit.settlingTime with that undershoot.
+    SettlingLimit limit;
+    double undershootBoundPercent = 0;  // the least undershoot for the predicted settling
 };
 
 PidGains paperGains();
@@ -74,6 +105,9 @@ ident::TransferFunction sampledLoopModel(const ident::TransferFunction& g, doubl
 // discrete loop at ts, the margins of sampledLoopModel(g, ts).
 void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
              TuningResult* result);
+// The same with a reference path (empty: as above).
+void predict(const ident::TransferFunction& g, const PidGains& gains,
+             const ReferenceFilter& reference, double ts, TuningResult* result);
 
 TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                      const TuningOptions& options = {});

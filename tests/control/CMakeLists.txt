@@ -13,3 +13,6 @@ add_dependencies(test_control_cli piezoctl)
 
 # The four hysteresis-compensation figures on core/plant's virtual plant.
 piezo_add_test(test_control_plant SOURCES test_plant_compensation.cpp LIBS piezocore)
+
+# The RHP-zero limit, the reference path and the two-degree-of-freedom design.
+piezo_add_test(test_control_two_dof SOURCES test_two_dof.cpp LIBS piezo_control)

@@ -1,0 +1,193 @@
+#include "control/reference_design.h"
+
+#include "control/linear_program.h"
+#include "control/performance_limits.h"
+#include "ident/lti.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace piezo::control {
+
+namespace {
+
+double slowestDecay(const ident::TransferFunction& g) {
+    double slowest = std::numeric_limits<double>::infinity();
+    for (const auto& p : g.poleValues())
+        slowest = std::min(slowest, -p.real());
+    return slowest;
+}
+
+struct Problem {
+    int levels = 0;     // N
+    int perLevel = 3;   // fine samples per grid step
+    double fine = 0;    // s
+    Eigen::VectorXd h;  // normalized step response on the fine grid
+    std::vector<double> times;  // constraint times, s
+    std::vector<int> index;     // their fine-grid index
+};
+
+double hAt(const Problem& p, int k) {
+    return k < 0 ? 0.0 : p.h(std::min<Eigen::Index>(k, p.h.size() - 1));
+}
+
+// y(t_k) = sum_j v_j (h(k - j P) - h(k - (j+1) P)) + h(k - N P), P = perLevel.
+void row(const Problem& p, int k, Eigen::RowVectorXd* coeffs, double* tail) {
+    coeffs->resize(p.levels);
+    for (int j = 0; j < p.levels; ++j)
+        (*coeffs)(j) = hAt(p, k - j * p.perLevel) - hAt(p, k - (j + 1) * p.perLevel);
+    *tail = hAt(p, k - p.levels * p.perLevel);
+}
+
+// min U for settling by t: returns U (infinity when infeasible) and the levels.
+double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptions& o,
+                     Eigen::VectorXd* levels) {
+    const double os = 0.97 * o.maxOvershootPercent / 100.0;
+    const double band = 0.9 * o.band;
+    const int n = p.levels + 1;  // v, U
+    std::vector<Eigen::RowVectorXd> rows;
+    std::vector<double> rhs;
+    Eigen::RowVectorXd c;
+    double tail = 0;
+    for (std::size_t i = 0; i < p.times.size(); ++i) {
+        row(p, p.index[i], &c, &tail);
+        Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(n);
+        if (p.times[i] < settle) {
+            r.head(p.levels) = -c;  // -y - U <= 0
+            r(p.levels) = -1.0;
+            rows.push_back(r);
+            rhs.push_back(tail);
+            r.setZero();
+            r.head(p.levels) = c;  // y <= 1 + os
+            rows.push_back(r);
+            rhs.push_back(1.0 + os - tail);
+        } else {
+            r.head(p.levels) = c;  // y <= 1 + band
+            rows.push_back(r);
+            rhs.push_back(1.0 + std::min(band, os) - tail);
+            r.head(p.levels) = -c;  // y >= 1 - band
+            rows.push_back(r);
+            rhs.push_back(-(1.0 - band) + tail);
+        }
+    }
+    for (int j = 0; j < p.levels; ++j) {
+        Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(n);
+        r(j) = 1.0;
+        rows.push_back(r);
+        rhs.push_back(o.maxInputRatio);
+    }
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(rows.size()), n);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        a.row(static_cast<Eigen::Index>(i)) = rows[i];
+        b(static_cast<Eigen::Index>(i)) = rhs[i];
+    }
+    Eigen::VectorXd cost = Eigen::VectorXd::Zero(n);
+    cost(p.levels) = 1.0;
+    const LinearProgramResult lp = solveLinearProgram(cost, a, b);
+    if (lp.status != LinearProgramResult::Status::Optimal)
+        return std::numeric_limits<double>::infinity();
+    *levels = lp.x.head(p.levels);
+    return lp.x(p.levels);
+}
+
+}  // namespace
+
+ReferenceDesign designReferencePath(const ident::TransferFunction& g,
+                                    const ReferenceDesignOptions& o) {
+    ReferenceDesign d;
+    if (g.den.empty() || g.poles() < 1 || g.zeros() >= g.poles() || !g.isStable()) {
+        d.error = "the reference path needs a stable, strictly proper model";
+        return d;
+    }
+    const double k = g.dcGain();
+    if (!(k > 0) || !std::isfinite(k)) {
+        d.error = "the reference path needs a finite, positive DC gain";
+        return d;
+    }
+    if (!(o.maxInputRatio >= 1) || !std::isfinite(o.maxInputRatio)) {
+        d.error = "the input ratio must be a finite number >= 1";
+        return d;
+    }
+    if (!(o.maxUndershootPercent >= 0) || !(o.maxOvershootPercent >= 0) || !(o.band > 0)) {
+        d.error = "the undershoot and overshoot limits must be >= 0 % and the band > 0";
+        return d;
+    }
+    // Time scale: the RHP zero's limit at the allowed undershoot, or the plant's own.
+    const double decay = slowestDecay(g);
+    const double z = smallestRhpRealZero(g);
+    const double bound =
+        std::isfinite(o.maxUndershootPercent)
+            ? settlingTimeBound(z, std::max(o.maxUndershootPercent, 0.1) / 100.0, o.band)
+            : 0.0;
+    const double scale = std::max({bound, 1.0 / decay, g.delay * 3.0});
+    // Levels over 1.6 x the scale; the record long enough for the model to settle after.
+    Problem p;
+    p.levels = 40;
+    const double grid = 1.6 * scale / p.levels;
+    p.fine = grid / p.perLevel;
+    const double horizon = p.levels * grid + 8.0 / decay + g.delay;
+    const int fineSamples = static_cast<int>(std::ceil(horizon / p.fine)) + 1;
+    ident::TransferFunction unit = g;
+    for (double& c : unit.num)
+        c /= k;
+    p.h = ident::stepResponse(unit, p.fine, fineSamples);
+    for (int i = 1; i < fineSamples; ++i) {
+        const double t = i * p.fine;
+        if (t > p.levels * grid + 2 * grid && i % p.perLevel != 0)
+            continue;  // coarser beyond the levels
+        p.times.push_back(t);
+        p.index.push_back(i);
+    }
+    const double limit = std::isfinite(o.maxUndershootPercent)
+                             ? 0.97 * o.maxUndershootPercent / 100.0
+                             : std::numeric_limits<double>::infinity();
+    Eigen::VectorXd levels, bestLevels;
+    double lo = std::max(0.0, 0.9 * bound), hi = p.levels * grid;
+    double hiU = minUndershoot(p, hi, o, &bestLevels);
+    if (!(hiU <= limit)) {
+        d.error = "no feedforward input within " + ident::formatNumber(o.maxInputRatio) +
+                  " x its final value settles the model within " +
+                  ident::formatNumber(p.levels * grid) + " s under these limits";
+        return d;
+    }
+    double bestU = hiU;
+    for (int it = 0; it < 14 && hi - lo > 0.002 * hi; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const double u = minUndershoot(p, mid, o, &levels);
+        if (u <= limit) {
+            hi = mid;
+            bestLevels = levels;
+            bestU = u;
+        } else {
+            lo = mid;
+        }
+    }
+    d.settlingTime = hi;
+    d.undershootPercent = 100.0 * bestU;
+    d.gridS = grid;
+    d.levels = p.levels;
+    // Impulses: the changes of the level.
+    double previous = 0;
+    for (int j = 0; j <= p.levels; ++j) {
+        const double v = j < p.levels ? bestLevels(j) : 1.0;
+        const double a = v - previous;
+        if (std::abs(a) > 1e-9)
+            d.filter.impulses.push_back({j * grid, a});
+        previous = v;
+    }
+    // The amplitudes must sum to 1 exactly: put the rounding into the last.
+    double sum = 0;
+    for (const auto& i : d.filter.impulses)
+        sum += i.amplitude;
+    if (!d.filter.impulses.empty())
+        d.filter.impulses.back().amplitude += 1.0 - sum;
+    d.filter.setpoint = unit;
+    d.filter.feedforward.num = {1.0 / k};
+    d.filter.feedforward.den = {1.0};
+    d.ok = true;
+    return d;
+}
+
+}  // namespace piezo::control

@@ -1,0 +1,43 @@
+#pragma once
+// The reference path of the two-degree-of-freedom design (tuning.h, method 2dof): the
+// earliest-settling feedforward input for a unit step of a stable model G, from a linear
+// program, realized as a ReferenceFilter (impulse shaper S, Fr = G/K, Fu = 1/K).
+//
+// The feedforward input is piecewise constant on a grid of spacing dt: levels v_j (in
+// units of the final input 1/K) on [j dt, (j+1) dt), 1 from N dt on, so the model's
+// output is y(t) = sum_j v_j (h(t - j dt) - h(t - (j+1) dt)) + h(t - N dt) with h the
+// model's unit step response normalized to 1. For a settling time T the program
+//   minimize  U  subject to  y >= -U (t < T),  y <= 1 + overshoot,
+//             |y - 1| <= band (t >= T),  0 <= v_j <= maxInputRatio
+// is solved on a time grid of dt/3 (dt beyond N dt), and T is bisected to the earliest
+// with U <= the undershoot limit. The impulses are a_0 = v_0, a_j = v_j - v_{j-1},
+// a_N = 1 - v_{N-1}. The constraints are tightened by 3 % (band by 10 %) so that the
+// discrete loop simulated afterwards stays inside them between grid points.
+#include "control/reference_shaper.h"
+#include "ident/transfer_function.h"
+
+#include <string>
+
+namespace piezo::control {
+
+struct ReferenceDesignOptions {
+    double maxUndershootPercent = 10.2;
+    double maxOvershootPercent = 5;
+    double maxInputRatio = 3;
+    double band = 0.02;
+};
+
+struct ReferenceDesign {
+    bool ok = false;
+    std::string error;
+    ReferenceFilter filter;
+    double settlingTime = 0;  // s, the program's (on its grid)
+    double undershootPercent = 0;
+    double gridS = 0;  // dt
+    int levels = 0;    // N
+};
+
+ReferenceDesign designReferencePath(const ident::TransferFunction& g,
+                                    const ReferenceDesignOptions& options = {});
+
+}  // namespace piezo::control

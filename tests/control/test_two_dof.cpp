@@ -1,0 +1,262 @@
+// The limit a right-half-plane zero sets, the reference path beside the Pid, and the
+// two-degree-of-freedom design on eq. (1) against that limit and the 1-DOF ITAE design.
+#include "control/closed_loop.h"
+#include "control/linear_program.h"
+#include "control/performance_limits.h"
+#include "control/reference_shaper.h"
+#include "control/tuning.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+using namespace piezo;
+using namespace piezo::control;
+
+namespace {
+
+const ident::TransferFunction kEq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+
+void print(const char* what, const TuningResult& r) {
+    std::cout << what << ": kp " << r.gains.kp << " ki " << r.gains.ki << " kd " << r.gains.kd
+              << " n " << r.gains.n << " | settle " << r.step.settlingTime << " s, overshoot "
+              << r.step.overshootPercent << " %, undershoot " << r.step.undershootPercent
+              << " %, peak u " << r.step.peakU << ", Ms " << r.margins.ms << ", limit "
+              << r.limit.settlingTime << " s | load step: peak " << r.disturbance.peakPercent
+              << " %, recovery " << r.disturbance.recoveryTime << " s, IAE "
+              << r.disturbance.iae << " | " << r.note << "\n";
+}
+
+}  // namespace
+
+TEST(PerformanceLimits, BoundIsTheClosedFormAndItsInverse) {
+    const double z = 5.7117e-4 / 0.024;
+    EXPECT_NEAR(smallestRhpRealZero(kEq1), z, 1e-12);
+    // The figures: 10.2 % -> about 99 s, 20 % -> about 75 s.
+    EXPECT_NEAR(settlingTimeBound(z, 0.102), std::log(1 + 0.98 / 0.102) / z, 1e-9);
+    EXPECT_NEAR(settlingTimeBound(z, 0.102), 99.2, 0.1);
+    EXPECT_NEAR(settlingTimeBound(z, 0.20), 74.6, 0.1);
+    for (double ts : {10.0, 99.0, 300.0})
+        EXPECT_NEAR(undershootBound(z, settlingTimeBound(z, undershootBound(z, ts))),
+                    undershootBound(z, ts), 1e-12);
+    EXPECT_NEAR(undershootBound(z, 99.2), 0.98 / (std::exp(z * 99.2) - 1), 1e-15);
+    // No zero, no bound.
+    const ident::TransferFunction minimumPhase{{1, 2}, {1, 3, 2}, 0.0};
+    EXPECT_TRUE(std::isnan(smallestRhpRealZero(minimumPhase)));
+    EXPECT_EQ(undershootBound(smallestRhpRealZero(minimumPhase), 1.0), 0.0);
+    EXPECT_EQ(settlingLimit(minimumPhase, 10).settlingTime, 0.0);
+    // The smallest of two RHP zeros: (s - 1)(s - 3).
+    const ident::TransferFunction two{{1, -4, 3}, {1, 6, 11, 6}, 0.0};
+    EXPECT_NEAR(smallestRhpRealZero(two), 1.0, 1e-9);
+}
+
+// G = (1 - s/z) / (tau s + 1) under the PI ki = 1 / (1/p + 1/z), kp = tau ki gives exactly
+// T = (1 - s/z) / (1 + s/p): y(t) = 1 - (1 + p/z) e^{-p t}, an undershoot of p/z at t = 0+
+// and 2 % settling at ln((1 + p/z) / 0.02) / p. The bound from the model's zero is the
+// closed form with that z, the simulated loop shows the closed-form response (the plant
+// gets a pole 1000x faster than p so that the ZOH simulation can run it), and the
+// closed form respects the bound for every p.
+TEST(PerformanceLimits, FirstOrderPlantWithARhpZeroMeetsTheClosedForm) {
+    const double z = 0.5, tau = 2.0;
+    const ident::TransferFunction first{{-1.0 / (z * tau), 1.0 / tau}, {1.0, 1.0 / tau}, 0.0};
+    EXPECT_NEAR(smallestRhpRealZero(first), z, 1e-12);
+    for (double ts : {1.0, 5.0, 20.0})
+        EXPECT_NEAR(undershootBound(smallestRhpRealZero(first), ts),
+                    0.98 / (std::exp(z * ts) - 1.0), 1e-12);
+    for (double p : {0.05, 0.2, 0.5, 1.0, 2.0}) {
+        const double eps = 1e-3 / p;
+        const ident::TransferFunction g{{-1.0 / (z * tau * eps), 1.0 / (tau * eps)},
+                                        {1.0, 1.0 / tau + 1.0 / eps, 1.0 / (tau * eps)},
+                                        0.0};
+        const double ki = 1.0 / (1.0 / p + 1.0 / z);
+        PidGains c;
+        c.kp = tau * ki;
+        c.ki = ki;
+        c.kd = 0;
+        c.b = 1;
+        c.c = 1;
+        LoopOptions o;
+        o.ts = 1e-4 / p;
+        o.duration = 12.0 / p;
+        const StepMetrics m = stepMetrics(simulateClosedLoop(g, c, o));
+        const double undershoot = p / z, settle = std::log((1 + p / z) / 0.02) / p;
+        EXPECT_NEAR(m.undershootPercent / 100.0, undershoot, 0.01 * undershoot) << p;
+        EXPECT_NEAR(m.settlingTime, settle, 2e-3 * settle) << p;
+        // The closed form obeys the bound, strictly.
+        EXPECT_GT(undershoot, undershootBound(z, settle)) << p;
+        EXPECT_GT(settle, settlingTimeBound(z, undershoot)) << p;
+        EXPECT_GE(m.undershootPercent / 100.0, undershootBound(z, m.settlingTime)) << p;
+    }
+}
+
+TEST(LinearProgram, SolvesSmallProblemsAndSaysWhenItCannot) {
+    // max x + y st x + 2y <= 4, 3x + y <= 6 -> (1.6, 1.2)
+    Eigen::MatrixXd a(2, 2);
+    a << 1, 2, 3, 1;
+    Eigen::VectorXd b(2), c(2);
+    b << 4, 6;
+    c << -1, -1;
+    auto r = solveLinearProgram(c, a, b);
+    ASSERT_EQ(r.status, LinearProgramResult::Status::Optimal);
+    EXPECT_NEAR(r.x(0), 1.6, 1e-9);
+    EXPECT_NEAR(r.x(1), 1.2, 1e-9);
+    // With x + y >= 1 (a negative right-hand side) and min x + 3y: (1, 0).
+    Eigen::MatrixXd a2(3, 2);
+    a2 << 1, 2, 3, 1, -1, -1;
+    Eigen::VectorXd b2(3), c2(2);
+    b2 << 4, 6, -1;
+    c2 << 1, 3;
+    r = solveLinearProgram(c2, a2, b2);
+    ASSERT_EQ(r.status, LinearProgramResult::Status::Optimal);
+    EXPECT_NEAR(r.x(0), 1.0, 1e-9);
+    EXPECT_NEAR(r.x(1), 0.0, 1e-9);
+    // x + y >= 5 cannot hold with x + 2y <= 4, 3x + y <= 6.
+    b2(2) = -5;
+    EXPECT_EQ(solveLinearProgram(c2, a2, b2).status, LinearProgramResult::Status::Infeasible);
+    // min -x with only x - y <= 1: unbounded.
+    Eigen::MatrixXd a3(1, 2);
+    a3 << 1, -1;
+    Eigen::VectorXd b3(1), c3(2);
+    b3 << 1;
+    c3 << -1, 0;
+    EXPECT_EQ(solveLinearProgram(c3, a3, b3).status, LinearProgramResult::Status::Unbounded);
+}
+
+TEST(ReferenceShaper, OffIsAPassThroughAndOnStartsAtRest) {
+    ReferenceShaper off;
+    EXPECT_FALSE(off.active());
+    EXPECT_EQ(off.update(3.0).setpoint, 3.0);
+    EXPECT_EQ(off.update(3.0).feedforward, 0.0);
+
+    ReferenceFilter f;
+    f.setpoint = {{1.0}, {1.0, 1.0}, 0.0};        // 1/(s+1)
+    f.feedforward = {{2.0, 1.0}, {1.0, 1.0}, 0.0};  // (2s+1)/(s+1), biproper
+    f.impulses = {{0.0, 0.5}, {1.0, 0.5}};
+    ReferenceShaper s(f, 0.001);
+    s.reset(10.0);
+    auto o = s.update(10.0);
+    EXPECT_EQ(o.setpoint, 10.0);
+    EXPECT_EQ(o.feedforward, 0.0);
+    // A unit step: the shaped input is 0.5 for 1 s, then 1.
+    o = s.update(11.0);
+    EXPECT_NEAR(o.setpoint, 10.0, 1e-12);    // strictly proper: moves from the next sample
+    EXPECT_NEAR(o.feedforward, 1.0, 1e-12);  // direct term 2 x 0.5
+    double t = 0;
+    for (int k = 1; k <= 999; ++k) {
+        o = s.update(11.0);
+        t = k * 0.001;
+    }
+    EXPECT_NEAR(o.setpoint, 10.0 + 0.5 * (1 - std::exp(-t)), 1e-9);
+    EXPECT_NEAR(o.feedforward, 0.5 * (1 + std::exp(-t)), 1e-9);
+    for (int k = 0; k < 20000; ++k)
+        o = s.update(11.0);
+    EXPECT_NEAR(o.setpoint, 11.0, 1e-6);
+    EXPECT_NEAR(o.feedforward, 1.0, 1e-6);
+
+    // Refused: amplitudes not summing to 1, an unstable filter, a DC gain other than 1.
+    ReferenceFilter bad = f;
+    bad.impulses[1].amplitude = 0.6;
+    EXPECT_NE(validateReferenceFilter(bad).find("sum to 1"), std::string::npos);
+    bad = f;
+    bad.setpoint = {{-1.0}, {1.0, -1.0}, 0.0};
+    EXPECT_NE(validateReferenceFilter(bad).find("not stable"), std::string::npos);
+    bad = f;
+    bad.setpoint = {{2.0}, {1.0, 1.0}, 0.0};
+    EXPECT_NE(validateReferenceFilter(bad).find("DC gain"), std::string::npos);
+    EXPECT_THROW(ReferenceShaper(bad, 0.01), std::invalid_argument);
+}
+
+TEST(ReferenceShaper, SwitchingTheReferencePathOnARunningLoopIsBumpless) {
+    // The loop on eq. (1) in the middle of a step, switched to a shaper and back: the
+    // output continues within rounding.
+    PidGains g = paperGains();
+    Pid pid(g, {-1e9, 1e9, 0}, 0.01);
+    ReferenceShaper shaper;
+    LinearPlant plant(kEq1, 0.01);
+    plant.reset(0);
+    pid.initialize(0, 0, 0);
+    ReferenceFilter f;
+    f.setpoint = {{0.1}, {1.0, 0.1}, 0.0};
+    f.feedforward = {{0.5}, {1.0}, 0.0};
+    double last = 0;
+    double worst = 0;
+    for (int k = 0; k < 30000; ++k) {
+        if (k == 10000)
+            switchReferencePath(pid, shaper, ReferenceShaper(f, 0.01), 1000.0, plant.output());
+        if (k == 20000)
+            switchReferencePath(pid, shaper, ReferenceShaper(), 1000.0, plant.output());
+        const double u = servoUpdate(pid, shaper, 1000.0, plant.output());
+        if (k == 10000 || k == 20000)
+            worst = std::max(worst, std::abs(u - last));
+        plant.step(u);
+        last = u;
+    }
+    EXPECT_LT(worst, 1e-9);
+}
+
+TEST(TwoDof, SettlesEq1WithinOneAndAHalfTimesTheBound) {
+    TuningOptions o;  // undershoot <= 10.2 %, overshoot <= 5 %, Ms <= 1.6, input <= 3x
+    const TuningResult r = tunePid(kEq1, TuningMethod::TwoDof, o);
+    print("2dof", r);
+    ASSERT_TRUE(r.ok) << r.error;
+    const TuningResult itae = tunePid(kEq1, TuningMethod::Itae, o);
+    print("itae", itae);
+    EXPECT_FALSE(r.reference.empty());
+    EXPECT_NEAR(r.limit.zeroRadS, 0.0238, 1e-4);
+    EXPECT_LE(r.step.undershootPercent, 10.2);
+    EXPECT_LE(r.step.overshootPercent, 5.0);
+    EXPECT_LE(r.margins.ms, 1.6 + 1e-3);
+    EXPECT_TRUE(r.margins.stable);
+    EXPECT_LE(r.step.settlingTime, 150.0);
+    EXPECT_LE(r.step.settlingTime, 1.5 * settlingTimeBound(r.limit.zeroRadS, 0.102));
+    EXPECT_GE(r.step.settlingTime, r.limit.settlingTime) << "beats the RHP-zero bound";
+    // The feedforward stays within [0, 3] x its final value (1/K per unit step).
+    EXPECT_LE(r.step.peakU, 3.0 / kEq1.dcGain() * 1.001);
+    // The feedback rejects a load step no worse than the 1-DOF ITAE design's.
+    EXPECT_LE(r.disturbance.iae, itae.disturbance.iae * 1.001);
+    EXPECT_LE(r.margins.ms, 1.6 + 1e-3);
+    // Same reference path on the simulated loop with the output limited to the input's
+    // range: the design's input never needs more, so nothing changes.
+    LoopOptions lo;
+    lo.ts = 0.01;
+    lo.duration = 600;
+    lo.referenceFilter = r.reference;
+    lo.limits = {0.0, 3.0 / kEq1.dcGain() * 1.01, 0};
+    const StepMetrics limited = stepMetrics(simulateClosedLoop(kEq1, r.gains, lo));
+    EXPECT_NEAR(limited.settlingTime, r.step.settlingTime, 0.5);
+}
+
+// No design the tuner returns beats the bound, on random second-order plants with one
+// RHP zero, for every method (the bound holds for any linear controller).
+TEST(TwoDof, NoDesignBeatsTheBoundOnRandomPlantsWithOneRhpZero) {
+    std::mt19937_64 rng(14);
+    std::uniform_real_distribution<double> logU(std::log(0.3), std::log(3.0));
+    std::uniform_real_distribution<double> zeta(0.3, 1.2);
+    int checked = 0;
+    for (int i = 0; i < 4; ++i) {
+        const double wn = std::exp(logU(rng)), zr = std::exp(logU(rng)) * wn, k = std::exp(logU(rng));
+        const double ze = zeta(rng);
+        // k (1 - s/z) wn^2 / (s^2 + 2 zeta wn s + wn^2)
+        const ident::TransferFunction g{{-k * wn * wn / zr, k * wn * wn}, {1, 2 * ze * wn, wn * wn}, 0};
+        for (TuningMethod m : {TuningMethod::TwoDof, TuningMethod::PhaseMargin, TuningMethod::Paper}) {
+            TuningOptions o;
+            o.ts = 0.002 / wn;
+            const TuningResult r = tunePid(g, m, o);
+            if (!r.ok || !r.margins.stable)
+                continue;
+            ASSERT_TRUE(std::isfinite(r.step.settlingTime)) << tuningMethodName(m);
+            const double bound = undershootBound(zr, r.step.settlingTime);
+            EXPECT_GE(r.step.undershootPercent / 100.0, bound * 0.99)
+                << tuningMethodName(m) << " on " << g.toString();
+            EXPECT_GE(r.step.settlingTime, r.limit.settlingTime * 0.99);
+            if (m == TuningMethod::TwoDof) {
+                EXPECT_LE(r.step.undershootPercent, 10.2 + 0.05);
+                EXPECT_LE(r.step.overshootPercent, 5.0);
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 8);
+}

@@ -44,7 +44,7 @@ void row(const Problem& p, int k, Eigen::RowVectorXd* coeffs, double* tail) {
 double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptions& o,
                      Eigen::VectorXd* levels) {
     const double os = 0.97 * o.maxOvershootPercent / 100.0;
-    const double band = 0.9 * o.band;
+    const double band = 0.7 * o.band;
     const int n = p.levels + 1;  // v, U
     std::vector<Eigen::RowVectorXd> rows;
     std::vector<double> rhs;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace piezo::control {
@@ -85,6 +86,33 @@ std::string referenceFilterText(const ident::TransferFunction& g) {
     if (g.delay != 0.0)
         t += ":" + ident::formatNumber(g.delay, 17);
     return t;
+}
+
+std::optional<ident::TransferFunction> parseReferenceFilterPart(const std::string& text,
+                                                                std::string* error) {
+    std::string dummy;
+    std::string& err = error ? *error : dummy;
+    const auto slash = text.find('/');
+    if (slash != std::string::npos && text.find_first_of(",:", slash) == std::string::npos &&
+        text.find(',') == std::string::npos) {
+        // A constant a/b.
+        auto number = [](const std::string& t, double* v) {
+            char* end = nullptr;
+            *v = std::strtod(t.c_str(), &end);
+            return !t.empty() && end == t.c_str() + t.size() && std::isfinite(*v);
+        };
+        double a = 0, b = 0;
+        if (!number(text.substr(0, slash), &a) || !number(text.substr(slash + 1), &b) ||
+            b == 0.0) {
+            err = "'" + text + "' is not a constant A/B with B != 0";
+            return std::nullopt;
+        }
+        ident::TransferFunction g;
+        g.num = {a / b};
+        g.den = {1.0};
+        return g;
+    }
+    return ident::parseTransferFunction(text, &err);
 }
 
 ReferenceShaper::Part ReferenceShaper::makePart(const ident::TransferFunction& g, double ts) {

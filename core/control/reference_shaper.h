@@ -55,6 +55,12 @@ std::string validateReferenceFilter(const ReferenceFilter& f);
 // accepts biproper parts here), for the device's SCPI and piezoctl.
 std::string referenceFilterText(const ident::TransferFunction& part);
 
+// Parses what referenceFilterText writes: ident::parseTransferFunction's NUM/DEN[:DELAY],
+// or a constant "A/B" (a degree-0 filter, e.g. Fu = 1/K). nullopt and one sentence in
+// *error otherwise.
+std::optional<ident::TransferFunction> parseReferenceFilterPart(const std::string& text,
+                                                                std::string* error);
+
 class ReferenceShaper {
 public:
     ReferenceShaper() = default;  // off: update(r) returns {r, 0}

@@ -422,6 +422,7 @@ void Firmware::addServoCommands() {
                  // present position until the host moves the setpoint.
                  ch.setpointCounts = ch.counts;
                  ch.pid.reset(ch.dacCode, ch.counts);
+                 ch.shaper.reset(ch.setpointCounts);
              } else {
                  ch.targetCode = fw.outputCode(ch);  // open loop holds the last output
              }
@@ -488,6 +489,128 @@ void Firmware::addServoCommands() {
                  return;
              }
              fw.channels_[c.channel].pid.setGains(g);  // bumpless
+         })},
+        {{"SERVo#", "PID", "WEIGhts"},
+         h([](Firmware& fw, Context& c) {
+             const control::PidGains& g = fw.channels_[c.channel].pid.gains();
+             c.response = formatNumber(g.b, 6) + "," + formatNumber(g.c, 6);
+         }),
+         h([](Firmware& fw, Context& c) {
+             double b = 0, cw = 0;
+             if (!fw.requireParams(c, 2) || !fw.numberParam(c, 0, b) || !fw.numberParam(c, 1, cw))
+                 return;
+             if (!(b >= 0 && b <= 1 && cw >= 0 && cw <= 1)) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange,
+                              "setpoint weights B,C must lie in 0..1");
+                 return;
+             }
+             control::PidGains g = fw.channels_[c.channel].pid.gains();
+             g.b = b;
+             g.c = cw;
+             fw.channels_[c.channel].pid.setGains(g);  // bumpless
+         })},
+        {{"SERVo#", "REFerence", "FILTer"},
+         h([](Firmware& fw, Context& c) {
+             const control::ReferenceFilter& f = fw.channels_[c.channel].referenceFilter;
+             if (f.empty()) {
+                 c.response = "\"\",\"\"";
+                 return;
+             }
+             c.response = "\"" + control::referenceFilterText(f.setpoint) + "\",\"" +
+                          control::referenceFilterText(f.feedforward) + "\"";
+             for (const control::ShaperImpulse& i : f.impulses)
+                 c.response += "," + ident::formatNumber(i.time, 12) + "," +
+                               ident::formatNumber(i.amplitude, 15);
+         }),
+         h([](Firmware& fw, Context& c) {
+             const auto& p = c.cmd.params;
+             if (p.size() < 2 || p.size() % 2 != 0 ||
+                 p.size() > 2 + 2 * control::kMaxShaperImpulses) {
+                 fw.pushError(c.session,
+                              p.size() < 2 ? ScpiError::MissingParameter
+                                           : ScpiError::ParameterNotAllowed,
+                              "expected \"FR\",\"FU\"[,T1,A1,...] (up to " +
+                                  std::to_string(control::kMaxShaperImpulses) + " impulses)");
+                 return;
+             }
+             control::ReferenceFilter f;
+             const auto fr = protocol::parseScpiString(p[0]);
+             const auto fu = protocol::parseScpiString(p[1]);
+             if (!fr || !fu) {
+                 fw.pushError(c.session, ScpiError::DataTypeError,
+                              "the filters are quoted strings \"NUM/DEN[:DELAY]\"");
+                 return;
+             }
+             if (!fr->empty() || !fu->empty()) {
+                 std::string why;
+                 const auto sp = control::parseReferenceFilterPart(*fr, &why);
+                 const auto ff = sp ? control::parseReferenceFilterPart(*fu, &why) : std::nullopt;
+                 if (!sp || !ff) {
+                     fw.pushError(c.session, ScpiError::IllegalParameterValue, why);
+                     return;
+                 }
+                 f.setpoint = *sp;
+                 f.feedforward = *ff;
+                 for (std::size_t i = 2; i + 1 < p.size(); i += 2) {
+                     control::ShaperImpulse imp;
+                     if (!fw.numberParam(c, i, imp.time) || !fw.numberParam(c, i + 1, imp.amplitude))
+                         return;
+                     f.impulses.push_back(imp);
+                 }
+             } else if (p.size() > 2) {
+                 fw.pushError(c.session, ScpiError::ParameterNotAllowed,
+                              "impulses need filters");
+                 return;
+             }
+             Channel& ch = fw.channels_[c.channel];
+             control::ReferenceShaper next;
+             try {
+                 next = control::ReferenceShaper(f, 1.0 / fw.config_.servoRateHz);
+             } catch (const std::invalid_argument& e) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, e.what());
+                 return;
+             }
+             ch.referenceFilter = f;
+             if (!ch.referenceOn)
+                 return;
+             if (f.empty()) {
+                 // Clearing the filter of a running path switches it off.
+                 ch.referenceOn = false;
+                 next = control::ReferenceShaper();
+             }
+             if (ch.closedLoop)
+                 control::switchReferencePath(ch.pid, ch.shaper, std::move(next),
+                                              ch.setpointCounts, ch.counts);
+             else
+                 ch.shaper = std::move(next);
+         })},
+        {{"SERVo#", "REFerence", "STATe"},
+         h([](Firmware& fw, Context& c) {
+             c.response = fw.channels_[c.channel].referenceOn ? "1" : "0";
+         }),
+         h([](Firmware& fw, Context& c) {
+             bool on = false;
+             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on))
+                 return;
+             Channel& ch = fw.channels_[c.channel];
+             if (on == ch.referenceOn)
+                 return;
+             if (on && ch.referenceFilter.empty()) {
+                 fw.pushError(c.session, ScpiError::SettingsConflict,
+                              "no reference filter set (SERV:REF:FILT first)");
+                 return;
+             }
+             control::ReferenceShaper next;
+             if (on)
+                 next = control::ReferenceShaper(ch.referenceFilter, 1.0 / fw.config_.servoRateHz);
+             ch.referenceOn = on;
+             // Bumpless on a running loop: the path starts at rest at the present setpoint
+             // and the Pid continues from its present output.
+             if (ch.closedLoop)
+                 control::switchReferencePath(ch.pid, ch.shaper, std::move(next),
+                                              ch.setpointCounts, ch.counts);
+             else
+                 ch.shaper = std::move(next);
          })},
     };
     table_.insert(table_.end(), entries.begin(), entries.end());

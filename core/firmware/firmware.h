@@ -3,6 +3,7 @@
 // servo tick, and the SCPI command engine. It knows nothing of sockets or threads:
 // transports call execute(), a ServoLoop calls tick(); both are thread-safe.
 #include "control/pid.h"
+#include "control/reference_shaper.h"
 #include "firmware/recorder.h"
 #include "firmware/sequence.h"
 #include "plant/piezo_plant.h"
@@ -90,6 +91,10 @@ private:
             : plant(std::move(p)), pid(servo), recorder(std::move(r)) {}
         plant::PiezoPlant plant;
         control::Pid pid;
+        /// The reference path beside the Pid (SERV:REF): runs while referenceOn.
+        control::ReferenceShaper shaper;
+        control::ReferenceFilter referenceFilter;
+        bool referenceOn = false;
         Recorder recorder;
         std::int32_t targetCode = 0;  ///< open-loop request
         double dacCode = 0;           ///< DAC output, slew-limited (fractional between codes)

@@ -73,7 +73,7 @@ void Firmware::tick(int count) {
                 applySequence(ch);
             double target = ch.targetCode;
             if (ch.closedLoop)
-                target = ch.pid.update(ch.setpointCounts, ch.counts);
+                target = control::servoUpdate(ch.pid, ch.shaper, ch.setpointCounts, ch.counts);
             // The output slews toward its target; it can never leave the DAC's range.
             const double step =
                 std::clamp(target - ch.dacCode, -ch.slewCodesPerTick, ch.slewCodesPerTick);

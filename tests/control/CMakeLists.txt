@@ -16,3 +16,6 @@ piezo_add_test(test_control_plant SOURCES test_plant_compensation.cpp LIBS piezo
 
 # The RHP-zero limit, the reference path and the two-degree-of-freedom design.
 piezo_add_test(test_control_two_dof SOURCES test_two_dof.cpp LIBS piezo_control)
+# ... on the device: commands, bumpless switching, the measured step on piezosim.
+piezo_add_test(test_control_two_dof_device EVENTLOOP SOURCES test_two_dof_device.cpp)
+add_dependencies(test_control_two_dof_device piezosim)

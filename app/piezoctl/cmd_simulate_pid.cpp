@@ -10,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -23,11 +24,14 @@ const char* const kUsage =
     "         [--b B] [--c C] [--ts S] [--setpoint R] [--duration S]\n"
     "         [--reference step|ramp|triangle|sine] [--period S]\n"
     "         [--u-min U] [--u-max U] [--slew U_PER_S] [--format json|csv]\n"
+    "         [--setpoint-filter NUM/DEN[:DELAY] --feedforward-filter NUM/DEN\n"
+    "          [--impulses T:A,T:A,...]]\n"
     "MODEL: NUM/DEN[:DELAY] (comma-separated, highest power of s first, time in s), or a\n"
     "JSON file from `piezoctl identify --format json` (its recommended model).\n"
     "Defaults: n 100 rad/s, b = c = 1 (C(s) = kp + ki/s + kd s/(1+s/n) on the error, the\n"
     "form of the paper's gains), ts 0.01 s, setpoint 1, duration long enough to settle,\n"
-    "output unlimited.\n";
+    "output unlimited. The filters and impulses are a reference path as tune --method 2dof\n"
+    "reports it (setpoint_filter, feedforward_filter, impulses).\n";
 
 QJsonValue number(double v) {
     return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
@@ -50,7 +54,8 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (!piezoctl::parseLongOptions(
             args,
             {"model", "delay", "kp", "ki", "kd", "n", "b", "c", "ts", "setpoint", "duration",
-             "reference", "period", "u-min", "u-max", "slew", "format"},
+             "reference", "period", "u-min", "u-max", "slew", "format", "setpoint-filter",
+             "feedforward-filter", "impulses"},
             &opt, &err))
         return fail(err);
     for (const char* required : {"model", "kp", "ki", "kd"})
@@ -94,7 +99,38 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (format != "json" && format != "csv")
         return fail("--format must be json or csv");
 
+    control::ReferenceFilter path;
+    if (opt.count("setpoint-filter") || opt.count("feedforward-filter") || opt.count("impulses")) {
+        if (!opt.count("setpoint-filter") || !opt.count("feedforward-filter"))
+            return fail("a reference path needs --setpoint-filter and --feedforward-filter");
+        const auto sp = control::parseReferenceFilterPart(opt["setpoint-filter"], &err);
+        if (!sp)
+            return fail("--setpoint-filter: " + err);
+        const auto ff = control::parseReferenceFilterPart(opt["feedforward-filter"], &err);
+        if (!ff)
+            return fail("--feedforward-filter: " + err);
+        path.setpoint = *sp;
+        path.feedforward = *ff;
+        if (opt.count("impulses")) {
+            const QStringList pairs = QString::fromStdString(opt["impulses"]).split(',');
+            for (const QString& pair : pairs) {
+                const QStringList ta = pair.split(':');
+                bool okT = false, okA = false;
+                control::ShaperImpulse i;
+                if (ta.size() == 2) {
+                    i.time = ta[0].toDouble(&okT);
+                    i.amplitude = ta[1].toDouble(&okA);
+                }
+                if (!okT || !okA)
+                    return fail("--impulses: '" + pair.toStdString() + "' is not T:A");
+                path.impulses.push_back(i);
+            }
+        }
+        if (const std::string why = control::validateReferenceFilter(path); !why.empty())
+            return fail("bad reference path: " + why);
+    }
     control::LoopOptions lo;
+    lo.referenceFilter = path;
     lo.ts = ts;
     lo.limits = limits;
     lo.reference.amplitude = setpoint;
@@ -114,7 +150,10 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     }
     if (opt.count("duration") && !(duration > 0))
         return fail("--duration must be > 0 s");
-    lo.duration = duration > 0 ? duration : control::suggestedStepDuration(*g, gains);
+    double longest = 0;
+    for (const auto& i : path.impulses)
+        longest = std::max(longest, i.time);
+    lo.duration = duration > 0 ? duration : longest + control::suggestedStepDuration(*g, gains);
     const double maxSamples = 5e6;
     if (lo.duration / ts > maxSamples)
         return fail("--duration / --ts gives more than 5e6 samples; choose a larger --ts");

@@ -1,10 +1,13 @@
 // piezoctl tune: PID gains for a model by the paper's preset, a phase-margin design, an
-// ITAE optimization or SIMC, with the metrics they predict.
+// ITAE optimization, SIMC or the two-degree-of-freedom design, with the metrics they
+// predict and the limit the model's right-half-plane zero sets.
 #include "cli_options.h"
 #include "command.h"
 #include "control/cli_support.h"
+#include "control/reference_shaper.h"
 #include "control/tuning.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -18,13 +21,18 @@ namespace {
 using namespace piezo;
 
 const char* const kUsage =
-    "usage: piezoctl tune --model MODEL --method paper|pm|itae|simc [--phase-margin DEG]\n"
+    "usage: piezoctl tune --model MODEL --method paper|pm|itae|simc|2dof [--phase-margin DEG]\n"
     "         [--max-overshoot PCT] [--max-ms X] [--max-undershoot PCT|none] [--ts S]\n"
-    "         [--format text|json]\n"
+    "         [--max-input-ratio X] [--format text|json|csv]\n"
     "MODEL as for simulate-pid. Defaults: phase margin 60 deg (pm), overshoot <= 5 % and\n"
     "undershoot <= 10.2 % (itae; the paper's dip on eq. (1), 'none' lifts it), Ms <= 1.8 (pm)\n"
-    "or 1.6 (itae), ts 0.01 s. Gains are for C(s) = kp + ki/s + kd s/(1+s/n) on the error\n"
-    "(simulate-pid's default form), so its metrics reproduce these.\n";
+    "or 1.6 (itae, 2dof), ts 0.01 s. Gains are for C(s) = kp + ki/s + kd s/(1+s/n) on the\n"
+    "error (simulate-pid's default form), so its metrics reproduce these. 2dof adds a\n"
+    "reference path (setpoint_filter, feedforward_filter, impulses; simulate-pid takes them\n"
+    "as --setpoint-filter, --feedforward-filter, --impulses) whose feedforward input stays\n"
+    "within --max-input-ratio (3) times its final value. limit_settling_time_s: no\n"
+    "controller settles the model earlier with the predicted undershoot (its smallest\n"
+    "right-half-plane zero; null: none). csv: the predicted unit step as t,r,y,u.\n";
 
 QJsonValue number(double v) {
     return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
@@ -46,7 +54,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     };
     if (!piezoctl::parseLongOptions(args,
                                    {"model", "method", "phase-margin", "max-overshoot", "max-ms",
-                                    "max-undershoot", "ts", "format"},
+                                    "max-undershoot", "ts", "max-input-ratio", "format"},
                                    &opt, &err))
         return fail(err);
     for (const char* required : {"model", "method"})
@@ -57,7 +65,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         return fail("bad model: " + err);
     control::TuningMethod method{};
     if (!control::parseTuningMethod(opt["method"], &method))
-        return fail("--method must be paper, pm, itae or simc");
+        return fail("--method must be paper, pm, itae, simc or 2dof");
     control::TuningOptions to;
     // "none" lifts the undershoot bound: ITAE's fastest designs dip by half the step first.
     if (opt.count("max-undershoot") && opt["max-undershoot"] == "none") {
@@ -70,8 +78,12 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         !piezoctl::numberOption(opt, "max-ms", to.maxMs, &to.maxMs, &err) ||
         !piezoctl::numberOption(opt, "max-undershoot", to.maxUndershootPercent,
                                &to.maxUndershootPercent, &err) ||
-        !piezoctl::numberOption(opt, "ts", to.ts, &to.ts, &err))
+        !piezoctl::numberOption(opt, "ts", to.ts, &to.ts, &err) ||
+        !piezoctl::numberOption(opt, "max-input-ratio", to.maxInputRatio, &to.maxInputRatio,
+                                &err))
         return fail(err);
+    if (!(to.maxInputRatio >= 1 && to.maxInputRatio <= 100))
+        return fail("--max-input-ratio must lie between 1 and 100");
     if (!(to.phaseMarginDeg > 0 && to.phaseMarginDeg < 90))
         return fail("--phase-margin must lie between 0 and 90 deg");
     if (!(to.maxOvershootPercent >= 0) || !(to.maxUndershootPercent >= 0))
@@ -81,8 +93,8 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (!(to.ts > 0))
         return fail("--ts must be > 0 s");
     const std::string format = opt.count("format") ? opt["format"] : "text";
-    if (format != "json" && format != "text")
-        return fail("--format must be text or json");
+    if (format != "json" && format != "text" && format != "csv")
+        return fail("--format must be text, json or csv");
 
     const control::TuningResult r = control::tunePid(*g, method, to);
     if (!r.ok) {
@@ -90,20 +102,57 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         return 1;
     }
     const auto figures = control::loopFigures(r.step, r.margins);
+    if (format == "csv") {
+        // The predicted unit step, as simulate-pid --format csv writes it.
+        control::LoopOptions lo;
+        lo.ts = to.ts;
+        lo.duration = r.duration;
+        lo.referenceFilter = r.reference;
+        const control::LoopResponse p = control::simulateClosedLoop(*g, r.gains, lo);
+        io.out << "t,r,y,u\n";
+        for (Eigen::Index k = 0; k < p.t.size(); ++k)
+            io.out << QString::fromStdString(ident::formatNumber(p.t(k), 12)) << ','
+                   << QString::fromStdString(ident::formatNumber(p.r(k), 12)) << ','
+                   << QString::fromStdString(ident::formatNumber(p.y(k), 12)) << ','
+                   << QString::fromStdString(ident::formatNumber(p.u(k), 12)) << '\n';
+        return 0;
+    }
+    const std::vector<std::pair<std::string, double>> extra{
+        {"rhp_zero_rad_s", r.limit.zeroRadS},
+        {"limit_settling_time_s", r.limit.zeroRadS > 0 ? r.limit.settlingTime : std::nan("")},
+        {"undershoot_bound_percent", r.undershootBoundPercent},
+        {"disturbance_peak_percent", r.disturbance.peakPercent},
+        {"disturbance_recovery_s", r.disturbance.recoveryTime},
+        {"disturbance_iae", r.disturbance.iae}};
     if (format == "json") {
         QJsonObject o;
+        o.insert(QStringLiteral("method"), QString::fromLatin1(control::tuningMethodName(method)));
         o.insert(QStringLiteral("kp"), r.gains.kp);
         o.insert(QStringLiteral("ki"), r.gains.ki);
         o.insert(QStringLiteral("kd"), r.gains.kd);
         o.insert(QStringLiteral("n"), r.gains.n);
+        o.insert(QStringLiteral("b"), r.gains.b);
+        o.insert(QStringLiteral("c"), r.gains.c);
         for (const auto& [key, value] : figures)
             o.insert(QString::fromStdString(key), number(value));
+        for (const auto& [key, value] : extra)
+            o.insert(QString::fromStdString(key), number(value));
         o.insert(QStringLiteral("stable"), r.margins.stable);
+        if (!r.reference.empty()) {
+            o.insert(QStringLiteral("setpoint_filter"),
+                     QString::fromStdString(control::referenceFilterText(r.reference.setpoint)));
+            o.insert(QStringLiteral("feedforward_filter"),
+                     QString::fromStdString(control::referenceFilterText(r.reference.feedforward)));
+            QJsonArray impulses;
+            for (const auto& i : r.reference.impulses)
+                impulses.append(QJsonArray{i.time, i.amplitude});
+            o.insert(QStringLiteral("impulses"), impulses);
+        }
         io.out << QJsonDocument(o).toJson(QJsonDocument::Indented);
         return 0;
     }
     auto line = [&](const std::string& k, double v) {
-        io.out << QString::fromStdString(k).leftJustified(20)
+        io.out << QString::fromStdString(k).leftJustified(20) << (k.size() >= 20 ? " " : "")
                << (std::isfinite(v) ? QString::fromStdString(ident::formatNumber(v, 6))
                                     : QStringLiteral("-"))
                << "\n";
@@ -117,12 +166,34 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     line("n", r.gains.n);
     for (const auto& [key, value] : figures)
         line(key, value);
+    for (const auto& [key, value] : extra)
+        line(key, value);
+    if (!r.reference.empty()) {
+        io.out << QStringLiteral("setpoint_filter").leftJustified(20)
+               << QString::fromStdString(control::referenceFilterText(r.reference.setpoint)) << "\n";
+        io.out << QStringLiteral("feedforward_filter").leftJustified(20)
+               << QString::fromStdString(control::referenceFilterText(r.reference.feedforward))
+               << "\n";
+        io.out << QStringLiteral("impulses").leftJustified(20);
+        for (const auto& i : r.reference.impulses)
+            io.out << QString::fromStdString(ident::formatNumber(i.time, 6) + ":" +
+                                             ident::formatNumber(i.amplitude, 6))
+                   << ' ';
+        io.out << "\n";
+    }
+    if (r.limit.zeroRadS > 0)
+        io.out << "no controller settles this model before "
+               << QString::fromStdString(ident::formatNumber(r.limit.settlingTime, 4))
+               << " s with an undershoot of "
+               << QString::fromStdString(ident::formatNumber(r.step.undershootPercent, 3))
+               << " % (RHP zero at "
+               << QString::fromStdString(ident::formatNumber(r.limit.zeroRadS, 4)) << " rad/s)\n";
     io.out << QStringLiteral("stable").leftJustified(20) << (r.margins.stable ? "yes" : "no")
            << "\n";
     return 0;
 }
 
-const piezoctl::CommandRegistrar reg{"tune", "PID gains from a model (paper, pm, itae, simc)",
+const piezoctl::CommandRegistrar reg{"tune", "PID gains from a model (paper, pm, itae, simc, 2dof)",
                                      runTune};
 
 }  // namespace

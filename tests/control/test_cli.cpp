@@ -165,3 +165,50 @@ TEST(PiezoctlTune, BadInputExitsWithTwo) {
     EXPECT_EQ(paper.code, 0);
     EXPECT_TRUE(paper.out.contains("kp                  0.25")) << paper.out.toStdString();
 }
+
+// tune --method 2dof: the feedback and the reference path in JSON, the RHP-zero limit,
+// and simulate-pid given the same path reproduces the prediction; csv is t,r,y,u.
+TEST(PiezoctlTune, TwoDofReportsItsReferencePathAndTheLimitAndSimulatePidReproducesIt) {
+    const Result r = piezoctl({"tune", "--model", kEq1, "--method", "2dof", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = json(r);
+    EXPECT_EQ(o.value("method").toString(), "2dof");
+    for (const char* key : {"kp", "ki", "kd", "n", "b", "c", "setpoint_filter",
+                            "feedforward_filter", "impulses", "limit_settling_time_s",
+                            "rhp_zero_rad_s", "disturbance_peak_percent",
+                            "disturbance_recovery_s", "disturbance_iae"})
+        EXPECT_TRUE(o.contains(QLatin1String(key))) << key;
+    const double settle = o.value("settling_time_s").toDouble();
+    EXPECT_LE(settle, 150.0);
+    EXPECT_GE(settle, o.value("limit_settling_time_s").toDouble());
+    EXPECT_NEAR(o.value("limit_settling_time_s").toDouble(), 100.7, 1.0);
+    QStringList impulses;
+    for (const QJsonValue& v : o.value("impulses").toArray())
+        impulses << QString::number(v.toArray().at(0).toDouble(), 'g', 17) + ":" +
+                        QString::number(v.toArray().at(1).toDouble(), 'g', 17);
+    auto g = [&](const char* k) { return QString::number(o.value(k).toDouble(), 'g', 17); };
+    const Result s = piezoctl({"simulate-pid", "--model", kEq1, "--kp", g("kp"), "--ki", g("ki"),
+                               "--kd", g("kd"), "--n", g("n"), "--setpoint-filter",
+                               o.value("setpoint_filter").toString(), "--feedforward-filter",
+                               o.value("feedforward_filter").toString(), "--impulses",
+                               impulses.join(',')});
+    ASSERT_EQ(s.code, 0) << s.err.toStdString();
+    const QJsonObject so = json(s);
+    EXPECT_NEAR(so.value("settling_time_s").toDouble(), settle, 0.05);
+    EXPECT_NEAR(so.value("undershoot_percent").toDouble(), o.value("undershoot_percent").toDouble(),
+                1e-6);
+    // Without the reference path the same feedback is a slow, kicking 1-DOF loop.
+    const Result oneDof = piezoctl({"simulate-pid", "--model", kEq1, "--kp", g("kp"), "--ki",
+                                    g("ki"), "--kd", g("kd"), "--n", g("n")});
+    EXPECT_GT(json(oneDof).value("undershoot_percent").toDouble(), 20.0);
+    // A path that does not sum to 1 is refused.
+    const Result bad = piezoctl({"simulate-pid", "--model", kEq1, "--kp", "0.2", "--ki", "0.005",
+                                 "--kd", "1", "--setpoint-filter", "1/1,1", "--feedforward-filter",
+                                 "0.5/1", "--impulses", "0:0.5"});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_TRUE(bad.err.contains("sum to 1")) << bad.err.toStdString();
+    const Result csv = piezoctl({"tune", "--model", kEq1, "--method", "paper", "--format", "csv"});
+    ASSERT_EQ(csv.code, 0);
+    EXPECT_TRUE(csv.out.startsWith("t,r,y,u\n"));
+    EXPECT_GT(csv.out.count('\n'), 1000);
+}

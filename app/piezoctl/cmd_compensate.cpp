@@ -66,7 +66,7 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
         return 2;
     };
     if (!piezoctl::parseLongOptions(args, {"profile", "method", "noise", "seed", "format"}, &opt,
-                                   &err))
+                                    &err))
         return fail(err);
     if (!opt.count("profile"))
         return fail("--profile is required");

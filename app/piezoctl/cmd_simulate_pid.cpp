@@ -51,12 +51,28 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
         io.err << "piezoctl simulate-pid: " << QString::fromStdString(why) << "\n";
         return 2;
     };
-    if (!piezoctl::parseLongOptions(
-            args,
-            {"model", "delay", "kp", "ki", "kd", "n", "b", "c", "ts", "setpoint", "duration",
-             "reference", "period", "u-min", "u-max", "slew", "format", "setpoint-filter",
-             "feedforward-filter", "impulses"},
-            &opt, &err))
+    if (!piezoctl::parseLongOptions(args,
+                                    {"model",
+                                     "delay",
+                                     "kp",
+                                     "ki",
+                                     "kd",
+                                     "n",
+                                     "b",
+                                     "c",
+                                     "ts",
+                                     "setpoint",
+                                     "duration",
+                                     "reference",
+                                     "period",
+                                     "u-min",
+                                     "u-max",
+                                     "slew",
+                                     "format",
+                                     "setpoint-filter",
+                                     "feedforward-filter",
+                                     "impulses"},
+                                    &opt, &err))
         return fail(err);
     for (const char* required : {"model", "kp", "ki", "kd"})
         if (!opt.count(required))

@@ -53,9 +53,9 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         return 2;
     };
     if (!piezoctl::parseLongOptions(args,
-                                   {"model", "method", "phase-margin", "max-overshoot", "max-ms",
-                                    "max-undershoot", "ts", "max-input-ratio", "format"},
-                                   &opt, &err))
+                                    {"model", "method", "phase-margin", "max-overshoot", "max-ms",
+                                     "max-undershoot", "ts", "max-input-ratio", "format"},
+                                    &opt, &err))
         return fail(err);
     for (const char* required : {"model", "method"})
         if (!opt.count(required))
@@ -74,13 +74,12 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     }
     if (!piezoctl::numberOption(opt, "phase-margin", to.phaseMarginDeg, &to.phaseMarginDeg, &err) ||
         !piezoctl::numberOption(opt, "max-overshoot", to.maxOvershootPercent,
-                               &to.maxOvershootPercent, &err) ||
+                                &to.maxOvershootPercent, &err) ||
         !piezoctl::numberOption(opt, "max-ms", to.maxMs, &to.maxMs, &err) ||
         !piezoctl::numberOption(opt, "max-undershoot", to.maxUndershootPercent,
-                               &to.maxUndershootPercent, &err) ||
+                                &to.maxUndershootPercent, &err) ||
         !piezoctl::numberOption(opt, "ts", to.ts, &to.ts, &err) ||
-        !piezoctl::numberOption(opt, "max-input-ratio", to.maxInputRatio, &to.maxInputRatio,
-                                &err))
+        !piezoctl::numberOption(opt, "max-input-ratio", to.maxInputRatio, &to.maxInputRatio, &err))
         return fail(err);
     if (!(to.maxInputRatio >= 1 && to.maxInputRatio <= 100))
         return fail("--max-input-ratio must lie between 1 and 100");
@@ -170,7 +169,8 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         line(key, value);
     if (!r.reference.empty()) {
         io.out << QStringLiteral("setpoint_filter").leftJustified(20)
-               << QString::fromStdString(control::referenceFilterText(r.reference.setpoint)) << "\n";
+               << QString::fromStdString(control::referenceFilterText(r.reference.setpoint))
+               << "\n";
         io.out << QStringLiteral("feedforward_filter").leftJustified(20)
                << QString::fromStdString(control::referenceFilterText(r.reference.feedforward))
                << "\n";

@@ -50,9 +50,9 @@ struct Tableau {
                 const double a = t(i, col);
                 if (a > kEps) {
                     const double q = t(i, cols) / a;
-                    if (q < ratio - kEps ||
-                        (q < ratio + kEps && row >= 0 &&
-                         basis[static_cast<std::size_t>(i)] < basis[static_cast<std::size_t>(row)])) {
+                    if (q < ratio - kEps || (q < ratio + kEps && row >= 0 &&
+                                             basis[static_cast<std::size_t>(i)] <
+                                                 basis[static_cast<std::size_t>(row)])) {
                         ratio = q;
                         row = i;
                     }

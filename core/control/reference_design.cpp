@@ -20,10 +20,10 @@ double slowestDecay(const ident::TransferFunction& g) {
 }
 
 struct Problem {
-    int levels = 0;     // N
-    int perLevel = 3;   // fine samples per grid step
-    double fine = 0;    // s
-    Eigen::VectorXd h;  // normalized step response on the fine grid
+    int levels = 0;             // N
+    int perLevel = 3;           // fine samples per grid step
+    double fine = 0;            // s
+    Eigen::VectorXd h;          // normalized step response on the fine grid
     std::vector<double> times;  // constraint times, s
     std::vector<int> index;     // their fine-grid index
 };

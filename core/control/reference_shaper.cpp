@@ -62,15 +62,16 @@ std::string validateReferenceFilter(const ReferenceFilter& f) {
         scale += std::abs(i.amplitude);
     }
     if (!f.impulses.empty() && std::abs(sum - 1.0) > 1e-9 * std::max(1.0, scale))
-        return "the shaper's amplitudes must sum to 1 (they sum to " + ident::formatNumber(sum, 10) +
-               ")";
+        return "the shaper's amplitudes must sum to 1 (they sum to " +
+               ident::formatNumber(sum, 10) + ")";
     if (std::string why = checkPart(f.setpoint, "the setpoint"); !why.empty())
         return why;
     if (std::string why = checkPart(f.feedforward, "the feedforward"); !why.empty())
         return why;
     if (std::abs(f.setpoint.dcGain() - 1.0) > 1e-6)
         return "the setpoint filter's DC gain must be 1 (it is " +
-               ident::formatNumber(f.setpoint.dcGain(), 8) + "), or the loop would settle elsewhere";
+               ident::formatNumber(f.setpoint.dcGain(), 8) +
+               "), or the loop would settle elsewhere";
     if (f.feedforward.delay != 0.0)
         return "the feedforward filter takes no delay (put it in both filters' dynamics)";
     return {};
@@ -102,8 +103,7 @@ std::optional<ident::TransferFunction> parseReferenceFilterPart(const std::strin
             return !t.empty() && end == t.c_str() + t.size() && std::isfinite(*v);
         };
         double a = 0, b = 0;
-        if (!number(text.substr(0, slash), &a) || !number(text.substr(slash + 1), &b) ||
-            b == 0.0) {
+        if (!number(text.substr(0, slash), &a) || !number(text.substr(slash + 1), &b) || b == 0.0) {
             err = "'" + text + "' is not a constant A/B with B != 0";
             return std::nullopt;
         }

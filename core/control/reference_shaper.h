@@ -46,9 +46,9 @@ constexpr std::size_t kMaxShaperImpulses = 256;
 constexpr double kMaxShaperTimeS = 1e4;
 
 // Empty when the filter can run: impulses at 0..kMaxShaperTimeS s with finite amplitudes
-// summing to 1 (to 1e-9), at most kMaxShaperImpulses; both filters proper with finite coefficients, stable, any delay
-// on Fr only and >= 0, Fr's DC gain 1 (to 1e-6) so the setpoint is reached, Fu's finite.
-// Otherwise one sentence naming what is wrong. An empty filter (off) is valid.
+// summing to 1 (to 1e-9), at most kMaxShaperImpulses; both filters proper with finite coefficients,
+// stable, any delay on Fr only and >= 0, Fr's DC gain 1 (to 1e-6) so the setpoint is reached, Fu's
+// finite. Otherwise one sentence naming what is wrong. An empty filter (off) is valid.
 std::string validateReferenceFilter(const ReferenceFilter& f);
 
 // "NUM/DEN[:DELAY]" of a filter part (ident::parseTransferFunction's syntax, which also

@@ -255,8 +255,7 @@ void predict(const ident::TransferFunction& g, const PidGains& gains,
     r->step = stepMetrics(simulateClosedLoop(g, gains, o));
     r->disturbance = disturbanceMetrics(g, gains, ts);
     r->limit = settlingLimit(g, r->step.undershootPercent);
-    r->undershootBoundPercent =
-        100.0 * undershootBound(r->limit.zeroRadS, r->step.settlingTime);
+    r->undershootBoundPercent = 100.0 * undershootBound(r->limit.zeroRadS, r->step.settlingTime);
 }
 
 TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
@@ -543,14 +542,13 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                 return result;
             }
             predict(g, best, rd.filter, opt.ts, &result);
-            result.note = "feedback: min IAE of a load step with Ms <= " +
-                          ident::formatNumber(maxMs) + "; reference: " +
-                          std::to_string(rd.filter.impulses.size()) +
-                          " impulses on a " + ident::formatNumber(rd.gridS, 4) +
-                          " s grid, undershoot <= " +
-                          ident::formatNumber(opt.maxUndershootPercent) + " %, overshoot <= " +
-                          ident::formatNumber(opt.maxOvershootPercent) + " %, input <= " +
-                          ident::formatNumber(opt.maxInputRatio) + " x its final value";
+            result.note =
+                "feedback: min IAE of a load step with Ms <= " + ident::formatNumber(maxMs) +
+                "; reference: " + std::to_string(rd.filter.impulses.size()) + " impulses on a " +
+                ident::formatNumber(rd.gridS, 4) +
+                " s grid, undershoot <= " + ident::formatNumber(opt.maxUndershootPercent) +
+                " %, overshoot <= " + ident::formatNumber(opt.maxOvershootPercent) +
+                " %, input <= " + ident::formatNumber(opt.maxInputRatio) + " x its final value";
             result.ok = true;
             return result;
         }

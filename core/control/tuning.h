@@ -84,11 +84,11 @@ struct TuningResult {
     std::string note;   // how the design was reached (constraint active, model reduction)
     TuningMethod method = TuningMethod::Paper;
     PidGains gains;
-    StepMetrics step;     // unit step, unlimited output, at options.ts
-    LoopMargins margins;  // of sampledLoopModel(g, options.ts)
-    double duration = 0;  // s, of the predicted step
-    ReferenceFilter reference;        // 2dof: the reference path; empty for 1-DOF designs
-    DisturbanceMetrics disturbance;   // of the feedback part
+    StepMetrics step;                // unit step, unlimited output, at options.ts
+    LoopMargins margins;             // of sampledLoopModel(g, options.ts)
+    double duration = 0;             // s, of the predicted step
+    ReferenceFilter reference;       // 2dof: the reference path; empty for 1-DOF designs
+    DisturbanceMetrics disturbance;  // of the feedback part
     // The RHP-zero limit (performance_limits.h) at the predicted step's undershoot: no
     // controller settles before limit.settlingTime with that undershoot.
     SettlingLimit limit;

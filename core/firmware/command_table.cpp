@@ -526,11 +526,11 @@ void Firmware::addServoCommands() {
              const auto& p = c.cmd.params;
              if (p.size() < 2 || p.size() % 2 != 0 ||
                  p.size() > 2 + 2 * control::kMaxShaperImpulses) {
-                 fw.pushError(c.session,
-                              p.size() < 2 ? ScpiError::MissingParameter
-                                           : ScpiError::ParameterNotAllowed,
-                              "expected \"FR\",\"FU\"[,T1,A1,...] (up to " +
-                                  std::to_string(control::kMaxShaperImpulses) + " impulses)");
+                 fw.pushError(
+                     c.session,
+                     p.size() < 2 ? ScpiError::MissingParameter : ScpiError::ParameterNotAllowed,
+                     "expected \"FR\",\"FU\"[,T1,A1,...] (up to " +
+                         std::to_string(control::kMaxShaperImpulses) + " impulses)");
                  return;
              }
              control::ReferenceFilter f;
@@ -553,13 +553,13 @@ void Firmware::addServoCommands() {
                  f.feedforward = *ff;
                  for (std::size_t i = 2; i + 1 < p.size(); i += 2) {
                      control::ShaperImpulse imp;
-                     if (!fw.numberParam(c, i, imp.time) || !fw.numberParam(c, i + 1, imp.amplitude))
+                     if (!fw.numberParam(c, i, imp.time) ||
+                         !fw.numberParam(c, i + 1, imp.amplitude))
                          return;
                      f.impulses.push_back(imp);
                  }
              } else if (p.size() > 2) {
-                 fw.pushError(c.session, ScpiError::ParameterNotAllowed,
-                              "impulses need filters");
+                 fw.pushError(c.session, ScpiError::ParameterNotAllowed, "impulses need filters");
                  return;
              }
              Channel& ch = fw.channels_[c.channel];
@@ -579,8 +579,8 @@ void Firmware::addServoCommands() {
                  next = control::ReferenceShaper();
              }
              if (ch.closedLoop)
-                 control::switchReferencePath(ch.pid, ch.shaper, std::move(next),
-                                              ch.setpointCounts, ch.counts);
+                 control::switchReferencePath(ch.pid, ch.shaper, std::move(next), ch.setpointCounts,
+                                              ch.counts);
              else
                  ch.shaper = std::move(next);
          })},
@@ -607,8 +607,8 @@ void Firmware::addServoCommands() {
              // Bumpless on a running loop: the path starts at rest at the present setpoint
              // and the Pid continues from its present output.
              if (ch.closedLoop)
-                 control::switchReferencePath(ch.pid, ch.shaper, std::move(next),
-                                              ch.setpointCounts, ch.counts);
+                 control::switchReferencePath(ch.pid, ch.shaper, std::move(next), ch.setpointCounts,
+                                              ch.counts);
              else
                  ch.shaper = std::move(next);
          })},

@@ -15,8 +15,8 @@
 #include <deque>
 #include <functional>
 #include <map>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,13 +36,11 @@ struct FirmwareConfig {
     double noiseRmsCounts = 12.0;  ///< 3 nm RMS at 0.25 nm per count
     std::uint64_t seed = 1;
     std::string serialNumber = "SIM0001";
-    double watchdogS = 2.0;          ///< host watchdog, wall-clock seconds; 0 = off
-    double slewVoltsPerS = 1000.0;   ///< output slew limit of every channel
-    std::string token;               ///< access token; empty = none required
+    double watchdogS = 2.0;                   ///< host watchdog, wall-clock seconds; 0 = off
+    double slewVoltsPerS = 1000.0;            ///< output slew limit of every channel
+    std::string token;                        ///< access token; empty = none required
     std::size_t recorderCapacity = 1u << 17;  ///< records per channel (131 s at 1 kHz)
 };
-
-
 
 class Firmware {
 public:

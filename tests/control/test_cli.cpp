@@ -173,10 +173,10 @@ TEST(PiezoctlTune, TwoDofReportsItsReferencePathAndTheLimitAndSimulatePidReprodu
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     const QJsonObject o = json(r);
     EXPECT_EQ(o.value("method").toString(), "2dof");
-    for (const char* key : {"kp", "ki", "kd", "n", "b", "c", "setpoint_filter",
-                            "feedforward_filter", "impulses", "limit_settling_time_s",
-                            "rhp_zero_rad_s", "disturbance_peak_percent",
-                            "disturbance_recovery_s", "disturbance_iae"})
+    for (const char* key :
+         {"kp", "ki", "kd", "n", "b", "c", "setpoint_filter", "feedforward_filter", "impulses",
+          "limit_settling_time_s", "rhp_zero_rad_s", "disturbance_peak_percent",
+          "disturbance_recovery_s", "disturbance_iae"})
         EXPECT_TRUE(o.contains(QLatin1String(key))) << key;
     const double settle = o.value("settling_time_s").toDouble();
     EXPECT_LE(settle, 150.0);
@@ -187,11 +187,10 @@ TEST(PiezoctlTune, TwoDofReportsItsReferencePathAndTheLimitAndSimulatePidReprodu
         impulses << QString::number(v.toArray().at(0).toDouble(), 'g', 17) + ":" +
                         QString::number(v.toArray().at(1).toDouble(), 'g', 17);
     auto g = [&](const char* k) { return QString::number(o.value(k).toDouble(), 'g', 17); };
-    const Result s = piezoctl({"simulate-pid", "--model", kEq1, "--kp", g("kp"), "--ki", g("ki"),
-                               "--kd", g("kd"), "--n", g("n"), "--setpoint-filter",
-                               o.value("setpoint_filter").toString(), "--feedforward-filter",
-                               o.value("feedforward_filter").toString(), "--impulses",
-                               impulses.join(',')});
+    const Result s = piezoctl(
+        {"simulate-pid", "--model", kEq1, "--kp", g("kp"), "--ki", g("ki"), "--kd", g("kd"), "--n",
+         g("n"), "--setpoint-filter", o.value("setpoint_filter").toString(), "--feedforward-filter",
+         o.value("feedforward_filter").toString(), "--impulses", impulses.join(',')});
     ASSERT_EQ(s.code, 0) << s.err.toStdString();
     const QJsonObject so = json(s);
     EXPECT_NEAR(so.value("settling_time_s").toDouble(), settle, 0.05);

@@ -25,8 +25,8 @@ void print(const char* what, const TuningResult& r) {
               << r.step.overshootPercent << " %, undershoot " << r.step.undershootPercent
               << " %, peak u " << r.step.peakU << ", Ms " << r.margins.ms << ", limit "
               << r.limit.settlingTime << " s | load step: peak " << r.disturbance.peakPercent
-              << " %, recovery " << r.disturbance.recoveryTime << " s, IAE "
-              << r.disturbance.iae << " | " << r.note << "\n";
+              << " %, recovery " << r.disturbance.recoveryTime << " s, IAE " << r.disturbance.iae
+              << " | " << r.note << "\n";
 }
 
 }  // namespace
@@ -131,7 +131,7 @@ TEST(ReferenceShaper, OffIsAPassThroughAndOnStartsAtRest) {
     EXPECT_EQ(off.update(3.0).feedforward, 0.0);
 
     ReferenceFilter f;
-    f.setpoint = {{1.0}, {1.0, 1.0}, 0.0};        // 1/(s+1)
+    f.setpoint = {{1.0}, {1.0, 1.0}, 0.0};          // 1/(s+1)
     f.feedforward = {{2.0, 1.0}, {1.0, 1.0}, 0.0};  // (2s+1)/(s+1), biproper
     f.impulses = {{0.0, 0.5}, {1.0, 0.5}};
     ReferenceShaper s(f, 0.001);
@@ -236,11 +236,14 @@ TEST(TwoDof, NoDesignBeatsTheBoundOnRandomPlantsWithOneRhpZero) {
     std::uniform_real_distribution<double> zeta(0.3, 1.2);
     int checked = 0;
     for (int i = 0; i < 4; ++i) {
-        const double wn = std::exp(logU(rng)), zr = std::exp(logU(rng)) * wn, k = std::exp(logU(rng));
+        const double wn = std::exp(logU(rng)), zr = std::exp(logU(rng)) * wn,
+                     k = std::exp(logU(rng));
         const double ze = zeta(rng);
         // k (1 - s/z) wn^2 / (s^2 + 2 zeta wn s + wn^2)
-        const ident::TransferFunction g{{-k * wn * wn / zr, k * wn * wn}, {1, 2 * ze * wn, wn * wn}, 0};
-        for (TuningMethod m : {TuningMethod::TwoDof, TuningMethod::PhaseMargin, TuningMethod::Paper}) {
+        const ident::TransferFunction g{
+            {-k * wn * wn / zr, k * wn * wn}, {1, 2 * ze * wn, wn * wn}, 0};
+        for (TuningMethod m :
+             {TuningMethod::TwoDof, TuningMethod::PhaseMargin, TuningMethod::Paper}) {
             TuningOptions o;
             o.ts = 0.002 / wn;
             const TuningResult r = tunePid(g, m, o);

@@ -27,8 +27,10 @@ const ident::TransferFunction& model() {
 }
 
 const control::TuningResult& design(control::TuningMethod m) {
-    static const control::TuningResult twoDof = control::tunePid(model(), control::TuningMethod::TwoDof);
-    static const control::TuningResult itae = control::tunePid(model(), control::TuningMethod::Itae);
+    static const control::TuningResult twoDof =
+        control::tunePid(model(), control::TuningMethod::TwoDof);
+    static const control::TuningResult itae =
+        control::tunePid(model(), control::TuningMethod::Itae);
     return m == control::TuningMethod::TwoDof ? twoDof : itae;
 }
 
@@ -39,8 +41,8 @@ std::string num(double v) {
 // The commands that put a design on channel 1, in one program line.
 std::string designCommands(const control::TuningResult& r) {
     const control::PidGains& g = r.gains;
-    std::string s = "SERV1:PID " + num(g.kp) + "," + num(g.ki) + "," + num(g.kd) + "," +
-                    num(g.n) + ";:SERV1:PID:WEIG " + num(g.b) + "," + num(g.c);
+    std::string s = "SERV1:PID " + num(g.kp) + "," + num(g.ki) + "," + num(g.kd) + "," + num(g.n) +
+                    ";:SERV1:PID:WEIG " + num(g.b) + "," + num(g.c);
     if (r.reference.empty())
         return s + ";:SERV1:REF:STAT OFF";
     s += ";:SERV1:REF:FILT \"" + control::referenceFilterText(r.reference.setpoint) + "\",\"" +

@@ -73,7 +73,10 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
     control::CompensationStudyOptions o;
     if (!plant::compensationStudyPreset(opt["profile"], &o))
         return fail("--profile must be stack or paper");
-    if (opt.count("method") && !control::parseTuningMethod(opt["method"], &o.method))
+    // The study's schemes run the Pid alone: a 2dof design's reference path has no place
+    // in them, so its feedback alone would be reported as if it were the design.
+    if (opt.count("method") && (!control::parseTuningMethod(opt["method"], &o.method) ||
+                                o.method == control::TuningMethod::TwoDof))
         return fail("--method must be paper, pm, itae or simc");
     double noise = 0, seed = 0;
     if (!piezoctl::numberOption(opt, "noise", 12.0, &noise, &err) ||

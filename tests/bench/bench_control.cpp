@@ -5,6 +5,7 @@
 #include "control/loop_analysis.h"
 #include "control/pid.h"
 #include "control/prandtl_ishlinskii.h"
+#include "control/reference_shaper.h"
 #include "control/tuning.h"
 
 #include <benchmark/benchmark.h>
@@ -71,6 +72,26 @@ void BM_PidUpdate(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_PidUpdate);
+
+// One servo sample of the 2dof design on eq. (1) at 1 kHz: the reference path (35
+// impulses over 140 s of history, Fr of order 2, Fu constant) and the Pid.
+void BM_TwoDofServoUpdate(benchmark::State& state) {
+    const ident::TransferFunction eq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+    static const TuningResult design = tunePid(eq1, TuningMethod::TwoDof);
+    Pid pid(design.gains, PidLimits{0, 65535, 0}, 0.001);
+    ReferenceShaper shaper(design.reference, 0.001);
+    shaper.reset(0);
+    double y = 0, r = 0;
+    long k = 0;
+    for (auto _ : state) {
+        if (++k % 100000 == 0)
+            r = r == 0 ? 1000 : 0;
+        const double u = servoUpdate(pid, shaper, r, y);
+        y += 1e-4 * (u - y);
+        benchmark::DoNotOptimize(y);
+    }
+}
+BENCHMARK(BM_TwoDofServoUpdate);
 
 void BM_PrandtlIshlinskiiUpdate(benchmark::State& state) {
     PrandtlIshlinskii pi = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12);

@@ -13,9 +13,12 @@ set(fuzz_sources
     ${core}/protocol/scpi_error.cpp ${core}/protocol/scpi_parser.cpp
     ${core}/protocol/line_assembler.cpp ${core}/protocol/response_assembler.cpp
     ${core}/firmware/firmware.cpp ${core}/firmware/recorder.cpp ${core}/firmware/sequence.cpp
+    ${core}/firmware/command_engine.cpp ${core}/firmware/command_table.cpp
+    ${core}/firmware/servo_state.cpp
     ${core}/plant/piezo_plant.cpp
     ${core}/ident/transfer_function.cpp
-    ${core}/control/pid.cpp ${core}/control/prandtl_ishlinskii.cpp)
+    ${core}/control/pid.cpp ${core}/control/prandtl_ishlinskii.cpp
+    ${core}/control/reference_shaper.cpp)
 add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_scpi
     COMMAND ${PIEZO_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined

@@ -56,7 +56,7 @@ TEST(PerformanceLimits, BoundIsTheClosedFormAndItsInverse) {
 // T = (1 - s/z) / (1 + s/p): y(t) = 1 - (1 + p/z) e^{-p t}, an undershoot of p/z at t = 0+
 // and 2 % settling at ln((1 + p/z) / 0.02) / p. The bound from the model's zero is the
 // closed form with that z, the simulated loop shows the closed-form response (the plant
-// gets a pole 1000x faster than p so that the ZOH simulation can run it), and the
+// gets a pole far faster than the loop so that the ZOH simulation can run it), and the
 // closed form respects the bound for every p.
 TEST(PerformanceLimits, FirstOrderPlantWithARhpZeroMeetsTheClosedForm) {
     const double z = 0.5, tau = 2.0;
@@ -66,7 +66,10 @@ TEST(PerformanceLimits, FirstOrderPlantWithARhpZeroMeetsTheClosedForm) {
         EXPECT_NEAR(undershootBound(smallestRhpRealZero(first), ts),
                     0.98 / (std::exp(z * ts) - 1.0), 1e-12);
     for (double p : {0.05, 0.2, 0.5, 1.0, 2.0}) {
-        const double eps = 1e-3 / p;
+        // The extra pole, for the ZOH simulation: the loop's fast mode it adds decays at
+        // z / ((z + p) eps); it must be done before the slow mode (p) has risen by a
+        // visible part of the dip p/z, i.e. eps << z / (z + p)^2.
+        const double eps = 1e-3 * z / ((z + p) * (z + p));
         const ident::TransferFunction g{{-1.0 / (z * tau * eps), 1.0 / (tau * eps)},
                                         {1.0, 1.0 / tau + 1.0 / eps, 1.0 / (tau * eps)},
                                         0.0};
@@ -78,7 +81,7 @@ TEST(PerformanceLimits, FirstOrderPlantWithARhpZeroMeetsTheClosedForm) {
         c.b = 1;
         c.c = 1;
         LoopOptions o;
-        o.ts = 1e-4 / p;
+        o.ts = eps / 10.0;
         o.duration = 12.0 / p;
         const StepMetrics m = stepMetrics(simulateClosedLoop(g, c, o));
         const double undershoot = p / z, settle = std::log((1 + p / z) / 0.02) / p;

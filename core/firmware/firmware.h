@@ -79,6 +79,9 @@ public:
     };
     ChannelStatus channelStatus(int channel) const;  ///< 0-based
     bool watchdogTripped() const;
+    /// The session holding the control lock (SYST:LOCK), 0 when nobody does. Transports
+    /// serve its lines first, so an observer's traffic never delays the controlling host.
+    int lockHolder() const;
 
     /// The loop that drives tick() reports its jitter through this (SYST:JITT?).
     void setLoopStatsSource(std::function<JitterStats()> source);
@@ -122,7 +125,8 @@ private:
         std::vector<std::string> pattern;  ///< e.g. {"SOURce#", "VOLTage"}; '#' takes the channel
         Handler query;
         Handler set;
-        bool protectedSet = true;  ///< the set form moves or reconfigures: needs control
+        bool protectedSet = true;       ///< the set form moves or reconfigures: needs control
+        bool queryTakesParams = false;  ///< the query form checks its own parameters
     };
 
     void buildCommandTable();

@@ -40,12 +40,17 @@ void row(const Problem& p, int k, Eigen::RowVectorXd* coeffs, double* tail) {
     *tail = hAt(p, k - p.levels * p.perLevel);
 }
 
-// min U for settling by t: returns U (infinity when infeasible) and the levels.
-double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptions& o,
-                     Eigen::VectorXd* levels) {
+// For settling by `settle`: with tailOf < 0, min U (infinity when infeasible); otherwise,
+// with U <= tailOf, min E, the largest |y - 1| from 1.25 settle on (within the band). Variables
+// v_0..v_{N-1}, U, E. The second program picks, among the earliest-settling inputs, the
+// one that rests closest to 1 afterwards: the first leaves the levels after T free to
+// wander anywhere inside the band.
+double solveLevels(const Problem& p, double settle, const ReferenceDesignOptions& o, double tailOf,
+                   Eigen::VectorXd* levels) {
     const double os = 0.97 * o.maxOvershootPercent / 100.0;
     const double band = 0.7 * o.band;
-    const int n = p.levels + 1;  // v, U
+    const int n = p.levels + 2;  // v, U, E
+    const int iu = p.levels, ie = p.levels + 1;
     std::vector<Eigen::RowVectorXd> rows;
     std::vector<double> rhs;
     Eigen::RowVectorXd c;
@@ -55,7 +60,7 @@ double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptio
         Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(n);
         if (p.times[i] < settle) {
             r.head(p.levels) = -c;  // -y - U <= 0
-            r(p.levels) = -1.0;
+            r(iu) = -1.0;
             rows.push_back(r);
             rhs.push_back(tail);
             r.setZero();
@@ -63,12 +68,16 @@ double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptio
             rows.push_back(r);
             rhs.push_back(1.0 + os - tail);
         } else {
-            r.head(p.levels) = c;  // y <= 1 + band
+            // In the band from settle on; within E of 1 from a quarter later on, where
+            // the second program pulls y to the final value.
+            const bool tight = tailOf >= 0 && p.times[i] >= 1.25 * settle;
+            r.head(p.levels) = c;  // y <= 1 + band, or y - E <= 1
+            r(ie) = tight ? -1.0 : 0.0;
             rows.push_back(r);
-            rhs.push_back(1.0 + std::min(band, os) - tail);
-            r.head(p.levels) = -c;  // y >= 1 - band
+            rhs.push_back((tight ? 1.0 : 1.0 + std::min(band, os)) - tail);
+            r.head(p.levels) = -c;  // y >= 1 - band, or -y - E <= -1
             rows.push_back(r);
-            rhs.push_back(-(1.0 - band) + tail);
+            rhs.push_back((tight ? -1.0 : -(1.0 - band)) + tail);
         }
     }
     for (int j = 0; j < p.levels; ++j) {
@@ -77,6 +86,16 @@ double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptio
         rows.push_back(r);
         rhs.push_back(o.maxInputRatio);
     }
+    Eigen::RowVectorXd e = Eigen::RowVectorXd::Zero(n);
+    e(ie) = 1.0;  // E <= band (and <= the overshoot allowed)
+    rows.push_back(e);
+    rhs.push_back(std::min(band, os));
+    if (tailOf >= 0) {
+        Eigen::RowVectorXd u = Eigen::RowVectorXd::Zero(n);
+        u(iu) = 1.0;
+        rows.push_back(u);
+        rhs.push_back(tailOf);
+    }
     Eigen::MatrixXd a(static_cast<Eigen::Index>(rows.size()), n);
     Eigen::VectorXd b(static_cast<Eigen::Index>(rows.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -84,12 +103,17 @@ double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptio
         b(static_cast<Eigen::Index>(i)) = rhs[i];
     }
     Eigen::VectorXd cost = Eigen::VectorXd::Zero(n);
-    cost(p.levels) = 1.0;
+    cost(tailOf >= 0 ? ie : iu) = 1.0;
     const LinearProgramResult lp = solveLinearProgram(cost, a, b);
     if (lp.status != LinearProgramResult::Status::Optimal)
         return std::numeric_limits<double>::infinity();
     *levels = lp.x.head(p.levels);
-    return lp.x(p.levels);
+    return lp.objective;
+}
+
+double minUndershoot(const Problem& p, double settle, const ReferenceDesignOptions& o,
+                     Eigen::VectorXd* levels) {
+    return solveLevels(p, settle, o, -1.0, levels);
 }
 
 }  // namespace
@@ -164,6 +188,11 @@ ReferenceDesign designReferencePath(const ident::TransferFunction& g,
             lo = mid;
         }
     }
+    // Among the inputs that settle by then with that undershoot, the one that rests
+    // closest to the final value afterwards.
+    Eigen::VectorXd tight;
+    if (std::isfinite(solveLevels(p, hi, o, std::min(limit, bestU * 1.001 + 1e-9), &tight)))
+        bestLevels = tight;
     d.settlingTime = hi;
     d.undershootPercent = 100.0 * bestU;
     d.gridS = grid;

@@ -10,12 +10,13 @@
 //   minimize  U  subject to  y >= -U (t < T),  y <= 1 + overshoot,
 //             |y - 1| <= band (t >= T),  0 <= v_j <= maxInputRatio
 // is solved on a time grid of dt/3 (dt beyond N dt), and T is bisected to the earliest
-// with U <= the undershoot limit. The impulses are a_0 = v_0, a_j = v_j - v_{j-1},
-// a_N = 1 - v_{N-1}. The constraints are tightened by 3 % so that the discrete loop
-// simulated afterwards stays inside them between grid points, and the band to 70 % so
-// that sensor noise on the device does not carry a response that rests at the band's
-// edge out of it (at 90 % the design on eq. (1) sat 0.2 % inside for 40 s, and 12 counts
-// of noise on a 4 um step moved the measured settling from 122 s to 189 s).
+// with U <= the undershoot limit. A second program at that T then minimizes the largest
+// |y - 1| from 1.25 T on with U kept, so that the input does not wander inside the band. The
+// impulses are a_0 = v_0, a_j = v_j - v_{j-1}, a_N = 1 - v_{N-1}. The constraints are tightened by
+// 3 % so that the discrete loop simulated afterwards stays inside them between grid points, and the
+// band to 70 % so that sensor noise on the device does not carry a response that rests at the
+// band's edge out of it (at 90 % the design on eq. (1) sat 0.2 % inside for 40 s, and 12 counts of
+// noise on a 4 um step moved the measured settling from 122 s to 189 s).
 #include "control/reference_shaper.h"
 #include "ident/transfer_function.h"
 

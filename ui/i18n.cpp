@@ -7,7 +7,8 @@ namespace piezo::ui {
 
 bool installTranslation(QCoreApplication& app, const QLocale& locale) {
     auto* translator = new QTranslator(&app);
-    if (!translator->load(locale, QStringLiteral("piezodesk"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
+    if (!translator->load(locale, QStringLiteral("piezodesk"), QStringLiteral("_"),
+                          QStringLiteral(":/i18n"))) {
         delete translator;
         return false;
     }

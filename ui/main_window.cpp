@@ -58,8 +58,10 @@ MainWindow::MainWindow(const QString& initialAddress, const QString& sessionPath
         updateRecentMenu();
     });
     connect(&session_, &AppSession::controlChanged, this, [this](bool has) {
-        controlText_->setText(has ? tr("Control: this window") : tr("Read-only: another host holds control"));
-        controlText_->setStyleSheet(has ? QString() : QStringLiteral("color:#b06000; font-weight:bold;"));
+        controlText_->setText(has ? tr("Control: this window")
+                                  : tr("Read-only: another host holds control"));
+        controlText_->setStyleSheet(has ? QString()
+                                        : QStringLiteral("color:#b06000; font-weight:bold;"));
     });
     connect(&session_, &AppSession::samplesArrived, this, [this](int ch) {
         if (ch == session_.channel())
@@ -75,13 +77,15 @@ MainWindow::MainWindow(const QString& initialAddress, const QString& sessionPath
         updateReadout();
     });
     connect(&session_, &AppSession::experimentStarted, this, [this](experiment::Experiment* e) {
-        connect(e, &experiment::Experiment::progress, this, [this, e](double f, double eta, const QString& m) {
-            statusBar()->showMessage(tr("run %1 %2 %3% %4")
-                                         .arg(e->runId())
-                                         .arg(e->kind())
-                                         .arg(f * 100, 0, 'f', 0)
-                                         .arg(eta >= 0 ? tr("ETA %1 s").arg(eta, 0, 'f', 0) : m));
-        });
+        connect(e, &experiment::Experiment::progress, this,
+                [this, e](double f, double eta, const QString& m) {
+                    statusBar()->showMessage(
+                        tr("run %1 %2 %3% %4")
+                            .arg(e->runId())
+                            .arg(e->kind())
+                            .arg(f * 100, 0, 'f', 0)
+                            .arg(eta >= 0 ? tr("ETA %1 s").arg(eta, 0, 'f', 0) : m));
+                });
     });
     connect(&session_, &AppSession::experimentEnded, this, [this] {
         if (closing_ && !session_.anyExperimentRunning()) {
@@ -113,7 +117,8 @@ void MainWindow::buildUi() {
     bar->addWidget(new QLabel(tr(" Controller ")));
     addressEdit_ = new QLineEdit;
     addressEdit_->setToolTip(
-        tr("sim[?profile=paper&speed=10&seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]"));
+        tr("sim[?profile=paper&speed=10&seed=1], tcp://HOST[:PORT] or "
+           "serial:/dev/ttyUSB0[?baud=115200]"));
     addressEdit_->setMinimumWidth(220);
     bar->addWidget(addressEdit_);
     connectButton_ = new QPushButton(tr("Connect"));
@@ -144,7 +149,8 @@ void MainWindow::buildUi() {
     steps_ = new QListWidget;
     steps_->setObjectName(QStringLiteral("stepList"));
     steps_->setMaximumWidth(115);
-    steps_->setToolTip(tr("The operator's day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+8)"));
+    steps_->setToolTip(
+        tr("The operator's day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+8)"));
     pages_ = new QStackedWidget;
     cl->addWidget(steps_);
     cl->addWidget(pages_, 1);
@@ -157,14 +163,15 @@ void MainWindow::buildUi() {
         auto* item = new QListWidgetItem(label, steps_);
         item->setData(Qt::UserRole, name);
         auto* shortcut = new QAction(this);
-        shortcut->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + pageOrder_.size() - 1)));
+        shortcut->setShortcut(
+            QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + pageOrder_.size() - 1)));
         connect(shortcut, &QAction::triggered, this, [this, name] { showPage(name); });
         addAction(shortcut);
     };
     liveView_ = new LiveView(session_);
     addPage(QStringLiteral("live"), tr("Live"), liveView_);
     const std::pair<const char*, const char*> experimentPages[] = {
-        {"init", "Initialize"}, {"sweep", "Sweep"},   {"step", "Step test"},
+        {"init", "Initialize"},   {"sweep", "Sweep"},   {"step", "Step test"},
         {"identify", "Identify"}, {"verify", "Verify"}, {"closed-loop", "Closed loop"}};
     for (auto [kind, label] : experimentPages) {
         auto* page = new ExperimentPage(QString::fromLatin1(kind), session_);
@@ -182,9 +189,8 @@ void MainWindow::buildUi() {
             continue;
         page->setContextMenuPolicy(Qt::ActionsContextMenu);
         auto* plotAction = new QAction(tr("Export the result plot…"), page);
-        connect(plotAction, &QAction::triggered, this, [this, page] {
-            exportPlotAs(page->resultView()->mainPlot());
-        });
+        connect(plotAction, &QAction::triggered, this,
+                [this, page] { exportPlotAs(page->resultView()->mainPlot()); });
         auto* runAction = new QAction(tr("Export this run (CSV + JSON)…"), page);
         connect(runAction, &QAction::triggered, this, [this, page] {
             if (!page->experiment() || page->experiment()->runId() < 0)
@@ -209,25 +215,30 @@ void MainWindow::buildUi() {
 
     // Docks: channel overview and output panel on the right, events and a small live
     // view at the bottom.
-    auto dock = [this](const QString& name, const QString& title, QWidget* w, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& name, const QString& title, QWidget* w,
+                       Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
         addDockWidget(area, d);
         return d;
     };
-    dock(QStringLiteral("channelsDock"), tr("Channels"), new ChannelOverview(session_), Qt::RightDockWidgetArea);
-    auto* output = dock(QStringLiteral("outputDock"), tr("Output"), buildOutputPanel(), Qt::RightDockWidgetArea);
+    dock(QStringLiteral("channelsDock"), tr("Channels"), new ChannelOverview(session_),
+         Qt::RightDockWidgetArea);
+    auto* output = dock(QStringLiteral("outputDock"), tr("Output"), buildOutputPanel(),
+                        Qt::RightDockWidgetArea);
     // STOP never moves out of reach: the output dock cannot be closed.
     output->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
     eventLog_ = new QPlainTextEdit;
     eventLog_->setObjectName(QStringLiteral("eventLog"));
     eventLog_->setReadOnly(true);
     eventLog_->setMaximumBlockCount(5000);
-    auto* events = dock(QStringLiteral("eventsDock"), tr("Events"), eventLog_, Qt::BottomDockWidgetArea);
+    auto* events =
+        dock(QStringLiteral("eventsDock"), tr("Events"), eventLog_, Qt::BottomDockWidgetArea);
     dockLive_ = new LiveView(session_, true);
     dockLive_->setMinimumHeight(120);
-    auto* live = dock(QStringLiteral("liveDock"), tr("Live view"), dockLive_, Qt::BottomDockWidgetArea);
+    auto* live =
+        dock(QStringLiteral("liveDock"), tr("Live view"), dockLive_, Qt::BottomDockWidgetArea);
     splitDockWidget(events, live, Qt::Horizontal);
     resizeDocks({events, live}, {500, 700}, Qt::Horizontal);
     resizeDocks({events}, {170}, Qt::Vertical);
@@ -244,12 +255,14 @@ QWidget* MainWindow::buildOutputPanel() {
     // toolbar overflow menu.
     stopButton_ = new QPushButton(tr("STOP  (all to 0 V)"));
     stopButton_->setObjectName(QStringLiteral("stopButton"));
-    stopButton_->setToolTip(tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
+    stopButton_->setToolTip(
+        tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
     stopButton_->setShortcut(QKeySequence(Qt::Key_Escape));
     stopButton_->setMinimumHeight(44);
-    stopButton_->setStyleSheet(QStringLiteral(
-        "QPushButton { background:#c62828; color:white; font-weight:bold; font-size:14px; border-radius:4px; }"
-        "QPushButton:disabled { background:#e0b4b4; }"));
+    stopButton_->setStyleSheet(
+        QStringLiteral("QPushButton { background:#c62828; color:white; font-weight:bold; "
+                       "font-size:14px; border-radius:4px; }"
+                       "QPushButton:disabled { background:#e0b4b4; }"));
     layout->addWidget(stopButton_);
     connect(stopButton_, &QPushButton::clicked, this, [this] {
         session_.emergencyStop();
@@ -287,7 +300,8 @@ QWidget* MainWindow::buildOutputPanel() {
     big.setBold(true);
     positionReadout_->setFont(big);
     positionReadout_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    positionReadout_->setMinimumWidth(positionReadout_->fontMetrics().horizontalAdvance(QStringLiteral("-00000.0 nm")));
+    positionReadout_->setMinimumWidth(
+        positionReadout_->fontMetrics().horizontalAdvance(QStringLiteral("-00000.0 nm")));
     voltageReadout_ = new QLabel(QStringLiteral("—"));
     timeReadout_ = new QLabel(QStringLiteral("—"));
     for (QLabel* l : {voltageReadout_, timeReadout_})
@@ -316,9 +330,9 @@ void MainWindow::buildMenus() {
             statusBar()->showMessage(error, 10000);
     });
     file->addAction(tr("&Open session…"), QKeySequence::Open, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open session"),
-                                                          QFileInfo(session_.sessionPath()).absolutePath(),
-                                                          tr("Sessions (*.sqlite *.db);;All files (*)"));
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open session"), QFileInfo(session_.sessionPath()).absolutePath(),
+            tr("Sessions (*.sqlite *.db);;All files (*)"));
         if (!path.isEmpty())
             openSessionFile(path);
     });
@@ -330,7 +344,8 @@ void MainWindow::buildMenus() {
             statusBar()->showMessage(tr("Select a run on the Session page first"), 8000);
     });
     file->addAction(tr("Export &session…"), this, &MainWindow::exportSessionFolder);
-    file->addAction(tr("Export &plot…"), QKeySequence(Qt::CTRL | Qt::Key_P), this, &MainWindow::exportCurrentPlot);
+    file->addAction(tr("Export &plot…"), QKeySequence(Qt::CTRL | Qt::Key_P), this,
+                    &MainWindow::exportCurrentPlot);
     file->addAction(tr("Session &report (PDF)…"), this, &MainWindow::writeReport);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -344,11 +359,13 @@ void MainWindow::buildMenus() {
     auto* run = menuBar()->addMenu(tr("&Run"));
     for (const QString& name : pageOrder_)
         if (auto* page = experimentPage(name))
-            run->addAction(tr("Start %1").arg(steps_->item(static_cast<int>(pageOrder_.indexOf(name)))->text()), this,
-                           [this, name, page] {
-                               showPage(name);
-                               page->start();
-                           });
+            run->addAction(
+                tr("Start %1")
+                    .arg(steps_->item(static_cast<int>(pageOrder_.indexOf(name)))->text()),
+                this, [this, name, page] {
+                    showPage(name);
+                    page->start();
+                });
     run->addSeparator();
     run->addAction(tr("Cancel every run"), this, [this] { session_.cancelAll(); });
 
@@ -362,9 +379,10 @@ void MainWindow::buildMenus() {
 
     auto* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About PiezoDesk"), this, [this] {
-        session_.log(tr("PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: "
-                        "docs/user-guide.md")
-                         .arg(QStringLiteral(PIEZODESK_VERSION)));
+        session_.log(
+            tr("PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: "
+               "docs/user-guide.md")
+                .arg(QStringLiteral(PIEZODESK_VERSION)));
     });
     updateRecentMenu();
 }
@@ -372,7 +390,8 @@ void MainWindow::buildMenus() {
 void MainWindow::updateRecentMenu() {
     recentMenu_->clear();
     for (const QString& p : Settings::instance().recentSessions())
-        recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openSessionFile(p); })->setToolTip(p);
+        recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openSessionFile(p); })
+            ->setToolTip(p);
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 
@@ -384,7 +403,8 @@ void MainWindow::openSessionFile(const QString& path) {
 
 void MainWindow::updateTitle() {
     const QString path = session_.sessionPath();
-    setWindowTitle(path.isEmpty() ? tr("PiezoDesk") : tr("%1 — PiezoDesk").arg(QFileInfo(path).fileName()));
+    setWindowTitle(path.isEmpty() ? tr("PiezoDesk")
+                                  : tr("%1 — PiezoDesk").arg(QFileInfo(path).fileName()));
     sessionLabel_->setText(tr("session: %1").arg(QFileInfo(path).fileName()));
     sessionLabel_->setToolTip(path);
 }
@@ -444,8 +464,9 @@ void MainWindow::onEvent(const session::Event& e) {
     const QString color = e.level == session::Event::Level::Error     ? QStringLiteral("#b71c1c")
                           : e.level == session::Event::Level::Warning ? QStringLiteral("#9a6700")
                                                                       : QStringLiteral("#222");
-    eventLog_->appendHtml(QStringLiteral("<span style='color:#777'>%1</span> <span style='color:%2'>%3</span>")
-                              .arg(e.when.toString(QStringLiteral("HH:mm:ss")), color, e.text.toHtmlEscaped()));
+    eventLog_->appendHtml(
+        QStringLiteral("<span style='color:#777'>%1</span> <span style='color:%2'>%3</span>")
+            .arg(e.when.toString(QStringLiteral("HH:mm:ss")), color, e.text.toHtmlEscaped()));
     if (e.level != session::Event::Level::Info)
         statusBar()->showMessage(e.text, 8000);
 }
@@ -486,10 +507,11 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
     if (!live)
         controlText_->clear();
     if (live)
-        session_.controller().requestedVoltage(session_.channel(), [this](std::optional<double> v, const QString&) {
-            if (v)
-                voltageSpin_->setValue(*v);
-        });
+        session_.controller().requestedVoltage(session_.channel(),
+                                               [this](std::optional<double> v, const QString&) {
+                                                   if (v)
+                                                       voltageSpin_->setValue(*v);
+                                               });
 }
 
 void MainWindow::exportCurrentPlot() {
@@ -504,13 +526,15 @@ void MainWindow::exportCurrentPlot() {
 }
 
 void MainWindow::exportPlotAs(QwtPlot* plot) {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.png"),
-                                                      tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("plot.png"),
+                                     tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
     if (path.isEmpty())
         return;
     bool ok = false;
-    const QString size = QInputDialog::getText(this, tr("Plot size"), tr("Width x height in mm (96 dpi):"),
-                                               QLineEdit::Normal, QStringLiteral("200 x 120"), &ok);
+    const QString size =
+        QInputDialog::getText(this, tr("Plot size"), tr("Width x height in mm (96 dpi):"),
+                              QLineEdit::Normal, QStringLiteral("200 x 120"), &ok);
     if (!ok)
         return;
     const QStringList parts = size.split(QLatin1Char('x'));
@@ -544,7 +568,8 @@ void MainWindow::writeReport() {
 void MainWindow::exportSessionFolder() {
     if (!session_.store())
         return;
-    const QString folder = QFileDialog::getExistingDirectory(this, tr("Export the session into a folder"));
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Export the session into a folder"));
     if (folder.isEmpty())
         return;
     QStringList written;
@@ -558,10 +583,11 @@ void MainWindow::exportSessionFolder() {
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (session_.anyExperimentRunning() && !closing_) {
         // The only dialog of the window: closing would cancel a run.
-        const auto answer = QMessageBox::question(
-            this, tr("An experiment is running"),
-            tr("Closing the window cancels the running experiment; its channel goes to 0 V in open loop and "
-               "the data measured so far is kept. Close anyway?"));
+        const auto answer =
+            QMessageBox::question(this, tr("An experiment is running"),
+                                  tr("Closing the window cancels the running experiment; its "
+                                     "channel goes to 0 V in open loop and "
+                                     "the data measured so far is kept. Close anyway?"));
         if (answer != QMessageBox::Yes) {
             event->ignore();
             return;

@@ -35,16 +35,20 @@ QImage renderPlot(QwtPlot* plot) {
 
 QString sectionTitle(const QString& kind) {
     static const std::map<QString, const char*> titles{
-        {QStringLiteral("init"), "Initialization"},      {QStringLiteral("sweep"), "Steady-state sweep"},
-        {QStringLiteral("step"), "Step test"},           {QStringLiteral("verify"), "Open-loop verification"},
-        {QStringLiteral("closed-loop"), "Closed-loop test"}, {QStringLiteral("identify"), "Identification"}};
+        {QStringLiteral("init"), "Initialization"},
+        {QStringLiteral("sweep"), "Steady-state sweep"},
+        {QStringLiteral("step"), "Step test"},
+        {QStringLiteral("verify"), "Open-loop verification"},
+        {QStringLiteral("closed-loop"), "Closed-loop test"},
+        {QStringLiteral("identify"), "Identification"}};
     const auto it = titles.find(kind);
     return it == titles.end() ? kind : QObject::tr(it->second);
 }
 
 }  // namespace
 
-bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QString* error, int* pages) {
+bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QString* error,
+                        int* pages) {
     const auto runs = store.runs();
     QString identity;
     for (const auto& r : runs)
@@ -54,20 +58,25 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
     doc.setDefaultStyleSheet(QStringLiteral(
         "h1 { font-size: 20pt; } h2 { font-size: 15pt; color:#1f3f7f; } p, td { font-size: 10pt; }"
         " table { border-collapse: collapse; } td, th { border: 1px solid #aaa; padding: 3px; }"));
-    QString html = QObject::tr("<h1>PiezoDesk session report</h1>"
-                               "<p>Session <b>%1</b><br>Written %2<br>Device: %3<br>%4 runs</p>")
+    QString html = QObject::tr(
+                       "<h1>PiezoDesk session report</h1>"
+                       "<p>Session <b>%1</b><br>Written %2<br>Device: %3<br>%4 runs</p>")
                        .arg(QFileInfo(store.path()).fileName().toHtmlEscaped(),
                             QDateTime::currentDateTime().toString(Qt::ISODate),
-                            identity.isEmpty() ? QObject::tr("(no run reached a device)") : identity.toHtmlEscaped())
+                            identity.isEmpty() ? QObject::tr("(no run reached a device)")
+                                               : identity.toHtmlEscaped())
                        .arg(runs.size());
     // The run list first, then per channel each completed run in the order of the day.
-    html += QObject::tr("<h2>Runs</h2><table><tr><th>run</th><th>kind</th><th>channel</th><th>status</th>"
-                        "<th>started</th><th>result</th></tr>");
+    html += QObject::tr(
+        "<h2>Runs</h2><table><tr><th>run</th><th>kind</th><th>channel</th><th>status</th>"
+        "<th>started</th><th>result</th></tr>");
     for (const auto& r : runs)
-        html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>")
+        html += QStringLiteral(
+                    "<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>")
                     .arg(r.id)
                     .arg(r.type, QString::number(r.parameters[QLatin1String("channel")].toInt()),
-                         store::runStatusName(r.status), r.startedAt.toLocalTime().toString(Qt::ISODate),
+                         store::runStatusName(r.status),
+                         r.startedAt.toLocalTime().toString(Qt::ISODate),
                          RunsModel::keyResult(r).toHtmlEscaped());
     html += QStringLiteral("</table>");
     ResultView view;
@@ -77,8 +86,9 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
     for (const auto& r : runs)
         if (r.status == store::RunStatus::Completed)
             byChannel[r.parameters[QLatin1String("channel")].toInt()].push_back(&r);
-    const QStringList order{QStringLiteral("init"), QStringLiteral("sweep"), QStringLiteral("step"),
-                            QStringLiteral("identify"), QStringLiteral("verify"), QStringLiteral("closed-loop")};
+    const QStringList order{QStringLiteral("init"),   QStringLiteral("sweep"),
+                            QStringLiteral("step"),   QStringLiteral("identify"),
+                            QStringLiteral("verify"), QStringLiteral("closed-loop")};
     for (const auto& [channel, list] : byChannel) {
         for (const QString& kind : order) {
             for (const store::RunInfo* r : list) {
@@ -86,11 +96,13 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
                     continue;
                 const auto samples = store.samples(r->id);
                 view.show(r->type, r->result, samples, nullptr);
-                html += QStringLiteral("<h2 style='page-break-before: always'>%1 — channel %2 (%3), run %4</h2>")
-                            .arg(sectionTitle(kind))
-                            .arg(channel)
-                            .arg(session::channelName(channel))
-                            .arg(r->id);
+                html +=
+                    QStringLiteral(
+                        "<h2 style='page-break-before: always'>%1 — channel %2 (%3), run %4</h2>")
+                        .arg(sectionTitle(kind))
+                        .arg(channel)
+                        .arg(session::channelName(channel))
+                        .arg(r->id);
                 html += QStringLiteral("<p>%1</p>").arg(view.summary()->text());
                 for (QwtPlot* plot : {view.mainPlot(), view.secondPlot()}) {
                     if (plot->isHidden() && plot != view.mainPlot())

@@ -17,17 +17,22 @@ std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& i
     }
     auto client = std::make_unique<DeviceClient>();
     QString lastMessage;
-    QObject::connect(client.get(), &DeviceClient::message, [&](const QString& m) { lastMessage = m; });
+    QObject::connect(client.get(), &DeviceClient::message,
+                     [&](const QString& m) { lastMessage = m; });
     QEventLoop loop;
     QObject::connect(client.get(), &DeviceClient::stateChanged, &loop, [&](DeviceClient::State s) {
-        if (s != DeviceClient::State::Connecting) loop.quit();
+        if (s != DeviceClient::State::Connecting)
+            loop.quit();
     });
     QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
     client->connectTo(*parsed);
-    if (client->state() == DeviceClient::State::Connecting) loop.exec();
+    if (client->state() == DeviceClient::State::Connecting)
+        loop.exec();
     if (client->state() != DeviceClient::State::Connected) {
         io.err << "piezoctl: "
-               << (lastMessage.isEmpty() ? QStringLiteral("cannot connect to %1 within %2 ms").arg(address).arg(timeoutMs)
+               << (lastMessage.isEmpty() ? QStringLiteral("cannot connect to %1 within %2 ms")
+                                               .arg(address)
+                                               .arg(timeoutMs)
                                          : lastMessage)
                << "\n";
         return nullptr;
@@ -49,7 +54,8 @@ Reply runCommand(DeviceClient& client, const QString& command, int timeoutMs) {
         client.query(command, finish, timeoutMs);
     else
         client.write(command, finish, timeoutMs);
-    if (!done) loop.exec();
+    if (!done)
+        loop.exec();
     // A failed query answers with an empty field; the reason is in the error queue.
     if (result.ok && result.text.isEmpty() && command.trimmed().endsWith(QLatin1Char('?'))) {
         const Reply why = runCommand(client, QStringLiteral("SYST:ERR?"), timeoutMs);

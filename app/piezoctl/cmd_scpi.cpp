@@ -33,17 +33,20 @@ int runScpi(const QStringList& args, piezoctl::CommandIo& io) {
         return 2;
     }
     auto client = piezoctl::connectDevice(device, io);
-    if (!client) return 1;
+    if (!client)
+        return 1;
     int rc = 0;
     for (const QString& c : commands) {
         const piezo::device::Reply r = piezoctl::runCommand(*client, c);
         if (!r.ok) {
             io.err << "piezoctl scpi: " << r.error << "\n";
             rc = 1;
-            if (r.deviceError == 0) break;  // link failure: the rest cannot run
+            if (r.deviceError == 0)
+                break;  // link failure: the rest cannot run
             continue;
         }
-        if (c.trimmed().endsWith(QLatin1Char('?'))) io.out << r.text << "\n";
+        if (c.trimmed().endsWith(QLatin1Char('?')))
+            io.out << r.text << "\n";
     }
     return rc;
 }

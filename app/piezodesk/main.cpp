@@ -94,7 +94,8 @@ int runSelfTest(piezo::ui::MainWindow& w, QApplication& app) {
                 st->ticks = 0;
             } else if (st->ticks > 100) {
                 timer->stop();
-                fail(QStringLiteral("no live samples from %1 within 10 s").arg(w.session().addressText()));
+                fail(QStringLiteral("no live samples from %1 within 10 s")
+                         .arg(w.session().addressText()));
             }
             return;
         }
@@ -104,18 +105,23 @@ int runSelfTest(piezo::ui::MainWindow& w, QApplication& app) {
             const double moved = std::abs(live->latestPositionNm(ch) - st->before);
             if (!(moved >= 100.0)) {
                 timer->stop();
-                fail(QStringLiteral("displacement moved %1 nm after a 0 -> 30 V step (expected > 100 nm)")
+                fail(QStringLiteral(
+                         "displacement moved %1 nm after a 0 -> 30 V step (expected > 100 nm)")
                          .arg(moved, 0, 'f', 1));
                 return;
             }
-            std::printf("piezodesk selftest: OK: %zu samples plotted, displacement moved %.1f nm after 0 -> 30 V\n",
-                        live->pointCount(ch), moved);
+            std::printf(
+                "piezodesk selftest: OK: %zu samples plotted, displacement moved %.1f nm after 0 "
+                "-> 30 V\n",
+                live->pointCount(ch), moved);
             const auto f = live->figures();
             const double speed = w.session().client().address().simSpeed;
             if (f.repaints > 0 && speed > 0 && f.latencyMeanMs > 0)
-                std::printf("piezodesk selftest: display latency (sample taken -> drawn, wall clock) over %zu "
-                            "repaints: mean %.1f ms, p95 %.1f ms\n",
-                            f.repaints, f.latencyMeanMs / speed, f.latencyP95Ms / speed);
+                std::printf(
+                    "piezodesk selftest: display latency (sample taken -> drawn, wall clock) over "
+                    "%zu "
+                    "repaints: mean %.1f ms, p95 %.1f ms\n",
+                    f.repaints, f.latencyMeanMs / speed, f.latencyP95Ms / speed);
             // The live view's load target: 3 channels at 1 kHz, a 10-minute history.
             w.session().setLiveChannels({ch, ch == 12 ? 11 : ch + 1, ch >= 11 ? 10 : ch + 2});
             w.session().setLiveRateHz(1000);
@@ -147,14 +153,19 @@ int runSelfTest(piezo::ui::MainWindow& w, QApplication& app) {
         const double cpu = (threadCpuSeconds() - st->cpu0) / wallS;
         const auto f = live->figures();
         const double speed = std::max(1.0, w.session().client().address().simSpeed);
-        const double recordsPerS = speed * w.session().liveRateHz() * static_cast<double>(w.session().liveChannels().size());
-        std::printf("piezodesk selftest: live view, %d channels at %.0f Hz, %.0f s history, %zu points held: "
-                    "%.1f repaints/s, paint mean %.2f ms (max %.2f ms), GUI thread %.1f%% of one core while "
-                    "taking in %.0f records/s (%.0fx the real-time load; the embedded controller runs on its "
-                    "own thread)\n",
-                    static_cast<int>(w.session().liveChannels().size()), w.session().liveRateHz(),
-                    live->historySeconds(), f.points, static_cast<double>(f.repaints) / wallS, f.meanPaintMs,
-                    f.maxPaintMs, 100.0 * cpu, recordsPerS, speed);
+        const double recordsPerS = speed * w.session().liveRateHz() *
+                                   static_cast<double>(w.session().liveChannels().size());
+        std::printf(
+            "piezodesk selftest: live view, %d channels at %.0f Hz, %.0f s history, %zu points "
+            "held: "
+            "%.1f repaints/s, paint mean %.2f ms (max %.2f ms), GUI thread %.1f%% of one core "
+            "while "
+            "taking in %.0f records/s (%.0fx the real-time load; the embedded controller runs on "
+            "its "
+            "own thread)\n",
+            static_cast<int>(w.session().liveChannels().size()), w.session().liveRateHz(),
+            live->historySeconds(), f.points, static_cast<double>(f.repaints) / wallS,
+            f.meanPaintMs, f.maxPaintMs, 100.0 * cpu, recordsPerS, speed);
         app.exit(0);
     });
     timer->start(100);
@@ -168,29 +179,31 @@ int runScreenshots(piezo::ui::MainWindow& w, QApplication& app, const QString& d
     auto save = [&w, dir](const QString& name) {
         const QString file = QDir(dir).filePath(QStringLiteral("piezodesk-%1.png").arg(name));
         const bool ok = w.grab().save(file);
-        std::fprintf(ok ? stdout : stderr, ok ? "piezodesk: saved %s\n" : "piezodesk: cannot write %s\n",
+        std::fprintf(ok ? stdout : stderr,
+                     ok ? "piezodesk: saved %s\n" : "piezodesk: cannot write %s\n",
                      qPrintable(file));
         return ok;
     };
     auto* day = new piezodesk::ScriptedDay(w, piezodesk::quickDay(), &w);
-    QObject::connect(day, &piezodesk::ScriptedDay::done, &app, [&w, &app, save](bool ok, const QString& why) {
-        if (!ok) {
-            std::fprintf(stderr, "piezodesk: screenshot run failed: %s\n", qPrintable(why));
-            app.exit(1);
-            return;
-        }
-        w.showPage(QStringLiteral("session"));
-        w.sessionPage()->table()->selectRow(0);
-        QTimer::singleShot(300, &w, [&w, &app, save] {
-            bool all = save(QStringLiteral("session"));
-            w.showPage(QStringLiteral("live"));
-            w.liveView()->setHistorySeconds(600);
-            QTimer::singleShot(500, &w, [&app, save, all]() mutable {
-                all = save(QStringLiteral("live")) && all;
-                app.exit(all ? 0 : 1);
+    QObject::connect(
+        day, &piezodesk::ScriptedDay::done, &app, [&w, &app, save](bool ok, const QString& why) {
+            if (!ok) {
+                std::fprintf(stderr, "piezodesk: screenshot run failed: %s\n", qPrintable(why));
+                app.exit(1);
+                return;
+            }
+            w.showPage(QStringLiteral("session"));
+            w.sessionPage()->table()->selectRow(0);
+            QTimer::singleShot(300, &w, [&w, &app, save] {
+                bool all = save(QStringLiteral("session"));
+                w.showPage(QStringLiteral("live"));
+                w.liveView()->setHistorySeconds(600);
+                QTimer::singleShot(500, &w, [&app, save, all]() mutable {
+                    all = save(QStringLiteral("live")) && all;
+                    app.exit(all ? 0 : 1);
+                });
             });
         });
-    });
     day->start([save](const piezodesk::Stage& s, bool, const QString&) { save(s.page); });
     return app.exec();
 }
@@ -217,40 +230,52 @@ int main(int argc, char* argv[]) {
     QApplication::setApplicationVersion(QStringLiteral(PIEZODESK_VERSION));
 
     QCommandLineParser cli;
-    cli.setApplicationDescription(QStringLiteral("Operator application for nanoscale piezo actuators."));
+    cli.setApplicationDescription(
+        QStringLiteral("Operator application for nanoscale piezo actuators."));
     cli.addHelpOption();
     cli.addVersionOption();
     const QCommandLineOption deviceOpt(
-        QStringLiteral("device"), QStringLiteral("Controller address: sim[?...], tcp://HOST[:PORT], serial:PORT[?baud=N]."),
+        QStringLiteral("device"),
+        QStringLiteral("Controller address: sim[?...], tcp://HOST[:PORT], serial:PORT[?baud=N]."),
         QStringLiteral("ADDR"));
-    const QCommandLineOption headlessOpt(QStringLiteral("headless"), QStringLiteral("Run on the offscreen platform."));
+    const QCommandLineOption headlessOpt(QStringLiteral("headless"),
+                                         QStringLiteral("Run on the offscreen platform."));
     const QCommandLineOption selftestOpt(
         QStringLiteral("selftest"),
-        QStringLiteral("Connect, set a voltage, check the displacement moved, measure the live view; exit 0 on success."));
-    const QCommandLineOption voltOpt(QStringLiteral("set-voltage"), QStringLiteral("Apply this voltage once connected."),
+        QStringLiteral("Connect, set a voltage, check the displacement moved, measure the live "
+                       "view; exit 0 on success."));
+    const QCommandLineOption voltOpt(QStringLiteral("set-voltage"),
+                                     QStringLiteral("Apply this voltage once connected."),
                                      QStringLiteral("V"));
     const QCommandLineOption shotOpt(
         QStringLiteral("screenshot"),
-        QStringLiteral("FILE.png: save the window after --after seconds and exit. DIR: run the paper's procedures "
+        QStringLiteral("FILE.png: save the window after --after seconds and exit. DIR: run the "
+                       "paper's procedures "
                        "through the window and save one PNG per page."),
         QStringLiteral("FILE|DIR"));
-    const QCommandLineOption langOpt(QStringLiteral("lang"),
-                                     QStringLiteral("Interface language, e.g. de or en (default: the system's)."),
-                                     QStringLiteral("LANG"));
-    const QCommandLineOption afterOpt(QStringLiteral("after"), QStringLiteral("Seconds before --screenshot FILE (default 8)."),
-                                      QStringLiteral("S"), QStringLiteral("8"));
-    const QCommandLineOption settingsOpt(QStringLiteral("settings"),
-                                         QStringLiteral("Read and write settings in this INI file instead of the user's."),
-                                         QStringLiteral("FILE"));
-    const QCommandLineOption sessionOpt(QStringLiteral("session"), QStringLiteral("Open this session file."),
+    const QCommandLineOption langOpt(
+        QStringLiteral("lang"),
+        QStringLiteral("Interface language, e.g. de or en (default: the system's)."),
+        QStringLiteral("LANG"));
+    const QCommandLineOption afterOpt(
+        QStringLiteral("after"), QStringLiteral("Seconds before --screenshot FILE (default 8)."),
+        QStringLiteral("S"), QStringLiteral("8"));
+    const QCommandLineOption settingsOpt(
+        QStringLiteral("settings"),
+        QStringLiteral("Read and write settings in this INI file instead of the user's."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption sessionOpt(QStringLiteral("session"),
+                                        QStringLiteral("Open this session file."),
                                         QStringLiteral("FILE"));
-    const QCommandLineOption reportOpt(QStringLiteral("report"),
-                                       QStringLiteral("Write the PDF report of this session file (with --out) and exit."),
-                                       QStringLiteral("SESSION"));
-    const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("Where --report writes the PDF."),
+    const QCommandLineOption reportOpt(
+        QStringLiteral("report"),
+        QStringLiteral("Write the PDF report of this session file (with --out) and exit."),
+        QStringLiteral("SESSION"));
+    const QCommandLineOption outOpt(QStringLiteral("out"),
+                                    QStringLiteral("Where --report writes the PDF."),
                                     QStringLiteral("FILE"));
-    cli.addOptions({deviceOpt, headlessOpt, selftestOpt, voltOpt, shotOpt, afterOpt, langOpt, settingsOpt, sessionOpt,
-                    reportOpt, outOpt});
+    cli.addOptions({deviceOpt, headlessOpt, selftestOpt, voltOpt, shotOpt, afterOpt, langOpt,
+                    settingsOpt, sessionOpt, reportOpt, outOpt});
     cli.process(app);
     if (cli.isSet(settingsOpt))
         piezo::ui::Settings::useFile(cli.value(settingsOpt));
@@ -269,8 +294,10 @@ int main(int argc, char* argv[]) {
         }
         piezo::store::SessionStore store;
         if (!QFileInfo::exists(cli.value(reportOpt)) || !store.open(cli.value(reportOpt))) {
-            std::fprintf(stderr, "piezodesk: --report: cannot open %s: %s\n", qPrintable(cli.value(reportOpt)),
-                         qPrintable(store.lastError().isEmpty() ? QStringLiteral("no such file") : store.lastError()));
+            std::fprintf(stderr, "piezodesk: --report: cannot open %s: %s\n",
+                         qPrintable(cli.value(reportOpt)),
+                         qPrintable(store.lastError().isEmpty() ? QStringLiteral("no such file")
+                                                                : store.lastError()));
             return 2;
         }
         QString error;
@@ -279,24 +306,27 @@ int main(int argc, char* argv[]) {
             std::fprintf(stderr, "piezodesk: %s\n", qPrintable(error));
             return 1;
         }
-        std::printf("piezodesk: report written to %s (%d pages)\n", qPrintable(cli.value(outOpt)), pages);
+        std::printf("piezodesk: report written to %s (%d pages)\n", qPrintable(cli.value(outOpt)),
+                    pages);
         return 0;
     }
 
     const QString shot = cli.value(shotOpt);
-    const bool shotDir = cli.isSet(shotOpt) && !shot.endsWith(QLatin1String(".png"), Qt::CaseInsensitive);
+    const bool shotDir =
+        cli.isSet(shotOpt) && !shot.endsWith(QLatin1String(".png"), Qt::CaseInsensitive);
     // The scripted run needs a fast embedded controller and a session of its own.
-    QString address = cli.isSet(deviceOpt) ? cli.value(deviceOpt)
-                      : shotDir           ? QStringLiteral("sim?speed=500")
+    QString address = cli.isSet(deviceOpt)     ? cli.value(deviceOpt)
+                      : shotDir                ? QStringLiteral("sim?speed=500")
                       : cli.isSet(selftestOpt) ? QString::fromLatin1(kDefaultAddress)
                                                : piezo::ui::Settings::instance().lastAddress();
     if (address.isEmpty())
         address = QString::fromLatin1(kDefaultAddress);
     QString sessionPath = cli.value(sessionOpt);
     if (sessionPath.isEmpty() && (shotDir || cli.isSet(selftestOpt)))
-        sessionPath = QDir::temp().filePath(QStringLiteral("piezodesk-%1-%2.sqlite")
-                                                .arg(shotDir ? QStringLiteral("screenshots") : QStringLiteral("selftest"))
-                                                .arg(QCoreApplication::applicationPid()));
+        sessionPath = QDir::temp().filePath(
+            QStringLiteral("piezodesk-%1-%2.sqlite")
+                .arg(shotDir ? QStringLiteral("screenshots") : QStringLiteral("selftest"))
+                .arg(QCoreApplication::applicationPid()));
 
     piezo::ui::MainWindow window(address, sessionPath);
     if (shotDir)
@@ -330,7 +360,8 @@ int main(int argc, char* argv[]) {
         const int ms = static_cast<int>(1000 * cli.value(afterOpt).toDouble());
         QTimer::singleShot(ms, &window, [&window, &app, shot] {
             const bool ok = window.grab().save(shot);
-            std::fprintf(ok ? stdout : stderr, ok ? "piezodesk: saved %s\n" : "piezodesk: cannot write %s\n",
+            std::fprintf(ok ? stdout : stderr,
+                         ok ? "piezodesk: saved %s\n" : "piezodesk: cannot write %s\n",
                          qPrintable(shot));
             app.exit(ok ? 0 : 1);
         });

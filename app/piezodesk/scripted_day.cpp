@@ -4,9 +4,9 @@
 #include "pages/experiment_page.h"
 #include "widgets/parameter_form.h"
 
+#include <QElapsedTimer>
 #include <QLineEdit>
 #include <QPushButton>
-#include <QElapsedTimer>
 #include <QTimer>
 
 namespace piezodesk {
@@ -15,8 +15,11 @@ std::vector<Stage> quickDay() {
     return {
         {QStringLiteral("init"), {{QStringLiteral("samples"), QStringLiteral("100")}}},
         {QStringLiteral("sweep"),
-         {{QStringLiteral("increment"), QStringLiteral("15")}, {QStringLiteral("dwell"), QStringLiteral("400")}}},
-        {QStringLiteral("step"), {{QStringLiteral("to"), QStringLiteral("60")}, {QStringLiteral("max-duration"), QStringLiteral("600")}}},
+         {{QStringLiteral("increment"), QStringLiteral("15")},
+          {QStringLiteral("dwell"), QStringLiteral("400")}}},
+        {QStringLiteral("step"),
+         {{QStringLiteral("to"), QStringLiteral("60")},
+          {QStringLiteral("max-duration"), QStringLiteral("600")}}},
         {QStringLiteral("identify"), {{QStringLiteral("to"), QStringLiteral("60")}}},
         {QStringLiteral("verify"), {{QStringLiteral("settle"), QStringLiteral("400")}}},
         {QStringLiteral("closed-loop"), {{QStringLiteral("duration"), QStringLiteral("700")}}},
@@ -74,24 +77,27 @@ void ScriptedDay::click(piezo::ui::ExperimentPage* page) {
     page->startButton()->click();
     auto* e = page->experiment();
     if (!e || e->status() != piezo::experiment::Status::Running)
-        return Q_EMIT done(false, QStringLiteral("%1 did not start: %2")
-                                      .arg(stage.page, window_.session().events().empty()
-                                                           ? QString()
-                                                           : window_.session().events().back().text));
+        return Q_EMIT done(false,
+                           QStringLiteral("%1 did not start: %2")
+                               .arg(stage.page, window_.session().events().empty()
+                                                    ? QString()
+                                                    : window_.session().events().back().text));
     connect(page, &piezo::ui::ExperimentPage::runEnded, this, [this, page] {
         disconnect(page, &piezo::ui::ExperimentPage::runEnded, this, nullptr);
         auto* e = page->experiment();
         const bool ok = e && e->status() == piezo::experiment::Status::Completed;
         const Stage stage = stages_[index_];
         // One event-loop turn for the result panel to paint.
-        QTimer::singleShot(200, this, [this, stage, ok, reason = e ? e->failureReason() : QString()] {
-            if (afterStage_)
-                afterStage_(stage, ok, reason);
-            if (!ok)
-                return Q_EMIT done(false, QStringLiteral("%1 failed: %2").arg(stage.page, reason));
-            ++index_;
-            next();
-        });
+        QTimer::singleShot(
+            200, this, [this, stage, ok, reason = e ? e->failureReason() : QString()] {
+                if (afterStage_)
+                    afterStage_(stage, ok, reason);
+                if (!ok)
+                    return Q_EMIT done(false,
+                                       QStringLiteral("%1 failed: %2").arg(stage.page, reason));
+                ++index_;
+                next();
+            });
     });
 }
 

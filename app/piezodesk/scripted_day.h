@@ -17,7 +17,7 @@ class MainWindow;
 namespace piezodesk {
 
 struct Stage {
-    QString page;                                  ///< "init", "sweep", ...
+    QString page;                                     ///< "init", "sweep", ...
     std::vector<std::pair<QString, QString>> fields;  ///< typed into the form
 };
 
@@ -29,7 +29,8 @@ std::vector<Stage> quickDay();
 class ScriptedDay : public QObject {
     Q_OBJECT
 public:
-    ScriptedDay(piezo::ui::MainWindow& window, std::vector<Stage> stages, QObject* parent = nullptr);
+    ScriptedDay(piezo::ui::MainWindow& window, std::vector<Stage> stages,
+                QObject* parent = nullptr);
     /// Waits for the connection, then runs every stage; `afterStage` sees each page when
     /// its run has ended.
     void start(std::function<void(const Stage&, bool ok, const QString& why)> afterStage);

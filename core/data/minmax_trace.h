@@ -53,7 +53,7 @@ public:
 private:
     std::size_t lowerBound(double t) const;  // first point index (absolute) with t >= t
     std::vector<Point> points_;
-    std::size_t front_ = 0;  // absolute index of the first live point (a block boundary)
+    std::size_t front_ = 0;    // absolute index of the first live point (a block boundary)
     std::size_t base() const;  // absolute index of points_[0]
     static int shift(int level) { return level + kMinShift; }
     // levels_[k][b] summarises absolute points [b, b + 1) * 2^shift(k), from base() on.

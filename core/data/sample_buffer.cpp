@@ -10,8 +10,10 @@ SampleBuffer::SampleBuffer(std::size_t capacity) : capacity_(std::max<std::size_
 
 void SampleBuffer::append(const Sample& s) {
     std::lock_guard lock(mutex_);
-    if (ring_.size() < capacity_) ring_.push_back(s);
-    else ring_[end_ % capacity_] = s;
+    if (ring_.size() < capacity_)
+        ring_.push_back(s);
+    else
+        ring_[end_ % capacity_] = s;
     ++end_;
 }
 
@@ -35,10 +37,12 @@ std::uint64_t SampleBuffer::copySince(std::uint64_t from, std::vector<Sample>& o
                                       std::uint64_t* lost) const {
     std::lock_guard lock(mutex_);
     const std::uint64_t oldest = end_ - ring_.size();
-    if (lost) *lost = from < oldest ? oldest - from : 0;
+    if (lost)
+        *lost = from < oldest ? oldest - from : 0;
     from = std::clamp(from, oldest, end_);
     out.reserve(out.size() + static_cast<std::size_t>(end_ - from));
-    for (std::uint64_t i = from; i < end_; ++i) out.push_back(ring_[i % capacity_]);
+    for (std::uint64_t i = from; i < end_; ++i)
+        out.push_back(ring_[i % capacity_]);
     return end_;
 }
 

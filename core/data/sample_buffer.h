@@ -11,9 +11,9 @@
 namespace piezo::data {
 
 struct Sample {
-    double t = 0;          ///< device time, seconds
-    double volts = 0;      ///< commanded output voltage
-    double positionNm = 0; ///< measured displacement
+    double t = 0;           ///< device time, seconds
+    double volts = 0;       ///< commanded output voltage
+    double positionNm = 0;  ///< measured displacement
     /// Trace segment: a restart of the controller or a gap in the record starts a new
     /// one, and plots never draw a line across segments.
     std::uint32_t segment = 0;

@@ -10,7 +10,9 @@ namespace piezo::device {
 
 namespace {
 
-QString num(double v) { return QString::number(v, 'g', 10); }
+QString num(double v) {
+    return QString::number(v, 'g', 10);
+}
 
 std::optional<double> toDouble(const QString& s) {
     bool ok = false;
@@ -28,7 +30,8 @@ std::optional<int> toInt(const QString& s) {
 
 void Controller::refuse(const Done& done, const QString& why) {
     Q_EMIT client_.message(why);
-    if (!done) return;
+    if (!done)
+        return;
     Reply r;
     r.error = why;
     QTimer::singleShot(0, &client_, [done, r] { done(r); });
@@ -43,10 +46,14 @@ void Controller::refuseValue(const Value<T>& done, const QString& why) {
 }
 
 template <typename T>
-void Controller::queryValue(const QString& command, Value<T> done, std::function<std::optional<T>(const QString&)> parse) {
-    client_.query(command, [command, done = std::move(done), parse = std::move(parse)](const Reply& r) {
-        if (!done) return;
-        if (!r.ok) return done(std::nullopt, r.error);
+void Controller::queryValue(const QString& command, Value<T> done,
+                            std::function<std::optional<T>(const QString&)> parse) {
+    client_.query(command, [command, done = std::move(done),
+                            parse = std::move(parse)](const Reply& r) {
+        if (!done)
+            return;
+        if (!r.ok)
+            return done(std::nullopt, r.error);
         const auto v = parse(r.text);
         done(v, v ? QString() : QStringLiteral("%1: unexpected answer '%2'").arg(command, r.text));
     });
@@ -60,13 +67,15 @@ void Controller::setVoltage(int ch, double volts, Done done) {
 
 void Controller::setDacCode(int ch, int code, Done done) {
     if (code < 0 || code > protocol::kDacMax)
-        return refuse(done, QObject::tr("channel %1: DAC code %2 is outside 0..65535").arg(ch).arg(code));
+        return refuse(done,
+                      QObject::tr("channel %1: DAC code %2 is outside 0..65535").arg(ch).arg(code));
     client_.write(QStringLiteral("SOUR%1:DAC %2").arg(ch).arg(code), std::move(done));
 }
 
 void Controller::setSlew(int ch, double vps, Done done) {
     if (!(vps > 0 && vps <= 1e6))
-        return refuse(done, QObject::tr("channel %1: slew %2 V/s is outside (0, 1e6]").arg(ch).arg(vps));
+        return refuse(done,
+                      QObject::tr("channel %1: slew %2 V/s is outside (0, 1e6]").arg(ch).arg(vps));
     client_.write(QStringLiteral("SOUR%1:SLEW %2").arg(ch).arg(num(vps)), std::move(done));
 }
 
@@ -90,19 +99,22 @@ void Controller::calibration(int ch, Value<Calibration> done) {
     queryValue<Calibration>(QStringLiteral("CAL%1:OFFS?;SCAL?").arg(ch), std::move(done),
                             [](const QString& text) -> std::optional<Calibration> {
                                 const QStringList parts = text.split(QLatin1Char(';'));
-                                if (parts.size() != 2) return std::nullopt;
+                                if (parts.size() != 2)
+                                    return std::nullopt;
                                 const auto offset = toDouble(parts[0]);
                                 const auto scale = toDouble(parts[1]);
-                                if (!offset || !scale || *scale <= 0) return std::nullopt;
+                                if (!offset || !scale || *scale <= 0)
+                                    return std::nullopt;
                                 return Calibration{*offset, *scale};
                             });
 }
 
 void Controller::servoRate(Value<double> done) {
-    queryValue<double>(QStringLiteral("SYST:RATE?"), std::move(done), [](const QString& text) -> std::optional<double> {
-        const auto v = toDouble(text);
-        return v && *v > 0 ? v : std::nullopt;
-    });
+    queryValue<double>(QStringLiteral("SYST:RATE?"), std::move(done),
+                       [](const QString& text) -> std::optional<double> {
+                           const auto v = toDouble(text);
+                           return v && *v > 0 ? v : std::nullopt;
+                       });
 }
 
 void Controller::deviceTick(Value<quint64> done) {
@@ -136,7 +148,9 @@ void Controller::channelSnapshot(int ch, Value<ChannelSnapshot> done) {
 
 void Controller::overview(int count, Value<std::vector<ChannelStatus>> done) {
     if (count < 1 || count > protocol::kChannelCount)
-        return refuseValue(done, QObject::tr("overview of %1 channels: 1..%2").arg(count).arg(protocol::kChannelCount));
+        return refuseValue(
+            done,
+            QObject::tr("overview of %1 channels: 1..%2").arg(count).arg(protocol::kChannelCount));
     QStringList parts;
     for (int ch = 1; ch <= count; ++ch)
         parts << QStringLiteral("MEAS%1:POS?;VOLT?;:SERV%1:STAT?;:SEQ%1:STAT?").arg(ch);
@@ -155,7 +169,8 @@ void Controller::overview(int count, Value<std::vector<ChannelStatus>> done) {
                 auto& c = out[static_cast<std::size_t>(i)];
                 c.positionNm = *pos;
                 c.volts = *volts;
-                c.closedLoop = f[4 * i + 2] == QLatin1String("1") || f[4 * i + 2] == QLatin1String("ON");
+                c.closedLoop =
+                    f[4 * i + 2] == QLatin1String("1") || f[4 * i + 2] == QLatin1String("ON");
                 c.sequenceRunning = f[4 * i + 3] == QLatin1String("RUNNING");
             }
             return out;
@@ -169,18 +184,24 @@ void Controller::makeSafe(int ch, Done done) {
 
 void Controller::setPidGains(int ch, const control::PidGains& g, Done done) {
     const std::string why = control::validatePidGains(g);
-    if (!why.empty()) return refuse(done, QObject::tr("channel %1: %2").arg(ch).arg(QString::fromStdString(why)));
-    client_.write(QStringLiteral("SERV%1:PID %2,%3,%4,%5").arg(ch).arg(num(g.kp), num(g.ki), num(g.kd), num(g.n)),
+    if (!why.empty())
+        return refuse(done, QObject::tr("channel %1: %2").arg(ch).arg(QString::fromStdString(why)));
+    client_.write(QStringLiteral("SERV%1:PID %2,%3,%4,%5")
+                      .arg(ch)
+                      .arg(num(g.kp), num(g.ki), num(g.kd), num(g.n)),
                   std::move(done));
 }
 
 void Controller::setServo(int ch, bool closed, Done done) {
-    client_.write(QStringLiteral("SERV%1:STAT %2").arg(ch).arg(closed ? QStringLiteral("ON") : QStringLiteral("OFF")),
+    client_.write(QStringLiteral("SERV%1:STAT %2")
+                      .arg(ch)
+                      .arg(closed ? QStringLiteral("ON") : QStringLiteral("OFF")),
                   std::move(done));
 }
 
 void Controller::setSetpointNm(int ch, double nm, Done done) {
-    if (!std::isfinite(nm)) return refuse(done, QObject::tr("channel %1: setpoint is not a number").arg(ch));
+    if (!std::isfinite(nm))
+        return refuse(done, QObject::tr("channel %1: setpoint is not a number").arg(ch));
     client_.write(QStringLiteral("SERV%1:POS %2").arg(ch).arg(num(nm)), std::move(done));
 }
 
@@ -198,8 +219,8 @@ QString Controller::staircaseCommand(int ch, double start, double stop, double i
         .arg(num(start), num(stop), num(inc), num(dwellS), QLatin1String(dir));
 }
 
-QString Controller::waveCommand(int ch, Wave shape, double offset, double amplitude,
-                                double periodS, int cycles) {
+QString Controller::waveCommand(int ch, Wave shape, double offset, double amplitude, double periodS,
+                                int cycles) {
     return QStringLiteral("SEQ%1:%2 %3,%4,%5,%6")
         .arg(ch)
         .arg(shape == Wave::Sine ? QStringLiteral("SINE") : QStringLiteral("TRI"))
@@ -211,13 +232,17 @@ void Controller::startStep(int ch, double u0, double u1, double delayS, double h
     client_.write(stepCommand(ch, u0, u1, delayS, holdS), std::move(done));
 }
 
-void Controller::startStaircase(int ch, double start, double stop, double inc, double dwellS, Direction d, Done done) {
-    if (!(inc > 0)) return refuse(done, QObject::tr("channel %1: the increment must be > 0").arg(ch));
+void Controller::startStaircase(int ch, double start, double stop, double inc, double dwellS,
+                                Direction d, Done done) {
+    if (!(inc > 0))
+        return refuse(done, QObject::tr("channel %1: the increment must be > 0").arg(ch));
     client_.write(staircaseCommand(ch, start, stop, inc, dwellS, d), std::move(done));
 }
 
-void Controller::startWave(int ch, Wave shape, double offset, double amplitude, double periodS, int cycles, Done done) {
-    if (cycles < 1) return refuse(done, QObject::tr("channel %1: at least one cycle").arg(ch));
+void Controller::startWave(int ch, Wave shape, double offset, double amplitude, double periodS,
+                           int cycles, Done done) {
+    if (cycles < 1)
+        return refuse(done, QObject::tr("channel %1: at least one cycle").arg(ch));
     client_.write(waveCommand(ch, shape, offset, amplitude, periodS, cycles), std::move(done));
 }
 
@@ -283,11 +308,14 @@ void Controller::sequenceProgress(int ch, Value<double> done) {
 }
 
 void Controller::startRecorder(int decimation, Done done) {
-    if (decimation < 1) return refuse(done, QObject::tr("recorder decimation must be >= 1"));
+    if (decimation < 1)
+        return refuse(done, QObject::tr("recorder decimation must be >= 1"));
     client_.write(QStringLiteral("REC:DEC %1;:REC:STAT ON").arg(decimation), std::move(done));
 }
 
-void Controller::stopRecorder(Done done) { client_.write(QStringLiteral("REC:STAT OFF"), std::move(done)); }
+void Controller::stopRecorder(Done done) {
+    client_.write(QStringLiteral("REC:STAT OFF"), std::move(done));
+}
 
 void Controller::recorderData(int ch, Done done) {
     client_.query(QStringLiteral("REC%1:DATA?").arg(ch), std::move(done));
@@ -296,20 +324,25 @@ void Controller::recorderData(int ch, Done done) {
 void Controller::recorderData(int ch, int maxRecords, Done done) {
     if (maxRecords < 1 || maxRecords > 20000)
         return refuse(done, QObject::tr("record limit %1 outside 1..20000").arg(maxRecords));
-    if (maxRecords == 20000) return recorderData(ch, std::move(done));
+    if (maxRecords == 20000)
+        return recorderData(ch, std::move(done));
     client_.query(QStringLiteral("REC%1:DATA? %2").arg(ch).arg(maxRecords), std::move(done));
 }
 
 void Controller::setLock(bool take, Done done) {
-    client_.write(QStringLiteral("SYST:LOCK %1").arg(take ? QStringLiteral("ON") : QStringLiteral("OFF")),
-                  std::move(done));
+    client_.write(
+        QStringLiteral("SYST:LOCK %1").arg(take ? QStringLiteral("ON") : QStringLiteral("OFF")),
+        std::move(done));
 }
 
 void Controller::setWatchdog(double seconds, Done done) {
-    if (!(seconds >= 0 && seconds <= 3600)) return refuse(done, QObject::tr("watchdog must be 0 (off) to 3600 s"));
+    if (!(seconds >= 0 && seconds <= 3600))
+        return refuse(done, QObject::tr("watchdog must be 0 (off) to 3600 s"));
     client_.write(QStringLiteral("SYST:WDOG %1").arg(num(seconds)), std::move(done));
 }
 
-void Controller::emergencyStop(Done done) { client_.write(QStringLiteral("SYST:EST"), std::move(done)); }
+void Controller::emergencyStop(Done done) {
+    client_.write(QStringLiteral("SYST:EST"), std::move(done));
+}
 
 }  // namespace piezo::device

@@ -78,10 +78,10 @@ public:
 
     // Sequences run by the device (volts in open loop, nm in closed loop; times in s).
     void startStep(int channel, double u0, double u1, double delayS, double holdS, Done done = {});
-    void startStaircase(int channel, double start, double stop, double increment, double dwellS, Direction direction,
-                        Done done = {});
-    void startWave(int channel, Wave shape, double offset, double amplitude, double periodS, int cycles,
-                   Done done = {});
+    void startStaircase(int channel, double start, double stop, double increment, double dwellS,
+                        Direction direction, Done done = {});
+    void startWave(int channel, Wave shape, double offset, double amplitude, double periodS,
+                   int cycles, Done done = {});
     void abortSequence(int channel, Done done = {});
     void sequenceProgress(int channel, Value<double> done);
     void sequenceState(int channel, Value<SequenceState> done);
@@ -91,8 +91,8 @@ public:
     using Started = Value<quint64>;
     void startStepAt(int channel, double u0, double u1, double delayS, double holdS,
                      Started started);
-    void startStaircaseAt(int channel, double start, double stop, double increment,
-                          double dwellS, Direction direction, Started started);
+    void startStaircaseAt(int channel, double start, double stop, double increment, double dwellS,
+                          Direction direction, Started started);
     void startWaveAt(int channel, Wave shape, double offset, double amplitude, double periodS,
                      int cycles, Started started);
 
@@ -117,10 +117,11 @@ private:
     static QString stepCommand(int ch, double u0, double u1, double delayS, double holdS);
     static QString staircaseCommand(int ch, double start, double stop, double inc, double dwellS,
                                     Direction d);
-    static QString waveCommand(int ch, Wave shape, double offset, double amplitude,
-                               double periodS, int cycles);
+    static QString waveCommand(int ch, Wave shape, double offset, double amplitude, double periodS,
+                               int cycles);
     template <typename T>
-    void queryValue(const QString& command, Value<T> done, std::function<std::optional<T>(const QString&)> parse);
+    void queryValue(const QString& command, Value<T> done,
+                    std::function<std::optional<T>(const QString&)> parse);
 
     DeviceClient& client_;
 };

@@ -20,17 +20,21 @@ void DeviceClient::setHeartbeat(int intervalMs, int timeoutMs) {
 }
 
 void DeviceClient::heartbeat() {
-    if (state_ != State::Connected || heartbeatIntervalMs_ <= 0) return;
-    if (clock_.elapsed() - lastSendMs_ < heartbeatIntervalMs_) return;
+    if (state_ != State::Connected || heartbeatIntervalMs_ <= 0)
+        return;
+    if (clock_.elapsed() - lastSendMs_ < heartbeatIntervalMs_)
+        return;
     query(QStringLiteral("*OPC?"), {}, heartbeatTimeoutMs_);
 }
 
 DeviceClient::~DeviceClient() {
-    if (link_) link_->disconnect(this);
+    if (link_)
+        link_->disconnect(this);
 }
 
 void DeviceClient::setState(State s) {
-    if (s == state_) return;
+    if (s == state_)
+        return;
     state_ = s;
     Q_EMIT stateChanged(s);
 }
@@ -63,13 +67,15 @@ void DeviceClient::openLink() {
     connect(link_.get(), &link::Link::opened, this, [this] {
         query(QStringLiteral("*IDN?"), [this](const Reply& r) {
             if (!r.ok) {
-                if (state_ == State::Reconnecting) return;  // onLinkClosed reschedules
+                if (state_ == State::Reconnecting)
+                    return;  // onLinkClosed reschedules
                 Q_EMIT message(tr("%1 did not identify itself: %2").arg(address_.text, r.error));
                 disconnectFromDevice();
                 return;
             }
             identity_ = r.text;
-            if (reconnectAttempts_ > 0) Q_EMIT message(tr("reconnected to %1").arg(address_.text));
+            if (reconnectAttempts_ > 0)
+                Q_EMIT message(tr("reconnected to %1").arg(address_.text));
             reconnectAttempts_ = 0;
             setState(State::Connected);
         });
@@ -113,7 +119,8 @@ void DeviceClient::send(const QString& command, bool isWrite, Callback done, int
             Reply r;
             r.error = tr("not connected");
             // Deliver later, as every other outcome is, so callers need no re-entrancy care.
-            QMetaObject::invokeMethod(this, [done, r] { done(r); }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this, [done, r] { done(r); }, Qt::QueuedConnection);
         }
         return;
     }
@@ -143,13 +150,17 @@ void DeviceClient::onData(const QByteArray& bytes) {
         if (resp.block) {
             r.block = QByteArray(resp.data.data(), static_cast<qsizetype>(resp.data.size()));
             r.ok = !resp.malformed;
-            if (resp.malformed) r.error = tr("malformed binary block");
+            if (resp.malformed)
+                r.error = tr("malformed binary block");
         } else {
-            r.text = QString::fromLatin1(resp.data.data(), static_cast<qsizetype>(resp.data.size()));
+            r.text =
+                QString::fromLatin1(resp.data.data(), static_cast<qsizetype>(resp.data.size()));
             r.ok = true;
-            if (p.isWrite) applyWriteVerdict(p.command, r);
+            if (p.isWrite)
+                applyWriteVerdict(p.command, r);
         }
-        if (p.done) p.done(r);
+        if (p.done)
+            p.done(r);
     }
 }
 
@@ -186,7 +197,8 @@ void DeviceClient::applyWriteVerdict(const QString& command, Reply& r) {
 
 void DeviceClient::checkTimeouts() {
     heartbeat();
-    if (pending_.empty() || clock_.elapsed() < pending_.front().deadlineMs) return;
+    if (pending_.empty() || clock_.elapsed() < pending_.front().deadlineMs)
+        return;
     // Responses are matched by order: after a lost answer the stream cannot be trusted,
     // so the link is dropped and every pending command fails.
     const QString reason = tr("no answer to '%1' within %2 ms")
@@ -204,7 +216,8 @@ void DeviceClient::onLinkClosed(const QString& reason) {
     failAll(reason);
     identity_.clear();
     const bool wasUp = state_ == State::Connected || state_ == State::Connecting;
-    if (wasUp) Q_EMIT message(tr("link to %1 lost: %2").arg(address_.text, reason));
+    if (wasUp)
+        Q_EMIT message(tr("link to %1 lost: %2").arg(address_.text, reason));
     if (autoReconnect_ && (state_ == State::Connected || state_ == State::Reconnecting)) {
         setState(State::Reconnecting);
         scheduleReconnect();
@@ -218,7 +231,8 @@ void DeviceClient::failAll(const QString& reason) {
     failed.swap(pending_);
     assembler_.clear();
     for (Pending& p : failed) {
-        if (!p.done) continue;
+        if (!p.done)
+            continue;
         Reply r;
         r.error = reason;
         p.done(r);

@@ -2,8 +2,8 @@
 // The host side of the PC/104 protocol: owns a Link, queues commands, matches each
 // response to its command in order, times out commands that get no answer, and turns
 // every configuration write into "write;:SYST:ERR:ALL?" so the device's verdict on it
-// comes back as that write's reply (device events queued meanwhile become messages). Never blocks and never raises a dialog: outcomes arrive
-// as callbacks and signals on the client's thread.
+// comes back as that write's reply (device events queued meanwhile become messages). Never blocks
+// and never raises a dialog: outcomes arrive as callbacks and signals on the client's thread.
 #include "link/device_address.h"
 #include "link/link.h"
 #include "protocol/response_assembler.h"
@@ -20,9 +20,9 @@ namespace piezo::device {
 
 struct Reply {
     bool ok = false;
-    QString text;       ///< ASCII response (for writes: the SYST:ERR? answer)
-    QByteArray block;   ///< binary block payload, when the response was one
-    QString error;      ///< why it failed: device error, timeout, lost link
+    QString text;      ///< ASCII response (for writes: the SYST:ERR? answer)
+    QByteArray block;  ///< binary block payload, when the response was one
+    QString error;     ///< why it failed: device error, timeout, lost link
     int deviceError = 0;
 };
 

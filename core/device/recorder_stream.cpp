@@ -19,8 +19,9 @@ std::map<const DeviceClient*, LinkShare>& linkShares() {
 }
 }  // namespace
 
-bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts, double nmPerCount,
-                         std::vector<Record>& out, std::uint64_t* firstSequence, std::uint32_t* lost) {
+bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts,
+                         double nmPerCount, std::vector<Record>& out, std::uint64_t* firstSequence,
+                         std::uint32_t* lost) {
     protocol::BlockHeader h;
     if (!protocol::decodeBlockHeader(block.constData(), static_cast<std::size_t>(block.size()), &h))
         return false;
@@ -46,14 +47,21 @@ bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double off
     return true;
 }
 
-RecorderStream::RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent)
-    : QObject(parent), device_(client), channels_(std::move(channels)), decimation_(decimation),
-      client_(client), requestedDecimation_(decimation) {
+RecorderStream::RecorderStream(DeviceClient& client, QList<int> channels, int decimation,
+                               QObject* parent)
+    : QObject(parent),
+      device_(client),
+      channels_(std::move(channels)),
+      decimation_(decimation),
+      client_(client),
+      requestedDecimation_(decimation) {
     timer_.setInterval(20);
     connect(&timer_, &QTimer::timeout, this, &RecorderStream::pull);
 }
 
-RecorderStream::~RecorderStream() { stop(); }
+RecorderStream::~RecorderStream() {
+    stop();
+}
 
 quint64 RecorderStream::lost(int channel) const {
     const auto it = state_.find(channel);
@@ -73,23 +81,28 @@ void RecorderStream::fail(const QString& reason) {
 void RecorderStream::start() {
     stop();
     state_.clear();
-    for (int ch : channels_) state_[ch];
+    for (int ch : channels_)
+        state_[ch];
     const int gen = ++generation_;
     running_ = true;
     linkShares()[&client_].channels += static_cast<int>(channels_.size());
     registered_ = true;
     // The servo rate first: the link budget needs it to choose the decimation.
     device_.servoRate([this, gen](std::optional<double> rate, const QString& error) {
-        if (gen != generation_ || !running_) return;
-        if (!rate) return fail(tr("cannot read the servo rate: %1").arg(error));
+        if (gen != generation_ || !running_)
+            return;
+        if (!rate)
+            return fail(tr("cannot read the servo rate: %1").arg(error));
         rateHz_ = *rate;
         choosePlan();
         // Decimation 0: the recorder already runs at a rate someone else chose (an
         // experiment on another channel); only read.
         if (decimation_ > 0)
             device_.startRecorder(decimation_, [this, gen](const Reply& r) {
-                if (gen != generation_) return;
-                if (!r.ok) fail(tr("cannot start the recorder: %1").arg(r.error));
+                if (gen != generation_)
+                    return;
+                if (!r.ok)
+                    fail(tr("cannot start the recorder: %1").arg(r.error));
             });
     });
     // Calibrations, then the first pull: replies arrive in order, so the last callback
@@ -97,16 +110,19 @@ void RecorderStream::start() {
     for (int i = 0; i < channels_.size(); ++i) {
         const int ch = channels_[i];
         const bool last = i + 1 == channels_.size();
-        device_.calibration(ch, [this, gen, ch, last](std::optional<Calibration> cal, const QString& error) {
-            if (gen != generation_ || !running_) return;
-            if (!cal) return fail(tr("cannot read channel %1's calibration: %2").arg(ch).arg(error));
-            state_[ch].offsetCounts = cal->offsetCounts;
-            state_[ch].nmPerCount = cal->nmPerCount;
-            if (last) {
-                timer_.start();
-                Q_EMIT started();
-            }
-        });
+        device_.calibration(
+            ch, [this, gen, ch, last](std::optional<Calibration> cal, const QString& error) {
+                if (gen != generation_ || !running_)
+                    return;
+                if (!cal)
+                    return fail(tr("cannot read channel %1's calibration: %2").arg(ch).arg(error));
+                state_[ch].offsetCounts = cal->offsetCounts;
+                state_[ch].nmPerCount = cal->nmPerCount;
+                if (last) {
+                    timer_.start();
+                    Q_EMIT started();
+                }
+            });
     }
 }
 
@@ -124,7 +140,8 @@ void RecorderStream::choosePlan() {
     LinkShare& share = linkShares()[&client_];
     // A reading-only stream (decimation 0) plans for the rate another stream set.
     const bool readOnly = requestedDecimation_ <= 0;
-    const link::RecorderRequest rq = budgetRequest(readOnly ? share.decimation : requestedDecimation_);
+    const link::RecorderRequest rq =
+        budgetRequest(readOnly ? share.decimation : requestedDecimation_);
     plannedReads_ = rq.channelReads;
     plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
     if (!readOnly) {
@@ -165,28 +182,34 @@ void RecorderStream::pull() {
         const link::RecorderRequest rq = budgetRequest(share.decimation);
         plannedReads_ = rq.channelReads;
         plan_ = link::planRecorder(link::linkCapacity(client_.address()), rq);
-        if (decimation_ > 0) decimation_ = plan_.decimation;
+        if (decimation_ > 0)
+            decimation_ = plan_.decimation;
         Q_EMIT planChosen(plan_.reason);
     }
     for (int ch : channels_) {
         ChannelState& st = state_[ch];
-        if (st.inFlight) continue;
+        if (st.inFlight)
+            continue;
         st.inFlight = true;
         device_.recorderData(ch, plan_.maxRecordsPerPull, [this, gen, ch](const Reply& r) {
-            if (gen != generation_) return;
+            if (gen != generation_)
+                return;
             ChannelState& st = state_[ch];
             st.inFlight = false;
-            if (!r.ok) return fail(tr("recorder read of channel %1 failed: %2").arg(ch).arg(r.error));
+            if (!r.ok)
+                return fail(tr("recorder read of channel %1 failed: %2").arg(ch).arg(r.error));
             std::vector<Record> batch;
             std::uint32_t lostNow = 0;
-            if (!decodeRecorderBlock(r.block, rateHz_, st.offsetCounts, st.nmPerCount, batch, nullptr, &lostNow))
+            if (!decodeRecorderBlock(r.block, rateHz_, st.offsetCounts, st.nmPerCount, batch,
+                                     nullptr, &lostNow))
                 return fail(tr("malformed recorder block from channel %1").arg(ch));
             if (lostNow) {
                 st.lost += lostNow;
                 Q_EMIT gap(ch, lostNow);
             }
             st.received += batch.size();
-            if (!batch.empty()) Q_EMIT records(ch, batch);
+            if (!batch.empty())
+                Q_EMIT records(ch, batch);
         });
     }
 }

@@ -20,23 +20,25 @@ namespace piezo::device {
 
 struct Record {
     std::uint64_t tick = 0;
-    double t = 0;            ///< device time, s
+    double t = 0;  ///< device time, s
     double volts = 0;
     int dacCode = 0;
     int counts = 0;
     double positionNm = 0;
     double setpointCounts = 0;
-    int mode = 0;            ///< 0 open loop, 1 closed loop
+    int mode = 0;  ///< 0 open loop, 1 closed loop
 };
 
 /// Decodes one REC<n>:DATA? block payload; false when it is malformed.
-bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts, double nmPerCount,
-                         std::vector<Record>& out, std::uint64_t* firstSequence, std::uint32_t* lost);
+bool decodeRecorderBlock(const QByteArray& block, double servoRateHz, double offsetCounts,
+                         double nmPerCount, std::vector<Record>& out, std::uint64_t* firstSequence,
+                         std::uint32_t* lost);
 
 class RecorderStream : public QObject {
     Q_OBJECT
 public:
-    RecorderStream(DeviceClient& client, QList<int> channels, int decimation, QObject* parent = nullptr);
+    RecorderStream(DeviceClient& client, QList<int> channels, int decimation,
+                   QObject* parent = nullptr);
     ~RecorderStream() override;
 
     /// Configures REC:DEC and REC:STAT ON (not when the decimation is 0: the recorder is

@@ -59,19 +59,20 @@ ParameterSpec choice(const char* key, const char* label, QStringList choices, co
 // Initialization and step parameters are shared by init, step and identify.
 std::vector<ParameterSpec> initParameters() {
     const InitParams d;
-    return {integer("samples", "Samples", d.samples, 2, 100000,
-                    "Readings averaged into the zero position (paper, section II: 100)."),
-            number("period", "Period", "s", d.periodS, 0.001, 60, 3,
-                   "Time between readings (paper, section II: every 50 ms)."),
-            number("drift-warn", "Drift warning", "nm", d.driftWarnNm, 0, 1e6, 1,
-                   "Warn when the position drifts by more than this during initialization "
-                   "(the paper gives no figure)."),};
+    return {
+        integer("samples", "Samples", d.samples, 2, 100000,
+                "Readings averaged into the zero position (paper, section II: 100)."),
+        number("period", "Period", "s", d.periodS, 0.001, 60, 3,
+               "Time between readings (paper, section II: every 50 ms)."),
+        number("drift-warn", "Drift warning", "nm", d.driftWarnNm, 0, 1e6, 1,
+               "Warn when the position drifts by more than this during initialization "
+               "(the paper gives no figure)."),
+    };
 }
 
 std::vector<ParameterSpec> stepParameters() {
     const StepParams d;
-    return {number("from", "From", "V", d.u0, 0, 150, 3,
-                   "Output before the step (0-150 V)."),
+    return {number("from", "From", "V", d.u0, 0, 150, 3, "Output before the step (0-150 V)."),
             number("to", "To", "V", d.u1, 0, 150, 3,
                    "Output after the step; the paper gives no level: half the range."),
             number("max-duration", "Max duration", "s", d.maxDurationS, 1, 1e5, 0,
@@ -98,7 +99,8 @@ std::vector<ExperimentSpec> buildCatalog() {
     {
         const SweepParams d;
         c.push_back(
-            {QStringLiteral("sweep"), tr("Steady-state sweep"),
+            {QStringLiteral("sweep"),
+             tr("Steady-state sweep"),
              tr("A staircase over the voltage range run by the device, each level averaged: "
                 "the static curve of eq. (2) and the hysteresis loop of Fig. 5."),
              {number("from", "From", "V", d.fromV, 0, 150, 3, "First level (0-150 V)."),
@@ -119,12 +121,20 @@ std::vector<ExperimentSpec> buildCatalog() {
     {
         const VerifyParams d;
         c.push_back(
-            {QStringLiteral("verify"), tr("Open-loop verification"),
+            {QStringLiteral("verify"),
+             tr("Open-loop verification"),
              tr("Each target displacement is turned into a voltage by the inverse of the static "
                 "curve (eq. (7)), applied, and compared with what the stack reaches (eqs. "
                 "(8)-(9))."),
-             {{QStringLiteral("targets"), tr("Targets"), QStringLiteral("counts"),
-               Type::NumberList, QStringLiteral("17779,57220"), 0, 0, 0, {},
+             {{QStringLiteral("targets"),
+               tr("Targets"),
+               QStringLiteral("counts"),
+               Type::NumberList,
+               QStringLiteral("17779,57220"),
+               0,
+               0,
+               0,
+               {},
                tr("Target outputs in sensor counts, comma separated (the paper's 17779 and "
                   "57220).")},
               integer("sweep-run", "Sweep run", 0, 0, 1 << 30,
@@ -143,7 +153,8 @@ std::vector<ExperimentSpec> buildCatalog() {
     {
         const ClosedLoopParams d;
         c.push_back(
-            {QStringLiteral("closed-loop"), tr("Closed-loop test"),
+            {QStringLiteral("closed-loop"),
+             tr("Closed-loop test"),
              tr("The PID runs on the device against a reference; the measured response is "
                 "compared with the simulation of the identified model (section IV-C, Fig. 6)."),
              {number("kp", "Kp", "codes/count", d.kp, 0, 1e6, 5,
@@ -166,8 +177,7 @@ std::vector<ExperimentSpec> buildCatalog() {
               optionalNumber("offset", "Offset", "nm", -1e6, 1e6, 1,
                              "Triangle: its minimum; sine: its centre; empty: the present "
                              "position."),
-              number("period", "Period", "s", d.periodS, 0.01, 1e5, 1,
-                     "Triangle and sine period."),
+              number("period", "Period", "s", d.periodS, 0.01, 1e5, 1, "Triangle and sine period."),
               integer("cycles", "Cycles", d.cycles, 1, 1000, "Triangle and sine cycles."),
               number("pre-step", "Before the step", "s", d.preStepS, 0, 1e4, 1,
                      "The loop holds the present position this long first."),
@@ -175,7 +185,14 @@ std::vector<ExperimentSpec> buildCatalog() {
                      "Record after the step (the paper's loop settles in about 517 s)."),
               number("sample", "Sample time", "s", d.sampleS, 0.001, 10, 3,
                      "One record every sample time."),
-              {QStringLiteral("model"), tr("Model"), QString(), Type::File, QVariant(), 0, 0, 0,
+              {QStringLiteral("model"),
+               tr("Model"),
+               QString(),
+               Type::File,
+               QVariant(),
+               0,
+               0,
+               0,
                {},
                tr("A model file from piezoctl identify --format json (its recommended model); "
                   "empty: eq. (1) at eq. (2)'s gain.")}}});
@@ -230,7 +247,8 @@ public:
         bool ok = false;
         const double v = values_.value(key).toDouble(&ok);
         if (!ok || !std::isfinite(v))
-            return fail(tr("%1 must be a number, not '%2'").arg(key, values_.value(key).toString()));
+            return fail(
+                tr("%1 must be a number, not '%2'").arg(key, values_.value(key).toString()));
         *out = v;
         return true;
     }
@@ -248,7 +266,8 @@ public:
         if (!number(key, &v))
             return false;
         if (v != std::floor(v) || std::abs(v) > 2e9)
-            return fail(tr("%1 must be a whole number, not '%2'").arg(key, values_.value(key).toString()));
+            return fail(
+                tr("%1 must be a whole number, not '%2'").arg(key, values_.value(key).toString()));
         *out = static_cast<int>(v);
         return true;
     }
@@ -289,7 +308,8 @@ bool readStep(Reader& r, StepParams* p) {
            r.number(QStringLiteral("sample"), &p->sampleS) &&
            r.number(QStringLiteral("pre-step"), &p->preStepS) &&
            r.number(QStringLiteral("window"), &p->windowS) &&
-           r.number(QStringLiteral("hold"), &p->holdS) && r.number(QStringLiteral("band"), &p->band);
+           r.number(QStringLiteral("hold"), &p->holdS) &&
+           r.number(QStringLiteral("band"), &p->band);
 }
 
 // The recommended model of a `piezoctl identify --format json` file.
@@ -317,14 +337,16 @@ bool readModel(const QString& path, ClosedLoopParams* p, QString* error) {
     }
     const auto& m = table->models[static_cast<std::size_t>(table->recommended)];
     p->model = m.model;
-    p->modelSource = QStringLiteral("%1 (%2)").arg(path, QString::fromStdString(m.structure.label()));
+    p->modelSource =
+        QStringLiteral("%1 (%2)").arg(path, QString::fromStdString(m.structure.label()));
     return true;
 }
 
 std::optional<InverseSource> inverseOf(const store::RunInfo& run) {
     if (run.type != QLatin1String("sweep") || run.status != store::RunStatus::Completed)
         return std::nullopt;
-    const QJsonArray c = run.result[QLatin1String("fit")].toObject()[QLatin1String("coefficients")].toArray();
+    const QJsonArray c =
+        run.result[QLatin1String("fit")].toObject()[QLatin1String("coefficients")].toArray();
     if (c.isEmpty())
         return std::nullopt;
     InverseSource s;
@@ -427,7 +449,8 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
     }
     if (kind == QLatin1String("sweep")) {
         SweepParams p;
-        if (!(r.number(QStringLiteral("from"), &p.fromV) && r.number(QStringLiteral("to"), &p.toV) &&
+        if (!(r.number(QStringLiteral("from"), &p.fromV) &&
+              r.number(QStringLiteral("to"), &p.toV) &&
               r.number(QStringLiteral("increment"), &p.incrementV) &&
               r.number(QStringLiteral("dwell"), &p.dwellS)))
             return nullptr;
@@ -482,7 +505,8 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
               r.number(QStringLiteral("sample"), &p.sampleS)))
             return nullptr;
         p.shape = r.text(QStringLiteral("reference"));
-        if (r.has(QStringLiteral("model")) && !readModel(r.text(QStringLiteral("model")), &p, error))
+        if (r.has(QStringLiteral("model")) &&
+            !readModel(r.text(QStringLiteral("model")), &p, error))
             return nullptr;
         return std::make_unique<ClosedLoopExperiment>(client, channel, p);
     }

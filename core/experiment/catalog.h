@@ -26,7 +26,7 @@ struct ParameterSpec {
     QString label;  ///< for forms: "Increment"
     QString unit;   ///< "V", "s", "nm", "counts", "" (plain number)
     Type type = Type::Number;
-    QVariant defaultValue;  ///< invalid: optional, no value unless given
+    QVariant defaultValue;            ///< invalid: optional, no value unless given
     double minimum = 0, maximum = 0;  ///< the field's range (validate() decides)
     int decimals = 3;                 ///< shown in a form
     QStringList choices;              ///< Choice

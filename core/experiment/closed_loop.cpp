@@ -168,24 +168,24 @@ void ClosedLoopExperiment::begin() {
     trialId_ = -1;
     measured_ = {};
     predicted_ = {};
-    device_.channelSnapshot(
-        channel_,
-        value<device::ChannelSnapshot>(
-            tr("reading the channel's position and calibration"),
-            [this](const device::ChannelSnapshot& snap) {
-                y0Counts_ = snap.counts;
-                offsetCounts_ = snap.calibration.offsetCounts;
-                nmPerCount_ = snap.calibration.nmPerCount;
-                slewCodesPerS_ = snap.slewVoltsPerS / kVoltsPerCode;
-                u0Code_ = snap.dacCode;
-                presentNm_ = (y0Counts_ - offsetCounts_) * nmPerCount_;
-                // Still before the loop closes: a reference the device's calibration puts
-                // beyond the stroke is refused here, with the channel at rest at 0 V.
-                const QString beyond = checkStroke(presentNm_, nmPerCount_);
-                if (!beyond.isEmpty())
-                    return fail(beyond);
-                engage();
-            }));
+    device_.channelSnapshot(channel_,
+                            value<device::ChannelSnapshot>(
+                                tr("reading the channel's position and calibration"),
+                                [this](const device::ChannelSnapshot& snap) {
+                                    y0Counts_ = snap.counts;
+                                    offsetCounts_ = snap.calibration.offsetCounts;
+                                    nmPerCount_ = snap.calibration.nmPerCount;
+                                    slewCodesPerS_ = snap.slewVoltsPerS / kVoltsPerCode;
+                                    u0Code_ = snap.dacCode;
+                                    presentNm_ = (y0Counts_ - offsetCounts_) * nmPerCount_;
+                                    // Still before the loop closes: a reference the device's
+                                    // calibration puts beyond the stroke is refused here, with the
+                                    // channel at rest at 0 V.
+                                    const QString beyond = checkStroke(presentNm_, nmPerCount_);
+                                    if (!beyond.isEmpty())
+                                        return fail(beyond);
+                                    engage();
+                                }));
 }
 
 void ClosedLoopExperiment::engage() {
@@ -205,21 +205,23 @@ void ClosedLoopExperiment::engage() {
                                        started);
         const auto wave = p_.shape == QLatin1String("sine") ? device::Controller::Wave::Sine
                                                             : device::Controller::Wave::Triangle;
-        device_.startWaveAt(channel_, wave, 0.5 * (r.lo + r.hi), 0.5 * (r.hi - r.lo),
-                            p_.periodS, p_.cycles, started);
+        device_.startWaveAt(channel_, wave, 0.5 * (r.lo + r.hi), 0.5 * (r.hi - r.lo), p_.periodS,
+                            p_.cycles, started);
     };
     control::PidGains gains;
     gains.kp = p_.kp;
     gains.ki = p_.ki;
     gains.kd = p_.kd;
     gains.n = p_.n;
-    device_.setPidGains(channel_, gains, step(tr("setting the PID gains"), [this, decimation, startReference] {
-        device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, startReference] {
-            // Bumpless: the loop takes over from the present output and position, so the
-            // only move is the one the reference asks for.
-            device_.setServo(channel_, true, step(tr("closing the loop"), startReference));
+    device_.setPidGains(
+        channel_, gains, step(tr("setting the PID gains"), [this, decimation, startReference] {
+            device_.startRecorder(
+                decimation, step(tr("configuring the recorder"), [this, startReference] {
+                    // Bumpless: the loop takes over from the present output and position, so the
+                    // only move is the one the reference asks for.
+                    device_.setServo(channel_, true, step(tr("closing the loop"), startReference));
+                }));
         }));
-    }));
 }
 
 void ClosedLoopExperiment::onRecords(const std::vector<device::Record>& batch) {

@@ -118,13 +118,15 @@ bool Experiment::start() {
     // Control of the outputs for the whole run (another host's writes would corrupt the
     // data), then a safe start: whatever ran before is stopped.
     device_.setLock(true, step(tr("taking control of the device"), [this] {
-        device_.makeSafe(channel_, step(tr("bringing channel %1 to 0 V").arg(channel_), [this] {
-            device_.servoRate(value<double>(tr("reading the servo rate"), [this](double rate) {
-                servoRateHz_ = rate;
-                begin();
-            }));
-        }));
-    }));
+                        device_.makeSafe(
+                            channel_, step(tr("bringing channel %1 to 0 V").arg(channel_), [this] {
+                                device_.servoRate(value<double>(tr("reading the servo rate"),
+                                                                [this](double rate) {
+                                                                    servoRateHz_ = rate;
+                                                                    begin();
+                                                                }));
+                            }));
+                    }));
     return true;
 }
 

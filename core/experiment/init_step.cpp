@@ -44,19 +44,22 @@ void InitExperiment::begin() {
     const int decimation = std::max(1, static_cast<int>(std::lround(p_.periodS * servoRateHz_)));
     // The decimation first, then the tick: every record from that tick on is at this
     // period (the recorder's decimation is shared; a live view may have set another).
-    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation] {
-        device_.deviceTick(value<quint64>(tr("reading the device time"), [this, decimation](quint64 from) {
-            startRecorder(decimation, from, [this](const std::vector<device::Record>& batch) {
-                for (const auto& r : batch)
-                    if (static_cast<int>(data_.size()) < p_.samples)
-                        data_.push_back(r);
-                reportProgress(static_cast<double>(data_.size()) / p_.samples,
-                               tr("initialization: %1/%2 samples").arg(data_.size()).arg(p_.samples));
-                if (static_cast<int>(data_.size()) >= p_.samples)
-                    finish();
-            });
+    device_.startRecorder(
+        decimation, step(tr("configuring the recorder"), [this, decimation] {
+            device_.deviceTick(value<quint64>(tr("reading the device time"), [this, decimation](
+                                                                                 quint64 from) {
+                startRecorder(decimation, from, [this](const std::vector<device::Record>& batch) {
+                    for (const auto& r : batch)
+                        if (static_cast<int>(data_.size()) < p_.samples)
+                            data_.push_back(r);
+                    reportProgress(
+                        static_cast<double>(data_.size()) / p_.samples,
+                        tr("initialization: %1/%2 samples").arg(data_.size()).arg(p_.samples));
+                    if (static_cast<int>(data_.size()) >= p_.samples)
+                        finish();
+                });
+            }));
         }));
-    }));
 }
 
 void InitExperiment::finish() {
@@ -137,16 +140,17 @@ void StepExperiment::begin() {
     const int decimation = std::max(1, static_cast<int>(std::lround(p_.sampleS * servoRateHz_)));
     // The recorder's decimation is set before the sequence starts, and the sequence's first
     // tick is read in the same line that starts it: the record begins exactly at u0.
-    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation] {
-        device_.startStepAt(
-            channel_, p_.u0, p_.u1, p_.preStepS, p_.maxDurationS - p_.preStepS,
-            value<quint64>(tr("starting the step sequence"), [this, decimation](quint64 tick) {
-                t0_ = static_cast<double>(tick) / servoRateHz_;
-                stepTime_ = t0_ + p_.preStepS;
-                startRecorder(decimation, tick,
-                              [this](const std::vector<device::Record>& b) { onRecords(b); });
-            }));
-    }));
+    device_.startRecorder(
+        decimation, step(tr("configuring the recorder"), [this, decimation] {
+            device_.startStepAt(
+                channel_, p_.u0, p_.u1, p_.preStepS, p_.maxDurationS - p_.preStepS,
+                value<quint64>(tr("starting the step sequence"), [this, decimation](quint64 tick) {
+                    t0_ = static_cast<double>(tick) / servoRateHz_;
+                    stepTime_ = t0_ + p_.preStepS;
+                    startRecorder(decimation, tick,
+                                  [this](const std::vector<device::Record>& b) { onRecords(b); });
+                }));
+        }));
 }
 
 void StepExperiment::onRecords(const std::vector<device::Record>& batch) {

@@ -145,8 +145,8 @@ struct VerifyParams {
     // When not empty: a monotonic polynomial (highest power first) instead of the line,
     // e.g. a sweep's ascending branch, which hysteresis bends away from eq. (2)'s line.
     std::vector<double> coefficients;
-    double settleS = 400.0;              // eq. (1) settles (2 %) in 322 s
-    double averageS = 5.0;               // averaged after settling (100 x 50 ms, as initialization)
+    double settleS = 400.0;  // eq. (1) settles (2 %) in 322 s
+    double averageS = 5.0;   // averaged after settling (100 x 50 ms, as initialization)
     double rangeCounts = 1.3 * double(kDacMax);  // errors in % of this
     // Where the inverse came from ("eq. (2)", "options", "sweep run 3"), for the record.
     QString inverseSource = QStringLiteral("eq. (2)");

@@ -87,22 +87,23 @@ void SweepExperiment::begin() {
     // About 20 records per level bound the data rate of a coarse sweep; a one-tick dwell
     // records every tick.
     const int decimation = std::max(1, static_cast<int>(dwellTicks / 20));
-    const auto direction = p_.direction == QLatin1String("up")     ? device::Controller::Direction::Up
-                           : p_.direction == QLatin1String("down") ? device::Controller::Direction::Down
-                                                                   : device::Controller::Direction::UpDown;
-    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation,
-                                                                            direction] {
-        device_.startStaircaseAt(
-            channel_, p_.fromV, p_.toV, p_.incrementV, p_.dwellS, direction,
-            value<quint64>(tr("starting the staircase"), [this, decimation](quint64 tick) {
-                startRecorder(decimation, tick,
-                              [this](const std::vector<device::Record>& b) { onRecords(b); });
-                poll_.setInterval(100);
-                connect(&poll_, &QTimer::timeout, this, &SweepExperiment::pollSequence,
-                        Qt::UniqueConnection);
-                poll_.start();
-            }));
-    }));
+    const auto direction = p_.direction == QLatin1String("up") ? device::Controller::Direction::Up
+                           : p_.direction == QLatin1String("down")
+                               ? device::Controller::Direction::Down
+                               : device::Controller::Direction::UpDown;
+    device_.startRecorder(
+        decimation, step(tr("configuring the recorder"), [this, decimation, direction] {
+            device_.startStaircaseAt(
+                channel_, p_.fromV, p_.toV, p_.incrementV, p_.dwellS, direction,
+                value<quint64>(tr("starting the staircase"), [this, decimation](quint64 tick) {
+                    startRecorder(decimation, tick,
+                                  [this](const std::vector<device::Record>& b) { onRecords(b); });
+                    poll_.setInterval(100);
+                    connect(&poll_, &QTimer::timeout, this, &SweepExperiment::pollSequence,
+                            Qt::UniqueConnection);
+                    poll_.start();
+                }));
+        }));
 }
 
 void SweepExperiment::pollSequence() {
@@ -111,9 +112,9 @@ void SweepExperiment::pollSequence() {
     device_.sequenceState(
         channel_, value<device::SequenceState>(
                       tr("reading the staircase's state"), [this](const device::SequenceState& st) {
-                          reportProgress(st.progress, tr("sweep: %1 levels of %2")
-                                                          .arg(points_.size())
-                                                          .arg(levelCount()));
+                          reportProgress(
+                              st.progress,
+                              tr("sweep: %1 levels of %2").arg(points_.size()).arg(levelCount()));
                           if (st.status == QLatin1String("ABORTED"))
                               return fail(tr("the staircase was aborted on the device"));
                           if (st.status == QLatin1String("DONE")) {
@@ -267,13 +268,15 @@ void VerifyExperiment::begin() {
     index_ = 0;
     const int decimation = std::max(1, static_cast<int>(std::lround(0.05 * servoRateHz_)));
     // The decimation first, then the tick (see InitExperiment::begin).
-    device_.startRecorder(decimation, step(tr("configuring the recorder"), [this, decimation] {
-        device_.deviceTick(value<quint64>(tr("reading the device time"), [this, decimation](quint64 from) {
-            startRecorder(decimation, from,
-                          [this](const std::vector<device::Record>& b) { onRecords(b); });
-            applyNext();
+    device_.startRecorder(
+        decimation, step(tr("configuring the recorder"), [this, decimation] {
+            device_.deviceTick(
+                value<quint64>(tr("reading the device time"), [this, decimation](quint64 from) {
+                    startRecorder(decimation, from,
+                                  [this](const std::vector<device::Record>& b) { onRecords(b); });
+                    applyNext();
+                }));
         }));
-    }));
 }
 
 void VerifyExperiment::applyNext() {

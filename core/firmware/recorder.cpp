@@ -7,12 +7,15 @@ namespace piezo::firmware {
 Recorder::Recorder(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 16)) {}
 
 void Recorder::append(const Record& r) {
-    if (ring_.empty()) ring_.resize(capacity_);
+    if (ring_.empty())
+        ring_.resize(capacity_);
     ring_[end_ % capacity_] = r;
     ++end_;
 }
 
-void Recorder::clear() { end_ = 0; }
+void Recorder::clear() {
+    end_ = 0;
+}
 
 std::string Recorder::read(std::uint64_t& from, std::size_t maxRecords) const {
     const std::uint64_t oldest = end_ > capacity_ ? end_ - capacity_ : 0;
@@ -21,7 +24,8 @@ std::string Recorder::read(std::uint64_t& from, std::size_t maxRecords) const {
         lost = oldest - from;
         from = oldest;
     }
-    if (from > end_) from = end_;
+    if (from > end_)
+        from = end_;
     const std::uint64_t count = std::min<std::uint64_t>(end_ - from, maxRecords);
     std::string out;
     out.reserve(kBlockHeaderBytes + count * kRecordBytes);

@@ -21,14 +21,19 @@ std::optional<Sequence> Sequence::staircase(double start, double stop, double in
                                             std::uint64_t dwellTicks, Direction direction,
                                             std::string* error) {
     auto fail = [&](const char* why) -> std::optional<Sequence> {
-        if (error) *error = why;
+        if (error)
+            *error = why;
         return std::nullopt;
     };
-    if (!(increment > 0) || !std::isfinite(increment)) return fail("increment must be > 0");
-    if (!(stop > start)) return fail("stop must be above start");
-    if (dwellTicks == 0) return fail("dwell must be at least one servo tick");
+    if (!(increment > 0) || !std::isfinite(increment))
+        return fail("increment must be > 0");
+    if (!(stop > start))
+        return fail("stop must be above start");
+    if (dwellTicks == 0)
+        return fail("dwell must be at least one servo tick");
     const double steps = std::floor((stop - start) / increment + 1e-9);
-    if (steps > 1e8) return fail("more than 1e8 levels");
+    if (steps > 1e8)
+        return fail("more than 1e8 levels");
     Sequence s;
     s.kind_ = Kind::Staircase;
     s.direction_ = direction;
@@ -65,15 +70,18 @@ double Sequence::valueAt(std::uint64_t t) const {
         case Kind::Staircase: {
             std::uint64_t level = t / t1_;
             std::uint64_t index = level;  // position on the way up
-            if (direction_ == Direction::Down) index = upLevels_ - 1 - level;
-            if (direction_ == Direction::UpDown && level >= upLevels_) index = 2 * (upLevels_ - 1) - level;
+            if (direction_ == Direction::Down)
+                index = upLevels_ - 1 - level;
+            if (direction_ == Direction::UpDown && level >= upLevels_)
+                index = 2 * (upLevels_ - 1) - level;
             return a_ + inc_ * static_cast<double>(index);
         }
         case Kind::Sine:
-            return a_ + b_ * std::sin(2.0 * M_PI * static_cast<double>(t % t1_) / static_cast<double>(t1_));
+            return a_ + b_ * std::sin(2.0 * M_PI * static_cast<double>(t % t1_) /
+                                      static_cast<double>(t1_));
         case Kind::Triangle: {
             const double phase = static_cast<double>(t % t1_) / static_cast<double>(t1_);  // 0..1
-            const double tri = phase < 0.5 ? 4.0 * phase - 1.0 : 3.0 - 4.0 * phase;       // -1..1..-1
+            const double tri = phase < 0.5 ? 4.0 * phase - 1.0 : 3.0 - 4.0 * phase;  // -1..1..-1
             return a_ + b_ * tri;
         }
     }

@@ -37,8 +37,9 @@ public:
 private:
     Kind kind_ = Kind::Step;
     Direction direction_ = Direction::Up;
-    double a_ = 0, b_ = 0, inc_ = 0;  // step: u0,u1; staircase: start, stop, inc; wave: offset, amplitude
-    std::uint64_t t1_ = 0;            // step delay, dwell, or period
+    double a_ = 0, b_ = 0,
+           inc_ = 0;        // step: u0,u1; staircase: start, stop, inc; wave: offset, amplitude
+    std::uint64_t t1_ = 0;  // step delay, dwell, or period
     std::uint64_t upLevels_ = 0, levels_ = 0;
     std::uint64_t duration_ = 0;
     double min_ = 0, max_ = 0;

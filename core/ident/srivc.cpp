@@ -12,9 +12,7 @@
 
 namespace piezo::ident::detail {
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 Model projectNumerator(const Prepared& p, const Structure& s, const Poly& aSec, double tau) {
     const int n = s.poles, m = s.zeros;

@@ -6,9 +6,11 @@ namespace piezo::link {
 
 SerialLink::SerialLink(const QString& portName, qint32 baud, bool dtr, bool rts, QObject* parent)
     : Link(parent), portName_(portName), baud_(baud), dtr_(dtr), rts_(rts) {
-    connect(&port_, &QSerialPort::readyRead, this, [this] { Q_EMIT dataReceived(port_.readAll()); });
+    connect(&port_, &QSerialPort::readyRead, this,
+            [this] { Q_EMIT dataReceived(port_.readAll()); });
     connect(&port_, &QSerialPort::errorOccurred, this, [this](QSerialPort::SerialPortError e) {
-        if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) return;
+        if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError)
+            return;
         if (state() == State::Open &&
             (e == QSerialPort::ResourceError || e == QSerialPort::PermissionError ||
              e == QSerialPort::ReadError || e == QSerialPort::WriteError)) {
@@ -21,7 +23,8 @@ SerialLink::SerialLink(const QString& portName, qint32 baud, bool dtr, bool rts,
 }
 
 void SerialLink::open() {
-    if (state() != State::Closed) return;
+    if (state() != State::Closed)
+        return;
     setState(State::Opening);
     port_.setPortName(portName_);
     port_.setBaudRate(baud_);
@@ -31,7 +34,8 @@ void SerialLink::open() {
     port_.setFlowControl(QSerialPort::NoFlowControl);
     // Report asynchronously, like the other links, so callers see one behaviour.
     QTimer::singleShot(0, this, [this] {
-        if (state() != State::Opening) return;
+        if (state() != State::Opening)
+            return;
         if (!port_.open(QIODevice::ReadWrite)) {
             setState(State::Closed);
             Q_EMIT failed(tr("cannot open %1: %2").arg(portName_, port_.errorString()));
@@ -49,12 +53,15 @@ void SerialLink::open() {
 void SerialLink::close() {
     const bool wasOpen = state() == State::Open;
     setState(State::Closed);
-    if (port_.isOpen()) port_.close();
-    if (wasOpen) Q_EMIT closed(tr("closed"));
+    if (port_.isOpen())
+        port_.close();
+    if (wasOpen)
+        Q_EMIT closed(tr("closed"));
 }
 
 void SerialLink::write(const QByteArray& bytes) {
-    if (state() == State::Open) port_.write(bytes);
+    if (state() == State::Open)
+        port_.write(bytes);
 }
 
 QString SerialLink::description() const {

@@ -14,14 +14,17 @@ SimLink::SimLink(const SimOptions& options, double speed, bool sensorFault, QObj
     : Link(parent), options_(options), speed_(speed), sensorFault_(sensorFault) {}
 
 SimLink::~SimLink() {
-    if (loop_) loop_->stop();
+    if (loop_)
+        loop_->stop();
 }
 
 void SimLink::open() {
-    if (state() != State::Closed) return;
+    if (state() != State::Closed)
+        return;
     setState(State::Opening);
     QTimer::singleShot(0, this, [this] {
-        if (state() != State::Opening) return;
+        if (state() != State::Opening)
+            return;
         try {
             if (!firmware_) {
                 firmware::FirmwareConfig config;
@@ -58,16 +61,20 @@ void SimLink::open() {
 void SimLink::close() {
     const bool wasOpen = state() == State::Open;
     setState(State::Closed);
-    if (firmware_ && session_) firmware_->closeSession(session_);
+    if (firmware_ && session_)
+        firmware_->closeSession(session_);
     session_ = 0;
     assembler_.clear();
-    if (wasOpen) Q_EMIT closed(tr("closed"));
+    if (wasOpen)
+        Q_EMIT closed(tr("closed"));
 }
 
 void SimLink::write(const QByteArray& bytes) {
-    if (state() != State::Open) return;
+    if (state() != State::Open)
+        return;
     std::vector<protocol::LineAssembler::Line> lines;
-    assembler_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), lines);
+    assembler_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                    lines);
     QByteArray out;
     for (const auto& line : lines) {
         if (line.overrun) {
@@ -77,10 +84,13 @@ void SimLink::write(const QByteArray& bytes) {
         const std::string r = firmware_->execute(session_, line.text);
         out.append(r.data(), static_cast<qsizetype>(r.size()));
     }
-    if (out.isEmpty()) return;
+    if (out.isEmpty())
+        return;
     QMetaObject::invokeMethod(
-        this, [this, out] {
-            if (state() == State::Open) Q_EMIT dataReceived(out);
+        this,
+        [this, out] {
+            if (state() == State::Open)
+                Q_EMIT dataReceived(out);
         },
         Qt::QueuedConnection);
 }

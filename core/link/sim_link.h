@@ -18,8 +18,7 @@ namespace piezo::link {
 class SimLink : public Link {
     Q_OBJECT
 public:
-    SimLink(const SimOptions& options, double speed, bool sensorFault,
-            QObject* parent = nullptr);
+    SimLink(const SimOptions& options, double speed, bool sensorFault, QObject* parent = nullptr);
     ~SimLink() override;
     void open() override;
     void close() override;

@@ -9,7 +9,8 @@ TcpLink::TcpLink(const QString& host, quint16 port, QObject* parent)
     connect(&connectTimer_, &QTimer::timeout, this, [this] {
         socket_.abort();
         setState(State::Closed);
-        Q_EMIT failed(tr("no answer from %1 within %2 ms").arg(description()).arg(connectTimer_.interval()));
+        Q_EMIT failed(
+            tr("no answer from %1 within %2 ms").arg(description()).arg(connectTimer_.interval()));
     });
     connect(&socket_, &QTcpSocket::connected, this, [this] {
         connectTimer_.stop();
@@ -17,7 +18,8 @@ TcpLink::TcpLink(const QString& host, quint16 port, QObject* parent)
         setState(State::Open);
         Q_EMIT opened();
     });
-    connect(&socket_, &QTcpSocket::readyRead, this, [this] { Q_EMIT dataReceived(socket_.readAll()); });
+    connect(&socket_, &QTcpSocket::readyRead, this,
+            [this] { Q_EMIT dataReceived(socket_.readAll()); });
     connect(&socket_, &QTcpSocket::errorOccurred, this, [this](QAbstractSocket::SocketError) {
         const QString reason = socket_.errorString();
         if (state() == State::Opening) {
@@ -39,7 +41,8 @@ TcpLink::TcpLink(const QString& host, quint16 port, QObject* parent)
 }
 
 void TcpLink::open() {
-    if (state() != State::Closed) return;
+    if (state() != State::Closed)
+        return;
     setState(State::Opening);
     connectTimer_.start();
     socket_.connectToHost(host_, port_);
@@ -50,11 +53,13 @@ void TcpLink::close() {
     connectTimer_.stop();
     setState(State::Closed);
     socket_.abort();
-    if (wasOpen) Q_EMIT closed(tr("closed"));
+    if (wasOpen)
+        Q_EMIT closed(tr("closed"));
 }
 
 void TcpLink::write(const QByteArray& bytes) {
-    if (state() == State::Open) socket_.write(bytes);
+    if (state() == State::Open)
+        socket_.write(bytes);
 }
 
 QString TcpLink::description() const {

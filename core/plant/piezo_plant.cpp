@@ -8,11 +8,15 @@
 namespace piezo::plant {
 
 PiezoPlant::PiezoPlant(const PlantParams& params, double ts, std::uint64_t seed)
-    : params_(params), ts_(ts), dynamics_(params.dynamics, ts), noise_(seed),
+    : params_(params),
+      ts_(ts),
+      dynamics_(params.dynamics, ts),
+      noise_(seed),
       hysteresis_(params.hysteresis) {
     if (params_.ampBandwidthHz > 0.0)
         ampAlpha_ = 1.0 - std::exp(-2.0 * M_PI * params_.ampBandwidthHz * ts_);
-    for (const auto& term : params_.creep) creepAlpha_.push_back(1.0 - std::exp(-ts_ / term.tau));
+    for (const auto& term : params_.creep)
+        creepAlpha_.push_back(1.0 - std::exp(-ts_ / term.tau));
     creepState_.assign(params_.creep.size(), 0.0);
     reset(0);
 }
@@ -24,7 +28,8 @@ double PiezoPlant::shaped(double volts) {
 
 void PiezoPlant::reset(std::int32_t code) {
     ampVolts_ = protocol::codeToVolts(code);
-    if (hysteresis_.operators() > 0) hysteresis_.reset(ampVolts_);
+    if (hysteresis_.operators() > 0)
+        hysteresis_.reset(ampVolts_);
     const double h = shaped(ampVolts_);
     dynamics_.reset(h);
     double y = dynamics_.output();
@@ -57,7 +62,8 @@ std::int32_t PiezoPlant::step(std::int32_t code) {
 
 std::int32_t PiezoPlant::sense(double displacementCounts) {
     double reading = displacementCounts + params_.offsetCounts;
-    if (params_.noiseRmsCounts > 0.0) reading += params_.noiseRmsCounts * noise_.next();
+    if (params_.noiseRmsCounts > 0.0)
+        reading += params_.noiseRmsCounts * noise_.next();
     return static_cast<std::int32_t>(std::lround(reading));
 }
 
@@ -97,13 +103,16 @@ const control::PrandtlIshlinskii& hysteresisLoop() {
 
 void addNonlinearities(PlantParams& p) {
     p.hysteresis = hysteresisLoop();
-    for (double tau : kCreepTaus) p.creep.push_back({tau, kCreepPerDecade});
+    for (double tau : kCreepTaus)
+        p.creep.push_back({tau, kCreepPerDecade});
 }
 
 // Divides a profile's steady-state gain between the linear part and the creep terms,
 // and corrects for the loop's bend, so that the steady state over a sweep has the
 // profile's slope: linear DC gain x (1 + creep share) x sweep slope = gain.
-double creepShare() { return kCreepPerDecade * static_cast<double>(kCreepTaus.size()); }
+double creepShare() {
+    return kCreepPerDecade * static_cast<double>(kCreepTaus.size());
+}
 double linearShare() {
     static const double share = 1.0 / ((1.0 + creepShare()) * sweepSlope(hysteresisLoop()));
     return share;
@@ -119,7 +128,8 @@ PlantParams paperChannel(int channel, double noiseRmsCounts) {
     const double timeScale = 1.0 + 0.03 * std::cos(2.3 * channel);
     const double dcGain = (channel == 0 ? 1.0 : gainSpread) * 1.3;
     const double k = dcGain * linearShare() / dcGainEq1;
-    for (auto& term : p.creep) term.gain *= dcGain * linearShare();
+    for (auto& term : p.creep)
+        term.gain *= dcGain * linearShare();
     const double a = (channel == 0 ? 1.0 : timeScale);
     // G(s/a) keeps the DC gain and scales every time constant by a.
     p.dynamics.num = {-0.024 * k / a, 5.7117e-4 * k / (a * a)};
@@ -143,7 +153,8 @@ PlantParams stackChannel(int channel, double noiseRmsCounts) {
     const double zeta = 0.05;
     const double dcGain = 1.3;
     const double k = dcGain * linearShare();
-    for (auto& term : p.creep) term.gain *= k;
+    for (auto& term : p.creep)
+        term.gain *= k;
     p.dynamics.num = {k * wn * wn};
     p.dynamics.den = {1.0, 2.0 * zeta * wn, wn * wn};
     p.offsetCounts = -2634.6;
@@ -171,21 +182,25 @@ Profile makeProfile(const std::string& spec, int channelCount, double noiseRmsCo
         std::string parseError;
         auto g = ident::parseTransferFunction(spec.substr(linearPrefix.size()), &parseError);
         if (!g) {
-            if (error) *error = "profile '" + spec + "': " + parseError;
+            if (error)
+                *error = "profile '" + spec + "': " + parseError;
             return profile;
         }
         if (g->zeros() >= g->poles()) {
-            if (error) *error = "profile '" + spec + "': the transfer function must be strictly proper";
+            if (error)
+                *error = "profile '" + spec + "': the transfer function must be strictly proper";
             return profile;
         }
         profile.name = spec;
         PlantParams p;
         p.dynamics = *g;
         p.noiseRmsCounts = noiseRmsCounts;
-        for (int c = 0; c < channelCount; ++c) profile.channels.push_back(p);
+        for (int c = 0; c < channelCount; ++c)
+            profile.channels.push_back(p);
         return profile;
     }
-    if (error) *error = "unknown profile '" + spec + "' (expected paper, stack or linear:NUM/DEN[:DELAY])";
+    if (error)
+        *error = "unknown profile '" + spec + "' (expected paper, stack or linear:NUM/DEN[:DELAY])";
     return profile;
 }
 

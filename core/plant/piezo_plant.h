@@ -7,8 +7,8 @@
 //   DAC -> amplifier -> hysteresis H -> linear G(s) ---+--> sensor -> counts
 //                                 \--> creep terms ----/
 #include "control/prandtl_ishlinskii.h"
-#include "plant/gaussian_noise.h"
 #include "ident/transfer_function.h"
+#include "plant/gaussian_noise.h"
 
 #include <cstdint>
 #include <memory>

@@ -19,7 +19,7 @@ inline constexpr int kChannelCount = 12;
 inline constexpr double kVoltMin = 0.0;
 inline constexpr double kVoltMax = 150.0;
 inline constexpr int kDacBits = 16;
-inline constexpr std::int32_t kDacMax = (1 << kDacBits) - 1;        // 65535
+inline constexpr std::int32_t kDacMax = (1 << kDacBits) - 1;         // 65535
 inline constexpr double kVoltsPerCode = kVoltMax / (1 << kDacBits);  // 2.289 mV, the paper's 2.3 mV
 
 /// The DAC code nearest to a voltage, clamped to the DAC range.
@@ -35,12 +35,12 @@ inline double codeToVolts(std::int32_t code) {
 /// Layout: u64 tick | f32 volts | u16 DAC code | i32 counts | f32 setpoint counts | u8 mode |
 /// u8 padding.
 struct WireRecord {
-    std::uint64_t tick = 0;     ///< device servo tick
-    float volts = 0;            ///< DAC output voltage
+    std::uint64_t tick = 0;  ///< device servo tick
+    float volts = 0;         ///< DAC output voltage
     std::uint16_t dacCode = 0;
-    std::int32_t counts = 0;    ///< sensor reading
-    float setpointCounts = 0;   ///< closed-loop setpoint (0 in open loop)
-    std::uint8_t mode = 0;      ///< 0 open loop, 1 closed loop
+    std::int32_t counts = 0;   ///< sensor reading
+    float setpointCounts = 0;  ///< closed-loop setpoint (0 in open loop)
+    std::uint8_t mode = 0;     ///< 0 open loop, 1 closed loop
 };
 inline constexpr std::size_t kRecordBytes = 24;
 

@@ -5,7 +5,8 @@ namespace piezo::protocol {
 void LineAssembler::feed(std::string_view bytes, std::vector<Line>& out) {
     for (char c : bytes) {
         if (c == '\n') {
-            if (!current_.empty() && current_.back() == '\r') current_.pop_back();
+            if (!current_.empty() && current_.back() == '\r')
+                current_.pop_back();
             out.push_back({std::move(current_), overrun_});
             current_.clear();
             overrun_ = false;

@@ -26,13 +26,15 @@ void ResponseAssembler::feed(std::string_view bytes, std::vector<Response>& out)
             case State::Start:
                 buffer_.clear();
                 state_ = (c == '#') ? State::BlockDigitCount : State::Line;
-                if (state_ == State::Line) continue;  // reprocess c as line content
+                if (state_ == State::Line)
+                    continue;  // reprocess c as line content
                 ++i;
                 break;
             case State::Line:
                 ++i;
                 if (c == '\n') {
-                    if (!buffer_.empty() && buffer_.back() == '\r') buffer_.pop_back();
+                    if (!buffer_.empty() && buffer_.back() == '\r')
+                        buffer_.pop_back();
                     out.push_back({std::move(buffer_), false, false});
                     buffer_.clear();
                     state_ = State::Start;
@@ -51,7 +53,8 @@ void ResponseAssembler::feed(std::string_view bytes, std::vector<Response>& out)
                     buffer_ = "#";
                     buffer_.push_back(c);
                     state_ = (c == '\n') ? State::Start : State::Line;
-                    if (c == '\n') out.push_back({"#", false, true});
+                    if (c == '\n')
+                        out.push_back({"#", false, true});
                 }
                 break;
             case State::BlockLength:
@@ -75,15 +78,18 @@ void ResponseAssembler::feed(std::string_view bytes, std::vector<Response>& out)
                 }
                 break;
             case State::BlockPayload: {
-                const std::size_t take = std::min(payloadLength_ - buffer_.size(), bytes.size() - i);
+                const std::size_t take =
+                    std::min(payloadLength_ - buffer_.size(), bytes.size() - i);
                 buffer_.append(bytes.data() + i, take);
                 i += take;
-                if (buffer_.size() == payloadLength_) state_ = State::BlockEnd;
+                if (buffer_.size() == payloadLength_)
+                    state_ = State::BlockEnd;
                 break;
             }
             case State::BlockEnd:
                 ++i;
-                if (c == '\r') break;
+                if (c == '\r')
+                    break;
                 out.push_back({std::move(buffer_), true, c != '\n'});
                 buffer_.clear();
                 state_ = (c == '\n') ? State::Start : State::Line;

@@ -15,8 +15,8 @@ std::string makeDefiniteBlock(std::string_view payload);
 class ResponseAssembler {
 public:
     struct Response {
-        std::string data;     ///< the line without LF, or the block's payload
-        bool block = false;   ///< data is a binary block payload
+        std::string data;    ///< the line without LF, or the block's payload
+        bool block = false;  ///< data is a binary block payload
         bool malformed = false;
     };
 

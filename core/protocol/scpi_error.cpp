@@ -4,23 +4,40 @@ namespace piezo::protocol {
 
 const char* scpiErrorMessage(ScpiError e) {
     switch (e) {
-        case ScpiError::None: return "No error";
-        case ScpiError::CommandError: return "Command error";
-        case ScpiError::SyntaxError: return "Syntax error";
-        case ScpiError::DataTypeError: return "Data type error";
-        case ScpiError::ParameterNotAllowed: return "Parameter not allowed";
-        case ScpiError::MissingParameter: return "Missing parameter";
-        case ScpiError::UndefinedHeader: return "Undefined header";
-        case ScpiError::HeaderSuffixOutOfRange: return "Header suffix out of range";
-        case ScpiError::ExecutionError: return "Execution error";
-        case ScpiError::CommandProtected: return "Command protected";
-        case ScpiError::SettingsConflict: return "Settings conflict";
-        case ScpiError::DataOutOfRange: return "Data out of range";
-        case ScpiError::IllegalParameterValue: return "Illegal parameter value";
-        case ScpiError::QueueOverflow: return "Queue overflow";
-        case ScpiError::InputBufferOverrun: return "Input buffer overrun";
-        case ScpiError::WatchdogExpired: return "Watchdog expired";
-        case ScpiError::EmergencyStop: return "Emergency stop";
+        case ScpiError::None:
+            return "No error";
+        case ScpiError::CommandError:
+            return "Command error";
+        case ScpiError::SyntaxError:
+            return "Syntax error";
+        case ScpiError::DataTypeError:
+            return "Data type error";
+        case ScpiError::ParameterNotAllowed:
+            return "Parameter not allowed";
+        case ScpiError::MissingParameter:
+            return "Missing parameter";
+        case ScpiError::UndefinedHeader:
+            return "Undefined header";
+        case ScpiError::HeaderSuffixOutOfRange:
+            return "Header suffix out of range";
+        case ScpiError::ExecutionError:
+            return "Execution error";
+        case ScpiError::CommandProtected:
+            return "Command protected";
+        case ScpiError::SettingsConflict:
+            return "Settings conflict";
+        case ScpiError::DataOutOfRange:
+            return "Data out of range";
+        case ScpiError::IllegalParameterValue:
+            return "Illegal parameter value";
+        case ScpiError::QueueOverflow:
+            return "Queue overflow";
+        case ScpiError::InputBufferOverrun:
+            return "Input buffer overrun";
+        case ScpiError::WatchdogExpired:
+            return "Watchdog expired";
+        case ScpiError::EmergencyStop:
+            return "Emergency stop";
     }
     return "Unknown error";
 }
@@ -31,7 +48,8 @@ std::string ScpiErrorEntry::render() const {
     s += scpiErrorMessage(code);
     if (!detail.empty()) {
         s += "; ";
-        for (char c : detail) s += (c == '"') ? '\'' : c;  // keep the string quotable
+        for (char c : detail)
+            s += (c == '"') ? '\'' : c;  // keep the string quotable
     }
     s += '"';
     return s;

@@ -8,15 +8,19 @@ namespace piezo::protocol {
 namespace {
 
 std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+        s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+        s.remove_suffix(1);
     return s;
 }
 
 bool isPrintable(std::string_view s) {
     for (unsigned char c : s)
-        if (c < 0x20 && c != '\t') return false;
-        else if (c >= 0x7f) return false;
+        if (c < 0x20 && c != '\t')
+            return false;
+        else if (c >= 0x7f)
+            return false;
     return true;
 }
 
@@ -27,7 +31,8 @@ bool splitOutsideQuotes(std::string_view s, char sep, std::vector<std::string_vi
     for (std::size_t i = 0; i < s.size(); ++i) {
         const char c = s[i];
         if (quote) {
-            if (c == quote) quote = 0;
+            if (c == quote)
+                quote = 0;
         } else if (c == '"' || c == '\'') {
             quote = c;
         } else if (c == sep) {
@@ -39,7 +44,9 @@ bool splitOutsideQuotes(std::string_view s, char sep, std::vector<std::string_vi
     return quote == 0;
 }
 
-ScpiErrorEntry err(ScpiError code, std::string detail) { return {code, std::move(detail)}; }
+ScpiErrorEntry err(ScpiError code, std::string detail) {
+    return {code, std::move(detail)};
+}
 
 // Parses "SOUR1:VOLT?" (no leading colon) into nodes; returns an error on bad syntax.
 std::optional<ScpiErrorEntry> parseHeader(std::string_view header, ScpiCommand& cmd) {
@@ -47,19 +54,26 @@ std::optional<ScpiErrorEntry> parseHeader(std::string_view header, ScpiCommand& 
         cmd.query = true;
         header.remove_suffix(1);
     }
-    if (header.empty()) return err(ScpiError::SyntaxError, "empty header");
+    if (header.empty())
+        return err(ScpiError::SyntaxError, "empty header");
     std::vector<std::string_view> nodes;
     splitOutsideQuotes(header, ':', nodes);
     for (std::string_view n : nodes) {
-        if (n.empty()) return err(ScpiError::SyntaxError, "empty header node");
+        if (n.empty())
+            return err(ScpiError::SyntaxError, "empty header node");
         std::size_t i = 0;
-        while (i < n.size() && std::isalpha(static_cast<unsigned char>(n[i]))) ++i;
-        if (i == 0) return err(ScpiError::SyntaxError, "header node must start with a letter");
+        while (i < n.size() && std::isalpha(static_cast<unsigned char>(n[i])))
+            ++i;
+        if (i == 0)
+            return err(ScpiError::SyntaxError, "header node must start with a letter");
         std::size_t digits = i;
-        while (digits < n.size() && std::isdigit(static_cast<unsigned char>(n[digits]))) ++digits;
+        while (digits < n.size() && std::isdigit(static_cast<unsigned char>(n[digits])))
+            ++digits;
         if (digits != n.size())
-            return err(ScpiError::SyntaxError, "invalid character in header '" + std::string(n) + "'");
-        if (digits - i > 4) return err(ScpiError::HeaderSuffixOutOfRange, std::string(n));
+            return err(ScpiError::SyntaxError,
+                       "invalid character in header '" + std::string(n) + "'");
+        if (digits - i > 4)
+            return err(ScpiError::HeaderSuffixOutOfRange, std::string(n));
         ScpiNode node;
         node.mnemonic.reserve(i);
         for (std::size_t k = 0; k < i; ++k)
@@ -67,7 +81,8 @@ std::optional<ScpiErrorEntry> parseHeader(std::string_view header, ScpiCommand& 
                 static_cast<char>(std::toupper(static_cast<unsigned char>(n[k]))));
         if (digits > i) {
             node.suffix = std::atoi(std::string(n.substr(i)).c_str());
-            if (node.suffix == 0) return err(ScpiError::HeaderSuffixOutOfRange, std::string(n));
+            if (node.suffix == 0)
+                return err(ScpiError::HeaderSuffixOutOfRange, std::string(n));
         }
         cmd.path.push_back(std::move(node));
     }
@@ -92,21 +107,24 @@ std::vector<ScpiUnit> parseScpiLine(std::string_view line) {
     for (std::string_view piece : pieces) {
         piece = trim(piece);
         if (piece.empty()) {
-            if (pieces.size() == 1) return units;  // blank line: nothing to do
+            if (pieces.size() == 1)
+                return units;  // blank line: nothing to do
             units.push_back({{}, err(ScpiError::SyntaxError, "empty command between ';'")});
             first = false;
             continue;
         }
         ScpiUnit unit;
         std::size_t sp = 0;
-        while (sp < piece.size() && piece[sp] != ' ' && piece[sp] != '\t') ++sp;
+        while (sp < piece.size() && piece[sp] != ' ' && piece[sp] != '\t')
+            ++sp;
         std::string_view header = piece.substr(0, sp);
         std::string_view rest = trim(piece.substr(sp));
         ScpiCommand& cmd = unit.command;
         if (!header.empty() && header.front() == '*') {
             cmd.common = true;
             header.remove_prefix(1);
-            if (auto e = parseHeader(header, cmd)) unit.error = e;
+            if (auto e = parseHeader(header, cmd))
+                unit.error = e;
             else if (cmd.path.size() != 1)
                 unit.error = err(ScpiError::SyntaxError, "common command with ':'");
         } else {
@@ -149,21 +167,25 @@ bool matchesMnemonic(std::string_view mnemonic, std::string_view pattern) {
     while (shortLen < pattern.size() && std::isupper(static_cast<unsigned char>(pattern[shortLen])))
         ++shortLen;
     auto equalsUpper = [](std::string_view a, std::string_view b) {
-        if (a.size() != b.size()) return false;
+        if (a.size() != b.size())
+            return false;
         for (std::size_t i = 0; i < a.size(); ++i)
-            if (a[i] != std::toupper(static_cast<unsigned char>(b[i]))) return false;
+            if (a[i] != std::toupper(static_cast<unsigned char>(b[i])))
+                return false;
         return true;
     };
     return equalsUpper(mnemonic, pattern.substr(0, shortLen)) || equalsUpper(mnemonic, pattern);
 }
 
 std::optional<double> parseScpiNumber(std::string_view text) {
-    if (text.empty() || text.size() > 64) return std::nullopt;
+    if (text.empty() || text.size() > 64)
+        return std::nullopt;
     const std::string s(text);
     const char* begin = s.c_str();
     char* end = nullptr;
     const double v = std::strtod(begin, &end);
-    if (end == begin || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+    if (end == begin || *end != '\0' || !std::isfinite(v))
+        return std::nullopt;
     // strtod accepts hex floats and "inf"/"nan"; SCPI numbers are decimal only.
     for (char c : s)
         if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
@@ -174,9 +196,12 @@ std::optional<double> parseScpiNumber(std::string_view text) {
 
 std::optional<bool> parseScpiBool(std::string_view text) {
     std::string u;
-    for (char c : text) u.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
-    if (u == "ON" || u == "1") return true;
-    if (u == "OFF" || u == "0") return false;
+    for (char c : text)
+        u.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
+    if (u == "ON" || u == "1")
+        return true;
+    if (u == "OFF" || u == "0")
+        return false;
     return std::nullopt;
 }
 

@@ -23,7 +23,9 @@ QString channelName(int channel) {
     static const char* axes[] = {"X", "Y", "Z"};
     if (channel < 1 || channel > protocol::kChannelCount)
         return QStringLiteral("?");
-    return QStringLiteral("M%1 %2").arg((channel - 1) / 3 + 1).arg(QLatin1String(axes[(channel - 1) % 3]));
+    return QStringLiteral("M%1 %2")
+        .arg((channel - 1) / 3 + 1)
+        .arg(QLatin1String(axes[(channel - 1) % 3]));
 }
 
 AppSession::AppSession(QObject* parent) : QObject(parent) {
@@ -257,15 +259,15 @@ void AppSession::pollStatus() {
     if (!connected() || statusInFlight_)
         return;
     statusInFlight_ = true;
-    device_.overview(kChannels, [this](std::optional<std::vector<device::ChannelStatus>> v,
-                                       const QString&) {
-        statusInFlight_ = false;
-        if (!v)
-            return;
-        std::copy(v->begin(), v->end(), status_.begin());
-        statusKnown_ = true;
-        Q_EMIT statusUpdated();
-    });
+    device_.overview(kChannels,
+                     [this](std::optional<std::vector<device::ChannelStatus>> v, const QString&) {
+                         statusInFlight_ = false;
+                         if (!v)
+                             return;
+                         std::copy(v->begin(), v->end(), status_.begin());
+                         statusKnown_ = true;
+                         Q_EMIT statusUpdated();
+                     });
 }
 
 // --- session database -------------------------------------------------------------------
@@ -339,7 +341,9 @@ experiment::Experiment* AppSession::startExperiment(const QString& kind, int cha
     if (!connected())
         return refuse(tr("not connected: the %1 was not started").arg(kind));
     if (runningExperiment(channel))
-        return refuse(tr("channel %1 is already running a %2").arg(channel).arg(runningExperiment(channel)->kind()));
+        return refuse(tr("channel %1 is already running a %2")
+                          .arg(channel)
+                          .arg(runningExperiment(channel)->kind()));
     if (!store_ && !newSession(error))
         return nullptr;
     QString why;
@@ -377,11 +381,13 @@ experiment::Experiment* AppSession::startExperiment(const QString& kind, int cha
 
 void AppSession::onExperimentEnded(experiment::Experiment* e) {
     using experiment::Status;
-    const QString what = tr("%1 on channel %2 (run %3)").arg(e->kind()).arg(e->channel()).arg(e->runId());
+    const QString what =
+        tr("%1 on channel %2 (run %3)").arg(e->kind()).arg(e->channel()).arg(e->runId());
     if (e->status() == Status::Completed)
         log(tr("%1 completed").arg(what));
     else if (e->status() == Status::Cancelled)
-        log(tr("%1 cancelled: the channel is at 0 V in open loop").arg(what), Event::Level::Warning);
+        log(tr("%1 cancelled: the channel is at 0 V in open loop").arg(what),
+            Event::Level::Warning);
     else
         log(tr("%1 failed: %2").arg(what, e->failureReason()), Event::Level::Error);
     for (const auto& w : e->warnings())

@@ -647,7 +647,8 @@ std::optional<qint64> SessionStore::addModel(const ModelRecord& m) {
 }
 
 template <typename Row>
-std::vector<Row> SessionStore::selectByRun(const char* what, const QString& select, std::optional<qint64> runId,
+std::vector<Row> SessionStore::selectByRun(const char* what, const QString& select,
+                                           std::optional<qint64> runId,
                                            const std::function<Row(const QSqlQuery&)>& row) {
     std::vector<Row> out;
     lastError_.clear();
@@ -664,7 +665,8 @@ std::vector<Row> SessionStore::selectByRun(const char* what, const QString& sele
         fail(QStringLiteral("cannot read the %1").arg(QLatin1String(what)), q.lastError().text());
         return out;
     }
-    while (q.next()) out.push_back(row(q));
+    while (q.next())
+        out.push_back(row(q));
     return out;
 }
 
@@ -754,9 +756,10 @@ std::optional<qint64> SessionStore::logEvent(const EventRecord& e) {
 }
 
 std::vector<EventRecord> SessionStore::events(std::optional<qint64> runId) {
-    return selectByRun<EventRecord>(
-        "events", QLatin1String(sql::kSelectEvents) + QStringLiteral(" WHERE (? OR run_id = ?) ORDER BY at, id"), runId,
-        [](const QSqlQuery& q) { return sql::eventFrom(q); });
+    return selectByRun<EventRecord>("events",
+                                    QLatin1String(sql::kSelectEvents) +
+                                        QStringLiteral(" WHERE (? OR run_id = ?) ORDER BY at, id"),
+                                    runId, [](const QSqlQuery& q) { return sql::eventFrom(q); });
 }
 
 }  // namespace piezo::store

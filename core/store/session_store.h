@@ -119,7 +119,8 @@ private:
     bool fail(const QString& what, const QString& why);
     // Rows of one table, all of them or those of one run, read by `row`.
     template <typename Row>
-    std::vector<Row> selectByRun(const char* what, const QString& select, std::optional<qint64> runId,
+    std::vector<Row> selectByRun(const char* what, const QString& select,
+                                 std::optional<qint64> runId,
                                  const std::function<Row(const QSqlQuery&)>& row);
     bool requireWritable(const char* what);
     bool prepareSchema();  // version check, migration, recovery on the new connection

@@ -50,7 +50,7 @@ void BM_DrawFrame3x1kHz10min(benchmark::State& state) {
         traces.push_back(std::make_unique<piezo::data::MinMaxTrace>());
         fill(*traces.back(), c, n);
         items.push_back(std::make_unique<piezo::ui::TraceItem>(QStringLiteral("t"), *traces.back(),
-                                                                QPen(Qt::blue, 1.0)));
+                                                               QPen(Qt::blue, 1.0)));
     }
     QImage canvas(1200, 500, QImage::Format_ARGB32_Premultiplied);
     const QRectF rect(0, 0, canvas.width(), canvas.height());

@@ -29,10 +29,11 @@ TEST(DeviceAddress, ParsesTheThreeKinds) {
 }
 
 TEST(DeviceAddress, MalformedAddressesSayWhatIsWrong) {
-    for (const char* bad : {"", "usb:1", "tcp://", "tcp://host:99999", "sim?speed=fast", "sim?warp=9",
-                            "serial:", "serial:/dev/ttyS0?baud=-1", "sim?speed"}) {
+    for (const char* bad : {"", "usb:1", "tcp://", "tcp://host:99999", "sim?speed=fast",
+                            "sim?warp=9", "serial:", "serial:/dev/ttyS0?baud=-1", "sim?speed"}) {
         QString error;
         EXPECT_FALSE(DeviceAddress::parse(QString::fromLatin1(bad), &error)) << bad;
-        EXPECT_TRUE(error.contains(QStringLiteral("address"))) << bad << ": " << error.toStdString();
+        EXPECT_TRUE(error.contains(QStringLiteral("address")))
+            << bad << ": " << error.toStdString();
     }
 }

@@ -14,7 +14,8 @@ struct Device {
     explicit Device(FirmwareConfig c = {}) : fw(c), session(fw.openSession()) {}
     std::string ask(const std::string& line) {
         std::string r = fw.execute(session, line);
-        if (!r.empty() && r.back() == '\n') r.pop_back();
+        if (!r.empty() && r.back() == '\n')
+            r.pop_back();
         return r;
     }
     Firmware fw;
@@ -52,8 +53,8 @@ TEST(Firmware, OutOfRangeRequestsAreRefusedAndChangeNothing) {
     Device d;
     d.ask("SOUR1:VOLT 20");
     const std::string before = d.ask("SOUR1:DAC?");
-    for (const char* bad : {"SOUR1:VOLT 150.01", "SOUR1:VOLT -0.5", "SOUR1:DAC 65536", "SOUR1:DAC -1",
-                            "SOUR1:DAC 12.5"}) {
+    for (const char* bad : {"SOUR1:VOLT 150.01", "SOUR1:VOLT -0.5", "SOUR1:DAC 65536",
+                            "SOUR1:DAC -1", "SOUR1:DAC 12.5"}) {
         d.ask(bad);
         EXPECT_EQ(d.ask("SOUR1:DAC?"), before) << bad;
         EXPECT_EQ(d.ask("SYST:ERR?").substr(0, 5), "-222,") << bad;
@@ -75,10 +76,12 @@ TEST(Firmware, ErrorsNameTheProblem) {
 
 TEST(Firmware, ErrorQueueOverflowIsReportedNotSilent) {
     Device d;
-    for (int i = 0; i < 100; ++i) d.ask("NOPE");
+    for (int i = 0; i < 100; ++i)
+        d.ask("NOPE");
     EXPECT_EQ(d.ask("SYST:ERR:COUN?"), "32");
     std::string last;
-    for (int i = 0; i < 32; ++i) last = d.ask("SYST:ERR?");
+    for (int i = 0; i < 32; ++i)
+        last = d.ask("SYST:ERR?");
     EXPECT_EQ(last.substr(0, 5), "-350,");
 }
 
@@ -120,7 +123,8 @@ TEST(Firmware, PaperProfileSweepFollowsEquationTwoWithATwelvePercentLoop) {
     EXPECT_NEAR(slope, 1.3, 0.013) << "eq. (2) slope within 1%";
     // Hysteresis: at each code the descending branch lies above the ascending one.
     double widest = 0;
-    for (int i = 1; i < points - 1; ++i) widest = std::max(widest, y[2 * points - 2 - i] - y[i]);
+    for (int i = 1; i < points - 1; ++i)
+        widest = std::max(widest, y[2 * points - 2 - i] - y[i]);
     const double range = y[points - 1] - y[0];
     EXPECT_GT(widest / range, 0.10);
     EXPECT_LT(widest / range, 0.15);
@@ -156,7 +160,8 @@ TEST(Firmware, PaperProfileStepFirstDipsThroughTheRightHalfPlaneZero) {
     d.ask("SOUR1:DAC 40000");
     d.fw.tick(5000);  // 5 s
     const double y5 = std::stod(d.ask("MEAS1:COUN?"));
-    EXPECT_LT(y5, y0 - 100.0) << "eq. (1) has a zero at +0.0238 rad/s: the step starts the wrong way";
+    EXPECT_LT(y5, y0 - 100.0)
+        << "eq. (1) has a zero at +0.0238 rad/s: the step starts the wrong way";
 }
 
 TEST(Firmware, BadConfigurationIsRefusedWithAReason) {

@@ -9,7 +9,8 @@ using piezo::data::SampleBuffer;
 
 TEST(SampleBuffer, ConsumersReadOnlyWhatIsNew) {
     SampleBuffer b(100);
-    for (int i = 0; i < 10; ++i) b.append({double(i), 0, 0});
+    for (int i = 0; i < 10; ++i)
+        b.append({double(i), 0, 0});
     std::vector<Sample> out;
     std::uint64_t next = b.copySince(0, out);
     EXPECT_EQ(out.size(), 10u);
@@ -23,7 +24,8 @@ TEST(SampleBuffer, ConsumersReadOnlyWhatIsNew) {
 
 TEST(SampleBuffer, OverwrittenSamplesAreCountedNotSilentlyLost) {
     SampleBuffer b(8);
-    for (int i = 0; i < 20; ++i) b.append({double(i), 0, 0});
+    for (int i = 0; i < 20; ++i)
+        b.append({double(i), 0, 0});
     std::vector<Sample> out;
     std::uint64_t lost = 0;
     b.copySince(0, out, &lost);
@@ -37,7 +39,8 @@ TEST(SampleBuffer, ConcurrentProducerAndConsumerSeeEverySampleInOrder) {
     SampleBuffer b(1 << 16);
     constexpr int n = 50000;
     std::thread producer([&] {
-        for (int i = 0; i < n; ++i) b.append({double(i), 0, 0});
+        for (int i = 0; i < n; ++i)
+            b.append({double(i), 0, 0});
     });
     std::vector<Sample> seen;
     std::uint64_t next = 0, lost = 0, totalLost = 0;
@@ -48,5 +51,6 @@ TEST(SampleBuffer, ConcurrentProducerAndConsumerSeeEverySampleInOrder) {
     producer.join();
     EXPECT_EQ(totalLost, 0u);
     ASSERT_EQ(seen.size(), std::size_t(n));
-    for (int i = 0; i < n; ++i) ASSERT_EQ(seen[i].t, i);
+    for (int i = 0; i < n; ++i)
+        ASSERT_EQ(seen[i].t, i);
 }

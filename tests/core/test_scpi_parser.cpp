@@ -40,7 +40,8 @@ TEST(ScpiParser, QuotedParametersMayHoldSeparators) {
 }
 
 TEST(ScpiParser, GarbageIsASyntaxErrorNotACrash) {
-    for (const char* bad : {"\x01\x02\xff", ":", "SOUR1::VOLT 1", "1SOUR", "SOUR1:VOLT 1,", "\"open"}) {
+    for (const char* bad :
+         {"\x01\x02\xff", ":", "SOUR1::VOLT 1", "1SOUR", "SOUR1:VOLT 1,", "\"open"}) {
         auto units = parseScpiLine(bad);
         ASSERT_FALSE(units.empty()) << bad;
         EXPECT_TRUE(units[0].error.has_value()) << bad;
@@ -76,7 +77,8 @@ TEST(ResponseAssembler, ReadsLinesAndDefiniteBlocksContainingNewlines) {
     ResponseAssembler r;
     std::vector<ResponseAssembler::Response> out;
     // Byte by byte, as a slow serial line would deliver it.
-    for (char c : stream) r.feed(std::string_view(&c, 1), out);
+    for (char c : stream)
+        r.feed(std::string_view(&c, 1), out);
     ASSERT_EQ(out.size(), 3u);
     EXPECT_EQ(out[0].data, "1.25");
     EXPECT_TRUE(out[1].block);

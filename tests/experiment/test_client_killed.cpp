@@ -25,16 +25,21 @@ TEST(ClientKilled, SweepLosesAtMostHalfASecondAndTheDeviceRampsToZero) {
     // 300 levels of 50 ms: a 15 s sweep, killed after about 3 s.
     QProcess ctl;
     ctl.start(piezo::test::piezoctlPath(),
-              {QStringLiteral("run"), QStringLiteral("sweep"), QStringLiteral("--device"), sim.address(),
-               QStringLiteral("--channel"), QStringLiteral("1"), QStringLiteral("--from"), QStringLiteral("0"),
-               QStringLiteral("--to"), QStringLiteral("150"), QStringLiteral("--increment"), QStringLiteral("0.5"),
-               QStringLiteral("--dwell"), QStringLiteral("0.05"), QStringLiteral("--direction"), QStringLiteral("up"),
-               QStringLiteral("--db"), db});
+              {QStringLiteral("run"), QStringLiteral("sweep"), QStringLiteral("--device"),
+               sim.address(), QStringLiteral("--channel"), QStringLiteral("1"),
+               QStringLiteral("--from"), QStringLiteral("0"), QStringLiteral("--to"),
+               QStringLiteral("150"), QStringLiteral("--increment"), QStringLiteral("0.5"),
+               QStringLiteral("--dwell"), QStringLiteral("0.05"), QStringLiteral("--direction"),
+               QStringLiteral("up"), QStringLiteral("--db"), db});
     ASSERT_TRUE(ctl.waitForStarted(5000));
     auto observer = piezo::test::connectClient(sim.address());
     // Wait until the sweep is under way on the device, then give it 3 s.
-    ASSERT_TRUE(waitUntil([&] { return askDevice(*observer, QStringLiteral("SEQ1:STAT?")).text == QStringLiteral("RUNNING"); },
-                          10000))
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            return askDevice(*observer, QStringLiteral("SEQ1:STAT?")).text ==
+                   QStringLiteral("RUNNING");
+        },
+        10000))
         << ctl.readAllStandardError().toStdString();
     waitUntil([] { return false; }, 3000);
     const double killedAt = askDevice(*observer, QStringLiteral("SYST:TIME?")).text.toDouble();
@@ -42,7 +47,9 @@ TEST(ClientKilled, SweepLosesAtMostHalfASecondAndTheDeviceRampsToZero) {
     ASSERT_TRUE(ctl.waitForFinished(5000));
 
     // The device noticed its controlling connection die and ramps to 0 V (1000 V/s).
-    EXPECT_TRUE(waitUntil([&] { return askDevice(*observer, QStringLiteral("MEAS1:VOLT?")).text.toDouble() == 0.0; }, 1000));
+    EXPECT_TRUE(waitUntil(
+        [&] { return askDevice(*observer, QStringLiteral("MEAS1:VOLT?")).text.toDouble() == 0.0; },
+        1000));
     EXPECT_NE(askDevice(*observer, QStringLiteral("SEQ1:STAT?")).text, QStringLiteral("RUNNING"));
 
     piezo::store::SessionStore store;
@@ -54,8 +61,11 @@ TEST(ClientKilled, SweepLosesAtMostHalfASecondAndTheDeviceRampsToZero) {
     ASSERT_GT(samples.size(), 100u) << "the sweep's samples before the kill must be there";
     const double lastStored = samples.back().t;
     const double lostS = killedAt - lastStored;
-    std::printf("[ figure ] client killed at device t = %.3f s; last stored sample t = %.3f s: %.0f ms lost, %zu kept\n",
-                killedAt, lastStored, 1000 * lostS, samples.size());
+    std::printf(
+        "[ figure ] client killed at device t = %.3f s; last stored sample t = %.3f s: %.0f ms "
+        "lost, %zu kept\n",
+        killedAt, lastStored, 1000 * lostS, samples.size());
     EXPECT_LE(lostS, 0.5);
-    for (std::size_t i = 1; i < samples.size(); ++i) ASSERT_GT(samples[i].t, samples[i - 1].t) << "in order, no duplicates";
+    for (std::size_t i = 1; i < samples.size(); ++i)
+        ASSERT_GT(samples[i].t, samples[i - 1].t) << "in order, no duplicates";
 }

@@ -3,8 +3,8 @@
 // piezosim over TCP and the piezoctl binary. High speeds keep every test bounded.
 #include "experiment/procedures.h"
 #include "experiment_support.h"
-#include "support/device_helpers.h"
 #include "store/session_store.h"
+#include "support/device_helpers.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
@@ -125,7 +125,11 @@ TEST(ClosedLoop, TriangleFollowsThePredictionOnALinearPlant) {
         // the previous run - 10 s of *device* time, however loaded the machine is.
         const double t0 = test::askDevice(*client, QStringLiteral("SYST:TIME?")).text.toDouble();
         ASSERT_TRUE(test::waitUntil(
-            [&] { return test::askDevice(*client, QStringLiteral("SYST:TIME?")).text.toDouble() - t0 >= 10.0; },
+            [&] {
+                return test::askDevice(*client, QStringLiteral("SYST:TIME?")).text.toDouble() -
+                           t0 >=
+                       10.0;
+            },
             10000));
         ClosedLoopExperiment run(*client, 1, p);
         ASSERT_TRUE(runToEnd(run, 20000)) << shape << ": " << run.failureReason().toStdString();

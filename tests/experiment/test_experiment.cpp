@@ -235,7 +235,8 @@ TEST(PiezoctlRun, BadParametersExitTwoWithAClearMessage) {
     QTemporaryDir dir;
     const QString db = dir.filePath("x.db");
     const std::vector<std::pair<QStringList, QString>> cases{
-        {{"sweep", "--device", "sim", "--increment", "0"}, "increment must be at least one DAC code"},
+        {{"sweep", "--device", "sim", "--increment", "0"},
+         "increment must be at least one DAC code"},
         {{"sweep", "--device", "sim", "--to", "200"}, "to must be 0..150 V"},
         {{"sweep", "--device", "sim", "--dwell", "-1"}, "dwell must be more than 0"},
         {{"init", "--device", "sim", "--channel", "13"}, "channel must be 1..12"},

@@ -41,12 +41,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             continue;
         }
         const std::string r = fw.execute(session, line.text);
-        if (!r.empty() && (r.back() != '\n')) std::abort();
+        if (!r.empty() && (r.back() != '\n'))
+            std::abort();
         fw.tick(3);
         for (int ch = 0; ch < fw.channelCount(); ++ch) {
             const auto st = fw.channelStatus(ch);
-            if (st.dacCode < 0 || st.dacCode > piezo::firmware::kDacMax) std::abort();
-            if (st.targetCode < 0 || st.targetCode > piezo::firmware::kDacMax) std::abort();
+            if (st.dacCode < 0 || st.dacCode > piezo::firmware::kDacMax)
+                std::abort();
+            if (st.targetCode < 0 || st.targetCode > piezo::firmware::kDacMax)
+                std::abort();
         }
     }
     fw.execute(session, "SYST:LOCK OFF");

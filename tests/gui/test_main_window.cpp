@@ -1,16 +1,16 @@
 // The main window on the offscreen platform, against the embedded controller.
 #include "i18n.h"
-#include "plots/live_view.h"
 #include "main_window.h"
+#include "plots/live_view.h"
 #include "support/wait.h"
 
 #include <QTemporaryDir>
 
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
-#include <QTranslator>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QTranslator>
 
 #include <gtest/gtest.h>
 
@@ -30,7 +30,8 @@ TEST(MainWindow, VoltageSetThroughTheWidgetMovesThePlottedDisplacement) {
     piezo::ui::MainWindow w(QStringLiteral("sim?speed=50&seed=3"), tempSession());
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
+    ASSERT_TRUE(
+        waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
     auto* live = w.liveView();
     const int ch = w.session().channel();
     ASSERT_TRUE(waitUntil([&] { return live->pointCount(ch) >= 5; }, 5000)) << "no live samples";
@@ -42,7 +43,8 @@ TEST(MainWindow, VoltageSetThroughTheWidgetMovesThePlottedDisplacement) {
     // The plot must show the new voltage and, 50x faster than real time, a displacement
     // that has left its starting point by far more than the 3 nm sensor noise.
     EXPECT_TRUE(waitUntil([&] { return std::abs(live->latestVolts(ch) - 25.0) < 0.01; }, 3000));
-    EXPECT_TRUE(waitUntil([&] { return std::abs(live->latestPositionNm(ch) - before) > 300.0; }, 5000))
+    EXPECT_TRUE(
+        waitUntil([&] { return std::abs(live->latestPositionNm(ch) - before) > 300.0; }, 5000))
         << "displacement stayed at " << live->latestPositionNm(ch) << " nm";
 }
 
@@ -50,7 +52,8 @@ TEST(MainWindow, StopButtonRampsTheOutputToZero) {
     piezo::ui::MainWindow w(QStringLiteral("sim?speed=20"), tempSession());
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
+    ASSERT_TRUE(
+        waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
     w.voltageSpin()->setValue(80.0);
     w.applyButton()->click();
     auto* live = w.liveView();
@@ -76,14 +79,17 @@ TEST(MainWindow, RefusedConnectionLeavesTheWindowUsable) {
     piezo::ui::MainWindow w(QStringLiteral("tcp://127.0.0.1:1"), tempSession());
     w.show();
     w.connectToDevice();
-    EXPECT_TRUE(waitUntil([&] { return w.client().state() == DeviceClient::State::Disconnected; }, 4000));
+    EXPECT_TRUE(
+        waitUntil([&] { return w.client().state() == DeviceClient::State::Disconnected; }, 4000));
     w.addressEdit()->setText(QStringLiteral("sim?speed=50"));
     w.connectToDevice();
-    EXPECT_TRUE(waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
+    EXPECT_TRUE(
+        waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
 }
 
 TEST(MainWindow, GermanTranslationIsShippedAndUsed) {
-    ASSERT_TRUE(piezo::ui::installTranslation(*QCoreApplication::instance(), QLocale(QLocale::German)));
+    ASSERT_TRUE(
+        piezo::ui::installTranslation(*QCoreApplication::instance(), QLocale(QLocale::German)));
     piezo::ui::MainWindow w(QStringLiteral("sim"), tempSession());
     EXPECT_EQ(w.applyButton()->text(), QStringLiteral("Anwenden"));
     EXPECT_EQ(w.emergencyStopButton()->text(), QStringLiteral("STOPP  (alle auf 0 V)"));

@@ -15,13 +15,13 @@
 
 #include <QFile>
 #include <QJsonArray>
-#include <QTableWidget>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -52,13 +52,15 @@ void type(ExperimentPage* page, const QString& key, const QString& text) {
 piezo::experiment::Experiment* runPage(MainWindow& w, const QString& kind, int timeoutMs) {
     auto* page = w.experimentPage(kind);
     w.showPage(kind);
-    EXPECT_TRUE(page->startButton()->isEnabled()) << kind.toStdString() << ": " << page->validationMessage().toStdString();
+    EXPECT_TRUE(page->startButton()->isEnabled())
+        << kind.toStdString() << ": " << page->validationMessage().toStdString();
     QTest::mouseClick(page->startButton(), Qt::LeftButton);
     auto* e = page->experiment();
     EXPECT_NE(e, nullptr);
     if (!e)
         return nullptr;
-    EXPECT_TRUE(waitUntil([&] { return e->status() != Status::Running; }, timeoutMs)) << kind.toStdString();
+    EXPECT_TRUE(waitUntil([&] { return e->status() != Status::Running; }, timeoutMs))
+        << kind.toStdString();
     waitUntil([] { return false; }, 100);  // the page's own end handling
     return e;
 }
@@ -82,7 +84,8 @@ TEST(Workspace, EveryProcedureRunsFromItsFormAndTheResultPanelShowsCoresFigures)
     auto* e = runPage(w, "init", 20000);
     ASSERT_EQ(e->status(), Status::Completed) << e->failureReason().toStdString();
     auto* summary = w.experimentPage("init")->resultView()->summary();
-    EXPECT_TRUE(summary->text().contains(fixed(e->result(), "zero_nm", 2))) << summary->text().toStdString();
+    EXPECT_TRUE(summary->text().contains(fixed(e->result(), "zero_nm", 2)))
+        << summary->text().toStdString();
     EXPECT_EQ(e->result()["samples"].toInt(), 100);
 
     // A coarse sweep: the paper's form, increment and dwell typed coarser.
@@ -95,14 +98,16 @@ TEST(Workspace, EveryProcedureRunsFromItsFormAndTheResultPanelShowsCoresFigures)
     const double slope = sr["fit"].toObject()["coefficients"].toArray()[0].toDouble();
     EXPECT_NEAR(slope, 1.3, 0.1) << "eq. (2)'s slope";
     EXPECT_TRUE(sweep->resultView()->summary()->text().contains(QString::number(slope, 'g', 6)));
-    EXPECT_TRUE(sweep->resultView()->summary()->text().contains(fixed(sr, "hysteresis_percent", 2)));
+    EXPECT_TRUE(
+        sweep->resultView()->summary()->text().contains(fixed(sr, "hysteresis_percent", 2)));
     EXPECT_EQ(sr["levels"].toInt(), 11);
 
     auto* step = w.experimentPage("step");
     type(step, "to", "60");
     e = runPage(w, "step", 60000);
     ASSERT_EQ(e->status(), Status::Completed) << e->failureReason().toStdString();
-    EXPECT_TRUE(step->resultView()->summary()->text().contains(fixed(e->result(), "static_gain", 4)));
+    EXPECT_TRUE(
+        step->resultView()->summary()->text().contains(fixed(e->result(), "static_gain", 4)));
     EXPECT_TRUE(e->result()["settled"].toBool());
     const qint64 stepRun = e->runId();
 
@@ -111,14 +116,16 @@ TEST(Workspace, EveryProcedureRunsFromItsFormAndTheResultPanelShowsCoresFigures)
     w.showPage("verify");
     e = runPage(w, "verify", 60000);
     ASSERT_EQ(e->status(), Status::Completed) << e->failureReason().toStdString();
-    EXPECT_TRUE(verify->resultView()->summary()->text().contains(fixed(e->result(), "max_error_percent_of_range", 3)));
+    EXPECT_TRUE(verify->resultView()->summary()->text().contains(
+        fixed(e->result(), "max_error_percent_of_range", 3)));
     EXPECT_EQ(verify->resultView()->table()->rowCount(), 2);
 
     auto* loop = w.experimentPage("closed-loop");
     type(loop, "duration", "700");
     e = runPage(w, "closed-loop", 60000);
     ASSERT_EQ(e->status(), Status::Completed) << e->failureReason().toStdString();
-    EXPECT_TRUE(loop->resultView()->summary()->text().contains(fixed(e->result(), "prediction_rms_nm", 2)));
+    EXPECT_TRUE(
+        loop->resultView()->summary()->text().contains(fixed(e->result(), "prediction_rms_nm", 2)));
     const qint64 loopRun = e->runId();
 
     // The session table lists the five runs, newest first.
@@ -180,11 +187,13 @@ TEST(Workspace, RefusedEntriesDisableStartAndSendNothing) {
     w.connectToDevice();
     ASSERT_TRUE(connected(w));
     int moves = 0;
-    QObject::connect(&w.client(), &piezo::device::DeviceClient::sent, &w, [&](const QString& c, bool isWrite) {
-        // The window's own traffic (status queries, heartbeat) goes on; nothing may move.
-        if (isWrite || c.startsWith("SEQ") || c.startsWith("SOUR"))
-            ++moves;
-    });
+    QObject::connect(&w.client(), &piezo::device::DeviceClient::sent, &w,
+                     [&](const QString& c, bool isWrite) {
+                         // The window's own traffic (status queries, heartbeat) goes on; nothing
+                         // may move.
+                         if (isWrite || c.startsWith("SEQ") || c.startsWith("SOUR"))
+                             ++moves;
+                     });
     auto* sweep = w.experimentPage("sweep");
     w.showPage("sweep");
     const std::vector<std::tuple<QString, QString, QString>> cases{
@@ -199,7 +208,8 @@ TEST(Workspace, RefusedEntriesDisableStartAndSendNothing) {
         type(sweep, key, text);
         EXPECT_FALSE(sweep->startButton()->isEnabled()) << key.toStdString();
         EXPECT_TRUE(sweep->messageLabel()->isVisible());
-        EXPECT_TRUE(sweep->messageLabel()->text().contains(needle)) << sweep->messageLabel()->text().toStdString();
+        EXPECT_TRUE(sweep->messageLabel()->text().contains(needle))
+            << sweep->messageLabel()->text().toStdString();
         QTest::mouseClick(sweep->startButton(), Qt::LeftButton);
         QTest::keyClick(sweep, Qt::Key_R, Qt::ControlModifier);
     }
@@ -221,7 +231,8 @@ TEST(Workspace, CancelDuringASweepLeavesTheChannelAtZeroVoltsAndKeepsThePartialR
     QTest::mouseClick(sweep->startButton(), Qt::LeftButton);
     auto* e = sweep->experiment();
     ASSERT_NE(e, nullptr);
-    ASSERT_TRUE(waitUntil([&] { return sweep->progressBar()->value() > 150; }, 20000)) << "no progress";
+    ASSERT_TRUE(waitUntil([&] { return sweep->progressBar()->value() > 150; }, 20000))
+        << "no progress";
     EXPECT_TRUE(sweep->cancelButton()->isEnabled());
     QTest::mouseClick(sweep->cancelButton(), Qt::LeftButton);
     ASSERT_TRUE(waitUntil([&] { return e->status() == Status::Cancelled; }, 3000));
@@ -235,10 +246,11 @@ TEST(Workspace, CancelDuringASweepLeavesTheChannelAtZeroVoltsAndKeepsThePartialR
                 return true;
             if (!asked) {
                 asked = true;
-                w.session().controller().outputVoltage(1, [&](std::optional<double> v, const QString&) {
-                    volts = v;
-                    asked = false;
-                });
+                w.session().controller().outputVoltage(
+                    1, [&](std::optional<double> v, const QString&) {
+                        volts = v;
+                        asked = false;
+                    });
             }
             return false;
         },
@@ -248,7 +260,8 @@ TEST(Workspace, CancelDuringASweepLeavesTheChannelAtZeroVoltsAndKeepsThePartialR
     const auto info = w.session().store()->run(run);
     ASSERT_TRUE(info);
     EXPECT_EQ(info->status, piezo::store::RunStatus::Cancelled);
-    EXPECT_GT(w.session().store()->sampleCount(run), 20) << "the levels measured before the cancel are kept";
+    EXPECT_GT(w.session().store()->sampleCount(run), 20)
+        << "the levels measured before the cancel are kept";
     EXPECT_TRUE(sweep->againButton()->isEnabled());
 }
 
@@ -267,11 +280,14 @@ TEST(Workspace, LinkLostDuringAStepTestFailsTheRunKeepsItsDataAndRunAgainComplet
     QTest::mouseClick(step->startButton(), Qt::LeftButton);
     auto* e = step->experiment();
     ASSERT_NE(e, nullptr);
-    ASSERT_TRUE(waitUntil([&] { return step->progressBar()->value() > 0 || e->status() != Status::Running; }, 10000));
+    ASSERT_TRUE(waitUntil(
+        [&] { return step->progressBar()->value() > 0 || e->status() != Status::Running; }, 10000));
     waitUntil([] { return false; }, 500);  // some records
     sim->kill();
     ASSERT_TRUE(waitUntil([&] { return e->status() == Status::Failed; }, 3000));
-    EXPECT_TRUE(waitUntil([&] { return w.session().state() == piezo::device::DeviceClient::State::Reconnecting; }, 2000));
+    EXPECT_TRUE(waitUntil(
+        [&] { return w.session().state() == piezo::device::DeviceClient::State::Reconnecting; },
+        2000));
     const auto info = w.session().store()->run(e->runId());
     ASSERT_TRUE(info);
     EXPECT_EQ(info->status, piezo::store::RunStatus::Failed);
@@ -283,7 +299,8 @@ TEST(Workspace, LinkLostDuringAStepTestFailsTheRunKeepsItsDataAndRunAgainComplet
     sim = std::make_unique<piezo::test::PiezosimProcess>(QStringList{"--speed", "100"}, port);
     ASSERT_TRUE(sim->ok()) << sim->errorOutput().toStdString();
     ASSERT_TRUE(connected(w));
-    EXPECT_TRUE(waitUntil([&] { return w.eventLog()->toPlainText().contains("the controller restarted"); }, 5000))
+    EXPECT_TRUE(waitUntil(
+        [&] { return w.eventLog()->toPlainText().contains("the controller restarted"); }, 5000))
         << "a restart must start a new trace, said in the log";
     ASSERT_TRUE(waitUntil([&] { return step->againButton()->isEnabled(); }, 3000));
     QTest::mouseClick(step->againButton(), Qt::LeftButton);

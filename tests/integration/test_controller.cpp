@@ -45,14 +45,21 @@ TEST(Controller, TypedCallsReachTheDeviceAndComeBackTyped) {
     EXPECT_TRUE(wait([&](auto done) { dev.setLock(true, done); }).ok);
     EXPECT_TRUE(wait([&](auto done) { dev.setVoltage(2, 42.5, done); }).ok);
     EXPECT_NEAR(*value<double>([&](auto done) { dev.requestedVoltage(2, done); }), 42.5, 0.0012);
-    const auto cal = value<piezo::device::Calibration>([&](auto done) { dev.calibration(2, done); });
+    const auto cal =
+        value<piezo::device::Calibration>([&](auto done) { dev.calibration(2, done); });
     ASSERT_TRUE(cal);
     EXPECT_NEAR(cal->offsetCounts, -2634.6, 1e-6);
     EXPECT_NEAR(cal->nmPerCount, 0.25, 1e-9);
     EXPECT_DOUBLE_EQ(*value<double>([&](auto done) { dev.servoRate(done); }), 1000.0);
-    EXPECT_TRUE(wait([&](auto done) { dev.startStaircase(3, 0, 10, 1, 0.01, Controller::Direction::UpDown, done); }).ok);
-    EXPECT_TRUE(waitUntil([&] { return value<double>([&](auto done) { dev.sequenceProgress(3, done); }).value_or(0) >= 1.0; },
-                          3000));
+    EXPECT_TRUE(wait([&](auto done) {
+                    dev.startStaircase(3, 0, 10, 1, 0.01, Controller::Direction::UpDown, done);
+                }).ok);
+    EXPECT_TRUE(waitUntil(
+        [&] {
+            return value<double>([&](auto done) { dev.sequenceProgress(3, done); }).value_or(0) >=
+                   1.0;
+        },
+        3000));
     piezo::control::PidGains g;
     g.kp = 0.25;
     g.ki = 0.005;
@@ -60,7 +67,9 @@ TEST(Controller, TypedCallsReachTheDeviceAndComeBackTyped) {
     EXPECT_TRUE(wait([&](auto done) { dev.setPidGains(1, g, done); }).ok);
     EXPECT_TRUE(wait([&](auto done) { dev.setServo(1, true, done); }).ok);
     EXPECT_TRUE(wait([&](auto done) { dev.emergencyStop(done); }).ok);
-    EXPECT_TRUE(waitUntil([&] { return value<double>([&](auto done) { dev.outputVoltage(2, done); }) == 0.0; }, 2000));
+    EXPECT_TRUE(waitUntil(
+        [&] { return value<double>([&](auto done) { dev.outputVoltage(2, done); }) == 0.0; },
+        2000));
 }
 
 TEST(Controller, OutOfRangeValuesAreRefusedOnTheHostAndNothingIsSent) {
@@ -79,6 +88,7 @@ TEST(Controller, OutOfRangeValuesAreRefusedOnTheHostAndNothingIsSent) {
     bad.kp = -1;
     EXPECT_FALSE(wait([&](auto done) { dev.setPidGains(1, bad, done); }).ok);
     // The device saw none of it: its error queue is empty and the output unchanged.
-    EXPECT_EQ(piezo::test::askDevice(*client, QStringLiteral("SYST:ERR?")).text, QStringLiteral("0,\"No error\""));
+    EXPECT_EQ(piezo::test::askDevice(*client, QStringLiteral("SYST:ERR?")).text,
+              QStringLiteral("0,\"No error\""));
     EXPECT_NEAR(*value<double>([&](auto done) { dev.requestedVoltage(1, done); }), 20.0, 0.0012);
 }

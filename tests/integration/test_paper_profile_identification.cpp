@@ -26,8 +26,8 @@ piezo::ident::IdentData paperStepTest(double seconds) {
     fw.tick(2000 * 1000);  // settle at u0 (eq. (1) settles in ~322 s, creep in ~100 s)
     fw.execute(s, "REC:DEC 10;:REC:STAT ON");
     char step[96];
-    std::snprintf(step, sizeof step, "SEQ1:STEP %.9f,%.9f,5,1000", piezo::firmware::codeToVolts(15322),
-                  piezo::firmware::codeToVolts(44927));
+    std::snprintf(step, sizeof step, "SEQ1:STEP %.9f,%.9f,5,1000",
+                  piezo::firmware::codeToVolts(15322), piezo::firmware::codeToVolts(44927));
     fw.execute(s, step);  // DAC 15322 -> 44927 after 5 s
     const std::uint64_t ticks = static_cast<std::uint64_t>(seconds * 1000);
     std::vector<double> u, y;
@@ -73,8 +73,9 @@ TEST(PaperProfileIdentification, TableRanksTwoPolesOneZeroAboveTwoPolesAboveOneP
         return 0.0;
     };
     const double f1p0z = fitOf(1, 0), f2p0z = fitOf(2, 0), f2p1z = fitOf(2, 1);
-    std::printf("[ figure ] paper profile step 15322 -> 44927: fit 1p0z %.2f%%, 2p0z %.2f%%, 2p1z %.2f%%\n", f1p0z,
-                f2p0z, f2p1z);
+    std::printf(
+        "[ figure ] paper profile step 15322 -> 44927: fit 1p0z %.2f%%, 2p0z %.2f%%, 2p1z %.2f%%\n",
+        f1p0z, f2p0z, f2p1z);
     // Eq. (1)'s structure explains the step better than any second-order model without a
     // zero (the right-half-plane zero's dip), which beats the first-order model.
     EXPECT_GT(f2p1z, f2p0z);

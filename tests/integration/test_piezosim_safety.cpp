@@ -22,16 +22,21 @@ using piezo::test::waitUntil;
 
 namespace {
 
-std::unique_ptr<DeviceClient> connectTo(const QString& address) { return piezo::test::connectClient(address); }
+std::unique_ptr<DeviceClient> connectTo(const QString& address) {
+    return piezo::test::connectClient(address);
+}
 
-Reply ask(DeviceClient& c, const QString& cmd, bool write = false) { return piezo::test::askDevice(c, cmd, write); }
+Reply ask(DeviceClient& c, const QString& cmd, bool write = false) {
+    return piezo::test::askDevice(c, cmd, write);
+}
 
 // A controlling host in another process: socat relays our writes to piezosim, and is
 // killed with SIGKILL as a crashed host would die.
 class SocatHost {
 public:
     explicit SocatHost(quint16 port) {
-        p_.start(QStringLiteral("socat"), {QStringLiteral("-"), QStringLiteral("TCP:127.0.0.1:%1").arg(port)});
+        p_.start(QStringLiteral("socat"),
+                 {QStringLiteral("-"), QStringLiteral("TCP:127.0.0.1:%1").arg(port)});
         started_ = p_.waitForStarted(3000);
     }
     ~SocatHost() { kill(); }
@@ -59,8 +64,8 @@ private:
 }  // namespace
 
 TEST(PiezosimSafety, KilledControllingHostLeavesTheOutputAtZeroWithinWatchdogPlusRamp) {
-    PiezosimProcess sim({QStringLiteral("--watchdog"), QStringLiteral("1"), QStringLiteral("--slew"),
-                         QStringLiteral("1000")});
+    PiezosimProcess sim({QStringLiteral("--watchdog"), QStringLiteral("1"),
+                         QStringLiteral("--slew"), QStringLiteral("1000")});
     ASSERT_TRUE(sim.ok()) << sim.errorOutput().toStdString();
     SocatHost host(sim.port());
     ASSERT_TRUE(host.started()) << "socat is needed (scripts/bootstrap installs it)";
@@ -68,8 +73,11 @@ TEST(PiezosimSafety, KilledControllingHostLeavesTheOutputAtZeroWithinWatchdogPlu
     ASSERT_TRUE(host.readAll().startsWith("1")) << "the host did not get control";
 
     auto observer = connectTo(sim.address());
-    ASSERT_TRUE(waitUntil([&] { return ask(*observer, QStringLiteral("MEAS1:VOLT?")).text.toDouble() > 99.0; }, 2000));
-    EXPECT_FALSE(ask(*observer, QStringLiteral("SOUR1:VOLT 5"), true).ok) << "an observer must not move the stack";
+    ASSERT_TRUE(waitUntil(
+        [&] { return ask(*observer, QStringLiteral("MEAS1:VOLT?")).text.toDouble() > 99.0; },
+        2000));
+    EXPECT_FALSE(ask(*observer, QStringLiteral("SOUR1:VOLT 5"), true).ok)
+        << "an observer must not move the stack";
 
     host.kill();
     QElapsedTimer t;
@@ -81,9 +89,12 @@ TEST(PiezosimSafety, KilledControllingHostLeavesTheOutputAtZeroWithinWatchdogPlu
                    ask(*observer, QStringLiteral("MEAS2:VOLT?")).text.toDouble() == 0.0;
         },
         1400);
-    EXPECT_TRUE(atZero) << "outputs still at " << ask(*observer, QStringLiteral("MEAS1:VOLT?")).text.toStdString();
-    std::printf("[ figure ] killed host -> 0 V on both channels after %lld ms\n", static_cast<long long>(t.elapsed()));
-    EXPECT_TRUE(ask(*observer, QStringLiteral("SYST:ERR?")).text.startsWith(QStringLiteral("201,")));
+    EXPECT_TRUE(atZero) << "outputs still at "
+                        << ask(*observer, QStringLiteral("MEAS1:VOLT?")).text.toStdString();
+    std::printf("[ figure ] killed host -> 0 V on both channels after %lld ms\n",
+                static_cast<long long>(t.elapsed()));
+    EXPECT_TRUE(
+        ask(*observer, QStringLiteral("SYST:ERR?")).text.startsWith(QStringLiteral("201,")));
 }
 
 TEST(PiezosimSafety, SilentControllingHostIsCaughtByTheWatchdog) {
@@ -96,8 +107,14 @@ TEST(PiezosimSafety, SilentControllingHostIsCaughtByTheWatchdog) {
     auto observer = connectTo(sim.address());
     // The host stays connected but says nothing; the observer's polling does not feed
     // the watchdog.
-    EXPECT_TRUE(waitUntil([&] { return ask(*observer, QStringLiteral("SYST:WDOG:STAT?")).text == QStringLiteral("TRIPPED"); }, 1500));
-    EXPECT_TRUE(waitUntil([&] { return ask(*observer, QStringLiteral("MEAS3:VOLT?")).text.toDouble() == 0.0; }, 500));
+    EXPECT_TRUE(waitUntil(
+        [&] {
+            return ask(*observer, QStringLiteral("SYST:WDOG:STAT?")).text ==
+                   QStringLiteral("TRIPPED");
+        },
+        1500));
+    EXPECT_TRUE(waitUntil(
+        [&] { return ask(*observer, QStringLiteral("MEAS3:VOLT?")).text.toDouble() == 0.0; }, 500));
 }
 
 TEST(PiezosimSafety, ClientWithoutTheTokenGetsNothingButIdn) {
@@ -116,7 +133,11 @@ TEST(PiezosimRecorder, ThreeChannelsAtOneKilohertzForSixtyDeviceSecondsLoseNothi
     PiezosimProcess sim({QStringLiteral("--speed"), QStringLiteral("20")});
     ASSERT_TRUE(sim.ok());
     auto c = connectTo(sim.address());
-    ASSERT_TRUE(ask(*c, QStringLiteral("REC:DEC 1;:REC:STAT ON;:SEQ1:SINE 75,50,2,100;:SEQ2:TRI 75,40,3,100"), true).ok);
+    ASSERT_TRUE(
+        ask(*c,
+            QStringLiteral("REC:DEC 1;:REC:STAT ON;:SEQ1:SINE 75,50,2,100;:SEQ2:TRI 75,40,3,100"),
+            true)
+            .ok);
     std::uint64_t next[3] = {0, 0, 0}, total[3] = {0, 0, 0}, lost[3] = {0, 0, 0};
     bool first[3] = {true, true, true};
     bool contiguous = true;
@@ -132,8 +153,10 @@ TEST(PiezosimRecorder, ThreeChannelsAtOneKilohertzForSixtyDeviceSecondsLoseNothi
             std::memcpy(&firstSeq, r.block.constData(), 8);
             std::memcpy(&count, r.block.constData() + 8, 4);
             std::memcpy(&lostNow, r.block.constData() + 12, 4);
-            ASSERT_EQ(static_cast<std::size_t>(r.block.size()), 16 + count * piezo::firmware::kRecordBytes);
-            if (!first[ch] && firstSeq != next[ch]) contiguous = false;
+            ASSERT_EQ(static_cast<std::size_t>(r.block.size()),
+                      16 + count * piezo::firmware::kRecordBytes);
+            if (!first[ch] && firstSeq != next[ch])
+                contiguous = false;
             first[ch] = false;
             next[ch] = firstSeq + count;
             total[ch] += count;
@@ -143,7 +166,8 @@ TEST(PiezosimRecorder, ThreeChannelsAtOneKilohertzForSixtyDeviceSecondsLoseNothi
                 std::uint64_t a, b;
                 std::memcpy(&a, r.block.constData() + 16 + (i - 1) * 24, 8);
                 std::memcpy(&b, r.block.constData() + 16 + i * 24, 8);
-                if (b != a + 1) contiguous = false;
+                if (b != a + 1)
+                    contiguous = false;
             }
         }
         deviceTime = ask(*c, QStringLiteral("SYST:TIME?")).text.toDouble();
@@ -156,7 +180,8 @@ TEST(PiezosimRecorder, ThreeChannelsAtOneKilohertzForSixtyDeviceSecondsLoseNothi
     }
     EXPECT_TRUE(contiguous);
     std::printf("[ figure ] recorder: %llu/%llu/%llu records over %.1f device s, 0 lost\n",
-                static_cast<unsigned long long>(total[0]), static_cast<unsigned long long>(total[1]),
+                static_cast<unsigned long long>(total[0]),
+                static_cast<unsigned long long>(total[1]),
                 static_cast<unsigned long long>(total[2]), deviceTime);
 }
 
@@ -182,5 +207,6 @@ TEST(PiezosimPty, CoreSerialClientTalksThroughThePseudoTerminal) {
     std::uint32_t count = 0;
     std::memcpy(&count, block.block.constData() + 8, 4);
     EXPECT_GT(count, 0u);
-    EXPECT_EQ(static_cast<std::size_t>(block.block.size()), 16 + count * piezo::firmware::kRecordBytes);
+    EXPECT_EQ(static_cast<std::size_t>(block.block.size()),
+              16 + count * piezo::firmware::kRecordBytes);
 }

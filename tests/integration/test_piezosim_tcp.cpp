@@ -17,9 +17,13 @@ using piezo::test::waitUntil;
 
 namespace {
 
-std::unique_ptr<DeviceClient> connectTo(const QString& address) { return piezo::test::connectClient(address); }
+std::unique_ptr<DeviceClient> connectTo(const QString& address) {
+    return piezo::test::connectClient(address);
+}
 
-Reply ask(DeviceClient& c, const QString& cmd, bool write = false) { return piezo::test::askDevice(c, cmd, write); }
+Reply ask(DeviceClient& c, const QString& cmd, bool write = false) {
+    return piezo::test::askDevice(c, cmd, write);
+}
 
 }  // namespace
 
@@ -37,7 +41,8 @@ TEST(PiezosimTcp, IdentifiesAndMovesWhenTheVoltageChanges) {
     // the sensor noise (3 nm RMS).
     QThread::msleep(1000);
     const double after = ask(*client, QStringLiteral("MEAS1:POS?")).text.toDouble();
-    EXPECT_GT(std::abs(after - before), 200.0) << "before " << before << " nm, after " << after << " nm";
+    EXPECT_GT(std::abs(after - before), 200.0)
+        << "before " << before << " nm, after " << after << " nm";
 }
 
 TEST(PiezosimTcp, RefusedWriteComesBackAsThatWritesError) {
@@ -55,12 +60,16 @@ TEST(PiezosimTcp, ManyClientsAtOnceEachGetTheirOwnAnswers) {
     PiezosimProcess sim;
     ASSERT_TRUE(sim.ok());
     std::vector<std::unique_ptr<DeviceClient>> clients;
-    for (int i = 0; i < 4; ++i) clients.push_back(connectTo(sim.address()));
     for (int i = 0; i < 4; ++i)
-        EXPECT_TRUE(ask(*clients[i], QStringLiteral("SOUR%1:VOLT %2").arg(i + 1).arg(10 * (i + 1)), true).ok);
+        clients.push_back(connectTo(sim.address()));
     for (int i = 0; i < 4; ++i)
-        EXPECT_NEAR(ask(*clients[(i + 1) % 4], QStringLiteral("SOUR%1:VOLT?").arg(i + 1)).text.toDouble(),
-                    10.0 * (i + 1), 0.0012);
+        EXPECT_TRUE(
+            ask(*clients[i], QStringLiteral("SOUR%1:VOLT %2").arg(i + 1).arg(10 * (i + 1)), true)
+                .ok);
+    for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(
+            ask(*clients[(i + 1) % 4], QStringLiteral("SOUR%1:VOLT?").arg(i + 1)).text.toDouble(),
+            10.0 * (i + 1), 0.0012);
 }
 
 TEST(PiezosimTcp, KilledControllerIsReportedWithinOneSecondAndReconnectedWhenItReturns) {
@@ -69,12 +78,14 @@ TEST(PiezosimTcp, KilledControllerIsReportedWithinOneSecondAndReconnectedWhenItR
     const quint16 port = sim->port();
     auto client = connectTo(sim->address());
     QString lastMessage;
-    QObject::connect(client.get(), &DeviceClient::message, [&](const QString& m) { lastMessage = m; });
+    QObject::connect(client.get(), &DeviceClient::message,
+                     [&](const QString& m) { lastMessage = m; });
     QElapsedTimer t;
     sim->kill();
     t.start();
     EXPECT_TRUE(waitUntil([&] { return client->state() != DeviceClient::State::Connected; }, 1000));
-    std::printf("[ figure ] killed piezosim noticed after %lld ms\n", static_cast<long long>(t.elapsed()));
+    std::printf("[ figure ] killed piezosim noticed after %lld ms\n",
+                static_cast<long long>(t.elapsed()));
     EXPECT_EQ(client->state(), DeviceClient::State::Reconnecting);
     EXPECT_TRUE(lastMessage.contains(QStringLiteral("lost"))) << lastMessage.toStdString();
     EXPECT_FALSE(ask(*client, QStringLiteral("*IDN?")).ok);
@@ -95,7 +106,8 @@ TEST(PiezosimTcp, FrozenControllerWithTheSocketStillOpenIsNoticedByTheHeartbeat)
     QElapsedTimer t;
     ::kill(static_cast<pid_t>(sim.pid()), SIGSTOP);
     t.start();
-    const bool noticed = waitUntil([&] { return client->state() == DeviceClient::State::Disconnected; }, 1500);
+    const bool noticed =
+        waitUntil([&] { return client->state() == DeviceClient::State::Disconnected; }, 1500);
     const qint64 ms = t.elapsed();
     ::kill(static_cast<pid_t>(sim.pid()), SIGCONT);
     EXPECT_TRUE(noticed);
@@ -107,19 +119,22 @@ TEST(PiezosimTcp, PiezoctlScpiPrintsTheAnswer) {
     PiezosimProcess sim;
     ASSERT_TRUE(sim.ok());
     QProcess ctl;
-    ctl.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
-              {QStringLiteral("scpi"), QStringLiteral("--device"), sim.address(), QStringLiteral("*IDN?"),
-               QStringLiteral("SOUR1:VOLT 12.5"), QStringLiteral("SOUR1:VOLT?")});
+    ctl.start(
+        QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
+        {QStringLiteral("scpi"), QStringLiteral("--device"), sim.address(), QStringLiteral("*IDN?"),
+         QStringLiteral("SOUR1:VOLT 12.5"), QStringLiteral("SOUR1:VOLT?")});
     ASSERT_TRUE(ctl.waitForFinished(10000));
     EXPECT_EQ(ctl.exitCode(), 0) << ctl.readAllStandardError().toStdString();
-    const QStringList lines = QString::fromLatin1(ctl.readAllStandardOutput()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    const QStringList lines = QString::fromLatin1(ctl.readAllStandardOutput())
+                                  .split(QLatin1Char('\n'), Qt::SkipEmptyParts);
     ASSERT_EQ(lines.size(), 2);
     EXPECT_TRUE(lines[0].startsWith(QStringLiteral("PiezoDesk,piezosim")));
     EXPECT_NEAR(lines[1].toDouble(), 12.5, 0.0012);
 
     QProcess bad;
     bad.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
-              {QStringLiteral("scpi"), QStringLiteral("--device"), sim.address(), QStringLiteral("SOUR1:VOLT 500")});
+              {QStringLiteral("scpi"), QStringLiteral("--device"), sim.address(),
+               QStringLiteral("SOUR1:VOLT 500")});
     ASSERT_TRUE(bad.waitForFinished(10000));
     EXPECT_EQ(bad.exitCode(), 1);
     EXPECT_TRUE(bad.readAllStandardError().contains("-222"));

@@ -9,14 +9,17 @@
 
 namespace piezo::test {
 
-inline std::unique_ptr<device::DeviceClient> connectClient(const QString& address, int timeoutMs = 5000) {
+inline std::unique_ptr<device::DeviceClient> connectClient(const QString& address,
+                                                           int timeoutMs = 5000) {
     QString error;
     auto a = link::DeviceAddress::parse(address, &error);
     EXPECT_TRUE(a) << error.toStdString();
     auto c = std::make_unique<device::DeviceClient>();
-    if (!a) return c;
+    if (!a)
+        return c;
     c->connectTo(*a);
-    EXPECT_TRUE(waitUntil([&] { return c->state() == device::DeviceClient::State::Connected; }, timeoutMs))
+    EXPECT_TRUE(
+        waitUntil([&] { return c->state() == device::DeviceClient::State::Connected; }, timeoutMs))
         << "could not connect to " << address.toStdString();
     return c;
 }
@@ -29,8 +32,10 @@ inline device::Reply askDevice(device::DeviceClient& c, const QString& cmd, bool
         out = r;
         done = true;
     };
-    if (write) c.write(cmd, cb);
-    else c.query(cmd, cb);
+    if (write)
+        c.write(cmd, cb);
+    else
+        c.query(cmd, cb);
     EXPECT_TRUE(waitUntil([&] { return done; }, 3000)) << cmd.toStdString();
     return out;
 }

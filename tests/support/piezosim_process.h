@@ -11,15 +11,18 @@ public:
     /// port 0: any free port (read back from piezosim's first line).
     explicit PiezosimProcess(const QStringList& extraArgs = {}, quint16 port = 0) {
         process_.setProgram(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezosim/piezosim"));
-        process_.setArguments(QStringList{QStringLiteral("--port"), QString::number(port), QStringLiteral("--quiet")} +
+        process_.setArguments(QStringList{QStringLiteral("--port"), QString::number(port),
+                                          QStringLiteral("--quiet")} +
                               extraArgs);
         process_.setProcessChannelMode(QProcess::SeparateChannels);
         process_.start();
-        if (!process_.waitForStarted(5000)) return;
+        if (!process_.waitForStarted(5000))
+            return;
         // The first stdout line is "piezosim listening on tcp://127.0.0.1:PORT ...".
         while (process_.waitForReadyRead(5000)) {
             banner_ += QString::fromLatin1(process_.readAllStandardOutput());
-            const auto m = QRegularExpression(QStringLiteral("tcp://127\\.0\\.0\\.1:(\\d+)")).match(banner_);
+            const auto m =
+                QRegularExpression(QStringLiteral("tcp://127\\.0\\.0\\.1:(\\d+)")).match(banner_);
             if (m.hasMatch()) {
                 port_ = static_cast<quint16>(m.captured(1).toUInt());
                 break;

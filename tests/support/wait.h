@@ -12,7 +12,8 @@ inline bool waitUntil(const std::function<bool()>& condition, int timeoutMs) {
     QElapsedTimer t;
     t.start();
     while (!condition()) {
-        if (t.elapsed() > timeoutMs) return false;
+        if (t.elapsed() > timeoutMs)
+            return false;
         QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
         QThread::msleep(1);
     }

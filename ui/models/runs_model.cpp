@@ -19,7 +19,8 @@ void RunsModel::reload(store::SessionStore* store) {
 }
 
 const store::RunInfo* RunsModel::run(int row) const {
-    return row >= 0 && row < static_cast<int>(runs_.size()) ? &runs_[static_cast<std::size_t>(row)] : nullptr;
+    return row >= 0 && row < static_cast<int>(runs_.size()) ? &runs_[static_cast<std::size_t>(row)]
+                                                            : nullptr;
 }
 
 int RunsModel::rowOf(qint64 runId) const {
@@ -41,17 +42,25 @@ QString RunsModel::keyResult(const store::RunInfo& run) {
     const QJsonObject& r = run.result;
     if (r.isEmpty())
         return {};
-    auto num = [&](const char* key, int prec) { return QString::number(r[QLatin1String(key)].toDouble(), 'f', prec); };
+    auto num = [&](const char* key, int prec) {
+        return QString::number(r[QLatin1String(key)].toDouble(), 'f', prec);
+    };
     if (r[QLatin1String("partial")].toBool())
         return tr("partial: %1 samples").arg(r[QLatin1String("samples")].toInt());
     if (run.type == QLatin1String("init"))
         return tr("zero %1 nm, std %2 nm").arg(num("zero_nm", 2), num("std_nm", 2));
     if (run.type == QLatin1String("sweep"))
         return tr("slope %1, hysteresis %2%")
-            .arg(r[QLatin1String("fit")].toObject()[QLatin1String("coefficients")].toArray().first().toDouble(), 0, 'g', 6)
+            .arg(r[QLatin1String("fit")]
+                     .toObject()[QLatin1String("coefficients")]
+                     .toArray()
+                     .first()
+                     .toDouble(),
+                 0, 'g', 6)
             .arg(num("hysteresis_percent", 2));
     if (run.type == QLatin1String("step"))
-        return tr("gain %1 counts/code, settling %2 s").arg(num("static_gain", 4), num("settling_time_s", 1));
+        return tr("gain %1 counts/code, settling %2 s")
+            .arg(num("static_gain", 4), num("settling_time_s", 1));
     if (run.type == QLatin1String("verify"))
         return tr("worst error %1% of range").arg(num("max_error_percent_of_range", 3));
     if (run.type == QLatin1String("closed-loop")) {
@@ -59,19 +68,24 @@ QString RunsModel::keyResult(const store::RunInfo& run) {
         if (m.contains(QLatin1String("settling_time_s")))
             return tr("settling %1 s (predicted %2 s)")
                 .arg(m[QLatin1String("settling_time_s")].toDouble(), 0, 'f', 1)
-                .arg(r[QLatin1String("predicted")].toObject()[QLatin1String("settling_time_s")].toDouble(), 0, 'f', 1);
-        return tr("tracking RMS %1%").arg(m[QLatin1String("tracking_rms_percent")].toDouble(), 0, 'f', 2);
+                .arg(r[QLatin1String("predicted")]
+                         .toObject()[QLatin1String("settling_time_s")]
+                         .toDouble(),
+                     0, 'f', 1);
+        return tr("tracking RMS %1%")
+            .arg(m[QLatin1String("tracking_rms_percent")].toDouble(), 0, 'f', 2);
     }
     if (run.type == QLatin1String("identify")) {
         const QJsonObject table = r[QLatin1String("table")].toObject();
         const int rec = table[QLatin1String("recommended")].toInt(-1);
         const QJsonObject m = table[QLatin1String("models")].toArray().at(rec).toObject();
-        return rec < 0 ? tr("no stable model")
-                       : tr("recommends %1p%2z%3, fit %4%")
-                             .arg(m[QLatin1String("poles")].toInt())
-                             .arg(m[QLatin1String("zeros")].toInt())
-                             .arg(m[QLatin1String("delay")].toBool() ? QStringLiteral("+d") : QString())
-                             .arg(m[QLatin1String("fit_percent")].toDouble(), 0, 'f', 2);
+        return rec < 0
+                   ? tr("no stable model")
+                   : tr("recommends %1p%2z%3, fit %4%")
+                         .arg(m[QLatin1String("poles")].toInt())
+                         .arg(m[QLatin1String("zeros")].toInt())
+                         .arg(m[QLatin1String("delay")].toBool() ? QStringLiteral("+d") : QString())
+                         .arg(m[QLatin1String("fit_percent")].toDouble(), 0, 'f', 2);
     }
     return {};
 }

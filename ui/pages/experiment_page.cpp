@@ -27,7 +27,10 @@ QString etaText(double seconds) {
     if (seconds < 0)
         return {};
     const int s = static_cast<int>(seconds + 0.5);
-    return s >= 3600 ? QStringLiteral("%1:%2:%3").arg(s / 3600).arg(s / 60 % 60, 2, 10, QLatin1Char('0')).arg(s % 60, 2, 10, QLatin1Char('0'))
+    return s >= 3600 ? QStringLiteral("%1:%2:%3")
+                           .arg(s / 3600)
+                           .arg(s / 60 % 60, 2, 10, QLatin1Char('0'))
+                           .arg(s % 60, 2, 10, QLatin1Char('0'))
                      : QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
 }
 }  // namespace
@@ -75,7 +78,8 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     start_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     cancel_ = new QPushButton(tr("Cancel"));
     cancel_->setObjectName(QStringLiteral("cancelButton"));
-    cancel_->setToolTip(tr("Stop the run; the channel goes to 0 V in open loop and the data so far is kept"));
+    cancel_->setToolTip(
+        tr("Stop the run; the channel goes to 0 V in open loop and the data so far is kept"));
     again_ = new QPushButton(tr("Run again"));
     again_->setObjectName(QStringLiteral("againButton"));
     again_->setToolTip(tr("Run once more with the parameters of the last run"));
@@ -182,10 +186,12 @@ void ExperimentPage::updateInverseNote() {
     if (values.contains(QStringLiteral("slope")) || values.contains(QStringLiteral("intercept")))
         note = tr("Inverse: the line of slope and intercept given here.");
     else if (values.value(QStringLiteral("sweep-run")).toInt() > 0)
-        note = tr("Inverse: the fit of sweep run %1.").arg(values.value(QStringLiteral("sweep-run")).toInt());
+        note = tr("Inverse: the fit of sweep run %1.")
+                   .arg(values.value(QStringLiteral("sweep-run")).toInt());
     else if (auto* store = session_.store(); store) {
         const auto s = experiment::lastSweepInverse(*store, session_.channel());
-        note = s ? tr("Inverse: the fit of %1, the session's last sweep of this channel.").arg(s->source)
+        note = s ? tr("Inverse: the fit of %1, the session's last sweep of this channel.")
+                       .arg(s->source)
                  : tr("Inverse: eq. (2) (no completed sweep of this channel in the session).");
     }
     note_->setText(note);
@@ -197,11 +203,13 @@ void ExperimentPage::updateButtons() {
     start_->setEnabled(invalid_.isEmpty() && session_.connected() && !running && !channelBusy);
     start_->setToolTip(!session_.connected() ? tr("Not connected")
                        : channelBusy         ? tr("This channel is running an experiment")
-                       : !invalid_.isEmpty() ? invalid_
-                                             : tr("Run on channel %1 (Ctrl+R)").arg(session_.channel()));
+                       : !invalid_.isEmpty()
+                           ? invalid_
+                           : tr("Run on channel %1 (Ctrl+R)").arg(session_.channel()));
     cancel_->setEnabled(running);
     again_->setEnabled(!running && !lastValues_.isEmpty() && experiment_ &&
-                       experiment_->status() != experiment::Status::Completed && session_.connected());
+                       experiment_->status() != experiment::Status::Completed &&
+                       session_.connected());
     form_->setFieldsEnabled(!running);
 }
 
@@ -255,16 +263,22 @@ void ExperimentPage::onEnded() {
     using experiment::Status;
     if (e->status() == Status::Completed) {
         progress_->setValue(1000);
-        status_->setText(tr("Completed: run %1 on channel %2, stored in the session").arg(e->runId()).arg(e->channel()));
+        status_->setText(tr("Completed: run %1 on channel %2, stored in the session")
+                             .arg(e->runId())
+                             .arg(e->channel()));
         result_->show(kind_, e->result(), samples, e);
     } else {
         const bool cancelled = e->status() == Status::Cancelled;
-        status_->setText((cancelled ? tr("Cancelled: %1") : tr("<b>Failed:</b> %1")).arg(e->failureReason().toHtmlEscaped()) +
-                         tr(" — the channel is left at 0 V in open loop; what was measured is kept in run %1 "
-                            "(%2 samples). \"Run again\" repeats it with the same parameters.")
-                             .arg(e->runId())
-                             .arg(samples.size()));
-        result_->clear(cancelled ? tr("Cancelled.") : tr("The run failed: %1").arg(e->failureReason().toHtmlEscaped()));
+        status_->setText(
+            (cancelled ? tr("Cancelled: %1") : tr("<b>Failed:</b> %1"))
+                .arg(e->failureReason().toHtmlEscaped()) +
+            tr(" — the channel is left at 0 V in open loop; what was measured is kept in run %1 "
+               "(%2 samples). \"Run again\" repeats it with the same parameters.")
+                .arg(e->runId())
+                .arg(samples.size()));
+        result_->clear(cancelled
+                           ? tr("Cancelled.")
+                           : tr("The run failed: %1").arg(e->failureReason().toHtmlEscaped()));
     }
     updateButtons();
     Q_EMIT runEnded(e->runId());

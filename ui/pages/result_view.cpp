@@ -29,7 +29,8 @@ namespace {
 QString fmt(const QJsonValue& v, int prec = 3, const QString& unit = {}) {
     if (!v.isDouble())
         return QStringLiteral("—");
-    return QString::number(v.toDouble(), 'f', prec) + (unit.isEmpty() ? QString() : QStringLiteral(" ") + unit);
+    return QString::number(v.toDouble(), 'f', prec) +
+           (unit.isEmpty() ? QString() : QStringLiteral(" ") + unit);
 }
 
 // "1.30068 u − 2634.6": a polynomial, highest power first, in the variable `x`.
@@ -101,7 +102,8 @@ void fillTable(QTableWidget* t, const QStringList& header, const std::vector<QSt
     t->resizeColumnsToContents();
     t->setVisible(!rows.empty());
     // Every row visible without scrolling: the figures are the point of the table.
-    const int h = t->horizontalHeader()->height() + t->verticalHeader()->length() + 2 * t->frameWidth() + 2;
+    const int h =
+        t->horizontalHeader()->height() + t->verticalHeader()->length() + 2 * t->frameWidth() + 2;
     t->setMinimumHeight(std::min(h, 180));
 }
 
@@ -197,7 +199,8 @@ void ResultView::show(const QString& kind, const QJsonObject& result,
         for (const auto& v : warnings)
             w << v.toString().toHtmlEscaped();
         summary_->setText(summary_->text() + QStringLiteral("<br><span style='color:#b06000'>") +
-                          tr("Warnings: %1").arg(w.join(QStringLiteral("; "))) + QStringLiteral("</span>"));
+                          tr("Warnings: %1").arg(w.join(QStringLiteral("; "))) +
+                          QStringLiteral("</span>"));
     }
     for (QwtPlot* p : {main_, second_})
         if (p->isVisible())
@@ -331,29 +334,34 @@ void ResultView::showVerify(const QJsonObject& r) {
     QVector<QPointF> err, target, measured;
     for (const auto& v : r[QLatin1String("points")].toArray()) {
         const QJsonObject o = v.toObject();
-        rows.push_back({fmt(o[QLatin1String("target_counts")], 1), fmt(o[QLatin1String("input_code")], 0),
-                        fmt(o[QLatin1String("measured_counts")], 1), fmt(o[QLatin1String("error_counts")], 1),
-                        fmt(o[QLatin1String("error_percent_of_range")], 3)});
+        rows.push_back(
+            {fmt(o[QLatin1String("target_counts")], 1), fmt(o[QLatin1String("input_code")], 0),
+             fmt(o[QLatin1String("measured_counts")], 1), fmt(o[QLatin1String("error_counts")], 1),
+             fmt(o[QLatin1String("error_percent_of_range")], 3)});
         err << QPointF(o[QLatin1String("target_counts")].toDouble(),
                        o[QLatin1String("error_percent_of_range")].toDouble());
-        target << QPointF(o[QLatin1String("target_counts")].toDouble(), o[QLatin1String("target_counts")].toDouble());
+        target << QPointF(o[QLatin1String("target_counts")].toDouble(),
+                          o[QLatin1String("target_counts")].toDouble());
         measured << QPointF(o[QLatin1String("target_counts")].toDouble(),
                             o[QLatin1String("measured_counts")].toDouble());
     }
-    fillTable(table_, {tr("target [counts]"), tr("input [code]"), tr("measured [counts]"),
-                       tr("error [counts]"), tr("error [% of range]")},
+    fillTable(table_,
+              {tr("target [counts]"), tr("input [code]"), tr("measured [counts]"),
+               tr("error [counts]"), tr("error [% of range]")},
               rows);
     resetPlot(main_, tr("target [counts]"), tr("output [counts]"), tr("counts"), tr("counts"));
     setCurvePoints(addCurve(main_, tr("target"), colors::reference, 1.0), target);
     setCurvePoints(dots(main_, tr("measured"), colors::measured), measured);
     resetPlot(second_, tr("target [counts]"), tr("error [% of range]"), tr("counts"), tr("%"));
     auto* e = addCurve(second_, tr("error"), colors::descending, 3.0, QwtPlotCurve::Sticks);
-    e->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(colors::descending), QPen(colors::descending), QSize(7, 7)));
+    e->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(colors::descending),
+                               QPen(colors::descending), QSize(7, 7)));
     setCurvePoints(e, err);
     hline(second_, 0.0, colors::reference);
 }
 
-void ResultView::showClosedLoop(const QJsonObject& r, const std::vector<store::SampleRecord>& samples,
+void ResultView::showClosedLoop(const QJsonObject& r,
+                                const std::vector<store::SampleRecord>& samples,
                                 const experiment::Experiment* e) {
     const QJsonObject m = r[QLatin1String("measured")].toObject();
     const QJsonObject p = r[QLatin1String("predicted")].toObject();
@@ -366,13 +374,20 @@ void ResultView::showClosedLoop(const QJsonObject& r, const std::vector<store::S
                           .arg(fmt(g[QLatin1String("n")], 2))
                           .arg(fmt(r[QLatin1String("prediction_rms_nm")], 2))
                           .arg(fmt(r[QLatin1String("prediction_max_nm")], 2))
-                          .arg(r[QLatin1String("model")].toObject()[QLatin1String("source")].toString().toHtmlEscaped()));
+                          .arg(r[QLatin1String("model")]
+                                   .toObject()[QLatin1String("source")]
+                                   .toString()
+                                   .toHtmlEscaped()));
     const std::vector<std::pair<const char*, const char*>> keys{
-        {"rise_time_s", "rise time [s]"},       {"overshoot_percent", "overshoot [%]"},
-        {"undershoot_percent", "undershoot [%]"}, {"settling_time_s", "settling 2% [s]"},
-        {"steady_state_error_nm", "steady-state error [nm]"}, {"iae", "IAE"},
+        {"rise_time_s", "rise time [s]"},
+        {"overshoot_percent", "overshoot [%]"},
+        {"undershoot_percent", "undershoot [%]"},
+        {"settling_time_s", "settling 2% [s]"},
+        {"steady_state_error_nm", "steady-state error [nm]"},
+        {"iae", "IAE"},
         {"tracking_rms_percent", "tracking RMS [% of span]"},
-        {"tracking_max_percent", "tracking max [% of span]"}, {"max_volts", "max output [V]"}};
+        {"tracking_max_percent", "tracking max [% of span]"},
+        {"max_volts", "max output [V]"}};
     std::vector<QStringList> rows;
     for (const auto& [key, label] : keys) {
         const QLatin1String k(key);
@@ -381,17 +396,20 @@ void ResultView::showClosedLoop(const QJsonObject& r, const std::vector<store::S
         rows.push_back({tr(label), fmt(m[k], 2), fmt(p[k], 2)});
     }
     fillTable(table_, {tr("figure"), tr("measured"), tr("predicted")}, rows);
-    if (auto* cl = dynamic_cast<const experiment::ClosedLoopExperiment*>(e); cl && cl->measured().t.size() > 0) {
-        resetPlot(main_, tr("time from the reference start [s]"), tr("position about rest [counts]"), tr("s"),
-                  tr("counts"));
+    if (auto* cl = dynamic_cast<const experiment::ClosedLoopExperiment*>(e);
+        cl && cl->measured().t.size() > 0) {
+        resetPlot(main_, tr("time from the reference start [s]"),
+                  tr("position about rest [counts]"), tr("s"), tr("counts"));
         auto series = [](const control::LoopResponse& resp, const Eigen::VectorXd& v) {
             QVector<QPointF> pts;
             for (Eigen::Index i = 0; i < std::min(resp.t.size(), v.size()); ++i)
                 pts << QPointF(resp.t(i), v(i));
             return pts;
         };
-        setCurvePoints(addCurve(main_, tr("reference"), colors::reference, 1.0), series(cl->measured(), cl->measured().r));
-        setCurvePoints(addCurve(main_, tr("measured"), colors::measured, 1.6), series(cl->measured(), cl->measured().y));
+        setCurvePoints(addCurve(main_, tr("reference"), colors::reference, 1.0),
+                       series(cl->measured(), cl->measured().r));
+        setCurvePoints(addCurve(main_, tr("measured"), colors::measured, 1.6),
+                       series(cl->measured(), cl->measured().y));
         auto* pred = addCurve(main_, tr("predicted"), colors::predicted, 1.4);
         pred->setPen(colors::predicted, 1.4, Qt::DashLine);
         setCurvePoints(pred, series(cl->predicted(), cl->predicted().y));
@@ -417,7 +435,8 @@ void ResultView::showClosedLoop(const QJsonObject& r, const std::vector<store::S
     setCurvePoints(addCurve(second_, tr("output"), colors::voltage, 1.2), u);
 }
 
-void ResultView::showIdentify(const QJsonObject& r, const std::vector<store::SampleRecord>& samples) {
+void ResultView::showIdentify(const QJsonObject& r,
+                              const std::vector<store::SampleRecord>& samples) {
     std::string why;
     const auto table = ident::tableFromJson(r[QLatin1String("table")].toObject(), &why);
     if (table) {
@@ -425,7 +444,8 @@ void ResultView::showIdentify(const QJsonObject& r, const std::vector<store::Sam
         summary_->setText(QStringLiteral("<pre style='font-size:small'>%1</pre>").arg(text));
         summaryScroll_->setMinimumHeight(220);  // the table is the result here
     } else {
-        summary_->setText(tr("The stored table cannot be read: %1").arg(QString::fromStdString(why)));
+        summary_->setText(
+            tr("The stored table cannot be read: %1").arg(QString::fromStdString(why)));
     }
     resetPlot(main_, tr("time from the start [s]"), tr("sensor [counts]"), tr("s"), tr("counts"));
     QVector<QPointF> y;

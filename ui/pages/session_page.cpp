@@ -51,7 +51,8 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     useForVerify_ = new QPushButton(tr("Use for Verify"));
     useForVerify_->setToolTip(tr("Invert this sweep's fit on the Verify page"));
     exportRun_ = new QPushButton(tr("Export run…"));
-    exportRun_->setToolTip(tr("The run's samples as CSV (with a .meta.json sidecar) and the run as JSON"));
+    exportRun_->setToolTip(
+        tr("The run's samples as CSV (with a .meta.json sidecar) and the run as JSON"));
     tools->addWidget(useForVerify_);
     tools->addWidget(exportRun_);
     layout->addLayout(tools);
@@ -106,10 +107,11 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
 void SessionPage::reload() {
     const qint64 keep = selectedRun();
     model_->reload(session_.store());
-    header_->setText(session_.store() ? tr("Session <b>%1</b> — %2 runs")
-                                            .arg(QFileInfo(session_.sessionPath()).fileName().toHtmlEscaped())
-                                            .arg(model_->rowCount())
-                                      : tr("No session open"));
+    header_->setText(session_.store()
+                         ? tr("Session <b>%1</b> — %2 runs")
+                               .arg(QFileInfo(session_.sessionPath()).fileName().toHtmlEscaped())
+                               .arg(model_->rowCount())
+                         : tr("No session open"));
     table_->resizeColumnsToContents();
     if (keep >= 0)
         selectRun(keep);
@@ -135,7 +137,8 @@ void SessionPage::selectRun(qint64 runId) {
 void SessionPage::showSelected() {
     const QModelIndex i = table_->currentIndex();
     const store::RunInfo* run = i.isValid() ? model_->run(filter_->mapToSource(i).row()) : nullptr;
-    useForVerify_->setEnabled(run && run->type == QLatin1String("sweep") && run->status == store::RunStatus::Completed);
+    useForVerify_->setEnabled(run && run->type == QLatin1String("sweep") &&
+                              run->status == store::RunStatus::Completed);
     exportRun_->setEnabled(run != nullptr);
     if (!run) {
         parameters_->clear();
@@ -145,18 +148,24 @@ void SessionPage::showSelected() {
     QString text = tr("run %1: %2, %3\nstarted %4\ndevice %5\nsoftware %6\n")
                        .arg(run->id)
                        .arg(run->type, store::runStatusName(run->status))
-                       .arg(run->startedAt.toLocalTime().toString(Qt::ISODate), run->deviceIdn, run->softwareVersion);
+                       .arg(run->startedAt.toLocalTime().toString(Qt::ISODate), run->deviceIdn,
+                            run->softwareVersion);
     if (!run->message.isEmpty())
         text += tr("message: %1\n").arg(run->message);
     if (run->status == store::RunStatus::Interrupted)
-        text += tr("INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.\n");
-    text += tr("\nparameters\n") + QString::fromUtf8(QJsonDocument(run->parameters).toJson(QJsonDocument::Indented));
+        text +=
+            tr("INTERRUPTED: the program or the machine stopped during this run; its data up to "
+               "then is kept.\n");
+    text += tr("\nparameters\n") +
+            QString::fromUtf8(QJsonDocument(run->parameters).toJson(QJsonDocument::Indented));
     parameters_->setPlainText(text);
     std::vector<store::SampleRecord> samples;
     if (auto* store = session_.store())
         samples = store->samples(run->id);
     if (run->result.isEmpty())
-        result_->clear(tr("No result stored (%1); %2 samples.").arg(store::runStatusName(run->status)).arg(samples.size()));
+        result_->clear(tr("No result stored (%1); %2 samples.")
+                           .arg(store::runStatusName(run->status))
+                           .arg(samples.size()));
     else
         result_->show(run->type, run->result, samples, nullptr);
 }
@@ -170,11 +179,13 @@ void SessionPage::exportRunWithDialog(qint64 id) {
         return;
     QStringList written;
     QString error;
-    Q_EMIT message(exportRun(id, path, &written, &error) ? tr("exported %1").arg(written.join(QStringLiteral(", ")))
-                                                         : error);
+    Q_EMIT message(exportRun(id, path, &written, &error)
+                       ? tr("exported %1").arg(written.join(QStringLiteral(", ")))
+                       : error);
 }
 
-bool SessionPage::exportRun(qint64 runId, const QString& csvPath, QStringList* written, QString* error) {
+bool SessionPage::exportRun(qint64 runId, const QString& csvPath, QStringList* written,
+                            QString* error) {
     auto* store = session_.store();
     if (!store) {
         if (error)
@@ -183,8 +194,8 @@ bool SessionPage::exportRun(qint64 runId, const QString& csvPath, QStringList* w
     }
     if (!store::exportRunCsv(*store, runId, csvPath, 0, written, error))
         return false;
-    const QString json = QFileInfo(csvPath).path() + QLatin1Char('/') + QFileInfo(csvPath).completeBaseName() +
-                         QStringLiteral(".json");
+    const QString json = QFileInfo(csvPath).path() + QLatin1Char('/') +
+                         QFileInfo(csvPath).completeBaseName() + QStringLiteral(".json");
     if (!store::exportRunJson(*store, runId, json, error))
         return false;
     if (written)

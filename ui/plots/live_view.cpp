@@ -41,9 +41,9 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
         tools->addWidget(new QLabel(tr("History")));
         historyCombo_ = new QComboBox;
         historyCombo_->setObjectName(QStringLiteral("liveHistory"));
-        for (auto [label, s] : {std::pair{"10 s", 10}, std::pair{"30 s", 30}, std::pair{"1 min", 60},
-                                std::pair{"2 min", 120}, std::pair{"5 min", 300},
-                                std::pair{"10 min", 600}})
+        for (auto [label, s] :
+             {std::pair{"10 s", 10}, std::pair{"30 s", 30}, std::pair{"1 min", 60},
+              std::pair{"2 min", 120}, std::pair{"5 min", 300}, std::pair{"10 min", 600}})
             historyCombo_->addItem(tr(label), s);
         historyCombo_->setCurrentIndex(3);
         tools->addWidget(historyCombo_);
@@ -66,8 +66,8 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
     }
     plot_ = new QwtPlot;
     // The dock's small view has no titles: its axes say all there is room for.
-    setupPlot(plot_, compact ? QString() : tr("device time [s]"), compact ? QString() : tr("displacement [nm]"),
-              tr("s"), tr("nm"));
+    setupPlot(plot_, compact ? QString() : tr("device time [s]"),
+              compact ? QString() : tr("displacement [nm]"), tr("s"), tr("nm"));
     plot_->enableAxis(QwtAxis::YRight, true);
     if (!compact)
         setAxisTitle(plot_, QwtAxis::YRight, tr("output [V]"));
@@ -152,12 +152,13 @@ LiveView::Traces& LiveView::traces(int channel) {
     auto& slot = traces_[channel];
     if (!slot) {
         slot = std::make_unique<Traces>();
-        const QColor c = channel == session_.channel() ? colors::measured : colors::series(channel + 1);
+        const QColor c =
+            channel == session_.channel() ? colors::measured : colors::series(channel + 1);
         slot->positionItem = new TraceItem(tr("%1 displacement").arg(session::channelName(channel)),
                                            slot->position, QPen(c, 1.0));
         slot->positionItem->attach(plot_);
-        slot->voltsItem = new TraceItem(tr("%1 output").arg(session::channelName(channel)), slot->volts,
-                                        QPen(colors::voltage, 1.0));
+        slot->voltsItem = new TraceItem(tr("%1 output").arg(session::channelName(channel)),
+                                        slot->volts, QPen(colors::voltage, 1.0));
         slot->voltsItem->setYAxis(QwtAxis::YRight);
         slot->voltsItem->attach(plot_);
     }
@@ -230,13 +231,15 @@ void LiveView::repaint() {
     paintMsMax_ = std::max(paintMsMax_, ms);
     const double now = session_.deviceSeconds();
     const auto it = traces_.find(session_.channel());
-    if (now >= 0 && it != traces_.end() && !it->second->position.empty() && latencyMs_.size() < 100000)
+    if (now >= 0 && it != traces_.end() && !it->second->position.empty() &&
+        latencyMs_.size() < 100000)
         latencyMs_.push_back(static_cast<float>(1000.0 * (now - it->second->position.lastTime())));
     if (readout_ && it != traces_.end() && !it->second->position.empty())
-        readout_->setText((showCounts_ ? tr("%1 counts   %2 V   t = %3 s") : tr("%1 nm   %2 V   t = %3 s"))
-                              .arg(it->second->position.point(it->second->position.size() - 1).y, 0, 'f', 1)
-                              .arg(it->second->volts.point(it->second->volts.size() - 1).y, 0, 'f', 3)
-                              .arg(it->second->position.lastTime(), 0, 'f', 2));
+        readout_->setText(
+            (showCounts_ ? tr("%1 counts   %2 V   t = %3 s") : tr("%1 nm   %2 V   t = %3 s"))
+                .arg(it->second->position.point(it->second->position.size() - 1).y, 0, 'f', 1)
+                .arg(it->second->volts.point(it->second->volts.size() - 1).y, 0, 'f', 3)
+                .arg(it->second->position.lastTime(), 0, 'f', 2));
 }
 
 void LiveView::followScales() {
@@ -282,7 +285,8 @@ LiveView::Figures LiveView::figures() const {
         for (float v : s)
             sum += v;
         f.latencyMeanMs = sum / static_cast<double>(s.size());
-        f.latencyP95Ms = s[std::min(s.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(s.size())))];
+        f.latencyP95Ms = s[std::min(
+            s.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(s.size())))];
     }
     for (const auto& [ch, t] : traces_)
         f.points += t->position.size() + t->volts.size();

@@ -33,7 +33,8 @@ class LiveView : public QWidget {
     Q_OBJECT
 public:
     /// `compact`: no tool row (the dock's small view).
-    explicit LiveView(session::AppSession& session, bool compact = false, QWidget* parent = nullptr);
+    explicit LiveView(session::AppSession& session, bool compact = false,
+                      QWidget* parent = nullptr);
     ~LiveView() override;
 
     void setHistorySeconds(double s);

@@ -25,7 +25,8 @@ public:
     ReadoutPicker(QWidget* canvas, QString xUnit, QString yUnit)
         : QwtPlotPicker(QwtAxis::XBottom, QwtAxis::YLeft, QwtPicker::CrossRubberBand,
                         QwtPicker::AlwaysOn, canvas),
-          xUnit_(std::move(xUnit)), yUnit_(std::move(yUnit)) {
+          xUnit_(std::move(xUnit)),
+          yUnit_(std::move(yUnit)) {
         setStateMachine(new QwtPickerTrackerMachine);
         setTrackerPen(QPen(QColor(0x33, 0x33, 0x33)));
     }
@@ -63,7 +64,8 @@ void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, cons
     plot->setCanvas(canvas);
     QFont small = plot->font();
     small.setPointSizeF(small.pointSizeF() * 0.9);
-    for (QwtAxisId axis : {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)}) {
+    for (QwtAxisId axis :
+         {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)}) {
         plot->setAxisFont(axis, small);
         plot->axisScaleDraw(axis)->setMinimumExtent(
             plot->fontMetrics().horizontalAdvance(QStringLiteral("-000000")));
@@ -103,7 +105,8 @@ QwtPlotZoomer* plotZoomer(QwtPlot* plot) {
 }
 
 void rescaleToData(QwtPlot* plot) {
-    for (QwtAxisId axis : {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)})
+    for (QwtAxisId axis :
+         {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)})
         plot->setAxisAutoScale(axis, true);
     plot->replot();
     if (auto* z = plotZoomer(plot))

@@ -19,8 +19,8 @@ class QwtPlotZoomer;
 namespace piezo::ui {
 
 /// A fresh plot with the house style and mouse tools; the picker text says `xUnit`/`yUnit`.
-void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle,
-               const QString& xUnit, const QString& yUnit);
+void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, const QString& xUnit,
+               const QString& yUnit);
 /// An axis title in the plots' small font (all titles of a plot look alike).
 void setAxisTitle(QwtPlot* plot, QwtAxisId axis, const QString& title);
 /// The zoomer installed by setupPlot (to reset it when new data arrive).
@@ -29,8 +29,8 @@ QwtPlotZoomer* plotZoomer(QwtPlot* plot);
 void rescaleToData(QwtPlot* plot);
 
 /// A curve attached to `plot`.
-QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const QColor& color,
-                       double width = 1.5, QwtPlotCurve::CurveStyle style = QwtPlotCurve::Lines);
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const QColor& color, double width = 1.5,
+                       QwtPlotCurve::CurveStyle style = QwtPlotCurve::Lines);
 void setCurvePoints(QwtPlotCurve* curve, const QVector<QPointF>& points);
 
 /// Writes the plot as PNG, SVG or PDF (by the file's suffix) at `widthMm` x `heightMm`

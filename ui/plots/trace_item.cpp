@@ -4,8 +4,8 @@
 #include <QPolygonF>
 
 #include <qwt_graphic.h>
-#include <qwt_text.h>
 #include <qwt_scale_map.h>
+#include <qwt_text.h>
 
 #include <algorithm>
 

@@ -29,7 +29,8 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     table_->verticalHeader()->setDefaultSectionSize(fm.height() + 6);
     for (int r = 0; r < session::AppSession::kChannels; ++r) {
         const int ch = r + 1;
-        auto* name = new QTableWidgetItem(QStringLiteral("%1  %2").arg(ch, 2).arg(session::channelName(ch)));
+        auto* name =
+            new QTableWidgetItem(QStringLiteral("%1  %2").arg(ch, 2).arg(session::channelName(ch)));
         name->setToolTip(tr("Channel %1: manipulator %2, axis %3")
                              .arg(ch)
                              .arg((ch - 1) / 3 + 1)
@@ -44,7 +45,8 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     layout->addWidget(table_);
     // Wide enough for every column without a scroll bar; tall enough for all 12 rows.
     table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    table_->setMinimumWidth(fm.horizontalAdvance(QStringLiteral(" 12  M4 Z  -00000.0  150.00  closed ○ ")) + 30);
+    table_->setMinimumWidth(
+        fm.horizontalAdvance(QStringLiteral(" 12  M4 Z  -00000.0  150.00  closed ○ ")) + 30);
     table_->setMinimumHeight(6 * (fm.height() + 6));
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) {
         if (row >= 0)
@@ -68,10 +70,14 @@ void ChannelOverview::refresh() {
     const bool known = session_.connected() && session_.statusKnown();
     for (int r = 0; r < session::AppSession::kChannels; ++r) {
         const auto& s = session_.status(r + 1);
-        table_->item(r, Position)->setText(known ? QString::number(s.positionNm, 'f', 1) : QStringLiteral("—"));
-        table_->item(r, Output)->setText(known ? QString::number(s.volts, 'f', 2) : QStringLiteral("—"));
-        table_->item(r, Mode)->setText(known ? (s.closedLoop ? tr("closed") : tr("open")) : QStringLiteral("—"));
-        table_->item(r, Mode)->setForeground(s.closedLoop && known ? QColor(0x1f, 0x5f, 0xbf) : palette().text().color());
+        table_->item(r, Position)
+            ->setText(known ? QString::number(s.positionNm, 'f', 1) : QStringLiteral("—"));
+        table_->item(r, Output)->setText(known ? QString::number(s.volts, 'f', 2)
+                                               : QStringLiteral("—"));
+        table_->item(r, Mode)->setText(known ? (s.closedLoop ? tr("closed") : tr("open"))
+                                             : QStringLiteral("—"));
+        table_->item(r, Mode)->setForeground(s.closedLoop && known ? QColor(0x1f, 0x5f, 0xbf)
+                                                                   : palette().text().color());
         auto* lamp = table_->item(r, Sequence);
         const bool running = known && (s.sequenceRunning || session_.runningExperiment(r + 1));
         lamp->setText(running ? QStringLiteral("●") : QStringLiteral("○"));

@@ -30,7 +30,10 @@ ParameterForm::ParameterForm(const experiment::ExperimentSpec& spec, QWidget* pa
     for (const ParameterSpec& p : spec.parameters) {
         QString tip = p.help;
         if (p.type == ParameterSpec::Type::Number || p.type == ParameterSpec::Type::Integer)
-            tip += tr("\nRange %1 .. %2 %3").arg(p.minimum, 0, 'g', 6).arg(p.maximum, 0, 'g', 6).arg(p.unit);
+            tip += tr("\nRange %1 .. %2 %3")
+                       .arg(p.minimum, 0, 'g', 6)
+                       .arg(p.maximum, 0, 'g', 6)
+                       .arg(p.unit);
         if (!p.optional())
             tip += tr("\nDefault %1 %2").arg(defaultText(p), p.unit);
         QWidget* field = nullptr;
@@ -57,8 +60,8 @@ ParameterForm::ParameterForm(const experiment::ExperimentSpec& spec, QWidget* pa
             browse->setToolTip(tr("Choose a file"));
             auto* edit = static_cast<QLineEdit*>(field);
             connect(browse, &QToolButton::clicked, this, [this, edit] {
-                const QString f = QFileDialog::getOpenFileName(this, tr("Model file"), {},
-                                                               tr("JSON (*.json)"));
+                const QString f =
+                    QFileDialog::getOpenFileName(this, tr("Model file"), {}, tr("JSON (*.json)"));
                 if (!f.isEmpty())
                     edit->setText(f);
             });
@@ -79,7 +82,8 @@ experiment::ParameterValues ParameterForm::values() const {
     for (const auto& [key, w] : fields_) {
         if (auto* combo = qobject_cast<QComboBox*>(w))
             v.insert(key, combo->currentText());
-        else if (auto* edit = qobject_cast<QLineEdit*>(w); edit && !edit->text().trimmed().isEmpty())
+        else if (auto* edit = qobject_cast<QLineEdit*>(w);
+                 edit && !edit->text().trimmed().isEmpty())
             v.insert(key, edit->text().trimmed());
     }
     return v;
@@ -113,10 +117,10 @@ QWidget* ParameterForm::field(const QString& key) const {
 void ParameterForm::markInvalid(const QString& message) {
     // The experiments' sentences start with the parameter's key ("increment must be ...").
     for (const auto& [key, w] : fields_) {
-        const bool bad = !message.isEmpty() &&
-                         (message.startsWith(key + QLatin1Char(' ')) ||
-                          message.startsWith(key + QLatin1Char(':')) ||
-                          message.startsWith(QLatin1Char('\'') + key + QLatin1Char('\'')));
+        const bool bad =
+            !message.isEmpty() && (message.startsWith(key + QLatin1Char(' ')) ||
+                                   message.startsWith(key + QLatin1Char(':')) ||
+                                   message.startsWith(QLatin1Char('\'') + key + QLatin1Char('\'')));
         w->setStyleSheet(bad ? QStringLiteral("background:#fde7e7;") : QString());
     }
 }

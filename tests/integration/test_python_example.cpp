@@ -43,7 +43,10 @@ TEST(PythonExample, PyvisaStepScriptRunsAgainstPiezosimAndWritesTheStep) {
         GTEST_SKIP() << "no python3 with the modules pyvisa, pyvisa_py and numpy (tried "
                      << tried.toStdString()
                      << "): scripts/bootstrap installs python3-pyvisa-py and python3-numpy";
-    piezo::test::PiezosimProcess sim;
+    // The stack profile (1 kHz resonance) settles within the 1 s hold; the paper profile
+    // takes minutes and first dips (its right-half-plane zero), which made "it moved" a
+    // matter of noise.
+    piezo::test::PiezosimProcess sim({QStringLiteral("--profile"), QStringLiteral("stack")});
     ASSERT_TRUE(sim.ok()) << sim.errorOutput().toStdString();
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
@@ -73,7 +76,7 @@ TEST(PythonExample, PyvisaStepScriptRunsAgainstPiezosimAndWritesTheStep) {
     ASSERT_EQ(last.size(), 5);
     EXPECT_NEAR(first[1].toDouble(), 0.0, 1e-6);
     EXPECT_NEAR(last[1].toDouble(), 60.0, 0.003);
-    EXPECT_GT(last[4].toDouble(), first[4].toDouble() + 10.0) << "the stack did not move";
+    EXPECT_GT(last[4].toDouble(), first[4].toDouble() + 1000.0) << "the stack did not move";
     // Consecutive ticks: nothing lost between blocks.
     double prev = -1;
     for (int i = 1; i < lines.size(); ++i) {

@@ -118,7 +118,7 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     volts->setYAxis(QwtAxis::YRight);
     volts->attach(runPlot_);
     runPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
-    runPlot_->setMinimumHeight(150);
+    runPlot_->setMinimumHeight(120);
     rl->addWidget(runPlot_);
     auto* resultBox = new QGroupBox(tr("Result"));
     auto* resl = new QVBoxLayout(resultBox);

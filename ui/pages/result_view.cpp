@@ -104,7 +104,7 @@ void fillTable(QTableWidget* t, const QStringList& header, const std::vector<QSt
     // Every row visible without scrolling: the figures are the point of the table.
     const int h =
         t->horizontalHeader()->height() + t->verticalHeader()->length() + 2 * t->frameWidth() + 2;
-    t->setMinimumHeight(std::min(h, 180));
+    t->setMinimumHeight(std::min(h, 140));
 }
 
 }  // namespace
@@ -148,7 +148,7 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     split->setStretchFactor(1, 2);
     side->setMinimumWidth(260);
     for (QwtPlot* p : {main_, second_})
-        p->setMinimumSize(220, 160);
+        p->setMinimumSize(220, 120);
     layout->addWidget(split, 1);
     clear();
 }
@@ -442,7 +442,7 @@ void ResultView::showIdentify(const QJsonObject& r,
     if (table) {
         QString text = QString::fromStdString(ident::tableToText(*table)).toHtmlEscaped();
         summary_->setText(QStringLiteral("<pre style='font-size:small'>%1</pre>").arg(text));
-        summaryScroll_->setMinimumHeight(220);  // the table is the result here
+        summaryScroll_->setMinimumHeight(150);  // the table is the result here
     } else {
         summary_->setText(
             tr("The stored table cannot be read: %1").arg(QString::fromStdString(why)));

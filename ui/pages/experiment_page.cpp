@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -104,8 +105,12 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     left->setMaximumWidth(380);
 
     // Right: the run as it goes, then its result.
-    auto* right = new QSplitter(Qt::Vertical);
-    auto* runBox = new QGroupBox(tr("Live data of this run"));
+    // The run's live data while it runs, its result when it ends: two tabs, so each has
+    // the page's full height at 1280 x 800; the page switches between them by itself.
+    auto* right = new QTabWidget;
+    right->setObjectName(QStringLiteral("runTabs"));
+    tabs_ = right;
+    auto* runBox = new QWidget;
     auto* rl = new QVBoxLayout(runBox);
     runPlot_ = new QwtPlot;
     runPlot_->setObjectName(QStringLiteral("runPlot"));
@@ -120,14 +125,9 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     runPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
     runPlot_->setMinimumHeight(120);
     rl->addWidget(runPlot_);
-    auto* resultBox = new QGroupBox(tr("Result"));
-    auto* resl = new QVBoxLayout(resultBox);
     result_ = new ResultView;
-    resl->addWidget(result_);
-    right->addWidget(runBox);
-    right->addWidget(resultBox);
-    right->setStretchFactor(0, 1);
-    right->setStretchFactor(1, 2);
+    right->addTab(runBox, tr("Live data of this run"));
+    right->addTab(result_, tr("Result"));
 
     outer->addWidget(left);
     outer->addWidget(right, 1);
@@ -230,6 +230,7 @@ void ExperimentPage::start() {
         return;
     }
     experiment_ = e;
+    tabs_->setCurrentIndex(0);
     progress_->setValue(0);
     status_->setText(tr("Running on channel %1 (run %2)…").arg(e->channel()).arg(e->runId()));
     connect(e, &experiment::Experiment::progress, this,
@@ -257,6 +258,7 @@ void ExperimentPage::onEnded() {
     if (!e)
         return;
     rescaleToData(runPlot_);
+    tabs_->setCurrentIndex(1);
     std::vector<store::SampleRecord> samples;
     if (auto* store = session_.store(); store && e->runId() >= 0)
         samples = store->samples(e->runId());

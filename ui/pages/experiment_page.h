@@ -14,6 +14,7 @@
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QTabWidget;
 class QwtPlot;
 
 namespace piezo::session {
@@ -73,6 +74,7 @@ private:
     QPushButton* again_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QwtPlot* runPlot_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
     ResultView* result_ = nullptr;
     data::MinMaxTrace runPosition_, runVolts_;
     bool runDirty_ = false;

@@ -144,9 +144,9 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     side->addWidget(second_);
     side->addWidget(table_);
     split->addWidget(side);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
-    side->setMinimumWidth(260);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    side->setMinimumWidth(300);
     for (QwtPlot* p : {main_, second_})
         p->setMinimumSize(220, 120);
     layout->addWidget(split, 1);

@@ -24,7 +24,7 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->horizontalHeader()->setSectionResizeMode(Name, QHeaderView::Stretch);
     const QFontMetrics fm(table_->font());
     table_->verticalHeader()->setDefaultSectionSize(fm.height() + 6);
     for (int r = 0; r < session::AppSession::kChannels; ++r) {
@@ -38,7 +38,8 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
         table_->setItem(r, Name, name);
         for (int c = Position; c < Cols; ++c) {
             auto* item = new QTableWidgetItem(QStringLiteral("—"));
-            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            item->setTextAlignment(c == Sequence ? Qt::AlignCenter
+                                                 : Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(r, c, item);
         }
     }
@@ -81,7 +82,7 @@ void ChannelOverview::refresh() {
         auto* lamp = table_->item(r, Sequence);
         const bool running = known && (s.sequenceRunning || session_.runningExperiment(r + 1));
         lamp->setText(running ? QStringLiteral("●") : QStringLiteral("○"));
-        lamp->setForeground(running ? QColor(0x2c, 0xa0, 0x2c) : QColor(0xaa, 0xaa, 0xaa));
+        lamp->setForeground(running ? QColor(0x2c, 0xa0, 0x2c) : QColor(0x80, 0x80, 0x80));
         lamp->setToolTip(running ? tr("a sequence or an experiment is running") : tr("idle"));
     }
 }

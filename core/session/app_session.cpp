@@ -151,7 +151,6 @@ void AppSession::setChannel(int channel) {
     channel_ = channel;
     if (!liveChannels_.contains(channel)) {
         // The live stream follows the selection; extra channels the operator added stay.
-        liveChannels_.removeAll(0);
         if (liveChannels_.size() <= 1)
             liveChannels_ = {channel};
         else

@@ -423,7 +423,8 @@ void ResultView::showClosedLoop(const QJsonObject& r,
             if (s.setpointNm)
                 sp << QPointF(s.t - t0, *s.setpointNm);
         }
-        setCurvePoints(addCurve(main_, tr("setpoint"), colors::reference, 1.0), sp);
+        if (!sp.isEmpty())  // stored runs carry a setpoint only where the device reported one
+            setCurvePoints(addCurve(main_, tr("setpoint"), colors::reference, 1.0), sp);
         setCurvePoints(addCurve(main_, tr("measured"), colors::measured, 1.6), y);
     }
     resetPlot(second_, tr("time from the start [s]"), tr("output [V]"), tr("s"), tr("V"));

@@ -7,6 +7,7 @@
 #include "control/cli_support.h"
 #include "control/hysteresis_compensation.h"
 #include "control/tuning.h"
+#include "data/json_number.h"
 #include "plant/plant_loop_adapter.h"
 
 #include <QJsonArray>
@@ -32,10 +33,6 @@ const char* const kUsage =
     "  stack: 10 kHz servo, 1 Hz triangle, 100 sweep cycles and 100 tracked periods\n"
     "  paper: 100 Hz servo, 6440 s triangle (20 x eq. (1)'s settling), free-running\n"
     "Defaults: noise 12 counts RMS (piezosim's), seed 1.\n";
-
-QJsonValue number(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
 
 const char* schemeKey(control::CompensationScheme s) {
     switch (s) {
@@ -103,26 +100,28 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
         QJsonObject figures;
         for (auto s : schemes) {
             const auto i = static_cast<std::size_t>(s);
-            figures.insert(QLatin1String(schemeKey(s)),
-                           QJsonObject{{"rms_percent", number(st.errors[i].rmsPercent)},
-                                       {"max_percent", number(st.errors[i].maxPercent)},
-                                       {"drift_percent", number(st.driftPercent[i])}});
+            figures.insert(
+                QLatin1String(schemeKey(s)),
+                QJsonObject{{"rms_percent", piezo::data::jsonNumber(st.errors[i].rmsPercent)},
+                            {"max_percent", piezo::data::jsonNumber(st.errors[i].maxPercent)},
+                            {"drift_percent", piezo::data::jsonNumber(st.driftPercent[i])}});
         }
-        QJsonObject out{{"profile", QString::fromStdString(opt["profile"])},
-                        {"ts_s", o.ts},
-                        {"period_s", o.period},
-                        {"noise_counts", noise},
-                        {"output_range_counts", st.outputRange},
-                        {"line", QJsonObject{{"slope", st.slope}, {"intercept", st.intercept}}},
-                        {"pi_fit_rms_percent", number(st.fit.rmsErrorPercentOfRange)},
-                        {"model", QString::fromStdString(st.model.model.toString())},
-                        {"model_fit_percent", number(st.model.figures.fitPercent)},
-                        {"method", QLatin1String(control::tuningMethodName(o.method))},
-                        {"gains", QJsonObject{{"kp", st.tuning.gains.kp},
-                                              {"ki", st.tuning.gains.ki},
-                                              {"kd", st.tuning.gains.kd},
-                                              {"n", st.tuning.gains.n}}},
-                        {"figures", figures}};
+        QJsonObject out{
+            {"profile", QString::fromStdString(opt["profile"])},
+            {"ts_s", o.ts},
+            {"period_s", o.period},
+            {"noise_counts", noise},
+            {"output_range_counts", st.outputRange},
+            {"line", QJsonObject{{"slope", st.slope}, {"intercept", st.intercept}}},
+            {"pi_fit_rms_percent", piezo::data::jsonNumber(st.fit.rmsErrorPercentOfRange)},
+            {"model", QString::fromStdString(st.model.model.toString())},
+            {"model_fit_percent", piezo::data::jsonNumber(st.model.figures.fitPercent)},
+            {"method", QLatin1String(control::tuningMethodName(o.method))},
+            {"gains", QJsonObject{{"kp", st.tuning.gains.kp},
+                                  {"ki", st.tuning.gains.ki},
+                                  {"kd", st.tuning.gains.kd},
+                                  {"n", st.tuning.gains.n}}},
+            {"figures", figures}};
         io.out << QJsonDocument(out).toJson(QJsonDocument::Indented);
         return 0;
     }

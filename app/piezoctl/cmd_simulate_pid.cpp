@@ -6,6 +6,7 @@
 #include "control/closed_loop.h"
 #include "control/loop_analysis.h"
 #include "control/tuning.h"
+#include "data/json_number.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -32,10 +33,6 @@ const char* const kUsage =
     "form of the paper's gains), ts 0.01 s, setpoint 1, duration long enough to settle,\n"
     "output unlimited. The filters and impulses are a reference path as tune --method 2dof\n"
     "reports it (setpoint_filter, feedforward_filter, impulses).\n";
-
-QJsonValue number(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
 
 int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (qargs.contains(QLatin1String("--help"))) {
@@ -189,7 +186,7 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
         control::loopMargins(control::sampledLoopModel(*g, ts), gains);
     QJsonObject o;
     for (const auto& [key, value] : control::loopFigures(m, margins))
-        o.insert(QString::fromStdString(key), number(value));
+        o.insert(QString::fromStdString(key), piezo::data::jsonNumber(value));
     o.insert(QStringLiteral("stable"), margins.stable);
     io.out << QJsonDocument(o).toJson(QJsonDocument::Indented);
     return 0;

@@ -6,6 +6,7 @@
 #include "control/cli_support.h"
 #include "control/reference_shaper.h"
 #include "control/tuning.h"
+#include "data/json_number.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -33,10 +34,6 @@ const char* const kUsage =
     "within --max-input-ratio (3) times its final value. limit_settling_time_s: no\n"
     "controller settles the model earlier with the predicted undershoot (its smallest\n"
     "right-half-plane zero; null: none). csv: the predicted unit step as t,r,y,u.\n";
-
-QJsonValue number(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
 
 int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (qargs.contains(QLatin1String("--help"))) {
@@ -133,9 +130,9 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         o.insert(QStringLiteral("b"), r.gains.b);
         o.insert(QStringLiteral("c"), r.gains.c);
         for (const auto& [key, value] : figures)
-            o.insert(QString::fromStdString(key), number(value));
+            o.insert(QString::fromStdString(key), piezo::data::jsonNumber(value));
         for (const auto& [key, value] : extra)
-            o.insert(QString::fromStdString(key), number(value));
+            o.insert(QString::fromStdString(key), piezo::data::jsonNumber(value));
         o.insert(QStringLiteral("stable"), r.margins.stable);
         if (!r.reference.empty()) {
             o.insert(QStringLiteral("setpoint_filter"),

@@ -1,5 +1,6 @@
 // Closed-loop test (paper section IV-C): the device's servo loop runs the gains and the
 // reference; core/control simulates the same loop on a model; both are measured alike.
+#include "data/json_number.h"
 #include "experiment/procedures.h"
 #include "store/session_store.h"
 
@@ -17,9 +18,6 @@ bool finite(double v) {
 QString num(double v) {
     return QString::number(v, 'g', 10);
 }
-QJsonValue orNull(double v) {
-    return finite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
-}
 QJsonArray toArray(const std::vector<double>& v) {
     QJsonArray a;
     for (double x : v)
@@ -29,15 +27,15 @@ QJsonArray toArray(const std::vector<double>& v) {
 // The step figures in the operator's units: nm for positions, counts x s for the
 // integrals (the PID's own units), DAC codes for the input.
 QJsonObject metricsJson(const control::StepMetrics& m, double nmPerCount) {
-    return {{"rise_time_s", orNull(m.riseTime)},
-            {"overshoot_percent", orNull(m.overshootPercent)},
-            {"undershoot_percent", orNull(m.undershootPercent)},
-            {"settling_time_s", orNull(m.settlingTime)},
-            {"steady_state_error_nm", orNull(m.steadyStateError * nmPerCount)},
-            {"iae", orNull(m.iae)},
-            {"ise", orNull(m.ise)},
-            {"itae", orNull(m.itae)},
-            {"time_in_saturation_s", orNull(m.timeInSaturation)}};
+    return {{"rise_time_s", piezo::data::jsonNumber(m.riseTime)},
+            {"overshoot_percent", piezo::data::jsonNumber(m.overshootPercent)},
+            {"undershoot_percent", piezo::data::jsonNumber(m.undershootPercent)},
+            {"settling_time_s", piezo::data::jsonNumber(m.settlingTime)},
+            {"steady_state_error_nm", piezo::data::jsonNumber(m.steadyStateError * nmPerCount)},
+            {"iae", piezo::data::jsonNumber(m.iae)},
+            {"ise", piezo::data::jsonNumber(m.ise)},
+            {"itae", piezo::data::jsonNumber(m.itae)},
+            {"time_in_saturation_s", piezo::data::jsonNumber(m.timeInSaturation)}};
 }
 }  // namespace
 
@@ -345,8 +343,10 @@ void ClosedLoopExperiment::finish() {
         for (auto [resp, out] :
              {std::pair{&m, &measuredJson}, std::pair{&predicted_, &predictedJson}}) {
             const auto e = control::trackingError(*resp, 0.0, totalS(), span);
-            out->insert(QStringLiteral("tracking_rms_percent"), orNull(e.rmsPercent));
-            out->insert(QStringLiteral("tracking_max_percent"), orNull(e.maxPercent));
+            out->insert(QStringLiteral("tracking_rms_percent"),
+                        piezo::data::jsonNumber(e.rmsPercent));
+            out->insert(QStringLiteral("tracking_max_percent"),
+                        piezo::data::jsonNumber(e.maxPercent));
         }
     }
     measuredJson.insert(QStringLiteral("peak_code"), peakCode);

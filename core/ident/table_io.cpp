@@ -1,4 +1,5 @@
 #include "ident/table_io.h"
+#include "data/json_number.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -24,11 +25,6 @@ QJsonArray complexes(const std::vector<std::complex<double>>& v) {
     for (const auto& z : v)
         a.append(QJsonArray{z.real(), z.imag()});
     return a;
-}
-
-// JSON has no infinity: an infinite DC gain (an integrator) is written as null.
-QJsonValue finiteOrNull(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
 std::string padRight(std::string s, std::size_t w) {
@@ -112,16 +108,16 @@ QJsonObject tableToJson(const ModelTable& t) {
         o.insert(QStringLiteral("delay_s"), m.model.delay);
         o.insert(QStringLiteral("fit_percent"), m.figures.fitPercent);
         o.insert(QStringLiteral("mse"), m.figures.mse);
-        o.insert(QStringLiteral("fpe"), finiteOrNull(m.figures.fpe));
+        o.insert(QStringLiteral("fpe"), piezo::data::jsonNumber(m.figures.fpe));
         o.insert(QStringLiteral("aic"), m.figures.aic);
         o.insert(QStringLiteral("bic"), m.figures.bic);
         o.insert(QStringLiteral("stable"), m.stable);
-        o.insert(QStringLiteral("dc_gain"), finiteOrNull(m.model.dcGain()));
+        o.insert(QStringLiteral("dc_gain"), piezo::data::jsonNumber(m.model.dcGain()));
         o.insert(QStringLiteral("pole_values"), complexes(m.model.poleValues()));
         o.insert(QStringLiteral("zero_values"), complexes(m.model.zeroValues()));
         QJsonArray sd;
         for (double v : m.paramStd)
-            sd.append(finiteOrNull(v));
+            sd.append(piezo::data::jsonNumber(v));
         o.insert(QStringLiteral("param_std"), sd);
         o.insert(QStringLiteral("ms"), m.wallMs);
         o.insert(QStringLiteral("parameters"), m.figures.parameters);

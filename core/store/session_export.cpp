@@ -1,4 +1,5 @@
 #include "store/session_export.h"
+#include "data/json_number.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -27,7 +28,7 @@ QJsonValue jsonOptional(const std::optional<T>& v) {
     if (!v)
         return QJsonValue(QJsonValue::Null);
     if constexpr (std::is_floating_point_v<T>)
-        return std::isfinite(*v) ? QJsonValue(*v) : QJsonValue(QJsonValue::Null);
+        return data::jsonNumber(*v);
     else
         return QJsonValue(static_cast<qint64>(*v));
 }

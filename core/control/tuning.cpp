@@ -130,6 +130,12 @@ PidGains errorFeedback(double kp, double ki, double kd, double n) {
     return g;
 }
 
+// The searches' parameterization: log kp, log ki, log kd, with the design's filter.
+PidGains logGainFeedback(const std::array<double, 3>& p, double ts) {
+    const double kp = std::exp(p[0]), ki = std::exp(p[1]), kd = std::exp(p[2]);
+    return errorFeedback(kp, ki, kd, designFilter(kp, kd, ts));
+}
+
 }  // namespace
 
 bool parseTuningMethod(const std::string& text, TuningMethod* method) {
@@ -409,8 +415,7 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             PidGains best;
             bool found = false;
             auto gainsOf = [&](const std::array<double, 3>& p) {
-                const double kp = std::exp(p[0]), ki = std::exp(p[1]), kd = std::exp(p[2]);
-                return errorFeedback(kp, ki, kd, designFilter(kp, kd, opt.ts));
+                return logGainFeedback(p, opt.ts);
             };
             LoopResponse buffer;
             const LoopMarginsEvaluator evaluator = searchEvaluator();
@@ -498,8 +503,7 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
             o.inputDisturbance = 1.0;
             const LoopMarginsEvaluator evaluator = searchEvaluator();
             auto gainsOf = [&](const std::array<double, 3>& p) {
-                const double kp = std::exp(p[0]), ki = std::exp(p[1]), kd = std::exp(p[2]);
-                return errorFeedback(kp, ki, kd, designFilter(kp, kd, opt.ts));
+                return logGainFeedback(p, opt.ts);
             };
             LoopResponse buffer;
             double bestJ = kInf;

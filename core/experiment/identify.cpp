@@ -1,13 +1,9 @@
 // Identification run: initialization -> step test -> the paper's TABLE I -> the
 // recommended model. The table is computed on a worker thread so the event loop (the
 // GUI, the recorder, Ctrl-C) keeps running during the fit.
+#include "data/background.h"
 #include "experiment/procedures.h"
 #include "ident/table_io.h"
-
-#include <QCoreApplication>
-#include <QPointer>
-
-#include <thread>
 
 namespace piezo::experiment {
 
@@ -79,34 +75,25 @@ void IdentifyExperiment::runTable() {
     cancelTable_ = std::make_shared<std::atomic<bool>>(false);
     options.estimation.cancel = cancelTable_.get();
     const ident::IdentData data = step_->data();
-    QPointer<IdentifyExperiment> self(this);
-    // Detached: the worker only touches copies and the cancel flag, which the destructor
-    // raises; the result comes back through the event loop if this still exists.
-    std::thread([self, data, options, flag = cancelTable_] {
-        std::optional<ident::ModelTable> table;
-        QString error;
-        try {
-            table = ident::identifyTable(data, ident::paperStructures(), options);
-        } catch (const std::exception& e) {
-            error = QString::fromUtf8(e.what());
-        }
-        (void)flag;
-        QMetaObject::invokeMethod(
-            QCoreApplication::instance(),
-            [self, table = std::move(table), error] {
-                if (!self || !self->active())
-                    return;
-                if (!table)
-                    return self->fail(tr("identification: %1").arg(error));
-                if (table->cancelled)
-                    return;
-                self->table_ = table;
-                self->complete({{"init", self->initResult_},
-                                {"step", self->stepResult_},
-                                {"table", ident::tableToJson(*table)}});
-            },
-            Qt::QueuedConnection);
-    }).detach();
+    // The worker only touches copies and the cancel flag, which the destructor raises.
+    data::runInBackground(
+        this,
+        [data, options, flag = cancelTable_] {
+            (void)flag;  // keeps the flag alive while the worker reads it
+            return ident::identifyTable(data, ident::paperStructures(), options);
+        },
+        [this](ident::ModelTable table) {
+            if (!active() || table.cancelled)
+                return;
+            table_ = std::move(table);
+            complete({{"init", initResult_},
+                      {"step", stepResult_},
+                      {"table", ident::tableToJson(*table_)}});
+        },
+        [this](const QString& error) {
+            if (active())
+                fail(tr("identification: %1").arg(error));
+        });
 }
 
 void IdentifyExperiment::onStopped() {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace piezo::control {
@@ -262,6 +263,30 @@ void predict(const ident::TransferFunction& g, const PidGains& gains,
     r->disturbance = disturbanceMetrics(g, gains, ts);
     r->limit = settlingLimit(g, r->step.undershootPercent);
     r->undershootBoundPercent = 100.0 * undershootBound(r->limit.zeroRadS, r->step.settlingTime);
+}
+
+void predictLoop(const ident::TransferFunction& g, const PidGains& gains,
+                 const PredictionOptions& options, LoopPrediction* out) {
+    if (const std::string why = validatePidGains(gains); !why.empty())
+        throw std::invalid_argument(why);
+    if (!(options.ts > 0) || !std::isfinite(options.ts))
+        throw std::invalid_argument("the sample time must be > 0");
+    const ident::TransferFunction sampled = sampledLoopModel(g, options.ts);
+    out->margins = loopMargins(sampled, gains);
+    out->bode = loopBode(sampled, gains, options.bodePoints);
+    LoopOptions o;
+    o.ts = options.ts;
+    // An unstable loop still gets a horizon (suggestedStepDuration's plant-based one);
+    // never more than 200,000 samples, which the page redraws within its 50 ms.
+    const double duration =
+        options.duration > 0 ? options.duration : suggestedStepDuration(g, gains);
+    o.duration = std::min(duration, 2e5 * options.ts);
+    o.reference = {ReferenceShape::Step, options.amplitude, 0.0, 1.0, 0.0};
+    o.limits = options.limits;
+    o.antiWindup = options.antiWindup;
+    out->duration = o.duration;
+    simulateClosedLoop(g, gains, o, &out->step);
+    out->metrics = stepMetrics(out->step);
 }
 
 TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,

@@ -109,6 +109,32 @@ void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
 void predict(const ident::TransferFunction& g, const PidGains& gains,
              const ReferenceFilter& reference, double ts, TuningResult* result);
 
+// What an operator tuning by hand looks at for one set of gains (the tuning page of the
+// GUI redraws it on every edit): the discrete loop's step response with the device's
+// output limits, its metrics, the margins of sampledLoopModel(g, ts) and the loop's Bode
+// and sensitivity curves on the same model.
+struct PredictionOptions {
+    static constexpr double inf = std::numeric_limits<double>::infinity();
+    double ts = 0.01;                  // s, the servo's sample time
+    double duration = 0;               // s; 0: suggestedStepDuration of the gains
+    double amplitude = 1.0;            // the step, units of y (counts)
+    PidLimits limits{-inf, inf, 0.0};  // the output range about the rest point (codes)
+    AntiWindup antiWindup = AntiWindup::BackCalculation;
+    int bodePoints = 300;
+};
+struct LoopPrediction {
+    LoopResponse step;  // t from the step, r, y, u about the rest point
+    StepMetrics metrics;
+    LoopMargins margins;
+    std::vector<BodePoint> bode;
+    double duration = 0;
+};
+// Reuses out's buffers when the length does not change (a re-prediction per slider move).
+// Throws std::invalid_argument for gains validatePidGains refuses or a model the ZOH
+// simulation cannot take.
+void predictLoop(const ident::TransferFunction& g, const PidGains& gains,
+                 const PredictionOptions& options, LoopPrediction* out);
+
 TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
                      const TuningOptions& options = {});
 

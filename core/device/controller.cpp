@@ -2,6 +2,7 @@
 
 #include "protocol/contract.h"
 
+#include <QRegularExpression>
 #include <QTimer>
 
 #include <cmath>
@@ -186,10 +187,41 @@ void Controller::setPidGains(int ch, const control::PidGains& g, Done done) {
     const std::string why = control::validatePidGains(g);
     if (!why.empty())
         return refuse(done, QObject::tr("channel %1: %2").arg(ch).arg(QString::fromStdString(why)));
-    client_.write(QStringLiteral("SERV%1:PID %2,%3,%4,%5")
+    if (!(g.b >= 0 && g.b <= 1 && g.c >= 0 && g.c <= 1))
+        return refuse(done, QObject::tr("channel %1: setpoint weights b and c must lie in 0..1, "
+                                        "not %2 and %3")
+                                .arg(ch)
+                                .arg(g.b)
+                                .arg(g.c));
+    client_.write(QStringLiteral("SERV%1:PID %2,%3,%4,%5;:SERV%1:PID:WEIG %6,%7")
                       .arg(ch)
-                      .arg(num(g.kp), num(g.ki), num(g.kd), num(g.n)),
+                      .arg(num(g.kp), num(g.ki), num(g.kd), num(g.n), num(g.b), num(g.c)),
                   std::move(done));
+}
+
+void Controller::pidGains(int ch, Value<control::PidGains> done) {
+    queryValue<control::PidGains>(
+        QStringLiteral("SERV%1:PID?;:SERV%1:PID:WEIG?").arg(ch), std::move(done),
+        [](const QString& text) -> std::optional<control::PidGains> {
+            const QStringList f = text.split(QRegularExpression(QStringLiteral("[,;]")));
+            if (f.size() != 6)
+                return std::nullopt;
+            double v[6];
+            for (int i = 0; i < 6; ++i) {
+                const auto x = toDouble(f[i]);
+                if (!x)
+                    return std::nullopt;
+                v[i] = *x;
+            }
+            control::PidGains g;
+            g.kp = v[0];
+            g.ki = v[1];
+            g.kd = v[2];
+            g.n = v[3];
+            g.b = v[4];
+            g.c = v[5];
+            return g;
+        });
 }
 
 void Controller::setServo(int ch, bool closed, Done done) {

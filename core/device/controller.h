@@ -72,7 +72,10 @@ public:
     void makeSafe(int channel, Done done = {});
 
     // Closed loop on the device, with the shared control::Pid.
+    /// SERV:PID kp,ki,kd,n and SERV:PID:WEIG b,c in one line (bumpless on the device).
     void setPidGains(int channel, const control::PidGains& gains, Done done = {});
+    /// The gains the channel's servo runs (kp, ki, kd, n, b, c), read back from the device.
+    void pidGains(int channel, Value<control::PidGains> done);
     void setServo(int channel, bool closed, Done done = {});
     void setSetpointNm(int channel, double nm, Done done = {});
 

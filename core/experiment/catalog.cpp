@@ -1,5 +1,6 @@
 #include "experiment/catalog.h"
 
+#include "ident/record_csv.h"
 #include "ident/table_io.h"
 #include "store/session_store.h"
 
@@ -165,6 +166,11 @@ std::vector<ExperimentSpec> buildCatalog() {
                      "Derivative gain (the paper's 1)."),
               number("n", "N", "rad/s", d.n, 0.001, 1e6, 3,
                      "Derivative filter (the paper: any small filter)."),
+              number("b", "b", "", d.b, 0, 1, 2,
+                     "Setpoint weight of the P term, 0..1 (1: the error)."),
+              number("c", "c", "", d.c, 0, 1, 2,
+                     "Setpoint weight of the D term, 0..1 (0: derivative on the measurement, "
+                     "the device's default; the tuning methods design for 1)."),
               choice("reference", "Reference",
                      {QStringLiteral("step"), QStringLiteral("triangle"), QStringLiteral("sine")},
                      "The reference the device's sequence generator runs."),
@@ -420,6 +426,80 @@ std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 run
     return s;
 }
 
+std::vector<store::RunInfo> stepRuns(store::SessionStore& store) {
+    std::vector<store::RunInfo> out;
+    for (store::RunInfo& r : store.runs())
+        if (r.status == store::RunStatus::Completed &&
+            (r.type == QLatin1String("step") || r.type == QLatin1String("identify")))
+            out.push_back(std::move(r));
+    return out;
+}
+
+std::optional<StepRecord> stepRecord(store::SessionStore& store, qint64 runId, QString* error) {
+    const auto run = store.run(runId);
+    if (!run) {
+        *error = tr("there is no run %1 in the session").arg(runId);
+        return std::nullopt;
+    }
+    const bool identify = run->type == QLatin1String("identify");
+    if ((run->type != QLatin1String("step") && !identify) ||
+        run->status != store::RunStatus::Completed) {
+        *error = tr("run %1 is a %2 run (%3), not a completed step test or identification run")
+                     .arg(runId)
+                     .arg(run->type, store::runStatusName(run->status));
+        return std::nullopt;
+    }
+    StepRecord rec;
+    rec.runId = runId;
+    rec.channel = run->parameters[QLatin1String("channel")].toInt(1);
+    // An identification run records its initialization first: its step test is the last
+    // `samples` records (the step's own result says how many).
+    const QJsonObject step = identify ? run->result[QLatin1String("step")].toObject() : run->result;
+    const qint64 stepSamples = step[QLatin1String("samples")].toInteger(0);
+    const auto samples = store.samples(runId, rec.channel);
+    if (samples.size() < 10 || stepSamples < 10) {
+        *error = tr("run %1 has %2 samples on channel %3; a step test needs at least 10")
+                     .arg(runId)
+                     .arg(samples.size())
+                     .arg(rec.channel);
+        return std::nullopt;
+    }
+    const std::size_t n = std::min<std::size_t>(samples.size(), std::size_t(stepSamples));
+    const std::size_t first = samples.size() - n;
+    rec.t.resize(Eigen::Index(n));
+    rec.data.u.resize(Eigen::Index(n));
+    rec.data.y.resize(Eigen::Index(n));
+    for (std::size_t k = 0; k < n; ++k) {
+        const store::SampleRecord& s = samples[first + k];
+        if (!s.dacCode || !s.counts) {
+            *error = tr("run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes "
+                        "and sensor counts")
+                         .arg(runId)
+                         .arg(first + k + 1)
+                         .arg(s.t, 0, 'f', 3)
+                         .arg(!s.dacCode ? tr("DAC code") : tr("sensor counts"));
+            return std::nullopt;
+        }
+        const auto i = Eigen::Index(k);
+        rec.t(i) = s.t;
+        rec.data.u(i) = *s.dacCode;
+        rec.data.y(i) = *s.counts;
+    }
+    std::size_t bad = 0;
+    std::string why;
+    const auto ts = ident::uniformSampleTime(rec.t.data(), n, &bad, &why);
+    if (!ts) {
+        *error = tr("run %1, sample %2: %3")
+                     .arg(runId)
+                     .arg(first + bad + 1)
+                     .arg(QString::fromStdString(why));
+        return std::nullopt;
+    }
+    rec.data.ts = *ts;
+    rec.label = tr("%1 run %2, channel %3").arg(run->type).arg(runId).arg(rec.channel);
+    return rec;
+}
+
 std::unique_ptr<Experiment> createExperiment(const QString& kind, device::DeviceClient& client,
                                              int channel, const ParameterValues& values,
                                              store::SessionStore* store, QString* error) {
@@ -494,6 +574,7 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
         ClosedLoopParams p;
         if (!(r.number(QStringLiteral("kp"), &p.kp) && r.number(QStringLiteral("ki"), &p.ki) &&
               r.number(QStringLiteral("kd"), &p.kd) && r.number(QStringLiteral("n"), &p.n) &&
+              r.number(QStringLiteral("b"), &p.b) && r.number(QStringLiteral("c"), &p.c) &&
               r.optionalNumber(QStringLiteral("setpoint"), &p.setpointNm) &&
               r.number(QStringLiteral("step-size"), &p.stepNm) &&
               r.number(QStringLiteral("amplitude"), &p.amplitudeNm) &&

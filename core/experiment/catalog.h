@@ -5,6 +5,7 @@
 // options from it and the GUI its forms, so both build the same experiment from the same
 // values; the experiment's own validate() stays the authority on what is refused.
 #include "experiment/procedures.h"
+#include "store/records.h"
 
 #include <QString>
 #include <QStringList>
@@ -74,6 +75,22 @@ std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 run
 std::unique_ptr<Experiment> createExperiment(const QString& kind, device::DeviceClient& client,
                                              int channel, const ParameterValues& values,
                                              store::SessionStore* store, QString* error);
+
+/// The record of a stored step test, or of the step test inside an identification run,
+/// as the estimator takes it (the paper's units: u in DAC codes, y in sensor counts).
+struct StepRecord {
+    ident::IdentData data;
+    Eigen::VectorXd t;  ///< s, device time of each sample
+    qint64 runId = -1;
+    int channel = 1;
+    QString label;  ///< "step run 3, M1 X"
+};
+/// Runs of the session that stepRecord() can read (completed step and identify runs),
+/// oldest first.
+std::vector<store::RunInfo> stepRuns(store::SessionStore& store);
+/// nullopt and one sentence in *error naming the run when it is not a completed step or
+/// identify run, has no samples, lacks DAC codes or sensor counts, or is unevenly sampled.
+std::optional<StepRecord> stepRecord(store::SessionStore& store, qint64 runId, QString* error);
 
 /// createExperiment + validate() on an unconnected client: empty when the values would
 /// start, else the sentence that refuses them. Sends nothing anywhere.

@@ -48,6 +48,17 @@ ident::TransferFunction paperClosedLoopModel() {
     return g;
 }
 
+control::PidGains ClosedLoopParams::gains() const {
+    control::PidGains g;
+    g.kp = kp;
+    g.ki = ki;
+    g.kd = kd;
+    g.n = n;
+    g.b = b;
+    g.c = c;
+    return g;
+}
+
 ClosedLoopExperiment::ClosedLoopExperiment(device::DeviceClient& client, int channel,
                                            ClosedLoopParams p, QObject* parent)
     : Experiment(client, channel, parent),
@@ -64,6 +75,8 @@ QJsonObject ClosedLoopExperiment::parameters() const {
                   {"ki", p_.ki},
                   {"kd", p_.kd},
                   {"n", p_.n},
+                  {"b", p_.b},
+                  {"c", p_.c},
                   {"reference", p_.shape},
                   {"step_nm", p_.stepNm},
                   {"amplitude_nm", p_.amplitudeNm},
@@ -115,14 +128,13 @@ QString ClosedLoopExperiment::checkStroke(double presentNm, double nmPerCount) c
 }
 
 QString ClosedLoopExperiment::validateParameters() const {
-    control::PidGains g;
-    g.kp = p_.kp;
-    g.ki = p_.ki;
-    g.kd = p_.kd;
-    g.n = p_.n;
+    const control::PidGains g = p_.gains();
     const std::string why = control::validatePidGains(g);
     if (!why.empty())
         return tr("PID gains refused: %1").arg(QString::fromStdString(why));
+    if (!(g.b >= 0 && g.b <= 1) || !(g.c >= 0 && g.c <= 1))
+        return tr("setpoint weights b and c must lie in 0..1, not %1 and %2")
+            .arg(num(g.b), num(g.c));
     const QString s = p_.shape;
     if (s != QLatin1String("step") && s != QLatin1String("triangle") && s != QLatin1String("sine"))
         return tr("reference must be step, triangle or sine, not '%1'").arg(s);
@@ -206,11 +218,7 @@ void ClosedLoopExperiment::engage() {
         device_.startWaveAt(channel_, wave, 0.5 * (r.lo + r.hi), 0.5 * (r.hi - r.lo), p_.periodS,
                             p_.cycles, started);
     };
-    control::PidGains gains;
-    gains.kp = p_.kp;
-    gains.ki = p_.ki;
-    gains.kd = p_.kd;
-    gains.n = p_.n;
+    const control::PidGains gains = p_.gains();
     device_.setPidGains(
         channel_, gains, step(tr("setting the PID gains"), [this, decimation, startReference] {
             device_.startRecorder(
@@ -302,17 +310,13 @@ void ClosedLoopExperiment::finish() {
     // A triangle or sine starts at its offset, while the device's loop rested at the
     // present position before it (bumpless SERV:STAT ON: integral 0 in these coordinates).
     // The simulation initializes its PID as resting at the offset; a feedforward of
-    // -kp x offset at rest only (t < 0) makes that initial integral 0, as on the device.
+    // -kp b x offset at rest only (t < 0) makes that initial integral 0, as on the device.
     const double rest = o.reference.value(-1.0);
-    const double kp = p_.kp;
+    const double kp = p_.kp * p_.b;  // the P term at rest, kp (b r - y)
     const control::Feedforward ff = [rest, kp](double t, double) {
         return t < 0 ? -kp * rest : 0.0;
     };
-    control::PidGains g;
-    g.kp = p_.kp;
-    g.ki = p_.ki;
-    g.kd = p_.kd;
-    g.n = p_.n;
+    const control::PidGains g = p_.gains();
     try {
         predicted_ = control::simulateClosedLoop(model_, g, o, ff);
     } catch (const std::exception& e) {
@@ -355,11 +359,10 @@ void ClosedLoopExperiment::finish() {
     measuredJson.insert(QStringLiteral("final_nm"), finalNm);
     predictedJson.insert(QStringLiteral("peak_code"), predicted_.u.maxCoeff() + u0Code_);
 
-    QJsonObject reference{{"shape", p_.shape},
-                          {"start_nm", presentNm_},
-                          {"lo_nm", range.lo},
-                          {"hi_nm", range.hi},
-                          {"n", p_.n}};
+    QJsonObject reference{{"shape", p_.shape}, {"start_nm", presentNm_},
+                          {"lo_nm", range.lo}, {"hi_nm", range.hi},
+                          {"n", p_.n},         {"b", p_.b},
+                          {"c", p_.c}};
     if (p_.shape == QLatin1String("step")) {
         reference.insert(QStringLiteral("setpoint_nm"), range.hi);
         reference.insert(QStringLiteral("amplitude_nm"), range.hi - presentNm_);
@@ -370,7 +373,9 @@ void ClosedLoopExperiment::finish() {
         reference.insert(QStringLiteral("cycles"), p_.cycles);
     }
     QJsonObject result{
-        {"gains", QJsonObject{{"kp", p_.kp}, {"ki", p_.ki}, {"kd", p_.kd}, {"n", p_.n}}},
+        {"gains",
+         QJsonObject{
+             {"kp", p_.kp}, {"ki", p_.ki}, {"kd", p_.kd}, {"n", p_.n}, {"b", p_.b}, {"c", p_.c}}},
         {"reference", reference},
         {"model", QJsonObject{{"num", toArray(model_.num)},
                               {"den", toArray(model_.den)},

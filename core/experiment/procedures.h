@@ -187,6 +187,9 @@ struct ClosedLoopParams {
     // The paper's gains, in the device's units: DAC codes per sensor count, seconds.
     double kp = 0.25, ki = 0.005, kd = 1.0;
     double n = 100.0;  // derivative filter, rad/s (the paper: "any small filter")
+    // Setpoint weights of the P and D terms (pid.h); the device's default 1, 0 takes the
+    // derivative on the measurement. The tuning methods design for 1, 1 (error feedback).
+    double b = 1.0, c = 0.0;
     // "step", "triangle" or "sine"; positions in nm as the device's SEQ takes them.
     QString shape = QStringLiteral("step");
     std::optional<double> setpointNm;  // step target; none: present position + stepNm
@@ -205,6 +208,8 @@ struct ClosedLoopParams {
     // Nominal calibration for validating positions before the device is asked (the
     // PC/104's 0.25 nm/count); the device's own calibration is checked again at begin().
     double nominalNmPerCount = 0.25;
+
+    control::PidGains gains() const;  // kp, ki, kd, n, b, c
 };
 
 // Eq. (1) with its DC gain 1.32267 rescaled to eq. (2)'s 1.3 counts per code.

@@ -37,14 +37,38 @@ std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
         return d;
     }
     const auto& tv = csv->values[0];
-    const std::string col = "column '" + columns.t + "'";
+    std::size_t bad = 0;
+    std::string why;
+    const auto ts = uniformSampleTime(tv.data(), n, &bad, &why);
+    if (!ts) {
+        err =
+            source + ":" + std::to_string(csv->lines[bad]) + ": column '" + columns.t + "': " + why;
+        return std::nullopt;
+    }
+    d.ts = *ts;
+    return d;
+}
+
+std::vector<data::ColumnRequest> requests(const RecordColumns& c) {
+    return {{c.t, !c.ts.has_value()}, {c.u, true}, {c.y, true}};
+}
+
+}  // namespace
+
+std::optional<double> uniformSampleTime(const double* tv, std::size_t n, std::size_t* bad,
+                                        std::string* why) {
     for (std::size_t k = 1; k < n; ++k)
         if (!(tv[k] > tv[k - 1])) {
-            err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": time " +
-                  formatNumber(tv[k], 10) + " is not after the previous row's " +
-                  formatNumber(tv[k - 1], 10) + " (time must increase)";
+            *bad = k;
+            *why = "time " + formatNumber(tv[k], 10) + " is not after the previous row's " +
+                   formatNumber(tv[k - 1], 10) + " (time must increase)";
             return std::nullopt;
         }
+    if (n < 2) {
+        *bad = 0;
+        *why = "at least two samples are needed for a sample time";
+        return std::nullopt;
+    }
     // The median step is the reference: one gap must be reported where it is, not shift
     // the reference and blame the regular rows.
     std::vector<double> steps(n - 1);
@@ -56,22 +80,15 @@ std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
     const double median = sorted[sorted.size() / 2];
     for (std::size_t k = 1; k < n; ++k) {
         if (std::fabs(steps[k - 1] - median) > kMaxSampleJitter * median) {
-            err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": step " +
-                  formatNumber(steps[k - 1], 6) + " s differs from the sample time " +
-                  formatNumber(median, 6) + " s by more than 1% (uneven sampling)";
+            *bad = k;
+            *why = "step " + formatNumber(steps[k - 1], 6) + " s differs from the sample time " +
+                   formatNumber(median, 6) + " s by more than 1% (uneven sampling)";
             return std::nullopt;
         }
     }
     // Every step is within 1% of the median; the mean is the more precise sample time.
-    d.ts = (tv[n - 1] - tv[0]) / double(n - 1);
-    return d;
+    return (tv[n - 1] - tv[0]) / double(n - 1);
 }
-
-std::vector<data::ColumnRequest> requests(const RecordColumns& c) {
-    return {{c.t, !c.ts.has_value()}, {c.u, true}, {c.y, true}};
-}
-
-}  // namespace
 
 std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColumns& columns,
                                        std::string* error) {

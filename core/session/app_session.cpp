@@ -1,5 +1,6 @@
 #include "session/app_session.h"
 
+#include "data/json_number.h"
 #include "link/device_address.h"
 #include "link/sim_link.h"
 #include "store/session_store.h"
@@ -7,6 +8,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonArray>
 
 #include <algorithm>
 #include <cmath>
@@ -271,6 +273,123 @@ void AppSession::pollStatus() {
 
 // --- session database -------------------------------------------------------------------
 
+namespace {
+QJsonArray numbers(const std::vector<double>& v) {
+    QJsonArray a;
+    for (double x : v)
+        a.append(x);
+    return a;
+}
+std::vector<double> numbers(const QJsonValue& v) {
+    std::vector<double> out;
+    for (const QJsonValue& x : v.toArray())
+        out.push_back(x.toDouble());
+    return out;
+}
+}  // namespace
+
+bool AppSession::setActiveModel(int channel, const ActiveModel& m, QString* error) {
+    if (!store_) {
+        if (error)
+            *error = tr("no session is open: the model cannot be kept");
+        return false;
+    }
+    store::CalibrationRecord c;
+    c.channel = channel;
+    c.runId = m.runId;
+    c.kind = QStringLiteral("model");
+    c.values = {{"label", m.label},
+                {"source", m.source},
+                {"num", numbers(m.model.num)},
+                {"den", numbers(m.model.den)},
+                {"delay_s", m.model.delay},
+                {"fit_percent", data::jsonNumber(m.fitPercent)}};
+    if (!store_->addCalibration(c)) {
+        if (error)
+            *error = store_->lastError();
+        return false;
+    }
+    activeModels_[channel] = m;
+    log(tr("channel %1 controls with %2 (%3): %4")
+            .arg(channel)
+            .arg(m.label, m.source, QString::fromStdString(m.model.toString())));
+    Q_EMIT activeModelChanged(channel);
+    return true;
+}
+
+std::optional<ActiveModel> AppSession::activeModel(int channel) const {
+    if (const auto it = activeModels_.find(channel); it != activeModels_.end())
+        return it->second;
+    std::optional<ActiveModel> m;
+    if (store_) {
+        if (const auto c = store_->latestCalibration(channel, QStringLiteral("model"))) {
+            ActiveModel a;
+            a.label = c->values[QLatin1String("label")].toString();
+            a.source = c->values[QLatin1String("source")].toString();
+            a.model.num = numbers(c->values[QLatin1String("num")]);
+            a.model.den = numbers(c->values[QLatin1String("den")]);
+            a.model.delay = c->values[QLatin1String("delay_s")].toDouble();
+            a.runId = c->runId;
+            const QJsonValue fit = c->values[QLatin1String("fit_percent")];
+            if (fit.isDouble())
+                a.fitPercent = fit.toDouble();
+            if (!a.model.den.empty() && !a.model.num.empty())
+                m = std::move(a);
+        }
+    }
+    activeModels_[channel] = m;
+    return m;
+}
+
+void AppSession::applyPidGains(int channel, const control::PidGains& gains,
+                               const QJsonObject& predicted, Applied done) {
+    if (!connected())
+        return done(false, tr("not connected: the gains were not sent"), -1);
+    device_.setPidGains(
+        channel, gains, [this, channel, gains, predicted, done](const device::Reply& r) {
+            if (!r.ok) {
+                log(tr("channel %1: PID gains refused: %2").arg(channel).arg(r.error),
+                    Event::Level::Error);
+                return done(false, r.error, -1);
+            }
+            const QJsonObject detail{{"kp", gains.kp}, {"ki", gains.ki}, {"kd", gains.kd},
+                                     {"n", gains.n},   {"b", gains.b},   {"c", gains.c}};
+            log(tr("channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7")
+                    .arg(channel)
+                    .arg(gains.kp, 0, 'g', 5)
+                    .arg(gains.ki, 0, 'g', 5)
+                    .arg(gains.kd, 0, 'g', 5)
+                    .arg(gains.n, 0, 'g', 5)
+                    .arg(gains.b, 0, 'g', 3)
+                    .arg(gains.c, 0, 'g', 3));
+            qint64 trialId = -1;
+            QString why;
+            if (store_) {
+                store::EventRecord e;
+                e.channel = channel;
+                e.who = QStringLiteral("operator");
+                e.what = QStringLiteral("pid-gains");
+                e.detail = detail;
+                store_->logEvent(e);
+                store::PidTrialRecord t;
+                t.channel = channel;
+                t.kp = gains.kp;
+                t.ki = gains.ki;
+                t.kd = gains.kd;
+                // Applied, not yet run: the reference is the unit step the prediction is for.
+                t.reference = detail;
+                t.reference.insert(QStringLiteral("shape"), QStringLiteral("applied"));
+                t.predicted = predicted;
+                if (const auto id = store_->addPidTrial(t))
+                    trialId = *id;
+                else
+                    why = store_->lastError();
+            }
+            Q_EMIT pidApplied(channel, gains, trialId);
+            done(true, why, trialId);
+        });
+}
+
 bool AppSession::attachStore(std::unique_ptr<store::SessionStore> s, QString* error) {
     auto writer = s->createWriter();
     if (!writer) {
@@ -282,6 +401,7 @@ bool AppSession::attachStore(std::unique_ptr<store::SessionStore> s, QString* er
     writer_.reset();
     store_ = std::move(s);
     writer_ = std::move(writer);
+    activeModels_.clear();
     for (qint64 id : store_->recoveredRuns())
         log(tr("run %1 was interrupted (the program or the machine stopped during it); its data "
                "up to then is kept")
@@ -290,6 +410,8 @@ bool AppSession::attachStore(std::unique_ptr<store::SessionStore> s, QString* er
     log(tr("session %1").arg(QDir::toNativeSeparators(store_->path())));
     Q_EMIT sessionChanged(store_->path());
     Q_EMIT runsChanged();
+    for (int ch = 1; ch <= kChannels; ++ch)
+        Q_EMIT activeModelChanged(ch);
     return true;
 }
 

@@ -21,12 +21,16 @@
 #include "experiment/catalog.h"
 
 #include <QDateTime>
+#include <QJsonObject>
 #include <QObject>
 #include <QTimer>
 
 #include <array>
+#include <functional>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace piezo::store {
 class SessionStore;
@@ -40,6 +44,17 @@ struct Event {
     QDateTime when;
     QString text;
     enum class Level { Info, Warning, Error } level = Level::Info;
+};
+
+/// The model the session controls with, per channel: chosen on the identification page
+/// ("Use for control") or typed on the tuning page, stored in the session file (a
+/// calibration of kind "model") so that reopening the session restores the choice.
+struct ActiveModel {
+    ident::TransferFunction model;  ///< DAC codes -> sensor counts about the rest point, s
+    QString label;                  ///< "2p1z", "eq. (1)", "typed"
+    QString source;                 ///< "step run 3, channel 1", "step.csv"
+    std::optional<qint64> runId;
+    double fitPercent = std::numeric_limits<double>::quiet_NaN();
 };
 
 class AppSession : public QObject {
@@ -103,6 +118,19 @@ public:
     bool anyExperimentRunning() const;
     void cancelAll();
 
+    // --- identified model and PID of a channel
+    /// Makes `m` the channel's active model and stores it; false (and *error) when no
+    /// session is open or the store refuses.
+    bool setActiveModel(int channel, const ActiveModel& m, QString* error = nullptr);
+    std::optional<ActiveModel> activeModel(int channel) const;
+    /// Sends the gains to the channel's servo (kp, ki, kd, n, b, c; bumpless on the device),
+    /// logs the change and stores it as a PID trial with what the model predicted for them.
+    /// `done(ok, why, trialId)` arrives when the device has answered (trialId -1 when the
+    /// session could not store it; why then says so).
+    using Applied = std::function<void(bool ok, const QString& why, qint64 trialId)>;
+    void applyPidGains(int channel, const control::PidGains& gains, const QJsonObject& predicted,
+                       Applied done);
+
     // --- event log
     void log(const QString& text, Event::Level level = Event::Level::Info);
     const std::vector<Event>& events() const { return events_; }
@@ -124,6 +152,9 @@ Q_SIGNALS:
     /// After finished() or failed(); the experiment stays valid until the next one on
     /// its channel starts.
     void experimentEnded(piezo::experiment::Experiment* experiment);
+    void activeModelChanged(int channel);
+    /// New PID gains run on the channel (applied from this window).
+    void pidApplied(int channel, const piezo::control::PidGains& gains, qint64 trialId);
 
 private:
     void onStateChanged(State s);
@@ -155,6 +186,7 @@ private:
     std::unique_ptr<store::SessionWriter> writer_;
     std::map<int, std::unique_ptr<experiment::Experiment>> experiments_;  // by channel
     std::vector<Event> events_;
+    mutable std::map<int, std::optional<ActiveModel>> activeModels_;  // cache of the store
 };
 
 /// "M1 X" ... "M4 Z": the paper's four manipulators times three axes.

@@ -9,12 +9,17 @@ set(piezoui_sources
     pages/experiment_page.h pages/experiment_page.cpp
     pages/result_view.h pages/result_view.cpp
     pages/session_page.h pages/session_page.cpp
+    pages/identification_page.h pages/identification_page.cpp
+    pages/tuning_page.h pages/tuning_page.cpp
     models/runs_model.h models/runs_model.cpp
+    models/model_table_model.h models/model_table_model.cpp
     plots/live_view.h plots/live_view.cpp
     plots/plot_tools.h plots/plot_tools.cpp
     plots/trace_item.h plots/trace_item.cpp
     widgets/channel_overview.h widgets/channel_overview.cpp
-    widgets/parameter_form.h widgets/parameter_form.cpp)
+    widgets/parameter_form.h widgets/parameter_form.cpp
+    widgets/log_slider.h widgets/log_slider.cpp
+    widgets/rich_text_delegate.h widgets/rich_text_delegate.cpp)
 add_library(piezoui STATIC ${piezoui_sources})
 target_include_directories(piezoui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(piezoui PUBLIC piezocore Qt6::Widgets Qt6::PrintSupport Qwt::Qwt

@@ -1,8 +1,10 @@
 #include "main_window.h"
 
 #include "pages/experiment_page.h"
+#include "pages/identification_page.h"
 #include "pages/result_view.h"
 #include "pages/session_page.h"
+#include "pages/tuning_page.h"
 #include "plots/live_view.h"
 #include "plots/plot_tools.h"
 #include "protocol/contract.h"
@@ -150,7 +152,7 @@ void MainWindow::buildUi() {
     steps_->setObjectName(QStringLiteral("stepList"));
     steps_->setMaximumWidth(115);
     steps_->setToolTip(
-        tr("The operator's day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+8)"));
+        tr("The operator's day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9)"));
     pages_ = new QStackedWidget;
     cl->addWidget(steps_);
     cl->addWidget(pages_, 1);
@@ -170,14 +172,27 @@ void MainWindow::buildUi() {
     };
     liveView_ = new LiveView(session_);
     addPage(QStringLiteral("live"), tr("Live"), liveView_);
-    const std::pair<const char*, const char*> experimentPages[] = {
-        {"init", "Initialize"},   {"sweep", "Sweep"},   {"step", "Step test"},
-        {"identify", "Identify"}, {"verify", "Verify"}, {"closed-loop", "Closed loop"}};
-    for (auto [kind, label] : experimentPages) {
-        auto* page = new ExperimentPage(QString::fromLatin1(kind), session_);
-        addPage(QString::fromLatin1(kind), tr(label), page);
-        page->setObjectName(QStringLiteral("page_") + QString::fromLatin1(kind));
-    }
+    auto addExperiment = [this, &addPage](const char* kind, const QString& label) {
+        addPage(QString::fromLatin1(kind), label,
+                new ExperimentPage(QString::fromLatin1(kind), session_));
+    };
+    addExperiment("init", tr("Initialize"));
+    addExperiment("sweep", tr("Sweep"));
+    addExperiment("step", tr("Step test"));
+    identificationPage_ = new IdentificationPage(session_);
+    addPage(QStringLiteral("identification"), tr("Identify"), identificationPage_);
+    addExperiment("verify", tr("Verify"));
+    tuningPage_ = new TuningPage(session_);
+    addPage(QStringLiteral("tuning"), tr("Tune PID"), tuningPage_);
+    addExperiment("closed-loop", tr("Closed loop"));
+    connect(identificationPage_, &IdentificationPage::useForControl, this, [this](int channel) {
+        session_.setChannel(channel);
+        tuningPage_->useActiveModel();
+        showPage(QStringLiteral("tuning"));
+    });
+    auto toStatusBar = [this](const QString& m) { statusBar()->showMessage(m, 8000); };
+    connect(identificationPage_, &IdentificationPage::message, this, toStatusBar);
+    connect(tuningPage_, &TuningPage::message, this, toStatusBar);
     sessionPage_ = new SessionPage(session_);
     addPage(QStringLiteral("session"), tr("Session"), sessionPage_);
     connect(steps_, &QListWidget::currentRowChanged, pages_, &QStackedWidget::setCurrentIndex);
@@ -515,9 +530,14 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
 }
 
 void MainWindow::exportCurrentPlot() {
-    QwtPlot* plot = pages_->currentWidget()->findChild<QwtPlot*>(QStringLiteral("resultPlot"));
-    if (auto* live = qobject_cast<LiveView*>(pages_->currentWidget()))
+    QWidget* current = pages_->currentWidget();
+    QwtPlot* plot = current->findChild<QwtPlot*>(QStringLiteral("resultPlot"));
+    if (auto* live = qobject_cast<LiveView*>(current))
         plot = live->plot();
+    // Pages with plot tabs: the plot on show.
+    for (QwtPlot* p : current->findChildren<QwtPlot*>())
+        if (!plot && p->isVisible())
+            plot = p;
     if (!plot) {
         statusBar()->showMessage(tr("This page has no plot to export"), 8000);
         return;

@@ -1,7 +1,7 @@
 #pragma once
 // PiezoDesk's main window: a shell over the application session (session/app_session.h).
 // The connection bar; a step list and one page per step of the operator's day (Live,
-// Initialize, Sweep, Step test, Identify, Verify, Closed loop, Session); docks for the
+// Initialize, Sweep, Step test, Identify, Verify, Tune PID, Closed loop, Session); docks for the
 // channel overview, the output panel with STOP, the event log and a small live view,
 // whose layout is saved and restored. Device errors and link changes go to the status
 // bar and the event log: nothing here opens a modal dialog, except the question before
@@ -26,8 +26,10 @@ class QwtPlot;
 namespace piezo::ui {
 
 class ExperimentPage;
+class IdentificationPage;
 class LiveView;
 class SessionPage;
+class TuningPage;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -41,6 +43,8 @@ public:
     device::DeviceClient& client() { return session_.client(); }
     LiveView* liveView() const { return liveView_; }
     SessionPage* sessionPage() const { return sessionPage_; }
+    IdentificationPage* identificationPage() const { return identificationPage_; }
+    TuningPage* tuningPage() const { return tuningPage_; }
     ExperimentPage* experimentPage(const QString& kind) const;
     QDoubleSpinBox* voltageSpin() const { return voltageSpin_; }
     QPushButton* applyButton() const { return applyButton_; }
@@ -92,6 +96,8 @@ private:
     LiveView* liveView_ = nullptr;
     LiveView* dockLive_ = nullptr;
     SessionPage* sessionPage_ = nullptr;
+    IdentificationPage* identificationPage_ = nullptr;
+    TuningPage* tuningPage_ = nullptr;
     QComboBox* channelCombo_ = nullptr;
     QDoubleSpinBox* voltageSpin_ = nullptr;
     QPushButton* applyButton_ = nullptr;

@@ -20,7 +20,6 @@ std::vector<Stage> quickDay() {
         {QStringLiteral("step"),
          {{QStringLiteral("to"), QStringLiteral("60")},
           {QStringLiteral("max-duration"), QStringLiteral("600")}}},
-        {QStringLiteral("identify"), {{QStringLiteral("to"), QStringLiteral("60")}}},
         {QStringLiteral("verify"), {{QStringLiteral("settle"), QStringLiteral("400")}}},
         {QStringLiteral("closed-loop"), {{QStringLiteral("duration"), QStringLiteral("700")}}},
     };

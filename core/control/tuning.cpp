@@ -180,6 +180,13 @@ PidGains paperGains() {
     return errorFeedback(0.25, 0.005, 1.0, 100.0);
 }
 
+ident::TransferFunction paperModel() {
+    ident::TransferFunction g;
+    g.num = {-0.024, 5.7117e-4};
+    g.den = {1.0, 0.0277, 4.3183e-4};
+    return g;
+}
+
 Fopdt fitFopdt(const ident::TransferFunction& g) {
     Fopdt f;
     f.gain = g.dcGain();

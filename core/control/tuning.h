@@ -96,6 +96,9 @@ struct TuningResult {
 };
 
 PidGains paperGains();
+// The paper's eq. (1), G(s) = (-0.024 s + 5.7117e-4) / (s^2 + 0.0277 s + 4.3183e-4), DAC
+// codes -> sensor counts, time in seconds: the model its gains were tuned on.
+ident::TransferFunction paperModel();
 
 // The model the margins of a loop sampled every ts are computed on: g with the ZOH's
 // half sample of extra delay.

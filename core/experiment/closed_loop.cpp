@@ -1,5 +1,6 @@
 // Closed-loop test (paper section IV-C): the device's servo loop runs the gains and the
 // reference; core/control simulates the same loop on a model; both are measured alike.
+#include "control/tuning.h"
 #include "data/json_number.h"
 #include "experiment/procedures.h"
 #include "store/session_store.h"
@@ -40,11 +41,10 @@ QJsonObject metricsJson(const control::StepMetrics& m, double nmPerCount) {
 }  // namespace
 
 ident::TransferFunction paperClosedLoopModel() {
-    const double dcGainEq1 = 5.7117e-4 / 4.3183e-4;  // 1.32267
-    const double k = 1.3 / dcGainEq1;
-    ident::TransferFunction g;
-    g.num = {-0.024 * k, 5.7117e-4 * k};
-    g.den = {1.0, 0.0277, 4.3183e-4};
+    ident::TransferFunction g = control::paperModel();
+    const double k = 1.3 / g.dcGain();  // eq. (1)'s 1.32267 -> eq. (2)'s 1.3
+    for (double& b : g.num)
+        b *= k;
     return g;
 }
 

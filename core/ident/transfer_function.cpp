@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -75,34 +76,58 @@ bool parseList(const std::string& text, const char* what, std::vector<double>* o
     return true;
 }
 
-void appendTerm(std::string* s, double c, int power, bool first) {
+// Plain text ("-0.024 s + 0.00057117") or HTML for rich-text views ("&minus;0.024 s +
+// 5.71&times;10<sup>&minus;4</sup>", powers as superscripts).
+struct TermStyle {
+    bool html = false;
+    int digits = 6;
+};
+
+std::string numberText(double mag, const TermStyle& st) {
+    std::string t = formatNumber(mag, st.digits);
+    if (!st.html)
+        return t;
+    const auto e = t.find_first_of("eE");
+    if (e == std::string::npos)
+        return t;
+    const std::string mant = t.substr(0, e);
+    int exponent = std::stoi(t.substr(e + 1));
+    std::string out = mant == "1" ? std::string() : mant + "&times;";
+    out += "10<sup>" + std::string(exponent < 0 ? "&minus;" : "") +
+           std::to_string(std::abs(exponent)) + "</sup>";
+    return out;
+}
+
+void appendTerm(std::string* s, double c, int power, bool first, const TermStyle& st) {
     if (c == 0.0)
         return;
     const bool negative = c < 0.0;
     const double mag = std::fabs(c);
+    const char* minus = st.html ? "&minus;" : "-";
     if (first)
-        *s += negative ? "-" : "";
+        *s += negative ? minus : "";
     else
-        *s += negative ? " - " : " + ";
+        *s += negative ? std::string(" ") + minus + " " : std::string(" + ");
     if (power == 0 || mag != 1.0)
-        *s += formatNumber(mag);
+        *s += numberText(mag, st);
     if (power > 0) {
         if (mag != 1.0)
             *s += " ";
         *s += "s";
         if (power > 1)
-            *s += "^" + std::to_string(power);
+            *s +=
+                st.html ? "<sup>" + std::to_string(power) + "</sup>" : "^" + std::to_string(power);
     }
 }
 
-std::string polyToString(const std::vector<double>& p) {
+std::string polyToString(const std::vector<double>& p, const TermStyle& st = {}) {
     std::string s;
     const int deg = static_cast<int>(p.size()) - 1;
     int terms = 0;
     for (int i = 0; i <= deg; ++i) {
         if (p[i] == 0.0)
             continue;
-        appendTerm(&s, p[i], deg - i, terms == 0);
+        appendTerm(&s, p[i], deg - i, terms == 0, st);
         ++terms;
     }
     if (terms == 0)
@@ -162,6 +187,14 @@ std::string TransferFunction::toString() const {
     std::string s = polyToString(num) + " / " + polyToString(den);
     if (delay > 0.0)
         s += " e^(-" + formatNumber(delay) + " s)";
+    return s;
+}
+
+std::string TransferFunction::toHtml(int digits) const {
+    const TermStyle st{true, digits};
+    std::string s = polyToString(num, st) + " / " + polyToString(den, st);
+    if (delay > 0.0)
+        s += " e<sup>&minus;" + numberText(delay, {false, digits}) + " s</sup>";
     return s;
 }
 

@@ -27,6 +27,9 @@ struct TransferFunction {
     // e.g. "(-0.024 s + 0.00057117) / (s^2 + 0.0277 s + 0.00043183)", with " e^(-0.01 s)"
     // appended when there is a delay.
     std::string toString() const;
+    // The same as HTML for rich-text views, `digits` significant digits: "(&minus;0.024 s +
+    // 5.71&times;10<sup>&minus;4</sup>) / (s<sup>2</sup> + ...)".
+    std::string toHtml(int digits = 3) const;
     // The same model with time measured in samples of ts seconds (the unit the paper's
     // readers sometimes assume): s_sample = s ts, delay_samples = delay / ts.
     TransferFunction inSampleUnits(double ts) const;

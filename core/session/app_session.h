@@ -97,6 +97,8 @@ public:
     /// Records per second of device time asked from the recorder (1..1000 Hz).
     void setLiveRateHz(double hz);
     double liveRateHz() const { return liveRateHz_; }
+    /// The device's servo rate (read at connection; 1 kHz until then).
+    double servoRateHz() const { return servoRateHz_; }
     /// The embedded controller's clock, s (-1 for other links): for latency figures.
     double deviceSeconds() const;
 

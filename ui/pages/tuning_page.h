@@ -1,0 +1,190 @@
+#pragma once
+// The PID tuning page (the paper's section IV-C, after MATLAB's PID Tuner): the channel's
+// active model (or eq. (1), or one typed as NUM/DEN), the gains as spin boxes with
+// logarithmic sliders, presets from core/control's tuning methods, and a prediction
+// redrawn on every edit: the closed-loop step (y and u) against a baseline, the loop's
+// Bode plot with its margins, |S| with Ms, and a metrics table. Apply sends the gains to
+// the running servo (bumpless) and stores the trial; "Run closed-loop step" runs the
+// closed-loop test with them and overlays what the stack did on what the model predicted.
+#include "control/tuning.h"
+#include "ident/transfer_function.h"
+
+#include <QElapsedTimer>
+#include <QJsonObject>
+#include <QPointer>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableView;
+class QTableWidget;
+class QStandardItemModel;
+class QTabWidget;
+class QwtPlot;
+class QwtPlotCurve;
+class QwtPlotMarker;
+
+namespace piezo::session {
+class AppSession;
+}
+namespace piezo::experiment {
+class Experiment;
+}
+
+namespace piezo::ui {
+
+class LogSlider;
+
+class TuningPage : public QWidget {
+    Q_OBJECT
+public:
+    enum Gain { Kp, Ki, Kd, N, GainCount };
+    enum class Baseline { Paper, Applied };
+
+    explicit TuningPage(session::AppSession& session, QWidget* parent = nullptr);
+    ~TuningPage() override;
+
+    // --- what the operator works with
+    QDoubleSpinBox* gainSpin(Gain g) const { return spins_[g]; }
+    LogSlider* gainSlider(Gain g) const { return sliders_[g]; }
+    QDoubleSpinBox* bSpin() const { return b_; }
+    QDoubleSpinBox* cSpin() const { return c_; }
+    QComboBox* presetCombo() const { return method_; }
+    QPushButton* tuneButton() const { return tune_; }
+    QPushButton* applyButton() const { return apply_; }
+    QPushButton* revertButton() const { return revert_; }
+    QPushButton* runButton() const { return run_; }
+    QComboBox* baselineCombo() const { return baseline_; }
+    QLineEdit* modelEdit() const { return modelEdit_; }
+    QLabel* messageLabel() const { return message_; }
+    QTableWidget* metricsTable() const { return metrics_; }
+    QTableView* trialsView() const { return trials_; }
+    QwtPlot* stepPlot() const { return yPlot_; }
+    QwtPlotCurve* predictedCurve() const { return yCurrent_; }
+    QwtPlotCurve* baselineCurve() const { return yBaseline_; }
+    QwtPlotCurve* measuredCurve() const { return yMeasured_; }
+
+    // --- state
+    /// The gains in the fields (kp, ki, kd, n, b, c).
+    control::PidGains gains() const;
+    void setGains(const control::PidGains& g);
+    /// The gains the device runs, as last applied or read back (none before).
+    const std::optional<control::PidGains>& appliedGains() const { return applied_; }
+    const ident::TransferFunction& model() const { return model_; }
+    /// Uses this model (label says where it came from).
+    void setModel(const ident::TransferFunction& g, const QString& label);
+    /// The channel's active model of the session; false when it has none.
+    bool useActiveModel();
+    const control::LoopPrediction& prediction() const { return current_; }
+    const control::LoopPrediction& baselinePrediction() const { return baselinePrediction_; }
+    const control::PredictionOptions& predictionOptions() const { return options_; }
+    /// True when the loop of the fields is stable (Apply is enabled only then).
+    bool stable() const { return current_.margins.stable; }
+    /// Recomputes the prediction now (edits schedule it for the next event-loop turn).
+    void predictNow();
+    /// Runs the preset's method on the model; the gains arrive asynchronously
+    /// (tuned(ok)). False when it cannot start (the reason in messageLabel()).
+    bool tune();
+    /// Sends the fields' gains to the device (what Apply does).
+    bool apply();
+    /// Starts the closed-loop step with the fields' gains; false with the reason.
+    bool runClosedLoop();
+    /// Slider/spin edit -> repainted step plot, ms, one entry per repaint that followed an
+    /// edit (the figure of "updated on every edit within 50 ms").
+    const std::vector<double>& repaintLatenciesMs() const { return latencies_; }
+
+Q_SIGNALS:
+    void tuned(bool ok);
+    void applied(bool ok);
+    /// The closed-loop step started from this page ended (any outcome).
+    void closedLoopEnded(bool ok);
+    void message(const QString& text);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void buildUi();
+    QWidget* buildPlots();
+    void schedulePrediction();
+    void drawPrediction();
+    void updateMetrics();
+    void updateApplyState();
+    void onChannelChanged();
+    void readAppliedGains();
+    void reloadTrials();
+    void onExperimentEnded(experiment::Experiment* e);
+    void setMessage(const QString& text, bool error);
+    double stepCounts() const;
+    control::PredictionOptions predictionOptions(const control::PidGains& g) const;
+
+    session::AppSession& session_;
+    ident::TransferFunction model_;
+    QLabel* modelLabel_ = nullptr;
+    QLineEdit* modelEdit_ = nullptr;
+    QDoubleSpinBox* ts_ = nullptr;
+    QDoubleSpinBox* restVolts_ = nullptr;
+    QDoubleSpinBox* stepNm_ = nullptr;
+    QDoubleSpinBox* spins_[GainCount] = {};
+    LogSlider* sliders_[GainCount] = {};
+    QDoubleSpinBox* b_ = nullptr;
+    QDoubleSpinBox* c_ = nullptr;
+    QComboBox* antiWindup_ = nullptr;
+    QComboBox* method_ = nullptr;
+    QDoubleSpinBox* pm_ = nullptr;
+    QDoubleSpinBox* maxOvershoot_ = nullptr;
+    QDoubleSpinBox* maxMs_ = nullptr;
+    QDoubleSpinBox* maxUndershoot_ = nullptr;
+    QPushButton* tune_ = nullptr;
+    QComboBox* baseline_ = nullptr;
+    QPushButton* apply_ = nullptr;
+    QPushButton* revert_ = nullptr;
+    QPushButton* run_ = nullptr;
+    QLabel* editedLabel_ = nullptr;
+    QLabel* message_ = nullptr;
+    QTableWidget* metrics_ = nullptr;
+    QTableView* trials_ = nullptr;
+    QStandardItemModel* trialsModel_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
+    QwtPlot* yPlot_ = nullptr;
+    QwtPlot* uPlot_ = nullptr;
+    QwtPlot* magPlot_ = nullptr;
+    QwtPlot* phasePlot_ = nullptr;
+    QwtPlot* sPlot_ = nullptr;
+    QwtPlotCurve* yCurrent_ = nullptr;
+    QwtPlotCurve* yBaseline_ = nullptr;
+    QwtPlotCurve* yMeasured_ = nullptr;
+    QwtPlotCurve* yReference_ = nullptr;
+    QwtPlotCurve* uCurrent_ = nullptr;
+    QwtPlotCurve* uBaseline_ = nullptr;
+    QwtPlotCurve* uMeasured_ = nullptr;
+    QwtPlotCurve* mag_ = nullptr;
+    QwtPlotCurve* phase_ = nullptr;
+    QwtPlotCurve* sens_ = nullptr;
+    QwtPlotMarker* gmMarker_ = nullptr;
+    QwtPlotMarker* pmMarker_ = nullptr;
+    QwtPlotMarker* msMarker_ = nullptr;
+    control::PredictionOptions options_;
+    control::LoopPrediction current_, baselinePrediction_;
+    std::optional<control::PidGains> applied_;
+    bool predictionPending_ = false;
+    bool predictionValid_ = false;
+    QString predictionError_;
+    QElapsedTimer editClock_;
+    bool editPending_ = false;  // an edit waits for its repaint to be timed
+    std::vector<double> latencies_;
+    QPointer<experiment::Experiment> closedLoop_;
+    QJsonObject lastMeasured_;  // figures of the last closed-loop step from this page
+    qint64 lastTrial_ = -1;
+    bool tuning_ = false;
+};
+
+}  // namespace piezo::ui

@@ -45,25 +45,15 @@ std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
                   formatNumber(tv[k - 1], 10) + " (time must increase)";
             return std::nullopt;
         }
-    // The median step is the reference: one gap must be reported where it is, not shift
-    // the reference and blame the regular rows.
-    std::vector<double> steps(n - 1);
-    for (std::size_t k = 1; k < n; ++k)
-        steps[k - 1] = tv[k] - tv[k - 1];
-    std::vector<double> sorted(steps);
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
-                     sorted.end());
-    const double median = sorted[sorted.size() / 2];
-    for (std::size_t k = 1; k < n; ++k) {
-        if (std::fabs(steps[k - 1] - median) > kMaxSampleJitter * median) {
-            err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": step " +
-                  formatNumber(steps[k - 1], 6) + " s differs from the sample time " +
-                  formatNumber(median, 6) + " s by more than 1% (uneven sampling)";
-            return std::nullopt;
-        }
+    const SamplingCheck sampling = checkSampling(tv);
+    if (!sampling.even()) {
+        const std::size_t k = sampling.firstUneven;
+        err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": step " +
+              formatNumber(tv[k] - tv[k - 1], 6) + " s differs from the sample time " +
+              formatNumber(sampling.medianStep, 6) + " s by more than 1% (uneven sampling)";
+        return std::nullopt;
     }
-    // Every step is within 1% of the median; the mean is the more precise sample time.
-    d.ts = (tv[n - 1] - tv[0]) / double(n - 1);
+    d.ts = sampling.ts;
     return d;
 }
 
@@ -72,6 +62,27 @@ std::vector<data::ColumnRequest> requests(const RecordColumns& c) {
 }
 
 }  // namespace
+
+SamplingCheck checkSampling(const std::vector<double>& t) {
+    SamplingCheck c;
+    const std::size_t n = t.size();
+    if (n < 2)
+        return c;
+    std::vector<double> steps(n - 1);
+    for (std::size_t k = 1; k < n; ++k)
+        steps[k - 1] = t[k] - t[k - 1];
+    std::vector<double> sorted(steps);
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                     sorted.end());
+    c.medianStep = sorted[sorted.size() / 2];
+    for (std::size_t k = 1; k < n; ++k)
+        if (!(std::fabs(steps[k - 1] - c.medianStep) <= kMaxSampleJitter * c.medianStep)) {
+            c.firstUneven = k;
+            return c;
+        }
+    c.ts = (t[n - 1] - t[0]) / double(n - 1);
+    return c;
+}
 
 std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColumns& columns,
                                        std::string* error) {

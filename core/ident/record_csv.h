@@ -4,8 +4,10 @@
 // one line naming the file, the row and the column.
 #include "ident/estimator.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace piezo::ident {
 
@@ -19,6 +21,20 @@ struct RecordColumns {
 
 // Uneven sampling beyond this relative deviation of one step from the median step is an error.
 constexpr double kMaxSampleJitter = 0.01;
+
+// Whether time stamps (at least 2, increasing) are evenly sampled: the median step is the
+// reference, so one gap is reported where it is instead of shifting the reference and
+// blaming the regular steps. The record reader and the online model both use it.
+struct SamplingCheck {
+    double medianStep = 0.0;
+    // Index k >= 1 of the first stamp whose step t[k] - t[k-1] differs from the median by
+    // more than kMaxSampleJitter of it; 0 when every step is within that.
+    std::size_t firstUneven = 0;
+    // When even: the mean step, (t[n-1] - t[0]) / (n - 1), the more precise sample time.
+    double ts = 0.0;
+    bool even() const { return firstUneven == 0; }
+};
+SamplingCheck checkSampling(const std::vector<double>& t);
 
 std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColumns& columns,
                                        std::string* error);

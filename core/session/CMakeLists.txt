@@ -1,2 +1,3 @@
 target_sources(piezocore PRIVATE
-    app_session.h app_session.cpp)
+    app_session.h app_session.cpp
+    online_model.h online_model.cpp)

@@ -68,3 +68,18 @@ TEST(IdentRecordCsv, BadFilesNameRowAndColumn) {
     EXPECT_FALSE(loadRecordCsv("/nonexistent/run.csv", {}, &err));
     EXPECT_NE(err.find("/nonexistent/run.csv: cannot be read"), std::string::npos) << err;
 }
+
+TEST(IdentRecordCsv, CheckSamplingNamesTheFirstStepOffTheMedian) {
+    // The reader's check, shared with the online model: the median step is the reference,
+    // so one long step is blamed where it is; the mean step is the sample time.
+    const SamplingCheck even = checkSampling({0.0, 0.01, 0.02, 0.0301, 0.04});
+    EXPECT_TRUE(even.even());
+    EXPECT_NEAR(even.ts, 0.01, 1e-15);
+    const SamplingCheck gap = checkSampling({0.0, 0.01, 0.02, 0.04, 0.05, 0.06});
+    EXPECT_FALSE(gap.even());
+    EXPECT_EQ(gap.firstUneven, 3u);
+    EXPECT_NEAR(gap.medianStep, 0.01, 1e-15);
+    // One step 1.2 % long is refused, 0.8 % is not.
+    EXPECT_EQ(checkSampling({0.0, 0.01, 0.02012, 0.03012, 0.04012}).firstUneven, 2u);
+    EXPECT_TRUE(checkSampling({0.0, 0.01, 0.02008, 0.03008, 0.04008}).even());
+}

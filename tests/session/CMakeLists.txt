@@ -1,0 +1,2 @@
+# The session layer without widgets: the online model (issue 12) on the embedded controller.
+piezo_add_test(test_online_model EVENTLOOP SOURCES test_online_model.cpp)

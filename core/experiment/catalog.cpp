@@ -485,17 +485,27 @@ std::optional<StepRecord> stepRecord(store::SessionStore& store, qint64 runId, Q
         rec.data.u(i) = *s.dacCode;
         rec.data.y(i) = *s.counts;
     }
-    std::size_t bad = 0;
-    std::string why;
-    const auto ts = ident::uniformSampleTime(rec.t.data(), n, &bad, &why);
-    if (!ts) {
-        *error = tr("run %1, sample %2: %3")
+    const std::vector<double> t(rec.t.data(), rec.t.data() + n);
+    for (std::size_t k = 1; k < n; ++k)
+        if (!(t[k] > t[k - 1])) {
+            *error = tr("run %1, sample %2: time %3 s is not after the previous sample's")
+                         .arg(runId)
+                         .arg(first + k + 1)
+                         .arg(t[k], 0, 'f', 4);
+            return std::nullopt;
+        }
+    const ident::SamplingCheck sampling = ident::checkSampling(t);
+    if (!sampling.even()) {
+        const std::size_t k = sampling.firstUneven;
+        *error = tr("run %1, sample %2: step %3 s differs from the sample time %4 s by more "
+                    "than 1% (uneven sampling)")
                      .arg(runId)
-                     .arg(first + bad + 1)
-                     .arg(QString::fromStdString(why));
+                     .arg(first + k + 1)
+                     .arg(t[k] - t[k - 1], 0, 'g', 6)
+                     .arg(sampling.medianStep, 0, 'g', 6);
         return std::nullopt;
     }
-    rec.data.ts = *ts;
+    rec.data.ts = sampling.ts;
     rec.label = tr("%1 run %2, channel %3").arg(run->type).arg(runId).arg(rec.channel);
     return rec;
 }

@@ -37,15 +37,23 @@ std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
         return d;
     }
     const auto& tv = csv->values[0];
-    std::size_t bad = 0;
-    std::string why;
-    const auto ts = uniformSampleTime(tv.data(), n, &bad, &why);
-    if (!ts) {
-        err =
-            source + ":" + std::to_string(csv->lines[bad]) + ": column '" + columns.t + "': " + why;
+    const std::string col = "column '" + columns.t + "'";
+    for (std::size_t k = 1; k < n; ++k)
+        if (!(tv[k] > tv[k - 1])) {
+            err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": time " +
+                  formatNumber(tv[k], 10) + " is not after the previous row's " +
+                  formatNumber(tv[k - 1], 10) + " (time must increase)";
+            return std::nullopt;
+        }
+    const SamplingCheck sampling = checkSampling(tv);
+    if (!sampling.even()) {
+        const std::size_t k = sampling.firstUneven;
+        err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": step " +
+              formatNumber(tv[k] - tv[k - 1], 6) + " s differs from the sample time " +
+              formatNumber(sampling.medianStep, 6) + " s by more than 1% (uneven sampling)";
         return std::nullopt;
     }
-    d.ts = *ts;
+    d.ts = sampling.ts;
     return d;
 }
 
@@ -55,39 +63,25 @@ std::vector<data::ColumnRequest> requests(const RecordColumns& c) {
 
 }  // namespace
 
-std::optional<double> uniformSampleTime(const double* tv, std::size_t n, std::size_t* bad,
-                                        std::string* why) {
-    for (std::size_t k = 1; k < n; ++k)
-        if (!(tv[k] > tv[k - 1])) {
-            *bad = k;
-            *why = "time " + formatNumber(tv[k], 10) + " is not after the previous row's " +
-                   formatNumber(tv[k - 1], 10) + " (time must increase)";
-            return std::nullopt;
-        }
-    if (n < 2) {
-        *bad = 0;
-        *why = "at least two samples are needed for a sample time";
-        return std::nullopt;
-    }
-    // The median step is the reference: one gap must be reported where it is, not shift
-    // the reference and blame the regular rows.
+SamplingCheck checkSampling(const std::vector<double>& t) {
+    SamplingCheck c;
+    const std::size_t n = t.size();
+    if (n < 2)
+        return c;
     std::vector<double> steps(n - 1);
     for (std::size_t k = 1; k < n; ++k)
-        steps[k - 1] = tv[k] - tv[k - 1];
+        steps[k - 1] = t[k] - t[k - 1];
     std::vector<double> sorted(steps);
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
                      sorted.end());
-    const double median = sorted[sorted.size() / 2];
-    for (std::size_t k = 1; k < n; ++k) {
-        if (std::fabs(steps[k - 1] - median) > kMaxSampleJitter * median) {
-            *bad = k;
-            *why = "step " + formatNumber(steps[k - 1], 6) + " s differs from the sample time " +
-                   formatNumber(median, 6) + " s by more than 1% (uneven sampling)";
-            return std::nullopt;
+    c.medianStep = sorted[sorted.size() / 2];
+    for (std::size_t k = 1; k < n; ++k)
+        if (!(std::fabs(steps[k - 1] - c.medianStep) <= kMaxSampleJitter * c.medianStep)) {
+            c.firstUneven = k;
+            return c;
         }
-    }
-    // Every step is within 1% of the median; the mean is the more precise sample time.
-    return (tv[n - 1] - tv[0]) / double(n - 1);
+    c.ts = (t[n - 1] - t[0]) / double(n - 1);
+    return c;
 }
 
 std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColumns& columns,

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace piezo::ident {
 
@@ -21,14 +22,19 @@ struct RecordColumns {
 // Uneven sampling beyond this relative deviation of one step from the median step is an error.
 constexpr double kMaxSampleJitter = 0.01;
 
-// The sample time of time stamps t[0..n-1] (n >= 2): their mean step, when every step is
-// positive and within kMaxSampleJitter of the median step. Otherwise std::nullopt, *bad the
-// index k of the first offending sample (t[k] - t[k-1] is the bad step) and *why one clause
-// ("time 3.5 is not after the previous 3.5 (time must increase)", "step 0.02 s differs from
-// the sample time 0.01 s by more than 1% (uneven sampling)"). The record reader, stored
-// runs and the online model's windows all check their sampling with it.
-std::optional<double> uniformSampleTime(const double* t, std::size_t n, std::size_t* bad,
-                                        std::string* why);
+// Whether time stamps (at least 2, increasing) are evenly sampled: the median step is the
+// reference, so one gap is reported where it is instead of shifting the reference and
+// blaming the regular steps. The record reader and the online model both use it.
+struct SamplingCheck {
+    double medianStep = 0.0;
+    // Index k >= 1 of the first stamp whose step t[k] - t[k-1] differs from the median by
+    // more than kMaxSampleJitter of it; 0 when every step is within that.
+    std::size_t firstUneven = 0;
+    // When even: the mean step, (t[n-1] - t[0]) / (n - 1), the more precise sample time.
+    double ts = 0.0;
+    bool even() const { return firstUneven == 0; }
+};
+SamplingCheck checkSampling(const std::vector<double>& t);
 
 std::optional<IdentData> loadRecordCsv(const std::string& path, const RecordColumns& columns,
                                        std::string* error);

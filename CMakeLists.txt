@@ -45,6 +45,8 @@ if(PIEZODESK_BUILD_UI)
     add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+# cmake --install and the Debian package (CPack); see docs/packaging.md.
+add_subdirectory(packaging)
 
 if(PIEZODESK_BUILD_TESTS)
     enable_testing()

@@ -19,11 +19,15 @@ namespace piezodesk {
 struct Stage {
     QString page;                                     ///< "init", "sweep", ...
     std::vector<std::pair<QString, QString>> fields;  ///< typed into the form
+    /// The identification page: the newest step test, Identify, then "Use for control".
+    /// The tuning page: the preset (fields "method"), Tune, Apply, "Run closed-loop step".
+    enum class Kind { Experiment, Identification, Tuning } kind = Kind::Experiment;
 };
 
 /// The paper's procedures with settings that finish in seconds on the embedded controller
-/// at high speed: a coarse sweep, a step to 60 V, an identification run, verify, a
-/// closed-loop step.
+/// at high speed: a coarse sweep, a step to 60 V, TABLE I of that step, verify, the ITAE
+/// design of the recommended model applied and run as a closed-loop step, and the
+/// closed-loop test page with the paper's gains.
 std::vector<Stage> quickDay();
 
 class ScriptedDay : public QObject {
@@ -41,6 +45,10 @@ Q_SIGNALS:
 private:
     void next();
     void click(piezo::ui::ExperimentPage* page);
+    void identification();
+    void tuning();
+    /// After a stage: the screenshot hook, then the next stage (or done(false)).
+    void finishStage(bool ok, const QString& why);
     piezo::ui::MainWindow& window_;
     std::vector<Stage> stages_;
     std::size_t index_ = 0;

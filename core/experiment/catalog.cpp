@@ -1,11 +1,13 @@
 #include "experiment/catalog.h"
 
+#include "control/cli_support.h"
 #include "ident/record_csv.h"
 #include "ident/table_io.h"
 #include "store/session_store.h"
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -200,8 +202,9 @@ std::vector<ExperimentSpec> buildCatalog() {
                0,
                0,
                {},
-               tr("A model file from piezoctl identify --format json (its recommended model); "
-                  "empty: eq. (1) at eq. (2)'s gain.")}}});
+               tr("The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl "
+                  "identify --format json (its recommended model); empty: eq. (1) at eq. "
+                  "(2)'s gain.")}}});
     }
     {
         std::vector<ParameterSpec> p = initParameters();
@@ -319,32 +322,19 @@ bool readStep(Reader& r, StepParams* p) {
 }
 
 // The recommended model of a `piezoctl identify --format json` file.
-bool readModel(const QString& path, ClosedLoopParams* p, QString* error) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = tr("model: cannot read %1: %2").arg(path, f.errorString());
-        return false;
-    }
-    QJsonParseError pe{};
-    const auto doc = QJsonDocument::fromJson(f.readAll(), &pe);
-    if (!doc.isObject()) {
-        *error = tr("model: %1 is not JSON: %2").arg(path, pe.errorString());
-        return false;
-    }
+// NUM/DEN[:DELAY] or a file from `piezoctl identify --format json` (its recommended
+// model), read by the one reader piezoctl tune and simulate-pid use.
+bool readModel(const QString& argument, ClosedLoopParams* p, QString* error) {
     std::string why;
-    const auto table = ident::tableFromJson(doc.object(), &why);
-    if (!table) {
-        *error = tr("model: %1: %2").arg(path, QString::fromStdString(why));
+    const auto g = control::modelFromArgument(argument.toStdString(), &why);
+    if (!g) {
+        *error = tr("model: %1").arg(QString::fromStdString(why));
         return false;
     }
-    if (table->recommended < 0) {
-        *error = tr("model: %1 recommends no model (none is stable)").arg(path);
-        return false;
-    }
-    const auto& m = table->models[static_cast<std::size_t>(table->recommended)];
-    p->model = m.model;
-    p->modelSource =
-        QStringLiteral("%1 (%2)").arg(path, QString::fromStdString(m.structure.label()));
+    p->model = *g;
+    p->modelSource = QFileInfo(argument).isFile()
+                         ? argument
+                         : tr("G(s) = %1").arg(QString::fromStdString(g->toString()));
     return true;
 }
 

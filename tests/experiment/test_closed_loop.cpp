@@ -248,7 +248,8 @@ TEST(PiezoctlRun, ClosedLoopWithAModelFileStoresATrial) {
         {{"--kp", "-1"}, "kp"},
         {{"--setpoint", "30000"}, "beyond the stroke"},
         {{"--reference", "square"}, "reference must be step, triangle or sine"},
-        {{"--model", dir.filePath("missing.json")}, "model: cannot read"},
+        {{"--model", dir.filePath("missing.json")}, "missing.json: no such file"},
+        {{"--model", "1/0,1"}, "model: "},
     };
     for (const auto& [args, needle] : cases) {
         QProcess bad;

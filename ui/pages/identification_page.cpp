@@ -13,7 +13,6 @@
 #include "widgets/rich_text_delegate.h"
 
 #include <QApplication>
-#include <QButtonGroup>
 #include <QCheckBox>
 #include <QClipboard>
 #include <QComboBox>
@@ -34,13 +33,13 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QRadioButton>
 #include <QSaveFile>
 #include <QScrollArea>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableView>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <qwt_legend.h>
@@ -80,7 +79,7 @@ void clearCurves(QwtPlot* plot) {
 QwtPlot* makePlot(const QString& x, const QString& y, const QString& xu, const QString& yu) {
     auto* p = new QwtPlot;
     setupPlot(p, x, y, xu, yu);
-    p->setMinimumHeight(140);
+    p->setMinimumHeight(80);
     return p;
 }
 
@@ -127,37 +126,38 @@ void IdentificationPage::buildUi() {
     uCol_ = new QLineEdit(QStringLiteral("u"));
     yCol_ = new QLineEdit(QStringLiteral("y"));
     for (QLineEdit* e : {tCol_, uCol_, yCol_}) {
-        e->setMaximumWidth(48);
+        e->setMaximumWidth(44);
         cols->addWidget(e);
     }
     tCol_->setToolTip(tr("Time column (s)"));
     uCol_->setToolTip(tr("Input column (DAC codes)"));
     yCol_->setToolTip(tr("Output column (sensor counts)"));
-    cols->addWidget(importButton, 1);
     df->addRow(tr("CSV t, u, y"), cols);
+    df->addRow(importButton);
     csvTs_ = new QDoubleSpinBox;
     csvTs_->setRange(0, 10);
     csvTs_->setDecimals(4);
     csvTs_->setSuffix(tr(" s"));
-    csvTs_->setSpecialValueText(tr("from the time column"));
+    csvTs_->setSpecialValueText(tr("from t"));
     csvTs_->setToolTip(tr("Sample time of a CSV without a time column"));
-    df->addRow(tr("CSV sample time"), csvTs_);
+    df->addRow(tr("CSV ts"), csvTs_);
     auto* range = new QHBoxLayout;
     from_ = new QDoubleSpinBox;
     to_ = new QDoubleSpinBox;
     for (QDoubleSpinBox* s : {from_, to_}) {
         s->setDecimals(2);
-        s->setRange(0, 1e7);
+        s->setRange(0, 1e5);
         s->setSuffix(tr(" s"));
         s->setKeyboardTracking(false);
         range->addWidget(s);
     }
     from_->setAccessibleName(tr("Range start"));
     to_->setAccessibleName(tr("Range end"));
-    auto* allRange = new QPushButton(tr("All"));
+    auto* allRange = new QToolButton;
+    allRange->setText(tr("All"));
     allRange->setToolTip(tr("Fit the whole record"));
     range->addWidget(allRange);
-    df->addRow(tr("&Range"), range);
+    df->addRow(tr("Range"), range);
     validation_ = new QComboBox;
     validation_->setObjectName(QStringLiteral("identValidation"));
     validation_->setToolTip(tr("Score every model on a second record and recommend by that fit"));
@@ -167,15 +167,13 @@ void IdentificationPage::buildUi() {
     // Structures and the recommendation's settings.
     auto* sBox = new QGroupBox(tr("Structures"));
     auto* sl = new QVBoxLayout(sBox);
-    paper_ = new QRadioButton(tr("The paper's &nine (TABLE I)"));
-    all_ = new QRadioButton(tr("&All up to 4 poles (20)"));
-    custom_ = new QRadioButton(tr("C&ustom:"));
-    paper_->setChecked(true);
-    auto* group = new QButtonGroup(this);
-    for (QRadioButton* r : {paper_, all_, custom_}) {
-        group->addButton(r);
-        sl->addWidget(r);
-    }
+    structureSet_ = new QComboBox;
+    structureSet_->setObjectName(QStringLiteral("structureSet"));
+    structureSet_->addItem(tr("The paper's nine (TABLE I)"), QStringLiteral("paper"));
+    structureSet_->addItem(tr("All up to 4 poles (20)"), QStringLiteral("all"));
+    structureSet_->addItem(tr("Custom (tick below)"), QStringLiteral("custom"));
+    structureSet_->setAccessibleName(tr("Structures to fit"));
+    sl->addWidget(structureSet_);
     customGrid_ = new QWidget;
     auto* grid = new QGridLayout(customGrid_);
     grid->setContentsMargins(16, 0, 0, 0);
@@ -206,26 +204,31 @@ void IdentificationPage::buildUi() {
     }
     for (const ident::Structure& s : ident::paperStructures())
         structureBoxes_[QString::fromStdString(s.label())]->setChecked(true);
-    customGrid_->setEnabled(false);
+    customGrid_->setVisible(false);
     sl->addWidget(customGrid_);
-    connect(custom_, &QRadioButton::toggled, customGrid_, &QWidget::setEnabled);
-    auto* rf = new QFormLayout;
+    connect(structureSet_, &QComboBox::currentIndexChanged, this, [this] {
+        customGrid_->setVisible(structureSet_->currentData() == QStringLiteral("custom"));
+    });
+    auto* rf = new QHBoxLayout;
     margin_ = new QDoubleSpinBox;
     margin_->setRange(0, 100);
     margin_->setDecimals(1);
     margin_->setValue(4.0);
-    margin_->setSuffix(tr(" points"));
+    margin_->setSuffix(tr(" pt"));
     margin_->setToolTip(
         tr("The simplest stable model whose fit is within this many points of "
            "the best is recommended (the paper took 2p1z at 90.35% over 3p2z)"));
-    rf->addRow(tr("&Margin"), margin_);
+    auto* marginLabel = new QLabel(tr("&Margin"));
+    marginLabel->setBuddy(margin_);
+    rf->addWidget(marginLabel);
+    rf->addWidget(margin_, 1);
     criterion_ = new QComboBox;
     criterion_->addItem(tr("AICc"), int(ident::Criterion::Aicc));
     criterion_->addItem(tr("AIC"), int(ident::Criterion::Aic));
     criterion_->addItem(tr("BIC"), int(ident::Criterion::Bic));
     criterion_->addItem(tr("FPE"), int(ident::Criterion::Fpe));
     criterion_->setToolTip(tr("The information criterion the table is also ranked by"));
-    rf->addRow(tr("Crite&rion"), criterion_);
+    rf->addWidget(criterion_);
     sl->addLayout(rf);
     ll->addWidget(sBox);
 
@@ -254,8 +257,12 @@ void IdentificationPage::buildUi() {
     leftScroll->setWidget(left);
     leftScroll->setWidgetResizable(true);
     leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setMinimumWidth(left->sizeHint().width() + 16);
-    leftScroll->setMaximumWidth(left->sizeHint().width() + 40);
+    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    leftScroll->setFixedWidth(316);
+    source_->setMinimumContentsLength(12);
+    source_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    validation_->setMinimumContentsLength(12);
+    validation_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
 
     // Right: the table over the plots.
     auto* tablePane = new QWidget;
@@ -284,7 +291,9 @@ void IdentificationPage::buildUi() {
     recommendation_ = new QLabel;
     recommendation_->setObjectName(QStringLiteral("recommendation"));
     recommendation_->setWordWrap(true);
-    under->addWidget(recommendation_, 1);
+    recommendation_->setMaximumHeight(recommendation_->fontMetrics().height() * 2 + 4);
+    tl->addWidget(recommendation_);
+    under->addStretch(1);
     copy_ = new QPushButton(tr("Cop&y"));
     auto* copyMenu = new QMenu(copy_);
     copyMenu->addAction(tr("As text (TABLE I layout)"), this, [this] { copyTable(false); });
@@ -345,7 +354,7 @@ void IdentificationPage::buildUi() {
     phasePlot_ = makePlot(tr("frequency [rad/s]"), tr("phase [°]"), tr("rad/s"), tr("°"));
     for (QwtPlot* p : {magPlot_, phasePlot_}) {
         p->setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine);
-        p->setMinimumHeight(90);
+        p->setMinimumHeight(60);
         bl->addWidget(p);
     }
     magPlot_->setAccessibleName(tr("Bode magnitude"));
@@ -359,6 +368,7 @@ void IdentificationPage::buildUi() {
     right->addWidget(tabs_);
     right->setStretchFactor(0, 1);
     right->setStretchFactor(1, 1);
+    right->setSizes({300, 240});
     right->setChildrenCollapsible(false);
     auto* hl = new QHBoxLayout(this);
     hl->setContentsMargins(4, 4, 4, 4);
@@ -374,7 +384,7 @@ void IdentificationPage::buildUi() {
     });
     connect(from_, &QDoubleSpinBox::valueChanged, this, &IdentificationPage::updateSelection);
     connect(to_, &QDoubleSpinBox::valueChanged, this, &IdentificationPage::updateSelection);
-    connect(allRange, &QPushButton::clicked, this, [this] { selectRange(0, 1e12); });
+    connect(allRange, &QToolButton::clicked, this, [this] { selectRange(0, 1e12); });
     connect(identify_, &QPushButton::clicked, this, &IdentificationPage::identify);
     connect(cancel_, &QPushButton::clicked, this, [this] {
         if (running_) {
@@ -398,7 +408,7 @@ void IdentificationPage::reloadSources() {
     QSignalBlocker blockV(validation_);
     source_->clear();
     validation_->clear();
-    validation_->addItem(tr("none (estimation record only)"), QVariant());
+    validation_->addItem(tr("none"), QVariant());
     if (auto* store = session_.store()) {
         for (const store::RunInfo& r : experiment::stepRuns(*store)) {
             const int ch = r.parameters[QLatin1String("channel")].toInt(1);
@@ -590,9 +600,10 @@ void IdentificationPage::drawData() {
 // --- the table
 
 std::vector<ident::Structure> IdentificationPage::structures(QString* error) const {
-    if (paper_->isChecked())
+    const QString set = structureSet_->currentData().toString();
+    if (set == QLatin1String("paper"))
         return ident::paperStructures();
-    if (all_->isChecked())
+    if (set == QLatin1String("all"))
         return ident::allStructures(4);
     std::vector<ident::Structure> out;
     for (const ident::Structure& s : ident::allStructures(4))
@@ -704,13 +715,14 @@ void IdentificationPage::onTable(ident::ModelTable table) {
     view_->resizeColumnsToContents();
     view_->setColumnHidden(ModelTableModel::ValidationFit, table.validation.empty());
     view_->setColumnWidth(ModelTableModel::Model,
-                          std::min(view_->columnWidth(ModelTableModel::Model), 330));
+                          std::min(view_->columnWidth(ModelTableModel::Model), 280));
     if (table.recommended >= 0) {
         const auto& m = table.models[static_cast<std::size_t>(table.recommended)];
         recommendation_->setText(tr("<b>Recommended: %1</b> (fit %2%) — %3")
                                      .arg(QString::fromStdString(m.structure.label()))
                                      .arg(m.figures.fitPercent, 0, 'f', 2)
                                      .arg(QString::fromStdString(table.reason).toHtmlEscaped()));
+        recommendation_->setToolTip(QString::fromStdString(table.reason));
         const QModelIndex src = model_->index(table.recommended, 0);
         view_->selectRow(proxy_->mapFromSource(src).row());
     } else {

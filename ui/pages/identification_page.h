@@ -23,7 +23,6 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
-class QRadioButton;
 class QSortFilterProxyModel;
 class QTabWidget;
 class QTableView;
@@ -51,6 +50,8 @@ public:
 
     QComboBox* sourceCombo() const { return source_; }
     QComboBox* validationCombo() const { return validation_; }
+    /// "paper", "all" or "custom" (then the structure_<label> check boxes count).
+    QComboBox* structureSetCombo() const { return structureSet_; }
     QLabel* messageLabel() const { return message_; }
     QPushButton* identifyButton() const { return identify_; }
     QPushButton* cancelButton() const { return cancel_; }
@@ -128,9 +129,7 @@ private:
     QDoubleSpinBox* csvTs_ = nullptr;
     QDoubleSpinBox* from_ = nullptr;
     QDoubleSpinBox* to_ = nullptr;
-    QRadioButton* paper_ = nullptr;
-    QRadioButton* all_ = nullptr;
-    QRadioButton* custom_ = nullptr;
+    QComboBox* structureSet_ = nullptr;
     QWidget* customGrid_ = nullptr;
     std::map<QString, QCheckBox*> structureBoxes_;  // by label
     QDoubleSpinBox* margin_ = nullptr;

@@ -64,11 +64,16 @@ QString general(double v, int digits, const QString& unit = {}) {
 QVector<QPointF> points(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double shift = 0.0) {
     QVector<QPointF> p;
     const Eigen::Index n = std::min(x.size(), y.size());
+    // From the step on: what comes before it (a shifted measurement's pre-step second)
+    // would stretch the time axis to the left.
+    Eigen::Index first = 0;
+    while (first < n && x(first) + shift < 0)
+        ++first;
     // A plot of ~1000 px needs no more than a few thousand points; keep the extremes of
     // each bucket so kicks and peaks stay visible.
     const Eigen::Index bucket = std::max<Eigen::Index>(1, n / 2000);
     p.reserve(static_cast<int>(2 * n / bucket + 2));
-    for (Eigen::Index k = 0; k < n; k += bucket) {
+    for (Eigen::Index k = first; k < n; k += bucket) {
         const Eigen::Index end = std::min(n, k + bucket);
         Eigen::Index lo = k, hi = k;
         for (Eigen::Index j = k; j < end; ++j) {
@@ -161,6 +166,7 @@ void TuningPage::buildUi() {
     modelLabel_->setObjectName(QStringLiteral("tuningModelLabel"));
     modelLabel_->setWordWrap(true);
     modelLabel_->setTextFormat(Qt::RichText);
+    modelLabel_->setMinimumWidth(10);
     mf->addRow(modelLabel_);
     modelEdit_ = new QLineEdit;
     modelEdit_->setObjectName(QStringLiteral("tuningModelEdit"));
@@ -308,6 +314,7 @@ void TuningPage::buildUi() {
         s->setValue(v);
         s->setSuffix(suffix);
         s->setToolTip(tip);
+        s->setMinimumWidth(10);
         return s;
     };
     const control::TuningOptions defaults;
@@ -317,7 +324,7 @@ void TuningPage::buildUi() {
     maxMs_ = spin(1.0, 10, 1.0, QString(),
                   tr("pm, itae: the largest sensitivity peak allowed (1.0 = the method's own "
                      "default: 1.8 for pm, 1.6 for itae)"));
-    maxMs_->setSpecialValueText(tr("method's default"));
+    maxMs_->setSpecialValueText(tr("auto"));
     maxUndershoot_ = spin(0, 100, defaults.maxUndershootPercent, tr(" %"),
                           tr("itae: the largest inverse response (the RHP zero's dip) allowed"));
     auto* constraints = new QGridLayout;
@@ -336,33 +343,32 @@ void TuningPage::buildUi() {
     pf->addRow(tune_);
     ll->addWidget(presetBox);
 
-    // Device.
-    auto* deviceBox = new QGroupBox(tr("Device"));
-    auto* dl = new QGridLayout(deviceBox);
+    // Device: a bar above the plots, always in view.
+    auto* deviceBar = new QWidget;
+    auto* dl = new QHBoxLayout(deviceBar);
+    dl->setContentsMargins(0, 0, 0, 2);
     baseline_ = new QComboBox;
     baseline_->setObjectName(QStringLiteral("baselineCombo"));
     baseline_->addItem(tr("Baseline: the paper's gains"), int(Baseline::Paper));
     baseline_->addItem(tr("Baseline: the applied gains"), int(Baseline::Applied));
     baseline_->setToolTip(tr("What the prediction is compared with"));
-    dl->addWidget(baseline_, 0, 0, 1, 2);
     apply_ = new QPushButton(tr("&Apply to device"));
     apply_->setObjectName(QStringLiteral("applyGains"));
     apply_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
     apply_->setToolTip(tr("Send the gains to the channel's servo, bumpless (Ctrl+Shift+A)"));
     revert_ = new QPushButton(tr("Re&vert"));
     revert_->setToolTip(tr("Back to the gains the device runs"));
-    dl->addWidget(apply_, 1, 0);
-    dl->addWidget(revert_, 1, 1);
     run_ = new QPushButton(tr("&Run closed-loop step"));
     run_->setObjectName(QStringLiteral("runClosedLoop"));
     run_->setToolTip(
         tr("The closed-loop test with these gains; the measured response is drawn "
            "over the prediction"));
-    dl->addWidget(run_, 2, 0, 1, 2);
+    dl->addWidget(baseline_);
+    dl->addWidget(apply_);
+    dl->addWidget(revert_);
+    dl->addWidget(run_);
     editedLabel_ = new QLabel;
     editedLabel_->setWordWrap(true);
-    dl->addWidget(editedLabel_, 3, 0, 1, 2);
-    ll->addWidget(deviceBox);
     message_ = new QLabel;
     message_->setObjectName(QStringLiteral("tuningMessage"));
     message_->setWordWrap(true);
@@ -374,13 +380,20 @@ void TuningPage::buildUi() {
     leftScroll->setWidget(left);
     leftScroll->setWidgetResizable(true);
     leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setMinimumWidth(left->sizeHint().width() + 16);
-    leftScroll->setMaximumWidth(left->sizeHint().width() + 40);
+    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    leftScroll->setFixedWidth(300);
 
     auto* hl = new QHBoxLayout(this);
     hl->setContentsMargins(4, 4, 4, 4);
     hl->addWidget(leftScroll);
-    hl->addWidget(buildPlots(), 1);
+    auto* rightPane = new QWidget;
+    auto* rl = new QVBoxLayout(rightPane);
+    rl->setContentsMargins(0, 0, 0, 0);
+    rl->setSpacing(2);
+    rl->addWidget(deviceBar);
+    rl->addWidget(editedLabel_);
+    rl->addWidget(buildPlots(), 1);
+    hl->addWidget(rightPane, 1);
 
     connect(modelEdit_, &QLineEdit::returnPressed, this, [this] {
         std::string why;
@@ -426,8 +439,8 @@ QWidget* TuningPage::buildPlots() {
     uPlot_ = new QwtPlot;
     setupPlot(uPlot_, tr("time from the step [s]"), tr("u [codes]"), tr("s"), tr("codes"));
     uPlot_->setAccessibleName(tr("Predicted controller output"));
-    yPlot_->setMinimumHeight(150);
-    uPlot_->setMinimumHeight(90);
+    yPlot_->setMinimumHeight(100);
+    uPlot_->setMinimumHeight(70);
     sl->addWidget(yPlot_, 3);
     sl->addWidget(uPlot_, 2);
     yReference_ = addCurve(yPlot_, tr("setpoint"), colors::reference, 1.0);
@@ -455,6 +468,7 @@ QWidget* TuningPage::buildPlots() {
     phasePlot_->setAccessibleName(tr("Loop phase"));
     for (QwtPlot* p : {magPlot_, phasePlot_}) {
         p->setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine);
+        p->setMinimumHeight(70);
         bl->addWidget(p);
     }
     mag_ = addCurve(magPlot_, tr("|L|"), colors::measured, 1.5);
@@ -484,6 +498,7 @@ QWidget* TuningPage::buildPlots() {
     setupPlot(sPlot_, tr("frequency [rad/s]"), tr("|S| [dB]"), tr("rad/s"), tr("dB"));
     sPlot_->setAccessibleName(tr("Sensitivity"));
     sPlot_->setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine);
+    sPlot_->setMinimumHeight(100);
     sens_ = addCurve(sPlot_, tr("|S|"), colors::voltage, 1.5);
     msMarker_ = new QwtPlotMarker;
     msMarker_->setSymbol(
@@ -501,7 +516,9 @@ QWidget* TuningPage::buildPlots() {
         {tr("Rise 10-90%"), tr("Overshoot"), tr("Undershoot"), tr("Settling 2%"), tr("IAE"),
          tr("Peak u"), tr("Gain margin"), tr("Phase margin"), tr("Ms"), tr("Stable")});
     metrics_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    metrics_->verticalHeader()->setDefaultSectionSize(metrics_->fontMetrics().height() + 4);
+    metrics_->verticalHeader()->setDefaultSectionSize(metrics_->fontMetrics().height() + 2);
+    metrics_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    metrics_->setMinimumHeight(80);
     metrics_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     for (int r = 0; r < MetricCount; ++r)
         for (int c = 0; c < 3; ++c) {
@@ -520,7 +537,8 @@ QWidget* TuningPage::buildPlots() {
     trials_->setSelectionMode(QAbstractItemView::SingleSelection);
     trials_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     trials_->verticalHeader()->hide();
-    trials_->verticalHeader()->setDefaultSectionSize(trials_->fontMetrics().height() + 4);
+    trials_->verticalHeader()->setDefaultSectionSize(trials_->fontMetrics().height() + 2);
+    trials_->setMinimumHeight(60);
     trials_->horizontalHeader()->setStretchLastSection(true);
     auto* trialsPane = new QWidget;
     auto* tl = new QVBoxLayout(trialsPane);
@@ -539,13 +557,14 @@ QWidget* TuningPage::buildPlots() {
     auto* bottom = new QSplitter(Qt::Horizontal);
     bottom->addWidget(metrics_);
     bottom->addWidget(trialsPane);
-    bottom->setStretchFactor(0, 1);
-    bottom->setStretchFactor(1, 1);
+    bottom->setStretchFactor(0, 3);
+    bottom->setStretchFactor(1, 2);
     auto* right = new QSplitter(Qt::Vertical);
     right->addWidget(tabs_);
     right->addWidget(bottom);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 2);
+    right->setSizes({320, 200});
     right->setChildrenCollapsible(false);
     return right;
 }
@@ -732,8 +751,8 @@ void TuningPage::updateMetrics() {
         set(Overshoot, fixed(s->overshootPercent, 2, tr("%")));
         set(Undershoot, fixed(s->undershootPercent, 2, tr("%")));
         set(Settling, fixed(s->settlingTime, 1, tr("s")));
-        set(Iae, general(s->iae, 4));
-        set(PeakU, general(s->peakU, 5, tr("codes")));
+        set(Iae, general(s->iae, 3));
+        set(PeakU, general(s->peakU, 5));
         set(Gm, m ? fixed(m->gainMarginDb, 1, tr("dB")) : QString());
         set(Pm, m ? fixed(m->phaseMarginDeg, 1, tr("°")) : QString());
         set(Ms, m ? fixed(m->ms, 2) : QString());
@@ -762,12 +781,12 @@ void TuningPage::updateMetrics() {
         s.iae = get("iae");
         s.peakU = get("peak_u_codes");
         column(2, &s, nullptr);
-        metrics_->horizontalHeaderItem(2)->setText(
-            lastTrial_ >= 0 ? tr("Measured (trial %1)").arg(lastTrial_) : tr("Measured"));
+        metrics_->horizontalHeaderItem(2)->setText(lastTrial_ >= 0 ? tr("Trial %1").arg(lastTrial_)
+                                                                   : tr("Measured"));
     }
     const bool bad = predictionValid_ && !current_.margins.stable;
     for (int r = 0; r < MetricCount; ++r)
-        metrics_->item(r, 0)->setBackground(bad ? QColor(0xfd, 0xe0, 0xe0) : QColor());
+        metrics_->item(r, 0)->setBackground(bad ? QBrush(QColor(0xfd, 0xe0, 0xe0)) : QBrush());
 }
 
 void TuningPage::updateApplyState() {

@@ -97,6 +97,8 @@ public:
     bool apply();
     /// Starts the closed-loop step with the fields' gains; false with the reason.
     bool runClosedLoop();
+    /// True while the closed-loop step started from this page runs.
+    bool closedLoopRunning() const { return closedLoop_ != nullptr; }
     /// Slider/spin edit -> repainted step plot, ms, one entry per repaint that followed an
     /// edit (the figure of "updated on every edit within 50 ms").
     const std::vector<double>& repaintLatenciesMs() const { return latencies_; }

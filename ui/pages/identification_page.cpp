@@ -39,6 +39,7 @@
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableView>
+#include <QThread>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -652,6 +653,9 @@ bool IdentificationPage::identify() {
     options.marginPercent = margin_->value();
     options.criterion = static_cast<ident::Criterion>(criterion_->currentData().toInt());
     options.estimation.criterion = options.criterion;
+    // One core stays with the event loop: with every core fitting, the scheduler kept the
+    // GUI thread waiting ~50 ms at a time on 2 cores (measured on 30,000 samples).
+    options.threads = std::max(1, QThread::idealThreadCount() - 1);
     running_ = std::make_shared<std::atomic<bool>>(false);
     options.estimation.cancel = running_.get();
     QPointer<IdentificationPage> self(this);

@@ -64,6 +64,9 @@ public:
     QPushButton* runButton() const { return run_; }
     QComboBox* baselineCombo() const { return baseline_; }
     QLineEdit* modelEdit() const { return modelEdit_; }
+    QDoubleSpinBox* sampleTimeSpin() const { return ts_; }
+    QDoubleSpinBox* restVoltsSpin() const { return restVolts_; }
+    QDoubleSpinBox* stepSpin() const { return stepNm_; }
     QLabel* messageLabel() const { return message_; }
     QTableWidget* metricsTable() const { return metrics_; }
     QTableView* trialsView() const { return trials_; }

@@ -1,0 +1,382 @@
+// The identification and tuning pages through their widgets, on the offscreen platform
+// against the embedded controller: TABLE I of a real step test equals core's, a bad CSV
+// is refused with the reader's message, every slider move re-predicts with core's
+// simulation, a preset meets its target, and gains applied to the device read back from
+// the firmware, revert, refuse an unstable loop and run a closed-loop step whose measured
+// settling the prediction matches. Each window has a temporary session file (and
+// gui_test_main a temporary settings file).
+#include "control/closed_loop.h"
+#include "control/tuning.h"
+#include "ident/model_table.h"
+#include "ident/record_csv.h"
+#include "main_window.h"
+#include "models/model_table_model.h"
+#include "pages/experiment_page.h"
+#include "pages/identification_page.h"
+#include "pages/tuning_page.h"
+#include "protocol/contract.h"
+#include "store/session_store.h"
+#include "support/wait.h"
+#include "widgets/log_slider.h"
+#include "widgets/parameter_form.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <qwt_plot_curve.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using piezo::experiment::Status;
+using piezo::test::waitUntil;
+using piezo::ui::IdentificationPage;
+using piezo::ui::MainWindow;
+using piezo::ui::TuningPage;
+
+namespace {
+
+bool connected(MainWindow& w) {
+    return waitUntil([&] { return w.session().connected() && w.session().hasControl(); }, 8000);
+}
+
+// The step test of the paper (0 -> 60 V) from its page, as test_workspace runs it.
+bool runStepTest(MainWindow& w) {
+    auto* page = w.experimentPage(QStringLiteral("step"));
+    w.showPage(QStringLiteral("step"));
+    for (auto [key, value] : {std::pair{"to", "60"}, std::pair{"max-duration", "600"}}) {
+        auto* edit = qobject_cast<QLineEdit*>(page->form()->field(QString::fromLatin1(key)));
+        if (!edit)
+            return false;
+        edit->selectAll();
+        QTest::keyClicks(edit, QString::fromLatin1(value));
+    }
+    QTest::mouseClick(page->startButton(), Qt::LeftButton);
+    auto* e = page->experiment();
+    return e && waitUntil([&] { return e->status() != Status::Running; }, 60000) &&
+           e->status() == Status::Completed;
+}
+
+void setSpin(QDoubleSpinBox* spin, double v) {
+    spin->setValue(v);  // keyboardTracking off: what Enter after typing does
+}
+
+}  // namespace
+
+TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModelsSimulation) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500&seed=7"), dir.filePath("ident.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    w.connectToDevice();
+    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(runStepTest(w));
+
+    auto* page = w.identificationPage();
+    w.showPage(QStringLiteral("identification"));
+    // The newest step test is the page's source.
+    ASSERT_TRUE(waitUntil([&] { return page->identifyButton()->isEnabled(); }, 3000))
+        << page->messageLabel()->text().toStdString();
+    EXPECT_TRUE(page->sourceCombo()->currentText().contains(QStringLiteral("Step test run")));
+    const piezo::ident::IdentData data = page->selection();
+    ASSERT_GT(data.u.size(), 1000);
+    QTest::mouseClick(page->identifyButton(), Qt::LeftButton);
+    EXPECT_TRUE(page->identifying());
+    EXPECT_TRUE(page->cancelButton()->isEnabled());
+    ASSERT_TRUE(waitUntil([&] { return !page->identifying(); }, 120000));
+
+    // The nine rows of TABLE I and core's recommendation on the same data.
+    const auto& table = page->tableModel()->table();
+    ASSERT_EQ(page->tableModel()->rowCount(), 9);
+    piezo::ident::TableOptions options;
+    const piezo::ident::ModelTable core =
+        piezo::ident::identifyTable(data, piezo::ident::paperStructures(), options);
+    ASSERT_GE(core.recommended, 0);
+    EXPECT_EQ(table.recommended, core.recommended);
+    EXPECT_EQ(table.models[table.recommended].structure.label(),
+              core.models[core.recommended].structure.label());
+    EXPECT_NEAR(table.models[table.recommended].figures.fitPercent,
+                core.models[core.recommended].figures.fitPercent, 1e-6);
+    EXPECT_TRUE(page->recommendationLabel()->text().contains(
+        QString::fromStdString(core.models[core.recommended].structure.label())));
+
+    // The recommended row is selected: its overlay is the model's simulation of the record.
+    auto* curve = page->overlayCurve(table.recommended);
+    ASSERT_NE(curve, nullptr);
+    const Eigen::VectorXd yhat = table.models[table.recommended].simulate(data.u, data.ts);
+    ASSERT_EQ(static_cast<Eigen::Index>(curve->dataSize()), yhat.size());
+    double worst = 0;
+    for (Eigen::Index k = 0; k < yhat.size(); ++k)
+        worst = std::max(worst, std::abs(curve->sample(static_cast<size_t>(k)).y() - yhat(k)));
+    EXPECT_LE(worst, 1e-9);
+    std::printf(
+        "identification page: %d samples, 9 structures, longest event-loop stall %.1f "
+        "ms\n",
+        static_cast<int>(data.u.size()), page->lastStallMs());
+
+    // Use for control: the channel's active model, kept in the session file.
+    QTest::mouseClick(page->useButton(), Qt::LeftButton);
+    const auto active = w.session().activeModel(1);
+    ASSERT_TRUE(active.has_value());
+    EXPECT_EQ(active->model.num, table.models[table.recommended].model.num);
+    EXPECT_EQ(w.pageNames().at(w.stepList()->currentRow()), QStringLiteral("tuning"));
+    EXPECT_EQ(w.tuningPage()->model().den, table.models[table.recommended].model.den);
+    w.session().disconnectDevice();
+    const QString path = w.session().sessionPath();
+    ASSERT_TRUE(w.session().newSession());
+    ASSERT_TRUE(w.session().openSession(path));
+    const auto restored = w.session().activeModel(1);
+    ASSERT_TRUE(restored.has_value());
+    EXPECT_EQ(restored->model.num, active->model.num);
+    EXPECT_EQ(restored->label, active->label);
+}
+
+TEST(IdentificationPage, AMalformedCsvShowsTheReadersMessageAndChangesNothing) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500"), dir.filePath("csv.sqlite"));
+    auto* page = w.identificationPage();
+    const QString good = dir.filePath("good.csv");
+    {
+        QFile f(good);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        // 30,000 samples of eq. (1)'s step (300 s at 10 ms), the size of bench_ident's table.
+        const piezo::ident::TransferFunction g = piezo::control::paperModel();
+        const int n = 30000;
+        Eigen::VectorXd u = Eigen::VectorXd::Constant(n, 1000.0);
+        u.head(500).setZero();
+        const Eigen::VectorXd y = piezo::ident::simulate(g, u, 0.01);
+        QByteArray text("t,u,y\n");
+        for (int k = 0; k < n; ++k)
+            text += QByteArray::number(k * 0.01, 'g', 10) + "," + QByteArray::number(u(k)) + "," +
+                    QByteArray::number(y(k), 'g', 12) + "\n";
+        f.write(text);
+    }
+    ASSERT_TRUE(page->importCsv(good)) << page->messageLabel()->text().toStdString();
+    ASSERT_EQ(page->selection().u.size(), 30000);
+    ASSERT_TRUE(page->identify());
+    ASSERT_TRUE(waitUntil([&] { return !page->identifying(); }, 120000));
+    ASSERT_EQ(page->tableModel()->rowCount(), 9);
+    std::printf("identification page: 30000 samples, 9 structures, longest event-loop stall "
+                "%.1f ms\n",
+                page->lastStallMs());
+    const int sources = page->sourceCombo()->count();
+    const QString current = page->sourceCombo()->currentText();
+    const auto before = page->selection();
+    const int rows = page->tableModel()->rowCount();
+
+    const QString bad = dir.filePath("bad.csv");
+    {
+        QFile f(bad);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("t,u,y\n0,0,0\n0.01,0,1\n0.02,abc,2\n");
+    }
+    EXPECT_FALSE(page->importCsv(bad));
+    std::string expected;
+    EXPECT_FALSE(piezo::ident::loadRecordCsv(bad.toStdString(), {}, &expected));
+    EXPECT_EQ(page->messageLabel()->text().toStdString(), expected);
+    EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral(":4:")));
+    EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral("'u'")));
+    EXPECT_EQ(page->sourceCombo()->count(), sources);
+    EXPECT_EQ(page->sourceCombo()->currentText(), current);
+    EXPECT_EQ(page->selection().y, before.y);
+    EXPECT_EQ(page->tableModel()->rowCount(), rows);
+}
+
+TEST(TuningPage, EverySliderMoveRepredictsWithCoresSimulationAndMetrics) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500"), dir.filePath("tune.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    w.showPage(QStringLiteral("tuning"));
+    auto* page = w.tuningPage();
+    page->predictNow();
+    const auto before = page->prediction().step.y;
+    const double settlingBefore = page->prediction().metrics.settlingTime;
+    auto* slider = page->gainSlider(TuningPage::Kp);
+    slider->setFocus();
+    const double kpBefore = page->gainSpin(TuningPage::Kp)->value();
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    ASSERT_TRUE(waitUntil([&] { return !page->repaintLatenciesMs().empty(); }, 3000));
+    const double kp = page->gainSpin(TuningPage::Kp)->value();
+    EXPECT_GT(kp, kpBefore * 1.05);
+    EXPECT_NEAR(kp, slider->valueAt(slider->value()), 5e-7);  // the spin box's 6 decimals
+
+    // What the page shows is core's simulation and metrics for these gains.
+    const piezo::control::PidGains g = page->gains();
+    const auto& o = page->predictionOptions();
+    piezo::control::LoopOptions lo;
+    lo.ts = o.ts;
+    lo.duration = page->prediction().duration;
+    lo.reference = {piezo::control::ReferenceShape::Step, o.amplitude, 0.0, 1.0, 0.0};
+    lo.limits = o.limits;
+    lo.antiWindup = o.antiWindup;
+    const auto response = piezo::control::simulateClosedLoop(page->model(), g, lo);
+    const auto metrics = piezo::control::stepMetrics(response);
+    ASSERT_EQ(page->prediction().step.y.size(), response.y.size());
+    EXPECT_LE((page->prediction().step.y - response.y).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_NE(page->prediction().step.y, before);
+    EXPECT_DOUBLE_EQ(page->prediction().metrics.settlingTime, metrics.settlingTime);
+    EXPECT_NE(metrics.settlingTime, settlingBefore);
+    EXPECT_EQ(page->metricsTable()->item(3, 0)->text(),
+              QStringLiteral("%1 s").arg(metrics.settlingTime, 0, 'f', 1));
+    EXPECT_EQ(page->metricsTable()->item(1, 0)->text(),
+              QStringLiteral("%1 %").arg(metrics.overshootPercent, 0, 'f', 2));
+    EXPECT_LT(std::abs(page->predictedCurve()->sample(page->predictedCurve()->dataSize() - 1).y() -
+                       response.y(response.y.size() - 1)),
+              1e-6);
+
+    // Slider -> repainted plot, 40 moves: the figure docs/user-guide.md quotes.
+    for (int i = 0; i < 40; ++i) {
+        QTest::keyClick(slider, i % 2 ? Qt::Key_PageUp : Qt::Key_PageDown);
+        waitUntil([&] { return static_cast<int>(page->repaintLatenciesMs().size()) > i + 1; },
+                  2000);
+    }
+    std::vector<double> l = page->repaintLatenciesMs();
+    ASSERT_GE(l.size(), 30u);
+    std::sort(l.begin(), l.end());
+    std::printf(
+        "tuning page: slider move -> repainted step plot, %zu moves: median %.1f ms, p95 "
+        "%.1f ms, max %.1f ms\n",
+        l.size(), l[l.size() / 2], l[l.size() * 95 / 100], l.back());
+}
+
+TEST(TuningPage, ItaePresetOnEquationOneMeetsTheTuningTarget) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500"), dir.filePath("itae.sqlite"));
+    auto* page = w.tuningPage();
+    EXPECT_EQ(page->model().num, piezo::control::paperModel().num);  // eq. (1) until a model
+    // A small step from mid-range: the prediction stays linear (no output limit reached).
+    setSpin(page->stepSpin(), 1000);
+    setSpin(page->restVoltsSpin(), 75);
+    page->presetCombo()->setCurrentIndex(page->presetCombo()->findData(QStringLiteral("itae")));
+    bool done = false, ok = false;
+    QObject::connect(page, &TuningPage::tuned, [&](bool r) {
+        done = true;
+        ok = r;
+    });
+    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil([&] { return done; }, 60000));
+    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    page->predictNow();
+    const auto& p = page->prediction();
+    EXPECT_EQ(p.step.saturatedSamples, 0);
+    EXPECT_LE(p.metrics.settlingTime, 345.0);
+    EXPECT_LE(p.metrics.overshootPercent, 5.0);
+    EXPECT_LE(p.margins.ms, 1.83);
+    EXPECT_TRUE(p.margins.stable);
+    // The fields hold what core's method designs.
+    const auto design = piezo::control::tunePid(piezo::control::paperModel(),
+                                                piezo::control::TuningMethod::Itae, {});
+    ASSERT_TRUE(design.ok);
+    EXPECT_NEAR(page->gains().kp, design.gains.kp, 1e-6 * design.gains.kp);
+    EXPECT_NEAR(page->gains().kd, design.gains.kd, 1e-6 * design.gains.kd);
+    std::printf(
+        "itae on eq. (1): Kp %.4f Ki %.5f Kd %.3f N %.3f -> settling %.1f s, overshoot "
+        "%.2f %%, Ms %.2f\n",
+        page->gains().kp, page->gains().ki, page->gains().kd, page->gains().n,
+        p.metrics.settlingTime, p.metrics.overshootPercent, p.margins.ms);
+}
+
+TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatchesItsPrediction) {
+    // A first-order stack, DC gain 1.3 counts per code, 2 s time constant, no noise.
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?profile=linear:0.65/1,0.5&speed=200&noise=0"),
+                 dir.filePath("apply.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    w.connectToDevice();
+    ASSERT_TRUE(connected(w));
+    w.showPage(QStringLiteral("tuning"));
+    auto* page = w.tuningPage();
+    page->modelEdit()->setText(QStringLiteral("0.65/1,0.5"));
+    QTest::keyClick(page->modelEdit(), Qt::Key_Return);
+    ASSERT_NEAR(page->model().dcGain(), 1.3, 1e-12);
+    setSpin(page->sampleTimeSpin(), 0.001);  // the device's servo period
+    piezo::control::PidGains g;
+    g.kp = 0.4;
+    g.ki = 0.3;
+    g.kd = 0.0;
+    g.n = 100;
+    g.b = 1;
+    g.c = 1;
+    page->setGains(g);
+    page->predictNow();
+    ASSERT_TRUE(page->applyButton()->isEnabled()) << page->messageLabel()->text().toStdString();
+
+    bool applied = false;
+    QObject::connect(page, &TuningPage::applied, [&](bool ok) { applied = ok; });
+    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil([&] { return applied; }, 5000));
+    // The firmware runs exactly these gains.
+    std::optional<piezo::control::PidGains> readBack;
+    w.session().controller().pidGains(
+        1, [&](std::optional<piezo::control::PidGains> v, const QString&) { readBack = v; });
+    ASSERT_TRUE(waitUntil([&] { return readBack.has_value(); }, 5000));
+    EXPECT_DOUBLE_EQ(readBack->kp, g.kp);
+    EXPECT_DOUBLE_EQ(readBack->ki, g.ki);
+    EXPECT_DOUBLE_EQ(readBack->kd, g.kd);
+    EXPECT_DOUBLE_EQ(readBack->n, g.n);
+    EXPECT_DOUBLE_EQ(readBack->b, g.b);
+    EXPECT_DOUBLE_EQ(readBack->c, g.c);
+    auto* store = w.session().store();
+    ASSERT_EQ(store->pidTrials().size(), 1u);
+    EXPECT_DOUBLE_EQ(store->pidTrials()[0].kp, g.kp);
+
+    // An edit not applied is highlighted; Revert restores the applied gains.
+    setSpin(page->gainSpin(TuningPage::Kp), 0.9);
+    EXPECT_TRUE(waitUntil([&] { return page->revertButton()->isEnabled(); }, 2000));
+    EXPECT_FALSE(page->gainSpin(TuningPage::Kp)->styleSheet().isEmpty());
+    QTest::mouseClick(page->revertButton(), Qt::LeftButton);
+    EXPECT_DOUBLE_EQ(page->gainSpin(TuningPage::Kp)->value(), g.kp);
+    EXPECT_TRUE(waitUntil(
+        [&] { return page->gainSpin(TuningPage::Kp)->styleSheet().isEmpty(); }, 2000));
+    EXPECT_FALSE(page->revertButton()->isEnabled());
+
+    // Gains that destabilize the sampled loop cannot be applied.
+    setSpin(page->gainSpin(TuningPage::Kp), 5000);
+    page->predictNow();
+    EXPECT_FALSE(page->stable());
+    EXPECT_FALSE(page->applyButton()->isEnabled());
+    EXPECT_FALSE(page->runButton()->isEnabled());
+    EXPECT_FALSE(page->apply());
+    EXPECT_EQ(store->pidTrials().size(), 1u);
+    ASSERT_TRUE(page->revertButton()->isEnabled());
+    QTest::mouseClick(page->revertButton(), Qt::LeftButton);
+    page->predictNow();
+    ASSERT_TRUE(page->stable());
+
+    // The closed-loop step with these gains: a PID trial whose measured settling is the
+    // predicted one within 10 %.
+    bool ended = false, ok = false;
+    QObject::connect(page, &TuningPage::closedLoopEnded, [&](bool r) {
+        ended = true;
+        ok = r;
+    });
+    QTest::mouseClick(page->runButton(), Qt::LeftButton);
+    ASSERT_TRUE(page->closedLoopRunning()) << page->messageLabel()->text().toStdString();
+    ASSERT_TRUE(waitUntil([&] { return ended; }, 60000));
+    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    const auto trials = store->pidTrials();
+    ASSERT_EQ(trials.size(), 2u);
+    const auto& trial = trials.back();
+    ASSERT_TRUE(trial.runId.has_value());
+    const double measured = trial.measured[QLatin1String("settling_time_s")].toDouble();
+    const double predicted = page->prediction().metrics.settlingTime;
+    EXPECT_NEAR(measured, predicted, 0.1 * predicted);
+    EXPECT_GT(page->measuredCurve()->dataSize(), 100u);
+    std::printf(
+        "closed-loop step on linear:0.65/1,0.5 with Kp %.2f Ki %.2f: settling %.2f s "
+        "measured, %.2f s predicted\n",
+        g.kp, g.ki, measured, predicted);
+}

@@ -13,6 +13,7 @@
 #include "store/session_export.h"
 #include "store/session_store.h"
 #include "widgets/channel_overview.h"
+#include "widgets/online_model_panel.h"
 #include "widgets/parameter_form.h"
 
 #include <QAction>
@@ -35,6 +36,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTimer>
@@ -170,8 +172,41 @@ void MainWindow::buildUi() {
         connect(shortcut, &QAction::triggered, this, [this, name] { showPage(name); });
         addAction(shortcut);
     };
+    // The live page: the live view and, below it on demand, the online model.
     liveView_ = new LiveView(session_);
-    addPage(QStringLiteral("live"), tr("Live"), liveView_);
+    onlinePanel_ = new OnlineModelPanel(session_);
+    onlinePanel_->setObjectName(QStringLiteral("onlineModelPanel"));
+    auto* livePage = new QWidget;
+    auto* lv = new QVBoxLayout(livePage);
+    lv->setContentsMargins(0, 0, 0, 0);
+    lv->setSpacing(0);
+    auto* liveSplit = new QSplitter(Qt::Vertical);
+    liveView_->plot()->setMinimumHeight(100);  // leaves the online model room when shown
+    liveSplit->addWidget(liveView_);
+    liveSplit->addWidget(onlinePanel_);
+    liveSplit->setStretchFactor(0, 3);
+    liveSplit->setStretchFactor(1, 2);
+    onlinePanel_->setVisible(false);
+    onlineToggle_ = new QPushButton(tr("&Online model"));
+    onlineToggle_->setObjectName(QStringLiteral("onlineToggle"));
+    onlineToggle_->setCheckable(true);
+    onlineToggle_->setToolTip(
+        tr("Re-identify the active structure on a sliding window of the "
+           "live record (drift of the stack)"));
+    connect(onlineToggle_, &QPushButton::toggled, this, [this, liveSplit](bool on) {
+        onlinePanel_->setVisible(on);
+        if (on) {  // the panel's controls and plots take three fifths, the live view the rest
+            const int h = liveSplit->height();
+            liveSplit->setSizes({h * 2 / 5, h - h * 2 / 5});
+        }
+    });
+    auto* liveBar = new QHBoxLayout;
+    liveBar->setContentsMargins(0, 0, 0, 2);
+    liveBar->addStretch(1);
+    liveBar->addWidget(onlineToggle_);
+    lv->addLayout(liveBar);
+    lv->addWidget(liveSplit, 1);
+    addPage(QStringLiteral("live"), tr("Live"), livePage);
     auto addExperiment = [this, &addPage](const char* kind, const QString& label) {
         addPage(QString::fromLatin1(kind), label,
                 new ExperimentPage(QString::fromLatin1(kind), session_));
@@ -185,11 +220,8 @@ void MainWindow::buildUi() {
     tuningPage_ = new TuningPage(session_);
     addPage(QStringLiteral("tuning"), tr("Tune PID"), tuningPage_);
     addExperiment("closed-loop", tr("Closed loop"));
-    connect(identificationPage_, &IdentificationPage::useForControl, this, [this](int channel) {
-        session_.setChannel(channel);
-        tuningPage_->useActiveModel();
-        showPage(QStringLiteral("tuning"));
-    });
+    connect(identificationPage_, &IdentificationPage::useForControl, this, &MainWindow::openTuning);
+    connect(onlinePanel_, &OnlineModelPanel::useForControl, this, &MainWindow::openTuning);
     auto toStatusBar = [this](const QString& m) { statusBar()->showMessage(m, 8000); };
     connect(identificationPage_, &IdentificationPage::message, this, toStatusBar);
     connect(tuningPage_, &TuningPage::message, this, toStatusBar);
@@ -424,6 +456,12 @@ void MainWindow::updateTitle() {
     sessionLabel_->setToolTip(path);
 }
 
+void MainWindow::openTuning(int channel) {
+    session_.setChannel(channel);
+    tuningPage_->useActiveModel();
+    showPage(QStringLiteral("tuning"));
+}
+
 ExperimentPage* MainWindow::experimentPage(const QString& kind) const {
     return qobject_cast<ExperimentPage*>(page(kind));
 }
@@ -532,8 +570,8 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
 void MainWindow::exportCurrentPlot() {
     QWidget* current = pages_->currentWidget();
     QwtPlot* plot = current->findChild<QwtPlot*>(QStringLiteral("resultPlot"));
-    if (auto* live = qobject_cast<LiveView*>(current))
-        plot = live->plot();
+    if (current == page(QStringLiteral("live")))
+        plot = liveView_->plot();
     // Pages with plot tabs: the plot on show.
     for (QwtPlot* p : current->findChildren<QwtPlot*>())
         if (!plot && p->isVisible())

@@ -28,6 +28,7 @@ namespace piezo::ui {
 class ExperimentPage;
 class IdentificationPage;
 class LiveView;
+class OnlineModelPanel;
 class SessionPage;
 class TuningPage;
 
@@ -42,6 +43,9 @@ public:
     session::AppSession& session() { return session_; }
     device::DeviceClient& client() { return session_.client(); }
     LiveView* liveView() const { return liveView_; }
+    OnlineModelPanel* onlinePanel() const { return onlinePanel_; }
+    /// Shows or hides the online model under the live view.
+    QPushButton* onlineToggle() const { return onlineToggle_; }
     SessionPage* sessionPage() const { return sessionPage_; }
     IdentificationPage* identificationPage() const { return identificationPage_; }
     TuningPage* tuningPage() const { return tuningPage_; }
@@ -63,6 +67,8 @@ public:
     void connectToDevice();
     /// Sends the spin box's voltage to the selected channel.
     void applyVoltage();
+    /// The tuning page with the channel's active model (after "Use for control").
+    void openTuning(int channel);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -95,6 +101,8 @@ private:
     QStringList pageOrder_;
     LiveView* liveView_ = nullptr;
     LiveView* dockLive_ = nullptr;
+    OnlineModelPanel* onlinePanel_ = nullptr;
+    QPushButton* onlineToggle_ = nullptr;
     SessionPage* sessionPage_ = nullptr;
     IdentificationPage* identificationPage_ = nullptr;
     TuningPage* tuningPage_ = nullptr;

@@ -7,13 +7,16 @@
 #include "plots/live_view.h"
 #include "report.h"
 #include "scripted_day.h"
+#include "session/online_model.h"
 #include "settings.h"
 #include "store/session_store.h"
+#include "widgets/online_model_panel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QIcon>
 #include <QListWidget>
 #include <QPushButton>
@@ -195,13 +198,35 @@ int runScreenshots(piezo::ui::MainWindow& w, QApplication& app, const QString& d
             w.showPage(QStringLiteral("session"));
             w.sessionPage()->table()->selectRow(0);
             QTimer::singleShot(300, &w, [&w, &app, save] {
-                bool all = save(QStringLiteral("session"));
+                const bool saved = save(QStringLiteral("session"));
+                // The online model under the live view: a 600 s window (a few of eq. (1)'s
+                // time constants) every 60 s while a staircase excites the stack.
                 w.showPage(QStringLiteral("live"));
-                w.liveView()->setHistorySeconds(600);
-                QTimer::singleShot(500, &w, [&app, save, all]() mutable {
-                    all = save(QStringLiteral("live")) && all;
-                    app.exit(all ? 0 : 1);
-                });
+                w.liveView()->setHistorySeconds(1200);
+                w.onlineToggle()->click();
+                auto* panel = w.onlinePanel();
+                panel->windowSpin()->setValue(600);
+                panel->periodSpin()->setValue(60);
+                panel->startButton()->click();
+                panel->exciteButton()->click();
+                auto* poll = new QTimer(&w);
+                auto* clock = new QElapsedTimer;
+                clock->start();
+                poll->start(200);
+                QObject::connect(
+                    poll, &QTimer::timeout, &w, [&w, &app, save, saved, panel, poll, clock] {
+                        if (panel->model().history().size() < 6 && clock->elapsed() < 30000)
+                            return;
+                        poll->stop();
+                        delete clock;
+                        bool all = save(QStringLiteral("online")) && saved;
+                        panel->stop();
+                        w.onlineToggle()->click();
+                        QTimer::singleShot(300, &w, [&app, save, all]() mutable {
+                            all = save(QStringLiteral("live")) && all;
+                            app.exit(all ? 0 : 1);
+                        });
+                    });
             });
         });
     day->start([save](const piezodesk::Stage& s, bool, const QString&) { save(s.page); });

@@ -15,9 +15,11 @@
 #include "pages/identification_page.h"
 #include "pages/tuning_page.h"
 #include "protocol/contract.h"
+#include "session/online_model.h"
 #include "store/session_store.h"
 #include "support/wait.h"
 #include "widgets/log_slider.h"
+#include "widgets/online_model_panel.h"
 #include "widgets/parameter_form.h"
 
 #include <QComboBox>
@@ -32,6 +34,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 
 #include <gtest/gtest.h>
@@ -167,9 +170,10 @@ TEST(IdentificationPage, AMalformedCsvShowsTheReadersMessageAndChangesNothing) {
     ASSERT_TRUE(page->identify());
     ASSERT_TRUE(waitUntil([&] { return !page->identifying(); }, 120000));
     ASSERT_EQ(page->tableModel()->rowCount(), 9);
-    std::printf("identification page: 30000 samples, 9 structures, longest event-loop stall "
-                "%.1f ms\n",
-                page->lastStallMs());
+    std::printf(
+        "identification page: 30000 samples, 9 structures, longest event-loop stall "
+        "%.1f ms\n",
+        page->lastStallMs());
     const int sources = page->sourceCombo()->count();
     const QString current = page->sourceCombo()->currentText();
     const auto before = page->selection();
@@ -339,8 +343,8 @@ TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatch
     EXPECT_FALSE(page->gainSpin(TuningPage::Kp)->styleSheet().isEmpty());
     QTest::mouseClick(page->revertButton(), Qt::LeftButton);
     EXPECT_DOUBLE_EQ(page->gainSpin(TuningPage::Kp)->value(), g.kp);
-    EXPECT_TRUE(waitUntil(
-        [&] { return page->gainSpin(TuningPage::Kp)->styleSheet().isEmpty(); }, 2000));
+    EXPECT_TRUE(
+        waitUntil([&] { return page->gainSpin(TuningPage::Kp)->styleSheet().isEmpty(); }, 2000));
     EXPECT_FALSE(page->revertButton()->isEnabled());
 
     // Gains that destabilize the sampled loop cannot be applied.
@@ -379,4 +383,44 @@ TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatch
         "closed-loop step on linear:0.65/1,0.5 with Kp %.2f Ki %.2f: settling %.2f s "
         "measured, %.2f s predicted\n",
         g.kp, g.ki, measured, predicted);
+}
+
+TEST(OnlineModelPanel, FollowsALinearStackToItsTransferFunctionAndHandsTheFitToTuning) {
+    // Two poles (-0.5 and -1 1/s), one zero, DC gain 1.3 counts per code, no noise.
+    const QString plant = QStringLiteral("0.325,0.65/1,1.5,0.5");
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?profile=linear:%1&speed=50&noise=0").arg(plant),
+                 dir.filePath("online.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    w.connectToDevice();
+    ASSERT_TRUE(connected(w));
+    w.showPage(QStringLiteral("live"));
+    QTest::mouseClick(w.onlineToggle(), Qt::LeftButton);
+    auto* panel = w.onlinePanel();
+    ASSERT_TRUE(panel->isVisible());
+    ASSERT_TRUE(waitUntil([&] { return panel->startButton()->height() > 10; }, 3000));  // laid out
+    panel->structureCombo()->setCurrentIndex(panel->structureCombo()->findText("2p1z"));
+    panel->windowSpin()->setValue(30);
+    panel->periodSpin()->setValue(5);
+    QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+    ASSERT_TRUE(panel->model().running()) << panel->statusLabel()->text().toStdString();
+    QTest::mouseClick(panel->exciteButton(), Qt::LeftButton);
+    ASSERT_TRUE(panel->model().exciting()) << panel->statusLabel()->text().toStdString();
+    ASSERT_TRUE(waitUntil([&] { return panel->model().history().size() >= 4; }, 30000))
+        << panel->statusLabel()->text().toStdString();
+    const auto& fit = panel->model().history().back();
+    EXPECT_GE(fit.fitPercent, 99.0);
+    EXPECT_NEAR(fit.dcGain, 1.3, 0.013);
+    EXPECT_NEAR(fit.dominantPole.real(), -0.5, 0.025);
+    // Each fit is a point of the fit % curve.
+    std::size_t points = 0;
+    for (QwtPlotItem* item : panel->fitPlot()->itemList(QwtPlotItem::Rtti_PlotCurve))
+        points = std::max(points, static_cast<QwtPlotCurve*>(item)->dataSize());
+    EXPECT_EQ(points, panel->model().history().size());
+    QTest::mouseClick(panel->useButton(), Qt::LeftButton);
+    EXPECT_EQ(w.pageNames().at(w.stepList()->currentRow()), QStringLiteral("tuning"));
+    EXPECT_NEAR(w.tuningPage()->model().dcGain(), fit.dcGain, 1e-9);
+    panel->stop();
+    EXPECT_FALSE(panel->model().running());
 }

@@ -385,6 +385,14 @@ void MainWindow::buildMenus() {
     });
     recentMenu_ = file->addMenu(tr("&Recent sessions"));
     file->addSeparator();
+    file->addAction(tr("&Import step record (CSV)…"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Import a step record"), QString(), tr("CSV files (*.csv);;All files (*)"));
+        if (path.isEmpty())
+            return;
+        showPage(QStringLiteral("identification"));
+        identificationPage_->importCsv(path);
+    });
     file->addAction(tr("Export selected &run…"), this, [this] {
         showPage(QStringLiteral("session"));
         if (sessionPage_->selectedRun() < 0)

@@ -332,9 +332,11 @@ bool readModel(const QString& argument, ClosedLoopParams* p, QString* error) {
         return false;
     }
     p->model = *g;
-    p->modelSource = QFileInfo(argument).isFile()
-                         ? argument
-                         : tr("G(s) = %1").arg(QString::fromStdString(g->toString()));
+    const ident::Structure s{g->poles(), g->zeros(), g->delay > 0};
+    p->modelSource =
+        QFileInfo(argument).isFile()
+            ? QStringLiteral("%1 (%2)").arg(argument, QString::fromStdString(s.label()))
+            : tr("G(s) = %1").arg(QString::fromStdString(g->toString()));
     return true;
 }
 

@@ -4,131 +4,166 @@
 <context>
     <name>QObject</name>
     <message>
+        <location filename="../ui/report.cpp" line="38"/>
+        <source>Initialization</source>
+        <translation>Initialisierung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="39"/>
+        <source>Steady-state sweep</source>
+        <translation>Stationäre Kennlinienmessung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="40"/>
+        <source>Step test</source>
+        <translation>Sprungversuch</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="41"/>
+        <source>Open-loop verification</source>
+        <translation>Verifikation im offenen Regelkreis</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="42"/>
+        <source>Closed-loop test</source>
+        <translation>Test im geschlossenen Regelkreis</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="43"/>
+        <source>Identification</source>
+        <translation>Identifikation</translation>
+    </message>
+    <message>
         <location filename="../ui/report.cpp" line="61"/>
         <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;&lt;p&gt;Session &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Written %2&lt;br&gt;Device: %3&lt;br&gt;%4 runs&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h1&gt;PiezoDesk-Sitzungsbericht&lt;/h1&gt;&lt;p&gt;Sitzung &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Erstellt %2&lt;br&gt;Gerät: %3&lt;br&gt;%4 Läufe&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../ui/report.cpp" line="66"/>
         <source>(no run reached a device)</source>
-        <translation type="unfinished"></translation>
+        <translation>(kein Lauf hat ein Gerät erreicht)</translation>
     </message>
     <message>
         <location filename="../ui/report.cpp" line="70"/>
         <source>&lt;h2&gt;Runs&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;run&lt;/th&gt;&lt;th&gt;kind&lt;/th&gt;&lt;th&gt;channel&lt;/th&gt;&lt;th&gt;status&lt;/th&gt;&lt;th&gt;started&lt;/th&gt;&lt;th&gt;result&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;Läufe&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;Lauf&lt;/th&gt;&lt;th&gt;Art&lt;/th&gt;&lt;th&gt;Kanal&lt;/th&gt;&lt;th&gt;Status&lt;/th&gt;&lt;th&gt;Beginn&lt;/th&gt;&lt;th&gt;Ergebnis&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="121"/>
+        <location filename="../ui/report.cpp" line="101"/>
+        <source>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — channel %2 (%3), run %4&lt;/h2&gt;</source>
+        <translation>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — Kanal %2 (%3), Lauf %4&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="122"/>
         <source>PiezoDesk session report</source>
-        <translation type="unfinished"></translation>
+        <translation>PiezoDesk-Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="127"/>
+        <location filename="../ui/report.cpp" line="128"/>
         <source>%1: the report could not be written</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Der Bericht konnte nicht geschrieben werden</translation>
     </message>
     <message>
         <location filename="../ui/plots/plot_tools.cpp" line="138"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
     </message>
     <message>
         <location filename="../ui/plots/plot_tools.cpp" line="143"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagrammgröße %1 x %2 mm: jede Seite muss 10..2000 mm betragen</translation>
     </message>
     <message>
         <location filename="../ui/plots/plot_tools.cpp" line="153"/>
         <source>%1 could not be written</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="65"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="72"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: DAC-Code %2 liegt außerhalb von 0..65535</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="79"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Anstiegsrate %2 V/s liegt außerhalb von (0, 1e6]</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="154"/>
         <source>overview of %1 channels: 1..%2</source>
-        <translation type="unfinished"></translation>
+        <translation>Übersicht über %1 Kanäle: 1..%2</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="189"/>
         <source>channel %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: %2</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="191"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %2 und %3</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="236"/>
         <source>channel %1: setpoint is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Der Sollwert ist keine Zahl</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="270"/>
         <location filename="../core/device/controller.cpp" line="310"/>
         <source>channel %1: the increment must be &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="277"/>
         <location filename="../core/device/controller.cpp" line="317"/>
         <source>channel %1: at least one cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="344"/>
         <source>recorder decimation must be &gt;= 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="358"/>
         <source>record limit %1 outside 1..20000</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="372"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="33"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="34"/>
         <source>the window holds %1 samples; at least %2 are needed</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Fenster enthält %1 Abtastwerte; mindestens %2 sind nötig</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="59"/>
         <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Fenster überspannt eine Lücke in der Aufzeichnung (ein neues Kurvenstück beginnt bei %1 s): Die Fits werden fortgesetzt, sobald ein ganzes Fenster darauf folgt</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="68"/>
         <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Fenster ist nicht gleichmäßig abgetastet: Der Schritt bei %1 s beträgt %2 s gegenüber der Abtastzeit %3 s (die Aufzeichnungsrate hat sich geändert)</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="81"/>
         <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Eingang ist über das Fenster konstant (%1 V): Den Kanal anregen (Treppe oder Sinus)</translation>
     </message>
 </context>
 <context>
@@ -136,67 +171,67 @@
     <message>
         <location filename="../core/device/device_client.cpp" line="64"/>
         <source>cannot connect to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Verbindung zu %1: %2</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="72"/>
         <source>%1 did not identify itself: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 hat sich nicht identifiziert: %2</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="78"/>
         <source>reconnected to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Wieder verbunden mit %1</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="103"/>
         <source>disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>getrennt</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="120"/>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht verbunden</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="143"/>
         <source>unexpected data from the controller ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>Unerwartete Daten vom Controller ignoriert</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="154"/>
         <source>malformed binary block</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehlerhafter Binärblock</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="172"/>
         <source>%1: the controller gave no verdict (not authenticated?)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Der Controller gab keine Rückmeldung (nicht authentifiziert?)</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="183"/>
         <source>controller event: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Controller-Ereignis: %1</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="187"/>
         <source>%1 refused: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 abgelehnt: %2</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="193"/>
         <source>%1: unexpected verdict &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: unerwartete Rückmeldung „%2“</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="204"/>
         <source>no answer to &apos;%1&apos; within %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Antwort auf „%1“ innerhalb von %2 ms</translation>
     </message>
     <message>
         <location filename="../core/device/device_client.cpp" line="220"/>
         <source>link to %1 lost: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung zu %1 verloren: %2</translation>
     </message>
 </context>
 <context>
@@ -204,180 +239,540 @@
     <message>
         <location filename="../core/device/recorder_stream.cpp" line="105"/>
         <source>cannot start the recorder: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Rekorder kann nicht gestartet werden: %1</translation>
     </message>
     <message>
         <location filename="../core/device/recorder_stream.cpp" line="95"/>
         <source>cannot read the servo rate: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Servorate kann nicht gelesen werden: %1</translation>
     </message>
     <message>
         <location filename="../core/device/recorder_stream.cpp" line="118"/>
         <source>cannot read channel %1&apos;s calibration: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibrierung von Kanal %1 kann nicht gelesen werden: %2</translation>
     </message>
     <message>
         <location filename="../core/device/recorder_stream.cpp" line="200"/>
         <source>recorder read of channel %1 failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Lesen des Rekorders von Kanal %1 fehlgeschlagen: %2</translation>
     </message>
     <message>
         <location filename="../core/device/recorder_stream.cpp" line="205"/>
         <source>malformed recorder block from channel %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehlerhafter Rekorderblock von Kanal %1</translation>
     </message>
 </context>
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="98"/>
+        <location filename="../core/experiment/catalog.cpp" line="102"/>
         <source>Initialization</source>
-        <translation type="unfinished"></translation>
+        <translation>Initialisierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="99"/>
+        <location filename="../core/experiment/catalog.cpp" line="103"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei 0 V die Auslenkung 100-mal alle 50 ms lesen und mitteln: die Nullposition (Artikel, Abschnitt II).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="106"/>
+        <location filename="../core/experiment/catalog.cpp" line="110"/>
         <source>Steady-state sweep</source>
-        <translation type="unfinished"></translation>
+        <translation>Stationäre Kennlinienmessung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="107"/>
+        <location filename="../core/experiment/catalog.cpp" line="111"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/catalog.cpp" line="120"/>
-        <source>Step test</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/catalog.cpp" line="121"/>
-        <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine vom Gerät gefahrene Treppe über den Spannungsbereich, jede Stufe gemittelt: die statische Kennlinie aus Gl. (2) und die Hystereseschleife aus Abb. 5.</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="128"/>
-        <source>Open-loop verification</source>
-        <translation type="unfinished"></translation>
+        <source>Step test</source>
+        <translation>Sprungversuch</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="129"/>
-        <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
-        <translation type="unfinished"></translation>
+        <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
+        <translation>Ein vom Gerät gefahrener Spannungssprung, alle 10 ms aufgezeichnet, bis die Antwort eingeschwungen ist: die Daten, aus denen TABELLE I identifiziert wird (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="133"/>
-        <source>Targets</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/experiment/catalog.cpp" line="136"/>
+        <source>Open-loop verification</source>
+        <translation>Verifikation im offenen Regelkreis</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="137"/>
+        <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
+        <translation>Jede Zielauslenkung wird über die Umkehrung der statischen Kennlinie (Gl. (7)) in eine Spannung umgerechnet, angelegt und mit dem verglichen, was der Aktor erreicht (Gl. (8)-(9)).</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <source>Targets</source>
+        <translation>Ziele</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="149"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
-        <translation type="unfinished"></translation>
+        <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="160"/>
+        <location filename="../core/experiment/catalog.cpp" line="171"/>
         <source>Closed-loop test</source>
-        <translation type="unfinished"></translation>
+        <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="161"/>
+        <location filename="../core/experiment/catalog.cpp" line="172"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
+        <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="352"/>
+        <source>model: %1</source>
+        <translation>Modell: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="360"/>
+        <source>G(s) = %1</source>
+        <translation>G(s) = %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <source>Identification run</source>
+        <translation>Identifikationslauf</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="68"/>
+        <source>Samples</source>
+        <translation>Abtastwerte</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="69"/>
+        <source>Readings averaged into the zero position (paper, section II: 100).</source>
+        <translation>Anzahl der Messwerte, die zur Nullposition gemittelt werden (Artikel, Abschnitt II: 100).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="70"/>
+        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <source>Period</source>
+        <translation>Periode</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="71"/>
+        <source>Time between readings (paper, section II: every 50 ms).</source>
+        <translation>Zeit zwischen zwei Messwerten (Artikel, Abschnitt II: alle 50 ms).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="72"/>
+        <source>Drift warning</source>
+        <translation>Driftwarnung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="73"/>
+        <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
+        <translation>Warnen, wenn die Position während der Initialisierung um mehr als diesen Wert driftet (der Artikel nennt keinen Wert).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="81"/>
+        <location filename="../core/experiment/catalog.cpp" line="113"/>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="82"/>
+        <source>Output before the step (0-150 V).</source>
+        <translation>Ausgang vor dem Sprung (0-150 V).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="83"/>
+        <location filename="../core/experiment/catalog.cpp" line="115"/>
+        <source>To</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="84"/>
+        <source>Output after the step; the paper gives no level: half the range.</source>
+        <translation>Ausgang nach dem Sprung; der Artikel nennt keine Höhe: der halbe Bereich.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="85"/>
+        <source>Max duration</source>
+        <translation>Maximale Dauer</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="86"/>
+        <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
+        <translation>Die Aufzeichnung endet, wenn die Antwort eingeschwungen ist, spätestens nach dieser Zeit (Gl. (1) schwingt in etwa 322 s ein).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="88"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <source>Sample time</source>
+        <translation>Abtastzeit</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="89"/>
+        <source>One record every sample time (paper, section II: 10 ms).</source>
+        <translation>Eine Aufzeichnung pro Abtastzeit (Artikel, Abschnitt II: 10 ms).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="90"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <source>Before the step</source>
+        <translation>Vor dem Sprung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <source>Time at the first level before the step, for the offset.</source>
+        <translation>Zeit auf der ersten Stufe vor dem Sprung, für den Offset.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="92"/>
+        <source>Settling window</source>
+        <translation>Einschwingfenster</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <source>Moving-average window of the settling detector.</source>
+        <translation>Gleitendes Mittelungsfenster des Einschwingdetektors.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <source>Settling hold</source>
+        <translation>Haltezeit im Band</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <source>The average must stay in the band this long to count as settled.</source>
+        <translation>So lange muss der Mittelwert im Band bleiben, um als eingeschwungen zu gelten.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="96"/>
+        <source>Settling band</source>
+        <translation>Toleranzband</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="97"/>
+        <source>Settling band as a fraction of the step (0.02 = 2%).</source>
+        <translation>Toleranzband als Anteil der Sprunghöhe (0,02 = 2%).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="114"/>
+        <source>First level (0-150 V).</source>
+        <translation>Erste Stufe (0-150 V).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="116"/>
+        <source>Last level (0-150 V).</source>
+        <translation>Letzte Stufe (0-150 V).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="117"/>
+        <source>Increment</source>
+        <translation>Schrittweite</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="118"/>
+        <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
+        <translation>Abstand zwischen den Stufen; die 2,3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65.536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="122"/>
+        <source>Dwell</source>
+        <translation>Verweilzeit</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <source>Time per level; its last half is averaged (the paper gives none).</source>
+        <translation>Zeit pro Stufe; ihre zweite Hälfte wird gemittelt (der Artikel nennt keine).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <source>Direction</source>
+        <translation>Richtung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <source>updown sweeps up then down, which shows the hysteresis loop.</source>
+        <translation>„auf und ab“ fährt erst aufwärts, dann abwärts und zeigt so die Hystereseschleife.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="151"/>
+        <source>Sweep run</source>
+        <translation>Kennlinienlauf</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="152"/>
+        <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
+        <translation>Die gespeicherte Kennlinienmessung, deren Fit invertiert wird; 0: die letzte abgeschlossene Messung des Kanals in der Sitzung, sonst Gl. (2).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="155"/>
+        <source>Slope</source>
+        <translation>Steigung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="156"/>
+        <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
+        <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <source>Intercept</source>
+        <translation>Achsenabschnitt</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="159"/>
+        <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
+        <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <source>Settle</source>
+        <translation>Einschwingen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="163"/>
+        <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
+        <translation>Wartezeit nach dem Anlegen jedes Eingangs (Gl. (1) schwingt in etwa 322 s ein).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="164"/>
+        <source>Average</source>
+        <translation>Mittelung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="165"/>
+        <source>Then average the output this long.</source>
+        <translation>Danach den Ausgang so lange mitteln.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <source>Proportional gain (the paper&apos;s 0.25).</source>
+        <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <source>Integral gain (the paper&apos;s 0.005).</source>
+        <translation>Integralverstärkung (0,005 im Artikel).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="178"/>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <source>Derivative gain (the paper&apos;s 1).</source>
+        <translation>Differentialverstärkung (1 im Artikel).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <source>Derivative filter (the paper: any small filter).</source>
+        <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <source>b</source>
+        <translation>b</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
+        <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <source>c</source>
+        <translation>c</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
+        <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
+        <source>Reference</source>
+        <translation>Führungsgröße</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <source>The reference the device&apos;s sequence generator runs.</source>
+        <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <source>Setpoint</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <source>Step target; empty: the present position plus the step size.</source>
+        <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <source>Step size</source>
+        <translation>Sprunghöhe</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <source>The step above the present position when no setpoint is given.</source>
+        <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <source>Amplitude</source>
+        <translation>Amplitude</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="197"/>
-        <source>Model</source>
-        <translation type="unfinished"></translation>
+        <source>Triangle: peak to peak; sine: peak.</source>
+        <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <source>Offset</source>
+        <translation>Offset</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
+        <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <source>Triangle and sine period.</source>
+        <translation>Periode von Dreieck und Sinus.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <source>Cycles</source>
+        <translation>Zyklen</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="205"/>
-        <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
-        <translation type="unfinished"></translation>
+        <source>Triangle and sine cycles.</source>
+        <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="331"/>
-        <source>model: %1</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <source>The loop holds the present position this long first.</source>
+        <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="339"/>
-        <source>G(s) = %1</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <source>Duration</source>
+        <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="219"/>
-        <source>Identification run</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
+        <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="220"/>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <source>One record every sample time.</source>
+        <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <source>Margin</source>
+        <translation>Spielraum</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
+        <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/catalog.cpp" line="412"/>
-        <source>sweep-run: there is no run %1 in the session</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/catalog.cpp" line="417"/>
-        <source>sweep-run: run %1 is not a completed sweep with a fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="433"/>
+        <source>sweep-run: there is no run %1 in the session</source>
+        <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="438"/>
+        <source>sweep-run: run %1 is not a completed sweep with a fit</source>
+        <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="454"/>
         <source>there is no run %1 in the session</source>
-        <translation type="unfinished"></translation>
+        <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="439"/>
+        <location filename="../core/experiment/catalog.cpp" line="460"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="453"/>
+        <location filename="../core/experiment/catalog.cpp" line="474"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="467"/>
+        <location filename="../core/experiment/catalog.cpp" line="488"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="472"/>
+        <location filename="../core/experiment/catalog.cpp" line="493"/>
         <source>DAC code</source>
-        <translation type="unfinished"></translation>
+        <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="472"/>
+        <location filename="../core/experiment/catalog.cpp" line="493"/>
         <source>sensor counts</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="483"/>
+        <location filename="../core/experiment/catalog.cpp" line="504"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="492"/>
+        <location filename="../core/experiment/catalog.cpp" line="513"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="501"/>
+        <location filename="../core/experiment/catalog.cpp" line="522"/>
         <source>%1 run %2, channel %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="514"/>
+        <location filename="../core/experiment/catalog.cpp" line="535"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
 </context>
 <context>
@@ -385,132 +780,132 @@
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="120"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="134"/>
         <source>PID gains refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="136"/>
         <source>setpoint weights b and c must lie in 0..1, not %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="140"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="142"/>
         <source>sample period must be 0.001..10 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="145"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="147"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="149"/>
         <source>setpoint must be a number of nm</source>
-        <translation type="unfinished"></translation>
+        <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="151"/>
         <source>the step must be a non-zero number of nm, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="154"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="156"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="158"/>
         <source>cycles must be 1..1000, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="160"/>
         <source>offset must be a number of nm</source>
-        <translation type="unfinished"></translation>
+        <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="163"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="166"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="169"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="183"/>
         <source>reading the channel&apos;s position and calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="212"/>
         <source>starting the reference</source>
-        <translation type="unfinished"></translation>
+        <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="223"/>
         <source>setting the PID gains</source>
-        <translation type="unfinished"></translation>
+        <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="225"/>
         <source>configuring the recorder</source>
-        <translation type="unfinished"></translation>
+        <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="228"/>
         <source>closing the loop</source>
-        <translation type="unfinished"></translation>
+        <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="240"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="248"/>
         <source>closed loop: %1 s of %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="264"/>
         <source>only %1 records arrived</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="323"/>
         <source>the prediction failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="406"/>
         <source>the PID trial is not stored: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
 </context>
 <context>
@@ -518,62 +913,62 @@
     <message>
         <location filename="../core/experiment/experiment.cpp" line="40"/>
         <source>lost the link to %1 during the run (the device ramps its outputs to 0 V)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung zu %1 während des Laufs verloren (das Gerät fährt seine Ausgänge auf 0 V)</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="60"/>
         <source>channel must be 1..%1, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Kanal muss 1..%1 sein, nicht %2</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="81"/>
         <source>not connected to a device</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht mit einem Gerät verbunden</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="95"/>
         <source>the run is not stored: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Lauf wurde nicht gespeichert: %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="120"/>
         <source>taking control of the device</source>
-        <translation type="unfinished"></translation>
+        <translation>Steuerung des Geräts wird übernommen</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="122"/>
         <source>bringing channel %1 to 0 V</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1 wird auf 0 V gebracht</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="123"/>
         <source>reading the servo rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Servorate wird gelesen</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="136"/>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>abgebrochen</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="146"/>
         <source>%1 failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="157"/>
         <source>recorder: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rekorder: %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="159"/>
         <source>the device lost %1 records (the host read too slowly)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Gerät hat %1 Aufzeichnungen verloren (der Rechner hat zu langsam gelesen)</translation>
     </message>
     <message>
         <location filename="../core/experiment/experiment.cpp" line="232"/>
         <source>making channel %1 safe failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1 konnte nicht in den sicheren Zustand gebracht werden: %2</translation>
     </message>
 </context>
 <context>
@@ -581,12 +976,12 @@
     <message>
         <location filename="../core/experiment/identify.cpp" line="72"/>
         <source>identification: fitting %1 structures</source>
-        <translation type="unfinished"></translation>
+        <translation>Identifikation: %1 Strukturen werden angepasst</translation>
     </message>
     <message>
         <location filename="../core/experiment/identify.cpp" line="95"/>
         <source>identification: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Identifikation: %1</translation>
     </message>
 </context>
 <context>
@@ -594,60 +989,60 @@
     <message>
         <location filename="../core/experiment/init_step.cpp" line="32"/>
         <source>samples must be 2..100000, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>samples muss 2..100000 betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="34"/>
         <source>period must be 0.001..60 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>period muss 0,001..60 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="36"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="48"/>
         <source>configuring the recorder</source>
-        <translation type="unfinished"></translation>
+        <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="49"/>
         <source>reading the device time</source>
-        <translation type="unfinished"></translation>
+        <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="57"/>
         <source>initialization: %1/%2 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Initialisierung: %1/%2 Abtastwerte</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="87"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
-        <translation type="unfinished"></translation>
+        <translation>Drift von %1 nm über %2 s übersteigt %3 nm: Der Aktor war nicht in Ruhe</translation>
     </message>
 </context>
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="240"/>
+        <location filename="../core/experiment/catalog.cpp" line="261"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ ist kein Parameter von %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="260"/>
+        <location filename="../core/experiment/catalog.cpp" line="281"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 muss eine Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="279"/>
+        <location filename="../core/experiment/catalog.cpp" line="300"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 muss eine ganze Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="291"/>
+        <location filename="../core/experiment/catalog.cpp" line="312"/>
         <source>%1: &apos;%2&apos; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: „%2“ ist keine Zahl</translation>
     </message>
 </context>
 <context>
@@ -655,62 +1050,62 @@
     <message>
         <location filename="../core/experiment/init_step.cpp" line="113"/>
         <source>%1 must be 0..150 V, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 muss 0..150 V betragen, nicht %2</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="115"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="118"/>
         <source>sample period must be 0.001..10 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="120"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="122"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="127"/>
         <source>settling window must be at least one sample</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="129"/>
         <source>settling hold must be &gt;= 0 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="131"/>
         <source>settling band must be in (0, 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="144"/>
         <source>configuring the recorder</source>
-        <translation type="unfinished"></translation>
+        <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="147"/>
         <source>starting the step sequence</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="165"/>
         <source>step test: %1 s of at most %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="170"/>
         <source>no steady state within %1 s; the record ends there</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
 </context>
 <context>
@@ -718,87 +1113,87 @@
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="56"/>
         <source>from must be 0..150 V, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>from muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
         <source>to must be 0..150 V, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>to muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="60"/>
         <source>to (%1 V) must be above from (%2 V)</source>
-        <translation type="unfinished"></translation>
+        <translation>to (%1 V) muss über from (%2 V) liegen</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="63"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
-        <translation type="unfinished"></translation>
+        <translation>increment (%1 V) darf den Bereich (%2 V) nicht überschreiten</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>dwell muss größer als 0 und höchstens 1e4 s sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Mittelungsanteil muss in (0, 1] liegen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>direction muss up (aufwärts), down (abwärts) oder updown (auf und ab) sein, nicht „%1“</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
         <source>fit degree must be 1..5, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Grad des Fits muss 1..5 sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="95"/>
         <source>configuring the recorder</source>
-        <translation type="unfinished"></translation>
+        <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="98"/>
         <source>starting the staircase</source>
-        <translation type="unfinished"></translation>
+        <translation>Treppe wird gestartet</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
         <source>reading the staircase&apos;s state</source>
-        <translation type="unfinished"></translation>
+        <translation>Zustand der Treppe wird gelesen</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="117"/>
         <source>sweep: %1 levels of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kennlinie: %1 von %2 Stufen</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="119"/>
         <source>the staircase was aborted on the device</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Treppe wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="177"/>
         <source>only %1 levels were recorded, too few for the fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur %1 Stufen wurden aufgezeichnet, zu wenige für den Fit</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
         <source>steady-state fit: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Stationärer Fit: %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="212"/>
         <source>%1 levels recorded of %2 expected</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 erwarteten Stufen aufgezeichnet</translation>
     </message>
 </context>
 <context>
@@ -806,62 +1201,139 @@
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="232"/>
         <source>at least one target is needed</source>
-        <translation type="unfinished"></translation>
+        <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="234"/>
         <source>the static slope must be &gt; 0 counts per code</source>
-        <translation type="unfinished"></translation>
+        <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="236"/>
         <source>the static intercept must be finite</source>
-        <translation type="unfinished"></translation>
+        <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="238"/>
         <source>settle must be 0..1e4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
         <source>average must be in (0, 1e4] s</source>
-        <translation type="unfinished"></translation>
+        <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
         <source>the output range must be &gt; 0 counts</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>the static map cannot be inverted: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="272"/>
         <source>configuring the recorder</source>
-        <translation type="unfinished"></translation>
+        <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
         <source>reading the device time</source>
-        <translation type="unfinished"></translation>
+        <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="289"/>
         <source>applying DAC code %1</source>
-        <translation type="unfinished"></translation>
+        <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
         <source>verification: target %1 of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Verifikation: Ziel %1 von %2</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link</name>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="26"/>
+        <source>serial %1 baud 8N1 (%2 bytes/s)</source>
+        <translation>seriell %1 Baud 8N1 (%2 Byte/s)</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="39"/>
+        <source>%1 records/s per channel: the link is not rate-limited</source>
+        <translation>%1 Aufzeichnungen/s je Kanal: Die Verbindung ist nicht ratenbegrenzt</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="77"/>
+        <source>the requested %1 records/s per channel fit</source>
+        <translation>Die angeforderten %1 Aufzeichnungen/s je Kanal passen</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="80"/>
+        <source>%1 channel(s) at %2 records/s would need %3 bytes/s, %4% of the line</source>
+        <translation>%1 Kanal/Kanäle mit %2 Aufzeichnungen/s bräuchten %3 Byte/s, %4% der Leitung</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="85"/>
+        <source>%1: %2 records/s per channel (one every %3 ticks) on %4 of %5 channel(s), %6 bytes/s = %7% of the line (budget %8%), pulls of at most %9 records every %10 ms; %11</source>
+        <translation>%1: %2 Aufzeichnungen/s je Kanal (eine alle %3 Takte) auf %4 von %5 Kanal/Kanälen, %6 Byte/s = %7% der Leitung (Budget %8%), Abrufe von höchstens %9 Aufzeichnungen alle %10 ms; %11</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="88"/>
+        <source>rate-limited link</source>
+        <translation>ratenbegrenzte Verbindung</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link::SerialLink</name>
+    <message>
+        <location filename="../core/link/serial_link.cpp" line="41"/>
+        <source>cannot open %1: %2</source>
+        <translation>%1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/link/serial_link.cpp" line="59"/>
+        <source>closed</source>
+        <translation>geschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link::SimLink</name>
+    <message>
+        <location filename="../core/link/sim_link.cpp" line="39"/>
+        <source>embedded controller: %1</source>
+        <translation>Eingebetteter Controller: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/link/sim_link.cpp" line="69"/>
+        <source>closed</source>
+        <translation>geschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link::TcpLink</name>
+    <message>
+        <location filename="../core/link/tcp_link.cpp" line="13"/>
+        <source>no answer from %1 within %2 ms</source>
+        <translation>Keine Antwort von %1 innerhalb von %2 ms</translation>
+    </message>
+    <message>
+        <location filename="../core/link/tcp_link.cpp" line="38"/>
+        <source>the controller closed the connection</source>
+        <translation>Der Controller hat die Verbindung geschlossen</translation>
+    </message>
+    <message>
+        <location filename="../core/link/tcp_link.cpp" line="57"/>
+        <source>closed</source>
+        <translation>geschlossen</translation>
     </message>
 </context>
 <context>
@@ -869,147 +1341,147 @@
     <message>
         <location filename="../core/session/app_session.cpp" line="61"/>
         <source>connecting to %1</source>
-        <translation type="unfinished">verbinde mit %1</translation>
+        <translation>Verbinde mit %1</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="84"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung zu %1 verloren: Neuverbindung läuft (der Watchdog des Geräts fährt seine Ausgänge auf 0 V)</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="88"/>
         <source>disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>getrennt</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="90"/>
         <source>connected: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>verbunden: %1</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="111"/>
         <source>read-only: another host holds control of the controller</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur lesen: Ein anderer Rechner hat die Steuerung des Controllers</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="119"/>
         <source>not connected: %1 V not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht verbunden: %1 V nicht gesendet</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="121"/>
         <source>channel %1 is running an experiment: cancel it first</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="126"/>
         <source>channel %1 set to %2 V</source>
-        <translation type="unfinished">Kanal %1 auf %2 V gesetzt</translation>
+        <translation>Kanal %1 auf %2 V gesetzt</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="128"/>
         <source>channel %1: %2 V refused: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="136"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
-        <translation type="unfinished">NOT-AUS: alle Ausgänge auf 0 V gefahren</translation>
+        <translation>NOT-AUS: alle Ausgänge auf 0 V gefahren</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="137"/>
         <source>emergency stop failed: %1</source>
-        <translation type="unfinished">Not-Aus fehlgeschlagen: %1</translation>
+        <translation>Not-Aus fehlgeschlagen: %1</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="216"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Der Rekorder hat %2 Aufzeichnungen verloren (eine Lücke in der Kurve)</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="237"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="294"/>
         <source>no session is open: the model cannot be kept</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="313"/>
         <source>channel %1 controls with %2 (%3): %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="347"/>
         <source>not connected: the gains were not sent</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="351"/>
         <source>channel %1: PID gains refused: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: PID-Verstärkungen abgelehnt: %2</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="357"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="406"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="410"/>
         <source>session %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung %1</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="420"/>
         <source>an experiment is running: the session cannot change now</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="463"/>
         <source>not connected: the %1 was not started</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="465"/>
         <source>channel %1 is already running a %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="487"/>
         <source>%1 on channel %2 started</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="506"/>
         <source>%1 on channel %2 (run %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="508"/>
         <source>%1 completed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 abgeschlossen</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="510"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="513"/>
         <source>%1 failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="515"/>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -1017,132 +1489,132 @@
     <message>
         <location filename="../core/session/online_model.cpp" line="127"/>
         <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Anregung endete mit der Verbindung (der Watchdog des Geräts fährt die Ausgänge auf 0 V)</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="145"/>
         <source>The structure must have 1 to 6 poles, not %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Struktur muss 1 bis 6 Pole haben, nicht %1.</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="147"/>
         <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Nullstellen der Struktur (%1) müssen mindestens 0 und weniger als ihre Pole (%2) sein.</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="151"/>
         <source>The window must be a positive number of seconds.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Fenster muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="155"/>
         <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Fenster muss mindestens %1 Abtastwerte enthalten: %2 s bei der Live-Rate von %3 Hz enthalten %4.</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="163"/>
         <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Fenster muss in den Puffer des Kanals passen: %1 s bei %2 Hz sind mehr als seine %3 Abtastwerte.</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="169"/>
         <source>The period must be a positive number of seconds.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Periode muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="176"/>
         <source>online model: options refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Online-Modell: Optionen abgelehnt: %1</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="199"/>
         <source>channel %1 does not exist (1 to %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1 gibt es nicht (1 bis %2)</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="317"/>
         <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Puffer von Kanal %1 wurde zurückgesetzt (der Controller wurde neu gestartet): Der nächste Fit wartet auf %2 s neuer Daten</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="325"/>
         <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der vorige Fit läuft noch: Das Fenster bis %1 s wurde übersprungen (eine längere Periode oder ein kürzeres Fenster vermeidet das)</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="362"/>
         <source>the fit of the window failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Fit des Fensters ist fehlgeschlagen: %1</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="398"/>
         <source>not connected: channel %1 was not excited</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht verbunden: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="400"/>
         <source>another host holds control of the controller: channel %1 was not excited</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein anderer Rechner hat die Steuerung des Controllers: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="404"/>
         <source>channel %1 is running a %2: cancel it first</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Kanal %1 läuft %2: zuerst abbrechen</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="409"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Stufen der Anregung müssen in 0..150 V liegen, nicht %1..%2 V</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="413"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die untere Stufe der Anregung (%1 V) muss unter der oberen (%2 V) liegen</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="417"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Periode der Anregung muss eine positive Anzahl Sekunden sein</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="419"/>
         <source>the excitation needs at least one cycle, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Anregung braucht mindestens einen Zyklus, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="432"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Online-Modell-Treppe %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="447"/>
         <source>channel %1: the sine excitation was refused: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Sinusanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="449"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Online-Modell-Sinus %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="474"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Treppenanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="498"/>
         <source>channel %1: the excitation is done</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Anregung ist beendet</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="501"/>
         <source>channel %1: the excitation was aborted (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Anregung wurde abgebrochen (%2)</translation>
     </message>
     <message>
         <location filename="../core/session/online_model.cpp" line="510"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Die Anregung wurde gestoppt (der Ausgang hält seinen letzten Wert)</translation>
     </message>
 </context>
 <context>
@@ -1150,52 +1622,52 @@
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
         <source>Ch</source>
-        <translation type="unfinished"></translation>
+        <translation>Kan.</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
         <source>nm</source>
-        <translation type="unfinished"></translation>
+        <translation>nm</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
         <source>V</source>
-        <translation type="unfinished"></translation>
+        <translation>V</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
         <source>Loop</source>
-        <translation type="unfinished"></translation>
+        <translation>Kreis</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
         <source>Seq</source>
-        <translation type="unfinished"></translation>
+        <translation>Seq.</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="34"/>
         <source>Channel %1: manipulator %2, axis %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1: Manipulator %2, Achse %3</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
         <source>closed</source>
-        <translation type="unfinished"></translation>
+        <translation>geschlossen</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
         <source>open</source>
-        <translation type="unfinished"></translation>
+        <translation>offen</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
         <source>a sequence or an experiment is running</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Sequenz oder ein Experiment läuft</translation>
     </message>
     <message>
         <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
         <source>idle</source>
-        <translation type="unfinished"></translation>
+        <translation>bereit</translation>
     </message>
 </context>
 <context>
@@ -1203,192 +1675,192 @@
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="56"/>
         <source>Parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>Parameter</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="76"/>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Start</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="78"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Experiment auf dem gewählten Kanal ausführen (Ctrl+R)</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="80"/>
         <source>Cancel</source>
-        <translation type="unfinished">Abbrechen</translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="83"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="84"/>
         <source>Run again</source>
-        <translation type="unfinished"></translation>
+        <translation>Erneut ausführen</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="86"/>
         <source>Run once more with the parameters of the last run</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="87"/>
         <source>Defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorgaben</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="88"/>
         <source>The paper&apos;s values</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Werte des Artikels</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="100"/>
         <source>Idle</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="129"/>
         <source>Live data of this run</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="117"/>
         <source>device time [s]</source>
-        <translation type="unfinished">Gerätezeit [s]</translation>
+        <translation>Gerätezeit [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="117"/>
         <source>displacement [nm]</source>
-        <translation type="unfinished">Auslenkung [nm]</translation>
+        <translation>Auslenkung [nm]</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="117"/>
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="117"/>
         <source>nm</source>
-        <translation type="unfinished"></translation>
+        <translation>nm</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>output [V]</source>
-        <translation type="unfinished">Ausgang [V]</translation>
+        <translation>Ausgang [V]</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>displacement</source>
-        <translation type="unfinished">Auslenkung</translation>
+        <translation>Auslenkung</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="122"/>
         <source>output</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgang</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="130"/>
         <source>Result</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnis</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="162"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="170"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="187"/>
         <source>Inverse: the line of slope and intercept given here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="189"/>
         <source>Inverse: the fit of sweep run %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="193"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="195"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
-        <translation type="unfinished"></translation>
+        <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="204"/>
         <source>Not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht verbunden</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="205"/>
         <source>This channel is running an experiment</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="208"/>
         <source>Run on channel %1 (Ctrl+R)</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="225"/>
         <source>Running…</source>
-        <translation type="unfinished"></translation>
+        <translation>Läuft…</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="228"/>
         <source>Not started: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="235"/>
         <source>Running on channel %1 (run %2)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="240"/>
         <source>%1 — ETA %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="268"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="275"/>
         <source>Cancelled: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgebrochen: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="275"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut ausführen“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="282"/>
         <source>Cancelled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgebrochen.</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="283"/>
         <source>The run failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>
@@ -1396,276 +1868,276 @@
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="108"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Identifikation&lt;/b&gt; — TABELLE I des Artikels (Abschnitt III-B)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="113"/>
         <source>Data</source>
-        <translation type="unfinished"></translation>
+        <translation>Daten</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="119"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="121"/>
         <source>Identification data</source>
-        <translation type="unfinished"></translation>
+        <translation>Identifikationsdaten</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="122"/>
         <source>&amp;Source</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quelle</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="123"/>
         <source>&amp;Import CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV &amp;importieren…</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="124"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="133"/>
         <source>Time column (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitspalte (s)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="134"/>
         <source>Input column (DAC codes)</source>
-        <translation type="unfinished"></translation>
+        <translation>Eingangsspalte (DAC-Codes)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="135"/>
         <source>Output column (sensor counts)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgangsspalte (Sensor-Counts)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="136"/>
         <source>CSV t, u, y</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV t, u, y</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="141"/>
         <location filename="../ui/pages/identification_page.cpp" line="151"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="142"/>
         <source>from t</source>
-        <translation type="unfinished"></translation>
+        <translation>aus t</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="143"/>
         <source>Sample time of a CSV without a time column</source>
-        <translation type="unfinished"></translation>
+        <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="144"/>
         <source>CSV ts</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Abtastzeit</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="155"/>
         <source>Range start</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereichsanfang</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="156"/>
         <source>Range end</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereichsende</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="158"/>
         <source>All</source>
-        <translation type="unfinished"></translation>
+        <translation>Alles</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="159"/>
         <source>Fit the whole record</source>
-        <translation type="unfinished"></translation>
+        <translation>Die ganze Aufzeichnung anpassen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="161"/>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereich</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="164"/>
         <source>Score every model on a second record and recommend by that fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="165"/>
         <source>&amp;Validate on</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Validieren mit</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="169"/>
         <source>Structures</source>
-        <translation type="unfinished"></translation>
+        <translation>Strukturen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="173"/>
         <source>The paper&apos;s nine (TABLE I)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die neun des Artikels (TABELLE I)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="174"/>
         <source>All up to 4 poles (20)</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle bis 4 Pole (20)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="175"/>
         <source>Custom (tick below)</source>
-        <translation type="unfinished"></translation>
+        <translation>Eigene (unten ankreuzen)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="176"/>
         <source>Structures to fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzupassende Strukturen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="184"/>
         <source>%1z</source>
-        <translation type="unfinished"></translation>
+        <translation>%1z</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="186"/>
         <source>%1p</source>
-        <translation type="unfinished"></translation>
+        <translation>%1p</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="194"/>
         <source>d</source>
-        <translation type="unfinished"></translation>
+        <translation>d</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="197"/>
         <source>%1 poles, %2 zeros, with a delay</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="198"/>
         <source>%1 poles, %2 zeros</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Pole, %2 Nullstellen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="218"/>
         <source> pt</source>
-        <translation type="unfinished"></translation>
+        <translation> Pkt.</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="220"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
-        <translation type="unfinished"></translation>
+        <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="222"/>
         <source>&amp;Margin</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Spielraum</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="227"/>
         <source>AICc</source>
-        <translation type="unfinished"></translation>
+        <translation>AICc</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="228"/>
         <source>AIC</source>
-        <translation type="unfinished"></translation>
+        <translation>AIC</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="229"/>
         <source>BIC</source>
-        <translation type="unfinished"></translation>
+        <translation>BIC</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="230"/>
         <source>FPE</source>
-        <translation type="unfinished"></translation>
+        <translation>FPE</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="231"/>
         <source>The information criterion the table is also ranked by</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="237"/>
         <source>I&amp;dentify</source>
-        <translation type="unfinished"></translation>
+        <translation>Identi&amp;fizieren</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="239"/>
         <source>Fit every structure to the selected range (Ctrl+Return)</source>
-        <translation type="unfinished"></translation>
+        <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+Return)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="241"/>
         <source>Cancel</source>
-        <translation type="unfinished">Abbrechen</translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="249"/>
         <source>%v / %m structures</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m Strukturen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="278"/>
         <source>Identified models</source>
-        <translation type="unfinished"></translation>
+        <translation>Identifizierte Modelle</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="298"/>
         <source>Cop&amp;y</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Kopieren</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="300"/>
         <source>As text (TABLE I layout)</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Text (Layout von TABELLE I)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="301"/>
         <source>As CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Als CSV</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="303"/>
         <source>E&amp;xport…</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;xportieren…</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="304"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="305"/>
         <source>&amp;Use for control</source>
-        <translation type="unfinished"></translation>
+        <translation>Für die Regelung ver&amp;wenden</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="308"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
-        <translation type="unfinished"></translation>
+        <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>time from the record&apos;s start [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <source>y [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>y [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="318"/>
@@ -1673,412 +2145,419 @@
         <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <location filename="../ui/pages/identification_page.cpp" line="348"/>
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>counts</source>
-        <translation type="unfinished"></translation>
+        <translation>Counts</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="319"/>
         <source>Record: input and output</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufzeichnung: Eingang und Ausgang</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="321"/>
         <source>u [codes]</source>
-        <translation type="unfinished"></translation>
+        <translation>u [Codes]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="322"/>
         <source>y</source>
-        <translation type="unfinished"></translation>
+        <translation>y</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="323"/>
         <source>u</source>
-        <translation type="unfinished"></translation>
+        <translation>u</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="336"/>
         <source>Data (drag to select)</source>
-        <translation type="unfinished"></translation>
+        <translation>Daten (zum Auswählen ziehen)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="339"/>
         <source>Measured and model output</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessener und Modellausgang</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>Model output</source>
-        <translation type="unfinished"></translation>
+        <translation>Modellausgang</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>y - ŷ [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>y - ŷ [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>Residuals</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>real [1/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Realteil [1/s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>imaginary [1/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Imaginärteil [1/s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>1/s</source>
-        <translation type="unfinished"></translation>
+        <translation>1/s</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="346"/>
         <source>Poles and zeros</source>
-        <translation type="unfinished"></translation>
+        <translation>Pole und Nullstellen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>Pole-zero</source>
-        <translation type="unfinished"></translation>
+        <translation>Pol-Nullstellen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="348"/>
         <source>time [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="348"/>
         <source>counts per code</source>
-        <translation type="unfinished"></translation>
+        <translation>Counts je Code</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="348"/>
         <source>counts/code</source>
-        <translation type="unfinished"></translation>
+        <translation>Counts/Code</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="349"/>
         <source>Step responses of the models</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprungantworten der Modelle</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>Step</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprungantwort</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>|G| [dB]</source>
-        <translation type="unfinished"></translation>
+        <translation>|G| [dB]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <location filename="../ui/pages/identification_page.cpp" line="355"/>
         <source>rad/s</source>
-        <translation type="unfinished"></translation>
+        <translation>rad/s</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>dB</source>
-        <translation type="unfinished"></translation>
+        <translation>dB</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="355"/>
         <source>frequency [rad/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="355"/>
         <source>phase [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Phase [°]</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="355"/>
         <source>°</source>
-        <translation type="unfinished"></translation>
+        <translation>°</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="361"/>
         <source>Bode magnitude</source>
-        <translation type="unfinished"></translation>
+        <translation>Bode-Diagramm: Betrag</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="362"/>
         <source>Bode phase</source>
-        <translation type="unfinished"></translation>
+        <translation>Bode-Diagramm: Phase</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="363"/>
         <source>Bode</source>
-        <translation type="unfinished"></translation>
+        <translation>Bode-Diagramm</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="382"/>
         <source>Import a step record</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="382"/>
         <source>CSV files (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="393"/>
         <source>cancelling…</source>
-        <translation type="unfinished"></translation>
+        <translation>wird abgebrochen…</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="412"/>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>keine</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="417"/>
         <source>%1 run %2 · %3 · %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Lauf %2 · %3 · %4</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="418"/>
         <source>Step test</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprungversuch</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="418"/>
         <source>Identification</source>
-        <translation type="unfinished"></translation>
+        <translation>Identifikation</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="427"/>
         <source>CSV %1</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="469"/>
         <location filename="../ui/pages/identification_page.cpp" line="505"/>
         <source>%1: %2 samples every %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="614"/>
         <source>custom structures: tick at least one</source>
-        <translation type="unfinished"></translation>
+        <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="638"/>
         <source>select a record with at least 10 samples first</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="649"/>
         <source>validation record: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="672"/>
         <source>%1 fitted (%2 of %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="678"/>
         <source>fitting %1 structures to %2 samples…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="698"/>
         <source>identification failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="710"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="725"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%) — %3</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%) — %3</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="734"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="736"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="760"/>
         <source>measured</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="793"/>
         <source>%1 poles</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Pole</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="796"/>
         <source>%1 zeros</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Nullstellen</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="853"/>
         <source>%1 is the active model of channel %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist das aktive Modell von Kanal %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="863"/>
         <source>The table is on the clipboard as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="864"/>
         <source>The table is on the clipboard as text</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="871"/>
         <source>Export the identification table</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Identifikationstabelle exportieren</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="872"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="880"/>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="881"/>
         <source>The table was written to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>piezo::ui::LivePlot</name>
-    <message>
-        <source>device time [s]</source>
-        <translation type="vanished">Gerätezeit [s]</translation>
-    </message>
-    <message>
-        <source>displacement [nm]</source>
-        <translation type="vanished">Auslenkung [nm]</translation>
-    </message>
-    <message>
-        <source>output [V]</source>
-        <translation type="vanished">Ausgang [V]</translation>
-    </message>
-    <message>
-        <source>displacement</source>
-        <translation type="vanished">Auslenkung</translation>
-    </message>
-    <message>
-        <source>output voltage</source>
-        <translation type="vanished">Ausgangsspannung</translation>
+        <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
 </context>
 <context>
     <name>piezo::ui::LiveView</name>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="123"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pause</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="38"/>
         <source>Freeze the view; the data keep arriving (Space)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Ansicht einfrieren; die Daten kommen weiter an (Leertaste)</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="41"/>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="50"/>
+        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <source>10 s</source>
+        <translation>10 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <source>30 s</source>
+        <translation>30 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <source>1 min</source>
+        <translation>1 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <source>2 min</source>
+        <translation>2 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <source>5 min</source>
+        <translation>5 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <source>10 min</source>
+        <translation>10 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>Left axis</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots/live_view.cpp" line="53"/>
-        <location filename="../ui/plots/live_view.cpp" line="70"/>
-        <location filename="../ui/plots/live_view.cpp" line="140"/>
-        <source>displacement [nm]</source>
-        <translation type="unfinished">Auslenkung [nm]</translation>
+        <translation>Linke Achse</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="54"/>
-        <location filename="../ui/plots/live_view.cpp" line="140"/>
+        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="141"/>
+        <source>displacement [nm]</source>
+        <translation>Auslenkung [nm]</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="55"/>
+        <location filename="../ui/plots/live_view.cpp" line="141"/>
         <source>sensor [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="69"/>
+        <location filename="../ui/plots/live_view.cpp" line="70"/>
         <source>device time [s]</source>
-        <translation type="unfinished">Gerätezeit [s]</translation>
+        <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <location filename="../ui/plots/live_view.cpp" line="71"/>
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <location filename="../ui/plots/live_view.cpp" line="71"/>
         <source>nm</source>
-        <translation type="unfinished"></translation>
+        <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="73"/>
+        <location filename="../ui/plots/live_view.cpp" line="74"/>
         <source>output [V]</source>
-        <translation type="unfinished">Ausgang [V]</translation>
+        <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="123"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="157"/>
+        <location filename="../ui/plots/live_view.cpp" line="158"/>
         <source>%1 displacement</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="160"/>
+        <location filename="../ui/plots/live_view.cpp" line="161"/>
         <source>%1 output</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="187"/>
+        <location filename="../ui/plots/live_view.cpp" line="188"/>
         <source>Channel %1 (%2)</source>
-        <translation type="unfinished">Kanal %1 (%2)</translation>
+        <translation>Kanal %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="239"/>
+        <location filename="../ui/plots/live_view.cpp" line="240"/>
         <source>%1 counts   %2 V   t = %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Counts   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="239"/>
+        <location filename="../ui/plots/live_view.cpp" line="240"/>
         <source>%1 nm   %2 V   t = %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
 </context>
 <context>
@@ -2086,473 +2565,445 @@
     <message>
         <location filename="../ui/widgets/log_slider.cpp" line="25"/>
         <source>%1 … %2 (released: centred on the value)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 … %2 (beim Loslassen um den Wert zentriert)</translation>
     </message>
 </context>
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="461"/>
+        <location filename="../ui/main_window.cpp" line="466"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="118"/>
+        <location filename="../ui/main_window.cpp" line="120"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="87"/>
+        <location filename="../ui/main_window.cpp" line="89"/>
         <source>run %1 %2 %3% %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="91"/>
+        <location filename="../ui/main_window.cpp" line="93"/>
         <source>ETA %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>noch %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="121"/>
+        <location filename="../ui/main_window.cpp" line="123"/>
         <source> Controller </source>
-        <translation> Steuerung </translation>
+        <translation> Controller </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="124"/>
+        <location filename="../ui/main_window.cpp" line="126"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] oder serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="128"/>
-        <location filename="../ui/main_window.cpp" line="541"/>
+        <location filename="../ui/main_window.cpp" line="130"/>
+        <location filename="../ui/main_window.cpp" line="546"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="229"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>Export the result plot…</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnisdiagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="241"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Export this run (CSV + JSON)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Diesen Lauf exportieren (CSV + JSON)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="246"/>
         <source>No run on this page yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf dieser Seite gibt es noch keinen Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="273"/>
+        <location filename="../ui/main_window.cpp" line="278"/>
         <source>Channels</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanäle</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="288"/>
+        <location filename="../ui/main_window.cpp" line="293"/>
         <source>Live view</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="303"/>
+        <location filename="../ui/main_window.cpp" line="308"/>
         <source>STOP  (all to 0 V)</source>
         <translation>STOPP  (alle auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="306"/>
+        <location filename="../ui/main_window.cpp" line="311"/>
         <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
-        <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsgrenze auf 0 V (Esc)</translation>
+        <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsbegrenzung auf 0 V (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="373"/>
+        <location filename="../ui/main_window.cpp" line="378"/>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
-        <source>&amp;New session</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datei</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="379"/>
+        <source>&amp;New session</source>
+        <translation>&amp;Neue Sitzung</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>&amp;Open session…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
-        <source>Open session</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
-        <source>Sessions (*.sqlite *.db);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="386"/>
+        <source>Open session</source>
+        <translation>Sitzung öffnen</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="387"/>
+        <source>Sessions (*.sqlite *.db);;All files (*)</source>
+        <translation>Sitzungen (*.sqlite *.db);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>&amp;Recent sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zuletzt geöffnete Sitzungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>&amp;Import step record (CSV)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprung&amp;aufzeichnung importieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="390"/>
+        <location filename="../ui/main_window.cpp" line="395"/>
         <source>Import a step record</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="390"/>
+        <location filename="../ui/main_window.cpp" line="395"/>
         <source>CSV files (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
-        <source>Export selected &amp;run…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
-        <source>Select a run on the Session page first</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="401"/>
-        <source>Export &amp;session…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
-        <source>Export &amp;plot…</source>
-        <translation type="unfinished"></translation>
+        <source>Export selected &amp;run…</source>
+        <translation>Ausgewählten &amp;Lauf exportieren…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="404"/>
-        <source>Session &amp;report (PDF)…</source>
-        <translation type="unfinished"></translation>
+        <source>Select a run on the Session page first</source>
+        <translation>Zuerst einen Lauf auf der Seite „Sitzung“ auswählen</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="406"/>
-        <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <source>Export &amp;session…</source>
+        <translation>&amp;Sitzung exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
-        <source>&amp;Device</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/main_window.cpp" line="407"/>
+        <source>Export &amp;plot…</source>
+        <translation>&amp;Diagramm exportieren…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="409"/>
-        <source>&amp;Connect</source>
-        <translation type="unfinished"></translation>
+        <source>Session &amp;report (PDF)…</source>
+        <translation>Sitzungsbe&amp;richt (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
-        <source>&amp;Disconnect</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/main_window.cpp" line="411"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
-        <source>Emergency &amp;stop</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/main_window.cpp" line="413"/>
+        <source>&amp;Device</source>
+        <translation>&amp;Gerät</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="414"/>
+        <source>&amp;Connect</source>
+        <translation>&amp;Verbinden</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="415"/>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Trennen</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="417"/>
+        <source>Emergency &amp;stop</source>
+        <translation>&amp;Not-Aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="419"/>
         <source>&amp;Run</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="418"/>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>Start %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 starten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="425"/>
+        <location filename="../ui/main_window.cpp" line="430"/>
         <source>Cancel every run</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Läufe abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="427"/>
+        <location filename="../ui/main_window.cpp" line="432"/>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="436"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>&amp;About PiezoDesk</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Über PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="438"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
-        <translation type="unfinished"></translation>
+        <translation>PiezoDesk %1 — Bedienprogramm für nanoskalige Piezoaktoren; Benutzerhandbuch: docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462"/>
+        <location filename="../ui/main_window.cpp" line="467"/>
         <source>%1 — PiezoDesk</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="463"/>
+        <location filename="../ui/main_window.cpp" line="468"/>
         <source>session: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="588"/>
+        <location filename="../ui/main_window.cpp" line="593"/>
         <source>This page has no plot to export</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="596"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>Export plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="597"/>
+        <location filename="../ui/main_window.cpp" line="602"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="607"/>
         <source>Plot size</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="607"/>
         <source>Width x height in mm (96 dpi):</source>
-        <translation type="unfinished"></translation>
+        <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="611"/>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="620"/>
+        <location filename="../ui/main_window.cpp" line="625"/>
         <source>Session report</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="623"/>
+        <location filename="../ui/main_window.cpp" line="628"/>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="629"/>
+        <location filename="../ui/main_window.cpp" line="634"/>
         <source>report written to %1 (%2 pages)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="638"/>
+        <location filename="../ui/main_window.cpp" line="643"/>
         <source>Export the session into a folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="644"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>session exported: %1 files in %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="653"/>
+        <location filename="../ui/main_window.cpp" line="658"/>
         <source>An experiment is running</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="654"/>
+        <location filename="../ui/main_window.cpp" line="659"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: every output ramped to 0 V</source>
-        <translation type="vanished">NOT-AUS: alle Ausgänge auf 0 V gefahren</translation>
-    </message>
-    <message>
-        <source>emergency stop failed: %1</source>
-        <translation type="vanished">Not-Aus fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="275"/>
-        <location filename="../ui/main_window.cpp" line="318"/>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="323"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="324"/>
+        <location filename="../ui/main_window.cpp" line="329"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>0-150 V; the DAC resolves 2.29 mV</source>
         <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="333"/>
+        <location filename="../ui/main_window.cpp" line="338"/>
         <source>Voltage</source>
         <translation>Spannung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Apply</source>
         <translation>Anwenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>0 V</source>
         <translation>0 V</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="209"/>
-        <location filename="../ui/main_window.cpp" line="342"/>
+        <location filename="../ui/main_window.cpp" line="211"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="157"/>
+        <location filename="../ui/main_window.cpp" line="159"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Arbeitstag des Bedieners der Reihe nach; jeder Schritt lässt sich jederzeit öffnen (Ctrl+1 … Ctrl+9)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="190"/>
+        <location filename="../ui/main_window.cpp" line="192"/>
         <source>&amp;Online model</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Online-Modell</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="194"/>
+        <location filename="../ui/main_window.cpp" line="196"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="214"/>
-        <source>Initialize</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="215"/>
-        <source>Sweep</source>
-        <translation type="unfinished"></translation>
+        <translation>Die aktive Struktur auf einem gleitenden Fenster der Live-Aufzeichnung neu identifizieren (Drift des Aktors)</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="216"/>
-        <source>Step test</source>
-        <translation type="unfinished"></translation>
+        <source>Initialize</source>
+        <translation>Initialisieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="217"/>
+        <source>Sweep</source>
+        <translation>Kennlinie</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="218"/>
-        <source>Identify</source>
-        <translation type="unfinished"></translation>
+        <source>Step test</source>
+        <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="219"/>
-        <source>Verify</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/main_window.cpp" line="220"/>
+        <source>Identify</source>
+        <translation>Identifizieren</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="221"/>
+        <source>Verify</source>
+        <translation>Verifizieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>Tune PID</source>
-        <translation type="unfinished"></translation>
+        <translation>PID einstellen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="222"/>
+        <location filename="../ui/main_window.cpp" line="224"/>
         <source>Closed loop</source>
-        <translation type="unfinished"></translation>
+        <translation>Regelkreis</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Device time</source>
         <translation>Gerätezeit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="284"/>
+        <location filename="../ui/main_window.cpp" line="289"/>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <source>Channel 1 (%1)</source>
-        <translation type="vanished">Kanal 1 (%1)</translation>
-    </message>
-    <message>
-        <source>Channel %1 (%2)</source>
-        <translation type="vanished">Kanal %1 (%2)</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="295"/>
+        <location filename="../ui/main_window.cpp" line="300"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <source>connecting to %1</source>
-        <translation type="vanished">verbinde mit %1</translation>
-    </message>
-    <message>
-        <source>channel %1 set to %2 V</source>
-        <translation type="vanished">Kanal %1 auf %2 V gesetzt</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="540"/>
+        <location filename="../ui/main_window.cpp" line="545"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="550"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="546"/>
         <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="556"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="550"/>
+        <location filename="../ui/main_window.cpp" line="555"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="561"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="558"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="65"/>
+        <location filename="../ui/main_window.cpp" line="67"/>
         <source>Control: this window</source>
         <translation>Steuerung: dieses Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="66"/>
+        <location filename="../ui/main_window.cpp" line="68"/>
         <source>Read-only: another host holds control</source>
         <translation>Nur lesen: ein anderer Rechner hat die Steuerung</translation>
-    </message>
-    <message>
-        <source>channel %1: %2 records lost by the recorder (gap in the plot)</source>
-        <translation type="vanished">Kanal %1: %2 Datensätze vom Rekorder verloren (Lücke im Plot)</translation>
     </message>
 </context>
 <context>
@@ -2560,108 +3011,108 @@
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="108"/>
         <source>%1 ★</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ★</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="113"/>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="113"/>
         <location filename="../ui/models/model_table_model.cpp" line="128"/>
         <source>no</source>
-        <translation type="unfinished"></translation>
+        <translation>nein</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="128"/>
         <source>yes</source>
-        <translation type="unfinished"></translation>
+        <translation>ja</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="141"/>
         <source>100 (1 - |y - ŷ| / |y - mean y|) on the estimation record</source>
-        <translation type="unfinished"></translation>
+        <translation>100 (1 - |y - ŷ| / |y - ȳ|) auf der Schätzaufzeichnung</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="143"/>
         <source>The fit on the second (validation) record</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Fit auf der zweiten (Validierungs-)Aufzeichnung</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="145"/>
         <source>Mean squared simulation error, counts²</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlerer quadratischer Simulationsfehler, Counts²</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="147"/>
         <source>Akaike&apos;s final prediction error</source>
-        <translation type="unfinished"></translation>
+        <translation>Akaikes endgültiger Vorhersagefehler (FPE)</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="149"/>
         <source>Steady-state gain, counts per DAC code</source>
-        <translation type="unfinished"></translation>
+        <translation>Stationäre Verstärkung, Counts je DAC-Code</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="158"/>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>#</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="160"/>
         <source>Structure</source>
-        <translation type="unfinished"></translation>
+        <translation>Struktur</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="162"/>
         <source>G(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>G(s)</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="164"/>
         <source>Delay</source>
-        <translation type="unfinished"></translation>
+        <translation>Totzeit</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="166"/>
         <source>Fit %</source>
-        <translation type="unfinished"></translation>
+        <translation>Fit %</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="168"/>
         <source>Valid. fit %</source>
-        <translation type="unfinished"></translation>
+        <translation>Valid.-Fit %</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="170"/>
         <source>MSE</source>
-        <translation type="unfinished"></translation>
+        <translation>MSE</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="172"/>
         <source>FPE</source>
-        <translation type="unfinished"></translation>
+        <translation>FPE</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="174"/>
         <source>AIC</source>
-        <translation type="unfinished"></translation>
+        <translation>AIC</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="176"/>
         <source>BIC</source>
-        <translation type="unfinished"></translation>
+        <translation>BIC</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="178"/>
         <source>Stable</source>
-        <translation type="unfinished"></translation>
+        <translation>Stabil</translation>
     </message>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="180"/>
         <source>DC gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Gleichverstärkung</translation>
     </message>
 </context>
 <context>
@@ -2669,266 +3120,328 @@
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="46"/>
         <source>&lt;b&gt;Online model&lt;/b&gt;: the active structure re-identified on a sliding window of the live record</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Online-Modell&lt;/b&gt;: die aktive Struktur, auf einem gleitenden Fenster der Live-Aufzeichnung neu identifiziert</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="56"/>
         <source>The structure fitted (the active model&apos;s, when there is one)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die angepasste Struktur (die des aktiven Modells, wenn es eines gibt)</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="57"/>
         <source>Device time of data in each fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Gerätezeit der Daten in jedem Fit</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="58"/>
         <source>Device time between fits</source>
-        <translation type="unfinished"></translation>
+        <translation>Gerätezeit zwischen zwei Fits</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="59"/>
         <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Start</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="62"/>
         <source>Structure</source>
-        <translation type="unfinished"></translation>
+        <translation>Struktur</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="65"/>
         <source>Window</source>
-        <translation type="unfinished"></translation>
+        <translation>Fenster</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="67"/>
         <source>Every</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="70"/>
         <source>Staircase</source>
-        <translation type="unfinished"></translation>
+        <translation>Treppe</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
         <source>Sine</source>
-        <translation type="unfinished"></translation>
+        <translation>Sinus</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="73"/>
         <source>A staircase up and down (DC gain and poles stay identifiable); a sine fixes the response at its frequency only</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Treppe auf und ab (Gleichverstärkung und Pole bleiben identifizierbar); ein Sinus legt die Antwort nur bei seiner Frequenz fest</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="81"/>
         <source> V</source>
-        <translation type="unfinished"> V</translation>
+        <translation> V</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="83"/>
         <source>The excitation&apos;s lowest output</source>
-        <translation type="unfinished"></translation>
+        <translation>Der niedrigste Ausgang der Anregung</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
         <source>The excitation&apos;s highest output</source>
-        <translation type="unfinished"></translation>
+        <translation>Der höchste Ausgang der Anregung</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
         <source>One staircase cycle or one sine period</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Treppenzyklus oder eine Sinusperiode</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="89"/>
         <source> cycles</source>
-        <translation type="unfinished"></translation>
+        <translation> Zyklen</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
         <source>Cycles of the excitation</source>
-        <translation type="unfinished"></translation>
+        <translation>Zyklen der Anregung</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
         <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
         <source>Excite</source>
-        <translation type="unfinished"></translation>
+        <translation>Anregen</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="94"/>
         <source>Excitation</source>
-        <translation type="unfinished"></translation>
+        <translation>Anregung</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="100"/>
         <source>From, to</source>
-        <translation type="unfinished"></translation>
+        <translation>Von, bis</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="105"/>
         <source>Period</source>
-        <translation type="unfinished"></translation>
+        <translation>Periode</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="112"/>
         <source>Not running</source>
-        <translation type="unfinished"></translation>
+        <translation>Läuft nicht</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="116"/>
         <source>Use this model</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieses Modell verwenden</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="119"/>
         <source>Make the latest fit the channel&apos;s active model and open the tuning page</source>
-        <translation type="unfinished"></translation>
+        <translation>Den neuesten Fit zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
         <source>fit [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>Fit [%]</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
         <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
         <source>%</source>
-        <translation type="unfinished"></translation>
+        <translation>%</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
         <source>Online model: fit and DC gain over time</source>
-        <translation type="unfinished"></translation>
+        <translation>Online-Modell: Fit und Gleichverstärkung über der Zeit</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
         <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
         <source>DC gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Gleichverstärkung</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
         <source>fit %</source>
-        <translation type="unfinished"></translation>
+        <translation>Fit %</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>device time [s]</source>
-        <translation type="unfinished">Gerätezeit [s]</translation>
+        <translation>Gerätezeit [s]</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>Re p [1/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Re p [1/s]</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>1/s</source>
-        <translation type="unfinished"></translation>
+        <translation>1/s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
         <source>Online model: the dominant pole over time</source>
-        <translation type="unfinished"></translation>
+        <translation>Online-Modell: der dominante Pol über der Zeit</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
         <source>Re p</source>
-        <translation type="unfinished"></translation>
+        <translation>Re p</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
         <source>%1 (online)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (online)</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
         <source>the live record %1-%2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>die Live-Aufzeichnung %1-%2 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="187"/>
         <source>window skipped: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Fenster übersprungen: %1</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="209"/>
         <source>structure: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Struktur: %1</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="230"/>
         <source>following channel %1: the first fit after %2 s of data</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1 wird verfolgt: der erste Fit nach %2 s Daten</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="239"/>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>angehalten</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="258"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante des aktiven Modells (%2 s); drei oder mehr legen seine Gleichverstärkung und Pole fest</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
         <source>t = %1 s: fit %2 %, DC gain %3 counts/code, slowest pole %4%5%6i 1/s</source>
-        <translation type="unfinished"></translation>
+        <translation>t = %1 s: Fit %2 %, Gleichverstärkung %3 Counts/Code, langsamster Pol %4%5%6i 1/s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
         <source>Stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopp</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
         <source>Stop excitation</source>
-        <translation type="unfinished"></translation>
+        <translation>Anregung stoppen</translation>
     </message>
 </context>
 <context>
     <name>piezo::ui::ParameterForm</name>
     <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="28"/>
+        <source>updown</source>
+        <translation>auf und ab</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="29"/>
+        <source>up</source>
+        <translation>aufwärts</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="30"/>
+        <source>down</source>
+        <translation>abwärts</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="31"/>
+        <source>step</source>
+        <translation>Sprung</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="32"/>
+        <source>triangle</source>
+        <translation>Dreieck</translation>
+    </message>
+    <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="33"/>
-        <source>
-Range %1 .. %2 %3</source>
-        <translation type="unfinished"></translation>
+        <source>sine</source>
+        <translation>Sinus</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="34"/>
+        <source>counts</source>
+        <translation>Counts</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <source>counts/code</source>
+        <translation>Counts/Code</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <source>codes/count</source>
+        <translation>Codes/Count</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <source>codes/(count s)</source>
+        <translation>Codes/(Count s)</translation>
     </message>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
+        <source>codes s/count</source>
+        <translation>Codes s/Count</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
+        <source>points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="63"/>
+        <source>
+Range %1 .. %2 %3</source>
+        <translation>
+Bereich %1 .. %2 %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="68"/>
         <source>
 Default %1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>
+Vorgabe %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="47"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="81"/>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(keiner)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="60"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="94"/>
         <source>Choose a file</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Datei wählen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="64"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
         <source>Model file</source>
-        <translation type="unfinished"></translation>
+        <translation>Modelldatei</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="64"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
         <source>JSON (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON (*.json)</translation>
     </message>
 </context>
 <context>
@@ -2936,17 +3449,17 @@ Default %1 %2</source>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="170"/>
         <source>No result yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch kein Ergebnis.</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="202"/>
         <source>Warnings: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnungen: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="211"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="213"/>
@@ -2955,17 +3468,17 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="223"/>
         <location filename="../ui/pages/result_view.cpp" line="417"/>
         <source>nm</source>
-        <translation type="unfinished"></translation>
+        <translation>nm</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="216"/>
         <source>nm/s</source>
-        <translation type="unfinished"></translation>
+        <translation>nm/s</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="219"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="222"/>
@@ -2979,7 +3492,7 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="430"/>
         <location filename="../ui/pages/result_view.cpp" line="451"/>
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="223"/>
@@ -2989,23 +3502,23 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="430"/>
         <location filename="../ui/pages/result_view.cpp" line="451"/>
         <source>time from the start [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="223"/>
         <location filename="../ui/pages/result_view.cpp" line="417"/>
         <source>displacement [nm]</source>
-        <translation type="unfinished">Auslenkung [nm]</translation>
+        <translation>Auslenkung [nm]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="229"/>
         <source>readings</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwerte</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="238"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="261"/>
@@ -3013,14 +3526,14 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="325"/>
         <location filename="../ui/pages/result_view.cpp" line="430"/>
         <source>output [V]</source>
-        <translation type="unfinished">Ausgang [V]</translation>
+        <translation>Ausgang [V]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="261"/>
         <location filename="../ui/pages/result_view.cpp" line="306"/>
         <location filename="../ui/pages/result_view.cpp" line="451"/>
         <source>sensor [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="261"/>
@@ -3028,7 +3541,7 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="325"/>
         <location filename="../ui/pages/result_view.cpp" line="430"/>
         <source>V</source>
-        <translation type="unfinished"></translation>
+        <translation>V</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="261"/>
@@ -3039,105 +3552,105 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="402"/>
         <location filename="../ui/pages/result_view.cpp" line="451"/>
         <source>counts</source>
-        <translation type="unfinished"></translation>
+        <translation>Counts</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="268"/>
         <location filename="../ui/pages/result_view.cpp" line="269"/>
         <location filename="../ui/pages/result_view.cpp" line="282"/>
         <source>ascending</source>
-        <translation type="unfinished"></translation>
+        <translation>aufsteigend</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="270"/>
         <location filename="../ui/pages/result_view.cpp" line="271"/>
         <location filename="../ui/pages/result_view.cpp" line="283"/>
         <source>descending</source>
-        <translation type="unfinished"></translation>
+        <translation>absteigend</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="279"/>
         <source>fit (eq. 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fit (Gl. 2)</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="281"/>
         <source>residual [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuum [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="294"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="303"/>
         <source> (not settled before the end of the record)</source>
-        <translation type="unfinished"></translation>
+        <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="315"/>
         <source>response</source>
-        <translation type="unfinished"></translation>
+        <translation>Antwort</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="320"/>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprung</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="322"/>
         <source>settled</source>
-        <translation type="unfinished"></translation>
+        <translation>eingeschwungen</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="326"/>
         <location filename="../ui/pages/result_view.cpp" line="436"/>
         <source>output</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgang</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="330"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
-        <translation type="unfinished"></translation>
+        <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="349"/>
         <location filename="../ui/pages/result_view.cpp" line="352"/>
         <location filename="../ui/pages/result_view.cpp" line="355"/>
         <source>target [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="349"/>
         <source>input [code]</source>
-        <translation type="unfinished"></translation>
+        <translation>Eingang [Code]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="349"/>
         <source>measured [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessen [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="350"/>
         <source>error [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="350"/>
         <location filename="../ui/pages/result_view.cpp" line="355"/>
         <source>error [% of range]</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler [% des Bereichs]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="352"/>
         <source>output [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgang [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="353"/>
         <source>target</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="354"/>
@@ -3145,156 +3658,226 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="411"/>
         <location filename="../ui/pages/result_view.cpp" line="428"/>
         <source>measured</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessen</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="355"/>
         <source>%</source>
-        <translation type="unfinished"></translation>
+        <translation>%</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="356"/>
         <source>error</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="369"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
-        <translation type="unfinished"></translation>
+        <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="382"/>
+        <source>rise time [s]</source>
+        <translation>Anstiegszeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="383"/>
+        <source>overshoot [%]</source>
+        <translation>Überschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="384"/>
+        <source>undershoot [%]</source>
+        <translation>Unterschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="385"/>
+        <source>settling 2% [s]</source>
+        <translation>Einschwingzeit 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="386"/>
+        <source>steady-state error [nm]</source>
+        <translation>Bleibende Regelabweichung [nm]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="387"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="388"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>Folgefehler RMS [% der Spanne]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="389"/>
+        <source>tracking max [% of span]</source>
+        <translation>Folgefehler max. [% der Spanne]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="390"/>
+        <source>max output [V]</source>
+        <translation>Größter Ausgang [V]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="398"/>
         <source>figure</source>
-        <translation type="unfinished"></translation>
+        <translation>Kennwert</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="398"/>
         <location filename="../ui/pages/result_view.cpp" line="413"/>
         <source>predicted</source>
-        <translation type="unfinished"></translation>
+        <translation>vorhergesagt</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="401"/>
         <source>time from the reference start [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit ab Beginn der Führungsgröße [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="402"/>
         <source>position about rest [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="409"/>
         <source>reference</source>
-        <translation type="unfinished"></translation>
+        <translation>Führungsgröße</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="427"/>
         <source>setpoint</source>
-        <translation type="unfinished"></translation>
+        <translation>Sollwert</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="449"/>
         <source>The stored table cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>recorded</source>
-        <translation type="unfinished"></translation>
+        <translation>aufgezeichnet</translation>
     </message>
 </context>
 <context>
     <name>piezo::ui::RunsModel</name>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="49"/>
+        <location filename="../ui/models/runs_model.cpp" line="50"/>
         <source>partial: %1 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>unvollständig: %1 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="51"/>
+        <location filename="../ui/models/runs_model.cpp" line="52"/>
         <source>zero %1 nm, std %2 nm</source>
-        <translation type="unfinished"></translation>
+        <translation>Null %1 nm, Std.-Abw. %2 nm</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="53"/>
+        <location filename="../ui/models/runs_model.cpp" line="54"/>
         <source>slope %1, hysteresis %2%</source>
-        <translation type="unfinished"></translation>
+        <translation>Steigung %1, Hysterese %2%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="62"/>
+        <location filename="../ui/models/runs_model.cpp" line="63"/>
         <source>gain %1 counts/code, settling %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="65"/>
+        <location filename="../ui/models/runs_model.cpp" line="66"/>
         <source>worst error %1% of range</source>
-        <translation type="unfinished"></translation>
+        <translation>größter Fehler %1% des Bereichs</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="69"/>
+        <location filename="../ui/models/runs_model.cpp" line="70"/>
         <source>settling %1 s (predicted %2 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="75"/>
+        <location filename="../ui/models/runs_model.cpp" line="76"/>
         <source>tracking RMS %1%</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="83"/>
-        <source>no stable model</source>
-        <translation type="unfinished"></translation>
+        <translation>Folgefehler RMS %1%</translation>
     </message>
     <message>
         <location filename="../ui/models/runs_model.cpp" line="84"/>
+        <source>no stable model</source>
+        <translation>kein stabiles Modell</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="85"/>
         <source>recommends %1p%2z%3, fit %4%</source>
-        <translation type="unfinished"></translation>
+        <translation>empfiehlt %1p%2z%3, Fit %4%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="127"/>
-        <source> (crash)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/models/runs_model.cpp" line="102"/>
+        <source>running</source>
+        <translation>läuft</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="134"/>
-        <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/models/runs_model.cpp" line="104"/>
+        <source>completed</source>
+        <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="147"/>
-        <source>Run</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/models/runs_model.cpp" line="106"/>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="108"/>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="110"/>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
     </message>
     <message>
         <location filename="../ui/models/runs_model.cpp" line="149"/>
+        <source> (crash)</source>
+        <translation> (Absturz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="156"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="169"/>
+        <source>Run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="171"/>
         <source>Kind</source>
-        <translation type="unfinished"></translation>
+        <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="151"/>
+        <location filename="../ui/models/runs_model.cpp" line="173"/>
         <source>Channel</source>
-        <translation type="unfinished">Kanal</translation>
+        <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="153"/>
+        <location filename="../ui/models/runs_model.cpp" line="175"/>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="155"/>
+        <location filename="../ui/models/runs_model.cpp" line="177"/>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Beginn</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="157"/>
+        <location filename="../ui/models/runs_model.cpp" line="179"/>
         <source>Duration (wall)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer (Uhrzeit)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="159"/>
+        <location filename="../ui/models/runs_model.cpp" line="181"/>
         <source>Result</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnis</translation>
     </message>
 </context>
 <context>
@@ -3302,68 +3885,68 @@ Default %1 %2</source>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="38"/>
         <source>Kind</source>
-        <translation type="unfinished"></translation>
+        <translation>Art</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="40"/>
         <location filename="../ui/pages/session_page.cpp" line="46"/>
         <source>all</source>
-        <translation type="unfinished"></translation>
+        <translation>alle</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="44"/>
         <source>Channel</source>
-        <translation type="unfinished">Kanal</translation>
+        <translation>Kanal</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="51"/>
         <source>Use for Verify</source>
-        <translation type="unfinished"></translation>
+        <translation>Für Verifikation verwenden</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="52"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Fit dieser Kennlinie auf der Seite „Verifizieren“ invertieren</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="53"/>
         <source>Export run…</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf exportieren…</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="55"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Abtastwerte des Laufs als CSV (mit einer .meta.json-Begleitdatei) und den Lauf als JSON</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="175"/>
         <source>Export run %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1 exportieren</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="177"/>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="183"/>
         <source>exported %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 exportiert</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="111"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung &lt;b&gt;%1&lt;/b&gt; — %2 Läufe</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="114"/>
         <source>No session open</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Sitzung geöffnet</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="145"/>
         <source>Select a run to see it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Lauf wählen, um ihn zu sehen.</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="148"/>
@@ -3372,36 +3955,44 @@ started %4
 device %5
 software %6
 </source>
-        <translation type="unfinished"></translation>
+        <translation>Lauf %1: %2, %3
+begonnen %4
+Gerät %5
+Software %6
+</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="154"/>
         <source>message: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>Meldung: %1
+</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="157"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>UNTERBROCHEN: Programm oder Rechner hielten während dieses Laufs an; seine Daten bis dahin bleiben erhalten.
+</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="159"/>
         <source>
 parameters
 </source>
-        <translation type="unfinished"></translation>
+        <translation>
+Parameter
+</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="166"/>
         <source>No result stored (%1); %2 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Ergebnis gespeichert (%1); %2 Abtastwerte.</translation>
     </message>
     <message>
         <location filename="../ui/pages/session_page.cpp" line="192"/>
         <source>no session is open</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Sitzung geöffnet</translation>
     </message>
 </context>
 <context>
@@ -3410,358 +4001,358 @@ parameters
         <location filename="../ui/pages/tuning_page.cpp" line="129"/>
         <location filename="../ui/pages/tuning_page.cpp" line="415"/>
         <source>the paper&apos;s eq. (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="162"/>
         <source>Model (DAC codes → sensor counts)</source>
-        <translation type="unfinished"></translation>
+        <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="174"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
-        <translation type="unfinished"></translation>
+        <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="176"/>
         <source>Model as NUM/DEN</source>
-        <translation type="unfinished"></translation>
+        <translation>Modell als NUM/DEN</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="177"/>
         <source>G(&amp;s)</source>
-        <translation type="unfinished"></translation>
+        <translation>G(&amp;s)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>Active model</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktives Modell</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="180"/>
         <source>The channel&apos;s model chosen on the identification page</source>
-        <translation type="unfinished"></translation>
+        <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="181"/>
         <source>Eq. (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gl. (1)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="190"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="192"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="195"/>
         <source>Sample &amp;time</source>
-        <translation type="unfinished"></translation>
+        <translation>Abtas&amp;tzeit</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="200"/>
         <source> V</source>
-        <translation type="unfinished"> V</translation>
+        <translation> V</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="202"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="204"/>
         <source>Rest &amp;output</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ruheausgang</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="209"/>
         <source> nm</source>
-        <translation type="unfinished"></translation>
+        <translation> nm</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="210"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source>Ste&amp;p</source>
-        <translation type="unfinished"></translation>
+        <translation>Spr&amp;ung</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="215"/>
         <source>Gains (codes per count, s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkungen (Codes je Count, s)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="217"/>
         <source>K&amp;p</source>
-        <translation type="unfinished"></translation>
+        <translation>K&amp;p</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="217"/>
         <source>K&amp;i</source>
-        <translation type="unfinished"></translation>
+        <translation>K&amp;i</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="217"/>
         <source>K&amp;d</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Kd</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="218"/>
         <source>&amp;N</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;N</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="220"/>
         <source>Proportional gain, codes per count</source>
-        <translation type="unfinished"></translation>
+        <translation>Proportionalverstärkung, Codes je Count</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="221"/>
         <source>Integral gain, codes per count and second</source>
-        <translation type="unfinished"></translation>
+        <translation>Integralverstärkung, Codes je Count und Sekunde</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="222"/>
         <source>Derivative gain, codes s per count</source>
-        <translation type="unfinished"></translation>
+        <translation>Differentialverstärkung, Codes s je Count</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="223"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Eckfrequenz des Differentialfilters, rad/s: D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="236"/>
         <source>%1, logarithmic</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, logarithmisch</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="257"/>
         <source>Advanced</source>
-        <translation type="unfinished"></translation>
+        <translation>Erweitert</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="275"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
-        <translation type="unfinished"></translation>
+        <translation>Sollwertgewicht von P: kp (b r - y); 1 = die Regelabweichung</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="277"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sollwertgewicht von D: 1 = die Regelabweichung (das C(s) des Artikels), 0 = nur die Ableitung der Messgröße (kein Stoß bei einem Sollwertsprung)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="279"/>
         <source>&amp;b (P weight)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;b (P-Gewicht)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="280"/>
         <source>&amp;c (D weight)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;c (D-Gewicht)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="282"/>
         <source>back-calculation (the device&apos;s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Rückrechnung (die des Geräts)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="284"/>
         <source>clamping (prediction only)</source>
-        <translation type="unfinished"></translation>
+        <translation>Begrenzung (nur Vorhersage)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="285"/>
         <source>none (prediction only)</source>
-        <translation type="unfinished"></translation>
+        <translation>keine (nur Vorhersage)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="287"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Servo des Geräts integriert mit Rückrechnung; die anderen Möglichkeiten zeigen, was sie bringt</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="290"/>
         <source>Anti-&amp;windup</source>
-        <translation type="unfinished"></translation>
+        <translation>Anti-&amp;Windup</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="300"/>
         <source>Automatic tuning</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatische Einstellung</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="304"/>
         <source>The paper&apos;s gains</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="305"/>
         <source>Phase margin (pm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="306"/>
         <source>Least ITAE (itae)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="307"/>
         <source>SIMC PI (simc)</source>
-        <translation type="unfinished"></translation>
+        <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="309"/>
         <source>&amp;Method</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Methode</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="321"/>
         <source> °</source>
-        <translation type="unfinished"></translation>
+        <translation> °</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="321"/>
         <source>pm: the phase margin to meet</source>
-        <translation type="unfinished"></translation>
+        <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="322"/>
         <location filename="../ui/pages/tuning_page.cpp" line="328"/>
         <source> %</source>
-        <translation type="unfinished"></translation>
+        <translation> %</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="323"/>
         <source>itae: the largest overshoot allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>itae: das größte zulässige Überschwingen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="325"/>
         <source>pm, itae: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae)</source>
-        <translation type="unfinished"></translation>
+        <translation>pm, itae: die größte zulässige Empfindlichkeitsspitze (1,0 = die Vorgabe des Verfahrens: 1,8 für pm, 1,6 für itae)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="327"/>
         <source>auto</source>
-        <translation type="unfinished"></translation>
+        <translation>auto</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="329"/>
         <source>itae: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>itae: die größte zulässige inverse Antwort (der Einbruch durch die RHP-Nullstelle)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="331"/>
         <source>PM ≥</source>
-        <translation type="unfinished"></translation>
+        <translation>PM ≥</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="333"/>
         <source>OS ≤</source>
-        <translation type="unfinished"></translation>
+        <translation>Ü ≤</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="335"/>
         <source>Ms ≤</source>
-        <translation type="unfinished"></translation>
+        <translation>Ms ≤</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="337"/>
         <source>US ≤</source>
-        <translation type="unfinished"></translation>
+        <translation>U ≤</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="340"/>
         <source>&amp;Tune</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Entwerfen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="342"/>
         <source>Fill the gains with the method&apos;s design for the model</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="352"/>
         <source>Baseline: the paper&apos;s gains</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="353"/>
         <source>Baseline: the applied gains</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="354"/>
         <source>What the prediction is compared with</source>
-        <translation type="unfinished"></translation>
+        <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="355"/>
         <source>&amp;Apply to device</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Übertragen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="358"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="359"/>
         <source>Re&amp;vert</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Verwerfen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="360"/>
         <source>Back to the gains the device runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="361"/>
         <source>&amp;Run closed-loop step</source>
-        <translation type="unfinished"></translation>
+        <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="364"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="402"/>
         <source>model: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Modell: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="404"/>
         <source>model: it must have fewer zeros than poles</source>
-        <translation type="unfinished"></translation>
+        <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="405"/>
         <source>typed</source>
-        <translation type="unfinished"></translation>
+        <translation>eingegeben</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="436"/>
         <source>y [counts]</source>
-        <translation type="unfinished"></translation>
+        <translation>y [Counts]</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="436"/>
@@ -3769,419 +4360,419 @@ parameters
         <location filename="../ui/pages/tuning_page.cpp" line="750"/>
         <location filename="../ui/pages/tuning_page.cpp" line="753"/>
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="436"/>
         <source>counts</source>
-        <translation type="unfinished"></translation>
+        <translation>Counts</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="437"/>
         <source>Predicted closed-loop step response</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="440"/>
         <source>time from the step [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="440"/>
         <source>u [codes]</source>
-        <translation type="unfinished"></translation>
+        <translation>u [Codes]</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="440"/>
         <source>codes</source>
-        <translation type="unfinished"></translation>
+        <translation>Codes</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="441"/>
         <source>Predicted controller output</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="446"/>
         <source>setpoint</source>
-        <translation type="unfinished"></translation>
+        <translation>Sollwert</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="448"/>
         <location filename="../ui/pages/tuning_page.cpp" line="451"/>
         <source>baseline</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergleich</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="449"/>
         <location filename="../ui/pages/tuning_page.cpp" line="452"/>
         <source>predicted</source>
-        <translation type="unfinished"></translation>
+        <translation>vorhergesagt</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="450"/>
         <location filename="../ui/pages/tuning_page.cpp" line="453"/>
         <source>measured</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="457"/>
         <source>Closed-loop step</source>
-        <translation type="unfinished"></translation>
+        <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="464"/>
         <source>|L| [dB]</source>
-        <translation type="unfinished"></translation>
+        <translation>|L| [dB]</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="464"/>
         <location filename="../ui/pages/tuning_page.cpp" line="467"/>
         <location filename="../ui/pages/tuning_page.cpp" line="498"/>
         <source>rad/s</source>
-        <translation type="unfinished"></translation>
+        <translation>rad/s</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="464"/>
         <location filename="../ui/pages/tuning_page.cpp" line="498"/>
         <location filename="../ui/pages/tuning_page.cpp" line="756"/>
         <source>dB</source>
-        <translation type="unfinished"></translation>
+        <translation>dB</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="465"/>
         <source>Loop gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Kreisverstärkung</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="467"/>
         <location filename="../ui/pages/tuning_page.cpp" line="498"/>
         <source>frequency [rad/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="467"/>
         <source>arg L [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>arg L [°]</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="467"/>
         <location filename="../ui/pages/tuning_page.cpp" line="757"/>
         <source>°</source>
-        <translation type="unfinished"></translation>
+        <translation>°</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="468"/>
         <source>Loop phase</source>
-        <translation type="unfinished"></translation>
+        <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="474"/>
         <source>|L|</source>
-        <translation type="unfinished"></translation>
+        <translation>|L|</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="475"/>
         <source>arg L</source>
-        <translation type="unfinished"></translation>
+        <translation>arg L</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="495"/>
         <source>Loop Bode (GM, PM)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="498"/>
         <source>|S| [dB]</source>
-        <translation type="unfinished"></translation>
+        <translation>|S| [dB]</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="499"/>
         <source>Sensitivity</source>
-        <translation type="unfinished"></translation>
+        <translation>Empfindlichkeit</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="502"/>
         <source>|S|</source>
-        <translation type="unfinished"></translation>
+        <translation>|S|</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="508"/>
         <source>Sensitivity |S| (Ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="513"/>
         <source>Predicted and measured figures</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorhergesagte und gemessene Kennwerte</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="514"/>
         <source>Predicted</source>
-        <translation type="unfinished"></translation>
+        <translation>Prognose</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="514"/>
         <source>Baseline</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergleich</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="514"/>
         <location filename="../ui/pages/tuning_page.cpp" line="785"/>
         <source>Measured</source>
-        <translation type="unfinished"></translation>
+        <translation>Messung</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="516"/>
         <source>Rise 10-90%</source>
-        <translation type="unfinished"></translation>
+        <translation>Anstiegszeit 10-90%</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="516"/>
         <source>Overshoot</source>
-        <translation type="unfinished"></translation>
+        <translation>Überschwingen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="516"/>
         <source>Undershoot</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterschwingen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="516"/>
         <source>Settling 2%</source>
-        <translation type="unfinished"></translation>
+        <translation>Einschwingzeit 2%</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="516"/>
         <source>IAE</source>
-        <translation type="unfinished"></translation>
+        <translation>IAE</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="517"/>
         <source>Peak u</source>
-        <translation type="unfinished"></translation>
+        <translation>Spitzenwert u</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="517"/>
         <source>Gain margin</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplitudenreserve</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="517"/>
         <source>Phase margin</source>
-        <translation type="unfinished"></translation>
+        <translation>Phasenreserve</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="517"/>
         <source>Ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Ms</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="517"/>
         <source>Stable</source>
-        <translation type="unfinished"></translation>
+        <translation>Stabil</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="530"/>
         <source>Trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Versuch</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="530"/>
         <source>Kind</source>
-        <translation type="unfinished"></translation>
+        <translation>Art</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="530"/>
         <source>Kp</source>
-        <translation type="unfinished"></translation>
+        <translation>Kp</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="530"/>
         <source>Ki</source>
-        <translation type="unfinished"></translation>
+        <translation>Ki</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="530"/>
         <source>Kd</source>
-        <translation type="unfinished"></translation>
+        <translation>Kd</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="531"/>
         <source>Settling pred.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einschwingzeit (vorh.)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="531"/>
         <source>Settling meas.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einschwingzeit (gem.)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="534"/>
         <source>PID trials of the channel</source>
-        <translation type="unfinished"></translation>
+        <translation>PID-Versuche des Kanals</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="547"/>
         <source>&amp;Back to this trial</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zurück zu diesem Versuch</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="548"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="604"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="617"/>
         <source>%1 from %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 aus %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="714"/>
         <source>baseline (applied)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="715"/>
         <source>baseline (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="728"/>
         <source>GM %1 dB</source>
-        <translation type="unfinished"></translation>
+        <translation>AR %1 dB</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="731"/>
         <source>PM %1°</source>
-        <translation type="unfinished"></translation>
+        <translation>PR %1°</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="734"/>
         <source>Ms %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ms %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="751"/>
         <location filename="../ui/pages/tuning_page.cpp" line="752"/>
         <source>%</source>
-        <translation type="unfinished"></translation>
+        <translation>%</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="759"/>
         <source>yes</source>
-        <translation type="unfinished"></translation>
+        <translation>ja</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="759"/>
         <source>NO</source>
-        <translation type="unfinished"></translation>
+        <translation>NEIN</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="784"/>
         <source>Trial %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Versuch %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="807"/>
         <source>&lt;span style=&apos;color:#c62828&apos;&gt;No prediction: %1&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="811"/>
         <source>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden&lt;/span&gt;</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="814"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="816"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="818"/>
         <source>The device runs these gains</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="850"/>
         <source>tuning (%1)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Einstellung (%1)…</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="856"/>
         <source>%1 found no design: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="864"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="875"/>
         <source>tuning failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="886"/>
         <source>an unstable loop is not applied</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="890"/>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht verbunden</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="907"/>
         <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
         <source>applied</source>
-        <translation type="unfinished"></translation>
+        <translation>angewandt</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="907"/>
         <source>applied; %1</source>
-        <translation type="unfinished"></translation>
+        <translation>angewandt; %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="910"/>
         <source>not applied: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht angewandt: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="922"/>
         <source>an unstable loop is not run</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="949"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="977"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
-        <translation type="unfinished"></translation>
+        <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="985"/>
         <source>the closed-loop step did not complete: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
         <source>step run %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprunglauf %1</translation>
     </message>
 </context>
 </TS>

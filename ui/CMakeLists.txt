@@ -26,17 +26,24 @@ target_include_directories(piezoui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(piezoui PUBLIC piezocore Qt6::Widgets Qt6::PrintSupport Qwt::Qwt
                       PRIVATE piezo_warnings)
 
-# The application icon, and the German translation (lupdate scans ui/, app/piezodesk and
-# the user-visible messages of core/; `cmake --build build --target update_translations`
-# refreshes the .ts).
+# The application icon, and the translations (German, Simplified Chinese): lupdate scans
+# ui/, app/piezodesk and the user-visible messages of core/;
+# `cmake --build build --target update_translations` refreshes the .ts files (a new string
+# shows up there as unfinished, which tests/gui/test_translations refuses), lrelease
+# compiles them into .qm files embedded under :/i18n (ui/i18n.cpp loads them).
 qt_add_resources(piezoui "piezodesk_resources"
     PREFIX "/"
     BASE ${PROJECT_SOURCE_DIR}/resources
     FILES ${PROJECT_SOURCE_DIR}/resources/piezodesk.svg)
 file(GLOB_RECURSE piezo_core_message_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/core/experiment/*.cpp ${PROJECT_SOURCE_DIR}/core/session/*.cpp
-    ${PROJECT_SOURCE_DIR}/core/device/*.cpp)
+    ${PROJECT_SOURCE_DIR}/core/device/*.cpp ${PROJECT_SOURCE_DIR}/core/link/*.cpp)
+set(piezo_ts_files
+    ${PROJECT_SOURCE_DIR}/translations/piezodesk_de.ts
+    ${PROJECT_SOURCE_DIR}/translations/piezodesk_zh_CN.ts)
+# -no-obsolete: a string that left the sources leaves the .ts files too.
 qt_add_translations(piezoui
-    TS_FILES ${PROJECT_SOURCE_DIR}/translations/piezodesk_de.ts
+    TS_FILES ${piezo_ts_files}
     SOURCES ${piezoui_sources} ${PROJECT_SOURCE_DIR}/app/piezodesk/main.cpp ${piezo_core_message_sources}
+    LUPDATE_OPTIONS -no-obsolete
     RESOURCE_PREFIX "/i18n")

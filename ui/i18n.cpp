@@ -1,6 +1,7 @@
 #include "i18n.h"
 
 #include <QCoreApplication>
+#include <QLibraryInfo>
 #include <QTranslator>
 
 namespace piezo::ui {
@@ -12,7 +13,17 @@ bool installTranslation(QCoreApplication& app, const QLocale& locale) {
         delete translator;
         return false;
     }
-    return QCoreApplication::installTranslator(translator);
+    if (!QCoreApplication::installTranslator(translator))
+        return false;
+    // Qt's own strings in the same language, so a dialog's buttons do not stay English
+    // (optional: without the package the window is translated and Qt's buttons are not).
+    auto* qt = new QTranslator(&app);
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QCoreApplication::installTranslator(qt);
+    else
+        delete qt;
+    return true;
 }
 
 }  // namespace piezo::ui

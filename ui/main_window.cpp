@@ -45,6 +45,8 @@
 
 #include <qwt_plot.h>
 
+#include <algorithm>
+
 namespace piezo::ui {
 
 using session::AppSession;
@@ -248,6 +250,9 @@ void MainWindow::buildUi() {
         page->addAction(runAction);
     }
     steps_->setCurrentRow(0);
+    // As wide as the longest step's name in the window's language, at least 115 px.
+    steps_->setMaximumWidth(
+        std::max(115, steps_->sizeHintForColumn(0) + 2 * steps_->frameWidth() + 8));
     connect(sessionPage_, &SessionPage::useSweepForVerify, this, [this](qint64 id) {
         auto* verify = experimentPage(QStringLiteral("verify"));
         verify->form()->setValues({{QStringLiteral("sweep-run"), QString::number(id)},

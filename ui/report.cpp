@@ -35,12 +35,12 @@ QImage renderPlot(QwtPlot* plot) {
 
 QString sectionTitle(const QString& kind) {
     static const std::map<QString, const char*> titles{
-        {QStringLiteral("init"), "Initialization"},
-        {QStringLiteral("sweep"), "Steady-state sweep"},
-        {QStringLiteral("step"), "Step test"},
-        {QStringLiteral("verify"), "Open-loop verification"},
-        {QStringLiteral("closed-loop"), "Closed-loop test"},
-        {QStringLiteral("identify"), "Identification"}};
+        {QStringLiteral("init"), QT_TRANSLATE_NOOP("QObject", "Initialization")},
+        {QStringLiteral("sweep"), QT_TRANSLATE_NOOP("QObject", "Steady-state sweep")},
+        {QStringLiteral("step"), QT_TRANSLATE_NOOP("QObject", "Step test")},
+        {QStringLiteral("verify"), QT_TRANSLATE_NOOP("QObject", "Open-loop verification")},
+        {QStringLiteral("closed-loop"), QT_TRANSLATE_NOOP("QObject", "Closed-loop test")},
+        {QStringLiteral("identify"), QT_TRANSLATE_NOOP("QObject", "Identification")}};
     const auto it = titles.find(kind);
     return it == titles.end() ? kind : QObject::tr(it->second);
 }
@@ -74,8 +74,9 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
         html += QStringLiteral(
                     "<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>")
                     .arg(r.id)
-                    .arg(r.type, QString::number(r.parameters[QLatin1String("channel")].toInt()),
-                         store::runStatusName(r.status),
+                    .arg(RunsModel::kindText(r.type),
+                         QString::number(r.parameters[QLatin1String("channel")].toInt()),
+                         RunsModel::statusText(r.status),
                          r.startedAt.toLocalTime().toString(Qt::ISODate),
                          RunsModel::keyResult(r).toHtmlEscaped());
     html += QStringLiteral("</table>");
@@ -97,7 +98,7 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
                 const auto samples = store.samples(r->id);
                 view.show(r->type, r->result, samples, nullptr);
                 html +=
-                    QStringLiteral(
+                    QObject::tr(
                         "<h2 style='page-break-before: always'>%1 — channel %2 (%3), run %4</h2>")
                         .arg(sectionTitle(kind))
                         .arg(channel)

@@ -19,8 +19,10 @@ namespace {
 
 using Type = ParameterSpec::Type;
 
+// The context lupdate gives the tr() and QT_TR_NOOP() of this namespace (the Reader's
+// messages have their own, below).
 QString tr(const char* text) {
-    return QCoreApplication::translate("piezo::experiment::Catalog", text);
+    return QCoreApplication::translate("piezo::experiment", text);
 }
 
 ParameterSpec number(const char* key, const char* label, const char* unit, double def, double lo,
@@ -63,34 +65,36 @@ ParameterSpec choice(const char* key, const char* label, QStringList choices, co
 std::vector<ParameterSpec> initParameters() {
     const InitParams d;
     return {
-        integer("samples", "Samples", d.samples, 2, 100000,
-                "Readings averaged into the zero position (paper, section II: 100)."),
-        number("period", "Period", "s", d.periodS, 0.001, 60, 3,
-               "Time between readings (paper, section II: every 50 ms)."),
-        number("drift-warn", "Drift warning", "nm", d.driftWarnNm, 0, 1e6, 1,
-               "Warn when the position drifts by more than this during initialization "
-               "(the paper gives no figure)."),
+        integer("samples", QT_TR_NOOP("Samples"), d.samples, 2, 100000,
+                QT_TR_NOOP("Readings averaged into the zero position (paper, section II: 100).")),
+        number("period", QT_TR_NOOP("Period"), "s", d.periodS, 0.001, 60, 3,
+               QT_TR_NOOP("Time between readings (paper, section II: every 50 ms).")),
+        number("drift-warn", QT_TR_NOOP("Drift warning"), "nm", d.driftWarnNm, 0, 1e6, 1,
+               QT_TR_NOOP("Warn when the position drifts by more than this during initialization "
+                          "(the paper gives no figure).")),
     };
 }
 
 std::vector<ParameterSpec> stepParameters() {
     const StepParams d;
-    return {number("from", "From", "V", d.u0, 0, 150, 3, "Output before the step (0-150 V)."),
-            number("to", "To", "V", d.u1, 0, 150, 3,
-                   "Output after the step; the paper gives no level: half the range."),
-            number("max-duration", "Max duration", "s", d.maxDurationS, 1, 1e5, 0,
-                   "The record ends when the response settles or after this time (eq. (1) "
-                   "settles in about 322 s)."),
-            number("sample", "Sample time", "s", d.sampleS, 0.001, 10, 3,
-                   "One record every sample time (paper, section II: 10 ms)."),
-            number("pre-step", "Before the step", "s", d.preStepS, 0, 1000, 1,
-                   "Time at the first level before the step, for the offset."),
-            number("window", "Settling window", "s", d.windowS, 0.001, 1e4, 1,
-                   "Moving-average window of the settling detector."),
-            number("hold", "Settling hold", "s", d.holdS, 0, 1e4, 1,
-                   "The average must stay in the band this long to count as settled."),
-            number("band", "Settling band", "", d.band, 0.001, 0.5, 3,
-                   "Settling band as a fraction of the step (0.02 = 2%).")};
+    return {
+        number("from", QT_TR_NOOP("From"), "V", d.u0, 0, 150, 3,
+               QT_TR_NOOP("Output before the step (0-150 V).")),
+        number("to", QT_TR_NOOP("To"), "V", d.u1, 0, 150, 3,
+               QT_TR_NOOP("Output after the step; the paper gives no level: half the range.")),
+        number("max-duration", QT_TR_NOOP("Max duration"), "s", d.maxDurationS, 1, 1e5, 0,
+               QT_TR_NOOP("The record ends when the response settles or after this time (eq. (1) "
+                          "settles in about 322 s).")),
+        number("sample", QT_TR_NOOP("Sample time"), "s", d.sampleS, 0.001, 10, 3,
+               QT_TR_NOOP("One record every sample time (paper, section II: 10 ms).")),
+        number("pre-step", QT_TR_NOOP("Before the step"), "s", d.preStepS, 0, 1000, 1,
+               QT_TR_NOOP("Time at the first level before the step, for the offset.")),
+        number("window", QT_TR_NOOP("Settling window"), "s", d.windowS, 0.001, 1e4, 1,
+               QT_TR_NOOP("Moving-average window of the settling detector.")),
+        number("hold", QT_TR_NOOP("Settling hold"), "s", d.holdS, 0, 1e4, 1,
+               QT_TR_NOOP("The average must stay in the band this long to count as settled.")),
+        number("band", QT_TR_NOOP("Settling band"), "", d.band, 0.001, 0.5, 3,
+               QT_TR_NOOP("Settling band as a fraction of the step (0.02 = 2%)."))};
 }
 
 std::vector<ExperimentSpec> buildCatalog() {
@@ -106,16 +110,20 @@ std::vector<ExperimentSpec> buildCatalog() {
              tr("Steady-state sweep"),
              tr("A staircase over the voltage range run by the device, each level averaged: "
                 "the static curve of eq. (2) and the hysteresis loop of Fig. 5."),
-             {number("from", "From", "V", d.fromV, 0, 150, 3, "First level (0-150 V)."),
-              number("to", "To", "V", d.toV, 0, 150, 3, "Last level (0-150 V)."),
-              number("increment", "Increment", "V", d.incrementV, 0.0023, 150, 4,
-                     "Step between levels; the paper's 2.3 mV is one DAC code (a full sweep "
-                     "then has 65,536 levels per branch). Use a few volts for a quick look."),
-              number("dwell", "Dwell", "s", d.dwellS, 0.001, 1e4, 3,
-                     "Time per level; its last half is averaged (the paper gives none)."),
-              choice("direction", "Direction",
+             {number("from", QT_TR_NOOP("From"), "V", d.fromV, 0, 150, 3,
+                     QT_TR_NOOP("First level (0-150 V).")),
+              number("to", QT_TR_NOOP("To"), "V", d.toV, 0, 150, 3,
+                     QT_TR_NOOP("Last level (0-150 V).")),
+              number("increment", QT_TR_NOOP("Increment"), "V", d.incrementV, 0.0023, 150, 4,
+                     QT_TR_NOOP(
+                         "Step between levels; the paper's 2.3 mV is one DAC code (a full sweep "
+                         "then has 65,536 levels per branch). Use a few volts for a quick look.")),
+              number(
+                  "dwell", QT_TR_NOOP("Dwell"), "s", d.dwellS, 0.001, 1e4, 3,
+                  QT_TR_NOOP("Time per level; its last half is averaged (the paper gives none).")),
+              choice("direction", QT_TR_NOOP("Direction"),
                      {QStringLiteral("updown"), QStringLiteral("up"), QStringLiteral("down")},
-                     "updown sweeps up then down, which shows the hysteresis loop.")}});
+                     QT_TR_NOOP("updown sweeps up then down, which shows the hysteresis loop."))}});
     }
     c.push_back({QStringLiteral("step"), tr("Step test"),
                  tr("A voltage step run by the device, recorded every 10 ms until the response "
@@ -140,18 +148,21 @@ std::vector<ExperimentSpec> buildCatalog() {
                {},
                tr("Target outputs in sensor counts, comma separated (the paper's 17779 and "
                   "57220).")},
-              integer("sweep-run", "Sweep run", 0, 0, 1 << 30,
-                      "The stored sweep whose fit is inverted; 0: the session's last "
-                      "completed sweep of the channel, else eq. (2)."),
-              optionalNumber("slope", "Slope", "counts/code", 1e-6, 1e6, 5,
-                             "Eq. (2)'s slope (1.3); given, it replaces the sweep's fit."),
-              optionalNumber("intercept", "Intercept", "counts", -1e9, 1e9, 1,
-                             "Eq. (2)'s intercept (-2634.6); given, it replaces the sweep's "
-                             "fit."),
-              number("settle", "Settle", "s", d.settleS, 0, 1e4, 0,
-                     "Wait after applying each input (eq. (1) settles in about 322 s)."),
-              number("average", "Average", "s", d.averageS, 0.05, 1e4, 1,
-                     "Then average the output this long.")}});
+              integer("sweep-run", QT_TR_NOOP("Sweep run"), 0, 0, 1 << 30,
+                      QT_TR_NOOP("The stored sweep whose fit is inverted; 0: the session's last "
+                                 "completed sweep of the channel, else eq. (2).")),
+              optionalNumber(
+                  "slope", QT_TR_NOOP("Slope"), "counts/code", 1e-6, 1e6, 5,
+                  QT_TR_NOOP("Eq. (2)'s slope (1.3); given, it replaces the sweep's fit.")),
+              optionalNumber(
+                  "intercept", QT_TR_NOOP("Intercept"), "counts", -1e9, 1e9, 1,
+                  QT_TR_NOOP("Eq. (2)'s intercept (-2634.6); given, it replaces the sweep's "
+                             "fit.")),
+              number(
+                  "settle", QT_TR_NOOP("Settle"), "s", d.settleS, 0, 1e4, 0,
+                  QT_TR_NOOP("Wait after applying each input (eq. (1) settles in about 322 s).")),
+              number("average", QT_TR_NOOP("Average"), "s", d.averageS, 0.05, 1e4, 1,
+                     QT_TR_NOOP("Then average the output this long."))}});
     }
     {
         const ClosedLoopParams d;
@@ -160,39 +171,45 @@ std::vector<ExperimentSpec> buildCatalog() {
              tr("Closed-loop test"),
              tr("The PID runs on the device against a reference; the measured response is "
                 "compared with the simulation of the identified model (section IV-C, Fig. 6)."),
-             {number("kp", "Kp", "codes/count", d.kp, 0, 1e6, 5,
-                     "Proportional gain (the paper's 0.25)."),
-              number("ki", "Ki", "codes/(count s)", d.ki, 0, 1e6, 6,
-                     "Integral gain (the paper's 0.005)."),
-              number("kd", "Kd", "codes s/count", d.kd, 0, 1e6, 5,
-                     "Derivative gain (the paper's 1)."),
-              number("n", "N", "rad/s", d.n, 0.001, 1e6, 3,
-                     "Derivative filter (the paper: any small filter)."),
-              number("b", "b", "", d.b, 0, 1, 2,
-                     "Setpoint weight of the P term, 0..1 (1: the error)."),
-              number("c", "c", "", d.c, 0, 1, 2,
-                     "Setpoint weight of the D term, 0..1 (0: derivative on the measurement, "
-                     "the device's default; the tuning methods design for 1)."),
-              choice("reference", "Reference",
+             {number("kp", QT_TR_NOOP("Kp"), "codes/count", d.kp, 0, 1e6, 5,
+                     QT_TR_NOOP("Proportional gain (the paper's 0.25).")),
+              number("ki", QT_TR_NOOP("Ki"), "codes/(count s)", d.ki, 0, 1e6, 6,
+                     QT_TR_NOOP("Integral gain (the paper's 0.005).")),
+              number("kd", QT_TR_NOOP("Kd"), "codes s/count", d.kd, 0, 1e6, 5,
+                     QT_TR_NOOP("Derivative gain (the paper's 1).")),
+              number("n", QT_TR_NOOP("N"), "rad/s", d.n, 0.001, 1e6, 3,
+                     QT_TR_NOOP("Derivative filter (the paper: any small filter).")),
+              number("b", QT_TR_NOOP("b"), "", d.b, 0, 1, 2,
+                     QT_TR_NOOP("Setpoint weight of the P term, 0..1 (1: the error).")),
+              number("c", QT_TR_NOOP("c"), "", d.c, 0, 1, 2,
+                     QT_TR_NOOP(
+                         "Setpoint weight of the D term, 0..1 (0: derivative on the measurement, "
+                         "the device's default; the tuning methods design for 1).")),
+              choice("reference", QT_TR_NOOP("Reference"),
                      {QStringLiteral("step"), QStringLiteral("triangle"), QStringLiteral("sine")},
-                     "The reference the device's sequence generator runs."),
-              optionalNumber("setpoint", "Setpoint", "nm", -1e6, 1e6, 1,
-                             "Step target; empty: the present position plus the step size."),
-              number("step-size", "Step size", "nm", d.stepNm, -1e6, 1e6, 1,
-                     "The step above the present position when no setpoint is given."),
-              number("amplitude", "Amplitude", "nm", d.amplitudeNm, 0, 1e6, 1,
-                     "Triangle: peak to peak; sine: peak."),
-              optionalNumber("offset", "Offset", "nm", -1e6, 1e6, 1,
-                             "Triangle: its minimum; sine: its centre; empty: the present "
-                             "position."),
-              number("period", "Period", "s", d.periodS, 0.01, 1e5, 1, "Triangle and sine period."),
-              integer("cycles", "Cycles", d.cycles, 1, 1000, "Triangle and sine cycles."),
-              number("pre-step", "Before the step", "s", d.preStepS, 0, 1e4, 1,
-                     "The loop holds the present position this long first."),
-              number("duration", "Duration", "s", d.durationS, 0.1, 1e5, 0,
-                     "Record after the step (the paper's loop settles in about 517 s)."),
-              number("sample", "Sample time", "s", d.sampleS, 0.001, 10, 3,
-                     "One record every sample time."),
+                     QT_TR_NOOP("The reference the device's sequence generator runs.")),
+              optionalNumber(
+                  "setpoint", QT_TR_NOOP("Setpoint"), "nm", -1e6, 1e6, 1,
+                  QT_TR_NOOP("Step target; empty: the present position plus the step size.")),
+              number("step-size", QT_TR_NOOP("Step size"), "nm", d.stepNm, -1e6, 1e6, 1,
+                     QT_TR_NOOP("The step above the present position when no setpoint is given.")),
+              number("amplitude", QT_TR_NOOP("Amplitude"), "nm", d.amplitudeNm, 0, 1e6, 1,
+                     QT_TR_NOOP("Triangle: peak to peak; sine: peak.")),
+              optionalNumber(
+                  "offset", QT_TR_NOOP("Offset"), "nm", -1e6, 1e6, 1,
+                  QT_TR_NOOP("Triangle: its minimum; sine: its centre; empty: the present "
+                             "position.")),
+              number("period", QT_TR_NOOP("Period"), "s", d.periodS, 0.01, 1e5, 1,
+                     QT_TR_NOOP("Triangle and sine period.")),
+              integer("cycles", QT_TR_NOOP("Cycles"), d.cycles, 1, 1000,
+                      QT_TR_NOOP("Triangle and sine cycles.")),
+              number("pre-step", QT_TR_NOOP("Before the step"), "s", d.preStepS, 0, 1e4, 1,
+                     QT_TR_NOOP("The loop holds the present position this long first.")),
+              number(
+                  "duration", QT_TR_NOOP("Duration"), "s", d.durationS, 0.1, 1e5, 0,
+                  QT_TR_NOOP("Record after the step (the paper's loop settles in about 517 s).")),
+              number("sample", QT_TR_NOOP("Sample time"), "s", d.sampleS, 0.001, 10, 3,
+                     QT_TR_NOOP("One record every sample time.")),
               {QStringLiteral("model"),
                tr("Model"),
                QString(),
@@ -213,9 +230,10 @@ std::vector<ExperimentSpec> buildCatalog() {
             if (s.key == QLatin1String("from") || s.key == QLatin1String("to") ||
                 s.key == QLatin1String("max-duration") || s.key == QLatin1String("sample"))
                 p.push_back(s);
-        p.push_back(number("margin", "Margin", "points", 4, 0, 100, 1,
-                           "A structure with more parameters is recommended only if its fit "
-                           "is this many points better."));
+        p.push_back(
+            number("margin", QT_TR_NOOP("Margin"), "points", 4, 0, 100, 1,
+                   QT_TR_NOOP("A structure with more parameters is recommended only if its fit "
+                              "is this many points better.")));
         c.push_back({QStringLiteral("identify"), tr("Identification run"),
                      tr("Initialization, then a step test, then TABLE I and the recommended "
                         "model (paper, section III)."),
@@ -227,6 +245,9 @@ std::vector<ExperimentSpec> buildCatalog() {
 // Reads values into typed fields, naming the first one that is not usable.
 class Reader {
 public:
+    static QString tr(const char* text) {
+        return QCoreApplication::translate("piezo::experiment::Reader", text);
+    }
     Reader(const ExperimentSpec& spec, const ParameterValues& values, QString* error)
         : spec_(spec), values_(values), error_(error) {}
 

@@ -10,8 +10,8 @@
 namespace piezo::link {
 
 namespace {
-QString tr(const char* text) {
-    return QCoreApplication::translate("piezo::link::LinkBudget", text);
+QString tr(const char* text) {  // in the context lupdate gives this namespace's tr()
+    return QCoreApplication::translate("piezo::link", text);
 }
 constexpr int kMaxDecimation = 100000;  // RECord:DECimation's range
 constexpr int kFirmwareMaxRecordsPerRead = 20000;

@@ -2,3 +2,5 @@ piezo_add_test(test_gui GUI SOURCES test_main_window.cpp LIBS piezocore Qt6::Tes
 piezo_add_test(test_workspace GUI SOURCES test_workspace.cpp LIBS piezocore Qt6::Test)
 piezo_add_test(test_identification_tuning GUI SOURCES test_identification_tuning.cpp
                LIBS piezocore Qt6::Test)
+# The .ts files are complete and a zh_CN window shows no English (reads translations/).
+piezo_add_test(test_translations GUI SOURCES test_translations.cpp LIBS piezocore Qt6::Test)

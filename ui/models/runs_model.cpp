@@ -1,5 +1,6 @@
 #include "models/runs_model.h"
 
+#include "experiment/catalog.h"
 #include "store/session_store.h"
 
 #include <QBrush>
@@ -90,6 +91,27 @@ QString RunsModel::keyResult(const store::RunInfo& run) {
     return {};
 }
 
+QString RunsModel::kindText(const QString& kind) {
+    const experiment::ExperimentSpec* spec = experiment::findExperiment(kind);
+    return spec ? spec->title : kind;
+}
+
+QString RunsModel::statusText(store::RunStatus status) {
+    switch (status) {
+        case store::RunStatus::Running:
+            return tr("running");
+        case store::RunStatus::Completed:
+            return tr("completed");
+        case store::RunStatus::Cancelled:
+            return tr("cancelled");
+        case store::RunStatus::Failed:
+            return tr("failed");
+        case store::RunStatus::Interrupted:
+            return tr("interrupted");
+    }
+    return store::runStatusName(status);
+}
+
 QVariant RunsModel::data(const QModelIndex& index, int role) const {
     const store::RunInfo* r = run(index.row());
     if (!r)
@@ -119,11 +141,11 @@ QVariant RunsModel::data(const QModelIndex& index, int role) const {
         case Id:
             return r->id;
         case Kind:
-            return r->type;
+            return kindText(r->type);
         case Channel:
             return r->parameters[QLatin1String("channel")].toInt();
         case Status:
-            return store::runStatusName(r->status) +
+            return statusText(r->status) +
                    (r->status == store::RunStatus::Interrupted ? tr(" (crash)") : QString());
         case Started:
             return r->startedAt.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));

@@ -33,6 +33,9 @@ public:
 
     /// The one figure an operator looks for first in a run's result.
     static QString keyResult(const store::RunInfo& run);
+    /// A run's kind and status in the window's language (the stored names are keys).
+    static QString kindText(const QString& kind);
+    static QString statusText(store::RunStatus status);
 
 private:
     std::vector<store::RunInfo> runs_;

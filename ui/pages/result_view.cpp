@@ -379,15 +379,15 @@ void ResultView::showClosedLoop(const QJsonObject& r,
                                    .toString()
                                    .toHtmlEscaped()));
     const std::vector<std::pair<const char*, const char*>> keys{
-        {"rise_time_s", "rise time [s]"},
-        {"overshoot_percent", "overshoot [%]"},
-        {"undershoot_percent", "undershoot [%]"},
-        {"settling_time_s", "settling 2% [s]"},
-        {"steady_state_error_nm", "steady-state error [nm]"},
-        {"iae", "IAE"},
-        {"tracking_rms_percent", "tracking RMS [% of span]"},
-        {"tracking_max_percent", "tracking max [% of span]"},
-        {"max_volts", "max output [V]"}};
+        {"rise_time_s", QT_TR_NOOP("rise time [s]")},
+        {"overshoot_percent", QT_TR_NOOP("overshoot [%]")},
+        {"undershoot_percent", QT_TR_NOOP("undershoot [%]")},
+        {"settling_time_s", QT_TR_NOOP("settling 2% [s]")},
+        {"steady_state_error_nm", QT_TR_NOOP("steady-state error [nm]")},
+        {"iae", QT_TR_NOOP("IAE")},
+        {"tracking_rms_percent", QT_TR_NOOP("tracking RMS [% of span]")},
+        {"tracking_max_percent", QT_TR_NOOP("tracking max [% of span]")},
+        {"max_volts", QT_TR_NOOP("max output [V]")}};
     std::vector<QStringList> rows;
     for (const auto& [key, label] : keys) {
         const QLatin1String k(key);

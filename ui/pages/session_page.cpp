@@ -39,7 +39,7 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     kindFilter_ = new QComboBox;
     kindFilter_->addItem(tr("all"), QString());
     for (const auto& e : experiment::catalog())
-        kindFilter_->addItem(e.kind, e.kind);
+        kindFilter_->addItem(e.title, e.kind);
     tools->addWidget(kindFilter_);
     tools->addWidget(new QLabel(tr("Channel")));
     channelFilter_ = new QComboBox;
@@ -147,7 +147,7 @@ void SessionPage::showSelected() {
     }
     QString text = tr("run %1: %2, %3\nstarted %4\ndevice %5\nsoftware %6\n")
                        .arg(run->id)
-                       .arg(run->type, store::runStatusName(run->status))
+                       .arg(RunsModel::kindText(run->type), RunsModel::statusText(run->status))
                        .arg(run->startedAt.toLocalTime().toString(Qt::ISODate), run->deviceIdn,
                             run->softwareVersion);
     if (!run->message.isEmpty())
@@ -164,7 +164,7 @@ void SessionPage::showSelected() {
         samples = store->samples(run->id);
     if (run->result.isEmpty())
         result_->clear(tr("No result stored (%1); %2 samples.")
-                           .arg(store::runStatusName(run->status))
+                           .arg(RunsModel::statusText(run->status))
                            .arg(samples.size()));
     else
         result_->show(run->type, run->result, samples, nullptr);

@@ -42,8 +42,9 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
         historyCombo_ = new QComboBox;
         historyCombo_->setObjectName(QStringLiteral("liveHistory"));
         for (auto [label, s] :
-             {std::pair{"10 s", 10}, std::pair{"30 s", 30}, std::pair{"1 min", 60},
-              std::pair{"2 min", 120}, std::pair{"5 min", 300}, std::pair{"10 min", 600}})
+             {std::pair{QT_TR_NOOP("10 s"), 10}, std::pair{QT_TR_NOOP("30 s"), 30},
+              std::pair{QT_TR_NOOP("1 min"), 60}, std::pair{QT_TR_NOOP("2 min"), 120},
+              std::pair{QT_TR_NOOP("5 min"), 300}, std::pair{QT_TR_NOOP("10 min"), 600}})
             historyCombo_->addItem(tr(label), s);
         historyCombo_->setCurrentIndex(3);
         tools->addWidget(historyCombo_);

@@ -1,6 +1,7 @@
 #include "widgets/parameter_form.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -20,6 +21,34 @@ QString defaultText(const ParameterSpec& p) {
         return QString::number(p.defaultValue.toDouble(), 'g', 10);
     return p.defaultValue.toString();
 }
+
+// A choice's value and a unit are the catalog's keywords (piezoctl's too); the form shows
+// them in the window's language.
+[[maybe_unused]] const char* const kCatalogWords[] = {
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "updown"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "up"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "down"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "step"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "triangle"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "sine"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "counts"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "counts/code"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "codes/count"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "codes/(count s)"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "codes s/count"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "points")};
+
+QString shown(const QString& word) {
+    return word.isEmpty()
+               ? word
+               : QCoreApplication::translate("piezo::ui::ParameterForm", word.toUtf8().constData());
+}
+
+void setChoice(QComboBox* combo, const QString& value) {
+    const int i = combo->findData(value);
+    if (i >= 0)
+        combo->setCurrentIndex(i);
+}
 }  // namespace
 
 ParameterForm::ParameterForm(const experiment::ExperimentSpec& spec, QWidget* parent)
@@ -28,18 +57,23 @@ ParameterForm::ParameterForm(const experiment::ExperimentSpec& spec, QWidget* pa
     form->setContentsMargins(0, 0, 0, 0);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     for (const ParameterSpec& p : spec.parameters) {
+        const QString unitText = shown(p.unit);
         QString tip = p.help;
         if (p.type == ParameterSpec::Type::Number || p.type == ParameterSpec::Type::Integer)
             tip += tr("\nRange %1 .. %2 %3")
                        .arg(p.minimum, 0, 'g', 6)
                        .arg(p.maximum, 0, 'g', 6)
-                       .arg(p.unit);
+                       .arg(unitText);
         if (!p.optional())
-            tip += tr("\nDefault %1 %2").arg(defaultText(p), p.unit);
+            tip += tr("\nDefault %1 %2")
+                       .arg(p.type == ParameterSpec::Type::Choice ? shown(defaultText(p))
+                                                                  : defaultText(p),
+                            unitText);
         QWidget* field = nullptr;
         if (p.type == ParameterSpec::Type::Choice) {
             auto* combo = new QComboBox;
-            combo->addItems(p.choices);
+            for (const QString& c : p.choices)
+                combo->addItem(shown(c), c);
             connect(combo, &QComboBox::currentIndexChanged, this, &ParameterForm::edited);
             field = combo;
         } else {
@@ -67,7 +101,7 @@ ParameterForm::ParameterForm(const experiment::ExperimentSpec& spec, QWidget* pa
             });
             row->addWidget(browse);
         }
-        auto* unit = new QLabel(p.unit);
+        auto* unit = new QLabel(unitText);
         unit->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("codes s/count")));
         row->addWidget(unit);
         auto* label = new QLabel(p.label);
@@ -81,7 +115,7 @@ experiment::ParameterValues ParameterForm::values() const {
     experiment::ParameterValues v;
     for (const auto& [key, w] : fields_) {
         if (auto* combo = qobject_cast<QComboBox*>(w))
-            v.insert(key, combo->currentText());
+            v.insert(key, combo->currentData().toString());
         else if (auto* edit = qobject_cast<QLineEdit*>(w);
                  edit && !edit->text().trimmed().isEmpty())
             v.insert(key, edit->text().trimmed());
@@ -93,7 +127,7 @@ void ParameterForm::setValues(const experiment::ParameterValues& values) {
     for (auto it = values.begin(); it != values.end(); ++it) {
         QWidget* w = field(it.key());
         if (auto* combo = qobject_cast<QComboBox*>(w))
-            combo->setCurrentText(it.value().toString());
+            setChoice(combo, it.value().toString());
         else if (auto* edit = qobject_cast<QLineEdit*>(w))
             edit->setText(it.value().toString());
     }
@@ -103,7 +137,7 @@ void ParameterForm::resetToDefaults() {
     for (const ParameterSpec& p : spec_.parameters) {
         QWidget* w = field(p.key);
         if (auto* combo = qobject_cast<QComboBox*>(w))
-            combo->setCurrentText(p.defaultValue.toString());
+            setChoice(combo, p.defaultValue.toString());
         else if (auto* edit = qobject_cast<QLineEdit*>(w))
             edit->setText(defaultText(p));
     }

@@ -1,0 +1,4778 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../ui/report.cpp" line="38"/>
+        <source>Initialization</source>
+        <translation>初始化</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="39"/>
+        <source>Steady-state sweep</source>
+        <translation>稳态扫描</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="40"/>
+        <source>Step test</source>
+        <translation>阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="41"/>
+        <source>Open-loop verification</source>
+        <translation>开环验证</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="42"/>
+        <source>Closed-loop test</source>
+        <translation>闭环测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="43"/>
+        <source>Identification</source>
+        <translation>辨识</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="61"/>
+        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;&lt;p&gt;Session &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Written %2&lt;br&gt;Device: %3&lt;br&gt;%4 runs&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;PiezoDesk 会话报告&lt;/h1&gt;&lt;p&gt;会话 &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;生成于 %2&lt;br&gt;设备：%3&lt;br&gt;共 %4 次运行&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="66"/>
+        <source>(no run reached a device)</source>
+        <translation>（没有任何运行连接到设备）</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="70"/>
+        <source>&lt;h2&gt;Runs&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;run&lt;/th&gt;&lt;th&gt;kind&lt;/th&gt;&lt;th&gt;channel&lt;/th&gt;&lt;th&gt;status&lt;/th&gt;&lt;th&gt;started&lt;/th&gt;&lt;th&gt;result&lt;/th&gt;&lt;/tr&gt;</source>
+        <translation>&lt;h2&gt;运行&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;运行&lt;/th&gt;&lt;th&gt;类型&lt;/th&gt;&lt;th&gt;通道&lt;/th&gt;&lt;th&gt;状态&lt;/th&gt;&lt;th&gt;开始时间&lt;/th&gt;&lt;th&gt;结果&lt;/th&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="101"/>
+        <source>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — channel %2 (%3), run %4&lt;/h2&gt;</source>
+        <translation>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — 通道 %2（%3），运行 %4&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="122"/>
+        <source>PiezoDesk session report</source>
+        <translation>PiezoDesk 会话报告</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="128"/>
+        <source>%1: the report could not be written</source>
+        <translation>%1：无法写入报告</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/plot_tools.cpp" line="138"/>
+        <source>%1: the file name must end in .png, .svg or .pdf</source>
+        <translation>%1：文件名必须以 .png、.svg 或 .pdf 结尾</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/plot_tools.cpp" line="143"/>
+        <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
+        <translation>图的尺寸 %1 x %2 mm：每边必须在 10..2000 mm 之间</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/plot_tools.cpp" line="153"/>
+        <source>%1 could not be written</source>
+        <translation>无法写入 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="33"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="65"/>
+        <source>channel %1: %2 V is outside 0..150 V</source>
+        <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="72"/>
+        <source>channel %1: DAC code %2 is outside 0..65535</source>
+        <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="79"/>
+        <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
+        <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="154"/>
+        <source>overview of %1 channels: 1..%2</source>
+        <translation>%1 个通道的概览：1..%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="189"/>
+        <source>channel %1: %2</source>
+        <translation>通道 %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="191"/>
+        <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
+        <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="236"/>
+        <source>channel %1: setpoint is not a number</source>
+        <translation>通道 %1：设定值不是数字</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="270"/>
+        <location filename="../core/device/controller.cpp" line="310"/>
+        <source>channel %1: the increment must be &gt; 0</source>
+        <translation>通道 %1：增量必须 &gt; 0</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="277"/>
+        <location filename="../core/device/controller.cpp" line="317"/>
+        <source>channel %1: at least one cycle</source>
+        <translation>通道 %1：至少需要一个周期</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="344"/>
+        <source>recorder decimation must be &gt;= 1</source>
+        <translation>记录器抽取因子必须 &gt;= 1</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="358"/>
+        <source>record limit %1 outside 1..20000</source>
+        <translation>记录数上限 %1 超出 1..20000 范围</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="372"/>
+        <source>watchdog must be 0 (off) to 3600 s</source>
+        <translation>看门狗必须为 0（关闭）到 3600 s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="34"/>
+        <source>the window holds %1 samples; at least %2 are needed</source>
+        <translation>窗口内有 %1 个样本；至少需要 %2 个</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="59"/>
+        <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
+        <translation>窗口跨越了记录中的间隙（新的曲线段从 %1 s 开始）：待其后有完整窗口的数据时恢复拟合</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="68"/>
+        <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
+        <translation>窗口内采样不均匀：%1 s 处的步长为 %2 s，而采样时间为 %3 s（记录速率已改变）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="81"/>
+        <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
+        <translation>窗口内输入恒定（%1 V）：请激励该通道（阶梯或正弦）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::device::DeviceClient</name>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="64"/>
+        <source>cannot connect to %1: %2</source>
+        <translation>无法连接到 %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="72"/>
+        <source>%1 did not identify itself: %2</source>
+        <translation>%1 未返回身份标识：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="78"/>
+        <source>reconnected to %1</source>
+        <translation>已重新连接到 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="103"/>
+        <source>disconnected</source>
+        <translation>已断开</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="120"/>
+        <source>not connected</source>
+        <translation>未连接</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="143"/>
+        <source>unexpected data from the controller ignored</source>
+        <translation>已忽略来自控制器的意外数据</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="154"/>
+        <source>malformed binary block</source>
+        <translation>二进制数据块格式错误</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="172"/>
+        <source>%1: the controller gave no verdict (not authenticated?)</source>
+        <translation>%1：控制器未给出结论（未认证？）</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="183"/>
+        <source>controller event: %1</source>
+        <translation>控制器事件：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="187"/>
+        <source>%1 refused: %2</source>
+        <translation>%1 被拒绝：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="193"/>
+        <source>%1: unexpected verdict &apos;%2&apos;</source>
+        <translation>%1：意外的结论“%2”</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="204"/>
+        <source>no answer to &apos;%1&apos; within %2 ms</source>
+        <translation>%2 ms 内未收到对“%1”的应答</translation>
+    </message>
+    <message>
+        <location filename="../core/device/device_client.cpp" line="220"/>
+        <source>link to %1 lost: %2</source>
+        <translation>到 %1 的链路中断：%2</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::device::RecorderStream</name>
+    <message>
+        <location filename="../core/device/recorder_stream.cpp" line="95"/>
+        <source>cannot read the servo rate: %1</source>
+        <translation>无法读取伺服频率：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/device/recorder_stream.cpp" line="105"/>
+        <source>cannot start the recorder: %1</source>
+        <translation>无法启动记录器：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/device/recorder_stream.cpp" line="118"/>
+        <source>cannot read channel %1&apos;s calibration: %2</source>
+        <translation>无法读取通道 %1 的标定：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/recorder_stream.cpp" line="200"/>
+        <source>recorder read of channel %1 failed: %2</source>
+        <translation>读取通道 %1 的记录器失败：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/recorder_stream.cpp" line="205"/>
+        <source>malformed recorder block from channel %1</source>
+        <translation>来自通道 %1 的记录器数据块格式错误</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment</name>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="68"/>
+        <source>Samples</source>
+        <translation>采样数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="69"/>
+        <source>Readings averaged into the zero position (paper, section II: 100).</source>
+        <translation>平均得到零位的读数个数（论文第 II 节：100）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="70"/>
+        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <source>Period</source>
+        <translation>周期</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="71"/>
+        <source>Time between readings (paper, section II: every 50 ms).</source>
+        <translation>两次读数之间的时间（论文第 II 节：每 50 ms）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="72"/>
+        <source>Drift warning</source>
+        <translation>漂移警告</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="73"/>
+        <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
+        <translation>初始化期间位置漂移超过此值时发出警告（论文未给出数值）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="81"/>
+        <location filename="../core/experiment/catalog.cpp" line="113"/>
+        <source>From</source>
+        <translation>起始</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="82"/>
+        <source>Output before the step (0-150 V).</source>
+        <translation>阶跃前的输出（0-150 V）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="83"/>
+        <location filename="../core/experiment/catalog.cpp" line="115"/>
+        <source>To</source>
+        <translation>终止</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="84"/>
+        <source>Output after the step; the paper gives no level: half the range.</source>
+        <translation>阶跃后的输出；论文未给出幅值：取量程的一半。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="85"/>
+        <source>Max duration</source>
+        <translation>最长时长</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="86"/>
+        <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
+        <translation>响应稳定后或到达此时间时记录结束（式 (1) 约 322 s 后稳定）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="88"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <source>Sample time</source>
+        <translation>采样时间</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="89"/>
+        <source>One record every sample time (paper, section II: 10 ms).</source>
+        <translation>每个采样时间记录一次（论文第 II 节：10 ms）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="90"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <source>Before the step</source>
+        <translation>阶跃前时长</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <source>Time at the first level before the step, for the offset.</source>
+        <translation>阶跃前在第一个电平上停留的时间，用于确定偏置。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="92"/>
+        <source>Settling window</source>
+        <translation>稳定判定窗口</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <source>Moving-average window of the settling detector.</source>
+        <translation>稳定检测器的滑动平均窗口。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <source>Settling hold</source>
+        <translation>稳定保持时间</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <source>The average must stay in the band this long to count as settled.</source>
+        <translation>平均值须在误差带内保持这么长时间才算稳定。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="96"/>
+        <source>Settling band</source>
+        <translation>稳定误差带</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="97"/>
+        <source>Settling band as a fraction of the step (0.02 = 2%).</source>
+        <translation>稳定误差带，以阶跃幅值的比例表示（0.02 = 2%）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <source>Initialization</source>
+        <translation>初始化</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="103"/>
+        <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
+        <translation>0 V 下每 50 ms 读取一次位移，共 100 次并取平均：即零位（论文第 II 节）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="110"/>
+        <source>Steady-state sweep</source>
+        <translation>稳态扫描</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="111"/>
+        <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
+        <translation>由设备执行的覆盖电压范围的阶梯信号，每个电平取平均：得到式 (2) 的静态曲线和图 5 的迟滞回线。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="114"/>
+        <source>First level (0-150 V).</source>
+        <translation>第一个电平（0-150 V）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="116"/>
+        <source>Last level (0-150 V).</source>
+        <translation>最后一个电平（0-150 V）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="117"/>
+        <source>Increment</source>
+        <translation>增量</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="118"/>
+        <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
+        <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65,536 个电平）。快速查看时用几伏即可。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="122"/>
+        <source>Dwell</source>
+        <translation>驻留时间</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <source>Time per level; its last half is averaged (the paper gives none).</source>
+        <translation>每个电平的停留时间；取其后一半求平均（论文未给出）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <source>Direction</source>
+        <translation>方向</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <source>updown sweeps up then down, which shows the hysteresis loop.</source>
+        <translation>“先升后降”先向上扫描再向下扫描，可显示迟滞回线。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="128"/>
+        <source>Step test</source>
+        <translation>阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="129"/>
+        <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
+        <translation>由设备执行的电压阶跃，每 10 ms 记录一次，直到响应稳定：表 I 据此数据辨识（论文第 III 节）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="136"/>
+        <source>Open-loop verification</source>
+        <translation>开环验证</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="137"/>
+        <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
+        <translation>每个目标位移经静态曲线的逆（式 (7)）换算为电压，施加后与驱动器实际到达的位置比较（式 (8)-(9)）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <source>Targets</source>
+        <translation>目标值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
+        <translation>以传感器计数表示的目标输出，逗号分隔（论文中为 17779 和 57220）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="151"/>
+        <source>Sweep run</source>
+        <translation>扫描运行</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="152"/>
+        <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
+        <translation>对其拟合求逆的已存储扫描；0：会话中该通道最后一次完成的扫描，若无则用式 (2)。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="155"/>
+        <source>Slope</source>
+        <translation>斜率</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="156"/>
+        <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
+        <translation>式 (2) 的斜率（1.3）；给定后替代扫描的拟合。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <source>Intercept</source>
+        <translation>截距</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="159"/>
+        <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
+        <translation>式 (2) 的截距（-2634.6）；给定后替代扫描的拟合。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <source>Settle</source>
+        <translation>稳定等待</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="163"/>
+        <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
+        <translation>施加每个输入后的等待时间（式 (1) 约 322 s 后稳定）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="164"/>
+        <source>Average</source>
+        <translation>平均时长</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="165"/>
+        <source>Then average the output this long.</source>
+        <translation>然后对输出取这么长时间的平均。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <source>Closed-loop test</source>
+        <translation>闭环测试</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
+        <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <source>Proportional gain (the paper&apos;s 0.25).</source>
+        <translation>比例增益（论文中为 0.25）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <source>Integral gain (the paper&apos;s 0.005).</source>
+        <translation>积分增益（论文中为 0.005）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="178"/>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <source>Derivative gain (the paper&apos;s 1).</source>
+        <translation>微分增益（论文中为 1）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <source>Derivative filter (the paper: any small filter).</source>
+        <translation>微分滤波器（论文：任意小滤波器）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <source>b</source>
+        <translation>b</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
+        <translation>P 项的设定值权重，0..1（1：误差）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <source>c</source>
+        <translation>c</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
+        <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
+        <source>Reference</source>
+        <translation>参考信号</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <source>The reference the device&apos;s sequence generator runs.</source>
+        <translation>设备序列发生器运行的参考信号。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <source>Setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <source>Step target; empty: the present position plus the step size.</source>
+        <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <source>Step size</source>
+        <translation>阶跃幅值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <source>The step above the present position when no setpoint is given.</source>
+        <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <source>Amplitude</source>
+        <translation>幅值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <source>Triangle: peak to peak; sine: peak.</source>
+        <translation>三角波：峰峰值；正弦：峰值。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <source>Offset</source>
+        <translation>偏置</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
+        <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <source>Triangle and sine period.</source>
+        <translation>三角波和正弦的周期。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <source>Cycles</source>
+        <translation>周期数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="205"/>
+        <source>Triangle and sine cycles.</source>
+        <translation>三角波和正弦的周期数。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <source>The loop holds the present position this long first.</source>
+        <translation>闭环先保持当前位置这么长时间。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <source>Duration</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
+        <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <source>One record every sample time.</source>
+        <translation>每个采样时间记录一次。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <source>Model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
+        <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <source>Margin</source>
+        <translation>裕量</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
+        <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <source>Identification run</source>
+        <translation>辨识运行</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
+        <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="352"/>
+        <source>model: %1</source>
+        <translation>模型：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="360"/>
+        <source>G(s) = %1</source>
+        <translation>G(s) = %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="433"/>
+        <source>sweep-run: there is no run %1 in the session</source>
+        <translation>sweep-run: 会话中没有运行 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="438"/>
+        <source>sweep-run: run %1 is not a completed sweep with a fit</source>
+        <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="454"/>
+        <source>there is no run %1 in the session</source>
+        <translation>会话中没有运行 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="460"/>
+        <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
+        <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="474"/>
+        <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
+        <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="488"/>
+        <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
+        <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <source>DAC code</source>
+        <translation>DAC 码</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <source>sensor counts</source>
+        <translation>传感器计数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="504"/>
+        <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
+        <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="513"/>
+        <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
+        <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="522"/>
+        <source>%1 run %2, channel %3</source>
+        <translation>%1 运行 %2，通道 %3</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="535"/>
+        <source>unknown experiment &apos;%1&apos; (%2)</source>
+        <translation>未知实验“%1”（%2）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::ClosedLoopExperiment</name>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="120"/>
+        <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
+        <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="134"/>
+        <source>PID gains refused: %1</source>
+        <translation>PID 增益被拒绝：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="136"/>
+        <source>setpoint weights b and c must lie in 0..1, not %1 and %2</source>
+        <translation>设定值权重 b 和 c 必须在 0..1 之间，而不是 %1 和 %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="140"/>
+        <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
+        <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="142"/>
+        <source>sample period must be 0.001..10 s, not %1</source>
+        <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="145"/>
+        <source>pre-step time must be 0..1e4 s, not %1</source>
+        <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="147"/>
+        <source>duration must be 10 samples to 1e5 s, not %1</source>
+        <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="149"/>
+        <source>setpoint must be a number of nm</source>
+        <translation>setpoint 必须是以 nm 为单位的数值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="151"/>
+        <source>the step must be a non-zero number of nm, not %1</source>
+        <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="154"/>
+        <source>amplitude must be &gt; 0 nm, not %1</source>
+        <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="156"/>
+        <source>period must be 10 samples to 1e5 s, not %1</source>
+        <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="158"/>
+        <source>cycles must be 1..1000, not %1</source>
+        <translation>cycles 必须为 1..1000，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="160"/>
+        <source>offset must be a number of nm</source>
+        <translation>offset 必须是以 nm 为单位的数值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="163"/>
+        <source>the prediction model (%1) is not a stable transfer function</source>
+        <translation>预测模型（%1）不是稳定的传递函数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="166"/>
+        <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
+        <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="169"/>
+        <source>the nominal calibration must be &gt; 0 nm per count</source>
+        <translation>标称标定值必须 &gt; 0 nm/计数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="183"/>
+        <source>reading the channel&apos;s position and calibration</source>
+        <translation>正在读取通道的位置和标定</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="212"/>
+        <source>starting the reference</source>
+        <translation>正在启动参考信号</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <source>setting the PID gains</source>
+        <translation>正在设置 PID 增益</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
+        <source>configuring the recorder</source>
+        <translation>正在配置记录器</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
+        <source>closing the loop</source>
+        <translation>正在闭合回路</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
+        <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
+        <source>closed loop: %1 s of %2 s</source>
+        <translation>闭环：%1 s / %2 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="264"/>
+        <source>only %1 records arrived</source>
+        <translation>仅收到 %1 条记录</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="323"/>
+        <source>the prediction failed: %1</source>
+        <translation>预测失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="406"/>
+        <source>the PID trial is not stored: %1</source>
+        <translation>PID 试验未保存：%1</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::Experiment</name>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="40"/>
+        <source>lost the link to %1 during the run (the device ramps its outputs to 0 V)</source>
+        <translation>运行期间与 %1 的链路中断（设备将其输出斜坡降至 0 V）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="60"/>
+        <source>channel must be 1..%1, not %2</source>
+        <translation>通道必须为 1..%1，而不是 %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="81"/>
+        <source>not connected to a device</source>
+        <translation>未连接到设备</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="95"/>
+        <source>the run is not stored: %1</source>
+        <translation>运行未保存：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="120"/>
+        <source>taking control of the device</source>
+        <translation>正在获取设备控制权</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="122"/>
+        <source>bringing channel %1 to 0 V</source>
+        <translation>正在将通道 %1 置为 0 V</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="123"/>
+        <source>reading the servo rate</source>
+        <translation>正在读取伺服频率</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="136"/>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="146"/>
+        <source>%1 failed: %2</source>
+        <translation>%1 失败：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="157"/>
+        <source>recorder: %1</source>
+        <translation>记录器：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="159"/>
+        <source>the device lost %1 records (the host read too slowly)</source>
+        <translation>设备丢失了 %1 条记录（主机读取过慢）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/experiment.cpp" line="232"/>
+        <source>making channel %1 safe failed: %2</source>
+        <translation>使通道 %1 进入安全状态失败：%2</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::IdentifyExperiment</name>
+    <message>
+        <location filename="../core/experiment/identify.cpp" line="72"/>
+        <source>identification: fitting %1 structures</source>
+        <translation>辨识：正在拟合 %1 个结构</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/identify.cpp" line="95"/>
+        <source>identification: %1</source>
+        <translation>辨识：%1</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::InitExperiment</name>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="32"/>
+        <source>samples must be 2..100000, not %1</source>
+        <translation>samples 必须为 2..100000，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="34"/>
+        <source>period must be 0.001..60 s, not %1</source>
+        <translation>period 必须为 0.001..60 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="36"/>
+        <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
+        <translation>漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="48"/>
+        <source>configuring the recorder</source>
+        <translation>正在配置记录器</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="49"/>
+        <source>reading the device time</source>
+        <translation>正在读取设备时间</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="57"/>
+        <source>initialization: %1/%2 samples</source>
+        <translation>初始化：%1/%2 个样本</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="87"/>
+        <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
+        <translation>%2 s 内漂移 %1 nm，超过 %3 nm：驱动器未处于静止状态</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::Reader</name>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="261"/>
+        <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
+        <translation>“%1”不是 %2 的参数（%3）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="281"/>
+        <source>%1 must be a number, not &apos;%2&apos;</source>
+        <translation>%1 必须是数字，而不是“%2”</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="300"/>
+        <source>%1 must be a whole number, not &apos;%2&apos;</source>
+        <translation>%1 必须是整数，而不是“%2”</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="312"/>
+        <source>%1: &apos;%2&apos; is not a number</source>
+        <translation>%1：“%2”不是数字</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::StepExperiment</name>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="113"/>
+        <source>%1 must be 0..150 V, not %2</source>
+        <translation>%1 必须为 0..150 V，而不是 %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="115"/>
+        <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
+        <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="118"/>
+        <source>sample period must be 0.001..10 s, not %1</source>
+        <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="120"/>
+        <source>pre-step time must be 0..1000 s, not %1</source>
+        <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="122"/>
+        <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
+        <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <source>settling window must be at least one sample</source>
+        <translation>稳定判定窗口至少要有一个采样</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <source>settling hold must be &gt;= 0 s</source>
+        <translation>稳定保持时间必须 &gt;= 0 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="131"/>
+        <source>settling band must be in (0, 1)</source>
+        <translation>稳定误差带必须在 (0, 1) 之间</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="144"/>
+        <source>configuring the recorder</source>
+        <translation>正在配置记录器</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="147"/>
+        <source>starting the step sequence</source>
+        <translation>正在启动阶跃序列</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="165"/>
+        <source>step test: %1 s of at most %2 s</source>
+        <translation>阶跃测试：%1 s / 最长 %2 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="170"/>
+        <source>no steady state within %1 s; the record ends there</source>
+        <translation>%1 s 内未达到稳态；记录在此结束</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::SweepExperiment</name>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="56"/>
+        <source>from must be 0..150 V, not %1</source>
+        <translation>from 必须为 0..150 V，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
+        <source>to must be 0..150 V, not %1</source>
+        <translation>to 必须为 0..150 V，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="60"/>
+        <source>to (%1 V) must be above from (%2 V)</source>
+        <translation>to (%1 V) 必须高于 from (%2 V)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="63"/>
+        <source>increment must be at least one DAC code (0.0023 V), not %1</source>
+        <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
+        <source>increment (%1 V) must not exceed the range (%2 V)</source>
+        <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
+        <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <source>averaging fraction must be in (0, 1], not %1</source>
+        <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
+        <source>direction must be up, down or updown, not &apos;%1&apos;</source>
+        <translation>direction 必须为上升、下降或先升后降（up、down、updown），而不是“%1”</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
+        <source>fit degree must be 1..5, not %1</source>
+        <translation>拟合阶次必须为 1..5，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="95"/>
+        <source>configuring the recorder</source>
+        <translation>正在配置记录器</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="98"/>
+        <source>starting the staircase</source>
+        <translation>正在启动阶梯信号</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
+        <source>reading the staircase&apos;s state</source>
+        <translation>正在读取阶梯信号的状态</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="117"/>
+        <source>sweep: %1 levels of %2</source>
+        <translation>扫描：%1 / %2 个电平</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="119"/>
+        <source>the staircase was aborted on the device</source>
+        <translation>阶梯信号在设备上被中止</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="177"/>
+        <source>only %1 levels were recorded, too few for the fit</source>
+        <translation>仅记录了 %1 个电平，不足以拟合</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
+        <source>steady-state fit: %1</source>
+        <translation>稳态拟合：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="212"/>
+        <source>%1 levels recorded of %2 expected</source>
+        <translation>已记录 %1 个电平，预期 %2 个</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::experiment::VerifyExperiment</name>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="232"/>
+        <source>at least one target is needed</source>
+        <translation>至少需要一个目标值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="234"/>
+        <source>the static slope must be &gt; 0 counts per code</source>
+        <translation>静态斜率必须 &gt; 0 计数/码</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="236"/>
+        <source>the static intercept must be finite</source>
+        <translation>静态截距必须为有限值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="238"/>
+        <source>settle must be 0..1e4 s</source>
+        <translation>settle 必须为 0..1e4 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
+        <source>average must be in (0, 1e4] s</source>
+        <translation>average 必须在 (0, 1e4] s 之间</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
+        <source>the output range must be &gt; 0 counts</source>
+        <translation>输出范围必须 &gt; 0 计数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
+        <source>the static map cannot be inverted: %1</source>
+        <translation>静态映射无法求逆：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
+        <source>target %1 counts is outside the reachable range %2..%3 counts</source>
+        <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="272"/>
+        <source>configuring the recorder</source>
+        <translation>正在配置记录器</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
+        <source>reading the device time</source>
+        <translation>正在读取设备时间</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="289"/>
+        <source>applying DAC code %1</source>
+        <translation>正在施加 DAC 码 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <source>verification: target %1 of %2</source>
+        <translation>验证：目标 %1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link</name>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="26"/>
+        <source>serial %1 baud 8N1 (%2 bytes/s)</source>
+        <translation>串口 %1 波特 8N1（%2 字节/s）</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="39"/>
+        <source>%1 records/s per channel: the link is not rate-limited</source>
+        <translation>每通道 %1 条记录/s：链路不受速率限制</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="77"/>
+        <source>the requested %1 records/s per channel fit</source>
+        <translation>所请求的每通道 %1 条记录/s 可以满足</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="80"/>
+        <source>%1 channel(s) at %2 records/s would need %3 bytes/s, %4% of the line</source>
+        <translation>%1 个通道以 %2 条记录/s 需要 %3 字节/s，占线路的 %4%</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="85"/>
+        <source>%1: %2 records/s per channel (one every %3 ticks) on %4 of %5 channel(s), %6 bytes/s = %7% of the line (budget %8%), pulls of at most %9 records every %10 ms; %11</source>
+        <translation>%1：%4/%5 个通道上每通道 %2 条记录/s（每 %3 个节拍一条），%6 字节/s = 线路的 %7%（预算 %8%），每 %10 ms 最多读取 %9 条记录；%11</translation>
+    </message>
+    <message>
+        <location filename="../core/link/link_budget.cpp" line="88"/>
+        <source>rate-limited link</source>
+        <translation>速率受限的链路</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link::SerialLink</name>
+    <message>
+        <location filename="../core/link/serial_link.cpp" line="41"/>
+        <source>cannot open %1: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/link/serial_link.cpp" line="59"/>
+        <source>closed</source>
+        <translation>已关闭</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link::SimLink</name>
+    <message>
+        <location filename="../core/link/sim_link.cpp" line="39"/>
+        <source>embedded controller: %1</source>
+        <translation>内置控制器：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/link/sim_link.cpp" line="69"/>
+        <source>closed</source>
+        <translation>已关闭</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::link::TcpLink</name>
+    <message>
+        <location filename="../core/link/tcp_link.cpp" line="13"/>
+        <source>no answer from %1 within %2 ms</source>
+        <translation>%2 ms 内 %1 无应答</translation>
+    </message>
+    <message>
+        <location filename="../core/link/tcp_link.cpp" line="38"/>
+        <source>the controller closed the connection</source>
+        <translation>控制器关闭了连接</translation>
+    </message>
+    <message>
+        <location filename="../core/link/tcp_link.cpp" line="57"/>
+        <source>closed</source>
+        <translation>已关闭</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session::AppSession</name>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="61"/>
+        <source>connecting to %1</source>
+        <translation>正在连接到 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="84"/>
+        <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
+        <translation>到 %1 的链路中断：正在重新连接（设备的看门狗将其输出斜坡降至 0 V）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="88"/>
+        <source>disconnected</source>
+        <translation>已断开</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="90"/>
+        <source>connected: %1</source>
+        <translation>已连接：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="111"/>
+        <source>read-only: another host holds control of the controller</source>
+        <translation>只读：另一台主机持有控制器的控制权</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="119"/>
+        <source>not connected: %1 V not sent</source>
+        <translation>未连接：%1 V 未发送</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="121"/>
+        <source>channel %1 is running an experiment: cancel it first</source>
+        <translation>通道 %1 正在运行实验：请先取消</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="126"/>
+        <source>channel %1 set to %2 V</source>
+        <translation>通道 %1 设为 %2 V</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="128"/>
+        <source>channel %1: %2 V refused: %3</source>
+        <translation>通道 %1：%2 V 被拒绝：%3</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="136"/>
+        <source>EMERGENCY STOP: every output ramped to 0 V</source>
+        <translation>急停：所有输出已斜坡降至 0 V</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="137"/>
+        <source>emergency stop failed: %1</source>
+        <translation>急停失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="216"/>
+        <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
+        <translation>通道 %1：记录器丢失了 %2 条记录（曲线中出现间隙）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="237"/>
+        <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
+        <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="294"/>
+        <source>no session is open: the model cannot be kept</source>
+        <translation>未打开会话：无法保存模型</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="313"/>
+        <source>channel %1 controls with %2 (%3): %4</source>
+        <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="347"/>
+        <source>not connected: the gains were not sent</source>
+        <translation>未连接：增益未发送</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="351"/>
+        <source>channel %1: PID gains refused: %2</source>
+        <translation>通道 %1：PID 增益被拒绝：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="357"/>
+        <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
+        <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="406"/>
+        <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
+        <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="410"/>
+        <source>session %1</source>
+        <translation>会话 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="420"/>
+        <source>an experiment is running: the session cannot change now</source>
+        <translation>实验正在运行：现在无法切换会话</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="463"/>
+        <source>not connected: the %1 was not started</source>
+        <translation>未连接：%1未启动</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="465"/>
+        <source>channel %1 is already running a %2</source>
+        <translation>通道 %1 已在运行%2</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="487"/>
+        <source>%1 on channel %2 started</source>
+        <translation>通道 %2 上的%1已启动</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="506"/>
+        <source>%1 on channel %2 (run %3)</source>
+        <translation>通道 %2 上的%1（运行 %3）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="508"/>
+        <source>%1 completed</source>
+        <translation>%1 已完成</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="510"/>
+        <source>%1 cancelled: the channel is at 0 V in open loop</source>
+        <translation>%1 已取消：通道处于 0 V 开环状态</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="513"/>
+        <source>%1 failed: %2</source>
+        <translation>%1 失败：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="515"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session::OnlineModel</name>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="127"/>
+        <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
+        <translation>通道 %1：激励随链路中断而结束（设备的看门狗将输出斜坡降至 0 V）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="145"/>
+        <source>The structure must have 1 to 6 poles, not %1.</source>
+        <translation>结构必须有 1 到 6 个极点，而不是 %1 个。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="147"/>
+        <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
+        <translation>结构的零点数（%1）必须不小于 0 且少于极点数（%2）。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="151"/>
+        <source>The window must be a positive number of seconds.</source>
+        <translation>窗口必须为正的秒数。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="155"/>
+        <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
+        <translation>窗口至少要包含 %1 个样本：在 %3 Hz 的实时速率下，%2 s 仅包含 %4 个。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="163"/>
+        <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
+        <translation>窗口必须能放入通道的缓冲区：%2 Hz 下 %1 s 超过其 %3 个样本。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="169"/>
+        <source>The period must be a positive number of seconds.</source>
+        <translation>周期必须为正的秒数。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="176"/>
+        <source>online model: options refused: %1</source>
+        <translation>在线模型：选项被拒绝：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="199"/>
+        <source>channel %1 does not exist (1 to %2)</source>
+        <translation>通道 %1 不存在（1 到 %2）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="317"/>
+        <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
+        <translation>通道 %1 的缓冲区已复位（控制器已重启）：下一次拟合需等待 %2 s 的新数据</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="325"/>
+        <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
+        <translation>上一次拟合仍在进行：跳过了截止于 %1 s 的窗口（加长周期或缩短窗口可避免）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="362"/>
+        <source>the fit of the window failed: %1</source>
+        <translation>窗口拟合失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="398"/>
+        <source>not connected: channel %1 was not excited</source>
+        <translation>未连接：通道 %1 未被激励</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="400"/>
+        <source>another host holds control of the controller: channel %1 was not excited</source>
+        <translation>另一台主机持有控制器的控制权：通道 %1 未被激励</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="404"/>
+        <source>channel %1 is running a %2: cancel it first</source>
+        <translation>通道 %1 正在运行%2：请先取消</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="409"/>
+        <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
+        <translation>激励电平必须在 0..150 V 之内，而不是 %1..%2 V</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="413"/>
+        <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
+        <translation>激励的低电平（%1 V）必须低于高电平（%2 V）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="417"/>
+        <source>the excitation&apos;s period must be a positive number of seconds</source>
+        <translation>激励周期必须为正的秒数</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="419"/>
+        <source>the excitation needs at least one cycle, not %1</source>
+        <translation>激励至少需要一个周期，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="432"/>
+        <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
+        <translation>通道 %1：在线模型阶梯激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="447"/>
+        <source>channel %1: the sine excitation was refused: %2</source>
+        <translation>通道 %1：正弦激励被拒绝：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="449"/>
+        <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
+        <translation>通道 %1：在线模型正弦激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="474"/>
+        <source>channel %1: the staircase excitation was refused: %2</source>
+        <translation>通道 %1：阶梯激励被拒绝：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="498"/>
+        <source>channel %1: the excitation is done</source>
+        <translation>通道 %1：激励已完成</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="501"/>
+        <source>channel %1: the excitation was aborted (%2)</source>
+        <translation>通道 %1：激励被中止（%2）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="510"/>
+        <source>channel %1: the excitation was stopped (the output holds its last value)</source>
+        <translation>通道 %1：激励已停止（输出保持最后的值）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ChannelOverview</name>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <source>Ch</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <source>Loop</source>
+        <translation>回路</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <source>Seq</source>
+        <translation>序列</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="34"/>
+        <source>Channel %1: manipulator %2, axis %3</source>
+        <translation>通道 %1：操作器 %2，轴 %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
+        <source>closed</source>
+        <translation>闭环</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
+        <source>open</source>
+        <translation>开环</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
+        <source>a sequence or an experiment is running</source>
+        <translation>序列或实验正在运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
+        <source>idle</source>
+        <translation>空闲</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ExperimentPage</name>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="56"/>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="76"/>
+        <source>Start</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="78"/>
+        <source>Run the experiment on the selected channel (Ctrl+R)</source>
+        <translation>在所选通道上运行实验（Ctrl+R）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="80"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept</source>
+        <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
+        <source>Run again</source>
+        <translation>再次运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="86"/>
+        <source>Run once more with the parameters of the last run</source>
+        <translation>用上一次运行的参数再运行一次</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="87"/>
+        <source>Defaults</source>
+        <translation>默认值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="88"/>
+        <source>The paper&apos;s values</source>
+        <translation>论文中的数值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
+        <source>Idle</source>
+        <translation>空闲</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <source>device time [s]</source>
+        <translation>设备时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <source>displacement [nm]</source>
+        <translation>位移 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <source>output [V]</source>
+        <translation>输出 [V]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
+        <source>displacement</source>
+        <translation>位移</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
+        <source>output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="129"/>
+        <source>Live data of this run</source>
+        <translation>本次运行的实时数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="130"/>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="162"/>
+        <source>Start a run to see its result here; stored runs are on the Session page.</source>
+        <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="170"/>
+        <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
+        <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="187"/>
+        <source>Inverse: the line of slope and intercept given here.</source>
+        <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="189"/>
+        <source>Inverse: the fit of sweep run %1.</source>
+        <translation>逆映射：扫描运行 %1 的拟合。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="193"/>
+        <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
+        <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
+        <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <source>Not connected</source>
+        <translation>未连接</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
+        <source>This channel is running an experiment</source>
+        <translation>该通道正在运行实验</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="208"/>
+        <source>Run on channel %1 (Ctrl+R)</source>
+        <translation>在通道 %1 上运行（Ctrl+R）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="225"/>
+        <source>Running…</source>
+        <translation>正在运行…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
+        <source>Not started: %1</source>
+        <translation>未启动：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="235"/>
+        <source>Running on channel %1 (run %2)…</source>
+        <translation>正在通道 %1 上运行（运行 %2）…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="240"/>
+        <source>%1 — ETA %2</source>
+        <translation>%1 — 预计剩余 %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="268"/>
+        <source>Completed: run %1 on channel %2, stored in the session</source>
+        <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="275"/>
+        <source>Cancelled: %1</source>
+        <translation>已取消：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="275"/>
+        <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
+        <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
+        <source>Cancelled.</source>
+        <translation>已取消。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="283"/>
+        <source>The run failed: %1</source>
+        <translation>运行失败：%1</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::IdentificationPage</name>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="108"/>
+        <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
+        <translation>&lt;b&gt;辨识&lt;/b&gt; — 论文中的表 I（第 III-B 节）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="113"/>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="119"/>
+        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
+        <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="121"/>
+        <source>Identification data</source>
+        <translation>辨识数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="122"/>
+        <source>&amp;Source</source>
+        <translation>数据源(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="123"/>
+        <source>&amp;Import CSV…</source>
+        <translation>导入 CSV(&amp;I)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="124"/>
+        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
+        <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="133"/>
+        <source>Time column (s)</source>
+        <translation>时间列（s）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="134"/>
+        <source>Input column (DAC codes)</source>
+        <translation>输入列（DAC 码）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="135"/>
+        <source>Output column (sensor counts)</source>
+        <translation>输出列（传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="136"/>
+        <source>CSV t, u, y</source>
+        <translation>CSV 列 t、u、y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="141"/>
+        <location filename="../ui/pages/identification_page.cpp" line="151"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="142"/>
+        <source>from t</source>
+        <translation>取自 t</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="143"/>
+        <source>Sample time of a CSV without a time column</source>
+        <translation>无时间列的 CSV 的采样时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="144"/>
+        <source>CSV ts</source>
+        <translation>CSV 采样时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="155"/>
+        <source>Range start</source>
+        <translation>范围起点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="156"/>
+        <source>Range end</source>
+        <translation>范围终点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="158"/>
+        <source>All</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="159"/>
+        <source>Fit the whole record</source>
+        <translation>拟合整个记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="161"/>
+        <source>Range</source>
+        <translation>范围</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="164"/>
+        <source>Score every model on a second record and recommend by that fit</source>
+        <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="165"/>
+        <source>&amp;Validate on</source>
+        <translation>验证数据(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="169"/>
+        <source>Structures</source>
+        <translation>结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="173"/>
+        <source>The paper&apos;s nine (TABLE I)</source>
+        <translation>论文中的九种（表 I）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="174"/>
+        <source>All up to 4 poles (20)</source>
+        <translation>不超过 4 个极点的全部结构（20 种）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="175"/>
+        <source>Custom (tick below)</source>
+        <translation>自定义（在下方勾选）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="176"/>
+        <source>Structures to fit</source>
+        <translation>要拟合的结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="184"/>
+        <source>%1z</source>
+        <translation>%1z</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="186"/>
+        <source>%1p</source>
+        <translation>%1p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="194"/>
+        <source>d</source>
+        <translation>d</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="197"/>
+        <source>%1 poles, %2 zeros, with a delay</source>
+        <translation>%1 个极点，%2 个零点，带延迟</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="198"/>
+        <source>%1 poles, %2 zeros</source>
+        <translation>%1 个极点，%2 个零点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="218"/>
+        <source> pt</source>
+        <translation> 个百分点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="220"/>
+        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
+        <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="222"/>
+        <source>&amp;Margin</source>
+        <translation>裕量(&amp;M)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="227"/>
+        <source>AICc</source>
+        <translation>AICc</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="228"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="229"/>
+        <source>BIC</source>
+        <translation>BIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <source>FPE</source>
+        <translation>FPE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="231"/>
+        <source>The information criterion the table is also ranked by</source>
+        <translation>表格同时按其排序的信息准则</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="237"/>
+        <source>I&amp;dentify</source>
+        <translation>辨识(&amp;B)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="239"/>
+        <source>Fit every structure to the selected range (Ctrl+Return)</source>
+        <translation>将所有结构拟合到所选范围（Ctrl+Return）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="241"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="249"/>
+        <source>%v / %m structures</source>
+        <translation>%v / %m 个结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="278"/>
+        <source>Identified models</source>
+        <translation>已辨识的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="298"/>
+        <source>Cop&amp;y</source>
+        <translation>复制(&amp;Y)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="300"/>
+        <source>As text (TABLE I layout)</source>
+        <translation>文本格式（表 I 版式）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="301"/>
+        <source>As CSV</source>
+        <translation>CSV 格式</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="303"/>
+        <source>E&amp;xport…</source>
+        <translation>导出(&amp;X)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="304"/>
+        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
+        <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="305"/>
+        <source>&amp;Use for control</source>
+        <translation>用于控制(&amp;U)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="308"/>
+        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
+        <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <source>time from the record&apos;s start [s]</source>
+        <translation>自记录开始的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <source>y [counts]</source>
+        <translation>y [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="319"/>
+        <source>Record: input and output</source>
+        <translation>记录：输入与输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="321"/>
+        <source>u [codes]</source>
+        <translation>u [码]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="322"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="323"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <source>Data (drag to select)</source>
+        <translation>数据（拖动以选择）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <source>Measured and model output</source>
+        <translation>实测输出与模型输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <source>Model output</source>
+        <translation>模型输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <source>y - ŷ [counts]</source>
+        <translation>y - ŷ [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
+        <source>Residuals</source>
+        <translation>残差</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <source>real [1/s]</source>
+        <translation>实部 [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <source>imaginary [1/s]</source>
+        <translation>虚部 [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <source>Poles and zeros</source>
+        <translation>极点与零点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
+        <source>Pole-zero</source>
+        <translation>零极点图</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <source>counts per code</source>
+        <translation>计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <source>counts/code</source>
+        <translation>计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <source>Step responses of the models</source>
+        <translation>各模型的阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <source>Step</source>
+        <translation>阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
+        <source>|G| [dB]</source>
+        <translation>|G| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
+        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <source>frequency [rad/s]</source>
+        <translation>频率 [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <source>phase [°]</source>
+        <translation>相位 [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="361"/>
+        <source>Bode magnitude</source>
+        <translation>波特图幅值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="362"/>
+        <source>Bode phase</source>
+        <translation>波特图相位</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="363"/>
+        <source>Bode</source>
+        <translation>波特图</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="382"/>
+        <source>Import a step record</source>
+        <translation>导入阶跃记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="382"/>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="393"/>
+        <source>cancelling…</source>
+        <translation>正在取消…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="412"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="417"/>
+        <source>%1 run %2 · %3 · %4</source>
+        <translation>%1 运行 %2 · %3 · %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <source>Step test</source>
+        <translation>阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <source>Identification</source>
+        <translation>辨识</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="427"/>
+        <source>CSV %1</source>
+        <translation>CSV %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="469"/>
+        <location filename="../ui/pages/identification_page.cpp" line="505"/>
+        <source>%1: %2 samples every %3 s</source>
+        <translation>%1：%2 个样本，每 %3 s 一个</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="614"/>
+        <source>custom structures: tick at least one</source>
+        <translation>自定义结构：请至少勾选一个</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="638"/>
+        <source>select a record with at least 10 samples first</source>
+        <translation>请先选择至少包含 10 个样本的记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="649"/>
+        <source>validation record: %1</source>
+        <translation>验证记录：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="672"/>
+        <source>%1 fitted (%2 of %3)</source>
+        <translation>已拟合 %1（%2/%3）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="678"/>
+        <source>fitting %1 structures to %2 samples…</source>
+        <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="698"/>
+        <source>identification failed: %1</source>
+        <translation>辨识失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="710"/>
+        <source>cancelled: %1 of the structures were fitted; nothing changed</source>
+        <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="725"/>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%) — %3</source>
+        <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%）— %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="734"/>
+        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
+        <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="736"/>
+        <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
+        <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="760"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="793"/>
+        <source>%1 poles</source>
+        <translation>%1 个极点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="796"/>
+        <source>%1 zeros</source>
+        <translation>%1 个零点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="853"/>
+        <source>%1 is the active model of channel %2</source>
+        <translation>%1 是通道 %2 的当前模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="863"/>
+        <source>The table is on the clipboard as CSV</source>
+        <translation>表格已作为 CSV 复制到剪贴板</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="864"/>
+        <source>The table is on the clipboard as text</source>
+        <translation>表格已作为文本复制到剪贴板</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="871"/>
+        <source>Export the identification table</source>
+        <translation>导出辨识表格</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="872"/>
+        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
+        <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="880"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="881"/>
+        <source>The table was written to %1</source>
+        <translation>表格已写入 %1</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::LiveView</name>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="35"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="38"/>
+        <source>Freeze the view; the data keep arriving (Space)</source>
+        <translation>冻结视图；数据继续接收（空格键）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="41"/>
+        <source>History</source>
+        <translation>历史</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <source>10 s</source>
+        <translation>10 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <source>30 s</source>
+        <translation>30 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <source>1 min</source>
+        <translation>1 分钟</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <source>2 min</source>
+        <translation>2 分钟</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <source>5 min</source>
+        <translation>5 分钟</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <source>10 min</source>
+        <translation>10 分钟</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <source>Left axis</source>
+        <translation>左轴</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="54"/>
+        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="141"/>
+        <source>displacement [nm]</source>
+        <translation>位移 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="55"/>
+        <location filename="../ui/plots/live_view.cpp" line="141"/>
+        <source>sensor [counts]</source>
+        <translation>传感器 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <source>device time [s]</source>
+        <translation>设备时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="74"/>
+        <source>output [V]</source>
+        <translation>输出 [V]</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <source>Resume</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="158"/>
+        <source>%1 displacement</source>
+        <translation>%1 位移</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="161"/>
+        <source>%1 output</source>
+        <translation>%1 输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="188"/>
+        <source>Channel %1 (%2)</source>
+        <translation>通道 %1（%2）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="240"/>
+        <source>%1 counts   %2 V   t = %3 s</source>
+        <translation>%1 计数   %2 V   t = %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="240"/>
+        <source>%1 nm   %2 V   t = %3 s</source>
+        <translation>%1 nm   %2 V   t = %3 s</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::LogSlider</name>
+    <message>
+        <location filename="../ui/widgets/log_slider.cpp" line="25"/>
+        <source>%1 … %2 (released: centred on the value)</source>
+        <translation>%1 … %2（松开后以当前值为中心）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/main_window.cpp" line="67"/>
+        <source>Control: this window</source>
+        <translation>控制权：本窗口</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="68"/>
+        <source>Read-only: another host holds control</source>
+        <translation>只读：另一台主机持有控制权</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="89"/>
+        <source>run %1 %2 %3% %4</source>
+        <translation>运行 %1 %2 %3% %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="93"/>
+        <source>ETA %1 s</source>
+        <translation>预计剩余 %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="120"/>
+        <source>Connection</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="123"/>
+        <source> Controller </source>
+        <translation> 控制器 </translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="126"/>
+        <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
+        <translation>sim[?profile=paper&amp;speed=10&amp;seed=1]、tcp://HOST[:PORT] 或 serial:/dev/ttyUSB0[?baud=115200]</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="130"/>
+        <location filename="../ui/main_window.cpp" line="546"/>
+        <source>Connect</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="159"/>
+        <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9)</source>
+        <translation>操作员一天的工作流程，按顺序排列；任何步骤都可随时打开（Ctrl+1 … Ctrl+9）</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="192"/>
+        <source>&amp;Online model</source>
+        <translation>在线模型(&amp;O)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="196"/>
+        <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
+        <translation>在实时记录的滑动窗口上重新辨识当前结构（驱动器的漂移）</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="211"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
+        <source>Live</source>
+        <translation>实时</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="216"/>
+        <source>Initialize</source>
+        <translation>初始化</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="217"/>
+        <source>Sweep</source>
+        <translation>扫描</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="218"/>
+        <source>Step test</source>
+        <translation>阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="220"/>
+        <source>Identify</source>
+        <translation>辨识</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="221"/>
+        <source>Verify</source>
+        <translation>验证</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="223"/>
+        <source>Tune PID</source>
+        <translation>PID 整定</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="224"/>
+        <source>Closed loop</source>
+        <translation>闭环</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="231"/>
+        <source>Session</source>
+        <translation>会话</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="240"/>
+        <source>Export the result plot…</source>
+        <translation>导出结果图…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="243"/>
+        <source>Export this run (CSV + JSON)…</source>
+        <translation>导出本次运行（CSV + JSON）…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="246"/>
+        <source>No run on this page yet</source>
+        <translation>本页尚无运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="278"/>
+        <source>Channels</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="323"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
+        <source>Output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="289"/>
+        <source>Events</source>
+        <translation>事件</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="293"/>
+        <source>Live view</source>
+        <translation>实时视图</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="300"/>
+        <source>Ready</source>
+        <translation>就绪</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="308"/>
+        <source>STOP  (all to 0 V)</source>
+        <translation>急停（全部归 0 V）</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="311"/>
+        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
+        <translation>急停：所有通道切换为开环，并按各自压摆率限制降至 0 V（Esc）</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="329"/>
+        <source>Channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="335"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="337"/>
+        <source>0-150 V; the DAC resolves 2.29 mV</source>
+        <translation>0-150 V；DAC 分辨率为 2.29 mV</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="338"/>
+        <source>Voltage</source>
+        <translation>电压</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="340"/>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="342"/>
+        <source>0 V</source>
+        <translation>0 V</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="361"/>
+        <source>Displacement</source>
+        <translation>位移</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="363"/>
+        <source>Device time</source>
+        <translation>设备时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="378"/>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="379"/>
+        <source>&amp;New session</source>
+        <translation>新建会话(&amp;N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="384"/>
+        <source>&amp;Open session…</source>
+        <translation>打开会话(&amp;O)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="386"/>
+        <source>Open session</source>
+        <translation>打开会话</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="387"/>
+        <source>Sessions (*.sqlite *.db);;All files (*)</source>
+        <translation>会话 (*.sqlite *.db);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="391"/>
+        <source>&amp;Recent sessions</source>
+        <translation>最近的会话(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="393"/>
+        <source>&amp;Import step record (CSV)…</source>
+        <translation>导入阶跃记录 (CSV)(&amp;I)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="395"/>
+        <source>Import a step record</source>
+        <translation>导入阶跃记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="395"/>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="401"/>
+        <source>Export selected &amp;run…</source>
+        <translation>导出所选运行(&amp;E)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="404"/>
+        <source>Select a run on the Session page first</source>
+        <translation>请先在“会话”页选择一次运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="406"/>
+        <source>Export &amp;session…</source>
+        <translation>导出会话(&amp;S)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="407"/>
+        <source>Export &amp;plot…</source>
+        <translation>导出图(&amp;P)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="409"/>
+        <source>Session &amp;report (PDF)…</source>
+        <translation>会话报告 (PDF)(&amp;T)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="411"/>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="413"/>
+        <source>&amp;Device</source>
+        <translation>设备(&amp;D)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="414"/>
+        <source>&amp;Connect</source>
+        <translation>连接(&amp;C)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="415"/>
+        <source>&amp;Disconnect</source>
+        <translation>断开(&amp;D)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="417"/>
+        <source>Emergency &amp;stop</source>
+        <translation>急停(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="419"/>
+        <source>&amp;Run</source>
+        <translation>运行(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="423"/>
+        <source>Start %1</source>
+        <translation>开始%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="430"/>
+        <source>Cancel every run</source>
+        <translation>取消所有运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="432"/>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="440"/>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="441"/>
+        <source>&amp;About PiezoDesk</source>
+        <translation>关于 PiezoDesk(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="443"/>
+        <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
+        <translation>PiezoDesk %1 — 纳米级压电陶瓷驱动器操作软件；用户指南：docs/user-guide.md</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="466"/>
+        <source>PiezoDesk</source>
+        <translation>PiezoDesk</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="467"/>
+        <source>%1 — PiezoDesk</source>
+        <translation>%1 — PiezoDesk</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="468"/>
+        <source>session: %1</source>
+        <translation>会话：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="545"/>
+        <source>Disconnected</source>
+        <translation>未连接</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="550"/>
+        <source>Connecting…</source>
+        <translation>正在连接…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="556"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="555"/>
+        <source>Link lost: reconnecting…</source>
+        <translation>链路中断：正在重新连接…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="561"/>
+        <source>Connected: %1</source>
+        <translation>已连接：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="563"/>
+        <source>Disconnect</source>
+        <translation>断开</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="593"/>
+        <source>This page has no plot to export</source>
+        <translation>本页没有可导出的图</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="601"/>
+        <source>Export plot</source>
+        <translation>导出图</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="602"/>
+        <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
+        <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="607"/>
+        <source>Plot size</source>
+        <translation>图的尺寸</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="607"/>
+        <source>Width x height in mm (96 dpi):</source>
+        <translation>宽 x 高，单位 mm（96 dpi）：</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="616"/>
+        <source>plot written to %1 (%2 x %3 mm)</source>
+        <translation>图已写入 %1（%2 x %3 mm）</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="625"/>
+        <source>Session report</source>
+        <translation>会话报告</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="628"/>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="634"/>
+        <source>report written to %1 (%2 pages)</source>
+        <translation>报告已写入 %1（%2 页）</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="643"/>
+        <source>Export the session into a folder</source>
+        <translation>将会话导出到文件夹</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="649"/>
+        <source>session exported: %1 files in %2</source>
+        <translation>会话已导出：%1 个文件，位于 %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="658"/>
+        <source>An experiment is running</source>
+        <translation>有实验正在运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="659"/>
+        <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
+        <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ModelTableModel</name>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="108"/>
+        <source>%1 ★</source>
+        <translation>%1 ★</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="113"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="113"/>
+        <location filename="../ui/models/model_table_model.cpp" line="128"/>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="128"/>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="141"/>
+        <source>100 (1 - |y - ŷ| / |y - mean y|) on the estimation record</source>
+        <translation>100 (1 - |y - ŷ| / |y - ȳ|)，基于估计数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="143"/>
+        <source>The fit on the second (validation) record</source>
+        <translation>在第二段（验证）记录上的拟合度</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="145"/>
+        <source>Mean squared simulation error, counts²</source>
+        <translation>均方仿真误差，计数²</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="147"/>
+        <source>Akaike&apos;s final prediction error</source>
+        <translation>赤池最终预测误差 (FPE)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="149"/>
+        <source>Steady-state gain, counts per DAC code</source>
+        <translation>稳态增益，计数/DAC 码</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="158"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="160"/>
+        <source>Structure</source>
+        <translation>结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="162"/>
+        <source>G(s)</source>
+        <translation>G(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="164"/>
+        <source>Delay</source>
+        <translation>延迟</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="166"/>
+        <source>Fit %</source>
+        <translation>拟合度 %</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="168"/>
+        <source>Valid. fit %</source>
+        <translation>验证拟合度 %</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="170"/>
+        <source>MSE</source>
+        <translation>MSE</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="172"/>
+        <source>FPE</source>
+        <translation>FPE</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="174"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="176"/>
+        <source>BIC</source>
+        <translation>BIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="178"/>
+        <source>Stable</source>
+        <translation>稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="180"/>
+        <source>DC gain</source>
+        <translation>直流增益</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::OnlineModelPanel</name>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="46"/>
+        <source>&lt;b&gt;Online model&lt;/b&gt;: the active structure re-identified on a sliding window of the live record</source>
+        <translation>&lt;b&gt;在线模型&lt;/b&gt;：在实时记录的滑动窗口上重新辨识当前结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="56"/>
+        <source>The structure fitted (the active model&apos;s, when there is one)</source>
+        <translation>所拟合的结构（有当前模型时取其结构）</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="57"/>
+        <source>Device time of data in each fit</source>
+        <translation>每次拟合所用数据的设备时间长度</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="58"/>
+        <source>Device time between fits</source>
+        <translation>两次拟合之间的设备时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="59"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
+        <source>Start</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="62"/>
+        <source>Structure</source>
+        <translation>结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="65"/>
+        <source>Window</source>
+        <translation>窗口</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="67"/>
+        <source>Every</source>
+        <translation>间隔</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="70"/>
+        <source>Staircase</source>
+        <translation>阶梯</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
+        <source>Sine</source>
+        <translation>正弦</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="73"/>
+        <source>A staircase up and down (DC gain and poles stay identifiable); a sine fixes the response at its frequency only</source>
+        <translation>上下阶梯（直流增益和极点均可辨识）；正弦只能确定其频率处的响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="81"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="83"/>
+        <source>The excitation&apos;s lowest output</source>
+        <translation>激励的最低输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
+        <source>The excitation&apos;s highest output</source>
+        <translation>激励的最高输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
+        <source>One staircase cycle or one sine period</source>
+        <translation>一个阶梯周期或一个正弦周期</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="89"/>
+        <source> cycles</source>
+        <translation> 个周期</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
+        <source>Cycles of the excitation</source>
+        <translation>激励的周期数</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <source>Excite</source>
+        <translation>激励</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="94"/>
+        <source>Excitation</source>
+        <translation>激励</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="100"/>
+        <source>From, to</source>
+        <translation>起止</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="105"/>
+        <source>Period</source>
+        <translation>周期</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="112"/>
+        <source>Not running</source>
+        <translation>未运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="116"/>
+        <source>Use this model</source>
+        <translation>使用此模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="119"/>
+        <source>Make the latest fit the channel&apos;s active model and open the tuning page</source>
+        <translation>将最新的拟合结果设为该通道的当前模型，并打开整定页面</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <source>fit [%]</source>
+        <translation>拟合度 [%]</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
+        <source>Online model: fit and DC gain over time</source>
+        <translation>在线模型：拟合度和直流增益随时间的变化</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <source>DC gain</source>
+        <translation>直流增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <source>fit %</source>
+        <translation>拟合度 %</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <source>device time [s]</source>
+        <translation>设备时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <source>Re p [1/s]</source>
+        <translation>Re p [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
+        <source>Online model: the dominant pole over time</source>
+        <translation>在线模型：主导极点随时间的变化</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
+        <source>Re p</source>
+        <translation>Re p</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
+        <source>%1 (online)</source>
+        <translation>%1（在线）</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
+        <source>the live record %1-%2 s</source>
+        <translation>实时记录 %1-%2 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="187"/>
+        <source>window skipped: %1</source>
+        <translation>已跳过窗口：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="209"/>
+        <source>structure: %1</source>
+        <translation>结构：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="230"/>
+        <source>following channel %1: the first fit after %2 s of data</source>
+        <translation>跟随通道 %1：首次拟合在 %2 s 数据之后</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="239"/>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="258"/>
+        <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
+        <translation>窗口包含当前模型最慢时间常数（%2 s）的 %1 倍；三倍或以上才能确定其直流增益和极点</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
+        <source>t = %1 s: fit %2 %, DC gain %3 counts/code, slowest pole %4%5%6i 1/s</source>
+        <translation>t = %1 s：拟合度 %2 %，直流增益 %3 计数/码，最慢极点 %4%5%6i 1/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <source>Stop excitation</source>
+        <translation>停止激励</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ParameterForm</name>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="28"/>
+        <source>updown</source>
+        <translation>先升后降</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="29"/>
+        <source>up</source>
+        <translation>上升</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="30"/>
+        <source>down</source>
+        <translation>下降</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="31"/>
+        <source>step</source>
+        <translation>阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="32"/>
+        <source>triangle</source>
+        <translation>三角波</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="33"/>
+        <source>sine</source>
+        <translation>正弦</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="34"/>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <source>counts/code</source>
+        <translation>计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <source>codes/count</source>
+        <translation>码/计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <source>codes/(count s)</source>
+        <translation>码/(计数·s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
+        <source>codes s/count</source>
+        <translation>码·s/计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
+        <source>points</source>
+        <translation>个百分点</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="63"/>
+        <source>
+Range %1 .. %2 %3</source>
+        <translation>
+范围 %1 .. %2 %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="68"/>
+        <source>
+Default %1 %2</source>
+        <translation>
+默认值 %1 %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="81"/>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="94"/>
+        <source>Choose a file</source>
+        <translation>选择文件</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <source>Model file</source>
+        <translation>模型文件</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ResultView</name>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="170"/>
+        <source>No result yet.</source>
+        <translation>尚无结果。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="202"/>
+        <source>Warnings: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="211"/>
+        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
+        <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="213"/>
+        <location filename="../ui/pages/result_view.cpp" line="215"/>
+        <location filename="../ui/pages/result_view.cpp" line="217"/>
+        <location filename="../ui/pages/result_view.cpp" line="223"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="216"/>
+        <source>nm/s</source>
+        <translation>nm/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="219"/>
+        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
+        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="222"/>
+        <location filename="../ui/pages/result_view.cpp" line="223"/>
+        <location filename="../ui/pages/result_view.cpp" line="302"/>
+        <location filename="../ui/pages/result_view.cpp" line="305"/>
+        <location filename="../ui/pages/result_view.cpp" line="306"/>
+        <location filename="../ui/pages/result_view.cpp" line="325"/>
+        <location filename="../ui/pages/result_view.cpp" line="402"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="223"/>
+        <location filename="../ui/pages/result_view.cpp" line="306"/>
+        <location filename="../ui/pages/result_view.cpp" line="325"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <source>time from the start [s]</source>
+        <translation>自开始的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="223"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <source>displacement [nm]</source>
+        <translation>位移 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="229"/>
+        <source>readings</source>
+        <translation>读数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="238"/>
+        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
+        <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="261"/>
+        <location filename="../ui/pages/result_view.cpp" line="281"/>
+        <location filename="../ui/pages/result_view.cpp" line="325"/>
+        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <source>output [V]</source>
+        <translation>输出 [V]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="261"/>
+        <location filename="../ui/pages/result_view.cpp" line="306"/>
+        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <source>sensor [counts]</source>
+        <translation>传感器 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="261"/>
+        <location filename="../ui/pages/result_view.cpp" line="281"/>
+        <location filename="../ui/pages/result_view.cpp" line="325"/>
+        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="261"/>
+        <location filename="../ui/pages/result_view.cpp" line="281"/>
+        <location filename="../ui/pages/result_view.cpp" line="306"/>
+        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="402"/>
+        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="268"/>
+        <location filename="../ui/pages/result_view.cpp" line="269"/>
+        <location filename="../ui/pages/result_view.cpp" line="282"/>
+        <source>ascending</source>
+        <translation>上升支</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="270"/>
+        <location filename="../ui/pages/result_view.cpp" line="271"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <source>descending</source>
+        <translation>下降支</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="279"/>
+        <source>fit (eq. 2)</source>
+        <translation>拟合（式 2）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="281"/>
+        <source>residual [counts]</source>
+        <translation>残差 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="294"/>
+        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
+        <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="303"/>
+        <source> (not settled before the end of the record)</source>
+        <translation>（记录结束前未稳定）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="315"/>
+        <source>response</source>
+        <translation>响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <source>step</source>
+        <translation>阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="322"/>
+        <source>settled</source>
+        <translation>已稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="326"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <source>output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="330"/>
+        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
+        <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="349"/>
+        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <source>target [counts]</source>
+        <translation>目标 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="349"/>
+        <source>input [code]</source>
+        <translation>输入 [码]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="349"/>
+        <source>measured [counts]</source>
+        <translation>实测 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="350"/>
+        <source>error [counts]</source>
+        <translation>误差 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="350"/>
+        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <source>error [% of range]</source>
+        <translation>误差 [% 量程]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <source>output [counts]</source>
+        <translation>输出 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="353"/>
+        <source>target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="354"/>
+        <location filename="../ui/pages/result_view.cpp" line="398"/>
+        <location filename="../ui/pages/result_view.cpp" line="411"/>
+        <location filename="../ui/pages/result_view.cpp" line="428"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="356"/>
+        <source>error</source>
+        <translation>误差</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="369"/>
+        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
+        <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="382"/>
+        <source>rise time [s]</source>
+        <translation>上升时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="383"/>
+        <source>overshoot [%]</source>
+        <translation>超调量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="384"/>
+        <source>undershoot [%]</source>
+        <translation>下冲量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="385"/>
+        <source>settling 2% [s]</source>
+        <translation>调节时间 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="386"/>
+        <source>steady-state error [nm]</source>
+        <translation>稳态误差 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="387"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="388"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>跟踪均方根误差 [% 跨度]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="389"/>
+        <source>tracking max [% of span]</source>
+        <translation>跟踪最大误差 [% 跨度]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="390"/>
+        <source>max output [V]</source>
+        <translation>最大输出 [V]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="398"/>
+        <source>figure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="398"/>
+        <location filename="../ui/pages/result_view.cpp" line="413"/>
+        <source>predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="401"/>
+        <source>time from the reference start [s]</source>
+        <translation>自参考信号开始的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="402"/>
+        <source>position about rest [counts]</source>
+        <translation>相对静止位置的位置 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="409"/>
+        <source>reference</source>
+        <translation>参考信号</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="427"/>
+        <source>setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="449"/>
+        <source>The stored table cannot be read: %1</source>
+        <translation>无法读取已保存的表格：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <source>recorded</source>
+        <translation>已记录</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::RunsModel</name>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="50"/>
+        <source>partial: %1 samples</source>
+        <translation>部分：%1 个样本</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="52"/>
+        <source>zero %1 nm, std %2 nm</source>
+        <translation>零位 %1 nm，标准差 %2 nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="54"/>
+        <source>slope %1, hysteresis %2%</source>
+        <translation>斜率 %1，迟滞 %2%</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="63"/>
+        <source>gain %1 counts/code, settling %2 s</source>
+        <translation>增益 %1 计数/码，调节时间 %2 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="66"/>
+        <source>worst error %1% of range</source>
+        <translation>最大误差 %1% 量程</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="70"/>
+        <source>settling %1 s (predicted %2 s)</source>
+        <translation>调节时间 %1 s（预测 %2 s）</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="76"/>
+        <source>tracking RMS %1%</source>
+        <translation>跟踪均方根误差 %1%</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="84"/>
+        <source>no stable model</source>
+        <translation>无稳定模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="85"/>
+        <source>recommends %1p%2z%3, fit %4%</source>
+        <translation>推荐 %1p%2z%3，拟合度 %4%</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="102"/>
+        <source>running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="104"/>
+        <source>completed</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="106"/>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="108"/>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="110"/>
+        <source>interrupted</source>
+        <translation>已中断</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="149"/>
+        <source> (crash)</source>
+        <translation>（崩溃）</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="156"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="169"/>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="171"/>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="173"/>
+        <source>Channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="175"/>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="177"/>
+        <source>Started</source>
+        <translation>开始时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="179"/>
+        <source>Duration (wall)</source>
+        <translation>时长（实际）</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="181"/>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::SessionPage</name>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="38"/>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="40"/>
+        <location filename="../ui/pages/session_page.cpp" line="46"/>
+        <source>all</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="44"/>
+        <source>Channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="51"/>
+        <source>Use for Verify</source>
+        <translation>用于验证</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="52"/>
+        <source>Invert this sweep&apos;s fit on the Verify page</source>
+        <translation>在“验证”页上对此扫描的拟合求逆</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <source>Export run…</source>
+        <translation>导出运行…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="55"/>
+        <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
+        <translation>将运行的样本导出为 CSV（附 .meta.json 附属文件），并将运行导出为 JSON</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="111"/>
+        <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
+        <translation>会话 &lt;b&gt;%1&lt;/b&gt; — %2 次运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="114"/>
+        <source>No session open</source>
+        <translation>未打开会话</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="145"/>
+        <source>Select a run to see it.</source>
+        <translation>选择一次运行以查看。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="148"/>
+        <source>run %1: %2, %3
+started %4
+device %5
+software %6
+</source>
+        <translation>运行 %1：%2，%3
+开始于 %4
+设备 %5
+软件 %6
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="154"/>
+        <source>message: %1
+</source>
+        <translation>消息：%1
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="157"/>
+        <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
+</source>
+        <translation>已中断：程序或计算机在此次运行期间停止；已保留截至当时的数据。
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="159"/>
+        <source>
+parameters
+</source>
+        <translation>
+参数
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="166"/>
+        <source>No result stored (%1); %2 samples.</source>
+        <translation>未保存结果（%1）；%2 个样本。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="175"/>
+        <source>Export run %1</source>
+        <translation>导出运行 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="177"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="183"/>
+        <source>exported %1</source>
+        <translation>已导出 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/session_page.cpp" line="192"/>
+        <source>no session is open</source>
+        <translation>未打开会话</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::TuningPage</name>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="129"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
+        <source>the paper&apos;s eq. (1)</source>
+        <translation>论文中的式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="162"/>
+        <source>Model (DAC codes → sensor counts)</source>
+        <translation>模型（DAC 码 → 传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="174"/>
+        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
+        <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="176"/>
+        <source>Model as NUM/DEN</source>
+        <translation>以 NUM/DEN 表示的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
+        <source>G(&amp;s)</source>
+        <translation>G(&amp;s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
+        <source>Active model</source>
+        <translation>当前模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <source>The channel&apos;s model chosen on the identification page</source>
+        <translation>在辨识页面为该通道选定的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <source>Eq. (1)</source>
+        <translation>式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <source>The paper&apos;s identified model, eq. (1)</source>
+        <translation>论文辨识得到的模型，式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="190"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
+        <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
+        <source>Sample &amp;time</source>
+        <translation>采样时间(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="200"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="202"/>
+        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
+        <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="204"/>
+        <source>Rest &amp;output</source>
+        <translation>静止输出(&amp;O)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
+        <source> nm</source>
+        <translation> nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
+        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
+        <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <source>Ste&amp;p</source>
+        <translation>阶跃(&amp;E)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="215"/>
+        <source>Gains (codes per count, s)</source>
+        <translation>增益（码/计数，s）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <source>K&amp;p</source>
+        <translation>K&amp;p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <source>K&amp;i</source>
+        <translation>K&amp;i</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <source>K&amp;d</source>
+        <translation>K&amp;d</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <source>&amp;N</source>
+        <translation>&amp;N</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
+        <source>Proportional gain, codes per count</source>
+        <translation>比例增益，码/计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
+        <source>Integral gain, codes per count and second</source>
+        <translation>积分增益，码/(计数·秒)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <source>Derivative gain, codes s per count</source>
+        <translation>微分增益，码·秒/计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
+        <translation>微分滤波器转折频率，rad/s：D(s) = Kd s / (1 + s/N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="236"/>
+        <source>%1, logarithmic</source>
+        <translation>%1，对数刻度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="257"/>
+        <source>Advanced</source>
+        <translation>高级</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="275"/>
+        <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
+        <translation>P 的设定值权重：kp (b r - y)；1 = 误差</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
+        <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
+        <translation>D 的设定值权重：1 = 误差（论文中的 C(s)），0 = 仅对测量值微分（设定值阶跃时无微分冲击）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="279"/>
+        <source>&amp;b (P weight)</source>
+        <translation>&amp;b（P 权重）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="280"/>
+        <source>&amp;c (D weight)</source>
+        <translation>&amp;c（D 权重）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="282"/>
+        <source>back-calculation (the device&apos;s)</source>
+        <translation>反计算法（设备所用）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="284"/>
+        <source>clamping (prediction only)</source>
+        <translation>积分钳位（仅用于预测）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
+        <source>none (prediction only)</source>
+        <translation>无（仅用于预测）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
+        <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
+        <translation>设备的伺服采用反计算法进行积分；其他选项用于显示其效果</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
+        <source>Anti-&amp;windup</source>
+        <translation>抗积分饱和(&amp;W)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
+        <source>Automatic tuning</source>
+        <translation>自动整定</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="304"/>
+        <source>The paper&apos;s gains</source>
+        <translation>论文中的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="305"/>
+        <source>Phase margin (pm)</source>
+        <translation>相位裕度法 (pm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
+        <source>Least ITAE (itae)</source>
+        <translation>最小 ITAE (itae)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
+        <source>SIMC PI (simc)</source>
+        <translation>SIMC PI (simc)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
+        <source>&amp;Method</source>
+        <translation>方法(&amp;M)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
+        <source>pm: the phase margin to meet</source>
+        <translation>pm：要满足的相位裕度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
+        <source>itae: the largest overshoot allowed</source>
+        <translation>itae：允许的最大超调量</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="325"/>
+        <source>pm, itae: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae)</source>
+        <translation>pm、itae：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 为 1.6）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="327"/>
+        <source>auto</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="329"/>
+        <source>itae: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
+        <translation>itae：允许的最大反向响应（RHP 零点引起的下冲）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="331"/>
+        <source>PM ≥</source>
+        <translation>PM ≥</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="333"/>
+        <source>OS ≤</source>
+        <translation>超调 ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
+        <source>Ms ≤</source>
+        <translation>Ms ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
+        <source>US ≤</source>
+        <translation>下冲 ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="340"/>
+        <source>&amp;Tune</source>
+        <translation>整定(&amp;U)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
+        <source>Fill the gains with the method&apos;s design for the model</source>
+        <translation>用该方法为模型设计的增益填入各字段</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
+        <source>Baseline: the paper&apos;s gains</source>
+        <translation>基准：论文中的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="353"/>
+        <source>Baseline: the applied gains</source>
+        <translation>基准：已应用的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
+        <source>What the prediction is compared with</source>
+        <translation>预测所对比的对象</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
+        <source>&amp;Apply to device</source>
+        <translation>应用到设备(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="358"/>
+        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
+        <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="359"/>
+        <source>Re&amp;vert</source>
+        <translation>还原(&amp;G)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="360"/>
+        <source>Back to the gains the device runs</source>
+        <translation>恢复为设备正在运行的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
+        <source>&amp;Run closed-loop step</source>
+        <translation>运行闭环阶跃(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction</source>
+        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
+        <source>model: %1</source>
+        <translation>模型：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <source>model: it must have fewer zeros than poles</source>
+        <translation>模型：零点数必须少于极点数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="405"/>
+        <source>typed</source>
+        <translation>手动输入</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
+        <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
+        <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <source>y [counts]</source>
+        <translation>y [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="750"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="437"/>
+        <source>Predicted closed-loop step response</source>
+        <translation>预测的闭环阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <source>time from the step [s]</source>
+        <translation>自阶跃起的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <source>u [codes]</source>
+        <translation>u [码]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <source>codes</source>
+        <translation>码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="441"/>
+        <source>Predicted controller output</source>
+        <translation>预测的控制器输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
+        <source>setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
+        <source>baseline</source>
+        <translation>基准</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="449"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="452"/>
+        <source>predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="450"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="453"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
+        <source>Closed-loop step</source>
+        <translation>闭环阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
+        <source>|L| [dB]</source>
+        <translation>|L| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="756"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="465"/>
+        <source>Loop gain</source>
+        <translation>回路增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <source>frequency [rad/s]</source>
+        <translation>频率 [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
+        <source>arg L [°]</source>
+        <translation>∠L [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="757"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
+        <source>Loop phase</source>
+        <translation>回路相位</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <source>|L|</source>
+        <translation>|L|</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="475"/>
+        <source>arg L</source>
+        <translation>∠L</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <source>Loop Bode (GM, PM)</source>
+        <translation>回路波特图（幅值裕度、相位裕度）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <source>|S| [dB]</source>
+        <translation>|S| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <source>Sensitivity</source>
+        <translation>灵敏度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
+        <source>|S|</source>
+        <translation>|S|</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <source>Sensitivity |S| (Ms)</source>
+        <translation>灵敏度 |S|（Ms）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="513"/>
+        <source>Predicted and measured figures</source>
+        <translation>预测与实测指标</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <source>Predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <source>Baseline</source>
+        <translation>基准</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="785"/>
+        <source>Measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <source>Rise 10-90%</source>
+        <translation>上升时间 10-90%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <source>Overshoot</source>
+        <translation>超调量</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <source>Undershoot</source>
+        <translation>下冲量</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <source>Settling 2%</source>
+        <translation>调节时间 2%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <source>Peak u</source>
+        <translation>u 峰值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <source>Gain margin</source>
+        <translation>幅值裕度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <source>Phase margin</source>
+        <translation>相位裕度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <source>Ms</source>
+        <translation>Ms</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <source>Stable</source>
+        <translation>稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <source>Trial</source>
+        <translation>试验</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="531"/>
+        <source>Settling pred.</source>
+        <translation>调节时间（预测）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="531"/>
+        <source>Settling meas.</source>
+        <translation>调节时间（实测）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="534"/>
+        <source>PID trials of the channel</source>
+        <translation>该通道的 PID 试验</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="547"/>
+        <source>&amp;Back to this trial</source>
+        <translation>回到此试验(&amp;K)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <source>Put the selected trial&apos;s gains in the fields</source>
+        <translation>将所选试验的增益填入各字段</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="604"/>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="617"/>
+        <source>%1 from %2</source>
+        <translation>%1，来自 %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="714"/>
+        <source>baseline (applied)</source>
+        <translation>基准（已应用）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="715"/>
+        <source>baseline (paper)</source>
+        <translation>基准（论文）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
+        <source>GM %1 dB</source>
+        <translation>幅值裕度 %1 dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="731"/>
+        <source>PM %1°</source>
+        <translation>相位裕度 %1°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="734"/>
+        <source>Ms %1</source>
+        <translation>Ms %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="751"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="752"/>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <source>NO</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="784"/>
+        <source>Trial %1</source>
+        <translation>试验 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="807"/>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;无法预测：%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="811"/>
+        <source>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <source>The device&apos;s gains are not known yet (not connected)</source>
+        <translation>设备的增益尚不可知（未连接）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="816"/>
+        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
+        <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
+        <source>The device runs these gains</source>
+        <translation>设备正在运行这些增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="850"/>
+        <source>tuning (%1)…</source>
+        <translation>正在整定（%1）…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="856"/>
+        <source>%1 found no design: %2</source>
+        <translation>%1 未找到设计：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="864"/>
+        <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
+        <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="875"/>
+        <source>tuning failed: %1</source>
+        <translation>整定失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="886"/>
+        <source>an unstable loop is not applied</source>
+        <translation>不稳定的回路不予应用</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
+        <source>not connected</source>
+        <translation>未连接</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="907"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <source>applied</source>
+        <translation>已应用</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="907"/>
+        <source>applied; %1</source>
+        <translation>已应用；%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="910"/>
+        <source>not applied: %1</source>
+        <translation>未应用：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="922"/>
+        <source>an unstable loop is not run</source>
+        <translation>不稳定的回路不予运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="949"/>
+        <source>closed-loop step of %1 nm running (%2 s)…</source>
+        <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="977"/>
+        <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
+        <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="985"/>
+        <source>the closed-loop step did not complete: %1</source>
+        <translation>闭环阶跃未完成：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <source>step run %1</source>
+        <translation>阶跃运行 %1</translation>
+    </message>
+</context>
+</TS>

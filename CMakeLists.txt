@@ -22,7 +22,8 @@ endif()
 
 set(piezo_qt_components Core Network SerialPort Sql)
 if(PIEZODESK_BUILD_UI)
-    list(APPEND piezo_qt_components Widgets PrintSupport Svg Concurrent LinguistTools)
+    # Test: piezodesk's self-test presses keys and clicks through the window with QTest.
+    list(APPEND piezo_qt_components Widgets PrintSupport Svg Concurrent LinguistTools Test)
 endif()
 if(PIEZODESK_BUILD_TESTS)
     list(APPEND piezo_qt_components Test)

@@ -7,6 +7,7 @@
 #include "plots/live_view.h"
 #include "report.h"
 #include "scripted_day.h"
+#include "selftest.h"
 #include "session/online_model.h"
 #include "settings.h"
 #include "store/session_store.h"
@@ -22,8 +23,6 @@
 #include <QPushButton>
 #include <QTableView>
 #include <QTimer>
-
-#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdio>
@@ -55,124 +54,6 @@ std::vector<char*> injectHeadless(int argc, char** argv, bool& headless) {
     }
     args.push_back(nullptr);
     return args;
-}
-
-// CPU time of the calling thread (the GUI thread), s.
-double threadCpuSeconds() {
-    rusage u{};
-    getrusage(RUSAGE_THREAD, &u);
-    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-// Drives the real widgets: sets a voltage through the spin box and Apply, then checks
-// that the live view received samples and that the displacement moved well beyond noise.
-// Then measures the live view with three channels at 1 kHz and a 10-minute history.
-int runSelfTest(piezo::ui::MainWindow& w, QApplication& app) {
-    struct State {
-        int phase = 0;
-        double before = 0;
-        int ticks = 0;
-        double cpu0 = 0;
-        qint64 wall0 = 0;
-    };
-    auto st = std::make_shared<State>();
-    auto fail = [&app](const QString& why) {
-        std::fprintf(stderr, "piezodesk selftest: FAIL: %s\n", qPrintable(why));
-        app.exit(1);
-    };
-    auto* timer = new QTimer(&w);
-    auto* clock = new QElapsedTimer;
-    clock->start();
-    QObject::connect(timer, &QTimer::timeout, &w, [&w, &app, st, fail, timer, clock] {
-        ++st->ticks;
-        auto* live = w.liveView();
-        const int ch = w.session().channel();
-        if (st->phase == 0) {
-            if (w.session().connected() && w.session().hasControl() && live->pointCount(ch) >= 5) {
-                st->before = live->latestPositionNm(ch);
-                w.voltageSpin()->setValue(30.0);
-                w.applyButton()->click();
-                st->phase = 1;
-                st->ticks = 0;
-            } else if (st->ticks > 100) {
-                timer->stop();
-                fail(QStringLiteral("no live samples from %1 within 10 s")
-                         .arg(w.session().addressText()));
-            }
-            return;
-        }
-        if (st->phase == 1) {
-            if (st->ticks < 20)
-                return;  // 2 s of wall time after the step
-            const double moved = std::abs(live->latestPositionNm(ch) - st->before);
-            if (!(moved >= 100.0)) {
-                timer->stop();
-                fail(QStringLiteral(
-                         "displacement moved %1 nm after a 0 -> 30 V step (expected > 100 nm)")
-                         .arg(moved, 0, 'f', 1));
-                return;
-            }
-            std::printf(
-                "piezodesk selftest: OK: %zu samples plotted, displacement moved %.1f nm after 0 "
-                "-> 30 V\n",
-                live->pointCount(ch), moved);
-            const auto f = live->figures();
-            const double speed = w.session().client().address().simSpeed;
-            if (f.repaints > 0 && speed > 0 && f.latencyMeanMs > 0)
-                std::printf(
-                    "piezodesk selftest: display latency (sample taken -> drawn, wall clock) over "
-                    "%zu "
-                    "repaints: mean %.1f ms, p95 %.1f ms\n",
-                    f.repaints, f.latencyMeanMs / speed, f.latencyP95Ms / speed);
-            // The live view's load target: 3 channels at 1 kHz, a 10-minute history.
-            w.session().setLiveChannels({ch, ch == 12 ? 11 : ch + 1, ch >= 11 ? 10 : ch + 2});
-            w.session().setLiveRateHz(1000);
-            live->setHistorySeconds(600);
-            w.showPage(QStringLiteral("live"));
-            st->phase = 2;
-            st->ticks = 0;
-            return;
-        }
-        if (st->phase == 2) {
-            // Fill the history (at the embedded controller's speed), then measure 5 s.
-            double points = 0;
-            for (int c : w.session().liveChannels())
-                points += static_cast<double>(live->pointCount(c));
-            const double target = 0.9 * 3 * 600 * 1000;
-            if (points < target && st->ticks < 80)
-                return;  // at most 8 s: enough history to measure drawing, bounded for CI
-            live->resetFigures();
-            st->cpu0 = threadCpuSeconds();
-            st->wall0 = clock->elapsed();
-            st->phase = 3;
-            st->ticks = 0;
-            return;
-        }
-        if (st->ticks < 50)
-            return;
-        timer->stop();
-        const double wallS = static_cast<double>(clock->elapsed() - st->wall0) / 1000.0;
-        const double cpu = (threadCpuSeconds() - st->cpu0) / wallS;
-        const auto f = live->figures();
-        const double speed = std::max(1.0, w.session().client().address().simSpeed);
-        const double recordsPerS = speed * w.session().liveRateHz() *
-                                   static_cast<double>(w.session().liveChannels().size());
-        std::printf(
-            "piezodesk selftest: live view, %d channels at %.0f Hz, %.0f s history, %zu points "
-            "held: "
-            "%.1f repaints/s, paint mean %.2f ms (max %.2f ms), GUI thread %.1f%% of one core "
-            "while "
-            "taking in %.0f records/s (%.0fx the real-time load; the embedded controller runs on "
-            "its "
-            "own thread)\n",
-            static_cast<int>(w.session().liveChannels().size()), w.session().liveRateHz(),
-            live->historySeconds(), f.points, static_cast<double>(f.repaints) / wallS,
-            f.meanPaintMs, f.maxPaintMs, 100.0 * cpu, recordsPerS, speed);
-        app.exit(0);
-    });
-    timer->start(100);
-    return app.exec();
 }
 
 // --screenshot DIR: the scripted day, one PNG per page showing its run, then the live
@@ -267,8 +148,10 @@ int main(int argc, char* argv[]) {
                                          QStringLiteral("Run on the offscreen platform."));
     const QCommandLineOption selftestOpt(
         QStringLiteral("selftest"),
-        QStringLiteral("Connect, set a voltage, check the displacement moved, measure the live "
-                       "view; exit 0 on success."));
+        QStringLiteral("The operator's whole day through the widgets (connect, output, "
+                       "initialize, sweep, step test, identify, tune, apply, closed-loop step, "
+                       "export), one line per stage, then the GUI's figures; exit 0 on success "
+                       "(--report FILE.pdf: where the day's report goes)."));
     const QCommandLineOption voltOpt(QStringLiteral("set-voltage"),
                                      QStringLiteral("Apply this voltage once connected."),
                                      QStringLiteral("V"));
@@ -294,7 +177,8 @@ int main(int argc, char* argv[]) {
                                         QStringLiteral("FILE"));
     const QCommandLineOption reportOpt(
         QStringLiteral("report"),
-        QStringLiteral("Write the PDF report of this session file (with --out) and exit."),
+        QStringLiteral("Write the PDF report of this session file (with --out) and exit; with "
+                       "--selftest, the PDF the self-test writes."),
         QStringLiteral("SESSION"));
     const QCommandLineOption outOpt(QStringLiteral("out"),
                                     QStringLiteral("Where --report writes the PDF."),
@@ -312,7 +196,7 @@ int main(int argc, char* argv[]) {
     piezo::ui::installTranslation(app, lang.isEmpty() ? QLocale::system() : QLocale(lang));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/piezodesk.svg")));
 
-    if (cli.isSet(reportOpt)) {
+    if (cli.isSet(reportOpt) && !cli.isSet(selftestOpt)) {
         if (!cli.isSet(outOpt)) {
             std::fprintf(stderr, "piezodesk: --report needs --out FILE.pdf\n");
             return 2;
@@ -342,7 +226,7 @@ int main(int argc, char* argv[]) {
     // The scripted run needs a fast embedded controller and a session of its own.
     QString address = cli.isSet(deviceOpt)     ? cli.value(deviceOpt)
                       : shotDir                ? QStringLiteral("sim?speed=500")
-                      : cli.isSet(selftestOpt) ? QString::fromLatin1(kDefaultAddress)
+                      : cli.isSet(selftestOpt) ? QString::fromLatin1(piezodesk::kSelfTestAddress)
                                                : piezo::ui::Settings::instance().lastAddress();
     if (address.isEmpty())
         address = QString::fromLatin1(kDefaultAddress);
@@ -359,8 +243,10 @@ int main(int argc, char* argv[]) {
     window.show();
     window.connectToDevice();
 
-    if (cli.isSet(selftestOpt))
-        return runSelfTest(window, app);
+    if (cli.isSet(selftestOpt)) {
+        window.resize(1280, 800);
+        return piezodesk::runSelfTest(window, app, cli.value(reportOpt));
+    }
     if (shotDir)
         return runScreenshots(window, app, shot);
 

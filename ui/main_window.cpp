@@ -406,8 +406,14 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     auto* device = menuBar()->addMenu(tr("&Device"));
-    device->addAction(tr("&Connect"), this, &MainWindow::connectToDevice);
-    device->addAction(tr("&Disconnect"), this, [this] { session_.disconnectDevice(); });
+    device->addAction(tr("&Connect"), QKeySequence(Qt::CTRL | Qt::Key_K), this,
+                      &MainWindow::connectToDevice);
+    device->addAction(tr("&Disconnect"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K), this,
+                      [this] { session_.disconnectDevice(); });
+    device->addAction(tr("Controller &address"), QKeySequence(Qt::CTRL | Qt::Key_L), this, [this] {
+        addressEdit_->setFocus();
+        addressEdit_->selectAll();
+    });
     device->addSeparator();
     device->addAction(tr("Emergency &stop"), this, [this] { stopButton_->click(); });
 

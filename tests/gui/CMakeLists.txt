@@ -2,3 +2,8 @@ piezo_add_test(test_gui GUI SOURCES test_main_window.cpp LIBS piezocore Qt6::Tes
 piezo_add_test(test_workspace GUI SOURCES test_workspace.cpp LIBS piezocore Qt6::Test)
 piezo_add_test(test_identification_tuning GUI SOURCES test_identification_tuning.cpp
                LIBS piezocore Qt6::Test)
+piezo_add_test(test_layout GUI SOURCES test_layout.cpp LIBS piezocore Qt6::Test)
+# The same window at a 2x device pixel ratio (high-DPI screens).
+gtest_discover_tests(test_layout TEST_PREFIX "HiDpi."
+    PROPERTIES ENVIRONMENT "${PIEZO_TEST_ENV};QT_SCALE_FACTOR=2"
+    DISCOVERY_TIMEOUT 30)

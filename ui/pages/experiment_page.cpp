@@ -80,7 +80,9 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     cancel_ = new QPushButton(tr("Cancel"));
     cancel_->setObjectName(QStringLiteral("cancelButton"));
     cancel_->setToolTip(
-        tr("Stop the run; the channel goes to 0 V in open loop and the data so far is kept"));
+        tr("Stop the run; the channel goes to 0 V in open loop and the data so "
+           "far is kept (Ctrl+.)"));
+    cancel_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
     again_ = new QPushButton(tr("Run again"));
     again_->setObjectName(QStringLiteral("againButton"));
     again_->setToolTip(tr("Run once more with the parameters of the last run"));

@@ -236,10 +236,12 @@ void IdentificationPage::buildUi() {
     auto* buttons = new QHBoxLayout;
     identify_ = new QPushButton(tr("I&dentify"));
     identify_->setObjectName(QStringLiteral("identifyButton"));
-    identify_->setToolTip(tr("Fit every structure to the selected range (Ctrl+Return)"));
-    identify_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+    identify_->setToolTip(tr("Fit every structure to the selected range (Ctrl+R)"));
+    identify_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     cancel_ = new QPushButton(tr("Cancel"));
     cancel_->setObjectName(QStringLiteral("identifyCancel"));
+    cancel_->setToolTip(tr("Stop the fit; the table shown stays (Ctrl+.)"));
+    cancel_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
     buttons->addWidget(identify_);
     buttons->addWidget(cancel_);
     ll->addLayout(buttons);

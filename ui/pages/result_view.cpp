@@ -132,10 +132,12 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     main_ = new QwtPlot;
     main_->setObjectName(QStringLiteral("resultPlot"));
     setupPlot(main_, {}, {}, {}, {});
+    main_->setAccessibleName(tr("The run's result"));
     main_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
     second_ = new QwtPlot;
     second_->setObjectName(QStringLiteral("resultPlot2"));
     setupPlot(second_, {}, {}, {}, {});
+    second_->setAccessibleName(tr("The run's result, second plot"));
     table_ = new QTableWidget;
     table_->setObjectName(QStringLiteral("resultTable"));
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);

@@ -339,7 +339,8 @@ void TuningPage::buildUi() {
     pf->addRow(constraints);
     tune_ = new QPushButton(tr("&Tune"));
     tune_->setObjectName(QStringLiteral("tuneButton"));
-    tune_->setToolTip(tr("Fill the gains with the method's design for the model"));
+    tune_->setToolTip(tr("Fill the gains with the method's design for the model (Ctrl+T)"));
+    tune_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     pf->addRow(tune_);
     ll->addWidget(presetBox);
 
@@ -362,7 +363,8 @@ void TuningPage::buildUi() {
     run_->setObjectName(QStringLiteral("runClosedLoop"));
     run_->setToolTip(
         tr("The closed-loop test with these gains; the measured response is drawn "
-           "over the prediction"));
+           "over the prediction (Ctrl+R)"));
+    run_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     dl->addWidget(baseline_);
     dl->addWidget(apply_);
     dl->addWidget(revert_);

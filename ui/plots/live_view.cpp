@@ -68,6 +68,7 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
     // The dock's small view has no titles: its axes say all there is room for.
     setupPlot(plot_, compact ? QString() : tr("device time [s]"),
               compact ? QString() : tr("displacement [nm]"), tr("s"), tr("nm"));
+    plot_->setAccessibleName(tr("Live displacement and output of the selected channel"));
     plot_->enableAxis(QwtAxis::YRight, true);
     if (!compact)
         setAxisTitle(plot_, QwtAxis::YRight, tr("output [V]"));

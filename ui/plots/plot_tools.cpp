@@ -89,6 +89,10 @@ void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, cons
     new QwtPlotMagnifier(canvas);
     new ReadoutPicker(canvas, xUnit, yUnit);
     plot->setAutoReplot(false);
+    // Screen readers name a plot by what it shows; pages may give a more specific name.
+    if (plot->accessibleName().isEmpty())
+        plot->setAccessibleName(
+            xTitle.isEmpty() ? yTitle : QObject::tr("%1 against %2").arg(yTitle, xTitle));
 }
 
 void setAxisTitle(QwtPlot* plot, QwtAxisId axis, const QString& title) {

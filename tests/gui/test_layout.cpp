@@ -1,0 +1,177 @@
+// The window at 1280 x 800 as an operator sees it: on every page, after real runs, no
+// visible label or button shows less than its text needs (clipped), every page fits the
+// window (it does not grow past 1280 x 800), every plot keeps a readable canvas, and the
+// keyboard reaches what the issue names (Connect, Start, Cancel, Apply gains, STOP). CMake
+// runs this suite twice: as is, and with QT_SCALE_FACTOR=2 (a 2x device pixel ratio).
+#include "main_window.h"
+#include "pages/experiment_page.h"
+#include "pages/identification_page.h"
+#include "pages/tuning_page.h"
+#include "support/wait.h"
+#include "widgets/parameter_form.h"
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QScreen>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_text.h>
+
+#include <gtest/gtest.h>
+
+using piezo::test::waitUntil;
+using piezo::ui::MainWindow;
+
+namespace {
+
+// Visible labels and buttons narrower than their text (word-wrapped labels excepted:
+// they grow in height), as "page: class 'text' width < needed".
+QStringList clipped(QWidget* root, const QString& page) {
+    QStringList out;
+    for (QWidget* w : root->findChildren<QWidget*>()) {
+        if (!w->isVisible() || w->width() <= 0)
+            continue;
+        QString text;
+        int needed = 0;
+        if (auto* l = qobject_cast<QLabel*>(w)) {
+            if (l->wordWrap() || l->text().isEmpty() || l->textFormat() == Qt::RichText ||
+                Qt::mightBeRichText(l->text()))
+                continue;
+            text = l->text();
+            needed = l->minimumSizeHint().width();
+        } else if (auto* b = qobject_cast<QPushButton*>(w)) {
+            if (b->text().isEmpty())
+                continue;
+            text = b->text();
+            // The text and the frame's padding (the style's minimum button width is no
+            // clipping).
+            needed = b->fontMetrics().horizontalAdvance(QString(text).remove('&')) + 8 +
+                     (b->menu() ? 12 : 0);
+        } else if (auto* c = qobject_cast<QCheckBox*>(w)) {
+            if (c->text().isEmpty())
+                continue;
+            text = c->text();
+            needed = c->minimumSizeHint().width();
+        } else {
+            continue;
+        }
+        if (w->width() + 1 < needed)
+            out << QStringLiteral("%1: %2 '%3' is %4 px wide, needs %5")
+                       .arg(page, QString::fromLatin1(w->metaObject()->className()), text)
+                       .arg(w->width())
+                       .arg(needed);
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500&seed=3"), dir.filePath("layout.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    w.connectToDevice();
+    ASSERT_TRUE(
+        waitUntil([&] { return w.session().connected() && w.session().hasControl(); }, 8000));
+    // A step test and its table, so the pages show what an operator sees after a run.
+    auto* step = w.experimentPage(QStringLiteral("step"));
+    w.showPage(QStringLiteral("step"));
+    qobject_cast<QLineEdit*>(step->form()->field(QStringLiteral("to")))->setText("60");
+    qobject_cast<QLineEdit*>(step->form()->field(QStringLiteral("max-duration")))->setText("600");
+    QTest::mouseClick(step->startButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            return step->experiment() &&
+                   step->experiment()->status() != piezo::experiment::Status::Running;
+        },
+        60000));
+    w.showPage(QStringLiteral("identification"));
+    ASSERT_TRUE(w.identificationPage()->identify());
+    ASSERT_TRUE(waitUntil([&] { return !w.identificationPage()->identifying(); }, 60000));
+
+    const qreal dpr = w.devicePixelRatioF();
+    std::printf("device pixel ratio %.1f\n", dpr);
+    QStringList problems;
+    for (const QString& name : w.pageNames()) {
+        w.showPage(name);
+        waitUntil([] { return false; }, 150);  // laid out and painted
+        EXPECT_LE(w.width(), 1280) << name.toStdString();
+        EXPECT_LE(w.height(), 800) << name.toStdString();
+        problems << clipped(&w, name);
+        // Plots on show keep a canvas an operator can read.
+        for (QwtPlot* p : w.page(name)->findChildren<QwtPlot*>())
+            if (p->isVisible())
+                EXPECT_GE(p->canvas()->height(), 40)
+                    << name.toStdString() << ": " << p->accessibleName().toStdString();
+    }
+    // The pixels of a page really are at the device pixel ratio.
+    const QPixmap shot = w.grab();
+    EXPECT_EQ(shot.width(), qRound(1280 * dpr));
+    problems.removeDuplicates();
+    EXPECT_TRUE(problems.isEmpty()) << problems.join('\n').toStdString();
+}
+
+TEST(Layout, TheKeyboardReachesConnectStartCancelApplyAndStop) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500"), dir.filePath("keys.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    QApplication::setActiveWindow(&w);
+    // Menus: every top-level menu has a mnemonic, and Device > Connect has a shortcut.
+    QStringList titles;
+    for (QAction* a : w.menuBar()->actions()) {
+        titles << a->text();
+        EXPECT_TRUE(a->text().contains('&')) << a->text().toStdString();
+    }
+    bool connectShortcut = false;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text().remove('&') == QStringLiteral("Connect") && !a->shortcut().isEmpty())
+            connectShortcut = true;
+    EXPECT_TRUE(connectShortcut);
+    QTest::keyClick(&w, Qt::Key_K, Qt::ControlModifier);
+    ASSERT_TRUE(
+        waitUntil([&] { return w.session().connected() && w.session().hasControl(); }, 8000));
+    // Start and Cancel on an experiment page, by key: the sweep lasts long enough to cancel.
+    w.showPage(QStringLiteral("sweep"));
+    auto* sweep = w.experimentPage(QStringLiteral("sweep"));
+    EXPECT_FALSE(sweep->startButton()->shortcut().isEmpty());
+    EXPECT_FALSE(sweep->cancelButton()->shortcut().isEmpty());
+    ASSERT_TRUE(waitUntil([&] { return sweep->startButton()->isEnabled(); }, 5000))
+        << sweep->validationMessage().toStdString();
+    QTest::keyClick(&w, Qt::Key_R, Qt::ControlModifier);
+    // A button's shortcut clicks it after its pressed look (animateClick).
+    ASSERT_TRUE(waitUntil([&] { return sweep->experiment() != nullptr; }, 2000));
+    EXPECT_EQ(sweep->experiment()->status(), piezo::experiment::Status::Running);
+    ASSERT_TRUE(waitUntil([&] { return sweep->cancelButton()->isEnabled(); }, 2000));
+    QTest::keyClick(&w, Qt::Key_Period, Qt::ControlModifier);
+    EXPECT_TRUE(waitUntil(
+        [&] { return sweep->experiment()->status() == piezo::experiment::Status::Cancelled; },
+        5000));
+    ASSERT_TRUE(waitUntil([&] { return w.session().hasControl(); }, 5000));
+    // Apply gains on the tuning page, by key.
+    w.showPage(QStringLiteral("tuning"));
+    bool applied = false;
+    QObject::connect(w.tuningPage(), &piezo::ui::TuningPage::applied,
+                     [&](bool ok) { applied = ok; });
+    ASSERT_TRUE(waitUntil([&] { return w.tuningPage()->applyButton()->isEnabled(); }, 5000));
+    QTest::keyClick(&w, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
+    EXPECT_TRUE(waitUntil([&] { return applied; }, 5000));
+    // STOP stays on Esc.
+    EXPECT_EQ(w.emergencyStopButton()->shortcut(), QKeySequence(Qt::Key_Escape));
+    // The plots and the main controls have accessible names.
+    for (QwtPlot* p : w.findChildren<QwtPlot*>())
+        EXPECT_FALSE(p->accessibleName().isEmpty())
+            << "a plot without an accessible name: " << p->objectName().toStdString();
+}

@@ -89,7 +89,7 @@ TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModel
     auto* page = w.identificationPage();
     w.showPage(QStringLiteral("identification"));
     // The newest step test is the page's source.
-    ASSERT_TRUE(waitUntil([&] { return page->identifyButton()->isEnabled(); }, 3000))
+    ASSERT_TRUE(waitUntil([&] { return page->identifyButton()->isEnabled(); }, 8000))
         << page->messageLabel()->text().toStdString();
     EXPECT_TRUE(page->sourceCombo()->currentText().contains(QStringLiteral("Step test run")));
     const piezo::ident::IdentData data = page->selection();

@@ -38,6 +38,9 @@ namespace {
 // Visible labels and buttons narrower than their text (word-wrapped labels excepted:
 // they grow in height), as "page: class 'text' width < needed".
 QStringList clipped(QWidget* root, const QString& page) {
+    // Read-outs change text 30 times a second: lay out what is pending first, so a label
+    // is measured after its layout saw its latest text.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
     QStringList out;
     for (QWidget* w : root->findChildren<QWidget*>()) {
         if (!w->isVisible() || w->width() <= 0)
@@ -97,8 +100,15 @@ TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
                    step->experiment()->status() != piezo::experiment::Status::Running;
         },
         60000));
+    ASSERT_EQ(step->experiment()->status(), piezo::experiment::Status::Completed)
+        << step->experiment()->failureReason().toStdString();
     w.showPage(QStringLiteral("identification"));
-    ASSERT_TRUE(w.identificationPage()->identify());
+    // The run is stored when the device has confirmed the safe state, a moment after its
+    // status changed; then the page lists it.
+    ASSERT_TRUE(
+        waitUntil([&] { return w.identificationPage()->identifyButton()->isEnabled(); }, 5000));
+    ASSERT_TRUE(w.identificationPage()->identify())
+        << w.identificationPage()->messageLabel()->text().toStdString();
     ASSERT_TRUE(waitUntil([&] { return !w.identificationPage()->identifying(); }, 60000));
 
     const qreal dpr = w.devicePixelRatioF();

@@ -122,6 +122,9 @@ TEST(Workspace, EveryProcedureRunsFromItsFormAndTheResultPanelShowsCoresFigures)
 
     auto* loop = w.experimentPage("closed-loop");
     type(loop, "duration", "700");
+    // An absolute target: after Verify the stack still creeps back from its last level, so
+    // "present position + 10 um" can fall beyond the stroke depending on how long that took.
+    type(loop, "setpoint", "15000");
     e = runPage(w, "closed-loop", 60000);
     ASSERT_EQ(e->status(), Status::Completed) << e->failureReason().toStdString();
     EXPECT_TRUE(

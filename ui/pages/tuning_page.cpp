@@ -442,7 +442,7 @@ QWidget* TuningPage::buildPlots() {
     setupPlot(uPlot_, tr("time from the step [s]"), tr("u [codes]"), tr("s"), tr("codes"));
     uPlot_->setAccessibleName(tr("Predicted controller output"));
     yPlot_->setMinimumHeight(100);
-    uPlot_->setMinimumHeight(70);
+    uPlot_->setMinimumHeight(100);
     sl->addWidget(yPlot_, 3);
     sl->addWidget(uPlot_, 2);
     yReference_ = addCurve(yPlot_, tr("setpoint"), colors::reference, 1.0);
@@ -566,7 +566,7 @@ QWidget* TuningPage::buildPlots() {
     right->addWidget(bottom);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 2);
-    right->setSizes({320, 200});
+    right->setSizes({360, 170});
     right->setChildrenCollapsible(false);
     return right;
 }

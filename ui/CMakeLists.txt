@@ -19,6 +19,7 @@ set(piezoui_sources
     widgets/channel_overview.h widgets/channel_overview.cpp
     widgets/parameter_form.h widgets/parameter_form.cpp
     widgets/log_slider.h widgets/log_slider.cpp
+    widgets/page_parts.h widgets/page_parts.cpp
     widgets/online_model_panel.h widgets/online_model_panel.cpp
     widgets/rich_text_delegate.h widgets/rich_text_delegate.cpp)
 add_library(piezoui STATIC ${piezoui_sources})

@@ -19,12 +19,6 @@ bool finite(double v) {
 QString num(double v) {
     return QString::number(v, 'g', 10);
 }
-QJsonArray toArray(const std::vector<double>& v) {
-    QJsonArray a;
-    for (double x : v)
-        a.append(x);
-    return a;
-}
 // The step figures in the operator's units: nm for positions, counts x s for the
 // integrals (the PID's own units), DAC codes for the input.
 QJsonObject metricsJson(const control::StepMetrics& m, double nmPerCount) {
@@ -85,8 +79,8 @@ QJsonObject ClosedLoopExperiment::parameters() const {
                   {"pre_step_s", p_.preStepS},
                   {"duration_s", p_.durationS},
                   {"sample_s", p_.sampleS},
-                  {"model_num", toArray(model_.num)},
-                  {"model_den", toArray(model_.den)},
+                  {"model_num", data::jsonArray(model_.num)},
+                  {"model_den", data::jsonArray(model_.den)},
                   {"model_delay_s", model_.delay},
                   {"model_source", p_.modelSource}};
     if (p_.setpointNm)
@@ -377,8 +371,8 @@ void ClosedLoopExperiment::finish() {
          QJsonObject{
              {"kp", p_.kp}, {"ki", p_.ki}, {"kd", p_.kd}, {"n", p_.n}, {"b", p_.b}, {"c", p_.c}}},
         {"reference", reference},
-        {"model", QJsonObject{{"num", toArray(model_.num)},
-                              {"den", toArray(model_.den)},
+        {"model", QJsonObject{{"num", data::jsonArray(model_.num)},
+                              {"den", data::jsonArray(model_.den)},
                               {"delay_s", model_.delay},
                               {"source", p_.modelSource}}},
         {"servo_rate_hz", servoRateHz_},

@@ -1,5 +1,6 @@
 // Steady-state sweep (section IV-A) and open-loop verification (section IV-B, eqs. 7-9).
 #include "control/open_loop_inverse.h"
+#include "data/json_number.h"
 #include "experiment/procedures.h"
 
 #include <QJsonArray>
@@ -16,14 +17,8 @@ bool finite(double v) {
 QString num(double v) {
     return QString::number(v, 'g', 10);
 }
-QJsonArray toArray(const std::vector<double>& v) {
-    QJsonArray a;
-    for (double x : v)
-        a.append(x);
-    return a;
-}
 QJsonObject polyJson(const ident::PolynomialFit& f) {
-    return {{"coefficients", toArray(f.coefficients)},
+    return {{"coefficients", data::jsonArray(f.coefficients)},
             {"r_squared", f.rSquared},
             {"rmse", f.rmse},
             {"samples", f.samples},
@@ -217,10 +212,10 @@ void SweepExperiment::finish() {
 
 QJsonObject VerifyExperiment::parameters() const {
     return {{"channel", channel_},
-            {"targets_counts", toArray(p_.targetsCounts)},
+            {"targets_counts", data::jsonArray(p_.targetsCounts)},
             {"slope", p_.slope},
             {"intercept", p_.intercept},
-            {"coefficients", toArray(p_.coefficients)},
+            {"coefficients", data::jsonArray(p_.coefficients)},
             {"settle_s", p_.settleS},
             {"average_s", p_.averageS},
             {"range_counts", p_.rangeCounts},

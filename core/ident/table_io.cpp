@@ -13,13 +13,6 @@ namespace piezo::ident {
 
 namespace {
 
-QJsonArray numbers(const std::vector<double>& v) {
-    QJsonArray a;
-    for (double x : v)
-        a.append(x);
-    return a;
-}
-
 QJsonArray complexes(const std::vector<std::complex<double>>& v) {
     QJsonArray a;
     for (const auto& z : v)
@@ -52,8 +45,8 @@ QJsonObject residualsToJson(const ResidualAnalysis& r) {
     for (int k = 0; k <= r.maxLag; ++k)
         lags.append(k);
     o.insert(QStringLiteral("lags"), lags);
-    o.insert(QStringLiteral("autocorrelation"), numbers(r.autocorrelation));
-    o.insert(QStringLiteral("cross_correlation"), numbers(r.crossCorrelation));
+    o.insert(QStringLiteral("autocorrelation"), data::jsonArray(r.autocorrelation));
+    o.insert(QStringLiteral("cross_correlation"), data::jsonArray(r.crossCorrelation));
     o.insert(QStringLiteral("auto_bound"), r.autoBound);
     o.insert(QStringLiteral("cross_bound"), r.crossBound);
     o.insert(QStringLiteral("auto_outside"), r.autoOutside);
@@ -103,8 +96,8 @@ QJsonObject tableToJson(const ModelTable& t) {
         o.insert(QStringLiteral("poles"), m.structure.poles);
         o.insert(QStringLiteral("zeros"), m.structure.zeros);
         o.insert(QStringLiteral("delay"), m.structure.delay);
-        o.insert(QStringLiteral("num"), numbers(m.model.num));
-        o.insert(QStringLiteral("den"), numbers(m.model.den));
+        o.insert(QStringLiteral("num"), data::jsonArray(m.model.num));
+        o.insert(QStringLiteral("den"), data::jsonArray(m.model.den));
         o.insert(QStringLiteral("delay_s"), m.model.delay);
         o.insert(QStringLiteral("fit_percent"), m.figures.fitPercent);
         o.insert(QStringLiteral("mse"), m.figures.mse);
@@ -123,7 +116,7 @@ QJsonObject tableToJson(const ModelTable& t) {
         o.insert(QStringLiteral("parameters"), m.figures.parameters);
         o.insert(QStringLiteral("initial"), QLatin1String(initialConditionName(m.initial)));
         if (m.initial == InitialCondition::Estimate)
-            o.insert(QStringLiteral("initial_state"), numbers(m.initialState));
+            o.insert(QStringLiteral("initial_state"), data::jsonArray(m.initialState));
         o.insert(QStringLiteral("starts"), m.starts);
         o.insert(QStringLiteral("starts_converged"), m.startsConverged);
         o.insert(QStringLiteral("starts_at_best"), m.startsAtBest);

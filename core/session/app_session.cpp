@@ -273,21 +273,6 @@ void AppSession::pollStatus() {
 
 // --- session database -------------------------------------------------------------------
 
-namespace {
-QJsonArray numbers(const std::vector<double>& v) {
-    QJsonArray a;
-    for (double x : v)
-        a.append(x);
-    return a;
-}
-std::vector<double> numbers(const QJsonValue& v) {
-    std::vector<double> out;
-    for (const QJsonValue& x : v.toArray())
-        out.push_back(x.toDouble());
-    return out;
-}
-}  // namespace
-
 bool AppSession::setActiveModel(int channel, const ActiveModel& m, QString* error) {
     if (!store_) {
         if (error)
@@ -300,8 +285,8 @@ bool AppSession::setActiveModel(int channel, const ActiveModel& m, QString* erro
     c.kind = QStringLiteral("model");
     c.values = {{"label", m.label},
                 {"source", m.source},
-                {"num", numbers(m.model.num)},
-                {"den", numbers(m.model.den)},
+                {"num", data::jsonArray(m.model.num)},
+                {"den", data::jsonArray(m.model.den)},
                 {"delay_s", m.model.delay},
                 {"fit_percent", data::jsonNumber(m.fitPercent)}};
     if (!store_->addCalibration(c)) {
@@ -326,8 +311,8 @@ std::optional<ActiveModel> AppSession::activeModel(int channel) const {
             ActiveModel a;
             a.label = c->values[QLatin1String("label")].toString();
             a.source = c->values[QLatin1String("source")].toString();
-            a.model.num = numbers(c->values[QLatin1String("num")]);
-            a.model.den = numbers(c->values[QLatin1String("den")]);
+            a.model.num = data::doubles(c->values[QLatin1String("num")]);
+            a.model.den = data::doubles(c->values[QLatin1String("den")]);
             a.model.delay = c->values[QLatin1String("delay_s")].toDouble();
             a.runId = c->runId;
             const QJsonValue fit = c->values[QLatin1String("fit_percent")];

@@ -10,6 +10,7 @@
 #include "plots/plot_tools.h"
 #include "session/app_session.h"
 #include "store/session_store.h"
+#include "widgets/page_parts.h"
 #include "widgets/rich_text_delegate.h"
 
 #include <QApplication>
@@ -250,18 +251,10 @@ void IdentificationPage::buildUi() {
     progress_->setValue(0);
     progress_->setFormat(tr("%v / %m structures"));
     ll->addWidget(progress_);
-    message_ = new QLabel;
-    message_->setObjectName(QStringLiteral("identMessage"));
-    message_->setWordWrap(true);
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    message_ = piezo::ui::messageLabel(QStringLiteral("identMessage"));
     ll->addWidget(message_);
     ll->addStretch(1);
-    auto* leftScroll = new QScrollArea;
-    leftScroll->setWidget(left);
-    leftScroll->setWidgetResizable(true);
-    leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    leftScroll->setFixedWidth(316);
+    auto* leftScroll = controlColumn(left, 316);
     source_->setMinimumContentsLength(12);
     source_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     validation_->setMinimumContentsLength(12);
@@ -886,8 +879,7 @@ void IdentificationPage::exportTable() {
 // --- state
 
 void IdentificationPage::setMessage(const QString& text, bool error) {
-    message_->setText(text);
-    message_->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+    showMessage(message_, text, error);
 }
 
 void IdentificationPage::updateButtons() {

@@ -9,6 +9,7 @@
 #include "session/app_session.h"
 #include "store/session_store.h"
 #include "widgets/log_slider.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -371,19 +372,10 @@ void TuningPage::buildUi() {
     dl->addWidget(run_);
     editedLabel_ = new QLabel;
     editedLabel_->setWordWrap(true);
-    message_ = new QLabel;
-    message_->setObjectName(QStringLiteral("tuningMessage"));
-    message_->setWordWrap(true);
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    message_ = piezo::ui::messageLabel(QStringLiteral("tuningMessage"));
     ll->addWidget(message_);
     ll->addStretch(1);
-
-    auto* leftScroll = new QScrollArea;
-    leftScroll->setWidget(left);
-    leftScroll->setWidgetResizable(true);
-    leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    leftScroll->setFixedWidth(300);
+    auto* leftScroll = controlColumn(left, 300);
 
     auto* hl = new QHBoxLayout(this);
     hl->setContentsMargins(4, 4, 4, 4);
@@ -1027,8 +1019,7 @@ void TuningPage::reloadTrials() {
 }
 
 void TuningPage::setMessage(const QString& text, bool error) {
-    message_->setText(text);
-    message_->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+    showMessage(message_, text, error);
     if (!text.isEmpty())
         Q_EMIT message(text);
 }

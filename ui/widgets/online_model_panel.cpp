@@ -5,6 +5,7 @@
 #include "protocol/contract.h"
 #include "session/app_session.h"
 #include "session/online_model.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -123,13 +124,7 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     auto* controlsBox = new QWidget;
     controlsBox->setLayout(controls);
     // Scrolls when the live view leaves the panel little height.
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(controlsBox);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setFixedWidth(350);
-    layout->addWidget(scroll);
+    layout->addWidget(controlColumn(controlsBox, 350));
 
     auto* plots = new QVBoxLayout;
     plots->setSpacing(0);

@@ -10,6 +10,7 @@
 #include "plots/plot_tools.h"
 #include "session/app_session.h"
 #include "store/session_store.h"
+#include "widgets/page_parts.h"
 #include "widgets/rich_text_delegate.h"
 
 #include <QApplication>
@@ -236,10 +237,12 @@ void IdentificationPage::buildUi() {
     auto* buttons = new QHBoxLayout;
     identify_ = new QPushButton(tr("I&dentify"));
     identify_->setObjectName(QStringLiteral("identifyButton"));
-    identify_->setToolTip(tr("Fit every structure to the selected range (Ctrl+Return)"));
-    identify_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+    identify_->setToolTip(tr("Fit every structure to the selected range (Ctrl+R)"));
+    identify_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     cancel_ = new QPushButton(tr("Cancel"));
     cancel_->setObjectName(QStringLiteral("identifyCancel"));
+    cancel_->setToolTip(tr("Stop the fit; the table shown stays (Ctrl+.)"));
+    cancel_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
     buttons->addWidget(identify_);
     buttons->addWidget(cancel_);
     ll->addLayout(buttons);
@@ -248,18 +251,10 @@ void IdentificationPage::buildUi() {
     progress_->setValue(0);
     progress_->setFormat(tr("%v / %m structures"));
     ll->addWidget(progress_);
-    message_ = new QLabel;
-    message_->setObjectName(QStringLiteral("identMessage"));
-    message_->setWordWrap(true);
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    message_ = piezo::ui::messageLabel(QStringLiteral("identMessage"));
     ll->addWidget(message_);
     ll->addStretch(1);
-    auto* leftScroll = new QScrollArea;
-    leftScroll->setWidget(left);
-    leftScroll->setWidgetResizable(true);
-    leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    leftScroll->setFixedWidth(316);
+    auto* leftScroll = controlColumn(left, 316);
     source_->setMinimumContentsLength(12);
     source_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     validation_->setMinimumContentsLength(12);
@@ -884,8 +879,7 @@ void IdentificationPage::exportTable() {
 // --- state
 
 void IdentificationPage::setMessage(const QString& text, bool error) {
-    message_->setText(text);
-    message_->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+    showMessage(message_, text, error);
 }
 
 void IdentificationPage::updateButtons() {

@@ -9,6 +9,7 @@
 #include "session/app_session.h"
 #include "store/session_store.h"
 #include "widgets/log_slider.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -339,7 +340,8 @@ void TuningPage::buildUi() {
     pf->addRow(constraints);
     tune_ = new QPushButton(tr("&Tune"));
     tune_->setObjectName(QStringLiteral("tuneButton"));
-    tune_->setToolTip(tr("Fill the gains with the method's design for the model"));
+    tune_->setToolTip(tr("Fill the gains with the method's design for the model (Ctrl+T)"));
+    tune_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     pf->addRow(tune_);
     ll->addWidget(presetBox);
 
@@ -362,26 +364,18 @@ void TuningPage::buildUi() {
     run_->setObjectName(QStringLiteral("runClosedLoop"));
     run_->setToolTip(
         tr("The closed-loop test with these gains; the measured response is drawn "
-           "over the prediction"));
+           "over the prediction (Ctrl+R)"));
+    run_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     dl->addWidget(baseline_);
     dl->addWidget(apply_);
     dl->addWidget(revert_);
     dl->addWidget(run_);
     editedLabel_ = new QLabel;
     editedLabel_->setWordWrap(true);
-    message_ = new QLabel;
-    message_->setObjectName(QStringLiteral("tuningMessage"));
-    message_->setWordWrap(true);
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    message_ = piezo::ui::messageLabel(QStringLiteral("tuningMessage"));
     ll->addWidget(message_);
     ll->addStretch(1);
-
-    auto* leftScroll = new QScrollArea;
-    leftScroll->setWidget(left);
-    leftScroll->setWidgetResizable(true);
-    leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    leftScroll->setFixedWidth(300);
+    auto* leftScroll = controlColumn(left, 300);
 
     auto* hl = new QHBoxLayout(this);
     hl->setContentsMargins(4, 4, 4, 4);
@@ -440,7 +434,7 @@ QWidget* TuningPage::buildPlots() {
     setupPlot(uPlot_, tr("time from the step [s]"), tr("u [codes]"), tr("s"), tr("codes"));
     uPlot_->setAccessibleName(tr("Predicted controller output"));
     yPlot_->setMinimumHeight(100);
-    uPlot_->setMinimumHeight(70);
+    uPlot_->setMinimumHeight(100);
     sl->addWidget(yPlot_, 3);
     sl->addWidget(uPlot_, 2);
     yReference_ = addCurve(yPlot_, tr("setpoint"), colors::reference, 1.0);
@@ -564,7 +558,7 @@ QWidget* TuningPage::buildPlots() {
     right->addWidget(bottom);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 2);
-    right->setSizes({320, 200});
+    right->setSizes({360, 170});
     right->setChildrenCollapsible(false);
     return right;
 }
@@ -1025,8 +1019,7 @@ void TuningPage::reloadTrials() {
 }
 
 void TuningPage::setMessage(const QString& text, bool error) {
-    message_->setText(text);
-    message_->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+    showMessage(message_, text, error);
     if (!text.isEmpty())
         Q_EMIT message(text);
 }

@@ -64,17 +64,22 @@
         <translation>%1: Der Bericht konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="138"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="95"/>
+        <source>%1 against %2</source>
+        <translation>%1 über %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/plot_tools.cpp" line="142"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="143"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="147"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>Diagrammgröße %1 x %2 mm: jede Seite muss 10..2000 mm betragen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="153"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="157"/>
         <source>%1 could not be written</source>
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
@@ -141,7 +146,7 @@
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="33"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="34"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -778,132 +783,132 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="120"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="114"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="134"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="128"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="136"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="130"/>
         <source>setpoint weights b and c must lie in 0..1, not %1 and %2</source>
         <translation>Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="140"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="134"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="142"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="136"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="145"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="139"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="147"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="141"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="149"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="143"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="151"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="145"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="154"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="148"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="156"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="150"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="158"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="152"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="160"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="154"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="163"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="157"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="166"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="160"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="169"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="163"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="183"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="177"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="212"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="219"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="234"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="264"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="323"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="317"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="406"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1111,87 +1116,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="56"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="51"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="53"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="60"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="55"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) muss über from (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="63"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) darf den Bereich (%2 V) nicht überschreiten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell muss größer als 0 und höchstens 1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>Der Mittelungsanteil muss in (0, 1] liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction muss up (aufwärts), down (abwärts) oder updown (auf und ab) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>Der Grad des Fits muss 1..5 sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="95"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="90"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="98"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="93"/>
         <source>starting the staircase</source>
         <translation>Treppe wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
         <source>reading the staircase&apos;s state</source>
         <translation>Zustand der Treppe wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="117"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="112"/>
         <source>sweep: %1 levels of %2</source>
         <translation>Kennlinie: %1 von %2 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="119"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
         <source>the staircase was aborted on the device</source>
         <translation>Die Treppe wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="177"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="172"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>Nur %1 Stufen wurden aufgezeichnet, zu wenige für den Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="181"/>
         <source>steady-state fit: %1</source>
         <translation>Stationärer Fit: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="212"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="207"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>%1 von %2 erwarteten Stufen aufgezeichnet</translation>
     </message>
@@ -1199,62 +1204,62 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="232"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="227"/>
         <source>at least one target is needed</source>
         <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="234"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="229"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="236"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="231"/>
         <source>the static intercept must be finite</source>
         <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="238"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="233"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="235"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="237"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="272"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="289"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="284"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
     </message>
@@ -1404,82 +1409,82 @@
         <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="294"/>
+        <location filename="../core/session/app_session.cpp" line="279"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="313"/>
+        <location filename="../core/session/app_session.cpp" line="298"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="347"/>
+        <location filename="../core/session/app_session.cpp" line="332"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="351"/>
+        <location filename="../core/session/app_session.cpp" line="336"/>
         <source>channel %1: PID gains refused: %2</source>
         <translation>Kanal %1: PID-Verstärkungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="357"/>
+        <location filename="../core/session/app_session.cpp" line="342"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="406"/>
+        <location filename="../core/session/app_session.cpp" line="391"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="410"/>
+        <location filename="../core/session/app_session.cpp" line="395"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="420"/>
+        <location filename="../core/session/app_session.cpp" line="405"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="463"/>
+        <location filename="../core/session/app_session.cpp" line="448"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="465"/>
+        <location filename="../core/session/app_session.cpp" line="450"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="487"/>
+        <location filename="../core/session/app_session.cpp" line="472"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="506"/>
+        <location filename="../core/session/app_session.cpp" line="491"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="508"/>
+        <location filename="../core/session/app_session.cpp" line="493"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="510"/>
+        <location filename="../core/session/app_session.cpp" line="495"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="513"/>
+        <location filename="../core/session/app_session.cpp" line="498"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="515"/>
+        <location filename="../core/session/app_session.cpp" line="500"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -1693,172 +1698,172 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
-        <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept</source>
-        <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
-        <source>Run again</source>
-        <translation>Erneut ausführen</translation>
-    </message>
-    <message>
         <location filename="../ui/pages/experiment_page.cpp" line="86"/>
+        <source>Run again</source>
+        <translation>Erneut</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="88"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="87"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="89"/>
         <source>Defaults</source>
         <translation>Vorgaben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="88"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="90"/>
         <source>The paper&apos;s values</source>
         <translation>Die Werte des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="129"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>Live data of this run</source>
         <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
+        <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten (Ctrl+.)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="121"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
         <source>displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="130"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="162"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="164"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="170"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="172"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="187"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="189"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="189"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="191"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="193"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="208"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="210"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="225"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="227"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="230"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="235"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="237"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="240"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="242"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="268"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="270"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="275"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="275"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="279"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
-        <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut ausführen“ wiederholt ihn mit denselben Parametern.</translation>
+        <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="284"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="283"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -1866,579 +1871,584 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="108"/>
+        <location filename="../ui/pages/identification_page.cpp" line="109"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;Identifikation&lt;/b&gt; — TABELLE I des Artikels (Abschnitt III-B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="113"/>
+        <location filename="../ui/pages/identification_page.cpp" line="114"/>
         <source>Data</source>
         <translation>Daten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="119"/>
+        <location filename="../ui/pages/identification_page.cpp" line="120"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="121"/>
+        <location filename="../ui/pages/identification_page.cpp" line="122"/>
         <source>Identification data</source>
         <translation>Identifikationsdaten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="122"/>
+        <location filename="../ui/pages/identification_page.cpp" line="123"/>
         <source>&amp;Source</source>
         <translation>&amp;Quelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
+        <location filename="../ui/pages/identification_page.cpp" line="124"/>
         <source>&amp;Import CSV…</source>
         <translation>CSV &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="124"/>
+        <location filename="../ui/pages/identification_page.cpp" line="125"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="133"/>
+        <location filename="../ui/pages/identification_page.cpp" line="134"/>
         <source>Time column (s)</source>
         <translation>Zeitspalte (s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="134"/>
+        <location filename="../ui/pages/identification_page.cpp" line="135"/>
         <source>Input column (DAC codes)</source>
         <translation>Eingangsspalte (DAC-Codes)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="135"/>
+        <location filename="../ui/pages/identification_page.cpp" line="136"/>
         <source>Output column (sensor counts)</source>
         <translation>Ausgangsspalte (Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="136"/>
+        <location filename="../ui/pages/identification_page.cpp" line="137"/>
         <source>CSV t, u, y</source>
         <translation>CSV t, u, y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="141"/>
-        <location filename="../ui/pages/identification_page.cpp" line="151"/>
+        <location filename="../ui/pages/identification_page.cpp" line="142"/>
+        <location filename="../ui/pages/identification_page.cpp" line="152"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="142"/>
+        <location filename="../ui/pages/identification_page.cpp" line="143"/>
         <source>from t</source>
         <translation>aus t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="143"/>
+        <location filename="../ui/pages/identification_page.cpp" line="144"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="144"/>
+        <location filename="../ui/pages/identification_page.cpp" line="145"/>
         <source>CSV ts</source>
         <translation>CSV-Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="155"/>
+        <location filename="../ui/pages/identification_page.cpp" line="156"/>
         <source>Range start</source>
         <translation>Bereichsanfang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="156"/>
+        <location filename="../ui/pages/identification_page.cpp" line="157"/>
         <source>Range end</source>
         <translation>Bereichsende</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="158"/>
+        <location filename="../ui/pages/identification_page.cpp" line="159"/>
         <source>All</source>
         <translation>Alles</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
+        <location filename="../ui/pages/identification_page.cpp" line="160"/>
         <source>Fit the whole record</source>
         <translation>Die ganze Aufzeichnung anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="161"/>
+        <location filename="../ui/pages/identification_page.cpp" line="162"/>
         <source>Range</source>
         <translation>Bereich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="164"/>
+        <location filename="../ui/pages/identification_page.cpp" line="165"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
+        <location filename="../ui/pages/identification_page.cpp" line="166"/>
         <source>&amp;Validate on</source>
         <translation>&amp;Validieren mit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
+        <location filename="../ui/pages/identification_page.cpp" line="170"/>
         <source>Structures</source>
         <translation>Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="173"/>
+        <location filename="../ui/pages/identification_page.cpp" line="174"/>
         <source>The paper&apos;s nine (TABLE I)</source>
         <translation>Die neun des Artikels (TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="174"/>
+        <location filename="../ui/pages/identification_page.cpp" line="175"/>
         <source>All up to 4 poles (20)</source>
         <translation>Alle bis 4 Pole (20)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="175"/>
+        <location filename="../ui/pages/identification_page.cpp" line="176"/>
         <source>Custom (tick below)</source>
         <translation>Eigene (unten ankreuzen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="176"/>
+        <location filename="../ui/pages/identification_page.cpp" line="177"/>
         <source>Structures to fit</source>
         <translation>Anzupassende Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="184"/>
+        <location filename="../ui/pages/identification_page.cpp" line="185"/>
         <source>%1z</source>
         <translation>%1z</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="186"/>
+        <location filename="../ui/pages/identification_page.cpp" line="187"/>
         <source>%1p</source>
         <translation>%1p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="194"/>
+        <location filename="../ui/pages/identification_page.cpp" line="195"/>
         <source>d</source>
         <translation>d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="197"/>
+        <location filename="../ui/pages/identification_page.cpp" line="198"/>
         <source>%1 poles, %2 zeros, with a delay</source>
         <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
+        <location filename="../ui/pages/identification_page.cpp" line="199"/>
         <source>%1 poles, %2 zeros</source>
         <translation>%1 Pole, %2 Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="218"/>
+        <location filename="../ui/pages/identification_page.cpp" line="219"/>
         <source> pt</source>
         <translation> Pkt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="220"/>
+        <location filename="../ui/pages/identification_page.cpp" line="221"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
         <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="222"/>
+        <location filename="../ui/pages/identification_page.cpp" line="223"/>
         <source>&amp;Margin</source>
         <translation>&amp;Spielraum</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="227"/>
+        <location filename="../ui/pages/identification_page.cpp" line="228"/>
         <source>AICc</source>
         <translation>AICc</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="228"/>
+        <location filename="../ui/pages/identification_page.cpp" line="229"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="229"/>
+        <location filename="../ui/pages/identification_page.cpp" line="230"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="231"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>The information criterion the table is also ranked by</source>
         <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="237"/>
+        <location filename="../ui/pages/identification_page.cpp" line="238"/>
         <source>I&amp;dentify</source>
         <translation>Identi&amp;fizieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="239"/>
-        <source>Fit every structure to the selected range (Ctrl+Return)</source>
-        <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+Return)</translation>
+        <location filename="../ui/pages/identification_page.cpp" line="240"/>
+        <source>Fit every structure to the selected range (Ctrl+R)</source>
+        <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="241"/>
+        <location filename="../ui/pages/identification_page.cpp" line="242"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="249"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <source>Stop the fit; the table shown stays (Ctrl+.)</source>
+        <translation>Den Fit anhalten; die angezeigte Tabelle bleibt (Ctrl+.)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="252"/>
         <source>%v / %m structures</source>
         <translation>%v / %m Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="278"/>
+        <location filename="../ui/pages/identification_page.cpp" line="273"/>
         <source>Identified models</source>
         <translation>Identifizierte Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="298"/>
+        <location filename="../ui/pages/identification_page.cpp" line="293"/>
         <source>Cop&amp;y</source>
         <translation>&amp;Kopieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
+        <location filename="../ui/pages/identification_page.cpp" line="295"/>
         <source>As text (TABLE I layout)</source>
         <translation>Als Text (Layout von TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="301"/>
+        <location filename="../ui/pages/identification_page.cpp" line="296"/>
         <source>As CSV</source>
         <translation>Als CSV</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
+        <location filename="../ui/pages/identification_page.cpp" line="298"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="304"/>
+        <location filename="../ui/pages/identification_page.cpp" line="299"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="305"/>
+        <location filename="../ui/pages/identification_page.cpp" line="300"/>
         <source>&amp;Use for control</source>
         <translation>Für die Regelung ver&amp;wenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="308"/>
+        <location filename="../ui/pages/identification_page.cpp" line="303"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
         <source>time from the record&apos;s start [s]</source>
         <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="319"/>
+        <location filename="../ui/pages/identification_page.cpp" line="314"/>
         <source>Record: input and output</source>
         <translation>Aufzeichnung: Eingang und Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
+        <location filename="../ui/pages/identification_page.cpp" line="316"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="322"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="323"/>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="331"/>
         <source>Data (drag to select)</source>
         <translation>Daten (zum Auswählen ziehen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="334"/>
         <source>Measured and model output</source>
         <translation>Gemessener und Modellausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
         <source>Model output</source>
         <translation>Modellausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
         <source>y - ŷ [counts]</source>
         <translation>y - ŷ [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="339"/>
         <source>Residuals</source>
         <translation>Residuen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>real [1/s]</source>
         <translation>Realteil [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>imaginary [1/s]</source>
         <translation>Imaginärteil [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>Poles and zeros</source>
         <translation>Pole und Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>Pole-zero</source>
         <translation>Pol-Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>counts per code</source>
         <translation>Counts je Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>counts/code</source>
         <translation>Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>Step responses of the models</source>
         <translation>Sprungantworten der Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>Step</source>
         <translation>Sprungantwort</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
         <source>|G| [dB]</source>
         <translation>|G| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>phase [°]</source>
         <translation>Phase [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
+        <location filename="../ui/pages/identification_page.cpp" line="356"/>
         <source>Bode magnitude</source>
         <translation>Bode-Diagramm: Betrag</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="362"/>
+        <location filename="../ui/pages/identification_page.cpp" line="357"/>
         <source>Bode phase</source>
         <translation>Bode-Diagramm: Phase</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="363"/>
+        <location filename="../ui/pages/identification_page.cpp" line="358"/>
         <source>Bode</source>
         <translation>Bode-Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="382"/>
+        <location filename="../ui/pages/identification_page.cpp" line="377"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="382"/>
+        <location filename="../ui/pages/identification_page.cpp" line="377"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="393"/>
+        <location filename="../ui/pages/identification_page.cpp" line="388"/>
         <source>cancelling…</source>
         <translation>wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="412"/>
+        <location filename="../ui/pages/identification_page.cpp" line="407"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="417"/>
+        <location filename="../ui/pages/identification_page.cpp" line="412"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 Lauf %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="413"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="413"/>
         <source>Identification</source>
         <translation>Identifikation</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="427"/>
+        <location filename="../ui/pages/identification_page.cpp" line="422"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="469"/>
-        <location filename="../ui/pages/identification_page.cpp" line="505"/>
+        <location filename="../ui/pages/identification_page.cpp" line="464"/>
+        <location filename="../ui/pages/identification_page.cpp" line="500"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="614"/>
+        <location filename="../ui/pages/identification_page.cpp" line="609"/>
         <source>custom structures: tick at least one</source>
         <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="638"/>
+        <location filename="../ui/pages/identification_page.cpp" line="633"/>
         <source>select a record with at least 10 samples first</source>
         <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="649"/>
+        <location filename="../ui/pages/identification_page.cpp" line="644"/>
         <source>validation record: %1</source>
         <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="672"/>
+        <location filename="../ui/pages/identification_page.cpp" line="667"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="678"/>
+        <location filename="../ui/pages/identification_page.cpp" line="673"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="698"/>
+        <location filename="../ui/pages/identification_page.cpp" line="693"/>
         <source>identification failed: %1</source>
         <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="710"/>
+        <location filename="../ui/pages/identification_page.cpp" line="705"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="725"/>
+        <location filename="../ui/pages/identification_page.cpp" line="720"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%) — %3</source>
         <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%) — %3</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="734"/>
+        <location filename="../ui/pages/identification_page.cpp" line="729"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="736"/>
+        <location filename="../ui/pages/identification_page.cpp" line="731"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="760"/>
+        <location filename="../ui/pages/identification_page.cpp" line="755"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="793"/>
+        <location filename="../ui/pages/identification_page.cpp" line="788"/>
         <source>%1 poles</source>
         <translation>%1 Pole</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="796"/>
+        <location filename="../ui/pages/identification_page.cpp" line="791"/>
         <source>%1 zeros</source>
         <translation>%1 Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="853"/>
+        <location filename="../ui/pages/identification_page.cpp" line="848"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 ist das aktive Modell von Kanal %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="863"/>
+        <location filename="../ui/pages/identification_page.cpp" line="858"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="864"/>
+        <location filename="../ui/pages/identification_page.cpp" line="859"/>
         <source>The table is on the clipboard as text</source>
         <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
+        <location filename="../ui/pages/identification_page.cpp" line="866"/>
         <source>Export the identification table</source>
         <translation>Die Identifikationstabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="872"/>
+        <location filename="../ui/pages/identification_page.cpp" line="867"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="880"/>
+        <location filename="../ui/pages/identification_page.cpp" line="875"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="881"/>
+        <location filename="../ui/pages/identification_page.cpp" line="876"/>
         <source>The table was written to %1</source>
         <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
@@ -2447,7 +2457,7 @@
     <name>piezo::ui::LiveView</name>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -2499,13 +2509,13 @@
     <message>
         <location filename="../ui/plots/live_view.cpp" line="54"/>
         <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="141"/>
+        <location filename="../ui/plots/live_view.cpp" line="142"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="141"/>
+        <location filename="../ui/plots/live_view.cpp" line="142"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
@@ -2525,37 +2535,42 @@
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="74"/>
+        <location filename="../ui/plots/live_view.cpp" line="72"/>
+        <source>Live displacement and output of the selected channel</source>
+        <translation>Live-Auslenkung und -Ausgang des gewählten Kanals</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="75"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="158"/>
+        <location filename="../ui/plots/live_view.cpp" line="159"/>
         <source>%1 displacement</source>
         <translation>%1 Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="161"/>
+        <location filename="../ui/plots/live_view.cpp" line="162"/>
         <source>%1 output</source>
         <translation>%1 Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="188"/>
+        <location filename="../ui/plots/live_view.cpp" line="189"/>
         <source>Channel %1 (%2)</source>
         <translation>Kanal %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="240"/>
+        <location filename="../ui/plots/live_view.cpp" line="241"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 Counts   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="240"/>
+        <location filename="../ui/plots/live_view.cpp" line="241"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -2571,7 +2586,7 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="466"/>
+        <location filename="../ui/main_window.cpp" line="472"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
@@ -2602,7 +2617,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="130"/>
-        <location filename="../ui/main_window.cpp" line="546"/>
+        <location filename="../ui/main_window.cpp" line="552"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
@@ -2732,122 +2747,127 @@
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="416"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="418"/>
+        <source>Controller &amp;address</source>
+        <translation>Controller-&amp;Adresse</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>Emergency &amp;stop</source>
         <translation>&amp;Not-Aus</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="419"/>
+        <location filename="../ui/main_window.cpp" line="425"/>
         <source>&amp;Run</source>
         <translation>&amp;Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="423"/>
+        <location filename="../ui/main_window.cpp" line="429"/>
         <source>Start %1</source>
         <translation>%1 starten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="430"/>
+        <location filename="../ui/main_window.cpp" line="436"/>
         <source>Cancel every run</source>
         <translation>Alle Läufe abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="432"/>
+        <location filename="../ui/main_window.cpp" line="438"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>&amp;About PiezoDesk</source>
         <translation>&amp;Über PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — Bedienprogramm für nanoskalige Piezoaktoren; Benutzerhandbuch: docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467"/>
+        <location filename="../ui/main_window.cpp" line="473"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="468"/>
+        <location filename="../ui/main_window.cpp" line="474"/>
         <source>session: %1</source>
         <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="593"/>
+        <location filename="../ui/main_window.cpp" line="599"/>
         <source>This page has no plot to export</source>
         <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="607"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="608"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Plot size</source>
         <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="622"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="625"/>
+        <location filename="../ui/main_window.cpp" line="631"/>
         <source>Session report</source>
         <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="628"/>
+        <location filename="../ui/main_window.cpp" line="634"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="634"/>
+        <location filename="../ui/main_window.cpp" line="640"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="643"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>Export the session into a folder</source>
         <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649"/>
+        <location filename="../ui/main_window.cpp" line="655"/>
         <source>session exported: %1 files in %2</source>
         <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="658"/>
+        <location filename="../ui/main_window.cpp" line="664"/>
         <source>An experiment is running</source>
         <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="659"/>
+        <location filename="../ui/main_window.cpp" line="665"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
@@ -2965,33 +2985,33 @@
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="551"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="550"/>
+        <location filename="../ui/main_window.cpp" line="556"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="555"/>
+        <location filename="../ui/main_window.cpp" line="561"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="569"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
@@ -3118,231 +3138,231 @@
 <context>
     <name>piezo::ui::OnlineModelPanel</name>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="46"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="47"/>
         <source>&lt;b&gt;Online model&lt;/b&gt;: the active structure re-identified on a sliding window of the live record</source>
         <translation>&lt;b&gt;Online-Modell&lt;/b&gt;: die aktive Struktur, auf einem gleitenden Fenster der Live-Aufzeichnung neu identifiziert</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="56"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="57"/>
         <source>The structure fitted (the active model&apos;s, when there is one)</source>
         <translation>Die angepasste Struktur (die des aktiven Modells, wenn es eines gibt)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="57"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="58"/>
         <source>Device time of data in each fit</source>
         <translation>Gerätezeit der Daten in jedem Fit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="58"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="59"/>
         <source>Device time between fits</source>
         <translation>Gerätezeit zwischen zwei Fits</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="59"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="292"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="62"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="63"/>
         <source>Structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="65"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="66"/>
         <source>Window</source>
         <translation>Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="67"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="68"/>
         <source>Every</source>
         <translation>Alle</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="70"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
         <source>Staircase</source>
         <translation>Treppe</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="72"/>
         <source>Sine</source>
         <translation>Sinus</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="73"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="74"/>
         <source>A staircase up and down (DC gain and poles stay identifiable); a sine fixes the response at its frequency only</source>
         <translation>Eine Treppe auf und ab (Gleichverstärkung und Pole bleiben identifizierbar); ein Sinus legt die Antwort nur bei seiner Frequenz fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="81"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="82"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="83"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
         <source>The excitation&apos;s lowest output</source>
         <translation>Der niedrigste Ausgang der Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
         <source>The excitation&apos;s highest output</source>
         <translation>Der höchste Ausgang der Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="86"/>
         <source>One staircase cycle or one sine period</source>
         <translation>Ein Treppenzyklus oder eine Sinusperiode</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="89"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
         <source> cycles</source>
         <translation> Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
         <source>Cycles of the excitation</source>
         <translation>Zyklen der Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="299"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="94"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="95"/>
         <source>Excitation</source>
         <translation>Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="100"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="101"/>
         <source>From, to</source>
         <translation>Von, bis</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="105"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="106"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="112"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="113"/>
         <source>Not running</source>
         <translation>Läuft nicht</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="116"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="117"/>
         <source>Use this model</source>
         <translation>Dieses Modell verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="119"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="120"/>
         <source>Make the latest fit the channel&apos;s active model and open the tuning page</source>
         <translation>Den neuesten Fit zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
         <source>fit [%]</source>
         <translation>Fit [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="133"/>
         <source>Online model: fit and DC gain over time</source>
         <translation>Online-Modell: Fit und Gleichverstärkung über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
         <source>Online model: the dominant pole over time</source>
         <translation>Online-Modell: der dominante Pol über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="170"/>
         <source>%1 (online)</source>
         <translation>%1 (online)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="172"/>
         <source>the live record %1-%2 s</source>
         <translation>die Live-Aufzeichnung %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="187"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="182"/>
         <source>window skipped: %1</source>
         <translation>Fenster übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="209"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="204"/>
         <source>structure: %1</source>
         <translation>Struktur: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="230"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="225"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>Kanal %1 wird verfolgt: der erste Fit nach %2 s Daten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="239"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="234"/>
         <source>stopped</source>
         <translation>angehalten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="258"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="253"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante des aktiven Modells (%2 s); drei oder mehr legen seine Gleichverstärkung und Pole fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="261"/>
         <source>t = %1 s: fit %2 %, DC gain %3 counts/code, slowest pole %4%5%6i 1/s</source>
         <translation>t = %1 s: Fit %2 %, Gleichverstärkung %3 Counts/Code, langsamster Pol %4%5%6i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="292"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="299"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>
@@ -3447,317 +3467,327 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="170"/>
+        <location filename="../ui/pages/result_view.cpp" line="135"/>
+        <source>The run&apos;s result</source>
+        <translation>Das Ergebnis des Laufs</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="140"/>
+        <source>The run&apos;s result, second plot</source>
+        <translation>Das Ergebnis des Laufs, zweites Diagramm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="172"/>
         <source>No result yet.</source>
         <translation>Noch kein Ergebnis.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="202"/>
+        <location filename="../ui/pages/result_view.cpp" line="204"/>
         <source>Warnings: %1</source>
         <translation>Warnungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="211"/>
+        <location filename="../ui/pages/result_view.cpp" line="213"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="213"/>
         <location filename="../ui/pages/result_view.cpp" line="215"/>
         <location filename="../ui/pages/result_view.cpp" line="217"/>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="219"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
+        <location filename="../ui/pages/result_view.cpp" line="218"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="219"/>
+        <location filename="../ui/pages/result_view.cpp" line="221"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="222"/>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="302"/>
-        <location filename="../ui/pages/result_view.cpp" line="305"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="224"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="304"/>
+        <location filename="../ui/pages/result_view.cpp" line="307"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="229"/>
+        <location filename="../ui/pages/result_view.cpp" line="231"/>
         <source>readings</source>
         <translation>Messwerte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="238"/>
+        <location filename="../ui/pages/result_view.cpp" line="240"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="354"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="268"/>
-        <location filename="../ui/pages/result_view.cpp" line="269"/>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
+        <location filename="../ui/pages/result_view.cpp" line="270"/>
+        <location filename="../ui/pages/result_view.cpp" line="271"/>
+        <location filename="../ui/pages/result_view.cpp" line="284"/>
         <source>ascending</source>
         <translation>aufsteigend</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="270"/>
-        <location filename="../ui/pages/result_view.cpp" line="271"/>
-        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="272"/>
+        <location filename="../ui/pages/result_view.cpp" line="273"/>
+        <location filename="../ui/pages/result_view.cpp" line="285"/>
         <source>descending</source>
         <translation>absteigend</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="279"/>
+        <location filename="../ui/pages/result_view.cpp" line="281"/>
         <source>fit (eq. 2)</source>
         <translation>Fit (Gl. 2)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
         <source>residual [counts]</source>
         <translation>Residuum [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="294"/>
+        <location filename="../ui/pages/result_view.cpp" line="296"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="303"/>
+        <location filename="../ui/pages/result_view.cpp" line="305"/>
         <source> (not settled before the end of the record)</source>
         <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="315"/>
+        <location filename="../ui/pages/result_view.cpp" line="317"/>
         <source>response</source>
         <translation>Antwort</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="322"/>
         <source>step</source>
         <translation>Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="322"/>
+        <location filename="../ui/pages/result_view.cpp" line="324"/>
         <source>settled</source>
         <translation>eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="326"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="328"/>
+        <location filename="../ui/pages/result_view.cpp" line="438"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="330"/>
+        <location filename="../ui/pages/result_view.cpp" line="332"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="349"/>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="351"/>
+        <location filename="../ui/pages/result_view.cpp" line="354"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
         <source>target [counts]</source>
         <translation>Ziel [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="349"/>
+        <location filename="../ui/pages/result_view.cpp" line="351"/>
         <source>input [code]</source>
         <translation>Eingang [Code]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="349"/>
+        <location filename="../ui/pages/result_view.cpp" line="351"/>
         <source>measured [counts]</source>
         <translation>Gemessen [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="350"/>
+        <location filename="../ui/pages/result_view.cpp" line="352"/>
         <source>error [counts]</source>
         <translation>Fehler [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="350"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
         <source>error [% of range]</source>
         <translation>Fehler [% des Bereichs]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="354"/>
         <source>output [counts]</source>
         <translation>Ausgang [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
+        <location filename="../ui/pages/result_view.cpp" line="355"/>
         <source>target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="354"/>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
-        <location filename="../ui/pages/result_view.cpp" line="411"/>
-        <location filename="../ui/pages/result_view.cpp" line="428"/>
+        <location filename="../ui/pages/result_view.cpp" line="356"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
+        <location filename="../ui/pages/result_view.cpp" line="413"/>
+        <location filename="../ui/pages/result_view.cpp" line="430"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="356"/>
+        <location filename="../ui/pages/result_view.cpp" line="358"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="369"/>
+        <location filename="../ui/pages/result_view.cpp" line="371"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="382"/>
+        <location filename="../ui/pages/result_view.cpp" line="384"/>
         <source>rise time [s]</source>
         <translation>Anstiegszeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="383"/>
+        <location filename="../ui/pages/result_view.cpp" line="385"/>
         <source>overshoot [%]</source>
         <translation>Überschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="384"/>
+        <location filename="../ui/pages/result_view.cpp" line="386"/>
         <source>undershoot [%]</source>
         <translation>Unterschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="385"/>
+        <location filename="../ui/pages/result_view.cpp" line="387"/>
         <source>settling 2% [s]</source>
         <translation>Einschwingzeit 2% [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="386"/>
+        <location filename="../ui/pages/result_view.cpp" line="388"/>
         <source>steady-state error [nm]</source>
         <translation>Bleibende Regelabweichung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="387"/>
+        <location filename="../ui/pages/result_view.cpp" line="389"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="388"/>
+        <location filename="../ui/pages/result_view.cpp" line="390"/>
         <source>tracking RMS [% of span]</source>
         <translation>Folgefehler RMS [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="389"/>
+        <location filename="../ui/pages/result_view.cpp" line="391"/>
         <source>tracking max [% of span]</source>
         <translation>Folgefehler max. [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="390"/>
+        <location filename="../ui/pages/result_view.cpp" line="392"/>
         <source>max output [V]</source>
         <translation>Größter Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
         <source>figure</source>
         <translation>Kennwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
-        <location filename="../ui/pages/result_view.cpp" line="413"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
+        <location filename="../ui/pages/result_view.cpp" line="415"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="401"/>
+        <location filename="../ui/pages/result_view.cpp" line="403"/>
         <source>time from the reference start [s]</source>
         <translation>Zeit ab Beginn der Führungsgröße [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="409"/>
+        <location filename="../ui/pages/result_view.cpp" line="411"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="427"/>
+        <location filename="../ui/pages/result_view.cpp" line="429"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="449"/>
+        <location filename="../ui/pages/result_view.cpp" line="451"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="459"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
@@ -3998,779 +4028,779 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="129"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="130"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="162"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="163"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="174"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="175"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="176"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
         <source>Model as NUM/DEN</source>
         <translation>Modell als NUM/DEN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
         <source>Active model</source>
         <translation>Aktives Modell</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>Eq. (1)</source>
         <translation>Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="190"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="191"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="193"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="196"/>
         <source>Sample &amp;time</source>
         <translation>Abtas&amp;tzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="200"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="201"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="202"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="203"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="204"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
         <source>Rest &amp;output</source>
         <translation>&amp;Ruheausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
         <source>Ste&amp;p</source>
         <translation>Spr&amp;ung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="215"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="216"/>
         <source>Gains (codes per count, s)</source>
         <translation>Verstärkungen (Codes je Count, s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
         <source>K&amp;d</source>
         <translation>&amp;Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
         <source>Proportional gain, codes per count</source>
         <translation>Proportionalverstärkung, Codes je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
         <source>Integral gain, codes per count and second</source>
         <translation>Integralverstärkung, Codes je Count und Sekunde</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
         <source>Derivative gain, codes s per count</source>
         <translation>Differentialverstärkung, Codes s je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>Eckfrequenz des Differentialfilters, rad/s: D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="236"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="237"/>
         <source>%1, logarithmic</source>
         <translation>%1, logarithmisch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="257"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="258"/>
         <source>Advanced</source>
         <translation>Erweitert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="275"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="276"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>Sollwertgewicht von P: kp (b r - y); 1 = die Regelabweichung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>Sollwertgewicht von D: 1 = die Regelabweichung (das C(s) des Artikels), 0 = nur die Ableitung der Messgröße (kein Stoß bei einem Sollwertsprung)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="279"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="280"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b (P-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="280"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c (D-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="283"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>Rückrechnung (die des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="284"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
         <source>clamping (prediction only)</source>
         <translation>Begrenzung (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
         <source>none (prediction only)</source>
         <translation>keine (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>Das Servo des Geräts integriert mit Rückrechnung; die anderen Möglichkeiten zeigen, was sie bringt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
         <source>Anti-&amp;windup</source>
         <translation>Anti-&amp;Windup</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="301"/>
         <source>Automatic tuning</source>
         <translation>Automatische Einstellung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="304"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="305"/>
         <source>The paper&apos;s gains</source>
         <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="305"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
         <source>Phase margin (pm)</source>
         <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
         <source>Least ITAE (itae)</source>
         <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
         <source>&amp;Method</source>
         <translation>&amp;Methode</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="329"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
         <source>itae: the largest overshoot allowed</source>
         <translation>itae: das größte zulässige Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="325"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
         <source>pm, itae: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae)</source>
         <translation>pm, itae: die größte zulässige Empfindlichkeitsspitze (1,0 = die Vorgabe des Verfahrens: 1,8 für pm, 1,6 für itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="327"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="329"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
         <source>itae: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae: die größte zulässige inverse Antwort (der Einbruch durch die RHP-Nullstelle)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="331"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="333"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
         <source>OS ≤</source>
         <translation>Ü ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
         <source>US ≤</source>
         <translation>U ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="340"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
         <source>&amp;Tune</source>
         <translation>&amp;Entwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
-        <source>Fill the gains with the method&apos;s design for the model</source>
-        <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="353"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
         <source>Baseline: the applied gains</source>
         <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="356"/>
         <source>What the prediction is compared with</source>
         <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
         <source>&amp;Apply to device</source>
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="358"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="360"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="359"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="360"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="362"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction</source>
-        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet</translation>
+        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
+        <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
+        <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="366"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="405"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="750"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="744"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="437"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="431"/>
         <source>Predicted closed-loop step response</source>
         <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>time from the step [s]</source>
         <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>codes</source>
         <translation>Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="441"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="435"/>
         <source>Predicted controller output</source>
         <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="442"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
         <source>baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="449"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="452"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="450"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="453"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="444"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
         <source>Closed-loop step</source>
         <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="756"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="750"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="465"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
         <source>Loop gain</source>
         <translation>Kreisverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
         <source>arg L [°]</source>
         <translation>arg L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="757"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="751"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
         <source>Loop phase</source>
         <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="475"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="469"/>
         <source>arg L</source>
         <translation>arg L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
         <source>Sensitivity</source>
         <translation>Empfindlichkeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="513"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
         <source>Predicted and measured figures</source>
         <translation>Vorhergesagte und gemessene Kennwerte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
         <source>Predicted</source>
         <translation>Prognose</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
         <source>Baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="785"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="779"/>
         <source>Measured</source>
         <translation>Messung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Rise 10-90%</source>
         <translation>Anstiegszeit 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Overshoot</source>
         <translation>Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Undershoot</source>
         <translation>Unterschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Settling 2%</source>
         <translation>Einschwingzeit 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Peak u</source>
         <translation>Spitzenwert u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Gain margin</source>
         <translation>Amplitudenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Phase margin</source>
         <translation>Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Stable</source>
         <translation>Stabil</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Trial</source>
         <translation>Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="531"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>Settling pred.</source>
         <translation>Einschwingzeit (vorh.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="531"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>Settling meas.</source>
         <translation>Einschwingzeit (gem.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="534"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="528"/>
         <source>PID trials of the channel</source>
         <translation>PID-Versuche des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="547"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
         <source>&amp;Back to this trial</source>
         <translation>&amp;Zurück zu diesem Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="604"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="617"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="714"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="708"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="715"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="709"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="722"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="731"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="725"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="734"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="751"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="752"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="745"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="746"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
         <source>NO</source>
         <translation>NEIN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="784"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="778"/>
         <source>Trial %1</source>
         <translation>Versuch %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="807"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="801"/>
         <source>&lt;span style=&apos;color:#c62828&apos;&gt;No prediction: %1&lt;/span&gt;</source>
         <translation>&lt;span style=&apos;color:#c62828&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="811"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="805"/>
         <source>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied&lt;/span&gt;</source>
         <translation>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="808"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="816"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="810"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="812"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="850"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="856"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="850"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="864"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="875"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="869"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="886"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="880"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="907"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="907"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
         <source>applied; %1</source>
         <translation>angewandt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="910"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="922"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="916"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="949"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="943"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="977"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="985"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="979"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
         <source>step run %1</source>
         <translation>Sprunglauf %1</translation>
     </message>

@@ -64,22 +64,27 @@
         <translation>%1：无法写入报告</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="138"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="95"/>
+        <source>%1 against %2</source>
+        <translation>%1 随 %2 变化</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/plot_tools.cpp" line="142"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1：文件名必须以 .png、.svg 或 .pdf 结尾</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="143"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="147"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>图的尺寸 %1 x %2 mm：每边必须在 10..2000 mm 之间</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="153"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="157"/>
         <source>%1 could not be written</source>
         <translation>无法写入 %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="33"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="34"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -778,132 +783,132 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="120"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="114"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="134"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="128"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="136"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="130"/>
         <source>setpoint weights b and c must lie in 0..1, not %1 and %2</source>
         <translation>设定值权重 b 和 c 必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="140"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="134"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="142"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="136"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="145"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="139"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="147"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="141"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="149"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="143"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="151"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="145"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="154"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="148"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="156"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="150"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="158"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="152"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="160"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="154"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="163"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="157"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="166"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="160"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="169"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="163"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="183"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="177"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="212"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="219"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="234"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="264"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="323"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="317"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="406"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1111,87 +1116,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="56"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="51"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="53"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="60"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="55"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) 必须高于 from (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="63"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction 必须为上升、下降或先升后降（up、down、updown），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>拟合阶次必须为 1..5，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="95"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="90"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="98"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="93"/>
         <source>starting the staircase</source>
         <translation>正在启动阶梯信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
         <source>reading the staircase&apos;s state</source>
         <translation>正在读取阶梯信号的状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="117"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="112"/>
         <source>sweep: %1 levels of %2</source>
         <translation>扫描：%1 / %2 个电平</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="119"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
         <source>the staircase was aborted on the device</source>
         <translation>阶梯信号在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="177"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="172"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>仅记录了 %1 个电平，不足以拟合</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="181"/>
         <source>steady-state fit: %1</source>
         <translation>稳态拟合：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="212"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="207"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>已记录 %1 个电平，预期 %2 个</translation>
     </message>
@@ -1199,62 +1204,62 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="232"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="227"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="234"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="229"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="236"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="231"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="238"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="233"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="235"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="237"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="272"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="289"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="284"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
@@ -1404,82 +1409,82 @@
         <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="294"/>
+        <location filename="../core/session/app_session.cpp" line="279"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="313"/>
+        <location filename="../core/session/app_session.cpp" line="298"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="347"/>
+        <location filename="../core/session/app_session.cpp" line="332"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="351"/>
+        <location filename="../core/session/app_session.cpp" line="336"/>
         <source>channel %1: PID gains refused: %2</source>
         <translation>通道 %1：PID 增益被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="357"/>
+        <location filename="../core/session/app_session.cpp" line="342"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="406"/>
+        <location filename="../core/session/app_session.cpp" line="391"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="410"/>
+        <location filename="../core/session/app_session.cpp" line="395"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="420"/>
+        <location filename="../core/session/app_session.cpp" line="405"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="463"/>
+        <location filename="../core/session/app_session.cpp" line="448"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="465"/>
+        <location filename="../core/session/app_session.cpp" line="450"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="487"/>
+        <location filename="../core/session/app_session.cpp" line="472"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="506"/>
+        <location filename="../core/session/app_session.cpp" line="491"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="508"/>
+        <location filename="../core/session/app_session.cpp" line="493"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="510"/>
+        <location filename="../core/session/app_session.cpp" line="495"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="513"/>
+        <location filename="../core/session/app_session.cpp" line="498"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="515"/>
+        <location filename="../core/session/app_session.cpp" line="500"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -1694,171 +1699,171 @@
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="83"/>
-        <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept</source>
-        <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留</translation>
+        <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
+        <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="86"/>
         <source>Run again</source>
         <translation>再次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="86"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="88"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>用上一次运行的参数再运行一次</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="87"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="89"/>
         <source>Defaults</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="88"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="90"/>
         <source>The paper&apos;s values</source>
         <translation>论文中的数值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="117"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="121"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
         <source>displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="129"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>Live data of this run</source>
         <translation>本次运行的实时数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="130"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="162"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="164"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="170"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="172"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="187"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="189"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="189"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="191"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="193"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="208"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="210"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="225"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="227"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="230"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="235"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="237"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="240"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="242"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="268"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="270"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="275"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="275"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="279"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="284"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="283"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -1866,579 +1871,584 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="108"/>
+        <location filename="../ui/pages/identification_page.cpp" line="109"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;辨识&lt;/b&gt; — 论文中的表 I（第 III-B 节）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="113"/>
+        <location filename="../ui/pages/identification_page.cpp" line="114"/>
         <source>Data</source>
         <translation>数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="119"/>
+        <location filename="../ui/pages/identification_page.cpp" line="120"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="121"/>
+        <location filename="../ui/pages/identification_page.cpp" line="122"/>
         <source>Identification data</source>
         <translation>辨识数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="122"/>
+        <location filename="../ui/pages/identification_page.cpp" line="123"/>
         <source>&amp;Source</source>
         <translation>数据源(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
+        <location filename="../ui/pages/identification_page.cpp" line="124"/>
         <source>&amp;Import CSV…</source>
         <translation>导入 CSV(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="124"/>
+        <location filename="../ui/pages/identification_page.cpp" line="125"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="133"/>
+        <location filename="../ui/pages/identification_page.cpp" line="134"/>
         <source>Time column (s)</source>
         <translation>时间列（s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="134"/>
+        <location filename="../ui/pages/identification_page.cpp" line="135"/>
         <source>Input column (DAC codes)</source>
         <translation>输入列（DAC 码）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="135"/>
+        <location filename="../ui/pages/identification_page.cpp" line="136"/>
         <source>Output column (sensor counts)</source>
         <translation>输出列（传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="136"/>
+        <location filename="../ui/pages/identification_page.cpp" line="137"/>
         <source>CSV t, u, y</source>
         <translation>CSV 列 t、u、y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="141"/>
-        <location filename="../ui/pages/identification_page.cpp" line="151"/>
+        <location filename="../ui/pages/identification_page.cpp" line="142"/>
+        <location filename="../ui/pages/identification_page.cpp" line="152"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="142"/>
+        <location filename="../ui/pages/identification_page.cpp" line="143"/>
         <source>from t</source>
         <translation>取自 t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="143"/>
+        <location filename="../ui/pages/identification_page.cpp" line="144"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>无时间列的 CSV 的采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="144"/>
+        <location filename="../ui/pages/identification_page.cpp" line="145"/>
         <source>CSV ts</source>
         <translation>CSV 采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="155"/>
+        <location filename="../ui/pages/identification_page.cpp" line="156"/>
         <source>Range start</source>
         <translation>范围起点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="156"/>
+        <location filename="../ui/pages/identification_page.cpp" line="157"/>
         <source>Range end</source>
         <translation>范围终点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="158"/>
+        <location filename="../ui/pages/identification_page.cpp" line="159"/>
         <source>All</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
+        <location filename="../ui/pages/identification_page.cpp" line="160"/>
         <source>Fit the whole record</source>
         <translation>拟合整个记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="161"/>
+        <location filename="../ui/pages/identification_page.cpp" line="162"/>
         <source>Range</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="164"/>
+        <location filename="../ui/pages/identification_page.cpp" line="165"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
+        <location filename="../ui/pages/identification_page.cpp" line="166"/>
         <source>&amp;Validate on</source>
         <translation>验证数据(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
+        <location filename="../ui/pages/identification_page.cpp" line="170"/>
         <source>Structures</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="173"/>
+        <location filename="../ui/pages/identification_page.cpp" line="174"/>
         <source>The paper&apos;s nine (TABLE I)</source>
         <translation>论文中的九种（表 I）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="174"/>
+        <location filename="../ui/pages/identification_page.cpp" line="175"/>
         <source>All up to 4 poles (20)</source>
         <translation>不超过 4 个极点的全部结构（20 种）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="175"/>
+        <location filename="../ui/pages/identification_page.cpp" line="176"/>
         <source>Custom (tick below)</source>
         <translation>自定义（在下方勾选）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="176"/>
+        <location filename="../ui/pages/identification_page.cpp" line="177"/>
         <source>Structures to fit</source>
         <translation>要拟合的结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="184"/>
+        <location filename="../ui/pages/identification_page.cpp" line="185"/>
         <source>%1z</source>
         <translation>%1z</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="186"/>
+        <location filename="../ui/pages/identification_page.cpp" line="187"/>
         <source>%1p</source>
         <translation>%1p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="194"/>
+        <location filename="../ui/pages/identification_page.cpp" line="195"/>
         <source>d</source>
         <translation>d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="197"/>
+        <location filename="../ui/pages/identification_page.cpp" line="198"/>
         <source>%1 poles, %2 zeros, with a delay</source>
         <translation>%1 个极点，%2 个零点，带延迟</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
+        <location filename="../ui/pages/identification_page.cpp" line="199"/>
         <source>%1 poles, %2 zeros</source>
         <translation>%1 个极点，%2 个零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="218"/>
+        <location filename="../ui/pages/identification_page.cpp" line="219"/>
         <source> pt</source>
         <translation> 个百分点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="220"/>
+        <location filename="../ui/pages/identification_page.cpp" line="221"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
         <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="222"/>
+        <location filename="../ui/pages/identification_page.cpp" line="223"/>
         <source>&amp;Margin</source>
         <translation>裕量(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="227"/>
+        <location filename="../ui/pages/identification_page.cpp" line="228"/>
         <source>AICc</source>
         <translation>AICc</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="228"/>
+        <location filename="../ui/pages/identification_page.cpp" line="229"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="229"/>
+        <location filename="../ui/pages/identification_page.cpp" line="230"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="231"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>The information criterion the table is also ranked by</source>
         <translation>表格同时按其排序的信息准则</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="237"/>
+        <location filename="../ui/pages/identification_page.cpp" line="238"/>
         <source>I&amp;dentify</source>
         <translation>辨识(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="239"/>
-        <source>Fit every structure to the selected range (Ctrl+Return)</source>
-        <translation>将所有结构拟合到所选范围（Ctrl+Return）</translation>
+        <location filename="../ui/pages/identification_page.cpp" line="240"/>
+        <source>Fit every structure to the selected range (Ctrl+R)</source>
+        <translation>将所有结构拟合到所选范围（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="241"/>
+        <location filename="../ui/pages/identification_page.cpp" line="242"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="249"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <source>Stop the fit; the table shown stays (Ctrl+.)</source>
+        <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification_page.cpp" line="252"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="278"/>
+        <location filename="../ui/pages/identification_page.cpp" line="273"/>
         <source>Identified models</source>
         <translation>已辨识的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="298"/>
+        <location filename="../ui/pages/identification_page.cpp" line="293"/>
         <source>Cop&amp;y</source>
         <translation>复制(&amp;Y)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
+        <location filename="../ui/pages/identification_page.cpp" line="295"/>
         <source>As text (TABLE I layout)</source>
         <translation>文本格式（表 I 版式）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="301"/>
+        <location filename="../ui/pages/identification_page.cpp" line="296"/>
         <source>As CSV</source>
         <translation>CSV 格式</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
+        <location filename="../ui/pages/identification_page.cpp" line="298"/>
         <source>E&amp;xport…</source>
         <translation>导出(&amp;X)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="304"/>
+        <location filename="../ui/pages/identification_page.cpp" line="299"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="305"/>
+        <location filename="../ui/pages/identification_page.cpp" line="300"/>
         <source>&amp;Use for control</source>
         <translation>用于控制(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="308"/>
+        <location filename="../ui/pages/identification_page.cpp" line="303"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
         <source>time from the record&apos;s start [s]</source>
         <translation>自记录开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
+        <location filename="../ui/pages/identification_page.cpp" line="313"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="319"/>
+        <location filename="../ui/pages/identification_page.cpp" line="314"/>
         <source>Record: input and output</source>
         <translation>记录：输入与输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
+        <location filename="../ui/pages/identification_page.cpp" line="316"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="322"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="323"/>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="331"/>
         <source>Data (drag to select)</source>
         <translation>数据（拖动以选择）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="334"/>
         <source>Measured and model output</source>
         <translation>实测输出与模型输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
         <source>Model output</source>
         <translation>模型输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
         <source>y - ŷ [counts]</source>
         <translation>y - ŷ [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="339"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>real [1/s]</source>
         <translation>实部 [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>imaginary [1/s]</source>
         <translation>虚部 [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>Poles and zeros</source>
         <translation>极点与零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>Pole-zero</source>
         <translation>零极点图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>counts per code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>counts/code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>Step responses of the models</source>
         <translation>各模型的阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>Step</source>
         <translation>阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
         <source>|G| [dB]</source>
         <translation>|G| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>phase [°]</source>
         <translation>相位 [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="355"/>
+        <location filename="../ui/pages/identification_page.cpp" line="350"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
+        <location filename="../ui/pages/identification_page.cpp" line="356"/>
         <source>Bode magnitude</source>
         <translation>波特图幅值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="362"/>
+        <location filename="../ui/pages/identification_page.cpp" line="357"/>
         <source>Bode phase</source>
         <translation>波特图相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="363"/>
+        <location filename="../ui/pages/identification_page.cpp" line="358"/>
         <source>Bode</source>
         <translation>波特图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="382"/>
+        <location filename="../ui/pages/identification_page.cpp" line="377"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="382"/>
+        <location filename="../ui/pages/identification_page.cpp" line="377"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="393"/>
+        <location filename="../ui/pages/identification_page.cpp" line="388"/>
         <source>cancelling…</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="412"/>
+        <location filename="../ui/pages/identification_page.cpp" line="407"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="417"/>
+        <location filename="../ui/pages/identification_page.cpp" line="412"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 运行 %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="413"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="413"/>
         <source>Identification</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="427"/>
+        <location filename="../ui/pages/identification_page.cpp" line="422"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="469"/>
-        <location filename="../ui/pages/identification_page.cpp" line="505"/>
+        <location filename="../ui/pages/identification_page.cpp" line="464"/>
+        <location filename="../ui/pages/identification_page.cpp" line="500"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1：%2 个样本，每 %3 s 一个</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="614"/>
+        <location filename="../ui/pages/identification_page.cpp" line="609"/>
         <source>custom structures: tick at least one</source>
         <translation>自定义结构：请至少勾选一个</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="638"/>
+        <location filename="../ui/pages/identification_page.cpp" line="633"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="649"/>
+        <location filename="../ui/pages/identification_page.cpp" line="644"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="672"/>
+        <location filename="../ui/pages/identification_page.cpp" line="667"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="678"/>
+        <location filename="../ui/pages/identification_page.cpp" line="673"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="698"/>
+        <location filename="../ui/pages/identification_page.cpp" line="693"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="710"/>
+        <location filename="../ui/pages/identification_page.cpp" line="705"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="725"/>
+        <location filename="../ui/pages/identification_page.cpp" line="720"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%) — %3</source>
         <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%）— %3</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="734"/>
+        <location filename="../ui/pages/identification_page.cpp" line="729"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="736"/>
+        <location filename="../ui/pages/identification_page.cpp" line="731"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="760"/>
+        <location filename="../ui/pages/identification_page.cpp" line="755"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="793"/>
+        <location filename="../ui/pages/identification_page.cpp" line="788"/>
         <source>%1 poles</source>
         <translation>%1 个极点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="796"/>
+        <location filename="../ui/pages/identification_page.cpp" line="791"/>
         <source>%1 zeros</source>
         <translation>%1 个零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="853"/>
+        <location filename="../ui/pages/identification_page.cpp" line="848"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="863"/>
+        <location filename="../ui/pages/identification_page.cpp" line="858"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>表格已作为 CSV 复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="864"/>
+        <location filename="../ui/pages/identification_page.cpp" line="859"/>
         <source>The table is on the clipboard as text</source>
         <translation>表格已作为文本复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
+        <location filename="../ui/pages/identification_page.cpp" line="866"/>
         <source>Export the identification table</source>
         <translation>导出辨识表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="872"/>
+        <location filename="../ui/pages/identification_page.cpp" line="867"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="880"/>
+        <location filename="../ui/pages/identification_page.cpp" line="875"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="881"/>
+        <location filename="../ui/pages/identification_page.cpp" line="876"/>
         <source>The table was written to %1</source>
         <translation>表格已写入 %1</translation>
     </message>
@@ -2447,7 +2457,7 @@
     <name>piezo::ui::LiveView</name>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
@@ -2499,13 +2509,13 @@
     <message>
         <location filename="../ui/plots/live_view.cpp" line="54"/>
         <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="141"/>
+        <location filename="../ui/plots/live_view.cpp" line="142"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="141"/>
+        <location filename="../ui/plots/live_view.cpp" line="142"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
@@ -2525,37 +2535,42 @@
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="74"/>
+        <location filename="../ui/plots/live_view.cpp" line="72"/>
+        <source>Live displacement and output of the selected channel</source>
+        <translation>所选通道的实时位移与输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="75"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>Resume</source>
         <translation>继续</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="158"/>
+        <location filename="../ui/plots/live_view.cpp" line="159"/>
         <source>%1 displacement</source>
         <translation>%1 位移</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="161"/>
+        <location filename="../ui/plots/live_view.cpp" line="162"/>
         <source>%1 output</source>
         <translation>%1 输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="188"/>
+        <location filename="../ui/plots/live_view.cpp" line="189"/>
         <source>Channel %1 (%2)</source>
         <translation>通道 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="240"/>
+        <location filename="../ui/plots/live_view.cpp" line="241"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 计数   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="240"/>
+        <location filename="../ui/plots/live_view.cpp" line="241"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -2607,7 +2622,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="130"/>
-        <location filename="../ui/main_window.cpp" line="546"/>
+        <location filename="../ui/main_window.cpp" line="552"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
@@ -2850,158 +2865,163 @@
         <translation>连接(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="416"/>
         <source>&amp;Disconnect</source>
         <translation>断开(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="418"/>
+        <source>Controller &amp;address</source>
+        <translation>控制器地址(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>Emergency &amp;stop</source>
         <translation>急停(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="419"/>
+        <location filename="../ui/main_window.cpp" line="425"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="423"/>
+        <location filename="../ui/main_window.cpp" line="429"/>
         <source>Start %1</source>
         <translation>开始%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="430"/>
+        <location filename="../ui/main_window.cpp" line="436"/>
         <source>Cancel every run</source>
         <translation>取消所有运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="432"/>
+        <location filename="../ui/main_window.cpp" line="438"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>&amp;About PiezoDesk</source>
         <translation>关于 PiezoDesk(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — 纳米级压电陶瓷驱动器操作软件；用户指南：docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="466"/>
+        <location filename="../ui/main_window.cpp" line="472"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467"/>
+        <location filename="../ui/main_window.cpp" line="473"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="468"/>
+        <location filename="../ui/main_window.cpp" line="474"/>
         <source>session: %1</source>
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="551"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="550"/>
+        <location filename="../ui/main_window.cpp" line="556"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="555"/>
+        <location filename="../ui/main_window.cpp" line="561"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="569"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="593"/>
+        <location filename="../ui/main_window.cpp" line="599"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="607"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="608"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="622"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="625"/>
+        <location filename="../ui/main_window.cpp" line="631"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="628"/>
+        <location filename="../ui/main_window.cpp" line="634"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="634"/>
+        <location filename="../ui/main_window.cpp" line="640"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="643"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649"/>
+        <location filename="../ui/main_window.cpp" line="655"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="658"/>
+        <location filename="../ui/main_window.cpp" line="664"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="659"/>
+        <location filename="../ui/main_window.cpp" line="665"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -3118,231 +3138,231 @@
 <context>
     <name>piezo::ui::OnlineModelPanel</name>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="46"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="47"/>
         <source>&lt;b&gt;Online model&lt;/b&gt;: the active structure re-identified on a sliding window of the live record</source>
         <translation>&lt;b&gt;在线模型&lt;/b&gt;：在实时记录的滑动窗口上重新辨识当前结构</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="56"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="57"/>
         <source>The structure fitted (the active model&apos;s, when there is one)</source>
         <translation>所拟合的结构（有当前模型时取其结构）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="57"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="58"/>
         <source>Device time of data in each fit</source>
         <translation>每次拟合所用数据的设备时间长度</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="58"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="59"/>
         <source>Device time between fits</source>
         <translation>两次拟合之间的设备时间</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="59"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="292"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="62"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="63"/>
         <source>Structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="65"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="66"/>
         <source>Window</source>
         <translation>窗口</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="67"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="68"/>
         <source>Every</source>
         <translation>间隔</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="70"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
         <source>Staircase</source>
         <translation>阶梯</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="72"/>
         <source>Sine</source>
         <translation>正弦</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="73"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="74"/>
         <source>A staircase up and down (DC gain and poles stay identifiable); a sine fixes the response at its frequency only</source>
         <translation>上下阶梯（直流增益和极点均可辨识）；正弦只能确定其频率处的响应</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="81"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="82"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="83"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
         <source>The excitation&apos;s lowest output</source>
         <translation>激励的最低输出</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
         <source>The excitation&apos;s highest output</source>
         <translation>激励的最高输出</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="86"/>
         <source>One staircase cycle or one sine period</source>
         <translation>一个阶梯周期或一个正弦周期</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="89"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
         <source> cycles</source>
         <translation> 个周期</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
         <source>Cycles of the excitation</source>
         <translation>激励的周期数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="299"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="94"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="95"/>
         <source>Excitation</source>
         <translation>激励</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="100"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="101"/>
         <source>From, to</source>
         <translation>起止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="105"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="106"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="112"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="113"/>
         <source>Not running</source>
         <translation>未运行</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="116"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="117"/>
         <source>Use this model</source>
         <translation>使用此模型</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="119"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="120"/>
         <source>Make the latest fit the channel&apos;s active model and open the tuning page</source>
         <translation>将最新的拟合结果设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
         <source>fit [%]</source>
         <translation>拟合度 [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="133"/>
         <source>Online model: fit and DC gain over time</source>
         <translation>在线模型：拟合度和直流增益随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
         <source>Online model: the dominant pole over time</source>
         <translation>在线模型：主导极点随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="170"/>
         <source>%1 (online)</source>
         <translation>%1（在线）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="172"/>
         <source>the live record %1-%2 s</source>
         <translation>实时记录 %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="187"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="182"/>
         <source>window skipped: %1</source>
         <translation>已跳过窗口：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="209"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="204"/>
         <source>structure: %1</source>
         <translation>结构：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="230"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="225"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>跟随通道 %1：首次拟合在 %2 s 数据之后</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="239"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="234"/>
         <source>stopped</source>
         <translation>已停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="258"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="253"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>窗口包含当前模型最慢时间常数（%2 s）的 %1 倍；三倍或以上才能确定其直流增益和极点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="261"/>
         <source>t = %1 s: fit %2 %, DC gain %3 counts/code, slowest pole %4%5%6i 1/s</source>
         <translation>t = %1 s：拟合度 %2 %，直流增益 %3 计数/码，最慢极点 %4%5%6i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="297"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="292"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="299"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>
@@ -3447,317 +3467,327 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="170"/>
+        <location filename="../ui/pages/result_view.cpp" line="135"/>
+        <source>The run&apos;s result</source>
+        <translation>本次运行的结果</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="140"/>
+        <source>The run&apos;s result, second plot</source>
+        <translation>本次运行的结果，第二幅图</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/result_view.cpp" line="172"/>
         <source>No result yet.</source>
         <translation>尚无结果。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="202"/>
+        <location filename="../ui/pages/result_view.cpp" line="204"/>
         <source>Warnings: %1</source>
         <translation>警告：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="211"/>
+        <location filename="../ui/pages/result_view.cpp" line="213"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="213"/>
         <location filename="../ui/pages/result_view.cpp" line="215"/>
         <location filename="../ui/pages/result_view.cpp" line="217"/>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="219"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
+        <location filename="../ui/pages/result_view.cpp" line="218"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="219"/>
+        <location filename="../ui/pages/result_view.cpp" line="221"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="222"/>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="302"/>
-        <location filename="../ui/pages/result_view.cpp" line="305"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="224"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="304"/>
+        <location filename="../ui/pages/result_view.cpp" line="307"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="223"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="229"/>
+        <location filename="../ui/pages/result_view.cpp" line="231"/>
         <source>readings</source>
         <translation>读数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="238"/>
+        <location filename="../ui/pages/result_view.cpp" line="240"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <location filename="../ui/pages/result_view.cpp" line="430"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="327"/>
+        <location filename="../ui/pages/result_view.cpp" line="432"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="261"/>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
-        <location filename="../ui/pages/result_view.cpp" line="451"/>
+        <location filename="../ui/pages/result_view.cpp" line="263"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
+        <location filename="../ui/pages/result_view.cpp" line="354"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="268"/>
-        <location filename="../ui/pages/result_view.cpp" line="269"/>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
+        <location filename="../ui/pages/result_view.cpp" line="270"/>
+        <location filename="../ui/pages/result_view.cpp" line="271"/>
+        <location filename="../ui/pages/result_view.cpp" line="284"/>
         <source>ascending</source>
         <translation>上升支</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="270"/>
-        <location filename="../ui/pages/result_view.cpp" line="271"/>
-        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="272"/>
+        <location filename="../ui/pages/result_view.cpp" line="273"/>
+        <location filename="../ui/pages/result_view.cpp" line="285"/>
         <source>descending</source>
         <translation>下降支</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="279"/>
+        <location filename="../ui/pages/result_view.cpp" line="281"/>
         <source>fit (eq. 2)</source>
         <translation>拟合（式 2）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="281"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
         <source>residual [counts]</source>
         <translation>残差 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="294"/>
+        <location filename="../ui/pages/result_view.cpp" line="296"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="303"/>
+        <location filename="../ui/pages/result_view.cpp" line="305"/>
         <source> (not settled before the end of the record)</source>
         <translation>（记录结束前未稳定）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="315"/>
+        <location filename="../ui/pages/result_view.cpp" line="317"/>
         <source>response</source>
         <translation>响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="322"/>
         <source>step</source>
         <translation>阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="322"/>
+        <location filename="../ui/pages/result_view.cpp" line="324"/>
         <source>settled</source>
         <translation>已稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="326"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="328"/>
+        <location filename="../ui/pages/result_view.cpp" line="438"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="330"/>
+        <location filename="../ui/pages/result_view.cpp" line="332"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="349"/>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="351"/>
+        <location filename="../ui/pages/result_view.cpp" line="354"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
         <source>target [counts]</source>
         <translation>目标 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="349"/>
+        <location filename="../ui/pages/result_view.cpp" line="351"/>
         <source>input [code]</source>
         <translation>输入 [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="349"/>
+        <location filename="../ui/pages/result_view.cpp" line="351"/>
         <source>measured [counts]</source>
         <translation>实测 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="350"/>
+        <location filename="../ui/pages/result_view.cpp" line="352"/>
         <source>error [counts]</source>
         <translation>误差 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="350"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
         <source>error [% of range]</source>
         <translation>误差 [% 量程]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="354"/>
         <source>output [counts]</source>
         <translation>输出 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
+        <location filename="../ui/pages/result_view.cpp" line="355"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="354"/>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
-        <location filename="../ui/pages/result_view.cpp" line="411"/>
-        <location filename="../ui/pages/result_view.cpp" line="428"/>
+        <location filename="../ui/pages/result_view.cpp" line="356"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
+        <location filename="../ui/pages/result_view.cpp" line="413"/>
+        <location filename="../ui/pages/result_view.cpp" line="430"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="357"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="356"/>
+        <location filename="../ui/pages/result_view.cpp" line="358"/>
         <source>error</source>
         <translation>误差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="369"/>
+        <location filename="../ui/pages/result_view.cpp" line="371"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="382"/>
+        <location filename="../ui/pages/result_view.cpp" line="384"/>
         <source>rise time [s]</source>
         <translation>上升时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="383"/>
+        <location filename="../ui/pages/result_view.cpp" line="385"/>
         <source>overshoot [%]</source>
         <translation>超调量 [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="384"/>
+        <location filename="../ui/pages/result_view.cpp" line="386"/>
         <source>undershoot [%]</source>
         <translation>下冲量 [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="385"/>
+        <location filename="../ui/pages/result_view.cpp" line="387"/>
         <source>settling 2% [s]</source>
         <translation>调节时间 2% [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="386"/>
+        <location filename="../ui/pages/result_view.cpp" line="388"/>
         <source>steady-state error [nm]</source>
         <translation>稳态误差 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="387"/>
+        <location filename="../ui/pages/result_view.cpp" line="389"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="388"/>
+        <location filename="../ui/pages/result_view.cpp" line="390"/>
         <source>tracking RMS [% of span]</source>
         <translation>跟踪均方根误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="389"/>
+        <location filename="../ui/pages/result_view.cpp" line="391"/>
         <source>tracking max [% of span]</source>
         <translation>跟踪最大误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="390"/>
+        <location filename="../ui/pages/result_view.cpp" line="392"/>
         <source>max output [V]</source>
         <translation>最大输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
-        <location filename="../ui/pages/result_view.cpp" line="413"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
+        <location filename="../ui/pages/result_view.cpp" line="415"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="401"/>
+        <location filename="../ui/pages/result_view.cpp" line="403"/>
         <source>time from the reference start [s]</source>
         <translation>自参考信号开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="409"/>
+        <location filename="../ui/pages/result_view.cpp" line="411"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="427"/>
+        <location filename="../ui/pages/result_view.cpp" line="429"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="449"/>
+        <location filename="../ui/pages/result_view.cpp" line="451"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="459"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
@@ -3998,779 +4028,779 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="129"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="130"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="162"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="163"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>模型（DAC 码 → 传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="174"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="175"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="176"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
         <source>Model as NUM/DEN</source>
         <translation>以 NUM/DEN 表示的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
         <source>Active model</source>
         <translation>当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>在辨识页面为该通道选定的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>Eq. (1)</source>
         <translation>式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>论文辨识得到的模型，式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="190"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="191"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="193"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="196"/>
         <source>Sample &amp;time</source>
         <translation>采样时间(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="200"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="201"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="202"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="203"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="204"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
         <source>Rest &amp;output</source>
         <translation>静止输出(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
         <source>Ste&amp;p</source>
         <translation>阶跃(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="215"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="216"/>
         <source>Gains (codes per count, s)</source>
         <translation>增益（码/计数，s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
         <source>K&amp;d</source>
         <translation>K&amp;d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
         <source>Proportional gain, codes per count</source>
         <translation>比例增益，码/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
         <source>Integral gain, codes per count and second</source>
         <translation>积分增益，码/(计数·秒)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
         <source>Derivative gain, codes s per count</source>
         <translation>微分增益，码·秒/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>微分滤波器转折频率，rad/s：D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="236"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="237"/>
         <source>%1, logarithmic</source>
         <translation>%1，对数刻度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="257"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="258"/>
         <source>Advanced</source>
         <translation>高级</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="275"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="276"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>P 的设定值权重：kp (b r - y)；1 = 误差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>D 的设定值权重：1 = 误差（论文中的 C(s)），0 = 仅对测量值微分（设定值阶跃时无微分冲击）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="279"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="280"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b（P 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="280"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c（D 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="283"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>反计算法（设备所用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="284"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
         <source>clamping (prediction only)</source>
         <translation>积分钳位（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
         <source>none (prediction only)</source>
         <translation>无（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>设备的伺服采用反计算法进行积分；其他选项用于显示其效果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
         <source>Anti-&amp;windup</source>
         <translation>抗积分饱和(&amp;W)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="301"/>
         <source>Automatic tuning</source>
         <translation>自动整定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="304"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="305"/>
         <source>The paper&apos;s gains</source>
         <translation>论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="305"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
         <source>Phase margin (pm)</source>
         <translation>相位裕度法 (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
         <source>Least ITAE (itae)</source>
         <translation>最小 ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
         <source>&amp;Method</source>
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm：要满足的相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="329"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
         <source>itae: the largest overshoot allowed</source>
         <translation>itae：允许的最大超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="325"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
         <source>pm, itae: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae)</source>
         <translation>pm、itae：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 为 1.6）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="327"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="329"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
         <source>itae: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae：允许的最大反向响应（RHP 零点引起的下冲）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="331"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="333"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
         <source>OS ≤</source>
         <translation>超调 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
         <source>US ≤</source>
         <translation>下冲 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="340"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
         <source>&amp;Tune</source>
         <translation>整定(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
-        <source>Fill the gains with the method&apos;s design for the model</source>
-        <translation>用该方法为模型设计的增益填入各字段</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>基准：论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="353"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
         <source>Baseline: the applied gains</source>
         <translation>基准：已应用的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="356"/>
         <source>What the prediction is compared with</source>
         <translation>预测所对比的对象</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
         <source>&amp;Apply to device</source>
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="358"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="360"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="359"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="360"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="362"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction</source>
-        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上</translation>
+        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
+        <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
+        <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="366"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>模型：零点数必须少于极点数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="405"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="750"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="744"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="437"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="431"/>
         <source>Predicted closed-loop step response</source>
         <translation>预测的闭环阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>time from the step [s]</source>
         <translation>自阶跃起的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>codes</source>
         <translation>码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="441"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="435"/>
         <source>Predicted controller output</source>
         <translation>预测的控制器输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="442"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
         <source>baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="449"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="452"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="450"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="453"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="444"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
         <source>Closed-loop step</source>
         <translation>闭环阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="756"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="750"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="465"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
         <source>Loop gain</source>
         <translation>回路增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
         <source>arg L [°]</source>
         <translation>∠L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="757"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="751"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
         <source>Loop phase</source>
         <translation>回路相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="475"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="469"/>
         <source>arg L</source>
         <translation>∠L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>回路波特图（幅值裕度、相位裕度）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="498"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
         <source>Sensitivity</source>
         <translation>灵敏度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>灵敏度 |S|（Ms）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="513"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
         <source>Predicted and measured figures</source>
         <translation>预测与实测指标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
         <source>Predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
         <source>Baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="785"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="779"/>
         <source>Measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Rise 10-90%</source>
         <translation>上升时间 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Overshoot</source>
         <translation>超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Undershoot</source>
         <translation>下冲量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>Settling 2%</source>
         <translation>调节时间 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="516"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Peak u</source>
         <translation>u 峰值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Gain margin</source>
         <translation>幅值裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Phase margin</source>
         <translation>相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>Stable</source>
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="530"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="531"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>Settling pred.</source>
         <translation>调节时间（预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="531"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>Settling meas.</source>
         <translation>调节时间（实测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="534"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="528"/>
         <source>PID trials of the channel</source>
         <translation>该通道的 PID 试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="547"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
         <source>&amp;Back to this trial</source>
         <translation>回到此试验(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>将所选试验的增益填入各字段</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="604"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="617"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="714"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="708"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="715"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="709"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="722"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="731"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="725"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="734"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="751"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="752"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="745"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="746"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
         <source>NO</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="784"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="778"/>
         <source>Trial %1</source>
         <translation>试验 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="807"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="801"/>
         <source>&lt;span style=&apos;color:#c62828&apos;&gt;No prediction: %1&lt;/span&gt;</source>
         <translation>&lt;span style=&apos;color:#c62828&apos;&gt;无法预测：%1&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="811"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="805"/>
         <source>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied&lt;/span&gt;</source>
         <translation>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="808"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="816"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="810"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="812"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="850"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="856"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="850"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="864"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="875"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="869"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="886"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="880"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="907"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="907"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
         <source>applied; %1</source>
         <translation>已应用；%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="910"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="922"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="916"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="949"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="943"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="977"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="985"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="979"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
         <source>step run %1</source>
         <translation>阶跃运行 %1</translation>
     </message>

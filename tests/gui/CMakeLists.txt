@@ -9,3 +9,10 @@ gtest_discover_tests(test_layout TEST_PREFIX "HiDpi."
     DISCOVERY_TIMEOUT 30)
 # The .ts files are complete and a zh_CN window shows no English (reads translations/).
 piezo_add_test(test_translations GUI SOURCES test_translations.cpp LIBS piezocore Qt6::Test)
+# The layout check again in each shipped translation (longer German words, CJK glyphs);
+# gui_test_main installs the translation PIEZO_TEST_LANG names.
+foreach(lang zh_CN de)
+    gtest_discover_tests(test_layout TEST_PREFIX "${lang}." TEST_FILTER "Layout.EveryPage*"
+        PROPERTIES ENVIRONMENT "${PIEZO_TEST_ENV};PIEZO_TEST_LANG=${lang}"
+        DISCOVERY_TIMEOUT 30)
+endforeach()

@@ -1,11 +1,14 @@
 // main() for GUI suites: a QApplication on the offscreen platform unless the caller
 // chose another (QT_QPA_PLATFORM=xcb under Xvfb, for instance).
+#include "i18n.h"
 #include "settings.h"
 
 #include <QApplication>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
@@ -14,6 +17,13 @@ int main(int argc, char** argv) {
     // Never the user's settings: a file of this run's own.
     QTemporaryDir settingsDir;
     piezo::ui::Settings::useFile(settingsDir.filePath(QStringLiteral("piezodesk.ini")));
+    // PIEZO_TEST_LANG=zh_CN runs a suite in that language, as main.cpp's --lang would.
+    if (!qEnvironmentVariableIsEmpty("PIEZO_TEST_LANG") &&
+        !piezo::ui::installTranslation(app, QLocale(qEnvironmentVariable("PIEZO_TEST_LANG")))) {
+        std::fprintf(stderr, "no translation for PIEZO_TEST_LANG=%s\n",
+                     qPrintable(qEnvironmentVariable("PIEZO_TEST_LANG")));
+        return 1;
+    }
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }

@@ -7,6 +7,7 @@
 // gui_test_main a temporary settings file).
 #include "control/closed_loop.h"
 #include "control/tuning.h"
+#include "gui_support.h"
 #include "ident/model_table.h"
 #include "ident/record_csv.h"
 #include "main_window.h"
@@ -50,27 +51,6 @@ using piezo::ui::TuningPage;
 
 namespace {
 
-bool connected(MainWindow& w) {
-    return waitUntil([&] { return w.session().connected() && w.session().hasControl(); }, 8000);
-}
-
-// The step test of the paper (0 -> 60 V) from its page, as test_workspace runs it.
-bool runStepTest(MainWindow& w) {
-    auto* page = w.experimentPage(QStringLiteral("step"));
-    w.showPage(QStringLiteral("step"));
-    for (auto [key, value] : {std::pair{"to", "60"}, std::pair{"max-duration", "600"}}) {
-        auto* edit = qobject_cast<QLineEdit*>(page->form()->field(QString::fromLatin1(key)));
-        if (!edit)
-            return false;
-        edit->selectAll();
-        QTest::keyClicks(edit, QString::fromLatin1(value));
-    }
-    QTest::mouseClick(page->startButton(), Qt::LeftButton);
-    auto* e = page->experiment();
-    return e && waitUntil([&] { return e->status() != Status::Running; }, 60000) &&
-           e->status() == Status::Completed;
-}
-
 void setSpin(QDoubleSpinBox* spin, double v) {
     spin->setValue(v);  // keyboardTracking off: what Enter after typing does
 }
@@ -83,8 +63,8 @@ TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModel
     w.resize(1280, 800);
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
-    ASSERT_TRUE(runStepTest(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
+    ASSERT_TRUE(piezo::test::runStepTest(w));
 
     auto* page = w.identificationPage();
     w.showPage(QStringLiteral("identification"));
@@ -300,7 +280,7 @@ TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatch
     w.resize(1280, 800);
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     w.showPage(QStringLiteral("tuning"));
     auto* page = w.tuningPage();
     page->modelEdit()->setText(QStringLiteral("0.65/1,0.5"));
@@ -394,7 +374,7 @@ TEST(OnlineModelPanel, FollowsALinearStackToItsTransferFunctionAndHandsTheFitToT
     w.resize(1280, 800);
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     w.showPage(QStringLiteral("live"));
     QTest::mouseClick(w.onlineToggle(), Qt::LeftButton);
     auto* panel = w.onlinePanel();

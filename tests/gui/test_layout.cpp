@@ -3,6 +3,7 @@
 // window (it does not grow past 1280 x 800), every plot keeps a readable canvas, and the
 // keyboard reaches what the issue names (Connect, Start, Cancel, Apply gains, STOP). CMake
 // runs this suite twice: as is, and with QT_SCALE_FACTOR=2 (a 2x device pixel ratio).
+#include "gui_support.h"
 #include "main_window.h"
 #include "pages/experiment_page.h"
 #include "pages/identification_page.h"
@@ -89,19 +90,7 @@ TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
     ASSERT_TRUE(
         waitUntil([&] { return w.session().connected() && w.session().hasControl(); }, 8000));
     // A step test and its table, so the pages show what an operator sees after a run.
-    auto* step = w.experimentPage(QStringLiteral("step"));
-    w.showPage(QStringLiteral("step"));
-    qobject_cast<QLineEdit*>(step->form()->field(QStringLiteral("to")))->setText("60");
-    qobject_cast<QLineEdit*>(step->form()->field(QStringLiteral("max-duration")))->setText("600");
-    QTest::mouseClick(step->startButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil(
-        [&] {
-            return step->experiment() &&
-                   step->experiment()->status() != piezo::experiment::Status::Running;
-        },
-        60000));
-    ASSERT_EQ(step->experiment()->status(), piezo::experiment::Status::Completed)
-        << step->experiment()->failureReason().toStdString();
+    ASSERT_TRUE(piezo::test::runStepTest(w));
     w.showPage(QStringLiteral("identification"));
     // The run is stored when the device has confirmed the safe state, a moment after its
     // status changed; then the page lists it.

@@ -2,6 +2,7 @@
 // of the paper from its form, refused entries, cancel, a lost link, the session table, the
 // export and the report. Each window has a temporary session file (and gui_test_main a
 // temporary settings file); the embedded controller runs fast so each run takes seconds.
+#include "gui_support.h"
 #include "main_window.h"
 #include "models/runs_model.h"
 #include "pages/experiment_page.h"
@@ -35,10 +36,6 @@ using piezo::ui::ExperimentPage;
 using piezo::ui::MainWindow;
 
 namespace {
-
-bool connected(MainWindow& w) {
-    return waitUntil([&] { return w.session().connected() && w.session().hasControl(); }, 8000);
-}
 
 void type(ExperimentPage* page, const QString& key, const QString& text) {
     auto* edit = qobject_cast<QLineEdit*>(page->form()->field(key));
@@ -78,7 +75,7 @@ TEST(Workspace, EveryProcedureRunsFromItsFormAndTheResultPanelShowsCoresFigures)
     w.resize(1280, 800);
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
 
     // Initialization with the paper's defaults (100 readings every 50 ms).
     auto* e = runPage(w, "init", 20000);
@@ -188,7 +185,7 @@ TEST(Workspace, RefusedEntriesDisableStartAndSendNothing) {
     MainWindow w(QStringLiteral("sim?speed=50"), dir.filePath("refused.sqlite"));
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     int moves = 0;
     QObject::connect(&w.client(), &piezo::device::DeviceClient::sent, &w,
                      [&](const QString& c, bool isWrite) {
@@ -226,7 +223,7 @@ TEST(Workspace, CancelDuringASweepLeavesTheChannelAtZeroVoltsAndKeepsThePartialR
     MainWindow w(QStringLiteral("sim?speed=20"), dir.filePath("cancel.sqlite"));
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     auto* sweep = w.experimentPage("sweep");
     w.showPage("sweep");
     type(sweep, "increment", "10");
@@ -276,7 +273,7 @@ TEST(Workspace, LinkLostDuringAStepTestFailsTheRunKeepsItsDataAndRunAgainComplet
     MainWindow w(sim->address(), dir.filePath("link.sqlite"));
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     auto* step = w.experimentPage("step");
     w.showPage("step");
     type(step, "to", "60");
@@ -301,7 +298,7 @@ TEST(Workspace, LinkLostDuringAStepTestFailsTheRunKeepsItsDataAndRunAgainComplet
     // The controller comes back on the same port with its clock at 0.
     sim = std::make_unique<piezo::test::PiezosimProcess>(QStringList{"--speed", "100"}, port);
     ASSERT_TRUE(sim->ok()) << sim->errorOutput().toStdString();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     EXPECT_TRUE(waitUntil(
         [&] { return w.eventLog()->toPlainText().contains("the controller restarted"); }, 5000))
         << "a restart must start a new trace, said in the log";

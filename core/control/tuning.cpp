@@ -284,10 +284,10 @@ void predictLoop(const ident::TransferFunction& g, const PidGains& gains,
     LoopOptions o;
     o.ts = options.ts;
     // An unstable loop still gets a horizon (suggestedStepDuration's plant-based one);
-    // never more than 200,000 samples, which the page redraws within its 50 ms.
+    // never more than kMaxPredictionSamples, which the page redraws within its 50 ms.
     const double duration =
         options.duration > 0 ? options.duration : suggestedStepDuration(g, gains);
-    o.duration = std::min(duration, 2e5 * options.ts);
+    o.duration = std::min(duration, kMaxPredictionSamples * options.ts);
     o.reference = {ReferenceShape::Step, options.amplitude, 0.0, 1.0, 0.0};
     o.limits = options.limits;
     o.antiWindup = options.antiWindup;

@@ -116,6 +116,9 @@ void predict(const ident::TransferFunction& g, const PidGains& gains,
 // GUI redraws it on every edit): the discrete loop's step response with the device's
 // output limits, its metrics, the margins of sampledLoopModel(g, ts) and the loop's Bode
 // and sensitivity curves on the same model.
+// The longest record predictLoop simulates, samples: long enough for eq. (1)'s slow loop
+// at 10 ms, short enough to redraw on every edit.
+inline constexpr int kMaxPredictionSamples = 200000;
 struct PredictionOptions {
     static constexpr double inf = std::numeric_limits<double>::infinity();
     double ts = 0.01;                  // s, the servo's sample time

@@ -233,6 +233,14 @@ TEST(TuningPage, EverySliderMoveRepredictsWithCoresSimulationAndMetrics) {
         "tuning page: slider move -> repainted step plot, %zu moves: median %.1f ms, p95 "
         "%.1f ms, max %.1f ms\n",
         l.size(), l[l.size() / 2], l[l.size() * 95 / 100], l.back());
+
+    // At the servo's 1 ms eq. (1)'s slow loop needs more than the prediction's samples: the
+    // page says where it stops instead of showing a truncated step as if it were all.
+    setSpin(page->sampleTimeSpin(), 0.001);
+    page->predictNow();
+    EXPECT_NEAR(page->prediction().duration, piezo::control::kMaxPredictionSamples * 0.001, 1e-9);
+    EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral("stops at 200 s")))
+        << page->messageLabel()->text().toStdString();
 }
 
 TEST(TuningPage, ItaePresetOnEquationOneMeetsTheTuningTarget) {

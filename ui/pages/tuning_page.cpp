@@ -682,6 +682,15 @@ void TuningPage::predictNow() {
         control::predictLoop(model_, base, options_, &baselinePrediction_);
         control::predictLoop(model_, g, options_, &current_);
         predictionValid_ = true;
+        // predictLoop caps the record (200,000 samples) so every edit redraws at once.
+        if (current_.duration < 0.999 * options_.duration)
+            setMessage(tr("the prediction stops at %1 s (%2 samples of %3 s): a longer "
+                          "sample time shows the whole %4 s")
+                           .arg(current_.duration, 0, 'f', 0)
+                           .arg(control::kMaxPredictionSamples)
+                           .arg(options_.ts)
+                           .arg(options_.duration, 0, 'f', 0),
+                       true);
     } catch (const std::exception& e) {
         predictionError_ = QString::fromUtf8(e.what());
         current_ = {};

@@ -92,8 +92,10 @@ IdentificationPage::IdentificationPage(session::AppSession& session, QWidget* pa
     setAcceptDrops(true);
     buildUi();
     connect(&session_, &session::AppSession::runsChanged, this, &IdentificationPage::reloadSources);
-    connect(&session_, &session::AppSession::sessionChanged, this,
-            &IdentificationPage::reloadSources);
+    connect(&session_, &session::AppSession::sessionChanged, this, [this] {
+        newestRun_ = -1;  // another file: its own numbering
+        reloadSources();
+    });
     reloadSources();
 }
 
@@ -405,8 +407,10 @@ void IdentificationPage::reloadSources() {
     source_->clear();
     validation_->clear();
     validation_->addItem(tr("none"), QVariant());
+    qint64 newest = -1;
     if (auto* store = session_.store()) {
         for (const store::RunInfo& r : experiment::stepRuns(*store)) {
+            newest = std::max(newest, r.id);
             const int ch = r.parameters[QLatin1String("channel")].toInt(1);
             const QString label =
                 tr("%1 run %2 · %3 · %4")
@@ -423,9 +427,12 @@ void IdentificationPage::reloadSources() {
         source_->addItem(label, -1 - static_cast<qlonglong>(i));
         validation_->addItem(label, -1 - static_cast<qlonglong>(i));
     }
+    // A step test that was just stored becomes the source: it is what the operator ran
+    // this for. Otherwise the choice stays.
     int index = current.isValid() ? source_->findData(current) : -1;
-    if (index < 0)
-        index = source_->count() - 1;  // the newest record
+    if (index < 0 || newest > newestRun_)
+        index = newest >= 0 ? source_->findData(newest) : source_->count() - 1;
+    newestRun_ = std::max(newestRun_, newest);
     source_->setCurrentIndex(index);
     const int vi = validation_->findData(currentValidation);
     validation_->setCurrentIndex(vi < 0 ? 0 : vi);

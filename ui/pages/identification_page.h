@@ -159,6 +159,7 @@ private:
     QwtPlot* phasePlot_ = nullptr;
     std::map<int, QwtPlotCurve*> overlays_;  // model index -> output curve
     std::vector<Record> imported_;
+    qint64 newestRun_ = -1;  // the newest stored step run listed so far
     std::optional<Record> record_;
     ident::IdentData selection_;
     double selectionStart_ = 0;   // s, t of the selection's first sample

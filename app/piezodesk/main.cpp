@@ -16,6 +16,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QIcon>
@@ -70,7 +71,8 @@ int runScreenshots(piezo::ui::MainWindow& w, QApplication& app, const QString& d
     };
     auto* day = new piezodesk::ScriptedDay(w, piezodesk::quickDay(), &w);
     QObject::connect(
-        day, &piezodesk::ScriptedDay::done, &app, [&w, &app, save](bool ok, const QString& why) {
+        day, &piezodesk::ScriptedDay::done, &app,
+        [&w, &app, save, dir](bool ok, const QString& why) {
             if (!ok) {
                 std::fprintf(stderr, "piezodesk: screenshot run failed: %s\n", qPrintable(why));
                 app.exit(1);
@@ -78,8 +80,19 @@ int runScreenshots(piezo::ui::MainWindow& w, QApplication& app, const QString& d
             }
             w.showPage(QStringLiteral("session"));
             w.sessionPage()->table()->selectRow(0);
-            QTimer::singleShot(300, &w, [&w, &app, save] {
-                const bool saved = save(QStringLiteral("session"));
+            QTimer::singleShot(300, &w, [&w, &app, save, dir] {
+                bool saved = save(QStringLiteral("session"));
+                // The channel overview on its own, tall enough for all twelve channels.
+                if (auto* channels = w.findChild<QDockWidget*>(QStringLiteral("channelsDock"))) {
+                    channels->setFloating(true);
+                    channels->resize(300, 360);
+                    QCoreApplication::processEvents();
+                    const QString file =
+                        QDir(dir).filePath(QStringLiteral("piezodesk-channels.png"));
+                    saved = channels->grab().save(file) && saved;
+                    std::printf("piezodesk: saved %s\n", qPrintable(file));
+                    channels->setFloating(false);
+                }
                 // The online model under the live view: a 600 s window (a few of eq. (1)'s
                 // time constants) every 60 s while a staircase excites the stack.
                 w.showPage(QStringLiteral("live"));

@@ -109,8 +109,17 @@ LiveView::~LiveView() = default;
 void LiveView::setHistorySeconds(double s) {
     historyS_ = std::clamp(s, 1.0, 3600.0);
     if (historyCombo_) {
-        const int i = historyCombo_->findData(static_cast<int>(historyS_));
-        if (i >= 0 && i != historyCombo_->currentIndex())
+        const int seconds = static_cast<int>(historyS_);
+        int i = historyCombo_->findData(seconds);
+        if (i < 0) {  // a span the list does not offer (--screenshot, a test): add it in order
+            i = 0;
+            while (i < historyCombo_->count() && historyCombo_->itemData(i).toInt() < seconds)
+                ++i;
+            historyCombo_->insertItem(
+                i, seconds % 60 == 0 ? tr("%1 min").arg(seconds / 60) : tr("%1 s").arg(seconds),
+                seconds);
+        }
+        if (i != historyCombo_->currentIndex())
             historyCombo_->setCurrentIndex(i);
     }
     dirty_ = true;

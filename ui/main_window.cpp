@@ -528,12 +528,18 @@ void MainWindow::updateReadout() {
 }
 
 void MainWindow::onEvent(const session::Event& e) {
-    const QString color = e.level == session::Event::Level::Error     ? QStringLiteral("#b71c1c")
-                          : e.level == session::Event::Level::Warning ? QStringLiteral("#9a6700")
-                                                                      : QStringLiteral("#222");
+    // Level colours that read on the desktop's light and dark palettes alike; plain
+    // information in the palette's own text colour.
+    const bool dark = eventLog_->palette().color(QPalette::Base).lightness() < 128;
+    const QString color = e.level == session::Event::Level::Error
+                              ? (dark ? QStringLiteral("#ff6b6b") : QStringLiteral("#b71c1c"))
+                          : e.level == session::Event::Level::Warning
+                              ? (dark ? QStringLiteral("#f0b429") : QStringLiteral("#9a6700"))
+                              : eventLog_->palette().color(QPalette::Text).name();
+    const QString time = dark ? QStringLiteral("#9a9a9a") : QStringLiteral("#777");
     eventLog_->appendHtml(
-        QStringLiteral("<span style='color:#777'>%1</span> <span style='color:%2'>%3</span>")
-            .arg(e.when.toString(QStringLiteral("HH:mm:ss")), color, e.text.toHtmlEscaped()));
+        QStringLiteral("<span style='color:%4'>%1</span> <span style='color:%2'>%3</span>")
+            .arg(e.when.toString(QStringLiteral("HH:mm:ss")), color, e.text.toHtmlEscaped(), time));
     if (e.level != session::Event::Level::Info)
         statusBar()->showMessage(e.text, 8000);
 }

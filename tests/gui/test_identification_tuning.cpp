@@ -389,8 +389,13 @@ TEST(OnlineModelPanel, FollowsALinearStackToItsTransferFunctionAndHandsTheFitToT
     ASSERT_TRUE(panel->isVisible());
     ASSERT_TRUE(waitUntil([&] { return panel->startButton()->height() > 10; }, 3000));  // laid out
     panel->structureCombo()->setCurrentIndex(panel->structureCombo()->findText("2p1z"));
-    panel->windowSpin()->setValue(30);
+    panel->windowSpin()->setValue(40);
     panel->periodSpin()->setValue(5);
+    // Nine levels of 10 s: every 40 s window holds steps that settle (1 s and 2 s time
+    // constants), and its first step falls in its first quarter, where the window opens at
+    // the held level before it (session::windowRecord): a window that opens in the middle
+    // of a transient can mislead the estimator (docs/identification.md, "Online model").
+    panel->excitePeriodSpin()->setValue(90);
     QTest::mouseClick(panel->startButton(), Qt::LeftButton);
     ASSERT_TRUE(panel->model().running()) << panel->statusLabel()->text().toStdString();
     QTest::mouseClick(panel->exciteButton(), Qt::LeftButton);

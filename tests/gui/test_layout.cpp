@@ -15,11 +15,13 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QDir>
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QPalette>
 #include <QPushButton>
 #include <QScreen>
 #include <QTemporaryDir>
@@ -30,6 +32,9 @@
 #include <qwt_text.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 using piezo::test::waitUntil;
 using piezo::ui::MainWindow;
@@ -173,4 +178,65 @@ TEST(Layout, TheKeyboardReachesConnectStartCancelApplyAndStop) {
     for (QwtPlot* p : w.findChildren<QwtPlot*>())
         EXPECT_FALSE(p->accessibleName().isEmpty())
             << "a plot without an accessible name: " << p->objectName().toStdString();
+}
+
+namespace {
+
+// WCAG's contrast ratio of two colours (1 .. 21; 4.5 is "readable" for small text).
+double contrast(const QColor& a, const QColor& b) {
+    auto luminance = [](const QColor& c) {
+        auto lin = [](double v) {
+            return v <= 0.03928 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+        };
+        return 0.2126 * lin(c.redF()) + 0.7152 * lin(c.greenF()) + 0.0722 * lin(c.blueF());
+    };
+    const double la = luminance(a), lb = luminance(b);
+    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+}  // namespace
+
+TEST(Layout, PlotsStayReadableOnTheDesktopsLightAndDarkPalettes) {
+    const QPalette original = QApplication::palette();
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(0x2b, 0x2b, 0x2e));
+    dark.setColor(QPalette::WindowText, QColor(0xe8, 0xe8, 0xe8));
+    dark.setColor(QPalette::Base, QColor(0x1e, 0x1e, 0x20));
+    dark.setColor(QPalette::AlternateBase, QColor(0x2b, 0x2b, 0x2e));
+    dark.setColor(QPalette::Text, QColor(0xe8, 0xe8, 0xe8));
+    dark.setColor(QPalette::Button, QColor(0x3a, 0x3a, 0x3e));
+    dark.setColor(QPalette::ButtonText, QColor(0xe8, 0xe8, 0xe8));
+    dark.setColor(QPalette::Highlight, QColor(0x2a, 0x6f, 0xd0));
+    dark.setColor(QPalette::HighlightedText, Qt::white);
+    for (const QPalette& palette : {original, dark}) {
+        QApplication::setPalette(palette);
+        QTemporaryDir dir;
+        MainWindow w(QStringLiteral("sim?speed=500"), dir.filePath("palette.sqlite"));
+        w.resize(1280, 800);
+        w.show();
+        for (const QString& name : w.pageNames()) {
+            w.showPage(name);
+            QCoreApplication::processEvents();
+            for (QwtPlot* p : w.page(name)->findChildren<QwtPlot*>()) {
+                if (!p->isVisible())
+                    continue;
+                // Axis numbers and titles on the plot's own background...
+                const QColor text = p->palette().color(QPalette::WindowText);
+                const QColor back = p->palette().color(p->backgroundRole());
+                EXPECT_GE(contrast(text, back), 4.5)
+                    << name.toStdString() << ": " << p->accessibleName().toStdString();
+                // ...and the data on the canvas: the measured (blue) and predicted (green)
+                // curves and the grid's own canvas colour.
+                const QColor canvas = p->canvasBackground().color();
+                EXPECT_GE(contrast(QColor(0x1f, 0x5f, 0xbf), canvas), 4.5) << name.toStdString();
+                EXPECT_GE(contrast(QColor(0x2c, 0xa0, 0x2c), canvas), 2.5) << name.toStdString();
+            }
+        }
+        w.showPage(QStringLiteral("tuning"));  // a page with data without a device
+        QCoreApplication::processEvents();
+        if (!qEnvironmentVariableIsEmpty("PIEZO_LAYOUT_SHOTS"))  // for a look by eye
+            w.grab().save(QDir(qEnvironmentVariable("PIEZO_LAYOUT_SHOTS"))
+                              .filePath(palette == dark ? "dark.png" : "light.png"));
+    }
+    QApplication::setPalette(original);
 }

@@ -162,7 +162,9 @@ TEST(Workspace, EveryProcedureRunsFromItsFormAndTheResultPanelShowsCoresFigures)
         if (!l.isEmpty() && !l.startsWith("t_s") && !l.startsWith('#'))
             ++rows;
     EXPECT_EQ(rows, static_cast<int>(stored.size()));
-    EXPECT_TRUE(lines.value(1).startsWith(QByteArray::number(stored.front().t, 'g', 17).left(6)))
+    // The first row's time is the first stored sample's, to the last digit (the CSV writes
+    // the shortest text that reads back to the same double).
+    EXPECT_EQ(lines.value(1).split(',').value(0).toDouble(), stored.front().t)
         << lines.value(1).toStdString();
     EXPECT_TRUE(QFile::exists(dir.filePath("step.json")));
 

@@ -5,6 +5,7 @@
 #include "plots/trace_item.h"
 #include "session/app_session.h"
 #include "store/session_store.h"
+#include "widgets/page_parts.h"
 #include "widgets/parameter_form.h"
 
 #include <QGroupBox>
@@ -48,7 +49,7 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     auto* title = new QLabel(QStringLiteral("<b>%1</b>").arg(spec_->title));
     auto* help = new QLabel(spec_->help);
     help->setWordWrap(true);
-    help->setStyleSheet(QStringLiteral("color:#555;"));
+    makeSecondary(help);
     leftLayout->addWidget(title);
     leftLayout->addWidget(help);
     channelLabel_ = new QLabel;
@@ -64,12 +65,12 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     pl->addWidget(scroll, 1);
     note_ = new QLabel;
     note_->setWordWrap(true);
-    note_->setStyleSheet(QStringLiteral("color:#335;"));
     pl->addWidget(note_);
     message_ = new QLabel;
     message_->setObjectName(QStringLiteral("validationMessage"));
     message_->setWordWrap(true);
-    message_->setStyleSheet(QStringLiteral("color:#b71c1c; font-weight:bold;"));
+    message_->setStyleSheet(
+        QStringLiteral("color:%1; font-weight:bold;").arg(errorColor(message_)));
     pl->addWidget(message_);
     leftLayout->addWidget(params, 1);
     auto* buttons = new QHBoxLayout;

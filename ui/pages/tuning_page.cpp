@@ -804,15 +804,16 @@ void TuningPage::updateApplyState() {
                         applied_->c != g.c;
     revert_->setEnabled(applied_.has_value() && edited);
     for (QDoubleSpinBox* s : {spins_[Kp], spins_[Ki], spins_[Kd], spins_[N], b_, c_})
-        s->setStyleSheet(edited ? QStringLiteral("QDoubleSpinBox { background: #fff4d6; }")
-                                : QString());
+        s->setStyleSheet(
+            edited ? QStringLiteral("QDoubleSpinBox { background: #fff4d6; color: #222; }")
+                   : QString());
+    const QString red = QStringLiteral("<span style='color:%1'>%2</span>")
+                            .arg(errorColor(editedLabel_), QStringLiteral("%1"));
     if (!predictionValid_)
-        editedLabel_->setText(tr("<span style='color:#c62828'>No prediction: %1</span>")
-                                  .arg(predictionError_.toHtmlEscaped()));
-    else if (!current_.margins.stable)
         editedLabel_->setText(
-            tr("<span style='color:#c62828'><b>Unstable loop</b>: these gains "
-               "cannot be applied</span>"));
+            red.arg(tr("No prediction: %1").arg(predictionError_.toHtmlEscaped())));
+    else if (!current_.margins.stable)
+        editedLabel_->setText(red.arg(tr("<b>Unstable loop</b>: these gains cannot be applied")));
     else if (!applied_)
         editedLabel_->setText(tr("The device's gains are not known yet (not connected)"));
     else if (edited)

@@ -57,11 +57,13 @@ QColor colors::series(int i) {
 
 void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, const QString& xUnit,
                const QString& yUnit) {
-    plot->setCanvasBackground(QColor(0xfb, 0xfb, 0xfd));
     auto* canvas = new QwtPlotCanvas(plot);
     canvas->setFrameStyle(QFrame::NoFrame);
     canvas->setPaintAttribute(QwtPlotCanvas::BackingStore, true);
     plot->setCanvas(canvas);
+    // A light canvas on light and dark desktops alike (like a figure on paper): the curve
+    // colours below are chosen against it; axes and legends follow the desktop's palette.
+    plot->setCanvasBackground(QColor(0xfb, 0xfb, 0xfd));
     QFont small = plot->font();
     small.setPointSizeF(small.pointSizeF() * 0.9);
     for (QwtAxisId axis :

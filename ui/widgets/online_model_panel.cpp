@@ -108,7 +108,7 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     controls->addLayout(grid);
     hint_ = new QLabel;
     hint_->setWordWrap(true);
-    hint_->setStyleSheet(QStringLiteral("color: #a05a00;"));
+    hint_->setStyleSheet(QStringLiteral("color: %1;").arg(warningColor(hint_)));
     controls->addWidget(hint_);
     status_ = new QLabel(tr("Not running"));
     status_->setObjectName(QStringLiteral("onlineStatus"));

@@ -34,6 +34,7 @@ public:
     QPushButton* useButton() const { return use_; }
     QDoubleSpinBox* windowSpin() const { return window_; }
     QDoubleSpinBox* periodSpin() const { return period_; }
+    QDoubleSpinBox* excitePeriodSpin() const { return excitePeriod_; }
     QComboBox* structureCombo() const { return structure_; }
     QLabel* statusLabel() const { return status_; }
     QwtPlot* fitPlot() const { return fitPlot_; }

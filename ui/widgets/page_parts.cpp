@@ -1,6 +1,7 @@
 #include "widgets/page_parts.h"
 
 #include <QLabel>
+#include <QPalette>
 #include <QScrollArea>
 
 namespace piezo::ui {
@@ -23,9 +24,29 @@ QLabel* messageLabel(const QString& objectName) {
     return label;
 }
 
+namespace {
+bool darkPalette(const QWidget* w) {
+    return w->palette().color(QPalette::Window).lightness() < 128;
+}
+}  // namespace
+
+QString errorColor(const QWidget* w) {
+    return darkPalette(w) ? QStringLiteral("#ff6b6b") : QStringLiteral("#c62828");
+}
+
+QString warningColor(const QWidget* w) {
+    return darkPalette(w) ? QStringLiteral("#f0b429") : QStringLiteral("#a05a00");
+}
+
 void showMessage(QLabel* label, const QString& text, bool error) {
     label->setText(text);
-    label->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+    label->setStyleSheet(error ? QStringLiteral("color: %1;").arg(errorColor(label)) : QString());
+}
+
+void makeSecondary(QLabel* label) {
+    QPalette p = label->palette();
+    p.setColor(QPalette::WindowText, p.color(QPalette::PlaceholderText));
+    label->setPalette(p);
 }
 
 }  // namespace piezo::ui

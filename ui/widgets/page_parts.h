@@ -17,5 +17,10 @@ QScrollArea* controlColumn(QWidget* content, int width);
 QLabel* messageLabel(const QString& objectName);
 /// Shows `text` in the label, red when it is an error.
 void showMessage(QLabel* label, const QString& text, bool error);
+/// The error red and the warning amber that read on the widget's palette (light or dark).
+QString errorColor(const QWidget* w);
+QString warningColor(const QWidget* w);
+/// Secondary text (help under a title): the palette's placeholder colour.
+void makeSecondary(QLabel* label);
 
 }  // namespace piezo::ui

@@ -121,7 +121,7 @@ void ParameterForm::markInvalid(const QString& message) {
             !message.isEmpty() && (message.startsWith(key + QLatin1Char(' ')) ||
                                    message.startsWith(key + QLatin1Char(':')) ||
                                    message.startsWith(QLatin1Char('\'') + key + QLatin1Char('\'')));
-        w->setStyleSheet(bad ? QStringLiteral("background:#fde7e7;") : QString());
+        w->setStyleSheet(bad ? QStringLiteral("background:#fde7e7; color:#222;") : QString());
     }
 }
 

@@ -7,6 +7,7 @@
 // gui_test_main a temporary settings file).
 #include "control/closed_loop.h"
 #include "control/tuning.h"
+#include "gui_support.h"
 #include "ident/model_table.h"
 #include "ident/record_csv.h"
 #include "main_window.h"
@@ -50,27 +51,6 @@ using piezo::ui::TuningPage;
 
 namespace {
 
-bool connected(MainWindow& w) {
-    return waitUntil([&] { return w.session().connected() && w.session().hasControl(); }, 8000);
-}
-
-// The step test of the paper (0 -> 60 V) from its page, as test_workspace runs it.
-bool runStepTest(MainWindow& w) {
-    auto* page = w.experimentPage(QStringLiteral("step"));
-    w.showPage(QStringLiteral("step"));
-    for (auto [key, value] : {std::pair{"to", "60"}, std::pair{"max-duration", "600"}}) {
-        auto* edit = qobject_cast<QLineEdit*>(page->form()->field(QString::fromLatin1(key)));
-        if (!edit)
-            return false;
-        edit->selectAll();
-        QTest::keyClicks(edit, QString::fromLatin1(value));
-    }
-    QTest::mouseClick(page->startButton(), Qt::LeftButton);
-    auto* e = page->experiment();
-    return e && waitUntil([&] { return e->status() != Status::Running; }, 60000) &&
-           e->status() == Status::Completed;
-}
-
 void setSpin(QDoubleSpinBox* spin, double v) {
     spin->setValue(v);  // keyboardTracking off: what Enter after typing does
 }
@@ -83,8 +63,8 @@ TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModel
     w.resize(1280, 800);
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
-    ASSERT_TRUE(runStepTest(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
+    ASSERT_TRUE(piezo::test::runStepTest(w));
 
     auto* page = w.identificationPage();
     w.showPage(QStringLiteral("identification"));
@@ -253,6 +233,14 @@ TEST(TuningPage, EverySliderMoveRepredictsWithCoresSimulationAndMetrics) {
         "tuning page: slider move -> repainted step plot, %zu moves: median %.1f ms, p95 "
         "%.1f ms, max %.1f ms\n",
         l.size(), l[l.size() / 2], l[l.size() * 95 / 100], l.back());
+
+    // At the servo's 1 ms eq. (1)'s slow loop needs more than the prediction's samples: the
+    // page says where it stops instead of showing a truncated step as if it were all.
+    setSpin(page->sampleTimeSpin(), 0.001);
+    page->predictNow();
+    EXPECT_NEAR(page->prediction().duration, piezo::control::kMaxPredictionSamples * 0.001, 1e-9);
+    EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral("stops at 200 s")))
+        << page->messageLabel()->text().toStdString();
 }
 
 TEST(TuningPage, ItaePresetOnEquationOneMeetsTheTuningTarget) {
@@ -300,7 +288,7 @@ TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatch
     w.resize(1280, 800);
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     w.showPage(QStringLiteral("tuning"));
     auto* page = w.tuningPage();
     page->modelEdit()->setText(QStringLiteral("0.65/1,0.5"));
@@ -394,15 +382,20 @@ TEST(OnlineModelPanel, FollowsALinearStackToItsTransferFunctionAndHandsTheFitToT
     w.resize(1280, 800);
     w.show();
     w.connectToDevice();
-    ASSERT_TRUE(connected(w));
+    ASSERT_TRUE(piezo::test::waitConnected(w));
     w.showPage(QStringLiteral("live"));
     QTest::mouseClick(w.onlineToggle(), Qt::LeftButton);
     auto* panel = w.onlinePanel();
     ASSERT_TRUE(panel->isVisible());
     ASSERT_TRUE(waitUntil([&] { return panel->startButton()->height() > 10; }, 3000));  // laid out
     panel->structureCombo()->setCurrentIndex(panel->structureCombo()->findText("2p1z"));
-    panel->windowSpin()->setValue(30);
+    panel->windowSpin()->setValue(40);
     panel->periodSpin()->setValue(5);
+    // Nine levels of 10 s: every 40 s window holds steps that settle (1 s and 2 s time
+    // constants), and its first step falls in its first quarter, where the window opens at
+    // the held level before it (session::windowRecord): a window that opens in the middle
+    // of a transient can mislead the estimator (docs/identification.md, "Online model").
+    panel->excitePeriodSpin()->setValue(90);
     QTest::mouseClick(panel->startButton(), Qt::LeftButton);
     ASSERT_TRUE(panel->model().running()) << panel->statusLabel()->text().toStdString();
     QTest::mouseClick(panel->exciteButton(), Qt::LeftButton);

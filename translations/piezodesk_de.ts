@@ -64,22 +64,22 @@
         <translation>%1: Der Bericht konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="95"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="97"/>
         <source>%1 against %2</source>
         <translation>%1 über %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="142"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="144"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="147"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="149"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>Diagrammgröße %1 x %2 mm: jede Seite muss 10..2000 mm betragen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="157"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="159"/>
         <source>%1 could not be written</source>
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
@@ -1678,192 +1678,192 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="56"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="57"/>
         <source>Parameters</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="76"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="77"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="78"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="79"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>Das Experiment auf dem gewählten Kanal ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="80"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="86"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="87"/>
         <source>Run again</source>
         <translation>Erneut</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="88"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="89"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="89"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="90"/>
         <source>Defaults</source>
         <translation>Vorgaben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="90"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="91"/>
         <source>The paper&apos;s values</source>
         <translation>Die Werte des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>Live data of this run</source>
         <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="121"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="123"/>
         <source>displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="125"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="133"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="164"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="165"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="172"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="173"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="189"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="190"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="191"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="192"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="208"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="210"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="211"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="227"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="230"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="231"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="237"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="238"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="242"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="243"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="270"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="271"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="279"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="280"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="284"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -1871,584 +1871,584 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="109"/>
+        <location filename="../ui/pages/identification_page.cpp" line="111"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;Identifikation&lt;/b&gt; — TABELLE I des Artikels (Abschnitt III-B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="114"/>
+        <location filename="../ui/pages/identification_page.cpp" line="116"/>
         <source>Data</source>
         <translation>Daten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="120"/>
+        <location filename="../ui/pages/identification_page.cpp" line="122"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="122"/>
+        <location filename="../ui/pages/identification_page.cpp" line="124"/>
         <source>Identification data</source>
         <translation>Identifikationsdaten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
+        <location filename="../ui/pages/identification_page.cpp" line="125"/>
         <source>&amp;Source</source>
         <translation>&amp;Quelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="124"/>
+        <location filename="../ui/pages/identification_page.cpp" line="126"/>
         <source>&amp;Import CSV…</source>
         <translation>CSV &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
+        <location filename="../ui/pages/identification_page.cpp" line="127"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="134"/>
+        <location filename="../ui/pages/identification_page.cpp" line="136"/>
         <source>Time column (s)</source>
         <translation>Zeitspalte (s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="135"/>
+        <location filename="../ui/pages/identification_page.cpp" line="137"/>
         <source>Input column (DAC codes)</source>
         <translation>Eingangsspalte (DAC-Codes)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="136"/>
+        <location filename="../ui/pages/identification_page.cpp" line="138"/>
         <source>Output column (sensor counts)</source>
         <translation>Ausgangsspalte (Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
+        <location filename="../ui/pages/identification_page.cpp" line="139"/>
         <source>CSV t, u, y</source>
         <translation>CSV t, u, y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="142"/>
-        <location filename="../ui/pages/identification_page.cpp" line="152"/>
+        <location filename="../ui/pages/identification_page.cpp" line="144"/>
+        <location filename="../ui/pages/identification_page.cpp" line="154"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="143"/>
+        <location filename="../ui/pages/identification_page.cpp" line="145"/>
         <source>from t</source>
         <translation>aus t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="144"/>
+        <location filename="../ui/pages/identification_page.cpp" line="146"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
+        <location filename="../ui/pages/identification_page.cpp" line="147"/>
         <source>CSV ts</source>
         <translation>CSV-Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="156"/>
+        <location filename="../ui/pages/identification_page.cpp" line="158"/>
         <source>Range start</source>
         <translation>Bereichsanfang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="157"/>
+        <location filename="../ui/pages/identification_page.cpp" line="159"/>
         <source>Range end</source>
         <translation>Bereichsende</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
+        <location filename="../ui/pages/identification_page.cpp" line="161"/>
         <source>All</source>
         <translation>Alles</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="160"/>
+        <location filename="../ui/pages/identification_page.cpp" line="162"/>
         <source>Fit the whole record</source>
         <translation>Die ganze Aufzeichnung anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
+        <location filename="../ui/pages/identification_page.cpp" line="164"/>
         <source>Range</source>
         <translation>Bereich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
+        <location filename="../ui/pages/identification_page.cpp" line="167"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="166"/>
+        <location filename="../ui/pages/identification_page.cpp" line="168"/>
         <source>&amp;Validate on</source>
         <translation>&amp;Validieren mit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="170"/>
+        <location filename="../ui/pages/identification_page.cpp" line="172"/>
         <source>Structures</source>
         <translation>Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="174"/>
+        <location filename="../ui/pages/identification_page.cpp" line="176"/>
         <source>The paper&apos;s nine (TABLE I)</source>
         <translation>Die neun des Artikels (TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="175"/>
+        <location filename="../ui/pages/identification_page.cpp" line="177"/>
         <source>All up to 4 poles (20)</source>
         <translation>Alle bis 4 Pole (20)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="176"/>
+        <location filename="../ui/pages/identification_page.cpp" line="178"/>
         <source>Custom (tick below)</source>
         <translation>Eigene (unten ankreuzen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
+        <location filename="../ui/pages/identification_page.cpp" line="179"/>
         <source>Structures to fit</source>
         <translation>Anzupassende Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="185"/>
+        <location filename="../ui/pages/identification_page.cpp" line="187"/>
         <source>%1z</source>
         <translation>%1z</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="187"/>
+        <location filename="../ui/pages/identification_page.cpp" line="189"/>
         <source>%1p</source>
         <translation>%1p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="195"/>
+        <location filename="../ui/pages/identification_page.cpp" line="197"/>
         <source>d</source>
         <translation>d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
+        <location filename="../ui/pages/identification_page.cpp" line="200"/>
         <source>%1 poles, %2 zeros, with a delay</source>
         <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="199"/>
+        <location filename="../ui/pages/identification_page.cpp" line="201"/>
         <source>%1 poles, %2 zeros</source>
         <translation>%1 Pole, %2 Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="219"/>
+        <location filename="../ui/pages/identification_page.cpp" line="221"/>
         <source> pt</source>
         <translation> Pkt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="221"/>
+        <location filename="../ui/pages/identification_page.cpp" line="223"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
         <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="223"/>
+        <location filename="../ui/pages/identification_page.cpp" line="225"/>
         <source>&amp;Margin</source>
         <translation>&amp;Spielraum</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="228"/>
+        <location filename="../ui/pages/identification_page.cpp" line="230"/>
         <source>AICc</source>
         <translation>AICc</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="229"/>
+        <location filename="../ui/pages/identification_page.cpp" line="231"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
+        <location filename="../ui/pages/identification_page.cpp" line="233"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
+        <location filename="../ui/pages/identification_page.cpp" line="234"/>
         <source>The information criterion the table is also ranked by</source>
         <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="238"/>
+        <location filename="../ui/pages/identification_page.cpp" line="240"/>
         <source>I&amp;dentify</source>
         <translation>Identi&amp;fizieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="240"/>
+        <location filename="../ui/pages/identification_page.cpp" line="242"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="242"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <location filename="../ui/pages/identification_page.cpp" line="246"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>Den Fit anhalten; die angezeigte Tabelle bleibt (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="252"/>
+        <location filename="../ui/pages/identification_page.cpp" line="254"/>
         <source>%v / %m structures</source>
         <translation>%v / %m Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="273"/>
+        <location filename="../ui/pages/identification_page.cpp" line="275"/>
         <source>Identified models</source>
         <translation>Identifizierte Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="293"/>
+        <location filename="../ui/pages/identification_page.cpp" line="295"/>
         <source>Cop&amp;y</source>
         <translation>&amp;Kopieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="295"/>
+        <location filename="../ui/pages/identification_page.cpp" line="297"/>
         <source>As text (TABLE I layout)</source>
         <translation>Als Text (Layout von TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="296"/>
+        <location filename="../ui/pages/identification_page.cpp" line="298"/>
         <source>As CSV</source>
         <translation>Als CSV</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="298"/>
+        <location filename="../ui/pages/identification_page.cpp" line="300"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
+        <location filename="../ui/pages/identification_page.cpp" line="301"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
+        <location filename="../ui/pages/identification_page.cpp" line="302"/>
         <source>&amp;Use for control</source>
         <translation>Für die Regelung ver&amp;wenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
+        <location filename="../ui/pages/identification_page.cpp" line="305"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <source>time from the record&apos;s start [s]</source>
         <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="339"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="314"/>
+        <location filename="../ui/pages/identification_page.cpp" line="316"/>
         <source>Record: input and output</source>
         <translation>Aufzeichnung: Eingang und Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="319"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
+        <location filename="../ui/pages/identification_page.cpp" line="320"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="331"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
         <source>Data (drag to select)</source>
         <translation>Daten (zum Auswählen ziehen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="334"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
         <source>Measured and model output</source>
         <translation>Gemessener und Modellausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
         <source>Model output</source>
         <translation>Modellausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <source>y - ŷ [counts]</source>
         <translation>y - ŷ [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>Residuals</source>
         <translation>Residuen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>real [1/s]</source>
         <translation>Realteil [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>imaginary [1/s]</source>
         <translation>Imaginärteil [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>Poles and zeros</source>
         <translation>Pole und Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>Pole-zero</source>
         <translation>Pol-Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>counts per code</source>
         <translation>Counts je Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>counts/code</source>
         <translation>Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
+        <location filename="../ui/pages/identification_page.cpp" line="346"/>
         <source>Step responses of the models</source>
         <translation>Sprungantworten der Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>Step</source>
         <translation>Sprungantwort</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="351"/>
         <source>|G| [dB]</source>
         <translation>|G| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="351"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="351"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>phase [°]</source>
         <translation>Phase [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="356"/>
+        <location filename="../ui/pages/identification_page.cpp" line="358"/>
         <source>Bode magnitude</source>
         <translation>Bode-Diagramm: Betrag</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="357"/>
+        <location filename="../ui/pages/identification_page.cpp" line="359"/>
         <source>Bode phase</source>
         <translation>Bode-Diagramm: Phase</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="358"/>
+        <location filename="../ui/pages/identification_page.cpp" line="360"/>
         <source>Bode</source>
         <translation>Bode-Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="377"/>
+        <location filename="../ui/pages/identification_page.cpp" line="379"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="377"/>
+        <location filename="../ui/pages/identification_page.cpp" line="379"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="388"/>
+        <location filename="../ui/pages/identification_page.cpp" line="390"/>
         <source>cancelling…</source>
         <translation>wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="407"/>
+        <location filename="../ui/pages/identification_page.cpp" line="409"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="412"/>
+        <location filename="../ui/pages/identification_page.cpp" line="416"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 Lauf %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="413"/>
+        <location filename="../ui/pages/identification_page.cpp" line="417"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="413"/>
+        <location filename="../ui/pages/identification_page.cpp" line="417"/>
         <source>Identification</source>
         <translation>Identifikation</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="422"/>
+        <location filename="../ui/pages/identification_page.cpp" line="426"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="464"/>
-        <location filename="../ui/pages/identification_page.cpp" line="500"/>
+        <location filename="../ui/pages/identification_page.cpp" line="471"/>
+        <location filename="../ui/pages/identification_page.cpp" line="507"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="609"/>
+        <location filename="../ui/pages/identification_page.cpp" line="616"/>
         <source>custom structures: tick at least one</source>
         <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="633"/>
+        <location filename="../ui/pages/identification_page.cpp" line="640"/>
         <source>select a record with at least 10 samples first</source>
         <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="644"/>
+        <location filename="../ui/pages/identification_page.cpp" line="651"/>
         <source>validation record: %1</source>
         <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="667"/>
+        <location filename="../ui/pages/identification_page.cpp" line="674"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="673"/>
+        <location filename="../ui/pages/identification_page.cpp" line="680"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="693"/>
+        <location filename="../ui/pages/identification_page.cpp" line="700"/>
         <source>identification failed: %1</source>
         <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="705"/>
+        <location filename="../ui/pages/identification_page.cpp" line="712"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="720"/>
+        <location filename="../ui/pages/identification_page.cpp" line="727"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%) — %3</source>
         <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%) — %3</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="729"/>
+        <location filename="../ui/pages/identification_page.cpp" line="736"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="731"/>
+        <location filename="../ui/pages/identification_page.cpp" line="738"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="755"/>
+        <location filename="../ui/pages/identification_page.cpp" line="762"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="788"/>
+        <location filename="../ui/pages/identification_page.cpp" line="795"/>
         <source>%1 poles</source>
         <translation>%1 Pole</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="791"/>
+        <location filename="../ui/pages/identification_page.cpp" line="798"/>
         <source>%1 zeros</source>
         <translation>%1 Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="848"/>
+        <location filename="../ui/pages/identification_page.cpp" line="855"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 ist das aktive Modell von Kanal %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="858"/>
+        <location filename="../ui/pages/identification_page.cpp" line="865"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="859"/>
+        <location filename="../ui/pages/identification_page.cpp" line="866"/>
         <source>The table is on the clipboard as text</source>
         <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="866"/>
+        <location filename="../ui/pages/identification_page.cpp" line="873"/>
         <source>Export the identification table</source>
         <translation>Die Identifikationstabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="867"/>
+        <location filename="../ui/pages/identification_page.cpp" line="874"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="875"/>
+        <location filename="../ui/pages/identification_page.cpp" line="882"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="876"/>
+        <location filename="../ui/pages/identification_page.cpp" line="883"/>
         <source>The table was written to %1</source>
         <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
@@ -2457,7 +2457,7 @@
     <name>piezo::ui::LiveView</name>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="134"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -2509,13 +2509,13 @@
     <message>
         <location filename="../ui/plots/live_view.cpp" line="54"/>
         <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="142"/>
+        <location filename="../ui/plots/live_view.cpp" line="151"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="142"/>
+        <location filename="../ui/plots/live_view.cpp" line="151"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
@@ -2545,32 +2545,42 @@
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="134"/>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="159"/>
+        <location filename="../ui/plots/live_view.cpp" line="168"/>
         <source>%1 displacement</source>
         <translation>%1 Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="162"/>
+        <location filename="../ui/plots/live_view.cpp" line="171"/>
         <source>%1 output</source>
         <translation>%1 Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="189"/>
+        <location filename="../ui/plots/live_view.cpp" line="198"/>
         <source>Channel %1 (%2)</source>
         <translation>Kanal %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="241"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 Counts   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="241"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -2617,7 +2627,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="130"/>
-        <location filename="../ui/main_window.cpp" line="552"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
@@ -2807,67 +2817,67 @@
         <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="599"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>This page has no plot to export</source>
         <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608"/>
+        <location filename="../ui/main_window.cpp" line="614"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="619"/>
         <source>Plot size</source>
         <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="619"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="622"/>
+        <location filename="../ui/main_window.cpp" line="628"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="631"/>
+        <location filename="../ui/main_window.cpp" line="637"/>
         <source>Session report</source>
         <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="634"/>
+        <location filename="../ui/main_window.cpp" line="640"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="640"/>
+        <location filename="../ui/main_window.cpp" line="646"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649"/>
+        <location filename="../ui/main_window.cpp" line="655"/>
         <source>Export the session into a folder</source>
         <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="655"/>
+        <location filename="../ui/main_window.cpp" line="661"/>
         <source>session exported: %1 files in %2</source>
         <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="664"/>
+        <location filename="../ui/main_window.cpp" line="670"/>
         <source>An experiment is running</source>
         <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="665"/>
+        <location filename="../ui/main_window.cpp" line="671"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
@@ -2985,33 +2995,33 @@
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
-        <location filename="../ui/main_window.cpp" line="562"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="568"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="573"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
@@ -4387,8 +4397,8 @@ Parameter
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="430"/>
         <location filename="../ui/pages/tuning_page.cpp" line="434"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="744"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="756"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -4465,7 +4475,7 @@ Parameter
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <location filename="../ui/pages/tuning_page.cpp" line="492"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="750"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
@@ -4487,7 +4497,7 @@ Parameter
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="751"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="760"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -4548,7 +4558,7 @@ Parameter
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="508"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="779"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="788"/>
         <source>Measured</source>
         <translation>Messung</translation>
     </message>
@@ -4663,144 +4673,149 @@ Parameter
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="708"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="687"/>
+        <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
+        <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="717"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="709"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="718"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="722"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="731"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="725"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="734"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="737"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="745"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="746"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="754"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="755"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
         <source>NO</source>
         <translation>NEIN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="778"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
         <source>Trial %1</source>
         <translation>Versuch %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="801"/>
-        <source>&lt;span style=&apos;color:#c62828&apos;&gt;No prediction: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
+        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <source>No prediction: %1</source>
+        <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="805"/>
-        <source>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden&lt;/span&gt;</translation>
+        <location filename="../ui/pages/tuning_page.cpp" line="816"/>
+        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
+        <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="808"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="810"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="820"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="812"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="822"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="854"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="850"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="860"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="868"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="869"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="879"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="880"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="894"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
         <source>applied; %1</source>
         <translation>angewandt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="914"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="916"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="926"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="943"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="953"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="979"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="989"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>step run %1</source>
         <translation>Sprunglauf %1</translation>
     </message>

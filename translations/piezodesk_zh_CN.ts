@@ -64,22 +64,22 @@
         <translation>%1：无法写入报告</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="95"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="97"/>
         <source>%1 against %2</source>
         <translation>%1 随 %2 变化</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="142"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="144"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1：文件名必须以 .png、.svg 或 .pdf 结尾</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="147"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="149"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>图的尺寸 %1 x %2 mm：每边必须在 10..2000 mm 之间</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="157"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="159"/>
         <source>%1 could not be written</source>
         <translation>无法写入 %1</translation>
     </message>
@@ -1678,192 +1678,192 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="56"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="57"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="76"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="77"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="78"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="79"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>在所选通道上运行实验（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="80"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="86"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="87"/>
         <source>Run again</source>
         <translation>再次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="88"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="89"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>用上一次运行的参数再运行一次</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="89"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="90"/>
         <source>Defaults</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="90"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="91"/>
         <source>The paper&apos;s values</source>
         <translation>论文中的数值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="119"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="120"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="121"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="122"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="123"/>
         <source>displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="125"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>Live data of this run</source>
         <translation>本次运行的实时数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="133"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="164"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="165"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="172"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="173"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="189"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="190"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="191"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="192"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="208"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="210"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="211"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="227"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="230"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="231"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="237"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="238"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="242"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="243"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="270"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="271"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="279"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="280"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="284"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -1871,584 +1871,584 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="109"/>
+        <location filename="../ui/pages/identification_page.cpp" line="111"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;辨识&lt;/b&gt; — 论文中的表 I（第 III-B 节）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="114"/>
+        <location filename="../ui/pages/identification_page.cpp" line="116"/>
         <source>Data</source>
         <translation>数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="120"/>
+        <location filename="../ui/pages/identification_page.cpp" line="122"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="122"/>
+        <location filename="../ui/pages/identification_page.cpp" line="124"/>
         <source>Identification data</source>
         <translation>辨识数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
+        <location filename="../ui/pages/identification_page.cpp" line="125"/>
         <source>&amp;Source</source>
         <translation>数据源(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="124"/>
+        <location filename="../ui/pages/identification_page.cpp" line="126"/>
         <source>&amp;Import CSV…</source>
         <translation>导入 CSV(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
+        <location filename="../ui/pages/identification_page.cpp" line="127"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="134"/>
+        <location filename="../ui/pages/identification_page.cpp" line="136"/>
         <source>Time column (s)</source>
         <translation>时间列（s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="135"/>
+        <location filename="../ui/pages/identification_page.cpp" line="137"/>
         <source>Input column (DAC codes)</source>
         <translation>输入列（DAC 码）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="136"/>
+        <location filename="../ui/pages/identification_page.cpp" line="138"/>
         <source>Output column (sensor counts)</source>
         <translation>输出列（传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
+        <location filename="../ui/pages/identification_page.cpp" line="139"/>
         <source>CSV t, u, y</source>
         <translation>CSV 列 t、u、y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="142"/>
-        <location filename="../ui/pages/identification_page.cpp" line="152"/>
+        <location filename="../ui/pages/identification_page.cpp" line="144"/>
+        <location filename="../ui/pages/identification_page.cpp" line="154"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="143"/>
+        <location filename="../ui/pages/identification_page.cpp" line="145"/>
         <source>from t</source>
         <translation>取自 t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="144"/>
+        <location filename="../ui/pages/identification_page.cpp" line="146"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>无时间列的 CSV 的采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
+        <location filename="../ui/pages/identification_page.cpp" line="147"/>
         <source>CSV ts</source>
         <translation>CSV 采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="156"/>
+        <location filename="../ui/pages/identification_page.cpp" line="158"/>
         <source>Range start</source>
         <translation>范围起点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="157"/>
+        <location filename="../ui/pages/identification_page.cpp" line="159"/>
         <source>Range end</source>
         <translation>范围终点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
+        <location filename="../ui/pages/identification_page.cpp" line="161"/>
         <source>All</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="160"/>
+        <location filename="../ui/pages/identification_page.cpp" line="162"/>
         <source>Fit the whole record</source>
         <translation>拟合整个记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
+        <location filename="../ui/pages/identification_page.cpp" line="164"/>
         <source>Range</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
+        <location filename="../ui/pages/identification_page.cpp" line="167"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="166"/>
+        <location filename="../ui/pages/identification_page.cpp" line="168"/>
         <source>&amp;Validate on</source>
         <translation>验证数据(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="170"/>
+        <location filename="../ui/pages/identification_page.cpp" line="172"/>
         <source>Structures</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="174"/>
+        <location filename="../ui/pages/identification_page.cpp" line="176"/>
         <source>The paper&apos;s nine (TABLE I)</source>
         <translation>论文中的九种（表 I）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="175"/>
+        <location filename="../ui/pages/identification_page.cpp" line="177"/>
         <source>All up to 4 poles (20)</source>
         <translation>不超过 4 个极点的全部结构（20 种）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="176"/>
+        <location filename="../ui/pages/identification_page.cpp" line="178"/>
         <source>Custom (tick below)</source>
         <translation>自定义（在下方勾选）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
+        <location filename="../ui/pages/identification_page.cpp" line="179"/>
         <source>Structures to fit</source>
         <translation>要拟合的结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="185"/>
+        <location filename="../ui/pages/identification_page.cpp" line="187"/>
         <source>%1z</source>
         <translation>%1z</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="187"/>
+        <location filename="../ui/pages/identification_page.cpp" line="189"/>
         <source>%1p</source>
         <translation>%1p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="195"/>
+        <location filename="../ui/pages/identification_page.cpp" line="197"/>
         <source>d</source>
         <translation>d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
+        <location filename="../ui/pages/identification_page.cpp" line="200"/>
         <source>%1 poles, %2 zeros, with a delay</source>
         <translation>%1 个极点，%2 个零点，带延迟</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="199"/>
+        <location filename="../ui/pages/identification_page.cpp" line="201"/>
         <source>%1 poles, %2 zeros</source>
         <translation>%1 个极点，%2 个零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="219"/>
+        <location filename="../ui/pages/identification_page.cpp" line="221"/>
         <source> pt</source>
         <translation> 个百分点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="221"/>
+        <location filename="../ui/pages/identification_page.cpp" line="223"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
         <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="223"/>
+        <location filename="../ui/pages/identification_page.cpp" line="225"/>
         <source>&amp;Margin</source>
         <translation>裕量(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="228"/>
+        <location filename="../ui/pages/identification_page.cpp" line="230"/>
         <source>AICc</source>
         <translation>AICc</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="229"/>
+        <location filename="../ui/pages/identification_page.cpp" line="231"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
+        <location filename="../ui/pages/identification_page.cpp" line="233"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
+        <location filename="../ui/pages/identification_page.cpp" line="234"/>
         <source>The information criterion the table is also ranked by</source>
         <translation>表格同时按其排序的信息准则</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="238"/>
+        <location filename="../ui/pages/identification_page.cpp" line="240"/>
         <source>I&amp;dentify</source>
         <translation>辨识(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="240"/>
+        <location filename="../ui/pages/identification_page.cpp" line="242"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>将所有结构拟合到所选范围（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="242"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <location filename="../ui/pages/identification_page.cpp" line="246"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="252"/>
+        <location filename="../ui/pages/identification_page.cpp" line="254"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="273"/>
+        <location filename="../ui/pages/identification_page.cpp" line="275"/>
         <source>Identified models</source>
         <translation>已辨识的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="293"/>
+        <location filename="../ui/pages/identification_page.cpp" line="295"/>
         <source>Cop&amp;y</source>
         <translation>复制(&amp;Y)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="295"/>
+        <location filename="../ui/pages/identification_page.cpp" line="297"/>
         <source>As text (TABLE I layout)</source>
         <translation>文本格式（表 I 版式）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="296"/>
+        <location filename="../ui/pages/identification_page.cpp" line="298"/>
         <source>As CSV</source>
         <translation>CSV 格式</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="298"/>
+        <location filename="../ui/pages/identification_page.cpp" line="300"/>
         <source>E&amp;xport…</source>
         <translation>导出(&amp;X)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
+        <location filename="../ui/pages/identification_page.cpp" line="301"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
+        <location filename="../ui/pages/identification_page.cpp" line="302"/>
         <source>&amp;Use for control</source>
         <translation>用于控制(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
+        <location filename="../ui/pages/identification_page.cpp" line="305"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <source>time from the record&apos;s start [s]</source>
         <translation>自记录开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="313"/>
-        <location filename="../ui/pages/identification_page.cpp" line="333"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="315"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="339"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="314"/>
+        <location filename="../ui/pages/identification_page.cpp" line="316"/>
         <source>Record: input and output</source>
         <translation>记录：输入与输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="319"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
+        <location filename="../ui/pages/identification_page.cpp" line="320"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="331"/>
+        <location filename="../ui/pages/identification_page.cpp" line="333"/>
         <source>Data (drag to select)</source>
         <translation>数据（拖动以选择）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="334"/>
+        <location filename="../ui/pages/identification_page.cpp" line="336"/>
         <source>Measured and model output</source>
         <translation>实测输出与模型输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="335"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
         <source>Model output</source>
         <translation>模型输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <source>y - ŷ [counts]</source>
         <translation>y - ŷ [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>real [1/s]</source>
         <translation>实部 [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>imaginary [1/s]</source>
         <translation>虚部 [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="342"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>Poles and zeros</source>
         <translation>极点与零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>Pole-zero</source>
         <translation>零极点图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>counts per code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>counts/code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
+        <location filename="../ui/pages/identification_page.cpp" line="346"/>
         <source>Step responses of the models</source>
         <translation>各模型的阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>Step</source>
         <translation>阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="351"/>
         <source>|G| [dB]</source>
         <translation>|G| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="351"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
+        <location filename="../ui/pages/identification_page.cpp" line="351"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>phase [°]</source>
         <translation>相位 [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="350"/>
+        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="356"/>
+        <location filename="../ui/pages/identification_page.cpp" line="358"/>
         <source>Bode magnitude</source>
         <translation>波特图幅值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="357"/>
+        <location filename="../ui/pages/identification_page.cpp" line="359"/>
         <source>Bode phase</source>
         <translation>波特图相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="358"/>
+        <location filename="../ui/pages/identification_page.cpp" line="360"/>
         <source>Bode</source>
         <translation>波特图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="377"/>
+        <location filename="../ui/pages/identification_page.cpp" line="379"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="377"/>
+        <location filename="../ui/pages/identification_page.cpp" line="379"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="388"/>
+        <location filename="../ui/pages/identification_page.cpp" line="390"/>
         <source>cancelling…</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="407"/>
+        <location filename="../ui/pages/identification_page.cpp" line="409"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="412"/>
+        <location filename="../ui/pages/identification_page.cpp" line="416"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 运行 %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="413"/>
+        <location filename="../ui/pages/identification_page.cpp" line="417"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="413"/>
+        <location filename="../ui/pages/identification_page.cpp" line="417"/>
         <source>Identification</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="422"/>
+        <location filename="../ui/pages/identification_page.cpp" line="426"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="464"/>
-        <location filename="../ui/pages/identification_page.cpp" line="500"/>
+        <location filename="../ui/pages/identification_page.cpp" line="471"/>
+        <location filename="../ui/pages/identification_page.cpp" line="507"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1：%2 个样本，每 %3 s 一个</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="609"/>
+        <location filename="../ui/pages/identification_page.cpp" line="616"/>
         <source>custom structures: tick at least one</source>
         <translation>自定义结构：请至少勾选一个</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="633"/>
+        <location filename="../ui/pages/identification_page.cpp" line="640"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="644"/>
+        <location filename="../ui/pages/identification_page.cpp" line="651"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="667"/>
+        <location filename="../ui/pages/identification_page.cpp" line="674"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="673"/>
+        <location filename="../ui/pages/identification_page.cpp" line="680"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="693"/>
+        <location filename="../ui/pages/identification_page.cpp" line="700"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="705"/>
+        <location filename="../ui/pages/identification_page.cpp" line="712"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="720"/>
+        <location filename="../ui/pages/identification_page.cpp" line="727"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%) — %3</source>
         <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%）— %3</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="729"/>
+        <location filename="../ui/pages/identification_page.cpp" line="736"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="731"/>
+        <location filename="../ui/pages/identification_page.cpp" line="738"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="755"/>
+        <location filename="../ui/pages/identification_page.cpp" line="762"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="788"/>
+        <location filename="../ui/pages/identification_page.cpp" line="795"/>
         <source>%1 poles</source>
         <translation>%1 个极点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="791"/>
+        <location filename="../ui/pages/identification_page.cpp" line="798"/>
         <source>%1 zeros</source>
         <translation>%1 个零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="848"/>
+        <location filename="../ui/pages/identification_page.cpp" line="855"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="858"/>
+        <location filename="../ui/pages/identification_page.cpp" line="865"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>表格已作为 CSV 复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="859"/>
+        <location filename="../ui/pages/identification_page.cpp" line="866"/>
         <source>The table is on the clipboard as text</source>
         <translation>表格已作为文本复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="866"/>
+        <location filename="../ui/pages/identification_page.cpp" line="873"/>
         <source>Export the identification table</source>
         <translation>导出辨识表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="867"/>
+        <location filename="../ui/pages/identification_page.cpp" line="874"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="875"/>
+        <location filename="../ui/pages/identification_page.cpp" line="882"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="876"/>
+        <location filename="../ui/pages/identification_page.cpp" line="883"/>
         <source>The table was written to %1</source>
         <translation>表格已写入 %1</translation>
     </message>
@@ -2457,7 +2457,7 @@
     <name>piezo::ui::LiveView</name>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="134"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
@@ -2509,13 +2509,13 @@
     <message>
         <location filename="../ui/plots/live_view.cpp" line="54"/>
         <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="142"/>
+        <location filename="../ui/plots/live_view.cpp" line="151"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="142"/>
+        <location filename="../ui/plots/live_view.cpp" line="151"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
@@ -2545,32 +2545,42 @@
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <source>%1 min</source>
+        <translation>%1 分钟</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="134"/>
         <source>Resume</source>
         <translation>继续</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="159"/>
+        <location filename="../ui/plots/live_view.cpp" line="168"/>
         <source>%1 displacement</source>
         <translation>%1 位移</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="162"/>
+        <location filename="../ui/plots/live_view.cpp" line="171"/>
         <source>%1 output</source>
         <translation>%1 输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="189"/>
+        <location filename="../ui/plots/live_view.cpp" line="198"/>
         <source>Channel %1 (%2)</source>
         <translation>通道 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="241"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 计数   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="241"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -2622,7 +2632,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="130"/>
-        <location filename="../ui/main_window.cpp" line="552"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
@@ -2930,98 +2940,98 @@
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
-        <location filename="../ui/main_window.cpp" line="562"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="568"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="573"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="599"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608"/>
+        <location filename="../ui/main_window.cpp" line="614"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="619"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="619"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="622"/>
+        <location filename="../ui/main_window.cpp" line="628"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="631"/>
+        <location filename="../ui/main_window.cpp" line="637"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="634"/>
+        <location filename="../ui/main_window.cpp" line="640"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="640"/>
+        <location filename="../ui/main_window.cpp" line="646"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649"/>
+        <location filename="../ui/main_window.cpp" line="655"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="655"/>
+        <location filename="../ui/main_window.cpp" line="661"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="664"/>
+        <location filename="../ui/main_window.cpp" line="670"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="665"/>
+        <location filename="../ui/main_window.cpp" line="671"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -4387,8 +4397,8 @@ parameters
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="430"/>
         <location filename="../ui/pages/tuning_page.cpp" line="434"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="744"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="756"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -4465,7 +4475,7 @@ parameters
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <location filename="../ui/pages/tuning_page.cpp" line="492"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="750"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
@@ -4487,7 +4497,7 @@ parameters
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="751"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="760"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -4548,7 +4558,7 @@ parameters
     </message>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="508"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="779"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="788"/>
         <source>Measured</source>
         <translation>实测</translation>
     </message>
@@ -4663,144 +4673,149 @@ parameters
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="708"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="687"/>
+        <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
+        <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="717"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="709"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="718"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="722"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="731"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="725"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="734"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="737"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="745"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="746"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="754"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="755"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
         <source>NO</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="778"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
         <source>Trial %1</source>
         <translation>试验 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="801"/>
-        <source>&lt;span style=&apos;color:#c62828&apos;&gt;No prediction: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;无法预测：%1&lt;/span&gt;</translation>
+        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <source>No prediction: %1</source>
+        <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="805"/>
-        <source>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#c62828&apos;&gt;&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益&lt;/span&gt;</translation>
+        <location filename="../ui/pages/tuning_page.cpp" line="816"/>
+        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
+        <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="808"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="810"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="820"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="812"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="822"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="854"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="850"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="860"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="868"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="869"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="879"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="880"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="894"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
         <source>applied; %1</source>
         <translation>已应用；%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="914"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="916"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="926"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="943"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="953"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="979"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="989"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1009"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>step run %1</source>
         <translation>阶跃运行 %1</translation>
     </message>

@@ -794,8 +794,8 @@
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="130"/>
-        <source>setpoint weights b and c must lie in 0..1, not %1 and %2</source>
-        <translation>Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %1 und %2</translation>
+        <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
+        <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="134"/>

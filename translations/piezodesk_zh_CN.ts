@@ -794,8 +794,8 @@
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="130"/>
-        <source>setpoint weights b and c must lie in 0..1, not %1 and %2</source>
-        <translation>设定值权重 b 和 c 必须在 0..1 之间，而不是 %1 和 %2</translation>
+        <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
+        <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="134"/>

@@ -176,7 +176,8 @@ int main(int argc, char* argv[]) {
         QStringLiteral("FILE|DIR"));
     const QCommandLineOption langOpt(
         QStringLiteral("lang"),
-        QStringLiteral("Interface language, e.g. de or en (default: the system's)."),
+        QStringLiteral(
+            "Interface language: de, zh_CN or en (default: the setting, else the system's)."),
         QStringLiteral("LANG"));
     const QCommandLineOption afterOpt(
         QStringLiteral("after"), QStringLiteral("Seconds before --screenshot FILE (default 8)."),

@@ -127,7 +127,7 @@ QString ClosedLoopExperiment::validateParameters() const {
     if (!why.empty())
         return tr("PID gains refused: %1").arg(QString::fromStdString(why));
     if (!(g.b >= 0 && g.b <= 1) || !(g.c >= 0 && g.c <= 1))
-        return tr("setpoint weights b and c must lie in 0..1, not %1 and %2")
+        return tr("b and c (the setpoint weights) must lie in 0..1, not %1 and %2")
             .arg(num(g.b), num(g.c));
     const QString s = p_.shape;
     if (s != QLatin1String("step") && s != QLatin1String("triangle") && s != QLatin1String("sine"))

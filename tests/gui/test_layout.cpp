@@ -115,10 +115,12 @@ TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
         EXPECT_LE(w.height(), 800) << name.toStdString();
         problems << clipped(&w, name);
         // Plots on show keep a canvas an operator can read.
-        for (QwtPlot* p : w.page(name)->findChildren<QwtPlot*>())
-            if (p->isVisible())
+        for (QwtPlot* p : w.page(name)->findChildren<QwtPlot*>()) {
+            if (p->isVisible()) {
                 EXPECT_GE(p->canvas()->height(), 40)
                     << name.toStdString() << ": " << p->accessibleName().toStdString();
+            }
+        }
     }
     // The pixels of a page really are at the device pixel ratio.
     const QPixmap shot = w.grab();

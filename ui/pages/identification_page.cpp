@@ -289,7 +289,7 @@ void IdentificationPage::buildUi() {
     recommendation_ = new QLabel;
     recommendation_->setObjectName(QStringLiteral("recommendation"));
     recommendation_->setWordWrap(true);
-    recommendation_->setMaximumHeight(recommendation_->fontMetrics().height() * 2 + 4);
+    recommendation_->setMaximumHeight(recommendation_->fontMetrics().height() * 3 + 4);
     tl->addWidget(recommendation_);
     under->addStretch(1);
     copy_ = new QPushButton(tr("Cop&y"));

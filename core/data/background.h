@@ -19,6 +19,13 @@
 #include <QPointer>
 #include <QString>
 
+#ifdef __linux__
+#include <sys/resource.h>
+
+#include <cerrno>
+#endif
+
+#include <algorithm>
 #include <exception>
 #include <optional>
 #include <thread>
@@ -26,11 +33,25 @@
 
 namespace piezo::data {
 
+// The calling thread yields to the event loop: on Linux its nice value goes up by 10, and
+// threads it starts (identifyTable's workers) inherit that. On 2 cores the fits, the
+// embedded controller's servo thread and the GUI thread otherwise share the CPU equally
+// and the event loop waited up to 50 ms at a time.
+inline void lowerThreadPriority() {
+#ifdef __linux__
+    errno = 0;
+    const int current = getpriority(PRIO_PROCESS, 0);  // 0: this thread, on Linux
+    if (errno == 0)
+        setpriority(PRIO_PROCESS, 0, std::min(19, current + 10));
+#endif
+}
+
 template <typename Work, typename Done, typename Failed>
 void runInBackground(QObject* context, Work work, Done done, Failed failed) {
     QPointer<QObject> guard(context);
     std::thread([guard, work = std::move(work), done = std::move(done),
                  failed = std::move(failed)]() mutable {
+        lowerThreadPriority();
         using Result = decltype(work());
         std::optional<Result> result;
         QString error;

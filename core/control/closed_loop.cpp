@@ -64,9 +64,13 @@ void simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptio
     plant.reset(options.initialInput);
     Pid pid(gains, options.limits, ts, options.antiWindup);
     ReferenceShaper shaper(options.referenceFilter, ts);
+    const bool compensated = options.hysteresis.operators() > 0;
+    HysteresisFeedforward hysteresis;
+    if (compensated)
+        hysteresis = HysteresisFeedforward(options.hysteresis, options.initialInput);
     // At rest the PID's share of the input is what the feedforward does not supply.
     const double rRest = options.reference.value(-LoopOptions::inf);
-    const double ffRest = ff ? ff(-ts, rRest) : 0.0;
+    const double ffRest = compensated ? hysteresis.inputFor(rRest) : ff ? ff(-ts, rRest) : 0.0;
     pid.initialize(rRest, plant.output(), options.initialInput - ffRest);
     shaper.reset(rRest);
 
@@ -81,8 +85,8 @@ void simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptio
             y += options.outputDisturbance;
         const double ym = noisy ? y + options.noiseStd * noise(rng) : y;
         const double r = options.reference.value(t);
-        const double f = ff ? ff(t, r) : 0.0;
-        const double u = servoUpdate(pid, shaper, r, ym, f);
+        const double u = compensated ? servoUpdate(pid, shaper, hysteresis, r, ym)
+                                     : servoUpdate(pid, shaper, r, ym, ff ? ff(t, r) : 0.0);
         if (pid.saturated())
             ++out.saturatedSamples;
         out.t(k) = t;

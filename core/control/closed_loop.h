@@ -6,8 +6,8 @@
 // Timing per sample k (t = k ts), the same as the servo loop on the device:
 //   y = plant output at t (+ output disturbance), measured with noise;
 //   u = servoUpdate(pid, shaper, r(t), y_measured, feedforward(t, r)) (the reference path,
-//       a pass-through unless options.referenceFilter is set, then the Pid); u is held
-//       over [t, t + ts);
+//       a pass-through unless options.referenceFilter is set, then the Pid), or its
+//       hysteresis form when options.hysteresis is set; u is held over [t, t + ts);
 //   the plant advances one sample with u + input disturbance.
 #include "control/pid.h"
 #include "control/reference_shaper.h"
@@ -51,6 +51,10 @@ struct LoopOptions {
     // the Pid sees r itself. simulateClosedLoop throws std::invalid_argument for a
     // filter validateReferenceFilter refuses.
     ReferenceFilter referenceFilter;
+    // The channel's hysteresis feedforward (HysteresisFeedforward, engaged from rest at
+    // initialInput): the servo runs servoUpdate's hysteresis form, as the device does with
+    // HYST:STAT 1, and a Feedforward argument is not called. No operators: none.
+    PrandtlIshlinskii hysteresis;
 };
 
 struct LoopResponse {

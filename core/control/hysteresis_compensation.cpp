@@ -58,15 +58,18 @@ CompensationRun runCompensation(LoopPlant& plant, const Compensator& c, Compensa
 
     // The plant starts at rest under the input that the scheme's own inverse gives for the
     // reference's start, so the PID's integrator starts at zero share (see
-    // simulateClosedLoop) and an open-loop scheme is the inverse alone.
+    // simulateClosedLoop) and an open-loop scheme is the inverse alone. The PI inverse is
+    // the device's HysteresisFeedforward: open loop its inputFor(r), as SOUR:POS runs it;
+    // under the PID simulateClosedLoop's hysteresis form, as HYST:STAT 1 runs it.
     const double r0 = triangle.value(triangle.start);
-    PrandtlIshlinskiiInverse inverse = c.hysteresis.inverse();
-    inverse.reset(r0);
-    const double u0 = usesInverse ? inverse.update(r0) : c.linear.clampedInputFor(r0);
+    PrandtlIshlinskiiInverse atRest = c.hysteresis.inverse();
+    atRest.reset(r0);
+    const double u0 = usesInverse ? atRest.update(r0) : c.linear.clampedInputFor(r0);
+    HysteresisFeedforward openLoop(c.hysteresis, u0);
 
     Feedforward ff;
-    if (usesInverse)
-        ff = [&inverse](double, double r) { return inverse.update(r); };
+    if (scheme == CompensationScheme::HysteresisInverse)
+        ff = [&openLoop](double, double r) { return openLoop.inputFor(r); };
     else if (scheme == CompensationScheme::LinearInverse)
         ff = [&c](double, double r) { return c.linear.clampedInputFor(r); };
 
@@ -76,6 +79,8 @@ CompensationRun runCompensation(LoopPlant& plant, const Compensator& c, Compensa
     o.reference = triangle;
     o.limits = c.limits;
     o.initialInput = u0;
+    if (scheme == CompensationScheme::PidWithHysteresisInverse)
+        o.hysteresis = c.hysteresis;
     run.response = simulateClosedLoop(plant, closed ? c.gains : PidGains{}, o, ff);
     run.error = trackingError(run.response, o.duration - triangle.period, o.duration, outputRange);
     return run;

@@ -91,6 +91,27 @@ PrandtlIshlinskiiInverse PrandtlIshlinskii::inverse() const {
     return inv;
 }
 
+PrandtlIshlinskiiInverse PrandtlIshlinskii::inverseAtState() const {
+    PrandtlIshlinskiiInverse inv = inverse();
+    const std::size_t n = thresholds_.size();
+    if (inv.operators() != static_cast<int>(n))
+        return inv;
+    // Inverse play i: S_i z_i + sum_{j>i} w_j z_j, its input the output minus the offset.
+    double tail = 0;  // sum_{j>i} w_j z_j
+    for (std::size_t j = 0; j < n; ++j)
+        tail += weights_[j] * states_[j];
+    double cumulative = 0;  // S_i
+    double x = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        cumulative += weights_[i];
+        tail -= weights_[i] * states_[i];
+        inv.states_[i] = cumulative * states_[i] + tail;
+        x += inv.weights_[i] * inv.states_[i];
+    }
+    inv.output_ = x;
+    return inv;
+}
+
 double PrandtlIshlinskii::sweepLoopWidth(double inputRange, int pointsPerBranch) const {
     PrandtlIshlinskii m = *this;
     m.reset(0.0);
@@ -150,8 +171,10 @@ PrandtlIshlinskii PrandtlIshlinskii::withLoopWidth(int operators, double inputRa
 
 double PrandtlIshlinskiiInverse::update(double desiredOutput) {
     const double y = desiredOutput - offset_;
-    double x = 0;
     const std::size_t n = thresholds_.size();
+    if (n == 0)
+        return output_ = y;
+    double x = 0;
     for (std::size_t i = 0; i < n; ++i) {
         states_[i] = play(y, thresholds_[i], states_[i]);
         x += weights_[i] * states_[i];
@@ -167,6 +190,55 @@ void PrandtlIshlinskiiInverse::reset(double desiredOutput) {
     for (double wi : weights_)
         w += wi;
     output_ = w * y;
+}
+
+std::string validateHysteresisModel(const std::vector<double>& thresholds,
+                                    const std::vector<double>& weights, double offset,
+                                    double inputRange) {
+    const std::size_t n = thresholds.size();
+    if (n == 0 || n > static_cast<std::size_t>(kMaxHysteresisOperators))
+        return "a hysteresis model has 1 to " + std::to_string(kMaxHysteresisOperators) +
+               " operators, not " + std::to_string(n);
+    if (weights.size() != n)
+        return "every threshold needs its weight";
+    if (!std::isfinite(offset))
+        return "the offset must be finite";
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::string at = " (operator " + std::to_string(i) + ")";
+        if (!std::isfinite(thresholds[i]) || !std::isfinite(weights[i]))
+            return "thresholds and weights must be finite" + at;
+        if (i == 0 && thresholds[0] != 0.0)
+            return "the first threshold must be 0 (the linear part)";
+        if (i > 0 && !(thresholds[i] > thresholds[i - 1]))
+            return "the thresholds must ascend" + at;
+        if (thresholds[i] > inputRange)
+            return "a threshold beyond the input range of " + std::to_string(inputRange) + at;
+        if (i == 0 && !(weights[0] > 0))
+            return "the first weight must be > 0, or the model has no inverse";
+        if (weights[i] < 0)
+            return "weights must be >= 0, or the model has no inverse" + at;
+    }
+    return {};
+}
+
+HysteresisFeedforward::HysteresisFeedforward(PrandtlIshlinskii model, double input)
+    : model_(std::move(model)) {
+    model_.reset(input);
+    engage();
+}
+
+void HysteresisFeedforward::observe(double appliedInput) {
+    if (hasModel())
+        model_.update(appliedInput);
+}
+
+void HysteresisFeedforward::engage() {
+    if (hasModel())
+        inverse_ = model_.inverseAtState();
+}
+
+double HysteresisFeedforward::inputFor(double target) {
+    return hasModel() ? inverse_.update(target) : target;
 }
 
 Eigen::VectorXd nonNegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {

@@ -47,7 +47,13 @@ public:
     const std::vector<double>& states() const { return states_; }
     double offset() const { return offset_; }
     bool invertible() const;  // w_0 > 0 and every other weight >= 0
+    // The exact inverse, at rest at this model's offset (reset(0)'s output).
     PrandtlIshlinskiiInverse inverse() const;
+    // The exact inverse in the state that continues this model's present memory: fed the
+    // outputs this model would give from here on, it returns their inputs, turning points
+    // of the past included. An inverse reset at rest would forget them (Kuhnen 2003: the
+    // inverse play i holds S_i z_i + sum_{j>i} w_j z_j, S_i = w_0 + ... + w_i).
+    PrandtlIshlinskiiInverse inverseAtState() const;
 
     // Widest vertical opening between the descending and the ascending branch of a
     // 0 -> inputRange -> 0 sweep from reset(0), as a fraction of the sweep's output
@@ -65,6 +71,7 @@ private:
 class PrandtlIshlinskiiInverse {
 public:
     PrandtlIshlinskiiInverse() = default;
+    // An empty inverse (operators() == 0) returns its offset-free input unchanged.
     double update(double desiredOutput);
     // Consistent with PrandtlIshlinskii::reset(x): reset(forward output at rest at x)
     // makes the next update() start from input x.
@@ -72,12 +79,49 @@ public:
     int operators() const { return static_cast<int>(thresholds_.size()); }
     const std::vector<double>& thresholds() const { return thresholds_; }
     const std::vector<double>& weights() const { return weights_; }
+    double output() const { return output_; }
 
 private:
     friend class PrandtlIshlinskii;
     std::vector<double> thresholds_, weights_, states_;
     double offset_ = 0;  // of the forward model, removed before the inverse plays
     double output_ = 0;
+};
+
+// Empty when a model can run on the device as a channel's hysteresis feedforward: 1 to
+// kMaxHysteresisOperators operators, thresholds finite, ascending from 0 and within
+// [0, inputRange], weights finite with w_0 > 0 and the others >= 0 (invertible), a finite
+// offset. Otherwise one sentence naming the first value that is wrong.
+constexpr int kMaxHysteresisOperators = 64;
+std::string validateHysteresisModel(const std::vector<double>& thresholds,
+                                    const std::vector<double>& weights, double offset,
+                                    double inputRange);
+
+// A channel's hysteresis feedforward: the exact inverse of its PI model (input in the
+// plant's input units, DAC codes on the device; output in its output units, sensor
+// counts), one implementation for the device's servo and every simulation.
+//   - observe(u) every sample with the input the plant was given keeps a copy of the
+//     forward model in the plant's memory, whatever drove it (a voltage, a sequence, the
+//     Pid);
+//   - engage() starts the inverse from that memory (PrandtlIshlinskii::inverseAtState),
+//     so switching the feedforward on does not forget the loop's past turning points;
+//   - inputFor(target) is then the input whose steady state is target.
+// Allocation-free after construction.
+class HysteresisFeedforward {
+public:
+    HysteresisFeedforward() = default;  // no model: inputFor(target) returns target
+    // The model at rest at `input` (no memory of earlier motion).
+    HysteresisFeedforward(PrandtlIshlinskii model, double input);
+
+    bool hasModel() const { return model_.operators() > 0; }
+    const PrandtlIshlinskii& model() const { return model_; }
+    void observe(double appliedInput);
+    void engage();
+    double inputFor(double target);
+
+private:
+    PrandtlIshlinskii model_;
+    PrandtlIshlinskiiInverse inverse_;
 };
 
 // Result of fitting a PI model to a measured input/output record.

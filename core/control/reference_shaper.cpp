@@ -172,6 +172,8 @@ ReferenceShaper::ReferenceShaper(const ReferenceFilter& f, double ts) : filter_(
         return;
     setpoint_ = makePart(f.setpoint, ts);
     feedforward_ = makePart(f.feedforward, ts);
+    const double dc = f.feedforward.dcGain();
+    feedforwardDcGain_ = std::isfinite(dc) ? dc : 0.0;
     std::size_t longest = 0;
     for (const ShaperImpulse& i : f.impulses) {
         const double lag = std::round(i.time / ts);

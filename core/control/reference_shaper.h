@@ -20,6 +20,7 @@
 // change of the reference path on a running loop goes through switchReferencePath(),
 // which is bumpless (the next output continues the present one).
 #include "control/pid.h"
+#include "control/prandtl_ishlinskii.h"
 #include "ident/transfer_function.h"
 
 #include <cstddef>
@@ -81,6 +82,13 @@ public:
     // last output.
     Output update(double r);
 
+    // The displacement an output's feedforward aims at: r0 + Fu S (r - r0) / Fu(0), the
+    // feedforward in units of r (what a static inverse of the plant turns into an input);
+    // the setpoint when the path is off or Fu has no DC gain.
+    double feedforwardTarget(const Output& o) const {
+        return feedforwardDcGain_ != 0.0 ? r0_ + o.feedforward / feedforwardDcGain_ : o.setpoint;
+    }
+
 private:
     struct Part {
         std::optional<ident::ZohSimulator> dynamic;  // strictly proper rest, none if zero
@@ -99,15 +107,28 @@ private:
     std::size_t head_ = 0;
     bool active_ = false;
     double r0_ = 0;
+    double feedforwardDcGain_ = 0;  // Fu(0); 0 when off or Fu has none
     Output last_;
 };
 
-// One servo sample: the reference path, then the Pid (extraFeedforward: e.g. a hysteresis
-// inverse). The device's servo tick and simulateClosedLoop call exactly this.
+// One servo sample: the reference path, then the Pid (extraFeedforward: added to the
+// Pid's output, e.g. a study's own feedforward). The device's servo tick and
+// simulateClosedLoop call exactly this.
 inline double servoUpdate(Pid& pid, ReferenceShaper& shaper, double r, double y,
                           double extraFeedforward = 0.0) {
     const ReferenceShaper::Output s = shaper.update(r);
     return pid.update(s.setpoint, y, s.feedforward + extraFeedforward);
+}
+
+// The same with the channel's hysteresis feedforward engaged: the reference path's
+// feedforward, as the displacement it aims at (feedforwardTarget), goes through the exact
+// PI inverse, which gives the whole input the plant needs for it; the Pid adds only what
+// the models miss (u = Pid(Fr S r, y) + PI^-1(r0 + Fu S (r - r0) / Fu(0)); without a
+// reference path, u = Pid(r, y) + PI^-1(r)).
+inline double servoUpdate(Pid& pid, ReferenceShaper& shaper, HysteresisFeedforward& hysteresis,
+                          double r, double y) {
+    const ReferenceShaper::Output s = shaper.update(r);
+    return pid.update(s.setpoint, y, hysteresis.inputFor(shaper.feedforwardTarget(s)));
 }
 
 // Replaces the reference path of a running loop without a bump: the new path starts at

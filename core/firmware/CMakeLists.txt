@@ -3,5 +3,5 @@ target_sources(piezocore PRIVATE
     recorder.h recorder.cpp
     sequence.h sequence.cpp
     firmware.h firmware_format.h
-    firmware.cpp servo_state.cpp command_engine.cpp command_table.cpp
+    firmware.cpp servo_state.cpp command_engine.cpp command_table.cpp hysteresis_commands.cpp
     servo_loop.h servo_loop.cpp)

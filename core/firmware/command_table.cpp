@@ -84,8 +84,9 @@ void Firmware::buildCommandTable() {
              // The request in open loop (the output may still be slewing toward it);
              // in closed loop the servo's present output. MEAS:VOLT? is always the output.
              const Channel& ch = fw.channels_[c.channel];
-             c.response =
-                 formatNumber(codeToVolts(ch.closedLoop ? fw.outputCode(ch) : ch.targetCode), 6);
+             c.response = formatNumber(
+                 codeToVolts(ch.closedLoop || ch.positionMode ? fw.outputCode(ch) : ch.targetCode),
+                 6);
          }),
          q([](Firmware& fw, Context& c) {
              double v = 0;
@@ -103,7 +104,8 @@ void Firmware::buildCommandTable() {
         {{"SOURce#", "DAC"},
          q([](Firmware& fw, Context& c) {
              const Channel& ch = fw.channels_[c.channel];
-             c.response = std::to_string(ch.closedLoop ? fw.outputCode(ch) : ch.targetCode);
+             c.response = std::to_string(ch.closedLoop || ch.positionMode ? fw.outputCode(ch)
+                                                                          : ch.targetCode);
          }),
          q([](Firmware& fw, Context& c) {
              double v = 0;
@@ -153,6 +155,7 @@ void Firmware::buildCommandTable() {
     addServoCommands();
     addRecorderCommands();
     addSequenceCommands();
+    addHysteresisCommands();
 }
 
 void Firmware::addSequenceCommands() {
@@ -421,8 +424,11 @@ void Firmware::addServoCommands() {
                  // Bumpless: the loop starts from the present output and holds the
                  // present position until the host moves the setpoint.
                  ch.setpointCounts = ch.counts;
+                 ch.positionMode = false;
                  ch.pid.reset(ch.dacCode, ch.counts);
                  ch.shaper.reset(ch.setpointCounts);
+                 if (ch.hysteresisOn)
+                     ch.hysteresis.engage();
              } else {
                  ch.targetCode = fw.outputCode(ch);  // open loop holds the last output
              }

@@ -96,6 +96,12 @@ private:
         control::ReferenceShaper shaper;
         control::ReferenceFilter referenceFilter;
         bool referenceOn = false;
+        /// The hysteresis feedforward (HYST:MOD, HYST:STAT): its model follows every
+        /// output; while on it is engaged under the Pid and in open-loop positioning.
+        control::HysteresisFeedforward hysteresis;
+        bool hysteresisOn = false;
+        bool positionMode = false;  ///< open loop to positionCounts through the inverse
+        double positionCounts = 0;
         Recorder recorder;
         std::int32_t targetCode = 0;  ///< open-loop request
         double dacCode = 0;           ///< DAC output, slew-limited (fractional between codes)
@@ -107,7 +113,7 @@ private:
         std::optional<Sequence> sequence;
         std::uint64_t sequenceStart = 0;
         SeqState sequenceState = SeqState::Idle;
-        bool sequenceInNm = false;  ///< values are setpoints (closed loop), else volts
+        bool sequenceInNm = false;  ///< values are positions (closed loop, SOUR:POS), else volts
     };
     struct Session {
         std::deque<protocol::ScpiErrorEntry> errors;
@@ -139,6 +145,8 @@ private:
     void addServoCommands();
     void addRecorderCommands();
     void addSequenceCommands();
+    void addHysteresisCommands();
+    void setHysteresisOn(Channel& ch, bool on);
     void startSequence(Context& c, Sequence seq);
     void applySequence(Channel& ch);
     void finishSequenceIfOver(Channel& ch);

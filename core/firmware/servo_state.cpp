@@ -20,6 +20,7 @@ std::int32_t Firmware::outputCode(const Channel& ch) const {
 void Firmware::rampAllToZero() {
     for (Channel& ch : channels_) {
         ch.closedLoop = false;
+        ch.positionMode = false;
         ch.targetCode = 0;
         if (ch.sequenceState == Channel::SeqState::Running)
             ch.sequenceState = Channel::SeqState::Aborted;
@@ -40,8 +41,11 @@ void Firmware::applySequence(Channel& ch) {
     }
     const double v = ch.sequence->valueAt(t);
     if (ch.sequenceInNm) {
+        const double counts = v / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
         if (ch.closedLoop)
-            ch.setpointCounts = v / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
+            ch.setpointCounts = counts;
+        else if (ch.positionMode)
+            ch.positionCounts = counts;
     } else {
         ch.targetCode = voltsToCode(v);
     }
@@ -72,13 +76,19 @@ void Firmware::tick(int count) {
             if (ch.sequenceState == Channel::SeqState::Running)
                 applySequence(ch);
             double target = ch.targetCode;
-            if (ch.closedLoop)
+            if (ch.closedLoop && ch.hysteresisOn)
+                target = control::servoUpdate(ch.pid, ch.shaper, ch.hysteresis, ch.setpointCounts,
+                                              ch.counts);
+            else if (ch.closedLoop)
                 target = control::servoUpdate(ch.pid, ch.shaper, ch.setpointCounts, ch.counts);
+            else if (ch.positionMode)
+                target = ch.hysteresis.inputFor(ch.positionCounts);
             // The output slews toward its target; it can never leave the DAC's range.
             const double step =
                 std::clamp(target - ch.dacCode, -ch.slewCodesPerTick, ch.slewCodesPerTick);
             ch.dacCode = std::clamp(ch.dacCode + step, 0.0, static_cast<double>(kDacMax));
             const std::int32_t code = outputCode(ch);
+            ch.hysteresis.observe(code);
             ch.counts = sensorFault_ ? 0 : ch.plant.step(code);
             if (recording_ && ticks_ % recordDecimation_ == 0) {
                 Record r;
@@ -86,7 +96,9 @@ void Firmware::tick(int count) {
                 r.volts = static_cast<float>(codeToVolts(code));
                 r.dacCode = static_cast<std::uint16_t>(code);
                 r.counts = ch.counts;
-                r.setpointCounts = ch.closedLoop ? static_cast<float>(ch.setpointCounts) : 0.0f;
+                r.setpointCounts = ch.closedLoop     ? static_cast<float>(ch.setpointCounts)
+                                   : ch.positionMode ? static_cast<float>(ch.positionCounts)
+                                                     : 0.0f;
                 r.mode = ch.closedLoop ? 1 : 0;
                 ch.recorder.append(r);
             }
@@ -97,6 +109,7 @@ void Firmware::tick(int count) {
 
 void Firmware::setTargetCode(int channel, std::int32_t code) {
     channels_[channel].targetCode = code;
+    channels_[channel].positionMode = false;
 }
 
 double Firmware::positionNm(int channel) const {
@@ -106,7 +119,7 @@ double Firmware::positionNm(int channel) const {
 
 void Firmware::startSequence(Context& c, Sequence seq) {
     Channel& ch = channels_[c.channel];
-    const bool nm = ch.closedLoop;
+    const bool nm = ch.closedLoop || ch.positionMode;
     if (!nm && (seq.minimum() < kVoltMin || seq.maximum() > kVoltMax)) {
         pushError(c.session, ScpiError::DataOutOfRange,
                   "sequence spans " + formatNumber(seq.minimum(), 4) + ".." +

@@ -67,6 +67,26 @@ std::int32_t PiezoPlant::sense(double displacementCounts) {
     return static_cast<std::int32_t>(std::lround(reading));
 }
 
+control::PrandtlIshlinskii steadyStateModel(const PlantParams& params) {
+    double gain = params.dynamics.dcGain();
+    for (const auto& term : params.creep)
+        gain += term.gain;
+    const control::PrandtlIshlinskii& h = params.hysteresis;
+    if (h.operators() == 0)
+        return control::PrandtlIshlinskii({0.0}, {gain}, params.offsetCounts);
+    // The plays are scale-equivariant: thresholds in volts / volts per code are the same
+    // plays on codes, and the model's output in volts-equivalent / volts per code is the
+    // code the linear part sees.
+    std::vector<double> r, w;
+    for (int i = 0; i < h.operators(); ++i) {
+        r.push_back(h.thresholds()[i] / protocol::kVoltsPerCode);
+        w.push_back(h.weights()[i] * gain);
+    }
+    return control::PrandtlIshlinskii(
+        std::move(r), std::move(w),
+        params.offsetCounts + gain * h.offset() / protocol::kVoltsPerCode);
+}
+
 namespace {
 
 // Nonlinearities shared by the physical profiles: a hysteresis loop 12% of the stroke

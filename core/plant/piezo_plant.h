@@ -66,6 +66,13 @@ private:
     std::int32_t sense(double displacementCounts);
 };
 
+/// The channel's exact steady-state map, DAC code -> sensor counts, as a PI model: its
+/// hysteresis with thresholds in codes and weights times the whole DC gain (linear part
+/// and creep terms), the sensor offset as offset. What a perfect fit of a sweep held to
+/// steady state gives; tests compare fitted models and positioning with it. No
+/// hysteresis: the line, as a one-operator model.
+control::PrandtlIshlinskii steadyStateModel(const PlantParams& params);
+
 /// A named set of per-channel parameters: `paper`, `stack`, `linear:NUM/DEN[:DELAY]`.
 struct Profile {
     std::string name;

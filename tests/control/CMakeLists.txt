@@ -19,3 +19,5 @@ piezo_add_test(test_control_two_dof SOURCES test_two_dof.cpp LIBS piezo_control)
 # ... on the device: commands, bumpless switching, the measured step on piezosim.
 piezo_add_test(test_control_two_dof_device EVENTLOOP SOURCES test_two_dof_device.cpp)
 add_dependencies(test_control_two_dof_device piezosim)
+# ... and the hysteresis feedforward on the device: commands, positioning, tracking.
+piezo_add_test(test_control_hysteresis_device SOURCES test_hysteresis_device.cpp LIBS piezocore)

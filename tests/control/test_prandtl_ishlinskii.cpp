@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 using namespace piezo::control;
@@ -117,4 +118,70 @@ TEST(NonNegativeLeastSquares, SatisfiesTheKktConditions) {
         }
     }
     EXPECT_GT(active, 0);  // random data: some constraint binds, so the test means something
+}
+
+// The inverse started from a model's present memory continues it exactly; one reset at
+// rest (the memory forgotten) does not, which is why the device engages from its state.
+TEST(PrandtlIshlinskii, InverseAtStateContinuesTheModelsMemory) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> input(0.0, 150.0);
+    double worstAtState = 0, worstAtRest = 0;
+    for (int trial = 0; trial < 50; ++trial) {
+        PrandtlIshlinskii m = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12);
+        m.reset(input(rng));
+        for (int k = 0; k < 7; ++k)  // a history with turning points
+            m.update(input(rng));
+        PrandtlIshlinskiiInverse fromState = m.inverseAtState();
+        EXPECT_NEAR(fromState.output(), m.states()[0], 1e-9);  // the present input
+        PrandtlIshlinskiiInverse atRest = m.inverse();
+        atRest.reset(m.output());
+        for (int k = 0; k < 20; ++k) {
+            const double x = input(rng);
+            const double y = m.update(x);
+            worstAtState = std::max(worstAtState, std::abs(fromState.update(y) - x));
+            worstAtRest = std::max(worstAtRest, std::abs(atRest.update(y) - x));
+        }
+    }
+    EXPECT_LT(worstAtState, 1e-9);
+    EXPECT_GT(worstAtRest, 1.0);  // volts: forgetting the memory is a visible error
+}
+
+TEST(HysteresisFeedforward, EngagesFromWhatItObserved) {
+    const PrandtlIshlinskii model = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12);
+    HysteresisFeedforward ff(model, 0.0);
+    PrandtlIshlinskii plant = model;
+    plant.reset(0.0);
+    // Driven by something else (a voltage, the Pid): the feedforward only watches.
+    for (double u : {40.0, 120.0, 70.0, 95.0}) {
+        ff.observe(u);
+        plant.update(u);
+    }
+    ff.engage();
+    double worst = 0;
+    for (double target : {60.0, 110.0, 30.0, 80.0, 79.0})
+        worst = std::max(worst, std::abs(plant.update(ff.inputFor(target)) - target));
+    EXPECT_LT(worst, 1e-9);
+    // Without a model it is the identity.
+    HysteresisFeedforward none;
+    EXPECT_FALSE(none.hasModel());
+    EXPECT_EQ(none.inputFor(12.5), 12.5);
+}
+
+TEST(HysteresisFeedforward, ModelsTheDeviceCannotRunAreNamed) {
+    const std::vector<double> r{0, 100, 200}, w{1, 0.1, 0.2};
+    EXPECT_EQ(validateHysteresisModel(r, w, 5.0, 65535), "");
+    EXPECT_NE(validateHysteresisModel({}, {}, 0, 65535).find("1 to 64 operators"),
+              std::string::npos);
+    EXPECT_NE(validateHysteresisModel({0, 200, 100}, w, 0, 65535).find("ascend (operator 2)"),
+              std::string::npos);
+    EXPECT_NE(validateHysteresisModel({1, 100, 200}, w, 0, 65535).find("first threshold"),
+              std::string::npos);
+    EXPECT_NE(validateHysteresisModel(r, {0, 0.1, 0.2}, 0, 65535).find("no inverse"),
+              std::string::npos);
+    EXPECT_NE(validateHysteresisModel(r, {1, -0.1, 0.2}, 0, 65535).find("(operator 1)"),
+              std::string::npos);
+    EXPECT_NE(validateHysteresisModel(r, w, 0, 150).find("beyond the input range"),
+              std::string::npos);
+    EXPECT_NE(validateHysteresisModel(r, w, NAN, 65535).find("offset"), std::string::npos);
+    EXPECT_NE(validateHysteresisModel(r, {1, 0.1}, 0, 65535).find("its weight"), std::string::npos);
 }

@@ -1,0 +1,157 @@
+// The hysteresis commands: a channel's Prandtl-Ishlinskii model (HYST:MOD), its exact
+// inverse as feedforward (HYST:STAT) and open-loop positioning through it (SOUR:POS).
+
+#include "firmware/dac.h"
+#include "firmware/firmware.h"
+#include "firmware/firmware_format.h"
+#include "ident/transfer_function.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace piezo::firmware {
+
+using protocol::ScpiError;
+
+void Firmware::setHysteresisOn(Channel& ch, bool on) {
+    if (on == ch.hysteresisOn)
+        return;
+    ch.hysteresisOn = on;
+    if (ch.closedLoop) {
+        // Bumpless: the inverse continues the loop's memory and the Pid hands over from its
+        // present output, whatever share of it the feedforward now takes or gives back.
+        if (on)
+            ch.hysteresis.engage();
+        ch.pid.reset(ch.pid.output(), ch.counts);
+    } else if (!on && ch.positionMode) {
+        ch.targetCode = outputCode(ch);  // open loop holds the last output
+        ch.positionMode = false;
+    }
+}
+
+void Firmware::addHysteresisCommands() {
+    auto h = [](auto f) -> Handler { return f; };
+    const std::vector<Entry> entries = {
+        {{"HYSTeresis#", "MODel"},
+         h([](Firmware& fw, Context& c) {
+             const control::PrandtlIshlinskii& m = fw.channels_[c.channel].hysteresis.model();
+             // 17 significant digits: the read-back is the double that was sent.
+             c.response = std::to_string(m.operators());
+             if (m.operators() == 0)
+                 return;
+             c.response += "," + ident::formatNumber(m.offset(), 17);
+             for (int i = 0; i < m.operators(); ++i)
+                 c.response += "," + ident::formatNumber(m.thresholds()[i], 17) + "," +
+                               ident::formatNumber(m.weights()[i], 17);
+         }),
+         h([](Firmware& fw, Context& c) {
+             const auto& p = c.cmd.params;
+             double count = 0;
+             if (p.empty()) {
+                 fw.pushError(c.session, ScpiError::MissingParameter,
+                              "expected N,OFFSET,R0,W0,...,R(N-1),W(N-1) or 0");
+                 return;
+             }
+             if (!fw.numberParam(c, 0, count))
+                 return;
+             if (count < 0 || count > control::kMaxHysteresisOperators ||
+                 count != std::floor(count)) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange,
+                              "N must be 0.." + std::to_string(control::kMaxHysteresisOperators) +
+                                  " operators, not " + p[0]);
+                 return;
+             }
+             const auto n = static_cast<std::size_t>(count);
+             const std::size_t expected = n == 0 ? 1 : 2 + 2 * n;
+             if (p.size() != expected) {
+                 fw.pushError(c.session,
+                              p.size() < expected ? ScpiError::MissingParameter
+                                                  : ScpiError::ParameterNotAllowed,
+                              std::to_string(n) + " operators take " + std::to_string(expected) +
+                                  " values (N,OFFSET,R0,W0,...), not " + std::to_string(p.size()));
+                 return;
+             }
+             Channel& ch = fw.channels_[c.channel];
+             if (n == 0) {
+                 fw.setHysteresisOn(ch, false);
+                 ch.hysteresis = control::HysteresisFeedforward();
+                 return;
+             }
+             double offset = 0;
+             if (!fw.numberParam(c, 1, offset))
+                 return;
+             std::vector<double> r(n), w(n);
+             for (std::size_t i = 0; i < n; ++i)
+                 if (!fw.numberParam(c, 2 + 2 * i, r[i]) || !fw.numberParam(c, 3 + 2 * i, w[i]))
+                     return;
+             const std::string why = control::validateHysteresisModel(r, w, offset, kDacMax);
+             if (!why.empty()) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, why);
+                 return;
+             }
+             // A new model starts with no memory, at rest at the present output; a running
+             // feedforward switches to it without a bump.
+             const bool on = ch.hysteresisOn;
+             fw.setHysteresisOn(ch, false);
+             ch.hysteresis = control::HysteresisFeedforward(
+                 control::PrandtlIshlinskii(std::move(r), std::move(w), offset), ch.dacCode);
+             if (on) {
+                 const bool positioning = ch.positionMode;
+                 fw.setHysteresisOn(ch, true);
+                 ch.positionMode = positioning;
+             }
+         })},
+        {{"HYSTeresis#", "STATe"},
+         h([](Firmware& fw, Context& c) {
+             c.response = fw.channels_[c.channel].hysteresisOn ? "1" : "0";
+         }),
+         h([](Firmware& fw, Context& c) {
+             bool on = false;
+             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on))
+                 return;
+             Channel& ch = fw.channels_[c.channel];
+             if (on && !ch.hysteresis.hasModel()) {
+                 fw.pushError(c.session, ScpiError::SettingsConflict,
+                              "no hysteresis model set (HYST:MOD first)");
+                 return;
+             }
+             fw.setHysteresisOn(ch, on);
+         })},
+        {{"SOURce#", "POSition"},
+         h([](Firmware& fw, Context& c) {
+             const Channel& ch = fw.channels_[c.channel];
+             c.response = formatNumber((ch.positionCounts - ch.plant.params().offsetCounts) *
+                                           ch.plant.params().nmPerCount,
+                                       3);
+         }),
+         h([](Firmware& fw, Context& c) {
+             double nm = 0;
+             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, nm))
+                 return;
+             if (std::abs(nm) > 1e6) {
+                 fw.pushError(c.session, ScpiError::DataOutOfRange, "position beyond +-1 mm");
+                 return;
+             }
+             Channel& ch = fw.channels_[c.channel];
+             if (!ch.hysteresisOn) {
+                 fw.pushError(c.session, ScpiError::SettingsConflict,
+                              "open-loop positioning runs through the hysteresis inverse "
+                              "(HYST:MOD and HYST:STAT ON first)");
+                 return;
+             }
+             if (!fw.requireOpenLoop(c))
+                 return;
+             if (!ch.positionMode) {
+                 // From a voltage to positioning: the inverse continues the memory the
+                 // outputs so far left.
+                 ch.hysteresis.engage();
+                 ch.positionMode = true;
+             }
+             ch.positionCounts = nm / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
+         })},
+    };
+    table_.insert(table_.end(), entries.begin(), entries.end());
+}
+
+}  // namespace piezo::firmware

@@ -1,0 +1,218 @@
+// The hysteresis feedforward on the device: its SCPI commands (validated, read back),
+// open-loop positioning through the exact PI inverse against eq. (2)'s line, bumpless
+// switching under the servo, and a slow triangle tracked by PID + PI feedforward.
+#include "control/tuning.h"
+#include "experiment/procedures.h"
+#include "firmware/firmware.h"
+#include "plant/piezo_plant.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+using namespace piezo;
+
+namespace {
+
+std::string num(double v) {
+    return ident::formatNumber(v, 17);
+}
+
+// HYST1:MOD's parameters for a model.
+std::string modelCommand(const control::PrandtlIshlinskii& m, int channel = 1) {
+    std::string s = "HYST" + std::to_string(channel) + ":MOD " + std::to_string(m.operators()) +
+                    "," + num(m.offset());
+    for (int i = 0; i < m.operators(); ++i)
+        s += "," + num(m.thresholds()[i]) + "," + num(m.weights()[i]);
+    return s;
+}
+
+struct InProcess {
+    explicit InProcess(double rateHz) : fw(config(rateHz)), session(fw.openSession()) {}
+    static firmware::FirmwareConfig config(double rateHz) {
+        firmware::FirmwareConfig c;
+        c.channels = 1;
+        c.servoRateHz = rateHz;
+        c.profile = "paper";
+        c.noiseRmsCounts = 0;
+        c.watchdogS = 0;
+        return c;
+    }
+    std::string ask(const std::string& line) { return fw.execute(session, line); }
+    std::string error() { return ask("SYST:ERR?"); }
+    void run(double seconds) { fw.tick(static_cast<int>(std::lround(seconds * fw.servoRateHz()))); }
+    double counts() const { return fw.channelStatus(0).counts; }
+    // The mean reading over `seconds`, one sample per tick.
+    double average(double seconds) {
+        const int n = static_cast<int>(std::lround(seconds * fw.servoRateHz()));
+        double sum = 0;
+        for (int k = 0; k < n; ++k) {
+            fw.tick();
+            sum += counts();
+        }
+        return sum / n;
+    }
+    firmware::Firmware fw;
+    int session;
+};
+
+const control::PrandtlIshlinskii& paperModel() {
+    static const control::PrandtlIshlinskii m = [] {
+        std::string why;
+        const plant::Profile p = plant::makeProfile("paper", 1, 0.0, &why);
+        return plant::steadyStateModel(p.channels.at(0));
+    }();
+    return m;
+}
+
+const char* kNoError = "0,\"No error\"\n";
+
+}  // namespace
+
+TEST(HysteresisDevice, ModelCommandsAreValidatedAndReadBackExactly) {
+    InProcess d(100);
+    EXPECT_EQ(d.ask("HYST1:MOD?"), "0\n");
+    EXPECT_EQ(d.ask("HYST1:STAT?"), "0\n");
+    auto refused = [&](const std::string& line, const char* needle) {
+        d.ask(line);
+        const std::string e = d.error();
+        EXPECT_NE(e.find(needle), std::string::npos) << line << " -> " << e;
+    };
+    refused("HYST1:STAT ON", "no hysteresis model");
+    refused("SOUR1:POS 5000", "HYST:STAT ON first");
+    d.ask(modelCommand(paperModel()));
+    ASSERT_EQ(d.error(), kNoError);
+    // The read-back is the model, double for double.
+    const std::string back = d.ask("HYST1:MOD?");
+    EXPECT_EQ(back, modelCommand(paperModel()).substr(std::string("HYST1:MOD ").size()) + "\n");
+    refused("HYST1:MOD 2,0,0,1,10", "take 6 values");
+    refused("HYST1:MOD 2,0,0,1,10,0.1,7", "take 6 values");
+    refused("HYST1:MOD 65,0", "0..64 operators");
+    refused("HYST1:MOD 1.5,0,0,1", "0..64 operators");
+    refused("HYST1:MOD 2,0,0,1,0,0.1", "ascend (operator 1)");
+    refused("HYST1:MOD 2,0,0,0,10,0.1", "no inverse");
+    refused("HYST1:MOD 2,0,0,1,10,-0.1", "(operator 1)");
+    refused("HYST1:MOD 2,0,0,1,70000,0.1", "beyond the input range");
+    refused("HYST1:MOD 2,x,0,1,10,0.1", "not a number");
+    // Refusals leave the model alone.
+    EXPECT_EQ(d.ask("HYST1:MOD?"), back);
+    d.ask("HYST1:STAT ON;:SOUR1:POS 5000");
+    EXPECT_EQ(d.error(), kNoError);
+    EXPECT_EQ(d.ask("SOUR1:POS?"), "5000.000\n");
+    refused("SOUR1:POS 2e6", "beyond +-1 mm");
+    d.ask("SERV1:STAT ON");
+    refused("SOUR1:POS 6000", "closed loop");
+    // Clearing the model switches the feedforward off.
+    d.ask("SERV1:STAT OFF;:HYST1:MOD 0");
+    EXPECT_EQ(d.error(), kNoError);
+    EXPECT_EQ(d.ask("HYST1:STAT?"), "0\n");
+    EXPECT_EQ(d.ask("HYST1:MOD?"), "0\n");
+}
+
+// Ten targets over the loop, approached alternately from below (from 0 V) and from above
+// (from 150 V): eq. (2)'s line misses by up to half the loop's width, the exact inverse
+// on the device by what creep has left after 400 s.
+TEST(HysteresisDevice, OpenLoopPositioningThroughTheInverseBeatsTheLine) {
+    InProcess d(100);
+    d.ask(modelCommand(paperModel()) + ";:HYST1:STAT ON");
+    ASSERT_EQ(d.error(), kNoError);
+    const double nmPerCount = 0.25, offset = -2634.6;
+    const double top = 1.3 * 65535 + offset;  // eq. (2) at 150 V
+    double worstPi = 0, worstLine = 0;
+    for (int i = 0; i < 10; ++i) {
+        const double target = offset + (0.05 + 0.1 * i) * (top - offset);
+        const bool fromBelow = i % 2 == 0;
+        for (bool pi : {true, false}) {
+            d.ask(fromBelow ? "SOUR1:VOLT 0" : "SOUR1:VOLT 150");
+            d.run(100);
+            if (pi)
+                d.ask("SOUR1:POS " + num((target - offset) * nmPerCount));
+            else
+                d.ask("SOUR1:DAC " + std::to_string(std::lround((target - offset) / 1.3)));
+            ASSERT_EQ(d.error(), kNoError);
+            d.run(400);
+            const double e = std::abs(d.average(5) - target) / (top - offset) * 100.0;
+            (pi ? worstPi : worstLine) = std::max(pi ? worstPi : worstLine, e);
+        }
+    }
+    std::cout << "worst open-loop error: PI inverse " << worstPi << " %, eq. (2) line " << worstLine
+              << " % of the range\n";
+    EXPECT_GT(worstLine, 3.0);  // the loop is 12 % wide
+    EXPECT_LT(worstPi, 0.5);
+    EXPECT_GT(worstLine, 4.0 * worstPi);
+}
+
+// Switching the feedforward on and off under a running servo moves the output by at most
+// one DAC code, at rest and while the loop moves.
+TEST(HysteresisDevice, SwitchingTheFeedforwardUnderTheServoIsBumpless) {
+    InProcess d(1000);
+    const control::TuningResult itae =
+        control::tunePid(experiment::paperClosedLoopModel(), control::TuningMethod::Itae);
+    ASSERT_TRUE(itae.ok) << itae.error;
+    const control::PidGains& g = itae.gains;
+    d.ask(modelCommand(paperModel()) + ";:SOUR1:VOLT 60");
+    d.run(300);
+    d.ask("SERV1:PID " + num(g.kp) + "," + num(g.ki) + "," + num(g.kd) + "," + num(g.n) +
+          ";:SERV1:STAT ON");
+    ASSERT_EQ(d.error(), kNoError);
+    d.run(10);
+    double worst = 0;
+    auto toggle = [&](bool on) {
+        const int before = d.fw.channelStatus(0).dacCode;
+        d.ask(on ? "HYST1:STAT ON" : "HYST1:STAT OFF");
+        ASSERT_EQ(d.error(), kNoError);
+        d.fw.tick();
+        worst = std::max(worst, std::abs(double(d.fw.channelStatus(0).dacCode - before)));
+    };
+    toggle(true);
+    d.run(5);
+    toggle(false);
+    d.run(5);
+    d.ask("SERV1:COUN " + num(d.counts() + 16000));
+    d.run(20);
+    const int moving = d.fw.channelStatus(0).dacCode;
+    toggle(true);
+    d.run(20);
+    toggle(false);
+    d.run(1);
+    EXPECT_GT(std::abs(d.fw.channelStatus(0).dacCode - moving), 10);  // it was moving
+    EXPECT_LE(worst, 1.0) << "a switch moved the output by more than one DAC code";
+}
+
+// A slow triangle (4 to 16 um, period 6440 s: 20 times eq. (1)'s settling time, as the
+// host-side study runs it) in closed loop on the paper profile: the PI inverse as
+// feedforward supplies the input the hysteresis asks for and the Pid corrects only what is
+// left, so the tracking error is smaller than the Pid's alone.
+TEST(HysteresisDevice, PidWithPiFeedforwardTracksATriangleBetterThanThePidAlone) {
+    const control::TuningResult itae =
+        control::tunePid(experiment::paperClosedLoopModel(), control::TuningMethod::Itae);
+    ASSERT_TRUE(itae.ok) << itae.error;
+    const control::PidGains& g = itae.gains;
+    const double period = 6440;
+    double rms[2] = {0, 0};
+    for (int withFf = 0; withFf < 2; ++withFf) {
+        InProcess d(100);
+        d.ask(modelCommand(paperModel()) + ";:HYST1:STAT ON;:SOUR1:POS 4000");
+        d.run(400);
+        d.ask("SERV1:PID " + num(g.kp) + "," + num(g.ki) + "," + num(g.kd) + "," + num(g.n) +
+              ";:SERV1:STAT ON" + (withFf ? "" : ";:HYST1:STAT OFF"));
+        d.ask("SEQ1:TRI 10000,6000," + num(period) + ",2");
+        ASSERT_EQ(d.error(), kNoError);
+        d.run(period);  // the first period: the loop and creep settle into it
+        double sum = 0;
+        int n = 0;
+        for (int k = 0; k < 100 * period; k += 10) {
+            d.fw.tick(10);
+            const double r = std::stod(d.ask("SERV1:POS?"));
+            const double y = (d.counts() + 2634.6) * 0.25;
+            sum += (r - y) * (r - y);
+            ++n;
+        }
+        rms[withFf] = std::sqrt(sum / n) / 12000.0 * 100.0;
+    }
+    std::cout << "triangle tracking RMS error: PID " << rms[0] << " %, PID + PI feedforward "
+              << rms[1] << " % of the 12 um stroke\n";
+    EXPECT_LT(rms[1], rms[0]);
+}

@@ -1,5 +1,6 @@
 #include "device/controller.h"
 
+#include "ident/transfer_function.h"
 #include "protocol/contract.h"
 
 #include <QRegularExpression>
@@ -235,6 +236,63 @@ void Controller::setSetpointNm(int ch, double nm, Done done) {
     if (!std::isfinite(nm))
         return refuse(done, QObject::tr("channel %1: setpoint is not a number").arg(ch));
     client_.write(QStringLiteral("SERV%1:POS %2").arg(ch).arg(num(nm)), std::move(done));
+}
+
+namespace {
+// 17 significant digits: the device parses back the very double, and formats it the same.
+QString exact(double v) {
+    return QString::fromStdString(ident::formatNumber(v, 17));
+}
+}  // namespace
+
+void Controller::setHysteresisModel(int ch, const control::PrandtlIshlinskii& m, Done done) {
+    QString values = QString::number(m.operators());
+    if (m.operators() > 0) {
+        const std::string why = control::validateHysteresisModel(m.thresholds(), m.weights(),
+                                                                 m.offset(), protocol::kDacMax);
+        if (!why.empty())
+            return refuse(done, QObject::tr("channel %1: hysteresis model: %2")
+                                    .arg(ch)
+                                    .arg(QString::fromStdString(why)));
+        values += QLatin1Char(',') + exact(m.offset());
+        for (int i = 0; i < m.operators(); ++i)
+            values += QLatin1Char(',') + exact(m.thresholds()[static_cast<std::size_t>(i)]) +
+                      QLatin1Char(',') + exact(m.weights()[static_cast<std::size_t>(i)]);
+    }
+    const QString set = QStringLiteral("HYST%1:MOD %2").arg(ch).arg(values);
+    DeviceClient* client = &client_;
+    client_.write(set, [client, ch, values, done = std::move(done)](const Reply& w) {
+        if (!w.ok) {
+            if (done)
+                done(w);
+            return;
+        }
+        client->query(QStringLiteral("HYST%1:MOD?").arg(ch), [ch, values, w, done](Reply r) {
+            if (r.ok && r.text.trimmed() != values) {
+                r.ok = false;
+                r.error = QObject::tr(
+                              "channel %1: the device holds a different hysteresis model "
+                              "than was sent (read back '%2')")
+                              .arg(ch)
+                              .arg(r.text.left(80));
+            }
+            if (done)
+                done(r.ok ? w : r);
+        });
+    });
+}
+
+void Controller::setHysteresisState(int ch, bool on, Done done) {
+    client_.write(QStringLiteral("HYST%1:STAT %2")
+                      .arg(ch)
+                      .arg(on ? QStringLiteral("ON") : QStringLiteral("OFF")),
+                  std::move(done));
+}
+
+void Controller::setPositionNm(int ch, double nm, Done done) {
+    if (!std::isfinite(nm))
+        return refuse(done, QObject::tr("channel %1: position is not a number").arg(ch));
+    client_.write(QStringLiteral("SOUR%1:POS %2").arg(ch).arg(num(nm)), std::move(done));
 }
 
 QString Controller::stepCommand(int ch, double u0, double u1, double delayS, double holdS) {

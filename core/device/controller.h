@@ -6,6 +6,7 @@
 // 16-bit DAC, non-negative gains) are refused before anything is sent, with the same
 // kind of Reply, delivered through the event loop like every other outcome.
 #include "control/pid.h"
+#include "control/prandtl_ishlinskii.h"
 #include "device/device_client.h"
 
 #include <functional>
@@ -78,6 +79,17 @@ public:
     void pidGains(int channel, Value<control::PidGains> done);
     void setServo(int channel, bool closed, Done done = {});
     void setSetpointNm(int channel, double nm, Done done = {});
+
+    // Hysteresis compensation on the device (docs/protocol.md, HYSTeresis).
+    /// HYST:MOD with the model (thresholds in DAC codes, weights in counts per code, offset
+    /// in counts), then HYST:MOD? read back and compared number for number: the callback's
+    /// reply fails when the device holds anything but the model sent. Refused before
+    /// sending when control::validateHysteresisModel refuses it; an empty model clears.
+    void setHysteresisModel(int channel, const control::PrandtlIshlinskii& model, Done done = {});
+    /// HYST:STAT: the model's inverse as feedforward under the servo and for setPositionNm.
+    void setHysteresisState(int channel, bool on, Done done = {});
+    /// SOUR:POS: open loop to a displacement through the inverse (needs the state on).
+    void setPositionNm(int channel, double nm, Done done = {});
 
     // Sequences run by the device (volts in open loop, nm in closed loop; times in s).
     void startStep(int channel, double u0, double u1, double delayS, double holdS, Done done = {});

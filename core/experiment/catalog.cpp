@@ -162,7 +162,18 @@ std::vector<ExperimentSpec> buildCatalog() {
                   "settle", QT_TR_NOOP("Settle"), "s", d.settleS, 0, 1e4, 0,
                   QT_TR_NOOP("Wait after applying each input (eq. (1) settles in about 322 s).")),
               number("average", QT_TR_NOOP("Average"), "s", d.averageS, 0.05, 1e4, 1,
-                     QT_TR_NOOP("Then average the output this long."))}});
+                     QT_TR_NOOP("Then average the output this long.")),
+              choice("inverse", QT_TR_NOOP("Inverse"),
+                     {QStringLiteral("poly"), QStringLiteral("pi")},
+                     QT_TR_NOOP("poly: the sweep's polynomial (eq. (7)), applied as DAC codes; pi: "
+                                "the Prandtl-Ishlinskii model of an up-down sweep, run on the "
+                                "device as its exact inverse.")),
+              choice("approach", QT_TR_NOOP("Approach"),
+                     {QStringLiteral("ascending"), QStringLiteral("alternate")},
+                     QT_TR_NOOP("ascending: each target from the one below it (the paper's); "
+                                "alternate: from 0 V and from 150 V in turn.")),
+              number("approach-hold", QT_TR_NOOP("Approach hold"), "s", d.approachS, 0, 1e4, 1,
+                     QT_TR_NOOP("alternate: how long 0 V or 150 V is held before a target."))}});
     }
     {
         const ClosedLoopParams d;
@@ -373,6 +384,32 @@ std::optional<InverseSource> inverseOf(const store::RunInfo& run) {
         s.coefficients.push_back(x.toDouble());
     s.source = QStringLiteral("sweep run %1").arg(run.id);
     s.runId = run.id;
+    // The loop of an up-down sweep, fitted over its levels in the order they were run.
+    const QJsonArray points = run.result[QLatin1String("points")].toArray();
+    if (!run.result[QLatin1String("has_branches")].toBool()) {
+        s.hysteresisError =
+            tr("sweep run %1 ran one way; a hysteresis model needs direction updown").arg(run.id);
+    } else if (points.isEmpty()) {
+        s.hysteresisError =
+            tr("sweep run %1 has more than 2000 levels and stored no points").arg(run.id);
+    } else {
+        Eigen::VectorXd x(points.size()), y(points.size());
+        for (qsizetype i = 0; i < points.size(); ++i) {
+            const QJsonArray p = points[i].toArray();
+            x(i) = p[0].toDouble();
+            y(i) = p[2].toDouble();
+        }
+        const control::PrandtlIshlinskiiFit fit =
+            control::fitPrandtlIshlinskii(x, y, kSweepHysteresisOperators);
+        if (fit.error.empty()) {
+            s.hysteresis = fit.model;
+            s.hysteresisRmsCounts = fit.rmsError;
+        } else {
+            s.hysteresisError = tr("sweep run %1: hysteresis fit: %2")
+                                    .arg(run.id)
+                                    .arg(QString::fromStdString(fit.error));
+        }
+    }
     return s;
 }
 
@@ -568,9 +605,43 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
               r.number(QStringLiteral("slope"), &p.slope) &&
               r.number(QStringLiteral("intercept"), &p.intercept) &&
               r.number(QStringLiteral("settle"), &p.settleS) &&
-              r.number(QStringLiteral("average"), &p.averageS)))
+              r.number(QStringLiteral("average"), &p.averageS) &&
+              r.number(QStringLiteral("approach-hold"), &p.approachS)))
             return nullptr;
+        p.alternate = r.text(QStringLiteral("approach")) == QLatin1String("alternate");
         const bool lineGiven = r.has(QStringLiteral("slope")) || r.has(QStringLiteral("intercept"));
+        if (r.text(QStringLiteral("inverse")) == QLatin1String("pi")) {
+            // The PI inverse comes from a stored up-down sweep, never from a line.
+            if (lineGiven) {
+                r.fail(
+                    tr("inverse: pi takes its model from a sweep; slope and intercept are "
+                       "for poly"));
+                return nullptr;
+            }
+            QString why;
+            std::optional<InverseSource> s;
+            if (store && sweepRun > 0)
+                s = sweepInverse(*store, sweepRun, &why);
+            else if (store)
+                s = lastSweepInverse(*store, channel);
+            if (!s) {
+                r.fail(why.isEmpty() ? tr("inverse: pi needs an up-down sweep of channel %1 in "
+                                          "the session (run sweep with direction updown)")
+                                           .arg(channel)
+                                     : why);
+                return nullptr;
+            }
+            if (s->hysteresis.operators() == 0) {
+                r.fail(tr("inverse: pi: %1").arg(s->hysteresisError));
+                return nullptr;
+            }
+            p.hysteresis = s->hysteresis;
+            p.inverseSource = tr("%1, PI model (%2 operators, fit %3 counts RMS)")
+                                  .arg(s->source)
+                                  .arg(s->hysteresis.operators())
+                                  .arg(s->hysteresisRmsCounts, 0, 'f', 1);
+            return std::make_unique<VerifyExperiment>(client, channel, p);
+        }
         // Verify inverts the static curve this session measured last, as an operator who
         // has just swept the channel expects; a slope or intercept given explicitly wins,
         // and eq. (2) (their defaults) is the fall-back for a session without a sweep.

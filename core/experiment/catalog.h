@@ -4,6 +4,7 @@
 // one factory that turns a set of values into an Experiment. `piezoctl run` generates its
 // options from it and the GUI its forms, so both build the same experiment from the same
 // values; the experiment's own validate() stays the authority on what is refused.
+#include "control/prandtl_ishlinskii.h"
 #include "experiment/procedures.h"
 #include "store/records.h"
 
@@ -63,7 +64,14 @@ struct InverseSource {
     std::vector<double> coefficients;  ///< highest power first
     QString source;                    ///< "sweep run 3"
     qint64 runId = -1;
+    /// An up-down sweep stored with its points: its Prandtl-Ishlinskii model (DAC code ->
+    /// counts, kSweepHysteresisOperators operators, fitPrandtlIshlinskii); otherwise no
+    /// operators and hysteresisError says why.
+    control::PrandtlIshlinskii hysteresis;
+    double hysteresisRmsCounts = 0;
+    QString hysteresisError;
 };
+inline constexpr int kSweepHysteresisOperators = 10;
 std::optional<InverseSource> lastSweepInverse(store::SessionStore& store, int channel);
 /// The fit of one stored sweep run; nullopt (and *error) when it is not a completed sweep.
 std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 runId, QString* error);

@@ -4,6 +4,7 @@
 // where the paper gives none, says so in docs/experiments.md.
 #include "control/closed_loop.h"
 #include "control/open_loop_inverse.h"
+#include "control/prandtl_ishlinskii.h"
 #include "experiment/experiment.h"
 #include "ident/estimator.h"
 #include "ident/model_table.h"
@@ -150,9 +151,19 @@ struct VerifyParams {
     double rangeCounts = 1.3 * double(kDacMax);  // errors in % of this
     // Where the inverse came from ("eq. (2)", "options", "sweep run 3"), for the record.
     QString inverseSource = QStringLiteral("eq. (2)");
+    // When it has operators: the Prandtl-Ishlinskii model of an up-down sweep (DAC code ->
+    // counts) replaces the polynomial. It is sent to the device (HYST:MOD, read back),
+    // switched on, and each target is a displacement the device reaches through the
+    // model's exact inverse (SOUR:POS), the memory of every earlier motion included.
+    control::PrandtlIshlinskii hysteresis;
+    // Approach: false, every target from the one before (ascending, so every approach runs
+    // on the ascending branch, as the paper's); true, alternately from below (from 0 V)
+    // and from above (from 150 V), held approachS before the target.
+    bool alternate = false;
+    double approachS = 10.0;
 };
 
-// Applies each target's input in ascending order and compares the averaged outputs.
+// Applies each target in ascending order and compares the averaged outputs.
 class VerifyExperiment final : public Experiment {
     Q_OBJECT
 public:
@@ -169,8 +180,12 @@ protected:
     void begin() override;
 
 private:
+    bool usesHysteresis() const { return p_.hysteresis.operators() > 0; }
+    void startRecording();
     void applyNext();
+    void applyTarget();
     void onRecords(const std::vector<device::Record>& batch);
+    void finish();
     control::OpenLoopInverse inverse() const;
     VerifyParams p_;
     std::vector<double> targets_, inputs_, measured_;
@@ -179,6 +194,8 @@ private:
     double sum_ = 0;
     int n_ = 0;
     bool waiting_ = false;
+    bool approaching_ = false;  // holding 0 V or 150 V before the target
+    device::Calibration calibration_;
 };
 
 // Closed-loop test (paper section IV-C, Fig. 6): gains and a reference run by the

@@ -211,30 +211,56 @@ void SweepExperiment::finish() {
 // --- Open-loop verification -------------------------------------------------------------
 
 QJsonObject VerifyExperiment::parameters() const {
-    return {{"channel", channel_},
-            {"targets_counts", data::jsonArray(p_.targetsCounts)},
-            {"slope", p_.slope},
-            {"intercept", p_.intercept},
-            {"coefficients", data::jsonArray(p_.coefficients)},
-            {"settle_s", p_.settleS},
-            {"average_s", p_.averageS},
-            {"range_counts", p_.rangeCounts},
-            {"inverse_source", p_.inverseSource}};
+    QJsonObject o{{"channel", channel_},
+                  {"targets_counts", data::jsonArray(p_.targetsCounts)},
+                  {"slope", p_.slope},
+                  {"intercept", p_.intercept},
+                  {"coefficients", data::jsonArray(p_.coefficients)},
+                  {"settle_s", p_.settleS},
+                  {"average_s", p_.averageS},
+                  {"range_counts", p_.rangeCounts},
+                  {"inverse", usesHysteresis() ? "pi" : "poly"},
+                  {"inverse_source", p_.inverseSource},
+                  {"approach", p_.alternate ? "alternate" : "ascending"}};
+    if (p_.alternate)
+        o.insert(QStringLiteral("approach_s"), p_.approachS);
+    if (usesHysteresis()) {
+        const control::PrandtlIshlinskii& m = p_.hysteresis;
+        o.insert(QStringLiteral("hysteresis"),
+                 QJsonObject{{"offset_counts", m.offset()},
+                             {"thresholds_codes", data::jsonArray(m.thresholds())},
+                             {"weights_counts_per_code", data::jsonArray(m.weights())}});
+    }
+    return o;
 }
 
 QString VerifyExperiment::validateParameters() const {
     if (p_.targetsCounts.empty())
         return tr("at least one target is needed");
-    if (!finite(p_.slope) || p_.slope <= 0)
-        return tr("the static slope must be > 0 counts per code");
-    if (!finite(p_.intercept))
-        return tr("the static intercept must be finite");
     if (!finite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)
         return tr("settle must be 0..1e4 s");
     if (!finite(p_.averageS) || p_.averageS <= 0 || p_.averageS > 1e4)
         return tr("average must be in (0, 1e4] s");
     if (!finite(p_.rangeCounts) || p_.rangeCounts <= 0)
         return tr("the output range must be > 0 counts");
+    if (p_.alternate && (!finite(p_.approachS) || p_.approachS < 0 || p_.approachS > 1e4))
+        return tr("approach hold must be 0..1e4 s");
+    if (usesHysteresis()) {
+        const control::PrandtlIshlinskii& m = p_.hysteresis;
+        const std::string why =
+            control::validateHysteresisModel(m.thresholds(), m.weights(), m.offset(), kDacMax);
+        if (!why.empty())
+            return tr("the hysteresis model cannot run on the device: %1")
+                .arg(QString::fromStdString(why));
+        for (double t : p_.targetsCounts)
+            if (!finite(t))
+                return tr("target %1 is not a number").arg(num(t));
+        return {};
+    }
+    if (!finite(p_.slope) || p_.slope <= 0)
+        return tr("the static slope must be > 0 counts per code");
+    if (!finite(p_.intercept))
+        return tr("the static intercept must be finite");
     const auto inv = inverse();
     if (!inv.valid())
         return tr("the static map cannot be inverted: %1").arg(QString::fromStdString(inv.error()));
@@ -253,14 +279,34 @@ control::OpenLoopInverse VerifyExperiment::inverse() const {
 
 void VerifyExperiment::begin() {
     targets_ = p_.targetsCounts;
-    // Ascending order keeps every approach on the ascending branch of the hysteresis.
     std::sort(targets_.begin(), targets_.end());
-    const auto inv = inverse();
     inputs_.clear();
-    for (double t : targets_)
-        inputs_.push_back(std::round(*inv.inputFor(t)));
+    if (!usesHysteresis()) {
+        const auto inv = inverse();
+        for (double t : targets_)
+            inputs_.push_back(std::round(*inv.inputFor(t)));
+    }
     measured_.clear();
     index_ = 0;
+    if (!usesHysteresis())
+        return startRecording();
+    // The model first, read back; then the feedforward on and the calibration that turns
+    // the targets (counts) into the positions SOUR:POS takes (nm).
+    device_.setHysteresisModel(
+        channel_, p_.hysteresis, step(tr("sending the hysteresis model"), [this] {
+            device_.setHysteresisState(
+                channel_, true, step(tr("switching the hysteresis inverse on"), [this] {
+                    device_.calibration(
+                        channel_, value<device::Calibration>(tr("reading the calibration"),
+                                                             [this](const device::Calibration& c) {
+                                                                 calibration_ = c;
+                                                                 startRecording();
+                                                             }));
+                }));
+        }));
+}
+
+void VerifyExperiment::startRecording() {
     const int decimation = std::max(1, static_cast<int>(std::lround(0.05 * servoRateHz_)));
     // The decimation first, then the tick (see InitExperiment::begin).
     device_.startRecorder(
@@ -279,6 +325,31 @@ void VerifyExperiment::applyNext() {
     sum_ = 0;
     n_ = 0;
     waiting_ = true;
+    if (!p_.alternate) {
+        approaching_ = false;
+        return applyTarget();
+    }
+    // Even targets from below, odd ones from above: the approach wipes the loop's memory
+    // down to one branch, which a target then meets as a sweep would.
+    approaching_ = true;
+    const double volts = index_ % 2 == 0 ? 0.0 : kFullScaleVolts;
+    device_.setVoltage(channel_, volts,
+                       step(tr("approaching from %1 V").arg(volts), [this] { waiting_ = false; }));
+}
+
+void VerifyExperiment::applyTarget() {
+    levelStart_ = -1;
+    sum_ = 0;
+    n_ = 0;
+    waiting_ = true;
+    approaching_ = false;
+    if (usesHysteresis()) {
+        const double nm = (targets_[index_] - calibration_.offsetCounts) * calibration_.nmPerCount;
+        device_.setPositionNm(channel_, nm, step(tr("positioning at %1 nm").arg(num(nm)), [this] {
+                                  waiting_ = false;
+                              }));
+        return;
+    }
     const int code = static_cast<int>(inputs_[index_]);
     device_.setDacCode(channel_, code,
                        step(tr("applying DAC code %1").arg(code), [this] { waiting_ = false; }));
@@ -286,47 +357,88 @@ void VerifyExperiment::applyNext() {
 
 void VerifyExperiment::onRecords(const std::vector<device::Record>& batch) {
     for (const auto& r : batch) {
-        if (waiting_ || index_ >= inputs_.size())
+        if (waiting_ || index_ >= targets_.size())
             return;
-        // The level starts when the slewed output reaches its code.
+        if (approaching_) {
+            // The approach starts when the slewed output reaches its end of the range.
+            const int end = index_ % 2 == 0 ? 0 : kDacMax;
+            if (levelStart_ < 0) {
+                if (r.dacCode != end || r.mode != 0)
+                    continue;
+                levelStart_ = r.t;
+            }
+            if (r.t - levelStart_ >= p_.approachS) {
+                applyTarget();
+                return;
+            }
+            continue;
+        }
+        // The level starts when the output reaches its code, or, through the hysteresis
+        // inverse, when the device records the target as its open-loop position.
         if (levelStart_ < 0) {
-            if (r.dacCode != static_cast<int>(inputs_[index_]))
+            const bool arrived =
+                usesHysteresis()
+                    ? std::abs(r.setpointCounts - targets_[index_]) < 0.5 && r.mode == 0
+                    : r.dacCode == static_cast<int>(inputs_[index_]);
+            if (!arrived)
                 continue;
             levelStart_ = r.t;
         }
         const double since = r.t - levelStart_;
         reportProgress(
-            (index_ + std::min(1.0, since / (p_.settleS + p_.averageS))) / inputs_.size(),
-            tr("verification: target %1 of %2").arg(index_ + 1).arg(inputs_.size()));
+            (index_ + std::min(1.0, since / (p_.settleS + p_.averageS))) / targets_.size(),
+            tr("verification: target %1 of %2").arg(index_ + 1).arg(targets_.size()));
         if (since < p_.settleS)
             continue;
         sum_ += r.counts;
         ++n_;
         if (since >= p_.settleS + p_.averageS) {
             measured_.push_back(sum_ / n_);
-            if (++index_ < inputs_.size()) {
+            if (usesHysteresis())
+                inputs_.push_back(r.dacCode);  // what the inverse chose, settled
+            if (++index_ < targets_.size()) {
                 applyNext();
                 return;
             }
-            const auto inv = inverse();
-            std::size_t k = 0;
-            // The device measured already; verifyOpenLoop computes the eqs. (8)-(9) errors.
-            const auto rows = control::verifyOpenLoop(
-                inv, targets_, [this, &k](double) { return measured_[k++]; }, p_.rangeCounts);
-            QJsonArray out;
-            double worst = 0;
-            for (const auto& row : rows) {
-                out.append(QJsonObject{{"target_counts", row.target},
-                                       {"input_code", row.input},
-                                       {"measured_counts", row.measured},
-                                       {"error_counts", row.error},
-                                       {"error_percent_of_range", row.errorPercentOfRange}});
-                worst = std::max(worst, row.errorPercentOfRange);
-            }
-            complete({{"points", out}, {"max_error_percent_of_range", worst}});
-            return;
+            return finish();
         }
     }
+}
+
+void VerifyExperiment::finish() {
+    QJsonArray out;
+    double worst = 0;
+    auto row = [&](double target, double input, double measured, double errorPercent) {
+        out.append(QJsonObject{{"target_counts", target},
+                               {"input_code", input},
+                               {"measured_counts", measured},
+                               {"error_counts", measured - target},
+                               {"error_percent_of_range", errorPercent},
+                               {"approach", !p_.alternate         ? "previous"
+                                            : out.size() % 2 == 0 ? "below"
+                                                                  : "above"}});
+        worst = std::max(worst, errorPercent);
+    };
+    if (usesHysteresis()) {
+        for (std::size_t k = 0; k < targets_.size(); ++k)
+            row(targets_[k], inputs_[k], measured_[k],
+                100.0 * std::abs(measured_[k] - targets_[k]) / p_.rangeCounts);
+    } else {
+        std::size_t k = 0;
+        // The device measured already; verifyOpenLoop computes the eqs. (8)-(9) errors.
+        const auto rows = control::verifyOpenLoop(
+            inverse(), targets_, [this, &k](double) { return measured_[k++]; }, p_.rangeCounts);
+        for (const auto& r : rows)
+            row(r.target, r.input, r.measured, r.errorPercentOfRange);
+    }
+    const QJsonObject result{{"points", out}, {"max_error_percent_of_range", worst}};
+    if (!usesHysteresis())
+        return complete(result);
+    // The feedforward goes off again (the output holds the last target, the model stays on
+    // the device): a loop closed later runs what its operator chose, not this leftover.
+    device_.setHysteresisState(
+        channel_, false,
+        step(tr("switching the hysteresis inverse off"), [this, result] { complete(result); }));
 }
 
 }  // namespace piezo::experiment

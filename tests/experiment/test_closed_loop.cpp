@@ -343,3 +343,55 @@ TEST(Experiment, LinkLostDuringAStepTestIsReportedWithinOneSecondAndStored) {
     EXPECT_TRUE(test::waitUntil(
         [&] { return client->state() == device::DeviceClient::State::Connected; }, 8000));
 }
+
+// Issue 14's positioning figure, as an operator runs it: an up-down sweep held to steady
+// state on the `paper` profile (hysteresis 12 % of the stroke, creep), then ten targets
+// over the loop approached alternately from below and from above, once through the
+// sweep's polynomial (eq. (7), DAC codes from the host) and once through the PI model of
+// the same sweep, which the device runs as its exact inverse.
+TEST(PiezoctlRun, VerifyThroughThePiInverseOnTheDeviceBeatsThePolynomialFourTimes) {
+    const QString device = "sim?profile=paper&speed=2000&rate=100";
+    QTemporaryDir dir;
+    const QString db = dir.filePath("pi.db");
+    auto run = [&](const QStringList& args, QString* err, int expectedExit = 0) {
+        QProcess p;
+        p.start(piezoctl(),
+                QStringList{"run"} + args + QStringList{"--device", device, "--db", db});
+        EXPECT_TRUE(p.waitForFinished(60000));
+        *err = QString::fromUtf8(p.readAllStandardError());
+        EXPECT_EQ(p.exitCode(), expectedExit) << err->toStdString();
+        return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    };
+    QString err;
+    QStringList targets;
+    for (int i = 0; i < 10; ++i)
+        targets << QString::number(-2634.6 + (0.05 + 0.1 * i) * 1.3 * 65535, 'f', 1);
+    QStringList verify{"verify",   "--targets", targets.join(','), "--approach", "alternate",
+                       "--settle", "400",       "--format",        "json"};
+    // One-way sweep first: pi is refused and says why.
+    run({"sweep", "--increment", "15", "--dwell", "1", "--direction", "up"}, &err);
+    run(verify + QStringList{"--inverse", "pi"}, &err, 2);
+    EXPECT_TRUE(err.contains("direction updown")) << err.toStdString();
+
+    // 400 s per level, as verify's settle: eq. (1) settles (2 %) in 322 s, and a level
+    // averaged before that puts the lag into the loop (150 s: the model 1.7 % off).
+    run({"sweep", "--increment", "7.5", "--dwell", "400", "--direction", "updown"}, &err);
+    const QJsonObject poly = run(verify + QStringList{"--inverse", "poly"}, &err);
+    const QJsonObject pi = run(verify + QStringList{"--inverse", "pi"}, &err);
+    EXPECT_TRUE(err.contains("PI model (10 operators")) << err.toStdString();
+    const double worstPoly = num(poly, "max_error_percent_of_range");
+    const double worstPi = num(pi, "max_error_percent_of_range");
+    std::cout << "worst open-loop error over 10 targets, alternate approach: polynomial "
+              << worstPoly << " %, PI inverse on the device " << worstPi << " % of range\n";
+    EXPECT_EQ(pi["points"].toArray().size(), 10);
+    EXPECT_EQ(pi["points"].toArray()[1].toObject()["approach"].toString(), "above");
+    EXPECT_GT(worstPoly, 4.0 * worstPi);
+    EXPECT_LT(worstPi, 1.0);
+    store::SessionStore store;
+    ASSERT_TRUE(store.open(db));
+    const auto runs = store.runs();
+    EXPECT_EQ(runs.back().parameters["inverse"].toString(), "pi");
+    EXPECT_EQ(
+        runs.back().parameters["hysteresis"].toObject()["weights_counts_per_code"].toArray().size(),
+        10);
+}

@@ -14,6 +14,7 @@ set(fuzz_sources
     ${core}/protocol/line_assembler.cpp ${core}/protocol/response_assembler.cpp
     ${core}/firmware/firmware.cpp ${core}/firmware/recorder.cpp ${core}/firmware/sequence.cpp
     ${core}/firmware/command_engine.cpp ${core}/firmware/command_table.cpp
+    ${core}/firmware/hysteresis_commands.cpp
     ${core}/firmware/servo_state.cpp
     ${core}/plant/piezo_plant.cpp
     ${core}/ident/transfer_function.cpp

@@ -1,9 +1,11 @@
 // The hysteresis feedforward on the device: its SCPI commands (validated, read back),
 // open-loop positioning through the exact PI inverse against eq. (2)'s line, bumpless
 // switching under the servo, and a slow triangle tracked by PID + PI feedforward.
+#include "control/reference_shaper.h"
 #include "control/tuning.h"
 #include "experiment/procedures.h"
 #include "firmware/firmware.h"
+#include "ident/estimator.h"
 #include "plant/piezo_plant.h"
 
 #include <gtest/gtest.h>
@@ -215,4 +217,94 @@ TEST(HysteresisDevice, PidWithPiFeedforwardTracksATriangleBetterThanThePidAlone)
     std::cout << "triangle tracking RMS error: PID " << rms[0] << " %, PID + PI feedforward "
               << rms[1] << " % of the 12 um stroke\n";
     EXPECT_LT(rms[1], rms[0]);
+}
+
+namespace {
+
+// The commands that put a design (gains, weights, reference path) on channel 1.
+std::string designCommands(const control::TuningResult& r) {
+    const control::PidGains& g = r.gains;
+    std::string s = "SERV1:PID " + num(g.kp) + "," + num(g.ki) + "," + num(g.kd) + "," + num(g.n) +
+                    ";:SERV1:PID:WEIG " + num(g.b) + "," + num(g.c);
+    s += ";:SERV1:REF:FILT \"" + control::referenceFilterText(r.reference.setpoint) + "\",\"" +
+         control::referenceFilterText(r.reference.feedforward) + "\"";
+    for (const auto& i : r.reference.impulses)
+        s += "," + num(i.time) + "," + ident::formatNumber(i.amplitude, 15);
+    return s + ";:SERV1:REF:STAT ON";
+}
+
+}  // namespace
+
+// Issue 14's paper-profile figure. Eq. (1) is the plant's linear part, but hysteresis and
+// creep sit around it, and the 2dof design's feedforward (it overdrives the input up to
+// 3x and back) runs up one branch and down another: designed on eq. (1), the device
+// settles in ~385 s against 121 s predicted. With the PI inverse on, the plant the
+// reference path sees is nearly linear; identified as an operator does (a step through
+// the inverse, SOUR:POS, recorded at 10 Hz; 2 poles 1 zero; scaled by eq. (2)'s 1.3
+// counts per code for the Pid, whose output bypasses the inverse), the 2dof design on
+// that model settles on the device within 15 % of its prediction.
+TEST(HysteresisDevice, TwoDofDesignOnTheCompensatedPlantSettlesAsPredicted) {
+    firmware::FirmwareConfig c = InProcess::config(100);
+    c.noiseRmsCounts = 12.0;  // piezosim's default
+    firmware::Firmware fw(c);
+    const int s = fw.openSession();
+    fw.execute(s, modelCommand(paperModel()) + ";:HYST1:STAT ON;:SOUR1:POS 5000");
+    fw.tick(60000);
+    ident::IdentData step;
+    step.ts = 0.1;
+    step.u.resize(6000);
+    step.y.resize(6000);
+    const double from = 5000 / 0.25 - 2634.6, to = 9000 / 0.25 - 2634.6;  // counts
+    for (int k = 0; k < 60000; ++k) {
+        if (k == 1000)
+            fw.execute(s, "SOUR1:POS 9000");
+        if (k % 10 == 0) {
+            step.u(k / 10) = k < 1000 ? from : to;
+            step.y(k / 10) = fw.channelStatus(0).counts;
+        }
+        fw.tick();
+    }
+    const ident::IdentifiedModel compensated = ident::estimate(step, ident::Structure{2, 1, false});
+    ASSERT_GT(compensated.figures.fitPercent, 95.0);
+    ident::TransferFunction g = compensated.model;
+    for (double& b : g.num)
+        b *= 1.3;
+    const control::TuningResult r = control::tunePid(g, control::TuningMethod::TwoDof);
+    ASSERT_TRUE(r.ok) << r.error;
+
+    firmware::Firmware device(c);
+    const int d = device.openSession();
+    device.execute(d, modelCommand(paperModel()) + ";:SOUR1:VOLT 20");
+    device.tick(60000);
+    device.execute(d, designCommands(r) + ";:SERV1:STAT ON;:HYST1:STAT ON");
+    ASSERT_EQ(device.execute(d, "SYST:ERR?"), kNoError);
+    device.tick(1000);
+    const double y0 = device.channelStatus(0).counts;
+    device.execute(d, "SERV1:COUN " + num(y0 + 16000));  // 4 um
+    control::LoopResponse m;
+    const int n = 60000;
+    m.t.resize(n);
+    m.r.resize(n);
+    m.y.resize(n);
+    m.u.resize(n);
+    m.ts = 0.01;
+    for (int k = 0; k < n; ++k) {
+        device.tick();
+        m.t(k) = k * 0.01;
+        m.r(k) = 16000;
+        m.y(k) = device.channelStatus(0).counts - y0;
+        m.u(k) = device.channelStatus(0).dacCode;
+    }
+    m.ym = m.y;
+    const control::StepMetrics measured = control::stepMetrics(m);
+    std::cout << "2dof on the compensated plant (" << g.toString() << "): device settles in "
+              << measured.settlingTime << " s, overshoot " << measured.overshootPercent
+              << " %, undershoot " << measured.undershootPercent << " % | predicted "
+              << r.step.settlingTime << " s, " << r.step.overshootPercent << " %, "
+              << r.step.undershootPercent << " %\n";
+    ASSERT_TRUE(std::isfinite(measured.settlingTime));
+    EXPECT_NEAR(measured.settlingTime, r.step.settlingTime, 0.15 * r.step.settlingTime);
+    EXPECT_LE(measured.settlingTime, 150.0);
+    EXPECT_LE(measured.overshootPercent, 5.0);
+    EXPECT_LE(m.u.maxCoeff(), 65535.0);
 }

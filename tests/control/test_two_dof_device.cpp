@@ -258,11 +258,12 @@ TEST(TwoDofDevice, MeasuredStepOnTheModelsOwnPlantSettlesWithin15PercentOfThePre
     EXPECT_LT(d.maxVolts, 150.0);
 }
 
-// On the paper profile (hysteresis 12 % of the stroke, creep, amplifier) the linear model
-// the design inverts is off: the feedforward's rise and fall run on different hysteresis
-// branches, and the feedback (Ms <= 1.6) removes the difference only at its own pace.
-// Measured here, NOT within 15 % of the prediction (docs/control.md: about 380 s and 20 %
-// overshoot against 122 s); the test keeps the figure honest and the device safe.
+// On the paper profile (hysteresis 12 % of the stroke, creep, amplifier) without the
+// hysteresis inverse, eq. (1) is off: the feedforward's rise and fall run on different
+// hysteresis branches, and the feedback (Ms <= 1.6) removes the difference only at its own
+// pace, about 385 s and 20 % overshoot against 121 s (docs/control.md). With the PI inverse
+// on the device and the design on the compensated plant, the step settles as predicted:
+// test_hysteresis_device.cpp's TwoDofDesignOnTheCompensatedPlantSettlesAsPredicted.
 TEST(TwoDofDevice, MeasuredStepOnThePaperProfileStaysSafeAndSettles) {
     const control::TuningResult& r = design(control::TuningMethod::TwoDof);
     ASSERT_TRUE(r.ok) << r.error;

@@ -84,64 +84,79 @@
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="65"/>
+        <location filename="../core/device/controller.cpp" line="66"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>Kanal %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="72"/>
+        <location filename="../core/device/controller.cpp" line="73"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>Kanal %1: DAC-Code %2 liegt außerhalb von 0..65535</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="79"/>
+        <location filename="../core/device/controller.cpp" line="80"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>Kanal %1: Anstiegsrate %2 V/s liegt außerhalb von (0, 1e6]</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="154"/>
+        <location filename="../core/device/controller.cpp" line="155"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>Übersicht über %1 Kanäle: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="189"/>
+        <location filename="../core/device/controller.cpp" line="190"/>
         <source>channel %1: %2</source>
         <translation>Kanal %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="191"/>
+        <location filename="../core/device/controller.cpp" line="192"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>Kanal %1: Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %2 und %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="236"/>
+        <location filename="../core/device/controller.cpp" line="237"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>Kanal %1: Der Sollwert ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="270"/>
-        <location filename="../core/device/controller.cpp" line="310"/>
+        <location filename="../core/device/controller.cpp" line="254"/>
+        <source>channel %1: hysteresis model: %2</source>
+        <translation>Kanal %1: Hysteresemodell: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="273"/>
+        <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
+        <translation>Kanal %1: Das Gerät hält ein anderes Hysteresemodell als gesendet (zurückgelesen &apos;%2&apos;)</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="294"/>
+        <source>channel %1: position is not a number</source>
+        <translation>Kanal %1: Die Position ist keine Zahl</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="328"/>
+        <location filename="../core/device/controller.cpp" line="368"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="277"/>
-        <location filename="../core/device/controller.cpp" line="317"/>
+        <location filename="../core/device/controller.cpp" line="335"/>
+        <location filename="../core/device/controller.cpp" line="375"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="344"/>
+        <location filename="../core/device/controller.cpp" line="402"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="358"/>
+        <location filename="../core/device/controller.cpp" line="416"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="372"/>
+        <location filename="../core/device/controller.cpp" line="430"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -320,37 +335,37 @@
         <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
         <source>Closed-loop test</source>
         <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="225"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="233"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="352"/>
+        <location filename="../core/experiment/catalog.cpp" line="363"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="360"/>
+        <location filename="../core/experiment/catalog.cpp" line="371"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/catalog.cpp" line="248"/>
         <source>Identification run</source>
         <translation>Identifikationslauf</translation>
     </message>
@@ -366,7 +381,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="70"/>
-        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
@@ -419,7 +434,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="88"/>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="222"/>
         <source>Sample time</source>
         <translation>Abtastzeit</translation>
     </message>
@@ -430,7 +445,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/catalog.cpp" line="217"/>
         <source>Before the step</source>
         <translation>Vor dem Sprung</translation>
     </message>
@@ -560,224 +575,289 @@
         <translation>Danach den Ausgang so lange mitteln.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <location filename="../core/experiment/catalog.cpp" line="166"/>
+        <source>Inverse</source>
+        <translation>Inverse</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="168"/>
+        <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
+        <translation>poly: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; pi: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <source>Approach</source>
+        <translation>Anfahrt</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
+        <translation>ascending: jedes Ziel vom darunterliegenden aus (wie im Paper); alternate: abwechselnd von 0 V und von 150 V.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <source>Approach hold</source>
+        <translation>Anfahrt halten</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <source>alternate: how long 0 V or 150 V is held before a target.</source>
+        <translation>alternate: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="187"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>Integralverstärkung (0,005 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="178"/>
+        <location filename="../core/experiment/catalog.cpp" line="189"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>Differentialverstärkung (1 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/catalog.cpp" line="191"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <location filename="../core/experiment/catalog.cpp" line="194"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="188"/>
+        <location filename="../core/experiment/catalog.cpp" line="199"/>
         <source>Reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="201"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
         <source>Setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <location filename="../core/experiment/catalog.cpp" line="204"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="205"/>
         <source>Step size</source>
         <translation>Sprunghöhe</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="208"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Offset</source>
         <translation>Offset</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Triangle and sine period.</source>
         <translation>Periode von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>Cycles</source>
         <translation>Zyklen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="205"/>
+        <location filename="../core/experiment/catalog.cpp" line="216"/>
         <source>Triangle and sine cycles.</source>
         <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="218"/>
         <source>The loop holds the present position this long first.</source>
         <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="220"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/catalog.cpp" line="221"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="223"/>
         <source>One record every sample time.</source>
         <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <location filename="../core/experiment/catalog.cpp" line="245"/>
         <source>Margin</source>
         <translation>Spielraum</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/catalog.cpp" line="246"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/catalog.cpp" line="249"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="433"/>
+        <location filename="../core/experiment/catalog.cpp" line="391"/>
+        <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
+        <translation>Sweep-Lauf %1 lief nur in eine Richtung; ein Hysteresemodell braucht direction updown</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="394"/>
+        <source>sweep run %1 has more than 2000 levels and stored no points</source>
+        <translation>Sweep-Lauf %1 hat mehr als 2000 Stufen und speicherte keine Punkte</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <source>sweep run %1: hysteresis fit: %2</source>
+        <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="470"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="438"/>
+        <location filename="../core/experiment/catalog.cpp" line="475"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="454"/>
+        <location filename="../core/experiment/catalog.cpp" line="491"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="460"/>
+        <location filename="../core/experiment/catalog.cpp" line="497"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="474"/>
+        <location filename="../core/experiment/catalog.cpp" line="511"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="488"/>
+        <location filename="../core/experiment/catalog.cpp" line="525"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="530"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="530"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="504"/>
+        <location filename="../core/experiment/catalog.cpp" line="541"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="513"/>
+        <location filename="../core/experiment/catalog.cpp" line="550"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="522"/>
+        <location filename="../core/experiment/catalog.cpp" line="559"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="535"/>
+        <location filename="../core/experiment/catalog.cpp" line="572"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="617"/>
+        <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
+        <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="628"/>
+        <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
+        <translation>inverse: pi braucht einen Auf-Ab-Sweep von Kanal %1 in der Sitzung (Sweep mit direction updown ausführen)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="635"/>
+        <source>inverse: pi: %1</source>
+        <translation>inverse: pi: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="639"/>
+        <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
+        <translation>%1, PI-Modell (%2 Operatoren, Fit %3 Counts RMS)</translation>
     </message>
 </context>
 <context>
@@ -1030,22 +1110,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="261"/>
+        <location filename="../core/experiment/catalog.cpp" line="272"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>„%1“ ist kein Parameter von %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="281"/>
+        <location filename="../core/experiment/catalog.cpp" line="292"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 muss eine Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="300"/>
+        <location filename="../core/experiment/catalog.cpp" line="311"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 muss eine ganze Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="312"/>
+        <location filename="../core/experiment/catalog.cpp" line="323"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: „%2“ ist keine Zahl</translation>
     </message>
@@ -1204,64 +1284,109 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="227"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="239"/>
         <source>at least one target is needed</source>
         <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="229"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="231"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
         <source>the static intercept must be finite</source>
         <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="233"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="241"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="235"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="237"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
+        <source>approach hold must be 0..1e4 s</source>
+        <translation>Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="253"/>
+        <source>the hysteresis model cannot run on the device: %1</source>
+        <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <source>target %1 is not a number</source>
+        <translation>Ziel %1 ist keine Zahl</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="296"/>
+        <source>sending the hysteresis model</source>
+        <translation>Senden des Hysteresemodells</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="298"/>
+        <source>switching the hysteresis inverse on</source>
+        <translation>Einschalten der Hysterese-Inversen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
+        <source>reading the calibration</source>
+        <translation>Lesen der Kalibrierung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="313"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="315"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="284"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="337"/>
+        <source>approaching from %1 V</source>
+        <translation>Anfahrt von %1 V</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="348"/>
+        <source>positioning at %1 nm</source>
+        <translation>Positionieren auf %1 nm</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="390"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="441"/>
+        <source>switching the hysteresis inverse off</source>
+        <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
 </context>
 <context>
@@ -1783,87 +1908,97 @@
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="190"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="199"/>
+        <source>Inverse: the Prandtl-Ishlinskii model of %1 (%2 operators, %3 counts RMS), run on the device as its exact inverse; targets become positions.</source>
+        <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1 (%2 Operatoren, %3 Counts RMS), vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
+        <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="192"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="209"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="213"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="215"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="224"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="208"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="225"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="211"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="245"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="231"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="238"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="243"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="271"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="288"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="280"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="302"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>

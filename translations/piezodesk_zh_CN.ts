@@ -89,64 +89,79 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="65"/>
+        <location filename="../core/device/controller.cpp" line="66"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="72"/>
+        <location filename="../core/device/controller.cpp" line="73"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="79"/>
+        <location filename="../core/device/controller.cpp" line="80"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="154"/>
+        <location filename="../core/device/controller.cpp" line="155"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>%1 个通道的概览：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="189"/>
+        <location filename="../core/device/controller.cpp" line="190"/>
         <source>channel %1: %2</source>
         <translation>通道 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="191"/>
+        <location filename="../core/device/controller.cpp" line="192"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="236"/>
+        <location filename="../core/device/controller.cpp" line="237"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>通道 %1：设定值不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="270"/>
-        <location filename="../core/device/controller.cpp" line="310"/>
+        <location filename="../core/device/controller.cpp" line="254"/>
+        <source>channel %1: hysteresis model: %2</source>
+        <translation>通道 %1：迟滞模型：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="273"/>
+        <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
+        <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="294"/>
+        <source>channel %1: position is not a number</source>
+        <translation>通道 %1：位置不是数字</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="328"/>
+        <location filename="../core/device/controller.cpp" line="368"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="277"/>
-        <location filename="../core/device/controller.cpp" line="317"/>
+        <location filename="../core/device/controller.cpp" line="335"/>
+        <location filename="../core/device/controller.cpp" line="375"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="344"/>
+        <location filename="../core/device/controller.cpp" line="402"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="358"/>
+        <location filename="../core/device/controller.cpp" line="416"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="372"/>
+        <location filename="../core/device/controller.cpp" line="430"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
@@ -281,7 +296,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="70"/>
-        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
@@ -334,7 +349,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="88"/>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="222"/>
         <source>Sample time</source>
         <translation>采样时间</translation>
     </message>
@@ -345,7 +360,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/catalog.cpp" line="217"/>
         <source>Before the step</source>
         <translation>阶跃前时长</translation>
     </message>
@@ -525,259 +540,324 @@
         <translation>然后对输出取这么长时间的平均。</translation>
     </message>
     <message>
+        <location filename="../core/experiment/catalog.cpp" line="166"/>
+        <source>Inverse</source>
+        <translation>逆模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="168"/>
+        <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
+        <translation>poly：扫描的多项式（式 (7)），以 DAC 码施加；pi：上下扫描的 Prandtl-Ishlinskii 模型，由设备作为其精确逆模型运行。</translation>
+    </message>
+    <message>
         <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <source>Approach</source>
+        <translation>趋近方式</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
+        <translation>ascending：每个目标从其下方的目标趋近（论文的做法）；alternate：轮流从 0 V 和 150 V 趋近。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <source>Approach hold</source>
+        <translation>趋近保持</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <source>alternate: how long 0 V or 150 V is held before a target.</source>
+        <translation>alternate：在每个目标之前保持 0 V 或 150 V 的时间。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
         <source>Closed-loop test</source>
         <translation>闭环测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>比例增益（论文中为 0.25）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="187"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>积分增益（论文中为 0.005）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="178"/>
+        <location filename="../core/experiment/catalog.cpp" line="189"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>微分增益（论文中为 1）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/catalog.cpp" line="191"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>微分滤波器（论文：任意小滤波器）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <location filename="../core/experiment/catalog.cpp" line="194"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>P 项的设定值权重，0..1（1：误差）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="188"/>
+        <location filename="../core/experiment/catalog.cpp" line="199"/>
         <source>Reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="201"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>设备序列发生器运行的参考信号。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
         <source>Setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <location filename="../core/experiment/catalog.cpp" line="204"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="205"/>
         <source>Step size</source>
         <translation>阶跃幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="208"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>三角波：峰峰值；正弦：峰值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Offset</source>
         <translation>偏置</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Triangle and sine period.</source>
         <translation>三角波和正弦的周期。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>Cycles</source>
         <translation>周期数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="205"/>
+        <location filename="../core/experiment/catalog.cpp" line="216"/>
         <source>Triangle and sine cycles.</source>
         <translation>三角波和正弦的周期数。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="218"/>
         <source>The loop holds the present position this long first.</source>
         <translation>闭环先保持当前位置这么长时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="220"/>
         <source>Duration</source>
         <translation>时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/catalog.cpp" line="221"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="223"/>
         <source>One record every sample time.</source>
         <translation>每个采样时间记录一次。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="225"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="233"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <location filename="../core/experiment/catalog.cpp" line="245"/>
         <source>Margin</source>
         <translation>裕量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/catalog.cpp" line="246"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/catalog.cpp" line="248"/>
         <source>Identification run</source>
         <translation>辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/catalog.cpp" line="249"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="352"/>
+        <location filename="../core/experiment/catalog.cpp" line="363"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="360"/>
+        <location filename="../core/experiment/catalog.cpp" line="371"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="433"/>
+        <location filename="../core/experiment/catalog.cpp" line="391"/>
+        <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
+        <translation>扫描运行 %1 只朝一个方向；迟滞模型需要 direction updown</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="394"/>
+        <source>sweep run %1 has more than 2000 levels and stored no points</source>
+        <translation>扫描运行 %1 超过 2000 级，未保存数据点</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <source>sweep run %1: hysteresis fit: %2</source>
+        <translation>扫描运行 %1：迟滞拟合：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="470"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="438"/>
+        <location filename="../core/experiment/catalog.cpp" line="475"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="454"/>
+        <location filename="../core/experiment/catalog.cpp" line="491"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="460"/>
+        <location filename="../core/experiment/catalog.cpp" line="497"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="474"/>
+        <location filename="../core/experiment/catalog.cpp" line="511"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="488"/>
+        <location filename="../core/experiment/catalog.cpp" line="525"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="530"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="530"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="504"/>
+        <location filename="../core/experiment/catalog.cpp" line="541"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="513"/>
+        <location filename="../core/experiment/catalog.cpp" line="550"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="522"/>
+        <location filename="../core/experiment/catalog.cpp" line="559"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="535"/>
+        <location filename="../core/experiment/catalog.cpp" line="572"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>未知实验“%1”（%2）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="617"/>
+        <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
+        <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="628"/>
+        <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
+        <translation>inverse: pi 需要会话中通道 %1 的上下扫描（以 direction updown 运行扫描）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="635"/>
+        <source>inverse: pi: %1</source>
+        <translation>inverse: pi：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="639"/>
+        <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
+        <translation>%1，PI 模型（%2 个算子，拟合 %3 计数 RMS）</translation>
     </message>
 </context>
 <context>
@@ -1030,22 +1110,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="261"/>
+        <location filename="../core/experiment/catalog.cpp" line="272"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>“%1”不是 %2 的参数（%3）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="281"/>
+        <location filename="../core/experiment/catalog.cpp" line="292"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 必须是数字，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="300"/>
+        <location filename="../core/experiment/catalog.cpp" line="311"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 必须是整数，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="312"/>
+        <location filename="../core/experiment/catalog.cpp" line="323"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1：“%2”不是数字</translation>
     </message>
@@ -1204,64 +1284,109 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="227"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="239"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="229"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="231"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="233"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="241"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="235"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="237"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
+        <source>approach hold must be 0..1e4 s</source>
+        <translation>趋近保持时间必须为 0..1e4 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="253"/>
+        <source>the hysteresis model cannot run on the device: %1</source>
+        <translation>该迟滞模型无法在设备上运行：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <source>target %1 is not a number</source>
+        <translation>目标 %1 不是数字</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="296"/>
+        <source>sending the hysteresis model</source>
+        <translation>发送迟滞模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="298"/>
+        <source>switching the hysteresis inverse on</source>
+        <translation>开启迟滞逆模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
+        <source>reading the calibration</source>
+        <translation>读取标定</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="313"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="315"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="284"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="337"/>
+        <source>approaching from %1 V</source>
+        <translation>从 %1 V 趋近</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="348"/>
+        <source>positioning at %1 nm</source>
+        <translation>定位到 %1 nm</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="390"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="441"/>
+        <source>switching the hysteresis inverse off</source>
+        <translation>关闭迟滞逆模型</translation>
     </message>
 </context>
 <context>
@@ -1783,87 +1908,97 @@
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="190"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="199"/>
+        <source>Inverse: the Prandtl-Ishlinskii model of %1 (%2 operators, %3 counts RMS), run on the device as its exact inverse; targets become positions.</source>
+        <translation>逆模型：%1 的 Prandtl-Ishlinskii 模型（%2 个算子，%3 计数 RMS），由设备作为精确逆模型运行；目标成为位置。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
+        <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="192"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="209"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="213"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="215"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="224"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="208"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="225"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="211"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="245"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="231"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="238"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="243"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="271"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="288"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="280"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="285"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="302"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>

@@ -582,7 +582,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="168"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
-        <translation>poly: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; pi: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
+        <translation>Polynom: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; PI: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="171"/>
@@ -592,7 +592,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="173"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
-        <translation>ascending: jedes Ziel vom darunterliegenden aus (wie im Paper); alternate: abwechselnd von 0 V und von 150 V.</translation>
+        <translation>aufsteigend: jedes Ziel vom darunterliegenden aus (wie im Paper); abwechselnd: reihum von 0 V und von 150 V.</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="175"/>
@@ -602,7 +602,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="176"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
-        <translation>alternate: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
+        <translation>abwechselnd: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="185"/>
@@ -3546,65 +3546,85 @@
     </message>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="34"/>
+        <source>poly</source>
+        <translation>Polynom</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <source>pi</source>
+        <translation>PI</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <source>ascending</source>
+        <translation>aufsteigend</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <source>alternate</source>
+        <translation>abwechselnd</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
         <source>counts/code</source>
         <translation>Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="40"/>
         <source>codes/count</source>
         <translation>Codes/Count</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="41"/>
         <source>codes/(count s)</source>
         <translation>Codes/(Count s)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="42"/>
         <source>codes s/count</source>
         <translation>Codes s/Count</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="43"/>
         <source>points</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="63"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="67"/>
         <source>
 Range %1 .. %2 %3</source>
         <translation>
 Bereich %1 .. %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="68"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="72"/>
         <source>
 Default %1 %2</source>
         <translation>
 Vorgabe %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="81"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="85"/>
         <source>(none)</source>
         <translation>(keiner)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="94"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
         <source>Choose a file</source>
         <translation>Eine Datei wählen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="102"/>
         <source>Model file</source>
         <translation>Modelldatei</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="102"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>

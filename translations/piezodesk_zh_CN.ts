@@ -547,7 +547,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="168"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
-        <translation>poly：扫描的多项式（式 (7)），以 DAC 码施加；pi：上下扫描的 Prandtl-Ishlinskii 模型，由设备作为其精确逆模型运行。</translation>
+        <translation>多项式：扫描的多项式（式 (7)），以 DAC 码施加；PI：先升后降扫描的普朗特-伊什林斯基迟滞模型，由设备作为其精确逆模型运行。</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="171"/>
@@ -557,7 +557,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="173"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
-        <translation>ascending：每个目标从其下方的目标趋近（论文的做法）；alternate：轮流从 0 V 和 150 V 趋近。</translation>
+        <translation>升序：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="175"/>
@@ -567,7 +567,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="176"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
-        <translation>alternate：在每个目标之前保持 0 V 或 150 V 的时间。</translation>
+        <translation>交替趋近时，在每个目标之前保持 0 V 或 150 V 的时间。</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="182"/>
@@ -767,7 +767,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="391"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
-        <translation>扫描运行 %1 只朝一个方向；迟滞模型需要 direction updown</translation>
+        <translation>扫描运行 %1 只朝一个方向；迟滞模型需要“先升后降”方向的扫描</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="394"/>
@@ -847,7 +847,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="628"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
-        <translation>inverse: pi 需要会话中通道 %1 的上下扫描（以 direction updown 运行扫描）</translation>
+        <translation>inverse: pi 需要会话中通道 %1 的先升后降扫描（以“先升后降”方向运行扫描）</translation>
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="635"/>
@@ -1910,7 +1910,7 @@
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="199"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1 (%2 operators, %3 counts RMS), run on the device as its exact inverse; targets become positions.</source>
-        <translation>逆模型：%1 的 Prandtl-Ishlinskii 模型（%2 个算子，%3 计数 RMS），由设备作为精确逆模型运行；目标成为位置。</translation>
+        <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型（%2 个算子，%3 计数 RMS），由设备作为精确逆模型运行；目标成为位置。</translation>
     </message>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="204"/>
@@ -3546,65 +3546,85 @@
     </message>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="34"/>
+        <source>poly</source>
+        <translation>多项式</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <source>pi</source>
+        <translation>PI</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <source>ascending</source>
+        <translation>升序</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <source>alternate</source>
+        <translation>交替</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
         <source>counts/code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="40"/>
         <source>codes/count</source>
         <translation>码/计数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="41"/>
         <source>codes/(count s)</source>
         <translation>码/(计数·s)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="42"/>
         <source>codes s/count</source>
         <translation>码·s/计数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="43"/>
         <source>points</source>
         <translation>个百分点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="63"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="67"/>
         <source>
 Range %1 .. %2 %3</source>
         <translation>
 范围 %1 .. %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="68"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="72"/>
         <source>
 Default %1 %2</source>
         <translation>
 默认值 %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="81"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="85"/>
         <source>(none)</source>
         <translation>（无）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="94"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
         <source>Choose a file</source>
         <translation>选择文件</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="102"/>
         <source>Model file</source>
         <translation>模型文件</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="102"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>

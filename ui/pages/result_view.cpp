@@ -161,6 +161,7 @@ void ResultView::resetPlot(QwtPlot* plot, const QString& x, const QString& y, co
     plot->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
     setAxisTitle(plot, QwtAxis::XBottom, x);
     setAxisTitle(plot, QwtAxis::YLeft, y);
+    plot->setAxisMaxMajor(QwtAxis::XBottom, 8);  // Qwt's default; a narrow plot asks for fewer
     plot->enableAxis(QwtAxis::YRight, false);
     plot->setVisible(true);
     Q_UNUSED(xu);
@@ -352,9 +353,11 @@ void ResultView::showVerify(const QJsonObject& r) {
                tr("error [counts]"), tr("error [% of range]")},
               rows);
     resetPlot(main_, tr("target [counts]"), tr("output [counts]"), tr("counts"), tr("counts"));
+    main_->setAxisMaxMajor(QwtAxis::XBottom, 3);  // five-digit counts on a narrow plot
     setCurvePoints(addCurve(main_, tr("target"), colors::reference, 1.0), target);
     setCurvePoints(dots(main_, tr("measured"), colors::measured), measured);
     resetPlot(second_, tr("target [counts]"), tr("error [% of range]"), tr("counts"), tr("%"));
+    second_->setAxisMaxMajor(QwtAxis::XBottom, 4);
     auto* e = addCurve(second_, tr("error"), colors::descending, 3.0, QwtPlotCurve::Sticks);
     e->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(colors::descending),
                                QPen(colors::descending), QSize(7, 7)));

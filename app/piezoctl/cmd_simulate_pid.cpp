@@ -125,19 +125,10 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
         path.setpoint = *sp;
         path.feedforward = *ff;
         if (opt.count("impulses")) {
-            const QStringList pairs = QString::fromStdString(opt["impulses"]).split(',');
-            for (const QString& pair : pairs) {
-                const QStringList ta = pair.split(':');
-                bool okT = false, okA = false;
-                control::ShaperImpulse i;
-                if (ta.size() == 2) {
-                    i.time = ta[0].toDouble(&okT);
-                    i.amplitude = ta[1].toDouble(&okA);
-                }
-                if (!okT || !okA)
-                    return fail("--impulses: '" + pair.toStdString() + "' is not T:A");
-                path.impulses.push_back(i);
-            }
+            const auto impulses = control::parseShaperImpulses(opt["impulses"], &err);
+            if (!impulses)
+                return fail("--impulses: " + err);
+            path.impulses = *impulses;
         }
         if (const std::string why = control::validateReferenceFilter(path); !why.empty())
             return fail("bad reference path: " + why);
@@ -163,10 +154,7 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
     }
     if (opt.count("duration") && !(duration > 0))
         return fail("--duration must be > 0 s");
-    double longest = 0;
-    for (const auto& i : path.impulses)
-        longest = std::max(longest, i.time);
-    lo.duration = duration > 0 ? duration : longest + control::suggestedStepDuration(*g, gains);
+    lo.duration = duration > 0 ? duration : control::suggestedStepDuration(*g, gains, path);
     const double maxSamples = 5e6;
     if (lo.duration / ts > maxSamples)
         return fail("--duration / --ts gives more than 5e6 samples; choose a larger --ts");

@@ -97,13 +97,9 @@ std::optional<ident::TransferFunction> parseReferenceFilterPart(const std::strin
     if (slash != std::string::npos && text.find_first_of(",:", slash) == std::string::npos &&
         text.find(',') == std::string::npos) {
         // A constant a/b.
-        auto number = [](const std::string& t, double* v) {
-            char* end = nullptr;
-            *v = std::strtod(t.c_str(), &end);
-            return !t.empty() && end == t.c_str() + t.size() && std::isfinite(*v);
-        };
         double a = 0, b = 0;
-        if (!number(text.substr(0, slash), &a) || !number(text.substr(slash + 1), &b) || b == 0.0) {
+        if (!ident::parseNumber(text.substr(0, slash), &a) ||
+            !ident::parseNumber(text.substr(slash + 1), &b) || b == 0.0) {
             err = "'" + text + "' is not a constant A/B with B != 0";
             return std::nullopt;
         }
@@ -113,6 +109,46 @@ std::optional<ident::TransferFunction> parseReferenceFilterPart(const std::strin
         return g;
     }
     return ident::parseTransferFunction(text, &err);
+}
+
+std::string shaperImpulsesText(const std::vector<ShaperImpulse>& impulses) {
+    std::string t;
+    for (std::size_t i = 0; i < impulses.size(); ++i)
+        t += (i ? "," : "") + ident::formatNumber(impulses[i].time, 17) + ":" +
+             ident::formatNumber(impulses[i].amplitude, 17);
+    return t;
+}
+
+std::optional<std::vector<ShaperImpulse>> parseShaperImpulses(const std::string& text,
+                                                              std::string* error) {
+    std::vector<ShaperImpulse> out;
+    if (text.find_first_not_of(" \t") == std::string::npos)
+        return out;
+    std::size_t from = 0;
+    while (from <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', from), text.size());
+        const std::string pair = text.substr(from, comma - from);
+        const std::size_t colon = pair.find(':');
+        ShaperImpulse i;
+        if (colon == std::string::npos || !ident::parseNumber(pair.substr(0, colon), &i.time) ||
+            !ident::parseNumber(pair.substr(colon + 1), &i.amplitude)) {
+            const auto a = pair.find_first_not_of(" \t");
+            if (error)
+                *error = "'" + (a == std::string::npos ? std::string() : pair.substr(a)) +
+                         "' is not T:A (a time in s and an amplitude)";
+            return std::nullopt;
+        }
+        out.push_back(i);
+        from = comma + 1;
+    }
+    return out;
+}
+
+double lastImpulseTime(const ReferenceFilter& f) {
+    double t = 0;
+    for (const ShaperImpulse& i : f.impulses)
+        t = std::max(t, i.time);
+    return t;
 }
 
 ReferenceShaper::Part ReferenceShaper::makePart(const ident::TransferFunction& g, double ts) {

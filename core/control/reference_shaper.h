@@ -61,6 +61,20 @@ std::string referenceFilterText(const ident::TransferFunction& part);
 std::optional<ident::TransferFunction> parseReferenceFilterPart(const std::string& text,
                                                                 std::string* error);
 
+// The shaper's impulses as "T:A,T:A,..." (time in s, amplitude), every digit a double
+// needs; empty for none. piezoctl's --impulses and the closed-loop experiment's `impulses`.
+std::string shaperImpulsesText(const std::vector<ShaperImpulse>& impulses);
+
+// Parses what shaperImpulsesText writes (blanks around the numbers allowed; empty text: no
+// impulses). nullopt and one sentence naming the pair in *error otherwise. Whether the
+// impulses can run is validateReferenceFilter's to say.
+std::optional<std::vector<ShaperImpulse>> parseShaperImpulses(const std::string& text,
+                                                              std::string* error);
+
+// The time of the shaper's last impulse, s (0 without impulses): how much longer than
+// the feedback's own response a step through the path takes.
+double lastImpulseTime(const ReferenceFilter& f);
+
 class ReferenceShaper {
 public:
     ReferenceShaper() = default;  // off: update(r) returns {r, 0}

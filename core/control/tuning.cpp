@@ -249,6 +249,11 @@ DisturbanceMetrics disturbanceMetrics(const ident::TransferFunction& g, const Pi
     return d;
 }
 
+double suggestedStepDuration(const ident::TransferFunction& g, const PidGains& gains,
+                             const ReferenceFilter& reference) {
+    return lastImpulseTime(reference) + suggestedStepDuration(g, gains);
+}
+
 void predict(const ident::TransferFunction& g, const PidGains& gains, double ts, TuningResult* r) {
     predict(g, gains, ReferenceFilter{}, ts, r);
 }
@@ -260,10 +265,7 @@ void predict(const ident::TransferFunction& g, const PidGains& gains,
     r->margins = loopMargins(sampledLoopModel(g, ts), gains);
     LoopOptions o;
     o.ts = ts;
-    double duration = suggestedStepDuration(g, gains);
-    for (const ShaperImpulse& i : reference.impulses)
-        duration = std::max(duration, i.time + suggestedStepDuration(g, gains));
-    o.duration = std::min(duration, 2e6 * ts);
+    o.duration = std::min(suggestedStepDuration(g, gains, reference), 2e6 * ts);
     o.referenceFilter = reference;
     r->duration = o.duration;
     r->step = stepMetrics(simulateClosedLoop(g, gains, o));
@@ -285,12 +287,14 @@ void predictLoop(const ident::TransferFunction& g, const PidGains& gains,
     o.ts = options.ts;
     // An unstable loop still gets a horizon (suggestedStepDuration's plant-based one);
     // never more than kMaxPredictionSamples, which the page redraws within its 50 ms.
-    const double duration =
-        options.duration > 0 ? options.duration : suggestedStepDuration(g, gains);
+    const double duration = options.duration > 0
+                                ? options.duration
+                                : suggestedStepDuration(g, gains, options.reference);
     o.duration = std::min(duration, kMaxPredictionSamples * options.ts);
     o.reference = {ReferenceShape::Step, options.amplitude, 0.0, 1.0, 0.0};
     o.limits = options.limits;
     o.antiWindup = options.antiWindup;
+    o.referenceFilter = options.reference;
     out->duration = o.duration;
     simulateClosedLoop(g, gains, o, &out->step);
     out->metrics = stepMetrics(out->step);

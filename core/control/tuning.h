@@ -104,6 +104,11 @@ ident::TransferFunction paperModel();
 // half sample of extra delay.
 ident::TransferFunction sampledLoopModel(const ident::TransferFunction& g, double ts);
 
+// suggestedStepDuration of the feedback gains, after the reference path's last impulse
+// (a step through the shaper arrives in parts until then).
+double suggestedStepDuration(const ident::TransferFunction& g, const PidGains& gains,
+                             const ReferenceFilter& reference);
+
 // The predicted metrics of any gains, as the tuning methods report them: the step of the
 // discrete loop at ts, the margins of sampledLoopModel(g, ts).
 void predict(const ident::TransferFunction& g, const PidGains& gains, double ts,
@@ -122,11 +127,14 @@ inline constexpr int kMaxPredictionSamples = 200000;
 struct PredictionOptions {
     static constexpr double inf = std::numeric_limits<double>::infinity();
     double ts = 0.01;                  // s, the servo's sample time
-    double duration = 0;               // s; 0: suggestedStepDuration of the gains
+    double duration = 0;               // s; 0: suggestedStepDuration of the gains and path
     double amplitude = 1.0;            // the step, units of y (counts)
     PidLimits limits{-inf, inf, 0.0};  // the output range about the rest point (codes)
     AntiWindup antiWindup = AntiWindup::BackCalculation;
     int bodePoints = 300;
+    // The reference path the step goes through (2dof designs); empty: the Pid sees the
+    // step itself. It changes the step only: margins and Bode are the feedback's.
+    ReferenceFilter reference;
 };
 struct LoopPrediction {
     LoopResponse step;  // t from the step, r, y, u about the rest point
@@ -136,8 +144,8 @@ struct LoopPrediction {
     double duration = 0;
 };
 // Reuses out's buffers when the length does not change (a re-prediction per slider move).
-// Throws std::invalid_argument for gains validatePidGains refuses or a model the ZOH
-// simulation cannot take.
+// Throws std::invalid_argument for gains validatePidGains refuses, a reference path
+// validateReferenceFilter refuses or a model the ZOH simulation cannot take.
 void predictLoop(const ident::TransferFunction& g, const PidGains& gains,
                  const PredictionOptions& options, LoopPrediction* out);
 

@@ -37,17 +37,6 @@ std::string trim(const std::string& s) {
     return s.substr(b, e - b + 1);
 }
 
-bool parseDouble(const std::string& text, double* value) {
-    std::string t = trim(text);
-    if (!t.empty() && t[0] == '+')
-        t.erase(0, 1);
-    if (t.empty())
-        return false;
-    const char* end = t.data() + t.size();
-    const auto res = std::from_chars(t.data(), end, *value);
-    return res.ec == std::errc() && res.ptr == end && std::isfinite(*value);
-}
-
 bool parseList(const std::string& text, const char* what, std::vector<double>* out,
                std::string* error) {
     out->clear();
@@ -62,7 +51,7 @@ bool parseList(const std::string& text, const char* what, std::vector<double>* o
         const std::string item =
             text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         double v = 0.0;
-        if (!parseDouble(item, &v)) {
+        if (!parseNumber(item, &v)) {
             *error = std::string("The ") + what + " coefficient " + std::to_string(index) + " ('" +
                      trim(item) + "') is not a finite number.";
             return false;
@@ -136,6 +125,17 @@ std::string polyToString(const std::vector<double>& p, const TermStyle& st = {})
 }
 
 }  // namespace
+
+bool parseNumber(const std::string& text, double* value) {
+    std::string t = trim(text);
+    if (!t.empty() && t[0] == '+')
+        t.erase(0, 1);
+    if (t.empty())
+        return false;
+    const char* end = t.data() + t.size();
+    const auto res = std::from_chars(t.data(), end, *value);
+    return res.ec == std::errc() && res.ptr == end && std::isfinite(*value);
+}
 
 int TransferFunction::poles() const {
     return static_cast<int>(den.size()) - 1;
@@ -228,7 +228,7 @@ std::optional<TransferFunction> parseTransferFunction(const std::string& text, s
         body = text.substr(0, colon);
         const std::string delayText = text.substr(colon + 1);
         double d = 0.0;
-        if (!parseDouble(delayText, &d)) {
+        if (!parseNumber(delayText, &d)) {
             err = "The delay ('" + trim(delayText) + "') is not a finite number of seconds.";
             return std::nullopt;
         }

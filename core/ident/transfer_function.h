@@ -46,6 +46,9 @@ std::vector<std::complex<double>> polynomialRoots(const std::vector<double>& coe
 // Monic real polynomial (highest power first) with the given roots; complex roots must
 // come in conjugate pairs.
 std::vector<double> polynomialFromRoots(const std::vector<std::complex<double>>& roots);
+// A finite decimal number (blanks around it and a leading '+' allowed), read without the
+// locale (strtod is not, once Qt has called setlocale); false for anything else.
+bool parseNumber(const std::string& text, double* value);
 // Locale-independent shortest-round-trip-ish text of a double with `digits` significant
 // digits (printf's %g is locale dependent once Qt has called setlocale).
 std::string formatNumber(double value, int digits = 6);

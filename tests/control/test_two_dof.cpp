@@ -171,6 +171,30 @@ TEST(ReferenceShaper, OffIsAPassThroughAndOnStartsAtRest) {
     EXPECT_THROW(ReferenceShaper(bad, 0.01), std::invalid_argument);
 }
 
+// The closed-loop experiment and simulate-pid read the shaper as T:A,T:A,...: what
+// shaperImpulsesText writes comes back to the last bit, and a bad pair is named.
+TEST(ReferenceShaper, ImpulsesTextRoundTripsAndABadPairIsNamed) {
+    const std::vector<ShaperImpulse> impulses{{0, 1.50705622486964},
+                                              {3.9692734217085457, -1.1912570978144208},
+                                              {139.0, 0.68420081294477}};
+    const std::string text = shaperImpulsesText(impulses);
+    std::string why;
+    const auto back = parseShaperImpulses(text, &why);
+    ASSERT_TRUE(back) << why;
+    ASSERT_EQ(back->size(), impulses.size());
+    for (std::size_t i = 0; i < impulses.size(); ++i) {
+        EXPECT_EQ((*back)[i].time, impulses[i].time);
+        EXPECT_EQ((*back)[i].amplitude, impulses[i].amplitude);
+    }
+    EXPECT_EQ(parseShaperImpulses(" 0 : 0.5 , 10:0.5 ", &why)->size(), 2u);
+    EXPECT_TRUE(parseShaperImpulses("", &why)->empty());
+    EXPECT_FALSE(parseShaperImpulses("0:0.5,10", &why));
+    EXPECT_EQ(why, "'10' is not T:A (a time in s and an amplitude)");
+    EXPECT_FALSE(parseShaperImpulses("0:0.5,x:0.5", &why));
+    EXPECT_FALSE(parseShaperImpulses("0:inf", &why));
+    EXPECT_EQ(lastImpulseTime({{}, {}, impulses}), 139.0);
+}
+
 TEST(ReferenceShaper, SwitchingTheReferencePathOnARunningLoopIsBumpless) {
     // The loop on eq. (1) in the middle of a step, switched to a shaper and back: the
     // output continues within rounding.

@@ -1,6 +1,8 @@
 #include "device/controller.h"
 
 #include "protocol/contract.h"
+#include "protocol/line_assembler.h"
+#include "protocol/scpi_parser.h"
 
 #include <QRegularExpression>
 #include <QTimer>
@@ -25,6 +27,83 @@ std::optional<int> toInt(const QString& s) {
     bool ok = false;
     const int v = s.toInt(&ok);
     return ok ? std::optional<int>(v) : std::nullopt;
+}
+
+// The SERV:REF:FILT parameters (and its query's answer): "FR","FU"[,T1,A1,...], every
+// digit a double needs, so the device runs exactly the filter that was designed.
+QString referenceFilterParams(const control::ReferenceFilter& f) {
+    if (f.empty())
+        return QStringLiteral("\"\",\"\"");
+    QString s = QStringLiteral("\"%1\",\"%2\"")
+                    .arg(QString::fromStdString(control::referenceFilterText(f.setpoint)),
+                         QString::fromStdString(control::referenceFilterText(f.feedforward)));
+    for (const control::ShaperImpulse& i : f.impulses)
+        s += QStringLiteral(",%1,%2").arg(
+            QString::fromStdString(ident::formatNumber(i.time, 17)),
+            QString::fromStdString(ident::formatNumber(i.amplitude, 17)));
+    return s;
+}
+
+// The answer of SERV:REF:FILT?, read with the device's own SCPI parameter rules.
+std::optional<control::ReferenceFilter> parseReferenceFilter(const QString& text) {
+    const auto units = protocol::parseScpiLine("X " + text.toStdString());
+    if (units.size() != 1 || units[0].error)
+        return std::nullopt;
+    const std::vector<std::string>& p = units[0].command.params;
+    if (p.size() < 2 || p.size() % 2 != 0)
+        return std::nullopt;
+    const auto fr = protocol::parseScpiString(p[0]);
+    const auto fu = protocol::parseScpiString(p[1]);
+    if (!fr || !fu)
+        return std::nullopt;
+    control::ReferenceFilter f;
+    if (fr->empty() && fu->empty())
+        return p.size() == 2 ? std::optional<control::ReferenceFilter>(f) : std::nullopt;
+    const auto sp = control::parseReferenceFilterPart(*fr, nullptr);
+    const auto ff = control::parseReferenceFilterPart(*fu, nullptr);
+    if (!sp || !ff)
+        return std::nullopt;
+    f.setpoint = *sp;
+    f.feedforward = *ff;
+    for (std::size_t i = 2; i + 1 < p.size(); i += 2) {
+        const auto t = protocol::parseScpiNumber(p[i]);
+        const auto a = protocol::parseScpiNumber(p[i + 1]);
+        if (!t || !a)
+            return std::nullopt;
+        f.impulses.push_back({*t, *a});
+    }
+    return f;
+}
+
+bool near(double a, double b) {
+    return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)) + 1e-12;
+}
+
+bool sameCoefficients(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!near(a[i], b[i]))
+            return false;
+    return true;
+}
+
+// The device prints times with 12 and amplitudes with 15 significant digits.
+bool sameFilter(const control::ReferenceFilter& a, const control::ReferenceFilter& b) {
+    if (a.empty() || b.empty())
+        return a.empty() == b.empty();
+    auto samePart = [](const ident::TransferFunction& x, const ident::TransferFunction& y) {
+        return sameCoefficients(x.num, y.num) && sameCoefficients(x.den, y.den) &&
+               near(x.delay, y.delay);
+    };
+    if (!samePart(a.setpoint, b.setpoint) || !samePart(a.feedforward, b.feedforward) ||
+        a.impulses.size() != b.impulses.size())
+        return false;
+    for (std::size_t i = 0; i < a.impulses.size(); ++i)
+        if (!near(a.impulses[i].time, b.impulses[i].time) ||
+            !near(a.impulses[i].amplitude, b.impulses[i].amplitude))
+            return false;
+    return true;
 }
 
 }  // namespace
@@ -222,6 +301,78 @@ void Controller::pidGains(int ch, Value<control::PidGains> done) {
             g.c = v[5];
             return g;
         });
+}
+
+void Controller::setReferenceFilter(int ch, const control::ReferenceFilter& f, Done done) {
+    if (const std::string why = control::validateReferenceFilter(f); !why.empty())
+        return refuse(done, QObject::tr("channel %1: reference path refused: %2")
+                                .arg(ch)
+                                .arg(QString::fromStdString(why)));
+    const QString command =
+        QStringLiteral("SERV%1:REF:FILT %2").arg(ch).arg(referenceFilterParams(f));
+    // The write goes out as one line with ";:SYST:ERR:ALL?" and its LF.
+    constexpr int kSuffix = 16;
+    const int limit = static_cast<int>(protocol::LineAssembler::kDefaultMaxLine);
+    if (command.size() + kSuffix > limit)
+        return refuse(done, QObject::tr("channel %1: the reference path takes %2 characters, more "
+                                        "than one command line holds (%3): fewer impulses")
+                                .arg(ch)
+                                .arg(command.size())
+                                .arg(limit - kSuffix));
+    // The client outlives its commands' callbacks; this Controller (an experiment's) may not.
+    DeviceClient* client = &client_;
+    client_.write(command, [client, ch, f, done = std::move(done)](const Reply& w) {
+        if (!w.ok) {
+            if (done)
+                done(w);
+            return;
+        }
+        // The device's verdict was "no error"; the read-back says it runs this filter.
+        Controller(*client).referenceFilter(
+            ch,
+            [ch, f, w, done](std::optional<control::ReferenceFilter> back, const QString& error) {
+                if (!done)
+                    return;
+                Reply r = w;
+                if (!back) {
+                    r.ok = false;
+                    r.error =
+                        QObject::tr("channel %1: the reference path could not be read back: %2")
+                            .arg(ch)
+                            .arg(error);
+                } else if (!sameFilter(*back, f)) {
+                    r.ok = false;
+                    r.error = QObject::tr(
+                                  "channel %1: the device reads back another reference path "
+                                  "than was sent")
+                                  .arg(ch);
+                }
+                done(r);
+            });
+    });
+}
+
+void Controller::referenceFilter(int ch, Value<control::ReferenceFilter> done) {
+    queryValue<control::ReferenceFilter>(QStringLiteral("SERV%1:REF:FILT?").arg(ch),
+                                         std::move(done), parseReferenceFilter);
+}
+
+void Controller::setReferenceState(int ch, bool on, Done done) {
+    client_.write(QStringLiteral("SERV%1:REF:STAT %2")
+                      .arg(ch)
+                      .arg(on ? QStringLiteral("ON") : QStringLiteral("OFF")),
+                  std::move(done));
+}
+
+void Controller::referenceState(int ch, Value<bool> done) {
+    queryValue<bool>(QStringLiteral("SERV%1:REF:STAT?").arg(ch), std::move(done),
+                     [](const QString& text) -> std::optional<bool> {
+                         if (text == QLatin1String("1"))
+                             return true;
+                         if (text == QLatin1String("0"))
+                             return false;
+                         return std::nullopt;
+                     });
 }
 
 void Controller::setServo(int ch, bool closed, Done done) {

@@ -6,6 +6,7 @@
 // 16-bit DAC, non-negative gains) are refused before anything is sent, with the same
 // kind of Reply, delivered through the event loop like every other outcome.
 #include "control/pid.h"
+#include "control/reference_shaper.h"
 #include "device/device_client.h"
 
 #include <functional>
@@ -76,6 +77,19 @@ public:
     void setPidGains(int channel, const control::PidGains& gains, Done done = {});
     /// The gains the channel's servo runs (kp, ki, kd, n, b, c), read back from the device.
     void pidGains(int channel, Value<control::PidGains> done);
+    /// The reference path of a two-degree-of-freedom design (SERV:REF:FILT: setpoint
+    /// filter, feedforward, impulse shaper), refused on the host when
+    /// control::validateReferenceFilter refuses it or its line would pass the device's
+    /// 4096 bytes; an empty filter clears the path (and switches it off). The write is
+    /// checked by reading the filter back: `done` fails when the device runs another one.
+    /// Bumpless on the device, also while the path is on.
+    void setReferenceFilter(int channel, const control::ReferenceFilter& filter, Done done = {});
+    /// The filter the channel holds (SERV:REF:FILT?; empty: none), whether or not it is on.
+    void referenceFilter(int channel, Value<control::ReferenceFilter> done);
+    /// Runs the reference path or not (SERV:REF:STAT; the device refuses ON without a
+    /// filter). Bumpless on a running loop.
+    void setReferenceState(int channel, bool on, Done done = {});
+    void referenceState(int channel, Value<bool> done);
     void setServo(int channel, bool closed, Done done = {});
     void setSetpointNm(int channel, double nm, Done done = {});
 

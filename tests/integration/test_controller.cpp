@@ -92,3 +92,56 @@ TEST(Controller, OutOfRangeValuesAreRefusedOnTheHostAndNothingIsSent) {
               QStringLiteral("0,\"No error\""));
     EXPECT_NEAR(*value<double>([&](auto done) { dev.requestedVoltage(1, done); }), 20.0, 0.0012);
 }
+
+// The 2dof reference path: sent in full precision, read back as sent, switched on and off;
+// what the device would refuse, or a line it could not take, is refused on the host.
+TEST(Controller, ReferencePathIsSentReadBackAndSwitched) {
+    piezo::test::PiezosimProcess sim;
+    ASSERT_TRUE(sim.ok());
+    auto client = piezo::test::connectClient(sim.address());
+    Controller dev(*client);
+    piezo::control::ReferenceFilter f;
+    f.setpoint = {{0.1 / 3.0}, {1.0, 0.1 / 3.0}, 0.0};  // DC gain 1, a third of a digit off
+    f.feedforward = {{1.0 / 1.3}, {1.0}, 0.0};
+    f.impulses = {{0.0, 0.6}, {7.0 / 3.0, 0.4}};
+    const Reply sent = wait([&](auto done) { dev.setReferenceFilter(1, f, done); });
+    ASSERT_TRUE(sent.ok) << sent.error.toStdString();
+    const auto back =
+        value<piezo::control::ReferenceFilter>([&](auto done) { dev.referenceFilter(1, done); });
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->setpoint.num, f.setpoint.num);
+    EXPECT_EQ(back->setpoint.den, f.setpoint.den);
+    EXPECT_EQ(back->feedforward.num, f.feedforward.num);
+    ASSERT_EQ(back->impulses.size(), 2u);
+    EXPECT_NEAR(back->impulses[1].time, 7.0 / 3.0, 1e-11);
+    EXPECT_EQ(value<bool>([&](auto done) { dev.referenceState(1, done); }), false);
+    EXPECT_TRUE(wait([&](auto done) { dev.setReferenceState(1, true, done); }).ok);
+    EXPECT_EQ(value<bool>([&](auto done) { dev.referenceState(1, done); }), true);
+
+    // Refused on the host: amplitudes that do not sum to 1, a line longer than 4096 bytes.
+    piezo::control::ReferenceFilter bad = f;
+    bad.impulses[1].amplitude = 0.5;
+    Reply r = wait([&](auto done) { dev.setReferenceFilter(1, bad, done); });
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.error.contains(QStringLiteral("sum to 1"))) << r.error.toStdString();
+    piezo::control::ReferenceFilter longLine = f;
+    longLine.impulses.clear();
+    for (int i = 0; i < 200; ++i)
+        longLine.impulses.push_back({i / 3.0, 1.0 / 200});
+    longLine.impulses.back().amplitude = 1.0 - 199.0 / 200;
+    r = wait([&](auto done) { dev.setReferenceFilter(1, longLine, done); });
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.error.contains(QStringLiteral("command line"))) << r.error.toStdString();
+    EXPECT_EQ(piezo::test::askDevice(*client, QStringLiteral("SYST:ERR?")).text,
+              QStringLiteral("0,\"No error\""));
+    EXPECT_EQ(value<bool>([&](auto done) { dev.referenceState(1, done); }), true);
+
+    // Cleared: nothing held, and off.
+    EXPECT_TRUE(wait([&](auto done) {
+                    dev.setReferenceFilter(1, piezo::control::ReferenceFilter{}, done);
+                }).ok);
+    EXPECT_TRUE(value<piezo::control::ReferenceFilter>([&](auto done) {
+                    dev.referenceFilter(1, done);
+                })->empty());
+    EXPECT_EQ(value<bool>([&](auto done) { dev.referenceState(1, done); }), false);
+}

@@ -7,6 +7,7 @@
 #include "control/reference_shaper.h"
 #include "control/tuning.h"
 #include "data/json_number.h"
+#include "experiment/procedures.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -134,16 +135,10 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
         for (const auto& [key, value] : extra)
             o.insert(QString::fromStdString(key), piezo::data::jsonNumber(value));
         o.insert(QStringLiteral("stable"), r.margins.stable);
-        if (!r.reference.empty()) {
-            o.insert(QStringLiteral("setpoint_filter"),
-                     QString::fromStdString(control::referenceFilterText(r.reference.setpoint)));
-            o.insert(QStringLiteral("feedforward_filter"),
-                     QString::fromStdString(control::referenceFilterText(r.reference.feedforward)));
-            QJsonArray impulses;
-            for (const auto& i : r.reference.impulses)
-                impulses.append(QJsonArray{i.time, i.amplitude});
-            o.insert(QStringLiteral("impulses"), impulses);
-        }
+        // The keys the closed-loop experiment's results use for the same path.
+        const QJsonObject path = piezo::experiment::referencePathJson(r.reference);
+        for (auto it = path.begin(); it != path.end(); ++it)
+            o.insert(it.key(), it.value());
         io.out << QJsonDocument(o).toJson(QJsonDocument::Indented);
         return 0;
     }

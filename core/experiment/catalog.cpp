@@ -53,6 +53,14 @@ ParameterSpec integer(const char* key, const char* label, int def, int lo, int h
     return p;
 }
 
+// A line of text the experiment's reader parses (a transfer function, a list of pairs).
+ParameterSpec text(const char* key, const char* label, const char* help) {
+    ParameterSpec p = number(key, label, "", 0, 0, 0, 0, help);
+    p.type = Type::Text;
+    p.defaultValue = QVariant();
+    return p;
+}
+
 ParameterSpec choice(const char* key, const char* label, QStringList choices, const char* help) {
     ParameterSpec p = number(key, label, "", 0, 0, 0, 0, help);
     p.type = Type::Choice;
@@ -221,7 +229,18 @@ std::vector<ExperimentSpec> buildCatalog() {
                {},
                tr("The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl "
                   "identify --format json (its recommended model); empty: eq. (1) at eq. "
-                  "(2)'s gain.")}}});
+                  "(2)'s gain.")},
+              text("setpoint-filter", QT_TR_NOOP("Setpoint filter"),
+                   QT_TR_NOOP("Reference path of a 2dof design (piezoctl tune --method 2dof's "
+                              "setpoint_filter): Fr(s) as NUM/DEN[:DELAY], DC gain 1; the device "
+                              "runs it for the step, and the prediction too. Empty: the PID "
+                              "alone.")),
+              text("feedforward-filter", QT_TR_NOOP("Feedforward filter"),
+                   QT_TR_NOOP("The 2dof design's feedforward_filter: Fu(s) as NUM/DEN or a "
+                              "constant A/B, DAC codes per count, added to the PID's output.")),
+              text("impulses", QT_TR_NOOP("Impulses"),
+                   QT_TR_NOOP("The 2dof design's impulse shaper as T:A,T:A,... (seconds and "
+                              "amplitudes summing to 1); empty: the setpoint unshaped."))}});
     }
     {
         std::vector<ParameterSpec> p = initParameters();
@@ -342,7 +361,32 @@ bool readStep(Reader& r, StepParams* p) {
            r.number(QStringLiteral("band"), &p->band);
 }
 
-// The recommended model of a `piezoctl identify --format json` file.
+// The reference path of a 2dof design: both filters or neither, the impulses only with
+// them; each parsed by the reader piezoctl simulate-pid uses. Whether the path can run is
+// the experiment's validate() (control::validateReferenceFilter).
+bool readReferencePath(Reader& r, control::ReferenceFilter* f) {
+    const QString sp = QStringLiteral("setpoint-filter"), ff = QStringLiteral("feedforward-filter"),
+                  im = QStringLiteral("impulses");
+    if (!r.has(sp) && !r.has(ff) && !r.has(im))
+        return true;
+    if (!r.has(sp) || !r.has(ff))
+        return r.fail(tr("%1: a reference path needs both %2 and %3 (as piezoctl tune --method "
+                         "2dof writes them)")
+                          .arg(r.has(sp) ? ff : sp, sp, ff));
+    std::string why;
+    for (auto [key, part] : {std::pair{sp, &f->setpoint}, std::pair{ff, &f->feedforward}}) {
+        const auto g = control::parseReferenceFilterPart(r.text(key).toStdString(), &why);
+        if (!g)
+            return r.fail(tr("%1: %2").arg(key, QString::fromStdString(why)));
+        *part = *g;
+    }
+    const auto impulses = control::parseShaperImpulses(r.text(im).toStdString(), &why);
+    if (!impulses)
+        return r.fail(tr("%1: %2").arg(im, QString::fromStdString(why)));
+    f->impulses = *impulses;
+    return true;
+}
+
 // NUM/DEN[:DELAY] or a file from `piezoctl identify --format json` (its recommended
 // model), read by the one reader piezoctl tune and simulate-pid use.
 bool readModel(const QString& argument, ClosedLoopParams* p, QString* error) {
@@ -611,6 +655,8 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
         p.shape = r.text(QStringLiteral("reference"));
         if (r.has(QStringLiteral("model")) &&
             !readModel(r.text(QStringLiteral("model")), &p, error))
+            return nullptr;
+        if (!readReferencePath(r, &p.reference))
             return nullptr;
         return std::make_unique<ClosedLoopExperiment>(client, channel, p);
     }

@@ -22,7 +22,7 @@ class SessionStore;
 namespace piezo::experiment {
 
 struct ParameterSpec {
-    enum class Type { Number, Integer, Choice, NumberList, File };
+    enum class Type { Number, Integer, Choice, NumberList, File, Text };
     QString key;    ///< option name (--key) and form field id
     QString label;  ///< for forms: "Increment"
     QString unit;   ///< "V", "s", "nm", "counts", "" (plain number)

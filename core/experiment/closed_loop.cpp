@@ -42,6 +42,48 @@ ident::TransferFunction paperClosedLoopModel() {
     return g;
 }
 
+QJsonObject referencePathJson(const control::ReferenceFilter& f) {
+    if (f.empty())
+        return {};
+    QJsonArray impulses;
+    for (const control::ShaperImpulse& i : f.impulses)
+        impulses.append(QJsonArray{i.time, i.amplitude});
+    return {
+        {"setpoint_filter", QString::fromStdString(control::referenceFilterText(f.setpoint))},
+        {"feedforward_filter", QString::fromStdString(control::referenceFilterText(f.feedforward))},
+        {"impulses", impulses}};
+}
+
+std::optional<control::ReferenceFilter> referencePathFromJson(const QJsonObject& o,
+                                                              QString* error) {
+    auto refuse = [error](const QString& why) {
+        if (error)
+            *error = why;
+        return std::nullopt;
+    };
+    control::ReferenceFilter f;
+    if (!o.contains(QLatin1String("setpoint_filter")))
+        return f;
+    std::string why;
+    const auto sp = control::parseReferenceFilterPart(
+        o[QLatin1String("setpoint_filter")].toString().toStdString(), &why);
+    if (!sp)
+        return refuse(QStringLiteral("setpoint_filter: %1").arg(QString::fromStdString(why)));
+    const auto ff = control::parseReferenceFilterPart(
+        o[QLatin1String("feedforward_filter")].toString().toStdString(), &why);
+    if (!ff)
+        return refuse(QStringLiteral("feedforward_filter: %1").arg(QString::fromStdString(why)));
+    f.setpoint = *sp;
+    f.feedforward = *ff;
+    for (const QJsonValue& v : o[QLatin1String("impulses")].toArray()) {
+        const QJsonArray pair = v.toArray();
+        if (pair.size() != 2 || !pair[0].isDouble() || !pair[1].isDouble())
+            return refuse(QStringLiteral("impulses: not [[t, a], ...]"));
+        f.impulses.push_back({pair[0].toDouble(), pair[1].toDouble()});
+    }
+    return f;
+}
+
 control::PidGains ClosedLoopParams::gains() const {
     control::PidGains g;
     g.kp = kp;
@@ -87,6 +129,9 @@ QJsonObject ClosedLoopExperiment::parameters() const {
         o.insert(QStringLiteral("setpoint_nm"), *p_.setpointNm);
     if (p_.offsetNm)
         o.insert(QStringLiteral("offset_nm"), *p_.offsetNm);
+    const QJsonObject path = referencePathJson(p_.reference);
+    for (auto it = path.begin(); it != path.end(); ++it)
+        o.insert(it.key(), it.value());
     return o;
 }
 
@@ -161,9 +206,42 @@ QString ClosedLoopExperiment::validateParameters() const {
             .arg(model_.dcGain());
     if (!finite(p_.nominalNmPerCount) || p_.nominalNmPerCount <= 0)
         return tr("the nominal calibration must be > 0 nm per count");
+    if (const QString why = checkReferencePath(); !why.isEmpty())
+        return why;
     // The safe start puts the channel at 0 V first, where it rests at 0 nm: a relative
     // reference is checked from there, and again from the measured position at begin().
     return checkStroke(0.0, p_.nominalNmPerCount);
+}
+
+// The reference path: control::validateReferenceFilter decides; the refusal names the
+// parameter (setpoint-filter, feedforward-filter, impulses) whose part is refused alone.
+QString ClosedLoopExperiment::checkReferencePath() const {
+    const control::ReferenceFilter& f = p_.reference;
+    const QString setpointKey = QStringLiteral("setpoint-filter");
+    if (f.empty()) {
+        if (!f.feedforward.den.empty() || !f.impulses.empty())
+            return tr("%1: a feedforward filter or impulses need a setpoint filter (the "
+                      "reference path of piezoctl tune --method 2dof has all three)")
+                .arg(setpointKey);
+        return {};
+    }
+    if (p_.shape != QLatin1String("step"))
+        return tr("%1: the reference path runs with the step reference, not %2")
+            .arg(setpointKey, p_.shape);
+    const std::string why = control::validateReferenceFilter(f);
+    if (why.empty())
+        return {};
+    ident::TransferFunction unit, zero;
+    unit.num = {1.0};
+    unit.den = {1.0};
+    zero.num = {0.0};
+    zero.den = {1.0};
+    QString key = setpointKey;
+    if (!control::validateReferenceFilter({unit, zero, f.impulses}).empty())
+        key = QStringLiteral("impulses");
+    else if (!control::validateReferenceFilter({unit, f.feedforward, {}}).empty())
+        key = QStringLiteral("feedforward-filter");
+    return tr("%1: %2").arg(key, QString::fromStdString(why));
 }
 
 void ClosedLoopExperiment::begin() {
@@ -212,16 +290,40 @@ void ClosedLoopExperiment::engage() {
         device_.startWaveAt(channel_, wave, 0.5 * (r.lo + r.hi), 0.5 * (r.hi - r.lo), p_.periodS,
                             p_.cycles, started);
     };
-    const control::PidGains gains = p_.gains();
-    device_.setPidGains(
-        channel_, gains, step(tr("setting the PID gains"), [this, decimation, startReference] {
-            device_.startRecorder(
-                decimation, step(tr("configuring the recorder"), [this, startReference] {
-                    // Bumpless: the loop takes over from the present output and position, so the
-                    // only move is the one the reference asks for.
-                    device_.setServo(channel_, true, step(tr("closing the loop"), startReference));
-                }));
-        }));
+    auto closeLoop = [this, decimation, startReference] {
+        device_.startRecorder(
+            decimation, step(tr("configuring the recorder"), [this, startReference] {
+                // Bumpless: the loop takes over from the present output and position (and
+                // the reference path starts at rest there), so the only move is the one the
+                // reference asks for.
+                device_.setServo(channel_, true, step(tr("closing the loop"), startReference));
+            }));
+    };
+    // The reference path before the loop closes: the run's own, or none (a path another
+    // run or the tuning page left on would make the prediction wrong).
+    auto reference = [this, closeLoop] {
+        if (p_.reference.empty())
+            return device_.setReferenceState(
+                channel_, false, step(tr("switching the reference path off"), closeLoop));
+        device_.setReferenceFilter(
+            channel_, p_.reference, step(tr("sending the reference path"), [this, closeLoop] {
+                referenceOn_ = true;
+                device_.setReferenceState(channel_, true,
+                                          step(tr("switching the reference path on"), closeLoop));
+            }));
+    };
+    device_.setPidGains(channel_, p_.gains(), step(tr("setting the PID gains"), reference));
+}
+
+void ClosedLoopExperiment::onStopped() {
+    // However the run ends: the servo leaves the path bumplessly before the channel is made
+    // safe (Experiment::end sends that next); the filter stays on the device, off.
+    if (referenceOn_ && client_.state() == device::DeviceClient::State::Connected)
+        device_.setReferenceState(channel_, false, [this](const device::Reply& r) {
+            if (!r.ok)
+                addWarning(tr("switching the reference path off failed: %1").arg(r.error));
+        });
+    referenceOn_ = false;
 }
 
 void ClosedLoopExperiment::onRecords(const std::vector<device::Record>& batch) {
@@ -310,6 +412,7 @@ void ClosedLoopExperiment::finish() {
     const control::Feedforward ff = [rest, kp](double t, double) {
         return t < 0 ? -kp * rest : 0.0;
     };
+    o.referenceFilter = p_.reference;  // the path the device ran, from rest at the present
     const control::PidGains g = p_.gains();
     try {
         predicted_ = control::simulateClosedLoop(model_, g, o, ff);
@@ -366,6 +469,9 @@ void ClosedLoopExperiment::finish() {
         reference.insert(QStringLiteral("period_s"), p_.periodS);
         reference.insert(QStringLiteral("cycles"), p_.cycles);
     }
+    const QJsonObject path = referencePathJson(p_.reference);
+    if (!path.isEmpty())
+        reference.insert(QStringLiteral("path"), path);
     QJsonObject result{
         {"gains",
          QJsonObject{

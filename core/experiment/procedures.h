@@ -208,12 +208,26 @@ struct ClosedLoopParams {
     // Nominal calibration for validating positions before the device is asked (the
     // PC/104's 0.25 nm/count); the device's own calibration is checked again at begin().
     double nominalNmPerCount = 0.25;
+    // The reference path of a two-degree-of-freedom design (piezoctl tune --method 2dof):
+    // sent to the device and switched on before the step, simulated in the prediction,
+    // switched off (bumpless) when the run ends. Empty: the Pid alone, and any path the
+    // device holds is switched off for the run. Step references only.
+    control::ReferenceFilter reference;
 
     control::PidGains gains() const;  // kp, ki, kd, n, b, c
 };
 
 // Eq. (1) with its DC gain 1.32267 rescaled to eq. (2)'s 1.3 counts per code.
 ident::TransferFunction paperClosedLoopModel();
+
+// A reference path in JSON, with the keys piezoctl tune --format json writes:
+// setpoint_filter and feedforward_filter (NUM/DEN[:DELAY], every digit), impulses
+// ([[t, a], ...]). Empty object for none.
+QJsonObject referencePathJson(const control::ReferenceFilter& f);
+// The inverse; nullopt (and *error) when the keys are there but cannot be read. An object
+// without setpoint_filter is no path (an empty filter).
+std::optional<control::ReferenceFilter> referencePathFromJson(const QJsonObject& o,
+                                                              QString* error = nullptr);
 
 class ClosedLoopExperiment final : public Experiment {
     Q_OBJECT
@@ -242,7 +256,9 @@ private:
     void engage();
     void onRecords(const std::vector<device::Record>& batch);
     void finish();
+    void onStopped() override;
     double totalS() const;
+    QString checkReferencePath() const;
     ClosedLoopParams p_;
     ident::TransferFunction model_;
     // Read from the device at begin().
@@ -255,6 +271,7 @@ private:
     control::LoopResponse measured_, predicted_;
     qint64 trialId_ = -1;
     bool finishing_ = false;
+    bool referenceOn_ = false;  // this run switched the device's reference path on
 };
 
 // Identification run: initialization -> step test -> TABLE I -> recommended model.

@@ -1,6 +1,7 @@
 // The closed-loop test on the device against its prediction, verify's inverse taken from
 // the session's sweep, and a link lost in the middle of a step test - against the real
 // piezosim over TCP and the piezoctl binary. High speeds keep every test bounded.
+#include "control/tuning.h"
 #include "experiment/procedures.h"
 #include "experiment_support.h"
 #include "store/session_store.h"
@@ -176,6 +177,85 @@ TEST(ClosedLoop, PaperProfileSettlesAtTheSetpointWithin0To150V) {
     EXPECT_EQ(reply(*client, "SOUR1:VOLT?").toDouble(), 0.0);
 }
 
+// A two-degree-of-freedom design (piezoctl tune --method 2dof) on a plant that is the
+// model itself (piezosim's linear profile of eq. (1) at eq. (2)'s gain): the device runs
+// the reference path the prediction simulates, so the measured step settles where the
+// prediction does, at the design's 121 s instead of the feedback's own ~500 s.
+TEST(ClosedLoop, TwoDofPathOnTheModelsOwnPlantSettlesWithinAFewPercentOfItsPrediction) {
+    const ident::TransferFunction g = paperClosedLoopModel();
+    const control::TuningResult design = control::tunePid(g, control::TuningMethod::TwoDof);
+    ASSERT_TRUE(design.ok) << design.error;
+    ASSERT_FALSE(design.reference.empty());
+    const QString profile =
+        QStringLiteral("linear:") + QString::fromStdString(control::referenceFilterText(g));
+    test::PiezosimProcess sim({"--profile", profile, "--speed", "1000", "--rate", "100"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    QTemporaryDir dir;
+    store::SessionStore store;
+    ASSERT_TRUE(store.open(dir.filePath("s.db")));
+    auto writer = store.createWriter();
+    ASSERT_TRUE(writer);
+    ClosedLoopParams p;
+    p.kp = design.gains.kp;
+    p.ki = design.gains.ki;
+    p.kd = design.gains.kd;
+    p.n = design.gains.n;
+    p.b = design.gains.b;
+    p.c = design.gains.c;
+    p.reference = design.reference;
+    p.stepNm = 4000;  // 16000 counts: the feedforward peaks near 2.9 x its final 28 V
+    p.durationS = 300;
+    p.model = g;
+    ClosedLoopExperiment run(*client, 1, p);
+    run.attachStore(&store, writer.get());
+    ASSERT_TRUE(runToEnd(run, 60000)) << run.failureReason().toStdString();
+
+    const auto& r = run.result();
+    const auto m = r["measured"].toObject(), pr = r["predicted"].toObject();
+    const double predicted = num(pr, "settling_time_s");
+    std::printf(
+        "2dof on linear eq. (1): settling %.1f s measured, %.1f s predicted (design "
+        "%.1f s); undershoot %.2f %% / %.2f %%, overshoot %.2f %% / %.2f %%\n",
+        num(m, "settling_time_s"), predicted, design.step.settlingTime,
+        num(m, "undershoot_percent"), num(pr, "undershoot_percent"), num(m, "overshoot_percent"),
+        num(pr, "overshoot_percent"));
+    // The prediction is the design's (servo at 100 Hz like the design's 10 ms)...
+    EXPECT_NEAR(predicted, design.step.settlingTime, 0.03 * design.step.settlingTime);
+    // ... and the device's step settles within a few per cent of it.
+    EXPECT_NEAR(num(m, "settling_time_s"), predicted, 0.03 * predicted);
+    EXPECT_NEAR(num(m, "undershoot_percent"), num(pr, "undershoot_percent"), 1.0);
+    EXPECT_LT(num(m, "max_volts"), 150.0);
+    // Recorded with the run: the path in its parameters, result and PID trial.
+    const QJsonObject path = referencePathJson(design.reference);
+    EXPECT_EQ(run.parameters()["setpoint_filter"], path["setpoint_filter"]);
+    EXPECT_EQ(run.parameters()["impulses"].toArray().size(),
+              static_cast<int>(design.reference.impulses.size()));
+    EXPECT_EQ(r["reference"].toObject()["path"].toObject(), path);
+    const auto trials = store.pidTrials(run.runId());
+    ASSERT_EQ(trials.size(), 1u);
+    EXPECT_EQ(trials[0].reference["path"].toObject(), path);
+    // Left safe, with the path switched off (the filter still held, off).
+    EXPECT_EQ(reply(*client, "SERV1:REF:STAT?").toInt(), 0);
+    EXPECT_EQ(reply(*client, "SERV1:STAT?").toInt(), 0);
+    EXPECT_TRUE(reply(*client, "SERV1:REF:FILT?")
+                    .contains(QString::fromStdString(
+                        control::referenceFilterText(design.reference.setpoint))));
+
+    // The same gains without the path: the device's path is switched off for the run, and
+    // the feedback alone is far slower than the 2dof design.
+    ASSERT_EQ(test::askDevice(*client, QStringLiteral("SERV1:REF:STAT ON"), true).ok, true);
+    p.reference = {};
+    p.durationS = 100;
+    ClosedLoopExperiment alone(*client, 1, p);
+    ASSERT_TRUE(runToEnd(alone, 60000)) << alone.failureReason().toStdString();
+    EXPECT_FALSE(alone.parameters().contains("setpoint_filter"));
+    EXPECT_FALSE(alone.result()["measured"].toObject()["settling_time_s"].isDouble())
+        << "the PID alone does not settle within 100 s";
+    EXPECT_EQ(reply(*client, "SERV1:REF:STAT?").toInt(), 0);
+}
+
 TEST(ClosedLoop, BadParametersAreRefusedBeforeAnythingMoves) {
     test::PiezosimProcess sim({"--speed", "10"});
     ASSERT_TRUE(sim.ok());
@@ -207,6 +287,29 @@ TEST(ClosedLoop, BadParametersAreRefusedBeforeAnythingMoves) {
     ClosedLoopParams unstable;
     unstable.model = ident::TransferFunction{{1.0}, {1.0, -1.0}, 0.0};
     refused(unstable, "not a stable");
+    // A reference path names the parameter whose part control::validateReferenceFilter
+    // refuses.
+    ClosedLoopParams path;
+    path.reference.setpoint = {{1.0}, {10.0, 1.0}, 0.0};
+    path.reference.feedforward = {{0.75}, {1.0}, 0.0};
+    path.reference.impulses = {{0.0, 0.5}, {10.0, 0.4}};
+    refused(path, "impulses: the shaper's amplitudes must sum to 1");
+    path.reference.impulses = {{0.0, 0.5}, {2e4, 0.5}};
+    refused(path, "impulses: a shaper impulse time must be 0..");
+    path.reference.impulses.clear();
+    path.reference.setpoint = {{1.0}, {-10.0, 1.0}, 0.0};
+    refused(path, "setpoint-filter: the setpoint filter is not stable");
+    path.reference.setpoint = {{2.0}, {10.0, 1.0}, 0.0};
+    refused(path, "setpoint-filter: the setpoint filter's DC gain must be 1");
+    path.reference.setpoint = {{1.0}, {10.0, 1.0}, 0.0};
+    path.reference.feedforward = {{1.0, 0.0, 0.0}, {1.0, 1.0}, 0.0};
+    refused(path, "feedforward-filter: the feedforward filter is improper");
+    path.reference.feedforward = {{0.75}, {1.0}, 0.0};
+    path.shape = QStringLiteral("triangle");
+    refused(path, "setpoint-filter: the reference path runs with the step reference");
+    ClosedLoopParams half;
+    half.reference.feedforward = {{0.75}, {1.0}, 0.0};
+    refused(half, "setpoint-filter: a feedforward filter or impulses need a setpoint filter");
     test::waitUntil([] { return false; }, 200);
     EXPECT_NEAR(reply(*client, "SOUR1:VOLT?").toDouble(), 10.0, 1e-3);
     EXPECT_EQ(reply(*client, "SERV1:STAT?").toInt(), 0);
@@ -250,6 +353,18 @@ TEST(PiezoctlRun, ClosedLoopWithAModelFileStoresATrial) {
         {{"--reference", "square"}, "reference must be step, triangle or sine"},
         {{"--model", dir.filePath("missing.json")}, "missing.json: no such file"},
         {{"--model", "1/0,1"}, "model: "},
+        // The reference path: each part named, read as piezoctl simulate-pid reads it.
+        {{"--setpoint-filter", "1/10,1"}, "feedforward-filter: a reference path needs both"},
+        {{"--impulses", "0:1"}, "setpoint-filter: a reference path needs both"},
+        {{"--setpoint-filter", "1/10,1", "--feedforward-filter", "0.75/1", "--impulses",
+          "0:0.5,10"},
+         "impulses: '10' is not T:A"},
+        {{"--setpoint-filter", "1/x", "--feedforward-filter", "0.75/1"}, "setpoint-filter: "},
+        {{"--setpoint-filter", "1/10,1", "--feedforward-filter", "0.75/1", "--impulses",
+          "0:0.5,10:0.6"},
+         "impulses: the shaper's amplitudes must sum to 1"},
+        {{"--setpoint-filter", "1/-10,1", "--feedforward-filter", "0.75/1"},
+         "setpoint-filter: the setpoint filter is not stable"},
     };
     for (const auto& [args, needle] : cases) {
         QProcess bad;

@@ -79,7 +79,9 @@ ParameterForm::ParameterForm(const experiment::ExperimentSpec& spec, QWidget* pa
         } else {
             auto* edit = new QLineEdit(defaultText(p));
             edit->setPlaceholderText(p.optional() ? tr("(none)") : QString());
-            edit->setAlignment(Qt::AlignRight);
+            // Numbers line up on the right; a text (a transfer function) reads from its start.
+            edit->setAlignment(p.type == ParameterSpec::Type::Text ? Qt::AlignLeft
+                                                                   : Qt::AlignRight);
             connect(edit, &QLineEdit::textChanged, this, &ParameterForm::edited);
             field = edit;
         }

@@ -84,64 +84,84 @@
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="65"/>
+        <location filename="../core/device/controller.cpp" line="144"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>Kanal %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="72"/>
+        <location filename="../core/device/controller.cpp" line="151"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>Kanal %1: DAC-Code %2 liegt außerhalb von 0..65535</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="79"/>
+        <location filename="../core/device/controller.cpp" line="158"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>Kanal %1: Anstiegsrate %2 V/s liegt außerhalb von (0, 1e6]</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="154"/>
+        <location filename="../core/device/controller.cpp" line="233"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>Übersicht über %1 Kanäle: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="189"/>
+        <location filename="../core/device/controller.cpp" line="268"/>
         <source>channel %1: %2</source>
         <translation>Kanal %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="191"/>
+        <location filename="../core/device/controller.cpp" line="270"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>Kanal %1: Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %2 und %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="236"/>
+        <location filename="../core/device/controller.cpp" line="308"/>
+        <source>channel %1: reference path refused: %2</source>
+        <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="317"/>
+        <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
+        <translation>Kanal %1: Der Referenzpfad braucht %2 Zeichen, mehr als eine Befehlszeile fasst (%3): weniger Impulse</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="340"/>
+        <source>channel %1: the reference path could not be read back: %2</source>
+        <translation>Kanal %1: Der Referenzpfad ließ sich nicht zurücklesen: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="345"/>
+        <source>channel %1: the device reads back another reference path than was sent</source>
+        <translation>Kanal %1: Das Gerät liest einen anderen Referenzpfad zurück als gesendet</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="387"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>Kanal %1: Der Sollwert ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="270"/>
-        <location filename="../core/device/controller.cpp" line="310"/>
+        <location filename="../core/device/controller.cpp" line="421"/>
+        <location filename="../core/device/controller.cpp" line="461"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="277"/>
-        <location filename="../core/device/controller.cpp" line="317"/>
+        <location filename="../core/device/controller.cpp" line="428"/>
+        <location filename="../core/device/controller.cpp" line="468"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="344"/>
+        <location filename="../core/device/controller.cpp" line="495"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="358"/>
+        <location filename="../core/device/controller.cpp" line="509"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="372"/>
+        <location filename="../core/device/controller.cpp" line="523"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -270,512 +290,553 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/catalog.cpp" line="110"/>
         <source>Initialization</source>
         <translation>Initialisierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="103"/>
+        <location filename="../core/experiment/catalog.cpp" line="111"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>Bei 0 V die Auslenkung 100-mal alle 50 ms lesen und mitteln: die Nullposition (Artikel, Abschnitt II).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="110"/>
+        <location filename="../core/experiment/catalog.cpp" line="118"/>
         <source>Steady-state sweep</source>
         <translation>Stationäre Kennlinienmessung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="111"/>
+        <location filename="../core/experiment/catalog.cpp" line="119"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>Eine vom Gerät gefahrene Treppe über den Spannungsbereich, jede Stufe gemittelt: die statische Kennlinie aus Gl. (2) und die Hystereseschleife aus Abb. 5.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="128"/>
+        <location filename="../core/experiment/catalog.cpp" line="136"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="129"/>
+        <location filename="../core/experiment/catalog.cpp" line="137"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>Ein vom Gerät gefahrener Spannungssprung, alle 10 ms aufgezeichnet, bis die Antwort eingeschwungen ist: die Daten, aus denen TABELLE I identifiziert wird (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="136"/>
+        <location filename="../core/experiment/catalog.cpp" line="144"/>
         <source>Open-loop verification</source>
         <translation>Verifikation im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="137"/>
+        <location filename="../core/experiment/catalog.cpp" line="145"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>Jede Zielauslenkung wird über die Umkehrung der statischen Kennlinie (Gl. (7)) in eine Spannung umgerechnet, angelegt und mit dem verglichen, was der Aktor erreicht (Gl. (8)-(9)).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <location filename="../core/experiment/catalog.cpp" line="149"/>
         <source>Targets</source>
         <translation>Ziele</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/catalog.cpp" line="157"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
         <source>Closed-loop test</source>
         <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="180"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="222"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="230"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="352"/>
+        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
+        <translation>Referenzpfad eines 2dof-Entwurfs, wie piezoctl tune --method 2dof ihn ausgibt: das Sollwertfilter Fr(s) als NUM/DEN[:DELAY], Gleichverstärkung 1 (piezoctl simulate-pid --setpoint-filter). Das Gerät führt ihn für den Sprung aus, die Vorhersage ebenso. Leer: der PID allein.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="239"/>
+        <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
+        <translation>Die Vorsteuerung Fu(s) des 2dof-Entwurfs als NUM/DEN oder Konstante A/B, DAC-Codes je Count, zum Ausgang des PID addiert (piezoctl simulate-pid --feedforward-filter).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="397"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="360"/>
+        <location filename="../core/experiment/catalog.cpp" line="405"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/catalog.cpp" line="257"/>
         <source>Identification run</source>
         <translation>Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="68"/>
+        <location filename="../core/experiment/catalog.cpp" line="76"/>
         <source>Samples</source>
         <translation>Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="69"/>
+        <location filename="../core/experiment/catalog.cpp" line="77"/>
         <source>Readings averaged into the zero position (paper, section II: 100).</source>
         <translation>Anzahl der Messwerte, die zur Nullposition gemittelt werden (Artikel, Abschnitt II: 100).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="70"/>
-        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <location filename="../core/experiment/catalog.cpp" line="78"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="71"/>
+        <location filename="../core/experiment/catalog.cpp" line="79"/>
         <source>Time between readings (paper, section II: every 50 ms).</source>
         <translation>Zeit zwischen zwei Messwerten (Artikel, Abschnitt II: alle 50 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="72"/>
+        <location filename="../core/experiment/catalog.cpp" line="80"/>
         <source>Drift warning</source>
         <translation>Driftwarnung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="73"/>
+        <location filename="../core/experiment/catalog.cpp" line="81"/>
         <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
         <translation>Warnen, wenn die Position während der Initialisierung um mehr als diesen Wert driftet (der Artikel nennt keinen Wert).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="81"/>
-        <location filename="../core/experiment/catalog.cpp" line="113"/>
+        <location filename="../core/experiment/catalog.cpp" line="89"/>
+        <location filename="../core/experiment/catalog.cpp" line="121"/>
         <source>From</source>
         <translation>Von</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="82"/>
+        <location filename="../core/experiment/catalog.cpp" line="90"/>
         <source>Output before the step (0-150 V).</source>
         <translation>Ausgang vor dem Sprung (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="83"/>
-        <location filename="../core/experiment/catalog.cpp" line="115"/>
+        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/catalog.cpp" line="123"/>
         <source>To</source>
         <translation>Bis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="84"/>
+        <location filename="../core/experiment/catalog.cpp" line="92"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>Ausgang nach dem Sprung; der Artikel nennt keine Höhe: der halbe Bereich.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="85"/>
+        <location filename="../core/experiment/catalog.cpp" line="93"/>
         <source>Max duration</source>
         <translation>Maximale Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="86"/>
+        <location filename="../core/experiment/catalog.cpp" line="94"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>Die Aufzeichnung endet, wenn die Antwort eingeschwungen ist, spätestens nach dieser Zeit (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="88"/>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="96"/>
+        <location filename="../core/experiment/catalog.cpp" line="219"/>
         <source>Sample time</source>
         <translation>Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="89"/>
+        <location filename="../core/experiment/catalog.cpp" line="97"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>Eine Aufzeichnung pro Abtastzeit (Artikel, Abschnitt II: 10 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/catalog.cpp" line="98"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Before the step</source>
         <translation>Vor dem Sprung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/catalog.cpp" line="99"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>Zeit auf der ersten Stufe vor dem Sprung, für den Offset.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="92"/>
+        <location filename="../core/experiment/catalog.cpp" line="100"/>
         <source>Settling window</source>
         <translation>Einschwingfenster</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/catalog.cpp" line="101"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>Gleitendes Mittelungsfenster des Einschwingdetektors.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <location filename="../core/experiment/catalog.cpp" line="102"/>
         <source>Settling hold</source>
         <translation>Haltezeit im Band</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/catalog.cpp" line="103"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>So lange muss der Mittelwert im Band bleiben, um als eingeschwungen zu gelten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="96"/>
+        <location filename="../core/experiment/catalog.cpp" line="104"/>
         <source>Settling band</source>
         <translation>Toleranzband</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="97"/>
+        <location filename="../core/experiment/catalog.cpp" line="105"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>Toleranzband als Anteil der Sprunghöhe (0,02 = 2%).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="114"/>
+        <location filename="../core/experiment/catalog.cpp" line="122"/>
         <source>First level (0-150 V).</source>
         <translation>Erste Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="116"/>
+        <location filename="../core/experiment/catalog.cpp" line="124"/>
         <source>Last level (0-150 V).</source>
         <translation>Letzte Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="117"/>
+        <location filename="../core/experiment/catalog.cpp" line="125"/>
         <source>Increment</source>
         <translation>Schrittweite</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="118"/>
+        <location filename="../core/experiment/catalog.cpp" line="126"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>Abstand zwischen den Stufen; die 2,3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65.536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="122"/>
+        <location filename="../core/experiment/catalog.cpp" line="130"/>
         <source>Dwell</source>
         <translation>Verweilzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <location filename="../core/experiment/catalog.cpp" line="131"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>Zeit pro Stufe; ihre zweite Hälfte wird gemittelt (der Artikel nennt keine).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <location filename="../core/experiment/catalog.cpp" line="132"/>
         <source>Direction</source>
         <translation>Richtung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <location filename="../core/experiment/catalog.cpp" line="134"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>„auf und ab“ fährt erst aufwärts, dann abwärts und zeigt so die Hystereseschleife.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="151"/>
+        <location filename="../core/experiment/catalog.cpp" line="159"/>
         <source>Sweep run</source>
         <translation>Kennlinienlauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="152"/>
+        <location filename="../core/experiment/catalog.cpp" line="160"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>Die gespeicherte Kennlinienmessung, deren Fit invertiert wird; 0: die letzte abgeschlossene Messung des Kanals in der Sitzung, sonst Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="155"/>
+        <location filename="../core/experiment/catalog.cpp" line="163"/>
         <source>Slope</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="156"/>
+        <location filename="../core/experiment/catalog.cpp" line="164"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <location filename="../core/experiment/catalog.cpp" line="166"/>
         <source>Intercept</source>
         <translation>Achsenabschnitt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="159"/>
+        <location filename="../core/experiment/catalog.cpp" line="167"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <location filename="../core/experiment/catalog.cpp" line="170"/>
         <source>Settle</source>
         <translation>Einschwingen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="163"/>
+        <location filename="../core/experiment/catalog.cpp" line="171"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>Wartezeit nach dem Anlegen jedes Eingangs (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="164"/>
+        <location filename="../core/experiment/catalog.cpp" line="172"/>
         <source>Average</source>
         <translation>Mittelung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="165"/>
+        <location filename="../core/experiment/catalog.cpp" line="173"/>
         <source>Then average the output this long.</source>
         <translation>Danach den Ausgang so lange mitteln.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="184"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>Integralverstärkung (0,005 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="178"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="187"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>Differentialverstärkung (1 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <location filename="../core/experiment/catalog.cpp" line="189"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <location filename="../core/experiment/catalog.cpp" line="191"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="188"/>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
         <source>Reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="198"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/catalog.cpp" line="200"/>
         <source>Setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <location filename="../core/experiment/catalog.cpp" line="201"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="202"/>
         <source>Step size</source>
         <translation>Sprunghöhe</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="204"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="205"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>Offset</source>
         <translation>Offset</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <location filename="../core/experiment/catalog.cpp" line="208"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>Triangle and sine period.</source>
         <translation>Periode von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
         <source>Cycles</source>
         <translation>Zyklen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="205"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>Triangle and sine cycles.</source>
         <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>The loop holds the present position this long first.</source>
         <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="217"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/catalog.cpp" line="218"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="220"/>
         <source>One record every sample time.</source>
         <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <location filename="../core/experiment/catalog.cpp" line="233"/>
+        <source>Setpoint filter</source>
+        <translation>Sollwertfilter</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <source>Feedforward filter</source>
+        <translation>Vorsteuerfilter</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="242"/>
+        <source>Impulses</source>
+        <translation>Impulse</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="243"/>
+        <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
+        <translation>Impulsformer des 2dof-Entwurfs als T:A,T:A,... (Sekunden und Amplituden mit Summe 1); leer: Sollwert ungeformt.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="254"/>
         <source>Margin</source>
         <translation>Spielraum</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/catalog.cpp" line="255"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/catalog.cpp" line="258"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="433"/>
+        <location filename="../core/experiment/catalog.cpp" line="374"/>
+        <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
+        <translation>%1: Ein Referenzpfad braucht %2 und %3 (wie piezoctl tune --method 2dof sie ausgibt)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="381"/>
+        <location filename="../core/experiment/catalog.cpp" line="386"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="478"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="438"/>
+        <location filename="../core/experiment/catalog.cpp" line="483"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="454"/>
+        <location filename="../core/experiment/catalog.cpp" line="499"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="460"/>
+        <location filename="../core/experiment/catalog.cpp" line="505"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="474"/>
+        <location filename="../core/experiment/catalog.cpp" line="519"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="488"/>
+        <location filename="../core/experiment/catalog.cpp" line="533"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="538"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="538"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="504"/>
+        <location filename="../core/experiment/catalog.cpp" line="549"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="513"/>
+        <location filename="../core/experiment/catalog.cpp" line="558"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="522"/>
+        <location filename="../core/experiment/catalog.cpp" line="567"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="535"/>
+        <location filename="../core/experiment/catalog.cpp" line="580"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
@@ -783,132 +844,167 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="114"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="159"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="128"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="173"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="130"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="175"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="134"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="179"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="136"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="181"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="139"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="184"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="141"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="186"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="143"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="188"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="145"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="190"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="148"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="150"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="195"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="152"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="197"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="154"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="199"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="157"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="160"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="163"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="177"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
+        <translation>%1: Ein Vorsteuerfilter oder Impulse brauchen ein Sollwertfilter (der Referenzpfad von piezoctl tune --method 2dof hat alle drei)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <source>%1: the reference path runs with the step reference, not %2</source>
+        <translation>%1: Der Referenzpfad läuft mit der Sprung-Führungsgröße, nicht mit %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="284"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
+        <source>switching the reference path off</source>
+        <translation>Ausschalten des Referenzpfads</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="309"/>
+        <source>sending the reference path</source>
+        <translation>Senden des Referenzpfads</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="312"/>
+        <source>switching the reference path on</source>
+        <translation>Einschalten des Referenzpfads</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="315"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="219"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="295"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="299"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="234"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="324"/>
+        <source>switching the reference path off failed: %1</source>
+        <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="336"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="344"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="360"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="317"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="506"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1030,22 +1126,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="261"/>
+        <location filename="../core/experiment/catalog.cpp" line="281"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>„%1“ ist kein Parameter von %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="281"/>
+        <location filename="../core/experiment/catalog.cpp" line="301"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 muss eine Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="300"/>
+        <location filename="../core/experiment/catalog.cpp" line="320"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 muss eine ganze Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="312"/>
+        <location filename="../core/experiment/catalog.cpp" line="332"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: „%2“ ist keine Zahl</translation>
     </message>
@@ -1344,147 +1440,180 @@
 <context>
     <name>piezo::session::AppSession</name>
     <message>
-        <location filename="../core/session/app_session.cpp" line="61"/>
+        <location filename="../core/session/app_session.cpp" line="62"/>
         <source>connecting to %1</source>
         <translation>Verbinde mit %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="84"/>
+        <location filename="../core/session/app_session.cpp" line="85"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>Verbindung zu %1 verloren: Neuverbindung läuft (der Watchdog des Geräts fährt seine Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="88"/>
+        <location filename="../core/session/app_session.cpp" line="89"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="90"/>
+        <location filename="../core/session/app_session.cpp" line="91"/>
         <source>connected: %1</source>
         <translation>verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="111"/>
+        <location filename="../core/session/app_session.cpp" line="112"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>Nur lesen: Ein anderer Rechner hat die Steuerung des Controllers</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="119"/>
+        <location filename="../core/session/app_session.cpp" line="120"/>
         <source>not connected: %1 V not sent</source>
         <translation>Nicht verbunden: %1 V nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="121"/>
+        <location filename="../core/session/app_session.cpp" line="122"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="126"/>
+        <location filename="../core/session/app_session.cpp" line="127"/>
         <source>channel %1 set to %2 V</source>
         <translation>Kanal %1 auf %2 V gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="128"/>
+        <location filename="../core/session/app_session.cpp" line="129"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>Kanal %1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="136"/>
+        <location filename="../core/session/app_session.cpp" line="137"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>NOT-AUS: alle Ausgänge auf 0 V gefahren</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="137"/>
+        <location filename="../core/session/app_session.cpp" line="138"/>
         <source>emergency stop failed: %1</source>
         <translation>Not-Aus fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="216"/>
+        <location filename="../core/session/app_session.cpp" line="217"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>Kanal %1: Der Rekorder hat %2 Aufzeichnungen verloren (eine Lücke in der Kurve)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="237"/>
+        <location filename="../core/session/app_session.cpp" line="238"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="279"/>
+        <location filename="../core/session/app_session.cpp" line="280"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="298"/>
+        <location filename="../core/session/app_session.cpp" line="299"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="332"/>
+        <location filename="../core/session/app_session.cpp" line="334"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="336"/>
-        <source>channel %1: PID gains refused: %2</source>
-        <translation>Kanal %1: PID-Verstärkungen abgelehnt: %2</translation>
+        <source>channel %1: reference path refused: %2</source>
+        <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="342"/>
+        <location filename="../core/session/app_session.cpp" line="343"/>
+        <source>channel %1: %2 refused: %3</source>
+        <translation>Kanal %1: %2 abgelehnt: %3</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="352"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../core/session/app_session.cpp" line="361"/>
+        <source>; reference path: %n impulse(s) over %1 s</source>
+        <translation>
+            <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
+            <numerusform>; Referenzpfad: %n Impulse über %1 s</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="391"/>
+        <location filename="../core/session/app_session.cpp" line="395"/>
+        <source>PID gains</source>
+        <translation>PID-Parameter</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="400"/>
+        <source>switching the reference path off</source>
+        <translation>Ausschalten des Referenzpfads</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="406"/>
+        <source>reference path</source>
+        <translation>Referenzpfad</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="410"/>
+        <source>switching the reference path on</source>
+        <translation>Einschalten des Referenzpfads</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="456"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="395"/>
+        <location filename="../core/session/app_session.cpp" line="460"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="405"/>
+        <location filename="../core/session/app_session.cpp" line="470"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="448"/>
+        <location filename="../core/session/app_session.cpp" line="513"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="450"/>
+        <location filename="../core/session/app_session.cpp" line="515"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="472"/>
+        <location filename="../core/session/app_session.cpp" line="537"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="491"/>
+        <location filename="../core/session/app_session.cpp" line="556"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="493"/>
+        <location filename="../core/session/app_session.cpp" line="558"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="560"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="498"/>
+        <location filename="../core/session/app_session.cpp" line="563"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="500"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -3459,17 +3588,17 @@ Vorgabe %1 %2</translation>
         <translation>(keiner)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="94"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="96"/>
         <source>Choose a file</source>
         <translation>Eine Datei wählen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="100"/>
         <source>Model file</source>
         <translation>Modelldatei</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="100"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
@@ -4039,783 +4168,876 @@ Parameter
     <name>piezo::ui::TuningPage</name>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="130"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="163"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="164"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="175"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="176"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
         <source>Model as NUM/DEN</source>
         <translation>Modell als NUM/DEN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
         <source>Active model</source>
         <translation>Aktives Modell</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
         <source>Eq. (1)</source>
         <translation>Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="191"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="193"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="196"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
         <source>Sample &amp;time</source>
         <translation>Abtas&amp;tzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="201"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="202"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="203"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="204"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
         <source>Rest &amp;output</source>
         <translation>&amp;Ruheausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="213"/>
         <source>Ste&amp;p</source>
         <translation>Spr&amp;ung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="216"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
         <source>Gains (codes per count, s)</source>
         <translation>Verstärkungen (Codes je Count, s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>K&amp;d</source>
         <translation>&amp;Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
         <source>Proportional gain, codes per count</source>
         <translation>Proportionalverstärkung, Codes je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
         <source>Integral gain, codes per count and second</source>
         <translation>Integralverstärkung, Codes je Count und Sekunde</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>Derivative gain, codes s per count</source>
         <translation>Differentialverstärkung, Codes s je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>Eckfrequenz des Differentialfilters, rad/s: D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="237"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="238"/>
         <source>%1, logarithmic</source>
         <translation>%1, logarithmisch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="258"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="259"/>
         <source>Advanced</source>
         <translation>Erweitert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="276"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>Sollwertgewicht von P: kp (b r - y); 1 = die Regelabweichung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="279"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>Sollwertgewicht von D: 1 = die Regelabweichung (das C(s) des Artikels), 0 = nur die Ableitung der Messgröße (kein Stoß bei einem Sollwertsprung)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="280"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b (P-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="282"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c (D-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="283"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="284"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>Rückrechnung (die des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
         <source>clamping (prediction only)</source>
         <translation>Begrenzung (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
         <source>none (prediction only)</source>
         <translation>keine (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>Das Servo des Geräts integriert mit Rückrechnung; die anderen Möglichkeiten zeigen, was sie bringt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
         <source>Anti-&amp;windup</source>
         <translation>Anti-&amp;Windup</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="301"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="302"/>
         <source>Automatic tuning</source>
         <translation>Automatische Einstellung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="305"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
         <source>The paper&apos;s gains</source>
         <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
         <source>Phase margin (pm)</source>
         <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
         <source>Least ITAE (itae)</source>
         <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="312"/>
         <source>&amp;Method</source>
         <translation>&amp;Methode</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="329"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="325"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="331"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
-        <source>itae: the largest overshoot allowed</source>
-        <translation>itae: das größte zulässige Überschwingen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
-        <source>pm, itae: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae)</source>
-        <translation>pm, itae: die größte zulässige Empfindlichkeitsspitze (1,0 = die Vorgabe des Verfahrens: 1,8 für pm, 1,6 für itae)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
-        <source>itae: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
-        <translation>itae: die größte zulässige inverse Antwort (der Einbruch durch die RHP-Nullstelle)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
         <source>OS ≤</source>
         <translation>Ü ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
         <source>US ≤</source>
         <translation>U ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="344"/>
         <source>&amp;Tune</source>
         <translation>&amp;Entwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
         <source>Baseline: the applied gains</source>
         <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="356"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
         <source>What the prediction is compared with</source>
         <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
         <source>&amp;Apply to device</source>
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="360"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="407"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="408"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="362"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="410"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="366"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <source>Two degrees of freedom (2dof)</source>
+        <translation>Zwei Freiheitsgrade (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
+        <source>itae, 2dof: the largest overshoot allowed</source>
+        <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
+        <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
+        <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
+        <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="353"/>
+        <source>Reference path (2dof)</source>
+        <translation>Referenzpfad (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
+        <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
+        <translation>Sollwertfilter Fr(s) = G(s)/K: Der Sollwert des PID folgt der Antwort des Modells selbst</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
+        <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
+        <translation>Vorsteuerung Fu(s) = 1/K, DAC-Codes je Count, zum Ausgang des PID addiert</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="380"/>
+        <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
+        <translation>Impulsformer T:A,... (s, Amplitude): Der Sollwert wirkt in diesen Teilen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
+        <source>Fr(s)</source>
+        <translation>Fr(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
+        <source>Fu(s)</source>
+        <translation>Fu(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <source>Shaper</source>
+        <translation>Formung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <source>Remove path</source>
+        <translation>Pfad entfernen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <source>Predict, apply and run the PID alone</source>
+        <translation>Den PID allein vorhersagen, übertragen und ausführen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="450"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="756"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="887"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="431"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="480"/>
         <source>Predicted closed-loop step response</source>
         <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
         <source>time from the step [s]</source>
         <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
         <source>codes</source>
         <translation>Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="435"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>Predicted controller output</source>
         <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="442"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="444"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
         <source>Closed-loop step</source>
         <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="515"/>
         <source>Loop gain</source>
         <translation>Kreisverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
         <source>arg L [°]</source>
         <translation>arg L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="760"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="891"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="518"/>
         <source>Loop phase</source>
         <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="469"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>arg L</source>
         <translation>arg L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="549"/>
         <source>Sensitivity</source>
         <translation>Empfindlichkeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="558"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="563"/>
         <source>Predicted and measured figures</source>
         <translation>Vorhergesagte und gemessene Kennwerte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
         <source>Predicted</source>
         <translation>Prognose</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
         <source>Baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="788"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="919"/>
         <source>Measured</source>
         <translation>Messung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Rise 10-90%</source>
         <translation>Anstiegszeit 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Overshoot</source>
         <translation>Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Undershoot</source>
         <translation>Unterschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Settling 2%</source>
         <translation>Einschwingzeit 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Peak u</source>
         <translation>Spitzenwert u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Gain margin</source>
         <translation>Amplitudenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Phase margin</source>
         <translation>Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Stable</source>
         <translation>Stabil</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Trial</source>
         <translation>Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
         <source>Settling pred.</source>
         <translation>Einschwingzeit (vorh.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
         <source>Settling meas.</source>
         <translation>Einschwingzeit (gem.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="528"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="584"/>
         <source>PID trials of the channel</source>
         <translation>PID-Versuche des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="597"/>
         <source>&amp;Back to this trial</source>
         <translation>&amp;Zurück zu diesem Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="657"/>
+        <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
+        <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="663"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="676"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="687"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="714"/>
+        <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
+        <translation>Keiner: Der PID allein folgt dem Sollwert (das Verfahren 2dof entwirft einen).</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/pages/tuning_page.cpp" line="720"/>
+        <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
+        <translation>
+            <numerusform>%n Impuls über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
+            <numerusform>%n Impulse über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="717"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="817"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="718"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="731"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="831"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="734"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="834"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="737"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="837"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="754"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="755"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="855"/>
+        <source>no controller settles before this at this undershoot</source>
+        <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="857"/>
+        <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
+        <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="885"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="886"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="893"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="893"/>
         <source>NO</source>
         <translation>NEIN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="918"/>
         <source>Trial %1</source>
         <translation>Versuch %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="958"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="816"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="960"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="962"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="820"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="822"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="967"/>
+        <source>The device runs these gains with a reference path: Apply runs them without it</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
+        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="974"/>
+        <source>The device runs these gains and this reference path</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="976"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="854"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1008"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="860"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1014"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="868"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1023"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="879"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1034"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1045"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="894"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1049"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1191"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
         <source>applied; %1</source>
         <translation>angewandt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="914"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1072"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="926"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1084"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="953"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1120"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1150"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="989"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1158"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1191"/>
         <source>step run %1</source>
         <translation>Sprunglauf %1</translation>
     </message>

@@ -89,64 +89,84 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="65"/>
+        <location filename="../core/device/controller.cpp" line="144"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="72"/>
+        <location filename="../core/device/controller.cpp" line="151"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="79"/>
+        <location filename="../core/device/controller.cpp" line="158"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="154"/>
+        <location filename="../core/device/controller.cpp" line="233"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>%1 个通道的概览：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="189"/>
+        <location filename="../core/device/controller.cpp" line="268"/>
         <source>channel %1: %2</source>
         <translation>通道 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="191"/>
+        <location filename="../core/device/controller.cpp" line="270"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="236"/>
+        <location filename="../core/device/controller.cpp" line="308"/>
+        <source>channel %1: reference path refused: %2</source>
+        <translation>通道 %1：参考路径被拒绝：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="317"/>
+        <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
+        <translation>通道 %1：参考路径需要 %2 个字符，超出一条命令行的容量（%3）：请减少脉冲</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="340"/>
+        <source>channel %1: the reference path could not be read back: %2</source>
+        <translation>通道 %1：无法读回参考路径：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="345"/>
+        <source>channel %1: the device reads back another reference path than was sent</source>
+        <translation>通道 %1：设备读回的参考路径与发送的不一致</translation>
+    </message>
+    <message>
+        <location filename="../core/device/controller.cpp" line="387"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>通道 %1：设定值不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="270"/>
-        <location filename="../core/device/controller.cpp" line="310"/>
+        <location filename="../core/device/controller.cpp" line="421"/>
+        <location filename="../core/device/controller.cpp" line="461"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="277"/>
-        <location filename="../core/device/controller.cpp" line="317"/>
+        <location filename="../core/device/controller.cpp" line="428"/>
+        <location filename="../core/device/controller.cpp" line="468"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="344"/>
+        <location filename="../core/device/controller.cpp" line="495"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="358"/>
+        <location filename="../core/device/controller.cpp" line="509"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="372"/>
+        <location filename="../core/device/controller.cpp" line="523"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
@@ -270,512 +290,553 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="68"/>
+        <location filename="../core/experiment/catalog.cpp" line="76"/>
         <source>Samples</source>
         <translation>采样数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="69"/>
+        <location filename="../core/experiment/catalog.cpp" line="77"/>
         <source>Readings averaged into the zero position (paper, section II: 100).</source>
         <translation>平均得到零位的读数个数（论文第 II 节：100）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="70"/>
-        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <location filename="../core/experiment/catalog.cpp" line="78"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="71"/>
+        <location filename="../core/experiment/catalog.cpp" line="79"/>
         <source>Time between readings (paper, section II: every 50 ms).</source>
         <translation>两次读数之间的时间（论文第 II 节：每 50 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="72"/>
+        <location filename="../core/experiment/catalog.cpp" line="80"/>
         <source>Drift warning</source>
         <translation>漂移警告</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="73"/>
+        <location filename="../core/experiment/catalog.cpp" line="81"/>
         <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
         <translation>初始化期间位置漂移超过此值时发出警告（论文未给出数值）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="81"/>
-        <location filename="../core/experiment/catalog.cpp" line="113"/>
+        <location filename="../core/experiment/catalog.cpp" line="89"/>
+        <location filename="../core/experiment/catalog.cpp" line="121"/>
         <source>From</source>
         <translation>起始</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="82"/>
+        <location filename="../core/experiment/catalog.cpp" line="90"/>
         <source>Output before the step (0-150 V).</source>
         <translation>阶跃前的输出（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="83"/>
-        <location filename="../core/experiment/catalog.cpp" line="115"/>
+        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/catalog.cpp" line="123"/>
         <source>To</source>
         <translation>终止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="84"/>
+        <location filename="../core/experiment/catalog.cpp" line="92"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>阶跃后的输出；论文未给出幅值：取量程的一半。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="85"/>
+        <location filename="../core/experiment/catalog.cpp" line="93"/>
         <source>Max duration</source>
         <translation>最长时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="86"/>
+        <location filename="../core/experiment/catalog.cpp" line="94"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>响应稳定后或到达此时间时记录结束（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="88"/>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="96"/>
+        <location filename="../core/experiment/catalog.cpp" line="219"/>
         <source>Sample time</source>
         <translation>采样时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="89"/>
+        <location filename="../core/experiment/catalog.cpp" line="97"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>每个采样时间记录一次（论文第 II 节：10 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/catalog.cpp" line="98"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Before the step</source>
         <translation>阶跃前时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/catalog.cpp" line="99"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>阶跃前在第一个电平上停留的时间，用于确定偏置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="92"/>
+        <location filename="../core/experiment/catalog.cpp" line="100"/>
         <source>Settling window</source>
         <translation>稳定判定窗口</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/catalog.cpp" line="101"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>稳定检测器的滑动平均窗口。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <location filename="../core/experiment/catalog.cpp" line="102"/>
         <source>Settling hold</source>
         <translation>稳定保持时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/catalog.cpp" line="103"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>平均值须在误差带内保持这么长时间才算稳定。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="96"/>
+        <location filename="../core/experiment/catalog.cpp" line="104"/>
         <source>Settling band</source>
         <translation>稳定误差带</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="97"/>
+        <location filename="../core/experiment/catalog.cpp" line="105"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>稳定误差带，以阶跃幅值的比例表示（0.02 = 2%）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/catalog.cpp" line="110"/>
         <source>Initialization</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="103"/>
+        <location filename="../core/experiment/catalog.cpp" line="111"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>0 V 下每 50 ms 读取一次位移，共 100 次并取平均：即零位（论文第 II 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="110"/>
+        <location filename="../core/experiment/catalog.cpp" line="118"/>
         <source>Steady-state sweep</source>
         <translation>稳态扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="111"/>
+        <location filename="../core/experiment/catalog.cpp" line="119"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>由设备执行的覆盖电压范围的阶梯信号，每个电平取平均：得到式 (2) 的静态曲线和图 5 的迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="114"/>
+        <location filename="../core/experiment/catalog.cpp" line="122"/>
         <source>First level (0-150 V).</source>
         <translation>第一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="116"/>
+        <location filename="../core/experiment/catalog.cpp" line="124"/>
         <source>Last level (0-150 V).</source>
         <translation>最后一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="117"/>
+        <location filename="../core/experiment/catalog.cpp" line="125"/>
         <source>Increment</source>
         <translation>增量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="118"/>
+        <location filename="../core/experiment/catalog.cpp" line="126"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65,536 个电平）。快速查看时用几伏即可。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="122"/>
+        <location filename="../core/experiment/catalog.cpp" line="130"/>
         <source>Dwell</source>
         <translation>驻留时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <location filename="../core/experiment/catalog.cpp" line="131"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>每个电平的停留时间；取其后一半求平均（论文未给出）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <location filename="../core/experiment/catalog.cpp" line="132"/>
         <source>Direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <location filename="../core/experiment/catalog.cpp" line="134"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>“先升后降”先向上扫描再向下扫描，可显示迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="128"/>
+        <location filename="../core/experiment/catalog.cpp" line="136"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="129"/>
+        <location filename="../core/experiment/catalog.cpp" line="137"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>由设备执行的电压阶跃，每 10 ms 记录一次，直到响应稳定：表 I 据此数据辨识（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="136"/>
+        <location filename="../core/experiment/catalog.cpp" line="144"/>
         <source>Open-loop verification</source>
         <translation>开环验证</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="137"/>
+        <location filename="../core/experiment/catalog.cpp" line="145"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>每个目标位移经静态曲线的逆（式 (7)）换算为电压，施加后与驱动器实际到达的位置比较（式 (8)-(9)）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <location filename="../core/experiment/catalog.cpp" line="149"/>
         <source>Targets</source>
         <translation>目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/catalog.cpp" line="157"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>以传感器计数表示的目标输出，逗号分隔（论文中为 17779 和 57220）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="151"/>
+        <location filename="../core/experiment/catalog.cpp" line="159"/>
         <source>Sweep run</source>
         <translation>扫描运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="152"/>
+        <location filename="../core/experiment/catalog.cpp" line="160"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>对其拟合求逆的已存储扫描；0：会话中该通道最后一次完成的扫描，若无则用式 (2)。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="155"/>
+        <location filename="../core/experiment/catalog.cpp" line="163"/>
         <source>Slope</source>
         <translation>斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="156"/>
+        <location filename="../core/experiment/catalog.cpp" line="164"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的斜率（1.3）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <location filename="../core/experiment/catalog.cpp" line="166"/>
         <source>Intercept</source>
         <translation>截距</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="159"/>
+        <location filename="../core/experiment/catalog.cpp" line="167"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的截距（-2634.6）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <location filename="../core/experiment/catalog.cpp" line="170"/>
         <source>Settle</source>
         <translation>稳定等待</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="163"/>
+        <location filename="../core/experiment/catalog.cpp" line="171"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>施加每个输入后的等待时间（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="164"/>
+        <location filename="../core/experiment/catalog.cpp" line="172"/>
         <source>Average</source>
         <translation>平均时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="165"/>
+        <location filename="../core/experiment/catalog.cpp" line="173"/>
         <source>Then average the output this long.</source>
         <translation>然后对输出取这么长时间的平均。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
         <source>Closed-loop test</source>
         <translation>闭环测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="180"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="175"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>比例增益（论文中为 0.25）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="184"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>积分增益（论文中为 0.005）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="178"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="187"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>微分增益（论文中为 1）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <location filename="../core/experiment/catalog.cpp" line="189"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>微分滤波器（论文：任意小滤波器）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <location filename="../core/experiment/catalog.cpp" line="191"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>P 项的设定值权重，0..1（1：误差）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="188"/>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
         <source>Reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="198"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>设备序列发生器运行的参考信号。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/catalog.cpp" line="200"/>
         <source>Setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <location filename="../core/experiment/catalog.cpp" line="201"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="202"/>
         <source>Step size</source>
         <translation>阶跃幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="204"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="205"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>三角波：峰峰值；正弦：峰值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>Offset</source>
         <translation>偏置</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <location filename="../core/experiment/catalog.cpp" line="208"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>Triangle and sine period.</source>
         <translation>三角波和正弦的周期。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
         <source>Cycles</source>
         <translation>周期数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="205"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>Triangle and sine cycles.</source>
         <translation>三角波和正弦的周期数。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>The loop holds the present position this long first.</source>
         <translation>闭环先保持当前位置这么长时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="217"/>
         <source>Duration</source>
         <translation>时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/catalog.cpp" line="218"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="220"/>
         <source>One record every sample time.</source>
         <translation>每个采样时间记录一次。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="222"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="230"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
     </message>
     <message>
+        <location filename="../core/experiment/catalog.cpp" line="233"/>
+        <source>Setpoint filter</source>
+        <translation>设定值滤波器</translation>
+    </message>
+    <message>
         <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
+        <translation>2dof 设计的参考路径，即 piezoctl tune --method 2dof 的输出：设定值滤波器 Fr(s)，格式 NUM/DEN[:DELAY]，直流增益为 1（同 piezoctl simulate-pid --setpoint-filter）。设备在阶跃时运行它，预测也一样。留空：仅 PID。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="239"/>
+        <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
+        <translation>2dof 设计的前馈 Fu(s)，格式 NUM/DEN 或常数 A/B，单位为 DAC 码/计数，叠加到 PID 的输出上（同 piezoctl simulate-pid --feedforward-filter）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <source>Feedforward filter</source>
+        <translation>前馈滤波器</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="242"/>
+        <source>Impulses</source>
+        <translation>脉冲</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="243"/>
+        <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
+        <translation>2dof 设计的脉冲整形器，格式 T:A,T:A,...（秒与幅值，幅值之和为 1）；留空：设定值不整形。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="254"/>
         <source>Margin</source>
         <translation>裕量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/catalog.cpp" line="255"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/catalog.cpp" line="257"/>
         <source>Identification run</source>
         <translation>辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/catalog.cpp" line="258"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="352"/>
+        <location filename="../core/experiment/catalog.cpp" line="374"/>
+        <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
+        <translation>%1：参考路径需要同时给出 %2 和 %3（即 piezoctl tune --method 2dof 输出的两项）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="381"/>
+        <location filename="../core/experiment/catalog.cpp" line="386"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="397"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="360"/>
+        <location filename="../core/experiment/catalog.cpp" line="405"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="433"/>
+        <location filename="../core/experiment/catalog.cpp" line="478"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="438"/>
+        <location filename="../core/experiment/catalog.cpp" line="483"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="454"/>
+        <location filename="../core/experiment/catalog.cpp" line="499"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="460"/>
+        <location filename="../core/experiment/catalog.cpp" line="505"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="474"/>
+        <location filename="../core/experiment/catalog.cpp" line="519"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="488"/>
+        <location filename="../core/experiment/catalog.cpp" line="533"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="538"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="493"/>
+        <location filename="../core/experiment/catalog.cpp" line="538"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="504"/>
+        <location filename="../core/experiment/catalog.cpp" line="549"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="513"/>
+        <location filename="../core/experiment/catalog.cpp" line="558"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="522"/>
+        <location filename="../core/experiment/catalog.cpp" line="567"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="535"/>
+        <location filename="../core/experiment/catalog.cpp" line="580"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>未知实验“%1”（%2）</translation>
     </message>
@@ -783,132 +844,167 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="114"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="159"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="128"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="173"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="130"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="175"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="134"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="179"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="136"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="181"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="139"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="184"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="141"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="186"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="143"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="188"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="145"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="190"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="148"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="150"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="195"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="152"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="197"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="154"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="199"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="157"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="160"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="163"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="177"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
+        <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <source>%1: the reference path runs with the step reference, not %2</source>
+        <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="284"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
+        <source>switching the reference path off</source>
+        <translation>关闭参考路径</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="309"/>
+        <source>sending the reference path</source>
+        <translation>发送参考路径</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="312"/>
+        <source>switching the reference path on</source>
+        <translation>开启参考路径</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="315"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="219"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="295"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="299"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="234"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="324"/>
+        <source>switching the reference path off failed: %1</source>
+        <translation>关闭参考路径失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="336"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="344"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="360"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="317"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="506"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1030,22 +1126,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="261"/>
+        <location filename="../core/experiment/catalog.cpp" line="281"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>“%1”不是 %2 的参数（%3）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="281"/>
+        <location filename="../core/experiment/catalog.cpp" line="301"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 必须是数字，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="300"/>
+        <location filename="../core/experiment/catalog.cpp" line="320"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 必须是整数，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="312"/>
+        <location filename="../core/experiment/catalog.cpp" line="332"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1：“%2”不是数字</translation>
     </message>
@@ -1344,147 +1440,179 @@
 <context>
     <name>piezo::session::AppSession</name>
     <message>
-        <location filename="../core/session/app_session.cpp" line="61"/>
+        <location filename="../core/session/app_session.cpp" line="62"/>
         <source>connecting to %1</source>
         <translation>正在连接到 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="84"/>
+        <location filename="../core/session/app_session.cpp" line="85"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>到 %1 的链路中断：正在重新连接（设备的看门狗将其输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="88"/>
+        <location filename="../core/session/app_session.cpp" line="89"/>
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="90"/>
+        <location filename="../core/session/app_session.cpp" line="91"/>
         <source>connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="111"/>
+        <location filename="../core/session/app_session.cpp" line="112"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>只读：另一台主机持有控制器的控制权</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="119"/>
+        <location filename="../core/session/app_session.cpp" line="120"/>
         <source>not connected: %1 V not sent</source>
         <translation>未连接：%1 V 未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="121"/>
+        <location filename="../core/session/app_session.cpp" line="122"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="126"/>
+        <location filename="../core/session/app_session.cpp" line="127"/>
         <source>channel %1 set to %2 V</source>
         <translation>通道 %1 设为 %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="128"/>
+        <location filename="../core/session/app_session.cpp" line="129"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>通道 %1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="136"/>
+        <location filename="../core/session/app_session.cpp" line="137"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>急停：所有输出已斜坡降至 0 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="137"/>
+        <location filename="../core/session/app_session.cpp" line="138"/>
         <source>emergency stop failed: %1</source>
         <translation>急停失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="216"/>
+        <location filename="../core/session/app_session.cpp" line="217"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>通道 %1：记录器丢失了 %2 条记录（曲线中出现间隙）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="237"/>
+        <location filename="../core/session/app_session.cpp" line="238"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="279"/>
+        <location filename="../core/session/app_session.cpp" line="280"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="298"/>
+        <location filename="../core/session/app_session.cpp" line="299"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="332"/>
+        <location filename="../core/session/app_session.cpp" line="334"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="336"/>
-        <source>channel %1: PID gains refused: %2</source>
-        <translation>通道 %1：PID 增益被拒绝：%2</translation>
+        <source>channel %1: reference path refused: %2</source>
+        <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="342"/>
+        <location filename="../core/session/app_session.cpp" line="343"/>
+        <source>channel %1: %2 refused: %3</source>
+        <translation>通道 %1：%2 被拒绝：%3</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="352"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../core/session/app_session.cpp" line="361"/>
+        <source>; reference path: %n impulse(s) over %1 s</source>
+        <translation>
+            <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="391"/>
+        <location filename="../core/session/app_session.cpp" line="395"/>
+        <source>PID gains</source>
+        <translation>PID 参数</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="400"/>
+        <source>switching the reference path off</source>
+        <translation>关闭参考路径</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="406"/>
+        <source>reference path</source>
+        <translation>参考路径</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="410"/>
+        <source>switching the reference path on</source>
+        <translation>开启参考路径</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="456"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="395"/>
+        <location filename="../core/session/app_session.cpp" line="460"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="405"/>
+        <location filename="../core/session/app_session.cpp" line="470"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="448"/>
+        <location filename="../core/session/app_session.cpp" line="513"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="450"/>
+        <location filename="../core/session/app_session.cpp" line="515"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="472"/>
+        <location filename="../core/session/app_session.cpp" line="537"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="491"/>
+        <location filename="../core/session/app_session.cpp" line="556"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="493"/>
+        <location filename="../core/session/app_session.cpp" line="558"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="560"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="498"/>
+        <location filename="../core/session/app_session.cpp" line="563"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="500"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -3459,17 +3587,17 @@ Default %1 %2</source>
         <translation>（无）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="94"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="96"/>
         <source>Choose a file</source>
         <translation>选择文件</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="100"/>
         <source>Model file</source>
         <translation>模型文件</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="98"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="100"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
@@ -4039,783 +4167,875 @@ parameters
     <name>piezo::ui::TuningPage</name>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="130"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="163"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="164"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>模型（DAC 码 → 传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="175"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="176"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
         <source>Model as NUM/DEN</source>
         <translation>以 NUM/DEN 表示的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
         <source>Active model</source>
         <translation>当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>在辨识页面为该通道选定的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
         <source>Eq. (1)</source>
         <translation>式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>论文辨识得到的模型，式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="191"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="193"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="196"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
         <source>Sample &amp;time</source>
         <translation>采样时间(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="201"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="202"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="203"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="204"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
         <source>Rest &amp;output</source>
         <translation>静止输出(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="213"/>
         <source>Ste&amp;p</source>
         <translation>阶跃(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="216"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
         <source>Gains (codes per count, s)</source>
         <translation>增益（码/计数，s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="218"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source>K&amp;d</source>
         <translation>K&amp;d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
         <source>Proportional gain, codes per count</source>
         <translation>比例增益，码/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
         <source>Integral gain, codes per count and second</source>
         <translation>积分增益，码/(计数·秒)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>Derivative gain, codes s per count</source>
         <translation>微分增益，码·秒/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>微分滤波器转折频率，rad/s：D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="237"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="238"/>
         <source>%1, logarithmic</source>
         <translation>%1，对数刻度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="258"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="259"/>
         <source>Advanced</source>
         <translation>高级</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="276"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>P 的设定值权重：kp (b r - y)；1 = 误差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="279"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>D 的设定值权重：1 = 误差（论文中的 C(s)），0 = 仅对测量值微分（设定值阶跃时无微分冲击）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="280"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b（P 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="282"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c（D 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="283"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="284"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>反计算法（设备所用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
         <source>clamping (prediction only)</source>
         <translation>积分钳位（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
         <source>none (prediction only)</source>
         <translation>无（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>设备的伺服采用反计算法进行积分；其他选项用于显示其效果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
         <source>Anti-&amp;windup</source>
         <translation>抗积分饱和(&amp;W)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="301"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="302"/>
         <source>Automatic tuning</source>
         <translation>自动整定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="305"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
         <source>The paper&apos;s gains</source>
         <translation>论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
         <source>Phase margin (pm)</source>
         <translation>相位裕度法 (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
         <source>Least ITAE (itae)</source>
         <translation>最小 ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="312"/>
         <source>&amp;Method</source>
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm：要满足的相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="329"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="325"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="331"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
-        <source>itae: the largest overshoot allowed</source>
-        <translation>itae：允许的最大超调量</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
-        <source>pm, itae: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae)</source>
-        <translation>pm、itae：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 为 1.6）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
-        <source>itae: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
-        <translation>itae：允许的最大反向响应（RHP 零点引起的下冲）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
         <source>OS ≤</source>
         <translation>超调 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
         <source>US ≤</source>
         <translation>下冲 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="344"/>
         <source>&amp;Tune</source>
         <translation>整定(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>基准：论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
         <source>Baseline: the applied gains</source>
         <translation>基准：已应用的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="356"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
         <source>What the prediction is compared with</source>
         <translation>预测所对比的对象</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
         <source>&amp;Apply to device</source>
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="360"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="407"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="408"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="362"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="410"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="366"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <source>Two degrees of freedom (2dof)</source>
+        <translation>二自由度 (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
+        <source>itae, 2dof: the largest overshoot allowed</source>
+        <translation>itae、2dof：允许的最大超调量</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
+        <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
+        <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
+        <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="353"/>
+        <source>Reference path (2dof)</source>
+        <translation>参考路径 (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
+        <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
+        <translation>设定值滤波器 Fr(s) = G(s)/K：PID 的设定值沿模型自身的响应变化</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
+        <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
+        <translation>前馈 Fu(s) = 1/K，单位为 DAC 码/计数，叠加到 PID 的输出上</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="380"/>
+        <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
+        <translation>脉冲整形器 T:A,...（s，幅值）：设定值分这几部分进入</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
+        <source>Fr(s)</source>
+        <translation>Fr(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
+        <source>Fu(s)</source>
+        <translation>Fu(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <source>Shaper</source>
+        <translation>整形器</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <source>Remove path</source>
+        <translation>移除路径</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <source>Predict, apply and run the PID alone</source>
+        <translation>仅对 PID 进行预测、应用和运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>模型：零点数必须少于极点数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="450"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="753"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="756"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="887"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="430"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="431"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="480"/>
         <source>Predicted closed-loop step response</source>
         <translation>预测的闭环阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
         <source>time from the step [s]</source>
         <translation>自阶跃起的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
         <source>codes</source>
         <translation>码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="435"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>Predicted controller output</source>
         <translation>预测的控制器输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="440"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="442"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="444"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
         <source>Closed-loop step</source>
         <translation>闭环阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="759"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="515"/>
         <source>Loop gain</source>
         <translation>回路增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
         <source>arg L [°]</source>
         <translation>∠L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="760"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="891"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="518"/>
         <source>Loop phase</source>
         <translation>回路相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="469"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>arg L</source>
         <translation>∠L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>回路波特图（幅值裕度、相位裕度）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="549"/>
         <source>Sensitivity</source>
         <translation>灵敏度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="558"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>灵敏度 |S|（Ms）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="563"/>
         <source>Predicted and measured figures</source>
         <translation>预测与实测指标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
         <source>Predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
         <source>Baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="508"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="788"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="919"/>
         <source>Measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Rise 10-90%</source>
         <translation>上升时间 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Overshoot</source>
         <translation>超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Undershoot</source>
         <translation>下冲量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Settling 2%</source>
         <translation>调节时间 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Peak u</source>
         <translation>u 峰值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Gain margin</source>
         <translation>幅值裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Phase margin</source>
         <translation>相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>Stable</source>
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
         <source>Settling pred.</source>
         <translation>调节时间（预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
         <source>Settling meas.</source>
         <translation>调节时间（实测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="528"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="584"/>
         <source>PID trials of the channel</source>
         <translation>该通道的 PID 试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="597"/>
         <source>&amp;Back to this trial</source>
         <translation>回到此试验(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>将所选试验的增益填入各字段</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="657"/>
+        <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
+        <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="663"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="676"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="687"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="714"/>
+        <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
+        <translation>无：仅由 PID 跟随设定值（2dof 方法会设计一条参考路径）。</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/pages/tuning_page.cpp" line="720"/>
+        <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
+        <translation>
+            <numerusform>%n 个脉冲，历时 %1 s，然后经 Fr 和 Fu；PID 修正模型未覆盖的部分。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="717"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="817"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="718"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="731"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="831"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="734"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="834"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="737"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="837"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="754"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="755"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="855"/>
+        <source>no controller settles before this at this undershoot</source>
+        <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="857"/>
+        <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
+        <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="885"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="886"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="893"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="762"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="893"/>
         <source>NO</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="918"/>
         <source>Trial %1</source>
         <translation>试验 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="958"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="816"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="960"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="962"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="820"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="822"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="967"/>
+        <source>The device runs these gains with a reference path: Apply runs them without it</source>
+        <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
+        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
+        <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="974"/>
+        <source>The device runs these gains and this reference path</source>
+        <translation>设备正以这些参数和此参考路径运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="976"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="854"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1008"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="860"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1014"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="868"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1023"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="879"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1034"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1045"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="894"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1049"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1191"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="911"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
         <source>applied; %1</source>
         <translation>已应用；%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="914"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1072"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="926"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1084"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="953"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1120"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1150"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="989"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1158"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1191"/>
         <source>step run %1</source>
         <translation>阶跃运行 %1</translation>
     </message>

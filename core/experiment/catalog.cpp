@@ -231,13 +231,14 @@ std::vector<ExperimentSpec> buildCatalog() {
                   "identify --format json (its recommended model); empty: eq. (1) at eq. "
                   "(2)'s gain.")},
               text("setpoint-filter", QT_TR_NOOP("Setpoint filter"),
-                   QT_TR_NOOP("Reference path of a 2dof design (piezoctl tune --method 2dof's "
-                              "setpoint_filter): Fr(s) as NUM/DEN[:DELAY], DC gain 1; the device "
-                              "runs it for the step, and the prediction too. Empty: the PID "
-                              "alone.")),
+                   QT_TR_NOOP("Reference path of a 2dof design, as piezoctl tune --method 2dof "
+                              "writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 "
+                              "(piezoctl simulate-pid --setpoint-filter). The device runs it for "
+                              "the step, and the prediction too. Empty: the PID alone.")),
               text("feedforward-filter", QT_TR_NOOP("Feedforward filter"),
-                   QT_TR_NOOP("The 2dof design's feedforward_filter: Fu(s) as NUM/DEN or a "
-                              "constant A/B, DAC codes per count, added to the PID's output.")),
+                   QT_TR_NOOP("The 2dof design's feedforward Fu(s) as NUM/DEN or a constant "
+                              "A/B, DAC codes per count, added to the PID's output (piezoctl "
+                              "simulate-pid --feedforward-filter).")),
               text("impulses", QT_TR_NOOP("Impulses"),
                    QT_TR_NOOP("The 2dof design's impulse shaper as T:A,T:A,... (seconds and "
                               "amplitudes summing to 1); empty: the setpoint unshaped."))}});

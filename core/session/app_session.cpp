@@ -9,6 +9,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QPointer>
 
 #include <algorithm>
 #include <cmath>
@@ -327,51 +328,115 @@ std::optional<ActiveModel> AppSession::activeModel(int channel) const {
 }
 
 void AppSession::applyPidGains(int channel, const control::PidGains& gains,
+                               const control::ReferenceFilter& reference,
                                const QJsonObject& predicted, Applied done) {
     if (!connected())
         return done(false, tr("not connected: the gains were not sent"), -1);
+    if (const std::string why = control::validateReferenceFilter(reference); !why.empty()) {
+        const QString text = tr("channel %1: reference path refused: %2")
+                                 .arg(channel)
+                                 .arg(QString::fromStdString(why));
+        log(text, Event::Level::Error);
+        return done(false, text, -1);
+    }
+    auto refused = [this, channel, done](const QString& what, const device::Reply& r) {
+        log(tr("channel %1: %2 refused: %3").arg(channel).arg(what, r.error), Event::Level::Error);
+        done(false, r.error, -1);
+    };
+    auto stored = [this, channel, gains, reference, predicted, done] {
+        QJsonObject detail{{"kp", gains.kp}, {"ki", gains.ki}, {"kd", gains.kd},
+                           {"n", gains.n},   {"b", gains.b},   {"c", gains.c}};
+        const QJsonObject path = experiment::referencePathJson(reference);
+        if (!path.isEmpty())
+            detail.insert(QStringLiteral("path"), path);
+        log(tr("channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7")
+                .arg(channel)
+                .arg(gains.kp, 0, 'g', 5)
+                .arg(gains.ki, 0, 'g', 5)
+                .arg(gains.kd, 0, 'g', 5)
+                .arg(gains.n, 0, 'g', 5)
+                .arg(gains.b, 0, 'g', 3)
+                .arg(gains.c, 0, 'g', 3) +
+            (reference.empty() ? QString()
+                               : tr("; reference path: %n impulse(s) over %1 s", nullptr,
+                                    static_cast<int>(reference.impulses.size()))
+                                     .arg(control::lastImpulseTime(reference), 0, 'f', 1)));
+        qint64 trialId = -1;
+        QString why;
+        if (store_) {
+            store::EventRecord e;
+            e.channel = channel;
+            e.who = QStringLiteral("operator");
+            e.what = QStringLiteral("pid-gains");
+            e.detail = detail;
+            store_->logEvent(e);
+            store::PidTrialRecord t;
+            t.channel = channel;
+            t.kp = gains.kp;
+            t.ki = gains.ki;
+            t.kd = gains.kd;
+            // Applied, not yet run: the reference is the unit step the prediction is for.
+            t.reference = detail;
+            t.reference.insert(QStringLiteral("shape"), QStringLiteral("applied"));
+            t.predicted = predicted;
+            if (const auto id = store_->addPidTrial(t))
+                trialId = *id;
+            else
+                why = store_->lastError();
+        }
+        Q_EMIT pidApplied(channel, ServoDesign{gains, reference}, trialId);
+        done(true, why, trialId);
+    };
+    // Gains, then the path: each change is bumpless on the device, and the path's
+    // read-back is the last word on what runs.
     device_.setPidGains(
-        channel, gains, [this, channel, gains, predicted, done](const device::Reply& r) {
-            if (!r.ok) {
-                log(tr("channel %1: PID gains refused: %2").arg(channel).arg(r.error),
-                    Event::Level::Error);
-                return done(false, r.error, -1);
-            }
-            const QJsonObject detail{{"kp", gains.kp}, {"ki", gains.ki}, {"kd", gains.kd},
-                                     {"n", gains.n},   {"b", gains.b},   {"c", gains.c}};
-            log(tr("channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7")
-                    .arg(channel)
-                    .arg(gains.kp, 0, 'g', 5)
-                    .arg(gains.ki, 0, 'g', 5)
-                    .arg(gains.kd, 0, 'g', 5)
-                    .arg(gains.n, 0, 'g', 5)
-                    .arg(gains.b, 0, 'g', 3)
-                    .arg(gains.c, 0, 'g', 3));
-            qint64 trialId = -1;
-            QString why;
-            if (store_) {
-                store::EventRecord e;
-                e.channel = channel;
-                e.who = QStringLiteral("operator");
-                e.what = QStringLiteral("pid-gains");
-                e.detail = detail;
-                store_->logEvent(e);
-                store::PidTrialRecord t;
-                t.channel = channel;
-                t.kp = gains.kp;
-                t.ki = gains.ki;
-                t.kd = gains.kd;
-                // Applied, not yet run: the reference is the unit step the prediction is for.
-                t.reference = detail;
-                t.reference.insert(QStringLiteral("shape"), QStringLiteral("applied"));
-                t.predicted = predicted;
-                if (const auto id = store_->addPidTrial(t))
-                    trialId = *id;
-                else
-                    why = store_->lastError();
-            }
-            Q_EMIT pidApplied(channel, gains, trialId);
-            done(true, why, trialId);
+        channel, gains, [this, channel, reference, refused, stored](const device::Reply& r) {
+            if (!r.ok)
+                return refused(tr("PID gains"), r);
+            if (reference.empty())
+                return device_.setReferenceState(
+                    channel, false, [refused, stored](const device::Reply& off) {
+                        if (!off.ok)
+                            return refused(tr("switching the reference path off"), off);
+                        stored();
+                    });
+            device_.setReferenceFilter(
+                channel, reference, [this, channel, refused, stored](const device::Reply& f) {
+                    if (!f.ok)
+                        return refused(tr("reference path"), f);
+                    device_.setReferenceState(
+                        channel, true, [refused, stored](const device::Reply& on) {
+                            if (!on.ok)
+                                return refused(tr("switching the reference path on"), on);
+                            stored();
+                        });
+                });
+        });
+}
+
+void AppSession::readServoDesign(int channel, DesignRead done) {
+    QPointer<AppSession> self(this);
+    device_.pidGains(
+        channel, [self, channel, done](std::optional<control::PidGains> g, const QString& why) {
+            if (!self)
+                return;
+            if (!g)
+                return done(std::nullopt, why);
+            self->device_.referenceState(
+                channel, [self, channel, gains = *g, done](std::optional<bool> on, const QString&) {
+                    if (!self)
+                        return;
+                    // A device without the 2dof commands runs the Pid alone.
+                    if (!on || !*on)
+                        return done(ServoDesign{gains, {}}, QString());
+                    self->device_.referenceFilter(
+                        channel, [gains, done](std::optional<control::ReferenceFilter> f,
+                                               const QString& why) {
+                            if (!f)
+                                return done(std::nullopt, why);
+                            done(ServoDesign{gains, *f}, QString());
+                        });
+                });
         });
 }
 

@@ -57,6 +57,13 @@ struct ActiveModel {
     double fitPercent = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// What a channel's servo runs: the feedback gains and, when it is switched on, the
+/// reference path of a two-degree-of-freedom design (empty: the Pid alone).
+struct ServoDesign {
+    control::PidGains gains;
+    control::ReferenceFilter reference;
+};
+
 class AppSession : public QObject {
     Q_OBJECT
 public:
@@ -125,13 +132,20 @@ public:
     /// session is open or the store refuses.
     bool setActiveModel(int channel, const ActiveModel& m, QString* error = nullptr);
     std::optional<ActiveModel> activeModel(int channel) const;
-    /// Sends the gains to the channel's servo (kp, ki, kd, n, b, c; bumpless on the device),
-    /// logs the change and stores it as a PID trial with what the model predicted for them.
+    /// Sends a design to the channel's servo: the gains (kp, ki, kd, n, b, c), then the
+    /// reference path (sent, read back and switched on) or, when `reference` is empty, the
+    /// path switched off; every step bumpless on the device. Logs the change and stores it
+    /// as a PID trial with what the model predicted for it. A path the host refuses
+    /// (control::validateReferenceFilter) is refused before anything is sent.
     /// `done(ok, why, trialId)` arrives when the device has answered (trialId -1 when the
     /// session could not store it; why then says so).
     using Applied = std::function<void(bool ok, const QString& why, qint64 trialId)>;
-    void applyPidGains(int channel, const control::PidGains& gains, const QJsonObject& predicted,
+    void applyPidGains(int channel, const control::PidGains& gains,
+                       const control::ReferenceFilter& reference, const QJsonObject& predicted,
                        Applied done);
+    /// Reads what the channel's servo runs (gains, and the path when it is on).
+    using DesignRead = std::function<void(std::optional<ServoDesign> design, const QString& why)>;
+    void readServoDesign(int channel, DesignRead done);
 
     // --- event log
     void log(const QString& text, Event::Level level = Event::Level::Info);
@@ -155,8 +169,8 @@ Q_SIGNALS:
     /// its channel starts.
     void experimentEnded(piezo::experiment::Experiment* experiment);
     void activeModelChanged(int channel);
-    /// New PID gains run on the channel (applied from this window).
-    void pidApplied(int channel, const piezo::control::PidGains& gains, qint64 trialId);
+    /// A new design runs on the channel (applied from this window).
+    void pidApplied(int channel, const piezo::session::ServoDesign& design, qint64 trialId);
 
 private:
     void onStateChanged(State s);

@@ -6,6 +6,7 @@
 // settling the prediction matches. Each window has a temporary session file (and
 // gui_test_main a temporary settings file).
 #include "control/closed_loop.h"
+#include "control/performance_limits.h"
 #include "control/tuning.h"
 #include "gui_support.h"
 #include "ident/model_table.h"
@@ -24,6 +25,7 @@
 #include "widgets/parameter_form.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -37,6 +39,8 @@
 
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_text.h>
 
 #include <gtest/gtest.h>
 
@@ -53,6 +57,31 @@ namespace {
 
 void setSpin(QDoubleSpinBox* spin, double v) {
     spin->setValue(v);  // keyboardTracking off: what Enter after typing does
+}
+
+// Clicks "Run closed-loop step" and waits for the run to end; true when it completed.
+bool runClosedLoopStep(TuningPage* page, int timeoutMs = 60000) {
+    bool ended = false, ok = false;
+    const auto c = QObject::connect(page, &TuningPage::closedLoopEnded, [&](bool r) {
+        ended = true;
+        ok = r;
+    });
+    QTest::mouseClick(page->runButton(), Qt::LeftButton);
+    const bool finished = page->closedLoopRunning() && waitUntil([&] { return ended; }, timeoutMs);
+    QObject::disconnect(c);
+    return finished && ok;
+}
+
+// One query's answer from the window's device client.
+QString ask(MainWindow& w, const QString& query) {
+    QString text;
+    bool done = false;
+    w.session().client().query(query, [&](const piezo::device::Reply& r) {
+        text = r.text;
+        done = true;
+    });
+    waitUntil([&] { return done; }, 3000);
+    return text;
 }
 
 }  // namespace
@@ -350,15 +379,7 @@ TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatch
 
     // The closed-loop step with these gains: a PID trial whose measured settling is the
     // predicted one within 10 %.
-    bool ended = false, ok = false;
-    QObject::connect(page, &TuningPage::closedLoopEnded, [&](bool r) {
-        ended = true;
-        ok = r;
-    });
-    QTest::mouseClick(page->runButton(), Qt::LeftButton);
-    ASSERT_TRUE(page->closedLoopRunning()) << page->messageLabel()->text().toStdString();
-    ASSERT_TRUE(waitUntil([&] { return ended; }, 60000));
-    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    ASSERT_TRUE(runClosedLoopStep(page)) << page->messageLabel()->text().toStdString();
     const auto trials = store->pidTrials();
     ASSERT_EQ(trials.size(), 2u);
     const auto& trial = trials.back();
@@ -371,6 +392,137 @@ TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatch
         "closed-loop step on linear:0.65/1,0.5 with Kp %.2f Ki %.2f: settling %.2f s "
         "measured, %.2f s predicted\n",
         g.kp, g.ki, measured, predicted);
+}
+
+// The 2dof method on eq. (1): the step plot marks the limit its RHP zero sets at the
+// design's undershoot, Apply puts the design's reference path on the device, and a
+// closed-loop step from the page runs it on a stack that is eq. (1) itself.
+TEST(TuningPage, TwoDofOnEquationOneDrawsTheBoundAppliesItsPathAndRunsIt) {
+    const piezo::ident::TransferFunction eq1 = piezo::control::paperModel();
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?profile=linear:%1&speed=500&noise=0")
+                     .arg(QString::fromStdString(piezo::control::referenceFilterText(eq1))),
+                 dir.filePath("twodof.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    w.connectToDevice();
+    ASSERT_TRUE(piezo::test::waitConnected(w));
+    w.showPage(QStringLiteral("tuning"));
+    auto* page = w.tuningPage();
+    ASSERT_EQ(page->model().num, eq1.num);
+    setSpin(page->stepSpin(), 2000);  // the feedforward peaks near 2.9 x its final 14 V
+    const int method = page->presetCombo()->findData(QStringLiteral("2dof"));
+    ASSERT_GE(method, 0) << "the method choice offers 2dof";
+    page->presetCombo()->setCurrentIndex(method);
+    bool done = false, ok = false;
+    QObject::connect(page, &TuningPage::tuned, [&](bool r) {
+        done = true;
+        ok = r;
+    });
+    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil([&] { return done; }, 120000));
+    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    page->predictNow();
+    const auto& path = page->referencePath();
+    ASSERT_FALSE(path.empty());
+    EXPECT_EQ(page->referenceSetpointEdit()->text().toStdString(),
+              piezo::control::referenceFilterText(path.setpoint));
+    EXPECT_EQ(page->referenceImpulsesEdit()->text().toStdString(),
+              piezo::control::shaperImpulsesText(path.impulses));
+    // The prediction is the design's, reference path included (the feedback alone
+    // settles after 500 s).
+    const auto& p = page->prediction();
+    EXPECT_LE(p.metrics.settlingTime, 150.0);
+    EXPECT_LE(p.metrics.undershootPercent, 10.2 + 0.1);
+    // The bound: settlingTimeBound at the prediction's undershoot for eq. (1)'s zero.
+    const double z = piezo::control::smallestRhpRealZero(eq1);
+    const double bound = piezo::control::settlingTimeBound(z, p.metrics.undershootPercent / 100.0);
+    auto* marker = page->boundMarker();
+    ASSERT_TRUE(marker->isVisible());
+    EXPECT_NEAR(marker->xValue(), bound, 1e-9);
+    EXPECT_NEAR(bound, 100.0, 2.0);
+    EXPECT_TRUE(marker->label().text().startsWith(
+        TuningPage::tr("no controller settles before this at this undershoot")));
+    EXPECT_LT(bound, p.metrics.settlingTime);
+    std::printf(
+        "2dof on eq. (1) in the page: settling %.1f s predicted, undershoot %.2f %%, "
+        "bound %.1f s, %zu impulses\n",
+        p.metrics.settlingTime, p.metrics.undershootPercent, bound, path.impulses.size());
+    // A slider move re-predicts through the reference path too (the figure the user guide
+    // quotes); back to the design's Kp afterwards.
+    const double kp = page->gainSpin(TuningPage::Kp)->value();
+    const double settling = p.metrics.settlingTime;
+    auto* slider = page->gainSlider(TuningPage::Kp);
+    slider->setFocus();
+    const std::size_t before = page->repaintLatenciesMs().size();
+    for (std::size_t i = 0; i < 20; ++i) {
+        QTest::keyClick(slider, i % 2 ? Qt::Key_PageDown : Qt::Key_PageUp);
+        waitUntil([&] { return page->repaintLatenciesMs().size() > before + i; }, 2000);
+    }
+    std::vector<double> l(page->repaintLatenciesMs().begin() + static_cast<long>(before),
+                          page->repaintLatenciesMs().end());
+    ASSERT_GE(l.size(), 10u);
+    std::sort(l.begin(), l.end());
+    std::printf(
+        "2dof: slider move -> repainted step plot, %zu moves: median %.1f ms, p95 %.1f ms\n",
+        l.size(), l[l.size() / 2], l[l.size() * 95 / 100]);
+    setSpin(page->gainSpin(TuningPage::Kp), kp);
+    page->predictNow();
+    EXPECT_NEAR(page->prediction().metrics.settlingTime, settling, 1e-6);
+
+    // Apply: the device runs the design's reference path.
+    bool applied = false;
+    QObject::connect(page, &TuningPage::applied, [&](bool r) { applied = r; });
+    ASSERT_TRUE(page->applyButton()->isEnabled());
+    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil([&] { return applied; }, 5000))
+        << page->messageLabel()->text().toStdString();
+    const QString filter = ask(w, QStringLiteral("SERV1:REF:FILT?"));
+    EXPECT_TRUE(filter.startsWith(
+        QStringLiteral("\"%1\",\"%2\",")
+            .arg(QString::fromStdString(piezo::control::referenceFilterText(path.setpoint)),
+                 QString::fromStdString(piezo::control::referenceFilterText(path.feedforward)))))
+        << filter.toStdString();
+    std::optional<piezo::control::ReferenceFilter> back;
+    w.session().controller().referenceFilter(
+        1, [&](std::optional<piezo::control::ReferenceFilter> f, const QString&) { back = f; });
+    ASSERT_TRUE(waitUntil([&] { return back.has_value(); }, 3000));
+    ASSERT_EQ(back->impulses.size(), path.impulses.size());
+    for (std::size_t i = 0; i < path.impulses.size(); ++i) {
+        EXPECT_NEAR(back->impulses[i].time, path.impulses[i].time, 1e-9);
+        EXPECT_NEAR(back->impulses[i].amplitude, path.impulses[i].amplitude, 1e-12);
+    }
+    EXPECT_EQ(ask(w, QStringLiteral("SERV1:REF:STAT?")), QStringLiteral("1"));
+    EXPECT_EQ(page->appliedReferencePath().impulses.size(), path.impulses.size());
+    auto* store = w.session().store();
+    ASSERT_EQ(store->pidTrials().size(), 1u);
+    EXPECT_TRUE(store->pidTrials()[0].reference[QLatin1String("path")].isObject());
+
+    // The closed-loop step from the page runs the same path: measured where predicted.
+    ASSERT_TRUE(runClosedLoopStep(page)) << page->messageLabel()->text().toStdString();
+    const auto trials = store->pidTrials();
+    ASSERT_EQ(trials.size(), 2u);
+    const auto run = store->run(*trials.back().runId);
+    ASSERT_TRUE(run);
+    EXPECT_EQ(run->parameters[QLatin1String("setpoint_filter")].toString().toStdString(),
+              piezo::control::referenceFilterText(path.setpoint));
+    const double measured = trials.back().measured[QLatin1String("settling_time_s")].toDouble();
+    EXPECT_NEAR(measured, p.metrics.settlingTime, 0.05 * p.metrics.settlingTime);
+    std::printf(
+        "2dof closed-loop step from the page on linear eq. (1): settling %.1f s measured, "
+        "%.1f s predicted\n",
+        measured, p.metrics.settlingTime);
+    EXPECT_EQ(ask(w, QStringLiteral("SERV1:REF:STAT?")), QStringLiteral("0"))
+        << "the run switches the path off when it ends";
+    if (!qEnvironmentVariableIsEmpty("PIEZO_LAYOUT_SHOTS"))  // for a look by eye
+        w.grab().save(QDir(qEnvironmentVariable("PIEZO_LAYOUT_SHOTS")).filePath("twodof.png"));
+
+    // A model without a right-half-plane zero sets no bound: no line.
+    page->modelEdit()->setText(QStringLiteral("0.65/1,0.5"));
+    QTest::keyClick(page->modelEdit(), Qt::Key_Return);
+    page->predictNow();
+    EXPECT_TRUE(page->referencePath().empty()) << "a path is designed for its own model";
+    EXPECT_FALSE(page->boundMarker()->isVisible());
 }
 
 TEST(OnlineModelPanel, FollowsALinearStackToItsTransferFunctionAndHandsTheFitToTuning) {

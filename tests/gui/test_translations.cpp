@@ -364,7 +364,8 @@ const QSet<QString>& allowlist() {
               // identification criteria, figures of merit, tuning methods (the paper's and
               // the literature's abbreviations)
               "aic", "aicc", "bic", "fpe", "mse", "iae", "itae", "ise", "simc", "rhp", "nrmse",
-              // units (like V, s and nm)
+              "dof",  // 2dof: two degrees of freedom, piezoctl's method key
+                      // units (like V, s and nm)
               "rad", "min", "khz", "mhz",
               // keys
               "ctrl", "shift", "alt", "esc", "enter", "return", "space", "tab", "del",

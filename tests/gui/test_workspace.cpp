@@ -215,6 +215,31 @@ TEST(Workspace, RefusedEntriesDisableStartAndSendNothing) {
         QTest::mouseClick(sweep->startButton(), Qt::LeftButton);
         QTest::keyClick(sweep, Qt::Key_R, Qt::ControlModifier);
     }
+    // The closed-loop test's 2dof reference path: the refusal names the field, which the
+    // form marks.
+    auto* closed = w.experimentPage("closed-loop");
+    w.showPage("closed-loop");
+    const std::vector<std::tuple<QString, QString, QString>> pathCases{
+        {"impulses", "0:0.5,10", "impulses: '10' is not T:A"},
+        {"impulses", "0:0.5,10:0.6", "impulses: the shaper's amplitudes must sum to 1"},
+        {"setpoint-filter", "1/-10,1", "setpoint-filter: the setpoint filter is not stable"},
+        {"feedforward-filter", "1,0,0/1,1",
+         "feedforward-filter: The transfer function is improper"},
+    };
+    for (const auto& [key, text, needle] : pathCases) {
+        closed->form()->resetToDefaults();
+        type(closed, "setpoint-filter", "1/10,1");
+        type(closed, "feedforward-filter", "0.75/1");
+        ASSERT_TRUE(closed->startButton()->isEnabled())
+            << closed->validationMessage().toStdString();
+        type(closed, key, text);
+        EXPECT_FALSE(closed->startButton()->isEnabled()) << key.toStdString();
+        EXPECT_TRUE(closed->messageLabel()->text().contains(needle))
+            << closed->messageLabel()->text().toStdString();
+        EXPECT_FALSE(closed->form()->field(key)->styleSheet().isEmpty()) << key.toStdString();
+        QTest::mouseClick(closed->startButton(), Qt::LeftButton);
+    }
+    closed->form()->resetToDefaults();
     waitUntil([] { return false; }, 300);
     EXPECT_EQ(moves, 0) << "a refused form sent a command";
     EXPECT_EQ(w.session().store()->runs().size(), 0u);

@@ -142,10 +142,11 @@ TuningPage::TuningPage(session::AppSession& session, QWidget* parent)
     connect(&session_, &session::AppSession::sessionChanged, this, &TuningPage::reloadTrials);
     connect(&session_, &session::AppSession::experimentEnded, this, &TuningPage::onExperimentEnded);
     connect(&session_, &session::AppSession::pidApplied, this,
-            [this](int ch, const control::PidGains& g, qint64) {
+            [this](int ch, const session::ServoDesign& d, qint64) {
                 if (ch != session_.channel())
                     return;
-                applied_ = g;
+                applied_ = d.gains;
+                appliedReference_ = d.reference;
                 reloadTrials();
                 schedulePrediction();
             });
@@ -306,6 +307,7 @@ void TuningPage::buildUi() {
     method_->addItem(tr("Phase margin (pm)"), QStringLiteral("pm"));
     method_->addItem(tr("Least ITAE (itae)"), QStringLiteral("itae"));
     method_->addItem(tr("SIMC PI (simc)"), QStringLiteral("simc"));
+    method_->addItem(tr("Two degrees of freedom (2dof)"), QStringLiteral("2dof"));
     method_->setCurrentIndex(2);
     pf->addRow(tr("&Method"), method_);
     auto spin = [](double lo, double hi, double v, const QString& suffix, const QString& tip) {
@@ -321,13 +323,14 @@ void TuningPage::buildUi() {
     const control::TuningOptions defaults;
     pm_ = spin(10, 89, defaults.phaseMarginDeg, tr(" °"), tr("pm: the phase margin to meet"));
     maxOvershoot_ = spin(0, 100, defaults.maxOvershootPercent, tr(" %"),
-                         tr("itae: the largest overshoot allowed"));
+                         tr("itae, 2dof: the largest overshoot allowed"));
     maxMs_ = spin(1.0, 10, 1.0, QString(),
-                  tr("pm, itae: the largest sensitivity peak allowed (1.0 = the method's own "
-                     "default: 1.8 for pm, 1.6 for itae)"));
+                  tr("pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method's "
+                     "own default: 1.8 for pm, 1.6 for itae and 2dof)"));
     maxMs_->setSpecialValueText(tr("auto"));
     maxUndershoot_ = spin(0, 100, defaults.maxUndershootPercent, tr(" %"),
-                          tr("itae: the largest inverse response (the RHP zero's dip) allowed"));
+                          tr("itae, 2dof: the largest inverse response (the RHP zero's dip) "
+                             "allowed"));
     auto* constraints = new QGridLayout;
     constraints->addWidget(new QLabel(tr("PM ≥")), 0, 0);
     constraints->addWidget(pm_, 0, 1);
@@ -344,6 +347,50 @@ void TuningPage::buildUi() {
     tune_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     pf->addRow(tune_);
     ll->addWidget(presetBox);
+
+    // The reference path of a 2dof design: what Apply and the closed-loop step send with
+    // the gains, read-only (Tune fills it).
+    auto* refBox = new QGroupBox(tr("Reference path (2dof)"));
+    auto* refLayout = new QVBoxLayout(refBox);
+    refSummary_ = new QLabel;
+    refSummary_->setObjectName(QStringLiteral("referenceSummary"));
+    refSummary_->setWordWrap(true);
+    refSummary_->setMinimumWidth(10);
+    refLayout->addWidget(refSummary_);
+    refFields_ = new QWidget;
+    auto* rf = new QFormLayout(refFields_);
+    rf->setContentsMargins(0, 0, 0, 0);
+    rf->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    auto readOnly = [](const char* name, const QString& tip) {
+        auto* e = new QLineEdit;
+        e->setObjectName(QString::fromLatin1(name));
+        e->setReadOnly(true);
+        e->setToolTip(tip);
+        e->setAccessibleName(tip);
+        e->setMinimumWidth(10);
+        return e;
+    };
+    refSetpoint_ = readOnly("referenceSetpoint",
+                            tr("Setpoint filter Fr(s) = G(s)/K: the PID's setpoint follows the "
+                               "model's own response"));
+    refFeedforward_ =
+        readOnly("referenceFeedforward",
+                 tr("Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID's output"));
+    refImpulses_ = readOnly("referenceImpulses",
+                            tr("Impulse shaper T:A,... (s, amplitude): the setpoint enters in "
+                               "these parts"));
+    rf->addRow(tr("Fr(s)"), refSetpoint_);
+    rf->addRow(tr("Fu(s)"), refFeedforward_);
+    rf->addRow(tr("Shaper"), refImpulses_);
+    refLayout->addWidget(refFields_);
+    removeRef_ = new QPushButton(tr("Remove path"));
+    removeRef_->setObjectName(QStringLiteral("removeReference"));
+    removeRef_->setToolTip(tr("Predict, apply and run the PID alone"));
+    refLayout->addWidget(removeRef_);
+    ll->addWidget(refBox);
+    connect(removeRef_, &QPushButton::clicked, this,
+            [this] { setReferencePath(control::ReferenceFilter{}); });
+    showReferencePath();
 
     // Device: a bar above the plots, always in view.
     auto* deviceBar = new QWidget;
@@ -413,8 +460,10 @@ void TuningPage::buildUi() {
     connect(tune_, &QPushButton::clicked, this, &TuningPage::tune);
     connect(apply_, &QPushButton::clicked, this, &TuningPage::apply);
     connect(revert_, &QPushButton::clicked, this, [this] {
-        if (applied_)
-            setGains(*applied_);
+        if (!applied_)
+            return;
+        setGains(*applied_);
+        setReferencePath(appliedReference_);
     });
     connect(run_, &QPushButton::clicked, this, &TuningPage::runClosedLoop);
 }
@@ -447,6 +496,13 @@ QWidget* TuningPage::buildPlots() {
     uMeasured_ = addCurve(uPlot_, tr("measured"), colors::measured, 1.5);
     yCurrent_->setZ(30);
     yMeasured_->setZ(31);
+    // What the model's RHP zero allows at the prediction's undershoot (performance_limits.h).
+    boundMarker_ = new QwtPlotMarker;
+    boundMarker_->setLineStyle(QwtPlotMarker::VLine);
+    boundMarker_->setLinePen(colors::descending, 1.5, Qt::DashLine);
+    boundMarker_->setZ(40);
+    boundMarker_->setVisible(false);
+    boundMarker_->attach(yPlot_);
     yPlot_->canvas()->installEventFilter(this);
     tabs_->addTab(stepTab, tr("Closed-loop step"));
 
@@ -545,8 +601,9 @@ QWidget* TuningPage::buildPlots() {
         const auto rows = trials_->selectionModel()->selectedRows();
         if (rows.isEmpty())
             return;
-        const QVariant v = trialsModel_->item(rows.front().row(), 0)->data(Qt::UserRole + 1);
-        setGains(v.value<control::PidGains>());
+        const QStandardItem* item = trialsModel_->item(rows.front().row(), 0);
+        setGains(item->data(Qt::UserRole + 1).value<control::PidGains>());
+        setReferencePath(item->data(Qt::UserRole + 2).value<control::ReferenceFilter>());
     });
     auto* bottom = new QSplitter(Qt::Horizontal);
     bottom->addWidget(metrics_);
@@ -593,6 +650,14 @@ void TuningPage::setGains(const control::PidGains& g) {
 }
 
 void TuningPage::setModel(const ident::TransferFunction& g, const QString& label) {
+    // A reference path inverts the model it was designed on (Fr = G/K, Fu = 1/K).
+    const bool sameModel = g.num == model_.num && g.den == model_.den && g.delay == model_.delay;
+    if (!sameModel && !reference_.empty()) {
+        setReferencePath(control::ReferenceFilter{});
+        setMessage(tr("the reference path was designed for the previous model: removed (Tune "
+                      "with 2dof designs one for this model)"),
+                   false);
+    }
     model_ = g;
     modelEdit_->setText(modelText(g));
     modelLabel_->setText(tr("<b>%1</b>: %2<br>DC gain %3 counts/code")
@@ -624,14 +689,45 @@ void TuningPage::onChannelChanged() {
 void TuningPage::readAppliedGains() {
     const int ch = session_.channel();
     QPointer<TuningPage> self(this);
-    session_.controller().pidGains(ch,
-                                   [self, ch](std::optional<control::PidGains> g, const QString&) {
-                                       if (!self || !g || ch != self->session_.channel())
-                                           return;
-                                       self->applied_ = g;
-                                       self->restVolts_->setValue(self->session_.status(ch).volts);
-                                       self->schedulePrediction();
-                                   });
+    session_.readServoDesign(ch, [self, ch](std::optional<session::ServoDesign> d, const QString&) {
+        if (!self || !d || ch != self->session_.channel())
+            return;
+        self->applied_ = d->gains;
+        self->appliedReference_ = d->reference;
+        self->restVolts_->setValue(self->session_.status(ch).volts);
+        self->schedulePrediction();
+    });
+}
+
+void TuningPage::setReferencePath(const control::ReferenceFilter& f) {
+    reference_ = f;
+    showReferencePath();
+    schedulePrediction();
+}
+
+void TuningPage::showReferencePath() {
+    const bool on = !reference_.empty();
+    refFields_->setVisible(on);
+    removeRef_->setEnabled(on);
+    if (!on) {
+        refSummary_->setText(
+            tr("None: the PID alone follows the setpoint (the 2dof method "
+               "designs one)."));
+        for (QLineEdit* e : {refSetpoint_, refFeedforward_, refImpulses_})
+            e->clear();
+        return;
+    }
+    refSummary_->setText(tr("%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the "
+                            "model misses.",
+                            nullptr, static_cast<int>(reference_.impulses.size()))
+                             .arg(control::lastImpulseTime(reference_), 0, 'f', 1));
+    refSetpoint_->setText(
+        QString::fromStdString(control::referenceFilterText(reference_.setpoint)));
+    refFeedforward_->setText(
+        QString::fromStdString(control::referenceFilterText(reference_.feedforward)));
+    refImpulses_->setText(QString::fromStdString(control::shaperImpulsesText(reference_.impulses)));
+    for (QLineEdit* e : {refSetpoint_, refFeedforward_, refImpulses_})
+        e->setCursorPosition(0);
 }
 
 // --- prediction
@@ -667,19 +763,23 @@ void TuningPage::schedulePrediction() {
 void TuningPage::predictNow() {
     predictionPending_ = false;
     const control::PidGains g = gains();
-    const control::PidGains base =
-        baseline_->currentData().toInt() == int(Baseline::Applied) && applied_
-            ? *applied_
-            : control::paperGains();
+    const bool appliedBase = baseline_->currentData().toInt() == int(Baseline::Applied) && applied_;
+    const control::PidGains base = appliedBase ? *applied_ : control::paperGains();
+    const control::ReferenceFilter baseReference =
+        appliedBase ? appliedReference_ : control::ReferenceFilter{};
     options_ = predictionOptions(g);
     predictionValid_ = false;
     predictionError_.clear();
     try {
         // One horizon for both, long enough for the slower of the two loops.
-        const double horizon = std::max(control::suggestedStepDuration(model_, g),
-                                        control::suggestedStepDuration(model_, base));
+        const double horizon =
+            std::max(control::suggestedStepDuration(model_, g, reference_),
+                     control::suggestedStepDuration(model_, base, baseReference));
         options_.duration = std::min(horizon, 3000.0);
-        control::predictLoop(model_, base, options_, &baselinePrediction_);
+        control::PredictionOptions baseOptions = options_;
+        baseOptions.reference = baseReference;
+        control::predictLoop(model_, base, baseOptions, &baselinePrediction_);
+        options_.reference = reference_;
         control::predictLoop(model_, g, options_, &current_);
         predictionValid_ = true;
         // predictLoop caps the record (200,000 samples) so every edit redraws at once.
@@ -736,8 +836,39 @@ void TuningPage::drawPrediction() {
         msMarker_->setValue(m.msRadS, 20 * std::log10(m.ms));
         msMarker_->setLabel(QwtText(tr("Ms %1").arg(m.ms, 0, 'f', 2)));
     }
+    drawBound();
     for (QwtPlot* p : {yPlot_, uPlot_, magPlot_, phasePlot_, sPlot_})
         rescaleToData(p);
+}
+
+// The bound of performance_limits.h for the model's smallest RHP zero at the prediction's
+// undershoot: a dashed line with its sentence, on the side of the line with more room.
+void TuningPage::drawBound() {
+    const control::SettlingLimit limit =
+        predictionValid_ ? control::settlingLimit(model_, current_.metrics.undershootPercent)
+                         : control::SettlingLimit{};
+    const bool show =
+        limit.zeroRadS > 0 && std::isfinite(limit.settlingTime) && limit.settlingTime > 0;
+    boundMarker_->setVisible(show);
+    if (show) {
+        boundMarker_->setXValue(limit.settlingTime);
+        QwtText label(tr("no controller settles before this at this undershoot") +
+                      QLatin1Char('\n') +
+                      tr("%1 s at %2 % undershoot (RHP zero %3 rad/s)")
+                          .arg(limit.settlingTime, 0, 'f', 1)
+                          .arg(limit.undershootPercent, 0, 'f', 1)
+                          .arg(limit.zeroRadS, 0, 'g', 3));
+        label.setColor(colors::descending);
+        QColor back = yPlot_->canvasBackground().color();
+        back.setAlpha(215);
+        label.setBackgroundBrush(back);
+        label.setRenderFlags(Qt::AlignLeft);
+        boundMarker_->setLabel(label);
+        // The time axis spans the prediction (0 .. its duration, rounded out to ticks).
+        const bool rightHalf = limit.settlingTime > 0.5 * current_.duration;
+        boundMarker_->setLabelAlignment((rightHalf ? Qt::AlignLeft : Qt::AlignRight) |
+                                        Qt::AlignBottom);
+    }
 }
 
 void TuningPage::updateMetrics() {
@@ -799,14 +930,27 @@ void TuningPage::updateApplyState() {
     run_->setEnabled(ok && session_.connected() && !running && !closedLoop_);
     tune_->setEnabled(!tuning_);
     const control::PidGains g = gains();
-    const bool edited = !applied_ || applied_->kp != g.kp || applied_->ki != g.ki ||
-                        applied_->kd != g.kd || applied_->n != g.n || applied_->b != g.b ||
-                        applied_->c != g.c;
+    const bool gainsEdited = !applied_ || applied_->kp != g.kp || applied_->ki != g.ki ||
+                             applied_->kd != g.kd || applied_->n != g.n || applied_->b != g.b ||
+                             applied_->c != g.c;
+    // The path as the device would get it (every digit): what differs from the applied one.
+    const bool pathEdited =
+        applied_ && (control::referenceFilterText(appliedReference_.setpoint) !=
+                         control::referenceFilterText(reference_.setpoint) ||
+                     control::referenceFilterText(appliedReference_.feedforward) !=
+                         control::referenceFilterText(reference_.feedforward) ||
+                     control::shaperImpulsesText(appliedReference_.impulses) !=
+                         control::shaperImpulsesText(reference_.impulses));
+    const bool edited = gainsEdited || pathEdited;
     revert_->setEnabled(applied_.has_value() && edited);
     for (QDoubleSpinBox* s : {spins_[Kp], spins_[Ki], spins_[Kd], spins_[N], b_, c_})
         s->setStyleSheet(
-            edited ? QStringLiteral("QDoubleSpinBox { background: #fff4d6; color: #222; }")
-                   : QString());
+            gainsEdited ? QStringLiteral("QDoubleSpinBox { background: #fff4d6; color: #222; }")
+                        : QString());
+    for (QLineEdit* e : {refSetpoint_, refFeedforward_, refImpulses_})
+        e->setStyleSheet(pathEdited
+                             ? QStringLiteral("QLineEdit { background: #fff4d6; color: #222; }")
+                             : QString());
     const QString red = QStringLiteral("<span style='color:%1'>%2</span>")
                             .arg(errorColor(editedLabel_), QStringLiteral("%1"));
     if (!predictionValid_)
@@ -816,8 +960,18 @@ void TuningPage::updateApplyState() {
         editedLabel_->setText(red.arg(tr("<b>Unstable loop</b>: these gains cannot be applied")));
     else if (!applied_)
         editedLabel_->setText(tr("The device's gains are not known yet (not connected)"));
-    else if (edited)
+    else if (gainsEdited)
         editedLabel_->setText(tr("<b>Edited</b>: not applied yet (highlighted)"));
+    else if (pathEdited && reference_.empty())
+        editedLabel_->setText(
+            tr("The device runs these gains with a reference path: Apply "
+               "runs them without it"));
+    else if (pathEdited)
+        editedLabel_->setText(
+            tr("The device runs these gains without this reference path: "
+               "Apply sends it (highlighted)"));
+    else if (!reference_.empty())
+        editedLabel_->setText(tr("The device runs these gains and this reference path"));
     else
         editedLabel_->setText(tr("The device runs these gains"));
 }
@@ -865,6 +1019,7 @@ bool TuningPage::tune() {
                 return;
             }
             setGains(r.gains);
+            setReferencePath(r.reference);  // empty for the 1-DOF methods
             setMessage(r.note.empty() ? tr("%1: settling %2 s, overshoot %3%, Ms %4")
                                             .arg(method_->currentText())
                                             .arg(r.step.settlingTime, 0, 'f', 1)
@@ -901,21 +1056,24 @@ bool TuningPage::apply() {
     predicted.insert(QStringLiteral("ts"), options_.ts);
     predicted.insert(QStringLiteral("amplitude_counts"), options_.amplitude);
     const control::PidGains g = gains();
+    const control::ReferenceFilter path = reference_;
     const int ch = session_.channel();
     QPointer<TuningPage> self(this);
-    session_.applyPidGains(ch, g, predicted, [self, g](bool ok, const QString& why, qint64) {
-        if (!self)
-            return;
-        if (ok) {
-            self->applied_ = g;
-            self->setMessage(why.isEmpty() ? tr("applied") : tr("applied; %1").arg(why),
-                             !why.isEmpty());
-        } else {
-            self->setMessage(tr("not applied: %1").arg(why), true);
-        }
-        self->updateApplyState();
-        Q_EMIT self->applied(ok);
-    });
+    session_.applyPidGains(
+        ch, g, path, predicted, [self, g, path](bool ok, const QString& why, qint64) {
+            if (!self)
+                return;
+            if (ok) {
+                self->applied_ = g;
+                self->appliedReference_ = path;
+                self->setMessage(why.isEmpty() ? tr("applied") : tr("applied; %1").arg(why),
+                                 !why.isEmpty());
+            } else {
+                self->setMessage(tr("not applied: %1").arg(why), true);
+            }
+            self->updateApplyState();
+            Q_EMIT self->applied(ok);
+        });
     return true;
 }
 
@@ -942,6 +1100,15 @@ bool TuningPage::runClosedLoop() {
         std::isfinite(settle) ? std::clamp(1.6 * settle, 20.0, 5000.0) : current_.duration;
     v[QStringLiteral("duration")] = std::ceil(duration);
     v[QStringLiteral("model")] = modelText(model_);
+    // The same reference path as the prediction (none: the run switches the device's off).
+    if (!reference_.empty()) {
+        v[QStringLiteral("setpoint-filter")] =
+            QString::fromStdString(control::referenceFilterText(reference_.setpoint));
+        v[QStringLiteral("feedforward-filter")] =
+            QString::fromStdString(control::referenceFilterText(reference_.feedforward));
+        v[QStringLiteral("impulses")] =
+            QString::fromStdString(control::shaperImpulsesText(reference_.impulses));
+    }
     QString error;
     auto* e =
         session_.startExperiment(QStringLiteral("closed-loop"), session_.channel(), v, &error);
@@ -977,7 +1144,9 @@ void TuningPage::onExperimentEnded(experiment::Experiment* e) {
             result[QLatin1String("reference")][QLatin1String("pre_step_s")].toDouble();
         yMeasured_->setSamples(points(cl->measured().t, cl->measured().y, -pre));
         uMeasured_->setSamples(points(cl->measured().t, cl->measured().u, -pre));
+        // The run set the gains and switched the reference path off when it ended.
         applied_ = gains();
+        appliedReference_ = {};
         setMessage(tr("closed-loop step done: settling %1 s measured, %2 s predicted")
                        .arg(lastMeasured_[QLatin1String("settling_time_s")].toDouble(), 0, 'f', 1)
                        .arg(current_.metrics.settlingTime, 0, 'f', 1),
@@ -1013,6 +1182,9 @@ void TuningPage::reloadTrials() {
         g.n = t.reference[QLatin1String("n")].toDouble(g.n);
         g.b = t.reference[QLatin1String("b")].toDouble(g.b);
         g.c = t.reference[QLatin1String("c")].toDouble(g.c);
+        const control::ReferenceFilter path =
+            experiment::referencePathFromJson(t.reference[QLatin1String("path")].toObject())
+                .value_or(control::ReferenceFilter{});
         const bool run = t.runId.has_value();
         QList<QStandardItem*> row{
             new QStandardItem(QString::number(t.id)),
@@ -1023,6 +1195,7 @@ void TuningPage::reloadTrials() {
             new QStandardItem(number(t.predicted, "settling_time_s")),
             new QStandardItem(run ? number(t.measured, "settling_time_s") : QString())};
         row.front()->setData(QVariant::fromValue(g), Qt::UserRole + 1);
+        row.front()->setData(QVariant::fromValue(path), Qt::UserRole + 2);
         trialsModel_->insertRow(0, row);  // newest first
     }
     trials_->resizeColumnsToContents();

@@ -3,9 +3,12 @@
 // active model (or eq. (1), or one typed as NUM/DEN), the gains as spin boxes with
 // logarithmic sliders, presets from core/control's tuning methods, and a prediction
 // redrawn on every edit: the closed-loop step (y and u) against a baseline, the loop's
-// Bode plot with its margins, |S| with Ms, and a metrics table. Apply sends the gains to
-// the running servo (bumpless) and stores the trial; "Run closed-loop step" runs the
-// closed-loop test with them and overlays what the stack did on what the model predicted.
+// Bode plot with its margins, |S| with Ms, and a metrics table. The step plot marks the
+// limit the model's right-half-plane zero sets at the prediction's undershoot. A
+// two-degree-of-freedom design (2dof) adds a reference path (shown read-only), predicted,
+// applied and run with the gains. Apply sends the design to the running servo (bumpless)
+// and stores the trial; "Run closed-loop step" runs the closed-loop test with it and
+// overlays what the stack did on what the model predicted.
 #include "control/tuning.h"
 #include "ident/transfer_function.h"
 
@@ -74,13 +77,26 @@ public:
     QwtPlotCurve* predictedCurve() const { return yCurrent_; }
     QwtPlotCurve* baselineCurve() const { return yBaseline_; }
     QwtPlotCurve* measuredCurve() const { return yMeasured_; }
+    /// The vertical line at the earliest settling the model's RHP zero allows at the
+    /// prediction's undershoot (hidden when the model has no such zero).
+    QwtPlotMarker* boundMarker() const { return boundMarker_; }
+    QLineEdit* referenceSetpointEdit() const { return refSetpoint_; }
+    QLineEdit* referenceFeedforwardEdit() const { return refFeedforward_; }
+    QLineEdit* referenceImpulsesEdit() const { return refImpulses_; }
+    QPushButton* removeReferenceButton() const { return removeRef_; }
 
     // --- state
     /// The gains in the fields (kp, ki, kd, n, b, c).
     control::PidGains gains() const;
     void setGains(const control::PidGains& g);
+    /// The reference path of the design in the fields (a 2dof design's; empty: the PID
+    /// alone). Tune sets it (1-DOF methods clear it), a new model clears it.
+    const control::ReferenceFilter& referencePath() const { return reference_; }
+    void setReferencePath(const control::ReferenceFilter& f);
     /// The gains the device runs, as last applied or read back (none before).
     const std::optional<control::PidGains>& appliedGains() const { return applied_; }
+    /// The reference path the device runs with them (empty: none or off).
+    const control::ReferenceFilter& appliedReferencePath() const { return appliedReference_; }
     const ident::TransferFunction& model() const { return model_; }
     /// Uses this model (label says where it came from).
     void setModel(const ident::TransferFunction& g, const QString& label);
@@ -123,6 +139,8 @@ private:
     void drawPrediction();
     void updateMetrics();
     void updateApplyState();
+    void drawBound();
+    void showReferencePath();
     void onChannelChanged();
     void readAppliedGains();
     void reloadTrials();
@@ -177,9 +195,18 @@ private:
     QwtPlotMarker* gmMarker_ = nullptr;
     QwtPlotMarker* pmMarker_ = nullptr;
     QwtPlotMarker* msMarker_ = nullptr;
+    QwtPlotMarker* boundMarker_ = nullptr;
+    QLabel* refSummary_ = nullptr;
+    QWidget* refFields_ = nullptr;
+    QLineEdit* refSetpoint_ = nullptr;
+    QLineEdit* refFeedforward_ = nullptr;
+    QLineEdit* refImpulses_ = nullptr;
+    QPushButton* removeRef_ = nullptr;
     control::PredictionOptions options_;
     control::LoopPrediction current_, baselinePrediction_;
+    control::ReferenceFilter reference_;
     std::optional<control::PidGains> applied_;
+    control::ReferenceFilter appliedReference_;
     bool predictionPending_ = false;
     bool predictionValid_ = false;
     QString predictionError_;

@@ -497,6 +497,30 @@ TEST(TuningPage, TwoDofOnEquationOneDrawsTheBoundAppliesItsPathAndRunsIt) {
     auto* store = w.session().store();
     ASSERT_EQ(store->pidTrials().size(), 1u);
     EXPECT_TRUE(store->pidTrials()[0].reference[QLatin1String("path")].isObject());
+    // A path the host refuses is refused before anything goes out, gains included.
+    {
+        int writes = 0;
+        const auto c = QObject::connect(&w.client(), &piezo::device::DeviceClient::sent, &w,
+                                        [&](const QString&, bool isWrite) { writes += isWrite; });
+        piezo::control::ReferenceFilter bad = path;
+        bad.impulses.front().amplitude += 0.1;
+        bool answered = false, accepted = true;
+        QString why;
+        w.session().applyPidGains(1, page->gains(), bad, {},
+                                  [&](bool ok, const QString& reason, qint64) {
+                                      answered = true;
+                                      accepted = ok;
+                                      why = reason;
+                                  });
+        ASSERT_TRUE(waitUntil([&] { return answered; }, 3000));
+        EXPECT_FALSE(accepted);
+        EXPECT_TRUE(why.contains(QStringLiteral("sum to 1"))) << why.toStdString();
+        waitUntil([] { return false; }, 200);
+        QObject::disconnect(c);
+        EXPECT_EQ(writes, 0);
+        EXPECT_EQ(store->pidTrials().size(), 1u);
+        EXPECT_EQ(ask(w, QStringLiteral("SERV1:REF:STAT?")), QStringLiteral("1"));
+    }
 
     // The closed-loop step from the page runs the same path: measured where predicted.
     ASSERT_TRUE(runClosedLoopStep(page)) << page->messageLabel()->text().toStdString();

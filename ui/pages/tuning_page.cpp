@@ -864,10 +864,13 @@ void TuningPage::drawBound() {
         label.setBackgroundBrush(back);
         label.setRenderFlags(Qt::AlignLeft);
         boundMarker_->setLabel(label);
-        // The time axis spans the prediction (0 .. its duration, rounded out to ticks).
-        const bool rightHalf = limit.settlingTime > 0.5 * current_.duration;
-        boundMarker_->setLabelAlignment((rightHalf ? Qt::AlignLeft : Qt::AlignRight) |
-                                        Qt::AlignBottom);
+        // The time axis spans the prediction (0 .. its duration, rounded out to ticks): the
+        // label goes right of the line where it fits, else left of it.
+        const double width = yPlot_->canvas()->width();
+        const double at = width * limit.settlingTime / std::max(current_.duration, 1e-9);
+        const double needed = label.textSize(yPlot_->canvas()->font()).width() + 8;
+        const bool left = at + needed > width && at - needed >= 0;
+        boundMarker_->setLabelAlignment((left ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignBottom);
     }
 }
 

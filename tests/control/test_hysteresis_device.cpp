@@ -7,6 +7,7 @@
 #include "firmware/firmware.h"
 #include "ident/estimator.h"
 #include "plant/piezo_plant.h"
+#include "support/in_process_device.h"
 
 #include <gtest/gtest.h>
 
@@ -31,22 +32,9 @@ std::string modelCommand(const control::PrandtlIshlinskii& m, int channel = 1) {
     return s;
 }
 
-struct InProcess {
-    explicit InProcess(double rateHz) : fw(config(rateHz)), session(fw.openSession()) {}
-    static firmware::FirmwareConfig config(double rateHz) {
-        firmware::FirmwareConfig c;
-        c.channels = 1;
-        c.servoRateHz = rateHz;
-        c.profile = "paper";
-        c.noiseRmsCounts = 0;
-        c.watchdogS = 0;
-        return c;
-    }
-    std::string ask(const std::string& line) { return fw.execute(session, line); }
-    std::string error() { return ask("SYST:ERR?"); }
-    void run(double seconds) { fw.tick(static_cast<int>(std::lround(seconds * fw.servoRateHz()))); }
-    double counts() const { return fw.channelStatus(0).counts; }
-    // The mean reading over `seconds`, one sample per tick.
+// One paper channel in-process, and the mean reading over `seconds`, one sample per tick.
+struct InProcess : test::InProcessDevice {
+    using test::InProcessDevice::InProcessDevice;
     double average(double seconds) {
         const int n = static_cast<int>(std::lround(seconds * fw.servoRateHz()));
         double sum = 0;
@@ -56,8 +44,6 @@ struct InProcess {
         }
         return sum / n;
     }
-    firmware::Firmware fw;
-    int session;
 };
 
 const control::PrandtlIshlinskii& paperModel() {
@@ -219,21 +205,7 @@ TEST(HysteresisDevice, PidWithPiFeedforwardTracksATriangleBetterThanThePidAlone)
     EXPECT_LT(rms[1], rms[0]);
 }
 
-namespace {
-
-// The commands that put a design (gains, weights, reference path) on channel 1.
-std::string designCommands(const control::TuningResult& r) {
-    const control::PidGains& g = r.gains;
-    std::string s = "SERV1:PID " + num(g.kp) + "," + num(g.ki) + "," + num(g.kd) + "," + num(g.n) +
-                    ";:SERV1:PID:WEIG " + num(g.b) + "," + num(g.c);
-    s += ";:SERV1:REF:FILT \"" + control::referenceFilterText(r.reference.setpoint) + "\",\"" +
-         control::referenceFilterText(r.reference.feedforward) + "\"";
-    for (const auto& i : r.reference.impulses)
-        s += "," + num(i.time) + "," + ident::formatNumber(i.amplitude, 15);
-    return s + ";:SERV1:REF:STAT ON";
-}
-
-}  // namespace
+using test::designCommands;
 
 // Issue 14's paper-profile figure. Eq. (1) is the plant's linear part, but hysteresis and
 // creep sit around it, and the 2dof design's feedforward (it overdrives the input up to

@@ -7,6 +7,7 @@
 #include "experiment/procedures.h"
 #include "firmware/firmware.h"
 #include "support/device_helpers.h"
+#include "support/in_process_device.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
@@ -38,36 +39,8 @@ std::string num(double v) {
     return ident::formatNumber(v, 12);
 }
 
-// The commands that put a design on channel 1, in one program line.
-std::string designCommands(const control::TuningResult& r) {
-    const control::PidGains& g = r.gains;
-    std::string s = "SERV1:PID " + num(g.kp) + "," + num(g.ki) + "," + num(g.kd) + "," + num(g.n) +
-                    ";:SERV1:PID:WEIG " + num(g.b) + "," + num(g.c);
-    if (r.reference.empty())
-        return s + ";:SERV1:REF:STAT OFF";
-    s += ";:SERV1:REF:FILT \"" + control::referenceFilterText(r.reference.setpoint) + "\",\"" +
-         control::referenceFilterText(r.reference.feedforward) + "\"";
-    for (const auto& i : r.reference.impulses)
-        s += "," + num(i.time) + "," + ident::formatNumber(i.amplitude, 15);
-    return s + ";:SERV1:REF:STAT ON";
-}
-
-struct InProcess {
-    explicit InProcess(double rateHz) : fw(config(rateHz)), session(fw.openSession()) {}
-    static firmware::FirmwareConfig config(double rateHz) {
-        firmware::FirmwareConfig c;
-        c.channels = 1;
-        c.servoRateHz = rateHz;
-        c.profile = "paper";
-        c.noiseRmsCounts = 0;
-        c.watchdogS = 0;
-        return c;
-    }
-    std::string ask(const std::string& line) { return fw.execute(session, line); }
-    std::string error() { return ask("SYST:ERR?"); }
-    firmware::Firmware fw;
-    int session;
-};
+using InProcess = test::InProcessDevice;
+using test::designCommands;
 
 }  // namespace
 

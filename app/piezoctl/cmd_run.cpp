@@ -198,8 +198,11 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     const QString dbPath =
         parser.isSet("db") ? parser.value("db") : piezo::store::SessionStore::defaultPath();
     piezo::store::SessionStore store;
-    // Verify reads the session's last sweep: open an existing session first.
-    if (kind == QLatin1String("verify") && QFile::exists(dbPath) && !store.open(dbPath)) {
+    // Verify reads the session's last sweep, and so do a step test or a closed-loop test
+    // through the PI inverse: open an existing session first.
+    const bool readsSweep = kind == QLatin1String("verify") ||
+                            values.value(QStringLiteral("inverse")) == QLatin1String("pi");
+    if (readsSweep && QFile::exists(dbPath) && !store.open(dbPath)) {
         io.err << "piezoctl run: " << store.lastError() << "\n";
         return 2;
     }
@@ -220,6 +223,10 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
             return bad(invalid);
         if (auto* verify = dynamic_cast<VerifyExperiment*>(probe.get()))
             io.err << "piezoctl run: verify inverts " << verify->inverseSource() << "\n";
+        const QJsonObject p = probe->parameters();
+        if (kind != QLatin1String("verify") && p[QLatin1String("inverse")] == QLatin1String("pi"))
+            io.err << "piezoctl run: through the device's PI inverse, "
+                   << p[QLatin1String("inverse_source")].toString() << "\n";
     }
 
     if (!store.isOpen() && !store.open(dbPath)) {

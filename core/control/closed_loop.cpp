@@ -67,7 +67,8 @@ void simulateClosedLoop(LoopPlant& plant, const PidGains& gains, const LoopOptio
     const bool compensated = options.hysteresis.operators() > 0;
     HysteresisFeedforward hysteresis;
     if (compensated)
-        hysteresis = HysteresisFeedforward(options.hysteresis, options.initialInput);
+        hysteresis = HysteresisFeedforward(options.hysteresis, options.initialInput,
+                                           options.limits.uMin, options.limits.uMax);
     // At rest the PID's share of the input is what the feedforward does not supply.
     const double rRest = options.reference.value(-LoopOptions::inf);
     const double ffRest = compensated ? hysteresis.inputFor(rRest) : ff ? ff(-ts, rRest) : 0.0;

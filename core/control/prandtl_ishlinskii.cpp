@@ -93,9 +93,14 @@ PrandtlIshlinskiiInverse PrandtlIshlinskii::inverse() const {
 
 PrandtlIshlinskiiInverse PrandtlIshlinskii::inverseAtState() const {
     PrandtlIshlinskiiInverse inv = inverse();
+    continueInverse(inv);
+    return inv;
+}
+
+void PrandtlIshlinskii::continueInverse(PrandtlIshlinskiiInverse& inv) const {
     const std::size_t n = thresholds_.size();
-    if (inv.operators() != static_cast<int>(n))
-        return inv;
+    if (inv.operators() != static_cast<int>(n) || n == 0)
+        return;
     // Inverse play i: S_i z_i + sum_{j>i} w_j z_j, its input the output minus the offset.
     double tail = 0;  // sum_{j>i} w_j z_j
     for (std::size_t j = 0; j < n; ++j)
@@ -109,7 +114,6 @@ PrandtlIshlinskiiInverse PrandtlIshlinskii::inverseAtState() const {
         x += inv.weights_[i] * inv.states_[i];
     }
     inv.output_ = x;
-    return inv;
 }
 
 double PrandtlIshlinskii::sweepLoopWidth(double inputRange, int pointsPerBranch) const {
@@ -221,9 +225,10 @@ std::string validateHysteresisModel(const std::vector<double>& thresholds,
     return {};
 }
 
-HysteresisFeedforward::HysteresisFeedforward(PrandtlIshlinskii model, double input)
-    : model_(std::move(model)) {
-    model_.reset(input);
+HysteresisFeedforward::HysteresisFeedforward(PrandtlIshlinskii model, double input, double inputMin,
+                                             double inputMax)
+    : model_(std::move(model)), inputMin_(inputMin), inputMax_(inputMax) {
+    model_.reset(std::clamp(input, inputMin_, inputMax_));
     engage();
 }
 
@@ -233,12 +238,21 @@ void HysteresisFeedforward::observe(double appliedInput) {
 }
 
 void HysteresisFeedforward::engage() {
-    if (hasModel())
-        inverse_ = model_.inverseAtState();
+    if (!hasModel())
+        return;
+    commanded_ = model_;
+    inverse_ = model_.inverseAtState();
 }
 
 double HysteresisFeedforward::inputFor(double target) {
-    return hasModel() ? inverse_.update(target) : target;
+    if (!hasModel())
+        return target;
+    const double x = inverse_.update(target);
+    const double limited = std::clamp(x, inputMin_, inputMax_);
+    commanded_.update(limited);
+    if (limited != x)
+        commanded_.continueInverse(inverse_);  // the memory of the limit, not of x
+    return limited;
 }
 
 Eigen::VectorXd nonNegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {

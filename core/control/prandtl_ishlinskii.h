@@ -8,6 +8,7 @@
 // update() on every servo tick: it allocates nothing.
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ public:
     // of the past included. An inverse reset at rest would forget them (Kuhnen 2003: the
     // inverse play i holds S_i z_i + sum_{j>i} w_j z_j, S_i = w_0 + ... + w_i).
     PrandtlIshlinskiiInverse inverseAtState() const;
+    // The same into an inverse of this model (inverse() or inverseAtState() of it), without
+    // allocating: its states are set to continue this model's present memory.
+    void continueInverse(PrandtlIshlinskiiInverse& inverse) const;
 
     // Widest vertical opening between the descending and the ascending branch of a
     // 0 -> inputRange -> 0 sweep from reset(0), as a fraction of the sweep's output
@@ -105,13 +109,19 @@ std::string validateHysteresisModel(const std::vector<double>& thresholds,
 //     Pid);
 //   - engage() starts the inverse from that memory (PrandtlIshlinskii::inverseAtState),
 //     so switching the feedforward on does not forget the loop's past turning points;
-//   - inputFor(target) is then the input whose steady state is target.
-// Allocation-free after construction.
+//   - inputFor(target) is then the input whose steady state is target, within the input's
+//     limits: a target beyond what the limits reach gives the limit, and the inverse's
+//     memory then holds the limit too (not an input the plant could never be given, which
+//     would bend every later branch).
+// Allocation-free after construction, engage() aside.
 class HysteresisFeedforward {
 public:
     HysteresisFeedforward() = default;  // no model: inputFor(target) returns target
-    // The model at rest at `input` (no memory of earlier motion).
-    HysteresisFeedforward(PrandtlIshlinskii model, double input);
+    // The model at rest at `input` (no memory of earlier motion); inputs limited to
+    // [inputMin, inputMax] (the device: its DAC's 0..65535).
+    HysteresisFeedforward(PrandtlIshlinskii model, double input,
+                          double inputMin = -std::numeric_limits<double>::infinity(),
+                          double inputMax = std::numeric_limits<double>::infinity());
 
     bool hasModel() const { return model_.operators() > 0; }
     const PrandtlIshlinskii& model() const { return model_; }
@@ -120,8 +130,11 @@ public:
     double inputFor(double target);
 
 private:
-    PrandtlIshlinskii model_;
+    PrandtlIshlinskii model_;      // follows the applied inputs
+    PrandtlIshlinskii commanded_;  // follows what inputFor returned since engage()
     PrandtlIshlinskiiInverse inverse_;
+    double inputMin_ = -std::numeric_limits<double>::infinity();
+    double inputMax_ = std::numeric_limits<double>::infinity();
 };
 
 // Result of fitting a PI model to a measured input/output record.

@@ -133,10 +133,22 @@ std::vector<ExperimentSpec> buildCatalog() {
                      {QStringLiteral("updown"), QStringLiteral("up"), QStringLiteral("down")},
                      QT_TR_NOOP("updown sweeps up then down, which shows the hysteresis loop."))}});
     }
-    c.push_back({QStringLiteral("step"), tr("Step test"),
-                 tr("A voltage step run by the device, recorded every 10 ms until the response "
-                    "settles: the data TABLE I is identified from (paper, section III)."),
-                 stepParameters()});
+    {
+        std::vector<ParameterSpec> p = stepParameters();
+        p.push_back(choice(
+            "inverse", QT_TR_NOOP("Inverse"), {QStringLiteral("none"), QStringLiteral("pi")},
+            QT_TR_NOOP("pi: through the PI model of the session's last up-down sweep, run on the "
+                       "device: from the displacement the sweep's line gives at From to the one "
+                       "at To; the record's input is the line's codes, the plant a "
+                       "compensated loop controls.")));
+        p.push_back(number("settle", QT_TR_NOOP("Settle"), "s", StepParams{}.settleS, 0, 1e4, 0,
+                           QT_TR_NOOP("pi: the stack moves from rest to From's displacement "
+                                      "first; the record starts this long after.")));
+        c.push_back({QStringLiteral("step"), tr("Step test"),
+                     tr("A voltage step run by the device, recorded every 10 ms until the response "
+                        "settles: the data TABLE I is identified from (paper, section III)."),
+                     std::move(p)});
+    }
     {
         const VerifyParams d;
         c.push_back(
@@ -222,6 +234,11 @@ std::vector<ExperimentSpec> buildCatalog() {
                      QT_TR_NOOP("Triangle and sine period.")),
               integer("cycles", QT_TR_NOOP("Cycles"), d.cycles, 1, 1000,
                       QT_TR_NOOP("Triangle and sine cycles.")),
+              number("from", QT_TR_NOOP("From"), "V", d.fromV, 0, 150, 3,
+                     QT_TR_NOOP("The loop closes at rest here (0: at 0 V): an undershoot needs "
+                                "room below the start.")),
+              number("settle", QT_TR_NOOP("Settle"), "s", d.settleS, 0, 1e4, 0,
+                     QT_TR_NOOP("From above 0 V: held this long in open loop first.")),
               number("pre-step", QT_TR_NOOP("Before the step"), "s", d.preStepS, 0, 1e4, 1,
                      QT_TR_NOOP("The loop holds the present position this long first.")),
               number(
@@ -252,7 +269,12 @@ std::vector<ExperimentSpec> buildCatalog() {
                               "simulate-pid --feedforward-filter).")),
               text("impulses", QT_TR_NOOP("Impulses"),
                    QT_TR_NOOP("The 2dof design's impulse shaper as T:A,T:A,... (seconds and "
-                              "amplitudes summing to 1); empty: the setpoint unshaped."))}});
+                              "amplitudes summing to 1); empty: the setpoint unshaped.")),
+              choice("inverse", QT_TR_NOOP("Inverse"),
+                     {QStringLiteral("none"), QStringLiteral("pi")},
+                     QT_TR_NOOP("pi: the PI model of the session's last up-down sweep runs on the "
+                                "device as feedforward (PID + PI inverse); the model should then "
+                                "be identified through it (a step test with inverse pi)."))}});
     }
     {
         std::vector<ParameterSpec> p = initParameters();
@@ -521,6 +543,32 @@ std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 run
     return s;
 }
 
+std::optional<InverseSource> sessionHysteresis(store::SessionStore* store, int channel,
+                                               qint64 sweepRun, QString* error) {
+    std::optional<InverseSource> s;
+    QString why;
+    if (store && sweepRun > 0)
+        s = sweepInverse(*store, sweepRun, &why);
+    else if (store)
+        s = lastSweepInverse(*store, channel);
+    if (!s) {
+        *error = why.isEmpty() ? tr("inverse: pi needs an up-down sweep of channel %1 in the "
+                                    "session (run sweep with direction updown)")
+                                     .arg(channel)
+                               : why;
+        return std::nullopt;
+    }
+    if (s->hysteresis.operators() == 0) {
+        *error = tr("inverse: pi: %1").arg(s->hysteresisError);
+        return std::nullopt;
+    }
+    s->source = tr("%1, PI model (%2 operators, fit %3 counts RMS)")
+                    .arg(s->source)
+                    .arg(s->hysteresis.operators())
+                    .arg(s->hysteresisRmsCounts, 0, 'f', 1);
+    return s;
+}
+
 std::vector<store::RunInfo> stepRuns(store::SessionStore& store) {
     std::vector<store::RunInfo> out;
     for (store::RunInfo& r : store.runs())
@@ -580,6 +628,17 @@ std::optional<StepRecord> stepRecord(store::SessionStore& store, qint64 runId, Q
         rec.data.u(i) = *s.dacCode;
         rec.data.y(i) = *s.counts;
     }
+    // A step through the device's PI inverse: its input is the line's code it positioned
+    // to, u0's before the step and u1's from it, not the DAC codes the inverse chose.
+    if (!identify && run->parameters[QLatin1String("inverse")].toString() == QLatin1String("pi")) {
+        const double ts = run->parameters[QLatin1String("sample_s")].toDouble(0.01);
+        const auto pre =
+            Eigen::Index(std::lround(run->parameters[QLatin1String("pre_step_s")].toDouble() / ts));
+        const double u0 = step[QLatin1String("u0_code")].toDouble();
+        const double u1 = step[QLatin1String("u1_code")].toDouble();
+        for (Eigen::Index i = 0; i < rec.data.u.size(); ++i)
+            rec.data.u(i) = i < pre ? u0 : u1;
+    }
     const std::vector<double> t(rec.t.data(), rec.t.data() + n);
     for (std::size_t k = 1; k < n; ++k)
         if (!(t[k] > t[k - 1])) {
@@ -630,6 +689,27 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
         StepParams p;
         if (!readStep(r, &p))
             return nullptr;
+        if (r.text(QStringLiteral("inverse")) == QLatin1String("pi")) {
+            QString why;
+            const auto s = sessionHysteresis(store, channel, 0, &why);
+            if (!s) {
+                r.fail(why);
+                return nullptr;
+            }
+            if (s->coefficients.size() != 2) {
+                r.fail(tr("inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its "
+                          "line")
+                           .arg(s->source)
+                           .arg(s->coefficients.size() - 1));
+                return nullptr;
+            }
+            if (!r.number(QStringLiteral("settle"), &p.settleS))
+                return nullptr;
+            p.hysteresis = s->hysteresis;
+            p.slope = s->coefficients[0];
+            p.intercept = s->coefficients[1];
+            p.inverseSource = s->source;
+        }
         return std::make_unique<StepExperiment>(client, channel, p);
     }
     if (kind == QLatin1String("sweep")) {
@@ -664,27 +744,13 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
                 return nullptr;
             }
             QString why;
-            std::optional<InverseSource> s;
-            if (store && sweepRun > 0)
-                s = sweepInverse(*store, sweepRun, &why);
-            else if (store)
-                s = lastSweepInverse(*store, channel);
+            const auto s = sessionHysteresis(store, channel, sweepRun, &why);
             if (!s) {
-                r.fail(why.isEmpty() ? tr("inverse: pi needs an up-down sweep of channel %1 in "
-                                          "the session (run sweep with direction updown)")
-                                           .arg(channel)
-                                     : why);
-                return nullptr;
-            }
-            if (s->hysteresis.operators() == 0) {
-                r.fail(tr("inverse: pi: %1").arg(s->hysteresisError));
+                r.fail(why);
                 return nullptr;
             }
             p.hysteresis = s->hysteresis;
-            p.inverseSource = tr("%1, PI model (%2 operators, fit %3 counts RMS)")
-                                  .arg(s->source)
-                                  .arg(s->hysteresis.operators())
-                                  .arg(s->hysteresisRmsCounts, 0, 'f', 1);
+            p.inverseSource = s->source;
             return std::make_unique<VerifyExperiment>(client, channel, p);
         }
         // Verify inverts the static curve this session measured last, as an operator who
@@ -721,6 +787,8 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
               r.number(QStringLiteral("period"), &p.periodS) &&
               r.integer(QStringLiteral("cycles"), &p.cycles) &&
               r.number(QStringLiteral("pre-step"), &p.preStepS) &&
+              r.number(QStringLiteral("from"), &p.fromV) &&
+              r.number(QStringLiteral("settle"), &p.settleS) &&
               r.number(QStringLiteral("duration"), &p.durationS) &&
               r.number(QStringLiteral("sample"), &p.sampleS)))
             return nullptr;
@@ -730,6 +798,16 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
             return nullptr;
         if (!readReferencePath(r, &p.reference))
             return nullptr;
+        if (r.text(QStringLiteral("inverse")) == QLatin1String("pi")) {
+            QString why;
+            const auto s = sessionHysteresis(store, channel, 0, &why);
+            if (!s) {
+                r.fail(why);
+                return nullptr;
+            }
+            p.hysteresis = s->hysteresis;
+            p.hysteresisSource = s->source;
+        }
         return std::make_unique<ClosedLoopExperiment>(client, channel, p);
     }
     IdentifyParams p;

@@ -75,6 +75,11 @@ inline constexpr int kSweepHysteresisOperators = 10;
 std::optional<InverseSource> lastSweepInverse(store::SessionStore& store, int channel);
 /// The fit of one stored sweep run; nullopt (and *error) when it is not a completed sweep.
 std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 runId, QString* error);
+/// The PI model `inverse pi` runs: of sweep run `sweepRun`, or (0) the session's last sweep of
+/// the channel; its source names the run, the operators and the fit. nullopt and *error
+/// ("inverse: pi ...") without a store, without a sweep, or when the sweep gives no model.
+std::optional<InverseSource> sessionHysteresis(store::SessionStore* store, int channel,
+                                               qint64 sweepRun, QString* error);
 
 /// Builds an experiment of `kind` on `client` for `channel` from `values`. Returns null and
 /// sets *error to one sentence (naming the key) when a value cannot be read as its type

@@ -124,7 +124,10 @@ QJsonObject ClosedLoopExperiment::parameters() const {
                   {"model_num", data::jsonArray(model_.num)},
                   {"model_den", data::jsonArray(model_.den)},
                   {"model_delay_s", model_.delay},
-                  {"model_source", p_.modelSource}};
+                  {"model_source", p_.modelSource},
+                  {"from_v", p_.fromV}};
+    if (p_.fromV > 0)
+        o.insert(QStringLiteral("settle_s"), p_.settleS);
     if (p_.setpointNm)
         o.insert(QStringLiteral("setpoint_nm"), *p_.setpointNm);
     if (p_.offsetNm)
@@ -132,6 +135,11 @@ QJsonObject ClosedLoopExperiment::parameters() const {
     const QJsonObject path = referencePathJson(p_.reference);
     for (auto it = path.begin(); it != path.end(); ++it)
         o.insert(it.key(), it.value());
+    o.insert(QStringLiteral("inverse"), p_.hysteresis.operators() > 0 ? "pi" : "none");
+    if (p_.hysteresis.operators() > 0) {
+        o.insert(QStringLiteral("hysteresis"), hysteresisJson(p_.hysteresis));
+        o.insert(QStringLiteral("inverse_source"), p_.hysteresisSource);
+    }
     return o;
 }
 
@@ -167,6 +175,10 @@ QString ClosedLoopExperiment::checkStroke(double presentNm, double nmPerCount) c
 }
 
 QString ClosedLoopExperiment::validateParameters() const {
+    if (!std::isfinite(p_.fromV) || p_.fromV < 0 || p_.fromV > kFullScaleVolts)
+        return tr("from must be 0..150 V, not %1").arg(p_.fromV);
+    if (!std::isfinite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)
+        return tr("settle must be 0..1e4 s, not %1").arg(p_.settleS);
     const control::PidGains g = p_.gains();
     const std::string why = control::validatePidGains(g);
     if (!why.empty())
@@ -250,6 +262,49 @@ void ClosedLoopExperiment::begin() {
     trialId_ = -1;
     measured_ = {};
     predicted_ = {};
+    // The hysteresis model first: the device's copy of it then follows the move to the
+    // start level, and its inverse engages with that memory when the loop closes.
+    if (p_.hysteresis.operators() > 0 && !modelSent_)
+        return device_.setHysteresisModel(channel_, p_.hysteresis,
+                                          step(tr("sending the hysteresis model"), [this] {
+                                              modelSent_ = true;
+                                              begin();
+                                          }));
+    modelSent_ = false;
+    if (p_.fromV <= 0)
+        return readStart();
+    // A constant "step" from and to the start level: the device holds it for the settle
+    // time in its own time, whatever the simulation speed or the link.
+    device_.startStepAt(
+        channel_, p_.fromV, p_.fromV, 0.0, p_.settleS,
+        value<quint64>(tr("moving to %1 V").arg(p_.fromV), [this](quint64) { waitForRest(); }));
+}
+
+void ClosedLoopExperiment::waitForRest() {
+    poll_.setInterval(100);
+    poll_.disconnect(this);
+    connect(&poll_, &QTimer::timeout, this, [this] {
+        device_.sequenceState(
+            channel_,
+            value<device::SequenceState>(
+                tr("reading the sequence's state"), [this](const device::SequenceState& st) {
+                    if (!poll_.isActive())
+                        return;
+                    reportProgress(0.0, tr("at rest at %1 V: %2 %")
+                                            .arg(p_.fromV)
+                                            .arg(100.0 * st.progress, 0, 'f', 0));
+                    if (st.status == QLatin1String("ABORTED"))
+                        return fail(tr("the move to %1 V was aborted on the device").arg(p_.fromV));
+                    if (st.status == QLatin1String("DONE")) {
+                        poll_.stop();
+                        readStart();
+                    }
+                }));
+    });
+    poll_.start();
+}
+
+void ClosedLoopExperiment::readStart() {
     device_.channelSnapshot(channel_,
                             value<device::ChannelSnapshot>(
                                 tr("reading the channel's position and calibration"),
@@ -299,23 +354,34 @@ void ClosedLoopExperiment::engage() {
                 device_.setServo(channel_, true, step(tr("closing the loop"), startReference));
             }));
     };
+    // The hysteresis inverse next, the run's own or none, for the same reason; it engages
+    // when the loop closes, from the memory the outputs so far left.
+    auto hysteresis = [this, closeLoop] {
+        if (p_.hysteresis.operators() == 0)
+            return device_.setHysteresisState(
+                channel_, false, step(tr("switching the hysteresis inverse off"), closeLoop));
+        hysteresisOn_ = true;
+        device_.setHysteresisState(channel_, true,
+                                   step(tr("switching the hysteresis inverse on"), closeLoop));
+    };
     // The reference path before the loop closes: the run's own, or none (a path another
     // run or the tuning page left on would make the prediction wrong).
-    auto reference = [this, closeLoop] {
+    auto reference = [this, hysteresis] {
         if (p_.reference.empty())
             return device_.setReferenceState(
-                channel_, false, step(tr("switching the reference path off"), closeLoop));
+                channel_, false, step(tr("switching the reference path off"), hysteresis));
         device_.setReferenceFilter(
-            channel_, p_.reference, step(tr("sending the reference path"), [this, closeLoop] {
+            channel_, p_.reference, step(tr("sending the reference path"), [this, hysteresis] {
                 referenceOn_ = true;
                 device_.setReferenceState(channel_, true,
-                                          step(tr("switching the reference path on"), closeLoop));
+                                          step(tr("switching the reference path on"), hysteresis));
             }));
     };
     device_.setPidGains(channel_, p_.gains(), step(tr("setting the PID gains"), reference));
 }
 
 void ClosedLoopExperiment::onStopped() {
+    poll_.stop();
     // However the run ends: the servo leaves the path bumplessly before the channel is made
     // safe (Experiment::end sends that next); the filter stays on the device, off.
     if (referenceOn_ && client_.state() == device::DeviceClient::State::Connected)
@@ -324,6 +390,12 @@ void ClosedLoopExperiment::onStopped() {
                 addWarning(tr("switching the reference path off failed: %1").arg(r.error));
         });
     referenceOn_ = false;
+    if (hysteresisOn_ && client_.state() == device::DeviceClient::State::Connected)
+        device_.setHysteresisState(channel_, false, [this](const device::Reply& r) {
+            if (!r.ok)
+                addWarning(tr("switching the hysteresis inverse off failed: %1").arg(r.error));
+        });
+    hysteresisOn_ = false;
 }
 
 void ClosedLoopExperiment::onRecords(const std::vector<device::Record>& batch) {

@@ -101,10 +101,24 @@ void InitExperiment::finish() {
 // --- Step test --------------------------------------------------------------------------
 
 QJsonObject StepExperiment::parameters() const {
-    return {
-        {"channel", channel_},    {"from_v", p_.u0},           {"to_v", p_.u1},
-        {"sample_s", p_.sampleS}, {"pre_step_s", p_.preStepS}, {"max_duration_s", p_.maxDurationS},
-        {"window_s", p_.windowS}, {"hold_s", p_.holdS},        {"band", p_.band}};
+    QJsonObject o{{"channel", channel_},
+                  {"from_v", p_.u0},
+                  {"to_v", p_.u1},
+                  {"sample_s", p_.sampleS},
+                  {"pre_step_s", p_.preStepS},
+                  {"max_duration_s", p_.maxDurationS},
+                  {"window_s", p_.windowS},
+                  {"hold_s", p_.holdS},
+                  {"band", p_.band},
+                  {"inverse", throughInverse() ? "pi" : "none"}};
+    if (throughInverse()) {
+        o.insert(QStringLiteral("settle_s"), p_.settleS);
+        o.insert(QStringLiteral("hysteresis"), hysteresisJson(p_.hysteresis));
+        o.insert(QStringLiteral("line_slope"), p_.slope);
+        o.insert(QStringLiteral("line_intercept"), p_.intercept);
+        o.insert(QStringLiteral("inverse_source"), p_.inverseSource);
+    }
+    return o;
 }
 
 QString StepExperiment::validateParameters() const {
@@ -129,6 +143,18 @@ QString StepExperiment::validateParameters() const {
         return tr("settling hold must be >= 0 s");
     if (!finite(p_.band) || p_.band <= 0 || p_.band >= 1)
         return tr("settling band must be in (0, 1)");
+    if (throughInverse()) {
+        const control::PrandtlIshlinskii& m = p_.hysteresis;
+        const std::string why =
+            control::validateHysteresisModel(m.thresholds(), m.weights(), m.offset(), kDacMax);
+        if (!why.empty())
+            return tr("the hysteresis model cannot run on the device: %1")
+                .arg(QString::fromStdString(why));
+        if (!finite(p_.slope) || p_.slope <= 0 || !finite(p_.intercept))
+            return tr("the sweep's line must rise (slope > 0 counts per code)");
+        if (!finite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)
+            return tr("settle must be 0..1e4 s, not %1").arg(p_.settleS);
+    }
     return {};
 }
 
@@ -137,14 +163,64 @@ void StepExperiment::begin() {
     y_.clear();
     t0_ = -1;
     settled_ = finishing_ = false;
+    if (!throughInverse())
+        return startSequence();
+    // Through the inverse: the model (read back), the inverse on, the calibration, and the
+    // channel to its first displacement, so that the step's sequence runs in nm.
+    device_.setHysteresisModel(
+        channel_, p_.hysteresis, step(tr("sending the hysteresis model"), [this] {
+            hysteresisOn_ = true;
+            device_.setHysteresisState(
+                channel_, true, step(tr("switching the hysteresis inverse on"), [this] {
+                    device_.calibration(
+                        channel_,
+                        value<device::Calibration>(
+                            tr("reading the calibration"), [this](const device::Calibration& c) {
+                                calibration_ = c;
+                                const double nm0 = positionNm(p_.u0);
+                                device_.setPositionNm(
+                                    channel_, nm0,
+                                    step(tr("positioning at %1 nm").arg(nm0, 0, 'f', 1),
+                                         [this] { startSequence(); }));
+                            }));
+                }));
+        }));
+}
+
+double StepExperiment::lineCode(double volts) const {
+    return std::round(volts / kVoltsPerCode);
+}
+
+double StepExperiment::positionNm(double volts) const {
+    const double counts = p_.slope * lineCode(volts) + p_.intercept;
+    return (counts - calibration_.offsetCounts) * calibration_.nmPerCount;
+}
+
+void StepExperiment::onStopped() {
+    // However the run ends, the inverse goes off again (the model stays on the device).
+    if (hysteresisOn_ && client_.state() == device::DeviceClient::State::Connected)
+        device_.setHysteresisState(channel_, false, [this](const device::Reply& r) {
+            if (!r.ok)
+                addWarning(tr("switching the hysteresis inverse off failed: %1").arg(r.error));
+        });
+    hysteresisOn_ = false;
+}
+
+void StepExperiment::startSequence() {
     const int decimation = std::max(1, static_cast<int>(std::lround(p_.sampleS * servoRateHz_)));
     // The recorder's decimation is set before the sequence starts, and the sequence's first
     // tick is read in the same line that starts it: the record begins exactly at u0.
     device_.startRecorder(
         decimation, step(tr("configuring the recorder"), [this, decimation] {
+            const bool nm = throughInverse();
+            const double settle = nm ? p_.settleS : 0.0;
             device_.startStepAt(
-                channel_, p_.u0, p_.u1, p_.preStepS, p_.maxDurationS - p_.preStepS,
-                value<quint64>(tr("starting the step sequence"), [this, decimation](quint64 tick) {
+                channel_, nm ? positionNm(p_.u0) : p_.u0, nm ? positionNm(p_.u1) : p_.u1,
+                settle + p_.preStepS, p_.maxDurationS - p_.preStepS,
+                value<quint64>(tr("starting the step sequence"), [this, decimation,
+                                                                  settle](quint64 start) {
+                    const quint64 tick =
+                        start + static_cast<quint64>(std::llround(settle * servoRateHz_));
                     t0_ = static_cast<double>(tick) / servoRateHz_;
                     stepTime_ = t0_ + p_.preStepS;
                     startRecorder(decimation, tick,
@@ -156,8 +232,13 @@ void StepExperiment::begin() {
 void StepExperiment::onRecords(const std::vector<device::Record>& batch) {
     if (finishing_)
         return;
+    // Through the inverse the input is the line's code the device positions to: u0's
+    // before the step, u1's from it (the records start at the sequence's first tick).
+    const auto pre = static_cast<std::size_t>(std::lround(p_.preStepS / p_.sampleS));
     for (const auto& r : batch) {
-        u_.push_back(r.dacCode);
+        u_.push_back(!throughInverse() ? r.dacCode
+                     : u_.size() < pre ? lineCode(p_.u0)
+                                       : lineCode(p_.u1));
         y_.push_back(r.counts);
     }
     const double t = batch.back().t - t0_;

@@ -57,6 +57,18 @@ struct StepParams {
     double windowS = 10.0;
     double holdS = 100.0;
     double band = 0.02;
+    // When it has operators: the step runs through the device's exact PI inverse (the PI
+    // model of an up-down sweep, HYST:MOD and SOUR:POS), from the displacement the sweep's
+    // line y = slope code + intercept gives at u0 to the one it gives at u1. The record's u
+    // is then those codes, the input of the plant the inverse makes: what a design for the
+    // compensated loop (HYST:STAT ON under the servo) is identified on.
+    control::PrandtlIshlinskii hysteresis;
+    double slope = 1.3, intercept = -2634.6;  // counts per code, counts
+    QString inverseSource;
+    // Through the inverse only: the stack first moves from rest at 0 V to the line's
+    // displacement at u0 (the line passes through the middle of the loop, not through its
+    // corner at 0 V); the record starts this long after, at rest there.
+    double settleS = 400.0;
 };
 
 // Step response of one channel; its result carries the IdentData of the record.
@@ -77,7 +89,13 @@ protected:
     void begin() override;
     QJsonObject partialResult() const override;
 
+    void onStopped() override;
+
 private:
+    bool throughInverse() const { return p_.hysteresis.operators() > 0; }
+    double lineCode(double volts) const;    // the DAC code of a level
+    double positionNm(double volts) const;  // the sweep's line there, as the device's nm
+    void startSequence();
     void onRecords(const std::vector<device::Record>& batch);
     bool steady() const;
     void finish();
@@ -87,6 +105,8 @@ private:
     double stepTime_ = 0, t0_ = -1;
     bool settled_ = false;
     bool finishing_ = false;
+    bool hysteresisOn_ = false;
+    device::Calibration calibration_;
 };
 
 // Steady-state sweep: a staircase run by the device (SEQ:STAIR), read back per level.
@@ -217,7 +237,12 @@ struct ClosedLoopParams {
     int cycles = 2;
     double preStepS = 1.0;      // the loop holds the present position before the step
     double durationS = 1000.0;  // after the step; the paper's loop settles in ~517 s
-    double sampleS = 0.01;      // one record every 10 ms, as the step test
+    // Where the loop closes: at rest at fromV (open loop, held settleS by the device's
+    // sequence generator, so in device time) or, 0 V, at rest at 0 V. A right-half-plane
+    // zero's undershoot and a 2dof design's dip below the start need room under it.
+    double fromV = 0.0;
+    double settleS = 400.0;
+    double sampleS = 0.01;  // one record every 10 ms, as the step test
     // The plant the prediction simulates, DAC code -> counts about the rest point. None:
     // eq. (1) scaled to eq. (2)'s steady-state gain of 1.3.
     std::optional<ident::TransferFunction> model;
@@ -230,12 +255,22 @@ struct ClosedLoopParams {
     // switched off (bumpless) when the run ends. Empty: the Pid alone, and any path the
     // device holds is switched off for the run. Step references only.
     control::ReferenceFilter reference;
+    // When it has operators: the PI model sent to the device and its inverse switched on
+    // as feedforward for the run (HYST:STAT ON; u = PID + PI^-1 of the reference path's
+    // aim), off when it ends. The prediction then takes `model` to be the plant the inverse
+    // makes (a step test through it). None: the device's inverse is off for the run.
+    control::PrandtlIshlinskii hysteresis;
+    QString hysteresisSource;
 
     control::PidGains gains() const;  // kp, ki, kd, n, b, c
 };
 
 // Eq. (1) with its DC gain 1.32267 rescaled to eq. (2)'s 1.3 counts per code.
 ident::TransferFunction paperClosedLoopModel();
+
+// A PI model in JSON (offset_counts, thresholds_codes, weights_counts_per_code), as the
+// runs that send one to the device store it.
+QJsonObject hysteresisJson(const control::PrandtlIshlinskii& m);
 
 // A reference path in JSON, with the keys piezoctl tune --format json writes:
 // setpoint_filter and feedforward_filter (NUM/DEN[:DELAY], every digit), impulses
@@ -271,6 +306,9 @@ private:
     Range referenceRange(double presentNm) const;
     QString checkStroke(double presentNm, double nmPerCount) const;
     void engage();
+    void waitForRest();
+    void readStart();
+    QTimer poll_;
     void onRecords(const std::vector<device::Record>& batch);
     void finish();
     void onStopped() override;
@@ -288,7 +326,9 @@ private:
     control::LoopResponse measured_, predicted_;
     qint64 trialId_ = -1;
     bool finishing_ = false;
-    bool referenceOn_ = false;  // this run switched the device's reference path on
+    bool referenceOn_ = false;   // this run switched the device's reference path on
+    bool hysteresisOn_ = false;  // ... and its hysteresis inverse
+    bool modelSent_ = false;     // begin() has sent the hysteresis model
 };
 
 // Identification run: initialization -> step test -> TABLE I -> recommended model.

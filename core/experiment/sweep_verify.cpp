@@ -28,6 +28,12 @@ QJsonObject polyJson(const ident::PolynomialFit& f) {
 // Split "tick;error" of a line that started a sequence and read the tick in one go.
 }  // namespace
 
+QJsonObject hysteresisJson(const control::PrandtlIshlinskii& m) {
+    return {{"offset_counts", m.offset()},
+            {"thresholds_codes", data::jsonArray(m.thresholds())},
+            {"weights_counts_per_code", data::jsonArray(m.weights())}};
+}
+
 // --- Steady-state sweep -----------------------------------------------------------------
 
 QJsonObject SweepExperiment::parameters() const {
@@ -224,13 +230,8 @@ QJsonObject VerifyExperiment::parameters() const {
                   {"approach", p_.alternate ? "alternate" : "ascending"}};
     if (p_.alternate)
         o.insert(QStringLiteral("approach_s"), p_.approachS);
-    if (usesHysteresis()) {
-        const control::PrandtlIshlinskii& m = p_.hysteresis;
-        o.insert(QStringLiteral("hysteresis"),
-                 QJsonObject{{"offset_counts", m.offset()},
-                             {"thresholds_codes", data::jsonArray(m.thresholds())},
-                             {"weights_counts_per_code", data::jsonArray(m.weights())}});
-    }
+    if (usesHysteresis())
+        o.insert(QStringLiteral("hysteresis"), hysteresisJson(p_.hysteresis));
     return o;
 }
 

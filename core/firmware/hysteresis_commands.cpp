@@ -90,12 +90,18 @@ void Firmware::addHysteresisCommands() {
                  fw.pushError(c.session, ScpiError::DataOutOfRange, why);
                  return;
              }
+             // The model the channel holds already: nothing changes, its memory of the
+             // outputs so far included (a host may send it before every run).
+             const control::PrandtlIshlinskii& held = ch.hysteresis.model();
+             if (held.thresholds() == r && held.weights() == w && held.offset() == offset)
+                 return;
              // A new model starts with no memory, at rest at the present output; a running
              // feedforward switches to it without a bump.
              const bool on = ch.hysteresisOn;
              fw.setHysteresisOn(ch, false);
              ch.hysteresis = control::HysteresisFeedforward(
-                 control::PrandtlIshlinskii(std::move(r), std::move(w), offset), ch.dacCode);
+                 control::PrandtlIshlinskii(std::move(r), std::move(w), offset), ch.dacCode, 0.0,
+                 static_cast<double>(kDacMax));
              if (on) {
                  const bool positioning = ch.positionMode;
                  fw.setHysteresisOn(ch, true);

@@ -86,6 +86,19 @@ TEST(HysteresisDevice, ModelCommandsAreValidatedAndReadBackExactly) {
     refused("HYST1:MOD 2,x,0,1,10,0.1", "not a number");
     // Refusals leave the model alone.
     EXPECT_EQ(d.ask("HYST1:MOD?"), back);
+    // The model it holds, sent again, changes nothing: positioned through it after a
+    // motion, the channel keeps its output and its memory.
+    d.ask("SOUR1:VOLT 120");
+    d.run(10);
+    d.ask("HYST1:STAT ON;:SOUR1:POS 9000");
+    d.run(100);
+    const int held = d.fw.channelStatus(0).dacCode;
+    d.ask(modelCommand(paperModel()));
+    EXPECT_EQ(d.error(), kNoError);
+    d.run(10);
+    EXPECT_EQ(d.fw.channelStatus(0).dacCode, held);
+    EXPECT_EQ(d.ask("HYST1:STAT?"), "1\n");
+    d.ask("HYST1:STAT OFF");
     d.ask("HYST1:STAT ON;:SOUR1:POS 5000");
     EXPECT_EQ(d.error(), kNoError);
     EXPECT_EQ(d.ask("SOUR1:POS?"), "5000.000\n");

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -184,4 +185,31 @@ TEST(HysteresisFeedforward, ModelsTheDeviceCannotRunAreNamed) {
               std::string::npos);
     EXPECT_NE(validateHysteresisModel(r, w, NAN, 65535).find("offset"), std::string::npos);
     EXPECT_NE(validateHysteresisModel(r, {1, 0.1}, 0, 65535).find("its weight"), std::string::npos);
+}
+
+// At the input's limits the inverse gives the limit and remembers it, not the input beyond
+// it the plant never got: after a target out of reach, every reachable one is met again.
+TEST(HysteresisFeedforward, AtTheInputLimitsRemembersTheLimitNotTheRequest) {
+    const PrandtlIshlinskii model = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12);
+    HysteresisFeedforward ff(model, 20.0, 0.0, 150.0);
+    PrandtlIshlinskii plant = model;
+    plant.reset(20.0);
+    EXPECT_EQ(ff.inputFor(-40.0), 0.0);  // below what 0 V reaches from here
+    plant.update(0.0);
+    EXPECT_EQ(ff.inputFor(400.0), 150.0);
+    plant.update(150.0);
+    double worst = 0;
+    for (double target : {100.0, 40.0, 90.0, 60.0, 61.0})
+        worst = std::max(worst, std::abs(plant.update(ff.inputFor(target)) - target));
+    EXPECT_LT(worst, 1e-9);
+    // Unlimited, the same requests leave a memory of -40 and 400 and miss.
+    HysteresisFeedforward free(model, 20.0);
+    PrandtlIshlinskii other = model;
+    other.reset(20.0);
+    other.update(std::clamp(free.inputFor(-40.0), 0.0, 150.0));
+    other.update(std::clamp(free.inputFor(400.0), 0.0, 150.0));
+    worst = 0;
+    for (double target : {100.0, 40.0, 90.0, 60.0, 61.0})
+        worst = std::max(worst, std::abs(other.update(free.inputFor(target)) - target));
+    EXPECT_GT(worst, 1.0);
 }

@@ -1,9 +1,13 @@
 // The closed-loop test on the device against its prediction, verify's inverse taken from
 // the session's sweep, and a link lost in the middle of a step test - against the real
 // piezosim over TCP and the piezoctl binary. High speeds keep every test bounded.
+#include "control/reference_shaper.h"
 #include "control/tuning.h"
+#include "experiment/catalog.h"
 #include "experiment/procedures.h"
 #include "experiment_support.h"
+#include "ident/estimator.h"
+#include "protocol/contract.h"
 #include "store/session_store.h"
 #include "support/device_helpers.h"
 #include "support/piezosim_process.h"
@@ -21,6 +25,7 @@
 #include <QTemporaryDir>
 
 #include <cmath>
+#include <iostream>
 
 using namespace piezo;
 using namespace piezo::experiment;
@@ -509,4 +514,81 @@ TEST(PiezoctlRun, VerifyThroughThePiInverseOnTheDeviceBeatsThePolynomialFourTime
     EXPECT_EQ(
         runs.back().parameters["hysteresis"].toObject()["weights_counts_per_code"].toArray().size(),
         10);
+}
+
+// Issue 14's paper-profile figure on piezosim, as an operator gets it: an up-down sweep
+// held to steady state, a step test through the device's PI inverse, the 2dof design on
+// the model identified from that step, and the closed-loop step with the inverse on (PID
+// + PI feedforward, the reference path's feedforward through the inverse), closed at rest
+// at 20 V (the design's dip below the start needs room). Designed on eq. (1) without the
+// inverse the same step settles in ~385 s against 121 s predicted.
+TEST(PiezoctlRun, TwoDofThroughThePiInverseSettlesOnThePaperProfileAsPredicted) {
+    const QString device = "sim?profile=paper&speed=2000&rate=100";
+    QTemporaryDir dir;
+    const QString db = dir.filePath("2dof.db");
+    auto run = [&](const QStringList& args) {
+        QProcess p;
+        p.start(piezoctl(), QStringList{"run"} + args +
+                                QStringList{"--device", device, "--db", db, "--format", "json"});
+        EXPECT_TRUE(p.waitForFinished(60000));
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        EXPECT_EQ(p.exitCode(), 0) << args.join(' ').toStdString() << ": " << err.toStdString();
+        return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    };
+    run({"sweep", "--increment", "7.5", "--dwell", "400", "--direction", "updown"});
+    // From rest at 0 V, where the line and the loop meet: to the line's displacement at 30 V.
+    const QJsonObject step = run({"step", "--from", "0", "--to", "30", "--max-duration", "600",
+                                  "--hold", "600", "--inverse", "pi"});
+    EXPECT_EQ(step["u1_code"].toDouble(), std::round(30 / protocol::kVoltsPerCode));
+
+    store::SessionStore store;
+    ASSERT_TRUE(store.open(db));
+    QString why;
+    const auto rec = experiment::stepRecord(store, 2, &why);
+    ASSERT_TRUE(rec) << why.toStdString();
+    store.close();
+    const ident::IdentifiedModel m = ident::estimate(rec->data, ident::Structure{2, 1, false});
+    EXPECT_GT(m.figures.fitPercent, 95.0);
+    EXPECT_NEAR(m.model.dcGain(), 1.3, 0.1);  // the line's counts per code, through the inverse
+    const control::TuningResult design = control::tunePid(m.model, control::TuningMethod::TwoDof);
+    ASSERT_TRUE(design.ok) << design.error;
+    auto text = [](const std::string& s) { return QString::fromStdString(s); };
+    auto number = [](double v) { return QString::number(v, 'g', 17); };
+    const control::PidGains& g = design.gains;
+    const QJsonObject closed =
+        run({"closed-loop",
+             "--kp",
+             number(g.kp),
+             "--ki",
+             number(g.ki),
+             "--kd",
+             number(g.kd),
+             "--n",
+             number(g.n),
+             "--b",
+             number(g.b),
+             "--c",
+             number(g.c),
+             "--setpoint-filter",
+             text(control::referenceFilterText(design.reference.setpoint)),
+             "--feedforward-filter",
+             text(control::referenceFilterText(design.reference.feedforward)),
+             "--impulses",
+             text(control::shaperImpulsesText(design.reference.impulses)),
+             "--model",
+             text(control::referenceFilterText(m.model)),
+             "--inverse",
+             "pi",
+             "--from",
+             "20",
+             "--step-size",
+             "4000",
+             "--duration",
+             "600"});
+    const double measured = num(closed["measured"].toObject(), "settling_time_s");
+    const double predicted = num(closed["predicted"].toObject(), "settling_time_s");
+    std::cout << "2dof through the PI inverse on piezosim's paper profile: settles in " << measured
+              << " s, predicted " << predicted << " s\n";
+    EXPECT_NEAR(measured, predicted, 0.15 * predicted);
+    EXPECT_LE(measured, 150.0);
 }

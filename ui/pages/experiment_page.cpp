@@ -187,21 +187,15 @@ void ExperimentPage::updateInverseNote() {
     const auto values = form_->values();
     QString note;
     if (values.value(QStringLiteral("inverse")).toString() == QLatin1String("pi")) {
-        // Which sweep, and any refusal, the validation message above already says.
-        auto* store = session_.store();
-        const int run = values.value(QStringLiteral("sweep-run")).toInt();
+        // Any refusal the validation message above already says.
         QString why;
-        const auto s = !store    ? std::nullopt
-                       : run > 0 ? experiment::sweepInverse(*store, run, &why)
-                                 : experiment::lastSweepInverse(*store, session_.channel());
-        note =
-            s && s->hysteresis.operators() > 0
-                ? tr("Inverse: the Prandtl-Ishlinskii model of %1 (%2 operators, %3 counts RMS), "
-                     "run on the device as its exact inverse; targets become positions.")
-                      .arg(s->source)
-                      .arg(s->hysteresis.operators())
-                      .arg(s->hysteresisRmsCounts, 0, 'f', 1)
-                : tr("Inverse: the PI model needs an up-down sweep of this channel.");
+        const auto s =
+            experiment::sessionHysteresis(session_.store(), session_.channel(),
+                                          values.value(QStringLiteral("sweep-run")).toInt(), &why);
+        note = s ? tr("Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact "
+                      "inverse; targets become positions.")
+                       .arg(s->source)
+                 : tr("Inverse: the PI model needs an up-down sweep of this channel.");
     } else if (values.contains(QStringLiteral("slope")) ||
                values.contains(QStringLiteral("intercept")))
         note = tr("Inverse: the line of slope and intercept given here.");

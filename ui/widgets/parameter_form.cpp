@@ -32,6 +32,7 @@ QString defaultText(const ParameterSpec& p) {
     QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "triangle"),
     QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "sine"),
     QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "poly"),
+    QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "none"),
     QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "pi"),
     QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "ascending"),
     QT_TRANSLATE_NOOP("piezo::ui::ParameterForm", "alternate"),

@@ -325,77 +325,77 @@
         <translation>Eine vom Gerät gefahrene Treppe über den Spannungsbereich, jede Stufe gemittelt: die statische Kennlinie aus Gl. (2) und die Hystereseschleife aus Abb. 5.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="136"/>
+        <location filename="../core/experiment/catalog.cpp" line="147"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="137"/>
+        <location filename="../core/experiment/catalog.cpp" line="148"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>Ein vom Gerät gefahrener Spannungssprung, alle 10 ms aufgezeichnet, bis die Antwort eingeschwungen ist: die Daten, aus denen TABELLE I identifiziert wird (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="144"/>
+        <location filename="../core/experiment/catalog.cpp" line="156"/>
         <source>Open-loop verification</source>
         <translation>Verifikation im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="145"/>
+        <location filename="../core/experiment/catalog.cpp" line="157"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>Jede Zielauslenkung wird über die Umkehrung der statischen Kennlinie (Gl. (7)) in eine Spannung umgerechnet, angelegt und mit dem verglichen, was der Aktor erreicht (Gl. (8)-(9)).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/catalog.cpp" line="161"/>
         <source>Targets</source>
         <translation>Ziele</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="157"/>
+        <location filename="../core/experiment/catalog.cpp" line="169"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="202"/>
         <source>Closed-loop test</source>
         <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="191"/>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="233"/>
+        <location filename="../core/experiment/catalog.cpp" line="250"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <location filename="../core/experiment/catalog.cpp" line="258"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="245"/>
+        <location filename="../core/experiment/catalog.cpp" line="262"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>Referenzpfad eines 2dof-Entwurfs, wie piezoctl tune --method 2dof ihn ausgibt: das Sollwertfilter Fr(s) als NUM/DEN[:DELAY], Gleichverstärkung 1 (piezoctl simulate-pid --setpoint-filter). Das Gerät führt ihn für den Sprung aus, die Vorhersage ebenso. Leer: der PID allein.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="250"/>
+        <location filename="../core/experiment/catalog.cpp" line="267"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>Die Vorsteuerung Fu(s) des 2dof-Entwurfs als NUM/DEN oder Konstante A/B, DAC-Codes je Count, zum Ausgang des PID addiert (piezoctl simulate-pid --feedforward-filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <location filename="../core/experiment/catalog.cpp" line="430"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="416"/>
+        <location filename="../core/experiment/catalog.cpp" line="438"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="268"/>
+        <location filename="../core/experiment/catalog.cpp" line="290"/>
         <source>Identification run</source>
         <translation>Identifikationslauf</translation>
     </message>
@@ -411,7 +411,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="78"/>
-        <location filename="../core/experiment/catalog.cpp" line="221"/>
+        <location filename="../core/experiment/catalog.cpp" line="233"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
@@ -433,6 +433,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="89"/>
         <location filename="../core/experiment/catalog.cpp" line="121"/>
+        <location filename="../core/experiment/catalog.cpp" line="237"/>
         <source>From</source>
         <translation>Von</translation>
     </message>
@@ -464,7 +465,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="96"/>
-        <location filename="../core/experiment/catalog.cpp" line="230"/>
+        <location filename="../core/experiment/catalog.cpp" line="247"/>
         <source>Sample time</source>
         <translation>Abtastzeit</translation>
     </message>
@@ -475,7 +476,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="98"/>
-        <location filename="../core/experiment/catalog.cpp" line="225"/>
+        <location filename="../core/experiment/catalog.cpp" line="242"/>
         <source>Before the step</source>
         <translation>Vor dem Sprung</translation>
     </message>
@@ -555,368 +556,402 @@
         <translation>„auf und ab“ fährt erst aufwärts, dann abwärts und zeigt so die Hystereseschleife.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="159"/>
+        <location filename="../core/experiment/catalog.cpp" line="171"/>
         <source>Sweep run</source>
         <translation>Kennlinienlauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="160"/>
+        <location filename="../core/experiment/catalog.cpp" line="172"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>Die gespeicherte Kennlinienmessung, deren Fit invertiert wird; 0: die letzte abgeschlossene Messung des Kanals in der Sitzung, sonst Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="163"/>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
         <source>Slope</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="164"/>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="166"/>
+        <location filename="../core/experiment/catalog.cpp" line="178"/>
         <source>Intercept</source>
         <translation>Achsenabschnitt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="167"/>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="170"/>
+        <location filename="../core/experiment/catalog.cpp" line="144"/>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <location filename="../core/experiment/catalog.cpp" line="240"/>
         <source>Settle</source>
         <translation>Einschwingen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>Wartezeit nach dem Anlegen jedes Eingangs (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="184"/>
         <source>Average</source>
         <translation>Mittelung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
         <source>Then average the output this long.</source>
         <translation>Danach den Ausgang so lange mitteln.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <location filename="../core/experiment/catalog.cpp" line="139"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/catalog.cpp" line="273"/>
         <source>Inverse</source>
         <translation>Inverse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="140"/>
+        <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
+        <translation>PI: durch das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung, auf dem Gerät ausgeführt: von der Auslenkung, die die Gerade des Sweeps bei Von ergibt, zu der bei Bis; der Eingang der Aufzeichnung sind die Codes der Geraden, die Strecke, die ein kompensierter Regelkreis regelt.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="145"/>
+        <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
+        <translation>PI: der Stapel fährt zuerst aus der Ruhe zur Auslenkung von Von; die Aufzeichnung beginnt so lange danach.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>Polynom: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; PI: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="191"/>
         <source>Approach</source>
         <translation>Anfahrt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>aufsteigend: jedes Ziel vom darunterliegenden aus (wie im Paper); abwechselnd: reihum von 0 V und von 150 V.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
         <source>Approach hold</source>
         <translation>Anfahrt halten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>abwechselnd: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <location filename="../core/experiment/catalog.cpp" line="205"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="208"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>Integralverstärkung (0,005 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="209"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="198"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>Differentialverstärkung (1 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="201"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="216"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="219"/>
         <source>Reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="221"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="223"/>
         <source>Setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="224"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="213"/>
+        <location filename="../core/experiment/catalog.cpp" line="225"/>
         <source>Step size</source>
         <translation>Sprunghöhe</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="226"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="215"/>
+        <location filename="../core/experiment/catalog.cpp" line="227"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="216"/>
+        <location filename="../core/experiment/catalog.cpp" line="228"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="218"/>
+        <location filename="../core/experiment/catalog.cpp" line="230"/>
         <source>Offset</source>
         <translation>Offset</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="219"/>
+        <location filename="../core/experiment/catalog.cpp" line="231"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="234"/>
         <source>Triangle and sine period.</source>
         <translation>Periode von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="223"/>
+        <location filename="../core/experiment/catalog.cpp" line="235"/>
         <source>Cycles</source>
         <translation>Zyklen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="224"/>
+        <location filename="../core/experiment/catalog.cpp" line="236"/>
         <source>Triangle and sine cycles.</source>
         <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="226"/>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
+        <translation>Der Regelkreis schließt hier in Ruhe (0: bei 0 V): ein Unterschwingen braucht Platz unter dem Start.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <source>From above 0 V: held this long in open loop first.</source>
+        <translation>Ab über 0 V: zuerst so lange im offenen Kreis gehalten.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="243"/>
         <source>The loop holds the present position this long first.</source>
         <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="228"/>
+        <location filename="../core/experiment/catalog.cpp" line="245"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="229"/>
+        <location filename="../core/experiment/catalog.cpp" line="246"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="231"/>
+        <location filename="../core/experiment/catalog.cpp" line="248"/>
         <source>One record every sample time.</source>
         <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="244"/>
+        <location filename="../core/experiment/catalog.cpp" line="261"/>
         <source>Setpoint filter</source>
         <translation>Sollwertfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="249"/>
+        <location filename="../core/experiment/catalog.cpp" line="266"/>
         <source>Feedforward filter</source>
         <translation>Vorsteuerfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="253"/>
+        <location filename="../core/experiment/catalog.cpp" line="270"/>
         <source>Impulses</source>
         <translation>Impulse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="254"/>
+        <location filename="../core/experiment/catalog.cpp" line="271"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>Impulsformer des 2dof-Entwurfs als T:A,T:A,... (Sekunden und Amplituden mit Summe 1); leer: Sollwert ungeformt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="265"/>
+        <location filename="../core/experiment/catalog.cpp" line="275"/>
+        <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
+        <translation>PI: das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung läuft auf dem Gerät als Vorsteuerung (PID + PI-Inverse); das Modell sollte dann durch sie identifiziert sein (ein Sprungversuch mit Inverse PI).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="287"/>
         <source>Margin</source>
         <translation>Spielraum</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="266"/>
+        <location filename="../core/experiment/catalog.cpp" line="288"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="269"/>
+        <location filename="../core/experiment/catalog.cpp" line="291"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="436"/>
+        <location filename="../core/experiment/catalog.cpp" line="458"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>Sweep-Lauf %1 lief nur in eine Richtung; ein Hysteresemodell braucht direction updown</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="439"/>
+        <location filename="../core/experiment/catalog.cpp" line="461"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>Sweep-Lauf %1 hat mehr als 2000 Stufen und speicherte keine Punkte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="453"/>
+        <location filename="../core/experiment/catalog.cpp" line="475"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="385"/>
+        <location filename="../core/experiment/catalog.cpp" line="407"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1: Ein Referenzpfad braucht %2 und %3 (wie piezoctl tune --method 2dof sie ausgibt)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="392"/>
-        <location filename="../core/experiment/catalog.cpp" line="397"/>
+        <location filename="../core/experiment/catalog.cpp" line="414"/>
+        <location filename="../core/experiment/catalog.cpp" line="419"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="515"/>
+        <location filename="../core/experiment/catalog.cpp" line="537"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="520"/>
+        <location filename="../core/experiment/catalog.cpp" line="542"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="536"/>
+        <location filename="../core/experiment/catalog.cpp" line="584"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="542"/>
+        <location filename="../core/experiment/catalog.cpp" line="590"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="556"/>
+        <location filename="../core/experiment/catalog.cpp" line="604"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="570"/>
+        <location filename="../core/experiment/catalog.cpp" line="618"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="575"/>
+        <location filename="../core/experiment/catalog.cpp" line="623"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="575"/>
+        <location filename="../core/experiment/catalog.cpp" line="623"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="586"/>
+        <location filename="../core/experiment/catalog.cpp" line="645"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="595"/>
+        <location filename="../core/experiment/catalog.cpp" line="654"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="604"/>
+        <location filename="../core/experiment/catalog.cpp" line="663"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="617"/>
+        <location filename="../core/experiment/catalog.cpp" line="676"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="662"/>
+        <location filename="../core/experiment/catalog.cpp" line="700"/>
+        <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
+        <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="742"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="673"/>
+        <location filename="../core/experiment/catalog.cpp" line="555"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi braucht einen Auf-Ab-Sweep von Kanal %1 in der Sitzung (Sweep mit direction updown ausführen)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="680"/>
+        <location filename="../core/experiment/catalog.cpp" line="562"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="684"/>
+        <location filename="../core/experiment/catalog.cpp" line="565"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1, PI-Modell (%2 Operatoren, Fit %3 Counts RMS)</translation>
     </message>
@@ -924,167 +959,217 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="159"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="167"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="173"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="179"/>
+        <source>from must be 0..150 V, not %1</source>
+        <translation>from muss 0..150 V sein, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="181"/>
+        <source>settle must be 0..1e4 s, not %1</source>
+        <translation>settle muss 0..1e4 s sein, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="185"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="175"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="187"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="179"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="191"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="181"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="184"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="196"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="186"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="198"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="188"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="200"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="190"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="195"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="207"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="197"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="209"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="199"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="211"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1: Ein Vorsteuerfilter oder Impulse brauchen ein Sollwertfilter (der Referenzpfad von piezoctl tune --method 2dof hat alle drei)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="241"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1: Der Referenzpfad läuft mit der Sprung-Führungsgröße, nicht mit %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="269"/>
+        <source>sending the hysteresis model</source>
+        <translation>Senden des Hysteresemodells</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="280"/>
+        <source>moving to %1 V</source>
+        <translation>Fahren auf %1 V</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="290"/>
+        <source>reading the sequence&apos;s state</source>
+        <translation>Lesen des Sequenzzustands</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="293"/>
+        <source>at rest at %1 V: %2 %</source>
+        <translation>in Ruhe bei %1 V: %2 %</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="297"/>
+        <source>the move to %1 V was aborted on the device</source>
+        <translation>die Fahrt auf %1 V wurde auf dem Gerät abgebrochen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="310"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="284"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="362"/>
+        <source>switching the hysteresis inverse off</source>
+        <translation>Ausschalten der Hysterese-Inversen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="365"/>
+        <source>switching the hysteresis inverse on</source>
+        <translation>Einschalten der Hysterese-Inversen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="372"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="309"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="374"/>
         <source>sending the reference path</source>
         <translation>Senden des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="312"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="315"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="380"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="295"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="350"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="299"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="354"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="324"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="390"/>
         <source>switching the reference path off failed: %1</source>
         <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="336"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <source>switching the hysteresis inverse off failed: %1</source>
+        <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="408"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="344"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="360"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="492"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="506"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="578"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1206,22 +1291,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="292"/>
+        <location filename="../core/experiment/catalog.cpp" line="314"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>„%1“ ist kein Parameter von %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="312"/>
+        <location filename="../core/experiment/catalog.cpp" line="334"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 muss eine Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="331"/>
+        <location filename="../core/experiment/catalog.cpp" line="353"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 muss eine ganze Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="343"/>
+        <location filename="../core/experiment/catalog.cpp" line="365"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: „%2“ ist keine Zahl</translation>
     </message>
@@ -1229,62 +1314,102 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="113"/>
+        <location filename="../core/experiment/init_step.cpp" line="127"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 muss 0..150 V betragen, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="115"/>
+        <location filename="../core/experiment/init_step.cpp" line="129"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="118"/>
+        <location filename="../core/experiment/init_step.cpp" line="132"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="120"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="122"/>
+        <location filename="../core/experiment/init_step.cpp" line="136"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="141"/>
         <source>settling window must be at least one sample</source>
         <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="143"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="131"/>
+        <location filename="../core/experiment/init_step.cpp" line="145"/>
         <source>settling band must be in (0, 1)</source>
         <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="144"/>
+        <location filename="../core/experiment/init_step.cpp" line="151"/>
+        <source>the hysteresis model cannot run on the device: %1</source>
+        <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="154"/>
+        <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
+        <translation>die Gerade des Sweeps muss steigen (Steigung &gt; 0 Counts pro Code)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="156"/>
+        <source>settle must be 0..1e4 s, not %1</source>
+        <translation>settle muss 0..1e4 s sein, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="171"/>
+        <source>sending the hysteresis model</source>
+        <translation>Senden des Hysteresemodells</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <source>switching the hysteresis inverse on</source>
+        <translation>Einschalten der Hysterese-Inversen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="178"/>
+        <source>reading the calibration</source>
+        <translation>Lesen der Kalibrierung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <source>positioning at %1 nm</source>
+        <translation>Positionieren auf %1 nm</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="204"/>
+        <source>switching the hysteresis inverse off failed: %1</source>
+        <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="214"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="147"/>
+        <location filename="../core/experiment/init_step.cpp" line="220"/>
         <source>starting the step sequence</source>
         <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="165"/>
+        <location filename="../core/experiment/init_step.cpp" line="246"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="170"/>
+        <location filename="../core/experiment/init_step.cpp" line="251"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
@@ -1292,87 +1417,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="51"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="57"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="53"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="59"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="55"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) muss über from (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) darf den Bereich (%2 V) nicht überschreiten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="70"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell muss größer als 0 und höchstens 1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>Der Mittelungsanteil muss in (0, 1] liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction muss up (aufwärts), down (abwärts) oder updown (auf und ab) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>Der Grad des Fits muss 1..5 sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="90"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="96"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="93"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="99"/>
         <source>starting the staircase</source>
         <translation>Treppe wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="115"/>
         <source>reading the staircase&apos;s state</source>
         <translation>Zustand der Treppe wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="112"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="118"/>
         <source>sweep: %1 levels of %2</source>
         <translation>Kennlinie: %1 von %2 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="120"/>
         <source>the staircase was aborted on the device</source>
         <translation>Die Treppe wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="172"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="178"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>Nur %1 Stufen wurden aufgezeichnet, zu wenige für den Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="181"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="187"/>
         <source>steady-state fit: %1</source>
         <translation>Stationärer Fit: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="207"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="213"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>%1 von %2 erwarteten Stufen aufgezeichnet</translation>
     </message>
@@ -1380,107 +1505,107 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="239"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
         <source>at least one target is needed</source>
         <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
         <source>the static intercept must be finite</source>
         <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="241"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="244"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="246"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="253"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
         <source>target %1 is not a number</source>
         <translation>Ziel %1 ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="296"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="298"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="299"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="313"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="314"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="315"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="316"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="337"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="338"/>
         <source>approaching from %1 V</source>
         <translation>Anfahrt von %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="348"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="349"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="356"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="390"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="391"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="441"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="442"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
@@ -2037,97 +2162,97 @@
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="199"/>
-        <source>Inverse: the Prandtl-Ishlinskii model of %1 (%2 operators, %3 counts RMS), run on the device as its exact inverse; targets become positions.</source>
-        <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1 (%2 Operatoren, %3 Counts RMS), vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
+        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
+        <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="201"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="209"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="203"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="213"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="215"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="209"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="224"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="218"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="225"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="219"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="222"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="245"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="239"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="242"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="249"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="254"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="288"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="289"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="289"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="291"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="302"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -3680,80 +3805,85 @@
     </message>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
         <source>pi</source>
         <translation>PI</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
         <source>ascending</source>
         <translation>aufsteigend</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
         <source>alternate</source>
         <translation>abwechselnd</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="40"/>
         <source>counts/code</source>
         <translation>Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="40"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="41"/>
         <source>codes/count</source>
         <translation>Codes/Count</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="41"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="42"/>
         <source>codes/(count s)</source>
         <translation>Codes/(Count s)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="42"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="43"/>
         <source>codes s/count</source>
         <translation>Codes s/Count</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="43"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="44"/>
         <source>points</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="67"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="68"/>
         <source>
 Range %1 .. %2 %3</source>
         <translation>
 Bereich %1 .. %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="72"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="73"/>
         <source>
 Default %1 %2</source>
         <translation>
 Vorgabe %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="85"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="86"/>
         <source>(none)</source>
         <translation>(keiner)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="100"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="101"/>
         <source>Choose a file</source>
         <translation>Eine Datei wählen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="104"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="105"/>
         <source>Model file</source>
         <translation>Modelldatei</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="104"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="105"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>

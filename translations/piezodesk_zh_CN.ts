@@ -316,7 +316,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="78"/>
-        <location filename="../core/experiment/catalog.cpp" line="221"/>
+        <location filename="../core/experiment/catalog.cpp" line="233"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
@@ -338,6 +338,7 @@
     <message>
         <location filename="../core/experiment/catalog.cpp" line="89"/>
         <location filename="../core/experiment/catalog.cpp" line="121"/>
+        <location filename="../core/experiment/catalog.cpp" line="237"/>
         <source>From</source>
         <translation>起始</translation>
     </message>
@@ -369,7 +370,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="96"/>
-        <location filename="../core/experiment/catalog.cpp" line="230"/>
+        <location filename="../core/experiment/catalog.cpp" line="247"/>
         <source>Sample time</source>
         <translation>采样时间</translation>
     </message>
@@ -380,7 +381,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="98"/>
-        <location filename="../core/experiment/catalog.cpp" line="225"/>
+        <location filename="../core/experiment/catalog.cpp" line="242"/>
         <source>Before the step</source>
         <translation>阶跃前时长</translation>
     </message>
@@ -480,443 +481,477 @@
         <translation>“先升后降”先向上扫描再向下扫描，可显示迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="136"/>
+        <location filename="../core/experiment/catalog.cpp" line="140"/>
+        <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
+        <translation>PI：经由会话中最后一次先升后降扫描的 PI 模型，在设备上运行：从扫描直线在“起始”处给出的位移到“终止”处的位移；记录的输入为直线的码值，即补偿后回路所控制的对象。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="145"/>
+        <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
+        <translation>PI：压电堆先从静止移动到“起始”的位移；记录在此时长之后开始。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="147"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="137"/>
+        <location filename="../core/experiment/catalog.cpp" line="148"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>由设备执行的电压阶跃，每 10 ms 记录一次，直到响应稳定：表 I 据此数据辨识（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="144"/>
+        <location filename="../core/experiment/catalog.cpp" line="156"/>
         <source>Open-loop verification</source>
         <translation>开环验证</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="145"/>
+        <location filename="../core/experiment/catalog.cpp" line="157"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>每个目标位移经静态曲线的逆（式 (7)）换算为电压，施加后与驱动器实际到达的位置比较（式 (8)-(9)）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/catalog.cpp" line="161"/>
         <source>Targets</source>
         <translation>目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="157"/>
+        <location filename="../core/experiment/catalog.cpp" line="169"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>以传感器计数表示的目标输出，逗号分隔（论文中为 17779 和 57220）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="159"/>
+        <location filename="../core/experiment/catalog.cpp" line="171"/>
         <source>Sweep run</source>
         <translation>扫描运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="160"/>
+        <location filename="../core/experiment/catalog.cpp" line="172"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>对其拟合求逆的已存储扫描；0：会话中该通道最后一次完成的扫描，若无则用式 (2)。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="163"/>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
         <source>Slope</source>
         <translation>斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="164"/>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的斜率（1.3）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="166"/>
+        <location filename="../core/experiment/catalog.cpp" line="178"/>
         <source>Intercept</source>
         <translation>截距</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="167"/>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的截距（-2634.6）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="170"/>
+        <location filename="../core/experiment/catalog.cpp" line="144"/>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
+        <location filename="../core/experiment/catalog.cpp" line="240"/>
         <source>Settle</source>
         <translation>稳定等待</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="171"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>施加每个输入后的等待时间（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="184"/>
         <source>Average</source>
         <translation>平均时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <location filename="../core/experiment/catalog.cpp" line="185"/>
         <source>Then average the output this long.</source>
         <translation>然后对输出取这么长时间的平均。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="174"/>
+        <location filename="../core/experiment/catalog.cpp" line="139"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/catalog.cpp" line="273"/>
         <source>Inverse</source>
         <translation>逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>多项式：扫描的多项式（式 (7)），以 DAC 码施加；PI：先升后降扫描的普朗特-伊什林斯基迟滞模型，由设备作为其精确逆模型运行。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="191"/>
         <source>Approach</source>
         <translation>趋近方式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="181"/>
+        <location filename="../core/experiment/catalog.cpp" line="193"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>升序：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
         <source>Approach hold</source>
         <translation>趋近保持</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="196"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>交替趋近时，在每个目标之前保持 0 V 或 150 V 的时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="202"/>
         <source>Closed-loop test</source>
         <translation>闭环测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="191"/>
+        <location filename="../core/experiment/catalog.cpp" line="203"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="193"/>
+        <location filename="../core/experiment/catalog.cpp" line="205"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>比例增益（论文中为 0.25）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="195"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="208"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>积分增益（论文中为 0.005）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="209"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="198"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>微分增益（论文中为 1）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="199"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="200"/>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>微分滤波器（论文：任意小滤波器）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="201"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="202"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>P 项的设定值权重，0..1（1：误差）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="216"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="219"/>
         <source>Reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="221"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>设备序列发生器运行的参考信号。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="223"/>
         <source>Setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="224"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="213"/>
+        <location filename="../core/experiment/catalog.cpp" line="225"/>
         <source>Step size</source>
         <translation>阶跃幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="226"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="215"/>
+        <location filename="../core/experiment/catalog.cpp" line="227"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="216"/>
+        <location filename="../core/experiment/catalog.cpp" line="228"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>三角波：峰峰值；正弦：峰值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="218"/>
+        <location filename="../core/experiment/catalog.cpp" line="230"/>
         <source>Offset</source>
         <translation>偏置</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="219"/>
+        <location filename="../core/experiment/catalog.cpp" line="231"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="234"/>
         <source>Triangle and sine period.</source>
         <translation>三角波和正弦的周期。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="223"/>
+        <location filename="../core/experiment/catalog.cpp" line="235"/>
         <source>Cycles</source>
         <translation>周期数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="224"/>
+        <location filename="../core/experiment/catalog.cpp" line="236"/>
         <source>Triangle and sine cycles.</source>
         <translation>三角波和正弦的周期数。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="226"/>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
+        <translation>回路在此处静止时闭合（0：在 0 V）：反向超调需要起点以下的余量。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <source>From above 0 V: held this long in open loop first.</source>
+        <translation>起始高于 0 V 时：先以开环保持此时长。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="243"/>
         <source>The loop holds the present position this long first.</source>
         <translation>闭环先保持当前位置这么长时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="228"/>
+        <location filename="../core/experiment/catalog.cpp" line="245"/>
         <source>Duration</source>
         <translation>时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="229"/>
+        <location filename="../core/experiment/catalog.cpp" line="246"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="231"/>
+        <location filename="../core/experiment/catalog.cpp" line="248"/>
         <source>One record every sample time.</source>
         <translation>每个采样时间记录一次。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="233"/>
+        <location filename="../core/experiment/catalog.cpp" line="250"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <location filename="../core/experiment/catalog.cpp" line="258"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="244"/>
+        <location filename="../core/experiment/catalog.cpp" line="261"/>
         <source>Setpoint filter</source>
         <translation>设定值滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="245"/>
+        <location filename="../core/experiment/catalog.cpp" line="262"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>2dof 设计的参考路径，即 piezoctl tune --method 2dof 的输出：设定值滤波器 Fr(s)，格式 NUM/DEN[:DELAY]，直流增益为 1（同 piezoctl simulate-pid --setpoint-filter）。设备在阶跃时运行它，预测也一样。留空：仅 PID。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="250"/>
+        <location filename="../core/experiment/catalog.cpp" line="267"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>2dof 设计的前馈 Fu(s)，格式 NUM/DEN 或常数 A/B，单位为 DAC 码/计数，叠加到 PID 的输出上（同 piezoctl simulate-pid --feedforward-filter）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="249"/>
+        <location filename="../core/experiment/catalog.cpp" line="266"/>
         <source>Feedforward filter</source>
         <translation>前馈滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="253"/>
+        <location filename="../core/experiment/catalog.cpp" line="270"/>
         <source>Impulses</source>
         <translation>脉冲</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="254"/>
+        <location filename="../core/experiment/catalog.cpp" line="271"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>2dof 设计的脉冲整形器，格式 T:A,T:A,...（秒与幅值，幅值之和为 1）；留空：设定值不整形。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="265"/>
+        <location filename="../core/experiment/catalog.cpp" line="275"/>
+        <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
+        <translation>PI：会话中最后一次先升后降扫描的 PI 模型在设备上作为前馈运行（PID + PI 逆模型）；此时模型应经由它辨识（逆模型为 PI 的阶跃测试）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="287"/>
         <source>Margin</source>
         <translation>裕量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="266"/>
+        <location filename="../core/experiment/catalog.cpp" line="288"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="268"/>
+        <location filename="../core/experiment/catalog.cpp" line="290"/>
         <source>Identification run</source>
         <translation>辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="269"/>
+        <location filename="../core/experiment/catalog.cpp" line="291"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="385"/>
+        <location filename="../core/experiment/catalog.cpp" line="407"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1：参考路径需要同时给出 %2 和 %3（即 piezoctl tune --method 2dof 输出的两项）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="392"/>
-        <location filename="../core/experiment/catalog.cpp" line="397"/>
+        <location filename="../core/experiment/catalog.cpp" line="414"/>
+        <location filename="../core/experiment/catalog.cpp" line="419"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <location filename="../core/experiment/catalog.cpp" line="430"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="416"/>
+        <location filename="../core/experiment/catalog.cpp" line="438"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="436"/>
+        <location filename="../core/experiment/catalog.cpp" line="458"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>扫描运行 %1 只朝一个方向；迟滞模型需要“先升后降”方向的扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="439"/>
+        <location filename="../core/experiment/catalog.cpp" line="461"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>扫描运行 %1 超过 2000 级，未保存数据点</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="453"/>
+        <location filename="../core/experiment/catalog.cpp" line="475"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>扫描运行 %1：迟滞拟合：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="515"/>
+        <location filename="../core/experiment/catalog.cpp" line="537"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="520"/>
+        <location filename="../core/experiment/catalog.cpp" line="542"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="536"/>
+        <location filename="../core/experiment/catalog.cpp" line="584"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="542"/>
+        <location filename="../core/experiment/catalog.cpp" line="590"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="556"/>
+        <location filename="../core/experiment/catalog.cpp" line="604"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="570"/>
+        <location filename="../core/experiment/catalog.cpp" line="618"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="575"/>
+        <location filename="../core/experiment/catalog.cpp" line="623"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="575"/>
+        <location filename="../core/experiment/catalog.cpp" line="623"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="586"/>
+        <location filename="../core/experiment/catalog.cpp" line="645"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="595"/>
+        <location filename="../core/experiment/catalog.cpp" line="654"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="604"/>
+        <location filename="../core/experiment/catalog.cpp" line="663"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="617"/>
+        <location filename="../core/experiment/catalog.cpp" line="676"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>未知实验“%1”（%2）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="662"/>
+        <location filename="../core/experiment/catalog.cpp" line="700"/>
+        <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
+        <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="742"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="673"/>
+        <location filename="../core/experiment/catalog.cpp" line="555"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi 需要会话中通道 %1 的先升后降扫描（以“先升后降”方向运行扫描）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="680"/>
+        <location filename="../core/experiment/catalog.cpp" line="562"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="684"/>
+        <location filename="../core/experiment/catalog.cpp" line="565"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1，PI 模型（%2 个算子，拟合 %3 计数 RMS）</translation>
     </message>
@@ -924,167 +959,217 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="159"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="167"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="173"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="179"/>
+        <source>from must be 0..150 V, not %1</source>
+        <translation>from 必须为 0..150 V，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="181"/>
+        <source>settle must be 0..1e4 s, not %1</source>
+        <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="185"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="175"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="187"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="179"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="191"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="181"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="184"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="196"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="186"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="198"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="188"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="200"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="190"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="195"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="207"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="197"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="209"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="199"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="211"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="241"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="269"/>
+        <source>sending the hysteresis model</source>
+        <translation>发送迟滞模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="280"/>
+        <source>moving to %1 V</source>
+        <translation>移动到 %1 V</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="290"/>
+        <source>reading the sequence&apos;s state</source>
+        <translation>读取序列状态</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="293"/>
+        <source>at rest at %1 V: %2 %</source>
+        <translation>在 %1 V 静止：%2 %</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="297"/>
+        <source>the move to %1 V was aborted on the device</source>
+        <translation>移动到 %1 V 在设备上被中止</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="310"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="284"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="362"/>
+        <source>switching the hysteresis inverse off</source>
+        <translation>关闭迟滞逆模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="365"/>
+        <source>switching the hysteresis inverse on</source>
+        <translation>开启迟滞逆模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="372"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="309"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="374"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="312"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="315"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="380"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="295"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="350"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="299"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="354"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="324"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="390"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="336"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <source>switching the hysteresis inverse off failed: %1</source>
+        <translation>关闭迟滞逆模型失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="408"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="344"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="360"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="492"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="506"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="578"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1206,22 +1291,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="292"/>
+        <location filename="../core/experiment/catalog.cpp" line="314"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>“%1”不是 %2 的参数（%3）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="312"/>
+        <location filename="../core/experiment/catalog.cpp" line="334"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 必须是数字，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="331"/>
+        <location filename="../core/experiment/catalog.cpp" line="353"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 必须是整数，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="343"/>
+        <location filename="../core/experiment/catalog.cpp" line="365"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1：“%2”不是数字</translation>
     </message>
@@ -1229,62 +1314,102 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="113"/>
+        <location filename="../core/experiment/init_step.cpp" line="127"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 必须为 0..150 V，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="115"/>
+        <location filename="../core/experiment/init_step.cpp" line="129"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="118"/>
+        <location filename="../core/experiment/init_step.cpp" line="132"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="120"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="122"/>
+        <location filename="../core/experiment/init_step.cpp" line="136"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="141"/>
         <source>settling window must be at least one sample</source>
         <translation>稳定判定窗口至少要有一个采样</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="143"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>稳定保持时间必须 &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="131"/>
+        <location filename="../core/experiment/init_step.cpp" line="145"/>
         <source>settling band must be in (0, 1)</source>
         <translation>稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="144"/>
+        <location filename="../core/experiment/init_step.cpp" line="151"/>
+        <source>the hysteresis model cannot run on the device: %1</source>
+        <translation>该迟滞模型无法在设备上运行：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="154"/>
+        <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
+        <translation>扫描直线必须上升（斜率 &gt; 0 计数/码）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="156"/>
+        <source>settle must be 0..1e4 s, not %1</source>
+        <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="171"/>
+        <source>sending the hysteresis model</source>
+        <translation>发送迟滞模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <source>switching the hysteresis inverse on</source>
+        <translation>开启迟滞逆模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="178"/>
+        <source>reading the calibration</source>
+        <translation>读取标定</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <source>positioning at %1 nm</source>
+        <translation>定位到 %1 nm</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="204"/>
+        <source>switching the hysteresis inverse off failed: %1</source>
+        <translation>关闭迟滞逆模型失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="214"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="147"/>
+        <location filename="../core/experiment/init_step.cpp" line="220"/>
         <source>starting the step sequence</source>
         <translation>正在启动阶跃序列</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="165"/>
+        <location filename="../core/experiment/init_step.cpp" line="246"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>阶跃测试：%1 s / 最长 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="170"/>
+        <location filename="../core/experiment/init_step.cpp" line="251"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>%1 s 内未达到稳态；记录在此结束</translation>
     </message>
@@ -1292,87 +1417,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="51"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="57"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="53"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="59"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="55"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) 必须高于 from (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="70"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="66"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction 必须为上升、下降或先升后降（up、down、updown），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>拟合阶次必须为 1..5，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="90"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="96"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="93"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="99"/>
         <source>starting the staircase</source>
         <translation>正在启动阶梯信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="115"/>
         <source>reading the staircase&apos;s state</source>
         <translation>正在读取阶梯信号的状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="112"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="118"/>
         <source>sweep: %1 levels of %2</source>
         <translation>扫描：%1 / %2 个电平</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="120"/>
         <source>the staircase was aborted on the device</source>
         <translation>阶梯信号在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="172"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="178"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>仅记录了 %1 个电平，不足以拟合</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="181"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="187"/>
         <source>steady-state fit: %1</source>
         <translation>稳态拟合：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="207"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="213"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>已记录 %1 个电平，预期 %2 个</translation>
     </message>
@@ -1380,107 +1505,107 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="239"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="241"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="244"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="246"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>趋近保持时间必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="253"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>该迟滞模型无法在设备上运行：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
         <source>target %1 is not a number</source>
         <translation>目标 %1 不是数字</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="296"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="298"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="299"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="300"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="313"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="314"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="315"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="316"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="337"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="338"/>
         <source>approaching from %1 V</source>
         <translation>从 %1 V 趋近</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="348"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="349"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="356"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="390"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="391"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="441"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="442"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
@@ -2036,97 +2161,97 @@
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="199"/>
-        <source>Inverse: the Prandtl-Ishlinskii model of %1 (%2 operators, %3 counts RMS), run on the device as its exact inverse; targets become positions.</source>
-        <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型（%2 个算子，%3 计数 RMS），由设备作为精确逆模型运行；目标成为位置。</translation>
+        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
+        <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="201"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="209"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="203"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="213"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="207"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="215"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="209"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="224"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="218"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="225"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="219"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="228"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="222"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="245"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="239"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="242"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="249"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="254"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="288"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="289"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="289"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="291"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="302"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -3679,80 +3804,85 @@
     </message>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="35"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
         <source>pi</source>
         <translation>PI</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="36"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
         <source>ascending</source>
         <translation>升序</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
         <source>alternate</source>
         <translation>交替</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="38"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="39"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="40"/>
         <source>counts/code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="40"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="41"/>
         <source>codes/count</source>
         <translation>码/计数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="41"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="42"/>
         <source>codes/(count s)</source>
         <translation>码/(计数·s)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="42"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="43"/>
         <source>codes s/count</source>
         <translation>码·s/计数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="43"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="44"/>
         <source>points</source>
         <translation>个百分点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="67"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="68"/>
         <source>
 Range %1 .. %2 %3</source>
         <translation>
 范围 %1 .. %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="72"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="73"/>
         <source>
 Default %1 %2</source>
         <translation>
 默认值 %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="85"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="86"/>
         <source>(none)</source>
         <translation>（无）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="100"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="101"/>
         <source>Choose a file</source>
         <translation>选择文件</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="104"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="105"/>
         <source>Model file</source>
         <translation>模型文件</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/parameter_form.cpp" line="104"/>
+        <location filename="../ui/widgets/parameter_form.cpp" line="105"/>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>

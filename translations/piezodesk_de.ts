@@ -931,12 +931,12 @@
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="700"/>
+        <location filename="../core/experiment/catalog.cpp" line="705"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="742"/>
+        <location filename="../core/experiment/catalog.cpp" line="747"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
@@ -974,202 +974,202 @@
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="185"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="188"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="187"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="190"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="191"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="194"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="196"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="196"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="199"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="198"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="201"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="200"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="203"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="207"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="210"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="209"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="212"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="211"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1: Ein Vorsteuerfilter oder Impulse brauchen ein Sollwertfilter (der Referenzpfad von piezoctl tune --method 2dof hat alle drei)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="241"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1: Der Referenzpfad läuft mit der Sprung-Führungsgröße, nicht mit %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="269"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="272"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="280"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
         <source>moving to %1 V</source>
         <translation>Fahren auf %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="290"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="293"/>
         <source>reading the sequence&apos;s state</source>
         <translation>Lesen des Sequenzzustands</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="293"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="296"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>in Ruhe bei %1 V: %2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="297"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="300"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>die Fahrt auf %1 V wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="310"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="313"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="342"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="362"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="365"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="365"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="368"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="372"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="375"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="374"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>sending the reference path</source>
         <translation>Senden des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="380"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="380"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="383"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="350"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="353"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="354"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="357"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="390"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="393"/>
         <source>switching the reference path off failed: %1</source>
         <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="399"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="408"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="411"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="435"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="492"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="495"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="578"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="581"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1235,6 +1235,11 @@
         <location filename="../core/experiment/experiment.cpp" line="232"/>
         <source>making channel %1 safe failed: %2</source>
         <translation>Kanal %1 konnte nicht in den sicheren Zustand gebracht werden: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
+        <source>the hysteresis model cannot run on the device: %1</source>
+        <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
     </message>
 </context>
 <context>
@@ -1354,62 +1359,57 @@
         <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="151"/>
-        <source>the hysteresis model cannot run on the device: %1</source>
-        <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/init_step.cpp" line="154"/>
+        <location filename="../core/experiment/init_step.cpp" line="150"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>die Gerade des Sweeps muss steigen (Steigung &gt; 0 Counts pro Code)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="156"/>
+        <location filename="../core/experiment/init_step.cpp" line="152"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="171"/>
+        <location filename="../core/experiment/init_step.cpp" line="167"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <location filename="../core/experiment/init_step.cpp" line="170"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="178"/>
+        <location filename="../core/experiment/init_step.cpp" line="174"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <location filename="../core/experiment/init_step.cpp" line="179"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="204"/>
+        <location filename="../core/experiment/init_step.cpp" line="200"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="214"/>
+        <location filename="../core/experiment/init_step.cpp" line="210"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="220"/>
+        <location filename="../core/experiment/init_step.cpp" line="216"/>
         <source>starting the step sequence</source>
         <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="246"/>
+        <location filename="../core/experiment/init_step.cpp" line="242"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="251"/>
+        <location filename="../core/experiment/init_step.cpp" line="247"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
@@ -1417,87 +1417,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="57"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="59"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) muss über from (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) darf den Bereich (%2 V) nicht überschreiten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="70"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="78"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell muss größer als 0 und höchstens 1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>Der Mittelungsanteil muss in (0, 1] liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="83"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction muss up (aufwärts), down (abwärts) oder updown (auf und ab) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>Der Grad des Fits muss 1..5 sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="96"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="104"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="99"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="107"/>
         <source>starting the staircase</source>
         <translation>Treppe wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="115"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="123"/>
         <source>reading the staircase&apos;s state</source>
         <translation>Zustand der Treppe wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="118"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="126"/>
         <source>sweep: %1 levels of %2</source>
         <translation>Kennlinie: %1 von %2 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="120"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
         <source>the staircase was aborted on the device</source>
         <translation>Die Treppe wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="178"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>Nur %1 Stufen wurden aufgezeichnet, zu wenige für den Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="187"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="195"/>
         <source>steady-state fit: %1</source>
         <translation>Stationärer Fit: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="213"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="221"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>%1 von %2 erwarteten Stufen aufgezeichnet</translation>
     </message>
@@ -1505,107 +1505,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
         <source>at least one target is needed</source>
         <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
         <source>the static intercept must be finite</source>
         <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="244"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="246"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
-        <source>the hysteresis model cannot run on the device: %1</source>
-        <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
         <source>target %1 is not a number</source>
         <translation>Ziel %1 ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="271"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="299"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="314"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="318"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="316"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="338"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="342"/>
         <source>approaching from %1 V</source>
         <translation>Anfahrt von %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="349"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="353"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="356"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="360"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="391"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="395"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="442"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="446"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>

@@ -931,12 +931,12 @@
         <translation>未知实验“%1”（%2）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="700"/>
+        <location filename="../core/experiment/catalog.cpp" line="705"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="742"/>
+        <location filename="../core/experiment/catalog.cpp" line="747"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
@@ -974,202 +974,202 @@
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="185"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="188"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="187"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="190"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="191"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="194"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="196"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="196"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="199"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="198"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="201"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="200"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="203"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="207"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="210"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="209"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="212"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="211"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="241"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="269"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="272"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="280"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
         <source>moving to %1 V</source>
         <translation>移动到 %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="290"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="293"/>
         <source>reading the sequence&apos;s state</source>
         <translation>读取序列状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="293"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="296"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>在 %1 V 静止：%2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="297"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="300"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>移动到 %1 V 在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="310"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="313"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="342"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="362"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="365"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="365"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="368"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="372"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="375"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="374"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="380"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="380"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="383"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="350"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="353"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="354"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="357"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="390"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="393"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="399"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="408"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="411"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="435"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="492"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="495"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="578"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="581"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1235,6 +1235,11 @@
         <location filename="../core/experiment/experiment.cpp" line="232"/>
         <source>making channel %1 safe failed: %2</source>
         <translation>使通道 %1 进入安全状态失败：%2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
+        <source>the hysteresis model cannot run on the device: %1</source>
+        <translation>该迟滞模型无法在设备上运行：%1</translation>
     </message>
 </context>
 <context>
@@ -1354,62 +1359,57 @@
         <translation>稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="151"/>
-        <source>the hysteresis model cannot run on the device: %1</source>
-        <translation>该迟滞模型无法在设备上运行：%1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/init_step.cpp" line="154"/>
+        <location filename="../core/experiment/init_step.cpp" line="150"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>扫描直线必须上升（斜率 &gt; 0 计数/码）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="156"/>
+        <location filename="../core/experiment/init_step.cpp" line="152"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="171"/>
+        <location filename="../core/experiment/init_step.cpp" line="167"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <location filename="../core/experiment/init_step.cpp" line="170"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="178"/>
+        <location filename="../core/experiment/init_step.cpp" line="174"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <location filename="../core/experiment/init_step.cpp" line="179"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="204"/>
+        <location filename="../core/experiment/init_step.cpp" line="200"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="214"/>
+        <location filename="../core/experiment/init_step.cpp" line="210"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="220"/>
+        <location filename="../core/experiment/init_step.cpp" line="216"/>
         <source>starting the step sequence</source>
         <translation>正在启动阶跃序列</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="246"/>
+        <location filename="../core/experiment/init_step.cpp" line="242"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>阶跃测试：%1 s / 最长 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="251"/>
+        <location filename="../core/experiment/init_step.cpp" line="247"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>%1 s 内未达到稳态；记录在此结束</translation>
     </message>
@@ -1417,87 +1417,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="57"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="59"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="61"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) 必须高于 from (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="64"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="70"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="78"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="83"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction 必须为上升、下降或先升后降（up、down、updown），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>拟合阶次必须为 1..5，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="96"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="104"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="99"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="107"/>
         <source>starting the staircase</source>
         <translation>正在启动阶梯信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="115"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="123"/>
         <source>reading the staircase&apos;s state</source>
         <translation>正在读取阶梯信号的状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="118"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="126"/>
         <source>sweep: %1 levels of %2</source>
         <translation>扫描：%1 / %2 个电平</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="120"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
         <source>the staircase was aborted on the device</source>
         <translation>阶梯信号在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="178"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>仅记录了 %1 个电平，不足以拟合</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="187"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="195"/>
         <source>steady-state fit: %1</source>
         <translation>稳态拟合：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="213"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="221"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>已记录 %1 个电平，预期 %2 个</translation>
     </message>
@@ -1505,107 +1505,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="240"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="242"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="244"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="246"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>趋近保持时间必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
-        <source>the hysteresis model cannot run on the device: %1</source>
-        <translation>该迟滞模型无法在设备上运行：%1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
         <source>target %1 is not a number</source>
         <translation>目标 %1 不是数字</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="267"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="271"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="299"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="314"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="318"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="316"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="338"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="342"/>
         <source>approaching from %1 V</source>
         <translation>从 %1 V 趋近</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="349"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="353"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="356"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="360"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="391"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="395"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="442"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="446"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>

@@ -679,6 +679,14 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
     Reader r(*spec, values, error);
     if (!r.checkKeys())
         return nullptr;
+    // `inverse pi`'s model, or the refusal that names it.
+    auto piModel = [&](qint64 sweepRun) {
+        QString why;
+        auto s = sessionHysteresis(store, channel, sweepRun, &why);
+        if (!s)
+            r.fail(why);
+        return s;
+    };
     if (kind == QLatin1String("init")) {
         InitParams p;
         if (!readInit(r, &p))
@@ -690,12 +698,9 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
         if (!readStep(r, &p))
             return nullptr;
         if (r.text(QStringLiteral("inverse")) == QLatin1String("pi")) {
-            QString why;
-            const auto s = sessionHysteresis(store, channel, 0, &why);
-            if (!s) {
-                r.fail(why);
+            const auto s = piModel(0);
+            if (!s)
                 return nullptr;
-            }
             if (s->coefficients.size() != 2) {
                 r.fail(tr("inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its "
                           "line")
@@ -743,12 +748,9 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
                        "for poly"));
                 return nullptr;
             }
-            QString why;
-            const auto s = sessionHysteresis(store, channel, sweepRun, &why);
-            if (!s) {
-                r.fail(why);
+            const auto s = piModel(sweepRun);
+            if (!s)
                 return nullptr;
-            }
             p.hysteresis = s->hysteresis;
             p.inverseSource = s->source;
             return std::make_unique<VerifyExperiment>(client, channel, p);
@@ -799,12 +801,9 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
         if (!readReferencePath(r, &p.reference))
             return nullptr;
         if (r.text(QStringLiteral("inverse")) == QLatin1String("pi")) {
-            QString why;
-            const auto s = sessionHysteresis(store, channel, 0, &why);
-            if (!s) {
-                r.fail(why);
+            const auto s = piModel(0);
+            if (!s)
                 return nullptr;
-            }
             p.hysteresis = s->hysteresis;
             p.hysteresisSource = s->source;
         }

@@ -179,6 +179,9 @@ QString ClosedLoopExperiment::validateParameters() const {
         return tr("from must be 0..150 V, not %1").arg(p_.fromV);
     if (!std::isfinite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)
         return tr("settle must be 0..1e4 s, not %1").arg(p_.settleS);
+    if (p_.hysteresis.operators() > 0)
+        if (const QString why = hysteresisRefusal(p_.hysteresis); !why.isEmpty())
+            return why;
     const control::PidGains g = p_.gains();
     const std::string why = control::validatePidGains(g);
     if (!why.empty())

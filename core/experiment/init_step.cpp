@@ -144,12 +144,8 @@ QString StepExperiment::validateParameters() const {
     if (!finite(p_.band) || p_.band <= 0 || p_.band >= 1)
         return tr("settling band must be in (0, 1)");
     if (throughInverse()) {
-        const control::PrandtlIshlinskii& m = p_.hysteresis;
-        const std::string why =
-            control::validateHysteresisModel(m.thresholds(), m.weights(), m.offset(), kDacMax);
-        if (!why.empty())
-            return tr("the hysteresis model cannot run on the device: %1")
-                .arg(QString::fromStdString(why));
+        if (const QString why = hysteresisRefusal(p_.hysteresis); !why.isEmpty())
+            return why;
         if (!finite(p_.slope) || p_.slope <= 0 || !finite(p_.intercept))
             return tr("the sweep's line must rise (slope > 0 counts per code)");
         if (!finite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)

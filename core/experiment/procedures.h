@@ -271,6 +271,8 @@ ident::TransferFunction paperClosedLoopModel();
 // A PI model in JSON (offset_counts, thresholds_codes, weights_counts_per_code), as the
 // runs that send one to the device store it.
 QJsonObject hysteresisJson(const control::PrandtlIshlinskii& m);
+// Empty when the model can run on the device, else why not (validateHysteresisModel).
+QString hysteresisRefusal(const control::PrandtlIshlinskii& m);
 
 // A reference path in JSON, with the keys piezoctl tune --format json writes:
 // setpoint_filter and feedforward_filter (NUM/DEN[:DELAY], every digit), impulses

@@ -28,6 +28,14 @@ QJsonObject polyJson(const ident::PolynomialFit& f) {
 // Split "tick;error" of a line that started a sequence and read the tick in one go.
 }  // namespace
 
+QString hysteresisRefusal(const control::PrandtlIshlinskii& m) {
+    const std::string why =
+        control::validateHysteresisModel(m.thresholds(), m.weights(), m.offset(), kDacMax);
+    return why.empty() ? QString()
+                       : Experiment::tr("the hysteresis model cannot run on the device: %1")
+                             .arg(QString::fromStdString(why));
+}
+
 QJsonObject hysteresisJson(const control::PrandtlIshlinskii& m) {
     return {{"offset_counts", m.offset()},
             {"thresholds_codes", data::jsonArray(m.thresholds())},
@@ -247,12 +255,8 @@ QString VerifyExperiment::validateParameters() const {
     if (p_.alternate && (!finite(p_.approachS) || p_.approachS < 0 || p_.approachS > 1e4))
         return tr("approach hold must be 0..1e4 s");
     if (usesHysteresis()) {
-        const control::PrandtlIshlinskii& m = p_.hysteresis;
-        const std::string why =
-            control::validateHysteresisModel(m.thresholds(), m.weights(), m.offset(), kDacMax);
-        if (!why.empty())
-            return tr("the hysteresis model cannot run on the device: %1")
-                .arg(QString::fromStdString(why));
+        if (const QString why = hysteresisRefusal(p_.hysteresis); !why.isEmpty())
+            return why;
         for (double t : p_.targetsCounts)
             if (!finite(t))
                 return tr("target %1 is not a number").arg(num(t));

@@ -279,7 +279,7 @@ void ClosedLoopExperiment::begin() {
     // A constant "step" from and to the start level: the device holds it for the settle
     // time in its own time, whatever the simulation speed or the link.
     device_.startStepAt(
-        channel_, p_.fromV, p_.fromV, 0.0, p_.settleS,
+        channel_, p_.fromV, p_.fromV, 0.0, std::max(p_.settleS, 2.0 / servoRateHz_),
         value<quint64>(tr("moving to %1 V").arg(p_.fromV), [this](quint64) { waitForRest(); }));
 }
 

@@ -354,6 +354,8 @@ TEST(PiezoctlRun, ClosedLoopWithAModelFileStoresATrial) {
     const QString none = dir.filePath("none.db");
     const std::vector<std::pair<QStringList, QString>> cases{
         {{"--kp", "-1"}, "kp"},
+        {{"--from", "151"}, "from must be 0..150 V"},
+        {{"--inverse", "pi"}, "inverse: pi needs an up-down sweep of channel 1"},
         {{"--setpoint", "30000"}, "beyond the stroke"},
         {{"--reference", "square"}, "reference must be step, triangle or sine"},
         {{"--model", dir.filePath("missing.json")}, "missing.json: no such file"},

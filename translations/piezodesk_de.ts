@@ -3915,7 +3915,7 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="218"/>
         <location filename="../ui/pages/result_view.cpp" line="220"/>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
@@ -3937,9 +3937,9 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
         <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -3947,15 +3947,15 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
@@ -3973,14 +3973,14 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
@@ -3988,7 +3988,7 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
         <source>V</source>
         <translation>V</translation>
     </message>
@@ -3999,7 +3999,7 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="355"/>
         <location filename="../ui/pages/result_view.cpp" line="359"/>
         <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
@@ -4054,7 +4054,7 @@ Vorgabe %1 %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="441"/>
+        <location filename="../ui/pages/result_view.cpp" line="443"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
@@ -4104,8 +4104,8 @@ Vorgabe %1 %2</translation>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="358"/>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="416"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="435"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
@@ -4176,14 +4176,14 @@ Vorgabe %1 %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="418"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>time from the reference start [s]</source>
-        <translation>Zeit ab Beginn der Führungsgröße [s]</translation>
+        <source>time [s]</source>
+        <translation>Zeit [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="407"/>
@@ -4191,22 +4191,22 @@ Vorgabe %1 %2</translation>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="415"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="432"/>
+        <location filename="../ui/pages/result_view.cpp" line="434"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="454"/>
+        <location filename="../ui/pages/result_view.cpp" line="456"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="462"/>
+        <location filename="../ui/pages/result_view.cpp" line="464"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>

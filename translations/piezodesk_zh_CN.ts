@@ -3914,7 +3914,7 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="218"/>
         <location filename="../ui/pages/result_view.cpp" line="220"/>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
@@ -3936,9 +3936,9 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
         <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -3946,15 +3946,15 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="423"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
@@ -3972,14 +3972,14 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
@@ -3987,7 +3987,7 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
+        <location filename="../ui/pages/result_view.cpp" line="437"/>
         <source>V</source>
         <translation>V</translation>
     </message>
@@ -3998,7 +3998,7 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="355"/>
         <location filename="../ui/pages/result_view.cpp" line="359"/>
         <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="458"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
@@ -4053,7 +4053,7 @@ Default %1 %2</source>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="441"/>
+        <location filename="../ui/pages/result_view.cpp" line="443"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
@@ -4103,8 +4103,8 @@ Default %1 %2</source>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="358"/>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="416"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="435"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
@@ -4175,14 +4175,14 @@ Default %1 %2</source>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="418"/>
+        <location filename="../ui/pages/result_view.cpp" line="419"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>time from the reference start [s]</source>
-        <translation>自参考信号开始的时间 [s]</translation>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="407"/>
@@ -4190,22 +4190,22 @@ Default %1 %2</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="415"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="432"/>
+        <location filename="../ui/pages/result_view.cpp" line="434"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="454"/>
+        <location filename="../ui/pages/result_view.cpp" line="456"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="462"/>
+        <location filename="../ui/pages/result_view.cpp" line="464"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>

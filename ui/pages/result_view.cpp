@@ -403,8 +403,8 @@ void ResultView::showClosedLoop(const QJsonObject& r,
     fillTable(table_, {tr("figure"), tr("measured"), tr("predicted")}, rows);
     if (auto* cl = dynamic_cast<const experiment::ClosedLoopExperiment*>(e);
         cl && cl->measured().t.size() > 0) {
-        resetPlot(main_, tr("time from the reference start [s]"),
-                  tr("position about rest [counts]"), tr("s"), tr("counts"));
+        resetPlot(main_, tr("time [s]"), tr("position about rest [counts]"), tr("s"), tr("counts"));
+        main_->setAxisMaxMajor(QwtAxis::XBottom, 4);  // beside the table: a narrow plot
         auto series = [](const control::LoopResponse& resp, const Eigen::VectorXd& v) {
             QVector<QPointF> pts;
             for (Eigen::Index i = 0; i < std::min(resp.t.size(), v.size()); ++i)
@@ -420,6 +420,7 @@ void ResultView::showClosedLoop(const QJsonObject& r,
         setCurvePoints(pred, series(cl->predicted(), cl->predicted().y));
     } else {
         resetPlot(main_, tr("time from the start [s]"), tr("displacement [nm]"), tr("s"), tr("nm"));
+        main_->setAxisMaxMajor(QwtAxis::XBottom, 4);
         QVector<QPointF> y, sp;
         const double t0 = samples.empty() ? 0 : samples.front().t;
         for (const auto& s : samples) {

@@ -21,6 +21,7 @@ void Firmware::rampAllToZero() {
     for (Channel& ch : channels_) {
         ch.closedLoop = false;
         ch.positionMode = false;
+        ch.hysteresisOn = false;  // the model stays; the next loop runs what is asked for
         ch.targetCode = 0;
         if (ch.sequenceState == Channel::SeqState::Running)
             ch.sequenceState = Channel::SeqState::Aborted;

@@ -105,6 +105,10 @@ TEST(HysteresisDevice, ModelCommandsAreValidatedAndReadBackExactly) {
     refused("SOUR1:POS 2e6", "beyond +-1 mm");
     d.ask("SERV1:STAT ON");
     refused("SOUR1:POS 6000", "closed loop");
+    // *RST (as the E-stop and the watchdog) switches the feedforward off, the model stays.
+    d.ask("SERV1:STAT OFF;:HYST1:STAT ON;*RST");
+    EXPECT_EQ(d.ask("HYST1:STAT?"), "0\n");
+    EXPECT_EQ(d.ask("HYST1:MOD?"), back);
     // Clearing the model switches the feedforward off.
     d.ask("SERV1:STAT OFF;:HYST1:MOD 0");
     EXPECT_EQ(d.error(), kNoError);

@@ -3915,7 +3915,7 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="218"/>
         <location filename="../ui/pages/result_view.cpp" line="220"/>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
@@ -3936,10 +3936,10 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="308"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -3947,15 +3947,15 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
@@ -3973,14 +3973,14 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
@@ -3988,7 +3988,7 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
         <source>V</source>
         <translation>V</translation>
     </message>
@@ -3998,8 +3998,8 @@ Vorgabe %1 %2</translation>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="355"/>
         <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
@@ -4054,7 +4054,7 @@ Vorgabe %1 %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="443"/>
+        <location filename="../ui/pages/result_view.cpp" line="442"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
@@ -4104,8 +4104,8 @@ Vorgabe %1 %2</translation>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="358"/>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
+        <location filename="../ui/pages/result_view.cpp" line="416"/>
+        <location filename="../ui/pages/result_view.cpp" line="434"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
@@ -4176,7 +4176,7 @@ Vorgabe %1 %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="419"/>
+        <location filename="../ui/pages/result_view.cpp" line="418"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
@@ -4186,27 +4186,27 @@ Vorgabe %1 %2</translation>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="407"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="415"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="434"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="455"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="464"/>
+        <location filename="../ui/pages/result_view.cpp" line="463"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
@@ -4447,702 +4447,712 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="130"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="131"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="164"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="165"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="176"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>Model as NUM/DEN</source>
         <translation>Modell als NUM/DEN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>Active model</source>
         <translation>Aktives Modell</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
         <source>Eq. (1)</source>
         <translation>Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="193"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="198"/>
         <source>Sample &amp;time</source>
         <translation>Abtas&amp;tzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="202"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="203"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="204"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="207"/>
         <source>Rest &amp;output</source>
         <translation>&amp;Ruheausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="213"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
         <source>Ste&amp;p</source>
         <translation>Spr&amp;ung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
         <source>Gains (codes per count, s)</source>
         <translation>Verstärkungen (Codes je Count, s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>K&amp;d</source>
         <translation>&amp;Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="228"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>Proportional gain, codes per count</source>
         <translation>Proportionalverstärkung, Codes je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="231"/>
         <source>Integral gain, codes per count and second</source>
         <translation>Integralverstärkung, Codes je Count und Sekunde</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="232"/>
         <source>Derivative gain, codes s per count</source>
         <translation>Differentialverstärkung, Codes s je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>Eckfrequenz des Differentialfilters, rad/s: D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="238"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="246"/>
         <source>%1, logarithmic</source>
         <translation>%1, logarithmisch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="259"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="267"/>
         <source>Advanced</source>
         <translation>Erweitert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>Sollwertgewicht von P: kp (b r - y); 1 = die Regelabweichung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="279"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>Sollwertgewicht von D: 1 = die Regelabweichung (das C(s) des Artikels), 0 = nur die Ableitung der Messgröße (kein Stoß bei einem Sollwertsprung)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b (P-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c (D-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="284"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>Rückrechnung (die des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="294"/>
         <source>clamping (prediction only)</source>
         <translation>Begrenzung (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="295"/>
         <source>none (prediction only)</source>
         <translation>keine (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>Das Servo des Geräts integriert mit Rückrechnung; die anderen Möglichkeiten zeigen, was sie bringt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
         <source>Anti-&amp;windup</source>
         <translation>Anti-&amp;Windup</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="302"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
         <source>Automatic tuning</source>
         <translation>Automatische Einstellung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="314"/>
         <source>The paper&apos;s gains</source>
         <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="315"/>
         <source>Phase margin (pm)</source>
         <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="316"/>
         <source>Least ITAE (itae)</source>
         <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="312"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
         <source>&amp;Method</source>
         <translation>&amp;Methode</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="325"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="331"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="333"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="345"/>
         <source>OS ≤</source>
         <translation>Ü ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="347"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="349"/>
         <source>US ≤</source>
         <translation>U ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="344"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
         <source>&amp;Tune</source>
         <translation>&amp;Entwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="410"/>
         <source>Baseline: the applied gains</source>
         <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="411"/>
         <source>What the prediction is compared with</source>
         <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
         <source>&amp;Apply to device</source>
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="407"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="408"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="416"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="417"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="410"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="208"/>
+        <source>Run through the PI inverse</source>
+        <translation>Durch die PI-Inverse fahren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <source>The closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep); the model should then come from a step test through it</source>
+        <translation>Der Regelkreis-Sprung mit eingeschalteter Hysterese-Inversen der Steuerung (das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung); das Modell sollte dann aus einem Sprungversuch durch sie stammen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>Zwei Freiheitsgrade (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="340"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="353"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
         <source>Reference path (2dof)</source>
         <translation>Referenzpfad (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
         <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
         <translation>Sollwertfilter Fr(s) = G(s)/K: Der Sollwert des PID folgt der Antwort des Modells selbst</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
         <translation>Vorsteuerung Fu(s) = 1/K, DAC-Codes je Count, zum Ausgang des PID addiert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="380"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
         <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
         <translation>Impulsformer T:A,... (s, Amplitude): Der Sollwert wirkt in diesen Teilen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="390"/>
         <source>Fr(s)</source>
         <translation>Fr(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
         <source>Fu(s)</source>
         <translation>Fu(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
         <source>Shaper</source>
         <translation>Formung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
         <source>Remove path</source>
         <translation>Pfad entfernen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
         <source>Predict, apply and run the PID alone</source>
         <translation>Den PID allein vorhersagen, übertragen und ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="453"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="450"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="887"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="895"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="898"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="480"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="488"/>
         <source>Predicted closed-loop step response</source>
         <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>time from the step [s]</source>
         <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>codes</source>
         <translation>Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>Predicted controller output</source>
         <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="497"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
         <source>baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="500"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="515"/>
         <source>Closed-loop step</source>
         <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="522"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="522"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="893"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="522"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="515"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="523"/>
         <source>Loop gain</source>
         <translation>Kreisverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>arg L [°]</source>
         <translation>arg L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="894"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="902"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="518"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="526"/>
         <source>Loop phase</source>
         <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="532"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="533"/>
         <source>arg L</source>
         <translation>arg L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="553"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="549"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="557"/>
         <source>Sensitivity</source>
         <translation>Empfindlichkeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="560"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="558"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="563"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
         <source>Predicted and measured figures</source>
         <translation>Vorhergesagte und gemessene Kennwerte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
         <source>Predicted</source>
         <translation>Prognose</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
         <source>Baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="922"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
         <source>Measured</source>
         <translation>Messung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Rise 10-90%</source>
         <translation>Anstiegszeit 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Overshoot</source>
         <translation>Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Undershoot</source>
         <translation>Unterschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Settling 2%</source>
         <translation>Einschwingzeit 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Peak u</source>
         <translation>Spitzenwert u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Gain margin</source>
         <translation>Amplitudenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Phase margin</source>
         <translation>Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Stable</source>
         <translation>Stabil</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Trial</source>
         <translation>Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="589"/>
         <source>Settling pred.</source>
         <translation>Einschwingzeit (vorh.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="589"/>
         <source>Settling meas.</source>
         <translation>Einschwingzeit (gem.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="584"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
         <source>PID trials of the channel</source>
         <translation>PID-Versuche des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="597"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="605"/>
         <source>&amp;Back to this trial</source>
         <translation>&amp;Zurück zu diesem Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="657"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="665"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="663"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="671"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="676"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="684"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="714"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="722"/>
         <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
         <translation>Keiner: Der PID allein folgt dem Sollwert (das Verfahren 2dof entwirft einen).</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/pages/tuning_page.cpp" line="720"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
         <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
         <translation>
             <numerusform>%n Impuls über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
@@ -5150,174 +5160,174 @@ Parameter
         </translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="795"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="817"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="825"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="826"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="831"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="839"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="834"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="842"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="837"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="845"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="855"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="863"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="857"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="865"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="888"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="889"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="896"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="897"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="896"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="896"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
         <source>NO</source>
         <translation>NEIN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="921"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
         <source>Trial %1</source>
         <translation>Versuch %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="969"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="963"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="965"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="973"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="967"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="975"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="970"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="978"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="974"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="982"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="977"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="985"/>
         <source>The device runs these gains and this reference path</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="979"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="987"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1011"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1017"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1025"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1026"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1034"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1037"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1045"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1048"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1056"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1052"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1060"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1072"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1080"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1206"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1072"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1080"/>
         <source>applied; %1</source>
         <translation>angewandt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1075"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1083"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1087"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1095"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1123"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1135"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1153"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1165"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1161"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1173"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1206"/>
         <source>step run %1</source>
         <translation>Sprunglauf %1</translation>
     </message>

@@ -3914,7 +3914,7 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="218"/>
         <location filename="../ui/pages/result_view.cpp" line="220"/>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
@@ -3935,10 +3935,10 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="308"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -3946,15 +3946,15 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="423"/>
+        <location filename="../ui/pages/result_view.cpp" line="422"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
@@ -3972,14 +3972,14 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
@@ -3987,7 +3987,7 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="264"/>
         <location filename="../ui/pages/result_view.cpp" line="284"/>
         <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="437"/>
+        <location filename="../ui/pages/result_view.cpp" line="436"/>
         <source>V</source>
         <translation>V</translation>
     </message>
@@ -3997,8 +3997,8 @@ Default %1 %2</source>
         <location filename="../ui/pages/result_view.cpp" line="309"/>
         <location filename="../ui/pages/result_view.cpp" line="355"/>
         <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <location filename="../ui/pages/result_view.cpp" line="407"/>
-        <location filename="../ui/pages/result_view.cpp" line="458"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="457"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
@@ -4053,7 +4053,7 @@ Default %1 %2</source>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="443"/>
+        <location filename="../ui/pages/result_view.cpp" line="442"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
@@ -4103,8 +4103,8 @@ Default %1 %2</source>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="358"/>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="435"/>
+        <location filename="../ui/pages/result_view.cpp" line="416"/>
+        <location filename="../ui/pages/result_view.cpp" line="434"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
@@ -4175,7 +4175,7 @@ Default %1 %2</source>
     </message>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="419"/>
+        <location filename="../ui/pages/result_view.cpp" line="418"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
@@ -4185,27 +4185,27 @@ Default %1 %2</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="407"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="415"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="434"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="456"/>
+        <location filename="../ui/pages/result_view.cpp" line="455"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="464"/>
+        <location filename="../ui/pages/result_view.cpp" line="463"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
@@ -4446,876 +4446,886 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="130"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="131"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="164"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="165"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>模型（DAC 码 → 传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="176"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="177"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>Model as NUM/DEN</source>
         <translation>以 NUM/DEN 表示的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>Active model</source>
         <translation>当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>在辨识页面为该通道选定的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
         <source>Eq. (1)</source>
         <translation>式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>论文辨识得到的模型，式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="193"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="198"/>
         <source>Sample &amp;time</source>
         <translation>采样时间(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="202"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="203"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="204"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="207"/>
         <source>Rest &amp;output</source>
         <translation>静止输出(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="213"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
         <source>Ste&amp;p</source>
         <translation>阶跃(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="217"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
         <source>Gains (codes per count, s)</source>
         <translation>增益（码/计数，s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="219"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>K&amp;d</source>
         <translation>K&amp;d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="220"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="228"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>Proportional gain, codes per count</source>
         <translation>比例增益，码/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="231"/>
         <source>Integral gain, codes per count and second</source>
         <translation>积分增益，码/(计数·秒)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="232"/>
         <source>Derivative gain, codes s per count</source>
         <translation>微分增益，码·秒/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>微分滤波器转折频率，rad/s：D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="238"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="246"/>
         <source>%1, logarithmic</source>
         <translation>%1，对数刻度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="259"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="267"/>
         <source>Advanced</source>
         <translation>高级</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="285"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>P 的设定值权重：kp (b r - y)；1 = 误差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="279"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>D 的设定值权重：1 = 误差（论文中的 C(s)），0 = 仅对测量值微分（设定值阶跃时无微分冲击）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="281"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b（P 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c（D 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="284"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>反计算法（设备所用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="286"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="294"/>
         <source>clamping (prediction only)</source>
         <translation>积分钳位（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="295"/>
         <source>none (prediction only)</source>
         <translation>无（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>设备的伺服采用反计算法进行积分；其他选项用于显示其效果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
         <source>Anti-&amp;windup</source>
         <translation>抗积分饱和(&amp;W)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="302"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
         <source>Automatic tuning</source>
         <translation>自动整定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="306"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="314"/>
         <source>The paper&apos;s gains</source>
         <translation>论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="307"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="315"/>
         <source>Phase margin (pm)</source>
         <translation>相位裕度法 (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="308"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="316"/>
         <source>Least ITAE (itae)</source>
         <translation>最小 ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="312"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
         <source>&amp;Method</source>
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="324"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm：要满足的相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="325"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="331"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="333"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="330"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="345"/>
         <source>OS ≤</source>
         <translation>超调 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="347"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="349"/>
         <source>US ≤</source>
         <translation>下冲 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="344"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
         <source>&amp;Tune</source>
         <translation>整定(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>基准：论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="410"/>
         <source>Baseline: the applied gains</source>
         <translation>基准：已应用的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="403"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="411"/>
         <source>What the prediction is compared with</source>
         <translation>预测所对比的对象</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
         <source>&amp;Apply to device</source>
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="407"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="408"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="416"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="417"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="410"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="208"/>
+        <source>Run through the PI inverse</source>
+        <translation>经由 PI 逆模型运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <source>The closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep); the model should then come from a step test through it</source>
+        <translation>在控制器迟滞逆模型开启时运行闭环阶跃（会话中最后一次先升后降扫描的 PI 模型）；此时模型应来自经由它的阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>二自由度 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="326"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae、2dof：允许的最大超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="328"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="332"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="340"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="353"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="361"/>
         <source>Reference path (2dof)</source>
         <translation>参考路径 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
         <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
         <translation>设定值滤波器 Fr(s) = G(s)/K：PID 的设定值沿模型自身的响应变化</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
         <translation>前馈 Fu(s) = 1/K，单位为 DAC 码/计数，叠加到 PID 的输出上</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="380"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
         <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
         <translation>脉冲整形器 T:A,...（s，幅值）：设定值分这几部分进入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="390"/>
         <source>Fr(s)</source>
         <translation>Fr(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
         <source>Fu(s)</source>
         <translation>Fu(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
         <source>Shaper</source>
         <translation>整形器</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
         <source>Remove path</source>
         <translation>移除路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
         <source>Predict, apply and run the PID alone</source>
         <translation>仅对 PID 进行预测、应用和运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="443"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="451"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="453"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>模型：零点数必须少于极点数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="446"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="450"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="887"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="890"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="895"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="898"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="479"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="480"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="488"/>
         <source>Predicted closed-loop step response</source>
         <translation>预测的闭环阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>time from the step [s]</source>
         <translation>自阶跃起的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="483"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>codes</source>
         <translation>码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
         <source>Predicted controller output</source>
         <translation>预测的控制器输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="497"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
         <source>baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="492"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="500"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="515"/>
         <source>Closed-loop step</source>
         <translation>闭环阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="522"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="522"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="893"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="522"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="901"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="515"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="523"/>
         <source>Loop gain</source>
         <translation>回路增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>arg L [°]</source>
         <translation>∠L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="517"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="894"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="902"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="518"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="526"/>
         <source>Loop phase</source>
         <translation>回路相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="524"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="532"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="533"/>
         <source>arg L</source>
         <translation>∠L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="553"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>回路波特图（幅值裕度、相位裕度）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="548"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="556"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="549"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="557"/>
         <source>Sensitivity</source>
         <translation>灵敏度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="560"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="558"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>灵敏度 |S|（Ms）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="563"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
         <source>Predicted and measured figures</source>
         <translation>预测与实测指标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
         <source>Predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
         <source>Baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="564"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="922"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
         <source>Measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Rise 10-90%</source>
         <translation>上升时间 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Overshoot</source>
         <translation>超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Undershoot</source>
         <translation>下冲量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>Settling 2%</source>
         <translation>调节时间 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="566"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Peak u</source>
         <translation>u 峰值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Gain margin</source>
         <translation>幅值裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Phase margin</source>
         <translation>相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>Stable</source>
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="580"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="588"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="589"/>
         <source>Settling pred.</source>
         <translation>调节时间（预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="581"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="589"/>
         <source>Settling meas.</source>
         <translation>调节时间（实测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="584"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
         <source>PID trials of the channel</source>
         <translation>该通道的 PID 试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="597"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="605"/>
         <source>&amp;Back to this trial</source>
         <translation>回到此试验(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="598"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>将所选试验的增益填入各字段</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="657"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="665"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="663"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="671"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="676"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="684"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="714"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="722"/>
         <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
         <translation>无：仅由 PID 跟随设定值（2dof 方法会设计一条参考路径）。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/pages/tuning_page.cpp" line="720"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="728"/>
         <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
         <translation>
             <numerusform>%n 个脉冲，历时 %1 s，然后经 Fr 和 Fu；PID 修正模型未覆盖的部分。</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="787"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="795"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="817"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="825"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="818"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="826"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="831"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="839"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="834"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="842"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="837"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="845"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="855"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="863"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="857"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="865"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="888"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="889"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="896"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="897"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="896"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="896"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="904"/>
         <source>NO</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="921"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
         <source>Trial %1</source>
         <translation>试验 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="969"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="963"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="971"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="965"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="973"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="967"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="975"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="970"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="978"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="974"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="982"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="977"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="985"/>
         <source>The device runs these gains and this reference path</source>
         <translation>设备正以这些参数和此参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="979"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="987"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1011"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1017"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1025"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1026"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1034"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1037"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1045"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1048"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1056"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1052"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1060"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1072"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1080"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1206"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1072"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1080"/>
         <source>applied; %1</source>
         <translation>已应用；%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1075"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1083"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1087"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1095"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1123"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1135"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1153"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1165"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1161"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1173"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1206"/>
         <source>step run %1</source>
         <translation>阶跃运行 %1</translation>
     </message>

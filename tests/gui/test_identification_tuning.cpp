@@ -388,6 +388,13 @@ TEST(TuningPage, AppliedGainsReadBackRevertRefuseUnstableAndAClosedLoopStepMatch
     const double predicted = page->prediction().metrics.settlingTime;
     EXPECT_NEAR(measured, predicted, 0.1 * predicted);
     EXPECT_GT(page->measuredCurve()->dataSize(), 100u);
+    // ... closed at rest at the rest output the prediction's limits assume.
+    const auto run = store->run(*trial.runId);
+    ASSERT_TRUE(run.has_value());
+    const auto* rest = page->findChild<QDoubleSpinBox*>(QStringLiteral("restOutput"));
+    ASSERT_NE(rest, nullptr);
+    EXPECT_EQ(run->parameters["from_v"].toDouble(), rest->value());
+    EXPECT_EQ(run->parameters["inverse"].toString(), "none");
     std::printf(
         "closed-loop step on linear:0.65/1,0.5 with Kp %.2f Ki %.2f: settling %.2f s "
         "measured, %.2f s predicted\n",

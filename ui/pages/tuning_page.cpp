@@ -11,6 +11,7 @@
 #include "widgets/log_slider.h"
 #include "widgets/page_parts.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -196,6 +197,7 @@ void TuningPage::buildUi() {
            "figures of eq. (1)'s slow loop by less than 1%)"));
     mf->addRow(tr("Sample &time"), ts_);
     restVolts_ = new QDoubleSpinBox;
+    restVolts_->setObjectName(QStringLiteral("restOutput"));
     restVolts_->setRange(0, protocol::kVoltMax);
     restVolts_->setDecimals(1);
     restVolts_->setValue(30);
@@ -204,6 +206,13 @@ void TuningPage::buildUi() {
         tr("The output before the step: with 0-150 V it sets how far the PID "
            "can push up and down (the device's output limits)"));
     mf->addRow(tr("Rest &output"), restVolts_);
+    throughInverse_ = new QCheckBox(tr("Run through the PI inverse"));
+    throughInverse_->setObjectName(QStringLiteral("runThroughInverse"));
+    throughInverse_->setToolTip(
+        tr("The closed-loop step with the controller's hysteresis inverse on (the PI model of "
+           "the session's last up-down sweep); the model should then come from a step test "
+           "through it"));
+    mf->addRow(throughInverse_);
     stepNm_ = new QDoubleSpinBox;
     stepNm_->setRange(-1e5, 1e5);
     stepNm_->setDecimals(0);
@@ -1097,6 +1106,10 @@ bool TuningPage::runClosedLoop() {
     v[QStringLiteral("c")] = g.c;
     v[QStringLiteral("reference")] = QStringLiteral("step");
     v[QStringLiteral("step-size")] = stepNm_->value();
+    // The loop closes at rest at the rest output, where the prediction's limits are.
+    v[QStringLiteral("from")] = restVolts_->value();
+    if (throughInverse_->isChecked())
+        v[QStringLiteral("inverse")] = QStringLiteral("pi");
     // Long enough to see the loop settle and a little of the rest after it.
     const double settle = current_.metrics.settlingTime;
     const double duration =

@@ -171,6 +171,7 @@ private:
     QPushButton* apply_ = nullptr;
     QPushButton* revert_ = nullptr;
     QPushButton* run_ = nullptr;
+    QCheckBox* throughInverse_ = nullptr;
     QLabel* editedLabel_ = nullptr;
     QLabel* message_ = nullptr;
     QTableWidget* metrics_ = nullptr;

@@ -385,6 +385,23 @@ TEST(PiezoctlRun, ClosedLoopWithAModelFileStoresATrial) {
     EXPECT_FALSE(QFile::exists(none));
 }
 
+namespace {
+
+// `piezoctl run ARGS --device DEVICE --db DB` to its end (bounded): its JSON output, its
+// stderr in *err, and a failure when it exits other than expectedExit.
+QJsonObject runPiezoctl(const QStringList& args, const QString& device, const QString& db,
+                        QString* err, int expectedExit = 0, int timeoutMs = 60000) {
+    QProcess p;
+    p.start(piezoctl(), QStringList{"run"} + args + QStringList{"--device", device, "--db", db});
+    EXPECT_TRUE(p.waitForFinished(timeoutMs));
+    *err = QString::fromUtf8(p.readAllStandardError());
+    EXPECT_EQ(p.exitCode(), expectedExit)
+        << args.join(' ').toStdString() << ": " << err->toStdString();
+    return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+}
+
+}  // namespace
+
 TEST(PiezoctlRun, VerifyInvertsTheSessionsLastSweep) {
     // A plant of gain 2: eq. (2)'s 1.3 would miss the targets by 16 % and 41 % of range,
     // so small errors show the sweep's fit was the inverse.
@@ -392,13 +409,7 @@ TEST(PiezoctlRun, VerifyInvertsTheSessionsLastSweep) {
     QTemporaryDir dir;
     const QString db = dir.filePath("v.db");
     auto run = [&](const QStringList& args, QString* err) {
-        QProcess p;
-        p.start(piezoctl(),
-                QStringList{"run"} + args + QStringList{"--device", device, "--db", db});
-        EXPECT_TRUE(p.waitForFinished(30000));
-        *err = QString::fromUtf8(p.readAllStandardError());
-        EXPECT_EQ(p.exitCode(), 0) << err->toStdString();
-        return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        return runPiezoctl(args, device, db, err, 0, 30000);
     };
     QString err;
     const QStringList verify{"verify", "--settle", "10", "--average", "1", "--format", "json"};
@@ -476,13 +487,7 @@ TEST(PiezoctlRun, VerifyThroughThePiInverseOnTheDeviceBeatsThePolynomialFourTime
     QTemporaryDir dir;
     const QString db = dir.filePath("pi.db");
     auto run = [&](const QStringList& args, QString* err, int expectedExit = 0) {
-        QProcess p;
-        p.start(piezoctl(),
-                QStringList{"run"} + args + QStringList{"--device", device, "--db", db});
-        EXPECT_TRUE(p.waitForFinished(60000));
-        *err = QString::fromUtf8(p.readAllStandardError());
-        EXPECT_EQ(p.exitCode(), expectedExit) << err->toStdString();
-        return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        return runPiezoctl(args, device, db, err, expectedExit);
     };
     QString err;
     QStringList targets;
@@ -529,13 +534,8 @@ TEST(PiezoctlRun, TwoDofThroughThePiInverseSettlesOnThePaperProfileAsPredicted) 
     QTemporaryDir dir;
     const QString db = dir.filePath("2dof.db");
     auto run = [&](const QStringList& args) {
-        QProcess p;
-        p.start(piezoctl(), QStringList{"run"} + args +
-                                QStringList{"--device", device, "--db", db, "--format", "json"});
-        EXPECT_TRUE(p.waitForFinished(60000));
-        const QString err = QString::fromUtf8(p.readAllStandardError());
-        EXPECT_EQ(p.exitCode(), 0) << args.join(' ').toStdString() << ": " << err.toStdString();
-        return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        QString err;
+        return runPiezoctl(args + QStringList{"--format", "json"}, device, db, &err);
     };
     run({"sweep", "--increment", "7.5", "--dwell", "400", "--direction", "updown"});
     // From rest at 0 V, where the line and the loop meet: to the line's displacement at 30 V.

@@ -257,22 +257,22 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="34"/>
+        <location filename="../core/session/online_model.cpp" line="36"/>
         <source>the window holds %1 samples; at least %2 are needed</source>
         <translation>Das Fenster enthält %1 Abtastwerte; mindestens %2 sind nötig</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="63"/>
+        <location filename="../core/session/online_model.cpp" line="69"/>
         <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
         <translation>Das Fenster überspannt eine Lücke in der Aufzeichnung (ein neues Kurvenstück beginnt bei %1 s): Die Fits werden fortgesetzt, sobald ein ganzes Fenster darauf folgt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="72"/>
+        <location filename="../core/session/online_model.cpp" line="78"/>
         <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
         <translation>Das Fenster ist nicht gleichmäßig abgetastet: Der Schritt bei %1 s beträgt %2 s gegenüber der Abtastzeit %3 s (die Aufzeichnungsrate hat sich geändert)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="85"/>
+        <location filename="../core/session/online_model.cpp" line="91"/>
         <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
         <translation>Der Eingang ist über das Fenster konstant (%1 V): Den Kanal anregen (Treppe oder Sinus)</translation>
     </message>
@@ -2225,132 +2225,137 @@
 <context>
     <name>piezo::session::OnlineModel</name>
     <message>
-        <location filename="../core/session/online_model.cpp" line="131"/>
+        <location filename="../core/session/online_model.cpp" line="137"/>
         <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
         <translation>Kanal %1: Die Anregung endete mit der Verbindung (der Watchdog des Geräts fährt die Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="149"/>
+        <location filename="../core/session/online_model.cpp" line="155"/>
         <source>The structure must have 1 to 6 poles, not %1.</source>
         <translation>Die Struktur muss 1 bis 6 Pole haben, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="151"/>
+        <location filename="../core/session/online_model.cpp" line="157"/>
         <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
         <translation>Die Nullstellen der Struktur (%1) müssen mindestens 0 und weniger als ihre Pole (%2) sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="155"/>
+        <location filename="../core/session/online_model.cpp" line="161"/>
         <source>The window must be a positive number of seconds.</source>
         <translation>Das Fenster muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="159"/>
+        <location filename="../core/session/online_model.cpp" line="165"/>
         <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
         <translation>Das Fenster muss mindestens %1 Abtastwerte enthalten: %2 s bei der Live-Rate von %3 Hz enthalten %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="167"/>
+        <location filename="../core/session/online_model.cpp" line="173"/>
         <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
         <translation>Das Fenster muss in den Puffer des Kanals passen: %1 s bei %2 Hz sind mehr als seine %3 Abtastwerte.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="173"/>
+        <location filename="../core/session/online_model.cpp" line="179"/>
         <source>The period must be a positive number of seconds.</source>
         <translation>Die Periode muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="180"/>
+        <location filename="../core/session/online_model.cpp" line="186"/>
         <source>online model: options refused: %1</source>
         <translation>Online-Modell: Optionen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="203"/>
+        <location filename="../core/session/online_model.cpp" line="209"/>
         <source>channel %1 does not exist (1 to %2)</source>
         <translation>Kanal %1 gibt es nicht (1 bis %2)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="321"/>
+        <location filename="../core/session/online_model.cpp" line="327"/>
         <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
         <translation>Der Puffer von Kanal %1 wurde zurückgesetzt (der Controller wurde neu gestartet): Der nächste Fit wartet auf %2 s neuer Daten</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="329"/>
+        <location filename="../core/session/online_model.cpp" line="335"/>
         <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
         <translation>Der vorige Fit läuft noch: Das Fenster bis %1 s wurde übersprungen (eine längere Periode oder ein kürzeres Fenster vermeidet das)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="366"/>
+        <location filename="../core/session/online_model.cpp" line="388"/>
         <source>the fit of the window failed: %1</source>
         <translation>Der Fit des Fensters ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="403"/>
+        <location filename="../core/session/online_model.cpp" line="425"/>
         <source>not connected: channel %1 was not excited</source>
         <translation>Nicht verbunden: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="405"/>
+        <location filename="../core/session/online_model.cpp" line="427"/>
         <source>another host holds control of the controller: channel %1 was not excited</source>
         <translation>Ein anderer Rechner hat die Steuerung des Controllers: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="409"/>
+        <location filename="../core/session/online_model.cpp" line="431"/>
         <source>channel %1 is running a %2: cancel it first</source>
         <translation>Auf Kanal %1 läuft %2: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="414"/>
+        <location filename="../core/session/online_model.cpp" line="435"/>
+        <source>channel %1 is in closed loop: open its loop (Position page) before exciting it for the online model</source>
+        <translation>Kanal %1 ist im geschlossenen Regelkreis: öffnen Sie seinen Regelkreis (Seite Position), bevor Sie ihn für das Online-Modell anregen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="442"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>Die Stufen der Anregung müssen in 0..150 V liegen, nicht %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="418"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>Die untere Stufe der Anregung (%1 V) muss unter der oberen (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="422"/>
+        <location filename="../core/session/online_model.cpp" line="450"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>Die Periode der Anregung muss eine positive Anzahl Sekunden sein</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="424"/>
+        <location filename="../core/session/online_model.cpp" line="452"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>Die Anregung braucht mindestens einen Zyklus, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="437"/>
+        <location filename="../core/session/online_model.cpp" line="465"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Treppe %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="452"/>
+        <location filename="../core/session/online_model.cpp" line="480"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>Kanal %1: Die Sinusanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="454"/>
+        <location filename="../core/session/online_model.cpp" line="482"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Sinus %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="479"/>
+        <location filename="../core/session/online_model.cpp" line="507"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>Kanal %1: Die Treppenanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="503"/>
+        <location filename="../core/session/online_model.cpp" line="531"/>
         <source>channel %1: the excitation is done</source>
         <translation>Kanal %1: Die Anregung ist beendet</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="506"/>
+        <location filename="../core/session/online_model.cpp" line="534"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>Kanal %1: Die Anregung wurde abgebrochen (%2)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="515"/>
+        <location filename="../core/session/online_model.cpp" line="543"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>Kanal %1: Die Anregung wurde gestoppt (der Ausgang hält seinen letzten Wert)</translation>
     </message>
@@ -4628,7 +4633,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -4694,7 +4699,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
@@ -4729,114 +4734,115 @@
         <translation>Den neuesten Fit zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>fit, R² [%]</source>
         <translation>Fit, R² [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="133"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
         <source>Online model: fit, R² and DC gain over time</source>
         <translation>Online-Modell: Fit, R² und Gleichverstärkung über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="264"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s: Fit %2 %, R² %3 %, Gleichverstärkung %4 Counts/Code, langsamster Pol %5%6%7i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
         <source>Online model: the dominant pole over time</source>
         <translation>Online-Modell: der dominante Pol über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="171"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
         <source>%1 (online)</source>
         <translation>%1 (online)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
         <source>the live record %1-%2 s</source>
         <translation>die Live-Aufzeichnung %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="184"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="186"/>
         <source>window skipped: %1</source>
         <translation>Fenster übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="206"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="208"/>
         <source>structure: %1</source>
         <translation>Struktur: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="227"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="229"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>Kanal %1 wird verfolgt: der erste Fit nach %2 s Daten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="236"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="238"/>
         <source>stopped</source>
         <translation>angehalten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="255"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="257"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante des aktiven Modells (%2 s); drei oder mehr legen seine Gleichverstärkung und Pole fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>

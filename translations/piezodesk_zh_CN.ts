@@ -257,22 +257,22 @@
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="34"/>
+        <location filename="../core/session/online_model.cpp" line="36"/>
         <source>the window holds %1 samples; at least %2 are needed</source>
         <translation>窗口内有 %1 个样本；至少需要 %2 个</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="63"/>
+        <location filename="../core/session/online_model.cpp" line="69"/>
         <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
         <translation>窗口跨越了记录中的间隙（新的曲线段从 %1 s 开始）：待其后有完整窗口的数据时恢复拟合</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="72"/>
+        <location filename="../core/session/online_model.cpp" line="78"/>
         <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
         <translation>窗口内采样不均匀：%1 s 处的步长为 %2 s，而采样时间为 %3 s（记录速率已改变）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="85"/>
+        <location filename="../core/session/online_model.cpp" line="91"/>
         <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
         <translation>窗口内输入恒定（%1 V）：请激励该通道（阶梯或正弦）</translation>
     </message>
@@ -2224,132 +2224,137 @@
 <context>
     <name>piezo::session::OnlineModel</name>
     <message>
-        <location filename="../core/session/online_model.cpp" line="131"/>
+        <location filename="../core/session/online_model.cpp" line="137"/>
         <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
         <translation>通道 %1：激励随链路中断而结束（设备的看门狗将输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="149"/>
+        <location filename="../core/session/online_model.cpp" line="155"/>
         <source>The structure must have 1 to 6 poles, not %1.</source>
         <translation>结构必须有 1 到 6 个极点，而不是 %1 个。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="151"/>
+        <location filename="../core/session/online_model.cpp" line="157"/>
         <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
         <translation>结构的零点数（%1）必须不小于 0 且少于极点数（%2）。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="155"/>
+        <location filename="../core/session/online_model.cpp" line="161"/>
         <source>The window must be a positive number of seconds.</source>
         <translation>窗口必须为正的秒数。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="159"/>
+        <location filename="../core/session/online_model.cpp" line="165"/>
         <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
         <translation>窗口至少要包含 %1 个样本：在 %3 Hz 的实时速率下，%2 s 仅包含 %4 个。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="167"/>
+        <location filename="../core/session/online_model.cpp" line="173"/>
         <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
         <translation>窗口必须能放入通道的缓冲区：%2 Hz 下 %1 s 超过其 %3 个样本。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="173"/>
+        <location filename="../core/session/online_model.cpp" line="179"/>
         <source>The period must be a positive number of seconds.</source>
         <translation>周期必须为正的秒数。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="180"/>
+        <location filename="../core/session/online_model.cpp" line="186"/>
         <source>online model: options refused: %1</source>
         <translation>在线模型：选项被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="203"/>
+        <location filename="../core/session/online_model.cpp" line="209"/>
         <source>channel %1 does not exist (1 to %2)</source>
         <translation>通道 %1 不存在（1 到 %2）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="321"/>
+        <location filename="../core/session/online_model.cpp" line="327"/>
         <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
         <translation>通道 %1 的缓冲区已复位（控制器已重启）：下一次拟合需等待 %2 s 的新数据</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="329"/>
+        <location filename="../core/session/online_model.cpp" line="335"/>
         <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
         <translation>上一次拟合仍在进行：跳过了截止于 %1 s 的窗口（加长周期或缩短窗口可避免）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="366"/>
+        <location filename="../core/session/online_model.cpp" line="388"/>
         <source>the fit of the window failed: %1</source>
         <translation>窗口拟合失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="403"/>
+        <location filename="../core/session/online_model.cpp" line="425"/>
         <source>not connected: channel %1 was not excited</source>
         <translation>未连接：通道 %1 未被激励</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="405"/>
+        <location filename="../core/session/online_model.cpp" line="427"/>
         <source>another host holds control of the controller: channel %1 was not excited</source>
         <translation>另一台主机持有控制器的控制权：通道 %1 未被激励</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="409"/>
+        <location filename="../core/session/online_model.cpp" line="431"/>
         <source>channel %1 is running a %2: cancel it first</source>
         <translation>通道 %1 正在运行%2：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="414"/>
+        <location filename="../core/session/online_model.cpp" line="435"/>
+        <source>channel %1 is in closed loop: open its loop (Position page) before exciting it for the online model</source>
+        <translation>通道 %1 处于闭环：请先在“定位”页打开其回路，再为在线模型施加激励</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="442"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>激励电平必须在 0..150 V 之内，而不是 %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="418"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>激励的低电平（%1 V）必须低于高电平（%2 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="422"/>
+        <location filename="../core/session/online_model.cpp" line="450"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>激励周期必须为正的秒数</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="424"/>
+        <location filename="../core/session/online_model.cpp" line="452"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>激励至少需要一个周期，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="437"/>
+        <location filename="../core/session/online_model.cpp" line="465"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型阶梯激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="452"/>
+        <location filename="../core/session/online_model.cpp" line="480"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>通道 %1：正弦激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="454"/>
+        <location filename="../core/session/online_model.cpp" line="482"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型正弦激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="479"/>
+        <location filename="../core/session/online_model.cpp" line="507"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>通道 %1：阶梯激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="503"/>
+        <location filename="../core/session/online_model.cpp" line="531"/>
         <source>channel %1: the excitation is done</source>
         <translation>通道 %1：激励已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="506"/>
+        <location filename="../core/session/online_model.cpp" line="534"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>通道 %1：激励被中止（%2）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="515"/>
+        <location filename="../core/session/online_model.cpp" line="543"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>通道 %1：激励已停止（输出保持最后的值）</translation>
     </message>
@@ -4627,7 +4632,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -4693,7 +4698,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
@@ -4728,114 +4733,115 @@
         <translation>将最新的拟合结果设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>fit, R² [%]</source>
         <translation>拟合度、R² [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="133"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
         <source>Online model: fit, R² and DC gain over time</source>
         <translation>在线模型：拟合度、R² 和直流增益随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="264"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s：拟合度 %2 %，R² %3 %，直流增益 %4 计数/码，最慢极点 %5%6%7i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
         <source>Online model: the dominant pole over time</source>
         <translation>在线模型：主导极点随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="171"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
         <source>%1 (online)</source>
         <translation>%1（在线）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
         <source>the live record %1-%2 s</source>
         <translation>实时记录 %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="184"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="186"/>
         <source>window skipped: %1</source>
         <translation>已跳过窗口：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="206"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="208"/>
         <source>structure: %1</source>
         <translation>结构：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="227"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="229"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>跟随通道 %1：首次拟合在 %2 s 数据之后</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="236"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="238"/>
         <source>stopped</source>
         <translation>已停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="255"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="257"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>窗口包含当前模型最慢时间常数（%2 s）的 %1 倍；三倍或以上才能确定其直流增益和极点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>

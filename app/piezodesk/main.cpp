@@ -3,12 +3,14 @@
 #include "i18n.h"
 #include "main_window.h"
 #include "pages/experiment_page.h"
+#include "pages/position_page.h"
 #include "pages/session_page.h"
 #include "plots/live_view.h"
 #include "report.h"
 #include "scripted_day.h"
 #include "selftest.h"
 #include "session/online_model.h"
+#include "session/positioner.h"
 #include "settings.h"
 #include "store/session_store.h"
 #include "widgets/online_model_panel.h"
@@ -98,21 +100,43 @@ int runScreenshots(piezo::ui::MainWindow& w, QApplication& app, const QString& d
                     channels->setFloating(false);
                 }
                 // The online model under the live view: a 600 s window (a few of eq. (1)'s
-                // time constants) every 60 s while a staircase excites the stack.
+                // time constants) every 60 s while a staircase excites the stack. The
+                // position stage left the loops closed; the staircase drives voltages, so
+                // the loops are opened first (each stack held at its last output).
+                auto& positioner = w.positionPage()->positioner();
+                for (int ch = 1; ch <= piezo::session::AppSession::kChannels; ++ch)
+                    positioner.setLoopMode(ch, piezo::session::LoopMode::Open);
                 w.showPage(QStringLiteral("live"));
                 w.liveView()->setHistorySeconds(1200);
                 w.onlineToggle()->click();
                 auto* panel = w.onlinePanel();
                 panel->windowSpin()->setValue(600);
                 panel->periodSpin()->setValue(60);
-                panel->startButton()->click();
-                panel->exciteButton()->click();
                 auto* poll = new QTimer(&w);
                 auto* clock = new QElapsedTimer;
                 clock->start();
                 poll->start(200);
+                auto excited = std::make_shared<bool>(false);
                 QObject::connect(
-                    poll, &QTimer::timeout, &w, [&w, &app, save, saved, panel, poll, clock] {
+                    poll, &QTimer::timeout, &w,
+                    [&w, &app, save, saved, panel, poll, clock, excited] {
+                        if (!*excited) {
+                            const auto& s = w.session().status(w.session().channel());
+                            if (s.closedLoop && clock->elapsed() < 10000)
+                                return;
+                            panel->startButton()->click();
+                            panel->exciteButton()->click();
+                            if (!panel->model().exciting()) {
+                                poll->stop();
+                                std::fprintf(stderr,
+                                             "piezodesk: the online model's excitation did "
+                                             "not start\n");
+                                app.exit(1);
+                                return;
+                            }
+                            *excited = true;
+                            clock->start();
+                        }
                         if (panel->model().history().size() < 6 && clock->elapsed() < 30000)
                             return;
                         poll->stop();

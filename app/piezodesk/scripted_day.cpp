@@ -257,25 +257,32 @@ void ScriptedDay::position() {
          [applied, failed] {
              return !failed->isEmpty() || *applied == piezo::session::AppSession::kChannels;
          }});
+    // Every loop to one mode through its combo, as the operator picks it.
+    auto setLoops = [page](LoopMode mode) {
+        for (int m = 1; m <= 4; ++m)
+            for (int a = 0; a < 3; ++a) {
+                QComboBox* loop = page->panel(m)->loopCombo(a);
+                const int i = loop->findData(static_cast<int>(mode));
+                loop->setCurrentIndex(i);
+                Q_EMIT loop->activated(i);
+            }
+    };
+    auto loopsAre = [&session](bool closed) {
+        return [&session, closed] {
+            for (int ch = 1; ch <= piezo::session::AppSession::kChannels; ++ch)
+                if (session.status(ch).closedLoop != closed)
+                    return false;
+            return true;
+        };
+    };
     steps->push_back({QStringLiteral("closing the twelve loops"),
-                      [page, failed] {
+                      [setLoops, failed] {
                           if (!failed->isEmpty())
                               return *failed;
-                          for (int m = 1; m <= 4; ++m)
-                              for (int a = 0; a < 3; ++a) {
-                                  QComboBox* loop = page->panel(m)->loopCombo(a);
-                                  const int i = loop->findData(static_cast<int>(LoopMode::Closed));
-                                  loop->setCurrentIndex(i);
-                                  Q_EMIT loop->activated(i);
-                              }
+                          setLoops(LoopMode::Closed);
                           return QString();
                       },
-                      [&session] {
-                          for (int ch = 1; ch <= piezo::session::AppSession::kChannels; ++ch)
-                              if (!session.status(ch).closedLoop)
-                                  return false;
-                          return true;
-                      }});
+                      loopsAre(true)});
     steps->push_back(
         {QStringLiteral("moving the four manipulators apart"),
          [page, clock, kTargets] {

@@ -429,6 +429,12 @@ bool OnlineModel::excite(Excitation kind, double lowV, double highV, double peri
                           .arg(ch));
     if (auto* e = session_.runningExperiment(ch))
         return refuse(tr("channel %1 is running a %2: cancel it first").arg(ch).arg(e->kind()));
+    // In closed loop the device reads a level as a target in nanometres: a staircase of
+    // 20..100 would move the stack by 100 nm at most and fit the loop, not the stack.
+    if (session_.status(ch).closedLoop)
+        return refuse(tr("channel %1 is in closed loop: open its loop (Position page) before "
+                         "exciting it for the online model")
+                          .arg(ch));
     const auto inRange = [](double v) {
         return v >= protocol::kVoltMin && v <= protocol::kVoltMax;
     };

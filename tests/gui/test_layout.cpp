@@ -10,6 +10,7 @@
 #include "pages/tuning_page.h"
 #include "plots/live_view.h"
 #include "support/wait.h"
+#include "widgets/online_model_panel.h"
 #include "widgets/parameter_form.h"
 
 #include <QAbstractButton>
@@ -229,9 +230,10 @@ TEST(Layout, TheKeyboardReachesConnectStartCancelApplyAndStop) {
             << "a plot without an accessible name: " << p->objectName().toStdString();
 }
 
-// With the online model open under it, the live plot keeps room for its axis titles
-// ("displacement [nm]", "output [V]" were cut to "acement" and "output [V").
-TEST(Layout, TheLivePlotKeepsItsAxisTitlesWithTheOnlineModelOpen) {
+// With the online model open under it, the live plot and the panel's own plots keep room
+// for their axis titles ("displacement [nm]", "output [V]" were cut to "acement" and
+// "output [V"; the panel's stacked plots showed "t, R² [%" and "le p [1/s").
+TEST(Layout, ThePlotsKeepTheirAxisTitlesWithTheOnlineModelOpen) {
     QTemporaryDir dir;
     MainWindow w(QStringLiteral("sim?speed=10"), dir.filePath("online.sqlite"));
     w.resize(1280, 800);
@@ -239,16 +241,23 @@ TEST(Layout, TheLivePlotKeepsItsAxisTitlesWithTheOnlineModelOpen) {
     w.showPage(QStringLiteral("live"));
     QTest::mouseClick(w.onlineToggle(), Qt::LeftButton);
     waitUntil([] { return false; }, 200);  // laid out
-    QwtPlot* plot = w.liveView()->plot();
-    for (QwtAxisId axis : {QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)}) {
-        const QwtText title = plot->axisTitle(axis);
-        if (title.isEmpty())
-            continue;
-        const double needed = title.textSize(title.font()).width();
-        EXPECT_GE(plot->canvas()->height() + 1, needed)
-            << "'" << title.text().toStdString() << "' needs " << needed << " px, the canvas is "
-            << plot->canvas()->height();
+    std::vector<QwtPlot*> plots{w.liveView()->plot()};
+    for (QwtPlot* p : w.onlinePanel()->findChildren<QwtPlot*>())
+        plots.push_back(p);
+    ASSERT_EQ(plots.size(), 3u);
+    for (QwtPlot* plot : plots) {
+        ASSERT_TRUE(plot->isVisible());
+        for (QwtAxisId axis : {QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)}) {
+            const QwtText title = plot->axisTitle(axis);
+            if (!plot->isAxisVisible(axis) || title.isEmpty())
+                continue;
+            const double needed = title.textSize(title.font()).width();
+            EXPECT_GE(plot->canvas()->height() + 1, needed)
+                << plot->accessibleName().toStdString() << ": '" << title.text().toStdString()
+                << "' needs " << needed << " px, the canvas is " << plot->canvas()->height();
+        }
     }
+    EXPECT_LE(w.width(), 1280);
     EXPECT_LE(w.height(), 800);
 }
 

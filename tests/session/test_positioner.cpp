@@ -4,6 +4,7 @@
 // moves, the emergency stop ends it, and every manipulator starts with Park and Work.
 #include "control/tuning.h"
 #include "session/app_session.h"
+#include "session/online_model.h"
 #include "session/positioner.h"
 #include "support/wait.h"
 
@@ -16,7 +17,9 @@
 #include <cmath>
 
 using piezo::session::AppSession;
+using piezo::session::Excitation;
 using piezo::session::LoopMode;
+using piezo::session::OnlineModel;
 using piezo::session::Positioner;
 using piezo::test::waitUntil;
 
@@ -210,4 +213,22 @@ TEST(Positioner, GoToRetractsZFirstAndTheEmergencyStopEndsIt) {
     EXPECT_TRUE(waitUntil(
         [&] { return !f.session.status(1).closedLoop && f.session.status(1).volts == 0.0; },
         10000));
+}
+
+// After positioning the loops are closed, where the device reads a level as a target in
+// nanometres: the online model's excitation is refused and names the loop; once the loop
+// is opened, the same excitation starts.
+TEST(Positioner, TheOnlineModelDoesNotExciteAClosedLoop) {
+    Fixture f;
+    OnlineModel model(f.session);
+    ASSERT_TRUE(model.start(1));
+    QString error;
+    EXPECT_FALSE(model.excite(Excitation::Staircase, 20, 100, 45, 1, &error));
+    EXPECT_TRUE(error.contains("closed loop")) << error.toStdString();
+    EXPECT_FALSE(model.exciting());
+    ASSERT_TRUE(f.positioner.setLoopMode(1, LoopMode::Open, &error)) << error.toStdString();
+    ASSERT_TRUE(waitUntil([&] { return !f.session.status(1).closedLoop; }, 5000));
+    EXPECT_TRUE(model.excite(Excitation::Staircase, 20, 100, 45, 1, &error)) << error.toStdString();
+    EXPECT_TRUE(model.exciting());
+    model.stopExcitation();
 }

@@ -126,15 +126,19 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     // Scrolls when the live view leaves the panel little height.
     layout->addWidget(controlColumn(controlsBox, 350));
 
-    auto* plots = new QVBoxLayout;
-    plots->setSpacing(0);
+    // Side by side, each with the panel's whole height: stacked, the two were too short
+    // for their own axis titles.
+    auto* plots = new QHBoxLayout;
+    plots->setSpacing(6);
     fitPlot_ = new QwtPlot;
-    setupPlot(fitPlot_, QString(), tr("fit, R² [%]"), tr("s"), tr("%"));
+    setupPlot(fitPlot_, tr("device time [s]"), tr("fit, R² [%]"), tr("s"), tr("%"));
     fitPlot_->setAccessibleName(tr("Online model: fit, R² and DC gain over time"));
     fitPlot_->setAxisVisible(QwtAxis::YRight, true);
     setAxisTitle(fitPlot_, QwtAxis::YRight, tr("DC gain"));
     fitPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
-    fitPlot_->setMinimumHeight(70);
+    // Explicit minimum sizes: the plots' own hints (their axes' widest labels) would widen
+    // the window past 1280 px beside the form.
+    fitPlot_->setMinimumSize(200, 70);
     fitCurve_ = addCurve(fitPlot_, tr("fit %"), colors::measured, 1.5);
     r2Curve_ = addCurve(fitPlot_, tr("R² %"), colors::predicted, 1.5);
     gainCurve_ = addCurve(fitPlot_, tr("DC gain"), colors::voltage, 1.5);
@@ -142,7 +146,7 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     polePlot_ = new QwtPlot;
     setupPlot(polePlot_, tr("device time [s]"), tr("Re p [1/s]"), tr("s"), tr("1/s"));
     polePlot_->setAccessibleName(tr("Online model: the dominant pole over time"));
-    polePlot_->setMinimumHeight(60);
+    polePlot_->setMinimumSize(160, 60);
     poleCurve_ = addCurve(polePlot_, tr("Re p"), colors::predicted, 1.5);
     for (QwtPlotCurve* c : {fitCurve_, r2Curve_, gainCurve_, poleCurve_})
         c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(c->pen().color()),

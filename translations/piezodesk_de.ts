@@ -4,64 +4,120 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/report.cpp" line="38"/>
-        <source>Initialization</source>
-        <translation>Initialisierung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="39"/>
-        <source>Steady-state sweep</source>
-        <translation>Stationäre Kennlinienmessung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="40"/>
-        <source>Step test</source>
-        <translation>Sprungversuch</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="41"/>
-        <source>Open-loop verification</source>
-        <translation>Verifikation im offenen Regelkreis</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="42"/>
-        <source>Closed-loop test</source>
-        <translation>Test im geschlossenen Regelkreis</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="43"/>
-        <source>Identification</source>
-        <translation>Identifikation</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="61"/>
-        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;&lt;p&gt;Session &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Written %2&lt;br&gt;Device: %3&lt;br&gt;%4 runs&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;PiezoDesk-Sitzungsbericht&lt;/h1&gt;&lt;p&gt;Sitzung &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Erstellt %2&lt;br&gt;Gerät: %3&lt;br&gt;%4 Läufe&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="66"/>
+        <location filename="../ui/report.cpp" line="146"/>
         <source>(no run reached a device)</source>
         <translation>(kein Lauf hat ein Gerät erreicht)</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="70"/>
-        <source>&lt;h2&gt;Runs&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;run&lt;/th&gt;&lt;th&gt;kind&lt;/th&gt;&lt;th&gt;channel&lt;/th&gt;&lt;th&gt;status&lt;/th&gt;&lt;th&gt;started&lt;/th&gt;&lt;th&gt;result&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation>&lt;h2&gt;Läufe&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;Lauf&lt;/th&gt;&lt;th&gt;Art&lt;/th&gt;&lt;th&gt;Kanal&lt;/th&gt;&lt;th&gt;Status&lt;/th&gt;&lt;th&gt;Beginn&lt;/th&gt;&lt;th&gt;Ergebnis&lt;/th&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="101"/>
-        <source>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — channel %2 (%3), run %4&lt;/h2&gt;</source>
-        <translation>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — Kanal %2 (%3), Lauf %4&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="122"/>
+        <location filename="../ui/report.cpp" line="130"/>
         <source>PiezoDesk session report</source>
         <translation>PiezoDesk-Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="128"/>
+        <location filename="../ui/report.cpp" line="147"/>
+        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;</source>
+        <translation>&lt;h1&gt;PiezoDesk-Sitzungsbericht&lt;/h1&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Device</source>
+        <translation>Gerät</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="155"/>
+        <source>Written</source>
+        <translation>Erstellt</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="156"/>
+        <source>Software</source>
+        <translation>Software</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="157"/>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="159"/>
+        <source>&lt;h2&gt;Runs&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Läufe&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>channel</source>
+        <translation>Kanal</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>started</source>
+        <translation>gestartet</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>result</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="181"/>
+        <source>Warnings: %1</source>
+        <translation>Warnungen: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="190"/>
+        <source>Figure %1: %2</source>
+        <translation>Abbildung %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="200"/>
+        <source>&lt;h3&gt;Parameters&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;Parameter&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="214"/>
+        <location filename="../ui/report.cpp" line="245"/>
         <source>%1: the report could not be written</source>
         <translation>%1: Der Bericht konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="237"/>
+        <source>PiezoDesk session report — %1</source>
+        <translation>PiezoDesk-Sitzungsbericht — %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="240"/>
+        <source>page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
     </message>
     <message>
         <location filename="../ui/plots/plot_tools.cpp" line="162"/>
@@ -1260,7 +1316,7 @@
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="587"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="605"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1771,6 +1827,54 @@
         <location filename="../core/link/tcp_link.cpp" line="57"/>
         <source>closed</source>
         <translation>geschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="326"/>
+        <source>rise time [s]</source>
+        <translation>Anstiegszeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="327"/>
+        <source>overshoot [%]</source>
+        <translation>Überschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="328"/>
+        <source>undershoot [%]</source>
+        <translation>Unterschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="329"/>
+        <source>settling 2% [s]</source>
+        <translation>Einschwingzeit 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="330"/>
+        <source>steady-state error [nm]</source>
+        <translation>Bleibende Regelabweichung [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>Folgefehler RMS [% der Spanne]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <source>tracking max [% of span]</source>
+        <translation>Folgefehler max. [% der Spanne]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <source>max output [V]</source>
+        <translation>Größter Ausgang [V]</translation>
     </message>
 </context>
 <context>
@@ -2605,6 +2709,376 @@
     </message>
 </context>
 <context>
+    <name>piezo::session::RunFigures</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="143"/>
+        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
+        <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="145"/>
+        <location filename="../core/session/run_figures.cpp" line="147"/>
+        <location filename="../core/session/run_figures.cpp" line="149"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="148"/>
+        <source>nm/s</source>
+        <translation>nm/s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="151"/>
+        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
+        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="154"/>
+        <location filename="../core/session/run_figures.cpp" line="234"/>
+        <location filename="../core/session/run_figures.cpp" line="238"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="156"/>
+        <source>The readings at rest and their mean</source>
+        <translation>Die Messwerte in Ruhe und ihr Mittelwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="157"/>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
+        <location filename="../core/session/run_figures.cpp" line="256"/>
+        <location filename="../core/session/run_figures.cpp" line="373"/>
+        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="402"/>
+        <source>time from the start [s]</source>
+        <translation>Zeit ab Beginn [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="158"/>
+        <location filename="../core/session/run_figures.cpp" line="374"/>
+        <source>displacement [nm]</source>
+        <translation>Auslenkung [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <source>readings</source>
+        <translation>Messwerte</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="170"/>
+        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
+        <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="183"/>
+        <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
+        <translation>Die Äste des Sweeps und die Gerade aus Gl. (2) (Abb. 5)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="184"/>
+        <location filename="../core/session/run_figures.cpp" line="190"/>
+        <location filename="../core/session/run_figures.cpp" line="257"/>
+        <location filename="../core/session/run_figures.cpp" line="388"/>
+        <source>output [V]</source>
+        <translation>Ausgang [V]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="185"/>
+        <location filename="../core/session/run_figures.cpp" line="242"/>
+        <location filename="../core/session/run_figures.cpp" line="403"/>
+        <source>sensor [counts]</source>
+        <translation>Sensor [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="186"/>
+        <location filename="../core/session/run_figures.cpp" line="192"/>
+        <source>ascending</source>
+        <translation>aufsteigend</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <source>descending</source>
+        <translation>absteigend</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <source>The residuals of eq. (2)&apos;s line</source>
+        <translation>Die Residuen der Geraden aus Gl. (2)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <source>residual [counts]</source>
+        <translation>Residuum [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="204"/>
+        <source>fit (eq. 2)</source>
+        <translation>Fit (Gl. 2)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="226"/>
+        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
+        <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="236"/>
+        <source> (not settled before the end of the record)</source>
+        <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="240"/>
+        <source>The step response with its settling band</source>
+        <translation>Die Sprungantwort mit ihrem Einschwingband</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <source>response</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="249"/>
+        <source>step</source>
+        <translation>Sprung</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="252"/>
+        <source>settled</source>
+        <translation>eingeschwungen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="255"/>
+        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <source>The output</source>
+        <translation>Der Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <source>output</source>
+        <translation>Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
+        <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <source>target [counts]</source>
+        <translation>Ziel [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <source>input [code]</source>
+        <translation>Eingang [Code]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <source>measured [counts]</source>
+        <translation>Gemessen [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <source>error [counts]</source>
+        <translation>Fehler [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="273"/>
+        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <source>error [% of range]</source>
+        <translation>Fehler [% des Bereichs]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="275"/>
+        <source>Target against measured (eqs. (8)-(9))</source>
+        <translation>Ziel gegen Messung (Gl. (8)-(9))</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <source>output [counts]</source>
+        <translation>Ausgang [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <source>target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="365"/>
+        <location filename="../core/session/run_figures.cpp" line="382"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <source>The error at each target</source>
+        <translation>Der Fehler an jedem Ziel</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="286"/>
+        <source>error</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="312"/>
+        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
+        <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <source>figure</source>
+        <translation>Kennwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <source>predicted</source>
+        <translation>vorhergesagt</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="351"/>
+        <source>Measured over predicted, about the rest position</source>
+        <translation>Gemessen über vorhergesagt, um die Ruhelage</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <source>time [s]</source>
+        <translation>Zeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="353"/>
+        <source>position about rest [counts]</source>
+        <translation>Position gegenüber der Ruhelage [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="362"/>
+        <source>reference</source>
+        <translation>Führungsgröße</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <source>Measured and setpoint</source>
+        <translation>Gemessen und Sollwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="376"/>
+        <source>setpoint</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <source>The stored table cannot be read: %1</source>
+        <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <location filename="../core/session/run_figures.cpp" line="502"/>
+        <source>The record</source>
+        <translation>Die Aufzeichnung</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="408"/>
+        <location filename="../core/session/run_figures.cpp" line="503"/>
+        <source>recorded</source>
+        <translation>aufgezeichnet</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="425"/>
+        <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
+        <translation>Empfohlen &lt;b&gt;%1&lt;/b&gt;: Fit %2 %, R² %3 % auf %4 Abtastwerten zu %5 s. %6</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="436"/>
+        <source>No stable model to recommend, %1 samples at %2 s.</source>
+        <translation>Kein stabiles Modell zu empfehlen, %1 Abtastwerte zu %2 s.</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>structure</source>
+        <translation>Struktur</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>G(s)</source>
+        <translation>G(s)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <source>fit %</source>
+        <translation>Fit %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <source>R² %</source>
+        <translation>R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <source>validation fit %</source>
+        <translation>Validierungs-Fit %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <source>validation R² %</source>
+        <translation>Validierungs-R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <source>remarks</source>
+        <translation>Bemerkungen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <source>recommended</source>
+        <translation>empfohlen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <source>unstable</source>
+        <translation>instabil</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <source>non-minimum-phase</source>
+        <translation>nicht minimalphasig</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="466"/>
+        <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
+        <translation>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE wie MATLABs compare; danach wird gereiht und empfohlen. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), das Bestimmtheitsmaß: die „fitting rate“ des Artikels, soweit seine Zahlen zeigen. Nach Fit gereiht%1: %2. Nach %3 gereiht: %4.</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="471"/>
+        <source> (validation)</source>
+        <translation> (Validierung)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="478"/>
+        <source>The step record and the recommended model&apos;s output</source>
+        <translation>Die Sprungaufzeichnung und der Ausgang des empfohlenen Modells</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session::SessionReport</name>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="57"/>
+        <source>%1 — channel %2 (%3), run %4</source>
+        <translation>%1 — Kanal %2 (%3), Lauf %4</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::AxisBar</name>
     <message>
         <location filename="../ui/widgets/axis_bar.cpp" line="33"/>
@@ -2688,237 +3162,237 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
         <source>Parameters</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>Das Experiment auf dem gewählten Kanal ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="107"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="108"/>
         <source>Run again</source>
         <translation>Erneut</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
         <source>Defaults</source>
         <translation>Vorgaben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
         <source>The paper&apos;s values</source>
         <translation>Die Werte des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="123"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="152"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
         <source>Live data of this run</source>
         <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="104"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="105"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="80"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Paper&apos;s gains</source>
         <translation>Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>Das Experiment des Artikels: Kp 0.25, Ki 0.005, Kd 1, N 100, kein Führungspfad, keine Inverse (die übrigen Felder bleiben, wie sie sind)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="146"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="276"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>Die Verstärkungen des Artikels (Abschnitt IV-C), ohne Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="291"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="292"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="298"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="299"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="300"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="304"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="305"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="306"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="315"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="315"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="316"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="319"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="335"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="336"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="338"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="339"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="345"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="346"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="350"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="351"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="378"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="379"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="389"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="389"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="387"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="391"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="392"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="396"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="393"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="397"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -4633,7 +5107,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -4699,7 +5173,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
@@ -4744,13 +5218,13 @@
         <translation>Online-Modell: Fit, R² und Gleichverstärkung über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="268"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s: Fit %2 %, R² %3 %, Gleichverstärkung %4 Counts/Code, langsamster Pol %5%6%7i 1/s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -4761,88 +5235,88 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
         <source>Online model: the dominant pole over time</source>
         <translation>Online-Modell: der dominante Pol über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
         <source>%1 (online)</source>
         <translation>%1 (online)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
         <source>the live record %1-%2 s</source>
         <translation>die Live-Aufzeichnung %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="186"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="188"/>
         <source>window skipped: %1</source>
         <translation>Fenster übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="208"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="210"/>
         <source>structure: %1</source>
         <translation>Struktur: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="229"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="231"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>Kanal %1 wird verfolgt: der erste Fit nach %2 s Daten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="238"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="240"/>
         <source>stopped</source>
         <translation>angehalten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="257"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="259"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante des aktiven Modells (%2 s); drei oder mehr legen seine Gleichverstärkung und Pole fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>
@@ -5075,329 +5549,24 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="135"/>
+        <location filename="../ui/pages/result_view.cpp" line="75"/>
         <source>The run&apos;s result</source>
         <translation>Das Ergebnis des Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="140"/>
+        <location filename="../ui/pages/result_view.cpp" line="80"/>
         <source>The run&apos;s result, second plot</source>
         <translation>Das Ergebnis des Laufs, zweites Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="173"/>
+        <location filename="../ui/pages/result_view.cpp" line="100"/>
         <source>No result yet.</source>
         <translation>Noch kein Ergebnis.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="205"/>
+        <location filename="../ui/pages/result_view.cpp" line="117"/>
         <source>Warnings: %1</source>
         <translation>Warnungen: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="214"/>
-        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
-        <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
-        <location filename="../ui/pages/result_view.cpp" line="218"/>
-        <location filename="../ui/pages/result_view.cpp" line="220"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <source>nm</source>
-        <translation>nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="219"/>
-        <source>nm/s</source>
-        <translation>nm/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="222"/>
-        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
-        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="225"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="305"/>
-        <location filename="../ui/pages/result_view.cpp" line="308"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>time from the start [s]</source>
-        <translation>Zeit ab Beginn [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <source>displacement [nm]</source>
-        <translation>Auslenkung [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="232"/>
-        <source>readings</source>
-        <translation>Messwerte</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="241"/>
-        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
-        <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <source>output [V]</source>
-        <translation>Ausgang [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>sensor [counts]</source>
-        <translation>Sensor [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <source>V</source>
-        <translation>V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>counts</source>
-        <translation>Counts</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="271"/>
-        <location filename="../ui/pages/result_view.cpp" line="272"/>
-        <location filename="../ui/pages/result_view.cpp" line="285"/>
-        <source>ascending</source>
-        <translation>aufsteigend</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="273"/>
-        <location filename="../ui/pages/result_view.cpp" line="274"/>
-        <location filename="../ui/pages/result_view.cpp" line="286"/>
-        <source>descending</source>
-        <translation>absteigend</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
-        <source>fit (eq. 2)</source>
-        <translation>Fit (Gl. 2)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <source>residual [counts]</source>
-        <translation>Residuum [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="297"/>
-        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
-        <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <source> (not settled before the end of the record)</source>
-        <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="318"/>
-        <source>response</source>
-        <translation>Antwort</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="323"/>
-        <source>step</source>
-        <translation>Sprung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <source>settled</source>
-        <translation>eingeschwungen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="442"/>
-        <source>output</source>
-        <translation>Ausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="333"/>
-        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
-        <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <source>target [counts]</source>
-        <translation>Ziel [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <source>input [code]</source>
-        <translation>Eingang [Code]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <source>measured [counts]</source>
-        <translation>Gemessen [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
-        <source>error [counts]</source>
-        <translation>Fehler [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <source>error [% of range]</source>
-        <translation>Fehler [% des Bereichs]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <source>output [counts]</source>
-        <translation>Ausgang [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="357"/>
-        <source>target</source>
-        <translation>Ziel</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="358"/>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="416"/>
-        <location filename="../ui/pages/result_view.cpp" line="434"/>
-        <source>measured</source>
-        <translation>gemessen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <source>%</source>
-        <translation>%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="361"/>
-        <source>error</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="374"/>
-        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
-        <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="387"/>
-        <source>rise time [s]</source>
-        <translation>Anstiegszeit [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="388"/>
-        <source>overshoot [%]</source>
-        <translation>Überschwingen [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="389"/>
-        <source>undershoot [%]</source>
-        <translation>Unterschwingen [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="390"/>
-        <source>settling 2% [s]</source>
-        <translation>Einschwingzeit 2% [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="391"/>
-        <source>steady-state error [nm]</source>
-        <translation>Bleibende Regelabweichung [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="392"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="393"/>
-        <source>tracking RMS [% of span]</source>
-        <translation>Folgefehler RMS [% der Spanne]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="394"/>
-        <source>tracking max [% of span]</source>
-        <translation>Folgefehler max. [% der Spanne]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="395"/>
-        <source>max output [V]</source>
-        <translation>Größter Ausgang [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <source>figure</source>
-        <translation>Kennwert</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="418"/>
-        <source>predicted</source>
-        <translation>vorhergesagt</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>time [s]</source>
-        <translation>Zeit [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>position about rest [counts]</source>
-        <translation>Position gegenüber der Ruhelage [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <source>reference</source>
-        <translation>Führungsgröße</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <source>setpoint</source>
-        <translation>Sollwert</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="455"/>
-        <source>The stored table cannot be read: %1</source>
-        <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="463"/>
-        <source>recorded</source>
-        <translation>aufgezeichnet</translation>
     </message>
 </context>
 <context>
@@ -5433,92 +5602,97 @@ Vorgabe %1 %2</translation>
         <translation>größter Fehler %1% des Bereichs</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="78"/>
+        <location filename="../ui/models/runs_model.cpp" line="79"/>
+        <source>not settled within the run</source>
+        <translation>innerhalb des Laufs nicht eingeschwungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="81"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="84"/>
+        <location filename="../ui/models/runs_model.cpp" line="87"/>
         <source>tracking RMS %1%</source>
         <translation>Folgefehler RMS %1%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="95"/>
+        <location filename="../ui/models/runs_model.cpp" line="98"/>
         <source>no stable model</source>
         <translation>kein stabiles Modell</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="96"/>
+        <location filename="../ui/models/runs_model.cpp" line="99"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="115"/>
+        <location filename="../ui/models/runs_model.cpp" line="118"/>
         <source>running</source>
         <translation>läuft</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="117"/>
+        <location filename="../ui/models/runs_model.cpp" line="120"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="119"/>
+        <location filename="../ui/models/runs_model.cpp" line="122"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="121"/>
+        <location filename="../ui/models/runs_model.cpp" line="124"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="123"/>
+        <location filename="../ui/models/runs_model.cpp" line="126"/>
         <source>interrupted</source>
         <translation>unterbrochen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="162"/>
+        <location filename="../ui/models/runs_model.cpp" line="165"/>
         <source> (crash)</source>
         <translation> (Absturz)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="169"/>
+        <location filename="../ui/models/runs_model.cpp" line="172"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="182"/>
+        <location filename="../ui/models/runs_model.cpp" line="185"/>
         <source>Run</source>
         <translation>Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="184"/>
+        <location filename="../ui/models/runs_model.cpp" line="187"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="186"/>
+        <location filename="../ui/models/runs_model.cpp" line="189"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="188"/>
+        <location filename="../ui/models/runs_model.cpp" line="191"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="190"/>
+        <location filename="../ui/models/runs_model.cpp" line="193"/>
         <source>Started</source>
         <translation>Beginn</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="192"/>
+        <location filename="../ui/models/runs_model.cpp" line="195"/>
         <source>Duration (wall)</source>
         <translation>Dauer (Uhrzeit)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="194"/>
+        <location filename="../ui/models/runs_model.cpp" line="197"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
@@ -5526,73 +5700,73 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="38"/>
+        <location filename="../ui/pages/session_page.cpp" line="39"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="40"/>
-        <location filename="../ui/pages/session_page.cpp" line="46"/>
+        <location filename="../ui/pages/session_page.cpp" line="41"/>
+        <location filename="../ui/pages/session_page.cpp" line="47"/>
         <source>all</source>
         <translation>alle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="44"/>
+        <location filename="../ui/pages/session_page.cpp" line="45"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="51"/>
+        <location filename="../ui/pages/session_page.cpp" line="52"/>
         <source>Use for Verify</source>
         <translation>Für Verifikation verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="52"/>
+        <location filename="../ui/pages/session_page.cpp" line="53"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>Den Fit dieser Kennlinie auf der Seite „Verifizieren“ invertieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="54"/>
         <source>Export run…</source>
         <translation>Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="55"/>
+        <location filename="../ui/pages/session_page.cpp" line="56"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>Die Abtastwerte des Laufs als CSV (mit einer .meta.json-Begleitdatei) und den Lauf als JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="175"/>
+        <location filename="../ui/pages/session_page.cpp" line="173"/>
         <source>Export run %1</source>
         <translation>Lauf %1 exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="177"/>
+        <location filename="../ui/pages/session_page.cpp" line="175"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="183"/>
+        <location filename="../ui/pages/session_page.cpp" line="181"/>
         <source>exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="111"/>
+        <location filename="../ui/pages/session_page.cpp" line="112"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>Sitzung &lt;b&gt;%1&lt;/b&gt; — %2 Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="114"/>
+        <location filename="../ui/pages/session_page.cpp" line="115"/>
         <source>No session open</source>
         <translation>Keine Sitzung geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="145"/>
+        <location filename="../ui/pages/session_page.cpp" line="146"/>
         <source>Select a run to see it.</source>
         <translation>Einen Lauf wählen, um ihn zu sehen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="148"/>
+        <location filename="../ui/pages/session_page.cpp" line="149"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -5605,21 +5779,21 @@ Software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="154"/>
+        <location filename="../ui/pages/session_page.cpp" line="155"/>
         <source>message: %1
 </source>
         <translation>Meldung: %1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="157"/>
+        <location filename="../ui/pages/session_page.cpp" line="158"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>UNTERBROCHEN: Programm oder Rechner hielten während dieses Laufs an; seine Daten bis dahin bleiben erhalten.
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="159"/>
+        <location filename="../ui/pages/session_page.cpp" line="160"/>
         <source>
 parameters
 </source>
@@ -5628,12 +5802,12 @@ Parameter
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="166"/>
+        <location filename="../ui/pages/session_page.cpp" line="164"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>Kein Ergebnis gespeichert (%1); %2 Abtastwerte.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="192"/>
+        <location filename="../ui/pages/session_page.cpp" line="190"/>
         <source>no session is open</source>
         <translation>keine Sitzung geöffnet</translation>
     </message>

@@ -4,64 +4,120 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/report.cpp" line="38"/>
-        <source>Initialization</source>
-        <translation>初始化</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="39"/>
-        <source>Steady-state sweep</source>
-        <translation>稳态扫描</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="40"/>
-        <source>Step test</source>
-        <translation>阶跃测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="41"/>
-        <source>Open-loop verification</source>
-        <translation>开环验证</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="42"/>
-        <source>Closed-loop test</source>
-        <translation>闭环测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="43"/>
-        <source>Identification</source>
-        <translation>辨识</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="61"/>
-        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;&lt;p&gt;Session &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Written %2&lt;br&gt;Device: %3&lt;br&gt;%4 runs&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;PiezoDesk 会话报告&lt;/h1&gt;&lt;p&gt;会话 &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;生成于 %2&lt;br&gt;设备：%3&lt;br&gt;共 %4 次运行&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="66"/>
+        <location filename="../ui/report.cpp" line="146"/>
         <source>(no run reached a device)</source>
         <translation>（没有任何运行连接到设备）</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="70"/>
-        <source>&lt;h2&gt;Runs&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;run&lt;/th&gt;&lt;th&gt;kind&lt;/th&gt;&lt;th&gt;channel&lt;/th&gt;&lt;th&gt;status&lt;/th&gt;&lt;th&gt;started&lt;/th&gt;&lt;th&gt;result&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation>&lt;h2&gt;运行&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;运行&lt;/th&gt;&lt;th&gt;类型&lt;/th&gt;&lt;th&gt;通道&lt;/th&gt;&lt;th&gt;状态&lt;/th&gt;&lt;th&gt;开始时间&lt;/th&gt;&lt;th&gt;结果&lt;/th&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="101"/>
-        <source>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — channel %2 (%3), run %4&lt;/h2&gt;</source>
-        <translation>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — 通道 %2（%3），运行 %4&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="122"/>
+        <location filename="../ui/report.cpp" line="130"/>
         <source>PiezoDesk session report</source>
         <translation>PiezoDesk 会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="128"/>
+        <location filename="../ui/report.cpp" line="147"/>
+        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;</source>
+        <translation>&lt;h1&gt;PiezoDesk 会话报告&lt;/h1&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Session</source>
+        <translation>会话</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="155"/>
+        <source>Written</source>
+        <translation>生成于</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="156"/>
+        <source>Software</source>
+        <translation>软件</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="157"/>
+        <source>Runs</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="159"/>
+        <source>&lt;h2&gt;Runs&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;运行&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>started</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="181"/>
+        <source>Warnings: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="190"/>
+        <source>Figure %1: %2</source>
+        <translation>图 %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="200"/>
+        <source>&lt;h3&gt;Parameters&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;参数&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>parameter</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>value</source>
+        <translation>值</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="214"/>
+        <location filename="../ui/report.cpp" line="245"/>
         <source>%1: the report could not be written</source>
         <translation>%1：无法写入报告</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="237"/>
+        <source>PiezoDesk session report — %1</source>
+        <translation>PiezoDesk 会话报告 — %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="240"/>
+        <source>page %1 of %2</source>
+        <translation>第 %1 页，共 %2 页</translation>
     </message>
     <message>
         <location filename="../ui/plots/plot_tools.cpp" line="162"/>
@@ -1260,7 +1316,7 @@
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="587"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="605"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1771,6 +1827,54 @@
         <location filename="../core/link/tcp_link.cpp" line="57"/>
         <source>closed</source>
         <translation>已关闭</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="326"/>
+        <source>rise time [s]</source>
+        <translation>上升时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="327"/>
+        <source>overshoot [%]</source>
+        <translation>超调量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="328"/>
+        <source>undershoot [%]</source>
+        <translation>下冲量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="329"/>
+        <source>settling 2% [s]</source>
+        <translation>调节时间 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="330"/>
+        <source>steady-state error [nm]</source>
+        <translation>稳态误差 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>跟踪均方根误差 [% 跨度]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <source>tracking max [% of span]</source>
+        <translation>跟踪最大误差 [% 跨度]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <source>max output [V]</source>
+        <translation>最大输出 [V]</translation>
     </message>
 </context>
 <context>
@@ -2604,6 +2708,376 @@
     </message>
 </context>
 <context>
+    <name>piezo::session::RunFigures</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="143"/>
+        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
+        <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="145"/>
+        <location filename="../core/session/run_figures.cpp" line="147"/>
+        <location filename="../core/session/run_figures.cpp" line="149"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="148"/>
+        <source>nm/s</source>
+        <translation>nm/s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="151"/>
+        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
+        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="154"/>
+        <location filename="../core/session/run_figures.cpp" line="234"/>
+        <location filename="../core/session/run_figures.cpp" line="238"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="156"/>
+        <source>The readings at rest and their mean</source>
+        <translation>静止时的读数及其均值</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="157"/>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
+        <location filename="../core/session/run_figures.cpp" line="256"/>
+        <location filename="../core/session/run_figures.cpp" line="373"/>
+        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="402"/>
+        <source>time from the start [s]</source>
+        <translation>自开始的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="158"/>
+        <location filename="../core/session/run_figures.cpp" line="374"/>
+        <source>displacement [nm]</source>
+        <translation>位移 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <source>readings</source>
+        <translation>读数</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="170"/>
+        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
+        <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="183"/>
+        <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
+        <translation>扫描的上升与下降分支及式 (2) 的直线（图 5）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="184"/>
+        <location filename="../core/session/run_figures.cpp" line="190"/>
+        <location filename="../core/session/run_figures.cpp" line="257"/>
+        <location filename="../core/session/run_figures.cpp" line="388"/>
+        <source>output [V]</source>
+        <translation>输出 [V]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="185"/>
+        <location filename="../core/session/run_figures.cpp" line="242"/>
+        <location filename="../core/session/run_figures.cpp" line="403"/>
+        <source>sensor [counts]</source>
+        <translation>传感器 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="186"/>
+        <location filename="../core/session/run_figures.cpp" line="192"/>
+        <source>ascending</source>
+        <translation>升序</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <source>descending</source>
+        <translation>下降支</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <source>The residuals of eq. (2)&apos;s line</source>
+        <translation>式 (2) 直线的残差</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <source>residual [counts]</source>
+        <translation>残差 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="204"/>
+        <source>fit (eq. 2)</source>
+        <translation>拟合（式 2）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="226"/>
+        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
+        <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="236"/>
+        <source> (not settled before the end of the record)</source>
+        <translation>（记录结束前未稳定）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="240"/>
+        <source>The step response with its settling band</source>
+        <translation>阶跃响应及其稳定带</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <source>response</source>
+        <translation>响应</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="249"/>
+        <source>step</source>
+        <translation>阶跃</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="252"/>
+        <source>settled</source>
+        <translation>已稳定</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="255"/>
+        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <source>The output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <source>output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
+        <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <source>target [counts]</source>
+        <translation>目标 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <source>input [code]</source>
+        <translation>输入 [码]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <source>measured [counts]</source>
+        <translation>实测 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <source>error [counts]</source>
+        <translation>误差 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="273"/>
+        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <source>error [% of range]</source>
+        <translation>误差 [% 量程]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="275"/>
+        <source>Target against measured (eqs. (8)-(9))</source>
+        <translation>目标与测量值（式 (8)-(9)）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <source>output [counts]</source>
+        <translation>输出 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <source>target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="365"/>
+        <location filename="../core/session/run_figures.cpp" line="382"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <source>The error at each target</source>
+        <translation>各目标处的误差</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="286"/>
+        <source>error</source>
+        <translation>误差</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="312"/>
+        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
+        <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <source>figure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <source>predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="351"/>
+        <source>Measured over predicted, about the rest position</source>
+        <translation>测量与预测对比（相对静止位置）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="353"/>
+        <source>position about rest [counts]</source>
+        <translation>相对静止位置的位置 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="362"/>
+        <source>reference</source>
+        <translation>参考信号</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <source>Measured and setpoint</source>
+        <translation>测量值与设定值</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="376"/>
+        <source>setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <source>The stored table cannot be read: %1</source>
+        <translation>无法读取已保存的表格：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <location filename="../core/session/run_figures.cpp" line="502"/>
+        <source>The record</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="408"/>
+        <location filename="../core/session/run_figures.cpp" line="503"/>
+        <source>recorded</source>
+        <translation>已记录</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="425"/>
+        <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
+        <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="436"/>
+        <source>No stable model to recommend, %1 samples at %2 s.</source>
+        <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>structure</source>
+        <translation>结构</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>G(s)</source>
+        <translation>G(s)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <source>fit %</source>
+        <translation>拟合度 %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <source>R² %</source>
+        <translation>R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <source>validation fit %</source>
+        <translation>验证拟合 %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <source>validation R² %</source>
+        <translation>验证 R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <source>remarks</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <source>recommended</source>
+        <translation>推荐</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <source>unstable</source>
+        <translation>不稳定</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <source>non-minimum-phase</source>
+        <translation>非最小相位</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="466"/>
+        <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
+        <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="471"/>
+        <source> (validation)</source>
+        <translation>（验证）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="478"/>
+        <source>The step record and the recommended model&apos;s output</source>
+        <translation>阶跃记录与推荐模型的输出</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session::SessionReport</name>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="57"/>
+        <source>%1 — channel %2 (%3), run %4</source>
+        <translation>%1 — 通道 %2（%3），运行 %4</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::AxisBar</name>
     <message>
         <location filename="../ui/widgets/axis_bar.cpp" line="33"/>
@@ -2687,237 +3161,237 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>在所选通道上运行实验（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="104"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="105"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="107"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="108"/>
         <source>Run again</source>
         <translation>再次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>用上一次运行的参数再运行一次</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
         <source>Defaults</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
         <source>The paper&apos;s values</source>
         <translation>论文中的数值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="80"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Paper&apos;s gains</source>
         <translation>论文的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>论文的实验：Kp 0.25、Ki 0.005、Kd 1、N 100，无参考路径，无逆模型（其他字段保持不变）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="123"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="146"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="152"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
         <source>Live data of this run</source>
         <translation>本次运行的实时数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>通道 %1 正在运行的设计：其增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="276"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>论文的增益（第 IV-C 节），无参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="291"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="292"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="295"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="298"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="299"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="300"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="304"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="305"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="306"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="315"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="315"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="316"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="319"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="335"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="336"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="338"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="339"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="345"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="346"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="350"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="351"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="378"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="379"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="389"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="389"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="387"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="391"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="392"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="396"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="393"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="397"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -4632,7 +5106,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -4698,7 +5172,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
@@ -4743,13 +5217,13 @@
         <translation>在线模型：拟合度、R² 和直流增益随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="266"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="268"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s：拟合度 %2 %，R² %3 %，直流增益 %4 计数/码，最慢极点 %5%6%7i 1/s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>s</source>
         <translation>s</translation>
     </message>
@@ -4760,88 +5234,88 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
         <source>Online model: the dominant pole over time</source>
         <translation>在线模型：主导极点随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
         <source>%1 (online)</source>
         <translation>%1（在线）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
         <source>the live record %1-%2 s</source>
         <translation>实时记录 %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="186"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="188"/>
         <source>window skipped: %1</source>
         <translation>已跳过窗口：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="208"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="210"/>
         <source>structure: %1</source>
         <translation>结构：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="229"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="231"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>跟随通道 %1：首次拟合在 %2 s 数据之后</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="238"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="240"/>
         <source>stopped</source>
         <translation>已停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="257"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="259"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>窗口包含当前模型最慢时间常数（%2 s）的 %1 倍；三倍或以上才能确定其直流增益和极点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="300"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="307"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>
@@ -5074,329 +5548,24 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="135"/>
+        <location filename="../ui/pages/result_view.cpp" line="75"/>
         <source>The run&apos;s result</source>
         <translation>本次运行的结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="140"/>
+        <location filename="../ui/pages/result_view.cpp" line="80"/>
         <source>The run&apos;s result, second plot</source>
         <translation>本次运行的结果，第二幅图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="173"/>
+        <location filename="../ui/pages/result_view.cpp" line="100"/>
         <source>No result yet.</source>
         <translation>尚无结果。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="205"/>
+        <location filename="../ui/pages/result_view.cpp" line="117"/>
         <source>Warnings: %1</source>
         <translation>警告：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="214"/>
-        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
-        <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
-        <location filename="../ui/pages/result_view.cpp" line="218"/>
-        <location filename="../ui/pages/result_view.cpp" line="220"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <source>nm</source>
-        <translation>nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="219"/>
-        <source>nm/s</source>
-        <translation>nm/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="222"/>
-        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
-        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="225"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="305"/>
-        <location filename="../ui/pages/result_view.cpp" line="308"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>time from the start [s]</source>
-        <translation>自开始的时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <source>displacement [nm]</source>
-        <translation>位移 [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="232"/>
-        <source>readings</source>
-        <translation>读数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="241"/>
-        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
-        <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <source>output [V]</source>
-        <translation>输出 [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>sensor [counts]</source>
-        <translation>传感器 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <source>V</source>
-        <translation>V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
-        <source>counts</source>
-        <translation>计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="271"/>
-        <location filename="../ui/pages/result_view.cpp" line="272"/>
-        <location filename="../ui/pages/result_view.cpp" line="285"/>
-        <source>ascending</source>
-        <translation>上升支</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="273"/>
-        <location filename="../ui/pages/result_view.cpp" line="274"/>
-        <location filename="../ui/pages/result_view.cpp" line="286"/>
-        <source>descending</source>
-        <translation>下降支</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
-        <source>fit (eq. 2)</source>
-        <translation>拟合（式 2）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <source>residual [counts]</source>
-        <translation>残差 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="297"/>
-        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
-        <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
-        <source> (not settled before the end of the record)</source>
-        <translation>（记录结束前未稳定）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="318"/>
-        <source>response</source>
-        <translation>响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="323"/>
-        <source>step</source>
-        <translation>阶跃</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
-        <source>settled</source>
-        <translation>已稳定</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="442"/>
-        <source>output</source>
-        <translation>输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="333"/>
-        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
-        <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <source>target [counts]</source>
-        <translation>目标 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <source>input [code]</source>
-        <translation>输入 [码]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <source>measured [counts]</source>
-        <translation>实测 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
-        <source>error [counts]</source>
-        <translation>误差 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <source>error [% of range]</source>
-        <translation>误差 [% 量程]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <source>output [counts]</source>
-        <translation>输出 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="357"/>
-        <source>target</source>
-        <translation>目标</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="358"/>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="416"/>
-        <location filename="../ui/pages/result_view.cpp" line="434"/>
-        <source>measured</source>
-        <translation>实测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <source>%</source>
-        <translation>%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="361"/>
-        <source>error</source>
-        <translation>误差</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="374"/>
-        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
-        <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="387"/>
-        <source>rise time [s]</source>
-        <translation>上升时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="388"/>
-        <source>overshoot [%]</source>
-        <translation>超调量 [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="389"/>
-        <source>undershoot [%]</source>
-        <translation>下冲量 [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="390"/>
-        <source>settling 2% [s]</source>
-        <translation>调节时间 2% [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="391"/>
-        <source>steady-state error [nm]</source>
-        <translation>稳态误差 [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="392"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="393"/>
-        <source>tracking RMS [% of span]</source>
-        <translation>跟踪均方根误差 [% 跨度]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="394"/>
-        <source>tracking max [% of span]</source>
-        <translation>跟踪最大误差 [% 跨度]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="395"/>
-        <source>max output [V]</source>
-        <translation>最大输出 [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <source>figure</source>
-        <translation>指标</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="418"/>
-        <source>predicted</source>
-        <translation>预测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>time [s]</source>
-        <translation>时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>position about rest [counts]</source>
-        <translation>相对静止位置的位置 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <source>reference</source>
-        <translation>参考信号</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <source>setpoint</source>
-        <translation>设定值</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="455"/>
-        <source>The stored table cannot be read: %1</source>
-        <translation>无法读取已保存的表格：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="463"/>
-        <source>recorded</source>
-        <translation>已记录</translation>
     </message>
 </context>
 <context>
@@ -5432,92 +5601,97 @@ Default %1 %2</source>
         <translation>最大误差 %1% 量程</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="78"/>
+        <location filename="../ui/models/runs_model.cpp" line="79"/>
+        <source>not settled within the run</source>
+        <translation>运行期间未稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="81"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>调节时间 %1 s（预测 %2 s）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="84"/>
+        <location filename="../ui/models/runs_model.cpp" line="87"/>
         <source>tracking RMS %1%</source>
         <translation>跟踪均方根误差 %1%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="95"/>
+        <location filename="../ui/models/runs_model.cpp" line="98"/>
         <source>no stable model</source>
         <translation>无稳定模型</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="96"/>
+        <location filename="../ui/models/runs_model.cpp" line="99"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="115"/>
+        <location filename="../ui/models/runs_model.cpp" line="118"/>
         <source>running</source>
         <translation>运行中</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="117"/>
+        <location filename="../ui/models/runs_model.cpp" line="120"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="119"/>
+        <location filename="../ui/models/runs_model.cpp" line="122"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="121"/>
+        <location filename="../ui/models/runs_model.cpp" line="124"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="123"/>
+        <location filename="../ui/models/runs_model.cpp" line="126"/>
         <source>interrupted</source>
         <translation>已中断</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="162"/>
+        <location filename="../ui/models/runs_model.cpp" line="165"/>
         <source> (crash)</source>
         <translation>（崩溃）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="169"/>
+        <location filename="../ui/models/runs_model.cpp" line="172"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="182"/>
+        <location filename="../ui/models/runs_model.cpp" line="185"/>
         <source>Run</source>
         <translation>运行</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="184"/>
+        <location filename="../ui/models/runs_model.cpp" line="187"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="186"/>
+        <location filename="../ui/models/runs_model.cpp" line="189"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="188"/>
+        <location filename="../ui/models/runs_model.cpp" line="191"/>
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="190"/>
+        <location filename="../ui/models/runs_model.cpp" line="193"/>
         <source>Started</source>
         <translation>开始时间</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="192"/>
+        <location filename="../ui/models/runs_model.cpp" line="195"/>
         <source>Duration (wall)</source>
         <translation>时长（实际）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="194"/>
+        <location filename="../ui/models/runs_model.cpp" line="197"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
@@ -5525,58 +5699,58 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="38"/>
+        <location filename="../ui/pages/session_page.cpp" line="39"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="40"/>
-        <location filename="../ui/pages/session_page.cpp" line="46"/>
+        <location filename="../ui/pages/session_page.cpp" line="41"/>
+        <location filename="../ui/pages/session_page.cpp" line="47"/>
         <source>all</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="44"/>
+        <location filename="../ui/pages/session_page.cpp" line="45"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="51"/>
+        <location filename="../ui/pages/session_page.cpp" line="52"/>
         <source>Use for Verify</source>
         <translation>用于验证</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="52"/>
+        <location filename="../ui/pages/session_page.cpp" line="53"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>在“验证”页上对此扫描的拟合求逆</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="54"/>
         <source>Export run…</source>
         <translation>导出运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="55"/>
+        <location filename="../ui/pages/session_page.cpp" line="56"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>将运行的样本导出为 CSV（附 .meta.json 附属文件），并将运行导出为 JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="111"/>
+        <location filename="../ui/pages/session_page.cpp" line="112"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>会话 &lt;b&gt;%1&lt;/b&gt; — %2 次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="114"/>
+        <location filename="../ui/pages/session_page.cpp" line="115"/>
         <source>No session open</source>
         <translation>未打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="145"/>
+        <location filename="../ui/pages/session_page.cpp" line="146"/>
         <source>Select a run to see it.</source>
         <translation>选择一次运行以查看。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="148"/>
+        <location filename="../ui/pages/session_page.cpp" line="149"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -5589,21 +5763,21 @@ software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="154"/>
+        <location filename="../ui/pages/session_page.cpp" line="155"/>
         <source>message: %1
 </source>
         <translation>消息：%1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="157"/>
+        <location filename="../ui/pages/session_page.cpp" line="158"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>已中断：程序或计算机在此次运行期间停止；已保留截至当时的数据。
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="159"/>
+        <location filename="../ui/pages/session_page.cpp" line="160"/>
         <source>
 parameters
 </source>
@@ -5612,27 +5786,27 @@ parameters
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="166"/>
+        <location filename="../ui/pages/session_page.cpp" line="164"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>未保存结果（%1）；%2 个样本。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="175"/>
+        <location filename="../ui/pages/session_page.cpp" line="173"/>
         <source>Export run %1</source>
         <translation>导出运行 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="177"/>
+        <location filename="../ui/pages/session_page.cpp" line="175"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="183"/>
+        <location filename="../ui/pages/session_page.cpp" line="181"/>
         <source>exported %1</source>
         <translation>已导出 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="192"/>
+        <location filename="../ui/pages/session_page.cpp" line="190"/>
         <source>no session is open</source>
         <translation>未打开会话</translation>
     </message>

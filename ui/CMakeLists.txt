@@ -14,6 +14,7 @@ set(piezoui_sources
     pages/position_page.h pages/position_page.cpp
     models/runs_model.h models/runs_model.cpp
     models/model_table_model.h models/model_table_model.cpp
+    plots/figure_plot.h plots/figure_plot.cpp
     plots/live_view.h plots/live_view.cpp
     plots/plot_tools.h plots/plot_tools.cpp
     plots/trace_item.h plots/trace_item.cpp

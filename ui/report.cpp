@@ -1,135 +1,252 @@
 #include "report.h"
 
 #include "models/runs_model.h"
-#include "pages/result_view.h"
-#include "session/app_session.h"
+#include "plots/figure_plot.h"
+#include "plots/plot_tools.h"
+#include "session/session_report.h"
 #include "store/session_store.h"
 
-#include <QDateTime>
+#include <QAbstractTextDocumentLayout>
 #include <QFileInfo>
 #include <QImage>
-#include <QLabel>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QTextDocument>
 #include <QUrl>
 
 #include <qwt_plot.h>
+#include <qwt_plot_legenditem.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_text.h>
 
-#include <map>
+#include <cmath>
 
 namespace piezo::ui {
 
 namespace {
 
-QImage renderPlot(QwtPlot* plot) {
-    QImage image(QSize(1400, 700), QImage::Format_ARGB32);
+// A4 at 150 dpi: 1240 x 1754 device pixels; the text block and the footer inside margins.
+constexpr int kDpi = 150;
+constexpr int kMargin = 90;  // 15 mm
+constexpr int kFooter = 50;  // the page number's line
+// A plot's logical size (fonts in proportion to it as on screen: on the page its 9-point
+// labels print at ~8 points) and the pixels per logical pixel it is rendered at.
+constexpr QSize kPlotSize(760, 330);
+constexpr double kPlotScale = 2.5;
+
+QString esc(const QString& s) {
+    return s.toHtmlEscaped();
+}
+
+QString tableHtml(const session::FigureTable& t) {
+    QString html = QStringLiteral(
+        "<table width='100%' cellspacing='0' cellpadding='3' border='1' "
+        "style='border-collapse: collapse; border-color: #999'><tr>");
+    for (const QString& h : t.header)
+        html += QStringLiteral("<th bgcolor='#e4e8f0'>%1</th>").arg(esc(h));
+    html += QStringLiteral("</tr>");
+    for (int r = 0; r < static_cast<int>(t.rows.size()); ++r) {
+        const bool mark = r == t.highlighted;
+        html += mark ? QStringLiteral("<tr bgcolor='#fff1c4'>") : QStringLiteral("<tr>");
+        const QStringList& row = t.rows[static_cast<std::size_t>(r)];
+        for (int c = 0; c < row.size(); ++c) {
+            bool number = false;
+            row[c].toDouble(&number);
+            html += QStringLiteral("<td%1>%2%3%4</td>")
+                        .arg(number ? QStringLiteral(" align='right'") : QString(),
+                             mark ? QStringLiteral("<b>") : QString(), esc(row[c]),
+                             mark ? QStringLiteral("</b>") : QString());
+        }
+        html += QStringLiteral("</tr>");
+    }
+    html += QStringLiteral("</table>");
+    if (!t.note.isEmpty())
+        html += QStringLiteral("<p class='note'>%1</p>").arg(esc(t.note));
+    return html;
+}
+
+QImage renderPlot(const session::Figure& figure, const QString& caption) {
+    auto plot = reportPlot(figure, caption);
+    // At kPlotScale times the screen's 96 dpi: QwtPlotRenderer lays the plot out at its
+    // logical size and scales it onto the pixels (a device pixel ratio it does not know).
+    QImage image(kPlotSize * kPlotScale, QImage::Format_ARGB32);
+    const int dotsPerMeter = static_cast<int>(std::lround(96.0 * kPlotScale / 0.0254));
+    image.setDotsPerMeterX(dotsPerMeter);
+    image.setDotsPerMeterY(dotsPerMeter);
     image.fill(Qt::white);
     QwtPlotRenderer renderer;
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
     QPainter p(&image);
-    renderer.render(plot, &p, QRectF(0, 0, image.width(), image.height()));
+    renderer.render(plot.get(), &p, QRectF(QPointF(0, 0), QSizeF(image.size())));
     return image;
-}
-
-QString sectionTitle(const QString& kind) {
-    static const std::map<QString, const char*> titles{
-        {QStringLiteral("init"), QT_TRANSLATE_NOOP("QObject", "Initialization")},
-        {QStringLiteral("sweep"), QT_TRANSLATE_NOOP("QObject", "Steady-state sweep")},
-        {QStringLiteral("step"), QT_TRANSLATE_NOOP("QObject", "Step test")},
-        {QStringLiteral("verify"), QT_TRANSLATE_NOOP("QObject", "Open-loop verification")},
-        {QStringLiteral("closed-loop"), QT_TRANSLATE_NOOP("QObject", "Closed-loop test")},
-        {QStringLiteral("identify"), QT_TRANSLATE_NOOP("QObject", "Identification")}};
-    const auto it = titles.find(kind);
-    return it == titles.end() ? kind : QObject::tr(it->second);
 }
 
 }  // namespace
 
+std::unique_ptr<QwtPlot> reportPlot(const session::Figure& figure, const QString& caption) {
+    auto plot = std::make_unique<QwtPlot>();
+    setupPlot(plot.get(), {}, {}, {}, {});
+    plot->resize(kPlotSize);
+    // The caption is the plot's title, drawn into the same image: a caption of its own
+    // could land on the next page.
+    if (!caption.isEmpty()) {
+        QwtText title(caption);
+        QFont font = plot->font();
+        font.setPointSizeF(9);
+        font.setBold(true);
+        title.setFont(font);
+        plot->setTitle(title);
+    }
+    // Plots on paper are wide: Qwt's default tick count, not the narrow panel's.
+    session::Figure wide = figure;
+    wide.maxXTicks = 8;
+    drawFigure(plot.get(), wide);
+    // The legend inside the canvas, top right: a legend widget beside the canvas is laid
+    // out only once shown, and a plot on paper never is.
+    auto* legend = new QwtPlotLegendItem;
+    legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
+    legend->setMaxColumns(4);
+    legend->setBackgroundMode(QwtPlotLegendItem::LegendBackground);
+    legend->setBackgroundBrush(QColor(255, 255, 255, 220));
+    legend->setBorderPen(QPen(QColor(0xbb, 0xbb, 0xbb)));
+    QFont font = legend->font();
+    font.setPointSizeF(8);
+    legend->setFont(font);
+    legend->attach(plot.get());
+    plot->updateLegend();
+    plot->updateLayout();
+    plot->replot();
+    return plot;
+}
+
 bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QString* error,
                         int* pages) {
-    const auto runs = store.runs();
-    QString identity;
-    for (const auto& r : runs)
-        if (!r.deviceIdn.isEmpty())
-            identity = r.deviceIdn;
+    const session::SessionReport report = session::SessionReport::build(store);
+    QPdfWriter writer(pdfPath);
+    writer.setPageSize(QPageSize(QPageSize::A4));
+    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+    writer.setResolution(kDpi);
+    writer.setTitle(QObject::tr("PiezoDesk session report"));
+    writer.setCreator(QStringLiteral("PiezoDesk " PIEZODESK_VERSION));
+    const QSizeF body(writer.width() - 2 * kMargin, writer.height() - 2 * kMargin - kFooter);
+
     QTextDocument doc;
+    doc.documentLayout()->setPaintDevice(&writer);
+    doc.setPageSize(body);
+    doc.setDocumentMargin(0);
     doc.setDefaultStyleSheet(QStringLiteral(
-        "h1 { font-size: 20pt; } h2 { font-size: 15pt; color:#1f3f7f; } p, td { font-size: 10pt; }"
-        " table { border-collapse: collapse; } td, th { border: 1px solid #aaa; padding: 3px; }"));
-    QString html = QObject::tr(
-                       "<h1>PiezoDesk session report</h1>"
-                       "<p>Session <b>%1</b><br>Written %2<br>Device: %3<br>%4 runs</p>")
-                       .arg(QFileInfo(store.path()).fileName().toHtmlEscaped(),
-                            QDateTime::currentDateTime().toString(Qt::ISODate),
-                            identity.isEmpty() ? QObject::tr("(no run reached a device)")
-                                               : identity.toHtmlEscaped())
-                       .arg(runs.size());
-    // The run list first, then per channel each completed run in the order of the day.
-    html += QObject::tr(
-        "<h2>Runs</h2><table><tr><th>run</th><th>kind</th><th>channel</th><th>status</th>"
-        "<th>started</th><th>result</th></tr>");
-    for (const auto& r : runs)
-        html += QStringLiteral(
-                    "<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>")
-                    .arg(r.id)
-                    .arg(RunsModel::kindText(r.type),
-                         QString::number(r.parameters[QLatin1String("channel")].toInt()),
-                         RunsModel::statusText(r.status),
-                         r.startedAt.toLocalTime().toString(Qt::ISODate),
-                         RunsModel::keyResult(r).toHtmlEscaped());
-    html += QStringLiteral("</table>");
-    ResultView view;
-    view.resize(1000, 900);
+        "h1 { font-size: 20pt; } h2 { font-size: 14pt; color: #1f3f7f; } "
+        "h3 { font-size: 11pt; } p, td, th { font-size: 9pt; } p.note { font-size: 8pt; "
+        "color: #444; }"));
+    QFont base = doc.defaultFont();
+    base.setPointSizeF(9);
+    doc.setDefaultFont(base);
+
+    const QString none = QObject::tr("(no run reached a device)");
+    QString html = QObject::tr("<h1>PiezoDesk session report</h1>");
+    html += QStringLiteral(
+                "<table cellspacing='0' cellpadding='3'>"
+                "<tr><td><b>%1</b></td><td>%2</td></tr><tr><td><b>%3</b></td><td>%4</td></tr>"
+                "<tr><td><b>%5</b></td><td>%6</td></tr><tr><td><b>%7</b></td><td>%8</td></tr>"
+                "<tr><td><b>%9</b></td><td>%10</td></tr></table>")
+                .arg(QObject::tr("Session"), esc(report.sessionFile), QObject::tr("Device"),
+                     report.deviceIdentity.isEmpty() ? none : esc(report.deviceIdentity),
+                     QObject::tr("Written"), report.written.toString(Qt::ISODate),
+                     QObject::tr("Software"), QStringLiteral("PiezoDesk ") + report.softwareVersion)
+                .arg(QObject::tr("Runs"), QString::number(report.runs.size()));
+    // The run list first, then the sections in the order of the day.
+    html += QObject::tr("<h2>Runs</h2>");
+    session::FigureTable list;
+    list.header = {QObject::tr("run"),    QObject::tr("kind"),    QObject::tr("channel"),
+                   QObject::tr("status"), QObject::tr("started"), QObject::tr("result")};
+    for (const auto& r : report.runs)
+        list.rows.push_back(
+            {QString::number(r.id), RunsModel::kindText(r.type),
+             QString::number(r.parameters[QLatin1String("channel")].toInt(1)),
+             RunsModel::statusText(r.status),
+             r.startedAt.toLocalTime().toString(QStringLiteral("yyyy-MM-dd hh:mm:ss")),
+             RunsModel::keyResult(r)});
+    html += tableHtml(list);
+
     int figure = 0;
-    std::map<int, std::vector<const store::RunInfo*>> byChannel;
-    for (const auto& r : runs)
-        if (r.status == store::RunStatus::Completed)
-            byChannel[r.parameters[QLatin1String("channel")].toInt()].push_back(&r);
-    const QStringList order{QStringLiteral("init"),   QStringLiteral("sweep"),
-                            QStringLiteral("step"),   QStringLiteral("identify"),
-                            QStringLiteral("verify"), QStringLiteral("closed-loop")};
-    for (const auto& [channel, list] : byChannel) {
-        for (const QString& kind : order) {
-            for (const store::RunInfo* r : list) {
-                if (r->type != kind)
-                    continue;
-                const auto samples = store.samples(r->id);
-                view.show(r->type, r->result, samples, nullptr);
-                html +=
-                    QObject::tr(
-                        "<h2 style='page-break-before: always'>%1 — channel %2 (%3), run %4</h2>")
-                        .arg(sectionTitle(kind))
-                        .arg(channel)
-                        .arg(session::channelName(channel))
-                        .arg(r->id);
-                html += QStringLiteral("<p>%1</p>").arg(view.summary()->text());
-                for (QwtPlot* plot : {view.mainPlot(), view.secondPlot()}) {
-                    if (plot->isHidden() && plot != view.mainPlot())
-                        continue;
-                    const QString name = QStringLiteral("figure%1.png").arg(++figure);
-                    doc.addResource(QTextDocument::ImageResource, QUrl(name), renderPlot(plot));
-                    html += QStringLiteral("<p><img src='%1' width='640'></p>").arg(name);
-                }
-            }
+    for (const session::ReportSection& s : report.sections) {
+        html += QStringLiteral("<h2 style='page-break-before: always'>%1</h2>").arg(esc(s.title));
+        html += QStringLiteral("<p>%1</p>").arg(s.figures.headline);
+        if (!s.figures.warnings.isEmpty()) {
+            QStringList w;
+            for (const QString& v : s.figures.warnings)
+                w << esc(v);
+            html += QStringLiteral("<p style='color:#b06000'>%1</p>")
+                        .arg(QObject::tr("Warnings: %1").arg(w.join(QStringLiteral("; "))));
+        }
+        for (const session::FigureTable& t : s.figures.tables)
+            html += tableHtml(t);
+        for (const session::Figure& f : s.figures.figures) {
+            if (!f.hasData())
+                continue;
+            const QString name = QStringLiteral("figure%1.png").arg(++figure);
+            doc.addResource(QTextDocument::ImageResource, QUrl(name),
+                            renderPlot(f, QObject::tr("Figure %1: %2").arg(figure).arg(f.title)));
+            // In the document's units: QTextDocument scales an image's width from 96 dpi to
+            // the writer's.
+            const double width = body.width() * 96.0 / kDpi;
+            html += QStringLiteral("<p><img src='%1' width='%2' height='%3'></p>")
+                        .arg(name)
+                        .arg(static_cast<int>(width))
+                        .arg(static_cast<int>(width * kPlotSize.height() / kPlotSize.width()));
+        }
+        if (!s.parameters.empty()) {
+            html += QObject::tr("<h3>Parameters</h3>");
+            session::FigureTable p;
+            p.header = {QObject::tr("parameter"), QObject::tr("value")};
+            for (const auto& [k, v] : s.parameters)
+                p.rows.push_back({k, v});
+            html += tableHtml(p);
         }
     }
     doc.setHtml(html);
-    QPdfWriter writer(pdfPath);
-    writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setResolution(150);
-    writer.setTitle(QObject::tr("PiezoDesk session report"));
-    writer.setCreator(QStringLiteral("PiezoDesk " PIEZODESK_VERSION));
-    doc.setPageSize(QSizeF(writer.width(), writer.height()));
-    doc.print(&writer);
+
+    // Page by page, so that each carries its number.
+    QPainter painter;
+    if (!painter.begin(&writer)) {
+        if (error)
+            *error = QObject::tr("%1: the report could not be written").arg(pdfPath);
+        return false;
+    }
+    const int count = doc.pageCount();
+    QFont footer = base;
+    footer.setPointSizeF(8);
+    for (int i = 0; i < count; ++i) {
+        if (i > 0)
+            writer.newPage();
+        painter.save();
+        painter.translate(kMargin, kMargin - i * body.height());
+        const QRectF clip(0, i * body.height(), body.width(), body.height());
+        QAbstractTextDocumentLayout::PaintContext ctx;
+        ctx.clip = clip;
+        ctx.palette.setColor(QPalette::Text, Qt::black);
+        painter.setClipRect(clip);
+        doc.documentLayout()->draw(&painter, ctx);
+        painter.restore();
+        painter.setFont(footer);
+        painter.setPen(QColor(0x55, 0x55, 0x55));
+        painter.drawText(
+            QRectF(kMargin, writer.height() - kMargin - kFooter / 2.0, body.width(), kFooter),
+            Qt::AlignLeft | Qt::AlignVCenter,
+            QObject::tr("PiezoDesk session report — %1").arg(report.sessionFile));
+        painter.drawText(
+            QRectF(kMargin, writer.height() - kMargin - kFooter / 2.0, body.width(), kFooter),
+            Qt::AlignRight | Qt::AlignVCenter, QObject::tr("page %1 of %2").arg(i + 1).arg(count));
+    }
+    painter.end();
     if (!QFileInfo(pdfPath).exists() || QFileInfo(pdfPath).size() == 0) {
         if (error)
             *error = QObject::tr("%1: the report could not be written").arg(pdfPath);
         return false;
     }
     if (pages)
-        *pages = doc.pageCount();
+        *pages = count;
     return true;
 }
 

@@ -569,6 +569,24 @@ void ClosedLoopExperiment::finish() {
         {"predicted", predictedJson},
         {"prediction_rms_nm", compared ? std::sqrt(sq / compared) : 0.0},
         {"prediction_max_nm", worst}};
+    // The response as the result panel and the report draw it (about the rest point, from
+    // the sequence's start), at most 2000 instants: the prediction is not in the samples.
+    {
+        const Eigen::Index stride = std::max<Eigen::Index>(1, (n + 1999) / 2000);
+        QJsonArray t, ref, meas, pred;
+        for (Eigen::Index k = 0; k < n; k += stride) {
+            const auto j = static_cast<Eigen::Index>(std::lround(m.t(k) / o.ts));
+            t.append(m.t(k));
+            ref.append(m.r(k));
+            meas.append(m.y(k));
+            pred.append(j >= 0 && j < predicted_.y.size() ? QJsonValue(predicted_.y(j))
+                                                          : QJsonValue());
+        }
+        result.insert(QStringLiteral("response"), QJsonObject{{"t_s", t},
+                                                              {"reference_counts", ref},
+                                                              {"measured_counts", meas},
+                                                              {"predicted_counts", pred}});
+    }
     if (auto* store = sessionStore(); store && runId() >= 0) {
         store::PidTrialRecord trial;
         trial.runId = runId();

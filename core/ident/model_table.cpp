@@ -127,7 +127,7 @@ double criterionValue(const FitFigures& f, Criterion c) {
     return f.aicc;
 }
 
-void rankTable(ModelTable* t, double marginPercent) {
+void orderTable(ModelTable* t) {
     const int n = static_cast<int>(t->models.size());
     const bool useValidation = static_cast<int>(t->validation.size()) == n && n > 0;
     auto figures = [&](int i) -> const FitFigures& {
@@ -143,6 +143,16 @@ void rankTable(ModelTable* t, double marginPercent) {
     std::stable_sort(t->byCriterion.begin(), t->byCriterion.end(), [&](int a, int b) {
         return criterionValue(figures(a), t->criterion) < criterionValue(figures(b), t->criterion);
     });
+}
+
+void rankTable(ModelTable* t, double marginPercent) {
+    const int n = static_cast<int>(t->models.size());
+    const bool useValidation = static_cast<int>(t->validation.size()) == n && n > 0;
+    auto figures = [&](int i) -> const FitFigures& {
+        return useValidation ? t->validation[static_cast<std::size_t>(i)]
+                             : t->models[static_cast<std::size_t>(i)].figures;
+    };
+    orderTable(t);
     t->recommended = -1;
     t->reason.clear();
     int best = -1;

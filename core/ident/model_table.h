@@ -63,5 +63,7 @@ void validateTable(ModelTable* table, const IdentData& validationData, double ma
 // Recomputes byFit, byCriterion, recommended and reason of a table from its figures
 // (validation figures when present).
 void rankTable(ModelTable* table, double marginPercent);
+// Only byFit and byCriterion, from the same figures (the recommendation is left alone).
+void orderTable(ModelTable* table);
 
 }  // namespace piezo::ident

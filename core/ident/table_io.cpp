@@ -99,6 +99,15 @@ QJsonObject tableToJson(const ModelTable& t) {
     root.insert(QStringLiteral("samples"), t.samples);
     root.insert(QStringLiteral("ts"), t.ts);
     root.insert(QStringLiteral("recommended"), t.recommended);
+    root.insert(QStringLiteral("reason"), QString::fromStdString(t.reason));
+    root.insert(QStringLiteral("criterion"), QLatin1String(criterionName(t.criterion)));
+    QJsonArray byFit, byCriterion;
+    for (int i : t.byFit)
+        byFit.append(i);
+    for (int i : t.byCriterion)
+        byCriterion.append(i);
+    root.insert(QStringLiteral("by_fit"), byFit);
+    root.insert(QStringLiteral("by_criterion"), byCriterion);
     QJsonArray models;
     for (std::size_t i = 0; i < t.models.size(); ++i) {
         const IdentifiedModel& m = t.models[i];
@@ -109,6 +118,8 @@ QJsonObject tableToJson(const ModelTable& t) {
         o.insert(QStringLiteral("num"), data::jsonArray(m.model.num));
         o.insert(QStringLiteral("den"), data::jsonArray(m.model.den));
         o.insert(QStringLiteral("delay_s"), m.model.delay);
+        o.insert(QStringLiteral("offset"), m.offset);
+        o.insert(QStringLiteral("input_rest"), m.inputRest);
         o.insert(QStringLiteral("fit_percent"), m.figures.fitPercent);
         o.insert(QStringLiteral("r2_percent"), m.figures.r2Percent);
         o.insert(QStringLiteral("mse"), m.figures.mse);
@@ -182,6 +193,9 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
         for (const auto& v : o.value(QStringLiteral("den")).toArray())
             m.model.den.push_back(v.toDouble());
         m.model.delay = o.value(QStringLiteral("delay_s")).toDouble();
+        // y at rest and u at rest, for simulate(); 0 in files written before they were kept.
+        m.offset = o.value(QStringLiteral("offset")).toDouble(0.0);
+        m.inputRest = o.value(QStringLiteral("input_rest")).toDouble(0.0);
         if (static_cast<int>(m.model.den.size()) != m.structure.poles + 1 ||
             static_cast<int>(m.model.num.size()) != m.structure.zeros + 1)
             return fail(at + "\"num\" and \"den\" do not match \"poles\" and \"zeros\".");
@@ -244,6 +258,23 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
         }
     if (t.recommended < -1 || t.recommended >= static_cast<int>(t.models.size()))
         return fail("\"recommended\" is not the index of a model.");
+    // The rankings as written, else (older files) from the figures; no "criterion": AICc.
+    const QString criterion = root.value(QStringLiteral("criterion")).toString();
+    for (Criterion c : {Criterion::Aic, Criterion::Aicc, Criterion::Bic, Criterion::Fpe})
+        if (criterion == QLatin1String(criterionName(c)))
+            t.criterion = c;
+    t.reason = root.value(QStringLiteral("reason")).toString().toStdString();
+    orderTable(&t);
+    for (auto [key, order] :
+         {std::pair{"by_fit", &t.byFit}, std::pair{"by_criterion", &t.byCriterion}}) {
+        const QJsonArray written = root.value(QLatin1String(key)).toArray();
+        std::vector<int> read;
+        for (const auto& v : written)
+            if (v.isDouble() && v.toInt() >= 0 && v.toInt() < static_cast<int>(t.models.size()))
+                read.push_back(v.toInt());
+        if (read.size() == t.models.size())
+            *order = read;
+    }
     return t;
 }
 

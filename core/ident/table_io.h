@@ -11,9 +11,10 @@
 
 namespace piezo::ident {
 
-// {"samples": N, "ts": ..., "recommended": INDEX (-1 for none), "models": [{"poles",
-// "zeros", "delay", "num", "den", "delay_s", "fit_percent", "r2_percent", "mse", "fpe",
-// "aic", "bic", "stable", "dc_gain", "pole_values", "zero_values", "param_std", "ms",
+// {"samples": N, "ts": ..., "recommended": INDEX (-1 for none), "reason": "...",
+// "criterion": "AICc", "by_fit": [INDEX, ...], "by_criterion": [...], "models": [{"poles",
+// "zeros", "delay", "num", "den", "delay_s", "offset", "input_rest", "fit_percent", "r2_percent",
+// "mse", "fpe", "aic", "bic", "stable", "dc_gain", "pole_values", "zero_values", "param_std", "ms",
 // "parameters", "initial", ["initial_state",] "starts", "starts_converged",
 // "starts_at_best", "residuals"}, ...]}. num and den highest power of s first, den monic,
 // time in seconds. "initial" is zero, steady or estimate (the one used); "initial_state"
@@ -26,7 +27,8 @@ QByteArray tableToJsonText(const ModelTable& table);
 // Reads what tableToJson wrote (figures not in the schema, such as AICc, are recomputed
 // from mse, samples and the parameter count; a missing r2_percent or
 // validation_r2_percent, in files written before they existed, from the fit by
-// r2PercentFromFit, which is exact). Returns std::nullopt and one sentence naming the
+// r2PercentFromFit, which is exact; missing rankings from the figures by orderTable).
+// Returns std::nullopt and one sentence naming the
 // model index and key for a bad document.
 std::optional<ModelTable> tableFromJson(const QJsonObject& json, std::string* error);
 

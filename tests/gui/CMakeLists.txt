@@ -18,3 +18,5 @@ foreach(lang zh_CN de)
 endforeach()
 # The Position page (issue 21): moves, jogs, stored positions, limits, coarse, STOP.
 piezo_add_test(test_position_page GUI SOURCES test_position_page.cpp LIBS piezocore Qt6::Test)
+# The session report (issue 23): its model, the PDF through pdftoppm and pdftotext.
+piezo_add_test(test_report GUI SOURCES test_report.cpp LIBS piezocore Qt6::Test)

@@ -22,6 +22,7 @@
 #include "pages/tuning_page.h"
 #include "protocol/contract.h"
 #include "session/online_model.h"
+#include "session/run_figures.h"
 #include "store/session_store.h"
 #include "support/wait.h"
 #include "widgets/log_slider.h"
@@ -238,15 +239,24 @@ TEST(StoredSession, FromBeforeRSquaredOpensWithRSquaredFromTheFit) {
     EXPECT_TRUE(key.contains(QStringLiteral("R² %1%").arg(r2, 0, 'f', 2))) << key.toStdString();
 
     piezo::ui::ResultView view;
-    view.show(runs[0].type, runs[0].result, {}, nullptr);
-    const QString shown = view.summary()->text();
-    EXPECT_TRUE(shown.contains(QStringLiteral("R² %"))) << shown.toStdString();
-    for (const auto& m : t.models)
-        EXPECT_TRUE(shown.contains(
-            QStringLiteral(" %1 ").arg(m.figures.fitPercent, 0, 'f', 2) +
-            QStringLiteral(" ").repeated(8 - QString::number(m.figures.fitPercent, 'f', 2).size()) +
-            QString::number(m.figures.r2Percent, 'f', 2)))
-            << shown.toStdString();
+    view.show(piezo::session::RunFigures::describe(runs[0].type, runs[0].result, {}));
+    // The result panel's table: fit % and R² % of every model, in their own columns.
+    const QTableWidget* shown = view.table();
+    ASSERT_EQ(shown->rowCount(), static_cast<int>(t.models.size()));
+    int fitColumn = -1, r2Column = -1;
+    for (int c = 0; c < shown->columnCount(); ++c) {
+        if (shown->horizontalHeaderItem(c)->text() == QStringLiteral("fit %"))
+            fitColumn = c;
+        if (shown->horizontalHeaderItem(c)->text() == QStringLiteral("R² %"))
+            r2Column = c;
+    }
+    ASSERT_GE(fitColumn, 0);
+    ASSERT_GE(r2Column, 0);
+    for (int i = 0; i < static_cast<int>(t.models.size()); ++i) {
+        const auto& m = t.models[static_cast<std::size_t>(i)];
+        EXPECT_EQ(shown->item(i, fitColumn)->text(), QString::number(m.figures.fitPercent, 'f', 2));
+        EXPECT_EQ(shown->item(i, r2Column)->text(), QString::number(m.figures.r2Percent, 'f', 2));
+    }
 }
 
 TEST(IdentificationPage, AMalformedCsvShowsTheReadersMessageAndChangesNothing) {

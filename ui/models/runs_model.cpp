@@ -74,6 +74,9 @@ QString RunsModel::keyResult(const store::RunInfo& run) {
         return tr("worst error %1% of range").arg(num("max_error_percent_of_range", 3));
     if (run.type == QLatin1String("closed-loop")) {
         const QJsonObject m = r[QLatin1String("measured")].toObject();
+        if (m.contains(QLatin1String("settling_time_s")) &&
+            !m[QLatin1String("settling_time_s")].isDouble())
+            return tr("not settled within the run");
         if (m.contains(QLatin1String("settling_time_s")))
             return tr("settling %1 s (predicted %2 s)")
                 .arg(m[QLatin1String("settling_time_s")].toDouble(), 0, 'f', 1)

@@ -5,6 +5,7 @@
 #include "plots/plot_tools.h"
 #include "plots/trace_item.h"
 #include "session/app_session.h"
+#include "session/run_figures.h"
 #include "store/session_store.h"
 #include "widgets/page_parts.h"
 #include "widgets/parameter_form.h"
@@ -378,7 +379,10 @@ void ExperimentPage::onEnded() {
         status_->setText(tr("Completed: run %1 on channel %2, stored in the session")
                              .arg(e->runId())
                              .arg(e->channel()));
-        result_->show(kind_, e->result(), samples, e);
+        const auto stored =
+            session_.store() && e->runId() >= 0 ? session_.store()->run(e->runId()) : std::nullopt;
+        result_->show(stored ? session::RunFigures::ofStoredRun(*session_.store(), *stored)
+                             : session::RunFigures::describe(kind_, e->result(), samples));
     } else {
         const bool cancelled = e->status() == Status::Cancelled;
         status_->setText(

@@ -4,6 +4,7 @@
 #include "models/runs_model.h"
 #include "pages/result_view.h"
 #include "session/app_session.h"
+#include "session/run_figures.h"
 #include "store/session_export.h"
 #include "store/session_store.h"
 
@@ -159,15 +160,12 @@ void SessionPage::showSelected() {
     text += tr("\nparameters\n") +
             QString::fromUtf8(QJsonDocument(run->parameters).toJson(QJsonDocument::Indented));
     parameters_->setPlainText(text);
-    std::vector<store::SampleRecord> samples;
-    if (auto* store = session_.store())
-        samples = store->samples(run->id);
     if (run->result.isEmpty())
         result_->clear(tr("No result stored (%1); %2 samples.")
                            .arg(RunsModel::statusText(run->status))
-                           .arg(samples.size()));
+                           .arg(session_.store()->samples(run->id).size()));
     else
-        result_->show(run->type, run->result, samples, nullptr);
+        result_->show(session::RunFigures::ofStoredRun(*session_.store(), *run));
 }
 
 void SessionPage::exportRunWithDialog(qint64 id) {

@@ -447,97 +447,97 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="111"/>
+        <location filename="../core/experiment/catalog.cpp" line="114"/>
         <source>Initialization</source>
         <translation>Initialisierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="112"/>
+        <location filename="../core/experiment/catalog.cpp" line="115"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>Bei 0 V die Auslenkung 100-mal alle 50 ms lesen und mitteln: die Nullposition (Artikel, Abschnitt II).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="119"/>
+        <location filename="../core/experiment/catalog.cpp" line="122"/>
         <source>Steady-state sweep</source>
         <translation>Stationäre Kennlinienmessung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="120"/>
+        <location filename="../core/experiment/catalog.cpp" line="123"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>Eine vom Gerät gefahrene Treppe über den Spannungsbereich, jede Stufe gemittelt: die statische Kennlinie aus Gl. (2) und die Hystereseschleife aus Abb. 5.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="148"/>
+        <location filename="../core/experiment/catalog.cpp" line="151"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/catalog.cpp" line="152"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>Ein vom Gerät gefahrener Spannungssprung, alle 10 ms aufgezeichnet, bis die Antwort eingeschwungen ist: die Daten, aus denen TABELLE I identifiziert wird (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="157"/>
+        <location filename="../core/experiment/catalog.cpp" line="160"/>
         <source>Open-loop verification</source>
         <translation>Verifikation im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <location filename="../core/experiment/catalog.cpp" line="161"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>Jede Zielauslenkung wird über die Umkehrung der statischen Kennlinie (Gl. (7)) in eine Spannung umgerechnet, angelegt und mit dem verglichen, was der Aktor erreicht (Gl. (8)-(9)).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <location filename="../core/experiment/catalog.cpp" line="165"/>
         <source>Targets</source>
         <translation>Ziele</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="170"/>
+        <location filename="../core/experiment/catalog.cpp" line="173"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
         <source>Closed-loop test</source>
         <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="251"/>
+        <location filename="../core/experiment/catalog.cpp" line="254"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="259"/>
+        <location filename="../core/experiment/catalog.cpp" line="262"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="263"/>
+        <location filename="../core/experiment/catalog.cpp" line="266"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>Referenzpfad eines 2dof-Entwurfs, wie piezoctl tune --method 2dof ihn ausgibt: das Sollwertfilter Fr(s) als NUM/DEN[:DELAY], Gleichverstärkung 1 (piezoctl simulate-pid --setpoint-filter). Das Gerät führt ihn für den Sprung aus, die Vorhersage ebenso. Leer: der PID allein.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="268"/>
+        <location filename="../core/experiment/catalog.cpp" line="271"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>Die Vorsteuerung Fu(s) des 2dof-Entwurfs als NUM/DEN oder Konstante A/B, DAC-Codes je Count, zum Ausgang des PID addiert (piezoctl simulate-pid --feedforward-filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="431"/>
+        <location filename="../core/experiment/catalog.cpp" line="435"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="439"/>
+        <location filename="../core/experiment/catalog.cpp" line="443"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="291"/>
+        <location filename="../core/experiment/catalog.cpp" line="294"/>
         <source>Identification run</source>
         <translation>Identifikationslauf</translation>
     </message>
@@ -553,7 +553,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="79"/>
-        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <location filename="../core/experiment/catalog.cpp" line="237"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
@@ -573,532 +573,542 @@
         <translation>Warnen, wenn die Position während der Initialisierung um mehr als diesen Wert driftet (der Artikel nennt keinen Wert).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="122"/>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/catalog.cpp" line="125"/>
+        <location filename="../core/experiment/catalog.cpp" line="241"/>
         <source>From</source>
         <translation>Von</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/catalog.cpp" line="94"/>
         <source>Output before the step (0-150 V).</source>
         <translation>Ausgang vor dem Sprung (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="92"/>
-        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/catalog.cpp" line="127"/>
         <source>To</source>
         <translation>Bis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/catalog.cpp" line="96"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>Ausgang nach dem Sprung; der Artikel nennt keine Höhe: der halbe Bereich.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <location filename="../core/experiment/catalog.cpp" line="97"/>
         <source>Max duration</source>
         <translation>Maximale Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/catalog.cpp" line="98"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>Die Aufzeichnung endet, wenn die Antwort eingeschwungen ist, spätestens nach dieser Zeit (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="97"/>
-        <location filename="../core/experiment/catalog.cpp" line="248"/>
+        <location filename="../core/experiment/catalog.cpp" line="100"/>
+        <location filename="../core/experiment/catalog.cpp" line="251"/>
         <source>Sample time</source>
         <translation>Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="98"/>
+        <location filename="../core/experiment/catalog.cpp" line="101"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>Eine Aufzeichnung pro Abtastzeit (Artikel, Abschnitt II: 10 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="99"/>
-        <location filename="../core/experiment/catalog.cpp" line="243"/>
+        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/catalog.cpp" line="246"/>
         <source>Before the step</source>
         <translation>Vor dem Sprung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="100"/>
+        <location filename="../core/experiment/catalog.cpp" line="103"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>Zeit auf der ersten Stufe vor dem Sprung, für den Offset.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="101"/>
+        <location filename="../core/experiment/catalog.cpp" line="104"/>
         <source>Settling window</source>
         <translation>Einschwingfenster</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/catalog.cpp" line="105"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>Gleitendes Mittelungsfenster des Einschwingdetektors.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="103"/>
+        <location filename="../core/experiment/catalog.cpp" line="106"/>
         <source>Settling hold</source>
         <translation>Haltezeit im Band</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="104"/>
+        <location filename="../core/experiment/catalog.cpp" line="107"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>So lange muss der Mittelwert im Band bleiben, um als eingeschwungen zu gelten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="105"/>
+        <location filename="../core/experiment/catalog.cpp" line="108"/>
         <source>Settling band</source>
         <translation>Toleranzband</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="106"/>
+        <location filename="../core/experiment/catalog.cpp" line="109"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>Toleranzband als Anteil der Sprunghöhe (0,02 = 2%).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <location filename="../core/experiment/catalog.cpp" line="126"/>
         <source>First level (0-150 V).</source>
         <translation>Erste Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="125"/>
+        <location filename="../core/experiment/catalog.cpp" line="128"/>
         <source>Last level (0-150 V).</source>
         <translation>Letzte Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <location filename="../core/experiment/catalog.cpp" line="129"/>
         <source>Increment</source>
         <translation>Schrittweite</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="127"/>
+        <location filename="../core/experiment/catalog.cpp" line="130"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>Abstand zwischen den Stufen; die 2,3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65.536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="131"/>
+        <location filename="../core/experiment/catalog.cpp" line="134"/>
         <source>Dwell</source>
         <translation>Verweilzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="132"/>
+        <location filename="../core/experiment/catalog.cpp" line="135"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>Zeit pro Stufe; ihre zweite Hälfte wird gemittelt (der Artikel nennt keine).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="133"/>
+        <location filename="../core/experiment/catalog.cpp" line="136"/>
         <source>Direction</source>
         <translation>Richtung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="135"/>
+        <location filename="../core/experiment/catalog.cpp" line="138"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>„auf und ab“ fährt erst aufwärts, dann abwärts und zeigt so die Hystereseschleife.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
         <source>Sweep run</source>
         <translation>Kennlinienlauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>Die gespeicherte Kennlinienmessung, deren Fit invertiert wird; 0: die letzte abgeschlossene Messung des Kanals in der Sitzung, sonst Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
         <source>Slope</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/catalog.cpp" line="180"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
         <source>Intercept</source>
         <translation>Achsenabschnitt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="145"/>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
-        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <location filename="../core/experiment/catalog.cpp" line="148"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/catalog.cpp" line="244"/>
         <source>Settle</source>
         <translation>Einschwingen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="187"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>Wartezeit nach dem Anlegen jedes Eingangs (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>Average</source>
         <translation>Mittelung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/catalog.cpp" line="189"/>
         <source>Then average the output this long.</source>
         <translation>Danach den Ausgang so lange mitteln.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="140"/>
-        <location filename="../core/experiment/catalog.cpp" line="187"/>
-        <location filename="../core/experiment/catalog.cpp" line="274"/>
+        <location filename="../core/experiment/catalog.cpp" line="143"/>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="277"/>
         <source>Inverse</source>
         <translation>Inverse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <location filename="../core/experiment/catalog.cpp" line="84"/>
+        <source>Watch for rest</source>
+        <translation>Auf Ruhe warten</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="85"/>
+        <source>When the readings drift, keep reading up to this long to measure when the stack came to rest (the wait it needed); 0: stop at the warning.</source>
+        <translation>Wenn die Messwerte driften, bis zu dieser Dauer weiterlesen, um zu messen, wann der Stapel zur Ruhe kam (die nötige Wartezeit); 0: bei der Warnung aufhören.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="144"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI: durch das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung, auf dem Gerät ausgeführt: von der Auslenkung, die die Gerade des Sweeps bei Von ergibt, zu der bei Bis; der Eingang der Aufzeichnung sind die Codes der Geraden, die Strecke, die ein kompensierter Regelkreis regelt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="146"/>
+        <location filename="../core/experiment/catalog.cpp" line="149"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI: der Stapel fährt zuerst aus der Ruhe zur Auslenkung von Von; die Aufzeichnung beginnt so lange danach.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="189"/>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>Polynom: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; PI: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
         <source>Approach</source>
         <translation>Anfahrt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="197"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>aufsteigend: jedes Ziel vom darunterliegenden aus (wie im Paper); abwechselnd: reihum von 0 V und von 150 V.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="199"/>
         <source>Approach hold</source>
         <translation>Anfahrt halten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="200"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>abwechselnd: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/catalog.cpp" line="209"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="208"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>Integralverstärkung (0,005 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>Differentialverstärkung (1 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="213"/>
+        <location filename="../core/experiment/catalog.cpp" line="216"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="217"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="215"/>
+        <location filename="../core/experiment/catalog.cpp" line="218"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="216"/>
+        <location filename="../core/experiment/catalog.cpp" line="219"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="217"/>
+        <location filename="../core/experiment/catalog.cpp" line="220"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="220"/>
+        <location filename="../core/experiment/catalog.cpp" line="223"/>
         <source>Reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="225"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="224"/>
+        <location filename="../core/experiment/catalog.cpp" line="227"/>
         <source>Setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="225"/>
+        <location filename="../core/experiment/catalog.cpp" line="228"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="226"/>
+        <location filename="../core/experiment/catalog.cpp" line="229"/>
         <source>Step size</source>
         <translation>Sprunghöhe</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="227"/>
+        <location filename="../core/experiment/catalog.cpp" line="230"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="228"/>
+        <location filename="../core/experiment/catalog.cpp" line="231"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="229"/>
+        <location filename="../core/experiment/catalog.cpp" line="232"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="231"/>
+        <location filename="../core/experiment/catalog.cpp" line="234"/>
         <source>Offset</source>
         <translation>Offset</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="232"/>
+        <location filename="../core/experiment/catalog.cpp" line="235"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
         <source>Triangle and sine period.</source>
         <translation>Periode von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="236"/>
+        <location filename="../core/experiment/catalog.cpp" line="239"/>
         <source>Cycles</source>
         <translation>Zyklen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/catalog.cpp" line="240"/>
         <source>Triangle and sine cycles.</source>
         <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="239"/>
+        <location filename="../core/experiment/catalog.cpp" line="242"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>Der Regelkreis schließt hier in Ruhe (0: bei 0 V): ein Unterschwingen braucht Platz unter dem Start.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="242"/>
+        <location filename="../core/experiment/catalog.cpp" line="245"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>Ab über 0 V: zuerst so lange im offenen Kreis gehalten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="244"/>
+        <location filename="../core/experiment/catalog.cpp" line="247"/>
         <source>The loop holds the present position this long first.</source>
         <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="246"/>
+        <location filename="../core/experiment/catalog.cpp" line="249"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="247"/>
+        <location filename="../core/experiment/catalog.cpp" line="250"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="249"/>
+        <location filename="../core/experiment/catalog.cpp" line="252"/>
         <source>One record every sample time.</source>
         <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="262"/>
+        <location filename="../core/experiment/catalog.cpp" line="265"/>
         <source>Setpoint filter</source>
         <translation>Sollwertfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="267"/>
+        <location filename="../core/experiment/catalog.cpp" line="270"/>
         <source>Feedforward filter</source>
         <translation>Vorsteuerfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="271"/>
+        <location filename="../core/experiment/catalog.cpp" line="274"/>
         <source>Impulses</source>
         <translation>Impulse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="272"/>
+        <location filename="../core/experiment/catalog.cpp" line="275"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>Impulsformer des 2dof-Entwurfs als T:A,T:A,... (Sekunden und Amplituden mit Summe 1); leer: Sollwert ungeformt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="276"/>
+        <location filename="../core/experiment/catalog.cpp" line="279"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI: das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung läuft auf dem Gerät als Vorsteuerung (PID + PI-Inverse); das Modell sollte dann durch sie identifiziert sein (ein Sprungversuch mit Inverse PI).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="288"/>
+        <location filename="../core/experiment/catalog.cpp" line="291"/>
         <source>Margin</source>
         <translation>Spielraum</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="289"/>
+        <location filename="../core/experiment/catalog.cpp" line="292"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="292"/>
+        <location filename="../core/experiment/catalog.cpp" line="295"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="459"/>
+        <location filename="../core/experiment/catalog.cpp" line="463"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>Sweep-Lauf %1 lief nur in eine Richtung; ein Hysteresemodell braucht direction updown</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="462"/>
+        <location filename="../core/experiment/catalog.cpp" line="466"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>Sweep-Lauf %1 hat mehr als 2000 Stufen und speicherte keine Punkte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="472"/>
+        <location filename="../core/experiment/catalog.cpp" line="476"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>Sweep-Lauf %1 hat %2 Stufen (beide Äste); ein Hysteresemodell mit %3 Operatoren braucht mindestens %4: wiederholen Sie den Sweep mit kleinerer Schrittweite, zum Beispiel %5 V über %6..%7 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="495"/>
+        <location filename="../core/experiment/catalog.cpp" line="499"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <location filename="../core/experiment/catalog.cpp" line="412"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1: Ein Referenzpfad braucht %2 und %3 (wie piezoctl tune --method 2dof sie ausgibt)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="415"/>
-        <location filename="../core/experiment/catalog.cpp" line="420"/>
+        <location filename="../core/experiment/catalog.cpp" line="419"/>
+        <location filename="../core/experiment/catalog.cpp" line="424"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="562"/>
+        <location filename="../core/experiment/catalog.cpp" line="566"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="567"/>
+        <location filename="../core/experiment/catalog.cpp" line="571"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="609"/>
+        <location filename="../core/experiment/catalog.cpp" line="613"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="615"/>
+        <location filename="../core/experiment/catalog.cpp" line="619"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="629"/>
+        <location filename="../core/experiment/catalog.cpp" line="633"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="643"/>
+        <location filename="../core/experiment/catalog.cpp" line="647"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/catalog.cpp" line="652"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/catalog.cpp" line="652"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="670"/>
+        <location filename="../core/experiment/catalog.cpp" line="674"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="679"/>
+        <location filename="../core/experiment/catalog.cpp" line="683"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="688"/>
+        <location filename="../core/experiment/catalog.cpp" line="692"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="701"/>
+        <location filename="../core/experiment/catalog.cpp" line="705"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="730"/>
+        <location filename="../core/experiment/catalog.cpp" line="734"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="772"/>
+        <location filename="../core/experiment/catalog.cpp" line="776"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="580"/>
+        <location filename="../core/experiment/catalog.cpp" line="584"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi braucht einen Auf-Ab-Sweep von Kanal %1 in der Sitzung (Sweep mit direction updown ausführen)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="587"/>
+        <location filename="../core/experiment/catalog.cpp" line="591"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="590"/>
+        <location filename="../core/experiment/catalog.cpp" line="594"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1, PI-Modell (%2 Operatoren, Fit %3 Counts RMS)</translation>
     </message>
@@ -1405,37 +1415,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="32"/>
+        <location filename="../core/experiment/init_step.cpp" line="33"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples muss 2..100000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="34"/>
+        <location filename="../core/experiment/init_step.cpp" line="35"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period muss 0,001..60 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="36"/>
+        <location filename="../core/experiment/init_step.cpp" line="37"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="48"/>
+        <location filename="../core/experiment/init_step.cpp" line="39"/>
+        <source>the watch for rest must be 0..3600 s, not %1</source>
+        <translation>das Warten auf Ruhe muss 0..3600 s sein, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="51"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="49"/>
+        <location filename="../core/experiment/init_step.cpp" line="52"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="57"/>
+        <location filename="../core/experiment/init_step.cpp" line="92"/>
         <source>initialization: %1/%2 samples</source>
         <translation>Initialisierung: %1/%2 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="87"/>
+        <location filename="../core/experiment/init_step.cpp" line="105"/>
+        <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
+        <translation>Initialisierung: nicht in Ruhe; Drift wird beobachtet (%1 s von %2 s)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="117"/>
+        <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
+        <translation>der Stapel kam %1 s nach Beginn der Messung zur Ruhe (Nullpunkt dann %2 nm): nach einer Bewegung so lange vor dem Initialisieren warten</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="125"/>
+        <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
+        <translation>driftet %2 s nach Beginn der Messung noch mit %1 nm/s: vor dem Initialisieren länger warten</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="137"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>Drift von %1 nm über %2 s übersteigt %3 nm: Der Aktor war nicht in Ruhe</translation>
     </message>
@@ -1443,22 +1473,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="315"/>
+        <location filename="../core/experiment/catalog.cpp" line="318"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>„%1“ ist kein Parameter von %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="335"/>
+        <location filename="../core/experiment/catalog.cpp" line="338"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 muss eine Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="354"/>
+        <location filename="../core/experiment/catalog.cpp" line="357"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 muss eine ganze Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="366"/>
+        <location filename="../core/experiment/catalog.cpp" line="369"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: „%2“ ist keine Zahl</translation>
     </message>
@@ -1466,97 +1496,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="181"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 muss 0..150 V betragen, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="132"/>
+        <location filename="../core/experiment/init_step.cpp" line="186"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="134"/>
+        <location filename="../core/experiment/init_step.cpp" line="188"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="136"/>
+        <location filename="../core/experiment/init_step.cpp" line="190"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="141"/>
+        <location filename="../core/experiment/init_step.cpp" line="195"/>
         <source>settling window must be at least one sample</source>
         <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="143"/>
+        <location filename="../core/experiment/init_step.cpp" line="197"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="145"/>
+        <location filename="../core/experiment/init_step.cpp" line="199"/>
         <source>settling band must be in (0, 1)</source>
         <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="150"/>
+        <location filename="../core/experiment/init_step.cpp" line="204"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>die Gerade des Sweeps muss steigen (Steigung &gt; 0 Counts pro Code)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="152"/>
+        <location filename="../core/experiment/init_step.cpp" line="206"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="167"/>
+        <location filename="../core/experiment/init_step.cpp" line="221"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="170"/>
+        <location filename="../core/experiment/init_step.cpp" line="224"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <location filename="../core/experiment/init_step.cpp" line="228"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="179"/>
+        <location filename="../core/experiment/init_step.cpp" line="233"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="200"/>
+        <location filename="../core/experiment/init_step.cpp" line="254"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="210"/>
+        <location filename="../core/experiment/init_step.cpp" line="264"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="216"/>
+        <location filename="../core/experiment/init_step.cpp" line="270"/>
         <source>starting the step sequence</source>
         <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="242"/>
+        <location filename="../core/experiment/init_step.cpp" line="296"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="247"/>
+        <location filename="../core/experiment/init_step.cpp" line="301"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
@@ -1832,47 +1862,47 @@
 <context>
     <name>piezo::session</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="326"/>
+        <location filename="../core/session/run_figures.cpp" line="329"/>
         <source>rise time [s]</source>
         <translation>Anstiegszeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="327"/>
+        <location filename="../core/session/run_figures.cpp" line="330"/>
         <source>overshoot [%]</source>
         <translation>Überschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="328"/>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
         <source>undershoot [%]</source>
         <translation>Unterschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="329"/>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
         <source>settling 2% [s]</source>
         <translation>Einschwingzeit 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="330"/>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
         <source>steady-state error [nm]</source>
         <translation>Bleibende Regelabweichung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
         <source>tracking RMS [% of span]</source>
         <translation>Folgefehler RMS [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>tracking max [% of span]</source>
         <translation>Folgefehler max. [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
         <source>max output [V]</source>
         <translation>Größter Ausgang [V]</translation>
     </message>
@@ -2711,361 +2741,361 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="143"/>
+        <location filename="../core/session/run_figures.cpp" line="144"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="145"/>
         <location filename="../core/session/run_figures.cpp" line="147"/>
         <location filename="../core/session/run_figures.cpp" line="149"/>
+        <location filename="../core/session/run_figures.cpp" line="151"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="148"/>
+        <location filename="../core/session/run_figures.cpp" line="150"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="151"/>
+        <location filename="../core/session/run_figures.cpp" line="153"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="154"/>
-        <location filename="../core/session/run_figures.cpp" line="234"/>
-        <location filename="../core/session/run_figures.cpp" line="238"/>
+        <location filename="../core/session/run_figures.cpp" line="156"/>
+        <location filename="../core/session/run_figures.cpp" line="237"/>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="156"/>
+        <location filename="../core/session/run_figures.cpp" line="158"/>
         <source>The readings at rest and their mean</source>
         <translation>Die Messwerte in Ruhe und ihr Mittelwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="157"/>
-        <location filename="../core/session/run_figures.cpp" line="241"/>
-        <location filename="../core/session/run_figures.cpp" line="256"/>
-        <location filename="../core/session/run_figures.cpp" line="373"/>
-        <location filename="../core/session/run_figures.cpp" line="387"/>
-        <location filename="../core/session/run_figures.cpp" line="402"/>
+        <location filename="../core/session/run_figures.cpp" line="159"/>
+        <location filename="../core/session/run_figures.cpp" line="244"/>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
+        <location filename="../core/session/run_figures.cpp" line="376"/>
+        <location filename="../core/session/run_figures.cpp" line="389"/>
+        <location filename="../core/session/run_figures.cpp" line="404"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="158"/>
-        <location filename="../core/session/run_figures.cpp" line="374"/>
+        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <location filename="../core/session/run_figures.cpp" line="377"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <location filename="../core/session/run_figures.cpp" line="162"/>
         <source>readings</source>
         <translation>Messwerte</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="170"/>
+        <location filename="../core/session/run_figures.cpp" line="172"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="183"/>
+        <location filename="../core/session/run_figures.cpp" line="185"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>Die Äste des Sweeps und die Gerade aus Gl. (2) (Abb. 5)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="184"/>
-        <location filename="../core/session/run_figures.cpp" line="190"/>
-        <location filename="../core/session/run_figures.cpp" line="257"/>
-        <location filename="../core/session/run_figures.cpp" line="388"/>
+        <location filename="../core/session/run_figures.cpp" line="186"/>
+        <location filename="../core/session/run_figures.cpp" line="192"/>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="185"/>
-        <location filename="../core/session/run_figures.cpp" line="242"/>
-        <location filename="../core/session/run_figures.cpp" line="403"/>
+        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <location filename="../core/session/run_figures.cpp" line="245"/>
+        <location filename="../core/session/run_figures.cpp" line="405"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="186"/>
-        <location filename="../core/session/run_figures.cpp" line="192"/>
+        <location filename="../core/session/run_figures.cpp" line="188"/>
+        <location filename="../core/session/run_figures.cpp" line="194"/>
         <source>ascending</source>
         <translation>aufsteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="187"/>
-        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <location filename="../core/session/run_figures.cpp" line="195"/>
         <source>descending</source>
         <translation>absteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>Die Residuen der Geraden aus Gl. (2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <location filename="../core/session/run_figures.cpp" line="193"/>
         <source>residual [counts]</source>
         <translation>Residuum [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="204"/>
+        <location filename="../core/session/run_figures.cpp" line="207"/>
         <source>fit (eq. 2)</source>
         <translation>Fit (Gl. 2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="226"/>
+        <location filename="../core/session/run_figures.cpp" line="228"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="236"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
         <source> (not settled before the end of the record)</source>
         <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="240"/>
+        <location filename="../core/session/run_figures.cpp" line="243"/>
         <source>The step response with its settling band</source>
         <translation>Die Sprungantwort mit ihrem Einschwingband</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <location filename="../core/session/run_figures.cpp" line="246"/>
         <source>response</source>
         <translation>Antwort</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="249"/>
+        <location filename="../core/session/run_figures.cpp" line="252"/>
         <source>step</source>
         <translation>Sprung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="252"/>
+        <location filename="../core/session/run_figures.cpp" line="255"/>
         <source>settled</source>
         <translation>eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="255"/>
-        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <location filename="../core/session/run_figures.cpp" line="258"/>
+        <location filename="../core/session/run_figures.cpp" line="388"/>
         <source>The output</source>
         <translation>Der Ausgang</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="259"/>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="262"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <location filename="../core/session/run_figures.cpp" line="270"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="271"/>
-        <location filename="../core/session/run_figures.cpp" line="276"/>
-        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <location filename="../core/session/run_figures.cpp" line="274"/>
+        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <location filename="../core/session/run_figures.cpp" line="286"/>
         <source>target [counts]</source>
         <translation>Ziel [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <location filename="../core/session/run_figures.cpp" line="274"/>
         <source>input [code]</source>
         <translation>Eingang [Code]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <location filename="../core/session/run_figures.cpp" line="275"/>
         <source>measured [counts]</source>
         <translation>Gemessen [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <location filename="../core/session/run_figures.cpp" line="275"/>
         <source>error [counts]</source>
         <translation>Fehler [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="273"/>
-        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="287"/>
         <source>error [% of range]</source>
         <translation>Fehler [% des Bereichs]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="275"/>
+        <location filename="../core/session/run_figures.cpp" line="278"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>Ziel gegen Messung (Gl. (8)-(9))</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="280"/>
         <source>output [counts]</source>
         <translation>Ausgang [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
         <source>target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="280"/>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
-        <location filename="../core/session/run_figures.cpp" line="365"/>
-        <location filename="../core/session/run_figures.cpp" line="382"/>
-        <location filename="../core/session/run_figures.cpp" line="480"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="368"/>
+        <location filename="../core/session/run_figures.cpp" line="384"/>
+        <location filename="../core/session/run_figures.cpp" line="483"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
         <source>The error at each target</source>
         <translation>Der Fehler an jedem Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="286"/>
+        <location filename="../core/session/run_figures.cpp" line="289"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="312"/>
+        <location filename="../core/session/run_figures.cpp" line="315"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
         <source>figure</source>
         <translation>Kennwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="337"/>
-        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <location filename="../core/session/run_figures.cpp" line="340"/>
+        <location filename="../core/session/run_figures.cpp" line="370"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="351"/>
+        <location filename="../core/session/run_figures.cpp" line="354"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>Gemessen über vorhergesagt, um die Ruhelage</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <location filename="../core/session/run_figures.cpp" line="355"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="353"/>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="362"/>
+        <location filename="../core/session/run_figures.cpp" line="365"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <location filename="../core/session/run_figures.cpp" line="375"/>
         <source>Measured and setpoint</source>
         <translation>Gemessen und Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="376"/>
+        <location filename="../core/session/run_figures.cpp" line="379"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <location filename="../core/session/run_figures.cpp" line="408"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="407"/>
-        <location filename="../core/session/run_figures.cpp" line="502"/>
+        <location filename="../core/session/run_figures.cpp" line="409"/>
+        <location filename="../core/session/run_figures.cpp" line="505"/>
         <source>The record</source>
         <translation>Die Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="408"/>
-        <location filename="../core/session/run_figures.cpp" line="503"/>
+        <location filename="../core/session/run_figures.cpp" line="410"/>
+        <location filename="../core/session/run_figures.cpp" line="506"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="425"/>
+        <location filename="../core/session/run_figures.cpp" line="427"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>Empfohlen &lt;b&gt;%1&lt;/b&gt;: Fit %2 %, R² %3 % auf %4 Abtastwerten zu %5 s. %6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="436"/>
+        <location filename="../core/session/run_figures.cpp" line="438"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>Kein stabiles Modell zu empfehlen, %1 Abtastwerte zu %2 s.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>validation fit %</source>
         <translation>Validierungs-Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>validation R² %</source>
         <translation>Validierungs-R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
         <source>remarks</source>
         <translation>Bemerkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
         <source>recommended</source>
         <translation>empfohlen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
         <source>unstable</source>
         <translation>instabil</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
         <source>non-minimum-phase</source>
         <translation>nicht minimalphasig</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="466"/>
+        <location filename="../core/session/run_figures.cpp" line="468"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE wie MATLABs compare; danach wird gereiht und empfohlen. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), das Bestimmtheitsmaß: die „fitting rate“ des Artikels, soweit seine Zahlen zeigen. Nach Fit gereiht%1: %2. Nach %3 gereiht: %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="471"/>
+        <location filename="../core/session/run_figures.cpp" line="473"/>
         <source> (validation)</source>
         <translation> (Validierung)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="478"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>Die Sprungaufzeichnung und der Ausgang des empfohlenen Modells</translation>
     </message>
@@ -5582,117 +5612,132 @@ Vorgabe %1 %2</translation>
         <translation>Null %1 nm, Std.-Abw. %2 nm</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="57"/>
-        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
-        <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm in %4 s): initialisieren Sie erneut, wenn der Aktor zur Ruhe gekommen ist</translation>
+        <location filename="../ui/models/runs_model.cpp" line="58"/>
+        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
+        <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm über %4 s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="62"/>
+        <location filename="../ui/models/runs_model.cpp" line="61"/>
+        <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
+        <translation>%1: in Ruhe %2 s nach Beginn der Messung; nach dieser Wartezeit erneut initialisieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="65"/>
+        <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
+        <translation>%1: am Ende der Beobachtung noch %2 nm/s; länger warten und erneut initialisieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="68"/>
+        <source>%1: initialize again when the stack has settled</source>
+        <translation>%1: erneut initialisieren, wenn der Stapel zur Ruhe gekommen ist</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="71"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>Steigung %1, Hysterese %2%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="71"/>
+        <location filename="../ui/models/runs_model.cpp" line="80"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="74"/>
+        <location filename="../ui/models/runs_model.cpp" line="83"/>
         <source>worst error %1% of range</source>
         <translation>größter Fehler %1% des Bereichs</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="79"/>
+        <location filename="../ui/models/runs_model.cpp" line="88"/>
         <source>not settled within the run</source>
         <translation>innerhalb des Laufs nicht eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="81"/>
+        <location filename="../ui/models/runs_model.cpp" line="90"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="87"/>
+        <location filename="../ui/models/runs_model.cpp" line="96"/>
         <source>tracking RMS %1%</source>
         <translation>Folgefehler RMS %1%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="98"/>
+        <location filename="../ui/models/runs_model.cpp" line="107"/>
         <source>no stable model</source>
         <translation>kein stabiles Modell</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="99"/>
+        <location filename="../ui/models/runs_model.cpp" line="108"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="118"/>
+        <location filename="../ui/models/runs_model.cpp" line="127"/>
         <source>running</source>
         <translation>läuft</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="120"/>
+        <location filename="../ui/models/runs_model.cpp" line="129"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="122"/>
+        <location filename="../ui/models/runs_model.cpp" line="131"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="124"/>
+        <location filename="../ui/models/runs_model.cpp" line="133"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="126"/>
+        <location filename="../ui/models/runs_model.cpp" line="135"/>
         <source>interrupted</source>
         <translation>unterbrochen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="165"/>
+        <location filename="../ui/models/runs_model.cpp" line="174"/>
         <source> (crash)</source>
         <translation> (Absturz)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="172"/>
+        <location filename="../ui/models/runs_model.cpp" line="181"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="185"/>
+        <location filename="../ui/models/runs_model.cpp" line="194"/>
         <source>Run</source>
         <translation>Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="187"/>
+        <location filename="../ui/models/runs_model.cpp" line="196"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="189"/>
+        <location filename="../ui/models/runs_model.cpp" line="198"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="191"/>
+        <location filename="../ui/models/runs_model.cpp" line="200"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="193"/>
+        <location filename="../ui/models/runs_model.cpp" line="202"/>
         <source>Started</source>
         <translation>Beginn</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="195"/>
+        <location filename="../ui/models/runs_model.cpp" line="204"/>
         <source>Duration (wall)</source>
         <translation>Dauer (Uhrzeit)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="197"/>
+        <location filename="../ui/models/runs_model.cpp" line="206"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>

@@ -458,7 +458,7 @@
     </message>
     <message>
         <location filename="../core/experiment/catalog.cpp" line="79"/>
-        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <location filename="../core/experiment/catalog.cpp" line="237"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
@@ -478,627 +478,637 @@
         <translation>初始化期间位置漂移超过此值时发出警告（论文未给出数值）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="122"/>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/catalog.cpp" line="84"/>
+        <source>Watch for rest</source>
+        <translation>等待静止</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="85"/>
+        <source>When the readings drift, keep reading up to this long to measure when the stack came to rest (the wait it needed); 0: stop at the warning.</source>
+        <translation>读数漂移时，最多继续读取这么长时间，以测出堆叠何时静止（所需的等待时间）；0：在警告时停止。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/catalog.cpp" line="125"/>
+        <location filename="../core/experiment/catalog.cpp" line="241"/>
         <source>From</source>
         <translation>起始</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/catalog.cpp" line="94"/>
         <source>Output before the step (0-150 V).</source>
         <translation>阶跃前的输出（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="92"/>
-        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/catalog.cpp" line="127"/>
         <source>To</source>
         <translation>终止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/catalog.cpp" line="96"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>阶跃后的输出；论文未给出幅值：取量程的一半。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <location filename="../core/experiment/catalog.cpp" line="97"/>
         <source>Max duration</source>
         <translation>最长时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/catalog.cpp" line="98"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>响应稳定后或到达此时间时记录结束（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="97"/>
-        <location filename="../core/experiment/catalog.cpp" line="248"/>
+        <location filename="../core/experiment/catalog.cpp" line="100"/>
+        <location filename="../core/experiment/catalog.cpp" line="251"/>
         <source>Sample time</source>
         <translation>采样时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="98"/>
+        <location filename="../core/experiment/catalog.cpp" line="101"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>每个采样时间记录一次（论文第 II 节：10 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="99"/>
-        <location filename="../core/experiment/catalog.cpp" line="243"/>
+        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/catalog.cpp" line="246"/>
         <source>Before the step</source>
         <translation>阶跃前时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="100"/>
+        <location filename="../core/experiment/catalog.cpp" line="103"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>阶跃前在第一个电平上停留的时间，用于确定偏置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="101"/>
+        <location filename="../core/experiment/catalog.cpp" line="104"/>
         <source>Settling window</source>
         <translation>稳定判定窗口</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/catalog.cpp" line="105"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>稳定检测器的滑动平均窗口。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="103"/>
+        <location filename="../core/experiment/catalog.cpp" line="106"/>
         <source>Settling hold</source>
         <translation>稳定保持时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="104"/>
+        <location filename="../core/experiment/catalog.cpp" line="107"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>平均值须在误差带内保持这么长时间才算稳定。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="105"/>
+        <location filename="../core/experiment/catalog.cpp" line="108"/>
         <source>Settling band</source>
         <translation>稳定误差带</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="106"/>
+        <location filename="../core/experiment/catalog.cpp" line="109"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>稳定误差带，以阶跃幅值的比例表示（0.02 = 2%）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="111"/>
+        <location filename="../core/experiment/catalog.cpp" line="114"/>
         <source>Initialization</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="112"/>
+        <location filename="../core/experiment/catalog.cpp" line="115"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>0 V 下每 50 ms 读取一次位移，共 100 次并取平均：即零位（论文第 II 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="119"/>
+        <location filename="../core/experiment/catalog.cpp" line="122"/>
         <source>Steady-state sweep</source>
         <translation>稳态扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="120"/>
+        <location filename="../core/experiment/catalog.cpp" line="123"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>由设备执行的覆盖电压范围的阶梯信号，每个电平取平均：得到式 (2) 的静态曲线和图 5 的迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <location filename="../core/experiment/catalog.cpp" line="126"/>
         <source>First level (0-150 V).</source>
         <translation>第一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="125"/>
+        <location filename="../core/experiment/catalog.cpp" line="128"/>
         <source>Last level (0-150 V).</source>
         <translation>最后一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <location filename="../core/experiment/catalog.cpp" line="129"/>
         <source>Increment</source>
         <translation>增量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="127"/>
+        <location filename="../core/experiment/catalog.cpp" line="130"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65,536 个电平）。快速查看时用几伏即可。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="131"/>
+        <location filename="../core/experiment/catalog.cpp" line="134"/>
         <source>Dwell</source>
         <translation>驻留时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="132"/>
+        <location filename="../core/experiment/catalog.cpp" line="135"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>每个电平的停留时间；取其后一半求平均（论文未给出）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="133"/>
+        <location filename="../core/experiment/catalog.cpp" line="136"/>
         <source>Direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="135"/>
+        <location filename="../core/experiment/catalog.cpp" line="138"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>“先升后降”先向上扫描再向下扫描，可显示迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <location filename="../core/experiment/catalog.cpp" line="144"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI：经由会话中最后一次先升后降扫描的 PI 模型，在设备上运行：从扫描直线在“起始”处给出的位移到“终止”处的位移；记录的输入为直线的码值，即补偿后回路所控制的对象。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="146"/>
+        <location filename="../core/experiment/catalog.cpp" line="149"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI：压电堆先从静止移动到“起始”的位移；记录在此时长之后开始。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="148"/>
+        <location filename="../core/experiment/catalog.cpp" line="151"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/catalog.cpp" line="152"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>由设备执行的电压阶跃，每 10 ms 记录一次，直到响应稳定：表 I 据此数据辨识（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="157"/>
+        <location filename="../core/experiment/catalog.cpp" line="160"/>
         <source>Open-loop verification</source>
         <translation>开环验证</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <location filename="../core/experiment/catalog.cpp" line="161"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>每个目标位移经静态曲线的逆（式 (7)）换算为电压，施加后与驱动器实际到达的位置比较（式 (8)-(9)）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <location filename="../core/experiment/catalog.cpp" line="165"/>
         <source>Targets</source>
         <translation>目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="170"/>
+        <location filename="../core/experiment/catalog.cpp" line="173"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>以传感器计数表示的目标输出，逗号分隔（论文中为 17779 和 57220）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/catalog.cpp" line="175"/>
         <source>Sweep run</source>
         <translation>扫描运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <location filename="../core/experiment/catalog.cpp" line="176"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>对其拟合求逆的已存储扫描；0：会话中该通道最后一次完成的扫描，若无则用式 (2)。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/catalog.cpp" line="179"/>
         <source>Slope</source>
         <translation>斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/catalog.cpp" line="180"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的斜率（1.3）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/catalog.cpp" line="182"/>
         <source>Intercept</source>
         <translation>截距</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/catalog.cpp" line="183"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的截距（-2634.6）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="145"/>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
-        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <location filename="../core/experiment/catalog.cpp" line="148"/>
+        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/catalog.cpp" line="244"/>
         <source>Settle</source>
         <translation>稳定等待</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/catalog.cpp" line="187"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>施加每个输入后的等待时间（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/catalog.cpp" line="188"/>
         <source>Average</source>
         <translation>平均时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/catalog.cpp" line="189"/>
         <source>Then average the output this long.</source>
         <translation>然后对输出取这么长时间的平均。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="140"/>
-        <location filename="../core/experiment/catalog.cpp" line="187"/>
-        <location filename="../core/experiment/catalog.cpp" line="274"/>
+        <location filename="../core/experiment/catalog.cpp" line="143"/>
+        <location filename="../core/experiment/catalog.cpp" line="190"/>
+        <location filename="../core/experiment/catalog.cpp" line="277"/>
         <source>Inverse</source>
         <translation>逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="189"/>
+        <location filename="../core/experiment/catalog.cpp" line="192"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>多项式：扫描的多项式（式 (7)），以 DAC 码施加；PI：先升后降扫描的普朗特-伊什林斯基迟滞模型，由设备作为其精确逆模型运行。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/catalog.cpp" line="195"/>
         <source>Approach</source>
         <translation>趋近方式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/catalog.cpp" line="197"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>升序：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/catalog.cpp" line="199"/>
         <source>Approach hold</source>
         <translation>趋近保持</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/catalog.cpp" line="200"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>交替趋近时，在每个目标之前保持 0 V 或 150 V 的时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/catalog.cpp" line="206"/>
         <source>Closed-loop test</source>
         <translation>闭环测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/catalog.cpp" line="207"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/catalog.cpp" line="209"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/catalog.cpp" line="210"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>比例增益（论文中为 0.25）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="208"/>
+        <location filename="../core/experiment/catalog.cpp" line="211"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/catalog.cpp" line="212"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>积分增益（论文中为 0.005）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/catalog.cpp" line="213"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/catalog.cpp" line="214"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>微分增益（论文中为 1）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/catalog.cpp" line="215"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="213"/>
+        <location filename="../core/experiment/catalog.cpp" line="216"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>微分滤波器（论文：任意小滤波器）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/catalog.cpp" line="217"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="215"/>
+        <location filename="../core/experiment/catalog.cpp" line="218"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>P 项的设定值权重，0..1（1：误差）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="216"/>
+        <location filename="../core/experiment/catalog.cpp" line="219"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="217"/>
+        <location filename="../core/experiment/catalog.cpp" line="220"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="220"/>
+        <location filename="../core/experiment/catalog.cpp" line="223"/>
         <source>Reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/catalog.cpp" line="225"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>设备序列发生器运行的参考信号。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="224"/>
+        <location filename="../core/experiment/catalog.cpp" line="227"/>
         <source>Setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="225"/>
+        <location filename="../core/experiment/catalog.cpp" line="228"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="226"/>
+        <location filename="../core/experiment/catalog.cpp" line="229"/>
         <source>Step size</source>
         <translation>阶跃幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="227"/>
+        <location filename="../core/experiment/catalog.cpp" line="230"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="228"/>
+        <location filename="../core/experiment/catalog.cpp" line="231"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="229"/>
+        <location filename="../core/experiment/catalog.cpp" line="232"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>三角波：峰峰值；正弦：峰值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="231"/>
+        <location filename="../core/experiment/catalog.cpp" line="234"/>
         <source>Offset</source>
         <translation>偏置</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="232"/>
+        <location filename="../core/experiment/catalog.cpp" line="235"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/catalog.cpp" line="238"/>
         <source>Triangle and sine period.</source>
         <translation>三角波和正弦的周期。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="236"/>
+        <location filename="../core/experiment/catalog.cpp" line="239"/>
         <source>Cycles</source>
         <translation>周期数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/catalog.cpp" line="240"/>
         <source>Triangle and sine cycles.</source>
         <translation>三角波和正弦的周期数。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="239"/>
+        <location filename="../core/experiment/catalog.cpp" line="242"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>回路在此处静止时闭合（0：在 0 V）：反向超调需要起点以下的余量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="242"/>
+        <location filename="../core/experiment/catalog.cpp" line="245"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>起始高于 0 V 时：先以开环保持此时长。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="244"/>
+        <location filename="../core/experiment/catalog.cpp" line="247"/>
         <source>The loop holds the present position this long first.</source>
         <translation>闭环先保持当前位置这么长时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="246"/>
+        <location filename="../core/experiment/catalog.cpp" line="249"/>
         <source>Duration</source>
         <translation>时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="247"/>
+        <location filename="../core/experiment/catalog.cpp" line="250"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="249"/>
+        <location filename="../core/experiment/catalog.cpp" line="252"/>
         <source>One record every sample time.</source>
         <translation>每个采样时间记录一次。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="251"/>
+        <location filename="../core/experiment/catalog.cpp" line="254"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="259"/>
+        <location filename="../core/experiment/catalog.cpp" line="262"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="262"/>
+        <location filename="../core/experiment/catalog.cpp" line="265"/>
         <source>Setpoint filter</source>
         <translation>设定值滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="263"/>
+        <location filename="../core/experiment/catalog.cpp" line="266"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>2dof 设计的参考路径，即 piezoctl tune --method 2dof 的输出：设定值滤波器 Fr(s)，格式 NUM/DEN[:DELAY]，直流增益为 1（同 piezoctl simulate-pid --setpoint-filter）。设备在阶跃时运行它，预测也一样。留空：仅 PID。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="268"/>
+        <location filename="../core/experiment/catalog.cpp" line="271"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>2dof 设计的前馈 Fu(s)，格式 NUM/DEN 或常数 A/B，单位为 DAC 码/计数，叠加到 PID 的输出上（同 piezoctl simulate-pid --feedforward-filter）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="267"/>
+        <location filename="../core/experiment/catalog.cpp" line="270"/>
         <source>Feedforward filter</source>
         <translation>前馈滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="271"/>
+        <location filename="../core/experiment/catalog.cpp" line="274"/>
         <source>Impulses</source>
         <translation>脉冲</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="272"/>
+        <location filename="../core/experiment/catalog.cpp" line="275"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>2dof 设计的脉冲整形器，格式 T:A,T:A,...（秒与幅值，幅值之和为 1）；留空：设定值不整形。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="276"/>
+        <location filename="../core/experiment/catalog.cpp" line="279"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI：会话中最后一次先升后降扫描的 PI 模型在设备上作为前馈运行（PID + PI 逆模型）；此时模型应经由它辨识（逆模型为 PI 的阶跃测试）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="288"/>
+        <location filename="../core/experiment/catalog.cpp" line="291"/>
         <source>Margin</source>
         <translation>裕量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="289"/>
+        <location filename="../core/experiment/catalog.cpp" line="292"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="291"/>
+        <location filename="../core/experiment/catalog.cpp" line="294"/>
         <source>Identification run</source>
         <translation>辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="292"/>
+        <location filename="../core/experiment/catalog.cpp" line="295"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <location filename="../core/experiment/catalog.cpp" line="412"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1：参考路径需要同时给出 %2 和 %3（即 piezoctl tune --method 2dof 输出的两项）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="415"/>
-        <location filename="../core/experiment/catalog.cpp" line="420"/>
+        <location filename="../core/experiment/catalog.cpp" line="419"/>
+        <location filename="../core/experiment/catalog.cpp" line="424"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="431"/>
+        <location filename="../core/experiment/catalog.cpp" line="435"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="439"/>
+        <location filename="../core/experiment/catalog.cpp" line="443"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="459"/>
+        <location filename="../core/experiment/catalog.cpp" line="463"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>扫描运行 %1 只朝一个方向；迟滞模型需要“先升后降”方向的扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="462"/>
+        <location filename="../core/experiment/catalog.cpp" line="466"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>扫描运行 %1 超过 2000 级，未保存数据点</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="472"/>
+        <location filename="../core/experiment/catalog.cpp" line="476"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>扫描运行 %1 有 %2 个电平（两个分支）；%3 个算子的迟滞模型至少需要 %4 个：请以更小的增量重新扫描，例如在 %6..%7 V 上取 %5 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="495"/>
+        <location filename="../core/experiment/catalog.cpp" line="499"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>扫描运行 %1：迟滞拟合：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="562"/>
+        <location filename="../core/experiment/catalog.cpp" line="566"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="567"/>
+        <location filename="../core/experiment/catalog.cpp" line="571"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="609"/>
+        <location filename="../core/experiment/catalog.cpp" line="613"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="615"/>
+        <location filename="../core/experiment/catalog.cpp" line="619"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="629"/>
+        <location filename="../core/experiment/catalog.cpp" line="633"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="643"/>
+        <location filename="../core/experiment/catalog.cpp" line="647"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/catalog.cpp" line="652"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/catalog.cpp" line="652"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="670"/>
+        <location filename="../core/experiment/catalog.cpp" line="674"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="679"/>
+        <location filename="../core/experiment/catalog.cpp" line="683"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="688"/>
+        <location filename="../core/experiment/catalog.cpp" line="692"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="701"/>
+        <location filename="../core/experiment/catalog.cpp" line="705"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>未知实验“%1”（%2）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="730"/>
+        <location filename="../core/experiment/catalog.cpp" line="734"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="772"/>
+        <location filename="../core/experiment/catalog.cpp" line="776"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="580"/>
+        <location filename="../core/experiment/catalog.cpp" line="584"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi 需要会话中通道 %1 的先升后降扫描（以“先升后降”方向运行扫描）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="587"/>
+        <location filename="../core/experiment/catalog.cpp" line="591"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="590"/>
+        <location filename="../core/experiment/catalog.cpp" line="594"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1，PI 模型（%2 个算子，拟合 %3 计数 RMS）</translation>
     </message>
@@ -1405,37 +1415,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="32"/>
+        <location filename="../core/experiment/init_step.cpp" line="33"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples 必须为 2..100000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="34"/>
+        <location filename="../core/experiment/init_step.cpp" line="35"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period 必须为 0.001..60 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="36"/>
+        <location filename="../core/experiment/init_step.cpp" line="37"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="48"/>
+        <location filename="../core/experiment/init_step.cpp" line="39"/>
+        <source>the watch for rest must be 0..3600 s, not %1</source>
+        <translation>等待静止时间须为 0..3600 秒，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="51"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="49"/>
+        <location filename="../core/experiment/init_step.cpp" line="52"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="57"/>
+        <location filename="../core/experiment/init_step.cpp" line="92"/>
         <source>initialization: %1/%2 samples</source>
         <translation>初始化：%1/%2 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="87"/>
+        <location filename="../core/experiment/init_step.cpp" line="105"/>
+        <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
+        <translation>初始化：未静止；正在观察漂移（%1 秒 / %2 秒）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="117"/>
+        <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
+        <translation>堆叠在读数开始 %1 秒后静止（此时零点 %2 nm）：移动后请等待这么久再初始化</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="125"/>
+        <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
+        <translation>读数开始 %2 秒后仍以 %1 nm/s 漂移：初始化前请等待更久</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="137"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>%2 s 内漂移 %1 nm，超过 %3 nm：驱动器未处于静止状态</translation>
     </message>
@@ -1443,22 +1473,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="315"/>
+        <location filename="../core/experiment/catalog.cpp" line="318"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>“%1”不是 %2 的参数（%3）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="335"/>
+        <location filename="../core/experiment/catalog.cpp" line="338"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 必须是数字，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="354"/>
+        <location filename="../core/experiment/catalog.cpp" line="357"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 必须是整数，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="366"/>
+        <location filename="../core/experiment/catalog.cpp" line="369"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1：“%2”不是数字</translation>
     </message>
@@ -1466,97 +1496,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="181"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 必须为 0..150 V，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="132"/>
+        <location filename="../core/experiment/init_step.cpp" line="186"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="134"/>
+        <location filename="../core/experiment/init_step.cpp" line="188"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="136"/>
+        <location filename="../core/experiment/init_step.cpp" line="190"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="141"/>
+        <location filename="../core/experiment/init_step.cpp" line="195"/>
         <source>settling window must be at least one sample</source>
         <translation>稳定判定窗口至少要有一个采样</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="143"/>
+        <location filename="../core/experiment/init_step.cpp" line="197"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>稳定保持时间必须 &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="145"/>
+        <location filename="../core/experiment/init_step.cpp" line="199"/>
         <source>settling band must be in (0, 1)</source>
         <translation>稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="150"/>
+        <location filename="../core/experiment/init_step.cpp" line="204"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>扫描直线必须上升（斜率 &gt; 0 计数/码）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="152"/>
+        <location filename="../core/experiment/init_step.cpp" line="206"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="167"/>
+        <location filename="../core/experiment/init_step.cpp" line="221"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="170"/>
+        <location filename="../core/experiment/init_step.cpp" line="224"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <location filename="../core/experiment/init_step.cpp" line="228"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="179"/>
+        <location filename="../core/experiment/init_step.cpp" line="233"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="200"/>
+        <location filename="../core/experiment/init_step.cpp" line="254"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="210"/>
+        <location filename="../core/experiment/init_step.cpp" line="264"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="216"/>
+        <location filename="../core/experiment/init_step.cpp" line="270"/>
         <source>starting the step sequence</source>
         <translation>正在启动阶跃序列</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="242"/>
+        <location filename="../core/experiment/init_step.cpp" line="296"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>阶跃测试：%1 s / 最长 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="247"/>
+        <location filename="../core/experiment/init_step.cpp" line="301"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>%1 s 内未达到稳态；记录在此结束</translation>
     </message>
@@ -1832,47 +1862,47 @@
 <context>
     <name>piezo::session</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="326"/>
+        <location filename="../core/session/run_figures.cpp" line="329"/>
         <source>rise time [s]</source>
         <translation>上升时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="327"/>
+        <location filename="../core/session/run_figures.cpp" line="330"/>
         <source>overshoot [%]</source>
         <translation>超调量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="328"/>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
         <source>undershoot [%]</source>
         <translation>下冲量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="329"/>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
         <source>settling 2% [s]</source>
         <translation>调节时间 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="330"/>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
         <source>steady-state error [nm]</source>
         <translation>稳态误差 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
         <source>tracking RMS [% of span]</source>
         <translation>跟踪均方根误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>tracking max [% of span]</source>
         <translation>跟踪最大误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
         <source>max output [V]</source>
         <translation>最大输出 [V]</translation>
     </message>
@@ -2710,361 +2740,361 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="143"/>
+        <location filename="../core/session/run_figures.cpp" line="144"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="145"/>
         <location filename="../core/session/run_figures.cpp" line="147"/>
         <location filename="../core/session/run_figures.cpp" line="149"/>
+        <location filename="../core/session/run_figures.cpp" line="151"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="148"/>
+        <location filename="../core/session/run_figures.cpp" line="150"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="151"/>
+        <location filename="../core/session/run_figures.cpp" line="153"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="154"/>
-        <location filename="../core/session/run_figures.cpp" line="234"/>
-        <location filename="../core/session/run_figures.cpp" line="238"/>
+        <location filename="../core/session/run_figures.cpp" line="156"/>
+        <location filename="../core/session/run_figures.cpp" line="237"/>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="156"/>
+        <location filename="../core/session/run_figures.cpp" line="158"/>
         <source>The readings at rest and their mean</source>
         <translation>静止时的读数及其均值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="157"/>
-        <location filename="../core/session/run_figures.cpp" line="241"/>
-        <location filename="../core/session/run_figures.cpp" line="256"/>
-        <location filename="../core/session/run_figures.cpp" line="373"/>
-        <location filename="../core/session/run_figures.cpp" line="387"/>
-        <location filename="../core/session/run_figures.cpp" line="402"/>
+        <location filename="../core/session/run_figures.cpp" line="159"/>
+        <location filename="../core/session/run_figures.cpp" line="244"/>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
+        <location filename="../core/session/run_figures.cpp" line="376"/>
+        <location filename="../core/session/run_figures.cpp" line="389"/>
+        <location filename="../core/session/run_figures.cpp" line="404"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="158"/>
-        <location filename="../core/session/run_figures.cpp" line="374"/>
+        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <location filename="../core/session/run_figures.cpp" line="377"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <location filename="../core/session/run_figures.cpp" line="162"/>
         <source>readings</source>
         <translation>读数</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="170"/>
+        <location filename="../core/session/run_figures.cpp" line="172"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="183"/>
+        <location filename="../core/session/run_figures.cpp" line="185"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>扫描的上升与下降分支及式 (2) 的直线（图 5）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="184"/>
-        <location filename="../core/session/run_figures.cpp" line="190"/>
-        <location filename="../core/session/run_figures.cpp" line="257"/>
-        <location filename="../core/session/run_figures.cpp" line="388"/>
+        <location filename="../core/session/run_figures.cpp" line="186"/>
+        <location filename="../core/session/run_figures.cpp" line="192"/>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="185"/>
-        <location filename="../core/session/run_figures.cpp" line="242"/>
-        <location filename="../core/session/run_figures.cpp" line="403"/>
+        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <location filename="../core/session/run_figures.cpp" line="245"/>
+        <location filename="../core/session/run_figures.cpp" line="405"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="186"/>
-        <location filename="../core/session/run_figures.cpp" line="192"/>
+        <location filename="../core/session/run_figures.cpp" line="188"/>
+        <location filename="../core/session/run_figures.cpp" line="194"/>
         <source>ascending</source>
         <translation>升序</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="187"/>
-        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <location filename="../core/session/run_figures.cpp" line="195"/>
         <source>descending</source>
         <translation>下降支</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>式 (2) 直线的残差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <location filename="../core/session/run_figures.cpp" line="193"/>
         <source>residual [counts]</source>
         <translation>残差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="204"/>
+        <location filename="../core/session/run_figures.cpp" line="207"/>
         <source>fit (eq. 2)</source>
         <translation>拟合（式 2）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="226"/>
+        <location filename="../core/session/run_figures.cpp" line="228"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="236"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
         <source> (not settled before the end of the record)</source>
         <translation>（记录结束前未稳定）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="240"/>
+        <location filename="../core/session/run_figures.cpp" line="243"/>
         <source>The step response with its settling band</source>
         <translation>阶跃响应及其稳定带</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <location filename="../core/session/run_figures.cpp" line="246"/>
         <source>response</source>
         <translation>响应</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="249"/>
+        <location filename="../core/session/run_figures.cpp" line="252"/>
         <source>step</source>
         <translation>阶跃</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="252"/>
+        <location filename="../core/session/run_figures.cpp" line="255"/>
         <source>settled</source>
         <translation>已稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="255"/>
-        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <location filename="../core/session/run_figures.cpp" line="258"/>
+        <location filename="../core/session/run_figures.cpp" line="388"/>
         <source>The output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="259"/>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="262"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <location filename="../core/session/run_figures.cpp" line="270"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="271"/>
-        <location filename="../core/session/run_figures.cpp" line="276"/>
-        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <location filename="../core/session/run_figures.cpp" line="274"/>
+        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <location filename="../core/session/run_figures.cpp" line="286"/>
         <source>target [counts]</source>
         <translation>目标 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <location filename="../core/session/run_figures.cpp" line="274"/>
         <source>input [code]</source>
         <translation>输入 [码]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <location filename="../core/session/run_figures.cpp" line="275"/>
         <source>measured [counts]</source>
         <translation>实测 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <location filename="../core/session/run_figures.cpp" line="275"/>
         <source>error [counts]</source>
         <translation>误差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="273"/>
-        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="287"/>
         <source>error [% of range]</source>
         <translation>误差 [% 量程]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="275"/>
+        <location filename="../core/session/run_figures.cpp" line="278"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>目标与测量值（式 (8)-(9)）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="280"/>
         <source>output [counts]</source>
         <translation>输出 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="280"/>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
-        <location filename="../core/session/run_figures.cpp" line="365"/>
-        <location filename="../core/session/run_figures.cpp" line="382"/>
-        <location filename="../core/session/run_figures.cpp" line="480"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="368"/>
+        <location filename="../core/session/run_figures.cpp" line="384"/>
+        <location filename="../core/session/run_figures.cpp" line="483"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
         <source>The error at each target</source>
         <translation>各目标处的误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="286"/>
+        <location filename="../core/session/run_figures.cpp" line="289"/>
         <source>error</source>
         <translation>误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="312"/>
+        <location filename="../core/session/run_figures.cpp" line="315"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="337"/>
-        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <location filename="../core/session/run_figures.cpp" line="340"/>
+        <location filename="../core/session/run_figures.cpp" line="370"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="351"/>
+        <location filename="../core/session/run_figures.cpp" line="354"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>测量与预测对比（相对静止位置）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <location filename="../core/session/run_figures.cpp" line="355"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="353"/>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="362"/>
+        <location filename="../core/session/run_figures.cpp" line="365"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <location filename="../core/session/run_figures.cpp" line="375"/>
         <source>Measured and setpoint</source>
         <translation>测量值与设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="376"/>
+        <location filename="../core/session/run_figures.cpp" line="379"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <location filename="../core/session/run_figures.cpp" line="408"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="407"/>
-        <location filename="../core/session/run_figures.cpp" line="502"/>
+        <location filename="../core/session/run_figures.cpp" line="409"/>
+        <location filename="../core/session/run_figures.cpp" line="505"/>
         <source>The record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="408"/>
-        <location filename="../core/session/run_figures.cpp" line="503"/>
+        <location filename="../core/session/run_figures.cpp" line="410"/>
+        <location filename="../core/session/run_figures.cpp" line="506"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="425"/>
+        <location filename="../core/session/run_figures.cpp" line="427"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="436"/>
+        <location filename="../core/session/run_figures.cpp" line="438"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="441"/>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>validation fit %</source>
         <translation>验证拟合 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>validation R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
         <source>remarks</source>
         <translation>备注</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
         <source>recommended</source>
         <translation>推荐</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
         <source>unstable</source>
         <translation>不稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
         <source>non-minimum-phase</source>
         <translation>非最小相位</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="466"/>
+        <location filename="../core/session/run_figures.cpp" line="468"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="471"/>
+        <location filename="../core/session/run_figures.cpp" line="473"/>
         <source> (validation)</source>
         <translation>（验证）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="478"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>阶跃记录与推荐模型的输出</translation>
     </message>
@@ -5581,117 +5611,132 @@ Default %1 %2</source>
         <translation>零位 %1 nm，标准差 %2 nm</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="57"/>
-        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
-        <translation>%1；未静止：漂移 %2 nm/s（%4 s 内 %3 nm）：请待执行器稳定后重新初始化</translation>
+        <location filename="../ui/models/runs_model.cpp" line="58"/>
+        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
+        <translation>%1；未静止：漂移 %2 nm/s（%4 秒内 %3 nm）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="62"/>
+        <location filename="../ui/models/runs_model.cpp" line="61"/>
+        <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
+        <translation>%1：读数开始 %2 秒后静止；等待这么久后重新初始化</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="65"/>
+        <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
+        <translation>%1：观察结束时仍为 %2 nm/s；请等待更久后重新初始化</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="68"/>
+        <source>%1: initialize again when the stack has settled</source>
+        <translation>%1：堆叠稳定后重新初始化</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/runs_model.cpp" line="71"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>斜率 %1，迟滞 %2%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="71"/>
+        <location filename="../ui/models/runs_model.cpp" line="80"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>增益 %1 计数/码，调节时间 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="74"/>
+        <location filename="../ui/models/runs_model.cpp" line="83"/>
         <source>worst error %1% of range</source>
         <translation>最大误差 %1% 量程</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="79"/>
+        <location filename="../ui/models/runs_model.cpp" line="88"/>
         <source>not settled within the run</source>
         <translation>运行期间未稳定</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="81"/>
+        <location filename="../ui/models/runs_model.cpp" line="90"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>调节时间 %1 s（预测 %2 s）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="87"/>
+        <location filename="../ui/models/runs_model.cpp" line="96"/>
         <source>tracking RMS %1%</source>
         <translation>跟踪均方根误差 %1%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="98"/>
+        <location filename="../ui/models/runs_model.cpp" line="107"/>
         <source>no stable model</source>
         <translation>无稳定模型</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="99"/>
+        <location filename="../ui/models/runs_model.cpp" line="108"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="118"/>
+        <location filename="../ui/models/runs_model.cpp" line="127"/>
         <source>running</source>
         <translation>运行中</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="120"/>
+        <location filename="../ui/models/runs_model.cpp" line="129"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="122"/>
+        <location filename="../ui/models/runs_model.cpp" line="131"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="124"/>
+        <location filename="../ui/models/runs_model.cpp" line="133"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="126"/>
+        <location filename="../ui/models/runs_model.cpp" line="135"/>
         <source>interrupted</source>
         <translation>已中断</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="165"/>
+        <location filename="../ui/models/runs_model.cpp" line="174"/>
         <source> (crash)</source>
         <translation>（崩溃）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="172"/>
+        <location filename="../ui/models/runs_model.cpp" line="181"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="185"/>
+        <location filename="../ui/models/runs_model.cpp" line="194"/>
         <source>Run</source>
         <translation>运行</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="187"/>
+        <location filename="../ui/models/runs_model.cpp" line="196"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="189"/>
+        <location filename="../ui/models/runs_model.cpp" line="198"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="191"/>
+        <location filename="../ui/models/runs_model.cpp" line="200"/>
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="193"/>
+        <location filename="../ui/models/runs_model.cpp" line="202"/>
         <source>Started</source>
         <translation>开始时间</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="195"/>
+        <location filename="../ui/models/runs_model.cpp" line="204"/>
         <source>Duration (wall)</source>
         <translation>时长（实际）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="197"/>
+        <location filename="../ui/models/runs_model.cpp" line="206"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>

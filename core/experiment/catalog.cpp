@@ -81,6 +81,9 @@ std::vector<ParameterSpec> initParameters() {
         number("drift-warn", QT_TR_NOOP("Drift warning"), "nm", d.driftWarnNm, 0, 1e6, 1,
                QT_TR_NOOP("Warn when the position drifts by more than this during initialization "
                           "(the paper gives no figure).")),
+        number("rest-watch", QT_TR_NOOP("Watch for rest"), "s", d.restWatchS, 0, 3600, 0,
+               QT_TR_NOOP("When the readings drift, keep reading up to this long to measure when "
+                          "the stack came to rest (the wait it needed); 0: stop at the warning.")),
     };
 }
 
@@ -383,7 +386,8 @@ private:
 bool readInit(Reader& r, InitParams* p) {
     return r.integer(QStringLiteral("samples"), &p->samples) &&
            r.number(QStringLiteral("period"), &p->periodS) &&
-           r.number(QStringLiteral("drift-warn"), &p->driftWarnNm);
+           r.number(QStringLiteral("drift-warn"), &p->driftWarnNm) &&
+           r.number(QStringLiteral("rest-watch"), &p->restWatchS);
 }
 
 bool readStep(Reader& r, StepParams* p) {

@@ -24,7 +24,8 @@ QJsonObject InitExperiment::parameters() const {
     return {{"channel", channel_},
             {"samples", p_.samples},
             {"period_s", p_.periodS},
-            {"drift_warn_nm", p_.driftWarnNm}};
+            {"drift_warn_nm", p_.driftWarnNm},
+            {"rest_watch_s", p_.restWatchS}};
 }
 
 QString InitExperiment::validateParameters() const {
@@ -34,6 +35,8 @@ QString InitExperiment::validateParameters() const {
         return tr("period must be 0.001..60 s, not %1").arg(p_.periodS);
     if (!finite(p_.driftWarnNm) || p_.driftWarnNm < 0)
         return tr("drift warning threshold must be >= 0 nm, not %1").arg(p_.driftWarnNm);
+    if (!finite(p_.restWatchS) || p_.restWatchS < 0 || p_.restWatchS > 3600)
+        return tr("the watch for rest must be 0..3600 s, not %1").arg(p_.restWatchS);
     return {};
 }
 
@@ -50,52 +53,103 @@ void InitExperiment::begin() {
                                                                                  quint64 from) {
                 startRecorder(decimation, from, [this](const std::vector<device::Record>& batch) {
                     for (const auto& r : batch)
-                        if (static_cast<int>(data_.size()) < p_.samples)
-                            data_.push_back(r);
-                    reportProgress(
-                        static_cast<double>(data_.size()) / p_.samples,
-                        tr("initialization: %1/%2 samples").arg(data_.size()).arg(p_.samples));
-                    if (static_cast<int>(data_.size()) >= p_.samples)
-                        finish();
+                        if (active())
+                            onRecord(r);
                 });
             }));
         }));
 }
 
-void InitExperiment::finish() {
-    const double n = static_cast<double>(data_.size());
-    double mean = 0, meanCounts = 0, meanT = 0;
-    for (const auto& r : data_) {
-        mean += r.positionNm;
-        meanCounts += r.counts;
-        meanT += r.t;
+InitExperiment::Window InitExperiment::window(std::vector<device::Record>::const_iterator first,
+                                              std::vector<device::Record>::const_iterator last) {
+    Window w;
+    const double n = static_cast<double>(last - first);
+    double meanT = 0;
+    for (auto it = first; it != last; ++it) {
+        w.meanNm += it->positionNm;
+        w.meanCounts += it->counts;
+        meanT += it->t;
     }
-    mean /= n;
-    meanCounts /= n;
+    w.meanNm /= n;
+    w.meanCounts /= n;
     meanT /= n;
     double var = 0, sxy = 0, sxx = 0;
-    for (const auto& r : data_) {
-        var += (r.positionNm - mean) * (r.positionNm - mean);
-        sxy += (r.t - meanT) * (r.positionNm - mean);
-        sxx += (r.t - meanT) * (r.t - meanT);
+    for (auto it = first; it != last; ++it) {
+        var += (it->positionNm - w.meanNm) * (it->positionNm - w.meanNm);
+        sxy += (it->t - meanT) * (it->positionNm - w.meanNm);
+        sxx += (it->t - meanT) * (it->t - meanT);
     }
-    const double stdNm = std::sqrt(var / (n - 1));
-    const double drift = sxx > 0 ? sxy / sxx : 0.0;  // least-squares slope, nm/s
-    const double duration = data_.back().t - data_.front().t;
-    const bool warn = std::abs(drift * duration) > p_.driftWarnNm;
+    w.stdNm = std::sqrt(var / (n - 1));
+    w.driftNmPerS = sxx > 0 ? sxy / sxx : 0.0;  // least-squares slope
+    w.durationS = (last - 1)->t - first->t;
+    return w;
+}
+
+void InitExperiment::onRecord(const device::Record& r) {
+    if (!watching_) {
+        data_.push_back(r);
+        reportProgress(static_cast<double>(data_.size()) / p_.samples,
+                       tr("initialization: %1/%2 samples").arg(data_.size()).arg(p_.samples));
+        if (static_cast<int>(data_.size()) >= p_.samples)
+            finish();
+        return;
+    }
+    // Watching for rest: the same window slides on until its drift is within the
+    // threshold, or the watch is over.
+    watch_.push_back(r);
+    if (static_cast<int>(watch_.size()) > p_.samples)
+        watch_.erase(watch_.begin());
+    const double since = r.t - data_.front().t;
+    const double watched = r.t - data_.back().t;
+    reportProgress(std::min(1.0, watched / p_.restWatchS),
+                   tr("initialization: not at rest; watching the drift (%1 s of %2 s)")
+                       .arg(watched, 0, 'f', 0)
+                       .arg(p_.restWatchS, 0, 'f', 0));
+    if (static_cast<int>(watch_.size()) < p_.samples)
+        return;
+    const Window w = window(watch_.begin(), watch_.end());
+    QJsonObject result = zero_;
+    if (std::abs(w.driftNmPerS * w.durationS) <= p_.driftWarnNm) {
+        // At rest from this window's first reading on: the wait the zero needed.
+        const double wait = watch_.front().t - data_.front().t;
+        result.insert(QStringLiteral("rest_after_s"), wait);
+        result.insert(QStringLiteral("rest_zero_nm"), w.meanNm);
+        addWarning(tr("the stack came to rest %1 s after the readings began (zero then %2 nm): "
+                      "wait that long after a move before initializing")
+                       .arg(wait, 0, 'f', 1)
+                       .arg(w.meanNm, 0, 'f', 2));
+        return complete(result);
+    }
+    if (watched >= p_.restWatchS) {
+        result.insert(QStringLiteral("still_drifting_nm_per_s"), w.driftNmPerS);
+        addWarning(tr("still drifting %1 nm/s %2 s after the readings began: wait longer "
+                      "than that before initializing")
+                       .arg(w.driftNmPerS, 0, 'f', 2)
+                       .arg(since, 0, 'f', 0));
+        return complete(result);
+    }
+}
+
+void InitExperiment::finish() {
+    const Window w = window(data_.begin(), data_.end());
+    const bool warn = std::abs(w.driftNmPerS * w.durationS) > p_.driftWarnNm;
     if (warn)
         addWarning(tr("drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest")
-                       .arg(drift * duration, 0, 'f', 2)
-                       .arg(duration, 0, 'f', 2)
+                       .arg(w.driftNmPerS * w.durationS, 0, 'f', 2)
+                       .arg(w.durationS, 0, 'f', 2)
                        .arg(p_.driftWarnNm));
-    complete({{"zero_nm", mean},
-              {"zero_counts", meanCounts},
-              {"std_nm", stdNm},
-              {"drift_nm_per_s", drift},
-              {"drift_nm", drift * duration},
-              {"drift_warning", warn},
-              {"samples", static_cast<int>(data_.size())},
-              {"duration_s", duration}});
+    zero_ = {{"zero_nm", w.meanNm},
+             {"zero_counts", w.meanCounts},
+             {"std_nm", w.stdNm},
+             {"drift_nm_per_s", w.driftNmPerS},
+             {"drift_nm", w.driftNmPerS * w.durationS},
+             {"drift_warning", warn},
+             {"samples", static_cast<int>(data_.size())},
+             {"duration_s", w.durationS}};
+    if (!warn || p_.restWatchS <= 0)
+        return complete(zero_);
+    watching_ = true;
+    watch_.assign(data_.begin() + 1, data_.end());
 }
 
 // --- Step test --------------------------------------------------------------------------

@@ -23,6 +23,10 @@ struct InitParams {
     int samples = 100;
     double periodS = 0.05;
     double driftWarnNm = 5.0;  // |drift x duration| above this warns (the paper gives none)
+    // When the readings drift: keep reading, a window of `samples` sliding on, up to this
+    // long, to measure when the stack came to rest (the wait an operator needed); 0: stop.
+    // On the paper profile the creep after 2 s at 30 V takes ~80 s to fall under 1 nm/s.
+    double restWatchS = 300.0;
 };
 
 // Initialization of one channel (paper: "0 V, sample every 50 ms, 100 times, average").
@@ -40,9 +44,19 @@ protected:
     void begin() override;
 
 private:
+    // Mean, std and least-squares drift of records [first, last).
+    struct Window {
+        double meanNm = 0, meanCounts = 0, stdNm = 0, driftNmPerS = 0, durationS = 0;
+    };
+    static Window window(std::vector<device::Record>::const_iterator first,
+                         std::vector<device::Record>::const_iterator last);
+    void onRecord(const device::Record& r);
     void finish();
     InitParams p_;
     std::vector<device::Record> data_;
+    QJsonObject zero_;                   // the result of the first window, while watching
+    std::vector<device::Record> watch_;  // the sliding window after it
+    bool watching_ = false;
 };
 
 // Step test: u0 -> u1 by SEQ:STEP, one record every 10 ms, until steady or maxDuration.

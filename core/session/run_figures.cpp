@@ -73,7 +73,9 @@ FigureMarker vline(double x, const QString& label, Tone tone) {
     return {true, x, label, tone};
 }
 
-FigureMarker hline(double y, Tone tone) { return {false, y, QString(), tone}; }
+FigureMarker hline(double y, Tone tone) {
+    return {false, y, QString(), tone};
+}
 
 // Time from the run's first sample, for each sample with the field.
 template <typename Get>
@@ -139,19 +141,19 @@ using Style = FigureSeries::Style;
 
 void describeInit(RunFigures& f, const QJsonObject& r,
                   const std::vector<store::SampleRecord>& samples) {
-    f.headline =
-        RunFigures::tr("<b>Zero position %1</b> (%2 counts), std %3, drift %4 (%5 over the "
-                       "run)%6 — %7 samples in %8")
-            .arg(fmt(r[QLatin1String("zero_nm")], 2, RunFigures::tr("nm")))
-            .arg(fmt(r[QLatin1String("zero_counts")], 1))
-            .arg(fmt(r[QLatin1String("std_nm")], 2, RunFigures::tr("nm")))
-            .arg(fmt(r[QLatin1String("drift_nm_per_s")], 3, RunFigures::tr("nm/s")))
-            .arg(fmt(r[QLatin1String("drift_nm")], 2, RunFigures::tr("nm")))
-            .arg(r[QLatin1String("drift_warning")].toBool()
-                     ? RunFigures::tr(" <span style='color:#b06000'>drift warning</span>")
-                     : QString())
-            .arg(r[QLatin1String("samples")].toInt())
-            .arg(fmt(r[QLatin1String("duration_s")], 2, RunFigures::tr("s")));
+    f.headline = RunFigures::tr(
+                     "<b>Zero position %1</b> (%2 counts), std %3, drift %4 (%5 over the "
+                     "run)%6 — %7 samples in %8")
+                     .arg(fmt(r[QLatin1String("zero_nm")], 2, RunFigures::tr("nm")))
+                     .arg(fmt(r[QLatin1String("zero_counts")], 1))
+                     .arg(fmt(r[QLatin1String("std_nm")], 2, RunFigures::tr("nm")))
+                     .arg(fmt(r[QLatin1String("drift_nm_per_s")], 3, RunFigures::tr("nm/s")))
+                     .arg(fmt(r[QLatin1String("drift_nm")], 2, RunFigures::tr("nm")))
+                     .arg(r[QLatin1String("drift_warning")].toBool()
+                              ? RunFigures::tr(" <span style='color:#b06000'>drift warning</span>")
+                              : QString())
+                     .arg(r[QLatin1String("samples")].toInt())
+                     .arg(fmt(r[QLatin1String("duration_s")], 2, RunFigures::tr("s")));
     Figure fig;
     fig.title = RunFigures::tr("The readings at rest and their mean");
     fig.xTitle = RunFigures::tr("time from the start [s]");
@@ -201,7 +203,8 @@ void describeSweep(RunFigures& f, const QJsonObject& r) {
     main.series.push_back(std::move(up));
     main.series.push_back(std::move(down));
     if (!coeff.isEmpty()) {
-        FigureSeries line = series(RunFigures::tr("fit (eq. 2)"), Tone::Reference, Style::Line, 1.0);
+        FigureSeries line =
+            series(RunFigures::tr("fit (eq. 2)"), Tone::Reference, Style::Line, 1.0);
         for (int i = 0; i <= 50; ++i) {
             const double code = 65535.0 * i / 50.0;
             push(line, code * 150.0 / 65536.0, polyval(coeff, code));
@@ -222,20 +225,20 @@ void describeStep(RunFigures& f, const QJsonObject& r,
     const double band = r[QLatin1String("band")].toDouble(0.02);
     const double stepAt = r[QLatin1String("step_time_s")].toDouble();
     const bool settled = r[QLatin1String("settled")].toBool();
-    f.headline =
-        RunFigures::tr("Step %1 → %2 DAC codes: %3 → %4 counts, static gain <b>%5 counts/code</b>; "
-                       "settling (%6% band) <b>%7</b>%8; %9 samples at %10")
-            .arg(fmt(r[QLatin1String("u0_code")], 0))
-            .arg(fmt(r[QLatin1String("u1_code")], 0))
-            .arg(fmt(r[QLatin1String("y0_counts")], 1))
-            .arg(fmt(r[QLatin1String("y1_counts")], 1))
-            .arg(fmt(r[QLatin1String("static_gain")], 4))
-            .arg(band * 100, 0, 'g', 3)
-            .arg(fmt(r[QLatin1String("settling_time_s")], 1, RunFigures::tr("s")))
-            .arg(settled ? QString()
-                         : RunFigures::tr(" (not settled before the end of the record)"))
-            .arg(r[QLatin1String("samples")].toInt())
-            .arg(fmt(r[QLatin1String("ts")], 3, RunFigures::tr("s")));
+    f.headline = RunFigures::tr(
+                     "Step %1 → %2 DAC codes: %3 → %4 counts, static gain <b>%5 counts/code</b>; "
+                     "settling (%6% band) <b>%7</b>%8; %9 samples at %10")
+                     .arg(fmt(r[QLatin1String("u0_code")], 0))
+                     .arg(fmt(r[QLatin1String("u1_code")], 0))
+                     .arg(fmt(r[QLatin1String("y0_counts")], 1))
+                     .arg(fmt(r[QLatin1String("y1_counts")], 1))
+                     .arg(fmt(r[QLatin1String("static_gain")], 4))
+                     .arg(band * 100, 0, 'g', 3)
+                     .arg(fmt(r[QLatin1String("settling_time_s")], 1, RunFigures::tr("s")))
+                     .arg(settled ? QString()
+                                  : RunFigures::tr(" (not settled before the end of the record)"))
+                     .arg(r[QLatin1String("samples")].toInt())
+                     .arg(fmt(r[QLatin1String("ts")], 3, RunFigures::tr("s")));
     Figure main;
     main.title = RunFigures::tr("The step response with its settling band");
     main.xTitle = RunFigures::tr("time from the start [s]");
@@ -358,12 +361,12 @@ void describeClosedLoop(RunFigures& f, const QJsonObject& r,
                     push(s, t[i].toDouble(), v[i].toDouble());
             return s;
         };
-        main.series.push_back(column(
-            series(RunFigures::tr("reference"), Tone::Reference, Style::Line, 1.0),
-            "reference_counts"));
-        main.series.push_back(column(
-            series(RunFigures::tr("measured"), Tone::Measured, Style::Line, 1.6),
-            "measured_counts"));
+        main.series.push_back(
+            column(series(RunFigures::tr("reference"), Tone::Reference, Style::Line, 1.0),
+                   "reference_counts"));
+        main.series.push_back(
+            column(series(RunFigures::tr("measured"), Tone::Measured, Style::Line, 1.6),
+                   "measured_counts"));
         FigureSeries pred = series(RunFigures::tr("predicted"), Tone::Predicted, Style::Line, 1.4);
         pred.dashed = true;
         main.series.push_back(column(std::move(pred), "predicted_counts"));
@@ -372,10 +375,9 @@ void describeClosedLoop(RunFigures& f, const QJsonObject& r,
         main.title = RunFigures::tr("Measured and setpoint");
         main.xTitle = RunFigures::tr("time from the start [s]");
         main.yTitle = RunFigures::tr("displacement [nm]");
-        FigureSeries sp = sampled(samples,
-                                  series(RunFigures::tr("setpoint"), Tone::Reference,
-                                         Style::Line, 1.0),
-                                  [](const store::SampleRecord& s) { return s.setpointNm; });
+        FigureSeries sp =
+            sampled(samples, series(RunFigures::tr("setpoint"), Tone::Reference, Style::Line, 1.0),
+                    [](const store::SampleRecord& s) { return s.setpointNm; });
         if (!sp.x.empty())  // a setpoint only where the device reported one
             main.series.push_back(std::move(sp));
         main.series.push_back(
@@ -427,9 +429,9 @@ void describeIdentify(RunFigures& f, const QJsonObject& r,
                   .arg(fixed(table->models[static_cast<std::size_t>(table->recommended)]
                                  .figures.fitPercent,
                              2))
-                  .arg(fixed(table->models[static_cast<std::size_t>(table->recommended)]
-                                 .figures.r2Percent,
-                             2))
+                  .arg(fixed(
+                      table->models[static_cast<std::size_t>(table->recommended)].figures.r2Percent,
+                      2))
                   .arg(table->samples)
                   .arg(table->ts, 0, 'g', 4)
                   .arg(QString::fromStdString(table->reason).toHtmlEscaped())
@@ -453,8 +455,8 @@ void describeIdentify(RunFigures& f, const QJsonObject& r,
         if (!m.minimumPhase)
             remarks << RunFigures::tr("non-minimum-phase");
         QStringList row{QString::number(i + 1), label(static_cast<int>(i)),
-                        QString::fromStdString(m.model.toString()),
-                        fixed(m.figures.fitPercent, 2), fixed(m.figures.r2Percent, 2)};
+                        QString::fromStdString(m.model.toString()), fixed(m.figures.fitPercent, 2),
+                        fixed(m.figures.r2Percent, 2)};
         if (validated)
             row << fixed(table->validation[i].fitPercent, 2)
                 << fixed(table->validation[i].r2Percent, 2);
@@ -477,7 +479,8 @@ void describeIdentify(RunFigures& f, const QJsonObject& r,
     if (record && record->data.y.size() == record->t.size() && record->t.size() > 0) {
         main.title = RunFigures::tr("The step record and the recommended model's output");
         const double t0 = samples.empty() ? record->t(0) : samples.front().t;
-        FigureSeries measured = series(RunFigures::tr("measured"), Tone::Measured, Style::Line, 1.2);
+        FigureSeries measured =
+            series(RunFigures::tr("measured"), Tone::Measured, Style::Line, 1.2);
         for (Eigen::Index k = 0; k < record->t.size(); ++k)
             push(measured, record->t(k) - t0, record->data.y(k));
         main.series.push_back(std::move(measured));

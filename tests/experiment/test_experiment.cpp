@@ -47,6 +47,41 @@ TEST(Experiment, InitializationOffsetWithinSensorNoiseOverTcp) {
     EXPECT_EQ(reply(*client, "SOUR1:VOLT?").toDouble(), 0.0);
 }
 
+// After a move the stack creeps back for a while: the initialization says so, keeps
+// reading until it is at rest and says how long that took; an initialization begun after
+// that wait finds the stack at rest.
+TEST(Experiment, AnInitializationAfterAMoveMeasuresTheWaitTheStackNeeded) {
+    test::PiezosimProcess sim({"--profile", "paper", "--speed", "50"});
+    ASSERT_TRUE(sim.ok());
+    auto client = connect(sim.address());
+    ASSERT_TRUE(client);
+    for (const char* level : {"SOUR1:VOLT 30", "SOUR1:VOLT 0"}) {
+        bool written = false;
+        client->write(level, [&](const device::Reply& r) { written = r.ok; });
+        ASSERT_TRUE(test::waitUntil([&] { return written; }, 3000));
+        test::waitUntil([] { return false; }, 40);  // 2 s of device time at 30 V
+    }
+    InitExperiment first(*client, 1);
+    ASSERT_TRUE(runToEnd(first, 60000)) << first.failureReason().toStdString();
+    const auto& r = first.result();
+    ASSERT_TRUE(r["drift_warning"].toBool()) << "the stack was still creeping";
+    ASSERT_TRUE(r["rest_after_s"].isDouble())
+        << "no rest within the watch: " << r["still_drifting_nm_per_s"].toDouble() << " nm/s; "
+        << first.warnings().join(QStringLiteral("; ")).toStdString();
+    const double wait = r["rest_after_s"].toDouble();
+    EXPECT_GT(wait, 0.0);
+    EXPECT_LT(wait, InitParams{}.restWatchS);
+    EXPECT_TRUE(first.warnings().join(' ').contains("came to rest"))
+        << first.warnings().join(' ').toStdString();
+    // The first initialization read for wait + its window; the stack has rested since.
+    InitParams once;
+    once.restWatchS = 0;
+    InitExperiment second(*client, 1, once);
+    ASSERT_TRUE(runToEnd(second, 20000)) << second.failureReason().toStdString();
+    EXPECT_FALSE(second.result()["drift_warning"].toBool())
+        << second.result()["drift_nm"].toDouble() << " nm over the window";
+}
+
 TEST(Experiment, InitializationOverThePty) {
     QTemporaryDir dir;
     const QString path = dir.filePath("ttyPIEZO");

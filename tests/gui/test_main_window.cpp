@@ -141,6 +141,12 @@ TEST(RunsModel, AnInitializationThatDriftedSaysTheStackWasNotAtRest) {
         piezo::ui::RunsModel::keyResult(run),
         QStringLiteral("zero 2604.93 nm, std 57.91 nm; NOT AT REST: drifting -38.40 nm/s "
                        "(-190.1 nm over 5.0 s): initialize again when the stack has settled"));
+    // With the wait it measured.
+    run.result[QStringLiteral("rest_after_s")] = 21.45;
+    EXPECT_EQ(piezo::ui::RunsModel::keyResult(run),
+              QStringLiteral("zero 2604.93 nm, std 57.91 nm; NOT AT REST: drifting -38.40 nm/s "
+                             "(-190.1 nm over 5.0 s): at rest 21.4 s after the readings began; "
+                             "initialize again after that wait"));
     run.result[QStringLiteral("drift_warning")] = false;
     EXPECT_EQ(piezo::ui::RunsModel::keyResult(run),
               QStringLiteral("zero 2604.93 nm, std 57.91 nm"));

@@ -43,8 +43,7 @@ using piezo::test::waitUntil;
 namespace {
 
 // Runs `kind` on channel 1 with the catalog's defaults overridden by `values`.
-bool run(AppSession& session, const QString& kind,
-         std::map<QString, QString> values = {}) {
+bool run(AppSession& session, const QString& kind, std::map<QString, QString> values = {}) {
     auto v = piezo::experiment::defaultValues(kind);
     for (const auto& [k, value] : values)
         v.insert(k, value);
@@ -128,8 +127,8 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
         for (const QString& name : names) {
             const auto* s = seriesNamed(figures[0], name);
             ASSERT_NE(s, nullptr) << kind.toStdString() << ": no '" << name.toStdString() << "'";
-            EXPECT_GE(s->x.size(), 2u) << kind.toStdString() << ": '" << name.toStdString()
-                                       << "' is empty";
+            EXPECT_GE(s->x.size(), 2u)
+                << kind.toStdString() << ": '" << name.toStdString() << "' is empty";
         }
         for (const Figure& f : figures) {
             if (!f.hasData())
@@ -217,7 +216,9 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
         QDir d(dir.path());
         QImage picture;
         for (const QString& f : d.entryList({QStringLiteral("page-*.png")}))
-            if (QRegularExpression(QStringLiteral("^page-0*%1\\.png$").arg(i + 1)).match(f).hasMatch())
+            if (QRegularExpression(QStringLiteral("^page-0*%1\\.png$").arg(i + 1))
+                    .match(f)
+                    .hasMatch())
                 picture.load(d.filePath(f));
         ASSERT_FALSE(picture.isNull()) << "page " << i + 1;
         if (!densePages.count(i + 1))
@@ -237,8 +238,8 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
         }
         const auto covered = std::count(columns.begin(), columns.end(), 1);
         EXPECT_GT(static_cast<double>(covered), 0.55 * picture.width())
-            << "page " << i + 1 << ": curves cover " << covered << " of "
-            << picture.width() << " columns\n"
+            << "page " << i + 1 << ": curves cover " << covered << " of " << picture.width()
+            << " columns\n"
             << pageTexts[i].left(300).toStdString();
     }
     EXPECT_GE(figurePages, 4);  // init, step, identify, closed loop
@@ -257,11 +258,10 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
     for (const auto& m : stored->models) {
         const QString fit = QString::number(m.figures.fitPercent, 'f', 2);
         const QString r2 = QString::number(m.figures.r2Percent, 'f', 2);
-        const QRegularExpression line(QStringLiteral("%1\\s.*%2\\s+%3")
-                                          .arg(QRegularExpression::escape(
-                                                   QString::fromStdString(m.structure.label())),
-                                               QRegularExpression::escape(fit),
-                                               QRegularExpression::escape(r2)));
+        const QRegularExpression line(
+            QStringLiteral("%1\\s.*%2\\s+%3")
+                .arg(QRegularExpression::escape(QString::fromStdString(m.structure.label())),
+                     QRegularExpression::escape(fit), QRegularExpression::escape(r2)));
         EXPECT_TRUE(line.match(text).hasMatch())
             << "TABLE I row " << m.structure.label() << " (fit " << fit.toStdString() << ", R² "
             << r2.toStdString() << ") not in the report";
@@ -269,15 +269,16 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
     // The rankings are printed, best first (they were empty: the JSON did not keep them).
     QStringList byFit;
     for (int i : stored->byFit)
-        byFit << QString::fromStdString(stored->models[static_cast<std::size_t>(i)].structure.label());
+        byFit << QString::fromStdString(
+            stored->models[static_cast<std::size_t>(i)].structure.label());
     EXPECT_TRUE(flat.contains("Ranked by fit: " + byFit.join(" > "))) << flat.toStdString();
     for (int i = 0; i < pages; ++i)
         EXPECT_TRUE(pageTexts[i].contains(QStringLiteral("page %1 of %2").arg(i + 1).arg(pages)))
             << "page " << i + 1 << " has no number";
     // Word boxes: none beyond the right margin (15 mm of A4's 595 pt).
     const QString boxes = QString::fromUtf8(runTool(pdftotext, {"-bbox", pdf, "-"}));
-    const QRegularExpression word(
-        QStringLiteral("<word xMin=\"([0-9.]+)\" yMin=\"[0-9.]+\" xMax=\"([0-9.]+)\"[^>]*>([^<]*)</word>"));
+    const QRegularExpression word(QStringLiteral(
+        "<word xMin=\"([0-9.]+)\" yMin=\"[0-9.]+\" xMax=\"([0-9.]+)\"[^>]*>([^<]*)</word>"));
     int words = 0;
     for (auto it = word.globalMatch(boxes); it.hasNext();) {
         const auto m = it.next();

@@ -54,9 +54,18 @@ QString RunsModel::keyResult(const store::RunInfo& run) {
         // A zero taken while the stack still moved (creeping back after a move) is not one.
         if (!r[QLatin1String("drift_warning")].toBool())
             return zero;
-        return tr("%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again "
-                  "when the stack has settled")
-            .arg(zero, num("drift_nm_per_s", 2), num("drift_nm", 1), num("duration_s", 1));
+        const QString drifting =
+            tr("%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)")
+                .arg(zero, num("drift_nm_per_s", 2), num("drift_nm", 1), num("duration_s", 1));
+        if (r[QLatin1String("rest_after_s")].isDouble())
+            return tr("%1: at rest %2 s after the readings began; initialize again after "
+                      "that wait")
+                .arg(drifting, num("rest_after_s", 1));
+        if (r[QLatin1String("still_drifting_nm_per_s")].isDouble())
+            return tr("%1: still %2 nm/s at the end of the watch; wait longer and initialize "
+                      "again")
+                .arg(drifting, num("still_drifting_nm_per_s", 2));
+        return tr("%1: initialize again when the stack has settled").arg(drifting);
     }
     if (run.type == QLatin1String("sweep"))
         return tr("slope %1, hysteresis %2%")

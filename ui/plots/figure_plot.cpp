@@ -14,20 +14,20 @@ namespace piezo::ui {
 QColor toneColor(session::Tone tone, int index) {
     using session::Tone;
     switch (tone) {
-    case Tone::Measured:
-        return colors::measured;
-    case Tone::Output:
-        return colors::voltage;
-    case Tone::Predicted:
-        return colors::predicted;
-    case Tone::Reference:
-        return colors::reference;
-    case Tone::Descending:
-        return colors::descending;
-    case Tone::Band:
-        return colors::band;
-    case Tone::Model:
-        return colors::series(index);
+        case Tone::Measured:
+            return colors::measured;
+        case Tone::Output:
+            return colors::voltage;
+        case Tone::Predicted:
+            return colors::predicted;
+        case Tone::Reference:
+            return colors::reference;
+        case Tone::Descending:
+            return colors::descending;
+        case Tone::Band:
+            return colors::band;
+        case Tone::Model:
+            return colors::series(index);
     }
     return colors::measured;
 }
@@ -42,8 +42,7 @@ void drawFigure(QwtPlot* plot, const session::Figure& figure) {
     plot->setAxisVisible(QwtAxis::YRight, false);
     int models = 0;
     for (const session::FigureSeries& s : figure.series) {
-        const QColor color =
-            toneColor(s.tone, s.tone == session::Tone::Model ? ++models : 1);
+        const QColor color = toneColor(s.tone, s.tone == session::Tone::Model ? ++models : 1);
         QwtPlotCurve::CurveStyle style = QwtPlotCurve::Lines;
         if (s.style == Style::Dots)
             style = QwtPlotCurve::NoCurve;

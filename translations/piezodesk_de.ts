@@ -1956,8 +1956,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="146"/>
-        <location filename="../core/session/app_session.cpp" line="788"/>
-        <location filename="../core/session/app_session.cpp" line="817"/>
+        <location filename="../core/session/app_session.cpp" line="803"/>
+        <location filename="../core/session/app_session.cpp" line="832"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
@@ -1987,42 +1987,42 @@
         <translation>Kanal %1: Der Rekorder hat %2 Aufzeichnungen verloren (eine Lücke in der Kurve)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="265"/>
+        <location filename="../core/session/app_session.cpp" line="280"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="277"/>
+        <location filename="../core/session/app_session.cpp" line="292"/>
         <source>after the restart</source>
         <translation>nach dem Neustart</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="312"/>
+        <location filename="../core/session/app_session.cpp" line="327"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="332"/>
+        <location filename="../core/session/app_session.cpp" line="347"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="423"/>
+        <location filename="../core/session/app_session.cpp" line="438"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="426"/>
+        <location filename="../core/session/app_session.cpp" line="441"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="444"/>
+        <location filename="../core/session/app_session.cpp" line="459"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="453"/>
+        <location filename="../core/session/app_session.cpp" line="468"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -2030,328 +2030,333 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="396"/>
+        <location filename="../core/session/app_session.cpp" line="411"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="385"/>
+        <location filename="../core/session/app_session.cpp" line="258"/>
+        <source>%1 records/s of channels %2, as asked</source>
+        <translation>%1 Datensätze/s der Kanäle %2, wie verlangt</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="400"/>
         <source>switching the PI inverse on</source>
         <translation>Einschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="386"/>
+        <location filename="../core/session/app_session.cpp" line="401"/>
         <source>switching the PI inverse off</source>
         <translation>Ausschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="401"/>
+        <location filename="../core/session/app_session.cpp" line="416"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="409"/>
+        <location filename="../core/session/app_session.cpp" line="424"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="413"/>
+        <location filename="../core/session/app_session.cpp" line="428"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="456"/>
+        <location filename="../core/session/app_session.cpp" line="471"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="510"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="506"/>
+        <location filename="../core/session/app_session.cpp" line="521"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="507"/>
+        <location filename="../core/session/app_session.cpp" line="522"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="521"/>
+        <location filename="../core/session/app_session.cpp" line="536"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="543"/>
+        <location filename="../core/session/app_session.cpp" line="558"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="560"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="546"/>
+        <location filename="../core/session/app_session.cpp" line="561"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="563"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="550"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="551"/>
+        <location filename="../core/session/app_session.cpp" line="566"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="554"/>
+        <location filename="../core/session/app_session.cpp" line="569"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="555"/>
+        <location filename="../core/session/app_session.cpp" line="570"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="556"/>
+        <location filename="../core/session/app_session.cpp" line="571"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="627"/>
+        <location filename="../core/session/app_session.cpp" line="642"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="631"/>
+        <location filename="../core/session/app_session.cpp" line="646"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="641"/>
+        <location filename="../core/session/app_session.cpp" line="656"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="684"/>
+        <location filename="../core/session/app_session.cpp" line="699"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="686"/>
+        <location filename="../core/session/app_session.cpp" line="701"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="708"/>
+        <location filename="../core/session/app_session.cpp" line="723"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="726"/>
+        <location filename="../core/session/app_session.cpp" line="741"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="731"/>
+        <location filename="../core/session/app_session.cpp" line="746"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="733"/>
+        <location filename="../core/session/app_session.cpp" line="748"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="736"/>
+        <location filename="../core/session/app_session.cpp" line="751"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="738"/>
+        <location filename="../core/session/app_session.cpp" line="753"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="786"/>
+        <location filename="../core/session/app_session.cpp" line="801"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="795"/>
+        <location filename="../core/session/app_session.cpp" line="810"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="800"/>
+        <location filename="../core/session/app_session.cpp" line="815"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="814"/>
+        <location filename="../core/session/app_session.cpp" line="829"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="828"/>
+        <location filename="../core/session/app_session.cpp" line="843"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="830"/>
+        <location filename="../core/session/app_session.cpp" line="845"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="851"/>
+        <location filename="../core/session/app_session.cpp" line="866"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="861"/>
+        <location filename="../core/session/app_session.cpp" line="876"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="862"/>
+        <location filename="../core/session/app_session.cpp" line="877"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="872"/>
+        <location filename="../core/session/app_session.cpp" line="887"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="891"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="924"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="911"/>
+        <location filename="../core/session/app_session.cpp" line="926"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="914"/>
-        <location filename="../core/session/app_session.cpp" line="915"/>
+        <location filename="../core/session/app_session.cpp" line="929"/>
+        <location filename="../core/session/app_session.cpp" line="930"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="926"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="944"/>
+        <location filename="../core/session/app_session.cpp" line="959"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="971"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="960"/>
+        <location filename="../core/session/app_session.cpp" line="975"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="971"/>
+        <location filename="../core/session/app_session.cpp" line="986"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="989"/>
+        <location filename="../core/session/app_session.cpp" line="1004"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="992"/>
+        <location filename="../core/session/app_session.cpp" line="1007"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="1019"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="1021"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1017"/>
+        <location filename="../core/session/app_session.cpp" line="1032"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 macht Schritte mit %2 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1019"/>
+        <location filename="../core/session/app_session.cpp" line="1034"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1: %2 Hz abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1030"/>
+        <location filename="../core/session/app_session.cpp" line="1045"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 macht Schritte mit %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1032"/>
+        <location filename="../core/session/app_session.cpp" line="1047"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1107"/>
+        <location filename="../core/session/app_session.cpp" line="1122"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1112"/>
+        <location filename="../core/session/app_session.cpp" line="1127"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1115"/>
+        <location filename="../core/session/app_session.cpp" line="1130"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1118"/>
+        <location filename="../core/session/app_session.cpp" line="1133"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1122"/>
+        <location filename="../core/session/app_session.cpp" line="1137"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1130"/>
+        <location filename="../core/session/app_session.cpp" line="1145"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -4020,131 +4025,173 @@
 <context>
     <name>piezo::ui::LiveView</name>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="40"/>
+        <location filename="../ui/plots/live_view.cpp" line="222"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="38"/>
+        <location filename="../ui/plots/live_view.cpp" line="43"/>
         <source>Freeze the view; the data keep arriving (Space)</source>
         <translation>Die Ansicht einfrieren; die Daten kommen weiter an (Leertaste)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="41"/>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>1 min</source>
         <translation>1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>2 min</source>
         <translation>2 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>5 min</source>
         <translation>5 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>10 min</source>
         <translation>10 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="56"/>
         <source>Left axis</source>
         <translation>Linke Achse</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="54"/>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="59"/>
+        <location filename="../ui/plots/live_view.cpp" line="114"/>
+        <location filename="../ui/plots/live_view.cpp" line="239"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="60"/>
+        <location filename="../ui/plots/live_view.cpp" line="239"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <location filename="../ui/plots/live_view.cpp" line="67"/>
+        <location filename="../ui/plots/live_view.cpp" line="185"/>
+        <source>Channels</source>
+        <translation>Kanäle</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="69"/>
+        <source>The channels drawn: the selected one, and any others checked here</source>
+        <translation>Die gezeichneten Kanäle: der gewählte und alle hier angehakten</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="73"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="86"/>
+        <source>Rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="90"/>
+        <source>%1 /s</source>
+        <translation>%1 /s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <location filename="../ui/plots/live_view.cpp" line="192"/>
+        <source>Records per second of each live channel (device time)</source>
+        <translation>Datensätze pro Sekunde je Live-Kanal (Gerätezeit)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="113"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="114"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="114"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="72"/>
+        <location filename="../ui/plots/live_view.cpp" line="115"/>
         <source>Live displacement and output of the selected channel</source>
         <translation>Live-Auslenkung und -Ausgang des gewählten Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="75"/>
+        <location filename="../ui/plots/live_view.cpp" line="118"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="184"/>
+        <source>Channels (%1)</source>
+        <translation>Kanäle (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="190"/>
+        <source>limited by the link</source>
+        <translation>durch die Verbindung begrenzt</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="208"/>
         <source>%1 min</source>
         <translation>%1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="208"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="222"/>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="168"/>
+        <location filename="../ui/plots/live_view.cpp" line="256"/>
         <source>%1 displacement</source>
         <translation>%1 Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="171"/>
+        <location filename="../ui/plots/live_view.cpp" line="259"/>
         <source>%1 output</source>
         <translation>%1 Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="198"/>
+        <location filename="../ui/plots/live_view.cpp" line="287"/>
         <source>Channel %1 (%2)</source>
         <translation>Kanal %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="339"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 Counts   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="339"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>

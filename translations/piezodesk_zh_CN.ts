@@ -1956,8 +1956,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="146"/>
-        <location filename="../core/session/app_session.cpp" line="788"/>
-        <location filename="../core/session/app_session.cpp" line="817"/>
+        <location filename="../core/session/app_session.cpp" line="803"/>
+        <location filename="../core/session/app_session.cpp" line="832"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -1987,370 +1987,375 @@
         <translation>通道 %1：记录器丢失了 %2 条记录（曲线中出现间隙）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="265"/>
+        <location filename="../core/session/app_session.cpp" line="280"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="277"/>
+        <location filename="../core/session/app_session.cpp" line="292"/>
         <source>after the restart</source>
         <translation>重启后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="312"/>
+        <location filename="../core/session/app_session.cpp" line="327"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="332"/>
+        <location filename="../core/session/app_session.cpp" line="347"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="423"/>
+        <location filename="../core/session/app_session.cpp" line="438"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="426"/>
+        <location filename="../core/session/app_session.cpp" line="441"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="444"/>
+        <location filename="../core/session/app_session.cpp" line="459"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="453"/>
+        <location filename="../core/session/app_session.cpp" line="468"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="396"/>
+        <location filename="../core/session/app_session.cpp" line="411"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="385"/>
+        <location filename="../core/session/app_session.cpp" line="258"/>
+        <source>%1 records/s of channels %2, as asked</source>
+        <translation>通道 %2 每秒 %1 条记录，按要求</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="400"/>
         <source>switching the PI inverse on</source>
         <translation>打开 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="386"/>
+        <location filename="../core/session/app_session.cpp" line="401"/>
         <source>switching the PI inverse off</source>
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="401"/>
+        <location filename="../core/session/app_session.cpp" line="416"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="409"/>
+        <location filename="../core/session/app_session.cpp" line="424"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="413"/>
+        <location filename="../core/session/app_session.cpp" line="428"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="456"/>
+        <location filename="../core/session/app_session.cpp" line="471"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="510"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="506"/>
+        <location filename="../core/session/app_session.cpp" line="521"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="507"/>
+        <location filename="../core/session/app_session.cpp" line="522"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="521"/>
+        <location filename="../core/session/app_session.cpp" line="536"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="543"/>
+        <location filename="../core/session/app_session.cpp" line="558"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="560"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="546"/>
+        <location filename="../core/session/app_session.cpp" line="561"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="563"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="550"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="551"/>
+        <location filename="../core/session/app_session.cpp" line="566"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="554"/>
+        <location filename="../core/session/app_session.cpp" line="569"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="555"/>
+        <location filename="../core/session/app_session.cpp" line="570"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="556"/>
+        <location filename="../core/session/app_session.cpp" line="571"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="627"/>
+        <location filename="../core/session/app_session.cpp" line="642"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="631"/>
+        <location filename="../core/session/app_session.cpp" line="646"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="641"/>
+        <location filename="../core/session/app_session.cpp" line="656"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="684"/>
+        <location filename="../core/session/app_session.cpp" line="699"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="686"/>
+        <location filename="../core/session/app_session.cpp" line="701"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="708"/>
+        <location filename="../core/session/app_session.cpp" line="723"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="726"/>
+        <location filename="../core/session/app_session.cpp" line="741"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="731"/>
+        <location filename="../core/session/app_session.cpp" line="746"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="733"/>
+        <location filename="../core/session/app_session.cpp" line="748"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="736"/>
+        <location filename="../core/session/app_session.cpp" line="751"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="738"/>
+        <location filename="../core/session/app_session.cpp" line="753"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="786"/>
+        <location filename="../core/session/app_session.cpp" line="801"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="795"/>
+        <location filename="../core/session/app_session.cpp" line="810"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="800"/>
+        <location filename="../core/session/app_session.cpp" line="815"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="814"/>
+        <location filename="../core/session/app_session.cpp" line="829"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="828"/>
+        <location filename="../core/session/app_session.cpp" line="843"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="830"/>
+        <location filename="../core/session/app_session.cpp" line="845"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="851"/>
+        <location filename="../core/session/app_session.cpp" line="866"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="861"/>
+        <location filename="../core/session/app_session.cpp" line="876"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="862"/>
+        <location filename="../core/session/app_session.cpp" line="877"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="872"/>
+        <location filename="../core/session/app_session.cpp" line="887"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="891"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="924"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="911"/>
+        <location filename="../core/session/app_session.cpp" line="926"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="914"/>
-        <location filename="../core/session/app_session.cpp" line="915"/>
+        <location filename="../core/session/app_session.cpp" line="929"/>
+        <location filename="../core/session/app_session.cpp" line="930"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="926"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="944"/>
+        <location filename="../core/session/app_session.cpp" line="959"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="971"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="960"/>
+        <location filename="../core/session/app_session.cpp" line="975"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="971"/>
+        <location filename="../core/session/app_session.cpp" line="986"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="989"/>
+        <location filename="../core/session/app_session.cpp" line="1004"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="992"/>
+        <location filename="../core/session/app_session.cpp" line="1007"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="1019"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="1021"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1017"/>
+        <location filename="../core/session/app_session.cpp" line="1032"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1019"/>
+        <location filename="../core/session/app_session.cpp" line="1034"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1030"/>
+        <location filename="../core/session/app_session.cpp" line="1045"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1032"/>
+        <location filename="../core/session/app_session.cpp" line="1047"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1107"/>
+        <location filename="../core/session/app_session.cpp" line="1122"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1112"/>
+        <location filename="../core/session/app_session.cpp" line="1127"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1115"/>
+        <location filename="../core/session/app_session.cpp" line="1130"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1118"/>
+        <location filename="../core/session/app_session.cpp" line="1133"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1122"/>
+        <location filename="../core/session/app_session.cpp" line="1137"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1130"/>
+        <location filename="../core/session/app_session.cpp" line="1145"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -4019,131 +4024,173 @@
 <context>
     <name>piezo::ui::LiveView</name>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="40"/>
+        <location filename="../ui/plots/live_view.cpp" line="222"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="38"/>
+        <location filename="../ui/plots/live_view.cpp" line="43"/>
         <source>Freeze the view; the data keep arriving (Space)</source>
         <translation>冻结视图；数据继续接收（空格键）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="41"/>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
         <source>History</source>
         <translation>历史</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>1 min</source>
         <translation>1 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>2 min</source>
         <translation>2 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>5 min</source>
         <translation>5 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>10 min</source>
         <translation>10 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="56"/>
         <source>Left axis</source>
         <translation>左轴</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="54"/>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="59"/>
+        <location filename="../ui/plots/live_view.cpp" line="114"/>
+        <location filename="../ui/plots/live_view.cpp" line="239"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="60"/>
+        <location filename="../ui/plots/live_view.cpp" line="239"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <location filename="../ui/plots/live_view.cpp" line="67"/>
+        <location filename="../ui/plots/live_view.cpp" line="185"/>
+        <source>Channels</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="69"/>
+        <source>The channels drawn: the selected one, and any others checked here</source>
+        <translation>绘制的通道：所选通道以及此处勾选的其他通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="73"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="86"/>
+        <source>Rate</source>
+        <translation>速率</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="90"/>
+        <source>%1 /s</source>
+        <translation>%1 /秒</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <location filename="../ui/plots/live_view.cpp" line="192"/>
+        <source>Records per second of each live channel (device time)</source>
+        <translation>每个实时通道每秒的记录数（设备时间）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="113"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="114"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="114"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="72"/>
+        <location filename="../ui/plots/live_view.cpp" line="115"/>
         <source>Live displacement and output of the selected channel</source>
         <translation>所选通道的实时位移与输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="75"/>
+        <location filename="../ui/plots/live_view.cpp" line="118"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="184"/>
+        <source>Channels (%1)</source>
+        <translation>通道（%1）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="190"/>
+        <source>limited by the link</source>
+        <translation>受链路限制</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="208"/>
         <source>%1 min</source>
         <translation>%1 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="208"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="222"/>
         <source>Resume</source>
         <translation>继续</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="168"/>
+        <location filename="../ui/plots/live_view.cpp" line="256"/>
         <source>%1 displacement</source>
         <translation>%1 位移</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="171"/>
+        <location filename="../ui/plots/live_view.cpp" line="259"/>
         <source>%1 output</source>
         <translation>%1 输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="198"/>
+        <location filename="../ui/plots/live_view.cpp" line="287"/>
         <source>Channel %1 (%2)</source>
         <translation>通道 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="339"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 计数   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="339"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>

@@ -22,6 +22,7 @@ public:
     static constexpr const char* kLanguage = "ui/language";
     static constexpr const char* kLiveHistoryS = "live/historySeconds";
     static constexpr const char* kLiveRateHz = "live/rateHz";
+    static constexpr const char* kLiveChannels = "live/channels";
     static constexpr const char* kJogStepNm = "position/jogStepNm";
     static constexpr const char* kRetractNm = "position/retractNm";
 

@@ -246,6 +246,21 @@ void AppSession::restartStream() {
     });
     connect(stream_.get(), &device::RecorderStream::failed, this,
             [this](const QString& why) { log(why, Event::Level::Error); });
+    QStringList streamed;
+    for (int ch : channels)
+        streamed << QString::number(ch);
+    connect(stream_.get(), &device::RecorderStream::planChosen, this,
+            [this, streamed = streamed.join(QStringLiteral(", "))](const QString& why) {
+                const auto& plan = stream_->plan();
+                liveRecorderLimited_ = plan.limited;
+                liveRecorderPlan_ =
+                    plan.limited ? why
+                                 : tr("%1 records/s of channels %2, as asked")
+                                       .arg(plan.recordRateHz > 0 ? plan.recordRateHz : liveRateHz_,
+                                            0, 'f', 0)
+                                       .arg(streamed);
+                Q_EMIT liveRecorderPlanChanged(liveRecorderPlan_);
+            });
     stream_->start();
 }
 

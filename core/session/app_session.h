@@ -110,6 +110,11 @@ public:
     /// Records per second of device time asked from the recorder (1..1000 Hz).
     void setLiveRateHz(double hz);
     double liveRateHz() const { return liveRateHz_; }
+    /// What the live stream's recorder plan chose for this link, one sentence (empty
+    /// before the stream starts): over a serial line the rate and channels that fit.
+    QString liveRecorderPlan() const { return liveRecorderPlan_; }
+    /// The plan gave less than asked (a lower rate or fewer channels).
+    bool liveRecorderLimited() const { return liveRecorderLimited_; }
     /// The device's servo rate (read at connection; 1 kHz until then).
     double servoRateHz() const { return servoRateHz_; }
     /// The embedded controller's clock, s (-1 for other links): for latency figures.
@@ -237,6 +242,8 @@ Q_SIGNALS:
     void coarseRunEnded(int channel, bool complete);
     /// A new design runs on the channel (applied from this window).
     void pidApplied(int channel, const piezo::session::ServoDesign& design, qint64 trialId);
+    /// The live stream started with this plan (liveRecorderPlan()).
+    void liveRecorderPlanChanged(const QString& plan);
     /// deviceSettings() of every channel was read back.
     void deviceSettingsRead();
     /// emergencyStop() was called (before the controller has answered).
@@ -280,6 +287,8 @@ private:
     QTimer statusTimer_;
     QList<int> liveChannels_{1};
     double liveRateHz_ = 100.0;
+    QString liveRecorderPlan_;
+    bool liveRecorderLimited_ = false;
     double servoRateHz_ = 1000.0;
     int channel_ = 1;
     bool hasControl_ = false;

@@ -3,16 +3,25 @@
 #include "main_window.h"
 #include "models/runs_model.h"
 #include "plots/live_view.h"
+#include "settings.h"
 #include "support/wait.h"
 
 #include <QTemporaryDir>
 
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
+#include <QToolButton>
 #include <QTranslator>
+
+#include <qwt_plot.h>
+#include <qwt_plot_item.h>
+#include <qwt_text.h>
 
 #include <gtest/gtest.h>
 
@@ -150,4 +159,56 @@ TEST(RunsModel, AnInitializationThatDriftedSaysTheStackWasNotAtRest) {
     run.result[QStringLiteral("drift_warning")] = false;
     EXPECT_EQ(piezo::ui::RunsModel::keyResult(run),
               QStringLiteral("zero 2604.93 nm, std 57.91 nm"));
+}
+
+// The operator picks what the live view draws (issue 23): M1's X, Y and Z together at
+// 1000 records/s from the view's own channel menu and rate list; the three are streamed
+// and drawn, the rate's tooltip says what the link's budget made of it, and a new window
+// with the same settings starts with the same choice.
+TEST(LiveView, TheOperatorsChannelsAndRateAreDrawnAndKept) {
+    QTemporaryDir dir;
+    {
+        piezo::ui::MainWindow w(QStringLiteral("sim?speed=10"), dir.filePath("live.sqlite"));
+        w.show();
+        w.connectToDevice();
+        ASSERT_TRUE(waitUntil([&] { return w.session().hasControl(); }, 8000));
+        w.showPage(QStringLiteral("live"));
+        auto* view = w.liveView();
+        ASSERT_NE(view->channelsButton(), nullptr);
+        for (QAction* a : view->channelsButton()->menu()->actions())
+            if (a->data().toInt() == 2 || a->data().toInt() == 3)
+                a->trigger();
+        const int fast = view->rateCombo()->findData(1000);
+        ASSERT_GE(fast, 0);
+        view->rateCombo()->setCurrentIndex(fast);
+        Q_EMIT view->rateCombo()->activated(fast);
+        EXPECT_EQ(w.session().liveChannels(), (QList<int>{1, 2, 3}));
+        EXPECT_EQ(w.session().liveRateHz(), 1000.0);
+        EXPECT_EQ(view->channelsButton()->text(), QStringLiteral("Channels (3)"));
+        ASSERT_TRUE(waitUntil(
+            [&] {
+                return view->pointCount(2) > 200 && view->pointCount(3) > 200 &&
+                       w.session().liveRecorderPlan().contains(QStringLiteral("1000"));
+            },
+            8000))
+            << view->pointCount(2) << " " << w.session().liveRecorderPlan().toStdString();
+        EXPECT_TRUE(view->rateCombo()->toolTip().contains(
+            QStringLiteral("1000 records/s of channels 1, 2, 3, as asked")))
+            << view->rateCombo()->toolTip().toStdString();
+        // One displacement and one output curve per channel in the legend.
+        int drawn = 0;
+        for (const QwtPlotItem* item : view->plot()->itemList())
+            if (item->title().text().contains(QStringLiteral("displacement")))
+                ++drawn;
+        EXPECT_EQ(drawn, 3);
+        EXPECT_FALSE(view->planLabel()->isVisible() && !view->planLabel()->text().isEmpty())
+            << "a loopback link limits nothing";
+    }
+    piezo::ui::Settings::instance().sync();
+    piezo::ui::MainWindow again(QStringLiteral("sim?speed=10"), dir.filePath("again.sqlite"));
+    EXPECT_EQ(again.session().liveChannels(), (QList<int>{1, 2, 3}));
+    EXPECT_EQ(again.session().liveRateHz(), 1000.0);
+    // Back to one channel at 100 /s, so the other suites start from the defaults.
+    again.liveView()->setLiveChoice({1}, 100);
+    EXPECT_EQ(again.session().liveChannels(), (QList<int>{1}));
 }

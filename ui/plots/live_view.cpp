@@ -3,11 +3,16 @@
 #include "plots/plot_tools.h"
 #include "plots/trace_item.h"
 #include "session/app_session.h"
+#include "settings.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QPushButton>
+#include <QSignalBlocker>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <qwt_legend.h>
@@ -56,6 +61,44 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
         tools->addWidget(unitCombo_);
         connect(unitCombo_, &QComboBox::currentIndexChanged, this,
                 [this](int i) { setShowCounts(i == 1); });
+        // Which channels, at what rate.
+        channelsButton_ = new QToolButton;
+        channelsButton_->setObjectName(QStringLiteral("liveChannels"));
+        channelsButton_->setText(tr("Channels"));
+        channelsButton_->setToolTip(
+            tr("The channels drawn: the selected one, and any others checked here"));
+        channelsButton_->setPopupMode(QToolButton::InstantPopup);
+        auto* menu = new QMenu(channelsButton_);
+        for (int ch = 1; ch <= session::AppSession::kChannels; ++ch) {
+            QAction* a = menu->addAction(tr("%1 (%2)").arg(ch).arg(session::channelName(ch)));
+            a->setCheckable(true);
+            a->setData(ch);
+        }
+        channelsButton_->setMenu(menu);
+        tools->addWidget(channelsButton_);
+        connect(menu, &QMenu::triggered, this, [this, menu](QAction*) {
+            QList<int> chosen;
+            for (QAction* a : menu->actions())
+                if (a->isChecked())
+                    chosen << a->data().toInt();
+            setLiveChoice(chosen, session_.liveRateHz());
+        });
+        tools->addWidget(new QLabel(tr("Rate")));
+        rateCombo_ = new QComboBox;
+        rateCombo_->setObjectName(QStringLiteral("liveRate"));
+        for (int hz : {10, 50, 100, 200, 500, 1000})
+            rateCombo_->addItem(tr("%1 /s").arg(hz), hz);
+        rateCombo_->setToolTip(tr("Records per second of each live channel (device time)"));
+        tools->addWidget(rateCombo_);
+        connect(rateCombo_, &QComboBox::activated, this, [this](int i) {
+            setLiveChoice(session_.liveChannels(), rateCombo_->itemData(i).toDouble());
+        });
+        planLabel_ = new QLabel;
+        planLabel_->setObjectName(QStringLiteral("livePlan"));
+        planLabel_->setStyleSheet(QStringLiteral("color: %1;").arg(warningColor(planLabel_)));
+        tools->addWidget(planLabel_);
+        connect(&session_, &session::AppSession::liveRecorderPlanChanged, this,
+                [this] { updateChoiceWidgets(); });
         readout_ = new QLabel;
         readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
         tools->addStretch(1);
@@ -102,7 +145,52 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &LiveView::repaint);
     frameTimer_.start();
+    if (!compact) {
+        // The operator's last choice (the compact dock follows the page's).
+        Settings& settings = Settings::instance();
+        QList<int> channels;
+        for (const QString& c : settings.value(Settings::kLiveChannels).toStringList())
+            channels << c.toInt();
+        const double hz = settings.value(Settings::kLiveRateHz, session_.liveRateHz()).toDouble();
+        if (!channels.isEmpty())
+            session_.setLiveChannels(channels);
+        session_.setLiveRateHz(hz);
+    }
     syncChannels();
+}
+
+void LiveView::setLiveChoice(const QList<int>& channels, double hz) {
+    session_.setLiveChannels(channels);
+    session_.setLiveRateHz(hz);
+    QStringList kept;
+    for (int ch : session_.liveChannels())
+        kept << QString::number(ch);
+    Settings& settings = Settings::instance();
+    settings.setValue(Settings::kLiveChannels, kept);
+    settings.setValue(Settings::kLiveRateHz, session_.liveRateHz());
+    syncChannels();
+}
+
+void LiveView::updateChoiceWidgets() {
+    if (!channelsButton_)
+        return;
+    const QList<int> live = session_.liveChannels();
+    for (QAction* a : channelsButton_->menu()->actions()) {
+        const int ch = a->data().toInt();
+        const QSignalBlocker block(a);
+        a->setChecked(live.contains(ch) || ch == session_.channel());
+        a->setEnabled(ch != session_.channel());  // the selected channel is always drawn
+    }
+    channelsButton_->setText(live.size() > 1 ? tr("Channels (%1)").arg(live.size())
+                                             : tr("Channels"));
+    const int i = rateCombo_->findData(static_cast<int>(std::lround(session_.liveRateHz())));
+    if (i >= 0 && i != rateCombo_->currentIndex())
+        rateCombo_->setCurrentIndex(i);
+    const QString plan = session_.liveRecorderPlan();
+    planLabel_->setText(session_.liveRecorderLimited() ? tr("limited by the link") : QString());
+    planLabel_->setToolTip(plan);
+    rateCombo_->setToolTip(tr("Records per second of each live channel (device time)") +
+                           (plan.isEmpty() ? QString() : QStringLiteral("\n") + plan));
 }
 
 LiveView::~LiveView() = default;
@@ -194,6 +282,7 @@ void LiveView::syncChannels() {
     for (int ch : session_.liveChannels())
         traces(ch);
     traces(current);
+    updateChoiceWidgets();
     if (!compact_) {
         QwtText title(tr("Channel %1 (%2)").arg(current).arg(session::channelName(current)));
         QFont f = plot_->font();

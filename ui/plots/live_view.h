@@ -1,11 +1,13 @@
 #pragma once
 // The live view: displacement (left axis, nm) and output voltage (right axis, V) of the
-// live channels against device time. New samples only mark the view dirty; it repaints
-// at most 30 times a second from min/max traces (data::MinMaxTrace), so a 10-minute
-// history of three 1 kHz channels costs what the pixels cost. Pause freezes the view (the
-// data keep arriving); zooming with the mouse pauses too, Resume returns to following the
-// newest data. The vertical axis grows at once and shrinks only when the data use less than
-// half of it, so it does not jump.
+// live channels against device time. The operator picks the channels drawn (the selected
+// one and any others, M1's X, Y and Z together for example) and the record rate; the
+// link's budget says what it made of them, and the choice is kept in the settings. New samples only
+// mark the view dirty; it repaints at most 30 times a second from min/max traces
+// (data::MinMaxTrace), so a 10-minute history of three 1 kHz channels costs what the pixels cost.
+// Pause freezes the view (the data keep arriving); zooming with the mouse pauses too, Resume
+// returns to following the newest data. The vertical axis grows at once and shrinks only when the
+// data use less than half of it, so it does not jump.
 #include "data/minmax_trace.h"
 
 #include <QElapsedTimer>
@@ -19,6 +21,7 @@
 class QComboBox;
 class QLabel;
 class QPushButton;
+class QToolButton;
 class QwtPlot;
 
 namespace piezo::session {
@@ -45,6 +48,14 @@ public:
     bool showCounts() const { return showCounts_; }
     bool paused() const { return paused_; }
     QwtPlot* plot() const { return plot_; }
+    /// The tool row's channel menu (one checkable action per channel), the record rate and
+    /// what the link's budget made of it; null in the compact view.
+    QToolButton* channelsButton() const { return channelsButton_; }
+    QComboBox* rateCombo() const { return rateCombo_; }
+    QLabel* planLabel() const { return planLabel_; }
+    /// Draws these channels (the selected one always) at `hz` records per second and keeps
+    /// the choice in the settings.
+    void setLiveChoice(const QList<int>& channels, double hz);
 
     // Figures for the self-test and the docs.
     struct Figures {
@@ -69,6 +80,7 @@ private:
         std::uint64_t next = 0;  // next sequence to read from the session's buffer
     };
     void syncChannels();
+    void updateChoiceWidgets();
     Traces& traces(int channel);
     void pull(int channel);
     void repaint();
@@ -85,6 +97,9 @@ private:
     bool compact_ = false;
     bool showCounts_ = false;
     QComboBox* unitCombo_ = nullptr;
+    QToolButton* channelsButton_ = nullptr;
+    QComboBox* rateCombo_ = nullptr;
+    QLabel* planLabel_ = nullptr;
     bool dirty_ = false;
     double yLo_ = 0, yHi_ = 0;
     QTimer frameTimer_;

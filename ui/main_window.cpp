@@ -71,9 +71,12 @@ MainWindow::MainWindow(const QString& initialAddress, const QString& sessionPath
         controlText_->setStyleSheet(has ? QString()
                                         : QStringLiteral("color:#b06000; font-weight:bold;"));
     });
+    readoutTimer_.setSingleShot(true);
+    readoutTimer_.setInterval(100);
+    connect(&readoutTimer_, &QTimer::timeout, this, &MainWindow::updateReadout);
     connect(&session_, &AppSession::samplesArrived, this, [this](int ch) {
-        if (ch == session_.channel())
-            updateReadout();
+        if (ch == session_.channel() && !readoutTimer_.isActive())
+            readoutTimer_.start();
     });
     connect(&session_, &AppSession::channelChanged, this, [this](int ch) {
         const QSignalBlocker block(channelCombo_);
@@ -391,12 +394,18 @@ QWidget* MainWindow::buildOutputPanel() {
     big.setBold(true);
     positionReadout_->setFont(big);
     positionReadout_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    positionReadout_->setMinimumWidth(
-        positionReadout_->fontMetrics().horizontalAdvance(QStringLiteral("-00000.0 nm")));
     voltageReadout_ = new QLabel(QStringLiteral("—"));
     timeReadout_ = new QLabel(QStringLiteral("—"));
     for (QLabel* l : {voltageReadout_, timeReadout_})
         l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    // Fixed sizes for their widest values: a label of fixed size that changes its text
+    // repaints itself without re-laying out the panel (ten times a second).
+    for (auto [l, widest] : {std::pair{positionReadout_, QStringLiteral("-88888.8 nm")},
+                             std::pair{voltageReadout_, QStringLiteral("150.000 V")},
+                             std::pair{timeReadout_, QStringLiteral("8888888.88 s")}}) {
+        const QFontMetrics fm(l->font());
+        l->setFixedSize(fm.horizontalAdvance(widest) + 8, fm.height() + 4);
+    }
     readForm->addRow(tr("Displacement"), positionReadout_);
     readForm->addRow(tr("Output"), voltageReadout_);
     readForm->addRow(tr("Device time"), timeReadout_);
@@ -566,9 +575,13 @@ void MainWindow::updateReadout() {
     buffer.copySince(end - 1, last);
     if (last.empty())
         return;
-    positionReadout_->setText(QStringLiteral("%1 nm").arg(last.back().positionNm, 0, 'f', 1));
-    voltageReadout_->setText(QStringLiteral("%1 V").arg(last.back().volts, 0, 'f', 3));
-    timeReadout_->setText(QStringLiteral("%1 s").arg(last.back().t, 0, 'f', 2));
+    auto show = [](QLabel* l, const QString& t) {
+        if (l->text() != t)
+            l->setText(t);
+    };
+    show(positionReadout_, QStringLiteral("%1 nm").arg(last.back().positionNm, 0, 'f', 1));
+    show(voltageReadout_, QStringLiteral("%1 V").arg(last.back().volts, 0, 'f', 3));
+    show(timeReadout_, QStringLiteral("%1 s").arg(last.back().t, 0, 'f', 2));
 }
 
 void MainWindow::onEvent(const session::Event& e) {

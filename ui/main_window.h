@@ -10,6 +10,7 @@
 #include "session/app_session.h"
 
 #include <QMainWindow>
+#include <QTimer>
 
 #include <map>
 
@@ -120,6 +121,9 @@ private:
     QLabel* positionReadout_ = nullptr;
     QLabel* voltageReadout_ = nullptr;
     QLabel* timeReadout_ = nullptr;
+    // The read-out follows the samples at most ten times a second (each change re-lays
+    // out its panel).
+    QTimer readoutTimer_;
     QPlainTextEdit* eventLog_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     bool liveDockHidden_ = false;  ///< hidden by the Live page, shown again when it is left

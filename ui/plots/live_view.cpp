@@ -28,8 +28,9 @@
 namespace piezo::ui {
 
 namespace {
-constexpr int kFrameMs = 33;  // at most ~30 repaints a second
-}
+constexpr int kFrameMs = 33;          // at most ~30 repaints a second
+constexpr int kSlowestFrameMs = 250;  // at least 4, whatever the history
+}  // namespace
 
 LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
     : QWidget(parent), session_(session) {
@@ -101,6 +102,16 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
                 [this] { updateChoiceWidgets(); });
         readout_ = new QLabel;
         readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        readout_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        // A fixed size: its text changes every frame, and a label that keeps its size
+        // repaints without re-laying out the tool row.
+        const QFontMetrics fm(readout_->font());
+        readout_->setFixedSize(
+            fm.horizontalAdvance(tr("%1 counts   %2 V   t = %3 s")
+                                     .arg(QStringLiteral("-88888.8"), QStringLiteral("150.000"),
+                                          QStringLiteral("888888.88"))) +
+                8,
+            fm.height() + 4);
         tools->addStretch(1);
         tools->addWidget(readout_);
         layout->addLayout(tools);
@@ -317,6 +328,13 @@ void LiveView::pull(int channel) {
 void LiveView::repaint() {
     if (!dirty_ || !isVisible())
         return;
+    // A frame when the newest data have moved about a pixel: the history over the
+    // canvas's width, between 30 and 4 frames a second (2 min over 850 px: 7 a second).
+    // Painting is what the view costs; frames that move nothing cost the same.
+    const double pixelMs = 1000.0 * historyS_ / std::max(1, plot_->canvas()->width());
+    const int interval = std::clamp(static_cast<int>(pixelMs), kFrameMs, kSlowestFrameMs);
+    if (frameTimer_.interval() != interval)
+        frameTimer_.setInterval(interval);
     dirty_ = false;
     for (auto& [ch, t] : traces_)
         pull(ch);

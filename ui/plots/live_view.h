@@ -2,9 +2,10 @@
 // The live view: displacement (left axis, nm) and output voltage (right axis, V) of the
 // live channels against device time. The operator picks the channels drawn (the selected
 // one and any others, M1's X, Y and Z together for example) and the record rate; the
-// link's budget says what it made of them, and the choice is kept in the settings. New samples only
-// mark the view dirty; it repaints at most 30 times a second from min/max traces
-// (data::MinMaxTrace), so a 10-minute history of three 1 kHz channels costs what the pixels cost.
+// link's budget says what it made of them, and the choice is kept in the settings. New
+// samples only mark the view dirty; it repaints when the newest data have moved about a
+// pixel (4-30 times a second) from min/max traces (data::MinMaxTrace), so a 10-minute
+// history of three 1 kHz channels costs what the pixels cost.
 // Pause freezes the view (the data keep arriving); zooming with the mouse pauses too, Resume
 // returns to following the newest data. The vertical axis grows at once and shrinks only when the
 // data use less than half of it, so it does not jump.

@@ -6,6 +6,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <utility>
+
 namespace piezo::ui {
 
 namespace {
@@ -23,9 +26,22 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setSectionResizeMode(Name, QHeaderView::Stretch);
     const QFontMetrics fm(table_->font());
+    // Columns sized once for their widest value (ResizeToContents measured every cell on
+    // every refresh, four times a second); the name takes the rest.
+    auto* header = table_->horizontalHeader();
+    header->setSectionResizeMode(QHeaderView::Fixed);
+    header->setSectionResizeMode(Name, QHeaderView::Stretch);
+    const QFontMetrics hm(header->font());
+    const std::pair<int, QString> widest[] = {{Position, QStringLiteral("-00000.0")},
+                                              {Output, QStringLiteral("150.00")},
+                                              {Mode, tr("closed")},
+                                              {Sequence, QStringLiteral("○")}};
+    for (const auto& [column, text] : widest)
+        header->resizeSection(
+            column, std::max(fm.horizontalAdvance(text),
+                             hm.horizontalAdvance(table_->horizontalHeaderItem(column)->text())) +
+                        16);
     table_->verticalHeader()->setDefaultSectionSize(fm.height() + 6);
     for (int r = 0; r < session::AppSession::kChannels; ++r) {
         const int ch = r + 1;
@@ -68,22 +84,34 @@ void ChannelOverview::selectCurrent() {
 }
 
 void ChannelOverview::refresh() {
+    // Only what changed: every setter on an item repaints and re-lays out the view, and
+    // the overview refreshes four times a second (most of an idle window's cost before).
+    auto text = [](QTableWidgetItem* item, const QString& t) {
+        if (item->text() != t)
+            item->setText(t);
+    };
+    auto color = [](QTableWidgetItem* item, const QColor& c) {
+        if (item->foreground().color() != c)
+            item->setForeground(c);
+    };
     const bool known = session_.connected() && session_.statusKnown();
     for (int r = 0; r < session::AppSession::kChannels; ++r) {
         const auto& s = session_.status(r + 1);
-        table_->item(r, Position)
-            ->setText(known ? QString::number(s.positionNm, 'f', 1) : QStringLiteral("—"));
-        table_->item(r, Output)->setText(known ? QString::number(s.volts, 'f', 2)
-                                               : QStringLiteral("—"));
-        table_->item(r, Mode)->setText(known ? (s.closedLoop ? tr("closed") : tr("open"))
-                                             : QStringLiteral("—"));
-        table_->item(r, Mode)->setForeground(s.closedLoop && known ? QColor(0x1f, 0x5f, 0xbf)
-                                                                   : palette().text().color());
+        text(table_->item(r, Position),
+             known ? QString::number(s.positionNm, 'f', 1) : QStringLiteral("—"));
+        text(table_->item(r, Output),
+             known ? QString::number(s.volts, 'f', 2) : QStringLiteral("—"));
+        text(table_->item(r, Mode),
+             known ? (s.closedLoop ? tr("closed") : tr("open")) : QStringLiteral("—"));
+        color(table_->item(r, Mode),
+              s.closedLoop && known ? QColor(0x1f, 0x5f, 0xbf) : palette().text().color());
         auto* lamp = table_->item(r, Sequence);
         const bool running = known && (s.sequenceRunning || session_.runningExperiment(r + 1));
-        lamp->setText(running ? QStringLiteral("●") : QStringLiteral("○"));
-        lamp->setForeground(running ? QColor(0x2c, 0xa0, 0x2c) : QColor(0x80, 0x80, 0x80));
-        lamp->setToolTip(running ? tr("a sequence or an experiment is running") : tr("idle"));
+        text(lamp, running ? QStringLiteral("●") : QStringLiteral("○"));
+        color(lamp, running ? QColor(0x2c, 0xa0, 0x2c) : QColor(0x80, 0x80, 0x80));
+        const QString tip = running ? tr("a sequence or an experiment is running") : tr("idle");
+        if (lamp->toolTip() != tip)
+            lamp->setToolTip(tip);
     }
 }
 

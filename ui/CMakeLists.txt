@@ -44,6 +44,9 @@ qt_add_resources(piezoui "piezodesk_resources"
 file(GLOB_RECURSE piezo_core_message_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/core/experiment/*.cpp ${PROJECT_SOURCE_DIR}/core/session/*.cpp
     ${PROJECT_SOURCE_DIR}/core/device/*.cpp ${PROJECT_SOURCE_DIR}/core/link/*.cpp)
+# The recommendation's reason and the tuning notes, shown as they are in the window.
+list(APPEND piezo_core_message_sources ${PROJECT_SOURCE_DIR}/core/ident/model_table.cpp
+    ${PROJECT_SOURCE_DIR}/core/control/tuning.cpp ${PROJECT_SOURCE_DIR}/core/control/closed_loop.cpp)
 set(piezo_ts_files
     ${PROJECT_SOURCE_DIR}/translations/piezodesk_de.ts
     ${PROJECT_SOURCE_DIR}/translations/piezodesk_zh_CN.ts)

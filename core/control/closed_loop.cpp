@@ -1,10 +1,20 @@
 #include "control/closed_loop.h"
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 namespace piezo::control {
+
+namespace {
+// Saturation in the window's language (lupdate reads this file).
+struct SaturationText {
+    Q_DECLARE_TR_FUNCTIONS(SaturationText)  // the context lupdate gives it
+};
+}  // namespace
 
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
@@ -183,16 +193,17 @@ std::string saturationText(const StepMetrics& m) {
     if (!m.saturates())
         return {};
     const bool upper = m.timeAtUpperLimit > 0, lower = m.timeAtLowerLimit > 0;
-    std::string where = upper && lower ? "at both limits"
-                        : upper        ? "at the upper limit"
-                        : lower        ? "at the lower limit"
-                                       : "in the slew limit";
-    std::string text = "saturates " + where;
-    if (std::isfinite(m.saturationStart))
-        text += " from " + ident::formatNumber(m.saturationStart, 4) + " s to " +
-                ident::formatNumber(m.saturationEnd, 4) + " s";
-    text += " (" + ident::formatNumber(m.timeInSaturation, 4) + " s in all)";
-    return text;
+    const QString where = upper && lower ? SaturationText::tr("saturates at both limits")
+                          : upper        ? SaturationText::tr("saturates at the upper limit")
+                          : lower        ? SaturationText::tr("saturates at the lower limit")
+                                         : SaturationText::tr("saturates in the slew limit");
+    auto num = [](double v) { return QString::fromStdString(ident::formatNumber(v, 4)); };
+    const QString text =
+        std::isfinite(m.saturationStart)
+            ? SaturationText::tr("%1 from %2 s to %3 s (%4 s in all)")
+                  .arg(where, num(m.saturationStart), num(m.saturationEnd), num(m.timeInSaturation))
+            : SaturationText::tr("%1 (%2 s in all)").arg(where, num(m.timeInSaturation));
+    return text.toStdString();
 }
 
 TrackingError trackingError(const LoopResponse& resp, double from, double to, double range) {

@@ -1,5 +1,8 @@
 #include "control/tuning.h"
 
+#include <QCoreApplication>
+#include <QString>
+
 #include "control/reference_design.h"
 
 #include <algorithm>
@@ -11,6 +14,16 @@
 #include <string>
 
 namespace piezo::control {
+
+namespace {
+// The designs' notes in the window's language (lupdate reads this file).
+struct TuningText {
+    Q_DECLARE_TR_FUNCTIONS(piezo::control::Tuning)
+};
+QString num(double v, int digits = 6) {
+    return QString::fromStdString(ident::formatNumber(v, digits));
+}
+}  // namespace
 
 namespace {
 
@@ -370,9 +383,11 @@ TuningResult tunePid(const ident::TransferFunction& g, TuningMethod method,
     TuningResult r = tunePidInRange(g, method, opt);
     // Never a design that saturates without saying so.
     if (r.ok && r.step.saturates())
-        r.note += (r.note.empty() ? "" : "; ") + saturationText(r.step) + " (" +
-                  ident::formatNumber(r.headroom.below, 6) + " codes below, " +
-                  ident::formatNumber(r.headroom.above, 6) + " above the rest output)";
+        r.note += (r.note.empty() ? "" : "; ") +
+                  TuningText::tr("%1 (%2 codes below, %3 above the rest output)")
+                      .arg(QString::fromStdString(saturationText(r.step)), num(r.headroom.below, 6),
+                           num(r.headroom.above, 6))
+                      .toStdString();
     return r;
 }
 
@@ -426,7 +441,7 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
 
     switch (method) {
         case TuningMethod::Paper:
-            result.note = "the paper's gains, section IV-C";
+            result.note = TuningText::tr("the paper's gains, section IV-C").toStdString();
             predictIn(paperGains(), {});
             result.ok = true;
             return result;
@@ -445,9 +460,9 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
                     "reduction does not describe it (lightly damped poles?)";
                 return result;
             }
-            result.note = "SIMC PI on K = " + ident::formatNumber(f.gain) +
-                          ", tau = " + ident::formatNumber(f.timeConstant) +
-                          " s, theta = " + ident::formatNumber(f.delay) + " s, tau_c = theta";
+            result.note = TuningText::tr("SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ")
+                              .arg(num(f.gain), num(f.timeConstant), num(f.delay))
+                              .toStdString();
             result.ok = true;
             return result;
         }
@@ -506,8 +521,9 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
                 return result;
             }
             predictIn(best, {});
-            result.note = "widest crossover with PM >= " + ident::formatNumber(opt.phaseMarginDeg) +
-                          " deg and Ms <= " + ident::formatNumber(maxMs);
+            result.note = TuningText::tr("widest crossover with PM >= %1° and Ms <= %2")
+                              .arg(num(opt.phaseMarginDeg), num(maxMs))
+                              .toStdString();
             result.ok = true;
             return result;
         }
@@ -573,11 +589,12 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
                 return j;
             };
             const std::string constraints =
-                "overshoot <= " + ident::formatNumber(osLimit) + " %" +
                 (std::isfinite(opt.maxUndershootPercent)
-                     ? ", undershoot <= " + ident::formatNumber(opt.maxUndershootPercent) + " %"
-                     : std::string()) +
-                " and Ms <= " + ident::formatNumber(maxMs);
+                     ? TuningText::tr("overshoot <= %1 %, undershoot <= %2 % and Ms <= %3")
+                           .arg(num(osLimit), num(opt.maxUndershootPercent), num(maxMs))
+                     : TuningText::tr("overshoot <= %1 % and Ms <= %2")
+                           .arg(num(osLimit), num(maxMs)))
+                    .toStdString();
             std::vector<std::array<double, 3>> starts;
             for (const PidGains& c : seeds) {
                 if (!(c.ki > 0))
@@ -596,7 +613,9 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
                 return result;
             }
             predictIn(best, {});
-            result.note = "min ITAE with " + constraints;
+            result.note = TuningText::tr("min ITAE with %1")
+                              .arg(QString::fromStdString(constraints))
+                              .toStdString();
             result.ok = true;
             return result;
         }
@@ -692,28 +711,37 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
             }
             predictIn(best, rd.filter);
             const std::string range =
-                headroom.known
-                    ? "input within " + ident::formatNumber(ro.minInputRatio, 4) + ".." +
-                          ident::formatNumber(ro.maxInputRatio, 4) +
-                          " x its final change (the range from the rest output)"
-                    : "input <= " + ident::formatNumber(ro.maxInputRatio) + " x its final value";
+                (headroom.known
+                     ? TuningText::tr(
+                           "input within %1..%2 x its final change (the range from the rest "
+                           "output)")
+                           .arg(num(ro.minInputRatio, 4), num(ro.maxInputRatio, 4))
+                     : TuningText::tr("input <= %1 x its final value").arg(num(ro.maxInputRatio)))
+                    .toStdString();
             result.note =
-                "feedback: min IAE of a load step with Ms <= " + ident::formatNumber(maxMs) +
-                "; reference: " + std::to_string(rd.filter.impulses.size()) + " impulses on a " +
-                ident::formatNumber(rd.gridS, 4) +
-                " s grid, undershoot <= " + ident::formatNumber(opt.maxUndershootPercent) +
-                " %, overshoot <= " + ident::formatNumber(opt.maxOvershootPercent) + " %, " + range;
+                TuningText::tr(
+                    "feedback: min IAE of a load step with Ms <= %1; reference: %2 impulses "
+                    "on a %3 s grid, undershoot <= %4 %, overshoot <= %5 %, %6")
+                    .arg(num(maxMs))
+                    .arg(rd.filter.impulses.size())
+                    .arg(num(rd.gridS, 4), num(opt.maxUndershootPercent),
+                         num(opt.maxOvershootPercent), QString::fromStdString(range))
+                    .toStdString();
             if (rd.limited == "settling")
                 result.rangeLimited =
-                    "within the range no reference path settles at the pace of the bound; the "
-                    "best in range settles in " +
-                    ident::formatNumber(result.step.settlingTime, 4) + " s";
+                    TuningText::tr(
+                        "within the range no reference path settles at the pace of the "
+                        "bound; the best in range settles in %1 s")
+                        .arg(num(result.step.settlingTime, 4))
+                        .toStdString();
             else if (rd.limited == "undershoot")
                 result.rangeLimited =
-                    "within the range no reference path keeps the undershoot <= " +
-                    ident::formatNumber(opt.maxUndershootPercent) + " %; the best in range dips " +
-                    ident::formatNumber(result.step.undershootPercent, 3) + " % and settles in " +
-                    ident::formatNumber(result.step.settlingTime, 4) + " s";
+                    TuningText::tr(
+                        "within the range no reference path keeps the undershoot <= %1 %; "
+                        "the best in range dips %2 % and settles in %3 s")
+                        .arg(num(opt.maxUndershootPercent), num(result.step.undershootPercent, 3),
+                             num(result.step.settlingTime, 4))
+                        .toStdString();
             if (!result.rangeLimited.empty())
                 result.note += "; " + result.rangeLimited;
             result.ok = true;

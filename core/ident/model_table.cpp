@@ -1,5 +1,8 @@
 #include "ident/model_table.h"
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +12,13 @@
 #include <thread>
 
 namespace piezo::ident {
+
+namespace {
+// The recommendation's sentences, translated (lupdate reads this file).
+struct TableText {
+    Q_DECLARE_TR_FUNCTIONS(piezo::ident::ModelTable)
+};
+}  // namespace
 
 std::vector<Structure> paperStructures() {
     return {{1, 0, false}, {2, 0, false}, {2, 1, false}, {3, 0, false}, {3, 0, true},
@@ -161,9 +171,10 @@ void rankTable(ModelTable* t, double marginPercent) {
             best = i;
             break;
         }
-    const std::string on = useValidation ? " on the validation data" : "";
     if (best < 0) {
-        t->reason = n ? "No identified model is stable, so none is recommended." : "";
+        t->reason = n ? TableText::tr("No identified model is stable, so none is recommended.")
+                            .toStdString()
+                      : "";
         return;
     }
     const double bestFit = figures(best).fitPercent;
@@ -185,28 +196,44 @@ void rankTable(ModelTable* t, double marginPercent) {
     t->recommended = pick;
     const auto& bm = t->models[static_cast<std::size_t>(best)];
     const auto& pm = t->models[static_cast<std::size_t>(pick)];
-    const std::string margin = formatFixed(marginPercent, 1);
-    if (pick == best) {
-        t->reason = pm.structure.label() + " has the best fit" + on + " (" +
-                    formatFixed(bestFit, 2) + "%) and no simpler stable model comes within " +
-                    margin + " points of it.";
-    } else {
-        t->reason =
-            pm.structure.label() + " fits" + on + " " + formatFixed(figures(pick).fitPercent, 2) +
-            "%, within " + margin + " points of the best, " + bm.structure.label() + " (" +
-            formatFixed(bestFit, 2) + "%), with " + std::to_string(pm.structure.parameterCount()) +
-            " parameters instead of " + std::to_string(bm.structure.parameterCount()) + ".";
-    }
+    const QString margin = QString::fromStdString(formatFixed(marginPercent, 1));
+    auto label = [](const IdentifiedModel& m) {
+        return QString::fromStdString(m.structure.label());
+    };
+    auto fit = [](double v) { return QString::fromStdString(formatFixed(v, 2)); };
+    // In the window's language (the reason is shown as it is, and kept with the table).
+    QString reason;
+    if (pick == best)
+        reason =
+            (useValidation ? TableText::tr("%1 has the best fit on the validation data (%2%) and "
+                                           "no simpler stable model comes within %3 points of it.")
+                           : TableText::tr("%1 has the best fit (%2%) and no simpler stable model "
+                                           "comes within %3 points of it."))
+                .arg(label(pm), fit(bestFit), margin);
+    else
+        reason =
+            (useValidation ? TableText::tr("%1 fits the validation data %2%, within %3 points of "
+                                           "the best, %4 (%5%), with %6 parameters instead of %7.")
+                           : TableText::tr("%1 fits %2%, within %3 points of the best, %4 (%5%), "
+                                           "with %6 parameters instead of %7."))
+                .arg(label(pm), fit(figures(pick).fitPercent), margin, label(bm), fit(bestFit))
+                .arg(pm.structure.parameterCount())
+                .arg(bm.structure.parameterCount());
     if (!pm.minimumPhase)
-        t->reason +=
-            " It is non-minimum-phase (a right-half-plane zero): expect an initial "
-            "undershoot and keep the loop gain moderate.";
+        reason += QStringLiteral(" ") +
+                  TableText::tr(
+                      "It is non-minimum-phase (a right-half-plane zero): expect an initial "
+                      "undershoot and keep the loop gain moderate.");
     int unstable = 0;
     for (const auto& m : t->models)
         unstable += m.stable ? 0 : 1;
     if (unstable)
-        t->reason += " " + std::to_string(unstable) + " unstable model" +
-                     (unstable > 1 ? "s were" : " was") + " not considered.";
+        reason += QStringLiteral(" ") + (unstable > 1 ? TableText::tr("%1 unstable models were not "
+                                                                      "considered.")
+                                                      : TableText::tr("%1 unstable model was not "
+                                                                      "considered."))
+                                            .arg(unstable);
+    t->reason = reason.toStdString();
 }
 
 ModelTable identifyTable(const IdentData& data, const std::vector<Structure>& structures,

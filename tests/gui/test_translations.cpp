@@ -8,7 +8,9 @@
 // exists), or when it still holds an English word of 3+ letters that is not a unit, a
 // symbol or a name (the allowlist below) once paths, file names and device addresses are
 // taken out (they are data).
+#include "control/tuning.h"
 #include "i18n.h"
+#include "ident/model_table.h"
 #include "main_window.h"
 
 #include <QAbstractButton>
@@ -39,7 +41,9 @@
 #include <QTextDocument>
 #include <QTextEdit>
 #include <QTranslator>
+
 #include <QXmlStreamReader>
+#include <tuple>
 
 #include <qwt_plot.h>
 #include <qwt_plot_item.h>
@@ -511,6 +515,51 @@ TEST(Translations, MainWindowUnderChineseShowsNoEnglish) {
 }
 
 }  // namespace
+
+// What core says in the window (the recommendation's reason on Identify, the design's
+// note on Tune PID) follows the window's language too: no English words under zh_CN.
+TEST(Translations, CoresRecommendationAndDesignNotesAreTranslated) {
+    ASSERT_TRUE(piezo::ui::installTranslation(*QCoreApplication::instance(),
+                                              QLocale(QStringLiteral("zh_CN"))));
+    QStringList said;
+    // A table whose best fit is a non-minimum-phase 2p1z beside a simpler 1p0z within the
+    // margin, and an unstable model left out.
+    piezo::ident::ModelTable t;
+    for (auto [poles, zeros, fit, stable, minimumPhase] :
+         {std::tuple{1, 0, 97.0, true, true}, std::tuple{2, 1, 99.0, true, false},
+          std::tuple{3, 0, 99.5, false, true}}) {
+        piezo::ident::IdentifiedModel m;
+        m.structure.poles = poles;
+        m.structure.zeros = zeros;
+        m.figures.fitPercent = fit;
+        m.stable = stable;
+        m.minimumPhase = minimumPhase;
+        t.models.push_back(m);
+    }
+    piezo::ident::rankTable(&t, 4.0);
+    said << QString::fromStdString(t.reason);
+    t.models[0].stable = false;
+    piezo::ident::rankTable(&t, 1.0);
+    said << QString::fromStdString(t.reason);
+    // Each tuning method's note on eq. (1) at eq. (2)'s gain, and a design that saturates.
+    const piezo::ident::TransferFunction eq1{
+        {-0.024 * 1.3 / 1.32267, 5.7117e-4 * 1.3 / 1.32267}, {1, 0.0277, 4.3183e-4}, 0.0};
+    using piezo::control::TuningMethod;
+    for (TuningMethod method :
+         {TuningMethod::Paper, TuningMethod::Simc, TuningMethod::PhaseMargin, TuningMethod::Itae}) {
+        piezo::control::TuningOptions o;
+        o.restOutput = 0;
+        o.step = 60000;  // far beyond the range: the note says where it saturates
+        const auto r = piezo::control::tunePid(eq1, method, o);
+        said << QString::fromStdString(r.note);
+    }
+    removeTranslators();
+    for (const QString& s : said) {
+        EXPECT_FALSE(s.isEmpty());
+        EXPECT_TRUE(englishWords(s).isEmpty())
+            << s.toStdString() << "\n  English: " << englishWords(s).join(' ').toStdString();
+    }
+}
 
 // The zh_CN window needs a font with Chinese glyphs, or it shows boxes: the bootstrap
 // installs one (fonts-wqy-microhei) and the .deb recommends one. A font that has the

@@ -384,62 +384,62 @@
 <context>
     <name>piezo::control::Tuning</name>
     <message>
-        <location filename="../core/control/tuning.cpp" line="385"/>
+        <location filename="../core/control/tuning.cpp" line="387"/>
         <source>%1 (%2 codes below, %3 above the rest output)</source>
         <translation>%1 (%2 Codes unter, %3 über dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="442"/>
+        <location filename="../core/control/tuning.cpp" line="444"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>die Verstärkungen des Artikels, Abschnitt IV-C</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="461"/>
+        <location filename="../core/control/tuning.cpp" line="463"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC-PI auf K = %1, τ = %2 s, θ = %3 s, τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="522"/>
+        <location filename="../core/control/tuning.cpp" line="524"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>größte Durchtrittsfrequenz mit PM &gt;= %1° und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="591"/>
+        <location filename="../core/control/tuning.cpp" line="593"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>Überschwingen &lt;= %1 %, Unterschwingen &lt;= %2 % und Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="593"/>
+        <location filename="../core/control/tuning.cpp" line="595"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>Überschwingen &lt;= %1 % und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="614"/>
+        <location filename="../core/control/tuning.cpp" line="616"/>
         <source>min ITAE with %1</source>
         <translation>minimales ITAE mit %1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="711"/>
+        <location filename="../core/control/tuning.cpp" line="715"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>Eingang innerhalb des %1..%2-Fachen seiner Endänderung (der Bereich ab dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="714"/>
+        <location filename="../core/control/tuning.cpp" line="719"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>Eingang &lt;= %1-fach seines Endwerts</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="717"/>
+        <location filename="../core/control/tuning.cpp" line="722"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>Rückführung: minimales IAE eines Lastsprungs mit Ms &lt;= %1; Führung: %2 Impulse auf einem %3-s-Raster, Unterschwingen &lt;= %4 %, Überschwingen &lt;= %5 %, %6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="726"/>
+        <location filename="../core/control/tuning.cpp" line="732"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>innerhalb des Bereichs schwingt kein Führungspfad im Tempo der Schranke ein; der beste im Bereich schwingt in %1 s ein</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="732"/>
+        <location filename="../core/control/tuning.cpp" line="739"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>innerhalb des Bereichs hält kein Führungspfad das Unterschwingen &lt;= %1 %; der beste im Bereich taucht %2 % ab und schwingt in %3 s ein</translation>
     </message>
@@ -1881,42 +1881,42 @@
 <context>
     <name>piezo::ident::ModelTable</name>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="176"/>
+        <location filename="../core/ident/model_table.cpp" line="175"/>
         <source>No identified model is stable, so none is recommended.</source>
         <translation>Kein identifiziertes Modell ist stabil, daher wird keines empfohlen.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="205"/>
+        <location filename="../core/ident/model_table.cpp" line="208"/>
         <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 hat auf den Validierungsdaten den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="207"/>
+        <location filename="../core/ident/model_table.cpp" line="210"/>
         <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 hat den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="211"/>
+        <location filename="../core/ident/model_table.cpp" line="215"/>
         <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 passt auf die Validierungsdaten zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="213"/>
+        <location filename="../core/ident/model_table.cpp" line="217"/>
         <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 passt zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="220"/>
+        <location filename="../core/ident/model_table.cpp" line="224"/>
         <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
         <translation>Es ist nicht minimalphasig (eine Nullstelle in der rechten Halbebene): anfängliches Unterschwingen ist zu erwarten, die Kreisverstärkung maßvoll halten.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="226"/>
+        <location filename="../core/ident/model_table.cpp" line="231"/>
         <source>%1 unstable models were not considered.</source>
         <translation>%1 instabile Modelle wurden nicht berücksichtigt.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="228"/>
+        <location filename="../core/ident/model_table.cpp" line="233"/>
         <source>%1 unstable model was not considered.</source>
         <translation>%1 instabiles Modell wurde nicht berücksichtigt.</translation>
     </message>
@@ -4243,11 +4243,6 @@
         <location filename="../ui/plots/live_view.cpp" line="74"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
-    </message>
-    <message>
-        <location filename="../ui/plots/live_view.cpp" line="87"/>
-        <source>Rate</source>
-        <translation>Rate</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="91"/>

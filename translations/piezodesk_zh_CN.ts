@@ -384,62 +384,62 @@
 <context>
     <name>piezo::control::Tuning</name>
     <message>
-        <location filename="../core/control/tuning.cpp" line="385"/>
+        <location filename="../core/control/tuning.cpp" line="387"/>
         <source>%1 (%2 codes below, %3 above the rest output)</source>
         <translation>%1（静止输出以下 %2 个码值，以上 %3 个）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="442"/>
+        <location filename="../core/control/tuning.cpp" line="444"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>论文的增益，第 IV-C 节</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="461"/>
+        <location filename="../core/control/tuning.cpp" line="463"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC PI：K = %1，τ = %2 秒，θ = %3 秒，τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="522"/>
+        <location filename="../core/control/tuning.cpp" line="524"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>相位裕度 &gt;= %1° 且 Ms &lt;= %2 时的最宽穿越频率</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="591"/>
+        <location filename="../core/control/tuning.cpp" line="593"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>超调 &lt;= %1 %，下冲 &lt;= %2 % 且 Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="593"/>
+        <location filename="../core/control/tuning.cpp" line="595"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>超调 &lt;= %1 % 且 Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="614"/>
+        <location filename="../core/control/tuning.cpp" line="616"/>
         <source>min ITAE with %1</source>
         <translation>最小 ITAE，约束：%1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="711"/>
+        <location filename="../core/control/tuning.cpp" line="715"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="714"/>
+        <location filename="../core/control/tuning.cpp" line="719"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>输入 &lt;= 其最终值的 %1 倍</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="717"/>
+        <location filename="../core/control/tuning.cpp" line="722"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>反馈：Ms &lt;= %1 时负载阶跃的最小 IAE；参考：%3 秒网格上的 %2 个脉冲，下冲 &lt;= %4 %，超调 &lt;= %5 %，%6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="726"/>
+        <location filename="../core/control/tuning.cpp" line="732"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>在范围内没有参考路径能按界限的速度稳定；范围内最优者在 %1 秒内稳定</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="732"/>
+        <location filename="../core/control/tuning.cpp" line="739"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>在范围内没有参考路径能使下冲 &lt;= %1 %；范围内最优者下冲 %2 %，在 %3 秒内稳定</translation>
     </message>
@@ -1881,42 +1881,42 @@
 <context>
     <name>piezo::ident::ModelTable</name>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="176"/>
+        <location filename="../core/ident/model_table.cpp" line="175"/>
         <source>No identified model is stable, so none is recommended.</source>
         <translation>没有稳定的辨识模型，因此不作推荐。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="205"/>
+        <location filename="../core/ident/model_table.cpp" line="208"/>
         <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 在验证数据上拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="207"/>
+        <location filename="../core/ident/model_table.cpp" line="210"/>
         <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="211"/>
+        <location filename="../core/ident/model_table.cpp" line="215"/>
         <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 在验证数据上拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="213"/>
+        <location filename="../core/ident/model_table.cpp" line="217"/>
         <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="220"/>
+        <location filename="../core/ident/model_table.cpp" line="224"/>
         <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
         <translation>它是非最小相位的（右半平面零点）：预计会有初始下冲，回路增益应保持适中。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="226"/>
+        <location filename="../core/ident/model_table.cpp" line="231"/>
         <source>%1 unstable models were not considered.</source>
         <translation>%1 个不稳定模型未予考虑。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="228"/>
+        <location filename="../core/ident/model_table.cpp" line="233"/>
         <source>%1 unstable model was not considered.</source>
         <translation>%1 个不稳定模型未予考虑。</translation>
     </message>
@@ -4242,11 +4242,6 @@
         <location filename="../ui/plots/live_view.cpp" line="74"/>
         <source>%1 (%2)</source>
         <translation>%1（%2）</translation>
-    </message>
-    <message>
-        <location filename="../ui/plots/live_view.cpp" line="87"/>
-        <source>Rate</source>
-        <translation>速率</translation>
     </message>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="91"/>

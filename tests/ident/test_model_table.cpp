@@ -191,15 +191,21 @@ TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
     const ModelTable t = identifyTable(data, *parseStructures("2:1,3:0:d", nullptr));
     const QJsonObject root = tableToJson(t);
     const QStringList rootKeys = root.keys();
+    // Issue 4's keys, and the recommendation's reason, criterion and rankings (so a stored
+    // table reads back as it was ranked: the report prints them).
     EXPECT_EQ(QSet<QString>(rootKeys.begin(), rootKeys.end()),
-              (QSet<QString>{"samples", "ts", "recommended", "models"}));
+              (QSet<QString>{"samples", "ts", "recommended", "models", "reason", "criterion",
+                             "by_fit", "by_criterion"}));
     EXPECT_EQ(root.value("samples").toInt(), 8000);
     EXPECT_DOUBLE_EQ(root.value("ts").toDouble(), 0.01);
     const QJsonArray models = root.value("models").toArray();
     ASSERT_EQ(models.size(), 2);
     // Issue 4's keys, and issue 13's: the initial condition used (with its state when it
-    // was estimated), the starts, d, and the residual analysis.
+    // was estimated), the starts, d, and the residual analysis; the offset and the input at
+    // rest, so a stored model simulates on its record.
     const QSet<QString> keys{"poles",
+                             "offset",
+                             "input_rest",
                              "zeros",
                              "delay",
                              "num",
@@ -249,6 +255,16 @@ TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
     ASSERT_TRUE(back) << err;
     ASSERT_EQ(back->models.size(), t.models.size());
     EXPECT_EQ(back->recommended, t.recommended);
+    EXPECT_EQ(back->reason, t.reason);
+    EXPECT_EQ(back->byFit, t.byFit);
+    EXPECT_EQ(back->byCriterion, t.byCriterion);
+    // A stored model simulates as the fitted one did (its offset and input at rest kept).
+    for (std::size_t i = 0; i < t.models.size(); ++i)
+        EXPECT_NEAR(
+            (back->models[i].simulate(data.u, data.ts) - t.models[i].simulate(data.u, data.ts))
+                .cwiseAbs()
+                .maxCoeff(),
+            0.0, 1e-6);
     for (std::size_t i = 0; i < t.models.size(); ++i) {
         EXPECT_EQ(back->models[i].model.num, t.models[i].model.num);
         EXPECT_EQ(back->models[i].model.den, t.models[i].model.den);

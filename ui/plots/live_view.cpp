@@ -84,7 +84,7 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
                     chosen << a->data().toInt();
             setLiveChoice(chosen, session_.liveRateHz());
         });
-        tools->addWidget(new QLabel(tr("Rate")));
+        // No label of its own: "100 /s" says what it is (and the row must fit 1280 px).
         rateCombo_ = new QComboBox;
         rateCombo_->setObjectName(QStringLiteral("liveRate"));
         for (int hz : {10, 50, 100, 200, 500, 1000})

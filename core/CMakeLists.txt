@@ -11,7 +11,7 @@ target_compile_definitions(piezocore PUBLIC
 find_package(Threads REQUIRED)
 target_link_libraries(piezocore PUBLIC Threads::Threads)
 
-foreach(role protocol ident control plant firmware server link device data experiment store session)
+foreach(role math protocol ident control plant firmware server link device data experiment store session)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${role}/CMakeLists.txt)
         add_subdirectory(${role})
     endif()

@@ -84,170 +84,170 @@
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="160"/>
+        <location filename="../core/device/controller.cpp" line="115"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>Kanal %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="167"/>
+        <location filename="../core/device/controller.cpp" line="122"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>Kanal %1: DAC-Code %2 liegt außerhalb von 0..65535</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="174"/>
+        <location filename="../core/device/controller.cpp" line="129"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>Kanal %1: Anstiegsrate %2 V/s liegt außerhalb von (0, 1e6]</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="249"/>
+        <location filename="../core/device/controller.cpp" line="204"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>Übersicht über %1 Kanäle: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="290"/>
+        <location filename="../core/device/controller.cpp" line="245"/>
         <source>channel %1: %2</source>
         <translation>Kanal %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="292"/>
+        <location filename="../core/device/controller.cpp" line="247"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>Kanal %1: Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %2 und %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="330"/>
+        <location filename="../core/device/controller.cpp" line="285"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="339"/>
+        <location filename="../core/device/controller.cpp" line="294"/>
         <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
         <translation>Kanal %1: Der Referenzpfad braucht %2 Zeichen, mehr als eine Befehlszeile fasst (%3): weniger Impulse</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="362"/>
+        <location filename="../core/device/controller.cpp" line="317"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>Kanal %1: Der Referenzpfad ließ sich nicht zurücklesen: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="367"/>
+        <location filename="../core/device/controller.cpp" line="322"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>Kanal %1: Das Gerät liest einen anderen Referenzpfad zurück als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="409"/>
+        <location filename="../core/device/controller.cpp" line="364"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>Kanal %1: Der Sollwert ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="440"/>
+        <location filename="../core/device/controller.cpp" line="395"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Kanal %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="469"/>
+        <location filename="../core/device/controller.cpp" line="424"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>Kanal %1: Geschwindigkeit %2 nm/s außerhalb von 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="473"/>
+        <location filename="../core/device/controller.cpp" line="428"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>Kanal %1: Beschleunigung %2 nm/s² außerhalb von 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="478"/>
+        <location filename="../core/device/controller.cpp" line="433"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>Kanal %1: das Zielfenster muss 0..1e5 nm und seine Zeit 0..3600 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="483"/>
-        <location filename="../core/device/controller.cpp" line="540"/>
+        <location filename="../core/device/controller.cpp" line="438"/>
+        <location filename="../core/device/controller.cpp" line="495"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>Kanal %1: Grenzen %2..%3 nm: nötig ist Min &lt; Max innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="551"/>
-        <location filename="../core/device/controller.cpp" line="565"/>
-        <location filename="../core/device/controller.cpp" line="571"/>
-        <location filename="../core/device/controller.cpp" line="584"/>
+        <location filename="../core/device/controller.cpp" line="506"/>
+        <location filename="../core/device/controller.cpp" line="520"/>
+        <location filename="../core/device/controller.cpp" line="526"/>
+        <location filename="../core/device/controller.cpp" line="539"/>
         <source>manipulator %1: 1..%2</source>
         <translation>Manipulator %1: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="554"/>
+        <location filename="../core/device/controller.cpp" line="509"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Manipulator %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="595"/>
-        <location filename="../core/device/controller.cpp" line="602"/>
-        <location filename="../core/device/controller.cpp" line="629"/>
+        <location filename="../core/device/controller.cpp" line="550"/>
+        <location filename="../core/device/controller.cpp" line="557"/>
+        <location filename="../core/device/controller.cpp" line="584"/>
         <source>register %1: 0..%2</source>
         <translation>Register %1: 0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="644"/>
+        <location filename="../core/device/controller.cpp" line="599"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>Kanal %1: Hysteresemodell: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="663"/>
+        <location filename="../core/device/controller.cpp" line="618"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>Kanal %1: Das Gerät hält ein anderes Hysteresemodell als gesendet (zurückgelesen &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="684"/>
+        <location filename="../core/device/controller.cpp" line="639"/>
         <source>channel %1: position is not a number</source>
         <translation>Kanal %1: Die Position ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="718"/>
-        <location filename="../core/device/controller.cpp" line="758"/>
+        <location filename="../core/device/controller.cpp" line="673"/>
+        <location filename="../core/device/controller.cpp" line="713"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="725"/>
-        <location filename="../core/device/controller.cpp" line="765"/>
+        <location filename="../core/device/controller.cpp" line="680"/>
+        <location filename="../core/device/controller.cpp" line="720"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="794"/>
+        <location filename="../core/device/controller.cpp" line="749"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>Grobachse %1 gibt es nicht: Die Achsen sind 1..%2 (M1 X ... M4 Z)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="820"/>
+        <location filename="../core/device/controller.cpp" line="775"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>Grobachse %1: %2 Schritte sind mehr, als ein Lauf macht (höchstens %3 in jede Richtung)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="875"/>
+        <location filename="../core/device/controller.cpp" line="830"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>Grobachse %1: %2 Hz ist keine Schrittfrequenz (mindestens %3 Hz, höchstens die halbe Servorate)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="889"/>
+        <location filename="../core/device/controller.cpp" line="844"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>Grobachse %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="956"/>
+        <location filename="../core/device/controller.cpp" line="911"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>Grobachse %1: Dieser Controller hat keine wahre Position, die nur der Simulator kennt (SIM:COAR:TRUE?): %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="965"/>
+        <location filename="../core/device/controller.cpp" line="920"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="979"/>
+        <location filename="../core/device/controller.cpp" line="934"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="993"/>
+        <location filename="../core/device/controller.cpp" line="948"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -257,22 +257,22 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="34"/>
+        <location filename="../core/session/online_model.cpp" line="36"/>
         <source>the window holds %1 samples; at least %2 are needed</source>
         <translation>Das Fenster enthält %1 Abtastwerte; mindestens %2 sind nötig</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="63"/>
+        <location filename="../core/session/online_model.cpp" line="69"/>
         <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
         <translation>Das Fenster überspannt eine Lücke in der Aufzeichnung (ein neues Kurvenstück beginnt bei %1 s): Die Fits werden fortgesetzt, sobald ein ganzes Fenster darauf folgt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="72"/>
+        <location filename="../core/session/online_model.cpp" line="78"/>
         <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
         <translation>Das Fenster ist nicht gleichmäßig abgetastet: Der Schritt bei %1 s beträgt %2 s gegenüber der Abtastzeit %3 s (die Aufzeichnungsrate hat sich geändert)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="85"/>
+        <location filename="../core/session/online_model.cpp" line="91"/>
         <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
         <translation>Der Eingang ist über das Fenster konstant (%1 V): Den Kanal anregen (Treppe oder Sinus)</translation>
     </message>
@@ -391,658 +391,738 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="111"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="94"/>
         <source>Initialization</source>
         <translation>Initialisierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="95"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>Bei 0 V die Auslenkung 100-mal alle 50 ms lesen und mitteln: die Nullposition (Artikel, Abschnitt II).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="119"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="104"/>
         <source>Steady-state sweep</source>
         <translation>Stationäre Kennlinienmessung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="120"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="105"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>Eine vom Gerät gefahrene Treppe über den Spannungsbereich, jede Stufe gemittelt: die statische Kennlinie aus Gl. (2) und die Hystereseschleife aus Abb. 5.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="148"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>Ein vom Gerät gefahrener Spannungssprung, alle 10 ms aufgezeichnet, bis die Antwort eingeschwungen ist: die Daten, aus denen TABELLE I identifiziert wird (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="157"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="142"/>
         <source>Open-loop verification</source>
         <translation>Verifikation im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="143"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>Jede Zielauslenkung wird über die Umkehrung der statischen Kennlinie (Gl. (7)) in eine Spannung umgerechnet, angelegt und mit dem verglichen, was der Aktor erreicht (Gl. (8)-(9)).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="147"/>
         <source>Targets</source>
         <translation>Ziele</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="170"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="155"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="185"/>
         <source>Closed-loop test</source>
         <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="186"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="251"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="259"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="237"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="263"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="241"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>Referenzpfad eines 2dof-Entwurfs, wie piezoctl tune --method 2dof ihn ausgibt: das Sollwertfilter Fr(s) als NUM/DEN[:DELAY], Gleichverstärkung 1 (piezoctl simulate-pid --setpoint-filter). Das Gerät führt ihn für den Sprung aus, die Vorhersage ebenso. Leer: der PID allein.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="268"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="246"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>Die Vorsteuerung Fu(s) des 2dof-Entwurfs als NUM/DEN oder Konstante A/B, DAC-Codes je Count, zum Ausgang des PID addiert (piezoctl simulate-pid --feedforward-filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="431"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="134"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="439"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="142"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="291"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
         <source>Identification run</source>
         <translation>Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="77"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="59"/>
         <source>Samples</source>
         <translation>Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="78"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="60"/>
         <source>Readings averaged into the zero position (paper, section II: 100).</source>
         <translation>Anzahl der Messwerte, die zur Nullposition gemittelt werden (Artikel, Abschnitt II: 100).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="79"/>
-        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="61"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="80"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="62"/>
         <source>Time between readings (paper, section II: every 50 ms).</source>
         <translation>Zeit zwischen zwei Messwerten (Artikel, Abschnitt II: alle 50 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="81"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="63"/>
         <source>Drift warning</source>
         <translation>Driftwarnung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="82"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="64"/>
         <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
         <translation>Warnen, wenn die Position während der Initialisierung um mehr als diesen Wert driftet (der Artikel nennt keinen Wert).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="122"/>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="72"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
         <source>From</source>
         <translation>Von</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="73"/>
         <source>Output before the step (0-150 V).</source>
         <translation>Ausgang vor dem Sprung (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="92"/>
-        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="74"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
         <source>To</source>
         <translation>Bis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>Ausgang nach dem Sprung; der Artikel nennt keine Höhe: der halbe Bereich.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
         <source>Max duration</source>
         <translation>Maximale Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>Die Aufzeichnung endet, wenn die Antwort eingeschwungen ist, spätestens nach dieser Zeit (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="97"/>
-        <location filename="../core/experiment/catalog.cpp" line="248"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
         <source>Sample time</source>
         <translation>Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="98"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>Eine Aufzeichnung pro Abtastzeit (Artikel, Abschnitt II: 10 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="99"/>
-        <location filename="../core/experiment/catalog.cpp" line="243"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="81"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="222"/>
         <source>Before the step</source>
         <translation>Vor dem Sprung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="100"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>Zeit auf der ersten Stufe vor dem Sprung, für den Offset.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="101"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
         <source>Settling window</source>
         <translation>Einschwingfenster</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>Gleitendes Mittelungsfenster des Einschwingdetektors.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="103"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
         <source>Settling hold</source>
         <translation>Haltezeit im Band</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="104"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>So lange muss der Mittelwert im Band bleiben, um als eingeschwungen zu gelten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="105"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
         <source>Settling band</source>
         <translation>Toleranzband</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="106"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>Toleranzband als Anteil der Sprunghöhe (0,02 = 2%).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
         <source>First level (0-150 V).</source>
         <translation>Erste Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="125"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
         <source>Last level (0-150 V).</source>
         <translation>Letzte Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
         <source>Increment</source>
         <translation>Schrittweite</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="127"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>Abstand zwischen den Stufen; die 2,3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65.536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="131"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
         <source>Dwell</source>
         <translation>Verweilzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="132"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>Zeit pro Stufe; ihre zweite Hälfte wird gemittelt (der Artikel nennt keine).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="133"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="116"/>
         <source>Direction</source>
         <translation>Richtung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="135"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>„auf und ab“ fährt erst aufwärts, dann abwärts und zeigt so die Hystereseschleife.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="157"/>
         <source>Sweep run</source>
         <translation>Kennlinienlauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>Die gespeicherte Kennlinienmessung, deren Fit invertiert wird; 0: die letzte abgeschlossene Messung des Kanals in der Sitzung, sonst Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
         <source>Slope</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="162"/>
         <source>Intercept</source>
         <translation>Achsenabschnitt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="145"/>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
-        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="129"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
         <source>Settle</source>
         <translation>Einschwingen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>Wartezeit nach dem Anlegen jedes Eingangs (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="167"/>
         <source>Average</source>
         <translation>Mittelung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
         <source>Then average the output this long.</source>
         <translation>Danach den Ausgang so lange mitteln.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="140"/>
-        <location filename="../core/experiment/catalog.cpp" line="187"/>
-        <location filename="../core/experiment/catalog.cpp" line="274"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="124"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
         <source>Inverse</source>
         <translation>Inverse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="125"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI: durch das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung, auf dem Gerät ausgeführt: von der Auslenkung, die die Gerade des Sweeps bei Von ergibt, zu der bei Bis; der Eingang der Aufzeichnung sind die Codes der Geraden, die Strecke, die ein kompensierter Regelkreis regelt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="146"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="130"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI: der Stapel fährt zuerst aus der Ruhe zur Auslenkung von Von; die Aufzeichnung beginnt so lange danach.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="189"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>Polynom: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; PI: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
         <source>Approach</source>
         <translation>Anfahrt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="175"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>aufsteigend: jedes Ziel vom darunterliegenden aus (wie im Paper); abwechselnd: reihum von 0 V und von 150 V.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="177"/>
         <source>Approach hold</source>
         <translation>Anfahrt halten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>abwechselnd: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="208"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="190"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>Integralverstärkung (0,005 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>Differentialverstärkung (1 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="213"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="215"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="216"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="217"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="220"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
         <source>Reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="203"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="224"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
         <source>Setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="225"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="205"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="226"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
         <source>Step size</source>
         <translation>Sprunghöhe</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="227"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="228"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="229"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="231"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
         <source>Offset</source>
         <translation>Offset</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="232"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
         <source>Triangle and sine period.</source>
         <translation>Periode von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="236"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="215"/>
         <source>Cycles</source>
         <translation>Zyklen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
         <source>Triangle and sine cycles.</source>
         <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="239"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>Der Regelkreis schließt hier in Ruhe (0: bei 0 V): ein Unterschwingen braucht Platz unter dem Start.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="242"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>Ab über 0 V: zuerst so lange im offenen Kreis gehalten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="244"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
         <source>The loop holds the present position this long first.</source>
         <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="246"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="247"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="249"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
         <source>One record every sample time.</source>
         <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="262"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
         <source>Setpoint filter</source>
         <translation>Sollwertfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="267"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="245"/>
         <source>Feedforward filter</source>
         <translation>Vorsteuerfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="271"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
         <source>Impulses</source>
         <translation>Impulse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="272"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="250"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>Impulsformer des 2dof-Entwurfs als T:A,T:A,... (Sekunden und Amplituden mit Summe 1); leer: Sollwert ungeformt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="276"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI: das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung läuft auf dem Gerät als Vorsteuerung (PID + PI-Inverse); das Modell sollte dann durch sie identifiziert sein (ein Sprungversuch mit Inverse PI).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="288"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="265"/>
         <source>Margin</source>
         <translation>Spielraum</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="289"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="266"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="292"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="459"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="34"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>Sweep-Lauf %1 lief nur in eine Richtung; ein Hysteresemodell braucht direction updown</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="462"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="37"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>Sweep-Lauf %1 hat mehr als 2000 Stufen und speicherte keine Punkte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="472"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="47"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>Sweep-Lauf %1 hat %2 Stufen (beide Äste); ein Hysteresemodell mit %3 Operatoren braucht mindestens %4: wiederholen Sie den Sweep mit kleinerer Schrittweite, zum Beispiel %5 V über %6..%7 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="495"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="70"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="113"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1: Ein Referenzpfad braucht %2 und %3 (wie piezoctl tune --method 2dof sie ausgibt)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="415"/>
-        <location filename="../core/experiment/catalog.cpp" line="420"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="120"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="125"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="562"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="95"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="567"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="100"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="609"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="142"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="615"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="148"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="629"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="162"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="643"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="176"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="670"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="203"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="679"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="212"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="688"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="221"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="701"/>
+        <location filename="../core/experiment/catalog.cpp" line="65"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="730"/>
+        <location filename="../core/experiment/kinds.cpp" line="44"/>
+        <source>zero %1 nm, std %2 nm</source>
+        <translation>Null %1 nm, Std.-Abw. %2 nm</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="48"/>
+        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
+        <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm in %4 s): initialisieren Sie erneut, wenn der Aktor zur Ruhe gekommen ist</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="78"/>
+        <source>slope %1, hysteresis %2%</source>
+        <translation>Steigung %1, Hysterese %2%</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="112"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="772"/>
+        <location filename="../core/experiment/kinds.cpp" line="129"/>
+        <source>gain %1 counts/code, settling %2 s</source>
+        <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="188"/>
+        <source>worst error %1% of range</source>
+        <translation>größter Fehler %1% des Bereichs</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="211"/>
+        <source>Inverse: the fit of sweep run %1.</source>
+        <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="219"/>
+        <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
+        <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="222"/>
+        <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
+        <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="224"/>
+        <source>Inverse: the line of slope and intercept given here.</source>
+        <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="226"/>
+        <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
+        <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="232"/>
+        <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
+        <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="277"/>
+        <source>settling %1 s (predicted %2 s)</source>
+        <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="283"/>
+        <source>tracking RMS %1%</source>
+        <translation>Folgefehler RMS %1%</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="342"/>
+        <source>no stable model</source>
+        <translation>kein stabiles Modell</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="343"/>
+        <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
+        <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="410"/>
+        <source>partial: %1 samples</source>
+        <translation>unvollständig: %1 Abtastwerte</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/stored_runs.cpp" line="234"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="580"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="113"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi braucht einen Auf-Ab-Sweep von Kanal %1 in der Sitzung (Sweep mit direction updown ausführen)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="587"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="120"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="590"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="123"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1, PI-Modell (%2 Operatoren, Fit %3 Counts RMS)</translation>
     </message>
@@ -1050,217 +1130,217 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="171"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="183"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="185"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="192"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="194"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="198"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="200"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="203"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="207"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="209"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="212"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="216"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="253"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="221"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="224"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="262"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="277"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1: Ein Vorsteuerfilter oder Impulse brauchen ein Sollwertfilter (der Referenzpfad von piezoctl tune --method 2dof hat alle drei)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1: Der Referenzpfad läuft mit der Sprung-Führungsgröße, nicht mit %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="263"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="298"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="276"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="287"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="322"/>
         <source>moving to %1 V</source>
         <translation>Fahren auf %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="297"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="332"/>
         <source>reading the sequence&apos;s state</source>
         <translation>Lesen des Sequenzzustands</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="300"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>in Ruhe bei %1 V: %2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="304"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>die Fahrt auf %1 V wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="317"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="352"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="346"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="369"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="404"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="372"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="379"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="414"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
         <source>sending the reference path</source>
         <translation>Senden des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="384"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="387"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="422"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="357"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="361"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="397"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
         <source>switching the reference path off failed: %1</source>
         <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="403"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="438"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="450"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="423"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="458"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="439"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="474"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="501"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="536"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="587"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="622"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1328,7 +1408,7 @@
         <translation>Kanal %1 konnte nicht in den sicheren Zustand gebracht werden: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="37"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
     </message>
@@ -1336,12 +1416,12 @@
 <context>
     <name>piezo::experiment::IdentifyExperiment</name>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="72"/>
+        <location filename="../core/experiment/identify.cpp" line="74"/>
         <source>identification: fitting %1 structures</source>
         <translation>Identifikation: %1 Strukturen werden angepasst</translation>
     </message>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="95"/>
+        <location filename="../core/experiment/identify.cpp" line="97"/>
         <source>identification: %1</source>
         <translation>Identifikation: %1</translation>
     </message>
@@ -1349,37 +1429,37 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="32"/>
+        <location filename="../core/experiment/init_step.cpp" line="34"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples muss 2..100000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="34"/>
+        <location filename="../core/experiment/init_step.cpp" line="36"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period muss 0,001..60 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="36"/>
+        <location filename="../core/experiment/init_step.cpp" line="38"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="48"/>
+        <location filename="../core/experiment/init_step.cpp" line="50"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="49"/>
+        <location filename="../core/experiment/init_step.cpp" line="51"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="57"/>
+        <location filename="../core/experiment/init_step.cpp" line="59"/>
         <source>initialization: %1/%2 samples</source>
         <translation>Initialisierung: %1/%2 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="87"/>
+        <location filename="../core/experiment/init_step.cpp" line="89"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>Drift von %1 nm über %2 s übersteigt %3 nm: Der Aktor war nicht in Ruhe</translation>
     </message>
@@ -1387,22 +1467,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="315"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="23"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>„%1“ ist kein Parameter von %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="335"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="45"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 muss eine Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="354"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="66"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 muss eine ganze Zahl sein, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="366"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="79"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: „%2“ ist keine Zahl</translation>
     </message>
@@ -1410,97 +1490,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="129"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 muss 0..150 V betragen, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="131"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="132"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="134"/>
+        <location filename="../core/experiment/init_step.cpp" line="136"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="136"/>
+        <location filename="../core/experiment/init_step.cpp" line="138"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="141"/>
+        <location filename="../core/experiment/init_step.cpp" line="143"/>
         <source>settling window must be at least one sample</source>
         <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="143"/>
+        <location filename="../core/experiment/init_step.cpp" line="145"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="145"/>
+        <location filename="../core/experiment/init_step.cpp" line="147"/>
         <source>settling band must be in (0, 1)</source>
         <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="150"/>
+        <location filename="../core/experiment/init_step.cpp" line="152"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>die Gerade des Sweeps muss steigen (Steigung &gt; 0 Counts pro Code)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="152"/>
+        <location filename="../core/experiment/init_step.cpp" line="154"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="167"/>
+        <location filename="../core/experiment/init_step.cpp" line="169"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="170"/>
+        <location filename="../core/experiment/init_step.cpp" line="172"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <location filename="../core/experiment/init_step.cpp" line="176"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="179"/>
+        <location filename="../core/experiment/init_step.cpp" line="181"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="200"/>
+        <location filename="../core/experiment/init_step.cpp" line="202"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="210"/>
+        <location filename="../core/experiment/init_step.cpp" line="212"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="216"/>
+        <location filename="../core/experiment/init_step.cpp" line="218"/>
         <source>starting the step sequence</source>
         <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="242"/>
+        <location filename="../core/experiment/init_step.cpp" line="244"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="247"/>
+        <location filename="../core/experiment/init_step.cpp" line="249"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
@@ -1508,87 +1588,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) muss über from (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) darf den Bereich (%2 V) nicht überschreiten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="78"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell muss größer als 0 und höchstens 1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="82"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>Der Mittelungsanteil muss in (0, 1] liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="83"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction muss up (aufwärts), down (abwärts) oder updown (auf und ab) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="87"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>Der Grad des Fits muss 1..5 sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="104"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="106"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="107"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
         <source>starting the staircase</source>
         <translation>Treppe wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="123"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="125"/>
         <source>reading the staircase&apos;s state</source>
         <translation>Zustand der Treppe wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="126"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
         <source>sweep: %1 levels of %2</source>
         <translation>Kennlinie: %1 von %2 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="130"/>
         <source>the staircase was aborted on the device</source>
         <translation>Die Treppe wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="188"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>Nur %1 Stufen wurden aufgezeichnet, zu wenige für den Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="195"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="197"/>
         <source>steady-state fit: %1</source>
         <translation>Stationärer Fit: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="221"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="223"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>%1 von %2 erwarteten Stufen aufgezeichnet</translation>
     </message>
@@ -1596,102 +1676,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
         <source>at least one target is needed</source>
         <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
         <source>the static intercept must be finite</source>
         <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
         <source>target %1 is not a number</source>
         <translation>Ziel %1 ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="271"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="273"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="276"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="307"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="318"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="322"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="342"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="344"/>
         <source>approaching from %1 V</source>
         <translation>Anfahrt von %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="353"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="360"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="362"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="395"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="397"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="446"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="448"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
@@ -1781,114 +1861,114 @@
         <translation>Grobachse %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="72"/>
+        <location filename="../core/session/app_session.cpp" line="74"/>
         <source>connecting to %1</source>
         <translation>Verbinde mit %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="99"/>
+        <location filename="../core/session/app_session.cpp" line="101"/>
         <source>%1: the link was lost during the run of %2 steps (the controller&apos;s watchdog stops it)</source>
         <translation>%1: Die Verbindung ging während des Laufs von %2 Schritten verloren (der Watchdog des Controllers hält ihn an)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="107"/>
+        <location filename="../core/session/app_session.cpp" line="109"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>Verbindung zu %1 verloren: Neuverbindung läuft (der Watchdog des Geräts fährt seine Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="111"/>
+        <location filename="../core/session/app_session.cpp" line="113"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="113"/>
+        <location filename="../core/session/app_session.cpp" line="115"/>
         <source>connected: %1</source>
         <translation>verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="120"/>
+        <location filename="../core/session/app_session.cpp" line="122"/>
         <source>at connection</source>
         <translation>beim Verbinden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="136"/>
+        <location filename="../core/session/app_session.cpp" line="138"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>Nur lesen: Ein anderer Rechner hat die Steuerung des Controllers</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="144"/>
+        <location filename="../core/session/app_session.cpp" line="150"/>
         <source>not connected: %1 V not sent</source>
         <translation>Nicht verbunden: %1 V nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="146"/>
-        <location filename="../core/session/app_session.cpp" line="788"/>
-        <location filename="../core/session/app_session.cpp" line="817"/>
+        <location filename="../core/session/app_session.cpp" line="152"/>
+        <location filename="../core/session/app_session.cpp" line="762"/>
+        <location filename="../core/session/app_session.cpp" line="791"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="151"/>
+        <location filename="../core/session/app_session.cpp" line="157"/>
         <source>channel %1 set to %2 V</source>
         <translation>Kanal %1 auf %2 V gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="153"/>
+        <location filename="../core/session/app_session.cpp" line="159"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>Kanal %1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="164"/>
+        <location filename="../core/session/app_session.cpp" line="170"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>NOT-AUS: alle Ausgänge auf 0 V gefahren</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="165"/>
+        <location filename="../core/session/app_session.cpp" line="171"/>
         <source>emergency stop failed: %1</source>
         <translation>Not-Aus fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="244"/>
+        <location filename="../core/session/app_session.cpp" line="250"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>Kanal %1: Der Rekorder hat %2 Aufzeichnungen verloren (eine Lücke in der Kurve)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="265"/>
+        <location filename="../core/session/app_session.cpp" line="271"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="277"/>
+        <location filename="../core/session/app_session.cpp" line="283"/>
         <source>after the restart</source>
         <translation>nach dem Neustart</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="312"/>
+        <location filename="../core/session/app_session.cpp" line="318"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="332"/>
+        <location filename="../core/session/app_session.cpp" line="338"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="423"/>
+        <location filename="../core/session/app_session.cpp" line="429"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="426"/>
+        <location filename="../core/session/app_session.cpp" line="432"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="444"/>
+        <location filename="../core/session/app_session.cpp" line="442"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="453"/>
+        <location filename="../core/session/app_session.cpp" line="451"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -1896,328 +1976,328 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="396"/>
+        <location filename="../core/session/app_session.cpp" line="402"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="385"/>
+        <location filename="../core/session/app_session.cpp" line="391"/>
         <source>switching the PI inverse on</source>
         <translation>Einschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="386"/>
+        <location filename="../core/session/app_session.cpp" line="392"/>
         <source>switching the PI inverse off</source>
         <translation>Ausschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="401"/>
+        <location filename="../core/session/app_session.cpp" line="407"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="409"/>
+        <location filename="../core/session/app_session.cpp" line="415"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="413"/>
+        <location filename="../core/session/app_session.cpp" line="419"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="456"/>
+        <location filename="../core/session/app_session.cpp" line="454"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="484"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="506"/>
+        <location filename="../core/session/app_session.cpp" line="495"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="507"/>
+        <location filename="../core/session/app_session.cpp" line="496"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="521"/>
+        <location filename="../core/session/app_session.cpp" line="510"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="543"/>
+        <location filename="../core/session/app_session.cpp" line="532"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="534"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="546"/>
+        <location filename="../core/session/app_session.cpp" line="535"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="537"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="550"/>
+        <location filename="../core/session/app_session.cpp" line="539"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="551"/>
+        <location filename="../core/session/app_session.cpp" line="540"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="554"/>
+        <location filename="../core/session/app_session.cpp" line="543"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="555"/>
+        <location filename="../core/session/app_session.cpp" line="544"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="556"/>
+        <location filename="../core/session/app_session.cpp" line="545"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="627"/>
+        <location filename="../core/session/app_session.cpp" line="601"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="631"/>
+        <location filename="../core/session/app_session.cpp" line="605"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="641"/>
+        <location filename="../core/session/app_session.cpp" line="615"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="684"/>
+        <location filename="../core/session/app_session.cpp" line="658"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="686"/>
+        <location filename="../core/session/app_session.cpp" line="660"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="708"/>
+        <location filename="../core/session/app_session.cpp" line="682"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="726"/>
+        <location filename="../core/session/app_session.cpp" line="700"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="731"/>
+        <location filename="../core/session/app_session.cpp" line="705"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="733"/>
+        <location filename="../core/session/app_session.cpp" line="707"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="736"/>
+        <location filename="../core/session/app_session.cpp" line="710"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="738"/>
+        <location filename="../core/session/app_session.cpp" line="712"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="786"/>
+        <location filename="../core/session/app_session.cpp" line="760"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="795"/>
+        <location filename="../core/session/app_session.cpp" line="769"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="800"/>
+        <location filename="../core/session/app_session.cpp" line="774"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="814"/>
+        <location filename="../core/session/app_session.cpp" line="788"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="828"/>
+        <location filename="../core/session/app_session.cpp" line="802"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="830"/>
+        <location filename="../core/session/app_session.cpp" line="804"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="851"/>
+        <location filename="../core/session/app_session.cpp" line="825"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="861"/>
+        <location filename="../core/session/app_session.cpp" line="835"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="862"/>
+        <location filename="../core/session/app_session.cpp" line="836"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="872"/>
+        <location filename="../core/session/app_session.cpp" line="846"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="847"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="850"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="883"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="911"/>
+        <location filename="../core/session/app_session.cpp" line="885"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="914"/>
-        <location filename="../core/session/app_session.cpp" line="915"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
+        <location filename="../core/session/app_session.cpp" line="889"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="926"/>
+        <location filename="../core/session/app_session.cpp" line="900"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="944"/>
+        <location filename="../core/session/app_session.cpp" line="918"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="930"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="960"/>
+        <location filename="../core/session/app_session.cpp" line="934"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="971"/>
+        <location filename="../core/session/app_session.cpp" line="945"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="989"/>
+        <location filename="../core/session/app_session.cpp" line="963"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="992"/>
+        <location filename="../core/session/app_session.cpp" line="966"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="978"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="980"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1017"/>
+        <location filename="../core/session/app_session.cpp" line="991"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 macht Schritte mit %2 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1019"/>
+        <location filename="../core/session/app_session.cpp" line="993"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1: %2 Hz abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1030"/>
+        <location filename="../core/session/app_session.cpp" line="1004"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 macht Schritte mit %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1032"/>
+        <location filename="../core/session/app_session.cpp" line="1006"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1107"/>
+        <location filename="../core/session/app_session.cpp" line="1081"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1112"/>
+        <location filename="../core/session/app_session.cpp" line="1086"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1115"/>
+        <location filename="../core/session/app_session.cpp" line="1089"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1118"/>
+        <location filename="../core/session/app_session.cpp" line="1092"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1122"/>
+        <location filename="../core/session/app_session.cpp" line="1096"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1130"/>
+        <location filename="../core/session/app_session.cpp" line="1104"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -2225,132 +2305,132 @@
 <context>
     <name>piezo::session::OnlineModel</name>
     <message>
-        <location filename="../core/session/online_model.cpp" line="131"/>
+        <location filename="../core/session/online_model.cpp" line="137"/>
         <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
         <translation>Kanal %1: Die Anregung endete mit der Verbindung (der Watchdog des Geräts fährt die Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="149"/>
+        <location filename="../core/session/online_model.cpp" line="155"/>
         <source>The structure must have 1 to 6 poles, not %1.</source>
         <translation>Die Struktur muss 1 bis 6 Pole haben, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="151"/>
+        <location filename="../core/session/online_model.cpp" line="157"/>
         <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
         <translation>Die Nullstellen der Struktur (%1) müssen mindestens 0 und weniger als ihre Pole (%2) sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="155"/>
+        <location filename="../core/session/online_model.cpp" line="161"/>
         <source>The window must be a positive number of seconds.</source>
         <translation>Das Fenster muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="159"/>
+        <location filename="../core/session/online_model.cpp" line="165"/>
         <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
         <translation>Das Fenster muss mindestens %1 Abtastwerte enthalten: %2 s bei der Live-Rate von %3 Hz enthalten %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="167"/>
+        <location filename="../core/session/online_model.cpp" line="173"/>
         <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
         <translation>Das Fenster muss in den Puffer des Kanals passen: %1 s bei %2 Hz sind mehr als seine %3 Abtastwerte.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="173"/>
+        <location filename="../core/session/online_model.cpp" line="179"/>
         <source>The period must be a positive number of seconds.</source>
         <translation>Die Periode muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="180"/>
+        <location filename="../core/session/online_model.cpp" line="186"/>
         <source>online model: options refused: %1</source>
         <translation>Online-Modell: Optionen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="203"/>
+        <location filename="../core/session/online_model.cpp" line="209"/>
         <source>channel %1 does not exist (1 to %2)</source>
         <translation>Kanal %1 gibt es nicht (1 bis %2)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="321"/>
+        <location filename="../core/session/online_model.cpp" line="327"/>
         <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
         <translation>Der Puffer von Kanal %1 wurde zurückgesetzt (der Controller wurde neu gestartet): Der nächste Fit wartet auf %2 s neuer Daten</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="329"/>
+        <location filename="../core/session/online_model.cpp" line="335"/>
         <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
         <translation>Der vorige Fit läuft noch: Das Fenster bis %1 s wurde übersprungen (eine längere Periode oder ein kürzeres Fenster vermeidet das)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="366"/>
+        <location filename="../core/session/online_model.cpp" line="388"/>
         <source>the fit of the window failed: %1</source>
         <translation>Der Fit des Fensters ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="403"/>
+        <location filename="../core/session/online_model.cpp" line="425"/>
         <source>not connected: channel %1 was not excited</source>
         <translation>Nicht verbunden: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="405"/>
+        <location filename="../core/session/online_model.cpp" line="427"/>
         <source>another host holds control of the controller: channel %1 was not excited</source>
         <translation>Ein anderer Rechner hat die Steuerung des Controllers: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="409"/>
+        <location filename="../core/session/online_model.cpp" line="431"/>
         <source>channel %1 is running a %2: cancel it first</source>
         <translation>Auf Kanal %1 läuft %2: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="414"/>
+        <location filename="../core/session/online_model.cpp" line="436"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>Die Stufen der Anregung müssen in 0..150 V liegen, nicht %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="418"/>
+        <location filename="../core/session/online_model.cpp" line="440"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>Die untere Stufe der Anregung (%1 V) muss unter der oberen (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="422"/>
+        <location filename="../core/session/online_model.cpp" line="444"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>Die Periode der Anregung muss eine positive Anzahl Sekunden sein</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="424"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>Die Anregung braucht mindestens einen Zyklus, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="437"/>
+        <location filename="../core/session/online_model.cpp" line="459"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Treppe %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="452"/>
+        <location filename="../core/session/online_model.cpp" line="474"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>Kanal %1: Die Sinusanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="454"/>
+        <location filename="../core/session/online_model.cpp" line="476"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Sinus %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="479"/>
+        <location filename="../core/session/online_model.cpp" line="501"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>Kanal %1: Die Treppenanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="503"/>
+        <location filename="../core/session/online_model.cpp" line="525"/>
         <source>channel %1: the excitation is done</source>
         <translation>Kanal %1: Die Anregung ist beendet</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="506"/>
+        <location filename="../core/session/online_model.cpp" line="528"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>Kanal %1: Die Anregung wurde abgebrochen (%2)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="515"/>
+        <location filename="../core/session/online_model.cpp" line="537"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>Kanal %1: Die Anregung wurde gestoppt (der Ausgang hält seinen letzten Wert)</translation>
     </message>
@@ -2683,237 +2763,207 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
         <source>Parameters</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>Das Experiment auf dem gewählten Kanal ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="107"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="108"/>
         <source>Run again</source>
         <translation>Erneut</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
         <source>Defaults</source>
         <translation>Vorgaben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
         <source>The paper&apos;s values</source>
         <translation>Die Werte des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="123"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="152"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
         <source>Live data of this run</source>
         <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="104"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="105"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="80"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Paper&apos;s gains</source>
         <translation>Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>Das Experiment des Artikels: Kp 0.25, Ki 0.005, Kd 1, N 100, kein Führungspfad, keine Inverse (die übrigen Felder bleiben, wie sie sind)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="146"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="276"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>Die Verstärkungen des Artikels (Abschnitt IV-C), ohne Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="291"/>
-        <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
-        <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
-        <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
-        <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
-        <source>Inverse: the line of slope and intercept given here.</source>
-        <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="299"/>
-        <source>Inverse: the fit of sweep run %1.</source>
-        <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
-        <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
-        <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="305"/>
-        <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
-        <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="292"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="315"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="335"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="338"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="316"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="345"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="323"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="350"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="328"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="378"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="387"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="365"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="392"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="393"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="371"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -2921,589 +2971,589 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="111"/>
+        <location filename="../ui/pages/identification_page.cpp" line="112"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;Identifikation&lt;/b&gt; — TABELLE I des Artikels (Abschnitt III-B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="116"/>
+        <location filename="../ui/pages/identification_page.cpp" line="117"/>
         <source>Data</source>
         <translation>Daten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="122"/>
+        <location filename="../ui/pages/identification_page.cpp" line="123"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="124"/>
+        <location filename="../ui/pages/identification_page.cpp" line="125"/>
         <source>Identification data</source>
         <translation>Identifikationsdaten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
+        <location filename="../ui/pages/identification_page.cpp" line="126"/>
         <source>&amp;Source</source>
         <translation>&amp;Quelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="126"/>
+        <location filename="../ui/pages/identification_page.cpp" line="127"/>
         <source>&amp;Import CSV…</source>
         <translation>CSV &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="127"/>
+        <location filename="../ui/pages/identification_page.cpp" line="128"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="136"/>
+        <location filename="../ui/pages/identification_page.cpp" line="137"/>
         <source>Time column (s)</source>
         <translation>Zeitspalte (s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
+        <location filename="../ui/pages/identification_page.cpp" line="138"/>
         <source>Input column (DAC codes)</source>
         <translation>Eingangsspalte (DAC-Codes)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="138"/>
+        <location filename="../ui/pages/identification_page.cpp" line="139"/>
         <source>Output column (sensor counts)</source>
         <translation>Ausgangsspalte (Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="139"/>
+        <location filename="../ui/pages/identification_page.cpp" line="140"/>
         <source>CSV t, u, y</source>
         <translation>CSV t, u, y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="144"/>
-        <location filename="../ui/pages/identification_page.cpp" line="154"/>
+        <location filename="../ui/pages/identification_page.cpp" line="145"/>
+        <location filename="../ui/pages/identification_page.cpp" line="155"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
+        <location filename="../ui/pages/identification_page.cpp" line="146"/>
         <source>from t</source>
         <translation>aus t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="146"/>
+        <location filename="../ui/pages/identification_page.cpp" line="147"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="147"/>
+        <location filename="../ui/pages/identification_page.cpp" line="148"/>
         <source>CSV ts</source>
         <translation>CSV-Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="158"/>
+        <location filename="../ui/pages/identification_page.cpp" line="159"/>
         <source>Range start</source>
         <translation>Bereichsanfang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
+        <location filename="../ui/pages/identification_page.cpp" line="160"/>
         <source>Range end</source>
         <translation>Bereichsende</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="161"/>
+        <location filename="../ui/pages/identification_page.cpp" line="162"/>
         <source>All</source>
         <translation>Alles</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
+        <location filename="../ui/pages/identification_page.cpp" line="163"/>
         <source>Fit the whole record</source>
         <translation>Die ganze Aufzeichnung anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="164"/>
+        <location filename="../ui/pages/identification_page.cpp" line="165"/>
         <source>Range</source>
         <translation>Bereich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="167"/>
+        <location filename="../ui/pages/identification_page.cpp" line="168"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="168"/>
+        <location filename="../ui/pages/identification_page.cpp" line="169"/>
         <source>&amp;Validate on</source>
         <translation>&amp;Validieren mit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="172"/>
+        <location filename="../ui/pages/identification_page.cpp" line="173"/>
         <source>Structures</source>
         <translation>Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="176"/>
+        <location filename="../ui/pages/identification_page.cpp" line="177"/>
         <source>The paper&apos;s nine (TABLE I)</source>
         <translation>Die neun des Artikels (TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
+        <location filename="../ui/pages/identification_page.cpp" line="178"/>
         <source>All up to 4 poles (20)</source>
         <translation>Alle bis 4 Pole (20)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="178"/>
+        <location filename="../ui/pages/identification_page.cpp" line="179"/>
         <source>Custom (tick below)</source>
         <translation>Eigene (unten ankreuzen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="179"/>
+        <location filename="../ui/pages/identification_page.cpp" line="180"/>
         <source>Structures to fit</source>
         <translation>Anzupassende Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="187"/>
+        <location filename="../ui/pages/identification_page.cpp" line="188"/>
         <source>%1z</source>
         <translation>%1z</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="189"/>
+        <location filename="../ui/pages/identification_page.cpp" line="190"/>
         <source>%1p</source>
         <translation>%1p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="197"/>
+        <location filename="../ui/pages/identification_page.cpp" line="198"/>
         <source>d</source>
         <translation>d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="200"/>
+        <location filename="../ui/pages/identification_page.cpp" line="201"/>
         <source>%1 poles, %2 zeros, with a delay</source>
         <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="201"/>
+        <location filename="../ui/pages/identification_page.cpp" line="202"/>
         <source>%1 poles, %2 zeros</source>
         <translation>%1 Pole, %2 Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="221"/>
+        <location filename="../ui/pages/identification_page.cpp" line="222"/>
         <source> pt</source>
         <translation> Pkt.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="223"/>
+        <location filename="../ui/pages/identification_page.cpp" line="224"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
         <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="225"/>
+        <location filename="../ui/pages/identification_page.cpp" line="226"/>
         <source>&amp;Margin</source>
         <translation>&amp;Spielraum</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="231"/>
         <source>AICc</source>
         <translation>AICc</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
+        <location filename="../ui/pages/identification_page.cpp" line="233"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="233"/>
+        <location filename="../ui/pages/identification_page.cpp" line="234"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="234"/>
+        <location filename="../ui/pages/identification_page.cpp" line="235"/>
         <source>The information criterion the table is also ranked by</source>
         <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="240"/>
+        <location filename="../ui/pages/identification_page.cpp" line="241"/>
         <source>I&amp;dentify</source>
         <translation>Identi&amp;fizieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="242"/>
+        <location filename="../ui/pages/identification_page.cpp" line="243"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <location filename="../ui/pages/identification_page.cpp" line="245"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="246"/>
+        <location filename="../ui/pages/identification_page.cpp" line="247"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>Den Fit anhalten; die angezeigte Tabelle bleibt (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="681"/>
+        <location filename="../ui/pages/identification_page.cpp" line="682"/>
         <source>%v / %m structures</source>
         <translation>%v / %m Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="276"/>
+        <location filename="../ui/pages/identification_page.cpp" line="277"/>
         <source>Identified models</source>
         <translation>Identifizierte Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="255"/>
+        <location filename="../ui/pages/identification_page.cpp" line="256"/>
         <source>nothing fitted yet</source>
         <translation>noch nichts angepasst</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="296"/>
+        <location filename="../ui/pages/identification_page.cpp" line="297"/>
         <source>Cop&amp;y</source>
         <translation>&amp;Kopieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="298"/>
+        <location filename="../ui/pages/identification_page.cpp" line="299"/>
         <source>As text (TABLE I layout)</source>
         <translation>Als Text (Layout von TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
+        <location filename="../ui/pages/identification_page.cpp" line="300"/>
         <source>As CSV</source>
         <translation>Als CSV</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="301"/>
+        <location filename="../ui/pages/identification_page.cpp" line="302"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="302"/>
+        <location filename="../ui/pages/identification_page.cpp" line="303"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
+        <location filename="../ui/pages/identification_page.cpp" line="304"/>
         <source>&amp;Use for control</source>
         <translation>Für die Regelung ver&amp;wenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="306"/>
+        <location filename="../ui/pages/identification_page.cpp" line="307"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>time from the record&apos;s start [s]</source>
         <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <source>Record: input and output</source>
         <translation>Aufzeichnung: Eingang und Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="319"/>
+        <location filename="../ui/pages/identification_page.cpp" line="320"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="320"/>
+        <location filename="../ui/pages/identification_page.cpp" line="321"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
+        <location filename="../ui/pages/identification_page.cpp" line="322"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="334"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
         <source>Data (drag to select)</source>
         <translation>Daten (zum Auswählen ziehen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <source>Measured and model output</source>
         <translation>Gemessener und Modellausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="339"/>
         <source>Model output</source>
         <translation>Modellausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>y - ŷ [counts]</source>
         <translation>y - ŷ [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <location filename="../ui/pages/identification_page.cpp" line="342"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>Residuals</source>
         <translation>Residuen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>real [1/s]</source>
         <translation>Realteil [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>imaginary [1/s]</source>
         <translation>Imaginärteil [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>Poles and zeros</source>
         <translation>Pole und Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="346"/>
         <source>Pole-zero</source>
         <translation>Pol-Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>counts per code</source>
         <translation>Counts je Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>counts/code</source>
         <translation>Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
+        <location filename="../ui/pages/identification_page.cpp" line="348"/>
         <source>Step responses of the models</source>
         <translation>Sprungantworten der Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
         <source>Step</source>
         <translation>Sprungantwort</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="352"/>
+        <location filename="../ui/pages/identification_page.cpp" line="353"/>
         <source>|G| [dB]</source>
         <translation>|G| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="352"/>
+        <location filename="../ui/pages/identification_page.cpp" line="353"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>phase [°]</source>
         <translation>Phase [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="359"/>
+        <location filename="../ui/pages/identification_page.cpp" line="360"/>
         <source>Bode magnitude</source>
         <translation>Bode-Diagramm: Betrag</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="360"/>
+        <location filename="../ui/pages/identification_page.cpp" line="361"/>
         <source>Bode phase</source>
         <translation>Bode-Diagramm: Phase</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
+        <location filename="../ui/pages/identification_page.cpp" line="362"/>
         <source>Bode</source>
         <translation>Bode-Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="380"/>
+        <location filename="../ui/pages/identification_page.cpp" line="381"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="380"/>
+        <location filename="../ui/pages/identification_page.cpp" line="381"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="391"/>
+        <location filename="../ui/pages/identification_page.cpp" line="392"/>
         <source>cancelling…</source>
         <translation>wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="410"/>
+        <location filename="../ui/pages/identification_page.cpp" line="411"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="417"/>
+        <location filename="../ui/pages/identification_page.cpp" line="418"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 Lauf %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="419"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="419"/>
         <source>Identification</source>
         <translation>Identifikation</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="427"/>
+        <location filename="../ui/pages/identification_page.cpp" line="428"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="472"/>
-        <location filename="../ui/pages/identification_page.cpp" line="508"/>
+        <location filename="../ui/pages/identification_page.cpp" line="473"/>
+        <location filename="../ui/pages/identification_page.cpp" line="509"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="617"/>
+        <location filename="../ui/pages/identification_page.cpp" line="618"/>
         <source>custom structures: tick at least one</source>
         <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="641"/>
+        <location filename="../ui/pages/identification_page.cpp" line="642"/>
         <source>select a record with at least 10 samples first</source>
         <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="652"/>
+        <location filename="../ui/pages/identification_page.cpp" line="653"/>
         <source>validation record: %1</source>
         <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="675"/>
+        <location filename="../ui/pages/identification_page.cpp" line="676"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="682"/>
+        <location filename="../ui/pages/identification_page.cpp" line="683"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="702"/>
+        <location filename="../ui/pages/identification_page.cpp" line="703"/>
         <source>identification failed: %1</source>
         <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="714"/>
+        <location filename="../ui/pages/identification_page.cpp" line="715"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="730"/>
+        <location filename="../ui/pages/identification_page.cpp" line="731"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="740"/>
+        <location filename="../ui/pages/identification_page.cpp" line="741"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="742"/>
+        <location filename="../ui/pages/identification_page.cpp" line="743"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="766"/>
+        <location filename="../ui/pages/identification_page.cpp" line="767"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="799"/>
+        <location filename="../ui/pages/identification_page.cpp" line="800"/>
         <source>%1 poles</source>
         <translation>%1 Pole</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="802"/>
+        <location filename="../ui/pages/identification_page.cpp" line="803"/>
         <source>%1 zeros</source>
         <translation>%1 Nullstellen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="860"/>
+        <location filename="../ui/pages/identification_page.cpp" line="861"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 ist das aktive Modell von Kanal %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="870"/>
+        <location filename="../ui/pages/identification_page.cpp" line="871"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
+        <location filename="../ui/pages/identification_page.cpp" line="872"/>
         <source>The table is on the clipboard as text</source>
         <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="878"/>
+        <location filename="../ui/pages/identification_page.cpp" line="879"/>
         <source>Export the identification table</source>
         <translation>Die Identifikationstabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="879"/>
+        <location filename="../ui/pages/identification_page.cpp" line="880"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="887"/>
+        <location filename="../ui/pages/identification_page.cpp" line="888"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="888"/>
+        <location filename="../ui/pages/identification_page.cpp" line="889"/>
         <source>The table was written to %1</source>
         <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
@@ -3651,467 +3701,467 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="511"/>
+        <location filename="../ui/main_window.cpp" line="514"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="136"/>
+        <location filename="../ui/main_window.cpp" line="137"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="91"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>run %1 %2 %3% %4</source>
         <translation>Lauf %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="96"/>
         <source>ETA %1 s</source>
         <translation>noch %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="101"/>
+        <location filename="../ui/main_window.cpp" line="102"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="102"/>
+        <location filename="../ui/main_window.cpp" line="103"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="103"/>
+        <location filename="../ui/main_window.cpp" line="104"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="105"/>
+        <location filename="../ui/main_window.cpp" line="106"/>
         <source>run %1 %2 %3</source>
         <translation>Lauf %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="139"/>
+        <location filename="../ui/main_window.cpp" line="140"/>
         <source> Controller </source>
         <translation> Controller </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="142"/>
+        <location filename="../ui/main_window.cpp" line="143"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] oder serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
-        <location filename="../ui/main_window.cpp" line="597"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="175"/>
+        <location filename="../ui/main_window.cpp" line="176"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>Der Tag des Bedieners, der Reihe nach; jeder Schritt lässt sich jederzeit öffnen (Strg+1 … Strg+9, Strg+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="236"/>
+        <location filename="../ui/main_window.cpp" line="237"/>
         <source>Position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="256"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="265"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
         <source>Export the result plot…</source>
         <translation>Ergebnisdiagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="268"/>
+        <location filename="../ui/main_window.cpp" line="270"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>Diesen Lauf exportieren (CSV + JSON)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="271"/>
+        <location filename="../ui/main_window.cpp" line="273"/>
         <source>No run on this page yet</source>
         <translation>Auf dieser Seite gibt es noch keinen Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="303"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>Channels</source>
         <translation>Kanäle</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="321"/>
         <source>Live view</source>
         <translation>Live-Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>STOP  (all to 0 V)</source>
         <translation>STOPP  (alle auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
         <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsbegrenzung auf 0 V (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="420"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="418"/>
+        <location filename="../ui/main_window.cpp" line="421"/>
         <source>&amp;New session</source>
         <translation>&amp;Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="423"/>
+        <location filename="../ui/main_window.cpp" line="426"/>
         <source>&amp;Open session…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="425"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="426"/>
+        <location filename="../ui/main_window.cpp" line="429"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>Sitzungen (*.sqlite *.db);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="430"/>
+        <location filename="../ui/main_window.cpp" line="433"/>
         <source>&amp;Recent sessions</source>
         <translation>&amp;Zuletzt geöffnete Sitzungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="432"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>Sprung&amp;aufzeichnung importieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="434"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="434"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Export selected &amp;run…</source>
         <translation>Ausgewählten &amp;Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Select a run on the Session page first</source>
         <translation>Zuerst einen Lauf auf der Seite „Sitzung“ auswählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Export &amp;session…</source>
         <translation>&amp;Sitzung exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>Export &amp;plot…</source>
         <translation>&amp;Diagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>Sitzungsbe&amp;richt (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="450"/>
+        <location filename="../ui/main_window.cpp" line="453"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="455"/>
         <source>&amp;Device</source>
         <translation>&amp;Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="453"/>
+        <location filename="../ui/main_window.cpp" line="456"/>
         <source>&amp;Connect</source>
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="458"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="457"/>
+        <location filename="../ui/main_window.cpp" line="460"/>
         <source>Controller &amp;address</source>
         <translation>Controller-&amp;Adresse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462"/>
+        <location filename="../ui/main_window.cpp" line="465"/>
         <source>Emergency &amp;stop</source>
         <translation>&amp;Not-Aus</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464"/>
+        <location filename="../ui/main_window.cpp" line="467"/>
         <source>&amp;Run</source>
         <translation>&amp;Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="468"/>
+        <location filename="../ui/main_window.cpp" line="471"/>
         <source>Start %1</source>
         <translation>%1 starten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="475"/>
+        <location filename="../ui/main_window.cpp" line="478"/>
         <source>Cancel every run</source>
         <translation>Alle Läufe abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="477"/>
+        <location filename="../ui/main_window.cpp" line="480"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="485"/>
+        <location filename="../ui/main_window.cpp" line="488"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="486"/>
+        <location filename="../ui/main_window.cpp" line="489"/>
         <source>&amp;About PiezoDesk</source>
         <translation>&amp;Über PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="488"/>
+        <location filename="../ui/main_window.cpp" line="491"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — Bedienprogramm für nanoskalige Piezoaktoren; Benutzerhandbuch: docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="512"/>
+        <location filename="../ui/main_window.cpp" line="515"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="513"/>
+        <location filename="../ui/main_window.cpp" line="516"/>
         <source>session: %1</source>
         <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="644"/>
+        <location filename="../ui/main_window.cpp" line="648"/>
         <source>This page has no plot to export</source>
         <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="652"/>
+        <location filename="../ui/main_window.cpp" line="656"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="653"/>
+        <location filename="../ui/main_window.cpp" line="657"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="658"/>
+        <location filename="../ui/main_window.cpp" line="662"/>
         <source>Plot size</source>
         <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="658"/>
+        <location filename="../ui/main_window.cpp" line="662"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="667"/>
+        <location filename="../ui/main_window.cpp" line="671"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="676"/>
+        <location filename="../ui/main_window.cpp" line="680"/>
         <source>Session report</source>
         <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="679"/>
+        <location filename="../ui/main_window.cpp" line="683"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="685"/>
+        <location filename="../ui/main_window.cpp" line="689"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="694"/>
+        <location filename="../ui/main_window.cpp" line="698"/>
         <source>Export the session into a folder</source>
         <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="700"/>
+        <location filename="../ui/main_window.cpp" line="704"/>
         <source>session exported: %1 files in %2</source>
         <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="719"/>
+        <location filename="../ui/main_window.cpp" line="723"/>
         <source>An experiment is running</source>
         <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="720"/>
+        <location filename="../ui/main_window.cpp" line="724"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="305"/>
-        <location filename="../ui/main_window.cpp" line="362"/>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="308"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="368"/>
+        <location filename="../ui/main_window.cpp" line="371"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="376"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>0-150 V; the DAC resolves 2.29 mV</source>
         <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Voltage</source>
         <translation>Spannung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>Apply</source>
         <translation>Anwenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>0 V</source>
         <translation>0 V</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="234"/>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="389"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="215"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>&amp;Online model</source>
         <translation>&amp;Online-Modell</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="219"/>
+        <location filename="../ui/main_window.cpp" line="220"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>Die aktive Struktur auf einem gleitenden Fenster der Live-Aufzeichnung neu identifizieren (Drift des Aktors)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="241"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Initialize</source>
         <translation>Initialisieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="244"/>
         <source>Sweep</source>
         <translation>Kennlinie</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="245"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="247"/>
         <source>Identify</source>
         <translation>Identifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="248"/>
         <source>Verify</source>
         <translation>Verifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="248"/>
+        <location filename="../ui/main_window.cpp" line="250"/>
         <source>Tune PID</source>
         <translation>PID einstellen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="249"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
         <source>Closed loop</source>
         <translation>Regelkreis</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>Displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Device time</source>
         <translation>Gerätezeit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="317"/>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="341"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="596"/>
+        <location filename="../ui/main_window.cpp" line="600"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="606"/>
+        <location filename="../ui/main_window.cpp" line="611"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="606"/>
+        <location filename="../ui/main_window.cpp" line="610"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="612"/>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="614"/>
+        <location filename="../ui/main_window.cpp" line="618"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="69"/>
+        <location filename="../ui/main_window.cpp" line="70"/>
         <source>Control: this window</source>
         <translation>Steuerung: dieses Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Read-only: another host holds control</source>
         <translation>Nur lesen: ein anderer Rechner hat die Steuerung</translation>
     </message>
@@ -5069,327 +5119,327 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="135"/>
+        <location filename="../ui/pages/result_view.cpp" line="136"/>
         <source>The run&apos;s result</source>
         <translation>Das Ergebnis des Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="140"/>
+        <location filename="../ui/pages/result_view.cpp" line="141"/>
         <source>The run&apos;s result, second plot</source>
         <translation>Das Ergebnis des Laufs, zweites Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="173"/>
+        <location filename="../ui/pages/result_view.cpp" line="174"/>
         <source>No result yet.</source>
         <translation>Noch kein Ergebnis.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="205"/>
+        <location filename="../ui/pages/result_view.cpp" line="216"/>
         <source>Warnings: %1</source>
         <translation>Warnungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="214"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
-        <location filename="../ui/pages/result_view.cpp" line="218"/>
-        <location filename="../ui/pages/result_view.cpp" line="220"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="227"/>
+        <location filename="../ui/pages/result_view.cpp" line="229"/>
+        <location filename="../ui/pages/result_view.cpp" line="231"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="219"/>
+        <location filename="../ui/pages/result_view.cpp" line="230"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="222"/>
+        <location filename="../ui/pages/result_view.cpp" line="233"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="225"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="305"/>
-        <location filename="../ui/pages/result_view.cpp" line="308"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="236"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="316"/>
+        <location filename="../ui/pages/result_view.cpp" line="319"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="232"/>
+        <location filename="../ui/pages/result_view.cpp" line="243"/>
         <source>readings</source>
         <translation>Messwerte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="241"/>
+        <location filename="../ui/pages/result_view.cpp" line="252"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="366"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="271"/>
-        <location filename="../ui/pages/result_view.cpp" line="272"/>
-        <location filename="../ui/pages/result_view.cpp" line="285"/>
+        <location filename="../ui/pages/result_view.cpp" line="282"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="296"/>
         <source>ascending</source>
         <translation>aufsteigend</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="273"/>
-        <location filename="../ui/pages/result_view.cpp" line="274"/>
-        <location filename="../ui/pages/result_view.cpp" line="286"/>
+        <location filename="../ui/pages/result_view.cpp" line="284"/>
+        <location filename="../ui/pages/result_view.cpp" line="285"/>
+        <location filename="../ui/pages/result_view.cpp" line="297"/>
         <source>descending</source>
         <translation>absteigend</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
+        <location filename="../ui/pages/result_view.cpp" line="293"/>
         <source>fit (eq. 2)</source>
         <translation>Fit (Gl. 2)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
         <source>residual [counts]</source>
         <translation>Residuum [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="297"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
+        <location filename="../ui/pages/result_view.cpp" line="317"/>
         <source> (not settled before the end of the record)</source>
         <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="318"/>
+        <location filename="../ui/pages/result_view.cpp" line="329"/>
         <source>response</source>
         <translation>Antwort</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="323"/>
+        <location filename="../ui/pages/result_view.cpp" line="334"/>
         <source>step</source>
         <translation>Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
+        <location filename="../ui/pages/result_view.cpp" line="336"/>
         <source>settled</source>
         <translation>eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="442"/>
+        <location filename="../ui/pages/result_view.cpp" line="340"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="333"/>
+        <location filename="../ui/pages/result_view.cpp" line="344"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
+        <location filename="../ui/pages/result_view.cpp" line="363"/>
+        <location filename="../ui/pages/result_view.cpp" line="366"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
         <source>target [counts]</source>
         <translation>Ziel [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="363"/>
         <source>input [code]</source>
         <translation>Eingang [Code]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="363"/>
         <source>measured [counts]</source>
         <translation>Gemessen [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
+        <location filename="../ui/pages/result_view.cpp" line="364"/>
         <source>error [counts]</source>
         <translation>Fehler [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
+        <location filename="../ui/pages/result_view.cpp" line="364"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
         <source>error [% of range]</source>
         <translation>Fehler [% des Bereichs]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="366"/>
         <source>output [counts]</source>
         <translation>Ausgang [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="357"/>
+        <location filename="../ui/pages/result_view.cpp" line="368"/>
         <source>target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="358"/>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="416"/>
-        <location filename="../ui/pages/result_view.cpp" line="434"/>
+        <location filename="../ui/pages/result_view.cpp" line="369"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="427"/>
+        <location filename="../ui/pages/result_view.cpp" line="445"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="361"/>
+        <location filename="../ui/pages/result_view.cpp" line="372"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="374"/>
+        <location filename="../ui/pages/result_view.cpp" line="385"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="387"/>
+        <location filename="../ui/pages/result_view.cpp" line="398"/>
         <source>rise time [s]</source>
         <translation>Anstiegszeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="388"/>
+        <location filename="../ui/pages/result_view.cpp" line="399"/>
         <source>overshoot [%]</source>
         <translation>Überschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="389"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
         <source>undershoot [%]</source>
         <translation>Unterschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="390"/>
+        <location filename="../ui/pages/result_view.cpp" line="401"/>
         <source>settling 2% [s]</source>
         <translation>Einschwingzeit 2% [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="391"/>
+        <location filename="../ui/pages/result_view.cpp" line="402"/>
         <source>steady-state error [nm]</source>
         <translation>Bleibende Regelabweichung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="392"/>
+        <location filename="../ui/pages/result_view.cpp" line="403"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="393"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
         <source>tracking RMS [% of span]</source>
         <translation>Folgefehler RMS [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="394"/>
+        <location filename="../ui/pages/result_view.cpp" line="405"/>
         <source>tracking max [% of span]</source>
         <translation>Folgefehler max. [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="395"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
         <source>max output [V]</source>
         <translation>Größter Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
         <source>figure</source>
         <translation>Kennwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="418"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="429"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="425"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="444"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="455"/>
+        <location filename="../ui/pages/result_view.cpp" line="466"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="463"/>
+        <location filename="../ui/pages/result_view.cpp" line="474"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
@@ -5397,122 +5447,72 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::RunsModel</name>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="51"/>
-        <source>partial: %1 samples</source>
-        <translation>unvollständig: %1 Abtastwerte</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="53"/>
-        <source>zero %1 nm, std %2 nm</source>
-        <translation>Null %1 nm, Std.-Abw. %2 nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="57"/>
-        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
-        <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm in %4 s): initialisieren Sie erneut, wenn der Aktor zur Ruhe gekommen ist</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="62"/>
-        <source>slope %1, hysteresis %2%</source>
-        <translation>Steigung %1, Hysterese %2%</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="71"/>
-        <source>gain %1 counts/code, settling %2 s</source>
-        <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="74"/>
-        <source>worst error %1% of range</source>
-        <translation>größter Fehler %1% des Bereichs</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="78"/>
-        <source>settling %1 s (predicted %2 s)</source>
-        <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="84"/>
-        <source>tracking RMS %1%</source>
-        <translation>Folgefehler RMS %1%</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="95"/>
-        <source>no stable model</source>
-        <translation>kein stabiles Modell</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="96"/>
-        <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
-        <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="115"/>
+        <location filename="../ui/models/runs_model.cpp" line="56"/>
         <source>running</source>
         <translation>läuft</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="117"/>
+        <location filename="../ui/models/runs_model.cpp" line="58"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="119"/>
+        <location filename="../ui/models/runs_model.cpp" line="60"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="121"/>
+        <location filename="../ui/models/runs_model.cpp" line="62"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="123"/>
+        <location filename="../ui/models/runs_model.cpp" line="64"/>
         <source>interrupted</source>
         <translation>unterbrochen</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="162"/>
+        <location filename="../ui/models/runs_model.cpp" line="103"/>
         <source> (crash)</source>
         <translation> (Absturz)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="169"/>
+        <location filename="../ui/models/runs_model.cpp" line="110"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="182"/>
+        <location filename="../ui/models/runs_model.cpp" line="123"/>
         <source>Run</source>
         <translation>Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="184"/>
+        <location filename="../ui/models/runs_model.cpp" line="125"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="186"/>
+        <location filename="../ui/models/runs_model.cpp" line="127"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="188"/>
+        <location filename="../ui/models/runs_model.cpp" line="129"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="190"/>
+        <location filename="../ui/models/runs_model.cpp" line="131"/>
         <source>Started</source>
         <translation>Beginn</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="192"/>
+        <location filename="../ui/models/runs_model.cpp" line="133"/>
         <source>Duration (wall)</source>
         <translation>Dauer (Uhrzeit)</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="194"/>
+        <location filename="../ui/models/runs_model.cpp" line="135"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
@@ -5520,73 +5520,73 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="38"/>
+        <location filename="../ui/pages/session_page.cpp" line="39"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="40"/>
-        <location filename="../ui/pages/session_page.cpp" line="46"/>
+        <location filename="../ui/pages/session_page.cpp" line="41"/>
+        <location filename="../ui/pages/session_page.cpp" line="47"/>
         <source>all</source>
         <translation>alle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="44"/>
+        <location filename="../ui/pages/session_page.cpp" line="45"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="51"/>
+        <location filename="../ui/pages/session_page.cpp" line="52"/>
         <source>Use for Verify</source>
         <translation>Für Verifikation verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="52"/>
+        <location filename="../ui/pages/session_page.cpp" line="53"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>Den Fit dieser Kennlinie auf der Seite „Verifizieren“ invertieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="54"/>
         <source>Export run…</source>
         <translation>Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="55"/>
+        <location filename="../ui/pages/session_page.cpp" line="56"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>Die Abtastwerte des Laufs als CSV (mit einer .meta.json-Begleitdatei) und den Lauf als JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="175"/>
+        <location filename="../ui/pages/session_page.cpp" line="176"/>
         <source>Export run %1</source>
         <translation>Lauf %1 exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="177"/>
+        <location filename="../ui/pages/session_page.cpp" line="178"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="183"/>
+        <location filename="../ui/pages/session_page.cpp" line="184"/>
         <source>exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="111"/>
+        <location filename="../ui/pages/session_page.cpp" line="112"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>Sitzung &lt;b&gt;%1&lt;/b&gt; — %2 Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="114"/>
+        <location filename="../ui/pages/session_page.cpp" line="115"/>
         <source>No session open</source>
         <translation>Keine Sitzung geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="145"/>
+        <location filename="../ui/pages/session_page.cpp" line="146"/>
         <source>Select a run to see it.</source>
         <translation>Einen Lauf wählen, um ihn zu sehen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="148"/>
+        <location filename="../ui/pages/session_page.cpp" line="149"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -5599,21 +5599,21 @@ Software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="154"/>
+        <location filename="../ui/pages/session_page.cpp" line="155"/>
         <source>message: %1
 </source>
         <translation>Meldung: %1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="157"/>
+        <location filename="../ui/pages/session_page.cpp" line="158"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>UNTERBROCHEN: Programm oder Rechner hielten während dieses Laufs an; seine Daten bis dahin bleiben erhalten.
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="159"/>
+        <location filename="../ui/pages/session_page.cpp" line="160"/>
         <source>
 parameters
 </source>
@@ -5622,12 +5622,12 @@ Parameter
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="166"/>
+        <location filename="../ui/pages/session_page.cpp" line="167"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>Kein Ergebnis gespeichert (%1); %2 Abtastwerte.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="192"/>
+        <location filename="../ui/pages/session_page.cpp" line="193"/>
         <source>no session is open</source>
         <translation>keine Sitzung geöffnet</translation>
     </message>
@@ -5664,712 +5664,712 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="132"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="466"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="133"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="166"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="167"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
         <source>Model as NUM/DEN</source>
         <translation>Modell als NUM/DEN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
         <source>Active model</source>
         <translation>Aktives Modell</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
         <source>Eq. (1)</source>
         <translation>Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="196"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="199"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="200"/>
         <source>Sample &amp;time</source>
         <translation>Abtas&amp;tzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="207"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="208"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
         <source>Rest &amp;output</source>
         <translation>&amp;Ruheausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="213"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="214"/>
         <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
         <translation>Anwenden und der Schritt im geschlossenen Regelkreis mit eingeschalteter Hysterese-Inversen des Controllers (das PI-Modell des letzten Auf-Ab-Durchlaufs der Sitzung; Anwenden schaltet sie mit dem Entwurf ein oder aus); das Modell sollte dann aus einem Sprungtest über sie stammen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>Ste&amp;p</source>
         <translation>Spr&amp;ung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="228"/>
         <source>Gains (codes per count, s)</source>
         <translation>Verstärkungen (Codes je Count, s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>K&amp;d</source>
         <translation>&amp;Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="231"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="232"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
         <source>Proportional gain, codes per count</source>
         <translation>Proportionalverstärkung, Codes je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="234"/>
         <source>Integral gain, codes per count and second</source>
         <translation>Integralverstärkung, Codes je Count und Sekunde</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="234"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
         <source>Derivative gain, codes s per count</source>
         <translation>Differentialverstärkung, Codes s je Count</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="236"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>Eckfrequenz des Differentialfilters, rad/s: D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="248"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="249"/>
         <source>%1, logarithmic</source>
         <translation>%1, logarithmisch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="269"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="270"/>
         <source>Advanced</source>
         <translation>Erweitert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>Sollwertgewicht von P: kp (b r - y); 1 = die Regelabweichung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>Sollwertgewicht von D: 1 = die Regelabweichung (das C(s) des Artikels), 0 = nur die Ableitung der Messgröße (kein Stoß bei einem Sollwertsprung)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b (P-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="293"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c (D-Gewicht)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="294"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="295"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>Rückrechnung (die des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="296"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
         <source>clamping (prediction only)</source>
         <translation>Begrenzung (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="298"/>
         <source>none (prediction only)</source>
         <translation>keine (nur Vorhersage)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="299"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>Das Servo des Geräts integriert mit Rückrechnung; die anderen Möglichkeiten zeigen, was sie bringt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="302"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="303"/>
         <source>Anti-&amp;windup</source>
         <translation>Anti-&amp;Windup</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="312"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="313"/>
         <source>Automatic tuning</source>
         <translation>Automatische Einstellung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="316"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
         <source>The paper&apos;s gains</source>
         <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
         <source>Phase margin (pm)</source>
         <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="319"/>
         <source>Least ITAE (itae)</source>
         <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="319"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
         <source>&amp;Method</source>
         <translation>&amp;Methode</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="340"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="345"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="347"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="348"/>
         <source>OS ≤</source>
         <translation>Ü ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="349"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="350"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="351"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
         <source>US ≤</source>
         <translation>U ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
         <source>&amp;Tune</source>
         <translation>&amp;Entwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="411"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
         <source>Baseline: the applied gains</source>
         <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="414"/>
         <source>What the prediction is compared with</source>
         <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="414"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
         <source>&amp;Apply to device</source>
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="417"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="356"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source>Run through the PI inverse</source>
         <translation>Durch die PI-Inverse fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>Zwei Freiheitsgrade (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
         <source>Reference path (2dof)</source>
         <translation>Referenzpfad (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
         <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
         <translation>Sollwertfilter Fr(s) = G(s)/K: Der Sollwert des PID folgt der Antwort des Modells selbst</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
         <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
         <translation>Vorsteuerung Fu(s) = 1/K, DAC-Codes je Count, zum Ausgang des PID addiert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="390"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
         <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
         <translation>Impulsformer T:A,... (s, Amplitude): Der Sollwert wirkt in diesen Teilen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="393"/>
         <source>Fr(s)</source>
         <translation>Fr(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="393"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
         <source>Fu(s)</source>
         <translation>Fu(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
         <source>Shaper</source>
         <translation>Formung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="397"/>
         <source>Remove path</source>
         <translation>Pfad entfernen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>Predict, apply and run the PID alone</source>
         <translation>Den PID allein vorhersagen, übertragen und ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="423"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="453"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="455"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="460"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="947"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="950"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="948"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="951"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>Predicted closed-loop step response</source>
         <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>time from the step [s]</source>
         <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>codes</source>
         <translation>Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
         <source>Predicted controller output</source>
         <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="500"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="505"/>
         <source>baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="505"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="533"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="534"/>
         <source>Closed-loop step</source>
         <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="540"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="540"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="540"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="960"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
         <source>Loop gain</source>
         <translation>Kreisverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
         <source>arg L [°]</source>
         <translation>arg L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="962"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
         <source>Loop phase</source>
         <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="550"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="551"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="551"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
         <source>arg L</source>
         <translation>arg L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
         <source>Sensitivity</source>
         <translation>Empfindlichkeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="578"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="579"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="584"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="585"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="589"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
         <source>Predicted and measured figures</source>
         <translation>Vorhergesagte und gemessene Kennwerte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
         <source>Predicted</source>
         <translation>Prognose</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
         <source>Baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="996"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
         <source>Measured</source>
         <translation>Messung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Rise 10-90%</source>
         <translation>Anstiegszeit 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Overshoot</source>
         <translation>Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Undershoot</source>
         <translation>Unterschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Settling 2%</source>
         <translation>Einschwingzeit 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Peak u</source>
         <translation>Spitzenwert u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Gain margin</source>
         <translation>Amplitudenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Phase margin</source>
         <translation>Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Stable</source>
         <translation>Stabil</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Trial</source>
         <translation>Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
         <source>Settling pred.</source>
         <translation>Einschwingzeit (vorh.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
         <source>Settling meas.</source>
         <translation>Einschwingzeit (gem.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="610"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
         <source>PID trials of the channel</source>
         <translation>PID-Versuche des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="623"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="624"/>
         <source>&amp;Back to this trial</source>
         <translation>&amp;Zurück zu diesem Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="624"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="625"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="683"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="684"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="689"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="690"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="702"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="703"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="740"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="741"/>
         <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
         <translation>Keiner: Der PID allein folgt dem Sollwert (das Verfahren 2dof entwirft einen).</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/pages/tuning_page.cpp" line="746"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
         <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
         <translation>
             <numerusform>%n Impuls über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
@@ -6377,209 +6377,209 @@ Parameter
         </translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="813"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="843"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="845"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="857"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="860"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="861"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="863"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="864"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="882"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="883"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="885"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="926"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="927"/>
         <source>at 0 and at 65535 codes</source>
         <translation>bei 0 und bei 65535 Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="927"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="928"/>
         <source>at 65535 codes</source>
         <translation>bei 65535 Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="928"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
         <source>at 0 codes</source>
         <translation>bei 0 Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
         <source>in the slew limit</source>
         <translation>in der Anstiegsbegrenzung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="931"/>
         <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
         <translation>sättigt %1 von %2 s bis %3 s (insgesamt %4 s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="948"/>
         <location filename="../ui/pages/tuning_page.cpp" line="949"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="950"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="954"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="955"/>
         <source>saturates, %1 s</source>
         <translation>sättigt, %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="963"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="963"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
         <source>NO</source>
         <translation>NEIN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="995"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="980"/>
         <source>Trial %1</source>
         <translation>Versuch %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1035"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1013"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1037"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1039"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1017"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1041"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1044"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1022"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1048"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1026"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1051"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1029"/>
         <source>The device runs these gains and this reference path</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1053"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1031"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1091"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1097"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1075"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1084"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1117"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1095"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1128"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1106"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1132"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1110"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1154"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1132"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1155"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1133"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1156"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1134"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1159"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1137"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1171"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1149"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1173"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1241"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1203"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1249"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1211"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
         <source>step run %1</source>
         <translation>Sprunglauf %1</translation>
     </message>

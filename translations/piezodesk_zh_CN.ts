@@ -89,190 +89,190 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="160"/>
+        <location filename="../core/device/controller.cpp" line="115"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="167"/>
+        <location filename="../core/device/controller.cpp" line="122"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="174"/>
+        <location filename="../core/device/controller.cpp" line="129"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="249"/>
+        <location filename="../core/device/controller.cpp" line="204"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>%1 个通道的概览：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="290"/>
+        <location filename="../core/device/controller.cpp" line="245"/>
         <source>channel %1: %2</source>
         <translation>通道 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="292"/>
+        <location filename="../core/device/controller.cpp" line="247"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="330"/>
+        <location filename="../core/device/controller.cpp" line="285"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="339"/>
+        <location filename="../core/device/controller.cpp" line="294"/>
         <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
         <translation>通道 %1：参考路径需要 %2 个字符，超出一条命令行的容量（%3）：请减少脉冲</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="362"/>
+        <location filename="../core/device/controller.cpp" line="317"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>通道 %1：无法读回参考路径：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="367"/>
+        <location filename="../core/device/controller.cpp" line="322"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>通道 %1：设备读回的参考路径与发送的不一致</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="409"/>
+        <location filename="../core/device/controller.cpp" line="364"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>通道 %1：设定值不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="440"/>
+        <location filename="../core/device/controller.cpp" line="395"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>通道 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="469"/>
+        <location filename="../core/device/controller.cpp" line="424"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>通道 %1：速度 %2 nm/s 超出 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="473"/>
+        <location filename="../core/device/controller.cpp" line="428"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>通道 %1：加速度 %2 nm/s² 超出 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="478"/>
+        <location filename="../core/device/controller.cpp" line="433"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>通道 %1：到位窗口须为 0..1e5 nm，其时间须为 0..3600 s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="483"/>
-        <location filename="../core/device/controller.cpp" line="540"/>
+        <location filename="../core/device/controller.cpp" line="438"/>
+        <location filename="../core/device/controller.cpp" line="495"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>通道 %1：限位 %2..%3 nm：须满足最小值 &lt; 最大值且在 ±1 mm 以内</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="551"/>
-        <location filename="../core/device/controller.cpp" line="565"/>
-        <location filename="../core/device/controller.cpp" line="571"/>
-        <location filename="../core/device/controller.cpp" line="584"/>
+        <location filename="../core/device/controller.cpp" line="506"/>
+        <location filename="../core/device/controller.cpp" line="520"/>
+        <location filename="../core/device/controller.cpp" line="526"/>
+        <location filename="../core/device/controller.cpp" line="539"/>
         <source>manipulator %1: 1..%2</source>
         <translation>操纵器 %1：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="554"/>
+        <location filename="../core/device/controller.cpp" line="509"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>操纵器 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="595"/>
-        <location filename="../core/device/controller.cpp" line="602"/>
-        <location filename="../core/device/controller.cpp" line="629"/>
+        <location filename="../core/device/controller.cpp" line="550"/>
+        <location filename="../core/device/controller.cpp" line="557"/>
+        <location filename="../core/device/controller.cpp" line="584"/>
         <source>register %1: 0..%2</source>
         <translation>寄存器 %1：0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="644"/>
+        <location filename="../core/device/controller.cpp" line="599"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>通道 %1：迟滞模型：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="663"/>
+        <location filename="../core/device/controller.cpp" line="618"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="684"/>
+        <location filename="../core/device/controller.cpp" line="639"/>
         <source>channel %1: position is not a number</source>
         <translation>通道 %1：位置不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="718"/>
-        <location filename="../core/device/controller.cpp" line="758"/>
+        <location filename="../core/device/controller.cpp" line="673"/>
+        <location filename="../core/device/controller.cpp" line="713"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="725"/>
-        <location filename="../core/device/controller.cpp" line="765"/>
+        <location filename="../core/device/controller.cpp" line="680"/>
+        <location filename="../core/device/controller.cpp" line="720"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="794"/>
+        <location filename="../core/device/controller.cpp" line="749"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>粗调轴 %1 不存在：轴的编号为 1..%2（M1 X ... M4 Z）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="820"/>
+        <location filename="../core/device/controller.cpp" line="775"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>粗调轴 %1：%2 步超出一次运行的步数（每个方向最多 %3 步）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="875"/>
+        <location filename="../core/device/controller.cpp" line="830"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>粗调轴 %1：%2 Hz 不是有效的步进频率（至少 %3 Hz，至多为伺服频率的一半）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="889"/>
+        <location filename="../core/device/controller.cpp" line="844"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>粗调轴 %1：%2 V 超出 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="956"/>
+        <location filename="../core/device/controller.cpp" line="911"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>粗调轴 %1：此控制器没有仅模拟器才有的真实位置（SIM:COAR:TRUE?）：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="965"/>
+        <location filename="../core/device/controller.cpp" line="920"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="979"/>
+        <location filename="../core/device/controller.cpp" line="934"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="993"/>
+        <location filename="../core/device/controller.cpp" line="948"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="34"/>
+        <location filename="../core/session/online_model.cpp" line="36"/>
         <source>the window holds %1 samples; at least %2 are needed</source>
         <translation>窗口内有 %1 个样本；至少需要 %2 个</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="63"/>
+        <location filename="../core/session/online_model.cpp" line="69"/>
         <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
         <translation>窗口跨越了记录中的间隙（新的曲线段从 %1 s 开始）：待其后有完整窗口的数据时恢复拟合</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="72"/>
+        <location filename="../core/session/online_model.cpp" line="78"/>
         <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
         <translation>窗口内采样不均匀：%1 s 处的步长为 %2 s，而采样时间为 %3 s（记录速率已改变）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="85"/>
+        <location filename="../core/session/online_model.cpp" line="91"/>
         <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
         <translation>窗口内输入恒定（%1 V）：请激励该通道（阶梯或正弦）</translation>
     </message>
@@ -391,658 +391,738 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="77"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="59"/>
         <source>Samples</source>
         <translation>采样数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="78"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="60"/>
         <source>Readings averaged into the zero position (paper, section II: 100).</source>
         <translation>平均得到零位的读数个数（论文第 II 节：100）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="79"/>
-        <location filename="../core/experiment/catalog.cpp" line="234"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="61"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="80"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="62"/>
         <source>Time between readings (paper, section II: every 50 ms).</source>
         <translation>两次读数之间的时间（论文第 II 节：每 50 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="81"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="63"/>
         <source>Drift warning</source>
         <translation>漂移警告</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="82"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="64"/>
         <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
         <translation>初始化期间位置漂移超过此值时发出警告（论文未给出数值）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="90"/>
-        <location filename="../core/experiment/catalog.cpp" line="122"/>
-        <location filename="../core/experiment/catalog.cpp" line="238"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="72"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
         <source>From</source>
         <translation>起始</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="91"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="73"/>
         <source>Output before the step (0-150 V).</source>
         <translation>阶跃前的输出（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="92"/>
-        <location filename="../core/experiment/catalog.cpp" line="124"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="74"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
         <source>To</source>
         <translation>终止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="93"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>阶跃后的输出；论文未给出幅值：取量程的一半。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="94"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
         <source>Max duration</source>
         <translation>最长时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="95"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>响应稳定后或到达此时间时记录结束（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="97"/>
-        <location filename="../core/experiment/catalog.cpp" line="248"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
         <source>Sample time</source>
         <translation>采样时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="98"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>每个采样时间记录一次（论文第 II 节：10 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="99"/>
-        <location filename="../core/experiment/catalog.cpp" line="243"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="81"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="222"/>
         <source>Before the step</source>
         <translation>阶跃前时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="100"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>阶跃前在第一个电平上停留的时间，用于确定偏置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="101"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
         <source>Settling window</source>
         <translation>稳定判定窗口</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="102"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>稳定检测器的滑动平均窗口。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="103"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
         <source>Settling hold</source>
         <translation>稳定保持时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="104"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>平均值须在误差带内保持这么长时间才算稳定。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="105"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
         <source>Settling band</source>
         <translation>稳定误差带</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="106"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>稳定误差带，以阶跃幅值的比例表示（0.02 = 2%）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="111"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="94"/>
         <source>Initialization</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="95"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>0 V 下每 50 ms 读取一次位移，共 100 次并取平均：即零位（论文第 II 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="119"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="104"/>
         <source>Steady-state sweep</source>
         <translation>稳态扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="120"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="105"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>由设备执行的覆盖电压范围的阶梯信号，每个电平取平均：得到式 (2) 的静态曲线和图 5 的迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="123"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
         <source>First level (0-150 V).</source>
         <translation>第一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="125"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
         <source>Last level (0-150 V).</source>
         <translation>最后一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="126"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
         <source>Increment</source>
         <translation>增量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="127"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65,536 个电平）。快速查看时用几伏即可。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="131"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
         <source>Dwell</source>
         <translation>驻留时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="132"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>每个电平的停留时间；取其后一半求平均（论文未给出）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="133"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="116"/>
         <source>Direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="135"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>“先升后降”先向上扫描再向下扫描，可显示迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="141"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="125"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI：经由会话中最后一次先升后降扫描的 PI 模型，在设备上运行：从扫描直线在“起始”处给出的位移到“终止”处的位移；记录的输入为直线的码值，即补偿后回路所控制的对象。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="146"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="130"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI：压电堆先从静止移动到“起始”的位移；记录在此时长之后开始。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="148"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="149"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>由设备执行的电压阶跃，每 10 ms 记录一次，直到响应稳定：表 I 据此数据辨识（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="157"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="142"/>
         <source>Open-loop verification</source>
         <translation>开环验证</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="158"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="143"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>每个目标位移经静态曲线的逆（式 (7)）换算为电压，施加后与驱动器实际到达的位置比较（式 (8)-(9)）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="162"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="147"/>
         <source>Targets</source>
         <translation>目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="170"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="155"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>以传感器计数表示的目标输出，逗号分隔（论文中为 17779 和 57220）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="172"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="157"/>
         <source>Sweep run</source>
         <translation>扫描运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="173"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>对其拟合求逆的已存储扫描；0：会话中该通道最后一次完成的扫描，若无则用式 (2)。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="176"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
         <source>Slope</source>
         <translation>斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="177"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的斜率（1.3）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="179"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="162"/>
         <source>Intercept</source>
         <translation>截距</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="180"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的截距（-2634.6）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="145"/>
-        <location filename="../core/experiment/catalog.cpp" line="183"/>
-        <location filename="../core/experiment/catalog.cpp" line="241"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="129"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
         <source>Settle</source>
         <translation>稳定等待</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="184"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>施加每个输入后的等待时间（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="185"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="167"/>
         <source>Average</source>
         <translation>平均时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="186"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
         <source>Then average the output this long.</source>
         <translation>然后对输出取这么长时间的平均。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="140"/>
-        <location filename="../core/experiment/catalog.cpp" line="187"/>
-        <location filename="../core/experiment/catalog.cpp" line="274"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="124"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
         <source>Inverse</source>
         <translation>逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="189"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>多项式：扫描的多项式（式 (7)），以 DAC 码施加；PI：先升后降扫描的普朗特-伊什林斯基迟滞模型，由设备作为其精确逆模型运行。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="192"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
         <source>Approach</source>
         <translation>趋近方式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="194"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="175"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>升序：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="196"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="177"/>
         <source>Approach hold</source>
         <translation>趋近保持</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="197"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>交替趋近时，在每个目标之前保持 0 V 或 150 V 的时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="203"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="185"/>
         <source>Closed-loop test</source>
         <translation>闭环测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="204"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="186"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="206"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="207"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>比例增益（论文中为 0.25）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="208"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="190"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="209"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>积分增益（论文中为 0.005）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="210"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>微分增益（论文中为 1）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="212"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="213"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>微分滤波器（论文：任意小滤波器）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="214"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="215"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>P 项的设定值权重，0..1（1：误差）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="216"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="217"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="220"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
         <source>Reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="222"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="203"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>设备序列发生器运行的参考信号。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="224"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
         <source>Setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="225"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="205"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="226"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
         <source>Step size</source>
         <translation>阶跃幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="227"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="228"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="229"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>三角波：峰峰值；正弦：峰值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="231"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
         <source>Offset</source>
         <translation>偏置</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="232"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="235"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
         <source>Triangle and sine period.</source>
         <translation>三角波和正弦的周期。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="236"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="215"/>
         <source>Cycles</source>
         <translation>周期数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="237"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
         <source>Triangle and sine cycles.</source>
         <translation>三角波和正弦的周期数。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="239"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>回路在此处静止时闭合（0：在 0 V）：反向超调需要起点以下的余量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="242"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>起始高于 0 V 时：先以开环保持此时长。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="244"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
         <source>The loop holds the present position this long first.</source>
         <translation>闭环先保持当前位置这么长时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="246"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
         <source>Duration</source>
         <translation>时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="247"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="249"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
         <source>One record every sample time.</source>
         <translation>每个采样时间记录一次。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="251"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="259"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="237"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="262"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
         <source>Setpoint filter</source>
         <translation>设定值滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="263"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="241"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>2dof 设计的参考路径，即 piezoctl tune --method 2dof 的输出：设定值滤波器 Fr(s)，格式 NUM/DEN[:DELAY]，直流增益为 1（同 piezoctl simulate-pid --setpoint-filter）。设备在阶跃时运行它，预测也一样。留空：仅 PID。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="268"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="246"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>2dof 设计的前馈 Fu(s)，格式 NUM/DEN 或常数 A/B，单位为 DAC 码/计数，叠加到 PID 的输出上（同 piezoctl simulate-pid --feedforward-filter）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="267"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="245"/>
         <source>Feedforward filter</source>
         <translation>前馈滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="271"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
         <source>Impulses</source>
         <translation>脉冲</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="272"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="250"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>2dof 设计的脉冲整形器，格式 T:A,T:A,...（秒与幅值，幅值之和为 1）；留空：设定值不整形。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="276"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI：会话中最后一次先升后降扫描的 PI 模型在设备上作为前馈运行（PID + PI 逆模型）；此时模型应经由它辨识（逆模型为 PI 的阶跃测试）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="288"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="265"/>
         <source>Margin</source>
         <translation>裕量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="289"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="266"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="291"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
         <source>Identification run</source>
         <translation>辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="292"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="408"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="113"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1：参考路径需要同时给出 %2 和 %3（即 piezoctl tune --method 2dof 输出的两项）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="415"/>
-        <location filename="../core/experiment/catalog.cpp" line="420"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="120"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="125"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="431"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="134"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="439"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="142"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="459"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="34"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>扫描运行 %1 只朝一个方向；迟滞模型需要“先升后降”方向的扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="462"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="37"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>扫描运行 %1 超过 2000 级，未保存数据点</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="472"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="47"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>扫描运行 %1 有 %2 个电平（两个分支）；%3 个算子的迟滞模型至少需要 %4 个：请以更小的增量重新扫描，例如在 %6..%7 V 上取 %5 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="495"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="70"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>扫描运行 %1：迟滞拟合：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="562"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="95"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="567"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="100"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="609"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="142"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="615"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="148"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="629"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="162"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="643"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="176"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="648"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="670"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="203"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="679"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="212"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="688"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="221"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="701"/>
+        <location filename="../core/experiment/catalog.cpp" line="65"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>未知实验“%1”（%2）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="730"/>
+        <location filename="../core/experiment/kinds.cpp" line="44"/>
+        <source>zero %1 nm, std %2 nm</source>
+        <translation>零位 %1 nm，标准差 %2 nm</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="48"/>
+        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
+        <translation>%1；未静止：漂移 %2 nm/s（%4 s 内 %3 nm）：请待执行器稳定后重新初始化</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="78"/>
+        <source>slope %1, hysteresis %2%</source>
+        <translation>斜率 %1，迟滞 %2%</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="112"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="772"/>
+        <location filename="../core/experiment/kinds.cpp" line="129"/>
+        <source>gain %1 counts/code, settling %2 s</source>
+        <translation>增益 %1 计数/码，调节时间 %2 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="188"/>
+        <source>worst error %1% of range</source>
+        <translation>最大误差 %1% 量程</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="211"/>
+        <source>Inverse: the fit of sweep run %1.</source>
+        <translation>逆映射：扫描运行 %1 的拟合。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="219"/>
+        <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
+        <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="222"/>
+        <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
+        <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="224"/>
+        <source>Inverse: the line of slope and intercept given here.</source>
+        <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="226"/>
+        <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
+        <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="232"/>
+        <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
+        <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="277"/>
+        <source>settling %1 s (predicted %2 s)</source>
+        <translation>调节时间 %1 s（预测 %2 s）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="283"/>
+        <source>tracking RMS %1%</source>
+        <translation>跟踪均方根误差 %1%</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="342"/>
+        <source>no stable model</source>
+        <translation>无稳定模型</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="343"/>
+        <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
+        <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="410"/>
+        <source>partial: %1 samples</source>
+        <translation>部分：%1 个样本</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/stored_runs.cpp" line="234"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="580"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="113"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi 需要会话中通道 %1 的先升后降扫描（以“先升后降”方向运行扫描）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="587"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="120"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="590"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="123"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1，PI 模型（%2 个算子，拟合 %3 计数 RMS）</translation>
     </message>
@@ -1050,217 +1130,217 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="171"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="183"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="185"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="192"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="194"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="198"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="200"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="203"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="207"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="209"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="212"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="216"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="253"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="221"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="224"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="262"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="277"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="263"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="298"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="276"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="287"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="322"/>
         <source>moving to %1 V</source>
         <translation>移动到 %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="297"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="332"/>
         <source>reading the sequence&apos;s state</source>
         <translation>读取序列状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="300"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>在 %1 V 静止：%2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="304"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>移动到 %1 V 在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="317"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="352"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="346"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="369"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="404"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="372"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="379"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="414"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="384"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="387"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="422"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="357"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="361"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="397"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="403"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="438"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="450"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="423"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="458"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="439"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="474"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="501"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="536"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="587"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="622"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1328,7 +1408,7 @@
         <translation>使通道 %1 进入安全状态失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="37"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>该迟滞模型无法在设备上运行：%1</translation>
     </message>
@@ -1336,12 +1416,12 @@
 <context>
     <name>piezo::experiment::IdentifyExperiment</name>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="72"/>
+        <location filename="../core/experiment/identify.cpp" line="74"/>
         <source>identification: fitting %1 structures</source>
         <translation>辨识：正在拟合 %1 个结构</translation>
     </message>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="95"/>
+        <location filename="../core/experiment/identify.cpp" line="97"/>
         <source>identification: %1</source>
         <translation>辨识：%1</translation>
     </message>
@@ -1349,37 +1429,37 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="32"/>
+        <location filename="../core/experiment/init_step.cpp" line="34"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples 必须为 2..100000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="34"/>
+        <location filename="../core/experiment/init_step.cpp" line="36"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period 必须为 0.001..60 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="36"/>
+        <location filename="../core/experiment/init_step.cpp" line="38"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="48"/>
+        <location filename="../core/experiment/init_step.cpp" line="50"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="49"/>
+        <location filename="../core/experiment/init_step.cpp" line="51"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="57"/>
+        <location filename="../core/experiment/init_step.cpp" line="59"/>
         <source>initialization: %1/%2 samples</source>
         <translation>初始化：%1/%2 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="87"/>
+        <location filename="../core/experiment/init_step.cpp" line="89"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>%2 s 内漂移 %1 nm，超过 %3 nm：驱动器未处于静止状态</translation>
     </message>
@@ -1387,22 +1467,22 @@
 <context>
     <name>piezo::experiment::Reader</name>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="315"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="23"/>
         <source>&apos;%1&apos; is not a parameter of %2 (%3)</source>
         <translation>“%1”不是 %2 的参数（%3）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="335"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="45"/>
         <source>%1 must be a number, not &apos;%2&apos;</source>
         <translation>%1 必须是数字，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="354"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="66"/>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
         <translation>%1 必须是整数，而不是“%2”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="366"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="79"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1：“%2”不是数字</translation>
     </message>
@@ -1410,97 +1490,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="129"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 必须为 0..150 V，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="131"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="132"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="134"/>
+        <location filename="../core/experiment/init_step.cpp" line="136"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="136"/>
+        <location filename="../core/experiment/init_step.cpp" line="138"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="141"/>
+        <location filename="../core/experiment/init_step.cpp" line="143"/>
         <source>settling window must be at least one sample</source>
         <translation>稳定判定窗口至少要有一个采样</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="143"/>
+        <location filename="../core/experiment/init_step.cpp" line="145"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>稳定保持时间必须 &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="145"/>
+        <location filename="../core/experiment/init_step.cpp" line="147"/>
         <source>settling band must be in (0, 1)</source>
         <translation>稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="150"/>
+        <location filename="../core/experiment/init_step.cpp" line="152"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>扫描直线必须上升（斜率 &gt; 0 计数/码）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="152"/>
+        <location filename="../core/experiment/init_step.cpp" line="154"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="167"/>
+        <location filename="../core/experiment/init_step.cpp" line="169"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="170"/>
+        <location filename="../core/experiment/init_step.cpp" line="172"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="174"/>
+        <location filename="../core/experiment/init_step.cpp" line="176"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="179"/>
+        <location filename="../core/experiment/init_step.cpp" line="181"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="200"/>
+        <location filename="../core/experiment/init_step.cpp" line="202"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="210"/>
+        <location filename="../core/experiment/init_step.cpp" line="212"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="216"/>
+        <location filename="../core/experiment/init_step.cpp" line="218"/>
         <source>starting the step sequence</source>
         <translation>正在启动阶跃序列</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="242"/>
+        <location filename="../core/experiment/init_step.cpp" line="244"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>阶跃测试：%1 s / 最长 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="247"/>
+        <location filename="../core/experiment/init_step.cpp" line="249"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>%1 s 内未达到稳态；记录在此结束</translation>
     </message>
@@ -1508,87 +1588,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) 必须高于 from (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="78"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="82"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="83"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction 必须为上升、下降或先升后降（up、down、updown），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="87"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>拟合阶次必须为 1..5，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="104"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="106"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="107"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
         <source>starting the staircase</source>
         <translation>正在启动阶梯信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="123"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="125"/>
         <source>reading the staircase&apos;s state</source>
         <translation>正在读取阶梯信号的状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="126"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
         <source>sweep: %1 levels of %2</source>
         <translation>扫描：%1 / %2 个电平</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="130"/>
         <source>the staircase was aborted on the device</source>
         <translation>阶梯信号在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="188"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>仅记录了 %1 个电平，不足以拟合</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="195"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="197"/>
         <source>steady-state fit: %1</source>
         <translation>稳态拟合：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="221"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="223"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>已记录 %1 个电平，预期 %2 个</translation>
     </message>
@@ -1596,102 +1676,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>趋近保持时间必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
         <source>target %1 is not a number</source>
         <translation>目标 %1 不是数字</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="271"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="273"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="276"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="307"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="318"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="322"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="342"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="344"/>
         <source>approaching from %1 V</source>
         <translation>从 %1 V 趋近</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="353"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="360"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="362"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="395"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="397"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="446"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="448"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
@@ -1781,442 +1861,442 @@
         <translation>粗调轴 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="72"/>
+        <location filename="../core/session/app_session.cpp" line="74"/>
         <source>connecting to %1</source>
         <translation>正在连接到 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="99"/>
+        <location filename="../core/session/app_session.cpp" line="101"/>
         <source>%1: the link was lost during the run of %2 steps (the controller&apos;s watchdog stops it)</source>
         <translation>%1：%2 步的运行期间链路中断（控制器的看门狗会将其停止）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="107"/>
+        <location filename="../core/session/app_session.cpp" line="109"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>到 %1 的链路中断：正在重新连接（设备的看门狗将其输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="111"/>
+        <location filename="../core/session/app_session.cpp" line="113"/>
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="113"/>
+        <location filename="../core/session/app_session.cpp" line="115"/>
         <source>connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="120"/>
+        <location filename="../core/session/app_session.cpp" line="122"/>
         <source>at connection</source>
         <translation>连接时</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="136"/>
+        <location filename="../core/session/app_session.cpp" line="138"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>只读：另一台主机持有控制器的控制权</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="144"/>
+        <location filename="../core/session/app_session.cpp" line="150"/>
         <source>not connected: %1 V not sent</source>
         <translation>未连接：%1 V 未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="146"/>
-        <location filename="../core/session/app_session.cpp" line="788"/>
-        <location filename="../core/session/app_session.cpp" line="817"/>
+        <location filename="../core/session/app_session.cpp" line="152"/>
+        <location filename="../core/session/app_session.cpp" line="762"/>
+        <location filename="../core/session/app_session.cpp" line="791"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="151"/>
+        <location filename="../core/session/app_session.cpp" line="157"/>
         <source>channel %1 set to %2 V</source>
         <translation>通道 %1 设为 %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="153"/>
+        <location filename="../core/session/app_session.cpp" line="159"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>通道 %1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="164"/>
+        <location filename="../core/session/app_session.cpp" line="170"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>急停：所有输出已斜坡降至 0 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="165"/>
+        <location filename="../core/session/app_session.cpp" line="171"/>
         <source>emergency stop failed: %1</source>
         <translation>急停失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="244"/>
+        <location filename="../core/session/app_session.cpp" line="250"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>通道 %1：记录器丢失了 %2 条记录（曲线中出现间隙）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="265"/>
+        <location filename="../core/session/app_session.cpp" line="271"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="277"/>
+        <location filename="../core/session/app_session.cpp" line="283"/>
         <source>after the restart</source>
         <translation>重启后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="312"/>
+        <location filename="../core/session/app_session.cpp" line="318"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="332"/>
+        <location filename="../core/session/app_session.cpp" line="338"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="423"/>
+        <location filename="../core/session/app_session.cpp" line="429"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="426"/>
+        <location filename="../core/session/app_session.cpp" line="432"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="444"/>
+        <location filename="../core/session/app_session.cpp" line="442"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="453"/>
+        <location filename="../core/session/app_session.cpp" line="451"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="396"/>
+        <location filename="../core/session/app_session.cpp" line="402"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="385"/>
+        <location filename="../core/session/app_session.cpp" line="391"/>
         <source>switching the PI inverse on</source>
         <translation>打开 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="386"/>
+        <location filename="../core/session/app_session.cpp" line="392"/>
         <source>switching the PI inverse off</source>
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="401"/>
+        <location filename="../core/session/app_session.cpp" line="407"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="409"/>
+        <location filename="../core/session/app_session.cpp" line="415"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="413"/>
+        <location filename="../core/session/app_session.cpp" line="419"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="456"/>
+        <location filename="../core/session/app_session.cpp" line="454"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="484"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="506"/>
+        <location filename="../core/session/app_session.cpp" line="495"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="507"/>
+        <location filename="../core/session/app_session.cpp" line="496"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="521"/>
+        <location filename="../core/session/app_session.cpp" line="510"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="543"/>
+        <location filename="../core/session/app_session.cpp" line="532"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="534"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="546"/>
+        <location filename="../core/session/app_session.cpp" line="535"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="537"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="550"/>
+        <location filename="../core/session/app_session.cpp" line="539"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="551"/>
+        <location filename="../core/session/app_session.cpp" line="540"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="554"/>
+        <location filename="../core/session/app_session.cpp" line="543"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="555"/>
+        <location filename="../core/session/app_session.cpp" line="544"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="556"/>
+        <location filename="../core/session/app_session.cpp" line="545"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="627"/>
+        <location filename="../core/session/app_session.cpp" line="601"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="631"/>
+        <location filename="../core/session/app_session.cpp" line="605"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="641"/>
+        <location filename="../core/session/app_session.cpp" line="615"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="684"/>
+        <location filename="../core/session/app_session.cpp" line="658"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="686"/>
+        <location filename="../core/session/app_session.cpp" line="660"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="708"/>
+        <location filename="../core/session/app_session.cpp" line="682"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="726"/>
+        <location filename="../core/session/app_session.cpp" line="700"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="731"/>
+        <location filename="../core/session/app_session.cpp" line="705"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="733"/>
+        <location filename="../core/session/app_session.cpp" line="707"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="736"/>
+        <location filename="../core/session/app_session.cpp" line="710"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="738"/>
+        <location filename="../core/session/app_session.cpp" line="712"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="786"/>
+        <location filename="../core/session/app_session.cpp" line="760"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="795"/>
+        <location filename="../core/session/app_session.cpp" line="769"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="800"/>
+        <location filename="../core/session/app_session.cpp" line="774"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="814"/>
+        <location filename="../core/session/app_session.cpp" line="788"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="828"/>
+        <location filename="../core/session/app_session.cpp" line="802"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="830"/>
+        <location filename="../core/session/app_session.cpp" line="804"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="851"/>
+        <location filename="../core/session/app_session.cpp" line="825"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="861"/>
+        <location filename="../core/session/app_session.cpp" line="835"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="862"/>
+        <location filename="../core/session/app_session.cpp" line="836"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="872"/>
+        <location filename="../core/session/app_session.cpp" line="846"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="847"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="850"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="883"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="911"/>
+        <location filename="../core/session/app_session.cpp" line="885"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="914"/>
-        <location filename="../core/session/app_session.cpp" line="915"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
+        <location filename="../core/session/app_session.cpp" line="889"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="926"/>
+        <location filename="../core/session/app_session.cpp" line="900"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="944"/>
+        <location filename="../core/session/app_session.cpp" line="918"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="930"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="960"/>
+        <location filename="../core/session/app_session.cpp" line="934"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="971"/>
+        <location filename="../core/session/app_session.cpp" line="945"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="989"/>
+        <location filename="../core/session/app_session.cpp" line="963"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="992"/>
+        <location filename="../core/session/app_session.cpp" line="966"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="978"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="980"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1017"/>
+        <location filename="../core/session/app_session.cpp" line="991"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1019"/>
+        <location filename="../core/session/app_session.cpp" line="993"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1030"/>
+        <location filename="../core/session/app_session.cpp" line="1004"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1032"/>
+        <location filename="../core/session/app_session.cpp" line="1006"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1107"/>
+        <location filename="../core/session/app_session.cpp" line="1081"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1112"/>
+        <location filename="../core/session/app_session.cpp" line="1086"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1115"/>
+        <location filename="../core/session/app_session.cpp" line="1089"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1118"/>
+        <location filename="../core/session/app_session.cpp" line="1092"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1122"/>
+        <location filename="../core/session/app_session.cpp" line="1096"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1130"/>
+        <location filename="../core/session/app_session.cpp" line="1104"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -2224,132 +2304,132 @@
 <context>
     <name>piezo::session::OnlineModel</name>
     <message>
-        <location filename="../core/session/online_model.cpp" line="131"/>
+        <location filename="../core/session/online_model.cpp" line="137"/>
         <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
         <translation>通道 %1：激励随链路中断而结束（设备的看门狗将输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="149"/>
+        <location filename="../core/session/online_model.cpp" line="155"/>
         <source>The structure must have 1 to 6 poles, not %1.</source>
         <translation>结构必须有 1 到 6 个极点，而不是 %1 个。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="151"/>
+        <location filename="../core/session/online_model.cpp" line="157"/>
         <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
         <translation>结构的零点数（%1）必须不小于 0 且少于极点数（%2）。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="155"/>
+        <location filename="../core/session/online_model.cpp" line="161"/>
         <source>The window must be a positive number of seconds.</source>
         <translation>窗口必须为正的秒数。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="159"/>
+        <location filename="../core/session/online_model.cpp" line="165"/>
         <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
         <translation>窗口至少要包含 %1 个样本：在 %3 Hz 的实时速率下，%2 s 仅包含 %4 个。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="167"/>
+        <location filename="../core/session/online_model.cpp" line="173"/>
         <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
         <translation>窗口必须能放入通道的缓冲区：%2 Hz 下 %1 s 超过其 %3 个样本。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="173"/>
+        <location filename="../core/session/online_model.cpp" line="179"/>
         <source>The period must be a positive number of seconds.</source>
         <translation>周期必须为正的秒数。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="180"/>
+        <location filename="../core/session/online_model.cpp" line="186"/>
         <source>online model: options refused: %1</source>
         <translation>在线模型：选项被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="203"/>
+        <location filename="../core/session/online_model.cpp" line="209"/>
         <source>channel %1 does not exist (1 to %2)</source>
         <translation>通道 %1 不存在（1 到 %2）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="321"/>
+        <location filename="../core/session/online_model.cpp" line="327"/>
         <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
         <translation>通道 %1 的缓冲区已复位（控制器已重启）：下一次拟合需等待 %2 s 的新数据</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="329"/>
+        <location filename="../core/session/online_model.cpp" line="335"/>
         <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
         <translation>上一次拟合仍在进行：跳过了截止于 %1 s 的窗口（加长周期或缩短窗口可避免）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="366"/>
+        <location filename="../core/session/online_model.cpp" line="388"/>
         <source>the fit of the window failed: %1</source>
         <translation>窗口拟合失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="403"/>
+        <location filename="../core/session/online_model.cpp" line="425"/>
         <source>not connected: channel %1 was not excited</source>
         <translation>未连接：通道 %1 未被激励</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="405"/>
+        <location filename="../core/session/online_model.cpp" line="427"/>
         <source>another host holds control of the controller: channel %1 was not excited</source>
         <translation>另一台主机持有控制器的控制权：通道 %1 未被激励</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="409"/>
+        <location filename="../core/session/online_model.cpp" line="431"/>
         <source>channel %1 is running a %2: cancel it first</source>
         <translation>通道 %1 正在运行%2：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="414"/>
+        <location filename="../core/session/online_model.cpp" line="436"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>激励电平必须在 0..150 V 之内，而不是 %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="418"/>
+        <location filename="../core/session/online_model.cpp" line="440"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>激励的低电平（%1 V）必须低于高电平（%2 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="422"/>
+        <location filename="../core/session/online_model.cpp" line="444"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>激励周期必须为正的秒数</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="424"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>激励至少需要一个周期，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="437"/>
+        <location filename="../core/session/online_model.cpp" line="459"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型阶梯激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="452"/>
+        <location filename="../core/session/online_model.cpp" line="474"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>通道 %1：正弦激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="454"/>
+        <location filename="../core/session/online_model.cpp" line="476"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型正弦激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="479"/>
+        <location filename="../core/session/online_model.cpp" line="501"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>通道 %1：阶梯激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="503"/>
+        <location filename="../core/session/online_model.cpp" line="525"/>
         <source>channel %1: the excitation is done</source>
         <translation>通道 %1：激励已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="506"/>
+        <location filename="../core/session/online_model.cpp" line="528"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>通道 %1：激励被中止（%2）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="515"/>
+        <location filename="../core/session/online_model.cpp" line="537"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>通道 %1：激励已停止（输出保持最后的值）</translation>
     </message>
@@ -2682,237 +2762,207 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>在所选通道上运行实验（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="104"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="105"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="107"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="108"/>
         <source>Run again</source>
         <translation>再次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>用上一次运行的参数再运行一次</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
         <source>Defaults</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
         <source>The paper&apos;s values</source>
         <translation>论文中的数值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="80"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Paper&apos;s gains</source>
         <translation>论文的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>论文的实验：Kp 0.25、Ki 0.005、Kd 1、N 100，无参考路径，无逆模型（其他字段保持不变）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="123"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="140"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="146"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="152"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
         <source>Live data of this run</source>
         <translation>本次运行的实时数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="196"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="204"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="255"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>通道 %1 正在运行的设计：其增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="276"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>论文的增益（第 IV-C 节），无参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="291"/>
-        <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
-        <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
-        <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
-        <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
-        <source>Inverse: the line of slope and intercept given here.</source>
-        <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="299"/>
-        <source>Inverse: the fit of sweep run %1.</source>
-        <translation>逆映射：扫描运行 %1 的拟合。</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
-        <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
-        <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="305"/>
-        <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
-        <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="292"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="315"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="335"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="338"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="316"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="345"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="323"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="350"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="328"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="378"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="385"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="387"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="365"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="392"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="393"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="371"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -2920,589 +2970,589 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="111"/>
+        <location filename="../ui/pages/identification_page.cpp" line="112"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;辨识&lt;/b&gt; — 论文中的表 I（第 III-B 节）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="116"/>
+        <location filename="../ui/pages/identification_page.cpp" line="117"/>
         <source>Data</source>
         <translation>数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="122"/>
+        <location filename="../ui/pages/identification_page.cpp" line="123"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="124"/>
+        <location filename="../ui/pages/identification_page.cpp" line="125"/>
         <source>Identification data</source>
         <translation>辨识数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
+        <location filename="../ui/pages/identification_page.cpp" line="126"/>
         <source>&amp;Source</source>
         <translation>数据源(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="126"/>
+        <location filename="../ui/pages/identification_page.cpp" line="127"/>
         <source>&amp;Import CSV…</source>
         <translation>导入 CSV(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="127"/>
+        <location filename="../ui/pages/identification_page.cpp" line="128"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="136"/>
+        <location filename="../ui/pages/identification_page.cpp" line="137"/>
         <source>Time column (s)</source>
         <translation>时间列（s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
+        <location filename="../ui/pages/identification_page.cpp" line="138"/>
         <source>Input column (DAC codes)</source>
         <translation>输入列（DAC 码）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="138"/>
+        <location filename="../ui/pages/identification_page.cpp" line="139"/>
         <source>Output column (sensor counts)</source>
         <translation>输出列（传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="139"/>
+        <location filename="../ui/pages/identification_page.cpp" line="140"/>
         <source>CSV t, u, y</source>
         <translation>CSV 列 t、u、y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="144"/>
-        <location filename="../ui/pages/identification_page.cpp" line="154"/>
+        <location filename="../ui/pages/identification_page.cpp" line="145"/>
+        <location filename="../ui/pages/identification_page.cpp" line="155"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
+        <location filename="../ui/pages/identification_page.cpp" line="146"/>
         <source>from t</source>
         <translation>取自 t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="146"/>
+        <location filename="../ui/pages/identification_page.cpp" line="147"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>无时间列的 CSV 的采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="147"/>
+        <location filename="../ui/pages/identification_page.cpp" line="148"/>
         <source>CSV ts</source>
         <translation>CSV 采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="158"/>
+        <location filename="../ui/pages/identification_page.cpp" line="159"/>
         <source>Range start</source>
         <translation>范围起点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
+        <location filename="../ui/pages/identification_page.cpp" line="160"/>
         <source>Range end</source>
         <translation>范围终点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="161"/>
+        <location filename="../ui/pages/identification_page.cpp" line="162"/>
         <source>All</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
+        <location filename="../ui/pages/identification_page.cpp" line="163"/>
         <source>Fit the whole record</source>
         <translation>拟合整个记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="164"/>
+        <location filename="../ui/pages/identification_page.cpp" line="165"/>
         <source>Range</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="167"/>
+        <location filename="../ui/pages/identification_page.cpp" line="168"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="168"/>
+        <location filename="../ui/pages/identification_page.cpp" line="169"/>
         <source>&amp;Validate on</source>
         <translation>验证数据(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="172"/>
+        <location filename="../ui/pages/identification_page.cpp" line="173"/>
         <source>Structures</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="176"/>
+        <location filename="../ui/pages/identification_page.cpp" line="177"/>
         <source>The paper&apos;s nine (TABLE I)</source>
         <translation>论文中的九种（表 I）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
+        <location filename="../ui/pages/identification_page.cpp" line="178"/>
         <source>All up to 4 poles (20)</source>
         <translation>不超过 4 个极点的全部结构（20 种）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="178"/>
+        <location filename="../ui/pages/identification_page.cpp" line="179"/>
         <source>Custom (tick below)</source>
         <translation>自定义（在下方勾选）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="179"/>
+        <location filename="../ui/pages/identification_page.cpp" line="180"/>
         <source>Structures to fit</source>
         <translation>要拟合的结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="187"/>
+        <location filename="../ui/pages/identification_page.cpp" line="188"/>
         <source>%1z</source>
         <translation>%1z</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="189"/>
+        <location filename="../ui/pages/identification_page.cpp" line="190"/>
         <source>%1p</source>
         <translation>%1p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="197"/>
+        <location filename="../ui/pages/identification_page.cpp" line="198"/>
         <source>d</source>
         <translation>d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="200"/>
+        <location filename="../ui/pages/identification_page.cpp" line="201"/>
         <source>%1 poles, %2 zeros, with a delay</source>
         <translation>%1 个极点，%2 个零点，带延迟</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="201"/>
+        <location filename="../ui/pages/identification_page.cpp" line="202"/>
         <source>%1 poles, %2 zeros</source>
         <translation>%1 个极点，%2 个零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="221"/>
+        <location filename="../ui/pages/identification_page.cpp" line="222"/>
         <source> pt</source>
         <translation> 个百分点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="223"/>
+        <location filename="../ui/pages/identification_page.cpp" line="224"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
         <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="225"/>
+        <location filename="../ui/pages/identification_page.cpp" line="226"/>
         <source>&amp;Margin</source>
         <translation>裕量(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="231"/>
         <source>AICc</source>
         <translation>AICc</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
+        <location filename="../ui/pages/identification_page.cpp" line="233"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="233"/>
+        <location filename="../ui/pages/identification_page.cpp" line="234"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="234"/>
+        <location filename="../ui/pages/identification_page.cpp" line="235"/>
         <source>The information criterion the table is also ranked by</source>
         <translation>表格同时按其排序的信息准则</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="240"/>
+        <location filename="../ui/pages/identification_page.cpp" line="241"/>
         <source>I&amp;dentify</source>
         <translation>辨识(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="242"/>
+        <location filename="../ui/pages/identification_page.cpp" line="243"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>将所有结构拟合到所选范围（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <location filename="../ui/pages/identification_page.cpp" line="245"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="246"/>
+        <location filename="../ui/pages/identification_page.cpp" line="247"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="681"/>
+        <location filename="../ui/pages/identification_page.cpp" line="682"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="276"/>
+        <location filename="../ui/pages/identification_page.cpp" line="277"/>
         <source>Identified models</source>
         <translation>已辨识的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="255"/>
+        <location filename="../ui/pages/identification_page.cpp" line="256"/>
         <source>nothing fitted yet</source>
         <translation>尚未拟合</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="296"/>
+        <location filename="../ui/pages/identification_page.cpp" line="297"/>
         <source>Cop&amp;y</source>
         <translation>复制(&amp;Y)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="298"/>
+        <location filename="../ui/pages/identification_page.cpp" line="299"/>
         <source>As text (TABLE I layout)</source>
         <translation>文本格式（表 I 版式）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
+        <location filename="../ui/pages/identification_page.cpp" line="300"/>
         <source>As CSV</source>
         <translation>CSV 格式</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="301"/>
+        <location filename="../ui/pages/identification_page.cpp" line="302"/>
         <source>E&amp;xport…</source>
         <translation>导出(&amp;X)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="302"/>
+        <location filename="../ui/pages/identification_page.cpp" line="303"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
+        <location filename="../ui/pages/identification_page.cpp" line="304"/>
         <source>&amp;Use for control</source>
         <translation>用于控制(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="306"/>
+        <location filename="../ui/pages/identification_page.cpp" line="307"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>time from the record&apos;s start [s]</source>
         <translation>自记录开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="316"/>
-        <location filename="../ui/pages/identification_page.cpp" line="336"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
+        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
+        <location filename="../ui/pages/identification_page.cpp" line="318"/>
         <source>Record: input and output</source>
         <translation>记录：输入与输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="319"/>
+        <location filename="../ui/pages/identification_page.cpp" line="320"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="320"/>
+        <location filename="../ui/pages/identification_page.cpp" line="321"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
+        <location filename="../ui/pages/identification_page.cpp" line="322"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="334"/>
+        <location filename="../ui/pages/identification_page.cpp" line="335"/>
         <source>Data (drag to select)</source>
         <translation>数据（拖动以选择）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
+        <location filename="../ui/pages/identification_page.cpp" line="338"/>
         <source>Measured and model output</source>
         <translation>实测输出与模型输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
+        <location filename="../ui/pages/identification_page.cpp" line="339"/>
         <source>Model output</source>
         <translation>模型输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
+        <location filename="../ui/pages/identification_page.cpp" line="340"/>
         <source>y - ŷ [counts]</source>
         <translation>y - ŷ [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
         <location filename="../ui/pages/identification_page.cpp" line="342"/>
+        <location filename="../ui/pages/identification_page.cpp" line="343"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>real [1/s]</source>
         <translation>实部 [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>imaginary [1/s]</source>
         <translation>虚部 [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
+        <location filename="../ui/pages/identification_page.cpp" line="344"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
+        <location filename="../ui/pages/identification_page.cpp" line="345"/>
         <source>Poles and zeros</source>
         <translation>极点与零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
+        <location filename="../ui/pages/identification_page.cpp" line="346"/>
         <source>Pole-zero</source>
         <translation>零极点图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>counts per code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
+        <location filename="../ui/pages/identification_page.cpp" line="347"/>
         <source>counts/code</source>
         <translation>计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
+        <location filename="../ui/pages/identification_page.cpp" line="348"/>
         <source>Step responses of the models</source>
         <translation>各模型的阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
+        <location filename="../ui/pages/identification_page.cpp" line="349"/>
         <source>Step</source>
         <translation>阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="352"/>
+        <location filename="../ui/pages/identification_page.cpp" line="353"/>
         <source>|G| [dB]</source>
         <translation>|G| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="352"/>
         <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="352"/>
+        <location filename="../ui/pages/identification_page.cpp" line="353"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>phase [°]</source>
         <translation>相位 [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
+        <location filename="../ui/pages/identification_page.cpp" line="354"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="359"/>
+        <location filename="../ui/pages/identification_page.cpp" line="360"/>
         <source>Bode magnitude</source>
         <translation>波特图幅值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="360"/>
+        <location filename="../ui/pages/identification_page.cpp" line="361"/>
         <source>Bode phase</source>
         <translation>波特图相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
+        <location filename="../ui/pages/identification_page.cpp" line="362"/>
         <source>Bode</source>
         <translation>波特图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="380"/>
+        <location filename="../ui/pages/identification_page.cpp" line="381"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="380"/>
+        <location filename="../ui/pages/identification_page.cpp" line="381"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="391"/>
+        <location filename="../ui/pages/identification_page.cpp" line="392"/>
         <source>cancelling…</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="410"/>
+        <location filename="../ui/pages/identification_page.cpp" line="411"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="417"/>
+        <location filename="../ui/pages/identification_page.cpp" line="418"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 运行 %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="419"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
+        <location filename="../ui/pages/identification_page.cpp" line="419"/>
         <source>Identification</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="427"/>
+        <location filename="../ui/pages/identification_page.cpp" line="428"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="472"/>
-        <location filename="../ui/pages/identification_page.cpp" line="508"/>
+        <location filename="../ui/pages/identification_page.cpp" line="473"/>
+        <location filename="../ui/pages/identification_page.cpp" line="509"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1：%2 个样本，每 %3 s 一个</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="617"/>
+        <location filename="../ui/pages/identification_page.cpp" line="618"/>
         <source>custom structures: tick at least one</source>
         <translation>自定义结构：请至少勾选一个</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="641"/>
+        <location filename="../ui/pages/identification_page.cpp" line="642"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="652"/>
+        <location filename="../ui/pages/identification_page.cpp" line="653"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="675"/>
+        <location filename="../ui/pages/identification_page.cpp" line="676"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="682"/>
+        <location filename="../ui/pages/identification_page.cpp" line="683"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="702"/>
+        <location filename="../ui/pages/identification_page.cpp" line="703"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="714"/>
+        <location filename="../ui/pages/identification_page.cpp" line="715"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="730"/>
+        <location filename="../ui/pages/identification_page.cpp" line="731"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="740"/>
+        <location filename="../ui/pages/identification_page.cpp" line="741"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="742"/>
+        <location filename="../ui/pages/identification_page.cpp" line="743"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="766"/>
+        <location filename="../ui/pages/identification_page.cpp" line="767"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="799"/>
+        <location filename="../ui/pages/identification_page.cpp" line="800"/>
         <source>%1 poles</source>
         <translation>%1 个极点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="802"/>
+        <location filename="../ui/pages/identification_page.cpp" line="803"/>
         <source>%1 zeros</source>
         <translation>%1 个零点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="860"/>
+        <location filename="../ui/pages/identification_page.cpp" line="861"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="870"/>
+        <location filename="../ui/pages/identification_page.cpp" line="871"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>表格已作为 CSV 复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
+        <location filename="../ui/pages/identification_page.cpp" line="872"/>
         <source>The table is on the clipboard as text</source>
         <translation>表格已作为文本复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="878"/>
+        <location filename="../ui/pages/identification_page.cpp" line="879"/>
         <source>Export the identification table</source>
         <translation>导出辨识表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="879"/>
+        <location filename="../ui/pages/identification_page.cpp" line="880"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="887"/>
+        <location filename="../ui/pages/identification_page.cpp" line="888"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="888"/>
+        <location filename="../ui/pages/identification_page.cpp" line="889"/>
         <source>The table was written to %1</source>
         <translation>表格已写入 %1</translation>
     </message>
@@ -3650,467 +3700,467 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="69"/>
+        <location filename="../ui/main_window.cpp" line="70"/>
         <source>Control: this window</source>
         <translation>控制权：本窗口</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Read-only: another host holds control</source>
         <translation>只读：另一台主机持有控制权</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="91"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>run %1 %2 %3% %4</source>
         <translation>运行 %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="96"/>
         <source>ETA %1 s</source>
         <translation>预计剩余 %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="101"/>
+        <location filename="../ui/main_window.cpp" line="102"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="102"/>
+        <location filename="../ui/main_window.cpp" line="103"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="103"/>
+        <location filename="../ui/main_window.cpp" line="104"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="105"/>
+        <location filename="../ui/main_window.cpp" line="106"/>
         <source>run %1 %2 %3</source>
         <translation>运行 %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="136"/>
+        <location filename="../ui/main_window.cpp" line="137"/>
         <source>Connection</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="139"/>
+        <location filename="../ui/main_window.cpp" line="140"/>
         <source> Controller </source>
         <translation> 控制器 </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="142"/>
+        <location filename="../ui/main_window.cpp" line="143"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1]、tcp://HOST[:PORT] 或 serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
-        <location filename="../ui/main_window.cpp" line="597"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="175"/>
+        <location filename="../ui/main_window.cpp" line="176"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>操作员一天的工作顺序；任何步骤可随时打开（Ctrl+1 … Ctrl+9，Ctrl+0）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="215"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>&amp;Online model</source>
         <translation>在线模型(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="219"/>
+        <location filename="../ui/main_window.cpp" line="220"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>在实时记录的滑动窗口上重新辨识当前结构（驱动器的漂移）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="234"/>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="389"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="236"/>
+        <location filename="../ui/main_window.cpp" line="237"/>
         <source>Position</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="241"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Initialize</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="244"/>
         <source>Sweep</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="245"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="247"/>
         <source>Identify</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="248"/>
         <source>Verify</source>
         <translation>验证</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="248"/>
+        <location filename="../ui/main_window.cpp" line="250"/>
         <source>Tune PID</source>
         <translation>PID 整定</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="249"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
         <source>Closed loop</source>
         <translation>闭环</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="256"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Session</source>
         <translation>会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="265"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
         <source>Export the result plot…</source>
         <translation>导出结果图…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="268"/>
+        <location filename="../ui/main_window.cpp" line="270"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>导出本次运行（CSV + JSON）…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="271"/>
+        <location filename="../ui/main_window.cpp" line="273"/>
         <source>No run on this page yet</source>
         <translation>本页尚无运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="303"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>Channels</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="305"/>
-        <location filename="../ui/main_window.cpp" line="362"/>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="308"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="317"/>
         <source>Events</source>
         <translation>事件</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="321"/>
         <source>Live view</source>
         <translation>实时视图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="341"/>
         <source>Ready</source>
         <translation>就绪</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>STOP  (all to 0 V)</source>
         <translation>急停（全部归 0 V）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
         <translation>急停：所有通道切换为开环，并按各自压摆率限制降至 0 V（Esc）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="368"/>
+        <location filename="../ui/main_window.cpp" line="371"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="376"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>0-150 V; the DAC resolves 2.29 mV</source>
         <translation>0-150 V；DAC 分辨率为 2.29 mV</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Voltage</source>
         <translation>电压</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>Apply</source>
         <translation>应用</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>0 V</source>
         <translation>0 V</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>Displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Device time</source>
         <translation>设备时间</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="420"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="418"/>
+        <location filename="../ui/main_window.cpp" line="421"/>
         <source>&amp;New session</source>
         <translation>新建会话(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="423"/>
+        <location filename="../ui/main_window.cpp" line="426"/>
         <source>&amp;Open session…</source>
         <translation>打开会话(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="425"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Open session</source>
         <translation>打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="426"/>
+        <location filename="../ui/main_window.cpp" line="429"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>会话 (*.sqlite *.db);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="430"/>
+        <location filename="../ui/main_window.cpp" line="433"/>
         <source>&amp;Recent sessions</source>
         <translation>最近的会话(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="432"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>导入阶跃记录 (CSV)(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="434"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="434"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Export selected &amp;run…</source>
         <translation>导出所选运行(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Select a run on the Session page first</source>
         <translation>请先在“会话”页选择一次运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Export &amp;session…</source>
         <translation>导出会话(&amp;S)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>Export &amp;plot…</source>
         <translation>导出图(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>会话报告 (PDF)(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="450"/>
+        <location filename="../ui/main_window.cpp" line="453"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="455"/>
         <source>&amp;Device</source>
         <translation>设备(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="453"/>
+        <location filename="../ui/main_window.cpp" line="456"/>
         <source>&amp;Connect</source>
         <translation>连接(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="458"/>
         <source>&amp;Disconnect</source>
         <translation>断开(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="457"/>
+        <location filename="../ui/main_window.cpp" line="460"/>
         <source>Controller &amp;address</source>
         <translation>控制器地址(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462"/>
+        <location filename="../ui/main_window.cpp" line="465"/>
         <source>Emergency &amp;stop</source>
         <translation>急停(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464"/>
+        <location filename="../ui/main_window.cpp" line="467"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="468"/>
+        <location filename="../ui/main_window.cpp" line="471"/>
         <source>Start %1</source>
         <translation>开始%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="475"/>
+        <location filename="../ui/main_window.cpp" line="478"/>
         <source>Cancel every run</source>
         <translation>取消所有运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="477"/>
+        <location filename="../ui/main_window.cpp" line="480"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="485"/>
+        <location filename="../ui/main_window.cpp" line="488"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="486"/>
+        <location filename="../ui/main_window.cpp" line="489"/>
         <source>&amp;About PiezoDesk</source>
         <translation>关于 PiezoDesk(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="488"/>
+        <location filename="../ui/main_window.cpp" line="491"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — 纳米级压电陶瓷驱动器操作软件；用户指南：docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="511"/>
+        <location filename="../ui/main_window.cpp" line="514"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="512"/>
+        <location filename="../ui/main_window.cpp" line="515"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="513"/>
+        <location filename="../ui/main_window.cpp" line="516"/>
         <source>session: %1</source>
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="596"/>
+        <location filename="../ui/main_window.cpp" line="600"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="606"/>
+        <location filename="../ui/main_window.cpp" line="611"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="606"/>
+        <location filename="../ui/main_window.cpp" line="610"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="612"/>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="614"/>
+        <location filename="../ui/main_window.cpp" line="618"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="644"/>
+        <location filename="../ui/main_window.cpp" line="648"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="652"/>
+        <location filename="../ui/main_window.cpp" line="656"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="653"/>
+        <location filename="../ui/main_window.cpp" line="657"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="658"/>
+        <location filename="../ui/main_window.cpp" line="662"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="658"/>
+        <location filename="../ui/main_window.cpp" line="662"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="667"/>
+        <location filename="../ui/main_window.cpp" line="671"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="676"/>
+        <location filename="../ui/main_window.cpp" line="680"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="679"/>
+        <location filename="../ui/main_window.cpp" line="683"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="685"/>
+        <location filename="../ui/main_window.cpp" line="689"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="694"/>
+        <location filename="../ui/main_window.cpp" line="698"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="700"/>
+        <location filename="../ui/main_window.cpp" line="704"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="719"/>
+        <location filename="../ui/main_window.cpp" line="723"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="720"/>
+        <location filename="../ui/main_window.cpp" line="724"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -5068,327 +5118,327 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="135"/>
+        <location filename="../ui/pages/result_view.cpp" line="136"/>
         <source>The run&apos;s result</source>
         <translation>本次运行的结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="140"/>
+        <location filename="../ui/pages/result_view.cpp" line="141"/>
         <source>The run&apos;s result, second plot</source>
         <translation>本次运行的结果，第二幅图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="173"/>
+        <location filename="../ui/pages/result_view.cpp" line="174"/>
         <source>No result yet.</source>
         <translation>尚无结果。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="205"/>
+        <location filename="../ui/pages/result_view.cpp" line="216"/>
         <source>Warnings: %1</source>
         <translation>警告：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="214"/>
+        <location filename="../ui/pages/result_view.cpp" line="225"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
-        <location filename="../ui/pages/result_view.cpp" line="218"/>
-        <location filename="../ui/pages/result_view.cpp" line="220"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="227"/>
+        <location filename="../ui/pages/result_view.cpp" line="229"/>
+        <location filename="../ui/pages/result_view.cpp" line="231"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="219"/>
+        <location filename="../ui/pages/result_view.cpp" line="230"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="222"/>
+        <location filename="../ui/pages/result_view.cpp" line="233"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="225"/>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="305"/>
-        <location filename="../ui/pages/result_view.cpp" line="308"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="236"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="316"/>
+        <location filename="../ui/pages/result_view.cpp" line="319"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="226"/>
-        <location filename="../ui/pages/result_view.cpp" line="422"/>
+        <location filename="../ui/pages/result_view.cpp" line="237"/>
+        <location filename="../ui/pages/result_view.cpp" line="433"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="232"/>
+        <location filename="../ui/pages/result_view.cpp" line="243"/>
         <source>readings</source>
         <translation>读数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="241"/>
+        <location filename="../ui/pages/result_view.cpp" line="252"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="328"/>
-        <location filename="../ui/pages/result_view.cpp" line="436"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
+        <location filename="../ui/pages/result_view.cpp" line="339"/>
+        <location filename="../ui/pages/result_view.cpp" line="447"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="264"/>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="309"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <location filename="../ui/pages/result_view.cpp" line="457"/>
+        <location filename="../ui/pages/result_view.cpp" line="275"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
+        <location filename="../ui/pages/result_view.cpp" line="320"/>
+        <location filename="../ui/pages/result_view.cpp" line="366"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
+        <location filename="../ui/pages/result_view.cpp" line="468"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="271"/>
-        <location filename="../ui/pages/result_view.cpp" line="272"/>
-        <location filename="../ui/pages/result_view.cpp" line="285"/>
+        <location filename="../ui/pages/result_view.cpp" line="282"/>
+        <location filename="../ui/pages/result_view.cpp" line="283"/>
+        <location filename="../ui/pages/result_view.cpp" line="296"/>
         <source>ascending</source>
         <translation>上升支</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="273"/>
-        <location filename="../ui/pages/result_view.cpp" line="274"/>
-        <location filename="../ui/pages/result_view.cpp" line="286"/>
+        <location filename="../ui/pages/result_view.cpp" line="284"/>
+        <location filename="../ui/pages/result_view.cpp" line="285"/>
+        <location filename="../ui/pages/result_view.cpp" line="297"/>
         <source>descending</source>
         <translation>下降支</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
+        <location filename="../ui/pages/result_view.cpp" line="293"/>
         <source>fit (eq. 2)</source>
         <translation>拟合（式 2）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
+        <location filename="../ui/pages/result_view.cpp" line="295"/>
         <source>residual [counts]</source>
         <translation>残差 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="297"/>
+        <location filename="../ui/pages/result_view.cpp" line="308"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="306"/>
+        <location filename="../ui/pages/result_view.cpp" line="317"/>
         <source> (not settled before the end of the record)</source>
         <translation>（记录结束前未稳定）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="318"/>
+        <location filename="../ui/pages/result_view.cpp" line="329"/>
         <source>response</source>
         <translation>响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="323"/>
+        <location filename="../ui/pages/result_view.cpp" line="334"/>
         <source>step</source>
         <translation>阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="325"/>
+        <location filename="../ui/pages/result_view.cpp" line="336"/>
         <source>settled</source>
         <translation>已稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <location filename="../ui/pages/result_view.cpp" line="442"/>
+        <location filename="../ui/pages/result_view.cpp" line="340"/>
+        <location filename="../ui/pages/result_view.cpp" line="453"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="333"/>
+        <location filename="../ui/pages/result_view.cpp" line="344"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
+        <location filename="../ui/pages/result_view.cpp" line="363"/>
+        <location filename="../ui/pages/result_view.cpp" line="366"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
         <source>target [counts]</source>
         <translation>目标 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="363"/>
         <source>input [code]</source>
         <translation>输入 [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="352"/>
+        <location filename="../ui/pages/result_view.cpp" line="363"/>
         <source>measured [counts]</source>
         <translation>实测 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
+        <location filename="../ui/pages/result_view.cpp" line="364"/>
         <source>error [counts]</source>
         <translation>误差 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="353"/>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
+        <location filename="../ui/pages/result_view.cpp" line="364"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
         <source>error [% of range]</source>
         <translation>误差 [% 量程]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="355"/>
+        <location filename="../ui/pages/result_view.cpp" line="366"/>
         <source>output [counts]</source>
         <translation>输出 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="357"/>
+        <location filename="../ui/pages/result_view.cpp" line="368"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="358"/>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="416"/>
-        <location filename="../ui/pages/result_view.cpp" line="434"/>
+        <location filename="../ui/pages/result_view.cpp" line="369"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="427"/>
+        <location filename="../ui/pages/result_view.cpp" line="445"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="359"/>
+        <location filename="../ui/pages/result_view.cpp" line="370"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="361"/>
+        <location filename="../ui/pages/result_view.cpp" line="372"/>
         <source>error</source>
         <translation>误差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="374"/>
+        <location filename="../ui/pages/result_view.cpp" line="385"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="387"/>
+        <location filename="../ui/pages/result_view.cpp" line="398"/>
         <source>rise time [s]</source>
         <translation>上升时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="388"/>
+        <location filename="../ui/pages/result_view.cpp" line="399"/>
         <source>overshoot [%]</source>
         <translation>超调量 [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="389"/>
+        <location filename="../ui/pages/result_view.cpp" line="400"/>
         <source>undershoot [%]</source>
         <translation>下冲量 [%]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="390"/>
+        <location filename="../ui/pages/result_view.cpp" line="401"/>
         <source>settling 2% [s]</source>
         <translation>调节时间 2% [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="391"/>
+        <location filename="../ui/pages/result_view.cpp" line="402"/>
         <source>steady-state error [nm]</source>
         <translation>稳态误差 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="392"/>
+        <location filename="../ui/pages/result_view.cpp" line="403"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="393"/>
+        <location filename="../ui/pages/result_view.cpp" line="404"/>
         <source>tracking RMS [% of span]</source>
         <translation>跟踪均方根误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="394"/>
+        <location filename="../ui/pages/result_view.cpp" line="405"/>
         <source>tracking max [% of span]</source>
         <translation>跟踪最大误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="395"/>
+        <location filename="../ui/pages/result_view.cpp" line="406"/>
         <source>max output [V]</source>
         <translation>最大输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <location filename="../ui/pages/result_view.cpp" line="418"/>
+        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="429"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
+        <location filename="../ui/pages/result_view.cpp" line="417"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
+        <location filename="../ui/pages/result_view.cpp" line="425"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
+        <location filename="../ui/pages/result_view.cpp" line="444"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="455"/>
+        <location filename="../ui/pages/result_view.cpp" line="466"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="463"/>
+        <location filename="../ui/pages/result_view.cpp" line="474"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
@@ -5396,122 +5446,72 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::RunsModel</name>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="51"/>
-        <source>partial: %1 samples</source>
-        <translation>部分：%1 个样本</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="53"/>
-        <source>zero %1 nm, std %2 nm</source>
-        <translation>零位 %1 nm，标准差 %2 nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="57"/>
-        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
-        <translation>%1；未静止：漂移 %2 nm/s（%4 s 内 %3 nm）：请待执行器稳定后重新初始化</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="62"/>
-        <source>slope %1, hysteresis %2%</source>
-        <translation>斜率 %1，迟滞 %2%</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="71"/>
-        <source>gain %1 counts/code, settling %2 s</source>
-        <translation>增益 %1 计数/码，调节时间 %2 s</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="74"/>
-        <source>worst error %1% of range</source>
-        <translation>最大误差 %1% 量程</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="78"/>
-        <source>settling %1 s (predicted %2 s)</source>
-        <translation>调节时间 %1 s（预测 %2 s）</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="84"/>
-        <source>tracking RMS %1%</source>
-        <translation>跟踪均方根误差 %1%</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="95"/>
-        <source>no stable model</source>
-        <translation>无稳定模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="96"/>
-        <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
-        <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/runs_model.cpp" line="115"/>
+        <location filename="../ui/models/runs_model.cpp" line="56"/>
         <source>running</source>
         <translation>运行中</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="117"/>
+        <location filename="../ui/models/runs_model.cpp" line="58"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="119"/>
+        <location filename="../ui/models/runs_model.cpp" line="60"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="121"/>
+        <location filename="../ui/models/runs_model.cpp" line="62"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="123"/>
+        <location filename="../ui/models/runs_model.cpp" line="64"/>
         <source>interrupted</source>
         <translation>已中断</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="162"/>
+        <location filename="../ui/models/runs_model.cpp" line="103"/>
         <source> (crash)</source>
         <translation>（崩溃）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="169"/>
+        <location filename="../ui/models/runs_model.cpp" line="110"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="182"/>
+        <location filename="../ui/models/runs_model.cpp" line="123"/>
         <source>Run</source>
         <translation>运行</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="184"/>
+        <location filename="../ui/models/runs_model.cpp" line="125"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="186"/>
+        <location filename="../ui/models/runs_model.cpp" line="127"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="188"/>
+        <location filename="../ui/models/runs_model.cpp" line="129"/>
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="190"/>
+        <location filename="../ui/models/runs_model.cpp" line="131"/>
         <source>Started</source>
         <translation>开始时间</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="192"/>
+        <location filename="../ui/models/runs_model.cpp" line="133"/>
         <source>Duration (wall)</source>
         <translation>时长（实际）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="194"/>
+        <location filename="../ui/models/runs_model.cpp" line="135"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
@@ -5519,58 +5519,58 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="38"/>
+        <location filename="../ui/pages/session_page.cpp" line="39"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="40"/>
-        <location filename="../ui/pages/session_page.cpp" line="46"/>
+        <location filename="../ui/pages/session_page.cpp" line="41"/>
+        <location filename="../ui/pages/session_page.cpp" line="47"/>
         <source>all</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="44"/>
+        <location filename="../ui/pages/session_page.cpp" line="45"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="51"/>
+        <location filename="../ui/pages/session_page.cpp" line="52"/>
         <source>Use for Verify</source>
         <translation>用于验证</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="52"/>
+        <location filename="../ui/pages/session_page.cpp" line="53"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>在“验证”页上对此扫描的拟合求逆</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="54"/>
         <source>Export run…</source>
         <translation>导出运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="55"/>
+        <location filename="../ui/pages/session_page.cpp" line="56"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>将运行的样本导出为 CSV（附 .meta.json 附属文件），并将运行导出为 JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="111"/>
+        <location filename="../ui/pages/session_page.cpp" line="112"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>会话 &lt;b&gt;%1&lt;/b&gt; — %2 次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="114"/>
+        <location filename="../ui/pages/session_page.cpp" line="115"/>
         <source>No session open</source>
         <translation>未打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="145"/>
+        <location filename="../ui/pages/session_page.cpp" line="146"/>
         <source>Select a run to see it.</source>
         <translation>选择一次运行以查看。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="148"/>
+        <location filename="../ui/pages/session_page.cpp" line="149"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -5583,21 +5583,21 @@ software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="154"/>
+        <location filename="../ui/pages/session_page.cpp" line="155"/>
         <source>message: %1
 </source>
         <translation>消息：%1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="157"/>
+        <location filename="../ui/pages/session_page.cpp" line="158"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>已中断：程序或计算机在此次运行期间停止；已保留截至当时的数据。
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="159"/>
+        <location filename="../ui/pages/session_page.cpp" line="160"/>
         <source>
 parameters
 </source>
@@ -5606,27 +5606,27 @@ parameters
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="166"/>
+        <location filename="../ui/pages/session_page.cpp" line="167"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>未保存结果（%1）；%2 个样本。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="175"/>
+        <location filename="../ui/pages/session_page.cpp" line="176"/>
         <source>Export run %1</source>
         <translation>导出运行 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="177"/>
+        <location filename="../ui/pages/session_page.cpp" line="178"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="183"/>
+        <location filename="../ui/pages/session_page.cpp" line="184"/>
         <source>exported %1</source>
         <translation>已导出 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="192"/>
+        <location filename="../ui/pages/session_page.cpp" line="193"/>
         <source>no session is open</source>
         <translation>未打开会话</translation>
     </message>
@@ -5663,921 +5663,921 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="132"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="466"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="133"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="166"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="167"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>模型（DAC 码 → 传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="178"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
         <source>Model as NUM/DEN</source>
         <translation>以 NUM/DEN 表示的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
         <source>Active model</source>
         <translation>当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>在辨识页面为该通道选定的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
         <source>Eq. (1)</source>
         <translation>式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>论文辨识得到的模型，式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="196"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="199"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="200"/>
         <source>Sample &amp;time</source>
         <translation>采样时间(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="205"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="207"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="208"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
         <source>Rest &amp;output</source>
         <translation>静止输出(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="213"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="214"/>
         <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
         <translation>应用和闭环阶跃时打开控制器的迟滞逆模型（会话中最后一次上下扫描的 PI 模型；应用时随设计将其打开或关闭）；此时模型应来自经该逆模型的阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="221"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>Ste&amp;p</source>
         <translation>阶跃(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="228"/>
         <source>Gains (codes per count, s)</source>
         <translation>增益（码/计数，s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>K&amp;p</source>
         <translation>K&amp;p</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>K&amp;i</source>
         <translation>K&amp;i</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
         <source>K&amp;d</source>
         <translation>K&amp;d</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="231"/>
         <source>&amp;N</source>
         <translation>&amp;N</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="232"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
         <source>Proportional gain, codes per count</source>
         <translation>比例增益，码/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="234"/>
         <source>Integral gain, codes per count and second</source>
         <translation>积分增益，码/(计数·秒)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="234"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
         <source>Derivative gain, codes s per count</source>
         <translation>微分增益，码·秒/计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="236"/>
         <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
         <translation>微分滤波器转折频率，rad/s：D(s) = Kd s / (1 + s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="248"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="249"/>
         <source>%1, logarithmic</source>
         <translation>%1，对数刻度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="269"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="270"/>
         <source>Advanced</source>
         <translation>高级</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="287"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
         <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
         <translation>P 的设定值权重：kp (b r - y)；1 = 误差</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="289"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
         <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
         <translation>D 的设定值权重：1 = 误差（论文中的 C(s)），0 = 仅对测量值微分（设定值阶跃时无微分冲击）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
         <source>&amp;b (P weight)</source>
         <translation>&amp;b（P 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="293"/>
         <source>&amp;c (D weight)</source>
         <translation>&amp;c（D 权重）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="294"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="295"/>
         <source>back-calculation (the device&apos;s)</source>
         <translation>反计算法（设备所用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="296"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
         <source>clamping (prediction only)</source>
         <translation>积分钳位（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="298"/>
         <source>none (prediction only)</source>
         <translation>无（仅用于预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="299"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
         <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
         <translation>设备的伺服采用反计算法进行积分；其他选项用于显示其效果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="302"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="303"/>
         <source>Anti-&amp;windup</source>
         <translation>抗积分饱和(&amp;W)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="312"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="313"/>
         <source>Automatic tuning</source>
         <translation>自动整定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="316"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
         <source>The paper&apos;s gains</source>
         <translation>论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
         <source>Phase margin (pm)</source>
         <translation>相位裕度法 (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="319"/>
         <source>Least ITAE (itae)</source>
         <translation>最小 ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="319"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
         <source>&amp;Method</source>
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="334"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm：要满足的相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="340"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="345"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="347"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="348"/>
         <source>OS ≤</source>
         <translation>超调 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="349"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="350"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="351"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
         <source>US ≤</source>
         <translation>下冲 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="354"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
         <source>&amp;Tune</source>
         <translation>整定(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="411"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>基准：论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
         <source>Baseline: the applied gains</source>
         <translation>基准：已应用的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="414"/>
         <source>What the prediction is compared with</source>
         <translation>预测所对比的对象</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="414"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
         <source>&amp;Apply to device</source>
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="417"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="356"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source>Run through the PI inverse</source>
         <translation>经由 PI 逆模型运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>二自由度 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae、2dof：允许的最大超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="338"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
         <source>Reference path (2dof)</source>
         <translation>参考路径 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
         <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
         <translation>设定值滤波器 Fr(s) = G(s)/K：PID 的设定值沿模型自身的响应变化</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
         <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
         <translation>前馈 Fu(s) = 1/K，单位为 DAC 码/计数，叠加到 PID 的输出上</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="390"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
         <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
         <translation>脉冲整形器 T:A,...（s，幅值）：设定值分这几部分进入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="393"/>
         <source>Fr(s)</source>
         <translation>Fr(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="393"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
         <source>Fu(s)</source>
         <translation>Fu(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
         <source>Shaper</source>
         <translation>整形器</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="397"/>
         <source>Remove path</source>
         <translation>移除路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>Predict, apply and run the PID alone</source>
         <translation>仅对 PID 进行预测、应用和运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="423"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="453"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="455"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>模型：零点数必须少于极点数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="460"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="947"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="950"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="948"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="951"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
         <source>Predicted closed-loop step response</source>
         <translation>预测的闭环阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>time from the step [s]</source>
         <translation>自阶跃起的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="493"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>codes</source>
         <translation>码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
         <source>Predicted controller output</source>
         <translation>预测的控制器输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="500"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="505"/>
         <source>baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="505"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="533"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="534"/>
         <source>Closed-loop step</source>
         <translation>闭环阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="540"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="540"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="540"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="960"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
         <source>Loop gain</source>
         <translation>回路增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
         <source>arg L [°]</source>
         <translation>∠L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="962"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
         <source>Loop phase</source>
         <translation>回路相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="550"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="551"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="551"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
         <source>arg L</source>
         <translation>∠L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>回路波特图（幅值裕度、相位裕度）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
         <source>Sensitivity</source>
         <translation>灵敏度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="578"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="579"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="584"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="585"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>灵敏度 |S|（Ms）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="589"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
         <source>Predicted and measured figures</source>
         <translation>预测与实测指标</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
         <source>Predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
         <source>Baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="996"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
         <source>Measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Rise 10-90%</source>
         <translation>上升时间 10-90%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Overshoot</source>
         <translation>超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Undershoot</source>
         <translation>下冲量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>Settling 2%</source>
         <translation>调节时间 2%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="592"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Peak u</source>
         <translation>u 峰值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Gain margin</source>
         <translation>幅值裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Phase margin</source>
         <translation>相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
         <source>Stable</source>
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="606"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
         <source>Settling pred.</source>
         <translation>调节时间（预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
         <source>Settling meas.</source>
         <translation>调节时间（实测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="610"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
         <source>PID trials of the channel</source>
         <translation>该通道的 PID 试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="623"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="624"/>
         <source>&amp;Back to this trial</source>
         <translation>回到此试验(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="624"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="625"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>将所选试验的增益填入各字段</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="683"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="684"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="689"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="690"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="702"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="703"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="740"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="741"/>
         <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
         <translation>无：仅由 PID 跟随设定值（2dof 方法会设计一条参考路径）。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/pages/tuning_page.cpp" line="746"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
         <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
         <translation>
             <numerusform>%n 个脉冲，历时 %1 s，然后经 Fr 和 Fu；PID 修正模型未覆盖的部分。</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="813"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="843"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="845"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="857"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="860"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="861"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="863"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="864"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="882"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="883"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="884"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="885"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="926"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="927"/>
         <source>at 0 and at 65535 codes</source>
         <translation>于 0 和 65535 码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="927"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="928"/>
         <source>at 65535 codes</source>
         <translation>于 65535 码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="928"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
         <source>at 0 codes</source>
         <translation>于 0 码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
         <source>in the slew limit</source>
         <translation>处于压摆率限制</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="931"/>
         <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
         <translation>饱和 %1，从 %2 s 到 %3 s（共 %4 s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="948"/>
         <location filename="../ui/pages/tuning_page.cpp" line="949"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="950"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="954"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="955"/>
         <source>saturates, %1 s</source>
         <translation>饱和，%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="963"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="963"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
         <source>NO</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="995"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="980"/>
         <source>Trial %1</source>
         <translation>试验 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1035"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1013"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1037"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1039"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1017"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1041"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1044"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1022"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1048"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1026"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1051"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1029"/>
         <source>The device runs these gains and this reference path</source>
         <translation>设备正以这些参数和此参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1053"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1031"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1091"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1097"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1075"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1084"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1117"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1095"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1128"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1106"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1132"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1110"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1154"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1132"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1155"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1133"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1156"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1134"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1159"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1137"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1171"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1149"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1173"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1241"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1203"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1249"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1211"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1282"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
         <source>step run %1</source>
         <translation>阶跃运行 %1</translation>
     </message>

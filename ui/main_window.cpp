@@ -1,5 +1,6 @@
 #include "main_window.h"
 
+#include "experiment/kinds.h"
 #include "pages/experiment_page.h"
 #include "pages/identification_page.h"
 #include "pages/position_page.h"
@@ -78,7 +79,7 @@ MainWindow::MainWindow(const QString& initialAddress, const QString& sessionPath
     connect(&session_, &AppSession::channelChanged, this, [this](int ch) {
         const QSignalBlocker block(channelCombo_);
         channelCombo_->setCurrentIndex(ch - 1);
-        session_.controller().requestedVoltage(ch, [this](std::optional<double> v, const QString&) {
+        session_.requestedVoltage(ch, [this](std::optional<double> v, const QString&) {
             if (v)
                 voltageSpin_->setValue(*v);
         });
@@ -234,19 +235,20 @@ void MainWindow::buildUi() {
     addPage(QStringLiteral("live"), tr("Live"), livePage);
     positionPage_ = new PositionPage(session_);
     addPage(QStringLiteral("position"), tr("Position"), positionPage_);
-    auto addExperiment = [this, &addPage](const char* kind, const QString& label) {
-        addPage(QString::fromLatin1(kind), label,
-                new ExperimentPage(QString::fromLatin1(kind), session_));
+    auto addExperiment = [this, &addPage](experiment::Kind kind, const QString& label) {
+        const QString name = experiment::kindName(kind);
+        addPage(name, label, new ExperimentPage(name, session_));
     };
-    addExperiment("init", tr("Initialize"));
-    addExperiment("sweep", tr("Sweep"));
-    addExperiment("step", tr("Step test"));
+    using experiment::Kind;
+    addExperiment(Kind::Init, tr("Initialize"));
+    addExperiment(Kind::Sweep, tr("Sweep"));
+    addExperiment(Kind::Step, tr("Step test"));
     identificationPage_ = new IdentificationPage(session_);
     addPage(QStringLiteral("identification"), tr("Identify"), identificationPage_);
-    addExperiment("verify", tr("Verify"));
+    addExperiment(Kind::Verify, tr("Verify"));
     tuningPage_ = new TuningPage(session_);
     addPage(QStringLiteral("tuning"), tr("Tune PID"), tuningPage_);
-    addExperiment("closed-loop", tr("Closed loop"));
+    addExperiment(Kind::ClosedLoop, tr("Closed loop"));
     connect(identificationPage_, &IdentificationPage::useForControl, this, &MainWindow::openTuning);
     connect(onlinePanel_, &OnlineModelPanel::useForControl, this, &MainWindow::openTuning);
     auto toStatusBar = [this](const QString& m) { statusBar()->showMessage(m, 8000); };
@@ -279,11 +281,12 @@ void MainWindow::buildUi() {
     steps_->setMaximumWidth(
         std::max(115, steps_->sizeHintForColumn(0) + 2 * steps_->frameWidth() + 8));
     connect(sessionPage_, &SessionPage::useSweepForVerify, this, [this](qint64 id) {
-        auto* verify = experimentPage(QStringLiteral("verify"));
+        const QString verifyPage = experiment::kindName(experiment::Kind::Verify);
+        auto* verify = experimentPage(verifyPage);
         verify->form()->setValues({{QStringLiteral("sweep-run"), QString::number(id)},
                                    {QStringLiteral("slope"), QString()},
                                    {QStringLiteral("intercept"), QString()}});
-        showPage(QStringLiteral("verify"));
+        showPage(verifyPage);
     });
     connect(sessionPage_, &SessionPage::message, this, [this](const QString& m) {
         session_.log(m);
@@ -543,8 +546,9 @@ bool MainWindow::showPage(const QString& name) {
 
 void MainWindow::connectToDevice() {
     Settings::instance().setLastAddress(addressEdit_->text().trimmed());
-    if (!session_.connectTo(addressEdit_->text()))
-        statusBar()->showMessage(session_.events().back().text, 10000);
+    QString error;
+    if (!session_.connectTo(addressEdit_->text(), &error))
+        statusBar()->showMessage(error, 10000);
 }
 
 void MainWindow::applyVoltage() {
@@ -624,11 +628,11 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
     if (!live)
         controlText_->clear();
     if (live)
-        session_.controller().requestedVoltage(session_.channel(),
-                                               [this](std::optional<double> v, const QString&) {
-                                                   if (v)
-                                                       voltageSpin_->setValue(*v);
-                                               });
+        session_.requestedVoltage(session_.channel(),
+                                  [this](std::optional<double> v, const QString&) {
+                                      if (v)
+                                          voltageSpin_->setValue(*v);
+                                  });
 }
 
 void MainWindow::exportCurrentPlot() {

@@ -4,7 +4,6 @@
 // model is identified from the plant by stepping it, nothing is read from its parameters.
 #include "cli_options.h"
 #include "command.h"
-#include "control/cli_support.h"
 #include "control/hysteresis_compensation.h"
 #include "control/tuning.h"
 #include "data/json_number.h"

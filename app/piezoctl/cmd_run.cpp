@@ -3,6 +3,7 @@
 #include "command.h"
 
 #include "experiment/catalog.h"
+#include "experiment/kinds.h"
 #include "ident/table_io.h"
 #include "link/link_budget.h"
 #include "store/session_store.h"
@@ -71,85 +72,6 @@ QString progressLine(double fraction, double eta, const QString& message, bool t
         .arg(message, etaText);
 }
 
-QString resultText(const QString& kind, const QJsonObject& r, IdentifyExperiment* identify) {
-    if (kind == QLatin1String("identify") && identify && identify->table())
-        return QString::fromStdString(piezo::ident::tableToText(*identify->table()));
-    if (kind == QLatin1String("init"))
-        return QStringLiteral(
-                   "zero position %1 nm (%2 counts), std %3 nm, drift %4 nm/s (%5 nm)%6\n")
-            .arg(r["zero_nm"].toDouble(), 0, 'f', 3)
-            .arg(r["zero_counts"].toDouble(), 0, 'f', 2)
-            .arg(r["std_nm"].toDouble(), 0, 'f', 3)
-            .arg(r["drift_nm_per_s"].toDouble(), 0, 'f', 4)
-            .arg(r["drift_nm"].toDouble(), 0, 'f', 2)
-            .arg(r["drift_warning"].toBool() ? QStringLiteral("  WARNING: drift") : QString());
-    if (kind == QLatin1String("sweep"))
-        return QStringLiteral(
-                   "%1 levels; y = %2 u %3 %4 (counts vs DAC code), R^2 %5; hysteresis %6% of "
-                   "range\n")
-            .arg(r["levels"].toInt())
-            .arg(r["slope"].toDouble(), 0, 'g', 6)
-            .arg(r["intercept"].toDouble() < 0 ? "-" : "+")
-            .arg(std::abs(r["intercept"].toDouble()), 0, 'f', 1)
-            .arg(r["fit"].toObject()["r_squared"].toDouble(), 0, 'f', 6)
-            .arg(r["hysteresis_percent"].toDouble(), 0, 'f', 2);
-    if (kind == QLatin1String("step"))
-        return QStringLiteral(
-                   "%1 samples at %2 s, %3; %4 -> %5 counts, static gain %6 counts/code\n")
-            .arg(r["samples"].toInt())
-            .arg(r["ts"].toDouble())
-            .arg(r["settled"].toBool() ? QStringLiteral("settled") : QStringLiteral("NOT settled"))
-            .arg(r["y0_counts"].toDouble(), 0, 'f', 1)
-            .arg(r["y1_counts"].toDouble(), 0, 'f', 1)
-            .arg(r["static_gain"].toDouble(), 0, 'f', 4);
-    if (kind == QLatin1String("closed-loop")) {
-        const auto m = r["measured"].toObject(), p = r["predicted"].toObject();
-        auto cell = [](const QJsonValue& v, int prec) {
-            return v.isDouble() ? QString::number(v.toDouble(), 'f', prec) : QStringLiteral("-");
-        };
-        QString out = QStringLiteral("%1 from %2 nm to %3 nm; gains kp %4 ki %5 kd %6 n %7\n")
-                          .arg(r["reference"].toObject()["shape"].toString())
-                          .arg(r["reference"].toObject()["start_nm"].toDouble(), 0, 'f', 1)
-                          .arg(r["reference"].toObject()["hi_nm"].toDouble(), 0, 'f', 1)
-                          .arg(r["gains"].toObject()["kp"].toDouble())
-                          .arg(r["gains"].toObject()["ki"].toDouble())
-                          .arg(r["gains"].toObject()["kd"].toDouble())
-                          .arg(r["gains"].toObject()["n"].toDouble());
-        out += QStringLiteral("%1 %2 %3\n").arg("", -24).arg("measured", 12).arg("predicted", 12);
-        const std::pair<const char*, int> rows[] = {
-            {"rise_time_s", 2},           {"overshoot_percent", 2},
-            {"undershoot_percent", 2},    {"settling_time_s", 1},
-            {"steady_state_error_nm", 2}, {"tracking_rms_percent", 3},
-            {"tracking_max_percent", 3},  {"peak_code", 0}};
-        for (const auto& [key, prec] : rows)
-            if (m.contains(QLatin1String(key)))
-                out += QStringLiteral("%1 %2 %3\n")
-                           .arg(QLatin1String(key), -24)
-                           .arg(cell(m[QLatin1String(key)], prec), 12)
-                           .arg(cell(p[QLatin1String(key)], prec), 12);
-        out += QStringLiteral(
-                   "final %1 nm, output %2..%3 V; prediction off by %4 nm RMS (model: "
-                   "%5)\n")
-                   .arg(m["final_nm"].toDouble(), 0, 'f', 1)
-                   .arg(m["min_volts"].toDouble(), 0, 'f', 2)
-                   .arg(m["max_volts"].toDouble(), 0, 'f', 2)
-                   .arg(r["prediction_rms_nm"].toDouble(), 0, 'f', 2)
-                   .arg(r["model"].toObject()["source"].toString());
-        return out;
-    }
-    QString out;
-    for (const auto& v : r["points"].toArray()) {
-        const auto o = v.toObject();
-        out += QStringLiteral("target %1 counts  input %2  measured %3  error %4 (%5% of range)\n")
-                   .arg(o["target_counts"].toDouble(), 0, 'f', 1)
-                   .arg(o["input_code"].toDouble(), 0, 'f', 1)
-                   .arg(o["measured_counts"].toDouble(), 0, 'f', 1)
-                   .arg(o["error_counts"].toDouble(), 0, 'f', 1)
-                   .arg(o["error_percent_of_range"].toDouble(), 0, 'f', 3);
-    }
-    return out;
-}
-
 int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     QCommandLineParser parser;
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
@@ -173,6 +95,7 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         return 2;
     }
     const QString kind = pos.first();
+    const ExperimentKind& entry = *findKind(kind);
     auto bad = [&io](const QString& why) {
         io.err << "piezoctl run: " << why << "\n";
         return 2;
@@ -200,8 +123,8 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     piezo::store::SessionStore store;
     // Verify reads the session's last sweep, and so do a step test or a closed-loop test
     // through the PI inverse: open an existing session first.
-    const bool readsSweep = kind == QLatin1String("verify") ||
-                            values.value(QStringLiteral("inverse")) == QLatin1String("pi");
+    const bool readsSweep =
+        entry.inverts || values.value(QStringLiteral("inverse")) == QLatin1String("pi");
     if (readsSweep && QFile::exists(dbPath) && !store.open(dbPath)) {
         io.err << "piezoctl run: " << store.lastError() << "\n";
         return 2;
@@ -221,10 +144,11 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         const QString invalid = probe->validate();
         if (!invalid.isEmpty())
             return bad(invalid);
-        if (auto* verify = dynamic_cast<VerifyExperiment*>(probe.get()))
-            io.err << "piezoctl run: verify inverts " << verify->inverseSource() << "\n";
         const QJsonObject p = probe->parameters();
-        if (kind != QLatin1String("verify") && p[QLatin1String("inverse")] == QLatin1String("pi"))
+        if (entry.inverts)
+            io.err << "piezoctl run: " << kind << " inverts "
+                   << p[QLatin1String("inverse_source")].toString() << "\n";
+        else if (p[QLatin1String("inverse")] == QLatin1String("pi"))
             io.err << "piezoctl run: through the device's PI inverse, "
                    << p[QLatin1String("inverse_source")].toString() << "\n";
     }
@@ -319,7 +243,7 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         else
             io.out << QString::fromUtf8(QJsonDocument(result).toJson());
     } else {
-        io.out << resultText(kind, result, dynamic_cast<IdentifyExperiment*>(experiment.get()));
+        io.out << entry.text(*experiment);
         io.out << "run " << experiment->runId() << " stored in " << dbPath << "\n";
     }
     return rc;

@@ -3,11 +3,11 @@
 #include "cli_options.h"
 #include "cli_range.h"
 #include "command.h"
-#include "control/cli_support.h"
 #include "control/closed_loop.h"
 #include "control/loop_analysis.h"
 #include "control/tuning.h"
 #include "data/json_number.h"
+#include "ident/table_io.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -83,7 +83,7 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
         if (!opt.count(required))
             return fail(std::string("--") + required + " is required");
 
-    auto g = control::modelFromArgument(opt["model"], &err);
+    auto g = ident::modelFromArgument(opt["model"], &err);
     if (!g)
         return fail("bad model: " + err);
     double delay = 0, ts = 0, setpoint = 0, duration = 0, period = 0, uMin = 0, uMax = 0, slew = 0;

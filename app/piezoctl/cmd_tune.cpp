@@ -4,11 +4,12 @@
 #include "cli_options.h"
 #include "cli_range.h"
 #include "command.h"
-#include "control/cli_support.h"
+#include "control/loop_analysis.h"
 #include "control/reference_shaper.h"
 #include "control/tuning.h"
 #include "data/json_number.h"
 #include "experiment/procedures.h"
+#include "ident/table_io.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -65,7 +66,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     for (const char* required : {"model", "method"})
         if (!opt.count(required))
             return fail(std::string("--") + required + " is required");
-    auto g = control::modelFromArgument(opt["model"], &err);
+    auto g = ident::modelFromArgument(opt["model"], &err);
     if (!g)
         return fail("bad model: " + err);
     control::TuningMethod method{};

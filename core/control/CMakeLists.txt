@@ -8,7 +8,6 @@ target_sources(piezo_control PRIVATE
     pid.cpp
     prandtl_ishlinskii.h
     prandtl_ishlinskii.cpp
-    # polynomial.{h,cpp} are built in piezo_ident (core/ident/CMakeLists.txt), which uses them
     loop_analysis.h
     loop_analysis.cpp
     closed_loop.h
@@ -29,7 +28,5 @@ target_sources(piezo_control PRIVATE
     reference_design.cpp
     motion_profile.h
     motion_profile.cpp
-    cli_support.h
-    cli_support.cpp
 )
 target_link_libraries(piezocore PUBLIC piezo_control)

@@ -65,17 +65,17 @@ PidPolynomials pidPolynomials(const PidGains& g) {
     // Over the common denominator s^i (1 + s/n)^d, scaled by n: d = kd != 0, i = ki != 0.
     const bool hasI = g.ki != 0;
     const bool hasD = g.kd != 0;
-    const poly::Poly filter = hasD ? poly::Poly{1.0, g.n} : poly::Poly{1.0};  // s + n
-    const poly::Poly integ = hasI ? poly::Poly{1.0, 0.0} : poly::Poly{1.0};   // s
+    const math::Poly filter = hasD ? math::Poly{1.0, g.n} : math::Poly{1.0};  // s + n
+    const math::Poly integ = hasI ? math::Poly{1.0, 0.0} : math::Poly{1.0};   // s
     PidPolynomials p;
-    p.den = poly::multiply(integ, filter);
+    p.den = math::poly::multiply(integ, filter);
     auto build = [&](double pWeight, double dWeight) {
-        poly::Poly num = poly::scale(p.den, g.kp * pWeight);
+        math::Poly num = math::poly::scale(p.den, g.kp * pWeight);
         if (hasI)
-            num = poly::add(num, poly::scale(filter, g.ki));
+            num = math::poly::add(num, math::poly::scale(filter, g.ki));
         if (hasD)
-            num = poly::add(num,
-                            poly::scale(poly::multiply(integ, {1.0, 0.0}), g.kd * g.n * dWeight));
+            num = math::poly::add(num, math::poly::scale(math::poly::multiply(integ, {1.0, 0.0}),
+                                                         g.kd * g.n * dWeight));
         return num;
     };
     p.numY = build(1.0, 1.0);
@@ -232,16 +232,17 @@ std::vector<BodePoint> loopBode(const ident::TransferFunction& g, const PidGains
 ident::TransferFunction closedLoopTransferFunction(const ident::TransferFunction& g,
                                                    const PidGains& c, int padeOrder) {
     const PidPolynomials k = pidPolynomials(c);
-    poly::Poly b = g.num, a = g.den;
+    math::Poly b = g.num, a = g.den;
     if (g.delay > 0) {
-        poly::Poly pn, pd;
-        poly::padeDelay(g.delay, padeOrder, &pn, &pd);
-        b = poly::multiply(b, pn);
-        a = poly::multiply(a, pd);
+        math::Poly pn, pd;
+        math::poly::padeDelay(g.delay, padeOrder, &pn, &pd);
+        b = math::poly::multiply(b, pn);
+        a = math::poly::multiply(a, pd);
     }
     ident::TransferFunction t;
-    t.num = poly::trimLeadingZeros(poly::multiply(b, k.numR));
-    t.den = poly::trimLeadingZeros(poly::add(poly::multiply(a, k.den), poly::multiply(b, k.numY)));
+    t.num = math::poly::trimLeadingZeros(math::poly::multiply(b, k.numR));
+    t.den = math::poly::trimLeadingZeros(
+        math::poly::add(math::poly::multiply(a, k.den), math::poly::multiply(b, k.numY)));
     const double lead = t.den.front();
     if (lead != 0) {
         for (double& x : t.den)
@@ -249,13 +250,13 @@ ident::TransferFunction closedLoopTransferFunction(const ident::TransferFunction
         for (double& x : t.num)
             x /= lead;
     }
-    t.num = poly::trimLeadingZeros(t.num);
+    t.num = math::poly::trimLeadingZeros(t.num);
     return t;
 }
 
 std::vector<std::complex<double>> closedLoopPoles(const ident::TransferFunction& g,
                                                   const PidGains& c) {
-    return poly::roots(closedLoopTransferFunction(g, c).den);
+    return math::poly::roots(closedLoopTransferFunction(g, c).den);
 }
 
 bool closedLoopStable(const ident::TransferFunction& g, const PidGains& c) {
@@ -276,6 +277,23 @@ double suggestedStepDuration(const ident::TransferFunction& g, const PidGains& c
         if (std::abs(p) > 0)
             slowest = std::min(slowest, std::abs(p));
     return std::isfinite(slowest) ? 20.0 / slowest + g.delay : 10.0 + g.delay;
+}
+
+std::vector<std::pair<std::string, double>> loopFigures(const StepMetrics& s,
+                                                        const LoopMargins& m) {
+    return {{"rise_time_s", s.riseTime},
+            {"overshoot_percent", s.overshootPercent},
+            {"undershoot_percent", s.undershootPercent},
+            {"settling_time_s", s.settlingTime},
+            {"steady_state_error", s.steadyStateError},
+            {"iae", s.iae},
+            {"ise", s.ise},
+            {"itae", s.itae},
+            {"peak_u", s.peakU},
+            {"gain_margin_db", m.gainMarginDb},
+            {"phase_margin_deg", m.phaseMarginDeg},
+            {"crossover_rad_s", m.crossoverRadS},
+            {"ms", m.ms}};
 }
 
 }  // namespace piezo::control

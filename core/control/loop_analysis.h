@@ -4,12 +4,15 @@
 // Bode data, closed-loop poles and the closed-loop transfer function. The discrete
 // controller converges to this continuous form as ts -> 0 (tests/control shows it);
 // at the paper's 10 ms sampling the difference on eq. (1) is below 0.1 %.
+#include "control/closed_loop.h"
 #include "control/pid.h"
-#include "control/polynomial.h"
 #include "ident/transfer_function.h"
+#include "math/polynomial.h"
 
 #include <complex>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace piezo::control {
@@ -21,7 +24,7 @@ std::complex<double> pidFrequencyResponse(const PidGains& g, double omega);
 // the setpoint weights b and c in numR. Terms whose gain is zero are left out, so a PI
 // has den = s and a P controller den = 1 (no spurious pole-zero pair at the origin).
 struct PidPolynomials {
-    poly::Poly numY, numR, den;
+    math::Poly numY, numR, den;
 };
 PidPolynomials pidPolynomials(const PidGains& g);
 
@@ -87,5 +90,13 @@ bool closedLoopStable(const ident::TransferFunction& g, const PidGains& c);
 // A step-response horizon long enough for the slowest closed-loop mode to decay by
 // e^-10 (plus the delay); for an unstable loop, 20 time constants of the plant.
 double suggestedStepDuration(const ident::TransferFunction& g, const PidGains& c);
+
+// The named figures of a loop, in the order and with the keys piezoctl prints and a stored
+// trial keeps: rise_time_s, overshoot_percent, undershoot_percent, settling_time_s,
+// steady_state_error, iae, ise, itae, peak_u, gain_margin_db, phase_margin_deg,
+// crossover_rad_s, ms; NaN or infinity where a figure does not exist (piezoctl writes
+// null). "stable" is margins.stable.
+std::vector<std::pair<std::string, double>> loopFigures(const StepMetrics& step,
+                                                        const LoopMargins& margins);
 
 }  // namespace piezo::control

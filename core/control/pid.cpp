@@ -171,4 +171,14 @@ void Pid::initialize(double setpoint, double measurement, double output) {
         reset(output, measurement);
 }
 
+bool samePidGains(const PidGains& a, const PidGains& b) {
+    // SERV:PID? and SERV:PID:WEIG? answer 6 decimals (docs/protocol.md): a gain sent with
+    // all its digits reads back rounded to them, and that is the same gain.
+    const auto answered = [](double x, double y) {
+        return std::abs(x - y) <= 0.5e-6 * (1 + 1e-9) + 1e-9 * std::max(std::abs(x), std::abs(y));
+    };
+    return answered(a.kp, b.kp) && answered(a.ki, b.ki) && answered(a.kd, b.kd) &&
+           answered(a.n, b.n) && answered(a.b, b.b) && answered(a.c, b.c);
+}
+
 }  // namespace piezo::control

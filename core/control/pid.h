@@ -21,6 +21,12 @@ struct PidGains {
     double tt = 0;        // back-calculation tracking time, s; 0 = sqrt(Ti Td), or Ti for a PI
 };
 
+// The same gains (kp, ki, kd, n, b, c; not tt, which the device does not keep) to the
+// digits the device prints: SERV:PID? answers 6 decimals, so a gain sent with all its
+// digits reads back within half of the last, and that is the same gain. What a read-back
+// is compared with, and what the tuning page calls an edit.
+bool samePidGains(const PidGains& a, const PidGains& b);
+
 struct PidLimits {
     double uMin = 0, uMax = 150;
     double slewPerSecond = 0;  // 0 = none

@@ -261,4 +261,38 @@ void switchReferencePath(Pid& pid, ReferenceShaper& shaper, ReferenceShaper next
     pid.reset(pid.output(), y);
 }
 
+namespace {
+
+bool near(double a, double b) {
+    return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)) + 1e-12;
+}
+
+bool sameCoefficients(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!near(a[i], b[i]))
+            return false;
+    return true;
+}
+
+}  // namespace
+
+bool sameReferenceFilter(const ReferenceFilter& a, const ReferenceFilter& b) {
+    if (a.empty() || b.empty())
+        return a.empty() == b.empty();
+    auto samePart = [](const ident::TransferFunction& x, const ident::TransferFunction& y) {
+        return sameCoefficients(x.num, y.num) && sameCoefficients(x.den, y.den) &&
+               near(x.delay, y.delay);
+    };
+    if (!samePart(a.setpoint, b.setpoint) || !samePart(a.feedforward, b.feedforward) ||
+        a.impulses.size() != b.impulses.size())
+        return false;
+    for (std::size_t i = 0; i < a.impulses.size(); ++i)
+        if (!near(a.impulses[i].time, b.impulses[i].time) ||
+            !near(a.impulses[i].amplitude, b.impulses[i].amplitude))
+            return false;
+    return true;
+}
+
 }  // namespace piezo::control

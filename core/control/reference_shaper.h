@@ -42,6 +42,12 @@ struct ReferenceFilter {
     bool empty() const { return setpoint.den.empty(); }
 };
 
+// The same filter to the digits the device prints (times 12, amplitudes 15 significant):
+// setpoint and feedforward coefficients and delays and the impulses, each relative 1e-9;
+// two empty filters are the same. What a read-back is compared with, and what the tuning
+// page calls an edit.
+bool sameReferenceFilter(const ReferenceFilter& a, const ReferenceFilter& b);
+
 // The most impulses and the longest shaper a filter may have.
 constexpr std::size_t kMaxShaperImpulses = 256;
 constexpr double kMaxShaperTimeS = 1e4;

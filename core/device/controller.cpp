@@ -77,52 +77,7 @@ std::optional<control::ReferenceFilter> parseReferenceFilter(const QString& text
     return f;
 }
 
-bool near(double a, double b) {
-    return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)) + 1e-12;
-}
-
-bool sameCoefficients(const std::vector<double>& a, const std::vector<double>& b) {
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (!near(a[i], b[i]))
-            return false;
-    return true;
-}
-
-// The device prints times with 12 and amplitudes with 15 significant digits.
-bool sameFilter(const control::ReferenceFilter& a, const control::ReferenceFilter& b) {
-    if (a.empty() || b.empty())
-        return a.empty() == b.empty();
-    auto samePart = [](const ident::TransferFunction& x, const ident::TransferFunction& y) {
-        return sameCoefficients(x.num, y.num) && sameCoefficients(x.den, y.den) &&
-               near(x.delay, y.delay);
-    };
-    if (!samePart(a.setpoint, b.setpoint) || !samePart(a.feedforward, b.feedforward) ||
-        a.impulses.size() != b.impulses.size())
-        return false;
-    for (std::size_t i = 0; i < a.impulses.size(); ++i)
-        if (!near(a.impulses[i].time, b.impulses[i].time) ||
-            !near(a.impulses[i].amplitude, b.impulses[i].amplitude))
-            return false;
-    return true;
-}
-
 }  // namespace
-
-bool sameReferenceFilter(const control::ReferenceFilter& a, const control::ReferenceFilter& b) {
-    return sameFilter(a, b);
-}
-
-bool samePidGains(const control::PidGains& a, const control::PidGains& b) {
-    // SERV:PID? and SERV:PID:WEIG? answer 6 decimals (docs/protocol.md): a gain sent with
-    // all its digits reads back rounded to them, and that is the same gain.
-    const auto answered = [](double x, double y) {
-        return std::abs(x - y) <= 0.5e-6 * (1 + 1e-9) + 1e-9 * std::max(std::abs(x), std::abs(y));
-    };
-    return answered(a.kp, b.kp) && answered(a.ki, b.ki) && answered(a.kd, b.kd) &&
-           answered(a.n, b.n) && answered(a.b, b.b) && answered(a.c, b.c);
-}
 
 void Controller::refuse(const Done& done, const QString& why) {
     Q_EMIT client_.message(why);
@@ -362,7 +317,7 @@ void Controller::setReferenceFilter(int ch, const control::ReferenceFilter& f, D
                         QObject::tr("channel %1: the reference path could not be read back: %2")
                             .arg(ch)
                             .arg(error);
-                } else if (!sameFilter(*back, f)) {
+                } else if (!control::sameReferenceFilter(*back, f)) {
                     r.ok = false;
                     r.error = QObject::tr(
                                   "channel %1: the device reads back another reference path "

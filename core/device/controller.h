@@ -92,12 +92,6 @@ struct SequenceState {
     quint64 tick = 0;
 };
 
-/// What a read-back is compared with: the same filter (setpoint and feedforward
-/// coefficients, impulses, relative 1e-9) and the same gains (kp, ki, kd, n, b, c) to the
-/// digits the device prints (SERV:PID? answers 6 decimals: within half of the last).
-bool sameReferenceFilter(const control::ReferenceFilter& a, const control::ReferenceFilter& b);
-bool samePidGains(const control::PidGains& a, const control::PidGains& b);
-
 class Controller {
 public:
     using Done = DeviceClient::Callback;

@@ -1,10 +1,12 @@
 #pragma once
 // The experiment catalog: for every kind of run (init, sweep, step, verify, closed-loop,
 // identify) its parameters with the paper's defaults, units, ranges and help text, and the
-// one factory that turns a set of values into an Experiment. `piezoctl run` generates its
-// options from it and the GUI its forms, so both build the same experiment from the same
-// values; the experiment's own validate() stays the authority on what is refused.
-#include "control/prandtl_ishlinskii.h"
+// one factory that turns a set of values into an Experiment (each kind's part of both is
+// registered in kinds.cpp). `piezoctl run` generates its options from it and the GUI its
+// forms, so both build the same experiment from the same values; the experiment's own
+// validate() stays the authority on what is refused.
+#include "control/pid.h"
+#include "control/reference_shaper.h"
 #include "experiment/procedures.h"
 #include "store/records.h"
 
@@ -12,6 +14,7 @@
 #include <QStringList>
 #include <QVariantMap>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -61,29 +64,6 @@ using ParameterValues = QVariantMap;
 /// The defaults of one kind, as values.
 ParameterValues defaultValues(const QString& kind);
 
-/// Where Verify's inverse comes from when the values do not give slope/intercept: the fit
-/// of the session's last completed sweep of the channel.
-struct InverseSource {
-    std::vector<double> coefficients;  ///< highest power first
-    QString source;                    ///< "sweep run 3"
-    qint64 runId = -1;
-    /// An up-down sweep stored with its points: its Prandtl-Ishlinskii model (DAC code ->
-    /// counts, kSweepHysteresisOperators operators, fitPrandtlIshlinskii); otherwise no
-    /// operators and hysteresisError says why.
-    control::PrandtlIshlinskii hysteresis;
-    double hysteresisRmsCounts = 0;
-    QString hysteresisError;
-};
-inline constexpr int kSweepHysteresisOperators = 10;
-std::optional<InverseSource> lastSweepInverse(store::SessionStore& store, int channel);
-/// The fit of one stored sweep run; nullopt (and *error) when it is not a completed sweep.
-std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 runId, QString* error);
-/// The PI model `inverse pi` runs: of sweep run `sweepRun`, or (0) the session's last sweep of
-/// the channel; its source names the run, the operators and the fit. nullopt and *error
-/// ("inverse: pi ...") without a store, without a sweep, or when the sweep gives no model.
-std::optional<InverseSource> sessionHysteresis(store::SessionStore* store, int channel,
-                                               qint64 sweepRun, QString* error);
-
 /// Builds an experiment of `kind` on `client` for `channel` from `values`. Returns null and
 /// sets *error to one sentence (naming the key) when a value cannot be read as its type
 /// or a key is unknown. The experiment still has to pass validate(). With a store, Verify
@@ -92,21 +72,24 @@ std::unique_ptr<Experiment> createExperiment(const QString& kind, device::Device
                                              int channel, const ParameterValues& values,
                                              store::SessionStore* store, QString* error);
 
-/// The record of a stored step test, or of the step test inside an identification run,
-/// as the estimator takes it (the paper's units: u in DAC codes, y in sensor counts).
-struct StepRecord {
-    ident::IdentData data;
-    Eigen::VectorXd t;  ///< s, device time of each sample
-    qint64 runId = -1;
-    int channel = 1;
-    QString label;  ///< "step run 3, M1 X"
+/// A closed-loop step of a design, as the tuning page runs it to measure what it predicted.
+struct ClosedLoopStep {
+    control::PidGains gains;
+    double stepNm = 0;  ///< above the present position
+    double fromV = 0;   ///< the loop closes at rest at this output (the prediction's rest)
+    bool throughInverse = false;
+    double predictedSettlingS = std::numeric_limits<double>::quiet_NaN();
+    double predictionS = 0;  ///< the prediction's length: the duration without a settling
+    QString model;           ///< NUM/DEN[:DELAY], every digit
+    control::ReferenceFilter reference;  ///< the prediction's path (empty: none)
 };
-/// Runs of the session that stepRecord() can read (completed step and identify runs),
-/// oldest first.
-std::vector<store::RunInfo> stepRuns(store::SessionStore& store);
-/// nullopt and one sentence in *error naming the run when it is not a completed step or
-/// identify run, has no samples, lacks DAC codes or sensor counts, or is unevenly sampled.
-std::optional<StepRecord> stepRecord(store::SessionStore& store, qint64 runId, QString* error);
+/// Long enough to see the loop settle and a little of the rest after it: 1.6 times the
+/// predicted settling time within 20..5000 s, or the prediction's length when it does not
+/// settle. The run records the next whole second.
+double closedLoopStepDuration(double predictedSettlingS, double predictionS);
+/// The closed-loop kind's values for that step (reference step, duration above, the path
+/// as three texts when there is one, inverse pi when asked).
+ParameterValues closedLoopStepValues(const ClosedLoopStep& step);
 
 /// createExperiment + validate() on an unconnected client: empty when the values would
 /// start, else the sentence that refuses them. Sends nothing anywhere.

@@ -1,7 +1,9 @@
 // Closed-loop test (paper section IV-C): the device's servo loop runs the gains and the
 // reference; core/control simulates the same loop on a model; both are measured alike.
 #include "control/tuning.h"
+
 #include "data/json_number.h"
+#include "experiment/kinds.h"
 #include "experiment/procedures.h"
 #include "store/session_store.h"
 
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace piezo::experiment {
 
@@ -19,24 +22,56 @@ bool finite(double v) {
 QString num(double v) {
     return QString::number(v, 'g', 10);
 }
-// The step figures in the operator's units: nm for positions, counts x s for the
-// integrals (the PID's own units), DAC codes for the input.
-QJsonObject metricsJson(const control::StepMetrics& m, double nmPerCount) {
-    return {{"rise_time_s", piezo::data::jsonNumber(m.riseTime)},
-            {"overshoot_percent", piezo::data::jsonNumber(m.overshootPercent)},
-            {"undershoot_percent", piezo::data::jsonNumber(m.undershootPercent)},
-            {"settling_time_s", piezo::data::jsonNumber(m.settlingTime)},
-            {"steady_state_error_nm", piezo::data::jsonNumber(m.steadyStateError * nmPerCount)},
-            {"iae", piezo::data::jsonNumber(m.iae)},
-            {"ise", piezo::data::jsonNumber(m.ise)},
-            {"itae", piezo::data::jsonNumber(m.itae)},
-            {"time_in_saturation_s", piezo::data::jsonNumber(m.timeInSaturation)},
-            {"time_at_upper_limit_s", piezo::data::jsonNumber(m.timeAtUpperLimit)},
-            {"time_at_lower_limit_s", piezo::data::jsonNumber(m.timeAtLowerLimit)},
-            {"saturation_start_s", piezo::data::jsonNumber(m.saturationStart)},
-            {"saturation_end_s", piezo::data::jsonNumber(m.saturationEnd)}};
-}
 }  // namespace
+
+namespace {
+// The one table of a step's figures in JSON: the key, the field, and whether it is a
+// position (counts in StepMetrics, nm in JSON). The operator's units: nm for positions,
+// counts x s for the integrals (the PID's own units), DAC codes for the input.
+struct StepFigure {
+    const char* key;
+    double control::StepMetrics::*field;
+    bool position;
+};
+constexpr StepFigure kStepFigures[] = {
+    {"rise_time_s", &control::StepMetrics::riseTime, false},
+    {"overshoot_percent", &control::StepMetrics::overshootPercent, false},
+    {"undershoot_percent", &control::StepMetrics::undershootPercent, false},
+    {"settling_time_s", &control::StepMetrics::settlingTime, false},
+    {"steady_state_error_nm", &control::StepMetrics::steadyStateError, true},
+    {"iae", &control::StepMetrics::iae, false},
+    {"ise", &control::StepMetrics::ise, false},
+    {"itae", &control::StepMetrics::itae, false},
+    {"peak_u", &control::StepMetrics::peakU, false},
+    {"time_in_saturation_s", &control::StepMetrics::timeInSaturation, false},
+    {"time_at_upper_limit_s", &control::StepMetrics::timeAtUpperLimit, false},
+    {"time_at_lower_limit_s", &control::StepMetrics::timeAtLowerLimit, false},
+    {"saturation_start_s", &control::StepMetrics::saturationStart, false},
+    {"saturation_end_s", &control::StepMetrics::saturationEnd, false},
+};
+}  // namespace
+
+QJsonObject stepMetricsJson(const control::StepMetrics& m, double nmPerCount) {
+    QJsonObject o;
+    for (const StepFigure& f : kStepFigures)
+        o.insert(QLatin1String(f.key),
+                 piezo::data::jsonNumber(m.*f.field * (f.position ? nmPerCount : 1.0)));
+    return o;
+}
+
+control::StepMetrics stepMetricsFromJson(const QJsonObject& o, double nmPerCount) {
+    control::StepMetrics m;
+    for (const StepFigure& f : kStepFigures) {
+        const QJsonValue v = o[QLatin1String(f.key)];
+        m.*f.field = v.isDouble() ? v.toDouble() / (f.position ? nmPerCount : 1.0)
+                                  : std::numeric_limits<double>::quiet_NaN();
+    }
+    // Durations a result does not give (null, or a run stored before they were kept) are
+    // none: no saturation.
+    for (double* d : {&m.timeInSaturation, &m.timeAtUpperLimit, &m.timeAtLowerLimit})
+        *d = std::isfinite(*d) ? std::max(0.0, *d) : 0.0;
+    return m;
+}
 
 ident::TransferFunction paperClosedLoopModel() {
     ident::TransferFunction g = control::paperModel();
@@ -518,8 +553,8 @@ void ClosedLoopExperiment::finish() {
 
     QJsonObject measuredJson, predictedJson;
     if (p_.shape == QLatin1String("step")) {
-        measuredJson = metricsJson(control::stepMetrics(m, p_.preStepS), nmPerCount_);
-        predictedJson = metricsJson(control::stepMetrics(predicted_, p_.preStepS), nmPerCount_);
+        measuredJson = stepMetricsJson(control::stepMetrics(m, p_.preStepS), nmPerCount_);
+        predictedJson = stepMetricsJson(control::stepMetrics(predicted_, p_.preStepS), nmPerCount_);
     } else {
         const double span = (range.hi - range.lo) * toCounts;
         for (auto [resp, out] :
@@ -588,6 +623,10 @@ void ClosedLoopExperiment::finish() {
         }
     }
     complete(result);
+}
+
+QString ClosedLoopExperiment::kind() const {
+    return kindName(Kind::ClosedLoop);
 }
 
 }  // namespace piezo::experiment

@@ -2,6 +2,8 @@
 // recommended model. The table is computed on a worker thread so the event loop (the
 // GUI, the recorder, Ctrl-C) keeps running during the fit.
 #include "data/background.h"
+
+#include "experiment/kinds.h"
 #include "experiment/procedures.h"
 #include "ident/table_io.h"
 
@@ -102,6 +104,10 @@ void IdentifyExperiment::onStopped() {
         init_->cancel();
     if (step_)
         step_->cancel();
+}
+
+QString IdentifyExperiment::kind() const {
+    return kindName(Kind::Identify);
 }
 
 }  // namespace piezo::experiment

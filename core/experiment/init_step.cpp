@@ -1,6 +1,8 @@
 // Initialization and step test (paper section II): both read the device recorder.
 #include "experiment/procedures.h"
 
+#include "experiment/kinds.h"
+
 #include <QJsonArray>
 
 #include <algorithm>
@@ -319,6 +321,14 @@ void StepExperiment::finish() {
               {"y0_counts", before},
               {"y1_counts", after},
               {"static_gain", du != 0 ? (after - before) / du : 0.0}});
+}
+
+QString InitExperiment::kind() const {
+    return kindName(Kind::Init);
+}
+
+QString StepExperiment::kind() const {
+    return kindName(Kind::Step);
 }
 
 }  // namespace piezo::experiment

@@ -32,7 +32,7 @@ public:
     InitExperiment(device::DeviceClient& client, int channel, InitParams p = {},
                    QObject* parent = nullptr)
         : Experiment(client, channel, parent), p_(p) {}
-    QString kind() const override { return QStringLiteral("init"); }
+    QString kind() const override;  // kindName(Kind::Init)
     QJsonObject parameters() const override;
 
 protected:
@@ -78,7 +78,7 @@ public:
     StepExperiment(device::DeviceClient& client, int channel, StepParams p = {},
                    QObject* parent = nullptr)
         : Experiment(client, channel, parent), p_(p) {}
-    QString kind() const override { return QStringLiteral("step"); }
+    QString kind() const override;  // kindName(Kind::Step)
     QJsonObject parameters() const override;
     // u in DAC codes, y in sensor counts, ts = sampleS: the paper's units.
     const ident::IdentData& data() const { return data_; }
@@ -133,7 +133,7 @@ public:
     SweepExperiment(device::DeviceClient& client, int channel, SweepParams p = {},
                     QObject* parent = nullptr)
         : Experiment(client, channel, parent), p_(p) {}
-    QString kind() const override { return QStringLiteral("sweep"); }
+    QString kind() const override;  // kindName(Kind::Sweep)
     QJsonObject parameters() const override;
     const std::vector<SweepPoint>& points() const { return points_; }
     const std::optional<ident::StaticFit>& fit() const { return fit_; }
@@ -190,7 +190,7 @@ public:
     VerifyExperiment(device::DeviceClient& client, int channel, VerifyParams p = {},
                      QObject* parent = nullptr)
         : Experiment(client, channel, parent), p_(std::move(p)) {}
-    QString kind() const override { return QStringLiteral("verify"); }
+    QString kind() const override;  // kindName(Kind::Verify)
     /// Where the inverse came from: "eq. (2)", "slope/intercept", "sweep run 3".
     const QString& inverseSource() const { return p_.inverseSource; }
     QJsonObject parameters() const override;
@@ -268,6 +268,16 @@ struct ClosedLoopParams {
 // Eq. (1) with its DC gain 1.32267 rescaled to eq. (2)'s 1.3 counts per code.
 ident::TransferFunction paperClosedLoopModel();
 
+// A step's figures in JSON, the one table of their keys: rise_time_s, overshoot_percent,
+// undershoot_percent, settling_time_s, steady_state_error_nm (positions in nm at
+// nmPerCount), iae, ise, itae (counts x s), peak_u (max |u|, DAC codes: the name
+// control::loopFigures and piezoctl use), time_in_saturation_s, time_at_upper_limit_s,
+// time_at_lower_limit_s, saturation_start_s, saturation_end_s; null where a figure does not
+// exist. A closed-loop run stores its measured and predicted step with it.
+QJsonObject stepMetricsJson(const control::StepMetrics& m, double nmPerCount);
+// The inverse: a figure the object does not give is NaN (the saturation durations 0).
+control::StepMetrics stepMetricsFromJson(const QJsonObject& o, double nmPerCount);
+
 // A PI model in JSON (offset_counts, thresholds_codes, weights_counts_per_code), as the
 // runs that send one to the device store it.
 QJsonObject hysteresisJson(const control::PrandtlIshlinskii& m);
@@ -288,7 +298,7 @@ class ClosedLoopExperiment final : public Experiment {
 public:
     ClosedLoopExperiment(device::DeviceClient& client, int channel, ClosedLoopParams p = {},
                          QObject* parent = nullptr);
-    QString kind() const override { return QStringLiteral("closed-loop"); }
+    QString kind() const override;  // kindName(Kind::ClosedLoop)
     QJsonObject parameters() const override;
     // Both in counts about the rest point, t from the start of the reference sequence.
     const control::LoopResponse& measured() const { return measured_; }
@@ -347,7 +357,7 @@ public:
     IdentifyExperiment(device::DeviceClient& client, int channel, IdentifyParams p = {},
                        QObject* parent = nullptr);
     ~IdentifyExperiment() override;
-    QString kind() const override { return QStringLiteral("identify"); }
+    QString kind() const override;  // kindName(Kind::Identify)
     QJsonObject parameters() const override;
     const std::optional<ident::ModelTable>& table() const { return table_; }
 

@@ -1,6 +1,8 @@
 // Steady-state sweep (section IV-A) and open-loop verification (section IV-B, eqs. 7-9).
 #include "control/open_loop_inverse.h"
+
 #include "data/json_number.h"
+#include "experiment/kinds.h"
 #include "experiment/procedures.h"
 
 #include <QJsonArray>
@@ -444,6 +446,14 @@ void VerifyExperiment::finish() {
     device_.setHysteresisState(
         channel_, false,
         step(tr("switching the hysteresis inverse off"), [this, result] { complete(result); }));
+}
+
+QString SweepExperiment::kind() const {
+    return kindName(Kind::Sweep);
+}
+
+QString VerifyExperiment::kind() const {
+    return kindName(Kind::Verify);
 }
 
 }  // namespace piezo::experiment

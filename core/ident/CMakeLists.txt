@@ -2,7 +2,7 @@
 # A sub-library of piezocore (Eigen + Qt Core only) so its tests build alone.
 add_library(piezo_ident STATIC)
 target_include_directories(piezo_ident PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(piezo_ident PUBLIC Qt6::Core Eigen3::Eigen PRIVATE piezo_warnings)
+target_link_libraries(piezo_ident PUBLIC piezo_math Qt6::Core Eigen3::Eigen PRIVATE piezo_warnings)
 target_sources(piezo_ident PRIVATE
     transfer_function.h
     transfer_function.cpp
@@ -25,10 +25,6 @@ target_sources(piezo_ident PRIVATE
     record_csv.cpp
     lti.h
     lti.cpp
-    # One polynomial helper for ident and control: core/control/polynomial.cpp only needs
-    # ident's roots, so it is built here, below both.
-    ${PROJECT_SOURCE_DIR}/core/control/polynomial.h
-    ${PROJECT_SOURCE_DIR}/core/control/polynomial.cpp
     # The CSV reader lives in core/data (identification is its first user); it is built
     # here so that piezo_ident's tests and piezoctl need nothing else.
     ${PROJECT_SOURCE_DIR}/core/data/csv.h

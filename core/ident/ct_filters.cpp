@@ -1,6 +1,7 @@
 // Continuous-time building blocks of the estimator: time-unit scaling, root mirroring,
 // scaled solves, the streaming ZOH/FOH filters, and the normalized record.
 #include "ident/estimation_detail.h"
+#include "math/polynomial.h"
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -41,7 +42,7 @@ void scaleTime(const Poly& a, const Poly& b, double t, Poly* as, Poly* bs) {
 }
 
 Poly stabilized(const Poly& a) {
-    auto roots = polynomialRoots(a);
+    auto roots = math::polynomialRoots(a);
     double scale = 0.0;
     int count = 0;
     for (const auto& r : roots)
@@ -58,11 +59,11 @@ Poly stabilized(const Poly& a) {
         r = {-re, r.imag()};
         changed = true;
     }
-    return changed ? polynomialFromRoots(roots) : a;
+    return changed ? math::polynomialFromRoots(roots) : a;
 }
 
 bool allRootsStable(const Poly& a) {
-    for (const auto& r : polynomialRoots(a))
+    for (const auto& r : math::polynomialRoots(a))
         if (!(r.real() < 0.0))
             return false;
     return true;
@@ -103,7 +104,7 @@ bool sameRoots(const Poly& a, const Poly& b, double relTol) {
     if (a.size() != b.size())
         return false;
     auto sorted = [](const Poly& p) {
-        auto r = polynomialRoots(p);
+        auto r = math::polynomialRoots(p);
         std::sort(r.begin(), r.end(), [](const auto& x, const auto& y) {
             return std::abs(x) != std::abs(y) ? std::abs(x) < std::abs(y) : x.imag() < y.imag();
         });

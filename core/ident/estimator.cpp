@@ -2,10 +2,10 @@
 // multi-start output-error search, the choice of the initial condition, and the figures.
 #include "ident/estimator.h"
 
-#include "control/polynomial.h"
 #include "ident/estimation_detail.h"
 #include "ident/lti.h"
 #include "ident/model_table.h"
+#include "math/polynomial.h"
 
 #include <Eigen/Dense>
 
@@ -157,7 +157,7 @@ Primary primaryStart(Copies& copies, const Structure& s, const std::vector<SvfCa
         const double span = double(p.y.size()) * p.ts;
         a = {1.0};
         for (int i = 0; i < s.poles; ++i)
-            a = control::poly::multiply(a, Poly{1.0, 10.0 / span});
+            a = math::poly::multiply(a, Poly{1.0, 10.0 / span});
     }
     // 2. SRIVC from the best start, on the full record.
     Model best = projectNumerator(p, s, a, 0.0);
@@ -299,7 +299,7 @@ Searched search(Copies& copies, const Structure& s, const std::vector<SvfCandida
     // The copy for the starts only has to rank their basins: about three samples per
     // radian of the fastest pole found so far, and at least 400 samples.
     double fastest = 0.0;
-    for (const auto& r : polynomialRoots(primary.model.a))
+    for (const auto& r : math::polynomialRoots(primary.model.a))
         fastest = std::max(fastest, std::abs(r));
     const int maxStride = std::max<int>(1, static_cast<int>(p.y.size() / 400));
     const int stride =

@@ -1,6 +1,7 @@
 #include "ident/lti.h"
 
 #include "ident/estimation_detail.h"
+#include "math/polynomial.h"
 
 #include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -22,7 +23,7 @@ std::vector<double> charPoly(const Eigen::MatrixXd& m) {
     std::vector<std::complex<double>> roots;
     for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
         roots.push_back(es.eigenvalues()(i));
-    return polynomialFromRoots(roots);
+    return math::polynomialFromRoots(roots);
 }
 
 // C adj(sI - A) B = det(sI - A + B C) - det(sI - A) for single input and output.

@@ -1,8 +1,8 @@
 // The output-error refinement: Levenberg-Marquardt over B, A, the delay, the offset and
 // (with an estimated initial condition) the initial state, on the exact ZOH simulation,
 // with the Jacobian from the sensitivity system 1/A^2.
-#include "control/polynomial.h"
 #include "ident/estimation_detail.h"
+#include "math/polynomial.h"
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -121,7 +121,7 @@ public:
         const Poly an = denominator(th);
         const double tau = s_.delay ? th(delayIndex_) : 0.0;
         const double c = p_.estimateOffset ? th(offsetIndex_) : 0.0;
-        const Poly a2 = control::poly::multiply(an, an);
+        const Poly a2 = math::poly::multiply(an, an);
         ZohRunner run(discretizeCompanion(a2, tsn_, tau), p_.u);
         // With a free state: v = w/A has zero state at tau and A^2 v = 0 before the input
         // arrives, so the 1/A^2 pass starts from e^{-A2 tau} z_tau; rho = c_B e^{Ac(t-tau)}

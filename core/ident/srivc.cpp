@@ -1,8 +1,8 @@
 // The linear stages of the estimator: variable projection of the numerator (and the
 // offset and free response) for a given denominator, the state-variable-filter least
 // squares start, and SRIVC.
-#include "control/polynomial.h"
 #include "ident/estimation_detail.h"
+#include "math/polynomial.h"
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -91,7 +91,7 @@ std::optional<Poly> svfDenominator(const Prepared& p, const Structure& s, double
     const double t = 1.0 / lambda;
     Poly e{1.0};
     for (int i = 0; i < n; ++i)
-        e = control::poly::multiply(e, Poly{1.0, 1.0});
+        e = math::poly::multiply(e, Poly{1.0, 1.0});
     FohRunner yRun(e, p.ts / t, p.y);
     ZohRunner uRun(discretizeCompanion(e, p.ts / t, 0.0), p.u);
     const int k = n + m + 1;
@@ -147,7 +147,7 @@ Model srivc(const Prepared& p, const Structure& s, Model start, int maxIter,
         Poly an, bn;
         scaleTime(cur.a, cur.b, t, &an, &bn);
         const double tsn = p.ts / t;
-        ZohRunner zRun(discretizeCompanion(control::poly::multiply(an, an), tsn, cur.tau / t), p.u);
+        ZohRunner zRun(discretizeCompanion(math::poly::multiply(an, an), tsn, cur.tau / t), p.u);
         FohRunner yRun(an, tsn, p.y, cur.c);
         const Mat xmap = statesOfA(an);
         // Model output xhat = B/A u_d and its filtered derivatives s^i B/A^2 u_d.

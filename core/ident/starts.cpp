@@ -3,6 +3,7 @@
 // pole placements around the dominant frequencies of the record's spectrum. All are
 // deterministic (a fixed-seed generator per structure) and stable.
 #include "ident/estimation_detail.h"
+#include "math/polynomial.h"
 
 #include <algorithm>
 #include <cmath>
@@ -145,7 +146,7 @@ std::vector<Start> extraStarts(const Prepared& coarse, const Structure& s, const
     if (n + 2 <= 8 && !byScore.empty()) {
         const Structure big{n + 2, std::min(m + 2, n + 1), false};
         if (const auto a = svfDenominator(coarse, big, byScore[0].lambda)) {
-            const auto roots = polynomialRoots(*a);
+            const auto roots = math::polynomialRoots(*a);
             std::vector<std::vector<Cplx>> units;
             for (std::size_t i = 0; i < roots.size(); ++i) {
                 if (std::fabs(roots[i].imag()) <= 1e-12 * std::abs(roots[i])) {
@@ -159,7 +160,8 @@ std::vector<Start> extraStarts(const Prepared& coarse, const Structure& s, const
             subsets(units, 0, n, &cur, &choices);
             for (const auto& c : choices) {
                 checkCancel(opt);
-                reduced.push_back(projectNumerator(coarse, s, polynomialFromRoots(c), primary.tau));
+                reduced.push_back(
+                    projectNumerator(coarse, s, math::polynomialFromRoots(c), primary.tau));
             }
             std::sort(reduced.begin(), reduced.end(),
                       [](const Model& a, const Model& b) { return a.cost < b.cost; });
@@ -189,7 +191,7 @@ std::vector<Start> extraStarts(const Prepared& coarse, const Structure& s, const
             roots.push_back(std::conj(roots[0]));
             for (int i = 2; i < n; ++i)
                 roots.push_back(Cplx(-sp.lo * std::pow(sp.hi / sp.lo, (i - 1.0) / (n - 1.0)), 0.0));
-            add(polynomialFromRoots(roots), "peak");
+            add(math::polynomialFromRoots(roots), "peak");
         }
     std::mt19937_64 rng(0x5eed0000u + static_cast<unsigned>(100 * n + 10 * m + (s.delay ? 1 : 0)));
     std::uniform_real_distribution<double> uni(0.0, 1.0);
@@ -214,7 +216,7 @@ std::vector<Start> extraStarts(const Prepared& coarse, const Structure& s, const
                 roots.push_back(Cplx(-w, 0.0));
             }
         }
-        add(polynomialFromRoots(roots), "spectral");
+        add(math::polynomialFromRoots(roots), "spectral");
     }
     return out;
 }

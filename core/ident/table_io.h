@@ -1,7 +1,9 @@
 #pragma once
 // Model tables as JSON (the schema of issue 4, shared by piezoctl, the GUI and
-// `piezoctl run identify`), as a TABLE I-like text table, and as CSV.
+// `piezoctl run identify`), as a TABLE I-like text table, and as CSV; and a model read
+// back from that JSON or from its text form.
 #include "ident/model_table.h"
+#include "ident/transfer_function.h"
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -29,6 +31,13 @@ QByteArray tableToJsonText(const ModelTable& table);
 // r2PercentFromFit, which is exact). Returns std::nullopt and one sentence naming the
 // model index and key for a bad document.
 std::optional<ModelTable> tableFromJson(const QJsonObject& json, std::string* error);
+
+// One model from a command-line or dialog argument: `NUM/DEN[:DELAY]`, or a path to the
+// JSON above, either one model object ({"num", "den", "delay_s"}) or the whole table
+// ({"recommended": INDEX, "models": [...]}). The model must be strictly proper (what a
+// physical actuator and the ZOH simulation need). nullopt and one sentence in *error
+// otherwise. (piezoctl simulate-pid, tune and compensate, the tuning page's model box.)
+std::optional<TransferFunction> modelFromArgument(const std::string& argument, std::string* error);
 
 // {"lags": [0..25], "autocorrelation", "cross_correlation", "auto_bound", "cross_bound",
 // "auto_outside", "cross_outside", "white", "white_statistic", "white_limit",

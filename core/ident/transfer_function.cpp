@@ -1,6 +1,7 @@
 #include "ident/transfer_function.h"
 
-#include <Eigen/Eigenvalues>
+#include "math/polynomial.h"
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
@@ -157,11 +158,11 @@ double TransferFunction::dcGain() const {
 }
 
 std::vector<std::complex<double>> TransferFunction::poleValues() const {
-    return polynomialRoots(den);
+    return math::polynomialRoots(den);
 }
 
 std::vector<std::complex<double>> TransferFunction::zeroValues() const {
-    return polynomialRoots(num);
+    return math::polynomialRoots(num);
 }
 
 bool TransferFunction::isStable() const {
@@ -268,44 +269,6 @@ std::optional<TransferFunction> parseTransferFunction(const std::string& text, s
     for (double& c : g.num)
         c /= lead;
     return g;
-}
-
-std::vector<std::complex<double>> polynomialRoots(const std::vector<double>& coefficients) {
-    if (coefficients.empty())
-        return {};
-    const std::size_t first = firstNonZero(coefficients);
-    const int deg = static_cast<int>(coefficients.size() - 1 - first);
-    if (deg <= 0 || coefficients[first] == 0.0)
-        return {};
-    const double lead = coefficients[first];
-    Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(deg, deg);
-    for (int i = 0; i < deg; ++i)
-        companion(0, i) = -coefficients[first + 1 + static_cast<std::size_t>(i)] / lead;
-    for (int i = 1; i < deg; ++i)
-        companion(i, i - 1) = 1.0;
-    Eigen::EigenSolver<Eigen::MatrixXd> solver(companion, false);
-    std::vector<std::complex<double>> roots(static_cast<std::size_t>(deg));
-    for (int i = 0; i < deg; ++i)
-        roots[static_cast<std::size_t>(i)] = solver.eigenvalues()(i);
-    // A stable order (by real part, then imaginary) keeps printed and serialized output
-    // reproducible across runs.
-    std::sort(roots.begin(), roots.end(), [](const auto& a, const auto& b) {
-        return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-    });
-    return roots;
-}
-
-std::vector<double> polynomialFromRoots(const std::vector<std::complex<double>>& roots) {
-    std::vector<std::complex<double>> p{1.0};
-    for (const auto& r : roots) {
-        p.push_back(0.0);
-        for (std::size_t i = p.size() - 1; i > 0; --i)
-            p[i] -= r * p[i - 1];
-    }
-    std::vector<double> out(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i)
-        out[i] = p[i].real();
-    return out;
 }
 
 std::string formatNumber(double value, int digits) {

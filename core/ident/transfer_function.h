@@ -41,11 +41,6 @@ struct TransferFunction {
 // empty, improper num (more zeros than poles), leading zero den coefficient, negative delay).
 std::optional<TransferFunction> parseTransferFunction(const std::string& text, std::string* error);
 
-// Roots of a polynomial given highest power first (leading zeros ignored).
-std::vector<std::complex<double>> polynomialRoots(const std::vector<double>& coefficients);
-// Monic real polynomial (highest power first) with the given roots; complex roots must
-// come in conjugate pairs.
-std::vector<double> polynomialFromRoots(const std::vector<std::complex<double>>& roots);
 // A finite decimal number (blanks around it and a leading '+' allowed), read without the
 // locale (strtod is not, once Qt has called setlocale); false for anything else.
 bool parseNumber(const std::string& text, double* value);

@@ -62,11 +62,13 @@ AppSession::~AppSession() {
 
 // --- device ---------------------------------------------------------------------------
 
-bool AppSession::connectTo(const QString& text) {
+bool AppSession::connectTo(const QString& text, QString* why) {
     QString error;
     const auto address = link::DeviceAddress::parse(text, &error);
     if (!address) {
         log(error, Event::Level::Error);
+        if (why)
+            *why = error;
         return false;
     }
     log(tr("connecting to %1").arg(address->text));
@@ -137,6 +139,10 @@ void AppSession::takeControl() {
                 Event::Level::Warning);
         Q_EMIT controlChanged(hasControl_);
     });
+}
+
+void AppSession::requestedVoltage(int channel, device::Controller::Value<double> done) {
+    device_.requestedVoltage(channel, std::move(done));
 }
 
 void AppSession::setVoltage(double volts) {
@@ -433,14 +439,6 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
     auto stored = [this, channel, design, predicted, done] {
         const control::PidGains& gains = design.gains;
         const control::ReferenceFilter& reference = design.reference;
-        QJsonObject detail{{"kp", gains.kp}, {"ki", gains.ki}, {"kd", gains.kd},
-                           {"n", gains.n},   {"b", gains.b},   {"c", gains.c}};
-        const QJsonObject path = experiment::referencePathJson(reference);
-        if (!path.isEmpty())
-            detail.insert(QStringLiteral("path"), path);
-        if (design.inverseOn)
-            detail.insert(QStringLiteral("inverse"),
-                          *design.inverseOn ? QStringLiteral("pi") : QStringLiteral("none"));
         log(tr("channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7")
                 .arg(channel)
                 .arg(gains.kp, 0, 'g', 5)
@@ -461,18 +459,9 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
             e.channel = channel;
             e.who = QStringLiteral("operator");
             e.what = QStringLiteral("pid-gains");
-            e.detail = detail;
+            e.detail = servoDesignJson(design);
             store_->logEvent(e);
-            store::PidTrialRecord t;
-            t.channel = channel;
-            t.kp = gains.kp;
-            t.ki = gains.ki;
-            t.kd = gains.kd;
-            // Applied, not yet run: the reference is the unit step the prediction is for.
-            t.reference = detail;
-            t.reference.insert(QStringLiteral("shape"), QStringLiteral("applied"));
-            t.predicted = predicted;
-            if (const auto id = store_->addPidTrial(t))
+            if (const auto id = store_->addPidTrial(appliedTrial(channel, design, predicted)))
                 trialId = *id;
             else
                 why = store_->lastError();
@@ -541,10 +530,10 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
                                                                 const QString& why) {
                         if (!back)
                             return failed(previous, tr("reading the design back"), why);
-                        if (!device::samePidGains(back->gains, design.gains))
+                        if (!control::samePidGains(back->gains, design.gains))
                             return failed(previous, tr("the gains' read-back"),
                                           tr("the device runs other gains than were sent"));
-                        if (!device::sameReferenceFilter(back->reference, design.reference))
+                        if (!control::sameReferenceFilter(back->reference, design.reference))
                             return failed(previous, tr("the reference path's read-back"),
                                           design.reference.empty()
                                               ? tr("the device still runs a reference path")
@@ -565,27 +554,12 @@ std::optional<ServoDesign> AppSession::lastAppliedDesign(int channel) const {
         return std::nullopt;
     std::optional<ServoDesign> last;
     for (const store::PidTrialRecord& t : store_->pidTrials()) {
-        if (t.channel != channel ||
-            t.reference.value(QStringLiteral("shape")).toString() != QLatin1String("applied"))
+        if (t.channel != channel || !isAppliedTrial(t))
             continue;
-        ServoDesign d;
-        const QJsonObject& g = t.reference;
-        d.gains.kp = g.value(QStringLiteral("kp")).toDouble();
-        d.gains.ki = g.value(QStringLiteral("ki")).toDouble();
-        d.gains.kd = g.value(QStringLiteral("kd")).toDouble();
-        d.gains.n = g.value(QStringLiteral("n")).toDouble(d.gains.n);
-        d.gains.b = g.value(QStringLiteral("b")).toDouble(d.gains.b);
-        d.gains.c = g.value(QStringLiteral("c")).toDouble(d.gains.c);
-        if (g.contains(QStringLiteral("path"))) {
-            const auto path =
-                experiment::referencePathFromJson(g.value(QStringLiteral("path")).toObject());
-            if (!path)
-                continue;  // a path this build cannot read is not re-applied half
-            d.reference = *path;
-        }
-        if (g.contains(QStringLiteral("inverse")))
-            d.inverseOn = g.value(QStringLiteral("inverse")).toString() == QLatin1String("pi");
-        last = d;
+        bool pathRead = true;
+        ServoDesign d = trialDesign(t, &pathRead);
+        if (pathRead)  // a path this build cannot read is not re-applied half
+            last = d;
     }
     return last;
 }

@@ -19,6 +19,7 @@
 #include "device/device_client.h"
 #include "device/recorder_stream.h"
 #include "experiment/catalog.h"
+#include "session/servo_design.h"
 
 #include <QDateTime>
 #include <QJsonObject>
@@ -60,16 +61,6 @@ struct ActiveModel {
     double r2Percent = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// What a channel's servo runs: the feedback gains and, when it is switched on, the
-/// reference path of a two-degree-of-freedom design (empty: the Pid alone).
-struct ServoDesign {
-    control::PidGains gains;
-    control::ReferenceFilter reference;
-    /// The channel's PI inverse under the servo (HYST:STAT): on for a design made on a model
-    /// identified through it. None: not part of the design (Apply leaves it as it is).
-    std::optional<bool> inverseOn;
-};
-
 class AppSession : public QObject {
     Q_OBJECT
 public:
@@ -80,8 +71,9 @@ public:
     ~AppSession() override;
 
     // --- device
-    /// Parses and connects; a bad address is an error event and returns false.
-    bool connectTo(const QString& address);
+    /// Parses and connects; a bad address is an error event and returns false (and the
+    /// sentence in *error).
+    bool connectTo(const QString& address, QString* error = nullptr);
     void disconnectDevice();
     State state() const { return client_.state(); }
     bool connected() const { return client_.state() == State::Connected; }
@@ -94,6 +86,8 @@ public:
 
     // --- outputs of the current channel (host-side range checks in device::Controller)
     void setVoltage(double volts);
+    /// The output the channel was last asked for (SOUR:VOLT?), for the window's field.
+    void requestedVoltage(int channel, device::Controller::Value<double> done);
     void emergencyStop();  ///< every channel to open loop and 0 V; cancels experiments
 
     // --- channels

@@ -7,6 +7,7 @@
 #include "control/prandtl_ishlinskii.h"
 #include "control/reference_shaper.h"
 #include "control/tuning.h"
+#include "support/paper_models.h"
 
 #include <benchmark/benchmark.h>
 
@@ -15,7 +16,7 @@ using namespace piezo::control;
 
 namespace {
 
-const ident::TransferFunction kEq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+const ident::TransferFunction kEq1 = piezo::test::eq1();
 
 // A fresh response per run (its buffers allocated each time) and a response reused across
 // runs, as the GUI keeps it.
@@ -76,7 +77,7 @@ BENCHMARK(BM_PidUpdate);
 // One servo sample of the 2dof design on eq. (1) at 1 kHz: the reference path (35
 // impulses over 140 s of history, Fr of order 2, Fu constant) and the Pid.
 void BM_TwoDofServoUpdate(benchmark::State& state) {
-    const ident::TransferFunction eq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+    const ident::TransferFunction eq1 = piezo::test::eq1();
     static const TuningResult design = tunePid(eq1, TuningMethod::TwoDof);
     Pid pid(design.gains, PidLimits{0, 65535, 0}, 0.001);
     ReferenceShaper shaper(design.reference, 0.001);

@@ -2,6 +2,7 @@
 //   build-ident/tests/bench/bench_ident --benchmark_counters_tabular=true
 #include "ident/model_table.h"
 #include "ident/transfer_function.h"
+#include "support/paper_models.h"
 
 #include <benchmark/benchmark.h>
 
@@ -16,7 +17,7 @@ namespace {
 // The paper's dynamic test (DAC step 15322 -> 44927 after 1 s, eq. (1) plant, 30 dB white
 // noise) lasting 300 s with N samples: N = 30,000 is the paper's 10 ms sampling.
 IdentData paperRecord(int samples) {
-    const TransferFunction g{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+    const TransferFunction g = piezo::test::eq1();
     IdentData d;
     d.ts = 300.0 / samples;
     d.u = Eigen::VectorXd::Constant(samples, 44927.0);

@@ -8,7 +8,7 @@ piezo_add_test(test_control_hysteresis SOURCES test_prandtl_ishlinskii.cpp
     test_hysteresis_compensation.cpp LIBS piezo_control)
 
 # piezoctl simulate-pid and tune, run as a user runs them.
-piezo_add_test(test_control_cli SOURCES test_cli.cpp LIBS Qt6::Core)
+piezo_add_test(test_control_cli SOURCES test_cli.cpp LIBS piezo_ident Qt6::Core)
 add_dependencies(test_control_cli piezoctl)
 
 # The four hysteresis-compensation figures on core/plant's virtual plant.

@@ -1,4 +1,6 @@
 // piezoctl simulate-pid and tune, run as a process the way scripts use them.
+#include "support/paper_models.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -9,7 +11,7 @@
 
 namespace {
 
-const QString kEq1 = QStringLiteral("-0.024,5.7117e-4/1,0.0277,4.3183e-4");
+const QString kEq1 = QString::fromLatin1(piezo::test::kEq1Text);
 
 struct Result {
     int code = -1;

@@ -3,6 +3,7 @@
 // the virtual controller's own `stack` and `paper` plants: test_plant_compensation.cpp.)
 #include "control/hysteresis_compensation.h"
 #include "control/tuning.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 #include <Eigen/QR>
@@ -75,8 +76,7 @@ TEST(HysteresisCompensation, PiInverseBeatsTheLinearInverseOnAStackLikePlant) {
 
 TEST(HysteresisCompensation, PiInverseOnEq1DynamicsAtAQuasiStaticRate) {
     // Eq. (1) with the triangle's period 20x its 322 s settling time.
-    const Figures f = compare("eq. (1)", {{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0}, 0.1,
-                              400.0, 20 * 322.0);
+    const Figures f = compare("eq. (1)", piezo::test::eq1(), 0.1, 400.0, 20 * 322.0);
     EXPECT_LT(f.rms[1], f.rms[0]);
     EXPECT_LT(f.rms[3], f.rms[2]);
 }

@@ -1,5 +1,6 @@
 // Margins, sensitivity peak, stability and Bode data against analytic values.
 #include "control/loop_analysis.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 
@@ -65,7 +66,7 @@ TEST(LoopMargins, PaperLoopOnEq1) {
     k.kp = 0.25;
     k.ki = 0.005;
     k.kd = 1;
-    const LoopMargins m = loopMargins({{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0}, k);
+    const LoopMargins m = loopMargins(piezo::test::eq1(), k);
     EXPECT_TRUE(m.stable);
     EXPECT_NEAR(m.ms, 1.83, 0.01);
 }
@@ -96,7 +97,7 @@ TEST(ClosedLoopTransferFunction, IntegralActionGivesUnitDcGain) {
     k.ki = 0.005;
     k.kd = 1;
     k.c = 1;
-    const auto t = closedLoopTransferFunction({{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0}, k);
+    const auto t = closedLoopTransferFunction(piezo::test::eq1(), k);
     EXPECT_NEAR(t.dcGain(), 1.0, 1e-12);
     EXPECT_EQ(t.poles(), 4);
 }

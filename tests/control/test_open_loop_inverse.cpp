@@ -1,5 +1,6 @@
 // Open-loop positioning through eq. (7) and its verification (eqs. 8-9).
 #include "control/open_loop_inverse.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@ TEST(OpenLoopInverse, Eq7WithThePrintedAndTheTrueDcGain) {
     // The paper divides by 1.332267 (a misprint of 1.32267) and prints u = 44927 for
     // y = 57220: the inverse reproduces the printed number with the printed gain.
     EXPECT_NEAR(*OpenLoopInverse::fromLine(1.332267, -2634.6).inputFor(57220), 44927, 0.5);
-    const ident::TransferFunction eq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+    const ident::TransferFunction eq1 = piezo::test::eq1();
     const auto viaModel = OpenLoopInverse::fromDcGain(eq1, -2634.6);
     EXPECT_NEAR(*viaModel.inputFor(57220), (57220 + 2634.6) / 1.32267, 0.5);
     // Through eq. (2)'s steady-state line instead.

@@ -3,6 +3,7 @@
 #include "control/closed_loop.h"
 #include "control/loop_analysis.h"
 #include "control/pid.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@ using namespace piezo::control;
 
 namespace {
 
-const ident::TransferFunction kEq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+const ident::TransferFunction kEq1 = piezo::test::eq1();
 
 PidGains gains(double kp, double ki, double kd, double n = 100, double b = 1, double c = 1) {
     PidGains g;

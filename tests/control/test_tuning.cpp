@@ -1,6 +1,7 @@
 // Tuning on eq. (1): the paper's baseline, the interpretation of its gains, and the
 // automatic designs against the target.
 #include "control/tuning.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@ using namespace piezo::control;
 
 namespace {
 
-const ident::TransferFunction kEq1{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+const ident::TransferFunction kEq1 = piezo::test::eq1();
 
 void print(const char* what, const TuningResult& r) {
     std::cout << what << ": kp " << r.gains.kp << " ki " << r.gains.ki << " kd " << r.gains.kd

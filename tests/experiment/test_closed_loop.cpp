@@ -5,6 +5,7 @@
 #include "control/tuning.h"
 #include "experiment/catalog.h"
 #include "experiment/procedures.h"
+#include "experiment/stored_runs.h"
 #include "experiment_support.h"
 #include "ident/estimator.h"
 #include "protocol/contract.h"

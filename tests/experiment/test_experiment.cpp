@@ -2,6 +2,7 @@
 // pty, and `piezoctl run` as a user runs it. Speeds are high so every test is bounded.
 #include "experiment/catalog.h"
 #include "experiment/procedures.h"
+#include "experiment/stored_runs.h"
 #include "experiment_support.h"
 #include "store/session_store.h"
 #include "support/piezosim_process.h"

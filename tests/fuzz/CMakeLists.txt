@@ -19,7 +19,7 @@ set(fuzz_sources
     ${core}/firmware/coarse_commands.cpp
     ${core}/firmware/servo_state.cpp
     ${core}/plant/piezo_plant.cpp ${core}/plant/stick_slip.cpp
-    ${core}/ident/transfer_function.cpp
+    ${core}/ident/transfer_function.cpp ${core}/math/polynomial.cpp
     ${core}/control/pid.cpp ${core}/control/prandtl_ishlinskii.cpp
     ${core}/control/reference_shaper.cpp ${core}/control/motion_profile.cpp)
 add_custom_command(

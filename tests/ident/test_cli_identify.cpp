@@ -10,6 +10,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "support/paper_models.h"
 #include "support/piezoctl_process.h"
 
 #include <gtest/gtest.h>
@@ -38,7 +39,7 @@ void writeFile(const QString& path, const QByteArray& text) {
 // white Gaussian noise of `noise` counts RMS when given.
 QByteArray stepCsv(bool withTime, int samples = 20000, double noise = 0.0, unsigned seed = 1,
                    double uHigh = 44927.0) {
-    const TransferFunction g{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+    const TransferFunction g = piezo::test::eq1();
     Eigen::VectorXd u = Eigen::VectorXd::Constant(samples, uHigh);
     u.head(100).setConstant(15322.0);
     Eigen::VectorXd y = simulate(g, u, 0.01, 15322.0).array() - 2634.6;

@@ -2,6 +2,7 @@
 // recovery of the coefficients, noise behaviour, and the fractional delay.
 #include "ident/estimator.h"
 #include "ident_test_data.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 
@@ -151,7 +152,7 @@ TEST(IdentEstimator, FractionalDelayIsRecovered) {
     const double ts = 0.01;
     const TransferFunction models[] = {
         {{0.0499}, {1, 0.0373}, 1.37 * ts},
-        {{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 1.37 * ts},
+        piezo::test::eq1(1.37 * ts),
         {{8.3876e-4}, {1, 0.1161, 0.0149, 6.2622e-4}, 1.37 * ts},
         {{20.0}, {1, 6.0, 10.0}, 1.37 * ts},
     };
@@ -187,7 +188,7 @@ TEST(IdentEstimator, ArbitraryExcitationsIdentifyTheSameWay) {
     }
     inputs = {{"staircase", stairs}, {"prbs", prbs}, {"chirp", chirp}, {"random", random}};
     const TransferFunction truths[] = {
-        {{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0},
+        piezo::test::eq1(),
         {{-0.0175, 0.0021}, {1, 0.1602, 0.0286, 0.0016}, 0.01},
     };
     for (const auto& g : truths) {

@@ -1,5 +1,6 @@
 // Step, impulse and frequency responses and the exact ZOH conversions c2d / d2c.
 #include "ident/lti.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,7 @@
 using namespace piezo::ident;
 
 namespace {
-const TransferFunction kPaper{{-0.024, 5.7117e-4}, {1, 0.0277, 4.3183e-4}, 0.0};
+const TransferFunction kPaper = piezo::test::eq1();
 }
 
 TEST(IdentLti, ImpulseIsTheDerivativeOfTheStep) {

@@ -2,6 +2,7 @@
 #include "ident/estimator.h"
 #include "ident/model_table.h"
 #include "ident_test_data.h"
+#include "math/polynomial.h"
 
 #include <gtest/gtest.h>
 
@@ -68,7 +69,7 @@ TransferFunction randomStart(std::mt19937_64& rng) {
         roots = {{-logUni(5.0, 2000.0), 0.0}, {-logUni(5.0, 2000.0), 0.0}};
     }
     TransferFunction g;
-    g.den = polynomialFromRoots(roots);
+    g.den = piezo::math::polynomialFromRoots(roots);
     g.num = {0.0, 1.0};
     return g;
 }

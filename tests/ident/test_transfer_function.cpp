@@ -1,6 +1,7 @@
 // Transfer function model, parser and the exact ZOH simulator, checked against closed-form
 // step responses and the figures quoted in ../shared/reference/paper-notes.md.
 #include "ident/transfer_function.h"
+#include "support/paper_models.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ using piezo::ident::ZohSimulator;
 namespace {
 
 TransferFunction paperModel() {
-    return TransferFunction{{-0.024, 5.7117e-4}, {1.0, 0.0277, 4.3183e-4}, 0.0};
+    return piezo::test::eq1();
 }
 
 std::complex<double> evalPoly(const std::vector<double>& p, std::complex<double> s) {
@@ -127,7 +128,7 @@ TEST(IdentZohSimulator, RejectsBadArguments) {
 TEST(IdentZohSimulator, StepResponseMatchesClosedFormWithFractionalDelay) {
     for (double delaySamples : {0.0, 1.0, 1.37, 2.5, 0.999}) {
         const double ts = 0.01;
-        TransferFunction g{{-0.024, 5.7117e-4}, {1.0, 0.0277, 4.3183e-4}, delaySamples * ts};
+        const TransferFunction g = piezo::test::eq1(delaySamples * ts);
         Eigen::VectorXd u = Eigen::VectorXd::Ones(40000);
         const Eigen::VectorXd y = simulate(g, u, ts, 0.0);
         double worst = 0.0;

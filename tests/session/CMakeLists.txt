@@ -6,3 +6,7 @@ add_dependencies(test_app_session_positioning piezosim)
 piezo_add_test(test_coarse_session EVENTLOOP SOURCES test_coarse_session.cpp)
 # Positioning from the window without widgets (issue 21): refusals, jogs, go-to, E-stop.
 piezo_add_test(test_positioner EVENTLOOP SOURCES test_positioner.cpp)
+# AppSession alone (connect, live buffers, restart, apply and read back, an experiment's
+# life) against the embedded controller and piezosim.
+piezo_add_test(test_app_session EVENTLOOP SOURCES test_app_session.cpp)
+add_dependencies(test_app_session piezosim)

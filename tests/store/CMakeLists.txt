@@ -13,3 +13,6 @@ target_compile_definitions(test_store_crash PRIVATE
 
 piezo_add_test(test_store_cli EVENTLOOP SOURCES test_cli_store.cpp store_test_util.h)
 add_dependencies(test_store_cli piezoctl)
+
+# A session file written by main before the house's second pass opens and reads as before.
+piezo_add_test(test_old_session EVENTLOOP SOURCES test_old_session.cpp)

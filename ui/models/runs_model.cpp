@@ -1,6 +1,7 @@
 #include "models/runs_model.h"
 
 #include "experiment/catalog.h"
+#include "experiment/kinds.h"
 #include "ident/estimator.h"
 #include "store/session_store.h"
 
@@ -41,67 +42,7 @@ int RunsModel::columnCount(const QModelIndex& parent) const {
 }
 
 QString RunsModel::keyResult(const store::RunInfo& run) {
-    const QJsonObject& r = run.result;
-    if (r.isEmpty())
-        return {};
-    auto num = [&](const char* key, int prec) {
-        return QString::number(r[QLatin1String(key)].toDouble(), 'f', prec);
-    };
-    if (r[QLatin1String("partial")].toBool())
-        return tr("partial: %1 samples").arg(r[QLatin1String("samples")].toInt());
-    if (run.type == QLatin1String("init")) {
-        const QString zero = tr("zero %1 nm, std %2 nm").arg(num("zero_nm", 2), num("std_nm", 2));
-        // A zero taken while the stack still moved (creeping back after a move) is not one.
-        if (!r[QLatin1String("drift_warning")].toBool())
-            return zero;
-        return tr("%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again "
-                  "when the stack has settled")
-            .arg(zero, num("drift_nm_per_s", 2), num("drift_nm", 1), num("duration_s", 1));
-    }
-    if (run.type == QLatin1String("sweep"))
-        return tr("slope %1, hysteresis %2%")
-            .arg(r[QLatin1String("fit")]
-                     .toObject()[QLatin1String("coefficients")]
-                     .toArray()
-                     .first()
-                     .toDouble(),
-                 0, 'g', 6)
-            .arg(num("hysteresis_percent", 2));
-    if (run.type == QLatin1String("step"))
-        return tr("gain %1 counts/code, settling %2 s")
-            .arg(num("static_gain", 4), num("settling_time_s", 1));
-    if (run.type == QLatin1String("verify"))
-        return tr("worst error %1% of range").arg(num("max_error_percent_of_range", 3));
-    if (run.type == QLatin1String("closed-loop")) {
-        const QJsonObject m = r[QLatin1String("measured")].toObject();
-        if (m.contains(QLatin1String("settling_time_s")))
-            return tr("settling %1 s (predicted %2 s)")
-                .arg(m[QLatin1String("settling_time_s")].toDouble(), 0, 'f', 1)
-                .arg(r[QLatin1String("predicted")]
-                         .toObject()[QLatin1String("settling_time_s")]
-                         .toDouble(),
-                     0, 'f', 1);
-        return tr("tracking RMS %1%")
-            .arg(m[QLatin1String("tracking_rms_percent")].toDouble(), 0, 'f', 2);
-    }
-    if (run.type == QLatin1String("identify")) {
-        const QJsonObject table = r[QLatin1String("table")].toObject();
-        const int rec = table[QLatin1String("recommended")].toInt(-1);
-        const QJsonObject m = table[QLatin1String("models")].toArray().at(rec).toObject();
-        const double fit = m[QLatin1String("fit_percent")].toDouble();
-        // Runs stored before R² was kept: from the fit on the same record (exact).
-        const QJsonValue r2 = m[QLatin1String("r2_percent")];
-        return rec < 0
-                   ? tr("no stable model")
-                   : tr("recommends %1p%2z%3, fit %4%, R² %5%")
-                         .arg(m[QLatin1String("poles")].toInt())
-                         .arg(m[QLatin1String("zeros")].toInt())
-                         .arg(m[QLatin1String("delay")].toBool() ? QStringLiteral("+d") : QString())
-                         .arg(fit, 0, 'f', 2)
-                         .arg(r2.isDouble() ? r2.toDouble() : ident::r2PercentFromFit(fit), 0, 'f',
-                              2);
-    }
-    return {};
+    return experiment::runSummary(run);
 }
 
 QString RunsModel::kindText(const QString& kind) {

@@ -1,6 +1,7 @@
 #include "pages/experiment_page.h"
 
 #include "control/reference_shaper.h"
+#include "experiment/kinds.h"
 #include "pages/result_view.h"
 #include "plots/plot_tools.h"
 #include "plots/trace_item.h"
@@ -74,7 +75,7 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     message_->setStyleSheet(
         QStringLiteral("color:%1; font-weight:bold;").arg(errorColor(message_)));
     pl->addWidget(message_);
-    if (kind_ == QLatin1String("closed-loop")) {
+    if (experiment::isKind(kind_, experiment::Kind::ClosedLoop)) {
         // The form starts from the design the channel runs (Apply on the tuning page), not
         // from the paper's gains; the button brings those back for the paper's experiment.
         paperGains_ = new QPushButton(tr("Paper's gains"));
@@ -278,33 +279,10 @@ void ExperimentPage::usePaperGains() {
 }
 
 void ExperimentPage::updateInverseNote() {
-    if (kind_ != QLatin1String("verify"))
+    const experiment::ExperimentKind* k = experiment::findKind(kind_);
+    if (!k || !k->inverseNote)
         return;
-    const auto values = form_->values();
-    QString note;
-    if (values.value(QStringLiteral("inverse")).toString() == QLatin1String("pi")) {
-        // Any refusal the validation message above already says.
-        QString why;
-        const auto s =
-            experiment::sessionHysteresis(session_.store(), session_.channel(),
-                                          values.value(QStringLiteral("sweep-run")).toInt(), &why);
-        note = s ? tr("Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact "
-                      "inverse; targets become positions.")
-                       .arg(s->source)
-                 : tr("Inverse: the PI model needs an up-down sweep of this channel.");
-    } else if (values.contains(QStringLiteral("slope")) ||
-               values.contains(QStringLiteral("intercept")))
-        note = tr("Inverse: the line of slope and intercept given here.");
-    else if (values.value(QStringLiteral("sweep-run")).toInt() > 0)
-        note = tr("Inverse: the fit of sweep run %1.")
-                   .arg(values.value(QStringLiteral("sweep-run")).toInt());
-    else if (auto* store = session_.store(); store) {
-        const auto s = experiment::lastSweepInverse(*store, session_.channel());
-        note = s ? tr("Inverse: the fit of %1, the session's last sweep of this channel.")
-                       .arg(s->source)
-                 : tr("Inverse: eq. (2) (no completed sweep of this channel in the session).");
-    }
-    note_->setText(note);
+    note_->setText(k->inverseNote(form_->values(), session_.store(), session_.channel()));
 }
 
 void ExperimentPage::updateButtons() {

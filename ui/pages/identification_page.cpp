@@ -3,6 +3,7 @@
 #include "data/background.h"
 #include "data/stall_monitor.h"
 #include "experiment/catalog.h"
+#include "experiment/stored_runs.h"
 #include "ident/lti.h"
 #include "ident/record_csv.h"
 #include "ident/table_io.h"

@@ -1,5 +1,6 @@
 #include "pages/result_view.h"
 
+#include "experiment/kinds.h"
 #include "experiment/procedures.h"
 #include "ident/model_table.h"
 #include "ident/table_io.h"
@@ -184,18 +185,28 @@ void ResultView::show(const QString& kind, const QJsonObject& result,
                       const std::vector<store::SampleRecord>& samples,
                       const experiment::Experiment* experiment) {
     clear();
-    if (kind == QLatin1String("init"))
-        showInit(result, samples);
-    else if (kind == QLatin1String("sweep"))
-        showSweep(result, experiment);
-    else if (kind == QLatin1String("step"))
-        showStep(result, samples);
-    else if (kind == QLatin1String("verify"))
-        showVerify(result);
-    else if (kind == QLatin1String("closed-loop"))
-        showClosedLoop(result, samples, experiment);
-    else if (kind == QLatin1String("identify"))
-        showIdentify(result, samples);
+    if (const experiment::ExperimentKind* k = experiment::findKind(kind)) {
+        switch (k->layout) {
+            case experiment::ResultLayout::Init:
+                showInit(result, samples);
+                break;
+            case experiment::ResultLayout::Sweep:
+                showSweep(result, experiment);
+                break;
+            case experiment::ResultLayout::Step:
+                showStep(result, samples);
+                break;
+            case experiment::ResultLayout::Verify:
+                showVerify(result);
+                break;
+            case experiment::ResultLayout::ClosedLoop:
+                showClosedLoop(result, samples, experiment);
+                break;
+            case experiment::ResultLayout::Identify:
+                showIdentify(result, samples);
+                break;
+        }
+    }
     const QJsonArray warnings = result[QLatin1String("warnings")].toArray();
     if (!warnings.isEmpty()) {
         QStringList w;

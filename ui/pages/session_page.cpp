@@ -1,6 +1,7 @@
 #include "pages/session_page.h"
 
 #include "experiment/catalog.h"
+#include "experiment/kinds.h"
 #include "models/runs_model.h"
 #include "pages/result_view.h"
 #include "session/app_session.h"
@@ -137,7 +138,7 @@ void SessionPage::selectRun(qint64 runId) {
 void SessionPage::showSelected() {
     const QModelIndex i = table_->currentIndex();
     const store::RunInfo* run = i.isValid() ? model_->run(filter_->mapToSource(i).row()) : nullptr;
-    useForVerify_->setEnabled(run && run->type == QLatin1String("sweep") &&
+    useForVerify_->setEnabled(run && experiment::isKind(run->type, experiment::Kind::Sweep) &&
                               run->status == store::RunStatus::Completed);
     exportRun_->setEnabled(run != nullptr);
     if (!run) {

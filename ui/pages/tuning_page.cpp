@@ -1,9 +1,10 @@
 #include "pages/tuning_page.h"
 
-#include "control/cli_support.h"
+#include "control/loop_analysis.h"
 #include "data/background.h"
 #include "data/json_number.h"
 #include "experiment/catalog.h"
+#include "experiment/kinds.h"
 #include "plots/plot_tools.h"
 #include "protocol/contract.h"
 #include "session/app_session.h"
@@ -94,7 +95,7 @@ QVector<QPointF> points(const Eigen::VectorXd& x, const Eigen::VectorXd& y, doub
 }
 
 // "NUM/DEN[:DELAY]" with every digit a double needs, what parseTransferFunction and
-// control::modelFromArgument read back.
+// ident::modelFromArgument read back.
 QString modelText(const ident::TransferFunction& g) {
     auto list = [](const std::vector<double>& c) {
         QStringList s;
@@ -973,24 +974,8 @@ void TuningPage::updateMetrics() {
     if (lastMeasured_.isEmpty()) {
         column(2, nullptr, nullptr);
     } else {
-        auto get = [this](const char* key) {
-            const QJsonValue v = lastMeasured_[QLatin1String(key)];
-            return v.isDouble() ? v.toDouble() : std::numeric_limits<double>::quiet_NaN();
-        };
-        control::StepMetrics s;
-        s.riseTime = get("rise_time_s");
-        s.overshootPercent = get("overshoot_percent");
-        s.undershootPercent = get("undershoot_percent");
-        s.settlingTime = get("settling_time_s");
-        s.iae = get("iae");
-        s.peakU = get("peak_u_codes");
-        s.timeInSaturation = std::max(0.0, get("time_in_saturation_s"));
-        if (!std::isfinite(s.timeInSaturation))
-            s.timeInSaturation = 0;
-        s.saturationStart = get("saturation_start_s");
-        s.saturationEnd = get("saturation_end_s");
-        s.timeAtUpperLimit = std::max(0.0, get("time_at_upper_limit_s"));
-        s.timeAtLowerLimit = std::max(0.0, get("time_at_lower_limit_s"));
+        // Positions are not shown: any scale reads the times and percentages alike.
+        const control::StepMetrics s = experiment::stepMetricsFromJson(lastMeasured_, 1.0);
         column(2, &s, nullptr);
         metrics_->horizontalHeaderItem(2)->setText(lastTrial_ >= 0 ? tr("Trial %1").arg(lastTrial_)
                                                                    : tr("Measured"));
@@ -1007,17 +992,10 @@ void TuningPage::updateApplyState() {
     run_->setEnabled(ok && session_.connected() && !running && !closedLoop_);
     tune_->setEnabled(!tuning_);
     const control::PidGains g = gains();
-    const bool gainsEdited = !applied_ || applied_->kp != g.kp || applied_->ki != g.ki ||
-                             applied_->kd != g.kd || applied_->n != g.n || applied_->b != g.b ||
-                             applied_->c != g.c;
-    // The path as the device would get it (every digit): what differs from the applied one.
+    // Edited: what the device would not read back as the applied design.
+    const bool gainsEdited = !applied_ || !control::samePidGains(*applied_, g);
     const bool pathEdited =
-        applied_ && (control::referenceFilterText(appliedReference_.setpoint) !=
-                         control::referenceFilterText(reference_.setpoint) ||
-                     control::referenceFilterText(appliedReference_.feedforward) !=
-                         control::referenceFilterText(reference_.feedforward) ||
-                     control::shaperImpulsesText(appliedReference_.impulses) !=
-                         control::shaperImpulsesText(reference_.impulses));
+        applied_ && !control::sameReferenceFilter(appliedReference_, reference_);
     const bool edited = gainsEdited || pathEdited;
     revert_->setEnabled(applied_.has_value() && edited);
     for (QDoubleSpinBox* s : {spins_[Kp], spins_[Ki], spins_[Kd], spins_[N], b_, c_})
@@ -1171,38 +1149,22 @@ bool TuningPage::runClosedLoop() {
         setMessage(tr("an unstable loop is not run"), true);
         return false;
     }
-    const control::PidGains g = gains();
-    experiment::ParameterValues v;
-    v[QStringLiteral("kp")] = g.kp;
-    v[QStringLiteral("ki")] = g.ki;
-    v[QStringLiteral("kd")] = g.kd;
-    v[QStringLiteral("n")] = g.n;
-    v[QStringLiteral("b")] = g.b;
-    v[QStringLiteral("c")] = g.c;
-    v[QStringLiteral("reference")] = QStringLiteral("step");
-    v[QStringLiteral("step-size")] = stepNm_->value();
+    experiment::ClosedLoopStep step;
+    step.gains = gains();
+    step.stepNm = stepNm_->value();
     // The loop closes at rest at the rest output, where the prediction's limits are.
-    v[QStringLiteral("from")] = restVolts_->value();
-    if (throughInverse_->isChecked())
-        v[QStringLiteral("inverse")] = QStringLiteral("pi");
-    // Long enough to see the loop settle and a little of the rest after it.
-    const double settle = current_.metrics.settlingTime;
+    step.fromV = restVolts_->value();
+    step.throughInverse = throughInverse_->isChecked();
+    step.predictedSettlingS = current_.metrics.settlingTime;
+    step.predictionS = current_.duration;
+    step.model = modelText(model_);
+    step.reference = reference_;
     const double duration =
-        std::isfinite(settle) ? std::clamp(1.6 * settle, 20.0, 5000.0) : current_.duration;
-    v[QStringLiteral("duration")] = std::ceil(duration);
-    v[QStringLiteral("model")] = modelText(model_);
-    // The same reference path as the prediction (none: the run switches the device's off).
-    if (!reference_.empty()) {
-        v[QStringLiteral("setpoint-filter")] =
-            QString::fromStdString(control::referenceFilterText(reference_.setpoint));
-        v[QStringLiteral("feedforward-filter")] =
-            QString::fromStdString(control::referenceFilterText(reference_.feedforward));
-        v[QStringLiteral("impulses")] =
-            QString::fromStdString(control::shaperImpulsesText(reference_.impulses));
-    }
+        experiment::closedLoopStepDuration(step.predictedSettlingS, step.predictionS);
+    const experiment::ParameterValues v = experiment::closedLoopStepValues(step);
     QString error;
-    auto* e =
-        session_.startExperiment(QStringLiteral("closed-loop"), session_.channel(), v, &error);
+    auto* e = session_.startExperiment(experiment::kindName(experiment::Kind::ClosedLoop),
+                                       session_.channel(), v, &error);
     if (!e) {
         setMessage(error, true);
         return false;
@@ -1226,7 +1188,7 @@ void TuningPage::onExperimentEnded(experiment::Experiment* e) {
     if (ok) {
         const QJsonObject result = e->result();
         lastMeasured_ = result[QLatin1String("measured")].toObject();
-        lastMeasured_.insert(QStringLiteral("peak_u_codes"),
+        lastMeasured_.insert(QStringLiteral("peak_u"),
                              cl->measured().u.size() ? cl->measured().u.cwiseAbs().maxCoeff()
                                                      : std::numeric_limits<double>::quiet_NaN());
         lastTrial_ = cl->trialId();
@@ -1266,16 +1228,7 @@ void TuningPage::reloadTrials() {
     for (const store::PidTrialRecord& t : store->pidTrials()) {
         if (t.channel && *t.channel != ch)
             continue;
-        control::PidGains g;
-        g.kp = t.kp;
-        g.ki = t.ki;
-        g.kd = t.kd;
-        g.n = t.reference[QLatin1String("n")].toDouble(g.n);
-        g.b = t.reference[QLatin1String("b")].toDouble(g.b);
-        g.c = t.reference[QLatin1String("c")].toDouble(g.c);
-        const control::ReferenceFilter path =
-            experiment::referencePathFromJson(t.reference[QLatin1String("path")].toObject())
-                .value_or(control::ReferenceFilter{});
+        const session::ServoDesign design = session::trialDesign(t);
         const bool run = t.runId.has_value();
         QList<QStandardItem*> row{
             new QStandardItem(QString::number(t.id)),
@@ -1285,8 +1238,8 @@ void TuningPage::reloadTrials() {
             new QStandardItem(QString::number(t.kd, 'g', 5)),
             new QStandardItem(number(t.predicted, "settling_time_s")),
             new QStandardItem(run ? number(t.measured, "settling_time_s") : QString())};
-        row.front()->setData(QVariant::fromValue(g), Qt::UserRole + 1);
-        row.front()->setData(QVariant::fromValue(path), Qt::UserRole + 2);
+        row.front()->setData(QVariant::fromValue(design.gains), Qt::UserRole + 1);
+        row.front()->setData(QVariant::fromValue(design.reference), Qt::UserRole + 2);
         trialsModel_->insertRow(0, row);  // newest first
     }
     trials_->resizeColumnsToContents();

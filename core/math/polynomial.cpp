@@ -1,11 +1,53 @@
-#include "control/polynomial.h"
+#include "math/polynomial.h"
 
-#include "ident/transfer_function.h"
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
 
-namespace piezo::control::poly {
+namespace piezo::math {
+
+std::vector<std::complex<double>> polynomialRoots(const Poly& coefficients) {
+    if (coefficients.empty())
+        return {};
+    std::size_t first = 0;
+    while (first + 1 < coefficients.size() && coefficients[first] == 0.0)
+        ++first;
+    const int deg = static_cast<int>(coefficients.size() - 1 - first);
+    if (deg <= 0 || coefficients[first] == 0.0)
+        return {};
+    const double lead = coefficients[first];
+    Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(deg, deg);
+    for (int i = 0; i < deg; ++i)
+        companion(0, i) = -coefficients[first + 1 + static_cast<std::size_t>(i)] / lead;
+    for (int i = 1; i < deg; ++i)
+        companion(i, i - 1) = 1.0;
+    Eigen::EigenSolver<Eigen::MatrixXd> solver(companion, false);
+    std::vector<std::complex<double>> roots(static_cast<std::size_t>(deg));
+    for (int i = 0; i < deg; ++i)
+        roots[static_cast<std::size_t>(i)] = solver.eigenvalues()(i);
+    // A stable order (by real part, then imaginary) keeps printed and serialized output
+    // reproducible across runs.
+    std::sort(roots.begin(), roots.end(), [](const auto& a, const auto& b) {
+        return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+    });
+    return roots;
+}
+
+Poly polynomialFromRoots(const std::vector<std::complex<double>>& roots) {
+    std::vector<std::complex<double>> p{1.0};
+    for (const auto& r : roots) {
+        p.push_back(0.0);
+        for (std::size_t i = p.size() - 1; i > 0; --i)
+            p[i] -= r * p[i - 1];
+    }
+    Poly out(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        out[i] = p[i].real();
+    return out;
+}
+
+namespace poly {
 
 Poly multiply(const Poly& a, const Poly& b) {
     if (a.empty() || b.empty())
@@ -65,7 +107,7 @@ std::vector<std::complex<double>> roots(const Poly& p) {
     Poly scaled(q.size());
     for (std::size_t i = 0; i <= n; ++i)
         scaled[i] = q[i] / q.front() * std::pow(w0, -static_cast<double>(i));
-    for (const auto& r : ident::polynomialRoots(scaled))
+    for (const auto& r : polynomialRoots(scaled))
         out.push_back(r * w0);
     return out;
 }
@@ -89,4 +131,5 @@ void padeDelay(double delay, int order, Poly* num, Poly* den) {
     }
 }
 
-}  // namespace piezo::control::poly
+}  // namespace poly
+}  // namespace piezo::math

@@ -1,0 +1,274 @@
+// The parameter table of every experiment kind: the paper's defaults, units, ranges and
+// help text, one function per kind (the registry in kinds.cpp gives each its kind).
+#include "experiment/catalog_detail.h"
+
+namespace piezo::experiment {
+
+namespace {
+
+using Type = ParameterSpec::Type;
+
+ParameterSpec number(const char* key, const char* label, const char* unit, double def, double lo,
+                     double hi, int decimals, const char* help) {
+    return {QString::fromLatin1(key),
+            tr(label),
+            QString::fromUtf8(unit),
+            Type::Number,
+            def,
+            lo,
+            hi,
+            decimals,
+            {},
+            tr(help)};
+}
+
+ParameterSpec optionalNumber(const char* key, const char* label, const char* unit, double lo,
+                             double hi, int decimals, const char* help) {
+    ParameterSpec p = number(key, label, unit, 0, lo, hi, decimals, help);
+    p.defaultValue = QVariant();
+    return p;
+}
+
+ParameterSpec integer(const char* key, const char* label, int def, int lo, int hi,
+                      const char* help) {
+    ParameterSpec p = number(key, label, "", def, lo, hi, 0, help);
+    p.type = Type::Integer;
+    return p;
+}
+
+// A line of text the experiment's reader parses (a transfer function, a list of pairs).
+ParameterSpec text(const char* key, const char* label, const char* help) {
+    ParameterSpec p = number(key, label, "", 0, 0, 0, 0, help);
+    p.type = Type::Text;
+    p.defaultValue = QVariant();
+    return p;
+}
+
+ParameterSpec choice(const char* key, const char* label, QStringList choices, const char* help) {
+    ParameterSpec p = number(key, label, "", 0, 0, 0, 0, help);
+    p.type = Type::Choice;
+    p.defaultValue = choices.value(0);
+    p.choices = std::move(choices);
+    return p;
+}
+
+// Initialization and step parameters are shared by init, step and identify.
+std::vector<ParameterSpec> initParameters() {
+    const InitParams d;
+    return {
+        integer("samples", QT_TR_NOOP("Samples"), d.samples, 2, 100000,
+                QT_TR_NOOP("Readings averaged into the zero position (paper, section II: 100).")),
+        number("period", QT_TR_NOOP("Period"), "s", d.periodS, 0.001, 60, 3,
+               QT_TR_NOOP("Time between readings (paper, section II: every 50 ms).")),
+        number("drift-warn", QT_TR_NOOP("Drift warning"), "nm", d.driftWarnNm, 0, 1e6, 1,
+               QT_TR_NOOP("Warn when the position drifts by more than this during initialization "
+                          "(the paper gives no figure).")),
+    };
+}
+
+std::vector<ParameterSpec> stepParameters() {
+    const StepParams d;
+    return {
+        number("from", QT_TR_NOOP("From"), "V", d.u0, 0, 150, 3,
+               QT_TR_NOOP("Output before the step (0-150 V).")),
+        number("to", QT_TR_NOOP("To"), "V", d.u1, 0, 150, 3,
+               QT_TR_NOOP("Output after the step; the paper gives no level: half the range.")),
+        number("max-duration", QT_TR_NOOP("Max duration"), "s", d.maxDurationS, 1, 1e5, 0,
+               QT_TR_NOOP("The record ends when the response settles or after this time (eq. (1) "
+                          "settles in about 322 s).")),
+        number("sample", QT_TR_NOOP("Sample time"), "s", d.sampleS, 0.001, 10, 3,
+               QT_TR_NOOP("One record every sample time (paper, section II: 10 ms).")),
+        number("pre-step", QT_TR_NOOP("Before the step"), "s", d.preStepS, 0, 1000, 1,
+               QT_TR_NOOP("Time at the first level before the step, for the offset.")),
+        number("window", QT_TR_NOOP("Settling window"), "s", d.windowS, 0.001, 1e4, 1,
+               QT_TR_NOOP("Moving-average window of the settling detector.")),
+        number("hold", QT_TR_NOOP("Settling hold"), "s", d.holdS, 0, 1e4, 1,
+               QT_TR_NOOP("The average must stay in the band this long to count as settled.")),
+        number("band", QT_TR_NOOP("Settling band"), "", d.band, 0.001, 0.5, 3,
+               QT_TR_NOOP("Settling band as a fraction of the step (0.02 = 2%)."))};
+}
+
+}  // namespace
+
+ExperimentSpec initSpec() {
+    return {QString(), tr("Initialization"),
+            tr("0 V, read the displacement every 50 ms 100 times and average: the zero "
+               "position (paper, section II)."),
+            initParameters()};
+}
+
+ExperimentSpec sweepSpec() {
+    const SweepParams d;
+    return {
+        QString(),
+        tr("Steady-state sweep"),
+        tr("A staircase over the voltage range run by the device, each level averaged: "
+           "the static curve of eq. (2) and the hysteresis loop of Fig. 5."),
+        {number("from", QT_TR_NOOP("From"), "V", d.fromV, 0, 150, 3,
+                QT_TR_NOOP("First level (0-150 V).")),
+         number("to", QT_TR_NOOP("To"), "V", d.toV, 0, 150, 3, QT_TR_NOOP("Last level (0-150 V).")),
+         number(
+             "increment", QT_TR_NOOP("Increment"), "V", d.incrementV, 0.0023, 150, 4,
+             QT_TR_NOOP("Step between levels; the paper's 2.3 mV is one DAC code (a full sweep "
+                        "then has 65,536 levels per branch). Use a few volts for a quick look.")),
+         number("dwell", QT_TR_NOOP("Dwell"), "s", d.dwellS, 0.001, 1e4, 3,
+                QT_TR_NOOP("Time per level; its last half is averaged (the paper gives none).")),
+         choice("direction", QT_TR_NOOP("Direction"),
+                {QStringLiteral("updown"), QStringLiteral("up"), QStringLiteral("down")},
+                QT_TR_NOOP("updown sweeps up then down, which shows the hysteresis loop."))}};
+}
+
+ExperimentSpec stepSpec() {
+    std::vector<ParameterSpec> p = stepParameters();
+    p.push_back(choice(
+        "inverse", QT_TR_NOOP("Inverse"), {QStringLiteral("none"), QStringLiteral("pi")},
+        QT_TR_NOOP("pi: through the PI model of the session's last up-down sweep, run on the "
+                   "device: from the displacement the sweep's line gives at From to the one "
+                   "at To; the record's input is the line's codes, the plant a "
+                   "compensated loop controls.")));
+    p.push_back(number("settle", QT_TR_NOOP("Settle"), "s", StepParams{}.settleS, 0, 1e4, 0,
+                       QT_TR_NOOP("pi: the stack moves from rest to From's displacement "
+                                  "first; the record starts this long after.")));
+    return {QString(), tr("Step test"),
+            tr("A voltage step run by the device, recorded every 10 ms until the response "
+               "settles: the data TABLE I is identified from (paper, section III)."),
+            std::move(p)};
+}
+
+ExperimentSpec verifySpec() {
+    const VerifyParams d;
+    return {
+        QString(),
+        tr("Open-loop verification"),
+        tr("Each target displacement is turned into a voltage by the inverse of the static "
+           "curve (eq. (7)), applied, and compared with what the stack reaches (eqs. "
+           "(8)-(9))."),
+        {{QStringLiteral("targets"),
+          tr("Targets"),
+          QStringLiteral("counts"),
+          Type::NumberList,
+          QStringLiteral("17779,57220"),
+          0,
+          0,
+          0,
+          {},
+          tr("Target outputs in sensor counts, comma separated (the paper's 17779 and "
+             "57220).")},
+         integer("sweep-run", QT_TR_NOOP("Sweep run"), 0, 0, 1 << 30,
+                 QT_TR_NOOP("The stored sweep whose fit is inverted; 0: the session's last "
+                            "completed sweep of the channel, else eq. (2).")),
+         optionalNumber("slope", QT_TR_NOOP("Slope"), "counts/code", 1e-6, 1e6, 5,
+                        QT_TR_NOOP("Eq. (2)'s slope (1.3); given, it replaces the sweep's fit.")),
+         optionalNumber("intercept", QT_TR_NOOP("Intercept"), "counts", -1e9, 1e9, 1,
+                        QT_TR_NOOP("Eq. (2)'s intercept (-2634.6); given, it replaces the sweep's "
+                                   "fit.")),
+         number("settle", QT_TR_NOOP("Settle"), "s", d.settleS, 0, 1e4, 0,
+                QT_TR_NOOP("Wait after applying each input (eq. (1) settles in about 322 s).")),
+         number("average", QT_TR_NOOP("Average"), "s", d.averageS, 0.05, 1e4, 1,
+                QT_TR_NOOP("Then average the output this long.")),
+         choice("inverse", QT_TR_NOOP("Inverse"), {QStringLiteral("poly"), QStringLiteral("pi")},
+                QT_TR_NOOP("poly: the sweep's polynomial (eq. (7)), applied as DAC codes; pi: "
+                           "the Prandtl-Ishlinskii model of an up-down sweep, run on the "
+                           "device as its exact inverse.")),
+         choice("approach", QT_TR_NOOP("Approach"),
+                {QStringLiteral("ascending"), QStringLiteral("alternate")},
+                QT_TR_NOOP("ascending: each target from the one below it (the paper's); "
+                           "alternate: from 0 V and from 150 V in turn.")),
+         number("approach-hold", QT_TR_NOOP("Approach hold"), "s", d.approachS, 0, 1e4, 1,
+                QT_TR_NOOP("alternate: how long 0 V or 150 V is held before a target."))}};
+}
+
+ExperimentSpec closedLoopSpec() {
+    const ClosedLoopParams d;
+    return {
+        QString(),
+        tr("Closed-loop test"),
+        tr("The PID runs on the device against a reference; the measured response is "
+           "compared with the simulation of the identified model (section IV-C, Fig. 6)."),
+        {number("kp", QT_TR_NOOP("Kp"), "codes/count", d.kp, 0, 1e6, 5,
+                QT_TR_NOOP("Proportional gain (the paper's 0.25).")),
+         number("ki", QT_TR_NOOP("Ki"), "codes/(count s)", d.ki, 0, 1e6, 6,
+                QT_TR_NOOP("Integral gain (the paper's 0.005).")),
+         number("kd", QT_TR_NOOP("Kd"), "codes s/count", d.kd, 0, 1e6, 5,
+                QT_TR_NOOP("Derivative gain (the paper's 1).")),
+         number("n", QT_TR_NOOP("N"), "rad/s", d.n, 0.001, 1e6, 3,
+                QT_TR_NOOP("Derivative filter (the paper: any small filter).")),
+         number("b", QT_TR_NOOP("b"), "", d.b, 0, 1, 2,
+                QT_TR_NOOP("Setpoint weight of the P term, 0..1 (1: the error).")),
+         number("c", QT_TR_NOOP("c"), "", d.c, 0, 1, 2,
+                QT_TR_NOOP("Setpoint weight of the D term, 0..1 (0: derivative on the measurement, "
+                           "the device's default; the tuning methods design for 1).")),
+         choice("reference", QT_TR_NOOP("Reference"),
+                {QStringLiteral("step"), QStringLiteral("triangle"), QStringLiteral("sine")},
+                QT_TR_NOOP("The reference the device's sequence generator runs.")),
+         optionalNumber("setpoint", QT_TR_NOOP("Setpoint"), "nm", -1e6, 1e6, 1,
+                        QT_TR_NOOP("Step target; empty: the present position plus the step size.")),
+         number("step-size", QT_TR_NOOP("Step size"), "nm", d.stepNm, -1e6, 1e6, 1,
+                QT_TR_NOOP("The step above the present position when no setpoint is given.")),
+         number("amplitude", QT_TR_NOOP("Amplitude"), "nm", d.amplitudeNm, 0, 1e6, 1,
+                QT_TR_NOOP("Triangle: peak to peak; sine: peak.")),
+         optionalNumber("offset", QT_TR_NOOP("Offset"), "nm", -1e6, 1e6, 1,
+                        QT_TR_NOOP("Triangle: its minimum; sine: its centre; empty: the present "
+                                   "position.")),
+         number("period", QT_TR_NOOP("Period"), "s", d.periodS, 0.01, 1e5, 1,
+                QT_TR_NOOP("Triangle and sine period.")),
+         integer("cycles", QT_TR_NOOP("Cycles"), d.cycles, 1, 1000,
+                 QT_TR_NOOP("Triangle and sine cycles.")),
+         number("from", QT_TR_NOOP("From"), "V", d.fromV, 0, 150, 3,
+                QT_TR_NOOP("The loop closes at rest here (0: at 0 V): an undershoot needs "
+                           "room below the start.")),
+         number("settle", QT_TR_NOOP("Settle"), "s", d.settleS, 0, 1e4, 0,
+                QT_TR_NOOP("From above 0 V: held this long in open loop first.")),
+         number("pre-step", QT_TR_NOOP("Before the step"), "s", d.preStepS, 0, 1e4, 1,
+                QT_TR_NOOP("The loop holds the present position this long first.")),
+         number("duration", QT_TR_NOOP("Duration"), "s", d.durationS, 0.1, 1e5, 0,
+                QT_TR_NOOP("Record after the step (the paper's loop settles in about 517 s).")),
+         number("sample", QT_TR_NOOP("Sample time"), "s", d.sampleS, 0.001, 10, 3,
+                QT_TR_NOOP("One record every sample time.")),
+         {QStringLiteral("model"),
+          tr("Model"),
+          QString(),
+          Type::File,
+          QVariant(),
+          0,
+          0,
+          0,
+          {},
+          tr("The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl "
+             "identify --format json (its recommended model); empty: eq. (1) at eq. "
+             "(2)'s gain.")},
+         text("setpoint-filter", QT_TR_NOOP("Setpoint filter"),
+              QT_TR_NOOP("Reference path of a 2dof design, as piezoctl tune --method 2dof "
+                         "writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 "
+                         "(piezoctl simulate-pid --setpoint-filter). The device runs it for "
+                         "the step, and the prediction too. Empty: the PID alone.")),
+         text("feedforward-filter", QT_TR_NOOP("Feedforward filter"),
+              QT_TR_NOOP("The 2dof design's feedforward Fu(s) as NUM/DEN or a constant "
+                         "A/B, DAC codes per count, added to the PID's output (piezoctl "
+                         "simulate-pid --feedforward-filter).")),
+         text("impulses", QT_TR_NOOP("Impulses"),
+              QT_TR_NOOP("The 2dof design's impulse shaper as T:A,T:A,... (seconds and "
+                         "amplitudes summing to 1); empty: the setpoint unshaped.")),
+         choice("inverse", QT_TR_NOOP("Inverse"), {QStringLiteral("none"), QStringLiteral("pi")},
+                QT_TR_NOOP("pi: the PI model of the session's last up-down sweep runs on the "
+                           "device as feedforward (PID + PI inverse); the model should then "
+                           "be identified through it (a step test with inverse pi)."))}};
+}
+
+ExperimentSpec identifySpec() {
+    std::vector<ParameterSpec> p = initParameters();
+    p.resize(2);  // samples, period
+    for (auto& s : stepParameters())
+        if (s.key == QLatin1String("from") || s.key == QLatin1String("to") ||
+            s.key == QLatin1String("max-duration") || s.key == QLatin1String("sample"))
+            p.push_back(s);
+    p.push_back(number("margin", QT_TR_NOOP("Margin"), "points", 4, 0, 100, 1,
+                       QT_TR_NOOP("A structure with more parameters is recommended only if its fit "
+                                  "is this many points better.")));
+    return {QString(), tr("Identification run"),
+            tr("Initialization, then a step test, then TABLE I and the recommended "
+               "model (paper, section III)."),
+            std::move(p)};
+}
+
+}  // namespace piezo::experiment

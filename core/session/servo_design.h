@@ -1,0 +1,42 @@
+#pragma once
+// What a channel's servo runs (ServoDesign), and the one codec between a design and the
+// PID trial the session keeps of it: AppSession stores an applied design as a trial and
+// reads the last one back to re-apply it; the tuning page lists a channel's trials and
+// puts one back in its fields; a closed-loop run stores its trial with the same keys
+// (core/experiment/closed_loop.cpp: n, b, c and the path in the trial's reference).
+#include "control/pid.h"
+#include "control/reference_shaper.h"
+#include "store/records.h"
+
+#include <QJsonObject>
+
+#include <optional>
+
+namespace piezo::session {
+
+/// What a channel's servo runs: the feedback gains and, when it is switched on, the
+/// reference path of a two-degree-of-freedom design (empty: the Pid alone).
+struct ServoDesign {
+    control::PidGains gains;
+    control::ReferenceFilter reference;
+    /// The channel's PI inverse under the servo (HYST:STAT): on for a design made on a model
+    /// identified through it. None: not part of the design (Apply leaves it as it is).
+    std::optional<bool> inverseOn;
+};
+
+/// {"kp", "ki", "kd", "n", "b", "c"[, "path"][, "inverse": "pi"|"none"]}: the design as
+/// the event log and an applied trial's reference keep it.
+QJsonObject servoDesignJson(const ServoDesign& design);
+/// The trial of a design applied to `channel`, not yet run: its reference is
+/// servoDesignJson with "shape": "applied", its prediction what the model predicted.
+store::PidTrialRecord appliedTrial(int channel, const ServoDesign& design,
+                                   const QJsonObject& predicted);
+/// Whether a trial is an applied design (not a closed-loop run).
+bool isAppliedTrial(const store::PidTrialRecord& trial);
+/// The design of any trial: kp, ki, kd from the trial, n, b, c (default when absent, as in
+/// sessions stored before they were kept), the path and the inverse's state from its
+/// reference. *pathRead is false when a path is there that this build cannot read (the
+/// design then has none).
+ServoDesign trialDesign(const store::PidTrialRecord& trial, bool* pathRead = nullptr);
+
+}  // namespace piezo::session

@@ -2969,6 +2969,109 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::GainEditor</name>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="16"/>
+        <source>Gains (codes per count, s)</source>
+        <translation>Verstärkungen (Codes je Count, s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="18"/>
+        <source>K&amp;p</source>
+        <translation>K&amp;p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="18"/>
+        <source>K&amp;i</source>
+        <translation>K&amp;i</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="18"/>
+        <source>K&amp;d</source>
+        <translation>&amp;Kd</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="19"/>
+        <source>&amp;N</source>
+        <translation>&amp;N</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="21"/>
+        <source>Proportional gain, codes per count</source>
+        <translation>Proportionalverstärkung, Codes je Count</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="22"/>
+        <source>Integral gain, codes per count and second</source>
+        <translation>Integralverstärkung, Codes je Count und Sekunde</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="23"/>
+        <source>Derivative gain, codes s per count</source>
+        <translation>Differentialverstärkung, Codes s je Count</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="24"/>
+        <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
+        <translation>Eckfrequenz des Differentialfilters, rad/s: D(s) = Kd s / (1 + s/N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="37"/>
+        <source>%1, logarithmic</source>
+        <translation>%1, logarithmisch</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="58"/>
+        <source>Advanced</source>
+        <translation>Erweitert</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="76"/>
+        <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
+        <translation>Sollwertgewicht von P: kp (b r - y); 1 = die Regelabweichung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="78"/>
+        <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
+        <translation>Sollwertgewicht von D: 1 = die Regelabweichung (das C(s) des Artikels), 0 = nur die Ableitung der Messgröße (kein Stoß bei einem Sollwertsprung)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="80"/>
+        <source>&amp;b (P weight)</source>
+        <translation>&amp;b (P-Gewicht)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="81"/>
+        <source>&amp;c (D weight)</source>
+        <translation>&amp;c (D-Gewicht)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="83"/>
+        <source>back-calculation (the device&apos;s)</source>
+        <translation>Rückrechnung (die des Geräts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="85"/>
+        <source>clamping (prediction only)</source>
+        <translation>Begrenzung (nur Vorhersage)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="86"/>
+        <source>none (prediction only)</source>
+        <translation>keine (nur Vorhersage)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="88"/>
+        <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
+        <translation>Das Servo des Geräts integriert mit Rückrechnung; die anderen Möglichkeiten zeigen, was sie bringt</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="91"/>
+        <source>Anti-&amp;windup</source>
+        <translation>Anti-&amp;Windup</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="112"/>
@@ -4526,6 +4629,147 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::MetricsTable</name>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="30"/>
+        <source>Predicted and measured figures</source>
+        <translation>Vorhergesagte und gemessene Kennwerte</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
+        <source>Predicted</source>
+        <translation>Prognose</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
+        <source>Baseline</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="76"/>
+        <source>Measured</source>
+        <translation>Messung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="32"/>
+        <source>Rise 10-90%</source>
+        <translation>Anstiegszeit 10-90%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="32"/>
+        <source>Overshoot</source>
+        <translation>Überschwingen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="32"/>
+        <source>Undershoot</source>
+        <translation>Unterschwingen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>Settling 2%</source>
+        <translation>Einschwingzeit 2%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>Peak u</source>
+        <translation>Spitzenwert u</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>Gain margin</source>
+        <translation>Amplitudenreserve</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="34"/>
+        <source>Phase margin</source>
+        <translation>Phasenreserve</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="34"/>
+        <source>Ms</source>
+        <translation>Ms</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="34"/>
+        <source>Stable</source>
+        <translation>Stabil</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="59"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="58"/>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="62"/>
+        <source>saturates, %1 s</source>
+        <translation>sättigt, %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="68"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="69"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <source>NO</source>
+        <translation>NEIN</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="75"/>
+        <source>Trial %1</source>
+        <translation>Versuch %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="86"/>
+        <source>at 0 and at 65535 codes</source>
+        <translation>bei 0 und bei 65535 Codes</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="87"/>
+        <source>at 65535 codes</source>
+        <translation>bei 65535 Codes</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="88"/>
+        <source>at 0 codes</source>
+        <translation>bei 0 Codes</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="89"/>
+        <source>in the slew limit</source>
+        <translation>in der Anstiegsbegrenzung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="90"/>
+        <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
+        <translation>sättigt %1 von %2 s bis %3 s (insgesamt %4 s)</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -5117,6 +5361,253 @@ Vorgabe %1 %2</translation>
     </message>
 </context>
 <context>
+    <name>piezo::ui::PredictionPlots</name>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <source>y [counts]</source>
+        <translation>y [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <source>counts</source>
+        <translation>Counts</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
+        <source>Predicted closed-loop step response</source>
+        <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>time from the step [s]</source>
+        <translation>Zeit ab dem Sprung [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>u [codes]</source>
+        <translation>u [Codes]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>codes</source>
+        <translation>Codes</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <source>Predicted controller output</source>
+        <translation>Vorhergesagte Stellgröße</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <source>setpoint</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="79"/>
+        <source>baseline</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="80"/>
+        <source>predicted</source>
+        <translation>vorhergesagt</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="78"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="81"/>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <source>Closed-loop step</source>
+        <translation>Regelkreis-Sprung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <source>|L| [dB]</source>
+        <translation>|L| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
+        <source>Loop gain</source>
+        <translation>Kreisverstärkung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>frequency [rad/s]</source>
+        <translation>Frequenz [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <source>arg L [°]</source>
+        <translation>arg L [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="118"/>
+        <source>Loop phase</source>
+        <translation>Phase des offenen Kreises</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="124"/>
+        <source>|L|</source>
+        <translation>|L|</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="125"/>
+        <source>arg L</source>
+        <translation>arg L</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="145"/>
+        <source>Loop Bode (GM, PM)</source>
+        <translation>Bode offener Kreis (AR, PR)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>|S| [dB]</source>
+        <translation>|S| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="149"/>
+        <source>Sensitivity</source>
+        <translation>Empfindlichkeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="152"/>
+        <source>|S|</source>
+        <translation>|S|</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="158"/>
+        <source>Sensitivity |S| (Ms)</source>
+        <translation>Empfindlichkeit |S| (Ms)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <source>baseline (applied)</source>
+        <translation>Vergleich (angewandt)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <source>baseline (paper)</source>
+        <translation>Vergleich (Artikel)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="189"/>
+        <source>GM %1 dB</source>
+        <translation>AR %1 dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="192"/>
+        <source>PM %1°</source>
+        <translation>PR %1°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="195"/>
+        <source>Ms %1</source>
+        <translation>Ms %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="215"/>
+        <source>no controller settles before this at this undershoot</source>
+        <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="217"/>
+        <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
+        <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ReferencePathBox</name>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="12"/>
+        <source>Reference path (2dof)</source>
+        <translation>Referenzpfad (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="33"/>
+        <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
+        <translation>Sollwertfilter Fr(s) = G(s)/K: Der Sollwert des PID folgt der Antwort des Modells selbst</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="37"/>
+        <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
+        <translation>Vorsteuerung Fu(s) = 1/K, DAC-Codes je Count, zum Ausgang des PID addiert</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="39"/>
+        <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
+        <translation>Impulsformer T:A,... (s, Amplitude): Der Sollwert wirkt in diesen Teilen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="41"/>
+        <source>Fr(s)</source>
+        <translation>Fr(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="42"/>
+        <source>Fu(s)</source>
+        <translation>Fu(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="43"/>
+        <source>Shaper</source>
+        <translation>Formung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="45"/>
+        <source>Remove path</source>
+        <translation>Pfad entfernen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="47"/>
+        <source>Predict, apply and run the PID alone</source>
+        <translation>Den PID allein vorhersagen, übertragen und ausführen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="59"/>
+        <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
+        <translation>Keiner: Der PID allein folgt dem Sollwert (das Verfahren 2dof entwirft einen).</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="65"/>
+        <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
+        <translation>
+            <numerusform>%n Impuls über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
+            <numerusform>%n Impulse über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ResultView</name>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="136"/>
@@ -5662,926 +6153,469 @@ Parameter
     </message>
 </context>
 <context>
-    <name>piezo::ui::TuningPage</name>
+    <name>piezo::ui::TrialsView</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="133"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <source>the paper&apos;s eq. (1)</source>
-        <translation>Gl. (1) des Artikels</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="167"/>
-        <source>Model (DAC codes → sensor counts)</source>
-        <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
-        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
-        <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
-        <source>Model as NUM/DEN</source>
-        <translation>Modell als NUM/DEN</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
-        <source>G(&amp;s)</source>
-        <translation>G(&amp;s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
-        <source>Active model</source>
-        <translation>Aktives Modell</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
-        <source>The channel&apos;s model chosen on the identification page</source>
-        <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
-        <source>Eq. (1)</source>
-        <translation>Gl. (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
-        <source>The paper&apos;s identified model, eq. (1)</source>
-        <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
-        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
-        <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="200"/>
-        <source>Sample &amp;time</source>
-        <translation>Abtas&amp;tzeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="208"/>
-        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
-        <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
-        <source>Rest &amp;output</source>
-        <translation>&amp;Ruheausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="214"/>
-        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
-        <translation>Anwenden und der Schritt im geschlossenen Regelkreis mit eingeschalteter Hysterese-Inversen des Controllers (das PI-Modell des letzten Auf-Ab-Durchlaufs der Sitzung; Anwenden schaltet sie mit dem Entwurf ein oder aus); das Modell sollte dann aus einem Sprungtest über sie stammen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
-        <source> nm</source>
-        <translation> nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
-        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
-        <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
-        <source>Ste&amp;p</source>
-        <translation>Spr&amp;ung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="228"/>
-        <source>Gains (codes per count, s)</source>
-        <translation>Verstärkungen (Codes je Count, s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
-        <source>K&amp;p</source>
-        <translation>K&amp;p</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
-        <source>K&amp;i</source>
-        <translation>K&amp;i</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
-        <source>K&amp;d</source>
-        <translation>&amp;Kd</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="231"/>
-        <source>&amp;N</source>
-        <translation>&amp;N</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
-        <source>Proportional gain, codes per count</source>
-        <translation>Proportionalverstärkung, Codes je Count</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="234"/>
-        <source>Integral gain, codes per count and second</source>
-        <translation>Integralverstärkung, Codes je Count und Sekunde</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
-        <source>Derivative gain, codes s per count</source>
-        <translation>Differentialverstärkung, Codes s je Count</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="236"/>
-        <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
-        <translation>Eckfrequenz des Differentialfilters, rad/s: D(s) = Kd s / (1 + s/N)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="249"/>
-        <source>%1, logarithmic</source>
-        <translation>%1, logarithmisch</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="270"/>
-        <source>Advanced</source>
-        <translation>Erweitert</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
-        <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
-        <translation>Sollwertgewicht von P: kp (b r - y); 1 = die Regelabweichung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
-        <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
-        <translation>Sollwertgewicht von D: 1 = die Regelabweichung (das C(s) des Artikels), 0 = nur die Ableitung der Messgröße (kein Stoß bei einem Sollwertsprung)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
-        <source>&amp;b (P weight)</source>
-        <translation>&amp;b (P-Gewicht)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="293"/>
-        <source>&amp;c (D weight)</source>
-        <translation>&amp;c (D-Gewicht)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="295"/>
-        <source>back-calculation (the device&apos;s)</source>
-        <translation>Rückrechnung (die des Geräts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
-        <source>clamping (prediction only)</source>
-        <translation>Begrenzung (nur Vorhersage)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="298"/>
-        <source>none (prediction only)</source>
-        <translation>keine (nur Vorhersage)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
-        <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
-        <translation>Das Servo des Geräts integriert mit Rückrechnung; die anderen Möglichkeiten zeigen, was sie bringt</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="303"/>
-        <source>Anti-&amp;windup</source>
-        <translation>Anti-&amp;Windup</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="313"/>
-        <source>Automatic tuning</source>
-        <translation>Automatische Einstellung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
-        <source>The paper&apos;s gains</source>
-        <translation>Die Verstärkungen des Artikels</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
-        <source>Phase margin (pm)</source>
-        <translation>Phasenreserve (pm)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="319"/>
-        <source>Least ITAE (itae)</source>
-        <translation>Kleinstes ITAE (itae)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
-        <source>SIMC PI (simc)</source>
-        <translation>SIMC-PI (simc)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
-        <source>&amp;Method</source>
-        <translation>&amp;Methode</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
-        <source> °</source>
-        <translation> °</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
-        <source>pm: the phase margin to meet</source>
-        <translation>pm: die einzuhaltende Phasenreserve</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
-        <source> %</source>
-        <translation> %</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
-        <source>auto</source>
-        <translation>auto</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
-        <source>PM ≥</source>
-        <translation>PM ≥</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="348"/>
-        <source>OS ≤</source>
-        <translation>Ü ≤</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="350"/>
-        <source>Ms ≤</source>
-        <translation>Ms ≤</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
-        <source>US ≤</source>
-        <translation>U ≤</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
-        <source>&amp;Tune</source>
-        <translation>&amp;Entwerfen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
-        <source>Baseline: the paper&apos;s gains</source>
-        <translation>Vergleich mit dem Artikel</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
-        <source>Baseline: the applied gains</source>
-        <translation>Vergleich mit dem Gerät</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="414"/>
-        <source>What the prediction is compared with</source>
-        <translation>Womit die Vorhersage verglichen wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
-        <source>&amp;Apply to device</source>
-        <translation>&amp;Übertragen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
-        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
-        <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
-        <source>Re&amp;vert</source>
-        <translation>&amp;Verwerfen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
-        <source>Back to the gains the device runs</source>
-        <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
-        <source>&amp;Run closed-loop step</source>
-        <translation>Regelkreis-Sprung &amp;fahren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
-        <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
-        <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
-        <source>Run through the PI inverse</source>
-        <translation>Durch die PI-Inverse fahren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
-        <source>Two degrees of freedom (2dof)</source>
-        <translation>Zwei Freiheitsgrade (2dof)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
-        <source>itae, 2dof: the largest overshoot allowed</source>
-        <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
-        <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
-        <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
-        <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
-        <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
-        <source>Reference path (2dof)</source>
-        <translation>Referenzpfad (2dof)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
-        <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
-        <translation>Sollwertfilter Fr(s) = G(s)/K: Der Sollwert des PID folgt der Antwort des Modells selbst</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
-        <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
-        <translation>Vorsteuerung Fu(s) = 1/K, DAC-Codes je Count, zum Ausgang des PID addiert</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
-        <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
-        <translation>Impulsformer T:A,... (s, Amplitude): Der Sollwert wirkt in diesen Teilen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="393"/>
-        <source>Fr(s)</source>
-        <translation>Fr(s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
-        <source>Fu(s)</source>
-        <translation>Fu(s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
-        <source>Shaper</source>
-        <translation>Formung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="397"/>
-        <source>Remove path</source>
-        <translation>Pfad entfernen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
-        <source>Predict, apply and run the PID alone</source>
-        <translation>Den PID allein vorhersagen, übertragen und ausführen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
-        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
-        <source>model: %1</source>
-        <translation>Modell: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
-        <source>model: it must have fewer zeros than poles</source>
-        <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
-        <source>typed</source>
-        <translation>eingegeben</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
-        <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
-        <source>y [counts]</source>
-        <translation>y [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="948"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="951"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
-        <source>counts</source>
-        <translation>Counts</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
-        <source>Predicted closed-loop step response</source>
-        <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <source>time from the step [s]</source>
-        <translation>Zeit ab dem Sprung [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <source>u [codes]</source>
-        <translation>u [Codes]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <source>codes</source>
-        <translation>Codes</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
-        <source>Predicted controller output</source>
-        <translation>Vorhergesagte Stellgröße</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="500"/>
-        <source>setpoint</source>
-        <translation>Sollwert</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="505"/>
-        <source>baseline</source>
-        <translation>Vergleich</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
-        <source>predicted</source>
-        <translation>vorhergesagt</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
-        <source>measured</source>
-        <translation>gemessen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="534"/>
-        <source>Closed-loop step</source>
-        <translation>Regelkreis-Sprung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
-        <source>|L| [dB]</source>
-        <translation>|L| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
-        <source>dB</source>
-        <translation>dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
-        <source>Loop gain</source>
-        <translation>Kreisverstärkung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <source>frequency [rad/s]</source>
-        <translation>Frequenz [rad/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <source>arg L [°]</source>
-        <translation>arg L [°]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="962"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
-        <source>Loop phase</source>
-        <translation>Phase des offenen Kreises</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="551"/>
-        <source>|L|</source>
-        <translation>|L|</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
-        <source>arg L</source>
-        <translation>arg L</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
-        <source>Loop Bode (GM, PM)</source>
-        <translation>Bode offener Kreis (AR, PR)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <source>|S| [dB]</source>
-        <translation>|S| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
-        <source>Sensitivity</source>
-        <translation>Empfindlichkeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="579"/>
-        <source>|S|</source>
-        <translation>|S|</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="585"/>
-        <source>Sensitivity |S| (Ms)</source>
-        <translation>Empfindlichkeit |S| (Ms)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
-        <source>Predicted and measured figures</source>
-        <translation>Vorhergesagte und gemessene Kennwerte</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
-        <source>Predicted</source>
-        <translation>Prognose</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
-        <source>Baseline</source>
-        <translation>Vergleich</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
-        <source>Measured</source>
-        <translation>Messung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Rise 10-90%</source>
-        <translation>Anstiegszeit 10-90%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Overshoot</source>
-        <translation>Überschwingen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Undershoot</source>
-        <translation>Unterschwingen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Settling 2%</source>
-        <translation>Einschwingzeit 2%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Peak u</source>
-        <translation>Spitzenwert u</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Gain margin</source>
-        <translation>Amplitudenreserve</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Phase margin</source>
-        <translation>Phasenreserve</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Ms</source>
-        <translation>Ms</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Stable</source>
-        <translation>Stabil</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Trial</source>
         <translation>Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Settling pred.</source>
         <translation>Einschwingzeit (vorh.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Settling meas.</source>
         <translation>Einschwingzeit (gem.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="20"/>
         <source>PID trials of the channel</source>
         <translation>PID-Versuche des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="624"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="32"/>
         <source>&amp;Back to this trial</source>
         <translation>&amp;Zurück zu diesem Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="625"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="33"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="684"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <source>step run %1</source>
+        <translation>Sprunglauf %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <source>applied</source>
+        <translation>angewandt</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::TunePresets</name>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="12"/>
+        <source>Automatic tuning</source>
+        <translation>Automatische Einstellung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="16"/>
+        <source>The paper&apos;s gains</source>
+        <translation>Die Verstärkungen des Artikels</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="17"/>
+        <source>Phase margin (pm)</source>
+        <translation>Phasenreserve (pm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <source>Least ITAE (itae)</source>
+        <translation>Kleinstes ITAE (itae)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <source>SIMC PI (simc)</source>
+        <translation>SIMC-PI (simc)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <source>Two degrees of freedom (2dof)</source>
+        <translation>Zwei Freiheitsgrade (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <source>&amp;Method</source>
+        <translation>&amp;Methode</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <source>pm: the phase margin to meet</source>
+        <translation>pm: die einzuhaltende Phasenreserve</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="35"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <source>itae, 2dof: the largest overshoot allowed</source>
+        <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
+        <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
+        <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
+        <source>PM ≥</source>
+        <translation>PM ≥</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <source>OS ≤</source>
+        <translation>Ü ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <source>Ms ≤</source>
+        <translation>Ms ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <source>US ≤</source>
+        <translation>U ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
+        <source>&amp;Tune</source>
+        <translation>&amp;Entwerfen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
+        <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::TuningPage</name>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="64"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
+        <source>the paper&apos;s eq. (1)</source>
+        <translation>Gl. (1) des Artikels</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="98"/>
+        <source>Model (DAC codes → sensor counts)</source>
+        <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
+        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
+        <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
+        <source>Model as NUM/DEN</source>
+        <translation>Modell als NUM/DEN</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <source>G(&amp;s)</source>
+        <translation>G(&amp;s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
+        <source>Active model</source>
+        <translation>Aktives Modell</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
+        <source>The channel&apos;s model chosen on the identification page</source>
+        <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="117"/>
+        <source>Eq. (1)</source>
+        <translation>Gl. (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
+        <source>The paper&apos;s identified model, eq. (1)</source>
+        <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="128"/>
+        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
+        <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="131"/>
+        <source>Sample &amp;time</source>
+        <translation>Abtas&amp;tzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="137"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="139"/>
+        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
+        <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="141"/>
+        <source>Rest &amp;output</source>
+        <translation>&amp;Ruheausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
+        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
+        <translation>Anwenden und der Schritt im geschlossenen Regelkreis mit eingeschalteter Hysterese-Inversen des Controllers (das PI-Modell des letzten Auf-Ab-Durchlaufs der Sitzung; Anwenden schaltet sie mit dem Entwurf ein oder aus); das Modell sollte dann aus einem Sprungtest über sie stammen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="153"/>
+        <source> nm</source>
+        <translation> nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
+        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
+        <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="155"/>
+        <source>Ste&amp;p</source>
+        <translation>Spr&amp;ung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <source>Baseline: the paper&apos;s gains</source>
+        <translation>Vergleich mit dem Artikel</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <source>Baseline: the applied gains</source>
+        <translation>Vergleich mit dem Gerät</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <source>What the prediction is compared with</source>
+        <translation>Womit die Vorhersage verglichen wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <source>&amp;Apply to device</source>
+        <translation>&amp;Übertragen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
+        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
+        <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
+        <source>Re&amp;vert</source>
+        <translation>&amp;Verwerfen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="188"/>
+        <source>Back to the gains the device runs</source>
+        <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="189"/>
+        <source>&amp;Run closed-loop step</source>
+        <translation>Regelkreis-Sprung &amp;fahren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="142"/>
+        <source>Run through the PI inverse</source>
+        <translation>Durch die PI-Inverse fahren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <source>model: %1</source>
+        <translation>Modell: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <source>model: it must have fewer zeros than poles</source>
+        <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
+        <source>typed</source>
+        <translation>eingegeben</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
+        <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="690"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="703"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="741"/>
-        <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
-        <translation>Keiner: Der PID allein folgt dem Sollwert (das Verfahren 2dof entwirft einen).</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
-        <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
-        <translation>
-            <numerusform>%n Impuls über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
-            <numerusform>%n Impulse über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
-        <source>baseline (applied)</source>
-        <translation>Vergleich (angewandt)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="845"/>
-        <source>baseline (paper)</source>
-        <translation>Vergleich (Artikel)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
-        <source>GM %1 dB</source>
-        <translation>AR %1 dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="861"/>
-        <source>PM %1°</source>
-        <translation>PR %1°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="864"/>
-        <source>Ms %1</source>
-        <translation>Ms %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="883"/>
-        <source>no controller settles before this at this undershoot</source>
-        <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="885"/>
-        <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
-        <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="927"/>
-        <source>at 0 and at 65535 codes</source>
-        <translation>bei 0 und bei 65535 Codes</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="928"/>
-        <source>at 65535 codes</source>
-        <translation>bei 65535 Codes</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
-        <source>at 0 codes</source>
-        <translation>bei 0 Codes</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
-        <source>in the slew limit</source>
-        <translation>in der Anstiegsbegrenzung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="931"/>
-        <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
-        <translation>sättigt %1 von %2 s bis %3 s (insgesamt %4 s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="949"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="950"/>
-        <source>%</source>
-        <translation>%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="955"/>
-        <source>saturates, %1 s</source>
-        <translation>sättigt, %1 s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
-        <source>yes</source>
-        <translation>ja</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
-        <source>NO</source>
-        <translation>NEIN</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="980"/>
-        <source>Trial %1</source>
-        <translation>Versuch %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1013"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="455"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1017"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1022"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1026"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1029"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="471"/>
         <source>The device runs these gains and this reference path</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1031"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="473"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1075"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="512"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1084"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="521"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1095"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="532"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1110"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="547"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1132"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="569"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1133"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="570"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1134"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1137"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1149"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="586"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1173"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="610"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1203"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="639"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="645"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
-        <source>step run %1</source>
-        <translation>Sprunglauf %1</translation>
     </message>
 </context>
 </TS>

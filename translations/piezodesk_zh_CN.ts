@@ -2968,6 +2968,109 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::GainEditor</name>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="16"/>
+        <source>Gains (codes per count, s)</source>
+        <translation>增益（码/计数，s）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="18"/>
+        <source>K&amp;p</source>
+        <translation>K&amp;p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="18"/>
+        <source>K&amp;i</source>
+        <translation>K&amp;i</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="18"/>
+        <source>K&amp;d</source>
+        <translation>K&amp;d</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="19"/>
+        <source>&amp;N</source>
+        <translation>&amp;N</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="21"/>
+        <source>Proportional gain, codes per count</source>
+        <translation>比例增益，码/计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="22"/>
+        <source>Integral gain, codes per count and second</source>
+        <translation>积分增益，码/(计数·秒)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="23"/>
+        <source>Derivative gain, codes s per count</source>
+        <translation>微分增益，码·秒/计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="24"/>
+        <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
+        <translation>微分滤波器转折频率，rad/s：D(s) = Kd s / (1 + s/N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="37"/>
+        <source>%1, logarithmic</source>
+        <translation>%1，对数刻度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="58"/>
+        <source>Advanced</source>
+        <translation>高级</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="76"/>
+        <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
+        <translation>P 的设定值权重：kp (b r - y)；1 = 误差</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="78"/>
+        <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
+        <translation>D 的设定值权重：1 = 误差（论文中的 C(s)），0 = 仅对测量值微分（设定值阶跃时无微分冲击）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="80"/>
+        <source>&amp;b (P weight)</source>
+        <translation>&amp;b（P 权重）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="81"/>
+        <source>&amp;c (D weight)</source>
+        <translation>&amp;c（D 权重）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="83"/>
+        <source>back-calculation (the device&apos;s)</source>
+        <translation>反计算法（设备所用）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="85"/>
+        <source>clamping (prediction only)</source>
+        <translation>积分钳位（仅用于预测）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="86"/>
+        <source>none (prediction only)</source>
+        <translation>无（仅用于预测）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="88"/>
+        <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
+        <translation>设备的伺服采用反计算法进行积分；其他选项用于显示其效果</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/gain_editor.cpp" line="91"/>
+        <source>Anti-&amp;windup</source>
+        <translation>抗积分饱和(&amp;W)</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="112"/>
@@ -4525,6 +4628,147 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::MetricsTable</name>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="30"/>
+        <source>Predicted and measured figures</source>
+        <translation>预测与实测指标</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
+        <source>Predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
+        <source>Baseline</source>
+        <translation>基准</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="76"/>
+        <source>Measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="32"/>
+        <source>Rise 10-90%</source>
+        <translation>上升时间 10-90%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="32"/>
+        <source>Overshoot</source>
+        <translation>超调量</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="32"/>
+        <source>Undershoot</source>
+        <translation>下冲量</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>Settling 2%</source>
+        <translation>调节时间 2%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>Peak u</source>
+        <translation>u 峰值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="33"/>
+        <source>Gain margin</source>
+        <translation>幅值裕度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="34"/>
+        <source>Phase margin</source>
+        <translation>相位裕度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="34"/>
+        <source>Ms</source>
+        <translation>Ms</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="34"/>
+        <source>Stable</source>
+        <translation>稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="59"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="58"/>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="62"/>
+        <source>saturates, %1 s</source>
+        <translation>饱和，%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="68"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="69"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <source>NO</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="75"/>
+        <source>Trial %1</source>
+        <translation>试验 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="86"/>
+        <source>at 0 and at 65535 codes</source>
+        <translation>于 0 和 65535 码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="87"/>
+        <source>at 65535 codes</source>
+        <translation>于 65535 码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="88"/>
+        <source>at 0 codes</source>
+        <translation>于 0 码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="89"/>
+        <source>in the slew limit</source>
+        <translation>处于压摆率限制</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="90"/>
+        <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
+        <translation>饱和 %1，从 %2 s 到 %3 s（共 %4 s）</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -5116,6 +5360,252 @@ Default %1 %2</source>
     </message>
 </context>
 <context>
+    <name>piezo::ui::PredictionPlots</name>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <source>y [counts]</source>
+        <translation>y [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
+        <source>Predicted closed-loop step response</source>
+        <translation>预测的闭环阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>time from the step [s]</source>
+        <translation>自阶跃起的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>u [codes]</source>
+        <translation>u [码]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <source>codes</source>
+        <translation>码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <source>Predicted controller output</source>
+        <translation>预测的控制器输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <source>setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="79"/>
+        <source>baseline</source>
+        <translation>基准</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="80"/>
+        <source>predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="78"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="81"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <source>Closed-loop step</source>
+        <translation>闭环阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <source>|L| [dB]</source>
+        <translation>|L| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
+        <source>Loop gain</source>
+        <translation>回路增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>frequency [rad/s]</source>
+        <translation>频率 [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <source>arg L [°]</source>
+        <translation>∠L [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="118"/>
+        <source>Loop phase</source>
+        <translation>回路相位</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="124"/>
+        <source>|L|</source>
+        <translation>|L|</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="125"/>
+        <source>arg L</source>
+        <translation>∠L</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="145"/>
+        <source>Loop Bode (GM, PM)</source>
+        <translation>回路波特图（幅值裕度、相位裕度）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <source>|S| [dB]</source>
+        <translation>|S| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="149"/>
+        <source>Sensitivity</source>
+        <translation>灵敏度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="152"/>
+        <source>|S|</source>
+        <translation>|S|</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="158"/>
+        <source>Sensitivity |S| (Ms)</source>
+        <translation>灵敏度 |S|（Ms）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <source>baseline (applied)</source>
+        <translation>基准（已应用）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <source>baseline (paper)</source>
+        <translation>基准（论文）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="189"/>
+        <source>GM %1 dB</source>
+        <translation>幅值裕度 %1 dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="192"/>
+        <source>PM %1°</source>
+        <translation>相位裕度 %1°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="195"/>
+        <source>Ms %1</source>
+        <translation>Ms %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="215"/>
+        <source>no controller settles before this at this undershoot</source>
+        <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="217"/>
+        <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
+        <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ReferencePathBox</name>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="12"/>
+        <source>Reference path (2dof)</source>
+        <translation>参考路径 (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="33"/>
+        <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
+        <translation>设定值滤波器 Fr(s) = G(s)/K：PID 的设定值沿模型自身的响应变化</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="37"/>
+        <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
+        <translation>前馈 Fu(s) = 1/K，单位为 DAC 码/计数，叠加到 PID 的输出上</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="39"/>
+        <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
+        <translation>脉冲整形器 T:A,...（s，幅值）：设定值分这几部分进入</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="41"/>
+        <source>Fr(s)</source>
+        <translation>Fr(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="42"/>
+        <source>Fu(s)</source>
+        <translation>Fu(s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="43"/>
+        <source>Shaper</source>
+        <translation>整形器</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="45"/>
+        <source>Remove path</source>
+        <translation>移除路径</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="47"/>
+        <source>Predict, apply and run the PID alone</source>
+        <translation>仅对 PID 进行预测、应用和运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="59"/>
+        <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
+        <translation>无：仅由 PID 跟随设定值（2dof 方法会设计一条参考路径）。</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="65"/>
+        <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
+        <translation>
+            <numerusform>%n 个脉冲，历时 %1 s，然后经 Fr 和 Fu；PID 修正模型未覆盖的部分。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ResultView</name>
     <message>
         <location filename="../ui/pages/result_view.cpp" line="136"/>
@@ -5661,925 +6151,469 @@ parameters
     </message>
 </context>
 <context>
-    <name>piezo::ui::TuningPage</name>
+    <name>piezo::ui::TrialsView</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="133"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="467"/>
-        <source>the paper&apos;s eq. (1)</source>
-        <translation>论文中的式 (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="167"/>
-        <source>Model (DAC codes → sensor counts)</source>
-        <translation>模型（DAC 码 → 传感器计数）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
-        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
-        <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
-        <source>Model as NUM/DEN</source>
-        <translation>以 NUM/DEN 表示的模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
-        <source>G(&amp;s)</source>
-        <translation>G(&amp;s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="184"/>
-        <source>Active model</source>
-        <translation>当前模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="185"/>
-        <source>The channel&apos;s model chosen on the identification page</source>
-        <translation>在辨识页面为该通道选定的模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
-        <source>Eq. (1)</source>
-        <translation>式 (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
-        <source>The paper&apos;s identified model, eq. (1)</source>
-        <translation>论文辨识得到的模型，式 (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="197"/>
-        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
-        <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="200"/>
-        <source>Sample &amp;time</source>
-        <translation>采样时间(&amp;T)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="206"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="208"/>
-        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
-        <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="210"/>
-        <source>Rest &amp;output</source>
-        <translation>静止输出(&amp;O)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="214"/>
-        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
-        <translation>应用和闭环阶跃时打开控制器的迟滞逆模型（会话中最后一次上下扫描的 PI 模型；应用时随设计将其打开或关闭）；此时模型应来自经该逆模型的阶跃测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
-        <source> nm</source>
-        <translation> nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="223"/>
-        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
-        <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
-        <source>Ste&amp;p</source>
-        <translation>阶跃(&amp;E)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="228"/>
-        <source>Gains (codes per count, s)</source>
-        <translation>增益（码/计数，s）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
-        <source>K&amp;p</source>
-        <translation>K&amp;p</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
-        <source>K&amp;i</source>
-        <translation>K&amp;i</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="230"/>
-        <source>K&amp;d</source>
-        <translation>K&amp;d</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="231"/>
-        <source>&amp;N</source>
-        <translation>&amp;N</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="233"/>
-        <source>Proportional gain, codes per count</source>
-        <translation>比例增益，码/计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="234"/>
-        <source>Integral gain, codes per count and second</source>
-        <translation>积分增益，码/(计数·秒)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
-        <source>Derivative gain, codes s per count</source>
-        <translation>微分增益，码·秒/计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="236"/>
-        <source>Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)</source>
-        <translation>微分滤波器转折频率，rad/s：D(s) = Kd s / (1 + s/N)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="249"/>
-        <source>%1, logarithmic</source>
-        <translation>%1，对数刻度</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="270"/>
-        <source>Advanced</source>
-        <translation>高级</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="288"/>
-        <source>Setpoint weight of P: kp (b r - y); 1 = the error</source>
-        <translation>P 的设定值权重：kp (b r - y)；1 = 误差</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="290"/>
-        <source>Setpoint weight of D: 1 = the error (the paper&apos;s C(s)), 0 = the derivative of the measurement only (no kick on a setpoint step)</source>
-        <translation>D 的设定值权重：1 = 误差（论文中的 C(s)），0 = 仅对测量值微分（设定值阶跃时无微分冲击）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="292"/>
-        <source>&amp;b (P weight)</source>
-        <translation>&amp;b（P 权重）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="293"/>
-        <source>&amp;c (D weight)</source>
-        <translation>&amp;c（D 权重）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="295"/>
-        <source>back-calculation (the device&apos;s)</source>
-        <translation>反计算法（设备所用）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
-        <source>clamping (prediction only)</source>
-        <translation>积分钳位（仅用于预测）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="298"/>
-        <source>none (prediction only)</source>
-        <translation>无（仅用于预测）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="300"/>
-        <source>The device&apos;s servo integrates with back-calculation; the other choices show what it buys</source>
-        <translation>设备的伺服采用反计算法进行积分；其他选项用于显示其效果</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="303"/>
-        <source>Anti-&amp;windup</source>
-        <translation>抗积分饱和(&amp;W)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="313"/>
-        <source>Automatic tuning</source>
-        <translation>自动整定</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="317"/>
-        <source>The paper&apos;s gains</source>
-        <translation>论文中的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="318"/>
-        <source>Phase margin (pm)</source>
-        <translation>相位裕度法 (pm)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="319"/>
-        <source>Least ITAE (itae)</source>
-        <translation>最小 ITAE (itae)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="320"/>
-        <source>SIMC PI (simc)</source>
-        <translation>SIMC PI (simc)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
-        <source>&amp;Method</source>
-        <translation>方法(&amp;M)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
-        <source> °</source>
-        <translation> °</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="335"/>
-        <source>pm: the phase margin to meet</source>
-        <translation>pm：要满足的相位裕度</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="336"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="342"/>
-        <source> %</source>
-        <translation> %</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="341"/>
-        <source>auto</source>
-        <translation>自动</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="346"/>
-        <source>PM ≥</source>
-        <translation>PM ≥</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="348"/>
-        <source>OS ≤</source>
-        <translation>超调 ≤</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="350"/>
-        <source>Ms ≤</source>
-        <translation>Ms ≤</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="352"/>
-        <source>US ≤</source>
-        <translation>下冲 ≤</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="355"/>
-        <source>&amp;Tune</source>
-        <translation>整定(&amp;U)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="412"/>
-        <source>Baseline: the paper&apos;s gains</source>
-        <translation>基准：论文中的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="413"/>
-        <source>Baseline: the applied gains</source>
-        <translation>基准：已应用的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="414"/>
-        <source>What the prediction is compared with</source>
-        <translation>预测所对比的对象</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="415"/>
-        <source>&amp;Apply to device</source>
-        <translation>应用到设备(&amp;A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
-        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
-        <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
-        <source>Re&amp;vert</source>
-        <translation>还原(&amp;G)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
-        <source>Back to the gains the device runs</source>
-        <translation>恢复为设备正在运行的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
-        <source>&amp;Run closed-loop step</source>
-        <translation>运行闭环阶跃(&amp;L)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
-        <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
-        <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
-        <source>Run through the PI inverse</source>
-        <translation>经由 PI 逆模型运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="321"/>
-        <source>Two degrees of freedom (2dof)</source>
-        <translation>二自由度 (2dof)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="337"/>
-        <source>itae, 2dof: the largest overshoot allowed</source>
-        <translation>itae、2dof：允许的最大超调量</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="339"/>
-        <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
-        <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="343"/>
-        <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
-        <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
-        <source>Reference path (2dof)</source>
-        <translation>参考路径 (2dof)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
-        <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
-        <translation>设定值滤波器 Fr(s) = G(s)/K：PID 的设定值沿模型自身的响应变化</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
-        <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
-        <translation>前馈 Fu(s) = 1/K，单位为 DAC 码/计数，叠加到 PID 的输出上</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
-        <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
-        <translation>脉冲整形器 T:A,...（s，幅值）：设定值分这几部分进入</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="393"/>
-        <source>Fr(s)</source>
-        <translation>Fr(s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="394"/>
-        <source>Fu(s)</source>
-        <translation>Fu(s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
-        <source>Shaper</source>
-        <translation>整形器</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="397"/>
-        <source>Remove path</source>
-        <translation>移除路径</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
-        <source>Predict, apply and run the PID alone</source>
-        <translation>仅对 PID 进行预测、应用和运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
-        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
-        <source>model: %1</source>
-        <translation>模型：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
-        <source>model: it must have fewer zeros than poles</source>
-        <translation>模型：零点数必须少于极点数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
-        <source>typed</source>
-        <translation>手动输入</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
-        <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
-        <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
-        <source>y [counts]</source>
-        <translation>y [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="948"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="951"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
-        <source>counts</source>
-        <translation>计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="491"/>
-        <source>Predicted closed-loop step response</source>
-        <translation>预测的闭环阶跃响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <source>time from the step [s]</source>
-        <translation>自阶跃起的时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <source>u [codes]</source>
-        <translation>u [码]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
-        <source>codes</source>
-        <translation>码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
-        <source>Predicted controller output</source>
-        <translation>预测的控制器输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="500"/>
-        <source>setpoint</source>
-        <translation>设定值</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="502"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="505"/>
-        <source>baseline</source>
-        <translation>基准</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="503"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
-        <source>predicted</source>
-        <translation>预测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="504"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="507"/>
-        <source>measured</source>
-        <translation>实测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="534"/>
-        <source>Closed-loop step</source>
-        <translation>闭环阶跃</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
-        <source>|L| [dB]</source>
-        <translation>|L| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="541"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="961"/>
-        <source>dB</source>
-        <translation>dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="542"/>
-        <source>Loop gain</source>
-        <translation>回路增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <source>frequency [rad/s]</source>
-        <translation>频率 [rad/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <source>arg L [°]</source>
-        <translation>∠L [°]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="544"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="962"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="545"/>
-        <source>Loop phase</source>
-        <translation>回路相位</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="551"/>
-        <source>|L|</source>
-        <translation>|L|</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="552"/>
-        <source>arg L</source>
-        <translation>∠L</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="572"/>
-        <source>Loop Bode (GM, PM)</source>
-        <translation>回路波特图（幅值裕度、相位裕度）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="575"/>
-        <source>|S| [dB]</source>
-        <translation>|S| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
-        <source>Sensitivity</source>
-        <translation>灵敏度</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="579"/>
-        <source>|S|</source>
-        <translation>|S|</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="585"/>
-        <source>Sensitivity |S| (Ms)</source>
-        <translation>灵敏度 |S|（Ms）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="590"/>
-        <source>Predicted and measured figures</source>
-        <translation>预测与实测指标</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
-        <source>Predicted</source>
-        <translation>预测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
-        <source>Baseline</source>
-        <translation>基准</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="591"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="981"/>
-        <source>Measured</source>
-        <translation>实测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Rise 10-90%</source>
-        <translation>上升时间 10-90%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Overshoot</source>
-        <translation>超调量</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Undershoot</source>
-        <translation>下冲量</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>Settling 2%</source>
-        <translation>调节时间 2%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="593"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Peak u</source>
-        <translation>u 峰值</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Gain margin</source>
-        <translation>幅值裕度</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Phase margin</source>
-        <translation>相位裕度</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Ms</source>
-        <translation>Ms</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="594"/>
-        <source>Stable</source>
-        <translation>稳定</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="607"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Settling pred.</source>
         <translation>调节时间（预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="608"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Settling meas.</source>
         <translation>调节时间（实测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="611"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="20"/>
         <source>PID trials of the channel</source>
         <translation>该通道的 PID 试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="624"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="32"/>
         <source>&amp;Back to this trial</source>
         <translation>回到此试验(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="625"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="33"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>将所选试验的增益填入各字段</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="684"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <source>step run %1</source>
+        <translation>阶跃运行 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <source>applied</source>
+        <translation>已应用</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::TunePresets</name>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="12"/>
+        <source>Automatic tuning</source>
+        <translation>自动整定</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="16"/>
+        <source>The paper&apos;s gains</source>
+        <translation>论文中的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="17"/>
+        <source>Phase margin (pm)</source>
+        <translation>相位裕度法 (pm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <source>Least ITAE (itae)</source>
+        <translation>最小 ITAE (itae)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <source>SIMC PI (simc)</source>
+        <translation>SIMC PI (simc)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <source>Two degrees of freedom (2dof)</source>
+        <translation>二自由度 (2dof)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <source>&amp;Method</source>
+        <translation>方法(&amp;M)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <source>pm: the phase margin to meet</source>
+        <translation>pm：要满足的相位裕度</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="35"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <source>itae, 2dof: the largest overshoot allowed</source>
+        <translation>itae、2dof：允许的最大超调量</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
+        <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <source>auto</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
+        <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
+        <source>PM ≥</source>
+        <translation>PM ≥</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <source>OS ≤</source>
+        <translation>超调 ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <source>Ms ≤</source>
+        <translation>Ms ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <source>US ≤</source>
+        <translation>下冲 ≤</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
+        <source>&amp;Tune</source>
+        <translation>整定(&amp;U)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
+        <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::TuningPage</name>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="64"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
+        <source>the paper&apos;s eq. (1)</source>
+        <translation>论文中的式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="98"/>
+        <source>Model (DAC codes → sensor counts)</source>
+        <translation>模型（DAC 码 → 传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
+        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
+        <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
+        <source>Model as NUM/DEN</source>
+        <translation>以 NUM/DEN 表示的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <source>G(&amp;s)</source>
+        <translation>G(&amp;s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
+        <source>Active model</source>
+        <translation>当前模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
+        <source>The channel&apos;s model chosen on the identification page</source>
+        <translation>在辨识页面为该通道选定的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="117"/>
+        <source>Eq. (1)</source>
+        <translation>式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
+        <source>The paper&apos;s identified model, eq. (1)</source>
+        <translation>论文辨识得到的模型，式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="128"/>
+        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
+        <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="131"/>
+        <source>Sample &amp;time</source>
+        <translation>采样时间(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="137"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="139"/>
+        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
+        <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="141"/>
+        <source>Rest &amp;output</source>
+        <translation>静止输出(&amp;O)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
+        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
+        <translation>应用和闭环阶跃时打开控制器的迟滞逆模型（会话中最后一次上下扫描的 PI 模型；应用时随设计将其打开或关闭）；此时模型应来自经该逆模型的阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="153"/>
+        <source> nm</source>
+        <translation> nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
+        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
+        <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="155"/>
+        <source>Ste&amp;p</source>
+        <translation>阶跃(&amp;E)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <source>Baseline: the paper&apos;s gains</source>
+        <translation>基准：论文中的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <source>Baseline: the applied gains</source>
+        <translation>基准：已应用的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <source>What the prediction is compared with</source>
+        <translation>预测所对比的对象</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <source>&amp;Apply to device</source>
+        <translation>应用到设备(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
+        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
+        <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
+        <source>Re&amp;vert</source>
+        <translation>还原(&amp;G)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="188"/>
+        <source>Back to the gains the device runs</source>
+        <translation>恢复为设备正在运行的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="189"/>
+        <source>&amp;Run closed-loop step</source>
+        <translation>运行闭环阶跃(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="142"/>
+        <source>Run through the PI inverse</source>
+        <translation>经由 PI 逆模型运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
+        <source>model: %1</source>
+        <translation>模型：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <source>model: it must have fewer zeros than poles</source>
+        <translation>模型：零点数必须少于极点数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
+        <source>typed</source>
+        <translation>手动输入</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
+        <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="690"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="703"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="741"/>
-        <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
-        <translation>无：仅由 PID 跟随设定值（2dof 方法会设计一条参考路径）。</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/pages/tuning_page.cpp" line="747"/>
-        <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
-        <translation>
-            <numerusform>%n 个脉冲，历时 %1 s，然后经 Fr 和 Fu；PID 修正模型未覆盖的部分。</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="814"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="844"/>
-        <source>baseline (applied)</source>
-        <translation>基准（已应用）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="845"/>
-        <source>baseline (paper)</source>
-        <translation>基准（论文）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="858"/>
-        <source>GM %1 dB</source>
-        <translation>幅值裕度 %1 dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="861"/>
-        <source>PM %1°</source>
-        <translation>相位裕度 %1°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="864"/>
-        <source>Ms %1</source>
-        <translation>Ms %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="883"/>
-        <source>no controller settles before this at this undershoot</source>
-        <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="885"/>
-        <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
-        <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="927"/>
-        <source>at 0 and at 65535 codes</source>
-        <translation>于 0 和 65535 码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="928"/>
-        <source>at 65535 codes</source>
-        <translation>于 65535 码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="929"/>
-        <source>at 0 codes</source>
-        <translation>于 0 码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="930"/>
-        <source>in the slew limit</source>
-        <translation>处于压摆率限制</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="931"/>
-        <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
-        <translation>饱和 %1，从 %2 s 到 %3 s（共 %4 s）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="949"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="950"/>
-        <source>%</source>
-        <translation>%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="955"/>
-        <source>saturates, %1 s</source>
-        <translation>饱和，%1 s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
-        <source>yes</source>
-        <translation>是</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="964"/>
-        <source>NO</source>
-        <translation>否</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="980"/>
-        <source>Trial %1</source>
-        <translation>试验 %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1013"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="455"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1015"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1017"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1019"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1022"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1026"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1029"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="471"/>
         <source>The device runs these gains and this reference path</source>
         <translation>设备正以这些参数和此参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1031"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="473"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1069"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1075"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="512"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1084"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="521"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1095"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="532"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1110"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="547"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1132"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="569"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1133"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="570"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1134"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1137"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1149"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="586"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1173"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="610"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1203"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="639"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="645"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="1235"/>
-        <source>step run %1</source>
-        <translation>阶跃运行 %1</translation>
     </message>
 </context>
 </TS>

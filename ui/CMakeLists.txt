@@ -11,6 +11,12 @@ set(piezoui_sources
     pages/session_page.h pages/session_page.cpp
     pages/identification_page.h pages/identification_page.cpp
     pages/tuning_page.h pages/tuning_page.cpp
+    pages/tuning/prediction_plots.h pages/tuning/prediction_plots.cpp
+    pages/tuning/metrics_table.h pages/tuning/metrics_table.cpp
+    pages/tuning/trials_view.h pages/tuning/trials_view.cpp
+    pages/tuning/gain_editor.h pages/tuning/gain_editor.cpp
+    pages/tuning/tune_presets.h pages/tuning/tune_presets.cpp
+    pages/tuning/reference_path_box.h pages/tuning/reference_path_box.cpp
     pages/position_page.h pages/position_page.cpp
     models/runs_model.h models/runs_model.cpp
     models/model_table_model.h models/model_table_model.cpp

@@ -20,27 +20,17 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
-#include <QStandardItemModel>
-#include <QTabWidget>
-#include <QTableView>
-#include <QTableWidget>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include <qwt_legend.h>
-#include <qwt_plot_marker.h>
-#include <qwt_plot_zoneitem.h>
-#include <qwt_scale_engine.h>
-#include <qwt_symbol.h>
-#include <qwt_text.h>
+#include <qwt_plot.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,51 +38,6 @@
 namespace piezo::ui {
 
 namespace {
-
-const QColor kRed(0xc6, 0x28, 0x28);
-
-QString fixed(double v, int decimals, const QString& unit = {}) {
-    if (!std::isfinite(v))
-        return v > 0 ? QStringLiteral("∞") : QStringLiteral("—");
-    return unit.isEmpty() ? QString::number(v, 'f', decimals)
-                          : QStringLiteral("%1 %2").arg(QString::number(v, 'f', decimals), unit);
-}
-
-QString general(double v, int digits, const QString& unit = {}) {
-    if (!std::isfinite(v))
-        return v > 0 ? QStringLiteral("∞") : QStringLiteral("—");
-    return unit.isEmpty() ? QString::number(v, 'g', digits)
-                          : QStringLiteral("%1 %2").arg(QString::number(v, 'g', digits), unit);
-}
-
-QVector<QPointF> points(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double shift = 0.0) {
-    QVector<QPointF> p;
-    const Eigen::Index n = std::min(x.size(), y.size());
-    // From the step on: what comes before it (a shifted measurement's pre-step second)
-    // would stretch the time axis to the left.
-    Eigen::Index first = 0;
-    while (first < n && x(first) + shift < 0)
-        ++first;
-    // A plot of ~1000 px needs no more than a few thousand points; keep the extremes of
-    // each bucket so kicks and peaks stay visible.
-    const Eigen::Index bucket = std::max<Eigen::Index>(1, n / 2000);
-    p.reserve(static_cast<int>(2 * n / bucket + 2));
-    for (Eigen::Index k = first; k < n; k += bucket) {
-        const Eigen::Index end = std::min(n, k + bucket);
-        Eigen::Index lo = k, hi = k;
-        for (Eigen::Index j = k; j < end; ++j) {
-            if (y(j) < y(lo))
-                lo = j;
-            if (y(j) > y(hi))
-                hi = j;
-        }
-        const Eigen::Index a = std::min(lo, hi), b = std::max(lo, hi);
-        p.append({x(a) + shift, y(a)});
-        if (b != a)
-            p.append({x(b) + shift, y(b)});
-    }
-    return p;
-}
 
 // "NUM/DEN[:DELAY]" with every digit a double needs, what parseTransferFunction and
 // ident::modelFromArgument read back.
@@ -108,20 +53,6 @@ QString modelText(const ident::TransferFunction& g) {
         t += QLatin1Char(':') + QString::fromStdString(ident::formatNumber(g.delay, 12));
     return t;
 }
-
-enum MetricRow {
-    Rise,
-    Overshoot,
-    Undershoot,
-    Settling,
-    Iae,
-    PeakU,
-    Gm,
-    Pm,
-    Ms,
-    Stable,
-    MetricCount
-};
 
 }  // namespace
 
@@ -225,183 +156,20 @@ void TuningPage::buildUi() {
     ll->addWidget(modelBox);
 
     // Gains: spin box + logarithmic slider each.
-    auto* gainBox = new QGroupBox(tr("Gains (codes per count, s)"));
-    auto* gg = new QGridLayout(gainBox);
-    const char* names[GainCount] = {QT_TR_NOOP("K&p"), QT_TR_NOOP("K&i"), QT_TR_NOOP("K&d"),
-                                    QT_TR_NOOP("&N")};
-    const char* tips[GainCount] = {
-        QT_TR_NOOP("Proportional gain, codes per count"),
-        QT_TR_NOOP("Integral gain, codes per count and second"),
-        QT_TR_NOOP("Derivative gain, codes s per count"),
-        QT_TR_NOOP("Derivative filter corner, rad/s: D(s) = Kd s / (1 + s/N)")};
-    for (int i = 0; i < GainCount; ++i) {
-        auto* label = new QLabel(tr(names[i]));
-        auto* spin = new QDoubleSpinBox;
-        spin->setObjectName(QStringLiteral("gain_%1").arg(i));
-        spin->setDecimals(6);
-        spin->setRange(i == N ? 1e-4 : 0.0, 1e6);
-        spin->setKeyboardTracking(false);
-        spin->setToolTip(tr(tips[i]));
-        spin->setAccessibleName(tr(tips[i]));
-        label->setBuddy(spin);
-        auto* slider = new LogSlider;
-        slider->setObjectName(QStringLiteral("slider_%1").arg(i));
-        slider->setAccessibleName(tr("%1, logarithmic").arg(tr(tips[i])));
-        slider->setFloor(i == Ki ? 1e-5 : 1e-3);
-        spins_[i] = spin;
-        sliders_[i] = slider;
-        gg->addWidget(label, i, 0);
-        gg->addWidget(spin, i, 1);
-        gg->addWidget(slider, i, 2);
-        connect(slider, &LogSlider::valueMoved, this, [this, spin](double v) {
-            const bool blocked = spin->blockSignals(true);
-            spin->setValue(v);
-            spin->blockSignals(blocked);
-            schedulePrediction();
-        });
-        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, slider](double v) {
-            slider->setCenter(v);
-            schedulePrediction();
-        });
-    }
-    gg->setColumnStretch(2, 1);
-    // Advanced: setpoint weights and anti-windup.
-    auto* advancedToggle = new QToolButton;
-    advancedToggle->setText(tr("Advanced"));
-    advancedToggle->setCheckable(true);
-    advancedToggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    advancedToggle->setArrowType(Qt::RightArrow);
-    advancedToggle->setAutoRaise(true);
-    gg->addWidget(advancedToggle, GainCount, 0, 1, 3);
-    auto* advanced = new QWidget;
-    auto* af = new QFormLayout(advanced);
-    af->setContentsMargins(12, 0, 0, 0);
-    b_ = new QDoubleSpinBox;
-    c_ = new QDoubleSpinBox;
-    for (QDoubleSpinBox* w : {b_, c_}) {
-        w->setRange(0, 1);
-        w->setDecimals(2);
-        w->setSingleStep(0.1);
-        w->setKeyboardTracking(false);
-        connect(w, &QDoubleSpinBox::valueChanged, this, &TuningPage::schedulePrediction);
-    }
-    b_->setToolTip(tr("Setpoint weight of P: kp (b r - y); 1 = the error"));
-    c_->setToolTip(
-        tr("Setpoint weight of D: 1 = the error (the paper's C(s)), 0 = the "
-           "derivative of the measurement only (no kick on a setpoint step)"));
-    af->addRow(tr("&b (P weight)"), b_);
-    af->addRow(tr("&c (D weight)"), c_);
-    antiWindup_ = new QComboBox;
-    antiWindup_->addItem(tr("back-calculation (the device's)"),
-                         int(control::AntiWindup::BackCalculation));
-    antiWindup_->addItem(tr("clamping (prediction only)"), int(control::AntiWindup::Clamping));
-    antiWindup_->addItem(tr("none (prediction only)"), int(control::AntiWindup::None));
-    antiWindup_->setToolTip(
-        tr("The device's servo integrates with back-calculation; the other "
-           "choices show what it buys"));
-    connect(antiWindup_, &QComboBox::currentIndexChanged, this, &TuningPage::schedulePrediction);
-    af->addRow(tr("Anti-&windup"), antiWindup_);
-    advanced->setVisible(false);
-    gg->addWidget(advanced, GainCount + 1, 0, 1, 3);
-    connect(advancedToggle, &QToolButton::toggled, this, [advanced, advancedToggle](bool on) {
-        advanced->setVisible(on);
-        advancedToggle->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
-    });
-    ll->addWidget(gainBox);
+    gainEditor_ = new GainEditor;
+    connect(gainEditor_, &GainEditor::edited, this, &TuningPage::schedulePrediction);
+    ll->addWidget(gainEditor_);
 
     // Presets: the paper's gains and core/control's methods with their constraints.
-    auto* presetBox = new QGroupBox(tr("Automatic tuning"));
-    auto* pf = new QFormLayout(presetBox);
-    method_ = new QComboBox;
-    method_->setObjectName(QStringLiteral("tuningMethod"));
-    method_->addItem(tr("The paper's gains"), QStringLiteral("paper"));
-    method_->addItem(tr("Phase margin (pm)"), QStringLiteral("pm"));
-    method_->addItem(tr("Least ITAE (itae)"), QStringLiteral("itae"));
-    method_->addItem(tr("SIMC PI (simc)"), QStringLiteral("simc"));
-    method_->addItem(tr("Two degrees of freedom (2dof)"), QStringLiteral("2dof"));
-    method_->setCurrentIndex(2);
-    pf->addRow(tr("&Method"), method_);
-    auto spin = [](double lo, double hi, double v, const QString& suffix, const QString& tip) {
-        auto* s = new QDoubleSpinBox;
-        s->setRange(lo, hi);
-        s->setDecimals(2);
-        s->setValue(v);
-        s->setSuffix(suffix);
-        s->setToolTip(tip);
-        s->setMinimumWidth(10);
-        return s;
-    };
-    const control::TuningOptions defaults;
-    pm_ = spin(10, 89, defaults.phaseMarginDeg, tr(" °"), tr("pm: the phase margin to meet"));
-    maxOvershoot_ = spin(0, 100, defaults.maxOvershootPercent, tr(" %"),
-                         tr("itae, 2dof: the largest overshoot allowed"));
-    maxMs_ = spin(1.0, 10, 1.0, QString(),
-                  tr("pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method's "
-                     "own default: 1.8 for pm, 1.6 for itae and 2dof)"));
-    maxMs_->setSpecialValueText(tr("auto"));
-    maxUndershoot_ = spin(0, 100, defaults.maxUndershootPercent, tr(" %"),
-                          tr("itae, 2dof: the largest inverse response (the RHP zero's dip) "
-                             "allowed"));
-    auto* constraints = new QGridLayout;
-    constraints->addWidget(new QLabel(tr("PM ≥")), 0, 0);
-    constraints->addWidget(pm_, 0, 1);
-    constraints->addWidget(new QLabel(tr("OS ≤")), 0, 2);
-    constraints->addWidget(maxOvershoot_, 0, 3);
-    constraints->addWidget(new QLabel(tr("Ms ≤")), 1, 0);
-    constraints->addWidget(maxMs_, 1, 1);
-    constraints->addWidget(new QLabel(tr("US ≤")), 1, 2);
-    constraints->addWidget(maxUndershoot_, 1, 3);
-    pf->addRow(constraints);
-    tune_ = new QPushButton(tr("&Tune"));
-    tune_->setObjectName(QStringLiteral("tuneButton"));
-    tune_->setToolTip(tr("Fill the gains with the method's design for the model (Ctrl+T)"));
-    tune_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
-    pf->addRow(tune_);
-    ll->addWidget(presetBox);
+    presets_ = new TunePresets;
+    ll->addWidget(presets_);
 
     // The reference path of a 2dof design: what Apply and the closed-loop step send with
     // the gains, read-only (Tune fills it).
-    auto* refBox = new QGroupBox(tr("Reference path (2dof)"));
-    auto* refLayout = new QVBoxLayout(refBox);
-    refSummary_ = new QLabel;
-    refSummary_->setObjectName(QStringLiteral("referenceSummary"));
-    refSummary_->setWordWrap(true);
-    refSummary_->setMinimumWidth(10);
-    refLayout->addWidget(refSummary_);
-    refFields_ = new QWidget;
-    auto* rf = new QFormLayout(refFields_);
-    rf->setContentsMargins(0, 0, 0, 0);
-    rf->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-    auto readOnly = [](const char* name, const QString& tip) {
-        auto* e = new QLineEdit;
-        e->setObjectName(QString::fromLatin1(name));
-        e->setReadOnly(true);
-        e->setToolTip(tip);
-        e->setAccessibleName(tip);
-        e->setMinimumWidth(10);
-        return e;
-    };
-    refSetpoint_ = readOnly("referenceSetpoint",
-                            tr("Setpoint filter Fr(s) = G(s)/K: the PID's setpoint follows the "
-                               "model's own response"));
-    refFeedforward_ =
-        readOnly("referenceFeedforward",
-                 tr("Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID's output"));
-    refImpulses_ = readOnly("referenceImpulses",
-                            tr("Impulse shaper T:A,... (s, amplitude): the setpoint enters in "
-                               "these parts"));
-    rf->addRow(tr("Fr(s)"), refSetpoint_);
-    rf->addRow(tr("Fu(s)"), refFeedforward_);
-    rf->addRow(tr("Shaper"), refImpulses_);
-    refLayout->addWidget(refFields_);
-    removeRef_ = new QPushButton(tr("Remove path"));
-    removeRef_->setObjectName(QStringLiteral("removeReference"));
-    removeRef_->setToolTip(tr("Predict, apply and run the PID alone"));
-    refLayout->addWidget(removeRef_);
-    ll->addWidget(refBox);
-    connect(removeRef_, &QPushButton::clicked, this,
+    refBox_ = new ReferencePathBox;
+    ll->addWidget(refBox_);
+    connect(refBox_, &ReferencePathBox::removeRequested, this,
             [this] { setReferencePath(control::ReferenceFilter{}); });
-    showReferencePath();
 
     // Device: a bar above the plots, always in view.
     auto* deviceBar = new QWidget;
@@ -468,7 +236,7 @@ void TuningPage::buildUi() {
     for (QDoubleSpinBox* s : {ts_, restVolts_, stepNm_})
         connect(s, &QDoubleSpinBox::valueChanged, this, &TuningPage::schedulePrediction);
     connect(baseline_, &QComboBox::currentIndexChanged, this, &TuningPage::schedulePrediction);
-    connect(tune_, &QPushButton::clicked, this, &TuningPage::tune);
+    connect(presets_->tuneButton(), &QPushButton::clicked, this, &TuningPage::tune);
     connect(apply_, &QPushButton::clicked, this, &TuningPage::apply);
     connect(revert_, &QPushButton::clicked, this, [this] {
         if (!applied_)
@@ -480,165 +248,22 @@ void TuningPage::buildUi() {
 }
 
 QWidget* TuningPage::buildPlots() {
-    tabs_ = new QTabWidget;
-    tabs_->setObjectName(QStringLiteral("tuningTabs"));
-    auto* stepTab = new QWidget;
-    auto* sl = new QVBoxLayout(stepTab);
-    sl->setContentsMargins(0, 0, 0, 0);
-    sl->setSpacing(0);
-    yPlot_ = new QwtPlot;
-    setupPlot(yPlot_, QString(), tr("y [counts]"), tr("s"), tr("counts"));
-    yPlot_->setAccessibleName(tr("Predicted closed-loop step response"));
-    yPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
-    uPlot_ = new QwtPlot;
-    setupPlot(uPlot_, tr("time from the step [s]"), tr("u [codes]"), tr("s"), tr("codes"));
-    uPlot_->setAccessibleName(tr("Predicted controller output"));
-    yPlot_->setMinimumHeight(100);
-    uPlot_->setMinimumHeight(100);
-    sl->addWidget(yPlot_, 3);
-    sl->addWidget(uPlot_, 2);
-    yReference_ = addCurve(yPlot_, tr("setpoint"), colors::reference, 1.0);
-    yReference_->setPen(colors::reference, 1.0, Qt::DashLine);
-    yBaseline_ = addCurve(yPlot_, tr("baseline"), colors::band, 1.5);
-    yCurrent_ = addCurve(yPlot_, tr("predicted"), colors::predicted, 2.0);
-    yMeasured_ = addCurve(yPlot_, tr("measured"), colors::measured, 1.5);
-    uBaseline_ = addCurve(uPlot_, tr("baseline"), colors::band, 1.5);
-    uCurrent_ = addCurve(uPlot_, tr("predicted"), colors::predicted, 2.0);
-    uMeasured_ = addCurve(uPlot_, tr("measured"), colors::measured, 1.5);
-    yCurrent_->setZ(30);
-    yMeasured_->setZ(31);
-    // What the model's RHP zero allows at the prediction's undershoot (performance_limits.h).
-    boundMarker_ = new QwtPlotMarker;
-    boundMarker_->setLineStyle(QwtPlotMarker::VLine);
-    boundMarker_->setLinePen(colors::descending, 1.5, Qt::DashLine);
-    boundMarker_->setZ(40);
-    boundMarker_->setVisible(false);
-    boundMarker_->attach(yPlot_);
-    // Where the predicted input sits at a limit of the DAC's range (0..65535 codes).
-    saturationZone_ = new QwtPlotZoneItem;
-    saturationZone_->setOrientation(Qt::Vertical);
-    QColor zone = colors::descending;
-    zone.setAlpha(40);
-    saturationZone_->setBrush(zone);
-    saturationZone_->setZ(5);
-    saturationZone_->setVisible(false);
-    saturationZone_->attach(uPlot_);
-    saturationMarker_ = new QwtPlotMarker;
-    saturationMarker_->setLineStyle(QwtPlotMarker::VLine);
-    saturationMarker_->setLinePen(colors::descending, 1.0, Qt::DotLine);
-    saturationMarker_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
-    saturationMarker_->setZ(40);
-    saturationMarker_->setVisible(false);
-    saturationMarker_->attach(uPlot_);
-    yPlot_->canvas()->installEventFilter(this);
-    tabs_->addTab(stepTab, tr("Closed-loop step"));
-
-    auto* bodeTab = new QWidget;
-    auto* bl = new QVBoxLayout(bodeTab);
-    bl->setContentsMargins(0, 0, 0, 0);
-    bl->setSpacing(0);
-    magPlot_ = new QwtPlot;
-    setupPlot(magPlot_, QString(), tr("|L| [dB]"), tr("rad/s"), tr("dB"));
-    magPlot_->setAccessibleName(tr("Loop gain"));
-    phasePlot_ = new QwtPlot;
-    setupPlot(phasePlot_, tr("frequency [rad/s]"), tr("arg L [°]"), tr("rad/s"), tr("°"));
-    phasePlot_->setAccessibleName(tr("Loop phase"));
-    for (QwtPlot* p : {magPlot_, phasePlot_}) {
-        p->setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine);
-        p->setMinimumHeight(70);
-        bl->addWidget(p);
-    }
-    mag_ = addCurve(magPlot_, tr("|L|"), colors::measured, 1.5);
-    phase_ = addCurve(phasePlot_, tr("arg L"), colors::measured, 1.5);
-    auto zeroLine = [](QwtPlot* p, double y) {
-        auto* m = new QwtPlotMarker;
-        m->setLineStyle(QwtPlotMarker::HLine);
-        m->setYValue(y);
-        m->setLinePen(QColor(0x88, 0x88, 0x88), 0, Qt::DashLine);
-        m->attach(p);
-    };
-    zeroLine(magPlot_, 0);
-    zeroLine(phasePlot_, -180);
-    gmMarker_ = new QwtPlotMarker;
-    gmMarker_->setLineStyle(QwtPlotMarker::VLine);
-    gmMarker_->setLinePen(colors::descending, 1.0, Qt::DotLine);
-    gmMarker_->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
-    gmMarker_->attach(magPlot_);
-    pmMarker_ = new QwtPlotMarker;
-    pmMarker_->setLineStyle(QwtPlotMarker::VLine);
-    pmMarker_->setLinePen(colors::predicted, 1.0, Qt::DotLine);
-    pmMarker_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
-    pmMarker_->attach(phasePlot_);
-    tabs_->addTab(bodeTab, tr("Loop Bode (GM, PM)"));
-
-    sPlot_ = new QwtPlot;
-    setupPlot(sPlot_, tr("frequency [rad/s]"), tr("|S| [dB]"), tr("rad/s"), tr("dB"));
-    sPlot_->setAccessibleName(tr("Sensitivity"));
-    sPlot_->setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine);
-    sPlot_->setMinimumHeight(100);
-    sens_ = addCurve(sPlot_, tr("|S|"), colors::voltage, 1.5);
-    msMarker_ = new QwtPlotMarker;
-    msMarker_->setSymbol(
-        new QwtSymbol(QwtSymbol::Diamond, QBrush(colors::voltage), QPen(Qt::black), QSize(9, 9)));
-    msMarker_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
-    msMarker_->attach(sPlot_);
-    tabs_->addTab(sPlot_, tr("Sensitivity |S| (Ms)"));
-
-    // Metrics and trials.
-    metrics_ = new QTableWidget(MetricCount, 3);
-    metrics_->setObjectName(QStringLiteral("metricsTable"));
-    metrics_->setAccessibleName(tr("Predicted and measured figures"));
-    metrics_->setHorizontalHeaderLabels({tr("Predicted"), tr("Baseline"), tr("Measured")});
-    metrics_->setVerticalHeaderLabels(
-        {tr("Rise 10-90%"), tr("Overshoot"), tr("Undershoot"), tr("Settling 2%"), tr("IAE"),
-         tr("Peak u"), tr("Gain margin"), tr("Phase margin"), tr("Ms"), tr("Stable")});
-    metrics_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    metrics_->verticalHeader()->setDefaultSectionSize(metrics_->fontMetrics().height() + 2);
-    metrics_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-    metrics_->setMinimumHeight(80);
-    metrics_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    for (int r = 0; r < MetricCount; ++r)
-        for (int c = 0; c < 3; ++c) {
-            auto* item = new QTableWidgetItem;
-            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            metrics_->setItem(r, c, item);
-        }
-    trialsModel_ = new QStandardItemModel(0, 7, this);
-    trialsModel_->setHorizontalHeaderLabels({tr("Trial"), tr("Kind"), tr("Kp"), tr("Ki"), tr("Kd"),
-                                             tr("Settling pred."), tr("Settling meas.")});
-    trials_ = new QTableView;
-    trials_->setObjectName(QStringLiteral("trialsTable"));
-    trials_->setAccessibleName(tr("PID trials of the channel"));
-    trials_->setModel(trialsModel_);
-    trials_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    trials_->setSelectionMode(QAbstractItemView::SingleSelection);
-    trials_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    trials_->verticalHeader()->hide();
-    trials_->verticalHeader()->setDefaultSectionSize(trials_->fontMetrics().height() + 2);
-    trials_->setMinimumHeight(60);
-    trials_->horizontalHeader()->setStretchLastSection(true);
-    auto* trialsPane = new QWidget;
-    auto* tl = new QVBoxLayout(trialsPane);
-    tl->setContentsMargins(0, 0, 0, 0);
-    tl->addWidget(trials_, 1);
-    auto* back = new QPushButton(tr("&Back to this trial"));
-    back->setToolTip(tr("Put the selected trial's gains in the fields"));
-    tl->addWidget(back);
-    connect(back, &QPushButton::clicked, this, [this] {
-        const auto rows = trials_->selectionModel()->selectedRows();
-        if (rows.isEmpty())
-            return;
-        const QStandardItem* item = trialsModel_->item(rows.front().row(), 0);
-        setGains(item->data(Qt::UserRole + 1).value<control::PidGains>());
-        setReferencePath(item->data(Qt::UserRole + 2).value<control::ReferenceFilter>());
-    });
+    plots_ = new PredictionPlots;
+    plots_->stepPlot()->canvas()->installEventFilter(this);
+    metrics_ = new MetricsTable;
+    trials_ = new TrialsView;
+    connect(trials_, &TrialsView::designChosen, this,
+            [this](const control::PidGains& g, const control::ReferenceFilter& path) {
+                setGains(g);
+                setReferencePath(path);
+            });
     auto* bottom = new QSplitter(Qt::Horizontal);
     bottom->addWidget(metrics_);
-    bottom->addWidget(trialsPane);
+    bottom->addWidget(trials_);
     bottom->setStretchFactor(0, 3);
     bottom->setStretchFactor(1, 2);
     auto* right = new QSplitter(Qt::Vertical);
-    right->addWidget(tabs_);
+    right->addWidget(plots_);
     right->addWidget(bottom);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 2);
@@ -650,29 +275,11 @@ QWidget* TuningPage::buildPlots() {
 // --- model and gains
 
 control::PidGains TuningPage::gains() const {
-    control::PidGains g;
-    g.kp = spins_[Kp]->value();
-    g.ki = spins_[Ki]->value();
-    g.kd = spins_[Kd]->value();
-    g.n = spins_[N]->value();
-    g.b = b_->value();
-    g.c = c_->value();
-    return g;
+    return gainEditor_->gains();
 }
 
 void TuningPage::setGains(const control::PidGains& g) {
-    const double v[GainCount] = {g.kp, g.ki, g.kd, g.n};
-    for (int i = 0; i < GainCount; ++i) {
-        const bool blocked = spins_[i]->blockSignals(true);
-        spins_[i]->setValue(v[i]);
-        spins_[i]->blockSignals(blocked);
-        sliders_[i]->setCenter(v[i]);
-    }
-    for (auto [spin, value] : {std::pair{b_, g.b}, std::pair{c_, g.c}}) {
-        const bool blocked = spin->blockSignals(true);
-        spin->setValue(value);
-        spin->blockSignals(blocked);
-    }
+    gainEditor_->setGains(g);
     schedulePrediction();
 }
 
@@ -690,8 +297,7 @@ void TuningPage::setModel(const ident::TransferFunction& g, const QString& label
     modelLabel_->setText(tr("<b>%1</b>: %2<br>DC gain %3 counts/code")
                              .arg(label.toHtmlEscaped(), QString::fromStdString(g.toHtml(4)))
                              .arg(g.dcGain(), 0, 'g', 4));
-    yMeasured_->setSamples(QVector<QPointF>{});
-    uMeasured_->setSamples(QVector<QPointF>{});
+    plots_->clearMeasured();
     lastMeasured_ = {};
     schedulePrediction();
 }
@@ -728,33 +334,8 @@ void TuningPage::readAppliedGains() {
 
 void TuningPage::setReferencePath(const control::ReferenceFilter& f) {
     reference_ = f;
-    showReferencePath();
+    refBox_->showPath(reference_);
     schedulePrediction();
-}
-
-void TuningPage::showReferencePath() {
-    const bool on = !reference_.empty();
-    refFields_->setVisible(on);
-    removeRef_->setEnabled(on);
-    if (!on) {
-        refSummary_->setText(
-            tr("None: the PID alone follows the setpoint (the 2dof method "
-               "designs one)."));
-        for (QLineEdit* e : {refSetpoint_, refFeedforward_, refImpulses_})
-            e->clear();
-        return;
-    }
-    refSummary_->setText(tr("%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the "
-                            "model misses.",
-                            nullptr, static_cast<int>(reference_.impulses.size()))
-                             .arg(control::lastImpulseTime(reference_), 0, 'f', 1));
-    refSetpoint_->setText(
-        QString::fromStdString(control::referenceFilterText(reference_.setpoint)));
-    refFeedforward_->setText(
-        QString::fromStdString(control::referenceFilterText(reference_.feedforward)));
-    refImpulses_->setText(QString::fromStdString(control::shaperImpulsesText(reference_.impulses)));
-    for (QLineEdit* e : {refSetpoint_, refFeedforward_, refImpulses_})
-        e->setCursorPosition(0);
 }
 
 // --- prediction
@@ -769,7 +350,7 @@ control::PredictionOptions TuningPage::predictionOptions(const control::PidGains
     o.amplitude = stepCounts();
     const double u0 = protocol::voltsToCode(restVolts_->value());
     o.limits = {-u0, double(protocol::kDacMax) - u0, 0.0};
-    o.antiWindup = static_cast<control::AntiWindup>(antiWindup_->currentData().toInt());
+    o.antiWindup = gainEditor_->antiWindup();
     return o;
 }
 
@@ -828,161 +409,28 @@ void TuningPage::predictNow() {
 }
 
 void TuningPage::drawPrediction() {
-    if (!predictionValid_) {
-        for (QwtPlotCurve* c :
-             {yCurrent_, yBaseline_, yReference_, uCurrent_, uBaseline_, mag_, phase_, sens_})
-            c->setSamples(QVector<QPointF>{});
-    } else {
-        const auto& p = current_.step;
-        const auto& b = baselinePrediction_.step;
-        yCurrent_->setSamples(points(p.t, p.y));
-        yReference_->setSamples(points(p.t, p.r));
-        yBaseline_->setSamples(points(b.t, b.y));
-        uCurrent_->setSamples(points(p.t, p.u));
-        uBaseline_->setSamples(points(b.t, b.u));
-        yBaseline_->setTitle(baseline_->currentData().toInt() == int(Baseline::Applied) && applied_
-                                 ? tr("baseline (applied)")
-                                 : tr("baseline (paper)"));
-        QVector<QPointF> mag, phase, sens;
-        for (const auto& q : current_.bode) {
-            mag.append({q.omega, q.magnitudeDb});
-            phase.append({q.omega, q.phaseDeg});
-            sens.append({q.omega, q.sensitivityDb});
-        }
-        mag_->setSamples(mag);
-        phase_->setSamples(phase);
-        sens_->setSamples(sens);
-        const auto& m = current_.margins;
-        gmMarker_->setVisible(std::isfinite(m.phaseCrossoverRadS));
-        gmMarker_->setXValue(m.phaseCrossoverRadS);
-        gmMarker_->setLabel(QwtText(tr("GM %1 dB").arg(m.gainMarginDb, 0, 'f', 1)));
-        pmMarker_->setVisible(std::isfinite(m.crossoverRadS));
-        pmMarker_->setXValue(m.crossoverRadS);
-        pmMarker_->setLabel(QwtText(tr("PM %1°").arg(m.phaseMarginDeg, 0, 'f', 1)));
-        msMarker_->setVisible(std::isfinite(m.msRadS));
-        msMarker_->setValue(m.msRadS, 20 * std::log10(m.ms));
-        msMarker_->setLabel(QwtText(tr("Ms %1").arg(m.ms, 0, 'f', 2)));
-    }
-    drawBound();
-    drawSaturation();
-    for (QwtPlot* p : {yPlot_, uPlot_, magPlot_, phasePlot_, sPlot_})
-        rescaleToData(p);
-}
-
-// The bound of performance_limits.h for the model's smallest RHP zero at the prediction's
-// undershoot: a dashed line with its sentence, on the side of the line with more room.
-void TuningPage::drawBound() {
-    const control::SettlingLimit limit =
-        predictionValid_ ? control::settlingLimit(model_, current_.metrics.undershootPercent)
-                         : control::SettlingLimit{};
-    const bool show =
-        limit.zeroRadS > 0 && std::isfinite(limit.settlingTime) && limit.settlingTime > 0;
-    boundMarker_->setVisible(show);
-    if (show) {
-        boundMarker_->setXValue(limit.settlingTime);
-        QwtText label(tr("no controller settles before this at this undershoot") +
-                      QLatin1Char('\n') +
-                      tr("%1 s at %2 % undershoot (RHP zero %3 rad/s)")
-                          .arg(limit.settlingTime, 0, 'f', 1)
-                          .arg(limit.undershootPercent, 0, 'f', 1)
-                          .arg(limit.zeroRadS, 0, 'g', 3));
-        label.setColor(colors::descending);
-        QColor back = yPlot_->canvasBackground().color();
-        back.setAlpha(215);
-        label.setBackgroundBrush(back);
-        label.setRenderFlags(Qt::AlignLeft);
-        boundMarker_->setLabel(label);
-        // The time axis spans the prediction (0 .. its duration, rounded out to ticks): the
-        // label goes right of the line where it fits, else left of it.
-        const double width = yPlot_->canvas()->width();
-        const double at = width * limit.settlingTime / std::max(current_.duration, 1e-9);
-        const double needed = label.textSize(yPlot_->canvas()->font()).width() + 8;
-        const bool left = at + needed > width && at - needed >= 0;
-        boundMarker_->setLabelAlignment((left ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignBottom);
-    }
-}
-
-// The prediction's saturation (StepMetrics: first and last saturated sample, time at each
-// limit) as a band on the u plot and a labelled line at its start.
-void TuningPage::drawSaturation() {
-    const control::StepMetrics& m = current_.metrics;
-    const bool show = predictionValid_ && m.saturates() && std::isfinite(m.saturationStart);
-    saturationZone_->setVisible(show);
-    saturationMarker_->setVisible(show);
-    if (!show)
-        return;
-    const double end = std::max(m.saturationEnd, m.saturationStart + options_.ts);
-    saturationZone_->setInterval(m.saturationStart, end);
-    saturationMarker_->setXValue(m.saturationStart);
-    QwtText label(saturationSummary(m));
-    label.setColor(colors::descending);
-    QColor back = uPlot_->canvasBackground().color();
-    back.setAlpha(215);
-    label.setBackgroundBrush(back);
-    saturationMarker_->setLabel(label);
-}
-
-QString TuningPage::saturationSummary(const control::StepMetrics& m) const {
-    const bool upper = m.timeAtUpperLimit > 0, lower = m.timeAtLowerLimit > 0;
-    const QString where = upper && lower ? tr("at 0 and at 65535 codes")
-                          : upper        ? tr("at 65535 codes")
-                          : lower        ? tr("at 0 codes")
-                                         : tr("in the slew limit");
-    return tr("saturates %1 from %2 s to %3 s (%4 s in all)")
-        .arg(where)
-        .arg(m.saturationStart, 0, 'g', 4)
-        .arg(m.saturationEnd, 0, 'g', 4)
-        .arg(m.timeInSaturation, 0, 'g', 3);
+    const bool appliedBase = baseline_->currentData().toInt() == int(Baseline::Applied) && applied_;
+    plots_->showPrediction(predictionValid_ ? &current_ : nullptr, &baselinePrediction_,
+                           appliedBase, model_, options_.ts);
 }
 
 void TuningPage::updateMetrics() {
-    auto column = [this](int col, const control::StepMetrics* s, const control::LoopMargins* m) {
-        auto set = [this, col](int row, const QString& text) {
-            metrics_->item(row, col)->setText(text);
-        };
-        if (!s) {
-            for (int r = 0; r < MetricCount; ++r)
-                set(r, QString());
-            return;
-        }
-        set(Rise, fixed(s->riseTime, 1, tr("s")));
-        set(Overshoot, fixed(s->overshootPercent, 2, tr("%")));
-        set(Undershoot, fixed(s->undershootPercent, 2, tr("%")));
-        set(Settling, fixed(s->settlingTime, 1, tr("s")));
-        set(Iae, general(s->iae, 3));
-        // A predicted or measured input at a limit of the range says so, not a plain 65535.
-        set(PeakU, s->timeInSaturation > 0
-                       ? tr("saturates, %1 s").arg(s->timeInSaturation, 0, 'g', 3)
-                       : general(s->peakU, 5));
-        metrics_->item(PeakU, col)
-            ->setToolTip(s->timeInSaturation > 0 && std::isfinite(s->saturationStart)
-                             ? saturationSummary(*s)
-                             : QString());
-        set(Gm, m ? fixed(m->gainMarginDb, 1, tr("dB")) : QString());
-        set(Pm, m ? fixed(m->phaseMarginDeg, 1, tr("°")) : QString());
-        set(Ms, m ? fixed(m->ms, 2) : QString());
-        set(Stable, m ? (m->stable ? tr("yes") : tr("NO")) : QString());
-    };
-    if (predictionValid_) {
-        column(0, &current_.metrics, &current_.margins);
-        column(1, &baselinePrediction_.metrics, &baselinePrediction_.margins);
-    } else {
-        column(0, nullptr, nullptr);
-        column(1, nullptr, nullptr);
-    }
+    using Column = MetricsTable::Column;
+    metrics_->showColumn(Column::Predicted, predictionValid_ ? &current_.metrics : nullptr,
+                         &current_.margins);
+    metrics_->showColumn(Column::Baseline,
+                         predictionValid_ ? &baselinePrediction_.metrics : nullptr,
+                         &baselinePrediction_.margins);
     // Measured: the figures of the last closed-loop step run from this page.
     if (lastMeasured_.isEmpty()) {
-        column(2, nullptr, nullptr);
+        metrics_->showColumn(Column::Measured, nullptr, nullptr);
     } else {
         // Positions are not shown: any scale reads the times and percentages alike.
         const control::StepMetrics s = experiment::stepMetricsFromJson(lastMeasured_, 1.0);
-        column(2, &s, nullptr);
-        metrics_->horizontalHeaderItem(2)->setText(lastTrial_ >= 0 ? tr("Trial %1").arg(lastTrial_)
-                                                                   : tr("Measured"));
+        metrics_->showColumn(Column::Measured, &s, nullptr);
+        metrics_->setMeasuredTrial(lastTrial_);
     }
-    const bool bad = predictionValid_ && !current_.margins.stable;
-    for (int r = 0; r < MetricCount; ++r)
-        metrics_->item(r, 0)->setBackground(bad ? QBrush(QColor(0xfd, 0xe0, 0xe0)) : QBrush());
+    metrics_->markPredictedUnstable(predictionValid_ && !current_.margins.stable);
 }
 
 void TuningPage::updateApplyState() {
@@ -990,7 +438,7 @@ void TuningPage::updateApplyState() {
     const bool running = session_.runningExperiment(session_.channel()) != nullptr;
     apply_->setEnabled(ok && session_.connected() && !running);
     run_->setEnabled(ok && session_.connected() && !running && !closedLoop_);
-    tune_->setEnabled(!tuning_);
+    presets_->tuneButton()->setEnabled(!tuning_);
     const control::PidGains g = gains();
     // Edited: what the device would not read back as the applied design.
     const bool gainsEdited = !applied_ || !control::samePidGains(*applied_, g);
@@ -998,14 +446,8 @@ void TuningPage::updateApplyState() {
         applied_ && !control::sameReferenceFilter(appliedReference_, reference_);
     const bool edited = gainsEdited || pathEdited;
     revert_->setEnabled(applied_.has_value() && edited);
-    for (QDoubleSpinBox* s : {spins_[Kp], spins_[Ki], spins_[Kd], spins_[N], b_, c_})
-        s->setStyleSheet(
-            gainsEdited ? QStringLiteral("QDoubleSpinBox { background: #fff4d6; color: #222; }")
-                        : QString());
-    for (QLineEdit* e : {refSetpoint_, refFeedforward_, refImpulses_})
-        e->setStyleSheet(pathEdited
-                             ? QStringLiteral("QLineEdit { background: #fff4d6; color: #222; }")
-                             : QString());
+    gainEditor_->markEdited(gainsEdited);
+    refBox_->markEdited(pathEdited);
     const QString red = QStringLiteral("<span style='color:%1'>%2</span>")
                             .arg(errorColor(editedLabel_), QStringLiteral("%1"));
     if (!predictionValid_)
@@ -1032,7 +474,7 @@ void TuningPage::updateApplyState() {
 }
 
 bool TuningPage::eventFilter(QObject* watched, QEvent* event) {
-    if (event->type() == QEvent::Paint && watched == yPlot_->canvas() && editPending_ &&
+    if (event->type() == QEvent::Paint && watched == plots_->stepPlot()->canvas() && editPending_ &&
         !predictionPending_) {
         // The paint itself counts too: the figure ends when the canvas has been repainted.
         watched->event(event);
@@ -1049,14 +491,9 @@ bool TuningPage::tune() {
     if (tuning_)
         return false;
     control::TuningMethod method;
-    if (!control::parseTuningMethod(method_->currentData().toString().toStdString(), &method))
+    if (!presets_->method(&method))
         return false;
-    control::TuningOptions o;
-    o.phaseMarginDeg = pm_->value();
-    o.maxOvershootPercent = maxOvershoot_->value();
-    o.maxUndershootPercent = maxUndershoot_->value();
-    if (maxMs_->value() > 1.0)
-        o.maxMs = maxMs_->value();
+    control::TuningOptions o = presets_->options();
     o.ts = ts_->value();
     // The step asked from the rest output, inside the DAC's range: every method's prediction
     // simulates it, itae searches within it, 2dof's feedforward stays in its headroom.
@@ -1066,14 +503,14 @@ bool TuningPage::tune() {
     o.uMax = protocol::kDacMax;
     tuning_ = true;
     updateApplyState();
-    setMessage(tr("tuning (%1)…").arg(method_->currentText()), false);
+    setMessage(tr("tuning (%1)…").arg(presets_->methodTitle()), false);
     data::runInBackground(
         this, [g = model_, method, o] { return control::tunePid(g, method, o); },
         [this](control::TuningResult r) {
             tuning_ = false;
             if (!r.ok) {
                 setMessage(tr("%1 found no design: %2")
-                               .arg(method_->currentText(), QString::fromStdString(r.error)),
+                               .arg(presets_->methodTitle(), QString::fromStdString(r.error)),
                            true);
                 updateApplyState();
                 Q_EMIT tuned(false);
@@ -1082,7 +519,7 @@ bool TuningPage::tune() {
             setGains(r.gains);
             setReferencePath(r.reference);  // empty for the 1-DOF methods
             setMessage(r.note.empty() ? tr("%1: settling %2 s, overshoot %3%, Ms %4")
-                                            .arg(method_->currentText())
+                                            .arg(presets_->methodTitle())
                                             .arg(r.step.settlingTime, 0, 'f', 1)
                                             .arg(r.step.overshootPercent, 0, 'f', 2)
                                             .arg(r.margins.ms, 0, 'f', 2)
@@ -1195,8 +632,7 @@ void TuningPage::onExperimentEnded(experiment::Experiment* e) {
         // The test's records start before the step; the prediction at the step.
         const double pre =
             result[QLatin1String("reference")][QLatin1String("pre_step_s")].toDouble();
-        yMeasured_->setSamples(points(cl->measured().t, cl->measured().y, -pre));
-        uMeasured_->setSamples(points(cl->measured().t, cl->measured().u, -pre));
+        plots_->showMeasured(cl->measured().t, cl->measured().y, cl->measured().u, -pre);
         // The run set the gains and switched the reference path off when it ended.
         applied_ = gains();
         appliedReference_ = {};
@@ -1205,8 +641,6 @@ void TuningPage::onExperimentEnded(experiment::Experiment* e) {
                        .arg(current_.metrics.settlingTime, 0, 'f', 1),
                    false);
         updateMetrics();
-        for (QwtPlot* p : {yPlot_, uPlot_})
-            rescaleToData(p);
     } else {
         setMessage(tr("the closed-loop step did not complete: %1").arg(e->failureReason()), true);
     }
@@ -1216,33 +650,7 @@ void TuningPage::onExperimentEnded(experiment::Experiment* e) {
 }
 
 void TuningPage::reloadTrials() {
-    trialsModel_->removeRows(0, trialsModel_->rowCount());
-    auto* store = session_.store();
-    if (!store)
-        return;
-    const int ch = session_.channel();
-    auto number = [](const QJsonObject& o, const char* key) {
-        const QJsonValue v = o[QLatin1String(key)];
-        return v.isDouble() ? QString::number(v.toDouble(), 'f', 1) : QStringLiteral("—");
-    };
-    for (const store::PidTrialRecord& t : store->pidTrials()) {
-        if (t.channel && *t.channel != ch)
-            continue;
-        const session::ServoDesign design = session::trialDesign(t);
-        const bool run = t.runId.has_value();
-        QList<QStandardItem*> row{
-            new QStandardItem(QString::number(t.id)),
-            new QStandardItem(run ? tr("step run %1").arg(*t.runId) : tr("applied")),
-            new QStandardItem(QString::number(t.kp, 'g', 5)),
-            new QStandardItem(QString::number(t.ki, 'g', 5)),
-            new QStandardItem(QString::number(t.kd, 'g', 5)),
-            new QStandardItem(number(t.predicted, "settling_time_s")),
-            new QStandardItem(run ? number(t.measured, "settling_time_s") : QString())};
-        row.front()->setData(QVariant::fromValue(design.gains), Qt::UserRole + 1);
-        row.front()->setData(QVariant::fromValue(design.reference), Qt::UserRole + 2);
-        trialsModel_->insertRow(0, row);  // newest first
-    }
-    trials_->resizeColumnsToContents();
+    trials_->reload(session_.store(), session_.channel());
 }
 
 void TuningPage::setMessage(const QString& text, bool error) {

@@ -11,6 +11,12 @@
 // overlays what the stack did on what the model predicted.
 #include "control/tuning.h"
 #include "ident/transfer_function.h"
+#include "pages/tuning/gain_editor.h"
+#include "pages/tuning/metrics_table.h"
+#include "pages/tuning/prediction_plots.h"
+#include "pages/tuning/reference_path_box.h"
+#include "pages/tuning/trials_view.h"
+#include "pages/tuning/tune_presets.h"
 
 #include <QElapsedTimer>
 #include <QJsonObject>
@@ -50,6 +56,7 @@ class LogSlider;
 class TuningPage : public QWidget {
     Q_OBJECT
 public:
+    /// The order of GainEditor::Gain (the tests name the fields by it).
     enum Gain { Kp, Ki, Kd, N, GainCount };
     enum class Baseline { Paper, Applied };
 
@@ -57,12 +64,16 @@ public:
     ~TuningPage() override;
 
     // --- what the operator works with
-    QDoubleSpinBox* gainSpin(Gain g) const { return spins_[g]; }
-    LogSlider* gainSlider(Gain g) const { return sliders_[g]; }
-    QDoubleSpinBox* bSpin() const { return b_; }
-    QDoubleSpinBox* cSpin() const { return c_; }
-    QComboBox* presetCombo() const { return method_; }
-    QPushButton* tuneButton() const { return tune_; }
+    QDoubleSpinBox* gainSpin(Gain g) const {
+        return gainEditor_->spin(static_cast<GainEditor::Gain>(g));
+    }
+    LogSlider* gainSlider(Gain g) const {
+        return gainEditor_->slider(static_cast<GainEditor::Gain>(g));
+    }
+    QDoubleSpinBox* bSpin() const { return gainEditor_->bSpin(); }
+    QDoubleSpinBox* cSpin() const { return gainEditor_->cSpin(); }
+    QComboBox* presetCombo() const { return presets_->methodCombo(); }
+    QPushButton* tuneButton() const { return presets_->tuneButton(); }
     QPushButton* applyButton() const { return apply_; }
     QPushButton* revertButton() const { return revert_; }
     QPushButton* runButton() const { return run_; }
@@ -72,23 +83,25 @@ public:
     QDoubleSpinBox* restVoltsSpin() const { return restVolts_; }
     QDoubleSpinBox* stepSpin() const { return stepNm_; }
     QLabel* messageLabel() const { return message_; }
+    // The parts (pages/tuning/): the figures, the trials, the plots.
     QTableWidget* metricsTable() const { return metrics_; }
-    QTableView* trialsView() const { return trials_; }
-    QwtPlot* stepPlot() const { return yPlot_; }
-    QwtPlotCurve* predictedCurve() const { return yCurrent_; }
-    QwtPlotCurve* baselineCurve() const { return yBaseline_; }
-    QwtPlotCurve* measuredCurve() const { return yMeasured_; }
+    QTableView* trialsView() const { return trials_->table(); }
+    PredictionPlots* plots() const { return plots_; }
+    QwtPlot* stepPlot() const { return plots_->stepPlot(); }
+    QwtPlotCurve* predictedCurve() const { return plots_->predictedCurve(); }
+    QwtPlotCurve* baselineCurve() const { return plots_->baselineCurve(); }
+    QwtPlotCurve* measuredCurve() const { return plots_->measuredCurve(); }
     /// The vertical line at the earliest settling the model's RHP zero allows at the
     /// prediction's undershoot (hidden when the model has no such zero).
-    QwtPlotMarker* boundMarker() const { return boundMarker_; }
+    QwtPlotMarker* boundMarker() const { return plots_->boundMarker(); }
     /// Where the predicted input saturates: a band over the saturated interval of the u plot
     /// and a line at its start labelled with where and how long (hidden when it does not).
-    QwtPlotZoneItem* saturationZone() const { return saturationZone_; }
-    QwtPlotMarker* saturationMarker() const { return saturationMarker_; }
-    QLineEdit* referenceSetpointEdit() const { return refSetpoint_; }
-    QLineEdit* referenceFeedforwardEdit() const { return refFeedforward_; }
-    QLineEdit* referenceImpulsesEdit() const { return refImpulses_; }
-    QPushButton* removeReferenceButton() const { return removeRef_; }
+    QwtPlotZoneItem* saturationZone() const { return plots_->saturationZone(); }
+    QwtPlotMarker* saturationMarker() const { return plots_->saturationMarker(); }
+    QLineEdit* referenceSetpointEdit() const { return refBox_->setpointEdit(); }
+    QLineEdit* referenceFeedforwardEdit() const { return refBox_->feedforwardEdit(); }
+    QLineEdit* referenceImpulsesEdit() const { return refBox_->impulsesEdit(); }
+    QPushButton* removeReferenceButton() const { return refBox_->removeButton(); }
 
     // --- state
     /// The gains in the fields (kp, ki, kd, n, b, c).
@@ -144,10 +157,6 @@ private:
     void drawPrediction();
     void updateMetrics();
     void updateApplyState();
-    void drawBound();
-    void drawSaturation();
-    QString saturationSummary(const control::StepMetrics& m) const;
-    void showReferencePath();
     void onChannelChanged();
     void readAppliedGains();
     void reloadTrials();
@@ -163,17 +172,8 @@ private:
     QDoubleSpinBox* ts_ = nullptr;
     QDoubleSpinBox* restVolts_ = nullptr;
     QDoubleSpinBox* stepNm_ = nullptr;
-    QDoubleSpinBox* spins_[GainCount] = {};
-    LogSlider* sliders_[GainCount] = {};
-    QDoubleSpinBox* b_ = nullptr;
-    QDoubleSpinBox* c_ = nullptr;
-    QComboBox* antiWindup_ = nullptr;
-    QComboBox* method_ = nullptr;
-    QDoubleSpinBox* pm_ = nullptr;
-    QDoubleSpinBox* maxOvershoot_ = nullptr;
-    QDoubleSpinBox* maxMs_ = nullptr;
-    QDoubleSpinBox* maxUndershoot_ = nullptr;
-    QPushButton* tune_ = nullptr;
+    GainEditor* gainEditor_ = nullptr;
+    TunePresets* presets_ = nullptr;
     QComboBox* baseline_ = nullptr;
     QPushButton* apply_ = nullptr;
     QPushButton* revert_ = nullptr;
@@ -181,37 +181,10 @@ private:
     QCheckBox* throughInverse_ = nullptr;
     QLabel* editedLabel_ = nullptr;
     QLabel* message_ = nullptr;
-    QTableWidget* metrics_ = nullptr;
-    QTableView* trials_ = nullptr;
-    QStandardItemModel* trialsModel_ = nullptr;
-    QTabWidget* tabs_ = nullptr;
-    QwtPlot* yPlot_ = nullptr;
-    QwtPlot* uPlot_ = nullptr;
-    QwtPlot* magPlot_ = nullptr;
-    QwtPlot* phasePlot_ = nullptr;
-    QwtPlot* sPlot_ = nullptr;
-    QwtPlotCurve* yCurrent_ = nullptr;
-    QwtPlotCurve* yBaseline_ = nullptr;
-    QwtPlotCurve* yMeasured_ = nullptr;
-    QwtPlotCurve* yReference_ = nullptr;
-    QwtPlotCurve* uCurrent_ = nullptr;
-    QwtPlotCurve* uBaseline_ = nullptr;
-    QwtPlotCurve* uMeasured_ = nullptr;
-    QwtPlotCurve* mag_ = nullptr;
-    QwtPlotCurve* phase_ = nullptr;
-    QwtPlotCurve* sens_ = nullptr;
-    QwtPlotMarker* gmMarker_ = nullptr;
-    QwtPlotMarker* pmMarker_ = nullptr;
-    QwtPlotMarker* msMarker_ = nullptr;
-    QwtPlotMarker* boundMarker_ = nullptr;
-    QwtPlotZoneItem* saturationZone_ = nullptr;
-    QwtPlotMarker* saturationMarker_ = nullptr;
-    QLabel* refSummary_ = nullptr;
-    QWidget* refFields_ = nullptr;
-    QLineEdit* refSetpoint_ = nullptr;
-    QLineEdit* refFeedforward_ = nullptr;
-    QLineEdit* refImpulses_ = nullptr;
-    QPushButton* removeRef_ = nullptr;
+    PredictionPlots* plots_ = nullptr;
+    MetricsTable* metrics_ = nullptr;
+    TrialsView* trials_ = nullptr;
+    ReferencePathBox* refBox_ = nullptr;
     control::PredictionOptions options_;
     control::LoopPrediction current_, baselinePrediction_;
     control::ReferenceFilter reference_;

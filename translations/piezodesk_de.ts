@@ -4770,6 +4770,119 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::ModelBox</name>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="16"/>
+        <source>Model (DAC codes → sensor counts)</source>
+        <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="28"/>
+        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
+        <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="30"/>
+        <source>Model as NUM/DEN</source>
+        <translation>Modell als NUM/DEN</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
+        <source>G(&amp;s)</source>
+        <translation>G(&amp;s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="33"/>
+        <source>Active model</source>
+        <translation>Aktives Modell</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
+        <source>The channel&apos;s model chosen on the identification page</source>
+        <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
+        <source>Eq. (1)</source>
+        <translation>Gl. (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
+        <source>The paper&apos;s identified model, eq. (1)</source>
+        <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="44"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="46"/>
+        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
+        <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="49"/>
+        <source>Sample &amp;time</source>
+        <translation>Abtas&amp;tzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="55"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="57"/>
+        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
+        <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="59"/>
+        <source>Rest &amp;output</source>
+        <translation>&amp;Ruheausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="60"/>
+        <source>Run through the PI inverse</source>
+        <translation>Durch die PI-Inverse fahren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="63"/>
+        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
+        <translation>Anwenden und der Schritt im geschlossenen Regelkreis mit eingeschalteter Hysterese-Inversen des Controllers (das PI-Modell des letzten Auf-Ab-Durchlaufs der Sitzung; Anwenden schaltet sie mit dem Entwurf ein oder aus); das Modell sollte dann aus einem Sprungtest über sie stammen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="71"/>
+        <source> nm</source>
+        <translation> nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="72"/>
+        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
+        <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="73"/>
+        <source>Ste&amp;p</source>
+        <translation>Spr&amp;ung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="79"/>
+        <source>model: %1</source>
+        <translation>Modell: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="81"/>
+        <source>model: it must have fewer zeros than poles</source>
+        <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="92"/>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -6322,298 +6435,188 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="64"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="45"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="98"/>
-        <source>Model (DAC codes → sensor counts)</source>
-        <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
-        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
-        <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
-        <source>Model as NUM/DEN</source>
-        <translation>Modell als NUM/DEN</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
-        <source>G(&amp;s)</source>
-        <translation>G(&amp;s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
-        <source>Active model</source>
-        <translation>Aktives Modell</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
-        <source>The channel&apos;s model chosen on the identification page</source>
-        <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="117"/>
-        <source>Eq. (1)</source>
-        <translation>Gl. (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
-        <source>The paper&apos;s identified model, eq. (1)</source>
-        <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="128"/>
-        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
-        <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="131"/>
-        <source>Sample &amp;time</source>
-        <translation>Abtas&amp;tzeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="137"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="139"/>
-        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
-        <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="141"/>
-        <source>Rest &amp;output</source>
-        <translation>&amp;Ruheausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
-        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
-        <translation>Anwenden und der Schritt im geschlossenen Regelkreis mit eingeschalteter Hysterese-Inversen des Controllers (das PI-Modell des letzten Auf-Ab-Durchlaufs der Sitzung; Anwenden schaltet sie mit dem Entwurf ein oder aus); das Modell sollte dann aus einem Sprungtest über sie stammen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="153"/>
-        <source> nm</source>
-        <translation> nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
-        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
-        <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="155"/>
-        <source>Ste&amp;p</source>
-        <translation>Spr&amp;ung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="104"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="105"/>
         <source>Baseline: the applied gains</source>
         <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
         <source>What the prediction is compared with</source>
         <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
         <source>&amp;Apply to device</source>
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="111"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="188"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="189"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="142"/>
-        <source>Run through the PI inverse</source>
-        <translation>Durch die PI-Inverse fahren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
-        <source>model: %1</source>
-        <translation>Modell: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
-        <source>model: it must have fewer zeros than poles</source>
-        <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="143"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="148"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
-        <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="455"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="370"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="376"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="379"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="471"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>The device runs these gains and this reference path</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="473"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="512"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="427"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="521"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="532"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="547"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="569"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="570"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="486"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="586"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="610"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="639"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="554"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="645"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="560"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>

@@ -4769,6 +4769,119 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::ModelBox</name>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="16"/>
+        <source>Model (DAC codes → sensor counts)</source>
+        <translation>模型（DAC 码 → 传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="28"/>
+        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
+        <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="30"/>
+        <source>Model as NUM/DEN</source>
+        <translation>以 NUM/DEN 表示的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
+        <source>G(&amp;s)</source>
+        <translation>G(&amp;s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="33"/>
+        <source>Active model</source>
+        <translation>当前模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
+        <source>The channel&apos;s model chosen on the identification page</source>
+        <translation>在辨识页面为该通道选定的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
+        <source>Eq. (1)</source>
+        <translation>式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
+        <source>The paper&apos;s identified model, eq. (1)</source>
+        <translation>论文辨识得到的模型，式 (1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="44"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="46"/>
+        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
+        <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="49"/>
+        <source>Sample &amp;time</source>
+        <translation>采样时间(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="55"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="57"/>
+        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
+        <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="59"/>
+        <source>Rest &amp;output</source>
+        <translation>静止输出(&amp;O)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="60"/>
+        <source>Run through the PI inverse</source>
+        <translation>经由 PI 逆模型运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="63"/>
+        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
+        <translation>应用和闭环阶跃时打开控制器的迟滞逆模型（会话中最后一次上下扫描的 PI 模型；应用时随设计将其打开或关闭）；此时模型应来自经该逆模型的阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="71"/>
+        <source> nm</source>
+        <translation> nm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="72"/>
+        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
+        <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="73"/>
+        <source>Ste&amp;p</source>
+        <translation>阶跃(&amp;E)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="79"/>
+        <source>model: %1</source>
+        <translation>模型：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="81"/>
+        <source>model: it must have fewer zeros than poles</source>
+        <translation>模型：零点数必须少于极点数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="92"/>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -6320,298 +6433,188 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="64"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="235"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="45"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="98"/>
-        <source>Model (DAC codes → sensor counts)</source>
-        <translation>模型（DAC 码 → 传感器计数）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
-        <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
-        <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
-        <source>Model as NUM/DEN</source>
-        <translation>以 NUM/DEN 表示的模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
-        <source>G(&amp;s)</source>
-        <translation>G(&amp;s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
-        <source>Active model</source>
-        <translation>当前模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
-        <source>The channel&apos;s model chosen on the identification page</source>
-        <translation>在辨识页面为该通道选定的模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="117"/>
-        <source>Eq. (1)</source>
-        <translation>式 (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
-        <source>The paper&apos;s identified model, eq. (1)</source>
-        <translation>论文辨识得到的模型，式 (1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="128"/>
-        <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
-        <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="131"/>
-        <source>Sample &amp;time</source>
-        <translation>采样时间(&amp;T)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="137"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="139"/>
-        <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
-        <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="141"/>
-        <source>Rest &amp;output</source>
-        <translation>静止输出(&amp;O)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
-        <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
-        <translation>应用和闭环阶跃时打开控制器的迟滞逆模型（会话中最后一次上下扫描的 PI 模型；应用时随设计将其打开或关闭）；此时模型应来自经该逆模型的阶跃测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="153"/>
-        <source> nm</source>
-        <translation> nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
-        <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
-        <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="155"/>
-        <source>Ste&amp;p</source>
-        <translation>阶跃(&amp;E)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="104"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>基准：论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="181"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="105"/>
         <source>Baseline: the applied gains</source>
         <translation>基准：已应用的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="182"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
         <source>What the prediction is compared with</source>
         <translation>预测所对比的对象</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="183"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
         <source>&amp;Apply to device</source>
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="186"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="111"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="188"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="189"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="142"/>
-        <source>Run through the PI inverse</source>
-        <translation>经由 PI 逆模型运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="192"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="222"/>
-        <source>model: %1</source>
-        <translation>模型：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
-        <source>model: it must have fewer zeros than poles</source>
-        <translation>模型：零点数必须少于极点数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="225"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="143"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="229"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="148"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="291"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="297"/>
-        <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="309"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="455"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="370"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="461"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="376"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="464"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="379"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="468"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="471"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>The device runs these gains and this reference path</source>
         <translation>设备正以这些参数和此参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="473"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="506"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="512"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="427"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="521"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="532"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="543"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="547"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="569"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="570"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="571"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="486"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="574"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="586"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="610"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="639"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="554"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="645"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="560"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>

@@ -16,6 +16,7 @@ set(piezoui_sources
     pages/tuning/trials_view.h pages/tuning/trials_view.cpp
     pages/tuning/gain_editor.h pages/tuning/gain_editor.cpp
     pages/tuning/tune_presets.h pages/tuning/tune_presets.cpp
+    pages/tuning/model_box.h pages/tuning/model_box.cpp
     pages/tuning/reference_path_box.h pages/tuning/reference_path_box.cpp
     pages/position_page.h pages/position_page.cpp
     models/runs_model.h models/runs_model.cpp

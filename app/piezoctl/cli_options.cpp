@@ -51,4 +51,26 @@ bool numberOption(const std::map<std::string, std::string>& values, const std::s
     return true;
 }
 
+std::optional<int> readCommandOptions(const char* command, const char* usage,
+                                      const QStringList& args,
+                                      const std::vector<std::string>& known, CommandIo& io,
+                                      std::map<std::string, std::string>* values) {
+    if (args.contains(QLatin1String("--help"))) {
+        io.out << usage;
+        return 0;
+    }
+    std::vector<std::string> plain;
+    for (const QString& a : args)
+        plain.push_back(a.toStdString());
+    std::string error;
+    if (!parseLongOptions(plain, known, values, &error))
+        return badInput(io, command, error);
+    return std::nullopt;
+}
+
+int badInput(CommandIo& io, const char* command, const std::string& why) {
+    io.err << "piezoctl " << command << ": " << QString::fromStdString(why) << "\n";
+    return 2;
+}
+
 }  // namespace piezoctl

@@ -48,22 +48,13 @@ const char* schemeKey(control::CompensationScheme s) {
 }
 
 int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
-    if (qargs.contains(QLatin1String("--help"))) {
-        io.out << kUsage;
-        return 0;
-    }
-    std::vector<std::string> args;
-    for (const QString& a : qargs)
-        args.push_back(a.toStdString());
     std::map<std::string, std::string> opt;
+    if (const auto rc = piezoctl::readCommandOptions(
+            "compensate", kUsage, qargs, {"profile", "method", "noise", "seed", "format"}, io,
+            &opt))
+        return *rc;
     std::string err;
-    auto fail = [&](const std::string& why) {
-        io.err << "piezoctl compensate: " << QString::fromStdString(why) << "\n";
-        return 2;
-    };
-    if (!piezoctl::parseLongOptions(args, {"profile", "method", "noise", "seed", "format"}, &opt,
-                                    &err))
-        return fail(err);
+    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, "compensate", why); };
     if (!opt.count("profile"))
         return fail("--profile is required");
     control::CompensationStudyOptions o;

@@ -41,44 +41,34 @@ const char* const kUsage =
     "the input saturates.\n";
 
 int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
-    if (qargs.contains(QLatin1String("--help"))) {
-        io.out << kUsage;
-        return 0;
-    }
-    std::vector<std::string> args;
-    for (const QString& a : qargs)
-        args.push_back(a.toStdString());
     std::map<std::string, std::string> opt;
+    if (const auto rc = piezoctl::readCommandOptions("simulate-pid", kUsage, qargs,
+                                                     {"model",
+                                                      "delay",
+                                                      "kp",
+                                                      "ki",
+                                                      "kd",
+                                                      "n",
+                                                      "b",
+                                                      "c",
+                                                      "ts",
+                                                      "setpoint",
+                                                      "duration",
+                                                      "reference",
+                                                      "period",
+                                                      "u-min",
+                                                      "u-max",
+                                                      "slew",
+                                                      "format",
+                                                      "setpoint-filter",
+                                                      "feedforward-filter",
+                                                      "impulses",
+                                                      "rest-output",
+                                                      "step"},
+                                                     io, &opt))
+        return *rc;
     std::string err;
-    auto fail = [&](const std::string& why) {
-        io.err << "piezoctl simulate-pid: " << QString::fromStdString(why) << "\n";
-        return 2;
-    };
-    if (!piezoctl::parseLongOptions(args,
-                                    {"model",
-                                     "delay",
-                                     "kp",
-                                     "ki",
-                                     "kd",
-                                     "n",
-                                     "b",
-                                     "c",
-                                     "ts",
-                                     "setpoint",
-                                     "duration",
-                                     "reference",
-                                     "period",
-                                     "u-min",
-                                     "u-max",
-                                     "slew",
-                                     "format",
-                                     "setpoint-filter",
-                                     "feedforward-filter",
-                                     "impulses",
-                                     "rest-output",
-                                     "step"},
-                                    &opt, &err))
-        return fail(err);
+    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, "simulate-pid", why); };
     for (const char* required : {"model", "kp", "ki", "kd"})
         if (!opt.count(required))
             return fail(std::string("--") + required + " is required");

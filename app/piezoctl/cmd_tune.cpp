@@ -44,25 +44,15 @@ const char* const kUsage =
     "right-half-plane zero; null: none). csv: the predicted unit step as t,r,y,u.\n";
 
 int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
-    if (qargs.contains(QLatin1String("--help"))) {
-        io.out << kUsage;
-        return 0;
-    }
-    std::vector<std::string> args;
-    for (const QString& a : qargs)
-        args.push_back(a.toStdString());
     std::map<std::string, std::string> opt;
-    std::string err;
-    auto fail = [&](const std::string& why) {
-        io.err << "piezoctl tune: " << QString::fromStdString(why) << "\n";
-        return 2;
-    };
-    if (!piezoctl::parseLongOptions(
-            args,
+    if (const auto rc = piezoctl::readCommandOptions(
+            "tune", kUsage, qargs,
             {"model", "method", "phase-margin", "max-overshoot", "max-ms", "max-undershoot", "ts",
              "max-input-ratio", "format", "rest-output", "step"},
-            &opt, &err))
-        return fail(err);
+            io, &opt))
+        return *rc;
+    std::string err;
+    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, "tune", why); };
     for (const char* required : {"model", "method"})
         if (!opt.count(required))
             return fail(std::string("--") + required + " is required");

@@ -37,25 +37,6 @@
 
 namespace piezo::ui {
 
-namespace {
-
-// "NUM/DEN[:DELAY]" with every digit a double needs, what parseTransferFunction and
-// ident::modelFromArgument read back.
-QString modelText(const ident::TransferFunction& g) {
-    auto list = [](const std::vector<double>& c) {
-        QStringList s;
-        for (double v : c)
-            s << QString::fromStdString(ident::formatNumber(v, 12));
-        return s.join(QLatin1Char(','));
-    };
-    QString t = list(g.num) + QLatin1Char('/') + list(g.den);
-    if (g.delay > 0)
-        t += QLatin1Char(':') + QString::fromStdString(ident::formatNumber(g.delay, 12));
-    return t;
-}
-
-}  // namespace
-
 TuningPage::TuningPage(session::AppSession& session, QWidget* parent)
     : QWidget(parent), session_(session) {
     model_ = control::paperModel();
@@ -95,65 +76,8 @@ void TuningPage::buildUi() {
     ll->setContentsMargins(0, 0, 0, 0);
 
     // The model and the loop's conditions.
-    auto* modelBox = new QGroupBox(tr("Model (DAC codes → sensor counts)"));
-    auto* mf = new QFormLayout(modelBox);
-    mf->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-    modelLabel_ = new QLabel;
-    modelLabel_->setObjectName(QStringLiteral("tuningModelLabel"));
-    modelLabel_->setWordWrap(true);
-    modelLabel_->setTextFormat(Qt::RichText);
-    modelLabel_->setMinimumWidth(10);
-    mf->addRow(modelLabel_);
-    modelEdit_ = new QLineEdit;
-    modelEdit_->setObjectName(QStringLiteral("tuningModelEdit"));
-    modelEdit_->setToolTip(
-        tr("NUM/DEN[:DELAY], coefficients highest power of s first, e.g. "
-           "-0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)"));
-    modelEdit_->setAccessibleName(tr("Model as NUM/DEN"));
-    mf->addRow(tr("G(&s)"), modelEdit_);
-    auto* modelButtons = new QHBoxLayout;
-    auto* activeButton = new QPushButton(tr("Active model"));
-    activeButton->setToolTip(tr("The channel's model chosen on the identification page"));
-    auto* paperButton = new QPushButton(tr("Eq. (1)"));
-    paperButton->setToolTip(tr("The paper's identified model, eq. (1)"));
-    modelButtons->addWidget(activeButton);
-    modelButtons->addWidget(paperButton);
-    mf->addRow(modelButtons);
-    ts_ = new QDoubleSpinBox;
-    ts_->setDecimals(4);
-    ts_->setRange(0.0001, 1);
-    ts_->setValue(0.01);
-    ts_->setSuffix(tr(" s"));
-    ts_->setToolTip(
-        tr("The sample time the prediction's discrete PID runs at (the paper's "
-           "10 ms; the virtual PC/104's servo runs at 1 ms, which changes the "
-           "figures of eq. (1)'s slow loop by less than 1%)"));
-    mf->addRow(tr("Sample &time"), ts_);
-    restVolts_ = new QDoubleSpinBox;
-    restVolts_->setObjectName(QStringLiteral("restOutput"));
-    restVolts_->setRange(0, protocol::kVoltMax);
-    restVolts_->setDecimals(1);
-    restVolts_->setValue(30);
-    restVolts_->setSuffix(tr(" V"));
-    restVolts_->setToolTip(
-        tr("The output before the step: with 0-150 V it sets how far the PID "
-           "can push up and down (the device's output limits)"));
-    mf->addRow(tr("Rest &output"), restVolts_);
-    throughInverse_ = new QCheckBox(tr("Run through the PI inverse"));
-    throughInverse_->setObjectName(QStringLiteral("runThroughInverse"));
-    throughInverse_->setToolTip(
-        tr("Apply and the closed-loop step with the controller's hysteresis inverse on (the PI "
-           "model of the session's last up-down sweep; Apply switches it on or off with the "
-           "design); the model should then come from a step test through it"));
-    mf->addRow(throughInverse_);
-    stepNm_ = new QDoubleSpinBox;
-    stepNm_->setRange(-1e5, 1e5);
-    stepNm_->setDecimals(0);
-    stepNm_->setValue(experiment::ClosedLoopParams{}.stepNm);
-    stepNm_->setSuffix(tr(" nm"));
-    stepNm_->setToolTip(tr("The setpoint step predicted and run by \"Run closed-loop step\""));
-    mf->addRow(tr("Ste&p"), stepNm_);
-    ll->addWidget(modelBox);
+    modelBox_ = new ModelBox;
+    ll->addWidget(modelBox_);
 
     // Gains: spin box + logarithmic slider each.
     gainEditor_ = new GainEditor;
@@ -215,26 +139,20 @@ void TuningPage::buildUi() {
     rl->addWidget(buildPlots(), 1);
     hl->addWidget(rightPane, 1);
 
-    connect(modelEdit_, &QLineEdit::returnPressed, this, [this] {
-        std::string why;
-        const auto g = ident::parseTransferFunction(modelEdit_->text().toStdString(), &why);
-        if (!g)
-            return setMessage(tr("model: %1").arg(QString::fromStdString(why)), true);
-        if (g->zeros() >= g->poles())
-            return setMessage(tr("model: it must have fewer zeros than poles"), true);
-        setModel(*g, tr("typed"));
-    });
-    connect(activeButton, &QPushButton::clicked, this, [this] {
+    connect(modelBox_, &ModelBox::modelTyped, this,
+            [this](const ident::TransferFunction& g) { setModel(g, tr("typed")); });
+    connect(modelBox_, &ModelBox::modelRefused, this,
+            [this](const QString& why) { setMessage(why, true); });
+    connect(modelBox_, &ModelBox::activeModelRequested, this, [this] {
         if (!useActiveModel())
             setMessage(tr("channel %1 has no active model yet: identify one and press "
                           "\"Use for control\"")
                            .arg(session_.channel()),
                        true);
     });
-    connect(paperButton, &QPushButton::clicked, this,
+    connect(modelBox_, &ModelBox::paperModelRequested, this,
             [this] { setModel(control::paperModel(), tr("the paper's eq. (1)")); });
-    for (QDoubleSpinBox* s : {ts_, restVolts_, stepNm_})
-        connect(s, &QDoubleSpinBox::valueChanged, this, &TuningPage::schedulePrediction);
+    connect(modelBox_, &ModelBox::conditionsChanged, this, &TuningPage::schedulePrediction);
     connect(baseline_, &QComboBox::currentIndexChanged, this, &TuningPage::schedulePrediction);
     connect(presets_->tuneButton(), &QPushButton::clicked, this, &TuningPage::tune);
     connect(apply_, &QPushButton::clicked, this, &TuningPage::apply);
@@ -293,10 +211,7 @@ void TuningPage::setModel(const ident::TransferFunction& g, const QString& label
                    false);
     }
     model_ = g;
-    modelEdit_->setText(modelText(g));
-    modelLabel_->setText(tr("<b>%1</b>: %2<br>DC gain %3 counts/code")
-                             .arg(label.toHtmlEscaped(), QString::fromStdString(g.toHtml(4)))
-                             .arg(g.dcGain(), 0, 'g', 4));
+    modelBox_->showModel(g, label);
     plots_->clearMeasured();
     lastMeasured_ = {};
     schedulePrediction();
@@ -327,7 +242,7 @@ void TuningPage::readAppliedGains() {
             return;
         self->applied_ = d->gains;
         self->appliedReference_ = d->reference;
-        self->restVolts_->setValue(self->session_.status(ch).volts);
+        self->modelBox_->setRestVolts(self->session_.status(ch).volts);
         self->schedulePrediction();
     });
 }
@@ -341,14 +256,14 @@ void TuningPage::setReferencePath(const control::ReferenceFilter& f) {
 // --- prediction
 
 double TuningPage::stepCounts() const {
-    return stepNm_->value() / experiment::ClosedLoopParams{}.nominalNmPerCount;
+    return modelBox_->stepNm() / experiment::ClosedLoopParams{}.nominalNmPerCount;
 }
 
 control::PredictionOptions TuningPage::predictionOptions(const control::PidGains&) const {
     control::PredictionOptions o;
-    o.ts = ts_->value();
+    o.ts = modelBox_->sampleTime();
     o.amplitude = stepCounts();
-    const double u0 = protocol::voltsToCode(restVolts_->value());
+    const double u0 = protocol::voltsToCode(modelBox_->restVolts());
     o.limits = {-u0, double(protocol::kDacMax) - u0, 0.0};
     o.antiWindup = gainEditor_->antiWindup();
     return o;
@@ -494,10 +409,10 @@ bool TuningPage::tune() {
     if (!presets_->method(&method))
         return false;
     control::TuningOptions o = presets_->options();
-    o.ts = ts_->value();
+    o.ts = modelBox_->sampleTime();
     // The step asked from the rest output, inside the DAC's range: every method's prediction
     // simulates it, itae searches within it, 2dof's feedforward stays in its headroom.
-    o.restOutput = protocol::voltsToCode(restVolts_->value());
+    o.restOutput = protocol::voltsToCode(modelBox_->restVolts());
     o.step = stepCounts();
     o.uMin = 0;
     o.uMax = protocol::kDacMax;
@@ -555,7 +470,7 @@ bool TuningPage::apply() {
     predicted.insert(QStringLiteral("amplitude_counts"), options_.amplitude);
     // The design as a whole: gains, weights, reference path and the inverse state it was
     // made for (a model identified through the PI inverse: "Run through the PI inverse").
-    session::ServoDesign design{gains(), reference_, throughInverse_->isChecked()};
+    session::ServoDesign design{gains(), reference_, modelBox_->throughInverse()};
     const int ch = session_.channel();
     QPointer<TuningPage> self(this);
     session_.applyServoDesign(
@@ -588,13 +503,13 @@ bool TuningPage::runClosedLoop() {
     }
     experiment::ClosedLoopStep step;
     step.gains = gains();
-    step.stepNm = stepNm_->value();
+    step.stepNm = modelBox_->stepNm();
     // The loop closes at rest at the rest output, where the prediction's limits are.
-    step.fromV = restVolts_->value();
-    step.throughInverse = throughInverse_->isChecked();
+    step.fromV = modelBox_->restVolts();
+    step.throughInverse = modelBox_->throughInverse();
     step.predictedSettlingS = current_.metrics.settlingTime;
     step.predictionS = current_.duration;
-    step.model = modelText(model_);
+    step.model = ModelBox::modelText(model_);
     step.reference = reference_;
     const double duration =
         experiment::closedLoopStepDuration(step.predictedSettlingS, step.predictionS);
@@ -608,7 +523,7 @@ bool TuningPage::runClosedLoop() {
     }
     closedLoop_ = e;
     setMessage(tr("closed-loop step of %1 nm running (%2 s)…")
-                   .arg(stepNm_->value(), 0, 'f', 0)
+                   .arg(modelBox_->stepNm(), 0, 'f', 0)
                    .arg(duration, 0, 'f', 0),
                false);
     updateApplyState();

@@ -13,6 +13,7 @@
 #include "ident/transfer_function.h"
 #include "pages/tuning/gain_editor.h"
 #include "pages/tuning/metrics_table.h"
+#include "pages/tuning/model_box.h"
 #include "pages/tuning/prediction_plots.h"
 #include "pages/tuning/reference_path_box.h"
 #include "pages/tuning/trials_view.h"
@@ -78,10 +79,10 @@ public:
     QPushButton* revertButton() const { return revert_; }
     QPushButton* runButton() const { return run_; }
     QComboBox* baselineCombo() const { return baseline_; }
-    QLineEdit* modelEdit() const { return modelEdit_; }
-    QDoubleSpinBox* sampleTimeSpin() const { return ts_; }
-    QDoubleSpinBox* restVoltsSpin() const { return restVolts_; }
-    QDoubleSpinBox* stepSpin() const { return stepNm_; }
+    QLineEdit* modelEdit() const { return modelBox_->modelEdit(); }
+    QDoubleSpinBox* sampleTimeSpin() const { return modelBox_->sampleTimeSpin(); }
+    QDoubleSpinBox* restVoltsSpin() const { return modelBox_->restVoltsSpin(); }
+    QDoubleSpinBox* stepSpin() const { return modelBox_->stepSpin(); }
     QLabel* messageLabel() const { return message_; }
     // The parts (pages/tuning/): the figures, the trials, the plots.
     QTableWidget* metricsTable() const { return metrics_; }
@@ -167,18 +168,13 @@ private:
 
     session::AppSession& session_;
     ident::TransferFunction model_;
-    QLabel* modelLabel_ = nullptr;
-    QLineEdit* modelEdit_ = nullptr;
-    QDoubleSpinBox* ts_ = nullptr;
-    QDoubleSpinBox* restVolts_ = nullptr;
-    QDoubleSpinBox* stepNm_ = nullptr;
+    ModelBox* modelBox_ = nullptr;
     GainEditor* gainEditor_ = nullptr;
     TunePresets* presets_ = nullptr;
     QComboBox* baseline_ = nullptr;
     QPushButton* apply_ = nullptr;
     QPushButton* revert_ = nullptr;
     QPushButton* run_ = nullptr;
-    QCheckBox* throughInverse_ = nullptr;
     QLabel* editedLabel_ = nullptr;
     QLabel* message_ = nullptr;
     PredictionPlots* plots_ = nullptr;

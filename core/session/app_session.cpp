@@ -1,6 +1,7 @@
 #include "session/app_session.h"
 
 #include "data/json_number.h"
+#include "experiment/kinds.h"
 #include "ident/estimator.h"
 #include "link/device_address.h"
 #include "link/sim_link.h"
@@ -472,6 +473,7 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
             if (design.inverseOn)
                 known->hysteresisOn = *design.inverseOn;
         }
+        setServoDesign(channel, design);
         Q_EMIT pidApplied(channel, design, trialId);
         done(true, why, trialId);
     };
@@ -501,8 +503,8 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
             });
     };
     // 1. What runs now, so that a failure can put it back.
-    readServoDesign(channel, [self, channel, design, stored, failed, done](
-                                 std::optional<ServoDesign> previous, const QString& why) {
+    readDesign(channel, [self, channel, design, stored, failed, done](
+                            std::optional<ServoDesign> previous, const QString& why) {
         if (!self)
             return;
         if (!previous) {
@@ -525,26 +527,25 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
                 if (!part.isEmpty())
                     return failed(previous, part, why);
                 // 3. Read every part back.
-                self->readServoDesign(
-                    channel, [design, previous, stored, failed](std::optional<ServoDesign> back,
-                                                                const QString& why) {
-                        if (!back)
-                            return failed(previous, tr("reading the design back"), why);
-                        if (!control::samePidGains(back->gains, design.gains))
-                            return failed(previous, tr("the gains' read-back"),
-                                          tr("the device runs other gains than were sent"));
-                        if (!control::sameReferenceFilter(back->reference, design.reference))
-                            return failed(previous, tr("the reference path's read-back"),
-                                          design.reference.empty()
-                                              ? tr("the device still runs a reference path")
-                                              : tr("the device runs another reference path "
-                                                   "than was sent"));
-                        if (design.inverseOn && back->inverseOn != design.inverseOn)
-                            return failed(previous, tr("the PI inverse's read-back"),
-                                          *design.inverseOn ? tr("the inverse is not on")
-                                                            : tr("the inverse is not off"));
-                        stored();
-                    });
+                self->readDesign(channel, [design, previous, stored, failed](
+                                              std::optional<ServoDesign> back, const QString& why) {
+                    if (!back)
+                        return failed(previous, tr("reading the design back"), why);
+                    if (!control::samePidGains(back->gains, design.gains))
+                        return failed(previous, tr("the gains' read-back"),
+                                      tr("the device runs other gains than were sent"));
+                    if (!control::sameReferenceFilter(back->reference, design.reference))
+                        return failed(previous, tr("the reference path's read-back"),
+                                      design.reference.empty()
+                                          ? tr("the device still runs a reference path")
+                                          : tr("the device runs another reference path "
+                                               "than was sent"));
+                    if (design.inverseOn && back->inverseOn != design.inverseOn)
+                        return failed(previous, tr("the PI inverse's read-back"),
+                                      *design.inverseOn ? tr("the inverse is not on")
+                                                        : tr("the inverse is not off"));
+                    stored();
+                });
             });
     });
 }
@@ -564,7 +565,31 @@ std::optional<ServoDesign> AppSession::lastAppliedDesign(int channel) const {
     return last;
 }
 
+const std::optional<ServoDesign>& AppSession::servoDesign(int channel) const {
+    static const std::optional<ServoDesign> none;
+    if (channel < 1 || channel > kChannels)
+        return none;
+    return servoDesigns_[static_cast<std::size_t>(channel - 1)];
+}
+
+void AppSession::setServoDesign(int channel, const ServoDesign& design) {
+    if (channel < 1 || channel > kChannels)
+        return;
+    servoDesigns_[static_cast<std::size_t>(channel - 1)] = design;
+    Q_EMIT servoDesignChanged(channel);
+}
+
 void AppSession::readServoDesign(int channel, DesignRead done) {
+    QPointer<AppSession> self(this);
+    // What was read is what the channel runs: kept before the caller hears of it.
+    readDesign(channel, [self, channel, done](std::optional<ServoDesign> d, const QString& why) {
+        if (self && d)
+            self->setServoDesign(channel, *d);
+        done(d, why);
+    });
+}
+
+void AppSession::readDesign(int channel, DesignRead done) {
     QPointer<AppSession> self(this);
     device_.channelSettings(channel, [self, channel, done](std::optional<device::ChannelSettings> s,
                                                            const QString& why) {
@@ -716,6 +741,19 @@ void AppSession::onExperimentEnded(experiment::Experiment* e) {
         takeControl();
     }
     QTimer::singleShot(0, this, [this] { restartStream(); });
+    // A closed-loop run that completed leaves its gains on the servo, the path switched off.
+    if (e->status() == Status::Completed &&
+        experiment::isKind(e->kind(), experiment::Kind::ClosedLoop)) {
+        const QJsonObject g = e->result()[QLatin1String("gains")].toObject();
+        ServoDesign d;
+        d.gains.kp = g[QLatin1String("kp")].toDouble();
+        d.gains.ki = g[QLatin1String("ki")].toDouble();
+        d.gains.kd = g[QLatin1String("kd")].toDouble();
+        d.gains.n = g[QLatin1String("n")].toDouble(d.gains.n);
+        d.gains.b = g[QLatin1String("b")].toDouble(d.gains.b);
+        d.gains.c = g[QLatin1String("c")].toDouble(d.gains.c);
+        setServoDesign(e->channel(), d);
+    }
     Q_EMIT experimentEnded(e);
     Q_EMIT runsChanged();
 }

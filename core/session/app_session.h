@@ -157,6 +157,11 @@ public:
     /// inverse's state).
     using DesignRead = std::function<void(std::optional<ServoDesign> design, const QString& why)>;
     void readServoDesign(int channel, DesignRead done);
+    /// What the channel's servo runs as this session last knew it, the one source the
+    /// pages take it from: read back (readServoDesign), applied from this window, or left
+    /// by a closed-loop run that completed (its gains, the reference path switched off);
+    /// none before any of these. servoDesignChanged() follows every change.
+    const std::optional<ServoDesign>& servoDesign(int channel) const;
 
     // --- positioning (the controller's moves, on-target, limits; docs/protocol.md)
     /// A closed-loop move of a channel along its trajectory; refused (and logged) when not
@@ -231,6 +236,8 @@ Q_SIGNALS:
     void coarseRunEnded(int channel, bool complete);
     /// A new design runs on the channel (applied from this window).
     void pidApplied(int channel, const piezo::session::ServoDesign& design, qint64 trialId);
+    /// servoDesign(channel) changed.
+    void servoDesignChanged(int channel);
     /// deviceSettings() of every channel was read back.
     void deviceSettingsRead();
     /// emergencyStop() was called (before the controller has answered).
@@ -283,6 +290,11 @@ private:
     std::vector<Event> events_;
     mutable std::map<int, std::optional<ActiveModel>> activeModels_;  // cache of the store
     std::array<std::optional<device::ChannelSettings>, kChannels> deviceSettings_;
+    std::array<std::optional<ServoDesign>, kChannels> servoDesigns_;
+    void setServoDesign(int channel, const ServoDesign& design);
+    /// readServoDesign without keeping what was read (the reads inside an apply, whose
+    /// outcome decides what runs).
+    void readDesign(int channel, DesignRead done);
     int settingsReadsPending_ = 0;
     quint64 settingsReadGeneration_ = 0;  ///< a newer read makes the older one's answers stale
     QString settingsReadReason_;

@@ -1,8 +1,9 @@
 // AppSession on its own, headless, against the embedded controller (and piezosim where
 // the controller must go away): what every page relies on without a widget in between.
 // Connecting takes the control lock and fills the live buffers; a controller that restarts
-// starts the trace again and says so; a design applied is read back as sent and kept as a
-// trial; an experiment starts, holds its channel, ends and is stored.
+// starts the trace again and says so; a design applied is read back as sent, kept as a
+// trial and is what servoDesign() says the channel runs; an experiment starts, holds its
+// channel, ends and is stored.
 #include "control/pid.h"
 #include "experiment/kinds.h"
 #include "session/app_session.h"
@@ -101,6 +102,9 @@ TEST(AppSession, ADesignAppliedIsReadBackAndKeptAsATrial) {
     d.gains.kd = 5.209889;
     d.gains.n = 0.55211;
     d.gains.c = 1;
+    EXPECT_FALSE(s.servoDesign(1)) << "nothing known before it is read or applied";
+    int changed = 0;
+    QObject::connect(&s, &AppSession::servoDesignChanged, [&](int ch) { changed += ch == 1; });
     int signalled = 0;
     QObject::connect(
         &s, &AppSession::pidApplied,
@@ -119,6 +123,10 @@ TEST(AppSession, ADesignAppliedIsReadBackAndKeptAsATrial) {
     ASSERT_TRUE(ok) << why.toStdString();
     EXPECT_GE(trial, 0);
     EXPECT_EQ(signalled, 1);
+    // The one source of what the servo runs knows it before the pages hear of it.
+    EXPECT_EQ(changed, 1);
+    ASSERT_TRUE(s.servoDesign(1));
+    EXPECT_TRUE(piezo::control::samePidGains(s.servoDesign(1)->gains, d.gains));
 
     std::optional<piezo::session::ServoDesign> back;
     bool read = false;
@@ -128,6 +136,7 @@ TEST(AppSession, ADesignAppliedIsReadBackAndKeptAsATrial) {
     });
     ASSERT_TRUE(waitUntil([&] { return read; }, 5000));
     ASSERT_TRUE(back);
+    EXPECT_EQ(changed, 2) << "what was read back is kept too";
     EXPECT_TRUE(piezo::control::samePidGains(back->gains, d.gains));
     EXPECT_TRUE(back->reference.empty());
 

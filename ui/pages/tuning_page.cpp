@@ -56,14 +56,16 @@ TuningPage::TuningPage(session::AppSession& session, QWidget* parent)
     connect(&session_, &session::AppSession::runsChanged, this, &TuningPage::reloadTrials);
     connect(&session_, &session::AppSession::sessionChanged, this, &TuningPage::reloadTrials);
     connect(&session_, &session::AppSession::experimentEnded, this, &TuningPage::onExperimentEnded);
+    // What the servo runs comes from the session only (applied, read back, or left by a
+    // closed-loop run).
+    connect(&session_, &session::AppSession::servoDesignChanged, this, [this](int ch) {
+        if (ch == session_.channel())
+            takeServoDesign();
+    });
     connect(&session_, &session::AppSession::pidApplied, this,
-            [this](int ch, const session::ServoDesign& d, qint64) {
-                if (ch != session_.channel())
-                    return;
-                applied_ = d.gains;
-                appliedReference_ = d.reference;
-                reloadTrials();
-                schedulePrediction();
+            [this](int ch, const session::ServoDesign&, qint64) {
+                if (ch == session_.channel())
+                    reloadTrials();
             });
     onChannelChanged();
 }
@@ -227,7 +229,7 @@ bool TuningPage::useActiveModel() {
 
 void TuningPage::onChannelChanged() {
     useActiveModel();
-    applied_.reset();
+    takeServoDesign();
     if (session_.connected())
         readAppliedGains();
     reloadTrials();
@@ -240,11 +242,21 @@ void TuningPage::readAppliedGains() {
     session_.readServoDesign(ch, [self, ch](std::optional<session::ServoDesign> d, const QString&) {
         if (!self || !d || ch != self->session_.channel())
             return;
-        self->applied_ = d->gains;
-        self->appliedReference_ = d->reference;
         self->modelBox_->setRestVolts(self->session_.status(ch).volts);
-        self->schedulePrediction();
     });
+}
+
+void TuningPage::takeServoDesign() {
+    const auto& d = session_.servoDesign(session_.channel());
+    if (d) {
+        applied_ = d->gains;
+        appliedReference_ = d->reference;
+    } else {
+        applied_.reset();
+        appliedReference_ = {};
+    }
+    schedulePrediction();
+    updateApplyState();
 }
 
 void TuningPage::setReferencePath(const control::ReferenceFilter& f) {
@@ -478,8 +490,6 @@ bool TuningPage::apply() {
             if (!self)
                 return;
             if (ok) {
-                self->applied_ = design.gains;
-                self->appliedReference_ = design.reference;
                 const QString what = design.inverseOn.value_or(false)
                                          ? tr("applied, through the PI inverse")
                                          : tr("applied");
@@ -548,9 +558,6 @@ void TuningPage::onExperimentEnded(experiment::Experiment* e) {
         const double pre =
             result[QLatin1String("reference")][QLatin1String("pre_step_s")].toDouble();
         plots_->showMeasured(cl->measured().t, cl->measured().y, cl->measured().u, -pre);
-        // The run set the gains and switched the reference path off when it ended.
-        applied_ = gains();
-        appliedReference_ = {};
         setMessage(tr("closed-loop step done: settling %1 s measured, %2 s predicted")
                        .arg(lastMeasured_[QLatin1String("settling_time_s")].toDouble(), 0, 'f', 1)
                        .arg(current_.metrics.settlingTime, 0, 'f', 1),

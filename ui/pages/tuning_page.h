@@ -112,7 +112,8 @@ public:
     /// alone). Tune sets it (1-DOF methods clear it), a new model clears it.
     const control::ReferenceFilter& referencePath() const { return reference_; }
     void setReferencePath(const control::ReferenceFilter& f);
-    /// The gains the device runs, as last applied or read back (none before).
+    /// The gains the device runs (AppSession::servoDesign: applied, read back or left by a
+    /// closed-loop run; none before).
     const std::optional<control::PidGains>& appliedGains() const { return applied_; }
     /// The reference path the device runs with them (empty: none or off).
     const control::ReferenceFilter& appliedReferencePath() const { return appliedReference_; }
@@ -160,6 +161,8 @@ private:
     void updateApplyState();
     void onChannelChanged();
     void readAppliedGains();
+    /// applied_ and appliedReference_ from AppSession::servoDesign of the channel.
+    void takeServoDesign();
     void reloadTrials();
     void onExperimentEnded(experiment::Experiment* e);
     void setMessage(const QString& text, bool error);

@@ -4,11 +4,12 @@
 #include "cli_options.h"
 #include "cli_range.h"
 #include "command.h"
-#include "control/cli_support.h"
+#include "control/loop_analysis.h"
 #include "control/reference_shaper.h"
 #include "control/tuning.h"
 #include "data/json_number.h"
 #include "experiment/procedures.h"
+#include "ident/table_io.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -43,29 +44,19 @@ const char* const kUsage =
     "right-half-plane zero; null: none). csv: the predicted unit step as t,r,y,u.\n";
 
 int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
-    if (qargs.contains(QLatin1String("--help"))) {
-        io.out << kUsage;
-        return 0;
-    }
-    std::vector<std::string> args;
-    for (const QString& a : qargs)
-        args.push_back(a.toStdString());
     std::map<std::string, std::string> opt;
-    std::string err;
-    auto fail = [&](const std::string& why) {
-        io.err << "piezoctl tune: " << QString::fromStdString(why) << "\n";
-        return 2;
-    };
-    if (!piezoctl::parseLongOptions(
-            args,
+    if (const auto rc = piezoctl::readCommandOptions(
+            "tune", kUsage, qargs,
             {"model", "method", "phase-margin", "max-overshoot", "max-ms", "max-undershoot", "ts",
              "max-input-ratio", "format", "rest-output", "step"},
-            &opt, &err))
-        return fail(err);
+            io, &opt))
+        return *rc;
+    std::string err;
+    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, "tune", why); };
     for (const char* required : {"model", "method"})
         if (!opt.count(required))
             return fail(std::string("--") + required + " is required");
-    auto g = control::modelFromArgument(opt["model"], &err);
+    auto g = ident::modelFromArgument(opt["model"], &err);
     if (!g)
         return fail("bad model: " + err);
     control::TuningMethod method{};

@@ -1,6 +1,7 @@
 #include "session/app_session.h"
 
 #include "data/json_number.h"
+#include "experiment/kinds.h"
 #include "ident/estimator.h"
 #include "link/device_address.h"
 #include "link/sim_link.h"
@@ -62,11 +63,13 @@ AppSession::~AppSession() {
 
 // --- device ---------------------------------------------------------------------------
 
-bool AppSession::connectTo(const QString& text) {
+bool AppSession::connectTo(const QString& text, QString* why) {
     QString error;
     const auto address = link::DeviceAddress::parse(text, &error);
     if (!address) {
         log(error, Event::Level::Error);
+        if (why)
+            *why = error;
         return false;
     }
     log(tr("connecting to %1").arg(address->text));
@@ -137,6 +140,10 @@ void AppSession::takeControl() {
                 Event::Level::Warning);
         Q_EMIT controlChanged(hasControl_);
     });
+}
+
+void AppSession::requestedVoltage(int channel, device::Controller::Value<double> done) {
+    device_.requestedVoltage(channel, std::move(done));
 }
 
 void AppSession::setVoltage(double volts) {
@@ -448,14 +455,6 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
     auto stored = [this, channel, design, predicted, done] {
         const control::PidGains& gains = design.gains;
         const control::ReferenceFilter& reference = design.reference;
-        QJsonObject detail{{"kp", gains.kp}, {"ki", gains.ki}, {"kd", gains.kd},
-                           {"n", gains.n},   {"b", gains.b},   {"c", gains.c}};
-        const QJsonObject path = experiment::referencePathJson(reference);
-        if (!path.isEmpty())
-            detail.insert(QStringLiteral("path"), path);
-        if (design.inverseOn)
-            detail.insert(QStringLiteral("inverse"),
-                          *design.inverseOn ? QStringLiteral("pi") : QStringLiteral("none"));
         log(tr("channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7")
                 .arg(channel)
                 .arg(gains.kp, 0, 'g', 5)
@@ -476,18 +475,9 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
             e.channel = channel;
             e.who = QStringLiteral("operator");
             e.what = QStringLiteral("pid-gains");
-            e.detail = detail;
+            e.detail = servoDesignJson(design);
             store_->logEvent(e);
-            store::PidTrialRecord t;
-            t.channel = channel;
-            t.kp = gains.kp;
-            t.ki = gains.ki;
-            t.kd = gains.kd;
-            // Applied, not yet run: the reference is the unit step the prediction is for.
-            t.reference = detail;
-            t.reference.insert(QStringLiteral("shape"), QStringLiteral("applied"));
-            t.predicted = predicted;
-            if (const auto id = store_->addPidTrial(t))
+            if (const auto id = store_->addPidTrial(appliedTrial(channel, design, predicted)))
                 trialId = *id;
             else
                 why = store_->lastError();
@@ -498,6 +488,7 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
             if (design.inverseOn)
                 known->hysteresisOn = *design.inverseOn;
         }
+        setServoDesign(channel, design);
         Q_EMIT pidApplied(channel, design, trialId);
         done(true, why, trialId);
     };
@@ -527,8 +518,8 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
             });
     };
     // 1. What runs now, so that a failure can put it back.
-    readServoDesign(channel, [self, channel, design, stored, failed, done](
-                                 std::optional<ServoDesign> previous, const QString& why) {
+    readDesign(channel, [self, channel, design, stored, failed, done](
+                            std::optional<ServoDesign> previous, const QString& why) {
         if (!self)
             return;
         if (!previous) {
@@ -551,26 +542,25 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
                 if (!part.isEmpty())
                     return failed(previous, part, why);
                 // 3. Read every part back.
-                self->readServoDesign(
-                    channel, [design, previous, stored, failed](std::optional<ServoDesign> back,
-                                                                const QString& why) {
-                        if (!back)
-                            return failed(previous, tr("reading the design back"), why);
-                        if (!device::samePidGains(back->gains, design.gains))
-                            return failed(previous, tr("the gains' read-back"),
-                                          tr("the device runs other gains than were sent"));
-                        if (!device::sameReferenceFilter(back->reference, design.reference))
-                            return failed(previous, tr("the reference path's read-back"),
-                                          design.reference.empty()
-                                              ? tr("the device still runs a reference path")
-                                              : tr("the device runs another reference path "
-                                                   "than was sent"));
-                        if (design.inverseOn && back->inverseOn != design.inverseOn)
-                            return failed(previous, tr("the PI inverse's read-back"),
-                                          *design.inverseOn ? tr("the inverse is not on")
-                                                            : tr("the inverse is not off"));
-                        stored();
-                    });
+                self->readDesign(channel, [design, previous, stored, failed](
+                                              std::optional<ServoDesign> back, const QString& why) {
+                    if (!back)
+                        return failed(previous, tr("reading the design back"), why);
+                    if (!control::samePidGains(back->gains, design.gains))
+                        return failed(previous, tr("the gains' read-back"),
+                                      tr("the device runs other gains than were sent"));
+                    if (!control::sameReferenceFilter(back->reference, design.reference))
+                        return failed(previous, tr("the reference path's read-back"),
+                                      design.reference.empty()
+                                          ? tr("the device still runs a reference path")
+                                          : tr("the device runs another reference path "
+                                               "than was sent"));
+                    if (design.inverseOn && back->inverseOn != design.inverseOn)
+                        return failed(previous, tr("the PI inverse's read-back"),
+                                      *design.inverseOn ? tr("the inverse is not on")
+                                                        : tr("the inverse is not off"));
+                    stored();
+                });
             });
     });
 }
@@ -580,32 +570,41 @@ std::optional<ServoDesign> AppSession::lastAppliedDesign(int channel) const {
         return std::nullopt;
     std::optional<ServoDesign> last;
     for (const store::PidTrialRecord& t : store_->pidTrials()) {
-        if (t.channel != channel ||
-            t.reference.value(QStringLiteral("shape")).toString() != QLatin1String("applied"))
+        if (t.channel != channel || !isAppliedTrial(t))
             continue;
-        ServoDesign d;
-        const QJsonObject& g = t.reference;
-        d.gains.kp = g.value(QStringLiteral("kp")).toDouble();
-        d.gains.ki = g.value(QStringLiteral("ki")).toDouble();
-        d.gains.kd = g.value(QStringLiteral("kd")).toDouble();
-        d.gains.n = g.value(QStringLiteral("n")).toDouble(d.gains.n);
-        d.gains.b = g.value(QStringLiteral("b")).toDouble(d.gains.b);
-        d.gains.c = g.value(QStringLiteral("c")).toDouble(d.gains.c);
-        if (g.contains(QStringLiteral("path"))) {
-            const auto path =
-                experiment::referencePathFromJson(g.value(QStringLiteral("path")).toObject());
-            if (!path)
-                continue;  // a path this build cannot read is not re-applied half
-            d.reference = *path;
-        }
-        if (g.contains(QStringLiteral("inverse")))
-            d.inverseOn = g.value(QStringLiteral("inverse")).toString() == QLatin1String("pi");
-        last = d;
+        bool pathRead = true;
+        ServoDesign d = trialDesign(t, &pathRead);
+        if (pathRead)  // a path this build cannot read is not re-applied half
+            last = d;
     }
     return last;
 }
 
+const std::optional<ServoDesign>& AppSession::servoDesign(int channel) const {
+    static const std::optional<ServoDesign> none;
+    if (channel < 1 || channel > kChannels)
+        return none;
+    return servoDesigns_[static_cast<std::size_t>(channel - 1)];
+}
+
+void AppSession::setServoDesign(int channel, const ServoDesign& design) {
+    if (channel < 1 || channel > kChannels)
+        return;
+    servoDesigns_[static_cast<std::size_t>(channel - 1)] = design;
+    Q_EMIT servoDesignChanged(channel);
+}
+
 void AppSession::readServoDesign(int channel, DesignRead done) {
+    QPointer<AppSession> self(this);
+    // What was read is what the channel runs: kept before the caller hears of it.
+    readDesign(channel, [self, channel, done](std::optional<ServoDesign> d, const QString& why) {
+        if (self && d)
+            self->setServoDesign(channel, *d);
+        done(d, why);
+    });
+}
+
+void AppSession::readDesign(int channel, DesignRead done) {
     QPointer<AppSession> self(this);
     device_.channelSettings(channel, [self, channel, done](std::optional<device::ChannelSettings> s,
                                                            const QString& why) {
@@ -757,6 +756,19 @@ void AppSession::onExperimentEnded(experiment::Experiment* e) {
         takeControl();
     }
     QTimer::singleShot(0, this, [this] { restartStream(); });
+    // A closed-loop run that completed leaves its gains on the servo, the path switched off.
+    if (e->status() == Status::Completed &&
+        experiment::isKind(e->kind(), experiment::Kind::ClosedLoop)) {
+        const QJsonObject g = e->result()[QLatin1String("gains")].toObject();
+        ServoDesign d;
+        d.gains.kp = g[QLatin1String("kp")].toDouble();
+        d.gains.ki = g[QLatin1String("ki")].toDouble();
+        d.gains.kd = g[QLatin1String("kd")].toDouble();
+        d.gains.n = g[QLatin1String("n")].toDouble(d.gains.n);
+        d.gains.b = g[QLatin1String("b")].toDouble(d.gains.b);
+        d.gains.c = g[QLatin1String("c")].toDouble(d.gains.c);
+        setServoDesign(e->channel(), d);
+    }
     Q_EMIT experimentEnded(e);
     Q_EMIT runsChanged();
 }

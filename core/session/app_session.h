@@ -19,6 +19,7 @@
 #include "device/device_client.h"
 #include "device/recorder_stream.h"
 #include "experiment/catalog.h"
+#include "session/servo_design.h"
 
 #include <QDateTime>
 #include <QJsonObject>
@@ -60,16 +61,6 @@ struct ActiveModel {
     double r2Percent = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// What a channel's servo runs: the feedback gains and, when it is switched on, the
-/// reference path of a two-degree-of-freedom design (empty: the Pid alone).
-struct ServoDesign {
-    control::PidGains gains;
-    control::ReferenceFilter reference;
-    /// The channel's PI inverse under the servo (HYST:STAT): on for a design made on a model
-    /// identified through it. None: not part of the design (Apply leaves it as it is).
-    std::optional<bool> inverseOn;
-};
-
 class AppSession : public QObject {
     Q_OBJECT
 public:
@@ -80,8 +71,9 @@ public:
     ~AppSession() override;
 
     // --- device
-    /// Parses and connects; a bad address is an error event and returns false.
-    bool connectTo(const QString& address);
+    /// Parses and connects; a bad address is an error event and returns false (and the
+    /// sentence in *error).
+    bool connectTo(const QString& address, QString* error = nullptr);
     void disconnectDevice();
     State state() const { return client_.state(); }
     bool connected() const { return client_.state() == State::Connected; }
@@ -94,6 +86,8 @@ public:
 
     // --- outputs of the current channel (host-side range checks in device::Controller)
     void setVoltage(double volts);
+    /// The output the channel was last asked for (SOUR:VOLT?), for the window's field.
+    void requestedVoltage(int channel, device::Controller::Value<double> done);
     void emergencyStop();  ///< every channel to open loop and 0 V; cancels experiments
 
     // --- channels
@@ -168,6 +162,11 @@ public:
     /// inverse's state).
     using DesignRead = std::function<void(std::optional<ServoDesign> design, const QString& why)>;
     void readServoDesign(int channel, DesignRead done);
+    /// What the channel's servo runs as this session last knew it, the one source the
+    /// pages take it from: read back (readServoDesign), applied from this window, or left
+    /// by a closed-loop run that completed (its gains, the reference path switched off);
+    /// none before any of these. servoDesignChanged() follows every change.
+    const std::optional<ServoDesign>& servoDesign(int channel) const;
 
     // --- positioning (the controller's moves, on-target, limits; docs/protocol.md)
     /// A closed-loop move of a channel along its trajectory; refused (and logged) when not
@@ -244,6 +243,8 @@ Q_SIGNALS:
     void pidApplied(int channel, const piezo::session::ServoDesign& design, qint64 trialId);
     /// The live stream started with this plan (liveRecorderPlan()).
     void liveRecorderPlanChanged(const QString& plan);
+    /// servoDesign(channel) changed.
+    void servoDesignChanged(int channel);
     /// deviceSettings() of every channel was read back.
     void deviceSettingsRead();
     /// emergencyStop() was called (before the controller has answered).
@@ -298,6 +299,11 @@ private:
     std::vector<Event> events_;
     mutable std::map<int, std::optional<ActiveModel>> activeModels_;  // cache of the store
     std::array<std::optional<device::ChannelSettings>, kChannels> deviceSettings_;
+    std::array<std::optional<ServoDesign>, kChannels> servoDesigns_;
+    void setServoDesign(int channel, const ServoDesign& design);
+    /// readServoDesign without keeping what was read (the reads inside an apply, whose
+    /// outcome decides what runs).
+    void readDesign(int channel, DesignRead done);
     int settingsReadsPending_ = 0;
     quint64 settingsReadGeneration_ = 0;  ///< a newer read makes the older one's answers stale
     QString settingsReadReason_;

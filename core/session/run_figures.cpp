@@ -1,6 +1,8 @@
 #include "session/run_figures.h"
 
 #include "experiment/catalog.h"
+#include "experiment/kinds.h"
+#include "experiment/stored_runs.h"
 #include "ident/model_table.h"
 #include "ident/table_io.h"
 #include "store/session_store.h"
@@ -515,18 +517,29 @@ RunFigures RunFigures::describe(const QString& kind, const QJsonObject& result,
                                 const std::vector<store::SampleRecord>& samples,
                                 const experiment::StepRecord* record) {
     RunFigures f;
-    if (kind == QLatin1String("init"))
-        describeInit(f, result, samples);
-    else if (kind == QLatin1String("sweep"))
-        describeSweep(f, result);
-    else if (kind == QLatin1String("step"))
-        describeStep(f, result, samples);
-    else if (kind == QLatin1String("verify"))
-        describeVerify(f, result);
-    else if (kind == QLatin1String("closed-loop"))
-        describeClosedLoop(f, result, samples);
-    else if (kind == QLatin1String("identify"))
-        describeIdentify(f, result, samples, record);
+    using experiment::ResultLayout;
+    if (const experiment::ExperimentKind* k = experiment::findKind(kind)) {
+        switch (k->layout) {
+            case ResultLayout::Init:
+                describeInit(f, result, samples);
+                break;
+            case ResultLayout::Sweep:
+                describeSweep(f, result);
+                break;
+            case ResultLayout::Step:
+                describeStep(f, result, samples);
+                break;
+            case ResultLayout::Verify:
+                describeVerify(f, result);
+                break;
+            case ResultLayout::ClosedLoop:
+                describeClosedLoop(f, result, samples);
+                break;
+            case ResultLayout::Identify:
+                describeIdentify(f, result, samples, record);
+                break;
+        }
+    }
     for (const auto& v : result[QLatin1String("warnings")].toArray())
         f.warnings << v.toString();
     return f;
@@ -535,7 +548,8 @@ RunFigures RunFigures::describe(const QString& kind, const QJsonObject& result,
 RunFigures RunFigures::ofStoredRun(store::SessionStore& store, const store::RunInfo& run) {
     const auto samples = store.samples(run.id);
     std::optional<experiment::StepRecord> record;
-    if (run.type == QLatin1String("identify") && run.status == store::RunStatus::Completed) {
+    if (experiment::isKind(run.type, experiment::Kind::Identify) &&
+        run.status == store::RunStatus::Completed) {
         QString why;  // without a usable record the figure shows the samples alone
         record = experiment::stepRecord(store, run.id, &why);
     }

@@ -1,6 +1,7 @@
 #include "session/session_report.h"
 
 #include "experiment/catalog.h"
+#include "experiment/kinds.h"
 #include "session/app_session.h"
 #include "store/session_store.h"
 
@@ -43,19 +44,20 @@ SessionReport SessionReport::build(store::SessionStore& store) {
         if (r.status == store::RunStatus::Completed)
             byChannel[r.parameters[QLatin1String("channel")].toInt(1)].push_back(&r);
     }
-    const QStringList order{QStringLiteral("init"),   QStringLiteral("sweep"),
-                            QStringLiteral("step"),   QStringLiteral("identify"),
-                            QStringLiteral("verify"), QStringLiteral("closed-loop")};
+    // The order of the day: what identification needs, then what uses its model.
+    using experiment::Kind;
+    const Kind order[] = {Kind::Init,     Kind::Sweep,  Kind::Step,
+                          Kind::Identify, Kind::Verify, Kind::ClosedLoop};
     for (const auto& [channel, list] : byChannel)
-        for (const QString& kind : order)
+        for (Kind kind : order)
             for (const store::RunInfo* r : list) {
-                if (r->type != kind)
+                if (!experiment::isKind(r->type, kind))
                     continue;
                 ReportSection s;
                 s.run = *r;
                 s.channel = channel;
                 s.title = tr("%1 — channel %2 (%3), run %4")
-                              .arg(experiment::kindTitle(kind))
+                              .arg(experiment::kindTitle(r->type))
                               .arg(channel)
                               .arg(channelName(channel))
                               .arg(r->id);

@@ -217,9 +217,9 @@ TEST(DebPackage, UnpackedTreeRunsWithoutTheBootstrapsQwt) {
 
     QProcessEnvironment env = cleanEnvironment();
     env.insert("QT_QPA_PLATFORM", "offscreen");
-    const ProcessRun self =
-        run(bin + "piezodesk",
-            {"--headless", "--selftest", "--settings", tmp.filePath("selftest.ini")}, 120000, env);
+    const ProcessRun self = run(
+        bin + "piezodesk", {"--headless", "--selftest", "--settings", tmp.filePath("selftest.ini")},
+        240000, env);  // a bound for a hang: ~70 s alone, 110-145 s beside -j2 tests
     ASSERT_EQ(self.exitCode, 0) << describe("piezodesk --headless --selftest", self);
     std::printf("[ figure ] unpacked piezodesk --headless --selftest, %.1f s:\n%s", seconds(stage),
                 qPrintable(self.out));

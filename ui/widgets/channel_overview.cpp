@@ -28,12 +28,12 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     const QFontMetrics fm(table_->font());
     // Columns sized once for their widest value (ResizeToContents measured every cell on
-    // every refresh, four times a second); the name takes the rest.
+    // every refresh, four times a second); the displacement takes what is left.
     auto* header = table_->horizontalHeader();
     header->setSectionResizeMode(QHeaderView::Fixed);
-    header->setSectionResizeMode(Name, QHeaderView::Stretch);
+    header->setSectionResizeMode(Position, QHeaderView::Stretch);
     const QFontMetrics hm(header->font());
-    const std::pair<int, QString> widest[] = {{Position, QStringLiteral("-00000.0")},
+    const std::pair<int, QString> widest[] = {{Name, QStringLiteral("12  M4 Z")},
                                               {Output, QStringLiteral("150.00")},
                                               {Mode, tr("closed")},
                                               {Sequence, QStringLiteral("○")}};
@@ -41,7 +41,7 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
         header->resizeSection(
             column, std::max(fm.horizontalAdvance(text),
                              hm.horizontalAdvance(table_->horizontalHeaderItem(column)->text())) +
-                        16);
+                        12);
     table_->verticalHeader()->setDefaultSectionSize(fm.height() + 6);
     for (int r = 0; r < session::AppSession::kChannels; ++r) {
         const int ch = r + 1;

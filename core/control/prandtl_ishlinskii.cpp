@@ -232,6 +232,19 @@ HysteresisFeedforward::HysteresisFeedforward(PrandtlIshlinskii model, double inp
     engage();
 }
 
+HysteresisTargetRange hysteresisTargetRange(const PrandtlIshlinskii& model, double restInput,
+                                            double inputMin, double inputMax) {
+    PrandtlIshlinskii m = model;
+    HysteresisTargetRange r;
+    m.reset(inputMin);
+    r.min = m.update(inputMin);
+    r.rest = m.update(restInput);
+    r.max = m.update(inputMax);
+    r.returnMin = m.update(inputMin);
+    r.returnMax = m.update(inputMax);
+    return r;
+}
+
 double HysteresisFeedforward::reachableMin() const {
     if (!hasModel() || !std::isfinite(inputMin_))
         return -std::numeric_limits<double>::infinity();

@@ -101,6 +101,23 @@ std::string validateHysteresisModel(const std::vector<double>& thresholds,
                                     const std::vector<double>& weights, double offset,
                                     double inputRange);
 
+// Where the targets of a loop through the inverse can go from rest at `restInput`, the
+// rest approached from below (from rest at inputMin: a stack that rose to where it
+// stands). Every figure is an output of the model (counts on the device):
+//   rest       the target at rest;
+//   min, max   what the range reaches on the loading curve (HysteresisFeedforward's
+//              reachableMin/Max);
+//   returnMin  the least target once the input has been at inputMax: inputMin then leaves
+//              every play at its threshold, so the stack does not come back to where it
+//              started from rest (after a rise over the whole range, by about half the
+//              loop's width). A loop asking for less gets inputMin and a static error;
+//   returnMax  the same at the top after a fall (equal to max for a PI model).
+struct HysteresisTargetRange {
+    double rest = 0, min = 0, max = 0, returnMin = 0, returnMax = 0;
+};
+HysteresisTargetRange hysteresisTargetRange(const PrandtlIshlinskii& model, double restInput,
+                                            double inputMin, double inputMax);
+
 // A channel's hysteresis feedforward: the exact inverse of its PI model (input in the
 // plant's input units, DAC codes on the device; output in its output units, sensor
 // counts), one implementation for the device's servo and every simulation.

@@ -324,8 +324,49 @@ InputHeadroom inputHeadroom(const ident::TransferFunction& g, const TuningOption
     const double b = (o.uMax - o.restOutput) / h.finalChange;
     h.ratioMin = std::min(a, b);
     h.ratioMax = std::max(a, b);
+    h.returnRatioMin = h.ratioMin;
+    // The return limit of the side the step leaves: below the rest for a rise, above it
+    // for a fall (in ratios, both are the lower side).
+    const double back = o.step > 0 ? o.returnMin : o.returnMax;
+    if (!std::isnan(back)) {
+        if (!std::isfinite(back) || back < o.uMin || back > o.uMax) {
+            *error = "the return limit (" + codes(back) + " codes) must lie within " +
+                     codes(o.uMin) + ".." + codes(o.uMax) + " codes";
+            return h;
+        }
+        const double r = (back - o.restOutput) / h.finalChange;
+        if (!(r < 1.0)) {
+            *error = "the return limit (" + codes(back) +
+                     " codes) lies beyond the step's final input (" + codes(end) +
+                     " codes): the step cannot settle";
+            return h;
+        }
+        h.returnRatioMin = std::max(h.ratioMin, r);
+    }
     h.known = true;
     return h;
+}
+
+InverseDesign designThroughInverse(const ident::TransferFunction& lineModel, double slope,
+                                   const HysteresisTargetRange& range, double restCode,
+                                   HysteresisMode mode, TuningOptions o) {
+    InverseDesign d{lineModel, o};
+    if (mode == HysteresisMode::Cascade) {
+        for (double& b : d.model.num)
+            b /= slope;
+        d.options.restOutput = range.rest;
+        d.options.uMin = range.min;
+        d.options.uMax = range.max;
+        d.options.returnMin = range.returnMin;
+        d.options.returnMax = range.returnMax;
+    } else {
+        d.options.restOutput = restCode;
+        d.options.returnMin =
+            std::clamp(restCode + (range.returnMin - range.rest) / slope, o.uMin, o.uMax);
+        d.options.returnMax =
+            std::clamp(restCode + (range.returnMax - range.rest) / slope, o.uMin, o.uMax);
+    }
+    return d;
 }
 
 void predict(const ident::TransferFunction& g, const PidGains& gains,
@@ -690,7 +731,7 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
             if (headroom.known) {
                 // (Less where the final input itself sits closer than that to a limit.)
                 ro.minInputRatio =
-                    headroom.ratioMin + std::min(0.03, 0.5 * (1.0 - headroom.ratioMin));
+                    headroom.returnRatioMin + std::min(0.03, 0.5 * (1.0 - headroom.returnRatioMin));
                 ro.maxInputRatio =
                     headroom.ratioMax - std::min(0.03, 0.5 * (headroom.ratioMax - 1.0));
                 if (std::isfinite(opt.maxInputRatio))
@@ -711,7 +752,13 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
             }
             predictIn(best, rd.filter);
             const std::string range =
-                (headroom.known
+                (headroom.known && headroom.returnRatioMin > headroom.ratioMin
+                     ? TuningText::tr(
+                           "input within %1..%2 x its final change (the range from the rest "
+                           "output, and once risen no lower than the stack comes back to "
+                           "through its hysteresis)")
+                           .arg(num(ro.minInputRatio, 4), num(ro.maxInputRatio, 4))
+                 : headroom.known
                      ? TuningText::tr(
                            "input within %1..%2 x its final change (the range from the rest "
                            "output)")

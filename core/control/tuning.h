@@ -8,6 +8,7 @@
 #include "control/loop_analysis.h"
 #include "control/performance_limits.h"
 #include "control/pid.h"
+#include "control/prandtl_ishlinskii.h"
 #include "control/reference_shaper.h"
 #include "ident/transfer_function.h"
 
@@ -60,6 +61,15 @@ struct TuningOptions {
     // final change)] (it never moves against the step). NaN: 3 without a rest output;
     // with one, the headroom alone (a finite value then caps it as well).
     double maxInputRatio = std::numeric_limits<double>::quiet_NaN();
+    // The least (returnMin) and the greatest (returnMax) output the loop can come back to
+    // once it has moved in the step's direction, in the units of uMin/uMax; NaN: the range
+    // itself. Through a hysteresis inverse (the cascade form) the plant has memory: after
+    // a rise the least target code 0 reaches is above where the loop started from rest at
+    // 0 V (hysteresisReturn gives it), and a feedforward asking for less is clamped on the
+    // device though the linear prediction never saw a limit. 2dof keeps its feedforward
+    // levels past the return limit of the step's direction.
+    double returnMin = std::numeric_limits<double>::quiet_NaN();
+    double returnMax = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The room the range leaves a step from the rest output: codes above and below the rest
@@ -73,6 +83,9 @@ struct InputHeadroom {
     double finalChange = 0;                       // codes
     double dcGain = 1;                            // K of the model, counts per code
     double ratioMin = -inf, ratioMax = inf;
+    // How far back the input may come after its first move (TuningOptions::returnMin/Max
+    // of the side the step leaves), as a ratio: ratioMin, or above it through a hysteresis.
+    double returnRatioMin = -inf;
     // The range as limits of a unit step's simulation (u about rest per unit of the step).
     PidLimits unitLimits() const;
     // The same in codes about the rest point for the step itself.
@@ -83,6 +96,23 @@ struct InputHeadroom {
 // (rest + step / K) lies outside the range.
 InputHeadroom inputHeadroom(const ident::TransferFunction& g, const TuningOptions& options,
                             std::string* error);
+
+// A design through the channel's PI inverse, for the form the servo runs it in
+// (SERV:HYST:MODE), from a model identified through the inverse (a step test by SOUR:POS,
+// its input the sweep line's codes: target = slope x code + intercept) and the target
+// range of the channel's PI model at its rest (hysteresisTargetRange):
+//   Cascade      the Pid's output is a target: the model per target count (g / slope),
+//                rest, range and return limit in counts of target;
+//   Feedforward  the Pid's output is codes: the model as identified, the DAC's range about
+//                the rest code, the return limit the same share of the step as a target.
+// Either way a 2dof feedforward keeps off the targets the stack cannot come back to.
+struct InverseDesign {
+    ident::TransferFunction model;
+    TuningOptions options;
+};
+InverseDesign designThroughInverse(const ident::TransferFunction& lineModel, double slope,
+                                   const HysteresisTargetRange& range, double restCode,
+                                   HysteresisMode mode, TuningOptions options);
 
 // The sensitivity-peak bound a method uses when TuningOptions::maxMs is NaN: 1.8 for pm
 // (pidtune's robustness), 1.6 for itae and 2dof. ITAE under the undershoot bound and Ms <= 1.65 or

@@ -6,6 +6,7 @@
 #include "experiment/procedures.h"
 #include "firmware/firmware.h"
 #include "ident/estimator.h"
+#include "ident/model_table.h"
 #include "plant/piezo_plant.h"
 #include "protocol/contract.h"
 #include "support/in_process_device.h"
@@ -363,9 +364,10 @@ MeasuredStep closedLoopStep(const firmware::FirmwareConfig& c, const control::Tu
 // the plant identified through the inverse (feedforward: scaled by eq. (2)'s 1.3 counts
 // per code, the Pid's output being codes; cascade: as identified, the Pid's output being
 // target counts). The cascade lets the loop see the compensated plant at every operating
-// point, so the 0 V start should lose most of its penalty. Then the issue's 10 um step, each
-// start with its own in-range design. Figures in docs/control.md, "Cascade or feedforward".
-TEST(HysteresisDevice, CascadeAgainstFeedforwardFromZeroAndTwentyVolts) {
+// point, so the 0 V start should lose most of its penalty. (The issue's 10 um step, each
+// form with its in-range design, is TenMicronStepThroughTheInverseSettlesAsPredicted.)
+// Figures in docs/control.md, "Cascade or feedforward".
+TEST(HysteresisDevice, CascadeAgainstFeedforwardFourMicronsWithTheDesignOfOld) {
     firmware::FirmwareConfig c = InProcess::config(100);
     c.noiseRmsCounts = 12.0;  // piezosim's default
     const ident::TransferFunction g = compensatedPlant(c);
@@ -407,42 +409,6 @@ TEST(HysteresisDevice, CascadeAgainstFeedforwardFromZeroAndTwentyVolts) {
     EXPECT_LT(c0, ff0);
     EXPECT_LT(ff20, c20);
     EXPECT_NEAR(ff20, ff.step.settlingTime, 0.15 * ff.step.settlingTime);
-
-    // 10 um, each start with its own in-range design (issue 22's step): feedforward in
-    // codes from the start's code; cascade in target counts, the range 0..65535 x 1.3.
-    double settle10[2][2] = {};  // [mode][start]
-    for (int start = 0; start < 2; ++start) {
-        const double volts = start == 0 ? 0.0 : 20.0;
-        control::TuningOptions o;
-        o.step = 40000;
-        o.restOutput = protocol::voltsToCode(volts);
-        const control::TuningResult rff = control::tunePid(gff, control::TuningMethod::TwoDof, o);
-        o.restOutput *= 1.3;
-        o.uMax = 65535 * 1.3;
-        const control::TuningResult rc = control::tunePid(g, control::TuningMethod::TwoDof, o);
-        ASSERT_TRUE(rff.ok && rc.ok) << rff.error << rc.error;
-        EXPECT_FALSE(rff.step.saturates());
-        EXPECT_FALSE(rc.step.saturates());
-        const MeasuredStep mf = closedLoopStep(c, rff, "FEEDFORWARD", volts, 40000);
-        const MeasuredStep mc = closedLoopStep(c, rc, "CASCADE", volts, 40000);
-        for (const auto& [mode, m, design] :
-             {std::tuple{"FEEDFORWARD", &mf, &rff}, std::tuple{"CASCADE", &mc, &rc}}) {
-            std::cout << "10 um, " << mode << " from " << volts << " V: settles in "
-                      << m->metrics.settlingTime << " s (predicted " << design->step.settlingTime
-                      << " s), overshoot " << m->metrics.overshootPercent << " %, undershoot "
-                      << m->metrics.undershootPercent << " %, DAC " << m->minCode << ".."
-                      << m->maxCode << "\n";
-            EXPECT_LT(m->maxCode, 65535) << mode << " from " << volts << " V saturated";
-        }
-        settle10[0][start] = mf.metrics.settlingTime;
-        settle10[1][start] = mc.metrics.settlingTime;
-    }
-    std::cout << "10 um, 0 V penalty: feedforward " << settle10[0][0] - settle10[0][1]
-              << " s, cascade " << settle10[1][0] - settle10[1][1] << " s\n";
-    // 10 um with the in-range designs: the cascade settles well before the feedforward form
-    // from both starts (the in-range feedforward swings over more of the loop).
-    EXPECT_LT(settle10[1][0], 0.7 * settle10[0][0]);
-    EXPECT_LT(settle10[1][1], 0.7 * settle10[0][1]);
 }
 
 // SERV:HYST:MODE: its words (short and long, any case), the query, a bad word refused naming
@@ -487,7 +453,8 @@ TEST(HysteresisDevice, ModeCommandIsValidatedAndSwitchingItUnderTheServoIsBumple
 // Issue 22's scenario on the in-process `paper` profile (100 Hz, 12 counts of noise): an
 // open-loop step test 15322 -> 44927 codes (the paper's), identified as 2 poles 1 zero; its
 // 2dof design for a 10 um step from rest at 0 V within 0..65535 codes; that step on the
-// device without the inverse. Prints predicted and measured figures.
+// device without the inverse. Prints predicted and measured figures (through the inverse:
+// TenMicronStepThroughTheInverseSettlesAsPredicted).
 TEST(HysteresisDevice, TenMicronStepFromZeroVoltsWithTheInRangeDesign) {
     firmware::FirmwareConfig c = InProcess::config(100);
     c.noiseRmsCounts = 12.0;
@@ -554,45 +521,92 @@ TEST(HysteresisDevice, TenMicronStepFromZeroVoltsWithTheInRangeDesign) {
               << atBottom * 0.01 << " s at 0) | predicted " << r.step.settlingTime << " s, "
               << r.step.overshootPercent << " %, " << r.step.undershootPercent << " %\n";
     EXPECT_EQ(atTop, 0) << "the measured input reached 65535";
+}
 
-    // The same through the device's PI inverse, both forms, each designed in range on the
-    // plant identified through the inverse (feedforward: x 1.3 counts per code, the range
-    // 0..65535 codes; cascade: as identified, the range 0..65535 x 1.3 counts of target).
-    const ident::TransferFunction gc = compensatedPlant(c);
-    ident::TransferFunction gff = gc;
-    for (double& b : gff.num)
-        b *= 1.3;
-    control::TuningOptions oc = o;
-    oc.uMax = 65535 * 1.3;
-    const control::TuningResult rff = control::tunePid(gff, control::TuningMethod::TwoDof, o);
-    const control::TuningResult rc = control::tunePid(gc, control::TuningMethod::TwoDof, oc);
-    ASSERT_TRUE(rff.ok && rc.ok) << rff.error << rc.error;
-    for (const auto& [mode, design] : {std::pair{"FEEDFORWARD", &rff}, std::pair{"CASCADE", &rc}}) {
-        firmware::Firmware dev(c);
-        const int ds = dev.openSession();
-        dev.execute(ds, modelCommand(paperModel()) + ";:SOUR1:VOLT 0");
-        dev.tick(60000);
-        dev.execute(ds, designCommands(*design) + ";:SERV1:HYST:MODE " + mode +
-                            ";:SERV1:STAT ON;:HYST1:STAT ON");
-        ASSERT_EQ(dev.execute(ds, "SYST:ERR?"), kNoError);
-        dev.tick(100);
-        const double z0 = dev.channelStatus(0).counts;
-        dev.execute(ds, "SERV1:COUN " + num(z0 + 40000));
-        int top = 0;
-        for (int k = 0; k < n; ++k) {
-            dev.tick();
-            m.y(k) = dev.channelStatus(0).counts - z0;
-            m.u(k) = dev.channelStatus(0).dacCode;
-            top += m.u(k) >= 65535 ? 1 : 0;
+namespace {
+
+// A step test through the device's inverse as the operator runs it (StepExperiment with a PI
+// model: SOUR:POS from the line's displacement at 5 um to 9 um, recorded at 10 Hz for
+// 700 s, the record's input in the sweep line's codes), identified over TABLE I's
+// structures; the best fit.
+ident::IdentifiedModel lineModelThroughTheInverse(const firmware::FirmwareConfig& c) {
+    constexpr double slope = 1.3, intercept = -2634.6;
+    firmware::Firmware fw(c);
+    const int s = fw.openSession();
+    fw.execute(s, modelCommand(paperModel()) + ";:HYST1:STAT ON;:SOUR1:POS 5000");
+    fw.tick(60000);
+    ident::IdentData step;
+    step.ts = 0.1;
+    step.u.resize(7000);
+    step.y.resize(7000);
+    const double from = (5000 / 0.25 - intercept) / slope, to = (9000 / 0.25 - intercept) / slope;
+    for (int k = 0; k < 70000; ++k) {
+        if (k == 1000)
+            fw.execute(s, "SOUR1:POS 9000");
+        if (k % 10 == 0) {
+            step.u(k / 10) = k < 1000 ? from : to;
+            step.y(k / 10) = fw.channelStatus(0).counts;
         }
-        const control::StepMetrics mm = control::stepMetrics(m);
-        std::cout << "10 um from 0 V through the PI inverse, " << mode << ": measured "
-                  << mm.settlingTime << " s, overshoot " << mm.overshootPercent << " %, undershoot "
-                  << mm.undershootPercent << " %, DAC " << m.u.minCoeff() << ".." << m.u.maxCoeff()
-                  << " (" << top * 0.01 << " s at 65535) | predicted " << design->step.settlingTime
-                  << " s"
-                  << (design->step.saturates() ? ", " + control::saturationText(design->step)
-                                               : std::string(", no saturation"))
-                  << "\n";
+        fw.tick();
     }
+    const ident::ModelTable table = ident::identifyTable(step, ident::paperStructures());
+    EXPECT_FALSE(table.byFit.empty());
+    return table.models.at(table.byFit.front());
+}
+
+}  // namespace
+
+// Issue 22's Done-when on the in-process `paper` profile (100 Hz, 12 counts of noise): the
+// plant identified through the inverse (best fit of TABLE I), a 2dof design for a 10 um
+// step from rest at 0 V and at 20 V within the range the PI model leaves
+// (designThroughInverse: the DAC's range as targets, and the targets the stack cannot come
+// back to once it has risen), the design's commands with the form, the step on the device.
+// Both forms settle within 10 % of their prediction and in <= 150 s.
+TEST(HysteresisDevice, TenMicronStepThroughTheInverseSettlesAsPredicted) {
+    firmware::FirmwareConfig c = InProcess::config(100);
+    c.noiseRmsCounts = 12.0;
+    const ident::IdentifiedModel id = lineModelThroughTheInverse(c);
+    std::cout << "identified through the inverse: " << id.structure.label() << " "
+              << id.model.toString() << " (fit " << id.figures.fitPercent << " %)\n";
+    double settle[2][2] = {};  // [form][start]
+    for (int start = 0; start < 2; ++start) {
+        const double volts = start == 0 ? 0.0 : 20.0;
+        const double restCode = protocol::voltsToCode(volts);
+        const control::HysteresisTargetRange range =
+            control::hysteresisTargetRange(paperModel(), restCode, 0, 65535);
+        for (int form = 0; form < 2; ++form) {
+            const auto mode =
+                form == 0 ? control::HysteresisMode::Cascade : control::HysteresisMode::Feedforward;
+            control::TuningOptions o;
+            o.step = 40000;
+            const control::InverseDesign d =
+                control::designThroughInverse(id.model, 1.3, range, restCode, mode, o);
+            const control::TuningResult r =
+                control::tunePid(d.model, control::TuningMethod::TwoDof, d.options);
+            ASSERT_TRUE(r.ok) << r.error;
+            EXPECT_FALSE(r.step.saturates()) << control::saturationText(r.step);
+            const char* word = form == 0 ? "CASCADE" : "FEEDFORWARD";
+            const MeasuredStep m = closedLoopStep(c, r, word, volts, 40000);
+            EXPECT_EQ(m.errors, kNoError) << word;
+            std::cout << "10 um from " << volts << " V, " << word << ": measured "
+                      << m.metrics.settlingTime << " s (predicted " << r.step.settlingTime
+                      << " s), overshoot " << m.metrics.overshootPercent << " %, undershoot "
+                      << m.metrics.undershootPercent << " %, DAC " << m.minCode << ".." << m.maxCode
+                      << (r.rangeLimited.empty() ? "" : " | " + r.rangeLimited) << "\n";
+            EXPECT_LT(m.maxCode, 65535) << word << " from " << volts << " V saturated";
+            ASSERT_TRUE(std::isfinite(m.metrics.settlingTime)) << word;
+            settle[form][start] = m.metrics.settlingTime;
+            EXPECT_NEAR(m.metrics.settlingTime, r.step.settlingTime, 0.10 * r.step.settlingTime)
+                << word << " from " << volts << " V";
+            EXPECT_LE(m.metrics.settlingTime, 150.0) << word << " from " << volts << " V";
+        }
+    }
+    std::cout << "0 V penalty: cascade " << settle[0][0] - settle[0][1] << " s, feedforward "
+              << settle[1][0] - settle[1][1] << " s\n";
+    // The two forms settle within a few per cent of each other from both starts: the 0 V
+    // penalty of the designs of old was the targets the stack cannot come back to, not the
+    // form. So the power-on default stays FEEDFORWARD (firmware::kDefaultHysteresisMode),
+    // the form of every design the host makes.
+    for (int start = 0; start < 2; ++start)
+        EXPECT_NEAR(settle[0][start], settle[1][start], 0.05 * settle[1][start]);
 }

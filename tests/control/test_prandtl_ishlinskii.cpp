@@ -65,6 +65,23 @@ TEST(PrandtlIshlinskii, InverseIsExactOnAnyPath) {
     EXPECT_LT(worst, 1e-9);
 }
 
+// Where a loop through the inverse can go: from rest at the bottom the rest is the least
+// target, but once the input has been at the top, the bottom gives about half the loop's
+// width more (every play keeps its threshold); the top is reached again.
+TEST(PrandtlIshlinskii, TargetRangeSaysWhereTheStackCannotComeBack) {
+    const PrandtlIshlinskii m = PrandtlIshlinskii::withLoopWidth(10, 150.0, 0.12);
+    const HysteresisTargetRange bottom = hysteresisTargetRange(m, 0.0, 0.0, 150.0);
+    EXPECT_DOUBLE_EQ(bottom.rest, bottom.min);
+    EXPECT_NEAR(bottom.max - bottom.min, 150.0, 1e-9);  // unit average slope
+    EXPECT_GT(bottom.returnMin - bottom.min, 0.04 * 150.0);
+    EXPECT_LT(bottom.returnMin - bottom.min, 0.12 * 150.0);
+    EXPECT_DOUBLE_EQ(bottom.returnMax, bottom.max);
+    const HysteresisTargetRange mid = hysteresisTargetRange(m, 60.0, 0.0, 150.0);
+    EXPECT_GT(mid.rest, mid.min);
+    EXPECT_LT(mid.rest, mid.max);
+    EXPECT_DOUBLE_EQ(mid.returnMin, bottom.returnMin);
+}
+
 TEST(PrandtlIshlinskii, IsRateIndependent) {
     PrandtlIshlinskii a = PrandtlIshlinskii::withLoopWidth(10, 150, 0.12), b = a;
     a.reset(0);

@@ -361,6 +361,51 @@ TEST(TwoDof, SaysWhatTheRangeCostsAndStaysInsideIt) {
     EXPECT_GT(tight.step.undershootPercent, 0.5);
 }
 
+// Through a hysteresis inverse the stack cannot come back below a target that code 0 gives
+// after a rise (TuningOptions::returnMin): the design keeps its feedforward above it, where
+// the design without it dips below; a return limit outside the range or past the step's
+// end is refused naming it.
+TEST(TwoDof, KeepsItsFeedforwardOffTheTargetsTheStackCannotComeBackTo) {
+    TuningOptions o;
+    o.restOutput = 0;
+    o.step = 40000;
+    const TuningResult free = tunePid(kEq1, TuningMethod::TwoDof, o);
+    o.returnMin = 4600;  // codes: ~15 % of the step's final input, as the paper profile's loop
+    const TuningResult kept = tunePid(kEq1, TuningMethod::TwoDof, o);
+    print("2dof with a return limit", kept);
+    ASSERT_TRUE(free.ok && kept.ok) << free.error << kept.error;
+    EXPECT_NEAR(kept.headroom.returnRatioMin, 4600 / kept.headroom.finalChange, 1e-12);
+    EXPECT_EQ(free.headroom.returnRatioMin, free.headroom.ratioMin);
+    // The step in codes about rest: after the input's first rise past the return limit, the
+    // least input, against the limit less the Pid's 3 % share.
+    auto leastAfterTheRise = [&](const TuningResult& r) {
+        LoopOptions lo;
+        lo.ts = 0.01;
+        lo.duration = 600;
+        lo.reference.amplitude = 40000;
+        lo.referenceFilter = r.reference;
+        const LoopResponse step = simulateClosedLoop(kEq1, r.gains, lo);
+        Eigen::Index k = 0;
+        while (k < step.u.size() && step.u(k) < 4600)
+            ++k;
+        EXPECT_LT(k, step.u.size());
+        return step.u.tail(step.u.size() - k).minCoeff();
+    };
+    const double slack = 0.03 * kept.headroom.finalChange;
+    EXPECT_LT(leastAfterTheRise(free), 4600 - slack) << "the free design never came back low";
+    EXPECT_GE(leastAfterTheRise(kept), 4600 - slack);
+    EXPECT_LE(kept.step.settlingTime, 1.2 * 122.0);
+    o.returnMin = 70000;
+    TuningResult bad = tunePid(kEq1, TuningMethod::TwoDof, o);
+    EXPECT_FALSE(bad.ok);
+    EXPECT_NE(bad.error.find("return limit (70000 codes) must lie within 0..65535"),
+              std::string::npos)
+        << bad.error;
+    o.returnMin = 40000;
+    bad = tunePid(kEq1, TuningMethod::TwoDof, o);
+    EXPECT_NE(bad.error.find("beyond the step's final input"), std::string::npos) << bad.error;
+}
+
 // Every method's prediction simulates the range with the device's anti-windup and says
 // where it saturates; bad ranges are refused naming the field.
 TEST(Tuning, PredictionsSimulateTheRangeAndSayWhereTheySaturate) {

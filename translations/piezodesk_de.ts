@@ -216,94 +216,94 @@
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="438"/>
-        <location filename="../core/device/controller.cpp" line="495"/>
+        <location filename="../core/device/controller.cpp" line="498"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>Kanal %1: Grenzen %2..%3 nm: nötig ist Min &lt; Max innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="506"/>
-        <location filename="../core/device/controller.cpp" line="520"/>
-        <location filename="../core/device/controller.cpp" line="526"/>
-        <location filename="../core/device/controller.cpp" line="539"/>
+        <location filename="../core/device/controller.cpp" line="509"/>
+        <location filename="../core/device/controller.cpp" line="523"/>
+        <location filename="../core/device/controller.cpp" line="529"/>
+        <location filename="../core/device/controller.cpp" line="542"/>
         <source>manipulator %1: 1..%2</source>
         <translation>Manipulator %1: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="509"/>
+        <location filename="../core/device/controller.cpp" line="512"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Manipulator %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="550"/>
-        <location filename="../core/device/controller.cpp" line="557"/>
-        <location filename="../core/device/controller.cpp" line="584"/>
+        <location filename="../core/device/controller.cpp" line="553"/>
+        <location filename="../core/device/controller.cpp" line="560"/>
+        <location filename="../core/device/controller.cpp" line="587"/>
         <source>register %1: 0..%2</source>
         <translation>Register %1: 0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="599"/>
+        <location filename="../core/device/controller.cpp" line="602"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>Kanal %1: Hysteresemodell: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="618"/>
+        <location filename="../core/device/controller.cpp" line="621"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>Kanal %1: Das Gerät hält ein anderes Hysteresemodell als gesendet (zurückgelesen &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="639"/>
+        <location filename="../core/device/controller.cpp" line="650"/>
         <source>channel %1: position is not a number</source>
         <translation>Kanal %1: Die Position ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="673"/>
-        <location filename="../core/device/controller.cpp" line="713"/>
+        <location filename="../core/device/controller.cpp" line="684"/>
+        <location filename="../core/device/controller.cpp" line="724"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="680"/>
-        <location filename="../core/device/controller.cpp" line="720"/>
+        <location filename="../core/device/controller.cpp" line="691"/>
+        <location filename="../core/device/controller.cpp" line="731"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="749"/>
+        <location filename="../core/device/controller.cpp" line="760"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>Grobachse %1 gibt es nicht: Die Achsen sind 1..%2 (M1 X ... M4 Z)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="775"/>
+        <location filename="../core/device/controller.cpp" line="786"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>Grobachse %1: %2 Schritte sind mehr, als ein Lauf macht (höchstens %3 in jede Richtung)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="830"/>
+        <location filename="../core/device/controller.cpp" line="841"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>Grobachse %1: %2 Hz ist keine Schrittfrequenz (mindestens %3 Hz, höchstens die halbe Servorate)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="844"/>
+        <location filename="../core/device/controller.cpp" line="855"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>Grobachse %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="911"/>
+        <location filename="../core/device/controller.cpp" line="922"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>Grobachse %1: Dieser Controller hat keine wahre Position, die nur der Simulator kennt (SIM:COAR:TRUE?): %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="920"/>
+        <location filename="../core/device/controller.cpp" line="931"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="934"/>
+        <location filename="../core/device/controller.cpp" line="945"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="948"/>
+        <location filename="../core/device/controller.cpp" line="959"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -384,62 +384,67 @@
 <context>
     <name>piezo::control::Tuning</name>
     <message>
-        <location filename="../core/control/tuning.cpp" line="387"/>
+        <location filename="../core/control/tuning.cpp" line="428"/>
         <source>%1 (%2 codes below, %3 above the rest output)</source>
         <translation>%1 (%2 Codes unter, %3 über dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="444"/>
+        <location filename="../core/control/tuning.cpp" line="485"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>die Verstärkungen des Artikels, Abschnitt IV-C</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="463"/>
+        <location filename="../core/control/tuning.cpp" line="504"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC-PI auf K = %1, τ = %2 s, θ = %3 s, τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="524"/>
+        <location filename="../core/control/tuning.cpp" line="565"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>größte Durchtrittsfrequenz mit PM &gt;= %1° und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="593"/>
+        <location filename="../core/control/tuning.cpp" line="634"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>Überschwingen &lt;= %1 %, Unterschwingen &lt;= %2 % und Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="595"/>
+        <location filename="../core/control/tuning.cpp" line="636"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>Überschwingen &lt;= %1 % und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="616"/>
+        <location filename="../core/control/tuning.cpp" line="657"/>
         <source>min ITAE with %1</source>
         <translation>minimales ITAE mit %1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="715"/>
+        <location filename="../core/control/tuning.cpp" line="756"/>
+        <source>input within %1..%2 x its final change (the range from the rest output, and once risen no lower than the stack comes back to through its hysteresis)</source>
+        <translation>Eingang innerhalb %1..%2 x seiner Endänderung (der Bereich ab dem Ruhe-Ausgang, und nach dem Anstieg nicht tiefer, als der Stapel durch seine Hysterese zurückkommt)</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="762"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>Eingang innerhalb des %1..%2-Fachen seiner Endänderung (der Bereich ab dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="719"/>
+        <location filename="../core/control/tuning.cpp" line="766"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>Eingang &lt;= %1-fach seines Endwerts</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="722"/>
+        <location filename="../core/control/tuning.cpp" line="769"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>Rückführung: minimales IAE eines Lastsprungs mit Ms &lt;= %1; Führung: %2 Impulse auf einem %3-s-Raster, Unterschwingen &lt;= %4 %, Überschwingen &lt;= %5 %, %6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="732"/>
+        <location filename="../core/control/tuning.cpp" line="779"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>innerhalb des Bereichs schwingt kein Führungspfad im Tempo der Schranke ein; der beste im Bereich schwingt in %1 s ein</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="739"/>
+        <location filename="../core/control/tuning.cpp" line="786"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>innerhalb des Bereichs hält kein Führungspfad das Unterschwingen &lt;= %1 %; der beste im Bereich taucht %2 % ab und schwingt in %3 s ein</translation>
     </message>
@@ -1093,22 +1098,22 @@
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="34"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="35"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>Sweep-Lauf %1 lief nur in eine Richtung; ein Hysteresemodell braucht direction updown</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="37"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="38"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>Sweep-Lauf %1 hat mehr als 2000 Stufen und speicherte keine Punkte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="47"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="48"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>Sweep-Lauf %1 hat %2 Stufen (beide Äste); ein Hysteresemodell mit %3 Operatoren braucht mindestens %4: wiederholen Sie den Sweep mit kleinerer Schrittweite, zum Beispiel %5 V über %6..%7 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="70"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="71"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
@@ -1124,57 +1129,62 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="95"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="96"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="100"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="101"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="142"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="140"/>
+        <source>inverse: pi: %1 fitted no rising line; a design through the inverse needs its slope</source>
+        <translation>inverse: pi: %1 ergab keine steigende Gerade; ein Entwurf durch die Inverse braucht ihre Steigung</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/stored_runs.cpp" line="165"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="148"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="171"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="162"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="185"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="176"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="199"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="203"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="226"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="212"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="235"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="221"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="244"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
@@ -1189,122 +1199,122 @@
         <translation>Null %1 nm, Std.-Abw. %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="49"/>
+        <location filename="../core/experiment/kinds.cpp" line="48"/>
         <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
         <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm über %4 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="53"/>
+        <location filename="../core/experiment/kinds.cpp" line="52"/>
         <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
         <translation>%1: in Ruhe %2 s nach Beginn der Messung; nach dieser Wartezeit erneut initialisieren</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="56"/>
+        <location filename="../core/experiment/kinds.cpp" line="55"/>
         <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
         <translation>%1: am Ende der Beobachtung noch %2 nm/s; länger warten und erneut initialisieren</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="58"/>
+        <location filename="../core/experiment/kinds.cpp" line="57"/>
         <source>%1: initialize again when the stack has settled</source>
         <translation>%1: erneut initialisieren, wenn der Stapel zur Ruhe gekommen ist</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="85"/>
+        <location filename="../core/experiment/kinds.cpp" line="84"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>Steigung %1, Hysterese %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="119"/>
+        <location filename="../core/experiment/kinds.cpp" line="118"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="136"/>
+        <location filename="../core/experiment/kinds.cpp" line="135"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="195"/>
+        <location filename="../core/experiment/kinds.cpp" line="194"/>
         <source>worst error %1% of range</source>
         <translation>größter Fehler %1% des Bereichs</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="218"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="226"/>
+        <location filename="../core/experiment/kinds.cpp" line="225"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="229"/>
+        <location filename="../core/experiment/kinds.cpp" line="228"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="231"/>
+        <location filename="../core/experiment/kinds.cpp" line="230"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="233"/>
+        <location filename="../core/experiment/kinds.cpp" line="232"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="239"/>
+        <location filename="../core/experiment/kinds.cpp" line="238"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="285"/>
+        <location filename="../core/experiment/kinds.cpp" line="284"/>
         <source>not settled within the run</source>
         <translation>innerhalb des Laufs nicht eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="287"/>
+        <location filename="../core/experiment/kinds.cpp" line="286"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="293"/>
+        <location filename="../core/experiment/kinds.cpp" line="292"/>
         <source>tracking RMS %1%</source>
         <translation>Folgefehler RMS %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="352"/>
+        <location filename="../core/experiment/kinds.cpp" line="351"/>
         <source>no stable model</source>
         <translation>kein stabiles Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="353"/>
+        <location filename="../core/experiment/kinds.cpp" line="352"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="420"/>
+        <location filename="../core/experiment/kinds.cpp" line="419"/>
         <source>partial: %1 samples</source>
         <translation>unvollständig: %1 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="234"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="257"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="113"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="114"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi braucht einen Auf-Ab-Sweep von Kanal %1 in der Sitzung (Sweep mit direction updown ausführen)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="120"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="121"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="123"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="124"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1, PI-Modell (%2 Operatoren, Fit %3 Counts RMS)</translation>
     </message>
@@ -1457,27 +1467,32 @@
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="409"/>
+        <source>setting the inverse&apos;s feedforward form</source>
+        <translation>Vorsteuerungsform der Inversen setzen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="411"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="414"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="421"/>
         <source>sending the reference path</source>
         <translation>Senden des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="424"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="422"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="427"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
@@ -1492,37 +1507,37 @@
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="437"/>
         <source>switching the reference path off failed: %1</source>
         <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="438"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="443"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="450"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="455"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="458"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="463"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="474"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="479"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="536"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="541"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="640"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="645"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -2195,8 +2210,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="815"/>
-        <location filename="../core/session/app_session.cpp" line="844"/>
+        <location filename="../core/session/app_session.cpp" line="834"/>
+        <location filename="../core/session/app_session.cpp" line="863"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
@@ -2246,22 +2261,22 @@
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="445"/>
+        <location filename="../core/session/app_session.cpp" line="459"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="448"/>
+        <location filename="../core/session/app_session.cpp" line="462"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="458"/>
+        <location filename="../core/session/app_session.cpp" line="472"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="467"/>
+        <location filename="../core/session/app_session.cpp" line="481"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -2269,7 +2284,7 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="418"/>
+        <location filename="../core/session/app_session.cpp" line="432"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
@@ -2279,323 +2294,334 @@
         <translation>%1 Datensätze/s der Kanäle %2, wie verlangt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="407"/>
+        <location filename="../core/session/app_session.cpp" line="409"/>
         <source>switching the PI inverse on</source>
         <translation>Einschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="408"/>
+        <location filename="../core/session/app_session.cpp" line="410"/>
         <source>switching the PI inverse off</source>
         <translation>Ausschalten der PI-Inversen</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="423"/>
+        <source>the inverse&apos;s feedforward form</source>
+        <translation>die Vorsteuerungsform der Inversen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="437"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="431"/>
+        <location filename="../core/session/app_session.cpp" line="445"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="435"/>
+        <location filename="../core/session/app_session.cpp" line="449"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="470"/>
+        <location filename="../core/session/app_session.cpp" line="484"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="501"/>
+        <location filename="../core/session/app_session.cpp" line="515"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="512"/>
+        <location filename="../core/session/app_session.cpp" line="526"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="513"/>
+        <location filename="../core/session/app_session.cpp" line="527"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="527"/>
+        <location filename="../core/session/app_session.cpp" line="541"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="562"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="550"/>
+        <location filename="../core/session/app_session.cpp" line="564"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="551"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="553"/>
+        <location filename="../core/session/app_session.cpp" line="567"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="555"/>
+        <location filename="../core/session/app_session.cpp" line="569"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="556"/>
+        <location filename="../core/session/app_session.cpp" line="570"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="559"/>
+        <location filename="../core/session/app_session.cpp" line="573"/>
+        <location filename="../core/session/app_session.cpp" line="577"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="560"/>
+        <location filename="../core/session/app_session.cpp" line="574"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="561"/>
+        <location filename="../core/session/app_session.cpp" line="575"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="641"/>
+        <location filename="../core/session/app_session.cpp" line="578"/>
+        <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
+        <translation>die Inverse läuft in der Kaskadenform, nicht in der Vorsteuerungsform, für die der Entwurf gemacht ist</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="660"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="645"/>
+        <location filename="../core/session/app_session.cpp" line="664"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="655"/>
+        <location filename="../core/session/app_session.cpp" line="674"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="698"/>
+        <location filename="../core/session/app_session.cpp" line="717"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="700"/>
+        <location filename="../core/session/app_session.cpp" line="719"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="722"/>
+        <location filename="../core/session/app_session.cpp" line="741"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="740"/>
+        <location filename="../core/session/app_session.cpp" line="759"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="745"/>
+        <location filename="../core/session/app_session.cpp" line="764"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="747"/>
+        <location filename="../core/session/app_session.cpp" line="766"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="750"/>
+        <location filename="../core/session/app_session.cpp" line="769"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="752"/>
+        <location filename="../core/session/app_session.cpp" line="771"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="813"/>
+        <location filename="../core/session/app_session.cpp" line="832"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="822"/>
+        <location filename="../core/session/app_session.cpp" line="841"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="827"/>
+        <location filename="../core/session/app_session.cpp" line="846"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="841"/>
+        <location filename="../core/session/app_session.cpp" line="860"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="855"/>
+        <location filename="../core/session/app_session.cpp" line="874"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="857"/>
+        <location filename="../core/session/app_session.cpp" line="876"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="878"/>
+        <location filename="../core/session/app_session.cpp" line="897"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="888"/>
+        <location filename="../core/session/app_session.cpp" line="907"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="889"/>
+        <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="899"/>
+        <location filename="../core/session/app_session.cpp" line="918"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="900"/>
+        <location filename="../core/session/app_session.cpp" line="919"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="903"/>
+        <location filename="../core/session/app_session.cpp" line="922"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="936"/>
+        <location filename="../core/session/app_session.cpp" line="955"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="938"/>
+        <location filename="../core/session/app_session.cpp" line="957"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="941"/>
-        <location filename="../core/session/app_session.cpp" line="942"/>
+        <location filename="../core/session/app_session.cpp" line="960"/>
+        <location filename="../core/session/app_session.cpp" line="961"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="953"/>
+        <location filename="../core/session/app_session.cpp" line="972"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="971"/>
+        <location filename="../core/session/app_session.cpp" line="990"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="983"/>
+        <location filename="../core/session/app_session.cpp" line="1002"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="987"/>
+        <location filename="../core/session/app_session.cpp" line="1006"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="998"/>
+        <location filename="../core/session/app_session.cpp" line="1017"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1016"/>
+        <location filename="../core/session/app_session.cpp" line="1035"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1019"/>
+        <location filename="../core/session/app_session.cpp" line="1038"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1031"/>
+        <location filename="../core/session/app_session.cpp" line="1050"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1033"/>
+        <location filename="../core/session/app_session.cpp" line="1052"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1044"/>
+        <location filename="../core/session/app_session.cpp" line="1063"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 macht Schritte mit %2 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1046"/>
+        <location filename="../core/session/app_session.cpp" line="1065"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1: %2 Hz abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1057"/>
+        <location filename="../core/session/app_session.cpp" line="1076"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 macht Schritte mit %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1059"/>
+        <location filename="../core/session/app_session.cpp" line="1078"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1134"/>
+        <location filename="../core/session/app_session.cpp" line="1153"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1139"/>
+        <location filename="../core/session/app_session.cpp" line="1158"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1142"/>
+        <location filename="../core/session/app_session.cpp" line="1161"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1145"/>
+        <location filename="../core/session/app_session.cpp" line="1164"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1149"/>
+        <location filename="../core/session/app_session.cpp" line="1168"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1157"/>
+        <location filename="../core/session/app_session.cpp" line="1176"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -6843,188 +6869,188 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="45"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="156"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="46"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="157"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
         <source>Baseline: the applied gains</source>
         <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
         <source>What the prediction is compared with</source>
         <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
         <source>&amp;Apply to device</source>
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="146"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="150"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="151"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="226"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="387"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>The device runs these gains and this reference path</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="439"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="463"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="470"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="509"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="526"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="535"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="550"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="561"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="582"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>

@@ -221,94 +221,94 @@
     </message>
     <message>
         <location filename="../core/device/controller.cpp" line="438"/>
-        <location filename="../core/device/controller.cpp" line="495"/>
+        <location filename="../core/device/controller.cpp" line="498"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>通道 %1：限位 %2..%3 nm：须满足最小值 &lt; 最大值且在 ±1 mm 以内</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="506"/>
-        <location filename="../core/device/controller.cpp" line="520"/>
-        <location filename="../core/device/controller.cpp" line="526"/>
-        <location filename="../core/device/controller.cpp" line="539"/>
+        <location filename="../core/device/controller.cpp" line="509"/>
+        <location filename="../core/device/controller.cpp" line="523"/>
+        <location filename="../core/device/controller.cpp" line="529"/>
+        <location filename="../core/device/controller.cpp" line="542"/>
         <source>manipulator %1: 1..%2</source>
         <translation>操纵器 %1：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="509"/>
+        <location filename="../core/device/controller.cpp" line="512"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>操纵器 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="550"/>
-        <location filename="../core/device/controller.cpp" line="557"/>
-        <location filename="../core/device/controller.cpp" line="584"/>
+        <location filename="../core/device/controller.cpp" line="553"/>
+        <location filename="../core/device/controller.cpp" line="560"/>
+        <location filename="../core/device/controller.cpp" line="587"/>
         <source>register %1: 0..%2</source>
         <translation>寄存器 %1：0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="599"/>
+        <location filename="../core/device/controller.cpp" line="602"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>通道 %1：迟滞模型：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="618"/>
+        <location filename="../core/device/controller.cpp" line="621"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="639"/>
+        <location filename="../core/device/controller.cpp" line="650"/>
         <source>channel %1: position is not a number</source>
         <translation>通道 %1：位置不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="673"/>
-        <location filename="../core/device/controller.cpp" line="713"/>
+        <location filename="../core/device/controller.cpp" line="684"/>
+        <location filename="../core/device/controller.cpp" line="724"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="680"/>
-        <location filename="../core/device/controller.cpp" line="720"/>
+        <location filename="../core/device/controller.cpp" line="691"/>
+        <location filename="../core/device/controller.cpp" line="731"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="749"/>
+        <location filename="../core/device/controller.cpp" line="760"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>粗调轴 %1 不存在：轴的编号为 1..%2（M1 X ... M4 Z）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="775"/>
+        <location filename="../core/device/controller.cpp" line="786"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>粗调轴 %1：%2 步超出一次运行的步数（每个方向最多 %3 步）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="830"/>
+        <location filename="../core/device/controller.cpp" line="841"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>粗调轴 %1：%2 Hz 不是有效的步进频率（至少 %3 Hz，至多为伺服频率的一半）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="844"/>
+        <location filename="../core/device/controller.cpp" line="855"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>粗调轴 %1：%2 V 超出 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="911"/>
+        <location filename="../core/device/controller.cpp" line="922"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>粗调轴 %1：此控制器没有仅模拟器才有的真实位置（SIM:COAR:TRUE?）：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="920"/>
+        <location filename="../core/device/controller.cpp" line="931"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="934"/>
+        <location filename="../core/device/controller.cpp" line="945"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="948"/>
+        <location filename="../core/device/controller.cpp" line="959"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
@@ -384,62 +384,67 @@
 <context>
     <name>piezo::control::Tuning</name>
     <message>
-        <location filename="../core/control/tuning.cpp" line="387"/>
+        <location filename="../core/control/tuning.cpp" line="428"/>
         <source>%1 (%2 codes below, %3 above the rest output)</source>
         <translation>%1（静止输出以下 %2 个码值，以上 %3 个）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="444"/>
+        <location filename="../core/control/tuning.cpp" line="485"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>论文的增益，第 IV-C 节</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="463"/>
+        <location filename="../core/control/tuning.cpp" line="504"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC PI：K = %1，τ = %2 秒，θ = %3 秒，τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="524"/>
+        <location filename="../core/control/tuning.cpp" line="565"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>相位裕度 &gt;= %1° 且 Ms &lt;= %2 时的最宽穿越频率</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="593"/>
+        <location filename="../core/control/tuning.cpp" line="634"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>超调 &lt;= %1 %，下冲 &lt;= %2 % 且 Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="595"/>
+        <location filename="../core/control/tuning.cpp" line="636"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>超调 &lt;= %1 % 且 Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="616"/>
+        <location filename="../core/control/tuning.cpp" line="657"/>
         <source>min ITAE with %1</source>
         <translation>最小 ITAE，约束：%1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="715"/>
+        <location filename="../core/control/tuning.cpp" line="756"/>
+        <source>input within %1..%2 x its final change (the range from the rest output, and once risen no lower than the stack comes back to through its hysteresis)</source>
+        <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围；上升之后不低于叠堆经迟滞所能回到之处）</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="762"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="719"/>
+        <location filename="../core/control/tuning.cpp" line="766"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>输入 &lt;= 其最终值的 %1 倍</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="722"/>
+        <location filename="../core/control/tuning.cpp" line="769"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>反馈：Ms &lt;= %1 时负载阶跃的最小 IAE；参考：%3 秒网格上的 %2 个脉冲，下冲 &lt;= %4 %，超调 &lt;= %5 %，%6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="732"/>
+        <location filename="../core/control/tuning.cpp" line="779"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>在范围内没有参考路径能按界限的速度稳定；范围内最优者在 %1 秒内稳定</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="739"/>
+        <location filename="../core/control/tuning.cpp" line="786"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>在范围内没有参考路径能使下冲 &lt;= %1 %；范围内最优者下冲 %2 %，在 %3 秒内稳定</translation>
     </message>
@@ -1104,77 +1109,82 @@
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="34"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="35"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>扫描运行 %1 只朝一个方向；迟滞模型需要“先升后降”方向的扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="37"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="38"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>扫描运行 %1 超过 2000 级，未保存数据点</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="47"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="48"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>扫描运行 %1 有 %2 个电平（两个分支）；%3 个算子的迟滞模型至少需要 %4 个：请以更小的增量重新扫描，例如在 %6..%7 V 上取 %5 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="70"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="71"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>扫描运行 %1：迟滞拟合：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="95"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="96"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="100"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="101"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="142"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="140"/>
+        <source>inverse: pi: %1 fitted no rising line; a design through the inverse needs its slope</source>
+        <translation>inverse: pi：%1 未拟合出上升直线；经逆模型的设计需要其斜率</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/stored_runs.cpp" line="165"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="148"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="171"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="162"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="185"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="176"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="199"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="203"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="226"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="212"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="235"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="221"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="244"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
@@ -1189,122 +1199,122 @@
         <translation>零位 %1 nm，标准差 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="49"/>
+        <location filename="../core/experiment/kinds.cpp" line="48"/>
         <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
         <translation>%1；未静止：漂移 %2 nm/s（%4 秒内 %3 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="53"/>
+        <location filename="../core/experiment/kinds.cpp" line="52"/>
         <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
         <translation>%1：读数开始 %2 秒后静止；等待这么久后重新初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="56"/>
+        <location filename="../core/experiment/kinds.cpp" line="55"/>
         <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
         <translation>%1：观察结束时仍为 %2 nm/s；请等待更久后重新初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="58"/>
+        <location filename="../core/experiment/kinds.cpp" line="57"/>
         <source>%1: initialize again when the stack has settled</source>
         <translation>%1：堆叠稳定后重新初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="85"/>
+        <location filename="../core/experiment/kinds.cpp" line="84"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>斜率 %1，迟滞 %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="119"/>
+        <location filename="../core/experiment/kinds.cpp" line="118"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="136"/>
+        <location filename="../core/experiment/kinds.cpp" line="135"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>增益 %1 计数/码，调节时间 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="195"/>
+        <location filename="../core/experiment/kinds.cpp" line="194"/>
         <source>worst error %1% of range</source>
         <translation>最大误差 %1% 量程</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="218"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="226"/>
+        <location filename="../core/experiment/kinds.cpp" line="225"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="229"/>
+        <location filename="../core/experiment/kinds.cpp" line="228"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="231"/>
+        <location filename="../core/experiment/kinds.cpp" line="230"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="233"/>
+        <location filename="../core/experiment/kinds.cpp" line="232"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="239"/>
+        <location filename="../core/experiment/kinds.cpp" line="238"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="285"/>
+        <location filename="../core/experiment/kinds.cpp" line="284"/>
         <source>not settled within the run</source>
         <translation>运行期间未稳定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="287"/>
+        <location filename="../core/experiment/kinds.cpp" line="286"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>调节时间 %1 s（预测 %2 s）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="293"/>
+        <location filename="../core/experiment/kinds.cpp" line="292"/>
         <source>tracking RMS %1%</source>
         <translation>跟踪均方根误差 %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="352"/>
+        <location filename="../core/experiment/kinds.cpp" line="351"/>
         <source>no stable model</source>
         <translation>无稳定模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="353"/>
+        <location filename="../core/experiment/kinds.cpp" line="352"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="420"/>
+        <location filename="../core/experiment/kinds.cpp" line="419"/>
         <source>partial: %1 samples</source>
         <translation>部分：%1 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="234"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="257"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="113"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="114"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi 需要会话中通道 %1 的先升后降扫描（以“先升后降”方向运行扫描）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="120"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="121"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="123"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="124"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1，PI 模型（%2 个算子，拟合 %3 计数 RMS）</translation>
     </message>
@@ -1457,27 +1467,32 @@
         <translation>关闭迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="409"/>
+        <source>setting the inverse&apos;s feedforward form</source>
+        <translation>设置逆模型的前馈形式</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="411"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="414"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="421"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="424"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="422"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="427"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
@@ -1492,37 +1507,37 @@
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="437"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="438"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="443"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="450"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="455"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="458"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="463"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="474"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="479"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="536"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="541"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="640"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="645"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -2195,8 +2210,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="815"/>
-        <location filename="../core/session/app_session.cpp" line="844"/>
+        <location filename="../core/session/app_session.cpp" line="834"/>
+        <location filename="../core/session/app_session.cpp" line="863"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -2246,29 +2261,29 @@
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="445"/>
+        <location filename="../core/session/app_session.cpp" line="459"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="448"/>
+        <location filename="../core/session/app_session.cpp" line="462"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="458"/>
+        <location filename="../core/session/app_session.cpp" line="472"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="467"/>
+        <location filename="../core/session/app_session.cpp" line="481"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="418"/>
+        <location filename="../core/session/app_session.cpp" line="432"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
@@ -2278,323 +2293,334 @@
         <translation>通道 %2 每秒 %1 条记录，按要求</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="407"/>
+        <location filename="../core/session/app_session.cpp" line="409"/>
         <source>switching the PI inverse on</source>
         <translation>打开 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="408"/>
+        <location filename="../core/session/app_session.cpp" line="410"/>
         <source>switching the PI inverse off</source>
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="423"/>
+        <source>the inverse&apos;s feedforward form</source>
+        <translation>逆模型的前馈形式</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="437"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="431"/>
+        <location filename="../core/session/app_session.cpp" line="445"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="435"/>
+        <location filename="../core/session/app_session.cpp" line="449"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="470"/>
+        <location filename="../core/session/app_session.cpp" line="484"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="501"/>
+        <location filename="../core/session/app_session.cpp" line="515"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="512"/>
+        <location filename="../core/session/app_session.cpp" line="526"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="513"/>
+        <location filename="../core/session/app_session.cpp" line="527"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="527"/>
+        <location filename="../core/session/app_session.cpp" line="541"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="562"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="550"/>
+        <location filename="../core/session/app_session.cpp" line="564"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="551"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="553"/>
+        <location filename="../core/session/app_session.cpp" line="567"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="555"/>
+        <location filename="../core/session/app_session.cpp" line="569"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="556"/>
+        <location filename="../core/session/app_session.cpp" line="570"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="559"/>
+        <location filename="../core/session/app_session.cpp" line="573"/>
+        <location filename="../core/session/app_session.cpp" line="577"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="560"/>
+        <location filename="../core/session/app_session.cpp" line="574"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="561"/>
+        <location filename="../core/session/app_session.cpp" line="575"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="641"/>
+        <location filename="../core/session/app_session.cpp" line="578"/>
+        <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
+        <translation>逆模型以级联形式运行，而非该设计所针对的前馈形式</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="660"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="645"/>
+        <location filename="../core/session/app_session.cpp" line="664"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="655"/>
+        <location filename="../core/session/app_session.cpp" line="674"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="698"/>
+        <location filename="../core/session/app_session.cpp" line="717"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="700"/>
+        <location filename="../core/session/app_session.cpp" line="719"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="722"/>
+        <location filename="../core/session/app_session.cpp" line="741"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="740"/>
+        <location filename="../core/session/app_session.cpp" line="759"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="745"/>
+        <location filename="../core/session/app_session.cpp" line="764"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="747"/>
+        <location filename="../core/session/app_session.cpp" line="766"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="750"/>
+        <location filename="../core/session/app_session.cpp" line="769"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="752"/>
+        <location filename="../core/session/app_session.cpp" line="771"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="813"/>
+        <location filename="../core/session/app_session.cpp" line="832"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="822"/>
+        <location filename="../core/session/app_session.cpp" line="841"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="827"/>
+        <location filename="../core/session/app_session.cpp" line="846"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="841"/>
+        <location filename="../core/session/app_session.cpp" line="860"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="855"/>
+        <location filename="../core/session/app_session.cpp" line="874"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="857"/>
+        <location filename="../core/session/app_session.cpp" line="876"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="878"/>
+        <location filename="../core/session/app_session.cpp" line="897"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="888"/>
+        <location filename="../core/session/app_session.cpp" line="907"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="889"/>
+        <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="899"/>
+        <location filename="../core/session/app_session.cpp" line="918"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="900"/>
+        <location filename="../core/session/app_session.cpp" line="919"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="903"/>
+        <location filename="../core/session/app_session.cpp" line="922"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="936"/>
+        <location filename="../core/session/app_session.cpp" line="955"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="938"/>
+        <location filename="../core/session/app_session.cpp" line="957"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="941"/>
-        <location filename="../core/session/app_session.cpp" line="942"/>
+        <location filename="../core/session/app_session.cpp" line="960"/>
+        <location filename="../core/session/app_session.cpp" line="961"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="953"/>
+        <location filename="../core/session/app_session.cpp" line="972"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="971"/>
+        <location filename="../core/session/app_session.cpp" line="990"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="983"/>
+        <location filename="../core/session/app_session.cpp" line="1002"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="987"/>
+        <location filename="../core/session/app_session.cpp" line="1006"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="998"/>
+        <location filename="../core/session/app_session.cpp" line="1017"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1016"/>
+        <location filename="../core/session/app_session.cpp" line="1035"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1019"/>
+        <location filename="../core/session/app_session.cpp" line="1038"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1031"/>
+        <location filename="../core/session/app_session.cpp" line="1050"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1033"/>
+        <location filename="../core/session/app_session.cpp" line="1052"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1044"/>
+        <location filename="../core/session/app_session.cpp" line="1063"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1046"/>
+        <location filename="../core/session/app_session.cpp" line="1065"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1057"/>
+        <location filename="../core/session/app_session.cpp" line="1076"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1059"/>
+        <location filename="../core/session/app_session.cpp" line="1078"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1134"/>
+        <location filename="../core/session/app_session.cpp" line="1153"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1139"/>
+        <location filename="../core/session/app_session.cpp" line="1158"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1142"/>
+        <location filename="../core/session/app_session.cpp" line="1161"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1145"/>
+        <location filename="../core/session/app_session.cpp" line="1164"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1149"/>
+        <location filename="../core/session/app_session.cpp" line="1168"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1157"/>
+        <location filename="../core/session/app_session.cpp" line="1176"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -6841,188 +6867,188 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="45"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="156"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="46"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="157"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>基准：论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
         <source>Baseline: the applied gains</source>
         <translation>基准：已应用的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
         <source>What the prediction is compared with</source>
         <translation>预测所对比的对象</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
         <source>&amp;Apply to device</source>
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="146"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="150"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="151"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="226"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="387"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>The device runs these gains and this reference path</source>
         <translation>设备正以这些参数和此参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="439"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="463"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="470"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="509"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="526"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="535"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="550"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="561"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="582"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>

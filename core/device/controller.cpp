@@ -463,11 +463,11 @@ void Controller::channelSettings(int ch, Value<ChannelSettings> done) {
     queryValue<ChannelSettings>(
         QStringLiteral(
             "SERV%1:PID?;PID:WEIG?;:SERV%1:REF:STAT?;:HYST%1:MOD?;STAT?;:SERV%1:VEL?;ACC?;"
-            "ONT:WIND?;:SERV%1:ONT:TIME?;:SERV%1:LIM?")
+            "ONT:WIND?;:SERV%1:ONT:TIME?;:SERV%1:LIM?;:SERV%1:HYST:MODE?")
             .arg(ch),
         std::move(done), [](const QString& text) -> std::optional<ChannelSettings> {
             const QStringList f = text.split(QLatin1Char(';'));
-            if (f.size() != 10)
+            if (f.size() != 11)
                 return std::nullopt;
             const auto pid = numbers(f[0], 4), weights = numbers(f[1], 2), vel = numbers(f[5], 1),
                        acc = numbers(f[6], 1), win = numbers(f[7], 1), time = numbers(f[8], 1),
@@ -485,6 +485,9 @@ void Controller::channelSettings(int ch, Value<ChannelSettings> done) {
             s.referenceOn = f[2] == QLatin1String("1");
             s.hysteresisOperators = *operators;
             s.hysteresisOn = f[4] == QLatin1String("1");
+            s.hysteresisMode = f[10] == QLatin1String("CASCADE")
+                                   ? control::HysteresisMode::Cascade
+                                   : control::HysteresisMode::Feedforward;
             s.positioning = {(*vel)[0], (*acc)[0], (*win)[0], (*time)[0], (*lim)[0], (*lim)[1]};
             return s;
         });
@@ -632,6 +635,15 @@ void Controller::setHysteresisState(int ch, bool on, Done done) {
                       .arg(ch)
                       .arg(on ? QStringLiteral("ON") : QStringLiteral("OFF")),
                   std::move(done));
+}
+
+void Controller::setHysteresisMode(int ch, control::HysteresisMode mode, Done done) {
+    client_.write(
+        QStringLiteral("SERV%1:HYST:MODE %2")
+            .arg(ch)
+            .arg(mode == control::HysteresisMode::Cascade ? QStringLiteral("CASCADE")
+                                                          : QStringLiteral("FEEDFORWARD")),
+        std::move(done));
 }
 
 void Controller::setPositionNm(int ch, double nm, Done done) {

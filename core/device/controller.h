@@ -59,6 +59,8 @@ struct ChannelSettings {
     bool referenceOn = false;
     int hysteresisOperators = 0;  ///< of the PI model it holds (0: none)
     bool hysteresisOn = false;
+    /// How the inverse joins the servo (SERV:HYST:MODE).
+    control::HysteresisMode hysteresisMode = control::HysteresisMode::Feedforward;
     PositioningSettings positioning;
     /// Gains other than the controller's power-on zeros.
     bool hasDesign() const { return gains.kp > 0 || gains.ki > 0 || gains.kd > 0; }
@@ -179,6 +181,10 @@ public:
     void setHysteresisModel(int channel, const control::PrandtlIshlinskii& model, Done done = {});
     /// HYST:STAT: the model's inverse as feedforward under the servo and for setPositionNm.
     void setHysteresisState(int channel, bool on, Done done = {});
+    /// SERV:HYST:MODE: how the inverse joins the servo. Every design the host makes is for
+    /// the feedforward form (the Pid's output in codes), so the host names it with every
+    /// design it runs through the inverse (docs/control.md, "Cascade or feedforward").
+    void setHysteresisMode(int channel, control::HysteresisMode mode, Done done = {});
     /// SOUR:POS: open loop to a displacement through the inverse (needs the state on).
     void setPositionNm(int channel, double nm, Done done = {});
 

@@ -403,8 +403,13 @@ void ClosedLoopExperiment::engage() {
             return device_.setHysteresisState(
                 channel_, false, step(tr("switching the hysteresis inverse off"), closeLoop));
         hysteresisOn_ = true;
-        device_.setHysteresisState(channel_, true,
-                                   step(tr("switching the hysteresis inverse on"), closeLoop));
+        // In the feedforward form, the one the run's gains and prediction are made for.
+        device_.setHysteresisMode(
+            channel_, control::HysteresisMode::Feedforward,
+            step(tr("setting the inverse's feedforward form"), [this, closeLoop] {
+                device_.setHysteresisState(
+                    channel_, true, step(tr("switching the hysteresis inverse on"), closeLoop));
+            }));
     };
     // The reference path before the loop closes: the run's own, or none (a path another
     // run or the tuning page left on would make the prediction wrong).

@@ -4,6 +4,7 @@
 
 #include "experiment/catalog_detail.h"
 #include "ident/record_csv.h"
+#include "protocol/contract.h"
 #include "store/session_store.h"
 
 #include <QJsonArray>
@@ -125,6 +126,28 @@ std::optional<InverseSource> sessionHysteresis(store::SessionStore* store, int c
                     .arg(s->hysteresis.operators())
                     .arg(s->hysteresisRmsCounts, 0, 'f', 1);
     return s;
+}
+
+std::optional<SessionInverseDesign> sessionInverseDesign(store::SessionStore* store, int channel,
+                                                         const ident::TransferFunction& lineModel,
+                                                         double restCode,
+                                                         const control::TuningOptions& options,
+                                                         QString* error) {
+    const std::optional<InverseSource> s = sessionHysteresis(store, channel, 0, error);
+    if (!s)
+        return std::nullopt;
+    if (s->coefficients.size() != 2 || !(s->coefficients[0] > 0)) {
+        *error = tr("inverse: pi: %1 fitted no rising line; a design through the inverse "
+                    "needs its slope")
+                     .arg(s->source);
+        return std::nullopt;
+    }
+    const control::HysteresisTargetRange range =
+        control::hysteresisTargetRange(s->hysteresis, restCode, 0, protocol::kDacMax);
+    return SessionInverseDesign{
+        control::designThroughInverse(lineModel, s->coefficients[0], range, restCode,
+                                      control::HysteresisMode::Feedforward, options),
+        s->source};
 }
 
 std::vector<store::RunInfo> stepRuns(store::SessionStore& store) {

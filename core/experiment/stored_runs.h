@@ -4,6 +4,7 @@
 // read stored results by their run type; the experiments that wrote them are in
 // procedures.h, the kinds in kinds.h.
 #include "control/prandtl_ishlinskii.h"
+#include "control/tuning.h"
 #include "ident/estimator.h"
 #include "store/records.h"
 
@@ -40,6 +41,22 @@ std::optional<InverseSource> sweepInverse(store::SessionStore& store, qint64 run
 /// ("inverse: pi ...") without a store, without a sweep, or when the sweep gives no model.
 std::optional<InverseSource> sessionHysteresis(store::SessionStore* store, int channel,
                                                qint64 sweepRun, QString* error);
+
+/// A design through the session's PI inverse (the Tune PID page's "Run through the PI
+/// inverse"): the PI model and the line of the channel's last up-down sweep
+/// (sessionHysteresis), the stack at rest at restCode approached from below, the servo's
+/// feedforward form (control::designThroughInverse: the range and the targets the stack
+/// cannot come back to). lineModel: identified through that inverse (step inverse pi).
+/// nullopt and one sentence in *error without such a sweep, or when its fit is not a line.
+struct SessionInverseDesign {
+    control::InverseDesign design;
+    QString source;  ///< the sweep, its PI model and fit
+};
+std::optional<SessionInverseDesign> sessionInverseDesign(store::SessionStore* store, int channel,
+                                                         const ident::TransferFunction& lineModel,
+                                                         double restCode,
+                                                         const control::TuningOptions& options,
+                                                         QString* error);
 
 /// The record of a stored step test, or of the step test inside an identification run,
 /// as the estimator takes it (the paper's units: u in DAC codes, y in sensor counts).

@@ -54,9 +54,10 @@ inline constexpr double kDefaultVelocityNmPerS = 40.0;
 inline constexpr double kDefaultAccelerationNmPerS2 = 4.0;
 inline constexpr double kDefaultOnTargetWindowNm = 5.0;
 inline constexpr double kDefaultOnTargetTimeS = 0.1;
-/// SERV<n>:HYST:MODE at power-on. Feedforward: the form every design so far was made for
-/// (the Pid's gains in codes per count); docs/control.md, "Cascade or feedforward", has the
-/// measurement (the cascade settles the 10 um step sooner) and why the default stays.
+/// SERV<n>:HYST:MODE at power-on. Feedforward: the form every design the host makes is for
+/// (the Pid's gains in codes per count). docs/control.md, "The targets the stack cannot
+/// come back to", has the measurement that chose it: with designs that keep off those
+/// targets both forms settle the 10 um step within 1 % of each other and of the prediction.
 inline constexpr control::HysteresisMode kDefaultHysteresisMode =
     control::HysteresisMode::Feedforward;
 /// The on-target test filters the servo error with a first-order low-pass of this time

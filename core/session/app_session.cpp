@@ -402,13 +402,28 @@ void AppSession::sendServoDesign(int channel, const ServoDesign& d, SentDesign d
             return;
         if (!d.inverseOn)
             return done(QString(), QString());
-        self->device_.setHysteresisState(channel, *d.inverseOn, [d, done](const device::Reply& r) {
-            if (!r.ok)
-                return done(*d.inverseOn ? tr("switching the PI inverse on")
-                                         : tr("switching the PI inverse off"),
-                            r.error);
-            done(QString(), QString());
-        });
+        auto state = [self, channel, d, done] {
+            self->device_.setHysteresisState(
+                channel, *d.inverseOn, [d, done](const device::Reply& r) {
+                    if (!r.ok)
+                        return done(*d.inverseOn ? tr("switching the PI inverse on")
+                                                 : tr("switching the PI inverse off"),
+                                    r.error);
+                    done(QString(), QString());
+                });
+        };
+        if (!*d.inverseOn)
+            return state();
+        // The form the design was made for, before the inverse joins the servo.
+        self->device_.setHysteresisMode(channel, control::HysteresisMode::Feedforward,
+                                        [self, done, state](const device::Reply& r) {
+                                            if (!self)
+                                                return;
+                                            if (!r.ok)
+                                                return done(tr("the inverse's feedforward form"),
+                                                            r.error);
+                                            state();
+                                        });
     };
     device_.setPidGains(
         channel, d.gains, [self, channel, d, done, inverse](const device::Reply& r) {
@@ -559,6 +574,10 @@ void AppSession::applyServoDesign(int channel, const ServoDesign& design,
                         return failed(previous, tr("the PI inverse's read-back"),
                                       *design.inverseOn ? tr("the inverse is not on")
                                                         : tr("the inverse is not off"));
+                    if (design.inverseOn.value_or(false) && back->inverseCascade)
+                        return failed(previous, tr("the PI inverse's read-back"),
+                                      tr("the inverse runs in the cascade form, not the "
+                                         "feedforward form the design is for"));
                     stored();
                 });
             });
@@ -612,7 +631,8 @@ void AppSession::readDesign(int channel, DesignRead done) {
             return;
         if (!s)
             return done(std::nullopt, why);
-        ServoDesign d{s->gains, {}, s->hysteresisOn};
+        ServoDesign d{
+            s->gains, {}, s->hysteresisOn, s->hysteresisMode == control::HysteresisMode::Cascade};
         if (!s->referenceOn)
             return done(d, QString());
         self->device_.referenceFilter(channel, [d, done](std::optional<control::ReferenceFilter> f,

@@ -22,6 +22,9 @@ struct ServoDesign {
     /// The channel's PI inverse under the servo (HYST:STAT): on for a design made on a model
     /// identified through it. None: not part of the design (Apply leaves it as it is).
     std::optional<bool> inverseOn;
+    /// Read back only: the channel joins the inverse to the servo in the cascade form
+    /// (SERV:HYST:MODE CASCADE), which no design the host makes is for.
+    bool inverseCascade = false;
 };
 
 /// {"kp", "ki", "kd", "n", "b", "c"[, "path"][, "inverse": "pi"|"none"]}: the design as

@@ -8,6 +8,7 @@
 #include "control/closed_loop.h"
 #include "control/performance_limits.h"
 #include "control/tuning.h"
+#include "experiment/stored_runs.h"
 #include "gui_support.h"
 #include "ident/model_table.h"
 #include "ident/record_csv.h"
@@ -29,6 +30,7 @@
 #include "widgets/online_model_panel.h"
 #include "widgets/parameter_form.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -812,6 +814,75 @@ TEST(TuningPage, TwoDofFromZeroVoltsStaysInsideTheDacRangeAndTheBaselineSaysItSa
         "10 um from 0 V on eq. (1): 2dof settles in %.1f s inside 0..65535; the paper's "
         "gains: %s\n",
         settling, page->saturationMarker()->label().text().toStdString().c_str());
+}
+
+// Issue 22: a design through the PI inverse knows where the stack cannot come back to. The
+// Tune PID page with "Run through the PI inverse" takes the session's last up-down sweep's PI
+// model (none: it says so and designs nothing); its 2dof design from 0 V keeps its
+// feedforward above the target code 0 gives after a rise, and says so; Apply names the
+// feedforward form the design is for, on a controller left in the cascade form.
+TEST(TuningPage, ThroughTheInverseTheDesignKeepsOffTargetsTheStackCannotComeBackTo) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500"), dir.filePath("inverse.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    w.connectToDevice();
+    ASSERT_TRUE(piezo::test::waitConnected(w));
+    w.showPage(QStringLiteral("tuning"));
+    auto* page = w.tuningPage();
+    auto* through = page->findChild<QCheckBox*>(QStringLiteral("runThroughInverse"));
+    ASSERT_NE(through, nullptr);
+    through->setChecked(true);
+    setSpin(page->restVoltsSpin(), 0);
+    setSpin(page->stepSpin(), 10000);
+    page->presetCombo()->setCurrentIndex(page->presetCombo()->findData(QStringLiteral("2dof")));
+    bool done = false, ok = false;
+    QObject::connect(page, &TuningPage::tuned, [&](bool r) {
+        done = true;
+        ok = r;
+    });
+    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
+    EXPECT_FALSE(done) << "no design without a sweep";
+    EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral("up-down sweep of channel 1")))
+        << page->messageLabel()->text().toStdString();
+
+    ASSERT_TRUE(piezo::test::runExperiment(w.session(), QStringLiteral("sweep"),
+                                           {{QStringLiteral("increment"), QStringLiteral("7.5")},
+                                            {QStringLiteral("dwell"), QStringLiteral("60")}}));
+    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil([&] { return done; }, 120000))
+        << page->messageLabel()->text().toStdString();
+    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    const QString note = page->messageLabel()->text();
+    EXPECT_TRUE(note.contains(QStringLiteral("once risen no lower than the stack comes back to")))
+        << note.toStdString();
+    page->predictNow();
+    EXPECT_FALSE(page->prediction().metrics.saturates());
+    EXPECT_LE(page->prediction().metrics.settlingTime, 150.0);
+
+    // Apply on a controller that holds the sweep's model and was left in the cascade form.
+    QString why;
+    const auto inverse = piezo::experiment::sessionHysteresis(w.session().store(), 1, 0, &why);
+    ASSERT_TRUE(inverse) << why.toStdString();
+    bool sent = false;
+    w.session().controller().setHysteresisModel(1, inverse->hysteresis,
+                                                [&](const piezo::device::Reply& r) {
+                                                    EXPECT_TRUE(r.ok) << r.error.toStdString();
+                                                    sent = true;
+                                                });
+    ASSERT_TRUE(waitUntil([&] { return sent; }, 3000));
+    EXPECT_EQ(ask(w, QStringLiteral("SERV1:HYST:MODE CASCADE;:SERV1:HYST:MODE?")),
+              QStringLiteral("CASCADE"));
+    bool answered = false, accepted = false;
+    QObject::connect(page, &TuningPage::applied, [&](bool r) {
+        answered = true;
+        accepted = r;
+    });
+    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil([&] { return answered; }, 5000));
+    EXPECT_TRUE(accepted) << page->messageLabel()->text().toStdString();
+    EXPECT_EQ(ask(w, QStringLiteral("SERV1:HYST:MODE?")), QStringLiteral("FEEDFORWARD"));
+    EXPECT_EQ(ask(w, QStringLiteral("HYST1:STAT?")), QStringLiteral("1"));
 }
 
 // Issue 22: Apply is one act. A controller that refuses the reference path's read-back

@@ -8,6 +8,7 @@
 //      there, every page is numbered, and no word runs past the right margin.
 #include "experiment/catalog.h"
 #include "experiment/experiment.h"
+#include "gui_support.h"
 #include "ident/model_table.h"
 #include "ident/table_io.h"
 #include "report.h"
@@ -44,25 +45,7 @@ namespace {
 
 // Runs `kind` on channel 1 with the catalog's defaults overridden by `values`.
 bool run(AppSession& session, const QString& kind, std::map<QString, QString> values = {}) {
-    auto v = piezo::experiment::defaultValues(kind);
-    for (const auto& [k, value] : values)
-        v.insert(k, value);
-    QString error;
-    auto* e = session.startExperiment(kind, 1, v, &error);
-    EXPECT_NE(e, nullptr) << kind.toStdString() << ": " << error.toStdString();
-    if (!e)
-        return false;
-    const qint64 id = e->runId();
-    // Ended when the store says so (the experiment object goes before its last write).
-    const bool ended = waitUntil(
-        [&] {
-            const auto r = session.store()->run(id);
-            return !session.runningExperiment(1) && r &&
-                   r->status != piezo::store::RunStatus::Running;
-        },
-        120000);
-    EXPECT_TRUE(ended) << kind.toStdString() << " did not end";
-    return ended;
+    return piezo::test::runExperiment(session, kind, values);
 }
 
 const piezo::session::FigureSeries* seriesNamed(const Figure& f, const QString& name) {

@@ -5,6 +5,7 @@
 #include "data/json_number.h"
 #include "experiment/catalog.h"
 #include "experiment/kinds.h"
+#include "experiment/stored_runs.h"
 #include "plots/plot_tools.h"
 #include "protocol/contract.h"
 #include "session/app_session.h"
@@ -428,11 +429,25 @@ bool TuningPage::tune() {
     o.step = stepCounts();
     o.uMin = 0;
     o.uMax = protocol::kDacMax;
+    ident::TransferFunction g = model_;
+    // Through the inverse, the session's PI model also says which targets the stack cannot
+    // come back to once it has risen (a 2dof feedforward keeps off them).
+    if (modelBox_->throughInverse()) {
+        QString why;
+        const auto d = experiment::sessionInverseDesign(session_.store(), session_.channel(), g,
+                                                        o.restOutput, o, &why);
+        if (!d) {
+            setMessage(why, true);
+            return false;
+        }
+        g = d->design.model;
+        o = d->design.options;
+    }
     tuning_ = true;
     updateApplyState();
     setMessage(tr("tuning (%1)…").arg(presets_->methodTitle()), false);
     data::runInBackground(
-        this, [g = model_, method, o] { return control::tunePid(g, method, o); },
+        this, [g, method, o] { return control::tunePid(g, method, o); },
         [this](control::TuningResult r) {
             tuning_ = false;
             if (!r.ok) {

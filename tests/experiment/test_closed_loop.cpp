@@ -8,6 +8,7 @@
 #include "experiment/stored_runs.h"
 #include "experiment_support.h"
 #include "ident/estimator.h"
+#include "ident/model_table.h"
 #include "protocol/contract.h"
 #include "store/session_store.h"
 #include "support/device_helpers.h"
@@ -529,7 +530,10 @@ TEST(PiezoctlRun, VerifyThroughThePiInverseOnTheDeviceBeatsThePolynomialFourTime
 // the model identified from that step, and the closed-loop step with the inverse on (PID
 // + PI feedforward, the reference path's feedforward through the inverse), closed at rest
 // at 20 V (the design's dip below the start needs room). Designed on eq. (1) without the
-// inverse the same step settles in ~385 s against 121 s predicted.
+// inverse the same step settles in ~385 s against 121 s predicted. Then issue 22's step as
+// the Tune PID page makes it: 10 um from rest at 0 V, the best fit of TABLE I on the same
+// record, the 2dof design with the session's inverse (sessionInverseDesign: the range and
+// the targets the stack cannot come back to), run the same way from 0 V.
 TEST(PiezoctlRun, TwoDofThroughThePiInverseSettlesOnThePaperProfileAsPredicted) {
     const QString device = "sim?profile=paper&speed=2000&rate=100";
     QTemporaryDir dir;
@@ -557,41 +561,73 @@ TEST(PiezoctlRun, TwoDofThroughThePiInverseSettlesOnThePaperProfileAsPredicted) 
     ASSERT_TRUE(design.ok) << design.error;
     auto text = [](const std::string& s) { return QString::fromStdString(s); };
     auto number = [](double v) { return QString::number(v, 'g', 17); };
-    const control::PidGains& g = design.gains;
-    const QJsonObject closed =
-        run({"closed-loop",
-             "--kp",
-             number(g.kp),
-             "--ki",
-             number(g.ki),
-             "--kd",
-             number(g.kd),
-             "--n",
-             number(g.n),
-             "--b",
-             number(g.b),
-             "--c",
-             number(g.c),
-             "--setpoint-filter",
-             text(control::referenceFilterText(design.reference.setpoint)),
-             "--feedforward-filter",
-             text(control::referenceFilterText(design.reference.feedforward)),
-             "--impulses",
-             text(control::shaperImpulsesText(design.reference.impulses)),
-             "--model",
-             text(control::referenceFilterText(m.model)),
-             "--inverse",
-             "pi",
-             "--from",
-             "20",
-             "--step-size",
-             "4000",
-             "--duration",
-             "600"});
-    const double measured = num(closed["measured"].toObject(), "settling_time_s");
-    const double predicted = num(closed["predicted"].toObject(), "settling_time_s");
-    std::cout << "2dof through the PI inverse on piezosim's paper profile: settles in " << measured
-              << " s, predicted " << predicted << " s\n";
-    EXPECT_NEAR(measured, predicted, 0.15 * predicted);
-    EXPECT_LE(measured, 150.0);
+    // The closed-loop run of a design through the inverse, from rest at fromV.
+    auto closedLoop = [&](const control::TuningResult& d, const ident::TransferFunction& model,
+                          const QString& fromV, const QString& stepNm) {
+        const control::PidGains& g = d.gains;
+        return run({"closed-loop",
+                    "--kp",
+                    number(g.kp),
+                    "--ki",
+                    number(g.ki),
+                    "--kd",
+                    number(g.kd),
+                    "--n",
+                    number(g.n),
+                    "--b",
+                    number(g.b),
+                    "--c",
+                    number(g.c),
+                    "--setpoint-filter",
+                    text(control::referenceFilterText(d.reference.setpoint)),
+                    "--feedforward-filter",
+                    text(control::referenceFilterText(d.reference.feedforward)),
+                    "--impulses",
+                    text(control::shaperImpulsesText(d.reference.impulses)),
+                    "--model",
+                    text(control::referenceFilterText(model)),
+                    "--inverse",
+                    "pi",
+                    "--from",
+                    fromV,
+                    "--step-size",
+                    stepNm,
+                    "--duration",
+                    "600"});
+    };
+    {
+        const QJsonObject closed = closedLoop(design, m.model, "20", "4000");
+        const double measured = num(closed["measured"].toObject(), "settling_time_s");
+        const double predicted = num(closed["predicted"].toObject(), "settling_time_s");
+        std::cout << "2dof through the PI inverse on piezosim's paper profile: settles in "
+                  << measured << " s, predicted " << predicted << " s\n";
+        EXPECT_NEAR(measured, predicted, 0.15 * predicted);
+        EXPECT_LE(measured, 150.0);
+    }
+
+    // Issue 22: 10 um from rest at 0 V, designed as the Tune PID page does.
+    const ident::ModelTable table = ident::identifyTable(rec->data, ident::paperStructures());
+    ASSERT_FALSE(table.byFit.empty());
+    const ident::IdentifiedModel& best = table.models[table.byFit.front()];
+    ASSERT_TRUE(store.open(db));
+    control::TuningOptions o;
+    o.step = 10000 / 0.25;
+    const auto through = experiment::sessionInverseDesign(&store, 1, best.model, 0.0, o, &why);
+    store.close();
+    ASSERT_TRUE(through) << why.toStdString();
+    const control::TuningResult inRange = control::tunePid(
+        through->design.model, control::TuningMethod::TwoDof, through->design.options);
+    ASSERT_TRUE(inRange.ok) << inRange.error;
+    EXPECT_GT(inRange.headroom.returnRatioMin, 0.05) << "the design knows the return limit";
+    const QJsonObject closed = closedLoop(inRange, best.model, "0", "10000");
+    const QJsonObject measuredStep = closed["measured"].toObject();
+    const double measured10 = num(measuredStep, "settling_time_s");
+    const double predicted10 = num(closed["predicted"].toObject(), "settling_time_s");
+    std::cout << "issue 22, 10 um from 0 V through the PI inverse (" << best.structure.label()
+              << ", fit " << best.figures.fitPercent << " %): settles in " << measured10
+              << " s, predicted " << predicted10 << " s (design " << inRange.step.settlingTime
+              << " s), saturated " << num(measuredStep, "time_in_saturation_s") << " s\n";
+    EXPECT_NEAR(measured10, predicted10, 0.10 * predicted10);
+    EXPECT_LE(measured10, 150.0);
+    EXPECT_EQ(num(measuredStep, "time_in_saturation_s"), 0.0);
 }

@@ -1856,119 +1856,119 @@
 <context>
     <name>piezo::session::AppSession</name>
     <message>
-        <location filename="../core/session/app_session.cpp" line="29"/>
+        <location filename="../core/session/app_session.cpp" line="30"/>
         <source>coarse axis %1 (%2)</source>
         <translation>Grobachse %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="74"/>
+        <location filename="../core/session/app_session.cpp" line="75"/>
         <source>connecting to %1</source>
         <translation>Verbinde mit %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="101"/>
+        <location filename="../core/session/app_session.cpp" line="102"/>
         <source>%1: the link was lost during the run of %2 steps (the controller&apos;s watchdog stops it)</source>
         <translation>%1: Die Verbindung ging während des Laufs von %2 Schritten verloren (der Watchdog des Controllers hält ihn an)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="109"/>
+        <location filename="../core/session/app_session.cpp" line="110"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>Verbindung zu %1 verloren: Neuverbindung läuft (der Watchdog des Geräts fährt seine Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="113"/>
+        <location filename="../core/session/app_session.cpp" line="114"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="115"/>
+        <location filename="../core/session/app_session.cpp" line="116"/>
         <source>connected: %1</source>
         <translation>verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="122"/>
+        <location filename="../core/session/app_session.cpp" line="123"/>
         <source>at connection</source>
         <translation>beim Verbinden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="138"/>
+        <location filename="../core/session/app_session.cpp" line="139"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>Nur lesen: Ein anderer Rechner hat die Steuerung des Controllers</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="150"/>
+        <location filename="../core/session/app_session.cpp" line="151"/>
         <source>not connected: %1 V not sent</source>
         <translation>Nicht verbunden: %1 V nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="152"/>
-        <location filename="../core/session/app_session.cpp" line="762"/>
-        <location filename="../core/session/app_session.cpp" line="791"/>
+        <location filename="../core/session/app_session.cpp" line="153"/>
+        <location filename="../core/session/app_session.cpp" line="800"/>
+        <location filename="../core/session/app_session.cpp" line="829"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="157"/>
+        <location filename="../core/session/app_session.cpp" line="158"/>
         <source>channel %1 set to %2 V</source>
         <translation>Kanal %1 auf %2 V gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="159"/>
+        <location filename="../core/session/app_session.cpp" line="160"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>Kanal %1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="170"/>
+        <location filename="../core/session/app_session.cpp" line="171"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>NOT-AUS: alle Ausgänge auf 0 V gefahren</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="171"/>
+        <location filename="../core/session/app_session.cpp" line="172"/>
         <source>emergency stop failed: %1</source>
         <translation>Not-Aus fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="250"/>
+        <location filename="../core/session/app_session.cpp" line="251"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>Kanal %1: Der Rekorder hat %2 Aufzeichnungen verloren (eine Lücke in der Kurve)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="271"/>
+        <location filename="../core/session/app_session.cpp" line="272"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="283"/>
+        <location filename="../core/session/app_session.cpp" line="284"/>
         <source>after the restart</source>
         <translation>nach dem Neustart</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="318"/>
+        <location filename="../core/session/app_session.cpp" line="319"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="338"/>
+        <location filename="../core/session/app_session.cpp" line="339"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="429"/>
+        <location filename="../core/session/app_session.cpp" line="430"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="432"/>
+        <location filename="../core/session/app_session.cpp" line="433"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="442"/>
+        <location filename="../core/session/app_session.cpp" line="443"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="451"/>
+        <location filename="../core/session/app_session.cpp" line="452"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -1976,328 +1976,328 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="402"/>
+        <location filename="../core/session/app_session.cpp" line="403"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="391"/>
+        <location filename="../core/session/app_session.cpp" line="392"/>
         <source>switching the PI inverse on</source>
         <translation>Einschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="392"/>
+        <location filename="../core/session/app_session.cpp" line="393"/>
         <source>switching the PI inverse off</source>
         <translation>Ausschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="407"/>
+        <location filename="../core/session/app_session.cpp" line="408"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="415"/>
+        <location filename="../core/session/app_session.cpp" line="416"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="419"/>
+        <location filename="../core/session/app_session.cpp" line="420"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="454"/>
+        <location filename="../core/session/app_session.cpp" line="455"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="484"/>
+        <location filename="../core/session/app_session.cpp" line="486"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="497"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="496"/>
+        <location filename="../core/session/app_session.cpp" line="498"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="510"/>
+        <location filename="../core/session/app_session.cpp" line="512"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="532"/>
+        <location filename="../core/session/app_session.cpp" line="533"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="534"/>
+        <location filename="../core/session/app_session.cpp" line="535"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="535"/>
+        <location filename="../core/session/app_session.cpp" line="536"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="537"/>
+        <location filename="../core/session/app_session.cpp" line="538"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="539"/>
+        <location filename="../core/session/app_session.cpp" line="540"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="540"/>
+        <location filename="../core/session/app_session.cpp" line="541"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="543"/>
+        <location filename="../core/session/app_session.cpp" line="544"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="544"/>
+        <location filename="../core/session/app_session.cpp" line="545"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="546"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="601"/>
+        <location filename="../core/session/app_session.cpp" line="626"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="605"/>
+        <location filename="../core/session/app_session.cpp" line="630"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="615"/>
+        <location filename="../core/session/app_session.cpp" line="640"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="658"/>
+        <location filename="../core/session/app_session.cpp" line="683"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="660"/>
+        <location filename="../core/session/app_session.cpp" line="685"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="682"/>
+        <location filename="../core/session/app_session.cpp" line="707"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="700"/>
+        <location filename="../core/session/app_session.cpp" line="725"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="705"/>
+        <location filename="../core/session/app_session.cpp" line="730"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="707"/>
+        <location filename="../core/session/app_session.cpp" line="732"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="710"/>
+        <location filename="../core/session/app_session.cpp" line="735"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="712"/>
+        <location filename="../core/session/app_session.cpp" line="737"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="760"/>
+        <location filename="../core/session/app_session.cpp" line="798"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="769"/>
+        <location filename="../core/session/app_session.cpp" line="807"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="774"/>
+        <location filename="../core/session/app_session.cpp" line="812"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="788"/>
+        <location filename="../core/session/app_session.cpp" line="826"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="802"/>
+        <location filename="../core/session/app_session.cpp" line="840"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="804"/>
+        <location filename="../core/session/app_session.cpp" line="842"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="825"/>
+        <location filename="../core/session/app_session.cpp" line="863"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="835"/>
+        <location filename="../core/session/app_session.cpp" line="873"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="836"/>
+        <location filename="../core/session/app_session.cpp" line="874"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="846"/>
+        <location filename="../core/session/app_session.cpp" line="884"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="847"/>
+        <location filename="../core/session/app_session.cpp" line="885"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="850"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="883"/>
+        <location filename="../core/session/app_session.cpp" line="921"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="885"/>
+        <location filename="../core/session/app_session.cpp" line="923"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="888"/>
-        <location filename="../core/session/app_session.cpp" line="889"/>
+        <location filename="../core/session/app_session.cpp" line="926"/>
+        <location filename="../core/session/app_session.cpp" line="927"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="900"/>
+        <location filename="../core/session/app_session.cpp" line="938"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="918"/>
+        <location filename="../core/session/app_session.cpp" line="956"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="930"/>
+        <location filename="../core/session/app_session.cpp" line="968"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="934"/>
+        <location filename="../core/session/app_session.cpp" line="972"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="945"/>
+        <location filename="../core/session/app_session.cpp" line="983"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="963"/>
+        <location filename="../core/session/app_session.cpp" line="1001"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="966"/>
+        <location filename="../core/session/app_session.cpp" line="1004"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="978"/>
+        <location filename="../core/session/app_session.cpp" line="1016"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="980"/>
+        <location filename="../core/session/app_session.cpp" line="1018"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="991"/>
+        <location filename="../core/session/app_session.cpp" line="1029"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 macht Schritte mit %2 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="993"/>
+        <location filename="../core/session/app_session.cpp" line="1031"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1: %2 Hz abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="1042"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 macht Schritte mit %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="1044"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1081"/>
+        <location filename="../core/session/app_session.cpp" line="1119"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1086"/>
+        <location filename="../core/session/app_session.cpp" line="1124"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1089"/>
+        <location filename="../core/session/app_session.cpp" line="1127"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1092"/>
+        <location filename="../core/session/app_session.cpp" line="1130"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1096"/>
+        <location filename="../core/session/app_session.cpp" line="1134"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1104"/>
+        <location filename="../core/session/app_session.cpp" line="1142"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -3804,467 +3804,414 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="514"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="137"/>
+        <location filename="../ui/main_window.cpp" line="125"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="92"/>
+        <location filename="../ui/main_window.cpp" line="80"/>
         <source>run %1 %2 %3% %4</source>
         <translation>Lauf %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="96"/>
+        <location filename="../ui/main_window.cpp" line="84"/>
         <source>ETA %1 s</source>
         <translation>noch %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="102"/>
+        <location filename="../ui/main_window.cpp" line="90"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="103"/>
+        <location filename="../ui/main_window.cpp" line="91"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="104"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="106"/>
+        <location filename="../ui/main_window.cpp" line="94"/>
         <source>run %1 %2 %3</source>
         <translation>Lauf %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="140"/>
+        <location filename="../ui/main_window.cpp" line="128"/>
         <source> Controller </source>
         <translation> Controller </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="143"/>
+        <location filename="../ui/main_window.cpp" line="131"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] oder serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="147"/>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="503"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="176"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>Der Tag des Bedieners, der Reihe nach; jeder Schritt lässt sich jederzeit öffnen (Strg+1 … Strg+9, Strg+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="237"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
         <source>Position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="246"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Export the result plot…</source>
         <translation>Ergebnisdiagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="270"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>Diesen Lauf exportieren (CSV + JSON)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="273"/>
+        <location filename="../ui/main_window.cpp" line="261"/>
         <source>No run on this page yet</source>
         <translation>Auf dieser Seite gibt es noch keinen Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="306"/>
+        <location filename="../ui/main_window.cpp" line="294"/>
         <source>Channels</source>
         <translation>Kanäle</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="321"/>
+        <location filename="../ui/main_window.cpp" line="310"/>
         <source>Live view</source>
         <translation>Live-Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
-        <source>STOP  (all to 0 V)</source>
-        <translation>STOPP  (alle auf 0 V)</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
-        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
-        <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsbegrenzung auf 0 V (Esc)</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="420"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="421"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>&amp;New session</source>
         <translation>&amp;Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="426"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Open session…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="429"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>Sitzungen (*.sqlite *.db);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="433"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>&amp;Recent sessions</source>
         <translation>&amp;Zuletzt geöffnete Sitzungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>Sprung&amp;aufzeichnung importieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Export selected &amp;run…</source>
         <translation>Ausgewählten &amp;Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Select a run on the Session page first</source>
         <translation>Zuerst einen Lauf auf der Seite „Sitzung“ auswählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Export &amp;session…</source>
         <translation>&amp;Sitzung exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449"/>
+        <location filename="../ui/main_window.cpp" line="375"/>
         <source>Export &amp;plot…</source>
         <translation>&amp;Diagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>Sitzungsbe&amp;richt (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="453"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Device</source>
         <translation>&amp;Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="456"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>&amp;Connect</source>
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="458"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460"/>
+        <location filename="../ui/main_window.cpp" line="386"/>
         <source>Controller &amp;address</source>
         <translation>Controller-&amp;Adresse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>Emergency &amp;stop</source>
         <translation>&amp;Not-Aus</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>&amp;Run</source>
         <translation>&amp;Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="471"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Start %1</source>
         <translation>%1 starten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="478"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Cancel every run</source>
         <translation>Alle Läufe abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="488"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="489"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>&amp;About PiezoDesk</source>
         <translation>&amp;Über PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — Bedienprogramm für nanoskalige Piezoaktoren; Benutzerhandbuch: docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="515"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="516"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>session: %1</source>
         <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="648"/>
+        <location filename="../ui/main_window.cpp" line="540"/>
         <source>This page has no plot to export</source>
         <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="656"/>
+        <location filename="../ui/main_window.cpp" line="548"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="657"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="662"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Plot size</source>
         <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="662"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="671"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="680"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>Session report</source>
         <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="683"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="689"/>
+        <location filename="../ui/main_window.cpp" line="581"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="698"/>
+        <location filename="../ui/main_window.cpp" line="590"/>
         <source>Export the session into a folder</source>
         <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="704"/>
+        <location filename="../ui/main_window.cpp" line="596"/>
         <source>session exported: %1 files in %2</source>
         <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="723"/>
+        <location filename="../ui/main_window.cpp" line="615"/>
         <source>An experiment is running</source>
         <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="724"/>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="308"/>
-        <location filename="../ui/main_window.cpp" line="365"/>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="298"/>
         <source>Output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="371"/>
-        <source>Channel</source>
-        <translation>Kanal</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
-        <source>0-150 V; the DAC resolves 2.29 mV</source>
-        <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
-        <source>Voltage</source>
-        <translation>Spannung</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
-        <source>Apply</source>
-        <translation>Anwenden</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="384"/>
-        <source>0 V</source>
-        <translation>0 V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="235"/>
-        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="216"/>
+        <location filename="../ui/main_window.cpp" line="204"/>
         <source>&amp;Online model</source>
         <translation>&amp;Online-Modell</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="220"/>
+        <location filename="../ui/main_window.cpp" line="208"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>Die aktive Struktur auf einem gleitenden Fenster der Live-Aufzeichnung neu identifizieren (Drift des Aktors)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Initialize</source>
         <translation>Initialisieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Sweep</source>
         <translation>Kennlinie</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
         <source>Identify</source>
         <translation>Identifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="248"/>
+        <location filename="../ui/main_window.cpp" line="236"/>
         <source>Verify</source>
         <translation>Verifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="250"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Tune PID</source>
         <translation>PID einstellen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="251"/>
+        <location filename="../ui/main_window.cpp" line="239"/>
         <source>Closed loop</source>
         <translation>Regelkreis</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
-        <source>Displacement</source>
-        <translation>Auslenkung</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
-        <source>Device time</source>
-        <translation>Gerätezeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="317"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="600"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="605"/>
+        <location filename="../ui/main_window.cpp" line="507"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="606"/>
-        <location filename="../ui/main_window.cpp" line="611"/>
+        <location filename="../ui/main_window.cpp" line="508"/>
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="610"/>
+        <location filename="../ui/main_window.cpp" line="512"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="518"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="618"/>
+        <location filename="../ui/main_window.cpp" line="520"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Control: this window</source>
         <translation>Steuerung: dieses Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="71"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Read-only: another host holds control</source>
         <translation>Nur lesen: ein anderer Rechner hat die Steuerung</translation>
     </message>
@@ -5246,6 +5193,70 @@
         <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::OutputPanel</name>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="28"/>
+        <source>STOP  (all to 0 V)</source>
+        <translation>STOPP  (alle auf 0 V)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="31"/>
+        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
+        <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsbegrenzung auf 0 V (Esc)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="44"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="83"/>
+        <source>Output</source>
+        <translation>Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="50"/>
+        <source>Channel</source>
+        <translation>Kanal</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="56"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="58"/>
+        <source>0-150 V; the DAC resolves 2.29 mV</source>
+        <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
+        <source>Voltage</source>
+        <translation>Spannung</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="61"/>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="63"/>
+        <source>0 V</source>
+        <translation>0 V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="68"/>
+        <source>Live</source>
+        <translation>Live</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="82"/>
+        <source>Displacement</source>
+        <translation>Auslenkung</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="84"/>
+        <source>Device time</source>
+        <translation>Gerätezeit</translation>
     </message>
 </context>
 <context>
@@ -6436,187 +6447,187 @@ Parameter
     <name>piezo::ui::TuningPage</name>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="45"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="156"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="104"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>Vergleich mit dem Artikel</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="105"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
         <source>Baseline: the applied gains</source>
         <translation>Vergleich mit dem Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
         <source>What the prediction is compared with</source>
         <translation>Womit die Vorhersage verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
         <source>&amp;Apply to device</source>
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="111"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="143"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="148"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="150"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="226"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="370"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="376"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="379"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
         <source>The device runs these gains and this reference path</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="427"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="439"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="470"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="486"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="535"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="554"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="561"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="560"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>

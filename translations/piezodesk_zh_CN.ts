@@ -1856,447 +1856,447 @@
 <context>
     <name>piezo::session::AppSession</name>
     <message>
-        <location filename="../core/session/app_session.cpp" line="29"/>
+        <location filename="../core/session/app_session.cpp" line="30"/>
         <source>coarse axis %1 (%2)</source>
         <translation>粗调轴 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="74"/>
+        <location filename="../core/session/app_session.cpp" line="75"/>
         <source>connecting to %1</source>
         <translation>正在连接到 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="101"/>
+        <location filename="../core/session/app_session.cpp" line="102"/>
         <source>%1: the link was lost during the run of %2 steps (the controller&apos;s watchdog stops it)</source>
         <translation>%1：%2 步的运行期间链路中断（控制器的看门狗会将其停止）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="109"/>
+        <location filename="../core/session/app_session.cpp" line="110"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>到 %1 的链路中断：正在重新连接（设备的看门狗将其输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="113"/>
+        <location filename="../core/session/app_session.cpp" line="114"/>
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="115"/>
+        <location filename="../core/session/app_session.cpp" line="116"/>
         <source>connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="122"/>
+        <location filename="../core/session/app_session.cpp" line="123"/>
         <source>at connection</source>
         <translation>连接时</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="138"/>
+        <location filename="../core/session/app_session.cpp" line="139"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>只读：另一台主机持有控制器的控制权</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="150"/>
+        <location filename="../core/session/app_session.cpp" line="151"/>
         <source>not connected: %1 V not sent</source>
         <translation>未连接：%1 V 未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="152"/>
-        <location filename="../core/session/app_session.cpp" line="762"/>
-        <location filename="../core/session/app_session.cpp" line="791"/>
+        <location filename="../core/session/app_session.cpp" line="153"/>
+        <location filename="../core/session/app_session.cpp" line="800"/>
+        <location filename="../core/session/app_session.cpp" line="829"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="157"/>
+        <location filename="../core/session/app_session.cpp" line="158"/>
         <source>channel %1 set to %2 V</source>
         <translation>通道 %1 设为 %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="159"/>
+        <location filename="../core/session/app_session.cpp" line="160"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>通道 %1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="170"/>
+        <location filename="../core/session/app_session.cpp" line="171"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>急停：所有输出已斜坡降至 0 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="171"/>
+        <location filename="../core/session/app_session.cpp" line="172"/>
         <source>emergency stop failed: %1</source>
         <translation>急停失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="250"/>
+        <location filename="../core/session/app_session.cpp" line="251"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>通道 %1：记录器丢失了 %2 条记录（曲线中出现间隙）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="271"/>
+        <location filename="../core/session/app_session.cpp" line="272"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="283"/>
+        <location filename="../core/session/app_session.cpp" line="284"/>
         <source>after the restart</source>
         <translation>重启后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="318"/>
+        <location filename="../core/session/app_session.cpp" line="319"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="338"/>
+        <location filename="../core/session/app_session.cpp" line="339"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="429"/>
+        <location filename="../core/session/app_session.cpp" line="430"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="432"/>
+        <location filename="../core/session/app_session.cpp" line="433"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="442"/>
+        <location filename="../core/session/app_session.cpp" line="443"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="451"/>
+        <location filename="../core/session/app_session.cpp" line="452"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="402"/>
+        <location filename="../core/session/app_session.cpp" line="403"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="391"/>
+        <location filename="../core/session/app_session.cpp" line="392"/>
         <source>switching the PI inverse on</source>
         <translation>打开 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="392"/>
+        <location filename="../core/session/app_session.cpp" line="393"/>
         <source>switching the PI inverse off</source>
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="407"/>
+        <location filename="../core/session/app_session.cpp" line="408"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="415"/>
+        <location filename="../core/session/app_session.cpp" line="416"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="419"/>
+        <location filename="../core/session/app_session.cpp" line="420"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="454"/>
+        <location filename="../core/session/app_session.cpp" line="455"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="484"/>
+        <location filename="../core/session/app_session.cpp" line="486"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="495"/>
+        <location filename="../core/session/app_session.cpp" line="497"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="496"/>
+        <location filename="../core/session/app_session.cpp" line="498"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="510"/>
+        <location filename="../core/session/app_session.cpp" line="512"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="532"/>
+        <location filename="../core/session/app_session.cpp" line="533"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="534"/>
+        <location filename="../core/session/app_session.cpp" line="535"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="535"/>
+        <location filename="../core/session/app_session.cpp" line="536"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="537"/>
+        <location filename="../core/session/app_session.cpp" line="538"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="539"/>
+        <location filename="../core/session/app_session.cpp" line="540"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="540"/>
+        <location filename="../core/session/app_session.cpp" line="541"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="543"/>
+        <location filename="../core/session/app_session.cpp" line="544"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="544"/>
+        <location filename="../core/session/app_session.cpp" line="545"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="546"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="601"/>
+        <location filename="../core/session/app_session.cpp" line="626"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="605"/>
+        <location filename="../core/session/app_session.cpp" line="630"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="615"/>
+        <location filename="../core/session/app_session.cpp" line="640"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="658"/>
+        <location filename="../core/session/app_session.cpp" line="683"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="660"/>
+        <location filename="../core/session/app_session.cpp" line="685"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="682"/>
+        <location filename="../core/session/app_session.cpp" line="707"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="700"/>
+        <location filename="../core/session/app_session.cpp" line="725"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="705"/>
+        <location filename="../core/session/app_session.cpp" line="730"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="707"/>
+        <location filename="../core/session/app_session.cpp" line="732"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="710"/>
+        <location filename="../core/session/app_session.cpp" line="735"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="712"/>
+        <location filename="../core/session/app_session.cpp" line="737"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="760"/>
+        <location filename="../core/session/app_session.cpp" line="798"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="769"/>
+        <location filename="../core/session/app_session.cpp" line="807"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="774"/>
+        <location filename="../core/session/app_session.cpp" line="812"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="788"/>
+        <location filename="../core/session/app_session.cpp" line="826"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="802"/>
+        <location filename="../core/session/app_session.cpp" line="840"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="804"/>
+        <location filename="../core/session/app_session.cpp" line="842"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="825"/>
+        <location filename="../core/session/app_session.cpp" line="863"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="835"/>
+        <location filename="../core/session/app_session.cpp" line="873"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="836"/>
+        <location filename="../core/session/app_session.cpp" line="874"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="846"/>
+        <location filename="../core/session/app_session.cpp" line="884"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="847"/>
+        <location filename="../core/session/app_session.cpp" line="885"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="850"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="883"/>
+        <location filename="../core/session/app_session.cpp" line="921"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="885"/>
+        <location filename="../core/session/app_session.cpp" line="923"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="888"/>
-        <location filename="../core/session/app_session.cpp" line="889"/>
+        <location filename="../core/session/app_session.cpp" line="926"/>
+        <location filename="../core/session/app_session.cpp" line="927"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="900"/>
+        <location filename="../core/session/app_session.cpp" line="938"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="918"/>
+        <location filename="../core/session/app_session.cpp" line="956"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="930"/>
+        <location filename="../core/session/app_session.cpp" line="968"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="934"/>
+        <location filename="../core/session/app_session.cpp" line="972"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="945"/>
+        <location filename="../core/session/app_session.cpp" line="983"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="963"/>
+        <location filename="../core/session/app_session.cpp" line="1001"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="966"/>
+        <location filename="../core/session/app_session.cpp" line="1004"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="978"/>
+        <location filename="../core/session/app_session.cpp" line="1016"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="980"/>
+        <location filename="../core/session/app_session.cpp" line="1018"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="991"/>
+        <location filename="../core/session/app_session.cpp" line="1029"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="993"/>
+        <location filename="../core/session/app_session.cpp" line="1031"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="1042"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="1044"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1081"/>
+        <location filename="../core/session/app_session.cpp" line="1119"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1086"/>
+        <location filename="../core/session/app_session.cpp" line="1124"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1089"/>
+        <location filename="../core/session/app_session.cpp" line="1127"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1092"/>
+        <location filename="../core/session/app_session.cpp" line="1130"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1096"/>
+        <location filename="../core/session/app_session.cpp" line="1134"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1104"/>
+        <location filename="../core/session/app_session.cpp" line="1142"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -3803,467 +3803,414 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Control: this window</source>
         <translation>控制权：本窗口</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="71"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Read-only: another host holds control</source>
         <translation>只读：另一台主机持有控制权</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="92"/>
+        <location filename="../ui/main_window.cpp" line="80"/>
         <source>run %1 %2 %3% %4</source>
         <translation>运行 %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="96"/>
+        <location filename="../ui/main_window.cpp" line="84"/>
         <source>ETA %1 s</source>
         <translation>预计剩余 %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="102"/>
+        <location filename="../ui/main_window.cpp" line="90"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="103"/>
+        <location filename="../ui/main_window.cpp" line="91"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="104"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="106"/>
+        <location filename="../ui/main_window.cpp" line="94"/>
         <source>run %1 %2 %3</source>
         <translation>运行 %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="137"/>
+        <location filename="../ui/main_window.cpp" line="125"/>
         <source>Connection</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="140"/>
+        <location filename="../ui/main_window.cpp" line="128"/>
         <source> Controller </source>
         <translation> 控制器 </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="143"/>
+        <location filename="../ui/main_window.cpp" line="131"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1]、tcp://HOST[:PORT] 或 serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="147"/>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="503"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="176"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>操作员一天的工作顺序；任何步骤可随时打开（Ctrl+1 … Ctrl+9，Ctrl+0）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="216"/>
+        <location filename="../ui/main_window.cpp" line="204"/>
         <source>&amp;Online model</source>
         <translation>在线模型(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="220"/>
+        <location filename="../ui/main_window.cpp" line="208"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>在实时记录的滑动窗口上重新辨识当前结构（驱动器的漂移）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="235"/>
-        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="237"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
         <source>Position</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Initialize</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Sweep</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
         <source>Identify</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="248"/>
+        <location filename="../ui/main_window.cpp" line="236"/>
         <source>Verify</source>
         <translation>验证</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="250"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Tune PID</source>
         <translation>PID 整定</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="251"/>
+        <location filename="../ui/main_window.cpp" line="239"/>
         <source>Closed loop</source>
         <translation>闭环</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="246"/>
         <source>Session</source>
         <translation>会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Export the result plot…</source>
         <translation>导出结果图…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="270"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>导出本次运行（CSV + JSON）…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="273"/>
+        <location filename="../ui/main_window.cpp" line="261"/>
         <source>No run on this page yet</source>
         <translation>本页尚无运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="306"/>
+        <location filename="../ui/main_window.cpp" line="294"/>
         <source>Channels</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="308"/>
-        <location filename="../ui/main_window.cpp" line="365"/>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="298"/>
         <source>Output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="317"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>Events</source>
         <translation>事件</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="321"/>
+        <location filename="../ui/main_window.cpp" line="310"/>
         <source>Live view</source>
         <translation>实时视图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Ready</source>
         <translation>就绪</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
-        <source>STOP  (all to 0 V)</source>
-        <translation>急停（全部归 0 V）</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
-        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
-        <translation>急停：所有通道切换为开环，并按各自压摆率限制降至 0 V（Esc）</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="371"/>
-        <source>Channel</source>
-        <translation>通道</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
-        <source>0-150 V; the DAC resolves 2.29 mV</source>
-        <translation>0-150 V；DAC 分辨率为 2.29 mV</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
-        <source>Voltage</source>
-        <translation>电压</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
-        <source>Apply</source>
-        <translation>应用</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="384"/>
-        <source>0 V</source>
-        <translation>0 V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
-        <source>Displacement</source>
-        <translation>位移</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
-        <source>Device time</source>
-        <translation>设备时间</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="420"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="421"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>&amp;New session</source>
         <translation>新建会话(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="426"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Open session…</source>
         <translation>打开会话(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open session</source>
         <translation>打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="429"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>会话 (*.sqlite *.db);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="433"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>&amp;Recent sessions</source>
         <translation>最近的会话(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>导入阶跃记录 (CSV)(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Export selected &amp;run…</source>
         <translation>导出所选运行(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Select a run on the Session page first</source>
         <translation>请先在“会话”页选择一次运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Export &amp;session…</source>
         <translation>导出会话(&amp;S)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449"/>
+        <location filename="../ui/main_window.cpp" line="375"/>
         <source>Export &amp;plot…</source>
         <translation>导出图(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>会话报告 (PDF)(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="453"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Device</source>
         <translation>设备(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="456"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>&amp;Connect</source>
         <translation>连接(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="458"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>&amp;Disconnect</source>
         <translation>断开(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460"/>
+        <location filename="../ui/main_window.cpp" line="386"/>
         <source>Controller &amp;address</source>
         <translation>控制器地址(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>Emergency &amp;stop</source>
         <translation>急停(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="471"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Start %1</source>
         <translation>开始%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="478"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Cancel every run</source>
         <translation>取消所有运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="488"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="489"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>&amp;About PiezoDesk</source>
         <translation>关于 PiezoDesk(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — 纳米级压电陶瓷驱动器操作软件；用户指南：docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="514"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="515"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="516"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>session: %1</source>
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="600"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="605"/>
+        <location filename="../ui/main_window.cpp" line="507"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="606"/>
-        <location filename="../ui/main_window.cpp" line="611"/>
+        <location filename="../ui/main_window.cpp" line="508"/>
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="610"/>
+        <location filename="../ui/main_window.cpp" line="512"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="518"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="618"/>
+        <location filename="../ui/main_window.cpp" line="520"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="648"/>
+        <location filename="../ui/main_window.cpp" line="540"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="656"/>
+        <location filename="../ui/main_window.cpp" line="548"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="657"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="662"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="662"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="671"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="680"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="683"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="689"/>
+        <location filename="../ui/main_window.cpp" line="581"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="698"/>
+        <location filename="../ui/main_window.cpp" line="590"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="704"/>
+        <location filename="../ui/main_window.cpp" line="596"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="723"/>
+        <location filename="../ui/main_window.cpp" line="615"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="724"/>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -5245,6 +5192,70 @@
         <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::OutputPanel</name>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="28"/>
+        <source>STOP  (all to 0 V)</source>
+        <translation>急停（全部归 0 V）</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="31"/>
+        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
+        <translation>急停：所有通道切换为开环，并按各自压摆率限制降至 0 V（Esc）</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="44"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="83"/>
+        <source>Output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="50"/>
+        <source>Channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="56"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="58"/>
+        <source>0-150 V; the DAC resolves 2.29 mV</source>
+        <translation>0-150 V；DAC 分辨率为 2.29 mV</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
+        <source>Voltage</source>
+        <translation>电压</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="61"/>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="63"/>
+        <source>0 V</source>
+        <translation>0 V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="68"/>
+        <source>Live</source>
+        <translation>实时</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="82"/>
+        <source>Displacement</source>
+        <translation>位移</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="84"/>
+        <source>Device time</source>
+        <translation>设备时间</translation>
     </message>
 </context>
 <context>
@@ -6434,187 +6445,187 @@ parameters
     <name>piezo::ui::TuningPage</name>
     <message>
         <location filename="../ui/pages/tuning_page.cpp" line="45"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="154"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="156"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="104"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
         <source>Baseline: the paper&apos;s gains</source>
         <translation>基准：论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="105"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
         <source>Baseline: the applied gains</source>
         <translation>基准：已应用的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
         <source>What the prediction is compared with</source>
         <translation>预测所对比的对象</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
         <source>&amp;Apply to device</source>
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="111"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="143"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="148"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="150"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="209"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="224"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="226"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="310"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="370"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="374"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="376"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="379"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
         <source>The device runs these gains and this reference path</source>
         <translation>设备正以这些参数和此参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="427"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="439"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="447"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="458"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="470"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="462"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="486"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="501"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="525"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="535"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="554"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="561"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="560"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>

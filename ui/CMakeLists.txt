@@ -32,6 +32,7 @@ set(piezoui_sources
     widgets/log_slider.h widgets/log_slider.cpp
     widgets/page_parts.h widgets/page_parts.cpp
     widgets/online_model_panel.h widgets/online_model_panel.cpp
+    widgets/output_panel.h widgets/output_panel.cpp
     widgets/rich_text_delegate.h widgets/rich_text_delegate.cpp)
 add_library(piezoui STATIC ${piezoui_sources})
 target_include_directories(piezoui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include "store/session_store.h"
 #include "widgets/channel_overview.h"
 #include "widgets/online_model_panel.h"
+#include "widgets/output_panel.h"
 #include "widgets/parameter_form.h"
 
 #include <QAction>
@@ -71,19 +72,6 @@ MainWindow::MainWindow(const QString& initialAddress, const QString& sessionPath
                                   : tr("Read-only: another host holds control"));
         controlText_->setStyleSheet(has ? QString()
                                         : QStringLiteral("color:#b06000; font-weight:bold;"));
-    });
-    connect(&session_, &AppSession::samplesArrived, this, [this](int ch) {
-        if (ch == session_.channel())
-            updateReadout();
-    });
-    connect(&session_, &AppSession::channelChanged, this, [this](int ch) {
-        const QSignalBlocker block(channelCombo_);
-        channelCombo_->setCurrentIndex(ch - 1);
-        session_.requestedVoltage(ch, [this](std::optional<double> v, const QString&) {
-            if (v)
-                voltageSpin_->setValue(*v);
-        });
-        updateReadout();
     });
     connect(&session_, &AppSession::experimentStarted, this, [this](experiment::Experiment* e) {
         connect(e, &experiment::Experiment::progress, this,
@@ -305,8 +293,9 @@ void MainWindow::buildUi() {
     };
     dock(QStringLiteral("channelsDock"), tr("Channels"), new ChannelOverview(session_),
          Qt::RightDockWidgetArea);
-    auto* output = dock(QStringLiteral("outputDock"), tr("Output"), buildOutputPanel(),
-                        Qt::RightDockWidgetArea);
+    outputPanel_ = new OutputPanel(session_);
+    auto* output =
+        dock(QStringLiteral("outputDock"), tr("Output"), outputPanel_, Qt::RightDockWidgetArea);
     // STOP never moves out of reach: the output dock cannot be closed.
     output->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
     eventLog_ = new QPlainTextEdit;
@@ -341,79 +330,16 @@ void MainWindow::buildUi() {
     statusBar()->showMessage(tr("Ready"));
 }
 
-QWidget* MainWindow::buildOutputPanel() {
-    auto* panel = new QWidget;
-    auto* layout = new QVBoxLayout(panel);
-    // The emergency stop sits where the eye and the hand already are, never in a
-    // toolbar overflow menu.
-    stopButton_ = new QPushButton(tr("STOP  (all to 0 V)"));
-    stopButton_->setObjectName(QStringLiteral("stopButton"));
-    stopButton_->setToolTip(
-        tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
-    // Esc reaches keyPressEvent only when nothing in the window used it (an open list, an
-    // editor, a menu close first): not a button shortcut, which would fire over them.
-    stopButton_->setMinimumHeight(44);
-    stopButton_->setStyleSheet(
-        QStringLiteral("QPushButton { background:#c62828; color:white; font-weight:bold; "
-                       "font-size:14px; border-radius:4px; }"
-                       "QPushButton:disabled { background:#e0b4b4; }"));
-    layout->addWidget(stopButton_);
-    connect(stopButton_, &QPushButton::clicked, this, [this] {
-        session_.emergencyStop();
-        voltageSpin_->setValue(0.0);
-    });
-    auto* outputBox = new QGroupBox(tr("Output"));
-    auto* form = new QFormLayout(outputBox);
-    channelCombo_ = new QComboBox;
-    channelCombo_->setObjectName(QStringLiteral("channelCombo"));
-    for (int c = 1; c <= AppSession::kChannels; ++c)
-        channelCombo_->addItem(QStringLiteral("%1  (%2)").arg(c).arg(session::channelName(c)), c);
-    form->addRow(tr("Channel"), channelCombo_);
-    voltageSpin_ = new QDoubleSpinBox;
-    voltageSpin_->setObjectName(QStringLiteral("voltageSpin"));
-    voltageSpin_->setRange(protocol::kVoltMin, protocol::kVoltMax);
-    voltageSpin_->setDecimals(3);
-    voltageSpin_->setSingleStep(1.0);
-    voltageSpin_->setSuffix(tr(" V"));
-    voltageSpin_->setKeyboardTracking(false);
-    voltageSpin_->setToolTip(tr("0-150 V; the DAC resolves 2.29 mV"));
-    form->addRow(tr("Voltage"), voltageSpin_);
-    auto* buttons = new QHBoxLayout;
-    applyButton_ = new QPushButton(tr("Apply"));
-    applyButton_->setDefault(true);
-    zeroButton_ = new QPushButton(tr("0 V"));
-    buttons->addWidget(applyButton_);
-    buttons->addWidget(zeroButton_);
-    form->addRow(buttons);
-    layout->addWidget(outputBox);
-    auto* readBox = new QGroupBox(tr("Live"));
-    auto* readForm = new QFormLayout(readBox);
-    positionReadout_ = new QLabel(QStringLiteral("—"));
-    QFont big = positionReadout_->font();
-    big.setPointSizeF(big.pointSizeF() * 1.6);
-    big.setBold(true);
-    positionReadout_->setFont(big);
-    positionReadout_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    positionReadout_->setMinimumWidth(
-        positionReadout_->fontMetrics().horizontalAdvance(QStringLiteral("-00000.0 nm")));
-    voltageReadout_ = new QLabel(QStringLiteral("—"));
-    timeReadout_ = new QLabel(QStringLiteral("—"));
-    for (QLabel* l : {voltageReadout_, timeReadout_})
-        l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    readForm->addRow(tr("Displacement"), positionReadout_);
-    readForm->addRow(tr("Output"), voltageReadout_);
-    readForm->addRow(tr("Device time"), timeReadout_);
-    layout->addWidget(readBox);
-    layout->addStretch(1);
-    connect(applyButton_, &QPushButton::clicked, this, &MainWindow::applyVoltage);
-    connect(voltageSpin_, &QDoubleSpinBox::editingFinished, this, &MainWindow::applyVoltage);
-    connect(zeroButton_, &QPushButton::clicked, this, [this] {
-        voltageSpin_->setValue(0.0);
-        applyVoltage();
-    });
-    connect(channelCombo_, &QComboBox::currentIndexChanged, this,
-            [this] { session_.setChannel(channelCombo_->currentData().toInt()); });
-    return panel;
+QDoubleSpinBox* MainWindow::voltageSpin() const {
+    return outputPanel_->voltageSpin();
+}
+
+QPushButton* MainWindow::applyButton() const {
+    return outputPanel_->applyButton();
+}
+
+QPushButton* MainWindow::emergencyStopButton() const {
+    return outputPanel_->stopButton();
 }
 
 void MainWindow::buildMenus() {
@@ -462,7 +388,7 @@ void MainWindow::buildMenus() {
         addressEdit_->selectAll();
     });
     device->addSeparator();
-    device->addAction(tr("Emergency &stop"), this, [this] { stopButton_->click(); });
+    device->addAction(tr("Emergency &stop"), this, [this] { outputPanel_->stopButton()->click(); });
 
     auto* run = menuBar()->addMenu(tr("&Run"));
     for (const QString& name : pageOrder_)
@@ -551,30 +477,6 @@ void MainWindow::connectToDevice() {
         statusBar()->showMessage(error, 10000);
 }
 
-void MainWindow::applyVoltage() {
-    if (!session_.connected())
-        return;
-    session_.setVoltage(voltageSpin_->value());
-}
-
-void MainWindow::updateReadout() {
-    const auto& buffer = session_.buffer(session_.channel());
-    const std::uint64_t end = buffer.end();
-    if (end == 0) {
-        positionReadout_->setText(QStringLiteral("—"));
-        voltageReadout_->setText(QStringLiteral("—"));
-        timeReadout_->setText(QStringLiteral("—"));
-        return;
-    }
-    std::vector<data::Sample> last;
-    buffer.copySince(end - 1, last);
-    if (last.empty())
-        return;
-    positionReadout_->setText(QStringLiteral("%1 nm").arg(last.back().positionNm, 0, 'f', 1));
-    voltageReadout_->setText(QStringLiteral("%1 V").arg(last.back().volts, 0, 'f', 3));
-    timeReadout_->setText(QStringLiteral("%1 s").arg(last.back().t, 0, 'f', 2));
-}
-
 void MainWindow::onEvent(const session::Event& e) {
     // Level colours that read on the desktop's light and dark palettes alike; plain
     // information in the palette's own text colour.
@@ -621,18 +523,8 @@ void MainWindow::onStateChanged(device::DeviceClient::State s) {
     linkLamp_->setStyleSheet(QStringLiteral("background:%1; border-radius:7px;").arg(color));
     linkText_->setText(text);
     const bool live = s == device::DeviceClient::State::Connected;
-    applyButton_->setEnabled(live);
-    zeroButton_->setEnabled(live);
-    voltageSpin_->setEnabled(live);
-    stopButton_->setEnabled(live);
     if (!live)
         controlText_->clear();
-    if (live)
-        session_.requestedVoltage(session_.channel(),
-                                  [this](std::optional<double> v, const QString&) {
-                                      if (v)
-                                          voltageSpin_->setValue(*v);
-                                  });
 }
 
 void MainWindow::exportCurrentPlot() {
@@ -708,8 +600,8 @@ void MainWindow::exportSessionFolder() {
 
 void MainWindow::keyPressEvent(QKeyEvent* event) {
     if (event->key() == Qt::Key_Escape && event->modifiers() == Qt::NoModifier &&
-        stopButton_->isEnabled()) {
-        stopButton_->click();
+        outputPanel_->stopButton()->isEnabled()) {
+        outputPanel_->stopButton()->click();
         event->accept();
         return;
     }

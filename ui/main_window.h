@@ -30,6 +30,7 @@ class ExperimentPage;
 class IdentificationPage;
 class LiveView;
 class OnlineModelPanel;
+class OutputPanel;
 class PositionPage;
 class SessionPage;
 class TuningPage;
@@ -53,9 +54,9 @@ public:
     TuningPage* tuningPage() const { return tuningPage_; }
     PositionPage* positionPage() const { return positionPage_; }
     ExperimentPage* experimentPage(const QString& kind) const;
-    QDoubleSpinBox* voltageSpin() const { return voltageSpin_; }
-    QPushButton* applyButton() const { return applyButton_; }
-    QPushButton* emergencyStopButton() const { return stopButton_; }
+    QDoubleSpinBox* voltageSpin() const;
+    QPushButton* applyButton() const;
+    QPushButton* emergencyStopButton() const;
     QLineEdit* addressEdit() const { return addressEdit_; }
     QListWidget* stepList() const { return steps_; }
     QPlainTextEdit* eventLog() const { return eventLog_; }
@@ -68,8 +69,6 @@ public:
 
     /// Connects to the address in the connection bar.
     void connectToDevice();
-    /// Sends the spin box's voltage to the selected channel.
-    void applyVoltage();
     /// The tuning page with the channel's active model (after "Use for control").
     void openTuning(int channel);
 
@@ -81,12 +80,10 @@ protected:
 private:
     void buildUi();
     void buildMenus();
-    QWidget* buildOutputPanel();
     void onStateChanged(device::DeviceClient::State s);
     void onEvent(const session::Event& e);
     void updateTitle();
     void updateRecentMenu();
-    void updateReadout();
     void openSessionFile(const QString& path);
     void exportCurrentPlot();
     void exportPlotAs(QwtPlot* plot);
@@ -112,14 +109,7 @@ private:
     IdentificationPage* identificationPage_ = nullptr;
     TuningPage* tuningPage_ = nullptr;
     PositionPage* positionPage_ = nullptr;
-    QComboBox* channelCombo_ = nullptr;
-    QDoubleSpinBox* voltageSpin_ = nullptr;
-    QPushButton* applyButton_ = nullptr;
-    QPushButton* zeroButton_ = nullptr;
-    QPushButton* stopButton_ = nullptr;
-    QLabel* positionReadout_ = nullptr;
-    QLabel* voltageReadout_ = nullptr;
-    QLabel* timeReadout_ = nullptr;
+    OutputPanel* outputPanel_ = nullptr;
     QPlainTextEdit* eventLog_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     bool liveDockHidden_ = false;  ///< hidden by the Live page, shown again when it is left

@@ -4,64 +4,120 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/report.cpp" line="38"/>
-        <source>Initialization</source>
-        <translation>Initialisierung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="39"/>
-        <source>Steady-state sweep</source>
-        <translation>Stationäre Kennlinienmessung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="40"/>
-        <source>Step test</source>
-        <translation>Sprungversuch</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="41"/>
-        <source>Open-loop verification</source>
-        <translation>Verifikation im offenen Regelkreis</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="42"/>
-        <source>Closed-loop test</source>
-        <translation>Test im geschlossenen Regelkreis</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="43"/>
-        <source>Identification</source>
-        <translation>Identifikation</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="61"/>
-        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;&lt;p&gt;Session &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Written %2&lt;br&gt;Device: %3&lt;br&gt;%4 runs&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;PiezoDesk-Sitzungsbericht&lt;/h1&gt;&lt;p&gt;Sitzung &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Erstellt %2&lt;br&gt;Gerät: %3&lt;br&gt;%4 Läufe&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="66"/>
+        <location filename="../ui/report.cpp" line="146"/>
         <source>(no run reached a device)</source>
         <translation>(kein Lauf hat ein Gerät erreicht)</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="70"/>
-        <source>&lt;h2&gt;Runs&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;run&lt;/th&gt;&lt;th&gt;kind&lt;/th&gt;&lt;th&gt;channel&lt;/th&gt;&lt;th&gt;status&lt;/th&gt;&lt;th&gt;started&lt;/th&gt;&lt;th&gt;result&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation>&lt;h2&gt;Läufe&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;Lauf&lt;/th&gt;&lt;th&gt;Art&lt;/th&gt;&lt;th&gt;Kanal&lt;/th&gt;&lt;th&gt;Status&lt;/th&gt;&lt;th&gt;Beginn&lt;/th&gt;&lt;th&gt;Ergebnis&lt;/th&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="101"/>
-        <source>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — channel %2 (%3), run %4&lt;/h2&gt;</source>
-        <translation>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — Kanal %2 (%3), Lauf %4&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="122"/>
+        <location filename="../ui/report.cpp" line="130"/>
         <source>PiezoDesk session report</source>
         <translation>PiezoDesk-Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="128"/>
+        <location filename="../ui/report.cpp" line="147"/>
+        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;</source>
+        <translation>&lt;h1&gt;PiezoDesk-Sitzungsbericht&lt;/h1&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Device</source>
+        <translation>Gerät</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="155"/>
+        <source>Written</source>
+        <translation>Erstellt</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="156"/>
+        <source>Software</source>
+        <translation>Software</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="157"/>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="159"/>
+        <source>&lt;h2&gt;Runs&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Läufe&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>channel</source>
+        <translation>Kanal</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>started</source>
+        <translation>gestartet</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>result</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="181"/>
+        <source>Warnings: %1</source>
+        <translation>Warnungen: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="190"/>
+        <source>Figure %1: %2</source>
+        <translation>Abbildung %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="200"/>
+        <source>&lt;h3&gt;Parameters&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;Parameter&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="214"/>
+        <location filename="../ui/report.cpp" line="245"/>
         <source>%1: the report could not be written</source>
         <translation>%1: Der Bericht konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="237"/>
+        <source>PiezoDesk session report — %1</source>
+        <translation>PiezoDesk-Sitzungsbericht — %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="240"/>
+        <source>page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
     </message>
     <message>
         <location filename="../ui/plots/plot_tools.cpp" line="162"/>
@@ -293,6 +349,102 @@
     </message>
 </context>
 <context>
+    <name>SaturationText</name>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="196"/>
+        <source>saturates at both limits</source>
+        <translation>sättigt an beiden Grenzen</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="197"/>
+        <source>saturates at the upper limit</source>
+        <translation>sättigt an der oberen Grenze</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="198"/>
+        <source>saturates at the lower limit</source>
+        <translation>sättigt an der unteren Grenze</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="199"/>
+        <source>saturates in the slew limit</source>
+        <translation>sättigt in der Anstiegsbegrenzung</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="203"/>
+        <source>%1 from %2 s to %3 s (%4 s in all)</source>
+        <translation>%1 von %2 s bis %3 s (insgesamt %4 s)</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="205"/>
+        <source>%1 (%2 s in all)</source>
+        <translation>%1 (insgesamt %2 s)</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::control::Tuning</name>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="387"/>
+        <source>%1 (%2 codes below, %3 above the rest output)</source>
+        <translation>%1 (%2 Codes unter, %3 über dem Ruheausgang)</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="444"/>
+        <source>the paper&apos;s gains, section IV-C</source>
+        <translation>die Verstärkungen des Artikels, Abschnitt IV-C</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="463"/>
+        <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
+        <translation>SIMC-PI auf K = %1, τ = %2 s, θ = %3 s, τc = θ</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="524"/>
+        <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
+        <translation>größte Durchtrittsfrequenz mit PM &gt;= %1° und Ms &lt;= %2</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="593"/>
+        <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
+        <translation>Überschwingen &lt;= %1 %, Unterschwingen &lt;= %2 % und Ms &lt;= %3</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="595"/>
+        <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
+        <translation>Überschwingen &lt;= %1 % und Ms &lt;= %2</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="616"/>
+        <source>min ITAE with %1</source>
+        <translation>minimales ITAE mit %1</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="715"/>
+        <source>input within %1..%2 x its final change (the range from the rest output)</source>
+        <translation>Eingang innerhalb des %1..%2-Fachen seiner Endänderung (der Bereich ab dem Ruheausgang)</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="719"/>
+        <source>input &lt;= %1 x its final value</source>
+        <translation>Eingang &lt;= %1-fach seines Endwerts</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="722"/>
+        <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
+        <translation>Rückführung: minimales IAE eines Lastsprungs mit Ms &lt;= %1; Führung: %2 Impulse auf einem %3-s-Raster, Unterschwingen &lt;= %4 %, Überschwingen &lt;= %5 %, %6</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="732"/>
+        <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
+        <translation>innerhalb des Bereichs schwingt kein Führungspfad im Tempo der Schranke ein; der beste im Bereich schwingt in %1 s ein</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="739"/>
+        <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
+        <translation>innerhalb des Bereichs hält kein Führungspfad das Unterschwingen &lt;= %1 %; der beste im Bereich taucht %2 % ab und schwingt in %3 s ein</translation>
+    </message>
+</context>
+<context>
     <name>piezo::device::DeviceClient</name>
     <message>
         <location filename="../core/device/device_client.cpp" line="64"/>
@@ -391,97 +543,97 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="94"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="97"/>
         <source>Initialization</source>
         <translation>Initialisierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="95"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="98"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>Bei 0 V die Auslenkung 100-mal alle 50 ms lesen und mitteln: die Nullposition (Artikel, Abschnitt II).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="104"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
         <source>Steady-state sweep</source>
         <translation>Stationäre Kennlinienmessung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="105"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>Eine vom Gerät gefahrene Treppe über den Spannungsbereich, jede Stufe gemittelt: die statische Kennlinie aus Gl. (2) und die Hystereseschleife aus Abb. 5.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="135"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="136"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>Ein vom Gerät gefahrener Spannungssprung, alle 10 ms aufgezeichnet, bis die Antwort eingeschwungen ist: die Daten, aus denen TABELLE I identifiziert wird (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="142"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="145"/>
         <source>Open-loop verification</source>
         <translation>Verifikation im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="143"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="146"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>Jede Zielauslenkung wird über die Umkehrung der statischen Kennlinie (Gl. (7)) in eine Spannung umgerechnet, angelegt und mit dem verglichen, was der Aktor erreicht (Gl. (8)-(9)).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="147"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="150"/>
         <source>Targets</source>
         <translation>Ziele</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="155"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="185"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
         <source>Closed-loop test</source>
         <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="186"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="232"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="237"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="241"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="244"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>Referenzpfad eines 2dof-Entwurfs, wie piezoctl tune --method 2dof ihn ausgibt: das Sollwertfilter Fr(s) als NUM/DEN[:DELAY], Gleichverstärkung 1 (piezoctl simulate-pid --setpoint-filter). Das Gerät führt ihn für den Sprung aus, die Vorhersage ebenso. Leer: der PID allein.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="246"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>Die Vorsteuerung Fu(s) des 2dof-Entwurfs als NUM/DEN oder Konstante A/B, DAC-Codes je Count, zum Ausgang des PID addiert (piezoctl simulate-pid --feedforward-filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="134"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="135"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="142"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="143"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="271"/>
         <source>Identification run</source>
         <translation>Identifikationslauf</translation>
     </message>
@@ -497,7 +649,7 @@
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="61"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
@@ -517,416 +669,426 @@
         <translation>Warnen, wenn die Position während der Initialisierung um mehr als diesen Wert driftet (der Artikel nennt keinen Wert).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="72"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="110"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
         <source>From</source>
         <translation>Von</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="73"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
         <source>Output before the step (0-150 V).</source>
         <translation>Ausgang vor dem Sprung (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="74"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
         <source>To</source>
         <translation>Bis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="78"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>Ausgang nach dem Sprung; der Artikel nennt keine Höhe: der halbe Bereich.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
         <source>Max duration</source>
         <translation>Maximale Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>Die Aufzeichnung endet, wenn die Antwort eingeschwungen ist, spätestens nach dieser Zeit (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
         <source>Sample time</source>
         <translation>Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>Eine Aufzeichnung pro Abtastzeit (Artikel, Abschnitt II: 10 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="81"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="222"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
         <source>Before the step</source>
         <translation>Vor dem Sprung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>Zeit auf der ersten Stufe vor dem Sprung, für den Offset.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
         <source>Settling window</source>
         <translation>Einschwingfenster</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>Gleitendes Mittelungsfenster des Einschwingdetektors.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
         <source>Settling hold</source>
         <translation>Haltezeit im Band</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="89"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>So lange muss der Mittelwert im Band bleiben, um als eingeschwungen zu gelten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="90"/>
         <source>Settling band</source>
         <translation>Toleranzband</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="91"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>Toleranzband als Anteil der Sprunghöhe (0,02 = 2%).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
         <source>First level (0-150 V).</source>
         <translation>Erste Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
         <source>Last level (0-150 V).</source>
         <translation>Letzte Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
         <source>Increment</source>
         <translation>Schrittweite</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>Abstand zwischen den Stufen; die 2,3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65.536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="117"/>
         <source>Dwell</source>
         <translation>Verweilzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>Zeit pro Stufe; ihre zweite Hälfte wird gemittelt (der Artikel nennt keine).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="116"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="119"/>
         <source>Direction</source>
         <translation>Richtung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="121"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>„auf und ab“ fährt erst aufwärts, dann abwärts und zeigt so die Hystereseschleife.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="157"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
         <source>Sweep run</source>
         <translation>Kennlinienlauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>Die gespeicherte Kennlinienmessung, deren Fit invertiert wird; 0: die letzte abgeschlossene Messung des Kanals in der Sitzung, sonst Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
         <source>Slope</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="164"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="162"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
         <source>Intercept</source>
         <translation>Achsenabschnitt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="129"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
         <source>Settle</source>
         <translation>Einschwingen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>Wartezeit nach dem Anlegen jedes Eingangs (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="167"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
         <source>Average</source>
         <translation>Mittelung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="171"/>
         <source>Then average the output this long.</source>
         <translation>Danach den Ausgang so lange mitteln.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="124"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="127"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="172"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="255"/>
         <source>Inverse</source>
         <translation>Inverse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="125"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="66"/>
+        <source>Watch for rest</source>
+        <translation>Auf Ruhe warten</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/parameter_specs.cpp" line="67"/>
+        <source>When the readings drift, keep reading up to this long to measure when the stack came to rest (the wait it needed); 0: stop at the warning.</source>
+        <translation>Wenn die Messwerte driften, bis zu dieser Dauer weiterlesen, um zu messen, wann der Stapel zur Ruhe kam (die nötige Wartezeit); 0: bei der Warnung aufhören.</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/parameter_specs.cpp" line="128"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI: durch das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung, auf dem Gerät ausgeführt: von der Auslenkung, die die Gerade des Sweeps bei Von ergibt, zu der bei Bis; der Eingang der Aufzeichnung sind die Codes der Geraden, die Strecke, die ein kompensierter Regelkreis regelt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="130"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI: der Stapel fährt zuerst aus der Ruhe zur Auslenkung von Von; die Aufzeichnung beginnt so lange danach.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>Polynom: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; PI: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="176"/>
         <source>Approach</source>
         <translation>Anfahrt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="175"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>aufsteigend: jedes Ziel vom darunterliegenden aus (wie im Paper); abwechselnd: reihum von 0 V und von 150 V.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="177"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="180"/>
         <source>Approach hold</source>
         <translation>Anfahrt halten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="181"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>abwechselnd: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="190"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>Integralverstärkung (0,005 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>Differentialverstärkung (1 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="200"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="202"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
         <source>Reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="203"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
         <source>Setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="205"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
         <source>Step size</source>
         <translation>Sprunghöhe</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="212"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
         <source>Offset</source>
         <translation>Offset</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
         <source>Triangle and sine period.</source>
         <translation>Periode von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="215"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
         <source>Cycles</source>
         <translation>Zyklen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="219"/>
         <source>Triangle and sine cycles.</source>
         <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>Der Regelkreis schließt hier in Ruhe (0: bei 0 V): ein Unterschwingen braucht Platz unter dem Start.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>Ab über 0 V: zuerst so lange im offenen Kreis gehalten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
         <source>The loop holds the present position this long first.</source>
         <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="228"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="230"/>
         <source>One record every sample time.</source>
         <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="243"/>
         <source>Setpoint filter</source>
         <translation>Sollwertfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="245"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="248"/>
         <source>Feedforward filter</source>
         <translation>Vorsteuerfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
         <source>Impulses</source>
         <translation>Impulse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="250"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>Impulsformer des 2dof-Entwurfs als T:A,T:A,... (Sekunden und Amplituden mit Summe 1); leer: Sollwert ungeformt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="256"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI: das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung läuft auf dem Gerät als Vorsteuerung (PID + PI-Inverse); das Modell sollte dann durch sie identifiziert sein (ein Sprungversuch mit Inverse PI).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="265"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
         <source>Margin</source>
         <translation>Spielraum</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="266"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="272"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
@@ -951,13 +1113,13 @@
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="113"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="114"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1: Ein Referenzpfad braucht %2 und %3 (wie piezoctl tune --method 2dof sie ausgibt)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="120"/>
-        <location filename="../core/experiment/parameter_reader.cpp" line="125"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="121"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="126"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -1028,81 +1190,101 @@
     </message>
     <message>
         <location filename="../core/experiment/kinds.cpp" line="48"/>
-        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
-        <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm in %4 s): initialisieren Sie erneut, wenn der Aktor zur Ruhe gekommen ist</translation>
+        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
+        <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm über %4 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="78"/>
+        <location filename="../core/experiment/kinds.cpp" line="52"/>
+        <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
+        <translation>%1: in Ruhe %2 s nach Beginn der Messung; nach dieser Wartezeit erneut initialisieren</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="55"/>
+        <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
+        <translation>%1: am Ende der Beobachtung noch %2 nm/s; länger warten und erneut initialisieren</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="57"/>
+        <source>%1: initialize again when the stack has settled</source>
+        <translation>%1: erneut initialisieren, wenn der Stapel zur Ruhe gekommen ist</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="84"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>Steigung %1, Hysterese %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="112"/>
+        <location filename="../core/experiment/kinds.cpp" line="118"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="129"/>
+        <location filename="../core/experiment/kinds.cpp" line="135"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="188"/>
+        <location filename="../core/experiment/kinds.cpp" line="194"/>
         <source>worst error %1% of range</source>
         <translation>größter Fehler %1% des Bereichs</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="211"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="219"/>
+        <location filename="../core/experiment/kinds.cpp" line="225"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="222"/>
+        <location filename="../core/experiment/kinds.cpp" line="228"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="224"/>
+        <location filename="../core/experiment/kinds.cpp" line="230"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="226"/>
+        <location filename="../core/experiment/kinds.cpp" line="232"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="232"/>
+        <location filename="../core/experiment/kinds.cpp" line="238"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="277"/>
+        <location filename="../core/experiment/kinds.cpp" line="284"/>
+        <source>not settled within the run</source>
+        <translation>innerhalb des Laufs nicht eingeschwungen</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="286"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="283"/>
+        <location filename="../core/experiment/kinds.cpp" line="292"/>
         <source>tracking RMS %1%</source>
         <translation>Folgefehler RMS %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="342"/>
+        <location filename="../core/experiment/kinds.cpp" line="351"/>
         <source>no stable model</source>
         <translation>kein stabiles Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="343"/>
+        <location filename="../core/experiment/kinds.cpp" line="352"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="410"/>
+        <location filename="../core/experiment/kinds.cpp" line="419"/>
         <source>partial: %1 samples</source>
         <translation>unvollständig: %1 Abtastwerte</translation>
     </message>
@@ -1340,7 +1522,7 @@
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="622"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="640"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1429,37 +1611,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="34"/>
+        <location filename="../core/experiment/init_step.cpp" line="35"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples muss 2..100000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="36"/>
+        <location filename="../core/experiment/init_step.cpp" line="37"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period muss 0,001..60 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="38"/>
+        <location filename="../core/experiment/init_step.cpp" line="39"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="50"/>
+        <location filename="../core/experiment/init_step.cpp" line="41"/>
+        <source>the watch for rest must be 0..3600 s, not %1</source>
+        <translation>das Warten auf Ruhe muss 0..3600 s sein, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="53"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="51"/>
+        <location filename="../core/experiment/init_step.cpp" line="54"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="59"/>
+        <location filename="../core/experiment/init_step.cpp" line="94"/>
         <source>initialization: %1/%2 samples</source>
         <translation>Initialisierung: %1/%2 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="89"/>
+        <location filename="../core/experiment/init_step.cpp" line="107"/>
+        <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
+        <translation>Initialisierung: nicht in Ruhe; Drift wird beobachtet (%1 s von %2 s)</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="119"/>
+        <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
+        <translation>der Stapel kam %1 s nach Beginn der Messung zur Ruhe (Nullpunkt dann %2 nm): nach einer Bewegung so lange vor dem Initialisieren warten</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
+        <translation>driftet %2 s nach Beginn der Messung noch mit %1 nm/s: vor dem Initialisieren länger warten</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="139"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>Drift von %1 nm über %2 s übersteigt %3 nm: Der Aktor war nicht in Ruhe</translation>
     </message>
@@ -1490,97 +1692,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 muss 0..150 V betragen, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="131"/>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="134"/>
+        <location filename="../core/experiment/init_step.cpp" line="188"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="136"/>
+        <location filename="../core/experiment/init_step.cpp" line="190"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="138"/>
+        <location filename="../core/experiment/init_step.cpp" line="192"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="143"/>
+        <location filename="../core/experiment/init_step.cpp" line="197"/>
         <source>settling window must be at least one sample</source>
         <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="145"/>
+        <location filename="../core/experiment/init_step.cpp" line="199"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="147"/>
+        <location filename="../core/experiment/init_step.cpp" line="201"/>
         <source>settling band must be in (0, 1)</source>
         <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="152"/>
+        <location filename="../core/experiment/init_step.cpp" line="206"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>die Gerade des Sweeps muss steigen (Steigung &gt; 0 Counts pro Code)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="154"/>
+        <location filename="../core/experiment/init_step.cpp" line="208"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="169"/>
+        <location filename="../core/experiment/init_step.cpp" line="223"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="172"/>
+        <location filename="../core/experiment/init_step.cpp" line="226"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="176"/>
+        <location filename="../core/experiment/init_step.cpp" line="230"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="181"/>
+        <location filename="../core/experiment/init_step.cpp" line="235"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="202"/>
+        <location filename="../core/experiment/init_step.cpp" line="256"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="212"/>
+        <location filename="../core/experiment/init_step.cpp" line="266"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="218"/>
+        <location filename="../core/experiment/init_step.cpp" line="272"/>
         <source>starting the step sequence</source>
         <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="244"/>
+        <location filename="../core/experiment/init_step.cpp" line="298"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="249"/>
+        <location filename="../core/experiment/init_step.cpp" line="303"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
@@ -1777,6 +1979,49 @@
     </message>
 </context>
 <context>
+    <name>piezo::ident::ModelTable</name>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="175"/>
+        <source>No identified model is stable, so none is recommended.</source>
+        <translation>Kein identifiziertes Modell ist stabil, daher wird keines empfohlen.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="208"/>
+        <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
+        <translation>%1 hat auf den Validierungsdaten den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="210"/>
+        <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
+        <translation>%1 hat den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="215"/>
+        <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
+        <translation>%1 passt auf die Validierungsdaten zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="217"/>
+        <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
+        <translation>%1 passt zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="224"/>
+        <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
+        <translation>Es ist nicht minimalphasig (eine Nullstelle in der rechten Halbebene): anfängliches Unterschwingen ist zu erwarten, die Kreisverstärkung maßvoll halten.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="231"/>
+        <source>%1 unstable models were not considered.</source>
+        <translation>%1 instabile Modelle wurden nicht berücksichtigt.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="233"/>
+        <source>%1 unstable model was not considered.</source>
+        <translation>%1 instabiles Modell wurde nicht berücksichtigt.</translation>
+    </message>
+</context>
+<context>
     <name>piezo::link</name>
     <message>
         <location filename="../core/link/link_budget.cpp" line="26"/>
@@ -1854,6 +2099,54 @@
     </message>
 </context>
 <context>
+    <name>piezo::session</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <source>rise time [s]</source>
+        <translation>Anstiegszeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <source>overshoot [%]</source>
+        <translation>Überschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <source>undershoot [%]</source>
+        <translation>Unterschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <source>settling 2% [s]</source>
+        <translation>Einschwingzeit 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <source>steady-state error [nm]</source>
+        <translation>Bleibende Regelabweichung [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>Folgefehler RMS [% der Spanne]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="338"/>
+        <source>tracking max [% of span]</source>
+        <translation>Folgefehler max. [% der Spanne]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <source>max output [V]</source>
+        <translation>Größter Ausgang [V]</translation>
+    </message>
+</context>
+<context>
     <name>piezo::session::AppSession</name>
     <message>
         <location filename="../core/session/app_session.cpp" line="30"/>
@@ -1902,8 +2195,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="800"/>
-        <location filename="../core/session/app_session.cpp" line="829"/>
+        <location filename="../core/session/app_session.cpp" line="815"/>
+        <location filename="../core/session/app_session.cpp" line="844"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
@@ -1933,42 +2226,42 @@
         <translation>Kanal %1: Der Rekorder hat %2 Aufzeichnungen verloren (eine Lücke in der Kurve)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="272"/>
+        <location filename="../core/session/app_session.cpp" line="287"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="284"/>
+        <location filename="../core/session/app_session.cpp" line="299"/>
         <source>after the restart</source>
         <translation>nach dem Neustart</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="319"/>
+        <location filename="../core/session/app_session.cpp" line="334"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="339"/>
+        <location filename="../core/session/app_session.cpp" line="354"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="430"/>
+        <location filename="../core/session/app_session.cpp" line="445"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="433"/>
+        <location filename="../core/session/app_session.cpp" line="448"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="443"/>
+        <location filename="../core/session/app_session.cpp" line="458"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="452"/>
+        <location filename="../core/session/app_session.cpp" line="467"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -1976,328 +2269,333 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="403"/>
+        <location filename="../core/session/app_session.cpp" line="418"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="392"/>
+        <location filename="../core/session/app_session.cpp" line="265"/>
+        <source>%1 records/s of channels %2, as asked</source>
+        <translation>%1 Datensätze/s der Kanäle %2, wie verlangt</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="407"/>
         <source>switching the PI inverse on</source>
         <translation>Einschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="393"/>
+        <location filename="../core/session/app_session.cpp" line="408"/>
         <source>switching the PI inverse off</source>
         <translation>Ausschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="408"/>
+        <location filename="../core/session/app_session.cpp" line="423"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="416"/>
+        <location filename="../core/session/app_session.cpp" line="431"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="420"/>
+        <location filename="../core/session/app_session.cpp" line="435"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="455"/>
+        <location filename="../core/session/app_session.cpp" line="470"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="486"/>
+        <location filename="../core/session/app_session.cpp" line="501"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="497"/>
+        <location filename="../core/session/app_session.cpp" line="512"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="498"/>
+        <location filename="../core/session/app_session.cpp" line="513"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="512"/>
+        <location filename="../core/session/app_session.cpp" line="527"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="533"/>
+        <location filename="../core/session/app_session.cpp" line="548"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="535"/>
+        <location filename="../core/session/app_session.cpp" line="550"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="536"/>
+        <location filename="../core/session/app_session.cpp" line="551"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="538"/>
+        <location filename="../core/session/app_session.cpp" line="553"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="540"/>
+        <location filename="../core/session/app_session.cpp" line="555"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="541"/>
+        <location filename="../core/session/app_session.cpp" line="556"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="544"/>
+        <location filename="../core/session/app_session.cpp" line="559"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="560"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="546"/>
+        <location filename="../core/session/app_session.cpp" line="561"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="626"/>
+        <location filename="../core/session/app_session.cpp" line="641"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="630"/>
+        <location filename="../core/session/app_session.cpp" line="645"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="640"/>
+        <location filename="../core/session/app_session.cpp" line="655"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="683"/>
+        <location filename="../core/session/app_session.cpp" line="698"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="685"/>
+        <location filename="../core/session/app_session.cpp" line="700"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="707"/>
+        <location filename="../core/session/app_session.cpp" line="722"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="725"/>
+        <location filename="../core/session/app_session.cpp" line="740"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="730"/>
+        <location filename="../core/session/app_session.cpp" line="745"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="732"/>
+        <location filename="../core/session/app_session.cpp" line="747"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="735"/>
+        <location filename="../core/session/app_session.cpp" line="750"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="737"/>
+        <location filename="../core/session/app_session.cpp" line="752"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="798"/>
+        <location filename="../core/session/app_session.cpp" line="813"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="807"/>
+        <location filename="../core/session/app_session.cpp" line="822"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="812"/>
+        <location filename="../core/session/app_session.cpp" line="827"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="826"/>
+        <location filename="../core/session/app_session.cpp" line="841"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="840"/>
+        <location filename="../core/session/app_session.cpp" line="855"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="842"/>
+        <location filename="../core/session/app_session.cpp" line="857"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="863"/>
+        <location filename="../core/session/app_session.cpp" line="878"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="874"/>
+        <location filename="../core/session/app_session.cpp" line="889"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="884"/>
+        <location filename="../core/session/app_session.cpp" line="899"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="885"/>
+        <location filename="../core/session/app_session.cpp" line="900"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="888"/>
+        <location filename="../core/session/app_session.cpp" line="903"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="921"/>
+        <location filename="../core/session/app_session.cpp" line="936"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="923"/>
+        <location filename="../core/session/app_session.cpp" line="938"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="926"/>
-        <location filename="../core/session/app_session.cpp" line="927"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
+        <location filename="../core/session/app_session.cpp" line="942"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="938"/>
+        <location filename="../core/session/app_session.cpp" line="953"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="971"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="968"/>
+        <location filename="../core/session/app_session.cpp" line="983"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="972"/>
+        <location filename="../core/session/app_session.cpp" line="987"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="983"/>
+        <location filename="../core/session/app_session.cpp" line="998"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1001"/>
+        <location filename="../core/session/app_session.cpp" line="1016"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="1019"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1016"/>
+        <location filename="../core/session/app_session.cpp" line="1031"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1018"/>
+        <location filename="../core/session/app_session.cpp" line="1033"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1029"/>
+        <location filename="../core/session/app_session.cpp" line="1044"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 macht Schritte mit %2 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1031"/>
+        <location filename="../core/session/app_session.cpp" line="1046"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1: %2 Hz abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1042"/>
+        <location filename="../core/session/app_session.cpp" line="1057"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 macht Schritte mit %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1044"/>
+        <location filename="../core/session/app_session.cpp" line="1059"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1119"/>
+        <location filename="../core/session/app_session.cpp" line="1134"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1124"/>
+        <location filename="../core/session/app_session.cpp" line="1139"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1127"/>
+        <location filename="../core/session/app_session.cpp" line="1142"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1130"/>
+        <location filename="../core/session/app_session.cpp" line="1145"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1134"/>
+        <location filename="../core/session/app_session.cpp" line="1149"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1142"/>
+        <location filename="../core/session/app_session.cpp" line="1157"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -2380,57 +2678,62 @@
         <translation>Auf Kanal %1 läuft %2: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="436"/>
+        <location filename="../core/session/online_model.cpp" line="435"/>
+        <source>channel %1 is in closed loop: open its loop (Position page) before exciting it for the online model</source>
+        <translation>Kanal %1 ist im geschlossenen Regelkreis: öffnen Sie seinen Regelkreis (Seite Position), bevor Sie ihn für das Online-Modell anregen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="442"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>Die Stufen der Anregung müssen in 0..150 V liegen, nicht %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="440"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>Die untere Stufe der Anregung (%1 V) muss unter der oberen (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="444"/>
+        <location filename="../core/session/online_model.cpp" line="450"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>Die Periode der Anregung muss eine positive Anzahl Sekunden sein</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="446"/>
+        <location filename="../core/session/online_model.cpp" line="452"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>Die Anregung braucht mindestens einen Zyklus, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="459"/>
+        <location filename="../core/session/online_model.cpp" line="465"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Treppe %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="474"/>
+        <location filename="../core/session/online_model.cpp" line="480"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>Kanal %1: Die Sinusanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="476"/>
+        <location filename="../core/session/online_model.cpp" line="482"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Sinus %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="501"/>
+        <location filename="../core/session/online_model.cpp" line="507"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>Kanal %1: Die Treppenanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="525"/>
+        <location filename="../core/session/online_model.cpp" line="531"/>
         <source>channel %1: the excitation is done</source>
         <translation>Kanal %1: Die Anregung ist beendet</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="528"/>
+        <location filename="../core/session/online_model.cpp" line="534"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>Kanal %1: Die Anregung wurde abgebrochen (%2)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="537"/>
+        <location filename="../core/session/online_model.cpp" line="543"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>Kanal %1: Die Anregung wurde gestoppt (der Ausgang hält seinen letzten Wert)</translation>
     </message>
@@ -2680,6 +2983,376 @@
     </message>
 </context>
 <context>
+    <name>piezo::session::RunFigures</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="146"/>
+        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
+        <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="149"/>
+        <location filename="../core/session/run_figures.cpp" line="151"/>
+        <location filename="../core/session/run_figures.cpp" line="153"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="152"/>
+        <source>nm/s</source>
+        <translation>nm/s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="155"/>
+        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
+        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="158"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
+        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <source>The readings at rest and their mean</source>
+        <translation>Die Messwerte in Ruhe und ihr Mittelwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="161"/>
+        <location filename="../core/session/run_figures.cpp" line="246"/>
+        <location filename="../core/session/run_figures.cpp" line="261"/>
+        <location filename="../core/session/run_figures.cpp" line="378"/>
+        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <source>time from the start [s]</source>
+        <translation>Zeit ab Beginn [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="162"/>
+        <location filename="../core/session/run_figures.cpp" line="379"/>
+        <source>displacement [nm]</source>
+        <translation>Auslenkung [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="164"/>
+        <source>readings</source>
+        <translation>Messwerte</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="174"/>
+        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
+        <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
+        <translation>Die Äste des Sweeps und die Gerade aus Gl. (2) (Abb. 5)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="188"/>
+        <location filename="../core/session/run_figures.cpp" line="194"/>
+        <location filename="../core/session/run_figures.cpp" line="262"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
+        <source>output [V]</source>
+        <translation>Ausgang [V]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <location filename="../core/session/run_figures.cpp" line="247"/>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <source>sensor [counts]</source>
+        <translation>Sensor [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="190"/>
+        <location filename="../core/session/run_figures.cpp" line="196"/>
+        <source>ascending</source>
+        <translation>aufsteigend</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <location filename="../core/session/run_figures.cpp" line="197"/>
+        <source>descending</source>
+        <translation>absteigend</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <source>The residuals of eq. (2)&apos;s line</source>
+        <translation>Die Residuen der Geraden aus Gl. (2)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="195"/>
+        <source>residual [counts]</source>
+        <translation>Residuum [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="209"/>
+        <source>fit (eq. 2)</source>
+        <translation>Fit (Gl. 2)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="230"/>
+        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
+        <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
+        <source> (not settled before the end of the record)</source>
+        <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="245"/>
+        <source>The step response with its settling band</source>
+        <translation>Die Sprungantwort mit ihrem Einschwingband</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="248"/>
+        <source>response</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="254"/>
+        <source>step</source>
+        <translation>Sprung</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="257"/>
+        <source>settled</source>
+        <translation>eingeschwungen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <source>The output</source>
+        <translation>Der Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="394"/>
+        <source>output</source>
+        <translation>Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
+        <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="281"/>
+        <location filename="../core/session/run_figures.cpp" line="288"/>
+        <source>target [counts]</source>
+        <translation>Ziel [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <source>input [code]</source>
+        <translation>Eingang [Code]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <source>measured [counts]</source>
+        <translation>Gemessen [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <source>error [counts]</source>
+        <translation>Fehler [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="278"/>
+        <location filename="../core/session/run_figures.cpp" line="289"/>
+        <source>error [% of range]</source>
+        <translation>Fehler [% des Bereichs]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <source>Target against measured (eqs. (8)-(9))</source>
+        <translation>Ziel gegen Messung (Gl. (8)-(9))</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <source>output [counts]</source>
+        <translation>Ausgang [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <source>target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="370"/>
+        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <location filename="../core/session/run_figures.cpp" line="485"/>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="287"/>
+        <source>The error at each target</source>
+        <translation>Der Fehler an jedem Ziel</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="291"/>
+        <source>error</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="317"/>
+        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
+        <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <source>figure</source>
+        <translation>Kennwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <source>predicted</source>
+        <translation>vorhergesagt</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
+        <source>Measured over predicted, about the rest position</source>
+        <translation>Gemessen über vorhergesagt, um die Ruhelage</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
+        <source>time [s]</source>
+        <translation>Zeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="358"/>
+        <source>position about rest [counts]</source>
+        <translation>Position gegenüber der Ruhelage [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <source>reference</source>
+        <translation>Führungsgröße</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="377"/>
+        <source>Measured and setpoint</source>
+        <translation>Gemessen und Sollwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="381"/>
+        <source>setpoint</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="410"/>
+        <source>The stored table cannot be read: %1</source>
+        <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="411"/>
+        <location filename="../core/session/run_figures.cpp" line="507"/>
+        <source>The record</source>
+        <translation>Die Aufzeichnung</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="412"/>
+        <location filename="../core/session/run_figures.cpp" line="508"/>
+        <source>recorded</source>
+        <translation>aufgezeichnet</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="429"/>
+        <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
+        <translation>Empfohlen &lt;b&gt;%1&lt;/b&gt;: Fit %2 %, R² %3 % auf %4 Abtastwerten zu %5 s. %6</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>No stable model to recommend, %1 samples at %2 s.</source>
+        <translation>Kein stabiles Modell zu empfehlen, %1 Abtastwerte zu %2 s.</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <source>structure</source>
+        <translation>Struktur</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <source>G(s)</source>
+        <translation>G(s)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <source>fit %</source>
+        <translation>Fit %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <source>R² %</source>
+        <translation>R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <source>validation fit %</source>
+        <translation>Validierungs-Fit %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <source>validation R² %</source>
+        <translation>Validierungs-R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <source>remarks</source>
+        <translation>Bemerkungen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <source>recommended</source>
+        <translation>empfohlen</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <source>unstable</source>
+        <translation>instabil</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="458"/>
+        <source>non-minimum-phase</source>
+        <translation>nicht minimalphasig</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="470"/>
+        <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
+        <translation>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE wie MATLABs compare; danach wird gereiht und empfohlen. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), das Bestimmtheitsmaß: die „fitting rate“ des Artikels, soweit seine Zahlen zeigen. Nach Fit gereiht%1: %2. Nach %3 gereiht: %4.</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="475"/>
+        <source> (validation)</source>
+        <translation> (Validierung)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="482"/>
+        <source>The step record and the recommended model&apos;s output</source>
+        <translation>Die Sprungaufzeichnung und der Ausgang des empfohlenen Modells</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session::SessionReport</name>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="59"/>
+        <source>%1 — channel %2 (%3), run %4</source>
+        <translation>%1 — Kanal %2 (%3), Lauf %4</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::AxisBar</name>
     <message>
         <location filename="../ui/widgets/axis_bar.cpp" line="33"/>
@@ -2710,52 +3383,53 @@
 <context>
     <name>piezo::ui::ChannelOverview</name>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>Ch</source>
         <translation>Kan.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>Loop</source>
         <translation>Kreis</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>Seq</source>
         <translation>Seq.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="34"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="50"/>
         <source>Channel %1: manipulator %2, axis %3</source>
         <translation>Kanal %1: Manipulator %2, Achse %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="38"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
         <source>closed</source>
         <translation>geschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
         <source>open</source>
         <translation>offen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
         <source>a sequence or an experiment is running</source>
         <translation>Eine Sequenz oder ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
         <source>idle</source>
         <translation>bereit</translation>
     </message>
@@ -2763,207 +3437,207 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="61"/>
         <source>Parameters</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>Das Experiment auf dem gewählten Kanal ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="108"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
         <source>Run again</source>
         <translation>Erneut</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
         <source>Defaults</source>
         <translation>Vorgaben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="113"/>
         <source>The paper&apos;s values</source>
         <translation>Die Werte des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="125"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
         <source>Live data of this run</source>
         <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="105"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="106"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
         <source>Paper&apos;s gains</source>
         <translation>Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="85"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>Das Experiment des Artikels: Kp 0.25, Ki 0.005, Kd 1, N 100, kein Führungspfad, keine Inverse (die übrigen Felder bleiben, wie sie sind)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
         <source>displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="146"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="147"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="155"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="262"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>Die Verstärkungen des Artikels (Abschnitt IV-C), ohne Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="292"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="316"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="317"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="323"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="324"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="328"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="329"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="357"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="365"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="369"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="374"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="371"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="375"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -3664,131 +4338,169 @@
 <context>
     <name>piezo::ui::LiveView</name>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="41"/>
+        <location filename="../ui/plots/live_view.cpp" line="233"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="38"/>
+        <location filename="../ui/plots/live_view.cpp" line="44"/>
         <source>Freeze the view; the data keep arriving (Space)</source>
         <translation>Die Ansicht einfrieren; die Daten kommen weiter an (Leertaste)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="41"/>
+        <location filename="../ui/plots/live_view.cpp" line="47"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>1 min</source>
         <translation>1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>2 min</source>
         <translation>2 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="53"/>
         <source>5 min</source>
         <translation>5 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="53"/>
         <source>10 min</source>
         <translation>10 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="57"/>
         <source>Left axis</source>
         <translation>Linke Achse</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="54"/>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="60"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="61"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
+        <location filename="../ui/plots/live_view.cpp" line="68"/>
+        <location filename="../ui/plots/live_view.cpp" line="196"/>
+        <source>Channels</source>
+        <translation>Kanäle</translation>
+    </message>
+    <message>
         <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <source>The channels drawn: the selected one, and any others checked here</source>
+        <translation>Die gezeichneten Kanäle: der gewählte und alle hier angehakten</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="74"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <source>%1 /s</source>
+        <translation>%1 /s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="92"/>
+        <location filename="../ui/plots/live_view.cpp" line="203"/>
+        <source>Records per second of each live channel (device time)</source>
+        <translation>Datensätze pro Sekunde je Live-Kanal (Gerätezeit)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="72"/>
+        <location filename="../ui/plots/live_view.cpp" line="126"/>
         <source>Live displacement and output of the selected channel</source>
         <translation>Live-Auslenkung und -Ausgang des gewählten Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="75"/>
+        <location filename="../ui/plots/live_view.cpp" line="129"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="195"/>
+        <source>Channels (%1)</source>
+        <translation>Kanäle (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="201"/>
+        <source>limited by the link</source>
+        <translation>durch die Verbindung begrenzt</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="219"/>
         <source>%1 min</source>
         <translation>%1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="219"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="233"/>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="168"/>
+        <location filename="../ui/plots/live_view.cpp" line="267"/>
         <source>%1 displacement</source>
         <translation>%1 Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="171"/>
+        <location filename="../ui/plots/live_view.cpp" line="270"/>
         <source>%1 output</source>
         <translation>%1 Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="198"/>
+        <location filename="../ui/plots/live_view.cpp" line="298"/>
         <source>Channel %1 (%2)</source>
         <translation>Kanal %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="110"/>
+        <location filename="../ui/plots/live_view.cpp" line="357"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 Counts   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="357"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -4982,7 +5694,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -5048,7 +5760,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
@@ -5083,114 +5795,115 @@
         <translation>Den neuesten Fit zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>fit, R² [%]</source>
         <translation>Fit, R² [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="133"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
         <source>Online model: fit, R² and DC gain over time</source>
         <translation>Online-Modell: Fit, R² und Gleichverstärkung über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="264"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="268"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s: Fit %2 %, R² %3 %, Gleichverstärkung %4 Counts/Code, langsamster Pol %5%6%7i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
         <source>Online model: the dominant pole over time</source>
         <translation>Online-Modell: der dominante Pol über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="171"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
         <source>%1 (online)</source>
         <translation>%1 (online)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
         <source>the live record %1-%2 s</source>
         <translation>die Live-Aufzeichnung %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="184"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="188"/>
         <source>window skipped: %1</source>
         <translation>Fenster übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="206"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="210"/>
         <source>structure: %1</source>
         <translation>Struktur: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="227"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="231"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>Kanal %1 wird verfolgt: der erste Fit nach %2 s Daten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="236"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="240"/>
         <source>stopped</source>
         <translation>angehalten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="255"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="259"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante des aktiven Modells (%2 s); drei oder mehr legen seine Gleichverstärkung und Pole fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>
@@ -5198,63 +5911,63 @@
 <context>
     <name>piezo::ui::OutputPanel</name>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="28"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="29"/>
         <source>STOP  (all to 0 V)</source>
         <translation>STOPP  (alle auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="31"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="32"/>
         <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
         <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsbegrenzung auf 0 V (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="44"/>
-        <location filename="../ui/widgets/output_panel.cpp" line="83"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="45"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="90"/>
         <source>Output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="50"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="51"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="56"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="57"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="58"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
         <source>0-150 V; the DAC resolves 2.29 mV</source>
         <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="60"/>
         <source>Voltage</source>
         <translation>Spannung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="61"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="62"/>
         <source>Apply</source>
         <translation>Anwenden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="63"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="64"/>
         <source>0 V</source>
         <translation>0 V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="68"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="69"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="89"/>
         <source>Displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="84"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="91"/>
         <source>Device time</source>
         <translation>Gerätezeit</translation>
     </message>
@@ -5734,329 +6447,24 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="136"/>
+        <location filename="../ui/pages/result_view.cpp" line="75"/>
         <source>The run&apos;s result</source>
         <translation>Das Ergebnis des Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="141"/>
+        <location filename="../ui/pages/result_view.cpp" line="80"/>
         <source>The run&apos;s result, second plot</source>
         <translation>Das Ergebnis des Laufs, zweites Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="174"/>
+        <location filename="../ui/pages/result_view.cpp" line="100"/>
         <source>No result yet.</source>
         <translation>Noch kein Ergebnis.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
+        <location filename="../ui/pages/result_view.cpp" line="117"/>
         <source>Warnings: %1</source>
         <translation>Warnungen: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="225"/>
-        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
-        <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="227"/>
-        <location filename="../ui/pages/result_view.cpp" line="229"/>
-        <location filename="../ui/pages/result_view.cpp" line="231"/>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <source>nm</source>
-        <translation>nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="230"/>
-        <source>nm/s</source>
-        <translation>nm/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="233"/>
-        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
-        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="236"/>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="316"/>
-        <location filename="../ui/pages/result_view.cpp" line="319"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>time from the start [s]</source>
-        <translation>Zeit ab Beginn [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <source>displacement [nm]</source>
-        <translation>Auslenkung [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="243"/>
-        <source>readings</source>
-        <translation>Messwerte</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="252"/>
-        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
-        <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <source>output [V]</source>
-        <translation>Ausgang [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>sensor [counts]</source>
-        <translation>Sensor [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <source>V</source>
-        <translation>V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="366"/>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>counts</source>
-        <translation>Counts</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
-        <location filename="../ui/pages/result_view.cpp" line="283"/>
-        <location filename="../ui/pages/result_view.cpp" line="296"/>
-        <source>ascending</source>
-        <translation>aufsteigend</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="285"/>
-        <location filename="../ui/pages/result_view.cpp" line="297"/>
-        <source>descending</source>
-        <translation>absteigend</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="293"/>
-        <source>fit (eq. 2)</source>
-        <translation>Fit (Gl. 2)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <source>residual [counts]</source>
-        <translation>Residuum [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="308"/>
-        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
-        <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="317"/>
-        <source> (not settled before the end of the record)</source>
-        <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <source>response</source>
-        <translation>Antwort</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="334"/>
-        <source>step</source>
-        <translation>Sprung</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="336"/>
-        <source>settled</source>
-        <translation>eingeschwungen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="340"/>
-        <location filename="../ui/pages/result_view.cpp" line="453"/>
-        <source>output</source>
-        <translation>Ausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="344"/>
-        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
-        <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="363"/>
-        <location filename="../ui/pages/result_view.cpp" line="366"/>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <source>target [counts]</source>
-        <translation>Ziel [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="363"/>
-        <source>input [code]</source>
-        <translation>Eingang [Code]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="363"/>
-        <source>measured [counts]</source>
-        <translation>Gemessen [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="364"/>
-        <source>error [counts]</source>
-        <translation>Fehler [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="364"/>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <source>error [% of range]</source>
-        <translation>Fehler [% des Bereichs]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="366"/>
-        <source>output [counts]</source>
-        <translation>Ausgang [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="368"/>
-        <source>target</source>
-        <translation>Ziel</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="369"/>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <location filename="../ui/pages/result_view.cpp" line="427"/>
-        <location filename="../ui/pages/result_view.cpp" line="445"/>
-        <source>measured</source>
-        <translation>gemessen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <source>%</source>
-        <translation>%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="372"/>
-        <source>error</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="385"/>
-        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
-        <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
-        <source>rise time [s]</source>
-        <translation>Anstiegszeit [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="399"/>
-        <source>overshoot [%]</source>
-        <translation>Überschwingen [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="400"/>
-        <source>undershoot [%]</source>
-        <translation>Unterschwingen [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="401"/>
-        <source>settling 2% [s]</source>
-        <translation>Einschwingzeit 2% [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
-        <source>steady-state error [nm]</source>
-        <translation>Bleibende Regelabweichung [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="404"/>
-        <source>tracking RMS [% of span]</source>
-        <translation>Folgefehler RMS [% der Spanne]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="405"/>
-        <source>tracking max [% of span]</source>
-        <translation>Folgefehler max. [% der Spanne]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>max output [V]</source>
-        <translation>Größter Ausgang [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <source>figure</source>
-        <translation>Kennwert</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <location filename="../ui/pages/result_view.cpp" line="429"/>
-        <source>predicted</source>
-        <translation>vorhergesagt</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <source>time [s]</source>
-        <translation>Zeit [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <source>position about rest [counts]</source>
-        <translation>Position gegenüber der Ruhelage [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="425"/>
-        <source>reference</source>
-        <translation>Führungsgröße</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="444"/>
-        <source>setpoint</source>
-        <translation>Sollwert</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="466"/>
-        <source>The stored table cannot be read: %1</source>
-        <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="474"/>
-        <source>recorded</source>
-        <translation>aufgezeichnet</translation>
     </message>
 </context>
 <context>
@@ -6135,73 +6543,73 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="39"/>
+        <location filename="../ui/pages/session_page.cpp" line="40"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="41"/>
-        <location filename="../ui/pages/session_page.cpp" line="47"/>
+        <location filename="../ui/pages/session_page.cpp" line="42"/>
+        <location filename="../ui/pages/session_page.cpp" line="48"/>
         <source>all</source>
         <translation>alle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="45"/>
+        <location filename="../ui/pages/session_page.cpp" line="46"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="52"/>
+        <location filename="../ui/pages/session_page.cpp" line="53"/>
         <source>Use for Verify</source>
         <translation>Für Verifikation verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="54"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>Den Fit dieser Kennlinie auf der Seite „Verifizieren“ invertieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="54"/>
+        <location filename="../ui/pages/session_page.cpp" line="55"/>
         <source>Export run…</source>
         <translation>Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="56"/>
+        <location filename="../ui/pages/session_page.cpp" line="57"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>Die Abtastwerte des Laufs als CSV (mit einer .meta.json-Begleitdatei) und den Lauf als JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="176"/>
+        <location filename="../ui/pages/session_page.cpp" line="174"/>
         <source>Export run %1</source>
         <translation>Lauf %1 exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="178"/>
+        <location filename="../ui/pages/session_page.cpp" line="176"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="184"/>
+        <location filename="../ui/pages/session_page.cpp" line="182"/>
         <source>exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="112"/>
+        <location filename="../ui/pages/session_page.cpp" line="113"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>Sitzung &lt;b&gt;%1&lt;/b&gt; — %2 Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="115"/>
+        <location filename="../ui/pages/session_page.cpp" line="116"/>
         <source>No session open</source>
         <translation>Keine Sitzung geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="146"/>
+        <location filename="../ui/pages/session_page.cpp" line="147"/>
         <source>Select a run to see it.</source>
         <translation>Einen Lauf wählen, um ihn zu sehen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="149"/>
+        <location filename="../ui/pages/session_page.cpp" line="150"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -6214,21 +6622,21 @@ Software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="155"/>
+        <location filename="../ui/pages/session_page.cpp" line="156"/>
         <source>message: %1
 </source>
         <translation>Meldung: %1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="158"/>
+        <location filename="../ui/pages/session_page.cpp" line="159"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>UNTERBROCHEN: Programm oder Rechner hielten während dieses Laufs an; seine Daten bis dahin bleiben erhalten.
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="160"/>
+        <location filename="../ui/pages/session_page.cpp" line="161"/>
         <source>
 parameters
 </source>
@@ -6237,12 +6645,12 @@ Parameter
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="167"/>
+        <location filename="../ui/pages/session_page.cpp" line="165"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>Kein Ergebnis gespeichert (%1); %2 Abtastwerte.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="193"/>
+        <location filename="../ui/pages/session_page.cpp" line="191"/>
         <source>no session is open</source>
         <translation>keine Sitzung geöffnet</translation>
     </message>

@@ -4,64 +4,120 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/report.cpp" line="38"/>
-        <source>Initialization</source>
-        <translation>初始化</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="39"/>
-        <source>Steady-state sweep</source>
-        <translation>稳态扫描</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="40"/>
-        <source>Step test</source>
-        <translation>阶跃测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="41"/>
-        <source>Open-loop verification</source>
-        <translation>开环验证</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="42"/>
-        <source>Closed-loop test</source>
-        <translation>闭环测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="43"/>
-        <source>Identification</source>
-        <translation>辨识</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="61"/>
-        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;&lt;p&gt;Session &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Written %2&lt;br&gt;Device: %3&lt;br&gt;%4 runs&lt;/p&gt;</source>
-        <translation>&lt;h1&gt;PiezoDesk 会话报告&lt;/h1&gt;&lt;p&gt;会话 &lt;b&gt;%1&lt;/b&gt;&lt;br&gt;生成于 %2&lt;br&gt;设备：%3&lt;br&gt;共 %4 次运行&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="66"/>
+        <location filename="../ui/report.cpp" line="146"/>
         <source>(no run reached a device)</source>
         <translation>（没有任何运行连接到设备）</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="70"/>
-        <source>&lt;h2&gt;Runs&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;run&lt;/th&gt;&lt;th&gt;kind&lt;/th&gt;&lt;th&gt;channel&lt;/th&gt;&lt;th&gt;status&lt;/th&gt;&lt;th&gt;started&lt;/th&gt;&lt;th&gt;result&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation>&lt;h2&gt;运行&lt;/h2&gt;&lt;table&gt;&lt;tr&gt;&lt;th&gt;运行&lt;/th&gt;&lt;th&gt;类型&lt;/th&gt;&lt;th&gt;通道&lt;/th&gt;&lt;th&gt;状态&lt;/th&gt;&lt;th&gt;开始时间&lt;/th&gt;&lt;th&gt;结果&lt;/th&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="101"/>
-        <source>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — channel %2 (%3), run %4&lt;/h2&gt;</source>
-        <translation>&lt;h2 style=&apos;page-break-before: always&apos;&gt;%1 — 通道 %2（%3），运行 %4&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="122"/>
+        <location filename="../ui/report.cpp" line="130"/>
         <source>PiezoDesk session report</source>
         <translation>PiezoDesk 会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="128"/>
+        <location filename="../ui/report.cpp" line="147"/>
+        <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;</source>
+        <translation>&lt;h1&gt;PiezoDesk 会话报告&lt;/h1&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Session</source>
+        <translation>会话</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="153"/>
+        <source>Device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="155"/>
+        <source>Written</source>
+        <translation>生成于</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="156"/>
+        <source>Software</source>
+        <translation>软件</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="157"/>
+        <source>Runs</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="159"/>
+        <source>&lt;h2&gt;Runs&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;运行&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="161"/>
+        <source>channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>started</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="162"/>
+        <source>result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="181"/>
+        <source>Warnings: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="190"/>
+        <source>Figure %1: %2</source>
+        <translation>图 %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="200"/>
+        <source>&lt;h3&gt;Parameters&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;参数&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>parameter</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="202"/>
+        <source>value</source>
+        <translation>值</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="214"/>
+        <location filename="../ui/report.cpp" line="245"/>
         <source>%1: the report could not be written</source>
         <translation>%1：无法写入报告</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="237"/>
+        <source>PiezoDesk session report — %1</source>
+        <translation>PiezoDesk 会话报告 — %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="240"/>
+        <source>page %1 of %2</source>
+        <translation>第 %1 页，共 %2 页</translation>
     </message>
     <message>
         <location filename="../ui/plots/plot_tools.cpp" line="162"/>
@@ -293,6 +349,102 @@
     </message>
 </context>
 <context>
+    <name>SaturationText</name>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="196"/>
+        <source>saturates at both limits</source>
+        <translation>在两端限值处饱和</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="197"/>
+        <source>saturates at the upper limit</source>
+        <translation>在上限处饱和</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="198"/>
+        <source>saturates at the lower limit</source>
+        <translation>在下限处饱和</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="199"/>
+        <source>saturates in the slew limit</source>
+        <translation>在斜率限制处饱和</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="203"/>
+        <source>%1 from %2 s to %3 s (%4 s in all)</source>
+        <translation>%1，从 %2 秒到 %3 秒（共 %4 秒）</translation>
+    </message>
+    <message>
+        <location filename="../core/control/closed_loop.cpp" line="205"/>
+        <source>%1 (%2 s in all)</source>
+        <translation>%1（共 %2 秒）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::control::Tuning</name>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="387"/>
+        <source>%1 (%2 codes below, %3 above the rest output)</source>
+        <translation>%1（静止输出以下 %2 个码值，以上 %3 个）</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="444"/>
+        <source>the paper&apos;s gains, section IV-C</source>
+        <translation>论文的增益，第 IV-C 节</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="463"/>
+        <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
+        <translation>SIMC PI：K = %1，τ = %2 秒，θ = %3 秒，τc = θ</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="524"/>
+        <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
+        <translation>相位裕度 &gt;= %1° 且 Ms &lt;= %2 时的最宽穿越频率</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="593"/>
+        <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
+        <translation>超调 &lt;= %1 %，下冲 &lt;= %2 % 且 Ms &lt;= %3</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="595"/>
+        <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
+        <translation>超调 &lt;= %1 % 且 Ms &lt;= %2</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="616"/>
+        <source>min ITAE with %1</source>
+        <translation>最小 ITAE，约束：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="715"/>
+        <source>input within %1..%2 x its final change (the range from the rest output)</source>
+        <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围）</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="719"/>
+        <source>input &lt;= %1 x its final value</source>
+        <translation>输入 &lt;= 其最终值的 %1 倍</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="722"/>
+        <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
+        <translation>反馈：Ms &lt;= %1 时负载阶跃的最小 IAE；参考：%3 秒网格上的 %2 个脉冲，下冲 &lt;= %4 %，超调 &lt;= %5 %，%6</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="732"/>
+        <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
+        <translation>在范围内没有参考路径能按界限的速度稳定；范围内最优者在 %1 秒内稳定</translation>
+    </message>
+    <message>
+        <location filename="../core/control/tuning.cpp" line="739"/>
+        <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
+        <translation>在范围内没有参考路径能使下冲 &lt;= %1 %；范围内最优者下冲 %2 %，在 %3 秒内稳定</translation>
+    </message>
+</context>
+<context>
     <name>piezo::device::DeviceClient</name>
     <message>
         <location filename="../core/device/device_client.cpp" line="64"/>
@@ -402,7 +554,7 @@
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="61"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
@@ -422,522 +574,532 @@
         <translation>初始化期间位置漂移超过此值时发出警告（论文未给出数值）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="72"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="66"/>
+        <source>Watch for rest</source>
+        <translation>等待静止</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/parameter_specs.cpp" line="67"/>
+        <source>When the readings drift, keep reading up to this long to measure when the stack came to rest (the wait it needed); 0: stop at the warning.</source>
+        <translation>读数漂移时，最多继续读取这么长时间，以测出堆叠何时静止（所需的等待时间）；0：在警告时停止。</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="110"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
         <source>From</source>
         <translation>起始</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="73"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
         <source>Output before the step (0-150 V).</source>
         <translation>阶跃前的输出（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="74"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
         <source>To</source>
         <translation>终止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="78"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>阶跃后的输出；论文未给出幅值：取量程的一半。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
         <source>Max duration</source>
         <translation>最长时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>响应稳定后或到达此时间时记录结束（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
         <source>Sample time</source>
         <translation>采样时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>每个采样时间记录一次（论文第 II 节：10 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="81"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="222"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
         <source>Before the step</source>
         <translation>阶跃前时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>阶跃前在第一个电平上停留的时间，用于确定偏置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
         <source>Settling window</source>
         <translation>稳定判定窗口</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>稳定检测器的滑动平均窗口。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
         <source>Settling hold</source>
         <translation>稳定保持时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="89"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>平均值须在误差带内保持这么长时间才算稳定。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="90"/>
         <source>Settling band</source>
         <translation>稳定误差带</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="91"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>稳定误差带，以阶跃幅值的比例表示（0.02 = 2%）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="94"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="97"/>
         <source>Initialization</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="95"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="98"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>0 V 下每 50 ms 读取一次位移，共 100 次并取平均：即零位（论文第 II 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="104"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
         <source>Steady-state sweep</source>
         <translation>稳态扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="105"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>由设备执行的覆盖电压范围的阶梯信号，每个电平取平均：得到式 (2) 的静态曲线和图 5 的迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
         <source>First level (0-150 V).</source>
         <translation>第一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="109"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
         <source>Last level (0-150 V).</source>
         <translation>最后一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
         <source>Increment</source>
         <translation>增量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65,536 个电平）。快速查看时用几伏即可。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="117"/>
         <source>Dwell</source>
         <translation>驻留时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>每个电平的停留时间；取其后一半求平均（论文未给出）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="116"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="119"/>
         <source>Direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="121"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>“先升后降”先向上扫描再向下扫描，可显示迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="125"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="128"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI：经由会话中最后一次先升后降扫描的 PI 模型，在设备上运行：从扫描直线在“起始”处给出的位移到“终止”处的位移；记录的输入为直线的码值，即补偿后回路所控制的对象。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="130"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI：压电堆先从静止移动到“起始”的位移；记录在此时长之后开始。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="135"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="136"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>由设备执行的电压阶跃，每 10 ms 记录一次，直到响应稳定：表 I 据此数据辨识（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="142"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="145"/>
         <source>Open-loop verification</source>
         <translation>开环验证</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="143"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="146"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>每个目标位移经静态曲线的逆（式 (7)）换算为电压，施加后与驱动器实际到达的位置比较（式 (8)-(9)）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="147"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="150"/>
         <source>Targets</source>
         <translation>目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="155"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>以传感器计数表示的目标输出，逗号分隔（论文中为 17779 和 57220）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="157"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
         <source>Sweep run</source>
         <translation>扫描运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>对其拟合求逆的已存储扫描；0：会话中该通道最后一次完成的扫描，若无则用式 (2)。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
         <source>Slope</source>
         <translation>斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="164"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的斜率（1.3）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="162"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
         <source>Intercept</source>
         <translation>截距</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的截距（-2634.6）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="129"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
         <source>Settle</source>
         <translation>稳定等待</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>施加每个输入后的等待时间（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="167"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
         <source>Average</source>
         <translation>平均时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="171"/>
         <source>Then average the output this long.</source>
         <translation>然后对输出取这么长时间的平均。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="124"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="127"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="172"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="255"/>
         <source>Inverse</source>
         <translation>逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>多项式：扫描的多项式（式 (7)），以 DAC 码施加；PI：先升后降扫描的普朗特-伊什林斯基迟滞模型，由设备作为其精确逆模型运行。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="176"/>
         <source>Approach</source>
         <translation>趋近方式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="175"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>升序：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="177"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="180"/>
         <source>Approach hold</source>
         <translation>趋近保持</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="181"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>交替趋近时，在每个目标之前保持 0 V 或 150 V 的时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="185"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
         <source>Closed-loop test</source>
         <translation>闭环测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="186"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>比例增益（论文中为 0.25）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="190"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>积分增益（论文中为 0.005）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>微分增益（论文中为 1）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>微分滤波器（论文：任意小滤波器）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="200"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>P 项的设定值权重，0..1（1：误差）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="202"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
         <source>Reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="203"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>设备序列发生器运行的参考信号。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
         <source>Setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="205"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
         <source>Step size</source>
         <translation>阶跃幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="212"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>三角波：峰峰值；正弦：峰值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
         <source>Offset</source>
         <translation>偏置</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
         <source>Triangle and sine period.</source>
         <translation>三角波和正弦的周期。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="215"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
         <source>Cycles</source>
         <translation>周期数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="219"/>
         <source>Triangle and sine cycles.</source>
         <translation>三角波和正弦的周期数。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>回路在此处静止时闭合（0：在 0 V）：反向超调需要起点以下的余量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>起始高于 0 V 时：先以开环保持此时长。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
         <source>The loop holds the present position this long first.</source>
         <translation>闭环先保持当前位置这么长时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
         <source>Duration</source>
         <translation>时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="228"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="230"/>
         <source>One record every sample time.</source>
         <translation>每个采样时间记录一次。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="232"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="237"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="243"/>
         <source>Setpoint filter</source>
         <translation>设定值滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="241"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="244"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>2dof 设计的参考路径，即 piezoctl tune --method 2dof 的输出：设定值滤波器 Fr(s)，格式 NUM/DEN[:DELAY]，直流增益为 1（同 piezoctl simulate-pid --setpoint-filter）。设备在阶跃时运行它，预测也一样。留空：仅 PID。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="246"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>2dof 设计的前馈 Fu(s)，格式 NUM/DEN 或常数 A/B，单位为 DAC 码/计数，叠加到 PID 的输出上（同 piezoctl simulate-pid --feedforward-filter）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="245"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="248"/>
         <source>Feedforward filter</source>
         <translation>前馈滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
         <source>Impulses</source>
         <translation>脉冲</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="250"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>2dof 设计的脉冲整形器，格式 T:A,T:A,...（秒与幅值，幅值之和为 1）；留空：设定值不整形。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="256"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI：会话中最后一次先升后降扫描的 PI 模型在设备上作为前馈运行（PID + PI 逆模型）；此时模型应经由它辨识（逆模型为 PI 的阶跃测试）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="265"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
         <source>Margin</source>
         <translation>裕量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="266"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="271"/>
         <source>Identification run</source>
         <translation>辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="272"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="113"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="114"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1：参考路径需要同时给出 %2 和 %3（即 piezoctl tune --method 2dof 输出的两项）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="120"/>
-        <location filename="../core/experiment/parameter_reader.cpp" line="125"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="121"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="126"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="134"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="135"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="142"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="143"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
@@ -1028,81 +1190,101 @@
     </message>
     <message>
         <location filename="../core/experiment/kinds.cpp" line="48"/>
-        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again when the stack has settled</source>
-        <translation>%1；未静止：漂移 %2 nm/s（%4 s 内 %3 nm）：请待执行器稳定后重新初始化</translation>
+        <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
+        <translation>%1；未静止：漂移 %2 nm/s（%4 秒内 %3 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="78"/>
+        <location filename="../core/experiment/kinds.cpp" line="52"/>
+        <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
+        <translation>%1：读数开始 %2 秒后静止；等待这么久后重新初始化</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="55"/>
+        <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
+        <translation>%1：观察结束时仍为 %2 nm/s；请等待更久后重新初始化</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="57"/>
+        <source>%1: initialize again when the stack has settled</source>
+        <translation>%1：堆叠稳定后重新初始化</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="84"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>斜率 %1，迟滞 %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="112"/>
+        <location filename="../core/experiment/kinds.cpp" line="118"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="129"/>
+        <location filename="../core/experiment/kinds.cpp" line="135"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>增益 %1 计数/码，调节时间 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="188"/>
+        <location filename="../core/experiment/kinds.cpp" line="194"/>
         <source>worst error %1% of range</source>
         <translation>最大误差 %1% 量程</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="211"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="219"/>
+        <location filename="../core/experiment/kinds.cpp" line="225"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="222"/>
+        <location filename="../core/experiment/kinds.cpp" line="228"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="224"/>
+        <location filename="../core/experiment/kinds.cpp" line="230"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="226"/>
+        <location filename="../core/experiment/kinds.cpp" line="232"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="232"/>
+        <location filename="../core/experiment/kinds.cpp" line="238"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="277"/>
+        <location filename="../core/experiment/kinds.cpp" line="284"/>
+        <source>not settled within the run</source>
+        <translation>运行期间未稳定</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="286"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>调节时间 %1 s（预测 %2 s）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="283"/>
+        <location filename="../core/experiment/kinds.cpp" line="292"/>
         <source>tracking RMS %1%</source>
         <translation>跟踪均方根误差 %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="342"/>
+        <location filename="../core/experiment/kinds.cpp" line="351"/>
         <source>no stable model</source>
         <translation>无稳定模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="343"/>
+        <location filename="../core/experiment/kinds.cpp" line="352"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="410"/>
+        <location filename="../core/experiment/kinds.cpp" line="419"/>
         <source>partial: %1 samples</source>
         <translation>部分：%1 个样本</translation>
     </message>
@@ -1340,7 +1522,7 @@
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="622"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="640"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1429,37 +1611,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="34"/>
+        <location filename="../core/experiment/init_step.cpp" line="35"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples 必须为 2..100000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="36"/>
+        <location filename="../core/experiment/init_step.cpp" line="37"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period 必须为 0.001..60 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="38"/>
+        <location filename="../core/experiment/init_step.cpp" line="39"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="50"/>
+        <location filename="../core/experiment/init_step.cpp" line="41"/>
+        <source>the watch for rest must be 0..3600 s, not %1</source>
+        <translation>等待静止时间须为 0..3600 秒，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="53"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="51"/>
+        <location filename="../core/experiment/init_step.cpp" line="54"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="59"/>
+        <location filename="../core/experiment/init_step.cpp" line="94"/>
         <source>initialization: %1/%2 samples</source>
         <translation>初始化：%1/%2 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="89"/>
+        <location filename="../core/experiment/init_step.cpp" line="107"/>
+        <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
+        <translation>初始化：未静止；正在观察漂移（%1 秒 / %2 秒）</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="119"/>
+        <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
+        <translation>堆叠在读数开始 %1 秒后静止（此时零点 %2 nm）：移动后请等待这么久再初始化</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
+        <translation>读数开始 %2 秒后仍以 %1 nm/s 漂移：初始化前请等待更久</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="139"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>%2 s 内漂移 %1 nm，超过 %3 nm：驱动器未处于静止状态</translation>
     </message>
@@ -1490,97 +1692,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="129"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 必须为 0..150 V，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="131"/>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="134"/>
+        <location filename="../core/experiment/init_step.cpp" line="188"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="136"/>
+        <location filename="../core/experiment/init_step.cpp" line="190"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="138"/>
+        <location filename="../core/experiment/init_step.cpp" line="192"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="143"/>
+        <location filename="../core/experiment/init_step.cpp" line="197"/>
         <source>settling window must be at least one sample</source>
         <translation>稳定判定窗口至少要有一个采样</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="145"/>
+        <location filename="../core/experiment/init_step.cpp" line="199"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>稳定保持时间必须 &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="147"/>
+        <location filename="../core/experiment/init_step.cpp" line="201"/>
         <source>settling band must be in (0, 1)</source>
         <translation>稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="152"/>
+        <location filename="../core/experiment/init_step.cpp" line="206"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>扫描直线必须上升（斜率 &gt; 0 计数/码）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="154"/>
+        <location filename="../core/experiment/init_step.cpp" line="208"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="169"/>
+        <location filename="../core/experiment/init_step.cpp" line="223"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="172"/>
+        <location filename="../core/experiment/init_step.cpp" line="226"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="176"/>
+        <location filename="../core/experiment/init_step.cpp" line="230"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="181"/>
+        <location filename="../core/experiment/init_step.cpp" line="235"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="202"/>
+        <location filename="../core/experiment/init_step.cpp" line="256"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="212"/>
+        <location filename="../core/experiment/init_step.cpp" line="266"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="218"/>
+        <location filename="../core/experiment/init_step.cpp" line="272"/>
         <source>starting the step sequence</source>
         <translation>正在启动阶跃序列</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="244"/>
+        <location filename="../core/experiment/init_step.cpp" line="298"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>阶跃测试：%1 s / 最长 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="249"/>
+        <location filename="../core/experiment/init_step.cpp" line="303"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>%1 s 内未达到稳态；记录在此结束</translation>
     </message>
@@ -1777,6 +1979,49 @@
     </message>
 </context>
 <context>
+    <name>piezo::ident::ModelTable</name>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="175"/>
+        <source>No identified model is stable, so none is recommended.</source>
+        <translation>没有稳定的辨识模型，因此不作推荐。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="208"/>
+        <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
+        <translation>%1 在验证数据上拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="210"/>
+        <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
+        <translation>%1 拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="215"/>
+        <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
+        <translation>%1 在验证数据上拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="217"/>
+        <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
+        <translation>%1 拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="224"/>
+        <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
+        <translation>它是非最小相位的（右半平面零点）：预计会有初始下冲，回路增益应保持适中。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="231"/>
+        <source>%1 unstable models were not considered.</source>
+        <translation>%1 个不稳定模型未予考虑。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="233"/>
+        <source>%1 unstable model was not considered.</source>
+        <translation>%1 个不稳定模型未予考虑。</translation>
+    </message>
+</context>
+<context>
     <name>piezo::link</name>
     <message>
         <location filename="../core/link/link_budget.cpp" line="26"/>
@@ -1854,6 +2099,54 @@
     </message>
 </context>
 <context>
+    <name>piezo::session</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <source>rise time [s]</source>
+        <translation>上升时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <source>overshoot [%]</source>
+        <translation>超调量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <source>undershoot [%]</source>
+        <translation>下冲量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <source>settling 2% [s]</source>
+        <translation>调节时间 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <source>steady-state error [nm]</source>
+        <translation>稳态误差 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>跟踪均方根误差 [% 跨度]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="338"/>
+        <source>tracking max [% of span]</source>
+        <translation>跟踪最大误差 [% 跨度]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <source>max output [V]</source>
+        <translation>最大输出 [V]</translation>
+    </message>
+</context>
+<context>
     <name>piezo::session::AppSession</name>
     <message>
         <location filename="../core/session/app_session.cpp" line="30"/>
@@ -1902,8 +2195,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="800"/>
-        <location filename="../core/session/app_session.cpp" line="829"/>
+        <location filename="../core/session/app_session.cpp" line="815"/>
+        <location filename="../core/session/app_session.cpp" line="844"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -1933,370 +2226,375 @@
         <translation>通道 %1：记录器丢失了 %2 条记录（曲线中出现间隙）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="272"/>
+        <location filename="../core/session/app_session.cpp" line="287"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="284"/>
+        <location filename="../core/session/app_session.cpp" line="299"/>
         <source>after the restart</source>
         <translation>重启后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="319"/>
+        <location filename="../core/session/app_session.cpp" line="334"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="339"/>
+        <location filename="../core/session/app_session.cpp" line="354"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="430"/>
+        <location filename="../core/session/app_session.cpp" line="445"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="433"/>
+        <location filename="../core/session/app_session.cpp" line="448"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="443"/>
+        <location filename="../core/session/app_session.cpp" line="458"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="452"/>
+        <location filename="../core/session/app_session.cpp" line="467"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="403"/>
+        <location filename="../core/session/app_session.cpp" line="418"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="392"/>
+        <location filename="../core/session/app_session.cpp" line="265"/>
+        <source>%1 records/s of channels %2, as asked</source>
+        <translation>通道 %2 每秒 %1 条记录，按要求</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="407"/>
         <source>switching the PI inverse on</source>
         <translation>打开 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="393"/>
+        <location filename="../core/session/app_session.cpp" line="408"/>
         <source>switching the PI inverse off</source>
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="408"/>
+        <location filename="../core/session/app_session.cpp" line="423"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="416"/>
+        <location filename="../core/session/app_session.cpp" line="431"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="420"/>
+        <location filename="../core/session/app_session.cpp" line="435"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="455"/>
+        <location filename="../core/session/app_session.cpp" line="470"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="486"/>
+        <location filename="../core/session/app_session.cpp" line="501"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="497"/>
+        <location filename="../core/session/app_session.cpp" line="512"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="498"/>
+        <location filename="../core/session/app_session.cpp" line="513"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="512"/>
+        <location filename="../core/session/app_session.cpp" line="527"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="533"/>
+        <location filename="../core/session/app_session.cpp" line="548"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="535"/>
+        <location filename="../core/session/app_session.cpp" line="550"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="536"/>
+        <location filename="../core/session/app_session.cpp" line="551"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="538"/>
+        <location filename="../core/session/app_session.cpp" line="553"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="540"/>
+        <location filename="../core/session/app_session.cpp" line="555"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="541"/>
+        <location filename="../core/session/app_session.cpp" line="556"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="544"/>
+        <location filename="../core/session/app_session.cpp" line="559"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="545"/>
+        <location filename="../core/session/app_session.cpp" line="560"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="546"/>
+        <location filename="../core/session/app_session.cpp" line="561"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="626"/>
+        <location filename="../core/session/app_session.cpp" line="641"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="630"/>
+        <location filename="../core/session/app_session.cpp" line="645"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="640"/>
+        <location filename="../core/session/app_session.cpp" line="655"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="683"/>
+        <location filename="../core/session/app_session.cpp" line="698"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="685"/>
+        <location filename="../core/session/app_session.cpp" line="700"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="707"/>
+        <location filename="../core/session/app_session.cpp" line="722"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="725"/>
+        <location filename="../core/session/app_session.cpp" line="740"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="730"/>
+        <location filename="../core/session/app_session.cpp" line="745"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="732"/>
+        <location filename="../core/session/app_session.cpp" line="747"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="735"/>
+        <location filename="../core/session/app_session.cpp" line="750"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="737"/>
+        <location filename="../core/session/app_session.cpp" line="752"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="798"/>
+        <location filename="../core/session/app_session.cpp" line="813"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="807"/>
+        <location filename="../core/session/app_session.cpp" line="822"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="812"/>
+        <location filename="../core/session/app_session.cpp" line="827"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="826"/>
+        <location filename="../core/session/app_session.cpp" line="841"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="840"/>
+        <location filename="../core/session/app_session.cpp" line="855"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="842"/>
+        <location filename="../core/session/app_session.cpp" line="857"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="863"/>
+        <location filename="../core/session/app_session.cpp" line="878"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="888"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="874"/>
+        <location filename="../core/session/app_session.cpp" line="889"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="884"/>
+        <location filename="../core/session/app_session.cpp" line="899"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="885"/>
+        <location filename="../core/session/app_session.cpp" line="900"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="888"/>
+        <location filename="../core/session/app_session.cpp" line="903"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="921"/>
+        <location filename="../core/session/app_session.cpp" line="936"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="923"/>
+        <location filename="../core/session/app_session.cpp" line="938"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="926"/>
-        <location filename="../core/session/app_session.cpp" line="927"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
+        <location filename="../core/session/app_session.cpp" line="942"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="938"/>
+        <location filename="../core/session/app_session.cpp" line="953"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="971"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="968"/>
+        <location filename="../core/session/app_session.cpp" line="983"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="972"/>
+        <location filename="../core/session/app_session.cpp" line="987"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="983"/>
+        <location filename="../core/session/app_session.cpp" line="998"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1001"/>
+        <location filename="../core/session/app_session.cpp" line="1016"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1004"/>
+        <location filename="../core/session/app_session.cpp" line="1019"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1016"/>
+        <location filename="../core/session/app_session.cpp" line="1031"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1018"/>
+        <location filename="../core/session/app_session.cpp" line="1033"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1029"/>
+        <location filename="../core/session/app_session.cpp" line="1044"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1031"/>
+        <location filename="../core/session/app_session.cpp" line="1046"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1042"/>
+        <location filename="../core/session/app_session.cpp" line="1057"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1044"/>
+        <location filename="../core/session/app_session.cpp" line="1059"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1119"/>
+        <location filename="../core/session/app_session.cpp" line="1134"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1124"/>
+        <location filename="../core/session/app_session.cpp" line="1139"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1127"/>
+        <location filename="../core/session/app_session.cpp" line="1142"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1130"/>
+        <location filename="../core/session/app_session.cpp" line="1145"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1134"/>
+        <location filename="../core/session/app_session.cpp" line="1149"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1142"/>
+        <location filename="../core/session/app_session.cpp" line="1157"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -2379,57 +2677,62 @@
         <translation>通道 %1 正在运行%2：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="436"/>
+        <location filename="../core/session/online_model.cpp" line="435"/>
+        <source>channel %1 is in closed loop: open its loop (Position page) before exciting it for the online model</source>
+        <translation>通道 %1 处于闭环：请先在“定位”页打开其回路，再为在线模型施加激励</translation>
+    </message>
+    <message>
+        <location filename="../core/session/online_model.cpp" line="442"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>激励电平必须在 0..150 V 之内，而不是 %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="440"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>激励的低电平（%1 V）必须低于高电平（%2 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="444"/>
+        <location filename="../core/session/online_model.cpp" line="450"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>激励周期必须为正的秒数</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="446"/>
+        <location filename="../core/session/online_model.cpp" line="452"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>激励至少需要一个周期，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="459"/>
+        <location filename="../core/session/online_model.cpp" line="465"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型阶梯激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="474"/>
+        <location filename="../core/session/online_model.cpp" line="480"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>通道 %1：正弦激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="476"/>
+        <location filename="../core/session/online_model.cpp" line="482"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型正弦激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="501"/>
+        <location filename="../core/session/online_model.cpp" line="507"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>通道 %1：阶梯激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="525"/>
+        <location filename="../core/session/online_model.cpp" line="531"/>
         <source>channel %1: the excitation is done</source>
         <translation>通道 %1：激励已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="528"/>
+        <location filename="../core/session/online_model.cpp" line="534"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>通道 %1：激励被中止（%2）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="537"/>
+        <location filename="../core/session/online_model.cpp" line="543"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>通道 %1：激励已停止（输出保持最后的值）</translation>
     </message>
@@ -2679,6 +2982,376 @@
     </message>
 </context>
 <context>
+    <name>piezo::session::RunFigures</name>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="146"/>
+        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
+        <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="149"/>
+        <location filename="../core/session/run_figures.cpp" line="151"/>
+        <location filename="../core/session/run_figures.cpp" line="153"/>
+        <source>nm</source>
+        <translation>nm</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="152"/>
+        <source>nm/s</source>
+        <translation>nm/s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="155"/>
+        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
+        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="158"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
+        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <source>The readings at rest and their mean</source>
+        <translation>静止时的读数及其均值</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="161"/>
+        <location filename="../core/session/run_figures.cpp" line="246"/>
+        <location filename="../core/session/run_figures.cpp" line="261"/>
+        <location filename="../core/session/run_figures.cpp" line="378"/>
+        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <source>time from the start [s]</source>
+        <translation>自开始的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="162"/>
+        <location filename="../core/session/run_figures.cpp" line="379"/>
+        <source>displacement [nm]</source>
+        <translation>位移 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="164"/>
+        <source>readings</source>
+        <translation>读数</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="174"/>
+        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
+        <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
+        <translation>扫描的上升与下降分支及式 (2) 的直线（图 5）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="188"/>
+        <location filename="../core/session/run_figures.cpp" line="194"/>
+        <location filename="../core/session/run_figures.cpp" line="262"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
+        <source>output [V]</source>
+        <translation>输出 [V]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="189"/>
+        <location filename="../core/session/run_figures.cpp" line="247"/>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <source>sensor [counts]</source>
+        <translation>传感器 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="190"/>
+        <location filename="../core/session/run_figures.cpp" line="196"/>
+        <source>ascending</source>
+        <translation>升序</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <location filename="../core/session/run_figures.cpp" line="197"/>
+        <source>descending</source>
+        <translation>下降支</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <source>The residuals of eq. (2)&apos;s line</source>
+        <translation>式 (2) 直线的残差</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="195"/>
+        <source>residual [counts]</source>
+        <translation>残差 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="209"/>
+        <source>fit (eq. 2)</source>
+        <translation>拟合（式 2）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="230"/>
+        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
+        <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
+        <source> (not settled before the end of the record)</source>
+        <translation>（记录结束前未稳定）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="245"/>
+        <source>The step response with its settling band</source>
+        <translation>阶跃响应及其稳定带</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="248"/>
+        <source>response</source>
+        <translation>响应</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="254"/>
+        <source>step</source>
+        <translation>阶跃</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="257"/>
+        <source>settled</source>
+        <translation>已稳定</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <source>The output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="394"/>
+        <source>output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
+        <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="281"/>
+        <location filename="../core/session/run_figures.cpp" line="288"/>
+        <source>target [counts]</source>
+        <translation>目标 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <source>input [code]</source>
+        <translation>输入 [码]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <source>measured [counts]</source>
+        <translation>实测 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <source>error [counts]</source>
+        <translation>误差 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="278"/>
+        <location filename="../core/session/run_figures.cpp" line="289"/>
+        <source>error [% of range]</source>
+        <translation>误差 [% 量程]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <source>Target against measured (eqs. (8)-(9))</source>
+        <translation>目标与测量值（式 (8)-(9)）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <source>output [counts]</source>
+        <translation>输出 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <source>target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="370"/>
+        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <location filename="../core/session/run_figures.cpp" line="485"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="287"/>
+        <source>The error at each target</source>
+        <translation>各目标处的误差</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="291"/>
+        <source>error</source>
+        <translation>误差</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="317"/>
+        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
+        <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <source>figure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <source>predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
+        <source>Measured over predicted, about the rest position</source>
+        <translation>测量与预测对比（相对静止位置）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="358"/>
+        <source>position about rest [counts]</source>
+        <translation>相对静止位置的位置 [计数]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <source>reference</source>
+        <translation>参考信号</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="377"/>
+        <source>Measured and setpoint</source>
+        <translation>测量值与设定值</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="381"/>
+        <source>setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="410"/>
+        <source>The stored table cannot be read: %1</source>
+        <translation>无法读取已保存的表格：%1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="411"/>
+        <location filename="../core/session/run_figures.cpp" line="507"/>
+        <source>The record</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="412"/>
+        <location filename="../core/session/run_figures.cpp" line="508"/>
+        <source>recorded</source>
+        <translation>已记录</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="429"/>
+        <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
+        <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <source>No stable model to recommend, %1 samples at %2 s.</source>
+        <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <source>structure</source>
+        <translation>结构</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <source>G(s)</source>
+        <translation>G(s)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <source>fit %</source>
+        <translation>拟合度 %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <source>R² %</source>
+        <translation>R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <source>validation fit %</source>
+        <translation>验证拟合 %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <source>validation R² %</source>
+        <translation>验证 R² %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <source>remarks</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <source>recommended</source>
+        <translation>推荐</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <source>unstable</source>
+        <translation>不稳定</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="458"/>
+        <source>non-minimum-phase</source>
+        <translation>非最小相位</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="470"/>
+        <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
+        <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="475"/>
+        <source> (validation)</source>
+        <translation>（验证）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="482"/>
+        <source>The step record and the recommended model&apos;s output</source>
+        <translation>阶跃记录与推荐模型的输出</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::session::SessionReport</name>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="59"/>
+        <source>%1 — channel %2 (%3), run %4</source>
+        <translation>%1 — 通道 %2（%3），运行 %4</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::AxisBar</name>
     <message>
         <location filename="../ui/widgets/axis_bar.cpp" line="33"/>
@@ -2709,52 +3382,53 @@
 <context>
     <name>piezo::ui::ChannelOverview</name>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>Ch</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>Loop</source>
         <translation>回路</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="21"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
         <source>Seq</source>
         <translation>序列</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="34"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="50"/>
         <source>Channel %1: manipulator %2, axis %3</source>
         <translation>通道 %1：操作器 %2，轴 %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="38"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
         <source>closed</source>
         <translation>闭环</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="78"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
         <source>open</source>
         <translation>开环</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
         <source>a sequence or an experiment is running</source>
         <translation>序列或实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="86"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
         <source>idle</source>
         <translation>空闲</translation>
     </message>
@@ -2762,207 +3436,207 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="61"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>在所选通道上运行实验（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="105"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="106"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="108"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
         <source>Run again</source>
         <translation>再次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="110"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>用上一次运行的参数再运行一次</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
         <source>Defaults</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="113"/>
         <source>The paper&apos;s values</source>
         <translation>论文中的数值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
         <source>Paper&apos;s gains</source>
         <translation>论文的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="84"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="85"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>论文的实验：Kp 0.25、Ki 0.005、Kd 1、N 100，无参考路径，无逆模型（其他字段保持不变）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="124"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="125"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="141"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
         <source>displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="146"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="147"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="153"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
         <source>Live data of this run</source>
         <translation>本次运行的实时数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="155"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="197"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="205"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="262"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>通道 %1 正在运行的设计：其增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="277"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>论文的增益（第 IV-C 节），无参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="292"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="316"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="317"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="323"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="324"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="328"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="329"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="357"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="365"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="369"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="374"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="371"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="375"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -3663,131 +4337,169 @@
 <context>
     <name>piezo::ui::LiveView</name>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="35"/>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="41"/>
+        <location filename="../ui/plots/live_view.cpp" line="233"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="38"/>
+        <location filename="../ui/plots/live_view.cpp" line="44"/>
         <source>Freeze the view; the data keep arriving (Space)</source>
         <translation>冻结视图；数据继续接收（空格键）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="41"/>
+        <location filename="../ui/plots/live_view.cpp" line="47"/>
         <source>History</source>
         <translation>历史</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="45"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>1 min</source>
         <translation>1 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="46"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>2 min</source>
         <translation>2 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="53"/>
         <source>5 min</source>
         <translation>5 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="53"/>
         <source>10 min</source>
         <translation>10 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="57"/>
         <source>Left axis</source>
         <translation>左轴</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="54"/>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="60"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="55"/>
-        <location filename="../ui/plots/live_view.cpp" line="151"/>
+        <location filename="../ui/plots/live_view.cpp" line="61"/>
+        <location filename="../ui/plots/live_view.cpp" line="250"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
+        <location filename="../ui/plots/live_view.cpp" line="68"/>
+        <location filename="../ui/plots/live_view.cpp" line="196"/>
+        <source>Channels</source>
+        <translation>通道</translation>
+    </message>
+    <message>
         <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <source>The channels drawn: the selected one, and any others checked here</source>
+        <translation>绘制的通道：所选通道以及此处勾选的其他通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="74"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <source>%1 /s</source>
+        <translation>%1 /秒</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="92"/>
+        <location filename="../ui/plots/live_view.cpp" line="203"/>
+        <source>Records per second of each live channel (device time)</source>
+        <translation>每个实时通道每秒的记录数（设备时间）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="71"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="72"/>
+        <location filename="../ui/plots/live_view.cpp" line="126"/>
         <source>Live displacement and output of the selected channel</source>
         <translation>所选通道的实时位移与输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="75"/>
+        <location filename="../ui/plots/live_view.cpp" line="129"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="195"/>
+        <source>Channels (%1)</source>
+        <translation>通道（%1）</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="201"/>
+        <source>limited by the link</source>
+        <translation>受链路限制</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/live_view.cpp" line="219"/>
         <source>%1 min</source>
         <translation>%1 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="120"/>
+        <location filename="../ui/plots/live_view.cpp" line="219"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="134"/>
+        <location filename="../ui/plots/live_view.cpp" line="233"/>
         <source>Resume</source>
         <translation>继续</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="168"/>
+        <location filename="../ui/plots/live_view.cpp" line="267"/>
         <source>%1 displacement</source>
         <translation>%1 位移</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="171"/>
+        <location filename="../ui/plots/live_view.cpp" line="270"/>
         <source>%1 output</source>
         <translation>%1 输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="198"/>
+        <location filename="../ui/plots/live_view.cpp" line="298"/>
         <source>Channel %1 (%2)</source>
         <translation>通道 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="110"/>
+        <location filename="../ui/plots/live_view.cpp" line="357"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 计数   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="357"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -4981,7 +5693,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -5047,7 +5759,7 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
@@ -5082,114 +5794,115 @@
         <translation>将最新的拟合结果设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>fit, R² [%]</source>
         <translation>拟合度、R² [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="133"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
         <source>Online model: fit, R² and DC gain over time</source>
         <translation>在线模型：拟合度、R² 和直流增益随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="264"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="268"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s：拟合度 %2 %，R² %3 %，直流增益 %4 计数/码，最慢极点 %5%6%7i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="140"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
         <source>Online model: the dominant pole over time</source>
         <translation>在线模型：主导极点随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="146"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="171"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
         <source>%1 (online)</source>
         <translation>%1（在线）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="173"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
         <source>the live record %1-%2 s</source>
         <translation>实时记录 %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="184"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="188"/>
         <source>window skipped: %1</source>
         <translation>已跳过窗口：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="206"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="210"/>
         <source>structure: %1</source>
         <translation>结构：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="227"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="231"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>跟随通道 %1：首次拟合在 %2 s 数据之后</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="236"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="240"/>
         <source>stopped</source>
         <translation>已停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="255"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="259"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>窗口包含当前模型最慢时间常数（%2 s）的 %1 倍；三倍或以上才能确定其直流增益和极点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="298"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="305"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>
@@ -5197,63 +5910,63 @@
 <context>
     <name>piezo::ui::OutputPanel</name>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="28"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="29"/>
         <source>STOP  (all to 0 V)</source>
         <translation>急停（全部归 0 V）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="31"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="32"/>
         <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
         <translation>急停：所有通道切换为开环，并按各自压摆率限制降至 0 V（Esc）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="44"/>
-        <location filename="../ui/widgets/output_panel.cpp" line="83"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="45"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="90"/>
         <source>Output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="50"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="51"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="56"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="57"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="58"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
         <source>0-150 V; the DAC resolves 2.29 mV</source>
         <translation>0-150 V；DAC 分辨率为 2.29 mV</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="60"/>
         <source>Voltage</source>
         <translation>电压</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="61"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="62"/>
         <source>Apply</source>
         <translation>应用</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="63"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="64"/>
         <source>0 V</source>
         <translation>0 V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="68"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="69"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="89"/>
         <source>Displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="84"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="91"/>
         <source>Device time</source>
         <translation>设备时间</translation>
     </message>
@@ -5732,329 +6445,24 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="136"/>
+        <location filename="../ui/pages/result_view.cpp" line="75"/>
         <source>The run&apos;s result</source>
         <translation>本次运行的结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="141"/>
+        <location filename="../ui/pages/result_view.cpp" line="80"/>
         <source>The run&apos;s result, second plot</source>
         <translation>本次运行的结果，第二幅图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="174"/>
+        <location filename="../ui/pages/result_view.cpp" line="100"/>
         <source>No result yet.</source>
         <translation>尚无结果。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="216"/>
+        <location filename="../ui/pages/result_view.cpp" line="117"/>
         <source>Warnings: %1</source>
         <translation>警告：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="225"/>
-        <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
-        <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="227"/>
-        <location filename="../ui/pages/result_view.cpp" line="229"/>
-        <location filename="../ui/pages/result_view.cpp" line="231"/>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <source>nm</source>
-        <translation>nm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="230"/>
-        <source>nm/s</source>
-        <translation>nm/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="233"/>
-        <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
-        <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="236"/>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="316"/>
-        <location filename="../ui/pages/result_view.cpp" line="319"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>time from the start [s]</source>
-        <translation>自开始的时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="237"/>
-        <location filename="../ui/pages/result_view.cpp" line="433"/>
-        <source>displacement [nm]</source>
-        <translation>位移 [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="243"/>
-        <source>readings</source>
-        <translation>读数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="252"/>
-        <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
-        <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <source>output [V]</source>
-        <translation>输出 [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>sensor [counts]</source>
-        <translation>传感器 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <location filename="../ui/pages/result_view.cpp" line="339"/>
-        <location filename="../ui/pages/result_view.cpp" line="447"/>
-        <source>V</source>
-        <translation>V</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="275"/>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <location filename="../ui/pages/result_view.cpp" line="320"/>
-        <location filename="../ui/pages/result_view.cpp" line="366"/>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <location filename="../ui/pages/result_view.cpp" line="468"/>
-        <source>counts</source>
-        <translation>计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="282"/>
-        <location filename="../ui/pages/result_view.cpp" line="283"/>
-        <location filename="../ui/pages/result_view.cpp" line="296"/>
-        <source>ascending</source>
-        <translation>上升支</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="284"/>
-        <location filename="../ui/pages/result_view.cpp" line="285"/>
-        <location filename="../ui/pages/result_view.cpp" line="297"/>
-        <source>descending</source>
-        <translation>下降支</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="293"/>
-        <source>fit (eq. 2)</source>
-        <translation>拟合（式 2）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="295"/>
-        <source>residual [counts]</source>
-        <translation>残差 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="308"/>
-        <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
-        <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="317"/>
-        <source> (not settled before the end of the record)</source>
-        <translation>（记录结束前未稳定）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="329"/>
-        <source>response</source>
-        <translation>响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="334"/>
-        <source>step</source>
-        <translation>阶跃</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="336"/>
-        <source>settled</source>
-        <translation>已稳定</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="340"/>
-        <location filename="../ui/pages/result_view.cpp" line="453"/>
-        <source>output</source>
-        <translation>输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="344"/>
-        <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
-        <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="363"/>
-        <location filename="../ui/pages/result_view.cpp" line="366"/>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <source>target [counts]</source>
-        <translation>目标 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="363"/>
-        <source>input [code]</source>
-        <translation>输入 [码]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="363"/>
-        <source>measured [counts]</source>
-        <translation>实测 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="364"/>
-        <source>error [counts]</source>
-        <translation>误差 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="364"/>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <source>error [% of range]</source>
-        <translation>误差 [% 量程]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="366"/>
-        <source>output [counts]</source>
-        <translation>输出 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="368"/>
-        <source>target</source>
-        <translation>目标</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="369"/>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <location filename="../ui/pages/result_view.cpp" line="427"/>
-        <location filename="../ui/pages/result_view.cpp" line="445"/>
-        <source>measured</source>
-        <translation>实测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="370"/>
-        <source>%</source>
-        <translation>%</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="372"/>
-        <source>error</source>
-        <translation>误差</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="385"/>
-        <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
-        <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="398"/>
-        <source>rise time [s]</source>
-        <translation>上升时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="399"/>
-        <source>overshoot [%]</source>
-        <translation>超调量 [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="400"/>
-        <source>undershoot [%]</source>
-        <translation>下冲量 [%]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="401"/>
-        <source>settling 2% [s]</source>
-        <translation>调节时间 2% [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="402"/>
-        <source>steady-state error [nm]</source>
-        <translation>稳态误差 [nm]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="403"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="404"/>
-        <source>tracking RMS [% of span]</source>
-        <translation>跟踪均方根误差 [% 跨度]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="405"/>
-        <source>tracking max [% of span]</source>
-        <translation>跟踪最大误差 [% 跨度]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="406"/>
-        <source>max output [V]</source>
-        <translation>最大输出 [V]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <source>figure</source>
-        <translation>指标</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="414"/>
-        <location filename="../ui/pages/result_view.cpp" line="429"/>
-        <source>predicted</source>
-        <translation>预测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <source>time [s]</source>
-        <translation>时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="417"/>
-        <source>position about rest [counts]</source>
-        <translation>相对静止位置的位置 [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="425"/>
-        <source>reference</source>
-        <translation>参考信号</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="444"/>
-        <source>setpoint</source>
-        <translation>设定值</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="466"/>
-        <source>The stored table cannot be read: %1</source>
-        <translation>无法读取已保存的表格：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/result_view.cpp" line="474"/>
-        <source>recorded</source>
-        <translation>已记录</translation>
     </message>
 </context>
 <context>
@@ -6133,58 +6541,58 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="39"/>
+        <location filename="../ui/pages/session_page.cpp" line="40"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="41"/>
-        <location filename="../ui/pages/session_page.cpp" line="47"/>
+        <location filename="../ui/pages/session_page.cpp" line="42"/>
+        <location filename="../ui/pages/session_page.cpp" line="48"/>
         <source>all</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="45"/>
+        <location filename="../ui/pages/session_page.cpp" line="46"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="52"/>
+        <location filename="../ui/pages/session_page.cpp" line="53"/>
         <source>Use for Verify</source>
         <translation>用于验证</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="54"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>在“验证”页上对此扫描的拟合求逆</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="54"/>
+        <location filename="../ui/pages/session_page.cpp" line="55"/>
         <source>Export run…</source>
         <translation>导出运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="56"/>
+        <location filename="../ui/pages/session_page.cpp" line="57"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>将运行的样本导出为 CSV（附 .meta.json 附属文件），并将运行导出为 JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="112"/>
+        <location filename="../ui/pages/session_page.cpp" line="113"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>会话 &lt;b&gt;%1&lt;/b&gt; — %2 次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="115"/>
+        <location filename="../ui/pages/session_page.cpp" line="116"/>
         <source>No session open</source>
         <translation>未打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="146"/>
+        <location filename="../ui/pages/session_page.cpp" line="147"/>
         <source>Select a run to see it.</source>
         <translation>选择一次运行以查看。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="149"/>
+        <location filename="../ui/pages/session_page.cpp" line="150"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -6197,21 +6605,21 @@ software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="155"/>
+        <location filename="../ui/pages/session_page.cpp" line="156"/>
         <source>message: %1
 </source>
         <translation>消息：%1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="158"/>
+        <location filename="../ui/pages/session_page.cpp" line="159"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>已中断：程序或计算机在此次运行期间停止；已保留截至当时的数据。
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="160"/>
+        <location filename="../ui/pages/session_page.cpp" line="161"/>
         <source>
 parameters
 </source>
@@ -6220,27 +6628,27 @@ parameters
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="167"/>
+        <location filename="../ui/pages/session_page.cpp" line="165"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>未保存结果（%1）；%2 个样本。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="176"/>
+        <location filename="../ui/pages/session_page.cpp" line="174"/>
         <source>Export run %1</source>
         <translation>导出运行 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="178"/>
+        <location filename="../ui/pages/session_page.cpp" line="176"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="184"/>
+        <location filename="../ui/pages/session_page.cpp" line="182"/>
         <source>exported %1</source>
         <translation>已导出 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="193"/>
+        <location filename="../ui/pages/session_page.cpp" line="191"/>
         <source>no session is open</source>
         <translation>未打开会话</translation>
     </message>

@@ -21,6 +21,7 @@ set(piezoui_sources
     pages/position_page.h pages/position_page.cpp
     models/runs_model.h models/runs_model.cpp
     models/model_table_model.h models/model_table_model.cpp
+    plots/figure_plot.h plots/figure_plot.cpp
     plots/live_view.h plots/live_view.cpp
     plots/plot_tools.h plots/plot_tools.cpp
     plots/trace_item.h plots/trace_item.cpp
@@ -51,6 +52,9 @@ qt_add_resources(piezoui "piezodesk_resources"
 file(GLOB_RECURSE piezo_core_message_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/core/experiment/*.cpp ${PROJECT_SOURCE_DIR}/core/session/*.cpp
     ${PROJECT_SOURCE_DIR}/core/device/*.cpp ${PROJECT_SOURCE_DIR}/core/link/*.cpp)
+# The recommendation's reason and the tuning notes, shown as they are in the window.
+list(APPEND piezo_core_message_sources ${PROJECT_SOURCE_DIR}/core/ident/model_table.cpp
+    ${PROJECT_SOURCE_DIR}/core/control/tuning.cpp ${PROJECT_SOURCE_DIR}/core/control/closed_loop.cpp)
 set(piezo_ts_files
     ${PROJECT_SOURCE_DIR}/translations/piezodesk_de.ts
     ${PROJECT_SOURCE_DIR}/translations/piezodesk_zh_CN.ts)

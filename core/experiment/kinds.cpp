@@ -45,10 +45,16 @@ QString initSummary(const QJsonObject& r) {
     // A zero taken while the stack still moved (creeping back after a move) is not one.
     if (!r[QLatin1String("drift_warning")].toBool())
         return zero;
-    return tr("%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s): initialize again "
-              "when the stack has settled")
-        .arg(zero, fixed(r, "drift_nm_per_s", 2), fixed(r, "drift_nm", 1),
-             fixed(r, "duration_s", 1));
+    const QString drifting = tr("%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)")
+                                 .arg(zero, fixed(r, "drift_nm_per_s", 2), fixed(r, "drift_nm", 1),
+                                      fixed(r, "duration_s", 1));
+    if (r[QLatin1String("rest_after_s")].isDouble())
+        return tr("%1: at rest %2 s after the readings began; initialize again after that wait")
+            .arg(drifting, fixed(r, "rest_after_s", 1));
+    if (r[QLatin1String("still_drifting_nm_per_s")].isDouble())
+        return tr("%1: still %2 nm/s at the end of the watch; wait longer and initialize again")
+            .arg(drifting, fixed(r, "still_drifting_nm_per_s", 2));
+    return tr("%1: initialize again when the stack has settled").arg(drifting);
 }
 
 QString initText(const Experiment& e) {
@@ -273,6 +279,9 @@ std::unique_ptr<Experiment> createClosedLoop(Reader& r, const FactoryContext& c)
 
 QString closedLoopSummary(const QJsonObject& r) {
     const QJsonObject m = r[QLatin1String("measured")].toObject();
+    if (m.contains(QLatin1String("settling_time_s")) &&
+        !m[QLatin1String("settling_time_s")].isDouble())
+        return tr("not settled within the run");
     if (m.contains(QLatin1String("settling_time_s")))
         return tr("settling %1 s (predicted %2 s)")
             .arg(m[QLatin1String("settling_time_s")].toDouble(), 0, 'f', 1)

@@ -91,7 +91,8 @@ bool Reader::fail(const QString& why) {
 bool readInit(Reader& r, InitParams* p) {
     return r.integer(QStringLiteral("samples"), &p->samples) &&
            r.number(QStringLiteral("period"), &p->periodS) &&
-           r.number(QStringLiteral("drift-warn"), &p->driftWarnNm);
+           r.number(QStringLiteral("drift-warn"), &p->driftWarnNm) &&
+           r.number(QStringLiteral("rest-watch"), &p->restWatchS);
 }
 
 bool readStep(Reader& r, StepParams* p) {

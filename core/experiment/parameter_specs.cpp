@@ -63,6 +63,9 @@ std::vector<ParameterSpec> initParameters() {
         number("drift-warn", QT_TR_NOOP("Drift warning"), "nm", d.driftWarnNm, 0, 1e6, 1,
                QT_TR_NOOP("Warn when the position drifts by more than this during initialization "
                           "(the paper gives no figure).")),
+        number("rest-watch", QT_TR_NOOP("Watch for rest"), "s", d.restWatchS, 0, 3600, 0,
+               QT_TR_NOOP("When the readings drift, keep reading up to this long to measure when "
+                          "the stack came to rest (the wait it needed); 0: stop at the warning.")),
     };
 }
 

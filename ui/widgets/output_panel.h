@@ -5,6 +5,7 @@
 // only docks it.
 #include "device/device_client.h"
 
+#include <QTimer>
 #include <QWidget>
 
 class QComboBox;
@@ -44,6 +45,9 @@ private:
     QLabel* positionReadout_ = nullptr;
     QLabel* voltageReadout_ = nullptr;
     QLabel* timeReadout_ = nullptr;
+    // The read-out follows the samples at most ten times a second (each change re-lays
+    // out its panel).
+    QTimer readoutTimer_;
 };
 
 }  // namespace piezo::ui

@@ -3748,591 +3748,84 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="112"/>
+        <location filename="../ui/pages/identification_page.cpp" line="48"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;Identifikation&lt;/b&gt; — TABELLE I des Artikels (Abschnitt III-B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="117"/>
-        <source>Data</source>
-        <translation>Daten</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
-        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
-        <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
-        <source>Identification data</source>
-        <translation>Identifikationsdaten</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="126"/>
-        <source>&amp;Source</source>
-        <translation>&amp;Quelle</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="127"/>
-        <source>&amp;Import CSV…</source>
-        <translation>CSV &amp;importieren…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="128"/>
-        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
-        <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
-        <source>Time column (s)</source>
-        <translation>Zeitspalte (s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="138"/>
-        <source>Input column (DAC codes)</source>
-        <translation>Eingangsspalte (DAC-Codes)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="139"/>
-        <source>Output column (sensor counts)</source>
-        <translation>Ausgangsspalte (Sensor-Counts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="140"/>
-        <source>CSV t, u, y</source>
-        <translation>CSV t, u, y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
-        <location filename="../ui/pages/identification_page.cpp" line="155"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="146"/>
-        <source>from t</source>
-        <translation>aus t</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="147"/>
-        <source>Sample time of a CSV without a time column</source>
-        <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="148"/>
-        <source>CSV ts</source>
-        <translation>CSV-Abtastzeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
-        <source>Range start</source>
-        <translation>Bereichsanfang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="160"/>
-        <source>Range end</source>
-        <translation>Bereichsende</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
-        <source>All</source>
-        <translation>Alles</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="163"/>
-        <source>Fit the whole record</source>
-        <translation>Die ganze Aufzeichnung anpassen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
-        <source>Range</source>
-        <translation>Bereich</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="168"/>
-        <source>Score every model on a second record and recommend by that fit</source>
-        <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
-        <source>&amp;Validate on</source>
-        <translation>&amp;Validieren mit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="173"/>
-        <source>Structures</source>
-        <translation>Strukturen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
-        <source>The paper&apos;s nine (TABLE I)</source>
-        <translation>Die neun des Artikels (TABELLE I)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="178"/>
-        <source>All up to 4 poles (20)</source>
-        <translation>Alle bis 4 Pole (20)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="179"/>
-        <source>Custom (tick below)</source>
-        <translation>Eigene (unten ankreuzen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="180"/>
-        <source>Structures to fit</source>
-        <translation>Anzupassende Strukturen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="188"/>
-        <source>%1z</source>
-        <translation>%1z</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="190"/>
-        <source>%1p</source>
-        <translation>%1p</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
-        <source>d</source>
-        <translation>d</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="201"/>
-        <source>%1 poles, %2 zeros, with a delay</source>
-        <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="202"/>
-        <source>%1 poles, %2 zeros</source>
-        <translation>%1 Pole, %2 Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="222"/>
-        <source> pt</source>
-        <translation> Pkt.</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="224"/>
-        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
-        <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="226"/>
-        <source>&amp;Margin</source>
-        <translation>&amp;Spielraum</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
-        <source>AICc</source>
-        <translation>AICc</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
-        <source>AIC</source>
-        <translation>AIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="233"/>
-        <source>BIC</source>
-        <translation>BIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="234"/>
-        <source>FPE</source>
-        <translation>FPE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="235"/>
-        <source>The information criterion the table is also ranked by</source>
-        <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="241"/>
+        <location filename="../ui/pages/identification_page.cpp" line="56"/>
         <source>I&amp;dentify</source>
         <translation>Identi&amp;fizieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="243"/>
+        <location filename="../ui/pages/identification_page.cpp" line="58"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="245"/>
+        <location filename="../ui/pages/identification_page.cpp" line="60"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="247"/>
+        <location filename="../ui/pages/identification_page.cpp" line="62"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>Den Fit anhalten; die angezeigte Tabelle bleibt (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="682"/>
+        <location filename="../ui/pages/identification_page.cpp" line="209"/>
         <source>%v / %m structures</source>
         <translation>%v / %m Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="277"/>
-        <source>Identified models</source>
-        <translation>Identifizierte Modelle</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="256"/>
+        <location filename="../ui/pages/identification_page.cpp" line="71"/>
         <source>nothing fitted yet</source>
         <translation>noch nichts angepasst</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="297"/>
-        <source>Cop&amp;y</source>
-        <translation>&amp;Kopieren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
-        <source>As text (TABLE I layout)</source>
-        <translation>Als Text (Layout von TABELLE I)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
-        <source>As CSV</source>
-        <translation>Als CSV</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="302"/>
-        <source>E&amp;xport…</source>
-        <translation>E&amp;xportieren…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
-        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
-        <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="304"/>
-        <source>&amp;Use for control</source>
-        <translation>Für die Regelung ver&amp;wenden</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="307"/>
-        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
-        <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>time from the record&apos;s start [s]</source>
-        <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <source>y [counts]</source>
-        <translation>y [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
-        <source>counts</source>
-        <translation>Counts</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <source>Record: input and output</source>
-        <translation>Aufzeichnung: Eingang und Ausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="320"/>
-        <source>u [codes]</source>
-        <translation>u [Codes]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
-        <source>y</source>
-        <translation>y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="322"/>
-        <source>u</source>
-        <translation>u</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="335"/>
-        <source>Data (drag to select)</source>
-        <translation>Daten (zum Auswählen ziehen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <source>Measured and model output</source>
-        <translation>Gemessener und Modellausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
-        <source>Model output</source>
-        <translation>Modellausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>y - ŷ [counts]</source>
-        <translation>y - ŷ [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
-        <source>Residuals</source>
-        <translation>Residuen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>real [1/s]</source>
-        <translation>Realteil [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>imaginary [1/s]</source>
-        <translation>Imaginärteil [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>1/s</source>
-        <translation>1/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
-        <source>Poles and zeros</source>
-        <translation>Pole und Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
-        <source>Pole-zero</source>
-        <translation>Pol-Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>time [s]</source>
-        <translation>Zeit [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts per code</source>
-        <translation>Counts je Code</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts/code</source>
-        <translation>Counts/Code</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
-        <source>Step responses of the models</source>
-        <translation>Sprungantworten der Modelle</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
-        <source>Step</source>
-        <translation>Sprungantwort</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>|G| [dB]</source>
-        <translation>|G| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>dB</source>
-        <translation>dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>frequency [rad/s]</source>
-        <translation>Frequenz [rad/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>phase [°]</source>
-        <translation>Phase [°]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="360"/>
-        <source>Bode magnitude</source>
-        <translation>Bode-Diagramm: Betrag</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
-        <source>Bode phase</source>
-        <translation>Bode-Diagramm: Phase</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="362"/>
-        <source>Bode</source>
-        <translation>Bode-Diagramm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>Import a step record</source>
-        <translation>Eine Sprungaufzeichnung importieren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>CSV files (*.csv);;All files (*)</source>
-        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="392"/>
+        <location filename="../ui/pages/identification_page.cpp" line="103"/>
         <source>cancelling…</source>
         <translation>wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="411"/>
-        <source>none</source>
-        <translation>keine</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
-        <source>%1 run %2 · %3 · %4</source>
-        <translation>%1 Lauf %2 · %3 · %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Step test</source>
-        <translation>Sprungversuch</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Identification</source>
-        <translation>Identifikation</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="428"/>
-        <source>CSV %1</source>
-        <translation>CSV %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="473"/>
-        <location filename="../ui/pages/identification_page.cpp" line="509"/>
-        <source>%1: %2 samples every %3 s</source>
-        <translation>%1: %2 Abtastwerte alle %3 s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="618"/>
-        <source>custom structures: tick at least one</source>
-        <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="642"/>
+        <location filename="../ui/pages/identification_page.cpp" line="169"/>
         <source>select a record with at least 10 samples first</source>
         <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="653"/>
+        <location filename="../ui/pages/identification_page.cpp" line="180"/>
         <source>validation record: %1</source>
         <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="676"/>
+        <location filename="../ui/pages/identification_page.cpp" line="203"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="683"/>
+        <location filename="../ui/pages/identification_page.cpp" line="210"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="703"/>
+        <location filename="../ui/pages/identification_page.cpp" line="230"/>
         <source>identification failed: %1</source>
         <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="715"/>
+        <location filename="../ui/pages/identification_page.cpp" line="242"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="731"/>
-        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
-        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="741"/>
-        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
-        <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="743"/>
+        <location filename="../ui/pages/identification_page.cpp" line="251"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="767"/>
-        <source>measured</source>
-        <translation>gemessen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="800"/>
-        <source>%1 poles</source>
-        <translation>%1 Pole</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="803"/>
-        <source>%1 zeros</source>
-        <translation>%1 Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="861"/>
+        <location filename="../ui/pages/identification_page.cpp" line="283"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 ist das aktive Modell von Kanal %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
-        <source>The table is on the clipboard as CSV</source>
-        <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="872"/>
-        <source>The table is on the clipboard as text</source>
-        <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="879"/>
-        <source>Export the identification table</source>
-        <translation>Die Identifikationstabelle exportieren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="880"/>
-        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
-        <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="888"/>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="889"/>
-        <source>The table was written to %1</source>
-        <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
 </context>
 <context>
@@ -5542,6 +5035,194 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::ModelPlots</name>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>time from the record&apos;s start [s]</source>
+        <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <source>y [counts]</source>
+        <translation>y [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="77"/>
+        <source>counts</source>
+        <translation>Counts</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="54"/>
+        <source>Record: input and output</source>
+        <translation>Aufzeichnung: Eingang und Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="56"/>
+        <source>u [codes]</source>
+        <translation>u [Codes]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="57"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="58"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="71"/>
+        <source>Data (drag to select)</source>
+        <translation>Daten (zum Auswählen ziehen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="74"/>
+        <source>Measured and model output</source>
+        <translation>Gemessener und Modellausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="75"/>
+        <source>Model output</source>
+        <translation>Modellausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>y - ŷ [counts]</source>
+        <translation>y - ŷ [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="78"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="79"/>
+        <source>Residuals</source>
+        <translation>Residuen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>real [1/s]</source>
+        <translation>Realteil [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>imaginary [1/s]</source>
+        <translation>Imaginärteil [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="81"/>
+        <source>Poles and zeros</source>
+        <translation>Pole und Nullstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="82"/>
+        <source>Pole-zero</source>
+        <translation>Pol-Nullstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>time [s]</source>
+        <translation>Zeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts per code</source>
+        <translation>Counts je Code</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts/code</source>
+        <translation>Counts/Code</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="84"/>
+        <source>Step responses of the models</source>
+        <translation>Sprungantworten der Modelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="85"/>
+        <source>Step</source>
+        <translation>Sprungantwort</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>|G| [dB]</source>
+        <translation>|G| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>frequency [rad/s]</source>
+        <translation>Frequenz [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>phase [°]</source>
+        <translation>Phase [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="96"/>
+        <source>Bode magnitude</source>
+        <translation>Bode-Diagramm: Betrag</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="97"/>
+        <source>Bode phase</source>
+        <translation>Bode-Diagramm: Phase</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="98"/>
+        <source>Bode</source>
+        <translation>Bode-Diagramm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="144"/>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="165"/>
+        <source>%1 poles</source>
+        <translation>%1 Pole</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="168"/>
+        <source>%1 zeros</source>
+        <translation>%1 Nullstellen</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -5668,6 +5349,89 @@
         <location filename="../ui/models/model_table_model.cpp" line="202"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ModelTablePane</name>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="33"/>
+        <source>Identified models</source>
+        <translation>Identifizierte Modelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="53"/>
+        <source>Cop&amp;y</source>
+        <translation>&amp;Kopieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="55"/>
+        <source>As text (TABLE I layout)</source>
+        <translation>Als Text (Layout von TABELLE I)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <source>As CSV</source>
+        <translation>Als CSV</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="58"/>
+        <source>E&amp;xport…</source>
+        <translation>E&amp;xportieren…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
+        <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <source>&amp;Use for control</source>
+        <translation>Für die Regelung ver&amp;wenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="63"/>
+        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
+        <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="84"/>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
+        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="94"/>
+        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
+        <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <source>The table is on the clipboard as CSV</source>
+        <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="140"/>
+        <source>The table is on the clipboard as text</source>
+        <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <source>Export the identification table</source>
+        <translation>Die Identifikationstabelle exportieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="148"/>
+        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
+        <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
+        <source>The table was written to %1</source>
+        <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
 </context>
 <context>
@@ -6384,6 +6148,156 @@ Vorgabe %1 %2</translation>
     </message>
 </context>
 <context>
+    <name>piezo::ui::RecordSource</name>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="25"/>
+        <source>Data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="31"/>
+        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
+        <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="33"/>
+        <source>Identification data</source>
+        <translation>Identifikationsdaten</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
+        <source>&amp;Source</source>
+        <translation>&amp;Quelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
+        <source>&amp;Import CSV…</source>
+        <translation>CSV &amp;importieren…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="36"/>
+        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
+        <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="45"/>
+        <source>Time column (s)</source>
+        <translation>Zeitspalte (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
+        <source>Input column (DAC codes)</source>
+        <translation>Eingangsspalte (DAC-Codes)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
+        <source>Output column (sensor counts)</source>
+        <translation>Ausgangsspalte (Sensor-Counts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
+        <source>CSV t, u, y</source>
+        <translation>CSV t, u, y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="53"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="63"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <source>from t</source>
+        <translation>aus t</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
+        <source>Sample time of a CSV without a time column</source>
+        <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
+        <source>CSV ts</source>
+        <translation>CSV-Abtastzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="67"/>
+        <source>Range start</source>
+        <translation>Bereichsanfang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
+        <source>Range end</source>
+        <translation>Bereichsende</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="70"/>
+        <source>All</source>
+        <translation>Alles</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
+        <source>Fit the whole record</source>
+        <translation>Die ganze Aufzeichnung anpassen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="73"/>
+        <source>Range</source>
+        <translation>Bereich</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <source>Score every model on a second record and recommend by that fit</source>
+        <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <source>&amp;Validate on</source>
+        <translation>&amp;Validieren mit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>Import a step record</source>
+        <translation>Eine Sprungaufzeichnung importieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="115"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="122"/>
+        <source>%1 run %2 · %3 · %4</source>
+        <translation>%1 Lauf %2 · %3 · %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <source>Step test</source>
+        <translation>Sprungversuch</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <source>Identification</source>
+        <translation>Identifikation</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="133"/>
+        <source>CSV %1</source>
+        <translation>CSV %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="178"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="214"/>
+        <source>%1: %2 samples every %3 s</source>
+        <translation>%1: %2 Abtastwerte alle %3 s</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ReferencePathBox</name>
     <message>
         <location filename="../ui/pages/tuning/reference_path_box.cpp" line="12"/>
@@ -6653,6 +6567,104 @@ Parameter
         <location filename="../ui/pages/session_page.cpp" line="191"/>
         <source>no session is open</source>
         <translation>keine Sitzung geöffnet</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::StructureBox</name>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="13"/>
+        <source>Structures</source>
+        <translation>Strukturen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="17"/>
+        <source>The paper&apos;s nine (TABLE I)</source>
+        <translation>Die neun des Artikels (TABELLE I)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="18"/>
+        <source>All up to 4 poles (20)</source>
+        <translation>Alle bis 4 Pole (20)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="19"/>
+        <source>Custom (tick below)</source>
+        <translation>Eigene (unten ankreuzen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="20"/>
+        <source>Structures to fit</source>
+        <translation>Anzupassende Strukturen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="28"/>
+        <source>%1z</source>
+        <translation>%1z</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="30"/>
+        <source>%1p</source>
+        <translation>%1p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="38"/>
+        <source>d</source>
+        <translation>d</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="41"/>
+        <source>%1 poles, %2 zeros, with a delay</source>
+        <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="42"/>
+        <source>%1 poles, %2 zeros</source>
+        <translation>%1 Pole, %2 Nullstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="62"/>
+        <source> pt</source>
+        <translation> Pkt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="64"/>
+        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
+        <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="66"/>
+        <source>&amp;Margin</source>
+        <translation>&amp;Spielraum</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="71"/>
+        <source>AICc</source>
+        <translation>AICc</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="72"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="73"/>
+        <source>BIC</source>
+        <translation>BIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="74"/>
+        <source>FPE</source>
+        <translation>FPE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="75"/>
+        <source>The information criterion the table is also ranked by</source>
+        <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="91"/>
+        <source>custom structures: tick at least one</source>
+        <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
     </message>
 </context>
 <context>

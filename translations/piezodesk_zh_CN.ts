@@ -3747,591 +3747,84 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="112"/>
+        <location filename="../ui/pages/identification_page.cpp" line="48"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;辨识&lt;/b&gt; — 论文中的表 I（第 III-B 节）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="117"/>
-        <source>Data</source>
-        <translation>数据</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
-        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
-        <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
-        <source>Identification data</source>
-        <translation>辨识数据</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="126"/>
-        <source>&amp;Source</source>
-        <translation>数据源(&amp;S)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="127"/>
-        <source>&amp;Import CSV…</source>
-        <translation>导入 CSV(&amp;I)…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="128"/>
-        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
-        <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
-        <source>Time column (s)</source>
-        <translation>时间列（s）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="138"/>
-        <source>Input column (DAC codes)</source>
-        <translation>输入列（DAC 码）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="139"/>
-        <source>Output column (sensor counts)</source>
-        <translation>输出列（传感器计数）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="140"/>
-        <source>CSV t, u, y</source>
-        <translation>CSV 列 t、u、y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
-        <location filename="../ui/pages/identification_page.cpp" line="155"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="146"/>
-        <source>from t</source>
-        <translation>取自 t</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="147"/>
-        <source>Sample time of a CSV without a time column</source>
-        <translation>无时间列的 CSV 的采样时间</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="148"/>
-        <source>CSV ts</source>
-        <translation>CSV 采样时间</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
-        <source>Range start</source>
-        <translation>范围起点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="160"/>
-        <source>Range end</source>
-        <translation>范围终点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
-        <source>All</source>
-        <translation>全部</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="163"/>
-        <source>Fit the whole record</source>
-        <translation>拟合整个记录</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
-        <source>Range</source>
-        <translation>范围</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="168"/>
-        <source>Score every model on a second record and recommend by that fit</source>
-        <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
-        <source>&amp;Validate on</source>
-        <translation>验证数据(&amp;A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="173"/>
-        <source>Structures</source>
-        <translation>结构</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
-        <source>The paper&apos;s nine (TABLE I)</source>
-        <translation>论文中的九种（表 I）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="178"/>
-        <source>All up to 4 poles (20)</source>
-        <translation>不超过 4 个极点的全部结构（20 种）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="179"/>
-        <source>Custom (tick below)</source>
-        <translation>自定义（在下方勾选）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="180"/>
-        <source>Structures to fit</source>
-        <translation>要拟合的结构</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="188"/>
-        <source>%1z</source>
-        <translation>%1z</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="190"/>
-        <source>%1p</source>
-        <translation>%1p</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
-        <source>d</source>
-        <translation>d</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="201"/>
-        <source>%1 poles, %2 zeros, with a delay</source>
-        <translation>%1 个极点，%2 个零点，带延迟</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="202"/>
-        <source>%1 poles, %2 zeros</source>
-        <translation>%1 个极点，%2 个零点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="222"/>
-        <source> pt</source>
-        <translation> 个百分点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="224"/>
-        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
-        <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="226"/>
-        <source>&amp;Margin</source>
-        <translation>裕量(&amp;M)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
-        <source>AICc</source>
-        <translation>AICc</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
-        <source>AIC</source>
-        <translation>AIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="233"/>
-        <source>BIC</source>
-        <translation>BIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="234"/>
-        <source>FPE</source>
-        <translation>FPE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="235"/>
-        <source>The information criterion the table is also ranked by</source>
-        <translation>表格同时按其排序的信息准则</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="241"/>
+        <location filename="../ui/pages/identification_page.cpp" line="56"/>
         <source>I&amp;dentify</source>
         <translation>辨识(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="243"/>
+        <location filename="../ui/pages/identification_page.cpp" line="58"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>将所有结构拟合到所选范围（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="245"/>
+        <location filename="../ui/pages/identification_page.cpp" line="60"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="247"/>
+        <location filename="../ui/pages/identification_page.cpp" line="62"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="682"/>
+        <location filename="../ui/pages/identification_page.cpp" line="209"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="277"/>
-        <source>Identified models</source>
-        <translation>已辨识的模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="256"/>
+        <location filename="../ui/pages/identification_page.cpp" line="71"/>
         <source>nothing fitted yet</source>
         <translation>尚未拟合</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="297"/>
-        <source>Cop&amp;y</source>
-        <translation>复制(&amp;Y)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
-        <source>As text (TABLE I layout)</source>
-        <translation>文本格式（表 I 版式）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
-        <source>As CSV</source>
-        <translation>CSV 格式</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="302"/>
-        <source>E&amp;xport…</source>
-        <translation>导出(&amp;X)…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
-        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
-        <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="304"/>
-        <source>&amp;Use for control</source>
-        <translation>用于控制(&amp;U)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="307"/>
-        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
-        <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>time from the record&apos;s start [s]</source>
-        <translation>自记录开始的时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <source>y [counts]</source>
-        <translation>y [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
-        <source>counts</source>
-        <translation>计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <source>Record: input and output</source>
-        <translation>记录：输入与输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="320"/>
-        <source>u [codes]</source>
-        <translation>u [码]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
-        <source>y</source>
-        <translation>y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="322"/>
-        <source>u</source>
-        <translation>u</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="335"/>
-        <source>Data (drag to select)</source>
-        <translation>数据（拖动以选择）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <source>Measured and model output</source>
-        <translation>实测输出与模型输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
-        <source>Model output</source>
-        <translation>模型输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>y - ŷ [counts]</source>
-        <translation>y - ŷ [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
-        <source>Residuals</source>
-        <translation>残差</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>real [1/s]</source>
-        <translation>实部 [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>imaginary [1/s]</source>
-        <translation>虚部 [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>1/s</source>
-        <translation>1/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
-        <source>Poles and zeros</source>
-        <translation>极点与零点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
-        <source>Pole-zero</source>
-        <translation>零极点图</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>time [s]</source>
-        <translation>时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts per code</source>
-        <translation>计数/码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts/code</source>
-        <translation>计数/码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
-        <source>Step responses of the models</source>
-        <translation>各模型的阶跃响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
-        <source>Step</source>
-        <translation>阶跃响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>|G| [dB]</source>
-        <translation>|G| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>dB</source>
-        <translation>dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>frequency [rad/s]</source>
-        <translation>频率 [rad/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>phase [°]</source>
-        <translation>相位 [°]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="360"/>
-        <source>Bode magnitude</source>
-        <translation>波特图幅值</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
-        <source>Bode phase</source>
-        <translation>波特图相位</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="362"/>
-        <source>Bode</source>
-        <translation>波特图</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>Import a step record</source>
-        <translation>导入阶跃记录</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>CSV files (*.csv);;All files (*)</source>
-        <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="392"/>
+        <location filename="../ui/pages/identification_page.cpp" line="103"/>
         <source>cancelling…</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="411"/>
-        <source>none</source>
-        <translation>无</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
-        <source>%1 run %2 · %3 · %4</source>
-        <translation>%1 运行 %2 · %3 · %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Step test</source>
-        <translation>阶跃测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Identification</source>
-        <translation>辨识</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="428"/>
-        <source>CSV %1</source>
-        <translation>CSV %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="473"/>
-        <location filename="../ui/pages/identification_page.cpp" line="509"/>
-        <source>%1: %2 samples every %3 s</source>
-        <translation>%1：%2 个样本，每 %3 s 一个</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="618"/>
-        <source>custom structures: tick at least one</source>
-        <translation>自定义结构：请至少勾选一个</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="642"/>
+        <location filename="../ui/pages/identification_page.cpp" line="169"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="653"/>
+        <location filename="../ui/pages/identification_page.cpp" line="180"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="676"/>
+        <location filename="../ui/pages/identification_page.cpp" line="203"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="683"/>
+        <location filename="../ui/pages/identification_page.cpp" line="210"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="703"/>
+        <location filename="../ui/pages/identification_page.cpp" line="230"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="715"/>
+        <location filename="../ui/pages/identification_page.cpp" line="242"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="731"/>
-        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
-        <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="741"/>
-        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
-        <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="743"/>
+        <location filename="../ui/pages/identification_page.cpp" line="251"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="767"/>
-        <source>measured</source>
-        <translation>实测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="800"/>
-        <source>%1 poles</source>
-        <translation>%1 个极点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="803"/>
-        <source>%1 zeros</source>
-        <translation>%1 个零点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="861"/>
+        <location filename="../ui/pages/identification_page.cpp" line="283"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
-        <source>The table is on the clipboard as CSV</source>
-        <translation>表格已作为 CSV 复制到剪贴板</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="872"/>
-        <source>The table is on the clipboard as text</source>
-        <translation>表格已作为文本复制到剪贴板</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="879"/>
-        <source>Export the identification table</source>
-        <translation>导出辨识表格</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="880"/>
-        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
-        <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="888"/>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="889"/>
-        <source>The table was written to %1</source>
-        <translation>表格已写入 %1</translation>
     </message>
 </context>
 <context>
@@ -5541,6 +5034,194 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::ModelPlots</name>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>time from the record&apos;s start [s]</source>
+        <translation>自记录开始的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <source>y [counts]</source>
+        <translation>y [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="77"/>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="54"/>
+        <source>Record: input and output</source>
+        <translation>记录：输入与输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="56"/>
+        <source>u [codes]</source>
+        <translation>u [码]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="57"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="58"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="71"/>
+        <source>Data (drag to select)</source>
+        <translation>数据（拖动以选择）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="74"/>
+        <source>Measured and model output</source>
+        <translation>实测输出与模型输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="75"/>
+        <source>Model output</source>
+        <translation>模型输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>y - ŷ [counts]</source>
+        <translation>y - ŷ [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="78"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="79"/>
+        <source>Residuals</source>
+        <translation>残差</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>real [1/s]</source>
+        <translation>实部 [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>imaginary [1/s]</source>
+        <translation>虚部 [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="81"/>
+        <source>Poles and zeros</source>
+        <translation>极点与零点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="82"/>
+        <source>Pole-zero</source>
+        <translation>零极点图</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts per code</source>
+        <translation>计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts/code</source>
+        <translation>计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="84"/>
+        <source>Step responses of the models</source>
+        <translation>各模型的阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="85"/>
+        <source>Step</source>
+        <translation>阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>|G| [dB]</source>
+        <translation>|G| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>frequency [rad/s]</source>
+        <translation>频率 [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>phase [°]</source>
+        <translation>相位 [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="96"/>
+        <source>Bode magnitude</source>
+        <translation>波特图幅值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="97"/>
+        <source>Bode phase</source>
+        <translation>波特图相位</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="98"/>
+        <source>Bode</source>
+        <translation>波特图</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="144"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="165"/>
+        <source>%1 poles</source>
+        <translation>%1 个极点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="168"/>
+        <source>%1 zeros</source>
+        <translation>%1 个零点</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -5667,6 +5348,89 @@
         <location filename="../ui/models/model_table_model.cpp" line="202"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ModelTablePane</name>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="33"/>
+        <source>Identified models</source>
+        <translation>已辨识的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="53"/>
+        <source>Cop&amp;y</source>
+        <translation>复制(&amp;Y)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="55"/>
+        <source>As text (TABLE I layout)</source>
+        <translation>文本格式（表 I 版式）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <source>As CSV</source>
+        <translation>CSV 格式</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="58"/>
+        <source>E&amp;xport…</source>
+        <translation>导出(&amp;X)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
+        <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <source>&amp;Use for control</source>
+        <translation>用于控制(&amp;U)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="63"/>
+        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
+        <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="84"/>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
+        <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="94"/>
+        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
+        <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <source>The table is on the clipboard as CSV</source>
+        <translation>表格已作为 CSV 复制到剪贴板</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="140"/>
+        <source>The table is on the clipboard as text</source>
+        <translation>表格已作为文本复制到剪贴板</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <source>Export the identification table</source>
+        <translation>导出辨识表格</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="148"/>
+        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
+        <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
+        <source>The table was written to %1</source>
+        <translation>表格已写入 %1</translation>
     </message>
 </context>
 <context>
@@ -6383,6 +6147,156 @@ Default %1 %2</source>
     </message>
 </context>
 <context>
+    <name>piezo::ui::RecordSource</name>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="25"/>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="31"/>
+        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
+        <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="33"/>
+        <source>Identification data</source>
+        <translation>辨识数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
+        <source>&amp;Source</source>
+        <translation>数据源(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
+        <source>&amp;Import CSV…</source>
+        <translation>导入 CSV(&amp;I)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="36"/>
+        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
+        <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="45"/>
+        <source>Time column (s)</source>
+        <translation>时间列（s）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
+        <source>Input column (DAC codes)</source>
+        <translation>输入列（DAC 码）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
+        <source>Output column (sensor counts)</source>
+        <translation>输出列（传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
+        <source>CSV t, u, y</source>
+        <translation>CSV 列 t、u、y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="53"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="63"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <source>from t</source>
+        <translation>取自 t</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
+        <source>Sample time of a CSV without a time column</source>
+        <translation>无时间列的 CSV 的采样时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
+        <source>CSV ts</source>
+        <translation>CSV 采样时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="67"/>
+        <source>Range start</source>
+        <translation>范围起点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
+        <source>Range end</source>
+        <translation>范围终点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="70"/>
+        <source>All</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
+        <source>Fit the whole record</source>
+        <translation>拟合整个记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="73"/>
+        <source>Range</source>
+        <translation>范围</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <source>Score every model on a second record and recommend by that fit</source>
+        <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <source>&amp;Validate on</source>
+        <translation>验证数据(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>Import a step record</source>
+        <translation>导入阶跃记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="115"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="122"/>
+        <source>%1 run %2 · %3 · %4</source>
+        <translation>%1 运行 %2 · %3 · %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <source>Step test</source>
+        <translation>阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <source>Identification</source>
+        <translation>辨识</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="133"/>
+        <source>CSV %1</source>
+        <translation>CSV %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="178"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="214"/>
+        <source>%1: %2 samples every %3 s</source>
+        <translation>%1：%2 个样本，每 %3 s 一个</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ReferencePathBox</name>
     <message>
         <location filename="../ui/pages/tuning/reference_path_box.cpp" line="12"/>
@@ -6651,6 +6565,104 @@ parameters
         <location filename="../ui/pages/session_page.cpp" line="191"/>
         <source>no session is open</source>
         <translation>未打开会话</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::StructureBox</name>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="13"/>
+        <source>Structures</source>
+        <translation>结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="17"/>
+        <source>The paper&apos;s nine (TABLE I)</source>
+        <translation>论文中的九种（表 I）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="18"/>
+        <source>All up to 4 poles (20)</source>
+        <translation>不超过 4 个极点的全部结构（20 种）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="19"/>
+        <source>Custom (tick below)</source>
+        <translation>自定义（在下方勾选）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="20"/>
+        <source>Structures to fit</source>
+        <translation>要拟合的结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="28"/>
+        <source>%1z</source>
+        <translation>%1z</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="30"/>
+        <source>%1p</source>
+        <translation>%1p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="38"/>
+        <source>d</source>
+        <translation>d</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="41"/>
+        <source>%1 poles, %2 zeros, with a delay</source>
+        <translation>%1 个极点，%2 个零点，带延迟</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="42"/>
+        <source>%1 poles, %2 zeros</source>
+        <translation>%1 个极点，%2 个零点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="62"/>
+        <source> pt</source>
+        <translation> 个百分点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="64"/>
+        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
+        <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="66"/>
+        <source>&amp;Margin</source>
+        <translation>裕量(&amp;M)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="71"/>
+        <source>AICc</source>
+        <translation>AICc</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="72"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="73"/>
+        <source>BIC</source>
+        <translation>BIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="74"/>
+        <source>FPE</source>
+        <translation>FPE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="75"/>
+        <source>The information criterion the table is also ranked by</source>
+        <translation>表格同时按其排序的信息准则</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="91"/>
+        <source>custom structures: tick at least one</source>
+        <translation>自定义结构：请至少勾选一个</translation>
     </message>
 </context>
 <context>

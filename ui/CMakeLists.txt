@@ -10,6 +10,10 @@ set(piezoui_sources
     pages/result_view.h pages/result_view.cpp
     pages/session_page.h pages/session_page.cpp
     pages/identification_page.h pages/identification_page.cpp
+    pages/identification/record_source.h pages/identification/record_source.cpp
+    pages/identification/structure_box.h pages/identification/structure_box.cpp
+    pages/identification/model_table_pane.h pages/identification/model_table_pane.cpp
+    pages/identification/model_plots.h pages/identification/model_plots.cpp
     pages/tuning_page.h pages/tuning_page.cpp
     pages/tuning/prediction_plots.h pages/tuning/prediction_plots.cpp
     pages/tuning/metrics_table.h pages/tuning/metrics_table.cpp

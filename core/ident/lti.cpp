@@ -6,7 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace piezo::ident {
@@ -106,6 +108,27 @@ std::vector<double> logFrequencies(double lo, double hi, int n) {
     for (int i = 0; i < n; ++i)
         w.push_back(n == 1 ? lo : lo * std::pow(hi / lo, double(i) / (n - 1)));
     return w;
+}
+
+std::vector<double> modelFrequencies(const std::vector<const TransferFunction*>& models, int n) {
+    double lo = std::numeric_limits<double>::infinity(), hi = 0;
+    for (const TransferFunction* g : models)
+        for (const auto& p : g->poleValues()) {
+            const double w = std::abs(p);
+            if (w > 0) {
+                lo = std::min(lo, w);
+                hi = std::max(hi, w);
+            }
+        }
+    return hi > 0 ? logFrequencies(lo / 100, hi * 100, n) : logFrequencies(1e-4, 10.0, n);
+}
+
+double stepHorizon(const TransferFunction& g) {
+    double slow = std::numeric_limits<double>::infinity();
+    for (const auto& p : g.poleValues())
+        if (p.real() < 0)
+            slow = std::min(slow, -p.real());
+    return (std::isfinite(slow) ? 10.0 / slow : 100.0) + g.delay;
 }
 
 DiscreteTransferFunction c2d(const TransferFunction& g, double ts) {

@@ -31,6 +31,14 @@ struct BodePoint {
 std::vector<BodePoint> bode(const TransferFunction& g, const std::vector<double>& omegas);
 // n frequencies spaced logarithmically from lo to hi rad/s.
 std::vector<double> logFrequencies(double lo, double hi, int n);
+// One frequency grid for the Bode plots of several models: n frequencies from two decades
+// below the smallest to two decades above the largest |pole| of any of them (1e-4 to 10
+// rad/s when none has a non-zero pole).
+std::vector<double> modelFrequencies(const std::vector<const TransferFunction*>& models, int n);
+// How long a step response of g is drawn: ten of its slowest stable time constants (1 /
+// the least decay rate of a pole in the left half-plane), 100 s without one, plus the
+// delay.
+double stepHorizon(const TransferFunction& g);
 
 // H(z) = num(z^-1) / den(z^-1), both in ascending powers of z^-1, den[0] = 1; a delay of d
 // whole samples appears as d leading zeros of num.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace piezo::ident;
@@ -35,6 +36,33 @@ TEST(IdentLti, BodeOfTheChosenModel) {
     EXPECT_NEAR(pts.back().magnitudeDb, 20 * std::log10(0.024 / 10.0), 0.01);
     for (std::size_t i = 1; i < pts.size(); ++i)
         EXPECT_LT(std::fabs(pts[i].phaseDeg - pts[i - 1].phaseDeg), 30.0);
+}
+
+// The identification page's grid and step length: two decades beyond every model's poles,
+// ten of the slowest time constants plus the delay.
+TEST(IdentLti, ModelFrequenciesSpanTheModelsPolesAndTheStepHorizonTheirSlowestDecay) {
+    const TransferFunction fast{{10.0}, {1.0, 10.0}, 0.0};  // pole at -10
+    const auto w = modelFrequencies({&kPaper, &fast}, 300);
+    ASSERT_EQ(w.size(), 300u);
+    double lo = 1e300, hi = 0;
+    for (const auto& p : kPaper.poleValues()) {
+        lo = std::min(lo, std::abs(p));
+        hi = std::max(hi, std::abs(p));
+    }
+    EXPECT_NEAR(w.front(), lo / 100, 1e-12 * lo);
+    EXPECT_NEAR(w.back(), 10.0 * 100, 1e-9);
+    const TransferFunction gain{{2.0}, {1.0}, 0.0};
+    const auto none = modelFrequencies({&gain}, 5);
+    EXPECT_NEAR(none.front(), 1e-4, 1e-16);
+    EXPECT_NEAR(none.back(), 10.0, 1e-12);
+
+    EXPECT_NEAR(stepHorizon(fast), 1.0, 1e-12);
+    TransferFunction delayed = fast;
+    delayed.delay = 0.5;
+    EXPECT_NEAR(stepHorizon(delayed), 1.5, 1e-12);
+    EXPECT_NEAR(stepHorizon(gain), 100.0, 1e-12);
+    const TransferFunction unstable{{1.0}, {1.0, -1.0}, 0.0};
+    EXPECT_NEAR(stepHorizon(unstable), 100.0, 1e-12);
 }
 
 TEST(IdentLti, C2dMatchesTheSimulatorAndD2cInvertsIt) {

@@ -3435,6 +3435,94 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::DeviceBar</name>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="22"/>
+        <source>Baseline: the paper&apos;s gains</source>
+        <translation>Vergleich mit dem Artikel</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="23"/>
+        <source>Baseline: the applied gains</source>
+        <translation>Vergleich mit dem Gerät</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="24"/>
+        <source>What the prediction is compared with</source>
+        <translation>Womit die Vorhersage verglichen wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="25"/>
+        <source>&amp;Apply to device</source>
+        <translation>&amp;Übertragen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
+        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
+        <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
+        <source>Re&amp;vert</source>
+        <translation>&amp;Verwerfen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
+        <source>Back to the gains the device runs</source>
+        <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="31"/>
+        <source>&amp;Run closed-loop step</source>
+        <translation>Regelkreis-Sprung &amp;fahren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="34"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
+        <source>No prediction: %1</source>
+        <translation>Keine Vorhersage: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
+        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
+        <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="59"/>
+        <source>The device&apos;s gains are not known yet (not connected)</source>
+        <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="61"/>
+        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
+        <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
+        <source>The device runs these gains with a reference path: Apply runs them without it</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="68"/>
+        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="71"/>
+        <source>The device runs these gains and this reference path</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="73"/>
+        <source>The device runs these gains</source>
+        <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="61"/>
@@ -3773,7 +3861,7 @@
         <translation>Den Fit anhalten; die angezeigte Tabelle bleibt (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="209"/>
+        <location filename="../ui/pages/identification_page.cpp" line="210"/>
         <source>%v / %m structures</source>
         <translation>%v / %m Strukturen</translation>
     </message>
@@ -3788,42 +3876,42 @@
         <translation>wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
+        <location filename="../ui/pages/identification_page.cpp" line="170"/>
         <source>select a record with at least 10 samples first</source>
         <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="180"/>
+        <location filename="../ui/pages/identification_page.cpp" line="181"/>
         <source>validation record: %1</source>
         <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="203"/>
+        <location filename="../ui/pages/identification_page.cpp" line="204"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="210"/>
+        <location filename="../ui/pages/identification_page.cpp" line="212"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>identification failed: %1</source>
         <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="242"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="251"/>
+        <location filename="../ui/pages/identification_page.cpp" line="253"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="283"/>
+        <location filename="../ui/pages/identification_page.cpp" line="285"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 ist das aktive Modell von Kanal %2</translation>
     </message>
@@ -5964,185 +6052,185 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::PredictionPlots</name>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="60"/>
         <source>Predicted closed-loop step response</source>
         <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>time from the step [s]</source>
         <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>codes</source>
         <translation>Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
         <source>Predicted controller output</source>
         <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="79"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
         <source>baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="80"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="78"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="81"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="102"/>
         <source>Closed-loop step</source>
         <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="110"/>
         <source>Loop gain</source>
         <translation>Kreisverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>arg L [°]</source>
         <translation>arg L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="118"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="113"/>
         <source>Loop phase</source>
         <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="124"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="119"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="125"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="120"/>
         <source>arg L</source>
         <translation>arg L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="145"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="140"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="149"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="144"/>
         <source>Sensitivity</source>
         <translation>Empfindlichkeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="152"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="147"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="158"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="153"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="189"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="184"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="192"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="187"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="195"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="190"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="215"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="210"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="217"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="212"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
     </message>
@@ -6762,103 +6850,103 @@ Parameter
 <context>
     <name>piezo::ui::TunePresets</name>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="12"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="14"/>
         <source>Automatic tuning</source>
         <translation>Automatische Einstellung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
         <source>The paper&apos;s gains</source>
         <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
         <source>Phase margin (pm)</source>
         <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
         <source>Least ITAE (itae)</source>
         <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>Zwei Freiheitsgrade (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="24"/>
         <source>&amp;Method</source>
         <translation>&amp;Methode</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="35"/>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
         <source>OS ≤</source>
         <translation>Ü ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="53"/>
         <source>US ≤</source>
         <translation>U ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
         <source>&amp;Tune</source>
         <translation>&amp;Entwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="58"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
     </message>
@@ -6866,188 +6954,103 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="45"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="156"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="33"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
-        <source>Baseline: the paper&apos;s gains</source>
-        <translation>Vergleich mit dem Artikel</translation>
-    </message>
-    <message>
         <location filename="../ui/pages/tuning_page.cpp" line="107"/>
-        <source>Baseline: the applied gains</source>
-        <translation>Vergleich mit dem Gerät</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
-        <source>What the prediction is compared with</source>
-        <translation>Womit die Vorhersage verglichen wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
-        <source>&amp;Apply to device</source>
-        <translation>&amp;Übertragen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
-        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
-        <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
-        <source>Re&amp;vert</source>
-        <translation>&amp;Verwerfen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
-        <source>Back to the gains the device runs</source>
-        <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
-        <source>&amp;Run closed-loop step</source>
-        <translation>Regelkreis-Sprung &amp;fahren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
-        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="150"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="226"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
-        <source>No prediction: %1</source>
-        <translation>Keine Vorhersage: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
-        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
-        <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
-        <source>The device&apos;s gains are not known yet (not connected)</source>
-        <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
-        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
-        <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
-        <source>The device runs these gains with a reference path: Apply runs them without it</source>
-        <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
-        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
-        <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
-        <source>The device runs these gains and this reference path</source>
-        <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
-        <source>The device runs these gains</source>
-        <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="439"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="371"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="125"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="470"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="405"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="406"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="535"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="561"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="469"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="475"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>

@@ -3434,6 +3434,94 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::DeviceBar</name>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="22"/>
+        <source>Baseline: the paper&apos;s gains</source>
+        <translation>基准：论文中的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="23"/>
+        <source>Baseline: the applied gains</source>
+        <translation>基准：已应用的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="24"/>
+        <source>What the prediction is compared with</source>
+        <translation>预测所对比的对象</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="25"/>
+        <source>&amp;Apply to device</source>
+        <translation>应用到设备(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
+        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
+        <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
+        <source>Re&amp;vert</source>
+        <translation>还原(&amp;G)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
+        <source>Back to the gains the device runs</source>
+        <translation>恢复为设备正在运行的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="31"/>
+        <source>&amp;Run closed-loop step</source>
+        <translation>运行闭环阶跃(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="34"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
+        <source>No prediction: %1</source>
+        <translation>无法预测：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
+        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
+        <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="59"/>
+        <source>The device&apos;s gains are not known yet (not connected)</source>
+        <translation>设备的增益尚不可知（未连接）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="61"/>
+        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
+        <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
+        <source>The device runs these gains with a reference path: Apply runs them without it</source>
+        <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="68"/>
+        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
+        <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="71"/>
+        <source>The device runs these gains and this reference path</source>
+        <translation>设备正以这些参数和此参考路径运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="73"/>
+        <source>The device runs these gains</source>
+        <translation>设备正在运行这些增益</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="61"/>
@@ -3772,7 +3860,7 @@
         <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="209"/>
+        <location filename="../ui/pages/identification_page.cpp" line="210"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
@@ -3787,42 +3875,42 @@
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
+        <location filename="../ui/pages/identification_page.cpp" line="170"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="180"/>
+        <location filename="../ui/pages/identification_page.cpp" line="181"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="203"/>
+        <location filename="../ui/pages/identification_page.cpp" line="204"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="210"/>
+        <location filename="../ui/pages/identification_page.cpp" line="212"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="230"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="242"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="251"/>
+        <location filename="../ui/pages/identification_page.cpp" line="253"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="283"/>
+        <location filename="../ui/pages/identification_page.cpp" line="285"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
     </message>
@@ -5963,185 +6051,185 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::PredictionPlots</name>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="60"/>
         <source>Predicted closed-loop step response</source>
         <translation>预测的闭环阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>time from the step [s]</source>
         <translation>自阶跃起的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>codes</source>
         <translation>码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
         <source>Predicted controller output</source>
         <translation>预测的控制器输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="79"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
         <source>baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="80"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="78"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="81"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="102"/>
         <source>Closed-loop step</source>
         <translation>闭环阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="110"/>
         <source>Loop gain</source>
         <translation>回路增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>arg L [°]</source>
         <translation>∠L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="118"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="113"/>
         <source>Loop phase</source>
         <translation>回路相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="124"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="119"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="125"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="120"/>
         <source>arg L</source>
         <translation>∠L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="145"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="140"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>回路波特图（幅值裕度、相位裕度）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="149"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="144"/>
         <source>Sensitivity</source>
         <translation>灵敏度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="152"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="147"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="158"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="153"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>灵敏度 |S|（Ms）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="189"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="184"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="192"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="187"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="195"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="190"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="215"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="210"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="217"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="212"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
     </message>
@@ -6760,103 +6848,103 @@ parameters
 <context>
     <name>piezo::ui::TunePresets</name>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="12"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="14"/>
         <source>Automatic tuning</source>
         <translation>自动整定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
         <source>The paper&apos;s gains</source>
         <translation>论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
         <source>Phase margin (pm)</source>
         <translation>相位裕度法 (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
         <source>Least ITAE (itae)</source>
         <translation>最小 ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>二自由度 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="24"/>
         <source>&amp;Method</source>
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm：要满足的相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="35"/>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae、2dof：允许的最大超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
         <source>OS ≤</source>
         <translation>超调 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="53"/>
         <source>US ≤</source>
         <translation>下冲 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
         <source>&amp;Tune</source>
         <translation>整定(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="58"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
     </message>
@@ -6864,188 +6952,103 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="45"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="156"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="33"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="106"/>
-        <source>Baseline: the paper&apos;s gains</source>
-        <translation>基准：论文中的增益</translation>
-    </message>
-    <message>
         <location filename="../ui/pages/tuning_page.cpp" line="107"/>
-        <source>Baseline: the applied gains</source>
-        <translation>基准：已应用的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
-        <source>What the prediction is compared with</source>
-        <translation>预测所对比的对象</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
-        <source>&amp;Apply to device</source>
-        <translation>应用到设备(&amp;A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
-        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
-        <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
-        <source>Re&amp;vert</source>
-        <translation>还原(&amp;G)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
-        <source>Back to the gains the device runs</source>
-        <translation>恢复为设备正在运行的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
-        <source>&amp;Run closed-loop step</source>
-        <translation>运行闭环阶跃(&amp;L)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="118"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
-        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="145"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="150"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="112"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="211"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="179"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="226"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="194"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="322"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="277"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="382"/>
-        <source>No prediction: %1</source>
-        <translation>无法预测：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="384"/>
-        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
-        <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
-        <source>The device&apos;s gains are not known yet (not connected)</source>
-        <translation>设备的增益尚不可知（未连接）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="388"/>
-        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
-        <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="391"/>
-        <source>The device runs these gains with a reference path: Apply runs them without it</source>
-        <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="395"/>
-        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
-        <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="398"/>
-        <source>The device runs these gains and this reference path</source>
-        <translation>设备正以这些参数和此参考路径运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
-        <source>The device runs these gains</source>
-        <translation>设备正在运行这些增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="357"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="439"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="371"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="459"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="125"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="470"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="494"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="495"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="405"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="496"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="406"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="499"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="409"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="535"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="445"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="561"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="469"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="567"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="475"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>

@@ -22,6 +22,7 @@ set(piezoui_sources
     pages/tuning/tune_presets.h pages/tuning/tune_presets.cpp
     pages/tuning/model_box.h pages/tuning/model_box.cpp
     pages/tuning/reference_path_box.h pages/tuning/reference_path_box.cpp
+    pages/tuning/device_bar.h pages/tuning/device_bar.cpp
     pages/position_page.h pages/position_page.cpp
     models/runs_model.h models/runs_model.cpp
     models/model_table_model.h models/model_table_model.cpp

@@ -40,6 +40,39 @@ void MinMaxTrace::append(double t, double y, std::uint32_t segment) {
     }
 }
 
+void MinMaxTrace::assign(const double* t, const double* y, std::size_t n, std::uint32_t segment) {
+    clear();
+    points_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+        points_.push_back({t[i], static_cast<float>(y[i]), segment});
+    // Level 0 from the points, each further level from pairs of the blocks below.
+    auto& first = levels_[0];
+    first.reserve((n >> kMinShift) + 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        if ((i >> kMinShift) == first.size())
+            first.push_back(pointColumn(points_[i]));
+        else
+            merge(first.back(), points_[i]);
+    }
+    for (int k = 1; k < kLevels; ++k) {
+        const auto& below = levels_[k - 1];
+        auto& level = levels_[k];
+        level.reserve(below.size() / 2 + 1);
+        for (std::size_t b = 0; b < below.size(); b += 2) {
+            Column c = below[b];
+            if (b + 1 < below.size()) {
+                const Column& d = below[b + 1];
+                c.tLast = d.tLast;
+                c.yLast = d.yLast;
+                c.yMin = std::min(c.yMin, d.yMin);
+                c.yMax = std::max(c.yMax, d.yMax);
+                c.lastSegment = d.lastSegment;
+            }
+            level.push_back(c);
+        }
+    }
+}
+
 void MinMaxTrace::clear() {
     points_.clear();
     front_ = 0;

@@ -33,6 +33,9 @@ public:
     /// Points must come in time order within a segment.
     void append(double t, double y, std::uint32_t segment);
     void clear();
+    /// Replaces the trace by n points of one segment (t ascending): what n appends would
+    /// build, each level made from the one below it, for a whole record at once.
+    void assign(const double* t, const double* y, std::size_t n, std::uint32_t segment);
     /// Drops the points older than t (in whole top-level blocks, so it costs nothing per
     /// point; up to one top-level block more than asked for may stay).
     void trimBefore(double t);

@@ -1,5 +1,7 @@
 #include "session/servo_design.h"
 
+#include "control/loop_analysis.h"
+#include "data/json_number.h"
 #include "experiment/procedures.h"
 
 namespace piezo::session {
@@ -28,6 +30,17 @@ store::PidTrialRecord appliedTrial(int channel, const ServoDesign& design,
     t.reference.insert(QStringLiteral("shape"), QStringLiteral("applied"));
     t.predicted = predicted;
     return t;
+}
+
+QJsonObject predictedFigures(const control::LoopPrediction& prediction,
+                             const control::PredictionOptions& options) {
+    QJsonObject o;
+    for (const auto& [key, value] : control::loopFigures(prediction.metrics, prediction.margins))
+        o.insert(QString::fromStdString(key), data::jsonNumber(value));
+    o.insert(QStringLiteral("stable"), prediction.margins.stable);
+    o.insert(QStringLiteral("ts"), options.ts);
+    o.insert(QStringLiteral("amplitude_counts"), options.amplitude);
+    return o;
 }
 
 bool isAppliedTrial(const store::PidTrialRecord& trial) {

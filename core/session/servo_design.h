@@ -6,6 +6,7 @@
 // (core/experiment/closed_loop.cpp: n, b, c and the path in the trial's reference).
 #include "control/pid.h"
 #include "control/reference_shaper.h"
+#include "control/tuning.h"
 #include "store/records.h"
 
 #include <QJsonObject>
@@ -31,6 +32,11 @@ QJsonObject servoDesignJson(const ServoDesign& design);
 /// servoDesignJson with "shape": "applied", its prediction what the model predicted.
 store::PidTrialRecord appliedTrial(int channel, const ServoDesign& design,
                                    const QJsonObject& predicted);
+/// What an applied trial keeps of the design's prediction: control::loopFigures by their
+/// names (null where a figure does not exist), "stable", the sample time "ts" and the step
+/// "amplitude_counts" it was predicted for.
+QJsonObject predictedFigures(const control::LoopPrediction& prediction,
+                             const control::PredictionOptions& options);
 /// Whether a trial is an applied design (not a closed-loop run).
 bool isAppliedTrial(const store::PidTrialRecord& trial);
 /// The design of any trial: kp, ki, kd from the trial, n, b, c (default when absent, as in

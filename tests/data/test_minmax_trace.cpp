@@ -159,3 +159,44 @@ TEST(MinMaxTrace, ColumnsStayExactAfterTrimmingAndAppending) {
 }
 
 }  // namespace
+
+// assign() builds what appending the same points one by one builds: every column at every
+// zoom, and then appending goes on from it alike.
+TEST(MinMaxTrace, AssignBuildsWhatAppendBuilds) {
+    std::vector<Raw> raw = makeData(200000);
+    std::vector<double> t, y;
+    for (const Raw& r : raw) {
+        t.push_back(r.t);
+        y.push_back(r.y);
+    }
+    MinMaxTrace appended, assigned;
+    for (std::size_t i = 0; i < raw.size(); ++i)
+        appended.append(t[i], y[i], 3);
+    assigned.assign(t.data(), y.data(), t.size(), 3);
+    for (int more = 0; more < 2; ++more) {
+        ASSERT_EQ(assigned.size(), appended.size());
+        for (std::size_t width : {std::size_t{50}, std::size_t{700}, std::size_t{4000},
+                                  std::size_t{100000}, std::size_t{1000000}}) {
+            for (auto [t0, t1] : {std::pair{0.0, 1e9}, std::pair{12.345, 97.5}}) {
+                std::vector<MinMaxTrace::Column> a, b;
+                appended.columns(t0, t1, width, a);
+                assigned.columns(t0, t1, width, b);
+                ASSERT_EQ(a.size(), b.size()) << width;
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    EXPECT_EQ(a[i].tFirst, b[i].tFirst);
+                    EXPECT_EQ(a[i].tLast, b[i].tLast);
+                    EXPECT_EQ(a[i].yFirst, b[i].yFirst);
+                    EXPECT_EQ(a[i].yLast, b[i].yLast);
+                    EXPECT_EQ(a[i].yMin, b[i].yMin);
+                    EXPECT_EQ(a[i].yMax, b[i].yMax);
+                    EXPECT_EQ(a[i].firstSegment, b[i].firstSegment);
+                    EXPECT_EQ(a[i].lastSegment, b[i].lastSegment);
+                }
+            }
+        }
+        for (int i = 1; i <= 5000; ++i) {
+            appended.append(200.0 + 0.001 * i, i % 17, 4);
+            assigned.append(200.0 + 0.001 * i, i % 17, 4);
+        }
+    }
+}

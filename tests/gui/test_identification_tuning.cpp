@@ -449,9 +449,11 @@ TEST(TuningPage, EverySliderMoveRepredictsWithCoresSimulationAndMetrics) {
               QStringLiteral("%1 s").arg(metrics.settlingTime, 0, 'f', 1));
     EXPECT_EQ(page->metricsTable()->item(1, 0)->text(),
               QStringLiteral("%1 %").arg(metrics.overshootPercent, 0, 'f', 2));
-    EXPECT_LT(std::abs(page->predictedCurve()->sample(page->predictedCurve()->dataSize() - 1).y() -
-                       response.y(response.y.size() - 1)),
-              1e-6);
+    // The curve is drawn from data::MinMaxTrace, which keeps y as a float (7 digits).
+    const double last = response.y(response.y.size() - 1);
+    EXPECT_LT(
+        std::abs(page->predictedCurve()->sample(page->predictedCurve()->dataSize() - 1).y() - last),
+        1e-6 * std::max(1.0, std::abs(last)));
 
     // Slider -> repainted plot, 40 moves: the figure docs/user-guide.md quotes.
     for (int i = 0; i < 40; ++i) {

@@ -1,33 +1,21 @@
 #include "pages/tuning_page.h"
 
 #include "control/loop_analysis.h"
-#include "data/background.h"
-#include "data/json_number.h"
 #include "experiment/catalog.h"
 #include "experiment/kinds.h"
-#include "plots/plot_tools.h"
-#include "protocol/contract.h"
 #include "session/app_session.h"
-#include "store/session_store.h"
-#include "widgets/log_slider.h"
 #include "widgets/page_parts.h"
 
-#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
-#include <QFormLayout>
-#include <QGridLayout>
-#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QJsonObject>
 #include <QLabel>
-#include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QTimer>
-#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <qwt_plot.h>
@@ -98,32 +86,7 @@ void TuningPage::buildUi() {
             [this] { setReferencePath(control::ReferenceFilter{}); });
 
     // Device: a bar above the plots, always in view.
-    auto* deviceBar = new QWidget;
-    auto* dl = new QHBoxLayout(deviceBar);
-    dl->setContentsMargins(0, 0, 0, 2);
-    baseline_ = new QComboBox;
-    baseline_->setObjectName(QStringLiteral("baselineCombo"));
-    baseline_->addItem(tr("Baseline: the paper's gains"), int(Baseline::Paper));
-    baseline_->addItem(tr("Baseline: the applied gains"), int(Baseline::Applied));
-    baseline_->setToolTip(tr("What the prediction is compared with"));
-    apply_ = new QPushButton(tr("&Apply to device"));
-    apply_->setObjectName(QStringLiteral("applyGains"));
-    apply_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
-    apply_->setToolTip(tr("Send the gains to the channel's servo, bumpless (Ctrl+Shift+A)"));
-    revert_ = new QPushButton(tr("Re&vert"));
-    revert_->setToolTip(tr("Back to the gains the device runs"));
-    run_ = new QPushButton(tr("&Run closed-loop step"));
-    run_->setObjectName(QStringLiteral("runClosedLoop"));
-    run_->setToolTip(
-        tr("The closed-loop test with these gains; the measured response is drawn "
-           "over the prediction (Ctrl+R)"));
-    run_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    dl->addWidget(baseline_);
-    dl->addWidget(apply_);
-    dl->addWidget(revert_);
-    dl->addWidget(run_);
-    editedLabel_ = new QLabel;
-    editedLabel_->setWordWrap(true);
+    deviceBar_ = new DeviceBar;
     message_ = piezo::ui::messageLabel(QStringLiteral("tuningMessage"));
     ll->addWidget(message_);
     ll->addStretch(1);
@@ -136,8 +99,7 @@ void TuningPage::buildUi() {
     auto* rl = new QVBoxLayout(rightPane);
     rl->setContentsMargins(0, 0, 0, 0);
     rl->setSpacing(2);
-    rl->addWidget(deviceBar);
-    rl->addWidget(editedLabel_);
+    rl->addWidget(deviceBar_);
     rl->addWidget(buildPlots(), 1);
     hl->addWidget(rightPane, 1);
 
@@ -155,16 +117,22 @@ void TuningPage::buildUi() {
     connect(modelBox_, &ModelBox::paperModelRequested, this,
             [this] { setModel(control::paperModel(), tr("the paper's eq. (1)")); });
     connect(modelBox_, &ModelBox::conditionsChanged, this, &TuningPage::schedulePrediction);
-    connect(baseline_, &QComboBox::currentIndexChanged, this, &TuningPage::schedulePrediction);
+    connect(deviceBar_->baselineCombo(), &QComboBox::currentIndexChanged, this,
+            &TuningPage::schedulePrediction);
     connect(presets_->tuneButton(), &QPushButton::clicked, this, &TuningPage::tune);
-    connect(apply_, &QPushButton::clicked, this, &TuningPage::apply);
-    connect(revert_, &QPushButton::clicked, this, [this] {
+    connect(presets_, &TunePresets::finished, this, &TuningPage::onTuned);
+    connect(presets_, &TunePresets::failed, this, [this](const QString& why) {
+        setMessage(tr("tuning failed: %1").arg(why), true);
+        Q_EMIT tuned(false);
+    });
+    connect(applyButton(), &QPushButton::clicked, this, &TuningPage::apply);
+    connect(revertButton(), &QPushButton::clicked, this, [this] {
         if (!applied_)
             return;
         setGains(*applied_);
         setReferencePath(appliedReference_);
     });
-    connect(run_, &QPushButton::clicked, this, &TuningPage::runClosedLoop);
+    connect(runButton(), &QPushButton::clicked, this, &TuningPage::runClosedLoop);
 }
 
 QWidget* TuningPage::buildPlots() {
@@ -267,20 +235,6 @@ void TuningPage::setReferencePath(const control::ReferenceFilter& f) {
 
 // --- prediction
 
-double TuningPage::stepCounts() const {
-    return modelBox_->stepNm() / experiment::ClosedLoopParams{}.nominalNmPerCount;
-}
-
-control::PredictionOptions TuningPage::predictionOptions(const control::PidGains&) const {
-    control::PredictionOptions o;
-    o.ts = modelBox_->sampleTime();
-    o.amplitude = stepCounts();
-    const double u0 = protocol::voltsToCode(modelBox_->restVolts());
-    o.limits = {-u0, double(protocol::kDacMax) - u0, 0.0};
-    o.antiWindup = gainEditor_->antiWindup();
-    return o;
-}
-
 void TuningPage::schedulePrediction() {
     if (!editPending_) {
         editClock_.start();
@@ -298,11 +252,12 @@ void TuningPage::schedulePrediction() {
 void TuningPage::predictNow() {
     predictionPending_ = false;
     const control::PidGains g = gains();
-    const bool appliedBase = baseline_->currentData().toInt() == int(Baseline::Applied) && applied_;
+    const bool appliedBase = deviceBar_->baseline() == DeviceBar::Baseline::Applied && applied_;
     const control::PidGains base = appliedBase ? *applied_ : control::paperGains();
     const control::ReferenceFilter baseReference =
         appliedBase ? appliedReference_ : control::ReferenceFilter{};
-    options_ = predictionOptions(g);
+    options_ = modelBox_->predictionConditions();
+    options_.antiWindup = gainEditor_->antiWindup();
     predictionValid_ = false;
     predictionError_.clear();
     try {
@@ -336,7 +291,7 @@ void TuningPage::predictNow() {
 }
 
 void TuningPage::drawPrediction() {
-    const bool appliedBase = baseline_->currentData().toInt() == int(Baseline::Applied) && applied_;
+    const bool appliedBase = deviceBar_->baseline() == DeviceBar::Baseline::Applied && applied_;
     plots_->showPrediction(predictionValid_ ? &current_ : nullptr, &baselinePrediction_,
                            appliedBase, model_, options_.ts);
 }
@@ -363,41 +318,21 @@ void TuningPage::updateMetrics() {
 void TuningPage::updateApplyState() {
     const bool ok = predictionValid_ && current_.margins.stable;
     const bool running = session_.runningExperiment(session_.channel()) != nullptr;
-    apply_->setEnabled(ok && session_.connected() && !running);
-    run_->setEnabled(ok && session_.connected() && !running && !closedLoop_);
-    presets_->tuneButton()->setEnabled(!tuning_);
-    const control::PidGains g = gains();
+    applyButton()->setEnabled(ok && session_.connected() && !running);
+    runButton()->setEnabled(ok && session_.connected() && !running && !closedLoop_);
     // Edited: what the device would not read back as the applied design.
-    const bool gainsEdited = !applied_ || !control::samePidGains(*applied_, g);
-    const bool pathEdited =
-        applied_ && !control::sameReferenceFilter(appliedReference_, reference_);
-    const bool edited = gainsEdited || pathEdited;
-    revert_->setEnabled(applied_.has_value() && edited);
-    gainEditor_->markEdited(gainsEdited);
-    refBox_->markEdited(pathEdited);
-    const QString red = QStringLiteral("<span style='color:%1'>%2</span>")
-                            .arg(errorColor(editedLabel_), QStringLiteral("%1"));
-    if (!predictionValid_)
-        editedLabel_->setText(
-            red.arg(tr("No prediction: %1").arg(predictionError_.toHtmlEscaped())));
-    else if (!current_.margins.stable)
-        editedLabel_->setText(red.arg(tr("<b>Unstable loop</b>: these gains cannot be applied")));
-    else if (!applied_)
-        editedLabel_->setText(tr("The device's gains are not known yet (not connected)"));
-    else if (gainsEdited)
-        editedLabel_->setText(tr("<b>Edited</b>: not applied yet (highlighted)"));
-    else if (pathEdited && reference_.empty())
-        editedLabel_->setText(
-            tr("The device runs these gains with a reference path: Apply "
-               "runs them without it"));
-    else if (pathEdited)
-        editedLabel_->setText(
-            tr("The device runs these gains without this reference path: "
-               "Apply sends it (highlighted)"));
-    else if (!reference_.empty())
-        editedLabel_->setText(tr("The device runs these gains and this reference path"));
-    else
-        editedLabel_->setText(tr("The device runs these gains"));
+    DeviceBar::Standing st;
+    st.predicted = predictionValid_;
+    st.predictionError = predictionError_;
+    st.stable = current_.margins.stable;
+    st.known = applied_.has_value();
+    st.gainsEdited = !applied_ || !control::samePidGains(*applied_, gains());
+    st.pathEdited = applied_ && !control::sameReferenceFilter(appliedReference_, reference_);
+    st.withPath = !reference_.empty();
+    revertButton()->setEnabled(applied_.has_value() && (st.gainsEdited || st.pathEdited));
+    gainEditor_->markEdited(st.gainsEdited);
+    refBox_->markEdited(st.pathEdited);
+    deviceBar_->showStanding(st);
 }
 
 bool TuningPage::eventFilter(QObject* watched, QEvent* event) {
@@ -415,52 +350,32 @@ bool TuningPage::eventFilter(QObject* watched, QEvent* event) {
 // --- tuning, device
 
 bool TuningPage::tune() {
-    if (tuning_)
-        return false;
-    control::TuningMethod method;
-    if (!presets_->method(&method))
-        return false;
     control::TuningOptions o = presets_->options();
-    o.ts = modelBox_->sampleTime();
-    // The step asked from the rest output, inside the DAC's range: every method's prediction
-    // simulates it, itae searches within it, 2dof's feedforward stays in its headroom.
-    o.restOutput = protocol::voltsToCode(modelBox_->restVolts());
-    o.step = stepCounts();
-    o.uMin = 0;
-    o.uMax = protocol::kDacMax;
-    tuning_ = true;
-    updateApplyState();
+    modelBox_->setTuningConditions(&o);
+    if (!presets_->start(model_, o))
+        return false;
     setMessage(tr("tuning (%1)…").arg(presets_->methodTitle()), false);
-    data::runInBackground(
-        this, [g = model_, method, o] { return control::tunePid(g, method, o); },
-        [this](control::TuningResult r) {
-            tuning_ = false;
-            if (!r.ok) {
-                setMessage(tr("%1 found no design: %2")
-                               .arg(presets_->methodTitle(), QString::fromStdString(r.error)),
-                           true);
-                updateApplyState();
-                Q_EMIT tuned(false);
-                return;
-            }
-            setGains(r.gains);
-            setReferencePath(r.reference);  // empty for the 1-DOF methods
-            setMessage(r.note.empty() ? tr("%1: settling %2 s, overshoot %3%, Ms %4")
-                                            .arg(presets_->methodTitle())
-                                            .arg(r.step.settlingTime, 0, 'f', 1)
-                                            .arg(r.step.overshootPercent, 0, 'f', 2)
-                                            .arg(r.margins.ms, 0, 'f', 2)
-                                      : QString::fromStdString(r.note),
-                       r.step.saturates() || !r.rangeLimited.empty());
-            Q_EMIT tuned(true);
-        },
-        [this](const QString& why) {
-            tuning_ = false;
-            setMessage(tr("tuning failed: %1").arg(why), true);
-            updateApplyState();
-            Q_EMIT tuned(false);
-        });
     return true;
+}
+
+void TuningPage::onTuned(const control::TuningResult& r) {
+    if (!r.ok) {
+        setMessage(tr("%1 found no design: %2")
+                       .arg(presets_->methodTitle(), QString::fromStdString(r.error)),
+                   true);
+        Q_EMIT tuned(false);
+        return;
+    }
+    setGains(r.gains);
+    setReferencePath(r.reference);  // empty for the 1-DOF methods
+    setMessage(r.note.empty() ? tr("%1: settling %2 s, overshoot %3%, Ms %4")
+                                    .arg(presets_->methodTitle())
+                                    .arg(r.step.settlingTime, 0, 'f', 1)
+                                    .arg(r.step.overshootPercent, 0, 'f', 2)
+                                    .arg(r.margins.ms, 0, 'f', 2)
+                              : QString::fromStdString(r.note),
+               r.step.saturates() || !r.rangeLimited.empty());
+    Q_EMIT tuned(true);
 }
 
 bool TuningPage::apply() {
@@ -474,12 +389,7 @@ bool TuningPage::apply() {
         setMessage(tr("not connected"), true);
         return false;
     }
-    QJsonObject predicted;
-    for (const auto& [key, value] : control::loopFigures(current_.metrics, current_.margins))
-        predicted.insert(QString::fromStdString(key), data::jsonNumber(value));
-    predicted.insert(QStringLiteral("stable"), current_.margins.stable);
-    predicted.insert(QStringLiteral("ts"), options_.ts);
-    predicted.insert(QStringLiteral("amplitude_counts"), options_.amplitude);
+    const QJsonObject predicted = session::predictedFigures(current_, options_);
     // The design as a whole: gains, weights, reference path and the inverse state it was
     // made for (a model identified through the PI inverse: "Run through the PI inverse").
     session::ServoDesign design{gains(), reference_, modelBox_->throughInverse()};
@@ -549,10 +459,8 @@ void TuningPage::onExperimentEnded(experiment::Experiment* e) {
     const bool ok = e->status() == experiment::Status::Completed && cl;
     if (ok) {
         const QJsonObject result = e->result();
+        // The run's figures as it stored them (stepMetricsJson: peak_u among them).
         lastMeasured_ = result[QLatin1String("measured")].toObject();
-        lastMeasured_.insert(QStringLiteral("peak_u"),
-                             cl->measured().u.size() ? cl->measured().u.cwiseAbs().maxCoeff()
-                                                     : std::numeric_limits<double>::quiet_NaN());
         lastTrial_ = cl->trialId();
         // The test's records start before the step; the prediction at the step.
         const double pre =

@@ -11,6 +11,7 @@
 // overlays what the stack did on what the model predicted.
 #include "control/tuning.h"
 #include "ident/transfer_function.h"
+#include "pages/tuning/device_bar.h"
 #include "pages/tuning/gain_editor.h"
 #include "pages/tuning/metrics_table.h"
 #include "pages/tuning/model_box.h"
@@ -59,7 +60,6 @@ class TuningPage : public QWidget {
 public:
     /// The order of GainEditor::Gain (the tests name the fields by it).
     enum Gain { Kp, Ki, Kd, N, GainCount };
-    enum class Baseline { Paper, Applied };
 
     explicit TuningPage(session::AppSession& session, QWidget* parent = nullptr);
     ~TuningPage() override;
@@ -75,10 +75,10 @@ public:
     QDoubleSpinBox* cSpin() const { return gainEditor_->cSpin(); }
     QComboBox* presetCombo() const { return presets_->methodCombo(); }
     QPushButton* tuneButton() const { return presets_->tuneButton(); }
-    QPushButton* applyButton() const { return apply_; }
-    QPushButton* revertButton() const { return revert_; }
-    QPushButton* runButton() const { return run_; }
-    QComboBox* baselineCombo() const { return baseline_; }
+    QPushButton* applyButton() const { return deviceBar_->applyButton(); }
+    QPushButton* revertButton() const { return deviceBar_->revertButton(); }
+    QPushButton* runButton() const { return deviceBar_->runButton(); }
+    QComboBox* baselineCombo() const { return deviceBar_->baselineCombo(); }
     QLineEdit* modelEdit() const { return modelBox_->modelEdit(); }
     QDoubleSpinBox* sampleTimeSpin() const { return modelBox_->sampleTimeSpin(); }
     QDoubleSpinBox* restVoltsSpin() const { return modelBox_->restVoltsSpin(); }
@@ -165,20 +165,15 @@ private:
     void takeServoDesign();
     void reloadTrials();
     void onExperimentEnded(experiment::Experiment* e);
+    void onTuned(const control::TuningResult& r);
     void setMessage(const QString& text, bool error);
-    double stepCounts() const;
-    control::PredictionOptions predictionOptions(const control::PidGains& g) const;
 
     session::AppSession& session_;
     ident::TransferFunction model_;
     ModelBox* modelBox_ = nullptr;
     GainEditor* gainEditor_ = nullptr;
     TunePresets* presets_ = nullptr;
-    QComboBox* baseline_ = nullptr;
-    QPushButton* apply_ = nullptr;
-    QPushButton* revert_ = nullptr;
-    QPushButton* run_ = nullptr;
-    QLabel* editedLabel_ = nullptr;
+    DeviceBar* deviceBar_ = nullptr;
     QLabel* message_ = nullptr;
     PredictionPlots* plots_ = nullptr;
     MetricsTable* metrics_ = nullptr;
@@ -198,7 +193,6 @@ private:
     QPointer<experiment::Experiment> closedLoop_;
     QJsonObject lastMeasured_;  // figures of the last closed-loop step from this page
     qint64 lastTrial_ = -1;
-    bool tuning_ = false;
 };
 
 }  // namespace piezo::ui

@@ -60,17 +60,9 @@ void TraceItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleM
     for (const auto& c : columns_) {
         if (c.firstSegment != segment)
             flush();  // never a line across a restart or a gap
-        const double xa = xMap.transform(c.tFirst);
-        const double xb = xMap.transform(c.tLast);
-        line << QPointF(xa, yMap.transform(c.yFirst));
-        if (c.yMin != c.yMax) {
-            const double xm = 0.5 * (xa + xb);
-            const bool risingFirst = c.yFirst <= c.yLast;
-            line << QPointF(xm, yMap.transform(risingFirst ? c.yMin : c.yMax))
-                 << QPointF(xm, yMap.transform(risingFirst ? c.yMax : c.yMin));
-        }
-        if (c.tLast != c.tFirst || c.yLast != c.yFirst)
-            line << QPointF(xb, yMap.transform(c.yLast));
+        appendColumnPoints(
+            line, c, [&](double t) { return xMap.transform(t); },
+            [&](double v) { return yMap.transform(v); });
         if (c.lastSegment != c.firstSegment) {
             flush();
         }

@@ -6,12 +6,31 @@
 #include "data/minmax_trace.h"
 
 #include <QPen>
+#include <QPolygonF>
 
 #include <qwt_plot_item.h>
 
 #include <vector>
 
 namespace piezo::ui {
+
+/// The points a column is drawn with, placed by x(t) and y(value): its first value, its min
+/// and max half-way (in the order that joins the first and the last without a spike), its
+/// last value. The live traces draw their columns so, and so does a decimated curve.
+template <class X, class Y>
+void appendColumnPoints(QPolygonF& line, const data::MinMaxTrace::Column& c, X x, Y y) {
+    const double xa = x(c.tFirst);
+    const double xb = x(c.tLast);
+    line << QPointF(xa, y(c.yFirst));
+    if (c.yMin != c.yMax) {
+        const double xm = 0.5 * (xa + xb);
+        const bool risingFirst = c.yFirst <= c.yLast;
+        line << QPointF(xm, y(risingFirst ? c.yMin : c.yMax))
+             << QPointF(xm, y(risingFirst ? c.yMax : c.yMin));
+    }
+    if (c.tLast != c.tFirst || c.yLast != c.yFirst)
+        line << QPointF(xb, y(c.yLast));
+}
 
 class TraceItem : public QwtPlotItem {
 public:

@@ -121,6 +121,23 @@ double ModelBox::stepNm() const {
     return stepNm_->value();
 }
 
+control::PredictionOptions ModelBox::predictionConditions() const {
+    control::PredictionOptions o;
+    o.ts = sampleTime();
+    o.amplitude = stepNm() / experiment::ClosedLoopParams{}.nominalNmPerCount;
+    const double u0 = protocol::voltsToCode(restVolts());
+    o.limits = {-u0, double(protocol::kDacMax) - u0, 0.0};
+    return o;
+}
+
+void ModelBox::setTuningConditions(control::TuningOptions* o) const {
+    o->ts = sampleTime();
+    o->restOutput = protocol::voltsToCode(restVolts());
+    o->step = stepNm() / experiment::ClosedLoopParams{}.nominalNmPerCount;
+    o->uMin = 0;
+    o->uMax = protocol::kDacMax;
+}
+
 bool ModelBox::throughInverse() const {
     return throughInverse_->isChecked();
 }

@@ -3,6 +3,7 @@
 // is and where it came from, editable as NUM/DEN, the channel's active model or eq. (1)),
 // the sample time, the rest output, whether the run goes through the PI inverse, and the
 // step. It parses what is typed and says what the operator asked for; the page decides.
+#include "control/tuning.h"
 #include "ident/transfer_function.h"
 
 #include <QGroupBox>
@@ -30,6 +31,14 @@ public:
     double stepNm() const;
     bool throughInverse() const;
     void setRestVolts(double volts);
+    /// The loop's conditions as the prediction takes them: the sample time, the step in
+    /// sensor counts (at the closed-loop run's nominal nm per count) and the DAC's range
+    /// around the rest output.
+    control::PredictionOptions predictionConditions() const;
+    /// The same for the tuning methods: the step asked from the rest output, inside the
+    /// DAC's range (every method's prediction simulates it, itae searches within it, 2dof's
+    /// feedforward stays in its headroom).
+    void setTuningConditions(control::TuningOptions* o) const;
 
     QLineEdit* modelEdit() const { return edit_; }
     QDoubleSpinBox* sampleTimeSpin() const { return ts_; }

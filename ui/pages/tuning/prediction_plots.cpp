@@ -3,6 +3,7 @@
 #include "control/performance_limits.h"
 #include "pages/tuning/metrics_table.h"
 #include "plots/plot_tools.h"
+#include "plots/trace_item.h"
 
 #include <QVBoxLayout>
 
@@ -24,31 +25,25 @@ namespace piezo::ui {
 namespace {
 
 QVector<QPointF> points(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double shift = 0.0) {
-    QVector<QPointF> p;
     const Eigen::Index n = std::min(x.size(), y.size());
     // From the step on: what comes before it (a shifted measurement's pre-step second)
     // would stretch the time axis to the left.
     Eigen::Index first = 0;
     while (first < n && x(first) + shift < 0)
         ++first;
-    // A plot of ~1000 px needs no more than a few thousand points; keep the extremes of
-    // each bucket so kicks and peaks stay visible.
-    const Eigen::Index bucket = std::max<Eigen::Index>(1, n / 2000);
-    p.reserve(static_cast<int>(2 * n / bucket + 2));
-    for (Eigen::Index k = first; k < n; k += bucket) {
-        const Eigen::Index end = std::min(n, k + bucket);
-        Eigen::Index lo = k, hi = k;
-        for (Eigen::Index j = k; j < end; ++j) {
-            if (y(j) < y(lo))
-                lo = j;
-            if (y(j) > y(hi))
-                hi = j;
-        }
-        const Eigen::Index a = std::min(lo, hi), b = std::max(lo, hi);
-        p.append({x(a) + shift, y(a)});
-        if (b != a)
-            p.append({x(b) + shift, y(b)});
-    }
+    // A plot of ~1000 px needs no more than a few thousand points: the curve is drawn from
+    // the min/max columns of data::MinMaxTrace, so kicks and peaks stay visible.
+    const Eigen::VectorXd t = x.segment(first, n - first).array() + shift;
+    data::MinMaxTrace trace;
+    trace.assign(t.data(), y.data() + first, static_cast<std::size_t>(n - first), 0);
+    QPolygonF p;
+    if (trace.empty())
+        return p;
+    std::vector<data::MinMaxTrace::Column> columns;
+    trace.columns(trace.firstTime(), trace.lastTime(), 2000, columns);
+    const auto same = [](double v) { return v; };
+    for (const auto& c : columns)
+        appendColumnPoints(p, c, same, same);
     return p;
 }
 

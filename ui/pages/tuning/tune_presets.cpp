@@ -1,5 +1,7 @@
 #include "pages/tuning/tune_presets.h"
 
+#include "data/background.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -74,6 +76,29 @@ control::TuningOptions TunePresets::options() const {
     if (maxMs_->value() > 1.0)
         o.maxMs = maxMs_->value();
     return o;
+}
+
+bool TunePresets::start(const ident::TransferFunction& g, const control::TuningOptions& options) {
+    control::TuningMethod m;
+    if (running_ || !method(&m))
+        return false;
+    setRunning(true);
+    data::runInBackground(
+        this, [g, m, options] { return control::tunePid(g, m, options); },
+        [this](control::TuningResult r) {
+            setRunning(false);
+            Q_EMIT finished(r);
+        },
+        [this](const QString& why) {
+            setRunning(false);
+            Q_EMIT failed(why);
+        });
+    return true;
+}
+
+void TunePresets::setRunning(bool running) {
+    running_ = running;
+    tune_->setEnabled(!running);
 }
 
 }  // namespace piezo::ui

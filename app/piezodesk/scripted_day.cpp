@@ -1,5 +1,6 @@
 #include "scripted_day.h"
 
+#include "experiment/kinds.h"
 #include "main_window.h"
 #include "pages/experiment_page.h"
 #include "pages/identification_page.h"
@@ -24,21 +25,24 @@
 
 namespace piezodesk {
 
+using piezo::experiment::Kind;
+using piezo::experiment::kindName;
+
 std::vector<Stage> quickDay() {
     return {
-        {QStringLiteral("init"), {{QStringLiteral("samples"), QStringLiteral("100")}}},
-        {QStringLiteral("sweep"),
+        {kindName(Kind::Init), {{QStringLiteral("samples"), QStringLiteral("100")}}},
+        {kindName(Kind::Sweep),
          {{QStringLiteral("increment"), QStringLiteral("15")},
           {QStringLiteral("dwell"), QStringLiteral("400")}}},
-        {QStringLiteral("step"),
+        {kindName(Kind::Step),
          {{QStringLiteral("to"), QStringLiteral("60")},
           {QStringLiteral("max-duration"), QStringLiteral("600")}}},
         {QStringLiteral("identification"), {}, Stage::Kind::Identification},
-        {QStringLiteral("verify"), {{QStringLiteral("settle"), QStringLiteral("400")}}},
+        {kindName(Kind::Verify), {{QStringLiteral("settle"), QStringLiteral("400")}}},
         {QStringLiteral("tuning"),
          {{QStringLiteral("method"), QStringLiteral("itae")}},
          Stage::Kind::Tuning},
-        {QStringLiteral("closed-loop"), {{QStringLiteral("duration"), QStringLiteral("700")}}},
+        {kindName(Kind::ClosedLoop), {{QStringLiteral("duration"), QStringLiteral("700")}}},
         {QStringLiteral("position"), {}, Stage::Kind::Position},
     };
 }

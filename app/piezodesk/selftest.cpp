@@ -1,5 +1,6 @@
 #include "selftest.h"
 
+#include "experiment/kinds.h"
 #include "main_window.h"
 #include "models/model_table_model.h"
 #include "models/runs_model.h"
@@ -134,7 +135,8 @@ private:
     void day() {
         std::vector<Stage> stages;
         for (const Stage& s : quickDay())
-            if (s.page != QLatin1String("verify") && s.page != QLatin1String("closed-loop"))
+            if (!piezo::experiment::isKind(s.page, piezo::experiment::Kind::Verify) &&
+                !piezo::experiment::isKind(s.page, piezo::experiment::Kind::ClosedLoop))
                 stages.push_back(s);
         auto* script = new ScriptedDay(w_, stages, this);
         script_ = script;

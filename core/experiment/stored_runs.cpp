@@ -3,6 +3,7 @@
 #include "experiment/stored_runs.h"
 
 #include "experiment/catalog_detail.h"
+#include "experiment/kinds.h"
 #include "ident/record_csv.h"
 #include "store/session_store.h"
 
@@ -16,7 +17,7 @@ namespace piezo::experiment {
 namespace {
 
 std::optional<InverseSource> inverseOf(const store::RunInfo& run) {
-    if (run.type != QLatin1String("sweep") || run.status != store::RunStatus::Completed)
+    if (!isKind(run.type, Kind::Sweep) || run.status != store::RunStatus::Completed)
         return std::nullopt;
     const QJsonArray c =
         run.result[QLatin1String("fit")].toObject()[QLatin1String("coefficients")].toArray();
@@ -131,7 +132,7 @@ std::vector<store::RunInfo> stepRuns(store::SessionStore& store) {
     std::vector<store::RunInfo> out;
     for (store::RunInfo& r : store.runs())
         if (r.status == store::RunStatus::Completed &&
-            (r.type == QLatin1String("step") || r.type == QLatin1String("identify")))
+            (isKind(r.type, Kind::Step) || isKind(r.type, Kind::Identify)))
             out.push_back(std::move(r));
     return out;
 }
@@ -142,8 +143,8 @@ std::optional<StepRecord> stepRecord(store::SessionStore& store, qint64 runId, Q
         *error = tr("there is no run %1 in the session").arg(runId);
         return std::nullopt;
     }
-    const bool identify = run->type == QLatin1String("identify");
-    if ((run->type != QLatin1String("step") && !identify) ||
+    const bool identify = isKind(run->type, Kind::Identify);
+    if ((!isKind(run->type, Kind::Step) && !identify) ||
         run->status != store::RunStatus::Completed) {
         *error = tr("run %1 is a %2 run (%3), not a completed step test or identification run")
                      .arg(runId)

@@ -1,9 +1,48 @@
 #include "cli_device.h"
 
 #include <QEventLoop>
+#include <QSocketNotifier>
 #include <QTimer>
 
+#include <unistd.h>
+
+#include <csignal>
+
 namespace piezoctl {
+
+namespace {
+int sigPipe[2] = {-1, -1};
+void onSignal(int) {
+    const char c = 1;
+    [[maybe_unused]] const auto n = ::write(sigPipe[1], &c, 1);  // async-signal-safe
+}
+}  // namespace
+
+InterruptWatch::InterruptWatch(std::function<void()> interrupted)
+    : interrupted_(std::move(interrupted)) {
+    if (::pipe(sigPipe) != 0)
+        return;
+    notifier_ = std::make_unique<QSocketNotifier>(sigPipe[0], QSocketNotifier::Read);
+    QObject::connect(notifier_.get(), &QSocketNotifier::activated, [this] {
+        char c;
+        [[maybe_unused]] const auto n = ::read(sigPipe[0], &c, 1);
+        interrupted_();
+    });
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+}
+
+InterruptWatch::~InterruptWatch() {
+    stop();
+}
+
+void InterruptWatch::stop() {
+    if (!notifier_)
+        return;
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    notifier_.reset();
+}
 
 using piezo::device::DeviceClient;
 using piezo::device::Reply;

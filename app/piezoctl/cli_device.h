@@ -7,6 +7,8 @@
 
 #include <QEventLoop>
 
+class QSocketNotifier;
+
 #include <functional>
 #include <memory>
 #include <optional>
@@ -16,6 +18,22 @@ namespace piezoctl {
 /// Connects to `address`; on failure prints one line on io.err and returns null.
 std::unique_ptr<piezo::device::DeviceClient> connectDevice(const QString& address, CommandIo& io,
                                                            int timeoutMs = 5000);
+
+/// Ctrl-C and SIGTERM while it watches: the handlers only write a byte to a pipe (what is
+/// async-signal-safe) and `interrupted` runs on the event loop; stop() (or the end of its
+/// life) gives the signals their default handlers back.
+class InterruptWatch {
+public:
+    explicit InterruptWatch(std::function<void()> interrupted);
+    ~InterruptWatch();
+    InterruptWatch(const InterruptWatch&) = delete;
+    InterruptWatch& operator=(const InterruptWatch&) = delete;
+    void stop();
+
+private:
+    std::function<void()> interrupted_;
+    std::unique_ptr<QSocketNotifier> notifier_;
+};
 
 /// Sends a query (text ends in '?') or a write and waits for its reply.
 piezo::device::Reply runCommand(piezo::device::DeviceClient& client, const QString& command,

@@ -12,12 +12,9 @@
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QEventLoop>
-#include <QSocketNotifier>
 #include <QTimer>
 
-#include <unistd.h>
 #include <cmath>
-#include <csignal>
 #include <memory>
 #include <optional>
 
@@ -45,12 +42,6 @@ const char* const kUsage =
     "  ADDR: sim[?speed=N&seed=N] (default; an embedded controller of its own),\n"
     "        tcp://HOST[:PORT], serial:/dev/ttyUSB0[?baud=115200]\n"
     "  Exit 0 done, 1 failed or stopped early, 2 bad input.\n";
-
-int sigPipe[2] = {-1, -1};
-void onSignal(int) {
-    const char c = 1;
-    [[maybe_unused]] const auto n = ::write(sigPipe[1], &c, 1);  // async-signal-safe
-}
 
 // Runs one asynchronous call to its callback in a local event loop (the client's own
 // timeouts bound it), as a command-line tool may.
@@ -268,25 +259,16 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
             stoppedBy = QStringLiteral("no end within %1 s (--timeout)").arg(limitS);
             loop.quit();
         });
-        std::unique_ptr<QSocketNotifier> sigNotifier;
-        if (::pipe(sigPipe) == 0) {
-            sigNotifier = std::make_unique<QSocketNotifier>(sigPipe[0], QSocketNotifier::Read);
-            QObject::connect(sigNotifier.get(), &QSocketNotifier::activated, &loop, [&] {
-                char c;
-                [[maybe_unused]] const auto n = ::read(sigPipe[0], &c, 1);
-                stoppedBy = QStringLiteral("interrupted");
-                loop.quit();
-            });
-            std::signal(SIGINT, onSignal);
-            std::signal(SIGTERM, onSignal);
-        }
+        piezoctl::InterruptWatch interrupt([&] {
+            stoppedBy = QStringLiteral("interrupted");
+            loop.quit();
+        });
         if (!idle) {
             poll.start();
             deadline.start(static_cast<int>(std::min(limitS * 1000.0, 2.0e9)));
             loop.exec();
         }
-        std::signal(SIGINT, SIG_DFL);
-        std::signal(SIGTERM, SIG_DFL);
+        interrupt.stop();
         poll.stop();
         if (!idle) {
             rc = 1;

@@ -15,11 +15,10 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSocketNotifier>
 
 #include <unistd.h>
+
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
@@ -52,12 +51,6 @@ QString usage() {
         "data folder. Ctrl-C cancels: the channel is left at 0 V in open loop and the run is\n"
         "marked cancelled. Exit 0 done, 1 failed or cancelled, 2 bad input.\n");
     return u;
-}
-
-int sigPipe[2] = {-1, -1};
-void onSigint(int) {
-    const char c = 1;
-    [[maybe_unused]] const auto n = ::write(sigPipe[1], &c, 1);  // async-signal-safe
 }
 
 QString progressLine(double fraction, double eta, const QString& message, bool tty) {
@@ -204,27 +197,18 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
                      });
 
     // Ctrl-C through a self-pipe: the handler only writes a byte; the event loop cancels.
-    std::unique_ptr<QSocketNotifier> sigNotifier;
-    if (::pipe(sigPipe) == 0) {
-        sigNotifier = std::make_unique<QSocketNotifier>(sigPipe[0], QSocketNotifier::Read);
-        QObject::connect(sigNotifier.get(), &QSocketNotifier::activated, &loop, [&] {
-            char c;
-            [[maybe_unused]] const auto n = ::read(sigPipe[0], &c, 1);
-            io.err << (tty ? "\n" : "") << "piezoctl run: cancelling (the channel goes to 0 V)\n";
-            io.err.flush();
-            experiment->cancel();
-        });
-        std::signal(SIGINT, onSigint);
-        std::signal(SIGTERM, onSigint);
-    }
+    piezoctl::InterruptWatch interrupt([&] {
+        io.err << (tty ? "\n" : "") << "piezoctl run: cancelling (the channel goes to 0 V)\n";
+        io.err.flush();
+        experiment->cancel();
+    });
     if (!experiment->start()) {
         io.err << "piezoctl run: " << experiment->failureReason() << "\n";
         return 2;
     }
     if (experiment->status() == Status::Running)
         loop.exec();
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    interrupt.stop();
     if (tty)
         io.err << "\n";
     for (const auto& w : experiment->warnings())

@@ -1093,22 +1093,22 @@
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="34"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="35"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>Sweep-Lauf %1 lief nur in eine Richtung; ein Hysteresemodell braucht direction updown</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="37"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="38"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>Sweep-Lauf %1 hat mehr als 2000 Stufen und speicherte keine Punkte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="47"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="48"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>Sweep-Lauf %1 hat %2 Stufen (beide Äste); ein Hysteresemodell mit %3 Operatoren braucht mindestens %4: wiederholen Sie den Sweep mit kleinerer Schrittweite, zum Beispiel %5 V über %6..%7 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="70"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="71"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
@@ -1124,57 +1124,57 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="95"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="96"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="100"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="101"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="142"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="143"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="148"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="149"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="162"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="163"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="176"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="177"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="182"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="182"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="203"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="212"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="213"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="221"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="222"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
@@ -1289,22 +1289,22 @@
         <translation>unvollständig: %1 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="234"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="235"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="113"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="114"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi braucht einen Auf-Ab-Sweep von Kanal %1 in der Sitzung (Sweep mit direction updown ausführen)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="120"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="121"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="123"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="124"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1, PI-Modell (%2 Operatoren, Fit %3 Counts RMS)</translation>
     </message>
@@ -1312,217 +1312,217 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="216"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="231"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="234"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="236"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="243"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="253"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="252"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="262"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="277"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="273"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1: Ein Vorsteuerfilter oder Impulse brauchen ein Sollwertfilter (der Referenzpfad von piezoctl tune --method 2dof hat alle drei)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="279"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1: Der Referenzpfad läuft mit der Sprung-Führungsgröße, nicht mit %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="298"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="294"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="322"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="318"/>
         <source>moving to %1 V</source>
         <translation>Fahren auf %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="332"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
         <source>reading the sequence&apos;s state</source>
         <translation>Lesen des Sequenzzustands</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="331"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>in Ruhe bei %1 V: %2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>die Fahrt auf %1 V wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="352"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="348"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="404"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="403"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="414"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="410"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="412"/>
         <source>sending the reference path</source>
         <translation>Senden des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="422"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="418"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="388"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="428"/>
         <source>switching the reference path off failed: %1</source>
         <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="438"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="434"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="450"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="446"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="458"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="454"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="474"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="470"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="536"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="532"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="640"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="636"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1590,7 +1590,7 @@
         <translation>Kanal %1 konnte nicht in den sicheren Zustand gebracht werden: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="37"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
     </message>
@@ -1611,57 +1611,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="35"/>
+        <location filename="../core/experiment/init_step.cpp" line="30"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples muss 2..100000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="37"/>
+        <location filename="../core/experiment/init_step.cpp" line="32"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period muss 0,001..60 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="39"/>
+        <location filename="../core/experiment/init_step.cpp" line="34"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="41"/>
+        <location filename="../core/experiment/init_step.cpp" line="36"/>
         <source>the watch for rest must be 0..3600 s, not %1</source>
         <translation>das Warten auf Ruhe muss 0..3600 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="53"/>
+        <location filename="../core/experiment/init_step.cpp" line="48"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="54"/>
+        <location filename="../core/experiment/init_step.cpp" line="49"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="94"/>
+        <location filename="../core/experiment/init_step.cpp" line="89"/>
         <source>initialization: %1/%2 samples</source>
         <translation>Initialisierung: %1/%2 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="107"/>
+        <location filename="../core/experiment/init_step.cpp" line="102"/>
         <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
         <translation>Initialisierung: nicht in Ruhe; Drift wird beobachtet (%1 s von %2 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="119"/>
+        <location filename="../core/experiment/init_step.cpp" line="114"/>
         <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
         <translation>der Stapel kam %1 s nach Beginn der Messung zur Ruhe (Nullpunkt dann %2 nm): nach einer Bewegung so lange vor dem Initialisieren warten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="122"/>
         <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
         <translation>driftet %2 s nach Beginn der Messung noch mit %1 nm/s: vor dem Initialisieren länger warten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="139"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>Drift von %1 nm über %2 s übersteigt %3 nm: Der Aktor war nicht in Ruhe</translation>
     </message>
@@ -1692,97 +1692,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <location filename="../core/experiment/init_step.cpp" line="178"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 muss 0..150 V betragen, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="185"/>
+        <location filename="../core/experiment/init_step.cpp" line="180"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="188"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="190"/>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="192"/>
+        <location filename="../core/experiment/init_step.cpp" line="187"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="197"/>
+        <location filename="../core/experiment/init_step.cpp" line="192"/>
         <source>settling window must be at least one sample</source>
         <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="199"/>
+        <location filename="../core/experiment/init_step.cpp" line="194"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="201"/>
+        <location filename="../core/experiment/init_step.cpp" line="196"/>
         <source>settling band must be in (0, 1)</source>
         <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="206"/>
+        <location filename="../core/experiment/init_step.cpp" line="201"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>die Gerade des Sweeps muss steigen (Steigung &gt; 0 Counts pro Code)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="208"/>
+        <location filename="../core/experiment/init_step.cpp" line="203"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="223"/>
+        <location filename="../core/experiment/init_step.cpp" line="218"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="226"/>
+        <location filename="../core/experiment/init_step.cpp" line="221"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="230"/>
+        <location filename="../core/experiment/init_step.cpp" line="225"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="235"/>
+        <location filename="../core/experiment/init_step.cpp" line="230"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="256"/>
+        <location filename="../core/experiment/init_step.cpp" line="251"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="266"/>
+        <location filename="../core/experiment/init_step.cpp" line="261"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="272"/>
+        <location filename="../core/experiment/init_step.cpp" line="267"/>
         <source>starting the step sequence</source>
         <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="298"/>
+        <location filename="../core/experiment/init_step.cpp" line="293"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="303"/>
+        <location filename="../core/experiment/init_step.cpp" line="298"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
@@ -1790,87 +1790,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) muss über from (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) darf den Bereich (%2 V) nicht überschreiten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="78"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell muss größer als 0 und höchstens 1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="82"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>Der Mittelungsanteil muss in (0, 1] liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="83"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction muss up (aufwärts), down (abwärts) oder updown (auf und ab) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="87"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>Der Grad des Fits muss 1..5 sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="106"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="104"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="107"/>
         <source>starting the staircase</source>
         <translation>Treppe wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="125"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="123"/>
         <source>reading the staircase&apos;s state</source>
         <translation>Zustand der Treppe wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="126"/>
         <source>sweep: %1 levels of %2</source>
         <translation>Kennlinie: %1 von %2 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="130"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
         <source>the staircase was aborted on the device</source>
         <translation>Die Treppe wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="188"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>Nur %1 Stufen wurden aufgezeichnet, zu wenige für den Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="197"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="195"/>
         <source>steady-state fit: %1</source>
         <translation>Stationärer Fit: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="223"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="221"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>%1 von %2 erwarteten Stufen aufgezeichnet</translation>
     </message>
@@ -1878,102 +1878,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
         <source>at least one target is needed</source>
         <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
         <source>the static intercept must be finite</source>
         <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
         <source>target %1 is not a number</source>
         <translation>Ziel %1 ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="273"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="271"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="276"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="307"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="318"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="322"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="344"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="342"/>
         <source>approaching from %1 V</source>
         <translation>Anfahrt von %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="353"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="362"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="360"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="397"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="395"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="448"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="446"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
@@ -6990,7 +6990,7 @@ Parameter
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>

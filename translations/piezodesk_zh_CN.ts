@@ -1104,77 +1104,77 @@
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="34"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="35"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>扫描运行 %1 只朝一个方向；迟滞模型需要“先升后降”方向的扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="37"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="38"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>扫描运行 %1 超过 2000 级，未保存数据点</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="47"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="48"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>扫描运行 %1 有 %2 个电平（两个分支）；%3 个算子的迟滞模型至少需要 %4 个：请以更小的增量重新扫描，例如在 %6..%7 V 上取 %5 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="70"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="71"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>扫描运行 %1：迟滞拟合：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="95"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="96"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="100"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="101"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="142"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="143"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="148"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="149"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="162"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="163"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="176"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="177"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="182"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="181"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="182"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="203"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="212"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="213"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="221"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="222"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
@@ -1289,22 +1289,22 @@
         <translation>部分：%1 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="234"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="235"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="113"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="114"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi 需要会话中通道 %1 的先升后降扫描（以“先升后降”方向运行扫描）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="120"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="121"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="123"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="124"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1，PI 模型（%2 个算子，拟合 %3 计数 RMS）</translation>
     </message>
@@ -1312,217 +1312,217 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="202"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="216"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="231"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="234"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="236"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="243"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="253"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="252"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="262"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="277"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="273"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="279"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="298"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="294"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="322"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="318"/>
         <source>moving to %1 V</source>
         <translation>移动到 %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="332"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
         <source>reading the sequence&apos;s state</source>
         <translation>读取序列状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="331"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>在 %1 V 静止：%2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>移动到 %1 V 在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="352"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="348"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="404"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="403"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="414"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="410"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="412"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="422"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="418"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="388"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="428"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="438"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="434"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="450"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="446"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="458"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="454"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="474"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="470"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="536"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="532"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="640"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="636"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1590,7 +1590,7 @@
         <translation>使通道 %1 进入安全状态失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="37"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>该迟滞模型无法在设备上运行：%1</translation>
     </message>
@@ -1611,57 +1611,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="35"/>
+        <location filename="../core/experiment/init_step.cpp" line="30"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples 必须为 2..100000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="37"/>
+        <location filename="../core/experiment/init_step.cpp" line="32"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period 必须为 0.001..60 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="39"/>
+        <location filename="../core/experiment/init_step.cpp" line="34"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="41"/>
+        <location filename="../core/experiment/init_step.cpp" line="36"/>
         <source>the watch for rest must be 0..3600 s, not %1</source>
         <translation>等待静止时间须为 0..3600 秒，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="53"/>
+        <location filename="../core/experiment/init_step.cpp" line="48"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="54"/>
+        <location filename="../core/experiment/init_step.cpp" line="49"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="94"/>
+        <location filename="../core/experiment/init_step.cpp" line="89"/>
         <source>initialization: %1/%2 samples</source>
         <translation>初始化：%1/%2 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="107"/>
+        <location filename="../core/experiment/init_step.cpp" line="102"/>
         <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
         <translation>初始化：未静止；正在观察漂移（%1 秒 / %2 秒）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="119"/>
+        <location filename="../core/experiment/init_step.cpp" line="114"/>
         <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
         <translation>堆叠在读数开始 %1 秒后静止（此时零点 %2 nm）：移动后请等待这么久再初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="122"/>
         <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
         <translation>读数开始 %2 秒后仍以 %1 nm/s 漂移：初始化前请等待更久</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="139"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>%2 s 内漂移 %1 nm，超过 %3 nm：驱动器未处于静止状态</translation>
     </message>
@@ -1692,97 +1692,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <location filename="../core/experiment/init_step.cpp" line="178"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 必须为 0..150 V，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="185"/>
+        <location filename="../core/experiment/init_step.cpp" line="180"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="188"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="190"/>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="192"/>
+        <location filename="../core/experiment/init_step.cpp" line="187"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="197"/>
+        <location filename="../core/experiment/init_step.cpp" line="192"/>
         <source>settling window must be at least one sample</source>
         <translation>稳定判定窗口至少要有一个采样</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="199"/>
+        <location filename="../core/experiment/init_step.cpp" line="194"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>稳定保持时间必须 &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="201"/>
+        <location filename="../core/experiment/init_step.cpp" line="196"/>
         <source>settling band must be in (0, 1)</source>
         <translation>稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="206"/>
+        <location filename="../core/experiment/init_step.cpp" line="201"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>扫描直线必须上升（斜率 &gt; 0 计数/码）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="208"/>
+        <location filename="../core/experiment/init_step.cpp" line="203"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="223"/>
+        <location filename="../core/experiment/init_step.cpp" line="218"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="226"/>
+        <location filename="../core/experiment/init_step.cpp" line="221"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="230"/>
+        <location filename="../core/experiment/init_step.cpp" line="225"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="235"/>
+        <location filename="../core/experiment/init_step.cpp" line="230"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="256"/>
+        <location filename="../core/experiment/init_step.cpp" line="251"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="266"/>
+        <location filename="../core/experiment/init_step.cpp" line="261"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="272"/>
+        <location filename="../core/experiment/init_step.cpp" line="267"/>
         <source>starting the step sequence</source>
         <translation>正在启动阶跃序列</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="298"/>
+        <location filename="../core/experiment/init_step.cpp" line="293"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>阶跃测试：%1 s / 最长 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="303"/>
+        <location filename="../core/experiment/init_step.cpp" line="298"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>%1 s 内未达到稳态；记录在此结束</translation>
     </message>
@@ -1790,87 +1790,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) 必须高于 from (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="72"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="75"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="78"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="82"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="83"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction 必须为上升、下降或先升后降（up、down、updown），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="87"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>拟合阶次必须为 1..5，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="106"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="104"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="107"/>
         <source>starting the staircase</source>
         <translation>正在启动阶梯信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="125"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="123"/>
         <source>reading the staircase&apos;s state</source>
         <translation>正在读取阶梯信号的状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="126"/>
         <source>sweep: %1 levels of %2</source>
         <translation>扫描：%1 / %2 个电平</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="130"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
         <source>the staircase was aborted on the device</source>
         <translation>阶梯信号在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="188"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>仅记录了 %1 个电平，不足以拟合</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="197"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="195"/>
         <source>steady-state fit: %1</source>
         <translation>稳态拟合：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="223"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="221"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>已记录 %1 个电平，预期 %2 个</translation>
     </message>
@@ -1878,102 +1878,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="248"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>趋近保持时间必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
         <source>target %1 is not a number</source>
         <translation>目标 %1 不是数字</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="273"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="271"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="276"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="274"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="307"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="318"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="322"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="344"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="342"/>
         <source>approaching from %1 V</source>
         <translation>从 %1 V 趋近</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="353"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="362"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="360"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="397"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="395"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="448"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="446"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
@@ -6988,7 +6988,7 @@ parameters
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="363"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>

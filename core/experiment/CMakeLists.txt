@@ -1,6 +1,7 @@
 target_sources(piezocore PRIVATE
     experiment.h experiment.cpp
     procedures.h
+    number_text.h
     init_step.cpp
     sweep_verify.cpp
     identify.cpp

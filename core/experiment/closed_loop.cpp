@@ -4,6 +4,7 @@
 
 #include "data/json_number.h"
 #include "experiment/kinds.h"
+#include "experiment/number_text.h"
 #include "experiment/procedures.h"
 #include "store/session_store.h"
 
@@ -15,14 +16,8 @@
 
 namespace piezo::experiment {
 
-namespace {
-bool finite(double v) {
-    return std::isfinite(v);
-}
-QString num(double v) {
-    return QString::number(v, 'g', 10);
-}
-}  // namespace
+using detail::finite;
+using detail::numberText;
 
 namespace {
 // The one table of a step's figures in JSON: the key, the field, and whether it is a
@@ -227,26 +222,27 @@ QString ClosedLoopExperiment::validateParameters() const {
         return tr("PID gains refused: %1").arg(QString::fromStdString(why));
     if (!(g.b >= 0 && g.b <= 1) || !(g.c >= 0 && g.c <= 1))
         return tr("b and c (the setpoint weights) must lie in 0..1, not %1 and %2")
-            .arg(num(g.b), num(g.c));
+            .arg(numberText(g.b), numberText(g.c));
     const QString s = p_.shape;
     if (s != QLatin1String("step") && s != QLatin1String("triangle") && s != QLatin1String("sine"))
         return tr("reference must be step, triangle or sine, not '%1'").arg(s);
     if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
-        return tr("sample period must be 0.001..10 s, not %1").arg(num(p_.sampleS));
+        return tr("sample period must be 0.001..10 s, not %1").arg(numberText(p_.sampleS));
     if (s == QLatin1String("step")) {
         if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1e4)
-            return tr("pre-step time must be 0..1e4 s, not %1").arg(num(p_.preStepS));
+            return tr("pre-step time must be 0..1e4 s, not %1").arg(numberText(p_.preStepS));
         if (!finite(p_.durationS) || p_.durationS < 10 * p_.sampleS || p_.durationS > 1e5)
-            return tr("duration must be 10 samples to 1e5 s, not %1").arg(num(p_.durationS));
+            return tr("duration must be 10 samples to 1e5 s, not %1").arg(numberText(p_.durationS));
         if (p_.setpointNm && !finite(*p_.setpointNm))
             return tr("setpoint must be a number of nm");
         if (!p_.setpointNm && (!finite(p_.stepNm) || p_.stepNm == 0))
-            return tr("the step must be a non-zero number of nm, not %1").arg(num(p_.stepNm));
+            return tr("the step must be a non-zero number of nm, not %1")
+                .arg(numberText(p_.stepNm));
     } else {
         if (!finite(p_.amplitudeNm) || p_.amplitudeNm <= 0)
-            return tr("amplitude must be > 0 nm, not %1").arg(num(p_.amplitudeNm));
+            return tr("amplitude must be > 0 nm, not %1").arg(numberText(p_.amplitudeNm));
         if (!finite(p_.periodS) || p_.periodS < 10 * p_.sampleS || p_.periodS > 1e5)
-            return tr("period must be 10 samples to 1e5 s, not %1").arg(num(p_.periodS));
+            return tr("period must be 10 samples to 1e5 s, not %1").arg(numberText(p_.periodS));
         if (p_.cycles < 1 || p_.cycles > 1000)
             return tr("cycles must be 1..1000, not %1").arg(p_.cycles);
         if (p_.offsetNm && !finite(*p_.offsetNm))

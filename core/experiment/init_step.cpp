@@ -2,6 +2,7 @@
 #include "experiment/procedures.h"
 
 #include "experiment/kinds.h"
+#include "experiment/number_text.h"
 
 #include <QJsonArray>
 
@@ -11,14 +12,8 @@
 
 namespace piezo::experiment {
 
-namespace {
-bool finite(double v) {
-    return std::isfinite(v);
-}
-QString volts(double v) {
-    return QString::number(v, 'g', 10);
-}
-}  // namespace
+using detail::finite;
+using detail::numberText;
 
 // --- Initialization ---------------------------------------------------------------------
 
@@ -180,10 +175,10 @@ QJsonObject StepExperiment::parameters() const {
 QString StepExperiment::validateParameters() const {
     for (auto [name, v] : {std::pair{"from", p_.u0}, std::pair{"to", p_.u1}})
         if (!finite(v) || v < 0 || v > kFullScaleVolts)
-            return tr("%1 must be 0..150 V, not %2").arg(QLatin1String(name), volts(v));
+            return tr("%1 must be 0..150 V, not %2").arg(QLatin1String(name), numberText(v));
     if (std::abs(p_.u1 - p_.u0) < kVoltsPerCode)
         return tr("the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)")
-            .arg(volts(p_.u0), volts(p_.u1));
+            .arg(numberText(p_.u0), numberText(p_.u1));
     if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
         return tr("sample period must be 0.001..10 s, not %1").arg(p_.sampleS);
     if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1000)

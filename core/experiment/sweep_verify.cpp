@@ -3,6 +3,7 @@
 
 #include "data/json_number.h"
 #include "experiment/kinds.h"
+#include "experiment/number_text.h"
 #include "experiment/procedures.h"
 
 #include <QJsonArray>
@@ -12,13 +13,10 @@
 
 namespace piezo::experiment {
 
+using detail::finite;
+using detail::numberText;
+
 namespace {
-bool finite(double v) {
-    return std::isfinite(v);
-}
-QString num(double v) {
-    return QString::number(v, 'g', 10);
-}
 QJsonObject polyJson(const ident::PolynomialFit& f) {
     return {{"coefficients", data::jsonArray(f.coefficients)},
             {"r_squared", f.rSquared},
@@ -64,22 +62,24 @@ int SweepExperiment::levelCount() const {
 
 QString SweepExperiment::validateParameters() const {
     if (!finite(p_.fromV) || p_.fromV < 0 || p_.fromV > kFullScaleVolts)
-        return tr("from must be 0..150 V, not %1").arg(num(p_.fromV));
+        return tr("from must be 0..150 V, not %1").arg(numberText(p_.fromV));
     if (!finite(p_.toV) || p_.toV < 0 || p_.toV > kFullScaleVolts)
-        return tr("to must be 0..150 V, not %1").arg(num(p_.toV));
+        return tr("to must be 0..150 V, not %1").arg(numberText(p_.toV));
     if (p_.toV <= p_.fromV)
-        return tr("to (%1 V) must be above from (%2 V)").arg(num(p_.toV), num(p_.fromV));
+        return tr("to (%1 V) must be above from (%2 V)")
+            .arg(numberText(p_.toV), numberText(p_.fromV));
     // Half a code of tolerance: 0.0023 V (the paper's rounded figure) is one code.
     if (!finite(p_.incrementV) || p_.incrementV < 0.5 * kVoltsPerCode)
         return tr("increment must be at least one DAC code (0.0023 V), not %1")
-            .arg(num(p_.incrementV));
+            .arg(numberText(p_.incrementV));
     if (p_.incrementV > p_.toV - p_.fromV)
         return tr("increment (%1 V) must not exceed the range (%2 V)")
-            .arg(num(p_.incrementV), num(p_.toV - p_.fromV));
+            .arg(numberText(p_.incrementV), numberText(p_.toV - p_.fromV));
     if (!finite(p_.dwellS) || p_.dwellS <= 0 || p_.dwellS > 1e4)
-        return tr("dwell must be more than 0 and at most 1e4 s, not %1").arg(num(p_.dwellS));
+        return tr("dwell must be more than 0 and at most 1e4 s, not %1").arg(numberText(p_.dwellS));
     if (!finite(p_.averageFraction) || p_.averageFraction <= 0 || p_.averageFraction > 1)
-        return tr("averaging fraction must be in (0, 1], not %1").arg(num(p_.averageFraction));
+        return tr("averaging fraction must be in (0, 1], not %1")
+            .arg(numberText(p_.averageFraction));
     if (p_.direction != QLatin1String("up") && p_.direction != QLatin1String("down") &&
         p_.direction != QLatin1String("updown"))
         return tr("direction must be up, down or updown, not '%1'").arg(p_.direction);
@@ -261,7 +261,7 @@ QString VerifyExperiment::validateParameters() const {
             return why;
         for (double t : p_.targetsCounts)
             if (!finite(t))
-                return tr("target %1 is not a number").arg(num(t));
+                return tr("target %1 is not a number").arg(numberText(t));
         return {};
     }
     if (!finite(p_.slope) || p_.slope <= 0)
@@ -274,7 +274,8 @@ QString VerifyExperiment::validateParameters() const {
     for (double t : p_.targetsCounts)
         if (!finite(t) || !inv.inputFor(t))
             return tr("target %1 counts is outside the reachable range %2..%3 counts")
-                .arg(num(t), num(inv.outputFor(0)), num(inv.outputFor(kDacMax)));
+                .arg(numberText(t), numberText(inv.outputFor(0)),
+                     numberText(inv.outputFor(kDacMax)));
     return {};
 }
 
@@ -352,9 +353,9 @@ void VerifyExperiment::applyTarget() {
     approaching_ = false;
     if (usesHysteresis()) {
         const double nm = (targets_[index_] - calibration_.offsetCounts) * calibration_.nmPerCount;
-        device_.setPositionNm(channel_, nm, step(tr("positioning at %1 nm").arg(num(nm)), [this] {
-                                  waiting_ = false;
-                              }));
+        device_.setPositionNm(
+            channel_, nm,
+            step(tr("positioning at %1 nm").arg(numberText(nm)), [this] { waiting_ = false; }));
         return;
     }
     const int code = static_cast<int>(inputs_[index_]);

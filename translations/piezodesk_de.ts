@@ -251,59 +251,59 @@
         <translation>Kanal %1: Das Gerät hält ein anderes Hysteresemodell als gesendet (zurückgelesen &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="650"/>
+        <location filename="../core/device/controller.cpp" line="651"/>
         <source>channel %1: position is not a number</source>
         <translation>Kanal %1: Die Position ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="684"/>
-        <location filename="../core/device/controller.cpp" line="724"/>
+        <location filename="../core/device/controller.cpp" line="685"/>
+        <location filename="../core/device/controller.cpp" line="725"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="691"/>
-        <location filename="../core/device/controller.cpp" line="731"/>
+        <location filename="../core/device/controller.cpp" line="692"/>
+        <location filename="../core/device/controller.cpp" line="732"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="760"/>
+        <location filename="../core/device/controller.cpp" line="761"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>Grobachse %1 gibt es nicht: Die Achsen sind 1..%2 (M1 X ... M4 Z)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="786"/>
+        <location filename="../core/device/controller.cpp" line="787"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>Grobachse %1: %2 Schritte sind mehr, als ein Lauf macht (höchstens %3 in jede Richtung)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="841"/>
+        <location filename="../core/device/controller.cpp" line="842"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>Grobachse %1: %2 Hz ist keine Schrittfrequenz (mindestens %3 Hz, höchstens die halbe Servorate)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="855"/>
+        <location filename="../core/device/controller.cpp" line="856"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>Grobachse %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="922"/>
+        <location filename="../core/device/controller.cpp" line="923"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>Grobachse %1: Dieser Controller hat keine wahre Position, die nur der Simulator kennt (SIM:COAR:TRUE?): %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="931"/>
+        <location filename="../core/device/controller.cpp" line="932"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="945"/>
+        <location filename="../core/device/controller.cpp" line="946"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="959"/>
+        <location filename="../core/device/controller.cpp" line="960"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -1098,22 +1098,22 @@
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="35"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="36"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>Sweep-Lauf %1 lief nur in eine Richtung; ein Hysteresemodell braucht direction updown</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="38"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="39"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>Sweep-Lauf %1 hat mehr als 2000 Stufen und speicherte keine Punkte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="48"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="49"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>Sweep-Lauf %1 hat %2 Stufen (beide Äste); ein Hysteresemodell mit %3 Operatoren braucht mindestens %4: wiederholen Sie den Sweep mit kleinerer Schrittweite, zum Beispiel %5 V über %6..%7 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="71"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="72"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
@@ -1129,62 +1129,62 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="96"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="97"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="101"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="102"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: Lauf %1 ist keine abgeschlossene Kennlinienmessung mit Fit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="140"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="141"/>
         <source>inverse: pi: %1 fitted no rising line; a design through the inverse needs its slope</source>
         <translation>inverse: pi: %1 ergab keine steigende Gerade; ein Entwurf durch die Inverse braucht ihre Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="165"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="166"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="171"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="172"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="185"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="186"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="199"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="200"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="226"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="227"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="235"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="236"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="244"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="245"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
@@ -1299,22 +1299,22 @@
         <translation>unvollständig: %1 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="257"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="258"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="114"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="115"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi braucht einen Auf-Ab-Sweep von Kanal %1 in der Sitzung (Sweep mit direction updown ausführen)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="121"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="122"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="124"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="125"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1, PI-Modell (%2 Operatoren, Fit %3 Counts RMS)</translation>
     </message>
@@ -1322,222 +1322,222 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="201"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="213"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="215"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="224"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="230"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="237"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="239"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="243"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="253"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="252"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="262"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="277"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="273"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1: Ein Vorsteuerfilter oder Impulse brauchen ein Sollwertfilter (der Referenzpfad von piezoctl tune --method 2dof hat alle drei)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="279"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1: Der Referenzpfad läuft mit der Sprung-Führungsgröße, nicht mit %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="298"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="294"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="322"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="318"/>
         <source>moving to %1 V</source>
         <translation>Fahren auf %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="332"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
         <source>reading the sequence&apos;s state</source>
         <translation>Lesen des Sequenzzustands</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="331"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>in Ruhe bei %1 V: %2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>die Fahrt auf %1 V wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="352"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="348"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="404"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="409"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="405"/>
         <source>setting the inverse&apos;s feedforward form</source>
         <translation>Vorsteuerungsform der Inversen setzen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="411"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="421"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="417"/>
         <source>sending the reference path</source>
         <translation>Senden des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="424"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="427"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="423"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="388"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="437"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="433"/>
         <source>switching the reference path off failed: %1</source>
         <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="443"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="439"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="455"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="451"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="463"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="459"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="479"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="475"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="541"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="537"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="645"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="641"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1605,7 +1605,7 @@
         <translation>Kanal %1 konnte nicht in den sicheren Zustand gebracht werden: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="37"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>Das Hysteresemodell kann nicht auf dem Gerät laufen: %1</translation>
     </message>
@@ -1626,57 +1626,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="35"/>
+        <location filename="../core/experiment/init_step.cpp" line="30"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples muss 2..100000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="37"/>
+        <location filename="../core/experiment/init_step.cpp" line="32"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period muss 0,001..60 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="39"/>
+        <location filename="../core/experiment/init_step.cpp" line="34"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="41"/>
+        <location filename="../core/experiment/init_step.cpp" line="36"/>
         <source>the watch for rest must be 0..3600 s, not %1</source>
         <translation>das Warten auf Ruhe muss 0..3600 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="53"/>
+        <location filename="../core/experiment/init_step.cpp" line="48"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="54"/>
+        <location filename="../core/experiment/init_step.cpp" line="49"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="94"/>
+        <location filename="../core/experiment/init_step.cpp" line="89"/>
         <source>initialization: %1/%2 samples</source>
         <translation>Initialisierung: %1/%2 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="107"/>
+        <location filename="../core/experiment/init_step.cpp" line="102"/>
         <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
         <translation>Initialisierung: nicht in Ruhe; Drift wird beobachtet (%1 s von %2 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="119"/>
+        <location filename="../core/experiment/init_step.cpp" line="114"/>
         <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
         <translation>der Stapel kam %1 s nach Beginn der Messung zur Ruhe (Nullpunkt dann %2 nm): nach einer Bewegung so lange vor dem Initialisieren warten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="122"/>
         <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
         <translation>driftet %2 s nach Beginn der Messung noch mit %1 nm/s: vor dem Initialisieren länger warten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="139"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>Drift von %1 nm über %2 s übersteigt %3 nm: Der Aktor war nicht in Ruhe</translation>
     </message>
@@ -1707,97 +1707,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <location filename="../core/experiment/init_step.cpp" line="178"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 muss 0..150 V betragen, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="185"/>
+        <location filename="../core/experiment/init_step.cpp" line="180"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="188"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="190"/>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="192"/>
+        <location filename="../core/experiment/init_step.cpp" line="187"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="197"/>
+        <location filename="../core/experiment/init_step.cpp" line="192"/>
         <source>settling window must be at least one sample</source>
         <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="199"/>
+        <location filename="../core/experiment/init_step.cpp" line="194"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="201"/>
+        <location filename="../core/experiment/init_step.cpp" line="196"/>
         <source>settling band must be in (0, 1)</source>
         <translation>Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="206"/>
+        <location filename="../core/experiment/init_step.cpp" line="201"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>die Gerade des Sweeps muss steigen (Steigung &gt; 0 Counts pro Code)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="208"/>
+        <location filename="../core/experiment/init_step.cpp" line="203"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="223"/>
+        <location filename="../core/experiment/init_step.cpp" line="218"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="226"/>
+        <location filename="../core/experiment/init_step.cpp" line="221"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="230"/>
+        <location filename="../core/experiment/init_step.cpp" line="225"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="235"/>
+        <location filename="../core/experiment/init_step.cpp" line="230"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="256"/>
+        <location filename="../core/experiment/init_step.cpp" line="251"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="266"/>
+        <location filename="../core/experiment/init_step.cpp" line="261"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="272"/>
+        <location filename="../core/experiment/init_step.cpp" line="267"/>
         <source>starting the step sequence</source>
         <translation>Sprungsequenz wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="298"/>
+        <location filename="../core/experiment/init_step.cpp" line="293"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>Sprungversuch: %1 s von höchstens %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="303"/>
+        <location filename="../core/experiment/init_step.cpp" line="298"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>Kein stationärer Zustand innerhalb von %1 s; die Aufzeichnung endet dort</translation>
     </message>
@@ -1805,37 +1805,37 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to muss 0..150 V betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) muss über from (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="73"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) darf den Bereich (%2 V) nicht überschreiten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="79"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell muss größer als 0 und höchstens 1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="82"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="81"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>Der Mittelungsanteil muss in (0, 1] liegen, nicht %1</translation>
     </message>
@@ -1943,52 +1943,52 @@
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="304"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="306"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="307"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="308"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="321"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="322"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="323"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="344"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="345"/>
         <source>approaching from %1 V</source>
         <translation>Anfahrt von %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="358"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="362"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="363"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="397"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="398"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="448"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="449"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
@@ -2210,8 +2210,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="834"/>
-        <location filename="../core/session/app_session.cpp" line="863"/>
+        <location filename="../core/session/app_session.cpp" line="835"/>
+        <location filename="../core/session/app_session.cpp" line="864"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
@@ -2261,22 +2261,22 @@
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="459"/>
+        <location filename="../core/session/app_session.cpp" line="460"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="462"/>
+        <location filename="../core/session/app_session.cpp" line="463"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="472"/>
+        <location filename="../core/session/app_session.cpp" line="473"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="481"/>
+        <location filename="../core/session/app_session.cpp" line="482"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -2284,7 +2284,7 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="432"/>
+        <location filename="../core/session/app_session.cpp" line="433"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
@@ -2309,319 +2309,319 @@
         <translation>die Vorsteuerungsform der Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="437"/>
+        <location filename="../core/session/app_session.cpp" line="438"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="445"/>
+        <location filename="../core/session/app_session.cpp" line="446"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="449"/>
+        <location filename="../core/session/app_session.cpp" line="450"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="484"/>
+        <location filename="../core/session/app_session.cpp" line="485"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="515"/>
+        <location filename="../core/session/app_session.cpp" line="516"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="526"/>
+        <location filename="../core/session/app_session.cpp" line="527"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="527"/>
+        <location filename="../core/session/app_session.cpp" line="528"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="541"/>
+        <location filename="../core/session/app_session.cpp" line="542"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="562"/>
+        <location filename="../core/session/app_session.cpp" line="563"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="564"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="565"/>
+        <location filename="../core/session/app_session.cpp" line="566"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="567"/>
+        <location filename="../core/session/app_session.cpp" line="568"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="569"/>
+        <location filename="../core/session/app_session.cpp" line="570"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="570"/>
+        <location filename="../core/session/app_session.cpp" line="571"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="573"/>
-        <location filename="../core/session/app_session.cpp" line="577"/>
+        <location filename="../core/session/app_session.cpp" line="574"/>
+        <location filename="../core/session/app_session.cpp" line="578"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="574"/>
+        <location filename="../core/session/app_session.cpp" line="575"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="575"/>
+        <location filename="../core/session/app_session.cpp" line="576"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="578"/>
+        <location filename="../core/session/app_session.cpp" line="579"/>
         <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
         <translation>die Inverse läuft in der Kaskadenform, nicht in der Vorsteuerungsform, für die der Entwurf gemacht ist</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="660"/>
+        <location filename="../core/session/app_session.cpp" line="661"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="664"/>
+        <location filename="../core/session/app_session.cpp" line="665"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="674"/>
+        <location filename="../core/session/app_session.cpp" line="675"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="717"/>
+        <location filename="../core/session/app_session.cpp" line="718"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="719"/>
+        <location filename="../core/session/app_session.cpp" line="720"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="741"/>
+        <location filename="../core/session/app_session.cpp" line="742"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="759"/>
+        <location filename="../core/session/app_session.cpp" line="760"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="764"/>
+        <location filename="../core/session/app_session.cpp" line="765"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="766"/>
+        <location filename="../core/session/app_session.cpp" line="767"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="769"/>
+        <location filename="../core/session/app_session.cpp" line="770"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="771"/>
+        <location filename="../core/session/app_session.cpp" line="772"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="832"/>
+        <location filename="../core/session/app_session.cpp" line="833"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="841"/>
+        <location filename="../core/session/app_session.cpp" line="842"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="846"/>
+        <location filename="../core/session/app_session.cpp" line="847"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="860"/>
+        <location filename="../core/session/app_session.cpp" line="861"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="874"/>
+        <location filename="../core/session/app_session.cpp" line="875"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="877"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="897"/>
+        <location filename="../core/session/app_session.cpp" line="898"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="907"/>
+        <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="909"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="918"/>
+        <location filename="../core/session/app_session.cpp" line="919"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="919"/>
+        <location filename="../core/session/app_session.cpp" line="920"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="922"/>
+        <location filename="../core/session/app_session.cpp" line="923"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="955"/>
+        <location filename="../core/session/app_session.cpp" line="956"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="957"/>
+        <location filename="../core/session/app_session.cpp" line="958"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="960"/>
         <location filename="../core/session/app_session.cpp" line="961"/>
+        <location filename="../core/session/app_session.cpp" line="962"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="972"/>
+        <location filename="../core/session/app_session.cpp" line="973"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="990"/>
+        <location filename="../core/session/app_session.cpp" line="991"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1002"/>
+        <location filename="../core/session/app_session.cpp" line="1003"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="1007"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1017"/>
+        <location filename="../core/session/app_session.cpp" line="1018"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1035"/>
+        <location filename="../core/session/app_session.cpp" line="1036"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1038"/>
+        <location filename="../core/session/app_session.cpp" line="1039"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1050"/>
+        <location filename="../core/session/app_session.cpp" line="1051"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1052"/>
+        <location filename="../core/session/app_session.cpp" line="1053"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1063"/>
+        <location filename="../core/session/app_session.cpp" line="1064"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 macht Schritte mit %2 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1065"/>
+        <location filename="../core/session/app_session.cpp" line="1066"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1: %2 Hz abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1076"/>
+        <location filename="../core/session/app_session.cpp" line="1077"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 macht Schritte mit %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1078"/>
+        <location filename="../core/session/app_session.cpp" line="1079"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1153"/>
+        <location filename="../core/session/app_session.cpp" line="1154"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1158"/>
+        <location filename="../core/session/app_session.cpp" line="1159"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1161"/>
+        <location filename="../core/session/app_session.cpp" line="1162"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1164"/>
+        <location filename="../core/session/app_session.cpp" line="1165"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1168"/>
+        <location filename="../core/session/app_session.cpp" line="1169"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1176"/>
+        <location filename="../core/session/app_session.cpp" line="1177"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -3461,6 +3461,94 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::DeviceBar</name>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="22"/>
+        <source>Baseline: the paper&apos;s gains</source>
+        <translation>Vergleich mit dem Artikel</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="23"/>
+        <source>Baseline: the applied gains</source>
+        <translation>Vergleich mit dem Gerät</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="24"/>
+        <source>What the prediction is compared with</source>
+        <translation>Womit die Vorhersage verglichen wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="25"/>
+        <source>&amp;Apply to device</source>
+        <translation>&amp;Übertragen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
+        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
+        <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
+        <source>Re&amp;vert</source>
+        <translation>&amp;Verwerfen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
+        <source>Back to the gains the device runs</source>
+        <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="31"/>
+        <source>&amp;Run closed-loop step</source>
+        <translation>Regelkreis-Sprung &amp;fahren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="34"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
+        <source>No prediction: %1</source>
+        <translation>Keine Vorhersage: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
+        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
+        <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="59"/>
+        <source>The device&apos;s gains are not known yet (not connected)</source>
+        <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="61"/>
+        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
+        <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
+        <source>The device runs these gains with a reference path: Apply runs them without it</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="68"/>
+        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="71"/>
+        <source>The device runs these gains and this reference path</source>
+        <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="73"/>
+        <source>The device runs these gains</source>
+        <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="61"/>
@@ -3774,591 +3862,84 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="112"/>
+        <location filename="../ui/pages/identification_page.cpp" line="48"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;Identifikation&lt;/b&gt; — TABELLE I des Artikels (Abschnitt III-B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="117"/>
-        <source>Data</source>
-        <translation>Daten</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
-        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
-        <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
-        <source>Identification data</source>
-        <translation>Identifikationsdaten</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="126"/>
-        <source>&amp;Source</source>
-        <translation>&amp;Quelle</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="127"/>
-        <source>&amp;Import CSV…</source>
-        <translation>CSV &amp;importieren…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="128"/>
-        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
-        <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
-        <source>Time column (s)</source>
-        <translation>Zeitspalte (s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="138"/>
-        <source>Input column (DAC codes)</source>
-        <translation>Eingangsspalte (DAC-Codes)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="139"/>
-        <source>Output column (sensor counts)</source>
-        <translation>Ausgangsspalte (Sensor-Counts)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="140"/>
-        <source>CSV t, u, y</source>
-        <translation>CSV t, u, y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
-        <location filename="../ui/pages/identification_page.cpp" line="155"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="146"/>
-        <source>from t</source>
-        <translation>aus t</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="147"/>
-        <source>Sample time of a CSV without a time column</source>
-        <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="148"/>
-        <source>CSV ts</source>
-        <translation>CSV-Abtastzeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
-        <source>Range start</source>
-        <translation>Bereichsanfang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="160"/>
-        <source>Range end</source>
-        <translation>Bereichsende</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
-        <source>All</source>
-        <translation>Alles</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="163"/>
-        <source>Fit the whole record</source>
-        <translation>Die ganze Aufzeichnung anpassen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
-        <source>Range</source>
-        <translation>Bereich</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="168"/>
-        <source>Score every model on a second record and recommend by that fit</source>
-        <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
-        <source>&amp;Validate on</source>
-        <translation>&amp;Validieren mit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="173"/>
-        <source>Structures</source>
-        <translation>Strukturen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
-        <source>The paper&apos;s nine (TABLE I)</source>
-        <translation>Die neun des Artikels (TABELLE I)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="178"/>
-        <source>All up to 4 poles (20)</source>
-        <translation>Alle bis 4 Pole (20)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="179"/>
-        <source>Custom (tick below)</source>
-        <translation>Eigene (unten ankreuzen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="180"/>
-        <source>Structures to fit</source>
-        <translation>Anzupassende Strukturen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="188"/>
-        <source>%1z</source>
-        <translation>%1z</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="190"/>
-        <source>%1p</source>
-        <translation>%1p</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
-        <source>d</source>
-        <translation>d</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="201"/>
-        <source>%1 poles, %2 zeros, with a delay</source>
-        <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="202"/>
-        <source>%1 poles, %2 zeros</source>
-        <translation>%1 Pole, %2 Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="222"/>
-        <source> pt</source>
-        <translation> Pkt.</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="224"/>
-        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
-        <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="226"/>
-        <source>&amp;Margin</source>
-        <translation>&amp;Spielraum</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
-        <source>AICc</source>
-        <translation>AICc</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
-        <source>AIC</source>
-        <translation>AIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="233"/>
-        <source>BIC</source>
-        <translation>BIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="234"/>
-        <source>FPE</source>
-        <translation>FPE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="235"/>
-        <source>The information criterion the table is also ranked by</source>
-        <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="241"/>
+        <location filename="../ui/pages/identification_page.cpp" line="56"/>
         <source>I&amp;dentify</source>
         <translation>Identi&amp;fizieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="243"/>
+        <location filename="../ui/pages/identification_page.cpp" line="58"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="245"/>
+        <location filename="../ui/pages/identification_page.cpp" line="60"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="247"/>
+        <location filename="../ui/pages/identification_page.cpp" line="62"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>Den Fit anhalten; die angezeigte Tabelle bleibt (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="682"/>
+        <location filename="../ui/pages/identification_page.cpp" line="210"/>
         <source>%v / %m structures</source>
         <translation>%v / %m Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="277"/>
-        <source>Identified models</source>
-        <translation>Identifizierte Modelle</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="256"/>
+        <location filename="../ui/pages/identification_page.cpp" line="71"/>
         <source>nothing fitted yet</source>
         <translation>noch nichts angepasst</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="297"/>
-        <source>Cop&amp;y</source>
-        <translation>&amp;Kopieren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
-        <source>As text (TABLE I layout)</source>
-        <translation>Als Text (Layout von TABELLE I)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
-        <source>As CSV</source>
-        <translation>Als CSV</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="302"/>
-        <source>E&amp;xport…</source>
-        <translation>E&amp;xportieren…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
-        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
-        <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="304"/>
-        <source>&amp;Use for control</source>
-        <translation>Für die Regelung ver&amp;wenden</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="307"/>
-        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
-        <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>time from the record&apos;s start [s]</source>
-        <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <source>y [counts]</source>
-        <translation>y [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
-        <source>counts</source>
-        <translation>Counts</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <source>Record: input and output</source>
-        <translation>Aufzeichnung: Eingang und Ausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="320"/>
-        <source>u [codes]</source>
-        <translation>u [Codes]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
-        <source>y</source>
-        <translation>y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="322"/>
-        <source>u</source>
-        <translation>u</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="335"/>
-        <source>Data (drag to select)</source>
-        <translation>Daten (zum Auswählen ziehen)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <source>Measured and model output</source>
-        <translation>Gemessener und Modellausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
-        <source>Model output</source>
-        <translation>Modellausgang</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>y - ŷ [counts]</source>
-        <translation>y - ŷ [Counts]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
-        <source>Residuals</source>
-        <translation>Residuen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>real [1/s]</source>
-        <translation>Realteil [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>imaginary [1/s]</source>
-        <translation>Imaginärteil [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>1/s</source>
-        <translation>1/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
-        <source>Poles and zeros</source>
-        <translation>Pole und Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
-        <source>Pole-zero</source>
-        <translation>Pol-Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>time [s]</source>
-        <translation>Zeit [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts per code</source>
-        <translation>Counts je Code</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts/code</source>
-        <translation>Counts/Code</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
-        <source>Step responses of the models</source>
-        <translation>Sprungantworten der Modelle</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
-        <source>Step</source>
-        <translation>Sprungantwort</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>|G| [dB]</source>
-        <translation>|G| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>dB</source>
-        <translation>dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>frequency [rad/s]</source>
-        <translation>Frequenz [rad/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>phase [°]</source>
-        <translation>Phase [°]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="360"/>
-        <source>Bode magnitude</source>
-        <translation>Bode-Diagramm: Betrag</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
-        <source>Bode phase</source>
-        <translation>Bode-Diagramm: Phase</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="362"/>
-        <source>Bode</source>
-        <translation>Bode-Diagramm</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>Import a step record</source>
-        <translation>Eine Sprungaufzeichnung importieren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>CSV files (*.csv);;All files (*)</source>
-        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="392"/>
+        <location filename="../ui/pages/identification_page.cpp" line="103"/>
         <source>cancelling…</source>
         <translation>wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="411"/>
-        <source>none</source>
-        <translation>keine</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
-        <source>%1 run %2 · %3 · %4</source>
-        <translation>%1 Lauf %2 · %3 · %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Step test</source>
-        <translation>Sprungversuch</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Identification</source>
-        <translation>Identifikation</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="428"/>
-        <source>CSV %1</source>
-        <translation>CSV %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="473"/>
-        <location filename="../ui/pages/identification_page.cpp" line="509"/>
-        <source>%1: %2 samples every %3 s</source>
-        <translation>%1: %2 Abtastwerte alle %3 s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="618"/>
-        <source>custom structures: tick at least one</source>
-        <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="642"/>
+        <location filename="../ui/pages/identification_page.cpp" line="170"/>
         <source>select a record with at least 10 samples first</source>
         <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="653"/>
+        <location filename="../ui/pages/identification_page.cpp" line="181"/>
         <source>validation record: %1</source>
         <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="676"/>
+        <location filename="../ui/pages/identification_page.cpp" line="204"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="683"/>
+        <location filename="../ui/pages/identification_page.cpp" line="212"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="703"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>identification failed: %1</source>
         <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="715"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="731"/>
-        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
-        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="741"/>
-        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
-        <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="743"/>
+        <location filename="../ui/pages/identification_page.cpp" line="253"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="767"/>
-        <source>measured</source>
-        <translation>gemessen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="800"/>
-        <source>%1 poles</source>
-        <translation>%1 Pole</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="803"/>
-        <source>%1 zeros</source>
-        <translation>%1 Nullstellen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="861"/>
+        <location filename="../ui/pages/identification_page.cpp" line="285"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 ist das aktive Modell von Kanal %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
-        <source>The table is on the clipboard as CSV</source>
-        <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="872"/>
-        <source>The table is on the clipboard as text</source>
-        <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="879"/>
-        <source>Export the identification table</source>
-        <translation>Die Identifikationstabelle exportieren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="880"/>
-        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
-        <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="888"/>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="889"/>
-        <source>The table was written to %1</source>
-        <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
 </context>
 <context>
@@ -4542,467 +4123,414 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="523"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="140"/>
+        <location filename="../ui/main_window.cpp" line="125"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="80"/>
         <source>run %1 %2 %3% %4</source>
         <translation>Lauf %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="99"/>
+        <location filename="../ui/main_window.cpp" line="84"/>
         <source>ETA %1 s</source>
         <translation>noch %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="105"/>
+        <location filename="../ui/main_window.cpp" line="90"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="106"/>
+        <location filename="../ui/main_window.cpp" line="91"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="107"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="109"/>
+        <location filename="../ui/main_window.cpp" line="94"/>
         <source>run %1 %2 %3</source>
         <translation>Lauf %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="143"/>
+        <location filename="../ui/main_window.cpp" line="128"/>
         <source> Controller </source>
         <translation> Controller </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
+        <location filename="../ui/main_window.cpp" line="131"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] oder serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="150"/>
-        <location filename="../ui/main_window.cpp" line="614"/>
+        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="503"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="179"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>Der Tag des Bedieners, der Reihe nach; jeder Schritt lässt sich jederzeit öffnen (Strg+1 … Strg+9, Strg+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
         <source>Position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="261"/>
+        <location filename="../ui/main_window.cpp" line="246"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="270"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Export the result plot…</source>
         <translation>Ergebnisdiagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="273"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>Diesen Lauf exportieren (CSV + JSON)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
+        <location filename="../ui/main_window.cpp" line="261"/>
         <source>No run on this page yet</source>
         <translation>Auf dieser Seite gibt es noch keinen Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="309"/>
+        <location filename="../ui/main_window.cpp" line="294"/>
         <source>Channels</source>
         <translation>Kanäle</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="324"/>
+        <location filename="../ui/main_window.cpp" line="310"/>
         <source>Live view</source>
         <translation>Live-Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
-        <source>STOP  (all to 0 V)</source>
-        <translation>STOPP  (alle auf 0 V)</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
-        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
-        <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsbegrenzung auf 0 V (Esc)</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="429"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="430"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>&amp;New session</source>
         <translation>&amp;Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Open session…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="438"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>Sitzungen (*.sqlite *.db);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>&amp;Recent sessions</source>
         <translation>&amp;Zuletzt geöffnete Sitzungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>Sprung&amp;aufzeichnung importieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Export selected &amp;run…</source>
         <translation>Ausgewählten &amp;Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Select a run on the Session page first</source>
         <translation>Zuerst einen Lauf auf der Seite „Sitzung“ auswählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="457"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Export &amp;session…</source>
         <translation>&amp;Sitzung exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="458"/>
+        <location filename="../ui/main_window.cpp" line="375"/>
         <source>Export &amp;plot…</source>
         <translation>&amp;Diagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>Sitzungsbe&amp;richt (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Device</source>
         <translation>&amp;Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>&amp;Connect</source>
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469"/>
+        <location filename="../ui/main_window.cpp" line="386"/>
         <source>Controller &amp;address</source>
         <translation>Controller-&amp;Adresse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="474"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>Emergency &amp;stop</source>
         <translation>&amp;Not-Aus</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="476"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>&amp;Run</source>
         <translation>&amp;Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Start %1</source>
         <translation>%1 starten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="487"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Cancel every run</source>
         <translation>Alle Läufe abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="489"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="498"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>&amp;About PiezoDesk</source>
         <translation>&amp;Über PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="500"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — Bedienprogramm für nanoskalige Piezoaktoren; Benutzerhandbuch: docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="524"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="525"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>session: %1</source>
         <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="661"/>
+        <location filename="../ui/main_window.cpp" line="540"/>
         <source>This page has no plot to export</source>
         <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="669"/>
+        <location filename="../ui/main_window.cpp" line="548"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="670"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="675"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Plot size</source>
         <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="675"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="684"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="693"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>Session report</source>
         <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="696"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="702"/>
+        <location filename="../ui/main_window.cpp" line="581"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="711"/>
+        <location filename="../ui/main_window.cpp" line="590"/>
         <source>Export the session into a folder</source>
         <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="717"/>
+        <location filename="../ui/main_window.cpp" line="596"/>
         <source>session exported: %1 files in %2</source>
         <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="736"/>
+        <location filename="../ui/main_window.cpp" line="615"/>
         <source>An experiment is running</source>
         <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="737"/>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="311"/>
-        <location filename="../ui/main_window.cpp" line="368"/>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="298"/>
         <source>Output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
-        <source>Channel</source>
-        <translation>Kanal</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
-        <source>0-150 V; the DAC resolves 2.29 mV</source>
-        <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
-        <source>Voltage</source>
-        <translation>Spannung</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="385"/>
-        <source>Apply</source>
-        <translation>Anwenden</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="387"/>
-        <source>0 V</source>
-        <translation>0 V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="238"/>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="219"/>
+        <location filename="../ui/main_window.cpp" line="204"/>
         <source>&amp;Online model</source>
         <translation>&amp;Online-Modell</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="208"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>Die aktive Struktur auf einem gleitenden Fenster der Live-Aufzeichnung neu identifizieren (Drift des Aktors)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Initialize</source>
         <translation>Initialisieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Sweep</source>
         <translation>Kennlinie</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="248"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="250"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
         <source>Identify</source>
         <translation>Identifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="251"/>
+        <location filename="../ui/main_window.cpp" line="236"/>
         <source>Verify</source>
         <translation>Verifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="253"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Tune PID</source>
         <translation>PID einstellen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="254"/>
+        <location filename="../ui/main_window.cpp" line="239"/>
         <source>Closed loop</source>
         <translation>Regelkreis</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
-        <source>Displacement</source>
-        <translation>Auslenkung</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
-        <source>Device time</source>
-        <translation>Gerätezeit</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="320"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="344"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="618"/>
+        <location filename="../ui/main_window.cpp" line="507"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="619"/>
-        <location filename="../ui/main_window.cpp" line="624"/>
+        <location filename="../ui/main_window.cpp" line="508"/>
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="623"/>
+        <location filename="../ui/main_window.cpp" line="512"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="629"/>
+        <location filename="../ui/main_window.cpp" line="518"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="631"/>
+        <location filename="../ui/main_window.cpp" line="520"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Control: this window</source>
         <translation>Steuerung: dieses Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="71"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Read-only: another host holds control</source>
         <translation>Nur lesen: ein anderer Rechner hat die Steuerung</translation>
     </message>
@@ -5621,6 +5149,194 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::ModelPlots</name>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>time from the record&apos;s start [s]</source>
+        <translation>Zeit ab Beginn der Aufzeichnung [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <source>y [counts]</source>
+        <translation>y [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="77"/>
+        <source>counts</source>
+        <translation>Counts</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="54"/>
+        <source>Record: input and output</source>
+        <translation>Aufzeichnung: Eingang und Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="56"/>
+        <source>u [codes]</source>
+        <translation>u [Codes]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="57"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="58"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="71"/>
+        <source>Data (drag to select)</source>
+        <translation>Daten (zum Auswählen ziehen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="74"/>
+        <source>Measured and model output</source>
+        <translation>Gemessener und Modellausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="75"/>
+        <source>Model output</source>
+        <translation>Modellausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>y - ŷ [counts]</source>
+        <translation>y - ŷ [Counts]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="78"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="79"/>
+        <source>Residuals</source>
+        <translation>Residuen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>real [1/s]</source>
+        <translation>Realteil [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>imaginary [1/s]</source>
+        <translation>Imaginärteil [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="81"/>
+        <source>Poles and zeros</source>
+        <translation>Pole und Nullstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="82"/>
+        <source>Pole-zero</source>
+        <translation>Pol-Nullstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>time [s]</source>
+        <translation>Zeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts per code</source>
+        <translation>Counts je Code</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts/code</source>
+        <translation>Counts/Code</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="84"/>
+        <source>Step responses of the models</source>
+        <translation>Sprungantworten der Modelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="85"/>
+        <source>Step</source>
+        <translation>Sprungantwort</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>|G| [dB]</source>
+        <translation>|G| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>frequency [rad/s]</source>
+        <translation>Frequenz [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>phase [°]</source>
+        <translation>Phase [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="96"/>
+        <source>Bode magnitude</source>
+        <translation>Bode-Diagramm: Betrag</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="97"/>
+        <source>Bode phase</source>
+        <translation>Bode-Diagramm: Phase</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="98"/>
+        <source>Bode</source>
+        <translation>Bode-Diagramm</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="144"/>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="165"/>
+        <source>%1 poles</source>
+        <translation>%1 Pole</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="168"/>
+        <source>%1 zeros</source>
+        <translation>%1 Nullstellen</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -5747,6 +5463,89 @@
         <location filename="../ui/models/model_table_model.cpp" line="202"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ModelTablePane</name>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="33"/>
+        <source>Identified models</source>
+        <translation>Identifizierte Modelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="53"/>
+        <source>Cop&amp;y</source>
+        <translation>&amp;Kopieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="55"/>
+        <source>As text (TABLE I layout)</source>
+        <translation>Als Text (Layout von TABELLE I)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <source>As CSV</source>
+        <translation>Als CSV</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="58"/>
+        <source>E&amp;xport…</source>
+        <translation>E&amp;xportieren…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
+        <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <source>&amp;Use for control</source>
+        <translation>Für die Regelung ver&amp;wenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="63"/>
+        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
+        <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="84"/>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
+        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="94"/>
+        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
+        <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <source>The table is on the clipboard as CSV</source>
+        <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="140"/>
+        <source>The table is on the clipboard as text</source>
+        <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <source>Export the identification table</source>
+        <translation>Die Identifikationstabelle exportieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="148"/>
+        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
+        <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
+        <source>The table was written to %1</source>
+        <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
 </context>
 <context>
@@ -5988,6 +5787,70 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::OutputPanel</name>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="29"/>
+        <source>STOP  (all to 0 V)</source>
+        <translation>STOPP  (alle auf 0 V)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="32"/>
+        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
+        <translation>Not-Aus: jeder Kanal in den offenen Regelkreis und mit seiner Anstiegsbegrenzung auf 0 V (Esc)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="45"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="90"/>
+        <source>Output</source>
+        <translation>Ausgang</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="51"/>
+        <source>Channel</source>
+        <translation>Kanal</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="57"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
+        <source>0-150 V; the DAC resolves 2.29 mV</source>
+        <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="60"/>
+        <source>Voltage</source>
+        <translation>Spannung</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="62"/>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="64"/>
+        <source>0 V</source>
+        <translation>0 V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="69"/>
+        <source>Live</source>
+        <translation>Live</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="89"/>
+        <source>Displacement</source>
+        <translation>Auslenkung</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="91"/>
+        <source>Device time</source>
+        <translation>Gerätezeit</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ParameterForm</name>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="28"/>
@@ -6215,187 +6078,337 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::PredictionPlots</name>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="60"/>
         <source>Predicted closed-loop step response</source>
         <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>time from the step [s]</source>
         <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>codes</source>
         <translation>Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
         <source>Predicted controller output</source>
         <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="79"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
         <source>baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="80"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="78"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="81"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="102"/>
         <source>Closed-loop step</source>
         <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="110"/>
         <source>Loop gain</source>
         <translation>Kreisverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>arg L [°]</source>
         <translation>arg L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="118"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="113"/>
         <source>Loop phase</source>
         <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="124"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="119"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="125"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="120"/>
         <source>arg L</source>
         <translation>arg L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="145"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="140"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="149"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="144"/>
         <source>Sensitivity</source>
         <translation>Empfindlichkeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="152"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="147"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="158"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="153"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="189"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="184"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="192"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="187"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="195"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="190"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="215"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="210"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="217"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="212"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::RecordSource</name>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="25"/>
+        <source>Data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="31"/>
+        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
+        <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="33"/>
+        <source>Identification data</source>
+        <translation>Identifikationsdaten</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
+        <source>&amp;Source</source>
+        <translation>&amp;Quelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
+        <source>&amp;Import CSV…</source>
+        <translation>CSV &amp;importieren…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="36"/>
+        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
+        <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="45"/>
+        <source>Time column (s)</source>
+        <translation>Zeitspalte (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
+        <source>Input column (DAC codes)</source>
+        <translation>Eingangsspalte (DAC-Codes)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
+        <source>Output column (sensor counts)</source>
+        <translation>Ausgangsspalte (Sensor-Counts)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
+        <source>CSV t, u, y</source>
+        <translation>CSV t, u, y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="53"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="63"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <source>from t</source>
+        <translation>aus t</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
+        <source>Sample time of a CSV without a time column</source>
+        <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
+        <source>CSV ts</source>
+        <translation>CSV-Abtastzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="67"/>
+        <source>Range start</source>
+        <translation>Bereichsanfang</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
+        <source>Range end</source>
+        <translation>Bereichsende</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="70"/>
+        <source>All</source>
+        <translation>Alles</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
+        <source>Fit the whole record</source>
+        <translation>Die ganze Aufzeichnung anpassen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="73"/>
+        <source>Range</source>
+        <translation>Bereich</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <source>Score every model on a second record and recommend by that fit</source>
+        <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <source>&amp;Validate on</source>
+        <translation>&amp;Validieren mit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>Import a step record</source>
+        <translation>Eine Sprungaufzeichnung importieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="115"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="122"/>
+        <source>%1 run %2 · %3 · %4</source>
+        <translation>%1 Lauf %2 · %3 · %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <source>Step test</source>
+        <translation>Sprungversuch</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <source>Identification</source>
+        <translation>Identifikation</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="133"/>
+        <source>CSV %1</source>
+        <translation>CSV %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="178"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="214"/>
+        <source>%1: %2 samples every %3 s</source>
+        <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>
 </context>
 <context>
@@ -6671,6 +6684,104 @@ Parameter
     </message>
 </context>
 <context>
+    <name>piezo::ui::StructureBox</name>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="13"/>
+        <source>Structures</source>
+        <translation>Strukturen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="17"/>
+        <source>The paper&apos;s nine (TABLE I)</source>
+        <translation>Die neun des Artikels (TABELLE I)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="18"/>
+        <source>All up to 4 poles (20)</source>
+        <translation>Alle bis 4 Pole (20)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="19"/>
+        <source>Custom (tick below)</source>
+        <translation>Eigene (unten ankreuzen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="20"/>
+        <source>Structures to fit</source>
+        <translation>Anzupassende Strukturen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="28"/>
+        <source>%1z</source>
+        <translation>%1z</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="30"/>
+        <source>%1p</source>
+        <translation>%1p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="38"/>
+        <source>d</source>
+        <translation>d</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="41"/>
+        <source>%1 poles, %2 zeros, with a delay</source>
+        <translation>%1 Pole, %2 Nullstellen, mit Totzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="42"/>
+        <source>%1 poles, %2 zeros</source>
+        <translation>%1 Pole, %2 Nullstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="62"/>
+        <source> pt</source>
+        <translation> Pkt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="64"/>
+        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
+        <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="66"/>
+        <source>&amp;Margin</source>
+        <translation>&amp;Spielraum</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="71"/>
+        <source>AICc</source>
+        <translation>AICc</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="72"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="73"/>
+        <source>BIC</source>
+        <translation>BIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="74"/>
+        <source>FPE</source>
+        <translation>FPE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="75"/>
+        <source>The information criterion the table is also ranked by</source>
+        <translation>Das Informationskriterium, nach dem die Tabelle zusätzlich geordnet wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="91"/>
+        <source>custom structures: tick at least one</source>
+        <translation>Eigene Strukturen: mindestens eine ankreuzen</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::TopView</name>
     <message>
         <location filename="../ui/plots/top_view.cpp" line="40"/>
@@ -6765,103 +6876,103 @@ Parameter
 <context>
     <name>piezo::ui::TunePresets</name>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="12"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="14"/>
         <source>Automatic tuning</source>
         <translation>Automatische Einstellung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
         <source>The paper&apos;s gains</source>
         <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
         <source>Phase margin (pm)</source>
         <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
         <source>Least ITAE (itae)</source>
         <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>Zwei Freiheitsgrade (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="24"/>
         <source>&amp;Method</source>
         <translation>&amp;Methode</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="35"/>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
         <source>OS ≤</source>
         <translation>Ü ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="53"/>
         <source>US ≤</source>
         <translation>U ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
         <source>&amp;Tune</source>
         <translation>&amp;Entwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="58"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>Die Verstärkungen mit dem Entwurf des Verfahrens für das Modell füllen (Ctrl+T)</translation>
     </message>
@@ -6869,188 +6980,103 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="46"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="157"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="34"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
-        <source>Baseline: the paper&apos;s gains</source>
-        <translation>Vergleich mit dem Artikel</translation>
-    </message>
-    <message>
         <location filename="../ui/pages/tuning_page.cpp" line="108"/>
-        <source>Baseline: the applied gains</source>
-        <translation>Vergleich mit dem Gerät</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
-        <source>What the prediction is compared with</source>
-        <translation>Womit die Vorhersage verglichen wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
-        <source>&amp;Apply to device</source>
-        <translation>&amp;Übertragen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
-        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
-        <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
-        <source>Re&amp;vert</source>
-        <translation>&amp;Verwerfen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
-        <source>Back to the gains the device runs</source>
-        <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
-        <source>&amp;Run closed-loop step</source>
-        <translation>Regelkreis-Sprung &amp;fahren</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
-        <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="146"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="151"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
-        <source>No prediction: %1</source>
-        <translation>Keine Vorhersage: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
-        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
-        <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="387"/>
-        <source>The device&apos;s gains are not known yet (not connected)</source>
-        <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
-        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
-        <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
-        <source>The device runs these gains with a reference path: Apply runs them without it</source>
-        <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
-        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
-        <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
-        <source>The device runs these gains and this reference path</source>
-        <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
-        <source>The device runs these gains</source>
-        <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="463"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="509"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="526"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="550"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="460"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="582"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>

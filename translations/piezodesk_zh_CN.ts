@@ -256,59 +256,59 @@
         <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="650"/>
+        <location filename="../core/device/controller.cpp" line="651"/>
         <source>channel %1: position is not a number</source>
         <translation>通道 %1：位置不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="684"/>
-        <location filename="../core/device/controller.cpp" line="724"/>
+        <location filename="../core/device/controller.cpp" line="685"/>
+        <location filename="../core/device/controller.cpp" line="725"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="691"/>
-        <location filename="../core/device/controller.cpp" line="731"/>
+        <location filename="../core/device/controller.cpp" line="692"/>
+        <location filename="../core/device/controller.cpp" line="732"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="760"/>
+        <location filename="../core/device/controller.cpp" line="761"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>粗调轴 %1 不存在：轴的编号为 1..%2（M1 X ... M4 Z）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="786"/>
+        <location filename="../core/device/controller.cpp" line="787"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>粗调轴 %1：%2 步超出一次运行的步数（每个方向最多 %3 步）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="841"/>
+        <location filename="../core/device/controller.cpp" line="842"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>粗调轴 %1：%2 Hz 不是有效的步进频率（至少 %3 Hz，至多为伺服频率的一半）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="855"/>
+        <location filename="../core/device/controller.cpp" line="856"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>粗调轴 %1：%2 V 超出 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="922"/>
+        <location filename="../core/device/controller.cpp" line="923"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>粗调轴 %1：此控制器没有仅模拟器才有的真实位置（SIM:COAR:TRUE?）：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="931"/>
+        <location filename="../core/device/controller.cpp" line="932"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="945"/>
+        <location filename="../core/device/controller.cpp" line="946"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="959"/>
+        <location filename="../core/device/controller.cpp" line="960"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
@@ -1109,82 +1109,82 @@
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="35"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="36"/>
         <source>sweep run %1 ran one way; a hysteresis model needs direction updown</source>
         <translation>扫描运行 %1 只朝一个方向；迟滞模型需要“先升后降”方向的扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="38"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="39"/>
         <source>sweep run %1 has more than 2000 levels and stored no points</source>
         <translation>扫描运行 %1 超过 2000 级，未保存数据点</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="48"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="49"/>
         <source>sweep run %1 has %2 levels (both branches); a %3-operator hysteresis model needs at least %4: run the sweep again with a smaller increment, for example %5 V over %6..%7 V</source>
         <translation>扫描运行 %1 有 %2 个电平（两个分支）；%3 个算子的迟滞模型至少需要 %4 个：请以更小的增量重新扫描，例如在 %6..%7 V 上取 %5 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="71"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="72"/>
         <source>sweep run %1: hysteresis fit: %2</source>
         <translation>扫描运行 %1：迟滞拟合：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="96"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="97"/>
         <source>sweep-run: there is no run %1 in the session</source>
         <translation>sweep-run: 会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="101"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="102"/>
         <source>sweep-run: run %1 is not a completed sweep with a fit</source>
         <translation>sweep-run: 运行 %1 不是带拟合结果的已完成扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="140"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="141"/>
         <source>inverse: pi: %1 fitted no rising line; a design through the inverse needs its slope</source>
         <translation>inverse: pi：%1 未拟合出上升直线；经逆模型的设计需要其斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="165"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="166"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="171"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="172"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="185"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="186"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="199"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="200"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="204"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="226"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="227"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="235"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="236"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="244"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="245"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
@@ -1299,22 +1299,22 @@
         <translation>部分：%1 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="257"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="258"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="114"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="115"/>
         <source>inverse: pi needs an up-down sweep of channel %1 in the session (run sweep with direction updown)</source>
         <translation>inverse: pi 需要会话中通道 %1 的先升后降扫描（以“先升后降”方向运行扫描）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="121"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="122"/>
         <source>inverse: pi: %1</source>
         <translation>inverse: pi：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="124"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="125"/>
         <source>%1, PI model (%2 operators, fit %3 counts RMS)</source>
         <translation>%1，PI 模型（%2 个算子，拟合 %3 计数 RMS）</translation>
     </message>
@@ -1322,222 +1322,222 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="201"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="218"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="213"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="215"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="224"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="230"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="237"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="239"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="243"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="253"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="256"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="252"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="259"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="262"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="277"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="273"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="283"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="279"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="298"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="294"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="322"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="318"/>
         <source>moving to %1 V</source>
         <translation>移动到 %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="332"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
         <source>reading the sequence&apos;s state</source>
         <translation>读取序列状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="331"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>在 %1 V 静止：%2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="339"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>移动到 %1 V 在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="352"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="348"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="404"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="409"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="405"/>
         <source>setting the inverse&apos;s feedforward form</source>
         <translation>设置逆模型的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="411"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="419"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="421"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="417"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="424"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="427"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="423"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="388"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="396"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="437"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="433"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="443"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="439"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="455"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="451"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="463"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="459"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="479"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="475"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="541"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="537"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="645"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="641"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1605,7 +1605,7 @@
         <translation>使通道 %1 进入安全状态失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="37"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>该迟滞模型无法在设备上运行：%1</translation>
     </message>
@@ -1626,57 +1626,57 @@
 <context>
     <name>piezo::experiment::InitExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="35"/>
+        <location filename="../core/experiment/init_step.cpp" line="30"/>
         <source>samples must be 2..100000, not %1</source>
         <translation>samples 必须为 2..100000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="37"/>
+        <location filename="../core/experiment/init_step.cpp" line="32"/>
         <source>period must be 0.001..60 s, not %1</source>
         <translation>period 必须为 0.001..60 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="39"/>
+        <location filename="../core/experiment/init_step.cpp" line="34"/>
         <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
         <translation>漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="41"/>
+        <location filename="../core/experiment/init_step.cpp" line="36"/>
         <source>the watch for rest must be 0..3600 s, not %1</source>
         <translation>等待静止时间须为 0..3600 秒，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="53"/>
+        <location filename="../core/experiment/init_step.cpp" line="48"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="54"/>
+        <location filename="../core/experiment/init_step.cpp" line="49"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="94"/>
+        <location filename="../core/experiment/init_step.cpp" line="89"/>
         <source>initialization: %1/%2 samples</source>
         <translation>初始化：%1/%2 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="107"/>
+        <location filename="../core/experiment/init_step.cpp" line="102"/>
         <source>initialization: not at rest; watching the drift (%1 s of %2 s)</source>
         <translation>初始化：未静止；正在观察漂移（%1 秒 / %2 秒）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="119"/>
+        <location filename="../core/experiment/init_step.cpp" line="114"/>
         <source>the stack came to rest %1 s after the readings began (zero then %2 nm): wait that long after a move before initializing</source>
         <translation>堆叠在读数开始 %1 秒后静止（此时零点 %2 nm）：移动后请等待这么久再初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="127"/>
+        <location filename="../core/experiment/init_step.cpp" line="122"/>
         <source>still drifting %1 nm/s %2 s after the readings began: wait longer than that before initializing</source>
         <translation>读数开始 %2 秒后仍以 %1 nm/s 漂移：初始化前请等待更久</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="139"/>
+        <location filename="../core/experiment/init_step.cpp" line="134"/>
         <source>drift of %1 nm over %2 s exceeds %3 nm: the stack was not at rest</source>
         <translation>%2 s 内漂移 %1 nm，超过 %3 nm：驱动器未处于静止状态</translation>
     </message>
@@ -1707,97 +1707,97 @@
 <context>
     <name>piezo::experiment::StepExperiment</name>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <location filename="../core/experiment/init_step.cpp" line="178"/>
         <source>%1 must be 0..150 V, not %2</source>
         <translation>%1 必须为 0..150 V，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="185"/>
+        <location filename="../core/experiment/init_step.cpp" line="180"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
         <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="188"/>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="190"/>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
         <source>pre-step time must be 0..1000 s, not %1</source>
         <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="192"/>
+        <location filename="../core/experiment/init_step.cpp" line="187"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="197"/>
+        <location filename="../core/experiment/init_step.cpp" line="192"/>
         <source>settling window must be at least one sample</source>
         <translation>稳定判定窗口至少要有一个采样</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="199"/>
+        <location filename="../core/experiment/init_step.cpp" line="194"/>
         <source>settling hold must be &gt;= 0 s</source>
         <translation>稳定保持时间必须 &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="201"/>
+        <location filename="../core/experiment/init_step.cpp" line="196"/>
         <source>settling band must be in (0, 1)</source>
         <translation>稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="206"/>
+        <location filename="../core/experiment/init_step.cpp" line="201"/>
         <source>the sweep&apos;s line must rise (slope &gt; 0 counts per code)</source>
         <translation>扫描直线必须上升（斜率 &gt; 0 计数/码）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="208"/>
+        <location filename="../core/experiment/init_step.cpp" line="203"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="223"/>
+        <location filename="../core/experiment/init_step.cpp" line="218"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="226"/>
+        <location filename="../core/experiment/init_step.cpp" line="221"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="230"/>
+        <location filename="../core/experiment/init_step.cpp" line="225"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="235"/>
+        <location filename="../core/experiment/init_step.cpp" line="230"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="256"/>
+        <location filename="../core/experiment/init_step.cpp" line="251"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="266"/>
+        <location filename="../core/experiment/init_step.cpp" line="261"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="272"/>
+        <location filename="../core/experiment/init_step.cpp" line="267"/>
         <source>starting the step sequence</source>
         <translation>正在启动阶跃序列</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="298"/>
+        <location filename="../core/experiment/init_step.cpp" line="293"/>
         <source>step test: %1 s of at most %2 s</source>
         <translation>阶跃测试：%1 s / 最长 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="303"/>
+        <location filename="../core/experiment/init_step.cpp" line="298"/>
         <source>no steady state within %1 s; the record ends there</source>
         <translation>%1 s 内未达到稳态；记录在此结束</translation>
     </message>
@@ -1805,37 +1805,37 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="71"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) 必须高于 from (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="73"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="77"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="80"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="79"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="82"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="81"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
     </message>
@@ -1943,52 +1943,52 @@
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="303"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="304"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="305"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="306"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="307"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="308"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="320"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="321"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="322"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="323"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="344"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="345"/>
         <source>approaching from %1 V</source>
         <translation>从 %1 V 趋近</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="355"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="358"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="362"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="363"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="397"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="398"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="448"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="449"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
@@ -2210,8 +2210,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="834"/>
-        <location filename="../core/session/app_session.cpp" line="863"/>
+        <location filename="../core/session/app_session.cpp" line="835"/>
+        <location filename="../core/session/app_session.cpp" line="864"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -2261,29 +2261,29 @@
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="459"/>
+        <location filename="../core/session/app_session.cpp" line="460"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="462"/>
+        <location filename="../core/session/app_session.cpp" line="463"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="472"/>
+        <location filename="../core/session/app_session.cpp" line="473"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="481"/>
+        <location filename="../core/session/app_session.cpp" line="482"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="432"/>
+        <location filename="../core/session/app_session.cpp" line="433"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
@@ -2308,319 +2308,319 @@
         <translation>逆模型的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="437"/>
+        <location filename="../core/session/app_session.cpp" line="438"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="445"/>
+        <location filename="../core/session/app_session.cpp" line="446"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="449"/>
+        <location filename="../core/session/app_session.cpp" line="450"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="484"/>
+        <location filename="../core/session/app_session.cpp" line="485"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="515"/>
+        <location filename="../core/session/app_session.cpp" line="516"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="526"/>
+        <location filename="../core/session/app_session.cpp" line="527"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="527"/>
+        <location filename="../core/session/app_session.cpp" line="528"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="541"/>
+        <location filename="../core/session/app_session.cpp" line="542"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="562"/>
+        <location filename="../core/session/app_session.cpp" line="563"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="564"/>
+        <location filename="../core/session/app_session.cpp" line="565"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="565"/>
+        <location filename="../core/session/app_session.cpp" line="566"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="567"/>
+        <location filename="../core/session/app_session.cpp" line="568"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="569"/>
+        <location filename="../core/session/app_session.cpp" line="570"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="570"/>
+        <location filename="../core/session/app_session.cpp" line="571"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="573"/>
-        <location filename="../core/session/app_session.cpp" line="577"/>
+        <location filename="../core/session/app_session.cpp" line="574"/>
+        <location filename="../core/session/app_session.cpp" line="578"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="574"/>
+        <location filename="../core/session/app_session.cpp" line="575"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="575"/>
+        <location filename="../core/session/app_session.cpp" line="576"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="578"/>
+        <location filename="../core/session/app_session.cpp" line="579"/>
         <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
         <translation>逆模型以级联形式运行，而非该设计所针对的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="660"/>
+        <location filename="../core/session/app_session.cpp" line="661"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="664"/>
+        <location filename="../core/session/app_session.cpp" line="665"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="674"/>
+        <location filename="../core/session/app_session.cpp" line="675"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="717"/>
+        <location filename="../core/session/app_session.cpp" line="718"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="719"/>
+        <location filename="../core/session/app_session.cpp" line="720"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="741"/>
+        <location filename="../core/session/app_session.cpp" line="742"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="759"/>
+        <location filename="../core/session/app_session.cpp" line="760"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="764"/>
+        <location filename="../core/session/app_session.cpp" line="765"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="766"/>
+        <location filename="../core/session/app_session.cpp" line="767"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="769"/>
+        <location filename="../core/session/app_session.cpp" line="770"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="771"/>
+        <location filename="../core/session/app_session.cpp" line="772"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="832"/>
+        <location filename="../core/session/app_session.cpp" line="833"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="841"/>
+        <location filename="../core/session/app_session.cpp" line="842"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="846"/>
+        <location filename="../core/session/app_session.cpp" line="847"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="860"/>
+        <location filename="../core/session/app_session.cpp" line="861"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="874"/>
+        <location filename="../core/session/app_session.cpp" line="875"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="877"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="897"/>
+        <location filename="../core/session/app_session.cpp" line="898"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="907"/>
+        <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="909"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="918"/>
+        <location filename="../core/session/app_session.cpp" line="919"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="919"/>
+        <location filename="../core/session/app_session.cpp" line="920"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="922"/>
+        <location filename="../core/session/app_session.cpp" line="923"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="955"/>
+        <location filename="../core/session/app_session.cpp" line="956"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="957"/>
+        <location filename="../core/session/app_session.cpp" line="958"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="960"/>
         <location filename="../core/session/app_session.cpp" line="961"/>
+        <location filename="../core/session/app_session.cpp" line="962"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="972"/>
+        <location filename="../core/session/app_session.cpp" line="973"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="990"/>
+        <location filename="../core/session/app_session.cpp" line="991"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1002"/>
+        <location filename="../core/session/app_session.cpp" line="1003"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1006"/>
+        <location filename="../core/session/app_session.cpp" line="1007"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1017"/>
+        <location filename="../core/session/app_session.cpp" line="1018"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1035"/>
+        <location filename="../core/session/app_session.cpp" line="1036"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1038"/>
+        <location filename="../core/session/app_session.cpp" line="1039"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1050"/>
+        <location filename="../core/session/app_session.cpp" line="1051"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1052"/>
+        <location filename="../core/session/app_session.cpp" line="1053"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1063"/>
+        <location filename="../core/session/app_session.cpp" line="1064"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1065"/>
+        <location filename="../core/session/app_session.cpp" line="1066"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1076"/>
+        <location filename="../core/session/app_session.cpp" line="1077"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1078"/>
+        <location filename="../core/session/app_session.cpp" line="1079"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1153"/>
+        <location filename="../core/session/app_session.cpp" line="1154"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1158"/>
+        <location filename="../core/session/app_session.cpp" line="1159"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1161"/>
+        <location filename="../core/session/app_session.cpp" line="1162"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1164"/>
+        <location filename="../core/session/app_session.cpp" line="1165"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1168"/>
+        <location filename="../core/session/app_session.cpp" line="1169"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1176"/>
+        <location filename="../core/session/app_session.cpp" line="1177"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -3460,6 +3460,94 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::DeviceBar</name>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="22"/>
+        <source>Baseline: the paper&apos;s gains</source>
+        <translation>基准：论文中的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="23"/>
+        <source>Baseline: the applied gains</source>
+        <translation>基准：已应用的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="24"/>
+        <source>What the prediction is compared with</source>
+        <translation>预测所对比的对象</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="25"/>
+        <source>&amp;Apply to device</source>
+        <translation>应用到设备(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
+        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
+        <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
+        <source>Re&amp;vert</source>
+        <translation>还原(&amp;G)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
+        <source>Back to the gains the device runs</source>
+        <translation>恢复为设备正在运行的增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="31"/>
+        <source>&amp;Run closed-loop step</source>
+        <translation>运行闭环阶跃(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="34"/>
+        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
+        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
+        <source>No prediction: %1</source>
+        <translation>无法预测：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
+        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
+        <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="59"/>
+        <source>The device&apos;s gains are not known yet (not connected)</source>
+        <translation>设备的增益尚不可知（未连接）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="61"/>
+        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
+        <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
+        <source>The device runs these gains with a reference path: Apply runs them without it</source>
+        <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="68"/>
+        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
+        <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="71"/>
+        <source>The device runs these gains and this reference path</source>
+        <translation>设备正以这些参数和此参考路径运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="73"/>
+        <source>The device runs these gains</source>
+        <translation>设备正在运行这些增益</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
         <location filename="../ui/pages/experiment_page.cpp" line="61"/>
@@ -3773,591 +3861,84 @@
 <context>
     <name>piezo::ui::IdentificationPage</name>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="112"/>
+        <location filename="../ui/pages/identification_page.cpp" line="48"/>
         <source>&lt;b&gt;Identification&lt;/b&gt; — TABLE I of the paper (section III-B)</source>
         <translation>&lt;b&gt;辨识&lt;/b&gt; — 论文中的表 I（第 III-B 节）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="117"/>
-        <source>Data</source>
-        <translation>数据</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="123"/>
-        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
-        <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="125"/>
-        <source>Identification data</source>
-        <translation>辨识数据</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="126"/>
-        <source>&amp;Source</source>
-        <translation>数据源(&amp;S)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="127"/>
-        <source>&amp;Import CSV…</source>
-        <translation>导入 CSV(&amp;I)…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="128"/>
-        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
-        <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="137"/>
-        <source>Time column (s)</source>
-        <translation>时间列（s）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="138"/>
-        <source>Input column (DAC codes)</source>
-        <translation>输入列（DAC 码）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="139"/>
-        <source>Output column (sensor counts)</source>
-        <translation>输出列（传感器计数）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="140"/>
-        <source>CSV t, u, y</source>
-        <translation>CSV 列 t、u、y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="145"/>
-        <location filename="../ui/pages/identification_page.cpp" line="155"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="146"/>
-        <source>from t</source>
-        <translation>取自 t</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="147"/>
-        <source>Sample time of a CSV without a time column</source>
-        <translation>无时间列的 CSV 的采样时间</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="148"/>
-        <source>CSV ts</source>
-        <translation>CSV 采样时间</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="159"/>
-        <source>Range start</source>
-        <translation>范围起点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="160"/>
-        <source>Range end</source>
-        <translation>范围终点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="162"/>
-        <source>All</source>
-        <translation>全部</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="163"/>
-        <source>Fit the whole record</source>
-        <translation>拟合整个记录</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="165"/>
-        <source>Range</source>
-        <translation>范围</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="168"/>
-        <source>Score every model on a second record and recommend by that fit</source>
-        <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="169"/>
-        <source>&amp;Validate on</source>
-        <translation>验证数据(&amp;A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="173"/>
-        <source>Structures</source>
-        <translation>结构</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="177"/>
-        <source>The paper&apos;s nine (TABLE I)</source>
-        <translation>论文中的九种（表 I）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="178"/>
-        <source>All up to 4 poles (20)</source>
-        <translation>不超过 4 个极点的全部结构（20 种）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="179"/>
-        <source>Custom (tick below)</source>
-        <translation>自定义（在下方勾选）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="180"/>
-        <source>Structures to fit</source>
-        <translation>要拟合的结构</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="188"/>
-        <source>%1z</source>
-        <translation>%1z</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="190"/>
-        <source>%1p</source>
-        <translation>%1p</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
-        <source>d</source>
-        <translation>d</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="201"/>
-        <source>%1 poles, %2 zeros, with a delay</source>
-        <translation>%1 个极点，%2 个零点，带延迟</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="202"/>
-        <source>%1 poles, %2 zeros</source>
-        <translation>%1 个极点，%2 个零点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="222"/>
-        <source> pt</source>
-        <translation> 个百分点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="224"/>
-        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
-        <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="226"/>
-        <source>&amp;Margin</source>
-        <translation>裕量(&amp;M)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="231"/>
-        <source>AICc</source>
-        <translation>AICc</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
-        <source>AIC</source>
-        <translation>AIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="233"/>
-        <source>BIC</source>
-        <translation>BIC</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="234"/>
-        <source>FPE</source>
-        <translation>FPE</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="235"/>
-        <source>The information criterion the table is also ranked by</source>
-        <translation>表格同时按其排序的信息准则</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="241"/>
+        <location filename="../ui/pages/identification_page.cpp" line="56"/>
         <source>I&amp;dentify</source>
         <translation>辨识(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="243"/>
+        <location filename="../ui/pages/identification_page.cpp" line="58"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>将所有结构拟合到所选范围（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="245"/>
+        <location filename="../ui/pages/identification_page.cpp" line="60"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="247"/>
+        <location filename="../ui/pages/identification_page.cpp" line="62"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="682"/>
+        <location filename="../ui/pages/identification_page.cpp" line="210"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="277"/>
-        <source>Identified models</source>
-        <translation>已辨识的模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="256"/>
+        <location filename="../ui/pages/identification_page.cpp" line="71"/>
         <source>nothing fitted yet</source>
         <translation>尚未拟合</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="297"/>
-        <source>Cop&amp;y</source>
-        <translation>复制(&amp;Y)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="299"/>
-        <source>As text (TABLE I layout)</source>
-        <translation>文本格式（表 I 版式）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="300"/>
-        <source>As CSV</source>
-        <translation>CSV 格式</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="302"/>
-        <source>E&amp;xport…</source>
-        <translation>导出(&amp;X)…</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="303"/>
-        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
-        <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="304"/>
-        <source>&amp;Use for control</source>
-        <translation>用于控制(&amp;U)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="307"/>
-        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
-        <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>time from the record&apos;s start [s]</source>
-        <translation>自记录开始的时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <source>y [counts]</source>
-        <translation>y [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="317"/>
-        <location filename="../ui/pages/identification_page.cpp" line="337"/>
-        <location filename="../ui/pages/identification_page.cpp" line="341"/>
-        <source>counts</source>
-        <translation>计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="318"/>
-        <source>Record: input and output</source>
-        <translation>记录：输入与输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="320"/>
-        <source>u [codes]</source>
-        <translation>u [码]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="321"/>
-        <source>y</source>
-        <translation>y</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="322"/>
-        <source>u</source>
-        <translation>u</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="335"/>
-        <source>Data (drag to select)</source>
-        <translation>数据（拖动以选择）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="338"/>
-        <source>Measured and model output</source>
-        <translation>实测输出与模型输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="339"/>
-        <source>Model output</source>
-        <translation>模型输出</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="340"/>
-        <source>y - ŷ [counts]</source>
-        <translation>y - ŷ [计数]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="342"/>
-        <location filename="../ui/pages/identification_page.cpp" line="343"/>
-        <source>Residuals</source>
-        <translation>残差</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>real [1/s]</source>
-        <translation>实部 [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>imaginary [1/s]</source>
-        <translation>虚部 [1/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="344"/>
-        <source>1/s</source>
-        <translation>1/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="345"/>
-        <source>Poles and zeros</source>
-        <translation>极点与零点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="346"/>
-        <source>Pole-zero</source>
-        <translation>零极点图</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>time [s]</source>
-        <translation>时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts per code</source>
-        <translation>计数/码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="347"/>
-        <source>counts/code</source>
-        <translation>计数/码</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="348"/>
-        <source>Step responses of the models</source>
-        <translation>各模型的阶跃响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="349"/>
-        <source>Step</source>
-        <translation>阶跃响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>|G| [dB]</source>
-        <translation>|G| [dB]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="353"/>
-        <source>dB</source>
-        <translation>dB</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>frequency [rad/s]</source>
-        <translation>频率 [rad/s]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>phase [°]</source>
-        <translation>相位 [°]</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="354"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="360"/>
-        <source>Bode magnitude</source>
-        <translation>波特图幅值</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="361"/>
-        <source>Bode phase</source>
-        <translation>波特图相位</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="362"/>
-        <source>Bode</source>
-        <translation>波特图</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>Import a step record</source>
-        <translation>导入阶跃记录</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="381"/>
-        <source>CSV files (*.csv);;All files (*)</source>
-        <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="392"/>
+        <location filename="../ui/pages/identification_page.cpp" line="103"/>
         <source>cancelling…</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="411"/>
-        <source>none</source>
-        <translation>无</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="418"/>
-        <source>%1 run %2 · %3 · %4</source>
-        <translation>%1 运行 %2 · %3 · %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Step test</source>
-        <translation>阶跃测试</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="419"/>
-        <source>Identification</source>
-        <translation>辨识</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="428"/>
-        <source>CSV %1</source>
-        <translation>CSV %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="473"/>
-        <location filename="../ui/pages/identification_page.cpp" line="509"/>
-        <source>%1: %2 samples every %3 s</source>
-        <translation>%1：%2 个样本，每 %3 s 一个</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="618"/>
-        <source>custom structures: tick at least one</source>
-        <translation>自定义结构：请至少勾选一个</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="642"/>
+        <location filename="../ui/pages/identification_page.cpp" line="170"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="653"/>
+        <location filename="../ui/pages/identification_page.cpp" line="181"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="676"/>
+        <location filename="../ui/pages/identification_page.cpp" line="204"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="683"/>
+        <location filename="../ui/pages/identification_page.cpp" line="212"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="703"/>
+        <location filename="../ui/pages/identification_page.cpp" line="232"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="715"/>
+        <location filename="../ui/pages/identification_page.cpp" line="244"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="731"/>
-        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
-        <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="741"/>
-        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
-        <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="743"/>
+        <location filename="../ui/pages/identification_page.cpp" line="253"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="767"/>
-        <source>measured</source>
-        <translation>实测</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="800"/>
-        <source>%1 poles</source>
-        <translation>%1 个极点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="803"/>
-        <source>%1 zeros</source>
-        <translation>%1 个零点</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="861"/>
+        <location filename="../ui/pages/identification_page.cpp" line="285"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="871"/>
-        <source>The table is on the clipboard as CSV</source>
-        <translation>表格已作为 CSV 复制到剪贴板</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="872"/>
-        <source>The table is on the clipboard as text</source>
-        <translation>表格已作为文本复制到剪贴板</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="879"/>
-        <source>Export the identification table</source>
-        <translation>导出辨识表格</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="880"/>
-        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
-        <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="888"/>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/identification_page.cpp" line="889"/>
-        <source>The table was written to %1</source>
-        <translation>表格已写入 %1</translation>
     </message>
 </context>
 <context>
@@ -4541,467 +4122,414 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Control: this window</source>
         <translation>控制权：本窗口</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="71"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Read-only: another host holds control</source>
         <translation>只读：另一台主机持有控制权</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="80"/>
         <source>run %1 %2 %3% %4</source>
         <translation>运行 %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="99"/>
+        <location filename="../ui/main_window.cpp" line="84"/>
         <source>ETA %1 s</source>
         <translation>预计剩余 %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="105"/>
+        <location filename="../ui/main_window.cpp" line="90"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="106"/>
+        <location filename="../ui/main_window.cpp" line="91"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="107"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="109"/>
+        <location filename="../ui/main_window.cpp" line="94"/>
         <source>run %1 %2 %3</source>
         <translation>运行 %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="140"/>
+        <location filename="../ui/main_window.cpp" line="125"/>
         <source>Connection</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="143"/>
+        <location filename="../ui/main_window.cpp" line="128"/>
         <source> Controller </source>
         <translation> 控制器 </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
+        <location filename="../ui/main_window.cpp" line="131"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1]、tcp://HOST[:PORT] 或 serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="150"/>
-        <location filename="../ui/main_window.cpp" line="614"/>
+        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="503"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="179"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>操作员一天的工作顺序；任何步骤可随时打开（Ctrl+1 … Ctrl+9，Ctrl+0）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="219"/>
+        <location filename="../ui/main_window.cpp" line="204"/>
         <source>&amp;Online model</source>
         <translation>在线模型(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="208"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>在实时记录的滑动窗口上重新辨识当前结构（驱动器的漂移）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="238"/>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
         <source>Position</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Initialize</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Sweep</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="248"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="250"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
         <source>Identify</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="251"/>
+        <location filename="../ui/main_window.cpp" line="236"/>
         <source>Verify</source>
         <translation>验证</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="253"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Tune PID</source>
         <translation>PID 整定</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="254"/>
+        <location filename="../ui/main_window.cpp" line="239"/>
         <source>Closed loop</source>
         <translation>闭环</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="261"/>
+        <location filename="../ui/main_window.cpp" line="246"/>
         <source>Session</source>
         <translation>会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="270"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Export the result plot…</source>
         <translation>导出结果图…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="273"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>导出本次运行（CSV + JSON）…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
+        <location filename="../ui/main_window.cpp" line="261"/>
         <source>No run on this page yet</source>
         <translation>本页尚无运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="309"/>
+        <location filename="../ui/main_window.cpp" line="294"/>
         <source>Channels</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="311"/>
-        <location filename="../ui/main_window.cpp" line="368"/>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="298"/>
         <source>Output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="320"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>Events</source>
         <translation>事件</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="324"/>
+        <location filename="../ui/main_window.cpp" line="310"/>
         <source>Live view</source>
         <translation>实时视图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="344"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Ready</source>
         <translation>就绪</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
-        <source>STOP  (all to 0 V)</source>
-        <translation>急停（全部归 0 V）</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
-        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
-        <translation>急停：所有通道切换为开环，并按各自压摆率限制降至 0 V（Esc）</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
-        <source>Channel</source>
-        <translation>通道</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
-        <source> V</source>
-        <translation> V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
-        <source>0-150 V; the DAC resolves 2.29 mV</source>
-        <translation>0-150 V；DAC 分辨率为 2.29 mV</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
-        <source>Voltage</source>
-        <translation>电压</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="385"/>
-        <source>Apply</source>
-        <translation>应用</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="387"/>
-        <source>0 V</source>
-        <translation>0 V</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
-        <source>Displacement</source>
-        <translation>位移</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
-        <source>Device time</source>
-        <translation>设备时间</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="429"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="430"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>&amp;New session</source>
         <translation>新建会话(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Open session…</source>
         <translation>打开会话(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open session</source>
         <translation>打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="438"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>会话 (*.sqlite *.db);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>&amp;Recent sessions</source>
         <translation>最近的会话(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>导入阶跃记录 (CSV)(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Export selected &amp;run…</source>
         <translation>导出所选运行(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Select a run on the Session page first</source>
         <translation>请先在“会话”页选择一次运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="457"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Export &amp;session…</source>
         <translation>导出会话(&amp;S)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="458"/>
+        <location filename="../ui/main_window.cpp" line="375"/>
         <source>Export &amp;plot…</source>
         <translation>导出图(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>会话报告 (PDF)(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Device</source>
         <translation>设备(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>&amp;Connect</source>
         <translation>连接(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>&amp;Disconnect</source>
         <translation>断开(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469"/>
+        <location filename="../ui/main_window.cpp" line="386"/>
         <source>Controller &amp;address</source>
         <translation>控制器地址(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="474"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>Emergency &amp;stop</source>
         <translation>急停(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="476"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Start %1</source>
         <translation>开始%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="487"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Cancel every run</source>
         <translation>取消所有运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="489"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="498"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>&amp;About PiezoDesk</source>
         <translation>关于 PiezoDesk(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="500"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — 纳米级压电陶瓷驱动器操作软件；用户指南：docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="523"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="524"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="525"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>session: %1</source>
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="618"/>
+        <location filename="../ui/main_window.cpp" line="507"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="619"/>
-        <location filename="../ui/main_window.cpp" line="624"/>
+        <location filename="../ui/main_window.cpp" line="508"/>
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="623"/>
+        <location filename="../ui/main_window.cpp" line="512"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="629"/>
+        <location filename="../ui/main_window.cpp" line="518"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="631"/>
+        <location filename="../ui/main_window.cpp" line="520"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="661"/>
+        <location filename="../ui/main_window.cpp" line="540"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="669"/>
+        <location filename="../ui/main_window.cpp" line="548"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="670"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="675"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="675"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="684"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="693"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="696"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="702"/>
+        <location filename="../ui/main_window.cpp" line="581"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="711"/>
+        <location filename="../ui/main_window.cpp" line="590"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="717"/>
+        <location filename="../ui/main_window.cpp" line="596"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="736"/>
+        <location filename="../ui/main_window.cpp" line="615"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="737"/>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -5620,6 +5148,194 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::ModelPlots</name>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>time from the record&apos;s start [s]</source>
+        <translation>自记录开始的时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <source>y [counts]</source>
+        <translation>y [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="77"/>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="54"/>
+        <source>Record: input and output</source>
+        <translation>记录：输入与输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="56"/>
+        <source>u [codes]</source>
+        <translation>u [码]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="57"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="58"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="71"/>
+        <source>Data (drag to select)</source>
+        <translation>数据（拖动以选择）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="74"/>
+        <source>Measured and model output</source>
+        <translation>实测输出与模型输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="75"/>
+        <source>Model output</source>
+        <translation>模型输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="76"/>
+        <source>y - ŷ [counts]</source>
+        <translation>y - ŷ [计数]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="78"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="79"/>
+        <source>Residuals</source>
+        <translation>残差</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>real [1/s]</source>
+        <translation>实部 [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>imaginary [1/s]</source>
+        <translation>虚部 [1/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="80"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="81"/>
+        <source>Poles and zeros</source>
+        <translation>极点与零点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="82"/>
+        <source>Pole-zero</source>
+        <translation>零极点图</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>time [s]</source>
+        <translation>时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts per code</source>
+        <translation>计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="83"/>
+        <source>counts/code</source>
+        <translation>计数/码</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="84"/>
+        <source>Step responses of the models</source>
+        <translation>各模型的阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="85"/>
+        <source>Step</source>
+        <translation>阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>|G| [dB]</source>
+        <translation>|G| [dB]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="89"/>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>frequency [rad/s]</source>
+        <translation>频率 [rad/s]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>phase [°]</source>
+        <translation>相位 [°]</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="90"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="96"/>
+        <source>Bode magnitude</source>
+        <translation>波特图幅值</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="97"/>
+        <source>Bode phase</source>
+        <translation>波特图相位</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="98"/>
+        <source>Bode</source>
+        <translation>波特图</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="144"/>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="165"/>
+        <source>%1 poles</source>
+        <translation>%1 个极点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_plots.cpp" line="168"/>
+        <source>%1 zeros</source>
+        <translation>%1 个零点</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
         <location filename="../ui/models/model_table_model.cpp" line="112"/>
@@ -5746,6 +5462,89 @@
         <location filename="../ui/models/model_table_model.cpp" line="202"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::ModelTablePane</name>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="33"/>
+        <source>Identified models</source>
+        <translation>已辨识的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="53"/>
+        <source>Cop&amp;y</source>
+        <translation>复制(&amp;Y)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="55"/>
+        <source>As text (TABLE I layout)</source>
+        <translation>文本格式（表 I 版式）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <source>As CSV</source>
+        <translation>CSV 格式</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="58"/>
+        <source>E&amp;xport…</source>
+        <translation>导出(&amp;X)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
+        <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <source>&amp;Use for control</source>
+        <translation>用于控制(&amp;U)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="63"/>
+        <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
+        <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="84"/>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
+        <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="94"/>
+        <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
+        <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <source>The table is on the clipboard as CSV</source>
+        <translation>表格已作为 CSV 复制到剪贴板</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="140"/>
+        <source>The table is on the clipboard as text</source>
+        <translation>表格已作为文本复制到剪贴板</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <source>Export the identification table</source>
+        <translation>导出辨识表格</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="148"/>
+        <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
+        <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
+        <source>The table was written to %1</source>
+        <translation>表格已写入 %1</translation>
     </message>
 </context>
 <context>
@@ -5987,6 +5786,70 @@
     </message>
 </context>
 <context>
+    <name>piezo::ui::OutputPanel</name>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="29"/>
+        <source>STOP  (all to 0 V)</source>
+        <translation>急停（全部归 0 V）</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="32"/>
+        <source>Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)</source>
+        <translation>急停：所有通道切换为开环，并按各自压摆率限制降至 0 V（Esc）</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="45"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="90"/>
+        <source>Output</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="51"/>
+        <source>Channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="57"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="59"/>
+        <source>0-150 V; the DAC resolves 2.29 mV</source>
+        <translation>0-150 V；DAC 分辨率为 2.29 mV</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="60"/>
+        <source>Voltage</source>
+        <translation>电压</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="62"/>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="64"/>
+        <source>0 V</source>
+        <translation>0 V</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="69"/>
+        <source>Live</source>
+        <translation>实时</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="89"/>
+        <source>Displacement</source>
+        <translation>位移</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/output_panel.cpp" line="91"/>
+        <source>Device time</source>
+        <translation>设备时间</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::ParameterForm</name>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="28"/>
@@ -6214,187 +6077,337 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::PredictionPlots</name>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="60"/>
         <source>Predicted closed-loop step response</source>
         <translation>预测的闭环阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>time from the step [s]</source>
         <translation>自阶跃起的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
         <source>codes</source>
         <translation>码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
         <source>Predicted controller output</source>
         <translation>预测的控制器输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="79"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
         <source>baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="80"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="78"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="81"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="102"/>
         <source>Closed-loop step</source>
         <translation>闭环阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="114"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="110"/>
         <source>Loop gain</source>
         <translation>回路增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>arg L [°]</source>
         <translation>∠L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="117"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="118"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="113"/>
         <source>Loop phase</source>
         <translation>回路相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="124"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="119"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="125"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="120"/>
         <source>arg L</source>
         <translation>∠L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="145"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="140"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>回路波特图（幅值裕度、相位裕度）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="149"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="144"/>
         <source>Sensitivity</source>
         <translation>灵敏度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="152"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="147"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="158"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="153"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>灵敏度 |S|（Ms）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="176"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="189"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="184"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="192"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="187"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="195"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="190"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="215"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="210"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="217"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="212"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
+    </message>
+</context>
+<context>
+    <name>piezo::ui::RecordSource</name>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="25"/>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="31"/>
+        <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
+        <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="33"/>
+        <source>Identification data</source>
+        <translation>辨识数据</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
+        <source>&amp;Source</source>
+        <translation>数据源(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
+        <source>&amp;Import CSV…</source>
+        <translation>导入 CSV(&amp;I)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="36"/>
+        <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
+        <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="45"/>
+        <source>Time column (s)</source>
+        <translation>时间列（s）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
+        <source>Input column (DAC codes)</source>
+        <translation>输入列（DAC 码）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
+        <source>Output column (sensor counts)</source>
+        <translation>输出列（传感器计数）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
+        <source>CSV t, u, y</source>
+        <translation>CSV 列 t、u、y</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="53"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="63"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <source>from t</source>
+        <translation>取自 t</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
+        <source>Sample time of a CSV without a time column</source>
+        <translation>无时间列的 CSV 的采样时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
+        <source>CSV ts</source>
+        <translation>CSV 采样时间</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="67"/>
+        <source>Range start</source>
+        <translation>范围起点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
+        <source>Range end</source>
+        <translation>范围终点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="70"/>
+        <source>All</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
+        <source>Fit the whole record</source>
+        <translation>拟合整个记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="73"/>
+        <source>Range</source>
+        <translation>范围</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <source>Score every model on a second record and recommend by that fit</source>
+        <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <source>&amp;Validate on</source>
+        <translation>验证数据(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>Import a step record</source>
+        <translation>导入阶跃记录</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="115"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="122"/>
+        <source>%1 run %2 · %3 · %4</source>
+        <translation>%1 运行 %2 · %3 · %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <source>Step test</source>
+        <translation>阶跃测试</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <source>Identification</source>
+        <translation>辨识</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="133"/>
+        <source>CSV %1</source>
+        <translation>CSV %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="178"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="214"/>
+        <source>%1: %2 samples every %3 s</source>
+        <translation>%1：%2 个样本，每 %3 s 一个</translation>
     </message>
 </context>
 <context>
@@ -6669,6 +6682,104 @@ parameters
     </message>
 </context>
 <context>
+    <name>piezo::ui::StructureBox</name>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="13"/>
+        <source>Structures</source>
+        <translation>结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="17"/>
+        <source>The paper&apos;s nine (TABLE I)</source>
+        <translation>论文中的九种（表 I）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="18"/>
+        <source>All up to 4 poles (20)</source>
+        <translation>不超过 4 个极点的全部结构（20 种）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="19"/>
+        <source>Custom (tick below)</source>
+        <translation>自定义（在下方勾选）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="20"/>
+        <source>Structures to fit</source>
+        <translation>要拟合的结构</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="28"/>
+        <source>%1z</source>
+        <translation>%1z</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="30"/>
+        <source>%1p</source>
+        <translation>%1p</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="38"/>
+        <source>d</source>
+        <translation>d</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="41"/>
+        <source>%1 poles, %2 zeros, with a delay</source>
+        <translation>%1 个极点，%2 个零点，带延迟</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="42"/>
+        <source>%1 poles, %2 zeros</source>
+        <translation>%1 个极点，%2 个零点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="62"/>
+        <source> pt</source>
+        <translation> 个百分点</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="64"/>
+        <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
+        <translation>在与最佳拟合度相差不超过此百分点数的模型中，推荐最简单的稳定模型（论文在 90.35% 时选取了 2p1z 而非 3p2z）</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="66"/>
+        <source>&amp;Margin</source>
+        <translation>裕量(&amp;M)</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="71"/>
+        <source>AICc</source>
+        <translation>AICc</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="72"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="73"/>
+        <source>BIC</source>
+        <translation>BIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="74"/>
+        <source>FPE</source>
+        <translation>FPE</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="75"/>
+        <source>The information criterion the table is also ranked by</source>
+        <translation>表格同时按其排序的信息准则</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/structure_box.cpp" line="91"/>
+        <source>custom structures: tick at least one</source>
+        <translation>自定义结构：请至少勾选一个</translation>
+    </message>
+</context>
+<context>
     <name>piezo::ui::TopView</name>
     <message>
         <location filename="../ui/plots/top_view.cpp" line="40"/>
@@ -6763,103 +6874,103 @@ parameters
 <context>
     <name>piezo::ui::TunePresets</name>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="12"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="14"/>
         <source>Automatic tuning</source>
         <translation>自动整定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
         <source>The paper&apos;s gains</source>
         <translation>论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
         <source>Phase margin (pm)</source>
         <translation>相位裕度法 (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
         <source>Least ITAE (itae)</source>
         <translation>最小 ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>二自由度 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="24"/>
         <source>&amp;Method</source>
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm：要满足的相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="35"/>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae、2dof：允许的最大超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
         <source>OS ≤</source>
         <translation>超调 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="53"/>
         <source>US ≤</source>
         <translation>下冲 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
         <source>&amp;Tune</source>
         <translation>整定(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="58"/>
         <source>Fill the gains with the method&apos;s design for the model (Ctrl+T)</source>
         <translation>用该方法为模型设计的增益填入各字段（Ctrl+T）</translation>
     </message>
@@ -6867,188 +6978,103 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="46"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="157"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="34"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="107"/>
-        <source>Baseline: the paper&apos;s gains</source>
-        <translation>基准：论文中的增益</translation>
-    </message>
-    <message>
         <location filename="../ui/pages/tuning_page.cpp" line="108"/>
-        <source>Baseline: the applied gains</source>
-        <translation>基准：已应用的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
-        <source>What the prediction is compared with</source>
-        <translation>预测所对比的对象</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="110"/>
-        <source>&amp;Apply to device</source>
-        <translation>应用到设备(&amp;A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
-        <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
-        <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
-        <source>Re&amp;vert</source>
-        <translation>还原(&amp;G)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="115"/>
-        <source>Back to the gains the device runs</source>
-        <translation>恢复为设备正在运行的增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="116"/>
-        <source>&amp;Run closed-loop step</source>
-        <translation>运行闭环阶跃(&amp;L)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
-        <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
-        <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="146"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="151"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="212"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="227"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="323"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="383"/>
-        <source>No prediction: %1</source>
-        <translation>无法预测：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="385"/>
-        <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
-        <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="387"/>
-        <source>The device&apos;s gains are not known yet (not connected)</source>
-        <translation>设备的增益尚不可知（未连接）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="389"/>
-        <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
-        <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="392"/>
-        <source>The device runs these gains with a reference path: Apply runs them without it</source>
-        <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="396"/>
-        <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
-        <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
-        <source>The device runs these gains and this reference path</source>
-        <translation>设备正以这些参数和此参考路径运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
-        <source>The device runs these gains</source>
-        <translation>设备正在运行这些增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="448"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="463"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="474"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="485"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="489"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="509"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="510"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="511"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="514"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="526"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="550"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="460"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="576"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="582"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>

@@ -10,6 +10,10 @@ set(piezoui_sources
     pages/result_view.h pages/result_view.cpp
     pages/session_page.h pages/session_page.cpp
     pages/identification_page.h pages/identification_page.cpp
+    pages/identification/record_source.h pages/identification/record_source.cpp
+    pages/identification/structure_box.h pages/identification/structure_box.cpp
+    pages/identification/model_table_pane.h pages/identification/model_table_pane.cpp
+    pages/identification/model_plots.h pages/identification/model_plots.cpp
     pages/tuning_page.h pages/tuning_page.cpp
     pages/tuning/prediction_plots.h pages/tuning/prediction_plots.cpp
     pages/tuning/metrics_table.h pages/tuning/metrics_table.cpp
@@ -18,6 +22,7 @@ set(piezoui_sources
     pages/tuning/tune_presets.h pages/tuning/tune_presets.cpp
     pages/tuning/model_box.h pages/tuning/model_box.cpp
     pages/tuning/reference_path_box.h pages/tuning/reference_path_box.cpp
+    pages/tuning/device_bar.h pages/tuning/device_bar.cpp
     pages/position_page.h pages/position_page.cpp
     models/runs_model.h models/runs_model.cpp
     models/model_table_model.h models/model_table_model.cpp
@@ -33,6 +38,7 @@ set(piezoui_sources
     widgets/log_slider.h widgets/log_slider.cpp
     widgets/page_parts.h widgets/page_parts.cpp
     widgets/online_model_panel.h widgets/online_model_panel.cpp
+    widgets/output_panel.h widgets/output_panel.cpp
     widgets/rich_text_delegate.h widgets/rich_text_delegate.cpp)
 add_library(piezoui STATIC ${piezoui_sources})
 target_include_directories(piezoui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

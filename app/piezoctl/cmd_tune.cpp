@@ -9,8 +9,12 @@
 #include "control/tuning.h"
 #include "data/json_number.h"
 #include "experiment/procedures.h"
+#include "experiment/stored_runs.h"
 #include "ident/table_io.h"
+#include "protocol/contract.h"
+#include "store/session_store.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -27,7 +31,8 @@ using namespace piezo;
 const char* const kUsage =
     "usage: piezoctl tune --model MODEL --method paper|pm|itae|simc|2dof [--phase-margin DEG]\n"
     "         [--max-overshoot PCT] [--max-ms X] [--max-undershoot PCT|none] [--ts S]\n"
-    "         [--max-input-ratio X] [--rest-output V [--step NM]] [--format text|json|csv]\n"
+    "         [--max-input-ratio X] [--rest-output V [--step NM]]\n"
+    "         [--inverse pi [--db FILE] [--channel N]] [--format text|json|csv]\n"
     "MODEL as for simulate-pid. Defaults: phase margin 60 deg (pm), overshoot <= 5 % and\n"
     "undershoot <= 10.2 % (itae; the paper's dip on eq. (1), 'none' lifts it), Ms <= 1.8 (pm)\n"
     "or 1.6 (itae, 2dof), ts 0.01 s. Gains are for C(s) = kp + ki/s + kd s/(1+s/n) on the\n"
@@ -39,7 +44,13 @@ const char* const kUsage =
     "with the output clamped to 0..65535 codes from the rest output (back-calculation\n"
     "anti-windup, as the device), itae searches within it, and 2dof's feedforward stays\n"
     "inside the headroom (then --max-input-ratio only caps it further); the headroom and\n"
-    "whether the design saturates are printed. limit_settling_time_s: no\n"
+    "whether the design saturates are printed. --inverse pi (with --rest-output) designs for\n"
+    "the loop through the device's PI inverse, as the Tune PID page's 'Run through the PI\n"
+    "inverse': MODEL identified through it (step --inverse pi), the PI model of the\n"
+    "session's last up-down sweep of the channel (default 1) in --db (default the session\n"
+    "piezoctl run uses) gives the range and the targets the stack cannot come back to once\n"
+    "it has risen (return_limit_codes), which 2dof's feedforward keeps above (the\n"
+    "feedforward form the host's designs run in). limit_settling_time_s: no\n"
     "controller settles the model earlier with the predicted undershoot (its smallest\n"
     "right-half-plane zero; null: none). csv: the predicted unit step as t,r,y,u.\n";
 
@@ -48,7 +59,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (const auto rc = piezoctl::readCommandOptions(
             "tune", kUsage, qargs,
             {"model", "method", "phase-margin", "max-overshoot", "max-ms", "max-undershoot", "ts",
-             "max-input-ratio", "format", "rest-output", "step"},
+             "max-input-ratio", "format", "rest-output", "step", "inverse", "db", "channel"},
             io, &opt))
         return *rc;
     std::string err;
@@ -82,6 +93,36 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     bool ranged = false;
     if (!piezoctl::rangeOptions(opt, &to, &ranged, &err))
         return fail(err);
+    // Through the session's PI inverse (the Tune PID page's "Run through the PI inverse").
+    QString inverseSource;
+    if (opt.count("inverse") && opt["inverse"] != "none") {
+        if (opt["inverse"] != "pi")
+            return fail("--inverse must be pi or none");
+        if (!ranged)
+            return fail("--inverse pi needs --rest-output (where the loop rests in the range)");
+        double channel = 1;
+        if (!piezoctl::numberOption(opt, "channel", 1.0, &channel, &err))
+            return fail(err);
+        if (!(channel >= 1 && channel <= protocol::kChannelCount && channel == std::floor(channel)))
+            return fail("--channel must be 1.." + std::to_string(protocol::kChannelCount));
+        const QString dbPath = opt.count("db") ? QString::fromStdString(opt["db"])
+                                               : store::SessionStore::defaultPath();
+        store::SessionStore store;
+        if (!QFile::exists(dbPath))
+            return fail("--db " + dbPath.toStdString() + ": no such session");
+        if (!store.open(dbPath))
+            return fail("--db " + dbPath.toStdString() + ": " + store.lastError().toStdString());
+        QString why;
+        const auto d = experiment::sessionInverseDesign(&store, static_cast<int>(channel), *g,
+                                                        to.restOutput, to, &why);
+        if (!d)
+            return fail(why.toStdString());
+        g = d->design.model;
+        to = d->design.options;
+        inverseSource = d->source;
+    } else if (opt.count("db") || opt.count("channel")) {
+        return fail("--db and --channel belong to --inverse pi");
+    }
     if (!(to.phaseMarginDeg > 0 && to.phaseMarginDeg < 90))
         return fail("--phase-margin must lie between 0 and 90 deg");
     if (!(to.maxOvershootPercent >= 0) || !(to.maxUndershootPercent >= 0))
@@ -145,6 +186,10 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
             for (const auto& [key, value] : piezoctl::rangeFigures(r.headroom, r.step, uLow, uHigh))
                 o.insert(QString::fromStdString(key), piezo::data::jsonNumber(value));
             o.insert(QStringLiteral("saturates"), r.step.saturates());
+            if (!inverseSource.isEmpty()) {
+                o.insert(QStringLiteral("inverse_source"), inverseSource);
+                o.insert(QStringLiteral("return_limit_codes"), to.returnMin);
+            }
             o.insert(QStringLiteral("range_limited"), QString::fromStdString(r.rangeLimited));
         }
         // The keys the closed-loop experiment's results use for the same path.
@@ -196,6 +241,10 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
            << "\n";
     if (ranged)
         piezoctl::printRange(io.out, r.headroom, r.step, uLow, uHigh);
+    if (!inverseSource.isEmpty())
+        io.out << "inverse             " << inverseSource
+               << "; once risen the stack comes back no lower than "
+               << QString::fromStdString(ident::formatNumber(to.returnMin, 6)) << " codes\n";
     if (!r.rangeLimited.empty())
         io.out << "range               " << QString::fromStdString(r.rangeLimited) << "\n";
     return 0;

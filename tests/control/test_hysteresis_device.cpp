@@ -215,6 +215,40 @@ TEST(HysteresisDevice, PidWithPiFeedforwardTracksATriangleBetterThanThePidAlone)
 
 using test::designCommands;
 
+namespace {
+
+// A step through the device's exact PI inverse, SOUR:POS 5 -> 9 um after 600 s at rest at
+// 5 um, recorded at 10 Hz for `seconds` (the step at 100 s): the input in counts of target,
+// or in the codes of eq. (2)'s line (slope 1.3, intercept -2634.6) as StepExperiment
+// records a step through the inverse.
+ident::IdentData stepThroughTheInverse(const firmware::FirmwareConfig& c, int seconds,
+                                       bool lineCodes) {
+    firmware::Firmware fw(c);
+    const int s = fw.openSession();
+    fw.execute(s, modelCommand(paperModel()) + ";:HYST1:STAT ON;:SOUR1:POS 5000");
+    fw.tick(60000);
+    ident::IdentData step;
+    step.ts = 0.1;
+    step.u.resize(10 * seconds);
+    step.y.resize(10 * seconds);
+    auto input = [&](double nm) {
+        const double counts = nm / 0.25 - 2634.6;
+        return lineCodes ? (counts + 2634.6) / 1.3 : counts;
+    };
+    for (int k = 0; k < 100 * seconds; ++k) {
+        if (k == 1000)
+            fw.execute(s, "SOUR1:POS 9000");
+        if (k % 10 == 0) {
+            step.u(k / 10) = input(k < 1000 ? 5000 : 9000);
+            step.y(k / 10) = fw.channelStatus(0).counts;
+        }
+        fw.tick();
+    }
+    return step;
+}
+
+}  // namespace
+
 // Issue 14's paper-profile figure. Eq. (1) is the plant's linear part, but hysteresis and
 // creep sit around it, and the 2dof design's feedforward (it overdrives the input up to
 // 3x and back) runs up one branch and down another: designed on eq. (1), the device
@@ -226,25 +260,8 @@ using test::designCommands;
 TEST(HysteresisDevice, TwoDofDesignOnTheCompensatedPlantSettlesAsPredicted) {
     firmware::FirmwareConfig c = InProcess::config(100);
     c.noiseRmsCounts = 12.0;  // piezosim's default
-    firmware::Firmware fw(c);
-    const int s = fw.openSession();
-    fw.execute(s, modelCommand(paperModel()) + ";:HYST1:STAT ON;:SOUR1:POS 5000");
-    fw.tick(60000);
-    ident::IdentData step;
-    step.ts = 0.1;
-    step.u.resize(6000);
-    step.y.resize(6000);
-    const double from = 5000 / 0.25 - 2634.6, to = 9000 / 0.25 - 2634.6;  // counts
-    for (int k = 0; k < 60000; ++k) {
-        if (k == 1000)
-            fw.execute(s, "SOUR1:POS 9000");
-        if (k % 10 == 0) {
-            step.u(k / 10) = k < 1000 ? from : to;
-            step.y(k / 10) = fw.channelStatus(0).counts;
-        }
-        fw.tick();
-    }
-    const ident::IdentifiedModel compensated = ident::estimate(step, ident::Structure{2, 1, false});
+    const ident::IdentifiedModel compensated =
+        ident::estimate(stepThroughTheInverse(c, 600, false), ident::Structure{2, 1, false});
     ASSERT_GT(compensated.figures.fitPercent, 95.0);
     ident::TransferFunction g = compensated.model;
     for (double& b : g.num)
@@ -295,25 +312,8 @@ namespace {
 // SOUR:POS, recorded at 10 Hz for 600 s, identified as 2 poles 1 zero (target counts ->
 // counts).
 ident::TransferFunction compensatedPlant(const firmware::FirmwareConfig& c) {
-    firmware::Firmware fw(c);
-    const int s = fw.openSession();
-    fw.execute(s, modelCommand(paperModel()) + ";:HYST1:STAT ON;:SOUR1:POS 5000");
-    fw.tick(60000);
-    ident::IdentData step;
-    step.ts = 0.1;
-    step.u.resize(6000);
-    step.y.resize(6000);
-    const double from = 5000 / 0.25 - 2634.6, to = 9000 / 0.25 - 2634.6;  // counts
-    for (int k = 0; k < 60000; ++k) {
-        if (k == 1000)
-            fw.execute(s, "SOUR1:POS 9000");
-        if (k % 10 == 0) {
-            step.u(k / 10) = k < 1000 ? from : to;
-            step.y(k / 10) = fw.channelStatus(0).counts;
-        }
-        fw.tick();
-    }
-    return ident::estimate(step, ident::Structure{2, 1, false}).model;
+    return ident::estimate(stepThroughTheInverse(c, 600, false), ident::Structure{2, 1, false})
+        .model;
 }
 
 struct MeasuredStep {
@@ -526,30 +526,11 @@ TEST(HysteresisDevice, TenMicronStepFromZeroVoltsWithTheInRangeDesign) {
 namespace {
 
 // A step test through the device's inverse as the operator runs it (StepExperiment with a PI
-// model: SOUR:POS from the line's displacement at 5 um to 9 um, recorded at 10 Hz for
-// 700 s, the record's input in the sweep line's codes), identified over TABLE I's
+// model, the record's input in the sweep line's codes), identified over TABLE I's
 // structures; the best fit.
 ident::IdentifiedModel lineModelThroughTheInverse(const firmware::FirmwareConfig& c) {
-    constexpr double slope = 1.3, intercept = -2634.6;
-    firmware::Firmware fw(c);
-    const int s = fw.openSession();
-    fw.execute(s, modelCommand(paperModel()) + ";:HYST1:STAT ON;:SOUR1:POS 5000");
-    fw.tick(60000);
-    ident::IdentData step;
-    step.ts = 0.1;
-    step.u.resize(7000);
-    step.y.resize(7000);
-    const double from = (5000 / 0.25 - intercept) / slope, to = (9000 / 0.25 - intercept) / slope;
-    for (int k = 0; k < 70000; ++k) {
-        if (k == 1000)
-            fw.execute(s, "SOUR1:POS 9000");
-        if (k % 10 == 0) {
-            step.u(k / 10) = k < 1000 ? from : to;
-            step.y(k / 10) = fw.channelStatus(0).counts;
-        }
-        fw.tick();
-    }
-    const ident::ModelTable table = ident::identifyTable(step, ident::paperStructures());
+    const ident::ModelTable table =
+        ident::identifyTable(stepThroughTheInverse(c, 700, true), ident::paperStructures());
     EXPECT_FALSE(table.byFit.empty());
     return table.models.at(table.byFit.front());
 }

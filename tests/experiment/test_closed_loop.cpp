@@ -619,6 +619,21 @@ TEST(PiezoctlRun, TwoDofThroughThePiInverseSettlesOnThePaperProfileAsPredicted) 
         through->design.model, control::TuningMethod::TwoDof, through->design.options);
     ASSERT_TRUE(inRange.ok) << inRange.error;
     EXPECT_GT(inRange.headroom.returnRatioMin, 0.05) << "the design knows the return limit";
+    // piezoctl tune --inverse pi designs the same from the same session.
+    {
+        QProcess tune;
+        tune.start(piezoctl(), {"tune", "--model", text(control::referenceFilterText(best.model)),
+                                "--method", "2dof", "--rest-output", "0", "--step", "10000",
+                                "--inverse", "pi", "--db", db, "--format", "json"});
+        ASSERT_TRUE(tune.waitForFinished(120000));
+        EXPECT_EQ(tune.exitCode(), 0) << tune.readAllStandardError().toStdString();
+        const QJsonObject t = QJsonDocument::fromJson(tune.readAllStandardOutput()).object();
+        EXPECT_NEAR(t["kp"].toDouble(), inRange.gains.kp, 1e-9 * std::abs(inRange.gains.kp));
+        EXPECT_NEAR(t["return_limit_codes"].toDouble(), through->design.options.returnMin, 1e-6);
+        EXPECT_TRUE(t["inverse_source"].toString().startsWith("sweep run 1"))
+            << t["inverse_source"].toString().toStdString();
+        EXPECT_TRUE(t["saturates"].isBool() && !t["saturates"].toBool());
+    }
     const QJsonObject closed = closedLoop(inRange, best.model, "0", "10000");
     const QJsonObject measuredStep = closed["measured"].toObject();
     const double measured10 = num(measuredStep, "settling_time_s");

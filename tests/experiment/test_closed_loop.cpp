@@ -644,5 +644,8 @@ TEST(PiezoctlRun, TwoDofThroughThePiInverseSettlesOnThePaperProfileAsPredicted) 
               << " s), saturated " << num(measuredStep, "time_in_saturation_s") << " s\n";
     EXPECT_NEAR(measured10, predicted10, 0.10 * predicted10);
     EXPECT_LE(measured10, 150.0);
-    EXPECT_EQ(num(measuredStep, "time_in_saturation_s"), 0.0);
+    // Never at 65535; at code 0 at most for the sample of the step itself (the loop rests at
+    // 0 V, and by the device's timing the first sample may still read it).
+    EXPECT_EQ(num(measuredStep, "time_at_upper_limit_s"), 0.0);
+    EXPECT_LE(num(measuredStep, "time_at_lower_limit_s"), 0.011);
 }

@@ -3,6 +3,7 @@
 #include "session/app_session.h"
 
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -62,8 +63,13 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     layout->addWidget(table_);
     // Wide enough for every column without a scroll bar; tall enough for all 12 rows.
     table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    table_->setMinimumWidth(
-        fm.horizontalAdvance(QStringLiteral(" 12  M4 Z  -00000.0  150.00  closed ○ ")) + 30);
+    // (The fixed columns as sized, the displacement's widest value with the same padding,
+    // the vertical scroll bar the 12 rows need in a short dock, and the frame.)
+    int width = fm.horizontalAdvance(QStringLiteral("-00000.0")) + 12;
+    for (const auto& [column, text] : widest)
+        width += header->sectionSize(column);
+    table_->setMinimumWidth(width + table_->verticalScrollBar()->sizeHint().width() +
+                            2 * table_->frameWidth());
     table_->setMinimumHeight(6 * (fm.height() + 6));
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) {
         if (row >= 0)

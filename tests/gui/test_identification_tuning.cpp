@@ -58,6 +58,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 using piezo::experiment::Status;
 using piezo::test::waitUntil;
@@ -82,6 +83,20 @@ bool runClosedLoopStep(TuningPage* page, int timeoutMs = 60000) {
     const bool finished = page->closedLoopRunning() && waitUntil([&] { return ended; }, timeoutMs);
     QObject::disconnect(c);
     return finished && ok;
+}
+
+// Chooses `method` for Tune, clicks it and waits for the page's answer: nullopt when none
+// came within timeoutMs (a refusal before tuning starts answers nothing), else whether a
+// design was found.
+std::optional<bool> tuneWith(TuningPage* page, const QString& method, int timeoutMs = 120000) {
+    page->presetCombo()->setCurrentIndex(page->presetCombo()->findData(method));
+    std::optional<bool> answer;
+    const auto c = QObject::connect(page, &TuningPage::tuned, [&](bool r) { answer = r; });
+    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
+    if (timeoutMs > 0)
+        waitUntil([&] { return answer.has_value(); }, timeoutMs);
+    QObject::disconnect(c);
+    return answer;
 }
 
 // One query's answer from the window's device client.
@@ -488,15 +503,9 @@ TEST(TuningPage, ItaePresetOnEquationOneMeetsTheTuningTarget) {
     // A small step from mid-range: the prediction stays linear (no output limit reached).
     setSpin(page->stepSpin(), 1000);
     setSpin(page->restVoltsSpin(), 75);
-    page->presetCombo()->setCurrentIndex(page->presetCombo()->findData(QStringLiteral("itae")));
-    bool done = false, ok = false;
-    QObject::connect(page, &TuningPage::tuned, [&](bool r) {
-        done = true;
-        ok = r;
-    });
-    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return done; }, 60000));
-    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    const auto tuned = tuneWith(page, QStringLiteral("itae"), 60000);
+    ASSERT_TRUE(tuned.has_value());
+    ASSERT_TRUE(*tuned) << page->messageLabel()->text().toStdString();
     page->predictNow();
     const auto& p = page->prediction();
     EXPECT_EQ(p.step.saturatedSamples, 0);
@@ -626,17 +635,11 @@ TEST(TuningPage, TwoDofOnEquationOneDrawsTheBoundAppliesItsPathAndRunsIt) {
     auto* page = w.tuningPage();
     ASSERT_EQ(page->model().num, eq1.num);
     setSpin(page->stepSpin(), 2000);  // the feedforward peaks near 2.9 x its final 14 V
-    const int method = page->presetCombo()->findData(QStringLiteral("2dof"));
-    ASSERT_GE(method, 0) << "the method choice offers 2dof";
-    page->presetCombo()->setCurrentIndex(method);
-    bool done = false, ok = false;
-    QObject::connect(page, &TuningPage::tuned, [&](bool r) {
-        done = true;
-        ok = r;
-    });
-    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return done; }, 120000));
-    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    ASSERT_GE(page->presetCombo()->findData(QStringLiteral("2dof")), 0)
+        << "the method choice offers 2dof";
+    const auto tuned = tuneWith(page, QStringLiteral("2dof"));
+    ASSERT_TRUE(tuned.has_value());
+    ASSERT_TRUE(*tuned) << page->messageLabel()->text().toStdString();
     page->predictNow();
     const auto& path = page->referencePath();
     ASSERT_FALSE(path.empty());
@@ -775,15 +778,9 @@ TEST(TuningPage, TwoDofFromZeroVoltsStaysInsideTheDacRangeAndTheBaselineSaysItSa
     auto* page = w.tuningPage();
     setSpin(page->restVoltsSpin(), 0);
     setSpin(page->stepSpin(), 10000);
-    page->presetCombo()->setCurrentIndex(page->presetCombo()->findData(QStringLiteral("2dof")));
-    bool done = false, ok = false;
-    QObject::connect(page, &TuningPage::tuned, [&](bool r) {
-        done = true;
-        ok = r;
-    });
-    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return done; }, 120000));
-    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    const auto tuned = tuneWith(page, QStringLiteral("2dof"));
+    ASSERT_TRUE(tuned.has_value());
+    ASSERT_TRUE(*tuned) << page->messageLabel()->text().toStdString();
     page->predictNow();
     const auto& p = page->prediction();
     EXPECT_EQ(p.step.saturatedSamples, 0);
@@ -837,24 +834,17 @@ TEST(TuningPage, ThroughTheInverseTheDesignKeepsOffTargetsTheStackCannotComeBack
     through->setChecked(true);
     setSpin(page->restVoltsSpin(), 0);
     setSpin(page->stepSpin(), 10000);
-    page->presetCombo()->setCurrentIndex(page->presetCombo()->findData(QStringLiteral("2dof")));
-    bool done = false, ok = false;
-    QObject::connect(page, &TuningPage::tuned, [&](bool r) {
-        done = true;
-        ok = r;
-    });
-    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
-    EXPECT_FALSE(done) << "no design without a sweep";
+    EXPECT_FALSE(tuneWith(page, QStringLiteral("2dof"), 0).has_value())
+        << "no design without a sweep";
     EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral("up-down sweep of channel 1")))
         << page->messageLabel()->text().toStdString();
 
     ASSERT_TRUE(piezo::test::runExperiment(w.session(), QStringLiteral("sweep"),
                                            {{QStringLiteral("increment"), QStringLiteral("7.5")},
                                             {QStringLiteral("dwell"), QStringLiteral("60")}}));
-    QTest::mouseClick(page->tuneButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return done; }, 120000))
-        << page->messageLabel()->text().toStdString();
-    ASSERT_TRUE(ok) << page->messageLabel()->text().toStdString();
+    const auto tuned = tuneWith(page, QStringLiteral("2dof"));
+    ASSERT_TRUE(tuned.has_value()) << page->messageLabel()->text().toStdString();
+    ASSERT_TRUE(*tuned) << page->messageLabel()->text().toStdString();
     const QString note = page->messageLabel()->text();
     EXPECT_TRUE(note.contains(QStringLiteral("once risen no lower than the stack comes back to")))
         << note.toStdString();

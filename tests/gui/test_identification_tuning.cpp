@@ -99,6 +99,17 @@ std::optional<bool> tuneWith(TuningPage* page, const QString& method, int timeou
     return answer;
 }
 
+// Clicks Apply and waits for the page's answer: nullopt when none came within timeoutMs,
+// else whether the design was applied (sent, read back, stored).
+std::optional<bool> clickApply(TuningPage* page, int timeoutMs = 5000) {
+    std::optional<bool> answer;
+    const auto c = QObject::connect(page, &TuningPage::applied, [&](bool r) { answer = r; });
+    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
+    waitUntil([&] { return answer.has_value(); }, timeoutMs);
+    QObject::disconnect(c);
+    return answer;
+}
+
 // One query's answer from the window's device client.
 QString ask(MainWindow& w, const QString& query) {
     QString text;
@@ -865,14 +876,9 @@ TEST(TuningPage, ThroughTheInverseTheDesignKeepsOffTargetsTheStackCannotComeBack
     ASSERT_TRUE(waitUntil([&] { return sent; }, 3000));
     EXPECT_EQ(ask(w, QStringLiteral("SERV1:HYST:MODE CASCADE;:SERV1:HYST:MODE?")),
               QStringLiteral("CASCADE"));
-    bool answered = false, accepted = false;
-    QObject::connect(page, &TuningPage::applied, [&](bool r) {
-        answered = true;
-        accepted = r;
-    });
-    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return answered; }, 5000));
-    EXPECT_TRUE(accepted) << page->messageLabel()->text().toStdString();
+    const auto applied = clickApply(page);
+    ASSERT_TRUE(applied.has_value());
+    EXPECT_TRUE(*applied) << page->messageLabel()->text().toStdString();
     EXPECT_EQ(ask(w, QStringLiteral("SERV1:HYST:MODE?")), QStringLiteral("FEEDFORWARD"));
     EXPECT_EQ(ask(w, QStringLiteral("HYST1:STAT?")), QStringLiteral("1"));
 }
@@ -903,14 +909,9 @@ TEST(TuningPage, ApplyRestoresThePreviousDesignWhenTheReferencePathReadBackFails
     before.c = 1;
     page->setGains(before);
     page->predictNow();
-    bool answered = false, accepted = false;
-    QObject::connect(page, &TuningPage::applied, [&](bool ok) {
-        answered = true;
-        accepted = ok;
-    });
-    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return answered; }, 5000));
-    ASSERT_TRUE(accepted) << page->messageLabel()->text().toStdString();
+    std::optional<bool> applied = clickApply(page);
+    ASSERT_TRUE(applied.has_value());
+    ASSERT_TRUE(*applied) << page->messageLabel()->text().toStdString();
     auto* store = w.session().store();
     ASSERT_EQ(store->pidTrials().size(), 1u);
 
@@ -937,10 +938,9 @@ TEST(TuningPage, ApplyRestoresThePreviousDesignWhenTheReferencePathReadBackFails
         ++refused;
         return std::string("\n");  // one empty field: the query failed
     });
-    answered = false;
-    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return answered; }, 5000));
-    EXPECT_FALSE(accepted);
+    applied = clickApply(page);
+    ASSERT_TRUE(applied.has_value());
+    EXPECT_FALSE(*applied);
     EXPECT_GE(refused, 1);
     const QString message = page->messageLabel()->text();
     EXPECT_TRUE(message.contains(QStringLiteral("reference path"))) << message.toStdString();
@@ -960,10 +960,9 @@ TEST(TuningPage, ApplyRestoresThePreviousDesignWhenTheReferencePathReadBackFails
     EXPECT_DOUBLE_EQ(page->appliedGains()->kp, before.kp) << "the page still shows the old design";
 
     // The same Apply on a controller that answers: all parts read back, one trial more.
-    answered = false;
-    QTest::mouseClick(page->applyButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return answered; }, 5000));
-    EXPECT_TRUE(accepted) << page->messageLabel()->text().toStdString();
+    applied = clickApply(page);
+    ASSERT_TRUE(applied.has_value());
+    EXPECT_TRUE(*applied) << page->messageLabel()->text().toStdString();
     EXPECT_EQ(ask(w, QStringLiteral("SERV1:REF:STAT?")), QStringLiteral("1"));
     EXPECT_EQ(store->pidTrials().size(), 2u);
     running.reset();

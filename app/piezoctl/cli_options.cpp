@@ -6,33 +6,106 @@
 
 namespace piezoctl {
 
-bool parseLongOptions(const std::vector<std::string>& args, const std::vector<std::string>& known,
-                      std::map<std::string, std::string>* values, std::string* error) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a.size() < 3 || a.compare(0, 2, "--") != 0) {
-            *error = "unexpected argument '" + a + "' (options are --name value)";
+namespace {
+
+bool known(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// "--name", "--name=value" or "-name" (a dash and a letter): an option; anything else
+// (also "-", "-5") a word.
+bool looksLikeOption(const QString& a) {
+    return a.startsWith(QLatin1String("--"))
+               ? a.size() > 2
+               : a.size() > 1 && a[0] == QLatin1Char('-') && a[1].isLetter();
+}
+
+}  // namespace
+
+QString CommandOptions::text(const std::string& name, const QString& fallback) const {
+    const auto it = values.find(name);
+    return it == values.end() ? fallback : QString::fromStdString(it->second);
+}
+
+bool parseOptions(const QStringList& args, const OptionSpec& spec, CommandOptions* out,
+                  std::string* error) {
+    bool optionsEnded = false;
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        if (optionsEnded || !looksLikeOption(a)) {
+            if (a == QLatin1String("--") && !optionsEnded) {
+                optionsEnded = true;
+                continue;
+            }
+            if (!spec.positional) {
+                *error = "unexpected argument '" + a.toStdString() + "' (options are --name value)";
+                return false;
+            }
+            out->positional << a;
+            continue;
+        }
+        const QString body = a.mid(a.startsWith(QLatin1String("--")) ? 2 : 1);
+        const int eq = body.indexOf(QLatin1Char('='));
+        const std::string name = (eq < 0 ? body : body.left(eq)).toStdString();
+        const std::string shown = "--" + name;
+        if (known(spec.flags, name)) {
+            if (eq >= 0) {
+                *error = "option '" + shown + "' takes no value";
+                return false;
+            }
+            if (!out->flags.insert(name).second) {
+                *error = "option '" + shown + "' given twice";
+                return false;
+            }
+            continue;
+        }
+        if (!known(spec.valued, name)) {
+            *error = "unknown option '" + shown + "'";
             return false;
         }
-        const std::string name = a.substr(2);
-        if (std::find(known.begin(), known.end(), name) == known.end()) {
-            *error = "unknown option '" + a + "'";
-            return false;
+        std::string value;
+        if (eq >= 0) {
+            value = body.mid(eq + 1).toStdString();
+        } else {
+            if (i + 1 >= args.size()) {
+                *error = "option '" + shown + "' needs a value";
+                return false;
+            }
+            value = args[++i].toStdString();
         }
-        if (i + 1 >= args.size()) {
-            *error = "option '" + a + "' needs a value";
-            return false;
-        }
-        if (!values->emplace(name, args[++i]).second) {
-            *error = "option '" + a + "' given twice";
+        if (!out->values.emplace(name, value).second) {
+            *error = "option '" + shown + "' given twice";
             return false;
         }
     }
     return true;
 }
 
+std::optional<int> readCommandOptions(const char* command, const QString& usage,
+                                      const QStringList& args, const OptionSpec& spec,
+                                      CommandIo& io, CommandOptions* out) {
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        io.out << usage;
+        return 0;
+    }
+    std::string error;
+    if (!parseOptions(args, spec, out, &error))
+        return badInput(io, command, error);
+    return std::nullopt;
+}
+
+std::optional<int> readCommandOptions(const char* command, const QString& usage,
+                                      const QStringList& args,
+                                      const std::vector<std::string>& known, CommandIo& io,
+                                      std::map<std::string, std::string>* values) {
+    CommandOptions options;
+    const auto rc = readCommandOptions(command, usage, args, OptionSpec{known}, io, &options);
+    *values = std::move(options.values);
+    return rc;
+}
+
 bool numberOption(const std::map<std::string, std::string>& values, const std::string& name,
-                  double fallback, double* out, std::string* error) {
+                  double fallback, double* out, std::string* error, const char* unit) {
     const auto it = values.find(name);
     if (it == values.end()) {
         *out = fallback;
@@ -45,31 +118,20 @@ bool numberOption(const std::map<std::string, std::string>& values, const std::s
     const auto res = std::from_chars(begin, end, v);
     if (t.empty() || res.ec != std::errc() || res.ptr != end || !std::isfinite(v)) {
         *error = "--" + name + " '" + t + "' is not a number";
+        if (unit)
+            *error += std::string(" in ") + unit;
         return false;
     }
     *out = v;
     return true;
 }
 
-std::optional<int> readCommandOptions(const char* command, const char* usage,
-                                      const QStringList& args,
-                                      const std::vector<std::string>& known, CommandIo& io,
-                                      std::map<std::string, std::string>* values) {
-    if (args.contains(QLatin1String("--help"))) {
-        io.out << usage;
-        return 0;
-    }
-    std::vector<std::string> plain;
-    for (const QString& a : args)
-        plain.push_back(a.toStdString());
-    std::string error;
-    if (!parseLongOptions(plain, known, values, &error))
-        return badInput(io, command, error);
-    return std::nullopt;
+int badInput(CommandIo& io, const char* command, const std::string& why) {
+    return badInput(io, command, QString::fromStdString(why));
 }
 
-int badInput(CommandIo& io, const char* command, const std::string& why) {
-    io.err << "piezoctl " << command << ": " << QString::fromStdString(why) << "\n";
+int badInput(CommandIo& io, const char* command, const QString& why) {
+    io.err << "piezoctl " << command << ": " << why << "\n";
     return 2;
 }
 

@@ -26,25 +26,26 @@ int fail(piezoctl::CommandIo& io, const QString& why, int rc) {
 }
 
 int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
-    if (qargs.isEmpty())
+    piezoctl::CommandOptions options;
+    if (const auto rc = piezoctl::readCommandOptions(
+            "config", kUsage, qargs, {{"device", "register"}, {}, true}, io, &options))
+        return *rc;
+    if (options.positional.isEmpty())
         return fail(io, QStringLiteral("save, recall or show? (piezoctl config --help)"), 2);
-    if (qargs.first() == QLatin1String("--help") || qargs.first() == QLatin1String("-h")) {
-        io.out << kUsage;
-        return 0;
-    }
-    const QString action = qargs.first();
+    const QString action = options.positional.first();
     if (action != QLatin1String("save") && action != QLatin1String("recall") &&
         action != QLatin1String("show"))
         return fail(io, QStringLiteral("unknown action '%1' (save, recall or show)").arg(action),
                     2);
-    std::vector<std::string> args;
-    for (const QString& a : qargs.mid(1))
-        args.push_back(a.toStdString());
-    std::map<std::string, std::string> values;
+    if (options.positional.size() > 1)
+        return fail(io,
+                    QStringLiteral("unexpected argument '%1' (see piezoctl config --help)")
+                        .arg(options.positional[1]),
+                    2);
+    std::map<std::string, std::string>& values = options.values;
     std::string error;
     double reg = 0;
-    if (!piezoctl::parseLongOptions(args, {"device", "register"}, &values, &error) ||
-        !piezoctl::numberOption(values, "register", 0, &reg, &error))
+    if (!piezoctl::numberOption(values, "register", 0, &reg, &error))
         return fail(io, QString::fromStdString(error), 2);
     if (reg != std::floor(reg) || reg < 0 || reg > 9)
         return fail(io, QStringLiteral("--register %1 outside 0..9").arg(reg), 2);

@@ -32,24 +32,16 @@ int fail(piezoctl::CommandIo& io, const QString& why, int rc) {
 }
 
 int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
-    std::vector<std::string> args;
-    bool wait = false;
-    for (const QString& a : qargs) {
-        if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
-            io.out << kUsage;
-            return 0;
-        }
-        if (a == QLatin1String("--wait"))
-            wait = true;
-        else
-            args.push_back(a.toStdString());
-    }
-    std::map<std::string, std::string> values;
+    piezoctl::CommandOptions options;
+    if (const auto rc = piezoctl::readCommandOptions(
+            "move", kUsage, qargs,
+            {{"device", "channel", "manipulator", "to", "velocity", "acceleration", "timeout"},
+             {"wait"}},
+            io, &options))
+        return *rc;
+    const bool wait = options.flags.count("wait") > 0;
+    std::map<std::string, std::string>& values = options.values;
     std::string error;
-    if (!piezoctl::parseLongOptions(
-            args, {"device", "channel", "manipulator", "to", "velocity", "acceleration", "timeout"},
-            &values, &error))
-        return fail(io, QString::fromStdString(error), 2);
     const bool byManipulator = values.count("manipulator") > 0;
     if (byManipulator == (values.count("channel") > 0))
         return fail(io, QStringLiteral("give --channel N or --manipulator M"), 2);
@@ -58,9 +50,9 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
     double index = 0, timeout = 600, velocity = -1, acceleration = -1;
     if (!piezoctl::numberOption(values, byManipulator ? "manipulator" : "channel", 0, &index,
                                 &error) ||
-        !piezoctl::numberOption(values, "timeout", 600, &timeout, &error) ||
-        !piezoctl::numberOption(values, "velocity", -1, &velocity, &error) ||
-        !piezoctl::numberOption(values, "acceleration", -1, &acceleration, &error))
+        !piezoctl::numberOption(values, "timeout", 600, &timeout, &error, "s") ||
+        !piezoctl::numberOption(values, "velocity", -1, &velocity, &error, "nm/s") ||
+        !piezoctl::numberOption(values, "acceleration", -1, &acceleration, &error, "nm/s^2"))
         return fail(io, QString::fromStdString(error), 2);
     const int maxIndex =
         byManipulator ? piezo::protocol::kChannelCount / 3 : piezo::protocol::kChannelCount;

@@ -1,33 +1,23 @@
 // piezoctl scpi: sends raw SCPI lines to a controller and prints the answers.
 #include "cli_device.h"
+#include "cli_options.h"
 
 namespace {
 
+const char* const kUsage =
+    "usage: piezoctl scpi [--device ADDR] COMMAND...\n"
+    "  Sends each COMMAND; a query (ending in '?') prints its answer, a write\n"
+    "  prints nothing unless the controller reports an error.\n"
+    "  ADDR: sim[?profile=paper&speed=1&seed=1] (default), tcp://HOST[:PORT],\n"
+    "        serial:/dev/ttyUSB0[?baud=115200]\n";
+
 int runScpi(const QStringList& args, piezoctl::CommandIo& io) {
-    QString device = QStringLiteral("sim");
-    QStringList commands;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
-            io.out << "usage: piezoctl scpi [--device ADDR] COMMAND...\n"
-                      "  Sends each COMMAND; a query (ending in '?') prints its answer, a write\n"
-                      "  prints nothing unless the controller reports an error.\n"
-                      "  ADDR: sim[?profile=paper&speed=1&seed=1] (default), tcp://HOST[:PORT],\n"
-                      "        serial:/dev/ttyUSB0[?baud=115200]\n";
-            return 0;
-        }
-        if (a == QLatin1String("--device")) {
-            if (++i >= args.size()) {
-                io.err << "piezoctl scpi: --device needs an address\n";
-                return 2;
-            }
-            device = args[i];
-        } else if (a.startsWith(QLatin1String("--device="))) {
-            device = a.mid(9);
-        } else {
-            commands << a;
-        }
-    }
+    piezoctl::CommandOptions options;
+    if (const auto rc = piezoctl::readCommandOptions("scpi", kUsage, args, {{"device"}, {}, true},
+                                                     io, &options))
+        return *rc;
+    const QString device = options.text("device", QStringLiteral("sim"));
+    const QStringList& commands = options.positional;
     if (commands.isEmpty()) {
         io.err << "piezoctl scpi: no command given (try piezoctl scpi --help)\n";
         return 2;

@@ -1,11 +1,10 @@
 // piezoctl export: a run (CSV samples with a JSON sidecar, or JSON) or a whole session
 // (a folder) out of a session database, in the formats of docs/data.md.
-#include "command.h"
+#include "cli_options.h"
 
 #include "store/session_export.h"
 #include "store/session_store.h"
 
-#include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
 
@@ -48,50 +47,35 @@ bool folderWritable(const QString& folder, QString* why) {
 }
 
 int runExport(const QStringList& args, piezoctl::CommandIo& io) {
-    QCommandLineParser parser;
-    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QCommandLineOption db(QStringLiteral("db"), {}, QStringLiteral("file"));
-    const QCommandLineOption runOpt(QStringLiteral("run"), {}, QStringLiteral("id"));
-    const QCommandLineOption format(QStringLiteral("format"), {}, QStringLiteral("f"),
-                                    QStringLiteral("csv"));
-    const QCommandLineOption out(QStringLiteral("out"), {}, QStringLiteral("path"));
-    const QCommandLineOption channelOpt(QStringLiteral("channel"), {}, QStringLiteral("n"));
-    const QCommandLineOption help(QStringList{QStringLiteral("help"), QStringLiteral("h")}, {});
-    parser.addOptions({db, runOpt, format, out, channelOpt, help});
+    piezoctl::CommandOptions options;
+    if (const auto rc = piezoctl::readCommandOptions(
+            "export", kUsage, args, {{"db", "run", "format", "out", "channel"}}, io, &options))
+        return *rc;
     auto bad = [&](const QString& line) {
         io.err << "piezoctl export: " << line << "\n";
         return 2;
     };
-    if (!parser.parse(QStringList{QStringLiteral("piezoctl export")} + args))
-        return bad(parser.errorText());
-    if (parser.isSet(help)) {
-        io.out << kUsage;
-        return 0;
-    }
-    if (!parser.positionalArguments().isEmpty())
-        return bad(QStringLiteral("unexpected argument '%1' (see --help)")
-                       .arg(parser.positionalArguments().first()));
-    for (const QCommandLineOption* required : {&db, &runOpt, &out})
-        if (!parser.isSet(*required))
+    for (const char* required : {"db", "run", "out"})
+        if (!options.has(required))
             return bad(
-                QStringLiteral("--%1 is required (see --help)").arg(required->names().first()));
-    const QString fmt = parser.value(format);
+                QStringLiteral("--%1 is required (see --help)").arg(QLatin1String(required)));
+    const QString fmt = options.text("format", QStringLiteral("csv"));
     if (fmt != QLatin1String("csv") && fmt != QLatin1String("json"))
         return bad(QStringLiteral("--format must be csv or json, not '%1'").arg(fmt));
-    const bool all = parser.value(runOpt) == QLatin1String("all");
+    const bool all = options.text("run") == QLatin1String("all");
     bool ok = false;
-    const qint64 runId = parser.value(runOpt).toLongLong(&ok);
+    const qint64 runId = options.text("run").toLongLong(&ok);
     if (!all && (!ok || runId < 1))
         return bad(QStringLiteral("--run must be a run id (1, 2, ...) or all, not '%1'")
-                       .arg(parser.value(runOpt)));
+                       .arg(options.text("run")));
     int channel = 0;
-    if (parser.isSet(channelOpt)) {
-        channel = parser.value(channelOpt).toInt(&ok);
+    if (options.has("channel")) {
+        channel = options.text("channel").toInt(&ok);
         if (!ok || channel < 1)
             return bad(QStringLiteral("--channel must be a channel number from 1, not '%1'")
-                           .arg(parser.value(channelOpt)));
+                           .arg(options.text("channel")));
     }
-    const QString path = parser.value(out);
+    const QString path = options.text("out");
     QString why;
     if (all) {
         // The folder may be new; its nearest existing ancestor must take it.
@@ -111,7 +95,7 @@ int runExport(const QStringList& args, piezoctl::CommandIo& io) {
     }
 
     SessionStore store;
-    if (!store.open(parser.value(db), {/*create=*/false, /*allowShared=*/true}))
+    if (!store.open(options.text("db"), {/*create=*/false, /*allowShared=*/true}))
         return bad(store.lastError());
     if (!all && !store.run(runId)) {
         QStringList ids;

@@ -1,10 +1,9 @@
 // piezoctl runs: the runs of a session database, as a table or JSON.
-#include "command.h"
+#include "cli_options.h"
 
 #include "store/session_export.h"
 #include "store/session_store.h"
 
-#include <QCommandLineParser>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -40,37 +39,21 @@ QString channelList(const std::vector<ChannelSampleCount>& counts) {
 }
 
 int runRuns(const QStringList& args, piezoctl::CommandIo& io) {
-    QCommandLineParser parser;
-    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QCommandLineOption db(QStringLiteral("db"), {}, QStringLiteral("file"));
-    const QCommandLineOption format(QStringLiteral("format"), {}, QStringLiteral("f"),
-                                    QStringLiteral("table"));
-    const QCommandLineOption help(QStringList{QStringLiteral("help"), QStringLiteral("h")}, {});
-    parser.addOptions({db, format, help});
-    if (!parser.parse(QStringList{QStringLiteral("piezoctl runs")} + args)) {
-        io.err << "piezoctl runs: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(help)) {
-        io.out << kUsage;
-        return 0;
-    }
-    if (!parser.positionalArguments().isEmpty()) {
-        io.err << "piezoctl runs: unexpected argument '" << parser.positionalArguments().first()
-               << "' (see --help)\n";
-        return 2;
-    }
-    if (!parser.isSet(db)) {
+    piezoctl::CommandOptions options;
+    if (const auto rc =
+            piezoctl::readCommandOptions("runs", kUsage, args, {{"db", "format"}}, io, &options))
+        return *rc;
+    if (!options.has("db")) {
         io.err << "piezoctl runs: --db FILE is required (see --help)\n";
         return 2;
     }
-    const QString fmt = parser.value(format);
+    const QString fmt = options.text("format", QStringLiteral("table"));
     if (fmt != QLatin1String("table") && fmt != QLatin1String("json")) {
         io.err << "piezoctl runs: --format must be table or json, not '" << fmt << "'\n";
         return 2;
     }
     SessionStore store;
-    if (!store.open(parser.value(db), {/*create=*/false, /*allowShared=*/true})) {
+    if (!store.open(options.text("db"), {/*create=*/false, /*allowShared=*/true})) {
         io.err << "piezoctl runs: " << store.lastError() << "\n";
         return 2;
     }

@@ -1,11 +1,10 @@
 // piezoctl fit-static: the steady-state characteristic y = f(u) of section IV-A (eq. 2).
-#include "command.h"
+#include "cli_options.h"
 
 #include "data/csv.h"
 #include "ident/static_fit.h"
 #include "ident/transfer_function.h"
 
-#include <QCommandLineParser>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -61,47 +60,33 @@ QJsonObject fitJson(const PolynomialFit& f) {
 }
 
 int runFitStatic(const QStringList& args, piezoctl::CommandIo& io) {
-    QCommandLineParser parser;
-    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QCommandLineOption input(QStringLiteral("input"), {}, QStringLiteral("file"));
-    const QCommandLineOption degree(QStringLiteral("degree"), {}, QStringLiteral("n"),
-                                    QStringLiteral("1"));
-    const QCommandLineOption format(QStringLiteral("format"), {}, QStringLiteral("f"),
-                                    QStringLiteral("table"));
-    const QCommandLineOption uCol(QStringLiteral("u-col"), {}, QStringLiteral("name"),
-                                  QStringLiteral("u"));
-    const QCommandLineOption yCol(QStringLiteral("y-col"), {}, QStringLiteral("name"),
-                                  QStringLiteral("y"));
-    const QCommandLineOption help(QStringList{QStringLiteral("help"), QStringLiteral("h")}, {});
-    parser.addOptions({input, degree, format, uCol, yCol, help});
-    if (!parser.parse(QStringList{QStringLiteral("piezoctl fit-static")} + args)) {
-        io.err << "piezoctl fit-static: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(help)) {
-        io.out << kUsage;
-        return 0;
-    }
-    if (!parser.isSet(input)) {
+    piezoctl::CommandOptions options;
+    if (const auto rc = piezoctl::readCommandOptions(
+            "fit-static", kUsage, args, {{"input", "degree", "format", "u-col", "y-col"}}, io,
+            &options))
+        return *rc;
+    if (!options.has("input")) {
         io.err << "piezoctl fit-static: --input sweep.csv is required (see --help)\n";
         return 2;
     }
     bool ok = false;
-    const int deg = parser.value(degree).toInt(&ok);
+    const QString degreeText = options.text("degree", QStringLiteral("1"));
+    const int deg = degreeText.toInt(&ok);
     if (!ok || deg < 1 || deg > 5) {
-        io.err << "piezoctl fit-static: --degree must be 1 to 5, not '" << parser.value(degree)
-               << "'\n";
+        io.err << "piezoctl fit-static: --degree must be 1 to 5, not '" << degreeText << "'\n";
         return 2;
     }
-    const QString fmt = parser.value(format);
+    const QString fmt = options.text("format", QStringLiteral("table"));
     if (fmt != QLatin1String("table") && fmt != QLatin1String("json")) {
         io.err << "piezoctl fit-static: --format must be table or json, not '" << fmt << "'\n";
         return 2;
     }
     std::string err;
-    const std::string path = parser.value(input).toStdString();
+    const std::string path = options.text("input").toStdString();
     const auto csv = piezo::data::readCsvColumns(
-        path, {{parser.value(uCol).toStdString(), true}, {parser.value(yCol).toStdString(), true}},
+        path,
+        {{options.text("u-col", QStringLiteral("u")).toStdString(), true},
+         {options.text("y-col", QStringLiteral("y")).toStdString(), true}},
         &err);
     if (!csv) {
         io.err << QString::fromStdString(err) << "\n";

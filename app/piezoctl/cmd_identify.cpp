@@ -1,11 +1,10 @@
 // piezoctl identify: the paper's TABLE I from a recorded test, on the command line.
-#include "command.h"
+#include "cli_options.h"
 
 #include "ident/model_table.h"
 #include "ident/record_csv.h"
 #include "ident/table_io.h"
 
-#include <QCommandLineParser>
 #include <QFile>
 
 #include <cmath>
@@ -58,66 +57,26 @@ std::optional<double> parsePositive(const QString& text) {
 }
 
 int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
-    QCommandLineParser parser;
-    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    const QCommandLineOption input(QStringLiteral("input"), {}, QStringLiteral("file"));
-    const QCommandLineOption structures(QStringLiteral("structures"), {}, QStringLiteral("s"),
-                                        QStringLiteral("paper"));
-    const QCommandLineOption format(QStringLiteral("format"), {}, QStringLiteral("f"),
-                                    QStringLiteral("table"));
-    const QCommandLineOption tCol(QStringLiteral("t-col"), {}, QStringLiteral("name"),
-                                  QStringLiteral("t"));
-    const QCommandLineOption uCol(QStringLiteral("u-col"), {}, QStringLiteral("name"),
-                                  QStringLiteral("u"));
-    const QCommandLineOption yCol(QStringLiteral("y-col"), {}, QStringLiteral("name"),
-                                  QStringLiteral("y"));
-    const QCommandLineOption ts(QStringLiteral("ts"), {}, QStringLiteral("seconds"));
-    const QCommandLineOption validateOpt(QStringLiteral("validate"), {}, QStringLiteral("file"));
-    const QCommandLineOption margin(QStringLiteral("margin"), {}, QStringLiteral("points"),
-                                    QStringLiteral("4"));
-    const QCommandLineOption criterion(QStringLiteral("criterion"), {}, QStringLiteral("c"),
-                                       QStringLiteral("aicc"));
-    const QCommandLineOption offset(QStringLiteral("offset"), {}, QStringLiteral("m"),
-                                    QStringLiteral("estimate"));
-    const QCommandLineOption stable(QStringLiteral("stable"), {});
-    const QCommandLineOption initial(QStringLiteral("initial"), {}, QStringLiteral("c"),
-                                     QStringLiteral("auto"));
-    const QCommandLineOption starts(QStringLiteral("starts"), {}, QStringLiteral("n"),
-                                    QStringLiteral("8"));
-    const QCommandLineOption allowUnstable(QStringLiteral("allow-unstable"), {});
-    const QCommandLineOption residuals(QStringLiteral("residuals"), {});
-    const QCommandLineOption threads(QStringLiteral("threads"), {}, QStringLiteral("n"),
-                                     QStringLiteral("0"));
-    const QCommandLineOption progress(QStringLiteral("progress"), {});
-    const QCommandLineOption output(QStringLiteral("output"), {}, QStringLiteral("file"));
-    const QCommandLineOption help(QStringList{QStringLiteral("help"), QStringLiteral("h")}, {});
-    parser.addOptions({input,         structures, format,    tCol,     uCol,   yCol,    ts,
-                       validateOpt,   margin,     criterion, offset,   stable, initial, starts,
-                       allowUnstable, residuals,  threads,   progress, output, help});
-    if (!parser.parse(QStringList{QStringLiteral("piezoctl identify")} + args)) {
-        io.err << "piezoctl identify: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet(help)) {
-        io.out << kUsage;
-        return 0;
-    }
-    if (!parser.positionalArguments().isEmpty()) {
-        io.err << "piezoctl identify: unexpected argument '" << parser.positionalArguments().first()
-               << "'\n";
-        return 2;
-    }
-    if (!parser.isSet(input)) {
+    piezoctl::CommandOptions opt;
+    if (const auto rc = piezoctl::readCommandOptions(
+            "identify", kUsage, args,
+            {{"input", "structures", "format", "t-col", "u-col", "y-col", "ts", "validate",
+              "margin", "criterion", "offset", "initial", "starts", "threads", "output"},
+             {"stable", "allow-unstable", "residuals", "progress"}},
+            io, &opt))
+        return *rc;
+    if (!opt.has("input")) {
         io.err << "piezoctl identify: --input FILE.csv is required (see --help)\n";
         return 2;
     }
     std::string err;
-    const auto list = parseStructures(parser.value(structures).toStdString(), &err);
+    const auto list =
+        parseStructures(opt.text("structures", QStringLiteral("paper")).toStdString(), &err);
     if (!list) {
         io.err << "piezoctl identify: --structures: " << QString::fromStdString(err) << "\n";
         return 2;
     }
-    const QString fmt = parser.value(format);
+    const QString fmt = opt.text("format", QStringLiteral("table"));
     if (fmt != QLatin1String("table") && fmt != QLatin1String("json") &&
         fmt != QLatin1String("csv")) {
         io.err << "piezoctl identify: --format must be table, json or csv, not '" << fmt << "'\n";
@@ -125,13 +84,13 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
     }
     TableOptions options;
     bool marginOk = false;
-    const double marginValue = parser.value(margin).toDouble(&marginOk);
+    const double marginValue = opt.text("margin", QStringLiteral("4")).toDouble(&marginOk);
     if (!marginOk || !(marginValue >= 0.0) || !std::isfinite(marginValue)) {
         io.err << "piezoctl identify: --margin must be a number of fit points >= 0\n";
         return 2;
     }
     options.marginPercent = marginValue;
-    const QString crit = parser.value(criterion).toLower();
+    const QString crit = opt.text("criterion", QStringLiteral("aicc")).toLower();
     if (crit == QLatin1String("aicc"))
         options.criterion = Criterion::Aicc;
     else if (crit == QLatin1String("aic"))
@@ -145,7 +104,7 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
                << "'\n";
         return 2;
     }
-    const QString off = parser.value(offset);
+    const QString off = opt.text("offset", QStringLiteral("estimate"));
     if (off == QLatin1String("estimate"))
         options.estimation.offset = OffsetMode::Estimate;
     else if (off == QLatin1String("pre-step"))
@@ -154,60 +113,61 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
         io.err << "piezoctl identify: --offset must be estimate or pre-step, not '" << off << "'\n";
         return 2;
     }
-    options.estimation.enforceStability = parser.isSet(stable);
-    options.estimation.allowUnstable = parser.isSet(allowUnstable);
-    if (parser.isSet(stable) && parser.isSet(allowUnstable)) {
+    options.estimation.enforceStability = opt.has("stable");
+    options.estimation.allowUnstable = opt.has("allow-unstable");
+    if (opt.has("stable") && opt.has("allow-unstable")) {
         io.err << "piezoctl identify: --stable and --allow-unstable contradict each other\n";
         return 2;
     }
-    const auto ic = parseInitialCondition(parser.value(initial).toStdString());
+    const auto ic =
+        parseInitialCondition(opt.text("initial", QStringLiteral("auto")).toStdString());
     if (!ic) {
         io.err << "piezoctl identify: --initial must be zero, steady, estimate or auto, not '"
-               << parser.value(initial) << "'\n";
+               << opt.text("initial", QStringLiteral("auto")) << "'\n";
         return 2;
     }
     options.estimation.initial = *ic;
     bool startsOk = false;
-    options.estimation.starts = parser.value(starts).toInt(&startsOk);
+    options.estimation.starts = opt.text("starts", QStringLiteral("8")).toInt(&startsOk);
     constexpr int kMaxStarts = 100;
     if (!startsOk || options.estimation.starts < 1 || options.estimation.starts > kMaxStarts) {
         io.err << "piezoctl identify: --starts must be a whole number from 1 to " << kMaxStarts
-               << ", not '" << parser.value(starts) << "'\n";
+               << ", not '" << opt.text("starts", QStringLiteral("8")) << "'\n";
         return 2;
     }
     bool threadsOk = false;
-    options.threads = parser.value(threads).toInt(&threadsOk);
+    options.threads = opt.text("threads", QStringLiteral("0")).toInt(&threadsOk);
     if (!threadsOk || options.threads < 0) {
         io.err << "piezoctl identify: --threads must be a whole number >= 0\n";
         return 2;
     }
 
     RecordColumns columns;
-    columns.t = parser.value(tCol).toStdString();
-    columns.u = parser.value(uCol).toStdString();
-    columns.y = parser.value(yCol).toStdString();
-    if (parser.isSet(ts)) {
-        columns.ts = parsePositive(parser.value(ts));
+    columns.t = opt.text("t-col", QStringLiteral("t")).toStdString();
+    columns.u = opt.text("u-col", QStringLiteral("u")).toStdString();
+    columns.y = opt.text("y-col", QStringLiteral("y")).toStdString();
+    if (opt.has("ts")) {
+        columns.ts = parsePositive(opt.text("ts"));
         if (!columns.ts) {
             io.err << "piezoctl identify: --ts must be a positive number of seconds, not '"
-                   << parser.value(ts) << "'\n";
+                   << opt.text("ts") << "'\n";
             return 2;
         }
     }
-    const auto data = loadRecordCsv(parser.value(input).toStdString(), columns, &err);
+    const auto data = loadRecordCsv(opt.text("input").toStdString(), columns, &err);
     if (!data) {
         io.err << QString::fromStdString(err) << "\n";
         return 2;
     }
     std::optional<IdentData> validation;
-    if (parser.isSet(validateOpt)) {
-        validation = loadRecordCsv(parser.value(validateOpt).toStdString(), columns, &err);
+    if (opt.has("validate")) {
+        validation = loadRecordCsv(opt.text("validate").toStdString(), columns, &err);
         if (!validation) {
             io.err << QString::fromStdString(err) << "\n";
             return 2;
         }
     }
-    if (parser.isSet(progress))
+    if (opt.has("progress"))
         options.progress = [&io](int done, int total, const Structure& s) {
             io.err << "identify: " << done << "/" << total << " "
                    << QString::fromStdString(s.label()) << "\n";
@@ -220,7 +180,7 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
         if (validation)
             validateTable(&table, *validation, options.marginPercent);
     } catch (const std::invalid_argument& e) {
-        io.err << parser.value(input) << ": " << e.what() << "\n";
+        io.err << opt.text("input") << ": " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {
         io.err << "piezoctl identify: " << e.what() << "\n";
@@ -233,11 +193,11 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
         text = QByteArray::fromStdString(tableToCsv(table));
     else
         text = QByteArray::fromStdString(
-            tableToText(table) + (parser.isSet(residuals) ? "\n" + residualsToText(table) : ""));
-    if (parser.isSet(output)) {
-        QFile f(parser.value(output));
+            tableToText(table) + (opt.has("residuals") ? "\n" + residualsToText(table) : ""));
+    if (opt.has("output")) {
+        QFile f(opt.text("output"));
         if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(text) != text.size()) {
-            io.err << parser.value(output) << ": cannot be written (" << f.errorString() << ")\n";
+            io.err << opt.text("output") << ": cannot be written (" << f.errorString() << ")\n";
             return 1;
         }
         return 0;

@@ -2,14 +2,13 @@
 // or reads (and zeroes) its state and count; against piezosim also the simulator-only true
 // position of the slider.
 #include "cli_device.h"
-#include "command.h"
+#include "cli_options.h"
 
 #include "device/controller.h"
 #include "protocol/coarse_contract.h"
 #include "protocol/contract.h"
 #include "session/app_session.h"
 
-#include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QTimer>
@@ -95,71 +94,57 @@ QString axisName(int channel) {
 }
 
 int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
-    QCommandLineParser parser;
-    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    for (const char* name : {"device", "channel", "steps", "frequency", "amplitude", "timeout"})
-        parser.addOption(
-            QCommandLineOption(QString::fromLatin1(name), {}, QStringLiteral("value")));
-    parser.addOption(QCommandLineOption(QStringLiteral("zero")));
-    parser.addOption(QCommandLineOption(QStringLiteral("true")));
-    parser.addOption(QCommandLineOption(QStringList{"help", "h"}));
-    auto bad = [&io](const QString& why) {
-        io.err << "piezoctl coarse: " << why << "\n";
-        return 2;
-    };
-    if (!parser.parse(QStringList{QStringLiteral("piezoctl coarse")} + args))
-        return bad(parser.errorText());
-    if (parser.isSet("help")) {
-        io.out << kUsage;
-        return 0;
-    }
-    if (!parser.positionalArguments().isEmpty())
-        return bad(QStringLiteral("unexpected argument '%1' (see --help)")
-                       .arg(parser.positionalArguments().first()));
+    piezoctl::CommandOptions opt;
+    if (const auto rc = piezoctl::readCommandOptions(
+            "coarse", kUsage, args,
+            {{"device", "channel", "steps", "frequency", "amplitude", "timeout"}, {"zero", "true"}},
+            io, &opt))
+        return *rc;
+    auto bad = [&io](const QString& why) { return piezoctl::badInput(io, "coarse", why); };
 
     // Everything is checked before the device is opened: nothing moves on bad input.
-    if (!parser.isSet("channel"))
+    if (!opt.has("channel"))
         return bad(
             QStringLiteral("--channel N is required (1..%1)").arg(piezo::protocol::kChannelCount));
-    const auto channelValue = wholeNumber(parser.value("channel"));
+    const auto channelValue = wholeNumber(opt.text("channel"));
     if (!channelValue || *channelValue < 1 || *channelValue > piezo::protocol::kChannelCount)
         return bad(QStringLiteral("--channel '%1' must be a whole number 1..%2")
-                       .arg(parser.value("channel"))
+                       .arg(opt.text("channel"))
                        .arg(piezo::protocol::kChannelCount));
     const int channel = static_cast<int>(*channelValue);
     std::optional<qint64> steps;
-    if (parser.isSet("steps")) {
-        steps = wholeNumber(parser.value("steps"));
+    if (opt.has("steps")) {
+        steps = wholeNumber(opt.text("steps"));
         if (!steps || std::abs(*steps) > piezo::protocol::kCoarseMaxSteps)
             return bad(QStringLiteral("--steps '%1' must be a whole number -%2..%2")
-                           .arg(parser.value("steps"))
+                           .arg(opt.text("steps"))
                            .arg(piezo::protocol::kCoarseMaxSteps));
     }
     std::optional<double> frequency;
-    if (parser.isSet("frequency")) {
-        frequency = number(parser.value("frequency"));
+    if (opt.has("frequency")) {
+        frequency = number(opt.text("frequency"));
         if (!frequency || *frequency < piezo::protocol::kCoarseMinFrequencyHz)
             return bad(QStringLiteral("--frequency '%1' must be a number of Hz, at least %2 "
                                       "(at most half the controller's servo rate)")
-                           .arg(parser.value("frequency"))
+                           .arg(opt.text("frequency"))
                            .arg(piezo::protocol::kCoarseMinFrequencyHz));
     }
     std::optional<double> amplitude;
-    if (parser.isSet("amplitude")) {
-        amplitude = number(parser.value("amplitude"));
+    if (opt.has("amplitude")) {
+        amplitude = number(opt.text("amplitude"));
         if (!amplitude || *amplitude < piezo::protocol::kCoarseMinAmplitudeVolts ||
             *amplitude > piezo::protocol::kCoarseMaxAmplitudeVolts)
             return bad(QStringLiteral("--amplitude '%1' must be a number of volts in 0..150")
-                           .arg(parser.value("amplitude")));
+                           .arg(opt.text("amplitude")));
     }
     std::optional<double> timeoutS;
-    if (parser.isSet("timeout")) {
-        timeoutS = number(parser.value("timeout"));
+    if (opt.has("timeout")) {
+        timeoutS = number(opt.text("timeout"));
         if (!timeoutS || *timeoutS <= 0 || *timeoutS > 1e6)
             return bad(QStringLiteral("--timeout '%1' must be a number of seconds > 0")
-                           .arg(parser.value("timeout")));
+                           .arg(opt.text("timeout")));
     }
-    const QString device = parser.isSet("device") ? parser.value("device") : QStringLiteral("sim");
+    const QString device = opt.has("device") ? opt.text("device") : QStringLiteral("sim");
     QString error;
     if (!piezo::link::DeviceAddress::parse(device, &error))
         return bad(QStringLiteral("--device: %1").arg(error));
@@ -168,7 +153,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
     if (!client)
         return 1;
     Controller dev(*client);
-    const bool moves = steps || frequency || amplitude || parser.isSet("zero");
+    const bool moves = steps || frequency || amplitude || opt.has("zero");
     auto fail = [&](const QString& why) {
         io.err << "piezoctl coarse: " << why << "\n";
         return 1;
@@ -214,7 +199,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
         if (!r.ok)
             return fail(r.error);
     }
-    if (parser.isSet("zero")) {
+    if (opt.has("zero")) {
         const Reply r = waitReply([&](auto done) { dev.coarseZero(channel, done); });
         if (!r.ok)
             return fail(r.error);
@@ -306,7 +291,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
                << QString::number(settings.first->frequencyHz, 'f', 3) << " Hz, "
                << QString::number(settings.first->amplitudeVolts, 'f', 3) << " V\n";
     }
-    if (parser.isSet("true")) {
+    if (opt.has("true")) {
         const auto truth =
             waitValue<double>([&](auto done) { dev.simulatedCoarseTruePosition(channel, done); });
         if (!truth.first)

@@ -1,6 +1,6 @@
 // piezoctl run: the paper's experiments on a device, stored as runs of a session file.
 #include "cli_device.h"
-#include "command.h"
+#include "cli_options.h"
 
 #include "experiment/catalog.h"
 #include "experiment/kinds.h"
@@ -8,7 +8,6 @@
 #include "link/link_budget.h"
 #include "store/session_store.h"
 
-#include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -66,22 +65,14 @@ QString progressLine(double fraction, double eta, const QString& message, bool t
 }
 
 int runRun(const QStringList& args, piezoctl::CommandIo& io) {
-    QCommandLineParser parser;
-    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    QStringList valued{"device", "channel", "db", "format"};
-    valued += allParameterKeys();
-    for (const auto& name : valued)
-        parser.addOption(QCommandLineOption(name, {}, QStringLiteral("value")));
-    parser.addOption(QCommandLineOption(QStringList{"help", "h"}));
-    if (!parser.parse(QStringList{QStringLiteral("piezoctl run")} + args)) {
-        io.err << "piezoctl run: " << parser.errorText() << "\n";
-        return 2;
-    }
-    if (parser.isSet("help")) {
-        io.out << usage();
-        return 0;
-    }
-    const QStringList pos = parser.positionalArguments();
+    std::vector<std::string> valued{"device", "channel", "db", "format"};
+    for (const QString& key : allParameterKeys())
+        valued.push_back(key.toStdString());
+    piezoctl::CommandOptions opt;
+    if (const auto rc =
+            piezoctl::readCommandOptions("run", usage(), args, {valued, {}, true}, io, &opt))
+        return *rc;
+    const QStringList& pos = opt.positional;
     if (pos.size() != 1 || !findExperiment(pos.first())) {
         io.err << "piezoctl run: name one experiment: init, sweep, step, verify, closed-loop or "
                   "identify (see --help)\n";
@@ -93,26 +84,26 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         io.err << "piezoctl run: " << why << "\n";
         return 2;
     };
-    if (!parser.isSet("device"))
+    if (!opt.has("device"))
         return bad(QStringLiteral("--device ADDR is required"));
     QString error;
-    if (!piezo::link::DeviceAddress::parse(parser.value("device"), &error))
+    if (!piezo::link::DeviceAddress::parse(opt.text("device"), &error))
         return bad(QStringLiteral("--device: %1").arg(error));
     bool ok = false;
-    const int channel = parser.isSet("channel") ? parser.value("channel").toInt(&ok) : 1;
-    if (parser.isSet("channel") && !ok)
+    const int channel = opt.has("channel") ? opt.text("channel").toInt(&ok) : 1;
+    if (opt.has("channel") && !ok)
         return bad(QStringLiteral("--channel must be a whole number 1..12"));
-    const QString format = parser.isSet("format") ? parser.value("format") : QStringLiteral("text");
+    const QString format = opt.has("format") ? opt.text("format") : QStringLiteral("text");
     if (format != QLatin1String("text") && format != QLatin1String("json"))
         return bad(QStringLiteral("--format must be text or json, not '%1'").arg(format));
 
     ParameterValues values;
     for (const auto& key : allParameterKeys())
-        if (parser.isSet(key))
-            values.insert(key, parser.value(key));
+        if (opt.has(key.toStdString()))
+            values.insert(key, opt.text(key.toStdString()));
 
     const QString dbPath =
-        parser.isSet("db") ? parser.value("db") : piezo::store::SessionStore::defaultPath();
+        opt.has("db") ? opt.text("db") : piezo::store::SessionStore::defaultPath();
     piezo::store::SessionStore store;
     // Verify reads the session's last sweep, and so do a step test or a closed-loop test
     // through the PI inverse: open an existing session first.
@@ -156,7 +147,7 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         return 1;
     }
 
-    client = piezoctl::connectDevice(parser.value("device"), io);
+    client = piezoctl::connectDevice(opt.text("device"), io);
     if (!client)
         return 1;
     if (const auto line = piezo::link::linkCapacity(client->address()); line.bytesPerS > 0)

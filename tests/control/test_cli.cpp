@@ -1,4 +1,5 @@
-// piezoctl simulate-pid and tune, run as a process the way scripts use them.
+// piezoctl simulate-pid and tune, and the option layer every command shares, run as a
+// process the way scripts use them.
 #include "support/paper_models.h"
 
 #include <QJsonArray>
@@ -278,4 +279,53 @@ TEST(PiezoctlTune, RestOutputAndStepPutTheDesignInsideTheDacRange) {
         {"tune", "--model", kEq1, "--method", "2dof", "--rest-output", "100", "--step", "14000"});
     EXPECT_EQ(far.code, 1);
     EXPECT_TRUE(far.err.contains("final input")) << far.err.toStdString();
+}
+
+// One option layer for every command (app/piezoctl/cli_options.h): --help and -h print the
+// command's usage and exit 0; an unknown option, a missing value, an option given twice or a
+// flag given a value is one line naming the option and exit 2, before any device is opened.
+TEST(PiezoctlOptions, EveryCommandHasHelpAndNamesABadOption) {
+    const char* const commands[] = {"coarse",     "compensate", "config",       "export",
+                                    "fit-static", "identify",   "move",         "run",
+                                    "runs",       "scpi",       "simulate-pid", "tune"};
+    for (const char* c : commands) {
+        const QString command = QString::fromLatin1(c);
+        for (const char* help : {"--help", "-h"}) {
+            const Result r = piezoctl({command, QString::fromLatin1(help)});
+            EXPECT_EQ(r.code, 0) << c << " " << help;
+            EXPECT_TRUE(r.out.startsWith("usage: piezoctl " + QByteArray(c) + " "))
+                << c << ": " << r.out.left(80).toStdString();
+        }
+        const Result unknown = piezoctl({command, "--no-such-option", "1"});
+        EXPECT_EQ(unknown.code, 2) << c;
+        EXPECT_EQ(unknown.err,
+                  "piezoctl " + QByteArray(c) + ": unknown option '--no-such-option'\n")
+            << unknown.err.toStdString();
+        EXPECT_TRUE(unknown.out.isEmpty()) << c;
+    }
+    const struct {
+        QStringList args;
+        const char* says;
+    } bad[] = {
+        {{"runs", "--db"}, "piezoctl runs: option '--db' needs a value\n"},
+        {{"runs", "--db", "a", "--db", "b"}, "piezoctl runs: option '--db' given twice\n"},
+        {{"identify", "--input", "a.csv", "--stable=yes"},
+         "piezoctl identify: option '--stable' takes no value\n"},
+        {{"export", "--db", "a", "stray"},
+         "piezoctl export: unexpected argument 'stray' (options are --name value)\n"},
+        {{"move", "--channel", "1", "--to", "5", "--timeout", "soon"},
+         "piezoctl move: --timeout 'soon' is not a number in s\n"},
+    };
+    for (const auto& b : bad) {
+        const Result r = piezoctl(b.args);
+        EXPECT_EQ(r.code, 2) << b.args.join(' ').toStdString();
+        EXPECT_EQ(r.err, QByteArray(b.says)) << r.err.toStdString();
+    }
+    // --name=value is read as --name value, and -name as --name (as QCommandLineParser did).
+    const Result equals = piezoctl({"runs", "--db=/nonexistent/x.db"});
+    EXPECT_EQ(equals.code, 2);
+    EXPECT_TRUE(equals.err.contains("/nonexistent/x.db")) << equals.err.toStdString();
+    const Result dash = piezoctl({"runs", "-db", "/nonexistent/x.db"});
+    EXPECT_EQ(dash.code, 2);
+    EXPECT_TRUE(dash.err.contains("/nonexistent/x.db")) << dash.err.toStdString();
 }

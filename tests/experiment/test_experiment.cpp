@@ -56,11 +56,15 @@ TEST(Experiment, AnInitializationAfterAMoveMeasuresTheWaitTheStackNeeded) {
     ASSERT_TRUE(sim.ok());
     auto client = connect(sim.address());
     ASSERT_TRUE(client);
+    // 2 s of device time at 30 V, timed by the device's clock (a wall-clock wait under
+    // load gave the stack less time there, and so less creep to come back from).
     for (const char* level : {"SOUR1:VOLT 30", "SOUR1:VOLT 0"}) {
         bool written = false;
         client->write(level, [&](const device::Reply& r) { written = r.ok; });
         ASSERT_TRUE(test::waitUntil([&] { return written; }, 3000));
-        test::waitUntil([] { return false; }, 40);  // 2 s of device time at 30 V
+        const double start = reply(*client, "SYST:TIME?").toDouble();
+        ASSERT_TRUE(test::waitUntil(
+            [&] { return reply(*client, "SYST:TIME?").toDouble() >= start + 2.0; }, 10000));
     }
     InitExperiment first(*client, 1);
     ASSERT_TRUE(runToEnd(first, 60000)) << first.failureReason().toStdString();
@@ -75,6 +79,11 @@ TEST(Experiment, AnInitializationAfterAMoveMeasuresTheWaitTheStackNeeded) {
     EXPECT_TRUE(first.warnings().join(' ').contains("came to rest"))
         << first.warnings().join(' ').toStdString();
     // The first initialization read for wait + its window; the stack has rested since.
+    // (20 s more of device time first: at the rest criterion's edge a second window can
+    // still read a few nm of creep when a loaded machine stretches the samples.)
+    const double rested = reply(*client, "SYST:TIME?").toDouble();
+    ASSERT_TRUE(test::waitUntil(
+        [&] { return reply(*client, "SYST:TIME?").toDouble() >= rested + 20.0; }, 10000));
     InitParams once;
     once.restWatchS = 0;
     InitExperiment second(*client, 1, once);

@@ -73,6 +73,35 @@ void MinMaxTrace::assign(const double* t, const double* y, std::size_t n, std::u
     }
 }
 
+void MinMaxTrace::recordColumns(const double* t, const double* y, std::size_t n,
+                                std::uint32_t segment, std::size_t maxColumns,
+                                std::vector<Column>& out) {
+    out.clear();
+    if (n == 0)
+        return;
+    maxColumns = std::max<std::size_t>(maxColumns, 2);
+    auto point = [&](std::size_t i) { return Point{t[i], static_cast<float>(y[i]), segment}; };
+    // The grouping columns() chooses for the whole trace: raw points, groups of fewer than
+    // 2^kMinShift points, or the blocks of the finest level that fits.
+    std::size_t perColumn = 1;
+    if (n > maxColumns) {
+        perColumn = (n + maxColumns - 1) / maxColumns;
+        if (perColumn >= (std::size_t{1} << kMinShift)) {
+            int k = 0;
+            while (k + 1 < kLevels && (n >> shift(k)) > maxColumns)
+                ++k;
+            perColumn = std::size_t{1} << shift(k);
+        }
+    }
+    out.reserve(n / perColumn + 1);
+    for (std::size_t i = 0; i < n; i += perColumn) {
+        Column c = pointColumn(point(i));
+        for (std::size_t j = i + 1; j < std::min(n, i + perColumn); ++j)
+            merge(c, point(j));
+        out.push_back(c);
+    }
+}
+
 void MinMaxTrace::clear() {
     points_.clear();
     front_ = 0;

@@ -50,6 +50,13 @@ public:
     /// (as one-point columns) when few enough are in range, else the blocks of the finest
     /// level that fits. Includes one column on each side so lines run to the edges.
     void columns(double t0, double t1, std::size_t maxColumns, std::vector<Column>& out) const;
+    /// The columns that assign(t, y, n, segment) followed by columns(t[0], t[n - 1],
+    /// maxColumns) gives, in one pass over the record and without keeping its points: a
+    /// record drawn once and then replaced (the Tune PID page's predictions, 150,000 points
+    /// a curve, re-simulated on every slider move).
+    static void recordColumns(const double* t, const double* y, std::size_t n,
+                              std::uint32_t segment, std::size_t maxColumns,
+                              std::vector<Column>& out);
     /// Min and max of y over [t0, t1] (false when no point is in range).
     bool range(double t0, double t1, double* yMin, double* yMax) const;
 

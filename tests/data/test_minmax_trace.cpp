@@ -158,6 +158,21 @@ TEST(MinMaxTrace, ColumnsStayExactAfterTrimmingAndAppending) {
     expectRangeMatches(trace, raw, 300.0, 450.5);
 }
 
+void expectSameColumns(const std::vector<MinMaxTrace::Column>& a,
+                       const std::vector<MinMaxTrace::Column>& b, std::size_t width) {
+    ASSERT_EQ(a.size(), b.size()) << width;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].tFirst, b[i].tFirst);
+        EXPECT_EQ(a[i].tLast, b[i].tLast);
+        EXPECT_EQ(a[i].yFirst, b[i].yFirst);
+        EXPECT_EQ(a[i].yLast, b[i].yLast);
+        EXPECT_EQ(a[i].yMin, b[i].yMin);
+        EXPECT_EQ(a[i].yMax, b[i].yMax);
+        EXPECT_EQ(a[i].firstSegment, b[i].firstSegment);
+        EXPECT_EQ(a[i].lastSegment, b[i].lastSegment);
+    }
+}
+
 }  // namespace
 
 // assign() builds what appending the same points one by one builds: every column at every
@@ -181,22 +196,35 @@ TEST(MinMaxTrace, AssignBuildsWhatAppendBuilds) {
                 std::vector<MinMaxTrace::Column> a, b;
                 appended.columns(t0, t1, width, a);
                 assigned.columns(t0, t1, width, b);
-                ASSERT_EQ(a.size(), b.size()) << width;
-                for (std::size_t i = 0; i < a.size(); ++i) {
-                    EXPECT_EQ(a[i].tFirst, b[i].tFirst);
-                    EXPECT_EQ(a[i].tLast, b[i].tLast);
-                    EXPECT_EQ(a[i].yFirst, b[i].yFirst);
-                    EXPECT_EQ(a[i].yLast, b[i].yLast);
-                    EXPECT_EQ(a[i].yMin, b[i].yMin);
-                    EXPECT_EQ(a[i].yMax, b[i].yMax);
-                    EXPECT_EQ(a[i].firstSegment, b[i].firstSegment);
-                    EXPECT_EQ(a[i].lastSegment, b[i].lastSegment);
-                }
+                expectSameColumns(a, b, width);
             }
         }
         for (int i = 1; i <= 5000; ++i) {
             appended.append(200.0 + 0.001 * i, i % 17, 4);
             assigned.append(200.0 + 0.001 * i, i % 17, 4);
+        }
+    }
+}
+
+// recordColumns() gives, in one pass, the columns of a whole record that assign() and then
+// columns() over it give, at every size and width (raw points, fine groups, every level).
+TEST(MinMaxTrace, RecordColumnsAreTheColumnsOfTheAssignedRecord) {
+    std::vector<Raw> raw = makeData(200000);
+    std::vector<double> t, y;
+    for (const Raw& r : raw) {
+        t.push_back(r.t);
+        y.push_back(r.y);
+    }
+    for (std::size_t n : {std::size_t{1}, std::size_t{37}, std::size_t{2000}, std::size_t{2001},
+                          std::size_t{65000}, std::size_t{150001}, std::size_t{200000}}) {
+        MinMaxTrace trace;
+        trace.assign(t.data(), y.data(), n, 2);
+        for (std::size_t width :
+             {std::size_t{50}, std::size_t{700}, std::size_t{2000}, std::size_t{100000}}) {
+            std::vector<MinMaxTrace::Column> a, b;
+            trace.columns(t[0], t[n - 1], width, a);
+            MinMaxTrace::recordColumns(t.data(), y.data(), n, 2, width, b);
+            expectSameColumns(a, b, width);
         }
     }
 }

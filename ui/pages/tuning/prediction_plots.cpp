@@ -34,13 +34,10 @@ QVector<QPointF> points(const Eigen::VectorXd& x, const Eigen::VectorXd& y, doub
     // A plot of ~1000 px needs no more than a few thousand points: the curve is drawn from
     // the min/max columns of data::MinMaxTrace, so kicks and peaks stay visible.
     const Eigen::VectorXd t = x.segment(first, n - first).array() + shift;
-    data::MinMaxTrace trace;
-    trace.assign(t.data(), y.data() + first, static_cast<std::size_t>(n - first), 0);
-    QPolygonF p;
-    if (trace.empty())
-        return p;
     std::vector<data::MinMaxTrace::Column> columns;
-    trace.columns(trace.firstTime(), trace.lastTime(), 2000, columns);
+    data::MinMaxTrace::recordColumns(t.data(), y.data() + first,
+                                     static_cast<std::size_t>(n - first), 0, 2000, columns);
+    QPolygonF p;
     const auto same = [](double v) { return v; };
     for (const auto& c : columns)
         appendColumnPoints(p, c, same, same);

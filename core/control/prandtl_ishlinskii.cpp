@@ -233,15 +233,29 @@ HysteresisFeedforward::HysteresisFeedforward(PrandtlIshlinskii model, double inp
 }
 
 HysteresisTargetRange hysteresisTargetRange(const PrandtlIshlinskii& model, double restInput,
-                                            double inputMin, double inputMax) {
+                                            double inputMin, double inputMax, double riseAbove) {
     PrandtlIshlinskii m = model;
     HysteresisTargetRange r;
     m.reset(inputMin);
     r.min = m.update(inputMin);
     r.rest = m.update(restInput);
+    const PrandtlIshlinskii atRest = m;
     r.max = m.update(inputMax);
     r.returnMin = m.update(inputMin);
     r.returnMax = m.update(inputMax);
+    r.peak = r.max;
+    if (std::isfinite(riseAbove) && riseAbove > 0 && r.rest + riseAbove < r.max) {
+        // The input that rises from rest to that target (the loading curve is monotonic).
+        double lo = restInput, hi = inputMax;
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            PrandtlIshlinskii up = atRest;
+            (up.update(mid) < r.rest + riseAbove ? lo : hi) = mid;
+        }
+        PrandtlIshlinskii up = atRest;
+        r.peak = up.update(hi);
+        r.returnMin = up.update(inputMin);
+    }
     return r;
 }
 

@@ -111,12 +111,16 @@ std::string validateHysteresisModel(const std::vector<double>& thresholds,
 //              every play at its threshold, so the stack does not come back to where it
 //              started from rest (after a rise over the whole range, by about half the
 //              loop's width). A loop asking for less gets inputMin and a static error;
-//   returnMax  the same at the top after a fall (equal to max for a PI model).
+//   returnMax  the same at the top after a fall (equal to max for a PI model);
+//   peak       the target the rise went to: rest + riseAbove on the loading curve, or max
+//              (riseAbove NaN or beyond it). A small step's loop rises less than the range
+//              allows and comes back further: returnMin is then nearer the start.
 struct HysteresisTargetRange {
-    double rest = 0, min = 0, max = 0, returnMin = 0, returnMax = 0;
+    double rest = 0, min = 0, max = 0, returnMin = 0, returnMax = 0, peak = 0;
 };
-HysteresisTargetRange hysteresisTargetRange(const PrandtlIshlinskii& model, double restInput,
-                                            double inputMin, double inputMax);
+HysteresisTargetRange hysteresisTargetRange(
+    const PrandtlIshlinskii& model, double restInput, double inputMin, double inputMax,
+    double riseAbove = std::numeric_limits<double>::quiet_NaN());
 
 // A channel's hysteresis feedforward: the exact inverse of its PI model (input in the
 // plant's input units, DAC codes on the device; output in its output units, sensor

@@ -366,6 +366,14 @@ InverseDesign designThroughInverse(const ident::TransferFunction& lineModel, dou
         d.options.returnMax =
             std::clamp(restCode + (range.returnMax - range.rest) / slope, o.uMin, o.uMax);
     }
+    // The rise the return limit was taken for, as a multiple of the step's final input
+    // change (the same in either form: (peak - rest) / step x K_line / slope).
+    if (range.peak < range.max && o.step != 0.0) {
+        const double k = lineModel.dcGain() / slope;
+        const double ratio = (range.peak - range.rest) / std::abs(o.step) * k;
+        d.options.maxInputRatio =
+            std::isfinite(o.maxInputRatio) ? std::min(o.maxInputRatio, ratio) : ratio;
+    }
     return d;
 }
 

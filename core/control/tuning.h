@@ -105,7 +105,9 @@ InputHeadroom inputHeadroom(const ident::TransferFunction& g, const TuningOption
 //                rest, range and return limit in counts of target;
 //   Feedforward  the Pid's output is codes: the model as identified, the DAC's range about
 //                the rest code, the return limit the same share of the step as a target.
-// Either way a 2dof feedforward keeps off the targets the stack cannot come back to.
+// Either way a 2dof feedforward keeps off the targets the stack cannot come back to; when
+// the range was taken for a rise below the top (range.peak < range.max), its feedforward
+// also stays below that peak (maxInputRatio), for which that return limit holds.
 struct InverseDesign {
     ident::TransferFunction model;
     TuningOptions options;

@@ -143,8 +143,10 @@ std::optional<SessionInverseDesign> sessionInverseDesign(store::SessionStore* st
                      .arg(s->source);
         return std::nullopt;
     }
-    const control::HysteresisTargetRange range =
-        control::hysteresisTargetRange(s->hysteresis, restCode, 0, protocol::kDacMax);
+    // The loop rises at most 3 x the step (2dof's classic limit): the return limit of that
+    // rise, not of one to the top, which would refuse a small step from 0 V.
+    const control::HysteresisTargetRange range = control::hysteresisTargetRange(
+        s->hysteresis, restCode, 0, protocol::kDacMax, 3.0 * std::abs(options.step));
     return SessionInverseDesign{
         control::designThroughInverse(lineModel, s->coefficients[0], range, restCode,
                                       control::HysteresisMode::Feedforward, options),

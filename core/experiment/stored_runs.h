@@ -44,10 +44,11 @@ std::optional<InverseSource> sessionHysteresis(store::SessionStore* store, int c
 
 /// A design through the session's PI inverse (the Tune PID page's "Run through the PI
 /// inverse"): the PI model and the line of the channel's last up-down sweep
-/// (sessionHysteresis), the stack at rest at restCode approached from below, the servo's
-/// feedforward form (control::designThroughInverse: the range and the targets the stack
-/// cannot come back to). lineModel: identified through that inverse (step inverse pi).
-/// nullopt and one sentence in *error without such a sweep, or when its fit is not a line.
+/// (sessionHysteresis), the stack at rest at restCode approached from below, a rise of at
+/// most 3 x the step, the servo's feedforward form (control::designThroughInverse: the
+/// range and the targets the stack cannot come back to after that rise). lineModel: identified
+/// through that inverse (step inverse pi). nullopt and one sentence in *error without such a sweep,
+/// or when its fit is not a line.
 struct SessionInverseDesign {
     control::InverseDesign design;
     QString source;  ///< the sweep, its PI model and fit

@@ -80,6 +80,13 @@ TEST(PrandtlIshlinskii, TargetRangeSaysWhereTheStackCannotComeBack) {
     EXPECT_GT(mid.rest, mid.min);
     EXPECT_LT(mid.rest, mid.max);
     EXPECT_DOUBLE_EQ(mid.returnMin, bottom.returnMin);
+    EXPECT_DOUBLE_EQ(bottom.peak, bottom.max);
+    // A rise of 10 above the rest at the bottom: the peak is there, and code 0 then brings
+    // the stack back nearer its start than after a rise to the top.
+    const HysteresisTargetRange small = hysteresisTargetRange(m, 0.0, 0.0, 150.0, 10.0);
+    EXPECT_NEAR(small.peak, small.rest + 10.0, 1e-9);
+    EXPECT_GT(small.returnMin, small.min);
+    EXPECT_LT(small.returnMin - small.min, 0.5 * (bottom.returnMin - bottom.min));
 }
 
 TEST(PrandtlIshlinskii, IsRateIndependent) {

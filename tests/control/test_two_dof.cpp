@@ -406,6 +406,30 @@ TEST(TwoDof, KeepsItsFeedforwardOffTheTargetsTheStackCannotComeBackTo) {
     EXPECT_NE(bad.error.find("beyond the step's final input"), std::string::npos) << bad.error;
 }
 
+// A small step from the bottom through an inverse: the return limit after a rise to the top
+// lies beyond the step's end (refused), the one after the rise the design may make (3 x
+// the step, designThroughInverse caps the feedforward there) does not.
+TEST(TwoDof, ASmallStepThroughTheInverseTakesTheReturnLimitOfItsOwnRise) {
+    const PrandtlIshlinskii loop = PrandtlIshlinskii::withLoopWidth(10, 65535.0, 0.12);
+    TuningOptions o;
+    o.step = 4000;  // 1 um
+    const InverseDesign toTheTop = designThroughInverse(
+        kEq1, 1.0, hysteresisTargetRange(loop, 0, 0, 65535), 0, HysteresisMode::Feedforward, o);
+    const TuningResult refused = tunePid(toTheTop.model, TuningMethod::TwoDof, toTheTop.options);
+    EXPECT_FALSE(refused.ok);
+    EXPECT_NE(refused.error.find("beyond the step's final input"), std::string::npos)
+        << refused.error;
+    const InverseDesign own =
+        designThroughInverse(kEq1, 1.0, hysteresisTargetRange(loop, 0, 0, 65535, 3 * o.step), 0,
+                             HysteresisMode::Feedforward, o);
+    EXPECT_NEAR(own.options.maxInputRatio, 3.0 * kEq1.dcGain(), 1e-6);
+    const TuningResult r = tunePid(own.model, TuningMethod::TwoDof, own.options);
+    print("2dof, 1 um from the bottom through an inverse", r);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GT(r.headroom.returnRatioMin, r.headroom.ratioMin);
+    EXPECT_FALSE(r.step.saturates());
+}
+
 // Every method's prediction simulates the range with the device's anti-windup and says
 // where it saturates; bad ranges are refused naming the field.
 TEST(Tuning, PredictionsSimulateTheRangeAndSayWhereTheySaturate) {

@@ -33,8 +33,10 @@ if(Qwt_INCLUDE_DIR AND EXISTS "${Qwt_INCLUDE_DIR}/qwt_global.h")
     string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" Qwt_VERSION "${_qwt_version_line}")
 endif()
 
-# The Qt a Qwt library was built with shows in the Qt libraries it depends on.
-if(Qwt_LIBRARY AND NOT Qwt_QT_MAJOR_CHECKED STREQUAL "${Qwt_LIBRARY}")
+# The Qt a Qwt library was built with shows in the Qt libraries it depends on; the same
+# listing gives its SONAME (Qwt_SONAME: the name packaging/ installs a bundled Qwt under).
+if(Qwt_LIBRARY AND (NOT Qwt_QT_MAJOR_CHECKED STREQUAL "${Qwt_LIBRARY}"
+                   OR NOT DEFINED CACHE{Qwt_SONAME}))
     find_program(_qwt_objdump NAMES objdump)
     if(_qwt_objdump)
         execute_process(COMMAND ${_qwt_objdump} -p "${Qwt_LIBRARY}"
@@ -45,6 +47,11 @@ if(Qwt_LIBRARY AND NOT Qwt_QT_MAJOR_CHECKED STREQUAL "${Qwt_LIBRARY}")
         if(NOT _qwt_deps MATCHES "libQt6")
             message(FATAL_ERROR "Qwt at ${Qwt_LIBRARY} does not link Qt 6. ${_qwt_fail_hint}")
         endif()
+        set(_qwt_soname "")
+        if(_qwt_deps MATCHES "SONAME[ \t]+([^ \t\r\n]+)")
+            set(_qwt_soname "${CMAKE_MATCH_1}")
+        endif()
+        set(Qwt_SONAME "${_qwt_soname}" CACHE INTERNAL "")
     endif()
     set(Qwt_QT_MAJOR_CHECKED "${Qwt_LIBRARY}" CACHE INTERNAL "")
 endif()

@@ -36,16 +36,11 @@ if(PIEZODESK_BUILD_UI)
            ${piezo_bundle_qwt_default})
 
     if(PIEZODESK_BUNDLE_QWT)
-        # Installed under its SONAME (libqwt.so.6.3), the only name the loader asks for.
+        # Installed under its SONAME (libqwt.so.6.3, read by cmake/FindQwt.cmake), the only
+        # name the loader asks for; the file's own name where objdump was missing.
         get_filename_component(piezo_qwt_soname "${piezo_qwt_file}" NAME)
-        find_program(PIEZO_OBJDUMP NAMES objdump)
-        mark_as_advanced(PIEZO_OBJDUMP)
-        if(PIEZO_OBJDUMP)
-            execute_process(COMMAND ${PIEZO_OBJDUMP} -p "${piezo_qwt_file}"
-                            OUTPUT_VARIABLE piezo_qwt_dynamic ERROR_QUIET)
-            if(piezo_qwt_dynamic MATCHES "SONAME[ \t]+([^ \t\r\n]+)")
-                set(piezo_qwt_soname "${CMAKE_MATCH_1}")
-            endif()
+        if(Qwt_SONAME)
+            set(piezo_qwt_soname "${Qwt_SONAME}")
         endif()
         set(piezo_private_libdir "${CMAKE_INSTALL_LIBDIR}/piezodesk")
         install(FILES "${piezo_qwt_file}" DESTINATION ${piezo_private_libdir}

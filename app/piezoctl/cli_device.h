@@ -107,10 +107,4 @@ private:
     piezo::device::Reply reply_;
 };
 
-/// "piezoctl COMMAND: why" on io.err; returns rc (the exit code).
-inline int fail(CommandIo& io, const char* command, const QString& why, int rc) {
-    io.err << "piezoctl " << command << ": " << why << "\n";
-    return rc;
-}
-
 }  // namespace piezoctl

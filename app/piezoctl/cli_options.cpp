@@ -90,7 +90,7 @@ std::optional<int> readCommandOptions(const char* command, const QString& usage,
     }
     std::string error;
     if (!parseOptions(args, spec, out, &error))
-        return badInput(io, command, error);
+        return badInput(io, error);
     return std::nullopt;
 }
 
@@ -126,13 +126,8 @@ bool numberOption(const std::map<std::string, std::string>& values, const std::s
     return true;
 }
 
-int badInput(CommandIo& io, const char* command, const std::string& why) {
-    return badInput(io, command, QString::fromStdString(why));
-}
-
-int badInput(CommandIo& io, const char* command, const QString& why) {
-    io.err << "piezoctl " << command << ": " << why << "\n";
-    return 2;
+int badInput(CommandIo& io, const std::string& why) {
+    return io.fail(QString::fromStdString(why), 2);
 }
 
 }  // namespace piezoctl

@@ -59,7 +59,6 @@ bool numberOption(const std::map<std::string, std::string>& values, const std::s
                   double fallback, double* out, std::string* error, const char* unit = nullptr);
 
 // "piezoctl COMMAND: why" on io.err; returns 2 (bad input).
-int badInput(CommandIo& io, const char* command, const std::string& why);
-int badInput(CommandIo& io, const char* command, const QString& why);
+int badInput(CommandIo& io, const std::string& why);
 
 }  // namespace piezoctl

@@ -100,7 +100,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
             {{"device", "channel", "steps", "frequency", "amplitude", "timeout"}, {"zero", "true"}},
             io, &opt))
         return *rc;
-    auto bad = [&io](const QString& why) { return piezoctl::badInput(io, "coarse", why); };
+    auto bad = [&io](const QString& why) { return io.fail(why, 2); };
 
     // Everything is checked before the device is opened: nothing moves on bad input.
     if (!opt.has("channel"))
@@ -154,10 +154,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
         return 1;
     Controller dev(*client);
     const bool moves = steps || frequency || amplitude || opt.has("zero");
-    auto fail = [&](const QString& why) {
-        io.err << "piezoctl coarse: " << why << "\n";
-        return 1;
-    };
+    auto fail = [&](const QString& why) { return io.fail(why, 1); };
     // The lock for the run, handed back however the command ends (a connection that
     // closes holding it makes the controller ramp every output to 0 V).
     bool locked = false;

@@ -54,7 +54,7 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
             &opt))
         return *rc;
     std::string err;
-    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, "compensate", why); };
+    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, why); };
     if (!opt.count("profile"))
         return fail("--profile is required");
     control::CompensationStudyOptions o;
@@ -80,8 +80,7 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
     const control::CompensationStudy st = plant::runProfileCompensationStudy(
         opt["profile"], noise, static_cast<std::uint64_t>(seed), o);
     if (!st.error.empty()) {
-        io.err << "piezoctl compensate: " << QString::fromStdString(st.error) << "\n";
-        return 1;
+        return io.fail(QString::fromStdString(st.error), 1);
     }
     const control::CompensationScheme schemes[] = {
         control::CompensationScheme::LinearInverse, control::CompensationScheme::HysteresisInverse,

@@ -21,34 +21,28 @@ constexpr const char* kUsage =
     "  show    the registers that hold settings, and the running settings (*LRN?) one\n"
     "          command a line; with --register R the program that register holds\n";
 
-int fail(piezoctl::CommandIo& io, const QString& why, int rc) {
-    return piezoctl::fail(io, "config", why, rc);
-}
-
 int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
     piezoctl::CommandOptions options;
     if (const auto rc = piezoctl::readCommandOptions(
             "config", kUsage, qargs, {{"device", "register"}, {}, true}, io, &options))
         return *rc;
     if (options.positional.isEmpty())
-        return fail(io, QStringLiteral("save, recall or show? (piezoctl config --help)"), 2);
+        return io.fail(QStringLiteral("save, recall or show? (piezoctl config --help)"), 2);
     const QString action = options.positional.first();
     if (action != QLatin1String("save") && action != QLatin1String("recall") &&
         action != QLatin1String("show"))
-        return fail(io, QStringLiteral("unknown action '%1' (save, recall or show)").arg(action),
-                    2);
+        return io.fail(QStringLiteral("unknown action '%1' (save, recall or show)").arg(action), 2);
     if (options.positional.size() > 1)
-        return fail(io,
-                    QStringLiteral("unexpected argument '%1' (see piezoctl config --help)")
-                        .arg(options.positional[1]),
-                    2);
+        return io.fail(QStringLiteral("unexpected argument '%1' (see piezoctl config --help)")
+                           .arg(options.positional[1]),
+                       2);
     std::map<std::string, std::string>& values = options.values;
     std::string error;
     double reg = 0;
     if (!piezoctl::numberOption(values, "register", 0, &reg, &error))
-        return fail(io, QString::fromStdString(error), 2);
+        return io.fail(QString::fromStdString(error), 2);
     if (reg != std::floor(reg) || reg < 0 || reg > 9)
-        return fail(io, QStringLiteral("--register %1 outside 0..9").arg(reg), 2);
+        return io.fail(QStringLiteral("--register %1 outside 0..9").arg(reg), 2);
     const int r = static_cast<int>(reg);
     const QString device =
         values.count("device") ? QString::fromStdString(values["device"]) : QStringLiteral("sim");
@@ -59,7 +53,7 @@ int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (action != QLatin1String("show")) {
         const piezoctl::ControlLease lease(controller);
         if (!lease.reply().ok)
-            return fail(io, lease.reply().error, 1);
+            return io.fail(lease.reply().error, 1);
         const Reply done = piezoctl::awaitReply([&](auto d) {
             if (action == QLatin1String("save"))
                 controller.saveSettings(r, d);
@@ -67,7 +61,7 @@ int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
                 controller.recallSettings(r, d);
         });
         if (!done.ok)
-            return fail(io, done.error, 1);
+            return io.fail(done.error, 1);
         io.out << (action == QLatin1String("save") ? "saved the settings to register "
                                                    : "recalled register ")
                << r << "\n";
@@ -77,7 +71,7 @@ int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
     const auto saved =
         piezoctl::awaitValue<std::vector<int>>([&](auto d) { controller.savedRegisters(d); }, &why);
     if (!saved)
-        return fail(io, why, 1);
+        return io.fail(why, 1);
     QStringList names;
     for (int s : *saved)
         names << QString::number(s);
@@ -93,7 +87,7 @@ int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
         },
         &why);
     if (!program)
-        return fail(io, why, 1);
+        return io.fail(why, 1);
     io.out << (one ? QStringLiteral("register %1:").arg(r) : QStringLiteral("running settings:"))
            << "\n";
     for (const QString& line : program->split(QStringLiteral(";:")))

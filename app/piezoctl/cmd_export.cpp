@@ -51,10 +51,7 @@ int runExport(const QStringList& args, piezoctl::CommandIo& io) {
     if (const auto rc = piezoctl::readCommandOptions(
             "export", kUsage, args, {{"db", "run", "format", "out", "channel"}}, io, &options))
         return *rc;
-    auto bad = [&](const QString& line) {
-        io.err << "piezoctl export: " << line << "\n";
-        return 2;
-    };
+    auto bad = [&](const QString& line) { return io.fail(line, 2); };
     for (const char* required : {"db", "run", "out"})
         if (!options.has(required))
             return bad(

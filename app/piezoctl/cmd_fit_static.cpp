@@ -2,10 +2,10 @@
 #include "cli_options.h"
 
 #include "data/csv.h"
+#include "data/json_number.h"
 #include "ident/static_fit.h"
 #include "ident/transfer_function.h"
 
-#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -46,11 +46,8 @@ std::string equation(const std::vector<double>& c) {
 }
 
 QJsonObject fitJson(const PolynomialFit& f) {
-    QJsonArray c;
-    for (double v : f.coefficients)
-        c.append(v);
     QJsonObject o;
-    o.insert(QStringLiteral("coefficients"), c);
+    o.insert(QStringLiteral("coefficients"), piezo::data::jsonArray(f.coefficients));
     o.insert(QStringLiteral("r_squared"), f.rSquared);
     o.insert(QStringLiteral("rmse"), f.rmse);
     o.insert(QStringLiteral("samples"), f.samples);

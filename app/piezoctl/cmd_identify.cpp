@@ -183,8 +183,7 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
         io.err << opt.text("input") << ": " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {
-        io.err << "piezoctl identify: " << e.what() << "\n";
-        return 1;
+        return io.fail(e.what(), 1);
     }
     QByteArray text;
     if (fmt == QLatin1String("json"))

@@ -27,10 +27,6 @@ constexpr const char* kUsage =
     "  controller's on-target event and prints the trajectory's arrival and the on-target\n"
     "  time in device seconds, and the position reached.\n";
 
-int fail(piezoctl::CommandIo& io, const QString& why, int rc) {
-    return piezoctl::fail(io, "move", why, rc);
-}
-
 int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
     piezoctl::CommandOptions options;
     if (const auto rc = piezoctl::readCommandOptions(
@@ -44,40 +40,38 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
     std::string error;
     const bool byManipulator = values.count("manipulator") > 0;
     if (byManipulator == (values.count("channel") > 0))
-        return fail(io, QStringLiteral("give --channel N or --manipulator M"), 2);
+        return io.fail(QStringLiteral("give --channel N or --manipulator M"), 2);
     if (!values.count("to"))
-        return fail(io, QStringLiteral("--to is missing"), 2);
+        return io.fail(QStringLiteral("--to is missing"), 2);
     double index = 0, timeout = 600, velocity = -1, acceleration = -1;
     if (!piezoctl::numberOption(values, byManipulator ? "manipulator" : "channel", 0, &index,
                                 &error) ||
         !piezoctl::numberOption(values, "timeout", 600, &timeout, &error, "s") ||
         !piezoctl::numberOption(values, "velocity", -1, &velocity, &error, "nm/s") ||
         !piezoctl::numberOption(values, "acceleration", -1, &acceleration, &error, "nm/s^2"))
-        return fail(io, QString::fromStdString(error), 2);
+        return io.fail(QString::fromStdString(error), 2);
     const int maxIndex =
         byManipulator ? piezo::protocol::kChannelCount / 3 : piezo::protocol::kChannelCount;
     if (index != std::floor(index) || index < 1 || index > maxIndex)
-        return fail(
-            io,
+        return io.fail(
             QStringLiteral("--%1 %2 outside 1..%3")
                 .arg(byManipulator ? QStringLiteral("manipulator") : QStringLiteral("channel"))
                 .arg(index)
                 .arg(maxIndex),
             2);
     if (timeout <= 0)
-        return fail(io, QStringLiteral("--timeout must be > 0 s"), 2);
+        return io.fail(QStringLiteral("--timeout must be > 0 s"), 2);
     const QStringList to = QString::fromStdString(values["to"]).split(QLatin1Char(','));
     std::array<double, 3> target{};
     if (to.size() != (byManipulator ? 3 : 1))
-        return fail(io,
-                    byManipulator ? QStringLiteral("--to needs X,Y,Z in nm for a manipulator")
-                                  : QStringLiteral("--to needs one position in nm"),
-                    2);
+        return io.fail(byManipulator ? QStringLiteral("--to needs X,Y,Z in nm for a manipulator")
+                                     : QStringLiteral("--to needs one position in nm"),
+                       2);
     for (int i = 0; i < to.size(); ++i) {
         bool ok = false;
         target[static_cast<std::size_t>(i)] = to[i].toDouble(&ok);
         if (!ok || !std::isfinite(target[static_cast<std::size_t>(i)]))
-            return fail(io, QStringLiteral("--to: '%1' is not a number").arg(to[i]), 2);
+            return io.fail(QStringLiteral("--to: '%1' is not a number").arg(to[i]), 2);
     }
     const int n = static_cast<int>(index);
     const QString device =
@@ -91,7 +85,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
                      [&events](const QString& m) { events << m; });
     const piezoctl::ControlLease lease(controller);
     if (!lease.reply().ok)
-        return fail(io, lease.reply().error, 1);
+        return io.fail(lease.reply().error, 1);
     const int first = byManipulator ? 3 * n - 2 : n, count = byManipulator ? 3 : 1;
     const bool newVelocity = values.count("velocity") > 0,
                newAcceleration = values.count("acceleration") > 0;
@@ -101,7 +95,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
             auto s = piezoctl::awaitValue<piezo::device::PositioningSettings>(
                 [&](auto d) { controller.positioning(ch, d); }, &why);
             if (!s)
-                return fail(io, why, 1);
+                return io.fail(why, 1);
             if (newVelocity)
                 s->velocityNmPerS = velocity;
             if (newAcceleration)
@@ -109,7 +103,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
             if (const Reply r =
                     piezoctl::awaitReply([&](auto d) { controller.setPositioning(ch, *s, d); });
                 !r.ok)
-                return fail(io, r.error, 2);
+                return io.fail(r.error, 2);
         }
     }
     // Events queued before the move are not this move's.
@@ -121,7 +115,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
             controller.moveTo(n, target[0], d);
     });
     if (!moved.ok)
-        return fail(io, moved.error, moved.deviceError ? 2 : 1);
+        return io.fail(moved.error, moved.deviceError ? 2 : 1);
     const QString what = byManipulator ? QStringLiteral("manipulator %1").arg(n)
                                        : QStringLiteral("channel %1").arg(n);
     io.out << what << ": moving to " << values["to"].c_str() << " nm\n";
@@ -137,7 +131,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
     while (detail.isEmpty()) {
         const Reply q = piezoctl::runCommand(*client, QStringLiteral("SYST:ERR:ALL?"));
         if (!q.ok)
-            return fail(io, q.error, 1);
+            return io.fail(q.error, 1);
         for (auto it = arrived.globalMatch(q.text); it.hasNext();) {
             const auto m = it.next();
             if (m.captured(1).startsWith(byManipulator ? QStringLiteral("manipulator %1 ").arg(n)
@@ -148,9 +142,9 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
             }
         }
         if (detail.isEmpty() && q.text.contains(QLatin1String("Emergency stop")))
-            return fail(io, QStringLiteral("the move ended in an emergency stop"), 1);
+            return io.fail(QStringLiteral("the move ended in an emergency stop"), 1);
         if (detail.isEmpty() && clock.elapsed() > timeout * 1000)
-            return fail(io, QStringLiteral("not on target within %1 s").arg(timeout), 1);
+            return io.fail(QStringLiteral("not on target within %1 s").arg(timeout), 1);
         if (detail.isEmpty())
             QThread::msleep(20);
     }

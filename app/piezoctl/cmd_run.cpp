@@ -80,10 +80,7 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     }
     const QString kind = pos.first();
     const ExperimentKind& entry = *findKind(kind);
-    auto bad = [&io](const QString& why) {
-        io.err << "piezoctl run: " << why << "\n";
-        return 2;
-    };
+    auto bad = [&io](const QString& why) { return io.fail(why, 2); };
     if (!opt.has("device"))
         return bad(QStringLiteral("--device ADDR is required"));
     QString error;
@@ -110,8 +107,7 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     const bool readsSweep =
         entry.inverts || values.value(QStringLiteral("inverse")) == QLatin1String("pi");
     if (readsSweep && QFile::exists(dbPath) && !store.open(dbPath)) {
-        io.err << "piezoctl run: " << store.lastError() << "\n";
-        return 2;
+        return io.fail(store.lastError(), 2);
     }
     piezo::store::SessionStore* session = store.isOpen() ? &store : nullptr;
 
@@ -138,13 +134,11 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     }
 
     if (!store.isOpen() && !store.open(dbPath)) {
-        io.err << "piezoctl run: " << store.lastError() << "\n";
-        return 2;
+        return io.fail(store.lastError(), 2);
     }
     auto writer = store.createWriter();
     if (!writer) {
-        io.err << "piezoctl run: " << store.lastError() << "\n";
-        return 1;
+        return io.fail(store.lastError(), 1);
     }
 
     client = piezoctl::connectDevice(opt.text("device"), io);
@@ -194,8 +188,7 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
         experiment->cancel();
     });
     if (!experiment->start()) {
-        io.err << "piezoctl run: " << experiment->failureReason() << "\n";
-        return 2;
+        return io.fail(experiment->failureReason(), 2);
     }
     if (experiment->status() == Status::Running)
         loop.exec();

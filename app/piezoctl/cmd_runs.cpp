@@ -54,13 +54,11 @@ int runRuns(const QStringList& args, piezoctl::CommandIo& io) {
     }
     SessionStore store;
     if (!store.open(options.text("db"), {/*create=*/false, /*allowShared=*/true})) {
-        io.err << "piezoctl runs: " << store.lastError() << "\n";
-        return 2;
+        return io.fail(store.lastError(), 2);
     }
     const std::vector<RunInfo> runs = store.runs();
     if (!store.lastError().isEmpty()) {
-        io.err << "piezoctl runs: " << store.lastError() << "\n";
-        return 1;
+        return io.fail(store.lastError(), 1);
     }
     for (qint64 id : store.recoveredRuns())
         io.err << "piezoctl runs: run " << id

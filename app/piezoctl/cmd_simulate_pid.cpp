@@ -68,7 +68,7 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
                                                      io, &opt))
         return *rc;
     std::string err;
-    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, "simulate-pid", why); };
+    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, why); };
     for (const char* required : {"model", "kp", "ki", "kd"})
         if (!opt.count(required))
             return fail(std::string("--") + required + " is required");
@@ -177,12 +177,7 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
 
     const control::LoopResponse r = control::simulateClosedLoop(*g, gains, lo);
     if (format == "csv") {
-        io.out << "t,r,y,u\n";
-        for (Eigen::Index k = 0; k < r.t.size(); ++k)
-            io.out << QString::fromStdString(ident::formatNumber(r.t(k), 12)) << ','
-                   << QString::fromStdString(ident::formatNumber(r.r(k), 12)) << ','
-                   << QString::fromStdString(ident::formatNumber(r.y(k), 12)) << ','
-                   << QString::fromStdString(ident::formatNumber(r.u(k), 12)) << '\n';
+        io.out << QString::fromStdString(control::loopResponseCsv(r));
         return 0;
     }
     const control::StepMetrics m = control::stepMetrics(r);

@@ -63,7 +63,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
             io, &opt))
         return *rc;
     std::string err;
-    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, "tune", why); };
+    auto fail = [&](const std::string& why) { return piezoctl::badInput(io, why); };
     for (const char* required : {"model", "method"})
         if (!opt.count(required))
             return fail(std::string("--") + required + " is required");
@@ -137,8 +137,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
 
     const control::TuningResult r = control::tunePid(*g, method, to);
     if (!r.ok) {
-        io.err << "piezoctl tune: " << QString::fromStdString(r.error) << "\n";
-        return 1;
+        return io.fail(QString::fromStdString(r.error), 1);
     }
     const auto figures = control::loopFigures(r.step, r.margins);
     // The predicted unit step, as simulate-pid --format csv writes it (within the range's
@@ -153,12 +152,7 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
     const double uLow = ranged ? std::min(p.u.minCoeff() * to.step, p.u.maxCoeff() * to.step) : 0;
     const double uHigh = ranged ? std::max(p.u.minCoeff() * to.step, p.u.maxCoeff() * to.step) : 0;
     if (format == "csv") {
-        io.out << "t,r,y,u\n";
-        for (Eigen::Index k = 0; k < p.t.size(); ++k)
-            io.out << QString::fromStdString(ident::formatNumber(p.t(k), 12)) << ','
-                   << QString::fromStdString(ident::formatNumber(p.r(k), 12)) << ','
-                   << QString::fromStdString(ident::formatNumber(p.y(k), 12)) << ','
-                   << QString::fromStdString(ident::formatNumber(p.u(k), 12)) << '\n';
+        io.out << QString::fromStdString(control::loopResponseCsv(p));
         return 0;
     }
     const std::vector<std::pair<std::string, double>> extra{

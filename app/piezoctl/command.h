@@ -18,6 +18,13 @@ namespace piezoctl {
 struct CommandIo {
     QTextStream& out;
     QTextStream& err;
+    QString command;  // the command's name, for its messages
+
+    /// "piezoctl COMMAND: why" on err; returns rc (the exit code).
+    int fail(const QString& why, int rc) {
+        err << "piezoctl " << command << ": " << why << "\n";
+        return rc;
+    }
 };
 
 using CommandFn = std::function<int(const QStringList& args, CommandIo& io)>;

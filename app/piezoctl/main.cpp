@@ -46,7 +46,7 @@ int main(int argc, char* argv[]) {
         printUsage(err);
         return 2;
     }
-    piezoctl::CommandIo io{out, err};
+    piezoctl::CommandIo io{out, err, name};
     const int rc = it->second.run(args, io);
     out.flush();
     err.flush();

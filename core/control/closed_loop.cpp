@@ -39,6 +39,16 @@ double Reference::value(double t) const {
     return offset;
 }
 
+std::string loopResponseCsv(const LoopResponse& r) {
+    std::string csv = "t,r,y,u\n";
+    for (Eigen::Index k = 0; k < r.t.size(); ++k)
+        for (const Eigen::VectorXd* column : {&r.t, &r.r, &r.y, &r.u}) {
+            csv += ident::formatNumber((*column)(k), 12);
+            csv += column == &r.u ? '\n' : ',';
+        }
+    return csv;
+}
+
 LoopResponse simulateClosedLoop(const ident::TransferFunction& g, const PidGains& gains,
                                 const LoopOptions& options, const Feedforward& ff) {
     LinearPlant plant(g, options.ts);

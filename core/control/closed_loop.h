@@ -82,6 +82,10 @@ struct LoopResponse {
     }
 };
 
+/// The response as CSV, "t,r,y,u" and one row a sample (12 significant digits): what
+/// piezoctl simulate-pid and tune print with --format csv.
+std::string loopResponseCsv(const LoopResponse& r);
+
 // What the loop drives: one output per sample, advanced by one held input.
 class LoopPlant {
 public:

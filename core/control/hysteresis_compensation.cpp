@@ -1,5 +1,7 @@
 #include "control/hysteresis_compensation.h"
 
+#include "math/enum_names.h"
+
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -32,18 +34,15 @@ SweepRecord steadyStateSweep(LoopPlant& plant, double uMin, double uMax, int poi
     return rec;
 }
 
+constexpr math::EnumName<CompensationScheme> kCompensationSchemeNames[] = {
+    {CompensationScheme::LinearInverse, "open loop, linear inverse"},
+    {CompensationScheme::HysteresisInverse, "open loop, PI inverse"},
+    {CompensationScheme::Pid, "PID"},
+    {CompensationScheme::PidWithHysteresisInverse, "PID + PI inverse"},
+};
+
 const char* compensationSchemeName(CompensationScheme s) {
-    switch (s) {
-        case CompensationScheme::LinearInverse:
-            return "open loop, linear inverse";
-        case CompensationScheme::HysteresisInverse:
-            return "open loop, PI inverse";
-        case CompensationScheme::Pid:
-            return "PID";
-        case CompensationScheme::PidWithHysteresisInverse:
-            return "PID + PI inverse";
-    }
-    return "?";
+    return math::nameOf(kCompensationSchemeNames, s);
 }
 
 CompensationRun runCompensation(LoopPlant& plant, const Compensator& c, CompensationScheme scheme,

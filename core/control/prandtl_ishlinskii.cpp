@@ -14,6 +14,19 @@ inline double play(double x, double r, double z) {
     return std::max(x - r, std::min(x + r, z));
 }
 
+// Moves every play operator to input x and returns `start` plus the weighted sum of their
+// outputs: the operator and its inverse are both this, with their own thresholds, weights
+// and states.
+double playSum(double x, double start, const std::vector<double>& thresholds,
+               const std::vector<double>& weights, std::vector<double>& states) {
+    double sum = start;
+    for (std::size_t i = 0; i < thresholds.size(); ++i) {
+        states[i] = play(x, thresholds[i], states[i]);
+        sum += weights[i] * states[i];
+    }
+    return sum;
+}
+
 }  // namespace
 
 PrandtlIshlinskii::PrandtlIshlinskii(std::vector<double> thresholds, std::vector<double> weights,
@@ -41,14 +54,8 @@ std::vector<double> PrandtlIshlinskii::uniformThresholds(int operators, double i
 }
 
 double PrandtlIshlinskii::update(double input) {
-    double y = offset_;
-    const std::size_t n = thresholds_.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        states_[i] = play(input, thresholds_[i], states_[i]);
-        y += weights_[i] * states_[i];
-    }
-    output_ = y;
-    return y;
+    output_ = playSum(input, offset_, thresholds_, weights_, states_);
+    return output_;
 }
 
 void PrandtlIshlinskii::reset(double input) {
@@ -175,16 +182,10 @@ PrandtlIshlinskii PrandtlIshlinskii::withLoopWidth(int operators, double inputRa
 
 double PrandtlIshlinskiiInverse::update(double desiredOutput) {
     const double y = desiredOutput - offset_;
-    const std::size_t n = thresholds_.size();
-    if (n == 0)
+    if (thresholds_.empty())
         return output_ = y;
-    double x = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        states_[i] = play(y, thresholds_[i], states_[i]);
-        x += weights_[i] * states_[i];
-    }
-    output_ = x;
-    return x;
+    output_ = playSum(y, 0.0, thresholds_, weights_, states_);
+    return output_;
 }
 
 void PrandtlIshlinskiiInverse::reset(double desiredOutput) {

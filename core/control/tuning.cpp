@@ -4,6 +4,7 @@
 #include <QString>
 
 #include "control/reference_design.h"
+#include "math/enum_names.h"
 
 #include <algorithm>
 #include <array>
@@ -150,39 +151,77 @@ PidGains logGainFeedback(const std::array<double, 3>& p, double ts) {
     return errorFeedback(kp, ki, kd, designFilter(kp, kd, ts));
 }
 
+/// What the itae and 2dof searches make of one stable candidate: the figure it minimises
+/// and how far the candidate is outside the bounds (0: inside). No violation: the figure
+/// is the cost as it stands and the candidate is never the result (a step that does not
+/// settle, say, still steers the search towards ones that do).
+struct CandidateCost {
+    double figure = 0;
+    std::optional<double> violation;
+};
+
+/// The shape of a log-gain search: the simplex of the first round and of the two after it,
+/// and the iterations of each.
+struct LogGainSearch {
+    double firstStep = 0.5;
+    double laterStep = 0.15;
+    int iterations = 300;
+};
+
+/// The itae and 2dof designs' search: Nelder-Mead over log(kp, ki, kd) from each seed with
+/// ki > 0 (a zero kp or kd starts small instead), three rounds each. An unstable loop on
+/// the delayed model `gd` costs 1e30; a stable one its figure, times 1 + 200 v + 1e4 v^2
+/// for a violation v. The result is the least figure with no violation (nullopt: none).
+std::optional<PidGains> searchLogGains(const std::vector<PidGains>& seeds, double rate, double ts,
+                                       const ident::TransferFunction& gd,
+                                       const LogGainSearch& shape,
+                                       const std::function<CandidateCost(const PidGains&)>& eval) {
+    double bestJ = kInf;
+    std::optional<PidGains> best;
+    auto cost = [&](const std::array<double, 3>& p) {
+        const PidGains c = logGainFeedback(p, ts);
+        if (!closedLoopStable(gd, c))
+            return 1e30;
+        const CandidateCost k = eval(c);
+        if (!k.violation)
+            return k.figure;
+        const double v = *k.violation;
+        const double j = k.figure * (1.0 + 200.0 * v + 1e4 * v * v);
+        if (v == 0 && j < bestJ) {
+            bestJ = j;
+            best = c;
+        }
+        return j;
+    };
+    for (const PidGains& c : seeds) {
+        if (!(c.ki > 0))
+            continue;
+        const double kp = c.kp > 0 ? c.kp : 1e-3 * c.ki / rate;
+        const double kd = c.kd > 0 ? c.kd : 0.01 * kp / rate;
+        std::array<double, 3> p{std::log(kp), std::log(c.ki), std::log(kd)};
+        for (int round = 0; round < 3; ++round)
+            p = nelderMead<3>(cost, p, round == 0 ? shape.firstStep : shape.laterStep,
+                              shape.iterations);
+    }
+    return best;
+}
+
 }  // namespace
 
+constexpr math::EnumName<TuningMethod> kTuningMethodNames[] = {
+    {TuningMethod::Paper, "paper"}, {TuningMethod::PhaseMargin, "pm"}, {TuningMethod::Itae, "itae"},
+    {TuningMethod::Simc, "simc"},   {TuningMethod::TwoDof, "2dof"},
+};
+
 bool parseTuningMethod(const std::string& text, TuningMethod* method) {
-    static const struct {
-        const char* name;
-        TuningMethod m;
-    } names[] = {{"paper", TuningMethod::Paper},
-                 {"pm", TuningMethod::PhaseMargin},
-                 {"itae", TuningMethod::Itae},
-                 {"simc", TuningMethod::Simc},
-                 {"2dof", TuningMethod::TwoDof}};
-    for (const auto& n : names)
-        if (text == n.name) {
-            *method = n.m;
-            return true;
-        }
-    return false;
+    const auto m = math::valueOf(kTuningMethodNames, text);
+    if (m)
+        *method = *m;
+    return m.has_value();
 }
 
 const char* tuningMethodName(TuningMethod m) {
-    switch (m) {
-        case TuningMethod::Paper:
-            return "paper";
-        case TuningMethod::PhaseMargin:
-            return "pm";
-        case TuningMethod::Itae:
-            return "itae";
-        case TuningMethod::Simc:
-            return "simc";
-        case TuningMethod::TwoDof:
-            return "2dof";
-    }
-    return "?";
+    return math::nameOf(kTuningMethodNames, m);
 }
 
 double defaultMaxMs(TuningMethod method) {
@@ -603,40 +642,8 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
             o.ts = std::max(std::min(opt.ts * 50.0, horizon / 2000.0), opt.ts);
             o.limits = unitLimits;  // the step asked within the range, as the device runs it
             const double osLimit = opt.maxOvershootPercent;
-            double bestJ = kInf;
-            PidGains best;
-            bool found = false;
-            auto gainsOf = [&](const std::array<double, 3>& p) {
-                return logGainFeedback(p, opt.ts);
-            };
             LoopResponse buffer;
             const LoopMarginsEvaluator evaluator = searchEvaluator();
-            auto cost = [&](const std::array<double, 3>& p) {
-                const PidGains c = gainsOf(p);
-                if (!closedLoopStable(gd, c))
-                    return 1e30;
-                const double ms = evaluator.sensitivityPeak(c);
-                simulateClosedLoop(g, c, o, &buffer);
-                const StepMetrics s = stepMetrics(buffer);
-                if (std::isnan(s.settlingTime))
-                    return 1e3 * (s.itae + 1.0);
-                // A small safety band so that the finer final simulation stays inside.
-                const double vOs = std::max(0.0, s.overshootPercent - 0.97 * osLimit) / osLimit;
-                const double vMs = std::max(0.0, ms - 0.998 * maxMs) / maxMs;
-                const double vUs =
-                    std::isfinite(opt.maxUndershootPercent)
-                        ? std::max(0.0, s.undershootPercent - 0.97 * opt.maxUndershootPercent) /
-                              std::max(opt.maxUndershootPercent, 1.0)
-                        : 0.0;
-                const double v = vOs + vMs + vUs;
-                const double j = s.itae * (1.0 + 200.0 * v + 1e4 * v * v);
-                if (v == 0 && j < bestJ) {
-                    bestJ = j;
-                    best = c;
-                    found = true;
-                }
-                return j;
-            };
             const std::string constraints =
                 (std::isfinite(opt.maxUndershootPercent)
                      ? TuningText::tr("overshoot <= %1 %, undershoot <= %2 % and Ms <= %3")
@@ -644,24 +651,28 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
                      : TuningText::tr("overshoot <= %1 % and Ms <= %2")
                            .arg(num(osLimit), num(maxMs)))
                     .toStdString();
-            std::vector<std::array<double, 3>> starts;
-            for (const PidGains& c : seeds) {
-                if (!(c.ki > 0))
-                    continue;
-                // log-space search: a zero gain starts small instead.
-                const double kp = c.kp > 0 ? c.kp : 1e-3 * c.ki / rate;
-                const double kd = c.kd > 0 ? c.kd : 0.01 * kp / rate;
-                starts.push_back({std::log(kp), std::log(c.ki), std::log(kd)});
-            }
-            for (auto s : starts) {
-                for (int round = 0; round < 3; ++round)
-                    s = nelderMead<3>(cost, s, round == 0 ? 0.7 : 0.2, 400);
-            }
-            if (!found) {
+            const auto best =
+                searchLogGains(seeds, rate, opt.ts, gd, {0.7, 0.2, 400}, [&](const PidGains& c) {
+                    const double ms = evaluator.sensitivityPeak(c);
+                    simulateClosedLoop(g, c, o, &buffer);
+                    const StepMetrics s = stepMetrics(buffer);
+                    if (std::isnan(s.settlingTime))
+                        return CandidateCost{1e3 * (s.itae + 1.0), std::nullopt};
+                    // A small safety band so that the finer final simulation stays inside.
+                    const double vOs = std::max(0.0, s.overshootPercent - 0.97 * osLimit) / osLimit;
+                    const double vMs = std::max(0.0, ms - 0.998 * maxMs) / maxMs;
+                    const double vUs =
+                        std::isfinite(opt.maxUndershootPercent)
+                            ? std::max(0.0, s.undershootPercent - 0.97 * opt.maxUndershootPercent) /
+                                  std::max(opt.maxUndershootPercent, 1.0)
+                            : 0.0;
+                    return CandidateCost{s.itae, vOs + vMs + vUs};
+                });
+            if (!best) {
                 result.error = "no stable PID found with " + constraints;
                 return result;
             }
-            predictIn(best, {});
+            predictIn(*best, {});
             result.note = TuningText::tr("min ITAE with %1")
                               .arg(QString::fromStdString(constraints))
                               .toStdString();
@@ -697,40 +708,18 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
             o.reference.amplitude = 0.0;
             o.inputDisturbance = 1.0;
             const LoopMarginsEvaluator evaluator = searchEvaluator();
-            auto gainsOf = [&](const std::array<double, 3>& p) {
-                return logGainFeedback(p, opt.ts);
-            };
             LoopResponse buffer;
-            double bestJ = kInf;
-            PidGains best = seeds.front();
-            auto cost = [&](const std::array<double, 3>& p) {
-                const PidGains c = gainsOf(p);
-                if (!closedLoopStable(gd, c))
-                    return 1e30;
-                const double ms = evaluator.sensitivityPeak(c);
-                simulateClosedLoop(g, c, o, &buffer);
-                double iae = 0;
-                for (Eigen::Index k = 1; k < buffer.y.size(); ++k)
-                    iae += 0.5 * o.ts * (std::abs(buffer.y(k - 1)) + std::abs(buffer.y(k)));
-                // Still away at the end of the record: as bad as never recovering.
-                iae += std::abs(buffer.y(buffer.y.size() - 1)) * horizon;
-                const double v = std::max(0.0, ms - 0.998 * maxMs) / maxMs;
-                const double j = iae * (1.0 + 200.0 * v + 1e4 * v * v);
-                if (v == 0 && j < bestJ) {
-                    bestJ = j;
-                    best = c;
-                }
-                return j;
-            };
-            for (const PidGains& c : seeds) {
-                if (!(c.ki > 0))
-                    continue;
-                const double kp = c.kp > 0 ? c.kp : 1e-3 * c.ki / rate;
-                const double kd = c.kd > 0 ? c.kd : 0.01 * kp / rate;
-                std::array<double, 3> s{std::log(kp), std::log(c.ki), std::log(kd)};
-                for (int round = 0; round < 3; ++round)
-                    s = nelderMead<3>(cost, s, round == 0 ? 0.5 : 0.15, 300);
-            }
+            const PidGains best =
+                searchLogGains(seeds, rate, opt.ts, gd, {0.5, 0.15, 300}, [&](const PidGains& c) {
+                    const double ms = evaluator.sensitivityPeak(c);
+                    simulateClosedLoop(g, c, o, &buffer);
+                    double iae = 0;
+                    for (Eigen::Index k = 1; k < buffer.y.size(); ++k)
+                        iae += 0.5 * o.ts * (std::abs(buffer.y(k - 1)) + std::abs(buffer.y(k)));
+                    // Still away at the end of the record: as bad as never recovering.
+                    iae += std::abs(buffer.y(buffer.y.size() - 1)) * horizon;
+                    return CandidateCost{iae, std::max(0.0, ms - 0.998 * maxMs) / maxMs};
+                }).value_or(seeds.front());
             ReferenceDesignOptions ro;
             ro.maxUndershootPercent = opt.maxUndershootPercent;
             ro.maxOvershootPercent = opt.maxOvershootPercent;

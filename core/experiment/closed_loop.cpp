@@ -119,14 +119,7 @@ std::optional<control::ReferenceFilter> referencePathFromJson(const QJsonObject&
 }
 
 control::PidGains ClosedLoopParams::gains() const {
-    control::PidGains g;
-    g.kp = kp;
-    g.ki = ki;
-    g.kd = kd;
-    g.n = n;
-    g.b = b;
-    g.c = c;
-    return g;
+    return {kp, ki, kd, n, b, c};
 }
 
 ClosedLoopExperiment::ClosedLoopExperiment(device::DeviceClient& client, int channel,

@@ -1,5 +1,7 @@
 #include "experiment/experiment.h"
 
+#include "math/enum_names.h"
+
 #include "store/session_store.h"
 #include "store/session_writer.h"
 
@@ -10,20 +12,14 @@
 
 namespace piezo::experiment {
 
+constexpr math::EnumName<Status> kStatusNames[] = {
+    {Status::Idle, "idle"},           {Status::Running, "running"},
+    {Status::Completed, "completed"}, {Status::Cancelled, "cancelled"},
+    {Status::Failed, "failed"},
+};
+
 const char* statusName(Status s) {
-    switch (s) {
-        case Status::Idle:
-            return "idle";
-        case Status::Running:
-            return "running";
-        case Status::Completed:
-            return "completed";
-        case Status::Cancelled:
-            return "cancelled";
-        case Status::Failed:
-            return "failed";
-    }
-    return "?";
+    return math::nameOf(kStatusNames, s);
 }
 
 Experiment::Experiment(device::DeviceClient& client, int channel, QObject* parent)

@@ -34,39 +34,34 @@ QString IdentifyExperiment::validateParameters() const {
     return s.validate();
 }
 
-// A child's progress maps into [from, to] of the whole; its samples become this run's.
-template <typename E>
-void IdentifyExperiment::adopt(E* child, double from, double to) {
+// A child's progress maps into [from, to] of the whole; its samples become this run's, its
+// failure this run's; when it finishes, its result goes to *result, its warnings join this
+// run's, and `next` runs.
+void IdentifyExperiment::runChild(Experiment* child, double from, double to, QJsonObject* result,
+                                  void (IdentifyExperiment::*next)()) {
     connect(child, &Experiment::progress, this,
             [this, from, to](double f, double, const QString& m) {
                 reportProgress(from + f * (to - from), m);
             });
     connect(child, &Experiment::recorded, this, &Experiment::recorded);
     connect(child, &Experiment::failed, this, [this](const QString& reason) { fail(reason); });
+    connect(child, &Experiment::finished, this, [this, child, result, next](const QJsonObject& r) {
+        *result = r;
+        for (const auto& w : child->warnings())
+            addWarning(w);
+        (this->*next)();
+    });
+    child->start();
 }
 
 void IdentifyExperiment::begin() {
     init_ = std::make_unique<InitExperiment>(client_, channel_, p_.init);
-    adopt(init_.get(), 0.0, 0.05);
-    connect(init_.get(), &Experiment::finished, this, [this](const QJsonObject& r) {
-        initResult_ = r;
-        for (const auto& w : init_->warnings())
-            addWarning(w);
-        runStep();
-    });
-    init_->start();
+    runChild(init_.get(), 0.0, 0.05, &initResult_, &IdentifyExperiment::runStep);
 }
 
 void IdentifyExperiment::runStep() {
     step_ = std::make_unique<StepExperiment>(client_, channel_, p_.step);
-    adopt(step_.get(), 0.05, 0.9);
-    connect(step_.get(), &Experiment::finished, this, [this](const QJsonObject& r) {
-        stepResult_ = r;
-        for (const auto& w : step_->warnings())
-            addWarning(w);
-        runTable();
-    });
-    step_->start();
+    runChild(step_.get(), 0.05, 0.9, &stepResult_, &IdentifyExperiment::runTable);
 }
 
 void IdentifyExperiment::runTable() {

@@ -383,8 +383,8 @@ protected:
 private:
     void runStep();
     void runTable();
-    template <typename E>
-    void adopt(E* child, double from, double to);
+    void runChild(Experiment* child, double from, double to, QJsonObject* result,
+                  void (IdentifyExperiment::*next)());
     IdentifyParams p_;
     std::unique_ptr<InitExperiment> init_;
     std::unique_ptr<StepExperiment> step_;

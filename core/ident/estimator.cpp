@@ -5,6 +5,7 @@
 #include "ident/estimation_detail.h"
 #include "ident/lti.h"
 #include "ident/model_table.h"
+#include "math/enum_names.h"
 #include "math/polynomial.h"
 
 #include <Eigen/Dense>
@@ -31,26 +32,19 @@ std::string Structure::spec() const {
     return std::to_string(poles) + ":" + std::to_string(zeros) + (delay ? ":d" : "");
 }
 
+constexpr math::EnumName<InitialCondition> kInitialConditionNames[] = {
+    {InitialCondition::Zero, "zero"},
+    {InitialCondition::Steady, "steady"},
+    {InitialCondition::Estimate, "estimate"},
+    {InitialCondition::Auto, "auto"},
+};
+
 const char* initialConditionName(InitialCondition c) {
-    switch (c) {
-        case InitialCondition::Zero:
-            return "zero";
-        case InitialCondition::Steady:
-            return "steady";
-        case InitialCondition::Estimate:
-            return "estimate";
-        case InitialCondition::Auto:
-            return "auto";
-    }
-    return "?";
+    return math::nameOf(kInitialConditionNames, c);
 }
 
 std::optional<InitialCondition> parseInitialCondition(const std::string& text) {
-    for (auto c : {InitialCondition::Zero, InitialCondition::Steady, InitialCondition::Estimate,
-                   InitialCondition::Auto})
-        if (text == initialConditionName(c))
-            return c;
-    return std::nullopt;
+    return math::valueOf(kInitialConditionNames, text);
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "ident/model_table.h"
 
+#include "math/enum_names.h"
+
 #include <QCoreApplication>
 #include <QString>
 
@@ -109,18 +111,19 @@ std::optional<std::vector<Structure>> parseStructures(const std::string& text, s
     return out;
 }
 
+constexpr math::EnumName<Criterion> kCriterionNames[] = {
+    {Criterion::Aic, "AIC"},
+    {Criterion::Aicc, "AICc"},
+    {Criterion::Bic, "BIC"},
+    {Criterion::Fpe, "FPE"},
+};
+
 const char* criterionName(Criterion c) {
-    switch (c) {
-        case Criterion::Aic:
-            return "AIC";
-        case Criterion::Aicc:
-            return "AICc";
-        case Criterion::Bic:
-            return "BIC";
-        case Criterion::Fpe:
-            return "FPE";
-    }
-    return "?";
+    return math::nameOf(kCriterionNames, c);
+}
+
+std::optional<Criterion> parseCriterion(const std::string& name) {
+    return math::valueOf(kCriterionNames, name);
 }
 
 double criterionValue(const FitFigures& f, Criterion c) {

@@ -19,7 +19,8 @@ std::vector<Structure> allStructures(int maxPoles = 4);
 // std::nullopt and one sentence in *error for bad text.
 std::optional<std::vector<Structure>> parseStructures(const std::string& text, std::string* error);
 
-const char* criterionName(Criterion c);
+const char* criterionName(Criterion c);  // "AIC", "AICc", "BIC", "FPE"
+std::optional<Criterion> parseCriterion(const std::string& name);
 double criterionValue(const FitFigures& f, Criterion c);
 
 // Settings of a model table run.

@@ -212,6 +212,20 @@ QByteArray tableToJsonText(const ModelTable& t) {
     return QJsonDocument(tableToJson(t)).toJson(QJsonDocument::Indented);
 }
 
+IdentifiedModel identifiedModelFromJson(const QJsonObject& o) {
+    IdentifiedModel m;
+    m.structure.poles = o.value(QStringLiteral("poles")).toInt();
+    m.structure.zeros = o.value(QStringLiteral("zeros")).toInt();
+    m.structure.delay = o.value(QStringLiteral("delay")).toBool();
+    m.model.num = data::doubles(o.value(QStringLiteral("num")));
+    m.model.den = data::doubles(o.value(QStringLiteral("den")));
+    m.model.delay = o.value(QStringLiteral("delay_s")).toDouble();
+    // y at rest and u at rest, for simulate(); 0 in files written before they were kept.
+    m.offset = o.value(QStringLiteral("offset")).toDouble(0.0);
+    m.inputRest = o.value(QStringLiteral("input_rest")).toDouble(0.0);
+    return m;
+}
+
 std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* error) {
     std::string dummy;
     std::string& err = error ? *error : dummy;
@@ -238,18 +252,7 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
         for (const char* key : {"num", "den"})
             if (!o.value(QLatin1String(key)).isArray())
                 return fail(at + "\"" + key + "\" is missing or not an array.");
-        IdentifiedModel m;
-        m.structure.poles = o.value(QStringLiteral("poles")).toInt();
-        m.structure.zeros = o.value(QStringLiteral("zeros")).toInt();
-        m.structure.delay = o.value(QStringLiteral("delay")).toBool();
-        for (const auto& v : o.value(QStringLiteral("num")).toArray())
-            m.model.num.push_back(v.toDouble());
-        for (const auto& v : o.value(QStringLiteral("den")).toArray())
-            m.model.den.push_back(v.toDouble());
-        m.model.delay = o.value(QStringLiteral("delay_s")).toDouble();
-        // y at rest and u at rest, for simulate(); 0 in files written before they were kept.
-        m.offset = o.value(QStringLiteral("offset")).toDouble(0.0);
-        m.inputRest = o.value(QStringLiteral("input_rest")).toDouble(0.0);
+        IdentifiedModel m = identifiedModelFromJson(o);
         if (static_cast<int>(m.model.den.size()) != m.structure.poles + 1 ||
             static_cast<int>(m.model.num.size()) != m.structure.zeros + 1)
             return fail(at + "\"num\" and \"den\" do not match \"poles\" and \"zeros\".");
@@ -314,9 +317,8 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
         return fail("\"recommended\" is not the index of a model.");
     // The rankings as written, else (older files) from the figures; no "criterion": AICc.
     const QString criterion = root.value(QStringLiteral("criterion")).toString();
-    for (Criterion c : {Criterion::Aic, Criterion::Aicc, Criterion::Bic, Criterion::Fpe})
-        if (criterion == QLatin1String(criterionName(c)))
-            t.criterion = c;
+    if (const auto c = parseCriterion(criterion.toStdString()))
+        t.criterion = *c;
     t.reason = root.value(QStringLiteral("reason")).toString().toStdString();
     orderTable(&t);
     for (auto [key, order] :

@@ -33,6 +33,10 @@ QByteArray tableToJsonText(const ModelTable& table);
 // Returns std::nullopt and one sentence naming the
 // model index and key for a bad document.
 std::optional<ModelTable> tableFromJson(const QJsonObject& json, std::string* error);
+// One model object of that table as written: its structure ("poles", "zeros", "delay"), its
+// transfer function ("num", "den", "delay_s") and rest ("offset", "input_rest"; 0 in files
+// written before they were kept). No figures and no checks: tableFromJson checks the keys.
+IdentifiedModel identifiedModelFromJson(const QJsonObject& o);
 
 // One model from a command-line or dialog argument: `NUM/DEN[:DELAY]`, or a path to the
 // JSON above, either one model object ({"num", "den", "delay_s"}) or the whole table

@@ -1,51 +1,34 @@
 #include "protocol/scpi_error.h"
 
+#include "math/enum_names.h"
+
 namespace piezo::protocol {
 
+constexpr math::EnumName<ScpiError> kScpiErrorMessages[] = {
+    {ScpiError::None, "No error"},
+    {ScpiError::CommandError, "Command error"},
+    {ScpiError::SyntaxError, "Syntax error"},
+    {ScpiError::DataTypeError, "Data type error"},
+    {ScpiError::ParameterNotAllowed, "Parameter not allowed"},
+    {ScpiError::MissingParameter, "Missing parameter"},
+    {ScpiError::UndefinedHeader, "Undefined header"},
+    {ScpiError::HeaderSuffixOutOfRange, "Header suffix out of range"},
+    {ScpiError::ExecutionError, "Execution error"},
+    {ScpiError::CommandProtected, "Command protected"},
+    {ScpiError::SettingsConflict, "Settings conflict"},
+    {ScpiError::DataOutOfRange, "Data out of range"},
+    {ScpiError::IllegalParameterValue, "Illegal parameter value"},
+    {ScpiError::QueueOverflow, "Queue overflow"},
+    {ScpiError::InputBufferOverrun, "Input buffer overrun"},
+    {ScpiError::WatchdogExpired, "Watchdog expired"},
+    {ScpiError::EmergencyStop, "Emergency stop"},
+    {ScpiError::MoveArrived, "On target"},
+    {ScpiError::StateRecalled, "Saved state"},
+    {ScpiError::TargetOutOfReach, "Target out of reach"},
+};
+
 const char* scpiErrorMessage(ScpiError e) {
-    switch (e) {
-        case ScpiError::None:
-            return "No error";
-        case ScpiError::CommandError:
-            return "Command error";
-        case ScpiError::SyntaxError:
-            return "Syntax error";
-        case ScpiError::DataTypeError:
-            return "Data type error";
-        case ScpiError::ParameterNotAllowed:
-            return "Parameter not allowed";
-        case ScpiError::MissingParameter:
-            return "Missing parameter";
-        case ScpiError::UndefinedHeader:
-            return "Undefined header";
-        case ScpiError::HeaderSuffixOutOfRange:
-            return "Header suffix out of range";
-        case ScpiError::ExecutionError:
-            return "Execution error";
-        case ScpiError::CommandProtected:
-            return "Command protected";
-        case ScpiError::SettingsConflict:
-            return "Settings conflict";
-        case ScpiError::DataOutOfRange:
-            return "Data out of range";
-        case ScpiError::IllegalParameterValue:
-            return "Illegal parameter value";
-        case ScpiError::QueueOverflow:
-            return "Queue overflow";
-        case ScpiError::InputBufferOverrun:
-            return "Input buffer overrun";
-        case ScpiError::WatchdogExpired:
-            return "Watchdog expired";
-        case ScpiError::EmergencyStop:
-            return "Emergency stop";
-        case ScpiError::MoveArrived:
-            return "On target";
-        case ScpiError::StateRecalled:
-            return "Saved state";
-        case ScpiError::TargetOutOfReach:
-            return "Target out of reach";
-    }
-    return "Unknown error";
+    return math::nameOf(kScpiErrorMessages, e, "Unknown error");
 }
 
 std::string ScpiErrorEntry::render() const {

@@ -17,14 +17,7 @@ namespace {
 const ident::TransferFunction kEq1 = piezo::test::eq1();
 
 PidGains gains(double kp, double ki, double kd, double n = 100, double b = 1, double c = 1) {
-    PidGains g;
-    g.kp = kp;
-    g.ki = ki;
-    g.kd = kd;
-    g.n = n;
-    g.b = b;
-    g.c = c;
-    return g;
+    return {kp, ki, kd, n, b, c};
 }
 
 // Max |y_discrete - y_continuous| over the samples of the discrete run, the continuous

@@ -1,6 +1,7 @@
 #pragma once
 // Shared fixtures of the identification tests: TABLE I rows and paper-like step records.
 #include "ident/estimator.h"
+#include "ident/table_io.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -29,15 +30,11 @@ inline std::vector<PaperRow> paperRows() {
     std::vector<PaperRow> rows;
     for (const auto& v : root.value(QStringLiteral("rows")).toArray()) {
         const QJsonObject o = v.toObject();
+        // The rows are model objects of the table JSON (ident/table_io.h).
+        const IdentifiedModel m = identifiedModelFromJson(o);
         PaperRow r;
-        r.structure.poles = o.value(QStringLiteral("poles")).toInt();
-        r.structure.zeros = o.value(QStringLiteral("zeros")).toInt();
-        r.structure.delay = o.value(QStringLiteral("delay")).toBool();
-        for (const auto& c : o.value(QStringLiteral("num")).toArray())
-            r.model.num.push_back(c.toDouble());
-        for (const auto& c : o.value(QStringLiteral("den")).toArray())
-            r.model.den.push_back(c.toDouble());
-        r.model.delay = o.value(QStringLiteral("delay_s")).toDouble();
+        r.structure = m.structure;
+        r.model = m.model;
         r.fitPercent = o.value(QStringLiteral("fit_percent")).toDouble();
         rows.push_back(r);
     }

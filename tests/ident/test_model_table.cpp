@@ -258,6 +258,16 @@ TEST(IdentTableJson, ExactlyTheIssueSchemaAndRoundTrip) {
     EXPECT_EQ(back->reason, t.reason);
     EXPECT_EQ(back->byFit, t.byFit);
     EXPECT_EQ(back->byCriterion, t.byCriterion);
+    // Each criterion is written by its name and read back (one table prints and parses them).
+    for (Criterion c : {Criterion::Aic, Criterion::Aicc, Criterion::Bic, Criterion::Fpe}) {
+        ModelTable ranked = t;
+        ranked.criterion = c;
+        const auto read = tableFromJson(tableToJson(ranked), &err);
+        ASSERT_TRUE(read) << err;
+        EXPECT_EQ(read->criterion, c) << criterionName(c);
+        EXPECT_EQ(parseCriterion(criterionName(c)), c);
+    }
+    EXPECT_FALSE(parseCriterion("aicc"));
     // A stored model simulates as the fitted one did (its offset and input at rest kept).
     for (std::size_t i = 0; i < t.models.size(); ++i)
         EXPECT_NEAR(

@@ -393,13 +393,19 @@ void TuningPage::onTuned(const control::TuningResult& r) {
     Q_EMIT tuned(true);
 }
 
-bool TuningPage::apply() {
+bool TuningPage::stableForDevice(const QString& refusal) {
     if (predictionPending_)
         predictNow();
     if (!predictionValid_ || !current_.margins.stable) {
-        setMessage(tr("an unstable loop is not applied"), true);
+        setMessage(refusal, true);
         return false;
     }
+    return true;
+}
+
+bool TuningPage::apply() {
+    if (!stableForDevice(tr("an unstable loop is not applied")))
+        return false;
     if (!session_.connected()) {
         setMessage(tr("not connected"), true);
         return false;
@@ -430,12 +436,8 @@ bool TuningPage::apply() {
 }
 
 bool TuningPage::runClosedLoop() {
-    if (predictionPending_)
-        predictNow();
-    if (!predictionValid_ || !current_.margins.stable) {
-        setMessage(tr("an unstable loop is not run"), true);
+    if (!stableForDevice(tr("an unstable loop is not run")))
         return false;
-    }
     experiment::ClosedLoopStep step;
     step.gains = gains();
     step.stepNm = modelBox_->stepNm();

@@ -158,6 +158,9 @@ private:
     void schedulePrediction();
     void drawPrediction();
     void updateMetrics();
+    /// The loop of the fields is predicted stable (a pending prediction made first): what
+    /// Apply and Run need; else false with `refusal` in the message line.
+    bool stableForDevice(const QString& refusal);
     void updateApplyState();
     void onChannelChanged();
     void readAppliedGains();

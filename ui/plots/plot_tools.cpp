@@ -162,6 +162,14 @@ void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, cons
             xTitle.isEmpty() ? yTitle : QObject::tr("%1 against %2").arg(yTitle, xTitle));
 }
 
+QwtPlot* namedPlot(const QString& accessibleName, const QString& xTitle, const QString& yTitle,
+                   const QString& xUnit, const QString& yUnit) {
+    auto* plot = new QwtPlot;
+    setupPlot(plot, xTitle, yTitle, xUnit, yUnit);
+    plot->setAccessibleName(accessibleName);
+    return plot;
+}
+
 void setAxisTitle(QwtPlot* plot, QwtAxisId axis, const QString& title) {
     QwtText t(title);
     QFont f = plot->font();

@@ -21,6 +21,9 @@ namespace piezo::ui {
 /// A fresh plot with the house style and mouse tools; the picker text says `xUnit`/`yUnit`.
 void setupPlot(QwtPlot* plot, const QString& xTitle, const QString& yTitle, const QString& xUnit,
                const QString& yUnit);
+/// A new plot set up by setupPlot, with the name a screen reader gives it.
+QwtPlot* namedPlot(const QString& accessibleName, const QString& xTitle, const QString& yTitle,
+                   const QString& xUnit, const QString& yUnit);
 /// An axis title in the plots' small font (all titles of a plot look alike).
 void setAxisTitle(QwtPlot* plot, QwtAxisId axis, const QString& title);
 /// The zoomer installed by setupPlot (to reset it when new data arrive).

@@ -130,9 +130,8 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     // for their own axis titles.
     auto* plots = new QHBoxLayout;
     plots->setSpacing(6);
-    fitPlot_ = new QwtPlot;
-    setupPlot(fitPlot_, tr("device time [s]"), tr("fit, R² [%]"), tr("s"), tr("%"));
-    fitPlot_->setAccessibleName(tr("Online model: fit, R² and DC gain over time"));
+    fitPlot_ = namedPlot(tr("Online model: fit, R² and DC gain over time"), tr("device time [s]"),
+                         tr("fit, R² [%]"), tr("s"), tr("%"));
     fitPlot_->setAxisVisible(QwtAxis::YRight, true);
     setAxisTitle(fitPlot_, QwtAxis::YRight, tr("DC gain"));
     fitPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
@@ -143,9 +142,8 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     r2Curve_ = addCurve(fitPlot_, tr("R² %"), colors::predicted, 1.5);
     gainCurve_ = addCurve(fitPlot_, tr("DC gain"), colors::voltage, 1.5);
     gainCurve_->setYAxis(QwtAxis::YRight);
-    polePlot_ = new QwtPlot;
-    setupPlot(polePlot_, tr("device time [s]"), tr("Re p [1/s]"), tr("s"), tr("1/s"));
-    polePlot_->setAccessibleName(tr("Online model: the dominant pole over time"));
+    polePlot_ = namedPlot(tr("Online model: the dominant pole over time"), tr("device time [s]"),
+                          tr("Re p [1/s]"), tr("s"), tr("1/s"));
     polePlot_->setMinimumSize(160, 60);
     poleCurve_ = addCurve(polePlot_, tr("Re p"), colors::predicted, 1.5);
     for (QwtPlotCurve* c : {fitCurve_, r2Curve_, gainCurve_, poleCurve_})

@@ -44,21 +44,25 @@ QVector<QPointF> points(const Eigen::VectorXd& x, const Eigen::VectorXd& y, doub
     return p;
 }
 
+/// The layout of a tab: its plots one over the other, edge to edge.
+QVBoxLayout* plotColumn(QWidget* tab) {
+    auto* layout = new QVBoxLayout(tab);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    return layout;
+}
+
 }  // namespace
 
 PredictionPlots::PredictionPlots(QWidget* parent) : QTabWidget(parent) {
     setObjectName(QStringLiteral("tuningTabs"));
     auto* stepTab = new QWidget;
-    auto* sl = new QVBoxLayout(stepTab);
-    sl->setContentsMargins(0, 0, 0, 0);
-    sl->setSpacing(0);
-    yPlot_ = new QwtPlot;
-    setupPlot(yPlot_, QString(), tr("y [counts]"), tr("s"), tr("counts"));
-    yPlot_->setAccessibleName(tr("Predicted closed-loop step response"));
+    auto* sl = plotColumn(stepTab);
+    yPlot_ = namedPlot(tr("Predicted closed-loop step response"), QString(), tr("y [counts]"),
+                       tr("s"), tr("counts"));
     yPlot_->insertLegend(new QwtLegend, QwtPlot::TopLegend);
-    uPlot_ = new QwtPlot;
-    setupPlot(uPlot_, tr("time from the step [s]"), tr("u [codes]"), tr("s"), tr("codes"));
-    uPlot_->setAccessibleName(tr("Predicted controller output"));
+    uPlot_ = namedPlot(tr("Predicted controller output"), tr("time from the step [s]"),
+                       tr("u [codes]"), tr("s"), tr("codes"));
     yPlot_->setMinimumHeight(100);
     uPlot_->setMinimumHeight(100);
     sl->addWidget(yPlot_, 3);
@@ -99,15 +103,10 @@ PredictionPlots::PredictionPlots(QWidget* parent) : QTabWidget(parent) {
     addTab(stepTab, tr("Closed-loop step"));
 
     auto* bodeTab = new QWidget;
-    auto* bl = new QVBoxLayout(bodeTab);
-    bl->setContentsMargins(0, 0, 0, 0);
-    bl->setSpacing(0);
-    magPlot_ = new QwtPlot;
-    setupPlot(magPlot_, QString(), tr("|L| [dB]"), tr("rad/s"), tr("dB"));
-    magPlot_->setAccessibleName(tr("Loop gain"));
-    phasePlot_ = new QwtPlot;
-    setupPlot(phasePlot_, tr("frequency [rad/s]"), tr("arg L [°]"), tr("rad/s"), tr("°"));
-    phasePlot_->setAccessibleName(tr("Loop phase"));
+    auto* bl = plotColumn(bodeTab);
+    magPlot_ = namedPlot(tr("Loop gain"), QString(), tr("|L| [dB]"), tr("rad/s"), tr("dB"));
+    phasePlot_ =
+        namedPlot(tr("Loop phase"), tr("frequency [rad/s]"), tr("arg L [°]"), tr("rad/s"), tr("°"));
     for (QwtPlot* p : {magPlot_, phasePlot_}) {
         p->setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine);
         p->setMinimumHeight(70);
@@ -136,9 +135,8 @@ PredictionPlots::PredictionPlots(QWidget* parent) : QTabWidget(parent) {
     pmMarker_->attach(phasePlot_);
     addTab(bodeTab, tr("Loop Bode (GM, PM)"));
 
-    sPlot_ = new QwtPlot;
-    setupPlot(sPlot_, tr("frequency [rad/s]"), tr("|S| [dB]"), tr("rad/s"), tr("dB"));
-    sPlot_->setAccessibleName(tr("Sensitivity"));
+    sPlot_ = namedPlot(tr("Sensitivity"), tr("frequency [rad/s]"), tr("|S| [dB]"), tr("rad/s"),
+                       tr("dB"));
     sPlot_->setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine);
     sPlot_->setMinimumHeight(100);
     sens_ = addCurve(sPlot_, tr("|S|"), colors::voltage, 1.5);

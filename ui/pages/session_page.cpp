@@ -38,17 +38,17 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     layout->addWidget(header_);
     auto* tools = new QHBoxLayout;
     tools->addWidget(new QLabel(tr("Kind")));
-    kindFilter_ = new QComboBox;
-    kindFilter_->addItem(tr("all"), QString());
+    auto* kindFilter = new QComboBox;
+    kindFilter->addItem(tr("all"), QString());
     for (const auto& e : experiment::catalog())
-        kindFilter_->addItem(e.title, e.kind);
-    tools->addWidget(kindFilter_);
+        kindFilter->addItem(e.title, e.kind);
+    tools->addWidget(kindFilter);
     tools->addWidget(new QLabel(tr("Channel")));
-    channelFilter_ = new QComboBox;
-    channelFilter_->addItem(tr("all"), 0);
+    auto* channelFilter = new QComboBox;
+    channelFilter->addItem(tr("all"), 0);
     for (int c = 1; c <= protocol::kChannelCount; ++c)
-        channelFilter_->addItem(QStringLiteral("%1 (%2)").arg(c).arg(session::channelName(c)), c);
-    tools->addWidget(channelFilter_);
+        channelFilter->addItem(QStringLiteral("%1 (%2)").arg(c).arg(session::channelName(c)), c);
+    tools->addWidget(channelFilter);
     tools->addStretch(1);
     useForVerify_ = new QPushButton(tr("Use for Verify"));
     useForVerify_->setToolTip(tr("Invert this sweep's fit on the Verify page"));
@@ -88,10 +88,10 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     table_->setMinimumHeight(140);
     layout->addWidget(split, 1);
 
-    connect(kindFilter_, &QComboBox::currentIndexChanged, this,
-            [this] { filter_->setKind(kindFilter_->currentData().toString()); });
-    connect(channelFilter_, &QComboBox::currentIndexChanged, this,
-            [this] { filter_->setChannel(channelFilter_->currentData().toInt()); });
+    connect(kindFilter, &QComboBox::currentIndexChanged, this,
+            [this, kindFilter] { filter_->setKind(kindFilter->currentData().toString()); });
+    connect(channelFilter, &QComboBox::currentIndexChanged, this,
+            [this, channelFilter] { filter_->setChannel(channelFilter->currentData().toInt()); });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             &SessionPage::showSelected);
     connect(&session_, &session::AppSession::runsChanged, this, &SessionPage::reload);

@@ -5,7 +5,6 @@
 // Verify page; a run or the whole session is exported through core/store's export.
 #include <QWidget>
 
-class QComboBox;
 class QLabel;
 class QPlainTextEdit;
 class QPushButton;
@@ -54,8 +53,6 @@ private:
     RunsModel* model_ = nullptr;
     RunsFilter* filter_ = nullptr;
     QTableView* table_ = nullptr;
-    QComboBox* kindFilter_ = nullptr;
-    QComboBox* channelFilter_ = nullptr;
     QLabel* header_ = nullptr;
     QPlainTextEdit* parameters_ = nullptr;
     ResultView* result_ = nullptr;

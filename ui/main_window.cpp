@@ -17,6 +17,7 @@
 #include "widgets/channel_overview.h"
 #include "widgets/online_model_panel.h"
 #include "widgets/output_panel.h"
+#include "widgets/page_parts.h"
 #include "widgets/parameter_form.h"
 
 #include <QAction>
@@ -192,21 +193,15 @@ void MainWindow::buildUi() {
     auto* lv = new QVBoxLayout(livePage);
     lv->setContentsMargins(0, 0, 0, 0);
     lv->setSpacing(0);
-    auto* liveSplit = new QSplitter(Qt::Vertical);
+    auto* liveSplit = splitPair(Qt::Vertical, liveView_, onlinePanel_, 3, 2);
     // Room for its axis titles ("displacement [nm]") under the online model, which gets
     // the rest when shown.
     liveView_->plot()->setMinimumHeight(230);
-    liveSplit->addWidget(liveView_);
-    liveSplit->addWidget(onlinePanel_);
-    liveSplit->setStretchFactor(0, 3);
-    liveSplit->setStretchFactor(1, 2);
     onlinePanel_->setVisible(false);
-    onlineToggle_ = new QPushButton(tr("&Online model"));
-    onlineToggle_->setObjectName(QStringLiteral("onlineToggle"));
+    onlineToggle_ = pushButton(tr("&Online model"), QStringLiteral("onlineToggle"),
+                               tr("Re-identify the active structure on a sliding window of the "
+                                  "live record (drift of the stack)"));
     onlineToggle_->setCheckable(true);
-    onlineToggle_->setToolTip(
-        tr("Re-identify the active structure on a sliding window of the "
-           "live record (drift of the stack)"));
     connect(onlineToggle_, &QPushButton::toggled, this, [this, liveSplit](bool on) {
         onlinePanel_->setVisible(on);
         if (on) {  // the panel's controls and plots take three fifths, the live view the rest

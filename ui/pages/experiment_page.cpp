@@ -50,9 +50,7 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
     auto* title = new QLabel(QStringLiteral("<b>%1</b>").arg(spec_->title));
-    auto* help = new QLabel(spec_->help);
-    help->setWordWrap(true);
-    makeSecondary(help);
+    auto* help = noteLabel(spec_->help);
     leftLayout->addWidget(title);
     leftLayout->addWidget(help);
     channelLabel_ = new QLabel;
@@ -79,38 +77,29 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
     if (experiment::isKind(kind_, experiment::Kind::ClosedLoop)) {
         // The form starts from the design the channel runs (Apply on the tuning page), not
         // from the paper's gains; the button brings those back for the paper's experiment.
-        paperGains_ = new QPushButton(tr("Paper's gains"));
-        paperGains_->setObjectName(QStringLiteral("paperGainsButton"));
-        paperGains_->setToolTip(
+        paperGains_ = pushButton(
+            tr("Paper's gains"), QStringLiteral("paperGainsButton"),
             tr("The paper's experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, "
                "no inverse (the other fields stay as they are)"));
         auto* row = new QHBoxLayout;
         row->addWidget(paperGains_);
         row->addStretch(1);
         pl->addLayout(row);
-        designNote_ = new QLabel;
-        designNote_->setObjectName(QStringLiteral("designNote"));
-        designNote_->setWordWrap(true);
-        makeSecondary(designNote_);
+        designNote_ = noteLabel({}, QStringLiteral("designNote"));
         pl->addWidget(designNote_);
     }
     leftLayout->addWidget(params, 1);
     auto* buttons = new QHBoxLayout;
-    start_ = new QPushButton(tr("Start"));
-    start_->setObjectName(QStringLiteral("startButton"));
-    start_->setToolTip(tr("Run the experiment on the selected channel (Ctrl+R)"));
-    start_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    cancel_ = new QPushButton(tr("Cancel"));
-    cancel_->setObjectName(QStringLiteral("cancelButton"));
-    cancel_->setToolTip(
-        tr("Stop the run; the channel goes to 0 V in open loop and the data so "
-           "far is kept (Ctrl+.)"));
-    cancel_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
-    again_ = new QPushButton(tr("Run again"));
-    again_->setObjectName(QStringLiteral("againButton"));
-    again_->setToolTip(tr("Run once more with the parameters of the last run"));
-    auto* defaults = new QPushButton(tr("Defaults"));
-    defaults->setToolTip(tr("The paper's values"));
+    start_ = pushButton(tr("Start"), QStringLiteral("startButton"),
+                        tr("Run the experiment on the selected channel (Ctrl+R)"),
+                        QKeySequence(Qt::CTRL | Qt::Key_R));
+    cancel_ = pushButton(tr("Cancel"), QStringLiteral("cancelButton"),
+                         tr("Stop the run; the channel goes to 0 V in open loop and the data so "
+                            "far is kept (Ctrl+.)"),
+                         QKeySequence(Qt::CTRL | Qt::Key_Period));
+    again_ = pushButton(tr("Run again"), QStringLiteral("againButton"),
+                        tr("Run once more with the parameters of the last run"));
+    auto* defaults = pushButton(tr("Defaults"), {}, tr("The paper's values"));
     buttons->addWidget(start_);
     buttons->addWidget(cancel_);
     buttons->addWidget(again_);

@@ -53,14 +53,12 @@ void IdentificationPage::buildUi() {
     structures_ = new StructureBox;
     ll->addWidget(structures_);
     auto* buttons = new QHBoxLayout;
-    identify_ = new QPushButton(tr("I&dentify"));
-    identify_->setObjectName(QStringLiteral("identifyButton"));
-    identify_->setToolTip(tr("Fit every structure to the selected range (Ctrl+R)"));
-    identify_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    cancel_ = new QPushButton(tr("Cancel"));
-    cancel_->setObjectName(QStringLiteral("identifyCancel"));
-    cancel_->setToolTip(tr("Stop the fit; the table shown stays (Ctrl+.)"));
-    cancel_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
+    identify_ = pushButton(tr("I&dentify"), QStringLiteral("identifyButton"),
+                           tr("Fit every structure to the selected range (Ctrl+R)"),
+                           QKeySequence(Qt::CTRL | Qt::Key_R));
+    cancel_ = pushButton(tr("Cancel"), QStringLiteral("identifyCancel"),
+                         tr("Stop the fit; the table shown stays (Ctrl+.)"),
+                         QKeySequence(Qt::CTRL | Qt::Key_Period));
     buttons->addWidget(identify_);
     buttons->addWidget(cancel_);
     ll->addLayout(buttons);
@@ -77,11 +75,7 @@ void IdentificationPage::buildUi() {
     // Right: the table over the plots.
     table_ = new ModelTablePane;
     plots_ = new ModelPlots;
-    auto* right = new QSplitter(Qt::Vertical);
-    right->addWidget(table_);
-    right->addWidget(plots_);
-    right->setStretchFactor(0, 1);
-    right->setStretchFactor(1, 1);
+    auto* right = splitPair(Qt::Vertical, table_, plots_, 1, 1);
     right->setSizes({300, 240});
     right->setChildrenCollapsible(false);
     auto* hl = new QHBoxLayout(this);

@@ -63,8 +63,8 @@ PositionPage::PositionPage(session::AppSession& session, QWidget* parent)
     banner_->setObjectName(QStringLiteral("restartBanner"));
     banner_->setWordWrap(true);
     banner_->setStyleSheet(QStringLiteral("color:%1; font-weight:bold;").arg(warningColor(this)));
-    reapplyButton_ = new QPushButton(tr("Re-apply the session's designs"));
-    reapplyButton_->setObjectName(QStringLiteral("reapplyDesigns"));
+    reapplyButton_ =
+        pushButton(tr("Re-apply the session's designs"), QStringLiteral("reapplyDesigns"));
     bannerRow->addWidget(banner_, 1);
     bannerRow->addWidget(reapplyButton_);
     bannerBox_->setVisible(false);
@@ -110,15 +110,11 @@ PositionPage::PositionPage(session::AppSession& session, QWidget* parent)
     side->addWidget(keyboardJog_);
     auto* keepBox = new QGroupBox(tr("Kept by the controller"));
     auto* kl = new QVBoxLayout(keepBox);
-    saveButton_ = new QPushButton(tr("Save to controller"));
-    saveButton_->setObjectName(QStringLiteral("saveToController"));
-    saveButton_->setToolTip(
-        tr("*SAV 0: every channel's design, PI model, velocity, on-target "
-           "test, limits and coarse drive; recalled at the controller's start"));
-    keepLabel_ = new QLabel(tr("Not read yet"));
-    keepLabel_->setObjectName(QStringLiteral("keepLabel"));
-    keepLabel_->setWordWrap(true);
-    makeSecondary(keepLabel_);
+    saveButton_ =
+        pushButton(tr("Save to controller"), QStringLiteral("saveToController"),
+                   tr("*SAV 0: every channel's design, PI model, velocity, on-target "
+                      "test, limits and coarse drive; recalled at the controller's start"));
+    keepLabel_ = noteLabel(tr("Not read yet"), QStringLiteral("keepLabel"));
     kl->addWidget(saveButton_);
     kl->addWidget(keepLabel_);
     side->addWidget(keepBox);

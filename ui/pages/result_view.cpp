@@ -3,6 +3,7 @@
 #include "plots/figure_plot.h"
 #include "plots/plot_tools.h"
 #include "session/run_figures.h"
+#include "widgets/page_parts.h"
 
 #include <QFont>
 #include <QHeaderView>
@@ -67,7 +68,6 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     layout->addWidget(summaryScroll_);
     // The main figure on the left; the secondary figure and the table of figures on the
     // right, so the panel fits a 1280 x 800 window beside the run plot.
-    auto* split = new QSplitter(Qt::Horizontal);
     auto* side = new QSplitter(Qt::Vertical);
     main_ = new QwtPlot;
     main_->setObjectName(QStringLiteral("resultPlot"));
@@ -82,12 +82,9 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     table_->setObjectName(QStringLiteral("resultTable"));
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->setVisible(false);
-    split->addWidget(main_);
     side->addWidget(second_);
     side->addWidget(table_);
-    split->addWidget(side);
-    split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 1);
+    auto* split = splitPair(Qt::Horizontal, main_, side, 1, 1);
     side->setMinimumWidth(300);
     for (QwtPlot* p : {main_, second_})
         p->setMinimumSize(220, 120);

@@ -8,6 +8,7 @@
 #include "session/run_figures.h"
 #include "store/session_export.h"
 #include "store/session_store.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QFileDialog>
@@ -50,16 +51,15 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
         channelFilter->addItem(QStringLiteral("%1 (%2)").arg(c).arg(session::channelName(c)), c);
     tools->addWidget(channelFilter);
     tools->addStretch(1);
-    useForVerify_ = new QPushButton(tr("Use for Verify"));
-    useForVerify_->setToolTip(tr("Invert this sweep's fit on the Verify page"));
-    exportRun_ = new QPushButton(tr("Export run…"));
-    exportRun_->setToolTip(
-        tr("The run's samples as CSV (with a .meta.json sidecar) and the run as JSON"));
+    useForVerify_ =
+        pushButton(tr("Use for Verify"), {}, tr("Invert this sweep's fit on the Verify page"));
+    exportRun_ =
+        pushButton(tr("Export run…"), {},
+                   tr("The run's samples as CSV (with a .meta.json sidecar) and the run as JSON"));
     tools->addWidget(useForVerify_);
     tools->addWidget(exportRun_);
     layout->addLayout(tools);
 
-    auto* split = new QSplitter(Qt::Vertical);
     table_ = new QTableView;
     table_->setObjectName(QStringLiteral("runsTable"));
     table_->setModel(filter_);
@@ -69,7 +69,6 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     table_->verticalHeader()->setVisible(false);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setAlternatingRowColors(true);
-    split->addWidget(table_);
     auto* details = new QSplitter(Qt::Horizontal);
     parameters_ = new QPlainTextEdit;
     parameters_->setReadOnly(true);
@@ -82,9 +81,7 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     details->addWidget(parameters_);
     details->addWidget(result_);
     details->setStretchFactor(1, 3);
-    split->addWidget(details);
-    split->setStretchFactor(0, 2);
-    split->setStretchFactor(1, 3);
+    auto* split = splitPair(Qt::Vertical, table_, details, 2, 3);
     table_->setMinimumHeight(140);
     layout->addWidget(split, 1);
 

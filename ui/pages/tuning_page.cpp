@@ -146,16 +146,8 @@ QWidget* TuningPage::buildPlots() {
                 setGains(g);
                 setReferencePath(path);
             });
-    auto* bottom = new QSplitter(Qt::Horizontal);
-    bottom->addWidget(metrics_);
-    bottom->addWidget(trials_);
-    bottom->setStretchFactor(0, 3);
-    bottom->setStretchFactor(1, 2);
-    auto* right = new QSplitter(Qt::Vertical);
-    right->addWidget(plots_);
-    right->addWidget(bottom);
-    right->setStretchFactor(0, 3);
-    right->setStretchFactor(1, 2);
+    auto* bottom = splitPair(Qt::Horizontal, metrics_, trials_, 3, 2);
+    auto* right = splitPair(Qt::Vertical, plots_, bottom, 3, 2);
     right->setSizes({360, 170});
     right->setChildrenCollapsible(false);
     return right;

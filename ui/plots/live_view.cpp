@@ -38,11 +38,10 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
     layout->setContentsMargins(compact ? 2 : 6, compact ? 2 : 6, compact ? 2 : 6, compact ? 2 : 6);
     if (!compact) {
         auto* tools = new QHBoxLayout;
-        pauseButton_ = new QPushButton(tr("Pause"));
-        pauseButton_->setObjectName(QStringLiteral("livePause"));
+        pauseButton_ = pushButton(tr("Pause"), QStringLiteral("livePause"),
+                                  tr("Freeze the view; the data keep arriving (Space)"),
+                                  QKeySequence(Qt::Key_Space));
         pauseButton_->setCheckable(true);
-        pauseButton_->setToolTip(tr("Freeze the view; the data keep arriving (Space)"));
-        pauseButton_->setShortcut(QKeySequence(Qt::Key_Space));
         tools->addWidget(pauseButton_);
         tools->addWidget(new QLabel(tr("History")));
         historyCombo_ = new QComboBox;

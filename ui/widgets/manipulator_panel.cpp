@@ -181,16 +181,12 @@ QWidget* ManipulatorPanel::buildFine() {
 
     // The manipulator's row: Go for the three, Stop, the jog step, the image rotation.
     auto* row = new QHBoxLayout;
-    goAll_ = new QPushButton(tr("Go X, Y, Z"));
-    goAll_->setObjectName(QStringLiteral("goAll"));
-    goAll_->setToolTip(
-        tr("Moves the three axes to their targets along one straight line "
-           "(an empty target: that axis stays)"));
-    stop_ = new QPushButton(tr("Stop"));
-    stop_->setObjectName(QStringLiteral("stopManipulator"));
-    stop_->setToolTip(
-        tr("Cancel: the three axes decelerate and hold, a go-to and the coarse "
-           "runs of this manipulator stop"));
+    goAll_ = pushButton(tr("Go X, Y, Z"), QStringLiteral("goAll"),
+                        tr("Moves the three axes to their targets along one straight line "
+                           "(an empty target: that axis stays)"));
+    stop_ = pushButton(tr("Stop"), QStringLiteral("stopManipulator"),
+                       tr("Cancel: the three axes decelerate and hold, a go-to and the coarse "
+                          "runs of this manipulator stop"));
     row->addWidget(goAll_);
     row->addWidget(stop_);
     row->addSpacing(12);
@@ -370,9 +366,8 @@ QWidget* ManipulatorPanel::buildPositions() {
     positionName_->setObjectName(QStringLiteral("positionName"));
     positionName_->setPlaceholderText(tr("name"));
     saveCurrent_ = new QPushButton(tr("Save current as"));
-    goTo_ = new QPushButton(tr("Go to"));
-    goTo_->setObjectName(QStringLiteral("goToPosition"));
-    goTo_->setToolTip(tr("Safe order: Z retracts first, then X and Y, then Z to the position"));
+    goTo_ = pushButton(tr("Go to"), QStringLiteral("goToPosition"),
+                       tr("Safe order: Z retracts first, then X and Y, then Z to the position"));
     rename_ = new QPushButton(tr("Rename"));
     delete_ = new QPushButton(tr("Delete"));
     auto* nameRow = new QHBoxLayout;
@@ -396,10 +391,7 @@ QWidget* ManipulatorPanel::buildPositions() {
     retractRow->addWidget(retract_);
     retractRow->addStretch(1);
     side->addLayout(retractRow);
-    plan_ = new QLabel;
-    plan_->setObjectName(QStringLiteral("goToPlan"));
-    plan_->setWordWrap(true);
-    makeSecondary(plan_);
+    plan_ = noteLabel({}, QStringLiteral("goToPlan"));
     side->addWidget(plan_, 1);
     layout->addLayout(side, 1);
     connect(retract_, &QDoubleSpinBox::valueChanged, this, [this](double nm) {
@@ -555,10 +547,8 @@ QWidget* ManipulatorPanel::buildCoarse() {
         });
     }
     auto* note =
-        new QLabel(tr("Open loop: the controller times and counts the steps; nothing measures the "
-                      "slider. The estimate is the count times the step length."));
-    note->setWordWrap(true);
-    makeSecondary(note);
+        noteLabel(tr("Open loop: the controller times and counts the steps; nothing measures the "
+                     "slider. The estimate is the count times the step length."));
     grid->addWidget(note, 4, 0, 1, heads.size());
     grid->setRowStretch(5, 1);
     grid->setColumnStretch(8, 1);
@@ -636,11 +626,9 @@ QWidget* ManipulatorPanel::buildLimits() {
         grid->addWidget(l.min, a + 1, 1);
         grid->addWidget(l.max, a + 1, 2);
     }
-    applyLimits_ = new QPushButton(tr("Send limits to the controller"));
-    applyLimits_->setObjectName(QStringLiteral("applyLimits"));
-    applyLimits_->setToolTip(
-        tr("The controller refuses a move, a step or an open-loop output "
-           "beyond them (±1000000 nm: none)"));
+    applyLimits_ = pushButton(tr("Send limits to the controller"), QStringLiteral("applyLimits"),
+                              tr("The controller refuses a move, a step or an open-loop output "
+                                 "beyond them (±1000000 nm: none)"));
     grid->addWidget(applyLimits_, 4, 0, 1, 3, Qt::AlignLeft);
     grid->addWidget(new QLabel(tr("Image rotation")), 5, 0, 1, 2);
     grid->addWidget(rotation_, 5, 2);

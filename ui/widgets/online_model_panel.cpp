@@ -57,8 +57,7 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     structure_->setToolTip(tr("The structure fitted (the active model's, when there is one)"));
     window_ = seconds(1, 1e5, 60, tr("Device time of data in each fit"));
     period_ = seconds(0.1, 1e5, 10, tr("Device time between fits"));
-    start_ = new QPushButton(tr("Start"));
-    start_->setObjectName(QStringLiteral("onlineStart"));
+    start_ = pushButton(tr("Start"), QStringLiteral("onlineStart"));
     start_->setCheckable(true);
     grid->addWidget(new QLabel(tr("Structure")), 0, 0);
     grid->addWidget(structure_, 0, 1);
@@ -89,8 +88,7 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     cycles_->setValue(10);
     cycles_->setSuffix(tr(" cycles"));
     cycles_->setToolTip(tr("Cycles of the excitation"));
-    excite_ = new QPushButton(tr("Excite"));
-    excite_->setObjectName(QStringLiteral("onlineExcite"));
+    excite_ = pushButton(tr("Excite"), QStringLiteral("onlineExcite"));
     excite_->setCheckable(true);
     grid->addWidget(new QLabel(tr("Excitation")), 3, 0);
     grid->addWidget(exciteKind_, 3, 1);
@@ -114,11 +112,9 @@ OnlineModelPanel::OnlineModelPanel(session::AppSession& session, QWidget* parent
     status_->setObjectName(QStringLiteral("onlineStatus"));
     status_->setWordWrap(true);
     controls->addWidget(status_);
-    use_ = new QPushButton(tr("Use this model"));
-    use_->setObjectName(QStringLiteral("onlineUse"));
-    use_->setToolTip(
-        tr("Make the latest fit the channel's active model and open the tuning "
-           "page"));
+    use_ = pushButton(tr("Use this model"), QStringLiteral("onlineUse"),
+                      tr("Make the latest fit the channel's active model and open the tuning "
+                         "page"));
     controls->addWidget(use_);
     controls->addStretch(1);
     auto* controlsBox = new QWidget;

@@ -2,6 +2,7 @@
 
 #include "protocol/contract.h"
 #include "session/app_session.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -26,9 +27,8 @@ OutputPanel::OutputPanel(session::AppSession& session, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     // The emergency stop sits where the eye and the hand already are, never in a
     // toolbar overflow menu.
-    stopButton_ = new QPushButton(tr("STOP  (all to 0 V)"));
-    stopButton_->setObjectName(QStringLiteral("stopButton"));
-    stopButton_->setToolTip(
+    stopButton_ = pushButton(
+        tr("STOP  (all to 0 V)"), QStringLiteral("stopButton"),
         tr("Emergency stop: every channel to open loop and 0 V at its slew limit (Esc)"));
     // Esc reaches keyPressEvent only when nothing in the window used it (an open list, an
     // editor, a menu close first): not a button shortcut, which would fire over them.

@@ -2,7 +2,9 @@
 
 #include <QLabel>
 #include <QPalette>
+#include <QPushButton>
 #include <QScrollArea>
+#include <QSplitter>
 
 namespace piezo::ui {
 
@@ -47,6 +49,37 @@ void makeSecondary(QLabel* label) {
     QPalette p = label->palette();
     p.setColor(QPalette::WindowText, p.color(QPalette::PlaceholderText));
     label->setPalette(p);
+}
+
+QLabel* noteLabel(const QString& text, const QString& objectName) {
+    auto* label = new QLabel(text);
+    if (!objectName.isEmpty())
+        label->setObjectName(objectName);
+    label->setWordWrap(true);
+    makeSecondary(label);
+    return label;
+}
+
+QPushButton* pushButton(const QString& text, const QString& objectName, const QString& toolTip,
+                        const QKeySequence& shortcut) {
+    auto* button = new QPushButton(text);
+    if (!objectName.isEmpty())
+        button->setObjectName(objectName);
+    if (!toolTip.isEmpty())
+        button->setToolTip(toolTip);
+    if (!shortcut.isEmpty())
+        button->setShortcut(shortcut);
+    return button;
+}
+
+QSplitter* splitPair(Qt::Orientation orientation, QWidget* first, QWidget* second, int firstStretch,
+                     int secondStretch) {
+    auto* split = new QSplitter(orientation);
+    split->addWidget(first);
+    split->addWidget(second);
+    split->setStretchFactor(0, firstStretch);
+    split->setStretchFactor(1, secondStretch);
+    return split;
 }
 
 }  // namespace piezo::ui

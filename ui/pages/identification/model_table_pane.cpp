@@ -2,6 +2,7 @@
 
 #include "ident/table_io.h"
 #include "models/model_table_model.h"
+#include "widgets/page_parts.h"
 #include "widgets/rich_text_delegate.h"
 
 #include <QApplication>
@@ -55,13 +56,11 @@ ModelTablePane::ModelTablePane(QWidget* parent) : QWidget(parent) {
     copyMenu->addAction(tr("As text (TABLE I layout)"), this, [this] { copyTable(false); });
     copyMenu->addAction(tr("As CSV"), this, [this] { copyTable(true); });
     copy_->setMenu(copyMenu);
-    export_ = new QPushButton(tr("E&xport…"));
-    export_->setToolTip(tr("The table as CSV or as JSON in piezoctl identify's schema"));
-    use_ = new QPushButton(tr("&Use for control"));
-    use_->setObjectName(QStringLiteral("useForControl"));
-    use_->setToolTip(
-        tr("Make the selected (else the recommended) model the channel's active "
-           "model and open the tuning page"));
+    export_ = pushButton(tr("E&xport…"), {},
+                         tr("The table as CSV or as JSON in piezoctl identify's schema"));
+    use_ = pushButton(tr("&Use for control"), QStringLiteral("useForControl"),
+                      tr("Make the selected (else the recommended) model the channel's active "
+                         "model and open the tuning page"));
     under->addWidget(copy_);
     under->addWidget(export_);
     under->addWidget(use_);

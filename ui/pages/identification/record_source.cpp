@@ -5,6 +5,7 @@
 #include "ident/record_csv.h"
 #include "session/app_session.h"
 #include "store/session_store.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -32,8 +33,8 @@ RecordSource::RecordSource(session::AppSession& session, QWidget* parent)
            "CSV file (u in DAC codes, y in sensor counts)"));
     source_->setAccessibleName(tr("Identification data"));
     df->addRow(tr("&Source"), source_);
-    auto* importButton = new QPushButton(tr("&Import CSV…"));
-    importButton->setToolTip(tr("Read t, u, y columns from a CSV file (or drop the file here)"));
+    auto* importButton = pushButton(
+        tr("&Import CSV…"), {}, tr("Read t, u, y columns from a CSV file (or drop the file here)"));
     auto* cols = new QHBoxLayout;
     tCol_ = new QLineEdit(QStringLiteral("t"));
     uCol_ = new QLineEdit(QStringLiteral("u"));

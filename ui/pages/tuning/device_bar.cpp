@@ -22,18 +22,14 @@ DeviceBar::DeviceBar(QWidget* parent) : QWidget(parent) {
     baseline_->addItem(tr("Baseline: the paper's gains"), int(Baseline::Paper));
     baseline_->addItem(tr("Baseline: the applied gains"), int(Baseline::Applied));
     baseline_->setToolTip(tr("What the prediction is compared with"));
-    apply_ = new QPushButton(tr("&Apply to device"));
-    apply_->setObjectName(QStringLiteral("applyGains"));
-    apply_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
-    apply_->setToolTip(tr("Send the gains to the channel's servo, bumpless (Ctrl+Shift+A)"));
-    revert_ = new QPushButton(tr("Re&vert"));
-    revert_->setToolTip(tr("Back to the gains the device runs"));
-    run_ = new QPushButton(tr("&Run closed-loop step"));
-    run_->setObjectName(QStringLiteral("runClosedLoop"));
-    run_->setToolTip(
-        tr("The closed-loop test with these gains; the measured response is drawn "
-           "over the prediction (Ctrl+R)"));
-    run_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    apply_ = pushButton(tr("&Apply to device"), QStringLiteral("applyGains"),
+                        tr("Send the gains to the channel's servo, bumpless (Ctrl+Shift+A)"),
+                        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+    revert_ = pushButton(tr("Re&vert"), {}, tr("Back to the gains the device runs"));
+    run_ = pushButton(tr("&Run closed-loop step"), QStringLiteral("runClosedLoop"),
+                      tr("The closed-loop test with these gains; the measured response is drawn "
+                         "over the prediction (Ctrl+R)"),
+                      QKeySequence(Qt::CTRL | Qt::Key_R));
     dl->addWidget(baseline_);
     dl->addWidget(apply_);
     dl->addWidget(revert_);

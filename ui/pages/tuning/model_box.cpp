@@ -2,6 +2,7 @@
 
 #include "experiment/procedures.h"
 #include "protocol/contract.h"
+#include "widgets/page_parts.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -30,10 +31,9 @@ ModelBox::ModelBox(QWidget* parent) : QGroupBox(tr("Model (DAC codes → sensor 
     edit_->setAccessibleName(tr("Model as NUM/DEN"));
     mf->addRow(tr("G(&s)"), edit_);
     auto* modelButtons = new QHBoxLayout;
-    auto* activeButton = new QPushButton(tr("Active model"));
-    activeButton->setToolTip(tr("The channel's model chosen on the identification page"));
-    auto* paperButton = new QPushButton(tr("Eq. (1)"));
-    paperButton->setToolTip(tr("The paper's identified model, eq. (1)"));
+    auto* activeButton = pushButton(tr("Active model"), {},
+                                    tr("The channel's model chosen on the identification page"));
+    auto* paperButton = pushButton(tr("Eq. (1)"), {}, tr("The paper's identified model, eq. (1)"));
     modelButtons->addWidget(activeButton);
     modelButtons->addWidget(paperButton);
     mf->addRow(modelButtons);

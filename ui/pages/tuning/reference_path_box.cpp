@@ -1,5 +1,7 @@
 #include "pages/tuning/reference_path_box.h"
 
+#include "widgets/page_parts.h"
+
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -42,9 +44,8 @@ ReferencePathBox::ReferencePathBox(QWidget* parent)
     rf->addRow(tr("Fu(s)"), feedforward_);
     rf->addRow(tr("Shaper"), impulses_);
     refLayout->addWidget(fields_);
-    remove_ = new QPushButton(tr("Remove path"));
-    remove_->setObjectName(QStringLiteral("removeReference"));
-    remove_->setToolTip(tr("Predict, apply and run the PID alone"));
+    remove_ = pushButton(tr("Remove path"), QStringLiteral("removeReference"),
+                         tr("Predict, apply and run the PID alone"));
     refLayout->addWidget(remove_);
     connect(remove_, &QPushButton::clicked, this, &ReferencePathBox::removeRequested);
     showPath({});

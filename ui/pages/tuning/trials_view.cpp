@@ -2,6 +2,7 @@
 
 #include "session/servo_design.h"
 #include "store/session_store.h"
+#include "widgets/page_parts.h"
 
 #include <QHeaderView>
 #include <QPushButton>
@@ -29,8 +30,8 @@ TrialsView::TrialsView(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(table_, 1);
-    auto* back = new QPushButton(tr("&Back to this trial"));
-    back->setToolTip(tr("Put the selected trial's gains in the fields"));
+    auto* back = pushButton(tr("&Back to this trial"), {},
+                            tr("Put the selected trial's gains in the fields"));
     layout->addWidget(back);
     connect(back, &QPushButton::clicked, this, [this] {
         const auto rows = table_->selectionModel()->selectedRows();

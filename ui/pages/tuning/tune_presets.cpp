@@ -1,6 +1,7 @@
 #include "pages/tuning/tune_presets.h"
 
 #include "data/background.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -53,10 +54,9 @@ TunePresets::TunePresets(QWidget* parent) : QGroupBox(tr("Automatic tuning"), pa
     constraints->addWidget(new QLabel(tr("US ≤")), 1, 2);
     constraints->addWidget(maxUndershoot_, 1, 3);
     pf->addRow(constraints);
-    tune_ = new QPushButton(tr("&Tune"));
-    tune_->setObjectName(QStringLiteral("tuneButton"));
-    tune_->setToolTip(tr("Fill the gains with the method's design for the model (Ctrl+T)"));
-    tune_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+    tune_ = pushButton(tr("&Tune"), QStringLiteral("tuneButton"),
+                       tr("Fill the gains with the method's design for the model (Ctrl+T)"),
+                       QKeySequence(Qt::CTRL | Qt::Key_T));
     pf->addRow(tune_);
 }
 

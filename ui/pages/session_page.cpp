@@ -8,6 +8,7 @@
 #include "session/run_figures.h"
 #include "store/session_export.h"
 #include "store/session_store.h"
+#include "widgets/page_parts.h"
 
 #include <QComboBox>
 #include <QFileDialog>
@@ -38,28 +39,27 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     layout->addWidget(header_);
     auto* tools = new QHBoxLayout;
     tools->addWidget(new QLabel(tr("Kind")));
-    kindFilter_ = new QComboBox;
-    kindFilter_->addItem(tr("all"), QString());
+    auto* kindFilter = new QComboBox;
+    kindFilter->addItem(tr("all"), QString());
     for (const auto& e : experiment::catalog())
-        kindFilter_->addItem(e.title, e.kind);
-    tools->addWidget(kindFilter_);
+        kindFilter->addItem(e.title, e.kind);
+    tools->addWidget(kindFilter);
     tools->addWidget(new QLabel(tr("Channel")));
-    channelFilter_ = new QComboBox;
-    channelFilter_->addItem(tr("all"), 0);
+    auto* channelFilter = new QComboBox;
+    channelFilter->addItem(tr("all"), 0);
     for (int c = 1; c <= protocol::kChannelCount; ++c)
-        channelFilter_->addItem(QStringLiteral("%1 (%2)").arg(c).arg(session::channelName(c)), c);
-    tools->addWidget(channelFilter_);
+        channelFilter->addItem(QStringLiteral("%1 (%2)").arg(c).arg(session::channelName(c)), c);
+    tools->addWidget(channelFilter);
     tools->addStretch(1);
-    useForVerify_ = new QPushButton(tr("Use for Verify"));
-    useForVerify_->setToolTip(tr("Invert this sweep's fit on the Verify page"));
-    exportRun_ = new QPushButton(tr("Export run…"));
-    exportRun_->setToolTip(
-        tr("The run's samples as CSV (with a .meta.json sidecar) and the run as JSON"));
+    useForVerify_ =
+        pushButton(tr("Use for Verify"), {}, tr("Invert this sweep's fit on the Verify page"));
+    exportRun_ =
+        pushButton(tr("Export run…"), {},
+                   tr("The run's samples as CSV (with a .meta.json sidecar) and the run as JSON"));
     tools->addWidget(useForVerify_);
     tools->addWidget(exportRun_);
     layout->addLayout(tools);
 
-    auto* split = new QSplitter(Qt::Vertical);
     table_ = new QTableView;
     table_->setObjectName(QStringLiteral("runsTable"));
     table_->setModel(filter_);
@@ -69,7 +69,6 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     table_->verticalHeader()->setVisible(false);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setAlternatingRowColors(true);
-    split->addWidget(table_);
     auto* details = new QSplitter(Qt::Horizontal);
     parameters_ = new QPlainTextEdit;
     parameters_->setReadOnly(true);
@@ -82,16 +81,14 @@ SessionPage::SessionPage(session::AppSession& session, QWidget* parent)
     details->addWidget(parameters_);
     details->addWidget(result_);
     details->setStretchFactor(1, 3);
-    split->addWidget(details);
-    split->setStretchFactor(0, 2);
-    split->setStretchFactor(1, 3);
+    auto* split = splitPair(Qt::Vertical, table_, details, 2, 3);
     table_->setMinimumHeight(140);
     layout->addWidget(split, 1);
 
-    connect(kindFilter_, &QComboBox::currentIndexChanged, this,
-            [this] { filter_->setKind(kindFilter_->currentData().toString()); });
-    connect(channelFilter_, &QComboBox::currentIndexChanged, this,
-            [this] { filter_->setChannel(channelFilter_->currentData().toInt()); });
+    connect(kindFilter, &QComboBox::currentIndexChanged, this,
+            [this, kindFilter] { filter_->setKind(kindFilter->currentData().toString()); });
+    connect(channelFilter, &QComboBox::currentIndexChanged, this,
+            [this, channelFilter] { filter_->setChannel(channelFilter->currentData().toInt()); });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             &SessionPage::showSelected);
     connect(&session_, &session::AppSession::runsChanged, this, &SessionPage::reload);

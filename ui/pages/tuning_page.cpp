@@ -146,16 +146,8 @@ QWidget* TuningPage::buildPlots() {
                 setGains(g);
                 setReferencePath(path);
             });
-    auto* bottom = new QSplitter(Qt::Horizontal);
-    bottom->addWidget(metrics_);
-    bottom->addWidget(trials_);
-    bottom->setStretchFactor(0, 3);
-    bottom->setStretchFactor(1, 2);
-    auto* right = new QSplitter(Qt::Vertical);
-    right->addWidget(plots_);
-    right->addWidget(bottom);
-    right->setStretchFactor(0, 3);
-    right->setStretchFactor(1, 2);
+    auto* bottom = splitPair(Qt::Horizontal, metrics_, trials_, 3, 2);
+    auto* right = splitPair(Qt::Vertical, plots_, bottom, 3, 2);
     right->setSizes({360, 170});
     right->setChildrenCollapsible(false);
     return right;
@@ -393,13 +385,19 @@ void TuningPage::onTuned(const control::TuningResult& r) {
     Q_EMIT tuned(true);
 }
 
-bool TuningPage::apply() {
+bool TuningPage::stableForDevice(const QString& refusal) {
     if (predictionPending_)
         predictNow();
     if (!predictionValid_ || !current_.margins.stable) {
-        setMessage(tr("an unstable loop is not applied"), true);
+        setMessage(refusal, true);
         return false;
     }
+    return true;
+}
+
+bool TuningPage::apply() {
+    if (!stableForDevice(tr("an unstable loop is not applied")))
+        return false;
     if (!session_.connected()) {
         setMessage(tr("not connected"), true);
         return false;
@@ -430,12 +428,8 @@ bool TuningPage::apply() {
 }
 
 bool TuningPage::runClosedLoop() {
-    if (predictionPending_)
-        predictNow();
-    if (!predictionValid_ || !current_.margins.stable) {
-        setMessage(tr("an unstable loop is not run"), true);
+    if (!stableForDevice(tr("an unstable loop is not run")))
         return false;
-    }
     experiment::ClosedLoopStep step;
     step.gains = gains();
     step.stepNm = modelBox_->stepNm();

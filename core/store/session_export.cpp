@@ -40,21 +40,32 @@ QJsonObject exporterStamp(QJsonObject o) {
     return o;
 }
 
+// Every failure of an export: *error = why, false.
+bool failWith(QString* error, const QString& why) {
+    if (error)
+        *error = why;
+    return false;
+}
+
+bool notWritten(const QSaveFile& f, QString* error) {
+    return failWith(error,
+                    f.fileName() + QStringLiteral(": cannot be written (%1)").arg(f.errorString()));
+}
+
+// The store's last error passed on.
+bool storeFailed(const SessionStore& store, QString* error) {
+    return failWith(error, store.lastError());
+}
+
 // QSaveFile writes to a temporary file and renames it on commit, so a failure (or a
 // crash) never leaves a truncated export under the final name.
 bool writeWhole(const QString& path, const QByteArray& bytes, QString* error) {
     QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = path + QStringLiteral(": cannot be written (%1)").arg(f.errorString());
-        return false;
-    }
+    if (!f.open(QIODevice::WriteOnly))
+        return notWritten(f, error);
     f.write(bytes);
-    if (!f.commit()) {
-        if (error)
-            *error = path + QStringLiteral(": cannot be written (%1)").arg(f.errorString());
-        return false;
-    }
+    if (!f.commit())
+        return notWritten(f, error);
     return true;
 }
 
@@ -104,11 +115,8 @@ QJsonValue channelCalibration(SessionStore& store, int channel) {
 bool writeChannelCsv(SessionStore& store, const RunInfo& run, int channel, const QString& csvPath,
                      QStringList* written, QString* error) {
     QSaveFile f(csvPath);
-    if (!f.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = csvPath + QStringLiteral(": cannot be written (%1)").arg(f.errorString());
-        return false;
-    }
+    if (!f.open(QIODevice::WriteOnly))
+        return notWritten(f, error);
     QByteArray chunk = QByteArray(kSampleCsvHeader) + "\r\n";
     qint64 rows = 0;
     const bool read = store.forEachSample(run.id, channel, [&](const SampleRecord& s) {
@@ -123,16 +131,11 @@ bool writeChannelCsv(SessionStore& store, const RunInfo& run, int channel, const
     });
     if (!read) {
         f.cancelWriting();
-        if (error)
-            *error = store.lastError();
-        return false;
+        return storeFailed(store, error);
     }
     f.write(chunk);
-    if (!f.commit()) {
-        if (error)
-            *error = csvPath + QStringLiteral(": cannot be written (%1)").arg(f.errorString());
-        return false;
-    }
+    if (!f.commit())
+        return notWritten(f, error);
     if (written)
         *written << csvPath;
 
@@ -157,12 +160,36 @@ bool writeChannelCsv(SessionStore& store, const RunInfo& run, int channel, const
 
 // The list readers return empty both for "none" and on a failure; lastError() tells them
 // apart, and an export must not silently leave rows out.
-bool readOk(SessionStore& store, QString* error) {
-    if (store.lastError().isEmpty())
-        return true;
-    if (error)
-        *error = store.lastError();
-    return false;
+bool readOk(const SessionStore& store, QString* error) {
+    return store.lastError().isEmpty() || storeFailed(store, error);
+}
+
+// The rows a list reader returned, those `keep` takes, appended to *out as `toJson` makes
+// them; false with *error when the reader failed.
+template <typename Record, typename ToJson, typename Keep>
+bool appendJson(const SessionStore& store, const std::vector<Record>& rows, ToJson toJson,
+                QJsonArray* out, QString* error, Keep keep) {
+    if (!readOk(store, error))
+        return false;
+    for (const Record& r : rows)
+        if (keep(r))
+            out->append(toJson(r));
+    return true;
+}
+
+template <typename Record, typename ToJson>
+bool appendJson(const SessionStore& store, const std::vector<Record>& rows, ToJson toJson,
+                QJsonArray* out, QString* error) {
+    return appendJson(store, rows, toJson, out, error, [](const Record&) { return true; });
+}
+
+QJsonObject positionToJson(const PositionRecord& p) {
+    return QJsonObject{{QStringLiteral("manipulator"), p.manipulator},
+                       {QStringLiteral("name"), p.name},
+                       {QStringLiteral("x_nm"), p.xNm},
+                       {QStringLiteral("y_nm"), p.yNm},
+                       {QStringLiteral("z_nm"), p.zNm},
+                       {QStringLiteral("updated_at"), jsonTime(p.updatedAt)}};
 }
 
 }  // namespace
@@ -283,11 +310,8 @@ QJsonObject eventToJson(const EventRecord& e) {
 bool exportRunCsv(SessionStore& store, qint64 runId, const QString& csvPath, int channel,
                   QStringList* written, QString* error) {
     const auto run = store.run(runId);
-    if (!run) {
-        if (error)
-            *error = store.lastError();
-        return false;
-    }
+    if (!run)
+        return storeFailed(store, error);
     const std::vector<ChannelSampleCount> counts = store.sampleCounts(runId);
     if (!readOk(store, error))
         return false;
@@ -299,14 +323,12 @@ bool exportRunCsv(SessionStore& store, qint64 runId, const QString& csvPath, int
         QStringList have;
         for (const ChannelSampleCount& c : counts)
             have << QString::number(c.channel);
-        if (error)
-            *error = QStringLiteral("run %1 has no samples of channel %2 (%3)")
-                         .arg(runId)
-                         .arg(channel)
-                         .arg(have.isEmpty()
-                                  ? QStringLiteral("it has no samples at all")
-                                  : QStringLiteral("channels: ") + have.join(QStringLiteral(", ")));
-        return false;
+        return failWith(error, QStringLiteral("run %1 has no samples of channel %2 (%3)")
+                                   .arg(runId)
+                                   .arg(channel)
+                                   .arg(have.isEmpty() ? QStringLiteral("it has no samples at all")
+                                                       : QStringLiteral("channels: ") +
+                                                             have.join(QStringLiteral(", "))));
     }
     if (chosen.empty())  // a run without samples still exports its header and metadata
         return writeChannelCsv(store, *run, 0, csvPath, written, error);
@@ -323,32 +345,20 @@ bool exportRunCsv(SessionStore& store, qint64 runId, const QString& csvPath, int
 std::optional<QJsonObject> runDocument(SessionStore& store, qint64 runId, QString* error) {
     const auto run = store.run(runId);
     if (!run) {
-        if (error)
-            *error = store.lastError();
+        storeFailed(store, error);
         return std::nullopt;
     }
     QJsonArray samples, calibrations, models, trials, events;
-    for (const ChannelSampleCount& c : store.sampleCounts(runId))
-        samples.append(QJsonObject{{QStringLiteral("channel"), c.channel},
-                                   {QStringLiteral("count"), c.samples}});
-    if (!readOk(store, error))
-        return std::nullopt;
-    for (const CalibrationRecord& c : store.calibrations())
-        if (c.runId == runId)
-            calibrations.append(calibrationToJson(c));
-    if (!readOk(store, error))
-        return std::nullopt;
-    for (const ModelRecord& m : store.models(runId))
-        models.append(modelToJson(m));
-    if (!readOk(store, error))
-        return std::nullopt;
-    for (const PidTrialRecord& t : store.pidTrials(runId))
-        trials.append(pidTrialToJson(t));
-    if (!readOk(store, error))
-        return std::nullopt;
-    for (const EventRecord& e : store.events(runId))
-        events.append(eventToJson(e));
-    if (!readOk(store, error))
+    const auto sampleCount = [](const ChannelSampleCount& c) {
+        return QJsonObject{{QStringLiteral("channel"), c.channel},
+                           {QStringLiteral("count"), c.samples}};
+    };
+    if (!appendJson(store, store.sampleCounts(runId), sampleCount, &samples, error) ||
+        !appendJson(store, store.calibrations(), calibrationToJson, &calibrations, error,
+                    [&](const CalibrationRecord& c) { return c.runId == runId; }) ||
+        !appendJson(store, store.models(runId), modelToJson, &models, error) ||
+        !appendJson(store, store.pidTrials(runId), pidTrialToJson, &trials, error) ||
+        !appendJson(store, store.events(runId), eventToJson, &events, error))
         return std::nullopt;
     return exporterStamp(QJsonObject{
         {QStringLiteral("format"), QStringLiteral("piezodesk-run")},
@@ -370,11 +380,8 @@ bool exportRunJson(SessionStore& store, qint64 runId, const QString& jsonPath, Q
 
 bool exportSession(SessionStore& store, const QString& folder, QStringList* written,
                    QString* error) {
-    if (!QDir().mkpath(folder)) {
-        if (error)
-            *error = folder + QStringLiteral(": cannot create the folder");
-        return false;
-    }
+    if (!QDir().mkpath(folder))
+        return failWith(error, folder + QStringLiteral(": cannot create the folder"));
     const QDir dir(folder);
     QJsonArray runs, channels, events, models, trials;
     const std::vector<RunInfo> runList = store.runs();
@@ -404,35 +411,17 @@ bool exportSession(SessionStore& store, const QString& folder, QStringList* writ
         summary.insert(QStringLiteral("files"), files);
         runs.append(summary);
     }
-    const std::vector<ChannelInfo> channelList = store.channels();
-    if (!readOk(store, error))
-        return false;
-    for (const ChannelInfo& c : channelList)
-        channels.append(channelCalibration(store, c.channel));
-    for (const EventRecord& e : store.events())
-        events.append(eventToJson(e));
-    if (!readOk(store, error))
-        return false;
-    // Models and trials of a run are in its run-ID.json; these belong to no run.
-    for (const ModelRecord& m : store.models())
-        if (!m.runId)
-            models.append(modelToJson(m));
-    if (!readOk(store, error))
-        return false;
-    for (const PidTrialRecord& t : store.pidTrials())
-        if (!t.runId)
-            trials.append(pidTrialToJson(t));
-    if (!readOk(store, error))
-        return false;
     QJsonArray positions;
-    for (const PositionRecord& p : store.positions())
-        positions.append(QJsonObject{{QStringLiteral("manipulator"), p.manipulator},
-                                     {QStringLiteral("name"), p.name},
-                                     {QStringLiteral("x_nm"), p.xNm},
-                                     {QStringLiteral("y_nm"), p.yNm},
-                                     {QStringLiteral("z_nm"), p.zNm},
-                                     {QStringLiteral("updated_at"), jsonTime(p.updatedAt)}});
-    if (!readOk(store, error))
+    const auto calibration = [&](const ChannelInfo& c) {
+        return channelCalibration(store, c.channel);
+    };
+    // Models and trials of a run are in its run-ID.json; these belong to no run.
+    const auto ofNoRun = [](const auto& record) { return !record.runId; };
+    if (!appendJson(store, store.channels(), calibration, &channels, error) ||
+        !appendJson(store, store.events(), eventToJson, &events, error) ||
+        !appendJson(store, store.models(), modelToJson, &models, error, ofNoRun) ||
+        !appendJson(store, store.pidTrials(), pidTrialToJson, &trials, error, ofNoRun) ||
+        !appendJson(store, store.positions(), positionToJson, &positions, error))
         return false;
     const QJsonObject session{
         {QStringLiteral("format"), QStringLiteral("piezodesk-session")},

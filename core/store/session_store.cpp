@@ -44,8 +44,49 @@ RunInfo runFrom(const QSqlQuery& q) {
     return r;
 }
 
+ChannelInfo channelFrom(const QSqlQuery& q) {
+    ChannelInfo c;
+    c.channel = q.value(0).toInt();
+    c.label = q.value(1).toString();
+    c.nmPerCount = sql::optionalFrom<double>(q.value(2));
+    c.voltsPerCode = sql::optionalFrom<double>(q.value(3));
+    c.updatedAt = sql::timeFrom(q.value(4));
+    return c;
+}
+
+CalibrationRecord calibrationFrom(const QSqlQuery& q) {
+    CalibrationRecord c;
+    c.id = q.value(0).toLongLong();
+    c.channel = q.value(1).toInt();
+    c.runId = sql::optionalFrom<qint64>(q.value(2));
+    c.kind = q.value(3).toString();
+    c.values = sql::jsonFrom(q.value(4));
+    c.createdAt = sql::timeFrom(q.value(5));
+    return c;
+}
+
+PositionRecord positionFrom(const QSqlQuery& q) {
+    PositionRecord p;
+    p.id = q.value(0).toLongLong();
+    p.manipulator = q.value(1).toInt();
+    p.name = q.value(2).toString();
+    p.xNm = q.value(3).toDouble();
+    p.yNm = q.value(4).toDouble();
+    p.zNm = q.value(5).toDouble();
+    p.updatedAt = sql::timeFrom(q.value(6));
+    return p;
+}
+
 QString nowText() {
     return sql::timeText(QDateTime::currentDateTimeUtc());
+}
+
+// Prepares `sql` on q's connection with `binds` bound in order and runs it.
+bool execBound(QSqlQuery& q, const QString& sql, const QVariantList& binds) {
+    q.prepare(sql);
+    for (const QVariant& v : binds)
+        q.addBindValue(v);
+    return q.exec();
 }
 
 QString appendLine(const QString& text, const QString& line) {
@@ -107,9 +148,15 @@ bool SessionStore::fail(const QString& what, const QString& why) {
     return false;
 }
 
-bool SessionStore::requireWritable(const char* what) {
+bool SessionStore::requireOpen(const QString& what) {
     if (!open_)
-        return fail(QString::fromUtf8(what), QStringLiteral("the session is not open"));
+        return fail(what, QStringLiteral("the session is not open"));
+    return true;
+}
+
+bool SessionStore::requireWritable(const char* what) {
+    if (!requireOpen(QString::fromUtf8(what)))
+        return false;
     if (!owner_)
         return fail(QString::fromUtf8(what),
                     QStringLiteral("opened as a reader while another process owns the session"));
@@ -222,34 +269,83 @@ void SessionStore::close() {
 }
 
 bool SessionStore::recoverInterruptedRuns() {
-    QSqlDatabase db = QSqlDatabase::database(connectionName_, false);
-    QSqlQuery q(db);
-    if (!q.exec(QStringLiteral("SELECT id FROM runs WHERE status = 'running' ORDER BY id")))
-        return fail(QStringLiteral("cannot read the runs"), q.lastError().text());
-    std::vector<qint64> ids;
-    while (q.next())
-        ids.push_back(q.value(0).toLongLong());
-    q.finish();
+    const std::vector<qint64> ids = selectRows<qint64>(
+        QStringLiteral("cannot read"), QStringLiteral("cannot read the runs"),
+        QStringLiteral("SELECT id FROM runs WHERE status = 'running' ORDER BY id"), {},
+        [](const QSqlQuery& q) { return q.value(0).toLongLong(); });
+    if (!lastError_.isEmpty())
+        return false;
     const QString note = QStringLiteral(
                              "interrupted: still running when the session was reopened at %1; the "
                              "process writing it had stopped, data up to its last commit are kept")
                              .arg(nowText());
     for (qint64 id : ids) {
-        QSqlQuery u(db);
+        QSqlQuery u = query();
         // ended_at is the last moment the run's data are known to have been saved.
-        u.prepare(QStringLiteral(
-            "UPDATE runs SET status = 'interrupted', ended_at = COALESCE(last_write_at, "
-            "started_at), message = CASE WHEN message = '' THEN ? ELSE message || char(10) || ? "
-            "END WHERE id = ? AND status = 'running'"));
-        u.addBindValue(note);
-        u.addBindValue(note);
-        u.addBindValue(id);
-        if (!u.exec())
-            return fail(QStringLiteral("cannot mark run %1 interrupted").arg(id),
-                        u.lastError().text());
+        if (!execute(u,
+                     QStringLiteral("UPDATE runs SET status = 'interrupted', ended_at = "
+                                    "COALESCE(last_write_at, started_at), message = CASE WHEN "
+                                    "message = '' THEN ? ELSE message || char(10) || ? END WHERE "
+                                    "id = ? AND status = 'running'"),
+                     {note, note, id}, QStringLiteral("cannot mark run %1 interrupted").arg(id)))
+            return false;
         recovered_.push_back(id);
     }
     return true;
+}
+
+QSqlQuery SessionStore::query() const {
+    return QSqlQuery(QSqlDatabase::database(connectionName_, false));
+}
+
+bool SessionStore::execute(QSqlQuery& q, const QString& sql, const QVariantList& binds,
+                           const QString& what) {
+    if (!execBound(q, sql, binds))
+        return fail(what, q.lastError().text());
+    return true;
+}
+
+std::optional<qint64> SessionStore::insert(const QString& sql, const QVariantList& binds,
+                                           const QString& what) {
+    QSqlQuery q = query();
+    if (!execute(q, sql, binds, what))
+        return std::nullopt;
+    return q.lastInsertId().toLongLong();
+}
+
+std::optional<qint64> SessionStore::insertOfRun(const char* what, std::optional<qint64> runId,
+                                                const QString& sql, const QVariantList& binds) {
+    if (!requireWritable(what))
+        return std::nullopt;
+    if (runId && !run(*runId))
+        return std::nullopt;
+    return insert(sql, binds, QString::fromUtf8(what));
+}
+
+template <typename Row>
+std::vector<Row> SessionStore::selectRows(const QString& notOpen, const QString& what,
+                                          const QString& select, const QVariantList& binds,
+                                          const std::function<Row(const QSqlQuery&)>& row) {
+    std::vector<Row> out;
+    lastError_.clear();
+    if (!requireOpen(notOpen))
+        return out;
+    QSqlQuery q = query();
+    if (!execute(q, select, binds, what))
+        return out;
+    while (q.next())
+        out.push_back(row(q));
+    return out;
+}
+
+template <typename Row>
+std::vector<Row> SessionStore::selectByRun(const char* what, const QString& select,
+                                           std::optional<qint64> runId,
+                                           const std::function<Row(const QSqlQuery&)>& row) {
+    // `select` ends in "WHERE (? OR run_id = ?)": every row, or only those of runId.
+    return selectRows<Row>(QStringLiteral("cannot read"),
+                           QStringLiteral("cannot read the %1").arg(QLatin1String(what)), select,
+                           {runId ? 0 : 1, runId.value_or(0)}, row);
 }
 
 std::unique_ptr<SessionWriter> SessionStore::createWriter(const SessionWriterOptions& options) {
@@ -269,47 +365,24 @@ std::unique_ptr<SessionWriter> SessionStore::createWriter(const SessionWriterOpt
 bool SessionStore::setChannel(const ChannelInfo& channel) {
     if (!requireWritable("cannot store the channel"))
         return false;
+    const QString what = QStringLiteral("cannot store channel %1").arg(channel.channel);
     if (channel.channel < 1)
-        return fail(QStringLiteral("cannot store channel %1").arg(channel.channel),
-                    QStringLiteral("channels are numbered from 1"));
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
-        QStringLiteral("INSERT OR REPLACE INTO channels (channel, label, nm_per_count, "
-                       "volts_per_code, updated_at) VALUES (?, ?, ?, ?, ?)"));
-    q.addBindValue(channel.channel);
-    q.addBindValue(sql::text(channel.label));
-    q.addBindValue(sql::optional(channel.nmPerCount));
-    q.addBindValue(sql::optional(channel.voltsPerCode));
-    q.addBindValue(nowText());
-    if (!q.exec())
-        return fail(QStringLiteral("cannot store channel %1").arg(channel.channel),
-                    q.lastError().text());
-    return true;
+        return fail(what, QStringLiteral("channels are numbered from 1"));
+    QSqlQuery q = query();
+    return execute(q,
+                   QStringLiteral("INSERT OR REPLACE INTO channels (channel, label, nm_per_count, "
+                                  "volts_per_code, updated_at) VALUES (?, ?, ?, ?, ?)"),
+                   {channel.channel, sql::text(channel.label), sql::optional(channel.nmPerCount),
+                    sql::optional(channel.voltsPerCode), nowText()},
+                   what);
 }
 
 std::vector<ChannelInfo> SessionStore::channels() {
-    std::vector<ChannelInfo> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
-        return out;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    if (!q.exec(QStringLiteral("SELECT channel, label, nm_per_count, volts_per_code, updated_at "
-                               "FROM channels ORDER BY channel"))) {
-        fail(QStringLiteral("cannot read the channels"), q.lastError().text());
-        return out;
-    }
-    while (q.next()) {
-        ChannelInfo c;
-        c.channel = q.value(0).toInt();
-        c.label = q.value(1).toString();
-        c.nmPerCount = sql::optionalFrom<double>(q.value(2));
-        c.voltsPerCode = sql::optionalFrom<double>(q.value(3));
-        c.updatedAt = sql::timeFrom(q.value(4));
-        out.push_back(c);
-    }
-    return out;
+    return selectRows<ChannelInfo>(
+        QStringLiteral("cannot read"), QStringLiteral("cannot read the channels"),
+        QStringLiteral("SELECT channel, label, nm_per_count, volts_per_code, updated_at FROM "
+                       "channels ORDER BY channel"),
+        {}, channelFrom);
 }
 
 std::optional<ChannelInfo> SessionStore::channel(int channel) {
@@ -327,53 +400,20 @@ std::optional<qint64> SessionStore::addCalibration(const CalibrationRecord& c) {
              QStringLiteral("it needs a channel (from 1) and a kind"));
         return std::nullopt;
     }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
+    return insert(
         QStringLiteral("INSERT INTO calibrations (channel, run_id, kind, values_json, "
-                       "created_at) VALUES (?, ?, ?, ?, ?)"));
-    q.addBindValue(c.channel);
-    q.addBindValue(sql::optional(c.runId));
-    q.addBindValue(sql::text(c.kind));
-    q.addBindValue(sql::jsonText(c.values));
-    q.addBindValue(c.createdAt.isValid() ? sql::timeText(c.createdAt) : nowText());
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot store the %1 calibration of channel %2")
-                 .arg(c.kind)
-                 .arg(c.channel),
-             q.lastError().text());
-        return std::nullopt;
-    }
-    return q.lastInsertId().toLongLong();
+                       "created_at) VALUES (?, ?, ?, ?, ?)"),
+        {c.channel, sql::optional(c.runId), sql::text(c.kind), sql::jsonText(c.values),
+         sql::timeOrNow(c.createdAt)},
+        QStringLiteral("cannot store the %1 calibration of channel %2").arg(c.kind).arg(c.channel));
 }
 
 std::vector<CalibrationRecord> SessionStore::calibrations(int channel) {
-    std::vector<CalibrationRecord> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
-        return out;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral(
-        "SELECT id, channel, run_id, kind, values_json, created_at FROM calibrations WHERE "
-        "(? = 0 OR channel = ?) ORDER BY created_at, id"));
-    q.addBindValue(channel);
-    q.addBindValue(channel);
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot read the calibrations"), q.lastError().text());
-        return out;
-    }
-    while (q.next()) {
-        CalibrationRecord c;
-        c.id = q.value(0).toLongLong();
-        c.channel = q.value(1).toInt();
-        c.runId = sql::optionalFrom<qint64>(q.value(2));
-        c.kind = q.value(3).toString();
-        c.values = sql::jsonFrom(q.value(4));
-        c.createdAt = sql::timeFrom(q.value(5));
-        out.push_back(c);
-    }
-    return out;
+    return selectRows<CalibrationRecord>(
+        QStringLiteral("cannot read"), QStringLiteral("cannot read the calibrations"),
+        QStringLiteral("SELECT id, channel, run_id, kind, values_json, created_at FROM "
+                       "calibrations WHERE (? = 0 OR channel = ?) ORDER BY created_at, id"),
+        {channel, channel}, calibrationFrom);
 }
 
 std::optional<CalibrationRecord> SessionStore::latestCalibration(int channel, const QString& kind) {
@@ -393,20 +433,12 @@ std::optional<qint64> SessionStore::beginRun(const NewRun& run) {
         fail(QStringLiteral("cannot start a run"), QStringLiteral("the run has no type"));
         return std::nullopt;
     }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
+    return insert(
         QStringLiteral("INSERT INTO runs (type, parameters_json, status, started_at, "
-                       "software_version, device_idn) VALUES (?, ?, 'running', ?, ?, ?)"));
-    q.addBindValue(sql::text(run.type));
-    q.addBindValue(sql::jsonText(run.parameters));
-    q.addBindValue(run.startedAt.isValid() ? sql::timeText(run.startedAt) : nowText());
-    q.addBindValue(sql::text(run.softwareVersion));
-    q.addBindValue(sql::text(run.deviceIdn));
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot start a %1 run").arg(run.type), q.lastError().text());
-        return std::nullopt;
-    }
-    return q.lastInsertId().toLongLong();
+                       "software_version, device_idn) VALUES (?, ?, 'running', ?, ?, ?)"),
+        {sql::text(run.type), sql::jsonText(run.parameters), sql::timeOrNow(run.startedAt),
+         sql::text(run.softwareVersion), sql::text(run.deviceIdn)},
+        QStringLiteral("cannot start a %1 run").arg(run.type));
 }
 
 bool SessionStore::finishRun(qint64 id, RunStatus status, const QString& message) {
@@ -422,30 +454,25 @@ bool SessionStore::finishRun(qint64 id, RunStatus status, const QString& message
     if (current->status != RunStatus::Running)
         return fail(what,
                     QStringLiteral("it is %1, not running").arg(runStatusName(current->status)));
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
-        QStringLiteral("UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE id = ? "
-                       "AND status = 'running'"));
-    q.addBindValue(runStatusName(status));
-    q.addBindValue(nowText());
-    q.addBindValue(
-        sql::text(message.isEmpty() ? current->message : appendLine(current->message, message)));
-    q.addBindValue(id);
-    if (!q.exec())
-        return fail(what, q.lastError().text());
-    return true;
+    QSqlQuery q = query();
+    return execute(
+        q,
+        QStringLiteral("UPDATE runs SET status = ?, ended_at = ?, message = ? WHERE id = ? AND "
+                       "status = 'running'"),
+        {runStatusName(status), nowText(),
+         sql::text(message.isEmpty() ? current->message : appendLine(current->message, message)),
+         id},
+        what);
 }
 
 bool SessionStore::setRunResult(qint64 id, const QJsonObject& result) {
     if (!requireWritable("cannot store the run's result"))
         return false;
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("UPDATE runs SET result_json = ? WHERE id = ?"));
-    q.addBindValue(sql::jsonText(result));
-    q.addBindValue(id);
-    if (!q.exec())
-        return fail(QStringLiteral("cannot store the result of run %1").arg(id),
-                    q.lastError().text());
+    QSqlQuery q = query();
+    if (!execute(q, QStringLiteral("UPDATE runs SET result_json = ? WHERE id = ?"),
+                 {sql::jsonText(result), id},
+                 QStringLiteral("cannot store the result of run %1").arg(id)))
+        return false;
     if (q.numRowsAffected() != 1)
         return fail(QStringLiteral("no run %1 in the session").arg(id), {});
     return true;
@@ -457,35 +484,26 @@ bool SessionStore::resumeRun(qint64 id) {
     const auto current = run(id);
     if (!current)
         return false;
+    const QString what = QStringLiteral("cannot resume run %1").arg(id);
     if (current->status != RunStatus::Interrupted)
-        return fail(QStringLiteral("cannot resume run %1").arg(id),
-                    QStringLiteral("it is %1; only an interrupted run can be resumed")
-                        .arg(runStatusName(current->status)));
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
-        QStringLiteral("UPDATE runs SET status = 'running', ended_at = NULL, resume_count "
-                       "= resume_count + 1, message = ? WHERE id = ? AND status = "
-                       "'interrupted'"));
-    q.addBindValue(appendLine(current->message, QStringLiteral("resumed at %1").arg(nowText())));
-    q.addBindValue(id);
-    if (!q.exec())
-        return fail(QStringLiteral("cannot resume run %1").arg(id), q.lastError().text());
-    return true;
+        return fail(what, QStringLiteral("it is %1; only an interrupted run can be resumed")
+                              .arg(runStatusName(current->status)));
+    QSqlQuery q = query();
+    return execute(
+        q,
+        QStringLiteral("UPDATE runs SET status = 'running', ended_at = NULL, "
+                       "resume_count = resume_count + 1, message = ? WHERE id = ? AND "
+                       "status = 'interrupted'"),
+        {appendLine(current->message, QStringLiteral("resumed at %1").arg(nowText())), id}, what);
 }
 
 std::optional<RunInfo> SessionStore::run(qint64 id) {
-    if (!open_) {
-        fail(QStringLiteral("cannot read run %1").arg(id),
-             QStringLiteral("the session is not open"));
+    const QString what = QStringLiteral("cannot read run %1").arg(id);
+    if (!requireOpen(what))
         return std::nullopt;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QLatin1String(kSelectRuns) + QStringLiteral(" WHERE id = ?"));
-    q.addBindValue(id);
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot read run %1").arg(id), q.lastError().text());
+    QSqlQuery q = query();
+    if (!execute(q, QLatin1String(kSelectRuns) + QStringLiteral(" WHERE id = ?"), {id}, what))
         return std::nullopt;
-    }
     if (!q.next()) {
         fail(QStringLiteral("no run %1 in the session").arg(id), {});
         return std::nullopt;
@@ -494,20 +512,9 @@ std::optional<RunInfo> SessionStore::run(qint64 id) {
 }
 
 std::vector<RunInfo> SessionStore::runs() {
-    std::vector<RunInfo> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
-        return out;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    if (!q.exec(QLatin1String(kSelectRuns) + QStringLiteral(" ORDER BY id"))) {
-        fail(QStringLiteral("cannot read the runs"), q.lastError().text());
-        return out;
-    }
-    while (q.next())
-        out.push_back(runFrom(q));
-    return out;
+    return selectRows<RunInfo>(
+        QStringLiteral("cannot read"), QStringLiteral("cannot read the runs"),
+        QLatin1String(kSelectRuns) + QStringLiteral(" ORDER BY id"), {}, runFrom);
 }
 
 // --- samples
@@ -531,10 +538,8 @@ bool SessionStore::appendSamples(qint64 runId, const std::vector<SampleRecord>& 
         }
         if (ok) {
             QSqlQuery touch(db);
-            touch.prepare(QStringLiteral("UPDATE runs SET last_write_at = ? WHERE id = ?"));
-            touch.addBindValue(nowText());
-            touch.addBindValue(runId);
-            ok = touch.exec();
+            ok = execBound(touch, QStringLiteral("UPDATE runs SET last_write_at = ? WHERE id = ?"),
+                           {nowText(), runId});
             if (!ok)
                 err = touch.lastError().text();
         } else {
@@ -552,17 +557,14 @@ bool SessionStore::appendSamples(qint64 runId, const std::vector<SampleRecord>& 
 }
 
 qint64 SessionStore::sampleCount(qint64 runId, int channel) {
-    if (!open_) {
-        fail(QStringLiteral("cannot count samples"), QStringLiteral("the session is not open"));
+    if (!requireOpen(QStringLiteral("cannot count samples")))
         return -1;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
-        QStringLiteral("SELECT COUNT(*) FROM samples WHERE run_id = ? AND (? = 0 OR channel = ?)"));
-    q.addBindValue(runId);
-    q.addBindValue(channel);
-    q.addBindValue(channel);
-    if (!q.exec() || !q.next()) {
+    QSqlQuery q = query();
+    if (!execBound(q,
+                   QStringLiteral(
+                       "SELECT COUNT(*) FROM samples WHERE run_id = ? AND (? = 0 OR channel = ?)"),
+                   {runId, channel, channel}) ||
+        !q.next()) {
         fail(QStringLiteral("cannot count the samples of run %1").arg(runId), q.lastError().text());
         return -1;
     }
@@ -570,47 +572,33 @@ qint64 SessionStore::sampleCount(qint64 runId, int channel) {
 }
 
 std::vector<ChannelSampleCount> SessionStore::sampleCounts(qint64 runId) {
-    std::vector<ChannelSampleCount> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot count samples"), QStringLiteral("the session is not open"));
-        return out;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
-        QStringLiteral("SELECT channel, COUNT(*) FROM samples WHERE run_id = ? GROUP BY "
-                       "channel ORDER BY channel"));
-    q.addBindValue(runId);
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot count the samples of run %1").arg(runId), q.lastError().text());
-        return out;
-    }
-    while (q.next())
-        out.push_back({q.value(0).toInt(), q.value(1).toLongLong()});
-    return out;
+    return selectRows<ChannelSampleCount>(
+        QStringLiteral("cannot count samples"),
+        QStringLiteral("cannot count the samples of run %1").arg(runId),
+        QStringLiteral("SELECT channel, COUNT(*) FROM samples WHERE run_id = ? GROUP BY channel "
+                       "ORDER BY channel"),
+        {runId}, [](const QSqlQuery& q) {
+            return ChannelSampleCount{q.value(0).toInt(), q.value(1).toLongLong()};
+        });
 }
 
 bool SessionStore::forEachSample(qint64 runId, int channel,
                                  const std::function<bool(const SampleRecord&)>& visit) {
-    if (!open_)
-        return fail(QStringLiteral("cannot read samples"),
-                    QStringLiteral("the session is not open"));
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    if (!requireOpen(QStringLiteral("cannot read samples")))
+        return false;
+    const QString what = QStringLiteral("cannot read the samples of run %1").arg(runId);
+    QSqlQuery q = query();
     q.setForwardOnly(true);  // streams rows instead of caching the whole result
-    q.prepare(QLatin1String(sql::kSelectSamples) +
-              QStringLiteral(" WHERE run_id = ? AND (? = 0 OR channel = ?) ORDER BY rowid"));
-    q.addBindValue(runId);
-    q.addBindValue(channel);
-    q.addBindValue(channel);
-    if (!q.exec())
-        return fail(QStringLiteral("cannot read the samples of run %1").arg(runId),
-                    q.lastError().text());
+    if (!execute(q,
+                 QLatin1String(sql::kSelectSamples) +
+                     QStringLiteral(" WHERE run_id = ? AND (? = 0 OR channel = ?) ORDER BY rowid"),
+                 {runId, channel, channel}, what))
+        return false;
     while (q.next())
         if (!visit(sql::sampleFrom(q)))
             break;
     if (q.lastError().isValid())
-        return fail(QStringLiteral("cannot read the samples of run %1").arg(runId),
-                    q.lastError().text());
+        return fail(what, q.lastError().text());
     return true;
 }
 
@@ -626,49 +614,12 @@ std::vector<SampleRecord> SessionStore::samples(qint64 runId, int channel) {
 // --- models, PID trials, events
 
 std::optional<qint64> SessionStore::addModel(const ModelRecord& m) {
-    if (!requireWritable("cannot store the model"))
-        return std::nullopt;
-    if (m.runId && !run(*m.runId))
-        return std::nullopt;
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
+    return insertOfRun(
+        "cannot store the model", m.runId,
         QStringLiteral("INSERT INTO models (run_id, channel, label, recommended, "
-                       "model_json, created_at) VALUES (?, ?, ?, ?, ?, ?)"));
-    q.addBindValue(sql::optional(m.runId));
-    q.addBindValue(sql::optional(m.channel));
-    q.addBindValue(sql::text(m.label));
-    q.addBindValue(m.recommended ? 1 : 0);
-    q.addBindValue(sql::jsonText(m.model));
-    q.addBindValue(m.createdAt.isValid() ? sql::timeText(m.createdAt) : nowText());
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot store the model"), q.lastError().text());
-        return std::nullopt;
-    }
-    return q.lastInsertId().toLongLong();
-}
-
-template <typename Row>
-std::vector<Row> SessionStore::selectByRun(const char* what, const QString& select,
-                                           std::optional<qint64> runId,
-                                           const std::function<Row(const QSqlQuery&)>& row) {
-    std::vector<Row> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot read"), QStringLiteral("the session is not open"));
-        return out;
-    }
-    // `select` ends in "WHERE (? OR run_id = ?)": every row, or only those of runId.
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(select);
-    q.addBindValue(runId ? 0 : 1);
-    q.addBindValue(runId.value_or(0));
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot read the %1").arg(QLatin1String(what)), q.lastError().text());
-        return out;
-    }
-    while (q.next())
-        out.push_back(row(q));
-    return out;
+                       "model_json, created_at) VALUES (?, ?, ?, ?, ?, ?)"),
+        {sql::optional(m.runId), sql::optional(m.channel), sql::text(m.label),
+         m.recommended ? 1 : 0, sql::jsonText(m.model), sql::timeOrNow(m.createdAt)});
 }
 
 std::vector<ModelRecord> SessionStore::models(std::optional<qint64> runId) {
@@ -690,29 +641,13 @@ std::vector<ModelRecord> SessionStore::models(std::optional<qint64> runId) {
 }
 
 std::optional<qint64> SessionStore::addPidTrial(const PidTrialRecord& t) {
-    if (!requireWritable("cannot store the PID trial"))
-        return std::nullopt;
-    if (t.runId && !run(*t.runId))
-        return std::nullopt;
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(
-        QStringLiteral("INSERT INTO pid_trials (run_id, channel, kp, ki, kd, "
-                       "reference_json, predicted_json, measured_json, created_at) VALUES "
-                       "(?, ?, ?, ?, ?, ?, ?, ?, ?)"));
-    q.addBindValue(sql::optional(t.runId));
-    q.addBindValue(sql::optional(t.channel));
-    q.addBindValue(t.kp);
-    q.addBindValue(t.ki);
-    q.addBindValue(t.kd);
-    q.addBindValue(sql::jsonText(t.reference));
-    q.addBindValue(sql::jsonText(t.predicted));
-    q.addBindValue(sql::jsonText(t.measured));
-    q.addBindValue(t.createdAt.isValid() ? sql::timeText(t.createdAt) : nowText());
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot store the PID trial"), q.lastError().text());
-        return std::nullopt;
-    }
-    return q.lastInsertId().toLongLong();
+    return insertOfRun("cannot store the PID trial", t.runId,
+                       QStringLiteral("INSERT INTO pid_trials (run_id, channel, kp, ki, kd, "
+                                      "reference_json, predicted_json, measured_json, "
+                                      "created_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                       {sql::optional(t.runId), sql::optional(t.channel), t.kp, t.ki, t.kd,
+                        sql::jsonText(t.reference), sql::jsonText(t.predicted),
+                        sql::jsonText(t.measured), sql::timeOrNow(t.createdAt)});
 }
 
 std::vector<PidTrialRecord> SessionStore::pidTrials(std::optional<qint64> runId) {
@@ -753,27 +688,22 @@ std::optional<qint64> SessionStore::savePosition(const PositionRecord& p) {
         fail(what, QStringLiteral("a coordinate is not a number"));
         return std::nullopt;
     }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
+    QSqlQuery q = query();
     // An upsert keeps the row's id (and so its place in the list) when a name is saved again.
-    q.prepare(QStringLiteral(
-        "INSERT INTO positions (manipulator, name, x_nm, y_nm, z_nm, updated_at) VALUES (?, ?, "
-        "?, ?, ?, ?) ON CONFLICT (manipulator, name) DO UPDATE SET x_nm = excluded.x_nm, y_nm "
-        "= excluded.y_nm, z_nm = excluded.z_nm, updated_at = excluded.updated_at"));
-    q.addBindValue(p.manipulator);
-    q.addBindValue(p.name.trimmed());
-    q.addBindValue(p.xNm);
-    q.addBindValue(p.yNm);
-    q.addBindValue(p.zNm);
-    q.addBindValue(p.updatedAt.isValid() ? sql::timeText(p.updatedAt) : nowText());
-    if (!q.exec()) {
-        fail(what, q.lastError().text());
+    if (!execute(
+            q,
+            QStringLiteral("INSERT INTO positions (manipulator, name, x_nm, y_nm, z_nm, "
+                           "updated_at) VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (manipulator, "
+                           "name) DO UPDATE SET x_nm = excluded.x_nm, y_nm = excluded.y_nm, "
+                           "z_nm = excluded.z_nm, updated_at = excluded.updated_at"),
+            {p.manipulator, p.name.trimmed(), p.xNm, p.yNm, p.zNm, sql::timeOrNow(p.updatedAt)},
+            what))
         return std::nullopt;
-    }
-    QSqlQuery id(QSqlDatabase::database(connectionName_, false));
-    id.prepare(QStringLiteral("SELECT id FROM positions WHERE manipulator = ? AND name = ?"));
-    id.addBindValue(p.manipulator);
-    id.addBindValue(p.name.trimmed());
-    if (!id.exec() || !id.next()) {
+    QSqlQuery id = query();
+    if (!execBound(id,
+                   QStringLiteral("SELECT id FROM positions WHERE manipulator = ? AND name = ?"),
+                   {p.manipulator, p.name.trimmed()}) ||
+        !id.next()) {
         fail(what, id.lastError().text());
         return std::nullopt;
     }
@@ -781,35 +711,11 @@ std::optional<qint64> SessionStore::savePosition(const PositionRecord& p) {
 }
 
 std::vector<PositionRecord> SessionStore::positions(int manipulator) {
-    std::vector<PositionRecord> out;
-    lastError_.clear();
-    if (!open_) {
-        fail(QStringLiteral("cannot read the positions"),
-             QStringLiteral("the session is not open"));
-        return out;
-    }
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral(
-        "SELECT id, manipulator, name, x_nm, y_nm, z_nm, updated_at FROM positions WHERE (? = 0 "
-        "OR manipulator = ?) ORDER BY manipulator, id"));
-    q.addBindValue(manipulator);
-    q.addBindValue(manipulator);
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot read the positions"), q.lastError().text());
-        return out;
-    }
-    while (q.next()) {
-        PositionRecord p;
-        p.id = q.value(0).toLongLong();
-        p.manipulator = q.value(1).toInt();
-        p.name = q.value(2).toString();
-        p.xNm = q.value(3).toDouble();
-        p.yNm = q.value(4).toDouble();
-        p.zNm = q.value(5).toDouble();
-        p.updatedAt = sql::timeFrom(q.value(6));
-        out.push_back(p);
-    }
-    return out;
+    return selectRows<PositionRecord>(
+        QStringLiteral("cannot read the positions"), QStringLiteral("cannot read the positions"),
+        QStringLiteral("SELECT id, manipulator, name, x_nm, y_nm, z_nm, updated_at FROM positions "
+                       "WHERE (? = 0 OR manipulator = ?) ORDER BY manipulator, id"),
+        {manipulator, manipulator}, positionFrom);
 }
 
 bool SessionStore::renamePosition(qint64 id, const QString& name) {
@@ -818,12 +724,9 @@ bool SessionStore::renamePosition(qint64 id, const QString& name) {
         return false;
     if (name.trimmed().isEmpty())
         return fail(what, QStringLiteral("the name is empty"));
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("UPDATE positions SET name = ?, updated_at = ? WHERE id = ?"));
-    q.addBindValue(name.trimmed());
-    q.addBindValue(nowText());
-    q.addBindValue(id);
-    if (!q.exec())
+    QSqlQuery q = query();
+    if (!execBound(q, QStringLiteral("UPDATE positions SET name = ?, updated_at = ? WHERE id = ?"),
+                   {name.trimmed(), nowText(), id}))
         return fail(what, q.lastError().text().contains(QLatin1String("UNIQUE"))
                               ? QStringLiteral("the manipulator has a position of that name")
                               : q.lastError().text());
@@ -835,14 +738,12 @@ bool SessionStore::renamePosition(qint64 id, const QString& name) {
 bool SessionStore::deletePosition(qint64 id) {
     if (!requireWritable("cannot delete the position"))
         return false;
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QStringLiteral("DELETE FROM positions WHERE id = ?"));
-    q.addBindValue(id);
-    if (!q.exec())
-        return fail(QStringLiteral("cannot delete position %1").arg(id), q.lastError().text());
+    const QString what = QStringLiteral("cannot delete position %1").arg(id);
+    QSqlQuery q = query();
+    if (!execute(q, QStringLiteral("DELETE FROM positions WHERE id = ?"), {id}, what))
+        return false;
     if (q.numRowsAffected() != 1)
-        return fail(QStringLiteral("cannot delete position %1").arg(id),
-                    QStringLiteral("no such position"));
+        return fail(what, QStringLiteral("no such position"));
     return true;
 }
 
@@ -853,16 +754,8 @@ std::optional<qint64> SessionStore::logEvent(const EventRecord& e) {
         fail(QStringLiteral("cannot log the event"), QStringLiteral("an event needs who and what"));
         return std::nullopt;
     }
-    if (e.runId && !run(*e.runId))
-        return std::nullopt;
-    QSqlQuery q(QSqlDatabase::database(connectionName_, false));
-    q.prepare(QLatin1String(sql::kInsertEvent));
-    sql::bindEvent(q, e);
-    if (!q.exec()) {
-        fail(QStringLiteral("cannot log the event"), q.lastError().text());
-        return std::nullopt;
-    }
-    return q.lastInsertId().toLongLong();
+    return insertOfRun("cannot log the event", e.runId, QLatin1String(sql::kInsertEvent),
+                       sql::eventValues(e));
 }
 
 std::vector<EventRecord> SessionStore::events(std::optional<qint64> runId) {

@@ -27,6 +27,7 @@
 #include <QLockFile>
 #include <QSqlQuery>
 #include <QString>
+#include <QVariant>
 
 #include <functional>
 #include <memory>
@@ -129,11 +130,31 @@ public:
 
 private:
     bool fail(const QString& what, const QString& why);
+    // A query on this store's connection.
+    QSqlQuery query() const;
+    // Prepares `sql` with `binds` bound in order and runs it into q; false and lastError()
+    // "what: driver message" when it fails.
+    bool execute(QSqlQuery& q, const QString& sql, const QVariantList& binds, const QString& what);
+    // Runs an INSERT: the new row's id, or nullopt and lastError() "what: driver message".
+    std::optional<qint64> insert(const QString& sql, const QVariantList& binds,
+                                 const QString& what);
+    // The INSERT of a row that may belong to a run: refused (nullopt, lastError() "what: why")
+    // when the store is not writable or runId names no run.
+    std::optional<qint64> insertOfRun(const char* what, std::optional<qint64> runId,
+                                      const QString& sql, const QVariantList& binds);
+    // A list reader: clears lastError(), then the rows of `select` (with `binds`) read by
+    // `row`; empty with lastError() "notOpen: the session is not open" or "what: driver
+    // message" when it cannot read.
+    template <typename Row>
+    std::vector<Row> selectRows(const QString& notOpen, const QString& what, const QString& select,
+                                const QVariantList& binds,
+                                const std::function<Row(const QSqlQuery&)>& row);
     // Rows of one table, all of them or those of one run, read by `row`.
     template <typename Row>
     std::vector<Row> selectByRun(const char* what, const QString& select,
                                  std::optional<qint64> runId,
                                  const std::function<Row(const QSqlQuery&)>& row);
+    bool requireOpen(const QString& what);  // false and "what: the session is not open"
     bool requireWritable(const char* what);
     bool prepareSchema();  // version check, migration, recovery on the new connection
     bool recoverInterruptedRuns();

@@ -365,7 +365,7 @@ bool SessionWriter::commitBatch(std::vector<QueuedSample>& samples,
         if (!st.insertEvent.exec())
             return fail(QStringLiteral("inserting events"), st.insertEvent.lastError().text());
     }
-    const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+    const QString now = sql::timeText(QDateTime::currentDateTimeUtc());
     for (qint64 id : touched) {
         st.touchRun.addBindValue(now);
         st.touchRun.addBindValue(id);

@@ -25,6 +25,10 @@ inline constexpr const char* kSelectEvents =
 inline QString timeText(const QDateTime& t) {
     return t.toUTC().toString(Qt::ISODateWithMs);
 }
+// The time, or now when it is not set.
+inline QString timeOrNow(const QDateTime& t) {
+    return timeText(t.isValid() ? t : QDateTime::currentDateTimeUtc());
+}
 inline QDateTime timeFrom(const QVariant& v) {
     if (v.isNull())
         return {};
@@ -79,14 +83,15 @@ inline SampleRecord sampleFrom(const QSqlQuery& q) {
     return s;
 }
 
+// The values of a row of kInsertEvent, in its column order.
+inline QVariantList eventValues(const EventRecord& e) {
+    return {timeOrNow(e.at), optional(e.runId), optional(e.channel), text(e.who),
+            text(e.what),    optional(e.value), jsonText(e.detail)};
+}
 inline void bindEvent(QSqlQuery& q, const EventRecord& e) {
-    q.bindValue(0, timeText(e.at.isValid() ? e.at : QDateTime::currentDateTimeUtc()));
-    q.bindValue(1, optional(e.runId));
-    q.bindValue(2, optional(e.channel));
-    q.bindValue(3, text(e.who));
-    q.bindValue(4, text(e.what));
-    q.bindValue(5, optional(e.value));
-    q.bindValue(6, jsonText(e.detail));
+    const QVariantList values = eventValues(e);
+    for (int i = 0; i < values.size(); ++i)
+        q.bindValue(i, values[i]);
 }
 // Reads a row of kSelectEvents.
 inline EventRecord eventFrom(const QSqlQuery& q) {

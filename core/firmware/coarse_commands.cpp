@@ -60,18 +60,13 @@ void Firmware::addCoarseCommands() {
              if (!number(fw, c, "step count", " (signed: negative steps backward)", v))
                  return;
              const double limit = static_cast<double>(protocol::kCoarseMaxSteps);
-             if (!(std::abs(v) <= limit)) {  // range first: casting 1e300 is UB
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "step count " + c.cmd.params[0] + " outside -" +
-                                  std::to_string(protocol::kCoarseMaxSteps) + ".." +
-                                  std::to_string(protocol::kCoarseMaxSteps));
+             const std::string steps = std::to_string(protocol::kCoarseMaxSteps);
+             // Range first (casting 1e300 is UB), then whole steps.
+             if (!fw.accepted(c, v, {-limit, limit},
+                              "step count {} outside -" + steps + ".." + steps) ||
+                 !fw.accepted(c, v, {-limit, limit, false, true},
+                              "step count {} is not a whole number"))
                  return;
-             }
-             if (v != std::floor(v)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "step count " + c.cmd.params[0] + " is not a whole number");
-                 return;
-             }
              fw.coarse_[c.channel].start(static_cast<std::int64_t>(v));
          })},
         {{"COARse#", "STOP"}, {}, h([noParams](Firmware& fw, Context& c) {
@@ -105,14 +100,10 @@ void Firmware::addCoarseCommands() {
              // The steps are timed by the servo tick: at most one every second tick.
              const double min = protocol::kCoarseMinFrequencyHz;
              const double max = protocol::coarseMaxFrequencyHz(fw.config_.servoRateHz);
-             if (!(v >= min && v <= max)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "frequency " + c.cmd.params[0] + " Hz outside " +
-                                  formatNumber(min, 0) + ".." + formatNumber(max, 0) +
-                                  " Hz (1 Hz to half the servo rate)");
-                 return;
-             }
-             fw.coarse_[c.channel].frequencyHz = v;
+             if (fw.accepted(c, v, {min, max},
+                             "frequency {} Hz outside " + formatNumber(min, 0) + ".." +
+                                 formatNumber(max, 0) + " Hz (1 Hz to half the servo rate)"))
+                 fw.coarse_[c.channel].frequencyHz = v;
          })},
         {{"COARse#", "AMPLitude"},
          h([](Firmware& fw, Context& c) {
@@ -120,15 +111,11 @@ void Firmware::addCoarseCommands() {
          }),
          h([number](Firmware& fw, Context& c) {
              double v = 0;
-             if (!number(fw, c, "amplitude", " in V", v))
-                 return;
-             if (!(v >= protocol::kCoarseMinAmplitudeVolts &&
-                   v <= protocol::kCoarseMaxAmplitudeVolts)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "amplitude " + c.cmd.params[0] + " V outside 0..150 V");
-                 return;
-             }
-             fw.coarse_[c.channel].amplitudeVolts = v;
+             if (number(fw, c, "amplitude", " in V", v) &&
+                 fw.accepted(
+                     c, v, {protocol::kCoarseMinAmplitudeVolts, protocol::kCoarseMaxAmplitudeVolts},
+                     "amplitude {} V outside 0..150 V"))
+                 fw.coarse_[c.channel].amplitudeVolts = v;
          })},
         // Simulator only: where the slider really is, for tests that judge the open-loop
         // estimate. A real controller has no sensor on its coarse axes and answers -113.

@@ -156,26 +156,84 @@ bool Firmware::requireParams(Context& c, std::size_t n) {
     return true;
 }
 
-bool Firmware::boolParam(Context& c, std::size_t index, bool& value) {
-    const auto v = protocol::parseScpiBool(c.cmd.params.at(index));
-    if (!v) {
-        pushError(c.session, ScpiError::IllegalParameterValue,
-                  "'" + c.cmd.params[index] + "': expected ON or OFF");
+bool Firmware::paramsBetween(Context& c, std::size_t min, std::size_t max,
+                             const std::string& expected) {
+    const std::size_t n = c.cmd.params.size();
+    if (n >= min && n <= max)
+        return true;
+    pushError(c.session, n < min ? ScpiError::MissingParameter : ScpiError::ParameterNotAllowed,
+              expected);
+    return false;
+}
+
+template <typename T>
+bool Firmware::parsedParam(Context& c, std::size_t index, const std::optional<T>& parsed,
+                           ScpiError refusal, const char* why, T& value) {
+    if (!parsed) {
+        pushError(c.session, refusal, "'" + c.cmd.params[index] + why);
         return false;
     }
-    value = *v;
+    value = *parsed;
     return true;
 }
 
+bool Firmware::boolParam(Context& c, std::size_t index, bool& value) {
+    return parsedParam(c, index, protocol::parseScpiBool(c.cmd.params.at(index)),
+                       ScpiError::IllegalParameterValue, "': expected ON or OFF", value);
+}
+
 bool Firmware::numberParam(Context& c, std::size_t index, double& value) {
-    auto v = protocol::parseScpiNumber(c.cmd.params.at(index));
-    if (!v) {
-        pushError(c.session, ScpiError::DataTypeError,
-                  "'" + c.cmd.params[index] + "' is not a number");
-        return false;
-    }
-    value = *v;
-    return true;
+    return parsedParam(c, index, protocol::parseScpiNumber(c.cmd.params.at(index)),
+                       ScpiError::DataTypeError, "' is not a number", value);
+}
+
+bool Firmware::accepted(Context& c, double v, const Accepts& accepts, const std::string& refusal) {
+    const bool aboveLo = accepts.loOpen ? v > accepts.lo : v >= accepts.lo;
+    if (aboveLo && v <= accepts.hi && (!accepts.whole || v == std::floor(v)))
+        return true;
+    std::string text = refusal;
+    if (const auto at = text.find("{}"); at != std::string::npos)
+        text.replace(at, 2, c.cmd.params.at(0));
+    pushError(c.session, ScpiError::DataOutOfRange, text);
+    return false;
+}
+
+bool Firmware::numberSetting(Context& c, const Accepts& accepts, const std::string& refusal,
+                             double& value) {
+    return requireParams(c, 1) && numberParam(c, 0, value) && accepted(c, value, accepts, refusal);
+}
+
+bool Firmware::boolSetting(Context& c, bool& value) {
+    return requireParams(c, 1) && boolParam(c, 0, value);
+}
+
+Firmware::Entry Firmware::channelNumberEntry(std::vector<std::string> pattern, ChannelNumber number,
+                                             int decimals, Accepts accepts, std::string refusal) {
+    return {std::move(pattern),
+            [number, decimals](Firmware& fw, Context& c) {
+                c.response = formatNumber(number(fw.channels_[c.channel]), decimals);
+            },
+            [number, accepts, refusal](Firmware& fw, Context& c) {
+                double v = 0;
+                if (fw.numberSetting(c, accepts, refusal, v))
+                    number(fw.channels_[c.channel]) = v;
+            }};
+}
+
+Firmware::Entry Firmware::channelSwitchEntry(std::vector<std::string> pattern, bool Channel::*state,
+                                             ChannelSwitch change) {
+    return {std::move(pattern),
+            [state](Firmware& fw, Context& c) {
+                c.response = fw.channels_[c.channel].*state ? "1" : "0";
+            },
+            [state, change](Firmware& fw, Context& c) {
+                bool on = false;
+                if (!fw.boolSetting(c, on))
+                    return;
+                Channel& ch = fw.channels_[c.channel];
+                if (on != ch.*state)
+                    change(fw, c, ch, on);
+            }};
 }
 
 int Firmware::sessionId(const Session& s) const {

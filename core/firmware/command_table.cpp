@@ -109,13 +109,9 @@ void Firmware::buildCommandTable() {
          }),
          q([](Firmware& fw, Context& c) {
              double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
+             // Range first: casting 1e300 is UB.
+             if (!fw.numberSetting(c, {0, kDacMax, false, true}, "DAC code {} outside 0..65535", v))
                  return;
-             if (v < 0 || v > kDacMax || v != std::floor(v)) {  // range first: casting 1e300 is UB
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "DAC code " + c.cmd.params[0] + " outside 0..65535");
-                 return;
-             }
              if (!fw.requireOpenLoop(c) ||
                  !fw.openLoopWithinLimits(c, static_cast<std::int32_t>(v)))
                  return;
@@ -176,6 +172,14 @@ void Firmware::addSequenceCommands() {
                 return false;
         return true;
     };
+    // The four numbers of SEQ:STEP, SINE and TRI: more are refused with `expected`.
+    auto fourNumbers = [numbers](Firmware& fw, Context& c, const char* expected, double* out) {
+        if (c.cmd.params.size() > 4) {
+            fw.pushError(c.session, ScpiError::ParameterNotAllowed, expected);
+            return false;
+        }
+        return numbers(fw, c, 4, out);
+    };
     // Durations are validated to 0..kMaxDurationS by the handlers; the clamp keeps the
     // conversion defined whatever reaches it.
     auto ticksOf = [](Firmware& fw, double seconds) {
@@ -191,15 +195,10 @@ void Firmware::addSequenceCommands() {
             }
         return true;
     };
-    auto wave = [numbers, ticksOf, durationsOk](Sequence::Kind kind) {
-        return [numbers, ticksOf, durationsOk, kind](Firmware& fw, Context& c) {
+    auto wave = [fourNumbers, ticksOf, durationsOk](Sequence::Kind kind) {
+        return [fourNumbers, ticksOf, durationsOk, kind](Firmware& fw, Context& c) {
             double v[4];
-            if (c.cmd.params.size() > 4) {
-                fw.pushError(c.session, ScpiError::ParameterNotAllowed,
-                             "expected OFFSET,AMPLITUDE,PERIOD,CYCLES");
-                return;
-            }
-            if (!numbers(fw, c, 4, v))
+            if (!fourNumbers(fw, c, "expected OFFSET,AMPLITUDE,PERIOD,CYCLES", v))
                 return;
             if (v[2] <= 0 || v[3] < 1 || v[3] > 1e6 || v[3] != std::floor(v[3])) {
                 fw.pushError(c.session, ScpiError::DataOutOfRange,
@@ -213,14 +212,11 @@ void Firmware::addSequenceCommands() {
         };
     };
     const std::vector<Entry> entries = {
-        {{"SEQuence#", "STEP"}, {}, h([numbers, ticksOf, durationsOk](Firmware& fw, Context& c) {
+        {{"SEQuence#", "STEP"},
+         {},
+         h([fourNumbers, ticksOf, durationsOk](Firmware& fw, Context& c) {
              double v[4];
-             if (c.cmd.params.size() > 4) {
-                 fw.pushError(c.session, ScpiError::ParameterNotAllowed,
-                              "expected U0,U1,DELAY,HOLD");
-                 return;
-             }
-             if (!numbers(fw, c, 4, v))
+             if (!fourNumbers(fw, c, "expected U0,U1,DELAY,HOLD", v))
                  return;
              if (v[2] < 0 || v[3] <= 0) {
                  fw.pushError(c.session, ScpiError::DataOutOfRange,
@@ -235,13 +231,8 @@ void Firmware::addSequenceCommands() {
          {},
          h([numbers, ticksOf, durationsOk](Firmware& fw, Context& c) {
              double v[4];
-             if (c.cmd.params.size() != 5) {
-                 fw.pushError(c.session,
-                              c.cmd.params.size() < 5 ? ScpiError::MissingParameter
-                                                      : ScpiError::ParameterNotAllowed,
-                              "expected START,STOP,INCREMENT,DWELL,UP|DOWN|UPDOWN");
+             if (!fw.paramsBetween(c, 5, 5, "expected START,STOP,INCREMENT,DWELL,UP|DOWN|UPDOWN"))
                  return;
-             }
              if (!numbers(fw, c, 4, v))
                  return;
              std::string dir;
@@ -316,7 +307,7 @@ void Firmware::addSafetyCommands() {
          }),
          h([](Firmware& fw, Context& c) {
              bool on = false;
-             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on))
+             if (!fw.boolSetting(c, on))
                  return;
              const int me = fw.sessionId(c.session);
              if (on) {
@@ -342,14 +333,8 @@ void Firmware::addSafetyCommands() {
          h([](Firmware& fw, Context& c) { c.response = formatNumber(fw.config_.watchdogS, 3); }),
          h([](Firmware& fw, Context& c) {
              double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
-                 return;
-             if (v < 0 || v > 3600) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "watchdog must be 0 (off) to 3600 s");
-                 return;
-             }
-             fw.config_.watchdogS = v;
+             if (fw.numberSetting(c, {0, 3600}, "watchdog must be 0 (off) to 3600 s", v))
+                 fw.config_.watchdogS = v;
          })},
         {{"SYSTem", "WDOG", "STATe"},
          h([](Firmware& fw, Context& c) {
@@ -390,13 +375,8 @@ void Firmware::addSafetyCommands() {
          }),
          h([](Firmware& fw, Context& c) {
              double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
+             if (!fw.numberSetting(c, {0, 1e6, true}, "slew must be > 0 and <= 1e6 V/s", v))
                  return;
-             if (v <= 0 || v > 1e6) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "slew must be > 0 and <= 1e6 V/s");
-                 return;
-             }
              Channel& ch = fw.channels_[c.channel];
              ch.slewCodesPerTick = v / kVoltsPerCode / fw.config_.servoRateHz;
              // (In the cascade form the Pid's output is a target: the DAC's slew alone.)
@@ -413,68 +393,49 @@ void Firmware::addSafetyCommands() {
 void Firmware::addServoCommands() {
     auto h = [](auto f) -> Handler { return f; };
     const std::vector<Entry> entries = {
-        {{"SERVo#", "STATe"},
-         h([](Firmware& fw, Context& c) {
-             c.response = fw.channels_[c.channel].closedLoop ? "1" : "0";
-         }),
-         h([](Firmware& fw, Context& c) {
-             bool on = false;
-             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on))
-                 return;
-             Channel& ch = fw.channels_[c.channel];
-             if (on == ch.closedLoop)
-                 return;
-             if (on) {
-                 // Bumpless: the loop starts from the present output and holds the
-                 // present position until the host moves the setpoint.
-                 ch.setpointCounts = ch.counts;
-                 ch.positionMode = false;
-                 ch.pid.reset(ch.dacCode, ch.counts);
-                 ch.shaper.reset(ch.setpointCounts);
-                 if (ch.hysteresisOn)
-                     ch.hysteresis.engage();
-             } else {
-                 ch.targetCode = fw.outputCode(ch);  // open loop holds the last output
-                 fw.endMoves(c.channel);
-             }
-             ch.closedLoop = on;
-             ch.arrivalPending = false;
-             if (on)
-                 ch.motion.reset(fw.setpointNm(ch));
-         })},
+        channelSwitchEntry({"SERVo#", "STATe"}, &Channel::closedLoop,
+                           [](Firmware& fw, Context& c, Channel& ch, bool on) {
+                               if (on) {
+                                   // Bumpless: the loop starts from the present output and holds
+                                   // the present position until the host moves the setpoint.
+                                   ch.setpointCounts = ch.counts;
+                                   ch.positionMode = false;
+                                   ch.pid.reset(ch.dacCode, ch.counts);
+                                   ch.shaper.reset(ch.setpointCounts);
+                                   if (ch.hysteresisOn)
+                                       ch.hysteresis.engage();
+                               } else {
+                                   // Open loop holds the last output.
+                                   ch.targetCode = fw.outputCode(ch);
+                                   fw.endMoves(c.channel);
+                               }
+                               ch.closedLoop = on;
+                               ch.arrivalPending = false;
+                               if (on)
+                                   ch.motion.reset(fw.setpointNm(ch));
+                           }),
         {{"SERVo#", "COUNts"},
          h([](Firmware& fw, Context& c) {
              c.response = formatNumber(fw.channels_[c.channel].setpointCounts, 3);
          }),
          h([](Firmware& fw, Context& c) {
              double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
+             if (!fw.numberSetting(c, {-1e7, 1e7}, "setpoint beyond +-1e7 counts", v))
                  return;
-             if (std::abs(v) > 1e7) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange, "setpoint beyond +-1e7 counts");
-                 return;
-             }
              const Channel& ch = fw.channels_[c.channel];
              // A step of the setpoint (the paper's closed-loop step), within the limits.
-             fw.moveCommand(c, (v - ch.plant.params().offsetCounts) * ch.plant.params().nmPerCount,
-                            true);
+             fw.moveCommand(c, fw.nmFromCounts(ch, v), true);
          })},
         {{"SERVo#", "POSition"},
          h([](Firmware& fw, Context& c) {
              const Channel& ch = fw.channels_[c.channel];
-             c.response = formatNumber((ch.setpointCounts - ch.plant.params().offsetCounts) *
-                                           ch.plant.params().nmPerCount,
-                                       3);
+             c.response = formatNumber(fw.nmFromCounts(ch, ch.setpointCounts), 3);
          }),
          h([](Firmware& fw, Context& c) {
              double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
-                 return;
-             if (std::abs(v) > kPositionBoundNm) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange, "setpoint beyond +-1 mm");
-                 return;
-             }
-             fw.moveCommand(c, v);
+             if (fw.numberSetting(c, {-kPositionBoundNm, kPositionBoundNm},
+                                  "setpoint beyond +-1 mm", v))
+                 fw.moveCommand(c, v);
          })},
         {{"SERVo#", "PID"},
          h([](Firmware& fw, Context& c) {
@@ -483,13 +444,8 @@ void Firmware::addServoCommands() {
                           formatNumber(g.kd, 6) + "," + formatNumber(g.n, 6);
          }),
          h([](Firmware& fw, Context& c) {
-             if (c.cmd.params.size() < 3 || c.cmd.params.size() > 4) {
-                 fw.pushError(c.session,
-                              c.cmd.params.size() < 3 ? ScpiError::MissingParameter
-                                                      : ScpiError::ParameterNotAllowed,
-                              "expected KP,KI,KD[,N]");
+             if (!fw.paramsBetween(c, 3, 4, "expected KP,KI,KD[,N]"))
                  return;
-             }
              double v[4] = {0, 0, 0, fw.channels_[c.channel].pid.gains().n};
              for (std::size_t i = 0; i < c.cmd.params.size(); ++i)
                  if (!fw.numberParam(c, i, v[i]))
@@ -600,34 +556,26 @@ void Firmware::addServoCommands() {
              else
                  ch.shaper = std::move(next);
          })},
-        {{"SERVo#", "REFerence", "STATe"},
-         h([](Firmware& fw, Context& c) {
-             c.response = fw.channels_[c.channel].referenceOn ? "1" : "0";
-         }),
-         h([](Firmware& fw, Context& c) {
-             bool on = false;
-             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on))
-                 return;
-             Channel& ch = fw.channels_[c.channel];
-             if (on == ch.referenceOn)
-                 return;
-             if (on && ch.referenceFilter.empty()) {
-                 fw.pushError(c.session, ScpiError::SettingsConflict,
-                              "no reference filter set (SERV:REF:FILT first)");
-                 return;
-             }
-             control::ReferenceShaper next;
-             if (on)
-                 next = control::ReferenceShaper(ch.referenceFilter, 1.0 / fw.config_.servoRateHz);
-             ch.referenceOn = on;
-             // Bumpless on a running loop: the path starts at rest at the present setpoint
-             // and the Pid continues from its present output.
-             if (ch.closedLoop)
-                 control::switchReferencePath(ch.pid, ch.shaper, std::move(next), ch.setpointCounts,
-                                              ch.counts);
-             else
-                 ch.shaper = std::move(next);
-         })},
+        channelSwitchEntry({"SERVo#", "REFerence", "STATe"}, &Channel::referenceOn,
+                           [](Firmware& fw, Context& c, Channel& ch, bool on) {
+                               if (on && ch.referenceFilter.empty()) {
+                                   fw.pushError(c.session, ScpiError::SettingsConflict,
+                                                "no reference filter set (SERV:REF:FILT first)");
+                                   return;
+                               }
+                               control::ReferenceShaper next;
+                               if (on)
+                                   next = control::ReferenceShaper(ch.referenceFilter,
+                                                                   1.0 / fw.config_.servoRateHz);
+                               ch.referenceOn = on;
+                               // Bumpless on a running loop: the path starts at rest at the present
+                               // setpoint and the Pid continues from its present output.
+                               if (ch.closedLoop)
+                                   control::switchReferencePath(ch.pid, ch.shaper, std::move(next),
+                                                                ch.setpointCounts, ch.counts);
+                               else
+                                   ch.shaper = std::move(next);
+                           }),
     };
     table_.insert(table_.end(), entries.begin(), entries.end());
 }
@@ -639,7 +587,7 @@ void Firmware::addRecorderCommands() {
          h([](Firmware& fw, Context& c) { c.response = fw.recording_ ? "1" : "0"; }),
          h([](Firmware& fw, Context& c) {
              bool on = false;
-             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on))
+             if (!fw.boolSetting(c, on))
                  return;
              fw.recording_ = on;
          }),
@@ -648,14 +596,9 @@ void Firmware::addRecorderCommands() {
          h([](Firmware& fw, Context& c) { c.response = std::to_string(fw.recordDecimation_); }),
          h([](Firmware& fw, Context& c) {
              double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
-                 return;
-             if (v < 1 || v > 100000 || v != std::floor(v)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "decimation must be an integer 1..100000");
-                 return;
-             }
-             fw.recordDecimation_ = static_cast<std::uint64_t>(v);
+             if (fw.numberSetting(c, {1, 100000, false, true},
+                                  "decimation must be an integer 1..100000", v))
+                 fw.recordDecimation_ = static_cast<std::uint64_t>(v);
          })},
         {{"RECord#", "COUNt"},
          h([](Firmware& fw, Context& c) {

@@ -225,6 +225,8 @@ private:
     /// the memory the outputs so far left, it puts the stack beyond the soft limits.
     bool openLoopWithinLimits(Context& c, std::int32_t code);
     double setpointNm(const Channel& ch) const;
+    /// A sensor reading in counts as a position in nm, and back, by the channel's calibration.
+    double nmFromCounts(const Channel& ch, double counts) const;
     double countsFromNm(const Channel& ch, double nm) const;
     // *SAV / *RCL (state_commands.cpp).
     std::string channelSettings(int channel) const;
@@ -239,8 +241,39 @@ private:
     void startSequence(Context& c, Sequence seq);
     void applySequence(Channel& ch);
     void finishSequenceIfOver(Channel& ch);
+    /// MIN..MAX parameters, or -109 (fewer) or -108 (more) with `expected`.
+    bool paramsBetween(Context& c, std::size_t min, std::size_t max, const std::string& expected);
+    /// Parameter `index` as parsed into value, or `refusal` "'PARAM" + why.
+    template <typename T>
+    bool parsedParam(Context& c, std::size_t index, const std::optional<T>& parsed,
+                     protocol::ScpiError refusal, const char* why, T& value);
     bool numberParam(Context& c, std::size_t index, double& value);
     bool boolParam(Context& c, std::size_t index, bool& value);
+    /// What a numeric setting takes: lo..hi (lo itself refused when loOpen), only whole
+    /// numbers when `whole`.
+    struct Accepts {
+        double lo, hi;
+        bool loOpen = false;
+        bool whole = false;
+    };
+    /// True when `accepts` takes v; otherwise -222 with `refusal`, in which "{}" stands for
+    /// the parameter as sent.
+    bool accepted(Context& c, double v, const Accepts& accepts, const std::string& refusal);
+    /// A set form's one parameter: a number `accepts` takes (requireParams, numberParam,
+    /// accepted), or a bool.
+    bool numberSetting(Context& c, const Accepts& accepts, const std::string& refusal,
+                       double& value);
+    bool boolSetting(Context& c, bool& value);
+    /// The entry of a number every channel has: the query formats it with `decimals`, the
+    /// set form stores what `accepts` takes (numberSetting).
+    using ChannelNumber = double& (*)(Channel&);
+    static Entry channelNumberEntry(std::vector<std::string> pattern, ChannelNumber number,
+                                    int decimals, Accepts accepts, std::string refusal);
+    /// The entry of a channel's on/off state: the query answers 1 or 0, the set form calls
+    /// `change` with the value sent when it differs from the present one.
+    using ChannelSwitch = void (*)(Firmware&, Context&, Channel&, bool on);
+    static Entry channelSwitchEntry(std::vector<std::string> pattern, bool Channel::*state,
+                                    ChannelSwitch change);
     void setTargetCode(int channel, std::int32_t code);
     double positionNm(int channel) const;
     void rampAllToZero();

@@ -86,14 +86,11 @@ void Firmware::addHysteresisCommands() {
              }
              const auto n = static_cast<std::size_t>(count);
              const std::size_t expected = n == 0 ? 1 : 2 + 2 * n;
-             if (p.size() != expected) {
-                 fw.pushError(c.session,
-                              p.size() < expected ? ScpiError::MissingParameter
-                                                  : ScpiError::ParameterNotAllowed,
-                              std::to_string(n) + " operators take " + std::to_string(expected) +
-                                  " values (N,OFFSET,R0,W0,...), not " + std::to_string(p.size()));
+             if (!fw.paramsBetween(
+                     c, expected, expected,
+                     std::to_string(n) + " operators take " + std::to_string(expected) +
+                         " values (N,OFFSET,R0,W0,...), not " + std::to_string(p.size())))
                  return;
-             }
              Channel& ch = fw.channels_[c.channel];
              if (n == 0) {
                  fw.setHysteresisOn(ch, false);
@@ -130,22 +127,16 @@ void Firmware::addHysteresisCommands() {
                  ch.positionMode = positioning;
              }
          })},
-        {{"HYSTeresis#", "STATe"},
-         h([](Firmware& fw, Context& c) {
-             c.response = fw.channels_[c.channel].hysteresisOn ? "1" : "0";
-         }),
-         h([](Firmware& fw, Context& c) {
-             bool on = false;
-             if (!fw.requireParams(c, 1) || !fw.boolParam(c, 0, on))
-                 return;
-             Channel& ch = fw.channels_[c.channel];
-             if (on && !ch.hysteresis.hasModel()) {
-                 fw.pushError(c.session, ScpiError::SettingsConflict,
-                              "no hysteresis model set (HYST:MOD first)");
-                 return;
-             }
-             fw.setHysteresisOn(ch, on);
-         })},
+        // On, it has a model (HYST:MOD 0 switches it off first).
+        channelSwitchEntry({"HYSTeresis#", "STATe"}, &Channel::hysteresisOn,
+                           [](Firmware& fw, Context& c, Channel& ch, bool on) {
+                               if (on && !ch.hysteresis.hasModel()) {
+                                   fw.pushError(c.session, ScpiError::SettingsConflict,
+                                                "no hysteresis model set (HYST:MOD first)");
+                                   return;
+                               }
+                               fw.setHysteresisOn(ch, on);
+                           }),
         {{"SERVo#", "HYSTeresis", "MODE"},
          h([](Firmware& fw, Context& c) {
              c.response = fw.channels_[c.channel].hysteresisMode == control::HysteresisMode::Cascade
@@ -175,18 +166,13 @@ void Firmware::addHysteresisCommands() {
         {{"SOURce#", "POSition"},
          h([](Firmware& fw, Context& c) {
              const Channel& ch = fw.channels_[c.channel];
-             c.response = formatNumber((ch.positionCounts - ch.plant.params().offsetCounts) *
-                                           ch.plant.params().nmPerCount,
-                                       3);
+             c.response = formatNumber(fw.nmFromCounts(ch, ch.positionCounts), 3);
          }),
          h([](Firmware& fw, Context& c) {
              double nm = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, nm))
+             if (!fw.numberSetting(c, {-kPositionBoundNm, kPositionBoundNm},
+                                   "position beyond +-1 mm", nm))
                  return;
-             if (std::abs(nm) > 1e6) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange, "position beyond +-1 mm");
-                 return;
-             }
              Channel& ch = fw.channels_[c.channel];
              if (!ch.hysteresisOn) {
                  fw.pushError(c.session, ScpiError::SettingsConflict,
@@ -202,7 +188,7 @@ void Firmware::addHysteresisCommands() {
                  ch.hysteresis.engage();
                  ch.positionMode = true;
              }
-             ch.positionCounts = nm / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
+             ch.positionCounts = fw.countsFromNm(ch, nm);
          })},
     };
     table_.insert(table_.end(), entries.begin(), entries.end());

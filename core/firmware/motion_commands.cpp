@@ -30,9 +30,12 @@ double Firmware::countsFromNm(const Channel& ch, double nm) const {
     return nm / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
 }
 
-double Firmware::setpointNm(const Channel& ch) const {
-    const double counts = ch.closedLoop ? ch.setpointCounts : ch.positionCounts;
+double Firmware::nmFromCounts(const Channel& ch, double counts) const {
     return (counts - ch.plant.params().offsetCounts) * ch.plant.params().nmPerCount;
+}
+
+double Firmware::setpointNm(const Channel& ch) const {
+    return nmFromCounts(ch, ch.closedLoop ? ch.setpointCounts : ch.positionCounts);
 }
 
 bool Firmware::withinLimits(Context& c, int channel, double nm) {
@@ -55,8 +58,7 @@ bool Firmware::openLoopWithinLimits(Context& c, std::int32_t code) {
     if (!limited || !ch.hysteresis.hasModel())
         return true;  // without a model the controller cannot tell where a voltage puts it
     control::PrandtlIshlinskii model = ch.hysteresis.model();
-    const double counts = model.update(code);
-    const double nm = (counts - ch.plant.params().offsetCounts) * ch.plant.params().nmPerCount;
+    const double nm = nmFromCounts(ch, model.update(code));
     if (nm >= ch.limitMinNm && nm <= ch.limitMaxNm)
         return true;
     const bool low = nm < ch.limitMinNm;
@@ -208,37 +210,13 @@ void Firmware::addMotionCommands() {
         return true;
     };
     const std::vector<Entry> entries = {
-        {{"SERVo#", "VELocity"},
-         h([](Firmware& fw, Context& c) {
-             c.response = formatNumber(fw.channels_[c.channel].motionLimits.velocity, 6);
-         }),
-         h([](Firmware& fw, Context& c) {
-             double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
-                 return;
-             if (!(v >= 0 && v <= 1e7)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "velocity " + c.cmd.params[0] + " nm/s outside 0 (step) .. 1e7 nm/s");
-                 return;
-             }
-             fw.channels_[c.channel].motionLimits.velocity = v;
-         })},
-        {{"SERVo#", "ACCeleration"},
-         h([](Firmware& fw, Context& c) {
-             c.response = formatNumber(fw.channels_[c.channel].motionLimits.acceleration, 6);
-         }),
-         h([](Firmware& fw, Context& c) {
-             double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
-                 return;
-             if (!(v >= 0 && v <= 1e9)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "acceleration " + c.cmd.params[0] +
-                                  " nm/s^2 outside 0 (unlimited) .. 1e9 nm/s^2");
-                 return;
-             }
-             fw.channels_[c.channel].motionLimits.acceleration = v;
-         })},
+        channelNumberEntry(
+            {"SERVo#", "VELocity"}, [](Channel& ch) -> double& { return ch.motionLimits.velocity; },
+            6, {0, 1e7}, "velocity {} nm/s outside 0 (step) .. 1e7 nm/s"),
+        channelNumberEntry(
+            {"SERVo#", "ACCeleration"},
+            [](Channel& ch) -> double& { return ch.motionLimits.acceleration; }, 6, {0, 1e9},
+            "acceleration {} nm/s^2 outside 0 (unlimited) .. 1e9 nm/s^2"),
         {{"SERVo#", "TARGet"},
          h([](Firmware& fw, Context& c) {
              c.response = formatNumber(fw.channels_[c.channel].motion.target(), 3);
@@ -266,36 +244,13 @@ void Firmware::addMotionCommands() {
              c.response = fw.channels_[c.channel].onTarget ? "1" : "0";
          }),
          {}},
-        {{"SERVo#", "ONTarget", "WINDow"},
-         h([](Firmware& fw, Context& c) {
-             c.response = formatNumber(fw.channels_[c.channel].onTargetWindowNm, 6);
-         }),
-         h([](Firmware& fw, Context& c) {
-             double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
-                 return;
-             if (!(v > 0 && v <= 1e5)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "on-target window " + c.cmd.params[0] + " nm outside (0, 1e5] nm");
-                 return;
-             }
-             fw.channels_[c.channel].onTargetWindowNm = v;
-         })},
-        {{"SERVo#", "ONTarget", "TIME"},
-         h([](Firmware& fw, Context& c) {
-             c.response = formatNumber(fw.channels_[c.channel].onTargetTimeS, 6);
-         }),
-         h([](Firmware& fw, Context& c) {
-             double v = 0;
-             if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
-                 return;
-             if (!(v >= 0 && v <= 3600)) {
-                 fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              "on-target time " + c.cmd.params[0] + " s outside 0..3600 s");
-                 return;
-             }
-             fw.channels_[c.channel].onTargetTimeS = v;
-         })},
+        channelNumberEntry(
+            {"SERVo#", "ONTarget", "WINDow"},
+            [](Channel& ch) -> double& { return ch.onTargetWindowNm; }, 6, {0, 1e5, true},
+            "on-target window {} nm outside (0, 1e5] nm"),
+        channelNumberEntry(
+            {"SERVo#", "ONTarget", "TIME"}, [](Channel& ch) -> double& { return ch.onTargetTimeS; },
+            6, {0, 3600}, "on-target time {} s outside 0..3600 s"),
         {{"SERVo#", "LIMit"},
          h([](Firmware& fw, Context& c) {
              const Channel& ch = fw.channels_[c.channel];
@@ -332,13 +287,8 @@ void Firmware::addMotionCommands() {
          h([manipulatorOk](Firmware& fw, Context& c) {
              if (!manipulatorOk(fw, c))
                  return;
-             if (c.cmd.params.size() != 3) {
-                 fw.pushError(c.session,
-                              c.cmd.params.size() < 3 ? ScpiError::MissingParameter
-                                                      : ScpiError::ParameterNotAllowed,
-                              "expected X,Y,Z in nm");
+             if (!fw.paramsBetween(c, 3, 3, "expected X,Y,Z in nm"))
                  return;
-             }
              std::array<double, 3> target{};
              for (std::size_t i = 0; i < 3; ++i)
                  if (!fw.numberParam(c, i, target[i]))

@@ -51,7 +51,7 @@ void Firmware::applySequence(Channel& ch) {
     }
     const double v = ch.sequence->valueAt(t);
     if (ch.sequenceInNm) {
-        const double counts = v / ch.plant.params().nmPerCount + ch.plant.params().offsetCounts;
+        const double counts = countsFromNm(ch, v);
         if (ch.closedLoop)
             ch.setpointCounts = counts;
         else if (ch.positionMode)
@@ -170,7 +170,7 @@ void Firmware::setTargetCode(int channel, std::int32_t code) {
 
 double Firmware::positionNm(int channel) const {
     const Channel& ch = channels_[channel];
-    return (ch.counts - ch.plant.params().offsetCounts) * ch.plant.params().nmPerCount;
+    return nmFromCounts(ch, ch.counts);
 }
 
 void Firmware::startSequence(Context& c, Sequence seq) {

@@ -136,14 +136,9 @@ void Firmware::addStateCommands() {
     auto h = [](auto f) -> Handler { return f; };
     auto registerParam = [](Firmware& fw, Context& c, std::size_t* reg) {
         double v = 0;
-        if (!fw.requireParams(c, 1) || !fw.numberParam(c, 0, v))
+        if (!fw.numberSetting(c, {0, kStateRegisters - 1, false, true},
+                              "register {} outside 0.." + std::to_string(kStateRegisters - 1), v))
             return false;
-        if (!(v >= 0 && v < kStateRegisters && v == std::floor(v))) {
-            fw.pushError(c.session, ScpiError::DataOutOfRange,
-                         "register " + c.cmd.params[0] + " outside 0.." +
-                             std::to_string(kStateRegisters - 1));
-            return false;
-        }
         *reg = static_cast<std::size_t>(v);
         return true;
     };

@@ -837,21 +837,14 @@ void AppSession::moveTo(int channel, double nm, device::Controller::Done done) {
         log(why, Event::Level::Warning);
         return refuseLater(this, done, why);
     }
-    device_.moveTo(channel, nm, [this, channel, nm, done](const device::Reply& r) {
-        if (r.ok)
-            log(tr("channel %1 (%2): moving to %3 nm")
-                    .arg(channel)
-                    .arg(channelName(channel))
-                    .arg(nm, 0, 'f', 1));
-        else
-            log(tr("channel %1: move to %2 nm refused: %3")
-                    .arg(channel)
-                    .arg(nm, 0, 'f', 1)
-                    .arg(r.error),
-                Event::Level::Error);
-        if (done)
-            done(r);
-    });
+    device_.moveTo(
+        channel, nm,
+        loggedReply(tr("channel %1 (%2): moving to %3 nm")
+                        .arg(channel)
+                        .arg(channelName(channel))
+                        .arg(nm, 0, 'f', 1),
+                    tr("channel %1: move to %2 nm refused: %3").arg(channel).arg(nm, 0, 'f', 1),
+                    std::move(done)));
 }
 
 void AppSession::moveManipulator(int manipulator, const std::array<double, 3>& nm,
@@ -890,42 +883,28 @@ void AppSession::stopMove(int channel, device::Controller::Done done) {
 void AppSession::setPositioning(int channel, const device::PositioningSettings& settings,
                                 device::Controller::Done done) {
     device_.setPositioning(
-        channel, settings, [this, channel, settings, done](const device::Reply& r) {
-            if (r.ok) {
-                if (auto& known = deviceSettings_[static_cast<std::size_t>(channel - 1)])
-                    known->positioning = settings;
-            } else {
-                log(tr("channel %1: positioning settings refused: %2").arg(channel).arg(r.error),
-                    Event::Level::Error);
-            }
-            if (done)
-                done(r);
-        });
+        channel, settings,
+        loggedReply({}, tr("channel %1: positioning settings refused: %2").arg(channel),
+                    std::move(done), [this, channel, settings] {
+                        if (auto& known = deviceSettings_[static_cast<std::size_t>(channel - 1)])
+                            known->positioning = settings;
+                    }));
 }
 
 void AppSession::saveToController(int reg, device::Controller::Done done) {
-    device_.saveSettings(reg, [this, reg, done](const device::Reply& r) {
-        log(r.ok ? tr("the controller saved its settings to register %1 (*SAV %1)").arg(reg)
-                 : tr("the controller did not save its settings: %1").arg(r.error),
-            r.ok ? Event::Level::Info : Event::Level::Error);
-        if (done)
-            done(r);
-    });
+    device_.saveSettings(
+        reg, loggedReply(tr("the controller saved its settings to register %1 (*SAV %1)").arg(reg),
+                         tr("the controller did not save its settings: %1"), std::move(done)));
 }
 
 void AppSession::recallFromController(int reg, device::Controller::Done done) {
-    device_.recallSettings(reg, [this, reg, done](const device::Reply& r) {
-        if (r.ok) {
-            log(tr("the controller recalled register %1 (*RCL %1)").arg(reg));
-            settingsReadReason_ = tr("after the recall");
-            readDeviceSettings();
-        } else {
-            log(tr("the controller did not recall register %1: %2").arg(reg).arg(r.error),
-                Event::Level::Error);
-        }
-        if (done)
-            done(r);
-    });
+    device_.recallSettings(reg,
+                           loggedReply(tr("the controller recalled register %1 (*RCL %1)").arg(reg),
+                                       tr("the controller did not recall register %1: %2").arg(reg),
+                                       std::move(done), [this] {
+                                           settingsReadReason_ = tr("after the recall");
+                                           readDeviceSettings();
+                                       }));
 }
 
 const std::optional<device::ChannelSettings>& AppSession::deviceSettings(int channel) const {
@@ -1044,43 +1023,48 @@ void AppSession::coarseStop(int channel, device::Controller::Done done) {
 }
 
 void AppSession::coarseZero(int channel, device::Controller::Done done) {
-    device_.coarseZero(channel, [this, channel, done](const device::Reply& r) {
-        if (r.ok) {
-            if (const auto it = coarseRuns_.find(channel); it != coarseRuns_.end())
-                it->second.countKnown = false;
-            log(tr("%1: step count zeroed").arg(coarseAxisName(channel)));
-        } else {
-            log(tr("%1: zeroing the count refused: %2").arg(coarseAxisName(channel)).arg(r.error),
-                Event::Level::Error);
-        }
-        if (done)
-            done(r);
-    });
+    device_.coarseZero(
+        channel,
+        loggedReply({}, tr("%1: zeroing the count refused: %2").arg(coarseAxisName(channel)),
+                    std::move(done), [this, channel] {
+                        if (const auto it = coarseRuns_.find(channel); it != coarseRuns_.end())
+                            it->second.countKnown = false;
+                        log(tr("%1: step count zeroed").arg(coarseAxisName(channel)));
+                    }));
 }
 
 void AppSession::setCoarseFrequency(int channel, double hz, device::Controller::Done done) {
-    device_.setCoarseFrequency(channel, hz, [this, channel, hz, done](const device::Reply& r) {
-        if (r.ok)
-            log(tr("%1 steps at %2 Hz").arg(coarseAxisName(channel)).arg(hz));
-        else
-            log(tr("%1: %2 Hz refused: %3").arg(coarseAxisName(channel)).arg(hz).arg(r.error),
-                Event::Level::Error);
-        if (done)
-            done(r);
-    });
+    device_.setCoarseFrequency(
+        channel, hz,
+        loggedReply(tr("%1 steps at %2 Hz").arg(coarseAxisName(channel)).arg(hz),
+                    tr("%1: %2 Hz refused: %3").arg(coarseAxisName(channel)).arg(hz),
+                    std::move(done)));
 }
 
 void AppSession::setCoarseAmplitude(int channel, double volts, device::Controller::Done done) {
     device_.setCoarseAmplitude(
-        channel, volts, [this, channel, volts, done](const device::Reply& r) {
-            if (r.ok)
-                log(tr("%1 steps at %2 V").arg(coarseAxisName(channel)).arg(volts));
-            else
-                log(tr("%1: %2 V refused: %3").arg(coarseAxisName(channel)).arg(volts).arg(r.error),
-                    Event::Level::Error);
-            if (done)
-                done(r);
-        });
+        channel, volts,
+        loggedReply(tr("%1 steps at %2 V").arg(coarseAxisName(channel)).arg(volts),
+                    tr("%1: %2 V refused: %3").arg(coarseAxisName(channel)).arg(volts),
+                    std::move(done)));
+}
+
+device::Controller::Done AppSession::loggedReply(const QString& carried, const QString& refused,
+                                                 device::Controller::Done done,
+                                                 std::function<void()> onOk) {
+    return [this, carried, refused, done = std::move(done),
+            onOk = std::move(onOk)](const device::Reply& r) {
+        if (r.ok) {
+            if (!carried.isEmpty())
+                log(carried);
+            if (onOk)
+                onOk();
+        } else {
+            log(refused.arg(r.error), Event::Level::Error);
+        }
+        if (done)
+            done(r);
+    };
 }
 
 void AppSession::coarseState(int channel, device::Controller::Value<device::CoarseState> done) {

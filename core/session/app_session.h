@@ -274,6 +274,12 @@ private:
     };
     void pollCoarse();
     void endCoarseRun(int channel, quint64 id, qint64 count);
+    /// The answer to a command, logged: `carried` (skipped when empty) and then `onOk` when
+    /// it was carried out, else `refused` with the controller's reason for its last
+    /// placeholder, as an error; then `done`.
+    device::Controller::Done loggedReply(const QString& carried, const QString& refused,
+                                         device::Controller::Done done,
+                                         std::function<void()> onOk = {});
 
     device::DeviceClient client_;
     device::Controller device_{client_};

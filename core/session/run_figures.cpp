@@ -89,6 +89,23 @@ FigureSeries sampled(const std::vector<store::SampleRecord>& samples, FigureSeri
     return s;
 }
 
+Figure figure(const QString& title, const QString& xTitle, const QString& yTitle) {
+    Figure g;
+    g.title = title;
+    g.xTitle = xTitle;
+    g.yTitle = yTitle;
+    return g;
+}
+
+// The output of the run against time.
+Figure outputFigure(const std::vector<store::SampleRecord>& samples, FigureSeries::Style style) {
+    Figure g = figure(RunFigures::tr("The output"), RunFigures::tr("time from the start [s]"),
+                      RunFigures::tr("output [V]"));
+    g.series.push_back(sampled(samples, series(RunFigures::tr("output"), Tone::Output, style, 1.2),
+                               [](const store::SampleRecord& s) { return s.volts; }));
+    return g;
+}
+
 AxisRange widened(double lo, double hi, double share) {
     if (!(lo <= hi))
         return {0, 1};
@@ -156,10 +173,9 @@ void describeInit(RunFigures& f, const QJsonObject& r,
                               : QString())
                      .arg(r[QLatin1String("samples")].toInt())
                      .arg(fmt(r[QLatin1String("duration_s")], 2, RunFigures::tr("s")));
-    Figure fig;
-    fig.title = RunFigures::tr("The readings at rest and their mean");
-    fig.xTitle = RunFigures::tr("time from the start [s]");
-    fig.yTitle = RunFigures::tr("displacement [nm]");
+    Figure fig =
+        figure(RunFigures::tr("The readings at rest and their mean"),
+               RunFigures::tr("time from the start [s]"), RunFigures::tr("displacement [nm]"));
     fig.series.push_back(sampled(samples,
                                  series(RunFigures::tr("readings"), Tone::Measured, Style::Dots),
                                  [](const store::SampleRecord& s) { return s.positionNm; }));
@@ -183,16 +199,12 @@ void describeSweep(RunFigures& f, const QJsonObject& r) {
     // Each point: [code, volts, counts, ..., ascending].
     const QJsonArray points = r[QLatin1String("points")].toArray();
     const Style style = points.size() > 400 ? Style::Line : Style::Dots;
-    Figure main;
-    main.title = RunFigures::tr("The sweep's branches and eq. (2)'s line (Fig. 5)");
-    main.xTitle = RunFigures::tr("output [V]");
-    main.yTitle = RunFigures::tr("sensor [counts]");
+    Figure main = figure(RunFigures::tr("The sweep's branches and eq. (2)'s line (Fig. 5)"),
+                         RunFigures::tr("output [V]"), RunFigures::tr("sensor [counts]"));
     FigureSeries up = series(RunFigures::tr("ascending"), Tone::Measured, style);
     FigureSeries down = series(RunFigures::tr("descending"), Tone::Descending, style);
-    Figure second;
-    second.title = RunFigures::tr("The residuals of eq. (2)'s line");
-    second.xTitle = RunFigures::tr("output [V]");
-    second.yTitle = RunFigures::tr("residual [counts]");
+    Figure second = figure(RunFigures::tr("The residuals of eq. (2)'s line"),
+                           RunFigures::tr("output [V]"), RunFigures::tr("residual [counts]"));
     FigureSeries resUp = series(RunFigures::tr("ascending"), Tone::Measured, Style::Dots);
     FigureSeries resDown = series(RunFigures::tr("descending"), Tone::Descending, Style::Dots);
     for (const auto& v : points) {
@@ -241,10 +253,9 @@ void describeStep(RunFigures& f, const QJsonObject& r,
                                   : RunFigures::tr(" (not settled before the end of the record)"))
                      .arg(r[QLatin1String("samples")].toInt())
                      .arg(fmt(r[QLatin1String("ts")], 3, RunFigures::tr("s")));
-    Figure main;
-    main.title = RunFigures::tr("The step response with its settling band");
-    main.xTitle = RunFigures::tr("time from the start [s]");
-    main.yTitle = RunFigures::tr("sensor [counts]");
+    Figure main =
+        figure(RunFigures::tr("The step response with its settling band"),
+               RunFigures::tr("time from the start [s]"), RunFigures::tr("sensor [counts]"));
     main.series.push_back(sampled(samples, series(RunFigures::tr("response"), Tone::Measured),
                                   [](const store::SampleRecord& s) { return s.counts; }));
     if (r.contains(QLatin1String("y1_counts"))) {
@@ -256,13 +267,7 @@ void describeStep(RunFigures& f, const QJsonObject& r,
             main.markers.push_back(vline(stepAt + r[QLatin1String("settling_time_s")].toDouble(),
                                          RunFigures::tr("settled"), Tone::Predicted));
     }
-    Figure second;
-    second.title = RunFigures::tr("The output");
-    second.xTitle = RunFigures::tr("time from the start [s]");
-    second.yTitle = RunFigures::tr("output [V]");
-    second.series.push_back(
-        sampled(samples, series(RunFigures::tr("output"), Tone::Output, Style::Steps, 1.2),
-                [](const store::SampleRecord& s) { return s.volts; }));
+    Figure second = outputFigure(samples, Style::Steps);
     f.figures.push_back(std::move(main));
     f.figures.push_back(std::move(second));
 }
@@ -276,17 +281,13 @@ void describeVerify(RunFigures& f, const QJsonObject& r) {
     table.header = {RunFigures::tr("target [counts]"), RunFigures::tr("input [code]"),
                     RunFigures::tr("measured [counts]"), RunFigures::tr("error [counts]"),
                     RunFigures::tr("error [% of range]")};
-    Figure main;
-    main.title = RunFigures::tr("Target against measured (eqs. (8)-(9))");
-    main.xTitle = RunFigures::tr("target [counts]");
-    main.yTitle = RunFigures::tr("output [counts]");
+    Figure main = figure(RunFigures::tr("Target against measured (eqs. (8)-(9))"),
+                         RunFigures::tr("target [counts]"), RunFigures::tr("output [counts]"));
     main.maxXTicks = 3;  // five-digit counts on a narrow plot
     FigureSeries target = series(RunFigures::tr("target"), Tone::Reference, Style::Line, 1.0);
     FigureSeries measured = series(RunFigures::tr("measured"), Tone::Measured, Style::Dots);
-    Figure second;
-    second.title = RunFigures::tr("The error at each target");
-    second.xTitle = RunFigures::tr("target [counts]");
-    second.yTitle = RunFigures::tr("error [% of range]");
+    Figure second = figure(RunFigures::tr("The error at each target"),
+                           RunFigures::tr("target [counts]"), RunFigures::tr("error [% of range]"));
     second.maxXTicks = 4;
     FigureSeries err = series(RunFigures::tr("error"), Tone::Descending, Style::Sticks, 3.0);
     for (const auto& v : points) {
@@ -386,13 +387,7 @@ void describeClosedLoop(RunFigures& f, const QJsonObject& r,
             sampled(samples, series(RunFigures::tr("measured"), Tone::Measured, Style::Line, 1.6),
                     [](const store::SampleRecord& s) { return s.positionNm; }));
     }
-    Figure second;
-    second.title = RunFigures::tr("The output");
-    second.xTitle = RunFigures::tr("time from the start [s]");
-    second.yTitle = RunFigures::tr("output [V]");
-    second.series.push_back(
-        sampled(samples, series(RunFigures::tr("output"), Tone::Output, Style::Line, 1.2),
-                [](const store::SampleRecord& s) { return s.volts; }));
+    Figure second = outputFigure(samples, Style::Line);
     f.figures.push_back(std::move(main));
     f.figures.push_back(std::move(second));
 }

@@ -31,6 +31,25 @@ std::optional<int> toInt(const QString& s) {
     return ok ? std::optional<int>(v) : std::nullopt;
 }
 
+// The fields as numbers: `count` of them, each a finite number.
+std::optional<std::vector<double>> numbers(const QStringList& fields, int count) {
+    if (fields.size() != count)
+        return std::nullopt;
+    std::vector<double> v;
+    for (const QString& s : fields) {
+        const auto x = toDouble(s);
+        if (!x)
+            return std::nullopt;
+        v.push_back(*x);
+    }
+    return v;
+}
+
+// `count` numbers separated by ',' or ';'.
+std::optional<std::vector<double>> numbers(const QString& text, int count) {
+    return numbers(text.split(QRegularExpression(QStringLiteral("[,;]"))), count);
+}
+
 // The SERV:REF:FILT parameters (and its query's answer): "FR","FU"[,T1,A1,...], every
 // digit a double needs, so the device runs exactly the filter that was designed.
 QString referenceFilterParams(const control::ReferenceFilter& f) {
@@ -149,14 +168,10 @@ void Controller::counts(int ch, Value<int> done) {
 void Controller::calibration(int ch, Value<Calibration> done) {
     queryValue<Calibration>(QStringLiteral("CAL%1:OFFS?;SCAL?").arg(ch), std::move(done),
                             [](const QString& text) -> std::optional<Calibration> {
-                                const QStringList parts = text.split(QLatin1Char(';'));
-                                if (parts.size() != 2)
+                                const auto v = numbers(text.split(QLatin1Char(';')), 2);
+                                if (!v || (*v)[1] <= 0)
                                     return std::nullopt;
-                                const auto offset = toDouble(parts[0]);
-                                const auto scale = toDouble(parts[1]);
-                                if (!offset || !scale || *scale <= 0)
-                                    return std::nullopt;
-                                return Calibration{*offset, *scale};
+                                return Calibration{(*v)[0], (*v)[1]};
                             });
 }
 
@@ -181,16 +196,10 @@ void Controller::channelSnapshot(int ch, Value<ChannelSnapshot> done) {
     queryValue<ChannelSnapshot>(
         QStringLiteral("MEAS%1:COUN?;:CAL%1:OFFS?;SCAL?;:SOUR%1:SLEW?;:MEAS%1:DAC?").arg(ch),
         std::move(done), [](const QString& text) -> std::optional<ChannelSnapshot> {
-            const QStringList f = text.split(QLatin1Char(';'));
-            if (f.size() != 5)
+            const auto f = numbers(text.split(QLatin1Char(';')), 5);
+            if (!f)
                 return std::nullopt;
-            double v[5] = {};
-            for (int i = 0; i < 5; ++i) {
-                const auto x = toDouble(f[i]);
-                if (!x)
-                    return std::nullopt;
-                v[i] = *x;
-            }
+            const std::vector<double>& v = *f;
             if (!(v[2] > 0) || !(v[3] > 0))
                 return std::nullopt;
             return ChannelSnapshot{v[0], {v[1], v[2]}, v[3], v[4]};
@@ -256,28 +265,22 @@ void Controller::setPidGains(int ch, const control::PidGains& g, Done done) {
 }
 
 void Controller::pidGains(int ch, Value<control::PidGains> done) {
-    queryValue<control::PidGains>(
-        QStringLiteral("SERV%1:PID?;:SERV%1:PID:WEIG?").arg(ch), std::move(done),
-        [](const QString& text) -> std::optional<control::PidGains> {
-            const QStringList f = text.split(QRegularExpression(QStringLiteral("[,;]")));
-            if (f.size() != 6)
-                return std::nullopt;
-            double v[6];
-            for (int i = 0; i < 6; ++i) {
-                const auto x = toDouble(f[i]);
-                if (!x)
-                    return std::nullopt;
-                v[i] = *x;
-            }
-            control::PidGains g;
-            g.kp = v[0];
-            g.ki = v[1];
-            g.kd = v[2];
-            g.n = v[3];
-            g.b = v[4];
-            g.c = v[5];
-            return g;
-        });
+    queryValue<control::PidGains>(QStringLiteral("SERV%1:PID?;:SERV%1:PID:WEIG?").arg(ch),
+                                  std::move(done),
+                                  [](const QString& text) -> std::optional<control::PidGains> {
+                                      const auto f = numbers(text, 6);
+                                      if (!f)
+                                          return std::nullopt;
+                                      const std::vector<double>& v = *f;
+                                      control::PidGains g;
+                                      g.kp = v[0];
+                                      g.ki = v[1];
+                                      g.kd = v[2];
+                                      g.n = v[3];
+                                      g.b = v[4];
+                                      g.c = v[5];
+                                      return g;
+                                  });
 }
 
 void Controller::setReferenceFilter(int ch, const control::ReferenceFilter& f, Done done) {
@@ -369,20 +372,6 @@ namespace {
 // 17 significant digits: the device parses back the very double, and formats it the same.
 QString exact(double v) {
     return QString::fromStdString(ident::formatNumber(v, 17));
-}
-
-std::optional<std::vector<double>> numbers(const QString& text, int count) {
-    const QStringList f = text.split(QRegularExpression(QStringLiteral("[,;]")));
-    if (f.size() != count)
-        return std::nullopt;
-    std::vector<double> v;
-    for (const QString& s : f) {
-        const auto x = toDouble(s);
-        if (!x)
-            return std::nullopt;
-        v.push_back(*x);
-    }
-    return v;
 }
 
 constexpr double kPositionBoundNm = 1e6;  // the device's +-1 mm
@@ -893,14 +882,10 @@ void Controller::coarseSettings(int ch, Value<CoarseSettings> done) {
         return;
     queryValue<CoarseSettings>(QStringLiteral("COAR%1:FREQ?;AMPL?").arg(ch), std::move(done),
                                [](const QString& text) -> std::optional<CoarseSettings> {
-                                   const QStringList f = text.split(QLatin1Char(';'));
-                                   if (f.size() != 2)
+                                   const auto v = numbers(text.split(QLatin1Char(';')), 2);
+                                   if (!v)
                                        return std::nullopt;
-                                   const auto hz = toDouble(f[0]);
-                                   const auto volts = toDouble(f[1]);
-                                   if (!hz || !volts)
-                                       return std::nullopt;
-                                   return CoarseSettings{*hz, *volts};
+                                   return CoarseSettings{(*v)[0], (*v)[1]};
                                });
 }
 

@@ -138,25 +138,36 @@ double linearShare() {
     return share;
 }
 
-// The paper's eq. (1), rescaled so that its steady state is eq. (2): y = 1.3 u - 2634.6.
-PlantParams paperChannel(int channel, double noiseRmsCounts) {
+// What the physical profiles share: the nonlinearities, the creep's part of the
+// steady-state gain dcGain (the linear part's DC gain is *linearGain = dcGain x
+// linearShare()), the sensor's offset, scale and noise. The profile adds its dynamics
+// and amplifier.
+PlantParams physicalStack(double dcGain, double noiseRmsCounts, double* linearGain) {
     PlantParams p;
     addNonlinearities(p);
+    *linearGain = dcGain * linearShare();
+    for (auto& term : p.creep)
+        term.gain *= *linearGain;
+    p.offsetCounts = -2634.6;
+    p.nmPerCount = 0.25;
+    p.noiseRmsCounts = noiseRmsCounts;
+    return p;
+}
+
+// The paper's eq. (1), rescaled so that its steady state is eq. (2): y = 1.3 u - 2634.6.
+PlantParams paperChannel(int channel, double noiseRmsCounts) {
     const double dcGainEq1 = 5.7117e-4 / 4.3183e-4;  // 1.32267
     // Channels differ slightly, as real stacks do: +-2% gain, +-3% time scale.
     const double gainSpread = 1.0 + 0.02 * std::sin(1.7 * channel);
     const double timeScale = 1.0 + 0.03 * std::cos(2.3 * channel);
     const double dcGain = (channel == 0 ? 1.0 : gainSpread) * 1.3;
-    const double k = dcGain * linearShare() / dcGainEq1;
-    for (auto& term : p.creep)
-        term.gain *= dcGain * linearShare();
+    double linearGain = 0;
+    PlantParams p = physicalStack(dcGain, noiseRmsCounts, &linearGain);
+    const double k = linearGain / dcGainEq1;
     const double a = (channel == 0 ? 1.0 : timeScale);
     // G(s/a) keeps the DC gain and scales every time constant by a.
     p.dynamics.num = {-0.024 * k / a, 5.7117e-4 * k / (a * a)};
     p.dynamics.den = {1.0, 0.0277 / a, 4.3183e-4 / (a * a)};
-    p.offsetCounts = -2634.6;
-    p.nmPerCount = 0.25;
-    p.noiseRmsCounts = noiseRmsCounts;
     p.ampBandwidthHz = 2000.0;
     p.ampSlewVoltsPerS = 1.0e4;
     return p;
@@ -166,20 +177,14 @@ PlantParams paperChannel(int channel, double noiseRmsCounts) {
 // damping (zeta 0.05), millisecond response, the same gain, offset and nonlinearities.
 // Run it with a servo rate of 10 kHz to resolve the resonance.
 PlantParams stackChannel(int channel, double noiseRmsCounts) {
-    PlantParams p;
-    addNonlinearities(p);
     const double fn = 1000.0 * (channel == 0 ? 1.0 : 1.0 + 0.04 * std::sin(1.3 * channel));
     const double wn = 2.0 * M_PI * fn;
     const double zeta = 0.05;
     const double dcGain = 1.3;
-    const double k = dcGain * linearShare();
-    for (auto& term : p.creep)
-        term.gain *= k;
+    double k = 0;
+    PlantParams p = physicalStack(dcGain, noiseRmsCounts, &k);
     p.dynamics.num = {k * wn * wn};
     p.dynamics.den = {1.0, 2.0 * zeta * wn, wn * wn};
-    p.offsetCounts = -2634.6;
-    p.nmPerCount = 0.25;
-    p.noiseRmsCounts = noiseRmsCounts;
     p.ampBandwidthHz = 20000.0;
     p.ampSlewVoltsPerS = 1.0e5;
     return p;

@@ -6,28 +6,22 @@
 
 namespace piezo::plant {
 
-namespace {
-bool finite(double v) {
-    return std::isfinite(v);
-}
-}  // namespace
-
 std::string validateStickSlipParams(const StickSlipParams& p) {
-    if (!finite(p.stepNm) || p.stepNm <= 0)
+    if (!std::isfinite(p.stepNm) || p.stepNm <= 0)
         return "the step at the reference amplitude must be > 0 nm";
-    if (!finite(p.thresholdVolts) || p.thresholdVolts < 0)
+    if (!std::isfinite(p.thresholdVolts) || p.thresholdVolts < 0)
         return "the stick threshold must be >= 0 V";
-    if (!finite(p.referenceVolts) || p.referenceVolts <= p.thresholdVolts)
+    if (!std::isfinite(p.referenceVolts) || p.referenceVolts <= p.thresholdVolts)
         return "the reference amplitude must lie above the stick threshold";
-    if (!finite(p.backwardRatio) || p.backwardRatio <= 0 || p.backwardRatio > 2)
+    if (!std::isfinite(p.backwardRatio) || p.backwardRatio <= 0 || p.backwardRatio > 2)
         return "the backward/forward step ratio must lie in (0, 2]";
-    if (!finite(p.relativeSpread) || p.relativeSpread < 0 || p.relativeSpread > 0.5)
+    if (!std::isfinite(p.relativeSpread) || p.relativeSpread < 0 || p.relativeSpread > 0.5)
         return "the relative step spread must lie in 0..0.5";
-    if (!finite(p.travelNm) || p.travelNm <= 0)
+    if (!std::isfinite(p.travelNm) || p.travelNm <= 0)
         return "the travel must be > 0 nm";
-    if (!finite(p.endStopZoneNm) || p.endStopZoneNm < 0 || p.endStopZoneNm > p.travelNm / 2)
+    if (!std::isfinite(p.endStopZoneNm) || p.endStopZoneNm < 0 || p.endStopZoneNm > p.travelNm / 2)
         return "the end-stop load zone must lie in 0..travel/2";
-    if (!finite(p.startNm) || std::abs(p.startNm) > p.travelNm / 2)
+    if (!std::isfinite(p.startNm) || std::abs(p.startNm) > p.travelNm / 2)
         return "the start position must lie between the end stops";
     return {};
 }

@@ -125,185 +125,185 @@
         <translation>%1 über %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="209"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="217"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="214"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="222"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>Diagrammgröße %1 x %2 mm: jede Seite muss 10..2000 mm betragen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="224"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="232"/>
         <source>%1 could not be written</source>
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="115"/>
+        <location filename="../core/device/controller.cpp" line="134"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>Kanal %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="122"/>
+        <location filename="../core/device/controller.cpp" line="141"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>Kanal %1: DAC-Code %2 liegt außerhalb von 0..65535</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="129"/>
+        <location filename="../core/device/controller.cpp" line="148"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>Kanal %1: Anstiegsrate %2 V/s liegt außerhalb von (0, 1e6]</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="204"/>
+        <location filename="../core/device/controller.cpp" line="213"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>Übersicht über %1 Kanäle: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="245"/>
+        <location filename="../core/device/controller.cpp" line="254"/>
         <source>channel %1: %2</source>
         <translation>Kanal %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="247"/>
+        <location filename="../core/device/controller.cpp" line="256"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>Kanal %1: Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %2 und %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="285"/>
+        <location filename="../core/device/controller.cpp" line="288"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="294"/>
+        <location filename="../core/device/controller.cpp" line="297"/>
         <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
         <translation>Kanal %1: Der Referenzpfad braucht %2 Zeichen, mehr als eine Befehlszeile fasst (%3): weniger Impulse</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="317"/>
+        <location filename="../core/device/controller.cpp" line="320"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>Kanal %1: Der Referenzpfad ließ sich nicht zurücklesen: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="322"/>
+        <location filename="../core/device/controller.cpp" line="325"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>Kanal %1: Das Gerät liest einen anderen Referenzpfad zurück als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="364"/>
+        <location filename="../core/device/controller.cpp" line="367"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>Kanal %1: Der Sollwert ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="395"/>
+        <location filename="../core/device/controller.cpp" line="384"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Kanal %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="424"/>
+        <location filename="../core/device/controller.cpp" line="413"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>Kanal %1: Geschwindigkeit %2 nm/s außerhalb von 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="428"/>
+        <location filename="../core/device/controller.cpp" line="417"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>Kanal %1: Beschleunigung %2 nm/s² außerhalb von 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="433"/>
+        <location filename="../core/device/controller.cpp" line="422"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>Kanal %1: das Zielfenster muss 0..1e5 nm und seine Zeit 0..3600 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="438"/>
-        <location filename="../core/device/controller.cpp" line="498"/>
+        <location filename="../core/device/controller.cpp" line="427"/>
+        <location filename="../core/device/controller.cpp" line="487"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>Kanal %1: Grenzen %2..%3 nm: nötig ist Min &lt; Max innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="509"/>
-        <location filename="../core/device/controller.cpp" line="523"/>
-        <location filename="../core/device/controller.cpp" line="529"/>
-        <location filename="../core/device/controller.cpp" line="542"/>
+        <location filename="../core/device/controller.cpp" line="498"/>
+        <location filename="../core/device/controller.cpp" line="512"/>
+        <location filename="../core/device/controller.cpp" line="518"/>
+        <location filename="../core/device/controller.cpp" line="531"/>
         <source>manipulator %1: 1..%2</source>
         <translation>Manipulator %1: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="512"/>
+        <location filename="../core/device/controller.cpp" line="501"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Manipulator %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="553"/>
-        <location filename="../core/device/controller.cpp" line="560"/>
-        <location filename="../core/device/controller.cpp" line="587"/>
+        <location filename="../core/device/controller.cpp" line="542"/>
+        <location filename="../core/device/controller.cpp" line="549"/>
+        <location filename="../core/device/controller.cpp" line="576"/>
         <source>register %1: 0..%2</source>
         <translation>Register %1: 0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="602"/>
+        <location filename="../core/device/controller.cpp" line="591"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>Kanal %1: Hysteresemodell: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="621"/>
+        <location filename="../core/device/controller.cpp" line="610"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>Kanal %1: Das Gerät hält ein anderes Hysteresemodell als gesendet (zurückgelesen &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="651"/>
+        <location filename="../core/device/controller.cpp" line="640"/>
         <source>channel %1: position is not a number</source>
         <translation>Kanal %1: Die Position ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="685"/>
-        <location filename="../core/device/controller.cpp" line="725"/>
+        <location filename="../core/device/controller.cpp" line="674"/>
+        <location filename="../core/device/controller.cpp" line="714"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="692"/>
-        <location filename="../core/device/controller.cpp" line="732"/>
+        <location filename="../core/device/controller.cpp" line="681"/>
+        <location filename="../core/device/controller.cpp" line="721"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="761"/>
+        <location filename="../core/device/controller.cpp" line="750"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>Grobachse %1 gibt es nicht: Die Achsen sind 1..%2 (M1 X ... M4 Z)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="787"/>
+        <location filename="../core/device/controller.cpp" line="776"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>Grobachse %1: %2 Schritte sind mehr, als ein Lauf macht (höchstens %3 in jede Richtung)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="842"/>
+        <location filename="../core/device/controller.cpp" line="831"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>Grobachse %1: %2 Hz ist keine Schrittfrequenz (mindestens %3 Hz, höchstens die halbe Servorate)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="856"/>
+        <location filename="../core/device/controller.cpp" line="845"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>Grobachse %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="923"/>
+        <location filename="../core/device/controller.cpp" line="908"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>Grobachse %1: Dieser Controller hat keine wahre Position, die nur der Simulator kennt (SIM:COAR:TRUE?): %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="932"/>
+        <location filename="../core/device/controller.cpp" line="917"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="946"/>
+        <location filename="../core/device/controller.cpp" line="931"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="960"/>
+        <location filename="../core/device/controller.cpp" line="945"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -351,32 +351,32 @@
 <context>
     <name>SaturationText</name>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="196"/>
+        <location filename="../core/control/closed_loop.cpp" line="206"/>
         <source>saturates at both limits</source>
         <translation>sättigt an beiden Grenzen</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="197"/>
+        <location filename="../core/control/closed_loop.cpp" line="207"/>
         <source>saturates at the upper limit</source>
         <translation>sättigt an der oberen Grenze</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="198"/>
+        <location filename="../core/control/closed_loop.cpp" line="208"/>
         <source>saturates at the lower limit</source>
         <translation>sättigt an der unteren Grenze</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="199"/>
+        <location filename="../core/control/closed_loop.cpp" line="209"/>
         <source>saturates in the slew limit</source>
         <translation>sättigt in der Anstiegsbegrenzung</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="203"/>
+        <location filename="../core/control/closed_loop.cpp" line="213"/>
         <source>%1 from %2 s to %3 s (%4 s in all)</source>
         <translation>%1 von %2 s bis %3 s (insgesamt %4 s)</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="205"/>
+        <location filename="../core/control/closed_loop.cpp" line="215"/>
         <source>%1 (%2 s in all)</source>
         <translation>%1 (insgesamt %2 s)</translation>
     </message>
@@ -384,67 +384,67 @@
 <context>
     <name>piezo::control::Tuning</name>
     <message>
-        <location filename="../core/control/tuning.cpp" line="428"/>
+        <location filename="../core/control/tuning.cpp" line="475"/>
         <source>%1 (%2 codes below, %3 above the rest output)</source>
         <translation>%1 (%2 Codes unter, %3 über dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="485"/>
+        <location filename="../core/control/tuning.cpp" line="532"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>die Verstärkungen des Artikels, Abschnitt IV-C</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="504"/>
+        <location filename="../core/control/tuning.cpp" line="551"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC-PI auf K = %1, τ = %2 s, θ = %3 s, τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="565"/>
+        <location filename="../core/control/tuning.cpp" line="612"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>größte Durchtrittsfrequenz mit PM &gt;= %1° und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="634"/>
+        <location filename="../core/control/tuning.cpp" line="649"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>Überschwingen &lt;= %1 %, Unterschwingen &lt;= %2 % und Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="636"/>
+        <location filename="../core/control/tuning.cpp" line="651"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>Überschwingen &lt;= %1 % und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="657"/>
+        <location filename="../core/control/tuning.cpp" line="676"/>
         <source>min ITAE with %1</source>
         <translation>minimales ITAE mit %1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="756"/>
+        <location filename="../core/control/tuning.cpp" line="753"/>
         <source>input within %1..%2 x its final change (the range from the rest output, and once risen no lower than the stack comes back to through its hysteresis)</source>
         <translation>Eingang innerhalb %1..%2 x seiner Endänderung (der Bereich ab dem Ruhe-Ausgang, und nach dem Anstieg nicht tiefer, als der Stapel durch seine Hysterese zurückkommt)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="762"/>
+        <location filename="../core/control/tuning.cpp" line="759"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>Eingang innerhalb des %1..%2-Fachen seiner Endänderung (der Bereich ab dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="766"/>
+        <location filename="../core/control/tuning.cpp" line="763"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>Eingang &lt;= %1-fach seines Endwerts</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="769"/>
+        <location filename="../core/control/tuning.cpp" line="766"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>Rückführung: minimales IAE eines Lastsprungs mit Ms &lt;= %1; Führung: %2 Impulse auf einem %3-s-Raster, Unterschwingen &lt;= %4 %, Überschwingen &lt;= %5 %, %6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="779"/>
+        <location filename="../core/control/tuning.cpp" line="776"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>innerhalb des Bereichs schwingt kein Führungspfad im Tempo der Schranke ein; der beste im Bereich schwingt in %1 s ein</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="786"/>
+        <location filename="../core/control/tuning.cpp" line="783"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>innerhalb des Bereichs hält kein Führungspfad das Unterschwingen &lt;= %1 %; der beste im Bereich taucht %2 % ab und schwingt in %3 s ein</translation>
     </message>
@@ -1144,47 +1144,47 @@
         <translation>inverse: pi: %1 ergab keine steigende Gerade; ein Entwurf durch die Inverse braucht ihre Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="166"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="168"/>
         <source>there is no run %1 in the session</source>
         <translation>In der Sitzung gibt es keinen Lauf %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="172"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="174"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>Lauf %1 ist ein %2-Lauf (%3), kein abgeschlossener Sprungversuch oder Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="186"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="188"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>Lauf %1 hat %2 Abtastwerte auf Kanal %3; ein Sprungversuch braucht mindestens 10</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="200"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="202"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>Lauf %1, Abtastwert %2 (t = %3 s): kein %4; die Identifikation arbeitet in DAC-Codes und Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="207"/>
         <source>DAC code</source>
         <translation>DAC-Code</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="207"/>
         <source>sensor counts</source>
         <translation>Sensor-Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="227"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="229"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>Lauf %1, Abtastwert %2: Die Zeit %3 s liegt nicht nach der des vorigen Abtastwerts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="236"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="238"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>Lauf %1, Abtastwert %2: Der Schritt %3 s weicht um mehr als 1% von der Abtastzeit %4 s ab (ungleichmäßige Abtastung)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="245"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="247"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
@@ -1299,7 +1299,7 @@
         <translation>unvollständig: %1 Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="258"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="260"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi nimmt sein Modell aus einem Sweep; Steigung und Achsenabschnitt gelten für poly</translation>
     </message>
@@ -1322,222 +1322,222 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="201"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="194"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>Die Führungsgröße überstreicht %1..%2 nm, mehr als der Hub 0..%3 nm (0..150 V bei %4 Counts je Code, %5 nm je Count)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="213"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from muss 0..150 V sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="215"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle muss 0..1e4 s sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="215"/>
         <source>PID gains refused: %1</source>
         <translation>PID-Verstärkungen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="224"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b und c (die Sollwertgewichte) müssen in 0..1 liegen, nicht %1 und %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="221"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="230"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="226"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="237"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="230"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="239"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="232"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="243"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="236"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude muss &gt; 0 nm sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles muss 1..1000 betragen, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
         <source>offset must be a number of nm</source>
         <translation>offset muss eine Zahl in nm sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="252"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>Das Vorhersagemodell (%1) ist keine stabile Übertragungsfunktion</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>Die Gleichverstärkung des Vorhersagemodells muss &gt; 0 Counts je Code sein, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>Die Nennkalibrierung muss &gt; 0 nm je Count sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="273"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="266"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1: Ein Vorsteuerfilter oder Impulse brauchen ein Sollwertfilter (der Referenzpfad von piezoctl tune --method 2dof hat alle drei)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="279"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="272"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1: Der Referenzpfad läuft mit der Sprung-Führungsgröße, nicht mit %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="294"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="287"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="300"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="318"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
         <source>moving to %1 V</source>
         <translation>Fahren auf %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="321"/>
         <source>reading the sequence&apos;s state</source>
         <translation>Lesen des Sequenzzustands</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="331"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="324"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>in Ruhe bei %1 V: %2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>die Fahrt auf %1 V wurde auf dem Gerät abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="348"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="341"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>Position und Kalibrierung des Kanals werden gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="370"/>
         <source>starting the reference</source>
         <translation>Führungsgröße wird gestartet</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="393"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="405"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="398"/>
         <source>setting the inverse&apos;s feedforward form</source>
         <translation>Vorsteuerungsform der Inversen setzen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="408"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="417"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="410"/>
         <source>sending the reference path</source>
         <translation>Senden des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="413"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="423"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
         <source>setting the PID gains</source>
         <translation>PID-Verstärkungen werden gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="388"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="385"/>
         <source>closing the loop</source>
         <translation>Regelkreis wird geschlossen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="433"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="426"/>
         <source>switching the reference path off failed: %1</source>
         <translation>Ausschalten des Referenzpfads fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="439"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>Ausschalten der Hysterese-Inversen fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="451"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="444"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>Das Gerät hat den Regelkreis bei t = %1 s geöffnet (Not-Aus oder Watchdog)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="459"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="452"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>Geschlossener Regelkreis: %1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="475"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="468"/>
         <source>only %1 records arrived</source>
         <translation>Nur %1 Aufzeichnungen sind angekommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="537"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="530"/>
         <source>the prediction failed: %1</source>
         <translation>Die Vorhersage ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="641"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="634"/>
         <source>the PID trial is not stored: %1</source>
         <translation>Der PID-Versuch wurde nicht gespeichert: %1</translation>
     </message>
@@ -1545,62 +1545,62 @@
 <context>
     <name>piezo::experiment::Experiment</name>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="40"/>
+        <location filename="../core/experiment/experiment.cpp" line="36"/>
         <source>lost the link to %1 during the run (the device ramps its outputs to 0 V)</source>
         <translation>Verbindung zu %1 während des Laufs verloren (das Gerät fährt seine Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="60"/>
+        <location filename="../core/experiment/experiment.cpp" line="56"/>
         <source>channel must be 1..%1, not %2</source>
         <translation>Der Kanal muss 1..%1 sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="81"/>
+        <location filename="../core/experiment/experiment.cpp" line="77"/>
         <source>not connected to a device</source>
         <translation>Nicht mit einem Gerät verbunden</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="95"/>
+        <location filename="../core/experiment/experiment.cpp" line="91"/>
         <source>the run is not stored: %1</source>
         <translation>Der Lauf wurde nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="120"/>
+        <location filename="../core/experiment/experiment.cpp" line="116"/>
         <source>taking control of the device</source>
         <translation>Steuerung des Geräts wird übernommen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="122"/>
+        <location filename="../core/experiment/experiment.cpp" line="118"/>
         <source>bringing channel %1 to 0 V</source>
         <translation>Kanal %1 wird auf 0 V gebracht</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="123"/>
+        <location filename="../core/experiment/experiment.cpp" line="119"/>
         <source>reading the servo rate</source>
         <translation>Servorate wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="136"/>
+        <location filename="../core/experiment/experiment.cpp" line="132"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="146"/>
+        <location filename="../core/experiment/experiment.cpp" line="142"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="157"/>
+        <location filename="../core/experiment/experiment.cpp" line="153"/>
         <source>recorder: %1</source>
         <translation>Rekorder: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="159"/>
+        <location filename="../core/experiment/experiment.cpp" line="155"/>
         <source>the device lost %1 records (the host read too slowly)</source>
         <translation>Das Gerät hat %1 Aufzeichnungen verloren (der Rechner hat zu langsam gelesen)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="232"/>
+        <location filename="../core/experiment/experiment.cpp" line="228"/>
         <source>making channel %1 safe failed: %2</source>
         <translation>Kanal %1 konnte nicht in den sicheren Zustand gebracht werden: %2</translation>
     </message>
@@ -1613,12 +1613,12 @@
 <context>
     <name>piezo::experiment::IdentifyExperiment</name>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="74"/>
+        <location filename="../core/experiment/identify.cpp" line="69"/>
         <source>identification: fitting %1 structures</source>
         <translation>Identifikation: %1 Strukturen werden angepasst</translation>
     </message>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="97"/>
+        <location filename="../core/experiment/identify.cpp" line="92"/>
         <source>identification: %1</source>
         <translation>Identifikation: %1</translation>
     </message>
@@ -1996,42 +1996,42 @@
 <context>
     <name>piezo::ident::ModelTable</name>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="175"/>
+        <location filename="../core/ident/model_table.cpp" line="178"/>
         <source>No identified model is stable, so none is recommended.</source>
         <translation>Kein identifiziertes Modell ist stabil, daher wird keines empfohlen.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="208"/>
+        <location filename="../core/ident/model_table.cpp" line="211"/>
         <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 hat auf den Validierungsdaten den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="210"/>
+        <location filename="../core/ident/model_table.cpp" line="213"/>
         <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 hat den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="215"/>
+        <location filename="../core/ident/model_table.cpp" line="218"/>
         <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 passt auf die Validierungsdaten zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="217"/>
+        <location filename="../core/ident/model_table.cpp" line="220"/>
         <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 passt zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="224"/>
+        <location filename="../core/ident/model_table.cpp" line="227"/>
         <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
         <translation>Es ist nicht minimalphasig (eine Nullstelle in der rechten Halbebene): anfängliches Unterschwingen ist zu erwarten, die Kreisverstärkung maßvoll halten.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="231"/>
+        <location filename="../core/ident/model_table.cpp" line="234"/>
         <source>%1 unstable models were not considered.</source>
         <translation>%1 instabile Modelle wurden nicht berücksichtigt.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="233"/>
+        <location filename="../core/ident/model_table.cpp" line="236"/>
         <source>%1 unstable model was not considered.</source>
         <translation>%1 instabiles Modell wurde nicht berücksichtigt.</translation>
     </message>
@@ -2116,47 +2116,47 @@
 <context>
     <name>piezo::session</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
         <source>rise time [s]</source>
         <translation>Anstiegszeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
         <source>overshoot [%]</source>
         <translation>Überschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
         <source>undershoot [%]</source>
         <translation>Unterschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
         <source>settling 2% [s]</source>
         <translation>Einschwingzeit 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>steady-state error [nm]</source>
         <translation>Bleibende Regelabweichung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <location filename="../core/session/run_figures.cpp" line="338"/>
         <source>tracking RMS [% of span]</source>
         <translation>Folgefehler RMS [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="338"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
         <source>tracking max [% of span]</source>
         <translation>Folgefehler max. [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="340"/>
         <source>max output [V]</source>
         <translation>Größter Ausgang [V]</translation>
     </message>
@@ -2211,7 +2211,7 @@
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
         <location filename="../core/session/app_session.cpp" line="835"/>
-        <location filename="../core/session/app_session.cpp" line="864"/>
+        <location filename="../core/session/app_session.cpp" line="857"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
@@ -2465,163 +2465,163 @@
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="847"/>
+        <location filename="../core/session/app_session.cpp" line="846"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="861"/>
+        <location filename="../core/session/app_session.cpp" line="854"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="875"/>
+        <location filename="../core/session/app_session.cpp" line="868"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="877"/>
+        <location filename="../core/session/app_session.cpp" line="870"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="898"/>
+        <location filename="../core/session/app_session.cpp" line="887"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="896"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="897"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="919"/>
+        <location filename="../core/session/app_session.cpp" line="902"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="920"/>
+        <location filename="../core/session/app_session.cpp" line="905"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="923"/>
+        <location filename="../core/session/app_session.cpp" line="903"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="935"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="958"/>
+        <location filename="../core/session/app_session.cpp" line="937"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="961"/>
-        <location filename="../core/session/app_session.cpp" line="962"/>
+        <location filename="../core/session/app_session.cpp" line="940"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="973"/>
+        <location filename="../core/session/app_session.cpp" line="952"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="991"/>
+        <location filename="../core/session/app_session.cpp" line="970"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1003"/>
+        <location filename="../core/session/app_session.cpp" line="982"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1007"/>
+        <location filename="../core/session/app_session.cpp" line="986"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1018"/>
+        <location filename="../core/session/app_session.cpp" line="997"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1036"/>
+        <location filename="../core/session/app_session.cpp" line="1015"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1039"/>
+        <location filename="../core/session/app_session.cpp" line="1018"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1051"/>
+        <location filename="../core/session/app_session.cpp" line="1032"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1053"/>
+        <location filename="../core/session/app_session.cpp" line="1028"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1064"/>
+        <location filename="../core/session/app_session.cpp" line="1039"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 macht Schritte mit %2 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1066"/>
+        <location filename="../core/session/app_session.cpp" line="1040"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1: %2 Hz abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1077"/>
+        <location filename="../core/session/app_session.cpp" line="1047"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 macht Schritte mit %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1079"/>
+        <location filename="../core/session/app_session.cpp" line="1048"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1154"/>
+        <location filename="../core/session/app_session.cpp" line="1138"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1159"/>
+        <location filename="../core/session/app_session.cpp" line="1143"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1162"/>
+        <location filename="../core/session/app_session.cpp" line="1146"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1165"/>
+        <location filename="../core/session/app_session.cpp" line="1149"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1169"/>
+        <location filename="../core/session/app_session.cpp" line="1153"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1177"/>
+        <location filename="../core/session/app_session.cpp" line="1161"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -3011,361 +3011,357 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="146"/>
+        <location filename="../core/session/run_figures.cpp" line="163"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="149"/>
-        <location filename="../core/session/run_figures.cpp" line="151"/>
-        <location filename="../core/session/run_figures.cpp" line="153"/>
+        <location filename="../core/session/run_figures.cpp" line="166"/>
+        <location filename="../core/session/run_figures.cpp" line="168"/>
+        <location filename="../core/session/run_figures.cpp" line="170"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="152"/>
+        <location filename="../core/session/run_figures.cpp" line="169"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="155"/>
+        <location filename="../core/session/run_figures.cpp" line="172"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="158"/>
-        <location filename="../core/session/run_figures.cpp" line="239"/>
-        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <location filename="../core/session/run_figures.cpp" line="175"/>
+        <location filename="../core/session/run_figures.cpp" line="251"/>
+        <location filename="../core/session/run_figures.cpp" line="255"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <location filename="../core/session/run_figures.cpp" line="177"/>
         <source>The readings at rest and their mean</source>
         <translation>Die Messwerte in Ruhe und ihr Mittelwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="161"/>
-        <location filename="../core/session/run_figures.cpp" line="246"/>
-        <location filename="../core/session/run_figures.cpp" line="261"/>
-        <location filename="../core/session/run_figures.cpp" line="378"/>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
-        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <location filename="../core/session/run_figures.cpp" line="102"/>
+        <location filename="../core/session/run_figures.cpp" line="178"/>
+        <location filename="../core/session/run_figures.cpp" line="258"/>
+        <location filename="../core/session/run_figures.cpp" line="379"/>
+        <location filename="../core/session/run_figures.cpp" line="401"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="162"/>
-        <location filename="../core/session/run_figures.cpp" line="379"/>
+        <location filename="../core/session/run_figures.cpp" line="178"/>
+        <location filename="../core/session/run_figures.cpp" line="380"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="164"/>
+        <location filename="../core/session/run_figures.cpp" line="180"/>
         <source>readings</source>
         <translation>Messwerte</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="174"/>
+        <location filename="../core/session/run_figures.cpp" line="190"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <location filename="../core/session/run_figures.cpp" line="202"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>Die Äste des Sweeps und die Gerade aus Gl. (2) (Abb. 5)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="188"/>
-        <location filename="../core/session/run_figures.cpp" line="194"/>
-        <location filename="../core/session/run_figures.cpp" line="262"/>
-        <location filename="../core/session/run_figures.cpp" line="392"/>
+        <location filename="../core/session/run_figures.cpp" line="103"/>
+        <location filename="../core/session/run_figures.cpp" line="203"/>
+        <location filename="../core/session/run_figures.cpp" line="207"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="189"/>
-        <location filename="../core/session/run_figures.cpp" line="247"/>
-        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <location filename="../core/session/run_figures.cpp" line="203"/>
+        <location filename="../core/session/run_figures.cpp" line="258"/>
+        <location filename="../core/session/run_figures.cpp" line="402"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="190"/>
-        <location filename="../core/session/run_figures.cpp" line="196"/>
+        <location filename="../core/session/run_figures.cpp" line="204"/>
+        <location filename="../core/session/run_figures.cpp" line="208"/>
         <source>ascending</source>
         <translation>aufsteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="197"/>
+        <location filename="../core/session/run_figures.cpp" line="205"/>
+        <location filename="../core/session/run_figures.cpp" line="209"/>
         <source>descending</source>
         <translation>absteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <location filename="../core/session/run_figures.cpp" line="206"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>Die Residuen der Geraden aus Gl. (2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="195"/>
+        <location filename="../core/session/run_figures.cpp" line="207"/>
         <source>residual [counts]</source>
         <translation>Residuum [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="209"/>
+        <location filename="../core/session/run_figures.cpp" line="221"/>
         <source>fit (eq. 2)</source>
         <translation>Fit (Gl. 2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="230"/>
+        <location filename="../core/session/run_figures.cpp" line="242"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="241"/>
+        <location filename="../core/session/run_figures.cpp" line="253"/>
         <source> (not settled before the end of the record)</source>
         <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="245"/>
+        <location filename="../core/session/run_figures.cpp" line="257"/>
         <source>The step response with its settling band</source>
         <translation>Die Sprungantwort mit ihrem Einschwingband</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="248"/>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
         <source>response</source>
         <translation>Antwort</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="254"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
         <source>step</source>
         <translation>Sprung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="257"/>
+        <location filename="../core/session/run_figures.cpp" line="268"/>
         <source>settled</source>
         <translation>eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="260"/>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="102"/>
         <source>The output</source>
         <translation>Der Ausgang</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="264"/>
-        <location filename="../core/session/run_figures.cpp" line="394"/>
+        <location filename="../core/session/run_figures.cpp" line="104"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="276"/>
         <location filename="../core/session/run_figures.cpp" line="281"/>
-        <location filename="../core/session/run_figures.cpp" line="288"/>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
+        <location filename="../core/session/run_figures.cpp" line="290"/>
         <source>target [counts]</source>
         <translation>Ziel [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="281"/>
         <source>input [code]</source>
         <translation>Eingang [Code]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
         <source>measured [counts]</source>
         <translation>Gemessen [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
         <source>error [counts]</source>
         <translation>Fehler [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="278"/>
-        <location filename="../core/session/run_figures.cpp" line="289"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <location filename="../core/session/run_figures.cpp" line="290"/>
         <source>error [% of range]</source>
         <translation>Fehler [% des Bereichs]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <location filename="../core/session/run_figures.cpp" line="284"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>Ziel gegen Messung (Gl. (8)-(9))</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
         <source>output [counts]</source>
         <translation>Ausgang [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <location filename="../core/session/run_figures.cpp" line="287"/>
         <source>target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="285"/>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
-        <location filename="../core/session/run_figures.cpp" line="370"/>
-        <location filename="../core/session/run_figures.cpp" line="386"/>
-        <location filename="../core/session/run_figures.cpp" line="485"/>
+        <location filename="../core/session/run_figures.cpp" line="288"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="371"/>
+        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="287"/>
+        <location filename="../core/session/run_figures.cpp" line="289"/>
         <source>The error at each target</source>
         <translation>Der Fehler an jedem Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="291"/>
+        <location filename="../core/session/run_figures.cpp" line="292"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="317"/>
+        <location filename="../core/session/run_figures.cpp" line="318"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
         <source>figure</source>
         <translation>Kennwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
-        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <location filename="../core/session/run_figures.cpp" line="343"/>
+        <location filename="../core/session/run_figures.cpp" line="373"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="356"/>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>Gemessen über vorhergesagt, um die Ruhelage</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="357"/>
+        <location filename="../core/session/run_figures.cpp" line="358"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="358"/>
+        <location filename="../core/session/run_figures.cpp" line="359"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <location filename="../core/session/run_figures.cpp" line="368"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="377"/>
+        <location filename="../core/session/run_figures.cpp" line="378"/>
         <source>Measured and setpoint</source>
         <translation>Gemessen und Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="381"/>
+        <location filename="../core/session/run_figures.cpp" line="382"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="410"/>
+        <location filename="../core/session/run_figures.cpp" line="405"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="411"/>
-        <location filename="../core/session/run_figures.cpp" line="507"/>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <location filename="../core/session/run_figures.cpp" line="502"/>
         <source>The record</source>
         <translation>Die Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="412"/>
-        <location filename="../core/session/run_figures.cpp" line="508"/>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <location filename="../core/session/run_figures.cpp" line="503"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="429"/>
+        <location filename="../core/session/run_figures.cpp" line="424"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>Empfohlen &lt;b&gt;%1&lt;/b&gt;: Fit %2 %, R² %3 % auf %4 Abtastwerten zu %5 s. %6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="435"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>Kein stabiles Modell zu empfehlen, %1 Abtastwerte zu %2 s.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <location filename="../core/session/run_figures.cpp" line="439"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <location filename="../core/session/run_figures.cpp" line="439"/>
         <source>structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <location filename="../core/session/run_figures.cpp" line="439"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>validation fit %</source>
         <translation>Validierungs-Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>validation R² %</source>
         <translation>Validierungs-R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
         <source>remarks</source>
         <translation>Bemerkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>recommended</source>
         <translation>empfohlen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="451"/>
         <source>unstable</source>
         <translation>instabil</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="458"/>
+        <location filename="../core/session/run_figures.cpp" line="453"/>
         <source>non-minimum-phase</source>
         <translation>nicht minimalphasig</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="470"/>
+        <location filename="../core/session/run_figures.cpp" line="465"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE wie MATLABs compare; danach wird gereiht und empfohlen. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), das Bestimmtheitsmaß: die „fitting rate“ des Artikels, soweit seine Zahlen zeigen. Nach Fit gereiht%1: %2. Nach %3 gereiht: %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="475"/>
+        <location filename="../core/session/run_figures.cpp" line="470"/>
         <source> (validation)</source>
         <translation> (Validierung)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="482"/>
+        <location filename="../core/session/run_figures.cpp" line="477"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>Die Sprungaufzeichnung und der Ausgang des empfohlenen Modells</translation>
     </message>
@@ -3409,53 +3405,53 @@
 <context>
     <name>piezo::ui::ChannelOverview</name>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>Ch</source>
         <translation>Kan.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>Loop</source>
         <translation>Kreis</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>Seq</source>
         <translation>Seq.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="50"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="51"/>
         <source>Channel %1: manipulator %2, axis %3</source>
         <translation>Kanal %1: Manipulator %2, Achse %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="38"/>
-        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="39"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="111"/>
         <source>closed</source>
         <translation>geschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="111"/>
         <source>open</source>
         <translation>offen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="118"/>
         <source>a sequence or an experiment is running</source>
         <translation>Eine Sequenz oder ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="118"/>
         <source>idle</source>
         <translation>bereit</translation>
     </message>
@@ -3483,67 +3479,67 @@
         <translation>&amp;Übertragen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="26"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>Die Verstärkungen stoßfrei an das Servo des Kanals senden (Ctrl+Shift+A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Verwerfen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
         <source>Back to the gains the device runs</source>
         <translation>Zurück zu den Verstärkungen, mit denen das Gerät läuft</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
         <source>&amp;Run closed-loop step</source>
         <translation>Regelkreis-Sprung &amp;fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>Der Test im geschlossenen Regelkreis mit diesen Verstärkungen; die gemessene Antwort wird über die Vorhersage gezeichnet (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="51"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="53"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;Instabiler Regelkreis&lt;/b&gt;: Diese Verstärkungen können nicht angewandt werden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>Die Verstärkungen des Geräts sind noch nicht bekannt (nicht verbunden)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="61"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;Bearbeitet&lt;/b&gt;: noch nicht angewandt (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="60"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und einem Referenzpfad: Übertragen führt sie ohne ihn aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>Das Gerät arbeitet mit diesen Parametern ohne diesen Referenzpfad: Übertragen sendet ihn (hervorgehoben)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="67"/>
         <source>The device runs these gains and this reference path</source>
         <translation>Das Gerät arbeitet mit diesen Parametern und diesem Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="69"/>
         <source>The device runs these gains</source>
         <translation>Das Gerät läuft mit diesen Verstärkungen</translation>
     </message>
@@ -3551,207 +3547,207 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="61"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
         <source>Parameters</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="93"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="94"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>Das Experiment auf dem gewählten Kanal ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="96"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
         <source>Run again</source>
         <translation>Erneut</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Defaults</source>
         <translation>Vorgaben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="113"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>The paper&apos;s values</source>
         <translation>Die Werte des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="125"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="114"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
         <source>Live data of this run</source>
         <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="106"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Paper&apos;s gains</source>
         <translation>Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="85"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>Das Experiment des Artikels: Kp 0.25, Ki 0.005, Kd 1, N 100, kein Führungspfad, keine Inverse (die übrigen Felder bleiben, wie sie sind)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="133"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="134"/>
         <source>displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="147"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="136"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="155"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="187"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="246"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="250"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="262"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="251"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="267"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>Die Verstärkungen des Artikels (Abschnitt IV-C), ohne Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="283"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="317"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="306"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="324"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="329"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="357"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="346"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="369"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="358"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="374"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="375"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="364"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -3872,72 +3868,72 @@
         <translation>Identi&amp;fizieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="58"/>
+        <location filename="../ui/pages/identification_page.cpp" line="57"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>Jede Struktur an den gewählten Bereich anpassen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="60"/>
+        <location filename="../ui/pages/identification_page.cpp" line="59"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="62"/>
+        <location filename="../ui/pages/identification_page.cpp" line="60"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>Den Fit anhalten; die angezeigte Tabelle bleibt (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="210"/>
+        <location filename="../ui/pages/identification_page.cpp" line="204"/>
         <source>%v / %m structures</source>
         <translation>%v / %m Strukturen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="71"/>
+        <location filename="../ui/pages/identification_page.cpp" line="69"/>
         <source>nothing fitted yet</source>
         <translation>noch nichts angepasst</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="103"/>
+        <location filename="../ui/pages/identification_page.cpp" line="97"/>
         <source>cancelling…</source>
         <translation>wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="170"/>
+        <location filename="../ui/pages/identification_page.cpp" line="164"/>
         <source>select a record with at least 10 samples first</source>
         <translation>Zuerst eine Aufzeichnung mit mindestens 10 Abtastwerten wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="181"/>
+        <location filename="../ui/pages/identification_page.cpp" line="175"/>
         <source>validation record: %1</source>
         <translation>Validierungsaufzeichnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="204"/>
+        <location filename="../ui/pages/identification_page.cpp" line="198"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>%1 angepasst (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="212"/>
+        <location filename="../ui/pages/identification_page.cpp" line="206"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>%1 Strukturen werden an %2 Abtastwerte angepasst…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
+        <location filename="../ui/pages/identification_page.cpp" line="226"/>
         <source>identification failed: %1</source>
         <translation>Identifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <location filename="../ui/pages/identification_page.cpp" line="238"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>Abgebrochen: %1 der Strukturen wurden angepasst; nichts hat sich geändert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="253"/>
+        <location filename="../ui/pages/identification_page.cpp" line="247"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="285"/>
+        <location filename="../ui/pages/identification_page.cpp" line="279"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 ist das aktive Modell von Kanal %2</translation>
     </message>
@@ -3946,168 +3942,168 @@
     <name>piezo::ui::LiveView</name>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="41"/>
-        <location filename="../ui/plots/live_view.cpp" line="233"/>
+        <location filename="../ui/plots/live_view.cpp" line="232"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="44"/>
+        <location filename="../ui/plots/live_view.cpp" line="42"/>
         <source>Freeze the view; the data keep arriving (Space)</source>
         <translation>Die Ansicht einfrieren; die Daten kommen weiter an (Leertaste)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="52"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>1 min</source>
         <translation>1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="52"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>2 min</source>
         <translation>2 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="53"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>5 min</source>
         <translation>5 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="53"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>10 min</source>
         <translation>10 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="57"/>
+        <location filename="../ui/plots/live_view.cpp" line="56"/>
         <source>Left axis</source>
         <translation>Linke Achse</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="60"/>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="59"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="249"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="61"/>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="60"/>
+        <location filename="../ui/plots/live_view.cpp" line="249"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="68"/>
-        <location filename="../ui/plots/live_view.cpp" line="196"/>
+        <location filename="../ui/plots/live_view.cpp" line="67"/>
+        <location filename="../ui/plots/live_view.cpp" line="195"/>
         <source>Channels</source>
         <translation>Kanäle</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <location filename="../ui/plots/live_view.cpp" line="69"/>
         <source>The channels drawn: the selected one, and any others checked here</source>
         <translation>Die gezeichneten Kanäle: der gewählte und alle hier angehakten</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="74"/>
+        <location filename="../ui/plots/live_view.cpp" line="73"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <location filename="../ui/plots/live_view.cpp" line="90"/>
         <source>%1 /s</source>
         <translation>%1 /s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="92"/>
-        <location filename="../ui/plots/live_view.cpp" line="203"/>
+        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <location filename="../ui/plots/live_view.cpp" line="202"/>
         <source>Records per second of each live channel (device time)</source>
         <translation>Datensätze pro Sekunde je Live-Kanal (Gerätezeit)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="123"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="126"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>Live displacement and output of the selected channel</source>
         <translation>Live-Auslenkung und -Ausgang des gewählten Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="129"/>
+        <location filename="../ui/plots/live_view.cpp" line="128"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="195"/>
+        <location filename="../ui/plots/live_view.cpp" line="194"/>
         <source>Channels (%1)</source>
         <translation>Kanäle (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="201"/>
+        <location filename="../ui/plots/live_view.cpp" line="200"/>
         <source>limited by the link</source>
         <translation>durch die Verbindung begrenzt</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="219"/>
+        <location filename="../ui/plots/live_view.cpp" line="218"/>
         <source>%1 min</source>
         <translation>%1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="219"/>
+        <location filename="../ui/plots/live_view.cpp" line="218"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="233"/>
+        <location filename="../ui/plots/live_view.cpp" line="232"/>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="267"/>
+        <location filename="../ui/plots/live_view.cpp" line="266"/>
         <source>%1 displacement</source>
         <translation>%1 Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="270"/>
+        <location filename="../ui/plots/live_view.cpp" line="269"/>
         <source>%1 output</source>
         <translation>%1 Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="298"/>
+        <location filename="../ui/plots/live_view.cpp" line="297"/>
         <source>Channel %1 (%2)</source>
         <translation>Kanal %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="110"/>
-        <location filename="../ui/plots/live_view.cpp" line="357"/>
+        <location filename="../ui/plots/live_view.cpp" line="109"/>
+        <location filename="../ui/plots/live_view.cpp" line="356"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 Counts   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="357"/>
+        <location filename="../ui/plots/live_view.cpp" line="356"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -4123,414 +4119,414 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="125"/>
+        <location filename="../ui/main_window.cpp" line="126"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="80"/>
+        <location filename="../ui/main_window.cpp" line="81"/>
         <source>run %1 %2 %3% %4</source>
         <translation>Lauf %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="84"/>
+        <location filename="../ui/main_window.cpp" line="85"/>
         <source>ETA %1 s</source>
         <translation>noch %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="90"/>
+        <location filename="../ui/main_window.cpp" line="91"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="91"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="92"/>
+        <location filename="../ui/main_window.cpp" line="93"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="94"/>
+        <location filename="../ui/main_window.cpp" line="95"/>
         <source>run %1 %2 %3</source>
         <translation>Lauf %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="128"/>
+        <location filename="../ui/main_window.cpp" line="129"/>
         <source> Controller </source>
         <translation> Controller </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="131"/>
+        <location filename="../ui/main_window.cpp" line="132"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] oder serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="135"/>
-        <location filename="../ui/main_window.cpp" line="503"/>
+        <location filename="../ui/main_window.cpp" line="136"/>
+        <location filename="../ui/main_window.cpp" line="498"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>Der Tag des Bedieners, der Reihe nach; jeder Schritt lässt sich jederzeit öffnen (Strg+1 … Strg+9, Strg+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="220"/>
         <source>Position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
+        <location filename="../ui/main_window.cpp" line="250"/>
         <source>Export the result plot…</source>
         <translation>Ergebnisdiagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="253"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>Diesen Lauf exportieren (CSV + JSON)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="261"/>
+        <location filename="../ui/main_window.cpp" line="256"/>
         <source>No run on this page yet</source>
         <translation>Auf dieser Seite gibt es noch keinen Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="294"/>
+        <location filename="../ui/main_window.cpp" line="289"/>
         <source>Channels</source>
         <translation>Kanäle</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="310"/>
+        <location filename="../ui/main_window.cpp" line="305"/>
         <source>Live view</source>
         <translation>Live-Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="341"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>&amp;New session</source>
         <translation>&amp;Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>&amp;Open session…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>Sitzungen (*.sqlite *.db);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>&amp;Recent sessions</source>
         <translation>&amp;Zuletzt geöffnete Sitzungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>Sprung&amp;aufzeichnung importieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="369"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Export selected &amp;run…</source>
         <translation>Ausgewählten &amp;Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="372"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Select a run on the Session page first</source>
         <translation>Zuerst einen Lauf auf der Seite „Sitzung“ auswählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Export &amp;session…</source>
         <translation>&amp;Sitzung exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="375"/>
+        <location filename="../ui/main_window.cpp" line="370"/>
         <source>Export &amp;plot…</source>
         <translation>&amp;Diagramm exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>Sitzungsbe&amp;richt (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="376"/>
         <source>&amp;Device</source>
         <translation>&amp;Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>&amp;Connect</source>
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="384"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>Controller &amp;address</source>
         <translation>Controller-&amp;Adresse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="386"/>
         <source>Emergency &amp;stop</source>
         <translation>&amp;Not-Aus</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>&amp;Run</source>
         <translation>&amp;Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>Start %1</source>
         <translation>%1 starten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Cancel every run</source>
         <translation>Alle Läufe abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="401"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>&amp;About PiezoDesk</source>
         <translation>&amp;Über PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — Bedienprogramm für nanoskalige Piezoaktoren; Benutzerhandbuch: docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="436"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>session: %1</source>
         <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="540"/>
+        <location filename="../ui/main_window.cpp" line="535"/>
         <source>This page has no plot to export</source>
         <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="548"/>
+        <location filename="../ui/main_window.cpp" line="543"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="544"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>Plot size</source>
         <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Session report</source>
         <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="575"/>
+        <location filename="../ui/main_window.cpp" line="570"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="581"/>
+        <location filename="../ui/main_window.cpp" line="576"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="590"/>
+        <location filename="../ui/main_window.cpp" line="585"/>
         <source>Export the session into a folder</source>
         <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="596"/>
+        <location filename="../ui/main_window.cpp" line="591"/>
         <source>session exported: %1 files in %2</source>
         <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="615"/>
+        <location filename="../ui/main_window.cpp" line="610"/>
         <source>An experiment is running</source>
         <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="611"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="298"/>
+        <location filename="../ui/main_window.cpp" line="293"/>
         <source>Output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="218"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="204"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>&amp;Online model</source>
         <translation>&amp;Online-Modell</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="208"/>
+        <location filename="../ui/main_window.cpp" line="202"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>Die aktive Struktur auf einem gleitenden Fenster der Live-Aufzeichnung neu identifizieren (Drift des Aktors)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="231"/>
+        <location filename="../ui/main_window.cpp" line="226"/>
         <source>Initialize</source>
         <translation>Initialisieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="227"/>
         <source>Sweep</source>
         <translation>Kennlinie</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="233"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="230"/>
         <source>Identify</source>
         <translation>Identifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="236"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Verify</source>
         <translation>Verifizieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Tune PID</source>
         <translation>PID einstellen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="239"/>
+        <location filename="../ui/main_window.cpp" line="234"/>
         <source>Closed loop</source>
         <translation>Regelkreis</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="306"/>
+        <location filename="../ui/main_window.cpp" line="301"/>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="325"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="502"/>
+        <location filename="../ui/main_window.cpp" line="497"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="507"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
+        <location filename="../ui/main_window.cpp" line="503"/>
         <location filename="../ui/main_window.cpp" line="508"/>
-        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="512"/>
+        <location filename="../ui/main_window.cpp" line="507"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="518"/>
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="520"/>
+        <location filename="../ui/main_window.cpp" line="515"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="71"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Control: this window</source>
         <translation>Steuerung: dieses Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
+        <location filename="../ui/main_window.cpp" line="73"/>
         <source>Read-only: another host holds control</source>
         <translation>Nur lesen: ein anderer Rechner hat die Steuerung</translation>
     </message>
@@ -4560,8 +4556,8 @@
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="94"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="620"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="610"/>
         <source>Axis</source>
         <translation>Achse</translation>
     </message>
@@ -4641,255 +4637,255 @@
         <translation>Los X, Y, Z</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="185"/>
         <source>Moves the three axes to their targets along one straight line (an empty target: that axis stays)</source>
         <translation>Fährt die drei Achsen auf einer Geraden zu ihren Zielen (leeres Ziel: die Achse bleibt)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="189"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="508"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="192"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="188"/>
         <source>Cancel: the three axes decelerate and hold, a go-to and the coarse runs of this manipulator stop</source>
         <translation>Abbrechen: die drei Achsen bremsen und halten, eine Anfahrt und die Grobläufe dieses Manipulators stoppen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="197"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="193"/>
         <source>Jog step</source>
         <translation>Tippschritt</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="203"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="199"/>
         <source>%1 nm</source>
         <translation>%1 nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="212"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="208"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="214"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="210"/>
         <source>The SEM image&apos;s rotation of this manipulator: the arrow keys and the top view work in the image&apos;s frame</source>
         <translation>Drehung des REM-Bildes für diesen Manipulator: Pfeiltasten und Draufsicht arbeiten im Bildrahmen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="260"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="284"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="256"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="280"/>
         <source>M%1 %2: the target &apos;%3&apos; is not a number of nm</source>
         <translation>M%1 %2: das Ziel „%3“ ist keine Zahl in nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="271"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="267"/>
         <source>M%1 %2: moving to %3 nm</source>
         <translation>M%1 %2: fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="292"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="288"/>
         <source>M%1: moving to (%2, %3, %4) nm</source>
         <translation>M%1: fährt nach (%2, %3, %4) nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="342"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="338"/>
         <source>open loop: no on-target test</source>
         <translation>offen: keine Zielprüfung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="343"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="339"/>
         <source>on target</source>
         <translation>im Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="344"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="340"/>
         <source>moving</source>
         <translation>fährt</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="345"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="341"/>
         <source>not on target</source>
         <translation>nicht im Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="371"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="367"/>
         <source>name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="372"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="368"/>
         <source>Save current as</source>
         <translation>Aktuelle speichern als</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="373"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="369"/>
         <source>Go to</source>
         <translation>Anfahren</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="370"/>
         <source>Safe order: Z retracts first, then X and Y, then Z to the position</source>
         <translation>Sichere Reihenfolge: zuerst Z zurückziehen, dann X und Y, dann Z zur Position</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="371"/>
         <source>Rename</source>
         <translation>Umbenennen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="372"/>
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="388"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="383"/>
         <source>Retract Z first by</source>
         <translation>Z zuerst zurückziehen um</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="393"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="632"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="388"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="622"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="420"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="412"/>
         <source>M%1: type a name for the position first</source>
         <translation>M%1: geben Sie zuerst einen Namen für die Position ein</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="423"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="415"/>
         <source>M%1: position &apos;%2&apos; stored</source>
         <translation>M%1: Position „%2“ gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="429"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="421"/>
         <source>M%1: select a position to rename</source>
         <translation>M%1: wählen Sie eine Position zum Umbenennen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="438"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="430"/>
         <source>M%1: select a position to delete</source>
         <translation>M%1: wählen Sie eine Position zum Löschen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="454"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="446"/>
         <source>%1  (%2, %3, %4) µm</source>
         <translation>%1  (%2, %3, %4) µm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="467"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="459"/>
         <source>Select a position: the order Go to runs is shown here.</source>
         <translation>Wählen Sie eine Position: die Reihenfolge von Anfahren steht hier.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="477"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="469"/>
         <source>Go to &apos;%1&apos; runs: %2</source>
         <translation>Anfahren „%1“: %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="484"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="476"/>
         <source>M%1: select a position to go to</source>
         <translation>M%1: wählen Sie eine Position zum Anfahren</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
         <source>Steps</source>
         <translation>Schritte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
         <source>Frequency</source>
         <translation>Frequenz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
         <source>nm / step</source>
         <translation>nm / Schritt</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="517"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="509"/>
         <source>Step the coarse axis backward by the number of steps</source>
         <translation>Grobachse um die Schrittzahl rückwärts bewegen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="518"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="510"/>
         <source>Step the coarse axis forward by the number of steps</source>
         <translation>Grobachse um die Schrittzahl vorwärts bewegen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="527"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="519"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="531"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="523"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="537"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="529"/>
         <source>The nominal step length of the estimate: calibrate it from a run (N steps moved the tool D µm in the image: D × 1000 / N)</source>
         <translation>Nominale Schrittlänge der Schätzung: aus einem Lauf kalibrieren (N Schritte bewegten das Werkzeug im Bild um D µm: D × 1000 / N)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="558"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="550"/>
         <source>Open loop: the controller times and counts the steps; nothing measures the slider. The estimate is the count times the step length.</source>
         <translation>Offen: der Controller taktet und zählt die Schritte; nichts misst den Schlitten. Die Schätzung ist Zahl mal Schrittlänge.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="572"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="562"/>
         <source>M%1 coarse %2: %3</source>
         <translation>M%1 grob %2: %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="574"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="564"/>
         <source>M%1 coarse %2: %3 steps</source>
         <translation>M%1 grob %2: %3 Schritte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="607"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="597"/>
         <source>%1 steps ≈ %2 µm%3</source>
         <translation>%1 Schritte ≈ %2 µm%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="610"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="600"/>
         <source> …</source>
         <translation> …</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="621"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="611"/>
         <source>Lower limit</source>
         <translation>Untere Grenze</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="622"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="612"/>
         <source>Upper limit</source>
         <translation>Obere Grenze</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="639"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="629"/>
         <source>Send limits to the controller</source>
         <translation>Grenzen an den Controller senden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="642"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
         <source>The controller refuses a move, a step or an open-loop output beyond them (±1000000 nm: none)</source>
         <translation>Der Controller lehnt Bewegungen, Sprünge oder offene Ausgaben jenseits davon ab (±1000000 nm: keine)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="645"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="633"/>
         <source>Image rotation</source>
         <translation>Bilddrehung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="659"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="647"/>
         <source>M%1: limits sent</source>
         <translation>M%1: Grenzen gesendet</translation>
     </message>
@@ -5038,37 +5034,37 @@
 <context>
     <name>piezo::ui::ModelBox</name>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="17"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="28"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="29"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="30"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
         <source>Model as NUM/DEN</source>
         <translation>Modell als NUM/DEN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="32"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="33"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
         <source>Active model</source>
         <translation>Aktives Modell</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
         <source>Eq. (1)</source>
         <translation>Gl. (1)</translation>
     </message>
@@ -5468,82 +5464,82 @@
 <context>
     <name>piezo::ui::ModelTablePane</name>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="33"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="34"/>
         <source>Identified models</source>
         <translation>Identifizierte Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="54"/>
         <source>Cop&amp;y</source>
         <translation>&amp;Kopieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="55"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
         <source>As text (TABLE I layout)</source>
         <translation>Als Text (Layout von TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="57"/>
         <source>As CSV</source>
         <translation>Als CSV</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="58"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="61"/>
         <source>&amp;Use for control</source>
         <translation>Für die Regelung ver&amp;wenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="63"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="62"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="84"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="83"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="94"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="93"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="138"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="140"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
         <source>The table is on the clipboard as text</source>
         <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="146"/>
         <source>Export the identification table</source>
         <translation>Die Identifikationstabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="148"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="155"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
         <source>The table was written to %1</source>
         <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
@@ -5572,216 +5568,216 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="63"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="62"/>
         <source>Structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="66"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="65"/>
         <source>Window</source>
         <translation>Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="68"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="67"/>
         <source>Every</source>
         <translation>Alle</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="70"/>
         <source>Staircase</source>
         <translation>Treppe</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="72"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
         <source>Sine</source>
         <translation>Sinus</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="74"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="73"/>
         <source>A staircase up and down (DC gain and poles stay identifiable); a sine fixes the response at its frequency only</source>
         <translation>Eine Treppe auf und ab (Gleichverstärkung und Pole bleiben identifizierbar); ein Sinus legt die Antwort nur bei seiner Frequenz fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="81"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="83"/>
         <source>The excitation&apos;s lowest output</source>
         <translation>Der niedrigste Ausgang der Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
         <source>The excitation&apos;s highest output</source>
         <translation>Der höchste Ausgang der Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="86"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
         <source>One staircase cycle or one sine period</source>
         <translation>Ein Treppenzyklus oder eine Sinusperiode</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="89"/>
         <source> cycles</source>
         <translation> Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
         <source>Cycles of the excitation</source>
         <translation>Zyklen der Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="95"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="93"/>
         <source>Excitation</source>
         <translation>Anregung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="101"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="99"/>
         <source>From, to</source>
         <translation>Von, bis</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="106"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="104"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="113"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="111"/>
         <source>Not running</source>
         <translation>Läuft nicht</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="117"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="115"/>
         <source>Use this model</source>
         <translation>Dieses Modell verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="120"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="116"/>
         <source>Make the latest fit the channel&apos;s active model and open the tuning page</source>
         <translation>Den neuesten Fit zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="130"/>
         <source>fit, R² [%]</source>
         <translation>Fit, R² [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="129"/>
         <source>Online model: fit, R² and DC gain over time</source>
         <translation>Online-Modell: Fit, R² und Gleichverstärkung über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="268"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="262"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s: Fit %2 %, R² %3 %, Gleichverstärkung %4 Counts/Code, langsamster Pol %5%6%7i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="130"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="130"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="129"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
         <source>Online model: the dominant pole over time</source>
         <translation>Online-Modell: der dominante Pol über der Zeit</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="169"/>
         <source>%1 (online)</source>
         <translation>%1 (online)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="171"/>
         <source>the live record %1-%2 s</source>
         <translation>die Live-Aufzeichnung %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="188"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="182"/>
         <source>window skipped: %1</source>
         <translation>Fenster übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="210"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="204"/>
         <source>structure: %1</source>
         <translation>Struktur: %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="231"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="225"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>Kanal %1 wird verfolgt: der erste Fit nach %2 s Daten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="240"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="234"/>
         <source>stopped</source>
         <translation>angehalten</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="259"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="253"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante des aktiven Modells (%2 s); drei oder mehr legen seine Gleichverstärkung und Pole fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>
@@ -5789,7 +5785,7 @@
 <context>
     <name>piezo::ui::OutputPanel</name>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="29"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="31"/>
         <source>STOP  (all to 0 V)</source>
         <translation>STOPP  (alle auf 0 V)</translation>
     </message>
@@ -5975,7 +5971,7 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::PositionPage</name>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="66"/>
+        <location filename="../ui/pages/position_page.cpp" line="67"/>
         <source>Re-apply the session&apos;s designs</source>
         <translation>Entwürfe der Sitzung erneut anwenden</translation>
     </message>
@@ -6000,77 +5996,77 @@ Vorgabe %1 %2</translation>
         <translation>Im Controller gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="113"/>
+        <location filename="../ui/pages/position_page.cpp" line="114"/>
         <source>Save to controller</source>
         <translation>Im Controller speichern</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="116"/>
+        <location filename="../ui/pages/position_page.cpp" line="115"/>
         <source>*SAV 0: every channel&apos;s design, PI model, velocity, on-target test, limits and coarse drive; recalled at the controller&apos;s start</source>
         <translation>*SAV 0: Entwurf, PI-Modell, Geschwindigkeit, Zielprüfung, Grenzen und Grobantrieb jedes Kanals; beim Start des Controllers wieder geladen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="118"/>
+        <location filename="../ui/pages/position_page.cpp" line="117"/>
         <source>Not read yet</source>
         <translation>Noch nicht gelesen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="135"/>
+        <location filename="../ui/pages/position_page.cpp" line="131"/>
         <source>Keyboard jog: ON (arrows, Page Up/Down)</source>
         <translation>Tastatur-Tippen: EIN (Pfeile, Bild auf/ab)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="136"/>
+        <location filename="../ui/pages/position_page.cpp" line="132"/>
         <source>Keyboard jog: off</source>
         <translation>Tastatur-Tippen: aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="150"/>
+        <location filename="../ui/pages/position_page.cpp" line="146"/>
         <source>Keyboard jog on: the arrow keys and Page Up/Down move M%1</source>
         <translation>Tastatur-Tippen ein: Pfeiltasten und Bild auf/ab bewegen M%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="152"/>
+        <location filename="../ui/pages/position_page.cpp" line="148"/>
         <source>Keyboard jog off</source>
         <translation>Tastatur-Tippen aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="163"/>
+        <location filename="../ui/pages/position_page.cpp" line="159"/>
         <source>Saved to register 0 at %1: the controller recalls it when it starts</source>
         <translation>Um %1 in Register 0 gespeichert: der Controller lädt es beim Start</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="166"/>
+        <location filename="../ui/pages/position_page.cpp" line="162"/>
         <source>The controller saved its settings (*SAV 0)</source>
         <translation>Der Controller hat seine Einstellungen gespeichert (*SAV 0)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="167"/>
+        <location filename="../ui/pages/position_page.cpp" line="163"/>
         <source>The controller did not save its settings: %1</source>
         <translation>Der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="184"/>
+        <location filename="../ui/pages/position_page.cpp" line="180"/>
         <source>Channel %1: not re-applied: %2</source>
         <translation>Kanal %1: nicht erneut angewendet: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="199"/>
+        <location filename="../ui/pages/position_page.cpp" line="195"/>
         <source>EMERGENCY STOP: every loop opens and every output ramps to 0 V at its slew limit; the positions above show where each axis is</source>
         <translation>NOT-HALT: jeder Regelkreis öffnet, jeder Ausgang fährt mit seiner Anstiegsgrenze auf 0 V; die Positionen oben zeigen, wo jede Achse steht</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="262"/>
+        <location filename="../ui/pages/position_page.cpp" line="258"/>
         <source>Read %1: no channel runs a design</source>
         <translation>Gelesen %1: kein Kanal hat einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="264"/>
+        <location filename="../ui/pages/position_page.cpp" line="260"/>
         <source>Read %1: designs on channels %2</source>
         <translation>Gelesen %1: Entwürfe auf den Kanälen %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="271"/>
+        <location filename="../ui/pages/position_page.cpp" line="267"/>
         <source>The controller runs no design on channel(s) %1, which this session applied: it started without a saved state. Re-apply them, then Save to controller to keep them.</source>
         <translation>Der Controller hat auf Kanal/Kanälen %1 keinen Entwurf, obwohl diese Sitzung einen angewendet hat: er startete ohne gespeicherten Zustand. Wenden Sie sie erneut an und speichern Sie sie dann im Controller.</translation>
     </message>
@@ -6078,38 +6074,38 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::PredictionPlots</name>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="61"/>
         <source>y [counts]</source>
         <translation>y [Counts]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="62"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="62"/>
         <source>counts</source>
         <translation>Counts</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="61"/>
         <source>Predicted closed-loop step response</source>
         <translation>Vorhergesagte Sprungantwort des Regelkreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
         <source>time from the step [s]</source>
         <translation>Zeit ab dem Sprung [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
         <source>u [codes]</source>
         <translation>u [Codes]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
         <source>codes</source>
         <translation>Codes</translation>
     </message>
@@ -6119,144 +6115,144 @@ Vorgabe %1 %2</translation>
         <translation>Vorhergesagte Stellgröße</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="70"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="71"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
         <source>baseline</source>
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="102"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="103"/>
         <source>Closed-loop step</source>
         <translation>Regelkreis-Sprung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
         <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="139"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="110"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
         <source>Loop gain</source>
         <translation>Kreisverstärkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>frequency [rad/s]</source>
         <translation>Frequenz [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>arg L [°]</source>
         <translation>arg L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="113"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>Loop phase</source>
         <translation>Phase des offenen Kreises</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="119"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="120"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="116"/>
         <source>arg L</source>
         <translation>arg L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="140"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="136"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>Bode offener Kreis (AR, PR)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="144"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>Sensitivity</source>
         <translation>Empfindlichkeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="147"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="142"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="153"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>Empfindlichkeit |S| (Ms)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="166"/>
         <source>baseline (applied)</source>
         <translation>Vergleich (angewandt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="166"/>
         <source>baseline (paper)</source>
         <translation>Vergleich (Artikel)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="184"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="179"/>
         <source>GM %1 dB</source>
         <translation>AR %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="187"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="182"/>
         <source>PM %1°</source>
         <translation>PR %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="190"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="185"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="210"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="205"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>Bei diesem Unterschwingen regelt kein Regler früher aus</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="212"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="207"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s bei %2 % Unterschwingen (RHP-Nullstelle %3 rad/s)</translation>
     </message>
@@ -6264,149 +6260,149 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::RecordSource</name>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="25"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="26"/>
         <source>Data</source>
         <translation>Daten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="31"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="32"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>Ein Sprungversuch oder Identifikationslauf dieser Sitzung oder eine importierte CSV-Datei (u in DAC-Codes, y in Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="33"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
         <source>Identification data</source>
         <translation>Identifikationsdaten</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
         <source>&amp;Source</source>
         <translation>&amp;Quelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="37"/>
         <source>&amp;Import CSV…</source>
         <translation>CSV &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="36"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="37"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>Die Spalten t, u, y aus einer CSV-Datei lesen (oder die Datei hier ablegen)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="45"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
         <source>Time column (s)</source>
         <translation>Zeitspalte (s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
         <source>Input column (DAC codes)</source>
         <translation>Eingangsspalte (DAC-Codes)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
         <source>Output column (sensor counts)</source>
         <translation>Ausgangsspalte (Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="49"/>
         <source>CSV t, u, y</source>
         <translation>CSV t, u, y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="53"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="63"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="64"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
         <source>from t</source>
         <translation>aus t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>Abtastzeit einer CSV-Datei ohne Zeitspalte</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="57"/>
         <source>CSV ts</source>
         <translation>CSV-Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="67"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
         <source>Range start</source>
         <translation>Bereichsanfang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="69"/>
         <source>Range end</source>
         <translation>Bereichsende</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="70"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
         <source>All</source>
         <translation>Alles</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="72"/>
         <source>Fit the whole record</source>
         <translation>Die ganze Aufzeichnung anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="73"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="74"/>
         <source>Range</source>
         <translation>Bereich</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="78"/>
         <source>&amp;Validate on</source>
         <translation>&amp;Validieren mit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="115"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="116"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="122"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 Lauf %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="125"/>
         <source>Identification</source>
         <translation>Identifikation</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="133"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="134"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="178"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="214"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="179"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="215"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>
@@ -6414,57 +6410,57 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::ReferencePathBox</name>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="12"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="14"/>
         <source>Reference path (2dof)</source>
         <translation>Referenzpfad (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="33"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="35"/>
         <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
         <translation>Sollwertfilter Fr(s) = G(s)/K: Der Sollwert des PID folgt der Antwort des Modells selbst</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="37"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="39"/>
         <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
         <translation>Vorsteuerung Fu(s) = 1/K, DAC-Codes je Count, zum Ausgang des PID addiert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="39"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="41"/>
         <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
         <translation>Impulsformer T:A,... (s, Amplitude): Der Sollwert wirkt in diesen Teilen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="41"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="43"/>
         <source>Fr(s)</source>
         <translation>Fr(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="44"/>
         <source>Fu(s)</source>
         <translation>Fu(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="43"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="45"/>
         <source>Shaper</source>
         <translation>Formung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="45"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="47"/>
         <source>Remove path</source>
         <translation>Pfad entfernen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="48"/>
         <source>Predict, apply and run the PID alone</source>
         <translation>Den PID allein vorhersagen, übertragen und ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="60"/>
         <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
         <translation>Keiner: Der PID allein folgt dem Sollwert (das Verfahren 2dof entwirft einen).</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="65"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="66"/>
         <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
         <translation>
             <numerusform>%n Impuls über %1 s, dann Fr und Fu; der PID korrigiert, was das Modell verfehlt.</numerusform>
@@ -6485,12 +6481,12 @@ Vorgabe %1 %2</translation>
         <translation>Das Ergebnis des Laufs, zweites Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="100"/>
+        <location filename="../ui/pages/result_view.cpp" line="97"/>
         <source>No result yet.</source>
         <translation>Noch kein Ergebnis.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="117"/>
+        <location filename="../ui/pages/result_view.cpp" line="114"/>
         <source>Warnings: %1</source>
         <translation>Warnungen: %1</translation>
     </message>
@@ -6571,73 +6567,73 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="40"/>
+        <location filename="../ui/pages/session_page.cpp" line="41"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="42"/>
-        <location filename="../ui/pages/session_page.cpp" line="48"/>
+        <location filename="../ui/pages/session_page.cpp" line="43"/>
+        <location filename="../ui/pages/session_page.cpp" line="49"/>
         <source>all</source>
         <translation>alle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="46"/>
+        <location filename="../ui/pages/session_page.cpp" line="47"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="55"/>
         <source>Use for Verify</source>
         <translation>Für Verifikation verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="54"/>
+        <location filename="../ui/pages/session_page.cpp" line="55"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>Den Fit dieser Kennlinie auf der Seite „Verifizieren“ invertieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="55"/>
+        <location filename="../ui/pages/session_page.cpp" line="57"/>
         <source>Export run…</source>
         <translation>Lauf exportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="57"/>
+        <location filename="../ui/pages/session_page.cpp" line="58"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>Die Abtastwerte des Laufs als CSV (mit einer .meta.json-Begleitdatei) und den Lauf als JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="174"/>
+        <location filename="../ui/pages/session_page.cpp" line="171"/>
         <source>Export run %1</source>
         <translation>Lauf %1 exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="176"/>
+        <location filename="../ui/pages/session_page.cpp" line="173"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="182"/>
+        <location filename="../ui/pages/session_page.cpp" line="179"/>
         <source>exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="113"/>
+        <location filename="../ui/pages/session_page.cpp" line="110"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>Sitzung &lt;b&gt;%1&lt;/b&gt; — %2 Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="116"/>
+        <location filename="../ui/pages/session_page.cpp" line="113"/>
         <source>No session open</source>
         <translation>Keine Sitzung geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="147"/>
+        <location filename="../ui/pages/session_page.cpp" line="144"/>
         <source>Select a run to see it.</source>
         <translation>Einen Lauf wählen, um ihn zu sehen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="150"/>
+        <location filename="../ui/pages/session_page.cpp" line="147"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -6650,21 +6646,21 @@ Software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="156"/>
+        <location filename="../ui/pages/session_page.cpp" line="153"/>
         <source>message: %1
 </source>
         <translation>Meldung: %1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="159"/>
+        <location filename="../ui/pages/session_page.cpp" line="156"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>UNTERBROCHEN: Programm oder Rechner hielten während dieses Laufs an; seine Daten bis dahin bleiben erhalten.
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="161"/>
+        <location filename="../ui/pages/session_page.cpp" line="158"/>
         <source>
 parameters
 </source>
@@ -6673,12 +6669,12 @@ Parameter
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="165"/>
+        <location filename="../ui/pages/session_page.cpp" line="162"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>Kein Ergebnis gespeichert (%1); %2 Abtastwerte.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="191"/>
+        <location filename="../ui/pages/session_page.cpp" line="188"/>
         <source>no session is open</source>
         <translation>keine Sitzung geöffnet</translation>
     </message>
@@ -6813,62 +6809,62 @@ Parameter
 <context>
     <name>piezo::ui::TrialsView</name>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Trial</source>
         <translation>Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
         <source>Settling pred.</source>
         <translation>Einschwingzeit (vorh.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
         <source>Settling meas.</source>
         <translation>Einschwingzeit (gem.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="21"/>
         <source>PID trials of the channel</source>
         <translation>PID-Versuche des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="32"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="33"/>
         <source>&amp;Back to this trial</source>
         <translation>&amp;Zurück zu diesem Versuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="33"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="34"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
         <source>step run %1</source>
         <translation>Sprunglauf %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
@@ -6876,98 +6872,98 @@ Parameter
 <context>
     <name>piezo::ui::TunePresets</name>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="14"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="15"/>
         <source>Automatic tuning</source>
         <translation>Automatische Einstellung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
         <source>The paper&apos;s gains</source>
         <translation>Die Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
         <source>Phase margin (pm)</source>
         <translation>Phasenreserve (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
         <source>Least ITAE (itae)</source>
         <translation>Kleinstes ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC-PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="23"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>Zwei Freiheitsgrade (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="24"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="25"/>
         <source>&amp;Method</source>
         <translation>&amp;Methode</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm: die einzuhaltende Phasenreserve</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="39"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae, 2dof: das größte zulässige Überschwingen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm, itae, 2dof: die größte zulässige Empfindlichkeitsspitze (1.0 = Voreinstellung des Verfahrens: 1.8 für pm, 1.6 für itae und 2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
         <source>auto</source>
         <translation>auto</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae, 2dof: die größte zulässige Gegenreaktion (der Einbruch durch die RHP-Nullstelle)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="48"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="50"/>
         <source>OS ≤</source>
         <translation>Ü ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="52"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="53"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
         <source>US ≤</source>
         <translation>U ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="57"/>
         <source>&amp;Tune</source>
         <translation>&amp;Entwerfen</translation>
     </message>
@@ -6996,32 +6992,32 @@ Parameter
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="172"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="270"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="370"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
@@ -7031,52 +7027,52 @@ Parameter
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="417"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="422"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="431"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="460"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="478"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>

@@ -125,17 +125,17 @@
         <translation>%1 随 %2 变化</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="209"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="217"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1：文件名必须以 .png、.svg 或 .pdf 结尾</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="214"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="222"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>图的尺寸 %1 x %2 mm：每边必须在 10..2000 mm 之间</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="224"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="232"/>
         <source>%1 could not be written</source>
         <translation>无法写入 %1</translation>
     </message>
@@ -145,170 +145,170 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="115"/>
+        <location filename="../core/device/controller.cpp" line="134"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="122"/>
+        <location filename="../core/device/controller.cpp" line="141"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="129"/>
+        <location filename="../core/device/controller.cpp" line="148"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="204"/>
+        <location filename="../core/device/controller.cpp" line="213"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>%1 个通道的概览：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="245"/>
+        <location filename="../core/device/controller.cpp" line="254"/>
         <source>channel %1: %2</source>
         <translation>通道 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="247"/>
+        <location filename="../core/device/controller.cpp" line="256"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="285"/>
+        <location filename="../core/device/controller.cpp" line="288"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="294"/>
+        <location filename="../core/device/controller.cpp" line="297"/>
         <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
         <translation>通道 %1：参考路径需要 %2 个字符，超出一条命令行的容量（%3）：请减少脉冲</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="317"/>
+        <location filename="../core/device/controller.cpp" line="320"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>通道 %1：无法读回参考路径：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="322"/>
+        <location filename="../core/device/controller.cpp" line="325"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>通道 %1：设备读回的参考路径与发送的不一致</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="364"/>
+        <location filename="../core/device/controller.cpp" line="367"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>通道 %1：设定值不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="395"/>
+        <location filename="../core/device/controller.cpp" line="384"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>通道 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="424"/>
+        <location filename="../core/device/controller.cpp" line="413"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>通道 %1：速度 %2 nm/s 超出 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="428"/>
+        <location filename="../core/device/controller.cpp" line="417"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>通道 %1：加速度 %2 nm/s² 超出 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="433"/>
+        <location filename="../core/device/controller.cpp" line="422"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>通道 %1：到位窗口须为 0..1e5 nm，其时间须为 0..3600 s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="438"/>
-        <location filename="../core/device/controller.cpp" line="498"/>
+        <location filename="../core/device/controller.cpp" line="427"/>
+        <location filename="../core/device/controller.cpp" line="487"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>通道 %1：限位 %2..%3 nm：须满足最小值 &lt; 最大值且在 ±1 mm 以内</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="509"/>
-        <location filename="../core/device/controller.cpp" line="523"/>
-        <location filename="../core/device/controller.cpp" line="529"/>
-        <location filename="../core/device/controller.cpp" line="542"/>
+        <location filename="../core/device/controller.cpp" line="498"/>
+        <location filename="../core/device/controller.cpp" line="512"/>
+        <location filename="../core/device/controller.cpp" line="518"/>
+        <location filename="../core/device/controller.cpp" line="531"/>
         <source>manipulator %1: 1..%2</source>
         <translation>操纵器 %1：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="512"/>
+        <location filename="../core/device/controller.cpp" line="501"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>操纵器 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="553"/>
-        <location filename="../core/device/controller.cpp" line="560"/>
-        <location filename="../core/device/controller.cpp" line="587"/>
+        <location filename="../core/device/controller.cpp" line="542"/>
+        <location filename="../core/device/controller.cpp" line="549"/>
+        <location filename="../core/device/controller.cpp" line="576"/>
         <source>register %1: 0..%2</source>
         <translation>寄存器 %1：0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="602"/>
+        <location filename="../core/device/controller.cpp" line="591"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>通道 %1：迟滞模型：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="621"/>
+        <location filename="../core/device/controller.cpp" line="610"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="651"/>
+        <location filename="../core/device/controller.cpp" line="640"/>
         <source>channel %1: position is not a number</source>
         <translation>通道 %1：位置不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="685"/>
-        <location filename="../core/device/controller.cpp" line="725"/>
+        <location filename="../core/device/controller.cpp" line="674"/>
+        <location filename="../core/device/controller.cpp" line="714"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="692"/>
-        <location filename="../core/device/controller.cpp" line="732"/>
+        <location filename="../core/device/controller.cpp" line="681"/>
+        <location filename="../core/device/controller.cpp" line="721"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="761"/>
+        <location filename="../core/device/controller.cpp" line="750"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>粗调轴 %1 不存在：轴的编号为 1..%2（M1 X ... M4 Z）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="787"/>
+        <location filename="../core/device/controller.cpp" line="776"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>粗调轴 %1：%2 步超出一次运行的步数（每个方向最多 %3 步）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="842"/>
+        <location filename="../core/device/controller.cpp" line="831"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>粗调轴 %1：%2 Hz 不是有效的步进频率（至少 %3 Hz，至多为伺服频率的一半）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="856"/>
+        <location filename="../core/device/controller.cpp" line="845"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>粗调轴 %1：%2 V 超出 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="923"/>
+        <location filename="../core/device/controller.cpp" line="908"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>粗调轴 %1：此控制器没有仅模拟器才有的真实位置（SIM:COAR:TRUE?）：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="932"/>
+        <location filename="../core/device/controller.cpp" line="917"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="946"/>
+        <location filename="../core/device/controller.cpp" line="931"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="960"/>
+        <location filename="../core/device/controller.cpp" line="945"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
@@ -351,32 +351,32 @@
 <context>
     <name>SaturationText</name>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="196"/>
+        <location filename="../core/control/closed_loop.cpp" line="206"/>
         <source>saturates at both limits</source>
         <translation>在两端限值处饱和</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="197"/>
+        <location filename="../core/control/closed_loop.cpp" line="207"/>
         <source>saturates at the upper limit</source>
         <translation>在上限处饱和</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="198"/>
+        <location filename="../core/control/closed_loop.cpp" line="208"/>
         <source>saturates at the lower limit</source>
         <translation>在下限处饱和</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="199"/>
+        <location filename="../core/control/closed_loop.cpp" line="209"/>
         <source>saturates in the slew limit</source>
         <translation>在斜率限制处饱和</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="203"/>
+        <location filename="../core/control/closed_loop.cpp" line="213"/>
         <source>%1 from %2 s to %3 s (%4 s in all)</source>
         <translation>%1，从 %2 秒到 %3 秒（共 %4 秒）</translation>
     </message>
     <message>
-        <location filename="../core/control/closed_loop.cpp" line="205"/>
+        <location filename="../core/control/closed_loop.cpp" line="215"/>
         <source>%1 (%2 s in all)</source>
         <translation>%1（共 %2 秒）</translation>
     </message>
@@ -384,67 +384,67 @@
 <context>
     <name>piezo::control::Tuning</name>
     <message>
-        <location filename="../core/control/tuning.cpp" line="428"/>
+        <location filename="../core/control/tuning.cpp" line="475"/>
         <source>%1 (%2 codes below, %3 above the rest output)</source>
         <translation>%1（静止输出以下 %2 个码值，以上 %3 个）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="485"/>
+        <location filename="../core/control/tuning.cpp" line="532"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>论文的增益，第 IV-C 节</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="504"/>
+        <location filename="../core/control/tuning.cpp" line="551"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC PI：K = %1，τ = %2 秒，θ = %3 秒，τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="565"/>
+        <location filename="../core/control/tuning.cpp" line="612"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>相位裕度 &gt;= %1° 且 Ms &lt;= %2 时的最宽穿越频率</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="634"/>
+        <location filename="../core/control/tuning.cpp" line="649"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>超调 &lt;= %1 %，下冲 &lt;= %2 % 且 Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="636"/>
+        <location filename="../core/control/tuning.cpp" line="651"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>超调 &lt;= %1 % 且 Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="657"/>
+        <location filename="../core/control/tuning.cpp" line="676"/>
         <source>min ITAE with %1</source>
         <translation>最小 ITAE，约束：%1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="756"/>
+        <location filename="../core/control/tuning.cpp" line="753"/>
         <source>input within %1..%2 x its final change (the range from the rest output, and once risen no lower than the stack comes back to through its hysteresis)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围；上升之后不低于叠堆经迟滞所能回到之处）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="762"/>
+        <location filename="../core/control/tuning.cpp" line="759"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="766"/>
+        <location filename="../core/control/tuning.cpp" line="763"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>输入 &lt;= 其最终值的 %1 倍</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="769"/>
+        <location filename="../core/control/tuning.cpp" line="766"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>反馈：Ms &lt;= %1 时负载阶跃的最小 IAE；参考：%3 秒网格上的 %2 个脉冲，下冲 &lt;= %4 %，超调 &lt;= %5 %，%6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="779"/>
+        <location filename="../core/control/tuning.cpp" line="776"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>在范围内没有参考路径能按界限的速度稳定；范围内最优者在 %1 秒内稳定</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="786"/>
+        <location filename="../core/control/tuning.cpp" line="783"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>在范围内没有参考路径能使下冲 &lt;= %1 %；范围内最优者下冲 %2 %，在 %3 秒内稳定</translation>
     </message>
@@ -1144,47 +1144,47 @@
         <translation>inverse: pi：%1 未拟合出上升直线；经逆模型的设计需要其斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="166"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="168"/>
         <source>there is no run %1 in the session</source>
         <translation>会话中没有运行 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="172"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="174"/>
         <source>run %1 is a %2 run (%3), not a completed step test or identification run</source>
         <translation>运行 %1 是 %2 运行（%3），不是已完成的阶跃测试或辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="186"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="188"/>
         <source>run %1 has %2 samples on channel %3; a step test needs at least 10</source>
         <translation>运行 %1 在通道 %3 上有 %2 个样本；阶跃测试至少需要 10 个</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="200"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="202"/>
         <source>run %1, sample %2 (t = %3 s): no %4; identification works in DAC codes and sensor counts</source>
         <translation>运行 %1，样本 %2（t = %3 s）：缺少%4；辨识使用 DAC 码和传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="207"/>
         <source>DAC code</source>
         <translation>DAC 码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="205"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="207"/>
         <source>sensor counts</source>
         <translation>传感器计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="227"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="229"/>
         <source>run %1, sample %2: time %3 s is not after the previous sample&apos;s</source>
         <translation>运行 %1，样本 %2：时间 %3 s 不晚于前一个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="236"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="238"/>
         <source>run %1, sample %2: step %3 s differs from the sample time %4 s by more than 1% (uneven sampling)</source>
         <translation>运行 %1，样本 %2：步长 %3 s 与采样时间 %4 s 相差超过 1%（采样不均匀）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="245"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="247"/>
         <source>%1 run %2, channel %3</source>
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
@@ -1299,7 +1299,7 @@
         <translation>部分：%1 个样本</translation>
     </message>
     <message>
-        <location filename="../core/experiment/stored_runs.cpp" line="258"/>
+        <location filename="../core/experiment/stored_runs.cpp" line="260"/>
         <source>inverse: pi takes its model from a sweep; slope and intercept are for poly</source>
         <translation>inverse: pi 的模型取自扫描；斜率和截距只用于 poly</translation>
     </message>
@@ -1322,222 +1322,222 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="201"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="194"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="213"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="215"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="215"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="224"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="221"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="230"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="233"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="226"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="237"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="230"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="239"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="232"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="243"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="236"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="249"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="252"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="255"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="258"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="273"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="266"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="279"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="272"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="294"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="287"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="307"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="300"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="318"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
         <source>moving to %1 V</source>
         <translation>移动到 %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="321"/>
         <source>reading the sequence&apos;s state</source>
         <translation>读取序列状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="331"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="324"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>在 %1 V 静止：%2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="335"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>移动到 %1 V 在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="348"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="341"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="377"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="370"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="393"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="405"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="398"/>
         <source>setting the inverse&apos;s feedforward form</source>
         <translation>设置逆模型的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="408"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="417"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="410"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="420"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="413"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="423"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="388"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="385"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="433"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="426"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="439"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="451"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="444"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="459"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="452"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="475"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="468"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="537"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="530"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="641"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="634"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1545,62 +1545,62 @@
 <context>
     <name>piezo::experiment::Experiment</name>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="40"/>
+        <location filename="../core/experiment/experiment.cpp" line="36"/>
         <source>lost the link to %1 during the run (the device ramps its outputs to 0 V)</source>
         <translation>运行期间与 %1 的链路中断（设备将其输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="60"/>
+        <location filename="../core/experiment/experiment.cpp" line="56"/>
         <source>channel must be 1..%1, not %2</source>
         <translation>通道必须为 1..%1，而不是 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="81"/>
+        <location filename="../core/experiment/experiment.cpp" line="77"/>
         <source>not connected to a device</source>
         <translation>未连接到设备</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="95"/>
+        <location filename="../core/experiment/experiment.cpp" line="91"/>
         <source>the run is not stored: %1</source>
         <translation>运行未保存：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="120"/>
+        <location filename="../core/experiment/experiment.cpp" line="116"/>
         <source>taking control of the device</source>
         <translation>正在获取设备控制权</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="122"/>
+        <location filename="../core/experiment/experiment.cpp" line="118"/>
         <source>bringing channel %1 to 0 V</source>
         <translation>正在将通道 %1 置为 0 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="123"/>
+        <location filename="../core/experiment/experiment.cpp" line="119"/>
         <source>reading the servo rate</source>
         <translation>正在读取伺服频率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="136"/>
+        <location filename="../core/experiment/experiment.cpp" line="132"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="146"/>
+        <location filename="../core/experiment/experiment.cpp" line="142"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="157"/>
+        <location filename="../core/experiment/experiment.cpp" line="153"/>
         <source>recorder: %1</source>
         <translation>记录器：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="159"/>
+        <location filename="../core/experiment/experiment.cpp" line="155"/>
         <source>the device lost %1 records (the host read too slowly)</source>
         <translation>设备丢失了 %1 条记录（主机读取过慢）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/experiment.cpp" line="232"/>
+        <location filename="../core/experiment/experiment.cpp" line="228"/>
         <source>making channel %1 safe failed: %2</source>
         <translation>使通道 %1 进入安全状态失败：%2</translation>
     </message>
@@ -1613,12 +1613,12 @@
 <context>
     <name>piezo::experiment::IdentifyExperiment</name>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="74"/>
+        <location filename="../core/experiment/identify.cpp" line="69"/>
         <source>identification: fitting %1 structures</source>
         <translation>辨识：正在拟合 %1 个结构</translation>
     </message>
     <message>
-        <location filename="../core/experiment/identify.cpp" line="97"/>
+        <location filename="../core/experiment/identify.cpp" line="92"/>
         <source>identification: %1</source>
         <translation>辨识：%1</translation>
     </message>
@@ -1996,42 +1996,42 @@
 <context>
     <name>piezo::ident::ModelTable</name>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="175"/>
+        <location filename="../core/ident/model_table.cpp" line="178"/>
         <source>No identified model is stable, so none is recommended.</source>
         <translation>没有稳定的辨识模型，因此不作推荐。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="208"/>
+        <location filename="../core/ident/model_table.cpp" line="211"/>
         <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 在验证数据上拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="210"/>
+        <location filename="../core/ident/model_table.cpp" line="213"/>
         <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="215"/>
+        <location filename="../core/ident/model_table.cpp" line="218"/>
         <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 在验证数据上拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="217"/>
+        <location filename="../core/ident/model_table.cpp" line="220"/>
         <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="224"/>
+        <location filename="../core/ident/model_table.cpp" line="227"/>
         <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
         <translation>它是非最小相位的（右半平面零点）：预计会有初始下冲，回路增益应保持适中。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="231"/>
+        <location filename="../core/ident/model_table.cpp" line="234"/>
         <source>%1 unstable models were not considered.</source>
         <translation>%1 个不稳定模型未予考虑。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="233"/>
+        <location filename="../core/ident/model_table.cpp" line="236"/>
         <source>%1 unstable model was not considered.</source>
         <translation>%1 个不稳定模型未予考虑。</translation>
     </message>
@@ -2116,47 +2116,47 @@
 <context>
     <name>piezo::session</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <location filename="../core/session/run_figures.cpp" line="332"/>
         <source>rise time [s]</source>
         <translation>上升时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
         <source>overshoot [%]</source>
         <translation>超调量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <location filename="../core/session/run_figures.cpp" line="334"/>
         <source>undershoot [%]</source>
         <translation>下冲量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
         <source>settling 2% [s]</source>
         <translation>调节时间 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>steady-state error [nm]</source>
         <translation>稳态误差 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <location filename="../core/session/run_figures.cpp" line="338"/>
         <source>tracking RMS [% of span]</source>
         <translation>跟踪均方根误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="338"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
         <source>tracking max [% of span]</source>
         <translation>跟踪最大误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="340"/>
         <source>max output [V]</source>
         <translation>最大输出 [V]</translation>
     </message>
@@ -2211,7 +2211,7 @@
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
         <location filename="../core/session/app_session.cpp" line="835"/>
-        <location filename="../core/session/app_session.cpp" line="864"/>
+        <location filename="../core/session/app_session.cpp" line="857"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -2464,163 +2464,163 @@
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="847"/>
+        <location filename="../core/session/app_session.cpp" line="846"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="861"/>
+        <location filename="../core/session/app_session.cpp" line="854"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="875"/>
+        <location filename="../core/session/app_session.cpp" line="868"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="877"/>
+        <location filename="../core/session/app_session.cpp" line="870"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="898"/>
+        <location filename="../core/session/app_session.cpp" line="887"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="896"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="897"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="919"/>
+        <location filename="../core/session/app_session.cpp" line="902"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="920"/>
+        <location filename="../core/session/app_session.cpp" line="905"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="923"/>
+        <location filename="../core/session/app_session.cpp" line="903"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="956"/>
+        <location filename="../core/session/app_session.cpp" line="935"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="958"/>
+        <location filename="../core/session/app_session.cpp" line="937"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="961"/>
-        <location filename="../core/session/app_session.cpp" line="962"/>
+        <location filename="../core/session/app_session.cpp" line="940"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="973"/>
+        <location filename="../core/session/app_session.cpp" line="952"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="991"/>
+        <location filename="../core/session/app_session.cpp" line="970"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1003"/>
+        <location filename="../core/session/app_session.cpp" line="982"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1007"/>
+        <location filename="../core/session/app_session.cpp" line="986"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1018"/>
+        <location filename="../core/session/app_session.cpp" line="997"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1036"/>
+        <location filename="../core/session/app_session.cpp" line="1015"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1039"/>
+        <location filename="../core/session/app_session.cpp" line="1018"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1051"/>
+        <location filename="../core/session/app_session.cpp" line="1032"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1053"/>
+        <location filename="../core/session/app_session.cpp" line="1028"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1064"/>
+        <location filename="../core/session/app_session.cpp" line="1039"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1066"/>
+        <location filename="../core/session/app_session.cpp" line="1040"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1077"/>
+        <location filename="../core/session/app_session.cpp" line="1047"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1079"/>
+        <location filename="../core/session/app_session.cpp" line="1048"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1154"/>
+        <location filename="../core/session/app_session.cpp" line="1138"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1159"/>
+        <location filename="../core/session/app_session.cpp" line="1143"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1162"/>
+        <location filename="../core/session/app_session.cpp" line="1146"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1165"/>
+        <location filename="../core/session/app_session.cpp" line="1149"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1169"/>
+        <location filename="../core/session/app_session.cpp" line="1153"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1177"/>
+        <location filename="../core/session/app_session.cpp" line="1161"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -3010,361 +3010,357 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="146"/>
+        <location filename="../core/session/run_figures.cpp" line="163"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="149"/>
-        <location filename="../core/session/run_figures.cpp" line="151"/>
-        <location filename="../core/session/run_figures.cpp" line="153"/>
+        <location filename="../core/session/run_figures.cpp" line="166"/>
+        <location filename="../core/session/run_figures.cpp" line="168"/>
+        <location filename="../core/session/run_figures.cpp" line="170"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="152"/>
+        <location filename="../core/session/run_figures.cpp" line="169"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="155"/>
+        <location filename="../core/session/run_figures.cpp" line="172"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="158"/>
-        <location filename="../core/session/run_figures.cpp" line="239"/>
-        <location filename="../core/session/run_figures.cpp" line="243"/>
+        <location filename="../core/session/run_figures.cpp" line="175"/>
+        <location filename="../core/session/run_figures.cpp" line="251"/>
+        <location filename="../core/session/run_figures.cpp" line="255"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="160"/>
+        <location filename="../core/session/run_figures.cpp" line="177"/>
         <source>The readings at rest and their mean</source>
         <translation>静止时的读数及其均值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="161"/>
-        <location filename="../core/session/run_figures.cpp" line="246"/>
-        <location filename="../core/session/run_figures.cpp" line="261"/>
-        <location filename="../core/session/run_figures.cpp" line="378"/>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
-        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <location filename="../core/session/run_figures.cpp" line="102"/>
+        <location filename="../core/session/run_figures.cpp" line="178"/>
+        <location filename="../core/session/run_figures.cpp" line="258"/>
+        <location filename="../core/session/run_figures.cpp" line="379"/>
+        <location filename="../core/session/run_figures.cpp" line="401"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="162"/>
-        <location filename="../core/session/run_figures.cpp" line="379"/>
+        <location filename="../core/session/run_figures.cpp" line="178"/>
+        <location filename="../core/session/run_figures.cpp" line="380"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="164"/>
+        <location filename="../core/session/run_figures.cpp" line="180"/>
         <source>readings</source>
         <translation>读数</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="174"/>
+        <location filename="../core/session/run_figures.cpp" line="190"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="187"/>
+        <location filename="../core/session/run_figures.cpp" line="202"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>扫描的上升与下降分支及式 (2) 的直线（图 5）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="188"/>
-        <location filename="../core/session/run_figures.cpp" line="194"/>
-        <location filename="../core/session/run_figures.cpp" line="262"/>
-        <location filename="../core/session/run_figures.cpp" line="392"/>
+        <location filename="../core/session/run_figures.cpp" line="103"/>
+        <location filename="../core/session/run_figures.cpp" line="203"/>
+        <location filename="../core/session/run_figures.cpp" line="207"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="189"/>
-        <location filename="../core/session/run_figures.cpp" line="247"/>
-        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <location filename="../core/session/run_figures.cpp" line="203"/>
+        <location filename="../core/session/run_figures.cpp" line="258"/>
+        <location filename="../core/session/run_figures.cpp" line="402"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="190"/>
-        <location filename="../core/session/run_figures.cpp" line="196"/>
+        <location filename="../core/session/run_figures.cpp" line="204"/>
+        <location filename="../core/session/run_figures.cpp" line="208"/>
         <source>ascending</source>
         <translation>升序</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="197"/>
+        <location filename="../core/session/run_figures.cpp" line="205"/>
+        <location filename="../core/session/run_figures.cpp" line="209"/>
         <source>descending</source>
         <translation>下降支</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <location filename="../core/session/run_figures.cpp" line="206"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>式 (2) 直线的残差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="195"/>
+        <location filename="../core/session/run_figures.cpp" line="207"/>
         <source>residual [counts]</source>
         <translation>残差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="209"/>
+        <location filename="../core/session/run_figures.cpp" line="221"/>
         <source>fit (eq. 2)</source>
         <translation>拟合（式 2）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="230"/>
+        <location filename="../core/session/run_figures.cpp" line="242"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="241"/>
+        <location filename="../core/session/run_figures.cpp" line="253"/>
         <source> (not settled before the end of the record)</source>
         <translation>（记录结束前未稳定）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="245"/>
+        <location filename="../core/session/run_figures.cpp" line="257"/>
         <source>The step response with its settling band</source>
         <translation>阶跃响应及其稳定带</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="248"/>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
         <source>response</source>
         <translation>响应</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="254"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
         <source>step</source>
         <translation>阶跃</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="257"/>
+        <location filename="../core/session/run_figures.cpp" line="268"/>
         <source>settled</source>
         <translation>已稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="260"/>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="102"/>
         <source>The output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="264"/>
-        <location filename="../core/session/run_figures.cpp" line="394"/>
+        <location filename="../core/session/run_figures.cpp" line="104"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="272"/>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="276"/>
         <location filename="../core/session/run_figures.cpp" line="281"/>
-        <location filename="../core/session/run_figures.cpp" line="288"/>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
+        <location filename="../core/session/run_figures.cpp" line="290"/>
         <source>target [counts]</source>
         <translation>目标 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="276"/>
+        <location filename="../core/session/run_figures.cpp" line="281"/>
         <source>input [code]</source>
         <translation>输入 [码]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
         <source>measured [counts]</source>
         <translation>实测 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="282"/>
         <source>error [counts]</source>
         <translation>误差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="278"/>
-        <location filename="../core/session/run_figures.cpp" line="289"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
+        <location filename="../core/session/run_figures.cpp" line="290"/>
         <source>error [% of range]</source>
         <translation>误差 [% 量程]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <location filename="../core/session/run_figures.cpp" line="284"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>目标与测量值（式 (8)-(9)）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <location filename="../core/session/run_figures.cpp" line="285"/>
         <source>output [counts]</source>
         <translation>输出 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <location filename="../core/session/run_figures.cpp" line="287"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="285"/>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
-        <location filename="../core/session/run_figures.cpp" line="370"/>
-        <location filename="../core/session/run_figures.cpp" line="386"/>
-        <location filename="../core/session/run_figures.cpp" line="485"/>
+        <location filename="../core/session/run_figures.cpp" line="288"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="371"/>
+        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="287"/>
+        <location filename="../core/session/run_figures.cpp" line="289"/>
         <source>The error at each target</source>
         <translation>各目标处的误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="291"/>
+        <location filename="../core/session/run_figures.cpp" line="292"/>
         <source>error</source>
         <translation>误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="317"/>
+        <location filename="../core/session/run_figures.cpp" line="318"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
-        <location filename="../core/session/run_figures.cpp" line="372"/>
+        <location filename="../core/session/run_figures.cpp" line="343"/>
+        <location filename="../core/session/run_figures.cpp" line="373"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="356"/>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>测量与预测对比（相对静止位置）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="357"/>
+        <location filename="../core/session/run_figures.cpp" line="358"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="358"/>
+        <location filename="../core/session/run_figures.cpp" line="359"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <location filename="../core/session/run_figures.cpp" line="368"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="377"/>
+        <location filename="../core/session/run_figures.cpp" line="378"/>
         <source>Measured and setpoint</source>
         <translation>测量值与设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="381"/>
+        <location filename="../core/session/run_figures.cpp" line="382"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="410"/>
+        <location filename="../core/session/run_figures.cpp" line="405"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="411"/>
-        <location filename="../core/session/run_figures.cpp" line="507"/>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
+        <location filename="../core/session/run_figures.cpp" line="502"/>
         <source>The record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="412"/>
-        <location filename="../core/session/run_figures.cpp" line="508"/>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
+        <location filename="../core/session/run_figures.cpp" line="503"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="429"/>
+        <location filename="../core/session/run_figures.cpp" line="424"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="435"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <location filename="../core/session/run_figures.cpp" line="439"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <location filename="../core/session/run_figures.cpp" line="439"/>
         <source>structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <location filename="../core/session/run_figures.cpp" line="439"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="440"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>validation fit %</source>
         <translation>验证拟合 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>validation R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="444"/>
         <source>remarks</source>
         <translation>备注</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>recommended</source>
         <translation>推荐</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="451"/>
         <source>unstable</source>
         <translation>不稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="458"/>
+        <location filename="../core/session/run_figures.cpp" line="453"/>
         <source>non-minimum-phase</source>
         <translation>非最小相位</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="470"/>
+        <location filename="../core/session/run_figures.cpp" line="465"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="475"/>
+        <location filename="../core/session/run_figures.cpp" line="470"/>
         <source> (validation)</source>
         <translation>（验证）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="482"/>
+        <location filename="../core/session/run_figures.cpp" line="477"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>阶跃记录与推荐模型的输出</translation>
     </message>
@@ -3408,53 +3404,53 @@
 <context>
     <name>piezo::ui::ChannelOverview</name>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>Ch</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>V</source>
         <translation>V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>Loop</source>
         <translation>回路</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="24"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="25"/>
         <source>Seq</source>
         <translation>序列</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="50"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="51"/>
         <source>Channel %1: manipulator %2, axis %3</source>
         <translation>通道 %1：操作器 %2，轴 %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="38"/>
-        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="39"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="111"/>
         <source>closed</source>
         <translation>闭环</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="105"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="111"/>
         <source>open</source>
         <translation>开环</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="118"/>
         <source>a sequence or an experiment is running</source>
         <translation>序列或实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/channel_overview.cpp" line="112"/>
+        <location filename="../ui/widgets/channel_overview.cpp" line="118"/>
         <source>idle</source>
         <translation>空闲</translation>
     </message>
@@ -3482,67 +3478,67 @@
         <translation>应用到设备(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="26"/>
         <source>Send the gains to the channel&apos;s servo, bumpless (Ctrl+Shift+A)</source>
         <translation>将增益发送到该通道的伺服，无扰切换（Ctrl+Shift+A）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
         <source>Re&amp;vert</source>
         <translation>还原(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="28"/>
         <source>Back to the gains the device runs</source>
         <translation>恢复为设备正在运行的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="29"/>
         <source>&amp;Run closed-loop step</source>
         <translation>运行闭环阶跃(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="30"/>
         <source>The closed-loop test with these gains; the measured response is drawn over the prediction (Ctrl+R)</source>
         <translation>以这些增益进行闭环测试；实测响应绘制在预测曲线之上（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="51"/>
         <source>No prediction: %1</source>
         <translation>无法预测：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="53"/>
         <source>&lt;b&gt;Unstable loop&lt;/b&gt;: these gains cannot be applied</source>
         <translation>&lt;b&gt;回路不稳定&lt;/b&gt;：无法应用这些增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="55"/>
         <source>The device&apos;s gains are not known yet (not connected)</source>
         <translation>设备的增益尚不可知（未连接）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="61"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="57"/>
         <source>&lt;b&gt;Edited&lt;/b&gt;: not applied yet (highlighted)</source>
         <translation>&lt;b&gt;已编辑&lt;/b&gt;：尚未应用（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="60"/>
         <source>The device runs these gains with a reference path: Apply runs them without it</source>
         <translation>设备以这些参数并带参考路径运行：应用后将不带参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="64"/>
         <source>The device runs these gains without this reference path: Apply sends it (highlighted)</source>
         <translation>设备以这些参数运行，但未带此参考路径：应用将发送它（已高亮显示）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="67"/>
         <source>The device runs these gains and this reference path</source>
         <translation>设备正以这些参数和此参考路径运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/device_bar.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/device_bar.cpp" line="69"/>
         <source>The device runs these gains</source>
         <translation>设备正在运行这些增益</translation>
     </message>
@@ -3550,207 +3546,207 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="61"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="99"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="93"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="94"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>在所选通道上运行实验（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="96"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="106"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="109"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
         <source>Run again</source>
         <translation>再次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="111"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>用上一次运行的参数再运行一次</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="112"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Defaults</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="113"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>The paper&apos;s values</source>
         <translation>论文中的数值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
         <source>Paper&apos;s gains</source>
         <translation>论文的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="85"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>论文的实验：Kp 0.25、Ki 0.005、Kd 1、N 100，无参考路径，无逆模型（其他字段保持不变）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="125"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="114"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="142"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="133"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="134"/>
         <source>displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="147"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="136"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="154"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
         <source>Live data of this run</source>
         <translation>本次运行的实时数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="155"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="198"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="187"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="206"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="257"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="246"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="259"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="250"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="262"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="251"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>通道 %1 正在运行的设计：其增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="278"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="267"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>论文的增益（第 IV-C 节），无参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="293"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="294"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="283"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="314"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="317"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="306"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="324"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="329"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="357"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="346"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="367"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="369"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="358"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="374"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="375"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="364"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -3871,72 +3867,72 @@
         <translation>辨识(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="58"/>
+        <location filename="../ui/pages/identification_page.cpp" line="57"/>
         <source>Fit every structure to the selected range (Ctrl+R)</source>
         <translation>将所有结构拟合到所选范围（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="60"/>
+        <location filename="../ui/pages/identification_page.cpp" line="59"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="62"/>
+        <location filename="../ui/pages/identification_page.cpp" line="60"/>
         <source>Stop the fit; the table shown stays (Ctrl+.)</source>
         <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="210"/>
+        <location filename="../ui/pages/identification_page.cpp" line="204"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="71"/>
+        <location filename="../ui/pages/identification_page.cpp" line="69"/>
         <source>nothing fitted yet</source>
         <translation>尚未拟合</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="103"/>
+        <location filename="../ui/pages/identification_page.cpp" line="97"/>
         <source>cancelling…</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="170"/>
+        <location filename="../ui/pages/identification_page.cpp" line="164"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="181"/>
+        <location filename="../ui/pages/identification_page.cpp" line="175"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="204"/>
+        <location filename="../ui/pages/identification_page.cpp" line="198"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="212"/>
+        <location filename="../ui/pages/identification_page.cpp" line="206"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="232"/>
+        <location filename="../ui/pages/identification_page.cpp" line="226"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="244"/>
+        <location filename="../ui/pages/identification_page.cpp" line="238"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="253"/>
+        <location filename="../ui/pages/identification_page.cpp" line="247"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="285"/>
+        <location filename="../ui/pages/identification_page.cpp" line="279"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
     </message>
@@ -3945,168 +3941,168 @@
     <name>piezo::ui::LiveView</name>
     <message>
         <location filename="../ui/plots/live_view.cpp" line="41"/>
-        <location filename="../ui/plots/live_view.cpp" line="233"/>
+        <location filename="../ui/plots/live_view.cpp" line="232"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="44"/>
+        <location filename="../ui/plots/live_view.cpp" line="42"/>
         <source>Freeze the view; the data keep arriving (Space)</source>
         <translation>冻结视图；数据继续接收（空格键）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="47"/>
+        <location filename="../ui/plots/live_view.cpp" line="46"/>
         <source>History</source>
         <translation>历史</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="51"/>
+        <location filename="../ui/plots/live_view.cpp" line="50"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="52"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>1 min</source>
         <translation>1 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="52"/>
+        <location filename="../ui/plots/live_view.cpp" line="51"/>
         <source>2 min</source>
         <translation>2 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="53"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>5 min</source>
         <translation>5 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="53"/>
+        <location filename="../ui/plots/live_view.cpp" line="52"/>
         <source>10 min</source>
         <translation>10 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="57"/>
+        <location filename="../ui/plots/live_view.cpp" line="56"/>
         <source>Left axis</source>
         <translation>左轴</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="60"/>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="59"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="249"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="61"/>
-        <location filename="../ui/plots/live_view.cpp" line="250"/>
+        <location filename="../ui/plots/live_view.cpp" line="60"/>
+        <location filename="../ui/plots/live_view.cpp" line="249"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="68"/>
-        <location filename="../ui/plots/live_view.cpp" line="196"/>
+        <location filename="../ui/plots/live_view.cpp" line="67"/>
+        <location filename="../ui/plots/live_view.cpp" line="195"/>
         <source>Channels</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="70"/>
+        <location filename="../ui/plots/live_view.cpp" line="69"/>
         <source>The channels drawn: the selected one, and any others checked here</source>
         <translation>绘制的通道：所选通道以及此处勾选的其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="74"/>
+        <location filename="../ui/plots/live_view.cpp" line="73"/>
         <source>%1 (%2)</source>
         <translation>%1（%2）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <location filename="../ui/plots/live_view.cpp" line="90"/>
         <source>%1 /s</source>
         <translation>%1 /秒</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="92"/>
-        <location filename="../ui/plots/live_view.cpp" line="203"/>
+        <location filename="../ui/plots/live_view.cpp" line="91"/>
+        <location filename="../ui/plots/live_view.cpp" line="202"/>
         <source>Records per second of each live channel (device time)</source>
         <translation>每个实时通道每秒的记录数（设备时间）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="124"/>
+        <location filename="../ui/plots/live_view.cpp" line="123"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="125"/>
+        <location filename="../ui/plots/live_view.cpp" line="124"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="126"/>
+        <location filename="../ui/plots/live_view.cpp" line="125"/>
         <source>Live displacement and output of the selected channel</source>
         <translation>所选通道的实时位移与输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="129"/>
+        <location filename="../ui/plots/live_view.cpp" line="128"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="195"/>
+        <location filename="../ui/plots/live_view.cpp" line="194"/>
         <source>Channels (%1)</source>
         <translation>通道（%1）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="201"/>
+        <location filename="../ui/plots/live_view.cpp" line="200"/>
         <source>limited by the link</source>
         <translation>受链路限制</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="219"/>
+        <location filename="../ui/plots/live_view.cpp" line="218"/>
         <source>%1 min</source>
         <translation>%1 分钟</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="219"/>
+        <location filename="../ui/plots/live_view.cpp" line="218"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="233"/>
+        <location filename="../ui/plots/live_view.cpp" line="232"/>
         <source>Resume</source>
         <translation>继续</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="267"/>
+        <location filename="../ui/plots/live_view.cpp" line="266"/>
         <source>%1 displacement</source>
         <translation>%1 位移</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="270"/>
+        <location filename="../ui/plots/live_view.cpp" line="269"/>
         <source>%1 output</source>
         <translation>%1 输出</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="298"/>
+        <location filename="../ui/plots/live_view.cpp" line="297"/>
         <source>Channel %1 (%2)</source>
         <translation>通道 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="110"/>
-        <location filename="../ui/plots/live_view.cpp" line="357"/>
+        <location filename="../ui/plots/live_view.cpp" line="109"/>
+        <location filename="../ui/plots/live_view.cpp" line="356"/>
         <source>%1 counts   %2 V   t = %3 s</source>
         <translation>%1 计数   %2 V   t = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="357"/>
+        <location filename="../ui/plots/live_view.cpp" line="356"/>
         <source>%1 nm   %2 V   t = %3 s</source>
         <translation>%1 nm   %2 V   t = %3 s</translation>
     </message>
@@ -4122,414 +4118,414 @@
 <context>
     <name>piezo::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="71"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Control: this window</source>
         <translation>控制权：本窗口</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
+        <location filename="../ui/main_window.cpp" line="73"/>
         <source>Read-only: another host holds control</source>
         <translation>只读：另一台主机持有控制权</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="80"/>
+        <location filename="../ui/main_window.cpp" line="81"/>
         <source>run %1 %2 %3% %4</source>
         <translation>运行 %1 %2 %3% %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="84"/>
+        <location filename="../ui/main_window.cpp" line="85"/>
         <source>ETA %1 s</source>
         <translation>预计剩余 %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="90"/>
+        <location filename="../ui/main_window.cpp" line="91"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="91"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="92"/>
+        <location filename="../ui/main_window.cpp" line="93"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="94"/>
+        <location filename="../ui/main_window.cpp" line="95"/>
         <source>run %1 %2 %3</source>
         <translation>运行 %1 %2 %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="125"/>
+        <location filename="../ui/main_window.cpp" line="126"/>
         <source>Connection</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="128"/>
+        <location filename="../ui/main_window.cpp" line="129"/>
         <source> Controller </source>
         <translation> 控制器 </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="131"/>
+        <location filename="../ui/main_window.cpp" line="132"/>
         <source>sim[?profile=paper&amp;speed=10&amp;seed=1], tcp://HOST[:PORT] or serial:/dev/ttyUSB0[?baud=115200]</source>
         <translation>sim[?profile=paper&amp;speed=10&amp;seed=1]、tcp://HOST[:PORT] 或 serial:/dev/ttyUSB0[?baud=115200]</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="135"/>
-        <location filename="../ui/main_window.cpp" line="503"/>
+        <location filename="../ui/main_window.cpp" line="136"/>
+        <location filename="../ui/main_window.cpp" line="498"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>The operator&apos;s day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, Ctrl+0)</source>
         <translation>操作员一天的工作顺序；任何步骤可随时打开（Ctrl+1 … Ctrl+9，Ctrl+0）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="204"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>&amp;Online model</source>
         <translation>在线模型(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="208"/>
+        <location filename="../ui/main_window.cpp" line="202"/>
         <source>Re-identify the active structure on a sliding window of the live record (drift of the stack)</source>
         <translation>在实时记录的滑动窗口上重新辨识当前结构（驱动器的漂移）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="218"/>
         <source>Live</source>
         <translation>实时</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="220"/>
         <source>Position</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="231"/>
+        <location filename="../ui/main_window.cpp" line="226"/>
         <source>Initialize</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="227"/>
         <source>Sweep</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="233"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="230"/>
         <source>Identify</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="236"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Verify</source>
         <translation>验证</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Tune PID</source>
         <translation>PID 整定</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="239"/>
+        <location filename="../ui/main_window.cpp" line="234"/>
         <source>Closed loop</source>
         <translation>闭环</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Session</source>
         <translation>会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
+        <location filename="../ui/main_window.cpp" line="250"/>
         <source>Export the result plot…</source>
         <translation>导出结果图…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="253"/>
         <source>Export this run (CSV + JSON)…</source>
         <translation>导出本次运行（CSV + JSON）…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="261"/>
+        <location filename="../ui/main_window.cpp" line="256"/>
         <source>No run on this page yet</source>
         <translation>本页尚无运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="294"/>
+        <location filename="../ui/main_window.cpp" line="289"/>
         <source>Channels</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="298"/>
+        <location filename="../ui/main_window.cpp" line="293"/>
         <source>Output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="306"/>
+        <location filename="../ui/main_window.cpp" line="301"/>
         <source>Events</source>
         <translation>事件</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="310"/>
+        <location filename="../ui/main_window.cpp" line="305"/>
         <source>Live view</source>
         <translation>实时视图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="325"/>
         <source>Ready</source>
         <translation>就绪</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="341"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>&amp;New session</source>
         <translation>新建会话(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>&amp;Open session…</source>
         <translation>打开会话(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Open session</source>
         <translation>打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>会话 (*.sqlite *.db);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>&amp;Recent sessions</source>
         <translation>最近的会话(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>导入阶跃记录 (CSV)(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="369"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Export selected &amp;run…</source>
         <translation>导出所选运行(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="372"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Select a run on the Session page first</source>
         <translation>请先在“会话”页选择一次运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Export &amp;session…</source>
         <translation>导出会话(&amp;S)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="375"/>
+        <location filename="../ui/main_window.cpp" line="370"/>
         <source>Export &amp;plot…</source>
         <translation>导出图(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>会话报告 (PDF)(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="376"/>
         <source>&amp;Device</source>
         <translation>设备(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>&amp;Connect</source>
         <translation>连接(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="384"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>&amp;Disconnect</source>
         <translation>断开(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>Controller &amp;address</source>
         <translation>控制器地址(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="386"/>
         <source>Emergency &amp;stop</source>
         <translation>急停(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>Start %1</source>
         <translation>开始%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Cancel every run</source>
         <translation>取消所有运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="401"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>&amp;About PiezoDesk</source>
         <translation>关于 PiezoDesk(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — 纳米级压电陶瓷驱动器操作软件；用户指南：docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="436"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>session: %1</source>
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="502"/>
+        <location filename="../ui/main_window.cpp" line="497"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="507"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
+        <location filename="../ui/main_window.cpp" line="503"/>
         <location filename="../ui/main_window.cpp" line="508"/>
-        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="512"/>
+        <location filename="../ui/main_window.cpp" line="507"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="518"/>
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="520"/>
+        <location filename="../ui/main_window.cpp" line="515"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="540"/>
+        <location filename="../ui/main_window.cpp" line="535"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="548"/>
+        <location filename="../ui/main_window.cpp" line="543"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="544"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="575"/>
+        <location filename="../ui/main_window.cpp" line="570"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="581"/>
+        <location filename="../ui/main_window.cpp" line="576"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="590"/>
+        <location filename="../ui/main_window.cpp" line="585"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="596"/>
+        <location filename="../ui/main_window.cpp" line="591"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="615"/>
+        <location filename="../ui/main_window.cpp" line="610"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="611"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -4559,8 +4555,8 @@
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="94"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="620"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="610"/>
         <source>Axis</source>
         <translation>轴</translation>
     </message>
@@ -4640,255 +4636,255 @@
         <translation>执行 X、Y、Z</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="185"/>
         <source>Moves the three axes to their targets along one straight line (an empty target: that axis stays)</source>
         <translation>沿一条直线将三轴移至各自目标（目标为空：该轴不动）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="189"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="508"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="192"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="188"/>
         <source>Cancel: the three axes decelerate and hold, a go-to and the coarse runs of this manipulator stop</source>
         <translation>取消：三轴减速并保持，该操纵器的前往序列和粗动运行停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="197"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="193"/>
         <source>Jog step</source>
         <translation>点动步长</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="203"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="199"/>
         <source>%1 nm</source>
         <translation>%1 nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="212"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="208"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="214"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="210"/>
         <source>The SEM image&apos;s rotation of this manipulator: the arrow keys and the top view work in the image&apos;s frame</source>
         <translation>该操纵器在扫描电镜图像中的旋转角：方向键和俯视图以图像坐标系工作</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="260"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="284"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="256"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="280"/>
         <source>M%1 %2: the target &apos;%3&apos; is not a number of nm</source>
         <translation>M%1 %2：目标“%3”不是纳米数值</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="271"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="267"/>
         <source>M%1 %2: moving to %3 nm</source>
         <translation>M%1 %2：移动至 %3 nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="292"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="288"/>
         <source>M%1: moving to (%2, %3, %4) nm</source>
         <translation>M%1：移动至 (%2, %3, %4) nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="342"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="338"/>
         <source>open loop: no on-target test</source>
         <translation>开环：无到位检测</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="343"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="339"/>
         <source>on target</source>
         <translation>到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="344"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="340"/>
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="345"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="341"/>
         <source>not on target</source>
         <translation>未到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="371"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="367"/>
         <source>name</source>
         <translation>名称</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="372"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="368"/>
         <source>Save current as</source>
         <translation>将当前位置存为</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="373"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="369"/>
         <source>Go to</source>
         <translation>前往</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="370"/>
         <source>Safe order: Z retracts first, then X and Y, then Z to the position</source>
         <translation>安全顺序：先回退 Z，再移动 X 和 Y，最后 Z 到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="371"/>
         <source>Rename</source>
         <translation>重命名</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="372"/>
         <source>Delete</source>
         <translation>删除</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="388"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="383"/>
         <source>Retract Z first by</source>
         <translation>先将 Z 回退</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="393"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="632"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="388"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="622"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="420"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="412"/>
         <source>M%1: type a name for the position first</source>
         <translation>M%1：请先输入位置名称</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="423"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="415"/>
         <source>M%1: position &apos;%2&apos; stored</source>
         <translation>M%1：位置“%2”已存储</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="429"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="421"/>
         <source>M%1: select a position to rename</source>
         <translation>M%1：请选择要重命名的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="438"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="430"/>
         <source>M%1: select a position to delete</source>
         <translation>M%1：请选择要删除的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="454"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="446"/>
         <source>%1  (%2, %3, %4) µm</source>
         <translation>%1  (%2, %3, %4) µm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="467"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="459"/>
         <source>Select a position: the order Go to runs is shown here.</source>
         <translation>选择一个位置：此处显示“前往”的执行顺序。</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="477"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="469"/>
         <source>Go to &apos;%1&apos; runs: %2</source>
         <translation>前往“%1”的顺序：%2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="484"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="476"/>
         <source>M%1: select a position to go to</source>
         <translation>M%1：请选择要前往的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
         <source>Steps</source>
         <translation>步数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
         <source>Frequency</source>
         <translation>频率</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
         <source>nm / step</source>
         <translation>nm / 步</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="517"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="509"/>
         <source>Step the coarse axis backward by the number of steps</source>
         <translation>粗动轴按步数后退</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="518"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="510"/>
         <source>Step the coarse axis forward by the number of steps</source>
         <translation>粗动轴按步数前进</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="527"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="519"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="531"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="523"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="537"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="529"/>
         <source>The nominal step length of the estimate: calibrate it from a run (N steps moved the tool D µm in the image: D × 1000 / N)</source>
         <translation>估计所用的标称步长：由一次运行标定（N 步使工具在图像中移动 D µm：D × 1000 / N）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="558"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="550"/>
         <source>Open loop: the controller times and counts the steps; nothing measures the slider. The estimate is the count times the step length.</source>
         <translation>开环：控制器定时并计数步数，没有传感器测量滑块。估计值为步数乘以步长。</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="572"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="562"/>
         <source>M%1 coarse %2: %3</source>
         <translation>M%1 粗动 %2：%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="574"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="564"/>
         <source>M%1 coarse %2: %3 steps</source>
         <translation>M%1 粗动 %2：%3 步</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="607"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="597"/>
         <source>%1 steps ≈ %2 µm%3</source>
         <translation>%1 步 ≈ %2 µm%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="610"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="600"/>
         <source> …</source>
         <translation> …</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="621"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="611"/>
         <source>Lower limit</source>
         <translation>下限</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="622"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="612"/>
         <source>Upper limit</source>
         <translation>上限</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="639"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="629"/>
         <source>Send limits to the controller</source>
         <translation>将限位发送到控制器</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="642"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
         <source>The controller refuses a move, a step or an open-loop output beyond them (±1000000 nm: none)</source>
         <translation>控制器拒绝超出限位的移动、阶跃或开环输出（±1000000 nm：无限位）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="645"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="633"/>
         <source>Image rotation</source>
         <translation>图像旋转</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="659"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="647"/>
         <source>M%1: limits sent</source>
         <translation>M%1：限位已发送</translation>
     </message>
@@ -5037,37 +5033,37 @@
 <context>
     <name>piezo::ui::ModelBox</name>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="17"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>模型（DAC 码 → 传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="28"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="29"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="30"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
         <source>Model as NUM/DEN</source>
         <translation>以 NUM/DEN 表示的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="32"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="33"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
         <source>Active model</source>
         <translation>当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>在辨识页面为该通道选定的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
         <source>Eq. (1)</source>
         <translation>式 (1)</translation>
     </message>
@@ -5467,82 +5463,82 @@
 <context>
     <name>piezo::ui::ModelTablePane</name>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="33"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="34"/>
         <source>Identified models</source>
         <translation>已辨识的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="53"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="54"/>
         <source>Cop&amp;y</source>
         <translation>复制(&amp;Y)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="55"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
         <source>As text (TABLE I layout)</source>
         <translation>文本格式（表 I 版式）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="57"/>
         <source>As CSV</source>
         <translation>CSV 格式</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="58"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
         <source>E&amp;xport…</source>
         <translation>导出(&amp;X)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="61"/>
         <source>&amp;Use for control</source>
         <translation>用于控制(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="63"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="62"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="84"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="83"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="94"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="93"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="138"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>表格已作为 CSV 复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="140"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
         <source>The table is on the clipboard as text</source>
         <translation>表格已作为文本复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="146"/>
         <source>Export the identification table</source>
         <translation>导出辨识表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="148"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="155"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
         <source>The table was written to %1</source>
         <translation>表格已写入 %1</translation>
     </message>
@@ -5571,216 +5567,216 @@
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="63"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="62"/>
         <source>Structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="66"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="65"/>
         <source>Window</source>
         <translation>窗口</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="68"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="67"/>
         <source>Every</source>
         <translation>间隔</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="70"/>
         <source>Staircase</source>
         <translation>阶梯</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="72"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="71"/>
         <source>Sine</source>
         <translation>正弦</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="74"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="73"/>
         <source>A staircase up and down (DC gain and poles stay identifiable); a sine fixes the response at its frequency only</source>
         <translation>上下阶梯（直流增益和极点均可辨识）；正弦只能确定其频率处的响应</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="81"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="83"/>
         <source>The excitation&apos;s lowest output</source>
         <translation>激励的最低输出</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="84"/>
         <source>The excitation&apos;s highest output</source>
         <translation>激励的最高输出</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="86"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="85"/>
         <source>One staircase cycle or one sine period</source>
         <translation>一个阶梯周期或一个正弦周期</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="89"/>
         <source> cycles</source>
         <translation> 个周期</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="90"/>
         <source>Cycles of the excitation</source>
         <translation>激励的周期数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="92"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="95"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="93"/>
         <source>Excitation</source>
         <translation>激励</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="101"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="99"/>
         <source>From, to</source>
         <translation>起止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="106"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="104"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="113"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="111"/>
         <source>Not running</source>
         <translation>未运行</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="117"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="115"/>
         <source>Use this model</source>
         <translation>使用此模型</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="120"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="116"/>
         <source>Make the latest fit the channel&apos;s active model and open the tuning page</source>
         <translation>将最新的拟合结果设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="130"/>
         <source>fit, R² [%]</source>
         <translation>拟合度、R² [%]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="135"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="129"/>
         <source>Online model: fit, R² and DC gain over time</source>
         <translation>在线模型：拟合度、R² 和直流增益随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="268"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="262"/>
         <source>t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s</source>
         <translation>t = %1 s：拟合度 %2 %，R² %3 %，直流增益 %4 计数/码，最慢极点 %5%6%7i 1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="130"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="130"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="132"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="139"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="137"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="143"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="138"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="134"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="129"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>Re p [1/s]</source>
         <translation>Re p [1/s]</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="147"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="142"/>
         <source>1/s</source>
         <translation>1/s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="148"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="141"/>
         <source>Online model: the dominant pole over time</source>
         <translation>在线模型：主导极点随时间的变化</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="150"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="144"/>
         <source>Re p</source>
         <translation>Re p</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="175"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="169"/>
         <source>%1 (online)</source>
         <translation>%1（在线）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="177"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="171"/>
         <source>the live record %1-%2 s</source>
         <translation>实时记录 %1-%2 s</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="188"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="182"/>
         <source>window skipped: %1</source>
         <translation>已跳过窗口：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="210"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="204"/>
         <source>structure: %1</source>
         <translation>结构：%1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="231"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="225"/>
         <source>following channel %1: the first fit after %2 s of data</source>
         <translation>跟随通道 %1：首次拟合在 %2 s 数据之后</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="240"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="234"/>
         <source>stopped</source>
         <translation>已停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="259"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="253"/>
         <source>The window holds %1 of the active model&apos;s slowest time constant (%2 s); three or more pin its DC gain and poles</source>
         <translation>窗口包含当前模型最慢时间常数（%2 s）的 %1 倍；三倍或以上才能确定其直流增益和极点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="302"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>
@@ -5788,7 +5784,7 @@
 <context>
     <name>piezo::ui::OutputPanel</name>
     <message>
-        <location filename="../ui/widgets/output_panel.cpp" line="29"/>
+        <location filename="../ui/widgets/output_panel.cpp" line="31"/>
         <source>STOP  (all to 0 V)</source>
         <translation>急停（全部归 0 V）</translation>
     </message>
@@ -5974,7 +5970,7 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::PositionPage</name>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="66"/>
+        <location filename="../ui/pages/position_page.cpp" line="67"/>
         <source>Re-apply the session&apos;s designs</source>
         <translation>重新应用会话中的设计</translation>
     </message>
@@ -5999,77 +5995,77 @@ Default %1 %2</source>
         <translation>由控制器保存</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="113"/>
+        <location filename="../ui/pages/position_page.cpp" line="114"/>
         <source>Save to controller</source>
         <translation>保存到控制器</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="116"/>
+        <location filename="../ui/pages/position_page.cpp" line="115"/>
         <source>*SAV 0: every channel&apos;s design, PI model, velocity, on-target test, limits and coarse drive; recalled at the controller&apos;s start</source>
         <translation>保存到寄存器 0：每个通道的设计、PI 模型、速度、到位检测、限位和粗动驱动；控制器启动时调回</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="118"/>
+        <location filename="../ui/pages/position_page.cpp" line="117"/>
         <source>Not read yet</source>
         <translation>尚未读取</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="135"/>
+        <location filename="../ui/pages/position_page.cpp" line="131"/>
         <source>Keyboard jog: ON (arrows, Page Up/Down)</source>
         <translation>键盘点动：开（方向键，Page Up/Down）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="136"/>
+        <location filename="../ui/pages/position_page.cpp" line="132"/>
         <source>Keyboard jog: off</source>
         <translation>键盘点动：关</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="150"/>
+        <location filename="../ui/pages/position_page.cpp" line="146"/>
         <source>Keyboard jog on: the arrow keys and Page Up/Down move M%1</source>
         <translation>键盘点动已开启：方向键和 Page Up/Down 移动 M%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="152"/>
+        <location filename="../ui/pages/position_page.cpp" line="148"/>
         <source>Keyboard jog off</source>
         <translation>键盘点动已关闭</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="163"/>
+        <location filename="../ui/pages/position_page.cpp" line="159"/>
         <source>Saved to register 0 at %1: the controller recalls it when it starts</source>
         <translation>已于 %1 保存到寄存器 0：控制器启动时调回</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="166"/>
+        <location filename="../ui/pages/position_page.cpp" line="162"/>
         <source>The controller saved its settings (*SAV 0)</source>
         <translation>控制器已保存其设置（*SAV 0）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="167"/>
+        <location filename="../ui/pages/position_page.cpp" line="163"/>
         <source>The controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="184"/>
+        <location filename="../ui/pages/position_page.cpp" line="180"/>
         <source>Channel %1: not re-applied: %2</source>
         <translation>通道 %1：未重新应用：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="199"/>
+        <location filename="../ui/pages/position_page.cpp" line="195"/>
         <source>EMERGENCY STOP: every loop opens and every output ramps to 0 V at its slew limit; the positions above show where each axis is</source>
         <translation>急停：所有回路断开，所有输出按其斜率限制降至 0 V；上方的位置显示各轴所在处</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="262"/>
+        <location filename="../ui/pages/position_page.cpp" line="258"/>
         <source>Read %1: no channel runs a design</source>
         <translation>读取于 %1：没有通道运行设计</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="264"/>
+        <location filename="../ui/pages/position_page.cpp" line="260"/>
         <source>Read %1: designs on channels %2</source>
         <translation>读取于 %1：通道 %2 运行设计</translation>
     </message>
     <message>
-        <location filename="../ui/pages/position_page.cpp" line="271"/>
+        <location filename="../ui/pages/position_page.cpp" line="267"/>
         <source>The controller runs no design on channel(s) %1, which this session applied: it started without a saved state. Re-apply them, then Save to controller to keep them.</source>
         <translation>控制器在通道 %1 上没有运行本会话已应用的设计：它启动时没有保存的状态。请重新应用，然后保存到控制器以保留。</translation>
     </message>
@@ -6077,38 +6073,38 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::PredictionPlots</name>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="61"/>
         <source>y [counts]</source>
         <translation>y [计数]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="62"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="62"/>
         <source>counts</source>
         <translation>计数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="61"/>
         <source>Predicted closed-loop step response</source>
         <translation>预测的闭环阶跃响应</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="64"/>
         <source>time from the step [s]</source>
         <translation>自阶跃起的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
         <source>u [codes]</source>
         <translation>u [码]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="65"/>
         <source>codes</source>
         <translation>码</translation>
     </message>
@@ -6118,144 +6114,144 @@ Default %1 %2</source>
         <translation>预测的控制器输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="70"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="71"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
         <source>baseline</source>
         <translation>基准</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="72"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="75"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="73"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="76"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="74"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="77"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="102"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="103"/>
         <source>Closed-loop step</source>
         <translation>闭环阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
         <source>|L| [dB]</source>
         <translation>|L| [dB]</translation>
     </message>
     <message>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
         <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="139"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="110"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="107"/>
         <source>Loop gain</source>
         <translation>回路增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>frequency [rad/s]</source>
         <translation>频率 [rad/s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>arg L [°]</source>
         <translation>∠L [°]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="112"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="113"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="109"/>
         <source>Loop phase</source>
         <translation>回路相位</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="119"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="115"/>
         <source>|L|</source>
         <translation>|L|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="120"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="116"/>
         <source>arg L</source>
         <translation>∠L</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="140"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="136"/>
         <source>Loop Bode (GM, PM)</source>
         <translation>回路波特图（幅值裕度、相位裕度）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="143"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>|S| [dB]</source>
         <translation>|S| [dB]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="144"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="138"/>
         <source>Sensitivity</source>
         <translation>灵敏度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="147"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="142"/>
         <source>|S|</source>
         <translation>|S|</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="153"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="148"/>
         <source>Sensitivity |S| (Ms)</source>
         <translation>灵敏度 |S|（Ms）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="166"/>
         <source>baseline (applied)</source>
         <translation>基准（已应用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="171"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="166"/>
         <source>baseline (paper)</source>
         <translation>基准（论文）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="184"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="179"/>
         <source>GM %1 dB</source>
         <translation>幅值裕度 %1 dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="187"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="182"/>
         <source>PM %1°</source>
         <translation>相位裕度 %1°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="190"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="185"/>
         <source>Ms %1</source>
         <translation>Ms %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="210"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="205"/>
         <source>no controller settles before this at this undershoot</source>
         <translation>在此下冲量下，任何控制器都无法在此之前稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="212"/>
+        <location filename="../ui/pages/tuning/prediction_plots.cpp" line="207"/>
         <source>%1 s at %2 % undershoot (RHP zero %3 rad/s)</source>
         <translation>%1 s，下冲量 %2 %（RHP 零点 %3 rad/s）</translation>
     </message>
@@ -6263,149 +6259,149 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::RecordSource</name>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="25"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="26"/>
         <source>Data</source>
         <translation>数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="31"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="32"/>
         <source>A step test or identification run of this session, or an imported CSV file (u in DAC codes, y in sensor counts)</source>
         <translation>本会话中的阶跃测试或辨识运行，或导入的 CSV 文件（u 为 DAC 码，y 为传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="33"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
         <source>Identification data</source>
         <translation>辨识数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="34"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
         <source>&amp;Source</source>
         <translation>数据源(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="35"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="37"/>
         <source>&amp;Import CSV…</source>
         <translation>导入 CSV(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="36"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="37"/>
         <source>Read t, u, y columns from a CSV file (or drop the file here)</source>
         <translation>从 CSV 文件读取 t、u、y 列（或将文件拖放到此处）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="45"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
         <source>Time column (s)</source>
         <translation>时间列（s）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="46"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
         <source>Input column (DAC codes)</source>
         <translation>输入列（DAC 码）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="47"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
         <source>Output column (sensor counts)</source>
         <translation>输出列（传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="48"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="49"/>
         <source>CSV t, u, y</source>
         <translation>CSV 列 t、u、y</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="53"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="63"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="64"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
         <source>from t</source>
         <translation>取自 t</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="55"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
         <source>Sample time of a CSV without a time column</source>
         <translation>无时间列的 CSV 的采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="56"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="57"/>
         <source>CSV ts</source>
         <translation>CSV 采样时间</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="67"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
         <source>Range start</source>
         <translation>范围起点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="68"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="69"/>
         <source>Range end</source>
         <translation>范围终点</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="70"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
         <source>All</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="71"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="72"/>
         <source>Fit the whole record</source>
         <translation>拟合整个记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="73"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="74"/>
         <source>Range</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="78"/>
         <source>&amp;Validate on</source>
         <translation>验证数据(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="86"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="115"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="116"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="122"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 运行 %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="125"/>
         <source>Identification</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="133"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="134"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="178"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="214"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="179"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="215"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1：%2 个样本，每 %3 s 一个</translation>
     </message>
@@ -6413,57 +6409,57 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::ReferencePathBox</name>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="12"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="14"/>
         <source>Reference path (2dof)</source>
         <translation>参考路径 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="33"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="35"/>
         <source>Setpoint filter Fr(s) = G(s)/K: the PID&apos;s setpoint follows the model&apos;s own response</source>
         <translation>设定值滤波器 Fr(s) = G(s)/K：PID 的设定值沿模型自身的响应变化</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="37"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="39"/>
         <source>Feedforward Fu(s) = 1/K, DAC codes per count, added to the PID&apos;s output</source>
         <translation>前馈 Fu(s) = 1/K，单位为 DAC 码/计数，叠加到 PID 的输出上</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="39"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="41"/>
         <source>Impulse shaper T:A,... (s, amplitude): the setpoint enters in these parts</source>
         <translation>脉冲整形器 T:A,...（s，幅值）：设定值分这几部分进入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="41"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="43"/>
         <source>Fr(s)</source>
         <translation>Fr(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="44"/>
         <source>Fu(s)</source>
         <translation>Fu(s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="43"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="45"/>
         <source>Shaper</source>
         <translation>整形器</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="45"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="47"/>
         <source>Remove path</source>
         <translation>移除路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="48"/>
         <source>Predict, apply and run the PID alone</source>
         <translation>仅对 PID 进行预测、应用和运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="60"/>
         <source>None: the PID alone follows the setpoint (the 2dof method designs one).</source>
         <translation>无：仅由 PID 跟随设定值（2dof 方法会设计一条参考路径）。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="65"/>
+        <location filename="../ui/pages/tuning/reference_path_box.cpp" line="66"/>
         <source>%n impulse(s) over %1 s, then Fr and Fu; the PID corrects what the model misses.</source>
         <translation>
             <numerusform>%n 个脉冲，历时 %1 s，然后经 Fr 和 Fu；PID 修正模型未覆盖的部分。</numerusform>
@@ -6483,12 +6479,12 @@ Default %1 %2</source>
         <translation>本次运行的结果，第二幅图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="100"/>
+        <location filename="../ui/pages/result_view.cpp" line="97"/>
         <source>No result yet.</source>
         <translation>尚无结果。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="117"/>
+        <location filename="../ui/pages/result_view.cpp" line="114"/>
         <source>Warnings: %1</source>
         <translation>警告：%1</translation>
     </message>
@@ -6569,58 +6565,58 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::SessionPage</name>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="40"/>
+        <location filename="../ui/pages/session_page.cpp" line="41"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="42"/>
-        <location filename="../ui/pages/session_page.cpp" line="48"/>
+        <location filename="../ui/pages/session_page.cpp" line="43"/>
+        <location filename="../ui/pages/session_page.cpp" line="49"/>
         <source>all</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="46"/>
+        <location filename="../ui/pages/session_page.cpp" line="47"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="53"/>
+        <location filename="../ui/pages/session_page.cpp" line="55"/>
         <source>Use for Verify</source>
         <translation>用于验证</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="54"/>
+        <location filename="../ui/pages/session_page.cpp" line="55"/>
         <source>Invert this sweep&apos;s fit on the Verify page</source>
         <translation>在“验证”页上对此扫描的拟合求逆</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="55"/>
+        <location filename="../ui/pages/session_page.cpp" line="57"/>
         <source>Export run…</source>
         <translation>导出运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="57"/>
+        <location filename="../ui/pages/session_page.cpp" line="58"/>
         <source>The run&apos;s samples as CSV (with a .meta.json sidecar) and the run as JSON</source>
         <translation>将运行的样本导出为 CSV（附 .meta.json 附属文件），并将运行导出为 JSON</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="113"/>
+        <location filename="../ui/pages/session_page.cpp" line="110"/>
         <source>Session &lt;b&gt;%1&lt;/b&gt; — %2 runs</source>
         <translation>会话 &lt;b&gt;%1&lt;/b&gt; — %2 次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="116"/>
+        <location filename="../ui/pages/session_page.cpp" line="113"/>
         <source>No session open</source>
         <translation>未打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="147"/>
+        <location filename="../ui/pages/session_page.cpp" line="144"/>
         <source>Select a run to see it.</source>
         <translation>选择一次运行以查看。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="150"/>
+        <location filename="../ui/pages/session_page.cpp" line="147"/>
         <source>run %1: %2, %3
 started %4
 device %5
@@ -6633,21 +6629,21 @@ software %6
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="156"/>
+        <location filename="../ui/pages/session_page.cpp" line="153"/>
         <source>message: %1
 </source>
         <translation>消息：%1
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="159"/>
+        <location filename="../ui/pages/session_page.cpp" line="156"/>
         <source>INTERRUPTED: the program or the machine stopped during this run; its data up to then is kept.
 </source>
         <translation>已中断：程序或计算机在此次运行期间停止；已保留截至当时的数据。
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="161"/>
+        <location filename="../ui/pages/session_page.cpp" line="158"/>
         <source>
 parameters
 </source>
@@ -6656,27 +6652,27 @@ parameters
 </translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="165"/>
+        <location filename="../ui/pages/session_page.cpp" line="162"/>
         <source>No result stored (%1); %2 samples.</source>
         <translation>未保存结果（%1）；%2 个样本。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="174"/>
+        <location filename="../ui/pages/session_page.cpp" line="171"/>
         <source>Export run %1</source>
         <translation>导出运行 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="176"/>
+        <location filename="../ui/pages/session_page.cpp" line="173"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="182"/>
+        <location filename="../ui/pages/session_page.cpp" line="179"/>
         <source>exported %1</source>
         <translation>已导出 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/session_page.cpp" line="191"/>
+        <location filename="../ui/pages/session_page.cpp" line="188"/>
         <source>no session is open</source>
         <translation>未打开会话</translation>
     </message>
@@ -6811,62 +6807,62 @@ parameters
 <context>
     <name>piezo::ui::TrialsView</name>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Trial</source>
         <translation>试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="16"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
         <source>Settling pred.</source>
         <translation>调节时间（预测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
         <source>Settling meas.</source>
         <translation>调节时间（实测）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="21"/>
         <source>PID trials of the channel</source>
         <translation>该通道的 PID 试验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="32"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="33"/>
         <source>&amp;Back to this trial</source>
         <translation>回到此试验(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="33"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="34"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>将所选试验的增益填入各字段</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
         <source>step run %1</source>
         <translation>阶跃运行 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
@@ -6874,98 +6870,98 @@ parameters
 <context>
     <name>piezo::ui::TunePresets</name>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="14"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="15"/>
         <source>Automatic tuning</source>
         <translation>自动整定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="18"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
         <source>The paper&apos;s gains</source>
         <translation>论文中的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="19"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
         <source>Phase margin (pm)</source>
         <translation>相位裕度法 (pm)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="20"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
         <source>Least ITAE (itae)</source>
         <translation>最小 ITAE (itae)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="21"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
         <source>SIMC PI (simc)</source>
         <translation>SIMC PI (simc)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="22"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="23"/>
         <source>Two degrees of freedom (2dof)</source>
         <translation>二自由度 (2dof)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="24"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="25"/>
         <source>&amp;Method</source>
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
         <source>pm: the phase margin to meet</source>
         <translation>pm：要满足的相位裕度</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="37"/>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
         <source> %</source>
         <translation> %</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="38"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="39"/>
         <source>itae, 2dof: the largest overshoot allowed</source>
         <translation>itae、2dof：允许的最大超调量</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="40"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="41"/>
         <source>pm, itae, 2dof: the largest sensitivity peak allowed (1.0 = the method&apos;s own default: 1.8 for pm, 1.6 for itae and 2dof)</source>
         <translation>pm、itae、2dof：允许的最大灵敏度峰值（1.0 = 方法自身的默认值：pm 为 1.8，itae 和 2dof 为 1.6）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="42"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="43"/>
         <source>auto</source>
         <translation>自动</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="44"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="45"/>
         <source>itae, 2dof: the largest inverse response (the RHP zero&apos;s dip) allowed</source>
         <translation>itae、2dof：允许的最大反向响应（RHP 零点造成的下冲）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="47"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="48"/>
         <source>PM ≥</source>
         <translation>PM ≥</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="50"/>
         <source>OS ≤</source>
         <translation>超调 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="51"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="52"/>
         <source>Ms ≤</source>
         <translation>Ms ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="53"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="54"/>
         <source>US ≤</source>
         <translation>下冲 ≤</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/tune_presets.cpp" line="56"/>
+        <location filename="../ui/pages/tuning/tune_presets.cpp" line="57"/>
         <source>&amp;Tune</source>
         <translation>整定(&amp;U)</translation>
     </message>
@@ -6994,32 +6990,32 @@ parameters
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="180"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="172"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="195"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="187"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="278"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="270"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="364"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="370"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="386"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="378"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
@@ -7029,52 +7025,52 @@ parameters
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="400"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="399"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="417"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="418"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="422"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="436"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="431"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="460"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="454"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="478"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="490"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="484"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>

@@ -4909,7 +4909,7 @@
     </message>
     <message>
         <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="76"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="79"/>
         <source>Measured</source>
         <translation>Messung</translation>
     </message>
@@ -4964,69 +4964,69 @@
         <translation>Stabil</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="56"/>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="60"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="57"/>
         <location filename="../ui/pages/tuning/metrics_table.cpp" line="58"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="59"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="62"/>
-        <source>saturates, %1 s</source>
-        <translation>sättigt, %1 s</translation>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="66"/>
+        <source>sat. %1 s</source>
+        <translation>Sätt. %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="72"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="74"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="74"/>
         <source>NO</source>
         <translation>NEIN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="75"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="78"/>
         <source>Trial %1</source>
         <translation>Versuch %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="86"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="92"/>
         <source>at 0 and at 65535 codes</source>
         <translation>bei 0 und bei 65535 Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="87"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="93"/>
         <source>at 65535 codes</source>
         <translation>bei 65535 Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="88"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="94"/>
         <source>at 0 codes</source>
         <translation>bei 0 Codes</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="89"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="95"/>
         <source>in the slew limit</source>
         <translation>in der Anstiegsbegrenzung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="90"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="96"/>
         <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
         <translation>sättigt %1 von %2 s bis %3 s (insgesamt %4 s)</translation>
     </message>

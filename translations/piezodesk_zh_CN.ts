@@ -4908,7 +4908,7 @@
     </message>
     <message>
         <location filename="../ui/pages/tuning/metrics_table.cpp" line="31"/>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="76"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="79"/>
         <source>Measured</source>
         <translation>实测</translation>
     </message>
@@ -4963,69 +4963,69 @@
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="56"/>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="60"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="57"/>
         <location filename="../ui/pages/tuning/metrics_table.cpp" line="58"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="59"/>
         <source>%</source>
         <translation>%</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="62"/>
-        <source>saturates, %1 s</source>
-        <translation>饱和，%1 s</translation>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="66"/>
+        <source>sat. %1 s</source>
+        <translation>饱和 %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="68"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
         <source>dB</source>
         <translation>dB</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="69"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="72"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="74"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="74"/>
         <source>NO</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="75"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="78"/>
         <source>Trial %1</source>
         <translation>试验 %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="86"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="92"/>
         <source>at 0 and at 65535 codes</source>
         <translation>于 0 和 65535 码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="87"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="93"/>
         <source>at 65535 codes</source>
         <translation>于 65535 码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="88"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="94"/>
         <source>at 0 codes</source>
         <translation>于 0 码</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="89"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="95"/>
         <source>in the slew limit</source>
         <translation>处于压摆率限制</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/metrics_table.cpp" line="90"/>
+        <location filename="../ui/pages/tuning/metrics_table.cpp" line="96"/>
         <source>saturates %1 from %2 s to %3 s (%4 s in all)</source>
         <translation>饱和 %1，从 %2 s 到 %3 s（共 %4 s）</translation>
     </message>

@@ -802,12 +802,16 @@ TEST(TuningPage, TwoDofFromZeroVoltsStaysInsideTheDacRangeAndTheBaselineSaysItSa
     EXPECT_FALSE(page->saturationZone()->isVisible());
     const int peakRow = 5;  // Peak u
     ASSERT_EQ(page->metricsTable()->verticalHeaderItem(peakRow)->text(), TuningPage::tr("Peak u"));
-    EXPECT_FALSE(
-        page->metricsTable()->item(peakRow, 0)->text().contains(TuningPage::tr("saturates")));
-    const QString baseline = page->metricsTable()->item(peakRow, 1)->text();
-    EXPECT_TRUE(
-        baseline.startsWith(TuningPage::tr("saturates, %1 s").section(QLatin1Char(','), 0, 0)))
-        << baseline.toStdString();
+    EXPECT_FALSE(page->metricsTable()->item(peakRow, 0)->text().startsWith(QStringLiteral("sat.")));
+    const QTableWidgetItem* baseline = page->metricsTable()->item(peakRow, 1);
+    EXPECT_TRUE(baseline->text().startsWith(QStringLiteral("sat. ")))
+        << baseline->text().toStdString();
+    // The cell fits its column (no "..."), and its tool tip says where and how long.
+    const QTableWidget* table = page->metricsTable();
+    EXPECT_LE(table->fontMetrics().horizontalAdvance(baseline->text()) + 6, table->columnWidth(1))
+        << baseline->text().toStdString() << " in " << table->columnWidth(1) << " px";
+    EXPECT_TRUE(baseline->toolTip().contains(QStringLiteral("65535")))
+        << baseline->toolTip().toStdString();
     EXPECT_TRUE(page->baselinePrediction().metrics.saturates());
     // The paper's gains in the fields: the band and the line at its start.
     page->setReferencePath({});

@@ -51,6 +51,7 @@ void MetricsTable::showColumn(Column col, const control::StepMetrics* s,
     if (!s) {
         for (int r = 0; r < RowCount; ++r)
             set(r, QString());
+        item(PeakU, col)->setBackground(QBrush());
         return;
     }
     set(Rise, fixed(s->riseTime, 1, tr("s")));
@@ -58,13 +59,15 @@ void MetricsTable::showColumn(Column col, const control::StepMetrics* s,
     set(Undershoot, fixed(s->undershootPercent, 2, tr("%")));
     set(Settling, fixed(s->settlingTime, 1, tr("s")));
     set(Iae, general(s->iae, 3));
-    // A predicted or measured input at a limit of the range says so, not a plain 65535.
-    set(PeakU, s->timeInSaturation > 0 ? tr("saturates, %1 s").arg(s->timeInSaturation, 0, 'g', 3)
-                                       : general(s->peakU, 5));
+    // A predicted or measured input at a limit of the range says so, not a plain 65535: short
+    // enough for the column ("sat.", how long), marked, and the whole of it on the tool tip.
+    const bool saturates = s->timeInSaturation > 0;
+    set(PeakU,
+        saturates ? tr("sat. %1 s").arg(s->timeInSaturation, 0, 'g', 3) : general(s->peakU, 5));
+    item(PeakU, col)->setBackground(saturates ? QBrush(QColor(0xff, 0xe8, 0xb0)) : QBrush());
     item(PeakU, col)
-        ->setToolTip(s->timeInSaturation > 0 && std::isfinite(s->saturationStart)
-                         ? saturationSummary(*s)
-                         : QString());
+        ->setToolTip(saturates && std::isfinite(s->saturationStart) ? saturationSummary(*s)
+                                                                    : QString());
     set(Gm, m ? fixed(m->gainMarginDb, 1, tr("dB")) : QString());
     set(Pm, m ? fixed(m->phaseMarginDeg, 1, tr("°")) : QString());
     set(Ms, m ? fixed(m->ms, 2) : QString());
@@ -77,8 +80,11 @@ void MetricsTable::setMeasuredTrial(qint64 trial) {
 }
 
 void MetricsTable::markPredictedUnstable(bool unstable) {
+    // Called after showColumn: stable, the Peak u cell keeps its saturation mark.
     for (int r = 0; r < RowCount; ++r)
-        item(r, Predicted)->setBackground(unstable ? QBrush(QColor(0xfd, 0xe0, 0xe0)) : QBrush());
+        if (unstable || r != PeakU)
+            item(r, Predicted)
+                ->setBackground(unstable ? QBrush(QColor(0xfd, 0xe0, 0xe0)) : QBrush());
 }
 
 QString MetricsTable::saturationSummary(const control::StepMetrics& m) {

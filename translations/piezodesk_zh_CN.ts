@@ -2210,8 +2210,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="835"/>
-        <location filename="../core/session/app_session.cpp" line="857"/>
+        <location filename="../core/session/app_session.cpp" line="840"/>
+        <location filename="../core/session/app_session.cpp" line="862"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -2261,29 +2261,29 @@
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="460"/>
+        <location filename="../core/session/app_session.cpp" line="465"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="463"/>
+        <location filename="../core/session/app_session.cpp" line="468"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="473"/>
+        <location filename="../core/session/app_session.cpp" line="478"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="482"/>
+        <location filename="../core/session/app_session.cpp" line="487"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="433"/>
+        <location filename="../core/session/app_session.cpp" line="438"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
@@ -2303,324 +2303,329 @@
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="423"/>
+        <location filename="../core/session/app_session.cpp" line="427"/>
+        <source>the inverse&apos;s cascade form</source>
+        <translation>逆模型的级联形式</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="428"/>
         <source>the inverse&apos;s feedforward form</source>
         <translation>逆模型的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="438"/>
+        <location filename="../core/session/app_session.cpp" line="443"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="446"/>
+        <location filename="../core/session/app_session.cpp" line="451"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="450"/>
+        <location filename="../core/session/app_session.cpp" line="455"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="485"/>
+        <location filename="../core/session/app_session.cpp" line="490"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="516"/>
+        <location filename="../core/session/app_session.cpp" line="521"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="527"/>
+        <location filename="../core/session/app_session.cpp" line="532"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="528"/>
+        <location filename="../core/session/app_session.cpp" line="533"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="542"/>
+        <location filename="../core/session/app_session.cpp" line="547"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="563"/>
+        <location filename="../core/session/app_session.cpp" line="568"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="565"/>
+        <location filename="../core/session/app_session.cpp" line="570"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="566"/>
+        <location filename="../core/session/app_session.cpp" line="571"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="568"/>
+        <location filename="../core/session/app_session.cpp" line="573"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="570"/>
+        <location filename="../core/session/app_session.cpp" line="575"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="571"/>
+        <location filename="../core/session/app_session.cpp" line="576"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="574"/>
-        <location filename="../core/session/app_session.cpp" line="578"/>
+        <location filename="../core/session/app_session.cpp" line="579"/>
+        <location filename="../core/session/app_session.cpp" line="583"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="575"/>
+        <location filename="../core/session/app_session.cpp" line="580"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="576"/>
+        <location filename="../core/session/app_session.cpp" line="581"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="579"/>
+        <location filename="../core/session/app_session.cpp" line="584"/>
         <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
         <translation>逆模型以级联形式运行，而非该设计所针对的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="661"/>
+        <location filename="../core/session/app_session.cpp" line="666"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="665"/>
+        <location filename="../core/session/app_session.cpp" line="670"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="675"/>
+        <location filename="../core/session/app_session.cpp" line="680"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="718"/>
+        <location filename="../core/session/app_session.cpp" line="723"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="720"/>
+        <location filename="../core/session/app_session.cpp" line="725"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="742"/>
+        <location filename="../core/session/app_session.cpp" line="747"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="760"/>
+        <location filename="../core/session/app_session.cpp" line="765"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="765"/>
+        <location filename="../core/session/app_session.cpp" line="770"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="767"/>
+        <location filename="../core/session/app_session.cpp" line="772"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="770"/>
+        <location filename="../core/session/app_session.cpp" line="775"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="772"/>
+        <location filename="../core/session/app_session.cpp" line="777"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="833"/>
+        <location filename="../core/session/app_session.cpp" line="838"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="842"/>
+        <location filename="../core/session/app_session.cpp" line="847"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="846"/>
+        <location filename="../core/session/app_session.cpp" line="851"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="854"/>
+        <location filename="../core/session/app_session.cpp" line="859"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="868"/>
+        <location filename="../core/session/app_session.cpp" line="873"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="870"/>
+        <location filename="../core/session/app_session.cpp" line="875"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="887"/>
+        <location filename="../core/session/app_session.cpp" line="892"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="896"/>
+        <location filename="../core/session/app_session.cpp" line="901"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="897"/>
+        <location filename="../core/session/app_session.cpp" line="902"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="902"/>
+        <location filename="../core/session/app_session.cpp" line="907"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="905"/>
+        <location filename="../core/session/app_session.cpp" line="910"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="903"/>
+        <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="935"/>
+        <location filename="../core/session/app_session.cpp" line="940"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="937"/>
+        <location filename="../core/session/app_session.cpp" line="942"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="940"/>
-        <location filename="../core/session/app_session.cpp" line="941"/>
+        <location filename="../core/session/app_session.cpp" line="945"/>
+        <location filename="../core/session/app_session.cpp" line="946"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="952"/>
+        <location filename="../core/session/app_session.cpp" line="957"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="970"/>
+        <location filename="../core/session/app_session.cpp" line="975"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="982"/>
+        <location filename="../core/session/app_session.cpp" line="987"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="986"/>
+        <location filename="../core/session/app_session.cpp" line="991"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="997"/>
+        <location filename="../core/session/app_session.cpp" line="1002"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1015"/>
+        <location filename="../core/session/app_session.cpp" line="1020"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1018"/>
+        <location filename="../core/session/app_session.cpp" line="1023"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1032"/>
+        <location filename="../core/session/app_session.cpp" line="1037"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1028"/>
+        <location filename="../core/session/app_session.cpp" line="1033"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1039"/>
+        <location filename="../core/session/app_session.cpp" line="1044"/>
         <source>%1 steps at %2 Hz</source>
         <translation>%1 以 %2 Hz 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1040"/>
+        <location filename="../core/session/app_session.cpp" line="1045"/>
         <source>%1: %2 Hz refused: %3</source>
         <translation>%1：%2 Hz 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1047"/>
+        <location filename="../core/session/app_session.cpp" line="1052"/>
         <source>%1 steps at %2 V</source>
         <translation>%1 以 %2 V 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1048"/>
+        <location filename="../core/session/app_session.cpp" line="1053"/>
         <source>%1: %2 V refused: %3</source>
         <translation>%1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1138"/>
+        <location filename="../core/session/app_session.cpp" line="1143"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1143"/>
+        <location filename="../core/session/app_session.cpp" line="1148"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1146"/>
+        <location filename="../core/session/app_session.cpp" line="1151"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1149"/>
+        <location filename="../core/session/app_session.cpp" line="1154"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1153"/>
+        <location filename="../core/session/app_session.cpp" line="1158"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1161"/>
+        <location filename="../core/session/app_session.cpp" line="1166"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>

@@ -414,16 +414,21 @@ void AppSession::sendServoDesign(int channel, const ServoDesign& d, SentDesign d
         };
         if (!*d.inverseOn)
             return state();
-        // The form the design was made for, before the inverse joins the servo.
-        self->device_.setHysteresisMode(channel, control::HysteresisMode::Feedforward,
-                                        [self, done, state](const device::Reply& r) {
-                                            if (!self)
-                                                return;
-                                            if (!r.ok)
-                                                return done(tr("the inverse's feedforward form"),
-                                                            r.error);
-                                            state();
-                                        });
+        // The form the design was made for, before the inverse joins the servo: the
+        // feedforward form of every host design, or the cascade form a design read back
+        // (and now put back by a failed Apply) ran in.
+        const auto mode = d.inverseCascade ? control::HysteresisMode::Cascade
+                                           : control::HysteresisMode::Feedforward;
+        self->device_.setHysteresisMode(
+            channel, mode, [self, d, done, state](const device::Reply& r) {
+                if (!self)
+                    return;
+                if (!r.ok)
+                    return done(d.inverseCascade ? tr("the inverse's cascade form")
+                                                 : tr("the inverse's feedforward form"),
+                                r.error);
+                state();
+            });
     };
     device_.setPidGains(
         channel, d.gains, [self, channel, d, done, inverse](const device::Reply& r) {

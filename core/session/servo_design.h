@@ -23,8 +23,9 @@ struct ServoDesign {
     /// The channel's PI inverse under the servo (HYST:STAT): on for a design made on a model
     /// identified through it. None: not part of the design (Apply leaves it as it is).
     std::optional<bool> inverseOn;
-    /// Read back only: the channel joins the inverse to the servo in the cascade form
-    /// (SERV:HYST:MODE CASCADE), which no design the host makes is for.
+    /// The channel joins the inverse to the servo in the cascade form (SERV:HYST:MODE
+    /// CASCADE), which no design the host makes is for: set by a read-back, and sent again
+    /// only when a failed Apply puts such a design back as it was.
     bool inverseCascade = false;
 };
 

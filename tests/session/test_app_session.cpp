@@ -2,10 +2,13 @@
 // the controller must go away): what every page relies on without a widget in between.
 // Connecting takes the control lock and fills the live buffers; a controller that restarts
 // starts the trace again and says so; a design applied is read back as sent, kept as a
-// trial and is what servoDesign() says the channel runs; an experiment starts, holds its
+// trial and is what servoDesign() says the channel runs; a failed Apply puts back the
+// design that ran, in the inverse's form it ran in; an experiment starts, holds its
 // channel, ends and is stored.
 #include "control/pid.h"
+#include "control/prandtl_ishlinskii.h"
 #include "experiment/kinds.h"
+#include "link/sim_link.h"
 #include "session/app_session.h"
 #include "store/session_store.h"
 #include "support/piezosim_process.h"
@@ -184,3 +187,80 @@ TEST(AppSession, AnExperimentHoldsItsChannelEndsAndIsStored) {
 }
 
 }  // namespace
+
+// A failed Apply puts the design that ran back as it ran: a channel whose PI inverse was
+// joined to the servo in the cascade form gets the cascade form back, not the feedforward
+// form every host design is sent in (the new design's reference path cannot be read back,
+// so the Apply fails after everything was sent).
+TEST(AppSession, AFailedApplyPutsBackTheInversesCascadeForm) {
+    Connected c;
+    ASSERT_TRUE(c.ok);
+    AppSession& s = c.session;
+    auto ask = [&s](const QString& line) {
+        QString text;
+        bool done = false;
+        s.client().query(line, [&](const piezo::device::Reply& r) {
+            text = r.ok ? r.text : QStringLiteral("error: ") + r.error;
+            done = true;
+        });
+        waitUntil([&] { return done; }, 3000);
+        return text;
+    };
+    bool sent = false;
+    s.controller().setHysteresisModel(
+        1, piezo::control::PrandtlIshlinskii({0, 4000, 12000}, {0.9, 0.25, 0.1}, 0),
+        [&](const piezo::device::Reply& r) {
+            EXPECT_TRUE(r.ok) << r.error.toStdString();
+            sent = true;
+        });
+    ASSERT_TRUE(waitUntil([&] { return sent; }, 3000));
+    ASSERT_EQ(ask(QStringLiteral("SERV1:HYST:MODE CASCADE;:HYST1:STAT ON;:SERV1:HYST:MODE?")),
+              QStringLiteral("CASCADE"));
+    std::optional<piezo::session::ServoDesign> running;
+    bool read = false;
+    s.readServoDesign(1, [&](std::optional<piezo::session::ServoDesign> r, const QString&) {
+        running = r;
+        read = true;
+    });
+    ASSERT_TRUE(waitUntil([&] { return read; }, 5000));
+    ASSERT_TRUE(running && running->inverseOn.value_or(false) && running->inverseCascade);
+
+    piezo::session::ServoDesign next;
+    next.gains = running->gains;
+    next.gains.kp += 0.1;
+    next.gains.ki += 0.01;
+    next.reference.setpoint.num = {0.5};
+    next.reference.setpoint.den = {1, 0.5};
+    next.reference.feedforward.num = {1 / 1.3};
+    next.reference.feedforward.den = {1};
+    next.reference.impulses = {{0.0, 0.5}, {2.0, 0.5}};
+    next.inverseOn = true;
+    auto* link = qobject_cast<piezo::link::SimLink*>(s.client().link());
+    ASSERT_NE(link, nullptr);
+    int refused = 0;
+    link->setReplyOverride([&](const std::string& line) -> std::optional<std::string> {
+        if (line.find("REF:FILT?") == std::string::npos)
+            return std::nullopt;
+        ++refused;
+        return std::string("\n");  // one empty field: the query failed
+    });
+    bool done = false, ok = true;
+    QString why;
+    s.applyServoDesign(1, next, QJsonObject{}, [&](bool good, const QString& w, qint64) {
+        done = true;
+        ok = good;
+        why = w;
+    });
+    ASSERT_TRUE(waitUntil([&] { return done; }, 5000));
+    link->setReplyOverride({});
+    EXPECT_FALSE(ok);
+    EXPECT_GE(refused, 1);
+    EXPECT_TRUE(why.contains(QStringLiteral("previous design was restored"))) << why.toStdString();
+    EXPECT_EQ(ask(QStringLiteral("SERV1:HYST:MODE?")), QStringLiteral("CASCADE"));
+    EXPECT_EQ(ask(QStringLiteral("HYST1:STAT?")), QStringLiteral("1"));
+    std::optional<piezo::control::PidGains> gains;
+    s.controller().pidGains(
+        1, [&](std::optional<piezo::control::PidGains> v, const QString&) { gains = v; });
+    ASSERT_TRUE(waitUntil([&] { return gains.has_value(); }, 3000));
+    EXPECT_TRUE(piezo::control::samePidGains(*gains, running->gains));
+}

@@ -4982,7 +4982,7 @@
     <message>
         <location filename="../ui/pages/tuning/metrics_table.cpp" line="66"/>
         <source>sat. %1 s</source>
-        <translation>饱和 %1 s</translation>
+        <translation>饱和%1s</translation>
     </message>
     <message>
         <location filename="../ui/pages/tuning/metrics_table.cpp" line="71"/>

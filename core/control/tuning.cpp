@@ -11,6 +11,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -152,9 +153,10 @@ PidGains logGainFeedback(const std::array<double, 3>& p, double ts) {
 }
 
 /// What the itae and 2dof searches make of one stable candidate: the figure it minimises
-/// and how far the candidate is outside the bounds (0: inside). No violation: the figure
-/// is the cost as it stands and the candidate is never the result (a step that does not
-/// settle, say, still steers the search towards ones that do).
+/// and how far the candidate is outside the bounds (0: inside). A violation of nullopt
+/// means "not a candidate": the figure is the cost as it stands and the candidate is never
+/// the result (a step that does not settle, say, still steers the search towards ones
+/// that do).
 struct CandidateCost {
     double figure = 0;
     std::optional<double> violation;

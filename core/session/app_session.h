@@ -275,8 +275,8 @@ private:
     void pollCoarse();
     void endCoarseRun(int channel, quint64 id, qint64 count);
     /// The answer to a command, logged: `carried` (skipped when empty) and then `onOk` when
-    /// it was carried out, else `refused` with the controller's reason for its last
-    /// placeholder, as an error; then `done`.
+    /// it was carried out, else `refused` as an error, the controller's reason filling its
+    /// last %-argument; then `done`.
     device::Controller::Done loggedReply(const QString& carried, const QString& refused,
                                          device::Controller::Done done,
                                          std::function<void()> onOk = {});

@@ -13,7 +13,6 @@
 #include "ident/model_table.h"
 #include "ident/record_csv.h"
 #include "ident/table_io.h"
-#include "link/sim_link.h"
 #include "main_window.h"
 #include "models/model_table_model.h"
 #include "models/runs_model.h"
@@ -25,6 +24,7 @@
 #include "session/online_model.h"
 #include "session/run_figures.h"
 #include "store/session_store.h"
+#include "support/device_helpers.h"
 #include "support/wait.h"
 #include "widgets/log_slider.h"
 #include "widgets/online_model_panel.h"
@@ -933,15 +933,8 @@ TEST(TuningPage, ApplyRestoresThePreviousDesignWhenTheReferencePathReadBackFails
     page->setReferencePath(path);
     page->predictNow();
     ASSERT_TRUE(page->applyButton()->isEnabled());
-    auto* link = qobject_cast<piezo::link::SimLink*>(w.session().client().link());
-    ASSERT_NE(link, nullptr);
     int refused = 0;
-    link->setReplyOverride([&](const std::string& line) -> std::optional<std::string> {
-        if (line.find("REF:FILT?") == std::string::npos)
-            return std::nullopt;
-        ++refused;
-        return std::string("\n");  // one empty field: the query failed
-    });
+    ASSERT_TRUE(piezo::test::failQueries(w.session().client(), "REF:FILT?", &refused));
     applied = clickApply(page);
     ASSERT_TRUE(applied.has_value());
     EXPECT_FALSE(*applied);
@@ -950,7 +943,7 @@ TEST(TuningPage, ApplyRestoresThePreviousDesignWhenTheReferencePathReadBackFails
     EXPECT_TRUE(message.contains(QStringLiteral("reference path"))) << message.toStdString();
     EXPECT_TRUE(message.contains(QStringLiteral("previous design was restored")))
         << message.toStdString();
-    link->setReplyOverride({});
+    piezo::test::failQueries(w.session().client(), {}, &refused);
     // The previous gains run, without a path, and no trial was stored.
     std::optional<piezo::control::PidGains> running;
     w.session().controller().pidGains(

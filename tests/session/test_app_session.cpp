@@ -8,9 +8,9 @@
 #include "control/pid.h"
 #include "control/prandtl_ishlinskii.h"
 #include "experiment/kinds.h"
-#include "link/sim_link.h"
 #include "session/app_session.h"
 #include "store/session_store.h"
+#include "support/device_helpers.h"
 #include "support/piezosim_process.h"
 #include "support/wait.h"
 
@@ -196,16 +196,7 @@ TEST(AppSession, AFailedApplyPutsBackTheInversesCascadeForm) {
     Connected c;
     ASSERT_TRUE(c.ok);
     AppSession& s = c.session;
-    auto ask = [&s](const QString& line) {
-        QString text;
-        bool done = false;
-        s.client().query(line, [&](const piezo::device::Reply& r) {
-            text = r.ok ? r.text : QStringLiteral("error: ") + r.error;
-            done = true;
-        });
-        waitUntil([&] { return done; }, 3000);
-        return text;
-    };
+    auto ask = [&s](const QString& line) { return piezo::test::askDevice(s.client(), line).text; };
     bool sent = false;
     s.controller().setHysteresisModel(
         1, piezo::control::PrandtlIshlinskii({0, 4000, 12000}, {0.9, 0.25, 0.1}, 0),
@@ -235,15 +226,8 @@ TEST(AppSession, AFailedApplyPutsBackTheInversesCascadeForm) {
     next.reference.feedforward.den = {1};
     next.reference.impulses = {{0.0, 0.5}, {2.0, 0.5}};
     next.inverseOn = true;
-    auto* link = qobject_cast<piezo::link::SimLink*>(s.client().link());
-    ASSERT_NE(link, nullptr);
     int refused = 0;
-    link->setReplyOverride([&](const std::string& line) -> std::optional<std::string> {
-        if (line.find("REF:FILT?") == std::string::npos)
-            return std::nullopt;
-        ++refused;
-        return std::string("\n");  // one empty field: the query failed
-    });
+    ASSERT_TRUE(piezo::test::failQueries(s.client(), "REF:FILT?", &refused));
     bool done = false, ok = true;
     QString why;
     s.applyServoDesign(1, next, QJsonObject{}, [&](bool good, const QString& w, qint64) {
@@ -252,7 +236,7 @@ TEST(AppSession, AFailedApplyPutsBackTheInversesCascadeForm) {
         why = w;
     });
     ASSERT_TRUE(waitUntil([&] { return done; }, 5000));
-    link->setReplyOverride({});
+    piezo::test::failQueries(s.client(), {}, &refused);
     EXPECT_FALSE(ok);
     EXPECT_GE(refused, 1);
     EXPECT_TRUE(why.contains(QStringLiteral("previous design was restored"))) << why.toStdString();

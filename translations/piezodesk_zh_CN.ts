@@ -145,130 +145,130 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="134"/>
+        <location filename="../core/device/controller.cpp" line="146"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="141"/>
+        <location filename="../core/device/controller.cpp" line="153"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="148"/>
+        <location filename="../core/device/controller.cpp" line="160"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="213"/>
+        <location filename="../core/device/controller.cpp" line="225"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>%1 个通道的概览：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="254"/>
+        <location filename="../core/device/controller.cpp" line="263"/>
         <source>channel %1: %2</source>
         <translation>通道 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="256"/>
+        <location filename="../core/device/controller.cpp" line="265"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="288"/>
+        <location filename="../core/device/controller.cpp" line="297"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="297"/>
+        <location filename="../core/device/controller.cpp" line="306"/>
         <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
         <translation>通道 %1：参考路径需要 %2 个字符，超出一条命令行的容量（%3）：请减少脉冲</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="320"/>
+        <location filename="../core/device/controller.cpp" line="329"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>通道 %1：无法读回参考路径：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="325"/>
+        <location filename="../core/device/controller.cpp" line="334"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>通道 %1：设备读回的参考路径与发送的不一致</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="367"/>
+        <location filename="../core/device/controller.cpp" line="376"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>通道 %1：设定值不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="384"/>
+        <location filename="../core/device/controller.cpp" line="393"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>通道 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="413"/>
+        <location filename="../core/device/controller.cpp" line="419"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>通道 %1：速度 %2 nm/s 超出 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="417"/>
+        <location filename="../core/device/controller.cpp" line="423"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>通道 %1：加速度 %2 nm/s² 超出 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="422"/>
+        <location filename="../core/device/controller.cpp" line="428"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>通道 %1：到位窗口须为 0..1e5 nm，其时间须为 0..3600 s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="427"/>
-        <location filename="../core/device/controller.cpp" line="487"/>
+        <location filename="../core/device/controller.cpp" line="433"/>
+        <location filename="../core/device/controller.cpp" line="490"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>通道 %1：限位 %2..%3 nm：须满足最小值 &lt; 最大值且在 ±1 mm 以内</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="498"/>
-        <location filename="../core/device/controller.cpp" line="512"/>
-        <location filename="../core/device/controller.cpp" line="518"/>
-        <location filename="../core/device/controller.cpp" line="531"/>
+        <location filename="../core/device/controller.cpp" line="501"/>
+        <location filename="../core/device/controller.cpp" line="515"/>
+        <location filename="../core/device/controller.cpp" line="521"/>
+        <location filename="../core/device/controller.cpp" line="534"/>
         <source>manipulator %1: 1..%2</source>
         <translation>操纵器 %1：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="501"/>
+        <location filename="../core/device/controller.cpp" line="504"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>操纵器 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="542"/>
-        <location filename="../core/device/controller.cpp" line="549"/>
-        <location filename="../core/device/controller.cpp" line="576"/>
+        <location filename="../core/device/controller.cpp" line="545"/>
+        <location filename="../core/device/controller.cpp" line="552"/>
+        <location filename="../core/device/controller.cpp" line="579"/>
         <source>register %1: 0..%2</source>
         <translation>寄存器 %1：0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="591"/>
+        <location filename="../core/device/controller.cpp" line="594"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>通道 %1：迟滞模型：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="610"/>
+        <location filename="../core/device/controller.cpp" line="613"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="640"/>
+        <location filename="../core/device/controller.cpp" line="643"/>
         <source>channel %1: position is not a number</source>
         <translation>通道 %1：位置不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="674"/>
-        <location filename="../core/device/controller.cpp" line="714"/>
+        <location filename="../core/device/controller.cpp" line="677"/>
+        <location filename="../core/device/controller.cpp" line="717"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="681"/>
-        <location filename="../core/device/controller.cpp" line="721"/>
+        <location filename="../core/device/controller.cpp" line="684"/>
+        <location filename="../core/device/controller.cpp" line="724"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
@@ -384,67 +384,67 @@
 <context>
     <name>piezo::control::Tuning</name>
     <message>
-        <location filename="../core/control/tuning.cpp" line="475"/>
+        <location filename="../core/control/tuning.cpp" line="477"/>
         <source>%1 (%2 codes below, %3 above the rest output)</source>
         <translation>%1（静止输出以下 %2 个码值，以上 %3 个）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="532"/>
+        <location filename="../core/control/tuning.cpp" line="534"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>论文的增益，第 IV-C 节</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="551"/>
+        <location filename="../core/control/tuning.cpp" line="553"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC PI：K = %1，τ = %2 秒，θ = %3 秒，τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="612"/>
+        <location filename="../core/control/tuning.cpp" line="614"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>相位裕度 &gt;= %1° 且 Ms &lt;= %2 时的最宽穿越频率</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="649"/>
+        <location filename="../core/control/tuning.cpp" line="651"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>超调 &lt;= %1 %，下冲 &lt;= %2 % 且 Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="651"/>
+        <location filename="../core/control/tuning.cpp" line="653"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>超调 &lt;= %1 % 且 Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="676"/>
+        <location filename="../core/control/tuning.cpp" line="678"/>
         <source>min ITAE with %1</source>
         <translation>最小 ITAE，约束：%1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="753"/>
+        <location filename="../core/control/tuning.cpp" line="755"/>
         <source>input within %1..%2 x its final change (the range from the rest output, and once risen no lower than the stack comes back to through its hysteresis)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围；上升之后不低于叠堆经迟滞所能回到之处）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="759"/>
+        <location filename="../core/control/tuning.cpp" line="761"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="763"/>
+        <location filename="../core/control/tuning.cpp" line="765"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>输入 &lt;= 其最终值的 %1 倍</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="766"/>
+        <location filename="../core/control/tuning.cpp" line="768"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>反馈：Ms &lt;= %1 时负载阶跃的最小 IAE；参考：%3 秒网格上的 %2 个脉冲，下冲 &lt;= %4 %，超调 &lt;= %5 %，%6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="776"/>
+        <location filename="../core/control/tuning.cpp" line="778"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>在范围内没有参考路径能按界限的速度稳定；范围内最优者在 %1 秒内稳定</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="783"/>
+        <location filename="../core/control/tuning.cpp" line="785"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>在范围内没有参考路径能使下冲 &lt;= %1 %；范围内最优者下冲 %2 %，在 %3 秒内稳定</translation>
     </message>
@@ -1322,222 +1322,222 @@
 <context>
     <name>piezo::experiment::ClosedLoopExperiment</name>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="194"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="193"/>
         <source>the reference spans %1..%2 nm, beyond the stroke 0..%3 nm (0..150 V at %4 counts per code, %5 nm per count)</source>
         <translation>参考信号范围为 %1..%2 nm，超出行程 0..%3 nm（0..150 V，每码 %4 个计数，每计数 %5 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="206"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="205"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="208"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="207"/>
         <source>settle must be 0..1e4 s, not %1</source>
         <translation>settle 必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="215"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="214"/>
         <source>PID gains refused: %1</source>
         <translation>PID 增益被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="217"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="216"/>
         <source>b and c (the setpoint weights) must lie in 0..1, not %1 and %2</source>
         <translation>b 和 c（设定值权重）必须在 0..1 之间，而不是 %1 和 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="221"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="220"/>
         <source>reference must be step, triangle or sine, not &apos;%1&apos;</source>
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="223"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
         <source>sample period must be 0.001..10 s, not %1</source>
         <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="226"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
         <source>pre-step time must be 0..1e4 s, not %1</source>
         <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="228"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="227"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="230"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="229"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="232"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="231"/>
         <source>the step must be a non-zero number of nm, not %1</source>
         <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="236"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="235"/>
         <source>amplitude must be &gt; 0 nm, not %1</source>
         <translation>amplitude 必须 &gt; 0 nm，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="238"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="237"/>
         <source>period must be 10 samples to 1e5 s, not %1</source>
         <translation>period 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="240"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="239"/>
         <source>cycles must be 1..1000, not %1</source>
         <translation>cycles 必须为 1..1000，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="242"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="241"/>
         <source>offset must be a number of nm</source>
         <translation>offset 必须是以 nm 为单位的数值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="245"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="244"/>
         <source>the prediction model (%1) is not a stable transfer function</source>
         <translation>预测模型（%1）不是稳定的传递函数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="248"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="247"/>
         <source>the prediction model&apos;s DC gain must be &gt; 0 counts per code, not %1</source>
         <translation>预测模型的直流增益必须 &gt; 0 计数/码，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="251"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="250"/>
         <source>the nominal calibration must be &gt; 0 nm per count</source>
         <translation>标称标定值必须 &gt; 0 nm/计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="266"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="265"/>
         <source>%1: a feedforward filter or impulses need a setpoint filter (the reference path of piezoctl tune --method 2dof has all three)</source>
         <translation>%1：前馈滤波器或脉冲需要设定值滤波器（piezoctl tune --method 2dof 的参考路径三者俱全）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="272"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="271"/>
         <source>%1: the reference path runs with the step reference, not %2</source>
         <translation>%1：参考路径只用于阶跃参考，不能用于 %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="287"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="286"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="300"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="299"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="311"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="310"/>
         <source>moving to %1 V</source>
         <translation>移动到 %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="321"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="320"/>
         <source>reading the sequence&apos;s state</source>
         <translation>读取序列状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="324"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="323"/>
         <source>at rest at %1 V: %2 %</source>
         <translation>在 %1 V 静止：%2 %</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="328"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="327"/>
         <source>the move to %1 V was aborted on the device</source>
         <translation>移动到 %1 V 在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="341"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="340"/>
         <source>reading the channel&apos;s position and calibration</source>
         <translation>正在读取通道的位置和标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="370"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="369"/>
         <source>starting the reference</source>
         <translation>正在启动参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="393"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="392"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="398"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="397"/>
         <source>setting the inverse&apos;s feedforward form</source>
         <translation>设置逆模型的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="400"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="399"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="408"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="407"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="410"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="409"/>
         <source>sending the reference path</source>
         <translation>发送参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="413"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="412"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="416"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="415"/>
         <source>setting the PID gains</source>
         <translation>正在设置 PID 增益</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="381"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="380"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="385"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="384"/>
         <source>closing the loop</source>
         <translation>正在闭合回路</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="426"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="425"/>
         <source>switching the reference path off failed: %1</source>
         <translation>关闭参考路径失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="432"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="431"/>
         <source>switching the hysteresis inverse off failed: %1</source>
         <translation>关闭迟滞逆模型失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="444"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="443"/>
         <source>the device opened the loop at t = %1 s (emergency stop or watchdog)</source>
         <translation>设备在 t = %1 s 时断开了回路（急停或看门狗）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="452"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="451"/>
         <source>closed loop: %1 s of %2 s</source>
         <translation>闭环：%1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="468"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="467"/>
         <source>only %1 records arrived</source>
         <translation>仅收到 %1 条记录</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="530"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="529"/>
         <source>the prediction failed: %1</source>
         <translation>预测失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="634"/>
+        <location filename="../core/experiment/closed_loop.cpp" line="633"/>
         <source>the PID trial is not stored: %1</source>
         <translation>PID 试验未保存：%1</translation>
     </message>
@@ -1605,7 +1605,7 @@
         <translation>使通道 %1 进入安全状态失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="35"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="24"/>
         <source>the hysteresis model cannot run on the device: %1</source>
         <translation>该迟滞模型无法在设备上运行：%1</translation>
     </message>
@@ -1805,87 +1805,87 @@
 <context>
     <name>piezo::experiment::SweepExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="54"/>
         <source>from must be 0..150 V, not %1</source>
         <translation>from 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="67"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="56"/>
         <source>to must be 0..150 V, not %1</source>
         <translation>to 必须为 0..150 V，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="69"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="58"/>
         <source>to (%1 V) must be above from (%2 V)</source>
         <translation>to (%1 V) 必须高于 from (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="73"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="62"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
         <translation>increment 至少为一个 DAC 码（0.0023 V），而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
         <source>increment (%1 V) must not exceed the range (%2 V)</source>
         <translation>increment (%1 V) 不得超过量程 (%2 V)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="79"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="68"/>
         <source>dwell must be more than 0 and at most 1e4 s, not %1</source>
         <translation>dwell 必须大于 0 且不超过 1e4 s，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="81"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="70"/>
         <source>averaging fraction must be in (0, 1], not %1</source>
         <translation>平均比例必须在 (0, 1] 之间，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="85"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="74"/>
         <source>direction must be up, down or updown, not &apos;%1&apos;</source>
         <translation>direction 必须为上升、下降或先升后降（up、down、updown），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="87"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="76"/>
         <source>fit degree must be 1..5, not %1</source>
         <translation>拟合阶次必须为 1..5，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="106"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="95"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="109"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="98"/>
         <source>starting the staircase</source>
         <translation>正在启动阶梯信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="125"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="114"/>
         <source>reading the staircase&apos;s state</source>
         <translation>正在读取阶梯信号的状态</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="128"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="117"/>
         <source>sweep: %1 levels of %2</source>
         <translation>扫描：%1 / %2 个电平</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="130"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="119"/>
         <source>the staircase was aborted on the device</source>
         <translation>阶梯信号在设备上被中止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="188"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="177"/>
         <source>only %1 levels were recorded, too few for the fit</source>
         <translation>仅记录了 %1 个电平，不足以拟合</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="197"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="186"/>
         <source>steady-state fit: %1</source>
         <translation>稳态拟合：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="223"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="212"/>
         <source>%1 levels recorded of %2 expected</source>
         <translation>已记录 %1 个电平，预期 %2 个</translation>
     </message>
@@ -1893,102 +1893,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="250"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="239"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="268"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="270"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="259"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="252"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="241"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="254"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="256"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="258"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>趋近保持时间必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="264"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="253"/>
         <source>target %1 is not a number</source>
         <translation>目标 %1 不是数字</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="273"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="276"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="265"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="304"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="293"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="306"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="295"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="308"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="321"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="310"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="323"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="312"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="345"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="334"/>
         <source>approaching from %1 V</source>
         <translation>从 %1 V 趋近</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="358"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="347"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="363"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="352"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="398"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="387"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="449"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="438"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
@@ -2070,16 +2070,19 @@
     </message>
 </context>
 <context>
+    <name>piezo::link::IoDeviceLink</name>
+    <message>
+        <location filename="../core/link/io_device_link.cpp" line="17"/>
+        <source>closed</source>
+        <translation>闭环</translation>
+    </message>
+</context>
+<context>
     <name>piezo::link::SerialLink</name>
     <message>
-        <location filename="../core/link/serial_link.cpp" line="41"/>
+        <location filename="../core/link/serial_link.cpp" line="36"/>
         <source>cannot open %1: %2</source>
         <translation>无法打开 %1：%2</translation>
-    </message>
-    <message>
-        <location filename="../core/link/serial_link.cpp" line="59"/>
-        <source>closed</source>
-        <translation>已关闭</translation>
     </message>
 </context>
 <context>
@@ -2098,65 +2101,60 @@
 <context>
     <name>piezo::link::TcpLink</name>
     <message>
-        <location filename="../core/link/tcp_link.cpp" line="13"/>
+        <location filename="../core/link/tcp_link.cpp" line="14"/>
         <source>no answer from %1 within %2 ms</source>
         <translation>%2 ms 内 %1 无应答</translation>
     </message>
     <message>
-        <location filename="../core/link/tcp_link.cpp" line="38"/>
+        <location filename="../core/link/tcp_link.cpp" line="34"/>
         <source>the controller closed the connection</source>
         <translation>控制器关闭了连接</translation>
-    </message>
-    <message>
-        <location filename="../core/link/tcp_link.cpp" line="57"/>
-        <source>closed</source>
-        <translation>已关闭</translation>
     </message>
 </context>
 <context>
     <name>piezo::session</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="332"/>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
         <source>rise time [s]</source>
         <translation>上升时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
         <source>overshoot [%]</source>
         <translation>超调量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="334"/>
+        <location filename="../core/session/run_figures.cpp" line="343"/>
         <source>undershoot [%]</source>
         <translation>下冲量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <location filename="../core/session/run_figures.cpp" line="344"/>
         <source>settling 2% [s]</source>
         <translation>调节时间 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="345"/>
         <source>steady-state error [nm]</source>
         <translation>稳态误差 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <location filename="../core/session/run_figures.cpp" line="346"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="338"/>
+        <location filename="../core/session/run_figures.cpp" line="347"/>
         <source>tracking RMS [% of span]</source>
         <translation>跟踪均方根误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="348"/>
         <source>tracking max [% of span]</source>
         <translation>跟踪最大误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="340"/>
+        <location filename="../core/session/run_figures.cpp" line="349"/>
         <source>max output [V]</source>
         <translation>最大输出 [V]</translation>
     </message>
@@ -2514,6 +2512,26 @@
         <translation>调用后</translation>
     </message>
     <message>
+        <location filename="../core/session/app_session.cpp" line="1043"/>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="1048"/>
+        <source>%1 V</source>
+        <translation>%1 V</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="1054"/>
+        <source>%1 steps at %2</source>
+        <translation>%1 以 %2 步进</translation>
+    </message>
+    <message>
+        <location filename="../core/session/app_session.cpp" line="1055"/>
+        <source>%1: %2 refused: %3</source>
+        <translation>%1：%2 被拒绝：%3</translation>
+    </message>
+    <message>
         <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
@@ -2580,52 +2598,32 @@
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1044"/>
-        <source>%1 steps at %2 Hz</source>
-        <translation>%1 以 %2 Hz 步进</translation>
-    </message>
-    <message>
-        <location filename="../core/session/app_session.cpp" line="1045"/>
-        <source>%1: %2 Hz refused: %3</source>
-        <translation>%1：%2 Hz 被拒绝：%3</translation>
-    </message>
-    <message>
-        <location filename="../core/session/app_session.cpp" line="1052"/>
-        <source>%1 steps at %2 V</source>
-        <translation>%1 以 %2 V 步进</translation>
-    </message>
-    <message>
-        <location filename="../core/session/app_session.cpp" line="1053"/>
-        <source>%1: %2 V refused: %3</source>
-        <translation>%1：%2 V 被拒绝：%3</translation>
-    </message>
-    <message>
-        <location filename="../core/session/app_session.cpp" line="1143"/>
+        <location filename="../core/session/app_session.cpp" line="1144"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1148"/>
+        <location filename="../core/session/app_session.cpp" line="1149"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1151"/>
+        <location filename="../core/session/app_session.cpp" line="1152"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1154"/>
+        <location filename="../core/session/app_session.cpp" line="1155"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1158"/>
+        <location filename="../core/session/app_session.cpp" line="1159"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1166"/>
+        <location filename="../core/session/app_session.cpp" line="1167"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -3015,357 +3013,357 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="163"/>
+        <location filename="../core/session/run_figures.cpp" line="176"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="166"/>
-        <location filename="../core/session/run_figures.cpp" line="168"/>
-        <location filename="../core/session/run_figures.cpp" line="170"/>
+        <location filename="../core/session/run_figures.cpp" line="179"/>
+        <location filename="../core/session/run_figures.cpp" line="181"/>
+        <location filename="../core/session/run_figures.cpp" line="183"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="169"/>
+        <location filename="../core/session/run_figures.cpp" line="182"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="172"/>
+        <location filename="../core/session/run_figures.cpp" line="185"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="175"/>
-        <location filename="../core/session/run_figures.cpp" line="251"/>
-        <location filename="../core/session/run_figures.cpp" line="255"/>
+        <location filename="../core/session/run_figures.cpp" line="188"/>
+        <location filename="../core/session/run_figures.cpp" line="263"/>
+        <location filename="../core/session/run_figures.cpp" line="267"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="177"/>
+        <location filename="../core/session/run_figures.cpp" line="190"/>
         <source>The readings at rest and their mean</source>
         <translation>静止时的读数及其均值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="102"/>
-        <location filename="../core/session/run_figures.cpp" line="178"/>
-        <location filename="../core/session/run_figures.cpp" line="258"/>
-        <location filename="../core/session/run_figures.cpp" line="379"/>
-        <location filename="../core/session/run_figures.cpp" line="401"/>
+        <location filename="../core/session/run_figures.cpp" line="115"/>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <location filename="../core/session/run_figures.cpp" line="270"/>
+        <location filename="../core/session/run_figures.cpp" line="388"/>
+        <location filename="../core/session/run_figures.cpp" line="408"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="178"/>
-        <location filename="../core/session/run_figures.cpp" line="380"/>
+        <location filename="../core/session/run_figures.cpp" line="191"/>
+        <location filename="../core/session/run_figures.cpp" line="389"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="180"/>
+        <location filename="../core/session/run_figures.cpp" line="193"/>
         <source>readings</source>
         <translation>读数</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="190"/>
+        <location filename="../core/session/run_figures.cpp" line="203"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="202"/>
+        <location filename="../core/session/run_figures.cpp" line="215"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>扫描的上升与下降分支及式 (2) 的直线（图 5）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="103"/>
-        <location filename="../core/session/run_figures.cpp" line="203"/>
-        <location filename="../core/session/run_figures.cpp" line="207"/>
+        <location filename="../core/session/run_figures.cpp" line="116"/>
+        <location filename="../core/session/run_figures.cpp" line="216"/>
+        <location filename="../core/session/run_figures.cpp" line="221"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="203"/>
-        <location filename="../core/session/run_figures.cpp" line="258"/>
-        <location filename="../core/session/run_figures.cpp" line="402"/>
+        <location filename="../core/session/run_figures.cpp" line="216"/>
+        <location filename="../core/session/run_figures.cpp" line="270"/>
+        <location filename="../core/session/run_figures.cpp" line="409"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="204"/>
-        <location filename="../core/session/run_figures.cpp" line="208"/>
+        <location filename="../core/session/run_figures.cpp" line="217"/>
+        <location filename="../core/session/run_figures.cpp" line="222"/>
         <source>ascending</source>
         <translation>升序</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="205"/>
-        <location filename="../core/session/run_figures.cpp" line="209"/>
+        <location filename="../core/session/run_figures.cpp" line="218"/>
+        <location filename="../core/session/run_figures.cpp" line="223"/>
         <source>descending</source>
         <translation>下降支</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="206"/>
+        <location filename="../core/session/run_figures.cpp" line="220"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>式 (2) 直线的残差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="207"/>
+        <location filename="../core/session/run_figures.cpp" line="221"/>
         <source>residual [counts]</source>
         <translation>残差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="221"/>
+        <location filename="../core/session/run_figures.cpp" line="235"/>
         <source>fit (eq. 2)</source>
         <translation>拟合（式 2）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="242"/>
+        <location filename="../core/session/run_figures.cpp" line="254"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="253"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
         <source> (not settled before the end of the record)</source>
         <translation>（记录结束前未稳定）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="257"/>
+        <location filename="../core/session/run_figures.cpp" line="269"/>
         <source>The step response with its settling band</source>
         <translation>阶跃响应及其稳定带</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="259"/>
+        <location filename="../core/session/run_figures.cpp" line="271"/>
         <source>response</source>
         <translation>响应</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="277"/>
         <source>step</source>
         <translation>阶跃</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="268"/>
+        <location filename="../core/session/run_figures.cpp" line="280"/>
         <source>settled</source>
         <translation>已稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="102"/>
+        <location filename="../core/session/run_figures.cpp" line="115"/>
         <source>The output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="104"/>
+        <location filename="../core/session/run_figures.cpp" line="117"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="287"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="281"/>
-        <location filename="../core/session/run_figures.cpp" line="285"/>
-        <location filename="../core/session/run_figures.cpp" line="290"/>
+        <location filename="../core/session/run_figures.cpp" line="291"/>
+        <location filename="../core/session/run_figures.cpp" line="295"/>
+        <location filename="../core/session/run_figures.cpp" line="301"/>
         <source>target [counts]</source>
         <translation>目标 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="281"/>
+        <location filename="../core/session/run_figures.cpp" line="291"/>
         <source>input [code]</source>
         <translation>输入 [码]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <location filename="../core/session/run_figures.cpp" line="292"/>
         <source>measured [counts]</source>
         <translation>实测 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="282"/>
+        <location filename="../core/session/run_figures.cpp" line="292"/>
         <source>error [counts]</source>
         <translation>误差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="283"/>
-        <location filename="../core/session/run_figures.cpp" line="290"/>
+        <location filename="../core/session/run_figures.cpp" line="293"/>
+        <location filename="../core/session/run_figures.cpp" line="301"/>
         <source>error [% of range]</source>
         <translation>误差 [% 量程]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="284"/>
+        <location filename="../core/session/run_figures.cpp" line="294"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>目标与测量值（式 (8)-(9)）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="285"/>
+        <location filename="../core/session/run_figures.cpp" line="295"/>
         <source>output [counts]</source>
         <translation>输出 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="287"/>
+        <location filename="../core/session/run_figures.cpp" line="297"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="288"/>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
-        <location filename="../core/session/run_figures.cpp" line="371"/>
-        <location filename="../core/session/run_figures.cpp" line="387"/>
-        <location filename="../core/session/run_figures.cpp" line="480"/>
+        <location filename="../core/session/run_figures.cpp" line="298"/>
+        <location filename="../core/session/run_figures.cpp" line="351"/>
+        <location filename="../core/session/run_figures.cpp" line="380"/>
+        <location filename="../core/session/run_figures.cpp" line="396"/>
+        <location filename="../core/session/run_figures.cpp" line="487"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="289"/>
+        <location filename="../core/session/run_figures.cpp" line="300"/>
         <source>The error at each target</source>
         <translation>各目标处的误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="292"/>
+        <location filename="../core/session/run_figures.cpp" line="303"/>
         <source>error</source>
         <translation>误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="318"/>
+        <location filename="../core/session/run_figures.cpp" line="327"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="351"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="343"/>
-        <location filename="../core/session/run_figures.cpp" line="373"/>
+        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <location filename="../core/session/run_figures.cpp" line="382"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="357"/>
+        <location filename="../core/session/run_figures.cpp" line="366"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>测量与预测对比（相对静止位置）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="358"/>
+        <location filename="../core/session/run_figures.cpp" line="367"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="359"/>
+        <location filename="../core/session/run_figures.cpp" line="368"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="368"/>
+        <location filename="../core/session/run_figures.cpp" line="377"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="378"/>
+        <location filename="../core/session/run_figures.cpp" line="387"/>
         <source>Measured and setpoint</source>
         <translation>测量值与设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="382"/>
+        <location filename="../core/session/run_figures.cpp" line="391"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="405"/>
+        <location filename="../core/session/run_figures.cpp" line="412"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="406"/>
-        <location filename="../core/session/run_figures.cpp" line="502"/>
+        <location filename="../core/session/run_figures.cpp" line="413"/>
+        <location filename="../core/session/run_figures.cpp" line="509"/>
         <source>The record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="407"/>
-        <location filename="../core/session/run_figures.cpp" line="503"/>
+        <location filename="../core/session/run_figures.cpp" line="414"/>
+        <location filename="../core/session/run_figures.cpp" line="510"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="424"/>
+        <location filename="../core/session/run_figures.cpp" line="431"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="435"/>
+        <location filename="../core/session/run_figures.cpp" line="442"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="439"/>
+        <location filename="../core/session/run_figures.cpp" line="446"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="439"/>
+        <location filename="../core/session/run_figures.cpp" line="446"/>
         <source>structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="439"/>
+        <location filename="../core/session/run_figures.cpp" line="446"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="440"/>
+        <location filename="../core/session/run_figures.cpp" line="447"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="442"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>validation fit %</source>
         <translation>验证拟合 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="442"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>validation R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="444"/>
+        <location filename="../core/session/run_figures.cpp" line="451"/>
         <source>remarks</source>
         <translation>备注</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
         <source>recommended</source>
         <translation>推荐</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="451"/>
+        <location filename="../core/session/run_figures.cpp" line="458"/>
         <source>unstable</source>
         <translation>不稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="453"/>
+        <location filename="../core/session/run_figures.cpp" line="460"/>
         <source>non-minimum-phase</source>
         <translation>非最小相位</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="465"/>
+        <location filename="../core/session/run_figures.cpp" line="472"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="470"/>
+        <location filename="../core/session/run_figures.cpp" line="477"/>
         <source> (validation)</source>
         <translation>（验证）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="477"/>
+        <location filename="../core/session/run_figures.cpp" line="484"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>阶跃记录与推荐模型的输出</translation>
     </message>
@@ -3887,7 +3885,7 @@
         <translation>停止拟合；当前显示的表格保持不变（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="204"/>
+        <location filename="../ui/pages/identification_page.cpp" line="184"/>
         <source>%v / %m structures</source>
         <translation>%v / %m 个结构</translation>
     </message>
@@ -3902,42 +3900,42 @@
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="164"/>
+        <location filename="../ui/pages/identification_page.cpp" line="144"/>
         <source>select a record with at least 10 samples first</source>
         <translation>请先选择至少包含 10 个样本的记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="175"/>
+        <location filename="../ui/pages/identification_page.cpp" line="155"/>
         <source>validation record: %1</source>
         <translation>验证记录：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="198"/>
+        <location filename="../ui/pages/identification_page.cpp" line="178"/>
         <source>%1 fitted (%2 of %3)</source>
         <translation>已拟合 %1（%2/%3）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="206"/>
+        <location filename="../ui/pages/identification_page.cpp" line="186"/>
         <source>fitting %1 structures to %2 samples…</source>
         <translation>正在将 %1 个结构拟合到 %2 个样本…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="226"/>
+        <location filename="../ui/pages/identification_page.cpp" line="206"/>
         <source>identification failed: %1</source>
         <translation>辨识失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="238"/>
+        <location filename="../ui/pages/identification_page.cpp" line="218"/>
         <source>cancelled: %1 of the structures were fitted; nothing changed</source>
         <translation>已取消：已拟合 %1 个结构；结果未作更改</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="247"/>
+        <location filename="../ui/pages/identification_page.cpp" line="227"/>
         <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
         <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification_page.cpp" line="279"/>
+        <location filename="../ui/pages/identification_page.cpp" line="259"/>
         <source>%1 is the active model of channel %2</source>
         <translation>%1 是通道 %2 的当前模型</translation>
     </message>
@@ -4179,7 +4177,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="136"/>
-        <location filename="../ui/main_window.cpp" line="498"/>
+        <location filename="../ui/main_window.cpp" line="486"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
@@ -4289,248 +4287,248 @@
         <translation>就绪</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="329"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="342"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>&amp;New session</source>
         <translation>新建会话(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>&amp;Open session…</source>
         <translation>打开会话(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Open session</source>
         <translation>打开会话</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="338"/>
         <source>Sessions (*.sqlite *.db);;All files (*)</source>
         <translation>会话 (*.sqlite *.db);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>&amp;Recent sessions</source>
         <translation>最近的会话(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="344"/>
         <source>&amp;Import step record (CSV)…</source>
         <translation>导入阶跃记录 (CSV)(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Export selected &amp;run…</source>
         <translation>导出所选运行(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="367"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Select a run on the Session page first</source>
         <translation>请先在“会话”页选择一次运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="369"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Export &amp;session…</source>
         <translation>导出会话(&amp;S)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="370"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Export &amp;plot…</source>
         <translation>导出图(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="372"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Session &amp;report (PDF)…</source>
         <translation>会话报告 (PDF)(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="376"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>&amp;Device</source>
         <translation>设备(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
         <source>&amp;Connect</source>
         <translation>连接(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>&amp;Disconnect</source>
         <translation>断开(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Controller &amp;address</source>
         <translation>控制器地址(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Emergency &amp;stop</source>
         <translation>急停(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="376"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Start %1</source>
         <translation>开始%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="387"/>
         <source>Cancel every run</source>
         <translation>取消所有运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="389"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="398"/>
         <source>&amp;About PiezoDesk</source>
         <translation>关于 PiezoDesk(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="400"/>
         <source>PiezoDesk %1 — operator application for nanoscale piezo actuators; user guide: docs/user-guide.md</source>
         <translation>PiezoDesk %1 — 纳米级压电陶瓷驱动器操作软件；用户指南：docs/user-guide.md</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435"/>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>PiezoDesk</source>
         <translation>PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="436"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>%1 — PiezoDesk</source>
         <translation>%1 — PiezoDesk</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437"/>
+        <location filename="../ui/main_window.cpp" line="425"/>
         <source>session: %1</source>
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497"/>
+        <location filename="../ui/main_window.cpp" line="485"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="502"/>
+        <location filename="../ui/main_window.cpp" line="490"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="503"/>
-        <location filename="../ui/main_window.cpp" line="508"/>
+        <location filename="../ui/main_window.cpp" line="491"/>
+        <location filename="../ui/main_window.cpp" line="496"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="507"/>
+        <location filename="../ui/main_window.cpp" line="495"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="513"/>
+        <location filename="../ui/main_window.cpp" line="501"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="515"/>
+        <location filename="../ui/main_window.cpp" line="503"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="535"/>
+        <location filename="../ui/main_window.cpp" line="523"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="543"/>
+        <location filename="../ui/main_window.cpp" line="531"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="544"/>
+        <location filename="../ui/main_window.cpp" line="532"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="537"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="537"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="558"/>
+        <location filename="../ui/main_window.cpp" line="546"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="555"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="570"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576"/>
+        <location filename="../ui/main_window.cpp" line="564"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="585"/>
+        <location filename="../ui/main_window.cpp" line="573"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="591"/>
+        <location filename="../ui/main_window.cpp" line="579"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="610"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="611"/>
+        <location filename="../ui/main_window.cpp" line="599"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -5339,128 +5337,128 @@
 <context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="112"/>
+        <location filename="../ui/models/model_table_model.cpp" line="113"/>
         <source>%1 ★</source>
         <translation>%1 ★</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="117"/>
+        <location filename="../ui/models/model_table_model.cpp" line="118"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="117"/>
-        <location filename="../ui/models/model_table_model.cpp" line="137"/>
+        <location filename="../ui/models/model_table_model.cpp" line="118"/>
+        <location filename="../ui/models/model_table_model.cpp" line="138"/>
         <source>no</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="137"/>
+        <location filename="../ui/models/model_table_model.cpp" line="138"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="150"/>
+        <location filename="../ui/models/model_table_model.cpp" line="151"/>
         <source>100 (1 - |y - ŷ| / |y - mean y|) on the estimation record (NRMSE, as MATLAB&apos;s compare); the recommendation uses it</source>
         <translation>100 (1 - |y - ŷ| / |y - ȳ|)，基于估计数据（归一化均方根误差 NRMSE）；推荐依据此值</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="154"/>
+        <location filename="../ui/models/model_table_model.cpp" line="155"/>
         <source>Coefficient of determination R² = 100 (1 - |y - ŷ|² / |y - mean y|²) on the estimation record: the paper&apos;s fitting rate, as far as its numbers show. 1 - R² = (1 - fit)²</source>
         <translation>决定系数 R² = 100 (1 - |y - ŷ|² / |y - ȳ|²)，基于估计数据：就论文的数据所示，即论文的“拟合率”。1 - R² = (1 - 拟合度)²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="159"/>
+        <location filename="../ui/models/model_table_model.cpp" line="160"/>
         <source>The fit on the second (validation) record</source>
         <translation>在第二段（验证）记录上的拟合度</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="161"/>
+        <location filename="../ui/models/model_table_model.cpp" line="162"/>
         <source>R² on the second (validation) record</source>
         <translation>在第二段（验证）记录上的 R²（决定系数）</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="163"/>
+        <location filename="../ui/models/model_table_model.cpp" line="164"/>
         <source>Mean squared simulation error, counts²</source>
         <translation>均方仿真误差，计数²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="165"/>
+        <location filename="../ui/models/model_table_model.cpp" line="166"/>
         <source>Akaike&apos;s final prediction error</source>
         <translation>赤池最终预测误差 (FPE)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="167"/>
+        <location filename="../ui/models/model_table_model.cpp" line="168"/>
         <source>Steady-state gain, counts per DAC code</source>
         <translation>稳态增益，计数/DAC 码</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="176"/>
+        <location filename="../ui/models/model_table_model.cpp" line="174"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="178"/>
+        <location filename="../ui/models/model_table_model.cpp" line="175"/>
         <source>Structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="180"/>
+        <location filename="../ui/models/model_table_model.cpp" line="176"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="182"/>
+        <location filename="../ui/models/model_table_model.cpp" line="177"/>
         <source>Delay</source>
         <translation>延迟</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="184"/>
+        <location filename="../ui/models/model_table_model.cpp" line="178"/>
         <source>Fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="186"/>
+        <location filename="../ui/models/model_table_model.cpp" line="179"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="188"/>
+        <location filename="../ui/models/model_table_model.cpp" line="180"/>
         <source>Valid. fit %</source>
         <translation>验证拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="190"/>
+        <location filename="../ui/models/model_table_model.cpp" line="181"/>
         <source>Valid. R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="192"/>
+        <location filename="../ui/models/model_table_model.cpp" line="182"/>
         <source>MSE</source>
         <translation>MSE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="194"/>
+        <location filename="../ui/models/model_table_model.cpp" line="183"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="196"/>
+        <location filename="../ui/models/model_table_model.cpp" line="184"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="198"/>
+        <location filename="../ui/models/model_table_model.cpp" line="185"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="200"/>
+        <location filename="../ui/models/model_table_model.cpp" line="186"/>
         <source>Stable</source>
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="202"/>
+        <location filename="../ui/models/model_table_model.cpp" line="187"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>
@@ -6497,72 +6495,72 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::RunsModel</name>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="56"/>
+        <location filename="../ui/models/runs_model.cpp" line="57"/>
         <source>running</source>
         <translation>运行中</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="58"/>
+        <location filename="../ui/models/runs_model.cpp" line="59"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="60"/>
+        <location filename="../ui/models/runs_model.cpp" line="61"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="62"/>
+        <location filename="../ui/models/runs_model.cpp" line="63"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="64"/>
+        <location filename="../ui/models/runs_model.cpp" line="65"/>
         <source>interrupted</source>
         <translation>已中断</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="103"/>
+        <location filename="../ui/models/runs_model.cpp" line="104"/>
         <source> (crash)</source>
         <translation>（崩溃）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="110"/>
+        <location filename="../ui/models/runs_model.cpp" line="111"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="123"/>
+        <location filename="../ui/models/runs_model.cpp" line="121"/>
         <source>Run</source>
         <translation>运行</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="125"/>
+        <location filename="../ui/models/runs_model.cpp" line="121"/>
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="127"/>
+        <location filename="../ui/models/runs_model.cpp" line="122"/>
         <source>Channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="129"/>
+        <location filename="../ui/models/runs_model.cpp" line="122"/>
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="131"/>
+        <location filename="../ui/models/runs_model.cpp" line="123"/>
         <source>Started</source>
         <translation>开始时间</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="133"/>
+        <location filename="../ui/models/runs_model.cpp" line="123"/>
         <source>Duration (wall)</source>
         <translation>时长（实际）</translation>
     </message>
     <message>
-        <location filename="../ui/models/runs_model.cpp" line="135"/>
+        <location filename="../ui/models/runs_model.cpp" line="124"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>

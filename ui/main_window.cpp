@@ -325,18 +325,6 @@ void MainWindow::buildUi() {
     statusBar()->showMessage(tr("Ready"));
 }
 
-QDoubleSpinBox* MainWindow::voltageSpin() const {
-    return outputPanel_->voltageSpin();
-}
-
-QPushButton* MainWindow::applyButton() const {
-    return outputPanel_->applyButton();
-}
-
-QPushButton* MainWindow::emergencyStopButton() const {
-    return outputPanel_->stopButton();
-}
-
 void MainWindow::buildMenus() {
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&New session"), QKeySequence::New, this, [this] {

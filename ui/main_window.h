@@ -54,9 +54,8 @@ public:
     TuningPage* tuningPage() const { return tuningPage_; }
     PositionPage* positionPage() const { return positionPage_; }
     ExperimentPage* experimentPage(const QString& kind) const;
-    QDoubleSpinBox* voltageSpin() const;
-    QPushButton* applyButton() const;
-    QPushButton* emergencyStopButton() const;
+    /// The output box: the voltage, Apply, Zero and the emergency stop.
+    OutputPanel* outputPanel() const { return outputPanel_; }
     QLineEdit* addressEdit() const { return addressEdit_; }
     QListWidget* stepList() const { return steps_; }
     QPlainTextEdit* eventLog() const { return eventLog_; }

@@ -81,27 +81,33 @@ bool parseOptions(const QStringList& args, const OptionSpec& spec, CommandOption
     return true;
 }
 
-std::optional<int> readCommandOptions(const char* command, const QString& usage,
-                                      const QStringList& args, const OptionSpec& spec,
-                                      CommandIo& io, CommandOptions* out) {
+int runCommandWith(const CommandInfo& info, const QStringList& args, CommandIo& io) {
     if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
-        io.out << usage;
+        io.out << info.usage();
         return 0;
     }
+    CommandOptions options;
     std::string error;
-    if (!parseOptions(args, spec, out, &error))
+    if (!parseOptions(args, info.options(), &options, &error))
         return badInput(io, error);
-    return std::nullopt;
+    return info.run(options, io);
 }
 
-std::optional<int> readCommandOptions(const char* command, const QString& usage,
-                                      const QStringList& args,
-                                      const std::vector<std::string>& known, CommandIo& io,
-                                      std::map<std::string, std::string>* values) {
-    CommandOptions options;
-    const auto rc = readCommandOptions(command, usage, args, OptionSpec{known}, io, &options);
-    *values = std::move(options.values);
-    return rc;
+std::optional<double> finiteNumber(const QString& text) {
+    const std::string t = text.toStdString();
+    const char* begin = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
+    const char* end = t.data() + t.size();
+    double v = 0;
+    const auto res = std::from_chars(begin, end, v);
+    if (t.empty() || res.ec != std::errc() || res.ptr != end || !std::isfinite(v))
+        return std::nullopt;
+    return v;
+}
+
+std::optional<qint64> wholeNumber(const QString& text) {
+    bool ok = false;
+    const qint64 v = text.toLongLong(&ok);
+    return ok ? std::optional<qint64>(v) : std::nullopt;
 }
 
 bool numberOption(const std::map<std::string, std::string>& values, const std::string& name,
@@ -111,18 +117,14 @@ bool numberOption(const std::map<std::string, std::string>& values, const std::s
         *out = fallback;
         return true;
     }
-    const std::string& t = it->second;
-    const char* begin = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
-    const char* end = t.data() + t.size();
-    double v = 0;
-    const auto res = std::from_chars(begin, end, v);
-    if (t.empty() || res.ec != std::errc() || res.ptr != end || !std::isfinite(v)) {
-        *error = "--" + name + " '" + t + "' is not a number";
+    const auto v = finiteNumber(QString::fromStdString(it->second));
+    if (!v) {
+        *error = "--" + name + " '" + it->second + "' is not a number";
         if (unit)
             *error += std::string(" in ") + unit;
         return false;
     }
-    *out = v;
+    *out = *v;
     return true;
 }
 

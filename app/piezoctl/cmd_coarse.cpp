@@ -21,8 +21,6 @@ namespace {
 
 using piezo::device::CoarseSettings;
 using piezo::device::CoarseState;
-using piezo::device::Controller;
-using piezo::device::Reply;
 
 const char* const kUsage =
     "usage: piezoctl coarse --channel N [--steps K] [--frequency HZ] [--amplitude V] [--zero]\n"
@@ -41,51 +39,8 @@ const char* const kUsage =
     "  ADDR: sim[?speed=N&seed=N] (default; an embedded controller of its own),\n"
     "        tcp://HOST[:PORT], serial:/dev/ttyUSB0[?baud=115200]\n"
     "  Exit 0 done, 1 failed or stopped early, 2 bad input.\n";
-
-// Runs one asynchronous call to its callback in a local event loop (the client's own
-// timeouts bound it), as a command-line tool may.
-Reply waitReply(const std::function<void(Controller::Done)>& call) {
-    Reply out;
-    bool done = false;
-    QEventLoop loop;
-    call([&](const Reply& r) {
-        out = r;
-        done = true;
-        loop.quit();
-    });
-    if (!done)
-        loop.exec();
-    return out;
-}
-
-template <typename T>
-std::pair<std::optional<T>, QString> waitValue(
-    const std::function<void(Controller::Value<T>)>& call) {
-    std::pair<std::optional<T>, QString> out;
-    bool done = false;
-    QEventLoop loop;
-    call([&](std::optional<T> v, const QString& why) {
-        out = {v, why};
-        done = true;
-        loop.quit();
-    });
-    if (!done)
-        loop.exec();
-    return out;
-}
-
-// A whole number from an option's text, or nullopt.
-std::optional<qint64> wholeNumber(const QString& text) {
-    bool ok = false;
-    const qint64 v = text.toLongLong(&ok);
-    return ok ? std::optional<qint64>(v) : std::nullopt;
-}
-
-std::optional<double> number(const QString& text) {
-    bool ok = false;
-    const double v = text.toDouble(&ok);
-    return ok && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
-}
+const piezoctl::OptionSpec kOptions{
+    {"device", "channel", "steps", "frequency", "amplitude", "timeout"}, {"zero", "true"}};
 
 QString axisName(int channel) {
     return QStringLiteral("coarse axis %1 (%2)")
@@ -93,20 +48,14 @@ QString axisName(int channel) {
         .arg(piezo::session::channelName(channel));
 }
 
-int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions opt;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "coarse", kUsage, args,
-            {{"device", "channel", "steps", "frequency", "amplitude", "timeout"}, {"zero", "true"}},
-            io, &opt))
-        return *rc;
+int runCoarse(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
     auto bad = [&io](const QString& why) { return io.fail(why, 2); };
 
     // Everything is checked before the device is opened: nothing moves on bad input.
     if (!opt.has("channel"))
         return bad(
             QStringLiteral("--channel N is required (1..%1)").arg(piezo::protocol::kChannelCount));
-    const auto channelValue = wholeNumber(opt.text("channel"));
+    const auto channelValue = piezoctl::wholeNumber(opt.text("channel"));
     if (!channelValue || *channelValue < 1 || *channelValue > piezo::protocol::kChannelCount)
         return bad(QStringLiteral("--channel '%1' must be a whole number 1..%2")
                        .arg(opt.text("channel"))
@@ -114,7 +63,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
     const int channel = static_cast<int>(*channelValue);
     std::optional<qint64> steps;
     if (opt.has("steps")) {
-        steps = wholeNumber(opt.text("steps"));
+        steps = piezoctl::wholeNumber(opt.text("steps"));
         if (!steps || std::abs(*steps) > piezo::protocol::kCoarseMaxSteps)
             return bad(QStringLiteral("--steps '%1' must be a whole number -%2..%2")
                            .arg(opt.text("steps"))
@@ -122,7 +71,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
     }
     std::optional<double> frequency;
     if (opt.has("frequency")) {
-        frequency = number(opt.text("frequency"));
+        frequency = piezoctl::finiteNumber(opt.text("frequency"));
         if (!frequency || *frequency < piezo::protocol::kCoarseMinFrequencyHz)
             return bad(QStringLiteral("--frequency '%1' must be a number of Hz, at least %2 "
                                       "(at most half the controller's servo rate)")
@@ -131,7 +80,7 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
     }
     std::optional<double> amplitude;
     if (opt.has("amplitude")) {
-        amplitude = number(opt.text("amplitude"));
+        amplitude = piezoctl::finiteNumber(opt.text("amplitude"));
         if (!amplitude || *amplitude < piezo::protocol::kCoarseMinAmplitudeVolts ||
             *amplitude > piezo::protocol::kCoarseMaxAmplitudeVolts)
             return bad(QStringLiteral("--amplitude '%1' must be a number of volts in 0..150")
@@ -139,12 +88,12 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
     }
     std::optional<double> timeoutS;
     if (opt.has("timeout")) {
-        timeoutS = number(opt.text("timeout"));
+        timeoutS = piezoctl::finiteNumber(opt.text("timeout"));
         if (!timeoutS || *timeoutS <= 0 || *timeoutS > 1e6)
             return bad(QStringLiteral("--timeout '%1' must be a number of seconds > 0")
                            .arg(opt.text("timeout")));
     }
-    const QString device = opt.has("device") ? opt.text("device") : QStringLiteral("sim");
+    const QString device = opt.text("device", QStringLiteral("sim"));
     QString error;
     if (!piezo::link::DeviceAddress::parse(device, &error))
         return bad(QStringLiteral("--device: %1").arg(error));
@@ -152,68 +101,61 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
     auto client = piezoctl::connectDevice(device, io);
     if (!client)
         return 1;
-    Controller dev(*client);
+    piezo::device::Controller dev(*client);
     const bool moves = steps || frequency || amplitude || opt.has("zero");
     auto fail = [&](const QString& why) { return io.fail(why, 1); };
-    // The lock for the run, handed back however the command ends (a connection that
-    // closes holding it makes the controller ramp every output to 0 V).
-    bool locked = false;
-    struct Unlock {
-        std::function<void()> run;
-        ~Unlock() { run(); }
-    } unlock{[&] {
-        if (locked)
-            waitReply([&](auto done) { dev.setLock(false, done); });
-    }};
+    QString why;
+    // The lock for a run that moves, handed back however the command ends.
+    std::optional<piezoctl::ControlLease> lease;
     if (moves) {
-        const Reply lock = waitReply([&](auto done) { dev.setLock(true, done); });
-        if (!lock.ok)
+        lease.emplace(dev);
+        if (const auto& lock = lease->reply(); !lock.ok)
             return fail(lock.deviceError == -203
                             ? QStringLiteral("another host holds control of the controller")
                             : lock.error);
-        locked = true;
     }
     if (frequency) {
         // The highest frequency is this controller's: half its servo rate.
-        const auto rate = waitValue<double>([&](auto done) { dev.servoRate(done); });
-        if (!rate.first)
-            return fail(rate.second);
-        const double max = piezo::protocol::coarseMaxFrequencyHz(*rate.first);
+        const auto rate =
+            piezoctl::awaitValue<double>([&](auto done) { dev.servoRate(done); }, &why);
+        if (!rate)
+            return fail(why);
+        const double max = piezo::protocol::coarseMaxFrequencyHz(*rate);
         if (*frequency > max)
             return bad(QStringLiteral("--frequency %1 Hz is above this controller's %2 Hz (half "
                                       "its %3 Hz servo rate)")
                            .arg(*frequency)
                            .arg(max)
-                           .arg(*rate.first));
-        const Reply r =
-            waitReply([&](auto done) { dev.setCoarseFrequency(channel, *frequency, done); });
+                           .arg(*rate));
+        const auto r = piezoctl::awaitReply(
+            [&](auto done) { dev.setCoarseFrequency(channel, *frequency, done); });
         if (!r.ok)
             return fail(r.error);
     }
     if (amplitude) {
-        const Reply r =
-            waitReply([&](auto done) { dev.setCoarseAmplitude(channel, *amplitude, done); });
+        const auto r = piezoctl::awaitReply(
+            [&](auto done) { dev.setCoarseAmplitude(channel, *amplitude, done); });
         if (!r.ok)
             return fail(r.error);
     }
     if (opt.has("zero")) {
-        const Reply r = waitReply([&](auto done) { dev.coarseZero(channel, done); });
+        const auto r = piezoctl::awaitReply([&](auto done) { dev.coarseZero(channel, done); });
         if (!r.ok)
             return fail(r.error);
     }
-    const auto settings =
-        waitValue<CoarseSettings>([&](auto done) { dev.coarseSettings(channel, done); });
-    if (!settings.first)
-        return fail(settings.second);
+    const auto settings = piezoctl::awaitValue<CoarseSettings>(
+        [&](auto done) { dev.coarseSettings(channel, done); }, &why);
+    if (!settings)
+        return fail(why);
 
     int rc = 0;
     if (steps) {
-        const auto start =
-            waitValue<qint64>([&](auto done) { dev.coarseStepAt(channel, *steps, done); });
-        if (!start.first)
-            return fail(start.second);
+        const auto start = piezoctl::awaitValue<qint64>(
+            [&](auto done) { dev.coarseStepAt(channel, *steps, done); }, &why);
+        if (!start)
+            return fail(why);
         // Wait for the run: poll its state; Ctrl-C or the time limit stop the axis.
-        const double runS = static_cast<double>(std::abs(*steps)) / settings.first->frequencyHz;
+        const double runS = static_cast<double>(std::abs(*steps)) / settings->frequencyHz;
         const double limitS = timeoutS ? *timeoutS : runS + 10.0;
         QEventLoop loop;
         QString stoppedBy;
@@ -254,52 +196,55 @@ int runCoarse(const QStringList& args, piezoctl::CommandIo& io) {
         poll.stop();
         if (!idle) {
             rc = 1;
-            const Reply stop = waitReply([&](auto done) { dev.coarseStop(channel, done); });
+            const auto stop =
+                piezoctl::awaitReply([&](auto done) { dev.coarseStop(channel, done); });
             io.err << "piezoctl coarse: " << stoppedBy
                    << (stop.ok ? QStringLiteral(": the axis was stopped")
                                : QStringLiteral(": stopping the axis failed: %1").arg(stop.error))
                    << "\n";
         }
-        const auto count = waitValue<qint64>([&](auto done) { dev.coarseCount(channel, done); });
-        if (!count.first)
-            return fail(count.second);
-        const qint64 made = *count.first - *start.first;
+        const auto count =
+            piezoctl::awaitValue<qint64>([&](auto done) { dev.coarseCount(channel, done); }, &why);
+        if (!count)
+            return fail(why);
+        const qint64 made = *count - *start;
         io.out << axisName(channel) << ": " << made << " of " << *steps << " steps made"
                << (made == *steps ? QString() : QStringLiteral(" (stopped early)")) << "; count "
-               << *count.first << "; " << QString::number(settings.first->frequencyHz, 'f', 3)
-               << " Hz, " << QString::number(settings.first->amplitudeVolts, 'f', 3) << " V\n";
+               << *count << "; " << QString::number(settings->frequencyHz, 'f', 3) << " Hz, "
+               << QString::number(settings->amplitudeVolts, 'f', 3) << " V\n";
         if (made != *steps && idle) {
             rc = 1;
             io.err << "piezoctl coarse: the controller ended the run early (E-stop, watchdog, "
                       "*RST or another host)\n";
         }
     } else {
-        const auto st = waitValue<CoarseState>([&](auto done) { dev.coarseState(channel, done); });
-        const auto count = waitValue<qint64>([&](auto done) { dev.coarseCount(channel, done); });
-        if (!st.first)
-            return fail(st.second);
-        if (!count.first)
-            return fail(count.second);
+        const auto st = piezoctl::awaitValue<CoarseState>(
+            [&](auto done) { dev.coarseState(channel, done); }, &why);
+        if (!st)
+            return fail(why);
+        const auto count =
+            piezoctl::awaitValue<qint64>([&](auto done) { dev.coarseCount(channel, done); }, &why);
+        if (!count)
+            return fail(why);
         io.out << axisName(channel) << ": "
-               << (st.first->moving
-                       ? QStringLiteral("MOVING, %1 steps left").arg(st.first->stepsLeft)
-                       : QStringLiteral("IDLE"))
-               << "; count " << *count.first << "; "
-               << QString::number(settings.first->frequencyHz, 'f', 3) << " Hz, "
-               << QString::number(settings.first->amplitudeVolts, 'f', 3) << " V\n";
+               << (st->moving ? QStringLiteral("MOVING, %1 steps left").arg(st->stepsLeft)
+                              : QStringLiteral("IDLE"))
+               << "; count " << *count << "; " << QString::number(settings->frequencyHz, 'f', 3)
+               << " Hz, " << QString::number(settings->amplitudeVolts, 'f', 3) << " V\n";
     }
     if (opt.has("true")) {
-        const auto truth =
-            waitValue<double>([&](auto done) { dev.simulatedCoarseTruePosition(channel, done); });
-        if (!truth.first)
-            return fail(QStringLiteral("--true: %1").arg(truth.second));
+        const auto truth = piezoctl::awaitValue<double>(
+            [&](auto done) { dev.simulatedCoarseTruePosition(channel, done); }, &why);
+        if (!truth)
+            return fail(QStringLiteral("--true: %1").arg(why));
         io.out << "simulator only (no real controller measures it): true position "
-               << QString::number(*truth.first, 'f', 3) << " nm\n";
+               << QString::number(*truth, 'f', 3) << " nm\n";
     }
     return rc;
 }
 
 const piezoctl::CommandRegistrar registrar{
-    "coarse", "step a coarse stick-slip axis open loop; read or zero its count", runCoarse};
+    "coarse", "step a coarse stick-slip axis open loop; read or zero its count", kUsage, kOptions,
+    runCoarse};
 
 }  // namespace

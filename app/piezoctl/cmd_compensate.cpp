@@ -32,6 +32,7 @@ const char* const kUsage =
     "  stack: 10 kHz servo, 1 Hz triangle, 100 sweep cycles and 100 tracked periods\n"
     "  paper: 100 Hz servo, 6440 s triangle (20 x eq. (1)'s settling), free-running\n"
     "Defaults: noise 12 counts RMS (piezosim's), seed 1.\n";
+const piezoctl::OptionSpec kOptions{{"profile", "method", "noise", "seed", "format"}};
 
 const char* schemeKey(control::CompensationScheme s) {
     switch (s) {
@@ -47,12 +48,8 @@ const char* schemeKey(control::CompensationScheme s) {
     return "?";
 }
 
-int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
-    std::map<std::string, std::string> opt;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "compensate", kUsage, qargs, {"profile", "method", "noise", "seed", "format"}, io,
-            &opt))
-        return *rc;
+int runCompensate(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
+    std::map<std::string, std::string>& opt = options.values;
     std::string err;
     auto fail = [&](const std::string& why) { return piezoctl::badInput(io, why); };
     if (!opt.count("profile"))
@@ -141,7 +138,8 @@ int runCompensate(const QStringList& qargs, piezoctl::CommandIo& io) {
     return 0;
 }
 
-const piezoctl::CommandRegistrar reg{
-    "compensate", "hysteresis-compensation figures on the virtual plant", runCompensate};
+const piezoctl::CommandRegistrar reg{"compensate",
+                                     "hysteresis-compensation figures on the virtual plant", kUsage,
+                                     kOptions, runCompensate};
 
 }  // namespace

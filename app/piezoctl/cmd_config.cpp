@@ -8,9 +8,6 @@
 
 namespace {
 
-using piezo::device::Controller;
-using piezo::device::Reply;
-
 constexpr const char* kUsage =
     "usage: piezoctl config save|recall|show --device ADDR [--register R]\n"
     "  save    *SAV R: every channel's gains, weights, reference path, PI model and its state,\n"
@@ -20,12 +17,9 @@ constexpr const char* kUsage =
     "  recall  *RCL R: those settings back\n"
     "  show    the registers that hold settings, and the running settings (*LRN?) one\n"
     "          command a line; with --register R the program that register holds\n";
+const piezoctl::OptionSpec kOptions{{"device", "register"}, {}, true};
 
-int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions options;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "config", kUsage, qargs, {{"device", "register"}, {}, true}, io, &options))
-        return *rc;
+int runConfig(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     if (options.positional.isEmpty())
         return io.fail(QStringLiteral("save, recall or show? (piezoctl config --help)"), 2);
     const QString action = options.positional.first();
@@ -44,17 +38,15 @@ int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
     if (reg != std::floor(reg) || reg < 0 || reg > 9)
         return io.fail(QStringLiteral("--register %1 outside 0..9").arg(reg), 2);
     const int r = static_cast<int>(reg);
-    const QString device =
-        values.count("device") ? QString::fromStdString(values["device"]) : QStringLiteral("sim");
-    auto client = piezoctl::connectDevice(device, io);
+    auto client = piezoctl::connectDevice(options.text("device", QStringLiteral("sim")), io);
     if (!client)
         return 1;
-    Controller controller(*client);
+    piezo::device::Controller controller(*client);
     if (action != QLatin1String("show")) {
         const piezoctl::ControlLease lease(controller);
         if (!lease.reply().ok)
             return io.fail(lease.reply().error, 1);
-        const Reply done = piezoctl::awaitReply([&](auto d) {
+        const auto done = piezoctl::awaitReply([&](auto d) {
             if (action == QLatin1String("save"))
                 controller.saveSettings(r, d);
             else
@@ -96,6 +88,6 @@ int runConfig(const QStringList& qargs, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar registrar{"config", "save, recall or show controller settings",
-                                           runConfig};
+                                           kUsage, kOptions, runConfig};
 
 }  // namespace

@@ -26,6 +26,7 @@ const char* const kUsage =
     "  --out PATH     the file to write; a run with several channels gets one CSV per\n"
     "                 channel, PATH's name with -chN; with --run all, the folder\n"
     "  --channel N    CSV of that channel only\n";
+const piezoctl::OptionSpec kOptions{{"db", "run", "format", "out", "channel"}};
 
 // Where an output file would go must be an existing, writable folder: checked up front
 // so a bad --out is a bad-input error (exit 2) before anything is read.
@@ -46,11 +47,7 @@ bool folderWritable(const QString& folder, QString* why) {
     return true;
 }
 
-int runExport(const QStringList& args, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions options;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "export", kUsage, args, {{"db", "run", "format", "out", "channel"}}, io, &options))
-        return *rc;
+int runExport(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     auto bad = [&](const QString& line) { return io.fail(line, 2); };
     for (const char* required : {"db", "run", "out"})
         if (!options.has(required))
@@ -128,6 +125,6 @@ int runExport(const QStringList& args, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar reg{"export", "write runs or a session as CSV and JSON files",
-                                     runExport};
+                                     kUsage, kOptions, runExport};
 
 }  // namespace

@@ -2,8 +2,8 @@
 #include "cli_options.h"
 
 #include "data/csv.h"
-#include "data/json_number.h"
 #include "ident/static_fit.h"
+#include "ident/table_io.h"
 #include "ident/transfer_function.h"
 
 #include <QJsonDocument>
@@ -26,6 +26,7 @@ const char* const kUsage =
     "  --degree N         polynomial degree 1..5 (default 1, as eq. (2))\n"
     "  --format F         table (default) or json\n"
     "  --u-col/--y-col NAME   other column names\n";
+const piezoctl::OptionSpec kOptions{{"input", "degree", "format", "u-col", "y-col"}};
 
 std::string equation(const std::vector<double>& c) {
     std::string s = "y =";
@@ -45,23 +46,7 @@ std::string equation(const std::vector<double>& c) {
     return s;
 }
 
-QJsonObject fitJson(const PolynomialFit& f) {
-    QJsonObject o;
-    o.insert(QStringLiteral("coefficients"), piezo::data::jsonArray(f.coefficients));
-    o.insert(QStringLiteral("r_squared"), f.rSquared);
-    o.insert(QStringLiteral("rmse"), f.rmse);
-    o.insert(QStringLiteral("samples"), f.samples);
-    o.insert(QStringLiteral("u_min"), f.uMin);
-    o.insert(QStringLiteral("u_max"), f.uMax);
-    return o;
-}
-
-int runFitStatic(const QStringList& args, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions options;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "fit-static", kUsage, args, {{"input", "degree", "format", "u-col", "y-col"}}, io,
-            &options))
-        return *rc;
+int runFitStatic(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     if (!options.has("input")) {
         io.err << "piezoctl fit-static: --input sweep.csv is required (see --help)\n";
         return 2;
@@ -103,12 +88,12 @@ int runFitStatic(const QStringList& args, piezoctl::CommandIo& io) {
         return 2;
     }
     if (fmt == QLatin1String("json")) {
-        QJsonObject o = fitJson(fit.all);
+        QJsonObject o = polynomialFitToJson(fit.all);
         o.insert(QStringLiteral("degree"), deg);
         o.insert(QStringLiteral("has_branches"), fit.hasBranches);
         if (fit.hasBranches) {
-            o.insert(QStringLiteral("ascending"), fitJson(fit.ascending));
-            o.insert(QStringLiteral("descending"), fitJson(fit.descending));
+            o.insert(QStringLiteral("ascending"), polynomialFitToJson(fit.ascending));
+            o.insert(QStringLiteral("descending"), polynomialFitToJson(fit.descending));
             o.insert(QStringLiteral("hysteresis_percent"), fit.hysteresisPercent);
             o.insert(QStringLiteral("hysteresis_at_u"), fit.hysteresisAtU);
         }
@@ -136,6 +121,6 @@ int runFitStatic(const QStringList& args, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar reg{"fit-static", "steady-state polynomial y = f(u), hysteresis",
-                                     runFitStatic};
+                                     kUsage, kOptions, runFitStatic};
 
 }  // namespace

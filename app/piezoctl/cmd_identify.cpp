@@ -47,24 +47,12 @@ const char* const kUsage =
     "  --threads N             worker threads (default: one per core)\n"
     "  --progress              one line on stderr per finished structure\n"
     "  --output FILE           write the result there instead of stdout\n";
+const piezoctl::OptionSpec kOptions{
+    {"input", "structures", "format", "t-col", "u-col", "y-col", "ts", "validate", "margin",
+     "criterion", "offset", "initial", "starts", "threads", "output"},
+    {"stable", "allow-unstable", "residuals", "progress"}};
 
-std::optional<double> parsePositive(const QString& text) {
-    bool ok = false;
-    const double v = text.toDouble(&ok);  // QString::toDouble is locale independent
-    if (!ok || !(v > 0.0) || !std::isfinite(v))
-        return std::nullopt;
-    return v;
-}
-
-int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions opt;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "identify", kUsage, args,
-            {{"input", "structures", "format", "t-col", "u-col", "y-col", "ts", "validate",
-              "margin", "criterion", "offset", "initial", "starts", "threads", "output"},
-             {"stable", "allow-unstable", "residuals", "progress"}},
-            io, &opt))
-        return *rc;
+int runIdentify(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
     if (!opt.has("input")) {
         io.err << "piezoctl identify: --input FILE.csv is required (see --help)\n";
         return 2;
@@ -147,8 +135,8 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
     columns.u = opt.text("u-col", QStringLiteral("u")).toStdString();
     columns.y = opt.text("y-col", QStringLiteral("y")).toStdString();
     if (opt.has("ts")) {
-        columns.ts = parsePositive(opt.text("ts"));
-        if (!columns.ts) {
+        columns.ts = piezoctl::finiteNumber(opt.text("ts"));
+        if (!columns.ts || !(*columns.ts > 0)) {
             io.err << "piezoctl identify: --ts must be a positive number of seconds, not '"
                    << opt.text("ts") << "'\n";
             return 2;
@@ -206,6 +194,6 @@ int runIdentify(const QStringList& args, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar reg{"identify", "fit transfer functions to a test (TABLE I)",
-                                     runIdentify};
+                                     kUsage, kOptions, runIdentify};
 
 }  // namespace

@@ -15,9 +15,6 @@
 
 namespace {
 
-using piezo::device::Controller;
-using piezo::device::Reply;
-
 constexpr const char* kUsage =
     "usage: piezoctl move --device ADDR (--channel N --to NM | --manipulator M --to X,Y,Z)\n"
     "                     [--velocity NM/S] [--acceleration NM/S2] [--wait] [--timeout S]\n"
@@ -26,15 +23,10 @@ constexpr const char* kUsage =
     "  step / unlimited). --wait waits (at most --timeout wall seconds, default 600) for the\n"
     "  controller's on-target event and prints the trajectory's arrival and the on-target\n"
     "  time in device seconds, and the position reached.\n";
+const piezoctl::OptionSpec kOptions{
+    {"device", "channel", "manipulator", "to", "velocity", "acceleration", "timeout"}, {"wait"}};
 
-int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions options;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "move", kUsage, qargs,
-            {{"device", "channel", "manipulator", "to", "velocity", "acceleration", "timeout"},
-             {"wait"}},
-            io, &options))
-        return *rc;
+int runMove(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     const bool wait = options.flags.count("wait") > 0;
     std::map<std::string, std::string>& values = options.values;
     std::string error;
@@ -74,12 +66,10 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
             return io.fail(QStringLiteral("--to: '%1' is not a number").arg(to[i]), 2);
     }
     const int n = static_cast<int>(index);
-    const QString device =
-        values.count("device") ? QString::fromStdString(values["device"]) : QStringLiteral("sim");
-    auto client = piezoctl::connectDevice(device, io);
+    auto client = piezoctl::connectDevice(options.text("device", QStringLiteral("sim")), io);
     if (!client)
         return 1;
-    Controller controller(*client);
+    piezo::device::Controller controller(*client);
     QStringList events;
     QObject::connect(client.get(), &piezo::device::DeviceClient::message,
                      [&events](const QString& m) { events << m; });
@@ -100,7 +90,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
                 s->velocityNmPerS = velocity;
             if (newAcceleration)
                 s->accelerationNmPerS2 = acceleration;
-            if (const Reply r =
+            if (const auto r =
                     piezoctl::awaitReply([&](auto d) { controller.setPositioning(ch, *s, d); });
                 !r.ok)
                 return io.fail(r.error, 2);
@@ -108,7 +98,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
     }
     // Events queued before the move are not this move's.
     piezoctl::runCommand(*client, QStringLiteral("SYST:ERR:ALL?"));
-    const Reply moved = piezoctl::awaitReply([&](auto d) {
+    const auto moved = piezoctl::awaitReply([&](auto d) {
         if (byManipulator)
             controller.moveManipulator(n, target, d);
         else
@@ -129,7 +119,7 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
     clock.start();
     QString detail, trajectoryS, onTargetS;
     while (detail.isEmpty()) {
-        const Reply q = piezoctl::runCommand(*client, QStringLiteral("SYST:ERR:ALL?"));
+        const auto q = piezoctl::runCommand(*client, QStringLiteral("SYST:ERR:ALL?"));
         if (!q.ok)
             return io.fail(q.error, 1);
         for (auto it = arrived.globalMatch(q.text); it.hasNext();) {
@@ -168,6 +158,6 @@ int runMove(const QStringList& qargs, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar registrar{"move", "closed-loop move of a channel or manipulator",
-                                           runMove};
+                                           kUsage, kOptions, runMove};
 
 }  // namespace

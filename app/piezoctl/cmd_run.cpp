@@ -64,14 +64,7 @@ QString progressLine(double fraction, double eta, const QString& message, bool t
         .arg(message, etaText);
 }
 
-int runRun(const QStringList& args, piezoctl::CommandIo& io) {
-    std::vector<std::string> valued{"device", "channel", "db", "format"};
-    for (const QString& key : allParameterKeys())
-        valued.push_back(key.toStdString());
-    piezoctl::CommandOptions opt;
-    if (const auto rc =
-            piezoctl::readCommandOptions("run", usage(), args, {valued, {}, true}, io, &opt))
-        return *rc;
+int runRun(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
     const QStringList& pos = opt.positional;
     if (pos.size() != 1 || !findExperiment(pos.first())) {
         io.err << "piezoctl run: name one experiment: init, sweep, step, verify, closed-loop or "
@@ -217,7 +210,16 @@ int runRun(const QStringList& args, piezoctl::CommandIo& io) {
     return rc;
 }
 
+// The options: the device's and the store's, and every experiment's parameters.
+piezoctl::OptionSpec options() {
+    std::vector<std::string> valued{"device", "channel", "db", "format"};
+    for (const QString& key : allParameterKeys())
+        valued.push_back(key.toStdString());
+    return {valued, {}, true};
+}
+
 const piezoctl::CommandRegistrar reg{
-    "run", "run an experiment (init, sweep, step, verify, closed-loop, identify)", runRun};
+    "run", "run an experiment (init, sweep, step, verify, closed-loop, identify)", usage, options,
+    runRun};
 
 }  // namespace

@@ -24,6 +24,7 @@ const char* const kUsage =
     "\n"
     "  --db FILE      the session database\n"
     "  --format F     table (default) or json\n";
+const piezoctl::OptionSpec kOptions{{"db", "format"}};
 
 // Seconds from start to end; for a run still going, to now.
 double durationS(const RunInfo& r) {
@@ -38,11 +39,7 @@ QString channelList(const std::vector<ChannelSampleCount>& counts) {
     return c.isEmpty() ? QStringLiteral("-") : c.join(QLatin1Char(','));
 }
 
-int runRuns(const QStringList& args, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions options;
-    if (const auto rc =
-            piezoctl::readCommandOptions("runs", kUsage, args, {{"db", "format"}}, io, &options))
-        return *rc;
+int runRuns(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     if (!options.has("db")) {
         io.err << "piezoctl runs: --db FILE is required (see --help)\n";
         return 2;
@@ -136,6 +133,7 @@ int runRuns(const QStringList& args, piezoctl::CommandIo& io) {
     return 0;
 }
 
-const piezoctl::CommandRegistrar reg{"runs", "list the runs of a session database", runRuns};
+const piezoctl::CommandRegistrar reg{"runs", "list the runs of a session database", kUsage,
+                                     kOptions, runRuns};
 
 }  // namespace

@@ -10,12 +10,9 @@ const char* const kUsage =
     "  prints nothing unless the controller reports an error.\n"
     "  ADDR: sim[?profile=paper&speed=1&seed=1] (default), tcp://HOST[:PORT],\n"
     "        serial:/dev/ttyUSB0[?baud=115200]\n";
+const piezoctl::OptionSpec kOptions{{"device"}, {}, true};
 
-int runScpi(const QStringList& args, piezoctl::CommandIo& io) {
-    piezoctl::CommandOptions options;
-    if (const auto rc = piezoctl::readCommandOptions("scpi", kUsage, args, {{"device"}, {}, true},
-                                                     io, &options))
-        return *rc;
+int runScpi(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     const QString device = options.text("device", QStringLiteral("sim"));
     const QStringList& commands = options.positional;
     if (commands.isEmpty()) {
@@ -41,6 +38,7 @@ int runScpi(const QStringList& args, piezoctl::CommandIo& io) {
     return rc;
 }
 
-const piezoctl::CommandRegistrar registrar{"scpi", "send SCPI commands to a controller", runScpi};
+const piezoctl::CommandRegistrar registrar{"scpi", "send SCPI commands to a controller", kUsage,
+                                           kOptions, runScpi};
 
 }  // namespace

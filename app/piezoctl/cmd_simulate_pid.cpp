@@ -39,34 +39,31 @@ const char* const kUsage =
     "the output clamped to the DAC's 0..65535 codes from the rest output, as the device\n"
     "runs it (instead of --setpoint, --u-min, --u-max), and print the headroom and whether\n"
     "the input saturates.\n";
+const piezoctl::OptionSpec kOptions{{"model",
+                                     "delay",
+                                     "kp",
+                                     "ki",
+                                     "kd",
+                                     "n",
+                                     "b",
+                                     "c",
+                                     "ts",
+                                     "setpoint",
+                                     "duration",
+                                     "reference",
+                                     "period",
+                                     "u-min",
+                                     "u-max",
+                                     "slew",
+                                     "format",
+                                     "setpoint-filter",
+                                     "feedforward-filter",
+                                     "impulses",
+                                     "rest-output",
+                                     "step"}};
 
-int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
-    std::map<std::string, std::string> opt;
-    if (const auto rc = piezoctl::readCommandOptions("simulate-pid", kUsage, qargs,
-                                                     {"model",
-                                                      "delay",
-                                                      "kp",
-                                                      "ki",
-                                                      "kd",
-                                                      "n",
-                                                      "b",
-                                                      "c",
-                                                      "ts",
-                                                      "setpoint",
-                                                      "duration",
-                                                      "reference",
-                                                      "period",
-                                                      "u-min",
-                                                      "u-max",
-                                                      "slew",
-                                                      "format",
-                                                      "setpoint-filter",
-                                                      "feedforward-filter",
-                                                      "impulses",
-                                                      "rest-output",
-                                                      "step"},
-                                                     io, &opt))
-        return *rc;
+int runSimulatePid(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
+    std::map<std::string, std::string>& opt = options.values;
     std::string err;
     auto fail = [&](const std::string& why) { return piezoctl::badInput(io, why); };
     for (const char* required : {"model", "kp", "ki", "kd"})
@@ -199,6 +196,6 @@ int runSimulatePid(const QStringList& qargs, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar reg{"simulate-pid", "closed-loop response of a model under a PID",
-                                     runSimulatePid};
+                                     kUsage, kOptions, runSimulatePid};
 
 }  // namespace

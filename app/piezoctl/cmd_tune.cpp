@@ -53,15 +53,12 @@ const char* const kUsage =
     "feedforward form the host's designs run in). limit_settling_time_s: no\n"
     "controller settles the model earlier with the predicted undershoot (its smallest\n"
     "right-half-plane zero; null: none). csv: the predicted unit step as t,r,y,u.\n";
+const piezoctl::OptionSpec kOptions{{"model", "method", "phase-margin", "max-overshoot", "max-ms",
+                                     "max-undershoot", "ts", "max-input-ratio", "format",
+                                     "rest-output", "step", "inverse", "db", "channel"}};
 
-int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
-    std::map<std::string, std::string> opt;
-    if (const auto rc = piezoctl::readCommandOptions(
-            "tune", kUsage, qargs,
-            {"model", "method", "phase-margin", "max-overshoot", "max-ms", "max-undershoot", "ts",
-             "max-input-ratio", "format", "rest-output", "step", "inverse", "db", "channel"},
-            io, &opt))
-        return *rc;
+int runTune(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
+    std::map<std::string, std::string>& opt = options.values;
     std::string err;
     auto fail = [&](const std::string& why) { return piezoctl::badInput(io, why); };
     for (const char* required : {"model", "method"})
@@ -245,6 +242,6 @@ int runTune(const QStringList& qargs, piezoctl::CommandIo& io) {
 }
 
 const piezoctl::CommandRegistrar reg{"tune", "PID gains from a model (paper, pm, itae, simc, 2dof)",
-                                     runTune};
+                                     kUsage, kOptions, runTune};
 
 }  // namespace

@@ -1,5 +1,6 @@
 // piezoctl: the headless command line of PiezoDesk. Every sub-command runs the same
 // core/ code as the GUI; see `piezoctl help`.
+#include "cli_options.h"
 #include "command.h"
 
 #include <QCoreApplication>
@@ -47,7 +48,7 @@ int main(int argc, char* argv[]) {
         return 2;
     }
     piezoctl::CommandIo io{out, err, name};
-    const int rc = it->second.run(args, io);
+    const int rc = piezoctl::runCommandWith(it->second, args, io);
     out.flush();
     err.flush();
     return rc;

@@ -14,6 +14,7 @@
 #include "settings.h"
 #include "store/session_store.h"
 #include "widgets/online_model_panel.h"
+#include "widgets/output_panel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -304,8 +305,8 @@ int main(int argc, char* argv[]) {
                              if (!has)
                                  return;
                              QTimer::singleShot(1500, &window, [&window, v] {
-                                 window.voltageSpin()->setValue(v);
-                                 window.applyButton()->click();
+                                 window.outputPanel()->voltageSpin()->setValue(v);
+                                 window.outputPanel()->applyButton()->click();
                              });
                          });
     }

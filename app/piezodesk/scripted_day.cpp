@@ -3,6 +3,8 @@
 #include "experiment/kinds.h"
 #include "main_window.h"
 #include "pages/experiment_page.h"
+#include "pages/identification/model_table_pane.h"
+#include "pages/identification/record_source.h"
 #include "pages/identification_page.h"
 #include "pages/position_page.h"
 #include "pages/tuning_page.h"
@@ -134,9 +136,10 @@ void ScriptedDay::identification() {
     auto* page = window_.identificationPage();
     window_.showPage(QStringLiteral("identification"));
     // The newest step test of the session is the page's default source.
-    if (page->sourceCombo()->count() == 0)
+    if (page->recordSource()->sourceCombo()->count() == 0)
         return Q_EMIT done(false, QStringLiteral("identification: no step test to identify"));
-    page->sourceCombo()->setCurrentIndex(page->sourceCombo()->count() - 1);
+    page->recordSource()->sourceCombo()->setCurrentIndex(
+        page->recordSource()->sourceCombo()->count() - 1);
     connect(page, &piezo::ui::IdentificationPage::identified, this, [this, page](bool ok) {
         disconnect(page, &piezo::ui::IdentificationPage::identified, this, nullptr);
         finishStage(ok, page->messageLabel()->text());
@@ -151,9 +154,9 @@ void ScriptedDay::tuning() {
     const Stage& stage = stages_[index_];
     auto* ident = window_.identificationPage();
     auto* page = window_.tuningPage();
-    if (!ident->useButton()->isEnabled())
+    if (!ident->modelTable()->useButton()->isEnabled())
         return Q_EMIT done(false, QStringLiteral("tuning: no identified model to use"));
-    ident->useButton()->click();  // opens the tuning page with the model
+    ident->modelTable()->useButton()->click();  // opens the tuning page with the model
     for (const auto& [key, value] : stage.fields)
         if (key == QLatin1String("method")) {
             const int i = page->presetCombo()->findData(value);

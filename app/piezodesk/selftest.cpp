@@ -5,6 +5,7 @@
 #include "models/model_table_model.h"
 #include "models/runs_model.h"
 #include "pages/experiment_page.h"
+#include "pages/identification/model_table_pane.h"
 #include "pages/identification_page.h"
 #include "pages/position_page.h"
 #include "pages/session_page.h"
@@ -15,6 +16,7 @@
 #include "session/app_session.h"
 #include "store/session_store.h"
 #include "widgets/log_slider.h"
+#include "widgets/output_panel.h"
 
 #include <QApplication>
 #include <QDir>
@@ -109,8 +111,8 @@ private:
         begin(QStringLiteral("output"));
         const int ch = w_.session().channel();
         const double before = w_.liveView()->latestPositionNm(ch);
-        w_.voltageSpin()->setValue(30.0);
-        QTest::mouseClick(w_.applyButton(), Qt::LeftButton);
+        w_.outputPanel()->voltageSpin()->setValue(30.0);
+        QTest::mouseClick(w_.outputPanel()->applyButton(), Qt::LeftButton);
         auto clock = std::make_shared<QElapsedTimer>();
         clock->start();
         poll(
@@ -120,8 +122,8 @@ private:
                 if (clock->elapsed() < 1000 || moved < 100.0)
                     return false;
                 ok(QStringLiteral("0 -> 30 V: the displacement moved %1 nm").arg(moved, 0, 'f', 1));
-                w_.voltageSpin()->setValue(0.0);
-                QTest::mouseClick(w_.applyButton(), Qt::LeftButton);
+                w_.outputPanel()->voltageSpin()->setValue(0.0);
+                QTest::mouseClick(w_.outputPanel()->applyButton(), Qt::LeftButton);
                 day();
                 return true;
             },
@@ -160,7 +162,7 @@ private:
         auto* store = w_.session().store();
         if (s.kind == Stage::Kind::Identification) {
             auto* page = w_.identificationPage();
-            const auto& t = page->tableModel()->table();
+            const auto& t = page->modelTable()->model()->table();
             if (t.recommended < 0)
                 return QStringLiteral("no recommendation");
             stallMs_ = page->lastStallMs();

@@ -129,6 +129,18 @@ void Controller::queryValue(const QString& command, Value<T> done,
     });
 }
 
+template <typename T>
+void Controller::queryFields(const QString& command, int fields, Value<T> done,
+                             std::function<std::optional<T>(const QStringList&)> parse) {
+    queryValue<T>(command, std::move(done),
+                  [fields, parse = std::move(parse)](const QString& text) -> std::optional<T> {
+                      const QStringList f = text.split(QLatin1Char(';'));
+                      if (f.size() != fields)
+                          return std::nullopt;
+                      return parse(f);
+                  });
+}
+
 void Controller::setVoltage(int ch, double volts, Done done) {
     if (!(volts >= protocol::kVoltMin && volts <= protocol::kVoltMax))
         return refuse(done, QObject::tr("channel %1: %2 V is outside 0..150 V").arg(ch).arg(volts));
@@ -216,12 +228,9 @@ void Controller::overview(int count, Value<std::vector<ChannelStatus>> done) {
         parts << QStringLiteral("MEAS%1:POS?;VOLT?;:SERV%1:STAT?;POS?;MOV?;ONT?;:SEQ%1:STAT?")
                      .arg(ch);
     constexpr int kFields = 7;
-    queryValue<std::vector<ChannelStatus>>(
-        parts.join(QStringLiteral(";:")), std::move(done),
-        [count](const QString& text) -> std::optional<std::vector<ChannelStatus>> {
-            const QStringList f = text.split(QLatin1Char(';'));
-            if (f.size() != kFields * count)
-                return std::nullopt;
+    queryFields<std::vector<ChannelStatus>>(
+        parts.join(QStringLiteral(";:")), kFields * count, std::move(done),
+        [count](const QStringList& f) -> std::optional<std::vector<ChannelStatus>> {
             std::vector<ChannelStatus> out(static_cast<std::size_t>(count));
             for (int i = 0; i < count; ++i) {
                 const QString* g = &f[kFields * i];
@@ -393,12 +402,9 @@ void Controller::stopMove(int ch, Done done) {
 }
 
 void Controller::moveState(int ch, Value<MoveState> done) {
-    queryValue<MoveState>(
-        QStringLiteral("SERV%1:TARG?;POS?;:MEAS%1:POS?;:SERV%1:MOV?;ONT?").arg(ch), std::move(done),
-        [](const QString& text) -> std::optional<MoveState> {
-            const QStringList f = text.split(QLatin1Char(';'));
-            if (f.size() != 5)
-                return std::nullopt;
+    queryFields<MoveState>(
+        QStringLiteral("SERV%1:TARG?;POS?;:MEAS%1:POS?;:SERV%1:MOV?;ONT?").arg(ch), 5,
+        std::move(done), [](const QStringList& f) -> std::optional<MoveState> {
             const auto target = toDouble(f[0]), setpoint = toDouble(f[1]),
                        position = toDouble(f[2]);
             if (!target || !setpoint || !position)
@@ -449,15 +455,12 @@ void Controller::positioning(int ch, Value<PositioningSettings> done) {
 }
 
 void Controller::channelSettings(int ch, Value<ChannelSettings> done) {
-    queryValue<ChannelSettings>(
+    queryFields<ChannelSettings>(
         QStringLiteral(
             "SERV%1:PID?;PID:WEIG?;:SERV%1:REF:STAT?;:HYST%1:MOD?;STAT?;:SERV%1:VEL?;ACC?;"
             "ONT:WIND?;:SERV%1:ONT:TIME?;:SERV%1:LIM?;:SERV%1:HYST:MODE?")
             .arg(ch),
-        std::move(done), [](const QString& text) -> std::optional<ChannelSettings> {
-            const QStringList f = text.split(QLatin1Char(';'));
-            if (f.size() != 11)
-                return std::nullopt;
+        11, std::move(done), [](const QStringList& f) -> std::optional<ChannelSettings> {
             const auto pid = numbers(f[0], 4), weights = numbers(f[1], 2), vel = numbers(f[5], 1),
                        acc = numbers(f[6], 1), win = numbers(f[7], 1), time = numbers(f[8], 1),
                        lim = numbers(f[9], 2);
@@ -723,12 +726,9 @@ void Controller::startWaveAt(int ch, Wave shape, double offset, double amplitude
 }
 
 void Controller::sequenceState(int ch, Value<SequenceState> done) {
-    queryValue<SequenceState>(
-        QStringLiteral("SEQ%1:STAT?;PROG?;:SYST:TICK?").arg(ch), std::move(done),
-        [](const QString& text) -> std::optional<SequenceState> {
-            const QStringList f = text.split(QLatin1Char(';'));
-            if (f.size() != 3)
-                return std::nullopt;
+    queryFields<SequenceState>(
+        QStringLiteral("SEQ%1:STAT?;PROG?;:SYST:TICK?").arg(ch), 3, std::move(done),
+        [](const QStringList& f) -> std::optional<SequenceState> {
             bool okP = false, okT = false;
             SequenceState st{f[0], f[1].toDouble(&okP), f[2].toULongLong(&okT)};
             return okP && okT ? std::optional<SequenceState>(st) : std::nullopt;

@@ -264,6 +264,11 @@ private:
     template <typename T>
     void queryValue(const QString& command, Value<T> done,
                     std::function<std::optional<T>(const QString&)> parse);
+    /// A query of several joined answers: parse sees them split at ';', and only when there
+    /// are exactly `fields`.
+    template <typename T>
+    void queryFields(const QString& command, int fields, Value<T> done,
+                     std::function<std::optional<T>(const QStringList&)> parse);
 
     DeviceClient& client_;
 };

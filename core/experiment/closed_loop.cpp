@@ -124,8 +124,7 @@ control::PidGains ClosedLoopParams::gains() const {
 
 ClosedLoopExperiment::ClosedLoopExperiment(device::DeviceClient& client, int channel,
                                            ClosedLoopParams p, QObject* parent)
-    : Experiment(client, channel, parent),
-      p_(std::move(p)),
+    : Procedure(client, channel, std::move(p), parent),
       model_(p_.model ? *p_.model : paperClosedLoopModel()) {}
 
 double ClosedLoopExperiment::totalS() const {
@@ -635,10 +634,6 @@ void ClosedLoopExperiment::finish() {
         }
     }
     complete(result);
-}
-
-QString ClosedLoopExperiment::kind() const {
-    return kindName(Kind::ClosedLoop);
 }
 
 }  // namespace piezo::experiment

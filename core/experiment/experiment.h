@@ -31,6 +31,11 @@ using protocol::kDacMax;
 using protocol::kVoltsPerCode;
 inline constexpr double kFullScaleVolts = protocol::kVoltMax;
 
+/// Every kind of experiment, in the order of the operator's day; each registers in kinds.h.
+enum class Kind { Init, Sweep, Step, Verify, ClosedLoop, Identify };
+/// The run type of a kind ("closed-loop" for Kind::ClosedLoop), from its registry entry.
+QString kindName(Kind id);
+
 // Where an experiment stands; Cancelled and Failed both leave the device safe.
 enum class Status { Idle, Running, Completed, Cancelled, Failed };
 const char* statusName(Status s);

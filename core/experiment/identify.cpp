@@ -11,7 +11,7 @@ namespace piezo::experiment {
 
 IdentifyExperiment::IdentifyExperiment(device::DeviceClient& client, int channel, IdentifyParams p,
                                        QObject* parent)
-    : Experiment(client, channel, parent), p_(std::move(p)) {}
+    : Procedure(client, channel, std::move(p), parent) {}
 
 IdentifyExperiment::~IdentifyExperiment() {
     *cancelTable_ = true;
@@ -99,10 +99,6 @@ void IdentifyExperiment::onStopped() {
         init_->cancel();
     if (step_)
         step_->cancel();
-}
-
-QString IdentifyExperiment::kind() const {
-    return kindName(Kind::Identify);
 }
 
 }  // namespace piezo::experiment

@@ -372,12 +372,4 @@ void StepExperiment::finish() {
               {"static_gain", du != 0 ? (after - before) / du : 0.0}});
 }
 
-QString InitExperiment::kind() const {
-    return kindName(Kind::Init);
-}
-
-QString StepExperiment::kind() const {
-    return kindName(Kind::Step);
-}
-
 }  // namespace piezo::experiment

@@ -23,9 +23,6 @@ namespace piezo::experiment {
 
 class Reader;  // catalog_detail.h
 
-/// Every kind, in the order of the operator's day.
-enum class Kind { Init, Sweep, Step, Verify, ClosedLoop, Identify };
-
 /// Which of the GUI's result layouts draws a kind's result (ResultView has one per value).
 enum class ResultLayout { Init, Sweep, Step, Verify, ClosedLoop, Identify };
 
@@ -61,8 +58,6 @@ const std::vector<ExperimentKind>& experimentKinds();
 /// The entry of a run type; null for an unknown one.
 const ExperimentKind* findKind(const QString& name);
 const ExperimentKind& kindEntry(Kind id);
-/// The run type of a kind ("closed-loop" for Kind::ClosedLoop).
-QString kindName(Kind id);
 /// Whether a stored run's type is `id` (false for an unknown type).
 bool isKind(const QString& name, Kind id);
 

@@ -18,6 +18,19 @@
 
 namespace piezo::experiment {
 
+// What every procedure below shares: its kind, and its parameters P as given (p_), which
+// validateParameters() checks before anything moves.
+template <Kind K, typename P>
+class Procedure : public Experiment {
+public:
+    Procedure(device::DeviceClient& client, int channel, P p = {}, QObject* parent = nullptr)
+        : Experiment(client, channel, parent), p_(std::move(p)) {}
+    QString kind() const final { return kindName(K); }
+
+protected:
+    P p_;
+};
+
 // Initialization: 0 V, read every 50 ms, 100 times; the mean is the zero position.
 struct InitParams {
     int samples = 100;
@@ -30,13 +43,10 @@ struct InitParams {
 };
 
 // Initialization of one channel (paper: "0 V, sample every 50 ms, 100 times, average").
-class InitExperiment final : public Experiment {
+class InitExperiment final : public Procedure<Kind::Init, InitParams> {
     Q_OBJECT
 public:
-    InitExperiment(device::DeviceClient& client, int channel, InitParams p = {},
-                   QObject* parent = nullptr)
-        : Experiment(client, channel, parent), p_(p) {}
-    QString kind() const override;  // kindName(Kind::Init)
+    using Procedure::Procedure;
     QJsonObject parameters() const override;
 
 protected:
@@ -52,7 +62,6 @@ private:
                          std::vector<device::Record>::const_iterator last);
     void onRecord(const device::Record& r);
     void finish();
-    InitParams p_;
     std::vector<device::Record> data_;
     QJsonObject zero_;                   // the result of the first window, while watching
     std::vector<device::Record> watch_;  // the sliding window after it
@@ -86,13 +95,10 @@ struct StepParams {
 };
 
 // Step response of one channel; its result carries the IdentData of the record.
-class StepExperiment final : public Experiment {
+class StepExperiment final : public Procedure<Kind::Step, StepParams> {
     Q_OBJECT
 public:
-    StepExperiment(device::DeviceClient& client, int channel, StepParams p = {},
-                   QObject* parent = nullptr)
-        : Experiment(client, channel, parent), p_(p) {}
-    QString kind() const override;  // kindName(Kind::Step)
+    using Procedure::Procedure;
     QJsonObject parameters() const override;
     // u in DAC codes, y in sensor counts, ts = sampleS: the paper's units.
     const ident::IdentData& data() const { return data_; }
@@ -113,7 +119,6 @@ private:
     void onRecords(const std::vector<device::Record>& batch);
     bool steady() const;
     void finish();
-    StepParams p_;
     ident::IdentData data_;
     std::vector<double> u_, y_;
     double stepTime_ = 0, t0_ = -1;
@@ -141,13 +146,10 @@ struct SweepPoint {
 };
 
 // The static characteristic: both branches, the eq. (2) fit and the hysteresis width.
-class SweepExperiment final : public Experiment {
+class SweepExperiment final : public Procedure<Kind::Sweep, SweepParams> {
     Q_OBJECT
 public:
-    SweepExperiment(device::DeviceClient& client, int channel, SweepParams p = {},
-                    QObject* parent = nullptr)
-        : Experiment(client, channel, parent), p_(p) {}
-    QString kind() const override;  // kindName(Kind::Sweep)
+    using Procedure::Procedure;
     QJsonObject parameters() const override;
     const std::vector<SweepPoint>& points() const { return points_; }
     const std::optional<ident::StaticFit>& fit() const { return fit_; }
@@ -163,7 +165,6 @@ private:
     void closeRun();
     void pollSequence();
     void finish();
-    SweepParams p_;
     QTimer poll_;
     std::vector<SweepPoint> points_;
     std::vector<device::Record> run_;  // records of the level being held
@@ -198,13 +199,10 @@ struct VerifyParams {
 };
 
 // Applies each target in ascending order and compares the averaged outputs.
-class VerifyExperiment final : public Experiment {
+class VerifyExperiment final : public Procedure<Kind::Verify, VerifyParams> {
     Q_OBJECT
 public:
-    VerifyExperiment(device::DeviceClient& client, int channel, VerifyParams p = {},
-                     QObject* parent = nullptr)
-        : Experiment(client, channel, parent), p_(std::move(p)) {}
-    QString kind() const override;  // kindName(Kind::Verify)
+    using Procedure::Procedure;
     /// Where the inverse came from: "eq. (2)", "slope/intercept", "sweep run 3".
     const QString& inverseSource() const { return p_.inverseSource; }
     QJsonObject parameters() const override;
@@ -221,7 +219,6 @@ private:
     void onRecords(const std::vector<device::Record>& batch);
     void finish();
     control::OpenLoopInverse inverse() const;
-    VerifyParams p_;
     std::vector<double> targets_, inputs_, measured_;
     std::size_t index_ = 0;
     double levelStart_ = -1;
@@ -307,12 +304,11 @@ QJsonObject referencePathJson(const control::ReferenceFilter& f);
 std::optional<control::ReferenceFilter> referencePathFromJson(const QJsonObject& o,
                                                               QString* error = nullptr);
 
-class ClosedLoopExperiment final : public Experiment {
+class ClosedLoopExperiment final : public Procedure<Kind::ClosedLoop, ClosedLoopParams> {
     Q_OBJECT
 public:
     ClosedLoopExperiment(device::DeviceClient& client, int channel, ClosedLoopParams p = {},
                          QObject* parent = nullptr);
-    QString kind() const override;  // kindName(Kind::ClosedLoop)
     QJsonObject parameters() const override;
     // Both in counts about the rest point, t from the start of the reference sequence.
     const control::LoopResponse& measured() const { return measured_; }
@@ -340,7 +336,6 @@ private:
     void onStopped() override;
     double totalS() const;
     QString checkReferencePath() const;
-    ClosedLoopParams p_;
     ident::TransferFunction model_;
     // Read from the device at begin().
     double y0Counts_ = 0, offsetCounts_ = 0, nmPerCount_ = 0.25, slewCodesPerS_ = 0;
@@ -365,13 +360,12 @@ struct IdentifyParams {
 };
 
 // Runs InitExperiment and StepExperiment in turn, then ident::identifyTable.
-class IdentifyExperiment final : public Experiment {
+class IdentifyExperiment final : public Procedure<Kind::Identify, IdentifyParams> {
     Q_OBJECT
 public:
     IdentifyExperiment(device::DeviceClient& client, int channel, IdentifyParams p = {},
                        QObject* parent = nullptr);
     ~IdentifyExperiment() override;
-    QString kind() const override;  // kindName(Kind::Identify)
     QJsonObject parameters() const override;
     const std::optional<ident::ModelTable>& table() const { return table_; }
 
@@ -385,7 +379,6 @@ private:
     void runTable();
     void runChild(Experiment* child, double from, double to, QJsonObject* result,
                   void (IdentifyExperiment::*next)());
-    IdentifyParams p_;
     std::unique_ptr<InitExperiment> init_;
     std::unique_ptr<StepExperiment> step_;
     std::optional<ident::ModelTable> table_;

@@ -5,6 +5,7 @@
 #include "experiment/kinds.h"
 #include "experiment/number_text.h"
 #include "experiment/procedures.h"
+#include "ident/table_io.h"
 
 #include <QJsonArray>
 
@@ -15,18 +16,6 @@ namespace piezo::experiment {
 
 using detail::finite;
 using detail::numberText;
-
-namespace {
-QJsonObject polyJson(const ident::PolynomialFit& f) {
-    return {{"coefficients", data::jsonArray(f.coefficients)},
-            {"r_squared", f.rSquared},
-            {"rmse", f.rmse},
-            {"samples", f.samples},
-            {"u_min", f.uMin},
-            {"u_max", f.uMax}};
-}
-// Split "tick;error" of a line that started a sequence and read the tick in one go.
-}  // namespace
 
 QString hysteresisRefusal(const control::PrandtlIshlinskii& m) {
     const std::string why =
@@ -198,7 +187,7 @@ void SweepExperiment::finish() {
     }
     QJsonObject result{{"levels", static_cast<int>(n)},
                        {"expected_levels", levelCount()},
-                       {"fit", polyJson(fit_->all)},
+                       {"fit", ident::polynomialFitToJson(fit_->all)},
                        {"has_branches", fit_->hasBranches},
                        {"hysteresis_percent", fit_->hysteresisPercent},
                        {"hysteresis_at_code", fit_->hysteresisAtU}};
@@ -207,8 +196,8 @@ void SweepExperiment::finish() {
         result.insert(QStringLiteral("intercept"), fit_->all.coefficients[1]);
     }
     if (fit_->hasBranches) {
-        result.insert(QStringLiteral("ascending"), polyJson(fit_->ascending));
-        result.insert(QStringLiteral("descending"), polyJson(fit_->descending));
+        result.insert(QStringLiteral("ascending"), ident::polynomialFitToJson(fit_->ascending));
+        result.insert(QStringLiteral("descending"), ident::polynomialFitToJson(fit_->descending));
     }
     // Small sweeps carry their points; a full 65,536-level sweep is in the samples.
     if (n <= 2000) {
@@ -447,14 +436,6 @@ void VerifyExperiment::finish() {
     device_.setHysteresisState(
         channel_, false,
         step(tr("switching the hysteresis inverse off"), [this, result] { complete(result); }));
-}
-
-QString SweepExperiment::kind() const {
-    return kindName(Kind::Sweep);
-}
-
-QString VerifyExperiment::kind() const {
-    return kindName(Kind::Verify);
 }
 
 }  // namespace piezo::experiment

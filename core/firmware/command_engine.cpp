@@ -236,6 +236,13 @@ Firmware::Entry Firmware::channelSwitchEntry(std::vector<std::string> pattern, b
             }};
 }
 
+Firmware::Handler Firmware::nmQuery(double Channel::*counts) {
+    return [counts](Firmware& fw, Context& c) {
+        const Channel& ch = fw.channels_[c.channel];
+        c.response = formatNumber(fw.nmFromCounts(ch, ch.*counts), 3);
+    };
+}
+
 int Firmware::sessionId(const Session& s) const {
     for (const auto& [id, session] : sessions_)
         if (&session == &s)

@@ -87,18 +87,15 @@ void Firmware::setLoopStatsSource(std::function<JitterStats()> source) {
 }
 
 std::vector<std::string> Firmware::startupNotices() const {
-    std::lock_guard lock(mutex_);
-    return startupNotices_;
+    return locked(startupNotices_);
 }
 
 int Firmware::lockHolder() const {
-    std::lock_guard lock(mutex_);
-    return lockHolder_;
+    return locked(lockHolder_);
 }
 
 bool Firmware::watchdogTripped() const {
-    std::lock_guard lock(mutex_);
-    return watchdogTripped_;
+    return locked(watchdogTripped_);
 }
 
 void Firmware::queueEventToAll(ScpiError code, const std::string& text) {
@@ -117,8 +114,7 @@ void Firmware::setSensorFault(bool failed) {
 }
 
 std::uint64_t Firmware::ticks() const {
-    std::lock_guard lock(mutex_);
-    return ticks_;
+    return locked(ticks_);
 }
 
 }  // namespace piezo::firmware

@@ -274,12 +274,22 @@ private:
     using ChannelSwitch = void (*)(Firmware&, Context&, Channel&, bool on);
     static Entry channelSwitchEntry(std::vector<std::string> pattern, bool Channel::*state,
                                     ChannelSwitch change);
+    /// The query of a channel's position kept in sensor counts (its setpoint, its open-loop
+    /// target), answered in nm to 3 decimals.
+    static Handler nmQuery(double Channel::*counts);
     void setTargetCode(int channel, std::int32_t code);
     double positionNm(int channel) const;
     void rampAllToZero();
     void queueEventToAll(protocol::ScpiError code, const std::string& text);
     bool mayControl(int session) const { return lockHolder_ == 0 || lockHolder_ == session; }
     std::int32_t outputCode(const Channel& ch) const;
+    /// A copy of a member of this firmware's state, read under its lock (for the getters
+    /// called from other threads).
+    template <typename T>
+    T locked(const T& member) const {
+        std::lock_guard lock(mutex_);
+        return member;
+    }
 
     FirmwareConfig config_;
     mutable std::mutex mutex_;

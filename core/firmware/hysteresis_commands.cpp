@@ -164,10 +164,7 @@ void Firmware::addHysteresisCommands() {
              fw.channels_[c.channel].hysteresisMode = mode;
          })},
         {{"SOURce#", "POSition"},
-         h([](Firmware& fw, Context& c) {
-             const Channel& ch = fw.channels_[c.channel];
-             c.response = formatNumber(fw.nmFromCounts(ch, ch.positionCounts), 3);
-         }),
+         nmQuery(&Channel::positionCounts),
          h([](Firmware& fw, Context& c) {
              double nm = 0;
              if (!fw.numberSetting(c, {-kPositionBoundNm, kPositionBoundNm},

@@ -103,6 +103,15 @@ std::string joinSpace(const std::vector<double>& v) {
 
 }  // namespace
 
+QJsonObject polynomialFitToJson(const PolynomialFit& f) {
+    return {{"coefficients", data::jsonArray(f.coefficients)},
+            {"r_squared", f.rSquared},
+            {"rmse", f.rmse},
+            {"samples", f.samples},
+            {"u_min", f.uMin},
+            {"u_max", f.uMax}};
+}
+
 QJsonObject residualsToJson(const ResidualAnalysis& r) {
     QJsonObject o;
     QJsonArray lags;

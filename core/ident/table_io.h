@@ -3,6 +3,7 @@
 // `piezoctl run identify`), as a TABLE I-like text table, and as CSV; and a model read
 // back from that JSON or from its text form.
 #include "ident/model_table.h"
+#include "ident/static_fit.h"
 #include "ident/transfer_function.h"
 
 #include <QByteArray>
@@ -49,6 +50,10 @@ std::optional<TransferFunction> modelFromArgument(const std::string& argument, s
 // "auto_outside", "cross_outside", "white", "white_statistic", "white_limit",
 // "independent", "independence_statistic", "independence_limit", "independence_dof"}.
 QJsonObject residualsToJson(const ResidualAnalysis& r);
+
+// {"coefficients" (highest power first), "r_squared", "rmse", "samples", "u_min", "u_max"}:
+// a steady-state fit (eq. (2)) as the sweep's result and piezoctl fit-static write it.
+QJsonObject polynomialFitToJson(const PolynomialFit& f);
 
 // The paper's TABLE I layout with G(s) written out, the rankings and the recommendation.
 std::string tableToText(const ModelTable& table);

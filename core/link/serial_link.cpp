@@ -5,20 +5,15 @@
 namespace piezo::link {
 
 SerialLink::SerialLink(const QString& portName, qint32 baud, bool dtr, bool rts, QObject* parent)
-    : Link(parent), portName_(portName), baud_(baud), dtr_(dtr), rts_(rts) {
-    connect(&port_, &QSerialPort::readyRead, this,
-            [this] { Q_EMIT dataReceived(port_.readAll()); });
+    : IoDeviceLink(parent), portName_(portName), baud_(baud), dtr_(dtr), rts_(rts) {
+    attach(port_);
     connect(&port_, &QSerialPort::errorOccurred, this, [this](QSerialPort::SerialPortError e) {
         if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError)
             return;
         if (state() == State::Open &&
             (e == QSerialPort::ResourceError || e == QSerialPort::PermissionError ||
-             e == QSerialPort::ReadError || e == QSerialPort::WriteError)) {
-            const QString reason = port_.errorString();
-            setState(State::Closed);
-            port_.close();
-            Q_EMIT closed(reason);
-        }
+             e == QSerialPort::ReadError || e == QSerialPort::WriteError))
+            lost(port_.errorString());
     });
 }
 
@@ -50,18 +45,9 @@ void SerialLink::open() {
     });
 }
 
-void SerialLink::close() {
-    const bool wasOpen = state() == State::Open;
-    setState(State::Closed);
+void SerialLink::shut() {
     if (port_.isOpen())
         port_.close();
-    if (wasOpen)
-        Q_EMIT closed(tr("closed"));
-}
-
-void SerialLink::write(const QByteArray& bytes) {
-    if (state() == State::Open)
-        port_.write(bytes);
 }
 
 QString SerialLink::description() const {

@@ -3,7 +3,8 @@
 namespace piezo::link {
 
 TcpLink::TcpLink(const QString& host, quint16 port, QObject* parent)
-    : Link(parent), host_(host), port_(port) {
+    : IoDeviceLink(parent), host_(host), port_(port) {
+    attach(socket_);
     connectTimer_.setSingleShot(true);
     connectTimer_.setInterval(3000);
     connect(&connectTimer_, &QTimer::timeout, this, [this] {
@@ -18,8 +19,6 @@ TcpLink::TcpLink(const QString& host, quint16 port, QObject* parent)
         setState(State::Open);
         Q_EMIT opened();
     });
-    connect(&socket_, &QTcpSocket::readyRead, this,
-            [this] { Q_EMIT dataReceived(socket_.readAll()); });
     connect(&socket_, &QTcpSocket::errorOccurred, this, [this](QAbstractSocket::SocketError) {
         const QString reason = socket_.errorString();
         if (state() == State::Opening) {
@@ -27,16 +26,12 @@ TcpLink::TcpLink(const QString& host, quint16 port, QObject* parent)
             setState(State::Closed);
             Q_EMIT failed(reason);
         } else if (state() == State::Open) {
-            setState(State::Closed);
-            socket_.abort();
-            Q_EMIT closed(reason);
+            lost(reason);
         }
     });
     connect(&socket_, &QTcpSocket::disconnected, this, [this] {
-        if (state() == State::Open) {
-            setState(State::Closed);
-            Q_EMIT closed(tr("the controller closed the connection"));
-        }
+        if (state() == State::Open)
+            lost(tr("the controller closed the connection"));
     });
 }
 
@@ -48,18 +43,9 @@ void TcpLink::open() {
     socket_.connectToHost(host_, port_);
 }
 
-void TcpLink::close() {
-    const bool wasOpen = state() == State::Open;
+void TcpLink::shut() {
     connectTimer_.stop();
-    setState(State::Closed);
     socket_.abort();
-    if (wasOpen)
-        Q_EMIT closed(tr("closed"));
-}
-
-void TcpLink::write(const QByteArray& bytes) {
-    if (state() == State::Open)
-        socket_.write(bytes);
 }
 
 QString TcpLink::description() const {

@@ -1039,19 +1039,20 @@ void AppSession::coarseZero(int channel, device::Controller::Done done) {
 }
 
 void AppSession::setCoarseFrequency(int channel, double hz, device::Controller::Done done) {
-    device_.setCoarseFrequency(
-        channel, hz,
-        loggedReply(tr("%1 steps at %2 Hz").arg(coarseAxisName(channel)).arg(hz),
-                    tr("%1: %2 Hz refused: %3").arg(coarseAxisName(channel)).arg(hz),
-                    std::move(done)));
+    device_.setCoarseFrequency(channel, hz,
+                               coarseDriveReply(channel, tr("%1 Hz").arg(hz), std::move(done)));
 }
 
 void AppSession::setCoarseAmplitude(int channel, double volts, device::Controller::Done done) {
-    device_.setCoarseAmplitude(
-        channel, volts,
-        loggedReply(tr("%1 steps at %2 V").arg(coarseAxisName(channel)).arg(volts),
-                    tr("%1: %2 V refused: %3").arg(coarseAxisName(channel)).arg(volts),
-                    std::move(done)));
+    device_.setCoarseAmplitude(channel, volts,
+                               coarseDriveReply(channel, tr("%1 V").arg(volts), std::move(done)));
+}
+
+device::Controller::Done AppSession::coarseDriveReply(int channel, const QString& drive,
+                                                      device::Controller::Done done) {
+    const QString axis = coarseAxisName(channel);
+    return loggedReply(tr("%1 steps at %2").arg(axis, drive),
+                       tr("%1: %2 refused: %3").arg(axis, drive), std::move(done));
 }
 
 device::Controller::Done AppSession::loggedReply(const QString& carried, const QString& refused,

@@ -280,6 +280,9 @@ private:
     device::Controller::Done loggedReply(const QString& carried, const QString& refused,
                                          device::Controller::Done done,
                                          std::function<void()> onOk = {});
+    /// loggedReply for a coarse axis's drive setting (`drive`: "500 Hz", "100 V").
+    device::Controller::Done coarseDriveReply(int channel, const QString& drive,
+                                              device::Controller::Done done);
 
     device::DeviceClient client_;
     device::Controller device_{client_};

@@ -97,6 +97,19 @@ Figure figure(const QString& title, const QString& xTitle, const QString& yTitle
     return g;
 }
 
+// A figure of residuals or errors: zero is marked.
+Figure residualFigure(const QString& title, const QString& xTitle, const QString& yTitle) {
+    Figure f = figure(title, xTitle, yTitle);
+    f.markers.push_back(hline(0.0, Tone::Reference));
+    return f;
+}
+
+// A kind's two figures, the main one first.
+void addFigures(RunFigures& f, Figure main, Figure second) {
+    f.figures.push_back(std::move(main));
+    f.figures.push_back(std::move(second));
+}
+
 // The output of the run against time.
 Figure outputFigure(const std::vector<store::SampleRecord>& samples, FigureSeries::Style style) {
     Figure g = figure(RunFigures::tr("The output"), RunFigures::tr("time from the start [s]"),
@@ -203,8 +216,9 @@ void describeSweep(RunFigures& f, const QJsonObject& r) {
                          RunFigures::tr("output [V]"), RunFigures::tr("sensor [counts]"));
     FigureSeries up = series(RunFigures::tr("ascending"), Tone::Measured, style);
     FigureSeries down = series(RunFigures::tr("descending"), Tone::Descending, style);
-    Figure second = figure(RunFigures::tr("The residuals of eq. (2)'s line"),
-                           RunFigures::tr("output [V]"), RunFigures::tr("residual [counts]"));
+    Figure second =
+        residualFigure(RunFigures::tr("The residuals of eq. (2)'s line"),
+                       RunFigures::tr("output [V]"), RunFigures::tr("residual [counts]"));
     FigureSeries resUp = series(RunFigures::tr("ascending"), Tone::Measured, Style::Dots);
     FigureSeries resDown = series(RunFigures::tr("descending"), Tone::Descending, Style::Dots);
     for (const auto& v : points) {
@@ -227,9 +241,7 @@ void describeSweep(RunFigures& f, const QJsonObject& r) {
     }
     second.series.push_back(std::move(resUp));
     second.series.push_back(std::move(resDown));
-    second.markers.push_back(hline(0.0, Tone::Reference));
-    f.figures.push_back(std::move(main));
-    f.figures.push_back(std::move(second));
+    addFigures(f, std::move(main), std::move(second));
 }
 
 void describeStep(RunFigures& f, const QJsonObject& r,
@@ -267,9 +279,7 @@ void describeStep(RunFigures& f, const QJsonObject& r,
             main.markers.push_back(vline(stepAt + r[QLatin1String("settling_time_s")].toDouble(),
                                          RunFigures::tr("settled"), Tone::Predicted));
     }
-    Figure second = outputFigure(samples, Style::Steps);
-    f.figures.push_back(std::move(main));
-    f.figures.push_back(std::move(second));
+    addFigures(f, std::move(main), outputFigure(samples, Style::Steps));
 }
 
 void describeVerify(RunFigures& f, const QJsonObject& r) {
@@ -286,8 +296,9 @@ void describeVerify(RunFigures& f, const QJsonObject& r) {
     main.maxXTicks = 3;  // five-digit counts on a narrow plot
     FigureSeries target = series(RunFigures::tr("target"), Tone::Reference, Style::Line, 1.0);
     FigureSeries measured = series(RunFigures::tr("measured"), Tone::Measured, Style::Dots);
-    Figure second = figure(RunFigures::tr("The error at each target"),
-                           RunFigures::tr("target [counts]"), RunFigures::tr("error [% of range]"));
+    Figure second =
+        residualFigure(RunFigures::tr("The error at each target"),
+                       RunFigures::tr("target [counts]"), RunFigures::tr("error [% of range]"));
     second.maxXTicks = 4;
     FigureSeries err = series(RunFigures::tr("error"), Tone::Descending, Style::Sticks, 3.0);
     for (const auto& v : points) {
@@ -304,10 +315,8 @@ void describeVerify(RunFigures& f, const QJsonObject& r) {
     main.series.push_back(std::move(target));
     main.series.push_back(std::move(measured));
     second.series.push_back(std::move(err));
-    second.markers.push_back(hline(0.0, Tone::Reference));
     f.tables.push_back(std::move(table));
-    f.figures.push_back(std::move(main));
-    f.figures.push_back(std::move(second));
+    addFigures(f, std::move(main), std::move(second));
 }
 
 void describeClosedLoop(RunFigures& f, const QJsonObject& r,
@@ -387,9 +396,7 @@ void describeClosedLoop(RunFigures& f, const QJsonObject& r,
             sampled(samples, series(RunFigures::tr("measured"), Tone::Measured, Style::Line, 1.6),
                     [](const store::SampleRecord& s) { return s.positionNm; }));
     }
-    Figure second = outputFigure(samples, Style::Line);
-    f.figures.push_back(std::move(main));
-    f.figures.push_back(std::move(second));
+    addFigures(f, std::move(main), outputFigure(samples, Style::Line));
 }
 
 void describeIdentify(RunFigures& f, const QJsonObject& r,

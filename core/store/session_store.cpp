@@ -1,5 +1,6 @@
 #include "store/session_store.h"
 
+#include "math/enum_names.h"
 #include "store/schema.h"
 #include "store/store_sql.h"
 
@@ -95,28 +96,20 @@ QString appendLine(const QString& text, const QString& line) {
 
 }  // namespace
 
+namespace {
+constexpr math::EnumName<RunStatus> kRunStatusNames[] = {
+    {RunStatus::Running, "running"},     {RunStatus::Completed, "completed"},
+    {RunStatus::Cancelled, "cancelled"}, {RunStatus::Failed, "failed"},
+    {RunStatus::Interrupted, "interrupted"},
+};
+}  // namespace
+
 QString runStatusName(RunStatus status) {
-    switch (status) {
-        case RunStatus::Running:
-            return QStringLiteral("running");
-        case RunStatus::Completed:
-            return QStringLiteral("completed");
-        case RunStatus::Cancelled:
-            return QStringLiteral("cancelled");
-        case RunStatus::Failed:
-            return QStringLiteral("failed");
-        case RunStatus::Interrupted:
-            return QStringLiteral("interrupted");
-    }
-    return {};
+    return QString::fromLatin1(math::nameOf(kRunStatusNames, status, ""));
 }
 
 std::optional<RunStatus> runStatusFromName(const QString& name) {
-    for (RunStatus s : {RunStatus::Running, RunStatus::Completed, RunStatus::Cancelled,
-                        RunStatus::Failed, RunStatus::Interrupted})
-        if (runStatusName(s) == name)
-            return s;
-    return std::nullopt;
+    return math::valueOf(kRunStatusNames, name.toStdString());
 }
 
 SampleRecord SampleRecord::fromLive(int channel, const data::Sample& s) {

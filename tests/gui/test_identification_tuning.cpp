@@ -17,6 +17,8 @@
 #include "models/model_table_model.h"
 #include "models/runs_model.h"
 #include "pages/experiment_page.h"
+#include "pages/identification/model_table_pane.h"
+#include "pages/identification/record_source.h"
 #include "pages/identification_page.h"
 #include "pages/result_view.h"
 #include "pages/tuning_page.h"
@@ -149,7 +151,8 @@ TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModel
     // The newest step test is the page's source.
     ASSERT_TRUE(waitUntil([&] { return page->identifyButton()->isEnabled(); }, 8000))
         << page->messageLabel()->text().toStdString();
-    EXPECT_TRUE(page->sourceCombo()->currentText().contains(QStringLiteral("Step test run")));
+    EXPECT_TRUE(page->recordSource()->sourceCombo()->currentText().contains(
+        QStringLiteral("Step test run")));
     const piezo::ident::IdentData data = page->selection();
     ASSERT_GT(data.u.size(), 1000);
     QTest::mouseClick(page->identifyButton(), Qt::LeftButton);
@@ -158,8 +161,8 @@ TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModel
     ASSERT_TRUE(waitUntil([&] { return !page->identifying(); }, 120000));
 
     // The nine rows of TABLE I and core's recommendation on the same data.
-    const auto& table = page->tableModel()->table();
-    ASSERT_EQ(page->tableModel()->rowCount(), 9);
+    const auto& table = page->modelTable()->model()->table();
+    ASSERT_EQ(page->modelTable()->model()->rowCount(), 9);
     piezo::ident::TableOptions options;
     const piezo::ident::ModelTable core =
         piezo::ident::identifyTable(data, piezo::ident::paperStructures(), options);
@@ -169,7 +172,7 @@ TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModel
               core.models[core.recommended].structure.label());
     EXPECT_NEAR(table.models[table.recommended].figures.fitPercent,
                 core.models[core.recommended].figures.fitPercent, 1e-6);
-    EXPECT_TRUE(page->recommendationLabel()->text().contains(
+    EXPECT_TRUE(page->modelTable()->recommendationLabel()->text().contains(
         QString::fromStdString(core.models[core.recommended].structure.label())));
 
     // The recommended row is selected: its overlay is the model's simulation of the record.
@@ -187,7 +190,7 @@ TEST(IdentificationPage, TableOfARealStepTestIsCoresTableAndTheOverlayIsTheModel
         static_cast<int>(data.u.size()), page->lastStallMs());
 
     // Use for control: the channel's active model, kept in the session file.
-    QTest::mouseClick(page->useButton(), Qt::LeftButton);
+    QTest::mouseClick(page->modelTable()->useButton(), Qt::LeftButton);
     const auto active = w.session().activeModel(1);
     ASSERT_TRUE(active.has_value());
     EXPECT_EQ(active->model.num, table.models[table.recommended].model.num);
@@ -311,15 +314,15 @@ TEST(IdentificationPage, AMalformedCsvShowsTheReadersMessageAndChangesNothing) {
     ASSERT_EQ(page->selection().u.size(), 30000);
     ASSERT_TRUE(page->identify());
     ASSERT_TRUE(waitUntil([&] { return !page->identifying(); }, 120000));
-    ASSERT_EQ(page->tableModel()->rowCount(), 9);
+    ASSERT_EQ(page->modelTable()->model()->rowCount(), 9);
     std::printf(
         "identification page: 30000 samples, 9 structures, longest event-loop stall "
         "%.1f ms\n",
         page->lastStallMs());
-    const int sources = page->sourceCombo()->count();
-    const QString current = page->sourceCombo()->currentText();
+    const int sources = page->recordSource()->sourceCombo()->count();
+    const QString current = page->recordSource()->sourceCombo()->currentText();
     const auto before = page->selection();
-    const int rows = page->tableModel()->rowCount();
+    const int rows = page->modelTable()->model()->rowCount();
 
     const QString bad = dir.filePath("bad.csv");
     {
@@ -333,10 +336,10 @@ TEST(IdentificationPage, AMalformedCsvShowsTheReadersMessageAndChangesNothing) {
     EXPECT_EQ(page->messageLabel()->text().toStdString(), expected);
     EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral(":4:")));
     EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral("'u'")));
-    EXPECT_EQ(page->sourceCombo()->count(), sources);
-    EXPECT_EQ(page->sourceCombo()->currentText(), current);
+    EXPECT_EQ(page->recordSource()->sourceCombo()->count(), sources);
+    EXPECT_EQ(page->recordSource()->sourceCombo()->currentText(), current);
     EXPECT_EQ(page->selection().y, before.y);
-    EXPECT_EQ(page->tableModel()->rowCount(), rows);
+    EXPECT_EQ(page->modelTable()->model()->rowCount(), rows);
 }
 
 // Issue 25: the R² % column beside Fit % holds core's coefficient of determination of each
@@ -370,7 +373,7 @@ TEST(IdentificationPage, TheRSquaredColumnBesideFitIsCoresAndSortsNumerically) {
     ASSERT_TRUE(page->importCsv(csv)) << page->messageLabel()->text().toStdString();
     ASSERT_TRUE(page->identify()) << page->messageLabel()->text().toStdString();
     ASSERT_TRUE(waitUntil([&] { return !page->identifying(); }, 120000));
-    auto* model = page->tableModel();
+    auto* model = page->modelTable()->model();
     ASSERT_EQ(model->rowCount(), 9);
 
     using Col = piezo::ui::ModelTableModel;
@@ -379,7 +382,7 @@ TEST(IdentificationPage, TheRSquaredColumnBesideFitIsCoresAndSortsNumerically) {
     const QString tip = model->headerData(Col::R2, Qt::Horizontal, Qt::ToolTipRole).toString();
     EXPECT_TRUE(tip.contains(QStringLiteral("Coefficient of determination"))) << tip.toStdString();
     EXPECT_TRUE(tip.contains(QStringLiteral("fitting rate"))) << tip.toStdString();
-    QTableView* view = page->tableView();
+    QTableView* view = page->modelTable()->view();
     QHeaderView* header = view->horizontalHeader();
     EXPECT_FALSE(view->isColumnHidden(Col::R2));
     EXPECT_EQ(header->visualIndex(Col::R2), header->visualIndex(Col::Fit) + 1);

@@ -11,6 +11,7 @@
 #include "plots/live_view.h"
 #include "support/wait.h"
 #include "widgets/online_model_panel.h"
+#include "widgets/output_panel.h"
 #include "widgets/parameter_form.h"
 
 #include <QAbstractButton>
@@ -223,7 +224,7 @@ TEST(Layout, TheKeyboardReachesConnectStartCancelApplyAndStop) {
     QTest::keyClick(&w, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
     EXPECT_TRUE(waitUntil([&] { return applied; }, 5000));
     // STOP is on Esc (tested below), not a button shortcut that would fire over popups.
-    EXPECT_TRUE(w.emergencyStopButton()->shortcut().isEmpty());
+    EXPECT_TRUE(w.outputPanel()->stopButton()->shortcut().isEmpty());
     // The plots and the main controls have accessible names.
     for (QwtPlot* p : w.findChildren<QwtPlot*>())
         EXPECT_FALSE(p->accessibleName().isEmpty())

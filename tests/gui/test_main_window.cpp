@@ -5,6 +5,7 @@
 #include "plots/live_view.h"
 #include "settings.h"
 #include "support/wait.h"
+#include "widgets/output_panel.h"
 
 #include <QTemporaryDir>
 
@@ -49,8 +50,8 @@ TEST(MainWindow, VoltageSetThroughTheWidgetMovesThePlottedDisplacement) {
     const double before = live->latestPositionNm(ch);
     EXPECT_NEAR(live->latestVolts(ch), 0.0, 1e-6);
 
-    w.voltageSpin()->setValue(25.0);
-    w.applyButton()->click();
+    w.outputPanel()->voltageSpin()->setValue(25.0);
+    w.outputPanel()->applyButton()->click();
     // The plot must show the new voltage and, 50x faster than real time, a displacement
     // that has left its starting point by far more than the 3 nm sensor noise.
     EXPECT_TRUE(waitUntil([&] { return std::abs(live->latestVolts(ch) - 25.0) < 0.01; }, 3000));
@@ -65,16 +66,16 @@ TEST(MainWindow, StopButtonRampsTheOutputToZero) {
     w.connectToDevice();
     ASSERT_TRUE(
         waitUntil([&] { return w.client().state() == DeviceClient::State::Connected; }, 5000));
-    w.voltageSpin()->setValue(80.0);
-    w.applyButton()->click();
+    w.outputPanel()->voltageSpin()->setValue(80.0);
+    w.outputPanel()->applyButton()->click();
     auto* live = w.liveView();
     const int ch = w.session().channel();
     ASSERT_TRUE(waitUntil([&] { return live->latestVolts(ch) > 79.9; }, 5000));
-    ASSERT_TRUE(w.emergencyStopButton()->isEnabled());
-    w.emergencyStopButton()->click();
+    ASSERT_TRUE(w.outputPanel()->stopButton()->isEnabled());
+    w.outputPanel()->stopButton()->click();
     EXPECT_TRUE(waitUntil([&] { return live->latestVolts(ch) == 0.0; }, 3000))
         << "output still at " << live->latestVolts(ch) << " V after STOP";
-    EXPECT_EQ(w.voltageSpin()->value(), 0.0);
+    EXPECT_EQ(w.outputPanel()->voltageSpin()->value(), 0.0);
 }
 
 TEST(MainWindow, MalformedAddressIsReportedWithoutConnecting) {
@@ -82,7 +83,7 @@ TEST(MainWindow, MalformedAddressIsReportedWithoutConnecting) {
     w.show();
     w.connectToDevice();
     EXPECT_EQ(w.client().state(), DeviceClient::State::Disconnected);
-    EXPECT_FALSE(w.applyButton()->isEnabled());
+    EXPECT_FALSE(w.outputPanel()->applyButton()->isEnabled());
 }
 
 TEST(MainWindow, RefusedConnectionLeavesTheWindowUsable) {
@@ -102,15 +103,15 @@ TEST(MainWindow, GermanTranslationIsShippedAndUsed) {
     ASSERT_TRUE(
         piezo::ui::installTranslation(*QCoreApplication::instance(), QLocale(QLocale::German)));
     piezo::ui::MainWindow w(QStringLiteral("sim"), tempSession());
-    EXPECT_EQ(w.applyButton()->text(), QStringLiteral("Anwenden"));
-    EXPECT_EQ(w.emergencyStopButton()->text(), QStringLiteral("STOPP  (alle auf 0 V)"));
+    EXPECT_EQ(w.outputPanel()->applyButton()->text(), QStringLiteral("Anwenden"));
+    EXPECT_EQ(w.outputPanel()->stopButton()->text(), QStringLiteral("STOPP  (alle auf 0 V)"));
     // Back to the source language for the other tests.
     for (QTranslator* t : QCoreApplication::instance()->findChildren<QTranslator*>()) {
         QCoreApplication::removeTranslator(t);
         delete t;
     }
     piezo::ui::MainWindow english(QStringLiteral("sim"), tempSession());
-    EXPECT_EQ(english.applyButton()->text(), QStringLiteral("Apply"));
+    EXPECT_EQ(english.outputPanel()->applyButton()->text(), QStringLiteral("Apply"));
 }
 
 // The Live page draws the trace the Live view dock draws: the dock steps aside on that page

@@ -12,6 +12,7 @@
 #include "support/wait.h"
 #include "widgets/axis_bar.h"
 #include "widgets/manipulator_panel.h"
+#include "widgets/output_panel.h"
 
 #include <QButtonGroup>
 #include <QComboBox>
@@ -301,7 +302,7 @@ TEST(PositionPage, AnOperatorMovesJogsStoresReturnsAndStopsManipulatorOne) {
     setTargets(m1, 2400, 15000, 1500);
     QTest::mouseClick(m1->goAllButton(), Qt::LeftButton);
     ASSERT_TRUE(waitUntil([&] { return session.status(2).moving; }, 5000));
-    QTest::mouseClick(w.emergencyStopButton(), Qt::LeftButton);
+    QTest::mouseClick(w.outputPanel()->stopButton(), Qt::LeftButton);
     EXPECT_TRUE(page->messageLabel()->text().contains(QStringLiteral("EMERGENCY STOP")))
         << page->messageLabel()->text().toStdString();
     EXPECT_TRUE(waitUntil(

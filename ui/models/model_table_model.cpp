@@ -5,6 +5,7 @@
 #include <QFont>
 
 #include <cmath>
+#include <iterator>
 
 namespace piezo::ui {
 
@@ -169,39 +170,25 @@ QVariant ModelTableModel::headerData(int section, Qt::Orientation o, int role) c
                 return {};
         }
     }
-    if (role != Qt::DisplayRole)
+    // In the order of Column.
+    static const char* const kTitles[] = {QT_TR_NOOP("#"),
+                                          QT_TR_NOOP("Structure"),
+                                          QT_TR_NOOP("G(s)"),
+                                          QT_TR_NOOP("Delay"),
+                                          QT_TR_NOOP("Fit %"),
+                                          QT_TR_NOOP("R² %"),
+                                          QT_TR_NOOP("Valid. fit %"),
+                                          QT_TR_NOOP("Valid. R² %"),
+                                          QT_TR_NOOP("MSE"),
+                                          QT_TR_NOOP("FPE"),
+                                          QT_TR_NOOP("AIC"),
+                                          QT_TR_NOOP("BIC"),
+                                          QT_TR_NOOP("Stable"),
+                                          QT_TR_NOOP("DC gain")};
+    static_assert(std::size(kTitles) == ColumnCount);
+    if (role != Qt::DisplayRole || section < 0 || section >= ColumnCount)
         return {};
-    switch (section) {
-        case Index:
-            return tr("#");
-        case Structure:
-            return tr("Structure");
-        case Model:
-            return tr("G(s)");
-        case Delay:
-            return tr("Delay");
-        case Fit:
-            return tr("Fit %");
-        case R2:
-            return tr("R² %");
-        case ValidationFit:
-            return tr("Valid. fit %");
-        case ValidationR2:
-            return tr("Valid. R² %");
-        case Mse:
-            return tr("MSE");
-        case Fpe:
-            return tr("FPE");
-        case Aic:
-            return tr("AIC");
-        case Bic:
-            return tr("BIC");
-        case Stable:
-            return tr("Stable");
-        case DcGain:
-            return tr("DC gain");
-    }
-    return {};
+    return tr(kTitles[section]);
 }
 
 }  // namespace piezo::ui

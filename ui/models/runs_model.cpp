@@ -11,6 +11,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <iterator>
 
 namespace piezo::ui {
 
@@ -116,25 +117,15 @@ QVariant RunsModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant RunsModel::headerData(int section, Qt::Orientation o, int role) const {
-    if (o != Qt::Horizontal || role != Qt::DisplayRole)
+    // In the order of Column.
+    static const char* const kTitles[] = {QT_TR_NOOP("Run"),     QT_TR_NOOP("Kind"),
+                                          QT_TR_NOOP("Channel"), QT_TR_NOOP("Status"),
+                                          QT_TR_NOOP("Started"), QT_TR_NOOP("Duration (wall)"),
+                                          QT_TR_NOOP("Result")};
+    static_assert(std::size(kTitles) == ColumnCount);
+    if (o != Qt::Horizontal || role != Qt::DisplayRole || section < 0 || section >= ColumnCount)
         return {};
-    switch (section) {
-        case Id:
-            return tr("Run");
-        case Kind:
-            return tr("Kind");
-        case Channel:
-            return tr("Channel");
-        case Status:
-            return tr("Status");
-        case Started:
-            return tr("Started");
-        case Duration:
-            return tr("Duration (wall)");
-        case KeyResult:
-            return tr("Result");
-    }
-    return {};
+    return tr(kTitles[section]);
 }
 
 void RunsFilter::setKind(const QString& kind) {

@@ -105,26 +105,6 @@ void IdentificationPage::buildUi() {
     updateButtons();
 }
 
-QComboBox* IdentificationPage::sourceCombo() const {
-    return source_->sourceCombo();
-}
-
-QPushButton* IdentificationPage::useButton() const {
-    return table_->useButton();
-}
-
-QTableView* IdentificationPage::tableView() const {
-    return table_->view();
-}
-
-ModelTableModel* IdentificationPage::tableModel() const {
-    return table_->model();
-}
-
-QLabel* IdentificationPage::recommendationLabel() const {
-    return table_->recommendationLabel();
-}
-
 QwtPlotCurve* IdentificationPage::overlayCurve(int modelIndex) const {
     return plots_->overlayCurve(modelIndex);
 }

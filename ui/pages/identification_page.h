@@ -43,14 +43,13 @@ public:
     explicit IdentificationPage(session::AppSession& session, QWidget* parent = nullptr);
     ~IdentificationPage() override;
 
-    QComboBox* sourceCombo() const;
+    /// Where the record comes from (a run of the session or a CSV file).
+    RecordSource* recordSource() const { return source_; }
+    /// The table of models, its recommendation and "Use for control".
+    ModelTablePane* modelTable() const { return table_; }
     QLabel* messageLabel() const { return message_; }
     QPushButton* identifyButton() const { return identify_; }
     QPushButton* cancelButton() const { return cancel_; }
-    QPushButton* useButton() const;
-    QTableView* tableView() const;
-    ModelTableModel* tableModel() const;
-    QLabel* recommendationLabel() const;
     /// The simulated-output curve of a model of the table (null when its row is not selected).
     QwtPlotCurve* overlayCurve(int modelIndex) const;
 

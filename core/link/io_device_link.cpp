@@ -6,7 +6,8 @@ namespace piezo::link {
 
 void IoDeviceLink::attach(QIODevice& device) {
     device_ = &device;
-    connect(device_, &QIODevice::readyRead, this, [this] { Q_EMIT dataReceived(device_->readAll()); });
+    connect(device_, &QIODevice::readyRead, this,
+            [this] { Q_EMIT dataReceived(device_->readAll()); });
 }
 
 void IoDeviceLink::close() {

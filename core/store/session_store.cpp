@@ -98,8 +98,8 @@ QString appendLine(const QString& text, const QString& line) {
 
 namespace {
 constexpr math::EnumName<RunStatus> kRunStatusNames[] = {
-    {RunStatus::Running, "running"},     {RunStatus::Completed, "completed"},
-    {RunStatus::Cancelled, "cancelled"}, {RunStatus::Failed, "failed"},
+    {RunStatus::Running, "running"},         {RunStatus::Completed, "completed"},
+    {RunStatus::Cancelled, "cancelled"},     {RunStatus::Failed, "failed"},
     {RunStatus::Interrupted, "interrupted"},
 };
 }  // namespace

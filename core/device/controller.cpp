@@ -141,6 +141,20 @@ void Controller::queryFields(const QString& command, int fields, Value<T> done,
                   });
 }
 
+void Controller::writeAndCheck(const QString& command, Done done, Check check) {
+    // The client outlives its commands' callbacks; this Controller (an experiment's) may not.
+    DeviceClient* client = &client_;
+    client_.write(command,
+                  [client, done = std::move(done), check = std::move(check)](const Reply& w) {
+                      if (!w.ok) {
+                          if (done)
+                              done(w);
+                          return;
+                      }
+                      check(*client, w, done);
+                  });
+}
+
 void Controller::setVoltage(int ch, double volts, Done done) {
     if (!(volts >= protocol::kVoltMin && volts <= protocol::kVoltMax))
         return refuse(done, QObject::tr("channel %1: %2 V is outside 0..150 V").arg(ch).arg(volts));
@@ -308,37 +322,31 @@ void Controller::setReferenceFilter(int ch, const control::ReferenceFilter& f, D
                                 .arg(ch)
                                 .arg(command.size())
                                 .arg(limit - kSuffix));
-    // The client outlives its commands' callbacks; this Controller (an experiment's) may not.
-    DeviceClient* client = &client_;
-    client_.write(command, [client, ch, f, done = std::move(done)](const Reply& w) {
-        if (!w.ok) {
-            if (done)
-                done(w);
-            return;
-        }
-        // The device's verdict was "no error"; the read-back says it runs this filter.
-        Controller(*client).referenceFilter(
-            ch,
-            [ch, f, w, done](std::optional<control::ReferenceFilter> back, const QString& error) {
-                if (!done)
-                    return;
-                Reply r = w;
-                if (!back) {
-                    r.ok = false;
-                    r.error =
-                        QObject::tr("channel %1: the reference path could not be read back: %2")
-                            .arg(ch)
-                            .arg(error);
-                } else if (!control::sameReferenceFilter(*back, f)) {
-                    r.ok = false;
-                    r.error = QObject::tr(
-                                  "channel %1: the device reads back another reference path "
-                                  "than was sent")
-                                  .arg(ch);
-                }
-                done(r);
-            });
-    });
+    writeAndCheck(
+        command, std::move(done), [ch, f](DeviceClient& client, const Reply& w, Done done) {
+            // The device's verdict was "no error"; the read-back says it runs this filter.
+            Controller(client).referenceFilter(
+                ch, [ch, f, w, done](std::optional<control::ReferenceFilter> back,
+                                     const QString& error) {
+                    if (!done)
+                        return;
+                    Reply r = w;
+                    if (!back) {
+                        r.ok = false;
+                        r.error =
+                            QObject::tr("channel %1: the reference path could not be read back: %2")
+                                .arg(ch)
+                                .arg(error);
+                    } else if (!control::sameReferenceFilter(*back, f)) {
+                        r.ok = false;
+                        r.error = QObject::tr(
+                                      "channel %1: the device reads back another reference path "
+                                      "than was sent")
+                                      .arg(ch);
+                    }
+                    done(r);
+                });
+        });
 }
 
 void Controller::referenceFilter(int ch, Value<control::ReferenceFilter> done) {
@@ -600,26 +608,21 @@ void Controller::setHysteresisModel(int ch, const control::PrandtlIshlinskii& m,
                       QLatin1Char(',') + exact(m.weights()[static_cast<std::size_t>(i)]);
     }
     const QString set = QStringLiteral("HYST%1:MOD %2").arg(ch).arg(values);
-    DeviceClient* client = &client_;
-    client_.write(set, [client, ch, values, done = std::move(done)](const Reply& w) {
-        if (!w.ok) {
-            if (done)
-                done(w);
-            return;
-        }
-        client->query(QStringLiteral("HYST%1:MOD?").arg(ch), [ch, values, w, done](Reply r) {
-            if (r.ok && r.text.trimmed() != values) {
-                r.ok = false;
-                r.error = QObject::tr(
-                              "channel %1: the device holds a different hysteresis model "
-                              "than was sent (read back '%2')")
-                              .arg(ch)
-                              .arg(r.text.left(80));
-            }
-            if (done)
-                done(r.ok ? w : r);
+    writeAndCheck(
+        set, std::move(done), [ch, values](DeviceClient& client, const Reply& w, Done done) {
+            client.query(QStringLiteral("HYST%1:MOD?").arg(ch), [ch, values, w, done](Reply r) {
+                if (r.ok && r.text.trimmed() != values) {
+                    r.ok = false;
+                    r.error = QObject::tr(
+                                  "channel %1: the device holds a different hysteresis model "
+                                  "than was sent (read back '%2')")
+                                  .arg(ch)
+                                  .arg(r.text.left(80));
+                }
+                if (done)
+                    done(r.ok ? w : r);
+            });
         });
-    });
 }
 
 void Controller::setHysteresisState(int ch, bool on, Done done) {

@@ -264,6 +264,10 @@ private:
     template <typename T>
     void queryValue(const QString& command, Value<T> done,
                     std::function<std::optional<T>(const QString&)> parse);
+    /// Writes `command`; when the device carried it out, `check` reads back what it now
+    /// holds and answers `done` (the write's reply, or why the read-back differs).
+    using Check = std::function<void(DeviceClient& client, const Reply& written, Done done)>;
+    void writeAndCheck(const QString& command, Done done, Check check);
     /// A query of several joined answers: parse sees them split at ';', and only when there
     /// are exactly `fields`.
     template <typename T>

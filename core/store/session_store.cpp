@@ -94,9 +94,6 @@ QString appendLine(const QString& text, const QString& line) {
     return text.isEmpty() ? line : text + QLatin1Char('\n') + line;
 }
 
-}  // namespace
-
-namespace {
 constexpr math::EnumName<RunStatus> kRunStatusNames[] = {
     {RunStatus::Running, "running"},         {RunStatus::Completed, "completed"},
     {RunStatus::Cancelled, "cancelled"},     {RunStatus::Failed, "failed"},

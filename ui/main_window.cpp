@@ -160,7 +160,6 @@ void MainWindow::buildUi() {
     cl->setContentsMargins(4, 4, 4, 4);
     steps_ = new QListWidget;
     steps_->setObjectName(QStringLiteral("stepList"));
-    steps_->setMaximumWidth(115);
     steps_->setToolTip(
         tr("The operator's day, in order; any step can be opened at any time (Ctrl+1 … Ctrl+9, "
            "Ctrl+0)"));
@@ -260,9 +259,9 @@ void MainWindow::buildUi() {
         page->addAction(runAction);
     }
     steps_->setCurrentRow(0);
-    // As wide as the longest step's name in the window's language, at least 115 px.
-    steps_->setMaximumWidth(
-        std::max(115, steps_->sizeHintForColumn(0) + 2 * steps_->frameWidth() + 8));
+    // As wide as the longest step's name in the window's language: fixed, so that a window
+    // squeezed to its minimum does not cut the names.
+    steps_->setFixedWidth(steps_->sizeHintForColumn(0) + 2 * steps_->frameWidth() + 8);
     connect(sessionPage_, &SessionPage::useSweepForVerify, this, [this](qint64 id) {
         const QString verifyPage = experiment::kindName(experiment::Kind::Verify);
         auto* verify = experimentPage(verifyPage);

@@ -146,7 +146,9 @@ QWidget* TuningPage::buildPlots() {
                 setGains(g);
                 setReferencePath(path);
             });
-    auto* bottom = splitPair(Qt::Horizontal, metrics_, trials_, 3, 2);
+    // The figures take two thirds: four columns of them must read in German too (the trials
+    // view scrolls).
+    auto* bottom = splitPair(Qt::Horizontal, metrics_, trials_, 2, 1);
     auto* right = splitPair(Qt::Vertical, plots_, bottom, 3, 2);
     right->setSizes({360, 170});
     right->setChildrenCollapsible(false);

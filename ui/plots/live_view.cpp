@@ -103,14 +103,14 @@ LiveView::LiveView(session::AppSession& session, bool compact, QWidget* parent)
         readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
         readout_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
         // A fixed size: its text changes every frame, and a label that keeps its size
-        // repaints without re-laying out the tool row.
-        const QFontMetrics fm(readout_->font());
-        readout_->setFixedSize(
-            fm.horizontalAdvance(tr("%1 counts   %2 V   t = %3 s")
-                                     .arg(QStringLiteral("-88888.8"), QStringLiteral("150.000"),
-                                          QStringLiteral("888888.88"))) +
-                8,
-            fm.height() + 4);
+        // repaints without re-laying out the tool row. Two lines, so that the row fits a
+        // 1280 px window in every language.
+        const QSize most =
+            QFontMetrics(readout_->font())
+                .size(0, tr("%1 counts   %2 V\nt = %3 s")
+                             .arg(QStringLiteral("-88888.8"), QStringLiteral("150.000"),
+                                  QStringLiteral("888888.88")));
+        readout_->setFixedSize(most.width() + 8, most.height() + 2);
         tools->addStretch(1);
         tools->addWidget(readout_);
         layout->addLayout(tools);
@@ -353,7 +353,7 @@ void LiveView::repaint() {
         latencyMs_.push_back(static_cast<float>(1000.0 * (now - it->second->position.lastTime())));
     if (readout_ && it != traces_.end() && !it->second->position.empty())
         readout_->setText(
-            (showCounts_ ? tr("%1 counts   %2 V   t = %3 s") : tr("%1 nm   %2 V   t = %3 s"))
+            (showCounts_ ? tr("%1 counts   %2 V\nt = %3 s") : tr("%1 nm   %2 V\nt = %3 s"))
                 .arg(it->second->position.point(it->second->position.size() - 1).y, 0, 'f', 1)
                 .arg(it->second->volts.point(it->second->volts.size() - 1).y, 0, 'f', 3)
                 .arg(it->second->position.lastTime(), 0, 'f', 2));

@@ -23,6 +23,8 @@ ChannelOverview::ChannelOverview(session::AppSession& session, QWidget* parent)
     table_ = new QTableWidget(session::AppSession::kChannels, Cols);
     table_->setObjectName(QStringLiteral("channelTable"));
     table_->setHorizontalHeaderLabels({tr("Ch"), tr("nm"), tr("V"), tr("Loop"), tr("Seq")});
+    table_->horizontalHeaderItem(Mode)->setToolTip(
+        tr("closed: the servo loop holds the position; open: the output is set directly"));
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);

@@ -4,7 +4,10 @@
 #include <QPalette>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
+
+#include <algorithm>
 
 namespace piezo::ui {
 
@@ -14,7 +17,10 @@ QScrollArea* controlColumn(QWidget* content, int width) {
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setFixedWidth(width);
+    // Wider when the content needs it (a language's longer labels): nothing is cut.
+    const int needed =
+        content->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width();
+    scroll->setFixedWidth(std::max(width, needed));
     return scroll;
 }
 

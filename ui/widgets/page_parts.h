@@ -16,8 +16,8 @@ class QWidget;
 
 namespace piezo::ui {
 
-/// `content` in a vertically scrolling column of `width` pixels (no horizontal scrolling:
-/// the content must fit the width).
+/// `content` in a vertically scrolling column of `width` pixels, or as wide as the content
+/// needs with its scroll bar when that is more (no horizontal scrolling).
 QScrollArea* controlColumn(QWidget* content, int width);
 /// A word-wrapped, selectable message label.
 QLabel* messageLabel(const QString& objectName);

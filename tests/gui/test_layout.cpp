@@ -29,6 +29,7 @@
 #include <QPalette>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -89,6 +90,34 @@ QStringList clipped(QWidget* root, const QString& page) {
                        .arg(page, QString::fromLatin1(w->metaObject()->className()), text)
                        .arg(w->width())
                        .arg(needed);
+    }
+    return out;
+}
+
+// Columns that cut what they hold: a scroll area without a horizontal scroll bar narrower
+// than its content's minimum (a page's column of controls), and a list narrower than its
+// longest item (the step list), as "page: what is W px wide, needs N".
+QStringList cutColumns(QWidget* root, const QString& page) {
+    QStringList out;
+    for (auto* s : root->findChildren<QScrollArea*>()) {
+        if (!s->isVisible() || !s->widget() ||
+            s->horizontalScrollBarPolicy() != Qt::ScrollBarAlwaysOff)
+            continue;
+        const int needed = s->widget()->minimumSizeHint().width();
+        if (s->viewport()->width() < needed)
+            out << QStringLiteral("%1: a column of controls is %2 px wide, needs %3")
+                       .arg(page)
+                       .arg(s->viewport()->width())
+                       .arg(needed);
+    }
+    for (auto* l : root->findChildren<QListWidget*>()) {
+        if (!l->isVisible() || l->count() == 0)
+            continue;
+        if (l->viewport()->width() < l->sizeHintForColumn(0))
+            out << QStringLiteral("%1: the list '%2' is %3 px wide, its longest item needs %4")
+                       .arg(page, l->objectName())
+                       .arg(l->viewport()->width())
+                       .arg(l->sizeHintForColumn(0));
     }
     return out;
 }
@@ -160,7 +189,7 @@ TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
         waitUntil([] { return false; }, 150);  // laid out and painted
         EXPECT_LE(w.width(), 1280) << name.toStdString();
         EXPECT_LE(w.height(), 800) << name.toStdString();
-        problems << clipped(&w, name);
+        problems << clipped(&w, name) << cutColumns(&w, name);
         // Plots on show keep a canvas an operator can read, and tick labels that do not
         // run into each other.
         for (QwtPlot* p : w.page(name)->findChildren<QwtPlot*>()) {

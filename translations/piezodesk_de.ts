@@ -4040,7 +4040,7 @@
         <translation>Datensätze pro Sekunde je Live-Kanal (Gerätezeit)</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="109"/>
+        <location filename="../ui/plots/live_view.cpp" line="110"/>
         <location filename="../ui/plots/live_view.cpp" line="356"/>
         <source>%1 counts   %2 V
 t = %3 s</source>
@@ -4182,7 +4182,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="136"/>
-        <location filename="../ui/main_window.cpp" line="500"/>
+        <location filename="../ui/main_window.cpp" line="485"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
@@ -4372,67 +4372,67 @@ t = %3 s</translation>
         <translation>Sitzung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="537"/>
+        <location filename="../ui/main_window.cpp" line="522"/>
         <source>This page has no plot to export</source>
         <translation>Diese Seite hat kein Diagramm zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="530"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="546"/>
+        <location filename="../ui/main_window.cpp" line="531"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="536"/>
         <source>Plot size</source>
         <translation>Diagrammgröße</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="536"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>Breite x Höhe in mm (96 dpi):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="560"/>
+        <location filename="../ui/main_window.cpp" line="545"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>Diagramm nach %1 geschrieben (%2 x %3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Session report</source>
         <translation>Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="578"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>Bericht nach %1 geschrieben (%2 Seiten)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="587"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>Export the session into a folder</source>
         <translation>Die Sitzung in einen Ordner exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="593"/>
+        <location filename="../ui/main_window.cpp" line="578"/>
         <source>session exported: %1 files in %2</source>
         <translation>Sitzung exportiert: %1 Dateien in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="612"/>
+        <location filename="../ui/main_window.cpp" line="597"/>
         <source>An experiment is running</source>
         <translation>Ein Experiment läuft</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>Das Schließen des Fensters bricht das laufende Experiment ab; sein Kanal geht auf 0 V im offenen Regelkreis, und die bisher gemessenen Daten bleiben erhalten. Trotzdem schließen?</translation>
     </message>
@@ -4502,33 +4502,33 @@ t = %3 s</translation>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="499"/>
+        <location filename="../ui/main_window.cpp" line="484"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="504"/>
+        <location filename="../ui/main_window.cpp" line="489"/>
         <source>Connecting…</source>
         <translation>Verbinde…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="505"/>
-        <location filename="../ui/main_window.cpp" line="510"/>
+        <location filename="../ui/main_window.cpp" line="490"/>
+        <location filename="../ui/main_window.cpp" line="495"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="509"/>
+        <location filename="../ui/main_window.cpp" line="494"/>
         <source>Link lost: reconnecting…</source>
         <translation>Verbindung verloren: verbinde neu…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="515"/>
+        <location filename="../ui/main_window.cpp" line="500"/>
         <source>Connected: %1</source>
         <translation>Verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="517"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Disconnect</source>
         <translation>Trennen</translation>
     </message>
@@ -6323,7 +6323,7 @@ Vorgabe %1 %2</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="64"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="65"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -6363,58 +6363,63 @@ Vorgabe %1 %2</translation>
         <translation>Die ganze Aufzeichnung anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="74"/>
-        <source>Range</source>
-        <translation>Bereich</translation>
+        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <source>Range from</source>
+        <translation>Bereich von</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="80"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>Jedes Modell an einer zweiten Aufzeichnung bewerten und nach diesem Fit empfehlen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="78"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="81"/>
         <source>&amp;Validate on</source>
         <translation>&amp;Validierung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="90"/>
         <source>Import a step record</source>
         <translation>Eine Sprungaufzeichnung importieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="90"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="116"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="119"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="126"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 Lauf %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="127"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="125"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="128"/>
         <source>Identification</source>
         <translation>Identifikation</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="134"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="137"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="179"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="215"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="182"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="218"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>

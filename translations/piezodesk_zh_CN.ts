@@ -4039,7 +4039,7 @@
         <translation>每个实时通道每秒的记录数（设备时间）</translation>
     </message>
     <message>
-        <location filename="../ui/plots/live_view.cpp" line="109"/>
+        <location filename="../ui/plots/live_view.cpp" line="110"/>
         <location filename="../ui/plots/live_view.cpp" line="356"/>
         <source>%1 counts   %2 V
 t = %3 s</source>
@@ -4186,7 +4186,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="136"/>
-        <location filename="../ui/main_window.cpp" line="500"/>
+        <location filename="../ui/main_window.cpp" line="485"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
@@ -4446,98 +4446,98 @@ t = %3 s</translation>
         <translation>会话：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="499"/>
+        <location filename="../ui/main_window.cpp" line="484"/>
         <source>Disconnected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="504"/>
+        <location filename="../ui/main_window.cpp" line="489"/>
         <source>Connecting…</source>
         <translation>正在连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="505"/>
-        <location filename="../ui/main_window.cpp" line="510"/>
+        <location filename="../ui/main_window.cpp" line="490"/>
+        <location filename="../ui/main_window.cpp" line="495"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="509"/>
+        <location filename="../ui/main_window.cpp" line="494"/>
         <source>Link lost: reconnecting…</source>
         <translation>链路中断：正在重新连接…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="515"/>
+        <location filename="../ui/main_window.cpp" line="500"/>
         <source>Connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="517"/>
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="537"/>
+        <location filename="../ui/main_window.cpp" line="522"/>
         <source>This page has no plot to export</source>
         <translation>本页没有可导出的图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="530"/>
         <source>Export plot</source>
         <translation>导出图</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="546"/>
+        <location filename="../ui/main_window.cpp" line="531"/>
         <source>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
         <translation>PNG (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="536"/>
         <source>Plot size</source>
         <translation>图的尺寸</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="536"/>
         <source>Width x height in mm (96 dpi):</source>
         <translation>宽 x 高，单位 mm（96 dpi）：</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="560"/>
+        <location filename="../ui/main_window.cpp" line="545"/>
         <source>plot written to %1 (%2 x %3 mm)</source>
         <translation>图已写入 %1（%2 x %3 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Session report</source>
         <translation>会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="578"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>report written to %1 (%2 pages)</source>
         <translation>报告已写入 %1（%2 页）</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="587"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>Export the session into a folder</source>
         <translation>将会话导出到文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="593"/>
+        <location filename="../ui/main_window.cpp" line="578"/>
         <source>session exported: %1 files in %2</source>
         <translation>会话已导出：%1 个文件，位于 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="612"/>
+        <location filename="../ui/main_window.cpp" line="597"/>
         <source>An experiment is running</source>
         <translation>有实验正在运行</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>Closing the window cancels the running experiment; its channel goes to 0 V in open loop and the data measured so far is kept. Close anyway?</source>
         <translation>关闭窗口将取消正在运行的实验；其通道将进入 0 V 开环状态，已测得的数据予以保留。仍要关闭吗？</translation>
     </message>
@@ -6322,7 +6322,7 @@ Default %1 %2</source>
     </message>
     <message>
         <location filename="../ui/pages/identification/record_source.cpp" line="54"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="64"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="65"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -6362,58 +6362,63 @@ Default %1 %2</source>
         <translation>拟合整个记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="74"/>
-        <source>Range</source>
-        <translation>范围</translation>
+        <location filename="../ui/pages/identification/record_source.cpp" line="76"/>
+        <source>Range from</source>
+        <translation>范围从</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification/record_source.cpp" line="77"/>
+        <source>to</source>
+        <translation>到</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="80"/>
         <source>Score every model on a second record and recommend by that fit</source>
         <translation>在第二段记录上为每个模型评分，并据此拟合度推荐</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="78"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="81"/>
         <source>&amp;Validate on</source>
         <translation>验证数据(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="90"/>
         <source>Import a step record</source>
         <translation>导入阶跃记录</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="87"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="90"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="116"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="119"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="123"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="126"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 运行 %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="124"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="127"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="125"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="128"/>
         <source>Identification</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="134"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="137"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="179"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="215"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="182"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="218"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1：%2 个样本，每 %3 s 一个</translation>
     </message>

@@ -55,7 +55,8 @@ RecordSource::RecordSource(session::AppSession& session, QWidget* parent)
     csvTs_->setSpecialValueText(tr("from t"));
     csvTs_->setToolTip(tr("Sample time of a CSV without a time column"));
     df->addRow(tr("CSV ts"), csvTs_);
-    auto* range = new QHBoxLayout;
+    // The range to fit, one row for each end (a record may last 1e5 s: side by side the two
+    // fields did not fit the column).
     from_ = new QDoubleSpinBox;
     to_ = new QDoubleSpinBox;
     for (QDoubleSpinBox* s : {from_, to_}) {
@@ -63,15 +64,17 @@ RecordSource::RecordSource(session::AppSession& session, QWidget* parent)
         s->setRange(0, 1e5);
         s->setSuffix(tr(" s"));
         s->setKeyboardTracking(false);
-        range->addWidget(s);
     }
     from_->setAccessibleName(tr("Range start"));
     to_->setAccessibleName(tr("Range end"));
     auto* allRange = new QToolButton;
     allRange->setText(tr("All"));
     allRange->setToolTip(tr("Fit the whole record"));
-    range->addWidget(allRange);
-    df->addRow(tr("Range"), range);
+    auto* toRow = new QHBoxLayout;
+    toRow->addWidget(to_, 1);
+    toRow->addWidget(allRange);
+    df->addRow(tr("Range from"), from_);
+    df->addRow(tr("to"), toRow);
     validation_ = new QComboBox;
     validation_->setObjectName(QStringLiteral("identValidation"));
     validation_->setToolTip(tr("Score every model on a second record and recommend by that fit"));

@@ -38,6 +38,18 @@ bool logged(const AppSession& s, const QString& text) {
     return false;
 }
 
+// What the controller reads back as channel `ch`'s servo design (readServoDesign, waited
+// for); nullopt when it answered none or did not answer within 5 s.
+std::optional<piezo::session::ServoDesign> readDesign(AppSession& s, int ch) {
+    std::optional<piezo::session::ServoDesign> back;
+    bool read = false;
+    s.readServoDesign(ch, [&](std::optional<piezo::session::ServoDesign> r, const QString&) {
+        back = r;
+        read = true;
+    });
+    return waitUntil([&] { return read; }, 5000) ? back : std::nullopt;
+}
+
 // Connected to the embedded controller with the control lock and a session file.
 struct Connected {
     QTemporaryDir dir;
@@ -131,13 +143,7 @@ TEST(AppSession, ADesignAppliedIsReadBackAndKeptAsATrial) {
     ASSERT_TRUE(s.servoDesign(1));
     EXPECT_TRUE(piezo::control::samePidGains(s.servoDesign(1)->gains, d.gains));
 
-    std::optional<piezo::session::ServoDesign> back;
-    bool read = false;
-    s.readServoDesign(1, [&](std::optional<piezo::session::ServoDesign> r, const QString&) {
-        back = r;
-        read = true;
-    });
-    ASSERT_TRUE(waitUntil([&] { return read; }, 5000));
+    const auto back = readDesign(s, 1);
     ASSERT_TRUE(back);
     EXPECT_EQ(changed, 2) << "what was read back is kept too";
     EXPECT_TRUE(piezo::control::samePidGains(back->gains, d.gains));
@@ -207,13 +213,7 @@ TEST(AppSession, AFailedApplyPutsBackTheInversesCascadeForm) {
     ASSERT_TRUE(waitUntil([&] { return sent; }, 3000));
     ASSERT_EQ(ask(QStringLiteral("SERV1:HYST:MODE CASCADE;:HYST1:STAT ON;:SERV1:HYST:MODE?")),
               QStringLiteral("CASCADE"));
-    std::optional<piezo::session::ServoDesign> running;
-    bool read = false;
-    s.readServoDesign(1, [&](std::optional<piezo::session::ServoDesign> r, const QString&) {
-        running = r;
-        read = true;
-    });
-    ASSERT_TRUE(waitUntil([&] { return read; }, 5000));
+    const auto running = readDesign(s, 1);
     ASSERT_TRUE(running && running->inverseOn.value_or(false) && running->inverseCascade);
 
     piezo::session::ServoDesign next;

@@ -548,552 +548,552 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="97"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="348"/>
         <source>Initialization</source>
         <translation>Initialisierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="98"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="349"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>Bei 0 V die Auslenkung 100-mal alle 50 ms lesen und mitteln: die Nullposition (Artikel, Abschnitt II).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="355"/>
         <source>Steady-state sweep</source>
         <translation>Stationäre Kennlinienmessung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="356"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>Eine vom Gerät gefahrene Treppe über den Spannungsbereich, jede Stufe gemittelt: die statische Kennlinie aus Gl. (2) und die Hystereseschleife aus Abb. 5.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="135"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="362"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="136"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="363"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>Ein vom Gerät gefahrener Spannungssprung, alle 10 ms aufgezeichnet, bis die Antwort eingeschwungen ist: die Daten, aus denen TABELLE I identifiziert wird (Artikel, Abschnitt III).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="145"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="369"/>
         <source>Open-loop verification</source>
         <translation>Verifikation im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="146"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="370"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>Jede Zielauslenkung wird über die Umkehrung der statischen Kennlinie (Gl. (7)) in eine Spannung umgerechnet, angelegt und mit dem verglichen, was der Aktor erreicht (Gl. (8)-(9)).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="150"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
         <source>Targets</source>
         <translation>Ziele</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="230"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>Zielausgänge in Sensor-Counts, durch Komma getrennt (die 17779 und 57220 des Artikels).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="377"/>
         <source>Closed-loop test</source>
         <translation>Test im geschlossenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="378"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>Der PID-Regler läuft auf dem Gerät gegen eine Führungsgröße; die gemessene Antwort wird mit der Simulation des identifizierten Modells verglichen (Abschnitt IV-C, Abb. 6).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="232"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="303"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="304"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>Das Modell, das die Vorhersage simuliert: NUM/DEN[:DELAY] oder eine Datei von piezoctl identify --format json (deren empfohlenes Modell); leer: Gl. (1) mit der Verstärkung aus Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="244"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="308"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>Referenzpfad eines 2dof-Entwurfs, wie piezoctl tune --method 2dof ihn ausgibt: das Sollwertfilter Fr(s) als NUM/DEN[:DELAY], Gleichverstärkung 1 (piezoctl simulate-pid --setpoint-filter). Das Gerät führt ihn für den Sprung aus, die Vorhersage ebenso. Leer: der PID allein.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="313"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>Die Vorsteuerung Fu(s) des 2dof-Entwurfs als NUM/DEN oder Konstante A/B, DAC-Codes je Count, zum Ausgang des PID addiert (piezoctl simulate-pid --feedforward-filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="135"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="118"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="143"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="126"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="271"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="393"/>
         <source>Identification run</source>
         <translation>Identifikationslauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="59"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
         <source>Samples</source>
         <translation>Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="60"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
         <source>Readings averaged into the zero position (paper, section II: 100).</source>
         <translation>Anzahl der Messwerte, die zur Nullposition gemittelt werden (Artikel, Abschnitt II: 100).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="61"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="167"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="288"/>
         <source>Period</source>
         <translation>Periode</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="62"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
         <source>Time between readings (paper, section II: every 50 ms).</source>
         <translation>Zeit zwischen zwei Messwerten (Artikel, Abschnitt II: alle 50 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="63"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
         <source>Drift warning</source>
         <translation>Driftwarnung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="64"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
         <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
         <translation>Warnen, wenn die Position während der Initialisierung um mehr als diesen Wert driftet (der Artikel nennt keinen Wert).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="110"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="181"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="292"/>
         <source>From</source>
         <translation>Von</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="182"/>
         <source>Output before the step (0-150 V).</source>
         <translation>Ausgang vor dem Sprung (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="183"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
         <source>To</source>
         <translation>Bis</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="78"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="184"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>Ausgang nach dem Sprung; der Artikel nennt keine Höhe: der halbe Bereich.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="185"/>
         <source>Max duration</source>
         <translation>Maximale Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="186"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>Die Aufzeichnung endet, wenn die Antwort eingeschwungen ist, spätestens nach dieser Zeit (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="301"/>
         <source>Sample time</source>
         <translation>Abtastzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>Eine Aufzeichnung pro Abtastzeit (Artikel, Abschnitt II: 10 ms).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="190"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="297"/>
         <source>Before the step</source>
         <translation>Vor dem Sprung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>Zeit auf der ersten Stufe vor dem Sprung, für den Offset.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
         <source>Settling window</source>
         <translation>Einschwingfenster</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>Gleitendes Mittelungsfenster des Einschwingdetektors.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
         <source>Settling hold</source>
         <translation>Haltezeit im Band</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="89"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>So lange muss der Mittelwert im Band bleiben, um als eingeschwungen zu gelten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="90"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
         <source>Settling band</source>
         <translation>Toleranzband</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="91"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>Toleranzband als Anteil der Sprunghöhe (0,02 = 2%).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="212"/>
         <source>First level (0-150 V).</source>
         <translation>Erste Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
         <source>Last level (0-150 V).</source>
         <translation>Letzte Stufe (0-150 V).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="215"/>
         <source>Increment</source>
         <translation>Schrittweite</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>Abstand zwischen den Stufen; die 2,3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65.536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="117"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
         <source>Dwell</source>
         <translation>Verweilzeit</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="219"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>Zeit pro Stufe; ihre zweite Hälfte wird gemittelt (der Artikel nennt keine).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="119"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
         <source>Direction</source>
         <translation>Richtung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="121"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="222"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>„auf und ab“ fährt erst aufwärts, dann abwärts und zeigt so die Hystereseschleife.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="232"/>
         <source>Sweep run</source>
         <translation>Kennlinienlauf</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="233"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>Die gespeicherte Kennlinienmessung, deren Fit invertiert wird; 0: die letzte abgeschlossene Messung des Kanals in der Sitzung, sonst Gl. (2).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="236"/>
         <source>Slope</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="164"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="237"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="239"/>
         <source>Intercept</source>
         <translation>Achsenabschnitt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="203"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="243"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="295"/>
         <source>Settle</source>
         <translation>Einschwingen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="244"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>Wartezeit nach dem Anlegen jedes Eingangs (Gl. (1) schwingt in etwa 322 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="245"/>
         <source>Average</source>
         <translation>Mittelung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="171"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="246"/>
         <source>Then average the output this long.</source>
         <translation>Danach den Ausgang so lange mitteln.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="127"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="172"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="255"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="247"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="319"/>
         <source>Inverse</source>
         <translation>Inverse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="66"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="172"/>
         <source>Watch for rest</source>
         <translation>Auf Ruhe warten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="67"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
         <source>When the readings drift, keep reading up to this long to measure when the stack came to rest (the wait it needed); 0: stop at the warning.</source>
         <translation>Wenn die Messwerte driften, bis zu dieser Dauer weiterlesen, um zu messen, wann der Stapel zur Ruhe kam (die nötige Wartezeit); 0: bei der Warnung aufhören.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="128"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI: durch das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung, auf dem Gerät ausgeführt: von der Auslenkung, die die Gerade des Sweeps bei Von ergibt, zu der bei Bis; der Eingang der Aufzeichnung sind die Codes der Geraden, die Strecke, die ein kompensierter Regelkreis regelt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI: der Stapel fährt zuerst aus der Ruhe zur Auslenkung von Von; die Aufzeichnung beginnt so lange danach.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="248"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>Polynom: das Polynom des Sweeps (Gl. (7)), als DAC-Codes angelegt; PI: das Prandtl-Ishlinskii-Modell eines Auf-Ab-Sweeps, vom Gerät als exakte Inverse ausgeführt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="176"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="251"/>
         <source>Approach</source>
         <translation>Anfahrt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>aufsteigend: jedes Ziel vom darunterliegenden aus (wie im Paper); abwechselnd: reihum von 0 V und von 150 V.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="180"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="255"/>
         <source>Approach hold</source>
         <translation>Anfahrt halten</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="181"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="256"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>abwechselnd: wie lange 0 V oder 150 V vor einem Ziel gehalten werden.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="263"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="264"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="265"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="266"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>Integralverstärkung (0,005 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="267"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>Differentialverstärkung (1 im Artikel).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="270"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>Differentialfilter (Artikel: ein beliebiges kleines Filter).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="271"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="200"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="272"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>Sollwertgewicht des P-Anteils, 0..1 (1: die Regelabweichung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="273"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="202"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="274"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>Sollwertgewicht des D-Anteils, 0..1 (0: Differenzieren der Messgröße, die Voreinstellung des Geräts; die Einstellverfahren legen für 1 aus).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="276"/>
         <source>Reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="278"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>Die Führungsgröße, die der Sequenzgenerator des Geräts erzeugt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="279"/>
         <source>Setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="280"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>Sprungziel; leer: die aktuelle Position plus die Sprunghöhe.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="281"/>
         <source>Step size</source>
         <translation>Sprunghöhe</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="282"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>Der Sprung über die aktuelle Position, wenn kein Sollwert angegeben ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="283"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="212"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="284"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>Dreieck: Spitze-Spitze; Sinus: Spitzenwert.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="285"/>
         <source>Offset</source>
         <translation>Offset</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="286"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>Dreieck: sein Minimum; Sinus: seine Mitte; leer: die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="289"/>
         <source>Triangle and sine period.</source>
         <translation>Periode von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="290"/>
         <source>Cycles</source>
         <translation>Zyklen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="219"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="291"/>
         <source>Triangle and sine cycles.</source>
         <translation>Anzahl der Zyklen von Dreieck und Sinus.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="293"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>Der Regelkreis schließt hier in Ruhe (0: bei 0 V): ein Unterschwingen braucht Platz unter dem Start.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="296"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>Ab über 0 V: zuerst so lange im offenen Kreis gehalten.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="298"/>
         <source>The loop holds the present position this long first.</source>
         <translation>Der Regelkreis hält zuerst so lange die aktuelle Position.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="299"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="228"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="300"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>Aufzeichnung nach dem Sprung (der Regelkreis des Artikels schwingt in etwa 517 s ein).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="230"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="302"/>
         <source>One record every sample time.</source>
         <translation>Eine Aufzeichnung pro Abtastzeit.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="243"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="307"/>
         <source>Setpoint filter</source>
         <translation>Sollwertfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="248"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="312"/>
         <source>Feedforward filter</source>
         <translation>Vorsteuerfilter</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="316"/>
         <source>Impulses</source>
         <translation>Impulse</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="317"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>Impulsformer des 2dof-Entwurfs als T:A,T:A,... (Sekunden und Amplituden mit Summe 1); leer: Sollwert ungeformt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="256"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="320"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI: das PI-Modell des letzten Auf-Ab-Sweeps der Sitzung läuft auf dem Gerät als Vorsteuerung (PID + PI-Inverse); das Modell sollte dann durch sie identifiziert sein (ein Sprungversuch mit Inverse PI).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="390"/>
         <source>Margin</source>
         <translation>Spielraum</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="391"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>Eine Struktur mit mehr Parametern wird nur empfohlen, wenn ihr Fit um so viele Punkte besser ist.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="272"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="394"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>Initialisierung, dann ein Sprungversuch, dann TABELLE I und das empfohlene Modell (Artikel, Abschnitt III).</translation>
     </message>
@@ -1118,13 +1118,13 @@
         <translation>Sweep-Lauf %1: Hysterese-Fit: %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="114"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="97"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1: Ein Referenzpfad braucht %2 und %3 (wie piezoctl tune --method 2dof sie ausgibt)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="121"/>
-        <location filename="../core/experiment/parameter_reader.cpp" line="126"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="104"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="109"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -1219,82 +1219,82 @@
         <translation>%1: erneut initialisieren, wenn der Stapel zur Ruhe gekommen ist</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="84"/>
+        <location filename="../core/experiment/kinds.cpp" line="81"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>Steigung %1, Hysterese %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="118"/>
+        <location filename="../core/experiment/kinds.cpp" line="115"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="135"/>
+        <location filename="../core/experiment/kinds.cpp" line="130"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="194"/>
+        <location filename="../core/experiment/kinds.cpp" line="183"/>
         <source>worst error %1% of range</source>
         <translation>größter Fehler %1% des Bereichs</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="217"/>
+        <location filename="../core/experiment/kinds.cpp" line="206"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="225"/>
+        <location filename="../core/experiment/kinds.cpp" line="214"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="228"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="230"/>
+        <location filename="../core/experiment/kinds.cpp" line="219"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="232"/>
+        <location filename="../core/experiment/kinds.cpp" line="221"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="238"/>
+        <location filename="../core/experiment/kinds.cpp" line="227"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="284"/>
+        <location filename="../core/experiment/kinds.cpp" line="259"/>
         <source>not settled within the run</source>
         <translation>innerhalb des Laufs nicht eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="286"/>
+        <location filename="../core/experiment/kinds.cpp" line="261"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="292"/>
+        <location filename="../core/experiment/kinds.cpp" line="267"/>
         <source>tracking RMS %1%</source>
         <translation>Folgefehler RMS %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="351"/>
+        <location filename="../core/experiment/kinds.cpp" line="326"/>
         <source>no stable model</source>
         <translation>kein stabiles Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="352"/>
+        <location filename="../core/experiment/kinds.cpp" line="327"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="419"/>
+        <location filename="../core/experiment/kinds.cpp" line="394"/>
         <source>partial: %1 samples</source>
         <translation>unvollständig: %1 Abtastwerte</translation>
     </message>

@@ -548,563 +548,563 @@
 <context>
     <name>piezo::experiment</name>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="59"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
         <source>Samples</source>
         <translation>采样数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="60"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
         <source>Readings averaged into the zero position (paper, section II: 100).</source>
         <translation>平均得到零位的读数个数（论文第 II 节：100）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="61"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="167"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="288"/>
         <source>Period</source>
         <translation>周期</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="62"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
         <source>Time between readings (paper, section II: every 50 ms).</source>
         <translation>两次读数之间的时间（论文第 II 节：每 50 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="63"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
         <source>Drift warning</source>
         <translation>漂移警告</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="64"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
         <source>Warn when the position drifts by more than this during initialization (the paper gives no figure).</source>
         <translation>初始化期间位置漂移超过此值时发出警告（论文未给出数值）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="66"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="172"/>
         <source>Watch for rest</source>
         <translation>等待静止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="67"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
         <source>When the readings drift, keep reading up to this long to measure when the stack came to rest (the wait it needed); 0: stop at the warning.</source>
         <translation>读数漂移时，最多继续读取这么长时间，以测出堆叠何时静止（所需的等待时间）；0：在警告时停止。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="75"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="110"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="181"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="292"/>
         <source>From</source>
         <translation>起始</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="76"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="182"/>
         <source>Output before the step (0-150 V).</source>
         <translation>阶跃前的输出（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="77"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="183"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
         <source>To</source>
         <translation>终止</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="78"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="184"/>
         <source>Output after the step; the paper gives no level: half the range.</source>
         <translation>阶跃后的输出；论文未给出幅值：取量程的一半。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="79"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="185"/>
         <source>Max duration</source>
         <translation>最长时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="80"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="186"/>
         <source>The record ends when the response settles or after this time (eq. (1) settles in about 322 s).</source>
         <translation>响应稳定后或到达此时间时记录结束（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="82"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="301"/>
         <source>Sample time</source>
         <translation>采样时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="83"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
         <source>One record every sample time (paper, section II: 10 ms).</source>
         <translation>每个采样时间记录一次（论文第 II 节：10 ms）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="84"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="225"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="190"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="297"/>
         <source>Before the step</source>
         <translation>阶跃前时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="85"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
         <source>Time at the first level before the step, for the offset.</source>
         <translation>阶跃前在第一个电平上停留的时间，用于确定偏置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="86"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
         <source>Settling window</source>
         <translation>稳定判定窗口</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="87"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
         <source>Moving-average window of the settling detector.</source>
         <translation>稳定检测器的滑动平均窗口。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="88"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
         <source>Settling hold</source>
         <translation>稳定保持时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="89"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
         <source>The average must stay in the band this long to count as settled.</source>
         <translation>平均值须在误差带内保持这么长时间才算稳定。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="90"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
         <source>Settling band</source>
         <translation>稳定误差带</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="91"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
         <translation>稳定误差带，以阶跃幅值的比例表示（0.02 = 2%）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="97"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="348"/>
         <source>Initialization</source>
         <translation>初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="98"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="349"/>
         <source>0 V, read the displacement every 50 ms 100 times and average: the zero position (paper, section II).</source>
         <translation>0 V 下每 50 ms 读取一次位移，共 100 次并取平均：即零位（论文第 II 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="107"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="355"/>
         <source>Steady-state sweep</source>
         <translation>稳态扫描</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="108"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="356"/>
         <source>A staircase over the voltage range run by the device, each level averaged: the static curve of eq. (2) and the hysteresis loop of Fig. 5.</source>
         <translation>由设备执行的覆盖电压范围的阶梯信号，每个电平取平均：得到式 (2) 的静态曲线和图 5 的迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="111"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="212"/>
         <source>First level (0-150 V).</source>
         <translation>第一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="112"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
         <source>Last level (0-150 V).</source>
         <translation>最后一个电平（0-150 V）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="114"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="215"/>
         <source>Increment</source>
         <translation>增量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="115"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
         <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
         <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65,536 个电平）。快速查看时用几伏即可。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="117"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
         <source>Dwell</source>
         <translation>驻留时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="118"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="219"/>
         <source>Time per level; its last half is averaged (the paper gives none).</source>
         <translation>每个电平的停留时间；取其后一半求平均（论文未给出）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="119"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="220"/>
         <source>Direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="121"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="222"/>
         <source>updown sweeps up then down, which shows the hysteresis loop.</source>
         <translation>“先升后降”先向上扫描再向下扫描，可显示迟滞回线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="128"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
         <source>pi: through the PI model of the session&apos;s last up-down sweep, run on the device: from the displacement the sweep&apos;s line gives at From to the one at To; the record&apos;s input is the line&apos;s codes, the plant a compensated loop controls.</source>
         <translation>PI：经由会话中最后一次先升后降扫描的 PI 模型，在设备上运行：从扫描直线在“起始”处给出的位移到“终止”处的位移；记录的输入为直线的码值，即补偿后回路所控制的对象。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="133"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
         <source>pi: the stack moves from rest to From&apos;s displacement first; the record starts this long after.</source>
         <translation>PI：压电堆先从静止移动到“起始”的位移；记录在此时长之后开始。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="135"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="362"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="136"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="363"/>
         <source>A voltage step run by the device, recorded every 10 ms until the response settles: the data TABLE I is identified from (paper, section III).</source>
         <translation>由设备执行的电压阶跃，每 10 ms 记录一次，直到响应稳定：表 I 据此数据辨识（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="145"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="369"/>
         <source>Open-loop verification</source>
         <translation>开环验证</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="146"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="370"/>
         <source>Each target displacement is turned into a voltage by the inverse of the static curve (eq. (7)), applied, and compared with what the stack reaches (eqs. (8)-(9)).</source>
         <translation>每个目标位移经静态曲线的逆（式 (7)）换算为电压，施加后与驱动器实际到达的位置比较（式 (8)-(9)）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="150"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="229"/>
         <source>Targets</source>
         <translation>目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="158"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="230"/>
         <source>Target outputs in sensor counts, comma separated (the paper&apos;s 17779 and 57220).</source>
         <translation>以传感器计数表示的目标输出，逗号分隔（论文中为 17779 和 57220）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="160"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="232"/>
         <source>Sweep run</source>
         <translation>扫描运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="161"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="233"/>
         <source>The stored sweep whose fit is inverted; 0: the session&apos;s last completed sweep of the channel, else eq. (2).</source>
         <translation>对其拟合求逆的已存储扫描；0：会话中该通道最后一次完成的扫描，若无则用式 (2)。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="163"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="236"/>
         <source>Slope</source>
         <translation>斜率</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="164"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="237"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的斜率（1.3）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="165"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="239"/>
         <source>Intercept</source>
         <translation>截距</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="166"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
         <translation>式 (2) 的截距（-2634.6）；给定后替代扫描的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="132"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="168"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="223"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="203"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="243"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="295"/>
         <source>Settle</source>
         <translation>稳定等待</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="169"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="244"/>
         <source>Wait after applying each input (eq. (1) settles in about 322 s).</source>
         <translation>施加每个输入后的等待时间（式 (1) 约 322 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="170"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="245"/>
         <source>Average</source>
         <translation>平均时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="171"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="246"/>
         <source>Then average the output this long.</source>
         <translation>然后对输出取这么长时间的平均。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="127"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="172"/>
-        <location filename="../core/experiment/parameter_specs.cpp" line="255"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="247"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="319"/>
         <source>Inverse</source>
         <translation>逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="173"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="248"/>
         <source>poly: the sweep&apos;s polynomial (eq. (7)), applied as DAC codes; pi: the Prandtl-Ishlinskii model of an up-down sweep, run on the device as its exact inverse.</source>
         <translation>多项式：扫描的多项式（式 (7)），以 DAC 码施加；PI：先升后降扫描的普朗特-伊什林斯基迟滞模型，由设备作为其精确逆模型运行。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="176"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="251"/>
         <source>Approach</source>
         <translation>趋近方式</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="178"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
         <translation>升序：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="180"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="255"/>
         <source>Approach hold</source>
         <translation>趋近保持</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="181"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="256"/>
         <source>alternate: how long 0 V or 150 V is held before a target.</source>
         <translation>交替趋近时，在每个目标之前保持 0 V 或 150 V 的时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="188"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="377"/>
         <source>Closed-loop test</source>
         <translation>闭环测试</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="189"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="378"/>
         <source>The PID runs on the device against a reference; the measured response is compared with the simulation of the identified model (section IV-C, Fig. 6).</source>
         <translation>PID 在设备上针对参考信号运行；将实测响应与辨识模型的仿真进行比较（第 IV-C 节，图 6）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="191"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="263"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="192"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="264"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
         <translation>比例增益（论文中为 0.25）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="193"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="265"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="194"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="266"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
         <translation>积分增益（论文中为 0.005）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="195"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="267"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="196"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
         <source>Derivative gain (the paper&apos;s 1).</source>
         <translation>微分增益（论文中为 1）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="198"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="270"/>
         <source>Derivative filter (the paper: any small filter).</source>
         <translation>微分滤波器（论文：任意小滤波器）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="199"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="271"/>
         <source>b</source>
         <translation>b</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="200"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="272"/>
         <source>Setpoint weight of the P term, 0..1 (1: the error).</source>
         <translation>P 项的设定值权重，0..1（1：误差）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="201"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="273"/>
         <source>c</source>
         <translation>c</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="202"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="274"/>
         <source>Setpoint weight of the D term, 0..1 (0: derivative on the measurement, the device&apos;s default; the tuning methods design for 1).</source>
         <translation>D 项的设定值权重，0..1（0：对测量值微分，即设备的默认值；各整定方法按 1 设计）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="204"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="276"/>
         <source>Reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="206"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="278"/>
         <source>The reference the device&apos;s sequence generator runs.</source>
         <translation>设备序列发生器运行的参考信号。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="207"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="279"/>
         <source>Setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="208"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="280"/>
         <source>Step target; empty: the present position plus the step size.</source>
         <translation>阶跃目标；留空：当前位置加阶跃幅值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="209"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="281"/>
         <source>Step size</source>
         <translation>阶跃幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="210"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="282"/>
         <source>The step above the present position when no setpoint is given.</source>
         <translation>未给定设定值时，相对当前位置的阶跃量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="211"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="283"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="212"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="284"/>
         <source>Triangle: peak to peak; sine: peak.</source>
         <translation>三角波：峰峰值；正弦：峰值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="213"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="285"/>
         <source>Offset</source>
         <translation>偏置</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="214"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="286"/>
         <source>Triangle: its minimum; sine: its centre; empty: the present position.</source>
         <translation>三角波：其最小值；正弦：其中心值；留空：当前位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="217"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="289"/>
         <source>Triangle and sine period.</source>
         <translation>三角波和正弦的周期。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="290"/>
         <source>Cycles</source>
         <translation>周期数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="219"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="291"/>
         <source>Triangle and sine cycles.</source>
         <translation>三角波和正弦的周期数。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="221"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="293"/>
         <source>The loop closes at rest here (0: at 0 V): an undershoot needs room below the start.</source>
         <translation>回路在此处静止时闭合（0：在 0 V）：反向超调需要起点以下的余量。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="224"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="296"/>
         <source>From above 0 V: held this long in open loop first.</source>
         <translation>起始高于 0 V 时：先以开环保持此时长。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="226"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="298"/>
         <source>The loop holds the present position this long first.</source>
         <translation>闭环先保持当前位置这么长时间。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="227"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="299"/>
         <source>Duration</source>
         <translation>时长</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="228"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="300"/>
         <source>Record after the step (the paper&apos;s loop settles in about 517 s).</source>
         <translation>阶跃后的记录时长（论文中的闭环约 517 s 后稳定）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="230"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="302"/>
         <source>One record every sample time.</source>
         <translation>每个采样时间记录一次。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="232"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="303"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="304"/>
         <source>The model the prediction simulates: NUM/DEN[:DELAY] or a file from piezoctl identify --format json (its recommended model); empty: eq. (1) at eq. (2)&apos;s gain.</source>
         <translation>预测所仿真的模型：NUM/DEN[:DELAY]，或由 piezoctl identify --format json 生成的文件（取其推荐模型）；留空：式 (1)，增益取式 (2) 的值。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="243"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="307"/>
         <source>Setpoint filter</source>
         <translation>设定值滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="244"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="308"/>
         <source>Reference path of a 2dof design, as piezoctl tune --method 2dof writes it: the setpoint filter Fr(s) as NUM/DEN[:DELAY], DC gain 1 (piezoctl simulate-pid --setpoint-filter). The device runs it for the step, and the prediction too. Empty: the PID alone.</source>
         <translation>2dof 设计的参考路径，即 piezoctl tune --method 2dof 的输出：设定值滤波器 Fr(s)，格式 NUM/DEN[:DELAY]，直流增益为 1（同 piezoctl simulate-pid --setpoint-filter）。设备在阶跃时运行它，预测也一样。留空：仅 PID。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="249"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="313"/>
         <source>The 2dof design&apos;s feedforward Fu(s) as NUM/DEN or a constant A/B, DAC codes per count, added to the PID&apos;s output (piezoctl simulate-pid --feedforward-filter).</source>
         <translation>2dof 设计的前馈 Fu(s)，格式 NUM/DEN 或常数 A/B，单位为 DAC 码/计数，叠加到 PID 的输出上（同 piezoctl simulate-pid --feedforward-filter）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="248"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="312"/>
         <source>Feedforward filter</source>
         <translation>前馈滤波器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="252"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="316"/>
         <source>Impulses</source>
         <translation>脉冲</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="317"/>
         <source>The 2dof design&apos;s impulse shaper as T:A,T:A,... (seconds and amplitudes summing to 1); empty: the setpoint unshaped.</source>
         <translation>2dof 设计的脉冲整形器，格式 T:A,T:A,...（秒与幅值，幅值之和为 1）；留空：设定值不整形。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="256"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="320"/>
         <source>pi: the PI model of the session&apos;s last up-down sweep runs on the device as feedforward (PID + PI inverse); the model should then be identified through it (a step test with inverse pi).</source>
         <translation>PI：会话中最后一次先升后降扫描的 PI 模型在设备上作为前馈运行（PID + PI 逆模型）；此时模型应经由它辨识（逆模型为 PI 的阶跃测试）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="268"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="390"/>
         <source>Margin</source>
         <translation>裕量</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="269"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="391"/>
         <source>A structure with more parameters is recommended only if its fit is this many points better.</source>
         <translation>参数更多的结构只有在拟合度高出这么多个百分点时才被推荐。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="271"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="393"/>
         <source>Identification run</source>
         <translation>辨识运行</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_specs.cpp" line="272"/>
+        <location filename="../core/experiment/parameter_specs.cpp" line="394"/>
         <source>Initialization, then a step test, then TABLE I and the recommended model (paper, section III).</source>
         <translation>先初始化，再做阶跃测试，然后得到表 I 和推荐模型（论文第 III 节）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="114"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="97"/>
         <source>%1: a reference path needs both %2 and %3 (as piezoctl tune --method 2dof writes them)</source>
         <translation>%1：参考路径需要同时给出 %2 和 %3（即 piezoctl tune --method 2dof 输出的两项）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="121"/>
-        <location filename="../core/experiment/parameter_reader.cpp" line="126"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="104"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="109"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="135"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="118"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/parameter_reader.cpp" line="143"/>
+        <location filename="../core/experiment/parameter_reader.cpp" line="126"/>
         <source>G(s) = %1</source>
         <translation>G(s) = %1</translation>
     </message>
@@ -1219,82 +1219,82 @@
         <translation>%1：堆叠稳定后重新初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="84"/>
+        <location filename="../core/experiment/kinds.cpp" line="81"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>斜率 %1，迟滞 %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="118"/>
+        <location filename="../core/experiment/kinds.cpp" line="115"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="135"/>
+        <location filename="../core/experiment/kinds.cpp" line="130"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>增益 %1 计数/码，调节时间 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="194"/>
+        <location filename="../core/experiment/kinds.cpp" line="183"/>
         <source>worst error %1% of range</source>
         <translation>最大误差 %1% 量程</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="217"/>
+        <location filename="../core/experiment/kinds.cpp" line="206"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="225"/>
+        <location filename="../core/experiment/kinds.cpp" line="214"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="228"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="230"/>
+        <location filename="../core/experiment/kinds.cpp" line="219"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="232"/>
+        <location filename="../core/experiment/kinds.cpp" line="221"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="238"/>
+        <location filename="../core/experiment/kinds.cpp" line="227"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="284"/>
+        <location filename="../core/experiment/kinds.cpp" line="259"/>
         <source>not settled within the run</source>
         <translation>运行期间未稳定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="286"/>
+        <location filename="../core/experiment/kinds.cpp" line="261"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>调节时间 %1 s（预测 %2 s）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="292"/>
+        <location filename="../core/experiment/kinds.cpp" line="267"/>
         <source>tracking RMS %1%</source>
         <translation>跟踪均方根误差 %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="351"/>
+        <location filename="../core/experiment/kinds.cpp" line="326"/>
         <source>no stable model</source>
         <translation>无稳定模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="352"/>
+        <location filename="../core/experiment/kinds.cpp" line="327"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="419"/>
+        <location filename="../core/experiment/kinds.cpp" line="394"/>
         <source>partial: %1 samples</source>
         <translation>部分：%1 个样本</translation>
     </message>

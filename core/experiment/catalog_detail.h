@@ -61,9 +61,15 @@ private:
     QString* error_;
 };
 
-// The parts several kinds share, each read into its parameter struct.
-bool readInit(Reader& r, InitParams* p);
-bool readStep(Reader& r, StepParams* p);
+// Each reads the values of the rows of its kind's table that fill a field of the struct
+// (parameter_specs.cpp), in the table's order; false, with the sentence naming the key, at
+// the first that is not of its type. A key not given leaves its field as it is.
+bool readFields(Reader& r, InitParams* p);
+bool readFields(Reader& r, StepParams* p);
+bool readFields(Reader& r, SweepParams* p);
+bool readFields(Reader& r, VerifyParams* p);
+bool readFields(Reader& r, ClosedLoopParams* p);
+// The parts the kinds' factories read themselves:
 // The reference path of a 2dof design: both filters or neither, the impulses only with
 // them; each parsed by the reader piezoctl simulate-pid uses. Whether the path can run is
 // the experiment's validate() (control::validateReferenceFilter).

@@ -34,7 +34,7 @@ std::optional<InverseSource> piModel(Reader& r, const FactoryContext& c, qint64 
 
 std::unique_ptr<Experiment> createInit(Reader& r, const FactoryContext& c) {
     InitParams p;
-    if (!readInit(r, &p))
+    if (!readFields(r, &p))
         return nullptr;
     return std::make_unique<InitExperiment>(c.client, c.channel, p);
 }
@@ -72,11 +72,8 @@ QString initText(const Experiment& e) {
 
 std::unique_ptr<Experiment> createSweep(Reader& r, const FactoryContext& c) {
     SweepParams p;
-    if (!(r.number(QStringLiteral("from"), &p.fromV) && r.number(QStringLiteral("to"), &p.toV) &&
-          r.number(QStringLiteral("increment"), &p.incrementV) &&
-          r.number(QStringLiteral("dwell"), &p.dwellS)))
+    if (!readFields(r, &p))
         return nullptr;
-    p.direction = r.text(QStringLiteral("direction"));
     return std::make_unique<SweepExperiment>(c.client, c.channel, p);
 }
 
@@ -108,7 +105,7 @@ QString sweepText(const Experiment& e) {
 
 std::unique_ptr<Experiment> createStep(Reader& r, const FactoryContext& c) {
     StepParams p;
-    if (!readStep(r, &p))
+    if (!readFields(r, &p))
         return nullptr;
     if (r.text(QStringLiteral("inverse")) == QLatin1String("pi")) {
         const auto s = piModel(r, c, 0);
@@ -121,8 +118,6 @@ std::unique_ptr<Experiment> createStep(Reader& r, const FactoryContext& c) {
                        .arg(s->coefficients.size() - 1));
             return nullptr;
         }
-        if (!r.number(QStringLiteral("settle"), &p.settleS))
-            return nullptr;
         p.hysteresis = s->hysteresis;
         p.slope = s->coefficients[0];
         p.intercept = s->coefficients[1];
@@ -156,13 +151,7 @@ bool verifyLineGiven(const Reader& r) {
 std::unique_ptr<Experiment> createVerify(Reader& r, const FactoryContext& c) {
     VerifyParams p;
     int sweepRun = 0;
-    if (!(r.list(QStringLiteral("targets"), &p.targetsCounts) &&
-          r.integer(QStringLiteral("sweep-run"), &sweepRun) &&
-          r.number(QStringLiteral("slope"), &p.slope) &&
-          r.number(QStringLiteral("intercept"), &p.intercept) &&
-          r.number(QStringLiteral("settle"), &p.settleS) &&
-          r.number(QStringLiteral("average"), &p.averageS) &&
-          r.number(QStringLiteral("approach-hold"), &p.approachS)))
+    if (!(readFields(r, &p) && r.integer(QStringLiteral("sweep-run"), &sweepRun)))
         return nullptr;
     p.alternate = r.text(QStringLiteral("approach")) == QLatin1String("alternate");
     const VerifyInverse v = verifyInverse(r.text(QStringLiteral("inverse")) == QLatin1String("pi"),
@@ -242,22 +231,8 @@ QString verifyNote(const ParameterValues& values, store::SessionStore* store, in
 
 std::unique_ptr<Experiment> createClosedLoop(Reader& r, const FactoryContext& c) {
     ClosedLoopParams p;
-    if (!(r.number(QStringLiteral("kp"), &p.kp) && r.number(QStringLiteral("ki"), &p.ki) &&
-          r.number(QStringLiteral("kd"), &p.kd) && r.number(QStringLiteral("n"), &p.n) &&
-          r.number(QStringLiteral("b"), &p.b) && r.number(QStringLiteral("c"), &p.c) &&
-          r.optionalNumber(QStringLiteral("setpoint"), &p.setpointNm) &&
-          r.number(QStringLiteral("step-size"), &p.stepNm) &&
-          r.number(QStringLiteral("amplitude"), &p.amplitudeNm) &&
-          r.optionalNumber(QStringLiteral("offset"), &p.offsetNm) &&
-          r.number(QStringLiteral("period"), &p.periodS) &&
-          r.integer(QStringLiteral("cycles"), &p.cycles) &&
-          r.number(QStringLiteral("pre-step"), &p.preStepS) &&
-          r.number(QStringLiteral("from"), &p.fromV) &&
-          r.number(QStringLiteral("settle"), &p.settleS) &&
-          r.number(QStringLiteral("duration"), &p.durationS) &&
-          r.number(QStringLiteral("sample"), &p.sampleS)))
+    if (!readFields(r, &p))
         return nullptr;
-    p.shape = r.text(QStringLiteral("reference"));
     if (r.has(QStringLiteral("model"))) {
         QString why;
         if (!readModel(r.text(QStringLiteral("model")), &p, &why)) {
@@ -334,7 +309,7 @@ QString closedLoopText(const Experiment& e) {
 
 std::unique_ptr<Experiment> createIdentify(Reader& r, const FactoryContext& c) {
     IdentifyParams p;
-    if (!(readInit(r, &p.init) && readStep(r, &p.step) &&
+    if (!(readFields(r, &p.init) && readFields(r, &p.step) &&
           r.number(QStringLiteral("margin"), &p.table.marginPercent)))
         return nullptr;
     return std::make_unique<IdentifyExperiment>(c.client, c.channel, p);

@@ -1,6 +1,6 @@
 // The Reader of catalog_detail.h (values into typed fields, a sentence naming the key
-// otherwise) and the readers of the parameter parts several experiment kinds share
-// (initialization, the step, a closed loop's reference path and model).
+// otherwise) and the readers of the parameter parts a kind's table does not bind to a
+// field (a closed loop's reference path and model).
 #include "experiment/catalog_detail.h"
 
 #include "control/reference_shaper.h"
@@ -86,23 +86,6 @@ bool Reader::fail(const QString& why) {
     if (error_)
         *error_ = why;
     return false;
-}
-
-bool readInit(Reader& r, InitParams* p) {
-    return r.integer(QStringLiteral("samples"), &p->samples) &&
-           r.number(QStringLiteral("period"), &p->periodS) &&
-           r.number(QStringLiteral("drift-warn"), &p->driftWarnNm) &&
-           r.number(QStringLiteral("rest-watch"), &p->restWatchS);
-}
-
-bool readStep(Reader& r, StepParams* p) {
-    return r.number(QStringLiteral("from"), &p->u0) && r.number(QStringLiteral("to"), &p->u1) &&
-           r.number(QStringLiteral("max-duration"), &p->maxDurationS) &&
-           r.number(QStringLiteral("sample"), &p->sampleS) &&
-           r.number(QStringLiteral("pre-step"), &p->preStepS) &&
-           r.number(QStringLiteral("window"), &p->windowS) &&
-           r.number(QStringLiteral("hold"), &p->holdS) &&
-           r.number(QStringLiteral("band"), &p->band);
 }
 
 bool readReferencePath(Reader& r, control::ReferenceFilter* f) {

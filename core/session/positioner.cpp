@@ -197,9 +197,13 @@ bool Positioner::positionOpenLoop(int channel, double nm, QString* why) {
 }
 
 double Positioner::target(int channel) const {
+    return commandedTarget(channel).value_or(session_.status(channel).setpointNm);
+}
+
+std::optional<double> Positioner::commandedTarget(int channel) const {
     if (const auto it = targets_.find(channel); it != targets_.end())
         return it->second;
-    return session_.status(channel).setpointNm;
+    return std::nullopt;
 }
 
 bool Positioner::jog(int channel, double deltaNm, bool autoRepeat, QString* why) {

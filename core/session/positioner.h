@@ -76,6 +76,9 @@ public:
     /// Where the axis is going: the last target sent from here while it moves, else the
     /// setpoint the controller last reported.
     double target(int channel) const;
+    /// The last target sent from here (a move, a jog, a go-to, the controller's move
+    /// state read back), while the axis's loop stays closed; none otherwise.
+    std::optional<double> commandedTarget(int channel) const;
     /// Stops the manipulator's three axes (decelerating) and its go-to sequence.
     void stop(int manipulator);
 

@@ -170,6 +170,8 @@ TEST(PositionPage, AnOperatorMovesJogsStoresReturnsAndStopsManipulatorOne) {
     ASSERT_TRUE(settled(w, m1));
     EXPECT_NEAR(session.status(1).setpointNm - setBefore, 100.0, 1e-6);
     EXPECT_NEAR(heldMean(w, 1) - heldBefore, 100.0, 3.0);
+    // The target field took each jog's target: Go now holds the axis where it is.
+    EXPECT_EQ(m1->targetEdit(0)->text(), QString::number(setBefore + 100, 'f', 1));
     // The jog step is remembered.
     EXPECT_EQ(piezo::ui::Settings::instance().value(piezo::ui::Settings::kJogStepNm).toInt(), 10);
 
@@ -233,8 +235,13 @@ TEST(PositionPage, AnOperatorMovesJogsStoresReturnsAndStopsManipulatorOne) {
     ASSERT_TRUE(waitUntil([&] { return ended; }, 90000));
     ASSERT_TRUE(arrived) << page->messageLabel()->text().toStdString();
     ASSERT_TRUE(settled(w, m1));
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < 3; ++a) {
         EXPECT_NEAR(heldMean(w, a + 1), stored[static_cast<std::size_t>(a)], 5.0) << "axis " << a;
+        // The target fields say the stored position, not the 3500, 1500, 2500 typed before.
+        EXPECT_EQ(m1->targetEdit(a)->text(),
+                  QString::number(stored[static_cast<std::size_t>(a)], 'f', 1))
+            << "axis " << a;
+    }
     // The recorded Z went down by the retract (2000 nm, to 500 nm) before X left 3500 nm.
     ASSERT_FALSE(path.empty());
     std::size_t xLeaves = path.size();

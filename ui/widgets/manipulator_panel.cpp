@@ -321,6 +321,14 @@ void ManipulatorPanel::refresh() {
         const int ch = channel(a);
         const auto& s = session_.status(ch);
         ax.position->setText(known ? QString::number(s.positionNm, 'f', 1) : QStringLiteral("—"));
+        // The field follows each new target (Go, a jog, a stored position, Go X, Y, Z), so
+        // that Go or Enter repeats where the axis was sent, not an older value; never
+        // while the operator types in it.
+        if (const auto t = positioner_.commandedTarget(ch);
+            t && t != ax.shownTarget && !ax.target->hasFocus()) {
+            ax.target->setText(QString::number(*t, 'f', 1));
+            ax.shownTarget = t;
+        }
         const LoopMode mode = positioner_.loopMode(ch);
         if (!ax.loop->view()->isVisible()) {
             const QSignalBlocker block(ax.loop);

@@ -9,6 +9,7 @@
 #include <QWidget>
 
 #include <array>
+#include <optional>
 
 class QAbstractButton;
 class QButtonGroup;
@@ -83,6 +84,7 @@ private:
     struct Axis {
         QLabel* position = nullptr;
         QLineEdit* target = nullptr;
+        std::optional<double> shownTarget;  // the commanded target the field last took
         QPushButton* go = nullptr;
         QComboBox* loop = nullptr;
         QLabel* lamp = nullptr;

@@ -2799,7 +2799,7 @@
     <message>
         <location filename="../core/session/positioner.cpp" line="102"/>
         <location filename="../core/session/positioner.cpp" line="176"/>
-        <location filename="../core/session/positioner.cpp" line="258"/>
+        <location filename="../core/session/positioner.cpp" line="262"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Kanal %1 führt ein Experiment aus: zuerst abbrechen</translation>
     </message>
@@ -2835,7 +2835,7 @@
     </message>
     <message>
         <location filename="../core/session/positioner.cpp" line="147"/>
-        <location filename="../core/session/positioner.cpp" line="467"/>
+        <location filename="../core/session/positioner.cpp" line="471"/>
         <source>there is no manipulator %1</source>
         <translation>es gibt keinen Manipulator %1</translation>
     </message>
@@ -2860,153 +2860,153 @@
         <translation>Kanal %1: offene Position %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="217"/>
+        <location filename="../core/session/positioner.cpp" line="221"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener gestoppt</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="222"/>
+        <location filename="../core/session/positioner.cpp" line="226"/>
         <source>manipulator %1: stop refused: %2</source>
         <translation>Manipulator %1: Stopp abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="226"/>
+        <location filename="../core/session/positioner.cpp" line="230"/>
         <source>manipulator %1 stopped</source>
         <translation>Manipulator %1 gestoppt</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="256"/>
+        <location filename="../core/session/positioner.cpp" line="260"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="261"/>
+        <location filename="../core/session/positioner.cpp" line="265"/>
         <source>channel %1 runs no design: apply one on Tune PID before closing its loop</source>
         <translation>Kanal %1 hat keinen Entwurf: wenden Sie einen unter PID abstimmen an, bevor Sie den Regelkreis schließen</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="264"/>
+        <location filename="../core/session/positioner.cpp" line="268"/>
         <source>channel %1 holds no PI model: fit one on Verify before positioning through its inverse</source>
         <translation>Kanal %1 hat kein PI-Modell: passen Sie eines unter Verifizieren an, bevor Sie über seine Inverse positionieren</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="281"/>
+        <location filename="../core/session/positioner.cpp" line="285"/>
         <source>channel %1: loop %2</source>
         <translation>Kanal %1: Regelkreis %2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="284"/>
+        <location filename="../core/session/positioner.cpp" line="288"/>
         <source>channel %1: loop %2 refused: %3</source>
         <translation>Kanal %1: Regelkreis %2 abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="320"/>
+        <location filename="../core/session/positioner.cpp" line="324"/>
         <source>not connected: the limits of channel %1 were not sent</source>
         <translation>nicht verbunden: die Grenzen von Kanal %1 wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="322"/>
+        <location filename="../core/session/positioner.cpp" line="326"/>
         <source>channel %1: the lower limit (%2 nm) must be below the upper (%3 nm)</source>
         <translation>Kanal %1: die untere Grenze (%2 nm) muss unter der oberen (%3 nm) liegen</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="325"/>
+        <location filename="../core/session/positioner.cpp" line="329"/>
         <source>channel %1: the controller&apos;s settings are not read yet</source>
         <translation>Kanal %1: die Einstellungen des Controllers sind noch nicht gelesen</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="337"/>
+        <location filename="../core/session/positioner.cpp" line="341"/>
         <source>channel %1: soft limits %2 .. %3 nm</source>
         <translation>Kanal %1: Softgrenzen %2 .. %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="352"/>
+        <location filename="../core/session/positioner.cpp" line="356"/>
         <source>Park</source>
         <translation>Parkposition</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="352"/>
+        <location filename="../core/session/positioner.cpp" line="356"/>
         <source>Work</source>
         <translation>Arbeitsposition</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="370"/>
-        <location filename="../core/session/positioner.cpp" line="408"/>
+        <location filename="../core/session/positioner.cpp" line="374"/>
+        <location filename="../core/session/positioner.cpp" line="412"/>
         <source>no session is open</source>
         <translation>keine Sitzung geöffnet</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="373"/>
+        <location filename="../core/session/positioner.cpp" line="377"/>
         <source>manipulator %1: position &apos;%2&apos; stored at (%3, %4, %5) nm</source>
         <translation>Manipulator %1: Position „%2“ bei (%3, %4, %5) nm gespeichert</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="383"/>
+        <location filename="../core/session/positioner.cpp" line="387"/>
         <source>not connected: there is no present position to store</source>
         <translation>nicht verbunden: es gibt keine aktuelle Position zum Speichern</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="440"/>
+        <location filename="../core/session/positioner.cpp" line="444"/>
         <source>retract Z to %1 nm</source>
         <translation>Z auf %1 nm zurückziehen</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="446"/>
+        <location filename="../core/session/positioner.cpp" line="450"/>
         <source>X, Y to (%1, %2) nm, Z held at %3 nm</source>
         <translation>X, Y auf (%1, %2) nm, Z bei %3 nm gehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="453"/>
+        <location filename="../core/session/positioner.cpp" line="457"/>
         <source>Z to %1 nm</source>
         <translation>Z auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="470"/>
+        <location filename="../core/session/positioner.cpp" line="474"/>
         <source>manipulator %1 is already going to a position: stop it first</source>
         <translation>Manipulator %1 fährt bereits eine Position an: zuerst stoppen</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="483"/>
+        <location filename="../core/session/positioner.cpp" line="487"/>
         <source>manipulator %1: going to (%2, %3, %4) nm: %5</source>
         <translation>Manipulator %1: fährt nach (%2, %3, %4) nm: %5</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="511"/>
+        <location filename="../core/session/positioner.cpp" line="515"/>
         <source>stage %1 was refused by the controller: %2</source>
         <translation>Schritt %1 wurde vom Controller abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="537"/>
+        <location filename="../core/session/positioner.cpp" line="541"/>
         <source>stage %1 was refused: %2</source>
         <translation>Schritt %1 wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="591"/>
+        <location filename="../core/session/positioner.cpp" line="595"/>
         <source>the loop of channel %1 (%2) opened</source>
         <translation>der Regelkreis von Kanal %1 (%2) wurde geöffnet</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="602"/>
+        <location filename="../core/session/positioner.cpp" line="606"/>
         <source>stage %1 is out of reach: an output sits at 0 V or 150 V off target</source>
         <translation>Schritt %1 ist nicht erreichbar: ein Ausgang steht abseits des Ziels auf 0 V oder 150 V</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="609"/>
+        <location filename="../core/session/positioner.cpp" line="613"/>
         <source>arrived</source>
         <translation>angekommen</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="618"/>
+        <location filename="../core/session/positioner.cpp" line="622"/>
         <source>manipulator %1: go-to %2: %3; where it is: %4</source>
         <translation>Manipulator %1: Anfahrt %2: %3; Stand: %4</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="620"/>
+        <location filename="../core/session/positioner.cpp" line="624"/>
         <source>done</source>
         <translation>abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="620"/>
+        <location filename="../core/session/positioner.cpp" line="624"/>
         <source>ended</source>
         <translation>beendet</translation>
     </message>
@@ -3555,207 +3555,212 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
         <source>Parameters</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="93"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="94"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="94"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="95"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>Das Experiment auf dem gewählten Kanal ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="96"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
         <source>Run again</source>
         <translation>Erneut</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>Noch einmal mit den Parametern des letzten Laufs ausführen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>Defaults</source>
         <translation>Vorgaben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>The paper&apos;s values</source>
         <translation>Die Werte des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="114"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="115"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>Live data of this run</source>
         <translation>Live-Daten dieses Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>device time [s]</source>
         <translation>Gerätezeit [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>Den Lauf anhalten; der Kanal geht auf 0 V im offenen Regelkreis, die bisherigen Daten bleiben erhalten (Ctrl+.)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
         <source>Paper&apos;s gains</source>
         <translation>Verstärkungen des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>Das Experiment des Artikels: Kp 0.25, Ki 0.005, Kd 1, N 100, kein Führungspfad, keine Inverse (die übrigen Felder bleiben, wie sie sind)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="133"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="134"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="134"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="135"/>
         <source>displacement</source>
         <translation>Auslenkung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="136"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="137"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="187"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="192"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>Einen Lauf starten, um hier sein Ergebnis zu sehen; gespeicherte Läufe stehen auf der Seite „Sitzung“.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="200"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>Kanal &lt;b&gt;%1 (%2)&lt;/b&gt; — einen anderen in der Kanalübersicht wählen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="246"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen und sein Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="250"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="251"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>Der Entwurf, mit dem Kanal %1 arbeitet: seine Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="267"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="264"/>
+        <source>; predicted with %1 (%2), the model it controls with</source>
+        <translation>; vorhergesagt mit %1 (%2), dem Modell, mit dem er regelt</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="281"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>Die Verstärkungen des Artikels (Abschnitt IV-C), ohne Führungspfad</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="283"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source>This channel is running an experiment</source>
         <translation>Auf diesem Kanal läuft ein Experiment</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="300"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>Auf Kanal %1 ausführen (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="317"/>
         <source>Running…</source>
         <translation>Läuft…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="306"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="320"/>
         <source>Not started: %1</source>
         <translation>Nicht gestartet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="327"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>Läuft auf Kanal %1 (Lauf %2)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="332"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — Restzeit %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="346"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="360"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>Abgeschlossen: Lauf %1 auf Kanal %2, in der Sitzung gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
         <source>Cancelled: %1</source>
         <translation>Abgebrochen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Fehlgeschlagen:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="358"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="372"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — der Kanal bleibt bei 0 V im offenen Regelkreis; das Gemessene ist in Lauf %1 gespeichert (%2 Abtastwerte). „Erneut“ wiederholt ihn mit denselben Parametern.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="377"/>
         <source>Cancelled.</source>
         <translation>Abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="364"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="378"/>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
@@ -4568,8 +4573,8 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="94"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="610"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="618"/>
         <source>Axis</source>
         <translation>Achse</translation>
     </message>
@@ -4655,7 +4660,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="508"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
@@ -4701,203 +4706,203 @@ t = %3 s</translation>
         <translation>M%1: fährt nach (%2, %3, %4) nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="338"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="346"/>
         <source>open loop: no on-target test</source>
         <translation>offen: keine Zielprüfung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="339"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="347"/>
         <source>on target</source>
         <translation>im Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="340"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="348"/>
         <source>moving</source>
         <translation>fährt</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="341"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="349"/>
         <source>not on target</source>
         <translation>nicht im Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="367"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
         <source>name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="368"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
         <source>Save current as</source>
         <translation>Aktuelle speichern als</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="369"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
         <source>Go to</source>
         <translation>Anfahren</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="370"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="378"/>
         <source>Safe order: Z retracts first, then X and Y, then Z to the position</source>
         <translation>Sichere Reihenfolge: zuerst Z zurückziehen, dann X und Y, dann Z zur Position</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="371"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="379"/>
         <source>Rename</source>
         <translation>Umbenennen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="372"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="380"/>
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="383"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="391"/>
         <source>Retract Z first by</source>
         <translation>Z zuerst zurückziehen um</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="388"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="622"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="396"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="412"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="420"/>
         <source>M%1: type a name for the position first</source>
         <translation>M%1: geben Sie zuerst einen Namen für die Position ein</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="415"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="423"/>
         <source>M%1: position &apos;%2&apos; stored</source>
         <translation>M%1: Position „%2“ gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="421"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="429"/>
         <source>M%1: select a position to rename</source>
         <translation>M%1: wählen Sie eine Position zum Umbenennen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="430"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="438"/>
         <source>M%1: select a position to delete</source>
         <translation>M%1: wählen Sie eine Position zum Löschen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="446"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="454"/>
         <source>%1  (%2, %3, %4) µm</source>
         <translation>%1  (%2, %3, %4) µm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="459"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="467"/>
         <source>Select a position: the order Go to runs is shown here.</source>
         <translation>Wählen Sie eine Position: die Reihenfolge von Anfahren steht hier.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="469"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="477"/>
         <source>Go to &apos;%1&apos; runs: %2</source>
         <translation>Anfahren „%1“: %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="476"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="484"/>
         <source>M%1: select a position to go to</source>
         <translation>M%1: wählen Sie eine Position zum Anfahren</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
         <source>Steps</source>
         <translation>Schritte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
         <source>Frequency</source>
         <translation>Frequenz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
         <source>nm / step</source>
         <translation>nm / Schritt</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="509"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="517"/>
         <source>Step the coarse axis backward by the number of steps</source>
         <translation>Grobachse um die Schrittzahl rückwärts bewegen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="510"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="518"/>
         <source>Step the coarse axis forward by the number of steps</source>
         <translation>Grobachse um die Schrittzahl vorwärts bewegen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="519"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="527"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="523"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="531"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="529"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="537"/>
         <source>The nominal step length of the estimate: calibrate it from a run (N steps moved the tool D µm in the image: D × 1000 / N)</source>
         <translation>Nominale Schrittlänge der Schätzung: aus einem Lauf kalibrieren (N Schritte bewegten das Werkzeug im Bild um D µm: D × 1000 / N)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="550"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="558"/>
         <source>Open loop: the controller times and counts the steps; nothing measures the slider. The estimate is the count times the step length.</source>
         <translation>Offen: der Controller taktet und zählt die Schritte; nichts misst den Schlitten. Die Schätzung ist Zahl mal Schrittlänge.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="562"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="570"/>
         <source>M%1 coarse %2: %3</source>
         <translation>M%1 grob %2: %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="564"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="572"/>
         <source>M%1 coarse %2: %3 steps</source>
         <translation>M%1 grob %2: %3 Schritte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="597"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="605"/>
         <source>%1 steps ≈ %2 µm%3</source>
         <translation>%1 Schritte ≈ %2 µm%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="600"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="608"/>
         <source> …</source>
         <translation> …</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="611"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="619"/>
         <source>Lower limit</source>
         <translation>Untere Grenze</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="612"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="620"/>
         <source>Upper limit</source>
         <translation>Obere Grenze</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="629"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="637"/>
         <source>Send limits to the controller</source>
         <translation>Grenzen an den Controller senden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="638"/>
         <source>The controller refuses a move, a step or an open-loop output beyond them (±1000000 nm: none)</source>
         <translation>Der Controller lehnt Bewegungen, Sprünge oder offene Ausgaben jenseits davon ab (±1000000 nm: keine)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="633"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="641"/>
         <source>Image rotation</source>
         <translation>Bilddrehung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="647"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="655"/>
         <source>M%1: limits sent</source>
         <translation>M%1: Grenzen gesendet</translation>
     </message>
@@ -5046,112 +5051,112 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelBox</name>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="18"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>Modell (DAC-Codes → Sensor-Counts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="29"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="30"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY], Koeffizienten mit der höchsten Potenz von s zuerst, z. B. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter übernimmt)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="32"/>
         <source>Model as NUM/DEN</source>
         <translation>Modell als NUM/DEN</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="32"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="33"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
         <source>Active model</source>
         <translation>Aktives Modell</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>Das auf der Identifikationsseite gewählte Modell des Kanals</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="37"/>
         <source>Eq. (1)</source>
         <translation>Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="37"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>Das identifizierte Modell des Artikels, Gl. (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="44"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="45"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="46"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="47"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>Die Abtastzeit des diskreten PID-Reglers der Vorhersage (10 ms im Artikel; das Servo des virtuellen PC/104 läuft mit 1 ms, was die Kennwerte des langsamen Regelkreises von Gl. (1) um weniger als 1% ändert)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="50"/>
         <source>Sample &amp;time</source>
         <translation>Abtas&amp;tzeit</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="55"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="56"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="58"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>Der Ausgang vor dem Sprung: mit 0-150 V legt er fest, wie weit der PID-Regler nach oben und unten stellen kann (die Ausgangsgrenzen des Geräts)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="60"/>
         <source>Rest &amp;output</source>
         <translation>&amp;Ruheausgang</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="61"/>
         <source>Run through the PI inverse</source>
         <translation>Durch die PI-Inverse fahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="64"/>
         <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
         <translation>Anwenden und der Schritt im geschlossenen Regelkreis mit eingeschalteter Hysterese-Inversen des Controllers (das PI-Modell des letzten Auf-Ab-Durchlaufs der Sitzung; Anwenden schaltet sie mit dem Entwurf ein oder aus); das Modell sollte dann aus einem Sprungtest über sie stammen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="72"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="73"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>Der Sollwertsprung, der vorhergesagt und von „Regelkreis-Sprung fahren“ gefahren wird</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="74"/>
         <source>Ste&amp;p</source>
         <translation>Spr&amp;ung</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="79"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="80"/>
         <source>model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="81"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="82"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>Modell: Es muss weniger Nullstellen als Pole haben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="92"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="93"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;Gleichverstärkung %3 Counts/Code</translation>
     </message>
@@ -6993,103 +6998,103 @@ Parameter
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="34"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="35"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="120"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>Gl. (1) des Artikels</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
         <source>typed</source>
         <translation>eingegeben</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>Kanal %1 hat noch kein aktives Modell: eines identifizieren und „Für die Regelung verwenden“ drücken</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="174"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="175"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>Der Referenzpfad war für das vorige Modell entworfen: entfernt (Einstellen mit 2dof entwirft einen für dieses Modell)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="189"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="190"/>
         <source>%1 from %2</source>
         <translation>%1 aus %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="272"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="273"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>Die Vorhersage endet bei %1 s (%2 Abtastwerte zu %3 s): eine längere Abtastzeit zeigt die ganzen %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="366"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="367"/>
         <source>tuning (%1)…</source>
         <translation>Einstellung (%1)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="373"/>
         <source>%1 found no design: %2</source>
         <translation>%1 fand keinen Entwurf: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="380"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="381"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1: Einschwingzeit %2 s, Überschwingen %3%, Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="127"/>
         <source>tuning failed: %1</source>
         <translation>Einstellung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
         <source>an unstable loop is not applied</source>
         <translation>Ein instabiler Regelkreis wird nicht angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="405"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
         <source>applied, through the PI inverse</source>
         <translation>angewendet, über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>applied</source>
         <translation>angewandt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="422"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="425"/>
         <source>not applied: %1</source>
         <translation>nicht angewandt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>an unstable loop is not run</source>
         <translation>Ein instabiler Regelkreis wird nicht gefahren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>Regelkreis-Sprung um %1 nm läuft (%2 s)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="480"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="481"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>Regelkreis-Sprung fertig: Einschwingzeit %1 s gemessen, %2 s vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="486"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>Der Regelkreis-Sprung wurde nicht beendet: %1</translation>
     </message>

@@ -2798,7 +2798,7 @@
     <message>
         <location filename="../core/session/positioner.cpp" line="102"/>
         <location filename="../core/session/positioner.cpp" line="176"/>
-        <location filename="../core/session/positioner.cpp" line="258"/>
+        <location filename="../core/session/positioner.cpp" line="262"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -2834,7 +2834,7 @@
     </message>
     <message>
         <location filename="../core/session/positioner.cpp" line="147"/>
-        <location filename="../core/session/positioner.cpp" line="467"/>
+        <location filename="../core/session/positioner.cpp" line="471"/>
         <source>there is no manipulator %1</source>
         <translation>没有操纵器 %1</translation>
     </message>
@@ -2859,153 +2859,153 @@
         <translation>通道 %1：开环位置 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="217"/>
+        <location filename="../core/session/positioner.cpp" line="221"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="222"/>
+        <location filename="../core/session/positioner.cpp" line="226"/>
         <source>manipulator %1: stop refused: %2</source>
         <translation>操纵器 %1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="226"/>
+        <location filename="../core/session/positioner.cpp" line="230"/>
         <source>manipulator %1 stopped</source>
         <translation>操纵器 %1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="256"/>
+        <location filename="../core/session/positioner.cpp" line="260"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="261"/>
+        <location filename="../core/session/positioner.cpp" line="265"/>
         <source>channel %1 runs no design: apply one on Tune PID before closing its loop</source>
         <translation>通道 %1 没有设计：闭合回路前请在 PID 整定页应用一个设计</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="264"/>
+        <location filename="../core/session/positioner.cpp" line="268"/>
         <source>channel %1 holds no PI model: fit one on Verify before positioning through its inverse</source>
         <translation>通道 %1 没有 PI 模型：经其逆定位前请在验证页拟合一个</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="281"/>
+        <location filename="../core/session/positioner.cpp" line="285"/>
         <source>channel %1: loop %2</source>
         <translation>通道 %1：回路 %2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="284"/>
+        <location filename="../core/session/positioner.cpp" line="288"/>
         <source>channel %1: loop %2 refused: %3</source>
         <translation>通道 %1：回路 %2 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="320"/>
+        <location filename="../core/session/positioner.cpp" line="324"/>
         <source>not connected: the limits of channel %1 were not sent</source>
         <translation>未连接：通道 %1 的限位未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="322"/>
+        <location filename="../core/session/positioner.cpp" line="326"/>
         <source>channel %1: the lower limit (%2 nm) must be below the upper (%3 nm)</source>
         <translation>通道 %1：下限（%2 nm）必须低于上限（%3 nm）</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="325"/>
+        <location filename="../core/session/positioner.cpp" line="329"/>
         <source>channel %1: the controller&apos;s settings are not read yet</source>
         <translation>通道 %1：尚未读取控制器的设置</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="337"/>
+        <location filename="../core/session/positioner.cpp" line="341"/>
         <source>channel %1: soft limits %2 .. %3 nm</source>
         <translation>通道 %1：软限位 %2 .. %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="352"/>
+        <location filename="../core/session/positioner.cpp" line="356"/>
         <source>Park</source>
         <translation>停放位</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="352"/>
+        <location filename="../core/session/positioner.cpp" line="356"/>
         <source>Work</source>
         <translation>工作位</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="370"/>
-        <location filename="../core/session/positioner.cpp" line="408"/>
+        <location filename="../core/session/positioner.cpp" line="374"/>
+        <location filename="../core/session/positioner.cpp" line="412"/>
         <source>no session is open</source>
         <translation>没有打开的会话</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="373"/>
+        <location filename="../core/session/positioner.cpp" line="377"/>
         <source>manipulator %1: position &apos;%2&apos; stored at (%3, %4, %5) nm</source>
         <translation>操纵器 %1：位置“%2”已存储于 (%3, %4, %5) nm</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="383"/>
+        <location filename="../core/session/positioner.cpp" line="387"/>
         <source>not connected: there is no present position to store</source>
         <translation>未连接：没有可存储的当前位置</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="440"/>
+        <location filename="../core/session/positioner.cpp" line="444"/>
         <source>retract Z to %1 nm</source>
         <translation>Z 回退至 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="446"/>
+        <location filename="../core/session/positioner.cpp" line="450"/>
         <source>X, Y to (%1, %2) nm, Z held at %3 nm</source>
         <translation>X、Y 至 (%1, %2) nm，Z 保持在 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="453"/>
+        <location filename="../core/session/positioner.cpp" line="457"/>
         <source>Z to %1 nm</source>
         <translation>Z 至 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="470"/>
+        <location filename="../core/session/positioner.cpp" line="474"/>
         <source>manipulator %1 is already going to a position: stop it first</source>
         <translation>操纵器 %1 正在前往某位置：请先停止</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="483"/>
+        <location filename="../core/session/positioner.cpp" line="487"/>
         <source>manipulator %1: going to (%2, %3, %4) nm: %5</source>
         <translation>操纵器 %1：前往 (%2, %3, %4) nm：%5</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="511"/>
+        <location filename="../core/session/positioner.cpp" line="515"/>
         <source>stage %1 was refused by the controller: %2</source>
         <translation>第 %1 阶段被控制器拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="537"/>
+        <location filename="../core/session/positioner.cpp" line="541"/>
         <source>stage %1 was refused: %2</source>
         <translation>第 %1 阶段被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="591"/>
+        <location filename="../core/session/positioner.cpp" line="595"/>
         <source>the loop of channel %1 (%2) opened</source>
         <translation>通道 %1（%2）的回路已断开</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="602"/>
+        <location filename="../core/session/positioner.cpp" line="606"/>
         <source>stage %1 is out of reach: an output sits at 0 V or 150 V off target</source>
         <translation>第 %1 阶段无法到达：某输出停在 0 V 或 150 V 且未到目标</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="609"/>
+        <location filename="../core/session/positioner.cpp" line="613"/>
         <source>arrived</source>
         <translation>已到达</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="618"/>
+        <location filename="../core/session/positioner.cpp" line="622"/>
         <source>manipulator %1: go-to %2: %3; where it is: %4</source>
         <translation>操纵器 %1：前往%2：%3；当前位置：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="620"/>
+        <location filename="../core/session/positioner.cpp" line="624"/>
         <source>done</source>
         <translation>完成</translation>
     </message>
     <message>
-        <location filename="../core/session/positioner.cpp" line="620"/>
+        <location filename="../core/session/positioner.cpp" line="624"/>
         <source>ended</source>
         <translation>结束</translation>
     </message>
@@ -3554,207 +3554,212 @@
 <context>
     <name>piezo::ui::ExperimentPage</name>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="59"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="60"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="93"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="94"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="94"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="95"/>
         <source>Run the experiment on the selected channel (Ctrl+R)</source>
         <translation>在所选通道上运行实验（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="96"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="97"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="98"/>
         <source>Stop the run; the channel goes to 0 V in open loop and the data so far is kept (Ctrl+.)</source>
         <translation>停止运行；通道进入 0 V 开环状态，已测得的数据予以保留（Ctrl+.）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="100"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
         <source>Run again</source>
         <translation>再次运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="101"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
         <source>Run once more with the parameters of the last run</source>
         <translation>用上一次运行的参数再运行一次</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>Defaults</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="102"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="103"/>
         <source>The paper&apos;s values</source>
         <translation>论文中的数值</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="81"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
         <source>Paper&apos;s gains</source>
         <translation>论文的增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="82"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="83"/>
         <source>The paper&apos;s experiment: Kp 0.25, Ki 0.005, Kd 1, N 100, no reference path, no inverse (the other fields stay as they are)</source>
         <translation>论文的实验：Kp 0.25、Ki 0.005、Kd 1、N 100，无参考路径，无逆模型（其他字段保持不变）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="114"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="115"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>device time [s]</source>
         <translation>设备时间 [s]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="131"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="132"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="133"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="134"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="134"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="135"/>
         <source>displacement</source>
         <translation>位移</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="136"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="137"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="143"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
         <source>Live data of this run</source>
         <translation>本次运行的实时数据</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="144"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="145"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="187"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="192"/>
         <source>Start a run to see its result here; stored runs are on the Session page.</source>
         <translation>开始一次运行即可在此查看其结果；已保存的运行位于“会话”页。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="195"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="200"/>
         <source>Channel &lt;b&gt;%1 (%2)&lt;/b&gt; — choose another in the channel overview</source>
         <translation>通道 &lt;b&gt;%1（%2）&lt;/b&gt; — 可在通道概览中选择其他通道</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="246"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="256"/>
         <source>The design channel %1 runs: its gains and reference path, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="248"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="258"/>
         <source>The design channel %1 runs: its gains and reference path</source>
         <translation>通道 %1 正在运行的设计：其增益和参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="250"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="260"/>
         <source>The design channel %1 runs: its gains, through the PI inverse</source>
         <translation>通道 %1 正在运行的设计：其增益，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="251"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="261"/>
         <source>The design channel %1 runs: its gains</source>
         <translation>通道 %1 正在运行的设计：其增益</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="267"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="264"/>
+        <source>; predicted with %1 (%2), the model it controls with</source>
+        <translation>；预测使用 %1（%2），即其控制所用的模型</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/experiment_page.cpp" line="281"/>
         <source>The paper&apos;s gains (section IV-C), without a reference path</source>
         <translation>论文的增益（第 IV-C 节），无参考路径</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="282"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="296"/>
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="283"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="297"/>
         <source>This channel is running an experiment</source>
         <translation>该通道正在运行实验</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="286"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="300"/>
         <source>Run on channel %1 (Ctrl+R)</source>
         <translation>在通道 %1 上运行（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="303"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="317"/>
         <source>Running…</source>
         <translation>正在运行…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="306"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="320"/>
         <source>Not started: %1</source>
         <translation>未启动：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="313"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="327"/>
         <source>Running on channel %1 (run %2)…</source>
         <translation>正在通道 %1 上运行（运行 %2）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="318"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="332"/>
         <source>%1 — ETA %2</source>
         <translation>%1 — 预计剩余 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="346"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="360"/>
         <source>Completed: run %1 on channel %2, stored in the session</source>
         <translation>已完成：通道 %2 上的运行 %1，已保存到会话</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
         <source>Cancelled: %1</source>
         <translation>已取消：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="356"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="370"/>
         <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="358"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="372"/>
         <source> — the channel is left at 0 V in open loop; what was measured is kept in run %1 (%2 samples). &quot;Run again&quot; repeats it with the same parameters.</source>
         <translation> — 通道保持在 0 V 开环状态；已测得的数据保存在运行 %1 中（%2 个样本）。“再次运行”将以相同参数重复该运行。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="363"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="377"/>
         <source>Cancelled.</source>
         <translation>已取消。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/experiment_page.cpp" line="364"/>
+        <location filename="../ui/pages/experiment_page.cpp" line="378"/>
         <source>The run failed: %1</source>
         <translation>运行失败：%1</translation>
     </message>
@@ -4567,8 +4572,8 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="94"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="610"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="618"/>
         <source>Axis</source>
         <translation>轴</translation>
     </message>
@@ -4654,7 +4659,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="508"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
@@ -4700,203 +4705,203 @@ t = %3 s</translation>
         <translation>M%1：移动至 (%2, %3, %4) nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="338"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="346"/>
         <source>open loop: no on-target test</source>
         <translation>开环：无到位检测</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="339"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="347"/>
         <source>on target</source>
         <translation>到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="340"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="348"/>
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="341"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="349"/>
         <source>not on target</source>
         <translation>未到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="367"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
         <source>name</source>
         <translation>名称</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="368"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
         <source>Save current as</source>
         <translation>将当前位置存为</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="369"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
         <source>Go to</source>
         <translation>前往</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="370"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="378"/>
         <source>Safe order: Z retracts first, then X and Y, then Z to the position</source>
         <translation>安全顺序：先回退 Z，再移动 X 和 Y，最后 Z 到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="371"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="379"/>
         <source>Rename</source>
         <translation>重命名</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="372"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="380"/>
         <source>Delete</source>
         <translation>删除</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="383"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="391"/>
         <source>Retract Z first by</source>
         <translation>先将 Z 回退</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="388"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="622"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="396"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="412"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="420"/>
         <source>M%1: type a name for the position first</source>
         <translation>M%1：请先输入位置名称</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="415"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="423"/>
         <source>M%1: position &apos;%2&apos; stored</source>
         <translation>M%1：位置“%2”已存储</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="421"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="429"/>
         <source>M%1: select a position to rename</source>
         <translation>M%1：请选择要重命名的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="430"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="438"/>
         <source>M%1: select a position to delete</source>
         <translation>M%1：请选择要删除的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="446"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="454"/>
         <source>%1  (%2, %3, %4) µm</source>
         <translation>%1  (%2, %3, %4) µm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="459"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="467"/>
         <source>Select a position: the order Go to runs is shown here.</source>
         <translation>选择一个位置：此处显示“前往”的执行顺序。</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="469"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="477"/>
         <source>Go to &apos;%1&apos; runs: %2</source>
         <translation>前往“%1”的顺序：%2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="476"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="484"/>
         <source>M%1: select a position to go to</source>
         <translation>M%1：请选择要前往的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="490"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
         <source>Steps</source>
         <translation>步数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
         <source>Frequency</source>
         <translation>频率</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="491"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
         <source>nm / step</source>
         <translation>nm / 步</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="509"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="517"/>
         <source>Step the coarse axis backward by the number of steps</source>
         <translation>粗动轴按步数后退</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="510"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="518"/>
         <source>Step the coarse axis forward by the number of steps</source>
         <translation>粗动轴按步数前进</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="519"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="527"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="523"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="531"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="529"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="537"/>
         <source>The nominal step length of the estimate: calibrate it from a run (N steps moved the tool D µm in the image: D × 1000 / N)</source>
         <translation>估计所用的标称步长：由一次运行标定（N 步使工具在图像中移动 D µm：D × 1000 / N）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="550"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="558"/>
         <source>Open loop: the controller times and counts the steps; nothing measures the slider. The estimate is the count times the step length.</source>
         <translation>开环：控制器定时并计数步数，没有传感器测量滑块。估计值为步数乘以步长。</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="562"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="570"/>
         <source>M%1 coarse %2: %3</source>
         <translation>M%1 粗动 %2：%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="564"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="572"/>
         <source>M%1 coarse %2: %3 steps</source>
         <translation>M%1 粗动 %2：%3 步</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="597"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="605"/>
         <source>%1 steps ≈ %2 µm%3</source>
         <translation>%1 步 ≈ %2 µm%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="600"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="608"/>
         <source> …</source>
         <translation> …</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="611"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="619"/>
         <source>Lower limit</source>
         <translation>下限</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="612"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="620"/>
         <source>Upper limit</source>
         <translation>上限</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="629"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="637"/>
         <source>Send limits to the controller</source>
         <translation>将限位发送到控制器</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="638"/>
         <source>The controller refuses a move, a step or an open-loop output beyond them (±1000000 nm: none)</source>
         <translation>控制器拒绝超出限位的移动、阶跃或开环输出（±1000000 nm：无限位）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="633"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="641"/>
         <source>Image rotation</source>
         <translation>图像旋转</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="647"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="655"/>
         <source>M%1: limits sent</source>
         <translation>M%1：限位已发送</translation>
     </message>
@@ -5045,112 +5050,112 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelBox</name>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="17"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="18"/>
         <source>Model (DAC codes → sensor counts)</source>
         <translation>模型（DAC 码 → 传感器计数）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="29"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="30"/>
         <source>NUM/DEN[:DELAY], coefficients highest power of s first, e.g. -0.024,5.7117e-4/1,0.0277,4.3183e-4 (Enter uses it)</source>
         <translation>NUM/DEN[:DELAY]，系数按 s 的降幂排列，例如 -0.024,5.7117e-4/1,0.0277,4.3183e-4（按 Enter 采用）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="31"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="32"/>
         <source>Model as NUM/DEN</source>
         <translation>以 NUM/DEN 表示的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="32"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="33"/>
         <source>G(&amp;s)</source>
         <translation>G(&amp;s)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="34"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
         <source>Active model</source>
         <translation>当前模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="35"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
         <source>The channel&apos;s model chosen on the identification page</source>
         <translation>在辨识页面为该通道选定的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="37"/>
         <source>Eq. (1)</source>
         <translation>式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="36"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="37"/>
         <source>The paper&apos;s identified model, eq. (1)</source>
         <translation>论文辨识得到的模型，式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="44"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="45"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="46"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="47"/>
         <source>The sample time the prediction&apos;s discrete PID runs at (the paper&apos;s 10 ms; the virtual PC/104&apos;s servo runs at 1 ms, which changes the figures of eq. (1)&apos;s slow loop by less than 1%)</source>
         <translation>预测中离散 PID 的采样时间（论文为 10 ms；虚拟 PC/104 的伺服以 1 ms 运行，这使式 (1) 慢回路的指标变化不到 1%）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="49"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="50"/>
         <source>Sample &amp;time</source>
         <translation>采样时间(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="55"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="56"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="57"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="58"/>
         <source>The output before the step: with 0-150 V it sets how far the PID can push up and down (the device&apos;s output limits)</source>
         <translation>阶跃前的输出：在 0-150 V 范围内，它决定了 PID 向上和向下能推动多远（设备的输出限幅）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="59"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="60"/>
         <source>Rest &amp;output</source>
         <translation>静止输出(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="60"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="61"/>
         <source>Run through the PI inverse</source>
         <translation>经由 PI 逆模型运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="63"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="64"/>
         <source>Apply and the closed-loop step with the controller&apos;s hysteresis inverse on (the PI model of the session&apos;s last up-down sweep; Apply switches it on or off with the design); the model should then come from a step test through it</source>
         <translation>应用和闭环阶跃时打开控制器的迟滞逆模型（会话中最后一次上下扫描的 PI 模型；应用时随设计将其打开或关闭）；此时模型应来自经该逆模型的阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="71"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="72"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="72"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="73"/>
         <source>The setpoint step predicted and run by &quot;Run closed-loop step&quot;</source>
         <translation>预测并由“运行闭环阶跃”执行的设定值阶跃</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="73"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="74"/>
         <source>Ste&amp;p</source>
         <translation>阶跃(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="79"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="80"/>
         <source>model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="81"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="82"/>
         <source>model: it must have fewer zeros than poles</source>
         <translation>模型：零点数必须少于极点数</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning/model_box.cpp" line="92"/>
+        <location filename="../ui/pages/tuning/model_box.cpp" line="93"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2&lt;br&gt;DC gain %3 counts/code</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;：%2&lt;br&gt;直流增益 %3 计数/码</translation>
     </message>
@@ -6991,103 +6996,103 @@ parameters
 <context>
     <name>piezo::ui::TuningPage</name>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="34"/>
-        <location filename="../ui/pages/tuning_page.cpp" line="119"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="35"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="120"/>
         <source>the paper&apos;s eq. (1)</source>
         <translation>论文中的式 (1)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="108"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="109"/>
         <source>typed</source>
         <translation>手动输入</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="113"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="114"/>
         <source>channel %1 has no active model yet: identify one and press &quot;Use for control&quot;</source>
         <translation>通道 %1 尚无当前模型：请先辨识一个模型并点击“用于控制”</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="174"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="175"/>
         <source>the reference path was designed for the previous model: removed (Tune with 2dof designs one for this model)</source>
         <translation>参考路径是为上一个模型设计的：已移除（用 2dof 整定可为此模型重新设计）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="189"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="190"/>
         <source>%1 from %2</source>
         <translation>%1，来自 %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="272"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="273"/>
         <source>the prediction stops at %1 s (%2 samples of %3 s): a longer sample time shows the whole %4 s</source>
         <translation>预测在 %1 s 处停止（%2 个样本，每个 %3 s）：加长采样时间可显示完整的 %4 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="366"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="367"/>
         <source>tuning (%1)…</source>
         <translation>正在整定（%1）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="372"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="373"/>
         <source>%1 found no design: %2</source>
         <translation>%1 未找到设计：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="380"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="381"/>
         <source>%1: settling %2 s, overshoot %3%, Ms %4</source>
         <translation>%1：调节时间 %2 s，超调量 %3%，Ms %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="126"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="127"/>
         <source>tuning failed: %1</source>
         <translation>整定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="401"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="402"/>
         <source>an unstable loop is not applied</source>
         <translation>不稳定的回路不予应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="404"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="405"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="419"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
         <source>applied, through the PI inverse</source>
         <translation>已应用，经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="420"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
         <source>applied</source>
         <translation>已应用</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="421"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="422"/>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="424"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="425"/>
         <source>not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="433"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="434"/>
         <source>an unstable loop is not run</source>
         <translation>不稳定的回路不予运行</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="456"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="457"/>
         <source>closed-loop step of %1 nm running (%2 s)…</source>
         <translation>%1 nm 的闭环阶跃正在运行（%2 s）…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="480"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="481"/>
         <source>closed-loop step done: settling %1 s measured, %2 s predicted</source>
         <translation>闭环阶跃完成：调节时间实测 %1 s，预测 %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/pages/tuning_page.cpp" line="486"/>
+        <location filename="../ui/pages/tuning_page.cpp" line="487"/>
         <source>the closed-loop step did not complete: %1</source>
         <translation>闭环阶跃未完成：%1</translation>
     </message>

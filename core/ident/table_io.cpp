@@ -477,6 +477,19 @@ std::string residualsToText(const ModelTable& t) {
     return out;
 }
 
+std::string modelArgument(const TransferFunction& g) {
+    auto list = [](const std::vector<double>& c) {
+        std::string s;
+        for (std::size_t i = 0; i < c.size(); ++i)
+            s += (i ? "," : "") + formatNumber(c[i], 12);
+        return s;
+    };
+    std::string t = list(g.num) + "/" + list(g.den);
+    if (g.delay > 0)
+        t += ":" + formatNumber(g.delay, 12);
+    return t;
+}
+
 std::optional<TransferFunction> modelFromArgument(const std::string& argument, std::string* error) {
     std::string dummy;
     std::string& err = error ? *error : dummy;

@@ -45,6 +45,10 @@ IdentifiedModel identifiedModelFromJson(const QJsonObject& o);
 // physical actuator and the ZOH simulation need). nullopt and one sentence in *error
 // otherwise. (piezoctl simulate-pid, tune and compensate, the tuning page's model box.)
 std::optional<TransferFunction> modelFromArgument(const std::string& argument, std::string* error);
+// The argument modelFromArgument reads back to the same model: `NUM/DEN[:DELAY]`, each
+// coefficient with the 12 digits the identified models need (the tuning page's model box,
+// the closed-loop form's model, a closed-loop run from the tuning page).
+std::string modelArgument(const TransferFunction& g);
 
 // {"lags": [0..25], "autocorrelation", "cross_correlation", "auto_bound", "cross_bound",
 // "auto_outside", "cross_outside", "white", "white_statistic", "white_limit",

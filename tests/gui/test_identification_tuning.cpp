@@ -995,6 +995,23 @@ TEST(TuningPage, ApplyRestoresThePreviousDesignWhenTheReferencePathReadBackFails
     EXPECT_TRUE(text("setpoint-filter").isEmpty());
     EXPECT_TRUE(loop->validationMessage().isEmpty()) << loop->validationMessage().toStdString();
     EXPECT_EQ(w.experimentPage("verify")->paperGainsButton(), nullptr);
+
+    // No model chosen for control: the run predicts with eq. (1). Once one is chosen, the
+    // form predicts with it, as the tuning page's run does, and says so.
+    EXPECT_TRUE(text("model").isEmpty()) << text("model").toStdString();
+    piezo::session::ActiveModel chosen;
+    chosen.model.num = {-0.0185311, 0.000466096};
+    chosen.model.den = {1, 0.0274794, 0.000426416};
+    chosen.label = QStringLiteral("2p1z");
+    chosen.source = QStringLiteral("step run 3, channel 1");
+    QString error;
+    ASSERT_TRUE(w.session().setActiveModel(1, chosen, &error)) << error.toStdString();
+    EXPECT_TRUE(waitUntil([&] { return !text("model").isEmpty(); }, 3000));
+    EXPECT_EQ(text("model").toStdString(), piezo::ident::modelArgument(chosen.model));
+    EXPECT_TRUE(
+        loop->designLabel()->text().contains(QStringLiteral("2p1z (step run 3, channel 1)")))
+        << loop->designLabel()->text().toStdString();
+    EXPECT_TRUE(loop->validationMessage().isEmpty()) << loop->validationMessage().toStdString();
 }
 
 TEST(OnlineModelPanel, FollowsALinearStackToItsTransferFunctionAndHandsTheFitToTuning) {

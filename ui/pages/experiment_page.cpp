@@ -2,6 +2,7 @@
 
 #include "control/reference_shaper.h"
 #include "experiment/kinds.h"
+#include "ident/table_io.h"
 #include "pages/result_view.h"
 #include "plots/plot_tools.h"
 #include "plots/trace_item.h"
@@ -163,6 +164,10 @@ ExperimentPage::ExperimentPage(const QString& kind, session::AppSession& session
                 [this](int ch, const session::ServoDesign& d, qint64) { showDesign(ch, d); });
         connect(&session_, &session::AppSession::channelChanged, this,
                 &ExperimentPage::loadAppliedDesign);
+        connect(&session_, &session::AppSession::activeModelChanged, this, [this](int ch) {
+            if (ch == session_.channel())
+                loadAppliedDesign();
+        });
         connect(&session_, &session::AppSession::stateChanged, this, [this] {
             if (session_.connected())
                 loadAppliedDesign();
@@ -240,16 +245,25 @@ void ExperimentPage::showDesign(int channel, const session::ServoDesign& d) {
              : QString();
     if (d.inverseOn)
         v[QStringLiteral("inverse")] = *d.inverseOn ? QStringLiteral("pi") : QStringLiteral("none");
+    // The prediction simulates the model the channel controls with, as the tuning page's
+    // run does; none chosen: the form's default (eq. (1)).
+    const auto model = session_.activeModel(channel);
+    v[QStringLiteral("model")] =
+        model ? QString::fromStdString(ident::modelArgument(model->model)) : QString();
     form_->setValues(v);
     const bool inverse = d.inverseOn.value_or(false);
-    designNote_->setText(
+    QString note =
         path ? (inverse ? tr("The design channel %1 runs: its gains and reference path, "
                              "through the PI inverse")
                         : tr("The design channel %1 runs: its gains and reference path"))
                    .arg(channel)
              : (inverse ? tr("The design channel %1 runs: its gains, through the PI inverse")
                         : tr("The design channel %1 runs: its gains"))
-                   .arg(channel));
+                   .arg(channel);
+    if (model)
+        note += tr("; predicted with %1 (%2), the model it controls with")
+                    .arg(model->label, model->source);
+    designNote_->setText(note);
     validate();
 }
 

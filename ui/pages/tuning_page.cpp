@@ -4,6 +4,7 @@
 #include "experiment/catalog.h"
 #include "experiment/kinds.h"
 #include "experiment/stored_runs.h"
+#include "ident/table_io.h"
 #include "session/app_session.h"
 #include "widgets/page_parts.h"
 
@@ -440,7 +441,7 @@ bool TuningPage::runClosedLoop() {
     step.throughInverse = modelBox_->throughInverse();
     step.predictedSettlingS = current_.metrics.settlingTime;
     step.predictionS = current_.duration;
-    step.model = ModelBox::modelText(model_);
+    step.model = QString::fromStdString(ident::modelArgument(model_));
     step.reference = reference_;
     const double duration =
         experiment::closedLoopStepDuration(step.predictedSettlingS, step.predictionS);

@@ -1,6 +1,7 @@
 #include "pages/tuning/model_box.h"
 
 #include "experiment/procedures.h"
+#include "ident/table_io.h"
 #include "protocol/contract.h"
 #include "widgets/page_parts.h"
 
@@ -88,25 +89,10 @@ ModelBox::ModelBox(QWidget* parent) : QGroupBox(tr("Model (DAC codes → sensor 
 }
 
 void ModelBox::showModel(const ident::TransferFunction& g, const QString& label) {
-    edit_->setText(modelText(g));
+    edit_->setText(QString::fromStdString(ident::modelArgument(g)));
     label_->setText(tr("<b>%1</b>: %2<br>DC gain %3 counts/code")
                         .arg(label.toHtmlEscaped(), QString::fromStdString(g.toHtml(4)))
                         .arg(g.dcGain(), 0, 'g', 4));
-}
-
-// "NUM/DEN[:DELAY]" with every digit a double needs, what parseTransferFunction and
-// ident::modelFromArgument read back.
-QString ModelBox::modelText(const ident::TransferFunction& g) {
-    auto list = [](const std::vector<double>& c) {
-        QStringList s;
-        for (double v : c)
-            s << QString::fromStdString(ident::formatNumber(v, 12));
-        return s.join(QLatin1Char(','));
-    };
-    QString t = list(g.num) + QLatin1Char('/') + list(g.den);
-    if (g.delay > 0)
-        t += QLatin1Char(':') + QString::fromStdString(ident::formatNumber(g.delay, 12));
-    return t;
 }
 
 double ModelBox::sampleTime() const {

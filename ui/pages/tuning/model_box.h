@@ -22,9 +22,6 @@ public:
 
     /// Shows the model in the field and as "<b>label</b>: G(s), DC gain".
     void showModel(const ident::TransferFunction& g, const QString& label);
-    /// "NUM/DEN[:DELAY]" with every digit a double needs, what parseTransferFunction and
-    /// ident::modelFromArgument read back.
-    static QString modelText(const ident::TransferFunction& g);
 
     double sampleTime() const;
     double restVolts() const;

@@ -218,9 +218,6 @@ void SweepExperiment::finish() {
 QJsonObject VerifyExperiment::parameters() const {
     QJsonObject o{{"channel", channel_},
                   {"targets_counts", data::jsonArray(p_.targetsCounts)},
-                  {"slope", p_.slope},
-                  {"intercept", p_.intercept},
-                  {"coefficients", data::jsonArray(p_.coefficients)},
                   {"settle_s", p_.settleS},
                   {"average_s", p_.averageS},
                   {"range_counts", p_.rangeCounts},
@@ -229,8 +226,15 @@ QJsonObject VerifyExperiment::parameters() const {
                   {"approach", p_.alternate ? "alternate" : "ascending"}};
     if (p_.alternate)
         o.insert(QStringLiteral("approach_s"), p_.approachS);
-    if (usesHysteresis())
+    // Only the inverse that ran: the PI model, the sweep's polynomial, or the line.
+    if (usesHysteresis()) {
         o.insert(QStringLiteral("hysteresis"), hysteresisJson(p_.hysteresis));
+    } else if (!p_.coefficients.empty()) {
+        o.insert(QStringLiteral("coefficients"), data::jsonArray(p_.coefficients));
+    } else {
+        o.insert(QStringLiteral("slope"), p_.slope);
+        o.insert(QStringLiteral("intercept"), p_.intercept);
+    }
     return o;
 }
 

@@ -429,7 +429,18 @@ TEST(PiezoctlRun, VerifyInvertsTheSessionsLastSweep) {
     EXPECT_GT(num(r, "max_error_percent_of_range"), 10.0);
     store::SessionStore store;
     ASSERT_TRUE(store.open(db));
-    EXPECT_EQ(store.run(3)->parameters["inverse_source"].toString(), "sweep run 2");
+    // Each run's parameters keep the inverse it ran, and not the one it did not.
+    const QJsonObject bySweep = store.run(3)->parameters;
+    EXPECT_EQ(bySweep["inverse_source"].toString(), "sweep run 2");
+    EXPECT_EQ(bySweep["coefficients"].toArray().size(), 2);
+    EXPECT_NEAR(bySweep["coefficients"].toArray().at(0).toDouble(), 2.0, 0.01);
+    EXPECT_FALSE(bySweep.contains("slope")) << "eq. (2)'s slope beside the sweep's fit";
+    EXPECT_FALSE(bySweep.contains("intercept"));
+    const QJsonObject byLine = store.run(4)->parameters;
+    EXPECT_EQ(byLine["inverse_source"].toString(), "slope/intercept");
+    EXPECT_DOUBLE_EQ(byLine["slope"].toDouble(), 1.3);
+    EXPECT_DOUBLE_EQ(byLine["intercept"].toDouble(), -2634.6);
+    EXPECT_FALSE(byLine.contains("coefficients"));
 }
 
 TEST(Experiment, LinkLostDuringAStepTestIsReportedWithinOneSecondAndStored) {

@@ -105,7 +105,7 @@ int runMove(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
             controller.moveTo(n, target[0], d);
     });
     if (!moved.ok)
-        return io.fail(moved.error, moved.deviceError ? 2 : 1);
+        return io.fail(moved.error, moved.deviceError || moved.refused ? 2 : 1);
     const QString what = byManipulator ? QStringLiteral("manipulator %1").arg(n)
                                        : QStringLiteral("channel %1").arg(n);
     io.out << what << ": moving to " << values["to"].c_str() << " nm\n";

@@ -104,6 +104,7 @@ void Controller::refuse(const Done& done, const QString& why) {
         return;
     Reply r;
     r.error = why;
+    r.refused = true;
     QTimer::singleShot(0, &client_, [done, r] { done(r); });
 }
 

@@ -24,6 +24,9 @@ struct Reply {
     QByteArray block;  ///< binary block payload, when the response was one
     QString error;     ///< why it failed: device error, timeout, lost link
     int deviceError = 0;
+    /// Refused by the host before anything was sent (a value the device would refuse,
+    /// as a voltage outside 0..150 V): bad input, like a device error.
+    bool refused = false;
 };
 
 class DeviceClient : public QObject {

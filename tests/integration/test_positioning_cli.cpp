@@ -74,6 +74,10 @@ TEST(PiezoctlMove, RefusalsNameTheLimitOrTheOptionAndNothingMoves) {
         << beyond.err.toStdString();
     EXPECT_EQ(sim.scpi(QStringLiteral("SERV1:TARG?;:SERV1:MOV?")).section(';', 1),
               QStringLiteral("0"));
+    // Beyond the device's +-1 mm the host refuses before sending: bad input too.
+    const auto far = move({"--channel", "1", "--to", "999999999"});
+    EXPECT_EQ(far.exitCode, 2);
+    EXPECT_TRUE(far.err.contains("not a position within +-1 mm")) << far.err.toStdString();
     const auto five = move({"--manipulator", "5", "--to", "0,0,0"});
     EXPECT_EQ(five.exitCode, 2);
     EXPECT_TRUE(five.err.contains("--manipulator 5 outside 1..4")) << five.err.toStdString();

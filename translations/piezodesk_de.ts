@@ -140,170 +140,170 @@
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="160"/>
+        <location filename="../core/device/controller.cpp" line="161"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>Kanal %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="167"/>
+        <location filename="../core/device/controller.cpp" line="168"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>Kanal %1: DAC-Code %2 liegt außerhalb von 0..65535</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="174"/>
+        <location filename="../core/device/controller.cpp" line="175"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>Kanal %1: Anstiegsrate %2 V/s liegt außerhalb von (0, 1e6]</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="239"/>
+        <location filename="../core/device/controller.cpp" line="240"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>Übersicht über %1 Kanäle: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="277"/>
+        <location filename="../core/device/controller.cpp" line="278"/>
         <source>channel %1: %2</source>
         <translation>Kanal %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="279"/>
+        <location filename="../core/device/controller.cpp" line="280"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>Kanal %1: Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %2 und %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="311"/>
+        <location filename="../core/device/controller.cpp" line="312"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="320"/>
+        <location filename="../core/device/controller.cpp" line="321"/>
         <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
         <translation>Kanal %1: Der Referenzpfad braucht %2 Zeichen, mehr als eine Befehlszeile fasst (%3): weniger Impulse</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="337"/>
+        <location filename="../core/device/controller.cpp" line="338"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>Kanal %1: Der Referenzpfad ließ sich nicht zurücklesen: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="342"/>
+        <location filename="../core/device/controller.cpp" line="343"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>Kanal %1: Das Gerät liest einen anderen Referenzpfad zurück als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="384"/>
+        <location filename="../core/device/controller.cpp" line="385"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>Kanal %1: Der Sollwert ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="401"/>
+        <location filename="../core/device/controller.cpp" line="402"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Kanal %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="427"/>
+        <location filename="../core/device/controller.cpp" line="428"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>Kanal %1: Geschwindigkeit %2 nm/s außerhalb von 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="431"/>
+        <location filename="../core/device/controller.cpp" line="432"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>Kanal %1: Beschleunigung %2 nm/s² außerhalb von 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="436"/>
+        <location filename="../core/device/controller.cpp" line="437"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>Kanal %1: das Zielfenster muss 0..1e5 nm und seine Zeit 0..3600 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="441"/>
-        <location filename="../core/device/controller.cpp" line="498"/>
+        <location filename="../core/device/controller.cpp" line="442"/>
+        <location filename="../core/device/controller.cpp" line="499"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>Kanal %1: Grenzen %2..%3 nm: nötig ist Min &lt; Max innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="509"/>
-        <location filename="../core/device/controller.cpp" line="523"/>
-        <location filename="../core/device/controller.cpp" line="529"/>
-        <location filename="../core/device/controller.cpp" line="542"/>
+        <location filename="../core/device/controller.cpp" line="510"/>
+        <location filename="../core/device/controller.cpp" line="524"/>
+        <location filename="../core/device/controller.cpp" line="530"/>
+        <location filename="../core/device/controller.cpp" line="543"/>
         <source>manipulator %1: 1..%2</source>
         <translation>Manipulator %1: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="512"/>
+        <location filename="../core/device/controller.cpp" line="513"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Manipulator %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="553"/>
-        <location filename="../core/device/controller.cpp" line="560"/>
-        <location filename="../core/device/controller.cpp" line="587"/>
+        <location filename="../core/device/controller.cpp" line="554"/>
+        <location filename="../core/device/controller.cpp" line="561"/>
+        <location filename="../core/device/controller.cpp" line="588"/>
         <source>register %1: 0..%2</source>
         <translation>Register %1: 0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="602"/>
+        <location filename="../core/device/controller.cpp" line="603"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>Kanal %1: Hysteresemodell: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="616"/>
+        <location filename="../core/device/controller.cpp" line="617"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>Kanal %1: Das Gerät hält ein anderes Hysteresemodell als gesendet (zurückgelesen &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="646"/>
+        <location filename="../core/device/controller.cpp" line="647"/>
         <source>channel %1: position is not a number</source>
         <translation>Kanal %1: Die Position ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="680"/>
-        <location filename="../core/device/controller.cpp" line="720"/>
+        <location filename="../core/device/controller.cpp" line="681"/>
+        <location filename="../core/device/controller.cpp" line="721"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="687"/>
-        <location filename="../core/device/controller.cpp" line="727"/>
+        <location filename="../core/device/controller.cpp" line="688"/>
+        <location filename="../core/device/controller.cpp" line="728"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="753"/>
+        <location filename="../core/device/controller.cpp" line="754"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>Grobachse %1 gibt es nicht: Die Achsen sind 1..%2 (M1 X ... M4 Z)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="779"/>
+        <location filename="../core/device/controller.cpp" line="780"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>Grobachse %1: %2 Schritte sind mehr, als ein Lauf macht (höchstens %3 in jede Richtung)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="834"/>
+        <location filename="../core/device/controller.cpp" line="835"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>Grobachse %1: %2 Hz ist keine Schrittfrequenz (mindestens %3 Hz, höchstens die halbe Servorate)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="848"/>
+        <location filename="../core/device/controller.cpp" line="849"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>Grobachse %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="911"/>
+        <location filename="../core/device/controller.cpp" line="912"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>Grobachse %1: Dieser Controller hat keine wahre Position, die nur der Simulator kennt (SIM:COAR:TRUE?): %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="920"/>
+        <location filename="../core/device/controller.cpp" line="921"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="934"/>
+        <location filename="../core/device/controller.cpp" line="935"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="948"/>
+        <location filename="../core/device/controller.cpp" line="949"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -1893,102 +1893,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="239"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
         <source>at least one target is needed</source>
         <translation>Mindestens ein Ziel ist nötig</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="259"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
         <source>the static intercept must be finite</source>
         <translation>Der statische Achsenabschnitt muss endlich sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="241"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average muss in (0, 1e4] s liegen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="249"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="251"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="253"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
         <source>target %1 is not a number</source>
         <translation>Ziel %1 ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="265"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="293"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
         <source>sending the hysteresis model</source>
         <translation>Senden des Hysteresemodells</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="295"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="299"/>
         <source>switching the hysteresis inverse on</source>
         <translation>Einschalten der Hysterese-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>reading the calibration</source>
         <translation>Lesen der Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="310"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="314"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="312"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="316"/>
         <source>reading the device time</source>
         <translation>Gerätezeit wird gelesen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="334"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="338"/>
         <source>approaching from %1 V</source>
         <translation>Anfahrt von %1 V</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="347"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="351"/>
         <source>positioning at %1 nm</source>
         <translation>Positionieren auf %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="352"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="356"/>
         <source>applying DAC code %1</source>
         <translation>DAC-Code %1 wird angelegt</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="387"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="391"/>
         <source>verification: target %1 of %2</source>
         <translation>Verifikation: Ziel %1 von %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="438"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="442"/>
         <source>switching the hysteresis inverse off</source>
         <translation>Ausschalten der Hysterese-Inversen</translation>
     </message>
@@ -2109,54 +2109,6 @@
         <location filename="../core/link/tcp_link.cpp" line="34"/>
         <source>the controller closed the connection</source>
         <translation>Der Controller hat die Verbindung geschlossen</translation>
-    </message>
-</context>
-<context>
-    <name>piezo::session</name>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
-        <source>rise time [s]</source>
-        <translation>Anstiegszeit [s]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
-        <source>overshoot [%]</source>
-        <translation>Überschwingen [%]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="343"/>
-        <source>undershoot [%]</source>
-        <translation>Unterschwingen [%]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="344"/>
-        <source>settling 2% [s]</source>
-        <translation>Einschwingzeit 2% [s]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="345"/>
-        <source>steady-state error [nm]</source>
-        <translation>Bleibende Regelabweichung [nm]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="346"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="347"/>
-        <source>tracking RMS [% of span]</source>
-        <translation>Folgefehler RMS [% der Spanne]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="348"/>
-        <source>tracking max [% of span]</source>
-        <translation>Folgefehler max. [% der Spanne]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="349"/>
-        <source>max output [V]</source>
-        <translation>Größter Ausgang [V]</translation>
     </message>
 </context>
 <context>
@@ -3051,14 +3003,14 @@
         <location filename="../core/session/run_figures.cpp" line="115"/>
         <location filename="../core/session/run_figures.cpp" line="191"/>
         <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="388"/>
-        <location filename="../core/session/run_figures.cpp" line="408"/>
+        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="411"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="389"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
@@ -3087,7 +3039,7 @@
     <message>
         <location filename="../core/session/run_figures.cpp" line="216"/>
         <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="409"/>
+        <location filename="../core/session/run_figures.cpp" line="412"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
@@ -3208,10 +3160,10 @@
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="298"/>
-        <location filename="../core/session/run_figures.cpp" line="351"/>
-        <location filename="../core/session/run_figures.cpp" line="380"/>
-        <location filename="../core/session/run_figures.cpp" line="396"/>
-        <location filename="../core/session/run_figures.cpp" line="487"/>
+        <location filename="../core/session/run_figures.cpp" line="354"/>
+        <location filename="../core/session/run_figures.cpp" line="383"/>
+        <location filename="../core/session/run_figures.cpp" line="399"/>
+        <location filename="../core/session/run_figures.cpp" line="490"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
@@ -3231,140 +3183,185 @@
         <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
     </message>
     <message>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <source>rise time [s]</source>
+        <translation>Anstiegszeit [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <source>overshoot [%]</source>
+        <translation>Überschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="343"/>
+        <source>undershoot [%]</source>
+        <translation>Unterschwingen [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="344"/>
+        <source>settling 2% [s]</source>
+        <translation>Einschwingzeit 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="346"/>
+        <source>steady-state error [nm]</source>
+        <translation>Bleibende Regelabweichung [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="347"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="349"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>Folgefehler RMS [% der Spanne]</translation>
+    </message>
+    <message>
         <location filename="../core/session/run_figures.cpp" line="351"/>
+        <source>tracking max [% of span]</source>
+        <translation>Folgefehler max. [% der Spanne]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <source>max output [V]</source>
+        <translation>Größter Ausgang [V]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="354"/>
         <source>figure</source>
         <translation>Kennwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="352"/>
-        <location filename="../core/session/run_figures.cpp" line="382"/>
+        <location filename="../core/session/run_figures.cpp" line="355"/>
+        <location filename="../core/session/run_figures.cpp" line="385"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="366"/>
+        <location filename="../core/session/run_figures.cpp" line="369"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>Gemessen über vorhergesagt, um die Ruhelage</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <location filename="../core/session/run_figures.cpp" line="370"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="368"/>
+        <location filename="../core/session/run_figures.cpp" line="371"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="377"/>
+        <location filename="../core/session/run_figures.cpp" line="380"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
         <source>Measured and setpoint</source>
         <translation>Gemessen und Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="394"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="412"/>
+        <location filename="../core/session/run_figures.cpp" line="415"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="413"/>
-        <location filename="../core/session/run_figures.cpp" line="509"/>
+        <location filename="../core/session/run_figures.cpp" line="416"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>The record</source>
         <translation>Die Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="414"/>
-        <location filename="../core/session/run_figures.cpp" line="510"/>
+        <location filename="../core/session/run_figures.cpp" line="417"/>
+        <location filename="../core/session/run_figures.cpp" line="513"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="431"/>
+        <location filename="../core/session/run_figures.cpp" line="434"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>Empfohlen &lt;b&gt;%1&lt;/b&gt;: Fit %2 %, R² %3 % auf %4 Abtastwerten zu %5 s. %6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="442"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>Kein stabiles Modell zu empfehlen, %1 Abtastwerte zu %2 s.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="446"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="446"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="446"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
         <source>validation fit %</source>
         <translation>Validierungs-Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
         <source>validation R² %</source>
         <translation>Validierungs-R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="451"/>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
         <source>remarks</source>
         <translation>Bemerkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="459"/>
         <source>recommended</source>
         <translation>empfohlen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="458"/>
+        <location filename="../core/session/run_figures.cpp" line="461"/>
         <source>unstable</source>
         <translation>instabil</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="460"/>
+        <location filename="../core/session/run_figures.cpp" line="463"/>
         <source>non-minimum-phase</source>
         <translation>nicht minimalphasig</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="472"/>
+        <location filename="../core/session/run_figures.cpp" line="475"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE wie MATLABs compare; danach wird gereiht und empfohlen. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), das Bestimmtheitsmaß: die „fitting rate“ des Artikels, soweit seine Zahlen zeigen. Nach Fit gereiht%1: %2. Nach %3 gereiht: %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="477"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source> (validation)</source>
         <translation> (Validierung)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="484"/>
+        <location filename="../core/session/run_figures.cpp" line="487"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>Die Sprungaufzeichnung und der Ausgang des empfohlenen Modells</translation>
     </message>

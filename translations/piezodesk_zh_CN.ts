@@ -145,170 +145,170 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="160"/>
+        <location filename="../core/device/controller.cpp" line="161"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="167"/>
+        <location filename="../core/device/controller.cpp" line="168"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="174"/>
+        <location filename="../core/device/controller.cpp" line="175"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="239"/>
+        <location filename="../core/device/controller.cpp" line="240"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>%1 个通道的概览：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="277"/>
+        <location filename="../core/device/controller.cpp" line="278"/>
         <source>channel %1: %2</source>
         <translation>通道 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="279"/>
+        <location filename="../core/device/controller.cpp" line="280"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="311"/>
+        <location filename="../core/device/controller.cpp" line="312"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="320"/>
+        <location filename="../core/device/controller.cpp" line="321"/>
         <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
         <translation>通道 %1：参考路径需要 %2 个字符，超出一条命令行的容量（%3）：请减少脉冲</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="337"/>
+        <location filename="../core/device/controller.cpp" line="338"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>通道 %1：无法读回参考路径：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="342"/>
+        <location filename="../core/device/controller.cpp" line="343"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>通道 %1：设备读回的参考路径与发送的不一致</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="384"/>
+        <location filename="../core/device/controller.cpp" line="385"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>通道 %1：设定值不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="401"/>
+        <location filename="../core/device/controller.cpp" line="402"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>通道 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="427"/>
+        <location filename="../core/device/controller.cpp" line="428"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>通道 %1：速度 %2 nm/s 超出 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="431"/>
+        <location filename="../core/device/controller.cpp" line="432"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>通道 %1：加速度 %2 nm/s² 超出 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="436"/>
+        <location filename="../core/device/controller.cpp" line="437"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>通道 %1：到位窗口须为 0..1e5 nm，其时间须为 0..3600 s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="441"/>
-        <location filename="../core/device/controller.cpp" line="498"/>
+        <location filename="../core/device/controller.cpp" line="442"/>
+        <location filename="../core/device/controller.cpp" line="499"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>通道 %1：限位 %2..%3 nm：须满足最小值 &lt; 最大值且在 ±1 mm 以内</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="509"/>
-        <location filename="../core/device/controller.cpp" line="523"/>
-        <location filename="../core/device/controller.cpp" line="529"/>
-        <location filename="../core/device/controller.cpp" line="542"/>
+        <location filename="../core/device/controller.cpp" line="510"/>
+        <location filename="../core/device/controller.cpp" line="524"/>
+        <location filename="../core/device/controller.cpp" line="530"/>
+        <location filename="../core/device/controller.cpp" line="543"/>
         <source>manipulator %1: 1..%2</source>
         <translation>操纵器 %1：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="512"/>
+        <location filename="../core/device/controller.cpp" line="513"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>操纵器 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="553"/>
-        <location filename="../core/device/controller.cpp" line="560"/>
-        <location filename="../core/device/controller.cpp" line="587"/>
+        <location filename="../core/device/controller.cpp" line="554"/>
+        <location filename="../core/device/controller.cpp" line="561"/>
+        <location filename="../core/device/controller.cpp" line="588"/>
         <source>register %1: 0..%2</source>
         <translation>寄存器 %1：0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="602"/>
+        <location filename="../core/device/controller.cpp" line="603"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>通道 %1：迟滞模型：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="616"/>
+        <location filename="../core/device/controller.cpp" line="617"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="646"/>
+        <location filename="../core/device/controller.cpp" line="647"/>
         <source>channel %1: position is not a number</source>
         <translation>通道 %1：位置不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="680"/>
-        <location filename="../core/device/controller.cpp" line="720"/>
+        <location filename="../core/device/controller.cpp" line="681"/>
+        <location filename="../core/device/controller.cpp" line="721"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="687"/>
-        <location filename="../core/device/controller.cpp" line="727"/>
+        <location filename="../core/device/controller.cpp" line="688"/>
+        <location filename="../core/device/controller.cpp" line="728"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="753"/>
+        <location filename="../core/device/controller.cpp" line="754"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>粗调轴 %1 不存在：轴的编号为 1..%2（M1 X ... M4 Z）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="779"/>
+        <location filename="../core/device/controller.cpp" line="780"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>粗调轴 %1：%2 步超出一次运行的步数（每个方向最多 %3 步）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="834"/>
+        <location filename="../core/device/controller.cpp" line="835"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>粗调轴 %1：%2 Hz 不是有效的步进频率（至少 %3 Hz，至多为伺服频率的一半）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="848"/>
+        <location filename="../core/device/controller.cpp" line="849"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>粗调轴 %1：%2 V 超出 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="911"/>
+        <location filename="../core/device/controller.cpp" line="912"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>粗调轴 %1：此控制器没有仅模拟器才有的真实位置（SIM:COAR:TRUE?）：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="920"/>
+        <location filename="../core/device/controller.cpp" line="921"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="934"/>
+        <location filename="../core/device/controller.cpp" line="935"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="948"/>
+        <location filename="../core/device/controller.cpp" line="949"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
@@ -1893,102 +1893,102 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="239"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
         <source>at least one target is needed</source>
         <translation>至少需要一个目标值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
         <source>the static slope must be &gt; 0 counts per code</source>
         <translation>静态斜率必须 &gt; 0 计数/码</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="259"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
         <source>the static intercept must be finite</source>
         <translation>静态截距必须为有限值</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="241"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
         <source>average must be in (0, 1e4] s</source>
         <translation>average 必须在 (0, 1e4] s 之间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="249"/>
         <source>the output range must be &gt; 0 counts</source>
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="247"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="251"/>
         <source>approach hold must be 0..1e4 s</source>
         <translation>趋近保持时间必须为 0..1e4 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="253"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
         <source>target %1 is not a number</source>
         <translation>目标 %1 不是数字</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="262"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="265"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
         <source>target %1 counts is outside the reachable range %2..%3 counts</source>
         <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="293"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
         <source>sending the hysteresis model</source>
         <translation>发送迟滞模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="295"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="299"/>
         <source>switching the hysteresis inverse on</source>
         <translation>开启迟滞逆模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="301"/>
         <source>reading the calibration</source>
         <translation>读取标定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="310"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="314"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="312"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="316"/>
         <source>reading the device time</source>
         <translation>正在读取设备时间</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="334"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="338"/>
         <source>approaching from %1 V</source>
         <translation>从 %1 V 趋近</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="347"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="351"/>
         <source>positioning at %1 nm</source>
         <translation>定位到 %1 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="352"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="356"/>
         <source>applying DAC code %1</source>
         <translation>正在施加 DAC 码 %1</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="387"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="391"/>
         <source>verification: target %1 of %2</source>
         <translation>验证：目标 %1 / %2</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="438"/>
+        <location filename="../core/experiment/sweep_verify.cpp" line="442"/>
         <source>switching the hysteresis inverse off</source>
         <translation>关闭迟滞逆模型</translation>
     </message>
@@ -2109,54 +2109,6 @@
         <location filename="../core/link/tcp_link.cpp" line="34"/>
         <source>the controller closed the connection</source>
         <translation>控制器关闭了连接</translation>
-    </message>
-</context>
-<context>
-    <name>piezo::session</name>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
-        <source>rise time [s]</source>
-        <translation>上升时间 [s]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
-        <source>overshoot [%]</source>
-        <translation>超调量 [%]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="343"/>
-        <source>undershoot [%]</source>
-        <translation>下冲量 [%]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="344"/>
-        <source>settling 2% [s]</source>
-        <translation>调节时间 2% [s]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="345"/>
-        <source>steady-state error [nm]</source>
-        <translation>稳态误差 [nm]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="346"/>
-        <source>IAE</source>
-        <translation>IAE</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="347"/>
-        <source>tracking RMS [% of span]</source>
-        <translation>跟踪均方根误差 [% 跨度]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="348"/>
-        <source>tracking max [% of span]</source>
-        <translation>跟踪最大误差 [% 跨度]</translation>
-    </message>
-    <message>
-        <location filename="../core/session/run_figures.cpp" line="349"/>
-        <source>max output [V]</source>
-        <translation>最大输出 [V]</translation>
     </message>
 </context>
 <context>
@@ -3050,14 +3002,14 @@
         <location filename="../core/session/run_figures.cpp" line="115"/>
         <location filename="../core/session/run_figures.cpp" line="191"/>
         <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="388"/>
-        <location filename="../core/session/run_figures.cpp" line="408"/>
+        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="411"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="389"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
@@ -3086,7 +3038,7 @@
     <message>
         <location filename="../core/session/run_figures.cpp" line="216"/>
         <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="409"/>
+        <location filename="../core/session/run_figures.cpp" line="412"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
@@ -3207,10 +3159,10 @@
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="298"/>
-        <location filename="../core/session/run_figures.cpp" line="351"/>
-        <location filename="../core/session/run_figures.cpp" line="380"/>
-        <location filename="../core/session/run_figures.cpp" line="396"/>
-        <location filename="../core/session/run_figures.cpp" line="487"/>
+        <location filename="../core/session/run_figures.cpp" line="354"/>
+        <location filename="../core/session/run_figures.cpp" line="383"/>
+        <location filename="../core/session/run_figures.cpp" line="399"/>
+        <location filename="../core/session/run_figures.cpp" line="490"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
@@ -3230,140 +3182,185 @@
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <source>rise time [s]</source>
+        <translation>上升时间 [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <source>overshoot [%]</source>
+        <translation>超调量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="343"/>
+        <source>undershoot [%]</source>
+        <translation>下冲量 [%]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="344"/>
+        <source>settling 2% [s]</source>
+        <translation>调节时间 2% [s]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="346"/>
+        <source>steady-state error [nm]</source>
+        <translation>稳态误差 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="347"/>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="349"/>
+        <source>tracking RMS [% of span]</source>
+        <translation>跟踪均方根误差 [% 跨度]</translation>
+    </message>
+    <message>
         <location filename="../core/session/run_figures.cpp" line="351"/>
+        <source>tracking max [% of span]</source>
+        <translation>跟踪最大误差 [% 跨度]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <source>max output [V]</source>
+        <translation>最大输出 [V]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="354"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="352"/>
-        <location filename="../core/session/run_figures.cpp" line="382"/>
+        <location filename="../core/session/run_figures.cpp" line="355"/>
+        <location filename="../core/session/run_figures.cpp" line="385"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="366"/>
+        <location filename="../core/session/run_figures.cpp" line="369"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>测量与预测对比（相对静止位置）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="367"/>
+        <location filename="../core/session/run_figures.cpp" line="370"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="368"/>
+        <location filename="../core/session/run_figures.cpp" line="371"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="377"/>
+        <location filename="../core/session/run_figures.cpp" line="380"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
         <source>Measured and setpoint</source>
         <translation>测量值与设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="394"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="412"/>
+        <location filename="../core/session/run_figures.cpp" line="415"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="413"/>
-        <location filename="../core/session/run_figures.cpp" line="509"/>
+        <location filename="../core/session/run_figures.cpp" line="416"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>The record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="414"/>
-        <location filename="../core/session/run_figures.cpp" line="510"/>
+        <location filename="../core/session/run_figures.cpp" line="417"/>
+        <location filename="../core/session/run_figures.cpp" line="513"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="431"/>
+        <location filename="../core/session/run_figures.cpp" line="434"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="442"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="446"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="446"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="446"/>
+        <location filename="../core/session/run_figures.cpp" line="449"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="447"/>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
         <source>validation fit %</source>
         <translation>验证拟合 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="452"/>
         <source>validation R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="451"/>
+        <location filename="../core/session/run_figures.cpp" line="454"/>
         <source>remarks</source>
         <translation>备注</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="459"/>
         <source>recommended</source>
         <translation>推荐</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="458"/>
+        <location filename="../core/session/run_figures.cpp" line="461"/>
         <source>unstable</source>
         <translation>不稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="460"/>
+        <location filename="../core/session/run_figures.cpp" line="463"/>
         <source>non-minimum-phase</source>
         <translation>非最小相位</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="472"/>
+        <location filename="../core/session/run_figures.cpp" line="475"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="477"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source> (validation)</source>
         <translation>（验证）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="484"/>
+        <location filename="../core/session/run_figures.cpp" line="487"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>阶跃记录与推荐模型的输出</translation>
     </message>

@@ -338,15 +338,18 @@ void describeClosedLoop(RunFigures& f, const QJsonObject& r,
                               .toString()
                               .toHtmlEscaped());
     const std::vector<std::pair<const char*, const char*>> keys{
-        {"rise_time_s", QT_TR_NOOP("rise time [s]")},
-        {"overshoot_percent", QT_TR_NOOP("overshoot [%]")},
-        {"undershoot_percent", QT_TR_NOOP("undershoot [%]")},
-        {"settling_time_s", QT_TR_NOOP("settling 2% [s]")},
-        {"steady_state_error_nm", QT_TR_NOOP("steady-state error [nm]")},
-        {"iae", QT_TR_NOOP("IAE")},
-        {"tracking_rms_percent", QT_TR_NOOP("tracking RMS [% of span]")},
-        {"tracking_max_percent", QT_TR_NOOP("tracking max [% of span]")},
-        {"max_volts", QT_TR_NOOP("max output [V]")}};
+        {"rise_time_s", QT_TRANSLATE_NOOP("piezo::session::RunFigures", "rise time [s]")},
+        {"overshoot_percent", QT_TRANSLATE_NOOP("piezo::session::RunFigures", "overshoot [%]")},
+        {"undershoot_percent", QT_TRANSLATE_NOOP("piezo::session::RunFigures", "undershoot [%]")},
+        {"settling_time_s", QT_TRANSLATE_NOOP("piezo::session::RunFigures", "settling 2% [s]")},
+        {"steady_state_error_nm",
+         QT_TRANSLATE_NOOP("piezo::session::RunFigures", "steady-state error [nm]")},
+        {"iae", QT_TRANSLATE_NOOP("piezo::session::RunFigures", "IAE")},
+        {"tracking_rms_percent",
+         QT_TRANSLATE_NOOP("piezo::session::RunFigures", "tracking RMS [% of span]")},
+        {"tracking_max_percent",
+         QT_TRANSLATE_NOOP("piezo::session::RunFigures", "tracking max [% of span]")},
+        {"max_volts", QT_TRANSLATE_NOOP("piezo::session::RunFigures", "max output [V]")}};
     FigureTable table;
     table.header = {RunFigures::tr("figure"), RunFigures::tr("measured"),
                     RunFigures::tr("predicted")};

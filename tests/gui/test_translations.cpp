@@ -9,9 +9,11 @@
 // symbol or a name (the allowlist below) once paths, file names and device addresses are
 // taken out (they are data).
 #include "control/tuning.h"
+#include "experiment/kinds.h"
 #include "i18n.h"
 #include "ident/model_table.h"
 #include "main_window.h"
+#include "session/run_figures.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
@@ -553,6 +555,19 @@ TEST(Translations, CoresRecommendationAndDesignNotesAreTranslated) {
         const auto r = piezo::control::tunePid(eq1, method, o);
         said << QString::fromStdString(r.note);
     }
+    // A closed-loop run's figure table: its row names are looked up in RunFigures' context.
+    const QJsonObject figures{{QStringLiteral("rise_time_s"), 110.0},
+                              {QStringLiteral("overshoot_percent"), 4.5},
+                              {QStringLiteral("settling_time_s"), 483.0},
+                              {QStringLiteral("max_volts"), 150.0}};
+    const auto run = piezo::session::RunFigures::describe(
+        piezo::experiment::kindName(piezo::experiment::Kind::ClosedLoop),
+        {{QStringLiteral("measured"), figures}, {QStringLiteral("predicted"), figures}}, {});
+    ASSERT_FALSE(run.tables.empty());
+    ASSERT_EQ(run.tables.front().rows.size(), 4u);
+    for (const QStringList& row : run.tables.front().rows)
+        said << row.front();
+    said << run.tables.front().header;
     removeTranslators();
     for (const QString& s : said) {
         EXPECT_FALSE(s.isEmpty());

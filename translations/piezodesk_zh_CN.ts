@@ -845,7 +845,7 @@
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="253"/>
         <source>ascending: each target from the one below it (the paper&apos;s); alternate: from 0 V and from 150 V in turn.</source>
-        <translation>升序：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
+        <translation>自下而上：每个目标从其下方的目标趋近（论文的做法）；交替：轮流从 0 V 和 150 V 趋近。</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="255"/>
@@ -3046,7 +3046,7 @@
         <location filename="../core/session/run_figures.cpp" line="217"/>
         <location filename="../core/session/run_figures.cpp" line="222"/>
         <source>ascending</source>
-        <translation>升序</translation>
+        <translation>上升支</translation>
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="218"/>
@@ -5909,7 +5909,7 @@ t = %3 s</translation>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="37"/>
         <source>ascending</source>
-        <translation>升序</translation>
+        <translation>自下而上</translation>
     </message>
     <message>
         <location filename="../ui/widgets/parameter_form.cpp" line="38"/>

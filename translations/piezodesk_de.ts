@@ -452,67 +452,67 @@
 <context>
     <name>piezo::device::DeviceClient</name>
     <message>
-        <location filename="../core/device/device_client.cpp" line="64"/>
+        <location filename="../core/device/device_client.cpp" line="66"/>
         <source>cannot connect to %1: %2</source>
         <translation>Keine Verbindung zu %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="72"/>
+        <location filename="../core/device/device_client.cpp" line="74"/>
         <source>%1 did not identify itself: %2</source>
         <translation>%1 hat sich nicht identifiziert: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="78"/>
+        <location filename="../core/device/device_client.cpp" line="80"/>
         <source>reconnected to %1</source>
         <translation>Wieder verbunden mit %1</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="103"/>
+        <location filename="../core/device/device_client.cpp" line="105"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="120"/>
+        <location filename="../core/device/device_client.cpp" line="122"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="143"/>
+        <location filename="../core/device/device_client.cpp" line="145"/>
         <source>unexpected data from the controller ignored</source>
         <translation>Unerwartete Daten vom Controller ignoriert</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="154"/>
+        <location filename="../core/device/device_client.cpp" line="156"/>
         <source>malformed binary block</source>
         <translation>Fehlerhafter Binärblock</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="172"/>
+        <location filename="../core/device/device_client.cpp" line="174"/>
         <source>%1: the controller gave no verdict (not authenticated?)</source>
         <translation>%1: Der Controller gab keine Rückmeldung (nicht authentifiziert?)</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="183"/>
-        <source>controller event: %1</source>
-        <translation>Controller-Ereignis: %1</translation>
+        <location filename="../core/device/device_client.cpp" line="188"/>
+        <source>controller: %1 (event %2)</source>
+        <translation>Controller: %1 (Ereignis %2)</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="187"/>
+        <location filename="../core/device/device_client.cpp" line="192"/>
         <source>%1 refused: %2</source>
         <translation>%1 abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="193"/>
+        <location filename="../core/device/device_client.cpp" line="198"/>
         <source>%1: unexpected verdict &apos;%2&apos;</source>
         <translation>%1: unerwartete Rückmeldung „%2“</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="204"/>
+        <location filename="../core/device/device_client.cpp" line="209"/>
         <source>no answer to &apos;%1&apos; within %2 ms</source>
         <translation>Keine Antwort auf „%1“ innerhalb von %2 ms</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="220"/>
+        <location filename="../core/device/device_client.cpp" line="225"/>
         <source>link to %1 lost: %2</source>
         <translation>Verbindung zu %1 verloren: %2</translation>
     </message>
@@ -2119,114 +2119,114 @@
         <translation>Grobachse %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="75"/>
+        <location filename="../core/session/app_session.cpp" line="76"/>
         <source>connecting to %1</source>
         <translation>Verbinde mit %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="102"/>
+        <location filename="../core/session/app_session.cpp" line="103"/>
         <source>%1: the link was lost during the run of %2 steps (the controller&apos;s watchdog stops it)</source>
         <translation>%1: Die Verbindung ging während des Laufs von %2 Schritten verloren (der Watchdog des Controllers hält ihn an)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="110"/>
+        <location filename="../core/session/app_session.cpp" line="111"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>Verbindung zu %1 verloren: Neuverbindung läuft (der Watchdog des Geräts fährt seine Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="114"/>
+        <location filename="../core/session/app_session.cpp" line="115"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="116"/>
+        <location filename="../core/session/app_session.cpp" line="117"/>
         <source>connected: %1</source>
         <translation>verbunden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="123"/>
+        <location filename="../core/session/app_session.cpp" line="124"/>
         <source>at connection</source>
         <translation>beim Verbinden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="139"/>
+        <location filename="../core/session/app_session.cpp" line="140"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>Nur lesen: Ein anderer Rechner hat die Steuerung des Controllers</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="151"/>
+        <location filename="../core/session/app_session.cpp" line="152"/>
         <source>not connected: %1 V not sent</source>
         <translation>Nicht verbunden: %1 V nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="840"/>
-        <location filename="../core/session/app_session.cpp" line="862"/>
+        <location filename="../core/session/app_session.cpp" line="154"/>
+        <location filename="../core/session/app_session.cpp" line="841"/>
+        <location filename="../core/session/app_session.cpp" line="863"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="158"/>
+        <location filename="../core/session/app_session.cpp" line="159"/>
         <source>channel %1 set to %2 V</source>
         <translation>Kanal %1 auf %2 V gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="160"/>
+        <location filename="../core/session/app_session.cpp" line="161"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>Kanal %1: %2 V abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="171"/>
+        <location filename="../core/session/app_session.cpp" line="172"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>NOT-AUS: alle Ausgänge auf 0 V gefahren</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="172"/>
+        <location filename="../core/session/app_session.cpp" line="173"/>
         <source>emergency stop failed: %1</source>
         <translation>Not-Aus fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="251"/>
+        <location filename="../core/session/app_session.cpp" line="252"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>Kanal %1: Der Rekorder hat %2 Aufzeichnungen verloren (eine Lücke in der Kurve)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="287"/>
+        <location filename="../core/session/app_session.cpp" line="288"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>Kanal %1: Der Controller wurde neu gestartet (seine Uhr ging von %2 s auf %3 s zurück); die Kurve beginnt neu</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="299"/>
+        <location filename="../core/session/app_session.cpp" line="300"/>
         <source>after the restart</source>
         <translation>nach dem Neustart</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="334"/>
+        <location filename="../core/session/app_session.cpp" line="335"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="354"/>
+        <location filename="../core/session/app_session.cpp" line="355"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="465"/>
+        <location filename="../core/session/app_session.cpp" line="466"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="468"/>
+        <location filename="../core/session/app_session.cpp" line="469"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="478"/>
+        <location filename="../core/session/app_session.cpp" line="479"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="487"/>
+        <location filename="../core/session/app_session.cpp" line="488"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -2234,349 +2234,349 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="438"/>
+        <location filename="../core/session/app_session.cpp" line="439"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="265"/>
+        <location filename="../core/session/app_session.cpp" line="266"/>
         <source>%1 records/s of channels %2, as asked</source>
         <translation>%1 Datensätze/s der Kanäle %2, wie verlangt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="409"/>
+        <location filename="../core/session/app_session.cpp" line="410"/>
         <source>switching the PI inverse on</source>
         <translation>Einschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="410"/>
+        <location filename="../core/session/app_session.cpp" line="411"/>
         <source>switching the PI inverse off</source>
         <translation>Ausschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="427"/>
+        <location filename="../core/session/app_session.cpp" line="428"/>
         <source>the inverse&apos;s cascade form</source>
         <translation>die Kaskadenform der Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="428"/>
+        <location filename="../core/session/app_session.cpp" line="429"/>
         <source>the inverse&apos;s feedforward form</source>
         <translation>die Vorsteuerungsform der Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="443"/>
+        <location filename="../core/session/app_session.cpp" line="444"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="451"/>
+        <location filename="../core/session/app_session.cpp" line="452"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="455"/>
+        <location filename="../core/session/app_session.cpp" line="456"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="490"/>
+        <location filename="../core/session/app_session.cpp" line="491"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="521"/>
+        <location filename="../core/session/app_session.cpp" line="522"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="532"/>
+        <location filename="../core/session/app_session.cpp" line="533"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="533"/>
+        <location filename="../core/session/app_session.cpp" line="534"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="547"/>
+        <location filename="../core/session/app_session.cpp" line="548"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="568"/>
+        <location filename="../core/session/app_session.cpp" line="569"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="570"/>
+        <location filename="../core/session/app_session.cpp" line="571"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="571"/>
+        <location filename="../core/session/app_session.cpp" line="572"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="573"/>
+        <location filename="../core/session/app_session.cpp" line="574"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="575"/>
+        <location filename="../core/session/app_session.cpp" line="576"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="576"/>
+        <location filename="../core/session/app_session.cpp" line="577"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="579"/>
-        <location filename="../core/session/app_session.cpp" line="583"/>
+        <location filename="../core/session/app_session.cpp" line="580"/>
+        <location filename="../core/session/app_session.cpp" line="584"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="580"/>
+        <location filename="../core/session/app_session.cpp" line="581"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="581"/>
+        <location filename="../core/session/app_session.cpp" line="582"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="584"/>
+        <location filename="../core/session/app_session.cpp" line="585"/>
         <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
         <translation>die Inverse läuft in der Kaskadenform, nicht in der Vorsteuerungsform, für die der Entwurf gemacht ist</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="666"/>
+        <location filename="../core/session/app_session.cpp" line="667"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="670"/>
+        <location filename="../core/session/app_session.cpp" line="671"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="680"/>
+        <location filename="../core/session/app_session.cpp" line="681"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="723"/>
+        <location filename="../core/session/app_session.cpp" line="724"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="725"/>
+        <location filename="../core/session/app_session.cpp" line="726"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="747"/>
+        <location filename="../core/session/app_session.cpp" line="748"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="765"/>
+        <location filename="../core/session/app_session.cpp" line="766"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="770"/>
+        <location filename="../core/session/app_session.cpp" line="771"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="772"/>
+        <location filename="../core/session/app_session.cpp" line="773"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="775"/>
+        <location filename="../core/session/app_session.cpp" line="776"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="777"/>
+        <location filename="../core/session/app_session.cpp" line="778"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="838"/>
+        <location filename="../core/session/app_session.cpp" line="839"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="847"/>
+        <location filename="../core/session/app_session.cpp" line="848"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="851"/>
+        <location filename="../core/session/app_session.cpp" line="852"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="859"/>
+        <location filename="../core/session/app_session.cpp" line="860"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="874"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="875"/>
+        <location filename="../core/session/app_session.cpp" line="876"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="892"/>
+        <location filename="../core/session/app_session.cpp" line="893"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="901"/>
+        <location filename="../core/session/app_session.cpp" line="902"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="902"/>
+        <location filename="../core/session/app_session.cpp" line="903"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="907"/>
+        <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="910"/>
+        <location filename="../core/session/app_session.cpp" line="911"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1043"/>
+        <location filename="../core/session/app_session.cpp" line="1044"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1048"/>
+        <location filename="../core/session/app_session.cpp" line="1049"/>
         <source>%1 V</source>
         <translation>%1 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1054"/>
+        <location filename="../core/session/app_session.cpp" line="1055"/>
         <source>%1 steps at %2</source>
         <translation>%1 macht Schritte mit %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1055"/>
+        <location filename="../core/session/app_session.cpp" line="1056"/>
         <source>%1: %2 refused: %3</source>
         <translation>%1: %2 abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="909"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="940"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="942"/>
+        <location filename="../core/session/app_session.cpp" line="943"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="945"/>
         <location filename="../core/session/app_session.cpp" line="946"/>
+        <location filename="../core/session/app_session.cpp" line="947"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="957"/>
+        <location filename="../core/session/app_session.cpp" line="958"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="975"/>
+        <location filename="../core/session/app_session.cpp" line="976"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="987"/>
+        <location filename="../core/session/app_session.cpp" line="988"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="991"/>
+        <location filename="../core/session/app_session.cpp" line="992"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1002"/>
+        <location filename="../core/session/app_session.cpp" line="1003"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1020"/>
+        <location filename="../core/session/app_session.cpp" line="1021"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1023"/>
+        <location filename="../core/session/app_session.cpp" line="1024"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1037"/>
+        <location filename="../core/session/app_session.cpp" line="1038"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1033"/>
+        <location filename="../core/session/app_session.cpp" line="1034"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1144"/>
+        <location filename="../core/session/app_session.cpp" line="1145"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1149"/>
+        <location filename="../core/session/app_session.cpp" line="1150"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1152"/>
+        <location filename="../core/session/app_session.cpp" line="1153"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1155"/>
+        <location filename="../core/session/app_session.cpp" line="1156"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1159"/>
+        <location filename="../core/session/app_session.cpp" line="1160"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1167"/>
+        <location filename="../core/session/app_session.cpp" line="1168"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>

@@ -452,67 +452,67 @@
 <context>
     <name>piezo::device::DeviceClient</name>
     <message>
-        <location filename="../core/device/device_client.cpp" line="64"/>
+        <location filename="../core/device/device_client.cpp" line="66"/>
         <source>cannot connect to %1: %2</source>
         <translation>无法连接到 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="72"/>
+        <location filename="../core/device/device_client.cpp" line="74"/>
         <source>%1 did not identify itself: %2</source>
         <translation>%1 未返回身份标识：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="78"/>
+        <location filename="../core/device/device_client.cpp" line="80"/>
         <source>reconnected to %1</source>
         <translation>已重新连接到 %1</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="103"/>
+        <location filename="../core/device/device_client.cpp" line="105"/>
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="120"/>
+        <location filename="../core/device/device_client.cpp" line="122"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="143"/>
+        <location filename="../core/device/device_client.cpp" line="145"/>
         <source>unexpected data from the controller ignored</source>
         <translation>已忽略来自控制器的意外数据</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="154"/>
+        <location filename="../core/device/device_client.cpp" line="156"/>
         <source>malformed binary block</source>
         <translation>二进制数据块格式错误</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="172"/>
+        <location filename="../core/device/device_client.cpp" line="174"/>
         <source>%1: the controller gave no verdict (not authenticated?)</source>
         <translation>%1：控制器未给出结论（未认证？）</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="183"/>
-        <source>controller event: %1</source>
-        <translation>控制器事件：%1</translation>
+        <location filename="../core/device/device_client.cpp" line="188"/>
+        <source>controller: %1 (event %2)</source>
+        <translation>控制器：%1（事件 %2）</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="187"/>
+        <location filename="../core/device/device_client.cpp" line="192"/>
         <source>%1 refused: %2</source>
         <translation>%1 被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="193"/>
+        <location filename="../core/device/device_client.cpp" line="198"/>
         <source>%1: unexpected verdict &apos;%2&apos;</source>
         <translation>%1：意外的结论“%2”</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="204"/>
+        <location filename="../core/device/device_client.cpp" line="209"/>
         <source>no answer to &apos;%1&apos; within %2 ms</source>
         <translation>%2 ms 内未收到对“%1”的应答</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="220"/>
+        <location filename="../core/device/device_client.cpp" line="225"/>
         <source>link to %1 lost: %2</source>
         <translation>到 %1 的链路中断：%2</translation>
     </message>
@@ -2119,463 +2119,463 @@
         <translation>粗调轴 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="75"/>
+        <location filename="../core/session/app_session.cpp" line="76"/>
         <source>connecting to %1</source>
         <translation>正在连接到 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="102"/>
+        <location filename="../core/session/app_session.cpp" line="103"/>
         <source>%1: the link was lost during the run of %2 steps (the controller&apos;s watchdog stops it)</source>
         <translation>%1：%2 步的运行期间链路中断（控制器的看门狗会将其停止）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="110"/>
+        <location filename="../core/session/app_session.cpp" line="111"/>
         <source>link to %1 lost: reconnecting (the device&apos;s watchdog ramps its outputs to 0 V)</source>
         <translation>到 %1 的链路中断：正在重新连接（设备的看门狗将其输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="114"/>
+        <location filename="../core/session/app_session.cpp" line="115"/>
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="116"/>
+        <location filename="../core/session/app_session.cpp" line="117"/>
         <source>connected: %1</source>
         <translation>已连接：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="123"/>
+        <location filename="../core/session/app_session.cpp" line="124"/>
         <source>at connection</source>
         <translation>连接时</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="139"/>
+        <location filename="../core/session/app_session.cpp" line="140"/>
         <source>read-only: another host holds control of the controller</source>
         <translation>只读：另一台主机持有控制器的控制权</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="151"/>
+        <location filename="../core/session/app_session.cpp" line="152"/>
         <source>not connected: %1 V not sent</source>
         <translation>未连接：%1 V 未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="153"/>
-        <location filename="../core/session/app_session.cpp" line="840"/>
-        <location filename="../core/session/app_session.cpp" line="862"/>
+        <location filename="../core/session/app_session.cpp" line="154"/>
+        <location filename="../core/session/app_session.cpp" line="841"/>
+        <location filename="../core/session/app_session.cpp" line="863"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="158"/>
+        <location filename="../core/session/app_session.cpp" line="159"/>
         <source>channel %1 set to %2 V</source>
         <translation>通道 %1 设为 %2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="160"/>
+        <location filename="../core/session/app_session.cpp" line="161"/>
         <source>channel %1: %2 V refused: %3</source>
         <translation>通道 %1：%2 V 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="171"/>
+        <location filename="../core/session/app_session.cpp" line="172"/>
         <source>EMERGENCY STOP: every output ramped to 0 V</source>
         <translation>急停：所有输出已斜坡降至 0 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="172"/>
+        <location filename="../core/session/app_session.cpp" line="173"/>
         <source>emergency stop failed: %1</source>
         <translation>急停失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="251"/>
+        <location filename="../core/session/app_session.cpp" line="252"/>
         <source>channel %1: the recorder lost %2 records (a gap in the trace)</source>
         <translation>通道 %1：记录器丢失了 %2 条记录（曲线中出现间隙）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="287"/>
+        <location filename="../core/session/app_session.cpp" line="288"/>
         <source>channel %1: the controller restarted (its clock went back from %2 s to %3 s); the trace starts again</source>
         <translation>通道 %1：控制器已重启（其时钟从 %2 s 回到 %3 s）；曲线重新开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="299"/>
+        <location filename="../core/session/app_session.cpp" line="300"/>
         <source>after the restart</source>
         <translation>重启后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="334"/>
+        <location filename="../core/session/app_session.cpp" line="335"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="354"/>
+        <location filename="../core/session/app_session.cpp" line="355"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="465"/>
+        <location filename="../core/session/app_session.cpp" line="466"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="468"/>
+        <location filename="../core/session/app_session.cpp" line="469"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="478"/>
+        <location filename="../core/session/app_session.cpp" line="479"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="487"/>
+        <location filename="../core/session/app_session.cpp" line="488"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="438"/>
+        <location filename="../core/session/app_session.cpp" line="439"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="265"/>
+        <location filename="../core/session/app_session.cpp" line="266"/>
         <source>%1 records/s of channels %2, as asked</source>
         <translation>通道 %2 每秒 %1 条记录，按要求</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="409"/>
+        <location filename="../core/session/app_session.cpp" line="410"/>
         <source>switching the PI inverse on</source>
         <translation>打开 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="410"/>
+        <location filename="../core/session/app_session.cpp" line="411"/>
         <source>switching the PI inverse off</source>
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="427"/>
+        <location filename="../core/session/app_session.cpp" line="428"/>
         <source>the inverse&apos;s cascade form</source>
         <translation>逆模型的级联形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="428"/>
+        <location filename="../core/session/app_session.cpp" line="429"/>
         <source>the inverse&apos;s feedforward form</source>
         <translation>逆模型的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="443"/>
+        <location filename="../core/session/app_session.cpp" line="444"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="451"/>
+        <location filename="../core/session/app_session.cpp" line="452"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="455"/>
+        <location filename="../core/session/app_session.cpp" line="456"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="490"/>
+        <location filename="../core/session/app_session.cpp" line="491"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="521"/>
+        <location filename="../core/session/app_session.cpp" line="522"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="532"/>
+        <location filename="../core/session/app_session.cpp" line="533"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="533"/>
+        <location filename="../core/session/app_session.cpp" line="534"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="547"/>
+        <location filename="../core/session/app_session.cpp" line="548"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="568"/>
+        <location filename="../core/session/app_session.cpp" line="569"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="570"/>
+        <location filename="../core/session/app_session.cpp" line="571"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="571"/>
+        <location filename="../core/session/app_session.cpp" line="572"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="573"/>
+        <location filename="../core/session/app_session.cpp" line="574"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="575"/>
+        <location filename="../core/session/app_session.cpp" line="576"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="576"/>
+        <location filename="../core/session/app_session.cpp" line="577"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="579"/>
-        <location filename="../core/session/app_session.cpp" line="583"/>
+        <location filename="../core/session/app_session.cpp" line="580"/>
+        <location filename="../core/session/app_session.cpp" line="584"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="580"/>
+        <location filename="../core/session/app_session.cpp" line="581"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="581"/>
+        <location filename="../core/session/app_session.cpp" line="582"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="584"/>
+        <location filename="../core/session/app_session.cpp" line="585"/>
         <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
         <translation>逆模型以级联形式运行，而非该设计所针对的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="666"/>
+        <location filename="../core/session/app_session.cpp" line="667"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="670"/>
+        <location filename="../core/session/app_session.cpp" line="671"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="680"/>
+        <location filename="../core/session/app_session.cpp" line="681"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="723"/>
+        <location filename="../core/session/app_session.cpp" line="724"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="725"/>
+        <location filename="../core/session/app_session.cpp" line="726"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="747"/>
+        <location filename="../core/session/app_session.cpp" line="748"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="765"/>
+        <location filename="../core/session/app_session.cpp" line="766"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="770"/>
+        <location filename="../core/session/app_session.cpp" line="771"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="772"/>
+        <location filename="../core/session/app_session.cpp" line="773"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="775"/>
+        <location filename="../core/session/app_session.cpp" line="776"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="777"/>
+        <location filename="../core/session/app_session.cpp" line="778"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="838"/>
+        <location filename="../core/session/app_session.cpp" line="839"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="847"/>
+        <location filename="../core/session/app_session.cpp" line="848"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="851"/>
+        <location filename="../core/session/app_session.cpp" line="852"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="859"/>
+        <location filename="../core/session/app_session.cpp" line="860"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="873"/>
+        <location filename="../core/session/app_session.cpp" line="874"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="875"/>
+        <location filename="../core/session/app_session.cpp" line="876"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="892"/>
+        <location filename="../core/session/app_session.cpp" line="893"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="901"/>
+        <location filename="../core/session/app_session.cpp" line="902"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="902"/>
+        <location filename="../core/session/app_session.cpp" line="903"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="907"/>
+        <location filename="../core/session/app_session.cpp" line="908"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="910"/>
+        <location filename="../core/session/app_session.cpp" line="911"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1043"/>
+        <location filename="../core/session/app_session.cpp" line="1044"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1048"/>
+        <location filename="../core/session/app_session.cpp" line="1049"/>
         <source>%1 V</source>
         <translation>%1 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1054"/>
+        <location filename="../core/session/app_session.cpp" line="1055"/>
         <source>%1 steps at %2</source>
         <translation>%1 以 %2 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1055"/>
+        <location filename="../core/session/app_session.cpp" line="1056"/>
         <source>%1: %2 refused: %3</source>
         <translation>%1：%2 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="909"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="940"/>
+        <location filename="../core/session/app_session.cpp" line="941"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="942"/>
+        <location filename="../core/session/app_session.cpp" line="943"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="945"/>
         <location filename="../core/session/app_session.cpp" line="946"/>
+        <location filename="../core/session/app_session.cpp" line="947"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="957"/>
+        <location filename="../core/session/app_session.cpp" line="958"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="975"/>
+        <location filename="../core/session/app_session.cpp" line="976"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="987"/>
+        <location filename="../core/session/app_session.cpp" line="988"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="991"/>
+        <location filename="../core/session/app_session.cpp" line="992"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1002"/>
+        <location filename="../core/session/app_session.cpp" line="1003"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1020"/>
+        <location filename="../core/session/app_session.cpp" line="1021"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1023"/>
+        <location filename="../core/session/app_session.cpp" line="1024"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1037"/>
+        <location filename="../core/session/app_session.cpp" line="1038"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1033"/>
+        <location filename="../core/session/app_session.cpp" line="1034"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1144"/>
+        <location filename="../core/session/app_session.cpp" line="1145"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1149"/>
+        <location filename="../core/session/app_session.cpp" line="1150"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1152"/>
+        <location filename="../core/session/app_session.cpp" line="1153"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1155"/>
+        <location filename="../core/session/app_session.cpp" line="1156"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1159"/>
+        <location filename="../core/session/app_session.cpp" line="1160"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1167"/>
+        <location filename="../core/session/app_session.cpp" line="1168"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>

@@ -1,5 +1,7 @@
 #include "device/device_client.h"
 
+#include "protocol/scpi_error.h"
+
 #include <QRegularExpression>
 
 #include <algorithm>
@@ -180,7 +182,10 @@ void DeviceClient::applyWriteVerdict(const QString& command, Reply& r) {
         const int code = m.captured(1).toInt();
         const QString text = QStringLiteral("%1,\"%2\"").arg(code).arg(m.captured(2));
         if (code > 0) {
-            Q_EMIT message(tr("controller event: %1").arg(text));
+            using protocol::ScpiError;
+            const bool notice = code == static_cast<int>(ScpiError::MoveArrived) ||
+                                code == static_cast<int>(ScpiError::StateRecalled);
+            Q_EMIT message(tr("controller: %1 (event %2)").arg(m.captured(2)).arg(code), notice);
         } else if (code < 0 && r.deviceError == 0) {
             r.deviceError = code;
             r.ok = false;

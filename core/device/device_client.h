@@ -74,8 +74,10 @@ public:
 
 Q_SIGNALS:
     void stateChanged(piezo::device::DeviceClient::State state);
-    /// A problem worth showing the operator (non-modal): refused command, lost link...
-    void message(const QString& text);
+    /// A problem worth showing the operator (non-modal): refused command, lost link...;
+    /// `notice` for a controller event that reports what went as asked (a move on
+    /// target, a stored state recalled at start).
+    void message(const QString& text, bool notice = false);
     /// Every command as it goes out on the link (for tests and a traffic view).
     void sent(const QString& command, bool isWrite);
 

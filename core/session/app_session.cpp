@@ -44,8 +44,9 @@ AppSession::AppSession(QObject* parent) : QObject(parent) {
     for (auto& b : buffers_)
         b = std::make_unique<data::SampleBuffer>(1u << 20);  // 17 min at 1 kHz, grown lazily
     connect(&client_, &device::DeviceClient::stateChanged, this, &AppSession::onStateChanged);
-    connect(&client_, &device::DeviceClient::message, this,
-            [this](const QString& m) { log(m, Event::Level::Warning); });
+    connect(&client_, &device::DeviceClient::message, this, [this](const QString& m, bool notice) {
+        log(m, notice ? Event::Level::Info : Event::Level::Warning);
+    });
     statusTimer_.setInterval(kStatusPeriodMs);
     connect(&statusTimer_, &QTimer::timeout, this, &AppSession::pollStatus);
     coarseTimer_.setInterval(kCoarsePollMs);

@@ -198,6 +198,15 @@ TEST(Positioner, GoToRetractsZFirstAndTheEmergencyStopEndsIt) {
     EXPECT_NEAR(f.session.status(1).setpointNm, 2000, 1e-6);
     EXPECT_NEAR(f.session.status(2).setpointNm, 500, 1e-6);
     EXPECT_NEAR(f.session.status(3).setpointNm, 2500, 1e-6);
+    // The controller's arrivals reach the event log as plain notices, not warnings.
+    const auto& events = f.session.events();
+    const auto onTarget = std::find_if(events.begin(), events.end(), [](const auto& e) {
+        return e.text.startsWith(QStringLiteral("controller: On target; channel 3 (M1 Z)"));
+    });
+    ASSERT_NE(onTarget, events.end());
+    EXPECT_TRUE(onTarget->text.endsWith(QStringLiteral("(event 203)")))
+        << onTarget->text.toStdString();
+    EXPECT_EQ(onTarget->level, piezo::session::Event::Level::Info);
 
     // A go-to ended by the emergency stop says so; the loops open, the outputs go to 0 V.
     ended = false;

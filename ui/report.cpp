@@ -102,10 +102,10 @@ std::unique_ptr<QwtPlot> reportPlot(const session::Figure& figure, const QString
     session::Figure wide = figure;
     wide.maxXTicks = 8;
     drawFigure(plot.get(), wide);
-    // The legend inside the canvas, top right: a legend widget beside the canvas is laid
-    // out only once shown, and a plot on paper never is.
+    // The legend inside the canvas, in the corner where it hides the least data: a legend
+    // widget beside the canvas is laid out only once shown, and a plot on paper never is.
     auto* legend = new QwtPlotLegendItem;
-    legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
+    legend->setAlignmentInCanvas(figure.emptiestCorner());
     legend->setMaxColumns(4);
     legend->setBackgroundMode(QwtPlotLegendItem::LegendBackground);
     legend->setBackgroundBrush(QColor(255, 255, 255, 220));

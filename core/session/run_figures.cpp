@@ -148,7 +148,10 @@ AxisRange Figure::xRange() const {
             lo = std::min(lo, m.value);
             hi = std::max(hi, m.value);
         }
-    return widened(lo, hi, 0.02);
+    const bool symbols = std::any_of(series.begin(), series.end(), [](const FigureSeries& s) {
+        return s.style == FigureSeries::Style::Dots || s.style == FigureSeries::Style::Sticks;
+    });
+    return widened(lo, hi, symbols ? 0.06 : 0.02);
 }
 
 AxisRange Figure::yRange() const {
@@ -165,6 +168,47 @@ AxisRange Figure::yRange() const {
             hi = std::max(hi, m.value);
         }
     return widened(lo, hi, 0.05);
+}
+
+Qt::Alignment Figure::emptiestCorner() const {
+    // A legend of a few entries covers about a third of the width and a quarter of the
+    // height of a report's plot.
+    constexpr double kWidth = 0.35, kHeight = 0.28;
+    constexpr int kSteps = 16;  // points sampled along a segment or a stem
+    const AxisRange x = xRange(), y = yRange();
+    const Qt::Alignment corners[] = {Qt::AlignTop | Qt::AlignRight, Qt::AlignTop | Qt::AlignLeft,
+                                     Qt::AlignBottom | Qt::AlignRight,
+                                     Qt::AlignBottom | Qt::AlignLeft};
+    std::size_t hidden[4] = {0, 0, 0, 0};
+    auto count = [&](double px, double py) {
+        const double u = (px - x.lo) / (x.hi - x.lo), v = (py - y.lo) / (y.hi - y.lo);
+        const bool right = u >= 1 - kWidth, left = u <= kWidth;
+        const bool top = v >= 1 - kHeight, bottom = v <= kHeight;
+        hidden[0] += top && right;
+        hidden[1] += top && left;
+        hidden[2] += bottom && right;
+        hidden[3] += bottom && left;
+    };
+    for (const FigureSeries& s : series) {
+        const std::size_t n = std::min(s.x.size(), s.y.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
+                continue;
+            count(s.x[i], s.y[i]);
+            const bool line =
+                s.style == FigureSeries::Style::Line || s.style == FigureSeries::Style::Steps;
+            for (int k = 1; k < kSteps; ++k) {
+                const double f = double(k) / kSteps;
+                if (s.style == FigureSeries::Style::Sticks)
+                    count(s.x[i], s.y[i] * f);
+                else if (line && i + 1 < n && std::isfinite(s.x[i + 1]) &&
+                         std::isfinite(s.y[i + 1]))
+                    count(s.x[i] + (s.x[i + 1] - s.x[i]) * f, s.y[i] + (s.y[i + 1] - s.y[i]) * f);
+            }
+        }
+    }
+    const std::size_t best = std::min_element(std::begin(hidden), std::end(hidden)) - hidden;
+    return corners[best];
 }
 
 namespace {

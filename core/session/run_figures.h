@@ -62,10 +62,15 @@ struct Figure {
     std::vector<FigureMarker> markers;
 
     bool hasData() const;
-    /// Every series' x and the vertical markers, widened by 2 % (a constant: +-0.5).
+    /// Every series' x and the vertical markers, widened by 2 % (a constant: +-0.5), or
+    /// by 6 % when a series draws symbols (dots, sticks), so that none sits on the border.
     AxisRange xRange() const;
     /// Every series' y and the horizontal markers, widened by 5 % (a constant: +-0.5).
     AxisRange yRange() const;
+    /// The corner of the ranges above where a legend hides the fewest points of the
+    /// series (each line sampled along its segments, each stick along its stem): top
+    /// right unless data is there, then top left, bottom right, bottom left.
+    Qt::Alignment emptiestCorner() const;
 };
 
 struct FigureTable {

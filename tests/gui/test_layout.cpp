@@ -9,6 +9,7 @@
 #include "pages/identification_page.h"
 #include "pages/tuning_page.h"
 #include "plots/live_view.h"
+#include "plots/plot_tools.h"
 #include "support/wait.h"
 #include "widgets/online_model_panel.h"
 #include "widgets/output_panel.h"
@@ -38,6 +39,7 @@
 #include <qwt_scale_div.h>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_map.h>
+#include <qwt_scale_widget.h>
 #include <qwt_text.h>
 
 #include <gtest/gtest.h>
@@ -160,6 +162,29 @@ QStringList crowdedTicks(QwtPlot* p, const QString& page) {
     return out;
 }
 
+// Axis titles longer than their axis ("i [codes" on a short plot), as "page: plot, axis:
+// 'title' needs W px of L".
+QStringList clippedAxisTitles(QwtPlot* p, const QString& page) {
+    QStringList out;
+    for (QwtAxisId axis :
+         {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft), QwtAxisId(QwtAxis::YRight)}) {
+        const QwtText title = p->axisTitle(axis);
+        if (!p->isAxisVisible(axis) || title.isEmpty())
+            continue;
+        const int need = QFontMetrics(title.font()).horizontalAdvance(title.text());
+        const int length =
+            axis == QwtAxis::XBottom ? p->axisWidget(axis)->width() : p->axisWidget(axis)->height();
+        if (need > length)
+            out << QStringLiteral("%1: %2, axis %3: '%4' needs %5 px of %6")
+                       .arg(page, p->objectName().isEmpty() ? p->accessibleName() : p->objectName())
+                       .arg(static_cast<int>(axis))
+                       .arg(title.text())
+                       .arg(need)
+                       .arg(length);
+    }
+    return out;
+}
+
 }  // namespace
 
 TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
@@ -196,7 +221,7 @@ TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
             if (p->isVisible()) {
                 EXPECT_GE(p->canvas()->height(), 40)
                     << name.toStdString() << ": " << p->accessibleName().toStdString();
-                problems << crowdedTicks(p, name);
+                problems << crowdedTicks(p, name) << clippedAxisTitles(p, name);
             }
         }
     }
@@ -205,6 +230,33 @@ TEST(Layout, EveryPageFitsTheWindowWithoutClippedTextAndReadablePlots) {
     EXPECT_EQ(shot.width(), qRound(1280 * dpr));
     problems.removeDuplicates();
     EXPECT_TRUE(problems.isEmpty()) << problems.join('\n').toStdString();
+}
+
+// An axis title on a plot too short for it keeps its unit ("position ab… [counts]", or
+// "[counts]" alone), and comes back whole when the plot grows.
+TEST(Layout, AxisTitlesShortenToWhatTheirAxisHoldsAndKeepTheirUnit) {
+    QwtPlot plot;
+    const QString full = QStringLiteral("position about rest [counts]");
+    piezo::ui::setupPlot(&plot, QStringLiteral("time [s]"), full, QStringLiteral("s"),
+                         QStringLiteral("counts"));
+    plot.setAxisScale(QwtAxis::YLeft, 0, 40000);
+    auto shownAt = [&](int height) {
+        plot.resize(400, height);
+        plot.show();
+        waitUntil([] { return false; }, 100);
+        return plot.axisTitle(QwtAxis::YLeft);
+    };
+    for (int height : {150, 190}) {
+        const QwtText t = shownAt(height);
+        EXPECT_NE(t.text(), full) << height;
+        EXPECT_TRUE(t.text().endsWith(QStringLiteral("[counts]"))) << t.text().toStdString();
+        EXPECT_LE(QFontMetrics(t.font()).horizontalAdvance(t.text()), plot.canvas()->height())
+            << t.text().toStdString() << " on a canvas " << plot.canvas()->height() << " px tall";
+    }
+    EXPECT_EQ(shownAt(600).text(), full);
+    // A new title replaces the old one at once, shortened to the same room.
+    piezo::ui::setAxisTitle(&plot, QwtAxis::YLeft, QStringLiteral("y [nm]"));
+    EXPECT_EQ(plot.axisTitle(QwtAxis::YLeft).text(), QStringLiteral("y [nm]"));
 }
 
 TEST(Layout, TheKeyboardReachesConnectStartCancelApplyAndStop) {

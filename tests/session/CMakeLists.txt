@@ -10,3 +10,5 @@ piezo_add_test(test_positioner EVENTLOOP SOURCES test_positioner.cpp)
 # life) against the embedded controller and piezosim.
 piezo_add_test(test_app_session EVENTLOOP SOURCES test_app_session.cpp)
 add_dependencies(test_app_session piezosim)
+# What a run shows without widgets: the ranges and the report legend's corner.
+piezo_add_test(test_run_figures SOURCES test_run_figures.cpp)

@@ -25,7 +25,12 @@ namespace {
 void fillTable(QTableWidget* t, const session::FigureTable& table) {
     t->clear();
     t->setColumnCount(static_cast<int>(table.header.size()));
-    t->setHorizontalHeaderLabels(table.header);
+    // The unit under the name ("error" over "[% of range]"): the columns take the width
+    // of their numbers, and five of them fit beside the run's parameters.
+    QStringList header;
+    for (const QString& h : table.header)
+        header << QString(h).replace(QStringLiteral(" ["), QStringLiteral("\n["));
+    t->setHorizontalHeaderLabels(header);
     t->setRowCount(static_cast<int>(table.rows.size()));
     QFont bold = t->font();
     bold.setBold(true);
@@ -42,10 +47,17 @@ void fillTable(QTableWidget* t, const session::FigureTable& table) {
         }
     t->resizeColumnsToContents();
     t->setVisible(!table.rows.empty());
-    // Every row visible without scrolling: the figures are the point of the table.
-    const int h =
-        t->horizontalHeader()->height() + t->verticalHeader()->length() + 2 * t->frameWidth() + 2;
-    t->setMinimumHeight(std::min(h, 140));
+    // At least two rows visible: the figures are the point of the table. Its header's
+    // height is what it needs for two lines, before the table is shown.
+    const int rows = std::min(t->rowCount(), 2);
+    t->setMinimumHeight(t->horizontalHeader()->sizeHint().height() +
+                        rows * t->verticalHeader()->defaultSectionSize() + 2 * t->frameWidth() + 2);
+}
+
+// What the table needs to show every row without scrolling.
+int tableHeight(const QTableWidget* t) {
+    return t->horizontalHeader()->sizeHint().height() + t->verticalHeader()->length() +
+           2 * t->frameWidth() + 2;
 }
 
 }  // namespace
@@ -64,11 +76,11 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     summaryScroll_->setWidget(summary_);
     summaryScroll_->setWidgetResizable(true);
     summaryScroll_->setFrameShape(QFrame::NoFrame);
-    summaryScroll_->setMaximumHeight(240);
     layout->addWidget(summaryScroll_);
-    // The main figure on the left; the secondary figure and the table of figures on the
-    // right, so the panel fits a 1280 x 800 window beside the run plot.
-    auto* side = new QSplitter(Qt::Vertical);
+    // The main figure beside the secondary one, the table of figures across the width
+    // under them: its columns (target, input, measured, error, ...) need the width more
+    // than the plots need the height, and the panel fits a 1280 x 800 window beside the
+    // run's parameters.
     main_ = new QwtPlot;
     main_->setObjectName(QStringLiteral("resultPlot"));
     setupPlot(main_, {}, {}, {}, {});
@@ -82,19 +94,28 @@ ResultView::ResultView(QWidget* parent) : QWidget(parent) {
     table_->setObjectName(QStringLiteral("resultTable"));
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->setVisible(false);
-    side->addWidget(second_);
-    side->addWidget(table_);
-    auto* split = splitPair(Qt::Horizontal, main_, side, 1, 1);
-    side->setMinimumWidth(300);
+    auto* plots = splitPair(Qt::Horizontal, main_, second_, 3, 2);
     for (QwtPlot* p : {main_, second_})
-        p->setMinimumSize(220, 120);
-    layout->addWidget(split, 1);
+        p->setMinimumSize(200, 160);
+    figuresOverTable_ = splitPair(Qt::Vertical, plots, table_, 3, 1);
+    layout->addWidget(figuresOverTable_, 1);
     clear();
 }
 
+void ResultView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    fitSummary();
+}
+
+void ResultView::fitSummary() {
+    const int width = std::max(summaryScroll_->viewport()->width(), 100);
+    const int text = summary_->heightForWidth(width);
+    summaryScroll_->setFixedHeight(std::clamp(text + 4, summary_->fontMetrics().height() + 4, 240));
+}
+
 void ResultView::clear(const QString& message) {
-    summaryScroll_->setMinimumHeight(summary_->fontMetrics().height() * 3);
     summary_->setText(message.isEmpty() ? tr("No result yet.") : message);
+    fitSummary();
     for (QwtPlot* p : {main_, second_})
         drawFigure(p, {});
     second_->setVisible(false);
@@ -114,13 +135,20 @@ void ResultView::show(const session::RunFigures& f) {
                 tr("Warnings: %1").arg(w.join(QStringLiteral("; "))) + QStringLiteral("</span>");
     }
     summary_->setText(text);
+    fitSummary();
     if (!f.figures.empty())
         drawFigure(main_, f.figures[0]);
     second_->setVisible(f.figures.size() > 1);
     if (f.figures.size() > 1)
         drawFigure(second_, f.figures[1]);
-    if (!f.tables.empty())
+    if (!f.tables.empty()) {
         fillTable(table_, f.tables[0]);
+        // Every row when that leaves the figures two thirds of the height, else a third
+        // for the table, which then scrolls (a short panel, as on the Session page).
+        const int total = std::max(figuresOverTable_->height(), 3 * table_->minimumHeight());
+        const int table = std::min(tableHeight(table_), total / 3);
+        figuresOverTable_->setSizes({total - table, table});
+    }
 }
 
 }  // namespace piezo::ui

@@ -8,6 +8,7 @@
 
 class QLabel;
 class QScrollArea;
+class QSplitter;
 class QTableWidget;
 class QwtPlot;
 
@@ -28,15 +29,22 @@ public:
 
     QLabel* summary() const { return summary_; }
     QwtPlot* mainPlot() const { return main_; }
-    QwtPlot* secondPlot() const { return second_; }
     QTableWidget* table() const { return table_; }
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
+    /// The headline's area as tall as its text at the present width (at most 240 px, then
+    /// it scrolls), so that a one-line headline leaves the height to the figures.
+    void fitSummary();
+
     QLabel* summary_ = nullptr;
     QScrollArea* summaryScroll_ = nullptr;
     QwtPlot* main_ = nullptr;
     QwtPlot* second_ = nullptr;
     QTableWidget* table_ = nullptr;
+    QSplitter* figuresOverTable_ = nullptr;
 };
 
 }  // namespace piezo::ui

@@ -53,10 +53,29 @@ private:
     QString xUnit_, yUnit_;
 };
 
-// Keeps the major ticks of a plot's axes as many as their labels have room for: when the
-// canvas is resized or an axis's scale changes, each axis gets at most length / (widest
-// label + a gap) major ticks (between 2 and its default), so labels never run into each
-// other ("100120140160") on a narrow or short plot.
+// The property of an axis widget that keeps the title setAxisTitle was given, of which
+// the axis shows what fits.
+constexpr char kFullTitle[] = "piezoFullTitle";
+
+// The title, or as much of it as `room` pixels hold: the name shortened with "…" before
+// its unit ("position ab… [counts]"), else the unit alone ("[codes]"), so that a short
+// plot still says what its axis counts.
+QString fittedTitle(const QString& full, const QFontMetrics& fm, int room) {
+    if (fm.horizontalAdvance(full) <= room)
+        return full;
+    const qsizetype open = full.lastIndexOf(QStringLiteral(" ["));
+    if (open <= 0)
+        return fm.elidedText(full, Qt::ElideRight, room);
+    const QString unit = full.mid(open);
+    const QString name =
+        fm.elidedText(full.left(open), Qt::ElideRight, room - fm.horizontalAdvance(unit));
+    return name.size() >= 3 ? name + unit : fm.elidedText(unit.trimmed(), Qt::ElideRight, room);
+}
+
+// Keeps a plot's axes readable at any size: when the canvas is resized or an axis's scale
+// changes, each axis gets at most length / (widest label + a gap) major ticks (between 2
+// and its default), so labels never run into each other ("100120140160") on a narrow or
+// short plot, and each axis title shows what fits along the canvas (fittedTitle).
 class TickFitter : public QObject {
 public:
     explicit TickFitter(QwtPlot* plot) : QObject(plot), plot_(plot) {
@@ -82,6 +101,8 @@ private:
             const QFont font = plot_->axisFont(axis);
             const QFontMetrics fm(font);
             const bool horizontal = axis == QwtAxis::XBottom;
+            const int length = horizontal ? plot_->canvas()->width() : plot_->canvas()->height();
+            fitTitle(axis, length);
             int widest = 0;
             for (double v : plot_->axisScaleDiv(axis).ticks(QwtScaleDiv::MajorTick)) {
                 const QSizeF size = plot_->axisScaleDraw(axis)->label(v).textSize(font);
@@ -89,7 +110,6 @@ private:
             }
             if (widest == 0)
                 continue;
-            const int length = horizontal ? plot_->canvas()->width() : plot_->canvas()->height();
             const int room = widest + (horizontal ? fm.horizontalAdvance(QStringLiteral("00"))
                                                   : fm.height() / 2);
             const int n = std::clamp(length / room, 2, defaultMajor(axis));
@@ -104,6 +124,18 @@ private:
                 pending_ = false;
                 plot_->replot();
             });
+        }
+    }
+    void fitTitle(QwtAxisId axis, int length) {
+        QwtScaleWidget* w = plot_->axisWidget(axis);
+        const QString full = w->property(kFullTitle).toString();
+        QwtText title = w->title();
+        if (full.isEmpty() || length <= 0)
+            return;
+        const QString shown = fittedTitle(full, QFontMetrics(title.font()), length - 4);
+        if (shown != title.text()) {
+            title.setText(shown);
+            w->setTitle(title);
         }
     }
     QwtPlot* plot_;
@@ -176,6 +208,12 @@ void setAxisTitle(QwtPlot* plot, QwtAxisId axis, const QString& title) {
     f.setPointSizeF(f.pointSizeF() * 0.9);
     f.setBold(false);
     t.setFont(f);
+    plot->axisWidget(axis)->setProperty(kFullTitle, title);
+    // What fits now; the plot's fitter shortens or restores it as the canvas resizes.
+    const int length =
+        axis == QwtAxis::XBottom ? plot->canvas()->width() : plot->canvas()->height();
+    if (length > 0)
+        t.setText(fittedTitle(title, QFontMetrics(f), length - 4));
     plot->setAxisTitle(axis, t);
 }
 

@@ -120,22 +120,22 @@
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="162"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="194"/>
         <source>%1 against %2</source>
         <translation>%1 über %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="217"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="255"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="222"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="260"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>Diagrammgröße %1 x %2 mm: jede Seite muss 10..2000 mm betragen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="232"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="270"/>
         <source>%1 could not be written</source>
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
@@ -1352,16 +1352,6 @@
         <translation>reference muss step (Sprung), triangle (Dreieck) oder sine (Sinus) sein, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
-        <source>sample period must be 0.001..10 s, not %1</source>
-        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
-        <source>pre-step time must be 0..1e4 s, not %1</source>
-        <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/closed_loop.cpp" line="227"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration muss zwischen 10 Abtastperioden und 1e5 s liegen, nicht %1</translation>
@@ -1370,11 +1360,6 @@
         <location filename="../core/experiment/closed_loop.cpp" line="229"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint muss eine Zahl in nm sein</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="231"/>
-        <source>the step must be a non-zero number of nm, not %1</source>
-        <translation>Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="235"/>
@@ -1500,6 +1485,21 @@
         <location filename="../core/experiment/closed_loop.cpp" line="380"/>
         <source>configuring the recorder</source>
         <translation>Rekorder wird konfiguriert</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
+        <source>sample must be 0.001..10 s, not %1</source>
+        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
+        <source>pre-step must be 0..1e4 s, not %1</source>
+        <translation>pre-step: Die Zeit vor dem Sprung muss 0..1e4 s betragen, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="231"/>
+        <source>step-size must be a non-zero number of nm, not %1</source>
+        <translation>step-size: Der Sprung muss eine von null verschiedene Zahl in nm sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="384"/>
@@ -1637,13 +1637,13 @@
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="34"/>
-        <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
-        <translation>Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
+        <source>drift-warn must be &gt;= 0 nm, not %1</source>
+        <translation>drift-warn: Die Schwelle der Driftwarnung muss &gt;= 0 nm sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="36"/>
-        <source>the watch for rest must be 0..3600 s, not %1</source>
-        <translation>das Warten auf Ruhe muss 0..3600 s sein, nicht %1</translation>
+        <source>rest-watch must be 0..3600 s, not %1</source>
+        <translation>rest-watch: Das Warten auf Ruhe muss 0..3600 s sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="48"/>
@@ -1717,34 +1717,34 @@
         <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
-        <source>sample period must be 0.001..10 s, not %1</source>
-        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/init_step.cpp" line="185"/>
-        <source>pre-step time must be 0..1000 s, not %1</source>
-        <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/init_step.cpp" line="187"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration muss größer als die Zeit vor dem Sprung (%1 s) und höchstens 1e5 s sein, nicht %2</translation>
     </message>
     <message>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <source>sample must be 0.001..10 s, not %1</source>
+        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
+        <source>pre-step must be 0..1000 s, not %1</source>
+        <translation>pre-step: Die Zeit vor dem Sprung muss 0..1000 s betragen, nicht %1</translation>
+    </message>
+    <message>
         <location filename="../core/experiment/init_step.cpp" line="192"/>
-        <source>settling window must be at least one sample</source>
-        <translation>Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
+        <source>window (the settling window) must be at least one sample</source>
+        <translation>window: Das Einschwingfenster muss mindestens einen Abtastwert umfassen</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="194"/>
-        <source>settling hold must be &gt;= 0 s</source>
-        <translation>Die Haltezeit im Band muss &gt;= 0 s sein</translation>
+        <source>hold (the settling hold) must be &gt;= 0 s</source>
+        <translation>hold: Die Haltezeit im Band muss &gt;= 0 s sein</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="196"/>
-        <source>settling band must be in (0, 1)</source>
-        <translation>Das Toleranzband muss in (0, 1) liegen</translation>
+        <source>band (the settling band) must be in (0, 1)</source>
+        <translation>band: Das Toleranzband muss in (0, 1) liegen</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="201"/>
@@ -1893,21 +1893,6 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
-        <source>at least one target is needed</source>
-        <translation>Mindestens ein Ziel ist nötig</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
-        <source>the static slope must be &gt; 0 counts per code</source>
-        <translation>Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
-        <source>the static intercept must be finite</source>
-        <translation>Der statische Achsenabschnitt muss endlich sein</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle muss 0..1e4 s betragen</translation>
@@ -1923,24 +1908,39 @@
         <translation>Der Ausgangsbereich muss &gt; 0 Counts sein</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="251"/>
-        <source>approach hold must be 0..1e4 s</source>
-        <translation>Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
-        <source>target %1 is not a number</source>
-        <translation>Ziel %1 ist keine Zahl</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>Die statische Kennlinie kann nicht invertiert werden: %1</translation>
     </message>
     <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <source>targets: at least one is needed</source>
+        <translation>targets: Mindestens ein Ziel ist nötig</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="251"/>
+        <source>approach-hold must be 0..1e4 s</source>
+        <translation>approach-hold: Die Anfahrt-Haltezeit muss 0..1e4 s sein</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <source>targets: %1 is not a number</source>
+        <translation>targets: Ziel %1 ist keine Zahl</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
+        <source>slope must be &gt; 0 counts per code</source>
+        <translation>slope: Die statische Steigung muss &gt; 0 Counts je Code sein</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
+        <source>intercept must be finite</source>
+        <translation>intercept: Der statische Achsenabschnitt muss endlich sein</translation>
+    </message>
+    <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
-        <source>target %1 counts is outside the reachable range %2..%3 counts</source>
-        <translation>Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
+        <source>targets: %1 counts is outside the reachable range %2..%3 counts</source>
+        <translation>targets: Das Ziel %1 Counts liegt außerhalb des erreichbaren Bereichs %2..%3 Counts</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
@@ -2966,137 +2966,137 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="176"/>
+        <location filename="../core/session/run_figures.cpp" line="220"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="179"/>
-        <location filename="../core/session/run_figures.cpp" line="181"/>
-        <location filename="../core/session/run_figures.cpp" line="183"/>
+        <location filename="../core/session/run_figures.cpp" line="223"/>
+        <location filename="../core/session/run_figures.cpp" line="225"/>
+        <location filename="../core/session/run_figures.cpp" line="227"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="182"/>
+        <location filename="../core/session/run_figures.cpp" line="226"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="185"/>
+        <location filename="../core/session/run_figures.cpp" line="229"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="188"/>
-        <location filename="../core/session/run_figures.cpp" line="263"/>
-        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <location filename="../core/session/run_figures.cpp" line="232"/>
+        <location filename="../core/session/run_figures.cpp" line="307"/>
+        <location filename="../core/session/run_figures.cpp" line="311"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="190"/>
+        <location filename="../core/session/run_figures.cpp" line="234"/>
         <source>The readings at rest and their mean</source>
         <translation>Die Messwerte in Ruhe und ihr Mittelwert</translation>
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="115"/>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
-        <location filename="../core/session/run_figures.cpp" line="411"/>
+        <location filename="../core/session/run_figures.cpp" line="235"/>
+        <location filename="../core/session/run_figures.cpp" line="314"/>
+        <location filename="../core/session/run_figures.cpp" line="435"/>
+        <location filename="../core/session/run_figures.cpp" line="455"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="392"/>
+        <location filename="../core/session/run_figures.cpp" line="235"/>
+        <location filename="../core/session/run_figures.cpp" line="436"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <location filename="../core/session/run_figures.cpp" line="237"/>
         <source>readings</source>
         <translation>Messwerte</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="203"/>
+        <location filename="../core/session/run_figures.cpp" line="247"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="215"/>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>Die Äste des Sweeps und die Gerade aus Gl. (2) (Abb. 5)</translation>
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="116"/>
-        <location filename="../core/session/run_figures.cpp" line="216"/>
-        <location filename="../core/session/run_figures.cpp" line="221"/>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="216"/>
-        <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="412"/>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="314"/>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="217"/>
-        <location filename="../core/session/run_figures.cpp" line="222"/>
+        <location filename="../core/session/run_figures.cpp" line="261"/>
+        <location filename="../core/session/run_figures.cpp" line="266"/>
         <source>ascending</source>
         <translation>aufsteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="218"/>
-        <location filename="../core/session/run_figures.cpp" line="223"/>
+        <location filename="../core/session/run_figures.cpp" line="262"/>
+        <location filename="../core/session/run_figures.cpp" line="267"/>
         <source>descending</source>
         <translation>absteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="220"/>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>Die Residuen der Geraden aus Gl. (2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="221"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
         <source>residual [counts]</source>
         <translation>Residuum [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="235"/>
+        <location filename="../core/session/run_figures.cpp" line="279"/>
         <source>fit (eq. 2)</source>
         <translation>Fit (Gl. 2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="254"/>
+        <location filename="../core/session/run_figures.cpp" line="298"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="309"/>
         <source> (not settled before the end of the record)</source>
         <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="269"/>
+        <location filename="../core/session/run_figures.cpp" line="313"/>
         <source>The step response with its settling band</source>
         <translation>Die Sprungantwort mit ihrem Einschwingband</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <location filename="../core/session/run_figures.cpp" line="315"/>
         <source>response</source>
         <translation>Antwort</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="321"/>
         <source>step</source>
         <translation>Sprung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <location filename="../core/session/run_figures.cpp" line="324"/>
         <source>settled</source>
         <translation>eingeschwungen</translation>
     </message>
@@ -3111,257 +3111,257 @@
         <translation>Ausgang</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="287"/>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="291"/>
-        <location filename="../core/session/run_figures.cpp" line="295"/>
-        <location filename="../core/session/run_figures.cpp" line="301"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="345"/>
         <source>target [counts]</source>
         <translation>Ziel [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="291"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
         <source>input [code]</source>
         <translation>Eingang [Code]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="292"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>measured [counts]</source>
         <translation>Gemessen [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="292"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>error [counts]</source>
         <translation>Fehler [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="293"/>
-        <location filename="../core/session/run_figures.cpp" line="301"/>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <location filename="../core/session/run_figures.cpp" line="345"/>
         <source>error [% of range]</source>
         <translation>Fehler [% des Bereichs]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="294"/>
+        <location filename="../core/session/run_figures.cpp" line="338"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>Ziel gegen Messung (Gl. (8)-(9))</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="295"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
         <source>output [counts]</source>
         <translation>Ausgang [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="297"/>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
         <source>target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="298"/>
-        <location filename="../core/session/run_figures.cpp" line="354"/>
-        <location filename="../core/session/run_figures.cpp" line="383"/>
-        <location filename="../core/session/run_figures.cpp" line="399"/>
-        <location filename="../core/session/run_figures.cpp" line="490"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="398"/>
+        <location filename="../core/session/run_figures.cpp" line="427"/>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <location filename="../core/session/run_figures.cpp" line="534"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="300"/>
+        <location filename="../core/session/run_figures.cpp" line="344"/>
         <source>The error at each target</source>
         <translation>Der Fehler an jedem Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="303"/>
+        <location filename="../core/session/run_figures.cpp" line="347"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="327"/>
+        <location filename="../core/session/run_figures.cpp" line="371"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="385"/>
         <source>rise time [s]</source>
         <translation>Anstiegszeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="386"/>
         <source>overshoot [%]</source>
         <translation>Überschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="343"/>
+        <location filename="../core/session/run_figures.cpp" line="387"/>
         <source>undershoot [%]</source>
         <translation>Unterschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="344"/>
+        <location filename="../core/session/run_figures.cpp" line="388"/>
         <source>settling 2% [s]</source>
         <translation>Einschwingzeit 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="346"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
         <source>steady-state error [nm]</source>
         <translation>Bleibende Regelabweichung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="347"/>
+        <location filename="../core/session/run_figures.cpp" line="391"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="349"/>
+        <location filename="../core/session/run_figures.cpp" line="393"/>
         <source>tracking RMS [% of span]</source>
         <translation>Folgefehler RMS [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="351"/>
+        <location filename="../core/session/run_figures.cpp" line="395"/>
         <source>tracking max [% of span]</source>
         <translation>Folgefehler max. [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <location filename="../core/session/run_figures.cpp" line="396"/>
         <source>max output [V]</source>
         <translation>Größter Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="354"/>
+        <location filename="../core/session/run_figures.cpp" line="398"/>
         <source>figure</source>
         <translation>Kennwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="355"/>
-        <location filename="../core/session/run_figures.cpp" line="385"/>
+        <location filename="../core/session/run_figures.cpp" line="399"/>
+        <location filename="../core/session/run_figures.cpp" line="429"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="369"/>
+        <location filename="../core/session/run_figures.cpp" line="413"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>Gemessen über vorhergesagt, um die Ruhelage</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="370"/>
+        <location filename="../core/session/run_figures.cpp" line="414"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="371"/>
+        <location filename="../core/session/run_figures.cpp" line="415"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="380"/>
+        <location filename="../core/session/run_figures.cpp" line="424"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="434"/>
         <source>Measured and setpoint</source>
         <translation>Gemessen und Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="394"/>
+        <location filename="../core/session/run_figures.cpp" line="438"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="415"/>
+        <location filename="../core/session/run_figures.cpp" line="459"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="416"/>
-        <location filename="../core/session/run_figures.cpp" line="512"/>
+        <location filename="../core/session/run_figures.cpp" line="460"/>
+        <location filename="../core/session/run_figures.cpp" line="556"/>
         <source>The record</source>
         <translation>Die Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="417"/>
-        <location filename="../core/session/run_figures.cpp" line="513"/>
+        <location filename="../core/session/run_figures.cpp" line="461"/>
+        <location filename="../core/session/run_figures.cpp" line="557"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="434"/>
+        <location filename="../core/session/run_figures.cpp" line="478"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>Empfohlen &lt;b&gt;%1&lt;/b&gt;: Fit %2 %, R² %3 % auf %4 Abtastwerten zu %5 s. %6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="489"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>Kein stabiles Modell zu empfehlen, %1 Abtastwerte zu %2 s.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="493"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="493"/>
         <source>structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="493"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <location filename="../core/session/run_figures.cpp" line="494"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <location filename="../core/session/run_figures.cpp" line="494"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <location filename="../core/session/run_figures.cpp" line="496"/>
         <source>validation fit %</source>
         <translation>Validierungs-Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <location filename="../core/session/run_figures.cpp" line="496"/>
         <source>validation R² %</source>
         <translation>Validierungs-R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <location filename="../core/session/run_figures.cpp" line="498"/>
         <source>remarks</source>
         <translation>Bemerkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="459"/>
+        <location filename="../core/session/run_figures.cpp" line="503"/>
         <source>recommended</source>
         <translation>empfohlen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="461"/>
+        <location filename="../core/session/run_figures.cpp" line="505"/>
         <source>unstable</source>
         <translation>instabil</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="463"/>
+        <location filename="../core/session/run_figures.cpp" line="507"/>
         <source>non-minimum-phase</source>
         <translation>nicht minimalphasig</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="475"/>
+        <location filename="../core/session/run_figures.cpp" line="519"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE wie MATLABs compare; danach wird gereiht und empfohlen. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), das Bestimmtheitsmaß: die „fitting rate“ des Artikels, soweit seine Zahlen zeigen. Nach Fit gereiht%1: %2. Nach %3 gereiht: %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="480"/>
+        <location filename="../core/session/run_figures.cpp" line="524"/>
         <source> (validation)</source>
         <translation> (Validierung)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="487"/>
+        <location filename="../core/session/run_figures.cpp" line="531"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>Die Sprungaufzeichnung und der Ausgang des empfohlenen Modells</translation>
     </message>
@@ -6490,22 +6490,22 @@ Vorgabe %1 %2</translation>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="75"/>
+        <location filename="../ui/pages/result_view.cpp" line="87"/>
         <source>The run&apos;s result</source>
         <translation>Das Ergebnis des Laufs</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="80"/>
+        <location filename="../ui/pages/result_view.cpp" line="92"/>
         <source>The run&apos;s result, second plot</source>
         <translation>Das Ergebnis des Laufs, zweites Diagramm</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="97"/>
+        <location filename="../ui/pages/result_view.cpp" line="117"/>
         <source>No result yet.</source>
         <translation>Noch kein Ergebnis.</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="114"/>
+        <location filename="../ui/pages/result_view.cpp" line="135"/>
         <source>Warnings: %1</source>
         <translation>Warnungen: %1</translation>
     </message>

@@ -120,22 +120,22 @@
         <translation>第 %1 页，共 %2 页</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="162"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="194"/>
         <source>%1 against %2</source>
         <translation>%1 随 %2 变化</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="217"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="255"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1：文件名必须以 .png、.svg 或 .pdf 结尾</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="222"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="260"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>图的尺寸 %1 x %2 mm：每边必须在 10..2000 mm 之间</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="232"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="270"/>
         <source>%1 could not be written</source>
         <translation>无法写入 %1</translation>
     </message>
@@ -1352,16 +1352,6 @@
         <translation>reference 必须为阶跃、三角波或正弦（step、triangle、sine），而不是“%1”</translation>
     </message>
     <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
-        <source>sample period must be 0.001..10 s, not %1</source>
-        <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
-        <source>pre-step time must be 0..1e4 s, not %1</source>
-        <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/closed_loop.cpp" line="227"/>
         <source>duration must be 10 samples to 1e5 s, not %1</source>
         <translation>duration 必须在 10 个采样周期到 1e5 s 之间，而不是 %1</translation>
@@ -1370,11 +1360,6 @@
         <location filename="../core/experiment/closed_loop.cpp" line="229"/>
         <source>setpoint must be a number of nm</source>
         <translation>setpoint 必须是以 nm 为单位的数值</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/closed_loop.cpp" line="231"/>
-        <source>the step must be a non-zero number of nm, not %1</source>
-        <translation>阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="235"/>
@@ -1500,6 +1485,21 @@
         <location filename="../core/experiment/closed_loop.cpp" line="380"/>
         <source>configuring the recorder</source>
         <translation>正在配置记录器</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="222"/>
+        <source>sample must be 0.001..10 s, not %1</source>
+        <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="225"/>
+        <source>pre-step must be 0..1e4 s, not %1</source>
+        <translation>pre-step 时间必须为 0..1e4 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/closed_loop.cpp" line="231"/>
+        <source>step-size must be a non-zero number of nm, not %1</source>
+        <translation>step-size 阶跃必须是非零的 nm 数值，而不是 %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="384"/>
@@ -1637,13 +1637,13 @@
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="34"/>
-        <source>drift warning threshold must be &gt;= 0 nm, not %1</source>
-        <translation>漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
+        <source>drift-warn must be &gt;= 0 nm, not %1</source>
+        <translation>drift-warn 漂移警告阈值必须 &gt;= 0 nm，而不是 %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="36"/>
-        <source>the watch for rest must be 0..3600 s, not %1</source>
-        <translation>等待静止时间须为 0..3600 秒，而不是 %1</translation>
+        <source>rest-watch must be 0..3600 s, not %1</source>
+        <translation>rest-watch 等待静止时间须为 0..3600 秒，而不是 %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="48"/>
@@ -1717,34 +1717,34 @@
         <translation>从 %1 V 到 %2 V 的阶跃小于一个 DAC 码（2.29 mV）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/init_step.cpp" line="183"/>
-        <source>sample period must be 0.001..10 s, not %1</source>
-        <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/init_step.cpp" line="185"/>
-        <source>pre-step time must be 0..1000 s, not %1</source>
-        <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/init_step.cpp" line="187"/>
         <source>max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, not %2</source>
         <translation>max-duration 必须大于阶跃前时长（%1 s）且不超过 1e5 s，而不是 %2</translation>
     </message>
     <message>
+        <location filename="../core/experiment/init_step.cpp" line="183"/>
+        <source>sample must be 0.001..10 s, not %1</source>
+        <translation>sample 周期必须为 0.001..10 s，而不是 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/init_step.cpp" line="185"/>
+        <source>pre-step must be 0..1000 s, not %1</source>
+        <translation>pre-step 时间必须为 0..1000 s，而不是 %1</translation>
+    </message>
+    <message>
         <location filename="../core/experiment/init_step.cpp" line="192"/>
-        <source>settling window must be at least one sample</source>
-        <translation>稳定判定窗口至少要有一个采样</translation>
+        <source>window (the settling window) must be at least one sample</source>
+        <translation>window 稳定判定窗口至少要有一个采样</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="194"/>
-        <source>settling hold must be &gt;= 0 s</source>
-        <translation>稳定保持时间必须 &gt;= 0 s</translation>
+        <source>hold (the settling hold) must be &gt;= 0 s</source>
+        <translation>hold 稳定保持时间必须 &gt;= 0 s</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="196"/>
-        <source>settling band must be in (0, 1)</source>
-        <translation>稳定误差带必须在 (0, 1) 之间</translation>
+        <source>band (the settling band) must be in (0, 1)</source>
+        <translation>band 稳定误差带必须在 (0, 1) 之间</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="201"/>
@@ -1893,21 +1893,6 @@
 <context>
     <name>piezo::experiment::VerifyExperiment</name>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
-        <source>at least one target is needed</source>
-        <translation>至少需要一个目标值</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
-        <source>the static slope must be &gt; 0 counts per code</source>
-        <translation>静态斜率必须 &gt; 0 计数/码</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
-        <source>the static intercept must be finite</source>
-        <translation>静态截距必须为有限值</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="245"/>
         <source>settle must be 0..1e4 s</source>
         <translation>settle 必须为 0..1e4 s</translation>
@@ -1923,24 +1908,39 @@
         <translation>输出范围必须 &gt; 0 计数</translation>
     </message>
     <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="251"/>
-        <source>approach hold must be 0..1e4 s</source>
-        <translation>趋近保持时间必须为 0..1e4 s</translation>
-    </message>
-    <message>
-        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
-        <source>target %1 is not a number</source>
-        <translation>目标 %1 不是数字</translation>
-    </message>
-    <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="266"/>
         <source>the static map cannot be inverted: %1</source>
         <translation>静态映射无法求逆：%1</translation>
     </message>
     <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="243"/>
+        <source>targets: at least one is needed</source>
+        <translation>targets：至少需要一个目标值</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="251"/>
+        <source>approach-hold must be 0..1e4 s</source>
+        <translation>approach-hold 趋近保持时间必须为 0..1e4 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="257"/>
+        <source>targets: %1 is not a number</source>
+        <translation>targets：目标 %1 不是数字</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="261"/>
+        <source>slope must be &gt; 0 counts per code</source>
+        <translation>slope 静态斜率必须 &gt; 0 计数/码</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/sweep_verify.cpp" line="263"/>
+        <source>intercept must be finite</source>
+        <translation>intercept 静态截距必须为有限值</translation>
+    </message>
+    <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="269"/>
-        <source>target %1 counts is outside the reachable range %2..%3 counts</source>
-        <translation>目标 %1 计数超出可达范围 %2..%3 计数</translation>
+        <source>targets: %1 counts is outside the reachable range %2..%3 counts</source>
+        <translation>targets：目标 %1 计数超出可达范围 %2..%3 计数</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="297"/>
@@ -2965,137 +2965,137 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="176"/>
+        <location filename="../core/session/run_figures.cpp" line="220"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="179"/>
-        <location filename="../core/session/run_figures.cpp" line="181"/>
-        <location filename="../core/session/run_figures.cpp" line="183"/>
+        <location filename="../core/session/run_figures.cpp" line="223"/>
+        <location filename="../core/session/run_figures.cpp" line="225"/>
+        <location filename="../core/session/run_figures.cpp" line="227"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="182"/>
+        <location filename="../core/session/run_figures.cpp" line="226"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="185"/>
+        <location filename="../core/session/run_figures.cpp" line="229"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="188"/>
-        <location filename="../core/session/run_figures.cpp" line="263"/>
-        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <location filename="../core/session/run_figures.cpp" line="232"/>
+        <location filename="../core/session/run_figures.cpp" line="307"/>
+        <location filename="../core/session/run_figures.cpp" line="311"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="190"/>
+        <location filename="../core/session/run_figures.cpp" line="234"/>
         <source>The readings at rest and their mean</source>
         <translation>静止时的读数及其均值</translation>
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="115"/>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
-        <location filename="../core/session/run_figures.cpp" line="411"/>
+        <location filename="../core/session/run_figures.cpp" line="235"/>
+        <location filename="../core/session/run_figures.cpp" line="314"/>
+        <location filename="../core/session/run_figures.cpp" line="435"/>
+        <location filename="../core/session/run_figures.cpp" line="455"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="191"/>
-        <location filename="../core/session/run_figures.cpp" line="392"/>
+        <location filename="../core/session/run_figures.cpp" line="235"/>
+        <location filename="../core/session/run_figures.cpp" line="436"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="193"/>
+        <location filename="../core/session/run_figures.cpp" line="237"/>
         <source>readings</source>
         <translation>读数</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="203"/>
+        <location filename="../core/session/run_figures.cpp" line="247"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="215"/>
+        <location filename="../core/session/run_figures.cpp" line="259"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>扫描的上升与下降分支及式 (2) 的直线（图 5）</translation>
     </message>
     <message>
         <location filename="../core/session/run_figures.cpp" line="116"/>
-        <location filename="../core/session/run_figures.cpp" line="216"/>
-        <location filename="../core/session/run_figures.cpp" line="221"/>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="216"/>
-        <location filename="../core/session/run_figures.cpp" line="270"/>
-        <location filename="../core/session/run_figures.cpp" line="412"/>
+        <location filename="../core/session/run_figures.cpp" line="260"/>
+        <location filename="../core/session/run_figures.cpp" line="314"/>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="217"/>
-        <location filename="../core/session/run_figures.cpp" line="222"/>
+        <location filename="../core/session/run_figures.cpp" line="261"/>
+        <location filename="../core/session/run_figures.cpp" line="266"/>
         <source>ascending</source>
         <translation>上升支</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="218"/>
-        <location filename="../core/session/run_figures.cpp" line="223"/>
+        <location filename="../core/session/run_figures.cpp" line="262"/>
+        <location filename="../core/session/run_figures.cpp" line="267"/>
         <source>descending</source>
         <translation>下降支</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="220"/>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>式 (2) 直线的残差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="221"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
         <source>residual [counts]</source>
         <translation>残差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="235"/>
+        <location filename="../core/session/run_figures.cpp" line="279"/>
         <source>fit (eq. 2)</source>
         <translation>拟合（式 2）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="254"/>
+        <location filename="../core/session/run_figures.cpp" line="298"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="309"/>
         <source> (not settled before the end of the record)</source>
         <translation>（记录结束前未稳定）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="269"/>
+        <location filename="../core/session/run_figures.cpp" line="313"/>
         <source>The step response with its settling band</source>
         <translation>阶跃响应及其稳定带</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="271"/>
+        <location filename="../core/session/run_figures.cpp" line="315"/>
         <source>response</source>
         <translation>响应</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="277"/>
+        <location filename="../core/session/run_figures.cpp" line="321"/>
         <source>step</source>
         <translation>阶跃</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="280"/>
+        <location filename="../core/session/run_figures.cpp" line="324"/>
         <source>settled</source>
         <translation>已稳定</translation>
     </message>
@@ -3110,257 +3110,257 @@
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="287"/>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="291"/>
-        <location filename="../core/session/run_figures.cpp" line="295"/>
-        <location filename="../core/session/run_figures.cpp" line="301"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="345"/>
         <source>target [counts]</source>
         <translation>目标 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="291"/>
+        <location filename="../core/session/run_figures.cpp" line="335"/>
         <source>input [code]</source>
         <translation>输入 [码]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="292"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>measured [counts]</source>
         <translation>实测 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="292"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>error [counts]</source>
         <translation>误差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="293"/>
-        <location filename="../core/session/run_figures.cpp" line="301"/>
+        <location filename="../core/session/run_figures.cpp" line="337"/>
+        <location filename="../core/session/run_figures.cpp" line="345"/>
         <source>error [% of range]</source>
         <translation>误差 [% 量程]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="294"/>
+        <location filename="../core/session/run_figures.cpp" line="338"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>目标与测量值（式 (8)-(9)）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="295"/>
+        <location filename="../core/session/run_figures.cpp" line="339"/>
         <source>output [counts]</source>
         <translation>输出 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="297"/>
+        <location filename="../core/session/run_figures.cpp" line="341"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="298"/>
-        <location filename="../core/session/run_figures.cpp" line="354"/>
-        <location filename="../core/session/run_figures.cpp" line="383"/>
-        <location filename="../core/session/run_figures.cpp" line="399"/>
-        <location filename="../core/session/run_figures.cpp" line="490"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="398"/>
+        <location filename="../core/session/run_figures.cpp" line="427"/>
+        <location filename="../core/session/run_figures.cpp" line="443"/>
+        <location filename="../core/session/run_figures.cpp" line="534"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="300"/>
+        <location filename="../core/session/run_figures.cpp" line="344"/>
         <source>The error at each target</source>
         <translation>各目标处的误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="303"/>
+        <location filename="../core/session/run_figures.cpp" line="347"/>
         <source>error</source>
         <translation>误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="327"/>
+        <location filename="../core/session/run_figures.cpp" line="371"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="385"/>
         <source>rise time [s]</source>
         <translation>上升时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
+        <location filename="../core/session/run_figures.cpp" line="386"/>
         <source>overshoot [%]</source>
         <translation>超调量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="343"/>
+        <location filename="../core/session/run_figures.cpp" line="387"/>
         <source>undershoot [%]</source>
         <translation>下冲量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="344"/>
+        <location filename="../core/session/run_figures.cpp" line="388"/>
         <source>settling 2% [s]</source>
         <translation>调节时间 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="346"/>
+        <location filename="../core/session/run_figures.cpp" line="390"/>
         <source>steady-state error [nm]</source>
         <translation>稳态误差 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="347"/>
+        <location filename="../core/session/run_figures.cpp" line="391"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="349"/>
+        <location filename="../core/session/run_figures.cpp" line="393"/>
         <source>tracking RMS [% of span]</source>
         <translation>跟踪均方根误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="351"/>
+        <location filename="../core/session/run_figures.cpp" line="395"/>
         <source>tracking max [% of span]</source>
         <translation>跟踪最大误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="352"/>
+        <location filename="../core/session/run_figures.cpp" line="396"/>
         <source>max output [V]</source>
         <translation>最大输出 [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="354"/>
+        <location filename="../core/session/run_figures.cpp" line="398"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="355"/>
-        <location filename="../core/session/run_figures.cpp" line="385"/>
+        <location filename="../core/session/run_figures.cpp" line="399"/>
+        <location filename="../core/session/run_figures.cpp" line="429"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="369"/>
+        <location filename="../core/session/run_figures.cpp" line="413"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>测量与预测对比（相对静止位置）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="370"/>
+        <location filename="../core/session/run_figures.cpp" line="414"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="371"/>
+        <location filename="../core/session/run_figures.cpp" line="415"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="380"/>
+        <location filename="../core/session/run_figures.cpp" line="424"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="434"/>
         <source>Measured and setpoint</source>
         <translation>测量值与设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="394"/>
+        <location filename="../core/session/run_figures.cpp" line="438"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="415"/>
+        <location filename="../core/session/run_figures.cpp" line="459"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="416"/>
-        <location filename="../core/session/run_figures.cpp" line="512"/>
+        <location filename="../core/session/run_figures.cpp" line="460"/>
+        <location filename="../core/session/run_figures.cpp" line="556"/>
         <source>The record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="417"/>
-        <location filename="../core/session/run_figures.cpp" line="513"/>
+        <location filename="../core/session/run_figures.cpp" line="461"/>
+        <location filename="../core/session/run_figures.cpp" line="557"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="434"/>
+        <location filename="../core/session/run_figures.cpp" line="478"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="445"/>
+        <location filename="../core/session/run_figures.cpp" line="489"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="493"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="493"/>
         <source>structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="449"/>
+        <location filename="../core/session/run_figures.cpp" line="493"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <location filename="../core/session/run_figures.cpp" line="494"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="450"/>
+        <location filename="../core/session/run_figures.cpp" line="494"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <location filename="../core/session/run_figures.cpp" line="496"/>
         <source>validation fit %</source>
         <translation>验证拟合 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="452"/>
+        <location filename="../core/session/run_figures.cpp" line="496"/>
         <source>validation R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="454"/>
+        <location filename="../core/session/run_figures.cpp" line="498"/>
         <source>remarks</source>
         <translation>备注</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="459"/>
+        <location filename="../core/session/run_figures.cpp" line="503"/>
         <source>recommended</source>
         <translation>推荐</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="461"/>
+        <location filename="../core/session/run_figures.cpp" line="505"/>
         <source>unstable</source>
         <translation>不稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="463"/>
+        <location filename="../core/session/run_figures.cpp" line="507"/>
         <source>non-minimum-phase</source>
         <translation>非最小相位</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="475"/>
+        <location filename="../core/session/run_figures.cpp" line="519"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="480"/>
+        <location filename="../core/session/run_figures.cpp" line="524"/>
         <source> (validation)</source>
         <translation>（验证）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="487"/>
+        <location filename="../core/session/run_figures.cpp" line="531"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>阶跃记录与推荐模型的输出</translation>
     </message>
@@ -6488,22 +6488,22 @@ Default %1 %2</source>
 <context>
     <name>piezo::ui::ResultView</name>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="75"/>
+        <location filename="../ui/pages/result_view.cpp" line="87"/>
         <source>The run&apos;s result</source>
         <translation>本次运行的结果</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="80"/>
+        <location filename="../ui/pages/result_view.cpp" line="92"/>
         <source>The run&apos;s result, second plot</source>
         <translation>本次运行的结果，第二幅图</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="97"/>
+        <location filename="../ui/pages/result_view.cpp" line="117"/>
         <source>No result yet.</source>
         <translation>尚无结果。</translation>
     </message>
     <message>
-        <location filename="../ui/pages/result_view.cpp" line="114"/>
+        <location filename="../ui/pages/result_view.cpp" line="135"/>
         <source>Warnings: %1</source>
         <translation>警告：%1</translation>
     </message>

@@ -73,7 +73,11 @@ int runRun(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
     }
     const QString kind = pos.first();
     const ExperimentKind& entry = *findKind(kind);
-    auto bad = [&io](const QString& why) { return io.fail(why, 2); };
+    // A refusal that names a parameter names its option: "--to must be 0..150 V, not 200".
+    auto bad = [&io, &entry](const QString& why) {
+        const piezo::experiment::ParameterSpec* p = entry.spec.named(why);
+        return io.fail(p && why.startsWith(p->key) ? QStringLiteral("--") + why : why, 2);
+    };
     if (!opt.has("device"))
         return bad(QStringLiteral("--device ADDR is required"));
     QString error;

@@ -15,6 +15,16 @@ const ParameterSpec* ExperimentSpec::find(const QString& key) const {
     return nullptr;
 }
 
+const ParameterSpec* ExperimentSpec::named(const QString& message) const {
+    for (const auto& p : parameters)
+        if (message.startsWith(p.key + QLatin1Char(' ')) ||
+            message.startsWith(p.key + QLatin1Char(':')) ||
+            message.startsWith(p.key + QChar(0xFF1A)) ||
+            message.startsWith(QLatin1Char('\'') + p.key + QLatin1Char('\'')))
+            return &p;
+    return nullptr;
+}
+
 const std::vector<ExperimentSpec>& catalog() {
     static const std::vector<ExperimentSpec> c = [] {
         std::vector<ExperimentSpec> specs;

@@ -45,6 +45,11 @@ struct ExperimentSpec {
     QString help;   ///< what it does, after the paper
     std::vector<ParameterSpec> parameters;
     const ParameterSpec* find(const QString& key) const;
+    /// The parameter a refusal is about: the key its sentence starts with, as every
+    /// experiment's validate() and the reader write them ("increment must be ...",
+    /// "impulses: ...", "'x' is not ..."; the Chinese translations put a full-width colon
+    /// or a space after it); null when it names none.
+    const ParameterSpec* named(const QString& message) const;
 };
 
 /// Every experiment, in the order of the operator's day.

@@ -219,16 +219,16 @@ QString ClosedLoopExperiment::validateParameters() const {
     if (s != QLatin1String("step") && s != QLatin1String("triangle") && s != QLatin1String("sine"))
         return tr("reference must be step, triangle or sine, not '%1'").arg(s);
     if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
-        return tr("sample period must be 0.001..10 s, not %1").arg(numberText(p_.sampleS));
+        return tr("sample must be 0.001..10 s, not %1").arg(numberText(p_.sampleS));
     if (s == QLatin1String("step")) {
         if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1e4)
-            return tr("pre-step time must be 0..1e4 s, not %1").arg(numberText(p_.preStepS));
+            return tr("pre-step must be 0..1e4 s, not %1").arg(numberText(p_.preStepS));
         if (!finite(p_.durationS) || p_.durationS < 10 * p_.sampleS || p_.durationS > 1e5)
             return tr("duration must be 10 samples to 1e5 s, not %1").arg(numberText(p_.durationS));
         if (p_.setpointNm && !finite(*p_.setpointNm))
             return tr("setpoint must be a number of nm");
         if (!p_.setpointNm && (!finite(p_.stepNm) || p_.stepNm == 0))
-            return tr("the step must be a non-zero number of nm, not %1")
+            return tr("step-size must be a non-zero number of nm, not %1")
                 .arg(numberText(p_.stepNm));
     } else {
         if (!finite(p_.amplitudeNm) || p_.amplitudeNm <= 0)

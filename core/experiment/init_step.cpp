@@ -31,9 +31,9 @@ QString InitExperiment::validateParameters() const {
     if (!finite(p_.periodS) || p_.periodS < 0.001 || p_.periodS > 60)
         return tr("period must be 0.001..60 s, not %1").arg(p_.periodS);
     if (!finite(p_.driftWarnNm) || p_.driftWarnNm < 0)
-        return tr("drift warning threshold must be >= 0 nm, not %1").arg(p_.driftWarnNm);
+        return tr("drift-warn must be >= 0 nm, not %1").arg(p_.driftWarnNm);
     if (!finite(p_.restWatchS) || p_.restWatchS < 0 || p_.restWatchS > 3600)
-        return tr("the watch for rest must be 0..3600 s, not %1").arg(p_.restWatchS);
+        return tr("rest-watch must be 0..3600 s, not %1").arg(p_.restWatchS);
     return {};
 }
 
@@ -180,20 +180,20 @@ QString StepExperiment::validateParameters() const {
         return tr("the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)")
             .arg(numberText(p_.u0), numberText(p_.u1));
     if (!finite(p_.sampleS) || p_.sampleS < 0.001 || p_.sampleS > 10)
-        return tr("sample period must be 0.001..10 s, not %1").arg(p_.sampleS);
+        return tr("sample must be 0.001..10 s, not %1").arg(p_.sampleS);
     if (!finite(p_.preStepS) || p_.preStepS < 0 || p_.preStepS > 1000)
-        return tr("pre-step time must be 0..1000 s, not %1").arg(p_.preStepS);
+        return tr("pre-step must be 0..1000 s, not %1").arg(p_.preStepS);
     if (!finite(p_.maxDurationS) || p_.maxDurationS <= p_.preStepS || p_.maxDurationS > 1e5)
         return tr("max-duration must be more than the pre-step time (%1 s) and at most 1e5 s, "
                   "not %2")
             .arg(p_.preStepS)
             .arg(p_.maxDurationS);
     if (!finite(p_.windowS) || p_.windowS < p_.sampleS)
-        return tr("settling window must be at least one sample");
+        return tr("window (the settling window) must be at least one sample");
     if (!finite(p_.holdS) || p_.holdS < 0)
-        return tr("settling hold must be >= 0 s");
+        return tr("hold (the settling hold) must be >= 0 s");
     if (!finite(p_.band) || p_.band <= 0 || p_.band >= 1)
-        return tr("settling band must be in (0, 1)");
+        return tr("band (the settling band) must be in (0, 1)");
     if (throughInverse()) {
         if (const QString why = hysteresisRefusal(p_.hysteresis); !why.isEmpty())
             return why;

@@ -240,7 +240,7 @@ QJsonObject VerifyExperiment::parameters() const {
 
 QString VerifyExperiment::validateParameters() const {
     if (p_.targetsCounts.empty())
-        return tr("at least one target is needed");
+        return tr("targets: at least one is needed");
     if (!finite(p_.settleS) || p_.settleS < 0 || p_.settleS > 1e4)
         return tr("settle must be 0..1e4 s");
     if (!finite(p_.averageS) || p_.averageS <= 0 || p_.averageS > 1e4)
@@ -248,25 +248,25 @@ QString VerifyExperiment::validateParameters() const {
     if (!finite(p_.rangeCounts) || p_.rangeCounts <= 0)
         return tr("the output range must be > 0 counts");
     if (p_.alternate && (!finite(p_.approachS) || p_.approachS < 0 || p_.approachS > 1e4))
-        return tr("approach hold must be 0..1e4 s");
+        return tr("approach-hold must be 0..1e4 s");
     if (usesHysteresis()) {
         if (const QString why = hysteresisRefusal(p_.hysteresis); !why.isEmpty())
             return why;
         for (double t : p_.targetsCounts)
             if (!finite(t))
-                return tr("target %1 is not a number").arg(numberText(t));
+                return tr("targets: %1 is not a number").arg(numberText(t));
         return {};
     }
     if (!finite(p_.slope) || p_.slope <= 0)
-        return tr("the static slope must be > 0 counts per code");
+        return tr("slope must be > 0 counts per code");
     if (!finite(p_.intercept))
-        return tr("the static intercept must be finite");
+        return tr("intercept must be finite");
     const auto inv = inverse();
     if (!inv.valid())
         return tr("the static map cannot be inverted: %1").arg(QString::fromStdString(inv.error()));
     for (double t : p_.targetsCounts)
         if (!finite(t) || !inv.inputFor(t))
-            return tr("target %1 counts is outside the reachable range %2..%3 counts")
+            return tr("targets: %1 counts is outside the reachable range %2..%3 counts")
                 .arg(numberText(t), numberText(inv.outputFor(0)),
                      numberText(inv.outputFor(kDacMax)));
     return {};

@@ -284,8 +284,13 @@ TEST(PiezoctlRun, BadParametersExitTwoWithAClearMessage) {
     const std::vector<std::pair<QStringList, QString>> cases{
         {{"sweep", "--device", "sim", "--increment", "0"},
          "increment must be at least one DAC code"},
-        {{"sweep", "--device", "sim", "--to", "200"}, "to must be 0..150 V"},
-        {{"sweep", "--device", "sim", "--dwell", "-1"}, "dwell must be more than 0"},
+        // A refusal that names a parameter names its option.
+        {{"sweep", "--device", "sim", "--to", "200"}, "run: --to must be 0..150 V"},
+        {{"sweep", "--device", "sim", "--dwell", "-1"}, "--dwell must be more than 0"},
+        {{"step", "--device", "sim", "--band", "2"},
+         "--band (the settling band) must be in (0, 1)"},
+        {{"step", "--device", "sim", "--sample", "20"}, "--sample must be 0.001..10 s, not 20"},
+        {{"init", "--device", "sim", "--rest-watch", "-1"}, "--rest-watch must be 0..3600 s"},
         {{"init", "--device", "sim", "--channel", "13"}, "channel must be 1..12"},
         {{"init", "--device", "tcp:/nowhere"}, "--device"},
     };

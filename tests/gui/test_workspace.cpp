@@ -215,6 +215,24 @@ TEST(Workspace, RefusedEntriesDisableStartAndSendNothing) {
         QTest::mouseClick(sweep->startButton(), Qt::LeftButton);
         QTest::keyClick(sweep, Qt::Key_R, Qt::ControlModifier);
     }
+    // Each refusal of a step test names its field, which the form marks.
+    auto* step = w.experimentPage("step");
+    w.showPage("step");
+    const std::vector<std::tuple<QString, QString, QString>> stepCases{
+        {"sample", "20", "sample must be 0.001..10 s"},
+        {"pre-step", "-1", "pre-step must be 0..1000 s"},
+        {"band", "1.5", "band (the settling band) must be in (0, 1)"},
+        {"window", "0.001", "window (the settling window) must be at least one sample"},
+    };
+    for (const auto& [key, text, needle] : stepCases) {
+        step->form()->resetToDefaults();
+        type(step, key, text);
+        EXPECT_FALSE(step->startButton()->isEnabled()) << key.toStdString();
+        EXPECT_TRUE(step->messageLabel()->text().contains(needle))
+            << step->messageLabel()->text().toStdString();
+        EXPECT_FALSE(step->form()->field(key)->styleSheet().isEmpty()) << key.toStdString();
+    }
+    step->form()->resetToDefaults();
     // The closed-loop test's 2dof reference path: the refusal names the field, which the
     // form marks.
     auto* closed = w.experimentPage("closed-loop");

@@ -20,8 +20,8 @@ namespace {
 // The screenshot day's verification of eq. (2)'s targets through the sweep's fit.
 RunFigures paperVerification() {
     QJsonArray points;
-    for (auto [target, input, measured, percent] :
-         {std::tuple{17779.0, 13626.0, 18075.7, 0.348}, std::tuple{57220.0, 43934.0, 54882.8, 2.743}})
+    for (auto [target, input, measured, percent] : {std::tuple{17779.0, 13626.0, 18075.7, 0.348},
+                                                    std::tuple{57220.0, 43934.0, 54882.8, 2.743}})
         points.append(QJsonObject{{QStringLiteral("target_counts"), target},
                                   {QStringLiteral("input_code"), input},
                                   {QStringLiteral("measured_counts"), measured},

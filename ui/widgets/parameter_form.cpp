@@ -156,14 +156,9 @@ QWidget* ParameterForm::field(const QString& key) const {
 }
 
 void ParameterForm::markInvalid(const QString& message) {
-    // The experiments' sentences start with the parameter's key ("increment must be ...",
-    // "impulses: ..."; the Chinese translations put a full-width colon after it).
+    const experiment::ParameterSpec* named = spec_.named(message);
     for (const auto& [key, w] : fields_) {
-        const bool bad =
-            !message.isEmpty() && (message.startsWith(key + QLatin1Char(' ')) ||
-                                   message.startsWith(key + QLatin1Char(':')) ||
-                                   message.startsWith(key + QChar(0xFF1A)) ||
-                                   message.startsWith(QLatin1Char('\'') + key + QLatin1Char('\'')));
+        const bool bad = named && named->key == key;
         w->setStyleSheet(bad ? QStringLiteral("background:#fde7e7; color:#222;") : QString());
     }
 }

@@ -313,22 +313,22 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="36"/>
+        <location filename="../core/session/online_model.cpp" line="37"/>
         <source>the window holds %1 samples; at least %2 are needed</source>
         <translation>Das Fenster enthält %1 Abtastwerte; mindestens %2 sind nötig</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="69"/>
+        <location filename="../core/session/online_model.cpp" line="70"/>
         <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
         <translation>Das Fenster überspannt eine Lücke in der Aufzeichnung (ein neues Kurvenstück beginnt bei %1 s): Die Fits werden fortgesetzt, sobald ein ganzes Fenster darauf folgt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="78"/>
+        <location filename="../core/session/online_model.cpp" line="79"/>
         <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
         <translation>Das Fenster ist nicht gleichmäßig abgetastet: Der Schritt bei %1 s beträgt %2 s gegenüber der Abtastzeit %3 s (die Aufzeichnungsrate hat sich geändert)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="91"/>
+        <location filename="../core/session/online_model.cpp" line="92"/>
         <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
         <translation>Der Eingang ist über das Fenster konstant (%1 V): Den Kanal anregen (Treppe oder Sinus)</translation>
     </message>
@@ -1189,7 +1189,7 @@
         <translation>%1-Lauf %2, Kanal %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="65"/>
+        <location filename="../core/experiment/catalog.cpp" line="75"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
@@ -2584,137 +2584,137 @@
 <context>
     <name>piezo::session::OnlineModel</name>
     <message>
-        <location filename="../core/session/online_model.cpp" line="137"/>
+        <location filename="../core/session/online_model.cpp" line="146"/>
         <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
         <translation>Kanal %1: Die Anregung endete mit der Verbindung (der Watchdog des Geräts fährt die Ausgänge auf 0 V)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="155"/>
+        <location filename="../core/session/online_model.cpp" line="164"/>
         <source>The structure must have 1 to 6 poles, not %1.</source>
         <translation>Die Struktur muss 1 bis 6 Pole haben, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="157"/>
+        <location filename="../core/session/online_model.cpp" line="166"/>
         <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
         <translation>Die Nullstellen der Struktur (%1) müssen mindestens 0 und weniger als ihre Pole (%2) sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="161"/>
+        <location filename="../core/session/online_model.cpp" line="170"/>
         <source>The window must be a positive number of seconds.</source>
         <translation>Das Fenster muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="165"/>
+        <location filename="../core/session/online_model.cpp" line="174"/>
         <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
         <translation>Das Fenster muss mindestens %1 Abtastwerte enthalten: %2 s bei der Live-Rate von %3 Hz enthalten %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="173"/>
+        <location filename="../core/session/online_model.cpp" line="182"/>
         <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
         <translation>Das Fenster muss in den Puffer des Kanals passen: %1 s bei %2 Hz sind mehr als seine %3 Abtastwerte.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="179"/>
+        <location filename="../core/session/online_model.cpp" line="188"/>
         <source>The period must be a positive number of seconds.</source>
         <translation>Die Periode muss eine positive Anzahl Sekunden sein.</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="186"/>
+        <location filename="../core/session/online_model.cpp" line="195"/>
         <source>online model: options refused: %1</source>
         <translation>Online-Modell: Optionen abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="209"/>
+        <location filename="../core/session/online_model.cpp" line="218"/>
         <source>channel %1 does not exist (1 to %2)</source>
         <translation>Kanal %1 gibt es nicht (1 bis %2)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="327"/>
+        <location filename="../core/session/online_model.cpp" line="336"/>
         <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
         <translation>Der Puffer von Kanal %1 wurde zurückgesetzt (der Controller wurde neu gestartet): Der nächste Fit wartet auf %2 s neuer Daten</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="335"/>
+        <location filename="../core/session/online_model.cpp" line="344"/>
         <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
         <translation>Der vorige Fit läuft noch: Das Fenster bis %1 s wurde übersprungen (eine längere Periode oder ein kürzeres Fenster vermeidet das)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="388"/>
+        <location filename="../core/session/online_model.cpp" line="397"/>
         <source>the fit of the window failed: %1</source>
         <translation>Der Fit des Fensters ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="425"/>
+        <location filename="../core/session/online_model.cpp" line="436"/>
         <source>not connected: channel %1 was not excited</source>
         <translation>Nicht verbunden: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="427"/>
+        <location filename="../core/session/online_model.cpp" line="438"/>
         <source>another host holds control of the controller: channel %1 was not excited</source>
         <translation>Ein anderer Rechner hat die Steuerung des Controllers: Kanal %1 wurde nicht angeregt</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="431"/>
+        <location filename="../core/session/online_model.cpp" line="442"/>
         <source>channel %1 is running a %2: cancel it first</source>
         <translation>Auf Kanal %1 läuft %2: zuerst abbrechen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="435"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>channel %1 is in closed loop: open its loop (Position page) before exciting it for the online model</source>
         <translation>Kanal %1 ist im geschlossenen Regelkreis: öffnen Sie seinen Regelkreis (Seite Position), bevor Sie ihn für das Online-Modell anregen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="442"/>
+        <location filename="../core/session/online_model.cpp" line="453"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>Die Stufen der Anregung müssen in 0..150 V liegen, nicht %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="446"/>
+        <location filename="../core/session/online_model.cpp" line="457"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>Die untere Stufe der Anregung (%1 V) muss unter der oberen (%2 V) liegen</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="450"/>
+        <location filename="../core/session/online_model.cpp" line="461"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>Die Periode der Anregung muss eine positive Anzahl Sekunden sein</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="452"/>
+        <location filename="../core/session/online_model.cpp" line="463"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>Die Anregung braucht mindestens einen Zyklus, nicht %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="465"/>
+        <location filename="../core/session/online_model.cpp" line="476"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Treppe %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="480"/>
+        <location filename="../core/session/online_model.cpp" line="491"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>Kanal %1: Die Sinusanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="482"/>
+        <location filename="../core/session/online_model.cpp" line="493"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>Kanal %1: Online-Modell-Sinus %2..%3 V, %4 Zyklen zu %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="507"/>
+        <location filename="../core/session/online_model.cpp" line="518"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>Kanal %1: Die Treppenanregung wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="531"/>
+        <location filename="../core/session/online_model.cpp" line="542"/>
         <source>channel %1: the excitation is done</source>
         <translation>Kanal %1: Die Anregung ist beendet</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="534"/>
+        <location filename="../core/session/online_model.cpp" line="545"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>Kanal %1: Die Anregung wurde abgebrochen (%2)</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="543"/>
+        <location filename="../core/session/online_model.cpp" line="554"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>Kanal %1: Die Anregung wurde gestoppt (der Ausgang hält seinen letzten Wert)</translation>
     </message>
@@ -5582,7 +5582,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -5648,7 +5648,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
@@ -5786,12 +5786,17 @@ t = %3 s</translation>
         <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante des aktiven Modells (%2 s); drei oder mehr legen seine Gleichverstärkung und Pole fest</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="274"/>
+        <source>The window holds %1 of this fit&apos;s slowest time constant: its DC gain is extrapolated past the record; do not use it for control</source>
+        <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante dieses Fits: seine Gleichverstärkung ist über die Aufzeichnung hinaus extrapoliert; nicht für die Regelung verwenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>

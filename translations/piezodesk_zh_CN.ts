@@ -313,22 +313,22 @@
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="36"/>
+        <location filename="../core/session/online_model.cpp" line="37"/>
         <source>the window holds %1 samples; at least %2 are needed</source>
         <translation>窗口内有 %1 个样本；至少需要 %2 个</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="69"/>
+        <location filename="../core/session/online_model.cpp" line="70"/>
         <source>the window spans a gap in the record (a new trace segment starts at %1 s): fits resume when a whole window follows it</source>
         <translation>窗口跨越了记录中的间隙（新的曲线段从 %1 s 开始）：待其后有完整窗口的数据时恢复拟合</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="78"/>
+        <location filename="../core/session/online_model.cpp" line="79"/>
         <source>the window is not evenly sampled: the step at %1 s is %2 s against the sample time %3 s (the record rate changed)</source>
         <translation>窗口内采样不均匀：%1 s 处的步长为 %2 s，而采样时间为 %3 s（记录速率已改变）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="91"/>
+        <location filename="../core/session/online_model.cpp" line="92"/>
         <source>the input is constant over the window (%1 V): excite the channel (staircase or sine)</source>
         <translation>窗口内输入恒定（%1 V）：请激励该通道（阶梯或正弦）</translation>
     </message>
@@ -1189,7 +1189,7 @@
         <translation>%1 运行 %2，通道 %3</translation>
     </message>
     <message>
-        <location filename="../core/experiment/catalog.cpp" line="65"/>
+        <location filename="../core/experiment/catalog.cpp" line="75"/>
         <source>unknown experiment &apos;%1&apos; (%2)</source>
         <translation>未知实验“%1”（%2）</translation>
     </message>
@@ -2583,137 +2583,137 @@
 <context>
     <name>piezo::session::OnlineModel</name>
     <message>
-        <location filename="../core/session/online_model.cpp" line="137"/>
+        <location filename="../core/session/online_model.cpp" line="146"/>
         <source>channel %1: the excitation ended with the link (the device&apos;s watchdog ramps the outputs to 0 V)</source>
         <translation>通道 %1：激励随链路中断而结束（设备的看门狗将输出斜坡降至 0 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="155"/>
+        <location filename="../core/session/online_model.cpp" line="164"/>
         <source>The structure must have 1 to 6 poles, not %1.</source>
         <translation>结构必须有 1 到 6 个极点，而不是 %1 个。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="157"/>
+        <location filename="../core/session/online_model.cpp" line="166"/>
         <source>The structure&apos;s zeros (%1) must be at least 0 and fewer than its poles (%2).</source>
         <translation>结构的零点数（%1）必须不小于 0 且少于极点数（%2）。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="161"/>
+        <location filename="../core/session/online_model.cpp" line="170"/>
         <source>The window must be a positive number of seconds.</source>
         <translation>窗口必须为正的秒数。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="165"/>
+        <location filename="../core/session/online_model.cpp" line="174"/>
         <source>The window must hold at least %1 samples: %2 s at the live rate of %3 Hz holds %4.</source>
         <translation>窗口至少要包含 %1 个样本：在 %3 Hz 的实时速率下，%2 s 仅包含 %4 个。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="173"/>
+        <location filename="../core/session/online_model.cpp" line="182"/>
         <source>The window must fit in the channel&apos;s buffer: %1 s at %2 Hz is more than its %3 samples.</source>
         <translation>窗口必须能放入通道的缓冲区：%2 Hz 下 %1 s 超过其 %3 个样本。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="179"/>
+        <location filename="../core/session/online_model.cpp" line="188"/>
         <source>The period must be a positive number of seconds.</source>
         <translation>周期必须为正的秒数。</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="186"/>
+        <location filename="../core/session/online_model.cpp" line="195"/>
         <source>online model: options refused: %1</source>
         <translation>在线模型：选项被拒绝：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="209"/>
+        <location filename="../core/session/online_model.cpp" line="218"/>
         <source>channel %1 does not exist (1 to %2)</source>
         <translation>通道 %1 不存在（1 到 %2）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="327"/>
+        <location filename="../core/session/online_model.cpp" line="336"/>
         <source>channel %1&apos;s buffer was reset (the controller restarted): the next fit waits for %2 s of new data</source>
         <translation>通道 %1 的缓冲区已复位（控制器已重启）：下一次拟合需等待 %2 s 的新数据</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="335"/>
+        <location filename="../core/session/online_model.cpp" line="344"/>
         <source>the previous fit is still running: the window ending at %1 s was skipped (a longer period or a shorter window avoids this)</source>
         <translation>上一次拟合仍在进行：跳过了截止于 %1 s 的窗口（加长周期或缩短窗口可避免）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="388"/>
+        <location filename="../core/session/online_model.cpp" line="397"/>
         <source>the fit of the window failed: %1</source>
         <translation>窗口拟合失败：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="425"/>
+        <location filename="../core/session/online_model.cpp" line="436"/>
         <source>not connected: channel %1 was not excited</source>
         <translation>未连接：通道 %1 未被激励</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="427"/>
+        <location filename="../core/session/online_model.cpp" line="438"/>
         <source>another host holds control of the controller: channel %1 was not excited</source>
         <translation>另一台主机持有控制器的控制权：通道 %1 未被激励</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="431"/>
+        <location filename="../core/session/online_model.cpp" line="442"/>
         <source>channel %1 is running a %2: cancel it first</source>
         <translation>通道 %1 正在运行%2：请先取消</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="435"/>
+        <location filename="../core/session/online_model.cpp" line="446"/>
         <source>channel %1 is in closed loop: open its loop (Position page) before exciting it for the online model</source>
         <translation>通道 %1 处于闭环：请先在“定位”页打开其回路，再为在线模型施加激励</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="442"/>
+        <location filename="../core/session/online_model.cpp" line="453"/>
         <source>the excitation&apos;s levels must be within 0..150 V, not %1..%2 V</source>
         <translation>激励电平必须在 0..150 V 之内，而不是 %1..%2 V</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="446"/>
+        <location filename="../core/session/online_model.cpp" line="457"/>
         <source>the excitation&apos;s low level (%1 V) must be below its high level (%2 V)</source>
         <translation>激励的低电平（%1 V）必须低于高电平（%2 V）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="450"/>
+        <location filename="../core/session/online_model.cpp" line="461"/>
         <source>the excitation&apos;s period must be a positive number of seconds</source>
         <translation>激励周期必须为正的秒数</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="452"/>
+        <location filename="../core/session/online_model.cpp" line="463"/>
         <source>the excitation needs at least one cycle, not %1</source>
         <translation>激励至少需要一个周期，而不是 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="465"/>
+        <location filename="../core/session/online_model.cpp" line="476"/>
         <source>channel %1: online-model staircase %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型阶梯激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="480"/>
+        <location filename="../core/session/online_model.cpp" line="491"/>
         <source>channel %1: the sine excitation was refused: %2</source>
         <translation>通道 %1：正弦激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="482"/>
+        <location filename="../core/session/online_model.cpp" line="493"/>
         <source>channel %1: online-model sine %2..%3 V, %4 cycles of %5 s</source>
         <translation>通道 %1：在线模型正弦激励 %2..%3 V，%4 个周期，每周期 %5 s</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="507"/>
+        <location filename="../core/session/online_model.cpp" line="518"/>
         <source>channel %1: the staircase excitation was refused: %2</source>
         <translation>通道 %1：阶梯激励被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="531"/>
+        <location filename="../core/session/online_model.cpp" line="542"/>
         <source>channel %1: the excitation is done</source>
         <translation>通道 %1：激励已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="534"/>
+        <location filename="../core/session/online_model.cpp" line="545"/>
         <source>channel %1: the excitation was aborted (%2)</source>
         <translation>通道 %1：激励被中止（%2）</translation>
     </message>
     <message>
-        <location filename="../core/session/online_model.cpp" line="543"/>
+        <location filename="../core/session/online_model.cpp" line="554"/>
         <source>channel %1: the excitation was stopped (the output holds its last value)</source>
         <translation>通道 %1：激励已停止（输出保持最后的值）</translation>
     </message>
@@ -5581,7 +5581,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -5647,7 +5647,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
@@ -5785,12 +5785,17 @@ t = %3 s</translation>
         <translation>窗口包含当前模型最慢时间常数（%2 s）的 %1 倍；三倍或以上才能确定其直流增益和极点</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="296"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="274"/>
+        <source>The window holds %1 of this fit&apos;s slowest time constant: its DC gain is extrapolated past the record; do not use it for control</source>
+        <translation>窗口仅包含此拟合最慢时间常数的 %1 倍：其直流增益是在记录之外外推得到的；请勿用于控制</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="303"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>

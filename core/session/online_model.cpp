@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace piezo::session {
@@ -110,6 +111,14 @@ ident::EstimationOptions onlineEstimationOptions() {
     o.starts = 3;
     o.threads = 1;
     return o;
+}
+
+double timeConstantsIn(double windowS, std::complex<double> slowestPole, bool hasPoles) {
+    if (!hasPoles)
+        return std::numeric_limits<double>::infinity();
+    if (!(slowestPole.real() < 0))
+        return 0;
+    return windowS * -slowestPole.real();
 }
 
 std::complex<double> dominantPole(const ident::TransferFunction& g) {
@@ -402,6 +411,8 @@ void OnlineModel::finishFit(std::uint64_t generation, double startTime, double d
     fit.r2Percent = model.figures.r2Percent;
     fit.dcGain = model.model.dcGain();
     fit.dominantPole = dominantPole(model.model);
+    fit.windowTimeConstants = timeConstantsIn(deviceTime - startTime, fit.dominantPole,
+                                              !model.model.poleValues().empty());
     fit.samples = samples;
     fit.model = std::move(model);
     if (history_.size() >= kMaxHistory)

@@ -51,7 +51,18 @@ struct OnlineFit {
     double dcGain = 0;                  ///< counts per code
     std::complex<double> dominantPole;  ///< the pole of least |Re| (slowest), 1/s
     int samples = 0;
+    /// The window's length in the slowest time constant (timeConstantsIn).
+    double windowTimeConstants = 0;
+    /// A window shorter than this many of the fit's slowest time constants does not pin
+    /// the DC gain: it is extrapolated past the record (a pole near 0 makes it anything).
+    static constexpr double kPinnedTimeConstants = 3.0;
+    bool dcGainPinned() const { return windowTimeConstants >= kPinnedTimeConstants; }
 };
+
+/// How many of the slowest pole's time constants (-1 / Re p) a window of `windowS` holds:
+/// infinite without a pole (p = 0 + 0i from dominantPole of a static gain is read as
+/// none), 0 when that pole is on or right of the imaginary axis.
+double timeConstantsIn(double windowS, std::complex<double> slowestPole, bool hasPoles = true);
 
 enum class Excitation { Staircase, Sine };
 

@@ -111,6 +111,24 @@ void feed(AppSession& s, OnlineModel& m, const std::vector<data::Sample>& record
 
 }  // namespace
 
+// The paper profile's online fits: a 600 s window holds the 2p1z's slowest time constant
+// (73 s) eight times; a fit whose slowest pole sits near 0 (DC gain 10 counts/code in a
+// screenshot run) holds it less than once, and a pole on the right is no time constant.
+TEST(OnlineFit, TheWindowPinsTheDcGainOnlyWhenItHoldsThreeSlowestTimeConstants) {
+    using piezo::session::OnlineFit;
+    using piezo::session::timeConstantsIn;
+    EXPECT_NEAR(timeConstantsIn(600, {-0.0137, 0.0141}), 8.22, 1e-9);
+    EXPECT_NEAR(timeConstantsIn(600, {-0.0001, 0}), 0.06, 1e-12);
+    EXPECT_EQ(timeConstantsIn(600, {0.01, 0}), 0.0);
+    EXPECT_EQ(timeConstantsIn(600, {0, 0}), 0.0);
+    EXPECT_TRUE(std::isinf(timeConstantsIn(600, {}, false)));
+    OnlineFit f;
+    f.windowTimeConstants = timeConstantsIn(600, {-0.0137, 0.0141});
+    EXPECT_TRUE(f.dcGainPinned());
+    f.windowTimeConstants = timeConstantsIn(600, {-0.004, 0});  // 2.4 time constants
+    EXPECT_FALSE(f.dcGainPinned());
+}
+
 TEST(OnlineModel, ValidateNamesTheBadField) {
     AppSession session;  // live rate 100 Hz
     OnlineModel model(session);
@@ -215,6 +233,7 @@ TEST(OnlineModel, ConvergesToTheTrueTransferFunctionOnALinearProfile) {
         EXPECT_NEAR(f.dcGain / kTrueDcGain, 1.0, 0.01) << "fit " << i;
         EXPECT_NEAR(f.dominantPole.real() / kTruePole, 1.0, 0.03) << "fit " << i;
         EXPECT_NEAR(f.dominantPole.imag(), 0.0, 0.02) << "fit " << i;
+        EXPECT_TRUE(f.dcGainPinned()) << "fit " << i << ": " << f.windowTimeConstants;
     }
     std::sort(fitMs.begin(), fitMs.end());
     std::printf(

@@ -249,7 +249,7 @@ void OnlineModelPanel::syncStructure() {
     for (const auto& p : m->model.poleValues())
         if (p.real() < 0)
             slowest = std::max(slowest, -1.0 / p.real());
-    if (slowest > 0 && window_->value() < 3 * slowest)
+    if (slowest > 0 && window_->value() < session::OnlineFit::kPinnedTimeConstants * slowest)
         hint_->setText(tr("The window holds %1 of the active model's slowest time constant "
                           "(%2 s); three or more pin its DC gain and poles")
                            .arg(window_->value() / slowest, 0, 'f', 1)
@@ -258,7 +258,7 @@ void OnlineModelPanel::syncStructure() {
 
 void OnlineModelPanel::onFitted(const session::OnlineFit& f) {
     const auto p = f.dominantPole;
-    status_->setText(
+    QString text =
         tr("t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s")
             .arg(f.deviceTime, 0, 'f', 0)
             .arg(f.fitPercent, 0, 'f', 2)
@@ -266,7 +266,15 @@ void OnlineModelPanel::onFitted(const session::OnlineFit& f) {
             .arg(f.dcGain, 0, 'g', 4)
             .arg(p.real(), 0, 'g', 3)
             .arg(p.imag() < 0 ? QStringLiteral(" − ") : QStringLiteral(" + "))
-            .arg(std::abs(p.imag()), 0, 'g', 3));
+            .arg(std::abs(p.imag()), 0, 'g', 3);
+    // A fit whose slowest pole the window does not hold three times over: its DC gain is
+    // no measurement, whatever its fit percent.
+    if (!f.dcGainPinned())
+        text += QStringLiteral("<br><span style='color:#b06000'>%1</span>")
+                    .arg(tr("The window holds %1 of this fit's slowest time constant: its DC "
+                            "gain is extrapolated past the record; do not use it for control")
+                             .arg(f.windowTimeConstants, 0, 'f', 1));
+    status_->setText(text);
     redraw();
     updateButtons();
 }
@@ -302,7 +310,8 @@ void OnlineModelPanel::updateButtons() {
     }
     excite_->setText(exciting ? tr("Stop excitation") : tr("Excite"));
     excite_->setEnabled(session_.connected());
-    use_->setEnabled(!online_->history().empty());
+    // The last fit, once its window pins its DC gain.
+    use_->setEnabled(!online_->history().empty() && online_->history().back().dcGainPinned());
 }
 
 }  // namespace piezo::ui

@@ -34,9 +34,7 @@ public:
     int selectedManipulator() const;
     void selectManipulator(int manipulator);
     QTabWidget* manipulatorTabs() const { return tabs_; }
-    TopView* topView() const { return topView_; }
     QPushButton* keyboardJogButton() const { return keyboardJog_; }
-    QPushButton* saveToControllerButton() const { return saveButton_; }
     QPushButton* reapplyButton() const { return reapplyButton_; }
     QLabel* restartBanner() const { return banner_; }
     QLabel* messageLabel() const { return message_; }

@@ -46,7 +46,6 @@ public:
     void setPaused(bool paused);
     /// The left axis in sensor counts instead of nm.
     void setShowCounts(bool counts);
-    bool showCounts() const { return showCounts_; }
     bool paused() const { return paused_; }
     QwtPlot* plot() const { return plot_; }
     /// The tool row's channel menu (one checkable action per channel), the record rate and

@@ -23,8 +23,6 @@ public:
     void setSelected(int manipulator);
     /// Redraws after setTip calls (once per status update).
     void replot();
-    QwtPlot* xyPlot() const { return xy_; }
-    QwtPlot* zPlot() const { return z_; }
     /// Where the tip is drawn in the image frame, um.
     QPointF imagePoint(int manipulator) const;
 

@@ -13,7 +13,6 @@ public:
     explicit LogSlider(QWidget* parent = nullptr);
     /// Centres the slider on `value` (> 0; 0 or less centres on `floor`).
     void setCenter(double value);
-    double center() const { return center_; }
     /// The value at the slider's position.
     double valueAt(int position) const;
     /// The position that shows `value` (clamped to the slider's decade).

@@ -66,8 +66,6 @@ public:
     QLineEdit* positionNameEdit() const { return positionName_; }
     QPushButton* saveCurrentButton() const { return saveCurrent_; }
     QPushButton* goToButton() const { return goTo_; }
-    QPushButton* renameButton() const { return rename_; }
-    QPushButton* deleteButton() const { return delete_; }
     QLabel* planLabel() const { return plan_; }
     QSpinBox* coarseStepsSpin(int axis) const { return coarseAxes_[axis].steps; }
     QPushButton* coarseMinus(int axis) const { return coarseAxes_[axis].minus; }

@@ -120,22 +120,22 @@
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="194"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="208"/>
         <source>%1 against %2</source>
         <translation>%1 über %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="255"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="269"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="260"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="274"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>Diagrammgröße %1 x %2 mm: jede Seite muss 10..2000 mm betragen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="270"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="284"/>
         <source>%1 could not be written</source>
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
@@ -3939,8 +3939,8 @@
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="227"/>
-        <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
-        <translation>%1 Strukturen in %2 s angepasst; die Ereignisschleife stand höchstens %3 ms</translation>
+        <source>%1 structures fitted in %2 s; the window never paused longer than %3 ms</source>
+        <translation>%1 Strukturen in %2 s angepasst; das Fenster stand nie länger als %3 ms still</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="259"/>

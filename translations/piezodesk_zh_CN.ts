@@ -120,22 +120,22 @@
         <translation>第 %1 页，共 %2 页</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="194"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="208"/>
         <source>%1 against %2</source>
         <translation>%1 随 %2 变化</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="255"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="269"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1：文件名必须以 .png、.svg 或 .pdf 结尾</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="260"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="274"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>图的尺寸 %1 x %2 mm：每边必须在 10..2000 mm 之间</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="270"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="284"/>
         <source>%1 could not be written</source>
         <translation>无法写入 %1</translation>
     </message>
@@ -3938,8 +3938,8 @@
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="227"/>
-        <source>%1 structures fitted in %2 s; the event loop stalled at most %3 ms</source>
-        <translation>%2 s 内拟合了 %1 个结构；事件循环最长停顿 %3 ms</translation>
+        <source>%1 structures fitted in %2 s; the window never paused longer than %3 ms</source>
+        <translation>%2 s 内拟合了 %1 个结构；窗口的停顿从未超过 %3 ms</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification_page.cpp" line="259"/>

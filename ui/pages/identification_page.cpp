@@ -224,7 +224,7 @@ void IdentificationPage::onTable(ident::ModelTable table) {
     }
     progress_->setValue(progress_->maximum());
     table_->setTable(table);
-    setMessage(tr("%1 structures fitted in %2 s; the event loop stalled at most %3 ms")
+    setMessage(tr("%1 structures fitted in %2 s; the window never paused longer than %3 ms")
                    .arg(table.models.size())
                    .arg(table.wallMs / 1000.0, 0, 'f', 1)
                    .arg(lastStallMs_, 0, 'f', 0),

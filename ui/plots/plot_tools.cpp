@@ -26,7 +26,23 @@ namespace piezo::ui {
 
 namespace {
 
-// The picker's read-out: "t = 12.34 s, 1234.5 nm".
+// The property of an axis widget that keeps the title setAxisTitle was given, of which
+// the axis shows what fits.
+constexpr char kFullTitle[] = "piezoFullTitle";
+
+// The unit of an axis: the one its plot was set up with, else the bracketed end of its
+// title ("displacement [nm]" gives "nm").
+QString axisUnit(const QwtPlot* plot, QwtAxisId axis, const QString& given) {
+    if (!given.isEmpty())
+        return given;
+    const QString title = plot->axisWidget(axis)->property(kFullTitle).toString();
+    const qsizetype open = title.lastIndexOf(QLatin1Char('['));
+    return open >= 0 && title.endsWith(QLatin1Char(']'))
+               ? title.mid(open + 1, title.size() - open - 2)
+               : QString();
+}
+
+// The picker's read-out: "12.34 s, 1234.5 nm".
 class ReadoutPicker : public QwtPlotPicker {
 public:
     ReadoutPicker(QWidget* canvas, QString xUnit, QString yUnit)
@@ -36,15 +52,22 @@ public:
           yUnit_(std::move(yUnit)) {
         setStateMachine(new QwtPickerTrackerMachine);
         setTrackerPen(QPen(QColor(0x33, 0x33, 0x33)));
+        // The read-out is the value under the cursor now: a live plot scrolls under a
+        // cursor held still, and a plot rescales to new data.
+        for (QwtAxisId axis : {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft)})
+            connect(plot()->axisWidget(axis), &QwtScaleWidget::scaleDivChanged, this,
+                    [this] { updateDisplay(); });
     }
 
 protected:
     QwtText trackerTextF(const QPointF& p) const override {
         QwtText t(QStringLiteral("%1 %2, %3 %4")
                       .arg(p.x(), 0, 'g', 6)
-                      .arg(xUnit_)
+                      .arg(axisUnit(plot(), QwtAxis::XBottom, xUnit_))
                       .arg(p.y(), 0, 'g', 6)
-                      .arg(yUnit_));
+                      .arg(axisUnit(plot(), QwtAxis::YLeft, yUnit_))
+                      .simplified()
+                      .replace(QStringLiteral(" ,"), QStringLiteral(",")));
         t.setBackgroundBrush(QColor(255, 255, 255, 220));
         return t;
     }
@@ -52,10 +75,6 @@ protected:
 private:
     QString xUnit_, yUnit_;
 };
-
-// The property of an axis widget that keeps the title setAxisTitle was given, of which
-// the axis shows what fits.
-constexpr char kFullTitle[] = "piezoFullTitle";
 
 // The title, or as much of it as `room` pixels hold: the name shortened with "…" before
 // its unit ("position ab… [counts]"), else the unit alone ("[codes]"), so that a short

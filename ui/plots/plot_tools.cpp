@@ -1,5 +1,6 @@
 #include "plots/plot_tools.h"
 
+#include <QCursor>
 #include <QEvent>
 #include <QFileInfo>
 #include <QPen>
@@ -55,8 +56,17 @@ public:
         // The read-out is the value under the cursor now: a live plot scrolls under a
         // cursor held still, and a plot rescales to new data.
         for (QwtAxisId axis : {QwtAxisId(QwtAxis::XBottom), QwtAxisId(QwtAxis::YLeft)})
-            connect(plot()->axisWidget(axis), &QwtScaleWidget::scaleDivChanged, this,
-                    [this] { updateDisplay(); });
+            connect(plot()->axisWidget(axis), &QwtScaleWidget::scaleDivChanged, this, [this] {
+                forgetCursorOutside();
+                updateDisplay();
+            });
+    }
+
+    bool eventFilter(QObject* object, QEvent* event) override {
+        const bool eaten = QwtPlotPicker::eventFilter(object, event);
+        if (object == parentWidget() && event->type() == QEvent::Resize)
+            forgetCursorOutside();
+        return eaten;
     }
 
 protected:
@@ -73,6 +83,15 @@ protected:
     }
 
 private:
+    // A canvas that shrinks or moves away from under a still cursor gets no leave event:
+    // without this its read-out would go on naming a point outside the plot.
+    void forgetCursorOutside() {
+        const QWidget* canvas = parentWidget();
+        if (canvas && !canvas->rect().contains(canvas->mapFromGlobal(QCursor::pos()))) {
+            QEvent leave(QEvent::Leave);
+            widgetLeaveEvent(&leave);
+        }
+    }
     QString xUnit_, yUnit_;
 };
 

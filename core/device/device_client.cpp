@@ -50,12 +50,17 @@ void DeviceClient::connectTo(const link::DeviceAddress& address) {
 }
 
 void DeviceClient::openLink() {
+    // A reconnect to the embedded controller reopens its link: the controller ran on
+    // while the link was down (its watchdog, its clock), as a real one does.
+    const bool reopen = link_ && state_ == State::Reconnecting && link_->keepsDevice();
     if (link_) {
         link_->disconnect(this);
         link_->close();
-        link_.release()->deleteLater();
+        if (!reopen)
+            link_.release()->deleteLater();
     }
-    link_ = link::createLink(address_);
+    if (!reopen)
+        link_ = link::createLink(address_);
     connect(link_.get(), &link::Link::dataReceived, this, &DeviceClient::onData);
     connect(link_.get(), &link::Link::closed, this, &DeviceClient::onLinkClosed);
     connect(link_.get(), &link::Link::failed, this, [this](const QString& reason) {

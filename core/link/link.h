@@ -19,6 +19,10 @@ public:
     virtual void write(const QByteArray& bytes) = 0;
     /// Human-readable endpoint, e.g. "tcp://127.0.0.1:5025".
     virtual QString description() const = 0;
+    /// Whether open() after close() reaches the same device, still running as it was (the
+    /// embedded controller): a client that lost the link then reopens this link, as a
+    /// real PC/104 keeps running while its cable is out, instead of making a new one.
+    virtual bool keepsDevice() const { return false; }
     State state() const { return state_; }
 
 Q_SIGNALS:

@@ -27,6 +27,8 @@ public:
     void close() override;
     void write(const QByteArray& bytes) override;
     QString description() const override;
+    /// The firmware lives as long as the link: a reopen finds it where it was.
+    bool keepsDevice() const override { return true; }
 
     /// Before open(): run the servo thread real-time (firmware::ServoLoop::setRealtime);
     /// what the system granted is logged, and realtimeStatus() says it.

@@ -104,38 +104,53 @@
         <translation>Wert</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="214"/>
-        <location filename="../ui/report.cpp" line="245"/>
+        <location filename="../ui/report.cpp" line="211"/>
+        <source>Model for control:</source>
+        <translation>Modell für die Regelung:</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="212"/>
+        <source>none chosen (eq. (1) at eq. (2)&apos;s gain)</source>
+        <translation>keines gewählt (Gl. (1) mit der Verstärkung von Gl. (2))</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="215"/>
+        <source>&lt;h3&gt;PID trials, newest first&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;PID-Versuche, neueste zuerst&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="225"/>
+        <location filename="../ui/report.cpp" line="256"/>
         <source>%1: the report could not be written</source>
         <translation>%1: Der Bericht konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="237"/>
+        <location filename="../ui/report.cpp" line="248"/>
         <source>PiezoDesk session report — %1</source>
         <translation>PiezoDesk-Sitzungsbericht — %1</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="240"/>
+        <location filename="../ui/report.cpp" line="251"/>
         <source>page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="208"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="232"/>
         <source>%1 against %2</source>
         <translation>%1 über %2</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="269"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="293"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="274"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="298"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>Diagrammgröße %1 x %2 mm: jede Seite muss 10..2000 mm betragen</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="284"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="308"/>
         <source>%1 could not be written</source>
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
@@ -452,67 +467,67 @@
 <context>
     <name>piezo::device::DeviceClient</name>
     <message>
-        <location filename="../core/device/device_client.cpp" line="66"/>
+        <location filename="../core/device/device_client.cpp" line="71"/>
         <source>cannot connect to %1: %2</source>
         <translation>Keine Verbindung zu %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="74"/>
+        <location filename="../core/device/device_client.cpp" line="79"/>
         <source>%1 did not identify itself: %2</source>
         <translation>%1 hat sich nicht identifiziert: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="80"/>
+        <location filename="../core/device/device_client.cpp" line="85"/>
         <source>reconnected to %1</source>
         <translation>Wieder verbunden mit %1</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="105"/>
+        <location filename="../core/device/device_client.cpp" line="110"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="122"/>
+        <location filename="../core/device/device_client.cpp" line="127"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="145"/>
+        <location filename="../core/device/device_client.cpp" line="150"/>
         <source>unexpected data from the controller ignored</source>
         <translation>Unerwartete Daten vom Controller ignoriert</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="156"/>
+        <location filename="../core/device/device_client.cpp" line="161"/>
         <source>malformed binary block</source>
         <translation>Fehlerhafter Binärblock</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="174"/>
+        <location filename="../core/device/device_client.cpp" line="179"/>
         <source>%1: the controller gave no verdict (not authenticated?)</source>
         <translation>%1: Der Controller gab keine Rückmeldung (nicht authentifiziert?)</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="188"/>
+        <location filename="../core/device/device_client.cpp" line="193"/>
         <source>controller: %1 (event %2)</source>
         <translation>Controller: %1 (Ereignis %2)</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="192"/>
+        <location filename="../core/device/device_client.cpp" line="197"/>
         <source>%1 refused: %2</source>
         <translation>%1 abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="198"/>
+        <location filename="../core/device/device_client.cpp" line="203"/>
         <source>%1: unexpected verdict &apos;%2&apos;</source>
         <translation>%1: unerwartete Rückmeldung „%2“</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="209"/>
+        <location filename="../core/device/device_client.cpp" line="214"/>
         <source>no answer to &apos;%1&apos; within %2 ms</source>
         <translation>Keine Antwort auf „%1“ innerhalb von %2 ms</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="225"/>
+        <location filename="../core/device/device_client.cpp" line="230"/>
         <source>link to %1 lost: %2</source>
         <translation>Verbindung zu %1 verloren: %2</translation>
     </message>
@@ -2112,6 +2127,59 @@
     </message>
 </context>
 <context>
+    <name>piezo::session</name>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Trial</source>
+        <translation>Versuch</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="98"/>
+        <source>Settling pred.</source>
+        <translation>Einschwingzeit (vorh.)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="98"/>
+        <source>Settling meas.</source>
+        <translation>Einschwingzeit (gem.)</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="104"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="108"/>
+        <source>step run %1</source>
+        <translation>Sprunglauf %1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="108"/>
+        <source>applied</source>
+        <translation>angewandt</translation>
+    </message>
+</context>
+<context>
     <name>piezo::session::AppSession</name>
     <message>
         <location filename="../core/session/app_session.cpp" line="30"/>
@@ -2160,8 +2228,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="154"/>
-        <location filename="../core/session/app_session.cpp" line="841"/>
-        <location filename="../core/session/app_session.cpp" line="863"/>
+        <location filename="../core/session/app_session.cpp" line="845"/>
+        <location filename="../core/session/app_session.cpp" line="867"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>Auf Kanal %1 läuft ein Experiment: zuerst abbrechen</translation>
     </message>
@@ -2201,32 +2269,32 @@
         <translation>nach dem Neustart</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="335"/>
+        <location filename="../core/session/app_session.cpp" line="356"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>Keine Sitzung geöffnet: Das Modell kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="355"/>
+        <location filename="../core/session/app_session.cpp" line="376"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>Kanal %1 regelt mit %2 (%3): %4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="466"/>
+        <location filename="../core/session/app_session.cpp" line="470"/>
         <source>not connected: the gains were not sent</source>
         <translation>Nicht verbunden: Die Verstärkungen wurden nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="469"/>
+        <location filename="../core/session/app_session.cpp" line="473"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="479"/>
+        <location filename="../core/session/app_session.cpp" line="483"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>Kanal %1 läuft mit Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="488"/>
+        <location filename="../core/session/app_session.cpp" line="492"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>; Referenzpfad: %n Impuls über %1 s</numerusform>
@@ -2234,7 +2302,7 @@
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="439"/>
+        <location filename="../core/session/app_session.cpp" line="443"/>
         <source>PID gains</source>
         <translation>PID-Parameter</translation>
     </message>
@@ -2244,339 +2312,339 @@
         <translation>%1 Datensätze/s der Kanäle %2, wie verlangt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="410"/>
+        <location filename="../core/session/app_session.cpp" line="414"/>
         <source>switching the PI inverse on</source>
         <translation>Einschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="411"/>
+        <location filename="../core/session/app_session.cpp" line="415"/>
         <source>switching the PI inverse off</source>
         <translation>Ausschalten der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="428"/>
+        <location filename="../core/session/app_session.cpp" line="432"/>
         <source>the inverse&apos;s cascade form</source>
         <translation>die Kaskadenform der Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="429"/>
+        <location filename="../core/session/app_session.cpp" line="433"/>
         <source>the inverse&apos;s feedforward form</source>
         <translation>die Vorsteuerungsform der Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="444"/>
+        <location filename="../core/session/app_session.cpp" line="448"/>
         <source>switching the reference path off</source>
         <translation>Ausschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="452"/>
+        <location filename="../core/session/app_session.cpp" line="456"/>
         <source>reference path</source>
         <translation>Referenzpfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="456"/>
+        <location filename="../core/session/app_session.cpp" line="460"/>
         <source>switching the reference path on</source>
         <translation>Einschalten des Referenzpfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="491"/>
+        <location filename="../core/session/app_session.cpp" line="495"/>
         <source>; through the PI inverse</source>
         <translation>; über die PI-Inverse</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="522"/>
+        <location filename="../core/session/app_session.cpp" line="526"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>Kanal %1: %2 fehlgeschlagen: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="533"/>
+        <location filename="../core/session/app_session.cpp" line="537"/>
         <source>%1; the previous design was restored</source>
         <translation>%1; der vorherige Entwurf wurde wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="534"/>
+        <location filename="../core/session/app_session.cpp" line="538"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1; auch das Wiederherstellen des vorherigen Entwurfs schlug fehl (%2: %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="552"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>Kanal %1: der laufende Entwurf konnte nicht gelesen werden (%2): nichts wurde gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="569"/>
+        <location filename="../core/session/app_session.cpp" line="573"/>
         <source>reading the design back</source>
         <translation>das Zurücklesen des Entwurfs</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="571"/>
+        <location filename="../core/session/app_session.cpp" line="575"/>
         <source>the gains&apos; read-back</source>
         <translation>das Zurücklesen der Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="572"/>
+        <location filename="../core/session/app_session.cpp" line="576"/>
         <source>the device runs other gains than were sent</source>
         <translation>das Gerät arbeitet mit anderen Verstärkungen als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="574"/>
+        <location filename="../core/session/app_session.cpp" line="578"/>
         <source>the reference path&apos;s read-back</source>
         <translation>das Zurücklesen des Führungspfads</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="576"/>
+        <location filename="../core/session/app_session.cpp" line="580"/>
         <source>the device still runs a reference path</source>
         <translation>das Gerät arbeitet noch mit einem Führungspfad</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="577"/>
+        <location filename="../core/session/app_session.cpp" line="581"/>
         <source>the device runs another reference path than was sent</source>
         <translation>das Gerät arbeitet mit einem anderen Führungspfad als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="580"/>
         <location filename="../core/session/app_session.cpp" line="584"/>
+        <location filename="../core/session/app_session.cpp" line="588"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>das Zurücklesen der PI-Inversen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="581"/>
+        <location filename="../core/session/app_session.cpp" line="585"/>
         <source>the inverse is not on</source>
         <translation>die Inverse ist nicht eingeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="582"/>
+        <location filename="../core/session/app_session.cpp" line="586"/>
         <source>the inverse is not off</source>
         <translation>die Inverse ist nicht ausgeschaltet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="585"/>
+        <location filename="../core/session/app_session.cpp" line="589"/>
         <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
         <translation>die Inverse läuft in der Kaskadenform, nicht in der Vorsteuerungsform, für die der Entwurf gemacht ist</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="667"/>
+        <location filename="../core/session/app_session.cpp" line="671"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>Lauf %1 wurde unterbrochen (Programm oder Rechner hielten währenddessen an); seine Daten bis dahin bleiben erhalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="671"/>
+        <location filename="../core/session/app_session.cpp" line="675"/>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="681"/>
+        <location filename="../core/session/app_session.cpp" line="685"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>Ein Experiment läuft: Die Sitzung kann jetzt nicht gewechselt werden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="724"/>
+        <location filename="../core/session/app_session.cpp" line="728"/>
         <source>not connected: the %1 was not started</source>
         <translation>Nicht verbunden: %1 wurde nicht gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="726"/>
+        <location filename="../core/session/app_session.cpp" line="730"/>
         <source>channel %1 is already running a %2</source>
         <translation>Auf Kanal %1 läuft bereits: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="748"/>
+        <location filename="../core/session/app_session.cpp" line="752"/>
         <source>%1 on channel %2 started</source>
         <translation>%1 auf Kanal %2 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="766"/>
+        <location filename="../core/session/app_session.cpp" line="770"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>%1 auf Kanal %2 (Lauf %3)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="771"/>
+        <location filename="../core/session/app_session.cpp" line="775"/>
         <source>%1 completed</source>
         <translation>%1 abgeschlossen</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="773"/>
+        <location filename="../core/session/app_session.cpp" line="777"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 abgebrochen: Der Kanal steht bei 0 V im offenen Regelkreis</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="776"/>
+        <location filename="../core/session/app_session.cpp" line="780"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="778"/>
+        <location filename="../core/session/app_session.cpp" line="782"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="839"/>
+        <location filename="../core/session/app_session.cpp" line="843"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>nicht verbunden: die Bewegung von Kanal %1 auf %2 nm wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="848"/>
+        <location filename="../core/session/app_session.cpp" line="852"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>Kanal %1 (%2): fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="852"/>
+        <location filename="../core/session/app_session.cpp" line="856"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>Kanal %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="860"/>
+        <location filename="../core/session/app_session.cpp" line="864"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>nicht verbunden: die Bewegung von Manipulator %1 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="874"/>
+        <location filename="../core/session/app_session.cpp" line="878"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>Manipulator %1: fährt auf %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="880"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>Manipulator %1: Bewegung auf %2 nm abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="893"/>
+        <location filename="../core/session/app_session.cpp" line="897"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>Kanal %1: Positioniereinstellungen abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="902"/>
+        <location filename="../core/session/app_session.cpp" line="906"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>der Controller hat seine Einstellungen in Register %1 gespeichert (*SAV %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="903"/>
+        <location filename="../core/session/app_session.cpp" line="907"/>
         <source>the controller did not save its settings: %1</source>
         <translation>der Controller hat seine Einstellungen nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="912"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>der Controller hat Register %1 geladen (*RCL %1)</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="911"/>
+        <location filename="../core/session/app_session.cpp" line="915"/>
         <source>after the recall</source>
         <translation>nach dem Laden</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1044"/>
+        <location filename="../core/session/app_session.cpp" line="1048"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1049"/>
+        <location filename="../core/session/app_session.cpp" line="1053"/>
         <source>%1 V</source>
         <translation>%1 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1055"/>
+        <location filename="../core/session/app_session.cpp" line="1059"/>
         <source>%1 steps at %2</source>
         <translation>%1 macht Schritte mit %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1056"/>
+        <location filename="../core/session/app_session.cpp" line="1060"/>
         <source>%1: %2 refused: %3</source>
         <translation>%1: %2 abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="913"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>der Controller hat Register %1 nicht geladen: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="941"/>
+        <location filename="../core/session/app_session.cpp" line="945"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>Controller-Einstellungen zurückgelesen %1: kein Kanal fährt einen Entwurf</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="943"/>
+        <location filename="../core/session/app_session.cpp" line="947"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>Controller-Einstellungen zurückgelesen %1: Entwürfe auf den Kanälen %2; PI-Modelle auf den Kanälen %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="946"/>
-        <location filename="../core/session/app_session.cpp" line="947"/>
+        <location filename="../core/session/app_session.cpp" line="950"/>
+        <location filename="../core/session/app_session.cpp" line="951"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="958"/>
+        <location filename="../core/session/app_session.cpp" line="962"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>Nicht verbunden: Der Lauf von %1 Schritten auf %2 wurde nicht gesendet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="976"/>
+        <location filename="../core/session/app_session.cpp" line="980"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1: Der Lauf von %2 Schritten wurde abgelehnt: %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="988"/>
+        <location filename="../core/session/app_session.cpp" line="992"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde nach %3 Schritten durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="992"/>
+        <location filename="../core/session/app_session.cpp" line="996"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1: Der Lauf von %2 Schritten wurde durch einen neuen ersetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1003"/>
+        <location filename="../core/session/app_session.cpp" line="1007"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1: Lauf von %2 Schritten ab Zählerstand %3 gestartet</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1021"/>
+        <location filename="../core/session/app_session.cpp" line="1025"/>
         <source>%1: stop refused: %2</source>
         <translation>%1: Anhalten abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1024"/>
+        <location filename="../core/session/app_session.cpp" line="1028"/>
         <source>%1 stopped</source>
         <translation>%1 angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1038"/>
+        <location filename="../core/session/app_session.cpp" line="1042"/>
         <source>%1: step count zeroed</source>
         <translation>%1: Schrittzähler auf null gesetzt</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1034"/>
+        <location filename="../core/session/app_session.cpp" line="1038"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1: Nullsetzen des Zählers abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1145"/>
+        <location filename="../core/session/app_session.cpp" line="1149"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1: Lauf von %2 Schritten fertig, Zählerstand %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1150"/>
+        <location filename="../core/session/app_session.cpp" line="1154"/>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1153"/>
+        <location filename="../core/session/app_session.cpp" line="1157"/>
         <source>emergency stop</source>
         <translation>Not-Aus</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1156"/>
+        <location filename="../core/session/app_session.cpp" line="1160"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>vom Controller angehalten: Not-Aus, Watchdog, *RST oder ein anderer Rechner</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1160"/>
+        <location filename="../core/session/app_session.cpp" line="1164"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1: Lauf von %2 Schritten nach %3 angehalten (%4), Zählerstand %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1168"/>
+        <location filename="../core/session/app_session.cpp" line="1172"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1: Lauf von %2 Schritten angehalten (%3), Zählerstand %4</translation>
     </message>
@@ -3369,9 +3437,19 @@
 <context>
     <name>piezo::session::SessionReport</name>
     <message>
-        <location filename="../core/session/session_report.cpp" line="59"/>
+        <location filename="../core/session/session_report.cpp" line="60"/>
         <source>%1 — channel %2 (%3), run %4</source>
         <translation>%1 — Kanal %2 (%3), Lauf %4</translation>
+    </message>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="78"/>
+        <source>%1 (%2): G(s) = %3, fit %4 %, R² %5 %</source>
+        <translation>%1 (%2): G(s) = %3, Fit %4 %, R² %5 %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="89"/>
+        <source>Model and PID trials — channel %1 (%2)</source>
+        <translation>Modell und PID-Versuche — Kanal %1 (%2)</translation>
     </message>
 </context>
 <context>
@@ -6833,41 +6911,6 @@ Parameter
 <context>
     <name>piezo::ui::TrialsView</name>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Trial</source>
-        <translation>Versuch</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Kind</source>
-        <translation>Art</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Kp</source>
-        <translation>Kp</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Ki</source>
-        <translation>Ki</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Kd</source>
-        <translation>Kd</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
-        <source>Settling pred.</source>
-        <translation>Einschwingzeit (vorh.)</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
-        <source>Settling meas.</source>
-        <translation>Einschwingzeit (gem.)</translation>
-    </message>
-    <message>
         <location filename="../ui/pages/tuning/trials_view.cpp" line="21"/>
         <source>PID trials of the channel</source>
         <translation>PID-Versuche des Kanals</translation>
@@ -6881,16 +6924,6 @@ Parameter
         <location filename="../ui/pages/tuning/trials_view.cpp" line="34"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>Die Verstärkungen des gewählten Versuchs in die Felder übernehmen</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
-        <source>step run %1</source>
-        <translation>Sprunglauf %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
-        <source>applied</source>
-        <translation>angewandt</translation>
     </message>
 </context>
 <context>

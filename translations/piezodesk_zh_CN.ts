@@ -104,38 +104,53 @@
         <translation>值</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="214"/>
-        <location filename="../ui/report.cpp" line="245"/>
+        <location filename="../ui/report.cpp" line="211"/>
+        <source>Model for control:</source>
+        <translation>控制所用模型：</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="212"/>
+        <source>none chosen (eq. (1) at eq. (2)&apos;s gain)</source>
+        <translation>未选择（采用式 (1)，增益取式 (2)）</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="215"/>
+        <source>&lt;h3&gt;PID trials, newest first&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;PID 试验（最新在前）&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="225"/>
+        <location filename="../ui/report.cpp" line="256"/>
         <source>%1: the report could not be written</source>
         <translation>%1：无法写入报告</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="237"/>
+        <location filename="../ui/report.cpp" line="248"/>
         <source>PiezoDesk session report — %1</source>
         <translation>PiezoDesk 会话报告 — %1</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="240"/>
+        <location filename="../ui/report.cpp" line="251"/>
         <source>page %1 of %2</source>
         <translation>第 %1 页，共 %2 页</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="208"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="232"/>
         <source>%1 against %2</source>
         <translation>%1 随 %2 变化</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="269"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="293"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1：文件名必须以 .png、.svg 或 .pdf 结尾</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="274"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="298"/>
         <source>plot size %1 x %2 mm: each side must be 10..2000 mm</source>
         <translation>图的尺寸 %1 x %2 mm：每边必须在 10..2000 mm 之间</translation>
     </message>
     <message>
-        <location filename="../ui/plots/plot_tools.cpp" line="284"/>
+        <location filename="../ui/plots/plot_tools.cpp" line="308"/>
         <source>%1 could not be written</source>
         <translation>无法写入 %1</translation>
     </message>
@@ -452,67 +467,67 @@
 <context>
     <name>piezo::device::DeviceClient</name>
     <message>
-        <location filename="../core/device/device_client.cpp" line="66"/>
+        <location filename="../core/device/device_client.cpp" line="71"/>
         <source>cannot connect to %1: %2</source>
         <translation>无法连接到 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="74"/>
+        <location filename="../core/device/device_client.cpp" line="79"/>
         <source>%1 did not identify itself: %2</source>
         <translation>%1 未返回身份标识：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="80"/>
+        <location filename="../core/device/device_client.cpp" line="85"/>
         <source>reconnected to %1</source>
         <translation>已重新连接到 %1</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="105"/>
+        <location filename="../core/device/device_client.cpp" line="110"/>
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="122"/>
+        <location filename="../core/device/device_client.cpp" line="127"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="145"/>
+        <location filename="../core/device/device_client.cpp" line="150"/>
         <source>unexpected data from the controller ignored</source>
         <translation>已忽略来自控制器的意外数据</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="156"/>
+        <location filename="../core/device/device_client.cpp" line="161"/>
         <source>malformed binary block</source>
         <translation>二进制数据块格式错误</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="174"/>
+        <location filename="../core/device/device_client.cpp" line="179"/>
         <source>%1: the controller gave no verdict (not authenticated?)</source>
         <translation>%1：控制器未给出结论（未认证？）</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="188"/>
+        <location filename="../core/device/device_client.cpp" line="193"/>
         <source>controller: %1 (event %2)</source>
         <translation>控制器：%1（事件 %2）</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="192"/>
+        <location filename="../core/device/device_client.cpp" line="197"/>
         <source>%1 refused: %2</source>
         <translation>%1 被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="198"/>
+        <location filename="../core/device/device_client.cpp" line="203"/>
         <source>%1: unexpected verdict &apos;%2&apos;</source>
         <translation>%1：意外的结论“%2”</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="209"/>
+        <location filename="../core/device/device_client.cpp" line="214"/>
         <source>no answer to &apos;%1&apos; within %2 ms</source>
         <translation>%2 ms 内未收到对“%1”的应答</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="225"/>
+        <location filename="../core/device/device_client.cpp" line="230"/>
         <source>link to %1 lost: %2</source>
         <translation>到 %1 的链路中断：%2</translation>
     </message>
@@ -2112,6 +2127,59 @@
     </message>
 </context>
 <context>
+    <name>piezo::session</name>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Trial</source>
+        <translation>试验</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="97"/>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="98"/>
+        <source>Settling pred.</source>
+        <translation>调节时间（预测）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="98"/>
+        <source>Settling meas.</source>
+        <translation>调节时间（实测）</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="104"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="108"/>
+        <source>step run %1</source>
+        <translation>阶跃运行 %1</translation>
+    </message>
+    <message>
+        <location filename="../core/session/servo_design.cpp" line="108"/>
+        <source>applied</source>
+        <translation>已应用</translation>
+    </message>
+</context>
+<context>
     <name>piezo::session::AppSession</name>
     <message>
         <location filename="../core/session/app_session.cpp" line="30"/>
@@ -2160,8 +2228,8 @@
     </message>
     <message>
         <location filename="../core/session/app_session.cpp" line="154"/>
-        <location filename="../core/session/app_session.cpp" line="841"/>
-        <location filename="../core/session/app_session.cpp" line="863"/>
+        <location filename="../core/session/app_session.cpp" line="845"/>
+        <location filename="../core/session/app_session.cpp" line="867"/>
         <source>channel %1 is running an experiment: cancel it first</source>
         <translation>通道 %1 正在运行实验：请先取消</translation>
     </message>
@@ -2201,39 +2269,39 @@
         <translation>重启后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="335"/>
+        <location filename="../core/session/app_session.cpp" line="356"/>
         <source>no session is open: the model cannot be kept</source>
         <translation>未打开会话：无法保存模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="355"/>
+        <location filename="../core/session/app_session.cpp" line="376"/>
         <source>channel %1 controls with %2 (%3): %4</source>
         <translation>通道 %1 使用 %2（%3）进行控制：%4</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="466"/>
+        <location filename="../core/session/app_session.cpp" line="470"/>
         <source>not connected: the gains were not sent</source>
         <translation>未连接：增益未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="469"/>
+        <location filename="../core/session/app_session.cpp" line="473"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="479"/>
+        <location filename="../core/session/app_session.cpp" line="483"/>
         <source>channel %1 runs Kp %2, Ki %3, Kd %4, N %5, b %6, c %7</source>
         <translation>通道 %1 运行 Kp %2、Ki %3、Kd %4、N %5、b %6、c %7</translation>
     </message>
     <message numerus="yes">
-        <location filename="../core/session/app_session.cpp" line="488"/>
+        <location filename="../core/session/app_session.cpp" line="492"/>
         <source>; reference path: %n impulse(s) over %1 s</source>
         <translation>
             <numerusform>；参考路径：%n 个脉冲，历时 %1 s</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="439"/>
+        <location filename="../core/session/app_session.cpp" line="443"/>
         <source>PID gains</source>
         <translation>PID 参数</translation>
     </message>
@@ -2243,339 +2311,339 @@
         <translation>通道 %2 每秒 %1 条记录，按要求</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="410"/>
+        <location filename="../core/session/app_session.cpp" line="414"/>
         <source>switching the PI inverse on</source>
         <translation>打开 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="411"/>
+        <location filename="../core/session/app_session.cpp" line="415"/>
         <source>switching the PI inverse off</source>
         <translation>关闭 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="428"/>
+        <location filename="../core/session/app_session.cpp" line="432"/>
         <source>the inverse&apos;s cascade form</source>
         <translation>逆模型的级联形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="429"/>
+        <location filename="../core/session/app_session.cpp" line="433"/>
         <source>the inverse&apos;s feedforward form</source>
         <translation>逆模型的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="444"/>
+        <location filename="../core/session/app_session.cpp" line="448"/>
         <source>switching the reference path off</source>
         <translation>关闭参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="452"/>
+        <location filename="../core/session/app_session.cpp" line="456"/>
         <source>reference path</source>
         <translation>参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="456"/>
+        <location filename="../core/session/app_session.cpp" line="460"/>
         <source>switching the reference path on</source>
         <translation>开启参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="491"/>
+        <location filename="../core/session/app_session.cpp" line="495"/>
         <source>; through the PI inverse</source>
         <translation>；经 PI 逆模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="522"/>
+        <location filename="../core/session/app_session.cpp" line="526"/>
         <source>channel %1: %2 failed: %3</source>
         <translation>通道 %1：%2 失败：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="533"/>
+        <location filename="../core/session/app_session.cpp" line="537"/>
         <source>%1; the previous design was restored</source>
         <translation>%1；已恢复之前的设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="534"/>
+        <location filename="../core/session/app_session.cpp" line="538"/>
         <source>%1; restoring the previous design failed too (%2: %3)</source>
         <translation>%1；恢复之前的设计也失败了（%2：%3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="548"/>
+        <location filename="../core/session/app_session.cpp" line="552"/>
         <source>channel %1: the design it runs could not be read (%2): nothing was sent</source>
         <translation>通道 %1：无法读取其正在运行的设计（%2）：未发送任何内容</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="569"/>
+        <location filename="../core/session/app_session.cpp" line="573"/>
         <source>reading the design back</source>
         <translation>回读设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="571"/>
+        <location filename="../core/session/app_session.cpp" line="575"/>
         <source>the gains&apos; read-back</source>
         <translation>增益的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="572"/>
+        <location filename="../core/session/app_session.cpp" line="576"/>
         <source>the device runs other gains than were sent</source>
         <translation>设备运行的增益与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="574"/>
+        <location filename="../core/session/app_session.cpp" line="578"/>
         <source>the reference path&apos;s read-back</source>
         <translation>参考路径的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="576"/>
+        <location filename="../core/session/app_session.cpp" line="580"/>
         <source>the device still runs a reference path</source>
         <translation>设备仍在运行参考路径</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="577"/>
+        <location filename="../core/session/app_session.cpp" line="581"/>
         <source>the device runs another reference path than was sent</source>
         <translation>设备运行的参考路径与发送的不同</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="580"/>
         <location filename="../core/session/app_session.cpp" line="584"/>
+        <location filename="../core/session/app_session.cpp" line="588"/>
         <source>the PI inverse&apos;s read-back</source>
         <translation>PI 逆模型的回读</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="581"/>
+        <location filename="../core/session/app_session.cpp" line="585"/>
         <source>the inverse is not on</source>
         <translation>逆模型未打开</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="582"/>
+        <location filename="../core/session/app_session.cpp" line="586"/>
         <source>the inverse is not off</source>
         <translation>逆模型未关闭</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="585"/>
+        <location filename="../core/session/app_session.cpp" line="589"/>
         <source>the inverse runs in the cascade form, not the feedforward form the design is for</source>
         <translation>逆模型以级联形式运行，而非该设计所针对的前馈形式</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="667"/>
+        <location filename="../core/session/app_session.cpp" line="671"/>
         <source>run %1 was interrupted (the program or the machine stopped during it); its data up to then is kept</source>
         <translation>运行 %1 被中断（程序或计算机在运行期间停止）；已保留截至当时的数据</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="671"/>
+        <location filename="../core/session/app_session.cpp" line="675"/>
         <source>session %1</source>
         <translation>会话 %1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="681"/>
+        <location filename="../core/session/app_session.cpp" line="685"/>
         <source>an experiment is running: the session cannot change now</source>
         <translation>实验正在运行：现在无法切换会话</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="724"/>
+        <location filename="../core/session/app_session.cpp" line="728"/>
         <source>not connected: the %1 was not started</source>
         <translation>未连接：%1未启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="726"/>
+        <location filename="../core/session/app_session.cpp" line="730"/>
         <source>channel %1 is already running a %2</source>
         <translation>通道 %1 已在运行%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="748"/>
+        <location filename="../core/session/app_session.cpp" line="752"/>
         <source>%1 on channel %2 started</source>
         <translation>通道 %2 上的%1已启动</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="766"/>
+        <location filename="../core/session/app_session.cpp" line="770"/>
         <source>%1 on channel %2 (run %3)</source>
         <translation>通道 %2 上的%1（运行 %3）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="771"/>
+        <location filename="../core/session/app_session.cpp" line="775"/>
         <source>%1 completed</source>
         <translation>%1 已完成</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="773"/>
+        <location filename="../core/session/app_session.cpp" line="777"/>
         <source>%1 cancelled: the channel is at 0 V in open loop</source>
         <translation>%1 已取消：通道处于 0 V 开环状态</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="776"/>
+        <location filename="../core/session/app_session.cpp" line="780"/>
         <source>%1 failed: %2</source>
         <translation>%1 失败：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="778"/>
+        <location filename="../core/session/app_session.cpp" line="782"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="839"/>
+        <location filename="../core/session/app_session.cpp" line="843"/>
         <source>not connected: the move of channel %1 to %2 nm was not sent</source>
         <translation>未连接：通道 %1 移动到 %2 nm 的指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="848"/>
+        <location filename="../core/session/app_session.cpp" line="852"/>
         <source>channel %1 (%2): moving to %3 nm</source>
         <translation>通道 %1（%2）：正在移动到 %3 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="852"/>
+        <location filename="../core/session/app_session.cpp" line="856"/>
         <source>channel %1: move to %2 nm refused: %3</source>
         <translation>通道 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="860"/>
+        <location filename="../core/session/app_session.cpp" line="864"/>
         <source>not connected: the move of manipulator %1 was not sent</source>
         <translation>未连接：操纵器 %1 的移动指令未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="874"/>
+        <location filename="../core/session/app_session.cpp" line="878"/>
         <source>manipulator %1: moving to %2 nm</source>
         <translation>操纵器 %1：正在移动到 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="876"/>
+        <location filename="../core/session/app_session.cpp" line="880"/>
         <source>manipulator %1: move to %2 nm refused: %3</source>
         <translation>操纵器 %1：移动到 %2 nm 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="893"/>
+        <location filename="../core/session/app_session.cpp" line="897"/>
         <source>channel %1: positioning settings refused: %2</source>
         <translation>通道 %1：定位设置被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="902"/>
+        <location filename="../core/session/app_session.cpp" line="906"/>
         <source>the controller saved its settings to register %1 (*SAV %1)</source>
         <translation>控制器已将其设置保存到寄存器 %1（*SAV %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="903"/>
+        <location filename="../core/session/app_session.cpp" line="907"/>
         <source>the controller did not save its settings: %1</source>
         <translation>控制器未保存其设置：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="908"/>
+        <location filename="../core/session/app_session.cpp" line="912"/>
         <source>the controller recalled register %1 (*RCL %1)</source>
         <translation>控制器已调用寄存器 %1（*RCL %1）</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="911"/>
+        <location filename="../core/session/app_session.cpp" line="915"/>
         <source>after the recall</source>
         <translation>调用后</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1044"/>
+        <location filename="../core/session/app_session.cpp" line="1048"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1049"/>
+        <location filename="../core/session/app_session.cpp" line="1053"/>
         <source>%1 V</source>
         <translation>%1 V</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1055"/>
+        <location filename="../core/session/app_session.cpp" line="1059"/>
         <source>%1 steps at %2</source>
         <translation>%1 以 %2 步进</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1056"/>
+        <location filename="../core/session/app_session.cpp" line="1060"/>
         <source>%1: %2 refused: %3</source>
         <translation>%1：%2 被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="909"/>
+        <location filename="../core/session/app_session.cpp" line="913"/>
         <source>the controller did not recall register %1: %2</source>
         <translation>控制器未调用寄存器 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="941"/>
+        <location filename="../core/session/app_session.cpp" line="945"/>
         <source>controller settings read back %1: no channel runs a design</source>
         <translation>%1读回控制器设置：没有通道运行控制器设计</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="943"/>
+        <location filename="../core/session/app_session.cpp" line="947"/>
         <source>controller settings read back %1: designs on channels %2; PI models on channels %3</source>
         <translation>%1读回控制器设置：通道 %2 运行控制器设计；通道 %3 有 PI 模型</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="946"/>
-        <location filename="../core/session/app_session.cpp" line="947"/>
+        <location filename="../core/session/app_session.cpp" line="950"/>
+        <location filename="../core/session/app_session.cpp" line="951"/>
         <source>none</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="958"/>
+        <location filename="../core/session/app_session.cpp" line="962"/>
         <source>not connected: the run of %1 steps on %2 was not sent</source>
         <translation>未连接：%2 上 %1 步的运行未发送</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="976"/>
+        <location filename="../core/session/app_session.cpp" line="980"/>
         <source>%1: the run of %2 steps was refused: %3</source>
         <translation>%1：%2 步的运行被拒绝：%3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="988"/>
+        <location filename="../core/session/app_session.cpp" line="992"/>
         <source>%1: the run of %2 steps was replaced after %3 steps by a new one</source>
         <translation>%1：%2 步的运行在 %3 步后被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="992"/>
+        <location filename="../core/session/app_session.cpp" line="996"/>
         <source>%1: the run of %2 steps was replaced by a new one</source>
         <translation>%1：%2 步的运行被新的运行取代</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1003"/>
+        <location filename="../core/session/app_session.cpp" line="1007"/>
         <source>%1: run of %2 steps started from count %3</source>
         <translation>%1：%2 步的运行已从计数 %3 开始</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1021"/>
+        <location filename="../core/session/app_session.cpp" line="1025"/>
         <source>%1: stop refused: %2</source>
         <translation>%1：停止被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1024"/>
+        <location filename="../core/session/app_session.cpp" line="1028"/>
         <source>%1 stopped</source>
         <translation>%1 已停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1038"/>
+        <location filename="../core/session/app_session.cpp" line="1042"/>
         <source>%1: step count zeroed</source>
         <translation>%1：步数计数已清零</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1034"/>
+        <location filename="../core/session/app_session.cpp" line="1038"/>
         <source>%1: zeroing the count refused: %2</source>
         <translation>%1：计数清零被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1145"/>
+        <location filename="../core/session/app_session.cpp" line="1149"/>
         <source>%1: run of %2 steps done, count %3</source>
         <translation>%1：%2 步的运行已完成，计数 %3</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1150"/>
+        <location filename="../core/session/app_session.cpp" line="1154"/>
         <source>stopped by the operator</source>
         <translation>由操作员停止</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1153"/>
+        <location filename="../core/session/app_session.cpp" line="1157"/>
         <source>emergency stop</source>
         <translation>急停</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1156"/>
+        <location filename="../core/session/app_session.cpp" line="1160"/>
         <source>stopped by the controller: E-stop, watchdog, *RST or another host</source>
         <translation>由控制器停止：急停、看门狗、*RST 或其他主机</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1160"/>
+        <location filename="../core/session/app_session.cpp" line="1164"/>
         <source>%1: run of %2 steps stopped after %3 (%4), count %5</source>
         <translation>%1：%2 步的运行在 %3 步后停止（%4），计数 %5</translation>
     </message>
     <message>
-        <location filename="../core/session/app_session.cpp" line="1168"/>
+        <location filename="../core/session/app_session.cpp" line="1172"/>
         <source>%1: run of %2 steps stopped (%3), count %4</source>
         <translation>%1：%2 步的运行已停止（%3），计数 %4</translation>
     </message>
@@ -3368,9 +3436,19 @@
 <context>
     <name>piezo::session::SessionReport</name>
     <message>
-        <location filename="../core/session/session_report.cpp" line="59"/>
+        <location filename="../core/session/session_report.cpp" line="60"/>
         <source>%1 — channel %2 (%3), run %4</source>
         <translation>%1 — 通道 %2（%3），运行 %4</translation>
+    </message>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="78"/>
+        <source>%1 (%2): G(s) = %3, fit %4 %, R² %5 %</source>
+        <translation>%1（%2）：G(s) = %3，拟合度 %4 %，R² %5 %</translation>
+    </message>
+    <message>
+        <location filename="../core/session/session_report.cpp" line="89"/>
+        <source>Model and PID trials — channel %1 (%2)</source>
+        <translation>模型与 PID 试验 — 通道 %1（%2）</translation>
     </message>
 </context>
 <context>
@@ -6831,41 +6909,6 @@ parameters
 <context>
     <name>piezo::ui::TrialsView</name>
     <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Trial</source>
-        <translation>试验</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Kind</source>
-        <translation>类型</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Kp</source>
-        <translation>Kp</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Ki</source>
-        <translation>Ki</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="17"/>
-        <source>Kd</source>
-        <translation>Kd</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
-        <source>Settling pred.</source>
-        <translation>调节时间（预测）</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="18"/>
-        <source>Settling meas.</source>
-        <translation>调节时间（实测）</translation>
-    </message>
-    <message>
         <location filename="../ui/pages/tuning/trials_view.cpp" line="21"/>
         <source>PID trials of the channel</source>
         <translation>该通道的 PID 试验</translation>
@@ -6879,16 +6922,6 @@ parameters
         <location filename="../ui/pages/tuning/trials_view.cpp" line="34"/>
         <source>Put the selected trial&apos;s gains in the fields</source>
         <translation>将所选试验的增益填入各字段</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
-        <source>step run %1</source>
-        <translation>阶跃运行 %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/pages/tuning/trials_view.cpp" line="61"/>
-        <source>applied</source>
-        <translation>已应用</translation>
     </message>
 </context>
 <context>

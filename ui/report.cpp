@@ -205,6 +205,17 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
             html += tableHtml(p);
         }
     }
+    for (const session::ChannelDesigns& d : report.designs) {
+        html += QStringLiteral("<h2 style='page-break-before: always'>%1</h2>").arg(esc(d.title));
+        html += QStringLiteral("<p><b>%1</b> %2</p>")
+                    .arg(QObject::tr("Model for control:"),
+                         d.model.isEmpty() ? QObject::tr("none chosen (eq. (1) at eq. (2)'s gain)")
+                                           : esc(d.model));
+        if (!d.trials.rows.empty()) {
+            html += QObject::tr("<h3>PID trials, newest first</h3>");
+            html += tableHtml(d.trials);
+        }
+    }
     doc.setHtml(html);
 
     // Page by page, so that each carries its number.

@@ -329,6 +329,27 @@ void AppSession::pollStatus() {
 
 // --- session database -------------------------------------------------------------------
 
+std::optional<ActiveModel> activeModelFrom(const store::CalibrationRecord& c) {
+    ActiveModel a;
+    a.label = c.values[QLatin1String("label")].toString();
+    a.source = c.values[QLatin1String("source")].toString();
+    a.model.num = data::doubles(c.values[QLatin1String("num")]);
+    a.model.den = data::doubles(c.values[QLatin1String("den")]);
+    a.model.delay = c.values[QLatin1String("delay_s")].toDouble();
+    a.runId = c.runId;
+    const QJsonValue fit = c.values[QLatin1String("fit_percent")];
+    if (fit.isDouble())
+        a.fitPercent = fit.toDouble();
+    const QJsonValue r2 = c.values[QLatin1String("r2_percent")];
+    if (r2.isDouble())
+        a.r2Percent = r2.toDouble();
+    else if (fit.isDouble())
+        a.r2Percent = ident::r2PercentFromFit(a.fitPercent);
+    if (a.model.den.empty() || a.model.num.empty())
+        return std::nullopt;
+    return a;
+}
+
 bool AppSession::setActiveModel(int channel, const ActiveModel& m, QString* error) {
     if (!store_) {
         if (error)
@@ -364,25 +385,8 @@ std::optional<ActiveModel> AppSession::activeModel(int channel) const {
         return it->second;
     std::optional<ActiveModel> m;
     if (store_) {
-        if (const auto c = store_->latestCalibration(channel, QStringLiteral("model"))) {
-            ActiveModel a;
-            a.label = c->values[QLatin1String("label")].toString();
-            a.source = c->values[QLatin1String("source")].toString();
-            a.model.num = data::doubles(c->values[QLatin1String("num")]);
-            a.model.den = data::doubles(c->values[QLatin1String("den")]);
-            a.model.delay = c->values[QLatin1String("delay_s")].toDouble();
-            a.runId = c->runId;
-            const QJsonValue fit = c->values[QLatin1String("fit_percent")];
-            if (fit.isDouble())
-                a.fitPercent = fit.toDouble();
-            const QJsonValue r2 = c->values[QLatin1String("r2_percent")];
-            if (r2.isDouble())
-                a.r2Percent = r2.toDouble();
-            else if (fit.isDouble())
-                a.r2Percent = ident::r2PercentFromFit(a.fitPercent);
-            if (!a.model.den.empty() && !a.model.num.empty())
-                m = std::move(a);
-        }
+        if (const auto c = store_->latestCalibration(channel, QStringLiteral("model")))
+            m = activeModelFrom(*c);
     }
     activeModels_[channel] = m;
     return m;

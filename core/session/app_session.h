@@ -61,6 +61,10 @@ struct ActiveModel {
     double r2Percent = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// The active model kept in a calibration of kind "model" (AppSession::setActiveModel
+/// writes it); none when the record holds no model.
+std::optional<ActiveModel> activeModelFrom(const store::CalibrationRecord& c);
+
 class AppSession : public QObject {
     Q_OBJECT
 public:

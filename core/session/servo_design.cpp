@@ -4,7 +4,19 @@
 #include "data/json_number.h"
 #include "experiment/procedures.h"
 
+#include <QCoreApplication>
+
+#include <algorithm>
+
 namespace piezo::session {
+
+namespace {
+
+QString tr(const char* text) {  // the context lupdate gives this namespace's tr()
+    return QCoreApplication::translate("piezo::session", text);
+}
+
+}  // namespace
 
 QJsonObject servoDesignJson(const ServoDesign& design) {
     const control::PidGains& g = design.gains;
@@ -69,6 +81,36 @@ ServoDesign trialDesign(const store::PidTrialRecord& trial, bool* pathRead) {
     if (pathRead)
         *pathRead = read;
     return d;
+}
+
+std::vector<store::PidTrialRecord> channelTrials(const std::vector<store::PidTrialRecord>& all,
+                                                 int channel) {
+    std::vector<store::PidTrialRecord> out;
+    for (const store::PidTrialRecord& t : all)
+        if (!t.channel || *t.channel == channel)
+            out.push_back(t);
+    std::reverse(out.begin(), out.end());
+    return out;
+}
+
+QStringList trialColumns() {
+    return {tr("Trial"),          tr("Kind"),          tr("Kp"), tr("Ki"), tr("Kd"),
+            tr("Settling pred."), tr("Settling meas.")};
+}
+
+QStringList trialRow(const store::PidTrialRecord& t) {
+    auto seconds = [](const QJsonObject& o, const char* key) {
+        const QJsonValue v = o[QLatin1String(key)];
+        return v.isDouble() ? tr("%1 s").arg(v.toDouble(), 0, 'f', 1) : QStringLiteral("—");
+    };
+    const bool run = t.runId.has_value();
+    return {QString::number(t.id),
+            run ? tr("step run %1").arg(*t.runId) : tr("applied"),
+            QString::number(t.kp, 'g', 5),
+            QString::number(t.ki, 'g', 5),
+            QString::number(t.kd, 'g', 5),
+            seconds(t.predicted, "settling_time_s"),
+            run ? seconds(t.measured, "settling_time_s") : QString()};
 }
 
 }  // namespace piezo::session

@@ -11,7 +11,10 @@
 
 #include <QJsonObject>
 
+#include <QStringList>
+
 #include <optional>
+#include <vector>
 
 namespace piezo::session {
 
@@ -48,5 +51,12 @@ bool isAppliedTrial(const store::PidTrialRecord& trial);
 /// reference. *pathRead is false when a path is there that this build cannot read (the
 /// design then has none).
 ServoDesign trialDesign(const store::PidTrialRecord& trial, bool* pathRead = nullptr);
+
+/// The trials of one channel (and those stored without one), newest first: the list the
+/// Tune PID page shows and the session report prints, in these columns.
+std::vector<store::PidTrialRecord> channelTrials(const std::vector<store::PidTrialRecord>& all,
+                                                 int channel);
+QStringList trialColumns();
+QStringList trialRow(const store::PidTrialRecord& trial);
 
 }  // namespace piezo::session

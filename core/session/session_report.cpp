@@ -3,6 +3,7 @@
 #include "experiment/catalog.h"
 #include "experiment/kinds.h"
 #include "session/app_session.h"
+#include "session/servo_design.h"
 #include "store/session_store.h"
 
 #include <QFileInfo>
@@ -67,6 +68,27 @@ SessionReport SessionReport::build(store::SessionStore& store) {
                 s.figures = RunFigures::ofStoredRun(store, *r);
                 report.sections.push_back(std::move(s));
             }
+    // What the runs were controlled and predicted with: the identification and the tuning.
+    const auto trials = store.pidTrials();
+    for (int channel = 1; channel <= AppSession::kChannels; ++channel) {
+        ChannelDesigns d;
+        d.channel = channel;
+        if (const auto c = store.latestCalibration(channel, QStringLiteral("model")))
+            if (const auto m = activeModelFrom(*c))
+                d.model = tr("%1 (%2): G(s) = %3, fit %4 %, R² %5 %")
+                              .arg(m->label, m->source, QString::fromStdString(m->model.toString()))
+                              .arg(m->fitPercent, 0, 'f', 2)
+                              .arg(m->r2Percent, 0, 'f', 2);
+        d.trials.header = trialColumns();
+        for (const store::PidTrialRecord& t : channelTrials(trials, channel))
+            if (t.channel)  // a trial stored without a channel is not this channel's
+                d.trials.rows.push_back(trialRow(t));
+        if (d.model.isEmpty() && d.trials.rows.empty())
+            continue;
+        d.title =
+            tr("Model and PID trials — channel %1 (%2)").arg(channel).arg(channelName(channel));
+        report.designs.push_back(std::move(d));
+    }
     return report;
 }
 

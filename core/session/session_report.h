@@ -1,9 +1,10 @@
 #pragma once
 // What the session report holds, built from the stored runs without widgets: the cover
 // (session file, device identity and profile, date, software version), the list of every
-// run, and per channel each completed run in the order of the day (initialization, sweep,
+// run, per channel each completed run in the order of the day (initialization, sweep,
 // step test, identification, verification, closed loop) with its parameters and its
-// RunFigures. ui/report renders it to PDF; tests check it without a display.
+// RunFigures, and per channel the model it controls with and its PID trials. ui/report
+// renders it to PDF; tests check it without a display.
 #include "session/run_figures.h"
 #include "store/records.h"
 
@@ -29,6 +30,15 @@ struct ReportSection {
     RunFigures figures;
 };
 
+/// Per channel with a model or a PID trial: the model the channel controls with (chosen on
+/// Identify or the online model) and its PID trials, as the Tune PID page lists them.
+struct ChannelDesigns {
+    int channel = 1;
+    QString title;  ///< "Model and PID trials — channel 1 (M1 X)"
+    QString model;  ///< "2p1z (step run 3, channel 1): G(s) = ..., fit 99.65 %, R² 100.00 %"
+    FigureTable trials;
+};
+
 struct SessionReport {
     Q_DECLARE_TR_FUNCTIONS(piezo::session::SessionReport)
 public:
@@ -38,6 +48,7 @@ public:
     QDateTime written;
     std::vector<store::RunInfo> runs;  ///< every run, oldest first
     std::vector<ReportSection> sections;
+    std::vector<ChannelDesigns> designs;  ///< by channel
 
     static SessionReport build(store::SessionStore& store);
 };

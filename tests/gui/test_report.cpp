@@ -13,6 +13,7 @@
 #include "ident/table_io.h"
 #include "report.h"
 #include "session/app_session.h"
+#include "session/servo_design.h"
 #include "session/session_report.h"
 #include "store/session_store.h"
 #include "support/wait.h"
@@ -90,8 +91,32 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
         ASSERT_EQ(r.status, piezo::store::RunStatus::Completed)
             << "run " << r.id << " " << r.type.toStdString() << ": " << r.message.toStdString();
 
+    // The identified model chosen for control, as Identify's "Use for control" keeps it.
+    piezo::session::ActiveModel chosen;
+    chosen.model.num = {-0.0185, 0.000466};
+    chosen.model.den = {1, 0.0275, 0.000426};
+    chosen.label = QStringLiteral("2p1z");
+    chosen.source = QStringLiteral("step run 3, channel 1");
+    chosen.fitPercent = 99.65;
+    chosen.r2Percent = 99.99;
+    QString why;
+    ASSERT_TRUE(session.setActiveModel(1, chosen, &why)) << why.toStdString();
+
     // (a) The model: one section per run, each figure's curves, axes that hold the data.
     const SessionReport report = SessionReport::build(*store);
+    // ... and per channel the model it controls with and its PID trials: the closed-loop
+    // run's trial, as the Tune PID page lists it.
+    ASSERT_EQ(report.designs.size(), 1u);
+    EXPECT_EQ(report.designs[0].channel, 1);
+    EXPECT_TRUE(
+        report.designs[0].model.startsWith(QStringLiteral("2p1z (step run 3, channel 1): G(s) = ")))
+        << report.designs[0].model.toStdString();
+    EXPECT_TRUE(report.designs[0].model.endsWith(QStringLiteral("fit 99.65 %, R² 99.99 %")))
+        << report.designs[0].model.toStdString();
+    const auto trials = store->pidTrials();
+    ASSERT_EQ(report.designs[0].trials.rows.size(), trials.size());
+    ASSERT_FALSE(trials.empty());
+    EXPECT_EQ(report.designs[0].trials.rows.front(), piezo::session::trialRow(trials.back()));
     ASSERT_EQ(report.sections.size(), 6u);
     std::map<QString, const piezo::session::ReportSection*> byKind;
     for (const auto& s : report.sections)
@@ -158,6 +183,8 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
     // NFKC: pdftotext keeps the font's ligatures ("ﬁt").
     const QString text = QString::fromUtf8(runTool(pdftotext, {"-layout", pdf, "-"}))
                              .normalized(QString::NormalizationForm_KC);
+    EXPECT_TRUE(text.contains(QStringLiteral("Model and PID trials — channel 1 (M1 X)")));
+    EXPECT_TRUE(text.contains(QStringLiteral("Model for control: 2p1z (step run 3, channel 1)")));
     // The figures in the order they are printed ("Figure N"), and which are dense curves
     // (sparse ones, such as Verify's two targets, cannot fill a plot's width).
     std::vector<bool> dense;

@@ -13,9 +13,9 @@
 namespace piezo::ui {
 
 TrialsView::TrialsView(QWidget* parent) : QWidget(parent) {
-    model_ = new QStandardItemModel(0, 7, this);
-    model_->setHorizontalHeaderLabels({tr("Trial"), tr("Kind"), tr("Kp"), tr("Ki"), tr("Kd"),
-                                       tr("Settling pred."), tr("Settling meas.")});
+    const QStringList columns = session::trialColumns();
+    model_ = new QStandardItemModel(0, static_cast<int>(columns.size()), this);
+    model_->setHorizontalHeaderLabels(columns);
     table_ = new QTableView;
     table_->setObjectName(QStringLiteral("trialsTable"));
     table_->setAccessibleName(tr("PID trials of the channel"));
@@ -47,26 +47,14 @@ void TrialsView::reload(store::SessionStore* store, int channel) {
     model_->removeRows(0, model_->rowCount());
     if (!store)
         return;
-    auto number = [](const QJsonObject& o, const char* key) {
-        const QJsonValue v = o[QLatin1String(key)];
-        return v.isDouble() ? QString::number(v.toDouble(), 'f', 1) : QStringLiteral("—");
-    };
-    for (const store::PidTrialRecord& t : store->pidTrials()) {
-        if (t.channel && *t.channel != channel)
-            continue;
+    for (const store::PidTrialRecord& t : session::channelTrials(store->pidTrials(), channel)) {
         const session::ServoDesign design = session::trialDesign(t);
-        const bool run = t.runId.has_value();
-        QList<QStandardItem*> row{
-            new QStandardItem(QString::number(t.id)),
-            new QStandardItem(run ? tr("step run %1").arg(*t.runId) : tr("applied")),
-            new QStandardItem(QString::number(t.kp, 'g', 5)),
-            new QStandardItem(QString::number(t.ki, 'g', 5)),
-            new QStandardItem(QString::number(t.kd, 'g', 5)),
-            new QStandardItem(number(t.predicted, "settling_time_s")),
-            new QStandardItem(run ? number(t.measured, "settling_time_s") : QString())};
+        QList<QStandardItem*> row;
+        for (const QString& cell : session::trialRow(t))
+            row << new QStandardItem(cell);
         row.front()->setData(QVariant::fromValue(design.gains), Qt::UserRole + 1);
         row.front()->setData(QVariant::fromValue(design.reference), Qt::UserRole + 2);
-        model_->insertRow(0, row);  // newest first
+        model_->appendRow(row);
     }
     table_->resizeColumnsToContents();
 }

@@ -205,8 +205,13 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
             html += tableHtml(p);
         }
     }
+    // The channels' models and trials one after another on as few pages as they fill (a
+    // day that closed twelve loops has twelve short lists).
     for (const session::ChannelDesigns& d : report.designs) {
-        html += QStringLiteral("<h2 style='page-break-before: always'>%1</h2>").arg(esc(d.title));
+        html +=
+            &d == &report.designs.front()
+                ? QStringLiteral("<h2 style='page-break-before: always'>%1</h2>").arg(esc(d.title))
+                : QStringLiteral("<h2>%1</h2>").arg(esc(d.title));
         html += QStringLiteral("<p><b>%1</b> %2</p>")
                     .arg(QObject::tr("Model for control:"),
                          d.model.isEmpty() ? QObject::tr("none chosen (eq. (1) at eq. (2)'s gain)")

@@ -26,6 +26,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <functional>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,6 +45,33 @@ void type(ExperimentPage* page, const QString& key, const QString& text) {
     edit->selectAll();
     QTest::keyClicks(edit, text);  // typed, as an operator would
     ASSERT_EQ(edit->text(), text);
+}
+
+// One refused entry: the field, what is typed, and the sentence that refuses it.
+struct Refusal {
+    QString key, text, needle;
+};
+
+// Types each entry into a fresh form (after `prepare`, which fills what the entry needs
+// beside it): Start goes off, the message says why, the form marks that field, and
+// neither a click nor the shortcut starts anything.
+void expectRefused(ExperimentPage* page, const std::vector<Refusal>& entries,
+                   const std::function<void()>& prepare = {}) {
+    for (const auto& [key, text, needle] : entries) {
+        page->form()->resetToDefaults();
+        if (prepare)
+            prepare();
+        ASSERT_TRUE(page->startButton()->isEnabled()) << page->validationMessage().toStdString();
+        type(page, key, text);
+        EXPECT_FALSE(page->startButton()->isEnabled()) << key.toStdString();
+        EXPECT_TRUE(page->messageLabel()->isVisible()) << key.toStdString();
+        EXPECT_TRUE(page->messageLabel()->text().contains(needle))
+            << page->messageLabel()->text().toStdString();
+        EXPECT_FALSE(page->form()->field(key)->styleSheet().isEmpty()) << key.toStdString();
+        QTest::mouseClick(page->startButton(), Qt::LeftButton);
+        QTest::keyClick(page, Qt::Key_R, Qt::ControlModifier);
+    }
+    page->form()->resetToDefaults();
 }
 
 // Clicks Start and waits for the run to end; the experiment it ran.
@@ -196,68 +225,34 @@ TEST(Workspace, RefusedEntriesDisableStartAndSendNothing) {
                          if (isWrite || c.startsWith("SEQ") || c.startsWith("SOUR"))
                              ++moves;
                      });
-    auto* sweep = w.experimentPage("sweep");
     w.showPage("sweep");
-    const std::vector<std::tuple<QString, QString, QString>> cases{
-        {"increment", "-1", "increment must be at least one DAC code"},
-        {"to", "200", "to must be 0..150 V"},
-        {"dwell", "0", "dwell must be more than 0"},
-        {"dwell", "abc", "dwell must be a number"},
-    };
-    for (const auto& [key, text, needle] : cases) {
-        sweep->form()->resetToDefaults();
-        ASSERT_TRUE(sweep->startButton()->isEnabled());
-        type(sweep, key, text);
-        EXPECT_FALSE(sweep->startButton()->isEnabled()) << key.toStdString();
-        EXPECT_TRUE(sweep->messageLabel()->isVisible());
-        EXPECT_TRUE(sweep->messageLabel()->text().contains(needle))
-            << sweep->messageLabel()->text().toStdString();
-        QTest::mouseClick(sweep->startButton(), Qt::LeftButton);
-        QTest::keyClick(sweep, Qt::Key_R, Qt::ControlModifier);
-    }
-    // Each refusal of a step test names its field, which the form marks.
-    auto* step = w.experimentPage("step");
+    expectRefused(w.experimentPage("sweep"),
+                  {{"increment", "-1", "increment must be at least one DAC code"},
+                   {"to", "200", "to must be 0..150 V"},
+                   {"dwell", "0", "dwell must be more than 0"},
+                   {"dwell", "abc", "dwell must be a number"}});
+    // Each refusal of a step test starts with its field's key, so the form marks it.
     w.showPage("step");
-    const std::vector<std::tuple<QString, QString, QString>> stepCases{
-        {"sample", "20", "sample must be 0.001..10 s"},
-        {"pre-step", "-1", "pre-step must be 0..1000 s"},
-        {"band", "1.5", "band (the settling band) must be in (0, 1)"},
-        {"window", "0.001", "window (the settling window) must be at least one sample"},
-    };
-    for (const auto& [key, text, needle] : stepCases) {
-        step->form()->resetToDefaults();
-        type(step, key, text);
-        EXPECT_FALSE(step->startButton()->isEnabled()) << key.toStdString();
-        EXPECT_TRUE(step->messageLabel()->text().contains(needle))
-            << step->messageLabel()->text().toStdString();
-        EXPECT_FALSE(step->form()->field(key)->styleSheet().isEmpty()) << key.toStdString();
-    }
-    step->form()->resetToDefaults();
-    // The closed-loop test's 2dof reference path: the refusal names the field, which the
-    // form marks.
+    expectRefused(
+        w.experimentPage("step"),
+        {{"sample", "20", "sample must be 0.001..10 s"},
+         {"pre-step", "-1", "pre-step must be 0..1000 s"},
+         {"band", "1.5", "band (the settling band) must be in (0, 1)"},
+         {"window", "0.001", "window (the settling window) must be at least one sample"}});
+    // The closed-loop test's 2dof reference path: each part named, with the other given.
     auto* closed = w.experimentPage("closed-loop");
     w.showPage("closed-loop");
-    const std::vector<std::tuple<QString, QString, QString>> pathCases{
-        {"impulses", "0:0.5,10", "impulses: '10' is not T:A"},
-        {"impulses", "0:0.5,10:0.6", "impulses: the shaper's amplitudes must sum to 1"},
-        {"setpoint-filter", "1/-10,1", "setpoint-filter: the setpoint filter is not stable"},
-        {"feedforward-filter", "1,0,0/1,1",
-         "feedforward-filter: The transfer function is improper"},
-    };
-    for (const auto& [key, text, needle] : pathCases) {
-        closed->form()->resetToDefaults();
-        type(closed, "setpoint-filter", "1/10,1");
-        type(closed, "feedforward-filter", "0.75/1");
-        ASSERT_TRUE(closed->startButton()->isEnabled())
-            << closed->validationMessage().toStdString();
-        type(closed, key, text);
-        EXPECT_FALSE(closed->startButton()->isEnabled()) << key.toStdString();
-        EXPECT_TRUE(closed->messageLabel()->text().contains(needle))
-            << closed->messageLabel()->text().toStdString();
-        EXPECT_FALSE(closed->form()->field(key)->styleSheet().isEmpty()) << key.toStdString();
-        QTest::mouseClick(closed->startButton(), Qt::LeftButton);
-    }
-    closed->form()->resetToDefaults();
+    expectRefused(
+        closed,
+        {{"impulses", "0:0.5,10", "impulses: '10' is not T:A"},
+         {"impulses", "0:0.5,10:0.6", "impulses: the shaper's amplitudes must sum to 1"},
+         {"setpoint-filter", "1/-10,1", "setpoint-filter: the setpoint filter is not stable"},
+         {"feedforward-filter", "1,0,0/1,1",
+          "feedforward-filter: The transfer function is improper"}},
+        [&] {
+            type(closed, "setpoint-filter", "1/10,1");
+            type(closed, "feedforward-filter", "0.75/1");
+        });
     waitUntil([] { return false; }, 300);
     EXPECT_EQ(moves, 0) << "a refused form sent a command";
     EXPECT_EQ(w.session().store()->runs().size(), 0u);

@@ -22,6 +22,13 @@ namespace piezo::ui {
 
 namespace {
 
+// What the table needs to show `rows` rows (its header at the height of two lines) without
+// scrolling.
+int tableHeight(const QTableWidget* t, int rows) {
+    return t->horizontalHeader()->sizeHint().height() +
+           rows * t->verticalHeader()->defaultSectionSize() + 2 * t->frameWidth() + 2;
+}
+
 void fillTable(QTableWidget* t, const session::FigureTable& table) {
     t->clear();
     t->setColumnCount(static_cast<int>(table.header.size()));
@@ -50,14 +57,7 @@ void fillTable(QTableWidget* t, const session::FigureTable& table) {
     // At least two rows visible: the figures are the point of the table. Its header's
     // height is what it needs for two lines, before the table is shown.
     const int rows = std::min(t->rowCount(), 2);
-    t->setMinimumHeight(t->horizontalHeader()->sizeHint().height() +
-                        rows * t->verticalHeader()->defaultSectionSize() + 2 * t->frameWidth() + 2);
-}
-
-// What the table needs to show every row without scrolling.
-int tableHeight(const QTableWidget* t) {
-    return t->horizontalHeader()->sizeHint().height() + t->verticalHeader()->length() +
-           2 * t->frameWidth() + 2;
+    t->setMinimumHeight(tableHeight(t, rows));
 }
 
 }  // namespace
@@ -146,7 +146,7 @@ void ResultView::show(const session::RunFigures& f) {
         // Every row when that leaves the figures two thirds of the height, else a third
         // for the table, which then scrolls (a short panel, as on the Session page).
         const int total = std::max(figuresOverTable_->height(), 3 * table_->minimumHeight());
-        const int table = std::min(tableHeight(table_), total / 3);
+        const int table = std::min(tableHeight(table_, table_->rowCount()), total / 3);
         figuresOverTable_->setSizes({total - table, table});
     }
 }

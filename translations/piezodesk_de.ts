@@ -4,133 +4,134 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/report.cpp" line="146"/>
+        <location filename="../ui/report.cpp" line="172"/>
         <source>(no run reached a device)</source>
         <translation>(kein Lauf hat ein Gerät erreicht)</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="130"/>
+        <location filename="../ui/report.cpp" line="156"/>
         <source>PiezoDesk session report</source>
         <translation>PiezoDesk-Sitzungsbericht</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="147"/>
+        <location filename="../ui/report.cpp" line="173"/>
         <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;</source>
         <translation>&lt;h1&gt;PiezoDesk-Sitzungsbericht&lt;/h1&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="153"/>
+        <location filename="../ui/report.cpp" line="179"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="153"/>
+        <location filename="../ui/report.cpp" line="179"/>
         <source>Device</source>
         <translation>Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="155"/>
+        <location filename="../ui/report.cpp" line="181"/>
         <source>Written</source>
         <translation>Erstellt</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="156"/>
+        <location filename="../ui/report.cpp" line="182"/>
         <source>Software</source>
         <translation>Software</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="157"/>
+        <location filename="../ui/report.cpp" line="183"/>
         <source>Runs</source>
         <translation>Läufe</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="159"/>
+        <location filename="../ui/report.cpp" line="185"/>
         <source>&lt;h2&gt;Runs&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Läufe&lt;/h2&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="161"/>
+        <location filename="../ui/report.cpp" line="187"/>
         <source>run</source>
         <translation>Lauf</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="161"/>
+        <location filename="../ui/report.cpp" line="187"/>
         <source>kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="161"/>
+        <location filename="../ui/report.cpp" line="187"/>
         <source>channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="162"/>
+        <location filename="../ui/report.cpp" line="188"/>
         <source>status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="162"/>
+        <location filename="../ui/report.cpp" line="188"/>
         <source>started</source>
         <translation>gestartet</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="162"/>
+        <location filename="../ui/report.cpp" line="188"/>
         <source>result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="181"/>
+        <location filename="../ui/report.cpp" line="214"/>
+        <source>Parameters of run %1</source>
+        <translation>Parameter von Lauf %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="229"/>
         <source>Warnings: %1</source>
         <translation>Warnungen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="190"/>
+        <location filename="../ui/report.cpp" line="207"/>
         <source>Figure %1: %2</source>
         <translation>Abbildung %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="200"/>
-        <source>&lt;h3&gt;Parameters&lt;/h3&gt;</source>
-        <translation>&lt;h3&gt;Parameter&lt;/h3&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="202"/>
+        <location filename="../ui/report.cpp" line="80"/>
         <source>parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="202"/>
+        <location filename="../ui/report.cpp" line="80"/>
+        <location filename="../ui/report.cpp" line="81"/>
         <source>value</source>
         <translation>Wert</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="211"/>
+        <location filename="../ui/report.cpp" line="256"/>
         <source>Model for control:</source>
         <translation>Modell für die Regelung:</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="212"/>
+        <location filename="../ui/report.cpp" line="258"/>
         <source>none chosen (eq. (1) at eq. (2)&apos;s gain)</source>
         <translation>keines gewählt (Gl. (1) mit der Verstärkung von Gl. (2))</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="215"/>
+        <location filename="../ui/report.cpp" line="261"/>
         <source>&lt;h3&gt;PID trials, newest first&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;PID-Versuche, neueste zuerst&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="225"/>
-        <location filename="../ui/report.cpp" line="256"/>
+        <location filename="../ui/report.cpp" line="291"/>
+        <location filename="../ui/report.cpp" line="322"/>
         <source>%1: the report could not be written</source>
         <translation>%1: Der Bericht konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="248"/>
+        <location filename="../ui/report.cpp" line="314"/>
         <source>PiezoDesk session report — %1</source>
         <translation>PiezoDesk-Sitzungsbericht — %1</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="251"/>
+        <location filename="../ui/report.cpp" line="317"/>
         <source>page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
@@ -3437,17 +3438,17 @@
 <context>
     <name>piezo::session::SessionReport</name>
     <message>
-        <location filename="../core/session/session_report.cpp" line="60"/>
+        <location filename="../core/session/session_report.cpp" line="72"/>
         <source>%1 — channel %2 (%3), run %4</source>
         <translation>%1 — Kanal %2 (%3), Lauf %4</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="78"/>
+        <location filename="../core/session/session_report.cpp" line="90"/>
         <source>%1 (%2): G(s) = %3, fit %4 %, R² %5 %</source>
         <translation>%1 (%2): G(s) = %3, Fit %4 %, R² %5 %</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="89"/>
+        <location filename="../core/session/session_report.cpp" line="101"/>
         <source>Model and PID trials — channel %1 (%2)</source>
         <translation>Modell und PID-Versuche — Kanal %1 (%2)</translation>
     </message>

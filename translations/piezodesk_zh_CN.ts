@@ -4,133 +4,134 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/report.cpp" line="146"/>
+        <location filename="../ui/report.cpp" line="172"/>
         <source>(no run reached a device)</source>
         <translation>（没有任何运行连接到设备）</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="130"/>
+        <location filename="../ui/report.cpp" line="156"/>
         <source>PiezoDesk session report</source>
         <translation>PiezoDesk 会话报告</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="147"/>
+        <location filename="../ui/report.cpp" line="173"/>
         <source>&lt;h1&gt;PiezoDesk session report&lt;/h1&gt;</source>
         <translation>&lt;h1&gt;PiezoDesk 会话报告&lt;/h1&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="153"/>
+        <location filename="../ui/report.cpp" line="179"/>
         <source>Session</source>
         <translation>会话</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="153"/>
+        <location filename="../ui/report.cpp" line="179"/>
         <source>Device</source>
         <translation>设备</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="155"/>
+        <location filename="../ui/report.cpp" line="181"/>
         <source>Written</source>
         <translation>生成于</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="156"/>
+        <location filename="../ui/report.cpp" line="182"/>
         <source>Software</source>
         <translation>软件</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="157"/>
+        <location filename="../ui/report.cpp" line="183"/>
         <source>Runs</source>
         <translation>运行</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="159"/>
+        <location filename="../ui/report.cpp" line="185"/>
         <source>&lt;h2&gt;Runs&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;运行&lt;/h2&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="161"/>
+        <location filename="../ui/report.cpp" line="187"/>
         <source>run</source>
         <translation>运行</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="161"/>
+        <location filename="../ui/report.cpp" line="187"/>
         <source>kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="161"/>
+        <location filename="../ui/report.cpp" line="187"/>
         <source>channel</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="162"/>
+        <location filename="../ui/report.cpp" line="188"/>
         <source>status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="162"/>
+        <location filename="../ui/report.cpp" line="188"/>
         <source>started</source>
         <translation>开始</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="162"/>
+        <location filename="../ui/report.cpp" line="188"/>
         <source>result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="181"/>
+        <location filename="../ui/report.cpp" line="214"/>
+        <source>Parameters of run %1</source>
+        <translation>运行 %1 的参数</translation>
+    </message>
+    <message>
+        <location filename="../ui/report.cpp" line="229"/>
         <source>Warnings: %1</source>
         <translation>警告：%1</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="190"/>
+        <location filename="../ui/report.cpp" line="207"/>
         <source>Figure %1: %2</source>
         <translation>图 %1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="200"/>
-        <source>&lt;h3&gt;Parameters&lt;/h3&gt;</source>
-        <translation>&lt;h3&gt;参数&lt;/h3&gt;</translation>
-    </message>
-    <message>
-        <location filename="../ui/report.cpp" line="202"/>
+        <location filename="../ui/report.cpp" line="80"/>
         <source>parameter</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="202"/>
+        <location filename="../ui/report.cpp" line="80"/>
+        <location filename="../ui/report.cpp" line="81"/>
         <source>value</source>
         <translation>值</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="211"/>
+        <location filename="../ui/report.cpp" line="256"/>
         <source>Model for control:</source>
         <translation>控制所用模型：</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="212"/>
+        <location filename="../ui/report.cpp" line="258"/>
         <source>none chosen (eq. (1) at eq. (2)&apos;s gain)</source>
         <translation>未选择（采用式 (1)，增益取式 (2)）</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="215"/>
+        <location filename="../ui/report.cpp" line="261"/>
         <source>&lt;h3&gt;PID trials, newest first&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;PID 试验（最新在前）&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="225"/>
-        <location filename="../ui/report.cpp" line="256"/>
+        <location filename="../ui/report.cpp" line="291"/>
+        <location filename="../ui/report.cpp" line="322"/>
         <source>%1: the report could not be written</source>
         <translation>%1：无法写入报告</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="248"/>
+        <location filename="../ui/report.cpp" line="314"/>
         <source>PiezoDesk session report — %1</source>
         <translation>PiezoDesk 会话报告 — %1</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="251"/>
+        <location filename="../ui/report.cpp" line="317"/>
         <source>page %1 of %2</source>
         <translation>第 %1 页，共 %2 页</translation>
     </message>
@@ -3436,17 +3437,17 @@
 <context>
     <name>piezo::session::SessionReport</name>
     <message>
-        <location filename="../core/session/session_report.cpp" line="60"/>
+        <location filename="../core/session/session_report.cpp" line="72"/>
         <source>%1 — channel %2 (%3), run %4</source>
         <translation>%1 — 通道 %2（%3），运行 %4</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="78"/>
+        <location filename="../core/session/session_report.cpp" line="90"/>
         <source>%1 (%2): G(s) = %3, fit %4 %, R² %5 %</source>
         <translation>%1（%2）：G(s) = %3，拟合度 %4 %，R² %5 %</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="89"/>
+        <location filename="../core/session/session_report.cpp" line="101"/>
         <source>Model and PID trials — channel %1 (%2)</source>
         <translation>模型与 PID 试验 — 通道 %1（%2）</translation>
     </message>

@@ -11,7 +11,9 @@
 #include <QImage>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QTextBlock>
 #include <QTextDocument>
+#include <QTextFrame>
 #include <QUrl>
 
 #include <qwt_plot.h>
@@ -20,6 +22,8 @@
 #include <qwt_text.h>
 
 #include <cmath>
+#include <map>
+#include <set>
 
 namespace piezo::ui {
 
@@ -31,19 +35,23 @@ constexpr int kMargin = 90;  // 15 mm
 constexpr int kFooter = 50;  // the page number's line
 // A plot's logical size (fonts in proportion to it as on screen: on the page its 9-point
 // labels print at ~8 points) and the pixels per logical pixel it is rendered at.
-constexpr QSize kPlotSize(760, 330);
+constexpr QSize kPlotSize(760, 300);
 constexpr double kPlotScale = 2.5;
 
 QString esc(const QString& s) {
     return s.toHtmlEscaped();
 }
 
-QString tableHtml(const session::FigureTable& t) {
+// `percents`: the columns' widths, in per cent of the text's (empty: as their text asks).
+QString tableHtml(const session::FigureTable& t, const QList<int>& percents = {}) {
     QString html = QStringLiteral(
         "<table width='100%' cellspacing='0' cellpadding='3' border='1' "
         "style='border-collapse: collapse; border-color: #999'><tr>");
-    for (const QString& h : t.header)
-        html += QStringLiteral("<th bgcolor='#e4e8f0'>%1</th>").arg(esc(h));
+    for (int c = 0; c < t.header.size(); ++c)
+        html += QStringLiteral("<th bgcolor='#e4e8f0'%1>%2</th>")
+                    .arg(c < percents.size() ? QStringLiteral(" width='%1%'").arg(percents[c])
+                                             : QString(),
+                         esc(t.header[c]));
     html += QStringLiteral("</tr>");
     for (int r = 0; r < static_cast<int>(t.rows.size()); ++r) {
         const bool mark = r == t.highlighted;
@@ -63,6 +71,24 @@ QString tableHtml(const session::FigureTable& t) {
     if (!t.note.isEmpty())
         html += QStringLiteral("<p class='note'>%1</p>").arg(esc(t.note));
     return html;
+}
+
+// Two name/value pairs a row, read down the left pair and then the right: a run's dozen
+// parameters take half the height and leave the page to its figures.
+session::FigureTable parameterTable(const std::vector<std::pair<QString, QString>>& parameters) {
+    session::FigureTable t;
+    t.header = {QObject::tr("parameter"), QObject::tr("value"), QObject::tr("parameter"),
+                QObject::tr("value")};
+    const std::size_t rows = (parameters.size() + 1) / 2;
+    for (std::size_t r = 0; r < rows; ++r) {
+        QStringList row{parameters[r].first, parameters[r].second};
+        if (r + rows < parameters.size())
+            row << parameters[r + rows].first << parameters[r + rows].second;
+        else
+            row << QString() << QString();
+        t.rows.push_back(row);
+    }
+    return t;
 }
 
 QImage renderPlot(const session::Figure& figure, const QString& caption) {
@@ -169,59 +195,94 @@ bool writeSessionReport(store::SessionStore& store, const QString& pdfPath, QStr
              RunsModel::keyResult(r)});
     html += tableHtml(list);
 
+    // The figures, rendered once for both layouts below.
+    std::vector<std::vector<QString>> images(report.sections.size());
     int figure = 0;
-    for (const session::ReportSection& s : report.sections) {
-        html += QStringLiteral("<h2 style='page-break-before: always'>%1</h2>").arg(esc(s.title));
-        html += QStringLiteral("<p>%1</p>").arg(s.figures.headline);
-        if (!s.figures.warnings.isEmpty()) {
-            QStringList w;
-            for (const QString& v : s.figures.warnings)
-                w << esc(v);
-            html += QStringLiteral("<p style='color:#b06000'>%1</p>")
-                        .arg(QObject::tr("Warnings: %1").arg(w.join(QStringLiteral("; "))));
-        }
-        for (const session::FigureTable& t : s.figures.tables)
-            html += tableHtml(t);
-        for (const session::Figure& f : s.figures.figures) {
+    for (std::size_t i = 0; i < report.sections.size(); ++i)
+        for (const session::Figure& f : report.sections[i].figures.figures) {
             if (!f.hasData())
                 continue;
             const QString name = QStringLiteral("figure%1.png").arg(++figure);
             doc.addResource(QTextDocument::ImageResource, QUrl(name),
                             renderPlot(f, QObject::tr("Figure %1: %2").arg(figure).arg(f.title)));
-            // In the document's units: QTextDocument scales an image's width from 96 dpi to
-            // the writer's.
-            const double width = body.width() * 96.0 / kDpi;
-            html += QStringLiteral("<p><img src='%1' width='%2' height='%3'></p>")
+            images[i].push_back(name);
+        }
+    // In the document's units: QTextDocument scales an image's width from 96 dpi to the
+    // writer's.
+    const double imageWidth = body.width() * 96.0 / kDpi;
+    auto parametersHeading = [](const session::ReportSection& s) {
+        return QObject::tr("Parameters of run %1").arg(s.run.id);
+    };
+    // `newPage`: the sections whose parameter table starts a page of its own.
+    auto sectionsHtml = [&](const std::set<std::size_t>& newPage) {
+        QString html;
+        for (std::size_t i = 0; i < report.sections.size(); ++i) {
+            const session::ReportSection& s = report.sections[i];
+            html +=
+                QStringLiteral("<h2 style='page-break-before: always'>%1</h2>").arg(esc(s.title));
+            html += QStringLiteral("<p>%1</p>").arg(s.figures.headline);
+            if (!s.figures.warnings.isEmpty()) {
+                QStringList w;
+                for (const QString& v : s.figures.warnings)
+                    w << esc(v);
+                html += QStringLiteral("<p style='color:#b06000'>%1</p>")
+                            .arg(QObject::tr("Warnings: %1").arg(w.join(QStringLiteral("; "))));
+            }
+            for (const session::FigureTable& t : s.figures.tables)
+                html += tableHtml(t);
+            for (const QString& name : images[i])
+                html +=
+                    QStringLiteral("<p><img src='%1' width='%2' height='%3'></p>")
                         .arg(name)
-                        .arg(static_cast<int>(width))
-                        .arg(static_cast<int>(width * kPlotSize.height() / kPlotSize.width()));
+                        .arg(static_cast<int>(imageWidth))
+                        .arg(static_cast<int>(imageWidth * kPlotSize.height() / kPlotSize.width()));
+            if (!s.parameters.empty()) {
+                html += QStringLiteral("<h3%1>%2</h3>")
+                            .arg(newPage.count(i) ? QStringLiteral(" style='page-break-before: "
+                                                                   "always'")
+                                                  : QString(),
+                                 esc(parametersHeading(s)));
+                html += tableHtml(parameterTable(s.parameters), {18, 32, 18, 32});
+            }
         }
-        if (!s.parameters.empty()) {
-            html += QObject::tr("<h3>Parameters</h3>");
-            session::FigureTable p;
-            p.header = {QObject::tr("parameter"), QObject::tr("value")};
-            for (const auto& [k, v] : s.parameters)
-                p.rows.push_back({k, v});
-            html += tableHtml(p);
-        }
-    }
-    // The channels' models and trials one after another on as few pages as they fill (a
-    // day that closed twelve loops has twelve short lists).
-    for (const session::ChannelDesigns& d : report.designs) {
-        html +=
-            &d == &report.designs.front()
-                ? QStringLiteral("<h2 style='page-break-before: always'>%1</h2>").arg(esc(d.title))
-                : QStringLiteral("<h2>%1</h2>").arg(esc(d.title));
-        html += QStringLiteral("<p><b>%1</b> %2</p>")
+        // The channels' models and trials one after another on as few pages as they fill (a
+        // day that closed twelve loops has twelve short lists).
+        for (const session::ChannelDesigns& d : report.designs) {
+            html += &d == &report.designs.front()
+                        ? QStringLiteral("<h2 style='page-break-before: always'>%1</h2>")
+                              .arg(esc(d.title))
+                        : QStringLiteral("<h2>%1</h2>").arg(esc(d.title));
+            html +=
+                QStringLiteral("<p><b>%1</b> %2</p>")
                     .arg(QObject::tr("Model for control:"),
                          d.model.isEmpty() ? QObject::tr("none chosen (eq. (1) at eq. (2)'s gain)")
                                            : esc(d.model));
-        if (!d.trials.rows.empty()) {
-            html += QObject::tr("<h3>PID trials, newest first</h3>");
-            html += tableHtml(d.trials);
+            if (!d.trials.rows.empty()) {
+                html += QObject::tr("<h3>PID trials, newest first</h3>");
+                html += tableHtml(d.trials);
+            }
         }
+        return html;
+    };
+    doc.setHtml(html + sectionsHtml({}));
+    // A parameter table that the page's end would cut starts the next page instead, with
+    // its heading: each section starts a page, so moving one moves nothing else.
+    std::set<std::size_t> cut;
+    std::map<QString, std::size_t> sectionOf;
+    for (std::size_t i = 0; i < report.sections.size(); ++i)
+        sectionOf[parametersHeading(report.sections[i])] = i;
+    for (QTextFrame* frame : doc.rootFrame()->childFrames()) {
+        const QTextBlock heading = doc.findBlock(frame->firstPosition() - 1);
+        const auto it = sectionOf.find(heading.text());
+        if (it == sectionOf.end())
+            continue;
+        const double top = doc.documentLayout()->blockBoundingRect(heading).top();
+        const double bottom = doc.documentLayout()->frameBoundingRect(frame).bottom();
+        if (std::floor(top / body.height()) != std::floor((bottom - 1) / body.height()))
+            cut.insert(it->second);
     }
-    doc.setHtml(html);
+    if (!cut.empty())
+        doc.setHtml(html + sectionsHtml(cut));
 
     // Page by page, so that each carries its number.
     QPainter painter;

@@ -8,7 +8,8 @@
 
 #include <QFileInfo>
 #include <QJsonArray>
-#include <QJsonDocument>
+#include <QJsonObject>
+#include <QStringList>
 
 #include <map>
 
@@ -16,17 +17,28 @@ namespace piezo::session {
 
 namespace {
 
+// As a person reads a value on paper: six significant digits (the G(s) lines' precision;
+// the stored run keeps every digit), lists and objects spelled out with a space after
+// each comma, not JSON's 17-digit doubles.
 QString valueText(const QJsonValue& v) {
     if (v.isDouble())
-        return QString::number(v.toDouble(), 'g', 10);
+        return QString::number(v.toDouble(), 'g', 6);
     if (v.isBool())
         return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     if (v.isString())
         return v.toString();
-    if (v.isObject())
-        return QString::fromUtf8(QJsonDocument(v.toObject()).toJson(QJsonDocument::Compact));
-    if (v.isArray())
-        return QString::fromUtf8(QJsonDocument(v.toArray()).toJson(QJsonDocument::Compact));
+    QStringList parts;
+    if (v.isArray()) {
+        for (const QJsonValue& e : v.toArray())
+            parts << valueText(e);
+        return QStringLiteral("[%1]").arg(parts.join(QStringLiteral(", ")));
+    }
+    if (v.isObject()) {
+        const QJsonObject o = v.toObject();
+        for (auto it = o.begin(); it != o.end(); ++it)
+            parts << it.key() + QStringLiteral(": ") + valueText(it.value());
+        return QStringLiteral("{%1}").arg(parts.join(QStringLiteral(", ")));
+    }
     return QString();
 }
 

@@ -24,8 +24,9 @@ struct ReportSection {
     store::RunInfo run;
     int channel = 1;
     QString title;  ///< "Step test — channel 1 (M1 X), run 3"
-    /// The run's parameters as the operator set them, key and value as text (nested
-    /// objects as compact JSON), the channel left out (it is in the title).
+    /// The run's parameters as the operator set them, key and value as text (numbers to
+    /// six significant digits, lists as "[1.30135, 47.474]"), the channel left out (it is
+    /// in the title).
     std::vector<std::pair<QString, QString>> parameters;
     RunFigures figures;
 };

@@ -282,6 +282,38 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
         byFit << QString::fromStdString(
             stored->models[static_cast<std::size_t>(i)].structure.label());
     EXPECT_TRUE(flat.contains("Ranked by fit: " + byFit.join(" > "))) << flat.toStdString();
+    // Each run's parameters: on paper to six digits (a list, such as Verify's sweep
+    // coefficients, was JSON's 17), the whole table on the page of its heading (a
+    // closed-loop run's had left two rows at a page's foot).
+    const QRegularExpression number(QStringLiteral("[0-9]+(\\.[0-9]+)?"));
+    auto significant = [](QString digits) {  // of "0.000561379": 6
+        digits.remove(QLatin1Char('.'));
+        while (digits.startsWith(QLatin1Char('0')))
+            digits.remove(0, 1);
+        return digits.size();
+    };
+    for (const auto& s : report.sections) {
+        const QString heading = QStringLiteral("Parameters of run %1").arg(s.run.id);
+        const auto page = std::find_if(pageTexts.begin(), pageTexts.end(),
+                                       [&](const QString& p) { return p.contains(heading); });
+        ASSERT_NE(page, pageTexts.end()) << heading.toStdString();
+        for (const auto& [key, value] : s.parameters) {
+            for (auto it = number.globalMatch(value); it.hasNext();)
+                EXPECT_LE(significant(it.next().captured(0)), 6)
+                    << heading.toStdString() << ": " << key.toStdString() << " = "
+                    << value.toStdString();
+            EXPECT_TRUE(page->contains(key))
+                << heading.toStdString() << ": " << key.toStdString() << " is not on its page";
+        }
+    }
+    EXPECT_TRUE(byKind["verify"]->parameters.end() !=
+                std::find_if(byKind["verify"]->parameters.begin(),
+                             byKind["verify"]->parameters.end(),
+                             [](const auto& kv) {
+                                 return kv.first == QLatin1String("coefficients") &&
+                                        kv.second.startsWith('[') && kv.second.contains(", ");
+                             }))
+        << "Verify's inverse coefficients print as a list";
     for (int i = 0; i < pages; ++i)
         EXPECT_TRUE(pageTexts[i].contains(QStringLiteral("page %1 of %2").arg(i + 1).arg(pages)))
             << "page " << i + 1 << " has no number";

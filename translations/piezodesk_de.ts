@@ -105,7 +105,7 @@
         <translation>Wert</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="256"/>
+        <location filename="../ui/report.cpp" line="257"/>
         <source>Model for control:</source>
         <translation>Modell für die Regelung:</translation>
     </message>
@@ -156,170 +156,165 @@
         <translation>%1 konnte nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="161"/>
+        <location filename="../core/device/controller.cpp" line="160"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>Kanal %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="168"/>
+        <location filename="../core/device/controller.cpp" line="167"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>Kanal %1: DAC-Code %2 liegt außerhalb von 0..65535</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="175"/>
+        <location filename="../core/device/controller.cpp" line="174"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>Kanal %1: Anstiegsrate %2 V/s liegt außerhalb von (0, 1e6]</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="240"/>
+        <location filename="../core/device/controller.cpp" line="239"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>Übersicht über %1 Kanäle: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="278"/>
+        <location filename="../core/device/controller.cpp" line="277"/>
         <source>channel %1: %2</source>
         <translation>Kanal %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="280"/>
+        <location filename="../core/device/controller.cpp" line="279"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>Kanal %1: Die Sollwertgewichte b und c müssen in 0..1 liegen, nicht %2 und %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="312"/>
+        <location filename="../core/device/controller.cpp" line="311"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>Kanal %1: Referenzpfad abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="321"/>
-        <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
-        <translation>Kanal %1: Der Referenzpfad braucht %2 Zeichen, mehr als eine Befehlszeile fasst (%3): weniger Impulse</translation>
-    </message>
-    <message>
-        <location filename="../core/device/controller.cpp" line="338"/>
+        <location filename="../core/device/controller.cpp" line="330"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>Kanal %1: Der Referenzpfad ließ sich nicht zurücklesen: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="343"/>
+        <location filename="../core/device/controller.cpp" line="335"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>Kanal %1: Das Gerät liest einen anderen Referenzpfad zurück als gesendet</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="385"/>
+        <location filename="../core/device/controller.cpp" line="377"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>Kanal %1: Der Sollwert ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="402"/>
+        <location filename="../core/device/controller.cpp" line="394"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Kanal %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="428"/>
+        <location filename="../core/device/controller.cpp" line="420"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>Kanal %1: Geschwindigkeit %2 nm/s außerhalb von 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="432"/>
+        <location filename="../core/device/controller.cpp" line="424"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>Kanal %1: Beschleunigung %2 nm/s² außerhalb von 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="437"/>
+        <location filename="../core/device/controller.cpp" line="429"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>Kanal %1: das Zielfenster muss 0..1e5 nm und seine Zeit 0..3600 s betragen</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="442"/>
-        <location filename="../core/device/controller.cpp" line="499"/>
+        <location filename="../core/device/controller.cpp" line="434"/>
+        <location filename="../core/device/controller.cpp" line="491"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>Kanal %1: Grenzen %2..%3 nm: nötig ist Min &lt; Max innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="510"/>
-        <location filename="../core/device/controller.cpp" line="524"/>
-        <location filename="../core/device/controller.cpp" line="530"/>
-        <location filename="../core/device/controller.cpp" line="543"/>
+        <location filename="../core/device/controller.cpp" line="502"/>
+        <location filename="../core/device/controller.cpp" line="516"/>
+        <location filename="../core/device/controller.cpp" line="522"/>
+        <location filename="../core/device/controller.cpp" line="535"/>
         <source>manipulator %1: 1..%2</source>
         <translation>Manipulator %1: 1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="513"/>
+        <location filename="../core/device/controller.cpp" line="505"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>Manipulator %1: Ziel %2 nm ist keine Position innerhalb von ±1 mm</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="554"/>
-        <location filename="../core/device/controller.cpp" line="561"/>
-        <location filename="../core/device/controller.cpp" line="588"/>
+        <location filename="../core/device/controller.cpp" line="546"/>
+        <location filename="../core/device/controller.cpp" line="553"/>
+        <location filename="../core/device/controller.cpp" line="580"/>
         <source>register %1: 0..%2</source>
         <translation>Register %1: 0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="603"/>
+        <location filename="../core/device/controller.cpp" line="601"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>Kanal %1: Hysteresemodell: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="617"/>
+        <location filename="../core/device/controller.cpp" line="615"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>Kanal %1: Das Gerät hält ein anderes Hysteresemodell als gesendet (zurückgelesen &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="647"/>
+        <location filename="../core/device/controller.cpp" line="645"/>
         <source>channel %1: position is not a number</source>
         <translation>Kanal %1: Die Position ist keine Zahl</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="681"/>
-        <location filename="../core/device/controller.cpp" line="721"/>
+        <location filename="../core/device/controller.cpp" line="679"/>
+        <location filename="../core/device/controller.cpp" line="719"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>Kanal %1: Die Schrittweite muss &gt; 0 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="688"/>
-        <location filename="../core/device/controller.cpp" line="728"/>
+        <location filename="../core/device/controller.cpp" line="686"/>
+        <location filename="../core/device/controller.cpp" line="726"/>
         <source>channel %1: at least one cycle</source>
         <translation>Kanal %1: mindestens ein Zyklus</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="754"/>
+        <location filename="../core/device/controller.cpp" line="752"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>Grobachse %1 gibt es nicht: Die Achsen sind 1..%2 (M1 X ... M4 Z)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="780"/>
+        <location filename="../core/device/controller.cpp" line="778"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>Grobachse %1: %2 Schritte sind mehr, als ein Lauf macht (höchstens %3 in jede Richtung)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="835"/>
+        <location filename="../core/device/controller.cpp" line="833"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>Grobachse %1: %2 Hz ist keine Schrittfrequenz (mindestens %3 Hz, höchstens die halbe Servorate)</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="849"/>
+        <location filename="../core/device/controller.cpp" line="847"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>Grobachse %1: %2 V liegt außerhalb von 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="912"/>
+        <location filename="../core/device/controller.cpp" line="910"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>Grobachse %1: Dieser Controller hat keine wahre Position, die nur der Simulator kennt (SIM:COAR:TRUE?): %2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="921"/>
+        <location filename="../core/device/controller.cpp" line="919"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>Die Dezimierung des Rekorders muss &gt;= 1 sein</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="935"/>
+        <location filename="../core/device/controller.cpp" line="933"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>Aufzeichnungsgrenze %1 außerhalb von 1..20000</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="949"/>
+        <location filename="../core/device/controller.cpp" line="947"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>Der Watchdog muss 0 (aus) bis 3600 s betragen</translation>
     </message>
@@ -468,67 +463,67 @@
 <context>
     <name>piezo::device::DeviceClient</name>
     <message>
-        <location filename="../core/device/device_client.cpp" line="71"/>
+        <location filename="../core/device/device_client.cpp" line="72"/>
         <source>cannot connect to %1: %2</source>
         <translation>Keine Verbindung zu %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="79"/>
+        <location filename="../core/device/device_client.cpp" line="80"/>
         <source>%1 did not identify itself: %2</source>
         <translation>%1 hat sich nicht identifiziert: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="85"/>
+        <location filename="../core/device/device_client.cpp" line="86"/>
         <source>reconnected to %1</source>
         <translation>Wieder verbunden mit %1</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="110"/>
+        <location filename="../core/device/device_client.cpp" line="111"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="127"/>
+        <location filename="../core/device/device_client.cpp" line="154"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="150"/>
+        <location filename="../core/device/device_client.cpp" line="177"/>
         <source>unexpected data from the controller ignored</source>
         <translation>Unerwartete Daten vom Controller ignoriert</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="161"/>
+        <location filename="../core/device/device_client.cpp" line="188"/>
         <source>malformed binary block</source>
         <translation>Fehlerhafter Binärblock</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="179"/>
+        <location filename="../core/device/device_client.cpp" line="206"/>
         <source>%1: the controller gave no verdict (not authenticated?)</source>
         <translation>%1: Der Controller gab keine Rückmeldung (nicht authentifiziert?)</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="193"/>
+        <location filename="../core/device/device_client.cpp" line="220"/>
         <source>controller: %1 (event %2)</source>
         <translation>Controller: %1 (Ereignis %2)</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="197"/>
+        <location filename="../core/device/device_client.cpp" line="224"/>
         <source>%1 refused: %2</source>
         <translation>%1 abgelehnt: %2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="203"/>
+        <location filename="../core/device/device_client.cpp" line="230"/>
         <source>%1: unexpected verdict &apos;%2&apos;</source>
         <translation>%1: unerwartete Rückmeldung „%2“</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="214"/>
+        <location filename="../core/device/device_client.cpp" line="241"/>
         <source>no answer to &apos;%1&apos; within %2 ms</source>
         <translation>Keine Antwort auf „%1“ innerhalb von %2 ms</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="230"/>
+        <location filename="../core/device/device_client.cpp" line="257"/>
         <source>link to %1 lost: %2</source>
         <translation>Verbindung zu %1 verloren: %2</translation>
     </message>

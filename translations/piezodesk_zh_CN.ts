@@ -105,7 +105,7 @@
         <translation>值</translation>
     </message>
     <message>
-        <location filename="../ui/report.cpp" line="256"/>
+        <location filename="../ui/report.cpp" line="257"/>
         <source>Model for control:</source>
         <translation>控制所用模型：</translation>
     </message>
@@ -161,170 +161,165 @@
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="161"/>
+        <location filename="../core/device/controller.cpp" line="160"/>
         <source>channel %1: %2 V is outside 0..150 V</source>
         <translation>通道 %1：%2 V 超出 0..150 V 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="168"/>
+        <location filename="../core/device/controller.cpp" line="167"/>
         <source>channel %1: DAC code %2 is outside 0..65535</source>
         <translation>通道 %1：DAC 码 %2 超出 0..65535 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="175"/>
+        <location filename="../core/device/controller.cpp" line="174"/>
         <source>channel %1: slew %2 V/s is outside (0, 1e6]</source>
         <translation>通道 %1：压摆率 %2 V/s 超出 (0, 1e6] 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="240"/>
+        <location filename="../core/device/controller.cpp" line="239"/>
         <source>overview of %1 channels: 1..%2</source>
         <translation>%1 个通道的概览：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="278"/>
+        <location filename="../core/device/controller.cpp" line="277"/>
         <source>channel %1: %2</source>
         <translation>通道 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="280"/>
+        <location filename="../core/device/controller.cpp" line="279"/>
         <source>channel %1: setpoint weights b and c must lie in 0..1, not %2 and %3</source>
         <translation>通道 %1：设定值权重 b 和 c 必须在 0..1 之间，而不是 %2 和 %3</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="312"/>
+        <location filename="../core/device/controller.cpp" line="311"/>
         <source>channel %1: reference path refused: %2</source>
         <translation>通道 %1：参考路径被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="321"/>
-        <source>channel %1: the reference path takes %2 characters, more than one command line holds (%3): fewer impulses</source>
-        <translation>通道 %1：参考路径需要 %2 个字符，超出一条命令行的容量（%3）：请减少脉冲</translation>
-    </message>
-    <message>
-        <location filename="../core/device/controller.cpp" line="338"/>
+        <location filename="../core/device/controller.cpp" line="330"/>
         <source>channel %1: the reference path could not be read back: %2</source>
         <translation>通道 %1：无法读回参考路径：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="343"/>
+        <location filename="../core/device/controller.cpp" line="335"/>
         <source>channel %1: the device reads back another reference path than was sent</source>
         <translation>通道 %1：设备读回的参考路径与发送的不一致</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="385"/>
+        <location filename="../core/device/controller.cpp" line="377"/>
         <source>channel %1: setpoint is not a number</source>
         <translation>通道 %1：设定值不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="402"/>
+        <location filename="../core/device/controller.cpp" line="394"/>
         <source>channel %1: target %2 nm is not a position within +-1 mm</source>
         <translation>通道 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="428"/>
+        <location filename="../core/device/controller.cpp" line="420"/>
         <source>channel %1: velocity %2 nm/s outside 0..1e7 nm/s</source>
         <translation>通道 %1：速度 %2 nm/s 超出 0..1e7 nm/s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="432"/>
+        <location filename="../core/device/controller.cpp" line="424"/>
         <source>channel %1: acceleration %2 nm/s² outside 0..1e9</source>
         <translation>通道 %1：加速度 %2 nm/s² 超出 0..1e9</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="437"/>
+        <location filename="../core/device/controller.cpp" line="429"/>
         <source>channel %1: on-target window must be 0..1e5 nm and its time 0..3600 s</source>
         <translation>通道 %1：到位窗口须为 0..1e5 nm，其时间须为 0..3600 s</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="442"/>
-        <location filename="../core/device/controller.cpp" line="499"/>
+        <location filename="../core/device/controller.cpp" line="434"/>
+        <location filename="../core/device/controller.cpp" line="491"/>
         <source>channel %1: limits %2..%3 nm: need min &lt; max within +-1 mm</source>
         <translation>通道 %1：限位 %2..%3 nm：须满足最小值 &lt; 最大值且在 ±1 mm 以内</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="510"/>
-        <location filename="../core/device/controller.cpp" line="524"/>
-        <location filename="../core/device/controller.cpp" line="530"/>
-        <location filename="../core/device/controller.cpp" line="543"/>
+        <location filename="../core/device/controller.cpp" line="502"/>
+        <location filename="../core/device/controller.cpp" line="516"/>
+        <location filename="../core/device/controller.cpp" line="522"/>
+        <location filename="../core/device/controller.cpp" line="535"/>
         <source>manipulator %1: 1..%2</source>
         <translation>操纵器 %1：1..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="513"/>
+        <location filename="../core/device/controller.cpp" line="505"/>
         <source>manipulator %1: target %2 nm is not a position within +-1 mm</source>
         <translation>操纵器 %1：目标 %2 nm 不是 ±1 mm 以内的位置</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="554"/>
-        <location filename="../core/device/controller.cpp" line="561"/>
-        <location filename="../core/device/controller.cpp" line="588"/>
+        <location filename="../core/device/controller.cpp" line="546"/>
+        <location filename="../core/device/controller.cpp" line="553"/>
+        <location filename="../core/device/controller.cpp" line="580"/>
         <source>register %1: 0..%2</source>
         <translation>寄存器 %1：0..%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="603"/>
+        <location filename="../core/device/controller.cpp" line="601"/>
         <source>channel %1: hysteresis model: %2</source>
         <translation>通道 %1：迟滞模型：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="617"/>
+        <location filename="../core/device/controller.cpp" line="615"/>
         <source>channel %1: the device holds a different hysteresis model than was sent (read back &apos;%2&apos;)</source>
         <translation>通道 %1：设备中的迟滞模型与发送的不同（回读 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="647"/>
+        <location filename="../core/device/controller.cpp" line="645"/>
         <source>channel %1: position is not a number</source>
         <translation>通道 %1：位置不是数字</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="681"/>
-        <location filename="../core/device/controller.cpp" line="721"/>
+        <location filename="../core/device/controller.cpp" line="679"/>
+        <location filename="../core/device/controller.cpp" line="719"/>
         <source>channel %1: the increment must be &gt; 0</source>
         <translation>通道 %1：增量必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="688"/>
-        <location filename="../core/device/controller.cpp" line="728"/>
+        <location filename="../core/device/controller.cpp" line="686"/>
+        <location filename="../core/device/controller.cpp" line="726"/>
         <source>channel %1: at least one cycle</source>
         <translation>通道 %1：至少需要一个周期</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="754"/>
+        <location filename="../core/device/controller.cpp" line="752"/>
         <source>coarse axis %1 does not exist: the axes are 1..%2 (M1 X ... M4 Z)</source>
         <translation>粗调轴 %1 不存在：轴的编号为 1..%2（M1 X ... M4 Z）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="780"/>
+        <location filename="../core/device/controller.cpp" line="778"/>
         <source>coarse axis %1: %2 steps are more than one run makes (at most %3 either way)</source>
         <translation>粗调轴 %1：%2 步超出一次运行的步数（每个方向最多 %3 步）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="835"/>
+        <location filename="../core/device/controller.cpp" line="833"/>
         <source>coarse axis %1: %2 Hz is not a step frequency (at least %3 Hz, at most half the servo rate)</source>
         <translation>粗调轴 %1：%2 Hz 不是有效的步进频率（至少 %3 Hz，至多为伺服频率的一半）</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="849"/>
+        <location filename="../core/device/controller.cpp" line="847"/>
         <source>coarse axis %1: %2 V is outside 0..150 V</source>
         <translation>粗调轴 %1：%2 V 超出 0..150 V</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="912"/>
+        <location filename="../core/device/controller.cpp" line="910"/>
         <source>coarse axis %1: this controller has no simulator-only true position (SIM:COAR:TRUE?): %2</source>
         <translation>粗调轴 %1：此控制器没有仅模拟器才有的真实位置（SIM:COAR:TRUE?）：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="921"/>
+        <location filename="../core/device/controller.cpp" line="919"/>
         <source>recorder decimation must be &gt;= 1</source>
         <translation>记录器抽取因子必须 &gt;= 1</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="935"/>
+        <location filename="../core/device/controller.cpp" line="933"/>
         <source>record limit %1 outside 1..20000</source>
         <translation>记录数上限 %1 超出 1..20000 范围</translation>
     </message>
     <message>
-        <location filename="../core/device/controller.cpp" line="949"/>
+        <location filename="../core/device/controller.cpp" line="947"/>
         <source>watchdog must be 0 (off) to 3600 s</source>
         <translation>看门狗必须为 0（关闭）到 3600 s</translation>
     </message>
@@ -468,67 +463,67 @@
 <context>
     <name>piezo::device::DeviceClient</name>
     <message>
-        <location filename="../core/device/device_client.cpp" line="71"/>
+        <location filename="../core/device/device_client.cpp" line="72"/>
         <source>cannot connect to %1: %2</source>
         <translation>无法连接到 %1：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="79"/>
+        <location filename="../core/device/device_client.cpp" line="80"/>
         <source>%1 did not identify itself: %2</source>
         <translation>%1 未返回身份标识：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="85"/>
+        <location filename="../core/device/device_client.cpp" line="86"/>
         <source>reconnected to %1</source>
         <translation>已重新连接到 %1</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="110"/>
+        <location filename="../core/device/device_client.cpp" line="111"/>
         <source>disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="127"/>
+        <location filename="../core/device/device_client.cpp" line="154"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="150"/>
+        <location filename="../core/device/device_client.cpp" line="177"/>
         <source>unexpected data from the controller ignored</source>
         <translation>已忽略来自控制器的意外数据</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="161"/>
+        <location filename="../core/device/device_client.cpp" line="188"/>
         <source>malformed binary block</source>
         <translation>二进制数据块格式错误</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="179"/>
+        <location filename="../core/device/device_client.cpp" line="206"/>
         <source>%1: the controller gave no verdict (not authenticated?)</source>
         <translation>%1：控制器未给出结论（未认证？）</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="193"/>
+        <location filename="../core/device/device_client.cpp" line="220"/>
         <source>controller: %1 (event %2)</source>
         <translation>控制器：%1（事件 %2）</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="197"/>
+        <location filename="../core/device/device_client.cpp" line="224"/>
         <source>%1 refused: %2</source>
         <translation>%1 被拒绝：%2</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="203"/>
+        <location filename="../core/device/device_client.cpp" line="230"/>
         <source>%1: unexpected verdict &apos;%2&apos;</source>
         <translation>%1：意外的结论“%2”</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="214"/>
+        <location filename="../core/device/device_client.cpp" line="241"/>
         <source>no answer to &apos;%1&apos; within %2 ms</source>
         <translation>%2 ms 内未收到对“%1”的应答</translation>
     </message>
     <message>
-        <location filename="../core/device/device_client.cpp" line="230"/>
+        <location filename="../core/device/device_client.cpp" line="257"/>
         <source>link to %1 lost: %2</source>
         <translation>到 %1 的链路中断：%2</translation>
     </message>

@@ -1,5 +1,7 @@
 #include "cli_device.h"
 
+#include "protocol/scpi_parser.h"
+
 #include <QEventLoop>
 #include <QSocketNotifier>
 #include <QTimer>
@@ -12,6 +14,19 @@ namespace piezoctl {
 
 namespace {
 int sigPipe[2] = {-1, -1};
+
+// SYST:ERR? / SYST:ERR:ALL? / SYST:ERR:COUN?: the line reads the queue itself, and a drain
+// behind it would empty what the operator asked to read one entry at a time.
+bool readsErrorQueue(const QString& line) {
+    for (const piezo::protocol::ScpiUnit& u : piezo::protocol::parseScpiLine(line.toStdString())) {
+        const auto& path = u.command.path;
+        if (path.size() >= 2 && piezo::protocol::matchesMnemonic(path[0].mnemonic, "SYSTem") &&
+            piezo::protocol::matchesMnemonic(path[1].mnemonic, "ERRor"))
+            return true;
+    }
+    return false;
+}
+
 void onSignal(int) {
     const char c = 1;
     [[maybe_unused]] const auto n = ::write(sigPipe[1], &c, 1);  // async-signal-safe
@@ -47,11 +62,13 @@ void InterruptWatch::stop() {
 using piezo::device::DeviceClient;
 using piezo::device::Reply;
 
-std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& io, int timeoutMs) {
+std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& io, int* rc,
+                                            int timeoutMs) {
+    *rc = 1;
     QString error;
     const auto parsed = piezo::link::DeviceAddress::parse(address, &error);
     if (!parsed) {
-        io.err << "piezoctl: " << error << "\n";
+        *rc = io.fail(QStringLiteral("--device: %1").arg(error), 2);
         return nullptr;
     }
     auto client = std::make_unique<DeviceClient>();
@@ -77,6 +94,7 @@ std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& i
         return nullptr;
     }
     QObject::disconnect(client.get(), &DeviceClient::message, nullptr, nullptr);
+    *rc = 0;
     return client;
 }
 
@@ -89,21 +107,16 @@ Reply runCommand(DeviceClient& client, const QString& command, int timeoutMs) {
         done = true;
         loop.quit();
     };
-    if (command.trimmed().endsWith(QLatin1Char('?')))
+    // A line the controller answers (any unit a query, parameters or not) is followed by
+    // the drain of the error queue, so that a refused unit beside a query is not lost.
+    if (!piezo::protocol::hasQuery(command.toStdString()))
+        client.write(command, finish, timeoutMs);
+    else if (readsErrorQueue(command))
         client.query(command, finish, timeoutMs);
     else
-        client.write(command, finish, timeoutMs);
+        client.queryChecked(command, finish, timeoutMs);
     if (!done)
         loop.exec();
-    // A failed query answers with an empty field; the reason is in the error queue.
-    if (result.ok && result.text.isEmpty() && command.trimmed().endsWith(QLatin1Char('?'))) {
-        const Reply why = runCommand(client, QStringLiteral("SYST:ERR?"), timeoutMs);
-        if (why.ok && !why.text.startsWith(QLatin1String("0,"))) {
-            result.ok = false;
-            result.deviceError = why.text.section(QLatin1Char(','), 0, 0).toInt();
-            result.error = QStringLiteral("%1 failed: %2").arg(command, why.text);
-        }
-    }
     return result;
 }
 

@@ -15,9 +15,11 @@ class QSocketNotifier;
 
 namespace piezoctl {
 
-/// Connects to `address`; on failure prints one line on io.err and returns null.
+/// Connects to `address` (the --device option); on failure prints one line on io.err,
+/// sets *rc to the exit code (2: the address does not parse, 1: no connection) and
+/// returns null.
 std::unique_ptr<piezo::device::DeviceClient> connectDevice(const QString& address, CommandIo& io,
-                                                           int timeoutMs = 5000);
+                                                           int* rc, int timeoutMs = 5000);
 
 /// Ctrl-C and SIGTERM while it watches: the handlers only write a byte to a pipe (what is
 /// async-signal-safe) and `interrupted` runs on the event loop; stop() (or the end of its

@@ -98,9 +98,10 @@ int runCoarse(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
     if (!piezo::link::DeviceAddress::parse(device, &error))
         return bad(QStringLiteral("--device: %1").arg(error));
 
-    auto client = piezoctl::connectDevice(device, io);
+    int connectRc = 0;
+    auto client = piezoctl::connectDevice(device, io, &connectRc);
     if (!client)
-        return 1;
+        return connectRc;
     piezo::device::Controller dev(*client);
     const bool moves = steps || frequency || amplitude || opt.has("zero");
     auto fail = [&](const QString& why) { return io.fail(why, 1); };

@@ -66,9 +66,10 @@ int runMove(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
             return io.fail(QStringLiteral("--to: '%1' is not a number").arg(to[i]), 2);
     }
     const int n = static_cast<int>(index);
-    auto client = piezoctl::connectDevice(options.text("device", QStringLiteral("sim")), io);
+    int rc = 0;
+    auto client = piezoctl::connectDevice(options.text("device", QStringLiteral("sim")), io, &rc);
     if (!client)
-        return 1;
+        return rc;
     piezo::device::Controller controller(*client);
     QStringList events;
     QObject::connect(client.get(), &piezo::device::DeviceClient::message,

@@ -138,9 +138,10 @@ int runRun(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
         return io.fail(store.lastError(), 1);
     }
 
-    client = piezoctl::connectDevice(opt.text("device"), io);
+    int connectRc = 0;
+    client = piezoctl::connectDevice(opt.text("device"), io, &connectRc);
     if (!client)
-        return 1;
+        return connectRc;
     if (const auto line = piezo::link::linkCapacity(client->address()); line.bytesPerS > 0)
         io.err << "piezoctl run: serial line budget for one channel: "
                << piezo::link::planRecorder(line, {}).reason << "\n";

@@ -3,7 +3,6 @@
 #include "ident/transfer_function.h"
 #include "protocol/coarse_contract.h"
 #include "protocol/contract.h"
-#include "protocol/line_assembler.h"
 #include "protocol/scpi_parser.h"
 
 #include <QRegularExpression>
@@ -314,15 +313,8 @@ void Controller::setReferenceFilter(int ch, const control::ReferenceFilter& f, D
                                 .arg(QString::fromStdString(why)));
     const QString command =
         QStringLiteral("SERV%1:REF:FILT %2").arg(ch).arg(referenceFilterParams(f));
-    // The write goes out as one line with ";:SYST:ERR:ALL?" and its LF.
-    constexpr int kSuffix = 16;
-    const int limit = static_cast<int>(protocol::LineAssembler::kDefaultMaxLine);
-    if (command.size() + kSuffix > limit)
-        return refuse(done, QObject::tr("channel %1: the reference path takes %2 characters, more "
-                                        "than one command line holds (%3): fewer impulses")
-                                .arg(ch)
-                                .arg(command.size())
-                                .arg(limit - kSuffix));
+    // One line: the 256 impulses validateReferenceFilter allows take ~13 kB of the
+    // controller's 256 KiB (protocol::LineAssembler).
     writeAndCheck(
         command, std::move(done), [ch, f](DeviceClient& client, const Reply& w, Done done) {
             // The device's verdict was "no error"; the read-back says it runs this filter.
@@ -586,12 +578,18 @@ void Controller::learn(Value<QString> done) {
 void Controller::registerProgram(int reg, Value<QString> done) {
     if (reg < 0 || reg >= kRegisters)
         return refuseValue(done, QObject::tr("register %1: 0..%2").arg(reg).arg(kRegisters - 1));
-    queryValue<QString>(QStringLiteral("SYST:REG? %1").arg(reg), std::move(done),
-                        [](const QString& text) -> std::optional<QString> {
-                            if (text.isEmpty())
-                                return std::nullopt;
-                            return text;
-                        });
+    // Checked: an empty register answers an empty field, and the controller's reason
+    // ("register 7 is empty") is in the error queue.
+    const QString command = QStringLiteral("SYST:REG? %1").arg(reg);
+    client_.queryChecked(command, [command, done = std::move(done)](const Reply& r) {
+        if (!done)
+            return;
+        if (!r.ok)
+            return done(std::nullopt, r.error);
+        if (r.text.isEmpty())
+            return done(std::nullopt, QStringLiteral("%1: unexpected answer ''").arg(command));
+        done(r.text, QString());
+    });
 }
 
 void Controller::setHysteresisModel(int ch, const control::PrandtlIshlinskii& m, Done done) {

@@ -5,6 +5,7 @@
 #include <QRegularExpression>
 
 #include <algorithm>
+#include <memory>
 
 namespace piezo::device {
 
@@ -118,6 +119,32 @@ void DeviceClient::query(const QString& command, Callback done, int timeoutMs) {
 
 void DeviceClient::write(const QString& command, Callback done, int timeoutMs) {
     send(command, true, std::move(done), timeoutMs);
+}
+
+void DeviceClient::queryChecked(const QString& command, Callback done, int timeoutMs) {
+    auto answer = std::make_shared<Reply>();
+    query(
+        command, [answer](const Reply& r) { *answer = r; }, timeoutMs);
+    // Answered in order, so the queue holds what this line left there and nothing later.
+    query(
+        QStringLiteral("SYST:ERR:ALL?"),
+        [this, command, answer, done = std::move(done)](const Reply& errors) {
+            Reply r = *answer;
+            if (r.ok && errors.ok) {
+                Reply verdict = errors;
+                applyWriteVerdict(command, verdict);
+                if (!verdict.ok) {
+                    r.ok = false;
+                    r.deviceError = verdict.deviceError;
+                    r.error = verdict.error;
+                }
+            } else if (r.ok) {
+                r = errors;  // the link failed between the two answers
+            }
+            if (done)
+                done(r);
+        },
+        timeoutMs);
 }
 
 void DeviceClient::send(const QString& command, bool isWrite, Callback done, int timeoutMs) {

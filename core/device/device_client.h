@@ -49,6 +49,11 @@ public:
     /// Sends a configuration write followed by SYST:ERR?; the Reply is ok only when the
     /// device reported no error.
     void write(const QString& command, Callback done = {}, int timeoutMs = kDefaultTimeoutMs);
+    /// A line that holds queries, and perhaps writes ("SOUR1:VOLT 20;:SOUR1:VOLT?"), followed
+    /// by a line of its own that drains the error queue: the Reply carries the answer, and is
+    /// ok only when no unit of the line was refused (a refused write leaves no field in the
+    /// answer, so its error is nowhere else).
+    void queryChecked(const QString& command, Callback done, int timeoutMs = kDefaultTimeoutMs);
 
     State state() const { return state_; }
     QString identity() const { return identity_; }

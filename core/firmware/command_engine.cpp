@@ -4,6 +4,7 @@
 #include "firmware/dac.h"
 #include "firmware/firmware.h"
 #include "firmware/firmware_format.h"
+#include "protocol/line_assembler.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +33,8 @@ void Firmware::reportInputOverrun(int session) {
     auto it = sessions_.find(session);
     if (it != sessions_.end())
         pushError(it->second, ScpiError::InputBufferOverrun,
-                  "line longer than the 4096-byte limit");
+                  "line longer than the " +
+                      std::to_string(protocol::LineAssembler::kDefaultMaxLine) + "-byte limit");
 }
 
 std::string Firmware::execute(int session, std::string_view line) {
@@ -189,11 +191,21 @@ bool Firmware::numberParam(Context& c, std::size_t index, double& value) {
 
 bool Firmware::accepted(Context& c, double v, const Accepts& accepts, const std::string& refusal) {
     const bool aboveLo = accepts.loOpen ? v > accepts.lo : v >= accepts.lo;
-    if (aboveLo && v <= accepts.hi && (!accepts.whole || v == std::floor(v)))
+    const bool inRange = aboveLo && v <= accepts.hi;
+    if (inRange && (!accepts.whole || v == std::floor(v)))
         return true;
     std::string text = refusal;
-    if (const auto at = text.find("{}"); at != std::string::npos)
+    const auto at = text.find("{}");
+    if (at != std::string::npos && inRange) {
+        // Only its wholeness is wrong: "DAC code 1.5 is not a whole number (0..65535)", not
+        // "outside" a range it lies in.
+        const auto outside = text.find(" outside ", at);
+        const std::string range =
+            outside == std::string::npos ? "" : " (" + text.substr(outside + 9) + ")";
+        text = text.substr(0, at) + c.cmd.params.at(0) + " is not a whole number" + range;
+    } else if (at != std::string::npos) {
         text.replace(at, 2, c.cmd.params.at(0));
+    }
     pushError(c.session, ScpiError::DataOutOfRange, text);
     return false;
 }

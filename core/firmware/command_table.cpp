@@ -94,10 +94,10 @@ void Firmware::buildCommandTable() {
                  return;
              if (v < kVoltMin || v > kVoltMax) {
                  fw.pushError(c.session, ScpiError::DataOutOfRange,
-                              formatNumber(v, 4) + " V outside 0..150 V");
+                              c.cmd.params[0] + " V outside 0..150 V");  // as written
                  return;
              }
-             if (!fw.requireOpenLoop(c) || !fw.openLoopWithinLimits(c, voltsToCode(v)))
+             if (!fw.requireOpenLoop(c) || !fw.openLoopWithinLimits(c, {voltsToCode(v)}))
                  return;
              fw.setTargetCode(c.channel, voltsToCode(v));
          })},
@@ -113,7 +113,7 @@ void Firmware::buildCommandTable() {
              if (!fw.numberSetting(c, {0, kDacMax, false, true}, "DAC code {} outside 0..65535", v))
                  return;
              if (!fw.requireOpenLoop(c) ||
-                 !fw.openLoopWithinLimits(c, static_cast<std::int32_t>(v)))
+                 !fw.openLoopWithinLimits(c, {static_cast<std::int32_t>(v)}))
                  return;
              fw.setTargetCode(c.channel, static_cast<std::int32_t>(v));
          })},
@@ -320,6 +320,10 @@ void Firmware::addSafetyCommands() {
                  fw.lastCommand_ = std::chrono::steady_clock::now();
              } else if (fw.lockHolder_ == me) {
                  fw.lockHolder_ = 0;
+             } else if (fw.lockHolder_ != 0) {
+                 // Only the holder releases it: a silent "No error" had read as released.
+                 fw.pushError(c.session, ScpiError::CommandProtected,
+                              "another connection holds control: only it releases it");
              }
          }),
          false},

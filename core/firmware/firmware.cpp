@@ -43,6 +43,7 @@ Firmware::Firmware(const FirmwareConfig& config) : config_(config) {
     }
     manipulators_.resize(channels_.size() / 3);
     onTargetAlpha_ = 1.0 - std::exp(-ts / kOnTargetFilterS);
+    railAlpha_ = 1.0 - std::exp(-ts / kRailFilterS);
     lastCommand_ = std::chrono::steady_clock::now();
     buildCommandTable();
     loadStateFile();

@@ -66,8 +66,14 @@ inline constexpr double kOnTargetFilterS = 0.02;
 /// A move whose output has sat at 0 V or 150 V this long, off target, gets an event: the
 /// target lies beyond what the range reaches from here (hysteresis and creep included).
 inline constexpr double kRailEventS = 1.0;
-inline constexpr double kPositionBoundNm = 1e6;  ///< setpoints and limits within +-1 mm
-inline constexpr int kStateRegisters = 10;       ///< *SAV / *RCL 0..9
+/// "At the rail": the output, low-passed with this time constant, within kRailBandCodes of
+/// 0 or 65535 while the error points beyond it. A loop with derivative action lifts its
+/// output off code 0 in the sensor noise (the paper's gains, Kd = 1: codes 0..1324), so a
+/// test for the exact code never fired there.
+inline constexpr double kRailFilterS = 0.2;
+inline constexpr double kRailBandCodes = 0.02 * 65535;  // 3 V
+inline constexpr double kPositionBoundNm = 1e6;         ///< setpoints and limits within +-1 mm
+inline constexpr int kStateRegisters = 10;              ///< *SAV / *RCL 0..9
 
 class Firmware {
 public:
@@ -160,9 +166,10 @@ private:
         double errorFilteredNm = 0;
         std::uint64_t inWindowTicks = 0;
         bool onTarget = false;
-        bool arrivalPending = false;  ///< queue an event when the move is on target
-        std::uint64_t railTicks = 0;  ///< the output has sat at 0 or 65535 this long
-        bool railReported = false;    ///< this move's "beyond the range" event went out
+        bool arrivalPending = false;    ///< queue an event when the move is on target
+        double outputFilteredCode = 0;  ///< the output through the rail filter
+        std::uint64_t railTicks = 0;    ///< the output has sat at 0 or 65535 this long
+        bool railReported = false;      ///< this move's "beyond the range" event went out
         std::uint64_t moveStartTick = 0;
         std::uint64_t trajectoryEndTick = 0;
     };
@@ -223,7 +230,11 @@ private:
     bool withinLimits(Context& c, int channel, double nm);
     /// An open-loop output `code` is refused when the channel's PI model says that, from
     /// the memory the outputs so far left, it puts the stack beyond the soft limits.
-    bool openLoopWithinLimits(Context& c, std::int32_t code);
+    /// Open loop with a PI model and limits: false (and -222 naming the voltage) when the
+    /// model puts the stack beyond the channel's limits at any of `codes`, played in turn
+    /// from the outputs' memory. `what` leads the message ("the sequence's ").
+    bool openLoopWithinLimits(Context& c, const std::vector<std::int32_t>& codes,
+                              const char* what = "");
     double setpointNm(const Channel& ch) const;
     /// A sensor reading in counts as a position in nm, and back, by the channel's calibration.
     double nmFromCounts(const Channel& ch, double counts) const;
@@ -308,6 +319,7 @@ private:
     std::uint64_t recordDecimation_ = 1;
     std::vector<ManipulatorMove> manipulators_;
     double onTargetAlpha_ = 1.0;  ///< the on-target filter's coefficient per servo tick
+    double railAlpha_ = 1.0;      ///< the rail filter's
     std::array<std::optional<std::string>, kStateRegisters> registers_;
     std::vector<std::string> startupNotices_;
     bool recalling_ = false;  ///< *RCL runs its program: the lock check is the caller's

@@ -52,23 +52,28 @@ bool Firmware::withinLimits(Context& c, int channel, double nm) {
     return true;
 }
 
-bool Firmware::openLoopWithinLimits(Context& c, std::int32_t code) {
+bool Firmware::openLoopWithinLimits(Context& c, const std::vector<std::int32_t>& codes,
+                                    const char* what) {
     const Channel& ch = channels_[c.channel];
     const bool limited = ch.limitMinNm > -kPositionBoundNm || ch.limitMaxNm < kPositionBoundNm;
     if (!limited || !ch.hysteresis.hasModel())
         return true;  // without a model the controller cannot tell where a voltage puts it
+    // From the memory the outputs so far left, through each code in turn.
     control::PrandtlIshlinskii model = ch.hysteresis.model();
-    const double nm = nmFromCounts(ch, model.update(code));
-    if (nm >= ch.limitMinNm && nm <= ch.limitMaxNm)
-        return true;
-    const bool low = nm < ch.limitMinNm;
-    pushError(c.session, ScpiError::DataOutOfRange,
-              formatNumber(codeToVolts(code), 3) + " V puts " + channelLabel(c.channel) + " at " +
-                  formatNumber(nm, 1) + " nm by its PI model, beyond its " +
-                  (low ? "lower" : "upper") + " limit " +
-                  formatNumber(low ? ch.limitMinNm : ch.limitMaxNm, 1) + " nm (SERV" +
-                  std::to_string(c.channel + 1) + ":LIM)");
-    return false;
+    for (const std::int32_t code : codes) {
+        const double nm = nmFromCounts(ch, model.update(code));
+        if (nm >= ch.limitMinNm && nm <= ch.limitMaxNm)
+            continue;
+        const bool low = nm < ch.limitMinNm;
+        pushError(c.session, ScpiError::DataOutOfRange,
+                  std::string(what) + formatNumber(codeToVolts(code), 3) + " V puts " +
+                      channelLabel(c.channel) + " at " + formatNumber(nm, 1) +
+                      " nm by its PI model, beyond its " + (low ? "lower" : "upper") + " limit " +
+                      formatNumber(low ? ch.limitMinNm : ch.limitMaxNm, 1) + " nm (SERV" +
+                      std::to_string(c.channel + 1) + ":LIM)");
+        return false;
+    }
+    return true;
 }
 
 void Firmware::startMove(int channel, double targetNm) {
@@ -147,6 +152,8 @@ void Firmware::advanceMotion() {
 }
 
 void Firmware::updateOnTarget(Channel& ch, int channel) {
+    const std::int32_t code = outputCode(ch);
+    ch.outputFilteredCode += railAlpha_ * (code - ch.outputFilteredCode);
     const bool positioning = ch.closedLoop || ch.positionMode;
     if (!positioning) {
         ch.onTarget = false;
@@ -165,8 +172,9 @@ void Firmware::updateOnTarget(Channel& ch, int channel) {
     const auto needed =
         static_cast<std::uint64_t>(std::llround(ch.onTargetTimeS * config_.servoRateHz));
     ch.onTarget = ch.inWindowTicks > 0 && ch.inWindowTicks >= std::max<std::uint64_t>(1, needed);
-    const std::int32_t code = outputCode(ch);
-    const bool onRail = ch.closedLoop && (code == 0 || code == kDacMax);
+    const bool low = ch.outputFilteredCode <= kRailBandCodes && ch.errorFilteredNm < 0;
+    const bool high = ch.outputFilteredCode >= kDacMax - kRailBandCodes && ch.errorFilteredNm > 0;
+    const bool onRail = ch.closedLoop && (low || high);
     // Judged when the trajectory has ended: on its way, the trajectory's point may lie
     // below what 0 V reaches (a move up from a retract to 0 nm) although its target does not.
     ch.railTicks = onRail && !ch.onTarget && settledSetpoint ? ch.railTicks + 1 : 0;
@@ -175,7 +183,7 @@ void Firmware::updateOnTarget(Channel& ch, int channel) {
         ch.railReported = true;
         queueEventToAll(ScpiError::TargetOutOfReach,
                         channelLabel(channel) + " not on target: the output has been at " +
-                            (code == 0 ? "0 V" : "150 V") + " for " + formatNumber(kRailEventS, 1) +
+                            (low ? "0 V" : "150 V") + " for " + formatNumber(kRailEventS, 1) +
                             " s, " + formatNumber(std::abs(errorNm), 1) + " nm from " +
                             formatNumber(ch.motion.target(), 1) +
                             " nm: beyond what 0-150 V reaches from here");
@@ -266,7 +274,25 @@ void Firmware::addMotionCommands() {
                                   " nm: need MIN < MAX within +-1e6 nm");
                  return;
              }
+             // Not under a move or a sequence: it would run on to a target the new limits
+             // shut out. At rest nothing moves; the next target must lie inside them.
              Channel& ch = fw.channels_[c.channel];
+             fw.finishSequenceIfOver(ch);
+             const std::size_t m = static_cast<std::size_t>(c.channel / 3);
+             const bool manipulatorMove = m < fw.manipulators_.size() &&
+                                          fw.manipulators_[m].active &&
+                                          fw.manipulators_[m].path.moving();
+             const std::string n = std::to_string(c.channel + 1);
+             if (ch.motion.moving() || manipulatorMove ||
+                 ch.sequenceState == Channel::SeqState::Running) {
+                 fw.pushError(c.session, ScpiError::SettingsConflict,
+                              "limits " + c.cmd.params[0] + "," + c.cmd.params[1] +
+                                  " nm: " + channelLabel(c.channel) + " is " +
+                                  (ch.sequenceState == Channel::SeqState::Running
+                                       ? "running a sequence (SEQ" + n + ":ABOR first)"
+                                       : "moving (SERV" + n + ":STOP first)"));
+                 return;
+             }
              ch.limitMinNm = lo;
              ch.limitMaxNm = hi;
          })},

@@ -62,6 +62,24 @@ Sequence Sequence::wave(Kind shape, double offset, double amplitude, std::uint64
     return s;
 }
 
+std::vector<double> Sequence::turningPoints() const {
+    switch (kind_) {
+        case Kind::Step:
+            return {a_, b_};
+        case Kind::Staircase:
+            if (direction_ == Direction::Down)
+                return {max_, min_};
+            if (direction_ == Direction::UpDown)
+                return {min_, max_, min_};
+            return {min_, max_};
+        case Kind::Sine:  // from the offset to offset + amplitude first (of either sign)
+            return {a_, a_ + b_, a_ - b_, a_ + b_, a_ - b_};
+        case Kind::Triangle:  // from its minimum
+            return {min_, max_, min_, max_};
+    }
+    return {a_};
+}
+
 double Sequence::valueAt(std::uint64_t t) const {
     t = std::min(t, duration_ ? duration_ - 1 : 0);
     switch (kind_) {

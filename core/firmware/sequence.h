@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace piezo::firmware {
 
@@ -30,6 +31,10 @@ public:
     double valueAt(std::uint64_t ticksSinceStart) const;
     std::uint64_t durationTicks() const { return duration_; }
     std::uint64_t levels() const { return levels_; }  ///< staircase levels played
+    /// The values where the waveform turns, in the order it plays them (a step: u0, u1; a
+    /// wave: its first two extrema twice over). Between two of them it is monotonic, so a
+    /// rate-independent model of the stack (a PI hysteresis model) takes its extremes there.
+    std::vector<double> turningPoints() const;
     double minimum() const { return min_; }
     double maximum() const { return max_; }
     Kind kind() const { return kind_; }

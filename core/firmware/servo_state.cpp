@@ -190,6 +190,13 @@ void Firmware::startSequence(Context& c, Sequence seq) {
         pushError(c.session, ScpiError::DataOutOfRange, "sequence has no duration");
         return;
     }
+    if (!nm) {
+        std::vector<std::int32_t> codes;
+        for (const double v : seq.turningPoints())
+            codes.push_back(voltsToCode(v));
+        if (!openLoopWithinLimits(c, codes, "the sequence's "))
+            return;
+    }
     if (nm && (seq.minimum() < ch.limitMinNm || seq.maximum() > ch.limitMaxNm)) {
         pushError(c.session, ScpiError::DataOutOfRange,
                   "setpoint sequence spans " + formatNumber(seq.minimum(), 1) + ".." +

@@ -10,7 +10,10 @@ namespace piezo::protocol {
 
 class LineAssembler {
 public:
-    static constexpr std::size_t kDefaultMaxLine = 4096;
+    /// The controller's line: room for the longest settings line it answers (*LRN? of twelve
+    /// channels, each with a 64-operator PI model and a 256-impulse reference path, 139 kB;
+    /// test_saved_settings sends one back), so that what it says can be said to it.
+    static constexpr std::size_t kDefaultMaxLine = 256 * 1024;
 
     struct Line {
         std::string text;

@@ -1,5 +1,6 @@
 #include "protocol/scpi_parser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -160,6 +161,12 @@ std::vector<ScpiUnit> parseScpiLine(std::string_view line) {
         first = false;
     }
     return units;
+}
+
+bool hasQuery(std::string_view line) {
+    const std::vector<ScpiUnit> units = parseScpiLine(line);
+    return std::any_of(units.begin(), units.end(),
+                       [](const ScpiUnit& u) { return u.command.query; });
 }
 
 bool matchesMnemonic(std::string_view mnemonic, std::string_view pattern) {

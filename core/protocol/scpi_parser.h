@@ -32,6 +32,10 @@ struct ScpiUnit {
 
 std::vector<ScpiUnit> parseScpiLine(std::string_view line);
 
+/// True when a unit of the line is a query ("SYST:REG? 3", "SOUR1:VOLT 2;:SOUR1:VOLT?"):
+/// exactly then the controller answers the line (a field per query, empty when it failed).
+bool hasQuery(std::string_view line);
+
 /// True when `node` is the short or long form of `pattern` ("VOLTage": VOLT or VOLTAGE).
 bool matchesMnemonic(std::string_view mnemonic, std::string_view pattern);
 

@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <thread>
+#include <utility>
 
 using piezo::firmware::Firmware;
 using piezo::firmware::FirmwareConfig;
@@ -51,6 +53,9 @@ TEST(FirmwareLock, SecondConnectionIsRefusedMotionWhileTheFirstHoldsControl) {
     ask(fw, b, "SYST:LOCK ON");
     EXPECT_EQ(errorCode(fw, b), "-203");
     EXPECT_NE(ask(fw, b, "MEAS1:POS?"), "");  // reading is always allowed
+    ask(fw, b, "SYST:LOCK OFF");              // not b's to release
+    EXPECT_EQ(errorCode(fw, b), "-203");
+    EXPECT_EQ(ask(fw, b, "SYST:LOCK:OWN?"), "OTHER");
     ask(fw, a, "SOUR1:VOLT 10");
     EXPECT_EQ(errorCode(fw, a), "0");
     ask(fw, a, "SYST:LOCK OFF");
@@ -288,4 +293,22 @@ TEST(FirmwareErrors, ErrAllDrainsTheQueueSoAWritesVerdictIsItsOwn) {
     EXPECT_EQ(verdict.substr(0, 4), "202,") << verdict;
     EXPECT_NE(verdict.find("-222,"), std::string::npos) << verdict;
     EXPECT_EQ(ask(fw, s, "SOUR1:VOLT 10;:SYST:ERR:ALL?"), "0,\"No error\"");
+}
+
+TEST(FirmwareErrors, AValueOutOfItsRangeOrNotWholeIsNamedAsWritten) {
+    Firmware fw(quiet());
+    const int s = fw.openSession();
+    for (const auto& [line, error] : std::initializer_list<std::pair<const char*, const char*>>{
+             // Was "150.0000 V outside 0..150 V": rounded to where it looked inside.
+             {"SOUR1:VOLT 150.0000001",
+              "-222,\"Data out of range; 150.0000001 V outside 0..150 V\""},
+             {"SOUR1:VOLT -0.0000001", "-222,\"Data out of range; -0.0000001 V outside 0..150 V\""},
+             // Was "DAC code 1.5 outside 0..65535".
+             {"SOUR1:DAC 1.5",
+              "-222,\"Data out of range; DAC code 1.5 is not a whole number (0..65535)\""},
+             {"SOUR1:DAC 70000", "-222,\"Data out of range; DAC code 70000 outside 0..65535\""},
+             {"*SAV 1.5", "-222,\"Data out of range; register 1.5 is not a whole number (0..9)\""},
+         })
+        EXPECT_EQ(ask(fw, s, std::string(line) + ";:SYST:ERR?"), error) << line;
+    EXPECT_EQ(ask(fw, s, "SOUR1:VOLT?"), "0.000000") << "nothing was set";
 }

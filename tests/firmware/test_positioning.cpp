@@ -6,6 +6,7 @@
 #include "control/tuning.h"
 #include "firmware/dac.h"
 #include "firmware/firmware.h"
+#include "firmware/firmware_format.h"
 #include "ident/model_table.h"
 #include "protocol/response_assembler.h"
 #include "support/in_process_device.h"
@@ -418,6 +419,74 @@ TEST(Positioning, TargetBeyondALimitIsRefusedAndNothingMoves) {
     EXPECT_NE(volts.find("by its PI model, beyond its upper limit 5000.0 nm"), std::string::npos)
         << volts;
     EXPECT_EQ(q.d.ask("SOUR1:VOLT 5;:SYST:ERR?"), kNoError) << "inside the limits";
+    // A sequence the model puts beyond them at one of its turning points, as a voltage
+    // would be (it had played to the end).
+    const std::string seq = q.d.ask("SEQ1:STEP 5,40,0.1,0.5;:SYST:ERR?");
+    EXPECT_EQ(seq.rfind("-222,\"Data out of range; the sequence's 39.999 V puts channel 1 (M1 X) "
+                        "at ",
+                        0),
+              0u)
+        << seq;
+    EXPECT_EQ(q.d.ask("SEQ1:STAT?"), "IDLE\n");
+    EXPECT_EQ(q.d.ask("SEQ1:STEP 5,6,0.1,0.5;:SYST:ERR?"), kNoError) << "inside the limits";
+}
+
+TEST(Positioning, LimitsDoNotChangeUnderAMove) {
+    Quiet q;
+    q.d.ask("SERV1:VEL 2000;:SERV1:ACC 0");
+    const double start = std::stod(q.d.ask("SERV1:POS?"));
+    ASSERT_EQ(q.d.ask("SERV1:POS " + num(start + 5000) + ";:SYST:ERR?"), kNoError);
+    q.d.run(0.5);
+    ASSERT_EQ(q.d.ask("SERV1:MOV?"), "1\n");
+    // Tightened mid-move, they had let the move run on to its target outside them.
+    EXPECT_EQ(q.d.ask("SERV1:LIM 0,3000;:SYST:ERR?"),
+              "-221,\"Settings conflict; limits 0,3000 nm: channel 1 (M1 X) is moving "
+              "(SERV1:STOP first)\"\n");
+    EXPECT_EQ(q.d.ask("SERV1:LIM?"), "-1000000.000,1000000.000\n") << "unchanged";
+    q.d.run(5);
+    ASSERT_EQ(q.d.ask("SERV1:MOV?"), "0\n");
+    // At rest they apply, to the next target: nothing moves when they are set.
+    const std::string before = q.outputs();
+    const double held = std::stod(q.d.ask("SERV1:TARG?"));
+    EXPECT_EQ(q.d.ask("SERV1:LIM 0," + num(held - 100) + ";:SYST:ERR?"), kNoError);
+    EXPECT_EQ(q.outputs(), before);
+    EXPECT_EQ(q.d.ask("SERV1:POS " + num(held) + ";:SYST:ERR?").rfind("-222,", 0), 0u);
+    // A sequence, like a move.
+    ASSERT_EQ(q.d.ask("SEQ1:STEP " + num(held - 200) + "," + num(held - 300) + ",1,5;:SYST:ERR?"),
+              kNoError);
+    EXPECT_EQ(q.d.ask("SERV1:LIM -1e6,1e6;:SYST:ERR?"),
+              "-221,\"Settings conflict; limits -1e6,1e6 nm: channel 1 (M1 X) is running a "
+              "sequence (SEQ1:ABOR first)\"\n");
+}
+
+TEST(Positioning, WithThePapersGainsATargetBelowWhatZeroVoltsHoldsIsSaidToBeOutOfReach) {
+    // The paper's PID has derivative action: in the sensor noise its output at the bottom
+    // of the range is not code 0 but 0..1300, and the event never came.
+    Firmware fw(PaperDevice::config(1));
+    const int s = fw.openSession();
+    fw.execute(s, "SOUR1:VOLT 0;:SERV1:PID 0.25,0.005,1,100;:SERV1:PID:WEIG 1,0");
+    fw.tick(200 * 1000);
+    fw.execute(s, "SERV1:STAT ON");
+    fw.tick(20 * 1000);
+    const double rest = std::stod(fw.execute(s, "SERV1:POS?"));
+    fw.execute(s, "SYST:ERR:ALL?");
+    // Up inside the range: on target (the paper's loop settles in ~480 s), and no word of
+    // the rail on the way from 0 V.
+    ASSERT_EQ(fw.execute(s, "SERV1:POS " + num(rest + 2000) + ";:SYST:ERR?"), kNoError);
+    fw.tick(900 * 1000);
+    std::string events = fw.execute(s, "SYST:ERR:ALL?");
+    EXPECT_NE(events.find("203,\"On target; channel 1 (M1 X)"), std::string::npos) << events;
+    EXPECT_EQ(events.find("205,"), std::string::npos) << events;
+    // Below where it rested at 0 V: out of reach, said as soon as the trajectory ends.
+    ASSERT_EQ(fw.execute(s, "SERV1:POS " + num(rest - 2000) + ";:SYST:ERR?"), kNoError);
+    // ... after the 110 s trajectory (4 um at 40 nm/s and 4 nm/s^2) and a second at 0 V.
+    fw.tick(130 * 1000);
+    events = fw.execute(s, "SYST:ERR:ALL?");
+    EXPECT_NE(events.find("205,\"Target out of reach; channel 1 (M1 X) not on target: the "
+                          "output has been at 0 V for 1.0 s"),
+              std::string::npos)
+        << events;
+    EXPECT_EQ(events.find("203,"), std::string::npos) << events;
 }
 
 TEST(Positioning, BadInputGetsTheErrorNamingWhatIsWrongAndOutputsDoNotChange) {

@@ -1,8 +1,12 @@
 // *SAV / *RCL on the virtual controller, in-process: what a register holds, that a new
 // controller on the same state file recalls register 0, and that a damaged file is said,
 // set aside and never half-loaded (issue 20).
+#include "control/prandtl_ishlinskii.h"
+#include "control/reference_shaper.h"
 #include "firmware/firmware.h"
 #include "firmware/state_file.h"
+#include "ident/transfer_function.h"
+#include "protocol/line_assembler.h"
 #include "support/in_process_device.h"
 
 #include <gtest/gtest.h>
@@ -11,8 +15,10 @@
 #include <QFile>
 #include <QTemporaryDir>
 
+#include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using piezo::firmware::Firmware;
 using piezo::firmware::FirmwareConfig;
@@ -148,3 +154,47 @@ TEST(SavedSettings, AnUnwritableStateFileFailsTheSaveAndKeepsTheOldRegister) {
 }
 
 }  // namespace
+
+TEST(SavedSettings, TheLongestSettingsLineTheControllerSaysCanBeSentBack) {
+    // Twelve channels, each with the most a channel holds: a 64-operator PI model and a
+    // 256-impulse reference path, every number at 17 digits. Before, a 64-operator model on
+    // one channel made *LRN? 5933 bytes, and sent back it was refused (-363, over 4096).
+    FirmwareConfig c = config("");
+    c.channels = 12;
+    Firmware fw(c);
+    const int s = fw.openSession();
+    const auto model = piezo::control::PrandtlIshlinskii(
+        piezo::control::PrandtlIshlinskii::uniformThresholds(
+            piezo::control::kMaxHysteresisOperators, 65535.0),
+        std::vector<double>(piezo::control::kMaxHysteresisOperators, 1.0 / 3.0), 1234.56789);
+    ASSERT_EQ(model.operators(), piezo::control::kMaxHysteresisOperators);
+    std::string filter = "\"-0.018145,0.00043183/1,0.0277,0.00043183\",\"0.75604/1\"";
+    const int impulses = static_cast<int>(piezo::control::kMaxShaperImpulses);
+    for (int i = 0; i < impulses; ++i)
+        filter +=
+            "," + piezo::ident::formatNumber(i / 3.0, 17) + "," +
+            piezo::ident::formatNumber(
+                i + 1 < impulses ? 1.0 / 3.0 / impulses : 1.0 - (impulses - 1) / 3.0 / impulses,
+                17);
+    for (int ch = 1; ch <= 12; ++ch) {
+        const std::string n = std::to_string(ch);
+        ASSERT_EQ(fw.execute(s, piezo::test::modelCommand(model, ch) + ";:SERV" + n + ":REF:FILT " +
+                                    filter + ";:SYST:ERR?"),
+                  kNoError)
+            << ch;
+    }
+    const std::string learned = fw.execute(s, "*LRN?");
+    std::printf("[ figure ] the longest *LRN? answer: %zu bytes\n", learned.size());
+    ASSERT_GT(learned.size(), 100'000u);
+
+    // Sent to a controller as a host sends it: through its line assembler, as one line.
+    Firmware other(c);
+    const int t = other.openSession();
+    piezo::protocol::LineAssembler assembler;
+    std::vector<piezo::protocol::LineAssembler::Line> lines;
+    assembler.feed(learned, lines);
+    ASSERT_EQ(lines.size(), 1u);
+    ASSERT_FALSE(lines[0].overrun) << learned.size() << " bytes";
+    EXPECT_EQ(other.execute(t, lines[0].text + ";:SYST:ERR?"), kNoError);
+    EXPECT_EQ(other.execute(t, "*LRN?"), learned);
+}

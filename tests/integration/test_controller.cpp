@@ -118,22 +118,28 @@ TEST(Controller, ReferencePathIsSentReadBackAndSwitched) {
     EXPECT_TRUE(wait([&](auto done) { dev.setReferenceState(1, true, done); }).ok);
     EXPECT_EQ(value<bool>([&](auto done) { dev.referenceState(1, done); }), true);
 
-    // Refused on the host: amplitudes that do not sum to 1, a line longer than 4096 bytes.
+    // Refused on the host: amplitudes that do not sum to 1; the most impulses a path may
+    // have (256, one line of ~13 kB) go through and read back (over 4096 bytes they had been
+    // refused as too long a line).
     piezo::control::ReferenceFilter bad = f;
     bad.impulses[1].amplitude = 0.5;
     Reply r = wait([&](auto done) { dev.setReferenceFilter(1, bad, done); });
     EXPECT_FALSE(r.ok);
     EXPECT_TRUE(r.error.contains(QStringLiteral("sum to 1"))) << r.error.toStdString();
-    piezo::control::ReferenceFilter longLine = f;
-    longLine.impulses.clear();
-    for (int i = 0; i < 200; ++i)
-        longLine.impulses.push_back({i / 3.0, 1.0 / 200});
-    longLine.impulses.back().amplitude = 1.0 - 199.0 / 200;
-    r = wait([&](auto done) { dev.setReferenceFilter(1, longLine, done); });
-    EXPECT_FALSE(r.ok);
-    EXPECT_TRUE(r.error.contains(QStringLiteral("command line"))) << r.error.toStdString();
     EXPECT_EQ(piezo::test::askDevice(*client, QStringLiteral("SYST:ERR?")).text,
               QStringLiteral("0,\"No error\""));
+    piezo::control::ReferenceFilter most = f;
+    most.impulses.clear();
+    const int n = static_cast<int>(piezo::control::kMaxShaperImpulses);
+    for (int i = 0; i < n; ++i)
+        most.impulses.push_back({i / 3.0, 1.0 / n});
+    most.impulses.back().amplitude = 1.0 - (n - 1.0) / n;
+    r = wait([&](auto done) { dev.setReferenceFilter(1, most, done); });
+    EXPECT_TRUE(r.ok) << r.error.toStdString();
+    const auto mostBack =
+        value<piezo::control::ReferenceFilter>([&](auto done) { dev.referenceFilter(1, done); });
+    ASSERT_TRUE(mostBack);
+    EXPECT_EQ(mostBack->impulses.size(), most.impulses.size());
     EXPECT_EQ(value<bool>([&](auto done) { dev.referenceState(1, done); }), true);
 
     // Cleared: nothing held, and off.

@@ -138,4 +138,61 @@ TEST(PiezosimTcp, PiezoctlScpiPrintsTheAnswer) {
     ASSERT_TRUE(bad.waitForFinished(10000));
     EXPECT_EQ(bad.exitCode(), 1);
     EXPECT_TRUE(bad.readAllStandardError().contains("-222"));
+
+    // What a line with a query leaves in the error queue is reported, not lost behind the
+    // answer; a query with a parameter is a query; a line that reads the queue itself gets
+    // what it asked for (600's entry: 500's went with its own write).
+    struct Case {
+        QStringList commands;
+        QString out;    // stdout, whole
+        QString error;  // in stderr ("" : none)
+        int rc;
+    };
+    const QString volts = QString::fromLatin1(lines[1].toLatin1());
+    for (const Case& k : {
+             Case{{QStringLiteral("SOUR1:VOLT 200;:SOUR1:VOLT?")},
+                  volts + "\n",
+                  QStringLiteral("-222,\"Data out of range; 200"),
+                  1},
+             Case{{QStringLiteral("SOUR1:VOLT?;:SOUR13:VOLT?")},
+                  volts + ";\n",
+                  QStringLiteral("-114,"),
+                  1},
+             Case{{QStringLiteral("*SAV 3"), QStringLiteral("SYST:REG? 3")},
+                  QString(),
+                  QString(),
+                  0},
+             Case{{QStringLiteral("SOUR1:VOLT 500"), QStringLiteral("SOUR1:VOLT 600;:SYST:ERR?"),
+                   QStringLiteral("SYST:ERR?")},
+                  QStringLiteral("-222,\"Data out of range; 600"),
+                  QStringLiteral("SOUR1:VOLT 500 refused: -222,"),
+                  1},
+         }) {
+        QProcess p;
+        p.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
+                QStringList{QStringLiteral("scpi"), QStringLiteral("--device"), sim.address()} +
+                    k.commands);
+        ASSERT_TRUE(p.waitForFinished(10000));
+        const QString out = QString::fromLatin1(p.readAllStandardOutput());
+        const QString err = QString::fromLatin1(p.readAllStandardError());
+        const std::string what = k.commands.join(QStringLiteral(" | ")).toStdString();
+        EXPECT_EQ(p.exitCode(), k.rc) << what << ": " << err.toStdString();
+        if (k.commands.contains(QStringLiteral("SYST:REG? 3")))
+            EXPECT_TRUE(out.startsWith(QStringLiteral("SOUR1:SLEW ")))
+                << what << ": " << out.toStdString();
+        else
+            EXPECT_TRUE(out.startsWith(k.out)) << what << ": " << out.toStdString();
+        if (k.error.isEmpty())
+            EXPECT_TRUE(err.isEmpty()) << what << ": " << err.toStdString();
+        else
+            EXPECT_TRUE(err.contains(k.error)) << what << ": " << err.toStdString();
+    }
+
+    QProcess address;
+    address.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
+                  {QStringLiteral("scpi"), QStringLiteral("--device"), QStringLiteral("bogus://x"),
+                   QStringLiteral("*IDN?")});
+    ASSERT_TRUE(address.waitForFinished(10000));
+    EXPECT_EQ(address.exitCode(), 2) << "bad input, as every command's";
+    EXPECT_TRUE(address.readAllStandardError().startsWith("piezoctl scpi: --device: "));
 }

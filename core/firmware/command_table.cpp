@@ -430,7 +430,12 @@ void Firmware::addServoCommands() {
              // A step of the setpoint (the paper's closed-loop step), within the limits.
              fw.moveCommand(c, fw.nmFromCounts(ch, v), true);
          })},
-        {{"SERVo#", "POSition"}, nmQuery(&Channel::setpointCounts), h([](Firmware& fw, Context& c) {
+        {{"SERVo#", "POSition"},
+         h([](Firmware& fw, Context& c) {
+             const Channel& ch = fw.channels_[c.channel];
+             c.response = formatNumber(ch.closedLoop ? fw.setpointNm(ch) : fw.heldNm(c.channel), 3);
+         }),
+         h([](Firmware& fw, Context& c) {
              double v = 0;
              if (fw.numberSetting(c, {-kPositionBoundNm, kPositionBoundNm},
                                   "setpoint beyond +-1 mm", v))

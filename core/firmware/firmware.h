@@ -228,14 +228,16 @@ private:
     void updateOnTarget(Channel& ch, int channel);
     void endMoves(int channel);
     bool withinLimits(Context& c, int channel, double nm);
-    /// An open-loop output `code` is refused when the channel's PI model says that, from
-    /// the memory the outputs so far left, it puts the stack beyond the soft limits.
     /// Open loop with a PI model and limits: false (and -222 naming the voltage) when the
     /// model puts the stack beyond the channel's limits at any of `codes`, played in turn
     /// from the outputs' memory. `what` leads the message ("the sequence's ").
     bool openLoopWithinLimits(Context& c, const std::vector<std::int32_t>& codes,
                               const char* what = "");
     double setpointNm(const Channel& ch) const;
+    /// Where the channel is held: the target of its move in closed loop; in open loop
+    /// where closing the loop would hold it (the measured position), not a setpoint the
+    /// last loop left behind (SERV:TARG?, SERV:POS?, MAN:MOVE?).
+    double heldNm(int channel) const;
     /// A sensor reading in counts as a position in nm, and back, by the channel's calibration.
     double nmFromCounts(const Channel& ch, double counts) const;
     double countsFromNm(const Channel& ch, double nm) const;

@@ -34,6 +34,11 @@ double Firmware::nmFromCounts(const Channel& ch, double counts) const {
     return (counts - ch.plant.params().offsetCounts) * ch.plant.params().nmPerCount;
 }
 
+double Firmware::heldNm(int channel) const {
+    const Channel& ch = channels_[channel];
+    return ch.closedLoop ? ch.motion.target() : positionNm(channel);
+}
+
 double Firmware::setpointNm(const Channel& ch) const {
     return nmFromCounts(ch, ch.closedLoop ? ch.setpointCounts : ch.positionCounts);
 }
@@ -226,9 +231,7 @@ void Firmware::addMotionCommands() {
             [](Channel& ch) -> double& { return ch.motionLimits.acceleration; }, 6, {0, 1e9},
             "acceleration {} nm/s^2 outside 0 (unlimited) .. 1e9 nm/s^2"),
         {{"SERVo#", "TARGet"},
-         h([](Firmware& fw, Context& c) {
-             c.response = formatNumber(fw.channels_[c.channel].motion.target(), 3);
-         }),
+         h([](Firmware& fw, Context& c) { c.response = formatNumber(fw.heldNm(c.channel), 3); }),
          {}},
         {{"SERVo#", "MOVing"},
          h([](Firmware& fw, Context& c) {
@@ -303,11 +306,11 @@ void Firmware::addMotionCommands() {
              const auto& move = fw.manipulators_[static_cast<std::size_t>(c.channel)];
              c.response.clear();
              for (std::size_t i = 0; i < 3; ++i) {
-                 const Channel& axis = fw.channels_[static_cast<std::size_t>(c.channel) * 3 + i];
                  c.response +=
                      (i ? "," : "") +
-                     formatNumber(
-                         move.active ? move.startNm[i] + move.deltaNm[i] : axis.motion.target(), 3);
+                     formatNumber(move.active ? move.startNm[i] + move.deltaNm[i]
+                                              : fw.heldNm(c.channel * 3 + static_cast<int>(i)),
+                                  3);
              }
          }),
          h([manipulatorOk](Firmware& fw, Context& c) {

@@ -459,6 +459,28 @@ TEST(Positioning, LimitsDoNotChangeUnderAMove) {
               "sequence (SEQ1:ABOR first)\"\n");
 }
 
+TEST(Positioning, InOpenLoopTheTargetIsWhereClosingTheLoopWouldHoldTheChannel) {
+    piezo::test::InProcessDevice d{1000};  // noiseless
+    auto near = [&](const std::string& query) {
+        return std::abs(std::stod(d.ask(query)) - std::stod(d.ask("MEAS1:POS?"))) < 0.01;
+    };
+    d.ask("SOUR1:VOLT 10");
+    d.run(400);
+    // At power-on they had answered 658.650 nm, the position of count 0.
+    EXPECT_TRUE(near("SERV1:POS?")) << d.ask("SERV1:POS?;:MEAS1:POS?");
+    EXPECT_TRUE(near("SERV1:TARG?")) << d.ask("SERV1:TARG?;:MEAS1:POS?");
+    d.ask("SERV1:PID 0.25,0.005,1;:SERV1:STAT ON;:SERV1:VEL 1000");
+    const double held = std::stod(d.ask("SERV1:TARG?"));
+    ASSERT_EQ(d.ask("SERV1:POS " + num(held + 3000) + ";:SYST:ERR?"), kNoError);
+    d.run(30);
+    EXPECT_NEAR(std::stod(d.ask("SERV1:TARG?")), held + 3000, 1e-6) << "closed: the move's";
+    // After an emergency stop the stack is at 0 V; they had answered the old setpoint.
+    d.ask("SYST:EST");
+    d.run(30);
+    EXPECT_TRUE(near("SERV1:POS?")) << d.ask("SERV1:POS?;:MEAS1:POS?");
+    EXPECT_TRUE(near("SERV1:TARG?")) << d.ask("SERV1:TARG?;:MEAS1:POS?");
+}
+
 TEST(Positioning, WithThePapersGainsATargetBelowWhatZeroVoltsHoldsIsSaidToBeOutOfReach) {
     // The paper's PID has derivative action: in the sensor noise its output at the bottom
     // of the range is not code 0 but 0..1300, and the event never came.

@@ -62,13 +62,15 @@ void InterruptWatch::stop() {
 using piezo::device::DeviceClient;
 using piezo::device::Reply;
 
-std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& io, int* rc,
-                                            int timeoutMs) {
-    *rc = 1;
+int connectFailure(const QString& address) {
+    return piezo::link::DeviceAddress::parse(address, nullptr) ? 1 : 2;
+}
+
+std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& io, int timeoutMs) {
     QString error;
     const auto parsed = piezo::link::DeviceAddress::parse(address, &error);
     if (!parsed) {
-        *rc = io.fail(QStringLiteral("--device: %1").arg(error), 2);
+        io.fail(QStringLiteral("--device: %1").arg(error), 2);
         return nullptr;
     }
     auto client = std::make_unique<DeviceClient>();
@@ -94,7 +96,6 @@ std::unique_ptr<DeviceClient> connectDevice(const QString& address, CommandIo& i
         return nullptr;
     }
     QObject::disconnect(client.get(), &DeviceClient::message, nullptr, nullptr);
-    *rc = 0;
     return client;
 }
 

@@ -15,11 +15,13 @@ class QSocketNotifier;
 
 namespace piezoctl {
 
-/// Connects to `address` (the --device option); on failure prints one line on io.err,
-/// sets *rc to the exit code (2: the address does not parse, 1: no connection) and
-/// returns null.
+/// Connects to `address` (the --device option); on failure prints one line on io.err and
+/// returns null, and the command exits with connectFailure(address).
 std::unique_ptr<piezo::device::DeviceClient> connectDevice(const QString& address, CommandIo& io,
-                                                           int* rc, int timeoutMs = 5000);
+                                                           int timeoutMs = 5000);
+/// The exit code of a failed connectDevice: 2 when the address does not parse (bad input,
+/// as every option's), 1 when nothing answered there.
+int connectFailure(const QString& address);
 
 /// Ctrl-C and SIGTERM while it watches: the handlers only write a byte to a pipe (what is
 /// async-signal-safe) and `interrupted` runs on the event loop; stop() (or the end of its

@@ -93,15 +93,14 @@ int runCoarse(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
             return bad(QStringLiteral("--timeout '%1' must be a number of seconds > 0")
                            .arg(opt.text("timeout")));
     }
-    const QString device = opt.text("device", QStringLiteral("sim"));
+    const QString device = opt.device();
     QString error;
     if (!piezo::link::DeviceAddress::parse(device, &error))
         return bad(QStringLiteral("--device: %1").arg(error));
 
-    int connectRc = 0;
-    auto client = piezoctl::connectDevice(device, io, &connectRc);
+    auto client = piezoctl::connectDevice(device, io);
     if (!client)
-        return connectRc;
+        return 1;  // the address parsed above: nothing answered there
     piezo::device::Controller dev(*client);
     const bool moves = steps || frequency || amplitude || opt.has("zero");
     auto fail = [&](const QString& why) { return io.fail(why, 1); };

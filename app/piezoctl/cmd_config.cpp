@@ -38,10 +38,9 @@ int runConfig(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     if (reg != std::floor(reg) || reg < 0 || reg > 9)
         return io.fail(QStringLiteral("--register %1 outside 0..9").arg(reg), 2);
     const int r = static_cast<int>(reg);
-    int rc = 0;
-    auto client = piezoctl::connectDevice(options.text("device", QStringLiteral("sim")), io, &rc);
+    auto client = piezoctl::connectDevice(options.device(), io);
     if (!client)
-        return rc;
+        return piezoctl::connectFailure(options.device());
     piezo::device::Controller controller(*client);
     if (action != QLatin1String("show")) {
         const piezoctl::ControlLease lease(controller);

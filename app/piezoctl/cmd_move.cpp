@@ -66,10 +66,9 @@ int runMove(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
             return io.fail(QStringLiteral("--to: '%1' is not a number").arg(to[i]), 2);
     }
     const int n = static_cast<int>(index);
-    int rc = 0;
-    auto client = piezoctl::connectDevice(options.text("device", QStringLiteral("sim")), io, &rc);
+    auto client = piezoctl::connectDevice(options.device(), io);
     if (!client)
-        return rc;
+        return piezoctl::connectFailure(options.device());
     piezo::device::Controller controller(*client);
     QStringList events;
     QObject::connect(client.get(), &piezo::device::DeviceClient::message,

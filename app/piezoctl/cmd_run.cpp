@@ -138,10 +138,9 @@ int runRun(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
         return io.fail(store.lastError(), 1);
     }
 
-    int connectRc = 0;
-    client = piezoctl::connectDevice(opt.text("device"), io, &connectRc);
+    client = piezoctl::connectDevice(opt.text("device"), io);
     if (!client)
-        return connectRc;
+        return 1;  // the address parsed above: nothing answered there
     if (const auto line = piezo::link::linkCapacity(client->address()); line.bytesPerS > 0)
         io.err << "piezoctl run: serial line budget for one channel: "
                << piezo::link::planRecorder(line, {}).reason << "\n";

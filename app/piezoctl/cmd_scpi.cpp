@@ -16,16 +16,16 @@ const char* const kUsage =
 const piezoctl::OptionSpec kOptions{{"device"}, {}, true};
 
 int runScpi(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
-    const QString device = options.text("device", QStringLiteral("sim"));
+    const QString device = options.device();
     const QStringList& commands = options.positional;
     if (commands.isEmpty()) {
         io.err << "piezoctl scpi: no command given (try piezoctl scpi --help)\n";
         return 2;
     }
-    int rc = 0;
-    auto client = piezoctl::connectDevice(device, io, &rc);
+    auto client = piezoctl::connectDevice(device, io);
     if (!client)
-        return rc;
+        return piezoctl::connectFailure(device);
+    int rc = 0;
     for (const QString& c : commands) {
         const piezo::device::Reply r = piezoctl::runCommand(*client, c);
         if (!r.ok && r.deviceError == 0) {

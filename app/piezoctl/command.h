@@ -54,6 +54,8 @@ struct CommandOptions {
     bool has(const std::string& name) const { return values.count(name) || flags.count(name); }
     // The option's text, or fallback when absent.
     QString text(const std::string& name, const QString& fallback = {}) const;
+    // --device ADDR, the embedded controller ("sim") when absent.
+    QString device() const { return text("device", QStringLiteral("sim")); }
 };
 
 // A command's work, on the options as read (it may take them apart: they are its own).

@@ -148,7 +148,17 @@ TEST(PiezosimTcp, PiezoctlScpiPrintsTheAnswer) {
         QString error;  // in stderr ("" : none)
         int rc;
     };
-    const QString volts = QString::fromLatin1(lines[1].toLatin1());
+    // A controller of its own without the watchdog: each case is a new connection, and a
+    // slow start of one must not ramp the output (or put its event first in the queue).
+    PiezosimProcess quiet({QStringLiteral("--watchdog"), QStringLiteral("0")});
+    ASSERT_TRUE(quiet.ok());
+    QProcess set;
+    set.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
+              {QStringLiteral("scpi"), QStringLiteral("--device"), quiet.address(),
+               QStringLiteral("SOUR1:VOLT 12.5;:SOUR1:VOLT?")});
+    ASSERT_TRUE(set.waitForFinished(10000));
+    const QString volts = QString::fromLatin1(set.readAllStandardOutput()).trimmed();
+    ASSERT_NEAR(volts.toDouble(), 12.5, 0.0012) << volts.toStdString();
     for (const Case& k : {
              Case{{QStringLiteral("SOUR1:VOLT 200;:SOUR1:VOLT?")},
                   volts + "\n",
@@ -170,7 +180,7 @@ TEST(PiezosimTcp, PiezoctlScpiPrintsTheAnswer) {
          }) {
         QProcess p;
         p.start(QStringLiteral(PIEZO_TEST_BINARY_DIR "/app/piezoctl/piezoctl"),
-                QStringList{QStringLiteral("scpi"), QStringLiteral("--device"), sim.address()} +
+                QStringList{QStringLiteral("scpi"), QStringLiteral("--device"), quiet.address()} +
                     k.commands);
         ASSERT_TRUE(p.waitForFinished(10000));
         const QString out = QString::fromLatin1(p.readAllStandardOutput());

@@ -63,8 +63,9 @@ inline constexpr control::HysteresisMode kDefaultHysteresisMode =
 /// The on-target test filters the servo error with a first-order low-pass of this time
 /// constant, so that sensor noise (3 nm RMS on the paper stack) does not hide arrival.
 inline constexpr double kOnTargetFilterS = 0.02;
-/// A move whose output has sat at 0 V or 150 V this long, off target, gets an event: the
-/// target lies beyond what the range reaches from here (hysteresis and creep included).
+/// A move whose output has sat at 0 V or 150 V (see kRailBandCodes) this long, off target
+/// and pushing beyond it, gets an event: the target lies beyond what the range reaches
+/// from here (hysteresis and creep included).
 inline constexpr double kRailEventS = 1.0;
 /// "At the rail": the output, low-passed with this time constant, within kRailBandCodes of
 /// 0 or 65535 while the error points beyond it. A loop with derivative action lifts its
@@ -168,7 +169,7 @@ private:
         bool onTarget = false;
         bool arrivalPending = false;    ///< queue an event when the move is on target
         double outputFilteredCode = 0;  ///< the output through the rail filter
-        std::uint64_t railTicks = 0;    ///< the output has sat at 0 or 65535 this long
+        std::uint64_t railTicks = 0;    ///< the output has sat at a rail (kRailBandCodes) this long
         bool railReported = false;      ///< this move's "beyond the range" event went out
         std::uint64_t moveStartTick = 0;
         std::uint64_t trajectoryEndTick = 0;

@@ -424,8 +424,25 @@ bool opensAtRest(const IdentData& data) {
     return se > 0.0 ? std::fabs(b) < 3.0 * se : b == 0.0;
 }
 
+// Under Auto, an estimated initial state must describe how the record starts: its free
+// response stays within twice the span the record's output covers. On a slow mode a free
+// state can otherwise trade the model's level against a huge decaying start, which fits
+// creep better and says nothing true about the plant. Seen on a step 0 -> 60 V that
+// opened in creep after a sweep: a 2p1z with offset 9.8e6 counts, a start of -9.8e6
+// counts and a DC gain of -374 counts/code, on a record spanning 3.4e3..3.3e4 counts whose
+// measured static gain is +1.11 (the `steady` 2p1z: +1.09).
+bool freeResponseWithinRecord(const IdentData& data, const IdentifiedModel& m) {
+    if (m.initialState.empty() || data.y.size() == 0)
+        return true;
+    const double span = data.y.maxCoeff() - data.y.minCoeff();
+    const Eigen::VectorXd free =
+        initialResponse(m.model, m.initialState, data.ts, static_cast<int>(data.y.size()));
+    return free.allFinite() && free.cwiseAbs().maxCoeff() <= 2.0 * span;
+}
+
 // The choice among conventions after the search in `w`: the estimated initial state is
-// tried when asked for, or under Auto when its projection already beats w's criterion.
+// tried when asked for, or under Auto when its projection already beats w's criterion; Auto
+// keeps it when the refined fit still does and its free response stays within the record.
 struct Choice {
     const Prepared* p = nullptr;
     LmOutcome lm;
@@ -453,7 +470,10 @@ Choice withEstimatedState(const IdentData& data, const Structure& s, const Estim
         return c;
     LmOutcome le = refineOnce(pe, s, proj, opt, opt.maxIterations);
     le.iterations += lm.iterations;
-    if (want == InitialCondition::Estimate || criterionOf(pe, s, le.model.cost, opt.criterion) < kw)
+    if (want == InitialCondition::Estimate)
+        return {&pe, le};
+    if (criterionOf(pe, s, le.model.cost, opt.criterion) < kw &&
+        freeResponseWithinRecord(data, assemble(data, s, pe, le, proj)))
         return {&pe, le};
     return c;
 }

@@ -4,6 +4,7 @@
 #include "ident/estimator.h"
 #include "ident/lti.h"
 #include "ident/model_table.h"
+#include "ident/record_csv.h"
 #include "ident/table_io.h"
 #include "ident_test_data.h"
 
@@ -178,6 +179,61 @@ TEST(IdentInitial, MidTransientRecordNeedsTheEstimatedState) {
     }
     // The parameter count includes the two initial states.
     EXPECT_EQ(m.figures.parameters, s.parameterCount() + 1 + 2);
+}
+
+// A step 0 -> 60 V of the virtual PC/104 that opens in creep after a sweep (the self-test's
+// step run, every 10th sample, 0.8 s before the step): y spans 3.4e3..3.3e4 counts, the
+// static gain is +1.11 counts/code. A free initial state on the slow mode fits the creep
+// better by trading the level against a huge decaying start (2p1z: offset 9.8e6 counts,
+// DC gain -445). `auto` used to take it for 8 of the 9 structures, and the recommended
+// 2p1z then had no PID design ("needs a finite, positive DC gain"); it now keeps every
+// model's static gain where the record shows it.
+TEST(IdentInitial, AStepThatOpensInCreepKeepsItsStaticGainUnderAuto) {
+    const std::string path = PIEZO_SOURCE_DIR "/tests/ident/data/step-opening-in-creep.csv";
+    std::string error;
+    const auto d = loadRecordCsv(path, {}, &error);
+    ASSERT_TRUE(d) << error;
+    Eigen::Index pre = 0;
+    while (pre < d->u.size() && d->u(pre) == d->u(0))
+        ++pre;
+    ASSERT_GT(pre, 2);
+    ASSERT_LT(pre, 10);  // too short for `auto` to read the record as opening at rest
+    const double du = d->u(d->u.size() - 1) - d->u(0);
+    const double measured = (d->y.tail(100).mean() - d->y.head(pre).mean()) / du;
+    ASSERT_NEAR(measured, 1.11, 0.01);
+
+    const ModelTable t = identifyTable(*d, paperStructures(), TableOptions{});
+    ASSERT_EQ(t.models.size(), 9u);
+    for (const auto& m : t.models) {
+        if (!m.stable)
+            continue;
+        // The all-pole structures fit 71..94 % and miss the gain by up to 60 %; those that
+        // fit the record miss it by what the creep after the step adds.
+        const double within = m.figures.fitPercent >= 99.0 ? 0.05 : 1.0;
+        EXPECT_NEAR(m.model.dcGain(), measured, within * measured)
+            << m.structure.label() << " (" << initialConditionName(m.initial)
+            << ", fit " << m.figures.fitPercent << " %): " << m.model.toString();
+        if (m.initial == InitialCondition::Estimate) {
+            const Eigen::VectorXd free =
+                initialResponse(m.model, m.initialState, d->ts, static_cast<int>(d->y.size()));
+            EXPECT_LE(free.cwiseAbs().maxCoeff(), 2.0 * (d->y.maxCoeff() - d->y.minCoeff()))
+                << m.structure.label();
+        }
+    }
+    ASSERT_GE(t.recommended, 0);
+    const auto& rec = t.models[static_cast<std::size_t>(t.recommended)];
+    std::printf("creep step: recommended %s (%s) fit %.2f%%, DC gain %.4f (measured %.4f)\n",
+                rec.structure.label().c_str(), initialConditionName(rec.initial),
+                rec.figures.fitPercent, rec.model.dcGain(), measured);
+    EXPECT_GE(rec.figures.fitPercent, 99.0);
+
+    // Asked for by name, the estimated state is what the operator gets, and on this record
+    // it shows why `auto` refuses it.
+    EstimationOptions o;
+    o.initial = InitialCondition::Estimate;
+    const IdentifiedModel e = estimate(*d, Structure{2, 1, false}, o);
+    EXPECT_EQ(e.initial, InitialCondition::Estimate);
+    EXPECT_LT(e.model.dcGain(), 0.0) << e.model.toString();
 }
 
 // The initial-state response of lti.h: a first-order lag from w(0) = 1 decays as e^{-t/T}.

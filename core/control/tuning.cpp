@@ -491,7 +491,10 @@ TuningResult tunePidInRange(const ident::TransferFunction& g, TuningMethod metho
         return result;
     }
     if (!(g.dcGain() > 0) || !std::isfinite(g.dcGain())) {
-        result.error = "tuning needs a finite, positive DC gain (a stable, direct-acting plant)";
+        result.error =
+            "tuning needs a finite, positive DC gain (a stable, direct-acting "
+            "plant); this model's is " +
+            ident::formatNumber(g.dcGain(), 4);
         return result;
     }
     if (!(opt.ts > 0)) {

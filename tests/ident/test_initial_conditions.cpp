@@ -211,8 +211,8 @@ TEST(IdentInitial, AStepThatOpensInCreepKeepsItsStaticGainUnderAuto) {
         // fit the record miss it by what the creep after the step adds.
         const double within = m.figures.fitPercent >= 99.0 ? 0.05 : 1.0;
         EXPECT_NEAR(m.model.dcGain(), measured, within * measured)
-            << m.structure.label() << " (" << initialConditionName(m.initial)
-            << ", fit " << m.figures.fitPercent << " %): " << m.model.toString();
+            << m.structure.label() << " (" << initialConditionName(m.initial) << ", fit "
+            << m.figures.fitPercent << " %): " << m.model.toString();
         if (m.initial == InitialCondition::Estimate) {
             const Eigen::VectorXd free =
                 initialResponse(m.model, m.initialState, d->ts, static_cast<int>(d->y.size()));

@@ -73,6 +73,7 @@ std::optional<CsvColumns> parseCsvColumns(const std::string& text, const std::st
     CsvColumns out;
     out.found.assign(columns.size(), false);
     out.values.assign(columns.size(), {});
+    out.names.assign(columns.size(), {});
     while (std::getline(in, line)) {
         ++lineNo;
         const std::string trimmed = clean(line);
@@ -83,18 +84,26 @@ std::optional<CsvColumns> parseCsvColumns(const std::string& text, const std::st
             delim = pos == std::string::npos ? ',' : line[pos];
             out.header = split(line, delim);
             for (std::size_t c = 0; c < columns.size(); ++c) {
-                for (std::size_t h = 0; h < out.header.size(); ++h)
-                    if (lower(out.header[h]) == lower(columns[c].name)) {
-                        index[c] = h;
-                        break;
-                    }
+                std::vector<std::string> names{columns[c].name};
+                names.insert(names.end(), columns[c].alternatives.begin(),
+                             columns[c].alternatives.end());
+                for (std::size_t a = 0; a < names.size() && index[c] == std::string::npos; ++a)
+                    for (std::size_t h = 0; h < out.header.size(); ++h)
+                        if (lower(out.header[h]) == lower(names[a])) {
+                            index[c] = h;
+                            out.names[c] = names[a];
+                            break;
+                        }
                 out.found[c] = index[c] != std::string::npos;
                 if (!out.found[c] && columns[c].required) {
-                    std::string have;
+                    std::string have, nor;
                     for (const auto& h : out.header)
                         have += (have.empty() ? "" : ", ") + h;
+                    for (std::size_t a = 1; a < names.size(); ++a)
+                        nor += (a == 1 ? " (nor '" : ", '") + names[a] + "'" +
+                               (a + 1 == names.size() ? ")" : "");
                     err = source + ":" + std::to_string(lineNo) + ": no column '" +
-                          columns[c].name + "' in the header (columns: " + have + ")";
+                          columns[c].name + "'" + nor + " in the header (columns: " + have + ")";
                     return std::nullopt;
                 }
             }
@@ -106,7 +115,7 @@ std::optional<CsvColumns> parseCsvColumns(const std::string& text, const std::st
             if (!out.found[c])
                 continue;
             const std::string where = source + ":" + std::to_string(lineNo) + ": column '" +
-                                      columns[c].name + "' (" + ordinal(index[c]) + ")";
+                                      out.names[c] + "' (" + ordinal(index[c]) + ")";
             if (index[c] >= cells.size()) {
                 err = where + ": the row has only " + std::to_string(cells.size()) + " cells";
                 return std::nullopt;

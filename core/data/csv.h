@@ -11,12 +11,22 @@ namespace piezo::data {
 struct ColumnRequest {
     std::string name;  // matched case-insensitively against the trimmed, unquoted header
     bool required = true;
+    // Names taken, in order, when `name` is not in the header (a run's CSV export names
+    // its columns t_s, dac_code, counts); messages then name the column found.
+    std::vector<std::string> alternatives = {};
 };
+
+// The sample columns of a run's CSV export (store/session_export.cpp) that a recorded test
+// is read from: device time in s, the DAC code, the raw sensor reading.
+inline constexpr const char* kExportTimeColumn = "t_s";
+inline constexpr const char* kExportCodeColumn = "dac_code";
+inline constexpr const char* kExportCountsColumn = "counts";
 
 // The requested columns of a CSV file, in the order asked.
 struct CsvColumns {
     std::vector<std::string> header;          // every header cell, trimmed and unquoted
     std::vector<bool> found;                  // per request
+    std::vector<std::string> names;           // per request: the name (or alternative) found
     std::vector<std::vector<double>> values;  // per request; empty when not found
     std::vector<int> lines;                   // 1-based file line of each data row
 };

@@ -37,7 +37,7 @@ std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
         return d;
     }
     const auto& tv = csv->values[0];
-    const std::string col = "column '" + columns.t + "'";
+    const std::string col = "column '" + csv->names[0] + "'";
     for (std::size_t k = 1; k < n; ++k)
         if (!(tv[k] > tv[k - 1])) {
             err = source + ":" + std::to_string(csv->lines[k]) + ": " + col + ": time " +
@@ -57,8 +57,16 @@ std::optional<IdentData> toRecord(const std::optional<data::CsvColumns>& csv,
     return d;
 }
 
+// Under the default names, a run's CSV export (t_s, dac_code, counts) reads as it is.
 std::vector<data::ColumnRequest> requests(const RecordColumns& c) {
-    return {{c.t, !c.ts.has_value()}, {c.u, true}, {c.y, true}};
+    const RecordColumns defaults;
+    auto alternative = [](const std::string& name, const std::string& byDefault,
+                          const char* exported) {
+        return name == byDefault ? std::vector<std::string>{exported} : std::vector<std::string>{};
+    };
+    return {{c.t, !c.ts.has_value(), alternative(c.t, defaults.t, data::kExportTimeColumn)},
+            {c.u, true, alternative(c.u, defaults.u, data::kExportCodeColumn)},
+            {c.y, true, alternative(c.y, defaults.y, data::kExportCountsColumn)}};
 }
 
 }  // namespace

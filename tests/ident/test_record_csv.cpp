@@ -47,7 +47,7 @@ TEST(IdentRecordCsv, SampleTimeOptionReplacesTheTimeColumn) {
 
 TEST(IdentRecordCsv, BadFilesNameRowAndColumn) {
     EXPECT_EQ(loadError("t,u\n0,1\n0.01,2\n"),
-              "run.csv:1: no column 'y' in the header (columns: t, u)");
+              "run.csv:1: no column 'y' (nor 'counts') in the header (columns: t, u)");
     EXPECT_EQ(loadError("t,u,y\n0,1,2\n0.01,abc,2\n"),
               "run.csv:3: column 'u' (2nd): 'abc' is not a number");
     EXPECT_EQ(loadError("t,u,y\n0,1,2\n0.01,1,nan\n"),

@@ -175,6 +175,26 @@ TEST_F(ExportTest, CsvIsRfc4180WithUnitsAndExactNumbers) {
         ASSERT_TRUE(sameBits(rows->values[1][k], *ch1_[k].volts)) << k;
         ASSERT_TRUE(sameBits(rows->values[2][k], *ch1_[k].positionNm)) << k;
     }
+    // Identify's record reader takes the export as it is under its default columns (t, u,
+    // y): time, DAC code and counts.
+    const auto record = piezo::ident::parseRecordCsv(full.toStdString(), "step.csv", {}, &perr);
+    ASSERT_TRUE(record) << perr;
+    ASSERT_EQ(record->u.size(), 300);
+    for (int k = 0; k < 300; k += 37) {
+        EXPECT_EQ(record->u(k), *ch1_[static_cast<std::size_t>(k)].dacCode) << k;
+        EXPECT_EQ(record->y(k), *ch1_[static_cast<std::size_t>(k)].counts) << k;
+    }
+    EXPECT_NEAR(record->ts, 0.01, 1e-12);
+    // Named columns are not swapped for the export's: a missing one names both.
+    const auto named = piezo::ident::parseRecordCsv(full.toStdString(), "step.csv",
+                                                    {"t_s", "volts", "counts", {}}, &perr);
+    EXPECT_FALSE(named);
+    EXPECT_NE(perr.find("step.csv:1: no column 'volts' in the header"), std::string::npos) << perr;
+    const auto text = "time,u\n0,1\n1,2\n";
+    EXPECT_FALSE(piezo::ident::parseRecordCsv(text, "other.csv", {}, &perr));
+    EXPECT_NE(perr.find("other.csv:1: no column 't' (nor 't_s') in the header (columns: time, u)"),
+              std::string::npos)
+        << perr;
 
     const QJsonObject meta = readJson(written[1]);
     EXPECT_EQ(meta.value(QStringLiteral("csv")).toString(), QStringLiteral("step.csv"));

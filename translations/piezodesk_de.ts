@@ -400,62 +400,62 @@
         <translation>%1 (%2 Codes unter, %3 über dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="534"/>
+        <location filename="../core/control/tuning.cpp" line="537"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>die Verstärkungen des Artikels, Abschnitt IV-C</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="553"/>
+        <location filename="../core/control/tuning.cpp" line="556"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC-PI auf K = %1, τ = %2 s, θ = %3 s, τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="614"/>
+        <location filename="../core/control/tuning.cpp" line="617"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>größte Durchtrittsfrequenz mit PM &gt;= %1° und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="651"/>
+        <location filename="../core/control/tuning.cpp" line="654"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>Überschwingen &lt;= %1 %, Unterschwingen &lt;= %2 % und Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="653"/>
+        <location filename="../core/control/tuning.cpp" line="656"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>Überschwingen &lt;= %1 % und Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="678"/>
+        <location filename="../core/control/tuning.cpp" line="681"/>
         <source>min ITAE with %1</source>
         <translation>minimales ITAE mit %1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="755"/>
+        <location filename="../core/control/tuning.cpp" line="758"/>
         <source>input within %1..%2 x its final change (the range from the rest output, and once risen no lower than the stack comes back to through its hysteresis)</source>
         <translation>Eingang innerhalb %1..%2 x seiner Endänderung (der Bereich ab dem Ruhe-Ausgang, und nach dem Anstieg nicht tiefer, als der Stapel durch seine Hysterese zurückkommt)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="761"/>
+        <location filename="../core/control/tuning.cpp" line="764"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>Eingang innerhalb des %1..%2-Fachen seiner Endänderung (der Bereich ab dem Ruheausgang)</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="765"/>
+        <location filename="../core/control/tuning.cpp" line="768"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>Eingang &lt;= %1-fach seines Endwerts</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="768"/>
+        <location filename="../core/control/tuning.cpp" line="771"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>Rückführung: minimales IAE eines Lastsprungs mit Ms &lt;= %1; Führung: %2 Impulse auf einem %3-s-Raster, Unterschwingen &lt;= %4 %, Überschwingen &lt;= %5 %, %6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="778"/>
+        <location filename="../core/control/tuning.cpp" line="781"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>innerhalb des Bereichs schwingt kein Führungspfad im Tempo der Schranke ein; der beste im Bereich schwingt in %1 s ein</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="785"/>
+        <location filename="../core/control/tuning.cpp" line="788"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>innerhalb des Bereichs hält kein Führungspfad das Unterschwingen &lt;= %1 %; der beste im Bereich taucht %2 % ab und schwingt in %3 s ein</translation>
     </message>
@@ -2007,42 +2007,57 @@
 <context>
     <name>piezo::ident::ModelTable</name>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="178"/>
+        <location filename="../core/ident/model_table.cpp" line="181"/>
+        <source>%1 models whose estimated initial state leaves the record (it cancels the level) were not considered.</source>
+        <translation>%1 Modelle, deren geschätzter Anfangszustand den Datensatz verlässt (er hebt den Pegel auf), wurden nicht berücksichtigt.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="185"/>
+        <source>1 model whose estimated initial state leaves the record (it cancels the level) was not considered.</source>
+        <translation>1 Modell, dessen geschätzter Anfangszustand den Datensatz verlässt (er hebt den Pegel auf), wurde nicht berücksichtigt.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="197"/>
         <source>No identified model is stable, so none is recommended.</source>
         <translation>Kein identifiziertes Modell ist stabil, daher wird keines empfohlen.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="211"/>
+        <location filename="../core/ident/model_table.cpp" line="199"/>
+        <source>No stable model has its initial state inside the record, so none is recommended.</source>
+        <translation>Kein stabiles Modell hat seinen Anfangszustand innerhalb des Datensatzes, daher wird keines empfohlen.</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="234"/>
         <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 hat auf den Validierungsdaten den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="213"/>
+        <location filename="../core/ident/model_table.cpp" line="236"/>
         <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 hat den besten Fit (%2%), und kein einfacheres stabiles Modell kommt ihm auf %3 Punkte nahe.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="218"/>
+        <location filename="../core/ident/model_table.cpp" line="241"/>
         <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 passt auf die Validierungsdaten zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="220"/>
+        <location filename="../core/ident/model_table.cpp" line="243"/>
         <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 passt zu %2%, innerhalb von %3 Punkten des besten, %4 (%5%), mit %6 statt %7 Parametern.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="227"/>
+        <location filename="../core/ident/model_table.cpp" line="250"/>
         <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
         <translation>Es ist nicht minimalphasig (eine Nullstelle in der rechten Halbebene): anfängliches Unterschwingen ist zu erwarten, die Kreisverstärkung maßvoll halten.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="234"/>
+        <location filename="../core/ident/model_table.cpp" line="257"/>
         <source>%1 unstable models were not considered.</source>
         <translation>%1 instabile Modelle wurden nicht berücksichtigt.</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="236"/>
+        <location filename="../core/ident/model_table.cpp" line="259"/>
         <source>%1 unstable model was not considered.</source>
         <translation>%1 instabiles Modell wurde nicht berücksichtigt.</translation>
     </message>
@@ -5423,128 +5438,133 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="113"/>
+        <location filename="../ui/models/model_table_model.cpp" line="71"/>
+        <source>The estimated initial state&apos;s free response leaves twice the span of the record: it cancels the level, so this gain says nothing about the stack and the model is never recommended (identified with the initial condition &apos;estimate&apos;; &apos;auto&apos; does not keep such a state).</source>
+        <translation>Die freie Antwort des geschätzten Anfangszustands verlässt die doppelte Spannweite des Datensatzes: Sie hebt den Pegel auf, daher sagt diese Verstärkung nichts über den Stapel aus, und das Modell wird nie empfohlen (identifiziert mit der Anfangsbedingung „estimate“; „auto“ behält einen solchen Zustand nicht).</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="120"/>
         <source>%1 ★</source>
         <translation>%1 ★</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="118"/>
+        <location filename="../ui/models/model_table_model.cpp" line="125"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="118"/>
-        <location filename="../ui/models/model_table_model.cpp" line="138"/>
+        <location filename="../ui/models/model_table_model.cpp" line="125"/>
+        <location filename="../ui/models/model_table_model.cpp" line="145"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="138"/>
+        <location filename="../ui/models/model_table_model.cpp" line="145"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="151"/>
+        <location filename="../ui/models/model_table_model.cpp" line="158"/>
         <source>100 (1 - |y - ŷ| / |y - mean y|) on the estimation record (NRMSE, as MATLAB&apos;s compare); the recommendation uses it</source>
         <translation>100 (1 - |y - ŷ| / |y - ȳ|) auf der Schätzaufzeichnung (NRMSE, wie MATLABs compare); die Empfehlung beruht darauf</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="155"/>
+        <location filename="../ui/models/model_table_model.cpp" line="162"/>
         <source>Coefficient of determination R² = 100 (1 - |y - ŷ|² / |y - mean y|²) on the estimation record: the paper&apos;s fitting rate, as far as its numbers show. 1 - R² = (1 - fit)²</source>
         <translation>Bestimmtheitsmaß R² = 100 (1 - |y - ŷ|² / |y - ȳ|²) auf der Schätzaufzeichnung: die „Fitting Rate“ des Artikels, soweit seine Zahlen es zeigen. 1 - R² = (1 - Fit)²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="160"/>
+        <location filename="../ui/models/model_table_model.cpp" line="167"/>
         <source>The fit on the second (validation) record</source>
         <translation>Der Fit auf der zweiten (Validierungs-)Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="162"/>
+        <location filename="../ui/models/model_table_model.cpp" line="169"/>
         <source>R² on the second (validation) record</source>
         <translation>R² auf der zweiten (Validierungs-)Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="164"/>
+        <location filename="../ui/models/model_table_model.cpp" line="171"/>
         <source>Mean squared simulation error, counts²</source>
         <translation>Mittlerer quadratischer Simulationsfehler, Counts²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="166"/>
+        <location filename="../ui/models/model_table_model.cpp" line="173"/>
         <source>Akaike&apos;s final prediction error</source>
         <translation>Akaikes endgültiger Vorhersagefehler (FPE)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="168"/>
+        <location filename="../ui/models/model_table_model.cpp" line="175"/>
         <source>Steady-state gain, counts per DAC code</source>
         <translation>Stationäre Verstärkung, Counts je DAC-Code</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="174"/>
+        <location filename="../ui/models/model_table_model.cpp" line="181"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="175"/>
+        <location filename="../ui/models/model_table_model.cpp" line="182"/>
         <source>Structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="176"/>
+        <location filename="../ui/models/model_table_model.cpp" line="183"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="177"/>
+        <location filename="../ui/models/model_table_model.cpp" line="184"/>
         <source>Delay</source>
         <translation>Totzeit</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="178"/>
+        <location filename="../ui/models/model_table_model.cpp" line="185"/>
         <source>Fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="179"/>
+        <location filename="../ui/models/model_table_model.cpp" line="186"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="180"/>
+        <location filename="../ui/models/model_table_model.cpp" line="187"/>
         <source>Valid. fit %</source>
         <translation>Valid.-Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="181"/>
+        <location filename="../ui/models/model_table_model.cpp" line="188"/>
         <source>Valid. R² %</source>
         <translation>Valid.-R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="182"/>
+        <location filename="../ui/models/model_table_model.cpp" line="189"/>
         <source>MSE</source>
         <translation>MSE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="183"/>
+        <location filename="../ui/models/model_table_model.cpp" line="190"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="184"/>
+        <location filename="../ui/models/model_table_model.cpp" line="191"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="185"/>
+        <location filename="../ui/models/model_table_model.cpp" line="192"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="186"/>
+        <location filename="../ui/models/model_table_model.cpp" line="193"/>
         <source>Stable</source>
         <translation>Stabil</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="187"/>
+        <location filename="../ui/models/model_table_model.cpp" line="194"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
     </message>

@@ -400,62 +400,62 @@
         <translation>%1（静止输出以下 %2 个码值，以上 %3 个）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="534"/>
+        <location filename="../core/control/tuning.cpp" line="537"/>
         <source>the paper&apos;s gains, section IV-C</source>
         <translation>论文的增益，第 IV-C 节</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="553"/>
+        <location filename="../core/control/tuning.cpp" line="556"/>
         <source>SIMC PI on K = %1, τ = %2 s, θ = %3 s, τc = θ</source>
         <translation>SIMC PI：K = %1，τ = %2 秒，θ = %3 秒，τc = θ</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="614"/>
+        <location filename="../core/control/tuning.cpp" line="617"/>
         <source>widest crossover with PM &gt;= %1° and Ms &lt;= %2</source>
         <translation>相位裕度 &gt;= %1° 且 Ms &lt;= %2 时的最宽穿越频率</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="651"/>
+        <location filename="../core/control/tuning.cpp" line="654"/>
         <source>overshoot &lt;= %1 %, undershoot &lt;= %2 % and Ms &lt;= %3</source>
         <translation>超调 &lt;= %1 %，下冲 &lt;= %2 % 且 Ms &lt;= %3</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="653"/>
+        <location filename="../core/control/tuning.cpp" line="656"/>
         <source>overshoot &lt;= %1 % and Ms &lt;= %2</source>
         <translation>超调 &lt;= %1 % 且 Ms &lt;= %2</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="678"/>
+        <location filename="../core/control/tuning.cpp" line="681"/>
         <source>min ITAE with %1</source>
         <translation>最小 ITAE，约束：%1</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="755"/>
+        <location filename="../core/control/tuning.cpp" line="758"/>
         <source>input within %1..%2 x its final change (the range from the rest output, and once risen no lower than the stack comes back to through its hysteresis)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围；上升之后不低于叠堆经迟滞所能回到之处）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="761"/>
+        <location filename="../core/control/tuning.cpp" line="764"/>
         <source>input within %1..%2 x its final change (the range from the rest output)</source>
         <translation>输入在其最终变化量的 %1..%2 倍之内（自静止输出起的范围）</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="765"/>
+        <location filename="../core/control/tuning.cpp" line="768"/>
         <source>input &lt;= %1 x its final value</source>
         <translation>输入 &lt;= 其最终值的 %1 倍</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="768"/>
+        <location filename="../core/control/tuning.cpp" line="771"/>
         <source>feedback: min IAE of a load step with Ms &lt;= %1; reference: %2 impulses on a %3 s grid, undershoot &lt;= %4 %, overshoot &lt;= %5 %, %6</source>
         <translation>反馈：Ms &lt;= %1 时负载阶跃的最小 IAE；参考：%3 秒网格上的 %2 个脉冲，下冲 &lt;= %4 %，超调 &lt;= %5 %，%6</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="778"/>
+        <location filename="../core/control/tuning.cpp" line="781"/>
         <source>within the range no reference path settles at the pace of the bound; the best in range settles in %1 s</source>
         <translation>在范围内没有参考路径能按界限的速度稳定；范围内最优者在 %1 秒内稳定</translation>
     </message>
     <message>
-        <location filename="../core/control/tuning.cpp" line="785"/>
+        <location filename="../core/control/tuning.cpp" line="788"/>
         <source>within the range no reference path keeps the undershoot &lt;= %1 %; the best in range dips %2 % and settles in %3 s</source>
         <translation>在范围内没有参考路径能使下冲 &lt;= %1 %；范围内最优者下冲 %2 %，在 %3 秒内稳定</translation>
     </message>
@@ -2007,42 +2007,57 @@
 <context>
     <name>piezo::ident::ModelTable</name>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="178"/>
+        <location filename="../core/ident/model_table.cpp" line="181"/>
+        <source>%1 models whose estimated initial state leaves the record (it cancels the level) were not considered.</source>
+        <translation>%1 个模型的估计初始状态超出记录范围（抵消了输出电平），未予考虑。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="185"/>
+        <source>1 model whose estimated initial state leaves the record (it cancels the level) was not considered.</source>
+        <translation>1 个模型的估计初始状态超出记录范围（抵消了输出电平），未予考虑。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="197"/>
         <source>No identified model is stable, so none is recommended.</source>
         <translation>没有稳定的辨识模型，因此不作推荐。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="211"/>
+        <location filename="../core/ident/model_table.cpp" line="199"/>
+        <source>No stable model has its initial state inside the record, so none is recommended.</source>
+        <translation>没有稳定模型的初始状态位于记录范围内，因此不推荐任何模型。</translation>
+    </message>
+    <message>
+        <location filename="../core/ident/model_table.cpp" line="234"/>
         <source>%1 has the best fit on the validation data (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 在验证数据上拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="213"/>
+        <location filename="../core/ident/model_table.cpp" line="236"/>
         <source>%1 has the best fit (%2%) and no simpler stable model comes within %3 points of it.</source>
         <translation>%1 拟合最好（%2%），且没有更简单的稳定模型与其相差在 %3 个百分点以内。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="218"/>
+        <location filename="../core/ident/model_table.cpp" line="241"/>
         <source>%1 fits the validation data %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 在验证数据上拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="220"/>
+        <location filename="../core/ident/model_table.cpp" line="243"/>
         <source>%1 fits %2%, within %3 points of the best, %4 (%5%), with %6 parameters instead of %7.</source>
         <translation>%1 拟合 %2%，与最优者 %4（%5%）相差在 %3 个百分点以内，参数为 %6 个而非 %7 个。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="227"/>
+        <location filename="../core/ident/model_table.cpp" line="250"/>
         <source>It is non-minimum-phase (a right-half-plane zero): expect an initial undershoot and keep the loop gain moderate.</source>
         <translation>它是非最小相位的（右半平面零点）：预计会有初始下冲，回路增益应保持适中。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="234"/>
+        <location filename="../core/ident/model_table.cpp" line="257"/>
         <source>%1 unstable models were not considered.</source>
         <translation>%1 个不稳定模型未予考虑。</translation>
     </message>
     <message>
-        <location filename="../core/ident/model_table.cpp" line="236"/>
+        <location filename="../core/ident/model_table.cpp" line="259"/>
         <source>%1 unstable model was not considered.</source>
         <translation>%1 个不稳定模型未予考虑。</translation>
     </message>
@@ -5422,128 +5437,133 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="113"/>
+        <location filename="../ui/models/model_table_model.cpp" line="71"/>
+        <source>The estimated initial state&apos;s free response leaves twice the span of the record: it cancels the level, so this gain says nothing about the stack and the model is never recommended (identified with the initial condition &apos;estimate&apos;; &apos;auto&apos; does not keep such a state).</source>
+        <translation>估计初始状态的自由响应超出记录跨度的两倍：它抵消了输出电平，因此该增益不反映压电堆的特性，该模型永不被推荐（以初始条件“estimate”辨识；“auto”不会保留这样的状态）。</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_table_model.cpp" line="120"/>
         <source>%1 ★</source>
         <translation>%1 ★</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="118"/>
+        <location filename="../ui/models/model_table_model.cpp" line="125"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="118"/>
-        <location filename="../ui/models/model_table_model.cpp" line="138"/>
+        <location filename="../ui/models/model_table_model.cpp" line="125"/>
+        <location filename="../ui/models/model_table_model.cpp" line="145"/>
         <source>no</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="138"/>
+        <location filename="../ui/models/model_table_model.cpp" line="145"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="151"/>
+        <location filename="../ui/models/model_table_model.cpp" line="158"/>
         <source>100 (1 - |y - ŷ| / |y - mean y|) on the estimation record (NRMSE, as MATLAB&apos;s compare); the recommendation uses it</source>
         <translation>100 (1 - |y - ŷ| / |y - ȳ|)，基于估计数据（归一化均方根误差 NRMSE）；推荐依据此值</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="155"/>
+        <location filename="../ui/models/model_table_model.cpp" line="162"/>
         <source>Coefficient of determination R² = 100 (1 - |y - ŷ|² / |y - mean y|²) on the estimation record: the paper&apos;s fitting rate, as far as its numbers show. 1 - R² = (1 - fit)²</source>
         <translation>决定系数 R² = 100 (1 - |y - ŷ|² / |y - ȳ|²)，基于估计数据：就论文的数据所示，即论文的“拟合率”。1 - R² = (1 - 拟合度)²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="160"/>
+        <location filename="../ui/models/model_table_model.cpp" line="167"/>
         <source>The fit on the second (validation) record</source>
         <translation>在第二段（验证）记录上的拟合度</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="162"/>
+        <location filename="../ui/models/model_table_model.cpp" line="169"/>
         <source>R² on the second (validation) record</source>
         <translation>在第二段（验证）记录上的 R²（决定系数）</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="164"/>
+        <location filename="../ui/models/model_table_model.cpp" line="171"/>
         <source>Mean squared simulation error, counts²</source>
         <translation>均方仿真误差，计数²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="166"/>
+        <location filename="../ui/models/model_table_model.cpp" line="173"/>
         <source>Akaike&apos;s final prediction error</source>
         <translation>赤池最终预测误差 (FPE)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="168"/>
+        <location filename="../ui/models/model_table_model.cpp" line="175"/>
         <source>Steady-state gain, counts per DAC code</source>
         <translation>稳态增益，计数/DAC 码</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="174"/>
+        <location filename="../ui/models/model_table_model.cpp" line="181"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="175"/>
+        <location filename="../ui/models/model_table_model.cpp" line="182"/>
         <source>Structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="176"/>
+        <location filename="../ui/models/model_table_model.cpp" line="183"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="177"/>
+        <location filename="../ui/models/model_table_model.cpp" line="184"/>
         <source>Delay</source>
         <translation>延迟</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="178"/>
+        <location filename="../ui/models/model_table_model.cpp" line="185"/>
         <source>Fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="179"/>
+        <location filename="../ui/models/model_table_model.cpp" line="186"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="180"/>
+        <location filename="../ui/models/model_table_model.cpp" line="187"/>
         <source>Valid. fit %</source>
         <translation>验证拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="181"/>
+        <location filename="../ui/models/model_table_model.cpp" line="188"/>
         <source>Valid. R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="182"/>
+        <location filename="../ui/models/model_table_model.cpp" line="189"/>
         <source>MSE</source>
         <translation>MSE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="183"/>
+        <location filename="../ui/models/model_table_model.cpp" line="190"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="184"/>
+        <location filename="../ui/models/model_table_model.cpp" line="191"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="185"/>
+        <location filename="../ui/models/model_table_model.cpp" line="192"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="186"/>
+        <location filename="../ui/models/model_table_model.cpp" line="193"/>
         <source>Stable</source>
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="187"/>
+        <location filename="../ui/models/model_table_model.cpp" line="194"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>

@@ -363,6 +363,22 @@ std::vector<double> physicalState(const Prepared& p, const Model& m) {
     return x;
 }
 
+// An estimated initial state describes how the record starts when its free response stays
+// within twice the span the record's output covers. On a slow mode a free
+// state can otherwise trade the model's level against a huge decaying start, which fits
+// creep better and says nothing true about the plant. Seen on a step 0 -> 60 V that
+// opened in creep after a sweep: a 2p1z with offset 9.8e6 counts, a start of -9.8e6
+// counts and a DC gain of -374 counts/code, on a record spanning 3.4e3..3.3e4 counts whose
+// measured static gain is +1.11 (the `steady` 2p1z: +1.09).
+bool freeResponseWithinRecord(const IdentData& data, const IdentifiedModel& m) {
+    if (m.initialState.empty() || data.y.size() == 0)
+        return true;
+    const double span = data.y.maxCoeff() - data.y.minCoeff();
+    const Eigen::VectorXd free =
+        initialResponse(m.model, m.initialState, data.ts, static_cast<int>(data.y.size()));
+    return free.allFinite() && free.cwiseAbs().maxCoeff() <= 2.0 * span;
+}
+
 IdentifiedModel assemble(const IdentData& data, const Structure& s, const Prepared& p,
                          const LmOutcome& lm, const Model& fallback) {
     IdentifiedModel result;
@@ -390,6 +406,7 @@ IdentifiedModel assemble(const IdentData& data, const Structure& s, const Prepar
     result.minimumPhase = g.isMinimumPhase();
     const Vec yhat = result.simulate(data.u, data.ts);
     result.figures = computeFigures(data.y, yhat, parameterCount(p, s));
+    result.startBeyondRecord = p.freeState() && !freeResponseWithinRecord(data, result);
     result.residuals = analyzeResiduals(data.y - yhat, data.u);
     return result;
 }
@@ -422,22 +439,6 @@ bool opensAtRest(const IdentData& data) {
     }
     const double se = std::sqrt(sse / std::max(1, w - 2) / sxx);
     return se > 0.0 ? std::fabs(b) < 3.0 * se : b == 0.0;
-}
-
-// Under Auto, an estimated initial state must describe how the record starts: its free
-// response stays within twice the span the record's output covers. On a slow mode a free
-// state can otherwise trade the model's level against a huge decaying start, which fits
-// creep better and says nothing true about the plant. Seen on a step 0 -> 60 V that
-// opened in creep after a sweep: a 2p1z with offset 9.8e6 counts, a start of -9.8e6
-// counts and a DC gain of -374 counts/code, on a record spanning 3.4e3..3.3e4 counts whose
-// measured static gain is +1.11 (the `steady` 2p1z: +1.09).
-bool freeResponseWithinRecord(const IdentData& data, const IdentifiedModel& m) {
-    if (m.initialState.empty() || data.y.size() == 0)
-        return true;
-    const double span = data.y.maxCoeff() - data.y.minCoeff();
-    const Eigen::VectorXd free =
-        initialResponse(m.model, m.initialState, data.ts, static_cast<int>(data.y.size()));
-    return free.allFinite() && free.cwiseAbs().maxCoeff() <= 2.0 * span;
 }
 
 // The choice among conventions after the search in `w`: the estimated initial state is
@@ -473,7 +474,7 @@ Choice withEstimatedState(const IdentData& data, const Structure& s, const Estim
     if (want == InitialCondition::Estimate)
         return {&pe, le};
     if (criterionOf(pe, s, le.model.cost, opt.criterion) < kw &&
-        freeResponseWithinRecord(data, assemble(data, s, pe, le, proj)))
+        !assemble(data, s, pe, le, proj).startBeyondRecord)
         return {&pe, le};
     return c;
 }

@@ -128,6 +128,11 @@ struct IdentifiedModel {
     // With initial == Estimate: (w, w', ..., w^(n-1)) of w = (u - inputRest)/A(s) at
     // t = delay, time in seconds (see initialResponse in lti.h).
     std::vector<double> initialState;
+    // With initial == Estimate: the free response of initialState leaves twice the span of
+    // the estimation record's output. Such a state trades the level against a huge decaying
+    // start (creep read as a slow mode); `auto` does not keep it, and the table never
+    // recommends a model that has it.
+    bool startBeyondRecord = false;
     int starts = 1;              // starting points tried
     int startsConverged = 0;     // of which the refinement converged
     int startsAtBest = 0;        // of which ended within 0.1% of the best cost

@@ -168,16 +168,39 @@ void rankTable(ModelTable* t, double marginPercent) {
     orderTable(t);
     t->recommended = -1;
     t->reason.clear();
+    // Recommendable: stable, and an estimated initial state (if any) inside the record.
+    auto candidate = [&](int i) {
+        const auto& m = t->models[static_cast<std::size_t>(i)];
+        return m.stable && !m.startBeyondRecord;
+    };
+    int beyond = 0;
+    for (const auto& m : t->models)
+        beyond += m.stable && m.startBeyondRecord ? 1 : 0;
+    auto notConsidered = [beyond] {
+        return beyond == 0  ? QString()
+               : beyond > 1 ? TableText::tr(
+                                  "%1 models whose estimated initial state leaves the record "
+                                  "(it cancels the level) were not considered.")
+                                  .arg(beyond)
+                            : TableText::tr(
+                                  "1 model whose estimated initial state leaves the record (it "
+                                  "cancels the level) was not considered.");
+    };
     int best = -1;
     for (int i : t->byFit)
-        if (t->models[static_cast<std::size_t>(i)].stable) {
+        if (candidate(i)) {
             best = i;
             break;
         }
     if (best < 0) {
-        t->reason = n ? TableText::tr("No identified model is stable, so none is recommended.")
-                            .toStdString()
-                      : "";
+        QString reason =
+            n ? TableText::tr("No identified model is stable, so none is recommended.") : QString();
+        if (beyond)
+            reason = TableText::tr(
+                         "No stable model has its initial state inside the record, so "
+                         "none is recommended.") +
+                     QStringLiteral(" ") + notConsidered();
+        t->reason = reason.toStdString();
         return;
     }
     const double bestFit = figures(best).fitPercent;
@@ -186,7 +209,7 @@ void rankTable(ModelTable* t, double marginPercent) {
     int pick = best;
     for (int i = 0; i < n; ++i) {
         const auto& m = t->models[static_cast<std::size_t>(i)];
-        if (!m.stable || figures(i).fitPercent < bestFit - marginPercent)
+        if (!candidate(i) || figures(i).fitPercent < bestFit - marginPercent)
             continue;
         const auto& p = t->models[static_cast<std::size_t>(pick)];
         const auto key = [&](const IdentifiedModel& x) {
@@ -236,6 +259,8 @@ void rankTable(ModelTable* t, double marginPercent) {
                                                       : TableText::tr("%1 unstable model was not "
                                                                       "considered."))
                                             .arg(unstable);
+    if (beyond)
+        reason += QStringLiteral(" ") + notConsidered();
     t->reason = reason.toStdString();
 }
 

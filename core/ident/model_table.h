@@ -27,7 +27,8 @@ double criterionValue(const FitFigures& f, Criterion c);
 struct TableOptions {
     EstimationOptions estimation;  // its cancel flag stops the whole table
     int threads = 0;               // 0: one per hardware thread
-    // The recommendation: the simplest stable model whose fit is within this many
+    // The recommendation: the simplest stable model (any estimated initial state inside the
+    // record: IdentifiedModel::startBeyondRecord) whose fit is within this many
     // percentage points of the best (the paper took 2p1z at 90.35% over 3p2z at 93.4%).
     double marginPercent = 4.0;
     Criterion criterion = Criterion::Aicc;

@@ -202,6 +202,8 @@ QJsonObject tableToJson(const ModelTable& t) {
         o.insert(QStringLiteral("initial"), QLatin1String(initialConditionName(m.initial)));
         if (m.initial == InitialCondition::Estimate)
             o.insert(QStringLiteral("initial_state"), data::jsonArray(m.initialState));
+        if (m.startBeyondRecord)
+            o.insert(QStringLiteral("start_beyond_record"), true);
         o.insert(QStringLiteral("starts"), m.starts);
         o.insert(QStringLiteral("starts_converged"), m.startsConverged);
         o.insert(QStringLiteral("starts_at_best"), m.startsAtBest);
@@ -304,6 +306,8 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
         if (m.initial == InitialCondition::Estimate &&
             static_cast<int>(m.initialState.size()) != m.structure.poles)
             return fail(at + "\"initial_state\" needs one value per pole.");
+        m.startBeyondRecord = m.initial == InitialCondition::Estimate &&
+                              o.value(QStringLiteral("start_beyond_record")).toBool(false);
         m.starts = o.value(QStringLiteral("starts")).toInt(1);
         m.startsConverged = o.value(QStringLiteral("starts_converged")).toInt(0);
         m.startsAtBest = o.value(QStringLiteral("starts_at_best")).toInt(0);
@@ -369,6 +373,8 @@ std::string tableToText(const ModelTable& t) {
             flags += "unstable ";
         if (!m.minimumPhase)
             flags += "non-minimum-phase ";
+        if (m.startBeyondRecord)
+            flags += "start-beyond-record ";
         if (!flags.empty())
             flags.pop_back();
         out += padRight(std::to_string(i + 1), 4) + padRight(std::to_string(m.structure.poles), 7) +
@@ -396,6 +402,11 @@ std::string tableToText(const ModelTable& t) {
         "and recommends.\n"
         "R² %:  100 (1 - |y - yhat|^2 / |y - mean y|^2), the coefficient of determination: "
         "the paper's fitting rate, as far as its numbers show.\n";
+    if (std::any_of(t.models.begin(), t.models.end(),
+                    [](const IdentifiedModel& m) { return m.startBeyondRecord; }))
+        out +=
+            "start-beyond-record: the estimated initial state's free response leaves twice "
+            "the span of the record's output (it cancels the level); never recommended.\n";
     out += "Ranked by fit" + std::string(validated ? " (validation)" : "") + ": " +
            ranking(t.byFit) + "\n";
     out += "Ranked by " + std::string(criterionName(t.criterion)) + ": " + ranking(t.byCriterion) +

@@ -234,6 +234,27 @@ TEST(IdentInitial, AStepThatOpensInCreepKeepsItsStaticGainUnderAuto) {
     const IdentifiedModel e = estimate(*d, Structure{2, 1, false}, o);
     EXPECT_EQ(e.initial, InitialCondition::Estimate);
     EXPECT_LT(e.model.dcGain(), 0.0) << e.model.toString();
+    EXPECT_TRUE(e.startBeyondRecord);
+    // ... and the table flags every such model and recommends none of them, in its text and
+    // through its JSON.
+    TableOptions byName;
+    byName.estimation.initial = InitialCondition::Estimate;
+    const ModelTable named = identifyTable(*d, paperStructures(), byName);
+    int flagged = 0;
+    for (const auto& m : named.models)
+        flagged += m.startBeyondRecord ? 1 : 0;
+    EXPECT_GE(flagged, 8);
+    if (named.recommended >= 0) {
+        EXPECT_FALSE(named.models[static_cast<std::size_t>(named.recommended)].startBeyondRecord);
+    }
+    EXPECT_NE(named.reason.find("leaves the record"), std::string::npos) << named.reason;
+    EXPECT_NE(tableToText(named).find("start-beyond-record"), std::string::npos);
+    std::string jsonError;
+    const auto back = tableFromJson(tableToJson(named), &jsonError);
+    ASSERT_TRUE(back) << jsonError;
+    for (std::size_t i = 0; i < named.models.size(); ++i)
+        EXPECT_EQ(back->models[i].startBeyondRecord, named.models[i].startBeyondRecord) << i;
+    EXPECT_EQ(back->recommended, named.recommended);
 }
 
 // The initial-state response of lti.h: a first-order lag from w(0) = 1 decays as e^{-t/T}.

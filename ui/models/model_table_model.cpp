@@ -57,7 +57,8 @@ QVariant ModelTableModel::data(const QModelIndex& index, int role) const {
     }
     if (role == Qt::BackgroundRole && recommended)
         return QBrush(QColor(0xe4, 0xf2, 0xe4));
-    if (role == Qt::ForegroundRole && index.column() == Stable && !m.stable)
+    if (role == Qt::ForegroundRole && ((index.column() == Stable && !m.stable) ||
+                                       (index.column() == DcGain && m.startBeyondRecord)))
         return QBrush(QColor(0xc6, 0x28, 0x28));
     if (role == Qt::TextAlignmentRole)
         return index.column() == Model || index.column() == Structure
@@ -66,6 +67,12 @@ QVariant ModelTableModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::ToolTipRole) {
         if (index.column() == Model)
             return QString::fromStdString(m.model.toString());
+        if (index.column() == DcGain && m.startBeyondRecord)
+            return tr(
+                "The estimated initial state's free response leaves twice the span of the "
+                "record: it cancels the level, so this gain says nothing about the stack "
+                "and the model is never recommended (identified with the initial "
+                "condition 'estimate'; 'auto' does not keep such a state).");
         if (recommended)
             return QString::fromStdString(table_.reason);
         return {};

@@ -342,6 +342,57 @@ TEST(IdentificationPage, AMalformedCsvShowsTheReadersMessageAndChangesNothing) {
     EXPECT_EQ(page->modelTable()->model()->rowCount(), rows);
 }
 
+// A step that opens in creep (tests/ident/data/step-opening-in-creep.csv, the self-test's
+// step that made CI's day fail at tuning): imported and identified on the page, the
+// recommended model's DC gain is the record's, no row is flagged, and the tuning page gets
+// a design from it. A table identified with `estimate` by name shows each flagged row's
+// DC gain in red, with why as its tooltip.
+TEST(IdentificationPage, AStepOpeningInCreepGetsARecommendationThatTuningCanUse) {
+    QTemporaryDir dir;
+    MainWindow w(QStringLiteral("sim?speed=500"), dir.filePath("creep.sqlite"));
+    w.resize(1280, 800);
+    w.show();
+    auto* page = w.identificationPage();
+    w.showPage(QStringLiteral("identification"));
+    const QString csv =
+        QStringLiteral(PIEZO_SOURCE_DIR "/tests/ident/data/step-opening-in-creep.csv");
+    ASSERT_TRUE(page->importCsv(csv)) << page->messageLabel()->text().toStdString();
+    ASSERT_TRUE(page->identify()) << page->messageLabel()->text().toStdString();
+    ASSERT_TRUE(waitUntil([&] { return !page->identifying(); }, 120000));
+    auto* model = page->modelTable()->model();
+    ASSERT_EQ(model->rowCount(), 9);
+    const auto& table = model->table();
+    ASSERT_GE(table.recommended, 0) << table.reason;
+    const auto& rec = table.models[static_cast<std::size_t>(table.recommended)];
+    EXPECT_NEAR(rec.model.dcGain(), 1.11, 0.06) << rec.model.toString();
+    using Col = piezo::ui::ModelTableModel;
+    for (int r = 0; r < 9; ++r) {
+        EXPECT_FALSE(table.models[static_cast<std::size_t>(r)].startBeyondRecord) << r;
+        EXPECT_FALSE(model->data(model->index(r, Col::DcGain), Qt::ForegroundRole).isValid()) << r;
+    }
+    const auto design = piezo::control::tunePid(rec.model, piezo::control::TuningMethod::Itae);
+    EXPECT_TRUE(design.ok) << design.error;
+
+    piezo::ident::TableOptions byName;
+    byName.estimation.initial = piezo::ident::InitialCondition::Estimate;
+    model->setTable(
+        piezo::ident::identifyTable(page->selection(), piezo::ident::paperStructures(), byName));
+    int red = 0;
+    for (int r = 0; r < model->rowCount(); ++r) {
+        if (!model->table().models[static_cast<std::size_t>(r)].startBeyondRecord)
+            continue;
+        ++red;
+        const QModelIndex gain = model->index(r, Col::DcGain);
+        EXPECT_TRUE(model->data(gain, Qt::ForegroundRole).isValid()) << r;
+        EXPECT_TRUE(model->data(gain, Qt::ToolTipRole)
+                        .toString()
+                        .contains(QStringLiteral("never recommended")))
+            << r;
+        EXPECT_NE(r, model->table().recommended);
+    }
+    EXPECT_GE(red, 8);
+}
+
 // Issue 25: the R² % column beside Fit % holds core's coefficient of determination of each
 // model (1 - R² = (1 - fit)² on every row) with a header tooltip saying what it is, and a
 // click on its header sorts the rows by the number, not by the text ("100.00" < "91.57" as

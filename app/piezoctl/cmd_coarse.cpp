@@ -94,13 +94,9 @@ int runCoarse(piezoctl::CommandOptions& opt, piezoctl::CommandIo& io) {
                            .arg(opt.text("timeout")));
     }
     const QString device = opt.device();
-    QString error;
-    if (!piezo::link::DeviceAddress::parse(device, &error))
-        return bad(QStringLiteral("--device: %1").arg(error));
-
     auto client = piezoctl::connectDevice(device, io);
     if (!client)
-        return 1;  // the address parsed above: nothing answered there
+        return piezoctl::connectFailure(device);
     piezo::device::Controller dev(*client);
     const bool moves = steps || frequency || amplitude || opt.has("zero");
     auto fail = [&](const QString& why) { return io.fail(why, 1); };

@@ -447,12 +447,13 @@ bool opensAtRest(const IdentData& data) {
 struct Choice {
     const Prepared* p = nullptr;
     LmOutcome lm;
+    std::optional<IdentifiedModel> model;  // assembled already (Auto's check of the state)
 };
 
 Choice withEstimatedState(const IdentData& data, const Structure& s, const EstimationOptions& opt,
                           const Prepared& w, const LmOutcome& lm, InitialCondition want,
                           std::optional<Prepared>* storage) {
-    Choice c{&w, lm};
+    Choice c{&w, lm, std::nullopt};
     if (want != InitialCondition::Estimate && want != InitialCondition::Auto)
         return c;
     if (inputConstant(data) || (want == InitialCondition::Auto && opensAtRest(data)))
@@ -472,11 +473,13 @@ Choice withEstimatedState(const IdentData& data, const Structure& s, const Estim
     LmOutcome le = refineOnce(pe, s, proj, opt, opt.maxIterations);
     le.iterations += lm.iterations;
     if (want == InitialCondition::Estimate)
-        return {&pe, le};
-    if (criterionOf(pe, s, le.model.cost, opt.criterion) < kw &&
-        !assemble(data, s, pe, le, proj).startBeyondRecord)
-        return {&pe, le};
-    return c;
+        return {&pe, le, std::nullopt};
+    if (!(criterionOf(pe, s, le.model.cost, opt.criterion) < kw))
+        return c;
+    IdentifiedModel m = assemble(data, s, pe, le, proj);
+    if (m.startBeyondRecord)
+        return c;
+    return {&pe, le, std::move(m)};
 }
 
 // The conventions a search may use for `want`, and the one to search in.
@@ -598,9 +601,12 @@ IdentifiedModel estimate(const IdentData& data, const Structure& structure,
     }
     const Searched found = search(*copies[sz(w)], structure, scans[sz(w)], options);
     std::optional<Prepared> estimated;
-    const Choice choice = withEstimatedState(data, structure, options, preps[sz(w)], found.lm,
-                                             options.initial, &estimated);
-    IdentifiedModel result = assemble(data, structure, *choice.p, choice.lm, found.lm.model);
+    Choice choice = withEstimatedState(data, structure, options, preps[sz(w)], found.lm,
+                                       options.initial, &estimated);
+    // (The fallback start only matters for a non-finite cost, which Auto never keeps.)
+    IdentifiedModel result = choice.model
+                                 ? std::move(*choice.model)
+                                 : assemble(data, structure, *choice.p, choice.lm, found.lm.model);
     result.srivcIterations = found.srivcIterations;
     result.starts = found.starts;
     result.startsConverged = found.converged;
@@ -636,9 +642,11 @@ IdentifiedModel refine(const IdentData& data, const Structure& structure,
     const LmOutcome lm =
         refineOnce(preps[sz(w)], structure, projected[sz(w)], options, options.maxIterations);
     std::optional<Prepared> estimated;
-    const Choice choice =
+    Choice choice =
         withEstimatedState(data, structure, options, preps[sz(w)], lm, options.initial, &estimated);
-    IdentifiedModel result = assemble(data, structure, *choice.p, choice.lm, projected[sz(w)]);
+    IdentifiedModel result =
+        choice.model ? std::move(*choice.model)
+                     : assemble(data, structure, *choice.p, choice.lm, projected[sz(w)]);
     result.startsConverged = lm.converged ? 1 : 0;
     result.startsAtBest = 1;
     result.wallMs =

@@ -30,14 +30,16 @@ std::optional<InverseSource> piModel(Reader& r, const FactoryContext& c, qint64 
     return s;
 }
 
-// ---- init
-
-std::unique_ptr<Experiment> createInit(Reader& r, const FactoryContext& c) {
-    InitParams p;
+// The factory of a kind whose experiment takes its table's fields as they are read.
+template <class Params, class E>
+std::unique_ptr<Experiment> createFromFields(Reader& r, const FactoryContext& c) {
+    Params p;
     if (!readFields(r, &p))
         return nullptr;
-    return std::make_unique<InitExperiment>(c.client, c.channel, p);
+    return std::make_unique<E>(c.client, c.channel, p);
 }
+
+// ---- init
 
 QString initSummary(const QJsonObject& r) {
     const QString zero =
@@ -69,13 +71,6 @@ QString initText(const Experiment& e) {
 }
 
 // ---- sweep
-
-std::unique_ptr<Experiment> createSweep(Reader& r, const FactoryContext& c) {
-    SweepParams p;
-    if (!readFields(r, &p))
-        return nullptr;
-    return std::make_unique<SweepExperiment>(c.client, c.channel, p);
-}
 
 QString sweepSummary(const QJsonObject& r) {
     return tr("slope %1, hysteresis %2%")
@@ -342,9 +337,10 @@ QString identifyText(const Experiment& e) {
 std::vector<ExperimentKind> registerKinds() {
     // The one place a kind's name meets its parts, in the order of Kind.
     std::vector<ExperimentKind> kinds{
-        {Kind::Init, QStringLiteral("init"), initSpec(), createInit, initSummary, initText,
-         ResultLayout::Init},
-        {Kind::Sweep, QStringLiteral("sweep"), sweepSpec(), createSweep, sweepSummary, sweepText,
+        {Kind::Init, QStringLiteral("init"), initSpec(),
+         createFromFields<InitParams, InitExperiment>, initSummary, initText, ResultLayout::Init},
+        {Kind::Sweep, QStringLiteral("sweep"), sweepSpec(),
+         createFromFields<SweepParams, SweepExperiment>, sweepSummary, sweepText,
          ResultLayout::Sweep},
         {Kind::Step, QStringLiteral("step"), stepSpec(), createStep, stepSummary, stepText,
          ResultLayout::Step},

@@ -540,6 +540,15 @@ double r2PercentFromFit(double fitPercent) {
     return 100.0 * (1.0 - miss * miss);
 }
 
+int percentDecimals(double percent) {
+    for (int decimals = 2; decimals <= 6 && percent < 100.0; ++decimals) {
+        const double scale = std::pow(10.0, decimals);
+        if (std::round(percent * scale) < 100.0 * scale)
+            return decimals;
+    }
+    return 2;  // 100, or within half a millionth of it: "100.00"
+}
+
 FitFigures computeFigures(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat, int parameters) {
     FitFigures f;
     const Eigen::Index n = y.size();

@@ -103,6 +103,11 @@ struct FitFigures {
 // before R^2 was stored use.
 double r2PercentFromFit(double fitPercent);
 
+// The decimals to print a fit % or R² % with: TABLE I's 2, and more where 2 would round a
+// figure short of 100 up to "100.00" (the R² of a 99.65 % fit, 99.998775 %, reads 99.999).
+// A figure that 6 decimals still round to 100 reads "100.00".
+int percentDecimals(double percent);
+
 // AIC, AICc, BIC and FPE of f from its samples, parameters and mse (the one place of
 // these formulas).
 void setInformationCriteria(FitFigures* f);

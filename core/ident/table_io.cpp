@@ -90,6 +90,10 @@ double r2Of(const QJsonObject& o, const char* r2Key, const char* fitKey) {
                          : r2PercentFromFit(o.value(QLatin1String(fitKey)).toDouble());
 }
 
+std::string percentText(double percent) {
+    return formatFixed(percent, percentDecimals(percent));
+}
+
 std::string sci(double v) {
     return formatNumber(v, 5);
 }
@@ -380,10 +384,10 @@ std::string tableToText(const ModelTable& t) {
         out += padRight(std::to_string(i + 1), 4) + padRight(std::to_string(m.structure.poles), 7) +
                padRight(std::to_string(m.structure.zeros), 7) + padRight(delayText(m), dWidth + 2) +
                padRight(m.model.toString(), gWidth + 2) +
-               padRight(formatFixed(m.figures.fitPercent, 2), 9) +
-               padRight(formatFixed(m.figures.r2Percent, 2), 9) +
-               (validated ? padRight(formatFixed(t.validation[i].fitPercent, 2), 12) +
-                                padRight(formatFixed(t.validation[i].r2Percent, 2), 11)
+               padRight(percentText(m.figures.fitPercent), 9) +
+               padRight(percentText(m.figures.r2Percent), 9) +
+               (validated ? padRight(percentText(t.validation[i].fitPercent), 12) +
+                                padRight(percentText(t.validation[i].r2Percent), 11)
                           : "") +
                padRight(sci(m.figures.mse), 13) +
                padRight(formatFixed(criterionValue(m.figures, t.criterion), 1), 14) +

@@ -29,6 +29,10 @@ QString fixed(double v, int prec) {
     return std::isfinite(v) ? QString::number(v, 'f', prec) : QStringLiteral("—");
 }
 
+QString percent(double v) {
+    return fixed(v, ident::percentDecimals(v));
+}
+
 // "1.30068 u − 2634.6": a polynomial, highest power first, in the variable `x`.
 QString polynomialText(const QJsonArray& c, const QString& x) {
     QString out;
@@ -477,12 +481,10 @@ void describeIdentify(RunFigures& f, const QJsonObject& r,
         table->recommended >= 0
             ? RunFigures::tr("Recommended <b>%1</b>: fit %2 %, R² %3 % on %4 samples at %5 s. %6")
                   .arg(label(table->recommended))
-                  .arg(fixed(table->models[static_cast<std::size_t>(table->recommended)]
-                                 .figures.fitPercent,
-                             2))
-                  .arg(fixed(
-                      table->models[static_cast<std::size_t>(table->recommended)].figures.r2Percent,
-                      2))
+                  .arg(percent(table->models[static_cast<std::size_t>(table->recommended)]
+                                   .figures.fitPercent))
+                  .arg(percent(table->models[static_cast<std::size_t>(table->recommended)]
+                                   .figures.r2Percent))
                   .arg(table->samples)
                   .arg(table->ts, 0, 'g', 4)
                   .arg(QString::fromStdString(table->reason).toHtmlEscaped())
@@ -506,11 +508,11 @@ void describeIdentify(RunFigures& f, const QJsonObject& r,
         if (!m.minimumPhase)
             remarks << RunFigures::tr("non-minimum-phase");
         QStringList row{QString::number(i + 1), label(static_cast<int>(i)),
-                        QString::fromStdString(m.model.toString()), fixed(m.figures.fitPercent, 2),
-                        fixed(m.figures.r2Percent, 2)};
+                        QString::fromStdString(m.model.toString()), percent(m.figures.fitPercent),
+                        percent(m.figures.r2Percent)};
         if (validated)
-            row << fixed(table->validation[i].fitPercent, 2)
-                << fixed(table->validation[i].r2Percent, 2);
+            row << percent(table->validation[i].fitPercent)
+                << percent(table->validation[i].r2Percent);
         row << fixed(ident::criterionValue(m.figures, table->criterion), 1)
             << remarks.join(QStringLiteral(", "));
         t.rows.push_back(row);

@@ -2,6 +2,7 @@
 
 #include "experiment/catalog.h"
 #include "experiment/kinds.h"
+#include "ident/estimator.h"
 #include "session/app_session.h"
 #include "session/servo_design.h"
 #include "store/session_store.h"
@@ -89,8 +90,8 @@ SessionReport SessionReport::build(store::SessionStore& store) {
             if (const auto m = activeModelFrom(*c))
                 d.model = tr("%1 (%2): G(s) = %3, fit %4 %, R² %5 %")
                               .arg(m->label, m->source, QString::fromStdString(m->model.toString()))
-                              .arg(m->fitPercent, 0, 'f', 2)
-                              .arg(m->r2Percent, 0, 'f', 2);
+                              .arg(m->fitPercent, 0, 'f', ident::percentDecimals(m->fitPercent))
+                              .arg(m->r2Percent, 0, 'f', ident::percentDecimals(m->r2Percent));
         d.trials.header = trialColumns();
         for (const store::PidTrialRecord& t : channelTrials(trials, channel))
             if (t.channel)  // a trial stored without a channel is not this channel's

@@ -452,7 +452,12 @@ TEST(IdentificationPage, TheRSquaredColumnBesideFitIsCoresAndSortsNumerically) {
         const double miss = 1.0 - m.figures.fitPercent / 100.0;
         EXPECT_NEAR(1.0 - m.figures.r2Percent / 100.0, miss * miss, 1e-12);
         const QString cell = model->data(model->index(r, Col::R2), Qt::DisplayRole).toString();
-        EXPECT_EQ(cell, QString::number(m.figures.r2Percent, 'f', 2)) << r;
+        // TABLE I's two decimals, more where two would round it up to 100.
+        EXPECT_EQ(cell, QString::number(m.figures.r2Percent, 'f',
+                                        piezo::ident::percentDecimals(m.figures.r2Percent)))
+            << r;
+        EXPECT_FALSE(m.figures.r2Percent < 99.9999995 && cell.startsWith(QStringLiteral("100")))
+            << r;
         EXPECT_EQ(model->data(model->index(r, Col::R2), Col::SortRole).typeId(), QMetaType::Double);
         shown << cell;
     }

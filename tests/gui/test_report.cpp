@@ -266,8 +266,10 @@ TEST(Report, EveryRunHasItsFiguresOnFittedAxesAndThePdfShowsThem) {
         flat.contains(fixed(byKind["verify"]->run.result, "max_error_percent_of_range", 3)));
     EXPECT_TRUE(flat.contains(fixed(byKind["closed-loop"]->run.result, "prediction_rms_nm", 2)));
     for (const auto& m : stored->models) {
-        const QString fit = QString::number(m.figures.fitPercent, 'f', 2);
-        const QString r2 = QString::number(m.figures.r2Percent, 'f', 2);
+        const QString fit = QString::number(m.figures.fitPercent, 'f',
+                                            piezo::ident::percentDecimals(m.figures.fitPercent));
+        const QString r2 = QString::number(m.figures.r2Percent, 'f',
+                                           piezo::ident::percentDecimals(m.figures.r2Percent));
         const QRegularExpression line(
             QStringLiteral("%1\\s.*%2\\s+%3")
                 .arg(QRegularExpression::escape(QString::fromStdString(m.structure.label())),

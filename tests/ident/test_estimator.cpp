@@ -4,6 +4,8 @@
 #include "ident_test_data.h"
 #include "support/paper_models.h"
 
+#include <QString>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -84,6 +86,20 @@ TEST(IdentFigures, FitAndRSquaredOfKnownResidualsAreTheirDefinitions) {
     EXPECT_EQ(computeFigures(flat, flat, 0).r2Percent, 100.0);
     EXPECT_EQ(computeFigures(flat, flat.array() + 1.0, 0).fitPercent, 0.0);
     EXPECT_EQ(computeFigures(flat, flat.array() + 1.0, 0).r2Percent, 0.0);
+}
+
+// A figure short of 100 never prints as "100.00": the R² of a 99.65 % fit is 99.998775 %.
+TEST(IdentEstimator, PercentsShortOfAHundredKeepTheirDecimals) {
+    EXPECT_EQ(percentDecimals(90.35), 2);  // TABLE I's precision
+    EXPECT_EQ(percentDecimals(99.99), 2);
+    EXPECT_EQ(percentDecimals(-12.5), 2);
+    EXPECT_EQ(percentDecimals(100.0), 2);  // a perfect fit is 100.00
+    const double r2 = r2PercentFromFit(99.65);
+    EXPECT_EQ(percentDecimals(r2), 3);
+    EXPECT_EQ(QString::number(r2, 'f', percentDecimals(r2)), QStringLiteral("99.999"));
+    EXPECT_EQ(percentDecimals(99.9996), 4);  // 99.9996, not 100.000
+    EXPECT_EQ(percentDecimals(99.999999), 6);
+    EXPECT_EQ(percentDecimals(100.0 - 1e-12), 2);  // 100 to 6 decimals: "100.00"
 }
 
 TEST(IdentEstimator, NoiseFreePaperStructuresAreRecovered) {

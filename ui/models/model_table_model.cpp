@@ -15,6 +15,10 @@ QString number(double v, int digits = 4) {
         return QStringLiteral("—");
     return QString::number(v, 'g', digits);
 }
+
+QString percentText(double v) {
+    return QString::number(v, 'f', ident::percentDecimals(v));
+}
 }  // namespace
 
 void ModelTableModel::setTable(const ident::ModelTable& table) {
@@ -124,15 +128,13 @@ QVariant ModelTableModel::data(const QModelIndex& index, int role) const {
         case Delay:
             return m.structure.delay ? tr("%1 s").arg(number(m.model.delay, 3)) : tr("no");
         case Fit:
-            return QString::number(f.fitPercent, 'f', 2);
+            return percentText(f.fitPercent);
         case R2:
-            return QString::number(f.r2Percent, 'f', 2);
+            return percentText(f.r2Percent);
         case ValidationFit:
-            return validated ? QString::number(table_.validation[row].fitPercent, 'f', 2)
-                             : QStringLiteral("—");
+            return validated ? percentText(table_.validation[row].fitPercent) : QStringLiteral("—");
         case ValidationR2:
-            return validated ? QString::number(table_.validation[row].r2Percent, 'f', 2)
-                             : QStringLiteral("—");
+            return validated ? percentText(table_.validation[row].r2Percent) : QStringLiteral("—");
         case Mse:
             return number(f.mse);
         case Fpe:

@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <iterator>
 
 namespace piezo::ui {
 
@@ -42,6 +43,17 @@ ModelTablePane::ModelTablePane(QWidget* parent) : QWidget(parent) {
     view_->verticalHeader()->hide();
     view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 8);
     view_->horizontalHeader()->setStretchLastSection(false);
+    // The figures an operator compares (fit, R², the gain) before the formula, which is
+    // long and keeps its whole text in the tooltip, so that they stay in view on a laptop's
+    // screen; the criteria last. The copy and the export keep TABLE I's order.
+    using C = ModelTableModel::Column;
+    static constexpr C kOrder[] = {
+        C::Index,  C::Structure, C::Fit,   C::R2,  C::ValidationFit, C::ValidationR2, C::DcGain,
+        C::Stable, C::Delay,     C::Model, C::Mse, C::Fpe,           C::Aic,          C::Bic};
+    static_assert(std::size(kOrder) == ModelTableModel::ColumnCount);
+    for (int visual = 0; visual < ModelTableModel::ColumnCount; ++visual)
+        view_->horizontalHeader()->moveSection(
+            view_->horizontalHeader()->visualIndex(kOrder[visual]), visual);
     view_->setWordWrap(false);
     tl->addWidget(view_, 1);
     auto* under = new QHBoxLayout;
@@ -80,11 +92,12 @@ void ModelTablePane::setTable(const ident::ModelTable& table) {
                           std::min(view_->columnWidth(ModelTableModel::Model), 280));
     if (table.recommended >= 0) {
         const auto& m = table.models[static_cast<std::size_t>(table.recommended)];
-        recommendation_->setText(tr("<b>Recommended: %1</b> (fit %2%, R² %3%) — %4")
-                                     .arg(QString::fromStdString(m.structure.label()))
-                                     .arg(m.figures.fitPercent, 0, 'f', 2)
-                                     .arg(m.figures.r2Percent, 0, 'f', 2)
-                                     .arg(QString::fromStdString(table.reason).toHtmlEscaped()));
+        recommendation_->setText(
+            tr("<b>Recommended: %1</b> (fit %2%, R² %3%) — %4")
+                .arg(QString::fromStdString(m.structure.label()))
+                .arg(m.figures.fitPercent, 0, 'f', ident::percentDecimals(m.figures.fitPercent))
+                .arg(m.figures.r2Percent, 0, 'f', ident::percentDecimals(m.figures.r2Percent))
+                .arg(QString::fromStdString(table.reason).toHtmlEscaped()));
         recommendation_->setToolTip(QString::fromStdString(table.reason));
         const QModelIndex src = model_->index(table.recommended, 0);
         view_->selectRow(proxy_->mapFromSource(src).row());

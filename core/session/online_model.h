@@ -57,6 +57,12 @@ struct OnlineFit {
     /// the DC gain: it is extrapolated past the record (a pole near 0 makes it anything).
     static constexpr double kPinnedTimeConstants = 3.0;
     bool dcGainPinned() const { return windowTimeConstants >= kPinnedTimeConstants; }
+    /// A fit whose estimated initial state leaves twice the window's span (the window opened
+    /// mid-motion and the start traded against the level, ident's startBeyondRecord): its
+    /// DC gain is no measurement either.
+    bool startWithinWindow() const { return !model.startBeyondRecord; }
+    /// What the panel may hand to control: a pinned gain from a start inside the window.
+    bool usableForControl() const { return dcGainPinned() && startWithinWindow(); }
 };
 
 /// How many of the slowest pole's time constants (-1 / Re p) a window of `windowS` holds:

@@ -125,8 +125,15 @@ TEST(OnlineFit, TheWindowPinsTheDcGainOnlyWhenItHoldsThreeSlowestTimeConstants) 
     OnlineFit f;
     f.windowTimeConstants = timeConstantsIn(600, {-0.0137, 0.0141});
     EXPECT_TRUE(f.dcGainPinned());
+    EXPECT_TRUE(f.usableForControl());
+    // A start that leaves the window (ident's startBeyondRecord) is no measurement either.
+    f.model.startBeyondRecord = true;
+    EXPECT_FALSE(f.startWithinWindow());
+    EXPECT_FALSE(f.usableForControl());
+    f.model.startBeyondRecord = false;
     f.windowTimeConstants = timeConstantsIn(600, {-0.004, 0});  // 2.4 time constants
     EXPECT_FALSE(f.dcGainPinned());
+    EXPECT_FALSE(f.usableForControl());
 }
 
 TEST(OnlineModel, ValidateNamesTheBadField) {
@@ -233,7 +240,7 @@ TEST(OnlineModel, ConvergesToTheTrueTransferFunctionOnALinearProfile) {
         EXPECT_NEAR(f.dcGain / kTrueDcGain, 1.0, 0.01) << "fit " << i;
         EXPECT_NEAR(f.dominantPole.real() / kTruePole, 1.0, 0.03) << "fit " << i;
         EXPECT_NEAR(f.dominantPole.imag(), 0.0, 0.02) << "fit " << i;
-        EXPECT_TRUE(f.dcGainPinned()) << "fit " << i << ": " << f.windowTimeConstants;
+        EXPECT_TRUE(f.usableForControl()) << "fit " << i << ": " << f.windowTimeConstants;
     }
     std::sort(fitMs.begin(), fitMs.end());
     std::printf(

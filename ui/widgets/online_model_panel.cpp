@@ -261,8 +261,8 @@ void OnlineModelPanel::onFitted(const session::OnlineFit& f) {
     QString text =
         tr("t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s")
             .arg(f.deviceTime, 0, 'f', 0)
-            .arg(f.fitPercent, 0, 'f', 2)
-            .arg(f.r2Percent, 0, 'f', 2)
+            .arg(f.fitPercent, 0, 'f', ident::percentDecimals(f.fitPercent))
+            .arg(f.r2Percent, 0, 'f', ident::percentDecimals(f.r2Percent))
             .arg(f.dcGain, 0, 'g', 4)
             .arg(p.real(), 0, 'g', 3)
             .arg(p.imag() < 0 ? QStringLiteral(" − ") : QStringLiteral(" + "))
@@ -274,6 +274,11 @@ void OnlineModelPanel::onFitted(const session::OnlineFit& f) {
                     .arg(tr("The window holds %1 of this fit's slowest time constant: its DC "
                             "gain is extrapolated past the record; do not use it for control")
                              .arg(f.windowTimeConstants, 0, 'f', 1));
+    if (!f.startWithinWindow())
+        text += QStringLiteral("<br><span style='color:#b06000'>%1</span>")
+                    .arg(tr("This fit's estimated initial state leaves twice the window's span: "
+                            "it cancels the level, so its DC gain says nothing about the "
+                            "stack; do not use it for control"));
     status_->setText(text);
     redraw();
     updateButtons();
@@ -310,8 +315,8 @@ void OnlineModelPanel::updateButtons() {
     }
     excite_->setText(exciting ? tr("Stop excitation") : tr("Excite"));
     excite_->setEnabled(session_.connected());
-    // The last fit, once its window pins its DC gain.
-    use_->setEnabled(!online_->history().empty() && online_->history().back().dcGainPinned());
+    // The last fit, once its window pins its DC gain from a start inside the window.
+    use_->setEnabled(!online_->history().empty() && online_->history().back().usableForControl());
 }
 
 }  // namespace piezo::ui

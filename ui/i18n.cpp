@@ -26,4 +26,10 @@ bool installTranslation(QCoreApplication& app, const QLocale& locale) {
     return true;
 }
 
+void useNumberLocale() {
+    QLocale c = QLocale::c();
+    c.setNumberOptions(QLocale::OmitGroupSeparator | QLocale::RejectGroupSeparator);
+    QLocale::setDefault(c);
+}
+
 }  // namespace piezo::ui

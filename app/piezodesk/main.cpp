@@ -237,6 +237,7 @@ int main(int argc, char* argv[]) {
         settings.setValue(piezo::ui::Settings::kLanguage, cli.value(langOpt));
     const QString lang = settings.value(piezo::ui::Settings::kLanguage).toString();
     piezo::ui::installTranslation(app, lang.isEmpty() ? QLocale::system() : QLocale(lang));
+    piezo::ui::useNumberLocale();
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/piezodesk.svg")));
 
     if (cli.isSet(reportOpt) && !cli.isSet(selftestOpt)) {

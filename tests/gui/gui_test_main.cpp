@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
                      qPrintable(qEnvironmentVariable("PIEZO_TEST_LANG")));
         return 1;
     }
+    piezo::ui::useNumberLocale();  // as main.cpp: the numbers the operator sees
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }

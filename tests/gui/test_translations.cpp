@@ -50,6 +50,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_item.h>
 #include <qwt_plot_marker.h>
+#include <qwt_scale_draw.h>
 #include <qwt_text_label.h>
 
 #include <gtest/gtest.h>
@@ -460,6 +461,35 @@ TEST(Translations, LanguageNamesFindTheirTranslation) {
                   QStringLiteral("Cancel"));
         removeTranslators();
     }
+}
+
+// A German system's locale would put "80.000" on the axes and "1,301" in the spin boxes
+// beside "1.30131" in the labels; an English one "80,000", which a German reader takes for
+// 80. main.cpp (and this suite's main) sets the one number format of the window.
+TEST(Translations, NumbersReadTheSameInEveryLanguage) {
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    piezo::ui::useNumberLocale();
+    QTemporaryDir dir;
+    piezo::ui::MainWindow w(QStringLiteral("sim?speed=10"),
+                            dir.filePath(QStringLiteral("s.sqlite")));
+    w.show();
+    QCoreApplication::processEvents();
+    const auto plots = w.findChildren<QwtPlot*>();
+    ASSERT_FALSE(plots.isEmpty());
+    for (QwtPlot* p : plots)
+        EXPECT_EQ(p->axisScaleDraw(QwtAxis::YLeft)->label(80000.0).text(), QStringLiteral("80000"))
+            << p->objectName().toStdString();
+    const auto spins = w.findChildren<QDoubleSpinBox*>();
+    ASSERT_FALSE(spins.isEmpty());
+    for (QDoubleSpinBox* s : spins) {
+        if (s->decimals() == 0 || s->maximum() < 1.5 || s->minimum() > 1.5)
+            continue;
+        EXPECT_EQ(s->textFromValue(1.5), QStringLiteral("1.5") + QString(s->decimals() - 1, '0'))
+            << s->objectName().toStdString();
+        EXPECT_EQ(s->valueFromText(QStringLiteral("1.5")), 1.5) << s->objectName().toStdString();
+    }
+    QLocale::setDefault(before);
 }
 
 TEST(Translations, MainWindowUnderChineseShowsNoEnglish) {

@@ -1205,107 +1205,112 @@
         <translation>Unbekanntes Experiment „%1“ (%2)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="44"/>
+        <location filename="../core/experiment/kinds.cpp" line="46"/>
         <source>zero %1 nm, std %2 nm</source>
         <translation>Null %1 nm, Std.-Abw. %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="48"/>
+        <location filename="../core/experiment/kinds.cpp" line="50"/>
         <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
         <translation>%1; NICHT IN RUHE: Drift %2 nm/s (%3 nm über %4 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="52"/>
+        <location filename="../core/experiment/kinds.cpp" line="54"/>
         <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
         <translation>%1: in Ruhe %2 s nach Beginn der Messung; nach dieser Wartezeit erneut initialisieren</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="55"/>
+        <location filename="../core/experiment/kinds.cpp" line="57"/>
         <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
         <translation>%1: am Ende der Beobachtung noch %2 nm/s; länger warten und erneut initialisieren</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="57"/>
+        <location filename="../core/experiment/kinds.cpp" line="59"/>
         <source>%1: initialize again when the stack has settled</source>
         <translation>%1: erneut initialisieren, wenn der Stapel zur Ruhe gekommen ist</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="81"/>
+        <location filename="../core/experiment/kinds.cpp" line="76"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>Steigung %1, Hysterese %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="115"/>
+        <location filename="../core/experiment/kinds.cpp" line="110"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi: %1 passte ein Polynom vom Grad %2 an; der Sprung braucht seine Gerade</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="130"/>
+        <location filename="../core/experiment/kinds.cpp" line="127"/>
+        <source>imported, %1 samples</source>
+        <translation>importiert, %1 Abtastwerte</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="128"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>Verstärkung %1 Counts/Code, Einschwingzeit %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="183"/>
+        <location filename="../core/experiment/kinds.cpp" line="181"/>
         <source>worst error %1% of range</source>
         <translation>größter Fehler %1% des Bereichs</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="206"/>
+        <location filename="../core/experiment/kinds.cpp" line="204"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>Umkehrung: der Fit des Kennlinienlaufs %1.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="214"/>
+        <location filename="../core/experiment/kinds.cpp" line="212"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>Inverse: das Prandtl-Ishlinskii-Modell von %1, vom Gerät als exakte Inverse ausgeführt; Ziele werden Positionen.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="217"/>
+        <location filename="../core/experiment/kinds.cpp" line="215"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>Inverse: Das PI-Modell braucht einen Auf-Ab-Sweep dieses Kanals.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="219"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>Umkehrung: die Gerade mit der hier angegebenen Steigung und dem Achsenabschnitt.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="221"/>
+        <location filename="../core/experiment/kinds.cpp" line="219"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>Umkehrung: der Fit von %1, der letzten Kennlinienmessung dieses Kanals in der Sitzung.</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="227"/>
+        <location filename="../core/experiment/kinds.cpp" line="225"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>Umkehrung: Gl. (2) (keine abgeschlossene Kennlinienmessung dieses Kanals in der Sitzung).</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="259"/>
+        <location filename="../core/experiment/kinds.cpp" line="257"/>
         <source>not settled within the run</source>
         <translation>innerhalb des Laufs nicht eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="261"/>
+        <location filename="../core/experiment/kinds.cpp" line="259"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>Einschwingzeit %1 s (vorhergesagt %2 s)</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="267"/>
+        <location filename="../core/experiment/kinds.cpp" line="265"/>
         <source>tracking RMS %1%</source>
         <translation>Folgefehler RMS %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="326"/>
+        <location filename="../core/experiment/kinds.cpp" line="324"/>
         <source>no stable model</source>
         <translation>kein stabiles Modell</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="327"/>
+        <location filename="../core/experiment/kinds.cpp" line="325"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>empfiehlt %1p%2z%3, Fit %4%, R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="394"/>
+        <location filename="../core/experiment/kinds.cpp" line="393"/>
         <source>partial: %1 samples</source>
         <translation>unvollständig: %1 Abtastwerte</translation>
     </message>
@@ -3045,402 +3050,418 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="220"/>
+        <location filename="../core/session/run_figures.cpp" line="224"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;Nullposition %1&lt;/b&gt; (%2 Counts), Std.-Abw. %3, Drift %4 (%5 über den Lauf)%6 — %7 Abtastwerte in %8</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="223"/>
-        <location filename="../core/session/run_figures.cpp" line="225"/>
         <location filename="../core/session/run_figures.cpp" line="227"/>
+        <location filename="../core/session/run_figures.cpp" line="229"/>
+        <location filename="../core/session/run_figures.cpp" line="231"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="226"/>
+        <location filename="../core/session/run_figures.cpp" line="230"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="229"/>
+        <location filename="../core/session/run_figures.cpp" line="233"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;Driftwarnung&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="232"/>
-        <location filename="../core/session/run_figures.cpp" line="307"/>
-        <location filename="../core/session/run_figures.cpp" line="311"/>
+        <location filename="../core/session/run_figures.cpp" line="236"/>
+        <location filename="../core/session/run_figures.cpp" line="319"/>
+        <location filename="../core/session/run_figures.cpp" line="323"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="234"/>
+        <location filename="../core/session/run_figures.cpp" line="238"/>
         <source>The readings at rest and their mean</source>
         <translation>Die Messwerte in Ruhe und ihr Mittelwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="115"/>
-        <location filename="../core/session/run_figures.cpp" line="235"/>
-        <location filename="../core/session/run_figures.cpp" line="314"/>
-        <location filename="../core/session/run_figures.cpp" line="435"/>
-        <location filename="../core/session/run_figures.cpp" line="455"/>
+        <location filename="../core/session/run_figures.cpp" line="119"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
+        <location filename="../core/session/run_figures.cpp" line="330"/>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="476"/>
         <source>time from the start [s]</source>
         <translation>Zeit ab Beginn [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="235"/>
-        <location filename="../core/session/run_figures.cpp" line="436"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
+        <location filename="../core/session/run_figures.cpp" line="457"/>
         <source>displacement [nm]</source>
         <translation>Auslenkung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="237"/>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
         <source>readings</source>
         <translation>Messwerte</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="247"/>
+        <location filename="../core/session/run_figures.cpp" line="251"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt; (Counts über DAC-Code u, Gl. (2)), R² %2, RMSE %3 Counts; Hysterese &lt;b&gt;%4% des Bereichs&lt;/b&gt;; %5 von %6 Stufen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="259"/>
+        <location filename="../core/session/run_figures.cpp" line="263"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>Die Äste des Sweeps und die Gerade aus Gl. (2) (Abb. 5)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="116"/>
-        <location filename="../core/session/run_figures.cpp" line="260"/>
-        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="120"/>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="269"/>
         <source>output [V]</source>
         <translation>Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="260"/>
-        <location filename="../core/session/run_figures.cpp" line="314"/>
-        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <location filename="../core/session/run_figures.cpp" line="477"/>
         <source>sensor [counts]</source>
         <translation>Sensor [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="261"/>
-        <location filename="../core/session/run_figures.cpp" line="266"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="270"/>
         <source>ascending</source>
         <translation>aufsteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="262"/>
-        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <location filename="../core/session/run_figures.cpp" line="266"/>
+        <location filename="../core/session/run_figures.cpp" line="271"/>
         <source>descending</source>
         <translation>absteigend</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="268"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>Die Residuen der Geraden aus Gl. (2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="269"/>
         <source>residual [counts]</source>
         <translation>Residuum [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
         <source>fit (eq. 2)</source>
         <translation>Fit (Gl. 2)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="298"/>
+        <location filename="../core/session/run_figures.cpp" line="310"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>Sprung %1 → %2 DAC-Codes: %3 → %4 Counts, statische Verstärkung &lt;b&gt;%5 Counts/Code&lt;/b&gt;; Einschwingzeit (%6%-Band) &lt;b&gt;%7&lt;/b&gt;%8; %9 Abtastwerte mit %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="309"/>
+        <location filename="../core/session/run_figures.cpp" line="321"/>
         <source> (not settled before the end of the record)</source>
         <translation> (vor dem Ende der Aufzeichnung nicht eingeschwungen)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="313"/>
+        <location filename="../core/session/run_figures.cpp" line="329"/>
         <source>The step response with its settling band</source>
         <translation>Die Sprungantwort mit ihrem Einschwingband</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="315"/>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>response</source>
         <translation>Antwort</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="321"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
         <source>step</source>
         <translation>Sprung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="324"/>
+        <location filename="../core/session/run_figures.cpp" line="345"/>
         <source>settled</source>
         <translation>eingeschwungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="115"/>
+        <location filename="../core/session/run_figures.cpp" line="119"/>
         <source>The output</source>
         <translation>Der Ausgang</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="117"/>
+        <location filename="../core/session/run_figures.cpp" line="121"/>
         <source>output</source>
         <translation>Ausgang</translation>
     </message>
     <message>
+        <location filename="../core/session/run_figures.cpp" line="303"/>
+        <source>A step test recorded elsewhere and imported (piezoctl import): %1 samples; its record as the file gave it, without the figures a recorded test computes</source>
+        <translation>Ein anderswo aufgezeichneter und importierter Sprungversuch (piezoctl import): %1 Abtastwerte; seine Aufzeichnung, wie die Datei sie gab, ohne die Kennwerte, die ein aufgezeichneter Versuch berechnet</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="328"/>
+        <source>The step response</source>
+        <translation>Die Sprungantwort</translation>
+    </message>
+    <message>
         <location filename="../core/session/run_figures.cpp" line="331"/>
+        <source>position [nm]</source>
+        <translation>Position [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="352"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>Größter Fehler &lt;b&gt;%1% des Bereichs&lt;/b&gt; (Gl. (8)-(9)) über %2 Ziele</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="335"/>
-        <location filename="../core/session/run_figures.cpp" line="339"/>
-        <location filename="../core/session/run_figures.cpp" line="345"/>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
+        <location filename="../core/session/run_figures.cpp" line="360"/>
+        <location filename="../core/session/run_figures.cpp" line="366"/>
         <source>target [counts]</source>
         <translation>Ziel [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
         <source>input [code]</source>
         <translation>Eingang [Code]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
         <source>measured [counts]</source>
         <translation>Gemessen [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
         <source>error [counts]</source>
         <translation>Fehler [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="337"/>
-        <location filename="../core/session/run_figures.cpp" line="345"/>
+        <location filename="../core/session/run_figures.cpp" line="358"/>
+        <location filename="../core/session/run_figures.cpp" line="366"/>
         <source>error [% of range]</source>
         <translation>Fehler [% des Bereichs]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="338"/>
+        <location filename="../core/session/run_figures.cpp" line="359"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>Ziel gegen Messung (Gl. (8)-(9))</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="360"/>
         <source>output [counts]</source>
         <translation>Ausgang [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="362"/>
         <source>target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
-        <location filename="../core/session/run_figures.cpp" line="398"/>
-        <location filename="../core/session/run_figures.cpp" line="427"/>
-        <location filename="../core/session/run_figures.cpp" line="443"/>
-        <location filename="../core/session/run_figures.cpp" line="534"/>
+        <location filename="../core/session/run_figures.cpp" line="363"/>
+        <location filename="../core/session/run_figures.cpp" line="419"/>
+        <location filename="../core/session/run_figures.cpp" line="448"/>
+        <location filename="../core/session/run_figures.cpp" line="464"/>
+        <location filename="../core/session/run_figures.cpp" line="553"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="344"/>
+        <location filename="../core/session/run_figures.cpp" line="365"/>
         <source>The error at each target</source>
         <translation>Der Fehler an jedem Ziel</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="347"/>
+        <location filename="../core/session/run_figures.cpp" line="368"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="371"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>PID Kp %1, Ki %2, Kd %3, N %4 auf dem Gerät; Vorhersage weicht um &lt;b&gt;%5 nm RMS&lt;/b&gt; ab (max. %6 nm); Modell: %7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="385"/>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
         <source>rise time [s]</source>
         <translation>Anstiegszeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
         <source>overshoot [%]</source>
         <translation>Überschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="408"/>
         <source>undershoot [%]</source>
         <translation>Unterschwingen [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="388"/>
+        <location filename="../core/session/run_figures.cpp" line="409"/>
         <source>settling 2% [s]</source>
         <translation>Einschwingzeit 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="411"/>
         <source>steady-state error [nm]</source>
         <translation>Bleibende Regelabweichung [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="412"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="393"/>
+        <location filename="../core/session/run_figures.cpp" line="414"/>
         <source>tracking RMS [% of span]</source>
         <translation>Folgefehler RMS [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="395"/>
+        <location filename="../core/session/run_figures.cpp" line="416"/>
         <source>tracking max [% of span]</source>
         <translation>Folgefehler max. [% der Spanne]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="396"/>
+        <location filename="../core/session/run_figures.cpp" line="417"/>
         <source>max output [V]</source>
         <translation>Größter Ausgang [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="398"/>
+        <location filename="../core/session/run_figures.cpp" line="419"/>
         <source>figure</source>
         <translation>Kennwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="399"/>
-        <location filename="../core/session/run_figures.cpp" line="429"/>
+        <location filename="../core/session/run_figures.cpp" line="420"/>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
         <source>predicted</source>
         <translation>vorhergesagt</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="413"/>
+        <location filename="../core/session/run_figures.cpp" line="434"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>Gemessen über vorhergesagt, um die Ruhelage</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="414"/>
+        <location filename="../core/session/run_figures.cpp" line="435"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="415"/>
+        <location filename="../core/session/run_figures.cpp" line="436"/>
         <source>position about rest [counts]</source>
         <translation>Position gegenüber der Ruhelage [Counts]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="424"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>reference</source>
         <translation>Führungsgröße</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="434"/>
+        <location filename="../core/session/run_figures.cpp" line="455"/>
         <source>Measured and setpoint</source>
         <translation>Gemessen und Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="438"/>
+        <location filename="../core/session/run_figures.cpp" line="459"/>
         <source>setpoint</source>
         <translation>Sollwert</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="459"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source>The stored table cannot be read: %1</source>
         <translation>Die gespeicherte Tabelle kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="460"/>
-        <location filename="../core/session/run_figures.cpp" line="556"/>
+        <location filename="../core/session/run_figures.cpp" line="481"/>
+        <location filename="../core/session/run_figures.cpp" line="575"/>
         <source>The record</source>
         <translation>Die Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="461"/>
-        <location filename="../core/session/run_figures.cpp" line="557"/>
+        <location filename="../core/session/run_figures.cpp" line="482"/>
+        <location filename="../core/session/run_figures.cpp" line="576"/>
         <source>recorded</source>
         <translation>aufgezeichnet</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="478"/>
+        <location filename="../core/session/run_figures.cpp" line="499"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>Empfohlen &lt;b&gt;%1&lt;/b&gt;: Fit %2 %, R² %3 % auf %4 Abtastwerten zu %5 s. %6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="489"/>
+        <location filename="../core/session/run_figures.cpp" line="508"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>Kein stabiles Modell zu empfehlen, %1 Abtastwerte zu %2 s.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="493"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="493"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="493"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="494"/>
+        <location filename="../core/session/run_figures.cpp" line="513"/>
         <source>fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="494"/>
+        <location filename="../core/session/run_figures.cpp" line="513"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="496"/>
+        <location filename="../core/session/run_figures.cpp" line="515"/>
         <source>validation fit %</source>
         <translation>Validierungs-Fit %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="496"/>
+        <location filename="../core/session/run_figures.cpp" line="515"/>
         <source>validation R² %</source>
         <translation>Validierungs-R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="498"/>
+        <location filename="../core/session/run_figures.cpp" line="517"/>
         <source>remarks</source>
         <translation>Bemerkungen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="503"/>
+        <location filename="../core/session/run_figures.cpp" line="522"/>
         <source>recommended</source>
         <translation>empfohlen</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="505"/>
+        <location filename="../core/session/run_figures.cpp" line="524"/>
         <source>unstable</source>
         <translation>instabil</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="507"/>
+        <location filename="../core/session/run_figures.cpp" line="526"/>
         <source>non-minimum-phase</source>
         <translation>nicht minimalphasig</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="519"/>
+        <location filename="../core/session/run_figures.cpp" line="538"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE wie MATLABs compare; danach wird gereiht und empfohlen. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), das Bestimmtheitsmaß: die „fitting rate“ des Artikels, soweit seine Zahlen zeigen. Nach Fit gereiht%1: %2. Nach %3 gereiht: %4.</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="524"/>
+        <location filename="../core/session/run_figures.cpp" line="543"/>
         <source> (validation)</source>
         <translation> (Validierung)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="531"/>
+        <location filename="../core/session/run_figures.cpp" line="550"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>Die Sprungaufzeichnung und der Ausgang des empfohlenen Modells</translation>
     </message>
@@ -3448,17 +3469,17 @@
 <context>
     <name>piezo::session::SessionReport</name>
     <message>
-        <location filename="../core/session/session_report.cpp" line="72"/>
+        <location filename="../core/session/session_report.cpp" line="73"/>
         <source>%1 — channel %2 (%3), run %4</source>
         <translation>%1 — Kanal %2 (%3), Lauf %4</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="90"/>
+        <location filename="../core/session/session_report.cpp" line="91"/>
         <source>%1 (%2): G(s) = %3, fit %4 %, R² %5 %</source>
         <translation>%1 (%2): G(s) = %3, Fit %4 %, R² %5 %</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="101"/>
+        <location filename="../core/session/session_report.cpp" line="102"/>
         <source>Model and PID trials — channel %1 (%2)</source>
         <translation>Modell und PID-Versuche — Kanal %1 (%2)</translation>
     </message>
@@ -5438,133 +5459,133 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="71"/>
+        <location filename="../ui/models/model_table_model.cpp" line="75"/>
         <source>The estimated initial state&apos;s free response leaves twice the span of the record: it cancels the level, so this gain says nothing about the stack and the model is never recommended (identified with the initial condition &apos;estimate&apos;; &apos;auto&apos; does not keep such a state).</source>
         <translation>Die freie Antwort des geschätzten Anfangszustands verlässt die doppelte Spannweite des Datensatzes: Sie hebt den Pegel auf, daher sagt diese Verstärkung nichts über den Stapel aus, und das Modell wird nie empfohlen (identifiziert mit der Anfangsbedingung „estimate“; „auto“ behält einen solchen Zustand nicht).</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="120"/>
+        <location filename="../ui/models/model_table_model.cpp" line="124"/>
         <source>%1 ★</source>
         <translation>%1 ★</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="125"/>
+        <location filename="../ui/models/model_table_model.cpp" line="129"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="125"/>
-        <location filename="../ui/models/model_table_model.cpp" line="145"/>
+        <location filename="../ui/models/model_table_model.cpp" line="129"/>
+        <location filename="../ui/models/model_table_model.cpp" line="147"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="145"/>
+        <location filename="../ui/models/model_table_model.cpp" line="147"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="158"/>
+        <location filename="../ui/models/model_table_model.cpp" line="160"/>
         <source>100 (1 - |y - ŷ| / |y - mean y|) on the estimation record (NRMSE, as MATLAB&apos;s compare); the recommendation uses it</source>
         <translation>100 (1 - |y - ŷ| / |y - ȳ|) auf der Schätzaufzeichnung (NRMSE, wie MATLABs compare); die Empfehlung beruht darauf</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="162"/>
+        <location filename="../ui/models/model_table_model.cpp" line="164"/>
         <source>Coefficient of determination R² = 100 (1 - |y - ŷ|² / |y - mean y|²) on the estimation record: the paper&apos;s fitting rate, as far as its numbers show. 1 - R² = (1 - fit)²</source>
         <translation>Bestimmtheitsmaß R² = 100 (1 - |y - ŷ|² / |y - ȳ|²) auf der Schätzaufzeichnung: die „Fitting Rate“ des Artikels, soweit seine Zahlen es zeigen. 1 - R² = (1 - Fit)²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="167"/>
+        <location filename="../ui/models/model_table_model.cpp" line="169"/>
         <source>The fit on the second (validation) record</source>
         <translation>Der Fit auf der zweiten (Validierungs-)Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="169"/>
+        <location filename="../ui/models/model_table_model.cpp" line="171"/>
         <source>R² on the second (validation) record</source>
         <translation>R² auf der zweiten (Validierungs-)Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="171"/>
+        <location filename="../ui/models/model_table_model.cpp" line="173"/>
         <source>Mean squared simulation error, counts²</source>
         <translation>Mittlerer quadratischer Simulationsfehler, Counts²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="173"/>
+        <location filename="../ui/models/model_table_model.cpp" line="175"/>
         <source>Akaike&apos;s final prediction error</source>
         <translation>Akaikes endgültiger Vorhersagefehler (FPE)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="175"/>
+        <location filename="../ui/models/model_table_model.cpp" line="177"/>
         <source>Steady-state gain, counts per DAC code</source>
         <translation>Stationäre Verstärkung, Counts je DAC-Code</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="181"/>
+        <location filename="../ui/models/model_table_model.cpp" line="183"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="182"/>
+        <location filename="../ui/models/model_table_model.cpp" line="184"/>
         <source>Structure</source>
         <translation>Struktur</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="183"/>
+        <location filename="../ui/models/model_table_model.cpp" line="185"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="184"/>
+        <location filename="../ui/models/model_table_model.cpp" line="186"/>
         <source>Delay</source>
         <translation>Totzeit</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="185"/>
+        <location filename="../ui/models/model_table_model.cpp" line="187"/>
         <source>Fit %</source>
         <translation>Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="186"/>
+        <location filename="../ui/models/model_table_model.cpp" line="188"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="187"/>
+        <location filename="../ui/models/model_table_model.cpp" line="189"/>
         <source>Valid. fit %</source>
         <translation>Valid.-Fit %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="188"/>
+        <location filename="../ui/models/model_table_model.cpp" line="190"/>
         <source>Valid. R² %</source>
         <translation>Valid.-R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="189"/>
+        <location filename="../ui/models/model_table_model.cpp" line="191"/>
         <source>MSE</source>
         <translation>MSE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="190"/>
+        <location filename="../ui/models/model_table_model.cpp" line="192"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="191"/>
+        <location filename="../ui/models/model_table_model.cpp" line="193"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="192"/>
+        <location filename="../ui/models/model_table_model.cpp" line="194"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="193"/>
+        <location filename="../ui/models/model_table_model.cpp" line="195"/>
         <source>Stable</source>
         <translation>Stabil</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="194"/>
+        <location filename="../ui/models/model_table_model.cpp" line="196"/>
         <source>DC gain</source>
         <translation>Gleichverstärkung</translation>
     </message>
@@ -5572,82 +5593,82 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelTablePane</name>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="34"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="35"/>
         <source>Identified models</source>
         <translation>Identifizierte Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="54"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="66"/>
         <source>Cop&amp;y</source>
         <translation>&amp;Kopieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="68"/>
         <source>As text (TABLE I layout)</source>
         <translation>Als Text (Layout von TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="57"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="69"/>
         <source>As CSV</source>
         <translation>Als CSV</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="71"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="72"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="61"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="73"/>
         <source>&amp;Use for control</source>
         <translation>Für die Regelung ver&amp;wenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="62"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="74"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="83"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="96"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="93"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="106"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="138"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="151"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="152"/>
         <source>The table is on the clipboard as text</source>
         <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="146"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="159"/>
         <source>Export the identification table</source>
         <translation>Die Identifikationstabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="160"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="155"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="168"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="169"/>
         <source>The table was written to %1</source>
         <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
@@ -5676,7 +5697,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -5742,7 +5763,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
@@ -5885,12 +5906,17 @@ t = %3 s</translation>
         <translation>Das Fenster umfasst %1 der langsamsten Zeitkonstante dieses Fits: seine Gleichverstärkung ist über die Aufzeichnung hinaus extrapoliert; nicht für die Regelung verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="279"/>
+        <source>This fit&apos;s estimated initial state leaves twice the window&apos;s span: it cancels the level, so its DC gain says nothing about the stack; do not use it for control</source>
+        <translation>Der geschätzte Anfangszustand dieses Fits verlässt die doppelte Spanne des Fensters: er hebt das Niveau auf, seine Gleichverstärkung sagt also nichts über den Stapel; nicht für die Regelung verwenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>

@@ -1205,107 +1205,112 @@
         <translation>未知实验“%1”（%2）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="44"/>
+        <location filename="../core/experiment/kinds.cpp" line="46"/>
         <source>zero %1 nm, std %2 nm</source>
         <translation>零位 %1 nm，标准差 %2 nm</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="48"/>
+        <location filename="../core/experiment/kinds.cpp" line="50"/>
         <source>%1; NOT AT REST: drifting %2 nm/s (%3 nm over %4 s)</source>
         <translation>%1；未静止：漂移 %2 nm/s（%4 秒内 %3 nm）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="52"/>
+        <location filename="../core/experiment/kinds.cpp" line="54"/>
         <source>%1: at rest %2 s after the readings began; initialize again after that wait</source>
         <translation>%1：读数开始 %2 秒后静止；等待这么久后重新初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="55"/>
+        <location filename="../core/experiment/kinds.cpp" line="57"/>
         <source>%1: still %2 nm/s at the end of the watch; wait longer and initialize again</source>
         <translation>%1：观察结束时仍为 %2 nm/s；请等待更久后重新初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="57"/>
+        <location filename="../core/experiment/kinds.cpp" line="59"/>
         <source>%1: initialize again when the stack has settled</source>
         <translation>%1：堆叠稳定后重新初始化</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="81"/>
+        <location filename="../core/experiment/kinds.cpp" line="76"/>
         <source>slope %1, hysteresis %2%</source>
         <translation>斜率 %1，迟滞 %2%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="115"/>
+        <location filename="../core/experiment/kinds.cpp" line="110"/>
         <source>inverse: pi: %1 fitted a degree-%2 polynomial; the step needs its line</source>
         <translation>inverse: pi：%1 拟合的是 %2 次多项式；阶跃需要其直线</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="130"/>
+        <location filename="../core/experiment/kinds.cpp" line="127"/>
+        <source>imported, %1 samples</source>
+        <translation>已导入，%1 个采样</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/kinds.cpp" line="128"/>
         <source>gain %1 counts/code, settling %2 s</source>
         <translation>增益 %1 计数/码，调节时间 %2 s</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="183"/>
+        <location filename="../core/experiment/kinds.cpp" line="181"/>
         <source>worst error %1% of range</source>
         <translation>最大误差 %1% 量程</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="206"/>
+        <location filename="../core/experiment/kinds.cpp" line="204"/>
         <source>Inverse: the fit of sweep run %1.</source>
         <translation>逆映射：扫描运行 %1 的拟合。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="214"/>
+        <location filename="../core/experiment/kinds.cpp" line="212"/>
         <source>Inverse: the Prandtl-Ishlinskii model of %1, run on the device as its exact inverse; targets become positions.</source>
         <translation>逆模型：%1 的普朗特-伊什林斯基迟滞模型，由设备作为精确逆模型运行；目标成为位置。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="217"/>
+        <location filename="../core/experiment/kinds.cpp" line="215"/>
         <source>Inverse: the PI model needs an up-down sweep of this channel.</source>
         <translation>逆模型：PI 模型需要本通道的上下扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="219"/>
+        <location filename="../core/experiment/kinds.cpp" line="217"/>
         <source>Inverse: the line of slope and intercept given here.</source>
         <translation>逆映射：使用此处给定斜率和截距的直线。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="221"/>
+        <location filename="../core/experiment/kinds.cpp" line="219"/>
         <source>Inverse: the fit of %1, the session&apos;s last sweep of this channel.</source>
         <translation>逆映射：%1 的拟合，即会话中该通道最后一次扫描。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="227"/>
+        <location filename="../core/experiment/kinds.cpp" line="225"/>
         <source>Inverse: eq. (2) (no completed sweep of this channel in the session).</source>
         <translation>逆映射：式 (2)（会话中该通道没有已完成的扫描）。</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="259"/>
+        <location filename="../core/experiment/kinds.cpp" line="257"/>
         <source>not settled within the run</source>
         <translation>运行期间未稳定</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="261"/>
+        <location filename="../core/experiment/kinds.cpp" line="259"/>
         <source>settling %1 s (predicted %2 s)</source>
         <translation>调节时间 %1 s（预测 %2 s）</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="267"/>
+        <location filename="../core/experiment/kinds.cpp" line="265"/>
         <source>tracking RMS %1%</source>
         <translation>跟踪均方根误差 %1%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="326"/>
+        <location filename="../core/experiment/kinds.cpp" line="324"/>
         <source>no stable model</source>
         <translation>无稳定模型</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="327"/>
+        <location filename="../core/experiment/kinds.cpp" line="325"/>
         <source>recommends %1p%2z%3, fit %4%, R² %5%</source>
         <translation>推荐 %1p%2z%3，拟合度 %4%，R² %5%</translation>
     </message>
     <message>
-        <location filename="../core/experiment/kinds.cpp" line="394"/>
+        <location filename="../core/experiment/kinds.cpp" line="393"/>
         <source>partial: %1 samples</source>
         <translation>部分：%1 个样本</translation>
     </message>
@@ -3044,402 +3049,418 @@
 <context>
     <name>piezo::session::RunFigures</name>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="220"/>
+        <location filename="../core/session/run_figures.cpp" line="224"/>
         <source>&lt;b&gt;Zero position %1&lt;/b&gt; (%2 counts), std %3, drift %4 (%5 over the run)%6 — %7 samples in %8</source>
         <translation>&lt;b&gt;零位 %1&lt;/b&gt;（%2 计数），标准差 %3，漂移 %4（整个运行中 %5）%6 — %8 内 %7 个样本</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="223"/>
-        <location filename="../core/session/run_figures.cpp" line="225"/>
         <location filename="../core/session/run_figures.cpp" line="227"/>
+        <location filename="../core/session/run_figures.cpp" line="229"/>
+        <location filename="../core/session/run_figures.cpp" line="231"/>
         <source>nm</source>
         <translation>nm</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="226"/>
+        <location filename="../core/session/run_figures.cpp" line="230"/>
         <source>nm/s</source>
         <translation>nm/s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="229"/>
+        <location filename="../core/session/run_figures.cpp" line="233"/>
         <source> &lt;span style=&apos;color:#b06000&apos;&gt;drift warning&lt;/span&gt;</source>
         <translation> &lt;span style=&apos;color:#b06000&apos;&gt;漂移警告&lt;/span&gt;</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="232"/>
-        <location filename="../core/session/run_figures.cpp" line="307"/>
-        <location filename="../core/session/run_figures.cpp" line="311"/>
+        <location filename="../core/session/run_figures.cpp" line="236"/>
+        <location filename="../core/session/run_figures.cpp" line="319"/>
+        <location filename="../core/session/run_figures.cpp" line="323"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="234"/>
+        <location filename="../core/session/run_figures.cpp" line="238"/>
         <source>The readings at rest and their mean</source>
         <translation>静止时的读数及其均值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="115"/>
-        <location filename="../core/session/run_figures.cpp" line="235"/>
-        <location filename="../core/session/run_figures.cpp" line="314"/>
-        <location filename="../core/session/run_figures.cpp" line="435"/>
-        <location filename="../core/session/run_figures.cpp" line="455"/>
+        <location filename="../core/session/run_figures.cpp" line="119"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
+        <location filename="../core/session/run_figures.cpp" line="330"/>
+        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="476"/>
         <source>time from the start [s]</source>
         <translation>自开始的时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="235"/>
-        <location filename="../core/session/run_figures.cpp" line="436"/>
+        <location filename="../core/session/run_figures.cpp" line="239"/>
+        <location filename="../core/session/run_figures.cpp" line="457"/>
         <source>displacement [nm]</source>
         <translation>位移 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="237"/>
+        <location filename="../core/session/run_figures.cpp" line="241"/>
         <source>readings</source>
         <translation>读数</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="247"/>
+        <location filename="../core/session/run_figures.cpp" line="251"/>
         <source>&lt;b&gt;y = %1&lt;/b&gt; (counts against DAC code u, eq. (2)), R² %2, RMSE %3 counts; hysteresis &lt;b&gt;%4% of range&lt;/b&gt;; %5 levels of %6</source>
         <translation>&lt;b&gt;y = %1&lt;/b&gt;（计数对 DAC 码 u，式 (2)），R² %2，均方根误差 %3 计数；迟滞 &lt;b&gt;%4% 量程&lt;/b&gt;；%5 / %6 个电平</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="259"/>
+        <location filename="../core/session/run_figures.cpp" line="263"/>
         <source>The sweep&apos;s branches and eq. (2)&apos;s line (Fig. 5)</source>
         <translation>扫描的上升与下降分支及式 (2) 的直线（图 5）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="116"/>
-        <location filename="../core/session/run_figures.cpp" line="260"/>
-        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="120"/>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="269"/>
         <source>output [V]</source>
         <translation>输出 [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="260"/>
-        <location filename="../core/session/run_figures.cpp" line="314"/>
-        <location filename="../core/session/run_figures.cpp" line="456"/>
+        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="331"/>
+        <location filename="../core/session/run_figures.cpp" line="477"/>
         <source>sensor [counts]</source>
         <translation>传感器 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="261"/>
-        <location filename="../core/session/run_figures.cpp" line="266"/>
+        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="270"/>
         <source>ascending</source>
         <translation>上升支</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="262"/>
-        <location filename="../core/session/run_figures.cpp" line="267"/>
+        <location filename="../core/session/run_figures.cpp" line="266"/>
+        <location filename="../core/session/run_figures.cpp" line="271"/>
         <source>descending</source>
         <translation>下降支</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="264"/>
+        <location filename="../core/session/run_figures.cpp" line="268"/>
         <source>The residuals of eq. (2)&apos;s line</source>
         <translation>式 (2) 直线的残差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="265"/>
+        <location filename="../core/session/run_figures.cpp" line="269"/>
         <source>residual [counts]</source>
         <translation>残差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="279"/>
+        <location filename="../core/session/run_figures.cpp" line="283"/>
         <source>fit (eq. 2)</source>
         <translation>拟合（式 2）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="298"/>
+        <location filename="../core/session/run_figures.cpp" line="310"/>
         <source>Step %1 → %2 DAC codes: %3 → %4 counts, static gain &lt;b&gt;%5 counts/code&lt;/b&gt;; settling (%6% band) &lt;b&gt;%7&lt;/b&gt;%8; %9 samples at %10</source>
         <translation>阶跃 %1 → %2 DAC 码：%3 → %4 计数，静态增益 &lt;b&gt;%5 计数/码&lt;/b&gt;；调节时间（%6% 误差带）&lt;b&gt;%7&lt;/b&gt;%8；%9 个样本，采样间隔 %10</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="309"/>
+        <location filename="../core/session/run_figures.cpp" line="321"/>
         <source> (not settled before the end of the record)</source>
         <translation>（记录结束前未稳定）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="313"/>
+        <location filename="../core/session/run_figures.cpp" line="329"/>
         <source>The step response with its settling band</source>
         <translation>阶跃响应及其稳定带</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="315"/>
+        <location filename="../core/session/run_figures.cpp" line="333"/>
+        <location filename="../core/session/run_figures.cpp" line="336"/>
         <source>response</source>
         <translation>响应</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="321"/>
+        <location filename="../core/session/run_figures.cpp" line="342"/>
         <source>step</source>
         <translation>阶跃</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="324"/>
+        <location filename="../core/session/run_figures.cpp" line="345"/>
         <source>settled</source>
         <translation>已稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="115"/>
+        <location filename="../core/session/run_figures.cpp" line="119"/>
         <source>The output</source>
         <translation>输出</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="117"/>
+        <location filename="../core/session/run_figures.cpp" line="121"/>
         <source>output</source>
         <translation>输出</translation>
     </message>
     <message>
+        <location filename="../core/session/run_figures.cpp" line="303"/>
+        <source>A step test recorded elsewhere and imported (piezoctl import): %1 samples; its record as the file gave it, without the figures a recorded test computes</source>
+        <translation>在别处记录并导入的阶跃试验（piezoctl import）：%1 个采样；按文件原样保存的记录，不含记录的试验所计算的指标</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="328"/>
+        <source>The step response</source>
+        <translation>阶跃响应</translation>
+    </message>
+    <message>
         <location filename="../core/session/run_figures.cpp" line="331"/>
+        <source>position [nm]</source>
+        <translation>位置 [nm]</translation>
+    </message>
+    <message>
+        <location filename="../core/session/run_figures.cpp" line="352"/>
         <source>Worst error &lt;b&gt;%1% of range&lt;/b&gt; (eqs. (8)-(9)) over %2 targets</source>
         <translation>最大误差 &lt;b&gt;%1% 量程&lt;/b&gt;（式 (8)-(9)），共 %2 个目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="335"/>
-        <location filename="../core/session/run_figures.cpp" line="339"/>
-        <location filename="../core/session/run_figures.cpp" line="345"/>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
+        <location filename="../core/session/run_figures.cpp" line="360"/>
+        <location filename="../core/session/run_figures.cpp" line="366"/>
         <source>target [counts]</source>
         <translation>目标 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="335"/>
+        <location filename="../core/session/run_figures.cpp" line="356"/>
         <source>input [code]</source>
         <translation>输入 [码]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
         <source>measured [counts]</source>
         <translation>实测 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="336"/>
+        <location filename="../core/session/run_figures.cpp" line="357"/>
         <source>error [counts]</source>
         <translation>误差 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="337"/>
-        <location filename="../core/session/run_figures.cpp" line="345"/>
+        <location filename="../core/session/run_figures.cpp" line="358"/>
+        <location filename="../core/session/run_figures.cpp" line="366"/>
         <source>error [% of range]</source>
         <translation>误差 [% 量程]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="338"/>
+        <location filename="../core/session/run_figures.cpp" line="359"/>
         <source>Target against measured (eqs. (8)-(9))</source>
         <translation>目标与测量值（式 (8)-(9)）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="339"/>
+        <location filename="../core/session/run_figures.cpp" line="360"/>
         <source>output [counts]</source>
         <translation>输出 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="341"/>
+        <location filename="../core/session/run_figures.cpp" line="362"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="342"/>
-        <location filename="../core/session/run_figures.cpp" line="398"/>
-        <location filename="../core/session/run_figures.cpp" line="427"/>
-        <location filename="../core/session/run_figures.cpp" line="443"/>
-        <location filename="../core/session/run_figures.cpp" line="534"/>
+        <location filename="../core/session/run_figures.cpp" line="363"/>
+        <location filename="../core/session/run_figures.cpp" line="419"/>
+        <location filename="../core/session/run_figures.cpp" line="448"/>
+        <location filename="../core/session/run_figures.cpp" line="464"/>
+        <location filename="../core/session/run_figures.cpp" line="553"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="344"/>
+        <location filename="../core/session/run_figures.cpp" line="365"/>
         <source>The error at each target</source>
         <translation>各目标处的误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="347"/>
+        <location filename="../core/session/run_figures.cpp" line="368"/>
         <source>error</source>
         <translation>误差</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="371"/>
+        <location filename="../core/session/run_figures.cpp" line="392"/>
         <source>PID Kp %1, Ki %2, Kd %3, N %4 on the device; prediction off by &lt;b&gt;%5 nm RMS&lt;/b&gt; (max %6 nm); model: %7</source>
         <translation>设备上 PID Kp %1、Ki %2、Kd %3、N %4；预测偏差 &lt;b&gt;%5 nm（均方根）&lt;/b&gt;（最大 %6 nm）；模型：%7</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="385"/>
+        <location filename="../core/session/run_figures.cpp" line="406"/>
         <source>rise time [s]</source>
         <translation>上升时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="386"/>
+        <location filename="../core/session/run_figures.cpp" line="407"/>
         <source>overshoot [%]</source>
         <translation>超调量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="387"/>
+        <location filename="../core/session/run_figures.cpp" line="408"/>
         <source>undershoot [%]</source>
         <translation>下冲量 [%]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="388"/>
+        <location filename="../core/session/run_figures.cpp" line="409"/>
         <source>settling 2% [s]</source>
         <translation>调节时间 2% [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="390"/>
+        <location filename="../core/session/run_figures.cpp" line="411"/>
         <source>steady-state error [nm]</source>
         <translation>稳态误差 [nm]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="391"/>
+        <location filename="../core/session/run_figures.cpp" line="412"/>
         <source>IAE</source>
         <translation>IAE</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="393"/>
+        <location filename="../core/session/run_figures.cpp" line="414"/>
         <source>tracking RMS [% of span]</source>
         <translation>跟踪均方根误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="395"/>
+        <location filename="../core/session/run_figures.cpp" line="416"/>
         <source>tracking max [% of span]</source>
         <translation>跟踪最大误差 [% 跨度]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="396"/>
+        <location filename="../core/session/run_figures.cpp" line="417"/>
         <source>max output [V]</source>
         <translation>最大输出 [V]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="398"/>
+        <location filename="../core/session/run_figures.cpp" line="419"/>
         <source>figure</source>
         <translation>指标</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="399"/>
-        <location filename="../core/session/run_figures.cpp" line="429"/>
+        <location filename="../core/session/run_figures.cpp" line="420"/>
+        <location filename="../core/session/run_figures.cpp" line="450"/>
         <source>predicted</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="413"/>
+        <location filename="../core/session/run_figures.cpp" line="434"/>
         <source>Measured over predicted, about the rest position</source>
         <translation>测量与预测对比（相对静止位置）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="414"/>
+        <location filename="../core/session/run_figures.cpp" line="435"/>
         <source>time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="415"/>
+        <location filename="../core/session/run_figures.cpp" line="436"/>
         <source>position about rest [counts]</source>
         <translation>相对静止位置的位置 [计数]</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="424"/>
+        <location filename="../core/session/run_figures.cpp" line="445"/>
         <source>reference</source>
         <translation>参考信号</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="434"/>
+        <location filename="../core/session/run_figures.cpp" line="455"/>
         <source>Measured and setpoint</source>
         <translation>测量值与设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="438"/>
+        <location filename="../core/session/run_figures.cpp" line="459"/>
         <source>setpoint</source>
         <translation>设定值</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="459"/>
+        <location filename="../core/session/run_figures.cpp" line="480"/>
         <source>The stored table cannot be read: %1</source>
         <translation>无法读取已保存的表格：%1</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="460"/>
-        <location filename="../core/session/run_figures.cpp" line="556"/>
+        <location filename="../core/session/run_figures.cpp" line="481"/>
+        <location filename="../core/session/run_figures.cpp" line="575"/>
         <source>The record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="461"/>
-        <location filename="../core/session/run_figures.cpp" line="557"/>
+        <location filename="../core/session/run_figures.cpp" line="482"/>
+        <location filename="../core/session/run_figures.cpp" line="576"/>
         <source>recorded</source>
         <translation>已记录</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="478"/>
+        <location filename="../core/session/run_figures.cpp" line="499"/>
         <source>Recommended &lt;b&gt;%1&lt;/b&gt;: fit %2 %, R² %3 % on %4 samples at %5 s. %6</source>
         <translation>推荐 &lt;b&gt;%1&lt;/b&gt;：拟合 %2 %，R² %3 %，%4 个采样，间隔 %5 秒。%6</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="489"/>
+        <location filename="../core/session/run_figures.cpp" line="508"/>
         <source>No stable model to recommend, %1 samples at %2 s.</source>
         <translation>没有可推荐的稳定模型，%1 个采样，间隔 %2 秒。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="493"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="493"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="493"/>
+        <location filename="../core/session/run_figures.cpp" line="512"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="494"/>
+        <location filename="../core/session/run_figures.cpp" line="513"/>
         <source>fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="494"/>
+        <location filename="../core/session/run_figures.cpp" line="513"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="496"/>
+        <location filename="../core/session/run_figures.cpp" line="515"/>
         <source>validation fit %</source>
         <translation>验证拟合 %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="496"/>
+        <location filename="../core/session/run_figures.cpp" line="515"/>
         <source>validation R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="498"/>
+        <location filename="../core/session/run_figures.cpp" line="517"/>
         <source>remarks</source>
         <translation>备注</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="503"/>
+        <location filename="../core/session/run_figures.cpp" line="522"/>
         <source>recommended</source>
         <translation>推荐</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="505"/>
+        <location filename="../core/session/run_figures.cpp" line="524"/>
         <source>unstable</source>
         <translation>不稳定</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="507"/>
+        <location filename="../core/session/run_figures.cpp" line="526"/>
         <source>non-minimum-phase</source>
         <translation>非最小相位</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="519"/>
+        <location filename="../core/session/run_figures.cpp" line="538"/>
         <source>Fit %: 100 (1 − |y − ŷ| / |y − mean y|), NRMSE as MATLAB&apos;s compare; it ranks and recommends. R² %: 100 (1 − |y − ŷ|² / |y − mean y|²), the coefficient of determination: the paper&apos;s fitting rate, as far as its numbers show. Ranked by fit%1: %2. Ranked by %3: %4.</source>
         <translation>拟合 %：100 (1 − |y − ŷ| / |y − ȳ|)，即归一化均方根误差拟合度，用于排序和推荐。R² %：100 (1 − |y − ŷ|² / |y − ȳ|²)，决定系数：就论文的数字来看，即论文的拟合率。按拟合度排序%1：%2。按 %3 排序：%4。</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="524"/>
+        <location filename="../core/session/run_figures.cpp" line="543"/>
         <source> (validation)</source>
         <translation>（验证）</translation>
     </message>
     <message>
-        <location filename="../core/session/run_figures.cpp" line="531"/>
+        <location filename="../core/session/run_figures.cpp" line="550"/>
         <source>The step record and the recommended model&apos;s output</source>
         <translation>阶跃记录与推荐模型的输出</translation>
     </message>
@@ -3447,17 +3468,17 @@
 <context>
     <name>piezo::session::SessionReport</name>
     <message>
-        <location filename="../core/session/session_report.cpp" line="72"/>
+        <location filename="../core/session/session_report.cpp" line="73"/>
         <source>%1 — channel %2 (%3), run %4</source>
         <translation>%1 — 通道 %2（%3），运行 %4</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="90"/>
+        <location filename="../core/session/session_report.cpp" line="91"/>
         <source>%1 (%2): G(s) = %3, fit %4 %, R² %5 %</source>
         <translation>%1（%2）：G(s) = %3，拟合度 %4 %，R² %5 %</translation>
     </message>
     <message>
-        <location filename="../core/session/session_report.cpp" line="101"/>
+        <location filename="../core/session/session_report.cpp" line="102"/>
         <source>Model and PID trials — channel %1 (%2)</source>
         <translation>模型与 PID 试验 — 通道 %1（%2）</translation>
     </message>
@@ -5437,133 +5458,133 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelTableModel</name>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="71"/>
+        <location filename="../ui/models/model_table_model.cpp" line="75"/>
         <source>The estimated initial state&apos;s free response leaves twice the span of the record: it cancels the level, so this gain says nothing about the stack and the model is never recommended (identified with the initial condition &apos;estimate&apos;; &apos;auto&apos; does not keep such a state).</source>
         <translation>估计初始状态的自由响应超出记录跨度的两倍：它抵消了输出电平，因此该增益不反映压电堆的特性，该模型永不被推荐（以初始条件“estimate”辨识；“auto”不会保留这样的状态）。</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="120"/>
+        <location filename="../ui/models/model_table_model.cpp" line="124"/>
         <source>%1 ★</source>
         <translation>%1 ★</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="125"/>
+        <location filename="../ui/models/model_table_model.cpp" line="129"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="125"/>
-        <location filename="../ui/models/model_table_model.cpp" line="145"/>
+        <location filename="../ui/models/model_table_model.cpp" line="129"/>
+        <location filename="../ui/models/model_table_model.cpp" line="147"/>
         <source>no</source>
         <translation>否</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="145"/>
+        <location filename="../ui/models/model_table_model.cpp" line="147"/>
         <source>yes</source>
         <translation>是</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="158"/>
+        <location filename="../ui/models/model_table_model.cpp" line="160"/>
         <source>100 (1 - |y - ŷ| / |y - mean y|) on the estimation record (NRMSE, as MATLAB&apos;s compare); the recommendation uses it</source>
         <translation>100 (1 - |y - ŷ| / |y - ȳ|)，基于估计数据（归一化均方根误差 NRMSE）；推荐依据此值</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="162"/>
+        <location filename="../ui/models/model_table_model.cpp" line="164"/>
         <source>Coefficient of determination R² = 100 (1 - |y - ŷ|² / |y - mean y|²) on the estimation record: the paper&apos;s fitting rate, as far as its numbers show. 1 - R² = (1 - fit)²</source>
         <translation>决定系数 R² = 100 (1 - |y - ŷ|² / |y - ȳ|²)，基于估计数据：就论文的数据所示，即论文的“拟合率”。1 - R² = (1 - 拟合度)²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="167"/>
+        <location filename="../ui/models/model_table_model.cpp" line="169"/>
         <source>The fit on the second (validation) record</source>
         <translation>在第二段（验证）记录上的拟合度</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="169"/>
+        <location filename="../ui/models/model_table_model.cpp" line="171"/>
         <source>R² on the second (validation) record</source>
         <translation>在第二段（验证）记录上的 R²（决定系数）</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="171"/>
+        <location filename="../ui/models/model_table_model.cpp" line="173"/>
         <source>Mean squared simulation error, counts²</source>
         <translation>均方仿真误差，计数²</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="173"/>
+        <location filename="../ui/models/model_table_model.cpp" line="175"/>
         <source>Akaike&apos;s final prediction error</source>
         <translation>赤池最终预测误差 (FPE)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="175"/>
+        <location filename="../ui/models/model_table_model.cpp" line="177"/>
         <source>Steady-state gain, counts per DAC code</source>
         <translation>稳态增益，计数/DAC 码</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="181"/>
+        <location filename="../ui/models/model_table_model.cpp" line="183"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="182"/>
+        <location filename="../ui/models/model_table_model.cpp" line="184"/>
         <source>Structure</source>
         <translation>结构</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="183"/>
+        <location filename="../ui/models/model_table_model.cpp" line="185"/>
         <source>G(s)</source>
         <translation>G(s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="184"/>
+        <location filename="../ui/models/model_table_model.cpp" line="186"/>
         <source>Delay</source>
         <translation>延迟</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="185"/>
+        <location filename="../ui/models/model_table_model.cpp" line="187"/>
         <source>Fit %</source>
         <translation>拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="186"/>
+        <location filename="../ui/models/model_table_model.cpp" line="188"/>
         <source>R² %</source>
         <translation>R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="187"/>
+        <location filename="../ui/models/model_table_model.cpp" line="189"/>
         <source>Valid. fit %</source>
         <translation>验证拟合度 %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="188"/>
+        <location filename="../ui/models/model_table_model.cpp" line="190"/>
         <source>Valid. R² %</source>
         <translation>验证 R² %</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="189"/>
+        <location filename="../ui/models/model_table_model.cpp" line="191"/>
         <source>MSE</source>
         <translation>MSE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="190"/>
+        <location filename="../ui/models/model_table_model.cpp" line="192"/>
         <source>FPE</source>
         <translation>FPE</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="191"/>
+        <location filename="../ui/models/model_table_model.cpp" line="193"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="192"/>
+        <location filename="../ui/models/model_table_model.cpp" line="194"/>
         <source>BIC</source>
         <translation>BIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="193"/>
+        <location filename="../ui/models/model_table_model.cpp" line="195"/>
         <source>Stable</source>
         <translation>稳定</translation>
     </message>
     <message>
-        <location filename="../ui/models/model_table_model.cpp" line="194"/>
+        <location filename="../ui/models/model_table_model.cpp" line="196"/>
         <source>DC gain</source>
         <translation>直流增益</translation>
     </message>
@@ -5571,82 +5592,82 @@ t = %3 s</translation>
 <context>
     <name>piezo::ui::ModelTablePane</name>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="34"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="35"/>
         <source>Identified models</source>
         <translation>已辨识的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="54"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="66"/>
         <source>Cop&amp;y</source>
         <translation>复制(&amp;Y)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="56"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="68"/>
         <source>As text (TABLE I layout)</source>
         <translation>文本格式（表 I 版式）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="57"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="69"/>
         <source>As CSV</source>
         <translation>CSV 格式</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="59"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="71"/>
         <source>E&amp;xport…</source>
         <translation>导出(&amp;X)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="60"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="72"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="61"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="73"/>
         <source>&amp;Use for control</source>
         <translation>用于控制(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="62"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="74"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="83"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="96"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="93"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="106"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="138"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="151"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>表格已作为 CSV 复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="139"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="152"/>
         <source>The table is on the clipboard as text</source>
         <translation>表格已作为文本复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="146"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="159"/>
         <source>Export the identification table</source>
         <translation>导出辨识表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="147"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="160"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="155"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="168"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="169"/>
         <source>The table was written to %1</source>
         <translation>表格已写入 %1</translation>
     </message>
@@ -5675,7 +5696,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -5741,7 +5762,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
@@ -5884,12 +5905,17 @@ t = %3 s</translation>
         <translation>窗口仅包含此拟合最慢时间常数的 %1 倍：其直流增益是在记录之外外推得到的；请勿用于控制</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="304"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="279"/>
+        <source>This fit&apos;s estimated initial state leaves twice the window&apos;s span: it cancels the level, so its DC gain says nothing about the stack; do not use it for control</source>
+        <translation>此拟合估计的初始状态超出窗口跨度的两倍：它抵消了电平，因此其直流增益不反映压电叠堆；请勿用于控制</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="311"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>

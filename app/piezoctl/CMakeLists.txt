@@ -13,6 +13,7 @@ qt_add_executable(piezoctl
     cmd_scpi.cpp
     cmd_runs.cpp
     cmd_export.cpp
+    cmd_import.cpp
     cmd_run.cpp
     cmd_move.cpp
     cmd_config.cpp

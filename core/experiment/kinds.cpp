@@ -122,6 +122,9 @@ std::unique_ptr<Experiment> createStep(Reader& r, const FactoryContext& c) {
 }
 
 QString stepSummary(const QJsonObject& r) {
+    // A step recorded elsewhere (piezoctl import) has its record, not the test's figures.
+    if (r[QLatin1String("imported")].toBool())
+        return tr("imported, %1 samples").arg(r[QLatin1String("samples")].toInteger());
     return tr("gain %1 counts/code, settling %2 s")
         .arg(fixed(r, "static_gain", 4), fixed(r, "settling_time_s", 1));
 }

@@ -299,25 +299,42 @@ void describeStep(RunFigures& f, const QJsonObject& r,
     const double band = r[QLatin1String("band")].toDouble(0.02);
     const double stepAt = r[QLatin1String("step_time_s")].toDouble();
     const bool settled = r[QLatin1String("settled")].toBool();
-    f.headline = RunFigures::tr(
-                     "Step %1 → %2 DAC codes: %3 → %4 counts, static gain <b>%5 counts/code</b>; "
-                     "settling (%6% band) <b>%7</b>%8; %9 samples at %10")
-                     .arg(fmt(r[QLatin1String("u0_code")], 0))
-                     .arg(fmt(r[QLatin1String("u1_code")], 0))
-                     .arg(fmt(r[QLatin1String("y0_counts")], 1))
-                     .arg(fmt(r[QLatin1String("y1_counts")], 1))
-                     .arg(fmt(r[QLatin1String("static_gain")], 4))
-                     .arg(band * 100, 0, 'g', 3)
-                     .arg(fmt(r[QLatin1String("settling_time_s")], 1, RunFigures::tr("s")))
-                     .arg(settled ? QString()
-                                  : RunFigures::tr(" (not settled before the end of the record)"))
-                     .arg(r[QLatin1String("samples")].toInt())
-                     .arg(fmt(r[QLatin1String("ts")], 3, RunFigures::tr("s")));
+    if (r[QLatin1String("imported")].toBool())
+        f.headline = RunFigures::tr(
+                         "A step test recorded elsewhere and imported (piezoctl import): "
+                         "%1 samples; its record as the file gave it, without the "
+                         "figures a recorded test computes")
+                         .arg(r[QLatin1String("samples")].toInteger());
+    else
+        f.headline =
+            RunFigures::tr(
+                "Step %1 → %2 DAC codes: %3 → %4 counts, static gain <b>%5 counts/code</b>; "
+                "settling (%6% band) <b>%7</b>%8; %9 samples at %10")
+                .arg(fmt(r[QLatin1String("u0_code")], 0))
+                .arg(fmt(r[QLatin1String("u1_code")], 0))
+                .arg(fmt(r[QLatin1String("y0_counts")], 1))
+                .arg(fmt(r[QLatin1String("y1_counts")], 1))
+                .arg(fmt(r[QLatin1String("static_gain")], 4))
+                .arg(band * 100, 0, 'g', 3)
+                .arg(fmt(r[QLatin1String("settling_time_s")], 1, RunFigures::tr("s")))
+                .arg(settled ? QString()
+                             : RunFigures::tr(" (not settled before the end of the record)"))
+                .arg(r[QLatin1String("samples")].toInt())
+                .arg(fmt(r[QLatin1String("ts")], 3, RunFigures::tr("s")));
+    // A record imported in nanometres has no counts: its response is drawn in nm.
+    const bool counts = samples.empty() || samples.front().counts;
+    const bool imported = r[QLatin1String("imported")].toBool();  // no y1_counts, no band
     Figure main =
-        figure(RunFigures::tr("The step response with its settling band"),
-               RunFigures::tr("time from the start [s]"), RunFigures::tr("sensor [counts]"));
-    main.series.push_back(sampled(samples, series(RunFigures::tr("response"), Tone::Measured),
-                                  [](const store::SampleRecord& s) { return s.counts; }));
+        figure(imported ? RunFigures::tr("The step response")
+                        : RunFigures::tr("The step response with its settling band"),
+               RunFigures::tr("time from the start [s]"),
+               counts ? RunFigures::tr("sensor [counts]") : RunFigures::tr("position [nm]"));
+    if (counts)
+        main.series.push_back(sampled(samples, series(RunFigures::tr("response"), Tone::Measured),
+                                      [](const store::SampleRecord& s) { return s.counts; }));
+    else
+        main.series.push_back(sampled(samples, series(RunFigures::tr("response"), Tone::Measured),
+                                      [](const store::SampleRecord& s) { return s.positionNm; }));
     if (r.contains(QLatin1String("y1_counts"))) {
         const double b = band * std::abs(y1 - y0);
         main.markers.push_back(hline(y1 + b, Tone::Band));

@@ -126,8 +126,12 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
     run.type = options.type;
     run.parameters = parameters;
     run.deviceIdn = options.deviceIdn;
+    // What a recorded step's result says of its record, so that the run reads as one
+    // (experiment::stepRecord takes the last `samples`; the Identify page lists it).
+    const QJsonObject result{{QStringLiteral("samples"), static_cast<qint64>(n)},
+                             {QStringLiteral("imported"), true}};
     const auto id = store.beginRun(run);
-    if (!id || !store.appendSamples(*id, samples) ||
+    if (!id || !store.appendSamples(*id, samples) || !store.setRunResult(*id, result) ||
         !store.finishRun(*id, RunStatus::Completed,
                          QStringLiteral("imported from %1").arg(QFileInfo(csvPath).fileName()))) {
         err = store.lastError();

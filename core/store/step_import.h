@@ -29,7 +29,8 @@ struct StepImportOptions {
     QString deviceIdn;                      ///< what recorded it, when known
 };
 
-// Reads `csvPath` and stores it as a new completed run; returns its id. On a bad file
+// Reads `csvPath` and stores it as a new completed run (result: samples, imported: true);
+// returns its id. Identification reads it when u is in DAC codes and y in counts. On a bad file
 // nothing is stored and *error is one line naming the file, the line and the column
 // ("step.csv:17: column 'u' (2nd): 'abc' is not a number").
 std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,

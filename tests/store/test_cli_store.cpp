@@ -1,5 +1,6 @@
 // piezoctl runs and export as a user runs them, on a session database made here; bad input
 // gives exactly one line on stderr and exit code 2.
+#include "experiment/stored_runs.h"
 #include "store/session_store.h"
 #include "store_test_util.h"
 
@@ -14,6 +15,8 @@
 #include "support/piezoctl_process.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace piezo::store;
 using piezo::store::test::fullSample;
@@ -183,6 +186,70 @@ TEST_F(CliStoreTest, BadInputGivesOneLineAndExitCode2) {
                             dir_.filePath(QStringLiteral("afile/sub"))}),
                   QStringLiteral("afile: not a folder"));
     EXPECT_FALSE(QFileInfo::exists(out));
+}
+
+// A step recorded elsewhere, in DAC codes and counts, becomes a step run the Identify page
+// reads (experiment::stepRecord) and runs lists; bad input stores nothing.
+TEST_F(CliStoreTest, ImportStoresAStepRunThatIdentificationReads) {
+    QByteArray text = "time,code,reading,note\n";
+    for (int k = 0; k < 300; ++k)
+        text += QByteArray::number(k * 0.01, 'f', 2) + ',' + (k < 50 ? "0" : "26214") + ',' +
+                QByteArray::number(k < 50 ? 3400 : 3400 + 29000 * (1 - std::exp(-(k - 50) / 40.0)),
+                                   'f', 0) +
+                ",x\n";
+    const QString csv = dir_.filePath(QStringLiteral("other-tool.csv"));
+    piezo::store::test::writeFile(csv, text);
+    const QString db = dir_.filePath(QStringLiteral("imported.sqlite"));  // made by import
+    const CliRun r =
+        piezoctl({QStringLiteral("import"), QStringLiteral("--db"), db, QStringLiteral("--input"),
+                  csv, QStringLiteral("--t-col"), QStringLiteral("time"), QStringLiteral("--u-col"),
+                  QStringLiteral("code"), QStringLiteral("--y-col"), QStringLiteral("reading"),
+                  QStringLiteral("--u-unit"), QStringLiteral("code"), QStringLiteral("--y-unit"),
+                  QStringLiteral("counts"), QStringLiteral("--channel"), QStringLiteral("3"),
+                  QStringLiteral("--recorded-by"), QStringLiteral("bench logger")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    EXPECT_EQ(r.out, "run 1: 300 samples on channel 3 from other-tool.csv\n");
+    EXPECT_TRUE(r.err.isEmpty()) << r.err.constData();
+
+    const CliRun runs = piezoctl({QStringLiteral("runs"), QStringLiteral("--db"), db});
+    ASSERT_EQ(runs.exitCode, 0) << runs.err.constData();
+    const QList<QByteArray> lines = runs.out.trimmed().split('\n');
+    ASSERT_EQ(lines.size(), 2) << runs.out.constData();
+    for (const char* field : {"step", "completed", " 300 ", " 3 ", "bench logger"})
+        EXPECT_NE(lines[1].indexOf(field), -1) << field << ": " << lines[1].constData();
+
+    SessionStore store;
+    ASSERT_TRUE(store.open(db)) << str(store.lastError());
+    const auto listed = piezo::experiment::stepRuns(store);
+    ASSERT_EQ(listed.size(), 1u);
+    QString why;
+    const auto rec = piezo::experiment::stepRecord(store, listed.front().id, &why);
+    ASSERT_TRUE(rec) << str(why);
+    EXPECT_EQ(rec->channel, 3);
+    ASSERT_EQ(rec->data.u.size(), 300);
+    EXPECT_EQ(rec->data.u(49), 0);
+    EXPECT_EQ(rec->data.u(50), 26214);
+    EXPECT_EQ(rec->data.y(0), 3400);
+    EXPECT_DOUBLE_EQ(rec->t(299), 2.99);
+    store.close();
+
+    // Bad input: one line naming what, exit 2, and the session gains no run.
+    const QStringList base{QStringLiteral("import"), QStringLiteral("--db"), db,
+                           QStringLiteral("--input"), csv};
+    expectOneLine(piezoctl(base), QStringLiteral("other-tool.csv:1: no column 't' in the header"));
+    expectOneLine(piezoctl(base + QStringList{QStringLiteral("--u-unit"), QStringLiteral("volts")}),
+                  QStringLiteral("--u-unit must be V or code, not 'volts'"));
+    expectOneLine(piezoctl(base + QStringList{QStringLiteral("--channel"), QStringLiteral("13")}),
+                  QStringLiteral("--channel must be a channel from 1 to 12, not '13'"));
+    expectOneLine(piezoctl(base + QStringList{QStringLiteral("--ts"), QStringLiteral("-1")}),
+                  QStringLiteral("--ts '-1' is not a positive number of seconds"));
+    expectOneLine(piezoctl({QStringLiteral("import"), QStringLiteral("--db"), db,
+                            QStringLiteral("--input"), dir_.filePath(QStringLiteral("no.csv"))}),
+                  QStringLiteral("no.csv: no such file"));
+    expectOneLine(piezoctl({QStringLiteral("import"), QStringLiteral("--input"), csv}),
+                  QStringLiteral("--db is required"));
+    ASSERT_TRUE(store.open(db));
+    EXPECT_EQ(store.runs().size(), 1u);
 }
 
 }  // namespace

@@ -171,6 +171,13 @@ int main(int argc, char* argv[]) {
     std::vector<char*> args = injectHeadless(argc, argv, headless);
     if (headless)
         qInstallMessageHandler(headlessMessageFilter);
+    // QGuiApplication takes -session/--session (X11 session management) for itself; a
+    // session file given that way would be dropped without a word.
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--session") == 0 || std::strcmp(argv[i], "-session") == 0)
+            std::fprintf(stderr,
+                         "piezodesk: --session is Qt's X11 session-management option; open a "
+                         "session file with --open FILE\n");
     int qtArgc = static_cast<int>(args.size()) - 1;
     QApplication app(qtArgc, args.data());
     QApplication::setApplicationName(QStringLiteral("PiezoDesk"));
@@ -215,9 +222,12 @@ int main(int argc, char* argv[]) {
         QStringLiteral("settings"),
         QStringLiteral("Read and write settings in this INI file instead of the user's."),
         QStringLiteral("FILE"));
-    const QCommandLineOption sessionOpt(QStringLiteral("session"),
-                                        QStringLiteral("Open this session file."),
-                                        QStringLiteral("FILE"));
+    // Not --session: QGuiApplication takes -session/--session (X11 session management)
+    // out of the arguments before this parser sees them, so that option never arrived.
+    const QCommandLineOption sessionOpt(
+        QStringLiteral("open"),
+        QStringLiteral("Open this session file (made when it does not exist)."),
+        QStringLiteral("FILE"));
     const QCommandLineOption reportOpt(
         QStringLiteral("report"),
         QStringLiteral("Write the PDF report of this session file (with --out) and exit; with "

@@ -40,6 +40,9 @@ ModelTablePane::ModelTablePane(QWidget* parent) : QWidget(parent) {
     view_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     view_->setItemDelegateForColumn(ModelTableModel::Model,
                                     new RichTextDelegate(ModelTableModel::HtmlRole, view_));
+    // The validation columns appear with a table that has a validation record.
+    view_->setColumnHidden(ModelTableModel::ValidationFit, true);
+    view_->setColumnHidden(ModelTableModel::ValidationR2, true);
     view_->verticalHeader()->hide();
     view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 8);
     view_->horizontalHeader()->setStretchLastSection(false);

@@ -767,7 +767,7 @@
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="197"/>
         <source>Settling band as a fraction of the step (0.02 = 2%).</source>
-        <translation>Toleranzband als Anteil der Sprunghöhe (0,02 = 2%).</translation>
+        <translation>Toleranzband als Anteil der Sprunghöhe (0.02 = 2%).</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="212"/>
@@ -786,8 +786,8 @@
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
-        <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
-        <translation>Abstand zwischen den Stufen; die 2,3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65.536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
+        <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65536 levels per branch). Use a few volts for a quick look.</source>
+        <translation>Abstand zwischen den Stufen; die 2.3 mV des Artikels sind ein DAC-Code (eine vollständige Messung hat dann 65536 Stufen je Ast). Für einen schnellen Überblick einige Volt verwenden.</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
@@ -827,7 +827,7 @@
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="237"/>
         <source>Eq. (2)&apos;s slope (1.3); given, it replaces the sweep&apos;s fit.</source>
-        <translation>Steigung aus Gl. (2) (1,3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
+        <translation>Steigung aus Gl. (2) (1.3); angegeben ersetzt sie den Fit der Kennlinie.</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="239"/>
@@ -837,7 +837,7 @@
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="240"/>
         <source>Eq. (2)&apos;s intercept (-2634.6); given, it replaces the sweep&apos;s fit.</source>
-        <translation>Achsenabschnitt aus Gl. (2) (-2634,6); angegeben ersetzt er den Fit der Kennlinie.</translation>
+        <translation>Achsenabschnitt aus Gl. (2) (-2634.6); angegeben ersetzt er den Fit der Kennlinie.</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="203"/>
@@ -921,7 +921,7 @@
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="264"/>
         <source>Proportional gain (the paper&apos;s 0.25).</source>
-        <translation>Proportionalverstärkung (0,25 im Artikel).</translation>
+        <translation>Proportionalverstärkung (0.25 im Artikel).</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="265"/>
@@ -931,7 +931,7 @@
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="266"/>
         <source>Integral gain (the paper&apos;s 0.005).</source>
-        <translation>Integralverstärkung (0,005 im Artikel).</translation>
+        <translation>Integralverstärkung (0.005 im Artikel).</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="267"/>
@@ -1505,7 +1505,7 @@
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="222"/>
         <source>sample must be 0.001..10 s, not %1</source>
-        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
+        <translation>sample: Die Abtastperiode muss 0.001..10 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/closed_loop.cpp" line="225"/>
@@ -1649,7 +1649,7 @@
     <message>
         <location filename="../core/experiment/init_step.cpp" line="32"/>
         <source>period must be 0.001..60 s, not %1</source>
-        <translation>period muss 0,001..60 s betragen, nicht %1</translation>
+        <translation>period muss 0.001..60 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="34"/>
@@ -1730,7 +1730,7 @@
     <message>
         <location filename="../core/experiment/init_step.cpp" line="180"/>
         <source>the step from %1 V to %2 V is smaller than one DAC code (2.29 mV)</source>
-        <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2,29 mV)</translation>
+        <translation>Der Sprung von %1 V auf %2 V ist kleiner als ein DAC-Code (2.29 mV)</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="187"/>
@@ -1740,7 +1740,7 @@
     <message>
         <location filename="../core/experiment/init_step.cpp" line="183"/>
         <source>sample must be 0.001..10 s, not %1</source>
-        <translation>sample: Die Abtastperiode muss 0,001..10 s betragen, nicht %1</translation>
+        <translation>sample: Die Abtastperiode muss 0.001..10 s betragen, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/init_step.cpp" line="185"/>
@@ -1838,7 +1838,7 @@
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="62"/>
         <source>increment must be at least one DAC code (0.0023 V), not %1</source>
-        <translation>increment muss mindestens ein DAC-Code (0,0023 V) sein, nicht %1</translation>
+        <translation>increment muss mindestens ein DAC-Code (0.0023 V) sein, nicht %1</translation>
     </message>
     <message>
         <location filename="../core/experiment/sweep_verify.cpp" line="65"/>
@@ -4680,8 +4680,8 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="94"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="618"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="496"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="616"/>
         <source>Axis</source>
         <translation>Achse</translation>
     </message>
@@ -4767,7 +4767,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="514"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
@@ -4797,219 +4797,219 @@ t = %3 s</translation>
         <translation>Drehung des REM-Bildes für diesen Manipulator: Pfeiltasten und Draufsicht arbeiten im Bildrahmen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="256"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="280"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="254"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="278"/>
         <source>M%1 %2: the target &apos;%3&apos; is not a number of nm</source>
         <translation>M%1 %2: das Ziel „%3“ ist keine Zahl in nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="267"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="265"/>
         <source>M%1 %2: moving to %3 nm</source>
         <translation>M%1 %2: fährt auf %3 nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="288"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="286"/>
         <source>M%1: moving to (%2, %3, %4) nm</source>
         <translation>M%1: fährt nach (%2, %3, %4) nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="346"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="344"/>
         <source>open loop: no on-target test</source>
         <translation>offen: keine Zielprüfung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="347"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="345"/>
         <source>on target</source>
         <translation>im Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="348"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="346"/>
         <source>moving</source>
         <translation>fährt</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="349"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="347"/>
         <source>not on target</source>
         <translation>nicht im Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="373"/>
         <source>name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="374"/>
         <source>Save current as</source>
         <translation>Aktuelle speichern als</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
         <source>Go to</source>
         <translation>Anfahren</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="378"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
         <source>Safe order: Z retracts first, then X and Y, then Z to the position</source>
         <translation>Sichere Reihenfolge: zuerst Z zurückziehen, dann X und Y, dann Z zur Position</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="379"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
         <source>Rename</source>
         <translation>Umbenennen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="380"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="378"/>
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="391"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="389"/>
         <source>Retract Z first by</source>
         <translation>Z zuerst zurückziehen um</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="396"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="394"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="628"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="420"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="418"/>
         <source>M%1: type a name for the position first</source>
         <translation>M%1: geben Sie zuerst einen Namen für die Position ein</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="423"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="421"/>
         <source>M%1: position &apos;%2&apos; stored</source>
         <translation>M%1: Position „%2“ gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="429"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="427"/>
         <source>M%1: select a position to rename</source>
         <translation>M%1: wählen Sie eine Position zum Umbenennen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="438"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="436"/>
         <source>M%1: select a position to delete</source>
         <translation>M%1: wählen Sie eine Position zum Löschen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="454"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="452"/>
         <source>%1  (%2, %3, %4) µm</source>
         <translation>%1  (%2, %3, %4) µm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="467"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="465"/>
         <source>Select a position: the order Go to runs is shown here.</source>
         <translation>Wählen Sie eine Position: die Reihenfolge von Anfahren steht hier.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="477"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="475"/>
         <source>Go to &apos;%1&apos; runs: %2</source>
         <translation>Anfahren „%1“: %2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="484"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="482"/>
         <source>M%1: select a position to go to</source>
         <translation>M%1: wählen Sie eine Position zum Anfahren</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="496"/>
         <source>Steps</source>
         <translation>Schritte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="497"/>
         <source>Frequency</source>
         <translation>Frequenz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="497"/>
         <source>Amplitude</source>
         <translation>Amplitude</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="497"/>
         <source>nm / step</source>
         <translation>nm / Schritt</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="517"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="515"/>
         <source>Step the coarse axis backward by the number of steps</source>
         <translation>Grobachse um die Schrittzahl rückwärts bewegen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="518"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
         <source>Step the coarse axis forward by the number of steps</source>
         <translation>Grobachse um die Schrittzahl vorwärts bewegen</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="527"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="525"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="531"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="529"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="537"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="535"/>
         <source>The nominal step length of the estimate: calibrate it from a run (N steps moved the tool D µm in the image: D × 1000 / N)</source>
         <translation>Nominale Schrittlänge der Schätzung: aus einem Lauf kalibrieren (N Schritte bewegten das Werkzeug im Bild um D µm: D × 1000 / N)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="558"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="556"/>
         <source>Open loop: the controller times and counts the steps; nothing measures the slider. The estimate is the count times the step length.</source>
         <translation>Offen: der Controller taktet und zählt die Schritte; nichts misst den Schlitten. Die Schätzung ist Zahl mal Schrittlänge.</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="570"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="568"/>
         <source>M%1 coarse %2: %3</source>
         <translation>M%1 grob %2: %3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="572"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="570"/>
         <source>M%1 coarse %2: %3 steps</source>
         <translation>M%1 grob %2: %3 Schritte</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="605"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="603"/>
         <source>%1 steps ≈ %2 µm%3</source>
         <translation>%1 Schritte ≈ %2 µm%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="608"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="606"/>
         <source> …</source>
         <translation> …</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="619"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="617"/>
         <source>Lower limit</source>
         <translation>Untere Grenze</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="620"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="618"/>
         <source>Upper limit</source>
         <translation>Obere Grenze</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="637"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="635"/>
         <source>Send limits to the controller</source>
         <translation>Grenzen an den Controller senden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="638"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="636"/>
         <source>The controller refuses a move, a step or an open-loop output beyond them (±1000000 nm: none)</source>
         <translation>Der Controller lehnt Bewegungen, Sprünge oder offene Ausgaben jenseits davon ab (±1000000 nm: keine)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="641"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="639"/>
         <source>Image rotation</source>
         <translation>Bilddrehung</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="655"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="653"/>
         <source>M%1: limits sent</source>
         <translation>M%1: Grenzen gesendet</translation>
     </message>
@@ -5598,77 +5598,77 @@ t = %3 s</translation>
         <translation>Identifizierte Modelle</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="66"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="69"/>
         <source>Cop&amp;y</source>
         <translation>&amp;Kopieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="68"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="71"/>
         <source>As text (TABLE I layout)</source>
         <translation>Als Text (Layout von TABELLE I)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="69"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="72"/>
         <source>As CSV</source>
         <translation>Als CSV</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="71"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="74"/>
         <source>E&amp;xport…</source>
         <translation>E&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="72"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="75"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>Die Tabelle als CSV oder als JSON im Schema von piezoctl identify</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="76"/>
         <source>&amp;Use for control</source>
         <translation>Für die Regelung ver&amp;wenden</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="74"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="77"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>Das gewählte (sonst das empfohlene) Modell zum aktiven Modell des Kanals machen und die Einstellseite öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="96"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="99"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt; (Fit %2%, R² %3%) — %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="106"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="109"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Keine Empfehlung&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="151"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>Die Tabelle liegt als CSV in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="152"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
         <source>The table is on the clipboard as text</source>
         <translation>Die Tabelle liegt als Text in der Zwischenablage</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="159"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="164"/>
         <source>Export the identification table</source>
         <translation>Die Identifikationstabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="160"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="165"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON (Schema von piezoctl identify) (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="168"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="173"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="169"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="174"/>
         <source>The table was written to %1</source>
         <translation>Die Tabelle wurde nach %1 geschrieben</translation>
     </message>
@@ -5697,7 +5697,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="310"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -5763,7 +5763,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="317"/>
         <source>Excite</source>
         <translation>Anregen</translation>
     </message>
@@ -5907,16 +5907,16 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="279"/>
-        <source>This fit&apos;s estimated initial state leaves twice the window&apos;s span: it cancels the level, so its DC gain says nothing about the stack; do not use it for control</source>
-        <translation>Der geschätzte Anfangszustand dieses Fits verlässt die doppelte Spanne des Fensters: er hebt das Niveau auf, seine Gleichverstärkung sagt also nichts über den Stapel; nicht für die Regelung verwenden</translation>
+        <source>This fit&apos;s estimated initial state leaves twice the span of the window&apos;s readings: it cancels the level, so its DC gain says nothing about the stack; do not use it for control</source>
+        <translation>Der geschätzte Anfangszustand dieses Fits verlässt die doppelte Spanne der Messwerte des Fensters: er hebt den Pegel auf, seine Gleichverstärkung sagt also nichts über den Stapel; nicht für die Regelung verwenden</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="310"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="317"/>
         <source>Stop excitation</source>
         <translation>Anregung stoppen</translation>
     </message>
@@ -5952,7 +5952,7 @@ t = %3 s</translation>
     <message>
         <location filename="../ui/widgets/output_panel.cpp" line="59"/>
         <source>0-150 V; the DAC resolves 2.29 mV</source>
-        <translation>0-150 V; der DAC löst 2,29 mV auf</translation>
+        <translation>0-150 V; der DAC löst 2.29 mV auf</translation>
     </message>
     <message>
         <location filename="../ui/widgets/output_panel.cpp" line="60"/>
@@ -6525,28 +6525,33 @@ Vorgabe %1 %2</translation>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="126"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="128"/>
+        <source>Imported step</source>
+        <translation>Importierter Sprung</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="131"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 Lauf %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="127"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="129"/>
         <source>Step test</source>
         <translation>Sprungversuch</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="128"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="126"/>
         <source>Identification</source>
         <translation>Identifikation</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="137"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="141"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="182"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="218"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="186"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="222"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1: %2 Abtastwerte alle %3 s</translation>
     </message>
@@ -6883,7 +6888,7 @@ Parameter
     <message>
         <location filename="../ui/pages/identification/structure_box.cpp" line="64"/>
         <source>The simplest stable model whose fit is within this many points of the best is recommended (the paper took 2p1z at 90.35% over 3p2z)</source>
-        <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90,35% statt 3p2z)</translation>
+        <translation>Empfohlen wird das einfachste stabile Modell, dessen Fit höchstens so viele Punkte unter dem besten liegt (der Artikel wählte 2p1z mit 90.35% statt 3p2z)</translation>
     </message>
     <message>
         <location filename="../ui/pages/identification/structure_box.cpp" line="66"/>

@@ -721,8 +721,8 @@
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="216"/>
-        <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65,536 levels per branch). Use a few volts for a quick look.</source>
-        <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65,536 个电平）。快速查看时用几伏即可。</translation>
+        <source>Step between levels; the paper&apos;s 2.3 mV is one DAC code (a full sweep then has 65536 levels per branch). Use a few volts for a quick look.</source>
+        <translation>相邻电平之间的步长；论文的 2.3 mV 即一个 DAC 码（完整扫描时每个分支有 65536 个电平）。快速查看时用几伏即可。</translation>
     </message>
     <message>
         <location filename="../core/experiment/parameter_specs.cpp" line="218"/>
@@ -4679,8 +4679,8 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="94"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="618"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="496"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="616"/>
         <source>Axis</source>
         <translation>轴</translation>
     </message>
@@ -4766,7 +4766,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/manipulator_panel.cpp" line="187"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="514"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
@@ -4796,219 +4796,219 @@ t = %3 s</translation>
         <translation>该操纵器在扫描电镜图像中的旋转角：方向键和俯视图以图像坐标系工作</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="256"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="280"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="254"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="278"/>
         <source>M%1 %2: the target &apos;%3&apos; is not a number of nm</source>
         <translation>M%1 %2：目标“%3”不是纳米数值</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="267"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="265"/>
         <source>M%1 %2: moving to %3 nm</source>
         <translation>M%1 %2：移动至 %3 nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="288"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="286"/>
         <source>M%1: moving to (%2, %3, %4) nm</source>
         <translation>M%1：移动至 (%2, %3, %4) nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="346"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="344"/>
         <source>open loop: no on-target test</source>
         <translation>开环：无到位检测</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="347"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="345"/>
         <source>on target</source>
         <translation>到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="348"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="346"/>
         <source>moving</source>
         <translation>移动中</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="349"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="347"/>
         <source>not on target</source>
         <translation>未到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="373"/>
         <source>name</source>
         <translation>名称</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="374"/>
         <source>Save current as</source>
         <translation>将当前位置存为</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="375"/>
         <source>Go to</source>
         <translation>前往</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="378"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="376"/>
         <source>Safe order: Z retracts first, then X and Y, then Z to the position</source>
         <translation>安全顺序：先回退 Z，再移动 X 和 Y，最后 Z 到位</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="379"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="377"/>
         <source>Rename</source>
         <translation>重命名</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="380"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="378"/>
         <source>Delete</source>
         <translation>删除</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="391"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="389"/>
         <source>Retract Z first by</source>
         <translation>先将 Z 回退</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="396"/>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="630"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="394"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="628"/>
         <source> nm</source>
         <translation> nm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="420"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="418"/>
         <source>M%1: type a name for the position first</source>
         <translation>M%1：请先输入位置名称</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="423"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="421"/>
         <source>M%1: position &apos;%2&apos; stored</source>
         <translation>M%1：位置“%2”已存储</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="429"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="427"/>
         <source>M%1: select a position to rename</source>
         <translation>M%1：请选择要重命名的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="438"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="436"/>
         <source>M%1: select a position to delete</source>
         <translation>M%1：请选择要删除的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="454"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="452"/>
         <source>%1  (%2, %3, %4) µm</source>
         <translation>%1  (%2, %3, %4) µm</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="467"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="465"/>
         <source>Select a position: the order Go to runs is shown here.</source>
         <translation>选择一个位置：此处显示“前往”的执行顺序。</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="477"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="475"/>
         <source>Go to &apos;%1&apos; runs: %2</source>
         <translation>前往“%1”的顺序：%2</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="484"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="482"/>
         <source>M%1: select a position to go to</source>
         <translation>M%1：请选择要前往的位置</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="498"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="496"/>
         <source>Steps</source>
         <translation>步数</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="497"/>
         <source>Frequency</source>
         <translation>频率</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="497"/>
         <source>Amplitude</source>
         <translation>幅值</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="499"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="497"/>
         <source>nm / step</source>
         <translation>nm / 步</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="517"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="515"/>
         <source>Step the coarse axis backward by the number of steps</source>
         <translation>粗动轴按步数后退</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="518"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="516"/>
         <source>Step the coarse axis forward by the number of steps</source>
         <translation>粗动轴按步数前进</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="527"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="525"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="531"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="529"/>
         <source> V</source>
         <translation> V</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="537"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="535"/>
         <source>The nominal step length of the estimate: calibrate it from a run (N steps moved the tool D µm in the image: D × 1000 / N)</source>
         <translation>估计所用的标称步长：由一次运行标定（N 步使工具在图像中移动 D µm：D × 1000 / N）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="558"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="556"/>
         <source>Open loop: the controller times and counts the steps; nothing measures the slider. The estimate is the count times the step length.</source>
         <translation>开环：控制器定时并计数步数，没有传感器测量滑块。估计值为步数乘以步长。</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="570"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="568"/>
         <source>M%1 coarse %2: %3</source>
         <translation>M%1 粗动 %2：%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="572"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="570"/>
         <source>M%1 coarse %2: %3 steps</source>
         <translation>M%1 粗动 %2：%3 步</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="605"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="603"/>
         <source>%1 steps ≈ %2 µm%3</source>
         <translation>%1 步 ≈ %2 µm%3</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="608"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="606"/>
         <source> …</source>
         <translation> …</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="619"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="617"/>
         <source>Lower limit</source>
         <translation>下限</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="620"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="618"/>
         <source>Upper limit</source>
         <translation>上限</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="637"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="635"/>
         <source>Send limits to the controller</source>
         <translation>将限位发送到控制器</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="638"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="636"/>
         <source>The controller refuses a move, a step or an open-loop output beyond them (±1000000 nm: none)</source>
         <translation>控制器拒绝超出限位的移动、阶跃或开环输出（±1000000 nm：无限位）</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="641"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="639"/>
         <source>Image rotation</source>
         <translation>图像旋转</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/manipulator_panel.cpp" line="655"/>
+        <location filename="../ui/widgets/manipulator_panel.cpp" line="653"/>
         <source>M%1: limits sent</source>
         <translation>M%1：限位已发送</translation>
     </message>
@@ -5597,77 +5597,77 @@ t = %3 s</translation>
         <translation>已辨识的模型</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="66"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="69"/>
         <source>Cop&amp;y</source>
         <translation>复制(&amp;Y)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="68"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="71"/>
         <source>As text (TABLE I layout)</source>
         <translation>文本格式（表 I 版式）</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="69"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="72"/>
         <source>As CSV</source>
         <translation>CSV 格式</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="71"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="74"/>
         <source>E&amp;xport…</source>
         <translation>导出(&amp;X)…</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="72"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="75"/>
         <source>The table as CSV or as JSON in piezoctl identify&apos;s schema</source>
         <translation>以 CSV 或 piezoctl identify 模式的 JSON 导出表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="73"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="76"/>
         <source>&amp;Use for control</source>
         <translation>用于控制(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="74"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="77"/>
         <source>Make the selected (else the recommended) model the channel&apos;s active model and open the tuning page</source>
         <translation>将所选（否则为推荐的）模型设为该通道的当前模型，并打开整定页面</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="96"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="99"/>
         <source>&lt;b&gt;Recommended: %1&lt;/b&gt; (fit %2%, R² %3%) — %4</source>
         <translation>&lt;b&gt;推荐：%1&lt;/b&gt;（拟合度 %2%，R² %3%）— %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="106"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="109"/>
         <source>&lt;b&gt;No recommendation&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;无推荐&lt;/b&gt;：%1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="151"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="156"/>
         <source>The table is on the clipboard as CSV</source>
         <translation>表格已作为 CSV 复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="152"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="157"/>
         <source>The table is on the clipboard as text</source>
         <translation>表格已作为文本复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="159"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="164"/>
         <source>Export the identification table</source>
         <translation>导出辨识表格</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="160"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="165"/>
         <source>JSON (piezoctl identify schema) (*.json);;CSV (*.csv)</source>
         <translation>JSON（piezoctl identify 模式）(*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="168"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="173"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/model_table_pane.cpp" line="169"/>
+        <location filename="../ui/pages/identification/model_table_pane.cpp" line="174"/>
         <source>The table was written to %1</source>
         <translation>表格已写入 %1</translation>
     </message>
@@ -5696,7 +5696,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="60"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="310"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -5762,7 +5762,7 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="91"/>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="317"/>
         <source>Excite</source>
         <translation>激励</translation>
     </message>
@@ -5906,16 +5906,16 @@ t = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/widgets/online_model_panel.cpp" line="279"/>
-        <source>This fit&apos;s estimated initial state leaves twice the window&apos;s span: it cancels the level, so its DC gain says nothing about the stack; do not use it for control</source>
-        <translation>此拟合估计的初始状态超出窗口跨度的两倍：它抵消了电平，因此其直流增益不反映压电叠堆；请勿用于控制</translation>
+        <source>This fit&apos;s estimated initial state leaves twice the span of the window&apos;s readings: it cancels the level, so its DC gain says nothing about the stack; do not use it for control</source>
+        <translation>此拟合估计的初始状态超出窗口内读数范围的两倍：它抵消了电平，因此其直流增益不反映压电叠堆；请勿用于控制</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="309"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="310"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/online_model_panel.cpp" line="316"/>
+        <location filename="../ui/widgets/online_model_panel.cpp" line="317"/>
         <source>Stop excitation</source>
         <translation>停止激励</translation>
     </message>
@@ -6524,28 +6524,33 @@ Default %1 %2</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="126"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="128"/>
+        <source>Imported step</source>
+        <translation>导入的阶跃</translation>
+    </message>
+    <message>
+        <location filename="../ui/pages/identification/record_source.cpp" line="131"/>
         <source>%1 run %2 · %3 · %4</source>
         <translation>%1 运行 %2 · %3 · %4</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="127"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="129"/>
         <source>Step test</source>
         <translation>阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="128"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="126"/>
         <source>Identification</source>
         <translation>辨识</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="137"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="141"/>
         <source>CSV %1</source>
         <translation>CSV %1</translation>
     </message>
     <message>
-        <location filename="../ui/pages/identification/record_source.cpp" line="182"/>
-        <location filename="../ui/pages/identification/record_source.cpp" line="218"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="186"/>
+        <location filename="../ui/pages/identification/record_source.cpp" line="222"/>
         <source>%1: %2 samples every %3 s</source>
         <translation>%1：%2 个样本，每 %3 s 一个</translation>
     </message>

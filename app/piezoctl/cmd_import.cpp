@@ -7,6 +7,7 @@
 #include "store/session_store.h"
 #include "store/step_import.h"
 
+#include <QFile>
 #include <QFileInfo>
 
 namespace {
@@ -76,15 +77,25 @@ int runImport(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     if (!QFileInfo(input).isFile())
         return bad(input + QStringLiteral(": no such file"));
 
+    // The importer writes: a session another process records into is refused up front
+    // ("in use by process N"), not after the whole file has been read.
+    const QString db = options.text("db");
+    const bool existed = QFileInfo::exists(db);
     SessionStore store;
-    if (!store.open(options.text("db"), {/*create=*/true, /*allowShared=*/true}))
+    if (!store.open(db, {/*create=*/true, /*allowShared=*/false}))
         return bad(store.lastError());
     QString error;
     const auto id = importStepCsv(store, input, o, &error);
     if (!id) {
         // The file (its line and column named) is the user's input; a database that
-        // refuses the run is a failure at run time.
-        return io.fail(error, store.lastError().isEmpty() ? 2 : 1);
+        // refuses the run is a failure at run time. A session made for this import and
+        // left empty goes again.
+        const int rc = store.lastError().isEmpty() ? 2 : 1;
+        store.close();
+        if (!existed)
+            for (const char* suffix : {"", "-wal", "-shm", ".lock"})
+                QFile::remove(db + QLatin1String(suffix));
+        return io.fail(error, rc);
     }
     const auto samples = store.samples(*id);
     io.out << QStringLiteral("run %1: %2 samples on channel %3 from %4")

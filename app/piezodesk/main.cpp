@@ -174,10 +174,12 @@ int main(int argc, char* argv[]) {
     // QGuiApplication takes -session/--session (X11 session management) for itself; a
     // session file given that way would be dropped without a word.
     for (int i = 1; i < argc; ++i)
-        if (std::strcmp(argv[i], "--session") == 0 || std::strcmp(argv[i], "-session") == 0)
+        if (std::strcmp(argv[i], "--session") == 0) {
             std::fprintf(stderr,
                          "piezodesk: --session is Qt's X11 session-management option; open a "
                          "session file with --open FILE\n");
+            return 2;
+        }
     int qtArgc = static_cast<int>(args.size()) - 1;
     QApplication app(qtArgc, args.data());
     QApplication::setApplicationName(QStringLiteral("PiezoDesk"));

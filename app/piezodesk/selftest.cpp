@@ -1,6 +1,7 @@
 #include "selftest.h"
 
 #include "experiment/kinds.h"
+#include "ident/estimator.h"
 #include "main_window.h"
 #include "models/model_table_model.h"
 #include "models/runs_model.h"
@@ -172,8 +173,10 @@ private:
                 .arg(t.models.size())
                 .arg(t.samples)
                 .arg(QString::fromStdString(m.structure.label()))
-                .arg(m.figures.fitPercent, 0, 'f', 2)
-                .arg(m.figures.r2Percent, 0, 'f', 2)
+                .arg(m.figures.fitPercent, 0, 'f',
+                     piezo::ident::percentDecimals(m.figures.fitPercent))
+                .arg(m.figures.r2Percent, 0, 'f',
+                     piezo::ident::percentDecimals(m.figures.r2Percent))
                 .arg(QString::fromStdString(m.model.toString()));
         }
         if (s.kind == Stage::Kind::Tuning) {

@@ -214,7 +214,7 @@ Table<SweepParams> sweepTable() {
                QT_TR_NOOP("Last level (0-150 V).")),
         number(&P::incrementV, "increment", QT_TR_NOOP("Increment"), "V", 0.0023, 150, 4,
                QT_TR_NOOP("Step between levels; the paper's 2.3 mV is one DAC code (a full sweep "
-                          "then has 65,536 levels per branch). Use a few volts for a quick look.")),
+                          "then has 65536 levels per branch). Use a few volts for a quick look.")),
         number(&P::dwellS, "dwell", QT_TR_NOOP("Dwell"), "s", 0.001, 1e4, 3,
                QT_TR_NOOP("Time per level; its last half is averaged (the paper gives none).")),
         choice(&P::direction, "direction", QT_TR_NOOP("Direction"),

@@ -226,7 +226,7 @@ void rankTable(ModelTable* t, double marginPercent) {
     auto label = [](const IdentifiedModel& m) {
         return QString::fromStdString(m.structure.label());
     };
-    auto fit = [](double v) { return QString::fromStdString(formatFixed(v, 2)); };
+    auto fit = [](double v) { return QString::fromStdString(formatFixed(v, percentDecimals(v))); };
     // In the window's language (the reason is shown as it is, and kept with the table).
     QString reason;
     if (pick == best)

@@ -285,9 +285,9 @@ TEST(PiezoctlTune, RestOutputAndStepPutTheDesignInsideTheDacRange) {
 // command's usage and exit 0; an unknown option, a missing value, an option given twice or a
 // flag given a value is one line naming the option and exit 2, before any device is opened.
 TEST(PiezoctlOptions, EveryCommandHasHelpAndNamesABadOption) {
-    const char* const commands[] = {"coarse",     "compensate", "config",       "export",
-                                    "fit-static", "identify",   "move",         "run",
-                                    "runs",       "scpi",       "simulate-pid", "tune"};
+    const char* const commands[] = {"coarse",   "compensate",   "config", "export", "fit-static",
+                                    "identify", "import",       "move",   "run",    "runs",
+                                    "scpi",     "simulate-pid", "tune"};
     for (const char* c : commands) {
         const QString command = QString::fromLatin1(c);
         for (const char* help : {"--help", "-h"}) {

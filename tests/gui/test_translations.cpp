@@ -465,8 +465,9 @@ TEST(Translations, LanguageNamesFindTheirTranslation) {
 
 // A German system's locale would put "80.000" on the axes and "1,301" in the spin boxes
 // beside "1.30131" in the labels; an English one "80,000", which a German reader takes for
-// 80. main.cpp (and this suite's main) sets the one number format of the window.
-TEST(Translations, NumbersReadTheSameInEveryLanguage) {
+// 80. useNumberLocale (which main.cpp and this suite's main call) overrides the system's:
+// every axis and spin box of the window then reads and takes one format.
+TEST(Translations, UseNumberLocaleOverridesTheSystemsForEveryAxisAndSpinBox) {
     const QLocale before;
     QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
     piezo::ui::useNumberLocale();

@@ -250,6 +250,17 @@ TEST_F(CliStoreTest, ImportStoresAStepRunThatIdentificationReads) {
                   QStringLiteral("--db is required"));
     ASSERT_TRUE(store.open(db));
     EXPECT_EQ(store.runs().size(), 1u);
+
+    // Into a session that another process records: refused before the file is read.
+    expectOneLine(piezoctl(base + QStringList{QStringLiteral("--t-col"), QStringLiteral("time")}),
+                  QStringLiteral("in use by"));
+    store.close();
+    // A bad file for a new session leaves no session file behind.
+    const QString fresh = dir_.filePath(QStringLiteral("fresh.sqlite"));
+    expectOneLine(piezoctl({QStringLiteral("import"), QStringLiteral("--db"), fresh,
+                            QStringLiteral("--input"), csv}),
+                  QStringLiteral("no column 't'"));
+    EXPECT_FALSE(QFileInfo::exists(fresh));
 }
 
 }  // namespace

@@ -239,13 +239,11 @@ void ManipulatorPanel::setJogStepNm(double nm) {
 }
 
 namespace {
-// A number of nm as typed: in the window's language, or with a decimal point.
+// A number of nm as typed, with a decimal point as everywhere in the window
+// (ui::useNumberLocale; the field's validator takes nothing else).
 std::optional<double> parseNm(const QString& typed) {
-    const QString text = typed.trimmed();
     bool ok = false;
-    double nm = QLocale().toDouble(text, &ok);
-    if (!ok)
-        nm = text.toDouble(&ok);
+    const double nm = typed.trimmed().toDouble(&ok);
     return ok && std::isfinite(nm) ? std::optional<double>(nm) : std::nullopt;
 }
 }  // namespace

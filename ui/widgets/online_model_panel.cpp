@@ -276,8 +276,9 @@ void OnlineModelPanel::onFitted(const session::OnlineFit& f) {
                              .arg(f.windowTimeConstants, 0, 'f', 1));
     if (!f.startWithinWindow())
         text += QStringLiteral("<br><span style='color:#b06000'>%1</span>")
-                    .arg(tr("This fit's estimated initial state leaves twice the window's span: "
-                            "it cancels the level, so its DC gain says nothing about the "
+                    .arg(tr("This fit's estimated initial state leaves twice the span of the "
+                            "window's readings: it cancels the level, so its DC gain says nothing "
+                            "about the "
                             "stack; do not use it for control"));
     status_->setText(text);
     redraw();

@@ -112,6 +112,8 @@ void ModelTablePane::setTable(const ident::ModelTable& table) {
 
 void ModelTablePane::clear() {
     model_->clear();
+    view_->setColumnHidden(ModelTableModel::ValidationFit, true);
+    view_->setColumnHidden(ModelTableModel::ValidationR2, true);
     recommendation_->clear();
 }
 

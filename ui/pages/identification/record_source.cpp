@@ -122,10 +122,14 @@ void RecordSource::reloadSources() {
         for (const store::RunInfo& r : experiment::stepRuns(*store)) {
             newest = std::max(newest, r.id);
             const int ch = r.parameters[QLatin1String("channel")].toInt(1);
+            const QString kind = !experiment::isKind(r.type, experiment::Kind::Step)
+                                     ? tr("Identification")
+                                 : r.result[QLatin1String("imported")].toBool()
+                                     ? tr("Imported step")  // piezoctl import
+                                     : tr("Step test");
             const QString label =
                 tr("%1 run %2 · %3 · %4")
-                    .arg(experiment::isKind(r.type, experiment::Kind::Step) ? tr("Step test")
-                                                                            : tr("Identification"))
+                    .arg(kind)
                     .arg(r.id)
                     .arg(session::channelName(ch))
                     .arg(r.startedAt.toLocalTime().toString(QStringLiteral("HH:mm")));

@@ -25,7 +25,9 @@ const char* const kUsage =
     "\n"
     "  --db FILE               the session database\n"
     "  --input FILE.csv        header row, then one row per sample; other columns ignored\n"
-    "  --t-col/--u-col/--y-col NAME   the columns (default t, u, y)\n"
+    "  --t-col/--u-col/--y-col NAME   the columns (default t, u, y; without these and the\n"
+    "                          units, a piezoctl export's t_s, dac_code, counts are taken\n"
+    "                          in codes and counts when t, u, y are not there)\n"
     "  --ts SECONDS            sample time when the file has no time column\n"
     "  --u-unit U              V (default) or code: DAC codes 0..65535\n"
     "  --y-unit U              nm (default) or counts: sensor counts (nm from the channel's\n"
@@ -48,6 +50,8 @@ int runImport(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
     o.uColumn = options.text("u-col", o.uColumn);
     o.yColumn = options.text("y-col", o.yColumn);
     o.deviceIdn = options.text("recorded-by");
+    o.readExport = !(options.has("t-col") || options.has("u-col") || options.has("y-col") ||
+                     options.has("u-unit") || options.has("y-unit"));
     if (options.has("ts")) {
         const auto ts = piezoctl::finiteNumber(options.text("ts"));
         if (!ts || *ts <= 0)
@@ -97,10 +101,9 @@ int runImport(piezoctl::CommandOptions& options, piezoctl::CommandIo& io) {
                 QFile::remove(db + QLatin1String(suffix));
         return io.fail(error, rc);
     }
-    const auto samples = store.samples(*id);
     io.out << QStringLiteral("run %1: %2 samples on channel %3 from %4")
                   .arg(*id)
-                  .arg(samples.size())
+                  .arg(store.run(*id)->parameters[QLatin1String("rows")].toInteger())
                   .arg(o.channel)
                   .arg(QFileInfo(input).fileName())
            << "\n";

@@ -26,7 +26,8 @@ bool isWhole(double v, double lo, double hi) {
 }  // namespace
 
 std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
-                                    const StepImportOptions& options, QString* error) {
+                                    const StepImportOptions& given, QString* error) {
+    StepImportOptions options = given;  // the columns and units as found
     QString dummy;
     QString& err = error ? *error : dummy;
     const bool timeColumn = !options.ts;
@@ -35,14 +36,29 @@ std::optional<qint64> importStepCsv(SessionStore& store, const QString& csvPath,
                             .arg(number(*options.ts));
         return std::nullopt;
     }
-    std::vector<data::ColumnRequest> request{{options.tColumn.toStdString(), timeColumn},
-                                             {options.uColumn.toStdString(), true},
-                                             {options.yColumn.toStdString(), true}};
+    auto exported = [&](const char* name) {
+        return options.readExport ? std::vector<std::string>{name} : std::vector<std::string>{};
+    };
+    std::vector<data::ColumnRequest> request{
+        {options.tColumn.toStdString(), timeColumn, exported(data::kExportTimeColumn)},
+        {options.uColumn.toStdString(), true, exported(data::kExportCodeColumn)},
+        {options.yColumn.toStdString(), true, exported(data::kExportCountsColumn)}};
     std::string csvError;
     const auto csv = data::readCsvColumns(csvPath.toStdString(), request, &csvError);
     if (!csv) {
         err = QString::fromStdString(csvError);
         return std::nullopt;
+    }
+    // A PiezoDesk export read under the default names: its columns, in codes and counts.
+    if (timeColumn)
+        options.tColumn = QString::fromStdString(csv->names[0]);
+    if (csv->names[1] != options.uColumn.toStdString()) {
+        options.uColumn = QString::fromStdString(csv->names[1]);
+        options.input = StepImportOptions::Input::DacCode;
+    }
+    if (csv->names[2] != options.yColumn.toStdString()) {
+        options.yColumn = QString::fromStdString(csv->names[2]);
+        options.output = StepImportOptions::Output::Counts;
     }
     const std::vector<double>& u = csv->values[1];
     const std::vector<double>& y = csv->values[2];

@@ -24,6 +24,10 @@ struct StepImportOptions {
     Input input = Input::Volts;
     Output output = Output::Nanometres;
 
+    /// With t, u, y absent from the header, take a PiezoDesk export's t_s, dac_code (in
+    /// DAC codes) and counts (in counts), as `piezoctl identify` does.
+    bool readExport = false;
+
     int channel = 1;
     QString type = QStringLiteral("step");  ///< the run type
     QString deviceIdn;                      ///< what recorded it, when known

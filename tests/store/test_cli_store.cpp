@@ -236,7 +236,8 @@ TEST_F(CliStoreTest, ImportStoresAStepRunThatIdentificationReads) {
     // Bad input: one line naming what, exit 2, and the session gains no run.
     const QStringList base{QStringLiteral("import"), QStringLiteral("--db"), db,
                            QStringLiteral("--input"), csv};
-    expectOneLine(piezoctl(base), QStringLiteral("other-tool.csv:1: no column 't' in the header"));
+    expectOneLine(piezoctl(base),
+                  QStringLiteral("other-tool.csv:1: no column 't' (nor 't_s') in the header"));
     expectOneLine(piezoctl(base + QStringList{QStringLiteral("--u-unit"), QStringLiteral("volts")}),
                   QStringLiteral("--u-unit must be V or code, not 'volts'"));
     expectOneLine(piezoctl(base + QStringList{QStringLiteral("--channel"), QStringLiteral("13")}),

@@ -402,6 +402,42 @@ TEST_F(ImportTest, DacCodesAndCountsAreConvertedWithTheChannelCalibration) {
     EXPECT_EQ(s[1].positionNm, 57220 * 0.25);
 }
 
+// A run's CSV export imports as it is (piezoctl import without column options): its
+// t_s, dac_code and counts, in codes and counts.
+TEST_F(ImportTest, AnExportImportsAsItIsInCodesAndCounts) {
+    QString err;
+    const auto first = importStepCsv(
+        store_, csv("t,u,y\n0,0,3400\n0.01,26214,3410\n0.02,26214,9000\n"),
+        [] {
+            StepImportOptions o;
+            o.input = StepImportOptions::Input::DacCode;
+            o.output = StepImportOptions::Output::Counts;
+            return o;
+        }(),
+        &err);
+    ASSERT_TRUE(first) << str(err);
+    const QString exported = dir_.filePath(QStringLiteral("run.csv"));
+    ASSERT_TRUE(exportRunCsv(store_, *first, exported, 0, nullptr, &err)) << str(err);
+    StepImportOptions o;
+    o.readExport = true;
+    const auto second = importStepCsv(store_, exported, o, &err);
+    ASSERT_TRUE(second) << str(err);
+    const auto a = store_.samples(*first), b = store_.samples(*second);
+    ASSERT_EQ(b.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(b[k].t, a[k].t);
+        EXPECT_EQ(b[k].dacCode, a[k].dacCode);
+        EXPECT_EQ(b[k].counts, a[k].counts);
+    }
+    const QJsonObject p = store_.run(*second)->parameters;
+    EXPECT_EQ(p[QStringLiteral("input_unit")].toString(), QStringLiteral("dac_code"));
+    EXPECT_EQ(p[QStringLiteral("columns")].toObject()[QStringLiteral("y")].toString(),
+              QStringLiteral("counts"));
+    // Without readExport the default names are asked for, and the message names them.
+    EXPECT_FALSE(importStepCsv(store_, exported, {}, &err));
+    EXPECT_NE(err.indexOf(QStringLiteral("no column 't'")), -1) << str(err);
+}
+
 TEST_F(ImportTest, BadFilesAreRefusedWithFileLineAndColumnAndStoreNothing) {
     QString err;
     EXPECT_FALSE(importStepCsv(store_, csv("t,u,y\n0,1,2\n0.02,1,2\n0.01,1,2\n"), {}, &err));

@@ -1,7 +1,7 @@
 #include "selftest.h"
 
 #include "experiment/kinds.h"
-#include "ident/estimator.h"
+#include "ident/table_io.h"
 #include "main_window.h"
 #include "models/model_table_model.h"
 #include "models/runs_model.h"
@@ -173,10 +173,8 @@ private:
                 .arg(t.models.size())
                 .arg(t.samples)
                 .arg(QString::fromStdString(m.structure.label()))
-                .arg(m.figures.fitPercent, 0, 'f',
-                     piezo::ident::percentDecimals(m.figures.fitPercent))
-                .arg(m.figures.r2Percent, 0, 'f',
-                     piezo::ident::percentDecimals(m.figures.r2Percent))
+                .arg(piezo::ident::percentQText(m.figures.fitPercent),
+                     piezo::ident::percentQText(m.figures.r2Percent))
                 .arg(QString::fromStdString(m.model.toString()));
         }
         if (s.kind == Stage::Kind::Tuning) {

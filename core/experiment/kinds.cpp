@@ -318,16 +318,12 @@ QString identifySummary(const QJsonObject& r) {
     const int rec = table[QLatin1String("recommended")].toInt(-1);
     const QJsonObject m = table[QLatin1String("models")].toArray().at(rec).toObject();
     const double fit = m[QLatin1String("fit_percent")].toDouble();
-    // Runs stored before R² was kept: from the fit on the same record (exact).
-    const QJsonValue r2json = m[QLatin1String("r2_percent")];
-    const double r2 = r2json.isDouble() ? r2json.toDouble() : ident::r2PercentFromFit(fit);
     return rec < 0 ? tr("no stable model")
                    : tr("recommends %1p%2z%3, fit %4%, R² %5%")
                          .arg(m[QLatin1String("poles")].toInt())
                          .arg(m[QLatin1String("zeros")].toInt())
                          .arg(m[QLatin1String("delay")].toBool() ? QStringLiteral("+d") : QString())
-                         .arg(fit, 0, 'f', ident::percentDecimals(fit))
-                         .arg(r2, 0, 'f', ident::percentDecimals(r2));
+                         .arg(ident::percentQText(fit), ident::percentQText(ident::r2PercentOf(m)));
 }
 
 QString identifyText(const Experiment& e) {

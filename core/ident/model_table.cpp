@@ -1,5 +1,6 @@
 #include "ident/model_table.h"
 
+#include "ident/table_io.h"
 #include "math/enum_names.h"
 
 #include <QCoreApplication>
@@ -226,7 +227,7 @@ void rankTable(ModelTable* t, double marginPercent) {
     auto label = [](const IdentifiedModel& m) {
         return QString::fromStdString(m.structure.label());
     };
-    auto fit = [](double v) { return QString::fromStdString(formatFixed(v, percentDecimals(v))); };
+    auto fit = [](double v) { return percentQText(v); };
     // In the window's language (the reason is shown as it is, and kept with the table).
     QString reason;
     if (pick == best)

@@ -83,17 +83,6 @@ std::string padRight(std::string s, std::size_t w) {
     return s;
 }
 
-// R^2 % as written, or (files from before it was stored) from the fit on the same record.
-double r2Of(const QJsonObject& o, const char* r2Key, const char* fitKey) {
-    const QJsonValue r2 = o.value(QLatin1String(r2Key));
-    return r2.isDouble() ? r2.toDouble()
-                         : r2PercentFromFit(o.value(QLatin1String(fitKey)).toDouble());
-}
-
-std::string percentText(double percent) {
-    return formatFixed(percent, percentDecimals(percent));
-}
-
 std::string sci(double v) {
     return formatNumber(v, 5);
 }
@@ -276,7 +265,7 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
                                               : std::numeric_limits<double>::infinity());
         m.figures.samples = t.samples;
         m.figures.fitPercent = o.value(QStringLiteral("fit_percent")).toDouble();
-        m.figures.r2Percent = r2Of(o, "r2_percent", "fit_percent");
+        m.figures.r2Percent = r2PercentOf(o, "r2_percent", "fit_percent");
         m.figures.mse = o.value(QStringLiteral("mse")).toDouble();
         m.figures.aic = o.value(QStringLiteral("aic")).toDouble();
         m.figures.bic = o.value(QStringLiteral("bic")).toDouble();
@@ -327,7 +316,7 @@ std::optional<ModelTable> tableFromJson(const QJsonObject& root, std::string* er
             const QJsonObject o = v.toObject();
             FitFigures f;
             f.fitPercent = o.value(QStringLiteral("validation_fit_percent")).toDouble();
-            f.r2Percent = r2Of(o, "validation_r2_percent", "validation_fit_percent");
+            f.r2Percent = r2PercentOf(o, "validation_r2_percent", "validation_fit_percent");
             t.validation.push_back(f);
         }
     if (t.recommended < -1 || t.recommended >= static_cast<int>(t.models.size()))
@@ -539,6 +528,20 @@ std::optional<TransferFunction> modelFromArgument(const std::string& argument, s
         return std::nullopt;
     }
     return g;
+}
+
+std::string percentText(double percent) {
+    return formatFixed(percent, percentDecimals(percent));
+}
+
+QString percentQText(double percent) {
+    return QString::fromStdString(percentText(percent));
+}
+
+double r2PercentOf(const QJsonObject& o, const char* r2Key, const char* fitKey) {
+    const QJsonValue r2 = o.value(QLatin1String(r2Key));
+    return r2.isDouble() ? r2.toDouble()
+                         : r2PercentFromFit(o.value(QLatin1String(fitKey)).toDouble());
 }
 
 }  // namespace piezo::ident

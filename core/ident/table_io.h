@@ -66,4 +66,13 @@ std::string tableToCsv(const ModelTable& table);
 // The residual analysis of every model: verdicts, statistics and the lags outside bounds.
 std::string residualsToText(const ModelTable& table);
 
+// A fit % or R² % as the tables, the window and the report print it: percentDecimals'
+// decimals ("99.999" for the R² of a 99.65 % fit).
+std::string percentText(double percent);
+QString percentQText(double percent);
+// The R² % of a stored model object: as written, or (files from before R² was stored)
+// from its fit on the same record (r2PercentFromFit, exact).
+double r2PercentOf(const QJsonObject& o, const char* r2Key = "r2_percent",
+                   const char* fitKey = "fit_percent");
+
 }  // namespace piezo::ident

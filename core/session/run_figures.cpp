@@ -30,7 +30,7 @@ QString fixed(double v, int prec) {
 }
 
 QString percent(double v) {
-    return fixed(v, ident::percentDecimals(v));
+    return std::isfinite(v) ? ident::percentQText(v) : QStringLiteral("—");
 }
 
 // "1.30068 u − 2634.6": a polynomial, highest power first, in the variable `x`.

@@ -2,7 +2,7 @@
 
 #include "experiment/catalog.h"
 #include "experiment/kinds.h"
-#include "ident/estimator.h"
+#include "ident/table_io.h"
 #include "session/app_session.h"
 #include "session/servo_design.h"
 #include "store/session_store.h"
@@ -88,10 +88,10 @@ SessionReport SessionReport::build(store::SessionStore& store) {
         d.channel = channel;
         if (const auto c = store.latestCalibration(channel, QStringLiteral("model")))
             if (const auto m = activeModelFrom(*c))
-                d.model = tr("%1 (%2): G(s) = %3, fit %4 %, R² %5 %")
-                              .arg(m->label, m->source, QString::fromStdString(m->model.toString()))
-                              .arg(m->fitPercent, 0, 'f', ident::percentDecimals(m->fitPercent))
-                              .arg(m->r2Percent, 0, 'f', ident::percentDecimals(m->r2Percent));
+                d.model =
+                    tr("%1 (%2): G(s) = %3, fit %4 %, R² %5 %")
+                        .arg(m->label, m->source, QString::fromStdString(m->model.toString()))
+                        .arg(ident::percentQText(m->fitPercent), ident::percentQText(m->r2Percent));
         d.trials.header = trialColumns();
         for (const store::PidTrialRecord& t : channelTrials(trials, channel))
             if (t.channel)  // a trial stored without a channel is not this channel's

@@ -1,5 +1,7 @@
 #include "models/model_table_model.h"
 
+#include "ident/table_io.h"
+
 #include <QBrush>
 #include <QColor>
 #include <QFont>
@@ -16,9 +18,6 @@ QString number(double v, int digits = 4) {
     return QString::number(v, 'g', digits);
 }
 
-QString percentText(double v) {
-    return QString::number(v, 'f', ident::percentDecimals(v));
-}
 }  // namespace
 
 void ModelTableModel::setTable(const ident::ModelTable& table) {
@@ -128,13 +127,15 @@ QVariant ModelTableModel::data(const QModelIndex& index, int role) const {
         case Delay:
             return m.structure.delay ? tr("%1 s").arg(number(m.model.delay, 3)) : tr("no");
         case Fit:
-            return percentText(f.fitPercent);
+            return ident::percentQText(f.fitPercent);
         case R2:
-            return percentText(f.r2Percent);
+            return ident::percentQText(f.r2Percent);
         case ValidationFit:
-            return validated ? percentText(table_.validation[row].fitPercent) : QStringLiteral("—");
+            return validated ? ident::percentQText(table_.validation[row].fitPercent)
+                             : QStringLiteral("—");
         case ValidationR2:
-            return validated ? percentText(table_.validation[row].r2Percent) : QStringLiteral("—");
+            return validated ? ident::percentQText(table_.validation[row].r2Percent)
+                             : QStringLiteral("—");
         case Mse:
             return number(f.mse);
         case Fpe:

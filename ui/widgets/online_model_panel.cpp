@@ -1,6 +1,7 @@
 #include "widgets/online_model_panel.h"
 
 #include "ident/model_table.h"
+#include "ident/table_io.h"
 #include "plots/plot_tools.h"
 #include "protocol/contract.h"
 #include "session/app_session.h"
@@ -261,8 +262,7 @@ void OnlineModelPanel::onFitted(const session::OnlineFit& f) {
     QString text =
         tr("t = %1 s: fit %2 %, R² %3 %, DC gain %4 counts/code, slowest pole %5%6%7i 1/s")
             .arg(f.deviceTime, 0, 'f', 0)
-            .arg(f.fitPercent, 0, 'f', ident::percentDecimals(f.fitPercent))
-            .arg(f.r2Percent, 0, 'f', ident::percentDecimals(f.r2Percent))
+            .arg(ident::percentQText(f.fitPercent), ident::percentQText(f.r2Percent))
             .arg(f.dcGain, 0, 'g', 4)
             .arg(p.real(), 0, 'g', 3)
             .arg(p.imag() < 0 ? QStringLiteral(" − ") : QStringLiteral(" + "))

@@ -95,12 +95,11 @@ void ModelTablePane::setTable(const ident::ModelTable& table) {
                           std::min(view_->columnWidth(ModelTableModel::Model), 280));
     if (table.recommended >= 0) {
         const auto& m = table.models[static_cast<std::size_t>(table.recommended)];
-        recommendation_->setText(
-            tr("<b>Recommended: %1</b> (fit %2%, R² %3%) — %4")
-                .arg(QString::fromStdString(m.structure.label()))
-                .arg(m.figures.fitPercent, 0, 'f', ident::percentDecimals(m.figures.fitPercent))
-                .arg(m.figures.r2Percent, 0, 'f', ident::percentDecimals(m.figures.r2Percent))
-                .arg(QString::fromStdString(table.reason).toHtmlEscaped()));
+        recommendation_->setText(tr("<b>Recommended: %1</b> (fit %2%, R² %3%) — %4")
+                                     .arg(QString::fromStdString(m.structure.label()))
+                                     .arg(ident::percentQText(m.figures.fitPercent),
+                                          ident::percentQText(m.figures.r2Percent))
+                                     .arg(QString::fromStdString(table.reason).toHtmlEscaped()));
         recommendation_->setToolTip(QString::fromStdString(table.reason));
         const QModelIndex src = model_->index(table.recommended, 0);
         view_->selectRow(proxy_->mapFromSource(src).row());
